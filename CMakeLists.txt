@@ -27,11 +27,19 @@ target_compile_options(kinelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 
 # Where the robot presets live: the source tree, unless KINELAB_ASSETS says otherwise at run time.
 set(KINELAB_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+# Where the GLSL files live: the source tree, unless KINELAB_SHADERS says otherwise at run time.
+set(KINELAB_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 add_subdirectory(kinematics)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(KINELAB_BUILD_TESTS)

@@ -114,10 +114,7 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   if (output.empty()) throw UsageError("'workspace' needs -o FILE.ply or -o FILE.csv");
   // A scene name or file gives its robot; otherwise a robot preset or file.
   const std::string& name = line.positional[0];
-  const std::vector<std::string> scenes = sceneNames();
-  const bool is_scene = std::find(scenes.begin(), scenes.end(), name) != scenes.end() ||
-                        (name.ends_with(".yaml") && readTextFile(name).find("\npath:") != std::string::npos);
-  const Robot robot = is_scene ? loadScene(name).robot : loadRobot(name);
+  const Robot robot = namesScene(name) ? loadScene(name).robot : loadRobot(name);
   WorkspaceOptions options;
   options.samples = line.integerOption("samples", 100000);
   options.seed = static_cast<std::uint64_t>(line.integerOption("seed", 1));

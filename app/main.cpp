@@ -7,6 +7,7 @@
 #include "clik_commands.hpp"
 #include "command_line.hpp"
 #include "kinematics_commands.hpp"
+#include "render_command.hpp"
 #include "yaml_fields.hpp"
 
 namespace {
@@ -14,7 +15,8 @@ namespace {
 const char* const kUsage = R"(kinelab - robot-arm kinematics for teaching
 
 Usage:
-  kinelab                          the default: pose, Jacobian and IK of the seed SCARA (same as 'kinelab demo')
+  kinelab                          the default scene (seed SCARA, its path, CLIK) as kinelab-seed-inverse.png
+  kinelab demo                     pose, Jacobian and IK of the seed SCARA as text
   kinelab fk ROBOT q...            forward kinematics: tool pose and its orientations
   kinelab ik ROBOT x y z [orient]  inverse kinematics of a tool position (and orientation)
   kinelab jacobian ROBOT q...      geometric and analytical Jacobians, singular values, manipulability
@@ -22,6 +24,7 @@ Usage:
   kinelab clik SCENE [-o log.csv]  closed-loop IK along a scene's path; summary and a CSV log
   kinelab workspace ROBOT|SCENE -o cloud.ply|cloud.csv   sample the reachable workspace
   kinelab scenes                   the built-in scenes
+  kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
   kinelab help COMMAND             help on one command (also: kinelab COMMAND --help)
 
 ROBOT is a preset name (seed-scara, planar-2r, puma560, stanford, panda) or a robot file path.
@@ -72,6 +75,25 @@ const std::map<std::string, std::string> kCommandHelp{
   SCARA, the radial range in the base plane.
   Example: kinelab workspace seed-scara --grid 100,100,20 -o scara.ply
 )"},
+    {"render", R"(kinelab render SCENE|ROBOT -o out.png [--size 1280x720] [--time T] [--camera orbit|top|side|front]
+               [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M]
+               [--q q1,q2,..] [--deg] [--show ITEMS] [--hide ITEMS] [--cloud-colour C] [--cloud-style S]
+               [--samples N] [--point-size PX] [--frames N] [--bench N] [--msaa 1|2|4]
+  Renders the scene through EGL with no display or window system (Mesa's surfaceless platform).
+  A scene shows its CLIK run at --time (default: the scene's display time): the arm, the desired
+  path (infeasible stretches in orange), the actual tool trace up to that time, waypoints, obstacles.
+  A ROBOT shows the arm at --q (default: 0 within the limits).
+  --camera    orbit (perspective, --azimuth/--elevation/--distance) or the fixed views top (XY),
+              side (XZ), front (YZ), orthographic unless --projection says otherwise.
+  --show/--hide  comma lists of: link-frames, base-frame, tool-frame, labels, grid, axes, meshes,
+              workspace, path, waypoints, trace, obstacles, ellipsoid.
+  --cloud-colour height | manipulability | nearest-limit;  --cloud-style points | boundary | surface;
+  --samples N workspace samples (default 100000).
+  --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
+  --bench N   render N frames and print mean, median and worst frame time instead of writing images.
+  --timing    print when the run, EGL and shaders were ready and the frame drawn (stderr).
+  Example: kinelab render seed-inverse -o seed.png --camera top --show workspace
+)"},
     {"scenes", "kinelab scenes\n  The built-in scenes (assets/scenes/*.yaml).\n"},
     {"demo", "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n"},
 };
@@ -96,10 +118,14 @@ int main(int argc, char** argv) {
   using namespace kinelab;
   CommandLine line;
   try {
-    line = parseCommandLine(argc, argv, {"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"});
+    const bool render = argc > 1 && std::string(argv[1]) == "render";
+    line = parseCommandLine(argc, argv,
+                            render ? renderValuedOptions()
+                                   : std::vector<std::string>{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"});
     if (line.command == "help") return printHelp(line.positional.empty() ? "" : line.positional[0]);
     if (line.flag("help")) return printHelp(line.command);
-    if (line.command.empty() || line.command == "demo") return runDemo(line, std::cout);
+    if (line.command.empty()) return runDefaultScreenshot(std::cout);
+    if (line.command == "demo") return runDemo(line, std::cout);
     if (line.command == "fk") return runFk(line, std::cout);
     if (line.command == "ik") return runIk(line, std::cout, std::cerr);
     if (line.command == "jacobian") return runJacobian(line, std::cout);
@@ -107,6 +133,7 @@ int main(int argc, char** argv) {
     if (line.command == "clik") return runClikCommand(line, std::cout);
     if (line.command == "scenes") return runScenes(line, std::cout);
     if (line.command == "workspace") return runWorkspace(line, std::cout);
+    if (line.command == "render") return runRender(line, std::cout);
     throw UsageError("unknown command '" + line.command + "'");
   } catch (const UsageError& e) {
     std::cerr << "kinelab: " << e.what() << " (see kinelab " << (kCommandHelp.count(line.command) ? line.command + " " : "")

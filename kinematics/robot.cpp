@@ -94,6 +94,14 @@ Robot::Robot(Info info, std::vector<Joint> joints, DescriptionKind primary)
   checkJoints(joints_);
   checkTransform(info_.base, "base");
   checkTransform(info_.tool, "tool");
+  for (std::size_t v = 0; v < info_.visuals.size(); ++v) {
+    const LinkVisual& visual = info_.visuals[v];
+    const std::string what = "visual " + std::to_string(v + 1) + " (" + visual.mesh_file + ")";
+    if (visual.link < 0 || visual.link > static_cast<int>(joints_.size()))
+      fail(what + ": link " + std::to_string(visual.link) + " outside 0.." + std::to_string(joints_.size()));
+    checkTransform(visual.origin, what + " origin");
+    if (!visual.scale.allFinite() || (visual.scale.array() <= 0.0).any()) fail(what + ": scale must be positive");
+  }
 }
 
 Robot Robot::fromDh(Info info, std::vector<Joint> joints, DhTable table) {

@@ -11,6 +11,7 @@
 #include "elementary_transform.hpp"
 #include "joint.hpp"
 #include "kinematic_chain.hpp"
+#include "link_visual.hpp"
 #include "screw_model.hpp"
 
 namespace kinelab {
@@ -30,6 +31,7 @@ class Robot {
     std::string source;  ///< where the numbers come from
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    std::vector<LinkVisual> visuals;  ///< meshes per link, for drawing (none: procedural bodies)
   };
 
   static Robot fromDh(Info info, std::vector<Joint> joints, DhTable table);
@@ -42,6 +44,7 @@ class Robot {
   const std::string& source() const { return info_.source; }
   const Eigen::Isometry3d& base() const { return info_.base; }
   const Eigen::Isometry3d& tool() const { return info_.tool; }
+  const std::vector<LinkVisual>& visuals() const { return info_.visuals; }
   const std::vector<Joint>& joints() const { return joints_; }
   int dof() const { return static_cast<int>(joints_.size()); }
 

@@ -2,6 +2,7 @@
 #include "robot_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -191,6 +192,45 @@ ScrewModel readScrews(const Field& field, const std::vector<Joint>& joints, cons
 }
 
 /// Runs a model factory and turns its std::invalid_argument into a FileError at `where`.
+/// Meshes per link: `{link: i, mesh: file, origin: {translation, rpy}, scale: s | [sx, sy, sz],
+/// colour: [r, g, b]}`; mesh paths are relative to the robot file's folder and must exist.
+std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count, const Units& units) {
+  std::vector<LinkVisual> visuals;
+  const std::filesystem::path folder = std::filesystem::path(field.file()).parent_path();
+  for (std::size_t i = 0; i < field.sequenceSize(); ++i) {
+    const Field entry = field.element(i);
+    entry.expectMap({"link", "mesh", "origin", "scale", "colour"});
+    LinkVisual visual;
+    const double link = entry.child("link").number();
+    if (link != std::floor(link) || link < 0 || link > static_cast<double>(joint_count))
+      entry.child("link").fail("expected a link number from 0 (the base) to " + std::to_string(joint_count));
+    visual.link = static_cast<int>(link);
+    const std::filesystem::path mesh = entry.child("mesh").text();
+    visual.mesh_file = (mesh.is_relative() ? folder / mesh : mesh).lexically_normal().string();
+    if (!std::filesystem::is_regular_file(visual.mesh_file)) entry.child("mesh").fail("no such mesh file " + visual.mesh_file);
+    if (entry.has("origin")) visual.origin = readTransform(entry.child("origin"), units);
+    if (entry.has("scale")) {
+      const Field scale = entry.child("scale");
+      if (scale.node().IsSequence()) {
+        const std::vector<double> s = scale.numbers(3);
+        visual.scale = Eigen::Vector3d(s[0], s[1], s[2]);
+      } else {
+        visual.scale = Eigen::Vector3d::Constant(scale.number());
+      }
+      if ((visual.scale.array() <= 0.0).any()) scale.fail("scale must be positive");
+    }
+    if (entry.has("colour")) {
+      const Field colour = entry.child("colour");
+      const std::vector<double> c = colour.numbers(3);
+      for (double x : c)
+        if (x < 0.0 || x > 1.0) colour.fail("colour components must lie in [0, 1]");
+      visual.colour = Eigen::Vector3d(c[0], c[1], c[2]);
+    }
+    visuals.push_back(visual);
+  }
+  return visuals;
+}
+
 template <typename Factory>
 Robot build(const Field& where, Factory&& factory) {
   try {
@@ -205,7 +245,7 @@ Robot build(const Field& where, Factory&& factory) {
 Robot parseRobotFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
   if (!root.node().IsMap()) root.fail("a robot file is a map with keys name, source, units, joints and dh/ets/screws");
-  root.expectMap({"name", "source", "units", "joints", "dh", "ets", "screws", "base", "tool"});
+  root.expectMap({"name", "source", "units", "joints", "dh", "ets", "screws", "base", "tool", "visuals"});
   const Units units = readUnits(root.child("units"));
   Robot::Info info;
   info.name = root.child("name").text();
@@ -213,6 +253,7 @@ Robot parseRobotFile(const std::string& text, const std::string& file) {
   if (root.has("base")) info.base = readTransform(root.child("base"), units);
   if (root.has("tool")) info.tool = readTransform(root.child("tool"), units);
   std::vector<Joint> joints = readJoints(root.child("joints"), units);
+  if (root.has("visuals")) info.visuals = readVisuals(root.child("visuals"), joints.size(), units);
 
   const int descriptions = int(root.has("dh")) + int(root.has("ets")) + int(root.has("screws"));
   if (descriptions != 1) root.fail("give exactly one kinematic description: dh, ets or screws (" + std::to_string(descriptions) + " given)");

@@ -2,6 +2,7 @@
 #include "scene_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -254,6 +255,54 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
 
 }  // namespace
 
+namespace {
+
+std::vector<std::string> readViewItems(const Field& field) {
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < field.sequenceSize(); ++i) {
+    const Field item = field.element(i);
+    const std::string name = item.text();
+    if (std::find_if(kViewItems.begin(), kViewItems.end(), [&](const char* k) { return name == k; }) == kViewItems.end()) {
+      std::string names;
+      for (const char* k : kViewItems) names += (names.empty() ? "" : ", ") + std::string(k);
+      item.fail("unknown view item '" + name + "' (one of " + names + ")");
+    }
+    items.push_back(name);
+  }
+  return items;
+}
+
+SceneDisplay readDisplay(const Field& field, const Path& path, const Units& units) {
+  field.expectMap({"time", "camera", "projection", "azimuth", "elevation", "distance", "show", "hide", "cloud_colour",
+                   "cloud_style", "workspace_samples"});
+  SceneDisplay display;
+  if (field.has("time")) {
+    display.time = field.child("time").number();
+    if (display.time < 0.0 || display.time > path.duration())
+      field.child("time").fail("must lie within the path's duration [0, " + std::to_string(path.duration()) + "] s");
+  }
+  if (field.has("camera")) display.camera = field.child("camera").choice({"orbit", "top", "side", "front"});
+  if (field.has("projection")) display.projection = field.child("projection").choice({"perspective", "orthographic"});
+  if (field.has("azimuth")) display.azimuth = field.child("azimuth").number() * units.angle;
+  if (field.has("elevation")) display.elevation = field.child("elevation").number() * units.angle;
+  if (field.has("distance")) {
+    display.distance = field.child("distance").number() * units.length;
+    if (!(*display.distance > 0.0)) field.child("distance").fail("must be positive");
+  }
+  if (field.has("show")) display.show = readViewItems(field.child("show"));
+  if (field.has("hide")) display.hide = readViewItems(field.child("hide"));
+  if (field.has("cloud_colour")) display.cloud_colour = field.child("cloud_colour").choice({"height", "manipulability", "nearest-limit"});
+  if (field.has("cloud_style")) display.cloud_style = field.child("cloud_style").choice({"points", "boundary", "surface"});
+  if (field.has("workspace_samples")) {
+    const double n = field.child("workspace_samples").number();
+    if (n != std::floor(n) || n < 1 || n > 5e6) field.child("workspace_samples").fail("expected a whole number from 1 to 5000000");
+    display.workspace_samples = static_cast<long>(n);
+  }
+  return display;
+}
+
+}  // namespace
+
 SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
   if (!root.node().IsMap()) root.fail("a scene file is a map with keys name, robot, units, initial, path and clik");
@@ -299,16 +348,8 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   std::string note;
   Eigen::VectorXd q0 = root.has("initial") ? readInitial(root.child("initial"), robot, path, units, note) : robot.midConfiguration();
   if (!root.has("initial")) note = "the middle of the joint ranges";
-  double display_time = path.duration();
-  if (root.has("display")) {
-    const Field display = root.child("display");
-    display.expectMap({"time"});
-    if (display.has("time")) {
-      display_time = display.child("time").number();
-      if (display_time < 0.0 || display_time > path.duration())
-        display.child("time").fail("must lie within the path's duration [0, " + std::to_string(path.duration()) + "] s");
-    }
-  }
+  SceneDisplay display = root.has("display") ? readDisplay(root.child("display"), path, units) : SceneDisplay{};
+  if (!root.has("display") || !root.child("display").has("time")) display.time = path.duration();
   return SceneFile{root.child("name").text(),
                    root.has("description") ? root.child("description").text() : "",
                    file,
@@ -318,7 +359,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
                    std::move(waypoints),
                    std::move(path),
                    std::move(clik),
-                   display_time};
+                   std::move(display)};
 }
 
 SceneFile loadSceneFile(const std::string& path) { return parseSceneFile(readTextFile(path), path); }
@@ -327,6 +368,17 @@ std::vector<std::string> sceneNames() { return assetNames("scenes"); }
 
 SceneFile loadScene(const std::string& name_or_path) {
   return loadSceneFile(resolveAsset("scenes", name_or_path, "scene file or built-in scene", "scenes"));
+}
+
+bool namesScene(const std::string& name_or_path) {
+  const std::vector<std::string> scenes = sceneNames();
+  if (std::find(scenes.begin(), scenes.end(), name_or_path) != scenes.end()) return true;
+  try {
+    const Field root = parseYaml(readTextFile(name_or_path), name_or_path);
+    return root.node().IsMap() && root.has("path");
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 }  // namespace kinelab

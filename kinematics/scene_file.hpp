@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,25 @@
 #include "yaml_fields.hpp"
 
 namespace kinelab {
+
+/// How the views show a scene: the `display:` section, in the vocabulary of `kinelab render`.
+struct SceneDisplay {
+  double time = 0.0;                  ///< s, the moment the views show
+  std::string camera = "orbit";       ///< orbit | top | side | front
+  std::string projection;             ///< perspective | orthographic; empty: orthographic for the fixed views
+  std::optional<double> azimuth;      ///< rad, orbit camera
+  std::optional<double> elevation;    ///< rad, orbit camera
+  std::optional<double> distance;     ///< m from the framed centre
+  std::vector<std::string> show;      ///< view items switched on (kViewItems)
+  std::vector<std::string> hide;      ///< and off
+  std::string cloud_colour = "height";  ///< height | manipulability | nearest-limit
+  std::string cloud_style = "points";   ///< points | boundary | surface
+  long workspace_samples = 0;         ///< 0: the views' default density
+};
+/// The items a view can show or hide (the renderer's ViewOptions; a test keeps the two in step).
+inline constexpr std::array<const char*, 13> kViewItems{"link-frames", "base-frame", "tool-frame", "labels", "grid",
+                                                        "axes",        "meshes",     "workspace",  "path",   "waypoints",
+                                                        "trace",       "obstacles",  "ellipsoid"};
 
 struct SceneFile {
   std::string name;
@@ -23,7 +44,7 @@ struct SceneFile {
   std::vector<Eigen::Vector3d> waypoints;
   Path path;
   ClikOptions clik;
-  double display_time = 0.0;  ///< s, the moment the views show
+  SceneDisplay display;
 };
 
 /// Reads a scene file. Throws FileError naming file, line and key for any problem (including a
@@ -36,5 +57,8 @@ std::vector<std::string> sceneNames();
 /// A scene by built-in name or file path; throws std::invalid_argument naming the scenes otherwise.
 SceneFile loadScene(const std::string& name_or_path);
 inline constexpr const char* kDefaultScene = "seed-inverse";
+/// True when `name_or_path` is a built-in scene's name or a YAML file with a top-level `path` key
+/// (a scene, not a robot file). Reads the file; false when it cannot.
+bool namesScene(const std::string& name_or_path);
 
 }  // namespace kinelab

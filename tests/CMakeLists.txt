@@ -39,3 +39,27 @@ target_compile_definitions(kinelab_cli_tests PRIVATE KINELAB_EXECUTABLE="$<TARGE
                                                      KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(kinelab_cli_tests kinelab)
 gtest_discover_tests(kinelab_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Golden images: rendered headless through EGL (Mesa's llvmpipe) and compared with tests/golden/.
+# Regenerate on purpose only: KINELAB_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden (then look).
+add_executable(kinelab_golden_tests golden_harness.cpp test_golden_images.cpp)
+target_link_libraries(kinelab_golden_tests PRIVATE kinelab_cli GTest::gtest GTest::gtest_main kinelab_warnings)
+target_compile_definitions(kinelab_golden_tests PRIVATE KINELAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                        KINELAB_GOLDEN_FAILURES="${CMAKE_BINARY_DIR}/golden-failures")
+gtest_discover_tests(kinelab_golden_tests DISCOVERY_TIMEOUT 60)
+
+# The render layer: scene building, cameras, images and meshes without a GPU, and the GL side on
+# Mesa's software rasteriser through EGL.
+add_executable(kinelab_render_tests
+  test_camera.cpp
+  test_image.cpp
+  test_link_meshes.cpp
+  test_render_gl.cpp
+  test_scene_builder.cpp
+  test_workspace_display.cpp
+)
+target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_robot_files GTest::gtest GTest::gtest_main kinelab_warnings)
+target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                        KINELAB_MESH_TOOL="$<TARGET_FILE:kinelab-make-seed-scara-meshes>")
+add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)
+gtest_discover_tests(kinelab_render_tests DISCOVERY_TIMEOUT 60)

@@ -15,9 +15,10 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-CliRun kinelab(const std::string& arguments) {
+CliRun kinelab(const std::string& arguments, const std::string& environment = "") {
   CliRun run;
-  const std::string command = std::string(KINELAB_EXECUTABLE) + " " + arguments + " 2>&1";
+  const std::string command = (environment.empty() ? "" : "env " + environment + " ") + std::string(KINELAB_EXECUTABLE) +
+                              " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
@@ -29,10 +30,30 @@ CliRun kinelab(const std::string& arguments) {
 
 bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
 
+/// Width and height from a PNG's header, or (0, 0) when the file is missing or not a PNG.
+std::pair<int, int> pngSize(const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return {0, 0};
+  unsigned char header[24] = {};
+  const std::size_t got = std::fread(header, 1, sizeof header, file);
+  std::fclose(file);
+  if (got != sizeof header || header[1] != 'P' || header[2] != 'N' || header[3] != 'G') return {0, 0};
+  auto word = [&](int at) { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+  return {word(16), word(20)};
+}
+
 int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
-TEST(Cli, DefaultRunShowsPoseJacobianAndIkOfTheSeedScara) {
+TEST(Cli, DefaultRunWritesAScreenshotOfTheDefaultScene) {
+  std::remove("kinelab-seed-inverse.png");
   const CliRun run = kinelab("");
+  EXPECT_EQ(run.status, 0) << run.out;
+  EXPECT_TRUE(contains(run.out, "Wrote kinelab-seed-inverse.png (1280x720, t = 20 s)")) << run.out;
+  EXPECT_EQ(pngSize("kinelab-seed-inverse.png"), std::make_pair(1280, 720));
+}
+
+TEST(Cli, DemoShowsPoseJacobianAndIkOfTheSeedScara) {
+  const CliRun run = kinelab("demo");
   EXPECT_EQ(run.status, 0) << run.out;
   EXPECT_TRUE(contains(run.out, "seed-scara: 4 joints")) << run.out;
   EXPECT_TRUE(contains(run.out, "Geometric Jacobian J_base")) << run.out;
@@ -155,13 +176,66 @@ TEST(Cli, WorkspaceWritesAPlyCloudAndItsSummary) {
 
 TEST(Cli, HelpForEveryCommand) {
   EXPECT_TRUE(contains(kinelab("--help").out, "Usage:"));
-  for (const char* command : {"fk", "ik", "jacobian", "presets", "clik", "workspace", "scenes"}) {
+  for (const char* command : {"fk", "ik", "jacobian", "presets", "clik", "workspace", "scenes", "render"}) {
     const CliRun run = kinelab(std::string(command) + " --help");
     EXPECT_EQ(run.status, 0);
     EXPECT_TRUE(contains(run.out, std::string("kinelab ") + command)) << run.out;
     EXPECT_EQ(kinelab(std::string("help ") + command).out, run.out);
   }
   EXPECT_TRUE(contains(kinelab("presets").out, "source: Franka Emika"));
+}
+
+TEST(Cli, RenderWritesAPngOfTheAskedSize) {
+  std::remove("render-small.png");
+  const CliRun run = kinelab("render seed-inverse -o render-small.png --size 320x180 --time 12.5 --camera top");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_TRUE(contains(run.out, "Wrote render-small.png (320x180, t = 12.5 s)")) << run.out;
+  EXPECT_EQ(pngSize("render-small.png"), std::make_pair(320, 180));
+}
+
+TEST(Cli, RenderFramesWritesASequenceOverTheRun) {
+  for (int k = 0; k < 3; ++k) std::remove(("seq_000" + std::to_string(k) + ".png").c_str());
+  const CliRun run = kinelab("render seed-transpose -o seq.png --size 160x90 --frames 3");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_TRUE(contains(run.out, "Wrote 3 frames seq_0000.png .. seq_0002.png over 0 .. 40 s")) << run.out;
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(pngSize("seq_000" + std::to_string(k) + ".png"), std::make_pair(160, 90));
+}
+
+TEST(Cli, RenderBenchReportsFrameTimes) {
+  const CliRun run = kinelab("render seed-inverse --bench 3 --size 320x180");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_TRUE(contains(run.out, "3 frames at 320x180")) << run.out;
+  EXPECT_TRUE(contains(run.out, "mean")) << run.out;
+  EXPECT_TRUE(contains(run.out, "20000 workspace points")) << run.out;
+}
+
+TEST(Cli, RenderBadInputIsOneClearLine) {
+  struct Case {
+    const char* arguments;
+    const char* message;
+  };
+  for (const Case& c : {Case{"render seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"},
+                        Case{"render seed-inverse -o x.png --time 99", "--time 99 s is outside the run [0, 40] s"},
+                        Case{"render seed-scara -o x.png --q 1,2", "seed-scara has 4 joints, 2 values given"},
+                        Case{"render seed-inverse -o x.png --show nonsense", "unknown view item 'nonsense'"},
+                        Case{"render seed-inverse -o x.png --camera sideways", "--camera: 'sideways' is not one of orbit"},
+                        Case{"render seed-inverse -o x.png --size 12x9000", "--size: '12x9000' is not WIDTHxHEIGHT"},
+                        Case{"render seed-inverse -o x.jpg", "the output must be a .png file"},
+                        Case{"render no-such-thing -o x.png", "no-such-thing"},
+                        Case{"render seed-inverse", "needs -o FILE.png"}}) {
+    const CliRun run = kinelab(c.arguments);
+    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
+    EXPECT_TRUE(contains(run.out, c.message)) << c.arguments << "\n" << run.out;
+    EXPECT_EQ(lineCount(run.out), 1) << run.out;
+  }
+}
+
+TEST(Cli, RenderWithoutAnEglDeviceSaysSo) {
+  // glvnd with no vendor library to load: what a machine without Mesa's EGL looks like.
+  const CliRun run = kinelab("render seed-inverse -o no-egl.png", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  EXPECT_EQ(run.status, 2) << run.out;
+  EXPECT_TRUE(contains(run.out, "kinelab: render: EGL: ")) << run.out;
+  EXPECT_EQ(lineCount(run.out), 1) << run.out;
 }
 
 }  // namespace

@@ -20,3 +20,10 @@ dh:
     - {a: 0, alpha: 0, d: 0}       # theta = q4
 tool:
   rpy: [180, 0, 0]                 # tool z pointing down
+# Meshes (made by render/tools/make_seed_scara_meshes.cpp), each in its link's D-H frame.
+visuals:
+  - {link: 0, mesh: ../meshes/seed-scara/base.obj, colour: [0.35, 0.37, 0.42]}
+  - {link: 1, mesh: ../meshes/seed-scara/link1.obj, colour: [0.93, 0.55, 0.16]}
+  - {link: 2, mesh: ../meshes/seed-scara/link2.obj, colour: [0.95, 0.68, 0.25]}
+  - {link: 3, mesh: ../meshes/seed-scara/quill.obj, colour: [0.78, 0.8, 0.84]}
+  - {link: 4, mesh: ../meshes/seed-scara/gripper.stl, colour: [0.25, 0.27, 0.3]}

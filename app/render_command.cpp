@@ -1,0 +1,127 @@
+#include "render_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <numeric>
+
+namespace kinelab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+Image drawFrame(const PreparedScene& prepared, const ViewChoice& view, const Camera& camera, double t,
+                HeadlessPlatform& platform, Renderer& renderer) {
+  platform.beginFrame();
+  const FramebufferSize size = platform.framebufferSize();
+  renderer.draw(frameScene(prepared, view, camera, t), size.width, size.height);
+  platform.endFrame();
+  return platform.capture();
+}
+
+std::string sequenceName(const std::string& output, int frame) {
+  char number[16];
+  std::snprintf(number, sizeof number, "_%04d", frame);
+  return output.substr(0, output.size() - 4) + number + ".png";
+}
+
+void checkWritableFolder(const std::string& output) {
+  const std::filesystem::path folder = std::filesystem::absolute(output).parent_path();
+  if (!std::filesystem::is_directory(folder))
+    throw std::runtime_error("cannot write " + output + ": no folder " + folder.string());
+}
+
+int runBench(const PreparedScene& prepared, const ViewChoice& view, const Camera& camera, int frames,
+             HeadlessPlatform& platform, Renderer& renderer, std::ostream& out) {
+  std::vector<double> times;
+  double building = 0.0;
+  for (int i = 0; i <= frames; ++i) {
+    const Clock::time_point start = Clock::now();
+    platform.beginFrame();
+    const FramebufferSize size = platform.framebufferSize();
+    const Scene scene = frameScene(prepared, view, camera, view.time);
+    if (i > 0) building += millisecondsSince(start);
+    renderer.draw(scene, size.width, size.height);
+    platform.endFrame();
+    times.push_back(millisecondsSince(start));
+  }
+  // The first frame uploads the meshes and the cloud; the GUI pays that once, so it is reported apart.
+  const double first = times.front();
+  times.erase(times.begin());
+  const double mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t points = prepared.workspace_points && view.options.workspace ? prepared.workspace_points->positions.size() : 0;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%d frames at %dx%d (%s, %zu workspace points): mean %.2f ms, median %.2f ms, worst %.2f ms; first frame "
+                "%.2f ms (uploads); building the Scene %.2f ms of each frame\n",
+                frames, platform.framebufferSize().width, platform.framebufferSize().height,
+                platform.context().renderer().c_str(), points, mean, sorted[sorted.size() / 2], sorted.back(), first,
+                building / frames);
+  out << line;
+  return 0;
+}
+
+}  // namespace
+
+Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Renderer& renderer) {
+  ViewChoice view;
+  PreparedScene prepared = loadRequested(request, view);
+  prepare(prepared, view);
+  const FramebufferSize size = platform.framebufferSize();
+  const Camera camera = cameraFor(prepared, view, static_cast<double>(size.width) / size.height);
+  return drawFrame(prepared, view, camera, view.time, platform, renderer);
+}
+
+int runRender(const CommandLine& line, std::ostream& out) {
+  const Clock::time_point start = Clock::now();
+  const RenderRequest request = parseRenderRequest(line);
+  const bool timing = line.flag("timing");
+  if (!request.output.empty()) checkWritableFolder(request.output);
+  ViewChoice view;
+  PreparedScene prepared = loadRequested(request, view);
+  // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.
+  std::future<void> preparing = std::async(std::launch::async, [&] { prepare(prepared, view); });
+  HeadlessPlatform platform(request.width, request.height, request.msaa);
+  Renderer renderer(shaderDirectory());
+  preparing.get();
+  if (timing) std::fprintf(stderr, "prepared, EGL and shaders ready at %.1f ms\n", millisecondsSince(start));
+  const Camera camera = cameraFor(prepared, view, static_cast<double>(request.width) / request.height);
+  if (request.bench > 0) return runBench(prepared, view, camera, request.bench, platform, renderer, out);
+
+  if (request.frames == 1) {
+    const Image image = drawFrame(prepared, view, camera, view.time, platform, renderer);
+    if (timing) std::fprintf(stderr, "drawn at %.1f ms\n", millisecondsSince(start));
+    writePng(image, request.output);
+    char text[160];
+    std::snprintf(text, sizeof text, "Wrote %s (%dx%d, t = %.3g s) in %.0f ms\n", request.output.c_str(), request.width,
+                  request.height, view.time, millisecondsSince(start));
+    out << text;
+    return 0;
+  }
+  const double duration = sceneDuration(prepared);
+  for (int k = 0; k < request.frames; ++k) {
+    const double t = duration * k / (request.frames - 1);
+    writePng(drawFrame(prepared, view, camera, t, platform, renderer), sequenceName(request.output, k));
+  }
+  out << "Wrote " << request.frames << " frames " << sequenceName(request.output, 0) << " .. "
+      << sequenceName(request.output, request.frames - 1) << " over 0 .. " << duration << " s\n";
+  return 0;
+}
+
+int runDefaultScreenshot(std::ostream& out) {
+  const std::string output = std::string("kinelab-") + kDefaultScene + ".png";
+  const char* argv[] = {"kinelab", "render", kDefaultScene, "-o", output.c_str()};
+  const int status = runRender(parseCommandLine(5, argv, renderValuedOptions()), out);
+  out << "(the seed SCARA on its path, CLIK at t = 20 s; 'kinelab --help' lists the commands)\n";
+  return status;
+}
+
+}  // namespace kinelab

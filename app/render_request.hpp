@@ -1,0 +1,41 @@
+// `kinelab render`'s request: what to render, how big, when, from where and showing what — parsed
+// from the command line (the golden-image tests parse their cases with the same function).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "prepared_scene.hpp"
+
+namespace kinelab {
+
+struct RenderRequest {
+  std::string subject;  ///< a scene or robot, by name or path
+  std::string output;   ///< PNG path; with frames > 1 the frame number goes before ".png"
+  int width = 1280, height = 720;
+  int msaa = 4;  ///< samples per pixel (Mesa's llvmpipe resolves them deterministically)
+  std::optional<double> time;
+  std::optional<std::vector<double>> q;  ///< as typed: SI, or degrees for revolute joints with `degrees`
+  bool degrees = false;
+  std::optional<std::string> camera, projection, cloud_colour, cloud_style;
+  std::optional<double> azimuth_deg, elevation_deg, distance;
+  std::vector<std::string> show, hide;
+  std::optional<long> workspace_samples;
+  std::optional<float> point_size;
+  int frames = 1;  ///< an image sequence over the run
+  int bench = 0;   ///< render this many frames and report frame times instead of writing images
+};
+
+/// The options `kinelab render` takes with a value.
+const std::vector<std::string>& renderValuedOptions();
+
+/// Throws UsageError naming the option at fault.
+RenderRequest parseRenderRequest(const CommandLine& line);
+
+/// The scene with the request's view choices applied over the scene file's. Throws UsageError for
+/// a q of the wrong length, a time outside the run, or an unknown view item.
+PreparedScene loadRequested(const RenderRequest& request, ViewChoice& view);
+
+}  // namespace kinelab

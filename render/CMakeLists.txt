@@ -1,0 +1,32 @@
+# render: the Scene (plain data, built from the kinematics) and the OpenGL renderer that draws it,
+# on an EGL context without a window system or on a window the app provides.
+
+# No GL here: scene building, procedural and assimp meshes, cameras, images. Testable without a GPU.
+add_library(kinelab_scene STATIC
+  arm_bodies.cpp
+  camera.cpp
+  colour_map.cpp
+  image.cpp
+  link_meshes.cpp
+  procedural_shapes.cpp
+  scene_builder.cpp
+  triangle_mesh.cpp
+  workspace_display.cpp
+)
+target_include_directories(kinelab_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics PRIVATE assimp::assimp PNG::PNG kinelab_warnings)
+
+add_library(kinelab_render STATIC
+  egl_context.cpp
+  headless_platform.cpp
+  offscreen_target.cpp
+  renderer.cpp
+  shader_program.cpp
+)
+target_link_libraries(kinelab_render PUBLIC kinelab_scene OpenGL::OpenGL OpenGL::EGL PRIVATE PkgConfig::stb kinelab_warnings)
+target_compile_definitions(kinelab_render PRIVATE KINELAB_SHADER_DIR="${KINELAB_SHADER_DIR}")
+
+# Writes the seed SCARA's committed mesh files (see the tool's comment for when to run it).
+add_executable(kinelab-make-seed-scara-meshes tools/make_seed_scara_meshes.cpp)
+target_link_libraries(kinelab-make-seed-scara-meshes PRIVATE kinelab_scene kinelab_warnings)
+set_target_properties(kinelab-make-seed-scara-meshes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

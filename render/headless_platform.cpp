@@ -1,0 +1,12 @@
+#include "headless_platform.hpp"
+
+#include "gl_api.hpp"
+
+namespace kinelab {
+
+HeadlessPlatform::HeadlessPlatform(int width, int height, int samples)
+    : target_(std::make_unique<OffscreenTarget>(width, height, samples)) {}
+
+void HeadlessPlatform::endFrame() { glFinish(); }
+
+}  // namespace kinelab

@@ -1,0 +1,94 @@
+#include "image.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <png.h>
+#include <stdexcept>
+
+namespace kinelab {
+
+void writePng(const Image& image, const std::string& path) {
+  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    throw std::runtime_error("cannot write " + path + ": the image is empty or inconsistent");
+  // Our pictures are opaque: RGB files, a quarter smaller. libpng's fast mode takes ~15 ms for
+  // 1280 x 720 where its default takes ~45 ms, for files 1 % larger.
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
+  for (std::size_t p = 0, n = rgb.size() / 3; p < n; ++p) std::memcpy(&rgb[3 * p], &image.rgba[4 * p], 3);
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  png.flags = PNG_IMAGE_FLAG_FAST;
+  if (!png_image_write_to_file(&png, path.c_str(), 0, rgb.data(), 0, nullptr))
+    throw std::runtime_error("cannot write " + path + ": " + png.message);
+}
+
+Image readPng(const std::string& path) {
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) throw std::runtime_error("cannot read image " + path + ": " + png.message);
+  png.format = PNG_FORMAT_RGBA;
+  Image image;
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
+    const std::string reason = png.message;
+    png_image_free(&png);
+    throw std::runtime_error("cannot read image " + path + ": " + reason);
+  }
+  return image;
+}
+
+ImageDifference compareImages(const Image& actual, const Image& expected, int pixel_bound) {
+  ImageDifference d;
+  d.same_size = actual.width == expected.width && actual.height == expected.height;
+  if (!d.same_size) return d;
+  d.pixels = static_cast<long>(actual.width) * actual.height;
+  double sum = 0.0;
+  for (int y = 0; y < actual.height; ++y) {
+    for (int x = 0; x < actual.width; ++x) {
+      const std::uint8_t* a = actual.pixel(x, y);
+      const std::uint8_t* e = expected.pixel(x, y);
+      int largest = 0;
+      for (int k = 0; k < 4; ++k) largest = std::max(largest, std::abs(int(a[k]) - int(e[k])));
+      sum += largest;
+      if (largest > pixel_bound) ++d.failing_pixels;
+      if (largest > d.worst) {
+        d.worst = largest;
+        d.worst_x = x;
+        d.worst_y = y;
+      }
+    }
+  }
+  d.mean = sum / static_cast<double>(d.pixels);
+  return d;
+}
+
+Image differenceImage(const Image& actual, const Image& expected, int gain) {
+  Image diff;
+  diff.width = std::min(actual.width, expected.width);
+  diff.height = std::min(actual.height, expected.height);
+  diff.rgba.assign(static_cast<std::size_t>(diff.width) * diff.height * 4, 255);
+  for (int y = 0; y < diff.height; ++y) {
+    for (int x = 0; x < diff.width; ++x) {
+      const std::uint8_t* a = actual.pixel(x, y);
+      const std::uint8_t* e = expected.pixel(x, y);
+      int largest = 0;
+      for (int k = 0; k < 4; ++k) largest = std::max(largest, std::abs(int(a[k]) - int(e[k])));
+      const int grey = 200 + (int(e[0]) + int(e[1]) + int(e[2])) / 3 * 55 / 255;  // faded expected image
+      const int red = std::min(255, largest * gain);
+      std::uint8_t* out = diff.pixel(x, y);
+      out[0] = static_cast<std::uint8_t>(std::max(grey, red));
+      out[1] = out[2] = static_cast<std::uint8_t>(largest ? std::max(0, grey - red) : grey);
+      out[3] = 255;
+    }
+  }
+  return diff;
+}
+
+}  // namespace kinelab

@@ -1,0 +1,30 @@
+// Mesh files read with assimp (STL, OBJ, glTF, COLLADA, ...) and the robot's per-link meshes ready
+// to place: the loaded triangles with their placement in the link frame.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot.hpp"
+#include "scene.hpp"
+
+namespace kinelab {
+
+/// Every mesh of the file's scene, with its node transforms applied, as one mesh (normals
+/// generated where the file has none). Throws std::runtime_error naming the file and assimp's
+/// reason when it cannot be read or holds no triangles.
+TriangleMesh loadMeshFile(const std::string& path);
+
+struct LinkMesh {
+  int link = 0;  ///< 0 = base, i = the body of joint i
+  std::shared_ptr<const TriangleMesh> mesh;
+  Eigen::Matrix4f link_T_mesh = Eigen::Matrix4f::Identity();  ///< origin * scale
+  std::optional<Colour> colour;
+};
+
+/// The robot's visuals loaded (a file named twice is read once). Empty for a robot without any.
+std::vector<LinkMesh> loadLinkMeshes(const Robot& robot);
+
+}  // namespace kinelab

@@ -1,0 +1,75 @@
+#include "offscreen_target.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace kinelab {
+
+OffscreenTarget::OffscreenTarget(int width, int height, int samples) : width_(width), height_(height), samples_(samples) {
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is outside 1x1 .. 16384x16384");
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::min(std::max(samples, 0), max_samples);
+  glGenFramebuffers(1, &draw_fbo_);
+  glGenRenderbuffers(1, &colour_);
+  glGenRenderbuffers(1, &depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("offscreen framebuffer incomplete at " + std::to_string(width) + "x" + std::to_string(height));
+  glGenFramebuffers(1, &resolve_fbo_);
+  glGenRenderbuffers(1, &resolved_colour_);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("offscreen resolve framebuffer incomplete");
+  bind();
+}
+
+OffscreenTarget::~OffscreenTarget() {
+  glDeleteFramebuffers(1, &draw_fbo_);
+  glDeleteFramebuffers(1, &resolve_fbo_);
+  GLuint buffers[3] = {colour_, depth_, resolved_colour_};
+  glDeleteRenderbuffers(3, buffers);
+}
+
+void OffscreenTarget::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_); }
+
+Image OffscreenTarget::read() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  Image image;
+  image.width = width_;
+  image.height = height_;
+  image.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  // GL's rows run bottom to top; PNG's top to bottom.
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  std::vector<std::uint8_t> swap(row);
+  for (int y = 0; y < height_ / 2; ++y) {
+    std::uint8_t* a = &image.rgba[static_cast<std::size_t>(y) * row];
+    std::uint8_t* b = &image.rgba[static_cast<std::size_t>(height_ - 1 - y) * row];
+    std::memcpy(swap.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, swap.data(), row);
+  }
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // opaque picture
+  bind();
+  return image;
+}
+
+}  // namespace kinelab

@@ -1,0 +1,30 @@
+// A framebuffer object to render into without a window: multisampled colour and depth, resolved
+// into a plain colour buffer for reading back as an Image.
+#pragma once
+
+#include "gl_api.hpp"
+#include "image.hpp"
+
+namespace kinelab {
+
+class OffscreenTarget {
+ public:
+  /// Needs a current GL context. `samples` 0 or 1 = no multisampling. Throws std::runtime_error
+  /// when the framebuffer is incomplete or the size is not positive.
+  OffscreenTarget(int width, int height, int samples);
+  ~OffscreenTarget();
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  void bind() const;
+  /// Resolves the samples and reads the picture (top row first).
+  Image read() const;
+
+ private:
+  int width_, height_, samples_;
+  GLuint draw_fbo_ = 0, resolve_fbo_ = 0, colour_ = 0, depth_ = 0, resolved_colour_ = 0;
+};
+
+}  // namespace kinelab

@@ -1,0 +1,22 @@
+// What the frame code needs from where it draws: the framebuffer's size, and a start and an end
+// to each frame. A GLFW window (app/) and the EGL headless target (here) implement it, so the
+// frame code is the same in both modes.
+#pragma once
+
+namespace kinelab {
+
+struct FramebufferSize {
+  int width = 0, height = 0;
+};
+
+class Platform {
+ public:
+  virtual ~Platform() = default;
+  virtual FramebufferSize framebufferSize() const = 0;
+  /// Binds the frame's framebuffer (the window's, or the offscreen target).
+  virtual void beginFrame() = 0;
+  /// Presents the frame (swaps buffers) or, headless, waits until it is drawn.
+  virtual void endFrame() = 0;
+};
+
+}  // namespace kinelab

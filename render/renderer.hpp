@@ -1,0 +1,52 @@
+// Draws any Scene into the bound framebuffer with OpenGL 3.3 core: lit meshes, wide lines, point
+// sprites, translucent bodies far to near, then labels and the caption. Holds the GL objects that
+// outlive a frame (programs, uploaded meshes and clouds); needs a current context throughout.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "scene.hpp"
+#include "shader_program.hpp"
+
+namespace kinelab {
+
+class Renderer {
+ public:
+  /// Builds the shader programs from `shader_directory`; throws ShaderError naming a file that is
+  /// missing or does not compile, with the log, and std::runtime_error when no context is current.
+  explicit Renderer(const std::string& shader_directory);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws `scene` over the whole viewport of width x height pixels (clearing it first).
+  void draw(const Scene& scene, int width, int height);
+
+  /// Meshes and clouds stay uploaded while the Scene's shared data lives; this many are held now.
+  std::size_t cachedBuffers() const { return meshes_.size() + clouds_.size(); }
+
+ private:
+  struct GpuMesh;
+  struct GpuCloud;
+  const GpuMesh& upload(const std::shared_ptr<const TriangleMesh>& mesh);
+  const GpuCloud& upload(const std::shared_ptr<const PointCloudData>& cloud);
+  void dropExpired();
+  void drawMeshes(const Scene& scene, const std::vector<const MeshInstance*>& instances);
+  void drawLines(const Scene& scene, bool on_top, const Eigen::Vector2f& viewport);
+  void drawPoints(const Scene& scene);
+  void drawText(const Scene& scene, const Eigen::Matrix4f& view_projection, const Eigen::Vector2f& viewport);
+
+  ShaderProgram mesh_program_;
+  ShaderProgram line_program_;
+  ShaderProgram point_program_;
+  ShaderProgram text_program_;
+  std::map<const void*, std::unique_ptr<GpuMesh>> meshes_;
+  std::map<const void*, std::unique_ptr<GpuCloud>> clouds_;
+  GLuint stream_vao_ = 0, stream_vbo_ = 0, text_ibo_ = 0;  ///< per-frame lines and text
+  Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity(), projection_ = Eigen::Matrix4f::Identity();
+  Eigen::Vector3f eye_ = Eigen::Vector3f::Zero();
+};
+
+}  // namespace kinelab

@@ -1,0 +1,231 @@
+#include "scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "arm_bodies.hpp"
+#include "jacobian.hpp"
+#include "procedural_shapes.hpp"
+#include "workspace.hpp"
+
+namespace kinelab {
+namespace {
+
+const Colour kAxisColours[3] = {Colour(0.85f, 0.1f, 0.1f, 1), Colour(0.1f, 0.65f, 0.1f, 1), Colour(0.1f, 0.2f, 0.9f, 1)};
+
+void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float width, const std::string& label,
+              bool with_label) {
+  LineSet triad;
+  triad.strip = false;
+  triad.width_px = width;
+  triad.on_top = true;
+  const Eigen::Vector3f origin = frame.translation().cast<float>();
+  for (int k = 0; k < 3; ++k) {
+    triad.points.push_back(origin);
+    triad.points.push_back((frame.translation() + length * frame.linear().col(k)).cast<float>());
+    triad.colours.push_back(kAxisColours[k]);
+    triad.colours.push_back(kAxisColours[k]);
+  }
+  scene.lines.push_back(std::move(triad));
+  if (!with_label) return;
+  // Frames that coincide (a SCARA's 3, 4 and tool) share one label: "3, 4, tool".
+  for (Label& existing : scene.labels) {
+    if ((existing.position - origin).norm() < 1e-6f) {
+      existing.text += ", " + label;
+      return;
+    }
+  }
+  scene.labels.push_back({origin, label, Colour(0.1f, 0.1f, 0.1f, 1)});
+}
+
+void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, double radius, const Colour& colour) {
+  Eigen::Affine3f T = Eigen::Affine3f::Identity();
+  T.translate(centre.cast<float>());
+  T.scale(static_cast<float>(radius));
+  into.push_back({unitSphere(), T.matrix(), colour});
+}
+
+/// Metric floor grid at z = 0: 0.1 m lines with every fifth darker (1 m lines for arms over 5 m).
+void addGrid(Scene& scene, double half_extent) {
+  const double spacing = half_extent > 10.0 ? 1.0 : 0.1;
+  const int count = static_cast<int>(std::ceil(half_extent / spacing));
+  const float edge = static_cast<float>(count * spacing);
+  LineSet minor, major;
+  minor.strip = major.strip = false;
+  minor.width_px = 1.0f;
+  major.width_px = 1.5f;
+  minor.colours = {Colour(0.82f, 0.82f, 0.82f, 1)};
+  major.colours = {Colour(0.66f, 0.66f, 0.66f, 1)};
+  for (int i = -count; i <= count; ++i) {
+    LineSet& set = (i % 5 == 0) ? major : minor;
+    const float c = static_cast<float>(i * spacing);
+    set.points.insert(set.points.end(), {Eigen::Vector3f(c, -edge, 0), Eigen::Vector3f(c, edge, 0),
+                                         Eigen::Vector3f(-edge, c, 0), Eigen::Vector3f(edge, c, 0)});
+  }
+  scene.lines.push_back(std::move(minor));
+  scene.lines.push_back(std::move(major));
+}
+
+void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility, double scale) {
+  LineSet line;
+  line.width_px = 2.5f;
+  // Each drawn segment costs ~1 us on a software rasteriser: 800 keep arcs smooth at 720p.
+  const int steps = std::clamp(static_cast<int>(path.duration() / 0.01), 200, 800);
+  for (int k = 0; k <= steps; ++k) {
+    const double t = path.duration() * k / steps;
+    line.points.push_back(path.sample(t).position.cast<float>());
+    bool infeasible = false;
+    if (feasibility)
+      for (const auto& [from, to] : feasibility->infeasible_stretches) infeasible = infeasible || (t >= from && t <= to);
+    line.colours.push_back(infeasible ? scene_colours::kInfeasible : scene_colours::kDesiredPath);
+  }
+  scene.lines.push_back(std::move(line));
+  if (feasibility && !feasibility->feasible()) {
+    const Eigen::Vector3d first = path.sample(feasibility->first_infeasible_time).position;
+    addSphere(scene.opaque, first, 0.012 * scale, scene_colours::kInfeasible);
+  }
+}
+
+void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, double scale) {
+  const int t_col = log.column("t"), x_col = log.column("x"), y_col = log.column("y"), z_col = log.column("z");
+  if (t_col < 0 || x_col < 0 || y_col < 0 || z_col < 0 || log.rows == 0) return;
+  LineSet trace;
+  trace.width_px = 2.5f;
+  trace.colours = {scene_colours::kTrace};
+  // About 1000 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
+  const int stride = std::max(1, log.rows / 1000);
+  auto point = [&](int row) { return Eigen::Vector3f(float(log.at(row, x_col)), float(log.at(row, y_col)), float(log.at(row, z_col))); };
+  int last = 0;
+  for (int row = 0; row < log.rows && log.at(row, t_col) <= time + 1e-12; row += stride) {
+    trace.points.push_back(point(row));
+    last = row;
+  }
+  for (int row = last + 1; row < log.rows && log.at(row, t_col) <= time + 1e-12; ++row) last = row;
+  if (trace.points.empty() || last != 0) trace.points.push_back(point(last));
+  if (trace.points.size() >= 2) scene.lines.push_back(std::move(trace));
+  if (path) addSphere(scene.opaque, path->sample(time).position, 0.01 * scale, scene_colours::kDesiredPath);
+}
+
+void addEllipsoid(Scene& scene, const Robot& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& at, double scale) {
+  const Eigen::MatrixXd J = geometricJacobian(robot, q);
+  const VelocityEllipsoid e = velocityEllipsoid(J.topRows(3));
+  // Radii in m/s per rad/s (or m/s per m/s) drawn at 0.15 s: a unit joint rate's reach in 0.15 s,
+  // at least a sliver so a singular direction shows as a flat disc.
+  const double seconds = 0.15 * scale;
+  Eigen::Affine3d T = Eigen::Affine3d::Identity();
+  T.translate(at);
+  Eigen::Matrix3d axes = e.axes;
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  T.rotate(axes);
+  T.scale(Eigen::Vector3d(std::max(e.radii.x() * seconds, 2e-3), std::max(e.radii.y() * seconds, 2e-3),
+                          std::max(e.radii.z() * seconds, 2e-3)));
+  scene.translucent.push_back({unitSphere(), T.matrix().cast<float>(), scene_colours::kEllipsoid});
+}
+
+}  // namespace
+
+double armScale(const Robot& robot) {
+  const FrameSet frames = linkFrames(robot, robot.midConfiguration());
+  double length = 0.0;
+  Eigen::Vector3d previous = frames.link[0].translation();
+  for (int i = 0; i < robot.dof(); ++i) {
+    length += (frames.joint[i].translation() - previous).norm() + (frames.link[i + 1].translation() - frames.joint[i].translation()).norm();
+    previous = frames.link[i + 1].translation();
+  }
+  length += (frames.tool.translation() - previous).norm();
+  return std::max(length, 0.2);
+}
+
+Eigen::AlignedBox3d reachBox(const Robot& robot, const WorkspaceCloud* cloud) {
+  Eigen::AlignedBox3d box;
+  if (cloud && !cloud->points.empty()) {
+    box.extend(cloud->box_min).extend(cloud->box_max);
+  } else {
+    WorkspaceOptions options;
+    options.samples = 4096;
+    const WorkspaceCloud sampled = sampleWorkspace(robot, options);
+    box.extend(sampled.box_min).extend(sampled.box_max);
+  }
+  box.extend(robot.base().translation());
+  box.extend(Eigen::Vector3d(box.min().x(), box.min().y(), std::min(box.min().z(), 0.0)));
+  return box;
+}
+
+Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eigen::VectorXd& fallback) {
+  if (!log || log->rows == 0 || log->columns.size() < static_cast<std::size_t>(dof) + 1) return fallback;
+  // Rows are at t = k dt from 0: find the last row at or before t.
+  int lo = 0, hi = log->rows - 1;
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (log->at(mid, 0) <= t + 1e-12) lo = mid;
+    else hi = mid - 1;
+  }
+  Eigen::VectorXd q(dof);
+  for (int j = 0; j < dof; ++j) q[j] = log->at(lo, 1 + j);
+  return q;
+}
+
+Scene buildScene(const SceneContent& content, const ViewOptions& options, const Camera& camera) {
+  if (!content.robot) throw std::invalid_argument("buildScene: no robot");
+  const Robot& robot = *content.robot;
+  robot.checkConfiguration(content.q);
+  Scene scene;
+  scene.camera = camera;
+  scene.caption = content.caption;
+  const double scale = armScale(robot);
+  const Eigen::AlignedBox3d reach = content.reach.isEmpty() ? reachBox(robot, nullptr) : content.reach;
+  const Eigen::Vector3d lo = reach.min(), hi = reach.max();
+  // The depth range must hold the floor grid (a little larger than the box) seen from the target.
+  double radius = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+    radius = std::max(radius, (reach.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)) - camera.target).norm());
+  scene.scene_radius = static_cast<float>(1.5 * radius + 0.2 * scale);
+
+  const FrameSet frames = linkFrames(robot, content.q);
+  if (options.meshes && content.link_meshes && !content.link_meshes->empty()) addMeshArm(*content.link_meshes, frames, scene);
+  else addProceduralArm(robot, content.q, frames, scale, scene);
+
+  const double triad = 0.12 * scale;
+  if (options.base_frame) addTriad(scene, frames.link[0], triad, 2.5f, "0", options.frame_labels);
+  if (options.link_frames)
+    for (int i = 1; i <= robot.dof(); ++i) addTriad(scene, frames.link[i], 0.8 * triad, 2.0f, std::to_string(i), options.frame_labels);
+  if (options.tool_frame) addTriad(scene, frames.tool, triad, 2.5f, "tool", options.frame_labels);
+
+  if (options.grid) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale);
+  if (options.world_axes) {
+    LineSet axes;
+    axes.strip = false;
+    axes.width_px = 3.0f;
+    const float length = static_cast<float>(0.25 * scale);
+    for (int k = 0; k < 3; ++k) {
+      axes.points.push_back(Eigen::Vector3f::Zero());
+      axes.points.push_back(length * Eigen::Vector3f::Unit(k));
+      axes.colours.insert(axes.colours.end(), {kAxisColours[k], kAxisColours[k]});
+      scene.labels.push_back({1.08f * length * Eigen::Vector3f::Unit(k), std::string(1, char('x' + k)), kAxisColours[k]});
+    }
+    scene.lines.push_back(std::move(axes));
+  }
+
+  if (options.workspace) {
+    if (options.cloud_style == CloudStyle::Surface && content.workspace_surface) {
+      scene.opaque.push_back({content.workspace_surface, Eigen::Matrix4f::Identity(), Colour(1, 1, 1, 1)});
+    } else if (content.workspace_points) {
+      scene.points.push_back({content.workspace_points, options.point_size});
+    }
+  }
+  if (options.path && content.path) addPath(scene, *content.path, content.feasibility, scale);
+  if (options.waypoints && content.waypoints) {
+    for (std::size_t i = 0; i < content.waypoints->size(); ++i) {
+      addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, scene_colours::kWaypoint);
+      scene.labels.push_back({(*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint});
+    }
+  }
+  if (options.trace && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
+  if (options.obstacles && content.obstacles)
+    for (const SphereObstacle& o : *content.obstacles) addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle);
+  if (options.ellipsoid) addEllipsoid(scene, robot, content.q, frames.tool.translation(), scale);
+  return scene;
+}
+
+}  // namespace kinelab

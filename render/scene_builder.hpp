@@ -1,0 +1,85 @@
+// Builds the Scene of one frame from the robot, its configuration and its run: arm bodies (meshes
+// or procedural), frame triads with labels, floor grid and world axes, the workspace, the path,
+// the CLIK trace up to the shown time, obstacles and the velocity ellipsoid. No GL: testable alone.
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "clik.hpp"
+#include "link_meshes.hpp"
+#include "path.hpp"
+#include "path_feasibility.hpp"
+#include "robot.hpp"
+#include "scene.hpp"
+#include "workspace_display.hpp"
+
+namespace kinelab {
+
+/// What to show. Defaults: the arm, base and tool frames, grid, axes, path, waypoints and trace.
+struct ViewOptions {
+  bool link_frames = false;  ///< a triad per link frame (the D-H frames of a D-H robot)
+  bool base_frame = true;
+  bool tool_frame = true;
+  bool frame_labels = true;
+  bool grid = true;
+  bool world_axes = true;
+  bool meshes = true;  ///< the robot's mesh files when it has them, else procedural bodies
+  bool workspace = false;
+  CloudStyle cloud_style = CloudStyle::Points;
+  float point_size = 2.0f;  ///< px
+  bool path = true;
+  bool waypoints = true;
+  bool trace = true;
+  bool obstacles = true;
+  bool ellipsoid = false;  ///< velocity-manipulability ellipsoid of the position Jacobian at the tool
+};
+
+/// What there is to draw; everything but the robot and q is optional (null or empty: not drawn).
+struct SceneContent {
+  const Robot* robot = nullptr;
+  Eigen::VectorXd q;
+  const std::vector<LinkMesh>* link_meshes = nullptr;
+  const Path* path = nullptr;
+  const PathFeasibility* feasibility = nullptr;  ///< infeasible stretches in the warning colour
+  const std::vector<Eigen::Vector3d>* waypoints = nullptr;
+  const ClikLog* log = nullptr;  ///< the actual tool trace is drawn up to `time`
+  double time = 0.0;             ///< s
+  const std::vector<SphereObstacle>* obstacles = nullptr;
+  std::shared_ptr<const PointCloudData> workspace_points;   ///< for the points and boundary styles
+  std::shared_ptr<const TriangleMesh> workspace_surface;    ///< for the surface style
+  std::vector<std::string> caption;
+  Eigen::AlignedBox3d reach;  ///< reachBox(); computed here when empty
+};
+
+/// Colours the views agree on (the GUI's legend uses them too).
+namespace scene_colours {
+inline const Colour kDesiredPath{0.15f, 0.35f, 0.85f, 1.0f};
+inline const Colour kInfeasible{0.95f, 0.45f, 0.0f, 1.0f};
+inline const Colour kTrace{0.85f, 0.1f, 0.45f, 1.0f};
+inline const Colour kWaypoint{0.1f, 0.25f, 0.7f, 1.0f};
+inline const Colour kObstacle{0.9f, 0.2f, 0.15f, 0.28f};
+inline const Colour kEllipsoid{0.1f, 0.7f, 0.65f, 0.4f};
+inline const Colour kLink{0.55f, 0.6f, 0.68f, 1.0f};
+inline const Colour kJoint{0.95f, 0.6f, 0.2f, 1.0f};
+inline const Colour kOutsideLimits{0.9f, 0.1f, 0.1f, 1.0f};
+}  // namespace scene_colours
+
+/// The scene. Throws std::invalid_argument for a missing robot or a wrong-sized or non-finite q.
+Scene buildScene(const SceneContent& content, const ViewOptions& options, const Camera& camera);
+
+/// A q-independent length for sizing bodies and triads: the sum of the distances between
+/// successive frame origins at the mid configuration (at least 0.2 m).
+double armScale(const Robot& robot);
+
+/// A box holding everything the robot can reach (base frame), with the floor (z = 0) and the base
+/// in it: for framing cameras and sizing the floor grid. From the workspace cloud when given, else
+/// from 4096 seeded random configurations.
+Eigen::AlignedBox3d reachBox(const Robot& robot, const WorkspaceCloud* cloud);
+
+/// q at time t of a CLIK log (the row at or before t); `fallback` when there is no log.
+Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eigen::VectorXd& fallback);
+
+}  // namespace kinelab

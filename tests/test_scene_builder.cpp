@@ -1,0 +1,197 @@
+// The Scene built from a robot and its run, checked without a GPU: bodies where the kinematics put
+// them, frame triads and labels, the trace ending where the CLIK log says, colours for warnings.
+#include <gtest/gtest.h>
+
+#include "forward_kinematics.hpp"
+#include "jacobian.hpp"
+#include "link_meshes.hpp"
+#include "procedural_shapes.hpp"
+#include "robot_library.hpp"
+#include "scene_builder.hpp"
+#include "scene_file.hpp"
+#include "test_support.hpp"
+
+namespace kinelab::test {
+namespace {
+
+Eigen::Vector3d translationOf(const Eigen::Matrix4f& m) { return m.block<3, 1>(0, 3).cast<double>(); }
+
+int countMeshes(const std::vector<MeshInstance>& items, const std::shared_ptr<const TriangleMesh>& mesh) {
+  return static_cast<int>(std::count_if(items.begin(), items.end(), [&](const MeshInstance& m) { return m.mesh == mesh; }));
+}
+
+TEST(SceneBuilder, ProceduralScaraPutsTheRamAlongTheQuillWithTheStrokeAsItsLength) {
+  const Robot robot = loadRobot("seed-scara");
+  const Eigen::VectorXd q = (Eigen::VectorXd(4) << 0.3, -0.8, 0.62, 0.4).finished();
+  SceneContent content;
+  content.robot = &robot;
+  content.q = q;
+  ViewOptions options;
+  options.meshes = false;
+  const Scene scene = buildScene(content, options, Camera{});
+  // Prismatic joint: a sleeve and a ram (boxes); the ram runs from the travel's start to the joint frame.
+  ASSERT_EQ(countMeshes(scene.opaque, unitBox()), 2);
+  const FrameSet frames = linkFrames(robot, q);
+  std::vector<const MeshInstance*> boxes;
+  for (const MeshInstance& m : scene.opaque)
+    if (m.mesh == unitBox()) boxes.push_back(&m);
+  const MeshInstance& ram = *boxes[1];
+  EXPECT_NEAR(ram.world_T_mesh.col(2).head<3>().norm(), q[2], 1e-6);
+  EXPECT_TRUE(matricesNear(translationOf(ram.world_T_mesh) + ram.world_T_mesh.col(2).head<3>().cast<double>(),
+                           frames.joint[2].translation(), 1e-6));
+  // Every revolute joint has a cylinder centred on its joint frame, along its axis.
+  for (int i : {0, 1, 3}) {
+    const Eigen::Vector3d origin = frames.joint[i].translation();
+    const bool found = std::any_of(scene.opaque.begin(), scene.opaque.end(), [&](const MeshInstance& m) {
+      if (m.mesh != unitCylinder()) return false;
+      const Eigen::Vector3d start = translationOf(m.world_T_mesh);
+      const Eigen::Vector3d along = m.world_T_mesh.col(2).head<3>().cast<double>();
+      return (start + along / 2 - origin).norm() < 1e-6 && along.normalized().cross(frames.joint[i].linear().col(2)).norm() < 1e-6;
+    });
+    EXPECT_TRUE(found) << "no joint cylinder at joint " << i + 1;
+  }
+}
+
+TEST(SceneBuilder, JointOutsideItsLimitsIsDrawnInTheWarningColour) {
+  const Robot robot = loadRobot("puma560");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  q[4] = 2.5;  // q5 limits are +-100 deg
+  SceneContent content;
+  content.robot = &robot;
+  content.q = q;
+  const Scene scene = buildScene(content, ViewOptions{}, Camera{});
+  const int warned = static_cast<int>(std::count_if(scene.opaque.begin(), scene.opaque.end(), [](const MeshInstance& m) {
+    return m.colour == scene_colours::kOutsideLimits;
+  }));
+  EXPECT_EQ(warned, 1);
+}
+
+TEST(SceneBuilder, MeshesSitOnTheirLinkFrames) {
+  const Robot robot = loadRobot("seed-scara");
+  const std::vector<LinkMesh> meshes = loadLinkMeshes(robot);
+  ASSERT_EQ(meshes.size(), robot.visuals().size());
+  const Eigen::VectorXd q = (Eigen::VectorXd(4) << 0.5, -0.3, 0.4, 1.0).finished();
+  SceneContent content;
+  content.robot = &robot;
+  content.q = q;
+  content.link_meshes = &meshes;
+  const Scene scene = buildScene(content, ViewOptions{}, Camera{});
+  const FrameSet frames = linkFrames(robot, q);
+  for (const LinkMesh& mesh : meshes) {
+    const auto it = std::find_if(scene.opaque.begin(), scene.opaque.end(), [&](const MeshInstance& m) { return m.mesh == mesh.mesh; });
+    ASSERT_NE(it, scene.opaque.end());
+    EXPECT_TRUE(matricesNear(it->world_T_mesh.cast<double>(), frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>(), 1e-6));
+  }
+  EXPECT_EQ(countMeshes(scene.opaque, unitCylinder()), 0) << "procedural bodies drawn as well as the meshes";
+}
+
+TEST(SceneBuilder, FrameTriadsAndMergedLabels) {
+  const Robot robot = loadRobot("seed-scara");
+  SceneContent content;
+  content.robot = &robot;
+  content.q = robot.midConfiguration();
+  ViewOptions options;
+  options.link_frames = true;
+  options.world_axes = false;
+  const Scene scene = buildScene(content, options, Camera{});
+  const int triads = static_cast<int>(std::count_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.on_top; }));
+  EXPECT_EQ(triads, 1 + robot.dof() + 1);  // base, every link frame, tool
+  std::vector<std::string> texts;
+  for (const Label& l : scene.labels) texts.push_back(l.text);
+  // Frames 3, 4 and the tool share an origin on this SCARA: one label.
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "3, 4, tool"), texts.end()) << ::testing::PrintToString(texts);
+  options.link_frames = false;
+  options.frame_labels = false;
+  const Scene fewer = buildScene(content, options, Camera{});
+  EXPECT_TRUE(fewer.labels.empty());
+}
+
+TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
+  const SceneFile scene_file = loadScene("seed-inverse-ik-start");
+  const ClikResult run = runClik(scene_file.robot, scene_file.path, scene_file.initial_q, scene_file.clik);
+  SceneContent content;
+  content.robot = &scene_file.robot;
+  content.log = &run.log;
+  content.path = &scene_file.path;
+  for (double t : {0.5, 12.3456, 40.0}) {
+    content.time = t;
+    content.q = configurationAt(&run.log, 4, t, scene_file.initial_q);
+    const Scene scene = buildScene(content, ViewOptions{}, Camera{});
+    const auto trace = std::find_if(scene.lines.begin(), scene.lines.end(),
+                                    [](const LineSet& l) { return l.colours.size() == 1 && l.colours[0] == scene_colours::kTrace; });
+    ASSERT_NE(trace, scene.lines.end());
+    const int row = static_cast<int>(std::floor(t / scene_file.clik.dt + 1e-9));
+    const Eigen::Vector3d logged(run.log.at(row, run.log.column("x")), run.log.at(row, run.log.column("y")),
+                                 run.log.at(row, run.log.column("z")));
+    EXPECT_TRUE(matricesNear(trace->points.back().cast<double>(), logged, 1e-6)) << "t = " << t;
+    EXPECT_LE(trace->points.size(), 1002u);
+    // The arm's tool is at the trace's end.
+    EXPECT_TRUE(matricesNear(forwardKinematics(scene_file.robot, content.q).translation(), logged, 1e-9));
+  }
+}
+
+TEST(SceneBuilder, InfeasibleStretchesAreDrawnInTheWarningColour) {
+  const SceneFile scene_file = loadScene("seed-inverse");
+  PathFeasibility feasibility;
+  feasibility.first_infeasible_time = 10.0;
+  feasibility.infeasible_stretches = {{10.0, 20.0}};
+  SceneContent content;
+  content.robot = &scene_file.robot;
+  content.q = scene_file.initial_q;
+  content.path = &scene_file.path;
+  content.feasibility = &feasibility;
+  const Scene scene = buildScene(content, ViewOptions{}, Camera{});
+  const auto path = std::find_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.colours.size() > 1 && l.strip; });
+  ASSERT_NE(path, scene.lines.end());
+  const double fraction = static_cast<double>(std::count(path->colours.begin(), path->colours.end(), scene_colours::kInfeasible)) /
+                          static_cast<double>(path->colours.size());
+  EXPECT_NEAR(fraction, 0.25, 0.01);  // 10 s of 40
+}
+
+TEST(SceneBuilder, ObstaclesAndTheEllipsoidAreTranslucentAndSizedByTheModel) {
+  const Robot robot = loadRobot("seed-scara");
+  const Eigen::VectorXd q = (Eigen::VectorXd(4) << 0.5, -1.2, 0.5, 0).finished();
+  const std::vector<SphereObstacle> obstacles{{Eigen::Vector3d(0.75, 0.3, 0.75), 0.2}};
+  SceneContent content;
+  content.robot = &robot;
+  content.q = q;
+  content.obstacles = &obstacles;
+  ViewOptions options;
+  options.ellipsoid = true;
+  const Scene scene = buildScene(content, options, Camera{});
+  ASSERT_EQ(scene.translucent.size(), 2u);
+  const MeshInstance& sphere = scene.translucent[0];
+  EXPECT_TRUE(matricesNear(translationOf(sphere.world_T_mesh), obstacles[0].centre, 1e-6));
+  EXPECT_NEAR(sphere.world_T_mesh.col(0).head<3>().norm(), 0.2, 1e-6);
+  EXPECT_LT(sphere.colour[3], 1.0f);
+  // The ellipsoid's axes are the singular values of J_v, in their ratio.
+  const VelocityEllipsoid e = velocityEllipsoid(geometricJacobian(robot, q).topRows(3));
+  const Eigen::Matrix3f axes = scene.translucent[1].world_T_mesh.topLeftCorner<3, 3>();
+  EXPECT_NEAR(axes.col(0).norm() / axes.col(1).norm(), e.radii[0] / e.radii[1], 1e-4);
+}
+
+TEST(SceneBuilder, ConfigurationAtPicksTheRowAtOrBeforeTheTime) {
+  ClikLog log;
+  log.columns = {"t", "q1"};
+  log.values = {0.0, 10.0, 0.5, 11.0, 1.0, 12.0};
+  log.rows = 3;
+  const Eigen::VectorXd fallback = Eigen::VectorXd::Constant(1, -1.0);
+  EXPECT_EQ(configurationAt(&log, 1, 0.7, fallback)[0], 11.0);
+  EXPECT_EQ(configurationAt(&log, 1, 1.0, fallback)[0], 12.0);
+  EXPECT_EQ(configurationAt(&log, 1, 5.0, fallback)[0], 12.0);
+  EXPECT_EQ(configurationAt(nullptr, 1, 0.7, fallback)[0], -1.0);
+}
+
+TEST(SceneBuilder, RejectsAMissingRobotAndABadConfiguration) {
+  const Robot robot = loadRobot("seed-scara");
+  SceneContent content;
+  EXPECT_THROW(buildScene(content, ViewOptions{}, Camera{}), std::invalid_argument);
+  content.robot = &robot;
+  content.q = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(buildScene(content, ViewOptions{}, Camera{}), std::invalid_argument);
+  content.q = Eigen::VectorXd::Constant(4, std::nan(""));
+  EXPECT_THROW(buildScene(content, ViewOptions{}, Camera{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace kinelab::test
