@@ -76,14 +76,14 @@ const std::map<std::string, std::string> kCommandHelp{
   Example: kinelab workspace seed-scara --grid 100,100,20 -o scara.ply
 )"},
     {"render", R"(kinelab render SCENE|ROBOT -o out.png [--size 1280x720] [--time T] [--camera orbit|top|side|front]
-               [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M]
+               [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M] [--target x,y,z]
                [--q q1,q2,..] [--deg] [--show ITEMS] [--hide ITEMS] [--cloud-colour C] [--cloud-style S]
                [--samples N] [--point-size PX] [--frames N] [--bench N] [--msaa 1|2|4]
   Renders the scene through EGL with no display or window system (Mesa's surfaceless platform).
   A scene shows its CLIK run at --time (default: the scene's display time): the arm, the desired
   path (infeasible stretches in orange), the actual tool trace up to that time, waypoints, obstacles.
   A ROBOT shows the arm at --q (default: 0 within the limits).
-  --camera    orbit (perspective, --azimuth/--elevation/--distance) or the fixed views top (XY),
+  --camera    orbit (perspective, --azimuth/--elevation/--distance/--target) or the fixed views top (XY),
               side (XZ), front (YZ), orthographic unless --projection says otherwise.
   --show/--hide  comma lists of: link-frames, base-frame, tool-frame, labels, grid, axes, meshes,
               workspace, path, waypoints, trace, obstacles, ellipsoid.

@@ -118,6 +118,11 @@ std::vector<Eigen::Vector3d> contentPoints(const PreparedScene& p, const ViewCho
     const Eigen::Matrix4d world_T_mesh = frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>();
     for (const Eigen::Vector3f& v : mesh.mesh->positions) points.push_back((world_T_mesh * v.cast<double>().homogeneous()).head<3>());
   }
+  if (view.options.ellipsoid) {
+    const Eigen::Matrix4d ellipsoid = ellipsoidTransform(p.robot, q);
+    for (int axis = 0; axis < 3; ++axis)
+      for (double side : {-1.0, 1.0}) points.push_back((ellipsoid * (side * Eigen::Vector3d::Unit(axis)).homogeneous()).head<3>());
+  }
   if (p.scene && view.options.path)
     for (int k = 0; k <= 200; ++k) points.push_back(p.scene->path.sample(p.scene->path.duration() * k / 200).position);
   if (p.scene && view.options.obstacles) {
@@ -136,10 +141,12 @@ std::vector<Eigen::Vector3d> contentPoints(const PreparedScene& p, const ViewCho
 }
 
 Camera cameraFor(const PreparedScene& prepared, const ViewChoice& view, double aspect) {
-  Camera camera = framingCamera(view.view, view.projection, contentPoints(prepared, view, view.time), aspect);
+  // The caption (two or three lines at the top) takes about a tenth of the height.
+  Camera camera = framingCamera(view.view, view.projection, contentPoints(prepared, view, view.time), aspect, 0.1);
   if (view.azimuth) camera.azimuth = *view.azimuth;
   if (view.elevation) camera.elevation = *view.elevation;
   if (view.distance) camera.distance = *view.distance;
+  if (view.target) camera.target = *view.target;
   return camera;
 }
 

@@ -21,6 +21,7 @@ struct ViewChoice {
   ViewKind view = ViewKind::Orbit;
   Projection projection = Projection::Perspective;
   std::optional<double> azimuth, elevation, distance;  ///< rad, rad, m: override the framing
+  std::optional<Eigen::Vector3d> target;               ///< m
   CloudColouring cloud_colouring = CloudColouring::Height;
   /// Samples for the views: each point costs ~0.45 us per frame on llvmpipe at 1280x720, so 20k
   /// keep the default scene near 20 ms a frame (100k: ~65 ms). Export takes any count.

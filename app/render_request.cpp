@@ -15,6 +15,16 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
+std::vector<double> numberList(const CommandLine& line, const std::string& name) {
+  std::vector<double> values;
+  for (const std::string& item : splitList(line.textOption(name))) {
+    const std::optional<double> v = parseWholeNumber(item);
+    if (!v || !std::isfinite(*v)) throw UsageError("--" + name + ": '" + item + "' is not a finite number");
+    values.push_back(*v);
+  }
+  return values;
+}
+
 std::optional<double> numberIfGiven(const CommandLine& line, const std::string& name) {
   if (!line.options.count(name)) return std::nullopt;
   return line.numberOption(name, 0.0);
@@ -39,7 +49,7 @@ void checkChoice(const std::optional<std::string>& value, const std::string& opt
 
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
-                                              "distance", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
+                                              "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
                                               "point-size", "frames", "bench", "msaa"};
   return names;
 }
@@ -69,14 +79,11 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4) throw UsageError("--msaa: expected 1, 2 or 4 samples");
   r.time = numberIfGiven(line, "time");
   r.degrees = line.flag("deg");
-  if (line.options.count("q")) {
-    std::vector<double> q;
-    for (const std::string& item : splitList(line.textOption("q"))) {
-      const std::optional<double> v = parseWholeNumber(item);
-      if (!v || !std::isfinite(*v)) throw UsageError("--q: '" + item + "' is not a finite number");
-      q.push_back(*v);
-    }
-    r.q = q;
+  if (line.options.count("q")) r.q = numberList(line, "q");
+  if (line.options.count("target")) {
+    const std::vector<double> t = numberList(line, "target");
+    if (t.size() != 3) throw UsageError("--target: expected x,y,z in m");
+    r.target = Eigen::Vector3d(t[0], t[1], t[2]);
   }
   r.camera = textIfGiven(line, "camera");
   checkChoice(r.camera, "camera", {"orbit", "top", "side", "front"});
@@ -124,6 +131,7 @@ PreparedScene loadRequested(const RenderRequest& r, ViewChoice& view) {
   if (r.azimuth_deg) view.azimuth = *r.azimuth_deg * deg;
   if (r.elevation_deg) view.elevation = *r.elevation_deg * deg;
   if (r.distance) view.distance = r.distance;
+  if (r.target) view.target = r.target;
   for (const std::string& item : r.show) setViewItem(view.options, item, true);
   for (const std::string& item : r.hide) setViewItem(view.options, item, false);
   if (r.cloud_colour) view.cloud_colouring = *parseCloudColouring(*r.cloud_colour);

@@ -21,6 +21,7 @@ struct RenderRequest {
   bool degrees = false;
   std::optional<std::string> camera, projection, cloud_colour, cloud_style;
   std::optional<double> azimuth_deg, elevation_deg, distance;
+  std::optional<Eigen::Vector3d> target;  ///< m, the point the camera looks at
   std::vector<std::string> show, hide;
   std::optional<long> workspace_samples;
   std::optional<float> point_size;

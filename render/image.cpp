@@ -44,6 +44,16 @@ Image readPng(const std::string& path) {
   return image;
 }
 
+namespace {
+
+int largestChannelDifference(const std::uint8_t* a, const std::uint8_t* b) {
+  int largest = 0;
+  for (int k = 0; k < 4; ++k) largest = std::max(largest, std::abs(int(a[k]) - int(b[k])));
+  return largest;
+}
+
+}  // namespace
+
 ImageDifference compareImages(const Image& actual, const Image& expected, int pixel_bound) {
   ImageDifference d;
   d.same_size = actual.width == expected.width && actual.height == expected.height;
@@ -52,10 +62,7 @@ ImageDifference compareImages(const Image& actual, const Image& expected, int pi
   double sum = 0.0;
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
-      const std::uint8_t* a = actual.pixel(x, y);
-      const std::uint8_t* e = expected.pixel(x, y);
-      int largest = 0;
-      for (int k = 0; k < 4; ++k) largest = std::max(largest, std::abs(int(a[k]) - int(e[k])));
+      const int largest = largestChannelDifference(actual.pixel(x, y), expected.pixel(x, y));
       sum += largest;
       if (largest > pixel_bound) ++d.failing_pixels;
       if (largest > d.worst) {
@@ -76,10 +83,8 @@ Image differenceImage(const Image& actual, const Image& expected, int gain) {
   diff.rgba.assign(static_cast<std::size_t>(diff.width) * diff.height * 4, 255);
   for (int y = 0; y < diff.height; ++y) {
     for (int x = 0; x < diff.width; ++x) {
-      const std::uint8_t* a = actual.pixel(x, y);
       const std::uint8_t* e = expected.pixel(x, y);
-      int largest = 0;
-      for (int k = 0; k < 4; ++k) largest = std::max(largest, std::abs(int(a[k]) - int(e[k])));
+      const int largest = largestChannelDifference(actual.pixel(x, y), e);
       const int grey = 200 + (int(e[0]) + int(e[1]) + int(e[2])) / 3 * 55 / 255;  // faded expected image
       const int red = std::min(255, largest * gain);
       std::uint8_t* out = diff.pixel(x, y);

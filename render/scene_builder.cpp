@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "arm_bodies.hpp"
+#include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "procedural_shapes.hpp"
 #include "workspace.hpp"
@@ -69,7 +70,7 @@ void addGrid(Scene& scene, double half_extent) {
 
 void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility, double scale) {
   LineSet line;
-  line.width_px = 2.5f;
+  line.width_px = 5.0f;  // a band the narrower trace runs inside, so both stay visible
   // Each drawn segment costs ~1 us on a software rasteriser: 800 keep arcs smooth at 720p.
   const int steps = std::clamp(static_cast<int>(path.duration() / 0.01), 200, 800);
   for (int k = 0; k <= steps; ++k) {
@@ -91,7 +92,7 @@ void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, d
   const int t_col = log.column("t"), x_col = log.column("x"), y_col = log.column("y"), z_col = log.column("z");
   if (t_col < 0 || x_col < 0 || y_col < 0 || z_col < 0 || log.rows == 0) return;
   LineSet trace;
-  trace.width_px = 2.5f;
+  trace.width_px = 2.0f;
   trace.colours = {scene_colours::kTrace};
   // About 1000 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
   const int stride = std::max(1, log.rows / 1000);
@@ -107,23 +108,27 @@ void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, d
   if (path) addSphere(scene.opaque, path->sample(time).position, 0.01 * scale, scene_colours::kDesiredPath);
 }
 
-void addEllipsoid(Scene& scene, const Robot& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& at, double scale) {
+void addEllipsoid(Scene& scene, const Robot& robot, const Eigen::VectorXd& q) {
+  scene.translucent.push_back({unitSphere(), ellipsoidTransform(robot, q).cast<float>(), scene_colours::kEllipsoid});
+}
+
+}  // namespace
+
+Eigen::Matrix4d ellipsoidTransform(const Robot& robot, const Eigen::VectorXd& q) {
   const Eigen::MatrixXd J = geometricJacobian(robot, q);
   const VelocityEllipsoid e = velocityEllipsoid(J.topRows(3));
-  // Radii in m/s per rad/s (or m/s per m/s) drawn at 0.15 s: a unit joint rate's reach in 0.15 s,
-  // at least a sliver so a singular direction shows as a flat disc.
-  const double seconds = 0.15 * scale;
+  // Radii in m/s per rad/s (or m/s per m/s), drawn as the reach of a unit joint rate in
+  // 0.15 s per metre of arm; at least a sliver, so a singular direction shows as a flat disc.
+  const double seconds = 0.15 * armScale(robot);
   Eigen::Affine3d T = Eigen::Affine3d::Identity();
-  T.translate(at);
+  T.translate(forwardKinematics(robot, q).translation());
   Eigen::Matrix3d axes = e.axes;
   if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
   T.rotate(axes);
   T.scale(Eigen::Vector3d(std::max(e.radii.x() * seconds, 2e-3), std::max(e.radii.y() * seconds, 2e-3),
                           std::max(e.radii.z() * seconds, 2e-3)));
-  scene.translucent.push_back({unitSphere(), T.matrix().cast<float>(), scene_colours::kEllipsoid});
+  return T.matrix();
 }
-
-}  // namespace
 
 double armScale(const Robot& robot) {
   const FrameSet frames = linkFrames(robot, robot.midConfiguration());
@@ -224,7 +229,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   if (options.trace && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
   if (options.obstacles && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles) addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle);
-  if (options.ellipsoid) addEllipsoid(scene, robot, content.q, frames.tool.translation(), scale);
+  if (options.ellipsoid) addEllipsoid(scene, robot, content.q);
   return scene;
 }
 

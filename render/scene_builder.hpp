@@ -70,6 +70,9 @@ inline const Colour kOutsideLimits{0.9f, 0.1f, 0.1f, 1.0f};
 /// The scene. Throws std::invalid_argument for a missing robot or a wrong-sized or non-finite q.
 Scene buildScene(const SceneContent& content, const ViewOptions& options, const Camera& camera);
 
+/// The velocity-manipulability ellipsoid of J_v at the tool, as a transform of the unit sphere.
+Eigen::Matrix4d ellipsoidTransform(const Robot& robot, const Eigen::VectorXd& q);
+
 /// A q-independent length for sizing bodies and triads: the sum of the distances between
 /// successive frame origins at the mid configuration (at least 0.2 m).
 double armScale(const Robot& robot);

@@ -97,6 +97,19 @@ OccupancyGrid occupancyGrid(const WorkspaceCloud& cloud, int cells) {
     const Eigen::Vector3i c = grid.cellOf(p);
     grid.occupied[(static_cast<std::size_t>(c.z()) * grid.size.y() + c.y()) * grid.size.x() + c.x()] = 1;
   }
+  // A random cloud leaves some cells of the reachable volume empty by chance; an empty cell with
+  // occupied cells on four or more of its six sides is such a hole, not the outside: fill it.
+  const OccupancyGrid sampled = grid;
+  for (int z = 0; z < grid.size.z(); ++z) {
+    for (int y = 0; y < grid.size.y(); ++y) {
+      for (int x = 0; x < grid.size.x(); ++x) {
+        if (sampled.at(x, y, z)) continue;
+        const int sides = int(sampled.at(x - 1, y, z)) + int(sampled.at(x + 1, y, z)) + int(sampled.at(x, y - 1, z)) +
+                          int(sampled.at(x, y + 1, z)) + int(sampled.at(x, y, z - 1)) + int(sampled.at(x, y, z + 1));
+        if (sides >= 4) grid.occupied[(static_cast<std::size_t>(z) * grid.size.y() + y) * grid.size.x() + x] = 1;
+      }
+    }
+  }
   return grid;
 }
 

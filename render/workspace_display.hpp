@@ -32,7 +32,8 @@ struct OccupancyGrid {
   bool at(int x, int y, int z) const;  ///< false outside the grid
   Eigen::Vector3i cellOf(const Eigen::Vector3f& p) const;
 };
-/// Marks the cells that hold a sample. Throws std::invalid_argument for cells < 2 or > 512.
+/// Marks the cells that hold a sample, and fills chance holes (empty cells with four or more
+/// occupied sides). Throws std::invalid_argument for cells < 2 or > 512.
 OccupancyGrid occupancyGrid(const WorkspaceCloud& cloud, int cells);
 
 /// The points of `coloured` whose cell touches an empty cell (6-neighbourhood): the cloud's shell.

@@ -80,6 +80,20 @@ TEST(Camera, FramingKeepsEveryPointOnScreenAndFillsIt) {
   }
 }
 
+TEST(Camera, FramingCanLeaveTheTopFreeForACaption) {
+  const std::vector<Eigen::Vector3d> points{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 0.5)};
+  for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+    const Camera camera = framingCamera(ViewKind::Top, projection, points, 1.5, 0.1);
+    double top = -1.0, bottom = 1.0;
+    for (const Eigen::Vector3d& p : points) {
+      top = std::max(top, ndc(camera, p, 1.5).y());
+      bottom = std::min(bottom, ndc(camera, p, 1.5).y());
+    }
+    EXPECT_LE(top, 1.0 - 2 * 0.1 + 1e-9);  // the top tenth of the screen is 0.2 of NDC
+    EXPECT_GE(bottom, -1.0);
+  }
+}
+
 TEST(Camera, ParsesViewNames) {
   EXPECT_EQ(parseViewKind("side"), ViewKind::Side);
   EXPECT_FALSE(parseViewKind("Side").has_value());

@@ -31,6 +31,7 @@ TEST(SceneFile, EveryBuiltInSceneLoads) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   for (const std::string& name : names) {
     const SceneFile scene = loadScene(name);
+    if (!name.starts_with("seed-")) continue;  // the seed's path, in every seed scene
     EXPECT_DOUBLE_EQ(scene.path.duration(), 40.0) << name;
     EXPECT_EQ(scene.waypoints.size(), 5u) << name;
   }
