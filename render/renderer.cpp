@@ -278,18 +278,20 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glClearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // One blend and depth state for every pass, as far as it goes: llvmpipe compiles a shader
+  // variant per state combination on first use, and each costs ~10-20 ms of the first frame.
+  // Blending an opaque fragment (alpha 1) leaves exactly its colour.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_CULL_FACE);
   glEnable(GL_PROGRAM_POINT_SIZE);
 
   std::vector<const MeshInstance*> opaque;
   for (const MeshInstance& m : scene.opaque) opaque.push_back(&m);
   drawMeshes(scene, opaque);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   drawPoints(scene);
   drawLines(scene, false, viewport);
 
@@ -304,12 +306,12 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   drawMeshes(scene, translucent);
   glDisable(GL_CULL_FACE);
 
-  glDisable(GL_DEPTH_TEST);
+  // Over everything: a depth range of [0, 0] puts these at the near plane, where LEQUAL passes.
+  glDepthRange(0.0, 0.0);
   drawLines(scene, true, viewport);
   drawText(scene, projection_ * view_, viewport);
+  glDepthRange(0.0, 1.0);
   glDepthMask(GL_TRUE);
-  glEnable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
 }
 
 }  // namespace kinelab
