@@ -19,14 +19,6 @@ namespace {
 
 constexpr const char* kComponentNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
-/// Squared distance from point c to the segment [a, b].
-double pointSegmentDistance(const Eigen::Vector3d& c, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double u = length2 > 0.0 ? std::clamp((c - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + u * ab - c).norm();
-}
-
 /// Gradient of w(q) = -1/(2n) sum ((q_i - centre_i) / range_i)^2: pulls each joint to its centre.
 void jointLimitGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> gradient) {
   const int n = robot.dof();
@@ -34,21 +26,6 @@ void jointLimitGradient(const Robot& robot, const Eigen::Ref<const Eigen::Vector
     const Joint& j = robot.joints()[i];
     const double range = j.upper - j.lower;
     gradient[i] = range > 0.0 ? -(q[i] - 0.5 * (j.lower + j.upper)) / (n * range * range) : 0.0;
-  }
-}
-
-/// Central-difference gradient of the clearance (no closed form for a min over links and spheres).
-void clearanceGradient(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles,
-                       Eigen::Ref<Eigen::VectorXd> gradient) {
-  constexpr double h = 1e-6;
-  Eigen::VectorXd probe = q;
-  for (int i = 0; i < robot.dof(); ++i) {
-    probe[i] = q[i] + h;
-    const double plus = armClearance(robot, probe, obstacles);
-    probe[i] = q[i] - h;
-    const double minus = armClearance(robot, probe, obstacles);
-    probe[i] = q[i];
-    gradient[i] = (plus - minus) / (2 * h);
   }
 }
 
@@ -199,9 +176,10 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
         qdot = Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(Eigen::VectorXd(v));
       }
     }
+    std::optional<double> clearance_here;  // the objective's clearance at q serves the log too
     if (options.secondary != SecondaryObjective::None && options.k0 != 0.0) {
       if (options.secondary == SecondaryObjective::JointLimits) jointLimitGradient(robot, q, gradient);
-      else clearanceGradient(robot, Eigen::VectorXd(q), options.obstacles, gradient);
+      else clearance_here = armClearanceGradient(robot, Eigen::VectorXd(q), options.obstacles, gradient);
       gradient *= options.k0;
       // An objective must not push a joint through its limit: cap each component at the rate that
       // reaches the limit in this step.
@@ -209,8 +187,14 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
         const Joint& j = robot.joints()[i];
         gradient[i] = std::clamp(gradient[i], std::min(0.0, (j.lower - q[i]) / options.dt), std::max(0.0, (j.upper - q[i]) / options.dt));
       }
-      // (I - J+ J) qdot0: remove the part of qdot0 that moves the task.
-      qdot += gradient - Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(Eigen::VectorXd(J * gradient));
+      // (I - J+ J) qdot0 = qdot0 - J^T (J J^T)^-1 J qdot0: remove the part of qdot0 that moves the
+      // task, with the J J^T at hand; the minimum-norm solve only where it is singular.
+      const TaskVector moved = J * gradient;
+      ldlt.compute(A);
+      if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 1e-12 * std::max(A.cwiseAbs().maxCoeff(), 1e-300))
+        qdot += gradient - J.transpose() * ldlt.solve(moved);
+      else
+        qdot += gradient - Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(Eigen::VectorXd(moved));
     }
     if (options.joint_rate_override) qdot[options.joint_rate_override->first] = options.joint_rate_override->second;
     if (options.joint_rate_limit) {
@@ -223,7 +207,8 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
     }
 
     // Log the row.
-    const double clearance = obstacles ? armClearance(robot, Eigen::VectorXd(q), options.obstacles) : 0.0;
+    const double clearance =
+        obstacles ? (clearance_here ? *clearance_here : armClearance(robot, Eigen::VectorXd(q), options.obstacles)) : 0.0;
     double err_squared = 0.0;  // over the tracked position components: a relaxed one is free to drift
     for (int c = 0; c < 3; ++c)
       if (options.task[c] && !options.relaxed[c]) err_squared += error[c] * error[c];
@@ -308,17 +293,91 @@ int ClikLog::column(const std::string& name) const {
   return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
 }
 
-double armClearance(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles) {
-  const FrameSet frames = linkFrames(robot, q);
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const SphereObstacle& obstacle : obstacles) {
-    auto consider = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-      clearance = std::min(clearance, pointSegmentDistance(obstacle.centre, a, b) - obstacle.radius);
-    };
-    for (std::size_t i = 1; i < frames.link.size(); ++i) consider(frames.link[i - 1].translation(), frames.link[i].translation());
-    consider(frames.link.back().translation(), frames.tool.translation());
+namespace {
+
+/// The arm as the clearance sees it: frame origins 0..n, then the tool point, and the joint frames
+/// (for the gradient), in fixed-capacity storage: CLIK asks for them at every step.
+struct ArmSkeleton {
+  std::array<Eigen::Vector3d, kMaxJoints + 2> points;
+  std::array<Eigen::Isometry3d, kMaxJoints> joints;
+  int count = 0;  ///< points used: dof + 2
+};
+
+void armSkeleton(const Robot& robot, const Eigen::VectorXd& q, ArmSkeleton& arm) {
+  robot.checkConfiguration(q);
+  Eigen::Isometry3d T = robot.base();
+  arm.points[0] = T.translation();
+  for (int i = 0; i < robot.dof(); ++i) {
+    const ChainLink& link = robot.links()[i];
+    T = T * link.before * jointMotion(link, q[i] + link.offset);
+    arm.joints[i] = T;
+    T = T * link.after;
+    arm.points[i + 1] = T.translation();
   }
-  return clearance;
+  arm.points[robot.dof() + 1] = (T * robot.tool()).translation();
+  arm.count = robot.dof() + 2;
+}
+
+struct ClosestApproach {
+  double clearance = std::numeric_limits<double>::infinity();
+  int segment = -1;  ///< from point segment to point segment + 1 of armPoints()
+  double u = 0.0;    ///< where along it
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit, from the sphere's centre to the arm
+};
+
+ClosestApproach closestApproach(const ArmSkeleton& arm, const std::vector<SphereObstacle>& obstacles) {
+  ClosestApproach best;
+  const auto& points = arm.points;
+  for (const SphereObstacle& obstacle : obstacles) {
+    for (int k = 0; k + 1 < arm.count; ++k) {
+      const Eigen::Vector3d& a = points[k];
+      const Eigen::Vector3d ab = points[k + 1] - a;
+      const double length2 = ab.squaredNorm();
+      const double u = length2 > 0.0 ? std::clamp((obstacle.centre - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector3d away = a + u * ab - obstacle.centre;
+      const double clearance = away.norm() - obstacle.radius;
+      if (clearance < best.clearance) {
+        best.clearance = clearance;
+        best.segment = k;
+        best.u = u;
+        best.direction = away.norm() > 1e-12 ? Eigen::Vector3d(away.normalized()) : Eigen::Vector3d::Zero();
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double armClearance(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles) {
+  ArmSkeleton arm;
+  armSkeleton(robot, q, arm);
+  return closestApproach(arm, obstacles).clearance;
+}
+
+double armClearanceGradient(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles,
+                            Eigen::Ref<Eigen::VectorXd> gradient) {
+  ArmSkeleton arm;
+  armSkeleton(robot, q, arm);
+  const ClosestApproach closest = closestApproach(arm, obstacles);
+  gradient.setZero();
+  if (closest.segment < 0) return closest.clearance;
+  // The closest point p = (1 - u) a + u b moves with a and b; moving it along the segment does not
+  // change the distance to first order (u is optimal, or held at an end), so
+  // d clearance / dq_j = n . ((1 - u) da/dq_j + u db/dq_j), n the unit direction from the centre.
+  const int n = robot.dof();
+  for (const auto& [index, weight] : {std::pair{closest.segment, 1.0 - closest.u}, std::pair{closest.segment + 1, closest.u}}) {
+    if (weight == 0.0) continue;
+    const Eigen::Vector3d& p = arm.points[index];
+    // Point `index` is frame origin `index` (moved by joints before it) or the tool (by all).
+    for (int j = 0; j < std::min(index, n); ++j) {
+      const Eigen::Isometry3d& joint = arm.joints[j];
+      const Eigen::Vector3d axis = joint.linear().col(static_cast<int>(robot.links()[j].axis));
+      const Eigen::Vector3d dp = robot.joints()[j].isRevolute() ? Eigen::Vector3d(axis.cross(p - joint.translation())) : axis;
+      gradient[j] += weight * closest.direction.dot(dp);
+    }
+  }
+  return closest.clearance;
 }
 
 ClikResult runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options) {

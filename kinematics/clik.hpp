@@ -109,5 +109,9 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
 /// Clearance between the arm (segments joining successive frame origins and the tool point) and
 /// the obstacles: the smallest distance to a sphere's surface, negative inside one.
 double armClearance(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles);
+/// The clearance and its gradient d clearance / dq (size dof()), from the Jacobian of the closest
+/// point on the nearest link; where two links tie for nearest it is one of their one-sided gradients.
+double armClearanceGradient(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles,
+                            Eigen::Ref<Eigen::VectorXd> gradient);
 
 }  // namespace kinelab

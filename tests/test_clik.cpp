@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <random>
 
 #include "angles.hpp"
 #include "clik.hpp"
@@ -112,6 +113,37 @@ TEST(Clik, ObstacleObjectiveIncreasesTheMinimumClearance) {
   EXPECT_LT(with.min_clearance, 0.0);  // ERRATA 12: the sphere contains the whole path
   EXPECT_TRUE(with.violations.empty()) << "the objective pushed a joint through its limit";
   EXPECT_GE(with.log.column("clearance"), 0);
+}
+
+TEST(Clik, ClearanceGradientMatchesCentralDifferences) {
+  // Away from ties between links (where the clearance has a kink), the analytic gradient is the
+  // derivative: central differences with h = 1e-6 agree to ~h^2 plus rounding, 1e-6 is loose.
+  std::mt19937_64 rng(11);
+  const std::vector<SphereObstacle> obstacles{{Eigen::Vector3d(0.4, 0.3, 0.3), 0.15}, {Eigen::Vector3d(-0.2, 0.5, 0.6), 0.1}};
+  for (const char* preset : {"seed-scara", "puma560", "panda", "stanford"}) {
+    const Robot robot = loadRobot(preset);
+    int checked = 0;
+    for (int trial = 0; trial < 200 && checked < 50; ++trial) {
+      const Eigen::VectorXd q = randomConfiguration(robot, rng);
+      Eigen::VectorXd analytic(robot.dof()), numeric(robot.dof());
+      const double clearance = armClearanceGradient(robot, q, obstacles, analytic);
+      EXPECT_DOUBLE_EQ(clearance, armClearance(robot, q, obstacles));
+      constexpr double h = 1e-6;
+      bool kink = false;
+      for (int i = 0; i < robot.dof(); ++i) {
+        Eigen::VectorXd plus = q, minus = q;
+        plus[i] += h;
+        minus[i] -= h;
+        const double cp = armClearance(robot, plus, obstacles), cm = armClearance(robot, minus, obstacles);
+        numeric[i] = (cp - cm) / (2 * h);
+        kink = kink || std::abs(cp + cm - 2 * clearance) > 1e-9;  // a tie or an end switch inside the probe
+      }
+      if (kink) continue;
+      ++checked;
+      EXPECT_TRUE(matricesNear(analytic, numeric, 1e-6)) << preset << " at q = " << q.transpose();
+    }
+    EXPECT_GE(checked, 40) << preset;
+  }
 }
 
 TEST(Clik, SeedSingularStartWarnsReportsViolationsAndNeverLogsNan) {

@@ -146,9 +146,10 @@ void numericalIkSuccess(benchmark::State& state, const char* name) {
 }
 
 /// The whole seed CLIK run (40 s at 1 ms, 40,001 steps, pseudo-inverse, K = 500/s), re-run into
-/// the same result as an interactive re-run on a slider move would.
-void clikKinelab(benchmark::State& state) {
-  const SceneFile scene = loadScene("seed-inverse-ik-start");
+/// the same result as an interactive re-run on a slider move would; and the scenes with a
+/// null-space objective (joint limits, the sphere obstacle) the same way.
+void clikKinelab(benchmark::State& state, const char* scene_name) {
+  const SceneFile scene = loadScene(scene_name);
   ClikResult result;
   for (auto _ : state) {
     runClik(scene.robot, scene.path, scene.initial_q, scene.clik, result);
@@ -262,7 +263,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("Jacobian_Kdl/") + robot).c_str(), jacobianKdl, robot);
   }
   benchmark::RegisterBenchmark("ScaraIk_ClosedForm/seed-scara", scaraIk);
-  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-40s", clikKinelab)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-40s", clikKinelab, "seed-inverse-ik-start")->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-joint-limits-40s", clikKinelab, "seed-relax-z-joint-limits")
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-obstacle-40s", clikKinelab, "seed-obstacle")->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kdl/seed-40s", clikKdl)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Workspace_1M/random", workspaceSamples, false)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("Workspace_1M/grid", workspaceSamples, true)->Unit(benchmark::kMillisecond)->UseRealTime();
