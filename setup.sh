@@ -9,7 +9,10 @@ case "$mode" in run | test | sanitize) ;; *) echo "usage: $0 [run|test|sanitize]
 
 packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev
   # Rendering: OpenGL and EGL through glvnd, Mesa's software rasteriser (llvmpipe), meshes, images.
-  libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev)
+  libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev
+  # The app: GLFW windows and Dear ImGui 1.86 (with its GLFW and OpenGL3 backends); its tests open
+  # the real window on a virtual X server and drive it with xdotool.
+  libglfw3-dev libimgui-dev libgl1 xvfb xauth xdotool)
 if [ "$(id -u)" = 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null

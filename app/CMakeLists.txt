@@ -10,9 +10,26 @@ add_library(kinelab_cli STATIC
   render_command.cpp
   render_request.cpp
   text_report.cpp
+  glfw_platform.cpp
+  ui/app_frame.cpp
+  ui/app_state.cpp
+  ui/clik_panel.cpp
+  ui/gui.cpp
+  ui/imgui_layer.cpp
+  ui/jog_panel.cpp
+  ui/path_panel.cpp
+  ui/plots_panel.cpp
+  ui/pose_panel.cpp
+  ui/robot_panel.cpp
+  ui/settings.cpp
+  ui/widgets.cpp
+  ui/workspace_panel.cpp
 )
 target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_cli PUBLIC kinelab_kinematics kinelab_robot_files kinelab_render PRIVATE kinelab_warnings)
+# Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
+# opens libGL.so.1 at run time.
+target_link_libraries(kinelab_cli PUBLIC kinelab_kinematics kinelab_robot_files kinelab_render
+                      PRIVATE PkgConfig::imgui PkgConfig::stb glfw ${CMAKE_DL_LIBS} kinelab_warnings)
 
 add_executable(kinelab main.cpp)
 target_link_libraries(kinelab PRIVATE kinelab_cli kinelab_warnings)

@@ -1,4 +1,5 @@
 // kinelab: the command-line front end. Every error ends as one line on stderr and a non-zero exit.
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <map>
@@ -8,6 +9,7 @@
 #include "command_line.hpp"
 #include "kinematics_commands.hpp"
 #include "render_command.hpp"
+#include "ui/gui.hpp"
 #include "yaml_fields.hpp"
 
 namespace {
@@ -15,7 +17,9 @@ namespace {
 const char* const kUsage = R"(kinelab - robot-arm kinematics for teaching
 
 Usage:
-  kinelab                          the default scene (seed SCARA, its path, CLIK) as kinelab-seed-inverse.png
+  kinelab                          the app on the default scene (seed SCARA, its path, CLIK) in a window;
+                                   without a display, its screenshot kinelab-seed-inverse.png
+  kinelab gui [SCENE|ROBOT]        the app in a window
   kinelab demo                     pose, Jacobian and IK of the seed SCARA as text
   kinelab fk ROBOT q...            forward kinematics: tool pose and its orientations
   kinelab ik ROBOT x y z [orient]  inverse kinematics of a tool position (and orientation)
@@ -91,12 +95,29 @@ const std::map<std::string, std::string> kCommandHelp{
   --samples N workspace samples (default 100000).
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
   --bench N   render N frames and print mean, median and worst frame time instead of writing images.
+  --ui        the interactive app's whole frame, panels and plots included (--ui-scale S).
   --timing    print when the run, EGL and shaders were ready and the frame drawn (stderr).
   Example: kinelab render seed-inverse -o seed.png --camera top --show workspace
+)"},
+    {"gui", R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--frames N] [--state FILE] [--screenshot FILE]
+  The interactive app in a window (needs a display): Robot (presets, the D-H table live), Jog
+  (sliders, Cartesian IK with its branches), Pose & Jacobian, CLIK (method, gains, tasks, null
+  space, obstacles; re-runs on every change), Path, Workspace & view, and the plots with the time
+  scrubber. Mouse: left drag orbits, right drag pans, wheel zooms. Keys: 1-4 views (3-D, top,
+  side, front), space play/pause, P screenshot. Window size and UI scale are remembered in
+  ~/.config/kinelab/settings.ini (KINELAB_SETTINGS overrides).
+  --frames N  quit after N frames; --state FILE  write what it shows on exit (JSON, for tests);
+  --screenshot FILE  the last frame as PNG.
 )"},
     {"scenes", "kinelab scenes\n  The built-in scenes (assets/scenes/*.yaml).\n"},
     {"demo", "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n"},
 };
+
+bool hasDisplay() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x11 && *x11) || (wayland && *wayland);
+}
 
 int printHelp(const std::string& command) {
   if (command.empty()) {
@@ -118,13 +139,15 @@ int main(int argc, char** argv) {
   using namespace kinelab;
   CommandLine line;
   try {
-    const bool render = argc > 1 && std::string(argv[1]) == "render";
+    const std::string first = argc > 1 ? argv[1] : "";
     line = parseCommandLine(argc, argv,
-                            render ? renderValuedOptions()
-                                   : std::vector<std::string>{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"});
+                            first == "render" ? renderValuedOptions()
+                            : first == "gui"  ? std::vector<std::string>{"frames", "state", "screenshot", "ui-scale"}
+                                              : std::vector<std::string>{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"});
     if (line.command == "help") return printHelp(line.positional.empty() ? "" : line.positional[0]);
     if (line.flag("help")) return printHelp(line.command);
-    if (line.command.empty()) return runDefaultScreenshot(std::cout);
+    if (line.command.empty()) return hasDisplay() ? runGui(line, std::cout) : runDefaultScreenshot(std::cout);
+    if (line.command == "gui") return runGui(line, std::cout);
     if (line.command == "demo") return runDemo(line, std::cout);
     if (line.command == "fk") return runFk(line, std::cout);
     if (line.command == "ik") return runIk(line, std::cout, std::cerr);

@@ -7,6 +7,8 @@
 #include <future>
 #include <numeric>
 
+#include "ui/gui.hpp"
+
 namespace kinelab {
 namespace {
 
@@ -72,6 +74,7 @@ int runBench(const PreparedScene& prepared, const ViewChoice& view, const Camera
 }  // namespace
 
 Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Renderer& renderer) {
+  if (request.ui) return renderUiStill(request, platform, request.ui_scale);
   ViewChoice view;
   PreparedScene prepared = loadRequested(request, view);
   prepare(prepared, view);
@@ -85,6 +88,13 @@ int runRender(const CommandLine& line, std::ostream& out) {
   const RenderRequest request = parseRenderRequest(line);
   const bool timing = line.flag("timing");
   if (!request.output.empty()) checkWritableFolder(request.output);
+  if (request.ui) {
+    HeadlessPlatform platform(request.width, request.height, 1);  // the app draws its 3-D view multisampled itself
+    writePng(renderUiStill(request, platform, request.ui_scale), request.output);
+    out << "Wrote " << request.output << " (" << request.width << "x" << request.height << ", the app's frame) in "
+        << static_cast<int>(millisecondsSince(start)) << " ms\n";
+    return 0;
+  }
   ViewChoice view;
   PreparedScene prepared = loadRequested(request, view);
   // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.

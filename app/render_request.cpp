@@ -50,13 +50,13 @@ void checkChoice(const std::optional<std::string>& value, const std::string& opt
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
                                               "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
-                                              "point-size", "frames", "bench", "msaa"};
+                                              "point-size", "frames", "bench", "msaa", "ui-scale"};
   return names;
 }
 
 RenderRequest parseRenderRequest(const CommandLine& line) {
   std::vector<std::string> allowed = renderValuedOptions();
-  allowed.insert(allowed.end(), {"deg", "timing"});
+  allowed.insert(allowed.end(), {"deg", "timing", "ui"});
   line.allowOnly(allowed);
   if (line.positional.size() != 1) throw UsageError("'render' takes one SCENE or ROBOT");
   RenderRequest r;
@@ -116,6 +116,13 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
     r.point_size = static_cast<float>(size);
   }
   r.frames = line.options.count("frames") ? line.integerOption("frames", 1) : 1;
+  r.ui = line.flag("ui");
+  if (line.options.count("ui-scale")) {
+    const double scale = line.numberOption("ui-scale", 1.0);
+    if (scale < 0.5 || scale > 3.0) throw UsageError("--ui-scale: expected 0.5 to 3");
+    r.ui_scale = static_cast<float>(scale);
+  }
+  if (r.ui && (r.frames > 1 || r.bench > 0)) throw UsageError("--ui renders one still (no --frames or --bench)");
   if (r.frames > 10000) throw UsageError("--frames: at most 10000");
   return r;
 }

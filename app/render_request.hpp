@@ -27,6 +27,8 @@ struct RenderRequest {
   std::optional<float> point_size;
   int frames = 1;  ///< an image sequence over the run
   int bench = 0;   ///< render this many frames and report frame times instead of writing images
+  bool ui = false;  ///< the interactive app's whole frame, panels included
+  float ui_scale = 1.0f;
 };
 
 /// The options `kinelab render` takes with a value.

@@ -16,6 +16,7 @@ class HeadlessPlatform : public Platform {
   /// Throws EglError when there is no usable EGL, std::runtime_error for a bad size.
   HeadlessPlatform(int width, int height, int samples);
   FramebufferSize framebufferSize() const override { return {target_->width(), target_->height()}; }
+  unsigned framebufferObject() const override { return target_->framebuffer(); }
   void beginFrame() override { target_->bind(); }
   void endFrame() override;
   Image capture() const { return target_->read(); }

@@ -13,7 +13,8 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples) : width_(wi
                              " is outside 1x1 .. 16384x16384");
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  samples_ = std::min(std::max(samples, 0), max_samples);
+  // One sample would still make a multisampled buffer (which glReadPixels refuses): 1 means none.
+  samples_ = samples <= 1 ? 0 : std::min(samples, max_samples);
   glGenFramebuffers(1, &draw_fbo_);
   glGenRenderbuffers(1, &colour_);
   glGenRenderbuffers(1, &depth_);
@@ -50,25 +51,38 @@ Image OffscreenTarget::read() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  Image image = readFramebuffer(resolve_fbo_, width_, height_);
+  bind();
+  return image;
+}
+
+void OffscreenTarget::resolveInto(GLuint framebuffer, int x, int y) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
+Image readFramebuffer(GLuint framebuffer, int width, int height) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  if (framebuffer == 0) glReadBuffer(GL_BACK);
   Image image;
-  image.width = width_;
-  image.height = height_;
-  image.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   // GL's rows run bottom to top; PNG's top to bottom.
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
   std::vector<std::uint8_t> swap(row);
-  for (int y = 0; y < height_ / 2; ++y) {
+  for (int y = 0; y < height / 2; ++y) {
     std::uint8_t* a = &image.rgba[static_cast<std::size_t>(y) * row];
-    std::uint8_t* b = &image.rgba[static_cast<std::size_t>(height_ - 1 - y) * row];
+    std::uint8_t* b = &image.rgba[static_cast<std::size_t>(height - 1 - y) * row];
     std::memcpy(swap.data(), a, row);
     std::memcpy(a, b, row);
     std::memcpy(b, swap.data(), row);
   }
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // opaque picture
-  bind();
   return image;
 }
 

@@ -19,12 +19,18 @@ class OffscreenTarget {
   int width() const { return width_; }
   int height() const { return height_; }
   void bind() const;
+  GLuint framebuffer() const { return draw_fbo_; }
   /// Resolves the samples and reads the picture (top row first).
   Image read() const;
+  /// Resolves the samples into `framebuffer` (single-sampled) at (x, y), GL convention (from the bottom).
+  void resolveInto(GLuint framebuffer, int x, int y) const;
 
  private:
   int width_, height_, samples_;
   GLuint draw_fbo_ = 0, resolve_fbo_ = 0, colour_ = 0, depth_ = 0, resolved_colour_ = 0;
 };
+
+/// The picture in a single-sampled framebuffer (0: the window's back buffer), top row first, opaque.
+Image readFramebuffer(GLuint framebuffer, int width, int height);
 
 }  // namespace kinelab

@@ -13,6 +13,8 @@ class Platform {
  public:
   virtual ~Platform() = default;
   virtual FramebufferSize framebufferSize() const = 0;
+  /// The GL framebuffer object frames go to: 0 for a window, the offscreen target's headless.
+  virtual unsigned framebufferObject() const { return 0; }
   /// Binds the frame's framebuffer (the window's, or the offscreen target).
   virtual void beginFrame() = 0;
   /// Presents the frame (swaps buffers) or, headless, waits until it is drawn.

@@ -46,7 +46,8 @@ int lineCount(const std::string& text) { return static_cast<int>(std::count(text
 
 TEST(Cli, DefaultRunWritesAScreenshotOfTheDefaultScene) {
   std::remove("kinelab-seed-inverse.png");
-  const CliRun run = kinelab("");
+  // Without a display (the window needs one) the default job is the screenshot.
+  const CliRun run = kinelab("", "-u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(run.status, 0) << run.out;
   EXPECT_TRUE(contains(run.out, "Wrote kinelab-seed-inverse.png (1280x720, t = 20 s)")) << run.out;
   EXPECT_EQ(pngSize("kinelab-seed-inverse.png"), std::make_pair(1280, 720));

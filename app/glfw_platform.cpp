@@ -1,0 +1,61 @@
+#include "glfw_platform.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <stdexcept>
+
+#include "gl_api.hpp"
+
+namespace kinelab {
+namespace {
+
+std::string lastGlfwError() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description ? description : "no reason given";
+}
+
+}  // namespace
+
+GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
+  if (!glfwInit()) throw std::runtime_error("GLFW: cannot start (" + lastGlfwError() + "); is there a display?");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    const std::string reason = lastGlfwError();
+    glfwTerminate();
+    throw std::runtime_error("GLFW: cannot open a window with OpenGL 3.3 core (" + reason + ")");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+}
+
+GlfwPlatform::~GlfwPlatform() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+FramebufferSize GlfwPlatform::framebufferSize() const {
+  FramebufferSize size;
+  glfwGetFramebufferSize(window_, &size.width, &size.height);
+  return size;
+}
+
+FramebufferSize GlfwPlatform::windowSize() const {
+  FramebufferSize size;
+  glfwGetWindowSize(window_, &size.width, &size.height);
+  return size;
+}
+
+void GlfwPlatform::beginFrame() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+
+void GlfwPlatform::endFrame() { glfwSwapBuffers(window_); }
+
+bool GlfwPlatform::shouldClose() const { return glfwWindowShouldClose(window_) != 0; }
+
+}  // namespace kinelab

@@ -1,0 +1,34 @@
+// The windowed Platform: a GLFW window with an OpenGL 3.3 core context (GLX or Wayland, whatever
+// GLFW finds), presenting each frame by swapping buffers.
+#pragma once
+
+#include <string>
+
+#include "platform.hpp"
+
+struct GLFWwindow;
+
+namespace kinelab {
+
+class GlfwPlatform : public Platform {
+ public:
+  /// Throws std::runtime_error with GLFW's reason when there is no display or no GL 3.3 context.
+  GlfwPlatform(int width, int height, const std::string& title);
+  ~GlfwPlatform() override;
+  GlfwPlatform(const GlfwPlatform&) = delete;
+  GlfwPlatform& operator=(const GlfwPlatform&) = delete;
+
+  FramebufferSize framebufferSize() const override;
+  void beginFrame() override;
+  void endFrame() override;
+
+  GLFWwindow* window() const { return window_; }
+  bool shouldClose() const;
+  /// Window size in screen coordinates (what the settings remember).
+  FramebufferSize windowSize() const;
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+}  // namespace kinelab

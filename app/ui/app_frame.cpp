@@ -1,0 +1,184 @@
+#include "ui/app_frame.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "gl_api.hpp"
+#include "image.hpp"
+#include "ui/panels.hpp"
+
+namespace kinelab {
+namespace {
+
+// Panel sizes in unscaled pixels; the UI scale multiplies them.
+constexpr float kLeftWidth = 400.0f, kRightWidth = 370.0f, kBottomHeight = 230.0f;
+
+void fixedWindow(const char* name, ImVec2 position, ImVec2 size) {
+  ImGui::SetNextWindowPos(position, ImGuiCond_Always);
+  ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+  ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+}
+
+void section(const char* title, bool open, void (*panel)(AppState&), AppState& state) {
+  if (ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+    ImGui::PushID(title);
+    panel(state);
+    ImGui::PopID();
+  }
+}
+
+}  // namespace
+
+AppFrame::AppFrame(Platform& platform, GLFWwindow* window, const UiSettings& settings)
+    : platform_(platform), renderer_(shaderDirectory()), imgui_(window, settings.ui_scale, settings.light_theme) {}
+
+double AppFrame::viewportAspect(FramebufferSize size, float ui_scale) {
+  // The status line is about one text line (13 px font plus frame padding) high.
+  const double width = size.width - (kLeftWidth + kRightWidth) * ui_scale;
+  const double height = size.height - kBottomHeight * ui_scale - 21.0 * ui_scale;
+  return width > 1.0 && height > 1.0 ? width / height : 16.0 / 9.0;
+}
+
+void AppFrame::handleViewportInput(AppState& state, float x, float y, float width, float height) {
+  ImGuiIO& io = ImGui::GetIO();
+  Camera& camera = state.camera;
+  const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
+  if (!io.WantCaptureMouse && inside) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit (leaving a fixed view for the orbit camera)
+      if (camera.view != ViewKind::Orbit) {
+        camera.view = ViewKind::Orbit;
+        camera.projection = Projection::Perspective;
+      }
+      camera.azimuth -= io.MouseDelta.x * 0.01;
+      camera.elevation = std::clamp(camera.elevation + io.MouseDelta.y * 0.01, -1.5, 1.5);
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {  // pan
+      const CameraPose pose = cameraPose(camera);
+      const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
+      camera.target += metres_per_pixel * (-io.MouseDelta.x * pose.forward.cross(pose.up) + io.MouseDelta.y * pose.up);
+    }
+    if (io.MouseWheel != 0.0f) camera.distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
+  }
+  if (!io.WantCaptureKeyboard) {
+    const ViewKind views[] = {ViewKind::Orbit, ViewKind::Top, ViewKind::Side, ViewKind::Front};
+    for (int k = 0; k < 4; ++k) {
+      if (ImGui::IsKeyPressed('1' + k, false)) {
+        camera.view = views[k];
+        camera.projection = k == 0 ? Projection::Perspective : Projection::Orthographic;
+      }
+    }
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && state.prepared->run) {
+      state.playing = !state.playing;
+      state.jogging = false;
+    }
+    if (ImGui::IsKeyPressed('P', false)) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
+  }
+}
+
+void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height) {
+  if (width < 16 || height < 16) return;
+  if (!viewport_target_ || viewport_target_->width() != width || viewport_target_->height() != height)
+    viewport_target_ = std::make_unique<OffscreenTarget>(width, height, 4);
+  PreparedScene& p = *state.prepared;
+  p.pose_given = state.jogging;
+  viewport_target_->bind();
+  renderer_.draw(frameScene(p, state.view, state.camera, state.time), width, height);
+  viewport_target_->resolveInto(platform_.framebufferObject(), x, y);
+}
+
+void AppFrame::frame(AppState& state, double dt) {
+  const auto start = std::chrono::steady_clock::now();
+  const FramebufferSize size = platform_.framebufferSize();
+  bool frame_open = false;
+  try {
+    const float scale = state.settings.ui_scale;
+    imgui_.newFrame(size.width, size.height, dt);
+    frame_open = true;
+    ImGuiIO& io = ImGui::GetIO();
+    const float W = io.DisplaySize.x, H = io.DisplaySize.y;
+    const float left = kLeftWidth * scale, right = kRightWidth * scale, bottom = kBottomHeight * scale;
+    const float status = ImGui::GetFrameHeight() + 2.0f;
+    const float middle_height = std::max(H - bottom - status, 1.0f);
+    applyPending(state, (W - left - right) / middle_height);
+    if (!state.prepared) {
+      ImGui::Render();
+      return;
+    }
+
+    if (state.playing) {
+      const double duration = sceneDuration(*state.prepared);
+      state.time = std::min(state.time + dt * state.speed, duration);
+      if (state.time >= duration) state.playing = false;
+    }
+
+    fixedWindow("Robot, jog, pose", ImVec2(0, 0), ImVec2(left, middle_height));
+    section("Robot", true, robotPanel, state);
+    section("Jog", true, jogPanel, state);
+    section("Pose & Jacobian", false, posePanel, state);
+    ImGui::End();
+    fixedWindow("CLIK, path, view", ImVec2(W - right, 0), ImVec2(right, middle_height));
+    section("CLIK", true, clikPanel, state);
+    section("Path", false, pathPanel, state);
+    section("Workspace & view", true, workspacePanel, state);
+    ImGui::End();
+    fixedWindow("Plots", ImVec2(0, middle_height), ImVec2(W, bottom));
+    transportAndPlots(state);
+    ImGui::End();
+    ImGui::SetNextWindowPos(ImVec2(0, H - status), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(W, status), ImGuiCond_Always);
+    ImGui::Begin("status", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
+    ImGui::TextDisabled("frame %5.1f ms | update %5.1f ms |", frame_ms_, state.last_update_ms);
+    ImGui::SameLine();
+    if (state.status_is_error) ImGui::TextColored(ImVec4(0.8f, 0.0f, 0.0f, 1.0f), "%s", state.status.c_str());
+    else ImGui::TextUnformatted(state.status.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());
+    ImGui::End();
+
+    handleViewportInput(state, left, 0.0f, W - left - right, middle_height);
+
+    // The framebuffer: panel background, the 3-D view in the middle, the panels over both.
+    platform_.beginFrame();
+    glViewport(0, 0, size.width, size.height);
+    glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+    const int view_x = static_cast<int>(std::lround(left * sx));
+    const int view_w = static_cast<int>(std::lround((W - left - right) * sx));
+    const int view_h = static_cast<int>(std::lround(middle_height * sy));
+    drawViewport(state, view_x, size.height - view_h, view_w, view_h);
+    glViewport(0, 0, size.width, size.height);
+    frame_open = false;
+    imgui_.render();
+
+    // A screenshot the panels asked for, of this very frame.
+    for (auto it = state.pending.begin(); it != state.pending.end();) {
+      if (it->kind != ActionKind::Screenshot) {
+        ++it;
+        continue;
+      }
+      try {
+        writePng(capture(), it->text);
+        state.say("wrote a screenshot to " + it->text);
+      } catch (const std::exception& e) {
+        state.say(e.what(), true);
+      }
+      it = state.pending.erase(it);
+    }
+  } catch (const std::exception& e) {
+    state.say(std::string("frame: ") + e.what(), true);
+    if (frame_open) ImGui::EndFrame();  // the panels were all closed: only the drawing failed
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  frame_ms_ = frame_ms_ == 0.0 ? ms : 0.9 * frame_ms_ + 0.1 * ms;
+}
+
+Image AppFrame::capture() const {
+  const FramebufferSize size = platform_.framebufferSize();
+  return readFramebuffer(platform_.framebufferObject(), size.width, size.height);
+}
+
+}  // namespace kinelab

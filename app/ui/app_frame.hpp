@@ -1,0 +1,42 @@
+// One frame of the interactive app, the same code in a window and headless: apply queued
+// actions, advance the run, lay out the panels, handle the viewport's mouse and keys, draw the 3-D
+// scene into the middle and the panels over it, take a screenshot when one was asked for.
+#pragma once
+
+#include <memory>
+
+#include "offscreen_target.hpp"
+#include "platform.hpp"
+#include "renderer.hpp"
+#include "ui/app_state.hpp"
+#include "ui/imgui_layer.hpp"
+
+namespace kinelab {
+
+class AppFrame {
+ public:
+  /// Needs a current GL context (the platform's); `window` null for headless.
+  AppFrame(Platform& platform, struct GLFWwindow* window, const UiSettings& settings);
+
+  /// Draws one frame `dt` seconds after the previous one (0 for a still). Nothing throws out of
+  /// it; problems go to the status line.
+  void frame(AppState& state, double dt);
+  /// Width / height of the 3-D view in a framebuffer of this size at this UI scale (cameras frame for it).
+  static double viewportAspect(FramebufferSize size, float ui_scale);
+  /// The last frame's picture (panels included).
+  Image capture() const;
+  /// Mean time of the recent frames, ms (the status line shows it).
+  double frameMilliseconds() const { return frame_ms_; }
+
+ private:
+  void drawViewport(AppState& state, int x, int y, int width, int height);
+  void handleViewportInput(AppState& state, float x, float y, float width, float height);
+
+  Platform& platform_;
+  Renderer renderer_;
+  ImGuiLayer imgui_;
+  std::unique_ptr<OffscreenTarget> viewport_target_;
+  double frame_ms_ = 0.0;
+};
+
+}  // namespace kinelab

@@ -1,0 +1,172 @@
+#include "ui/app_state.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "cloud_export.hpp"
+#include "csv_export.hpp"
+#include "forward_kinematics.hpp"
+
+namespace kinelab {
+
+RobotDraft draftOf(const Robot& robot) {
+  RobotDraft draft;
+  draft.info.name = robot.name();
+  draft.info.source = robot.source();
+  draft.info.base = robot.base();
+  draft.info.tool = robot.tool();
+  draft.info.visuals = robot.visuals();
+  draft.joints = robot.joints();
+  draft.table = robot.dh();
+  return draft;
+}
+
+Robot robotFromDraft(const RobotDraft& draft, const Robot& current) {
+  if (!draft.table) return current;
+  return Robot::fromDh(draft.info, draft.joints, *draft.table);
+}
+
+namespace {
+
+void resetRun(PreparedScene& p) {
+  p.feasibility.reset();
+  // The run's storage is kept: prepare() re-runs into it, touching no fresh memory.
+}
+
+void rerun(PreparedScene& p, const ViewChoice& view) {
+  if (p.scene) {
+    if (!p.run) p.run.emplace();
+    runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
+    p.feasibility = checkPathFeasibility(p.robot, p.scene->path, 0.05);
+  }
+  prepare(p, view);
+}
+
+void summariseRun(AppState& state) {
+  const PreparedScene& p = *state.prepared;
+  if (!p.run) return;
+  std::ostringstream out;
+  if (!p.run->stop_reason.empty()) {
+    state.say("CLIK: " + p.run->stop_reason, true);
+    return;
+  }
+  out.precision(3);
+  out << "CLIK " << clikMethodName(p.scene->clik.method) << ": RMS error " << p.run->rms_error_after_settling << " m after "
+      << p.run->settle_time << " s, max " << p.run->max_error_after_settling << " m";
+  if (!p.run->violations.empty()) out << "; " << p.run->violations.size() << " joint(s) left their limits";
+  if (!p.run->warnings.empty()) out << "; warning: " << p.run->warnings.front();
+  state.say(out.str(), !p.run->violations.empty());
+}
+
+void apply(AppState& state, const Action& action, double aspect) {
+  PreparedScene& p = *state.prepared;
+  switch (action.kind) {
+    case ActionKind::Load: loadSubject(state, action.text, aspect); return;
+    case ActionKind::RebuildRobot: {
+      try {
+        Robot robot = robotFromDraft(state.draft, p.robot);
+        state.draft_error.clear();
+        p.robot = robot;
+        if (p.scene) p.scene->robot = robot;
+        p.workspace.reset();
+        p.pose = p.pose.size() == robot.dof() ? p.pose : robot.midConfiguration();
+        resetRun(p);
+        rerun(p, state.view);
+        summariseRun(state);
+      } catch (const std::exception& e) {
+        state.draft_error = e.what();  // shown next to the table; the last good robot stays
+      }
+      return;
+    }
+    case ActionKind::Rerun:
+      rerun(p, state.view);
+      summariseRun(state);
+      return;
+    case ActionKind::Resample:
+      p.workspace.reset();
+      p.workspace_points.reset();
+      p.workspace_surface.reset();
+      prepare(p, state.view);
+      return;
+    case ActionKind::Screenshot: return;  // taken by the frame code, which owns the framebuffer
+    case ActionKind::ExportLog: {
+      if (!p.run) {
+        state.say("no CLIK run to export: load a scene", true);
+        return;
+      }
+      std::ofstream out(action.text);
+      if (!out) throw std::runtime_error("cannot write " + action.text);
+      writeClikCsv(p.run->log, out);
+      state.say("wrote the CLIK log to " + action.text + " (" + std::to_string(p.run->log.rows) + " rows)");
+      return;
+    }
+    case ActionKind::ExportCloud: {
+      if (!p.workspace) {
+        state.say("no workspace sampled: switch it on in the Workspace panel", true);
+        return;
+      }
+      writeCloud(*p.workspace, action.text);
+      state.say("wrote the workspace to " + action.text + " (" + std::to_string(p.workspace->points.size()) + " points)");
+      return;
+    }
+    case ActionKind::KeepComparison:
+      if (p.run) {
+        state.comparison = p.run->log;
+        state.comparison_label = std::string(clikMethodName(p.scene->clik.method)) + ", K = " +
+                                 std::to_string(static_cast<int>(p.scene->clik.gain[0])) + "/s";
+      }
+      return;
+  }
+}
+
+}  // namespace
+
+void loadSubject(AppState& state, const std::string& name_or_path, double aspect) {
+  try {
+    ViewChoice view;
+    auto prepared = std::make_unique<PreparedScene>(loadPreparedScene(name_or_path, view));
+    view.options.workspace = view.options.workspace;
+    prepare(*prepared, view);
+    state.prepared = std::move(prepared);
+    state.view = view;
+    state.subject = name_or_path;
+    state.camera = cameraFor(*state.prepared, state.view, aspect);
+    state.time = state.view.time;
+    state.playing = false;
+    state.jogging = !state.prepared->scene;
+    state.draft = draftOf(state.prepared->robot);
+    state.draft_error.clear();
+    state.comparison.reset();
+    const Eigen::Isometry3d pose = forwardKinematics(state.prepared->robot, shownConfiguration(state));
+    state.jog_position = pose.translation();
+    state.say("loaded " + name_or_path);
+    summariseRun(state);
+  } catch (const std::exception& e) {
+    state.say(e.what(), true);
+  }
+}
+
+void applyPending(AppState& state, double aspect) {
+  if (state.pending.empty() || !state.prepared) return;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Action> actions;
+  actions.swap(state.pending);
+  for (const Action& action : actions) {
+    try {
+      apply(state, action, aspect);
+    } catch (const std::exception& e) {
+      state.say(e.what(), true);
+    }
+  }
+  state.last_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+Eigen::VectorXd shownConfiguration(const AppState& state) {
+  const PreparedScene& p = *state.prepared;
+  if (state.jogging || !p.run) return p.pose;
+  return configurationAt(&p.run->log, p.robot.dof(), state.time, p.pose);
+}
+
+}  // namespace kinelab

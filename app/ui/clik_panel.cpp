@@ -1,0 +1,113 @@
+// CLIK panel: method, gains, dt, task components and relaxation, secondary objective and k0,
+// obstacles; every change re-runs the whole path at once.
+#include <imgui.h>
+
+#include "ui/panels.hpp"
+
+namespace kinelab {
+
+void clikPanel(AppState& state) {
+  PreparedScene& p = *state.prepared;
+  if (!p.scene) {
+    ImGui::TextWrapped("A bare robot has no path: pick a scene (Robot panel) to run CLIK.");
+    return;
+  }
+  ClikOptions& o = p.scene->clik;
+  bool changed = false;
+  int method = static_cast<int>(o.method);
+  if (ImGui::Combo("method", &method, "pseudo-inverse\0damped least squares\0transpose\0the seed's scheme\0")) {
+    o.method = static_cast<ClikMethod>(method);
+    changed = true;
+  }
+  float gain = static_cast<float>(o.gain[0]);
+  if (ImGui::SliderFloat("K 1/s (all)", &gain, 1.0f, 2000.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
+    o.gain.fill(gain);
+    changed = true;
+  }
+  if (ImGui::TreeNode("K per component")) {
+    for (int k = 0; k < 6; ++k) {
+      float g = static_cast<float>(o.gain[k]);
+      if (ImGui::SliderFloat(taskComponentName(k), &g, 1.0f, 2000.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
+        o.gain[k] = g;
+        changed = true;
+      }
+    }
+    ImGui::TreePop();
+  }
+  float dt_ms = static_cast<float>(o.dt * 1e3);
+  if (ImGui::SliderFloat("dt ms", &dt_ms, 0.1f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
+    o.dt = dt_ms * 1e-3;
+    changed = true;
+  }
+  if (o.method == ClikMethod::DampedLeastSquares) {
+    float damping = static_cast<float>(o.damping);
+    if (ImGui::SliderFloat("damping", &damping, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic)) {
+      o.damping = damping;
+      changed = true;
+    }
+  }
+  ImGui::Text("task");
+  for (int k = 0; k < 6; ++k) {
+    ImGui::SameLine();
+    ImGui::PushID(k);
+    changed |= ImGui::Checkbox(taskComponentName(k), &o.task[k]);
+    ImGui::PopID();
+  }
+  ImGui::Text("relax");
+  for (int k = 0; k < 6; ++k) {
+    ImGui::SameLine();
+    ImGui::PushID(10 + k);
+    changed |= ImGui::Checkbox(taskComponentName(k), &o.relaxed[k]);
+    ImGui::PopID();
+  }
+  int secondary = static_cast<int>(o.secondary);
+  if (ImGui::Combo("null space", &secondary, "none\0joint-limit distance\0obstacle clearance\0")) {
+    o.secondary = static_cast<SecondaryObjective>(secondary);
+    changed = true;
+  }
+  if (o.secondary != SecondaryObjective::None) {
+    float k0 = static_cast<float>(o.k0);
+    if (ImGui::SliderFloat("k0", &k0, 0.0f, 200.0f, "%.1f")) {
+      o.k0 = k0;
+      changed = true;
+    }
+  }
+  for (std::size_t i = 0; i < o.obstacles.size(); ++i) {
+    ImGui::PushID(static_cast<int>(100 + i));
+    changed |= ImGui::DragScalarN("obstacle centre m", ImGuiDataType_Double, o.obstacles[i].centre.data(), 3, 0.005f);
+    float radius = static_cast<float>(o.obstacles[i].radius);
+    if (ImGui::SliderFloat("radius m", &radius, 0.0f, 1.0f, "%.3f")) {
+      o.obstacles[i].radius = radius;
+      changed = true;
+    }
+    ImGui::PopID();
+  }
+  if (ImGui::Button("add obstacle")) {
+    o.obstacles.push_back({p.scene->path.sample(p.scene->path.duration() / 2).position, 0.1});
+    changed = true;
+  }
+  if (!o.obstacles.empty()) {
+    ImGui::SameLine();
+    if (ImGui::Button("remove last")) {
+      o.obstacles.pop_back();
+      if (o.obstacles.empty() && o.secondary == SecondaryObjective::Obstacle) o.secondary = SecondaryObjective::None;
+      changed = true;
+    }
+  }
+  if (changed) state.queue(ActionKind::Rerun);
+  if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
+  if (state.comparison) {
+    ImGui::SameLine();
+    if (ImGui::Button("drop comparison")) state.comparison.reset();
+  }
+  if (p.run) {
+    ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", p.run->rms_error_after_settling,
+                p.run->max_error_after_settling, p.run->settle_time, p.run->final_error);
+    for (const std::string& warning : p.run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
+    for (const JointLimitViolation& v : p.run->violations)
+      ImGui::TextWrapped("%s left its limits at t = %.3f s", p.robot.joints()[v.joint].name.c_str(), v.first_time);
+    if (!p.run->stop_reason.empty()) ImGui::TextWrapped("stopped: %s", p.run->stop_reason.c_str());
+  }
+}
+
+}  // namespace kinelab

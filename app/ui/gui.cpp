@@ -1,0 +1,108 @@
+#include "ui/gui.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+#include "glfw_platform.hpp"
+#include "json_writer.hpp"
+#include "ui/app_frame.hpp"
+
+namespace kinelab {
+namespace {
+
+void writeStateDump(const AppState& state, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  const PreparedScene& p = *state.prepared;
+  const Eigen::VectorXd q = shownConfiguration(state);
+  out.precision(10);
+  out << "{\"subject\":\"" << state.subject << "\",\"time\":" << state.time << ",\"playing\":" << (state.playing ? "true" : "false")
+      << ",\"jogging\":" << (state.jogging ? "true" : "false") << ",\"q\":[";
+  for (int i = 0; i < q.size(); ++i) out << (i ? "," : "") << q[i];
+  out << "]";
+  if (p.robot.dh()) {
+    out << ",\"dh\":[";
+    for (std::size_t i = 0; i < p.robot.dh()->rows.size(); ++i) {
+      const DhRow& r = p.robot.dh()->rows[i];
+      out << (i ? "," : "") << "[" << r.a << "," << r.alpha << "," << r.d << "," << r.theta << "]";
+    }
+    out << "]";
+  }
+  if (p.scene) out << ",\"gain\":" << p.scene->clik.gain[0] << ",\"rms_error\":" << (p.run ? p.run->rms_error_after_settling : -1.0);
+  out << ",\"camera\":\"" << viewKindName(state.camera.view) << "\",\"status\":\"";
+  for (char c : state.status) out << (c == '"' || c == '\\' ? ' ' : c);
+  out << "\"}\n";
+}
+
+}  // namespace
+
+int runGui(const CommandLine& line, std::ostream& out) {
+  line.allowOnly({"frames", "state", "screenshot", "ui-scale"});
+  if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
+  const std::string subject = line.positional.empty() ? std::string(kDefaultScene) : line.positional[0];
+  std::vector<std::string> problems;
+  const std::string settings_file = settingsPath();
+  AppState state;
+  state.settings = loadSettings(settings_file, problems);
+  if (line.options.count("ui-scale")) {
+    const double scale = line.numberOption("ui-scale", 1.0);
+    if (scale < 0.5 || scale > 3.0) throw UsageError("--ui-scale: expected 0.5 to 3");
+    state.settings.ui_scale = static_cast<float>(scale);
+  }
+  const int max_frames = line.options.count("frames") ? line.integerOption("frames", 1) : 0;
+  GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
+  AppFrame frame(platform, platform.window(), state.settings);
+  loadSubject(state, subject, AppFrame::viewportAspect(platform.framebufferSize(), state.settings.ui_scale));
+  if (!state.prepared) throw std::runtime_error(state.status);
+  if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), true);
+
+  auto last = std::chrono::steady_clock::now();
+  for (int frames = 0; !platform.shouldClose() && (max_frames == 0 || frames < max_frames); ++frames) {
+    glfwPollEvents();
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    frame.frame(state, dt);
+    if (max_frames && frames + 1 == max_frames && line.options.count("screenshot"))
+      writePng(frame.capture(), line.textOption("screenshot"));
+    platform.endFrame();
+  }
+  if (line.options.count("state")) writeStateDump(state, line.textOption("state"));
+  const FramebufferSize window = platform.windowSize();
+  state.settings.window_width = window.width;
+  state.settings.window_height = window.height;
+  std::string problem;
+  if (!saveSettings(state.settings, settings_file, problem)) std::cerr << "kinelab: " << problem << '\n';
+  out << "";
+  return 0;
+}
+
+Image renderUiStill(const RenderRequest& request, HeadlessPlatform& platform, float ui_scale) {
+  AppState state;
+  state.settings.ui_scale = ui_scale;
+  AppFrame frame(platform, nullptr, state.settings);
+  const double aspect = AppFrame::viewportAspect(platform.framebufferSize(), ui_scale);
+  loadSubject(state, request.subject, aspect);
+  if (!state.prepared) throw std::runtime_error(state.status);
+  ViewChoice view;
+  PreparedScene prepared = loadRequested(request, view);  // the request's time, camera and view items
+  state.time = view.time;
+  state.view.options = view.options;
+  if (request.q) {
+    state.prepared->pose = prepared.pose;
+    state.jogging = true;
+  }
+  if (request.camera || request.azimuth_deg || request.elevation_deg || request.distance || request.target)
+    state.camera = cameraFor(*state.prepared, view, aspect);
+  if (state.view.options.workspace && !state.prepared->workspace) state.queue(ActionKind::Resample);
+  // The first frame lays the panels out and uploads the font; the second is the picture.
+  frame.frame(state, 0.0);
+  frame.frame(state, 0.0);
+  return frame.capture();
+}
+
+}  // namespace kinelab

@@ -1,0 +1,21 @@
+// The interactive app's two entry points: a GLFW window (`kinelab` with a display, or
+// `kinelab gui`), and the same frame code headless for `kinelab render --ui`.
+#pragma once
+
+#include <ostream>
+
+#include "command_line.hpp"
+#include "headless_platform.hpp"
+#include "render_request.hpp"
+
+namespace kinelab {
+
+/// kinelab gui [SCENE|ROBOT] [--frames N] [--state FILE] [--screenshot FILE] [--ui-scale S]:
+/// opens the window; --frames stops after N frames (for tests), --state writes what the app shows
+/// on exit (JSON), --screenshot the last frame. Returns the exit status.
+int runGui(const CommandLine& line, std::ostream& out);
+
+/// The app's frame (panels and all) for `request`, headless, on `platform` (single-sampled).
+Image renderUiStill(const RenderRequest& request, HeadlessPlatform& platform, float ui_scale);
+
+}  // namespace kinelab

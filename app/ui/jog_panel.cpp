@@ -1,0 +1,129 @@
+// Jog panel: a slider per joint within its limits, and Cartesian targets through IK with the
+// branch shown and selectable, or the reason it is unreachable.
+#include <imgui.h>
+
+#include <numbers>
+
+#include "forward_kinematics.hpp"
+#include "numerical_ik.hpp"
+#include "orientation.hpp"
+#include "rigid_transform.hpp"
+#include "scara_ik.hpp"
+#include "ui/panels.hpp"
+
+namespace kinelab {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+void startJogging(AppState& state) {
+  if (state.jogging) return;
+  state.prepared->pose = shownConfiguration(state);
+  state.jogging = true;
+  state.playing = false;
+}
+
+void cartesianJog(AppState& state) {
+  PreparedScene& p = *state.prepared;
+  const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(p.robot);
+  bool changed = ImGui::DragScalarN("x y z m", ImGuiDataType_Double, state.jog_position.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+  if (scara) {
+    double heading = state.jog_heading * kDeg;
+    if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {
+      state.jog_heading = heading / kDeg;
+      changed = true;
+    }
+  } else {
+    Eigen::Vector3d rpy = state.jog_rpy * kDeg;
+    if (ImGui::DragScalarN("roll pitch yaw deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
+      state.jog_rpy = rpy / kDeg;
+      changed = true;
+    }
+  }
+  if (ImGui::Button("from the arm")) {
+    const Eigen::Isometry3d pose = forwardKinematics(p.robot, shownConfiguration(state));
+    state.jog_position = pose.translation();
+    if (scara) state.jog_heading = toolHeading(pose.linear());
+    const EulerAngles rpy = rpyFromRotation(pose.linear());
+    state.jog_rpy = Eigen::Vector3d(rpy.first, rpy.second, rpy.third);
+  }
+  if (scara) {
+    const ScaraIkResult ik = solveScaraIk(p.robot, *scara, {state.jog_position, state.jog_heading});
+    if (ik.count == 0) {
+      state.ik_message = "unreachable: " + ik.reason;
+    } else {
+      state.ik_message.clear();
+      state.ik_branch = std::clamp(state.ik_branch, 0, ik.count - 1);
+      for (int k = 0; k < ik.count; ++k) {
+        const ScaraSolution& s = ik.solutions[k];
+        char label[160];
+        std::snprintf(label, sizeof label, "%s elbow: q1 %.1f, q2 %.1f deg, d3 %.3f m, q4 %.1f deg%s",
+                      s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0", s.q[0] * kDeg, s.q[1] * kDeg, s.q[2], s.q[3] * kDeg,
+                      s.within_limits ? "" : "  (outside limits)");
+        changed |= ImGui::RadioButton(label, &state.ik_branch, k);
+      }
+      if (changed) {
+        startJogging(state);
+        p.pose = ik.solutions[state.ik_branch].q;
+      }
+      if (ik.status != IkStatus::Solved) state.ik_message = "no solution within the limits: " + ik.reason;
+    }
+  } else if (changed) {
+    NumericalIkOptions options;
+    options.initial = shownConfiguration(state);
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.translation() = state.jog_position;
+    target.linear() = rotationFromRpy(state.jog_rpy.x(), state.jog_rpy.y(), state.jog_rpy.z());
+    const NumericalIkResult ik = solveIkNumerical(p.robot, target, options);
+    if (ik.status == IkStatus::Solved) {
+      startJogging(state);
+      p.pose = ik.q;
+      state.ik_message.clear();
+    } else {
+      state.ik_message = "unreachable: " + ik.reason;
+    }
+  }
+  if (!state.ik_message.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
+    ImGui::TextWrapped("%s", state.ik_message.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+}  // namespace
+
+void jogPanel(AppState& state) {
+  PreparedScene& p = *state.prepared;
+  if (p.run) {
+    if (ImGui::Checkbox("jog (the arm leaves the run)", &state.jogging) && state.jogging) {
+      state.jogging = false;
+      startJogging(state);
+    }
+  }
+  Eigen::VectorXd q = shownConfiguration(state);
+  for (int i = 0; i < p.robot.dof(); ++i) {
+    const Joint& joint = p.robot.joints()[i];
+    const double scale = joint.isRevolute() ? kDeg : 1.0;
+    double value = q[i] * scale, lower = joint.lower * scale, upper = joint.upper * scale;
+    ImGui::PushID(i);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90.0f * ImGui::GetIO().FontGlobalScale);
+    if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper,
+                            joint.isRevolute() ? "%.2f deg" : "%.4f m")) {
+      startJogging(state);
+      p.pose[i] = value / scale;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag, or Ctrl+click to type a value");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("0")) {
+      startJogging(state);
+      p.pose[i] = std::clamp(0.0, joint.lower, joint.upper);
+    }
+    ImGui::PopID();
+  }
+  if (p.run && state.jogging && ImGui::Button("back to the run")) state.jogging = false;
+  ImGui::Separator();
+  ImGui::TextDisabled("Cartesian target (IK)");
+  cartesianJog(state);
+}
+
+}  // namespace kinelab

@@ -1,0 +1,84 @@
+// Path panel: the waypoints and, per segment, its kind, duration and timing law. Line segments
+// follow their waypoints when those are edited; the arcs keep their geometry (edit the scene file).
+#include <imgui.h>
+
+#include "ui/panels.hpp"
+
+namespace kinelab {
+
+void pathPanel(AppState& state) {
+  PreparedScene& p = *state.prepared;
+  if (!p.scene) {
+    ImGui::TextWrapped("A bare robot has no path: pick a scene.");
+    return;
+  }
+  std::vector<PathSegment> segments = p.scene->path.segments();
+  std::vector<Eigen::Vector3d>& waypoints = p.scene->waypoints;
+  bool changed = false;
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
+  if (ImGui::BeginTable("segments", 4, flags)) {
+    for (const char* heading : {"", "kind", "duration s", "timing"}) ImGui::TableSetupColumn(heading);
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      PathSegment& segment = segments[i];
+      ImGui::PushID(static_cast<int>(i));
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("P%zu-P%zu", i, i + 1);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(segmentKindName(segment.kind));
+      ImGui::TableNextColumn();
+      ImGui::SetNextItemWidth(-1);
+      double duration = segment.duration;
+      if (ImGui::InputDouble("##duration", &duration, 0.0, 0.0, "%.3g") && duration > 0.0) {
+        segment.duration = duration;
+        changed = true;
+      }
+      ImGui::TableNextColumn();
+      int law = static_cast<int>(segment.law);
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::Combo("##law", &law, "linear\0trapezoidal\0cubic\0quintic\0")) {
+        segment.law = static_cast<TimingLaw>(law);
+        changed = true;
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  // Waypoints: moving one moves the ends of the line segments that meet there.
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    ImGui::PushID(static_cast<int>(1000 + i));
+    char label[32];
+    std::snprintf(label, sizeof label, "P%zu m", i);
+    Eigen::Vector3d point = waypoints[i];
+    const bool line_before = i > 0 && segments[i - 1].kind == SegmentKind::Line;
+    const bool line_after = i < segments.size() && segments[i].kind == SegmentKind::Line;
+    ImGui::BeginDisabled(!((i == 0 || line_before) && (i == segments.size() || line_after)));
+    if (ImGui::DragScalarN(label, ImGuiDataType_Double, point.data(), 3, 0.002f, nullptr, nullptr, "%.3f")) {
+      waypoints[i] = point;
+      if (line_before) segments[i - 1] = makeLine(segments[i - 1].start, point, segments[i - 1].duration, segments[i - 1].law);
+      if (line_after) segments[i] = makeLine(point, segments[i].end, segments[i].duration, segments[i].law);
+      changed = true;
+    }
+    ImGui::EndDisabled();
+    ImGui::PopID();
+  }
+  ImGui::TextDisabled("waypoints next to an arc are fixed here (their arc would need new geometry)");
+  if (changed) {
+    try {
+      p.scene->path = Path(segments);
+      state.time = std::min(state.time, p.scene->path.duration());
+      state.queue(ActionKind::Rerun);
+    } catch (const std::exception& e) {
+      state.say(std::string("path: ") + e.what(), true);
+    }
+  }
+  if (p.feasibility && !p.feasibility->feasible()) {
+    std::string reason;
+    for (const FeasibilitySample& sample : p.feasibility->samples)
+      if (!sample.feasible && reason.empty()) reason = sample.reason;
+    ImGui::TextWrapped("infeasible from t = %.2f s (orange in the view): %s", p.feasibility->first_infeasible_time, reason.c_str());
+  }
+}
+
+}  // namespace kinelab

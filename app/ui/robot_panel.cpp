@@ -1,0 +1,113 @@
+// Robot panel: preset and scene picker, the D-H table as an editable grid, the elementary
+// transforms of the same robot, base and tool.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "robot_library.hpp"
+#include "ui/panels.hpp"
+#include "ui/widgets.hpp"
+
+namespace kinelab {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+void subjectPicker(AppState& state) {
+  if (ImGui::BeginCombo("scene or robot", state.subject.c_str())) {
+    ImGui::TextDisabled("scenes");
+    for (const std::string& name : sceneNames())
+      if (ImGui::Selectable(name.c_str(), name == state.subject)) state.queue(ActionKind::Load, name);
+    ImGui::Separator();
+    ImGui::TextDisabled("robots");
+    for (const std::string& name : presetNames())
+      if (ImGui::Selectable(name.c_str(), name == state.subject)) state.queue(ActionKind::Load, name);
+    ImGui::EndCombo();
+  }
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputTextWithHint("##file", "robot or scene file path, Enter to load", &state.file_box,
+                               ImGuiInputTextFlags_EnterReturnsTrue))
+    state.queue(ActionKind::Load, state.file_box);
+}
+
+bool dhTable(AppState& state) {
+  DhTable& table = *state.draft.table;
+  bool changed = false;
+  int convention = table.convention == DhConvention::Standard ? 0 : 1;
+  bool picked = ImGui::RadioButton("standard", &convention, 0);
+  ImGui::SameLine();
+  picked |= ImGui::RadioButton("modified (Craig)", &convention, 1);
+  if (picked) {
+    const DhConvention chosen = convention == 0 ? DhConvention::Standard : DhConvention::Modified;
+    changed = chosen != table.convention;
+    table.convention = chosen;
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame;
+  if (!ImGui::BeginTable("dh", 8, flags)) return changed;
+  for (const char* heading : {"joint", "type", "a m", "alpha deg", "d m", "theta deg", "lower", "upper"}) ImGui::TableSetupColumn(heading);
+  ImGui::TableHeadersRow();
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    DhRow& row = table.rows[i];
+    Joint& joint = state.draft.joints[i];
+    const bool at_fault = !state.draft_error.empty() && state.draft_error.find(joint.name) != std::string::npos;
+    ImGui::TableNextRow();
+    if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(joint.name.c_str());
+    ImGui::TableNextColumn();
+    int type = joint.isRevolute() ? 0 : 1;
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::Combo("##type", &type, "R\0P\0")) {
+      joint.type = type == 0 ? JointType::Revolute : JointType::Prismatic;
+      changed = true;
+    }
+    const double scale = joint.isRevolute() ? kDeg : 1.0;
+    changed |= cell("##a", row.a, 1.0);
+    changed |= cell("##alpha", row.alpha, kDeg);
+    changed |= cell("##d", row.d, 1.0);
+    changed |= cell("##theta", row.theta, kDeg);
+    changed |= cell("##lower", joint.lower, scale);
+    changed |= cell("##upper", joint.upper, scale);
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
+  ImGui::TextDisabled("the joint variable is theta for R, d for P; its table value is the offset");
+  return changed;
+}
+
+}  // namespace
+
+void robotPanel(AppState& state) {
+  subjectPicker(state);
+  const Robot& robot = state.prepared->robot;
+  ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
+  if (state.draft.table) {
+    if (dhTable(state)) state.queue(ActionKind::RebuildRobot);
+  } else {
+    ImGui::TextWrapped("This robot is described by %s, not a D-H table: its transforms are listed below.",
+                       descriptionKindName(robot.primary()));
+  }
+  if (!state.draft_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
+    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.draft_error.c_str());
+    ImGui::PopStyleColor();
+  }
+  if (ImGui::TreeNode("elementary transforms")) {
+    const std::vector<std::string> names = robot.jointNames();
+    std::string text;
+    for (const ElementaryTransform& factor : robot.ets()) text += factor.text(names) + " ";
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::TreePop();
+  }
+  if (state.draft.table && ImGui::TreeNode("base and tool")) {
+    bool changed = poseEditor("base", state.draft.info.base);
+    changed |= poseEditor("tool", state.draft.info.tool);
+    if (changed) state.queue(ActionKind::RebuildRobot);
+    ImGui::TreePop();
+  }
+}
+
+}  // namespace kinelab

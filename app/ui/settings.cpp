@@ -1,0 +1,70 @@
+#include "ui/settings.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "command_line.hpp"
+
+namespace kinelab {
+
+std::string settingsPath() {
+  if (const char* explicit_path = std::getenv("KINELAB_SETTINGS"); explicit_path && *explicit_path) return explicit_path;
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::string(xdg) + "/kinelab/settings.ini";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.config/kinelab/settings.ini";
+  return "kinelab-settings.ini";
+}
+
+UiSettings loadSettings(const std::string& path, std::vector<std::string>& problems) {
+  UiSettings settings;
+  std::ifstream in(path);
+  if (!in) return settings;  // first run
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    const auto eq = line.find('=');
+    auto trim = [](std::string s) {
+      s.erase(0, s.find_first_not_of(" \t\r"));
+      s.erase(s.find_last_not_of(" \t\r") + 1);
+      return s;
+    };
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (eq == std::string::npos) {
+      problems.push_back(where + "expected key = value, ignored");
+      continue;
+    }
+    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    const std::optional<double> number_value = parseWholeNumber(value);
+    if (key == "light_theme" && (value == "true" || value == "false")) {
+      settings.light_theme = value == "true";
+    } else if ((key == "window_width" || key == "window_height") && number_value && *number_value >= 320 && *number_value <= 16384) {
+      (key == "window_width" ? settings.window_width : settings.window_height) = static_cast<int>(*number_value);
+    } else if (key == "ui_scale" && number_value && *number_value >= 0.5 && *number_value <= 3.0) {
+      settings.ui_scale = static_cast<float>(*number_value);
+    } else {
+      problems.push_back(where + key + " = '" + value + "' is not a setting this app knows, ignored");
+    }
+  }
+  return settings;
+}
+
+bool saveSettings(const UiSettings& settings, const std::string& path, std::string& problem) {
+  std::error_code error;
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty()) std::filesystem::create_directories(folder, error);
+  std::ofstream out(path);
+  if (!out) {
+    problem = "cannot write settings file " + path;
+    return false;
+  }
+  out << "# Kinelab settings, written on exit\n"
+      << "window_width = " << settings.window_width << "\nwindow_height = " << settings.window_height
+      << "\nui_scale = " << settings.ui_scale << "\nlight_theme = " << (settings.light_theme ? "true" : "false") << "\n";
+  return static_cast<bool>(out);
+}
+
+}  // namespace kinelab

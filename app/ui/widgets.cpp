@@ -1,0 +1,55 @@
+#include "ui/widgets.hpp"
+
+#include <imgui.h>
+
+#include <numbers>
+#include <string>
+
+#include "orientation.hpp"
+#include "rigid_transform.hpp"
+
+namespace kinelab {
+
+bool cell(const char* id, double& value, double scale) {
+  ImGui::TableNextColumn();
+  double shown = value * scale;
+  ImGui::SetNextItemWidth(-1);
+  if (!ImGui::InputDouble(id, &shown, 0.0, 0.0, "%.4g")) return false;
+  value = shown / scale;
+  return true;
+}
+
+bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  ImGui::PushID(label);
+  double t[3] = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
+  const EulerAngles rpy = rpyFromRotation(pose.linear());
+  double a[3] = {rpy.first * kDeg, rpy.second * kDeg, rpy.third * kDeg};
+  ImGui::Text("%s", label);
+  bool changed = ImGui::InputScalarN("xyz m", ImGuiDataType_Double, t, 3, nullptr, nullptr, "%.4g");
+  changed |= ImGui::InputScalarN("rpy deg", ImGuiDataType_Double, a, 3, nullptr, nullptr, "%.4g");
+  if (changed) {
+    pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+    pose.linear() = rotationFromRpy(a[0] / kDeg, a[1] / kDeg, a[2] / kDeg);
+  }
+  ImGui::PopID();
+  return changed;
+}
+
+void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals) {
+  if (M.size() == 0 || !ImGui::BeginTable(id, static_cast<int>(M.cols()), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame))
+    return;
+  char text[32];
+  for (int r = 0; r < M.rows(); ++r) {
+    ImGui::TableNextRow();
+    for (int c = 0; c < M.cols(); ++c) {
+      ImGui::TableNextColumn();
+      const double v = std::abs(M(r, c)) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : M(r, c);
+      std::snprintf(text, sizeof text, "%.*f", decimals, v);
+      ImGui::TextUnformatted(text);
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace kinelab

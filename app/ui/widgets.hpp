@@ -1,0 +1,16 @@
+// Small widgets the panels share: a table cell editing a value shown in other units, a pose
+// (translation and roll-pitch-yaw) editor, a 4x4 or m x n matrix display.
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace kinelab {
+
+/// A table cell editing `value` (SI) shown times `scale` (e.g. degrees). True when it changed.
+bool cell(const char* id, double& value, double scale);
+/// Translation (m) and roll-pitch-yaw (deg) of `pose`; true when edited.
+bool poseEditor(const char* label, Eigen::Isometry3d& pose);
+/// A matrix as a table of numbers with `decimals` places.
+void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals);
+
+}  // namespace kinelab
