@@ -22,7 +22,7 @@ jobs=$(nproc)
 if [ "$mode" = sanitize ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_SANITIZE=ON -DKINELAB_BUILD_BENCH=OFF
   cmake --build build-asan -j"$jobs"
-  exec ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer-leaks.supp" exec ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"

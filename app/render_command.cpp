@@ -89,7 +89,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   const bool timing = line.flag("timing");
   if (!request.output.empty()) checkWritableFolder(request.output);
   if (request.ui) {
-    HeadlessPlatform platform(request.width, request.height, 1);  // the app draws its 3-D view multisampled itself
+    HeadlessPlatform platform(request.width, request.height, 1);  // the app multisamples its 3-D view itself
     writePng(renderUiStill(request, platform, request.ui_scale), request.output);
     out << "Wrote " << request.output << " (" << request.width << "x" << request.height << ", the app's frame) in "
         << static_cast<int>(millisecondsSince(start)) << " ms\n";

@@ -63,3 +63,16 @@ target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMA
                                                         KINELAB_MESH_TOOL="$<TARGET_FILE:kinelab-make-seed-scara-meshes>")
 add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)
 gtest_discover_tests(kinelab_render_tests DISCOVERY_TIMEOUT 60)
+
+# The real window on a virtual X server, opened, screenshot, and driven with xdotool (a D-H cell,
+# play, a joint slider); its state dump on exit shows each effect. Needs xvfb-run and xdotool.
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+if(XVFB_RUN AND XDOTOOL)
+  add_test(NAME GuiWindowDrivenByXdotool
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" ${CMAKE_CURRENT_SOURCE_DIR}/gui/drive_app.sh
+                   $<TARGET_FILE:kinelab> ${CMAKE_BINARY_DIR}/gui-test)
+  set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+else()
+  message(WARNING "xvfb-run or xdotool missing: the GUI window test is not built (./setup.sh installs them)")
+endif()

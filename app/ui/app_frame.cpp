@@ -37,8 +37,8 @@ AppFrame::AppFrame(Platform& platform, GLFWwindow* window, const UiSettings& set
 
 double AppFrame::viewportAspect(FramebufferSize size, float ui_scale) {
   // The status line is about one text line (13 px font plus frame padding) high.
-  const double width = size.width - (kLeftWidth + kRightWidth) * ui_scale;
-  const double height = size.height - kBottomHeight * ui_scale - 21.0 * ui_scale;
+  const double width = static_cast<double>(size.width) - (kLeftWidth + kRightWidth) * ui_scale;
+  const double height = static_cast<double>(size.height) - kBottomHeight * ui_scale - 21.0 * ui_scale;
   return width > 1.0 && height > 1.0 ? width / height : 16.0 / 9.0;
 }
 
@@ -74,8 +74,9 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
       state.playing = !state.playing;
       state.jogging = false;
     }
-    if (ImGui::IsKeyPressed('P', false)) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
+    if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
   }
+  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) state.quit = true;  // even from a text field
 }
 
 void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height) {
@@ -131,8 +132,10 @@ void AppFrame::frame(AppState& state, double dt) {
     ImGui::SetNextWindowSize(ImVec2(W, status), ImGuiCond_Always);
     ImGui::Begin("status", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
-    ImGui::TextDisabled("frame %5.1f ms | update %5.1f ms |", frame_ms_, state.last_update_ms);
-    ImGui::SameLine();
+    if (state.show_timings) {
+      ImGui::TextDisabled("frame %5.1f ms | update %5.1f ms |", frame_ms_, state.last_update_ms);
+      ImGui::SameLine();
+    }
     if (state.status_is_error) ImGui::TextColored(ImVec4(0.8f, 0.0f, 0.0f, 1.0f), "%s", state.status.c_str());
     else ImGui::TextUnformatted(state.status.c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());

@@ -70,6 +70,8 @@ struct AppState {
   std::vector<Action> pending;
   UiSettings settings;
   double last_update_ms = 0.0;  ///< time the last applied actions took (shown in the status line)
+  bool quit = false;            ///< Ctrl+Q: the window closes after this frame
+  bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
 
   void queue(ActionKind kind, std::string text = "") { pending.push_back({kind, std::move(text)}); }
   void say(std::string message, bool error = false) {

@@ -14,6 +14,21 @@
 namespace kinelab {
 namespace {
 
+/// A Platform over a single-sampled offscreen target in the current context: the app's frame
+/// resolves its multisampled 3-D view into it and draws the panels on top, whatever the sampling
+/// of the headless context's own target.
+class TargetPlatform : public Platform {
+ public:
+  TargetPlatform(int width, int height) : target_(width, height, 1) {}
+  FramebufferSize framebufferSize() const override { return {target_.width(), target_.height()}; }
+  unsigned framebufferObject() const override { return target_.framebuffer(); }
+  void beginFrame() override { target_.bind(); }
+  void endFrame() override {}
+
+ private:
+  OffscreenTarget target_;
+};
+
 void writeStateDump(const AppState& state, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
@@ -61,7 +76,7 @@ int runGui(const CommandLine& line, std::ostream& out) {
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), true);
 
   auto last = std::chrono::steady_clock::now();
-  for (int frames = 0; !platform.shouldClose() && (max_frames == 0 || frames < max_frames); ++frames) {
+  for (int frames = 0; !platform.shouldClose() && !state.quit && (max_frames == 0 || frames < max_frames); ++frames) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
@@ -81,9 +96,11 @@ int runGui(const CommandLine& line, std::ostream& out) {
   return 0;
 }
 
-Image renderUiStill(const RenderRequest& request, HeadlessPlatform& platform, float ui_scale) {
+Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, float ui_scale) {
   AppState state;
   state.settings.ui_scale = ui_scale;
+  state.show_timings = false;
+  TargetPlatform platform(headless.framebufferSize().width, headless.framebufferSize().height);
   AppFrame frame(platform, nullptr, state.settings);
   const double aspect = AppFrame::viewportAspect(platform.framebufferSize(), ui_scale);
   loadSubject(state, request.subject, aspect);

@@ -15,7 +15,7 @@ namespace kinelab {
 /// on exit (JSON), --screenshot the last frame. Returns the exit status.
 int runGui(const CommandLine& line, std::ostream& out);
 
-/// The app's frame (panels and all) for `request`, headless, on `platform` (single-sampled).
-Image renderUiStill(const RenderRequest& request, HeadlessPlatform& platform, float ui_scale);
+/// The app's frame (panels and all) for `request`, headless, in the context of `headless`.
+Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, float ui_scale);
 
 }  // namespace kinelab

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The real window on a virtual X server (run under xvfb-run), used as a user would: it opens on
+# the default scene with a corrupt settings file, renders and takes a screenshot; then xdotool
+# changes a D-H cell, presses play and drags a joint slider, and the app's state dump on exit
+# (Ctrl+Q) must show each effect. ImGui 1.86 can miss a press and release in one frame, so every
+# press is held for 0.15 s. Coordinates are those of the fixed layout at 1600 x 900, UI scale 1.
+set -euo pipefail
+kinelab=$1
+work=$2
+rm -rf "$work" && mkdir -p "$work"
+export KINELAB_SETTINGS="$work/settings.ini"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+field() { sed -E "s/.*\"$1\":([^,}]*).*/\1/" "$work/$2"; }
+
+# 1. A corrupt settings file: the app starts anyway and says which line it ignored.
+printf 'window_width = 1600\nwindow_height = 900\nui_scale = banana\ngarbage line\n' > "$KINELAB_SETTINGS"
+"$kinelab" gui --frames 5 --screenshot "$work/window.png" --state "$work/smoke.json" || fail "the app did not start"
+[ -s "$work/window.png" ] || fail "no screenshot"
+size=$(od -An -tu1 -j16 -N8 "$work/window.png" | tr -s ' ')
+[ "$size" = " 0 0 6 64 0 0 3 132" ] || fail "screenshot is not 1600x900: header bytes$size"
+grep -q 'ui_scale' "$work/smoke.json" || fail "the corrupt setting was not reported: $(cat "$work/smoke.json")"
+grep -q '^ui_scale = 1$' "$KINELAB_SETTINGS" || fail "settings not rewritten cleanly"
+
+# 2. Driven with xdotool.
+"$kinelab" gui seed-inverse --state "$work/state.json" &
+app=$!
+trap 'kill $app 2>/dev/null || true' EXIT
+window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
+sleep 2
+press() { xdotool mousemove --window "$window" "$1" "$2"; sleep 0.15; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 0.3; }
+key() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; sleep 0.3; }
+# D-H table, row q1, column a: 0.5 -> 0.6 m.
+press 128 164
+key ctrl+a
+xdotool type --delay 150 "0.6"
+key Return
+sleep 0.5
+# Play (the button at the bottom left), let it run a second.
+press 53 686
+sleep 1.5
+# Drag the q1 jog slider from its handle to the left.
+xdotool mousemove --window "$window" 258 355; sleep 0.15; xdotool mousedown 1; sleep 0.15
+for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 355; sleep 0.1; done
+sleep 0.15; xdotool mouseup 1; sleep 0.5
+key ctrl+q
+wait $app || fail "the app exited with an error"
+trap - EXIT
+cat "$work/state.json"
+a1=$(sed -E 's/.*"dh":\[\[([^,]*),.*/\1/' "$work/state.json")
+[ "$a1" = "0.6" ] || fail "D-H cell: a1 is $a1, not 0.6"
+[ "$(field jogging state.json)" = "true" ] || fail "the slider drag did not jog the arm"
+q1=$(sed -E 's/.*"q":\[([^,]*),.*/\1/' "$work/state.json")
+awk -v q="$q1" 'BEGIN { exit !(q < 0) }' || fail "q1 = $q1 after dragging its slider left, expected negative"
+awk -v t="$(field time state.json)" 'BEGIN { exit !(t > 20.5) }' || fail "play did not advance the time: $(field time state.json)"
+echo "PASS"
