@@ -95,7 +95,9 @@ const std::map<std::string, std::string> kCommandHelp{
   --samples N workspace samples (default 100000).
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
   --bench N   render N frames and print mean, median and worst frame time instead of writing images.
-  --ui        the interactive app's whole frame, panels and plots included (--ui-scale S).
+  --ui        the interactive app's whole frame, panels and plots included (--ui-scale S); with
+              --bench N the app's frame times, and --edit dh|gain changes a D-H length or the gain
+              every frame (each frame then re-runs FK, the workspace and the whole CLIK run).
   --timing    print when the run, EGL and shaders were ready and the frame drawn (stderr).
   Example: kinelab render seed-inverse -o seed.png --camera top --show workspace
 )"},

@@ -88,6 +88,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   const RenderRequest request = parseRenderRequest(line);
   const bool timing = line.flag("timing");
   if (!request.output.empty()) checkWritableFolder(request.output);
+  if (request.ui && request.bench > 0) return benchUi(request, request.edit, out);
   if (request.ui) {
     HeadlessPlatform platform(request.width, request.height, 1);  // the app multisamples its 3-D view itself
     writePng(renderUiStill(request, platform, request.ui_scale), request.output);

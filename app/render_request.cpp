@@ -50,7 +50,7 @@ void checkChoice(const std::optional<std::string>& value, const std::string& opt
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
                                               "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
-                                              "point-size", "frames", "bench", "msaa", "ui-scale"};
+                                              "point-size", "frames", "bench", "msaa", "ui-scale", "edit"};
   return names;
 }
 
@@ -122,7 +122,9 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
     if (scale < 0.5 || scale > 3.0) throw UsageError("--ui-scale: expected 0.5 to 3");
     r.ui_scale = static_cast<float>(scale);
   }
-  if (r.ui && (r.frames > 1 || r.bench > 0)) throw UsageError("--ui renders one still (no --frames or --bench)");
+  if (r.ui && r.frames > 1) throw UsageError("--ui renders one still or a --bench, not --frames");
+  r.edit = line.textOption("edit");
+  if (!r.edit.empty() && !(r.ui && r.bench > 0)) throw UsageError("--edit goes with --ui --bench N");
   if (r.frames > 10000) throw UsageError("--frames: at most 10000");
   return r;
 }

@@ -29,6 +29,7 @@ struct RenderRequest {
   int bench = 0;   ///< render this many frames and report frame times instead of writing images
   bool ui = false;  ///< the interactive app's whole frame, panels included
   float ui_scale = 1.0f;
+  std::string edit;  ///< with --ui --bench: "dh" or "gain", changed every frame
 };
 
 /// The options `kinelab render` takes with a value.

@@ -27,6 +27,7 @@ struct Camera {
   double distance = 3.0;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double fov_y = 0.6981317007977318;  ///< 40 deg
+  bool operator==(const Camera&) const = default;
 };
 
 /// The eye position and the unit vectors (forward, up) of the camera.

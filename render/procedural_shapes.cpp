@@ -137,6 +137,10 @@ const std::shared_ptr<const TriangleMesh>& unitBox() {
   static const auto mesh = std::make_shared<const TriangleMesh>(makeBox());
   return mesh;
 }
+const std::shared_ptr<const TriangleMesh>& markerSphere() {
+  static const auto mesh = std::make_shared<const TriangleMesh>(makeSphere(10, 20));
+  return mesh;
+}
 const std::shared_ptr<const TriangleMesh>& unitSphere() {
   static const auto mesh = std::make_shared<const TriangleMesh>(makeSphere(24, 48));
   return mesh;

@@ -22,5 +22,8 @@ TriangleMesh makeRoundedBar(float length, float radius, float height, int segmen
 const std::shared_ptr<const TriangleMesh>& unitCylinder();
 const std::shared_ptr<const TriangleMesh>& unitBox();
 const std::shared_ptr<const TriangleMesh>& unitSphere();
+/// A coarse unit sphere for markers a few pixels wide (a tenth of the triangles: software
+/// rasterisers pay per vertex).
+const std::shared_ptr<const TriangleMesh>& markerSphere();
 
 }  // namespace kinelab

@@ -40,11 +40,12 @@ void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float
   scene.labels.push_back({origin, label, Colour(0.1f, 0.1f, 0.1f, 1)});
 }
 
-void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, double radius, const Colour& colour) {
+void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, double radius, const Colour& colour,
+               const std::shared_ptr<const TriangleMesh>& sphere = markerSphere()) {
   Eigen::Affine3f T = Eigen::Affine3f::Identity();
   T.translate(centre.cast<float>());
   T.scale(static_cast<float>(radius));
-  into.push_back({unitSphere(), T.matrix(), colour});
+  into.push_back({sphere, T.matrix(), colour});
 }
 
 /// Metric floor grid at z = 0: 0.1 m lines with every fifth darker (1 m lines for arms over 5 m).
@@ -71,8 +72,8 @@ void addGrid(Scene& scene, double half_extent) {
 void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility, double scale) {
   LineSet line;
   line.width_px = 5.0f;  // a band the narrower trace runs inside, so both stay visible
-  // Each drawn segment costs ~1 us on a software rasteriser: 800 keep arcs smooth at 720p.
-  const int steps = std::clamp(static_cast<int>(path.duration() / 0.01), 200, 800);
+  // Each drawn segment costs ~1 us on a software rasteriser: 500 keep arcs smooth at 720p.
+  const int steps = std::clamp(static_cast<int>(path.duration() / 0.01), 200, 500);
   for (int k = 0; k <= steps; ++k) {
     const double t = path.duration() * k / steps;
     line.points.push_back(path.sample(t).position.cast<float>());
@@ -94,8 +95,8 @@ void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, d
   LineSet trace;
   trace.width_px = 2.0f;
   trace.colours = {scene_colours::kTrace};
-  // About 1000 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
-  const int stride = std::max(1, log.rows / 1000);
+  // About 600 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
+  const int stride = std::max(1, log.rows / 600);
   auto point = [&](int row) { return Eigen::Vector3f(float(log.at(row, x_col)), float(log.at(row, y_col)), float(log.at(row, z_col))); };
   int last = 0;
   for (int row = 0; row < log.rows && log.at(row, t_col) <= time + 1e-12; row += stride) {
@@ -228,7 +229,8 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   }
   if (options.trace && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
   if (options.obstacles && content.obstacles)
-    for (const SphereObstacle& o : *content.obstacles) addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle);
+    for (const SphereObstacle& o : *content.obstacles)
+      addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
   if (options.ellipsoid) addEllipsoid(scene, robot, content.q);
   return scene;
 }

@@ -35,6 +35,7 @@ struct ViewOptions {
   bool trace = true;
   bool obstacles = true;
   bool ellipsoid = false;  ///< velocity-manipulability ellipsoid of the position Jacobian at the tool
+  bool operator==(const ViewOptions&) const = default;
 };
 
 /// What there is to draw; everything but the robot and q is optional (null or empty: not drawn).

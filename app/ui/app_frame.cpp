@@ -82,11 +82,16 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
 void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height) {
   if (width < 16 || height < 16) return;
   if (!viewport_target_ || viewport_target_->width() != width || viewport_target_->height() != height)
-    viewport_target_ = std::make_unique<OffscreenTarget>(width, height, 4);
+    viewport_target_ = std::make_unique<OffscreenTarget>(width, height, 4), drawn_ = ViewKey{};
   PreparedScene& p = *state.prepared;
   p.pose_given = state.jogging;
-  viewport_target_->bind();
-  renderer_.draw(frameScene(p, state.view, state.camera, state.time), width, height);
+  const ViewKey key{&p, state.generation, state.camera, state.view.options, state.time, state.jogging,
+                    state.jogging ? p.pose : Eigen::VectorXd(), width, height};
+  if (!(key == drawn_)) {
+    viewport_target_->bind();
+    renderer_.draw(frameScene(p, state.view, state.camera, state.time), width, height);
+    drawn_ = key;
+  }
   viewport_target_->resolveInto(platform_.framebufferObject(), x, y);
 }
 

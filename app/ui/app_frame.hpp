@@ -32,6 +32,21 @@ class AppFrame {
   void drawViewport(AppState& state, int x, int y, int width, int height);
   void handleViewportInput(AppState& state, float x, float y, float width, float height);
 
+  /// What the last 3-D view was drawn from: an unchanged key reuses the picture (idle frames,
+  /// hovering and typing in panels then cost only the panels).
+  struct ViewKey {
+    const PreparedScene* prepared = nullptr;
+    unsigned generation = 0;
+    Camera camera;
+    ViewOptions options;
+    double time = -1.0;
+    bool jogging = false;
+    Eigen::VectorXd pose;
+    int width = 0, height = 0;
+    bool operator==(const ViewKey&) const = default;
+  };
+  ViewKey drawn_;
+
   Platform& platform_;
   Renderer renderer_;
   ImGuiLayer imgui_;

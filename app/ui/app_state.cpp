@@ -35,11 +35,13 @@ void resetRun(PreparedScene& p) {
   // The run's storage is kept: prepare() re-runs into it, touching no fresh memory.
 }
 
-void rerun(PreparedScene& p, const ViewChoice& view) {
+/// Re-runs CLIK into the run's storage; the feasibility check only when the robot or the path
+/// changed (a gain or method change leaves it as it was).
+void rerun(PreparedScene& p, const ViewChoice& view, bool geometry_changed) {
   if (p.scene) {
     if (!p.run) p.run.emplace();
     runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
-    p.feasibility = checkPathFeasibility(p.robot, p.scene->path, 0.05);
+    if (geometry_changed || !p.feasibility) p.feasibility = checkPathFeasibility(p.robot, p.scene->path, 0.05);
   }
   prepare(p, view);
 }
@@ -73,7 +75,7 @@ void apply(AppState& state, const Action& action, double aspect) {
         p.workspace.reset();
         p.pose = p.pose.size() == robot.dof() ? p.pose : robot.midConfiguration();
         resetRun(p);
-        rerun(p, state.view);
+        rerun(p, state.view, true);
         summariseRun(state);
       } catch (const std::exception& e) {
         state.draft_error = e.what();  // shown next to the table; the last good robot stays
@@ -81,7 +83,7 @@ void apply(AppState& state, const Action& action, double aspect) {
       return;
     }
     case ActionKind::Rerun:
-      rerun(p, state.view);
+      rerun(p, state.view, action.text == "path");
       summariseRun(state);
       return;
     case ActionKind::Resample:
@@ -130,6 +132,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     view.options.workspace = view.options.workspace;
     prepare(*prepared, view);
     state.prepared = std::move(prepared);
+    ++state.generation;
     state.view = view;
     state.subject = name_or_path;
     state.camera = cameraFor(*state.prepared, state.view, aspect);
@@ -153,6 +156,7 @@ void applyPending(AppState& state, double aspect) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Action> actions;
   actions.swap(state.pending);
+  ++state.generation;
   for (const Action& action : actions) {
     try {
       apply(state, action, aspect);

@@ -26,7 +26,7 @@ Robot robotFromDraft(const RobotDraft& draft, const Robot& current);
 enum class ActionKind {
   Load,            ///< text: a scene or robot name or path
   RebuildRobot,    ///< from the draft: re-runs everything that depends on the robot
-  Rerun,           ///< CLIK settings or the path changed
+  Rerun,           ///< CLIK settings changed (text "path": the path did, so feasibility is re-checked)
   Resample,        ///< workspace density or colouring changed
   Screenshot,      ///< text: the PNG path
   ExportLog,       ///< text: the CSV path
@@ -70,6 +70,7 @@ struct AppState {
   std::vector<Action> pending;
   UiSettings settings;
   double last_update_ms = 0.0;  ///< time the last applied actions took (shown in the status line)
+  unsigned generation = 0;      ///< counts applied actions: what the 3-D view shows may have changed
   bool quit = false;            ///< Ctrl+Q: the window closes after this frame
   bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
 

@@ -3,10 +3,12 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 
+#include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "json_writer.hpp"
 #include "ui/app_frame.hpp"
@@ -93,6 +95,51 @@ int runGui(const CommandLine& line, std::ostream& out) {
   std::string problem;
   if (!saveSettings(state.settings, settings_file, problem)) std::cerr << "kinelab: " << problem << '\n';
   out << "";
+  return 0;
+}
+
+int benchUi(const RenderRequest& request, const std::string& edit, std::ostream& out) {
+  if (!edit.empty() && edit != "dh" && edit != "gain") throw UsageError("--edit: expected dh or gain");
+  HeadlessPlatform headless(request.width, request.height, 1);
+  AppState state;
+  state.show_timings = false;
+  TargetPlatform platform(request.width, request.height);
+  AppFrame frame(platform, nullptr, state.settings);
+  loadSubject(state, request.subject, AppFrame::viewportAspect(platform.framebufferSize(), 1.0f));
+  if (!state.prepared) throw std::runtime_error(state.status);
+  ViewChoice view;
+  loadRequested(request, view);  // the request's view items and density
+  state.view.options = view.options;
+  state.view.workspace_samples = view.workspace_samples;
+  state.queue(ActionKind::Resample);
+  std::vector<double> times, updates;
+  for (int i = 0; i <= request.bench; ++i) {
+    // What a drag does each frame: a new value, the action queued, applied in the frame.
+    if (edit == "dh" && state.draft.table) {
+      state.draft.table->rows[0].a = 0.5 + 0.001 * (i % 50);
+      state.queue(ActionKind::RebuildRobot);
+    } else if (edit == "gain" && state.prepared->scene) {
+      state.prepared->scene->clik.gain.fill(400.0 + (i % 50) * 4.0);
+      state.queue(ActionKind::Rerun);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    frame.frame(state, 1.0 / 30.0);
+    glFinish();
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    updates.push_back(state.last_update_ms);
+    state.last_update_ms = 0.0;
+  }
+  times.erase(times.begin());  // the first frame compiles shaders and uploads the font and meshes
+  updates.erase(updates.begin());
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  char line[256];
+  std::snprintf(line, sizeof line, "%d app frames at %dx%d%s: median %.2f ms, worst %.2f ms; recompute in the frame: median %.2f ms\n",
+                request.bench, request.width, request.height, edit.empty() ? "" : (" editing " + edit).c_str(), median(times),
+                *std::max_element(times.begin(), times.end()), median(updates));
+  out << line;
   return 0;
 }
 

@@ -15,6 +15,11 @@ namespace kinelab {
 /// on exit (JSON), --screenshot the last frame. Returns the exit status.
 int runGui(const CommandLine& line, std::ostream& out);
 
+/// `kinelab render SCENE --ui --bench N [--edit dh|gain]`: N app frames at the request's size,
+/// headless; with --edit every frame also changes a D-H length or the CLIK gain, as a user dragging
+/// it would, so each frame re-runs FK, the workspace and the whole CLIK run. Prints the frame times.
+int benchUi(const RenderRequest& request, const std::string& edit, std::ostream& out);
+
 /// The app's frame (panels and all) for `request`, headless, in the context of `headless`.
 Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, float ui_scale);
 

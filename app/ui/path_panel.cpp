@@ -68,7 +68,7 @@ void pathPanel(AppState& state) {
     try {
       p.scene->path = Path(segments);
       state.time = std::min(state.time, p.scene->path.duration());
-      state.queue(ActionKind::Rerun);
+      state.queue(ActionKind::Rerun, "path");
     } catch (const std::exception& e) {
       state.say(std::string("path: ") + e.what(), true);
     }
