@@ -124,7 +124,7 @@ TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
     const Eigen::Vector3d logged(run.log.at(row, run.log.column("x")), run.log.at(row, run.log.column("y")),
                                  run.log.at(row, run.log.column("z")));
     EXPECT_TRUE(matricesNear(trace->points.back().cast<double>(), logged, 1e-6)) << "t = " << t;
-    EXPECT_LE(trace->points.size(), 602u);
+    EXPECT_LE(trace->points.size(), 650u);  // about 600 whatever dt is (a whole-number stride)
     // The arm's tool is at the trace's end.
     EXPECT_TRUE(matricesNear(forwardKinematics(scene_file.robot, content.q).translation(), logged, 1e-9));
   }
