@@ -9,6 +9,7 @@ add_library(kinelab_cli STATIC
   prepared_scene.cpp
   render_command.cpp
   render_request.cpp
+  robot_file_writer.cpp
   text_report.cpp
   glfw_platform.cpp
   ui/app_frame.cpp

@@ -64,6 +64,12 @@ target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMA
 add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)
 gtest_discover_tests(kinelab_render_tests DISCOVERY_TIMEOUT 60)
 
+# The app's state, robot saving and settings, without a window.
+add_executable(kinelab_app_tests test_app.cpp)
+target_link_libraries(kinelab_app_tests PRIVATE kinelab_cli GTest::gtest GTest::gtest_main kinelab_warnings)
+target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)
+
 # The real window on a virtual X server, opened, screenshot, and driven with xdotool (a D-H cell,
 # play, a joint slider); its state dump on exit shows each effect. Needs xvfb-run and xdotool.
 find_program(XVFB_RUN xvfb-run)

@@ -33,7 +33,11 @@ void section(const char* title, bool open, void (*panel)(AppState&), AppState& s
 }  // namespace
 
 AppFrame::AppFrame(Platform& platform, GLFWwindow* window, const UiSettings& settings)
-    : platform_(platform), renderer_(shaderDirectory()), imgui_(window, settings.ui_scale, settings.light_theme) {}
+    : platform_(platform),
+      renderer_(shaderDirectory()),
+      imgui_(window, settings.ui_scale, settings.light_theme),
+      applied_scale_(settings.ui_scale),
+      applied_light_(settings.light_theme) {}
 
 double AppFrame::viewportAspect(FramebufferSize size, float ui_scale) {
   // The status line is about one text line (13 px font plus frame padding) high.
@@ -101,6 +105,11 @@ void AppFrame::frame(AppState& state, double dt) {
   bool frame_open = false;
   try {
     const float scale = state.settings.ui_scale;
+    if (scale != applied_scale_ || state.settings.light_theme != applied_light_) {  // chosen in the View panel
+      imgui_.setStyle(scale, state.settings.light_theme);
+      applied_scale_ = scale;
+      applied_light_ = state.settings.light_theme;
+    }
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
     ImGuiIO& io = ImGui::GetIO();

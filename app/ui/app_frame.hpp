@@ -52,6 +52,8 @@ class AppFrame {
   ImGuiLayer imgui_;
   std::unique_ptr<OffscreenTarget> viewport_target_;
   double frame_ms_ = 0.0;
+  float applied_scale_;
+  bool applied_light_;
 };
 
 }  // namespace kinelab

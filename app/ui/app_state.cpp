@@ -8,6 +8,7 @@
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "forward_kinematics.hpp"
+#include "robot_file_writer.hpp"
 
 namespace kinelab {
 
@@ -113,6 +114,10 @@ void apply(AppState& state, const Action& action, double aspect) {
       state.say("wrote the workspace to " + action.text + " (" + std::to_string(p.workspace->points.size()) + " points)");
       return;
     }
+    case ActionKind::SaveRobot:
+      saveRobotFile(p.robot, action.text);
+      state.say("saved the robot to " + action.text);
+      return;
     case ActionKind::KeepComparison:
       if (p.run) {
         state.comparison = p.run->log;

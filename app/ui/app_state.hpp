@@ -32,6 +32,7 @@ enum class ActionKind {
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
   KeepComparison,  ///< keep the current run as the plots' overlay
+  SaveRobot,       ///< text: the robot file path
 };
 struct Action {
   ActionKind kind;

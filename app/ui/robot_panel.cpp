@@ -102,6 +102,11 @@ void robotPanel(AppState& state) {
     ImGui::TextWrapped("%s", text.c_str());
     ImGui::TreePop();
   }
+  if (state.draft.table) {
+    if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, state.export_box + "-robot.yaml");
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s-robot.yaml (file stem in Workspace & view)", state.export_box.c_str());
+  }
   if (state.draft.table && ImGui::TreeNode("base and tool")) {
     bool changed = poseEditor("base", state.draft.info.base);
     changed |= poseEditor("tool", state.draft.info.tool);

@@ -62,6 +62,11 @@ void workspacePanel(AppState& state) {
   ImGui::SameLine();
   ImGui::Checkbox("meshes", &view.options.meshes);
   ImGui::Separator();
+  // For a projector: larger text and widgets, a light theme.
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
+  ImGui::SliderFloat("UI scale", &state.settings.ui_scale, 0.75f, 2.5f, "%.2f");
+  ImGui::SameLine();
+  ImGui::Checkbox("light theme", &state.settings.light_theme);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
   ImGui::InputText("file stem", &state.export_box);
   if (ImGui::Button("screenshot PNG")) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");

@@ -1,0 +1,18 @@
+// A robot as a robot file (YAML, the format of assets/robots/README.md): what the app's "save"
+// writes after the D-H table was edited. Degrees and metres, 17 significant digits, so reading
+// the file back gives the same robot.
+#pragma once
+
+#include <string>
+
+#include "robot.hpp"
+
+namespace kinelab {
+
+/// The file's text. Mesh paths are written relative to `folder` (the file's folder). Throws
+/// std::invalid_argument for a robot without a D-H table (the app edits only those).
+std::string robotFileText(const Robot& robot, const std::string& folder);
+/// Writes it to `path`; throws std::runtime_error naming the file when it cannot.
+void saveRobotFile(const Robot& robot, const std::string& path);
+
+}  // namespace kinelab

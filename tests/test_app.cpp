@@ -1,0 +1,123 @@
+// The app's state without a window: edits queue actions that rebuild the robot or re-run CLIK,
+// a bad edit is reported and leaves the last good robot, saved robots read back the same, settings
+// survive corrupt files, and every view item a scene file may name is one the views know.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "forward_kinematics.hpp"
+#include "robot_file.hpp"
+#include "robot_file_writer.hpp"
+#include "robot_library.hpp"
+#include "test_support.hpp"
+#include "ui/app_state.hpp"
+#include "ui/settings.hpp"
+
+namespace kinelab::test {
+namespace {
+
+TEST(AppState, EditingADhCellRebuildsTheRobotAndReRunsClik) {
+  AppState state;
+  loadSubject(state, "seed-inverse-ik-start", 1.5);
+  ASSERT_TRUE(state.prepared) << state.status;
+  const double before = state.prepared->run->rms_error_after_settling;
+  state.draft.table->rows[0].a = 0.55;
+  state.queue(ActionKind::RebuildRobot);
+  applyPending(state, 1.5);
+  EXPECT_TRUE(state.draft_error.empty()) << state.draft_error;
+  EXPECT_DOUBLE_EQ(state.prepared->robot.dh()->rows[0].a, 0.55);
+  EXPECT_DOUBLE_EQ(state.prepared->scene->robot.dh()->rows[0].a, 0.55);
+  // The run is the new robot's: its logged tool position is the new FK of its logged joints.
+  const ClikLog& log = state.prepared->run->log;
+  Eigen::VectorXd q(4);
+  for (int j = 0; j < 4; ++j) q[j] = log.at(1000, 1 + j);
+  const Eigen::Vector3d logged(log.at(1000, log.column("x")), log.at(1000, log.column("y")), log.at(1000, log.column("z")));
+  EXPECT_TRUE(matricesNear(forwardKinematics(state.prepared->robot, q).translation(), logged, 1e-12));
+  EXPECT_NE(state.prepared->run->rms_error_after_settling, before);
+}
+
+TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
+  AppState state;
+  loadSubject(state, "seed-inverse", 1.5);
+  state.draft.joints[1].lower = 1.0;  // above its upper limit (45 deg)
+  state.queue(ActionKind::RebuildRobot);
+  applyPending(state, 1.5);
+  EXPECT_CONTAINS(state.draft_error, "q2");
+  EXPECT_DOUBLE_EQ(state.prepared->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
+}
+
+TEST(AppState, GainChangeReRunsIntoTheSameStorage) {
+  AppState state;
+  loadSubject(state, "seed-transpose", 1.5);
+  const double* storage = state.prepared->run->log.values.data();
+  const double rms_500 = state.prepared->run->rms_error_after_settling;
+  state.prepared->scene->clik.gain.fill(900.0);
+  state.queue(ActionKind::Rerun);
+  applyPending(state, 1.5);
+  EXPECT_LT(state.prepared->run->rms_error_after_settling, rms_500);  // the transpose scheme tracks better at higher K
+  EXPECT_EQ(state.prepared->run->log.values.data(), storage) << "a re-run allocated a fresh log";
+}
+
+TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
+  AppState state;
+  loadSubject(state, "seed-inverse", 1.5);
+  loadSubject(state, "no-such-scene", 1.5);
+  EXPECT_TRUE(state.status_is_error);
+  EXPECT_CONTAINS(state.status, "no-such-scene");
+  EXPECT_EQ(state.subject, "seed-inverse");
+}
+
+TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-saved";
+  std::filesystem::create_directories(folder);
+  std::mt19937_64 rng(5);
+  for (const char* preset : {"seed-scara", "puma560", "stanford", "panda", "planar-2r"}) {
+    const Robot robot = loadRobot(preset);
+    const std::string path = (folder / (std::string(preset) + ".yaml")).string();
+    saveRobotFile(robot, path);
+    const Robot back = loadRobotFile(path);
+    ASSERT_EQ(back.dof(), robot.dof());
+    EXPECT_EQ(back.visuals().size(), robot.visuals().size());
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, rng);
+      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12)) << preset;
+    }
+    for (int j = 0; j < robot.dof(); ++j) EXPECT_NEAR(back.joints()[j].upper, robot.joints()[j].upper, 1e-12) << preset;
+  }
+  EXPECT_THROW(robotFileText(loadRobotFile(dataFile("seed-scara-ets.yaml")), "."), std::invalid_argument);
+}
+
+TEST(Settings, CorruptLinesAreSkippedAndNamed) {
+  const std::string path = (std::filesystem::temp_directory_path() / "kinelab-settings-test.ini").string();
+  std::ofstream(path) << "window_width = 1280\nui_scale = 9\nnonsense\nlight_theme = false\n";
+  std::vector<std::string> problems;
+  const UiSettings s = loadSettings(path, problems);
+  EXPECT_EQ(s.window_width, 1280);
+  EXPECT_FLOAT_EQ(s.ui_scale, 1.0f);  // 9 is outside 0.5 .. 3: the default stays
+  EXPECT_FALSE(s.light_theme);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_CONTAINS(problems[0], ":2: ui_scale = '9'");
+  EXPECT_CONTAINS(problems[1], ":3: expected key = value");
+  std::string problem;
+  ASSERT_TRUE(saveSettings(s, path, problem)) << problem;
+  problems.clear();
+  EXPECT_EQ(loadSettings(path, problems).window_width, 1280);
+  EXPECT_TRUE(problems.empty());
+  EXPECT_FALSE(saveSettings(s, "/proc/no/such/settings.ini", problem));
+}
+
+TEST(ViewItems, EveryNameASceneFileMayUseSwitchesAViewOption) {
+  for (const char* item : kViewItems) {
+    ViewOptions on, off;
+    EXPECT_TRUE(setViewItem(on, item, true)) << item;
+    setViewItem(off, item, false);
+    EXPECT_FALSE(on == off) << item << " switches nothing";
+  }
+  ViewOptions options;
+  EXPECT_FALSE(setViewItem(options, "nonsense", true));
+}
+
+}  // namespace
+}  // namespace kinelab::test
