@@ -39,8 +39,8 @@ sleep 0.5
 press 53 686
 sleep 1.5
 # Drag the q1 jog slider from its handle to the left.
-xdotool mousemove --window "$window" 258 355; sleep 0.15; xdotool mousedown 1; sleep 0.15
-for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 355; sleep 0.1; done
+xdotool mousemove --window "$window" 258 378; sleep 0.15; xdotool mousedown 1; sleep 0.15
+for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 378; sleep 0.1; done
 sleep 0.15; xdotool mouseup 1; sleep 0.5
 key ctrl+q
 wait $app || fail "the app exited with an error"
