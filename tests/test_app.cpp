@@ -60,6 +60,26 @@ TEST(AppState, GainChangeReRunsIntoTheSameStorage) {
   EXPECT_EQ(state.prepared->run->log.values.data(), storage) << "a re-run allocated a fresh log";
 }
 
+TEST(AppState, MovingAWaypointRebuildsTheLinesThatMeetThere) {
+  AppState state;
+  loadSubject(state, "seed-inverse-ik-start", 1.5);
+  // P0 .. P3 join lines; P3 and P4 bound the semicircle, whose geometry a drag cannot keep.
+  EXPECT_TRUE(waypointMovable(state, 1));
+  EXPECT_FALSE(waypointMovable(state, 4));
+  EXPECT_FALSE(waypointMovable(state, 9));
+  const Eigen::Vector3d moved(0.72, 0.48, 0.61);
+  ASSERT_TRUE(moveWaypoint(state, 1, moved));
+  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(10.0).position, moved, 1e-12));
+  EXPECT_TRUE(matricesNear(state.prepared->scene->waypoints[1], moved, 0.0));
+  ASSERT_EQ(state.pending.size(), 1u);
+  applyPending(state, 1.5);
+  EXPECT_LT(state.prepared->run->rms_error_after_settling, 1e-6);  // CLIK tracks the new path
+  // Onto the previous waypoint: a zero-length line is refused and the path stays as it was.
+  EXPECT_FALSE(moveWaypoint(state, 1, state.prepared->scene->waypoints[0]));
+  EXPECT_CONTAINS(state.status, "P1");
+  EXPECT_TRUE(matricesNear(state.prepared->scene->waypoints[1], moved, 0.0));
+}
+
 TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   AppState state;
   loadSubject(state, "seed-inverse", 1.5);

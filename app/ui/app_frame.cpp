@@ -50,7 +50,35 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
   ImGuiIO& io = ImGui::GetIO();
   Camera& camera = state.camera;
   const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
-  if (!io.WantCaptureMouse && inside) {
+  // Waypoints are picked and dragged in the fixed views, in their plane (top: x-y, side: x-z,
+  // front: y-z); orbiting needs the left button everywhere else.
+  if (!io.WantCaptureMouse && inside && camera.view != ViewKind::Orbit && state.prepared->scene) {
+    const double aspect = width / std::max(height, 1.0f);
+    const Eigen::Matrix4f view_projection = projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera);
+    auto toScreen = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector4f clip = view_projection * p.cast<float>().homogeneous();
+      return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
+    };
+    const std::vector<Eigen::Vector3d>& waypoints = state.prepared->scene->waypoints;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      for (std::size_t i = 0; i < waypoints.size(); ++i)
+        if ((toScreen(waypoints[i]) - Eigen::Vector2f(io.MousePos.x, io.MousePos.y)).norm() < 10.0f * state.settings.ui_scale &&
+            waypointMovable(state, i))
+          state.dragged_waypoint = static_cast<int>(i);
+    }
+    if (state.dragged_waypoint >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+      const CameraPose pose = cameraPose(camera);
+      const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
+      const Eigen::Vector3d move = metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
+      const auto i = static_cast<std::size_t>(state.dragged_waypoint);
+      moveWaypoint(state, i, waypoints[i] + move);
+    }
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.dragged_waypoint = -1;
+  // A click in the view takes the keyboard back from the panels (view keys, space to play).
+  if (!io.WantCaptureMouse && inside && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
+    ImGui::SetWindowFocus(nullptr);
+  if (!io.WantCaptureMouse && inside && state.dragged_waypoint < 0) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit (leaving a fixed view for the orbit camera)
       if (camera.view != ViewKind::Orbit) {
         camera.view = ViewKind::Orbit;

@@ -172,6 +172,32 @@ void applyPending(AppState& state, double aspect) {
   state.last_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+bool waypointMovable(const AppState& state, std::size_t index) {
+  const PreparedScene& p = *state.prepared;
+  if (!p.scene || index >= p.scene->waypoints.size()) return false;
+  const std::vector<PathSegment>& segments = p.scene->path.segments();
+  const bool before = index == 0 || segments[index - 1].kind == SegmentKind::Line;
+  const bool after = index >= segments.size() || segments[index].kind == SegmentKind::Line;
+  return before && after;
+}
+
+bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point) {
+  if (!waypointMovable(state, index)) return false;
+  SceneFile& scene = *state.prepared->scene;
+  std::vector<PathSegment> segments = scene.path.segments();
+  try {
+    if (index > 0) segments[index - 1] = makeLine(segments[index - 1].start, point, segments[index - 1].duration, segments[index - 1].law);
+    if (index < segments.size()) segments[index] = makeLine(point, segments[index].end, segments[index].duration, segments[index].law);
+    scene.path = Path(segments);
+  } catch (const std::exception& e) {
+    state.say("P" + std::to_string(index) + ": " + e.what(), true);
+    return false;
+  }
+  scene.waypoints[index] = point;
+  state.queue(ActionKind::Rerun, "path");
+  return true;
+}
+
 Eigen::VectorXd shownConfiguration(const AppState& state) {
   const PreparedScene& p = *state.prepared;
   if (state.jogging || !p.run) return p.pose;

@@ -72,6 +72,7 @@ struct AppState {
   UiSettings settings;
   double last_update_ms = 0.0;  ///< time the last applied actions took (shown in the status line)
   unsigned generation = 0;      ///< counts applied actions: what the 3-D view shows may have changed
+  int dragged_waypoint = -1;    ///< being dragged in the viewport
   bool quit = false;            ///< Ctrl+Q: the window closes after this frame
   bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
 
@@ -86,6 +87,13 @@ struct AppState {
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect);
 /// Applies the queued actions in order (nothing throws out of it: failures go to the status line).
 void applyPending(AppState& state, double aspect);
+/// Whether waypoint `index` can be moved: the segments meeting there are lines (an arc would need
+/// new geometry), and the scene has a path.
+bool waypointMovable(const AppState& state, std::size_t index);
+/// Moves it, rebuilding the lines that meet there, and queues the re-run; false (and a status
+/// message) when the path would become invalid.
+bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point);
+
 /// The arm's configuration shown now.
 Eigen::VectorXd shownConfiguration(const AppState& state);
 

@@ -49,6 +49,14 @@ void writeStateDump(const AppState& state, const std::string& path) {
     }
     out << "]";
   }
+  if (p.scene) {
+    out << ",\"waypoints\":[";
+    for (std::size_t i = 0; i < p.scene->waypoints.size(); ++i) {
+      const Eigen::Vector3d& w = p.scene->waypoints[i];
+      out << (i ? "," : "") << "[" << w.x() << "," << w.y() << "," << w.z() << "]";
+    }
+    out << "]";
+  }
   if (p.scene) out << ",\"gain\":" << p.scene->clik.gain[0] << ",\"rms_error\":" << (p.run ? p.run->rms_error_after_settling : -1.0);
   out << ",\"camera\":\"" << viewKindName(state.camera.view) << "\",\"status\":\"";
   for (char c : state.status) out << (c == '"' || c == '\\' ? ' ' : c);

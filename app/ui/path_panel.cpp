@@ -51,19 +51,14 @@ void pathPanel(AppState& state) {
     char label[32];
     std::snprintf(label, sizeof label, "P%zu m", i);
     Eigen::Vector3d point = waypoints[i];
-    const bool line_before = i > 0 && segments[i - 1].kind == SegmentKind::Line;
-    const bool line_after = i < segments.size() && segments[i].kind == SegmentKind::Line;
-    ImGui::BeginDisabled(!((i == 0 || line_before) && (i == segments.size() || line_after)));
-    if (ImGui::DragScalarN(label, ImGuiDataType_Double, point.data(), 3, 0.002f, nullptr, nullptr, "%.3f")) {
-      waypoints[i] = point;
-      if (line_before) segments[i - 1] = makeLine(segments[i - 1].start, point, segments[i - 1].duration, segments[i - 1].law);
-      if (line_after) segments[i] = makeLine(point, segments[i].end, segments[i].duration, segments[i].law);
-      changed = true;
-    }
+    ImGui::BeginDisabled(!waypointMovable(state, i));
+    if (ImGui::DragScalarN(label, ImGuiDataType_Double, point.data(), 3, 0.002f, nullptr, nullptr, "%.3f"))
+      moveWaypoint(state, i, point);
     ImGui::EndDisabled();
     ImGui::PopID();
   }
-  ImGui::TextDisabled("waypoints next to an arc are fixed here (their arc would need new geometry)");
+  ImGui::TextDisabled("waypoints next to an arc are fixed here (their arc would need new geometry);\n"
+                      "in the top, side and front views, drag a waypoint marker to move it");
   if (changed) {
     try {
       p.scene->path = Path(segments);

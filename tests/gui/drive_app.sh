@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The real window on a virtual X server (run under xvfb-run), used as a user would: it opens on
 # the default scene with a corrupt settings file, renders and takes a screenshot; then xdotool
-# changes a D-H cell, presses play and drags a joint slider, and the app's state dump on exit
+# changes a D-H cell, presses play, drags a joint slider, switches to the top view and drags a
+# waypoint there, and the app's state dump on exit
 # (Ctrl+Q) must show each effect. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s. Coordinates are those of the fixed layout at 1600 x 900, UI scale 1.
 set -euo pipefail
@@ -42,6 +43,13 @@ sleep 1.5
 xdotool mousemove --window "$window" 258 378; sleep 0.15; xdotool mousedown 1; sleep 0.15
 for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 378; sleep 0.1; done
 sleep 0.15; xdotool mouseup 1; sleep 0.5
+# Top view (a click in the view gives it the keyboard, then key 2), then drag waypoint P1 up the
+# screen (+y).
+press 800 300
+key 2
+xdotool mousemove --window "$window" 953 172; sleep 0.15; xdotool mousedown 1; sleep 0.15
+for y in 165 150 140 130 122; do xdotool mousemove --window "$window" 953 $y; sleep 0.1; done
+sleep 0.15; xdotool mouseup 1; sleep 0.5
 key ctrl+q
 wait $app || fail "the app exited with an error"
 trap - EXIT
@@ -52,4 +60,7 @@ a1=$(sed -E 's/.*"dh":\[\[([^,]*),.*/\1/' "$work/state.json")
 q1=$(sed -E 's/.*"q":\[([^,]*),.*/\1/' "$work/state.json")
 awk -v q="$q1" 'BEGIN { exit !(q < 0) }' || fail "q1 = $q1 after dragging its slider left, expected negative"
 awk -v t="$(field time state.json)" 'BEGIN { exit !(t > 20.5) }' || fail "play did not advance the time: $(field time state.json)"
+[ "$(field camera state.json)" = '"top"' ] || fail "key 2 did not switch to the top view"
+p1y=$(sed -E 's/.*"waypoints":\[\[[^]]*\],\[[^,]*,([^,]*),.*/\1/' "$work/state.json")
+awk -v y="$p1y" 'BEGIN { exit !(y > 0.55) }' || fail "dragging P1 up the top view left its y at $p1y (was 0.5)"
 echo "PASS"
