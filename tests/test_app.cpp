@@ -80,6 +80,21 @@ TEST(AppState, MovingAWaypointRebuildsTheLinesThatMeetThere) {
   EXPECT_TRUE(matricesNear(state.prepared->scene->waypoints[1], moved, 0.0));
 }
 
+TEST(AppState, SegmentsAreAddedAndRemovedAtTheEnd) {
+  AppState state;
+  loadSubject(state, "seed-inverse-ik-start", 1.5);
+  appendLineSegment(state);
+  EXPECT_DOUBLE_EQ(state.prepared->scene->path.duration(), 45.0);
+  ASSERT_EQ(state.prepared->scene->waypoints.size(), 6u);
+  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(45.0).position, state.prepared->scene->waypoints[5], 1e-12));
+  applyPending(state, 1.5);
+  EXPECT_EQ(state.prepared->run->log.rows, 45001);
+  removeLastSegment(state);
+  applyPending(state, 1.5);
+  EXPECT_DOUBLE_EQ(state.prepared->scene->path.duration(), 40.0);
+  EXPECT_EQ(state.prepared->run->log.rows, 40001);
+}
+
 TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   AppState state;
   loadSubject(state, "seed-inverse", 1.5);

@@ -198,6 +198,30 @@ bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& poi
   return true;
 }
 
+void appendLineSegment(AppState& state) {
+  if (!state.prepared->scene) return;
+  SceneFile& scene = *state.prepared->scene;
+  std::vector<PathSegment> segments = scene.path.segments();
+  const PathSegment& last = segments.back();
+  const Eigen::Vector3d direction = (last.end - last.start).norm() > 1e-9 ? Eigen::Vector3d(last.end - last.start) : Eigen::Vector3d(0.1, 0, 0);
+  const Eigen::Vector3d end = last.end + 0.5 * direction;
+  segments.push_back(makeLine(last.end, end, 5.0, TimingLaw::Quintic));
+  scene.path = Path(segments);
+  scene.waypoints.push_back(end);
+  state.queue(ActionKind::Rerun, "path");
+}
+
+void removeLastSegment(AppState& state) {
+  if (!state.prepared->scene || state.prepared->scene->path.segments().size() < 2) return;
+  SceneFile& scene = *state.prepared->scene;
+  std::vector<PathSegment> segments = scene.path.segments();
+  segments.pop_back();
+  scene.path = Path(segments);
+  scene.waypoints.pop_back();
+  state.time = std::min(state.time, scene.path.duration());
+  state.queue(ActionKind::Rerun, "path");
+}
+
 Eigen::VectorXd shownConfiguration(const AppState& state) {
   const PreparedScene& p = *state.prepared;
   if (state.jogging || !p.run) return p.pose;

@@ -94,6 +94,11 @@ bool waypointMovable(const AppState& state, std::size_t index);
 /// message) when the path would become invalid.
 bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point);
 
+/// Appends a line segment past the last waypoint (continuing the path's last direction, 5 s,
+/// quintic timing), or removes the last segment (keeping at least one); both queue the re-run.
+void appendLineSegment(AppState& state);
+void removeLastSegment(AppState& state);
+
 /// The arm's configuration shown now.
 Eigen::VectorXd shownConfiguration(const AppState& state);
 

@@ -57,6 +57,11 @@ void pathPanel(AppState& state) {
     ImGui::EndDisabled();
     ImGui::PopID();
   }
+  if (ImGui::Button("add a line segment")) appendLineSegment(state);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(segments.size() < 2);
+  if (ImGui::Button("remove the last segment")) removeLastSegment(state);
+  ImGui::EndDisabled();
   ImGui::TextDisabled("waypoints next to an arc are fixed here (their arc would need new geometry);\n"
                       "in the top, side and front views, drag a waypoint marker to move it");
   if (changed) {
