@@ -89,7 +89,9 @@ EglContext::EglContext() {
 EglContext::~EglContext() {
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, static_cast<EGLContext>(context_));
-  eglTerminate(display_);
+  // The display stays initialised for the rest of the process: a later context reuses it (no
+  // second ~85 ms driver start), and Mesa 22.3's eglTerminate unloads its driver leaving two
+  // small allocations behind that LeakSanitizer reports against an unknown module.
 }
 
 std::string EglContext::renderer() const {

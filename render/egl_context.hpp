@@ -17,6 +17,7 @@ class EglContext {
   /// Makes the context current on this thread. Throws EglError saying which step failed and why
   /// (no EGL display or device, no desktop GL, no 3.3 core context) with EGL's error name.
   EglContext();
+  /// Destroys the context; the EGL display stays initialised for later contexts.
   ~EglContext();
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;

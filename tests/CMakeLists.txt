@@ -79,6 +79,11 @@ if(XVFB_RUN AND XDOTOOL)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" ${CMAKE_CURRENT_SOURCE_DIR}/gui/drive_app.sh
                    $<TARGET_FILE:kinelab> ${CMAKE_BINARY_DIR}/gui-test)
   set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  if(KINELAB_SANITIZE)
+    # glfwTerminate unloads Mesa's GLX driver, which leaves strdup'd config strings behind that
+    # LeakSanitizer can only attribute to an unloaded module; memory errors are still checked.
+    set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6")
+  endif()
 else()
   message(WARNING "xvfb-run or xdotool missing: the GUI window test is not built (./setup.sh installs them)")
 endif()

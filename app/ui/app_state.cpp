@@ -31,11 +31,6 @@ Robot robotFromDraft(const RobotDraft& draft, const Robot& current) {
 
 namespace {
 
-void resetRun(PreparedScene& p) {
-  p.feasibility.reset();
-  // The run's storage is kept: prepare() re-runs into it, touching no fresh memory.
-}
-
 /// Re-runs CLIK into the run's storage; the feasibility check only when the robot or the path
 /// changed (a gain or method change leaves it as it was).
 void rerun(PreparedScene& p, const ViewChoice& view, bool geometry_changed) {
@@ -75,7 +70,6 @@ void apply(AppState& state, const Action& action, double aspect) {
         if (p.scene) p.scene->robot = robot;
         p.workspace.reset();
         p.pose = p.pose.size() == robot.dof() ? p.pose : robot.midConfiguration();
-        resetRun(p);
         rerun(p, state.view, true);
         summariseRun(state);
       } catch (const std::exception& e) {
@@ -134,7 +128,6 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
   try {
     ViewChoice view;
     auto prepared = std::make_unique<PreparedScene>(loadPreparedScene(name_or_path, view));
-    view.options.workspace = view.options.workspace;
     prepare(*prepared, view);
     state.prepared = std::move(prepared);
     ++state.generation;

@@ -86,6 +86,7 @@ int runGui(const CommandLine& line, std::ostream& out) {
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), true);
 
   auto last = std::chrono::steady_clock::now();
+  std::vector<double> frame_ms;
   for (int frames = 0; !platform.shouldClose() && !state.quit && (max_frames == 0 || frames < max_frames); ++frames) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
@@ -95,6 +96,15 @@ int runGui(const CommandLine& line, std::ostream& out) {
     if (max_frames && frames + 1 == max_frames && line.options.count("screenshot"))
       writePng(frame.capture(), line.textOption("screenshot"));
     platform.endFrame();
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
+  }
+  if (max_frames && frame_ms.size() > 1) {  // the first frame compiles shaders: left out
+    std::vector<double> sorted(frame_ms.begin() + 1, frame_ms.end());
+    std::sort(sorted.begin(), sorted.end());
+    char text[160];
+    std::snprintf(text, sizeof text, "%zu window frames (swap included): median %.2f ms, worst %.2f ms\n", sorted.size(),
+                  sorted[sorted.size() / 2], sorted.back());
+    out << text;
   }
   if (line.options.count("state")) writeStateDump(state, line.textOption("state"));
   const FramebufferSize window = platform.windowSize();
@@ -102,7 +112,6 @@ int runGui(const CommandLine& line, std::ostream& out) {
   state.settings.window_height = window.height;
   std::string problem;
   if (!saveSettings(state.settings, settings_file, problem)) std::cerr << "kinelab: " << problem << '\n';
-  out << "";
   return 0;
 }
 

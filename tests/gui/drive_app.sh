@@ -11,6 +11,9 @@ work=$2
 rm -rf "$work" && mkdir -p "$work"
 export KINELAB_SETTINGS="$work/settings.ini"
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# Every wait scales with KINELAB_GUI_PACE (a sanitizer build draws frames several times slower).
+pace=${KINELAB_GUI_PACE:-1}
+nap() { sleep "$(awk -v s="$1" -v p="$pace" 'BEGIN { print s * p }')"; }
 field() { sed -E "s/.*\"$1\":([^,}]*).*/\1/" "$work/$2"; }
 
 # 1. A corrupt settings file: the app starts anyway and says which line it ignored.
@@ -27,29 +30,29 @@ grep -q '^ui_scale = 1$' "$KINELAB_SETTINGS" || fail "settings not rewritten cle
 app=$!
 trap 'kill $app 2>/dev/null || true' EXIT
 window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
-sleep 2
-press() { xdotool mousemove --window "$window" "$1" "$2"; sleep 0.15; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 0.3; }
-key() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; sleep 0.3; }
+nap 2
+press() { xdotool mousemove --window "$window" "$1" "$2"; nap 0.15; xdotool mousedown 1; nap 0.15; xdotool mouseup 1; nap 0.3; }
+key() { xdotool keydown "$1"; nap 0.15; xdotool keyup "$1"; nap 0.3; }
 # D-H table, row q1, column a: 0.5 -> 0.6 m.
 press 128 164
 key ctrl+a
-xdotool type --delay 150 "0.6"
+xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(150 * p) }')" "0.6"
 key Return
-sleep 0.5
+nap 0.5
 # Play (the button at the bottom left), let it run a second.
 press 53 686
-sleep 1.5
+nap 1.5
 # Drag the q1 jog slider from its handle to the left.
-xdotool mousemove --window "$window" 258 378; sleep 0.15; xdotool mousedown 1; sleep 0.15
-for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 378; sleep 0.1; done
-sleep 0.15; xdotool mouseup 1; sleep 0.5
+xdotool mousemove --window "$window" 258 378; nap 0.15; xdotool mousedown 1; nap 0.15
+for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 378; nap 0.1; done
+nap 0.15; xdotool mouseup 1; nap 0.5
 # Top view (a click in the view gives it the keyboard, then key 2), then drag waypoint P1 up the
 # screen (+y).
 press 800 300
 key 2
-xdotool mousemove --window "$window" 953 172; sleep 0.15; xdotool mousedown 1; sleep 0.15
-for y in 165 150 140 130 122; do xdotool mousemove --window "$window" 953 $y; sleep 0.1; done
-sleep 0.15; xdotool mouseup 1; sleep 0.5
+xdotool mousemove --window "$window" 953 172; nap 0.15; xdotool mousedown 1; nap 0.15
+for y in 165 150 140 130 122; do xdotool mousemove --window "$window" 953 $y; nap 0.1; done
+nap 0.15; xdotool mouseup 1; nap 0.5
 key ctrl+q
 wait $app || fail "the app exited with an error"
 trap - EXIT
