@@ -1,6 +1,8 @@
 #include "ui/app_state.hpp"
 
 #include <chrono>
+#include <exception>
+#include <future>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -33,13 +35,28 @@ namespace {
 
 /// Re-runs CLIK into the run's storage; the feasibility check only when the robot or the path
 /// changed (a gain or method change leaves it as it was).
+/// The CLIK run on this thread; the feasibility check and the workspace, which do not depend on
+/// the run, on the second core meanwhile (they touch other members of `p`).
 void rerun(PreparedScene& p, const ViewChoice& view, bool geometry_changed) {
-  if (p.scene) {
-    if (!p.run) p.run.emplace();
-    runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
-    if (geometry_changed || !p.feasibility) p.feasibility = checkPathFeasibility(p.robot, p.scene->path, 0.05);
+  if (p.scene && !p.run) p.run.emplace();  // so prepare() below leaves the run to this thread
+  const bool recheck = p.scene && (geometry_changed || !p.feasibility);
+  if (!recheck && (p.workspace || !view.options.workspace)) {  // a gain or method change: the run alone
+    if (p.scene) runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
+    prepare(p, view);
+    return;
   }
-  prepare(p, view);
+  auto side = std::async(std::launch::async, [&] {
+    if (recheck) p.feasibility = checkPathFeasibility(p.robot, p.scene->path, 0.05);
+    prepare(p, view);
+  });
+  std::exception_ptr failure;
+  try {
+    if (p.scene) runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  side.get();  // rethrows the side's failure, after it has finished with `p`
+  if (failure) std::rethrow_exception(failure);
 }
 
 void summariseRun(AppState& state) {
