@@ -131,6 +131,11 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
 
 PreparedScene loadRequested(const RenderRequest& r, ViewChoice& view) {
   PreparedScene prepared = loadPreparedScene(r.subject, view);
+  applyRequest(r, prepared, view);
+  return prepared;
+}
+
+void applyRequest(const RenderRequest& r, PreparedScene& prepared, ViewChoice& view) {
   const double deg = std::numbers::pi / 180.0;
   if (r.camera) {
     view.view = *parseViewKind(*r.camera);
@@ -166,7 +171,6 @@ PreparedScene loadRequested(const RenderRequest& r, ViewChoice& view) {
     prepared.pose = q;
     prepared.pose_given = true;
   }
-  return prepared;
 }
 
 }  // namespace kinelab

@@ -41,5 +41,7 @@ RenderRequest parseRenderRequest(const CommandLine& line);
 /// The scene with the request's view choices applied over the scene file's. Throws UsageError for
 /// a q of the wrong length, a time outside the run, or an unknown view item.
 PreparedScene loadRequested(const RenderRequest& request, ViewChoice& view);
+/// The request's choices (time, camera, view items, cloud, q) over an already loaded scene's.
+void applyRequest(const RenderRequest& request, PreparedScene& prepared, ViewChoice& view);
 
 }  // namespace kinelab

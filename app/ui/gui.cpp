@@ -124,10 +124,7 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   AppFrame frame(platform, nullptr, state.settings);
   loadSubject(state, request.subject, AppFrame::viewportAspect(platform.framebufferSize(), 1.0f));
   if (!state.prepared) throw std::runtime_error(state.status);
-  ViewChoice view;
-  loadRequested(request, view);  // the request's view items and density
-  state.view.options = view.options;
-  state.view.workspace_samples = view.workspace_samples;
+  applyRequest(request, *state.prepared, state.view);  // the request's view items and density
   state.queue(ActionKind::Resample);
   std::vector<double> times, updates;
   for (int i = 0; i <= request.bench; ++i) {
@@ -169,17 +166,12 @@ Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, fl
   const double aspect = AppFrame::viewportAspect(platform.framebufferSize(), ui_scale);
   loadSubject(state, request.subject, aspect);
   if (!state.prepared) throw std::runtime_error(state.status);
-  ViewChoice view;
-  PreparedScene prepared = loadRequested(request, view);  // the request's time, camera and view items
-  state.time = view.time;
-  state.view.options = view.options;
-  if (request.q) {
-    state.prepared->pose = prepared.pose;
-    state.jogging = true;
-  }
+  applyRequest(request, *state.prepared, state.view);  // the request's time, camera and view items
+  state.time = state.view.time;
+  state.jogging = state.prepared->pose_given;
   if (request.camera || request.azimuth_deg || request.elevation_deg || request.distance || request.target)
-    state.camera = cameraFor(*state.prepared, view, aspect);
-  if (state.view.options.workspace && !state.prepared->workspace) state.queue(ActionKind::Resample);
+    state.camera = cameraFor(*state.prepared, state.view, aspect);
+  if (state.view.options.workspace) state.queue(ActionKind::Resample);
   // The first frame lays the panels out and uploads the font; the second is the picture.
   frame.frame(state, 0.0);
   frame.frame(state, 0.0);
