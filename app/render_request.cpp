@@ -99,16 +99,9 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   if (r.distance && !(*r.distance > 0.0)) throw UsageError("--distance must be positive");
   if (line.options.count("show")) r.show = splitList(line.textOption("show"));
   if (line.options.count("hide")) r.hide = splitList(line.textOption("hide"));
-  for (const auto* items : {&r.show, &r.hide}) {
-    for (const std::string& item : *items) {
-      ViewOptions probe;
-      if (!setViewItem(probe, item, true)) {
-        std::string names;
-        for (const char* k : kViewItems) names += (names.empty() ? "" : ", ") + std::string(k);
-        throw UsageError("unknown view item '" + item + "' (one of " + names + ")");
-      }
-    }
-  }
+  for (const auto* items : {&r.show, &r.hide})
+    for (const std::string& item : *items)
+      if (const std::string problem = unknownViewItem(item); !problem.empty()) throw UsageError(problem);
   if (line.options.count("samples")) r.workspace_samples = line.integerOption("samples", 1);
   if (line.options.count("point-size")) {
     const double size = line.numberOption("point-size", 2.0);

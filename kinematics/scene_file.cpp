@@ -262,11 +262,7 @@ std::vector<std::string> readViewItems(const Field& field) {
   for (std::size_t i = 0; i < field.sequenceSize(); ++i) {
     const Field item = field.element(i);
     const std::string name = item.text();
-    if (std::find_if(kViewItems.begin(), kViewItems.end(), [&](const char* k) { return name == k; }) == kViewItems.end()) {
-      std::string names;
-      for (const char* k : kViewItems) names += (names.empty() ? "" : ", ") + std::string(k);
-      item.fail("unknown view item '" + name + "' (one of " + names + ")");
-    }
+    if (const std::string problem = unknownViewItem(name); !problem.empty()) item.fail(problem);
     items.push_back(name);
   }
   return items;
@@ -368,6 +364,13 @@ std::vector<std::string> sceneNames() { return assetNames("scenes"); }
 
 SceneFile loadScene(const std::string& name_or_path) {
   return loadSceneFile(resolveAsset("scenes", name_or_path, "scene file or built-in scene", "scenes"));
+}
+
+std::string unknownViewItem(const std::string& name) {
+  if (std::find_if(kViewItems.begin(), kViewItems.end(), [&](const char* k) { return name == k; }) != kViewItems.end()) return "";
+  std::string names;
+  for (const char* k : kViewItems) names += (names.empty() ? "" : ", ") + std::string(k);
+  return "unknown view item '" + name + "' (one of " + names + ")";
 }
 
 bool namesScene(const std::string& name_or_path) {

@@ -33,6 +33,8 @@ struct SceneDisplay {
 inline constexpr std::array<const char*, 13> kViewItems{"link-frames", "base-frame", "tool-frame", "labels", "grid",
                                                         "axes",        "meshes",     "workspace",  "path",   "waypoints",
                                                         "trace",       "obstacles",  "ellipsoid"};
+/// Empty for a name in kViewItems; else "unknown view item 'x' (one of link-frames, ...)".
+std::string unknownViewItem(const std::string& name);
 
 struct SceneFile {
   std::string name;
