@@ -71,17 +71,24 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
     lower[i] = robot.joints()[i].lower;
     upper[i] = robot.joints()[i].upper;
   }
-  Eigen::Matrix3d tool_R;
+  Eigen::Matrix3d tool_R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d tool_p;
   Eigen::Isometry3d pose;
   result.min_clearance = std::numeric_limits<double>::infinity();
   result.min_manipulability = std::numeric_limits<double>::infinity();
   std::vector<JointLimitViolation*> violation_of(n, nullptr);
   result.violations.reserve(n);
+  // The joints' sines and cosines follow q by small turns, computed afresh every kTrigRefresh
+  // steps to keep the rounding drift near 1e-15 m in the pose (advanceJointTrig).
+  constexpr long kTrigRefresh = 256;
+  JointTrig trig;
+  jointTrig<N>(robot.folded(), q.data(), trig);
 
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * options.dt;
-    geometricJacobianKernel(robot.folded(), q.data(), J_full, tool_R, tool_p);  // q checked at the start and each step
+    // q is checked at the start and each step; the tool's rotation only matters for an oriented path.
+    if (orientation) geometricJacobianKernel<true>(robot.folded(), trig, J_full, tool_R, tool_p);
+    else geometricJacobianKernel<false>(robot.folded(), trig, J_full, tool_R, tool_p);
     pose.linear() = tool_R;
     pose.translation() = tool_p;
     const PathSample desired = path.sample(t);
@@ -262,6 +269,8 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
       return;
     }
     q += options.dt * qdot;
+    if ((k + 1) % kTrigRefresh == 0) jointTrig<N>(robot.folded(), q.data(), trig);
+    else advanceJointTrig<N>(robot.folded(), q.data(), trig);
   }
 }
 

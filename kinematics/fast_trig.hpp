@@ -56,6 +56,22 @@ inline void sinCos(double x, double& s, double& c) {
   sinCosKernel(x, s, c);
 }
 
+/// Turns (s, c) = (sin x, cos x) into (sin(x + step), cos(x + step)) for a small step (|step| <
+/// 0.05): the angle-sum formulas with the step's sine and cosine from their Taylor series, whose
+/// first omitted terms (step^9/9!, step^10/10!) lie below rounding there. Four multiply-adds deep,
+/// against a fresh sinCos's dozen and more: what an integration loop, moving every joint a little
+/// each step, waits on.
+inline void advanceSinCos(double step, double& s, double& c) {
+  // Factors as multiplications: a division by a constant stays a division without -ffast-math.
+  const double d2 = step * step;
+  const double sin_step = step * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+  const double cos_step_minus_1 =
+      d2 * -0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
+  const double s_next = s + (s * cos_step_minus_1 + c * sin_step);
+  c = c + (c * cos_step_minus_1 - s * sin_step);
+  s = s_next;
+}
+
 /// sinCos over n angles; when all are in the kernel's range the loop has no branch and vectorises.
 inline void sinCosArray(const double* x, double* s, double* c, int n) {
   bool in_range = true;

@@ -21,17 +21,22 @@ Matrix6Xd geometricJacobian(const Robot& robot, const Eigen::VectorXd& q);
 void geometricJacobian(const Robot& robot, const Eigen::VectorXd& q, Matrix6Xd& J, Eigen::Isometry3d& base_T_tool);
 
 /// The kernel of the above without checks, for loops that have validated q already: J is any
-/// 6 x dof Eigen matrix (fixed-size ones let the compiler unroll), R and p receive the tool pose.
-template <typename JacobianMatrix>
-inline void geometricJacobianKernel(const FoldedChain& chain, const double* q, JacobianMatrix& J, Eigen::Matrix3d& R,
-                                    Eigen::Vector3d& p) {
+/// 6 x dof Eigen matrix (fixed-size ones let the compiler unroll), R and p receive the tool pose
+/// (p alone when kToolRotation is false: position-only tasks skip the last rotation product).
+/// This form takes the joints' sines and cosines (jointTrig, or advanceJointTrig in an
+/// integration loop); it is always inlined so that the loop reads J from registers, not from
+/// stores it must wait on.
+template <bool kToolRotation = true, typename JacobianMatrix>
+[[gnu::always_inline]] inline void geometricJacobianKernel(const FoldedChain& chain, const JointTrig& trig,
+                                                           JacobianMatrix& J, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
   // First pass: joint axes and origins into J (axis in the angular rows, origin parked in the
   // linear rows); second pass, once the tool point is known: the cross products.
-  walkChain(chain, q, R, p, [&](int i, const Eigen::Matrix3d& joint_R, const Eigen::Vector3d& joint_p) {
+  constexpr int kDof = JacobianMatrix::ColsAtCompileTime;  // Eigen::Dynamic (-1) when not fixed
+  walkChain<kToolRotation, kDof>(chain, trig, R, p, [&](int i, const Eigen::Matrix3d& joint_R, const Eigen::Vector3d& joint_p) {
     J.col(i).template tail<3>() = joint_R.col(static_cast<int>(chain.joints[i].axis));
     J.col(i).template head<3>() = joint_p;
   });
-  const int n = static_cast<int>(chain.joints.size());
+  const int n = chainDof<kDof>(chain);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d z = J.col(i).template tail<3>();
     if (chain.joints[i].type == JointType::Revolute) {
@@ -42,6 +47,15 @@ inline void geometricJacobianKernel(const FoldedChain& chain, const double* q, J
       J.col(i).template tail<3>().setZero();
     }
   }
+}
+
+/// The same at joint values q.
+template <bool kToolRotation = true, typename JacobianMatrix>
+inline void geometricJacobianKernel(const FoldedChain& chain, const double* q, JacobianMatrix& J, Eigen::Matrix3d& R,
+                                    Eigen::Vector3d& p) {
+  JointTrig trig;
+  jointTrig<JacobianMatrix::ColsAtCompileTime>(chain, q, trig);
+  geometricJacobianKernel<kToolRotation>(chain, trig, J, R, p);
 }
 
 /// J_tool: the same velocities expressed in the tool frame, blockdiag(R^T, R^T) J_base.

@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
+#include <utility>
 #include <vector>
 
 #include "elementary_transform.hpp"
@@ -61,18 +63,59 @@ inline void rotateColumns(Eigen::Matrix3d& R, int k, double c, double s) {
   R.col(b) = c * cb - s * ca;
 }
 
-/// Walks the chain at joint values q (q[i] for joint i): after each joint's motion, calls
+/// What a walk needs from q: each joint's amount q_i + offset_i with its sine and cosine.
+struct JointTrig {
+  std::array<double, kMaxJoints> amounts, sines, cosines;
+};
+
+/// The chain's joint count; kDof, when a caller knows it at compile time (CLIK on a 4-joint
+/// SCARA), must equal it: the loops then unroll and the sines and cosines vectorise without a
+/// remainder loop. -1 (Eigen::Dynamic) takes it from the chain.
+template <int kDof>
+inline int chainDof(const FoldedChain& chain) {
+  return kDof > 0 ? kDof : static_cast<int>(chain.joints.size());
+}
+
+template <int kDof = -1>
+inline void jointTrig(const FoldedChain& chain, const double* q, JointTrig& trig) {
+  const int dof = chainDof<kDof>(chain);
+  for (int i = 0; i < dof; ++i) trig.amounts[i] = q[i] + chain.joints[i].offset;
+  sinCosArray(trig.amounts.data(), trig.sines.data(), trig.cosines.data(), dof);
+}
+
+/// Moves trig from the q it holds to q_next, a small step away (an integration step): the sines
+/// and cosines turn through each joint's step (advanceSinCos), much shorter in latency than
+/// computing them afresh; when any joint moved further, all are computed afresh. Rounding drifts
+/// by about an ulp per step, so loops call jointTrig again every few hundred steps.
+template <int kDof = -1>
+inline void advanceJointTrig(const FoldedChain& chain, const double* q_next, JointTrig& trig) {
+  constexpr double kSmallStep = 0.05;  // rad: advanceSinCos is exact to rounding below it
+  const int dof = chainDof<kDof>(chain);
+  std::array<double, kMaxJoints> steps;
+  bool small = true;
+  for (int i = 0; i < dof; ++i) {
+    steps[i] = (q_next[i] + chain.joints[i].offset) - trig.amounts[i];
+    small &= std::abs(steps[i]) < kSmallStep;
+  }
+  if (!small) {  // one test for all joints keeps the usual loop free of branches
+    jointTrig<kDof>(chain, q_next, trig);
+    return;
+  }
+  for (int i = 0; i < dof; ++i) {
+    trig.amounts[i] = q_next[i] + chain.joints[i].offset;
+    advanceSinCos(steps[i], trig.sines[i], trig.cosines[i]);
+  }
+}
+
+/// Walks the chain at the joint values trig holds: after each joint's motion, calls
 /// at_joint(i, R, p) with the joint frame's rotation and origin in the base frame; leaves (R, p) at
 /// the tool frame (only p when kToolRotation is false: position-only callers skip the last product).
-/// The loop every fast algorithm shares.
-template <bool kToolRotation = true, typename AtJoint>
-inline void walkChain(const FoldedChain& chain, const double* q, Eigen::Matrix3d& R, Eigen::Vector3d& p, AtJoint&& at_joint) {
-  const int dof = static_cast<int>(chain.joints.size());
-  // Sines and cosines first, in a loop of their own: they do not depend on the chain product, so
-  // computing them apart keeps their latency off its critical path.
-  std::array<double, kMaxJoints> sines, cosines, amounts;
-  for (int i = 0; i < dof; ++i) amounts[i] = q[i] + chain.joints[i].offset;
-  sinCosArray(amounts.data(), sines.data(), cosines.data(), dof);
+/// The loop every fast algorithm shares. The sines and cosines come computed apart: they do not
+/// depend on the chain product, so that keeps their latency off its critical path.
+template <bool kToolRotation = true, int kDof = -1, typename AtJoint>
+[[gnu::always_inline]] inline void walkChain(const FoldedChain& chain, const JointTrig& trig, Eigen::Matrix3d& R,
+                                             Eigen::Vector3d& p, AtJoint&& at_joint) {
+  const int dof = chainDof<kDof>(chain);
   R.setIdentity();
   p.setZero();
   for (int i = 0; i < dof; ++i) {
@@ -87,14 +130,22 @@ inline void walkChain(const FoldedChain& chain, const double* q, Eigen::Matrix3d
     }
     const int k = static_cast<int>(joint.axis);
     if (joint.type == JointType::Revolute) {
-      rotateColumns(R, k, cosines[i], sines[i]);
+      rotateColumns(R, k, trig.cosines[i], trig.sines[i]);
     } else {
-      p += amounts[i] * R.col(k);
+      p += trig.amounts[i] * R.col(k);
     }
     at_joint(i, R, p);
   }
   p.noalias() += R * chain.trail_translation;
   if constexpr (kToolRotation) R = R * chain.trail_rotation;
+}
+
+/// walkChain at joint values q (q[i] for joint i).
+template <bool kToolRotation = true, int kDof = -1, typename AtJoint>
+inline void walkChain(const FoldedChain& chain, const double* q, Eigen::Matrix3d& R, Eigen::Vector3d& p, AtJoint&& at_joint) {
+  JointTrig trig;
+  jointTrig<kDof>(chain, q, trig);
+  walkChain<kToolRotation, kDof>(chain, trig, R, p, std::forward<AtJoint>(at_joint));
 }
 
 }  // namespace kinelab

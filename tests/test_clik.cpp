@@ -7,6 +7,7 @@
 
 #include "angles.hpp"
 #include "clik.hpp"
+#include "forward_kinematics.hpp"
 #include "robot_library.hpp"
 #include "scene_file.hpp"
 #include "test_support.hpp"
@@ -45,6 +46,25 @@ TEST(Clik, PseudoInverseTracksTheSeedPathBelowAMicrometre) {
   EXPECT_EQ(r.log.columns.front(), "t");
   for (const char* name : {"q1", "d3_dot", "x_d", "z", "err_x", "err_norm", "manipulability"}) EXPECT_GE(r.log.column(name), 0) << name;
   EXPECT_DOUBLE_EQ(r.log.at(r.log.rows - 1, 0), 40.0);
+}
+
+TEST(Clik, LoggedPoseIsTheForwardKinematicsOfTheLoggedJoints) {
+  // The loop turns the joints' sines and cosines by each step instead of computing them afresh
+  // (afresh every 256 steps): the position it logs must still be the textbook D-H product at the
+  // logged q, on every row, here for the seed's start and scheme and a tool-angle task.
+  for (const char* scene_name : {"seed-inverse-ik-start", "seed-as-written", "seed-relax-phi"}) {
+    SceneFile scene = loadScene(scene_name);
+    const ClikResult r = runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
+    const int n = scene.robot.dof(), q1 = r.log.column("q1"), x = r.log.column("x");
+    double worst = 0.0;
+    for (int row = 0; row < r.log.rows; row += 7) {
+      Eigen::VectorXd q(n);
+      for (int i = 0; i < n; ++i) q[i] = r.log.at(row, q1 + i);
+      const Eigen::Vector3d logged(r.log.at(row, x), r.log.at(row, x + 1), r.log.at(row, x + 2));
+      worst = std::max(worst, (forwardKinematicsDh(scene.robot, q).translation() - logged).norm());
+    }
+    EXPECT_LT(worst, 1e-13) << scene_name;  // measured 1.7e-15; 1e-14 without the refresh
+  }
 }
 
 TEST(Clik, TransposeStaysBelowTwoMillimetresAndImprovesWithGain) {

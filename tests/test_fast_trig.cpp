@@ -48,6 +48,32 @@ TEST(FastTrig, QuadrantBoundariesAndSpecialValues) {
   EXPECT_DOUBLE_EQ(s, std::sin(1e9));
 }
 
+TEST(FastTrig, AdvancingBySmallStepsFollowsTheCLibrary) {
+  // One step of any size below 0.05 rad is exact to rounding (2 ulp of 1); 256 random steps, as
+  // CLIK takes between fresh computations, drift by a few ulp at most. A wrong series term shows
+  // as 1e-12 (the step^7 term at 0.05) or worse.
+  std::mt19937_64 rng(63);
+  std::uniform_real_distribution<double> start(-3.5, 3.5), step(-0.05, 0.05);
+  double worst_single = 0.0, worst_walk = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = start(rng), h = step(rng);
+    double s = std::sin(x), c = std::cos(x);
+    advanceSinCos(h, s, c);
+    worst_single = std::max({worst_single, std::abs(s - std::sin(x + h)), std::abs(c - std::cos(x + h))});
+  }
+  for (int walk = 0; walk < 200; ++walk) {
+    double x = start(rng), s = std::sin(x), c = std::cos(x);
+    for (int k = 0; k < 256; ++k) {
+      const double h = step(rng);
+      advanceSinCos(h, s, c);
+      x += h;
+    }
+    worst_walk = std::max({worst_walk, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  EXPECT_LT(worst_single, 4e-16);
+  EXPECT_LT(worst_walk, 2e-14);
+}
+
 }  // namespace
 }  // namespace kinelab::test
 
