@@ -161,7 +161,7 @@ Scene frameScene(const PreparedScene& p, const ViewChoice& view, const Camera& c
   content.feasibility = p.feasibility ? &*p.feasibility : nullptr;
   if (p.scene) {
     content.path = &p.scene->path;
-    content.waypoints = &p.scene->waypoints;
+    content.waypoints = &p.scene->plan.waypoints;
     content.obstacles = &p.scene->clik.obstacles;
   }
   content.workspace_points = p.workspace_points;

@@ -10,6 +10,7 @@ add_library(kinelab_kinematics STATIC
   orientation.cpp
   path.cpp
   path_feasibility.cpp
+  path_plan.cpp
   rigid_transform.cpp
   robot.cpp
   scara_ik.cpp

@@ -64,7 +64,9 @@ Eigen::Matrix3d headingZeroRotation(const Robot& robot) {
   return Eigen::AngleAxisd(-toolHeading(home), Eigen::Vector3d::UnitZ()).toRotationMatrix() * home;
 }
 
-Path readPath(const Field& f, const Robot& robot, const Units& units, std::vector<Eigen::Vector3d>& waypoints) {
+PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
+  PathPlan plan;
+  std::vector<Eigen::Vector3d>& waypoints = plan.waypoints;
   f.expectMap({"waypoints", "segments", "tool_angle", "rpy"});
   const Field wp = f.child("waypoints");
   const std::size_t count = wp.sequenceSize();
@@ -75,8 +77,8 @@ Path readPath(const Field& f, const Robot& robot, const Units& units, std::vecto
     segments.fail("has " + std::to_string(segments.sequenceSize()) + " segments for " + std::to_string(count) +
                   " waypoints (segment i joins waypoint i to waypoint i+1)");
   if (f.has("tool_angle") && f.has("rpy")) f.fail("give 'tool_angle' or 'rpy' for the orientation, not both");
-  std::vector<Eigen::Matrix3d> rotations;
-  std::vector<double> angles;
+  std::vector<Eigen::Matrix3d>& rotations = plan.rotations;
+  std::vector<double>& angles = plan.tool_angles;
   if (f.has("tool_angle")) {
     const Field ta = f.child("tool_angle");
     const std::vector<double> values = ta.numbers(count);
@@ -95,56 +97,47 @@ Path readPath(const Field& f, const Robot& robot, const Units& units, std::vecto
       rotations.push_back(rotationFromRpy(a[0] * units.angle, a[1] * units.angle, a[2] * units.angle));
     }
   }
-  std::vector<PathSegment> built;
   for (std::size_t i = 0; i + 1 < count; ++i) {
     const Field s = segments.element(i);
     s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle"});
     const std::string type = s.child("type").choice({"line", "semicircle", "arc-through", "centre-arc"});
-    const double duration = positiveNumber(s.child("duration"));
-    const TimingLaw law = s.has("timing") ? readTiming(s.child("timing")) : TimingLaw::Linear;
-    const Eigen::Vector3d& a = waypoints[i];
-    const Eigen::Vector3d& b = waypoints[i + 1];
-    const Eigen::Vector3d axis = s.has("axis") ? point(s.child("axis"), 1.0) : Eigen::Vector3d::UnitZ();
-    PathSegment segment;
-    if (type == "line") {
-      segment = build(s, [&] { return makeLine(a, b, duration, law); });
-    } else if (type == "semicircle") {
-      const bool ccw = s.child("direction").choice({"counterclockwise", "clockwise"}) == "counterclockwise";
-      segment = build(s, [&] { return makeSemicircle(a, b, axis, ccw, duration, law); });
-    } else if (type == "arc-through") {
-      const Eigen::Vector3d via = point(s.child("via"), units.length);
-      segment = build(s, [&] { return makeArcThroughPoints(a, via, b, duration, law); });
-    } else {
-      const Eigen::Vector3d centre = point(s.child("centre"), units.length);
-      const double angle = s.child("angle").number() * units.angle;
-      segment = build(s, [&] { return makeCentreArc(a, centre, axis, angle, duration, law); });
-      if ((segment.end - b).norm() > 1e-6) {
-        std::ostringstream out;
-        out << "the centre arc ends at (" << segment.end.transpose() << "), not at waypoint " << i + 2 << " ("
-            << b.transpose() << ")";
-        s.fail(out.str());
-      }
-    }
+    SegmentPlan segment;
+    segment.duration = positiveNumber(s.child("duration"));
+    segment.law = s.has("timing") ? readTiming(s.child("timing")) : TimingLaw::Linear;
+    if (s.has("axis")) segment.axis = point(s.child("axis"), 1.0);
     if (s.has("accel_fraction")) {
       segment.accel_fraction = s.child("accel_fraction").number();
       if (segment.accel_fraction <= 0.0 || segment.accel_fraction > 0.5)
         s.child("accel_fraction").fail("must be in (0, 0.5]");
     }
-    if (!rotations.empty()) {
-      segment.has_orientation = true;
-      segment.rotation_start = rotations[i];
-      if (!angles.empty()) {  // a tool angle may turn by more than half a turn: keep it as given
-        segment.rotation_axis = Eigen::Vector3d::UnitZ();
-        segment.rotation_angle = angles[i + 1] - angles[i];
-      } else {
-        const Eigen::AngleAxisd step(rotations[i + 1] * rotations[i].transpose());
-        segment.rotation_axis = step.axis();
-        segment.rotation_angle = step.angle();
+    if (type == "line") {
+      segment.kind = SegmentKind::Line;
+    } else if (type == "semicircle") {
+      segment.kind = SegmentKind::Semicircle;
+      segment.counterclockwise = s.child("direction").choice({"counterclockwise", "clockwise"}) == "counterclockwise";
+    } else if (type == "arc-through") {
+      segment.kind = SegmentKind::ThreePointArc;
+      segment.via = point(s.child("via"), units.length);
+    } else {
+      // The file gives the centre (what a reader checks against a drawing); the plan keeps the
+      // angle, from which the centre follows once the ends are known: the two must agree.
+      segment.kind = SegmentKind::CentreArc;
+      segment.angle = s.child("angle").number() * units.angle;
+      const Eigen::Vector3d centre = point(s.child("centre"), units.length);
+      const PathSegment from_centre = build(s, [&] {
+        return makeCentreArc(waypoints[i], centre, segment.axis, segment.angle, segment.duration, segment.law);
+      });
+      if ((from_centre.end - waypoints[i + 1]).norm() > 1e-6) {
+        std::ostringstream out;
+        out << "the centre arc ends at (" << from_centre.end.transpose() << "), not at waypoint " << i + 2 << " ("
+            << waypoints[i + 1].transpose() << ")";
+        s.fail(out.str());
       }
     }
-    built.push_back(segment);
+    plan.segments.push_back(segment);
+    build(s, [&] { return buildSegment(plan, i); });
   }
-  return build(f, [&] { return Path(built); });
+  return plan;
 }
 
 ClikOptions readClik(const Field& f, const Robot& robot, const Units& units) {
@@ -325,8 +318,8 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
       robot_field.fail(e.what());
     }
   }();
-  std::vector<Eigen::Vector3d> waypoints;
-  Path path = readPath(root.child("path"), robot, units, waypoints);
+  PathPlan plan = readPath(root.child("path"), robot, units);
+  Path path = build(root.child("path"), [&] { return buildPath(plan); });
   ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, units) : ClikOptions{};
   if (root.has("obstacles")) {
     const Field obstacles = root.child("obstacles");
@@ -352,7 +345,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
                    std::move(robot),
                    std::move(q0),
                    note,
-                   std::move(waypoints),
+                   std::move(plan),
                    std::move(path),
                    std::move(clik),
                    std::move(display)};

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "clik.hpp"
-#include "path.hpp"
+#include "path_plan.hpp"
 #include "robot.hpp"
 #include "yaml_fields.hpp"
 
@@ -43,7 +43,7 @@ struct SceneFile {
   Robot robot;
   Eigen::VectorXd initial_q;
   std::string initial_note;  ///< how initial_q was chosen, e.g. "IK at the path start, elbow q2 < 0"
-  std::vector<Eigen::Vector3d> waypoints;
+  PathPlan plan;  ///< the path as written: waypoints and segment kinds; `path` is built from it
   Path path;
   ClikOptions clik;
   SceneDisplay display;

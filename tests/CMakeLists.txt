@@ -23,6 +23,7 @@ add_executable(kinelab_tests
   test_numerical_ik.cpp
   test_orientation.cpp
   test_path.cpp
+  test_path_plan.cpp
   test_robot_file.cpp
   test_scara_ik.cpp
   test_scene_file.cpp

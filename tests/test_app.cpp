@@ -60,39 +60,52 @@ TEST(AppState, GainChangeReRunsIntoTheSameStorage) {
   EXPECT_EQ(state.prepared->run->log.values.data(), storage) << "a re-run allocated a fresh log";
 }
 
-TEST(AppState, MovingAWaypointRebuildsTheLinesThatMeetThere) {
+TEST(AppState, MovingAWaypointRebuildsTheSegmentsThatMeetThere) {
   AppState state;
   loadSubject(state, "seed-inverse-ik-start", 1.5);
-  // P0 .. P3 join lines; P3 and P4 bound the semicircle, whose geometry a drag cannot keep.
-  EXPECT_TRUE(waypointMovable(state, 1));
-  EXPECT_FALSE(waypointMovable(state, 4));
-  EXPECT_FALSE(waypointMovable(state, 9));
   const Eigen::Vector3d moved(0.72, 0.48, 0.61);
   ASSERT_TRUE(moveWaypoint(state, 1, moved));
   EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(10.0).position, moved, 1e-12));
-  EXPECT_TRUE(matricesNear(state.prepared->scene->waypoints[1], moved, 0.0));
+  EXPECT_TRUE(matricesNear(state.prepared->scene->plan.waypoints[1], moved, 0.0));
   ASSERT_EQ(state.pending.size(), 1u);
   applyPending(state, 1.5);
   EXPECT_LT(state.prepared->run->rms_error_after_settling, 1e-6);  // CLIK tracks the new path
   // Onto the previous waypoint: a zero-length line is refused and the path stays as it was.
-  EXPECT_FALSE(moveWaypoint(state, 1, state.prepared->scene->waypoints[0]));
+  EXPECT_FALSE(moveWaypoint(state, 1, state.prepared->scene->plan.waypoints[0]));
   EXPECT_CONTAINS(state.status, "P1");
-  EXPECT_TRUE(matricesNear(state.prepared->scene->waypoints[1], moved, 0.0));
+  EXPECT_TRUE(matricesNear(state.prepared->scene->plan.waypoints[1], moved, 0.0));
+  // The semicircle's end moves too: it stays a semicircle (centre at the new chord's middle).
+  const Eigen::Vector3d end(0.9, 0.1, 0.9);
+  ASSERT_TRUE(moveWaypoint(state, 4, end));
+  const PathSegment& last = state.prepared->scene->path.segments().back();
+  EXPECT_EQ(last.kind, SegmentKind::Semicircle);
+  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(40.0).position, end, 1e-12));
+  EXPECT_FALSE(moveWaypoint(state, 9, end));  // no such waypoint: said, not thrown
+  EXPECT_CONTAINS(state.status, "P9");
 }
 
-TEST(AppState, SegmentsAreAddedAndRemovedAtTheEnd) {
+TEST(AppState, WaypointsAreInsertedReorderedAndDeleted) {
   AppState state;
   loadSubject(state, "seed-inverse-ik-start", 1.5);
-  appendLineSegment(state);
+  const PathPlan before = state.prepared->scene->plan;
+  ASSERT_TRUE(editPath(state, "P4", [](PathPlan& p) { insertWaypointAfter(p, 4); }));  // past the end: a 5 s line
   EXPECT_DOUBLE_EQ(state.prepared->scene->path.duration(), 45.0);
-  ASSERT_EQ(state.prepared->scene->waypoints.size(), 6u);
-  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(45.0).position, state.prepared->scene->waypoints[5], 1e-12));
+  ASSERT_EQ(state.prepared->scene->plan.waypoints.size(), 6u);
+  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(45.0).position, state.prepared->scene->plan.waypoints[5], 1e-12));
   applyPending(state, 1.5);
   EXPECT_EQ(state.prepared->run->log.rows, 45001);
-  removeLastSegment(state);
+  ASSERT_TRUE(editPath(state, "P1", [](PathPlan& p) { swapWaypoints(p, 1); }));
+  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(10.0).position, before.waypoints[2], 1e-12));
+  ASSERT_TRUE(editPath(state, "P1", [](PathPlan& p) { swapWaypoints(p, 1); }));
+  ASSERT_TRUE(editPath(state, "P5", [](PathPlan& p) { removeWaypoint(p, 5); }));
   applyPending(state, 1.5);
   EXPECT_DOUBLE_EQ(state.prepared->scene->path.duration(), 40.0);
   EXPECT_EQ(state.prepared->run->log.rows, 40001);
+  // An edit whose geometry fails (P3 onto P4 makes the semicircle's radius 0) keeps the path.
+  EXPECT_FALSE(editPath(state, "P3", [&](PathPlan& p) { p.waypoints[3] = p.waypoints[4]; }));
+  EXPECT_CONTAINS(state.status, "P3");
+  EXPECT_TRUE(matricesNear(state.prepared->scene->plan.waypoints[3], before.waypoints[3], 0.0));
+  EXPECT_FALSE(editPath(state, "P0", [](PathPlan& p) { removeWaypoint(p, 7); }));
 }
 
 TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {

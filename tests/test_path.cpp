@@ -99,14 +99,7 @@ TEST(Path, OrientationTurnsWholeTurnsWhenAsked) {
 
 TEST(Path, DegenerateInputIsRejectedWithAReason) {
   const Eigen::Vector3d a(0.5, 0, 0), b(0.6, 0, 0);
-  auto message = [](auto&& build) {
-    try {
-      build();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto message = [](auto&& build) { return invalidArgumentMessage(build); };
   EXPECT_EQ(message([&] { makeLine(a, a, 1, TimingLaw::Linear); }), "zero-length line segment (start and end coincide)");
   EXPECT_EQ(message([&] { makeLine(a, b, 0, TimingLaw::Linear); }), "segment duration must be positive, got 0 s");
   EXPECT_EQ(message([&] { makeArcThroughPoints(a, b, Eigen::Vector3d(0.7, 0, 0), 1, TimingLaw::Linear); }),

@@ -33,7 +33,7 @@ TEST(SceneFile, EveryBuiltInSceneLoads) {
     const SceneFile scene = loadScene(name);
     if (!name.starts_with("seed-")) continue;  // the seed's path, in every seed scene
     EXPECT_DOUBLE_EQ(scene.path.duration(), 40.0) << name;
-    EXPECT_EQ(scene.waypoints.size(), 5u) << name;
+    EXPECT_EQ(scene.plan.waypoints.size(), 5u) << name;
   }
 }
 

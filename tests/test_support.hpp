@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "robot.hpp"
@@ -56,6 +57,17 @@ std::string fileErrorOf(Parse&& parse, const std::string& text, const std::strin
   }
   ADD_FAILURE() << "loaded without an error:\n" << text;
   return "";
+}
+
+/// The message of the std::invalid_argument that `run()` throws, or "no error".
+template <typename Run>
+std::string invalidArgumentMessage(Run&& run) {
+  try {
+    run();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 #define EXPECT_CONTAINS(haystack, needle) EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)

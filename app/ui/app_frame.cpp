@@ -59,11 +59,10 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
       const Eigen::Vector4f clip = view_projection * p.cast<float>().homogeneous();
       return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
     };
-    const std::vector<Eigen::Vector3d>& waypoints = state.prepared->scene->waypoints;
+    const std::vector<Eigen::Vector3d>& waypoints = state.prepared->scene->plan.waypoints;
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       for (std::size_t i = 0; i < waypoints.size(); ++i)
-        if ((toScreen(waypoints[i]) - Eigen::Vector2f(io.MousePos.x, io.MousePos.y)).norm() < 10.0f * state.settings.ui_scale &&
-            waypointMovable(state, i))
+        if ((toScreen(waypoints[i]) - Eigen::Vector2f(io.MousePos.x, io.MousePos.y)).norm() < 10.0f * state.settings.ui_scale)
           state.dragged_waypoint = static_cast<int>(i);
     }
     if (state.dragged_waypoint >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {

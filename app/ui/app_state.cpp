@@ -182,54 +182,26 @@ void applyPending(AppState& state, double aspect) {
   state.last_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool waypointMovable(const AppState& state, std::size_t index) {
-  const PreparedScene& p = *state.prepared;
-  if (!p.scene || index >= p.scene->waypoints.size()) return false;
-  const std::vector<PathSegment>& segments = p.scene->path.segments();
-  const bool before = index == 0 || segments[index - 1].kind == SegmentKind::Line;
-  const bool after = index >= segments.size() || segments[index].kind == SegmentKind::Line;
-  return before && after;
-}
-
-bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point) {
-  if (!waypointMovable(state, index)) return false;
+bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit) {
+  if (!state.prepared || !state.prepared->scene) return false;
   SceneFile& scene = *state.prepared->scene;
-  std::vector<PathSegment> segments = scene.path.segments();
+  PathPlan plan = scene.plan;
   try {
-    if (index > 0) segments[index - 1] = makeLine(segments[index - 1].start, point, segments[index - 1].duration, segments[index - 1].law);
-    if (index < segments.size()) segments[index] = makeLine(point, segments[index].end, segments[index].duration, segments[index].law);
-    scene.path = Path(segments);
-  } catch (const std::exception& e) {
-    state.say("P" + std::to_string(index) + ": " + e.what(), true);
+    edit(plan);
+    Path path = buildPath(plan);
+    scene.plan = std::move(plan);
+    scene.path = std::move(path);
+  } catch (const std::exception& e) {  // invalid_argument from the geometry, out_of_range from an index
+    state.say(what + ": " + e.what(), true);
     return false;
   }
-  scene.waypoints[index] = point;
+  state.time = std::min(state.time, scene.path.duration());
   state.queue(ActionKind::Rerun, "path");
   return true;
 }
 
-void appendLineSegment(AppState& state) {
-  if (!state.prepared->scene) return;
-  SceneFile& scene = *state.prepared->scene;
-  std::vector<PathSegment> segments = scene.path.segments();
-  const PathSegment& last = segments.back();
-  const Eigen::Vector3d direction = (last.end - last.start).norm() > 1e-9 ? Eigen::Vector3d(last.end - last.start) : Eigen::Vector3d(0.1, 0, 0);
-  const Eigen::Vector3d end = last.end + 0.5 * direction;
-  segments.push_back(makeLine(last.end, end, 5.0, TimingLaw::Quintic));
-  scene.path = Path(segments);
-  scene.waypoints.push_back(end);
-  state.queue(ActionKind::Rerun, "path");
-}
-
-void removeLastSegment(AppState& state) {
-  if (!state.prepared->scene || state.prepared->scene->path.segments().size() < 2) return;
-  SceneFile& scene = *state.prepared->scene;
-  std::vector<PathSegment> segments = scene.path.segments();
-  segments.pop_back();
-  scene.path = Path(segments);
-  scene.waypoints.pop_back();
-  state.time = std::min(state.time, scene.path.duration());
-  state.queue(ActionKind::Rerun, "path");
+bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point) {
+  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { plan.waypoints.at(index) = point; });
 }
 
 Eigen::VectorXd shownConfiguration(const AppState& state) {

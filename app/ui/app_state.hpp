@@ -3,6 +3,7 @@
 // fields; actions that restructure (load a robot, re-run CLIK) are applied at one point per frame.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -87,17 +88,14 @@ struct AppState {
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect);
 /// Applies the queued actions in order (nothing throws out of it: failures go to the status line).
 void applyPending(AppState& state, double aspect);
-/// Whether waypoint `index` can be moved: the segments meeting there are lines (an arc would need
-/// new geometry), and the scene has a path.
-bool waypointMovable(const AppState& state, std::size_t index);
-/// Moves it, rebuilding the lines that meet there, and queues the re-run; false (and a status
-/// message) when the path would become invalid.
+/// Applies `edit` to the scene's path plan and rebuilds the path from it, then queues the re-run.
+/// When the edit throws or the new plan does not build (a zero-length line, collinear arc points,
+/// a centre arc whose ends leave its plane), the path stays as it was, the status line says why
+/// (prefixed with `what`, e.g. "P2"), and the result is false. False too for a bare robot.
+bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit);
+/// Moves waypoint `index`; the segments that meet there keep their kinds and shapes (a
+/// three-point arc keeps its middle point, a centre arc its angle).
 bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point);
-
-/// Appends a line segment past the last waypoint (continuing the path's last direction, 5 s,
-/// quintic timing), or removes the last segment (keeping at least one); both queue the re-run.
-void appendLineSegment(AppState& state);
-void removeLastSegment(AppState& state);
 
 /// The arm's configuration shown now.
 Eigen::VectorXd shownConfiguration(const AppState& state);

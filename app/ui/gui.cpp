@@ -51,8 +51,8 @@ void writeStateDump(const AppState& state, const std::string& path) {
   }
   if (p.scene) {
     out << ",\"waypoints\":[";
-    for (std::size_t i = 0; i < p.scene->waypoints.size(); ++i) {
-      const Eigen::Vector3d& w = p.scene->waypoints[i];
+    for (std::size_t i = 0; i < p.scene->plan.waypoints.size(); ++i) {
+      const Eigen::Vector3d& w = p.scene->plan.waypoints[i];
       out << (i ? "," : "") << "[" << w.x() << "," << w.y() << "," << w.z() << "]";
     }
     out << "]";

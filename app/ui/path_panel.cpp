@@ -1,10 +1,148 @@
-// Path panel: the waypoints and, per segment, its kind, duration and timing law. Line segments
-// follow their waypoints when those are edited; the arcs keep their geometry (edit the scene file).
+// Path panel: per segment its kind, duration and timing law, and each arc's shape; the waypoint table (edit, move
+// up or down, insert after, delete). Every change goes through the scene's path plan, so the
+// segments stay joined; one that would not build is refused with the reason in the status line.
 #include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
 
 #include "ui/panels.hpp"
 
 namespace kinelab {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// The kind combo's order and labels (SegmentKind's own order differs).
+constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle};
+constexpr const char* kKindLabels = "line\0arc through 3 points\0centre arc\0semicircle\0";
+
+int kindIndex(SegmentKind kind) {
+  for (int k = 0; k < 4; ++k)
+    if (kKinds[k] == kind) return k;
+  return 0;
+}
+
+/// The one edit a frame of the panel makes, applied after drawing (the plan must not change under
+/// the loops that draw it).
+struct PlanEdit {
+  std::string what;
+  std::function<void(PathPlan&)> edit;
+  void set(std::string label, std::function<void(PathPlan&)> change) {
+    what = std::move(label);
+    edit = std::move(change);
+  }
+};
+
+void segmentRows(const PathPlan& plan, PlanEdit& pending) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("segments", 4, flags)) return;
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthStretch, 1.3f);
+  ImGui::TableSetupColumn("time s", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 4.5f);
+  ImGui::TableSetupColumn("timing", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableHeadersRow();
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+    const SegmentPlan& segment = plan.segments[i];
+    const std::string label = "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1);
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::Text("P%zu-P%zu", i, i + 1);
+    ImGui::TableNextColumn();
+    int kind = kindIndex(segment.kind);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::Combo("##kind", &kind, kKindLabels))
+      pending.set(label, [i, kind](PathPlan& p) {
+        p.segments[i] = defaultShape(kKinds[kind], p.waypoints[i], p.waypoints[i + 1], p.segments[i]);
+      });
+    ImGui::TableNextColumn();
+    ImGui::SetNextItemWidth(-1);
+    double duration = segment.duration;
+    if (ImGui::InputDouble("##duration", &duration, 0.0, 0.0, "%.3g"))
+      pending.set(label, [i, duration](PathPlan& p) { p.segments[i].duration = duration; });
+    ImGui::TableNextColumn();
+    int law = static_cast<int>(segment.law);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::Combo("##law", &law, "linear\0trapezoidal\0cubic\0quintic\0"))
+      pending.set(label, [i, law](PathPlan& p) { p.segments[i].law = static_cast<TimingLaw>(law); });
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
+}
+
+/// Each arc's shape, a line of its own under the table: the via point needs the panel's width.
+void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+    const SegmentPlan& segment = plan.segments[i];
+    if (segment.kind == SegmentKind::Line) continue;
+    const std::string label = "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1);
+    ImGui::PushID(static_cast<int>(500 + i));
+    ImGui::AlignTextToFramePadding();
+    ImGui::Text("P%zu-P%zu", i, i + 1);
+    ImGui::SameLine(ImGui::GetFontSize() * 4.0f);
+    if (segment.kind == SegmentKind::Semicircle) {
+      bool clockwise = !segment.counterclockwise;
+      if (ImGui::Checkbox("clockwise about z", &clockwise))
+        pending.set(label, [i, clockwise](PathPlan& p) { p.segments[i].counterclockwise = !clockwise; });
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("seen from above; the centre is the middle of P%zu-P%zu", i, i + 1);
+    } else if (segment.kind == SegmentKind::CentreArc) {
+      double degrees = segment.angle / kDegree;
+      ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+      if (ImGui::InputDouble("deg about z (the centre follows)", &degrees, 0.0, 0.0, "%.1f"))
+        pending.set(label, [i, degrees](PathPlan& p) { p.segments[i].angle = degrees * kDegree; });
+    } else {
+      Eigen::Vector3d via = segment.via;
+      ImGui::SetNextItemWidth(-ImGui::CalcTextSize("via m").x - ImGui::GetStyle().ItemInnerSpacing.x);
+      if (ImGui::DragScalarN("via m", ImGuiDataType_Double, via.data(), 3, 0.002f, nullptr, nullptr, "%.3f"))
+        pending.set(label, [i, via](PathPlan& p) { p.segments[i].via = via; });
+    }
+    ImGui::PopID();
+  }
+}
+
+void waypointRows(const PathPlan& plan, PlanEdit& pending) {
+  const std::size_t count = plan.waypoints.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    ImGui::PushID(static_cast<int>(1000 + i));
+    const std::string label = "P" + std::to_string(i);
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label.c_str());
+    ImGui::SameLine(ImGui::GetFontSize() * 2.2f);
+    Eigen::Vector3d point = plan.waypoints[i];
+    // Room on the right for the four buttons: two arrows (frame-height squares) and two small ones.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float buttons = 2.0f * ImGui::GetFrameHeight() + ImGui::CalcTextSize("+x").x + 4.0f * style.FramePadding.x +
+                          4.0f * style.ItemSpacing.x;
+    ImGui::SetNextItemWidth(-buttons);
+    if (ImGui::DragScalarN("##xyz", ImGuiDataType_Double, point.data(), 3, 0.002f, nullptr, nullptr, "%.3f"))
+      pending.set(label, [i, point](PathPlan& p) { p.waypoints[i] = point; });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m: drag or double-click to type");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(i == 0);
+    if (ImGui::ArrowButton("##up", ImGuiDir_Up)) pending.set(label, [i](PathPlan& p) { swapWaypoints(p, i - 1); });
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("move up: swap with P%zu", i == 0 ? 0 : i - 1);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(i + 1 == count);
+    if (ImGui::ArrowButton("##down", ImGuiDir_Down)) pending.set(label, [i](PathPlan& p) { swapWaypoints(p, i); });
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("+"))
+      pending.set(label, [i](PathPlan& p) { insertWaypointAfter(p, i); });
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(i + 1 == count ? "add a waypoint past the end (a 5 s line)" : "insert a waypoint halfway to the next");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(count < 3);
+    if (ImGui::SmallButton("x")) pending.set(label, [i](PathPlan& p) { removeWaypoint(p, i); });
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("delete (a path keeps 2 waypoints)");
+    ImGui::PopID();
+  }
+}
+
+}  // namespace
 
 void pathPanel(AppState& state) {
   PreparedScene& p = *state.prepared;
@@ -12,67 +150,12 @@ void pathPanel(AppState& state) {
     ImGui::TextWrapped("A bare robot has no path: pick a scene.");
     return;
   }
-  std::vector<PathSegment> segments = p.scene->path.segments();
-  std::vector<Eigen::Vector3d>& waypoints = p.scene->waypoints;
-  bool changed = false;
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
-  if (ImGui::BeginTable("segments", 4, flags)) {
-    for (const char* heading : {"", "kind", "duration s", "timing"}) ImGui::TableSetupColumn(heading);
-    ImGui::TableHeadersRow();
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-      PathSegment& segment = segments[i];
-      ImGui::PushID(static_cast<int>(i));
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::Text("P%zu-P%zu", i, i + 1);
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(segmentKindName(segment.kind));
-      ImGui::TableNextColumn();
-      ImGui::SetNextItemWidth(-1);
-      double duration = segment.duration;
-      if (ImGui::InputDouble("##duration", &duration, 0.0, 0.0, "%.3g") && duration > 0.0) {
-        segment.duration = duration;
-        changed = true;
-      }
-      ImGui::TableNextColumn();
-      int law = static_cast<int>(segment.law);
-      ImGui::SetNextItemWidth(-1);
-      if (ImGui::Combo("##law", &law, "linear\0trapezoidal\0cubic\0quintic\0")) {
-        segment.law = static_cast<TimingLaw>(law);
-        changed = true;
-      }
-      ImGui::PopID();
-    }
-    ImGui::EndTable();
-  }
-  // Waypoints: moving one moves the ends of the line segments that meet there.
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    ImGui::PushID(static_cast<int>(1000 + i));
-    char label[32];
-    std::snprintf(label, sizeof label, "P%zu m", i);
-    Eigen::Vector3d point = waypoints[i];
-    ImGui::BeginDisabled(!waypointMovable(state, i));
-    if (ImGui::DragScalarN(label, ImGuiDataType_Double, point.data(), 3, 0.002f, nullptr, nullptr, "%.3f"))
-      moveWaypoint(state, i, point);
-    ImGui::EndDisabled();
-    ImGui::PopID();
-  }
-  if (ImGui::Button("add a line segment")) appendLineSegment(state);
-  ImGui::SameLine();
-  ImGui::BeginDisabled(segments.size() < 2);
-  if (ImGui::Button("remove the last segment")) removeLastSegment(state);
-  ImGui::EndDisabled();
-  ImGui::TextDisabled("waypoints next to an arc are fixed here (their arc would need new geometry);\n"
-                      "in the top, side and front views, drag a waypoint marker to move it");
-  if (changed) {
-    try {
-      p.scene->path = Path(segments);
-      state.time = std::min(state.time, p.scene->path.duration());
-      state.queue(ActionKind::Rerun, "path");
-    } catch (const std::exception& e) {
-      state.say(std::string("path: ") + e.what(), true);
-    }
-  }
+  PlanEdit pending;
+  segmentRows(p.scene->plan, pending);
+  arcShapeRows(p.scene->plan, pending);
+  waypointRows(p.scene->plan, pending);
+  ImGui::TextDisabled("in the top, side and front views, drag a waypoint marker to move it");
+  if (pending.edit) editPath(state, pending.what, pending.edit);
   if (p.feasibility && !p.feasibility->feasible()) {
     std::string reason;
     for (const FeasibilitySample& sample : p.feasibility->samples)
