@@ -112,18 +112,35 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
 
 void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height) {
   if (width < 16 || height < 16) return;
-  if (!viewport_target_ || viewport_target_->width() != width || viewport_target_->height() != height)
-    viewport_target_ = std::make_unique<OffscreenTarget>(width, height, 4), drawn_ = ViewKey{};
+  if (!viewport_target_ || viewport_target_->width() != width || viewport_target_->height() != height) {
+    viewport_target_ = std::make_unique<OffscreenTarget>(width, height, 4);
+    draft_target_ = std::make_unique<OffscreenTarget>(width, height, 1);
+    drawn_ = ViewKey{};
+    draft_warm_ = false;
+  }
   PreparedScene& p = *state.prepared;
   p.pose_given = state.jogging;
   const ViewKey key{&p, state.generation, state.camera, state.view.options, state.time, state.jogging,
                     state.jogging ? p.pose : Eigen::VectorXd(), width, height};
-  if (!(key == drawn_)) {
-    viewport_target_->bind();
-    renderer_.draw(frameScene(p, state.view, state.camera, state.time), width, height);
+  // A draft when something other than the time changed in the scene already shown (an edit's
+  // recompute, the camera, the jog pose); a newly loaded scene is drawn in full at once.
+  ViewKey same_time = drawn_;
+  same_time.time = key.time;
+  const bool changed = !(key == drawn_);
+  const bool draft = changed && drawn_.prepared == key.prepared && !(key == same_time);
+  if (changed || draft_shown_) {
+    const Scene scene = frameScene(p, state.view, state.camera, state.time);
+    if (!draft_warm_) {  // the rasteriser compiles its single-sample variants now, not in the first drag
+      draft_target_->bind();
+      renderer_.draw(scene, width, height);
+      draft_warm_ = true;
+    }
+    (draft ? *draft_target_ : *viewport_target_).bind();
+    renderer_.draw(scene, width, height);
     drawn_ = key;
+    draft_shown_ = draft;
   }
-  viewport_target_->resolveInto(platform_.framebufferObject(), x, y);
+  (draft_shown_ ? *draft_target_ : *viewport_target_).resolveInto(platform_.framebufferObject(), x, y);
 }
 
 void AppFrame::frame(AppState& state, double dt) {

@@ -46,11 +46,17 @@ class AppFrame {
     bool operator==(const ViewKey&) const = default;
   };
   ViewKey drawn_;
+  /// A frame whose view an edit or the camera changed (every frame of a drag) draws it without
+  /// multisampling, which is half a frame's cost on a software rasteriser; the next frame that
+  /// holds still draws it again antialiased. Playback (only the time moves) stays antialiased.
+  bool draft_shown_ = false;
+  bool draft_warm_ = false;  ///< the draft target has been drawn into once
 
   Platform& platform_;
   Renderer renderer_;
   ImGuiLayer imgui_;
-  std::unique_ptr<OffscreenTarget> viewport_target_;
+  std::unique_ptr<OffscreenTarget> viewport_target_;  ///< 4x multisampled
+  std::unique_ptr<OffscreenTarget> draft_target_;     ///< single-sampled, for the frames of a drag
   double frame_ms_ = 0.0;
   float applied_scale_;
   bool applied_light_;

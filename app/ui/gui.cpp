@@ -145,14 +145,18 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   }
   times.erase(times.begin());  // the first frame compiles shaders and uploads the font and meshes
   updates.erase(updates.begin());
-  auto median = [](std::vector<double> v) {
+  auto quantile = [](std::vector<double> v, double q) {
     std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
   };
+  // The 95th percentile next to the worst: on a shared machine one frame in a hundred may be
+  // descheduled; a stall the user would see shows in both.
   char line[256];
-  std::snprintf(line, sizeof line, "%d app frames at %dx%d%s: median %.2f ms, worst %.2f ms; recompute in the frame: median %.2f ms\n",
-                request.bench, request.width, request.height, edit.empty() ? "" : (" editing " + edit).c_str(), median(times),
-                *std::max_element(times.begin(), times.end()), median(updates));
+  std::snprintf(line, sizeof line,
+                "%d app frames at %dx%d%s: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; recompute in the frame: "
+                "median %.2f ms\n",
+                request.bench, request.width, request.height, edit.empty() ? "" : (" editing " + edit).c_str(), quantile(times, 0.5),
+                quantile(times, 0.95), *std::max_element(times.begin(), times.end()), quantile(updates, 0.5));
   out << line;
   return 0;
 }
