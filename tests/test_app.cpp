@@ -108,6 +108,39 @@ TEST(AppState, WaypointsAreInsertedReorderedAndDeleted) {
   EXPECT_FALSE(editPath(state, "P0", [](PathPlan& p) { removeWaypoint(p, 7); }));
 }
 
+TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
+  AppState state;
+  loadSubject(state, std::string(KINELAB_TEST_DATA) + "/offset-arm-ets.yaml", 1.5);
+  ASSERT_TRUE(state.prepared) << state.status;
+  ASSERT_TRUE(state.draft.ets);
+  EXPECT_FALSE(state.draft.table);
+  const Robot before = state.prepared->robot;
+  const Eigen::VectorXd q = before.midConfiguration();
+  // tx(400 mm) -> tx(500 mm): the tool moves by 0.1 m along the frame that factor acts in.
+  ElementaryTransform& reach = (*state.draft.ets)[3];
+  ASSERT_FALSE(reach.rotation);
+  ASSERT_NEAR(reach.value, 0.4, 1e-12);
+  reach.value = 0.5;
+  state.queue(ActionKind::RebuildRobot);
+  applyPending(state, 1.5);
+  EXPECT_TRUE(state.draft_error.empty()) << state.draft_error;
+  const double moved = (forwardKinematics(state.prepared->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
+  EXPECT_NEAR(moved, 0.1, 1e-12);
+  // Turning joint c's factor from ty into Rz makes c revolute; a NaN value is refused by name.
+  ElementaryTransform& slide = (*state.draft.ets)[5];
+  ASSERT_TRUE(slide.isJoint());
+  slide.rotation = true;
+  state.draft.joints[slide.joint].type = JointType::Revolute;
+  state.queue(ActionKind::RebuildRobot);
+  applyPending(state, 1.5);
+  EXPECT_TRUE(state.prepared->robot.joints()[2].isRevolute()) << state.draft_error;
+  (*state.draft.ets)[1].value = std::nan("");
+  state.queue(ActionKind::RebuildRobot);
+  applyPending(state, 1.5);
+  EXPECT_CONTAINS(state.draft_error, "transform 2:");
+  EXPECT_TRUE(state.prepared->robot.joints()[2].isRevolute());  // the last good robot stays
+}
+
 TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   AppState state;
   loadSubject(state, "seed-inverse", 1.5);

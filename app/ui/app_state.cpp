@@ -23,12 +23,14 @@ RobotDraft draftOf(const Robot& robot) {
   draft.info.visuals = robot.visuals();
   draft.joints = robot.joints();
   draft.table = robot.dh();
+  if (robot.primary() == DescriptionKind::ElementaryTransforms) draft.ets = robot.ets();
   return draft;
 }
 
 Robot robotFromDraft(const RobotDraft& draft, const Robot& current) {
-  if (!draft.table) return current;
-  return Robot::fromDh(draft.info, draft.joints, *draft.table);
+  if (draft.table) return Robot::fromDh(draft.info, draft.joints, *draft.table);
+  if (draft.ets) return Robot::fromEts(draft.info, draft.joints, *draft.ets);
+  return current;
 }
 
 namespace {

@@ -14,11 +14,14 @@
 
 namespace kinelab {
 
-/// The robot as the Robot panel edits it: joints and the D-H table, base and tool.
+/// The robot as the Robot panel edits it: joints and its primary description (a D-H table or
+/// elementary transforms; a screw-described robot is shown, not edited), base and tool.
 struct RobotDraft {
   Robot::Info info;
   std::vector<Joint> joints;
-  std::optional<DhTable> table;  ///< editable when the robot is described by one
+  std::optional<DhTable> table;                  ///< editable when the robot is described by one
+  std::optional<ElementaryTransformSequence> ets;  ///< editable when the robot is described by them
+  bool editable() const { return table || ets; }
 };
 RobotDraft draftOf(const Robot& robot);
 /// The robot the draft describes; throws std::invalid_argument naming the field at fault.

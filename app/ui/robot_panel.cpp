@@ -1,5 +1,6 @@
-// Robot panel: preset and scene picker, the D-H table as an editable grid, the elementary
-// transforms of the same robot, base and tool.
+// Robot panel: preset and scene picker, the D-H table as an editable grid (or, for a robot described
+// by them, the elementary transforms with the joint limits), the elementary transforms of the
+// same robot, base and tool.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -78,6 +79,60 @@ bool dhTable(AppState& state) {
   return changed;
 }
 
+/// The elementary transforms as an editable list (factor and value; a joint factor's value is its
+/// offset) with the joints' limits, for robots described by them.
+bool etsTable(AppState& state) {
+  ElementaryTransformSequence& ets = *state.draft.ets;
+  std::vector<Joint>& joints = state.draft.joints;
+  bool changed = false;
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame;
+  if (ImGui::BeginTable("ets", 3, flags)) {
+    for (const char* heading : {"factor", "value (deg, m)", "joint"}) ImGui::TableSetupColumn(heading);
+    ImGui::TableHeadersRow();
+    for (std::size_t k = 0; k < ets.size(); ++k) {
+      ElementaryTransform& factor = ets[k];
+      const std::string number = "transform " + std::to_string(k + 1) + ":";  // as Robot::fromEts names it
+      const bool at_fault = !state.draft_error.empty() && state.draft_error.find(number) != std::string::npos;
+      ImGui::TableNextRow();
+      if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
+      ImGui::PushID(static_cast<int>(k));
+      ImGui::TableNextColumn();
+      int kind = (factor.rotation ? 0 : 3) + static_cast<int>(factor.axis);
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::Combo("##kind", &kind, "Rx\0Ry\0Rz\0tx\0ty\0tz\0")) {
+        factor.rotation = kind < 3;
+        factor.axis = static_cast<Axis>(kind % 3);
+        // A joint's type follows its factor: a rotation is a revolute joint, a translation prismatic.
+        if (factor.isJoint()) joints[factor.joint].type = factor.rotation ? JointType::Revolute : JointType::Prismatic;
+        changed = true;
+      }
+      changed |= cell("##value", factor.value, factor.rotation ? kDeg : 1.0);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(factor.isJoint() ? joints[factor.joint].name.c_str() : "-");
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+    ImGui::TextDisabled("a joint's factor value is its offset, e.g. Rz(q + offset)");
+  }
+  if (ImGui::BeginTable("limits", 3, flags)) {
+    for (const char* heading : {"joint", "lower", "upper"}) ImGui::TableSetupColumn(heading);
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      Joint& joint = joints[i];
+      ImGui::TableNextRow();
+      ImGui::PushID(static_cast<int>(100 + i));
+      ImGui::TableNextColumn();
+      ImGui::Text("%s (%s)", joint.name.c_str(), joint.isRevolute() ? "deg" : "m");
+      const double scale = joint.isRevolute() ? kDeg : 1.0;
+      changed |= cell("##lower", joint.lower, scale);
+      changed |= cell("##upper", joint.upper, scale);
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  return changed;
+}
+
 }  // namespace
 
 void robotPanel(AppState& state) {
@@ -86,8 +141,10 @@ void robotPanel(AppState& state) {
   ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
   if (state.draft.table) {
     if (dhTable(state)) state.queue(ActionKind::RebuildRobot);
+  } else if (state.draft.ets) {
+    if (etsTable(state)) state.queue(ActionKind::RebuildRobot);
   } else {
-    ImGui::TextWrapped("This robot is described by %s, not a D-H table: its transforms are listed below.",
+    ImGui::TextWrapped("This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
                        descriptionKindName(robot.primary()));
   }
   if (!state.draft_error.empty()) {
@@ -95,7 +152,7 @@ void robotPanel(AppState& state) {
     ImGui::TextWrapped("%s (the arm shows the last valid table)", state.draft_error.c_str());
     ImGui::PopStyleColor();
   }
-  if (ImGui::TreeNode("elementary transforms")) {
+  if (!state.draft.ets && ImGui::TreeNode("elementary transforms")) {
     const std::vector<std::string> names = robot.jointNames();
     std::string text;
     for (const ElementaryTransform& factor : robot.ets()) text += factor.text(names) + " ";
@@ -106,8 +163,10 @@ void robotPanel(AppState& state) {
     if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, state.export_box + "-robot.yaml");
     ImGui::SameLine();
     ImGui::TextDisabled("%s-robot.yaml (file stem in Workspace & view)", state.export_box.c_str());
+  } else if (state.draft.ets) {
+    ImGui::TextDisabled("saving writes D-H tables only: edit this robot's file to keep changes");
   }
-  if (state.draft.table && ImGui::TreeNode("base and tool")) {
+  if (state.draft.editable() && ImGui::TreeNode("base and tool")) {
     bool changed = poseEditor("base", state.draft.info.base);
     changed |= poseEditor("tool", state.draft.info.tool);
     if (changed) state.queue(ActionKind::RebuildRobot);
