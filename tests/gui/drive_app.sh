@@ -2,7 +2,7 @@
 # The real window on a virtual X server (run under xvfb-run), used as a user would: it opens on
 # the default scene with a corrupt settings file, renders and takes a screenshot; then xdotool
 # changes a D-H cell, presses play, drags a joint slider, switches to the top view and drags a
-# waypoint there, and the app's state dump on exit
+# waypoint there, adds a waypoint in the Path panel, and the app's state dump on exit
 # (Ctrl+Q) must show each effect. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s. Coordinates are those of the fixed layout at 1600 x 900, UI scale 1.
 set -euo pipefail
@@ -53,6 +53,10 @@ key 2
 xdotool mousemove --window "$window" 953 172; nap 0.15; xdotool mousedown 1; nap 0.15
 for y in 165 150 140 130 122; do xdotool mousemove --window "$window" 953 $y; nap 0.1; done
 nap 0.15; xdotool mouseup 1; nap 0.5
+# Path panel (collapse CLIK above it first): "+" on P4 adds a waypoint past the end.
+press 1300 36
+press 1300 57
+press 1560 311
 key ctrl+q
 wait $app || fail "the app exited with an error"
 trap - EXIT
@@ -66,4 +70,6 @@ awk -v t="$(field time state.json)" 'BEGIN { exit !(t > 20.5) }' || fail "play d
 [ "$(field camera state.json)" = '"top"' ] || fail "key 2 did not switch to the top view"
 p1y=$(sed -E 's/.*"waypoints":\[\[[^]]*\],\[[^,]*,([^,]*),.*/\1/' "$work/state.json")
 awk -v y="$p1y" 'BEGIN { exit !(y > 0.55) }' || fail "dragging P1 up the top view left its y at $p1y (was 0.5)"
+waypoints=$(sed -E 's/.*"waypoints":\[(.*)\],"gain".*/\1/' "$work/state.json" | grep -o '\[' | wc -l)
+[ "$waypoints" = 6 ] || fail "the Path panel's + on P4 left $waypoints waypoints, expected 6"
 echo "PASS"
