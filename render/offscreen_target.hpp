@@ -22,8 +22,12 @@ class OffscreenTarget {
   GLuint framebuffer() const { return draw_fbo_; }
   /// Resolves the samples and reads the picture (top row first).
   Image read() const;
-  /// Resolves the samples into `framebuffer` (single-sampled) at (x, y), GL convention (from the bottom).
-  void resolveInto(GLuint framebuffer, int x, int y) const;
+  /// Resolves the samples into the target's own single-sampled copy, once per picture drawn...
+  void resolve() const;
+  /// ...which is then copied as often as needed: a plain copy costs a fraction of a resolve on a
+  /// software rasteriser (a frame whose 3-D view did not change pays only this). (x, y) in GL's
+  /// convention, from the bottom left of `framebuffer`.
+  void copyResolvedInto(GLuint framebuffer, int x, int y) const;
 
  private:
   int width_, height_, samples_;

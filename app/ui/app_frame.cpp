@@ -135,12 +135,14 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
       renderer_.draw(scene, width, height);
       draft_warm_ = true;
     }
-    (draft ? *draft_target_ : *viewport_target_).bind();
+    OffscreenTarget& target = draft ? *draft_target_ : *viewport_target_;
+    target.bind();
     renderer_.draw(scene, width, height);
+    target.resolve();
     drawn_ = key;
     draft_shown_ = draft;
   }
-  (draft_shown_ ? *draft_target_ : *viewport_target_).resolveInto(platform_.framebufferObject(), x, y);
+  (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
 }
 
 void AppFrame::frame(AppState& state, double dt) {
