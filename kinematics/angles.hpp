@@ -7,6 +7,8 @@
 namespace kinelab {
 
 constexpr double kPi = std::numbers::pi;
+/// The factor from radians to degrees, for UI fields that show degrees and store radians.
+constexpr double kDegreesPerRadian = 180.0 / kPi;
 
 constexpr double degToRad(double deg) { return deg * (kPi / 180.0); }
 constexpr double radToDeg(double rad) { return rad * (180.0 / kPi); }

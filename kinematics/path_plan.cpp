@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "angles.hpp"
+
 namespace kinelab {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
 

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "angles.hpp"
 #include "path.hpp"
 
 namespace kinelab {
@@ -22,7 +23,7 @@ struct SegmentPlan {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   bool counterclockwise = true;  ///< semicircle: turning +pi or -pi about the axis
   Eigen::Vector3d via = Eigen::Vector3d::Zero();  ///< three-point arc: the point it passes between its ends
-  double angle = 1.5707963267948966;  ///< centre arc: rad about the axis (the centre follows from the ends)
+  double angle = kPi / 2;  ///< centre arc: rad about the axis (the centre follows from the ends)
 };
 
 struct PathPlan {

@@ -5,14 +5,13 @@
 
 #include <cmath>
 
+#include "angles.hpp"
 #include "path_plan.hpp"
 #include "scene_file.hpp"
 #include "test_support.hpp"
 
 namespace kinelab::test {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 PathPlan twoLines() {
   PathPlan plan;

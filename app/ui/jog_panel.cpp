@@ -2,8 +2,7 @@
 // branch shown and selectable, or the reason it is unreachable.
 #include <imgui.h>
 
-#include <numbers>
-
+#include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "numerical_ik.hpp"
 #include "orientation.hpp"
@@ -13,8 +12,6 @@
 
 namespace kinelab {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 void startJogging(AppState& state) {
   if (state.jogging) return;
@@ -28,15 +25,15 @@ void cartesianJog(AppState& state) {
   const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(p.robot);
   bool changed = ImGui::DragScalarN("x y z m", ImGuiDataType_Double, state.jog_position.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
   if (scara) {
-    double heading = state.jog_heading * kDeg;
+    double heading = state.jog_heading * kDegreesPerRadian;
     if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {
-      state.jog_heading = heading / kDeg;
+      state.jog_heading = heading / kDegreesPerRadian;
       changed = true;
     }
   } else {
-    Eigen::Vector3d rpy = state.jog_rpy * kDeg;
+    Eigen::Vector3d rpy = state.jog_rpy * kDegreesPerRadian;
     if (ImGui::DragScalarN("roll pitch yaw deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
-      state.jog_rpy = rpy / kDeg;
+      state.jog_rpy = rpy / kDegreesPerRadian;
       changed = true;
     }
   }
@@ -58,7 +55,7 @@ void cartesianJog(AppState& state) {
         const ScaraSolution& s = ik.solutions[k];
         char label[160];
         std::snprintf(label, sizeof label, "%s elbow: q1 %.1f, q2 %.1f deg, d3 %.3f m, q4 %.1f deg%s",
-                      s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0", s.q[0] * kDeg, s.q[1] * kDeg, s.q[2], s.q[3] * kDeg,
+                      s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0", s.q[0] * kDegreesPerRadian, s.q[1] * kDegreesPerRadian, s.q[2], s.q[3] * kDegreesPerRadian,
                       s.within_limits ? "" : "  (outside limits)");
         changed |= ImGui::RadioButton(label, &state.ik_branch, k);
       }
@@ -103,7 +100,7 @@ void jogPanel(AppState& state) {
   Eigen::VectorXd q = shownConfiguration(state);
   for (int i = 0; i < p.robot.dof(); ++i) {
     const Joint& joint = p.robot.joints()[i];
-    const double scale = joint.isRevolute() ? kDeg : 1.0;
+    const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     double value = q[i] * scale, lower = joint.lower * scale, upper = joint.upper * scale;
     ImGui::PushID(i);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90.0f * ImGui::GetIO().FontGlobalScale);

@@ -7,12 +7,11 @@
 #include <cstdio>
 #include <functional>
 
+#include "angles.hpp"
 #include "ui/panels.hpp"
 
 namespace kinelab {
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // The kind combo's order and labels (SegmentKind's own order differs).
 constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle};
@@ -88,10 +87,10 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
         pending.set(label, [i, clockwise](PathPlan& p) { p.segments[i].counterclockwise = !clockwise; });
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("seen from above; the centre is the middle of P%zu-P%zu", i, i + 1);
     } else if (segment.kind == SegmentKind::CentreArc) {
-      double degrees = segment.angle / kDegree;
+      double degrees = radToDeg(segment.angle);
       ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
       if (ImGui::InputDouble("deg about z (the centre follows)", &degrees, 0.0, 0.0, "%.1f"))
-        pending.set(label, [i, degrees](PathPlan& p) { p.segments[i].angle = degrees * kDegree; });
+        pending.set(label, [i, degrees](PathPlan& p) { p.segments[i].angle = degToRad(degrees); });
     } else {
       Eigen::Vector3d via = segment.via;
       ImGui::SetNextItemWidth(-ImGui::CalcTextSize("via m").x - ImGui::GetStyle().ItemInnerSpacing.x);

@@ -3,8 +3,7 @@
 // manipulability, and the view toggles that go with them.
 #include <imgui.h>
 
-#include <numbers>
-
+#include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "orientation.hpp"
@@ -14,10 +13,8 @@
 namespace kinelab {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
-
 void angles(const char* name, const EulerAngles& a, const char* labels) {
-  ImGui::Text("%s: %s = %.2f, %.2f, %.2f deg", name, labels, a.first * kDeg, a.second * kDeg, a.third * kDeg);
+  ImGui::Text("%s: %s = %.2f, %.2f, %.2f deg", name, labels, a.first * kDegreesPerRadian, a.second * kDegreesPerRadian, a.third * kDegreesPerRadian);
   if (a.singular) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(190, 90, 0, 255));
     ImGui::TextWrapped("%s", a.note.c_str());

@@ -5,16 +5,14 @@
 #include <imgui_stdlib.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "angles.hpp"
 #include "robot_library.hpp"
 #include "ui/panels.hpp"
 #include "ui/widgets.hpp"
 
 namespace kinelab {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 void subjectPicker(AppState& state) {
   if (ImGui::BeginCombo("scene or robot", state.subject.c_str())) {
@@ -65,11 +63,11 @@ bool dhTable(AppState& state) {
       joint.type = type == 0 ? JointType::Revolute : JointType::Prismatic;
       changed = true;
     }
-    const double scale = joint.isRevolute() ? kDeg : 1.0;
+    const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     changed |= cell("##a", row.a, 1.0);
-    changed |= cell("##alpha", row.alpha, kDeg);
+    changed |= cell("##alpha", row.alpha, kDegreesPerRadian);
     changed |= cell("##d", row.d, 1.0);
-    changed |= cell("##theta", row.theta, kDeg);
+    changed |= cell("##theta", row.theta, kDegreesPerRadian);
     changed |= cell("##lower", joint.lower, scale);
     changed |= cell("##upper", joint.upper, scale);
     ImGui::PopID();
@@ -106,7 +104,7 @@ bool etsTable(AppState& state) {
         if (factor.isJoint()) joints[factor.joint].type = factor.rotation ? JointType::Revolute : JointType::Prismatic;
         changed = true;
       }
-      changed |= cell("##value", factor.value, factor.rotation ? kDeg : 1.0);
+      changed |= cell("##value", factor.value, factor.rotation ? kDegreesPerRadian : 1.0);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(factor.isJoint() ? joints[factor.joint].name.c_str() : "-");
       ImGui::PopID();
@@ -123,7 +121,7 @@ bool etsTable(AppState& state) {
       ImGui::PushID(static_cast<int>(100 + i));
       ImGui::TableNextColumn();
       ImGui::Text("%s (%s)", joint.name.c_str(), joint.isRevolute() ? "deg" : "m");
-      const double scale = joint.isRevolute() ? kDeg : 1.0;
+      const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
       changed |= cell("##lower", joint.lower, scale);
       changed |= cell("##upper", joint.upper, scale);
       ImGui::PopID();

@@ -2,9 +2,9 @@
 
 #include <imgui.h>
 
-#include <numbers>
 #include <string>
 
+#include "angles.hpp"
 #include "orientation.hpp"
 #include "rigid_transform.hpp"
 
@@ -20,17 +20,16 @@ bool cell(const char* id, double& value, double scale) {
 }
 
 bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   ImGui::PushID(label);
   double t[3] = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
   const EulerAngles rpy = rpyFromRotation(pose.linear());
-  double a[3] = {rpy.first * kDeg, rpy.second * kDeg, rpy.third * kDeg};
+  double a[3] = {rpy.first * kDegreesPerRadian, rpy.second * kDegreesPerRadian, rpy.third * kDegreesPerRadian};
   ImGui::Text("%s", label);
   bool changed = ImGui::InputScalarN("xyz m", ImGuiDataType_Double, t, 3, nullptr, nullptr, "%.4g");
   changed |= ImGui::InputScalarN("rpy deg", ImGuiDataType_Double, a, 3, nullptr, nullptr, "%.4g");
   if (changed) {
     pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-    pose.linear() = rotationFromRpy(a[0] / kDeg, a[1] / kDeg, a[2] / kDeg);
+    pose.linear() = rotationFromRpy(a[0] / kDegreesPerRadian, a[1] / kDegreesPerRadian, a[2] / kDegreesPerRadian);
   }
   ImGui::PopID();
   return changed;
