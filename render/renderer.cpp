@@ -266,7 +266,7 @@ void Renderer::drawText(const Scene& scene, const Eigen::Matrix4f& view_projecti
   glBindVertexArray(0);
 }
 
-void Renderer::draw(const Scene& scene, int x, int y, int width, int height) {
+void Renderer::draw(const Scene& scene, int width, int height) {
   dropExpired();
   const double aspect = static_cast<double>(width) / std::max(height, 1);
   view_ = viewMatrix(scene.camera);
@@ -274,9 +274,7 @@ void Renderer::draw(const Scene& scene, int x, int y, int width, int height) {
   eye_ = cameraPose(scene.camera).eye.cast<float>();
   const Eigen::Vector2f viewport(static_cast<float>(width), static_cast<float>(height));
 
-  glViewport(x, y, width, height);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x, y, width, height);
+  glViewport(0, 0, width, height);
   glClearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
@@ -315,7 +313,6 @@ void Renderer::draw(const Scene& scene, int x, int y, int width, int height) {
   drawText(scene, projection_ * view_, viewport);
   glDepthRange(0.0, 1.0);
   glDepthMask(GL_TRUE);
-  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace kinelab

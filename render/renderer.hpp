@@ -21,11 +21,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Draws `scene` over the whole framebuffer of width x height pixels (clearing it first).
-  void draw(const Scene& scene, int width, int height) { draw(scene, 0, 0, width, height); }
-  /// Draws `scene` into the rectangle (x, y) .. (x + width, y + height) of the bound framebuffer
-  /// (GL convention: y from the bottom), clearing only that rectangle.
-  void draw(const Scene& scene, int x, int y, int width, int height);
+  /// Draws `scene` over the whole bound framebuffer of width x height pixels (clearing it first).
+  void draw(const Scene& scene, int width, int height);
 
   /// Meshes and clouds stay uploaded while the Scene's shared data lives; this many are held now.
   std::size_t cachedBuffers() const { return meshes_.size() + clouds_.size(); }
