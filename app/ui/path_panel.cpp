@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
 
 #include "angles.hpp"
 #include "ui/panels.hpp"
@@ -22,6 +23,9 @@ int kindIndex(SegmentKind kind) {
     if (kKinds[k] == kind) return k;
   return 0;
 }
+
+/// "P2-P3": segment i by the waypoints it joins.
+std::string segmentName(std::size_t i) { return "P" + std::to_string(i) + "-P" + std::to_string(i + 1); }
 
 /// The one edit a frame of the panel makes, applied after drawing (the plan must not change under
 /// the loops that draw it).
@@ -44,11 +48,11 @@ void segmentRows(const PathPlan& plan, PlanEdit& pending) {
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const SegmentPlan& segment = plan.segments[i];
-    const std::string label = "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1);
+    const std::string name = segmentName(i), label = "segment " + name;
     ImGui::PushID(static_cast<int>(i));
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::Text("P%zu-P%zu", i, i + 1);
+    ImGui::TextUnformatted(name.c_str());
     ImGui::TableNextColumn();
     int kind = kindIndex(segment.kind);
     ImGui::SetNextItemWidth(-1);
@@ -76,16 +80,16 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const SegmentPlan& segment = plan.segments[i];
     if (segment.kind == SegmentKind::Line) continue;
-    const std::string label = "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1);
+    const std::string name = segmentName(i), label = "segment " + name;
     ImGui::PushID(static_cast<int>(500 + i));
     ImGui::AlignTextToFramePadding();
-    ImGui::Text("P%zu-P%zu", i, i + 1);
+    ImGui::TextUnformatted(name.c_str());
     ImGui::SameLine(ImGui::GetFontSize() * 4.0f);
     if (segment.kind == SegmentKind::Semicircle) {
       bool clockwise = !segment.counterclockwise;
       if (ImGui::Checkbox("clockwise about z", &clockwise))
         pending.set(label, [i, clockwise](PathPlan& p) { p.segments[i].counterclockwise = !clockwise; });
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("seen from above; the centre is the middle of P%zu-P%zu", i, i + 1);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("seen from above; the centre is the middle of %s", name.c_str());
     } else if (segment.kind == SegmentKind::CentreArc) {
       double degrees = radToDeg(segment.angle);
       ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
