@@ -10,7 +10,7 @@
 #include "kinematics_commands.hpp"
 #include "render_command.hpp"
 #include "ui/gui.hpp"
-#include "yaml_fields.hpp"
+#include "file_error.hpp"
 
 namespace {
 

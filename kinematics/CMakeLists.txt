@@ -3,9 +3,11 @@ add_library(kinelab_kinematics STATIC
   dh_table.cpp
   clik.cpp
   elementary_transform.cpp
+  ets_text.cpp
   forward_kinematics.cpp
   jacobian.cpp
   kinematic_chain.cpp
+  number_range.cpp
   numerical_ik.cpp
   orientation.cpp
   path.cpp
@@ -25,6 +27,7 @@ add_library(kinelab_robot_files STATIC
   robot_file.cpp
   robot_library.cpp
   scene_file.cpp
+  yaml_document.cpp
   yaml_fields.cpp
 )
 target_link_libraries(kinelab_robot_files PUBLIC kinelab_kinematics PRIVATE yaml-cpp kinelab_warnings)

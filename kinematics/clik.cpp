@@ -10,6 +10,7 @@
 
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
+#include "number_range.hpp"
 #include "orientation.hpp"
 
 namespace kinelab {
@@ -297,6 +298,23 @@ const char* secondaryObjectiveName(SecondaryObjective objective) {
   return "?";
 }
 
+std::string clikStepProblem(double duration, double dt) {
+  const double steps = std::round(duration / dt);
+  if (steps <= ranges::kClikSteps.highest) return "";
+  return "dt = " + numberText(dt) + " s over " + numberText(duration) + " s is " + numberText(steps) + " steps; the limit is " +
+         countText(ranges::kClikSteps.highest) + " (dt >= " + numberText(duration / ranges::kClikSteps.highest) +
+         " s for this path)";
+}
+
+std::string clikStabilityProblem(const ClikOptions& o) {
+  if (o.method == ClikMethod::Seed) return "";
+  for (int k = 0; k < 6; ++k)
+    if (o.task[k] && !o.relaxed[k] && o.gain[k] * o.dt >= 2.0)
+      return std::string("gain for ") + kComponentNames[k] + " times dt is " + numberText(o.gain[k] * o.dt) +
+             ": Euler integration is unstable for K dt >= 2";
+  return "";
+}
+
 int ClikLog::column(const std::string& name) const {
   const auto it = std::find(columns.begin(), columns.end(), name);
   return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
@@ -399,6 +417,10 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   robot.checkConfiguration(q0);
   const int n = robot.dof();
   if (!std::isfinite(options.dt) || options.dt <= 0.0) fail("CLIK dt must be a positive number of seconds");
+  if (const std::string problem = clikStepProblem(path.duration(), options.dt); !problem.empty()) fail("CLIK: " + problem);
+  if (options.settle_time && !(*options.settle_time >= 0.0 && *options.settle_time <= path.duration()))
+    fail("CLIK settle time " + numberText(*options.settle_time) + " s must lie within the path's duration [0, " +
+         numberText(path.duration()) + "] s");
   std::array<int, 6> rows{};
   int m = 0;
   bool wants_orientation = false;
@@ -428,7 +450,7 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   result.log.values = std::move(storage);
   result.log.columns = logColumns(robot, orientation, obstacles);
   const int columns = static_cast<int>(result.log.columns.size());
-  const long steps = std::lround(path.duration() / options.dt);
+  const long steps = std::lround(path.duration() / options.dt);  // within kClikSteps, checked above
   result.log.values.resize(static_cast<std::size_t>(steps + 1) * columns);
 
   double min_gain = std::numeric_limits<double>::infinity();

@@ -98,9 +98,20 @@ struct ClikResult {
   double min_manipulability = 0.0;
 };
 
+/// Empty when a run of `duration` s at `dt` takes at most ranges::kClikSteps steps (the log holds
+/// one row per step); else e.g. "dt = 1e-09 s over 40 s is 4e+10 steps; the limit is 1,000,000
+/// (dt >= 4e-05 s for this path)".
+std::string clikStepProblem(double duration, double dt);
+/// Empty when K dt < 2 for every tracked component (Euler integration is stable); else which one
+/// is not. The seed's scheme has no K. runClik itself runs an unstable gain (to show it diverge);
+/// files and the command line refuse one with this message.
+std::string clikStabilityProblem(const ClikOptions& options);
+
 /// Runs CLIK from q0 over the whole path: rows at t = 0, dt, ..., T (T / dt + 1 rows).
-/// Throws std::invalid_argument for inconsistent options (dt <= 0, a task with no component left
-/// after relaxing, orientation components on a path without orientation, wrong sizes, NaN).
+/// Throws std::invalid_argument for inconsistent options (dt <= 0, more steps than
+/// clikStepProblem allows, a settle time outside the path, a task with no component left after
+/// relaxing, orientation components on a path without orientation, wrong sizes, NaN), before it
+/// touches `result`.
 ClikResult runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options);
 /// The same into `result`, reusing its log storage: re-running on every slider move then touches
 /// no fresh memory (the first run's page faults and zero-filling are most of a run's cost).

@@ -1,12 +1,14 @@
 // Paths of lines and arcs with timing laws.
 #include "path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "angles.hpp"
 #include "fast_trig.hpp"
+#include "number_range.hpp"
 
 namespace kinelab {
 namespace {
@@ -20,11 +22,8 @@ void checkFinite(const Eigen::Vector3d& v, const char* what) {
 }
 
 void checkDuration(double duration) {
-  if (!std::isfinite(duration) || duration <= 0.0) {
-    std::ostringstream out;
-    out << "segment duration must be positive, got " << duration << " s";
-    fail(out.str());
-  }
+  if (const std::string problem = rangeProblem(ranges::kPathDuration, duration); !problem.empty())
+    fail("segment duration " + problem);
 }
 
 Eigen::Vector3d unitAxis(const Eigen::Vector3d& axis) {
@@ -151,12 +150,16 @@ Path::Path(std::vector<PathSegment> segments) : segments_(std::move(segments)) {
     starts_.push_back(duration_);
     duration_ += segments_[i].duration;
   }
+  if (const std::string problem = rangeProblem(ranges::kPathDuration, duration_); !problem.empty())
+    fail("the whole path's duration " + problem);
 }
 
 PathSample Path::sample(double t) const {
   PathSample out;
-  int i = 0;
-  while (i + 1 < static_cast<int>(segments_.size()) && t >= starts_[i + 1]) ++i;
+  // The last segment starting at or before t (the first for t < 0): a binary search, since CLIK
+  // samples every step and a path may have thousands of segments.
+  const auto after = std::upper_bound(starts_.begin() + 1, starts_.end(), t);
+  const int i = static_cast<int>(after - starts_.begin()) - 1;
   const PathSegment& s = segments_[i];
   const TimingSample timing = evaluateTiming(s.law, t - starts_[i], s.duration, s.accel_fraction);
   const SegmentPoint g = segmentPoint(s, timing.s);

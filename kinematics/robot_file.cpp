@@ -1,13 +1,13 @@
 // Robot files (YAML) into validated Robot models.
 #include "robot_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <regex>
-#include <sstream>
 #include <stdexcept>
 
 #include "angles.hpp"
+#include "ets_text.hpp"
 #include "rigid_transform.hpp"
 
 namespace kinelab {
@@ -17,6 +17,17 @@ struct Units {
   double angle = 1.0;   // file angle unit in rad
   double length = 1.0;  // file length unit in m
 };
+
+/// More factors than this are refused: a 64-joint arm with six constants per joint needs ~450.
+constexpr std::size_t kMaxEtsFactors = 1000;
+/// More meshes than this are refused: a few per link are plenty.
+constexpr std::size_t kMaxVisuals = 256;
+
+/// A value already in SI, which must lie in `range`; otherwise a FileError at `where`.
+double inRange(const Field& where, double value, const NumberRange& range) {
+  if (const std::string problem = rangeProblem(range, value); !problem.empty()) where.fail(problem);
+  return value;
+}
 
 Units readUnits(const Field& field) {
   field.expectMap({"angle", "length"});
@@ -39,6 +50,7 @@ Eigen::Isometry3d readTransform(const Field& field, const Units& units) {
     for (int r = 0; r < 4; ++r) {
       const std::vector<double> row = matrix.element(r).numbers(4);
       for (int c = 0; c < 4; ++c) M(r, c) = row[c] * (c == 3 && r < 3 ? units.length : 1.0);
+      if (r < 3) inRange(matrix.element(r).element(3), M(r, 3), ranges::kLength);
     }
     if ((M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12)
       matrix.element(3).fail("last row of a homogeneous transform must be [0, 0, 0, 1]");
@@ -46,8 +58,8 @@ Eigen::Isometry3d readTransform(const Field& field, const Units& units) {
   } else {
     if (field.has("rotation") && field.has("rpy")) field.fail("give 'rotation' or 'rpy', not both");
     if (field.has("translation")) {
-      const std::vector<double> t = field.child("translation").numbers(3);
-      M.block<3, 1>(0, 3) = Eigen::Vector3d(t[0], t[1], t[2]) * units.length;
+      const std::vector<double> t = field.child("translation").numbers(3, ranges::kLength, units.length);
+      M.block<3, 1>(0, 3) = Eigen::Vector3d(t[0], t[1], t[2]);
     }
     if (field.has("rotation")) {
       rotation_field = field.child("rotation");
@@ -57,8 +69,8 @@ Eigen::Isometry3d readTransform(const Field& field, const Units& units) {
         for (int c = 0; c < 3; ++c) M(r, c) = row[c];
       }
     } else if (field.has("rpy")) {
-      const std::vector<double> rpy = field.child("rpy").numbers(3);
-      M.topLeftCorner<3, 3>() = rotationFromRpy(rpy[0] * units.angle, rpy[1] * units.angle, rpy[2] * units.angle);
+      const std::vector<double> rpy = field.child("rpy").numbers(3, ranges::kAngle, units.angle);
+      M.topLeftCorner<3, 3>() = rotationFromRpy(rpy[0], rpy[1], rpy[2]);
     }
   }
   const std::string defect = rotationDefect(M.topLeftCorner<3, 3>());
@@ -70,7 +82,7 @@ Eigen::Isometry3d readTransform(const Field& field, const Units& units) {
 }
 
 std::vector<Joint> readJoints(const Field& field, const Units& units) {
-  const std::size_t count = field.sequenceSize();
+  const std::size_t count = field.sequenceSize(kMaxJoints);
   if (count == 0) field.fail("a robot needs at least one joint (zero joints given)");
   std::vector<Joint> joints;
   for (std::size_t i = 0; i < count; ++i) {
@@ -79,18 +91,15 @@ std::vector<Joint> readJoints(const Field& field, const Units& units) {
     Joint joint;
     joint.name = j.child("name").text();
     for (const Joint& other : joints)
-      if (other.name == joint.name) j.child("name").fail("joint name '" + joint.name + "' is used twice");
+      if (other.name == joint.name) j.child("name").fail("joint name " + quote(joint.name) + " is used twice");
     joint.type = j.child("type").choice({"revolute", "prismatic"}) == "revolute" ? JointType::Revolute : JointType::Prismatic;
     const Field limits = j.child("limits");
-    const std::vector<double> lu = limits.numbers(2);
     const double scale = joint.isRevolute() ? units.angle : units.length;
-    joint.lower = lu[0] * scale;
-    joint.upper = lu[1] * scale;
-    if (lu[0] > lu[1]) {
-      std::ostringstream out;
-      out << "lower " << lu[0] << " > upper " << lu[1] << " (limits are [lower, upper])";
-      limits.fail(out.str());
-    }
+    const std::vector<double> lu = limits.numbers(2, joint.isRevolute() ? ranges::kAngle : ranges::kLength, scale);
+    joint.lower = lu[0];
+    joint.upper = lu[1];
+    if (lu[0] > lu[1])
+      limits.fail("lower " + numberText(lu[0] / scale) + " > upper " + numberText(lu[1] / scale) + " (limits are [lower, upper])");
     joints.push_back(joint);
   }
   return joints;
@@ -110,15 +119,15 @@ DhTable readDh(const Field& field, const std::vector<Joint>& joints, const Units
     DhRow r;
     if (joints[i].isRevolute()) {
       row.expectMap({"a", "alpha", "d", "offset"});
-      r.d = row.child("d").number() * units.length;
-      r.theta = row.has("offset") ? row.child("offset").number() * units.angle : 0.0;
+      r.d = row.child("d").number(ranges::kLength, units.length);
+      r.theta = row.has("offset") ? row.child("offset").number(ranges::kAngle, units.angle) : 0.0;
     } else {
       row.expectMap({"a", "alpha", "theta", "offset"});
-      r.theta = row.child("theta").number() * units.angle;
-      r.d = row.has("offset") ? row.child("offset").number() * units.length : 0.0;
+      r.theta = row.child("theta").number(ranges::kAngle, units.angle);
+      r.d = row.has("offset") ? row.child("offset").number(ranges::kLength, units.length) : 0.0;
     }
-    r.a = row.child("a").number() * units.length;
-    r.alpha = row.child("alpha").number() * units.angle;
+    r.a = row.child("a").number(ranges::kLength, units.length);
+    r.alpha = row.child("alpha").number(ranges::kAngle, units.angle);
     table.rows.push_back(r);
   }
   return table;
@@ -126,49 +135,22 @@ DhTable readDh(const Field& field, const std::vector<Joint>& joints, const Units
 
 /// "Rz(q1)", "tx(0.5)", "Rx(180)", "Rz(q1 + 90)": rotation/translation, axis, constant or joint (+ offset).
 ElementaryTransformSequence readEts(const Field& field, const std::vector<Joint>& joints, const Units& units) {
-  static const std::regex kFactor(R"(\s*([RrTt])([xyz])\s*\(\s*([^)]*?)\s*\)\s*)");
-  static const std::regex kJointWithOffset(R"(([A-Za-z_][A-Za-z0-9_]*)\s*(?:([+-])\s*([0-9.eE+-]+))?)");
   ElementaryTransformSequence ets;
-  const std::size_t count = field.sequenceSize();
+  const std::size_t count = field.sequenceSize(kMaxEtsFactors);
   for (std::size_t k = 0; k < count; ++k) {
     const Field f = field.element(k);
     const std::string text = f.text();
-    std::smatch m;
-    if (!std::regex_match(text, m, kFactor))
-      f.fail("'" + text + "' is not an elementary transform like Rz(q1), tx(0.5) or Rx(180)");
+    const EtsParse parsed = parseEtsFactor(text);
+    if (!parsed.factor)
+      f.fail(quote(text) + " is not an elementary transform like Rz(q1), tx(0.5), Rx(180) or Rz(q1 + 90): " + parsed.problem);
     ElementaryTransform e;
-    e.rotation = m[1] == "R" || m[1] == "r";
-    e.axis = static_cast<Axis>(m[2].str()[0] - 'x');
-    const double scale = e.rotation ? units.angle : units.length;
-    const std::string argument = m[3];
-    std::size_t used = 0;
-    double value = 0.0;
-    bool numeric = false;
-    try {
-      value = std::stod(argument, &used);
-      numeric = used == argument.size();
-    } catch (const std::exception&) {
-    }
-    if (numeric) {
-      if (!std::isfinite(value)) f.fail("'" + text + "': value must be a finite number");
-      e.value = value * scale;
-    } else {
-      std::smatch jm;
-      if (!std::regex_match(argument, jm, kJointWithOffset))
-        f.fail("'" + text + "': argument must be a number or a joint name (optionally + or - a number)");
-      int index = -1;
-      for (std::size_t i = 0; i < joints.size(); ++i)
-        if (joints[i].name == jm[1].str()) index = static_cast<int>(i);
-      if (index < 0) f.fail("'" + text + "': no joint named '" + jm[1].str() + "'");
-      e.joint = index;
-      if (jm[2].matched) {
-        try {
-          e.value = std::stod(jm[3].str()) * scale * (jm[2] == "-" ? -1.0 : 1.0);
-        } catch (const std::exception&) {
-          f.fail("'" + text + "': offset is not a number");
-        }
-        if (!std::isfinite(e.value)) f.fail("'" + text + "': offset must be finite");
-      }
+    e.rotation = parsed.factor->rotation;
+    e.axis = parsed.factor->axis;
+    e.value = inRange(f, parsed.factor->value * (e.rotation ? units.angle : units.length), e.rotation ? ranges::kAngle : ranges::kLength);
+    if (!parsed.factor->joint.empty()) {
+      const auto joint = std::find_if(joints.begin(), joints.end(), [&](const Joint& j) { return j.name == parsed.factor->joint; });
+      if (joint == joints.end()) f.fail(quote(text) + ": no joint named " + quote(parsed.factor->joint));
+      e.joint = static_cast<int>(joint - joints.begin());
     }
     ets.push_back(e);
   }
@@ -182,22 +164,24 @@ ScrewModel readScrews(const Field& field, const std::vector<Joint>& joints, cons
   if (axes.sequenceSize() != joints.size())
     axes.fail("has " + std::to_string(axes.sequenceSize()) + " screw axes for " + std::to_string(joints.size()) + " joints");
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    const std::vector<double> s = axes.element(i).numbers(6);
+    const Field axis = axes.element(i);
+    const std::vector<double> s = axis.numbers(6);
     Vector6d S;
     S << s[0], s[1], s[2], s[3] * units.length, s[4] * units.length, s[5] * units.length;
+    for (int k = 3; k < 6; ++k) inRange(axis.element(k), S[k], ranges::kLength);  // the axis part is checked as a unit vector
     model.axes.push_back(S);
   }
   model.home = readTransform(field.child("home"), units);
   return model;
 }
 
-/// Runs a model factory and turns its std::invalid_argument into a FileError at `where`.
 /// Meshes per link: `{link: i, mesh: file, origin: {translation, rpy}, scale: s | [sx, sy, sz],
 /// colour: [r, g, b]}`; mesh paths are relative to the robot file's folder and must exist.
 std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count, const Units& units) {
   std::vector<LinkVisual> visuals;
   const std::filesystem::path folder = std::filesystem::path(field.file()).parent_path();
-  for (std::size_t i = 0; i < field.sequenceSize(); ++i) {
+  const std::size_t count = field.sequenceSize(kMaxVisuals);
+  for (std::size_t i = 0; i < count; ++i) {
     const Field entry = field.element(i);
     entry.expectMap({"link", "mesh", "origin", "scale", "colour"});
     LinkVisual visual;
@@ -211,13 +195,12 @@ std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count,
     if (entry.has("origin")) visual.origin = readTransform(entry.child("origin"), units);
     if (entry.has("scale")) {
       const Field scale = entry.child("scale");
-      if (scale.node().IsSequence()) {
-        const std::vector<double> s = scale.numbers(3);
+      if (scale.isSequence()) {
+        const std::vector<double> s = scale.numbers(3, ranges::kMeshScale);
         visual.scale = Eigen::Vector3d(s[0], s[1], s[2]);
       } else {
-        visual.scale = Eigen::Vector3d::Constant(scale.number());
+        visual.scale = Eigen::Vector3d::Constant(scale.number(ranges::kMeshScale));
       }
-      if ((visual.scale.array() <= 0.0).any()) scale.fail("scale must be positive");
     }
     if (entry.has("colour")) {
       const Field colour = entry.child("colour");
@@ -231,6 +214,7 @@ std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count,
   return visuals;
 }
 
+/// Runs a model factory and turns its std::invalid_argument into a FileError at `where`.
 template <typename Factory>
 Robot build(const Field& where, Factory&& factory) {
   try {
@@ -244,7 +228,7 @@ Robot build(const Field& where, Factory&& factory) {
 
 Robot parseRobotFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
-  if (!root.node().IsMap()) root.fail("a robot file is a map with keys name, source, units, joints and dh/ets/screws");
+  if (!root.isMap()) root.fail("a robot file is a map with keys name, source, units, joints and dh/ets/screws");
   root.expectMap({"name", "source", "units", "joints", "dh", "ets", "screws", "base", "tool", "visuals"});
   const Units units = readUnits(root.child("units"));
   Robot::Info info;

@@ -22,15 +22,10 @@ struct Units {
   double length = 1.0;
 };
 
+/// A point (x, y, z) in the file's length unit, in m.
 Eigen::Vector3d point(const Field& f, double scale) {
-  const std::vector<double> v = f.numbers(3);
-  return Eigen::Vector3d(v[0], v[1], v[2]) * scale;
-}
-
-double positiveNumber(const Field& f) {
-  const double v = f.number();
-  if (v <= 0.0) f.fail("must be positive, got " + f.text());
-  return v;
+  const std::vector<double> v = f.numbers(3, ranges::kLength, scale);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 int componentIndex(const Field& f) {
@@ -69,11 +64,11 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
   std::vector<Eigen::Vector3d>& waypoints = plan.waypoints;
   f.expectMap({"waypoints", "segments", "tool_angle", "rpy"});
   const Field wp = f.child("waypoints");
-  const std::size_t count = wp.sequenceSize();
+  const std::size_t count = wp.sequenceSize(static_cast<std::size_t>(ranges::kWaypoints.highest));
   if (count < 2) wp.fail("a path needs at least 2 waypoints");
   for (std::size_t i = 0; i < count; ++i) waypoints.push_back(point(wp.element(i), units.length));
   const Field segments = f.child("segments");
-  if (segments.sequenceSize() != count - 1)
+  if (segments.sequenceSize(count) != count - 1)
     segments.fail("has " + std::to_string(segments.sequenceSize()) + " segments for " + std::to_string(count) +
                   " waypoints (segment i joins waypoint i to waypoint i+1)");
   if (f.has("tool_angle") && f.has("rpy")) f.fail("give 'tool_angle' or 'rpy' for the orientation, not both");
@@ -81,20 +76,20 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
   std::vector<double>& angles = plan.tool_angles;
   if (f.has("tool_angle")) {
     const Field ta = f.child("tool_angle");
-    const std::vector<double> values = ta.numbers(count);
+    const std::vector<double> values = ta.numbers(count, ranges::kAngle, units.angle);
     std::string why;
     if (!ScaraGeometry::fromRobot(robot, &why)) ta.fail("a tool angle needs a SCARA-shaped robot (" + why + "); use rpy");
     const Eigen::Matrix3d zero = headingZeroRotation(robot);
     for (double v : values) {
-      angles.push_back(v * units.angle);
-      rotations.push_back(Eigen::AngleAxisd(v * units.angle, Eigen::Vector3d::UnitZ()).toRotationMatrix() * zero);
+      angles.push_back(v);
+      rotations.push_back(Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()).toRotationMatrix() * zero);
     }
   } else if (f.has("rpy")) {
     const Field rpy = f.child("rpy");
-    if (rpy.sequenceSize() != count) rpy.fail("needs one [roll, pitch, yaw] per waypoint");
+    if (rpy.sequenceSize(count) != count) rpy.fail("needs one [roll, pitch, yaw] per waypoint");
     for (std::size_t i = 0; i < count; ++i) {
-      const std::vector<double> a = rpy.element(i).numbers(3);
-      rotations.push_back(rotationFromRpy(a[0] * units.angle, a[1] * units.angle, a[2] * units.angle));
+      const std::vector<double> a = rpy.element(i).numbers(3, ranges::kAngle, units.angle);
+      rotations.push_back(rotationFromRpy(a[0], a[1], a[2]));
     }
   }
   for (std::size_t i = 0; i + 1 < count; ++i) {
@@ -102,14 +97,10 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
     s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle"});
     const std::string type = s.child("type").choice({"line", "semicircle", "arc-through", "centre-arc"});
     SegmentPlan segment;
-    segment.duration = positiveNumber(s.child("duration"));
+    segment.duration = s.child("duration").number(ranges::kPathDuration);
     segment.law = s.has("timing") ? readTiming(s.child("timing")) : TimingLaw::Linear;
     if (s.has("axis")) segment.axis = point(s.child("axis"), 1.0);
-    if (s.has("accel_fraction")) {
-      segment.accel_fraction = s.child("accel_fraction").number();
-      if (segment.accel_fraction <= 0.0 || segment.accel_fraction > 0.5)
-        s.child("accel_fraction").fail("must be in (0, 0.5]");
-    }
+    if (s.has("accel_fraction")) segment.accel_fraction = s.child("accel_fraction").number(ranges::kAccelFraction);
     if (type == "line") {
       segment.kind = SegmentKind::Line;
     } else if (type == "semicircle") {
@@ -122,7 +113,7 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
       // The file gives the centre (what a reader checks against a drawing); the plan keeps the
       // angle, from which the centre follows once the ends are known: the two must agree.
       segment.kind = SegmentKind::CentreArc;
-      segment.angle = s.child("angle").number() * units.angle;
+      segment.angle = s.child("angle").number(ranges::kAngle, units.angle);
       const Eigen::Vector3d centre = point(s.child("centre"), units.length);
       const PathSegment from_centre = build(s, [&] {
         return makeCentreArc(waypoints[i], centre, segment.axis, segment.angle, segment.duration, segment.law);
@@ -140,7 +131,7 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
   return plan;
 }
 
-ClikOptions readClik(const Field& f, const Robot& robot, const Units& units) {
+ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const Units& units) {
   f.expectMap({"method", "dt", "gain", "task", "relax", "damping", "secondary", "joint_rate_limit", "rate_override",
                "divergence_bound", "settle_time"});
   ClikOptions o;
@@ -151,15 +142,15 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Units& units) {
                : m == "damped-least-squares" ? ClikMethod::DampedLeastSquares
                                              : ClikMethod::PseudoInverse;
   }
-  if (f.has("dt")) o.dt = positiveNumber(f.child("dt"));
+  if (f.has("dt")) o.dt = f.child("dt").number(ranges::kDt);
   if (f.has("task")) {
     const Field task = f.child("task");
     o.task.fill(false);
-    for (std::size_t i = 0; i < task.sequenceSize(); ++i) o.task[componentIndex(task.element(i))] = true;
+    for (std::size_t i = 0; i < task.sequenceSize(6); ++i) o.task[componentIndex(task.element(i))] = true;
   }
   if (f.has("relax")) {
     const Field relax = f.child("relax");
-    for (std::size_t i = 0; i < relax.sequenceSize(); ++i) {
+    for (std::size_t i = 0; i < relax.sequenceSize(6); ++i) {
       const int k = componentIndex(relax.element(i));
       if (!o.task[k]) relax.element(i).fail(std::string("'") + taskComponentName(k) + "' is not in the task, so it cannot be relaxed");
       o.relaxed[k] = true;
@@ -167,15 +158,15 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Units& units) {
   }
   if (f.has("gain")) {
     const Field gain = f.child("gain");
-    if (gain.node().IsScalar()) {
-      o.gain.fill(positiveNumber(gain));
+    if (gain.isScalar()) {
+      o.gain.fill(gain.number(ranges::kGain));
     } else {
       gain.expectMap({"x", "y", "z", "rx", "ry", "rz"});
       for (int k = 0; k < 6; ++k)
-        if (gain.has(taskComponentName(k))) o.gain[k] = positiveNumber(gain.child(taskComponentName(k)));
+        if (gain.has(taskComponentName(k))) o.gain[k] = gain.child(taskComponentName(k)).number(ranges::kGain);
     }
   }
-  if (f.has("damping")) o.damping = positiveNumber(f.child("damping")) * units.length;
+  if (f.has("damping")) o.damping = f.child("damping").number(ranges::kDamping, units.length);
   if (f.has("secondary")) {
     const Field s = f.child("secondary");
     s.expectMap({"objective", "k0"});
@@ -183,16 +174,14 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Units& units) {
     o.secondary = objective == "joint-limits" ? SecondaryObjective::JointLimits
                   : objective == "obstacle"   ? SecondaryObjective::Obstacle
                                               : SecondaryObjective::None;
-    if (s.has("k0")) o.k0 = s.child("k0").number();
+    if (s.has("k0")) o.k0 = s.child("k0").number(ranges::kK0);
   }
   if (f.has("joint_rate_limit")) {
     const Field limit = f.child("joint_rate_limit");
-    const std::vector<double> values = limit.numbers(robot.dof());
+    limit.numbers(robot.dof());  // the count first
     Eigen::VectorXd rates(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) {
-      if (values[i] <= 0.0) limit.element(i).fail("must be positive");
-      rates[i] = values[i] * (robot.joints()[i].isRevolute() ? units.angle : units.length);
-    }
+    for (int i = 0; i < robot.dof(); ++i)
+      rates[i] = limit.element(i).number(ranges::kJointRateLimit, robot.joints()[i].isRevolute() ? units.angle : units.length);
     o.joint_rate_limit = rates;
   }
   if (f.has("rate_override")) {
@@ -202,16 +191,20 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Units& units) {
     int index = -1;
     for (int i = 0; i < robot.dof(); ++i)
       if (robot.joints()[i].name == name) index = i;
-    if (index < 0) r.child("joint").fail("no joint named '" + name + "'");
+    if (index < 0) r.child("joint").fail("no joint named " + quote(name));
     const double scale = robot.joints()[index].isRevolute() ? units.angle : units.length;
-    o.joint_rate_override = std::make_pair(index, r.child("rate").number() * scale);
+    o.joint_rate_override = std::make_pair(index, r.child("rate").number(ranges::kJointRateOverride, scale));
   }
-  if (f.has("divergence_bound")) o.divergence_bound = positiveNumber(f.child("divergence_bound")) * units.length;
-  if (f.has("settle_time")) o.settle_time = f.child("settle_time").number();
-  for (int k = 0; k < 6; ++k)
-    if (o.gain[k] * o.dt >= 2.0 && o.task[k] && !o.relaxed[k] && o.method != ClikMethod::Seed)
-      f.fail(std::string("gain for ") + taskComponentName(k) + " times dt is " + std::to_string(o.gain[k] * o.dt) +
-             ": Euler integration is unstable for K dt >= 2");
+  if (f.has("divergence_bound")) o.divergence_bound = f.child("divergence_bound").number(ranges::kDivergenceBound, units.length);
+  if (f.has("settle_time")) {
+    const Field settle = f.child("settle_time");
+    o.settle_time = settle.number();
+    if (*o.settle_time < 0.0 || *o.settle_time > path.duration())
+      settle.fail("must lie within the path's duration [0, " + numberText(path.duration()) + "] s, got " + settle.text() + " s");
+  }
+  if (const std::string problem = clikStepProblem(path.duration(), o.dt); !problem.empty())
+    (f.has("dt") ? f.child("dt") : f).fail(problem);
+  if (const std::string problem = clikStabilityProblem(o); !problem.empty()) f.fail(problem);
   return o;
 }
 
@@ -220,9 +213,12 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
   if (f.has("q")) {
     if (f.has("from")) f.fail("give either 'q' or 'from', not both");
     const Field qf = f.child("q");
-    const std::vector<double> values = qf.numbers(robot.dof());
+    qf.numbers(robot.dof());  // the count first
     Eigen::VectorXd q(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) q[i] = values[i] * (robot.joints()[i].isRevolute() ? units.angle : units.length);
+    for (int i = 0; i < robot.dof(); ++i) {
+      const bool revolute = robot.joints()[i].isRevolute();
+      q[i] = qf.element(i).number(revolute ? ranges::kAngle : ranges::kLength, revolute ? units.angle : units.length);
+    }
     note = "as given";
     return q;
   }
@@ -252,7 +248,7 @@ namespace {
 
 std::vector<std::string> readViewItems(const Field& field) {
   std::vector<std::string> items;
-  for (std::size_t i = 0; i < field.sequenceSize(); ++i) {
+  for (std::size_t i = 0; i < field.sequenceSize(kViewItems.size()); ++i) {
     const Field item = field.element(i);
     const std::string name = item.text();
     if (const std::string problem = unknownViewItem(name); !problem.empty()) item.fail(problem);
@@ -272,21 +268,15 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
   }
   if (field.has("camera")) display.camera = field.child("camera").choice({"orbit", "top", "side", "front"});
   if (field.has("projection")) display.projection = field.child("projection").choice({"perspective", "orthographic"});
-  if (field.has("azimuth")) display.azimuth = field.child("azimuth").number() * units.angle;
-  if (field.has("elevation")) display.elevation = field.child("elevation").number() * units.angle;
-  if (field.has("distance")) {
-    display.distance = field.child("distance").number() * units.length;
-    if (!(*display.distance > 0.0)) field.child("distance").fail("must be positive");
-  }
+  if (field.has("azimuth")) display.azimuth = field.child("azimuth").number(ranges::kAngle, units.angle);
+  if (field.has("elevation")) display.elevation = field.child("elevation").number(ranges::kAngle, units.angle);
+  if (field.has("distance")) display.distance = field.child("distance").number(ranges::kViewDistance, units.length);
   if (field.has("show")) display.show = readViewItems(field.child("show"));
   if (field.has("hide")) display.hide = readViewItems(field.child("hide"));
   if (field.has("cloud_colour")) display.cloud_colour = field.child("cloud_colour").choice({"height", "manipulability", "nearest-limit"});
   if (field.has("cloud_style")) display.cloud_style = field.child("cloud_style").choice({"points", "boundary", "surface"});
-  if (field.has("workspace_samples")) {
-    const double n = field.child("workspace_samples").number();
-    if (n != std::floor(n) || n < 1 || n > 5e6) field.child("workspace_samples").fail("expected a whole number from 1 to 5000000");
-    display.workspace_samples = static_cast<long>(n);
-  }
+  if (field.has("workspace_samples"))
+    display.workspace_samples = static_cast<long>(field.child("workspace_samples").number(ranges::kViewSamples));
   return display;
 }
 
@@ -294,7 +284,7 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
 
 SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
-  if (!root.node().IsMap()) root.fail("a scene file is a map with keys name, robot, units, initial, path and clik");
+  if (!root.isMap()) root.fail("a scene file is a map with keys name, robot, units, initial, path and clik");
   root.expectMap({"name", "description", "robot", "units", "initial", "path", "clik", "obstacles", "display"});
   const Field units_field = root.child("units");
   units_field.expectMap({"angle", "length"});
@@ -320,13 +310,15 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   }();
   PathPlan plan = readPath(root.child("path"), robot, units);
   Path path = build(root.child("path"), [&] { return buildPath(plan); });
-  ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, units) : ClikOptions{};
+  ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, path, units) : ClikOptions{};
+  if (!root.has("clik"))
+    if (const std::string problem = clikStepProblem(path.duration(), clik.dt); !problem.empty()) root.child("path").fail(problem);
   if (root.has("obstacles")) {
     const Field obstacles = root.child("obstacles");
-    for (std::size_t i = 0; i < obstacles.sequenceSize(); ++i) {
+    for (std::size_t i = 0; i < obstacles.sequenceSize(static_cast<std::size_t>(ranges::kObstacles.highest)); ++i) {
       const Field o = obstacles.element(i);
       o.expectMap({"centre", "radius"});
-      clik.obstacles.push_back({point(o.child("centre"), units.length), positiveNumber(o.child("radius")) * units.length});
+      clik.obstacles.push_back({point(o.child("centre"), units.length), o.child("radius").number(ranges::kObstacleRadius, units.length)});
     }
   }
   if (clik.secondary == SecondaryObjective::Obstacle && clik.obstacles.empty())
@@ -371,7 +363,7 @@ bool namesScene(const std::string& name_or_path) {
   if (std::find(scenes.begin(), scenes.end(), name_or_path) != scenes.end()) return true;
   try {
     const Field root = parseYaml(readTextFile(name_or_path), name_or_path);
-    return root.node().IsMap() && root.has("path");
+    return root.isMap() && root.has("path");
   } catch (const std::exception&) {
     return false;
   }

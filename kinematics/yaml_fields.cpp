@@ -2,105 +2,150 @@
 #include "yaml_fields.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <optional>
 
 namespace kinelab {
 
-FileError::FileError(std::string file, int line, std::string key, const std::string& message)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + (key.empty() ? "" : key + ": ") + message),
-      file_(std::move(file)),
-      line_(line),
-      key_(std::move(key)),
-      message_(message) {}
+FileError::FileError(const std::string& file, int line, const std::string& key, const std::string& message)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + (key.empty() ? "" : key + ": ") + message) {}
 
-int Field::line() const { return node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0; }
+std::string quote(const std::string& text) {
+  constexpr std::size_t kShown = 48;
+  if (text.size() <= kShown) return "'" + text + "'";
+  return "'" + text.substr(0, kShown) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
+namespace {
+
+std::string joined(std::initializer_list<const char*> names) {
+  std::string list;
+  for (const char* name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+/// A YAML scalar as a number: the whole text, with an optional sign, and YAML's .inf/.nan spellings.
+std::optional<double> parseNumber(const std::string& text) {
+  static const std::pair<const char*, double> kSpecial[] = {
+      {".inf", INFINITY}, {"+.inf", INFINITY}, {"-.inf", -INFINITY}, {".Inf", INFINITY}, {"-.Inf", -INFINITY},
+      {".INF", INFINITY}, {"-.INF", -INFINITY}, {".nan", NAN},       {".NaN", NAN},       {".NAN", NAN}};
+  for (const auto& [spelling, value] : kSpecial)
+    if (text == spelling) return value;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  // Out of range (1e999) parses as an error: report it as not finite rather than not a number.
+  if (error == std::errc::result_out_of_range && end == last) return INFINITY;
+  if (error != std::errc() || end != last) return std::nullopt;
+  return value;
+}
+
+}  // namespace
 
 void Field::fail(const std::string& message) const { throw FileError(file_, line(), path_, message); }
 
 void Field::expectMap(std::initializer_list<const char*> allowed) const {
-  if (!node_.IsMap()) fail("expected a map of keys");
-  for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
-    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-      std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      const std::string where = path_.empty() ? key : path_ + "." + key;
-      throw FileError(file_, entry.first.Mark().line + 1, where, "unknown key (allowed here: " + list + ")");
+  if (!isMap()) fail("expected a map of keys (allowed here: " + joined(allowed) + ")");
+  for (const YamlMapEntry& entry : node_->entries) {
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return entry.key == a; })) {
+      const std::string where = path_.empty() ? entry.key : path_ + "." + entry.key;
+      throw FileError(file_, entry.key_line, where, "unknown key (allowed here: " + joined(allowed) + ")");
     }
   }
 }
 
-bool Field::has(const char* key) const { return node_.IsMap() && node_[key].IsDefined(); }
+bool Field::has(const char* key) const { return node_->find(key) != nullptr; }
 
 Field Field::child(const char* key) const {
-  if (!node_.IsMap()) fail("expected a map of keys");
+  if (!isMap()) fail("expected a map of keys");
   const std::string where = path_.empty() ? key : path_ + "." + key;
-  const YAML::Node value = node_[key];
-  if (!value.IsDefined() || value.IsNull()) throw FileError(file_, line(), where, "missing (required)");
-  return Field(value, where, file_);
+  const YamlNode* value = node_->find(key);
+  if (value == nullptr || value->isNull()) throw FileError(file_, value ? value->line : line(), where, "missing (required)");
+  return Field(document_, value, where, file_);
 }
 
-std::size_t Field::sequenceSize() const {
-  if (!node_.IsSequence()) fail("expected a list");
-  return node_.size();
+std::size_t Field::sequenceSize(std::size_t max_length) const {
+  if (!isSequence()) fail("expected a list");
+  if (node_->items.size() > max_length)
+    fail("a list of " + std::to_string(node_->items.size()) + " entries; at most " + std::to_string(max_length) + " here");
+  return node_->items.size();
 }
 
 Field Field::element(std::size_t index) const {
-  return Field(node_[index], path_ + "[" + std::to_string(index) + "]", file_);
+  if (!isSequence() || index >= node_->items.size()) fail("expected a list of at least " + std::to_string(index + 1) + " entries");
+  return Field(document_, node_->items[index], path_ + "[" + std::to_string(index) + "]", file_);
 }
 
 double Field::number() const {
-  if (!node_.IsScalar()) fail("expected a number");
-  double value = 0.0;
-  const std::string raw = node_.Scalar();
-  try {
-    value = node_.as<double>();
-  } catch (const YAML::Exception&) {
-    fail("expected a number, got '" + raw + "'");
-  }
-  if (!std::isfinite(value)) fail("must be a finite number, got '" + raw + "'");
+  if (!isScalar()) fail("expected a number");
+  const std::optional<double> value = parseNumber(node_->scalar);
+  if (!value) fail("expected a number, got " + quote(node_->scalar));
+  if (!std::isfinite(*value)) fail("must be a finite number, got " + quote(node_->scalar));
+  return *value;
+}
+
+double Field::number(const NumberRange& range, double scale) const {
+  const double value = number() * scale;
+  if (const std::string problem = rangeProblem(range, value); !problem.empty()) fail(problem);
   return value;
 }
 
 std::string Field::text() const {
-  if (!node_.IsScalar()) fail("expected a single value");
-  return node_.Scalar();
+  if (!isScalar()) fail("expected a single value");
+  return node_->scalar;
 }
 
 std::vector<double> Field::numbers(std::size_t expected_size) const {
-  if (!node_.IsSequence() || node_.size() != expected_size)
+  if (!isSequence() || node_->items.size() != expected_size)
     fail("expected a list of " + std::to_string(expected_size) + " numbers");
   std::vector<double> values;
   for (std::size_t i = 0; i < expected_size; ++i) values.push_back(element(i).number());
   return values;
 }
 
+std::vector<double> Field::numbers(std::size_t expected_size, const NumberRange& range, double scale) const {
+  std::vector<double> values = numbers(expected_size);
+  for (std::size_t i = 0; i < expected_size; ++i) values[i] = element(i).number(range, scale);
+  return values;
+}
+
 std::string Field::choice(std::initializer_list<const char*> choices) const {
   const std::string value = text();
-  std::string list;
-  for (const char* c : choices) {
+  for (const char* c : choices)
     if (value == c) return value;
-    list += (list.empty() ? "" : ", ") + std::string(c);
-  }
-  fail("'" + value + "' is not one of: " + list);
+  fail(quote(value) + " is not one of: " + joined(choices));
 }
 
 Field parseYaml(const std::string& text, const std::string& file) {
-  try {
-    return Field(YAML::Load(text), "", file);
-  } catch (const YAML::ParserException& e) {
-    throw FileError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  }
+  std::shared_ptr<const YamlDocument> document = parseYamlDocument(text, file);
+  const YamlNode* root = document->root;
+  return Field(std::move(document), root, "", file);
 }
 
 std::string readTextFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path, 0, "", "cannot open the file for reading");
-  std::stringstream content;
-  content << in.rdbuf();
-  return content.str();
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw FileError(path, 0, "", "is a folder, not a file");
+  const std::string too_large = "larger than " + std::to_string(kMaxInputFileBytes >> 20) + " MB: too large for a robot or scene file";
+  const std::uintmax_t size = std::filesystem::is_regular_file(path, error) ? std::filesystem::file_size(path, error) : 0;
+  if (!error && size > kMaxInputFileBytes) throw FileError(path, 0, "", too_large);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path, 0, "", std::string("cannot open the file for reading (") + std::strerror(errno) + ")");
+  // Read in pieces up to one byte past the limit: a pipe or a device has no size to ask for, and
+  // a file may grow after it was asked.
+  std::string content;
+  char piece[1 << 16];
+  while (content.size() <= kMaxInputFileBytes && in.read(piece, sizeof piece).gcount() > 0)
+    content.append(piece, static_cast<std::size_t>(in.gcount()));
+  if (content.size() > kMaxInputFileBytes) throw FileError(path, 0, "", too_large);
+  if (in.bad()) throw FileError(path, 0, "", "reading the file failed");
+  return content;
 }
 
 }  // namespace kinelab

@@ -2,64 +2,66 @@
 // (e.g. "scara.yaml:14: joints[2].limits: lower 1.2 > upper 0.5").
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
+#include <cstddef>
 #include <initializer_list>
-#include <stdexcept>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "file_error.hpp"
+#include "number_range.hpp"
+#include "yaml_document.hpp"
+
 namespace kinelab {
 
-/// An error in a user file. what() is the full one-line message; the parts are kept for the UI.
-class FileError : public std::runtime_error {
- public:
-  FileError(std::string file, int line, std::string key, const std::string& message);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }  ///< 1-based; 0 when unknown
-  const std::string& key() const { return key_; }
-  const std::string& message() const { return message_; }
+/// Robot and scene files larger than this are refused before they are read.
+inline constexpr std::size_t kMaxInputFileBytes = 16u << 20;
+/// Lists longer than this are refused unless the reader gives its own bound.
+inline constexpr std::size_t kMaxListLength = 10'000;
 
- private:
-  std::string file_;
-  int line_;
-  std::string key_;
-  std::string message_;
-};
-
-/// A YAML node with its key path ("joints[2].limits") and file, for messages.
+/// A node of a parsed file with its key path ("joints[2].limits") and file, for messages.
 class Field {
  public:
-  Field(YAML::Node node, std::string path, std::string file) : node_(node), path_(std::move(path)), file_(std::move(file)) {}
+  Field(std::shared_ptr<const YamlDocument> document, const YamlNode* node, std::string path, std::string file)
+      : document_(std::move(document)), node_(node), path_(std::move(path)), file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& message) const;
-  int line() const;
+  int line() const { return node_->line; }
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
-  const YAML::Node& node() const { return node_; }
+  bool isScalar() const { return node_->isScalar(); }
+  bool isSequence() const { return node_->isSequence(); }
+  bool isMap() const { return node_->isMap(); }
 
   /// This node must be a map whose keys are all in `allowed`; otherwise names the stray key.
   void expectMap(std::initializer_list<const char*> allowed) const;
   bool has(const char* key) const;
   Field child(const char* key) const;  ///< required key
   Field element(std::size_t index) const;
-  std::size_t sequenceSize() const;    ///< this node must be a sequence
+  /// This node must be a list of at most `max_length` entries.
+  std::size_t sequenceSize(std::size_t max_length = kMaxListLength) const;
 
   double number() const;               ///< finite number
+  /// A finite number times `scale` (the file's unit in SI), which must lie within `range` (SI).
+  double number(const NumberRange& range, double scale = 1.0) const;
   std::string text() const;            ///< scalar
   std::vector<double> numbers(std::size_t expected_size) const;  ///< sequence of finite numbers
+  /// The same, each times `scale` and within `range`.
+  std::vector<double> numbers(std::size_t expected_size, const NumberRange& range, double scale = 1.0) const;
   /// One of `choices`, with the choices listed in the error.
   std::string choice(std::initializer_list<const char*> choices) const;
 
  private:
-  YAML::Node node_;
+  std::shared_ptr<const YamlDocument> document_;  ///< keeps node_ alive
+  const YamlNode* node_;
   std::string path_;
   std::string file_;
 };
 
 /// Parses `text` (the content of `file`, for messages) into a root Field; a syntax error becomes a FileError.
 Field parseYaml(const std::string& text, const std::string& file);
-/// The whole content of a file; an unreadable file becomes a FileError.
+/// The whole content of a file of at most kMaxInputFileBytes; a folder, an unreadable file or a
+/// larger one becomes a FileError (before a byte of a large file is read).
 std::string readTextFile(const std::string& path);
 
 }  // namespace kinelab

@@ -17,6 +17,7 @@ include(GoogleTest)
 add_executable(kinelab_tests
   test_clik.cpp
   test_descriptions.cpp
+  test_ets_text.cpp
   test_fast_trig.cpp
   test_jacobian.cpp
   test_kdl_reference.cpp
@@ -29,6 +30,7 @@ add_executable(kinelab_tests
   test_scene_file.cpp
   test_seed_formulas.cpp
   test_workspace.cpp
+  test_yaml_document.cpp
 )
 target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_robot_files GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

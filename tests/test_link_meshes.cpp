@@ -67,7 +67,7 @@ TEST(LinkMeshes, VisualsErrorsNameTheKey) {
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "colour: [0.25, 2, 0.3]"), seedScaraFile()),
                   "visuals[4].colour: colour components must lie in [0, 1]");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "scale: -1"), seedScaraFile()),
-                  "visuals[4].scale: scale must be positive");
+                  "visuals[4].scale: must lie in (0, 1000], got -1");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "size: 1"), seedScaraFile()),
                   "visuals[4]");
 }

@@ -101,7 +101,7 @@ TEST(Path, DegenerateInputIsRejectedWithAReason) {
   const Eigen::Vector3d a(0.5, 0, 0), b(0.6, 0, 0);
   auto message = [](auto&& build) { return invalidArgumentMessage(build); };
   EXPECT_EQ(message([&] { makeLine(a, a, 1, TimingLaw::Linear); }), "zero-length line segment (start and end coincide)");
-  EXPECT_EQ(message([&] { makeLine(a, b, 0, TimingLaw::Linear); }), "segment duration must be positive, got 0 s");
+  EXPECT_EQ(message([&] { makeLine(a, b, 0, TimingLaw::Linear); }), "segment duration must lie in (0, 3600] s, got 0 s");
   EXPECT_EQ(message([&] { makeArcThroughPoints(a, b, Eigen::Vector3d(0.7, 0, 0), 1, TimingLaw::Linear); }),
             "the three arc points are collinear or coincide: no unique circle through them");
   EXPECT_EQ(message([&] { makeSemicircle(a, a + Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::UnitZ(), true, 1, TimingLaw::Linear); }),

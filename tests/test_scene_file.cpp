@@ -46,7 +46,7 @@ TEST(SceneFile, InitialFromIkStartsOnThePath) {
 TEST(SceneFile, MistakesNameFileLineAndKey) {
   EXPECT_CONTAINS(errorOf(replaced("timing: quintic", "timing: sudden")), "scene.yaml:8: path.segments[0].timing: 'sudden' is not one of");
   EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]", "[0.6, 0.5, 0.5]")), "scene.yaml:8: path.segments[0]: zero-length line segment");
-  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 0")), "path.segments[0].duration: must be positive, got 0");
+  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 0")), "path.segments[0].duration: must lie in (0, 3600] s, got 0 s");
   EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 2500")), "clik: gain for x times dt is 2.5");
   EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]", "task: [x, y, z], relax: [rz]")), "clik.relax[0]: 'rz' is not in the task");
   EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]", "task: [x, y, z, rz]")), "task component rz needs a path orientation");

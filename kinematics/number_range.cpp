@@ -1,0 +1,62 @@
+// The documented ranges of user-given numbers, and their messages.
+#include "number_range.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace kinelab {
+namespace {
+
+std::string boundText(double value, bool whole) { return whole ? countText(value) : numberText(value); }
+
+std::string withUnit(const std::string& text, const NumberRange& range) {
+  return *range.unit ? text + " " + range.unit : text;
+}
+
+}  // namespace
+
+std::string countText(double value) {
+  if (std::abs(value) >= 1e15 || value != std::floor(value)) return numberText(value);
+  std::string digits = std::to_string(static_cast<long long>(std::abs(value)));
+  for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");
+  return (value < 0 ? "-" : "") + digits;
+}
+
+std::string numberText(double value) {
+  char buffer[32];
+  int precision = 1;
+  for (; precision < 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  // Plain digits up to 9,999,999 ("3600", not "3.6e+03"); an exponent beyond.
+  const double magnitude = std::abs(value);
+  if (std::isfinite(value) && magnitude >= 1.0 && magnitude < 1e7)
+    precision = std::max(precision, static_cast<int>(std::floor(std::log10(magnitude))) + 1);
+  std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+  return buffer;
+}
+
+std::string rangeText(const NumberRange& range) {
+  if (range.whole) return withUnit(boundText(range.lowest, true) + " to " + boundText(range.highest, true), range);
+  return withUnit((range.lowest_excluded ? "(" : "[") + boundText(range.lowest, false) + ", " +
+                      boundText(range.highest, false) + "]",
+                  range);
+}
+
+std::string rangeProblem(const NumberRange& range, double value) {
+  // Written so that NaN fails both bounds.
+  const bool too_low = range.lowest_excluded ? !(value > range.lowest) : !(value >= range.lowest);
+  const bool too_high = !(value <= range.highest);
+  const bool fraction = range.whole && std::isfinite(value) && value != std::floor(value);
+  if (!too_low && !too_high && !fraction) return "";
+  const std::string given = withUnit(numberText(value), range);
+  if (fraction) return "must be a whole number from " + rangeText(range) + ", got " + given;
+  if (range.whole) return "must be from " + rangeText(range) + ", got " + given;
+  return "must lie in " + rangeText(range) + ", got " + given;
+}
+
+}  // namespace kinelab

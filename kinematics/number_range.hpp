@@ -1,0 +1,69 @@
+// The documented range of every number a user gives Kinelab, in one table, so that a robot file,
+// a scene file, the command line and the app check a value the same way and say the same thing.
+// `kinelab help ranges` prints the table; the README lists it (a test keeps the two in step).
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace kinelab {
+
+struct NumberRange {
+  const char* what;     ///< the quantity, e.g. "CLIK time step dt"
+  const char* where;    ///< where it is given, e.g. "scene clik.dt, clik --dt"
+  double lowest;
+  double highest;
+  bool lowest_excluded;  ///< (lowest, highest] instead of [lowest, highest]
+  bool whole;            ///< whole numbers only
+  const char* unit;      ///< SI unit ("" for a count)
+};
+
+/// Empty when `value` lies in `range`; otherwise why not, e.g. "must be from 0 (excluded) to 1 s, got 5".
+std::string rangeProblem(const NumberRange& range, double value);
+/// "(0, 1] s", "1 to 50,000,000", for messages and the documentation.
+std::string rangeText(const NumberRange& range);
+/// A number for messages: shortest form that reads back the same ("0.001", "4e+10", "1e+308").
+std::string numberText(double value);
+/// A whole number with thousands separators ("50,000,000"); others as numberText.
+std::string countText(double value);
+
+namespace ranges {
+// Robot files, the app's Robot panel, and joint values on the command line (after unit conversion).
+inline constexpr NumberRange kLength{"a length", "robot and scene files, joint values, targets", -1e3, 1e3, false, false, "m"};
+inline constexpr NumberRange kAngle{"an angle", "robot and scene files, joint values, orientations", -1e3, 1e3, false, false, "rad"};
+inline constexpr NumberRange kMeshScale{"a mesh scale factor", "robot visuals[].scale", 0.0, 1e3, true, false, ""};
+// Scene files and the commands that run them.
+inline constexpr NumberRange kWaypoints{"waypoints in a path", "scene path.waypoints", 2, 10'000, false, true, ""};
+inline constexpr NumberRange kPathDuration{"a path's duration (a segment's, and all of them together)", "scene path.segments[].duration", 0.0, 3600.0, true, false, "s"};
+inline constexpr NumberRange kAccelFraction{"a trapezoid's acceleration fraction", "scene path.segments[].accel_fraction", 0.0, 0.5, true, false, ""};
+inline constexpr NumberRange kDt{"the CLIK time step dt", "scene clik.dt, clik --dt", 0.0, 1.0, true, false, "s"};
+inline constexpr NumberRange kClikSteps{"CLIK steps (path duration / dt)", "scene clik.dt, clik --dt, the app's dt", 1, 1'000'000, false, true, ""};
+inline constexpr NumberRange kGain{"a CLIK gain K (and K dt < 2)", "scene clik.gain, clik --gain", 0.0, 1e6, true, false, "1/s"};
+inline constexpr NumberRange kDamping{"the damped least squares lambda", "scene clik.damping", 0.0, 100.0, true, false, "m"};
+inline constexpr NumberRange kK0{"the null-space gain k0", "scene clik.secondary.k0, clik --k0", -1e6, 1e6, false, false, ""};
+inline constexpr NumberRange kJointRateLimit{"a joint rate limit", "scene clik.joint_rate_limit", 0.0, 1e6, true, false, "rad/s or m/s"};
+inline constexpr NumberRange kJointRateOverride{"a forced joint rate", "scene clik.rate_override.rate", -1e6, 1e6, false, false, "rad/s or m/s"};
+inline constexpr NumberRange kDivergenceBound{"the divergence bound", "scene clik.divergence_bound", 0.0, 1e6, true, false, "m"};
+inline constexpr NumberRange kObstacles{"obstacles in a scene", "scene obstacles", 0, 32, false, true, ""};
+inline constexpr NumberRange kObstacleRadius{"an obstacle's radius", "scene obstacles[].radius", 0.0, 1e3, true, false, "m"};
+inline constexpr NumberRange kViewDistance{"the camera's distance", "scene display.distance, render --distance", 0.0, 1e4, true, false, "m"};
+inline constexpr NumberRange kViewSamples{"workspace samples in a view", "scene display.workspace_samples, render --samples", 1, 5'000'000, false, true, ""};
+// The command line.
+inline constexpr NumberRange kIkIterations{"numerical IK iterations", "ik --max-iter", 1, 100'000, false, true, ""};
+inline constexpr NumberRange kWorkspaceSamples{"workspace samples (random or the grid's product)", "workspace -n, workspace --grid", 1, 50'000'000, false, true, ""};
+inline constexpr NumberRange kSeed{"a random seed", "workspace --seed", 0, 2'147'483'647, false, true, ""};
+inline constexpr NumberRange kImageSide{"an image side", "render --size", 16, 4096, false, true, "px"};
+inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)", "render --frames, --bench, --size", 1, 250'000'000, false, true, "px"};
+inline constexpr NumberRange kPointSize{"a workspace point's size", "render --point-size", 1, 32, false, false, "px"};
+inline constexpr NumberRange kUiScale{"the UI scale", "render --ui-scale, gui --ui-scale, settings", 0.5, 3, false, false, ""};
+inline constexpr NumberRange kWindowFrames{"window frames before quitting", "gui --frames", 1, 10'000'000, false, true, ""};
+
+/// Every range above, in the order the documentation lists them.
+inline constexpr std::array<const NumberRange*, 26> kAll{
+    &kLength,         &kAngle,          &kMeshScale,    &kWaypoints,     &kPathDuration,     &kAccelFraction, &kDt,
+    &kClikSteps,      &kGain,           &kDamping,      &kK0,            &kJointRateLimit,   &kJointRateOverride, &kDivergenceBound,
+    &kObstacles,      &kObstacleRadius, &kViewDistance, &kViewSamples,   &kIkIterations,     &kWorkspaceSamples,
+    &kSeed,           &kImageSide,      &kFramePixels,  &kPointSize,     &kUiScale,          &kWindowFrames};
+}  // namespace ranges
+
+}  // namespace kinelab
