@@ -29,7 +29,7 @@ add_library(kinelab_cli STATIC
 target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
 # opens libGL.so.1 at run time.
-target_link_libraries(kinelab_cli PUBLIC kinelab_kinematics kinelab_robot_files kinelab_render
+target_link_libraries(kinelab_cli PUBLIC kinelab_kinematics kinelab_formats kinelab_file_output kinelab_render
                       PRIVATE PkgConfig::imgui PkgConfig::stb glfw ${CMAKE_DL_LIBS} kinelab_warnings)
 
 add_executable(kinelab main.cpp)

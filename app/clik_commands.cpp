@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "json_writer.hpp"
@@ -43,16 +43,13 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
   SceneFile scene = loadScene(line.positional[0]);
   ClikOptions& options = scene.clik;
   if (line.flag("method")) options.method = parseMethod(line.textOption("method"));
-  if (line.flag("gain")) {
-    const double gain = line.numberOption("gain", 0.0);
-    if (gain <= 0.0) throw UsageError("--gain must be positive");
-    options.gain.fill(gain);
-  }
-  if (line.flag("dt")) {
-    options.dt = line.numberOption("dt", 0.0);
-    if (options.dt <= 0.0) throw UsageError("--dt must be positive");
-  }
-  if (line.flag("k0")) options.k0 = line.numberOption("k0", 0.0);
+  if (line.flag("gain")) options.gain.fill(line.numberOption("gain", 0.0, ranges::kGain));
+  options.dt = line.numberOption("dt", options.dt, ranges::kDt);
+  options.k0 = line.numberOption("k0", options.k0, ranges::kK0);
+  // The checks a scene file gets, for the values the command line changed.
+  if (const std::string problem = clikSizeProblem(scene.robot, scene.path, options); !problem.empty())
+    throw UsageError("--dt: " + problem);
+  if (const std::string problem = clikStabilityProblem(options); !problem.empty()) throw UsageError("--gain, --dt: " + problem);
 
   const auto start = std::chrono::steady_clock::now();
   const ClikResult result = runClik(scene.robot, scene.path, scene.initial_q, options);
@@ -60,10 +57,7 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
 
   const std::string output = line.textOption("output");
   if (!output.empty()) {
-    std::ofstream file(output);
-    if (!file) throw std::runtime_error("cannot write the log to '" + output + "'");
-    writeClikCsv(result.log, file);
-    if (!file) throw std::runtime_error("writing the log to '" + output + "' failed");
+    writeFileAtomically(output, [&](std::ostream& file) { writeClikCsv(result.log, file); });
   }
   if (line.flag("json")) {
     JsonWriter json;
@@ -112,23 +106,26 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   if (line.positional.size() != 1) throw UsageError("'workspace' takes one ROBOT or SCENE");
   const std::string output = line.textOption("output");
   if (output.empty()) throw UsageError("'workspace' needs -o FILE.ply or -o FILE.csv");
+  checkCloudFileName(output);
   // A scene name or file gives its robot; otherwise a robot preset or file.
   const std::string& name = line.positional[0];
   const Robot robot = namesScene(name) ? loadScene(name).robot : loadRobot(name);
   WorkspaceOptions options;
-  options.samples = line.integerOption("samples", 100000);
-  options.seed = static_cast<std::uint64_t>(line.integerOption("seed", 1));
+  options.samples = line.countOption("samples", options.samples, ranges::kWorkspaceSamples);
+  options.seed = static_cast<std::uint64_t>(line.countOption("seed", 1, ranges::kSeed));
   options.manipulability = line.flag("manipulability");
   options.nearest_limit = line.flag("nearest-limit");
   if (line.flag("grid")) {
     std::stringstream list(line.textOption("grid"));
     std::string item;
     while (std::getline(list, item, ',')) {
-      const std::optional<int> count = parseWholeInteger(item);
-      if (!count) throw UsageError("--grid: '" + item + "' is not a whole number");
-      options.grid.push_back(*count);
+      if (options.grid.size() == kMaxJoints) throw UsageError("--grid: more counts than a robot has joints");
+      options.grid.push_back(static_cast<int>(checkedNumber(item, "--grid", ranges::kWorkspaceSamples)));
     }
   }
+  if (output.ends_with(".csv") && options.grid.empty() && static_cast<double>(options.samples) > ranges::kWorkspaceCsvPoints.highest)
+    throw UsageError("-n " + countText(static_cast<double>(options.samples)) + ": at most " +
+                     countText(ranges::kWorkspaceCsvPoints.highest) + " points go into a CSV file (it would be gigabytes): write .ply");
   const auto start = std::chrono::steady_clock::now();
   const WorkspaceCloud cloud = sampleWorkspace(robot, options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,14 +1,16 @@
 // Workspace point clouds to files.
 #include "cloud_export.hpp"
 
-#include <cstdio>
-#include <fstream>
+#include <charconv>
 #include <stdexcept>
+
+#include "atomic_file.hpp"
+#include "number_range.hpp"
 
 namespace kinelab {
 namespace {
 
-void writePly(const WorkspaceCloud& cloud, std::ofstream& out) {
+void writePly(const WorkspaceCloud& cloud, std::ostream& out) {
   out << "ply\nformat binary_little_endian 1.0\ncomment Kinelab reachable workspace, metres\n"
       << "element vertex " << cloud.points.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
   if (!cloud.manipulability.empty()) out << "property float manipulability\n";
@@ -21,33 +23,51 @@ void writePly(const WorkspaceCloud& cloud, std::ofstream& out) {
   }
 }
 
-void writeCsv(const WorkspaceCloud& cloud, std::ofstream& out) {
+void writeCsv(const WorkspaceCloud& cloud, std::ostream& out) {
   out << "x,y,z" << (cloud.manipulability.empty() ? "" : ",manipulability")
       << (cloud.nearest_limit.empty() ? "" : ",nearest_limit_joint") << '\n';
-  char buffer[96];
+  // std::to_chars into one buffer per row: fifty million rows by snprintf took half a minute.
+  std::string line;
+  char number[24];
+  auto append = [&](float value) {
+    const auto end = std::to_chars(number, number + sizeof number, value, std::chars_format::general, 7);
+    line.append(number, end.ptr);
+  };
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const auto& p = cloud.points[i];
-    std::snprintf(buffer, sizeof buffer, "%.7g,%.7g,%.7g", p.x(), p.y(), p.z());
-    out << buffer;
+    line.clear();
+    append(p.x());
+    line += ',';
+    append(p.y());
+    line += ',';
+    append(p.z());
     if (!cloud.manipulability.empty()) {
-      std::snprintf(buffer, sizeof buffer, ",%.7g", cloud.manipulability[i]);
-      out << buffer;
+      line += ',';
+      append(cloud.manipulability[i]);
     }
-    if (!cloud.nearest_limit.empty()) out << ',' << static_cast<int>(cloud.nearest_limit[i]) + 1;
-    out << '\n';
+    if (!cloud.nearest_limit.empty()) line += ',' + std::to_string(static_cast<int>(cloud.nearest_limit[i]) + 1);
+    line += '\n';
+    out << line;
   }
 }
 
 }  // namespace
 
+void checkCloudFileName(const std::string& path) {
+  if (!path.ends_with(".ply") && !path.ends_with(".csv"))
+    throw std::invalid_argument("'" + path + "': the workspace file must end in .ply or .csv");
+}
+
 void writeCloud(const WorkspaceCloud& cloud, const std::string& path) {
-  const bool ply = path.ends_with(".ply"), csv = path.ends_with(".csv");
-  if (!ply && !csv) throw std::runtime_error("'" + path + "': the workspace file must end in .ply or .csv");
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  if (ply) writePly(cloud, out);
-  else writeCsv(cloud, out);
-  if (!out) throw std::runtime_error("writing '" + path + "' failed");
+  checkCloudFileName(path);
+  if (path.ends_with(".csv") && static_cast<double>(cloud.points.size()) > ranges::kWorkspaceCsvPoints.highest)
+    throw std::invalid_argument("'" + path + "': " + countText(static_cast<double>(cloud.points.size())) +
+                                " points are more than a CSV file takes (" + countText(ranges::kWorkspaceCsvPoints.highest) +
+                                "; it would be gigabytes): write .ply");
+  writeFileAtomically(path, [&](std::ostream& out) {
+    if (path.ends_with(".ply")) writePly(cloud, out);
+    else writeCsv(cloud, out);
+  });
 }
 
 }  // namespace kinelab

@@ -7,7 +7,10 @@
 
 namespace kinelab {
 
-/// Writes by extension (.ply or .csv); throws std::runtime_error naming the file when it cannot.
+/// Throws std::invalid_argument unless `path` ends in .ply or .csv (check before sampling).
+void checkCloudFileName(const std::string& path);
+/// Writes by extension (.ply or .csv), all or nothing; throws std::runtime_error naming the file
+/// and the reason when it cannot.
 void writeCloud(const WorkspaceCloud& cloud, const std::string& path);
 
 }  // namespace kinelab

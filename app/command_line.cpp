@@ -2,28 +2,33 @@
 #include "command_line.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+
+#include "file_error.hpp"
 
 namespace kinelab {
 
 std::optional<double> parseWholeNumber(const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const double value = std::stod(text, &used);
-    if (used == text.size() && used > 0) return value;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (first == last || end != last) return std::nullopt;
+  // Beyond double's range: strtod says which way (infinity, or zero for an underflow).
+  if (error == std::errc::result_out_of_range) return std::strtod(std::string(first, last).c_str(), nullptr);
+  if (error != std::errc()) return std::nullopt;
+  return value;
 }
 
-std::optional<int> parseWholeInteger(const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const int value = std::stoi(text, &used);
-    if (used == text.size() && used > 0) return value;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale) {
+  const std::optional<double> value = parseWholeNumber(text);
+  if (!value) throw UsageError(what + ": " + quote(text) + " is not a number");
+  if (!std::isfinite(*value)) throw UsageError(what + ": " + quote(text) + " is not a finite number");
+  if (const std::string problem = rangeProblem(range, *value * scale); !problem.empty()) throw UsageError(what + ": " + problem);
+  return *value * scale;
 }
 
 void CommandLine::allowOnly(const std::vector<std::string>& allowed) const {
@@ -33,20 +38,13 @@ void CommandLine::allowOnly(const std::vector<std::string>& allowed) const {
   }
 }
 
-double CommandLine::number(std::size_t index, const std::string& what) const {
-  const std::string& text = positional.at(index);
-  const std::optional<double> value = parseWholeNumber(text);
-  if (!value) throw UsageError(what + ": '" + text + "' is not a number");
-  if (!std::isfinite(*value)) throw UsageError(what + ": '" + text + "' is not a finite number");
-  return *value;
+double CommandLine::number(std::size_t index, const std::string& what, const NumberRange& range, double scale) const {
+  return checkedNumber(positional.at(index), what, range, scale);
 }
 
-double CommandLine::numberOption(const std::string& name, double fallback) const {
+double CommandLine::numberOption(const std::string& name, double fallback, const NumberRange& range) const {
   const auto it = options.find(name);
-  if (it == options.end()) return fallback;
-  const std::optional<double> value = parseWholeNumber(it->second);
-  if (!value || !std::isfinite(*value)) throw UsageError("--" + name + ": '" + it->second + "' is not a finite number");
-  return *value;
+  return it == options.end() ? fallback : checkedNumber(it->second, "--" + name, range);
 }
 
 std::string CommandLine::textOption(const std::string& name, const std::string& fallback) const {
@@ -54,13 +52,6 @@ std::string CommandLine::textOption(const std::string& name, const std::string& 
   return it == options.end() ? fallback : it->second;
 }
 
-int CommandLine::integerOption(const std::string& name, int fallback) const {
-  const auto it = options.find(name);
-  if (it == options.end()) return fallback;
-  const std::optional<int> value = parseWholeInteger(it->second);
-  if (!value || *value <= 0) throw UsageError("--" + name + ": '" + it->second + "' is not a positive whole number");
-  return *value;
-}
 
 CommandLine parseCommandLine(int argc, const char* const argv[], const std::vector<std::string>& valued_options) {
   CommandLine line;
@@ -75,13 +66,13 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const std::vect
         if (i + 1 >= argc) throw UsageError("option --" + name + " needs a value");
         value = argv[++i];
       }
-      line.options[name] = value;
+      if (!line.options.emplace(name, value).second) throw UsageError("option --" + name + " is given twice");
     } else if (arg == "-h") {
       line.options["help"] = "";
     } else if (arg == "-o" || arg == "-n") {  // short forms of --output and --samples
       const std::string name = arg == "-o" ? "output" : "samples";
       if (i + 1 >= argc) throw UsageError("option " + arg + " needs a value");
-      line.options[name] = argv[++i];
+      if (!line.options.emplace(name, argv[++i]).second) throw UsageError("option --" + name + " (" + arg + ") is given twice");
     } else if (line.command.empty()) {
       line.command = arg;
     } else {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "number_range.hpp"
+
 namespace kinelab {
 
 /// A usage error: printed as one line with a pointer to --help, exit status 2.
@@ -23,18 +25,26 @@ struct CommandLine {
   bool flag(const std::string& name) const { return options.count(name) > 0; }
   /// Rejects any option not in `allowed`, naming it.
   void allowOnly(const std::vector<std::string>& allowed) const;
-  /// Positional argument `index` as a finite number; `what` names it in the error.
-  double number(std::size_t index, const std::string& what) const;
-  int integerOption(const std::string& name, int fallback) const;
-  double numberOption(const std::string& name, double fallback) const;
+  /// Positional argument `index` as a number times `scale` (e.g. degrees to radians), which must
+  /// lie within `range`; `what` names it in the error.
+  double number(std::size_t index, const std::string& what, const NumberRange& range, double scale = 1.0) const;
+  /// --name as a number within `range` (a whole number when the range is whole), or `fallback`
+  /// when the option is absent.
+  double numberOption(const std::string& name, double fallback, const NumberRange& range) const;
+  long countOption(const std::string& name, long fallback, const NumberRange& range) const {
+    return static_cast<long>(numberOption(name, static_cast<double>(fallback), range));
+  }
   std::string textOption(const std::string& name, const std::string& fallback = "") const;
 };
 
-/// The whole of `text` as a number (or a whole number), or nothing when any of it is not one.
+/// The whole of `text` as a number, or nothing when any of it is not one.
 std::optional<double> parseWholeNumber(const std::string& text);
-std::optional<int> parseWholeInteger(const std::string& text);
+/// `text` (what the user typed for `what`) as a number within `range`, or a UsageError saying why
+/// ("--max-iter: must be from 1 to 100,000, got 2000000000").
+double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale = 1.0);
 
 /// Options that take a value; every other "--x" is a flag. Values like "-0.5" are never options.
+/// An option given twice is a UsageError (the second would silently win).
 CommandLine parseCommandLine(int argc, const char* const argv[], const std::vector<std::string>& valued_options);
 
 }  // namespace kinelab

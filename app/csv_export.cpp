@@ -1,21 +1,23 @@
 // CSV files for scripts and spreadsheets.
 #include "csv_export.hpp"
 
-#include <cstdio>
+#include <charconv>
 
 namespace kinelab {
 
 void writeClikCsv(const ClikLog& log, std::ostream& out) {
   for (std::size_t c = 0; c < log.columns.size(); ++c) out << (c ? "," : "") << log.columns[c];
   out << '\n';
-  char buffer[32];
+  // std::to_chars into one buffer per row: a million-row log is tens of millions of numbers, and
+  // snprintf took most of the command's time.
   std::string line;
+  char number[32];
   for (int r = 0; r < log.rows; ++r) {
     line.clear();
     for (std::size_t c = 0; c < log.columns.size(); ++c) {
       if (c) line += ',';
-      std::snprintf(buffer, sizeof buffer, "%.10g", log.at(r, static_cast<int>(c)));
-      line += buffer;
+      const auto end = std::to_chars(number, number + sizeof number, log.at(r, static_cast<int>(c)), std::chars_format::general, 10);
+      line.append(number, end.ptr);
     }
     line += '\n';
     out << line;

@@ -28,10 +28,41 @@ Eigen::VectorXd readConfiguration(const CommandLine& line, const Robot& robot, s
   Eigen::VectorXd q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& j = robot.joints()[i];
-    const double v = line.number(first + i, "joint " + j.name);
-    q[i] = j.isRevolute() && line.flag("deg") ? degToRad(v) : v;
+    q[i] = j.isRevolute() ? line.number(first + i, "joint " + j.name, ranges::kAngle, line.flag("deg") ? degToRad(1.0) : 1.0)
+                          : line.number(first + i, "joint " + j.name, ranges::kLength);
   }
   return q;
+}
+
+/// The joints whose given value lies outside their limits: FK and the Jacobian are still
+/// evaluated there (a class may ask what happens), but the output says so.
+std::vector<int> jointsOutsideLimits(const Robot& robot, const Eigen::VectorXd& q) {
+  std::vector<int> outside;
+  for (int i = 0; i < robot.dof(); ++i)
+    if (q[i] < robot.joints()[i].lower || q[i] > robot.joints()[i].upper) outside.push_back(i);
+  return outside;
+}
+
+/// "warning: d3 = 2 m is outside its limits [0.25, 1] m" per joint, for the text output.
+void printLimitWarnings(std::ostream& out, const Robot& robot, const Eigen::VectorXd& q) {
+  for (const int i : jointsOutsideLimits(robot, q)) {
+    const Joint& j = robot.joints()[i];
+    const double shown = j.isRevolute() ? radToDeg(1.0) : 1.0;
+    const char* unit = j.isRevolute() ? "deg" : "m";
+    out << "warning: " << j.name << " = " << numberText(q[i] * shown) << ' ' << unit << " is outside its limits ["
+        << numberText(j.lower * shown) << ", " << numberText(j.upper * shown) << "] " << unit << '\n';
+  }
+}
+
+/// The same for --json: "outside_limits": [{"joint", "value", "lower", "upper"}] in SI units.
+void writeLimitWarnings(JsonWriter& json, const Robot& robot, const Eigen::VectorXd& q) {
+  json.key("outside_limits").beginArray();
+  for (const int i : jointsOutsideLimits(robot, q)) {
+    const Joint& j = robot.joints()[i];
+    json.beginObject().key("joint").value(j.name).key("value").value(q[i]).key("lower").value(j.lower);
+    json.key("upper").value(j.upper).endObject();
+  }
+  json.endArray();
 }
 
 Robot robotArgument(const CommandLine& line) {
@@ -155,6 +186,7 @@ int runFk(const CommandLine& line, std::ostream& out) {
     JsonWriter json;
     beginRobotJson(json, robot);
     json.key("q").value(Eigen::MatrixXd(q));
+    writeLimitWarnings(json, robot, q);
     writePoseJson(json, pose);
     if (line.flag("frames")) {
       json.key("frames").beginArray();
@@ -166,6 +198,7 @@ int runFk(const CommandLine& line, std::ostream& out) {
     return 0;
   }
   out << describeRobot(robot) << '\n' << "q: " << describeConfiguration(robot, q) << '\n';
+  printLimitWarnings(out, robot, q);
   printPose(out, pose);
   if (line.flag("frames")) {
     for (std::size_t i = 0; i < frames.link.size(); ++i) {
@@ -184,12 +217,14 @@ int runJacobian(const CommandLine& line, std::ostream& out) {
     JsonWriter json;
     beginRobotJson(json, robot);
     json.key("q").value(Eigen::MatrixXd(q));
+    writeLimitWarnings(json, robot, q);
     writeJacobianJson(json, robot, q);
     json.endObject();
     out << json.str() << '\n';
     return 0;
   }
   out << describeRobot(robot) << '\n' << "q: " << describeConfiguration(robot, q) << '\n';
+  printLimitWarnings(out, robot, q);
   printJacobianReport(out, robot, q);
   return 0;
 }
@@ -206,9 +241,12 @@ int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
                      (scara ? std::string(" [tool angle phi]") : std::string(" [roll pitch yaw]")) + " (" +
                      std::to_string(values) + " values given)");
   const double angle_unit = line.flag("deg") ? degToRad(1.0) : 1.0;
-  const Eigen::Vector3d position(line.number(1, "x"), line.number(2, "y"), line.number(3, "z"));
+  const Eigen::Vector3d position(line.number(1, "x", ranges::kLength), line.number(2, "y", ranges::kLength),
+                                 line.number(3, "z", ranges::kLength));
   std::vector<double> orientation;
-  for (std::size_t k = 0; k + 3 < values; ++k) orientation.push_back(line.number(4 + k, "orientation") * angle_unit);
+  for (std::size_t k = 0; k + 3 < values; ++k) orientation.push_back(line.number(4 + k, "orientation", ranges::kAngle, angle_unit));
+  // Checked whichever solver answers, so that a bad value is never silently ignored.
+  const int max_iterations = static_cast<int>(line.countOption("max-iter", NumericalIkOptions{}.max_iterations, ranges::kIkIterations));
 
   JsonWriter json;
   beginRobotJson(json, robot);
@@ -251,7 +289,7 @@ int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
     if (result.truncated) text << "  (more solutions exist: list truncated)\n";
   } else {
     NumericalIkOptions options;
-    options.max_iterations = line.integerOption("max-iter", options.max_iterations);
+    options.max_iterations = max_iterations;
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     target.translation() = position;
     if (orientation.size() == 3) {

@@ -5,10 +5,12 @@
 #include <map>
 #include <string>
 
+#include "atomic_file.hpp"
 #include "clik_commands.hpp"
 #include "command_line.hpp"
 #include "kinematics_commands.hpp"
 #include "render_command.hpp"
+#include "text_report.hpp"
 #include "ui/gui.hpp"
 #include "file_error.hpp"
 
@@ -30,6 +32,7 @@ Usage:
   kinelab scenes                   the built-in scenes
   kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
   kinelab help COMMAND             help on one command (also: kinelab COMMAND --help)
+  kinelab help ranges              the range of every number Kinelab takes (files, options, the app)
 
 ROBOT is a preset name (seed-scara, planar-2r, puma560, stanford, panda) or a robot file path.
 Joint values are SI (rad, m) unless --deg is given (then revolute joints in degrees).
@@ -126,6 +129,10 @@ int printHelp(const std::string& command) {
     std::cout << kUsage;
     return 0;
   }
+  if (command == "ranges") {
+    std::cout << kinelab::rangesTable();
+    return 0;
+  }
   const auto it = kCommandHelp.find(command);
   if (it == kCommandHelp.end()) {
     std::cerr << "kinelab: no command '" << command << "' (try kinelab --help)\n";
@@ -139,6 +146,7 @@ int printHelp(const std::string& command) {
 
 int main(int argc, char** argv) {
   using namespace kinelab;
+  reportFileSizeLimitAsAnError();
   CommandLine line;
   try {
     const std::string first = argc > 1 ? argv[1] : "";

@@ -1,8 +1,10 @@
 #include "render_request.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 namespace kinelab {
 namespace {
@@ -15,19 +17,39 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-std::vector<double> numberList(const CommandLine& line, const std::string& name) {
+/// A comma list of at most `most` finite numbers; their ranges are checked once their units are known.
+std::vector<double> numberList(const CommandLine& line, const std::string& name, std::size_t most) {
   std::vector<double> values;
   for (const std::string& item : splitList(line.textOption(name))) {
+    if (values.size() == most) throw UsageError("--" + name + ": more than " + std::to_string(most) + " values");
     const std::optional<double> v = parseWholeNumber(item);
-    if (!v || !std::isfinite(*v)) throw UsageError("--" + name + ": '" + item + "' is not a finite number");
+    if (!v || !std::isfinite(*v)) throw UsageError("--" + name + ": " + quote(item) + " is not a finite number");
     values.push_back(*v);
   }
   return values;
 }
 
-std::optional<double> numberIfGiven(const CommandLine& line, const std::string& name) {
+std::optional<double> numberIfGiven(const CommandLine& line, const std::string& name, const NumberRange& range) {
   if (!line.options.count(name)) return std::nullopt;
-  return line.numberOption(name, 0.0);
+  return line.numberOption(name, 0.0, range);
+}
+
+/// An angle option in degrees, checked as the angle it is (kAngle, in radians).
+std::optional<double> degreesIfGiven(const CommandLine& line, const std::string& name) {
+  if (!line.options.count(name)) return std::nullopt;
+  return checkedNumber(line.textOption(name), "--" + name, ranges::kAngle, std::numbers::pi / 180.0) * 180.0 / std::numbers::pi;
+}
+
+/// "WIDTHxHEIGHT", each side within kImageSide.
+std::pair<int, int> imageSize(const std::string& size) {
+  const auto x = size.find('x');
+  if (x == std::string::npos) throw UsageError("--size: " + quote(size) + " is not WIDTHxHEIGHT, e.g. 1280x720");
+  const double width = checkedNumber(size.substr(0, x), "--size width", ranges::kImageSide);
+  const double height = checkedNumber(size.substr(x + 1), "--size height", ranges::kImageSide);
+  if (width * height > ranges::kImagePixels.highest)
+    throw UsageError("--size " + size + " is " + countText(width * height) + " pixels; at most " +
+                     countText(ranges::kImagePixels.highest) + " (3840x2160)");
+  return {static_cast<int>(width), static_cast<int>(height)};
 }
 
 std::optional<std::string> textIfGiven(const CommandLine& line, const std::string& name) {
@@ -62,27 +84,21 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   RenderRequest r;
   r.subject = line.positional[0];
   r.output = line.textOption("output");
-  r.bench = line.options.count("bench") ? line.integerOption("bench", 1) : 0;
+  r.bench = static_cast<int>(line.countOption("bench", 0, ranges::kFrames));
   if (r.output.empty() && r.bench == 0) throw UsageError("'render' needs -o FILE.png (or --bench N)");
   if (!r.output.empty() && !r.output.ends_with(".png")) throw UsageError("-o " + r.output + ": the output must be a .png file");
-  if (line.options.count("size")) {
-    const std::string size = line.textOption("size");
-    const auto x = size.find('x');
-    const std::optional<int> w = x == std::string::npos ? std::nullopt : parseWholeInteger(size.substr(0, x));
-    const std::optional<int> h = x == std::string::npos ? std::nullopt : parseWholeInteger(size.substr(x + 1));
-    if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
-      throw UsageError("--size: '" + size + "' is not WIDTHxHEIGHT with each from 16 to 8192, e.g. 1280x720");
-    r.width = *w;
-    r.height = *h;
-  }
-  r.msaa = line.options.count("msaa") ? line.integerOption("msaa", 4) : 4;
-  if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4) throw UsageError("--msaa: expected 1, 2 or 4 samples");
-  r.time = numberIfGiven(line, "time");
+  if (line.options.count("size")) std::tie(r.width, r.height) = imageSize(line.textOption("size"));
+  const std::string msaa = line.textOption("msaa", "4");
+  if (msaa != "1" && msaa != "2" && msaa != "4") throw UsageError("--msaa: expected 1, 2 or 4 samples, got " + quote(msaa));
+  r.msaa = msaa[0] - '0';
+  r.time = numberIfGiven(line, "time", ranges::kTime);
   r.degrees = line.flag("deg");
-  if (line.options.count("q")) r.q = numberList(line, "q");
+  if (line.options.count("q")) r.q = numberList(line, "q", kMaxJoints);
   if (line.options.count("target")) {
-    const std::vector<double> t = numberList(line, "target");
+    const std::vector<double> t = numberList(line, "target", 3);
     if (t.size() != 3) throw UsageError("--target: expected x,y,z in m");
+    for (const double v : t)
+      if (const std::string problem = rangeProblem(ranges::kLength, v); !problem.empty()) throw UsageError("--target: " + problem);
     r.target = Eigen::Vector3d(t[0], t[1], t[2]);
   }
   r.camera = textIfGiven(line, "camera");
@@ -93,32 +109,31 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   checkChoice(r.cloud_colour, "cloud-colour", {"height", "manipulability", "nearest-limit"});
   r.cloud_style = textIfGiven(line, "cloud-style");
   checkChoice(r.cloud_style, "cloud-style", {"points", "boundary", "surface"});
-  r.azimuth_deg = numberIfGiven(line, "azimuth");
-  r.elevation_deg = numberIfGiven(line, "elevation");
-  r.distance = numberIfGiven(line, "distance");
-  if (r.distance && !(*r.distance > 0.0)) throw UsageError("--distance must be positive");
+  r.azimuth_deg = degreesIfGiven(line, "azimuth");
+  r.elevation_deg = degreesIfGiven(line, "elevation");
+  r.distance = numberIfGiven(line, "distance", ranges::kViewDistance);
   if (line.options.count("show")) r.show = splitList(line.textOption("show"));
   if (line.options.count("hide")) r.hide = splitList(line.textOption("hide"));
   for (const auto* items : {&r.show, &r.hide})
     for (const std::string& item : *items)
       if (const std::string problem = unknownViewItem(item); !problem.empty()) throw UsageError(problem);
-  if (line.options.count("samples")) r.workspace_samples = line.integerOption("samples", 1);
-  if (line.options.count("point-size")) {
-    const double size = line.numberOption("point-size", 2.0);
-    if (size < 1.0 || size > 32.0) throw UsageError("--point-size: expected 1 to 32 pixels");
-    r.point_size = static_cast<float>(size);
-  }
-  r.frames = line.options.count("frames") ? line.integerOption("frames", 1) : 1;
+  if (line.options.count("samples")) r.workspace_samples = line.countOption("samples", 1, ranges::kViewSamples);
+  if (line.options.count("point-size")) r.point_size = static_cast<float>(line.numberOption("point-size", 2.0, ranges::kPointSize));
+  r.frames = static_cast<int>(line.countOption("frames", 1, ranges::kFrames));
   r.ui = line.flag("ui");
-  if (line.options.count("ui-scale")) {
-    const double scale = line.numberOption("ui-scale", 1.0);
-    if (scale < 0.5 || scale > 3.0) throw UsageError("--ui-scale: expected 0.5 to 3");
-    r.ui_scale = static_cast<float>(scale);
-  }
+  if (line.options.count("ui-scale")) r.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
   if (r.ui && r.frames > 1) throw UsageError("--ui renders one still or a --bench, not --frames");
   r.edit = line.textOption("edit");
   if (!r.edit.empty() && !(r.ui && r.bench > 0)) throw UsageError("--edit goes with --ui --bench N");
-  if (r.frames > 10000) throw UsageError("--frames: at most 10000");
+  // Frames, benchmark frames and size together bound the command's time (each pixel costs about the same).
+  const int frames = std::max(r.frames, r.bench);
+  const double pixels = static_cast<double>(frames) * r.width * r.height;
+  if (pixels > ranges::kFramePixels.highest)
+    throw UsageError(std::string(r.bench > 0 ? "--bench " : "--frames ") + std::to_string(frames) + " at " + std::to_string(r.width) +
+                     "x" + std::to_string(r.height) + " is " + countText(pixels) + " pixels; at most " +
+                     countText(ranges::kFramePixels.highest) + " (" +
+                     countText(std::floor(ranges::kFramePixels.highest / (static_cast<double>(r.width) * r.height))) +
+                     " frames at this size)");
   return r;
 }
 
@@ -160,7 +175,12 @@ void applyRequest(const RenderRequest& r, PreparedScene& prepared, ViewChoice& v
       throw UsageError("--q: " + robot.name() + " has " + std::to_string(robot.dof()) + " joints, " +
                        std::to_string(r.q->size()) + " values given");
     Eigen::VectorXd q(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) q[i] = (*r.q)[i] * (r.degrees && robot.joints()[i].isRevolute() ? deg : 1.0);
+    for (int i = 0; i < robot.dof(); ++i) {
+      const bool revolute = robot.joints()[i].isRevolute();
+      q[i] = (*r.q)[i] * (r.degrees && revolute ? deg : 1.0);
+      if (const std::string problem = rangeProblem(revolute ? ranges::kAngle : ranges::kLength, q[i]); !problem.empty())
+        throw UsageError("--q: joint " + robot.joints()[i].name + ": " + problem);
+    }
     prepared.pose = q;
     prepared.pose_given = true;
   }

@@ -3,11 +3,11 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
 #include "orientation.hpp"
 
 namespace kinelab {
@@ -22,7 +22,7 @@ std::string number(double value) {
   return std::string(text, result.ptr);
 }
 
-std::string quote(const std::string& text) {
+std::string yamlQuoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
   return out + "\"";
@@ -41,10 +41,10 @@ std::string robotFileText(const Robot& robot, const std::string& folder) {
   if (!robot.dh()) throw std::invalid_argument(robot.name() + " is not described by a D-H table: only D-H robots are saved");
   std::ostringstream out;
   out << "# Written by Kinelab from the robot as edited.\n"
-      << "name: " << quote(robot.name()) << "\nsource: " << quote(robot.source()) << "\nunits: {angle: deg, length: m}\njoints:\n";
+      << "name: " << yamlQuoted(robot.name()) << "\nsource: " << yamlQuoted(robot.source()) << "\nunits: {angle: deg, length: m}\njoints:\n";
   for (const Joint& j : robot.joints()) {
     const double scale = j.isRevolute() ? kDeg : 1.0;
-    out << "  - {name: " << quote(j.name) << ", type: " << (j.isRevolute() ? "revolute" : "prismatic") << ", limits: ["
+    out << "  - {name: " << yamlQuoted(j.name) << ", type: " << (j.isRevolute() ? "revolute" : "prismatic") << ", limits: ["
         << number(j.lower * scale) << ", " << number(j.upper * scale) << "]}\n";
   }
   out << "dh:\n  convention: " << dhConventionName(robot.dh()->convention) << "\n  rows:\n";
@@ -60,7 +60,7 @@ std::string robotFileText(const Robot& robot, const std::string& folder) {
     out << "visuals:\n";
     for (const LinkVisual& v : robot.visuals()) {
       const std::string mesh = std::filesystem::path(v.mesh_file).lexically_relative(std::filesystem::absolute(folder)).string();
-      out << "  - {link: " << v.link << ", mesh: " << quote(mesh.empty() ? v.mesh_file : mesh) << ", origin: " << transform(v.origin)
+      out << "  - {link: " << v.link << ", mesh: " << yamlQuoted(mesh.empty() ? v.mesh_file : mesh) << ", origin: " << transform(v.origin)
           << ", scale: [" << number(v.scale.x()) << ", " << number(v.scale.y()) << ", " << number(v.scale.z()) << "]";
       if (v.colour) out << ", colour: [" << number(v.colour->x()) << ", " << number(v.colour->y()) << ", " << number(v.colour->z()) << "]";
       out << "}\n";
@@ -72,10 +72,7 @@ std::string robotFileText(const Robot& robot, const std::string& folder) {
 void saveRobotFile(const Robot& robot, const std::string& path) {
   const std::string folder = std::filesystem::absolute(path).parent_path().string();
   const std::string text = robotFileText(robot, folder);
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write robot file " + path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write robot file " + path);
+  writeFileAtomically(path, text);
 }
 
 }  // namespace kinelab

@@ -6,16 +6,21 @@
 #include <sstream>
 
 #include "angles.hpp"
+#include "number_range.hpp"
 #include "orientation.hpp"
 
 namespace kinelab {
 namespace {
 
+/// `v` right-aligned in `width` characters: fixed-point with `precision` decimals while that fits
+/// in 16 significant digits, scientific beyond (1e+308 would be 309 digits); never cut off.
 std::string fixed(double v, int width = 10, int precision = 6) {
   if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0.0;  // no "-0.000000"
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%*.*f", width, precision, v);
-  return buffer;
+  char buffer[48];  // "%.*e" of any double with precision <= 17 fits, as does "%.6f" below 1e15
+  if (std::isfinite(v) && std::abs(v) < 1e9) std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
+  else std::snprintf(buffer, sizeof buffer, "%.*e", precision, v);
+  const std::string text = buffer;
+  return text.size() >= static_cast<std::size_t>(width) ? text : std::string(width - text.size(), ' ') + text;
 }
 
 std::string deg(double rad) { return fixed(radToDeg(rad), 0, 4) + " deg"; }
@@ -28,7 +33,7 @@ void printMatrix(std::ostream& out, const Eigen::MatrixXd& m, const std::string&
     out << indent;
     if (r < static_cast<int>(row_labels.size())) out << row_labels[r] << ' ';
     out << '[';
-    for (int c = 0; c < m.cols(); ++c) out << fixed(m(r, c), 11);
+    for (int c = 0; c < m.cols(); ++c) out << ' ' << fixed(m(r, c), 10);  // a space between columns however wide
     out << " ]\n";
   }
 }
@@ -55,6 +60,16 @@ std::string describeRobot(const Robot& robot) {
       break;
     case DescriptionKind::ElementaryTransforms: out << "elementary transforms"; break;
     case DescriptionKind::Screws: out << "screw axes (product of exponentials)"; break;
+  }
+  return out.str();
+}
+
+std::string rangesTable() {
+  std::ostringstream out;
+  out << "kinelab help ranges\n  Every number Kinelab takes is checked against its range, whether it comes from a robot or\n"
+      << "  scene file, the command line or the app, and refused with the range in the message.\n";
+  for (const NumberRange* range : ranges::kAll) {
+    out << "  " << range->what << ": " << rangeText(*range) << "\n      (" << range->where << ")\n";
   }
   return out.str();
 }

@@ -19,6 +19,9 @@ std::string describeConfiguration(const Robot& robot, const Eigen::VectorXd& q);
 /// The robot's one-line summary: name, joint count and types, description.
 std::string describeRobot(const Robot& robot);
 
+/// Every documented range (ranges::kAll) as a table, for `kinelab help ranges`.
+std::string rangesTable();
+
 /// Position, the 4x4 matrix, ZYZ, RPY, axis-angle and quaternion, singularities explained.
 void printPose(std::ostream& out, const Eigen::Isometry3d& pose);
 

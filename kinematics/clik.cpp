@@ -298,12 +298,23 @@ const char* secondaryObjectiveName(SecondaryObjective objective) {
   return "?";
 }
 
-std::string clikStepProblem(double duration, double dt) {
+std::string clikSizeProblem(const Robot& robot, const Path& path, const ClikOptions& options) {
+  const double duration = path.duration(), dt = options.dt;
   const double steps = std::round(duration / dt);
-  if (steps <= ranges::kClikSteps.highest) return "";
-  return "dt = " + numberText(dt) + " s over " + numberText(duration) + " s is " + numberText(steps) + " steps; the limit is " +
-         countText(ranges::kClikSteps.highest) + " (dt >= " + numberText(duration / ranges::kClikSteps.highest) +
-         " s for this path)";
+  const auto columns = static_cast<double>(logColumns(robot, path.hasOrientation(), !options.obstacles.empty()).size());
+  const double most_steps = std::min(ranges::kClikSteps.highest, std::floor(ranges::kClikLogValues.highest / columns));
+  if (steps <= most_steps) return "";
+  // The smallest dt that fits, rounded up to three significant digits so that it still fits.
+  // (Divided by an exact power of ten, so that 141 / 1e6 prints as 0.000141.)
+  const double smallest = duration / most_steps;
+  const int exponent = static_cast<int>(std::floor(std::log10(smallest))) - 2;
+  const double scale = std::pow(10.0, std::abs(exponent));
+  const double digits = std::ceil((exponent < 0 ? smallest * scale : smallest / scale) * (1 - 1e-12));
+  const std::string fitting = " (dt >= " + numberText(exponent < 0 ? digits / scale : digits * scale) + " s for this path)";
+  const std::string run = "dt = " + numberText(dt) + " s over " + numberText(duration) + " s is " + countText(steps) + " steps";
+  if (steps > ranges::kClikSteps.highest) return run + "; the limit is " + countText(ranges::kClikSteps.highest) + fitting;
+  return run + " of " + countText(columns) + " logged values each; the log's limit is " + countText(ranges::kClikLogValues.highest) +
+         " values" + fitting;
 }
 
 std::string clikStabilityProblem(const ClikOptions& o) {
@@ -417,7 +428,7 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   robot.checkConfiguration(q0);
   const int n = robot.dof();
   if (!std::isfinite(options.dt) || options.dt <= 0.0) fail("CLIK dt must be a positive number of seconds");
-  if (const std::string problem = clikStepProblem(path.duration(), options.dt); !problem.empty()) fail("CLIK: " + problem);
+  if (const std::string problem = clikSizeProblem(robot, path, options); !problem.empty()) fail("CLIK: " + problem);
   if (options.settle_time && !(*options.settle_time >= 0.0 && *options.settle_time <= path.duration()))
     fail("CLIK settle time " + numberText(*options.settle_time) + " s must lie within the path's duration [0, " +
          numberText(path.duration()) + "] s");
@@ -435,8 +446,13 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
     fail("CLIK task tracks an orientation component but the path has no orientation");
   if (options.secondary == SecondaryObjective::Obstacle && options.obstacles.empty())
     fail("the obstacle objective needs at least one obstacle");
+  if (options.obstacles.size() > static_cast<std::size_t>(ranges::kObstacles.highest))
+    fail("CLIK takes at most " + countText(ranges::kObstacles.highest) + " obstacles, got " + std::to_string(options.obstacles.size()));
   for (const SphereObstacle& o : options.obstacles)
-    if (!o.centre.allFinite() || !std::isfinite(o.radius) || o.radius < 0.0) fail("obstacle centre and radius must be finite, radius >= 0");
+    if (!o.centre.allFinite() || !std::isfinite(o.radius) || o.radius < 0.0 || o.radius > ranges::kObstacleRadius.highest ||
+        o.centre.cwiseAbs().maxCoeff() > ranges::kLength.highest)
+      fail("obstacle centres must lie within " + rangeText(ranges::kLength) + " and radii in [0, " +
+           numberText(ranges::kObstacleRadius.highest) + "] m");
   if (options.joint_rate_override &&
       (options.joint_rate_override->first < 0 || options.joint_rate_override->first >= n || !std::isfinite(options.joint_rate_override->second)))
     fail("joint rate override needs a joint index in range and a finite rate");

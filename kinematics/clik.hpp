@@ -98,18 +98,19 @@ struct ClikResult {
   double min_manipulability = 0.0;
 };
 
-/// Empty when a run of `duration` s at `dt` takes at most ranges::kClikSteps steps (the log holds
-/// one row per step); else e.g. "dt = 1e-09 s over 40 s is 4e+10 steps; the limit is 1,000,000
-/// (dt >= 4e-05 s for this path)".
-std::string clikStepProblem(double duration, double dt);
+/// Empty when a run of `robot` along `path` at options.dt keeps its log within the limits: at most
+/// ranges::kClikSteps rows (one per step) and ranges::kClikLogValues values (rows x columns); else
+/// why not, with the dt that fits, e.g. "dt = 1e-09 s over 40 s is 4e+10 steps; the limit is
+/// 1,000,000 (dt >= 4e-05 s for this path)".
+std::string clikSizeProblem(const Robot& robot, const Path& path, const ClikOptions& options);
 /// Empty when K dt < 2 for every tracked component (Euler integration is stable); else which one
 /// is not. The seed's scheme has no K. runClik itself runs an unstable gain (to show it diverge);
 /// files and the command line refuse one with this message.
 std::string clikStabilityProblem(const ClikOptions& options);
 
 /// Runs CLIK from q0 over the whole path: rows at t = 0, dt, ..., T (T / dt + 1 rows).
-/// Throws std::invalid_argument for inconsistent options (dt <= 0, more steps than
-/// clikStepProblem allows, a settle time outside the path, a task with no component left after
+/// Throws std::invalid_argument for inconsistent options (dt <= 0, a log larger than
+/// clikSizeProblem allows, a settle time outside the path, a task with no component left after
 /// relaxing, orientation components on a path without orientation, wrong sizes, NaN), before it
 /// touches `result`.
 ClikResult runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options);

@@ -38,6 +38,7 @@ inline constexpr NumberRange kPathDuration{"a path's duration (a segment's, and 
 inline constexpr NumberRange kAccelFraction{"a trapezoid's acceleration fraction", "scene path.segments[].accel_fraction", 0.0, 0.5, true, false, ""};
 inline constexpr NumberRange kDt{"the CLIK time step dt", "scene clik.dt, clik --dt", 0.0, 1.0, true, false, "s"};
 inline constexpr NumberRange kClikSteps{"CLIK steps (path duration / dt)", "scene clik.dt, clik --dt, the app's dt", 1, 1'000'000, false, true, ""};
+inline constexpr NumberRange kClikLogValues{"CLIK log values (steps x columns; 2 per joint + about 20)", "scene clik.dt, clik --dt", 1, 40'000'000, false, true, ""};
 inline constexpr NumberRange kGain{"a CLIK gain K (and K dt < 2)", "scene clik.gain, clik --gain", 0.0, 1e6, true, false, "1/s"};
 inline constexpr NumberRange kDamping{"the damped least squares lambda", "scene clik.damping", 0.0, 100.0, true, false, "m"};
 inline constexpr NumberRange kK0{"the null-space gain k0", "scene clik.secondary.k0, clik --k0", -1e6, 1e6, false, false, ""};
@@ -46,24 +47,31 @@ inline constexpr NumberRange kJointRateOverride{"a forced joint rate", "scene cl
 inline constexpr NumberRange kDivergenceBound{"the divergence bound", "scene clik.divergence_bound", 0.0, 1e6, true, false, "m"};
 inline constexpr NumberRange kObstacles{"obstacles in a scene", "scene obstacles", 0, 32, false, true, ""};
 inline constexpr NumberRange kObstacleRadius{"an obstacle's radius", "scene obstacles[].radius", 0.0, 1e3, true, false, "m"};
+inline constexpr NumberRange kTime{"a moment of a run (within its duration)", "scene display.time, render --time", 0.0, 3600.0, false, false, "s"};
 inline constexpr NumberRange kViewDistance{"the camera's distance", "scene display.distance, render --distance", 0.0, 1e4, true, false, "m"};
 inline constexpr NumberRange kViewSamples{"workspace samples in a view", "scene display.workspace_samples, render --samples", 1, 5'000'000, false, true, ""};
 // The command line.
 inline constexpr NumberRange kIkIterations{"numerical IK iterations", "ik --max-iter", 1, 100'000, false, true, ""};
 inline constexpr NumberRange kWorkspaceSamples{"workspace samples (random or the grid's product)", "workspace -n, workspace --grid", 1, 50'000'000, false, true, ""};
+inline constexpr NumberRange kWorkspaceWork{"workspace samples x joints (x 8 with --manipulability)", "workspace -n, --grid, the views' density", 1, 350'000'000, false, true, ""};
+inline constexpr NumberRange kWorkspaceCsvPoints{"workspace points written as CSV (PLY takes all)", "workspace -o FILE.csv", 1, 10'000'000, false, true, ""};
 inline constexpr NumberRange kSeed{"a random seed", "workspace --seed", 0, 2'147'483'647, false, true, ""};
-inline constexpr NumberRange kImageSide{"an image side", "render --size", 16, 4096, false, true, "px"};
-inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)", "render --frames, --bench, --size", 1, 250'000'000, false, true, "px"};
+inline constexpr NumberRange kImageSide{"an image side", "render --size", 16, 3840, false, true, "px"};
+inline constexpr NumberRange kImagePixels{"pixels in one image (3840 x 2160)", "render --size", 256, 8'294'400, false, true, "px"};
+inline constexpr NumberRange kFrames{"frames rendered", "render --frames, render --bench", 1, 500, false, true, ""};
+inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)", "render --frames, --bench, --size", 1, 150'000'000, false, true, "px"};
 inline constexpr NumberRange kPointSize{"a workspace point's size", "render --point-size", 1, 32, false, false, "px"};
 inline constexpr NumberRange kUiScale{"the UI scale", "render --ui-scale, gui --ui-scale, settings", 0.5, 3, false, false, ""};
-inline constexpr NumberRange kWindowFrames{"window frames before quitting", "gui --frames", 1, 10'000'000, false, true, ""};
+inline constexpr NumberRange kWindowFrames{"window frames before quitting (a test aid; without it the window runs until closed)", "gui --frames", 1, 600, false, true, ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 26> kAll{
-    &kLength,         &kAngle,          &kMeshScale,    &kWaypoints,     &kPathDuration,     &kAccelFraction, &kDt,
-    &kClikSteps,      &kGain,           &kDamping,      &kK0,            &kJointRateLimit,   &kJointRateOverride, &kDivergenceBound,
-    &kObstacles,      &kObstacleRadius, &kViewDistance, &kViewSamples,   &kIkIterations,     &kWorkspaceSamples,
-    &kSeed,           &kImageSide,      &kFramePixels,  &kPointSize,     &kUiScale,          &kWindowFrames};
+inline constexpr std::array<const NumberRange*, 32> kAll{
+    &kLength,          &kAngle,          &kMeshScale,       &kWaypoints,         &kPathDuration,  &kAccelFraction,
+    &kDt,              &kClikSteps,      &kClikLogValues,   &kGain,              &kDamping,       &kK0,
+    &kJointRateLimit,  &kJointRateOverride, &kDivergenceBound, &kObstacles,      &kObstacleRadius, &kTime,
+    &kViewDistance,    &kViewSamples,    &kIkIterations,    &kWorkspaceSamples,  &kWorkspaceWork, &kWorkspaceCsvPoints,
+    &kSeed,            &kImageSide,      &kImagePixels,     &kFrames,            &kFramePixels,   &kPointSize,
+    &kUiScale,         &kWindowFrames};
 }  // namespace ranges
 
 }  // namespace kinelab

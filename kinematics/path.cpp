@@ -17,8 +17,11 @@ constexpr double kLengthTolerance = 1e-9;  // m: shorter counts as zero
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
 
-void checkFinite(const Eigen::Vector3d& v, const char* what) {
+void checkCoordinates(const Eigen::Vector3d& v, const char* what) {
   if (!v.allFinite()) fail(std::string(what) + " has a non-finite coordinate");
+  for (int k = 0; k < 3; ++k)
+    if (const std::string problem = rangeProblem(ranges::kLength, v[k]); !problem.empty())
+      fail(std::string(what) + " " + "xyz"[k] + " " + problem);
 }
 
 void checkDuration(double duration) {
@@ -27,7 +30,7 @@ void checkDuration(double duration) {
 }
 
 Eigen::Vector3d unitAxis(const Eigen::Vector3d& axis) {
-  checkFinite(axis, "arc axis");
+  checkCoordinates(axis, "arc axis");
   if (axis.norm() < 1e-12) fail("arc axis is the zero vector");
   return axis.normalized();
 }
@@ -63,8 +66,8 @@ const char* segmentKindName(SegmentKind kind) {
 }
 
 PathSegment makeLine(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration, TimingLaw law) {
-  checkFinite(from, "line start");
-  checkFinite(to, "line end");
+  checkCoordinates(from, "line start");
+  checkCoordinates(to, "line end");
   checkDuration(duration);
   if ((to - from).norm() < kLengthTolerance) fail("zero-length line segment (start and end coincide)");
   PathSegment s;
@@ -78,8 +81,8 @@ PathSegment makeLine(const Eigen::Vector3d& from, const Eigen::Vector3d& to, dou
 
 PathSegment makeCentreArc(const Eigen::Vector3d& from, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
                           double angle, double duration, TimingLaw law) {
-  checkFinite(from, "arc start");
-  checkFinite(centre, "arc centre");
+  checkCoordinates(from, "arc start");
+  checkCoordinates(centre, "arc centre");
   checkDuration(duration);
   const Eigen::Vector3d n = unitAxis(axis);
   const Eigen::Vector3d in_plane = centre + n * n.dot(from - centre);  // the centre in the start's plane
@@ -88,9 +91,9 @@ PathSegment makeCentreArc(const Eigen::Vector3d& from, const Eigen::Vector3d& ce
 
 PathSegment makeArcThroughPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                                  double duration, TimingLaw law) {
-  checkFinite(a, "arc point 1");
-  checkFinite(b, "arc point 2");
-  checkFinite(c, "arc point 3");
+  checkCoordinates(a, "arc point 1");
+  checkCoordinates(b, "arc point 2");
+  checkCoordinates(c, "arc point 3");
   checkDuration(duration);
   const Eigen::Vector3d ab = b - a, ac = c - a;
   const Eigen::Vector3d normal = ab.cross(ac);
@@ -109,8 +112,8 @@ PathSegment makeArcThroughPoints(const Eigen::Vector3d& a, const Eigen::Vector3d
 
 PathSegment makeSemicircle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& axis,
                            bool counterclockwise, double duration, TimingLaw law) {
-  checkFinite(a, "semicircle start");
-  checkFinite(b, "semicircle end");
+  checkCoordinates(a, "semicircle start");
+  checkCoordinates(b, "semicircle end");
   checkDuration(duration);
   const Eigen::Vector3d n = unitAxis(axis);
   const double rise = n.dot(b - a);

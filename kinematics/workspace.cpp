@@ -9,7 +9,9 @@
 #include <functional>
 #include <thread>
 
+#include "checked_size.hpp"
 #include "jacobian.hpp"
+#include "number_range.hpp"
 #include "scara_ik.hpp"
 
 namespace kinelab {
@@ -143,6 +145,16 @@ void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceClo
 
 }  // namespace
 
+std::string workspaceWorkProblem(const Robot& robot, long samples, bool manipulability) {
+  const double per_sample = robot.dof() * (manipulability ? 8.0 : 1.0);
+  const double work = static_cast<double>(samples) * per_sample;
+  if (work <= ranges::kWorkspaceWork.highest) return "";
+  return robot.name() + ": " + countText(static_cast<double>(samples)) + " samples x " + std::to_string(robot.dof()) + " joints" +
+         (manipulability ? " x 8 (manipulability)" : "") + " is " + countText(work) + " joint evaluations; at most " +
+         countText(ranges::kWorkspaceWork.highest) + " (" + countText(std::floor(ranges::kWorkspaceWork.highest / per_sample)) +
+         " samples for this robot)";
+}
+
 std::vector<int> orientationOnlyJoints(const Robot& robot) {
   std::mt19937_64 rng(99);
   std::vector<double> largest(robot.dof(), 0.0);
@@ -172,6 +184,7 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
 
   // Per joint: the values to take (a grid) or none (random).
   std::vector<int> counts(n, 1);
+  const auto limit = static_cast<std::size_t>(ranges::kWorkspaceSamples.highest);
   long total = 1;
   const bool grid = !options.grid.empty();
   if (grid) {
@@ -184,12 +197,18 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
       const bool orientation_only = std::find(moving.begin(), moving.end(), joint) == moving.end();
       counts[joint] = orientation_only ? 1 : options.grid[k];
     }
-    for (const int c : counts) total *= c;
+    const std::optional<std::size_t> product = productWithin(counts, limit);
+    if (!product)
+      throw std::invalid_argument("a grid of more than " + countText(ranges::kWorkspaceSamples.highest) +
+                                  " points (the product of the counts per joint)");
+    total = static_cast<long>(*product);
   } else {
     total = options.samples;
   }
-  if (total < 1 || total > 50'000'000)
-    throw std::invalid_argument("workspace sample count must be between 1 and 50,000,000, got " + std::to_string(total));
+  if (const std::string problem = rangeProblem(ranges::kWorkspaceSamples, static_cast<double>(total)); !problem.empty())
+    throw std::invalid_argument("workspace sample count " + problem);
+  if (const std::string problem = workspaceWorkProblem(robot, total, options.manipulability); !problem.empty())
+    throw std::invalid_argument(problem);
 
   const auto size = static_cast<std::size_t>(total);
   cloud.points.resize(size);

@@ -36,8 +36,13 @@ struct WorkspaceCloud {
   std::optional<std::pair<double, double>> radial_range;
 };
 
+/// Empty when sampling `samples` configurations of `robot` fits ranges::kWorkspaceWork (each costs
+/// about one FK step per joint, eight with the manipulability's Jacobian and SVD); else why not.
+std::string workspaceWorkProblem(const Robot& robot, long samples, bool manipulability);
+
 /// Samples the workspace. Throws std::invalid_argument for a grid of the wrong length, a count < 1,
-/// or a sample count < 1 or above 50 million.
+/// a sample count outside ranges::kWorkspaceSamples (a grid's product is checked without
+/// overflow), or more work than workspaceWorkProblem allows, before it allocates anything.
 WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& options);
 
 /// Joints whose motion never moves the tool point (their axis passes through it), found from the

@@ -14,7 +14,7 @@ add_library(kinelab_scene STATIC
   workspace_display.cpp
 )
 target_include_directories(kinelab_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics PRIVATE assimp::assimp PNG::PNG kinelab_warnings)
+target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics PRIVATE kinelab_file_output assimp::assimp PNG::PNG kinelab_warnings)
 
 add_library(kinelab_render STATIC
   egl_context.cpp

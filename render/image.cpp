@@ -6,6 +6,8 @@
 #include <png.h>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
+
 namespace kinelab {
 
 void writePng(const Image& image, const std::string& path) {
@@ -22,8 +24,15 @@ void writePng(const Image& image, const std::string& path) {
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
   png.flags = PNG_IMAGE_FLAG_FAST;
-  if (!png_image_write_to_file(&png, path.c_str(), 0, rgb.data(), 0, nullptr))
+  // Encoded in memory first (size asked, then written), so that the file is written all or nothing.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, rgb.data(), 0, nullptr))
     throw std::runtime_error("cannot write " + path + ": " + png.message);
+  std::string bytes(size, '\0');
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, rgb.data(), 0, nullptr))
+    throw std::runtime_error("cannot write " + path + ": " + png.message);
+  bytes.resize(size);
+  writeFileAtomically(path, bytes);
 }
 
 Image readPng(const std::string& path) {
@@ -32,6 +41,12 @@ Image readPng(const std::string& path) {
   png.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&png, path.c_str())) throw std::runtime_error("cannot read image " + path + ": " + png.message);
   png.format = PNG_FORMAT_RGBA;
+  // The header's size is the file's word: refuse what no picture of ours needs before allocating.
+  if (png.width > kMaxImageSide || png.height > kMaxImageSide) {
+    png_image_free(&png);
+    throw std::runtime_error("cannot read image " + path + ": " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                             " is larger than " + std::to_string(kMaxImageSide) + " pixels a side");
+  }
   Image image;
   image.width = static_cast<int>(png.width);
   image.height = static_cast<int>(png.height);

@@ -15,7 +15,12 @@ struct Image {
   const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
-/// Throws std::runtime_error naming the file when it cannot be written (missing folder, no rights).
+/// Images read back are at most this many pixels a side (what `kinelab render --size` allows, with room).
+inline constexpr unsigned kMaxImageSide = 8192;
+
+/// Written all or nothing (a failed write leaves the file that was there). Throws
+/// std::runtime_error naming the file and the reason when it cannot be written (missing folder,
+/// no rights, a full disk).
 void writePng(const Image& image, const std::string& path);
 /// Throws std::runtime_error naming the file and the reason when it cannot be read as an image.
 Image readPng(const std::string& path);

@@ -1,8 +1,9 @@
 #include "triangle_mesh.hpp"
 
 #include <cstdio>
-#include <fstream>
-#include <stdexcept>
+#include <ostream>
+
+#include "atomic_file.hpp"
 
 namespace kinelab {
 
@@ -25,9 +26,9 @@ void TriangleMesh::addFlatTriangle(const Eigen::Vector3f& a, const Eigen::Vector
   for (std::uint32_t k = 0; k < 3; ++k) indices.push_back(first + k);
 }
 
-void writeObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write mesh file " + path);
+namespace {
+
+void writeObjTo(std::ostream& out, const TriangleMesh& mesh, const std::string& comment) {
   out << "# " << comment << "\n";
   char line[128];
   for (const Eigen::Vector3f& p : mesh.positions) {
@@ -43,12 +44,9 @@ void writeObj(const TriangleMesh& mesh, const std::string& path, const std::stri
     for (std::size_t k = 0; k < 3; ++k) out << ' ' << mesh.indices[t + k] + 1 << "//" << mesh.indices[t + k] + 1;
     out << '\n';
   }
-  if (!out) throw std::runtime_error("cannot write mesh file " + path);
 }
 
-void writeStl(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write mesh file " + path);
+void writeStlTo(std::ostream& out, const TriangleMesh& mesh, const std::string& comment) {
   char header[80] = {};
   comment.copy(header, sizeof header - 1);
   out.write(header, sizeof header);
@@ -63,7 +61,16 @@ void writeStl(const TriangleMesh& mesh, const std::string& path, const std::stri
     const std::uint16_t attributes = 0;
     out.write(reinterpret_cast<const char*>(&attributes), 2);
   }
-  if (!out) throw std::runtime_error("cannot write mesh file " + path);
+}
+
+}  // namespace
+
+void writeObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {
+  writeFileAtomically(path, [&](std::ostream& out) { writeObjTo(out, mesh, comment); });
+}
+
+void writeStl(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {
+  writeFileAtomically(path, [&](std::ostream& out) { writeStlTo(out, mesh, comment); });
 }
 
 }  // namespace kinelab

@@ -15,12 +15,14 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(kinelab_tests
+  test_atomic_file.cpp
   test_clik.cpp
   test_descriptions.cpp
   test_ets_text.cpp
   test_fast_trig.cpp
   test_jacobian.cpp
   test_kdl_reference.cpp
+  test_number_range.cpp
   test_numerical_ik.cpp
   test_orientation.cpp
   test_path.cpp
@@ -32,11 +34,12 @@ add_executable(kinelab_tests
   test_workspace.cpp
   test_yaml_document.cpp
 )
-target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_robot_files GTest::gtest GTest::gtest_main kinelab_warnings)
-target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_formats kinelab_file_output GTest::gtest GTest::gtest_main kinelab_warnings)
+target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                 KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(kinelab_cli_tests test_cli.cpp)
+add_executable(kinelab_cli_tests test_cli.cpp test_cli_limits.cpp)
 target_link_libraries(kinelab_cli_tests PRIVATE GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_cli_tests PRIVATE KINELAB_EXECUTABLE="$<TARGET_FILE:kinelab>"
                                                      KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -61,7 +64,7 @@ add_executable(kinelab_render_tests
   test_scene_builder.cpp
   test_workspace_display.cpp
 )
-target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_robot_files GTest::gtest GTest::gtest_main kinelab_warnings)
+target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_formats GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                         KINELAB_MESH_TOOL="$<TARGET_FILE:kinelab-make-seed-scara-meshes>")
 add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)

@@ -208,6 +208,66 @@ TEST(Clik, InconsistentOptionsAreRejected) {
   EXPECT_THROW(runClik(scene.robot, scene.path, scene.initial_q, o), std::invalid_argument);
 }
 
+TEST(Clik, ARunWhoseLogWouldPassItsLimitIsRefusedBeforeItTouchesTheResult) {
+  // dt = 1e-9 s over the seed's 40 s would have been 4e10 rows (3 TB of log) or a bad_alloc.
+  SceneFile scene = loadScene("seed-inverse-ik-start");
+  ClikResult result = runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
+  ClikOptions o = scene.clik;
+  o.dt = 1e-9;
+  EXPECT_EQ(invalidArgumentMessage([&] { runClik(scene.robot, scene.path, scene.initial_q, o, result); }),
+            "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000 (dt >= 4e-05 s for this path)");
+  EXPECT_EQ(result.log.rows, 40001);  // the last good run, untouched
+  o.dt = 4e-5;  // exactly at the limit
+  EXPECT_EQ(clikSizeProblem(scene.robot, scene.path, o), "");
+  o.dt = 3.9e-5;
+  EXPECT_CONTAINS(clikSizeProblem(scene.robot, scene.path, o), "is 1,025,641 steps; the limit is 1,000,000");
+}
+
+TEST(Clik, TheLogLimitCountsItsColumnsForLargeRobots) {
+  // 64 revolute joints, a position task without obstacles: t, 2 x 64 joint values and rates, 6
+  // positions, 3 errors, err_norm and manipulability are 140 columns, so 40,000,000 values are
+  // 285,714 steps.
+  std::vector<Joint> joints(64);
+  DhTable table;
+  for (int i = 0; i < 64; ++i) {
+    joints[i] = {"q" + std::to_string(i + 1), JointType::Revolute, -1.0, 1.0};
+    table.rows.push_back({0.05, i % 2 ? kPi / 2 : -kPi / 2, 0.01, 0.0});
+  }
+  const Robot robot = Robot::fromDh({}, joints, table);
+  const Path path({makeLine(Eigen::Vector3d(1, 0.2, 0.5), Eigen::Vector3d(1, -0.2, 0.5), 40.0, TimingLaw::Quintic)});
+  ClikOptions o;
+  o.dt = 1.5e-4;
+  EXPECT_EQ(clikSizeProblem(robot, path, o), "");
+  o.dt = 1e-4;
+  EXPECT_EQ(clikSizeProblem(robot, path, o),
+            "dt = 0.0001 s over 40 s is 400,000 steps of 140 logged values each; the log's limit is 40,000,000 values (dt >= "
+            "0.000141 s for this path)");
+}
+
+TEST(Clik, SettleTimeMustLieWithinThePath) {
+  SceneFile scene = loadScene("seed-inverse-ik-start");
+  for (const double settle : {-1.0, 41.0}) {
+    ClikOptions o = scene.clik;
+    o.settle_time = settle;
+    EXPECT_CONTAINS(invalidArgumentMessage([&] { runClik(scene.robot, scene.path, scene.initial_q, o); }),
+                    "must lie within the path's duration [0, 40] s");
+  }
+}
+
+TEST(Clik, StabilityProblemNamesTheComponentAndIgnoresRelaxedOnesAndTheSeedScheme) {
+  ClikOptions o;
+  o.dt = 1e-3;
+  o.gain.fill(1999.0);
+  EXPECT_EQ(clikStabilityProblem(o), "");
+  o.gain[kTaskY] = 2500.0;
+  EXPECT_EQ(clikStabilityProblem(o), "gain for y times dt is 2.5: Euler integration is unstable for K dt >= 2");
+  o.relaxed[kTaskY] = true;
+  EXPECT_EQ(clikStabilityProblem(o), "");
+  o.relaxed[kTaskY] = false;
+  o.method = ClikMethod::Seed;
+  EXPECT_EQ(clikStabilityProblem(o), "");
+}
+
 TEST(Clik, ToolAngleTaskTurnsTheToolAlongThePath) {
   SceneFile scene = loadScene("seed-relax-phi");
   scene.clik.relaxed.fill(false);  // track x, y, z and the tool angle phi 0 -> 360 deg

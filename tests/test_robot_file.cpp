@@ -157,6 +157,35 @@ TEST(RobotFile, EveryPresetStatesItsSource) {
   EXPECT_EQ(loadRobot("panda").dof(), 7);
 }
 
+TEST(RobotFile, NumbersOutsideTheDocumentedRangesAreRefusedWhereTheyAre) {
+  // 1e300 m links made FK overflow to infinity and the Jacobian's SVD return NaN.
+  EXPECT_CONTAINS(errorOf(replaced("a: 0.5", "a: 1e300")), "test.yaml:10: dh.rows[0].a: must lie in [-1000, 1000] m, got 1e+300 m");
+  EXPECT_CONTAINS(errorOf(replaced("[0.1, 0.5]", "[0.1, 5000]")), "test.yaml:6: joints[1].limits[1]: must lie in [-1000, 1000] m, got 5000 m");
+  EXPECT_CONTAINS(errorOf(replaced("translation: [0, 0, 0.1]", "translation: [0, 0, 2000]")),
+                  "test.yaml:13: tool.translation[2]: must lie in [-1000, 1000] m, got 2000 m");
+  // In millimetres the range is still 1000 m: 2e6 mm is 2000 m.
+  const std::string mm = replacedIn(replaced("length: m", "length: mm"), "a: 0.5", "a: 2e6");
+  EXPECT_CONTAINS(errorOf(mm), "dh.rows[0].a: must lie in [-1000, 1000] m, got 2000 m");
+}
+
+TEST(RobotFile, KeysGivenTwiceAreRefusedWithBothLines) {
+  EXPECT_CONTAINS(errorOf(replaced("{a: 0.5, alpha: 0, d: 0}", "{a: 0.5, alpha: 0, d: 0, a: 0.7}")),
+                  "test.yaml:10: dh.rows[0].a: given twice in one map (first at line 10); keep one");
+  EXPECT_CONTAINS(errorOf(replaced("tool:\n", "units: {angle: rad, length: m}\ntool:\n")),
+                  "test.yaml:12: units: given twice in one map (first at line 3); keep one");
+}
+
+TEST(RobotModel, FactoriesRefuseNumbersOutsideTheDocumentedRanges) {
+  // The app's Robot panel builds robots without a file: the same ranges hold there.
+  const std::vector<Joint> joints{Joint{"q", JointType::Revolute, -1.0, 1.0}};
+  EXPECT_EQ(invalidArgumentMessage([&] { Robot::fromDh({}, joints, DhTable{DhConvention::Standard, {DhRow{2000.0, 0, 0, 0}}}); }),
+            "D-H row 1: a must lie in [-1000, 1000] m, got 2000 m");
+  EXPECT_EQ(invalidArgumentMessage([&] { Robot::fromDh({}, {Joint{"q", JointType::Revolute, -1e4, 1.0}}, DhTable{DhConvention::Standard, {DhRow{}}}); }),
+            "joint 1 (q): lower limit must lie in [-1000, 1000] rad, got -10000 rad");
+  EXPECT_EQ(invalidArgumentMessage([&] { Robot::fromEts({}, joints, {{false, Axis::X, 1e4, -1}, {true, Axis::Z, 0.0, 0}}); }),
+            "elementary transform 1: value must lie in [-1000, 1000] m, got 10000 m");
+}
+
 TEST(RobotModel, FactoriesValidateWithoutAFile) {
   Robot::Info info;
   info.name = "direct";

@@ -60,5 +60,28 @@ TEST(SceneFile, MistakesNameFileLineAndKey) {
   EXPECT_CONTAINS(errorOf(replaced("clik: {", "display: {time: 50}\nclik: {")), "display.time: must lie within the path's duration");
 }
 
+TEST(SceneFile, NumbersBeyondWhatARunCanHoldAreRefusedAtTheirLine) {
+  EXPECT_CONTAINS(errorOf(replaced("dt: 0.001", "dt: 1e-7")),
+                  "scene.yaml:9: clik.dt: dt = 1e-07 s over 10 s is 100,000,000 steps; the limit is 1,000,000 (dt >= 1e-05 s for this path)");
+  EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 500, settle_time: -1")),
+                  "scene.yaml:9: clik.settle_time: must lie within the path's duration [0, 10] s, got -1 s");
+  EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 500, settle_time: 11")), "clik.settle_time: must lie within the path's duration [0, 10] s, got 11 s");
+  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 4000")), "path.segments[0].duration: must lie in (0, 3600] s, got 4000 s");
+  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]]", "[0.7, 0.5, 6e3]]")), "scene.yaml:6: path.waypoints[1][2]: must lie in [-1000, 1000] m, got 6000 m");
+  EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]}", "task: [x, y, z]}\nclik: {dt: 0.002}")),
+                  "scene.yaml:10: clik: given twice in one map (first at line 9); keep one");
+}
+
+TEST(SceneFile, TheWholePathsDurationIsBounded) {
+  std::string waypoints = "[0.6, 0.5, 0.5]", segments;
+  for (int i = 0; i < 4; ++i) {
+    waypoints += i % 2 ? ", [0.6, 0.5, 0.5]" : ", [0.7, 0.5, 0.6]";
+    segments += "    - {type: line, duration: 1000}\n";
+  }
+  const std::string text = replacedIn(replaced("[[0.6, 0.5, 0.5], [0.7, 0.5, 0.6]]", "[" + waypoints + "]"),
+                                      "    - {type: line, duration: 10, timing: quintic}\n", segments);
+  EXPECT_CONTAINS(errorOf(text), "path: the whole path's duration must lie in (0, 3600] s, got 4000 s");
+}
+
 }  // namespace
 }  // namespace kinelab::test

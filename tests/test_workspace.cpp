@@ -93,5 +93,32 @@ TEST(Workspace, BadOptionsAreRejected) {
   EXPECT_THROW(sampleWorkspace(robot, options), std::invalid_argument);
 }
 
+TEST(Workspace, GridCountsWhoseProductWouldWrapAreRefused) {
+  // 2^16 per joint on four joints is 2^64 points: the product used to wrap to 0 (and other counts
+  // to a small number that passed the limit, then the sampler wrote past its buffer).
+  const Robot robot = loadRobot("planar-2r");
+  WorkspaceOptions options;
+  options.grid = {1 << 16, 1 << 16};
+  EXPECT_EQ(invalidArgumentMessage([&] { sampleWorkspace(robot, options); }),
+            "a grid of more than 50,000,000 points (the product of the counts per joint)");
+  const Robot panda = loadRobot("panda");
+  options.grid = {65536, 65536, 65536, 65536, 65536, 65536, 65536};
+  EXPECT_EQ(invalidArgumentMessage([&] { sampleWorkspace(panda, options); }),
+            "a grid of more than 50,000,000 points (the product of the counts per joint)");
+}
+
+TEST(Workspace, WorkIsBoundedByJointsAndTheManipulability) {
+  const Robot panda = loadRobot("panda");
+  EXPECT_EQ(workspaceWorkProblem(panda, 50'000'000, false), "");
+  EXPECT_EQ(workspaceWorkProblem(panda, 6'250'000, true), "");
+  EXPECT_EQ(workspaceWorkProblem(panda, 50'000'000, true),
+            "panda: 50,000,000 samples x 7 joints x 8 (manipulability) is 2,800,000,000 joint evaluations; at most "
+            "350,000,000 (6,250,000 samples for this robot)");
+  WorkspaceOptions options;
+  options.samples = 50'000'000;
+  options.manipulability = true;
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { sampleWorkspace(panda, options); }), "joint evaluations; at most 350,000,000");
+}
+
 }  // namespace
 }  // namespace kinelab::test

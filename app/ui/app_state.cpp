@@ -4,9 +4,9 @@
 #include <exception>
 #include <future>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "forward_kinematics.hpp"
@@ -64,17 +64,21 @@ void rerun(PreparedScene& p, const ViewChoice& view, bool geometry_changed) {
 void summariseRun(AppState& state) {
   const PreparedScene& p = *state.prepared;
   if (!p.run) return;
-  std::ostringstream out;
+  // The app runs an unstable gain (files and the command line refuse one) so that a class can
+  // watch Euler integration diverge; the status says why it does.
+  const std::string unstable = clikStabilityProblem(p.scene->clik);
+  const std::string why = unstable.empty() ? "" : " (" + unstable + ")";
   if (!p.run->stop_reason.empty()) {
-    state.say("CLIK: " + p.run->stop_reason, true);
+    state.say("CLIK: " + p.run->stop_reason + why, true);
     return;
   }
+  std::ostringstream out;
   out.precision(3);
   out << "CLIK " << clikMethodName(p.scene->clik.method) << ": RMS error " << p.run->rms_error_after_settling << " m after "
       << p.run->settle_time << " s, max " << p.run->max_error_after_settling << " m";
   if (!p.run->violations.empty()) out << "; " << p.run->violations.size() << " joint(s) left their limits";
   if (!p.run->warnings.empty()) out << "; warning: " << p.run->warnings.front();
-  state.say(out.str(), !p.run->violations.empty());
+  state.say(out.str() + why, !p.run->violations.empty() || !unstable.empty());
 }
 
 void apply(AppState& state, const Action& action, double aspect) {
@@ -112,9 +116,7 @@ void apply(AppState& state, const Action& action, double aspect) {
         state.say("no CLIK run to export: load a scene", true);
         return;
       }
-      std::ofstream out(action.text);
-      if (!out) throw std::runtime_error("cannot write " + action.text);
-      writeClikCsv(p.run->log, out);
+      writeFileAtomically(action.text, [&](std::ostream& out) { writeClikCsv(p.run->log, out); });
       state.say("wrote the CLIK log to " + action.text + " (" + std::to_string(p.run->log.rows) + " rows)");
       return;
     }

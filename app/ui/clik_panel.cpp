@@ -2,9 +2,17 @@
 // obstacles; every change re-runs the whole path at once.
 #include <imgui.h>
 
+#include "number_range.hpp"
 #include "ui/panels.hpp"
+#include "ui/widgets.hpp"
 
 namespace kinelab {
+namespace {
+
+// Typed values (Ctrl+click) are held to the slider's range like dragged ones.
+constexpr ImGuiSliderFlags kClampedLog = ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp;
+
+}  // namespace
 
 void clikPanel(AppState& state) {
   PreparedScene& p = *state.prepared;
@@ -20,14 +28,14 @@ void clikPanel(AppState& state) {
     changed = true;
   }
   float gain = static_cast<float>(o.gain[0]);
-  if (ImGui::SliderFloat("K 1/s (all)", &gain, 1.0f, 2000.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderFloat("K 1/s (all)", &gain, 1.0f, 2000.0f, "%.0f", kClampedLog)) {
     o.gain.fill(gain);
     changed = true;
   }
   if (ImGui::TreeNode("K per component")) {
     for (int k = 0; k < 6; ++k) {
       float g = static_cast<float>(o.gain[k]);
-      if (ImGui::SliderFloat(taskComponentName(k), &g, 1.0f, 2000.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
+      if (ImGui::SliderFloat(taskComponentName(k), &g, 1.0f, 2000.0f, "%.0f", kClampedLog)) {
         o.gain[k] = g;
         changed = true;
       }
@@ -35,13 +43,13 @@ void clikPanel(AppState& state) {
     ImGui::TreePop();
   }
   float dt_ms = static_cast<float>(o.dt * 1e3);
-  if (ImGui::SliderFloat("dt ms", &dt_ms, 0.1f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderFloat("dt ms", &dt_ms, 0.1f, 10.0f, "%.2f", kClampedLog)) {
     o.dt = dt_ms * 1e-3;
     changed = true;
   }
   if (o.method == ClikMethod::DampedLeastSquares) {
     float damping = static_cast<float>(o.damping);
-    if (ImGui::SliderFloat("damping", &damping, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic)) {
+    if (ImGui::SliderFloat("damping", &damping, 0.001f, 0.5f, "%.3f", kClampedLog)) {
       o.damping = damping;
       changed = true;
     }
@@ -67,22 +75,22 @@ void clikPanel(AppState& state) {
   }
   if (o.secondary != SecondaryObjective::None) {
     float k0 = static_cast<float>(o.k0);
-    if (ImGui::SliderFloat("k0", &k0, 0.0f, 200.0f, "%.1f")) {
+    if (ImGui::SliderFloat("k0", &k0, 0.0f, 200.0f, "%.1f", ImGuiSliderFlags_AlwaysClamp)) {
       o.k0 = k0;
       changed = true;
     }
   }
   for (std::size_t i = 0; i < o.obstacles.size(); ++i) {
     ImGui::PushID(static_cast<int>(100 + i));
-    changed |= ImGui::DragScalarN("obstacle centre m", ImGuiDataType_Double, o.obstacles[i].centre.data(), 3, 0.005f);
+    changed |= pointEditor("obstacle centre m", o.obstacles[i].centre, 0.005f);
     float radius = static_cast<float>(o.obstacles[i].radius);
-    if (ImGui::SliderFloat("radius m", &radius, 0.0f, 1.0f, "%.3f")) {
+    if (ImGui::SliderFloat("radius m", &radius, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp)) {
       o.obstacles[i].radius = radius;
       changed = true;
     }
     ImGui::PopID();
   }
-  if (ImGui::Button("add obstacle")) {
+  if (o.obstacles.size() < static_cast<std::size_t>(ranges::kObstacles.highest) && ImGui::Button("add obstacle")) {
     o.obstacles.push_back({p.scene->path.sample(p.scene->path.duration() / 2).position, 0.1});
     changed = true;
   }

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 
+#include "atomic_file.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "json_writer.hpp"
@@ -31,9 +31,7 @@ class TargetPlatform : public Platform {
   OffscreenTarget target_;
 };
 
-void writeStateDump(const AppState& state, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+void writeStateDump(const AppState& state, std::ostream& out) {
   const PreparedScene& p = *state.prepared;
   const Eigen::VectorXd q = shownConfiguration(state);
   out.precision(10);
@@ -73,12 +71,8 @@ int runGui(const CommandLine& line, std::ostream& out) {
   const std::string settings_file = settingsPath();
   AppState state;
   state.settings = loadSettings(settings_file, problems);
-  if (line.options.count("ui-scale")) {
-    const double scale = line.numberOption("ui-scale", 1.0);
-    if (scale < 0.5 || scale > 3.0) throw UsageError("--ui-scale: expected 0.5 to 3");
-    state.settings.ui_scale = static_cast<float>(scale);
-  }
-  const int max_frames = line.options.count("frames") ? line.integerOption("frames", 1) : 0;
+  if (line.options.count("ui-scale")) state.settings.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
+  const long max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
   GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
   loadSubject(state, subject, AppFrame::viewportAspect(platform.framebufferSize(), state.settings.ui_scale));
@@ -87,7 +81,7 @@ int runGui(const CommandLine& line, std::ostream& out) {
 
   auto last = std::chrono::steady_clock::now();
   std::vector<double> frame_ms;
-  for (int frames = 0; !platform.shouldClose() && !state.quit && (max_frames == 0 || frames < max_frames); ++frames) {
+  for (long frames = 0; !platform.shouldClose() && !state.quit && (max_frames == 0 || frames < max_frames); ++frames) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
@@ -106,7 +100,8 @@ int runGui(const CommandLine& line, std::ostream& out) {
                   sorted[sorted.size() / 2], sorted.back());
     out << text;
   }
-  if (line.options.count("state")) writeStateDump(state, line.textOption("state"));
+  if (line.options.count("state"))
+    writeFileAtomically(line.textOption("state"), [&](std::ostream& dump) { writeStateDump(state, dump); });
   const FramebufferSize window = platform.windowSize();
   state.settings.window_width = window.width;
   state.settings.window_height = window.height;

@@ -9,6 +9,7 @@
 #include "rigid_transform.hpp"
 #include "scara_ik.hpp"
 #include "ui/panels.hpp"
+#include "ui/widgets.hpp"
 
 namespace kinelab {
 namespace {
@@ -23,7 +24,7 @@ void startJogging(AppState& state) {
 void cartesianJog(AppState& state) {
   PreparedScene& p = *state.prepared;
   const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(p.robot);
-  bool changed = ImGui::DragScalarN("x y z m", ImGuiDataType_Double, state.jog_position.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+  bool changed = pointEditor("x y z m", state.jog_position, 0.002f);
   if (scara) {
     double heading = state.jog_heading * kDegreesPerRadian;
     if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {

@@ -10,6 +10,7 @@
 
 #include "angles.hpp"
 #include "ui/panels.hpp"
+#include "ui/widgets.hpp"
 
 namespace kinelab {
 namespace {
@@ -98,7 +99,7 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
     } else {
       Eigen::Vector3d via = segment.via;
       ImGui::SetNextItemWidth(-ImGui::CalcTextSize("via m").x - ImGui::GetStyle().ItemInnerSpacing.x);
-      if (ImGui::DragScalarN("via m", ImGuiDataType_Double, via.data(), 3, 0.002f, nullptr, nullptr, "%.3f"))
+      if (pointEditor("via m", via, 0.002f))
         pending.set(label, [i, via](PathPlan& p) { p.segments[i].via = via; });
     }
     ImGui::PopID();
@@ -119,7 +120,7 @@ void waypointRows(const PathPlan& plan, PlanEdit& pending) {
     const float buttons = 2.0f * ImGui::GetFrameHeight() + ImGui::CalcTextSize("+x").x + 4.0f * style.FramePadding.x +
                           4.0f * style.ItemSpacing.x;
     ImGui::SetNextItemWidth(-buttons);
-    if (ImGui::DragScalarN("##xyz", ImGuiDataType_Double, point.data(), 3, 0.002f, nullptr, nullptr, "%.3f"))
+    if (pointEditor("##xyz", point, 0.002f))
       pending.set(label, [i, point](PathPlan& p) { p.waypoints[i] = point; });
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m: drag or double-click to type");
     ImGui::SameLine();

@@ -121,11 +121,11 @@ void transportAndPlots(AppState& state) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120.0f * ImGui::GetIO().FontGlobalScale);
   float speed = static_cast<float>(state.speed);
-  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic)) state.speed = speed;
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) state.speed = speed;
   ImGui::SameLine();
   float t = static_cast<float>(state.time);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(duration), "t = %.2f s")) {
+  if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(duration), "t = %.2f s", ImGuiSliderFlags_AlwaysClamp)) {
     state.time = t;
     state.playing = false;
     state.jogging = false;

@@ -6,9 +6,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "command_line.hpp"
 
 namespace kinelab {
+namespace {
+
+/// A settings file holds four lines; anything this large is not one.
+constexpr std::uintmax_t kMaxSettingsBytes = 64 * 1024;
+
+}  // namespace
 
 std::string settingsPath() {
   if (const char* explicit_path = std::getenv("KINELAB_SETTINGS"); explicit_path && *explicit_path) return explicit_path;
@@ -19,6 +26,11 @@ std::string settingsPath() {
 
 UiSettings loadSettings(const std::string& path, std::vector<std::string>& problems) {
   UiSettings settings;
+  std::error_code error;
+  if (std::filesystem::file_size(path, error) > kMaxSettingsBytes && !error) {
+    problems.push_back(path + ": larger than " + std::to_string(kMaxSettingsBytes / 1024) + " kB, not a settings file; ignored");
+    return settings;
+  }
   std::ifstream in(path);
   if (!in) return settings;  // first run
   std::string line;
@@ -43,7 +55,7 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
       settings.light_theme = value == "true";
     } else if ((key == "window_width" || key == "window_height") && number_value && *number_value >= 320 && *number_value <= 16384) {
       (key == "window_width" ? settings.window_width : settings.window_height) = static_cast<int>(*number_value);
-    } else if (key == "ui_scale" && number_value && *number_value >= 0.5 && *number_value <= 3.0) {
+    } else if (key == "ui_scale" && number_value && rangeProblem(ranges::kUiScale, *number_value).empty()) {
       settings.ui_scale = static_cast<float>(*number_value);
     } else {
       problems.push_back(where + key + " = '" + value + "' is not a setting this app knows, ignored");
@@ -56,15 +68,17 @@ bool saveSettings(const UiSettings& settings, const std::string& path, std::stri
   std::error_code error;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   if (!folder.empty()) std::filesystem::create_directories(folder, error);
-  std::ofstream out(path);
-  if (!out) {
-    problem = "cannot write settings file " + path;
+  try {
+    writeFileAtomically(path, [&](std::ostream& out) {
+      out << "# Kinelab settings, written on exit\n"
+          << "window_width = " << settings.window_width << "\nwindow_height = " << settings.window_height
+          << "\nui_scale = " << settings.ui_scale << "\nlight_theme = " << (settings.light_theme ? "true" : "false") << "\n";
+    });
+  } catch (const std::exception& e) {
+    problem = std::string("settings not saved: ") + e.what();
     return false;
   }
-  out << "# Kinelab settings, written on exit\n"
-      << "window_width = " << settings.window_width << "\nwindow_height = " << settings.window_height
-      << "\nui_scale = " << settings.ui_scale << "\nlight_theme = " << (settings.light_theme ? "true" : "false") << "\n";
-  return static_cast<bool>(out);
+  return true;
 }
 
 }  // namespace kinelab

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "angles.hpp"
+#include "number_range.hpp"
 #include "orientation.hpp"
 #include "rigid_transform.hpp"
 
@@ -33,6 +34,12 @@ bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
   }
   ImGui::PopID();
   return changed;
+}
+
+bool pointEditor(const char* id, Eigen::Vector3d& point, float speed) {
+  static constexpr double kLowest = ranges::kLength.lowest, kHighest = ranges::kLength.highest;
+  return ImGui::DragScalarN(id, ImGuiDataType_Double, point.data(), 3, speed, &kLowest, &kHighest, "%.3f",
+                            ImGuiSliderFlags_AlwaysClamp);
 }
 
 void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals) {

@@ -1,5 +1,5 @@
 // Small widgets the panels share: a table cell editing a value shown in other units, a pose
-// (translation and roll-pitch-yaw) editor, a 4x4 or m x n matrix display.
+// (translation and roll-pitch-yaw) editor, a point editor, a 4x4 or m x n matrix display.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -10,6 +10,8 @@ namespace kinelab {
 bool cell(const char* id, double& value, double scale);
 /// Translation (m) and roll-pitch-yaw (deg) of `pose`; true when edited.
 bool poseEditor(const char* label, Eigen::Isometry3d& pose);
+/// A point (m) dragged or typed, held to the documented range of lengths. True when it changed.
+bool pointEditor(const char* id, Eigen::Vector3d& point, float speed);
 /// A matrix as a table of numbers with `decimals` places.
 void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals);
 

@@ -12,7 +12,7 @@ void workspacePanel(AppState& state) {
   bool resample = false;
   if (ImGui::Checkbox("show workspace", &view.options.workspace)) resample = !state.prepared->workspace;
   int samples = static_cast<int>(view.workspace_samples);
-  if (ImGui::SliderInt("samples", &samples, 1000, 200000, "%d", ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderInt("samples", &samples, 1000, 200000, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
     view.workspace_samples = samples;
     resample = true;
   }
@@ -26,7 +26,7 @@ void workspacePanel(AppState& state) {
     view.options.cloud_style = static_cast<CloudStyle>(style);
     resample = true;
   }
-  ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f");
+  ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
   if (resample) state.queue(ActionKind::Resample);
   if (state.prepared->workspace && state.prepared->workspace->radial_range)
     ImGui::Text("radial range %.3f .. %.3f m", state.prepared->workspace->radial_range->first,
@@ -64,7 +64,7 @@ void workspacePanel(AppState& state) {
   ImGui::Separator();
   // For a projector: larger text and widgets, a light theme.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
-  ImGui::SliderFloat("UI scale", &state.settings.ui_scale, 0.75f, 2.5f, "%.2f");
+  ImGui::SliderFloat("UI scale", &state.settings.ui_scale, 0.75f, 2.5f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   ImGui::SameLine();
   ImGui::Checkbox("light theme", &state.settings.light_theme);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);

@@ -202,8 +202,6 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
     if (*o.settle_time < 0.0 || *o.settle_time > path.duration())
       settle.fail("must lie within the path's duration [0, " + numberText(path.duration()) + "] s, got " + settle.text() + " s");
   }
-  if (const std::string problem = clikStepProblem(path.duration(), o.dt); !problem.empty())
-    (f.has("dt") ? f.child("dt") : f).fail(problem);
   if (const std::string problem = clikStabilityProblem(o); !problem.empty()) f.fail(problem);
   return o;
 }
@@ -264,7 +262,7 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
   if (field.has("time")) {
     display.time = field.child("time").number();
     if (display.time < 0.0 || display.time > path.duration())
-      field.child("time").fail("must lie within the path's duration [0, " + std::to_string(path.duration()) + "] s");
+      field.child("time").fail("must lie within the path's duration [0, " + numberText(path.duration()) + "] s");
   }
   if (field.has("camera")) display.camera = field.child("camera").choice({"orbit", "top", "side", "front"});
   if (field.has("projection")) display.projection = field.child("projection").choice({"perspective", "orthographic"});
@@ -311,8 +309,6 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   PathPlan plan = readPath(root.child("path"), robot, units);
   Path path = build(root.child("path"), [&] { return buildPath(plan); });
   ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, path, units) : ClikOptions{};
-  if (!root.has("clik"))
-    if (const std::string problem = clikStepProblem(path.duration(), clik.dt); !problem.empty()) root.child("path").fail(problem);
   if (root.has("obstacles")) {
     const Field obstacles = root.child("obstacles");
     for (std::size_t i = 0; i < obstacles.sequenceSize(static_cast<std::size_t>(ranges::kObstacles.highest)); ++i) {
@@ -320,6 +316,10 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
       o.expectMap({"centre", "radius"});
       clik.obstacles.push_back({point(o.child("centre"), units.length), o.child("radius").number(ranges::kObstacleRadius, units.length)});
     }
+  }
+  if (const std::string problem = clikSizeProblem(robot, path, clik); !problem.empty()) {
+    const Field where = root.has("clik") ? root.child("clik") : root.child("path");
+    (where.has("dt") ? where.child("dt") : where).fail(problem);
   }
   if (clik.secondary == SecondaryObjective::Obstacle && clik.obstacles.empty())
     root.child("clik").fail("the obstacle objective needs an 'obstacles' list");
