@@ -3,6 +3,7 @@ add_library(kinelab_cli STATIC
   clik_commands.cpp
   cloud_export.cpp
   command_line.cpp
+  commands.cpp
   csv_export.cpp
   json_writer.cpp
   kinematics_commands.cpp

@@ -37,29 +37,35 @@ std::string taskText(const ClikOptions& o) {
 
 }  // namespace
 
-int runClikCommand(const CommandLine& line, std::ostream& out) {
+ClikRequest parseClikRequest(const CommandLine& line) {
   line.allowOnly({"output", "method", "gain", "dt", "k0", "json"});
   if (line.positional.size() != 1) throw UsageError("'clik' takes one SCENE (a built-in scene name or a scene file)");
-  SceneFile scene = loadScene(line.positional[0]);
-  ClikOptions& options = scene.clik;
+  ClikRequest request{loadScene(line.positional[0]), line.textOption("output"), line.flag("json")};
+  ClikOptions& options = request.scene.clik;
   if (line.flag("method")) options.method = parseMethod(line.textOption("method"));
   if (line.flag("gain")) options.gain.fill(line.numberOption("gain", 0.0, ranges::kGain));
   options.dt = line.numberOption("dt", options.dt, ranges::kDt);
   options.k0 = line.numberOption("k0", options.k0, ranges::kK0);
   // The checks a scene file gets, for the values the command line changed.
-  if (const std::string problem = clikSizeProblem(scene.robot, scene.path, options); !problem.empty())
+  if (const std::string problem = clikSizeProblem(request.scene.robot, request.scene.path, options); !problem.empty())
     throw UsageError("--dt: " + problem);
   if (const std::string problem = clikStabilityProblem(options); !problem.empty()) throw UsageError("--gain, --dt: " + problem);
+  return request;
+}
 
+int runClikCommand(const CommandLine& line, std::ostream& out) {
+  const ClikRequest request = parseClikRequest(line);
+  const SceneFile& scene = request.scene;
+  const ClikOptions& options = scene.clik;
   const auto start = std::chrono::steady_clock::now();
   const ClikResult result = runClik(scene.robot, scene.path, scene.initial_q, options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  const std::string output = line.textOption("output");
+  const std::string& output = request.output;
   if (!output.empty()) {
     writeFileAtomically(output, [&](std::ostream& file) { writeClikCsv(result.log, file); });
   }
-  if (line.flag("json")) {
+  if (request.json) {
     JsonWriter json;
     json.beginObject().key("scene").value(scene.name).key("robot").value(scene.robot.name());
     json.key("method").value(clikMethodName(options.method)).key("dt").value(options.dt);
@@ -101,7 +107,7 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
   return result.stop_reason.empty() ? 0 : 1;
 }
 
-int runWorkspace(const CommandLine& line, std::ostream& out) {
+WorkspaceRequest parseWorkspaceRequest(const CommandLine& line) {
   line.allowOnly({"output", "samples", "grid", "seed", "manipulability", "nearest-limit"});
   if (line.positional.size() != 1) throw UsageError("'workspace' takes one ROBOT or SCENE");
   const std::string output = line.textOption("output");
@@ -109,8 +115,8 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   checkCloudFileName(output);
   // A scene name or file gives its robot; otherwise a robot preset or file.
   const std::string& name = line.positional[0];
-  const Robot robot = namesScene(name) ? loadScene(name).robot : loadRobot(name);
-  WorkspaceOptions options;
+  WorkspaceRequest request{namesScene(name) ? loadScene(name).robot : loadRobot(name), {}, output};
+  WorkspaceOptions& options = request.options;
   options.samples = line.countOption("samples", options.samples, ranges::kWorkspaceSamples);
   options.seed = static_cast<std::uint64_t>(line.countOption("seed", 1, ranges::kSeed));
   options.manipulability = line.flag("manipulability");
@@ -126,6 +132,17 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   if (output.ends_with(".csv") && options.grid.empty() && static_cast<double>(options.samples) > ranges::kWorkspaceCsvPoints.highest)
     throw UsageError("-n " + countText(static_cast<double>(options.samples)) + ": at most " +
                      countText(ranges::kWorkspaceCsvPoints.highest) + " points go into a CSV file (it would be gigabytes): write .ply");
+  if (options.grid.empty())
+    if (const std::string problem = workspaceWorkProblem(request.robot, options.samples, options.manipulability); !problem.empty())
+      throw UsageError("-n: " + problem);
+  return request;
+}
+
+int runWorkspace(const CommandLine& line, std::ostream& out) {
+  const WorkspaceRequest request = parseWorkspaceRequest(line);
+  const Robot& robot = request.robot;
+  const WorkspaceOptions& options = request.options;
+  const std::string& output = request.output;
   const auto start = std::chrono::steady_clock::now();
   const WorkspaceCloud cloud = sampleWorkspace(robot, options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -4,12 +4,30 @@
 #include <ostream>
 
 #include "command_line.hpp"
+#include "scene_file.hpp"
+#include "workspace.hpp"
 
 namespace kinelab {
 
+/// `kinelab clik SCENE ...` read and checked (the scene loaded, the options applied), not yet run.
+struct ClikRequest {
+  SceneFile scene;
+  std::string output;  ///< CSV log path, or empty
+  bool json = false;
+};
+/// Throws UsageError (or FileError for the scene) for anything the run would not accept.
+ClikRequest parseClikRequest(const CommandLine& line);
 int runClikCommand(const CommandLine& line, std::ostream& out);
+
 int runScenes(const CommandLine& line, std::ostream& out);
-/// kinelab workspace ROBOT|SCENE [-n N | --grid a,b,c] -o FILE.ply|FILE.csv
+
+/// `kinelab workspace ROBOT|SCENE [-n N | --grid a,b,c] -o FILE.ply|FILE.csv` read and checked.
+struct WorkspaceRequest {
+  Robot robot;
+  WorkspaceOptions options;
+  std::string output;
+};
+WorkspaceRequest parseWorkspaceRequest(const CommandLine& line);
 int runWorkspace(const CommandLine& line, std::ostream& out);
 
 }  // namespace kinelab

@@ -1,18 +1,14 @@
 // kinelab: the command-line front end. Every error ends as one line on stderr and a non-zero exit.
-#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <map>
 #include <string>
 
 #include "atomic_file.hpp"
-#include "clik_commands.hpp"
 #include "command_line.hpp"
-#include "kinematics_commands.hpp"
-#include "render_command.hpp"
-#include "text_report.hpp"
-#include "ui/gui.hpp"
+#include "commands.hpp"
 #include "file_error.hpp"
+#include "text_report.hpp"
 
 namespace {
 
@@ -118,10 +114,14 @@ const std::map<std::string, std::string> kCommandHelp{
     {"demo", "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n"},
 };
 
-bool hasDisplay() {
-  const char* x11 = std::getenv("DISPLAY");
-  const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  return (x11 && *x11) || (wayland && *wayland);
+/// A message as one line: control characters from user input (a newline in a key) escaped.
+std::string oneLine(const std::string& message) {
+  std::string line;
+  for (const char c : message) {
+    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) line += c;
+    else line += c == '\n' ? "\\n" : "?";
+  }
+  return line;
 }
 
 int printHelp(const std::string& command) {
@@ -149,32 +149,17 @@ int main(int argc, char** argv) {
   reportFileSizeLimitAsAnError();
   CommandLine line;
   try {
-    const std::string first = argc > 1 ? argv[1] : "";
-    line = parseCommandLine(argc, argv,
-                            first == "render" ? renderValuedOptions()
-                            : first == "gui"  ? std::vector<std::string>{"frames", "state", "screenshot", "ui-scale"}
-                                              : std::vector<std::string>{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"});
+    line = parseCommandLine(argc, argv, valuedOptions(argc > 1 ? argv[1] : ""));
     if (line.command == "help") return printHelp(line.positional.empty() ? "" : line.positional[0]);
     if (line.flag("help")) return printHelp(line.command);
-    if (line.command.empty()) return hasDisplay() ? runGui(line, std::cout) : runDefaultScreenshot(std::cout);
-    if (line.command == "gui") return runGui(line, std::cout);
-    if (line.command == "demo") return runDemo(line, std::cout);
-    if (line.command == "fk") return runFk(line, std::cout);
-    if (line.command == "ik") return runIk(line, std::cout, std::cerr);
-    if (line.command == "jacobian") return runJacobian(line, std::cout);
-    if (line.command == "presets") return runPresets(line, std::cout);
-    if (line.command == "clik") return runClikCommand(line, std::cout);
-    if (line.command == "scenes") return runScenes(line, std::cout);
-    if (line.command == "workspace") return runWorkspace(line, std::cout);
-    if (line.command == "render") return runRender(line, std::cout);
-    throw UsageError("unknown command '" + line.command + "'");
+    return runCommand(line, std::cout, std::cerr);
   } catch (const UsageError& e) {
-    std::cerr << "kinelab: " << e.what() << " (see kinelab " << (kCommandHelp.count(line.command) ? line.command + " " : "")
+    std::cerr << "kinelab: " << oneLine(e.what()) << " (see kinelab " << (kCommandHelp.count(line.command) ? line.command + " " : "")
               << "--help)\n";
   } catch (const FileError& e) {
-    std::cerr << "kinelab: " << e.what() << '\n';
+    std::cerr << "kinelab: " << oneLine(e.what()) << '\n';
   } catch (const std::exception& e) {
-    std::cerr << "kinelab: " << (line.command.empty() ? "" : line.command + ": ") << e.what() << '\n';
+    std::cerr << "kinelab: " << oneLine((line.command.empty() ? "" : line.command + ": ") + e.what()) << '\n';
   }
   return 2;
 }

@@ -12,13 +12,29 @@
 
 namespace kinelab {
 
+namespace {
+
+/// A key path for a message: a key tens of thousands of characters long is cut short.
+std::string shortKey(const std::string& key) { return key.size() <= 120 ? key : key.substr(0, 117) + "..."; }
+
+}  // namespace
+
 FileError::FileError(const std::string& file, int line, const std::string& key, const std::string& message)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + (key.empty() ? "" : key + ": ") + message) {}
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + (key.empty() ? "" : shortKey(key) + ": ") +
+                         message) {}
 
 std::string quote(const std::string& text) {
   constexpr std::size_t kShown = 48;
-  if (text.size() <= kShown) return "'" + text + "'";
-  return "'" + text.substr(0, kShown) + "...' (" + std::to_string(text.size()) + " characters)";
+  // Control characters escaped, so that a message stays one line whatever the user typed.
+  std::string shown;
+  for (const char c : text.substr(0, kShown)) {
+    if (c == '\n') shown += "\\n";
+    else if (c == '\t') shown += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) shown += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
+    else shown += c;
+  }
+  if (text.size() <= kShown) return "'" + shown + "'";
+  return "'" + shown + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
 namespace {

@@ -63,16 +63,27 @@ void writeStateDump(const AppState& state, std::ostream& out) {
 
 }  // namespace
 
-int runGui(const CommandLine& line, std::ostream& out) {
+GuiRequest parseGuiRequest(const CommandLine& line) {
   line.allowOnly({"frames", "state", "screenshot", "ui-scale"});
   if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
-  const std::string subject = line.positional.empty() ? std::string(kDefaultScene) : line.positional[0];
+  GuiRequest request;
+  if (!line.positional.empty()) request.subject = line.positional[0];
+  if (line.options.count("ui-scale")) request.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
+  request.max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
+  request.state = line.textOption("state");
+  request.screenshot = line.textOption("screenshot");
+  return request;
+}
+
+int runGui(const CommandLine& line, std::ostream& out) {
+  const GuiRequest request = parseGuiRequest(line);
+  const std::string& subject = request.subject;
+  const long max_frames = request.max_frames;
   std::vector<std::string> problems;
   const std::string settings_file = settingsPath();
   AppState state;
   state.settings = loadSettings(settings_file, problems);
-  if (line.options.count("ui-scale")) state.settings.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
-  const long max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
+  if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
   GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
   loadSubject(state, subject, AppFrame::viewportAspect(platform.framebufferSize(), state.settings.ui_scale));
@@ -87,10 +98,9 @@ int runGui(const CommandLine& line, std::ostream& out) {
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
     frame.frame(state, dt);
-    if (max_frames && frames + 1 == max_frames && line.options.count("screenshot"))
-      writePng(frame.capture(), line.textOption("screenshot"));
+    if (max_frames && frames + 1 == max_frames && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
-    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
+    if (max_frames) frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
   }
   if (max_frames && frame_ms.size() > 1) {  // the first frame compiles shaders: left out
     std::vector<double> sorted(frame_ms.begin() + 1, frame_ms.end());
@@ -100,8 +110,7 @@ int runGui(const CommandLine& line, std::ostream& out) {
                   sorted[sorted.size() / 2], sorted.back());
     out << text;
   }
-  if (line.options.count("state"))
-    writeFileAtomically(line.textOption("state"), [&](std::ostream& dump) { writeStateDump(state, dump); });
+  if (!request.state.empty()) writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
   const FramebufferSize window = platform.windowSize();
   state.settings.window_width = window.width;
   state.settings.window_height = window.height;

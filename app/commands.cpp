@@ -1,0 +1,68 @@
+// The command line's subcommands: their valued options, running and checking them.
+#include "commands.hpp"
+
+#include <cstdlib>
+#include <sstream>
+
+#include "clik_commands.hpp"
+#include "kinematics_commands.hpp"
+#include "render_command.hpp"
+#include "render_request.hpp"
+#include "ui/gui.hpp"
+
+namespace kinelab {
+namespace {
+
+bool hasDisplay() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x11 && *x11) || (wayland && *wayland);
+}
+
+[[noreturn]] void unknownCommand(const CommandLine& line) { throw UsageError("unknown command '" + line.command + "'"); }
+
+}  // namespace
+
+const std::vector<std::string>& valuedOptions(const std::string& command) {
+  static const std::vector<std::string> gui{"frames", "state", "screenshot", "ui-scale"};
+  static const std::vector<std::string> others{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"};
+  if (command == "render") return renderValuedOptions();
+  return command == "gui" ? gui : others;
+}
+
+int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
+  const std::string& c = line.command;
+  if (c.empty()) return hasDisplay() ? runGui(line, out) : runDefaultScreenshot(out);
+  if (c == "gui") return runGui(line, out);
+  if (c == "demo") return runDemo(line, out);
+  if (c == "fk") return runFk(line, out);
+  if (c == "ik") return runIk(line, out, err);
+  if (c == "jacobian") return runJacobian(line, out);
+  if (c == "presets") return runPresets(line, out);
+  if (c == "clik") return runClikCommand(line, out);
+  if (c == "scenes") return runScenes(line, out);
+  if (c == "workspace") return runWorkspace(line, out);
+  if (c == "render") return runRender(line, out);
+  unknownCommand(line);
+}
+
+void checkCommand(const CommandLine& line) {
+  std::ostringstream discarded;
+  const std::string& c = line.command;
+  if (c == "fk" || c == "ik" || c == "jacobian" || c == "demo" || c == "presets" || c == "scenes") {
+    runCommand(line, discarded, discarded);
+  } else if (c == "clik") {
+    parseClikRequest(line);
+  } else if (c == "workspace") {
+    parseWorkspaceRequest(line);
+  } else if (c == "render") {
+    ViewChoice view;
+    loadRequested(parseRenderRequest(line), view);
+  } else if (c == "gui" || c.empty()) {
+    parseGuiRequest(line);
+  } else {
+    unknownCommand(line);
+  }
+}
+
+}  // namespace kinelab
