@@ -13,17 +13,21 @@ endif()
 option(KINELAB_BUILD_TESTS "Build the unit tests (needs GoogleTest and Orocos KDL)" ON)
 option(KINELAB_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and Orocos KDL)" ON)
 option(KINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KINELAB_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
 
-if(KINELAB_SANITIZE)
+if(KINELAB_SANITIZE OR KINELAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(KINELAB_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
 endif()
 
 # Warnings for our own targets only (Eigen and KDL headers are included as system headers).
 add_library(kinelab_warnings INTERFACE)
 target_compile_options(kinelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # GCC 12 reports false -Wrestrict overlaps inside std::string concatenation (GCC bug 105651).
-  -Wno-restrict)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -47,6 +51,9 @@ add_subdirectory(app)
 
 if(KINELAB_BUILD_TESTS)
   enable_testing()
+endif()
+if(KINELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(KINELAB_BUILD_TESTS OR KINELAB_BUILD_BENCH)
   find_package(orocos_kdl REQUIRED)

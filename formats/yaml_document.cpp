@@ -39,8 +39,9 @@ class TreeBuilder final : public YAML::EventHandler {
   TreeBuilder(YamlDocument& document, std::string file) : document_(document), file_(std::move(file)) {}
 
   void OnDocumentStart(const YAML::Mark& mark) override {
+    // At once: a file of a million '---' lines would otherwise build a million documents.
     if (documents_++ > 0)
-      refuse(lineOf(mark), "", "a second YAML document starts here (after a '---' line, or where a top-level list ends); a file holds one");
+      fail(lineOf(mark), "", "a second YAML document starts here (after a '---' line, or where a top-level list ends); a file holds one");
   }
   void OnDocumentEnd() override {}
 

@@ -39,10 +39,11 @@ target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURR
                                                  KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(kinelab_cli_tests test_cli.cpp test_cli_limits.cpp)
+add_executable(kinelab_cli_tests test_bad_inputs.cpp test_cli.cpp test_cli_limits.cpp)
 target_link_libraries(kinelab_cli_tests PRIVATE GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_cli_tests PRIVATE KINELAB_EXECUTABLE="$<TARGET_FILE:kinelab>"
-                                                     KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                                     KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                     KINELAB_BAD_GENERATED="${CMAKE_BINARY_DIR}/bad-generated")
 add_dependencies(kinelab_cli_tests kinelab)
 gtest_discover_tests(kinelab_cli_tests DISCOVERY_TIMEOUT 60)
 

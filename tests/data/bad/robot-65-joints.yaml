@@ -1,0 +1,137 @@
+name: bad-65
+source: "Kinelab bad-input corpus"
+units: {angle: deg, length: m}
+joints:
+  - {name: q1, type: revolute, limits: [-90, 90]}
+  - {name: q2, type: revolute, limits: [-90, 90]}
+  - {name: q3, type: revolute, limits: [-90, 90]}
+  - {name: q4, type: revolute, limits: [-90, 90]}
+  - {name: q5, type: revolute, limits: [-90, 90]}
+  - {name: q6, type: revolute, limits: [-90, 90]}
+  - {name: q7, type: revolute, limits: [-90, 90]}
+  - {name: q8, type: revolute, limits: [-90, 90]}
+  - {name: q9, type: revolute, limits: [-90, 90]}
+  - {name: q10, type: revolute, limits: [-90, 90]}
+  - {name: q11, type: revolute, limits: [-90, 90]}
+  - {name: q12, type: revolute, limits: [-90, 90]}
+  - {name: q13, type: revolute, limits: [-90, 90]}
+  - {name: q14, type: revolute, limits: [-90, 90]}
+  - {name: q15, type: revolute, limits: [-90, 90]}
+  - {name: q16, type: revolute, limits: [-90, 90]}
+  - {name: q17, type: revolute, limits: [-90, 90]}
+  - {name: q18, type: revolute, limits: [-90, 90]}
+  - {name: q19, type: revolute, limits: [-90, 90]}
+  - {name: q20, type: revolute, limits: [-90, 90]}
+  - {name: q21, type: revolute, limits: [-90, 90]}
+  - {name: q22, type: revolute, limits: [-90, 90]}
+  - {name: q23, type: revolute, limits: [-90, 90]}
+  - {name: q24, type: revolute, limits: [-90, 90]}
+  - {name: q25, type: revolute, limits: [-90, 90]}
+  - {name: q26, type: revolute, limits: [-90, 90]}
+  - {name: q27, type: revolute, limits: [-90, 90]}
+  - {name: q28, type: revolute, limits: [-90, 90]}
+  - {name: q29, type: revolute, limits: [-90, 90]}
+  - {name: q30, type: revolute, limits: [-90, 90]}
+  - {name: q31, type: revolute, limits: [-90, 90]}
+  - {name: q32, type: revolute, limits: [-90, 90]}
+  - {name: q33, type: revolute, limits: [-90, 90]}
+  - {name: q34, type: revolute, limits: [-90, 90]}
+  - {name: q35, type: revolute, limits: [-90, 90]}
+  - {name: q36, type: revolute, limits: [-90, 90]}
+  - {name: q37, type: revolute, limits: [-90, 90]}
+  - {name: q38, type: revolute, limits: [-90, 90]}
+  - {name: q39, type: revolute, limits: [-90, 90]}
+  - {name: q40, type: revolute, limits: [-90, 90]}
+  - {name: q41, type: revolute, limits: [-90, 90]}
+  - {name: q42, type: revolute, limits: [-90, 90]}
+  - {name: q43, type: revolute, limits: [-90, 90]}
+  - {name: q44, type: revolute, limits: [-90, 90]}
+  - {name: q45, type: revolute, limits: [-90, 90]}
+  - {name: q46, type: revolute, limits: [-90, 90]}
+  - {name: q47, type: revolute, limits: [-90, 90]}
+  - {name: q48, type: revolute, limits: [-90, 90]}
+  - {name: q49, type: revolute, limits: [-90, 90]}
+  - {name: q50, type: revolute, limits: [-90, 90]}
+  - {name: q51, type: revolute, limits: [-90, 90]}
+  - {name: q52, type: revolute, limits: [-90, 90]}
+  - {name: q53, type: revolute, limits: [-90, 90]}
+  - {name: q54, type: revolute, limits: [-90, 90]}
+  - {name: q55, type: revolute, limits: [-90, 90]}
+  - {name: q56, type: revolute, limits: [-90, 90]}
+  - {name: q57, type: revolute, limits: [-90, 90]}
+  - {name: q58, type: revolute, limits: [-90, 90]}
+  - {name: q59, type: revolute, limits: [-90, 90]}
+  - {name: q60, type: revolute, limits: [-90, 90]}
+  - {name: q61, type: revolute, limits: [-90, 90]}
+  - {name: q62, type: revolute, limits: [-90, 90]}
+  - {name: q63, type: revolute, limits: [-90, 90]}
+  - {name: q64, type: revolute, limits: [-90, 90]}
+  - {name: q65, type: revolute, limits: [-90, 90]}
+dh:
+  convention: standard
+  rows:
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}
+    - {a: 0.05, alpha: 90, d: 0}

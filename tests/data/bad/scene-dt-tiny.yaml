@@ -1,0 +1,9 @@
+name: bad-scene
+robot: seed-scara
+units: {angle: deg, length: m}
+initial: {from: path-start, elbow: negative}
+path:
+  waypoints: [[0.6, 0.5, 0.5], [0.7, 0.5, 0.6]]
+  segments:
+    - {type: line, duration: 10, timing: quintic}
+clik: {dt: 1.0e-7, gain: 500}
