@@ -49,7 +49,7 @@ const std::map<std::string, std::string> kCommandHelp{
   each marked within or outside the joint limits. Other robots: orientation is roll pitch yaw
   (R = Rz(yaw) Ry(pitch) Rx(roll)); numerical damped least squares within the joint limits.
   Without an orientation only the position is solved.
-  --numerical  use the numerical solver on a SCARA too.   --max-iter N  iteration cap (default 1000).
+  --numerical  use the numerical solver on a SCARA too.   --max-iter N  iteration cap (default 1000, 1 to 100000).
   Exits with status 1 and the reason when there is no solution within the joint limits.
   Example: kinelab ik seed-scara 0.6 0.5 0.5 --json
 )"},
@@ -67,13 +67,15 @@ const std::map<std::string, std::string> kCommandHelp{
   -o FILE   the log as CSV, one row per step: t, joint values and rates, desired and actual pose,
             err_x.., err_norm, manipulability (and clearance with obstacles).
   --method  pseudo-inverse | damped-least-squares | transpose | seed     --gain K  every component
+  --dt S    Euler step; the run takes at most 1,000,000 steps, and K dt must stay below 2
   Exits with status 1 when the run diverged or stopped.
   Example: kinelab clik seed-inverse-ik-start -o log.csv
 )"},
     {"workspace", R"(kinelab workspace ROBOT|SCENE [-n N | --grid a,b,..] -o FILE.ply|FILE.csv [--manipulability] [--nearest-limit] [--seed S]
   Samples the reachable workspace within the joint limits: N seeded random configurations (default
-  100000) or a regular grid with one count per joint, and writes the tool points as binary PLY or
-  CSV. Joints that only turn the tool (their axis passes through the tool point) are held at the
+  100000, at most 50,000,000 and 350,000,000 joint evaluations: N x joints, x 8 with
+  --manipulability) or a regular grid with one count per joint, and writes the tool points as
+  binary PLY or CSV (at most 10,000,000 points). Joints that only turn the tool (their axis passes through the tool point) are held at the
   centre of their ranges: orientation does not change reach. Prints the bounding box and, for a
   SCARA, the radial range in the base plane.
   Example: kinelab workspace seed-scara --grid 100,100,20 -o scara.ply
@@ -92,8 +94,10 @@ const std::map<std::string, std::string> kCommandHelp{
               workspace, path, waypoints, trace, obstacles, ellipsoid.
   --cloud-colour height | manipulability | nearest-limit;  --cloud-style points | boundary | surface;
   --samples N workspace samples (default 100000).
+  --size      each side 16 to 3840 px, at most 3840x2160 pixels in all.
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
   --bench N   render N frames and print mean, median and worst frame time instead of writing images.
+              Frames and bench frames: at most 500, and 150,000,000 pixels over all of them.
   --ui        the interactive app's whole frame, panels and plots included (--ui-scale S); with
               --bench N the app's frame times, and --edit dh|gain changes a D-H length or the gain
               every frame (each frame then re-runs FK, the workspace and the whole CLIK run).

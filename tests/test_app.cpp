@@ -150,6 +150,31 @@ TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   EXPECT_EQ(state.subject, "seed-inverse");
 }
 
+TEST(AppState, ADtThatWouldOverflowTheLogIsRefusedAtOnceAndTheLastRunStays) {
+  AppState state;
+  loadSubject(state, "seed-inverse-ik-start", 1.5);
+  const double* storage = state.prepared->run->log.values.data();
+  state.prepared->scene->clik.dt = 1e-9;  // what a typed dt used to reach: 4e10 rows
+  state.queue(ActionKind::Rerun);
+  applyPending(state, 1.5);
+  EXPECT_CONTAINS(state.status, "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000");
+  EXPECT_TRUE(state.status_is_error);
+  EXPECT_EQ(state.prepared->run->log.rows, 40001);
+  EXPECT_EQ(state.prepared->run->log.values.data(), storage);
+  EXPECT_LT(state.last_update_ms, 500.0) << "the refusal took as long as a run";
+}
+
+TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
+  // Files and the command line refuse K dt >= 2; the app runs it so that a class can watch it.
+  AppState state;
+  loadSubject(state, "seed-inverse-ik-start", 1.5);
+  state.prepared->scene->clik.gain.fill(2500.0);
+  state.queue(ActionKind::Rerun);
+  applyPending(state, 1.5);
+  EXPECT_CONTAINS(state.status, "(gain for x times dt is 2.5: Euler integration is unstable for K dt >= 2)");
+  EXPECT_TRUE(state.status_is_error);
+}
+
 TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-saved";
   std::filesystem::create_directories(folder);
@@ -187,6 +212,17 @@ TEST(Settings, CorruptLinesAreSkippedAndNamed) {
   EXPECT_EQ(loadSettings(path, problems).window_width, 1280);
   EXPECT_TRUE(problems.empty());
   EXPECT_FALSE(saveSettings(s, "/proc/no/such/settings.ini", problem));
+}
+
+TEST(Settings, AFileFarTooLargeToBeSettingsIsIgnoredUnread) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "kinelab-settings-huge.ini";
+  std::ofstream(path, std::ios::binary).seekp(1 << 30).put('\n');  // sparse: 1 GB on paper
+  std::vector<std::string> problems;
+  const UiSettings s = loadSettings(path.string(), problems);
+  EXPECT_EQ(s.window_width, UiSettings{}.window_width);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0], path.string() + ": larger than 64 kB, not a settings file; ignored");
+  std::filesystem::remove(path);
 }
 
 TEST(ViewItems, EveryNameASceneFileMayUseSwitchesAViewOption) {

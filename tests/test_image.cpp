@@ -55,6 +55,17 @@ TEST(Image, ErrorsNameTheFile) {
   EXPECT_THROW(readPng(tempPath("kinelab-missing.png")), std::runtime_error);
 }
 
+TEST(Image, AHeaderClaimingAGiantImageIsRefusedBeforeAnythingIsAllocated) {
+  // tests/data/huge-header.png: a valid signature and IHDR for 100000 x 100000 (40 GB as RGBA).
+  const std::string path = dataFile("huge-header.png");
+  try {
+    readPng(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read image " + path + ": 100000x100000 is larger than 8192 pixels a side");
+  }
+}
+
 TEST(Image, ComparisonCountsPixelsOverTheBoundAndFindsTheWorst) {
   const Image expected = filled(10, 10, 100);
   Image actual = expected;
