@@ -49,8 +49,10 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
 void checkCommand(const CommandLine& line) {
   std::ostringstream discarded;
   const std::string& c = line.command;
-  if (c == "fk" || c == "ik" || c == "jacobian" || c == "demo" || c == "presets" || c == "scenes") {
+  if (c == "fk" || c == "jacobian" || c == "demo" || c == "presets" || c == "scenes") {
     runCommand(line, discarded, discarded);
+  } else if (c == "ik") {
+    parseIkRequest(line);
   } else if (c == "clik") {
     parseClikRequest(line);
   } else if (c == "workspace") {

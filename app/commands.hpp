@@ -18,9 +18,8 @@ const std::vector<std::string>& valuedOptions(const std::string& command);
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err);
 
 /// Reads and checks `line` as runCommand would, throwing the same errors, but runs nothing that
-/// takes long or touches a display or the disk beyond reading: fk and jacobian are evaluated, ik
-/// solved (its iterations are bounded), clik, workspace, render and gui stop once their request is
-/// checked and loaded.
+/// takes long or touches a display or the disk beyond reading: fk and jacobian are evaluated; ik,
+/// clik, workspace, render and gui stop once their request is checked and loaded.
 void checkCommand(const CommandLine& line);
 
 }  // namespace kinelab

@@ -229,98 +229,112 @@ int runJacobian(const CommandLine& line, std::ostream& out) {
   return 0;
 }
 
-int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
+IkRequest parseIkRequest(const CommandLine& line) {
   line.allowOnly({"deg", "json", "numerical", "max-iter"});
-  const Robot robot = robotArgument(line);
+  IkRequest r(robotArgument(line));
   const std::size_t values = line.positional.size() - 1;
-  std::string not_scara;
-  const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(robot, &not_scara);
-  const std::size_t orientation_values = scara ? 1 : 3;
+  r.scara = ScaraGeometry::fromRobot(r.robot, &r.not_scara);
+  const std::size_t orientation_values = r.scara ? 1 : 3;
   if (values != 3 && values != 3 + orientation_values)
-    throw UsageError("ik " + robot.name() + " takes x y z" +
-                     (scara ? std::string(" [tool angle phi]") : std::string(" [roll pitch yaw]")) + " (" +
+    throw UsageError("ik " + r.robot.name() + " takes x y z" +
+                     (r.scara ? std::string(" [tool angle phi]") : std::string(" [roll pitch yaw]")) + " (" +
                      std::to_string(values) + " values given)");
   const double angle_unit = line.flag("deg") ? degToRad(1.0) : 1.0;
-  const Eigen::Vector3d position(line.number(1, "x", ranges::kLength), line.number(2, "y", ranges::kLength),
-                                 line.number(3, "z", ranges::kLength));
-  std::vector<double> orientation;
-  for (std::size_t k = 0; k + 3 < values; ++k) orientation.push_back(line.number(4 + k, "orientation", ranges::kAngle, angle_unit));
+  r.position = Eigen::Vector3d(line.number(1, "x", ranges::kLength), line.number(2, "y", ranges::kLength),
+                               line.number(3, "z", ranges::kLength));
+  for (std::size_t k = 0; k + 3 < values; ++k) r.orientation.push_back(line.number(4 + k, "orientation", ranges::kAngle, angle_unit));
   // Checked whichever solver answers, so that a bad value is never silently ignored.
-  const int max_iterations = static_cast<int>(line.countOption("max-iter", NumericalIkOptions{}.max_iterations, ranges::kIkIterations));
+  r.max_iterations = static_cast<int>(line.countOption("max-iter", r.max_iterations, ranges::kIkIterations));
+  r.numerical = line.flag("numerical") || !r.scara;
+  r.json = line.flag("json");
+  return r;
+}
 
-  JsonWriter json;
-  beginRobotJson(json, robot);
-  json.key("target").beginObject().key("position").value(Eigen::MatrixXd(position));
-  if (!orientation.empty()) {
-    json.key(scara ? "tool_angle" : "rpy").beginArray();
-    for (double v : orientation) json.value(v);
-    json.endArray();
-  }
-  json.endObject();
+namespace {
+
+/// What a solver found, in both forms the command prints.
+struct IkReport {
   bool solved = false;
   std::string reason;
-  std::ostringstream text;
-  text << describeRobot(robot) << '\n';
+};
 
-  if (scara && !line.flag("numerical")) {
-    ScaraTarget target{position, {}};
-    if (!orientation.empty()) target.heading = orientation[0];
-    const ScaraIkResult result = solveScaraIk(robot, *scara, target);
-    solved = result.status == IkStatus::Solved;
-    reason = result.reason;
-    json.key("solver").value("closed-form SCARA").key("status").value(ikStatusName(result.status));
-    if (!solved) json.key("reason").value(result.reason);
-    json.key("solutions").beginArray();
-    text << "Closed-form SCARA IK: " << ikStatusName(result.status) << ", " << result.count << " solution(s)"
-         << (orientation.empty() ? " (tool angle not given: q4 free, set to 0)" : "") << '\n';
-    for (int k = 0; k < result.count; ++k) {
-      const ScaraSolution& s = result.solutions[k];
-      const Eigen::VectorXd q = s.q;
-      json.beginObject().key("q").value(Eigen::MatrixXd(q)).key("within_limits").value(s.within_limits);
-      json.key("elbow").value(s.elbow == Elbow::Negative ? "q2<0" : "q2>=0");
-      json.key("violated").beginArray();
-      for (int i = 0; i < robot.dof(); ++i)
-        if (s.violated_joints & (1u << i)) json.value(robot.joints()[i].name);
-      json.endArray().endObject();
-      text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(robot, s.violated_joints))
-           << "] elbow " << (s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0") << ": " << describeConfiguration(robot, q) << '\n';
-    }
-    json.endArray();
-    if (result.truncated) text << "  (more solutions exist: list truncated)\n";
+IkReport reportClosedForm(const IkRequest& r, JsonWriter& json, std::ostream& text) {
+  ScaraTarget target{r.position, {}};
+  if (!r.orientation.empty()) target.heading = r.orientation[0];
+  const ScaraIkResult result = solveScaraIk(r.robot, *r.scara, target);
+  json.key("solver").value("closed-form SCARA").key("status").value(ikStatusName(result.status));
+  if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
+  json.key("solutions").beginArray();
+  text << "Closed-form SCARA IK: " << ikStatusName(result.status) << ", " << result.count << " solution(s)"
+       << (r.orientation.empty() ? " (tool angle not given: q4 free, set to 0)" : "") << '\n';
+  for (int k = 0; k < result.count; ++k) {
+    const ScaraSolution& s = result.solutions[k];
+    const Eigen::VectorXd q = s.q;
+    json.beginObject().key("q").value(Eigen::MatrixXd(q)).key("within_limits").value(s.within_limits);
+    json.key("elbow").value(s.elbow == Elbow::Negative ? "q2<0" : "q2>=0");
+    json.key("violated").beginArray();
+    for (int i = 0; i < r.robot.dof(); ++i)
+      if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
+    json.endArray().endObject();
+    text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints))
+         << "] elbow " << (s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0") << ": " << describeConfiguration(r.robot, q) << '\n';
+  }
+  json.endArray();
+  if (result.truncated) text << "  (more solutions exist: list truncated)\n";
+  return {result.status == IkStatus::Solved, result.reason};
+}
+
+IkReport reportNumerical(const IkRequest& r, JsonWriter& json, std::ostream& text) {
+  NumericalIkOptions options;
+  options.max_iterations = r.max_iterations;
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = r.position;
+  if (r.orientation.size() == 3) {
+    target.linear() = rotationFromRpy(r.orientation[0], r.orientation[1], r.orientation[2]);
+  } else if (r.orientation.size() == 1) {  // --numerical on a SCARA: tool angle phi, tool pointing as at home
+    const Eigen::Isometry3d home = forwardKinematics(r.robot, Eigen::VectorXd::Zero(r.robot.dof()));
+    target.linear() = Eigen::AngleAxisd(r.orientation[0] - toolHeading(home.linear()), Eigen::Vector3d::UnitZ()) * home.linear();
+    options.mask = {true, true, true, false, false, true};
   } else {
-    NumericalIkOptions options;
-    options.max_iterations = max_iterations;
-    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-    target.translation() = position;
-    if (orientation.size() == 3) {
-      target.linear() = rotationFromRpy(orientation[0], orientation[1], orientation[2]);
-    } else if (orientation.size() == 1) {  // --numerical on a SCARA: tool angle phi, tool pointing as at home
-      const Eigen::Isometry3d home = forwardKinematics(robot, Eigen::VectorXd::Zero(robot.dof()));
-      target.linear() = Eigen::AngleAxisd(orientation[0] - toolHeading(home.linear()), Eigen::Vector3d::UnitZ()) * home.linear();
-      options.mask = {true, true, true, false, false, true};
-    } else {
-      options.mask = kPositionOnly;
-    }
-    const NumericalIkResult result = solveIkNumerical(robot, target, options);
-    solved = result.status == IkStatus::Solved;
-    reason = result.reason;
-    json.key("solver").value("numerical (damped least squares)").key("status").value(ikStatusName(result.status));
-    if (!solved) json.key("reason").value(result.reason);
-    json.key("iterations").value(result.iterations).key("attempts").value(result.attempts);
-    json.key("residual").value(result.residual);
-    json.key("solutions").beginArray();
-    if (solved) json.beginObject().key("q").value(Eigen::MatrixXd(result.q)).key("within_limits").value(true).endObject();
+    options.mask = kPositionOnly;
+  }
+  const NumericalIkResult result = solveIkNumerical(r.robot, target, options);
+  const bool solved = result.status == IkStatus::Solved;
+  json.key("solver").value("numerical (damped least squares)").key("status").value(ikStatusName(result.status));
+  if (!solved) json.key("reason").value(result.reason);
+  json.key("iterations").value(result.iterations).key("attempts").value(result.attempts);
+  json.key("residual").value(result.residual);
+  json.key("solutions").beginArray();
+  if (solved) json.beginObject().key("q").value(Eigen::MatrixXd(result.q)).key("within_limits").value(true).endObject();
+  json.endArray();
+  text << "Numerical IK (" << (r.orientation.empty() ? "position only" : "position and orientation")
+       << "): " << ikStatusName(result.status) << " after " << result.iterations << " iterations (" << result.attempts
+       << " start(s)), residual " << result.residual << '\n';
+  if (solved) text << "  [within limits] " << describeConfiguration(r.robot, result.q) << '\n';
+  if (!r.scara) text << "  (one solution; " << r.not_scara << ")\n";
+  return {solved, result.reason};
+}
+
+}  // namespace
+
+int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
+  const IkRequest r = parseIkRequest(line);
+  JsonWriter json;
+  beginRobotJson(json, r.robot);
+  json.key("target").beginObject().key("position").value(Eigen::MatrixXd(r.position));
+  if (!r.orientation.empty()) {
+    json.key(r.scara ? "tool_angle" : "rpy").beginArray();
+    for (double v : r.orientation) json.value(v);
     json.endArray();
-    text << "Numerical IK (" << (orientation.empty() ? "position only" : "position and orientation")
-         << "): " << ikStatusName(result.status) << " after " << result.iterations << " iterations ("
-         << result.attempts << " start(s)), residual " << result.residual << '\n';
-    if (solved) text << "  [within limits] " << describeConfiguration(robot, result.q) << '\n';
-    if (!scara) text << "  (one solution; " << not_scara << ")\n";
   }
   json.endObject();
-  out << (line.flag("json") ? json.str() + "\n" : text.str());
-  if (!solved) {
-    err << "kinelab: ik: no solution: " << reason << '\n';
+  std::ostringstream text;
+  text << describeRobot(r.robot) << '\n';
+  const IkReport report = r.numerical ? reportNumerical(r, json, text) : reportClosedForm(r, json, text);
+  json.endObject();
+  out << (r.json ? json.str() + "\n" : text.str());
+  if (!report.solved) {
+    err << "kinelab: ik: no solution: " << report.reason << '\n';
     return 1;
   }
   return 0;

@@ -34,8 +34,9 @@ std::string sequenceName(const std::string& output, int frame) {
 }
 
 void checkWritableFolder(const std::string& output) {
-  const std::filesystem::path folder = std::filesystem::absolute(output).parent_path();
-  if (!std::filesystem::is_directory(folder))
+  std::error_code error;
+  const std::filesystem::path folder = std::filesystem::absolute(output, error).parent_path();
+  if (!std::filesystem::is_directory(folder, error))
     throw std::runtime_error("cannot write " + output + ": no folder " + folder.string());
 }
 

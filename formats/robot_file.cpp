@@ -191,7 +191,8 @@ std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count,
     visual.link = static_cast<int>(link);
     const std::filesystem::path mesh = entry.child("mesh").text();
     visual.mesh_file = (mesh.is_relative() ? folder / mesh : mesh).lexically_normal().string();
-    if (!std::filesystem::is_regular_file(visual.mesh_file)) entry.child("mesh").fail("no such mesh file " + visual.mesh_file);
+    std::error_code error;  // a name too long for the system is "no such file" too, not an exception
+    if (!std::filesystem::is_regular_file(visual.mesh_file, error)) entry.child("mesh").fail("no such mesh file " + quote(visual.mesh_file));
     if (entry.has("origin")) visual.origin = readTransform(entry.child("origin"), units);
     if (entry.has("scale")) {
       const Field scale = entry.child("scale");

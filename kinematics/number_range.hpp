@@ -62,16 +62,17 @@ inline constexpr NumberRange kFrames{"frames rendered", "render --frames, render
 inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)", "render --frames, --bench, --size", 1, 150'000'000, false, true, "px"};
 inline constexpr NumberRange kPointSize{"a workspace point's size", "render --point-size", 1, 32, false, false, "px"};
 inline constexpr NumberRange kUiScale{"the UI scale", "render --ui-scale, gui --ui-scale, settings", 0.5, 3, false, false, ""};
+inline constexpr NumberRange kWindowSide{"a window side (8K at most)", "settings window_width, window_height", 240, 7680, false, true, "px"};
 inline constexpr NumberRange kWindowFrames{"window frames before quitting (a test aid; without it the window runs until closed)", "gui --frames", 1, 600, false, true, ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 32> kAll{
+inline constexpr std::array<const NumberRange*, 33> kAll{
     &kLength,          &kAngle,          &kMeshScale,       &kWaypoints,         &kPathDuration,  &kAccelFraction,
     &kDt,              &kClikSteps,      &kClikLogValues,   &kGain,              &kDamping,       &kK0,
     &kJointRateLimit,  &kJointRateOverride, &kDivergenceBound, &kObstacles,      &kObstacleRadius, &kTime,
     &kViewDistance,    &kViewSamples,    &kIkIterations,    &kWorkspaceSamples,  &kWorkspaceWork, &kWorkspaceCsvPoints,
     &kSeed,            &kImageSide,      &kImagePixels,     &kFrames,            &kFramePixels,   &kPointSize,
-    &kUiScale,         &kWindowFrames};
+    &kUiScale,         &kWindowSide,      &kWindowFrames};
 }  // namespace ranges
 
 }  // namespace kinelab

@@ -112,8 +112,12 @@ int runGui(const CommandLine& line, std::ostream& out) {
   }
   if (!request.state.empty()) writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
   const FramebufferSize window = platform.windowSize();
-  state.settings.window_width = window.width;
-  state.settings.window_height = window.height;
+  // Kept within what the next start reads back (a window shrunk to nothing or spread over screens).
+  const auto side = [](int pixels) {
+    return std::clamp(pixels, static_cast<int>(ranges::kWindowSide.lowest), static_cast<int>(ranges::kWindowSide.highest));
+  };
+  state.settings.window_width = side(window.width);
+  state.settings.window_height = side(window.height);
   std::string problem;
   if (!saveSettings(state.settings, settings_file, problem)) std::cerr << "kinelab: " << problem << '\n';
   return 0;

@@ -53,7 +53,7 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
     const std::optional<double> number_value = parseWholeNumber(value);
     if (key == "light_theme" && (value == "true" || value == "false")) {
       settings.light_theme = value == "true";
-    } else if ((key == "window_width" || key == "window_height") && number_value && *number_value >= 320 && *number_value <= 16384) {
+    } else if ((key == "window_width" || key == "window_height") && number_value && rangeProblem(ranges::kWindowSide, *number_value).empty()) {
       (key == "window_width" ? settings.window_width : settings.window_height) = static_cast<int>(*number_value);
     } else if (key == "ui_scale" && number_value && rangeProblem(ranges::kUiScale, *number_value).empty()) {
       settings.ui_scale = static_cast<float>(*number_value);
