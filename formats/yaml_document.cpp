@@ -51,12 +51,12 @@ class TreeBuilder final : public YAML::EventHandler {
   }
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    if (keyExpected()) refuse(lineOf(mark), keyPath(""), "an alias (*name) cannot be a key; keys are plain names");
+    if (keyExpected()) return refuse(lineOf(mark), keyPath(""), "an alias (*name) cannot be a key; keys are plain names");
     if (anchor >= anchors_.size() || anchors_[anchor] == nullptr)
-      refuse(lineOf(mark), keyPath(""), "the alias names no anchor (&name) above it");
+      return refuse(lineOf(mark), keyPath(""), "the alias names no anchor (&name) above it");
     for (const OpenCollection& open : stack_)
-      if (open.node == anchors_[anchor]) refuse(lineOf(mark), keyPath(""), "the alias refers to the list or map that contains it");
-    if (refusal_) return;
+      if (open.node == anchors_[anchor])
+        return refuse(lineOf(mark), keyPath(""), "the alias refers to the list or map that contains it");
     add(anchors_[anchor]);
   }
 
@@ -68,6 +68,8 @@ class TreeBuilder final : public YAML::EventHandler {
       map.key = value;
       map.key_line = lineOf(mark);
       map.expecting_key = false;
+      // An anchored key ("&k name: ...") may be named by an alias later: it gets a node of its own.
+      if (anchor != YAML::NullAnchor) newNode(YamlNode::Kind::Scalar, mark, anchor)->scalar = value;
       return;
     }
     YamlNode* node = newNode(YamlNode::Kind::Scalar, mark, anchor);

@@ -49,6 +49,10 @@ TEST(YamlDocument, AliasesShareTheirAnchorsNodeAndMayNotContainIt) {
   EXPECT_EQ(document->root->find("a"), document->root->find("b"));
   EXPECT_EQ(yamlError("a: &x [1, *x]\n"), "f.yaml:1: a: the alias refers to the list or map that contains it");
   EXPECT_EQ(yamlError("a: *nowhere\n"), "f.yaml:1: YAML syntax: the alias (*name) names no anchor (&name) above it");
+  // Found by the scene-file fuzzer: an alias to an anchored key read past the end of the anchors.
+  const auto keyed = parseYamlDocument("&k name: 1\nother: *k\n", "f.yaml");
+  ASSERT_NE(keyed->root->find("other"), nullptr);
+  EXPECT_EQ(keyed->root->find("other")->scalar, "name");
 }
 
 TEST(YamlDocument, SyntaxErrorsAreInKinelabsWordsWithTheLine) {
