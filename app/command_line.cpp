@@ -2,29 +2,14 @@
 #include "command_line.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 
 #include "file_error.hpp"
 
 namespace kinelab {
 
-std::optional<double> parseWholeNumber(const std::string& text) {
-  const char* first = text.data();
-  const char* last = first + text.size();
-  if (first != last && *first == '+') ++first;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(first, last, value);
-  if (first == last || end != last) return std::nullopt;
-  // Beyond double's range: strtod says which way (infinity, or zero for an underflow).
-  if (error == std::errc::result_out_of_range) return std::strtod(std::string(first, last).c_str(), nullptr);
-  if (error != std::errc()) return std::nullopt;
-  return value;
-}
-
 double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale) {
-  const std::optional<double> value = parseWholeNumber(text);
+  const std::optional<double> value = parseNumber(text);
   if (!value) throw UsageError(what + ": " + quote(text) + " is not a number");
   if (!std::isfinite(*value)) throw UsageError(what + ": " + quote(text) + " is not a finite number");
   if (const std::string problem = rangeProblem(range, *value * scale); !problem.empty()) throw UsageError(what + ": " + problem);

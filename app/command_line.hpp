@@ -37,8 +37,6 @@ struct CommandLine {
   std::string textOption(const std::string& name, const std::string& fallback = "") const;
 };
 
-/// The whole of `text` as a number, or nothing when any of it is not one.
-std::optional<double> parseWholeNumber(const std::string& text);
 /// `text` (what the user typed for `what`) as a number within `range`, or a UsageError saying why
 /// ("--max-iter: must be from 1 to 100,000, got 2000000000").
 double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale = 1.0);

@@ -22,7 +22,7 @@ std::vector<double> numberList(const CommandLine& line, const std::string& name,
   std::vector<double> values;
   for (const std::string& item : splitList(line.textOption(name))) {
     if (values.size() == most) throw UsageError("--" + name + ": more than " + std::to_string(most) + " values");
-    const std::optional<double> v = parseWholeNumber(item);
+    const std::optional<double> v = parseNumber(item);
     if (!v || !std::isfinite(*v)) throw UsageError("--" + name + ": " + quote(item) + " is not a finite number");
     values.push_back(*v);
   }

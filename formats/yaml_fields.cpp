@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -45,22 +44,14 @@ std::string joined(std::initializer_list<const char*> names) {
   return list;
 }
 
-/// A YAML scalar as a number: the whole text, with an optional sign, and YAML's .inf/.nan spellings.
-std::optional<double> parseNumber(const std::string& text) {
+/// A YAML scalar as a number: YAML's .inf/.nan spellings, else Kinelab's one number parser.
+std::optional<double> yamlNumber(const std::string& text) {
   static const std::pair<const char*, double> kSpecial[] = {
       {".inf", INFINITY}, {"+.inf", INFINITY}, {"-.inf", -INFINITY}, {".Inf", INFINITY}, {"-.Inf", -INFINITY},
       {".INF", INFINITY}, {"-.INF", -INFINITY}, {".nan", NAN},       {".NaN", NAN},       {".NAN", NAN}};
   for (const auto& [spelling, value] : kSpecial)
     if (text == spelling) return value;
-  const char* first = text.data();
-  const char* last = first + text.size();
-  if (first != last && *first == '+') ++first;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(first, last, value);
-  // Out of range (1e999) parses as an error: report it as not finite rather than not a number.
-  if (error == std::errc::result_out_of_range && end == last) return INFINITY;
-  if (error != std::errc() || end != last) return std::nullopt;
-  return value;
+  return parseNumber(text);
 }
 
 }  // namespace
@@ -101,7 +92,7 @@ Field Field::element(std::size_t index) const {
 
 double Field::number() const {
   if (!isScalar()) fail("expected a number");
-  const std::optional<double> value = parseNumber(node_->scalar);
+  const std::optional<double> value = yamlNumber(node_->scalar);
   if (!value) fail("expected a number, got " + quote(node_->scalar));
   if (!std::isfinite(*value)) fail("must be a finite number, got " + quote(node_->scalar));
   return *value;

@@ -2,6 +2,7 @@
 #include "number_range.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,19 @@ std::string withUnit(const std::string& text, const NumberRange& range) {
 }
 
 }  // namespace
+
+std::optional<double> parseNumber(const std::string& text) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (first == last || end != last) return std::nullopt;
+  // Beyond double's range: strtod says which way (infinity, or zero for an underflow).
+  if (error == std::errc::result_out_of_range) return std::strtod(std::string(first, last).c_str(), nullptr);
+  if (error != std::errc()) return std::nullopt;
+  return value;
+}
 
 std::string countText(double value) {
   if (std::abs(value) >= 1e15 || value != std::floor(value)) return numberText(value);

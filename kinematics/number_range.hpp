@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace kinelab {
@@ -17,6 +18,11 @@ struct NumberRange {
   bool whole;            ///< whole numbers only
   const char* unit;      ///< SI unit ("" for a count)
 };
+
+/// The whole of `text` as a decimal number (an optional sign, "1e-3", "inf"), or nothing when any
+/// of it is not one. Beyond double's range it is infinite (or zero for an underflow), so that the
+/// caller's finiteness check names it.
+std::optional<double> parseNumber(const std::string& text);
 
 /// Empty when `value` lies in `range`; otherwise why not, e.g. "must be from 0 (excluded) to 1 s, got 5".
 std::string rangeProblem(const NumberRange& range, double value);

@@ -33,6 +33,19 @@ TEST(NumberRange, NumbersPrintShortAndExact) {
   EXPECT_EQ(countText(2.5), "2.5");
 }
 
+TEST(NumberRange, OneParserReadsNumbersForFilesAndTheCommandLine) {
+  EXPECT_EQ(parseNumber("+1.5"), 1.5);
+  EXPECT_EQ(parseNumber("-2.5e-3"), -2.5e-3);
+  EXPECT_EQ(parseNumber("1e999"), INFINITY);  // out of range: infinite, for the finiteness check to name
+  EXPECT_EQ(parseNumber("-1e999"), -INFINITY);
+  EXPECT_EQ(parseNumber("1e-400"), 0.0);  // an underflow is the nearest double, zero
+  EXPECT_FALSE(parseNumber("0x10"));
+  EXPECT_FALSE(parseNumber("1.5 m"));
+  EXPECT_FALSE(parseNumber(" 1"));
+  EXPECT_FALSE(parseNumber(""));
+  EXPECT_FALSE(parseNumber("+"));
+}
+
 TEST(NumberRange, TheReadmeListsEveryRangeAsTheCodeHasIt) {
   std::ifstream in(KINELAB_README);
   std::stringstream readme;

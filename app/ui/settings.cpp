@@ -50,7 +50,7 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
       continue;
     }
     const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-    const std::optional<double> number_value = parseWholeNumber(value);
+    const std::optional<double> number_value = parseNumber(value);
     if (key == "light_theme" && (value == "true" || value == "false")) {
       settings.light_theme = value == "true";
     } else if ((key == "window_width" || key == "window_height") && number_value && rangeProblem(ranges::kWindowSide, *number_value).empty()) {
