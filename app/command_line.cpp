@@ -8,12 +8,21 @@
 
 namespace kinelab {
 
-double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale) {
+double finiteNumber(const std::string& text, const std::string& what) {
   const std::optional<double> value = parseNumber(text);
   if (!value) throw UsageError(what + ": " + quote(text) + " is not a number");
   if (!std::isfinite(*value)) throw UsageError(what + ": " + quote(text) + " is not a finite number");
-  if (const std::string problem = rangeProblem(range, *value * scale); !problem.empty()) throw UsageError(what + ": " + problem);
-  return *value * scale;
+  return *value;
+}
+
+void requireInRange(const std::string& what, const NumberRange& range, double value) {
+  if (const std::string problem = rangeProblem(range, value); !problem.empty()) throw UsageError(what + ": " + problem);
+}
+
+double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale) {
+  const double value = finiteNumber(text, what) * scale;
+  requireInRange(what, range, value);
+  return value;
 }
 
 void CommandLine::allowOnly(const std::vector<std::string>& allowed) const {

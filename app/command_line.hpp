@@ -37,8 +37,11 @@ struct CommandLine {
   std::string textOption(const std::string& name, const std::string& fallback = "") const;
 };
 
-/// `text` (what the user typed for `what`) as a number within `range`, or a UsageError saying why
-/// ("--max-iter: must be from 1 to 100,000, got 2000000000").
+/// `text` (what the user typed for `what`) as a finite number, or a UsageError saying why.
+double finiteNumber(const std::string& text, const std::string& what);
+/// A UsageError ("--max-iter: must be from 1 to 100,000, got 2000000000") unless `value` lies in `range`.
+void requireInRange(const std::string& what, const NumberRange& range, double value);
+/// finiteNumber times `scale` (e.g. degrees to radians), within `range`.
 double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale = 1.0);
 
 /// Options that take a value; every other "--x" is a flag. Values like "-0.5" are never options.

@@ -22,9 +22,7 @@ std::vector<double> numberList(const CommandLine& line, const std::string& name,
   std::vector<double> values;
   for (const std::string& item : splitList(line.textOption(name))) {
     if (values.size() == most) throw UsageError("--" + name + ": more than " + std::to_string(most) + " values");
-    const std::optional<double> v = parseNumber(item);
-    if (!v || !std::isfinite(*v)) throw UsageError("--" + name + ": " + quote(item) + " is not a finite number");
-    values.push_back(*v);
+    values.push_back(finiteNumber(item, "--" + name));
   }
   return values;
 }
@@ -97,8 +95,7 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   if (line.options.count("target")) {
     const std::vector<double> t = numberList(line, "target", 3);
     if (t.size() != 3) throw UsageError("--target: expected x,y,z in m");
-    for (const double v : t)
-      if (const std::string problem = rangeProblem(ranges::kLength, v); !problem.empty()) throw UsageError("--target: " + problem);
+    for (const double v : t) requireInRange("--target", ranges::kLength, v);
     r.target = Eigen::Vector3d(t[0], t[1], t[2]);
   }
   r.camera = textIfGiven(line, "camera");
@@ -178,8 +175,7 @@ void applyRequest(const RenderRequest& r, PreparedScene& prepared, ViewChoice& v
     for (int i = 0; i < robot.dof(); ++i) {
       const bool revolute = robot.joints()[i].isRevolute();
       q[i] = (*r.q)[i] * (r.degrees && revolute ? deg : 1.0);
-      if (const std::string problem = rangeProblem(revolute ? ranges::kAngle : ranges::kLength, q[i]); !problem.empty())
-        throw UsageError("--q: joint " + robot.joints()[i].name + ": " + problem);
+      requireInRange("--q: joint " + robot.joints()[i].name, revolute ? ranges::kAngle : ranges::kLength, q[i]);
     }
     prepared.pose = q;
     prepared.pose_given = true;

@@ -23,12 +23,6 @@ constexpr std::size_t kMaxEtsFactors = 1000;
 /// More meshes than this are refused: a few per link are plenty.
 constexpr std::size_t kMaxVisuals = 256;
 
-/// A value already in SI, which must lie in `range`; otherwise a FileError at `where`.
-double inRange(const Field& where, double value, const NumberRange& range) {
-  if (const std::string problem = rangeProblem(range, value); !problem.empty()) where.fail(problem);
-  return value;
-}
-
 Units readUnits(const Field& field) {
   field.expectMap({"angle", "length"});
   Units units;
@@ -49,8 +43,8 @@ Eigen::Isometry3d readTransform(const Field& field, const Units& units) {
     if (matrix.sequenceSize() != 4) matrix.fail("expected 4 rows of 4 numbers");
     for (int r = 0; r < 4; ++r) {
       const std::vector<double> row = matrix.element(r).numbers(4);
-      for (int c = 0; c < 4; ++c) M(r, c) = row[c] * (c == 3 && r < 3 ? units.length : 1.0);
-      if (r < 3) inRange(matrix.element(r).element(3), M(r, 3), ranges::kLength);
+      for (int c = 0; c < 4; ++c) M(r, c) = row[c];
+      if (r < 3) M(r, 3) = matrix.element(r).element(3).number(ranges::kLength, units.length);
     }
     if ((M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12)
       matrix.element(3).fail("last row of a homogeneous transform must be [0, 0, 0, 1]");
@@ -146,7 +140,8 @@ ElementaryTransformSequence readEts(const Field& field, const std::vector<Joint>
     ElementaryTransform e;
     e.rotation = parsed.factor->rotation;
     e.axis = parsed.factor->axis;
-    e.value = inRange(f, parsed.factor->value * (e.rotation ? units.angle : units.length), e.rotation ? ranges::kAngle : ranges::kLength);
+    e.value = parsed.factor->value * (e.rotation ? units.angle : units.length);
+    if (const std::string problem = rangeProblem(e.rotation ? ranges::kAngle : ranges::kLength, e.value); !problem.empty()) f.fail(problem);
     if (!parsed.factor->joint.empty()) {
       const auto joint = std::find_if(joints.begin(), joints.end(), [&](const Joint& j) { return j.name == parsed.factor->joint; });
       if (joint == joints.end()) f.fail(quote(text) + ": no joint named " + quote(parsed.factor->joint));
@@ -167,8 +162,8 @@ ScrewModel readScrews(const Field& field, const std::vector<Joint>& joints, cons
     const Field axis = axes.element(i);
     const std::vector<double> s = axis.numbers(6);
     Vector6d S;
-    S << s[0], s[1], s[2], s[3] * units.length, s[4] * units.length, s[5] * units.length;
-    for (int k = 3; k < 6; ++k) inRange(axis.element(k), S[k], ranges::kLength);  // the axis part is checked as a unit vector
+    S << s[0], s[1], s[2], 0, 0, 0;  // omega: checked as a unit vector (or zero) by the model
+    for (int k = 3; k < 6; ++k) S[k] = axis.element(k).number(ranges::kLength, units.length);
     model.axes.push_back(S);
   }
   model.home = readTransform(field.child("home"), units);

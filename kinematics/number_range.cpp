@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 namespace kinelab {
@@ -18,6 +19,10 @@ std::string withUnit(const std::string& text, const NumberRange& range) {
 }
 
 }  // namespace
+
+void checkInRange(const NumberRange& range, double value, const std::string& what) {
+  if (const std::string problem = rangeProblem(range, value); !problem.empty()) throw std::invalid_argument(what + " " + problem);
+}
 
 std::optional<double> parseNumber(const std::string& text) {
   const char* first = text.data();

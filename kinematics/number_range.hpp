@@ -26,6 +26,9 @@ std::optional<double> parseNumber(const std::string& text);
 
 /// Empty when `value` lies in `range`; otherwise why not, e.g. "must be from 0 (excluded) to 1 s, got 5".
 std::string rangeProblem(const NumberRange& range, double value);
+/// Throws std::invalid_argument("WHAT must lie in ...") unless `value` lies in `range`: the models'
+/// and paths' own check, for values that come from the app as well as from files.
+void checkInRange(const NumberRange& range, double value, const std::string& what);
 /// "(0, 1] s", "1 to 50,000,000", for messages and the documentation.
 std::string rangeText(const NumberRange& range);
 /// A number for messages: shortest form that reads back the same ("0.001", "4e+10", "1e+308").

@@ -19,15 +19,10 @@ constexpr double kLengthTolerance = 1e-9;  // m: shorter counts as zero
 
 void checkCoordinates(const Eigen::Vector3d& v, const char* what) {
   if (!v.allFinite()) fail(std::string(what) + " has a non-finite coordinate");
-  for (int k = 0; k < 3; ++k)
-    if (const std::string problem = rangeProblem(ranges::kLength, v[k]); !problem.empty())
-      fail(std::string(what) + " " + "xyz"[k] + " " + problem);
+  for (int k = 0; k < 3; ++k) checkInRange(ranges::kLength, v[k], std::string(what) + " " + "xyz"[k]);
 }
 
-void checkDuration(double duration) {
-  if (const std::string problem = rangeProblem(ranges::kPathDuration, duration); !problem.empty())
-    fail("segment duration " + problem);
-}
+void checkDuration(double duration) { checkInRange(ranges::kPathDuration, duration, "segment duration"); }
 
 Eigen::Vector3d unitAxis(const Eigen::Vector3d& axis) {
   checkCoordinates(axis, "arc axis");
@@ -153,8 +148,7 @@ Path::Path(std::vector<PathSegment> segments) : segments_(std::move(segments)) {
     starts_.push_back(duration_);
     duration_ += segments_[i].duration;
   }
-  if (const std::string problem = rangeProblem(ranges::kPathDuration, duration_); !problem.empty())
-    fail("the whole path's duration " + problem);
+  checkInRange(ranges::kPathDuration, duration_, "the whole path's duration");
 }
 
 PathSample Path::sample(double t) const {

@@ -20,14 +20,9 @@ std::string jointLabel(const std::vector<Joint>& joints, int i) {
   return out.str();
 }
 
-/// `value` (a length or an angle, by `range`) within its documented range; else names `what`.
-void checkRange(double value, const NumberRange& range, const std::string& what) {
-  if (const std::string problem = rangeProblem(range, value); !problem.empty()) fail(what + " " + problem);
-}
-
 void checkTransform(const Eigen::Isometry3d& T, const std::string& what) {
   if (!T.matrix().allFinite()) fail(what + ": transform has a non-finite entry (NaN or infinity)");
-  for (int k = 0; k < 3; ++k) checkRange(T.translation()[k], ranges::kLength, what + ": translation " + "xyz"[k]);
+  for (int k = 0; k < 3; ++k) checkInRange(ranges::kLength, T.translation()[k], what + ": translation " + "xyz"[k]);
   const std::string defect = rotationDefect(T.linear());
   if (!defect.empty()) fail(what + ": " + defect);
   const Eigen::RowVector4d last_row = T.matrix().row(3);
@@ -44,8 +39,8 @@ void checkJoints(const std::vector<Joint>& joints) {
     if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
       fail(jointLabel(joints, i) + ": limits must be finite numbers");
     const NumberRange& range = j.isRevolute() ? ranges::kAngle : ranges::kLength;
-    checkRange(j.lower, range, jointLabel(joints, i) + ": lower limit");
-    checkRange(j.upper, range, jointLabel(joints, i) + ": upper limit");
+    checkInRange(range, j.lower, jointLabel(joints, i) + ": lower limit");
+    checkInRange(range, j.upper, jointLabel(joints, i) + ": upper limit");
     if (j.lower > j.upper) {
       std::ostringstream out;
       out << jointLabel(joints, i) << ": lower limit " << j.lower << " > upper limit " << j.upper;
@@ -126,10 +121,10 @@ Robot Robot::fromDh(Info info, std::vector<Joint> joints, DhTable table) {
     if (!std::isfinite(r.a) || !std::isfinite(r.alpha) || !std::isfinite(r.d) || !std::isfinite(r.theta))
       fail("D-H row " + std::to_string(i + 1) + ": a, alpha, d and theta must be finite numbers");
     const std::string row = "D-H row " + std::to_string(i + 1) + ": ";
-    checkRange(r.a, ranges::kLength, row + "a");
-    checkRange(r.d, ranges::kLength, row + "d");
-    checkRange(r.alpha, ranges::kAngle, row + "alpha");
-    checkRange(r.theta, ranges::kAngle, row + "theta");
+    checkInRange(ranges::kLength, r.a, row + "a");
+    checkInRange(ranges::kLength, r.d, row + "d");
+    checkInRange(ranges::kAngle, r.alpha, row + "alpha");
+    checkInRange(ranges::kAngle, r.theta, row + "theta");
     robot.links_.push_back(linkFromDhRow(table.convention, r, robot.joints_[i].type));
     appendDhRow(robot.ets_, table.convention, r, robot.joints_[i].type, i);
   }
@@ -146,7 +141,7 @@ Robot Robot::fromEts(Info info, std::vector<Joint> joints, ElementaryTransformSe
   for (std::size_t k = 0; k < ets.size(); ++k) {
     const ElementaryTransform& e = ets[k];
     if (!std::isfinite(e.value)) fail("elementary transform " + std::to_string(k + 1) + ": value must be finite");
-    checkRange(e.value, e.rotation ? ranges::kAngle : ranges::kLength, "elementary transform " + std::to_string(k + 1) + ": value");
+    checkInRange(e.rotation ? ranges::kAngle : ranges::kLength, e.value, "elementary transform " + std::to_string(k + 1) + ": value");
     if (!e.isJoint()) {
       pending = pending * e.transform();
       continue;
@@ -195,7 +190,7 @@ Robot Robot::fromScrews(Info info, std::vector<Joint> joints, ScrewModel screws)
     const Vector6d& S = screws.axes[i];
     const std::string what = "screw axis of " + jointLabel(robot.joints_, i);
     if (!S.allFinite()) fail(what + ": entries must be finite numbers");
-    for (int k = 3; k < 6; ++k) checkRange(S[k], ranges::kLength, what + ": v");
+    for (int k = 3; k < 6; ++k) checkInRange(ranges::kLength, S[k], what + ": v");
     const Eigen::Vector3d omega = S.head<3>(), v = S.tail<3>();
     Eigen::Vector3d direction, point = Eigen::Vector3d::Zero();
     if (robot.joints_[i].isRevolute()) {

@@ -205,8 +205,7 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
   } else {
     total = options.samples;
   }
-  if (const std::string problem = rangeProblem(ranges::kWorkspaceSamples, static_cast<double>(total)); !problem.empty())
-    throw std::invalid_argument("workspace sample count " + problem);
+  checkInRange(ranges::kWorkspaceSamples, static_cast<double>(total), "workspace sample count");
   if (const std::string problem = workspaceWorkProblem(robot, total, options.manipulability); !problem.empty())
     throw std::invalid_argument(problem);
 
