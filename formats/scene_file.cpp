@@ -199,8 +199,7 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
   if (f.has("settle_time")) {
     const Field settle = f.child("settle_time");
     o.settle_time = settle.number();
-    if (*o.settle_time < 0.0 || *o.settle_time > path.duration())
-      settle.fail("must lie within the path's duration [0, " + numberText(path.duration()) + "] s, got " + settle.text() + " s");
+    if (const std::string problem = path.momentProblem(*o.settle_time); !problem.empty()) settle.fail(problem);
   }
   if (const std::string problem = clikStabilityProblem(o); !problem.empty()) f.fail(problem);
   return o;
@@ -261,8 +260,7 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
   SceneDisplay display;
   if (field.has("time")) {
     display.time = field.child("time").number();
-    if (display.time < 0.0 || display.time > path.duration())
-      field.child("time").fail("must lie within the path's duration [0, " + numberText(path.duration()) + "] s");
+    if (const std::string problem = path.momentProblem(display.time); !problem.empty()) field.child("time").fail(problem);
   }
   if (field.has("camera")) display.camera = field.child("camera").choice({"orbit", "top", "side", "front"});
   if (field.has("projection")) display.projection = field.child("projection").choice({"perspective", "orthographic"});

@@ -429,9 +429,8 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   const int n = robot.dof();
   if (!std::isfinite(options.dt) || options.dt <= 0.0) fail("CLIK dt must be a positive number of seconds");
   if (const std::string problem = clikSizeProblem(robot, path, options); !problem.empty()) fail("CLIK: " + problem);
-  if (options.settle_time && !(*options.settle_time >= 0.0 && *options.settle_time <= path.duration()))
-    fail("CLIK settle time " + numberText(*options.settle_time) + " s must lie within the path's duration [0, " +
-         numberText(path.duration()) + "] s");
+  if (options.settle_time)
+    if (const std::string problem = path.momentProblem(*options.settle_time); !problem.empty()) fail("CLIK settle time " + problem);
   std::array<int, 6> rows{};
   int m = 0;
   bool wants_orientation = false;

@@ -151,6 +151,11 @@ Path::Path(std::vector<PathSegment> segments) : segments_(std::move(segments)) {
   checkInRange(ranges::kPathDuration, duration_, "the whole path's duration");
 }
 
+std::string Path::momentProblem(double t) const {
+  if (t >= 0.0 && t <= duration_) return "";
+  return "must lie within the path's duration [0, " + numberText(duration_) + "] s, got " + numberText(t) + " s";
+}
+
 PathSample Path::sample(double t) const {
   PathSample out;
   // The last segment starting at or before t (the first for t < 0): a binary search, since CLIK

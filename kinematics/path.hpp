@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "timing_law.hpp"
@@ -87,6 +88,9 @@ class Path {
 
   /// The sample at time t, clamped to [0, duration()].
   PathSample sample(double t) const;
+  /// Empty when t lies in [0, duration()]; else "must lie within the path's duration [0, 40] s,
+  /// got 50 s" (a settle time, a display time).
+  std::string momentProblem(double t) const;
 
  private:
   std::vector<PathSegment> segments_;
