@@ -129,9 +129,9 @@ WorkspaceRequest parseWorkspaceRequest(const CommandLine& line) {
       options.grid.push_back(static_cast<int>(checkedNumber(item, "--grid", ranges::kWorkspaceSamples)));
     }
   }
-  if (output.ends_with(".csv") && options.grid.empty() && static_cast<double>(options.samples) > ranges::kWorkspaceCsvPoints.highest)
-    throw UsageError("-n " + countText(static_cast<double>(options.samples)) + ": at most " +
-                     countText(ranges::kWorkspaceCsvPoints.highest) + " points go into a CSV file (it would be gigabytes): write .ply");
+  if (options.grid.empty())  // a grid's point count is known once its orientation-only joints are
+    if (const std::string problem = cloudSizeProblem(output, static_cast<double>(options.samples)); !problem.empty())
+      throw UsageError("-n " + countText(static_cast<double>(options.samples)) + ": " + problem);
   if (options.grid.empty())
     if (const std::string problem = workspaceWorkProblem(request.robot, options.samples, options.manipulability); !problem.empty())
       throw UsageError("-n: " + problem);

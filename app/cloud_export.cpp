@@ -58,12 +58,16 @@ void checkCloudFileName(const std::string& path) {
     throw std::invalid_argument("'" + path + "': the workspace file must end in .ply or .csv");
 }
 
+std::string cloudSizeProblem(const std::string& path, double points) {
+  if (!path.ends_with(".csv") || points <= ranges::kWorkspaceCsvPoints.highest) return "";
+  return "at most " + countText(ranges::kWorkspaceCsvPoints.highest) + " points go into a CSV file (it would be gigabytes): write .ply";
+}
+
 void writeCloud(const WorkspaceCloud& cloud, const std::string& path) {
   checkCloudFileName(path);
-  if (path.ends_with(".csv") && static_cast<double>(cloud.points.size()) > ranges::kWorkspaceCsvPoints.highest)
-    throw std::invalid_argument("'" + path + "': " + countText(static_cast<double>(cloud.points.size())) +
-                                " points are more than a CSV file takes (" + countText(ranges::kWorkspaceCsvPoints.highest) +
-                                "; it would be gigabytes): write .ply");
+  const auto points = static_cast<double>(cloud.points.size());
+  if (const std::string problem = cloudSizeProblem(path, points); !problem.empty())
+    throw std::invalid_argument("'" + path + "': " + countText(points) + " points: " + problem);
   writeFileAtomically(path, [&](std::ostream& out) {
     if (path.ends_with(".ply")) writePly(cloud, out);
     else writeCsv(cloud, out);

@@ -39,7 +39,7 @@ Eigen::VectorXd readConfiguration(const CommandLine& line, const Robot& robot, s
 std::vector<int> jointsOutsideLimits(const Robot& robot, const Eigen::VectorXd& q) {
   std::vector<int> outside;
   for (int i = 0; i < robot.dof(); ++i)
-    if (q[i] < robot.joints()[i].lower || q[i] > robot.joints()[i].upper) outside.push_back(i);
+    if (!robot.joints()[i].withinLimits(q[i])) outside.push_back(i);
   return outside;
 }
 

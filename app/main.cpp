@@ -75,9 +75,9 @@ const std::map<std::string, std::string> kCommandHelp{
   Samples the reachable workspace within the joint limits: N seeded random configurations (default
   100000, at most 50,000,000 and 350,000,000 joint evaluations: N x joints, x 8 with
   --manipulability) or a regular grid with one count per joint, and writes the tool points as
-  binary PLY or CSV (at most 10,000,000 points). Joints that only turn the tool (their axis passes through the tool point) are held at the
-  centre of their ranges: orientation does not change reach. Prints the bounding box and, for a
-  SCARA, the radial range in the base plane.
+  binary PLY or CSV (at most 10,000,000 points). Joints that only turn the tool (their axis
+  passes through the tool point) are held at the centre of their ranges: orientation does not
+  change reach. Prints the bounding box and, for a SCARA, the radial range in the base plane.
   Example: kinelab workspace seed-scara --grid 100,100,20 -o scara.ply
 )"},
     {"render", R"(kinelab render SCENE|ROBOT -o out.png [--size 1280x720] [--time T] [--camera orbit|top|side|front]
@@ -118,16 +118,6 @@ const std::map<std::string, std::string> kCommandHelp{
     {"demo", "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n"},
 };
 
-/// A message as one line: control characters from user input (a newline in a key) escaped.
-std::string oneLine(const std::string& message) {
-  std::string line;
-  for (const char c : message) {
-    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) line += c;
-    else line += c == '\n' ? "\\n" : "?";
-  }
-  return line;
-}
-
 int printHelp(const std::string& command) {
   if (command.empty()) {
     std::cout << kUsage;
@@ -158,12 +148,12 @@ int main(int argc, char** argv) {
     if (line.flag("help")) return printHelp(line.command);
     return runCommand(line, std::cout, std::cerr);
   } catch (const UsageError& e) {
-    std::cerr << "kinelab: " << oneLine(e.what()) << " (see kinelab " << (kCommandHelp.count(line.command) ? line.command + " " : "")
+    std::cerr << "kinelab: " << escapedControls(e.what()) << " (see kinelab " << (kCommandHelp.count(line.command) ? line.command + " " : "")
               << "--help)\n";
   } catch (const FileError& e) {
-    std::cerr << "kinelab: " << oneLine(e.what()) << '\n';
+    std::cerr << "kinelab: " << escapedControls(e.what()) << '\n';
   } catch (const std::exception& e) {
-    std::cerr << "kinelab: " << oneLine((line.command.empty() ? "" : line.command + ": ") + e.what()) << '\n';
+    std::cerr << "kinelab: " << escapedControls((line.command.empty() ? "" : line.command + ": ") + e.what()) << '\n';
   }
   return 2;
 }

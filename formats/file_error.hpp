@@ -13,6 +13,10 @@ class FileError : public std::runtime_error {
   FileError(const std::string& file, int line, const std::string& key, const std::string& message);
 };
 
+/// `text` with control characters escaped (\n, \t, \x1b), so that a message stays one line
+/// whatever the user typed.
+std::string escapedControls(const std::string& text);
+
 /// User text for a message, in quotes: whole when short, else its start and its length, so that a
 /// 30,000-character entry does not become a 30,000-character message.
 std::string quote(const std::string& text);

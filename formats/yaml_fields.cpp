@@ -22,16 +22,20 @@ FileError::FileError(const std::string& file, int line, const std::string& key, 
     : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + (key.empty() ? "" : shortKey(key) + ": ") +
                          message) {}
 
+std::string escapedControls(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (c == '\n') escaped += "\\n";
+    else if (c == '\t') escaped += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) escaped += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
+    else escaped += c;
+  }
+  return escaped;
+}
+
 std::string quote(const std::string& text) {
   constexpr std::size_t kShown = 48;
-  // Control characters escaped, so that a message stays one line whatever the user typed.
-  std::string shown;
-  for (const char c : text.substr(0, kShown)) {
-    if (c == '\n') shown += "\\n";
-    else if (c == '\t') shown += "\\t";
-    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) shown += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
-    else shown += c;
-  }
+  const std::string shown = escapedControls(text.substr(0, kShown));
   if (text.size() <= kShown) return "'" + shown + "'";
   return "'" + shown + "...' (" + std::to_string(text.size()) + " characters)";
 }
