@@ -160,9 +160,9 @@ ScrewModel readScrews(const Field& field, const std::vector<Joint>& joints, cons
     axes.fail("has " + std::to_string(axes.sequenceSize()) + " screw axes for " + std::to_string(joints.size()) + " joints");
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const Field axis = axes.element(i);
-    const std::vector<double> s = axis.numbers(6);
+    axis.expectNumberCount(6);
     Vector6d S;
-    S << s[0], s[1], s[2], 0, 0, 0;  // omega: checked as a unit vector (or zero) by the model
+    for (int k = 0; k < 3; ++k) S[k] = axis.element(k).number();  // omega: checked as a unit vector (or zero) by the model
     for (int k = 3; k < 6; ++k) S[k] = axis.element(k).number(ranges::kLength, units.length);
     model.axes.push_back(S);
   }

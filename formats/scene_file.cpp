@@ -178,7 +178,7 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
   }
   if (f.has("joint_rate_limit")) {
     const Field limit = f.child("joint_rate_limit");
-    limit.numbers(robot.dof());  // the count first
+    limit.expectNumberCount(robot.dof());
     Eigen::VectorXd rates(robot.dof());
     for (int i = 0; i < robot.dof(); ++i)
       rates[i] = limit.element(i).number(ranges::kJointRateLimit, robot.joints()[i].isRevolute() ? units.angle : units.length);
@@ -210,7 +210,7 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
   if (f.has("q")) {
     if (f.has("from")) f.fail("give either 'q' or 'from', not both");
     const Field qf = f.child("q");
-    qf.numbers(robot.dof());  // the count first
+    qf.expectNumberCount(robot.dof());
     Eigen::VectorXd q(robot.dof());
     for (int i = 0; i < robot.dof(); ++i) {
       const bool revolute = robot.joints()[i].isRevolute();

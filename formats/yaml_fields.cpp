@@ -113,17 +113,22 @@ std::string Field::text() const {
   return node_->scalar;
 }
 
-std::vector<double> Field::numbers(std::size_t expected_size) const {
+void Field::expectNumberCount(std::size_t expected_size) const {
   if (!isSequence() || node_->items.size() != expected_size)
     fail("expected a list of " + std::to_string(expected_size) + " numbers");
+}
+
+std::vector<double> Field::numbers(std::size_t expected_size) const {
+  expectNumberCount(expected_size);
   std::vector<double> values;
   for (std::size_t i = 0; i < expected_size; ++i) values.push_back(element(i).number());
   return values;
 }
 
 std::vector<double> Field::numbers(std::size_t expected_size, const NumberRange& range, double scale) const {
-  std::vector<double> values = numbers(expected_size);
-  for (std::size_t i = 0; i < expected_size; ++i) values[i] = element(i).number(range, scale);
+  expectNumberCount(expected_size);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < expected_size; ++i) values.push_back(element(i).number(range, scale));
   return values;
 }
 

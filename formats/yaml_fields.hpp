@@ -45,6 +45,8 @@ class Field {
   /// A finite number times `scale` (the file's unit in SI), which must lie within `range` (SI).
   double number(const NumberRange& range, double scale = 1.0) const;
   std::string text() const;            ///< scalar
+  /// This node must be a list of `expected_size` entries (read one by one, each with its own unit).
+  void expectNumberCount(std::size_t expected_size) const;
   std::vector<double> numbers(std::size_t expected_size) const;  ///< sequence of finite numbers
   /// The same, each times `scale` and within `range`.
   std::vector<double> numbers(std::size_t expected_size, const NumberRange& range, double scale = 1.0) const;
