@@ -298,10 +298,11 @@ const char* secondaryObjectiveName(SecondaryObjective objective) {
   return "?";
 }
 
-std::string clikSizeProblem(const Robot& robot, const Path& path, const ClikOptions& options) {
-  const double duration = path.duration(), dt = options.dt;
+namespace {
+
+/// clikSizeProblem for a log of `columns` columns (runClik has them at hand).
+std::string logSizeProblem(double duration, double dt, double columns) {
   const double steps = std::round(duration / dt);
-  const auto columns = static_cast<double>(logColumns(robot, path.hasOrientation(), !options.obstacles.empty()).size());
   const double most_steps = std::min(ranges::kClikSteps.highest, std::floor(ranges::kClikLogValues.highest / columns));
   if (steps <= most_steps) return "";
   // The smallest dt that fits, rounded up to three significant digits so that it still fits.
@@ -315,6 +316,13 @@ std::string clikSizeProblem(const Robot& robot, const Path& path, const ClikOpti
   if (steps > ranges::kClikSteps.highest) return run + "; the limit is " + countText(ranges::kClikSteps.highest) + fitting;
   return run + " of " + countText(columns) + " logged values each; the log's limit is " + countText(ranges::kClikLogValues.highest) +
          " values" + fitting;
+}
+
+}  // namespace
+
+std::string clikSizeProblem(const Robot& robot, const Path& path, const ClikOptions& options) {
+  const auto columns = logColumns(robot, path.hasOrientation(), !options.obstacles.empty()).size();
+  return logSizeProblem(path.duration(), options.dt, static_cast<double>(columns));
 }
 
 std::string clikStabilityProblem(const ClikOptions& o) {
@@ -428,7 +436,12 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   robot.checkConfiguration(q0);
   const int n = robot.dof();
   if (!std::isfinite(options.dt) || options.dt <= 0.0) fail("CLIK dt must be a positive number of seconds");
-  if (const std::string problem = clikSizeProblem(robot, path, options); !problem.empty()) fail("CLIK: " + problem);
+  const bool orientation = path.hasOrientation();
+  const bool obstacles = !options.obstacles.empty();
+  std::vector<std::string> column_names = logColumns(robot, orientation, obstacles);
+  if (const std::string problem = logSizeProblem(path.duration(), options.dt, static_cast<double>(column_names.size()));
+      !problem.empty())
+    fail("CLIK: " + problem);
   if (options.settle_time)
     if (const std::string problem = path.momentProblem(*options.settle_time); !problem.empty()) fail("CLIK settle time " + problem);
   std::array<int, 6> rows{};
@@ -458,12 +471,10 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   if (options.joint_rate_limit && (options.joint_rate_limit->size() != n || (options.joint_rate_limit->array() <= 0.0).any()))
     fail("joint rate limit needs one positive value per joint");
 
-  const bool orientation = path.hasOrientation();
-  const bool obstacles = !options.obstacles.empty();
   std::vector<double> storage = std::move(result.log.values);
   result = ClikResult{};
   result.log.values = std::move(storage);
-  result.log.columns = logColumns(robot, orientation, obstacles);
+  result.log.columns = std::move(column_names);
   const int columns = static_cast<int>(result.log.columns.size());
   const long steps = std::lround(path.duration() / options.dt);  // within kClikSteps, checked above
   result.log.values.resize(static_cast<std::size_t>(steps + 1) * columns);
