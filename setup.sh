@@ -10,6 +10,8 @@ mode=${1:-run}
 case "$mode" in run | test | sanitize | fuzz) ;; *) echo "usage: $0 [run|test|sanitize|fuzz [SECONDS]]" >&2; exit 2 ;; esac
 
 packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev
+  # JSON: the app's state dump, and the tests reading the command line's --json output.
+  nlohmann-json3-dev
   # Rendering: OpenGL and EGL through glvnd, Mesa's software rasteriser (llvmpipe), meshes, images.
   libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev
   # The app: GLFW windows and Dear ImGui 1.86 (with its GLFW and OpenGL3 backends); its tests open

@@ -1,5 +1,11 @@
 # app: the kinelab executable: the command-line front end, and headless rendering over render/.
 add_library(kinelab_cli STATIC
+  core/document_history.cpp
+  core/frame_scene.cpp
+  core/results_worker.cpp
+  core/scene_document.cpp
+  core/scene_results.cpp
+  core/view_state.cpp
   clik_commands.cpp
   cloud_export.cpp
   command_line.cpp
@@ -7,7 +13,6 @@ add_library(kinelab_cli STATIC
   csv_export.cpp
   json_writer.cpp
   kinematics_commands.cpp
-  prepared_scene.cpp
   render_command.cpp
   render_request.cpp
   robot_file_writer.cpp
@@ -27,7 +32,7 @@ add_library(kinelab_cli STATIC
   ui/widgets.cpp
   ui/workspace_panel.cpp
 )
-target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 # Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
 # opens libGL.so.1 at run time.
 target_link_libraries(kinelab_cli PUBLIC kinelab_kinematics kinelab_formats kinelab_file_output kinelab_render

@@ -58,8 +58,10 @@ void checkCommand(const CommandLine& line) {
   } else if (c == "workspace") {
     parseWorkspaceRequest(line);
   } else if (c == "render") {
-    ViewChoice view;
-    loadRequested(parseRenderRequest(line), view);
+    const RenderRequest request = parseRenderRequest(line);
+    SceneDocument document = loadDocument(request.subject);
+    ViewState view = initialView(document);
+    applyRequest(request, document, view);
   } else if (c == "gui" || c.empty()) {
     parseGuiRequest(line);
   } else {

@@ -7,6 +7,7 @@
 #include <future>
 #include <numeric>
 
+#include "app/core/frame_scene.hpp"
 #include "ui/gui.hpp"
 
 namespace kinelab {
@@ -18,11 +19,10 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-Image drawFrame(const PreparedScene& prepared, const ViewChoice& view, const Camera& camera, double t,
-                HeadlessPlatform& platform, Renderer& renderer) {
+Image drawFrame(const SceneResults& results, const ViewState& view, HeadlessPlatform& platform, Renderer& renderer) {
   platform.beginFrame();
   const FramebufferSize size = platform.framebufferSize();
-  renderer.draw(frameScene(prepared, view, camera, t), size.width, size.height);
+  renderer.draw(frameScene(results, view), size.width, size.height);
   platform.endFrame();
   return platform.capture();
 }
@@ -40,15 +40,15 @@ void checkWritableFolder(const std::string& output) {
     throw std::runtime_error("cannot write " + output + ": no folder " + folder.string());
 }
 
-int runBench(const PreparedScene& prepared, const ViewChoice& view, const Camera& camera, int frames,
-             HeadlessPlatform& platform, Renderer& renderer, std::ostream& out) {
+int runBench(const SceneResults& results, const ViewState& view, int frames, HeadlessPlatform& platform, Renderer& renderer,
+             std::ostream& out) {
   std::vector<double> times;
   double building = 0.0;
   for (int i = 0; i <= frames; ++i) {
     const Clock::time_point start = Clock::now();
     platform.beginFrame();
     const FramebufferSize size = platform.framebufferSize();
-    const Scene scene = frameScene(prepared, view, camera, view.time);
+    const Scene scene = frameScene(results, view);
     if (i > 0) building += millisecondsSince(start);
     renderer.draw(scene, size.width, size.height);
     platform.endFrame();
@@ -60,7 +60,8 @@ int runBench(const PreparedScene& prepared, const ViewChoice& view, const Camera
   const double mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
-  const std::size_t points = prepared.workspace_points && view.options.workspace ? prepared.workspace_points->positions.size() : 0;
+  const std::size_t points =
+      results.workspace_points && results.document->display.options.workspace ? results.workspace_points->positions.size() : 0;
   char line[320];
   std::snprintf(line, sizeof line,
                 "%d frames at %dx%d (%s, %zu workspace points): mean %.2f ms, median %.2f ms, worst %.2f ms; first frame "
@@ -74,14 +75,22 @@ int runBench(const PreparedScene& prepared, const ViewChoice& view, const Camera
 
 }  // namespace
 
+/// The request's document and view, loaded and applied (checked before anything is computed).
+std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const RenderRequest& request) {
+  SceneDocument document = loadDocument(request.subject);
+  ViewState view = initialView(document);
+  applyRequest(request, document, view);
+  return {std::make_shared<const SceneDocument>(std::move(document)), view};
+}
+
 Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Renderer& renderer) {
   if (request.ui) return renderUiStill(request, platform, request.ui_scale);
-  ViewChoice view;
-  PreparedScene prepared = loadRequested(request, view);
-  prepare(prepared, view);
+  auto [document, view] = requestedScene(request);
+  const SceneResults results = computeResults(document, nullptr);
+  if (!results.problems.empty()) throw std::runtime_error(results.problems.front());
   const FramebufferSize size = platform.framebufferSize();
-  const Camera camera = cameraFor(prepared, view, static_cast<double>(size.width) / size.height);
-  return drawFrame(prepared, view, camera, view.time, platform, renderer);
+  view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(size.width) / size.height);
+  return drawFrame(results, view, platform, renderer);
 }
 
 int runRender(const CommandLine& line, std::ostream& out) {
@@ -97,19 +106,19 @@ int runRender(const CommandLine& line, std::ostream& out) {
         << static_cast<int>(millisecondsSince(start)) << " ms\n";
     return 0;
   }
-  ViewChoice view;
-  PreparedScene prepared = loadRequested(request, view);
+  auto [document, view] = requestedScene(request);
   // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.
-  std::future<void> preparing = std::async(std::launch::async, [&] { prepare(prepared, view); });
+  std::future<SceneResults> computing = std::async(std::launch::async, [document = document] { return computeResults(document, nullptr); });
   HeadlessPlatform platform(request.width, request.height, request.msaa);
   Renderer renderer(shaderDirectory());
-  preparing.get();
+  const SceneResults results = computing.get();
   if (timing) std::fprintf(stderr, "prepared, EGL and shaders ready at %.1f ms\n", millisecondsSince(start));
-  const Camera camera = cameraFor(prepared, view, static_cast<double>(request.width) / request.height);
-  if (request.bench > 0) return runBench(prepared, view, camera, request.bench, platform, renderer, out);
+  if (!results.problems.empty()) throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
+  view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(request.width) / request.height);
+  if (request.bench > 0) return runBench(results, view, request.bench, platform, renderer, out);
 
   if (request.frames == 1) {
-    const Image image = drawFrame(prepared, view, camera, view.time, platform, renderer);
+    const Image image = drawFrame(results, view, platform, renderer);
     if (timing) std::fprintf(stderr, "drawn at %.1f ms\n", millisecondsSince(start));
     writePng(image, request.output);
     char text[160];
@@ -118,10 +127,10 @@ int runRender(const CommandLine& line, std::ostream& out) {
     out << text;
     return 0;
   }
-  const double duration = sceneDuration(prepared);
+  const double duration = documentDuration(*document);
   for (int k = 0; k < request.frames; ++k) {
-    const double t = duration * k / (request.frames - 1);
-    writePng(drawFrame(prepared, view, camera, t, platform, renderer), sequenceName(request.output, k));
+    view.time = duration * k / (request.frames - 1);
+    writePng(drawFrame(results, view, platform, renderer), sequenceName(request.output, k));
   }
   out << "Wrote " << request.frames << " frames " << sequenceName(request.output, 0) << " .. "
       << sequenceName(request.output, request.frames - 1) << " over 0 .. " << duration << " s\n";

@@ -134,40 +134,38 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   return r;
 }
 
-PreparedScene loadRequested(const RenderRequest& r, ViewChoice& view) {
-  PreparedScene prepared = loadPreparedScene(r.subject, view);
-  applyRequest(r, prepared, view);
-  return prepared;
-}
-
-void applyRequest(const RenderRequest& r, PreparedScene& prepared, ViewChoice& view) {
+void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& view) {
   const double deg = std::numbers::pi / 180.0;
+  DisplaySettings& display = document.display;
+  CameraChoice& camera = display.camera;
   if (r.camera) {
-    view.view = *parseViewKind(*r.camera);
-    if (!r.projection) view.projection = view.view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
+    camera.view = *parseViewKind(*r.camera);
+    if (!r.projection) camera.projection = camera.view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
   }
-  if (r.projection) view.projection = *r.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
-  if (r.azimuth_deg) view.azimuth = *r.azimuth_deg * deg;
-  if (r.elevation_deg) view.elevation = *r.elevation_deg * deg;
-  if (r.distance) view.distance = r.distance;
-  if (r.target) view.target = r.target;
-  for (const std::string& item : r.show) setViewItem(view.options, item, true);
-  for (const std::string& item : r.hide) setViewItem(view.options, item, false);
-  if (r.cloud_colour) view.cloud_colouring = *parseCloudColouring(*r.cloud_colour);
-  if (r.cloud_style) view.options.cloud_style = *parseCloudStyle(*r.cloud_style);
-  if (r.workspace_samples) view.workspace_samples = *r.workspace_samples;
-  if (r.point_size) view.options.point_size = *r.point_size;
+  if (r.projection) camera.projection = *r.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+  if (r.azimuth_deg) camera.azimuth = *r.azimuth_deg * deg;
+  if (r.elevation_deg) camera.elevation = *r.elevation_deg * deg;
+  if (r.distance) camera.distance = r.distance;
+  if (r.target) camera.target = r.target;
+  view.camera.view = camera.view;
+  view.camera.projection = camera.projection;
+  for (const std::string& item : r.show) setViewItem(display.options, item, true);
+  for (const std::string& item : r.hide) setViewItem(display.options, item, false);
+  if (r.cloud_colour) display.cloud_colouring = *parseCloudColouring(*r.cloud_colour);
+  if (r.cloud_style) display.options.cloud_style = *parseCloudStyle(*r.cloud_style);
+  if (r.workspace_samples) display.workspace_samples = *r.workspace_samples;
+  if (r.point_size) display.options.point_size = *r.point_size;
   if (r.time) {
-    const double duration = sceneDuration(prepared);
+    const double duration = documentDuration(document);
     if (*r.time < 0.0 || *r.time > duration) {
       std::ostringstream message;
       message << "--time " << *r.time << " s is outside the run [0, " << duration << "] s";
       throw UsageError(message.str());
     }
-    view.time = *r.time;
+    display.time = view.time = *r.time;
   }
   if (r.q) {
-    const Robot& robot = prepared.robot;
+    const Robot& robot = document.robot;
     if (static_cast<int>(r.q->size()) != robot.dof())
       throw UsageError("--q: " + robot.name() + " has " + std::to_string(robot.dof()) + " joints, " +
                        std::to_string(r.q->size()) + " values given");
@@ -177,8 +175,8 @@ void applyRequest(const RenderRequest& r, PreparedScene& prepared, ViewChoice& v
       q[i] = (*r.q)[i] * (r.degrees && revolute ? deg : 1.0);
       requireInRange("--q: joint " + robot.joints()[i].name, revolute ? ranges::kAngle : ranges::kLength, q[i]);
     }
-    prepared.pose = q;
-    prepared.pose_given = true;
+    view.pose = q;
+    view.jogging = true;
   }
 }
 

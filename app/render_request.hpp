@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "command_line.hpp"
-#include "prepared_scene.hpp"
+#include "app/core/view_state.hpp"
 
 namespace kinelab {
 
@@ -38,10 +38,9 @@ const std::vector<std::string>& renderValuedOptions();
 /// Throws UsageError naming the option at fault.
 RenderRequest parseRenderRequest(const CommandLine& line);
 
-/// The scene with the request's view choices applied over the scene file's. Throws UsageError for
-/// a q of the wrong length, a time outside the run, or an unknown view item.
-PreparedScene loadRequested(const RenderRequest& request, ViewChoice& view);
-/// The request's choices (time, camera, view items, cloud, q) over an already loaded scene's.
-void applyRequest(const RenderRequest& request, PreparedScene& prepared, ViewChoice& view);
+/// The request's choices over a loaded document's display settings (camera, view items, cloud) and
+/// its view (time; q, which the arm then shows instead of the run). Throws UsageError for a q of
+/// the wrong length or a time outside the run.
+void applyRequest(const RenderRequest& request, SceneDocument& document, ViewState& view);
 
 }  // namespace kinelab

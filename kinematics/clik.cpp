@@ -44,13 +44,37 @@ std::vector<std::string> logColumns(const Robot& robot, bool orientation, bool o
   return columns;
 }
 
+/// The tracked task components (tracked and not relaxed), in order; returns how many.
+int trackedRows(const ClikOptions& options, std::array<int, 6>& rows) {
+  int m = 0;
+  for (int k = 0; k < 6; ++k)
+    if (options.task[k] && !options.relaxed[k]) rows[m++] = k;
+  return m;
+}
+
+/// What runClik works out once for the integration loop.
+struct RunPlan {
+  std::array<int, 6> rows{};  ///< trackedRows()
+  int m = 0;
+  int columns = 0;  ///< of the log
+  long steps = 0;
+  const CancelFlag* cancel = nullptr;
+};
+/// The settled errors the loop adds up for the RMS.
+struct SettledErrors {
+  double sum_squares = 0.0;
+  long count = 0;
+};
+
 /// The integration loop for a task of M rows (Eigen::Dynamic for any): fixed-size types for the
 /// usual 2- to 6-row tasks let Eigen unroll the small products and invert 3x3/4x4 in closed form;
 /// nothing is allocated per step.
 template <int M, int N>
-void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options,
-               const std::array<int, 6>& rows, int m, int columns, long steps, ClikResult& result, double& sum_squares,
-               long& settled_count) {
+void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, const RunPlan& plan,
+               ClikResult& result, SettledErrors& settled) {
+  const std::array<int, 6>& rows = plan.rows;
+  const int m = plan.m, columns = plan.columns;
+  const long steps = plan.steps;
   constexpr int kRowsMax = M == Eigen::Dynamic ? 6 : M;
   constexpr bool kClosedForm = M != Eigen::Dynamic && M <= 4;
   constexpr int kJointsMax = N == Eigen::Dynamic ? kMaxJoints : N;
@@ -85,7 +109,10 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
   JointTrig trig;
   jointTrig<N>(robot.folded(), q.data(), trig);
 
+  // A superseded run stops within 1024 steps (well under a millisecond).
+  constexpr long kCancelCheck = 1024;
   for (long k = 0; k <= steps; ++k) {
+    if (k % kCancelCheck == 0) stopIfCancelled(plan.cancel);
     const double t = static_cast<double>(k) * options.dt;
     // q is checked at the start and each step; the tool's rotation only matters for an oriented path.
     if (orientation) geometricJacobianKernel<true>(robot.folded(), trig, J_full, tool_R, tool_p);
@@ -187,7 +214,7 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
     std::optional<double> clearance_here;  // the objective's clearance at q serves the log too
     if (options.secondary != SecondaryObjective::None && options.k0 != 0.0) {
       if (options.secondary == SecondaryObjective::JointLimits) jointLimitGradient(robot, q, gradient);
-      else clearance_here = armClearanceGradient(robot, Eigen::VectorXd(q), options.obstacles, gradient);
+      else clearance_here = armClearanceGradient(robot, q, options.obstacles, gradient);
       gradient *= options.k0;
       // An objective must not push a joint through its limit: cap each component at the rate that
       // reaches the limit in this step.
@@ -216,7 +243,7 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
 
     // Log the row.
     const double clearance =
-        obstacles ? (clearance_here ? *clearance_here : armClearance(robot, Eigen::VectorXd(q), options.obstacles)) : 0.0;
+        obstacles ? (clearance_here ? *clearance_here : armClearance(robot, q, options.obstacles)) : 0.0;
     double err_squared = 0.0;  // over the tracked position components: a relaxed one is free to drift
     for (int c = 0; c < 3; ++c)
       if (options.task[c] && !options.relaxed[c]) err_squared += error[c] * error[c];
@@ -243,8 +270,8 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
     if (obstacles) result.min_clearance = std::min(result.min_clearance, clearance);
     if (t >= result.settle_time - 1e-12) {
       result.max_error_after_settling = std::max(result.max_error_after_settling, err_norm);
-      sum_squares += err_norm * err_norm;
-      ++settled_count;
+      settled.sum_squares += err_norm * err_norm;
+      ++settled.count;
     }
     // One vector test per step; the per-joint book-keeping runs only when a joint is outside.
     const bool all_inside = ((q - lower).array() >= -1e-9).all() && ((upper - q).array() >= -1e-9).all();
@@ -349,7 +376,7 @@ struct ArmSkeleton {
   int count = 0;  ///< points used: dof + 2
 };
 
-void armSkeleton(const Robot& robot, const Eigen::VectorXd& q, ArmSkeleton& arm) {
+void armSkeleton(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, ArmSkeleton& arm) {
   robot.checkConfiguration(q);
   Eigen::Isometry3d T = robot.base();
   arm.points[0] = T.translation();
@@ -395,13 +422,13 @@ ClosestApproach closestApproach(const ArmSkeleton& arm, const std::vector<Sphere
 
 }  // namespace
 
-double armClearance(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles) {
+double armClearance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles) {
   ArmSkeleton arm;
   armSkeleton(robot, q, arm);
   return closestApproach(arm, obstacles).clearance;
 }
 
-double armClearanceGradient(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles,
+double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles,
                             Eigen::Ref<Eigen::VectorXd> gradient) {
   ArmSkeleton arm;
   armSkeleton(robot, q, arm);
@@ -432,67 +459,70 @@ ClikResult runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& 
   return result;
 }
 
-void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, ClikResult& result) {
-  robot.checkConfiguration(q0);
+std::string clikOptionsProblem(const Robot& robot, const Path& path, const ClikOptions& options) {
   const int n = robot.dof();
-  if (!std::isfinite(options.dt) || options.dt <= 0.0) fail("CLIK dt must be a positive number of seconds");
-  const bool orientation = path.hasOrientation();
-  const bool obstacles = !options.obstacles.empty();
-  std::vector<std::string> column_names = logColumns(robot, orientation, obstacles);
-  if (const std::string problem = logSizeProblem(path.duration(), options.dt, static_cast<double>(column_names.size()));
-      !problem.empty())
-    fail("CLIK: " + problem);
+  if (!std::isfinite(options.dt) || options.dt <= 0.0) return "CLIK dt must be a positive number of seconds";
+  const auto columns = logColumns(robot, path.hasOrientation(), !options.obstacles.empty()).size();
+  if (const std::string problem = logSizeProblem(path.duration(), options.dt, static_cast<double>(columns)); !problem.empty())
+    return "CLIK: " + problem;
   if (options.settle_time)
-    if (const std::string problem = path.momentProblem(*options.settle_time); !problem.empty()) fail("CLIK settle time " + problem);
-  std::array<int, 6> rows{};
-  int m = 0;
+    if (const std::string problem = path.momentProblem(*options.settle_time); !problem.empty()) return "CLIK settle time " + problem;
   bool wants_orientation = false;
   for (int k = 0; k < 6; ++k) {
     if (options.task[k] && k >= 3) wants_orientation = true;
-    if (options.task[k] && !options.relaxed[k]) rows[m++] = k;
     if (!std::isfinite(options.gain[k]) || options.gain[k] < 0.0)
-      fail(std::string("CLIK gain for ") + kComponentNames[k] + " must be a finite number >= 0");
+      return std::string("CLIK gain for ") + kComponentNames[k] + " must be a finite number >= 0";
   }
-  if (m == 0) fail("CLIK task has no component left after relaxing");
-  if (wants_orientation && !path.hasOrientation())
-    fail("CLIK task tracks an orientation component but the path has no orientation");
+  std::array<int, 6> rows{};
+  if (trackedRows(options, rows) == 0) return "CLIK task has no component left after relaxing";
+  if (wants_orientation && !path.hasOrientation()) return "CLIK task tracks an orientation component but the path has no orientation";
   if (options.secondary == SecondaryObjective::Obstacle && options.obstacles.empty())
-    fail("the obstacle objective needs at least one obstacle");
+    return "the obstacle objective needs at least one obstacle";
   if (options.obstacles.size() > static_cast<std::size_t>(ranges::kObstacles.highest))
-    fail("CLIK takes at most " + countText(ranges::kObstacles.highest) + " obstacles, got " + std::to_string(options.obstacles.size()));
+    return "CLIK takes at most " + countText(ranges::kObstacles.highest) + " obstacles, got " + std::to_string(options.obstacles.size());
   for (const SphereObstacle& o : options.obstacles)
     if (!o.centre.allFinite() || !std::isfinite(o.radius) || o.radius < 0.0 || o.radius > ranges::kObstacleRadius.highest ||
         o.centre.cwiseAbs().maxCoeff() > ranges::kLength.highest)
-      fail("obstacle centres must lie within " + rangeText(ranges::kLength) + " and radii in [0, " +
-           numberText(ranges::kObstacleRadius.highest) + "] m");
+      return "obstacle centres must lie within " + rangeText(ranges::kLength) + " and radii in [0, " +
+             numberText(ranges::kObstacleRadius.highest) + "] m";
   if (options.joint_rate_override &&
       (options.joint_rate_override->first < 0 || options.joint_rate_override->first >= n || !std::isfinite(options.joint_rate_override->second)))
-    fail("joint rate override needs a joint index in range and a finite rate");
+    return "joint rate override needs a joint index in range and a finite rate";
   if (options.joint_rate_limit && (options.joint_rate_limit->size() != n || (options.joint_rate_limit->array() <= 0.0).any()))
-    fail("joint rate limit needs one positive value per joint");
+    return "joint rate limit needs one positive value per joint";
+  return "";
+}
+
+void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, ClikResult& result,
+             const CancelFlag* cancel) {
+  robot.checkConfiguration(q0);
+  const int n = robot.dof();
+  if (const std::string problem = clikOptionsProblem(robot, path, options); !problem.empty()) fail(problem);
+  std::vector<std::string> column_names = logColumns(robot, path.hasOrientation(), !options.obstacles.empty());
+  RunPlan plan;
+  plan.m = trackedRows(options, plan.rows);
+  plan.cancel = cancel;
 
   std::vector<double> storage = std::move(result.log.values);
   result = ClikResult{};
   result.log.values = std::move(storage);
   result.log.columns = std::move(column_names);
-  const int columns = static_cast<int>(result.log.columns.size());
-  const long steps = std::lround(path.duration() / options.dt);  // within kClikSteps, checked above
-  result.log.values.resize(static_cast<std::size_t>(steps + 1) * columns);
+  plan.columns = static_cast<int>(result.log.columns.size());
+  plan.steps = std::lround(path.duration() / options.dt);  // within kClikSteps, checked above
+  result.log.values.resize(static_cast<std::size_t>(plan.steps + 1) * plan.columns);
 
   double min_gain = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < m; ++r) min_gain = std::min(min_gain, options.gain[rows[r]]);
+  for (int r = 0; r < plan.m; ++r) min_gain = std::min(min_gain, options.gain[plan.rows[r]]);
   result.settle_time = options.settle_time.value_or(
       std::min(0.1 * path.duration(), options.method == ClikMethod::Seed ? 5.0 : 5.0 / std::max(min_gain, 1e-9)));
 
-  double sum_squares = 0.0;
-  long settled_count = 0;
+  SettledErrors settled;
   // Fixed joint count for the 4-joint arms (the SCARA), any count otherwise.
   auto run = [&](auto rows_tag, auto joints_tag) {
-    integrate<decltype(rows_tag)::value, decltype(joints_tag)::value>(robot, path, q0, options, rows, m, columns, steps, result,
-                                                                     sum_squares, settled_count);
+    integrate<decltype(rows_tag)::value, decltype(joints_tag)::value>(robot, path, q0, options, plan, result, settled);
   };
   auto dispatch = [&](auto joints_tag) {
-    switch (m) {
+    switch (plan.m) {
       case 1: run(std::integral_constant<int, 1>{}, joints_tag); break;
       case 2: run(std::integral_constant<int, 2>{}, joints_tag); break;
       case 3: run(std::integral_constant<int, 3>{}, joints_tag); break;
@@ -503,8 +533,8 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   };
   if (n == 4) dispatch(std::integral_constant<int, 4>{});
   else dispatch(std::integral_constant<int, Eigen::Dynamic>{});
-  result.log.values.resize(static_cast<std::size_t>(result.log.rows) * columns);  // a stopped run is shorter
-  if (settled_count > 0) result.rms_error_after_settling = std::sqrt(sum_squares / static_cast<double>(settled_count));
+  result.log.values.resize(static_cast<std::size_t>(result.log.rows) * plan.columns);  // a stopped run is shorter
+  if (settled.count > 0) result.rms_error_after_settling = std::sqrt(settled.sum_squares / static_cast<double>(settled.count));
   for (const JointLimitViolation& v_i : result.violations) {
     const Joint& j = robot.joints()[v_i.joint];
     std::ostringstream out;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cancellation.hpp"
 #include "path.hpp"
 #include "robot.hpp"
 
@@ -108,22 +109,28 @@ std::string clikSizeProblem(const Robot& robot, const Path& path, const ClikOpti
 /// files and the command line refuse one with this message.
 std::string clikStabilityProblem(const ClikOptions& options);
 
+/// Empty when runClik would accept these options for this robot and path; else the first reason it
+/// would refuse them (dt <= 0, a log larger than clikSizeProblem allows, a settle time outside the
+/// path, a task with no component left after relaxing, orientation components on a path without
+/// orientation, bad obstacles, rate limits or overrides). Cheap: nothing is integrated.
+std::string clikOptionsProblem(const Robot& robot, const Path& path, const ClikOptions& options);
+
 /// Runs CLIK from q0 over the whole path: rows at t = 0, dt, ..., T (T / dt + 1 rows).
-/// Throws std::invalid_argument for inconsistent options (dt <= 0, a log larger than
-/// clikSizeProblem allows, a settle time outside the path, a task with no component left after
-/// relaxing, orientation components on a path without orientation, wrong sizes, NaN), before it
-/// touches `result`.
+/// Throws std::invalid_argument for what clikOptionsProblem names, or a q0 of the wrong size or
+/// not finite, before it touches `result`.
 ClikResult runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options);
 /// The same into `result`, reusing its log storage: re-running on every slider move then touches
 /// no fresh memory (the first run's page faults and zero-filling are most of a run's cost).
-void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, ClikResult& result);
+/// With `cancel`, throws Cancelled soon after the flag is set (the result is then half-written).
+void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, ClikResult& result,
+             const CancelFlag* cancel = nullptr);
 
 /// Clearance between the arm (segments joining successive frame origins and the tool point) and
 /// the obstacles: the smallest distance to a sphere's surface, negative inside one.
-double armClearance(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles);
+double armClearance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles);
 /// The clearance and its gradient d clearance / dq (size dof()), from the Jacobian of the closest
 /// point on the nearest link; where two links tie for nearest it is one of their one-sided gradients.
-double armClearanceGradient(const Robot& robot, const Eigen::VectorXd& q, const std::vector<SphereObstacle>& obstacles,
+double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles,
                             Eigen::Ref<Eigen::VectorXd> gradient);
 
 }  // namespace kinelab

@@ -257,7 +257,7 @@ Eigen::VectorXd Robot::midConfiguration() const {
   return q;
 }
 
-void Robot::checkConfiguration(const Eigen::VectorXd& q) const {
+void Robot::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   if (q.size() != dof()) {
     std::ostringstream out;
     out << name() << " has " << dof() << " joints but the configuration has " << q.size() << " values";

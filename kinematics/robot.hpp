@@ -62,7 +62,7 @@ class Robot {
   /// Centre of each joint's range (rad or m), a safe default configuration.
   Eigen::VectorXd midConfiguration() const;
   /// Throws std::invalid_argument unless q has dof() finite entries.
-  void checkConfiguration(const Eigen::VectorXd& q) const;
+  void checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
  private:
   Robot(Info info, std::vector<Joint> joints, DescriptionKind primary);

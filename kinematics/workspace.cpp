@@ -93,7 +93,14 @@ double gridValue(const Joint& joint, int step, int count) {
 /// A regular grid as nested loops over the folded chain (last joint innermost): each level's frame
 /// is computed once and shared by every configuration below it, so a point costs about one joint
 /// motion. The first joint's values are split between threads (contiguous blocks of the output).
-void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceCloud& cloud) {
+/// A cancelled run returns early (the caller checks the flag).
+/// How many threads to share `work_items` between: one per core, or at most `most` when given.
+unsigned threadCount(unsigned most, long work_items) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<unsigned>(std::min<long>(most == 0 ? cores : std::min(most, cores), std::max(1L, work_items)));
+}
+
+void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceCloud& cloud, const CancelFlag* cancel, unsigned most_threads) {
   const FoldedChain& chain = robot.folded();
   const int n = robot.dof();
   long inner = 1;  // points per value of joint 0
@@ -105,6 +112,7 @@ void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceClo
     p[0].setZero();
     std::vector<int> step(n, 0);
     for (int v0 = first; v0 < counts[0]; v0 += stride) {
+      if (cancel && cancel->load(std::memory_order_relaxed)) return;
       std::size_t index = static_cast<std::size_t>(v0) * static_cast<std::size_t>(inner);
       // Odometer over joints 1..n-1; `level` is the first joint whose frame must be recomputed.
       std::fill(step.begin(), step.end(), 0);
@@ -136,7 +144,7 @@ void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceClo
       }
     }
   };
-  const int threads = static_cast<int>(std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()), counts[0]));
+  const int threads = static_cast<int>(threadCount(most_threads, counts[0]));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
   work(0, threads);
@@ -173,21 +181,15 @@ std::vector<int> orientationOnlyJoints(const Robot& robot) {
   return joints;
 }
 
-WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& options) {
-  const int n = robot.dof();
-  WorkspaceCloud cloud;
-  cloud.orientation_only_joints = orientationOnlyJoints(robot);
-  for (int i = 0; i < n; ++i)
-    if (std::find(cloud.orientation_only_joints.begin(), cloud.orientation_only_joints.end(), i) == cloud.orientation_only_joints.end())
-      cloud.position_joints.push_back(i);
-  const std::vector<int>& moving = cloud.position_joints;
+namespace {
 
-  // Per joint: the values to take (a grid) or none (random).
-  std::vector<int> counts(n, 1);
-  const auto limit = static_cast<std::size_t>(ranges::kWorkspaceSamples.highest);
-  long total = 1;
-  const bool grid = !options.grid.empty();
-  if (grid) {
+/// Samples per joint: the grid's counts (1 for joints that only turn the tool), or all 1 for
+/// random sampling. Returns the total number of samples, checked against the limits.
+long sampleCounts(const Robot& robot, const WorkspaceOptions& options, const std::vector<int>& moving, std::vector<int>& counts) {
+  const int n = robot.dof();
+  counts.assign(n, 1);
+  long total = options.samples;
+  if (!options.grid.empty()) {
     if (options.grid.size() != static_cast<std::size_t>(n) && options.grid.size() != moving.size())
       throw std::invalid_argument("workspace grid needs " + std::to_string(n) + " counts (one per joint) or " +
                                   std::to_string(moving.size()) + " (one per joint that moves the tool point)");
@@ -197,38 +199,30 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
       const bool orientation_only = std::find(moving.begin(), moving.end(), joint) == moving.end();
       counts[joint] = orientation_only ? 1 : options.grid[k];
     }
-    const std::optional<std::size_t> product = productWithin(counts, limit);
+    const std::optional<std::size_t> product = productWithin(counts, static_cast<std::size_t>(ranges::kWorkspaceSamples.highest));
     if (!product)
       throw std::invalid_argument("a grid of more than " + countText(ranges::kWorkspaceSamples.highest) +
                                   " points (the product of the counts per joint)");
     total = static_cast<long>(*product);
-  } else {
-    total = options.samples;
   }
   checkInRange(ranges::kWorkspaceSamples, static_cast<double>(total), "workspace sample count");
   if (const std::string problem = workspaceWorkProblem(robot, total, options.manipulability); !problem.empty())
     throw std::invalid_argument(problem);
+  return total;
+}
 
-  const auto size = static_cast<std::size_t>(total);
-  cloud.points.resize(size);
-  if (options.manipulability) cloud.manipulability.resize(size);
-  if (options.nearest_limit) cloud.nearest_limit.resize(size);
-
-  // Work in chunks of fixed size, each with its own generator seeded from (seed, chunk), so the
-  // cloud does not depend on how many threads share the work.
+/// The samples one at a time, in chunks of fixed size shared out between threads: random samples
+/// (each chunk with its own generator seeded from (seed, chunk), so the cloud does not depend on how
+/// many threads share the work), or grid samples with the manipulability or nearest limit.
+/// Returns the bounds; a cancelled run returns early (the caller checks the flag).
+Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const std::vector<int>& counts, long total,
+                      const std::vector<char>& orientation_only, const std::optional<Eigen::Vector2f>& radial_axis,
+                      WorkspaceCloud& cloud) {
+  const int n = robot.dof();
+  const bool grid = !options.grid.empty();
+  const bool plain = !grid && !options.manipulability && !options.nearest_limit;
   constexpr long kChunk = 1 << 16;
   const long chunks = (total + kChunk - 1) / kChunk;
-  std::vector<char> orientation_only(n, 1);
-  for (const int i : moving) orientation_only[i] = 0;
-  const auto scara = ScaraGeometry::fromRobot(robot);
-  std::optional<Eigen::Vector2f> radial_axis;
-  if (scara) radial_axis = scara->axis1.cast<float>();
-  Bounds all;
-  if (grid && !options.manipulability && !options.nearest_limit) {
-    sampleGrid(robot, counts, cloud);
-    for (const Eigen::Vector3f& p : cloud.points) all.add(p, radial_axis);
-  } else {
-  std::vector<Bounds> thread_bounds;
   // Random sampling draws joint i as low[i] + span[i] u; joints that only turn the tool sit at
   // their range centre (span 0).
   std::vector<double> low(n), span(n);
@@ -237,58 +231,84 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
     low[i] = orientation_only[i] ? 0.5 * (j.lower + j.upper) : j.lower;
     span[i] = orientation_only[i] ? 0.0 : j.upper - j.lower;
   }
+  const std::vector<int>& moving = cloud.position_joints;
   auto work = [&](long first_chunk, long stride, Bounds& result_bounds) {
     Bounds bounds;  // local, merged at the end: threads writing neighbouring Bounds would share a cache line
     Eigen::VectorXd q(n);
     Matrix6Xd J(6, n);
+    std::array<double, kMaxJoints> values;  // joints that do not move the tool point stay at low[i]
+    for (int i = 0; i < n; ++i) values[i] = low[i];
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p;
     for (long chunk = first_chunk; chunk < chunks; chunk += stride) {
+      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
       SplitMix64 rng{options.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(chunk) * 0xD1B54A32D192ED03ull};
       const long end = std::min(total, (chunk + 1) * kChunk);
-      if (!grid && !options.manipulability && !options.nearest_limit) {
-        // The plain random cloud: joint values straight into a stack array, position-only FK.
-        std::array<double, kMaxJoints> values;
-        for (int i = 0; i < n; ++i) values[i] = low[i];
-        Eigen::Matrix3d R;
-        Eigen::Vector3d p;
-        for (long index = chunk * kChunk; index < end; ++index) {
+      for (long index = chunk * kChunk; index < end; ++index) {
+        if (plain) {  // joint values straight into a stack array, position-only FK
           for (const int i : moving) values[i] = low[i] + span[i] * rng.uniform01();
           walkChain<false>(robot.folded(), values.data(), R, p, [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
-          const Eigen::Vector3f point = p.cast<float>();
-          cloud.points[static_cast<std::size_t>(index)] = point;
-          bounds.add(point, radial_axis);
-        }
-        continue;
-      }
-      for (long index = chunk * kChunk; index < end; ++index) {
-        long rest = index;
-        for (int i = n - 1; i >= 0; --i) {  // the last joint varies fastest, as in nested loops
-          const Joint& j = robot.joints()[i];
-          if (orientation_only[i]) {
-            q[i] = 0.5 * (j.lower + j.upper);
-          } else if (grid) {
-            const int c = counts[i];
-            const long step = rest % c;
-            rest /= c;
-            q[i] = c == 1 ? 0.5 * (j.lower + j.upper) : j.lower + (j.upper - j.lower) * static_cast<double>(step) / (c - 1);
-          } else {
-            q[i] = j.lower + (j.upper - j.lower) * rng.uniform01();
+          cloud.points[static_cast<std::size_t>(index)] = p.cast<float>();
+        } else {
+          long rest = index;
+          for (int i = n - 1; i >= 0; --i) {  // the last joint varies fastest, as in nested loops
+            const Joint& j = robot.joints()[i];
+            if (orientation_only[i]) {
+              q[i] = 0.5 * (j.lower + j.upper);
+            } else if (grid) {
+              q[i] = gridValue(j, static_cast<int>(rest % counts[i]), counts[i]);
+              rest /= counts[i];
+            } else {
+              q[i] = j.lower + (j.upper - j.lower) * rng.uniform01();
+            }
           }
+          samplePoint(robot, q, options, moving, static_cast<std::size_t>(index), cloud, J);
         }
-        samplePoint(robot, q, options, moving, static_cast<std::size_t>(index), cloud, J);
         bounds.add(cloud.points[static_cast<std::size_t>(index)], radial_axis);
       }
     }
     result_bounds = bounds;
   };
-  const long threads = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), chunks);
-  thread_bounds.resize(static_cast<std::size_t>(threads));
+  const long threads = threadCount(options.threads, chunks);
+  std::vector<Bounds> thread_bounds(static_cast<std::size_t>(threads));
   std::vector<std::thread> pool;
   for (long t = 1; t < threads; ++t) pool.emplace_back(work, t, threads, std::ref(thread_bounds[static_cast<std::size_t>(t)]));
   work(0, threads, thread_bounds[0]);
   for (std::thread& t : pool) t.join();
+  Bounds all;
   for (const Bounds& b : thread_bounds) all.merge(b);
-  }
+  return all;
+}
 
+}  // namespace
+
+WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& options) {
+  const int n = robot.dof();
+  WorkspaceCloud cloud;
+  cloud.orientation_only_joints = orientationOnlyJoints(robot);
+  for (int i = 0; i < n; ++i)
+    if (std::find(cloud.orientation_only_joints.begin(), cloud.orientation_only_joints.end(), i) == cloud.orientation_only_joints.end())
+      cloud.position_joints.push_back(i);
+  std::vector<int> counts;
+  const long total = sampleCounts(robot, options, cloud.position_joints, counts);
+
+  const auto size = static_cast<std::size_t>(total);
+  cloud.points.resize(size);
+  if (options.manipulability) cloud.manipulability.resize(size);
+  if (options.nearest_limit) cloud.nearest_limit.resize(size);
+
+  std::vector<char> orientation_only(n, 1);
+  for (const int i : cloud.position_joints) orientation_only[i] = 0;
+  std::optional<Eigen::Vector2f> radial_axis;
+  if (const auto scara = ScaraGeometry::fromRobot(robot)) radial_axis = scara->axis1.cast<float>();
+  Bounds all;
+  if (!options.grid.empty() && !options.manipulability && !options.nearest_limit) {
+    sampleGrid(robot, counts, cloud, options.cancel, options.threads);
+    for (const Eigen::Vector3f& p : cloud.points) all.add(p, radial_axis);
+  } else {
+    all = sampleInChunks(robot, options, counts, total, orientation_only, radial_axis, cloud);
+  }
+  stopIfCancelled(options.cancel);
   cloud.box_min = all.lo.cast<double>();
   cloud.box_max = all.hi.cast<double>();
   if (radial_axis) cloud.radial_range = std::make_pair(static_cast<double>(all.r_lo), static_cast<double>(all.r_hi));

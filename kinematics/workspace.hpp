@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cancellation.hpp"
 #include "robot.hpp"
 
 namespace kinelab {
@@ -20,6 +21,8 @@ struct WorkspaceOptions {
   std::uint64_t seed = 1;
   bool manipulability = false;  ///< of the position Jacobian J_v (product of its singular values)
   bool nearest_limit = false;   ///< which position joint is closest to a limit, relative to its range
+  const CancelFlag* cancel = nullptr;  ///< set: sampling stops and throws Cancelled
+  unsigned threads = 0;                ///< at most this many (0: one per core); the cloud is the same for any count
 };
 
 struct WorkspaceCloud {

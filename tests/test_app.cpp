@@ -6,173 +6,296 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include "forward_kinematics.hpp"
 #include "robot_file.hpp"
 #include "robot_file_writer.hpp"
 #include "robot_library.hpp"
 #include "test_support.hpp"
+#include "app/core/scene_document.hpp"
 #include "ui/app_state.hpp"
 #include "ui/settings.hpp"
 
 namespace kinelab::test {
 namespace {
 
+/// A loaded subject with its first results in.
+void loadSettled(AppState& state, const std::string& subject) {
+  loadSubject(state, subject, 1.5);
+  settle(state);
+}
+/// The queued actions applied and their results in, as a frame and then the worker would.
+void applySettled(AppState& state) {
+  applyPending(state, 1.5);
+  settle(state);
+}
+const SceneMotion& motion(const AppState& state) { return *state.document->motion; }
+const ClikResult& run(const AppState& state) { return *state.results->run; }
+
 TEST(AppState, EditingADhCellRebuildsTheRobotAndReRunsClik) {
   AppState state;
-  loadSubject(state, "seed-inverse-ik-start", 1.5);
-  ASSERT_TRUE(state.prepared) << state.status;
-  const double before = state.prepared->run->rms_error_after_settling;
-  state.draft.table->rows[0].a = 0.55;
-  state.queue(ActionKind::RebuildRobot);
-  applyPending(state, 1.5);
+  loadSettled(state, "seed-inverse-ik-start");
+  ASSERT_TRUE(state.ready()) << state.status;
+  const double before = run(state).rms_error_after_settling;
+  state.draft.robot.table->rows[0].a = 0.55;
+  state.queueChange(kRobotPart, "D-H table");
+  applySettled(state);
   EXPECT_TRUE(state.draft_error.empty()) << state.draft_error;
-  EXPECT_DOUBLE_EQ(state.prepared->robot.dh()->rows[0].a, 0.55);
-  EXPECT_DOUBLE_EQ(state.prepared->scene->robot.dh()->rows[0].a, 0.55);
+  EXPECT_DOUBLE_EQ(state.document->robot.dh()->rows[0].a, 0.55);
+  EXPECT_EQ(state.results->document, state.document) << "the results are the new document's";
   // The run is the new robot's: its logged tool position is the new FK of its logged joints.
-  const ClikLog& log = state.prepared->run->log;
+  const ClikLog& log = run(state).log;
   Eigen::VectorXd q(4);
   for (int j = 0; j < 4; ++j) q[j] = log.at(1000, 1 + j);
   const Eigen::Vector3d logged(log.at(1000, log.column("x")), log.at(1000, log.column("y")), log.at(1000, log.column("z")));
-  EXPECT_TRUE(matricesNear(forwardKinematics(state.prepared->robot, q).translation(), logged, 1e-12));
-  EXPECT_NE(state.prepared->run->rms_error_after_settling, before);
+  EXPECT_TRUE(matricesNear(forwardKinematics(state.document->robot, q).translation(), logged, 1e-12));
+  EXPECT_NE(run(state).rms_error_after_settling, before);
 }
 
 TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
   AppState state;
-  loadSubject(state, "seed-inverse", 1.5);
-  state.draft.joints[1].lower = 1.0;  // above its upper limit (45 deg)
-  state.queue(ActionKind::RebuildRobot);
-  applyPending(state, 1.5);
+  loadSettled(state, "seed-inverse");
+  const auto document = state.document;
+  state.draft.robot.joints[1].lower = 1.0;  // above its upper limit (45 deg)
+  state.queueChange(kRobotPart, "D-H table");
+  applySettled(state);
   EXPECT_CONTAINS(state.draft_error, "q2");
-  EXPECT_DOUBLE_EQ(state.prepared->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
+  EXPECT_EQ(state.document, document) << "a refused edit commits nothing";
+  EXPECT_DOUBLE_EQ(state.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
+  EXPECT_FALSE(state.history.canUndo());
 }
 
-TEST(AppState, GainChangeReRunsIntoTheSameStorage) {
+TEST(AppState, AGainChangeReRunsCLIKAloneAndReusesTheOtherBuffersLog) {
   AppState state;
-  loadSubject(state, "seed-transpose", 1.5);
-  const double* storage = state.prepared->run->log.values.data();
-  const double rms_500 = state.prepared->run->rms_error_after_settling;
-  state.prepared->scene->clik.gain.fill(900.0);
-  state.queue(ActionKind::Rerun);
-  applyPending(state, 1.5);
-  EXPECT_LT(state.prepared->run->rms_error_after_settling, rms_500);  // the transpose scheme tracks better at higher K
-  EXPECT_EQ(state.prepared->run->log.values.data(), storage) << "a re-run allocated a fresh log";
+  loadSettled(state, "seed-transpose");
+  const SceneResults& first = *state.results;
+  const double* storage = first.run->log.values.data();
+  const auto feasibility = first.feasibility;
+  const double rms_500 = first.run->rms_error_after_settling;
+  for (const double gain : {900.0, 950.0}) {
+    state.draft.motion->clik.gain.fill(gain);
+    state.queueChange(kClikPart, "CLIK options");
+    applySettled(state);
+  }
+  EXPECT_LT(run(state).rms_error_after_settling, rms_500);  // the transpose scheme tracks better at higher K
+  EXPECT_EQ(state.results->feasibility, feasibility) << "a gain does not change the path's feasibility";
+  // Double-buffered: the first re-run fills the second buffer while the first is shown, the
+  // second re-run the first buffer again, so no re-run allocated a fresh log.
+  EXPECT_EQ(run(state).log.values.data(), storage) << "a re-run allocated a fresh log";
 }
 
 TEST(AppState, MovingAWaypointRebuildsTheSegmentsThatMeetThere) {
   AppState state;
-  loadSubject(state, "seed-inverse-ik-start", 1.5);
+  loadSettled(state, "seed-inverse-ik-start");
   const Eigen::Vector3d moved(0.72, 0.48, 0.61);
   ASSERT_TRUE(moveWaypoint(state, 1, moved));
-  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(10.0).position, moved, 1e-12));
-  EXPECT_TRUE(matricesNear(state.prepared->scene->plan.waypoints[1], moved, 0.0));
+  EXPECT_TRUE(matricesNear(state.draft.motion->path.sample(10.0).position, moved, 1e-12));
   ASSERT_EQ(state.pending.size(), 1u);
-  applyPending(state, 1.5);
-  EXPECT_LT(state.prepared->run->rms_error_after_settling, 1e-6);  // CLIK tracks the new path
+  applySettled(state);
+  EXPECT_TRUE(matricesNear(motion(state).plan.waypoints[1], moved, 0.0));
+  EXPECT_LT(run(state).rms_error_after_settling, 1e-6);  // CLIK tracks the new path
   // Onto the previous waypoint: a zero-length line is refused and the path stays as it was.
-  EXPECT_FALSE(moveWaypoint(state, 1, state.prepared->scene->plan.waypoints[0]));
+  EXPECT_FALSE(moveWaypoint(state, 1, motion(state).plan.waypoints[0]));
   EXPECT_CONTAINS(state.status, "P1");
-  EXPECT_TRUE(matricesNear(state.prepared->scene->plan.waypoints[1], moved, 0.0));
+  EXPECT_TRUE(matricesNear(state.draft.motion->plan.waypoints[1], moved, 0.0));
   // The semicircle's end moves too: it stays a semicircle (centre at the new chord's middle).
   const Eigen::Vector3d end(0.9, 0.1, 0.9);
   ASSERT_TRUE(moveWaypoint(state, 4, end));
-  const PathSegment& last = state.prepared->scene->path.segments().back();
+  applySettled(state);
+  const PathSegment& last = motion(state).path.segments().back();
   EXPECT_EQ(last.kind, SegmentKind::Semicircle);
-  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(40.0).position, end, 1e-12));
+  EXPECT_TRUE(matricesNear(motion(state).path.sample(40.0).position, end, 1e-12));
   EXPECT_FALSE(moveWaypoint(state, 9, end));  // no such waypoint: said, not thrown
   EXPECT_CONTAINS(state.status, "P9");
 }
 
 TEST(AppState, WaypointsAreInsertedReorderedAndDeleted) {
   AppState state;
-  loadSubject(state, "seed-inverse-ik-start", 1.5);
-  const PathPlan before = state.prepared->scene->plan;
+  loadSettled(state, "seed-inverse-ik-start");
+  const PathPlan before = motion(state).plan;
   ASSERT_TRUE(editPath(state, "P4", [](PathPlan& p) { insertWaypointAfter(p, 4); }));  // past the end: a 5 s line
-  EXPECT_DOUBLE_EQ(state.prepared->scene->path.duration(), 45.0);
-  ASSERT_EQ(state.prepared->scene->plan.waypoints.size(), 6u);
-  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(45.0).position, state.prepared->scene->plan.waypoints[5], 1e-12));
-  applyPending(state, 1.5);
-  EXPECT_EQ(state.prepared->run->log.rows, 45001);
+  applySettled(state);
+  EXPECT_DOUBLE_EQ(motion(state).path.duration(), 45.0);
+  ASSERT_EQ(motion(state).plan.waypoints.size(), 6u);
+  EXPECT_TRUE(matricesNear(motion(state).path.sample(45.0).position, motion(state).plan.waypoints[5], 1e-12));
+  EXPECT_EQ(run(state).log.rows, 45001);
   ASSERT_TRUE(editPath(state, "P1", [](PathPlan& p) { swapWaypoints(p, 1); }));
-  EXPECT_TRUE(matricesNear(state.prepared->scene->path.sample(10.0).position, before.waypoints[2], 1e-12));
+  EXPECT_TRUE(matricesNear(state.draft.motion->path.sample(10.0).position, before.waypoints[2], 1e-12));
   ASSERT_TRUE(editPath(state, "P1", [](PathPlan& p) { swapWaypoints(p, 1); }));
   ASSERT_TRUE(editPath(state, "P5", [](PathPlan& p) { removeWaypoint(p, 5); }));
-  applyPending(state, 1.5);
-  EXPECT_DOUBLE_EQ(state.prepared->scene->path.duration(), 40.0);
-  EXPECT_EQ(state.prepared->run->log.rows, 40001);
+  applySettled(state);
+  EXPECT_DOUBLE_EQ(motion(state).path.duration(), 40.0);
+  EXPECT_EQ(run(state).log.rows, 40001);
   // An edit whose geometry fails (P3 onto P4 makes the semicircle's radius 0) keeps the path.
   EXPECT_FALSE(editPath(state, "P3", [&](PathPlan& p) { p.waypoints[3] = p.waypoints[4]; }));
   EXPECT_CONTAINS(state.status, "P3");
-  EXPECT_TRUE(matricesNear(state.prepared->scene->plan.waypoints[3], before.waypoints[3], 0.0));
+  EXPECT_TRUE(matricesNear(state.draft.motion->plan.waypoints[3], before.waypoints[3], 0.0));
   EXPECT_FALSE(editPath(state, "P0", [](PathPlan& p) { removeWaypoint(p, 7); }));
 }
 
 TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
   AppState state;
-  loadSubject(state, std::string(KINELAB_TEST_DATA) + "/offset-arm-ets.yaml", 1.5);
-  ASSERT_TRUE(state.prepared) << state.status;
-  ASSERT_TRUE(state.draft.ets);
-  EXPECT_FALSE(state.draft.table);
-  const Robot before = state.prepared->robot;
+  loadSettled(state, std::string(KINELAB_TEST_DATA) + "/offset-arm-ets.yaml");
+  ASSERT_TRUE(state.ready()) << state.status;
+  ASSERT_TRUE(state.draft.robot.ets);
+  EXPECT_FALSE(state.draft.robot.table);
+  const Robot before = state.document->robot;
   const Eigen::VectorXd q = before.midConfiguration();
   // tx(400 mm) -> tx(500 mm): the tool moves by 0.1 m along the frame that factor acts in.
-  ElementaryTransform& reach = (*state.draft.ets)[3];
+  ElementaryTransform& reach = (*state.draft.robot.ets)[3];
   ASSERT_FALSE(reach.rotation);
   ASSERT_NEAR(reach.value, 0.4, 1e-12);
   reach.value = 0.5;
-  state.queue(ActionKind::RebuildRobot);
-  applyPending(state, 1.5);
+  state.queueChange(kRobotPart, "elementary transforms");
+  applySettled(state);
   EXPECT_TRUE(state.draft_error.empty()) << state.draft_error;
-  const double moved = (forwardKinematics(state.prepared->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
+  const double moved = (forwardKinematics(state.document->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
   EXPECT_NEAR(moved, 0.1, 1e-12);
   // Turning joint c's factor from ty into Rz makes c revolute; a NaN value is refused by name.
-  ElementaryTransform& slide = (*state.draft.ets)[5];
+  ElementaryTransform& slide = (*state.draft.robot.ets)[5];
   ASSERT_TRUE(slide.isJoint());
   slide.rotation = true;
-  state.draft.joints[slide.joint].type = JointType::Revolute;
-  state.queue(ActionKind::RebuildRobot);
-  applyPending(state, 1.5);
-  EXPECT_TRUE(state.prepared->robot.joints()[2].isRevolute()) << state.draft_error;
-  (*state.draft.ets)[1].value = std::nan("");
-  state.queue(ActionKind::RebuildRobot);
-  applyPending(state, 1.5);
+  state.draft.robot.joints[slide.joint].type = JointType::Revolute;
+  state.queueChange(kRobotPart, "elementary transforms");
+  applySettled(state);
+  EXPECT_TRUE(state.document->robot.joints()[2].isRevolute()) << state.draft_error;
+  (*state.draft.robot.ets)[1].value = std::nan("");
+  state.queueChange(kRobotPart, "elementary transforms");
+  applySettled(state);
   EXPECT_CONTAINS(state.draft_error, "transform 2:");
-  EXPECT_TRUE(state.prepared->robot.joints()[2].isRevolute());  // the last good robot stays
+  EXPECT_TRUE(state.document->robot.joints()[2].isRevolute());  // the last good robot stays
 }
 
 TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   AppState state;
-  loadSubject(state, "seed-inverse", 1.5);
+  loadSettled(state, "seed-inverse");
   loadSubject(state, "no-such-scene", 1.5);
   EXPECT_TRUE(state.status_is_error);
   EXPECT_CONTAINS(state.status, "no-such-scene");
   EXPECT_EQ(state.subject, "seed-inverse");
+  EXPECT_TRUE(state.ready());
 }
 
 TEST(AppState, ADtThatWouldOverflowTheLogIsRefusedAtOnceAndTheLastRunStays) {
   AppState state;
-  loadSubject(state, "seed-inverse-ik-start", 1.5);
-  const double* storage = state.prepared->run->log.values.data();
-  state.prepared->scene->clik.dt = 1e-9;  // what a typed dt used to reach: 4e10 rows
-  state.queue(ActionKind::Rerun);
-  applyPending(state, 1.5);
+  loadSettled(state, "seed-inverse-ik-start");
+  const auto results = state.results;
+  state.draft.motion->clik.dt = 1e-9;  // what a typed dt used to reach: 4e10 rows
+  state.queueChange(kClikPart, "CLIK options");
+  applySettled(state);
   EXPECT_CONTAINS(state.status, "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000");
   EXPECT_TRUE(state.status_is_error);
-  EXPECT_EQ(state.prepared->run->log.rows, 40001);
-  EXPECT_EQ(state.prepared->run->log.values.data(), storage);
-  EXPECT_LT(state.last_update_ms, 500.0) << "the refusal took as long as a run";
+  EXPECT_EQ(state.results, results) << "nothing was recomputed";
+  EXPECT_EQ(run(state).log.rows, 40001);
+  EXPECT_DOUBLE_EQ(state.draft.motion->clik.dt, 1e-3) << "the panel shows the dt the run uses";
 }
 
 TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
   // Files and the command line refuse K dt >= 2; the app runs it so that a class can watch it.
   AppState state;
-  loadSubject(state, "seed-inverse-ik-start", 1.5);
-  state.prepared->scene->clik.gain.fill(2500.0);
-  state.queue(ActionKind::Rerun);
-  applyPending(state, 1.5);
+  loadSettled(state, "seed-inverse-ik-start");
+  state.draft.motion->clik.gain.fill(2500.0);
+  state.queueChange(kClikPart, "CLIK options");
+  applySettled(state);
   EXPECT_CONTAINS(state.status, "(gain for x times dt is 2.5: Euler integration is unstable for K dt >= 2)");
   EXPECT_TRUE(state.status_is_error);
+}
+
+TEST(AppState, UndoAndRedoWalkTheDocumentEditsAndADragIsOneStep) {
+  AppState state;
+  loadSettled(state, "seed-inverse-ik-start");
+  const auto loaded = state.document;
+  // A drag over three frames of the gain slider, then a D-H edit.
+  for (int frame = 0; frame < 3; ++frame) {
+    state.draft.motion->clik.gain.fill(600.0 + 100.0 * frame);
+    state.queueChange(kClikPart, "CLIK options", frame > 0);
+    applyPending(state, 1.5);
+  }
+  const auto dragged = state.document;
+  state.draft.robot.table->rows[0].a = 0.55;
+  state.queueChange(kRobotPart, "D-H table");
+  applySettled(state);
+  EXPECT_EQ(state.history.undoLabel(), "D-H table");
+  state.queue(ActionKind::Undo);
+  applySettled(state);
+  EXPECT_EQ(state.document, dragged);
+  EXPECT_DOUBLE_EQ(state.draft.robot.table->rows[0].a, 0.5) << "the draft follows the undo";
+  EXPECT_EQ(state.results->document, dragged);
+  EXPECT_EQ(state.history.redoLabel(), "D-H table");
+  state.queue(ActionKind::Undo);  // the whole drag at once
+  applySettled(state);
+  EXPECT_EQ(state.document, loaded);
+  EXPECT_DOUBLE_EQ(state.document->motion->clik.gain[0], 500.0);
+  EXPECT_FALSE(state.history.canUndo());
+  state.queue(ActionKind::Redo);
+  state.queue(ActionKind::Redo);
+  applySettled(state);
+  EXPECT_DOUBLE_EQ(state.document->robot.dh()->rows[0].a, 0.55);
+  EXPECT_DOUBLE_EQ(state.document->motion->clik.gain[0], 800.0);
+  // A new edit after an undo forgets what could be redone.
+  state.queue(ActionKind::Undo);
+  applyPending(state, 1.5);
+  state.draft.motion->clik.gain.fill(700.0);
+  state.queueChange(kClikPart, "CLIK options");
+  applySettled(state);
+  EXPECT_FALSE(state.history.canRedo());
+}
+
+TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
+  // A frame draws from the results and their own document, so while a recompute is under way the
+  // view shows the previous edit whole, never the new robot with the old run.
+  AppState state;
+  loadSettled(state, "seed-inverse");
+  for (int i = 0; i < 20; ++i) {
+    state.draft.robot.table->rows[0].a = 0.5 + 0.002 * i;
+    state.queueChange(kRobotPart, "D-H table", i > 0);
+    applyPending(state, 1.5);  // no waiting: the worker may be anywhere
+    const SceneResults& shown = *state.results;
+    const ClikLog& log = shown.run->log;
+    Eigen::VectorXd q(4);
+    for (int j = 0; j < 4; ++j) q[j] = log.at(20000, 1 + j);
+    const Eigen::Vector3d logged(log.at(20000, log.column("x")), log.at(20000, log.column("y")), log.at(20000, log.column("z")));
+    ASSERT_TRUE(matricesNear(forwardKinematics(shown.document->robot, q).translation(), logged, 1e-12)) << "edit " << i;
+  }
+  settle(state);
+  EXPECT_EQ(state.results->document, state.document);
+  EXPECT_DOUBLE_EQ(state.results->document->robot.dh()->rows[0].a, 0.538);
+}
+
+/// The seed SCARA with a workspace of 5M samples coloured by manipulability: seconds of work.
+SceneDocument slowDocument() {
+  SceneDocument slow = loadDocument("seed-scara");
+  slow.display.options.workspace = true;
+  slow.display.workspace_samples = 5'000'000;
+  slow.display.cloud_colouring = CloudColouring::Manipulability;
+  return slow;
+}
+
+TEST(ResultsWorker, AComputationCancelledBeforeItStartsThrowsCancelled) {
+  CancelFlag cancel{true};
+  ComputeOptions options;
+  options.cancel = &cancel;
+  EXPECT_THROW(computeResults(std::make_shared<const SceneDocument>(slowDocument()), nullptr, options), Cancelled);
+  EXPECT_THROW(computeResults(std::make_shared<const SceneDocument>(loadDocument("seed-inverse")), nullptr, options), Cancelled);
+}
+
+TEST(ResultsWorker, ANewerDocumentSupersedesALongComputation) {
+  ResultsWorker worker;
+  const auto start = std::chrono::steady_clock::now();
+  worker.request(std::make_shared<const SceneDocument>(slowDocument()));
+  std::this_thread::sleep_for(ResultsWorker::kCancelAfter * 2);
+  const auto wanted = std::make_shared<const SceneDocument>(loadDocument("seed-transpose"));
+  worker.request(wanted);
+  worker.wait();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(worker.latest());
+  EXPECT_EQ(worker.latest()->document, wanted) << "the newest document's results are the ones kept";
+  EXPECT_EQ(worker.latest()->run->log.rows, 40001);
+  EXPECT_FALSE(worker.busy());
+  // The slow workspace alone takes several seconds on one thread (5M samples, a Jacobian and its
+  // singular values each); cancelled within a chunk, the newer document's results come at once.
+  EXPECT_LT(ms, 1500.0) << "the superseded computation ran to its end";
 }
 
 TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {

@@ -8,6 +8,7 @@
 
 #include "gl_api.hpp"
 #include "image.hpp"
+#include "app/core/frame_scene.hpp"
 #include "ui/panels.hpp"
 
 namespace kinelab {
@@ -46,53 +47,60 @@ double AppFrame::viewportAspect(FramebufferSize size, float ui_scale) {
   return width > 1.0 && height > 1.0 ? width / height : 16.0 / 9.0;
 }
 
-void AppFrame::handleViewportInput(AppState& state, float x, float y, float width, float height) {
+namespace {
+
+/// Waypoints are picked and dragged in the fixed views, in their plane (top: x-y, side: x-z,
+/// front: y-z). True while a waypoint is being dragged.
+bool dragWaypoints(AppState& state, float x, float y, float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
-  Camera& camera = state.camera;
-  const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
-  // Waypoints are picked and dragged in the fixed views, in their plane (top: x-y, side: x-z,
-  // front: y-z); orbiting needs the left button everywhere else.
-  if (!io.WantCaptureMouse && inside && camera.view != ViewKind::Orbit && state.prepared->scene) {
-    const double aspect = width / std::max(height, 1.0f);
-    const Eigen::Matrix4f view_projection = projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera);
-    auto toScreen = [&](const Eigen::Vector3d& p) {
-      const Eigen::Vector4f clip = view_projection * p.cast<float>().homogeneous();
-      return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
-    };
-    const std::vector<Eigen::Vector3d>& waypoints = state.prepared->scene->plan.waypoints;
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      for (std::size_t i = 0; i < waypoints.size(); ++i)
-        if ((toScreen(waypoints[i]) - Eigen::Vector2f(io.MousePos.x, io.MousePos.y)).norm() < 10.0f * state.settings.ui_scale)
-          state.dragged_waypoint = static_cast<int>(i);
-    }
-    if (state.dragged_waypoint >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
-      const CameraPose pose = cameraPose(camera);
-      const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
-      const Eigen::Vector3d move = metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
-      const auto i = static_cast<std::size_t>(state.dragged_waypoint);
-      moveWaypoint(state, i, waypoints[i] + move);
-    }
+  const Camera& camera = state.view.camera;
+  const double aspect = width / std::max(height, 1.0f);
+  const Eigen::Matrix4f view_projection = projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera);
+  auto toScreen = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector4f clip = view_projection * p.cast<float>().homogeneous();
+    return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
+  };
+  const std::vector<Eigen::Vector3d>& waypoints = state.draft.motion->plan.waypoints;
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    for (std::size_t i = 0; i < waypoints.size(); ++i)
+      if ((toScreen(waypoints[i]) - Eigen::Vector2f(io.MousePos.x, io.MousePos.y)).norm() < 10.0f * state.settings.ui_scale)
+        state.dragged_waypoint = static_cast<int>(i);
   }
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.dragged_waypoint = -1;
-  // A click in the view takes the keyboard back from the panels (view keys, space to play).
-  if (!io.WantCaptureMouse && inside && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
-    ImGui::SetWindowFocus(nullptr);
-  if (!io.WantCaptureMouse && inside && state.dragged_waypoint < 0) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit (leaving a fixed view for the orbit camera)
-      if (camera.view != ViewKind::Orbit) {
-        camera.view = ViewKind::Orbit;
-        camera.projection = Projection::Perspective;
-      }
-      camera.azimuth -= io.MouseDelta.x * 0.01;
-      camera.elevation = std::clamp(camera.elevation + io.MouseDelta.y * 0.01, -1.5, 1.5);
-    }
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {  // pan
-      const CameraPose pose = cameraPose(camera);
-      const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
-      camera.target += metres_per_pixel * (-io.MouseDelta.x * pose.forward.cross(pose.up) + io.MouseDelta.y * pose.up);
-    }
-    if (io.MouseWheel != 0.0f) camera.distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
+  if (state.dragged_waypoint >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+    const CameraPose pose = cameraPose(camera);
+    const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
+    const Eigen::Vector3d move = metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
+    const auto i = static_cast<std::size_t>(state.dragged_waypoint);
+    moveWaypoint(state, i, waypoints[i] + move, !ImGui::IsMouseClicked(ImGuiMouseButton_Left));
   }
+  return state.dragged_waypoint >= 0;
+}
+
+/// Orbit with the left button (leaving a fixed view for the orbit camera), pan with the right or
+/// middle one, zoom with the wheel.
+void moveCamera(Camera& camera, float height) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    if (camera.view != ViewKind::Orbit) {
+      camera.view = ViewKind::Orbit;
+      camera.projection = Projection::Perspective;
+    }
+    camera.azimuth -= io.MouseDelta.x * 0.01;
+    camera.elevation = std::clamp(camera.elevation + io.MouseDelta.y * 0.01, -1.5, 1.5);
+  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
+    const CameraPose pose = cameraPose(camera);
+    const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
+    camera.target += metres_per_pixel * (-io.MouseDelta.x * pose.forward.cross(pose.up) + io.MouseDelta.y * pose.up);
+  }
+  if (io.MouseWheel != 0.0f) camera.distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
+}
+
+/// Keys 1-4 pick the view, space plays, P takes a screenshot (none while a panel has the keyboard);
+/// Ctrl+Z / Ctrl+Shift+Z undo and redo document edits, Ctrl+Q quits (even from a text field).
+void handleKeys(AppState& state) {
+  ImGuiIO& io = ImGui::GetIO();
+  Camera& camera = state.view.camera;
   if (!io.WantCaptureKeyboard) {
     const ViewKind views[] = {ViewKind::Orbit, ViewKind::Top, ViewKind::Side, ViewKind::Front};
     for (int k = 0; k < 4; ++k) {
@@ -101,35 +109,61 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
         camera.projection = k == 0 ? Projection::Perspective : Projection::Orthographic;
       }
     }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && state.prepared->run) {
-      state.playing = !state.playing;
-      state.jogging = false;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && state.results->run) {
+      state.view.playing = !state.view.playing;
+      state.view.jogging = false;
     }
     if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) state.quit = true;  // even from a text field
+  // Ctrl+Z is taken from a text field too: ImGui's own undo there covers only the text being typed.
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
+    state.queue(io.KeyShift ? ActionKind::Redo : ActionKind::Undo);
+  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) state.quit = true;
+}
+
+}  // namespace
+
+void AppFrame::handleViewportInput(AppState& state, float x, float y, float width, float height) {
+  ImGuiIO& io = ImGui::GetIO();
+  const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
+  const bool mouse_here = !io.WantCaptureMouse && inside;
+  bool dragging = false;
+  if (mouse_here && state.view.camera.view != ViewKind::Orbit && state.draft.motion) dragging = dragWaypoints(state, x, y, width, height);
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.dragged_waypoint = -1;
+  // A click in the view takes the keyboard back from the panels (view keys, space to play).
+  if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
+    ImGui::SetWindowFocus(nullptr);
+  if (mouse_here && !dragging) moveCamera(state.view.camera, height);
+  handleKeys(state);
 }
 
 void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height) {
   if (width < 16 || height < 16) return;
+  if (!state.ready()) {  // a newly loaded document's results are not in: the last picture stays
+    if (viewport_target_ && viewport_target_->width() == width && viewport_target_->height() == height)
+      (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
+    return;
+  }
   if (!viewport_target_ || viewport_target_->width() != width || viewport_target_->height() != height) {
     viewport_target_ = std::make_unique<OffscreenTarget>(width, height, 4);
     draft_target_ = std::make_unique<OffscreenTarget>(width, height, 1);
     drawn_ = ViewKey{};
     draft_warm_ = false;
   }
-  PreparedScene& p = *state.prepared;
-  p.pose_given = state.jogging;
-  const ViewKey key{&p, state.generation, state.camera, state.view.options, state.time, state.jogging,
-                    state.jogging ? p.pose : Eigen::VectorXd(), width, height};
+  const ViewState& view = state.view;
+  const ViewKey key{state.results.get(), state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
+                    view.jogging ? view.pose : Eigen::VectorXd(), width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
-  // recompute, the camera, the jog pose); a newly loaded scene is drawn in full at once.
+  // results, the camera, the jog pose); a newly loaded scene is drawn in full at once.
   ViewKey same_time = drawn_;
   same_time.time = key.time;
   const bool changed = !(key == drawn_);
-  const bool draft = changed && drawn_.prepared == key.prepared && !(key == same_time);
-  if (changed || draft_shown_) {
-    const Scene scene = frameScene(p, state.view, state.camera, state.time);
+  const bool draft = changed && drawn_.loaded == key.loaded && !(key == same_time);
+  // The antialiased picture replaces a draft once the view holds still and no recompute is under
+  // way (between a drag's results the view holds still for a frame or two: that is no pause).
+  const bool settled = !changed && draft_shown_ && !state.worker.busy() && state.pending.empty();
+  if (changed || settled) {
+    const Scene scene = frameScene(*state.results, view, draft ? SceneDetail::Preview : SceneDetail::Full);
     if (!draft_warm_) {  // the rasteriser compiles its single-sample variants now, not in the first drag
       draft_target_->bind();
       renderer_.draw(scene, width, height);
@@ -143,6 +177,60 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
     draft_shown_ = draft;
   }
   (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
+}
+
+void AppFrame::drawPanels(AppState& state, float W, float /*H*/, float middle_height) {
+  const float scale = state.settings.ui_scale;
+  const float left = kLeftWidth * scale, right = kRightWidth * scale, bottom = kBottomHeight * scale;
+  fixedWindow("Robot, jog, pose", ImVec2(0, 0), ImVec2(left, middle_height));
+  section("Robot", true, robotPanel, state);
+  section("Jog", true, jogPanel, state);
+  section("Pose & Jacobian", false, posePanel, state);
+  ImGui::End();
+  fixedWindow("CLIK, path, view", ImVec2(W - right, 0), ImVec2(right, middle_height));
+  section("CLIK", true, clikPanel, state);
+  section("Path", false, pathPanel, state);
+  section("Workspace & view", true, workspacePanel, state);
+  ImGui::End();
+  fixedWindow("Plots", ImVec2(0, middle_height), ImVec2(W, bottom));
+  transportAndPlots(state);
+  ImGui::End();
+}
+
+void AppFrame::drawStatusLine(AppState& state, float W, float H, float status) {
+  ImGui::SetNextWindowPos(ImVec2(0, H - status), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(W, status), ImGuiCond_Always);
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
+  if (state.show_timings) {
+    ImGui::TextDisabled("frame %5.1f ms | results %5.1f ms |", frame_ms_, state.worker.lastComputeMs());
+    ImGui::SameLine();
+  }
+  // What the views show lags the document while the worker computes: said, never hidden.
+  if (state.worker.busy()) {
+    ImGui::TextColored(ImVec4(0.75f, 0.45f, 0.0f, 1.0f), "recomputing...");
+    ImGui::SameLine();
+  }
+  if (state.status_is_error) ImGui::TextColored(ImVec4(0.8f, 0.0f, 0.0f, 1.0f), "%s", state.status.c_str());
+  else ImGui::TextUnformatted(state.status.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());
+  ImGui::End();
+}
+
+void AppFrame::takeScreenshots(AppState& state) {
+  for (auto it = state.pending.begin(); it != state.pending.end();) {
+    if (it->kind != ActionKind::Screenshot) {
+      ++it;
+      continue;
+    }
+    try {
+      writePng(capture(), it->text);
+      state.say("wrote a screenshot to " + it->text);
+    } catch (const std::exception& e) {
+      state.say(e.what(), true);
+    }
+    it = state.pending.erase(it);
+  }
 }
 
 void AppFrame::frame(AppState& state, double dt) {
@@ -164,44 +252,21 @@ void AppFrame::frame(AppState& state, double dt) {
     const float status = ImGui::GetFrameHeight() + 2.0f;
     const float middle_height = std::max(H - bottom - status, 1.0f);
     applyPending(state, (W - left - right) / middle_height);
-    if (!state.prepared) {
-      ImGui::Render();
+    if (!state.results) {  // the first results of the first document are not in yet
+      drawStatusLine(state, W, H, status);
+      frame_open = false;
+      imgui_.render();
       return;
     }
-
-    if (state.playing) {
-      const double duration = sceneDuration(*state.prepared);
-      state.time = std::min(state.time + dt * state.speed, duration);
-      if (state.time >= duration) state.playing = false;
+    if (state.view.playing) {
+      const double duration = documentDuration(*state.results->document);
+      state.view.time = std::min(state.view.time + dt * state.view.speed, duration);
+      if (state.view.time >= duration) state.view.playing = false;
     }
-
-    fixedWindow("Robot, jog, pose", ImVec2(0, 0), ImVec2(left, middle_height));
-    section("Robot", true, robotPanel, state);
-    section("Jog", true, jogPanel, state);
-    section("Pose & Jacobian", false, posePanel, state);
-    ImGui::End();
-    fixedWindow("CLIK, path, view", ImVec2(W - right, 0), ImVec2(right, middle_height));
-    section("CLIK", true, clikPanel, state);
-    section("Path", false, pathPanel, state);
-    section("Workspace & view", true, workspacePanel, state);
-    ImGui::End();
-    fixedWindow("Plots", ImVec2(0, middle_height), ImVec2(W, bottom));
-    transportAndPlots(state);
-    ImGui::End();
-    ImGui::SetNextWindowPos(ImVec2(0, H - status), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(W, status), ImGuiCond_Always);
-    ImGui::Begin("status", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
-    if (state.show_timings) {
-      ImGui::TextDisabled("frame %5.1f ms | update %5.1f ms |", frame_ms_, state.last_update_ms);
-      ImGui::SameLine();
-    }
-    if (state.status_is_error) ImGui::TextColored(ImVec4(0.8f, 0.0f, 0.0f, 1.0f), "%s", state.status.c_str());
-    else ImGui::TextUnformatted(state.status.c_str());
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());
-    ImGui::End();
-
-    handleViewportInput(state, left, 0.0f, W - left - right, middle_height);
+    // Until a newly loaded document's results are in, the previous picture stays and the panels wait.
+    if (state.ready()) drawPanels(state, W, H, middle_height);
+    drawStatusLine(state, W, H, status);
+    if (state.ready()) handleViewportInput(state, left, 0.0f, W - left - right, middle_height);
 
     // The framebuffer: panel background, the 3-D view in the middle, the panels over both.
     platform_.beginFrame();
@@ -216,21 +281,7 @@ void AppFrame::frame(AppState& state, double dt) {
     glViewport(0, 0, size.width, size.height);
     frame_open = false;
     imgui_.render();
-
-    // A screenshot the panels asked for, of this very frame.
-    for (auto it = state.pending.begin(); it != state.pending.end();) {
-      if (it->kind != ActionKind::Screenshot) {
-        ++it;
-        continue;
-      }
-      try {
-        writePng(capture(), it->text);
-        state.say("wrote a screenshot to " + it->text);
-      } catch (const std::exception& e) {
-        state.say(e.what(), true);
-      }
-      it = state.pending.erase(it);
-    }
+    takeScreenshots(state);  // of this very frame
   } catch (const std::exception& e) {
     state.say(std::string("frame: ") + e.what(), true);
     if (frame_open) ImGui::EndFrame();  // the panels were all closed: only the drawing failed

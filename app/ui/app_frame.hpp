@@ -18,8 +18,9 @@ class AppFrame {
   /// Needs a current GL context (the platform's); `window` null for headless.
   AppFrame(Platform& platform, struct GLFWwindow* window, const UiSettings& settings);
 
-  /// Draws one frame `dt` seconds after the previous one (0 for a still). Nothing throws out of
-  /// it; problems go to the status line.
+  /// Draws one frame `dt` seconds after the previous one (0 for a still), with the newest complete
+  /// results (it never waits for a computation; the status line says "recomputing" meanwhile).
+  /// Nothing throws out of it; problems go to the status line.
   void frame(AppState& state, double dt);
   /// Width / height of the 3-D view in a framebuffer of this size at this UI scale (cameras frame for it).
   static double viewportAspect(FramebufferSize size, float ui_scale);
@@ -35,20 +36,23 @@ class AppFrame {
   /// What the last 3-D view was drawn from: an unchanged key reuses the picture (idle frames,
   /// hovering and typing in panels then cost only the panels).
   struct ViewKey {
-    const PreparedScene* prepared = nullptr;
-    unsigned generation = 0;
+    const SceneResults* results = nullptr;  ///< with the document, its view items
+    std::uint64_t loaded = 0;               ///< the load the results descend from
     Camera camera;
-    ViewOptions options;
     double time = -1.0;
     bool jogging = false;
     Eigen::VectorXd pose;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };
+  void drawPanels(AppState& state, float width, float height, float middle_height);
+  void drawStatusLine(AppState& state, float width, float height, float status_height);
+  void takeScreenshots(AppState& state);
   ViewKey drawn_;
   /// A frame whose view an edit or the camera changed (every frame of a drag) draws it without
-  /// multisampling, which is half a frame's cost on a software rasteriser; the next frame that
-  /// holds still draws it again antialiased. Playback (only the time moves) stays antialiased.
+  /// multisampling and with a preview of the workspace cloud, which is half a frame's cost on a
+  /// software rasteriser; the first frame that holds still with no recompute under way draws it
+  /// again in full. Playback (only the time moves) stays antialiased.
   bool draft_shown_ = false;
   bool draft_warm_ = false;  ///< the draft target has been drawn into once
 

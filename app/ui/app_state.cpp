@@ -1,14 +1,13 @@
+// Applying the app's actions: loads, document commits with undo and redo, exports; and taking the
+// worker's results into the view.
 #include "ui/app_state.hpp"
 
-#include <chrono>
-#include <exception>
-#include <future>
-#include <cstdio>
 #include <sstream>
 
 #include "atomic_file.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
+#include "app/core/frame_scene.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file_writer.hpp"
 
@@ -33,113 +32,160 @@ Robot robotFromDraft(const RobotDraft& draft, const Robot& current) {
   return current;
 }
 
+DocumentDraft draftOf(const SceneDocument& document) { return {draftOf(document.robot), document.motion, document.display}; }
+
 namespace {
 
-/// Re-runs CLIK into the run's storage; the feasibility check only when the robot or the path
-/// changed (a gain or method change leaves it as it was).
-/// The CLIK run on this thread; the feasibility check and the workspace, which do not depend on
-/// the run, on the second core meanwhile (they touch other members of `p`).
-void rerun(PreparedScene& p, const ViewChoice& view, bool geometry_changed) {
-  if (p.scene && !p.run) p.run.emplace();  // so prepare() below leaves the run to this thread
-  const bool recheck = p.scene && (geometry_changed || !p.feasibility);
-  if (!recheck && (p.workspace || !view.options.workspace)) {  // a gain or method change: the run alone
-    if (p.scene) runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
-    prepare(p, view);
-    return;
-  }
-  auto side = std::async(std::launch::async, [&] {
-    if (recheck) p.feasibility = checkPathFeasibility(p.robot, p.scene->path, 0.05);
-    prepare(p, view);
-  });
-  std::exception_ptr failure;
-  try {
-    if (p.scene) runClik(p.robot, p.scene->path, p.scene->initial_q, p.scene->clik, *p.run);
-  } catch (...) {
-    failure = std::current_exception();
-  }
-  side.get();  // rethrows the side's failure, after it has finished with `p`
-  if (failure) std::rethrow_exception(failure);
-}
-
 void summariseRun(AppState& state) {
-  const PreparedScene& p = *state.prepared;
-  if (!p.run) return;
+  const SceneResults& r = *state.results;
+  if (!r.run) return;
+  const ClikOptions& clik = r.document->motion->clik;
   // The app runs an unstable gain (files and the command line refuse one) so that a class can
   // watch Euler integration diverge; the status says why it does.
-  const std::string unstable = clikStabilityProblem(p.scene->clik);
+  const std::string unstable = clikStabilityProblem(clik);
   const std::string why = unstable.empty() ? "" : " (" + unstable + ")";
-  if (!p.run->stop_reason.empty()) {
-    state.say("CLIK: " + p.run->stop_reason + why, true);
+  if (!r.run->stop_reason.empty()) {
+    state.say("CLIK: " + r.run->stop_reason + why, true);
     return;
   }
   std::ostringstream out;
   out.precision(3);
-  out << "CLIK " << clikMethodName(p.scene->clik.method) << ": RMS error " << p.run->rms_error_after_settling << " m after "
-      << p.run->settle_time << " s, max " << p.run->max_error_after_settling << " m";
-  if (!p.run->violations.empty()) out << "; " << p.run->violations.size() << " joint(s) left their limits";
-  if (!p.run->warnings.empty()) out << "; warning: " << p.run->warnings.front();
-  state.say(out.str() + why, !p.run->violations.empty() || !unstable.empty());
+  out << "CLIK " << clikMethodName(clik.method) << ": RMS error " << r.run->rms_error_after_settling << " m after "
+      << r.run->settle_time << " s, max " << r.run->max_error_after_settling << " m";
+  if (!r.run->violations.empty()) out << "; " << r.run->violations.size() << " joint(s) left their limits";
+  if (!r.run->warnings.empty()) out << "; warning: " << r.run->warnings.front();
+  state.say(out.str() + why, !r.run->violations.empty() || !unstable.empty());
+}
+
+/// What a newly loaded document's first results settle: the camera, the Cartesian jog target.
+void frameLoaded(AppState& state) {
+  const SceneResults& r = *state.results;
+  state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect);
+  state.jog_position = forwardKinematics(r.document->robot, shownConfiguration(state)).translation();
+  state.frame_camera = false;
+  state.say("loaded " + state.subject);
+}
+
+/// Takes the worker's newest results when they are new.
+void adoptResults(AppState& state) {
+  std::shared_ptr<const SceneResults> latest = state.worker.latest();
+  if (!latest || latest == state.results) return;
+  const bool new_run = !state.results || latest->run != state.results->run;
+  state.results = std::move(latest);
+  if (state.frame_camera && state.ready()) frameLoaded(state);
+  if (!state.results->problems.empty()) {
+    std::string text;
+    for (const std::string& problem : state.results->problems) text += (text.empty() ? "" : "; ") + problem;
+    state.say(text, true);
+  } else if (new_run) {
+    summariseRun(state);
+  }
+}
+
+/// Makes `document` the committed one and asks for its results.
+void commit(AppState& state, std::shared_ptr<const SceneDocument> document) {
+  state.document = std::move(document);
+  state.worker.request(state.document);
+}
+
+/// The draft's `parts` into a new document; refused (the document stays, the status or the table
+/// says why) when the robot does not build or CLIK would refuse the options.
+void changeDocument(AppState& state, const Action& action) {
+  const SceneDocument& current = *state.document;
+  SceneDocument next = current;
+  if (action.parts & kRobotPart) {
+    try {
+      next.robot = robotFromDraft(state.draft.robot, current.robot);
+    } catch (const std::exception& e) {
+      state.draft_error = e.what();  // shown next to the table; the last good robot stays
+      return;
+    }
+    state.draft_error.clear();
+    next.stamps.robot = freshStamp();
+  }
+  if (next.motion && state.draft.motion) {
+    if (action.parts & kPathPart) {
+      next.motion->plan = state.draft.motion->plan;
+      next.motion->path = state.draft.motion->path;
+      next.stamps.path = freshStamp();
+    }
+    if (action.parts & kClikPart) {
+      next.motion->clik = state.draft.motion->clik;
+      next.stamps.clik = freshStamp();
+    }
+    if (const std::string problem = clikOptionsProblem(next.robot, next.motion->path, next.motion->clik); !problem.empty()) {
+      state.say(problem, true);
+      state.draft.motion = current.motion;  // the panels show what the run uses
+      return;
+    }
+  }
+  if (action.parts & (kWorkspacePart | kDisplayPart)) next.display = state.draft.display;
+  if (action.parts & kWorkspacePart) next.stamps.workspace = freshStamp();
+  state.history.record(state.document, action.text, action.continuing);
+  commit(state, std::make_shared<const SceneDocument>(std::move(next)));
+}
+
+/// Undo or redo: `document` (null when there is nothing to take back) becomes the committed one.
+void restore(AppState& state, std::shared_ptr<const SceneDocument> document, const std::string& what) {
+  if (!document) return;
+  state.draft = draftOf(*document);
+  state.draft_error.clear();
+  state.view.time = std::min(state.view.time, documentDuration(*document));
+  commit(state, std::move(document));
+  state.say(what);
+}
+
+void exportLog(AppState& state, const std::string& path) {
+  settle(state);  // the log of what the document says now, not of the run before an edit
+  const std::shared_ptr<const ClikResult>& run = state.results->run;
+  if (!run) {
+    state.say("no CLIK run to export: load a scene", true);
+    return;
+  }
+  writeFileAtomically(path, [&](std::ostream& out) { writeClikCsv(run->log, out); });
+  state.say("wrote the CLIK log to " + path + " (" + std::to_string(run->log.rows) + " rows)");
+}
+
+void exportCloud(AppState& state, const std::string& path) {
+  settle(state);
+  const std::shared_ptr<const WorkspaceCloud>& cloud = state.results->workspace;
+  if (!cloud) {
+    state.say("no workspace sampled: switch it on in the Workspace panel", true);
+    return;
+  }
+  writeCloud(*cloud, path);
+  state.say("wrote the workspace to " + path + " (" + std::to_string(cloud->points.size()) + " points)");
+}
+
+void keepComparison(AppState& state) {
+  if (!state.results->run) return;
+  const ClikOptions& clik = state.results->document->motion->clik;
+  state.comparison = state.results->run->log;
+  state.comparison_label = std::string(clikMethodName(clik.method)) + ", K = " + std::to_string(static_cast<int>(clik.gain[0])) + "/s";
 }
 
 void apply(AppState& state, const Action& action, double aspect) {
-  PreparedScene& p = *state.prepared;
   switch (action.kind) {
     case ActionKind::Load: loadSubject(state, action.text, aspect); return;
-    case ActionKind::RebuildRobot: {
-      try {
-        Robot robot = robotFromDraft(state.draft, p.robot);
-        state.draft_error.clear();
-        p.robot = robot;
-        if (p.scene) p.scene->robot = robot;
-        p.workspace.reset();
-        p.pose = p.pose.size() == robot.dof() ? p.pose : robot.midConfiguration();
-        rerun(p, state.view, true);
-        summariseRun(state);
-      } catch (const std::exception& e) {
-        state.draft_error = e.what();  // shown next to the table; the last good robot stays
-      }
+    case ActionKind::ChangeDocument: changeDocument(state, action); return;
+    case ActionKind::Undo: {
+      const std::string label = state.history.undoLabel();
+      restore(state, state.history.undo(state.document), "undid " + label);
       return;
     }
-    case ActionKind::Rerun:
-      rerun(p, state.view, action.text == "path");
-      summariseRun(state);
+    case ActionKind::Redo: {
+      const std::string label = state.history.redoLabel();
+      restore(state, state.history.redo(state.document), "redid " + label);
       return;
-    case ActionKind::Resample:
-      p.workspace.reset();
-      p.workspace_points.reset();
-      p.workspace_surface.reset();
-      prepare(p, state.view);
-      return;
+    }
     case ActionKind::Screenshot: return;  // taken by the frame code, which owns the framebuffer
-    case ActionKind::ExportLog: {
-      if (!p.run) {
-        state.say("no CLIK run to export: load a scene", true);
-        return;
-      }
-      writeFileAtomically(action.text, [&](std::ostream& out) { writeClikCsv(p.run->log, out); });
-      state.say("wrote the CLIK log to " + action.text + " (" + std::to_string(p.run->log.rows) + " rows)");
-      return;
-    }
-    case ActionKind::ExportCloud: {
-      if (!p.workspace) {
-        state.say("no workspace sampled: switch it on in the Workspace panel", true);
-        return;
-      }
-      writeCloud(*p.workspace, action.text);
-      state.say("wrote the workspace to " + action.text + " (" + std::to_string(p.workspace->points.size()) + " points)");
-      return;
-    }
+    case ActionKind::ExportLog: exportLog(state, action.text); return;
+    case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
-      saveRobotFile(p.robot, action.text);
+      saveRobotFile(state.document->robot, action.text);
       state.say("saved the robot to " + action.text);
       return;
-    case ActionKind::KeepComparison:
-      if (p.run) {
-        state.comparison = p.run->log;
-        state.comparison_label = std::string(clikMethodName(p.scene->clik.method)) + ", K = " +
-                                 std::to_string(static_cast<int>(p.scene->clik.gain[0])) + "/s";
-      }
-      return;
+    case ActionKind::KeepComparison: keepComparison(state); return;
   }
 }
 
@@ -147,71 +193,74 @@ void apply(AppState& state, const Action& action, double aspect) {
 
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect) {
   try {
-    ViewChoice view;
-    auto prepared = std::make_unique<PreparedScene>(loadPreparedScene(name_or_path, view));
-    prepare(*prepared, view);
-    state.prepared = std::move(prepared);
-    ++state.generation;
-    state.view = view;
+    auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path));
     state.subject = name_or_path;
-    state.camera = cameraFor(*state.prepared, state.view, aspect);
-    state.time = state.view.time;
-    state.playing = false;
-    state.jogging = !state.prepared->scene;
-    state.draft = draftOf(state.prepared->robot);
+    state.draft = draftOf(*document);
     state.draft_error.clear();
+    state.history.clear();
+    state.view = initialView(*document);
+    state.frame_camera = true;
+    state.view_aspect = aspect;
     state.comparison.reset();
-    const Eigen::Isometry3d pose = forwardKinematics(state.prepared->robot, shownConfiguration(state));
-    state.jog_position = pose.translation();
-    state.say("loaded " + name_or_path);
-    summariseRun(state);
+    state.ik_message.clear();
+    state.dragged_waypoint = -1;
+    state.say("loading " + name_or_path + " ...");
+    commit(state, std::move(document));
   } catch (const std::exception& e) {
     state.say(e.what(), true);
   }
 }
 
 void applyPending(AppState& state, double aspect) {
-  if (state.pending.empty() || !state.prepared) return;
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<Action> actions;
-  actions.swap(state.pending);
-  ++state.generation;
-  for (const Action& action : actions) {
-    try {
-      apply(state, action, aspect);
-    } catch (const std::exception& e) {
-      state.say(e.what(), true);
+  state.view_aspect = aspect;
+  if (!state.pending.empty() && state.document) {
+    std::vector<Action> actions;
+    actions.swap(state.pending);
+    for (const Action& action : actions) {
+      try {
+        apply(state, action, aspect);
+      } catch (const std::exception& e) {
+        state.say(e.what(), true);
+      }
     }
   }
-  state.last_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  adoptResults(state);
 }
 
-bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit) {
-  if (!state.prepared || !state.prepared->scene) return false;
-  SceneFile& scene = *state.prepared->scene;
-  PathPlan plan = scene.plan;
+void settle(AppState& state) {
+  state.worker.wait();
+  adoptResults(state);
+}
+
+bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit, bool continuing) {
+  if (!state.draft.motion) return false;
+  SceneMotion& motion = *state.draft.motion;
+  PathPlan plan = motion.plan;
   try {
     edit(plan);
     Path path = buildPath(plan);
-    scene.plan = std::move(plan);
-    scene.path = std::move(path);
+    motion.plan = std::move(plan);
+    motion.path = std::move(path);
   } catch (const std::exception& e) {  // invalid_argument from the geometry, out_of_range from an index
     state.say(what + ": " + e.what(), true);
     return false;
   }
-  state.time = std::min(state.time, scene.path.duration());
-  state.queue(ActionKind::Rerun, "path");
+  state.view.time = std::min(state.view.time, motion.path.duration());
+  state.queueChange(kPathPart, what, continuing);
   return true;
 }
 
-bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point) {
-  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { plan.waypoints.at(index) = point; });
+bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point, bool continuing) {
+  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { plan.waypoints.at(index) = point; }, continuing);
 }
 
-Eigen::VectorXd shownConfiguration(const AppState& state) {
-  const PreparedScene& p = *state.prepared;
-  if (state.jogging || !p.run) return p.pose;
-  return configurationAt(&p.run->log, p.robot.dof(), state.time, p.pose);
+Eigen::VectorXd shownConfiguration(const AppState& state) { return shownConfiguration(*state.results, state.view); }
+
+void startJogging(AppState& state) {
+  if (state.view.jogging) return;
+  state.view.pose = shownConfiguration(state);
+  state.view.jogging = true;
+  state.view.playing = false;
 }
 
 }  // namespace kinelab

@@ -1,6 +1,6 @@
-// The interactive app's state: what is shown (a prepared scene, the view, the camera, the time),
-// the robot as the Robot panel edits it, and the actions the panels queue. Panels change plain
-// fields; actions that restructure (load a robot, re-run CLIK) are applied at one point per frame.
+// The interactive app's state: the committed document and the draft the panels edit, the results
+// the views show (computed off the frame), the view, and the actions the panels queue. Panels
+// change the draft and queue one action; actions are applied at one point per frame.
 #pragma once
 
 #include <functional>
@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "prepared_scene.hpp"
+#include "app/core/document_history.hpp"
+#include "app/core/results_worker.hpp"
+#include "app/core/view_state.hpp"
 #include "ui/settings.hpp"
 
 namespace kinelab {
@@ -19,7 +21,7 @@ namespace kinelab {
 struct RobotDraft {
   Robot::Info info;
   std::vector<Joint> joints;
-  std::optional<DhTable> table;                  ///< editable when the robot is described by one
+  std::optional<DhTable> table;                    ///< editable when the robot is described by one
   std::optional<ElementaryTransformSequence> ets;  ///< editable when the robot is described by them
   bool editable() const { return table || ets; }
 };
@@ -27,11 +29,28 @@ RobotDraft draftOf(const Robot& robot);
 /// The robot the draft describes; throws std::invalid_argument naming the field at fault.
 Robot robotFromDraft(const RobotDraft& draft, const Robot& current);
 
+/// What the panels edit: the document's editable parts, committed by a ChangeDocument action.
+struct DocumentDraft {
+  RobotDraft robot;
+  std::optional<SceneMotion> motion;
+  DisplaySettings display;
+};
+DocumentDraft draftOf(const SceneDocument& document);
+
+/// The parts of a document an edit touches (a bit set): each re-stamps what depends on it.
+enum DocumentPart : unsigned {
+  kRobotPart = 1u << 0,      ///< the draft's robot is rebuilt
+  kPathPart = 1u << 1,       ///< the draft's plan and path (already built by editPath)
+  kClikPart = 1u << 2,       ///< CLIK options and obstacles
+  kWorkspacePart = 1u << 3,  ///< what the workspace cloud is sampled and drawn with
+  kDisplayPart = 1u << 4,    ///< view items and point size: only the picture changes
+};
+
 enum class ActionKind {
   Load,            ///< text: a scene or robot name or path
-  RebuildRobot,    ///< from the draft: re-runs everything that depends on the robot
-  Rerun,           ///< CLIK settings changed (text "path": the path did, so feasibility is re-checked)
-  Resample,        ///< workspace density or colouring changed
+  ChangeDocument,  ///< parts: commit those parts of the draft (text: the edit's name, for undo)
+  Undo,
+  Redo,
   Screenshot,      ///< text: the PNG path
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
@@ -41,23 +60,24 @@ enum class ActionKind {
 struct Action {
   ActionKind kind;
   std::string text;
+  unsigned parts = 0;
+  bool continuing = false;  ///< a further frame of the same drag: no new undo step
 };
 
 struct AppState {
   std::string subject;  ///< what was loaded
-  std::unique_ptr<PreparedScene> prepared;
-  ViewChoice view;
-  Camera camera;
-  double time = 0.0;  ///< s, the shown moment of the run
-  bool playing = false;
-  double speed = 1.0;  ///< run seconds per wall second
-  bool jogging = false;  ///< the arm follows the Jog panel, not the run
+  std::shared_ptr<const SceneDocument> document;  ///< committed; the worker computes its results
+  DocumentDraft draft;
+  std::string draft_error;  ///< why the draft's robot is not a robot, shown next to the table
+  DocumentHistory history;
+  ResultsWorker worker;
+  std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete
+  ViewState view;
+  bool frame_camera = false;  ///< frame the camera on the first results of a newly loaded document
+  double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
 
-  std::string file_box;  ///< the Robot panel's path box
+  std::string file_box;                ///< the Robot panel's path box
   std::string export_box = "kinelab";  ///< stem of exported files (PNG, CSV, PLY)
-
-  RobotDraft draft;
-  std::string draft_error;  ///< why the draft is not a robot, shown next to the table
 
   // Cartesian jog target (SCARA: position and tool angle; others: position and roll-pitch-yaw).
   Eigen::Vector3d jog_position = Eigen::Vector3d::Zero();
@@ -74,33 +94,43 @@ struct AppState {
   bool status_is_error = false;
   std::vector<Action> pending;
   UiSettings settings;
-  double last_update_ms = 0.0;  ///< time the last applied actions took (shown in the status line)
-  unsigned generation = 0;      ///< counts applied actions: what the 3-D view shows may have changed
   int dragged_waypoint = -1;    ///< being dragged in the viewport
   bool quit = false;            ///< Ctrl+Q: the window closes after this frame
   bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
 
   void queue(ActionKind kind, std::string text = "") { pending.push_back({kind, std::move(text)}); }
+  /// Commits `parts` of the draft at the next applyPending; `what` names the edit for undo.
+  void queueChange(unsigned parts, std::string what, bool continuing = false) {
+    pending.push_back({ActionKind::ChangeDocument, std::move(what), parts, continuing});
+  }
   void say(std::string message, bool error = false) {
     status = std::move(message);
     status_is_error = error;
   }
+  /// True once the views have results of the loaded document (before that, only its name is shown).
+  bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
 };
 
-/// Loads the scene or robot; on failure keeps what was shown and says why in the status line.
+/// Loads the scene or robot and asks for its results; on failure keeps what was shown and says why
+/// in the status line. `aspect` is the 3-D view's, for framing the camera.
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect);
-/// Applies the queued actions in order (nothing throws out of it: failures go to the status line).
+/// Applies the queued actions in order, then takes the worker's newest results if there are new
+/// ones (nothing throws out of it: failures go to the status line).
 void applyPending(AppState& state, double aspect);
-/// Applies `edit` to the scene's path plan and rebuilds the path from it, then queues the re-run.
+/// Waits for the results of the committed document and takes them (stills, tests, startup).
+void settle(AppState& state);
+/// Applies `edit` to the draft's path plan and rebuilds the path from it, then queues the commit.
 /// When the edit throws or the new plan does not build (a zero-length line, collinear arc points,
 /// a centre arc whose ends leave its plane), the path stays as it was, the status line says why
 /// (prefixed with `what`, e.g. "P2"), and the result is false. False too for a bare robot.
-bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit);
+bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit, bool continuing = false);
 /// Moves waypoint `index`; the segments that meet there keep their kinds and shapes (a
 /// three-point arc keeps its middle point, a centre arc its angle).
-bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point);
+bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point, bool continuing = false);
 
-/// The arm's configuration shown now.
+/// The arm's configuration shown now (the results must be there).
 Eigen::VectorXd shownConfiguration(const AppState& state);
+/// Starts jogging from the configuration shown (playback stops).
+void startJogging(AppState& state);
 
 }  // namespace kinelab

@@ -15,12 +15,11 @@ constexpr ImGuiSliderFlags kClampedLog = ImGuiSliderFlags_Logarithmic | ImGuiSli
 }  // namespace
 
 void clikPanel(AppState& state) {
-  PreparedScene& p = *state.prepared;
-  if (!p.scene) {
+  if (!state.draft.motion) {
     ImGui::TextWrapped("A bare robot has no path: pick a scene (Robot panel) to run CLIK.");
     return;
   }
-  ClikOptions& o = p.scene->clik;
+  ClikOptions& o = state.draft.motion->clik;
   bool changed = false;
   int method = static_cast<int>(o.method);
   if (ImGui::Combo("method", &method, "pseudo-inverse\0damped least squares\0transpose\0the seed's scheme\0")) {
@@ -91,7 +90,8 @@ void clikPanel(AppState& state) {
     ImGui::PopID();
   }
   if (o.obstacles.size() < static_cast<std::size_t>(ranges::kObstacles.highest) && ImGui::Button("add obstacle")) {
-    o.obstacles.push_back({p.scene->path.sample(p.scene->path.duration() / 2).position, 0.1});
+    const Path& path = state.draft.motion->path;
+    o.obstacles.push_back({path.sample(path.duration() / 2).position, 0.1});
     changed = true;
   }
   if (!o.obstacles.empty()) {
@@ -102,19 +102,20 @@ void clikPanel(AppState& state) {
       changed = true;
     }
   }
-  if (changed) state.queue(ActionKind::Rerun);
+  if (changed) state.queueChange(kClikPart, "CLIK options", dragContinues());
   if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
   if (state.comparison) {
     ImGui::SameLine();
     if (ImGui::Button("drop comparison")) state.comparison.reset();
   }
-  if (p.run) {
-    ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", p.run->rms_error_after_settling,
-                p.run->max_error_after_settling, p.run->settle_time, p.run->final_error);
-    for (const std::string& warning : p.run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
-    for (const JointLimitViolation& v : p.run->violations)
-      ImGui::TextWrapped("%s left its limits at t = %.3f s", p.robot.joints()[v.joint].name.c_str(), v.first_time);
-    if (!p.run->stop_reason.empty()) ImGui::TextWrapped("stopped: %s", p.run->stop_reason.c_str());
+  if (const std::shared_ptr<const ClikResult>& run = state.results->run) {
+    ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", run->rms_error_after_settling,
+                run->max_error_after_settling, run->settle_time, run->final_error);
+    for (const std::string& warning : run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
+    const Robot& robot = state.results->document->robot;
+    for (const JointLimitViolation& v : run->violations)
+      ImGui::TextWrapped("%s left its limits at t = %.3f s", robot.joints()[v.joint].name.c_str(), v.first_time);
+    if (!run->stop_reason.empty()) ImGui::TextWrapped("stopped: %s", run->stop_reason.c_str());
   }
 }
 

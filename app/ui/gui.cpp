@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "atomic_file.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
-#include "json_writer.hpp"
 #include "ui/app_frame.hpp"
 
 namespace kinelab {
@@ -31,34 +31,32 @@ class TargetPlatform : public Platform {
   OffscreenTarget target_;
 };
 
+/// What the app shows on exit, for tests that drive the window: the view, the document's D-H table
+/// and waypoints, the run's gain and error, the camera and the status line.
 void writeStateDump(const AppState& state, std::ostream& out) {
-  const PreparedScene& p = *state.prepared;
+  const SceneDocument& document = *state.document;
   const Eigen::VectorXd q = shownConfiguration(state);
-  out.precision(10);
-  out << "{\"subject\":\"" << state.subject << "\",\"time\":" << state.time << ",\"playing\":" << (state.playing ? "true" : "false")
-      << ",\"jogging\":" << (state.jogging ? "true" : "false") << ",\"q\":[";
-  for (int i = 0; i < q.size(); ++i) out << (i ? "," : "") << q[i];
-  out << "]";
-  if (p.robot.dh()) {
-    out << ",\"dh\":[";
-    for (std::size_t i = 0; i < p.robot.dh()->rows.size(); ++i) {
-      const DhRow& r = p.robot.dh()->rows[i];
-      out << (i ? "," : "") << "[" << r.a << "," << r.alpha << "," << r.d << "," << r.theta << "]";
-    }
-    out << "]";
+  nlohmann::ordered_json dump{{"subject", state.subject},
+                      {"time", state.view.time},
+                      {"playing", state.view.playing},
+                      {"jogging", state.view.jogging},
+                      {"q", std::vector<double>(q.data(), q.data() + q.size())}};
+  if (const std::optional<DhTable>& table = document.robot.dh()) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const DhRow& r : table->rows) rows.push_back({r.a, r.alpha, r.d, r.theta});
+    dump["dh"] = rows;
   }
-  if (p.scene) {
-    out << ",\"waypoints\":[";
-    for (std::size_t i = 0; i < p.scene->plan.waypoints.size(); ++i) {
-      const Eigen::Vector3d& w = p.scene->plan.waypoints[i];
-      out << (i ? "," : "") << "[" << w.x() << "," << w.y() << "," << w.z() << "]";
-    }
-    out << "]";
+  if (document.motion) {
+    nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+    for (const Eigen::Vector3d& w : document.motion->plan.waypoints) waypoints.push_back({w.x(), w.y(), w.z()});
+    dump["waypoints"] = waypoints;
+    dump["gain"] = document.motion->clik.gain[0];
+    dump["rms_error"] = state.results->run ? state.results->run->rms_error_after_settling : -1.0;
   }
-  if (p.scene) out << ",\"gain\":" << p.scene->clik.gain[0] << ",\"rms_error\":" << (p.run ? p.run->rms_error_after_settling : -1.0);
-  out << ",\"camera\":\"" << viewKindName(state.camera.view) << "\",\"status\":\"";
-  for (char c : state.status) out << (c == '"' || c == '\\' ? ' ' : c);
-  out << "\"}\n";
+  dump["camera"] = viewKindName(state.view.camera.view);
+  dump["status"] = state.status;
+  // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.
+  out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace
@@ -87,7 +85,8 @@ int runGui(const CommandLine& line, std::ostream& out) {
   GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
   loadSubject(state, subject, AppFrame::viewportAspect(platform.framebufferSize(), state.settings.ui_scale));
-  if (!state.prepared) throw std::runtime_error(state.status);
+  if (!state.document) throw std::runtime_error(state.status);
+  settle(state);  // the window opens on the scene, not on an empty view
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), true);
 
   auto last = std::chrono::steady_clock::now();
@@ -97,8 +96,10 @@ int runGui(const CommandLine& line, std::ostream& out) {
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
+    const bool last_frame = max_frames && frames + 1 == max_frames;
+    if (last_frame) settle(state);  // the picture a test keeps shows complete results
     frame.frame(state, dt);
-    if (max_frames && frames + 1 == max_frames && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
+    if (last_frame && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
     if (max_frames) frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
   }
@@ -110,6 +111,7 @@ int runGui(const CommandLine& line, std::ostream& out) {
                   sorted[sorted.size() / 2], sorted.back());
     out << text;
   }
+  settle(state);  // the dump describes the results of the last edit
   if (!request.state.empty()) writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
   const FramebufferSize window = platform.windowSize();
   // Kept within what the next start reads back (a window shrunk to nothing or spread over screens).
@@ -123,6 +125,38 @@ int runGui(const CommandLine& line, std::ostream& out) {
   return 0;
 }
 
+namespace {
+
+/// The request's choices over the loaded document and view; the edited document is committed
+/// (and its results asked for) like any edit, without an undo step.
+void applyRequest(const RenderRequest& request, AppState& state) {
+  SceneDocument document = *state.document;
+  applyRequest(request, document, state.view);
+  document.stamps.workspace = freshStamp();  // the density or colouring may have changed
+  state.draft = draftOf(document);
+  state.document = std::make_shared<const SceneDocument>(std::move(document));
+  state.worker.request(state.document);
+}
+
+/// The value at quantile `q` of `values` (nearest rank).
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+/// What a drag does each frame: a new value in the draft, its commit queued, applied in the frame.
+void editForBench(AppState& state, const std::string& edit, int frame) {
+  if (edit == "dh" && state.draft.robot.table) {
+    state.draft.robot.table->rows[0].a = 0.5 + 0.001 * (frame % 50);
+    state.queueChange(kRobotPart, "D-H table", frame > 1);
+  } else if (edit == "gain" && state.draft.motion) {
+    state.draft.motion->clik.gain.fill(400.0 + (frame % 50) * 4.0);
+    state.queueChange(kClikPart, "CLIK options", frame > 1);
+  }
+}
+
+}  // namespace
+
 int benchUi(const RenderRequest& request, const std::string& edit, std::ostream& out) {
   if (!edit.empty() && edit != "dh" && edit != "gain") throw UsageError("--edit: expected dh or gain");
   HeadlessPlatform headless(request.width, request.height, 1);
@@ -131,40 +165,33 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   TargetPlatform platform(request.width, request.height);
   AppFrame frame(platform, nullptr, state.settings);
   loadSubject(state, request.subject, AppFrame::viewportAspect(platform.framebufferSize(), 1.0f));
-  if (!state.prepared) throw std::runtime_error(state.status);
-  applyRequest(request, *state.prepared, state.view);  // the request's view items and density
-  state.queue(ActionKind::Resample);
-  std::vector<double> times, updates;
+  if (!state.document) throw std::runtime_error(state.status);
+  applyRequest(request, state);  // the request's view items and density
+  settle(state);
+  std::vector<double> times, computes;
+  int adopted = 0;
   for (int i = 0; i <= request.bench; ++i) {
-    // What a drag does each frame: a new value, the action queued, applied in the frame.
-    if (edit == "dh" && state.draft.table) {
-      state.draft.table->rows[0].a = 0.5 + 0.001 * (i % 50);
-      state.queue(ActionKind::RebuildRobot);
-    } else if (edit == "gain" && state.prepared->scene) {
-      state.prepared->scene->clik.gain.fill(400.0 + (i % 50) * 4.0);
-      state.queue(ActionKind::Rerun);
-    }
+    editForBench(state, edit, i);
     const auto start = std::chrono::steady_clock::now();
+    const SceneResults* shown = state.results.get();
     frame.frame(state, 1.0 / 30.0);
     glFinish();
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    updates.push_back(state.last_update_ms);
-    state.last_update_ms = 0.0;
+    if (state.results.get() != shown) {
+      ++adopted;
+      computes.push_back(state.worker.lastComputeMs());
+    }
   }
   times.erase(times.begin());  // the first frame compiles shaders and uploads the font and meshes
-  updates.erase(updates.begin());
-  auto quantile = [](std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-  };
   // The 95th percentile next to the worst: on a shared machine one frame in a hundred may be
   // descheduled; a stall the user would see shows in both.
-  char line[256];
+  char line[320];
   std::snprintf(line, sizeof line,
-                "%d app frames at %dx%d%s: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; recompute in the frame: "
-                "median %.2f ms\n",
+                "%d app frames at %dx%d%s: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; results recomputed off the "
+                "frame: %d shown, median %.2f ms each\n",
                 request.bench, request.width, request.height, edit.empty() ? "" : (" editing " + edit).c_str(), quantile(times, 0.5),
-                quantile(times, 0.95), *std::max_element(times.begin(), times.end()), quantile(updates, 0.5));
+                quantile(times, 0.95), *std::max_element(times.begin(), times.end()), adopted,
+                computes.empty() ? 0.0 : quantile(computes, 0.5));
   out << line;
   return 0;
 }
@@ -177,13 +204,9 @@ Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, fl
   AppFrame frame(platform, nullptr, state.settings);
   const double aspect = AppFrame::viewportAspect(platform.framebufferSize(), ui_scale);
   loadSubject(state, request.subject, aspect);
-  if (!state.prepared) throw std::runtime_error(state.status);
-  applyRequest(request, *state.prepared, state.view);  // the request's time, camera and view items
-  state.time = state.view.time;
-  state.jogging = state.prepared->pose_given;
-  if (request.camera || request.azimuth_deg || request.elevation_deg || request.distance || request.target)
-    state.camera = cameraFor(*state.prepared, state.view, aspect);
-  if (state.view.options.workspace) state.queue(ActionKind::Resample);
+  if (!state.document) throw std::runtime_error(state.status);
+  applyRequest(request, state);  // the request's time, camera, view items and q
+  settle(state);                 // a still never shows half a recompute
   // The first frame lays the panels out and uploads the font; the second is the picture.
   frame.frame(state, 0.0);
   frame.frame(state, 0.0);

@@ -14,16 +14,9 @@
 namespace kinelab {
 namespace {
 
-void startJogging(AppState& state) {
-  if (state.jogging) return;
-  state.prepared->pose = shownConfiguration(state);
-  state.jogging = true;
-  state.playing = false;
-}
-
 void cartesianJog(AppState& state) {
-  PreparedScene& p = *state.prepared;
-  const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(p.robot);
+  const Robot& robot = state.results->document->robot;
+  const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(robot);
   bool changed = pointEditor("x y z m", state.jog_position, 0.002f);
   if (scara) {
     double heading = state.jog_heading * kDegreesPerRadian;
@@ -39,14 +32,14 @@ void cartesianJog(AppState& state) {
     }
   }
   if (ImGui::Button("from the arm")) {
-    const Eigen::Isometry3d pose = forwardKinematics(p.robot, shownConfiguration(state));
+    const Eigen::Isometry3d pose = forwardKinematics(robot, shownConfiguration(state));
     state.jog_position = pose.translation();
     if (scara) state.jog_heading = toolHeading(pose.linear());
     const EulerAngles rpy = rpyFromRotation(pose.linear());
     state.jog_rpy = Eigen::Vector3d(rpy.first, rpy.second, rpy.third);
   }
   if (scara) {
-    const ScaraIkResult ik = solveScaraIk(p.robot, *scara, {state.jog_position, state.jog_heading});
+    const ScaraIkResult ik = solveScaraIk(robot, *scara, {state.jog_position, state.jog_heading});
     if (ik.count == 0) {
       state.ik_message = "unreachable: " + ik.reason;
     } else {
@@ -62,7 +55,7 @@ void cartesianJog(AppState& state) {
       }
       if (changed) {
         startJogging(state);
-        p.pose = ik.solutions[state.ik_branch].q;
+        state.view.pose = ik.solutions[state.ik_branch].q;
       }
       if (ik.status != IkStatus::Solved) state.ik_message = "no solution within the limits: " + ik.reason;
     }
@@ -72,10 +65,10 @@ void cartesianJog(AppState& state) {
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     target.translation() = state.jog_position;
     target.linear() = rotationFromRpy(state.jog_rpy.x(), state.jog_rpy.y(), state.jog_rpy.z());
-    const NumericalIkResult ik = solveIkNumerical(p.robot, target, options);
+    const NumericalIkResult ik = solveIkNumerical(robot, target, options);
     if (ik.status == IkStatus::Solved) {
       startJogging(state);
-      p.pose = ik.q;
+      state.view.pose = ik.q;
       state.ik_message.clear();
     } else {
       state.ik_message = "unreachable: " + ik.reason;
@@ -91,16 +84,18 @@ void cartesianJog(AppState& state) {
 }  // namespace
 
 void jogPanel(AppState& state) {
-  PreparedScene& p = *state.prepared;
-  if (p.run) {
-    if (ImGui::Checkbox("jog (the arm leaves the run)", &state.jogging) && state.jogging) {
-      state.jogging = false;
-      startJogging(state);
+  const Robot& robot = state.results->document->robot;
+  const bool has_run = state.results->run != nullptr;
+  if (has_run) {
+    bool jogging = state.view.jogging;
+    if (ImGui::Checkbox("jog (the arm leaves the run)", &jogging)) {
+      if (jogging) startJogging(state);
+      else state.view.jogging = false;
     }
   }
   Eigen::VectorXd q = shownConfiguration(state);
-  for (int i = 0; i < p.robot.dof(); ++i) {
-    const Joint& joint = p.robot.joints()[i];
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& joint = robot.joints()[i];
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     double value = q[i] * scale, lower = joint.lower * scale, upper = joint.upper * scale;
     ImGui::PushID(i);
@@ -108,17 +103,17 @@ void jogPanel(AppState& state) {
     if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper,
                             joint.isRevolute() ? "%.2f deg" : "%.4f m")) {
       startJogging(state);
-      p.pose[i] = value / scale;
+      state.view.pose[i] = value / scale;
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag, or Ctrl+click to type a value");
     ImGui::SameLine();
     if (ImGui::SmallButton("0")) {
       startJogging(state);
-      p.pose[i] = std::clamp(0.0, joint.lower, joint.upper);
+      state.view.pose[i] = std::clamp(0.0, joint.lower, joint.upper);
     }
     ImGui::PopID();
   }
-  if (p.run && state.jogging && ImGui::Button("back to the run")) state.jogging = false;
+  if (has_run && state.view.jogging && ImGui::Button("back to the run")) state.view.jogging = false;
   ImGui::Separator();
   ImGui::TextDisabled("Cartesian target (IK)");
   cartesianJog(state);

@@ -149,22 +149,23 @@ void waypointRows(const PathPlan& plan, PlanEdit& pending) {
 }  // namespace
 
 void pathPanel(AppState& state) {
-  PreparedScene& p = *state.prepared;
-  if (!p.scene) {
+  if (!state.draft.motion) {
     ImGui::TextWrapped("A bare robot has no path: pick a scene.");
     return;
   }
+  const PathPlan& plan = state.draft.motion->plan;
   PlanEdit pending;
-  segmentRows(p.scene->plan, pending);
-  arcShapeRows(p.scene->plan, pending);
-  waypointRows(p.scene->plan, pending);
+  segmentRows(plan, pending);
+  arcShapeRows(plan, pending);
+  waypointRows(plan, pending);
   ImGui::TextDisabled("in the top, side and front views, drag a waypoint marker to move it");
-  if (pending.edit) editPath(state, pending.what, pending.edit);
-  if (p.feasibility && !p.feasibility->feasible()) {
+  if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
+  const PathFeasibility* feasibility = state.results->feasibility.get();
+  if (feasibility && !feasibility->feasible()) {
     std::string reason;
-    for (const FeasibilitySample& sample : p.feasibility->samples)
+    for (const FeasibilitySample& sample : feasibility->samples)
       if (!sample.feasible && reason.empty()) reason = sample.reason;
-    ImGui::TextWrapped("infeasible from t = %.2f s (orange in the view): %s", p.feasibility->first_infeasible_time, reason.c_str());
+    ImGui::TextWrapped("infeasible from t = %.2f s (orange in the view): %s", feasibility->first_infeasible_time, reason.c_str());
   }
 }
 

@@ -31,7 +31,7 @@ ImU32 seriesColour(int k, int alpha = 255) {
 /// One plot over the run's duration in a box `size` big. Click or drag sets the shown time.
 void plot(AppState& state, const char* id, const std::vector<Series>& series, bool log_scale, ImVec2 size,
           const std::vector<std::pair<double, ImU32>>& guides = {}) {
-  const double duration = state.prepared->scene ? state.prepared->scene->path.duration() : 1.0;
+  const double duration = std::max(documentDuration(*state.results->document), 1e-9);
   ImGui::InvisibleButton(id, size);
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -68,7 +68,7 @@ void plot(AppState& state, const char* id, const std::vector<Series>& series, bo
     }
     draw->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, 1.5f);
   }
-  const float cursor = x_of(state.time);
+  const float cursor = x_of(state.view.time);
   draw->AddLine(ImVec2(cursor, lo.y), ImVec2(cursor, hi.y), IM_COL32(0, 0, 0, 160), 1.0f);
   char text[64];
   std::snprintf(text, sizeof text, log_scale ? "1e%.1f" : "%.3g", y_max);
@@ -76,9 +76,9 @@ void plot(AppState& state, const char* id, const std::vector<Series>& series, bo
   std::snprintf(text, sizeof text, log_scale ? "1e%.1f" : "%.3g", y_min);
   draw->AddText(ImVec2(lo.x + 3, hi.y - ImGui::GetTextLineHeight() - 1), IM_COL32(90, 90, 90, 255), text);
   if (ImGui::IsItemActive()) {
-    state.time = std::clamp((ImGui::GetIO().MousePos.x - lo.x) / width * duration, 0.0, duration);
-    state.playing = false;
-    state.jogging = false;
+    state.view.time = std::clamp((ImGui::GetIO().MousePos.x - lo.x) / width * duration, 0.0, duration);
+    state.view.playing = false;
+    state.view.jogging = false;
   }
   if (ImGui::IsItemHovered()) {
     const double t = std::clamp((ImGui::GetIO().MousePos.x - lo.x) / width * duration, 0.0, duration);
@@ -107,31 +107,31 @@ std::vector<Series> columnsNamed(const ClikLog& log, const std::vector<std::stri
 }  // namespace
 
 void transportAndPlots(AppState& state) {
-  PreparedScene& p = *state.prepared;
-  const double duration = p.scene ? p.scene->path.duration() : 0.0;
-  if (!p.run) {
+  const SceneResults& results = *state.results;
+  const double duration = documentDuration(*results.document);
+  if (!results.run) {
     ImGui::TextWrapped("Pick a scene in the Robot panel to run CLIK along its path and see the plots here.");
     return;
   }
-  if (ImGui::Button(state.playing ? "pause (space)" : "play (space)")) {
-    state.playing = !state.playing;
-    state.jogging = false;
-    if (state.playing && state.time >= duration) state.time = 0.0;
+  if (ImGui::Button(state.view.playing ? "pause (space)" : "play (space)")) {
+    state.view.playing = !state.view.playing;
+    state.view.jogging = false;
+    if (state.view.playing && state.view.time >= duration) state.view.time = 0.0;
   }
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120.0f * ImGui::GetIO().FontGlobalScale);
-  float speed = static_cast<float>(state.speed);
-  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) state.speed = speed;
+  float speed = static_cast<float>(state.view.speed);
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) state.view.speed = speed;
   ImGui::SameLine();
-  float t = static_cast<float>(state.time);
+  float t = static_cast<float>(state.view.time);
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(duration), "t = %.2f s", ImGuiSliderFlags_AlwaysClamp)) {
-    state.time = t;
-    state.playing = false;
-    state.jogging = false;
+    state.view.time = t;
+    state.view.playing = false;
+    state.view.jogging = false;
   }
-  const ClikLog& log = p.run->log;
-  const Robot& robot = p.robot;
+  const ClikLog& log = results.run->log;
+  const Robot& robot = results.document->robot;
   std::vector<std::string> joints, rates;
   std::vector<double> scales;
   for (const Joint& j : robot.joints()) {

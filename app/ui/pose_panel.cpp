@@ -25,7 +25,7 @@ void angles(const char* name, const EulerAngles& a, const char* labels) {
 }  // namespace
 
 void posePanel(AppState& state) {
-  const Robot& robot = state.prepared->robot;
+  const Robot& robot = state.results->document->robot;
   const Eigen::VectorXd q = shownConfiguration(state);
   const Eigen::Isometry3d pose = forwardKinematics(robot, q);
   ImGui::TextDisabled("base_T_tool");
@@ -59,11 +59,13 @@ void posePanel(AppState& state) {
     else ImGui::TextWrapped("undefined: %s", A.reason.c_str());
     ImGui::TreePop();
   }
-  ImGui::Checkbox("velocity ellipsoid", &state.view.options.ellipsoid);
+  ViewOptions& shown = state.draft.display.options;
+  bool changed = ImGui::Checkbox("velocity ellipsoid", &shown.ellipsoid);
   ImGui::SameLine();
-  ImGui::Checkbox("link frames", &state.view.options.link_frames);
+  changed |= ImGui::Checkbox("link frames", &shown.link_frames);
   ImGui::SameLine();
-  ImGui::Checkbox("labels", &state.view.options.frame_labels);
+  changed |= ImGui::Checkbox("labels", &shown.frame_labels);
+  if (changed) state.queueChange(kDisplayPart, "view items");
 }
 
 }  // namespace kinelab

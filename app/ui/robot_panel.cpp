@@ -32,7 +32,7 @@ void subjectPicker(AppState& state) {
 }
 
 bool dhTable(AppState& state) {
-  DhTable& table = *state.draft.table;
+  DhTable& table = *state.draft.robot.table;
   bool changed = false;
   int convention = table.convention == DhConvention::Standard ? 0 : 1;
   bool picked = ImGui::RadioButton("standard", &convention, 0);
@@ -49,7 +49,7 @@ bool dhTable(AppState& state) {
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     DhRow& row = table.rows[i];
-    Joint& joint = state.draft.joints[i];
+    Joint& joint = state.draft.robot.joints[i];
     const bool at_fault = !state.draft_error.empty() && state.draft_error.find(joint.name) != std::string::npos;
     ImGui::TableNextRow();
     if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
@@ -80,8 +80,8 @@ bool dhTable(AppState& state) {
 /// The elementary transforms as an editable list (factor and value; a joint factor's value is its
 /// offset) with the joints' limits, for robots described by them.
 bool etsTable(AppState& state) {
-  ElementaryTransformSequence& ets = *state.draft.ets;
-  std::vector<Joint>& joints = state.draft.joints;
+  ElementaryTransformSequence& ets = *state.draft.robot.ets;
+  std::vector<Joint>& joints = state.draft.robot.joints;
   bool changed = false;
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame;
   if (ImGui::BeginTable("ets", 3, flags)) {
@@ -135,12 +135,13 @@ bool etsTable(AppState& state) {
 
 void robotPanel(AppState& state) {
   subjectPicker(state);
-  const Robot& robot = state.prepared->robot;
+  const Robot& robot = state.document->robot;
+  RobotDraft& draft = state.draft.robot;
   ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
-  if (state.draft.table) {
-    if (dhTable(state)) state.queue(ActionKind::RebuildRobot);
-  } else if (state.draft.ets) {
-    if (etsTable(state)) state.queue(ActionKind::RebuildRobot);
+  if (draft.table) {
+    if (dhTable(state)) state.queueChange(kRobotPart, "D-H table");
+  } else if (draft.ets) {
+    if (etsTable(state)) state.queueChange(kRobotPart, "elementary transforms");
   } else {
     ImGui::TextWrapped("This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
                        descriptionKindName(robot.primary()));
@@ -150,24 +151,24 @@ void robotPanel(AppState& state) {
     ImGui::TextWrapped("%s (the arm shows the last valid table)", state.draft_error.c_str());
     ImGui::PopStyleColor();
   }
-  if (!state.draft.ets && ImGui::TreeNode("elementary transforms")) {
+  if (!draft.ets && ImGui::TreeNode("elementary transforms")) {
     const std::vector<std::string> names = robot.jointNames();
     std::string text;
     for (const ElementaryTransform& factor : robot.ets()) text += factor.text(names) + " ";
     ImGui::TextWrapped("%s", text.c_str());
     ImGui::TreePop();
   }
-  if (state.draft.table) {
+  if (draft.table) {
     if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, state.export_box + "-robot.yaml");
     ImGui::SameLine();
     ImGui::TextDisabled("%s-robot.yaml (file stem in Workspace & view)", state.export_box.c_str());
-  } else if (state.draft.ets) {
+  } else if (draft.ets) {
     ImGui::TextDisabled("saving writes D-H tables only: edit this robot's file to keep changes");
   }
-  if (state.draft.editable() && ImGui::TreeNode("base and tool")) {
-    bool changed = poseEditor("base", state.draft.info.base);
-    changed |= poseEditor("tool", state.draft.info.tool);
-    if (changed) state.queue(ActionKind::RebuildRobot);
+  if (draft.editable() && ImGui::TreeNode("base and tool")) {
+    bool changed = poseEditor("base", draft.info.base);
+    changed |= poseEditor("tool", draft.info.tool);
+    if (changed) state.queueChange(kRobotPart, "base and tool");
     ImGui::TreePop();
   }
 }

@@ -15,9 +15,8 @@ bool cell(const char* id, double& value, double scale) {
   ImGui::TableNextColumn();
   double shown = value * scale;
   ImGui::SetNextItemWidth(-1);
-  if (!ImGui::InputDouble(id, &shown, 0.0, 0.0, "%.4g")) return false;
-  value = shown / scale;
-  return true;
+  if (ImGui::InputDouble(id, &shown, 0.0, 0.0, "%.4g")) value = shown / scale;
+  return ImGui::IsItemDeactivatedAfterEdit();
 }
 
 bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
@@ -26,20 +25,26 @@ bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
   const EulerAngles rpy = rpyFromRotation(pose.linear());
   double a[3] = {rpy.first * kDegreesPerRadian, rpy.second * kDegreesPerRadian, rpy.third * kDegreesPerRadian};
   ImGui::Text("%s", label);
-  bool changed = ImGui::InputScalarN("xyz m", ImGuiDataType_Double, t, 3, nullptr, nullptr, "%.4g");
-  changed |= ImGui::InputScalarN("rpy deg", ImGuiDataType_Double, a, 3, nullptr, nullptr, "%.4g");
-  if (changed) {
+  bool edited = ImGui::InputScalarN("xyz m", ImGuiDataType_Double, t, 3, nullptr, nullptr, "%.4g");
+  bool ended = ImGui::IsItemDeactivatedAfterEdit();
+  edited |= ImGui::InputScalarN("rpy deg", ImGuiDataType_Double, a, 3, nullptr, nullptr, "%.4g");
+  ended |= ImGui::IsItemDeactivatedAfterEdit();
+  if (edited) {
     pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
     pose.linear() = rotationFromRpy(a[0] / kDegreesPerRadian, a[1] / kDegreesPerRadian, a[2] / kDegreesPerRadian);
   }
   ImGui::PopID();
-  return changed;
+  return ended;
 }
 
 bool pointEditor(const char* id, Eigen::Vector3d& point, float speed) {
   static constexpr double kLowest = ranges::kLength.lowest, kHighest = ranges::kLength.highest;
   return ImGui::DragScalarN(id, ImGuiDataType_Double, point.data(), 3, speed, &kLowest, &kHighest, "%.3f",
                             ImGuiSliderFlags_AlwaysClamp);
+}
+
+bool dragContinues() {
+  return ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseClicked(ImGuiMouseButton_Left);
 }
 
 void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals) {

@@ -6,12 +6,17 @@
 
 namespace kinelab {
 
-/// A table cell editing `value` (SI) shown times `scale` (e.g. degrees). True when it changed.
+/// A table cell editing `value` (SI) shown times `scale` (e.g. degrees). The value follows the
+/// typing; true once the typing ends (Enter, Tab or a click elsewhere), so that a half-typed
+/// number ("1" of "100") never becomes the robot.
 bool cell(const char* id, double& value, double scale);
-/// Translation (m) and roll-pitch-yaw (deg) of `pose`; true when edited.
+/// Translation (m) and roll-pitch-yaw (deg) of `pose`; true once an edit of them ends.
 bool poseEditor(const char* label, Eigen::Isometry3d& pose);
 /// A point (m) dragged or typed, held to the documented range of lengths. True when it changed.
 bool pointEditor(const char* id, Eigen::Vector3d& point, float speed);
+/// True in the later frames of a mouse drag on the active widget: their edits extend the undo
+/// step of the drag's first frame.
+bool dragContinues();
 /// A matrix as a table of numbers with `decimals` places.
 void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals);
 

@@ -3,14 +3,16 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/core/frame_scene.hpp"
 #include "ui/panels.hpp"
+#include "ui/widgets.hpp"
 
 namespace kinelab {
 
 void workspacePanel(AppState& state) {
-  ViewChoice& view = state.view;
+  DisplaySettings& view = state.draft.display;
   bool resample = false;
-  if (ImGui::Checkbox("show workspace", &view.options.workspace)) resample = !state.prepared->workspace;
+  if (ImGui::Checkbox("show workspace", &view.options.workspace)) resample = true;
   int samples = static_cast<int>(view.workspace_samples);
   if (ImGui::SliderInt("samples", &samples, 1000, 200000, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
     view.workspace_samples = samples;
@@ -26,41 +28,39 @@ void workspacePanel(AppState& state) {
     view.options.cloud_style = static_cast<CloudStyle>(style);
     resample = true;
   }
-  ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
-  if (resample) state.queue(ActionKind::Resample);
-  if (state.prepared->workspace && state.prepared->workspace->radial_range)
-    ImGui::Text("radial range %.3f .. %.3f m", state.prepared->workspace->radial_range->first,
-                state.prepared->workspace->radial_range->second);
+  bool redraw = ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
+  if (resample) state.queueChange(kWorkspacePart, "workspace", dragContinues());
+  const WorkspaceCloud* cloud = state.results->workspace.get();
+  if (cloud && cloud->radial_range) ImGui::Text("radial range %.3f .. %.3f m", cloud->radial_range->first, cloud->radial_range->second);
 
   ImGui::Separator();
-  const char* names[] = {"3-D", "top XY", "side XZ", "front YZ"};
-  for (int v = 0; v < 4; ++v) {
-    if (v) ImGui::SameLine();
-    if (ImGui::RadioButton(names[v], state.camera.view == static_cast<ViewKind>(v))) {
-      state.camera.view = static_cast<ViewKind>(v);
-      state.camera.projection = v == 0 ? Projection::Perspective : Projection::Orthographic;
+  Camera& camera = state.view.camera;
+  const struct {
+    ViewKind kind;
+    const char* label;
+  } views[] = {{ViewKind::Orbit, "3-D"}, {ViewKind::Top, "top XY"}, {ViewKind::Side, "side XZ"}, {ViewKind::Front, "front YZ"}};
+  for (const auto& [kind, label] : views) {
+    if (kind != ViewKind::Orbit) ImGui::SameLine();
+    if (ImGui::RadioButton(label, camera.view == kind)) {
+      camera.view = kind;
+      camera.projection = kind == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
     }
   }
-  bool ortho = state.camera.projection == Projection::Orthographic;
-  if (ImGui::Checkbox("orthographic", &ortho)) state.camera.projection = ortho ? Projection::Orthographic : Projection::Perspective;
+  bool ortho = camera.projection == Projection::Orthographic;
+  if (ImGui::Checkbox("orthographic", &ortho)) camera.projection = ortho ? Projection::Orthographic : Projection::Perspective;
   ImGui::SameLine();
   if (ImGui::Button("frame all")) {
-    ViewChoice framing = view;
-    framing.view = state.camera.view;
-    framing.projection = state.camera.projection;
-    framing.azimuth = state.camera.azimuth;
-    framing.elevation = state.camera.elevation;
-    framing.distance.reset();
-    framing.target.reset();
-    state.camera = cameraFor(*state.prepared, framing, 16.0 / 9.0);
+    const CameraChoice framing{camera.view, camera.projection, camera.azimuth, camera.elevation, std::nullopt, std::nullopt};
+    camera = cameraFor(*state.results, state.view, framing, state.view_aspect);
   }
-  ImGui::Checkbox("grid", &view.options.grid);
+  redraw |= ImGui::Checkbox("grid", &view.options.grid);
   ImGui::SameLine();
-  ImGui::Checkbox("path", &view.options.path);
+  redraw |= ImGui::Checkbox("path", &view.options.path);
   ImGui::SameLine();
-  ImGui::Checkbox("trace", &view.options.trace);
+  redraw |= ImGui::Checkbox("trace", &view.options.trace);
   ImGui::SameLine();
-  ImGui::Checkbox("meshes", &view.options.meshes);
+  redraw |= ImGui::Checkbox("meshes", &view.options.meshes);
+  if (redraw) state.queueChange(kDisplayPart, "view items", dragContinues());
   ImGui::Separator();
   // For a projector: larger text and widgets, a light theme.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);

@@ -1,0 +1,107 @@
+// Framing cameras on what a view shows, and building the Scene of one frame.
+#include "app/core/frame_scene.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "angles.hpp"
+#include "forward_kinematics.hpp"
+
+namespace kinelab {
+namespace {
+
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", std::abs(value) < 5e-13 ? 0.0 : value);
+  return text;
+}
+
+void addBoxCorners(const Eigen::AlignedBox3d& box, std::vector<Eigen::Vector3d>& points) {
+  for (int corner = 0; corner < 8; ++corner) points.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+}
+
+/// The arm's frame origins with room for the procedural bodies around them, the tool, the meshes.
+void addArmPoints(const SceneResults& r, const Eigen::VectorXd& q, std::vector<Eigen::Vector3d>& points) {
+  const Robot& robot = r.document->robot;
+  const FrameSet frames = linkFrames(robot, q);
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(0.06 * armScale(robot));
+  for (const Eigen::Isometry3d& frame : frames.link) addBoxCorners(Eigen::AlignedBox3d(frame.translation() - pad, frame.translation() + pad), points);
+  points.push_back(frames.tool.translation());
+  if (!r.link_meshes) return;
+  for (const LinkMesh& mesh : *r.link_meshes) {
+    const Eigen::Matrix4d world_T_mesh = frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>();
+    for (const Eigen::Vector3f& v : mesh.mesh->positions) points.push_back((world_T_mesh * v.cast<double>().homogeneous()).head<3>());
+  }
+}
+
+/// The caption: title and time, the joint values, the description.
+std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t) {
+  std::ostringstream first, joints;
+  first << d.title;
+  if (d.motion) first << "   t = " << formatNumber(t) << " s of " << formatNumber(d.motion->path.duration()) << " s";
+  for (int i = 0; i < d.robot.dof(); ++i) {
+    const Joint& joint = d.robot.joints()[i];
+    joints << (i ? "  " : "") << joint.name << " = " << formatNumber(joint.isRevolute() ? radToDeg(q[i]) : q[i])
+           << (joint.isRevolute() ? " deg" : " m");
+  }
+  std::vector<std::string> lines{first.str(), joints.str()};
+  if (!d.description.empty()) lines.push_back(d.description);
+  return lines;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> contentPoints(const SceneResults& r, const ViewState& view) {
+  const SceneDocument& d = *r.document;
+  const ViewOptions& shown = d.display.options;
+  std::vector<Eigen::Vector3d> points;
+  const Eigen::VectorXd q = shownConfiguration(r, view);
+  addArmPoints(r, q, points);
+  if (shown.ellipsoid) {
+    const Eigen::Matrix4d ellipsoid = ellipsoidTransform(d.robot, q);
+    for (int axis = 0; axis < 3; ++axis)
+      for (double side : {-1.0, 1.0}) points.push_back((ellipsoid * (side * Eigen::Vector3d::Unit(axis)).homogeneous()).head<3>());
+  }
+  if (d.motion && shown.path)
+    for (int k = 0; k <= 200; ++k) points.push_back(d.motion->path.sample(d.motion->path.duration() * k / 200).position);
+  if (d.motion && shown.obstacles)
+    for (const SphereObstacle& o : d.motion->clik.obstacles)
+      for (int axis = 0; axis < 3; ++axis)
+        for (double side : {-1.0, 1.0}) points.push_back(o.centre + side * o.radius * Eigen::Vector3d::Unit(axis));
+  if (r.workspace && shown.workspace) addBoxCorners(Eigen::AlignedBox3d(r.workspace->box_min, r.workspace->box_max), points);
+  return points;
+}
+
+Camera cameraFor(const SceneResults& results, const ViewState& view, const CameraChoice& choice, double aspect) {
+  // The caption (two or three lines at the top) takes about a tenth of the height.
+  Camera camera = framingCamera(choice.view, choice.projection, contentPoints(results, view), aspect, 0.1);
+  if (choice.azimuth) camera.azimuth = *choice.azimuth;
+  if (choice.elevation) camera.elevation = *choice.elevation;
+  if (choice.distance) camera.distance = *choice.distance;
+  if (choice.target) camera.target = *choice.target;
+  return camera;
+}
+
+Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detail) {
+  const SceneDocument& d = *r.document;
+  SceneContent content;
+  content.robot = &d.robot;
+  content.q = shownConfiguration(r, view);
+  content.link_meshes = r.link_meshes.get();
+  content.time = view.time;
+  content.log = r.run ? &r.run->log : nullptr;
+  content.feasibility = r.feasibility.get();
+  if (d.motion) {
+    content.path = &d.motion->path;
+    content.waypoints = &d.motion->plan.waypoints;
+    content.obstacles = &d.motion->clik.obstacles;
+  }
+  content.workspace_points = detail == SceneDetail::Preview && r.workspace_preview ? r.workspace_preview : r.workspace_points;
+  content.workspace_surface = r.workspace_surface;
+  content.reach = r.reach;
+  content.caption = caption(d, content.q, view.time);
+  return buildScene(content, d.display.options, view.camera);
+}
+
+}  // namespace kinelab

@@ -1,0 +1,26 @@
+// The one way to a Scene: from a document's results (which carry the document they were computed
+// from, so a picture never mixes an edit with the results of the one before) and a view.
+#pragma once
+
+#include <vector>
+
+#include "app/core/view_state.hpp"
+#include "scene.hpp"
+
+namespace kinelab {
+
+/// Points of what the view shows (the arm's frames with room for bodies, its meshes, the path,
+/// obstacles, the workspace's box when shown): what cameras frame.
+std::vector<Eigen::Vector3d> contentPoints(const SceneResults& results, const ViewState& view);
+
+/// The camera `choice` asks for, framed on contentPoints() at this aspect ratio (width / height).
+Camera cameraFor(const SceneResults& results, const ViewState& view, const CameraChoice& choice, double aspect);
+
+/// How much of the content a frame draws: all of it, or a preview for the frames of a drag (a
+/// kPreviewStride-th of the workspace points) that the next still frame replaces.
+enum class SceneDetail { Full, Preview };
+
+/// The Scene of one frame.
+Scene frameScene(const SceneResults& results, const ViewState& view, SceneDetail detail = SceneDetail::Full);
+
+}  // namespace kinelab

@@ -1,0 +1,101 @@
+// The results thread: one request at a time, the newest wins, cancelled runs are dropped.
+#include "app/core/results_worker.hpp"
+
+namespace kinelab {
+
+ResultsWorker::ResultsWorker() : thread_([this] { loop(); }) {}
+
+ResultsWorker::~ResultsWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    cancel_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void ResultsWorker::request(std::shared_ptr<const SceneDocument> document) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_ = std::move(document);
+    if (running_ && std::chrono::steady_clock::now() - started_ > kCancelAfter) cancel_ = true;
+  }
+  wake_.notify_all();
+}
+
+std::shared_ptr<const SceneResults> ResultsWorker::latest() const {
+  std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+bool ResultsWorker::busy() const {
+  std::lock_guard lock(mutex_);
+  return running_ || pending_;
+}
+
+void ResultsWorker::wait() {
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [this] { return !running_ && !pending_; });
+}
+
+double ResultsWorker::lastComputeMs() const {
+  std::lock_guard lock(mutex_);
+  return last_ms_;
+}
+
+std::shared_ptr<ClikResult> ResultsWorker::freeRunStorage() {
+  for (std::shared_ptr<ClikResult>& slot : run_slots_) {
+    // Only this thread hands out references to a slot, so a count of 1 cannot rise meanwhile.
+    if (!slot) slot = std::make_shared<ClikResult>();
+    if (slot.use_count() == 1) return slot;
+  }
+  return std::make_shared<ClikResult>();  // both held (the frame's results and the newest): a third
+}
+
+void ResultsWorker::loop() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return stopping_ || pending_; });
+    if (stopping_) return;
+    // A request soon after the last start waits out kMinInterval (a newer one may replace it meanwhile).
+    const auto not_before = started_ + kMinInterval;
+    if (std::chrono::steady_clock::now() < not_before) {
+      wake_.wait_until(lock, not_before, [this] { return stopping_; });
+      if (stopping_) return;
+    }
+    std::shared_ptr<const SceneDocument> document = std::move(pending_);
+    pending_.reset();
+    std::shared_ptr<const SceneResults> previous = latest_;
+    running_ = true;
+    cancel_ = false;
+    started_ = std::chrono::steady_clock::now();
+    lock.unlock();
+    std::shared_ptr<const SceneResults> results;
+    try {
+      // One thread: the frame keeps the other core (on two cores, a drag's frames otherwise wait
+      // for the CPU the recompute takes, which defeats computing off the frame).
+      ComputeOptions options{freeRunStorage(), &cancel_, true};
+      results = std::make_shared<const SceneResults>(computeResults(document, previous.get(), options));
+    } catch (const Cancelled&) {
+      // Superseded: the newer request is pending.
+    } catch (const std::exception& e) {
+      // computeResults turns failures into problems; this is memory running out or the like.
+      SceneResults failed;
+      failed.document = document;
+      failed.problems = {std::string("results: ") + e.what()};
+      results = std::make_shared<const SceneResults>(std::move(failed));
+    }
+    previous.reset();
+    document.reset();
+    lock.lock();
+    if (results) {
+      latest_ = std::move(results);
+      last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+    }
+    running_ = false;
+    done_.notify_all();
+  }
+}
+
+}  // namespace kinelab

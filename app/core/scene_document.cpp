@@ -1,0 +1,94 @@
+// Loading a document from a scene or robot file, and the display vocabulary of scene files.
+#include "scene_document.hpp"
+
+#include <algorithm>
+#include <atomic>
+
+#include "robot_library.hpp"
+
+namespace kinelab {
+
+bool setViewItem(ViewOptions& o, const std::string& item, bool on) {
+  bool* flags[] = {&o.link_frames, &o.base_frame, &o.tool_frame, &o.frame_labels, &o.grid,      &o.world_axes, &o.meshes,
+                   &o.workspace,   &o.path,       &o.waypoints,  &o.trace,        &o.obstacles, &o.ellipsoid};
+  static_assert(std::size(flags) == kViewItems.size(), "one flag per view item");
+  for (std::size_t i = 0; i < kViewItems.size(); ++i) {
+    if (item == kViewItems[i]) {
+      *flags[i] = on;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::uint64_t freshStamp() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+namespace {
+
+DocumentStamps freshStamps() {
+  DocumentStamps stamps;
+  for (std::uint64_t* stamp : {&stamps.robot, &stamps.path, &stamps.clik, &stamps.workspace, &stamps.loaded}) *stamp = freshStamp();
+  return stamps;
+}
+
+/// q = 0 where the joint's range holds it, else the nearer limit.
+Eigen::VectorXd zeroWithinLimits(const Robot& robot) {
+  Eigen::VectorXd q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) q[i] = std::clamp(0.0, robot.joints()[i].lower, robot.joints()[i].upper);
+  return q;
+}
+
+/// The scene file's display section (names checked by the reader) as settings.
+DisplaySettings displayOf(const SceneDisplay& display) {
+  DisplaySettings settings;
+  settings.time = display.time;
+  CameraChoice& camera = settings.camera;
+  camera.view = *parseViewKind(display.camera);
+  camera.projection = display.projection.empty()
+                          ? (camera.view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic)
+                          : (display.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective);
+  camera.azimuth = display.azimuth;
+  camera.elevation = display.elevation;
+  camera.distance = display.distance;
+  for (const std::string& item : display.show) setViewItem(settings.options, item, true);
+  for (const std::string& item : display.hide) setViewItem(settings.options, item, false);
+  settings.cloud_colouring = *parseCloudColouring(display.cloud_colour);
+  settings.options.cloud_style = *parseCloudStyle(display.cloud_style);
+  if (display.workspace_samples > 0) settings.workspace_samples = display.workspace_samples;
+  return settings;
+}
+
+SceneDocument sceneDocument(SceneFile scene) {
+  SceneDocument document{scene.name, scene.description, std::move(scene.robot), std::nullopt, displayOf(scene.display), freshStamps()};
+  document.motion = SceneMotion{std::move(scene.initial_q), std::move(scene.initial_note), std::move(scene.plan),
+                                std::move(scene.path), std::move(scene.clik)};
+  return document;
+}
+
+}  // namespace
+
+SceneDocument loadDocument(const std::string& name_or_path) {
+  if (namesScene(name_or_path)) return sceneDocument(loadScene(name_or_path));
+  std::optional<Robot> loaded;
+  try {
+    loaded = loadRobot(name_or_path);
+  } catch (const std::invalid_argument& e) {
+    std::string scenes;
+    for (const std::string& name : sceneNames()) scenes += (scenes.empty() ? "" : ", ") + name;
+    throw std::invalid_argument(std::string(e.what()) + "; nor a scene (scenes: " + scenes + ")");
+  }
+  SceneDocument document{loaded->name(), "", std::move(*loaded), std::nullopt, {}, freshStamps()};
+  document.display.options.path = document.display.options.trace = document.display.options.waypoints = false;
+  return document;
+}
+
+double documentDuration(const SceneDocument& document) { return document.motion ? document.motion->path.duration() : 0.0; }
+
+Eigen::VectorXd restConfiguration(const SceneDocument& document) {
+  return document.motion ? document.motion->initial_q : zeroWithinLimits(document.robot);
+}
+
+}  // namespace kinelab

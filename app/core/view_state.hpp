@@ -1,0 +1,28 @@
+// How the scene is being looked at: the camera, the shown moment and playback, and the jog pose.
+// Never part of a document (no undo, nothing recomputed when it changes).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "app/core/scene_results.hpp"
+#include "camera.hpp"
+
+namespace kinelab {
+
+struct ViewState {
+  Camera camera;
+  double time = 0.0;  ///< s, the shown moment of the run
+  bool playing = false;
+  double speed = 1.0;    ///< run seconds per wall second
+  bool jogging = false;  ///< the arm shows `pose`, not the run (always so without a run)
+  Eigen::VectorXd pose;  ///< the jog pose, in the joints' units (rad, m)
+};
+
+/// The view a newly loaded document opens with: its display time, its rest configuration, jogging
+/// when it has no path. The camera is framed once its results are in (cameraFor).
+ViewState initialView(const SceneDocument& document);
+
+/// The arm's configuration shown: the run's row at the view's time, or the jog pose.
+Eigen::VectorXd shownConfiguration(const SceneResults& results, const ViewState& view);
+
+}  // namespace kinelab
