@@ -45,7 +45,7 @@ set(KINELAB_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 set(KINELAB_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 add_subdirectory(kinematics)
-add_subdirectory(formats)
+add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(app)
 

@@ -1,26 +1,31 @@
-# app: the kinelab executable: the command-line front end, and headless rendering over render/.
-add_library(kinelab_cli STATIC
+# app: the kinelab executable, in three targets with their own include directories (an upward
+# include does not compile): core (document, results, view; no GL, no ImGui), ui (the ImGui app,
+# windowed through GLFW or headless) and cli (the command line, which also starts the ui).
+
+# The app's state without widgets: what the user authored, what is computed from it (off the
+# frame, on a worker thread), how it is looked at, and the only way from those to a Scene.
+add_library(kinelab_app_core STATIC
   core/document_history.cpp
   core/frame_scene.cpp
+  core/render_request.cpp
   core/results_worker.cpp
   core/scene_document.cpp
   core/scene_results.cpp
+  core/usage_error.cpp
   core/view_state.cpp
-  clik_commands.cpp
-  cloud_export.cpp
-  command_line.cpp
-  commands.cpp
-  csv_export.cpp
-  json_writer.cpp
-  kinematics_commands.cpp
-  render_command.cpp
-  render_request.cpp
-  robot_file_writer.cpp
-  text_report.cpp
-  glfw_platform.cpp
+)
+target_include_directories(kinelab_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
+find_package(Threads REQUIRED)
+target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene Threads::Threads PRIVATE kinelab_warnings)
+
+# The interactive app: panels, plots, the frame, the GLFW window and the headless stills and bench.
+# Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
+# opens libGL.so.1 at run time.
+add_library(kinelab_ui STATIC
   ui/app_frame.cpp
   ui/app_state.cpp
   ui/clik_panel.cpp
+  ui/glfw_platform.cpp
   ui/gui.cpp
   ui/imgui_layer.cpp
   ui/jog_panel.cpp
@@ -32,11 +37,25 @@ add_library(kinelab_cli STATIC
   ui/widgets.cpp
   ui/workspace_panel.cpp
 )
-target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
-# Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
-# opens libGL.so.1 at run time.
-target_link_libraries(kinelab_cli PUBLIC kinelab_kinematics kinelab_formats kinelab_file_output kinelab_render
-                      PRIVATE PkgConfig::imgui PkgConfig::stb glfw ${CMAKE_DL_LIBS} kinelab_warnings)
+target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(kinelab_ui PUBLIC kinelab_app_core kinelab_render
+                      PRIVATE PkgConfig::imgui PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
+
+# The command line: every subcommand, its options and its text and JSON output.
+add_library(kinelab_cli STATIC
+  cli/clik_commands.cpp
+  cli/command_line.cpp
+  cli/commands.cpp
+  cli/gui_command.cpp
+  cli/json_writer.cpp
+  cli/kinematics_commands.cpp
+  cli/render_command.cpp
+  cli/render_options.cpp
+  cli/text_report.cpp
+)
+target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(kinelab_cli PUBLIC kinelab_ui PRIVATE kinelab_warnings)
 
 add_executable(kinelab main.cpp)
 target_link_libraries(kinelab PRIVATE kinelab_cli kinelab_warnings)

@@ -1,23 +1,49 @@
-# kinematics: pure Eigen (robot and scene files are read in formats/, on top of this).
-add_library(kinelab_kinematics STATIC
-  dh_table.cpp
-  clik.cpp
-  elementary_transform.cpp
-  forward_kinematics.cpp
-  jacobian.cpp
-  kinematic_chain.cpp
-  number_range.cpp
-  numerical_ik.cpp
-  orientation.cpp
-  path.cpp
-  path_feasibility.cpp
-  path_plan.cpp
-  rigid_transform.cpp
-  robot.cpp
-  scara_ik.cpp
-  timing_law.cpp
-  workspace.cpp
+# kinematics: pure Eigen, in four rooms, each its own target with its own include directory, so
+# that a header of a later room cannot be included by an earlier one (robot and scene files are
+# read and written in io/, on top of all four).
+
+# The robot as data: joints, D-H tables, elementary transforms, screws, rotations and the checked
+# ranges and sizes every input passes through.
+add_library(kinelab_model STATIC
+  model/dh_table.cpp
+  model/elementary_transform.cpp
+  model/kinematic_chain.cpp
+  model/number_range.cpp
+  model/orientation.cpp
+  model/rigid_transform.cpp
+  model/robot.cpp
 )
-target_include_directories(kinelab_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(kinelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/model)
+target_link_libraries(kinelab_model PUBLIC Eigen3::Eigen PRIVATE kinelab_warnings)
+
+# What a robot does at a configuration: forward kinematics, Jacobians, inverse kinematics, the
+# reachable workspace.
+add_library(kinelab_motion STATIC
+  motion/forward_kinematics.cpp
+  motion/jacobian.cpp
+  motion/numerical_ik.cpp
+  motion/scara_ik.cpp
+  motion/workspace.cpp
+)
+target_include_directories(kinelab_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/motion)
 find_package(Threads REQUIRED)
-target_link_libraries(kinelab_kinematics PUBLIC Eigen3::Eigen PRIVATE Threads::Threads kinelab_warnings)
+target_link_libraries(kinelab_motion PUBLIC kinelab_model PRIVATE Threads::Threads kinelab_warnings)
+
+# Paths through waypoints: segments, timing laws, the plan they are built from, their feasibility.
+add_library(kinelab_paths STATIC
+  paths/path.cpp
+  paths/path_feasibility.cpp
+  paths/path_plan.cpp
+  paths/timing_law.cpp
+)
+target_include_directories(kinelab_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/paths)
+target_link_libraries(kinelab_paths PUBLIC kinelab_motion PRIVATE kinelab_warnings)
+
+# Closed-loop inverse kinematics along a path.
+add_library(kinelab_clik STATIC clik/clik.cpp)
+target_include_directories(kinelab_clik PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/clik)
+target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings)
+
+# All four, for the layers above.
+add_library(kinelab_kinematics INTERFACE)
+target_link_libraries(kinelab_kinematics INTERFACE kinelab_clik)

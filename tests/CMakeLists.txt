@@ -34,7 +34,7 @@ add_executable(kinelab_tests
   test_workspace.cpp
   test_yaml_document.cpp
 )
-target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_formats kinelab_file_output GTest::gtest GTest::gtest_main kinelab_warnings)
+target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_io kinelab_file_output GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)
@@ -67,7 +67,7 @@ add_executable(kinelab_render_tests
   test_scene_builder.cpp
   test_workspace_display.cpp
 )
-target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_formats GTest::gtest GTest::gtest_main kinelab_warnings)
+target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_io GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                         KINELAB_MESH_TOOL="$<TARGET_FILE:kinelab-make-seed-scara-meshes>")
 add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)
@@ -75,7 +75,7 @@ gtest_discover_tests(kinelab_render_tests DISCOVERY_TIMEOUT 60)
 
 # The app's state, robot saving and settings, without a window.
 add_executable(kinelab_app_tests test_app.cpp)
-target_link_libraries(kinelab_app_tests PRIVATE kinelab_cli GTest::gtest GTest::gtest_main kinelab_warnings)
+target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)
 

@@ -10,7 +10,7 @@
 
 #include "headless_platform.hpp"
 #include "image.hpp"
-#include "render_request.hpp"
+#include "render_options.hpp"
 #include "renderer.hpp"
 
 namespace kinelab::test {

@@ -1,6 +1,7 @@
-// The app's state without a window: edits queue actions that rebuild the robot or re-run CLIK,
-// a bad edit is reported and leaves the last good robot, saved robots read back the same, settings
-// survive corrupt files, and every view item a scene file may name is one the views know.
+// The app's state without a window: edits of the draft commit documents whose results the worker
+// computes off the frame, a bad edit is reported and leaves the last good robot, undo and redo walk
+// the edits, settings survive corrupt files, and every view item a scene file may name is one the
+// views know.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,12 +11,11 @@
 
 #include "forward_kinematics.hpp"
 #include "robot_file.hpp"
-#include "robot_file_writer.hpp"
 #include "robot_library.hpp"
 #include "test_support.hpp"
-#include "app/core/scene_document.hpp"
-#include "ui/app_state.hpp"
-#include "ui/settings.hpp"
+#include "scene_document.hpp"
+#include "app_state.hpp"
+#include "settings.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -296,26 +296,6 @@ TEST(ResultsWorker, ANewerDocumentSupersedesALongComputation) {
   // The slow workspace alone takes several seconds on one thread (5M samples, a Jacobian and its
   // singular values each); cancelled within a chunk, the newer document's results come at once.
   EXPECT_LT(ms, 1500.0) << "the superseded computation ran to its end";
-}
-
-TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-saved";
-  std::filesystem::create_directories(folder);
-  std::mt19937_64 rng(5);
-  for (const char* preset : {"seed-scara", "puma560", "stanford", "panda", "planar-2r"}) {
-    const Robot robot = loadRobot(preset);
-    const std::string path = (folder / (std::string(preset) + ".yaml")).string();
-    saveRobotFile(robot, path);
-    const Robot back = loadRobotFile(path);
-    ASSERT_EQ(back.dof(), robot.dof());
-    EXPECT_EQ(back.visuals().size(), robot.visuals().size());
-    for (int k = 0; k < 100; ++k) {
-      const Eigen::VectorXd q = randomConfiguration(robot, rng);
-      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12)) << preset;
-    }
-    for (int j = 0; j < robot.dof(); ++j) EXPECT_NEAR(back.joints()[j].upper, robot.joints()[j].upper, 1e-12) << preset;
-  }
-  EXPECT_THROW(robotFileText(loadRobotFile(dataFile("seed-scara-ets.yaml")), "."), std::invalid_argument);
 }
 
 TEST(Settings, CorruptLinesAreSkippedAndNamed) {

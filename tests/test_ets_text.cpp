@@ -5,6 +5,7 @@
 #include "ets_text.hpp"
 #include "robot_file.hpp"
 #include "test_support.hpp"
+#include "text_file.hpp"
 
 namespace kinelab::test {
 namespace {

@@ -11,6 +11,7 @@
 #include "robot_file.hpp"
 #include "robot_library.hpp"
 #include "test_support.hpp"
+#include "text_file.hpp"
 
 namespace kinelab::test {
 namespace {

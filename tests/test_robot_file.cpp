@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <random>
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file.hpp"
+#include "robot_file_writer.hpp"
 #include "robot_library.hpp"
 #include "test_support.hpp"
 
@@ -194,6 +197,35 @@ TEST(RobotModel, FactoriesValidateWithoutAFile) {
   EXPECT_THROW(Robot::fromDh(info, {Joint{"q", JointType::Revolute, 1.0, -1.0}}, table), std::invalid_argument);
   info.tool.linear() = Eigen::Vector3d(1, 1, -1).asDiagonal();
   EXPECT_THROW(Robot::fromDh(info, {Joint{"q", JointType::Revolute, -1.0, 1.0}}, table), std::invalid_argument);
+}
+
+TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-saved";
+  std::filesystem::create_directories(folder);
+  std::mt19937_64 rng(5);
+  for (const char* preset : {"seed-scara", "puma560", "stanford", "panda", "planar-2r"}) {
+    const Robot robot = loadRobot(preset);
+    const std::string path = (folder / (std::string(preset) + ".yaml")).string();
+    saveRobotFile(robot, path);
+    const Robot back = loadRobotFile(path);
+    ASSERT_EQ(back.dof(), robot.dof());
+    EXPECT_EQ(back.visuals().size(), robot.visuals().size());
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, rng);
+      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12)) << preset;
+    }
+    for (int j = 0; j < robot.dof(); ++j) EXPECT_NEAR(back.joints()[j].upper, robot.joints()[j].upper, 1e-12) << preset;
+  }
+  EXPECT_THROW(robotFileText(loadRobotFile(dataFile("seed-scara-ets.yaml")), "."), std::invalid_argument);
+}
+
+TEST(RobotFileWriter, NamesWithYamlsSpecialCharactersReadBackExactly) {
+  const Robot seed = loadRobot("seed-scara");
+  Robot::Info info{"arm: \"quoted\" # not a comment\nsecond line", "a\\b\tc", seed.base(), seed.tool(), {}};
+  const Robot robot = Robot::fromDh(info, seed.joints(), *seed.dh());
+  const Robot back = parseRobotFile(robotFileText(robot, "."), "written.yaml");
+  EXPECT_EQ(back.name(), robot.name());
+  EXPECT_EQ(back.source(), robot.source());
 }
 
 }  // namespace

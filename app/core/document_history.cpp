@@ -1,5 +1,5 @@
 // The undo and redo stacks.
-#include "app/core/document_history.hpp"
+#include "document_history.hpp"
 
 namespace kinelab {
 namespace {

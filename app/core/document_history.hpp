@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "app/core/scene_document.hpp"
+#include "scene_document.hpp"
 
 namespace kinelab {
 

@@ -1,5 +1,5 @@
 // Framing cameras on what a view shows, and building the Scene of one frame.
-#include "app/core/frame_scene.hpp"
+#include "frame_scene.hpp"
 
 #include <cmath>
 #include <cstdio>

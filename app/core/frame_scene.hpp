@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "app/core/view_state.hpp"
+#include "view_state.hpp"
 #include "scene.hpp"
 
 namespace kinelab {

@@ -1,5 +1,5 @@
 // The results thread: one request at a time, the newest wins, cancelled runs are dropped.
-#include "app/core/results_worker.hpp"
+#include "results_worker.hpp"
 
 namespace kinelab {
 

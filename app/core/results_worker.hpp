@@ -10,7 +10,7 @@
 #include <mutex>
 #include <thread>
 
-#include "app/core/scene_results.hpp"
+#include "scene_results.hpp"
 
 namespace kinelab {
 

@@ -1,5 +1,5 @@
 // Computing a document's results, part by part, reusing what an edit left unchanged.
-#include "app/core/scene_results.hpp"
+#include "scene_results.hpp"
 
 #include <future>
 

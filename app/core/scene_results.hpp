@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/core/scene_document.hpp"
+#include "scene_document.hpp"
 #include "cancellation.hpp"
 #include "link_meshes.hpp"
 #include "path_feasibility.hpp"

@@ -1,5 +1,5 @@
 // The view a document opens with, and the configuration it shows.
-#include "app/core/view_state.hpp"
+#include "view_state.hpp"
 
 namespace kinelab {
 

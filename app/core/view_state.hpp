@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include "app/core/scene_results.hpp"
+#include "scene_results.hpp"
 #include "camera.hpp"
 
 namespace kinelab {

@@ -1,4 +1,4 @@
-#include "ui/app_frame.hpp"
+#include "app_frame.hpp"
 
 #include <imgui.h>
 
@@ -8,8 +8,8 @@
 
 #include "gl_api.hpp"
 #include "image.hpp"
-#include "app/core/frame_scene.hpp"
-#include "ui/panels.hpp"
+#include "frame_scene.hpp"
+#include "panels.hpp"
 
 namespace kinelab {
 namespace {

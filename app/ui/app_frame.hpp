@@ -8,8 +8,8 @@
 #include "offscreen_target.hpp"
 #include "platform.hpp"
 #include "renderer.hpp"
-#include "ui/app_state.hpp"
-#include "ui/imgui_layer.hpp"
+#include "app_state.hpp"
+#include "imgui_layer.hpp"
 
 namespace kinelab {
 

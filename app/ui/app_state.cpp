@@ -1,13 +1,13 @@
 // Applying the app's actions: loads, document commits with undo and redo, exports; and taking the
 // worker's results into the view.
-#include "ui/app_state.hpp"
+#include "app_state.hpp"
 
 #include <sstream>
 
 #include "atomic_file.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
-#include "app/core/frame_scene.hpp"
+#include "frame_scene.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file_writer.hpp"
 

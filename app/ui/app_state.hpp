@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "app/core/document_history.hpp"
-#include "app/core/results_worker.hpp"
-#include "app/core/view_state.hpp"
-#include "ui/settings.hpp"
+#include "document_history.hpp"
+#include "results_worker.hpp"
+#include "view_state.hpp"
+#include "settings.hpp"
 
 namespace kinelab {
 

@@ -3,8 +3,8 @@
 #include <imgui.h>
 
 #include "number_range.hpp"
-#include "ui/panels.hpp"
-#include "ui/widgets.hpp"
+#include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {

@@ -1,4 +1,4 @@
-#include "ui/gui.hpp"
+#include "gui.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -9,9 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.hpp"
+#include "number_range.hpp"
+#include "usage_error.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
-#include "ui/app_frame.hpp"
+#include "app_frame.hpp"
 
 namespace kinelab {
 namespace {
@@ -61,20 +63,7 @@ void writeStateDump(const AppState& state, std::ostream& out) {
 
 }  // namespace
 
-GuiRequest parseGuiRequest(const CommandLine& line) {
-  line.allowOnly({"frames", "state", "screenshot", "ui-scale"});
-  if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
-  GuiRequest request;
-  if (!line.positional.empty()) request.subject = line.positional[0];
-  if (line.options.count("ui-scale")) request.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
-  request.max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
-  request.state = line.textOption("state");
-  request.screenshot = line.textOption("screenshot");
-  return request;
-}
-
-int runGui(const CommandLine& line, std::ostream& out) {
-  const GuiRequest request = parseGuiRequest(line);
+int runGui(const GuiRequest& request, std::ostream& out) {
   const std::string& subject = request.subject;
   const long max_frames = request.max_frames;
   std::vector<std::string> problems;

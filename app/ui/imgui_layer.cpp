@@ -1,4 +1,4 @@
-#include "ui/imgui_layer.hpp"
+#include "imgui_layer.hpp"
 
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>

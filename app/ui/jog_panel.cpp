@@ -8,8 +8,8 @@
 #include "orientation.hpp"
 #include "rigid_transform.hpp"
 #include "scara_ik.hpp"
-#include "ui/panels.hpp"
-#include "ui/widgets.hpp"
+#include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {

@@ -2,7 +2,7 @@
 // actions that recompute. None throws: problems go to the status line or next to the field.
 #pragma once
 
-#include "ui/app_state.hpp"
+#include "app_state.hpp"
 
 namespace kinelab {
 

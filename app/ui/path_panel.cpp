@@ -9,8 +9,8 @@
 #include <string>
 
 #include "angles.hpp"
-#include "ui/panels.hpp"
-#include "ui/widgets.hpp"
+#include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {

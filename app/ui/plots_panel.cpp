@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "ui/panels.hpp"
+#include "panels.hpp"
 
 namespace kinelab {
 namespace {

@@ -7,8 +7,8 @@
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "orientation.hpp"
-#include "ui/panels.hpp"
-#include "ui/widgets.hpp"
+#include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {

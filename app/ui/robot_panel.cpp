@@ -8,8 +8,8 @@
 
 #include "angles.hpp"
 #include "robot_library.hpp"
-#include "ui/panels.hpp"
-#include "ui/widgets.hpp"
+#include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {

@@ -1,4 +1,4 @@
-#include "ui/settings.hpp"
+#include "settings.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
-#include "command_line.hpp"
+#include "number_range.hpp"
 
 namespace kinelab {
 namespace {

@@ -1,4 +1,4 @@
-#include "ui/widgets.hpp"
+#include "widgets.hpp"
 
 #include <imgui.h>
 

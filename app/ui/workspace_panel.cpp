@@ -3,9 +3,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "app/core/frame_scene.hpp"
-#include "ui/panels.hpp"
-#include "ui/widgets.hpp"
+#include "frame_scene.hpp"
+#include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "robot.hpp"
-#include "yaml_fields.hpp"
+#include "file_error.hpp"
 
 namespace kinelab {
 

@@ -11,7 +11,7 @@
 #include "clik.hpp"
 #include "path_plan.hpp"
 #include "robot.hpp"
-#include "yaml_fields.hpp"
+#include "file_error.hpp"
 
 namespace kinelab {
 

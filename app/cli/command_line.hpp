@@ -3,19 +3,13 @@
 
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "number_range.hpp"
+#include "usage_error.hpp"
 
 namespace kinelab {
-
-/// A usage error: printed as one line with a pointer to --help, exit status 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct CommandLine {
   std::string command;
@@ -36,13 +30,6 @@ struct CommandLine {
   }
   std::string textOption(const std::string& name, const std::string& fallback = "") const;
 };
-
-/// `text` (what the user typed for `what`) as a finite number, or a UsageError saying why.
-double finiteNumber(const std::string& text, const std::string& what);
-/// A UsageError ("--max-iter: must be from 1 to 100,000, got 2000000000") unless `value` lies in `range`.
-void requireInRange(const std::string& what, const NumberRange& range, double value);
-/// finiteNumber times `scale` (e.g. degrees to radians), within `range`.
-double checkedNumber(const std::string& text, const std::string& what, const NumberRange& range, double scale = 1.0);
 
 /// Options that take a value; every other "--x" is a flag. Values like "-0.5" are never options.
 /// An option given twice is a UsageError (the second would silently win).

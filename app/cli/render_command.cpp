@@ -7,8 +7,8 @@
 #include <future>
 #include <numeric>
 
-#include "app/core/frame_scene.hpp"
-#include "ui/gui.hpp"
+#include "frame_scene.hpp"
+#include "gui.hpp"
 
 namespace kinelab {
 namespace {

@@ -1,4 +1,5 @@
-#include "render_request.hpp"
+// Parsing `kinelab render`'s options and checking them before anything is loaded.
+#include "render_options.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -132,52 +133,6 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
                      countText(std::floor(ranges::kFramePixels.highest / (static_cast<double>(r.width) * r.height))) +
                      " frames at this size)");
   return r;
-}
-
-void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& view) {
-  const double deg = std::numbers::pi / 180.0;
-  DisplaySettings& display = document.display;
-  CameraChoice& camera = display.camera;
-  if (r.camera) {
-    camera.view = *parseViewKind(*r.camera);
-    if (!r.projection) camera.projection = camera.view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
-  }
-  if (r.projection) camera.projection = *r.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
-  if (r.azimuth_deg) camera.azimuth = *r.azimuth_deg * deg;
-  if (r.elevation_deg) camera.elevation = *r.elevation_deg * deg;
-  if (r.distance) camera.distance = r.distance;
-  if (r.target) camera.target = r.target;
-  view.camera.view = camera.view;
-  view.camera.projection = camera.projection;
-  for (const std::string& item : r.show) setViewItem(display.options, item, true);
-  for (const std::string& item : r.hide) setViewItem(display.options, item, false);
-  if (r.cloud_colour) display.cloud_colouring = *parseCloudColouring(*r.cloud_colour);
-  if (r.cloud_style) display.options.cloud_style = *parseCloudStyle(*r.cloud_style);
-  if (r.workspace_samples) display.workspace_samples = *r.workspace_samples;
-  if (r.point_size) display.options.point_size = *r.point_size;
-  if (r.time) {
-    const double duration = documentDuration(document);
-    if (*r.time < 0.0 || *r.time > duration) {
-      std::ostringstream message;
-      message << "--time " << *r.time << " s is outside the run [0, " << duration << "] s";
-      throw UsageError(message.str());
-    }
-    display.time = view.time = *r.time;
-  }
-  if (r.q) {
-    const Robot& robot = document.robot;
-    if (static_cast<int>(r.q->size()) != robot.dof())
-      throw UsageError("--q: " + robot.name() + " has " + std::to_string(robot.dof()) + " joints, " +
-                       std::to_string(r.q->size()) + " values given");
-    Eigen::VectorXd q(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) {
-      const bool revolute = robot.joints()[i].isRevolute();
-      q[i] = (*r.q)[i] * (r.degrees && revolute ? deg : 1.0);
-      requireInRange("--q: joint " + robot.joints()[i].name, revolute ? ranges::kAngle : ranges::kLength, q[i]);
-    }
-    view.pose = q;
-    view.jogging = true;
-  }
 }
 
 }  // namespace kinelab

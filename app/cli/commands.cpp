@@ -7,8 +7,8 @@
 #include "clik_commands.hpp"
 #include "kinematics_commands.hpp"
 #include "render_command.hpp"
-#include "render_request.hpp"
-#include "ui/gui.hpp"
+#include "render_options.hpp"
+#include "gui_command.hpp"
 
 namespace kinelab {
 namespace {
@@ -32,8 +32,8 @@ const std::vector<std::string>& valuedOptions(const std::string& command) {
 
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   const std::string& c = line.command;
-  if (c.empty()) return hasDisplay() ? runGui(line, out) : runDefaultScreenshot(out);
-  if (c == "gui") return runGui(line, out);
+  if (c.empty()) return hasDisplay() ? runGuiCommand(line, out) : runDefaultScreenshot(out);
+  if (c == "gui") return runGuiCommand(line, out);
   if (c == "demo") return runDemo(line, out);
   if (c == "fk") return runFk(line, out);
   if (c == "ik") return runIk(line, out, err);

@@ -1,6 +1,7 @@
 // Robot files (YAML) into validated Robot models.
 #include "robot_file.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "angles.hpp"
 #include "ets_text.hpp"
 #include "rigid_transform.hpp"
+#include "yaml_fields.hpp"
 
 namespace kinelab {
 namespace {

@@ -2,11 +2,7 @@
 #include "yaml_fields.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <optional>
 
 namespace kinelab {
@@ -143,25 +139,6 @@ Field parseYaml(const std::string& text, const std::string& file) {
   std::shared_ptr<const YamlDocument> document = parseYamlDocument(text, file);
   const YamlNode* root = document->root;
   return Field(std::move(document), root, "", file);
-}
-
-std::string readTextFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw FileError(path, 0, "", "is a folder, not a file");
-  const std::string too_large = "larger than " + std::to_string(kMaxInputFileBytes >> 20) + " MB: too large for a robot or scene file";
-  const std::uintmax_t size = std::filesystem::is_regular_file(path, error) ? std::filesystem::file_size(path, error) : 0;
-  if (!error && size > kMaxInputFileBytes) throw FileError(path, 0, "", too_large);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, 0, "", std::string("cannot open the file for reading (") + std::strerror(errno) + ")");
-  // Read in pieces up to one byte past the limit: a pipe or a device has no size to ask for, and
-  // a file may grow after it was asked.
-  std::string content;
-  char piece[1 << 16];
-  while (content.size() <= kMaxInputFileBytes && in.read(piece, sizeof piece).gcount() > 0)
-    content.append(piece, static_cast<std::size_t>(in.gcount()));
-  if (content.size() > kMaxInputFileBytes) throw FileError(path, 0, "", too_large);
-  if (in.bad()) throw FileError(path, 0, "", "reading the file failed");
-  return content;
 }
 
 }  // namespace kinelab

@@ -10,12 +10,11 @@
 
 #include "file_error.hpp"
 #include "number_range.hpp"
+#include "text_file.hpp"
 #include "yaml_document.hpp"
 
 namespace kinelab {
 
-/// Robot and scene files larger than this are refused before they are read.
-inline constexpr std::size_t kMaxInputFileBytes = 16u << 20;
 /// Lists longer than this are refused unless the reader gives its own bound.
 inline constexpr std::size_t kMaxListLength = 10'000;
 
@@ -62,8 +61,5 @@ class Field {
 
 /// Parses `text` (the content of `file`, for messages) into a root Field; a syntax error becomes a FileError.
 Field parseYaml(const std::string& text, const std::string& file);
-/// The whole content of a file of at most kMaxInputFileBytes; a folder, an unreadable file or a
-/// larger one becomes a FileError (before a byte of a large file is read).
-std::string readTextFile(const std::string& path);
 
 }  // namespace kinelab

@@ -6,7 +6,7 @@
 
 #include "command_line.hpp"
 #include "headless_platform.hpp"
-#include "render_request.hpp"
+#include "render_options.hpp"
 #include "renderer.hpp"
 
 namespace kinelab {

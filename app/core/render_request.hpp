@@ -1,13 +1,13 @@
-// `kinelab render`'s request: what to render, how big, when, from where and showing what — parsed
-// from the command line (the golden-image tests parse their cases with the same function).
+// What to render, how big, when, from where and showing what: `kinelab render`'s request (parsed
+// in cli/render_options.hpp; the golden-image tests parse their cases with the same function), and
+// how it applies over a loaded document and view.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "command_line.hpp"
-#include "app/core/view_state.hpp"
+#include "view_state.hpp"
 
 namespace kinelab {
 
@@ -31,12 +31,6 @@ struct RenderRequest {
   float ui_scale = 1.0f;
   std::string edit;  ///< with --ui --bench: "dh" or "gain", changed every frame
 };
-
-/// The options `kinelab render` takes with a value.
-const std::vector<std::string>& renderValuedOptions();
-
-/// Throws UsageError naming the option at fault.
-RenderRequest parseRenderRequest(const CommandLine& line);
 
 /// The request's choices over a loaded document's display settings (camera, view items, cloud) and
 /// its view (time; q, which the arm then shows instead of the run). Throws UsageError for a q of

@@ -1,6 +1,7 @@
 // Scene files (YAML) into a robot, a start, a path and CLIK settings.
 #include "scene_file.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include "rigid_transform.hpp"
 #include "robot_library.hpp"
 #include "scara_ik.hpp"
+#include "yaml_fields.hpp"
 
 namespace kinelab {
 namespace {

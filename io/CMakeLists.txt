@@ -1,0 +1,24 @@
+# io: Kinelab's files, read and written. Robot and scene files (YAML: yaml-cpp is seen by
+# yaml_document.cpp, which reads through its events into our own node tree, and by the writers,
+# which use its emitter), the CLIK log and the workspace cloud; and writing any file all or nothing.
+
+# Writing files atomically: POSIX only, used by every layer that writes (images, clouds, logs).
+add_library(kinelab_file_output STATIC atomic_file.cpp)
+target_include_directories(kinelab_file_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinelab_file_output PRIVATE kinelab_warnings)
+
+add_library(kinelab_io STATIC
+  cloud_export.cpp
+  csv_export.cpp
+  ets_text.cpp
+  robot_file.cpp
+  robot_file_writer.cpp
+  robot_library.cpp
+  scene_file.cpp
+  text_file.cpp
+  yaml_document.cpp
+  yaml_fields.cpp
+)
+target_include_directories(kinelab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_file_output PRIVATE yaml-cpp kinelab_warnings)
+target_compile_definitions(kinelab_io PRIVATE KINELAB_ASSET_DIR="${KINELAB_ASSET_DIR}")
