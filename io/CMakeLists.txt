@@ -20,5 +20,5 @@ add_library(kinelab_io STATIC
   yaml_fields.cpp
 )
 target_include_directories(kinelab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_file_output PRIVATE yaml-cpp kinelab_warnings)
+target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_view_vocabulary kinelab_file_output PRIVATE yaml-cpp kinelab_warnings)
 target_compile_definitions(kinelab_io PRIVATE KINELAB_ASSET_DIR="${KINELAB_ASSET_DIR}")

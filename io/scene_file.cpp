@@ -37,14 +37,6 @@ int componentIndex(const Field& f) {
   return 0;
 }
 
-TimingLaw readTiming(const Field& f) {
-  const std::string law = f.choice({"linear", "trapezoidal", "cubic", "quintic"});
-  if (law == "trapezoidal") return TimingLaw::Trapezoidal;
-  if (law == "cubic") return TimingLaw::Cubic;
-  if (law == "quintic") return TimingLaw::Quintic;
-  return TimingLaw::Linear;
-}
-
 /// Runs a path builder and turns its std::invalid_argument into a FileError at `where`.
 template <typename Builder>
 auto build(const Field& where, Builder&& builder) -> decltype(builder()) {
@@ -100,7 +92,7 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
     const std::string type = s.child("type").choice({"line", "semicircle", "arc-through", "centre-arc"});
     SegmentPlan segment;
     segment.duration = s.child("duration").number(ranges::kPathDuration);
-    segment.law = s.has("timing") ? readTiming(s.child("timing")) : TimingLaw::Linear;
+    segment.law = s.has("timing") ? s.child("timing").choice(kTimingLawNames) : TimingLaw::Linear;
     if (s.has("axis")) segment.axis = point(s.child("axis"), 1.0);
     if (s.has("accel_fraction")) segment.accel_fraction = s.child("accel_fraction").number(ranges::kAccelFraction);
     if (type == "line") {
@@ -137,13 +129,7 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
   f.expectMap({"method", "dt", "gain", "task", "relax", "damping", "secondary", "joint_rate_limit", "rate_override",
                "divergence_bound", "settle_time"});
   ClikOptions o;
-  if (f.has("method")) {
-    const std::string m = f.child("method").choice({"pseudo-inverse", "damped-least-squares", "transpose", "seed"});
-    o.method = m == "transpose" ? ClikMethod::Transpose
-               : m == "seed"    ? ClikMethod::Seed
-               : m == "damped-least-squares" ? ClikMethod::DampedLeastSquares
-                                             : ClikMethod::PseudoInverse;
-  }
+  if (f.has("method")) o.method = f.child("method").choice(kClikMethodNames);
   if (f.has("dt")) o.dt = f.child("dt").number(ranges::kDt);
   if (f.has("task")) {
     const Field task = f.child("task");
@@ -172,10 +158,7 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
   if (f.has("secondary")) {
     const Field s = f.child("secondary");
     s.expectMap({"objective", "k0"});
-    const std::string objective = s.child("objective").choice({"none", "joint-limits", "obstacle"});
-    o.secondary = objective == "joint-limits" ? SecondaryObjective::JointLimits
-                  : objective == "obstacle"   ? SecondaryObjective::Obstacle
-                                              : SecondaryObjective::None;
+    o.secondary = s.child("objective").choice(kSecondaryObjectiveNames);
     if (s.has("k0")) o.k0 = s.child("k0").number(ranges::kK0);
   }
   if (f.has("joint_rate_limit")) {
@@ -245,13 +228,13 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
 
 namespace {
 
-std::vector<std::string> readViewItems(const Field& field) {
-  std::vector<std::string> items;
-  for (std::size_t i = 0; i < field.sequenceSize(kViewItems.size()); ++i) {
+std::vector<ViewItem> readViewItems(const Field& field) {
+  std::vector<ViewItem> items;
+  for (std::size_t i = 0; i < field.sequenceSize(kViewItemNames.size()); ++i) {
     const Field item = field.element(i);
     const std::string name = item.text();
-    if (const std::string problem = unknownViewItem(name); !problem.empty()) item.fail(problem);
-    items.push_back(name);
+    if (const std::string problem = viewItemProblem(name); !problem.empty()) item.fail(problem);
+    items.push_back(*kViewItemNames.parse(name));
   }
   return items;
 }
@@ -264,15 +247,15 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
     display.time = field.child("time").number();
     if (const std::string problem = path.momentProblem(display.time); !problem.empty()) field.child("time").fail(problem);
   }
-  if (field.has("camera")) display.camera = field.child("camera").choice({"orbit", "top", "side", "front"});
-  if (field.has("projection")) display.projection = field.child("projection").choice({"perspective", "orthographic"});
+  if (field.has("camera")) display.camera = field.child("camera").choice(kViewKindNames);
+  if (field.has("projection")) display.projection = field.child("projection").choice(kProjectionNames);
   if (field.has("azimuth")) display.azimuth = field.child("azimuth").number(ranges::kAngle, units.angle);
   if (field.has("elevation")) display.elevation = field.child("elevation").number(ranges::kAngle, units.angle);
   if (field.has("distance")) display.distance = field.child("distance").number(ranges::kViewDistance, units.length);
   if (field.has("show")) display.show = readViewItems(field.child("show"));
   if (field.has("hide")) display.hide = readViewItems(field.child("hide"));
-  if (field.has("cloud_colour")) display.cloud_colour = field.child("cloud_colour").choice({"height", "manipulability", "nearest-limit"});
-  if (field.has("cloud_style")) display.cloud_style = field.child("cloud_style").choice({"points", "boundary", "surface"});
+  if (field.has("cloud_colour")) display.cloud_colour = field.child("cloud_colour").choice(kCloudColouringNames);
+  if (field.has("cloud_style")) display.cloud_style = field.child("cloud_style").choice(kCloudStyleNames);
   if (field.has("workspace_samples"))
     display.workspace_samples = static_cast<long>(field.child("workspace_samples").number(ranges::kViewSamples));
   return display;
@@ -351,12 +334,6 @@ SceneFile loadScene(const std::string& name_or_path) {
   return loadSceneFile(resolveAsset("scenes", name_or_path, "scene file or built-in scene", "scenes"));
 }
 
-std::string unknownViewItem(const std::string& name) {
-  if (std::find_if(kViewItems.begin(), kViewItems.end(), [&](const char* k) { return name == k; }) != kViewItems.end()) return "";
-  std::string names;
-  for (const char* k : kViewItems) names += (names.empty() ? "" : ", ") + std::string(k);
-  return "unknown view item '" + name + "' (one of " + names + ")";
-}
 
 bool namesScene(const std::string& name_or_path) {
   const std::vector<std::string> scenes = sceneNames();

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,30 +10,25 @@
 #include "clik.hpp"
 #include "path_plan.hpp"
 #include "robot.hpp"
+#include "view_vocabulary.hpp"
 #include "file_error.hpp"
 
 namespace kinelab {
 
-/// How the views show a scene: the `display:` section, in the vocabulary of `kinelab render`.
+/// How the views show a scene: the `display:` section, typed.
 struct SceneDisplay {
-  double time = 0.0;                  ///< s, the moment the views show
-  std::string camera = "orbit";       ///< orbit | top | side | front
-  std::string projection;             ///< perspective | orthographic; empty: orthographic for the fixed views
-  std::optional<double> azimuth;      ///< rad, orbit camera
-  std::optional<double> elevation;    ///< rad, orbit camera
-  std::optional<double> distance;     ///< m from the framed centre
-  std::vector<std::string> show;      ///< view items switched on (kViewItems)
-  std::vector<std::string> hide;      ///< and off
-  std::string cloud_colour = "height";  ///< height | manipulability | nearest-limit
-  std::string cloud_style = "points";   ///< points | boundary | surface
-  long workspace_samples = 0;         ///< 0: the views' default density
+  double time = 0.0;                      ///< s, the moment the views show
+  ViewKind camera = ViewKind::Orbit;
+  std::optional<Projection> projection;   ///< none: defaultProjection(camera)
+  std::optional<double> azimuth;          ///< rad, orbit camera
+  std::optional<double> elevation;        ///< rad, orbit camera
+  std::optional<double> distance;         ///< m from the framed centre
+  std::vector<ViewItem> show;             ///< view items switched on
+  std::vector<ViewItem> hide;             ///< and off
+  CloudColouring cloud_colour = CloudColouring::Height;
+  CloudStyle cloud_style = CloudStyle::Points;
+  long workspace_samples = 0;             ///< 0: the views' default density
 };
-/// The items a view can show or hide (the renderer's ViewOptions; a test keeps the two in step).
-inline constexpr std::array<const char*, 13> kViewItems{"link-frames", "base-frame", "tool-frame", "labels", "grid",
-                                                        "axes",        "meshes",     "workspace",  "path",   "waypoints",
-                                                        "trace",       "obstacles",  "ellipsoid"};
-/// Empty for a name in kViewItems; else "unknown view item 'x' (one of link-frames, ...)".
-std::string unknownViewItem(const std::string& name);
 
 struct SceneFile {
   std::string name;

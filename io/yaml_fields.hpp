@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "file_error.hpp"
+#include "name_table.hpp"
 #include "number_range.hpp"
 #include "text_file.hpp"
 #include "yaml_document.hpp"
@@ -51,6 +52,13 @@ class Field {
   std::vector<double> numbers(std::size_t expected_size, const NumberRange& range, double scale = 1.0) const;
   /// One of `choices`, with the choices listed in the error.
   std::string choice(std::initializer_list<const char*> choices) const;
+  /// The value the text names in `table`; else the error lists the table's names.
+  template <class Enum, std::size_t N>
+  Enum choice(const NameTable<Enum, N>& table) const {
+    const std::optional<Enum> value = table.parse(text());
+    if (!value) fail(quote(text()) + " is not one of: " + table.list());
+    return *value;
+  }
 
  private:
   std::shared_ptr<const YamlDocument> document_;  ///< keeps node_ alive

@@ -1,6 +1,12 @@
 # render: the Scene (plain data, built from the kinematics) and the OpenGL renderer that draws it,
 # on an EGL context without a window system or on a window the app provides.
 
+# The words of a view (camera kinds, cloud colourings and styles, view items), header only: io
+# reads scene files into them without seeing the rest of render/.
+add_library(kinelab_view_vocabulary INTERFACE)
+target_include_directories(kinelab_view_vocabulary INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/vocabulary)
+target_link_libraries(kinelab_view_vocabulary INTERFACE kinelab_model)
+
 # No GL here: scene building, procedural and assimp meshes, cameras, images. Testable without a GPU.
 add_library(kinelab_scene STATIC
   arm_bodies.cpp
@@ -14,7 +20,7 @@ add_library(kinelab_scene STATIC
   workspace_display.cpp
 )
 target_include_directories(kinelab_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics PRIVATE kinelab_file_output assimp::assimp PNG::PNG kinelab_warnings)
+target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics kinelab_view_vocabulary PRIVATE kinelab_file_output assimp::assimp PNG::PNG kinelab_warnings)
 
 add_library(kinelab_render STATIC
   egl_context.cpp

@@ -12,22 +12,6 @@ constexpr double kMaxElevation = 89.0 * kDeg;
 
 }  // namespace
 
-const char* viewKindName(ViewKind view) {
-  switch (view) {
-    case ViewKind::Orbit: return "orbit";
-    case ViewKind::Top: return "top";
-    case ViewKind::Side: return "side";
-    case ViewKind::Front: return "front";
-  }
-  return "?";
-}
-
-std::optional<ViewKind> parseViewKind(const std::string& name) {
-  for (ViewKind v : {ViewKind::Orbit, ViewKind::Top, ViewKind::Side, ViewKind::Front})
-    if (name == viewKindName(v)) return v;
-  return std::nullopt;
-}
-
 CameraPose cameraPose(const Camera& camera) {
   Eigen::Vector3d forward = -Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitY();
   switch (camera.view) {

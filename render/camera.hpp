@@ -7,12 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "view_vocabulary.hpp"
+
 namespace kinelab {
 
-enum class ViewKind { Orbit, Top, Side, Front };
-enum class Projection { Perspective, Orthographic };
-const char* viewKindName(ViewKind view);
-std::optional<ViewKind> parseViewKind(const std::string& name);
 
 /// Angles in rad, lengths in m, in the base frame (z up). Orbit: the eye sits at `distance` from
 /// `target`, `azimuth` from +x about z, `elevation` above the x-y plane (kept within +-89 deg, where

@@ -164,11 +164,11 @@ Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eig
   int lo = 0, hi = log->rows - 1;
   while (lo < hi) {
     const int mid = (lo + hi + 1) / 2;
-    if (log->at(mid, 0) <= t + 1e-12) lo = mid;
+    if (log->time(mid) <= t + 1e-12) lo = mid;
     else hi = mid - 1;
   }
   Eigen::VectorXd q(dof);
-  for (int j = 0; j < dof; ++j) q[j] = log->at(lo, 1 + j);
+  for (int j = 0; j < dof; ++j) q[j] = log->joint(lo, j);
   return q;
 }
 
@@ -189,17 +189,17 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   scene.scene_radius = static_cast<float>(1.5 * radius + 0.2 * scale);
 
   const FrameSet frames = linkFrames(robot, content.q);
-  if (options.meshes && content.link_meshes && !content.link_meshes->empty()) addMeshArm(*content.link_meshes, frames, scene);
+  if (options[ViewItem::Meshes] && content.link_meshes && !content.link_meshes->empty()) addMeshArm(*content.link_meshes, frames, scene);
   else addProceduralArm(robot, content.q, frames, scale, scene);
 
   const double triad = 0.12 * scale;
-  if (options.base_frame) addTriad(scene, frames.link[0], triad, 2.5f, "0", options.frame_labels);
-  if (options.link_frames)
-    for (int i = 1; i <= robot.dof(); ++i) addTriad(scene, frames.link[i], 0.8 * triad, 2.0f, std::to_string(i), options.frame_labels);
-  if (options.tool_frame) addTriad(scene, frames.tool, triad, 2.5f, "tool", options.frame_labels);
+  if (options[ViewItem::BaseFrame]) addTriad(scene, frames.link[0], triad, 2.5f, "0", options[ViewItem::Labels]);
+  if (options[ViewItem::LinkFrames])
+    for (int i = 1; i <= robot.dof(); ++i) addTriad(scene, frames.link[i], 0.8 * triad, 2.0f, std::to_string(i), options[ViewItem::Labels]);
+  if (options[ViewItem::ToolFrame]) addTriad(scene, frames.tool, triad, 2.5f, "tool", options[ViewItem::Labels]);
 
-  if (options.grid) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale);
-  if (options.world_axes) {
+  if (options[ViewItem::Grid]) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale);
+  if (options[ViewItem::Axes]) {
     LineSet axes;
     axes.strip = false;
     axes.width_px = 3.0f;
@@ -213,25 +213,25 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     scene.lines.push_back(std::move(axes));
   }
 
-  if (options.workspace) {
+  if (options[ViewItem::Workspace]) {
     if (options.cloud_style == CloudStyle::Surface && content.workspace_surface) {
       scene.opaque.push_back({content.workspace_surface, Eigen::Matrix4f::Identity(), Colour(1, 1, 1, 1)});
     } else if (content.workspace_points) {
       scene.points.push_back({content.workspace_points, options.point_size});
     }
   }
-  if (options.path && content.path) addPath(scene, *content.path, content.feasibility, scale);
-  if (options.waypoints && content.waypoints) {
+  if (options[ViewItem::Path] && content.path) addPath(scene, *content.path, content.feasibility, scale);
+  if (options[ViewItem::Waypoints] && content.waypoints) {
     for (std::size_t i = 0; i < content.waypoints->size(); ++i) {
       addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, scene_colours::kWaypoint);
       scene.labels.push_back({(*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint});
     }
   }
-  if (options.trace && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
-  if (options.obstacles && content.obstacles)
+  if (options[ViewItem::Trace] && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
+  if (options[ViewItem::Obstacles] && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
-  if (options.ellipsoid) addEllipsoid(scene, robot, content.q);
+  if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
   return scene;
 }
 

@@ -18,26 +18,6 @@
 
 namespace kinelab {
 
-/// What to show. Defaults: the arm, base and tool frames, grid, axes, path, waypoints and trace.
-struct ViewOptions {
-  bool link_frames = false;  ///< a triad per link frame (the D-H frames of a D-H robot)
-  bool base_frame = true;
-  bool tool_frame = true;
-  bool frame_labels = true;
-  bool grid = true;
-  bool world_axes = true;
-  bool meshes = true;  ///< the robot's mesh files when it has them, else procedural bodies
-  bool workspace = false;
-  CloudStyle cloud_style = CloudStyle::Points;
-  float point_size = 2.0f;  ///< px
-  bool path = true;
-  bool waypoints = true;
-  bool trace = true;
-  bool obstacles = true;
-  bool ellipsoid = false;  ///< velocity-manipulability ellipsoid of the position Jacobian at the tool
-  bool operator==(const ViewOptions&) const = default;
-};
-
 /// What there is to draw; everything but the robot and q is optional (null or empty: not drawn).
 struct SceneContent {
   const Robot* robot = nullptr;

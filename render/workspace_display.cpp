@@ -8,36 +8,6 @@
 
 namespace kinelab {
 
-const char* cloudColouringName(CloudColouring colouring) {
-  switch (colouring) {
-    case CloudColouring::Height: return "height";
-    case CloudColouring::Manipulability: return "manipulability";
-    case CloudColouring::NearestLimit: return "nearest-limit";
-  }
-  return "?";
-}
-
-const char* cloudStyleName(CloudStyle style) {
-  switch (style) {
-    case CloudStyle::Points: return "points";
-    case CloudStyle::Boundary: return "boundary";
-    case CloudStyle::Surface: return "surface";
-  }
-  return "?";
-}
-
-std::optional<CloudColouring> parseCloudColouring(const std::string& name) {
-  for (CloudColouring c : {CloudColouring::Height, CloudColouring::Manipulability, CloudColouring::NearestLimit})
-    if (name == cloudColouringName(c)) return c;
-  return std::nullopt;
-}
-
-std::optional<CloudStyle> parseCloudStyle(const std::string& name) {
-  for (CloudStyle s : {CloudStyle::Points, CloudStyle::Boundary, CloudStyle::Surface})
-    if (name == cloudStyleName(s)) return s;
-  return std::nullopt;
-}
-
 namespace {
 
 float heightFraction(const WorkspaceCloud& cloud, float z) {

@@ -8,16 +8,11 @@
 #include <string>
 
 #include "scene.hpp"
+#include "view_vocabulary.hpp"
 #include "workspace.hpp"
 
 namespace kinelab {
 
-enum class CloudColouring { Height, Manipulability, NearestLimit };
-enum class CloudStyle { Points, Boundary, Surface };
-const char* cloudColouringName(CloudColouring colouring);
-const char* cloudStyleName(CloudStyle style);
-std::optional<CloudColouring> parseCloudColouring(const std::string& name);
-std::optional<CloudStyle> parseCloudStyle(const std::string& name);
 
 /// Every sample as a coloured point. Throws std::invalid_argument when the colouring needs data the
 /// cloud was not sampled with (manipulability, nearest_limit: see WorkspaceOptions).

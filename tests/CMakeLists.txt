@@ -65,6 +65,7 @@ add_executable(kinelab_render_tests
   test_link_meshes.cpp
   test_render_gl.cpp
   test_scene_builder.cpp
+  test_view_vocabulary.cpp
   test_workspace_display.cpp
 )
 target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_io GTest::gtest GTest::gtest_main kinelab_warnings)

@@ -1,7 +1,6 @@
 // The app's state without a window: edits of the draft commit documents whose results the worker
 // computes off the frame, a bad edit is reported and leaves the last good robot, undo and redo walk
-// the edits, settings survive corrupt files, and every view item a scene file may name is one the
-// views know.
+// the edits, and settings survive corrupt files.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -41,13 +40,13 @@ TEST(AppState, EditingADhCellRebuildsTheRobotAndReRunsClik) {
   state.draft.robot.table->rows[0].a = 0.55;
   state.queueChange(kRobotPart, "D-H table");
   applySettled(state);
-  EXPECT_TRUE(state.draft_error.empty()) << state.draft_error;
+  EXPECT_TRUE(state.draft_fault.message.empty()) << state.draft_fault.message;
   EXPECT_DOUBLE_EQ(state.document->robot.dh()->rows[0].a, 0.55);
   EXPECT_EQ(state.results->document, state.document) << "the results are the new document's";
   // The run is the new robot's: its logged tool position is the new FK of its logged joints.
   const ClikLog& log = run(state).log;
   Eigen::VectorXd q(4);
-  for (int j = 0; j < 4; ++j) q[j] = log.at(1000, 1 + j);
+  for (int j = 0; j < 4; ++j) q[j] = log.joint(1000, j);
   const Eigen::Vector3d logged(log.at(1000, log.column("x")), log.at(1000, log.column("y")), log.at(1000, log.column("z")));
   EXPECT_TRUE(matricesNear(forwardKinematics(state.document->robot, q).translation(), logged, 1e-12));
   EXPECT_NE(run(state).rms_error_after_settling, before);
@@ -60,7 +59,8 @@ TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
   state.draft.robot.joints[1].lower = 1.0;  // above its upper limit (45 deg)
   state.queueChange(kRobotPart, "D-H table");
   applySettled(state);
-  EXPECT_CONTAINS(state.draft_error, "q2");
+  EXPECT_CONTAINS(state.draft_fault.message, "joint 2 (q2): lower limit 1 > upper limit 0.785398 rad (57.2958 > 45 deg)");
+  EXPECT_TRUE(state.draft_fault.at(RobotError::Part::Joint, 1)) << "the table marks q2's row";
   EXPECT_EQ(state.document, document) << "a refused edit commits nothing";
   EXPECT_DOUBLE_EQ(state.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
   EXPECT_FALSE(state.history.canUndo());
@@ -149,7 +149,7 @@ TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
   reach.value = 0.5;
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
-  EXPECT_TRUE(state.draft_error.empty()) << state.draft_error;
+  EXPECT_TRUE(state.draft_fault.message.empty()) << state.draft_fault.message;
   const double moved = (forwardKinematics(state.document->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
   EXPECT_NEAR(moved, 0.1, 1e-12);
   // Turning joint c's factor from ty into Rz makes c revolute; a NaN value is refused by name.
@@ -159,11 +159,12 @@ TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
   state.draft.robot.joints[slide.joint].type = JointType::Revolute;
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
-  EXPECT_TRUE(state.document->robot.joints()[2].isRevolute()) << state.draft_error;
+  EXPECT_TRUE(state.document->robot.joints()[2].isRevolute()) << state.draft_fault.message;
   (*state.draft.robot.ets)[1].value = std::nan("");
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
-  EXPECT_CONTAINS(state.draft_error, "transform 2:");
+  EXPECT_CONTAINS(state.draft_fault.message, "transform 2:");
+  EXPECT_TRUE(state.draft_fault.at(RobotError::Part::Transform, 1));
   EXPECT_TRUE(state.document->robot.joints()[2].isRevolute());  // the last good robot stays
 }
 
@@ -254,7 +255,7 @@ TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
     const SceneResults& shown = *state.results;
     const ClikLog& log = shown.run->log;
     Eigen::VectorXd q(4);
-    for (int j = 0; j < 4; ++j) q[j] = log.at(20000, 1 + j);
+    for (int j = 0; j < 4; ++j) q[j] = log.joint(20000, j);
     const Eigen::Vector3d logged(log.at(20000, log.column("x")), log.at(20000, log.column("y")), log.at(20000, log.column("z")));
     ASSERT_TRUE(matricesNear(forwardKinematics(shown.document->robot, q).translation(), logged, 1e-12)) << "edit " << i;
   }
@@ -266,7 +267,7 @@ TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
 /// The seed SCARA with a workspace of 5M samples coloured by manipulability: seconds of work.
 SceneDocument slowDocument() {
   SceneDocument slow = loadDocument("seed-scara");
-  slow.display.options.workspace = true;
+  slow.display.options[ViewItem::Workspace] = true;
   slow.display.workspace_samples = 5'000'000;
   slow.display.cloud_colouring = CloudColouring::Manipulability;
   return slow;
@@ -326,17 +327,6 @@ TEST(Settings, AFileFarTooLargeToBeSettingsIsIgnoredUnread) {
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], path.string() + ": larger than 64 kB, not a settings file; ignored");
   std::filesystem::remove(path);
-}
-
-TEST(ViewItems, EveryNameASceneFileMayUseSwitchesAViewOption) {
-  for (const char* item : kViewItems) {
-    ViewOptions on, off;
-    EXPECT_TRUE(setViewItem(on, item, true)) << item;
-    setViewItem(off, item, false);
-    EXPECT_FALSE(on == off) << item << " switches nothing";
-  }
-  ViewOptions options;
-  EXPECT_FALSE(setViewItem(options, "nonsense", true));
 }
 
 }  // namespace

@@ -94,10 +94,5 @@ TEST(Camera, FramingCanLeaveTheTopFreeForACaption) {
   }
 }
 
-TEST(Camera, ParsesViewNames) {
-  EXPECT_EQ(parseViewKind("side"), ViewKind::Side);
-  EXPECT_FALSE(parseViewKind("Side").has_value());
-}
-
 }  // namespace
 }  // namespace kinelab::test

@@ -27,7 +27,7 @@ TEST(SceneBuilder, ProceduralScaraPutsTheRamAlongTheQuillWithTheStrokeAsItsLengt
   content.robot = &robot;
   content.q = q;
   ViewOptions options;
-  options.meshes = false;
+  options[ViewItem::Meshes] = false;
   const Scene scene = buildScene(content, options, Camera{});
   // Prismatic joint: a sleeve and a ram (boxes); the ram runs from the travel's start to the joint frame.
   ASSERT_EQ(countMeshes(scene.opaque, unitBox()), 2);
@@ -91,8 +91,8 @@ TEST(SceneBuilder, FrameTriadsAndMergedLabels) {
   content.robot = &robot;
   content.q = robot.midConfiguration();
   ViewOptions options;
-  options.link_frames = true;
-  options.world_axes = false;
+  options[ViewItem::LinkFrames] = true;
+  options[ViewItem::Axes] = false;
   const Scene scene = buildScene(content, options, Camera{});
   const int triads = static_cast<int>(std::count_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.on_top; }));
   EXPECT_EQ(triads, 1 + robot.dof() + 1);  // base, every link frame, tool
@@ -100,8 +100,8 @@ TEST(SceneBuilder, FrameTriadsAndMergedLabels) {
   for (const Label& l : scene.labels) texts.push_back(l.text);
   // Frames 3, 4 and the tool share an origin on this SCARA: one label.
   EXPECT_NE(std::find(texts.begin(), texts.end(), "3, 4, tool"), texts.end()) << ::testing::PrintToString(texts);
-  options.link_frames = false;
-  options.frame_labels = false;
+  options[ViewItem::LinkFrames] = false;
+  options[ViewItem::Labels] = false;
   const Scene fewer = buildScene(content, options, Camera{});
   EXPECT_TRUE(fewer.labels.empty());
 }
@@ -157,7 +157,7 @@ TEST(SceneBuilder, ObstaclesAndTheEllipsoidAreTranslucentAndSizedByTheModel) {
   content.q = q;
   content.obstacles = &obstacles;
   ViewOptions options;
-  options.ellipsoid = true;
+  options[ViewItem::Ellipsoid] = true;
   const Scene scene = buildScene(content, options, Camera{});
   ASSERT_EQ(scene.translucent.size(), 2u);
   const MeshInstance& sphere = scene.translucent[0];

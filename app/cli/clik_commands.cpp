@@ -20,9 +20,8 @@ namespace kinelab {
 namespace {
 
 ClikMethod parseMethod(const std::string& text) {
-  for (const ClikMethod m : {ClikMethod::PseudoInverse, ClikMethod::DampedLeastSquares, ClikMethod::Transpose, ClikMethod::Seed})
-    if (text == clikMethodName(m)) return m;
-  throw UsageError("--method: '" + text + "' is not one of pseudo-inverse, damped-least-squares, transpose, seed");
+  if (const std::optional<ClikMethod> method = kClikMethodNames.parse(text)) return *method;
+  throw UsageError("--method: '" + text + "' is not one of " + kClikMethodNames.list());
 }
 
 std::string taskText(const ClikOptions& o) {

@@ -61,7 +61,7 @@ int runBench(const SceneResults& results, const ViewState& view, int frames, Hea
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
   const std::size_t points =
-      results.workspace_points && results.document->display.options.workspace ? results.workspace_points->positions.size() : 0;
+      results.workspace_points && results.document->display.options[ViewItem::Workspace] ? results.workspace_points->positions.size() : 0;
   char line[320];
   std::snprintf(line, sizeof line,
                 "%d frames at %dx%d (%s, %zu workspace points): mean %.2f ms, median %.2f ms, worst %.2f ms; first frame "

@@ -51,19 +51,25 @@ std::pair<int, int> imageSize(const std::string& size) {
   return {static_cast<int>(width), static_cast<int>(height)};
 }
 
-std::optional<std::string> textIfGiven(const CommandLine& line, const std::string& name) {
-  if (!line.options.count(name)) return std::nullopt;
-  return line.textOption(name);
+/// --option's value as the value it names in `table`, or none when the option is absent.
+template <class Enum, std::size_t N>
+std::optional<Enum> choiceIfGiven(const CommandLine& line, const std::string& option, const NameTable<Enum, N>& table) {
+  if (!line.options.count(option)) return std::nullopt;
+  const std::string value = line.textOption(option);
+  const std::optional<Enum> chosen = table.parse(value);
+  if (!chosen) throw UsageError("--" + option + ": '" + value + "' is not one of " + table.list());
+  return chosen;
 }
 
-void checkChoice(const std::optional<std::string>& value, const std::string& option, std::initializer_list<const char*> choices) {
-  if (!value) return;
-  std::string names;
-  for (const char* c : choices) {
-    if (*value == c) return;
-    names += (names.empty() ? "" : ", ") + std::string(c);
+/// A comma list of view items.
+std::vector<ViewItem> viewItems(const CommandLine& line, const std::string& option) {
+  std::vector<ViewItem> items;
+  if (!line.options.count(option)) return items;
+  for (const std::string& name : splitList(line.textOption(option))) {
+    if (const std::string problem = viewItemProblem(name); !problem.empty()) throw UsageError(problem);
+    items.push_back(*kViewItemNames.parse(name));
   }
-  throw UsageError("--" + option + ": '" + *value + "' is not one of " + names);
+  return items;
 }
 
 }  // namespace
@@ -99,22 +105,15 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
     for (const double v : t) requireInRange("--target", ranges::kLength, v);
     r.target = Eigen::Vector3d(t[0], t[1], t[2]);
   }
-  r.camera = textIfGiven(line, "camera");
-  checkChoice(r.camera, "camera", {"orbit", "top", "side", "front"});
-  r.projection = textIfGiven(line, "projection");
-  checkChoice(r.projection, "projection", {"perspective", "orthographic"});
-  r.cloud_colour = textIfGiven(line, "cloud-colour");
-  checkChoice(r.cloud_colour, "cloud-colour", {"height", "manipulability", "nearest-limit"});
-  r.cloud_style = textIfGiven(line, "cloud-style");
-  checkChoice(r.cloud_style, "cloud-style", {"points", "boundary", "surface"});
+  r.camera = choiceIfGiven(line, "camera", kViewKindNames);
+  r.projection = choiceIfGiven(line, "projection", kProjectionNames);
+  r.cloud_colour = choiceIfGiven(line, "cloud-colour", kCloudColouringNames);
+  r.cloud_style = choiceIfGiven(line, "cloud-style", kCloudStyleNames);
   r.azimuth_deg = degreesIfGiven(line, "azimuth");
   r.elevation_deg = degreesIfGiven(line, "elevation");
   r.distance = numberIfGiven(line, "distance", ranges::kViewDistance);
-  if (line.options.count("show")) r.show = splitList(line.textOption("show"));
-  if (line.options.count("hide")) r.hide = splitList(line.textOption("hide"));
-  for (const auto* items : {&r.show, &r.hide})
-    for (const std::string& item : *items)
-      if (const std::string problem = unknownViewItem(item); !problem.empty()) throw UsageError(problem);
+  r.show = viewItems(line, "show");
+  r.hide = viewItems(line, "hide");
   if (line.options.count("samples")) r.workspace_samples = line.countOption("samples", 1, ranges::kViewSamples);
   if (line.options.count("point-size")) r.point_size = static_cast<float>(line.numberOption("point-size", 2.0, ranges::kPointSize));
   r.frames = static_cast<int>(line.countOption("frames", 1, ranges::kFrames));

@@ -58,18 +58,18 @@ std::vector<Eigen::Vector3d> contentPoints(const SceneResults& r, const ViewStat
   std::vector<Eigen::Vector3d> points;
   const Eigen::VectorXd q = shownConfiguration(r, view);
   addArmPoints(r, q, points);
-  if (shown.ellipsoid) {
+  if (shown[ViewItem::Ellipsoid]) {
     const Eigen::Matrix4d ellipsoid = ellipsoidTransform(d.robot, q);
     for (int axis = 0; axis < 3; ++axis)
       for (double side : {-1.0, 1.0}) points.push_back((ellipsoid * (side * Eigen::Vector3d::Unit(axis)).homogeneous()).head<3>());
   }
-  if (d.motion && shown.path)
+  if (d.motion && shown[ViewItem::Path])
     for (int k = 0; k <= 200; ++k) points.push_back(d.motion->path.sample(d.motion->path.duration() * k / 200).position);
-  if (d.motion && shown.obstacles)
+  if (d.motion && shown[ViewItem::Obstacles])
     for (const SphereObstacle& o : d.motion->clik.obstacles)
       for (int axis = 0; axis < 3; ++axis)
         for (double side : {-1.0, 1.0}) points.push_back(o.centre + side * o.radius * Eigen::Vector3d::Unit(axis));
-  if (r.workspace && shown.workspace) addBoxCorners(Eigen::AlignedBox3d(r.workspace->box_min, r.workspace->box_max), points);
+  if (r.workspace && shown[ViewItem::Workspace]) addBoxCorners(Eigen::AlignedBox3d(r.workspace->box_min, r.workspace->box_max), points);
   return points;
 }
 

@@ -13,20 +13,20 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
   DisplaySettings& display = document.display;
   CameraChoice& camera = display.camera;
   if (r.camera) {
-    camera.view = *parseViewKind(*r.camera);
-    if (!r.projection) camera.projection = camera.view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
+    camera.view = *r.camera;
+    if (!r.projection) camera.projection = defaultProjection(*r.camera);
   }
-  if (r.projection) camera.projection = *r.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+  if (r.projection) camera.projection = *r.projection;
   if (r.azimuth_deg) camera.azimuth = *r.azimuth_deg * deg;
   if (r.elevation_deg) camera.elevation = *r.elevation_deg * deg;
   if (r.distance) camera.distance = r.distance;
   if (r.target) camera.target = r.target;
   view.camera.view = camera.view;
   view.camera.projection = camera.projection;
-  for (const std::string& item : r.show) setViewItem(display.options, item, true);
-  for (const std::string& item : r.hide) setViewItem(display.options, item, false);
-  if (r.cloud_colour) display.cloud_colouring = *parseCloudColouring(*r.cloud_colour);
-  if (r.cloud_style) display.options.cloud_style = *parseCloudStyle(*r.cloud_style);
+  for (const ViewItem item : r.show) display.options[item] = true;
+  for (const ViewItem item : r.hide) display.options[item] = false;
+  if (r.cloud_colour) display.cloud_colouring = *r.cloud_colour;
+  if (r.cloud_style) display.options.cloud_style = *r.cloud_style;
   if (r.workspace_samples) display.workspace_samples = *r.workspace_samples;
   if (r.point_size) display.options.point_size = *r.point_size;
   if (r.time) {

@@ -19,10 +19,13 @@ struct RenderRequest {
   std::optional<double> time;
   std::optional<std::vector<double>> q;  ///< as typed: SI, or degrees for revolute joints with `degrees`
   bool degrees = false;
-  std::optional<std::string> camera, projection, cloud_colour, cloud_style;
+  std::optional<ViewKind> camera;
+  std::optional<Projection> projection;
+  std::optional<CloudColouring> cloud_colour;
+  std::optional<CloudStyle> cloud_style;
   std::optional<double> azimuth_deg, elevation_deg, distance;
   std::optional<Eigen::Vector3d> target;  ///< m, the point the camera looks at
-  std::vector<std::string> show, hide;
+  std::vector<ViewItem> show, hide;
   std::optional<long> workspace_samples;
   std::optional<float> point_size;
   int frames = 1;  ///< an image sequence over the run

@@ -8,19 +8,6 @@
 
 namespace kinelab {
 
-bool setViewItem(ViewOptions& o, const std::string& item, bool on) {
-  bool* flags[] = {&o.link_frames, &o.base_frame, &o.tool_frame, &o.frame_labels, &o.grid,      &o.world_axes, &o.meshes,
-                   &o.workspace,   &o.path,       &o.waypoints,  &o.trace,        &o.obstacles, &o.ellipsoid};
-  static_assert(std::size(flags) == kViewItems.size(), "one flag per view item");
-  for (std::size_t i = 0; i < kViewItems.size(); ++i) {
-    if (item == kViewItems[i]) {
-      *flags[i] = on;
-      return true;
-    }
-  }
-  return false;
-}
-
 std::uint64_t freshStamp() {
   static std::atomic<std::uint64_t> next{1};
   return next.fetch_add(1, std::memory_order_relaxed);
@@ -41,22 +28,20 @@ Eigen::VectorXd zeroWithinLimits(const Robot& robot) {
   return q;
 }
 
-/// The scene file's display section (names checked by the reader) as settings.
+/// The scene file's display section as settings.
 DisplaySettings displayOf(const SceneDisplay& display) {
   DisplaySettings settings;
   settings.time = display.time;
   CameraChoice& camera = settings.camera;
-  camera.view = *parseViewKind(display.camera);
-  camera.projection = display.projection.empty()
-                          ? (camera.view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic)
-                          : (display.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective);
+  camera.view = display.camera;
+  camera.projection = display.projection.value_or(defaultProjection(display.camera));
   camera.azimuth = display.azimuth;
   camera.elevation = display.elevation;
   camera.distance = display.distance;
-  for (const std::string& item : display.show) setViewItem(settings.options, item, true);
-  for (const std::string& item : display.hide) setViewItem(settings.options, item, false);
-  settings.cloud_colouring = *parseCloudColouring(display.cloud_colour);
-  settings.options.cloud_style = *parseCloudStyle(display.cloud_style);
+  for (const ViewItem item : display.show) settings.options[item] = true;
+  for (const ViewItem item : display.hide) settings.options[item] = false;
+  settings.cloud_colouring = display.cloud_colour;
+  settings.options.cloud_style = display.cloud_style;
   if (display.workspace_samples > 0) settings.workspace_samples = display.workspace_samples;
   return settings;
 }
@@ -81,7 +66,7 @@ SceneDocument loadDocument(const std::string& name_or_path) {
     throw std::invalid_argument(std::string(e.what()) + "; nor a scene (scenes: " + scenes + ")");
   }
   SceneDocument document{loaded->name(), "", std::move(*loaded), std::nullopt, {}, freshStamps()};
-  document.display.options.path = document.display.options.trace = document.display.options.waypoints = false;
+  document.display.options[ViewItem::Path] = document.display.options[ViewItem::Trace] = document.display.options[ViewItem::Waypoints] = false;
   return document;
 }
 

@@ -37,9 +37,6 @@ struct DisplaySettings {
   double time = 0.0;  ///< s, the moment shown first
 };
 
-/// Switches one view item (a name from kViewItems) on or off; false for an unknown name.
-bool setViewItem(ViewOptions& options, const std::string& item, bool on);
-
 /// The path part of a scene: where CLIK starts, the path as planned and as built, its options.
 struct SceneMotion {
   Eigen::VectorXd initial_q;

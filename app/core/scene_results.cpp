@@ -56,7 +56,7 @@ void computeSideParts(const SceneDocument& d, const SceneResults* previous, Scen
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
   const bool same_robot = before && before->robot == d.stamps.robot;
   if (before && before->loaded == d.stamps.loaded && previous->link_meshes) r.link_meshes = previous->link_meshes;
-  else if (d.display.options.meshes && !d.robot.visuals().empty())
+  else if (d.display.options[ViewItem::Meshes] && !d.robot.visuals().empty())
     computePart(r.problems, [&] { r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot)); });
   if (d.motion) {
     if (same_robot && before->path == d.stamps.path && previous->feasibility) r.feasibility = previous->feasibility;
@@ -67,7 +67,7 @@ void computeSideParts(const SceneDocument& d, const SceneResults* previous, Scen
     r.workspace_points = previous->workspace_points;
     r.workspace_preview = previous->workspace_preview;
     r.workspace_surface = previous->workspace_surface;
-  } else if (d.display.options.workspace) {
+  } else if (d.display.options[ViewItem::Workspace]) {
     computePart(r.problems, [&] { computeWorkspace(d, r, compute); });
   }
   if (same_robot && previous->workspace == r.workspace) r.reach = previous->reach;

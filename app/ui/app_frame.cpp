@@ -102,11 +102,10 @@ void handleKeys(AppState& state) {
   ImGuiIO& io = ImGui::GetIO();
   Camera& camera = state.view.camera;
   if (!io.WantCaptureKeyboard) {
-    const ViewKind views[] = {ViewKind::Orbit, ViewKind::Top, ViewKind::Side, ViewKind::Front};
-    for (int k = 0; k < 4; ++k) {
-      if (ImGui::IsKeyPressed('1' + k, false)) {
-        camera.view = views[k];
-        camera.projection = k == 0 ? Projection::Perspective : Projection::Orthographic;
+    for (std::size_t k = 0; k < kViewKindNames.size(); ++k) {  // keys 1, 2, 3, 4 in the table's order
+      if (ImGui::IsKeyPressed('1' + static_cast<int>(k), false)) {
+        camera.view = kViewKindNames.entries[k].first;
+        camera.projection = defaultProjection(camera.view);
       }
     }
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && state.results->run) {

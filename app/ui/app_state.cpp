@@ -94,13 +94,17 @@ void changeDocument(AppState& state, const Action& action) {
   const SceneDocument& current = *state.document;
   SceneDocument next = current;
   if (action.parts & kRobotPart) {
+    // A refused draft is shown next to the table with its row marked; the last good robot stays.
     try {
       next.robot = robotFromDraft(state.draft.robot, current.robot);
+    } catch (const RobotError& e) {
+      state.draft_fault = {e.what(), e.part(), e.index()};
+      return;
     } catch (const std::exception& e) {
-      state.draft_error = e.what();  // shown next to the table; the last good robot stays
+      state.draft_fault = {e.what()};
       return;
     }
-    state.draft_error.clear();
+    state.draft_fault = {};
     next.stamps.robot = freshStamp();
   }
   if (next.motion && state.draft.motion) {
@@ -129,7 +133,7 @@ void changeDocument(AppState& state, const Action& action) {
 void restore(AppState& state, std::shared_ptr<const SceneDocument> document, const std::string& what) {
   if (!document) return;
   state.draft = draftOf(*document);
-  state.draft_error.clear();
+  state.draft_fault = {};
   state.view.time = std::min(state.view.time, documentDuration(*document));
   commit(state, std::move(document));
   state.say(what);
@@ -196,7 +200,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path));
     state.subject = name_or_path;
     state.draft = draftOf(*document);
-    state.draft_error.clear();
+    state.draft_fault = {};
     state.history.clear();
     state.view = initialView(*document);
     state.frame_camera = true;

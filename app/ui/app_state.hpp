@@ -29,6 +29,16 @@ RobotDraft draftOf(const Robot& robot);
 /// The robot the draft describes; throws std::invalid_argument naming the field at fault.
 Robot robotFromDraft(const RobotDraft& draft, const Robot& current);
 
+/// Why the draft's robot is not a robot, and the row at fault when there is one.
+struct DraftFault {
+  std::string message;  ///< empty: the draft builds
+  RobotError::Part part = RobotError::Part::Robot;
+  int index = -1;
+  bool at(RobotError::Part where, std::size_t i) const {
+    return !message.empty() && part == where && index == static_cast<int>(i);
+  }
+};
+
 /// What the panels edit: the document's editable parts, committed by a ChangeDocument action.
 struct DocumentDraft {
   RobotDraft robot;
@@ -68,7 +78,7 @@ struct AppState {
   std::string subject;  ///< what was loaded
   std::shared_ptr<const SceneDocument> document;  ///< committed; the worker computes its results
   DocumentDraft draft;
-  std::string draft_error;  ///< why the draft's robot is not a robot, shown next to the table
+  DraftFault draft_fault;  ///< shown next to the table, its row marked
   DocumentHistory history;
   ResultsWorker worker;
   std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete

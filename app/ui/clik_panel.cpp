@@ -21,11 +21,7 @@ void clikPanel(AppState& state) {
   }
   ClikOptions& o = state.draft.motion->clik;
   bool changed = false;
-  int method = static_cast<int>(o.method);
-  if (ImGui::Combo("method", &method, "pseudo-inverse\0damped least squares\0transpose\0the seed's scheme\0")) {
-    o.method = static_cast<ClikMethod>(method);
-    changed = true;
-  }
+  changed |= enumCombo("method", o.method, kClikMethodNames);
   float gain = static_cast<float>(o.gain[0]);
   if (ImGui::SliderFloat("K 1/s (all)", &gain, 1.0f, 2000.0f, "%.0f", kClampedLog)) {
     o.gain.fill(gain);
@@ -67,11 +63,7 @@ void clikPanel(AppState& state) {
     changed |= ImGui::Checkbox(taskComponentName(k), &o.relaxed[k]);
     ImGui::PopID();
   }
-  int secondary = static_cast<int>(o.secondary);
-  if (ImGui::Combo("null space", &secondary, "none\0joint-limit distance\0obstacle clearance\0")) {
-    o.secondary = static_cast<SecondaryObjective>(secondary);
-    changed = true;
-  }
+  changed |= enumCombo("null space", o.secondary, kSecondaryObjectiveNames);
   if (o.secondary != SecondaryObjective::None) {
     float k0 = static_cast<float>(o.k0);
     if (ImGui::SliderFloat("k0", &k0, 0.0f, 200.0f, "%.1f", ImGuiSliderFlags_AlwaysClamp)) {

@@ -67,10 +67,9 @@ void segmentRows(const PathPlan& plan, PlanEdit& pending) {
     if (ImGui::InputDouble("##duration", &duration, 0.0, 0.0, "%.3g"))
       pending.set(label, [i, duration](PathPlan& p) { p.segments[i].duration = duration; });
     ImGui::TableNextColumn();
-    int law = static_cast<int>(segment.law);
+    TimingLaw law = segment.law;
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::Combo("##law", &law, "linear\0trapezoidal\0cubic\0quintic\0"))
-      pending.set(label, [i, law](PathPlan& p) { p.segments[i].law = static_cast<TimingLaw>(law); });
+    if (enumCombo("##law", law, kTimingLawNames)) pending.set(label, [i, law](PathPlan& p) { p.segments[i].law = law; });
     ImGui::PopID();
   }
   ImGui::EndTable();

@@ -60,11 +60,10 @@ void plot(AppState& state, const char* id, const std::vector<Series>& series, bo
   for (const Series& s : series) {
     points.clear();
     const int columns = std::max(2, static_cast<int>(width));
-    const int t_column = 0;
     for (int c = 0; c < columns; ++c) {
       const int row = std::min(s.log->rows - 1, static_cast<int>(static_cast<double>(c) / (columns - 1) * (s.log->rows - 1)));
       const double v = s.log->at(row, s.column) * s.scale;
-      if (std::isfinite(v)) points.emplace_back(x_of(s.log->at(row, t_column)), y_of(v));
+      if (std::isfinite(v)) points.emplace_back(x_of(s.log->time(row)), y_of(v));
     }
     draw->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, 1.5f);
   }
@@ -86,7 +85,7 @@ void plot(AppState& state, const char* id, const std::vector<Series>& series, bo
     ImGui::Text("t = %.3f s", t);
     for (const Series& s : series) {
       const ClikLog& log = *s.log;
-      const int row = std::clamp(static_cast<int>(std::lround(t / std::max(log.at(std::min(1, log.rows - 1), 0), 1e-12))), 0, log.rows - 1);
+      const int row = std::clamp(static_cast<int>(std::lround(t / std::max(log.time(std::min(1, log.rows - 1)), 1e-12))), 0, log.rows - 1);
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.colour), "%s = %.6g", s.label.c_str(), log.at(row, s.column) * s.scale);
     }
     ImGui::EndTooltip();

@@ -60,11 +60,11 @@ void posePanel(AppState& state) {
     ImGui::TreePop();
   }
   ViewOptions& shown = state.draft.display.options;
-  bool changed = ImGui::Checkbox("velocity ellipsoid", &shown.ellipsoid);
+  bool changed = ImGui::Checkbox("velocity ellipsoid", &shown[ViewItem::Ellipsoid]);
   ImGui::SameLine();
-  changed |= ImGui::Checkbox("link frames", &shown.link_frames);
+  changed |= ImGui::Checkbox("link frames", &shown[ViewItem::LinkFrames]);
   ImGui::SameLine();
-  changed |= ImGui::Checkbox("labels", &shown.frame_labels);
+  changed |= ImGui::Checkbox("labels", &shown[ViewItem::Labels]);
   if (changed) state.queueChange(kDisplayPart, "view items");
 }
 

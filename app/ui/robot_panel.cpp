@@ -50,7 +50,7 @@ bool dhTable(AppState& state) {
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     DhRow& row = table.rows[i];
     Joint& joint = state.draft.robot.joints[i];
-    const bool at_fault = !state.draft_error.empty() && state.draft_error.find(joint.name) != std::string::npos;
+    const bool at_fault = state.draft_fault.at(RobotError::Part::Joint, i) || state.draft_fault.at(RobotError::Part::DhRow, i);
     ImGui::TableNextRow();
     if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
     ImGui::PushID(static_cast<int>(i));
@@ -77,6 +77,34 @@ bool dhTable(AppState& state) {
   return changed;
 }
 
+/// The six kinds of elementary transform, as the ETS text writes them.
+struct FactorKind {
+  bool rotation;
+  Axis axis;
+  const char* name;
+};
+constexpr FactorKind kFactorKinds[] = {{true, Axis::X, "Rx"},  {true, Axis::Y, "Ry"},  {true, Axis::Z, "Rz"},
+                                       {false, Axis::X, "tx"}, {false, Axis::Y, "ty"}, {false, Axis::Z, "tz"}};
+
+/// A drop-down of the factor's kind; true when another was picked.
+bool factorCombo(ElementaryTransform& factor) {
+  bool picked = false;
+  const char* shown = "?";
+  for (const FactorKind& kind : kFactorKinds)
+    if (kind.rotation == factor.rotation && kind.axis == factor.axis) shown = kind.name;
+  if (ImGui::BeginCombo("##kind", shown)) {
+    for (const FactorKind& kind : kFactorKinds) {
+      if (ImGui::Selectable(kind.name, kind.name == shown) && kind.name != shown) {
+        factor.rotation = kind.rotation;
+        factor.axis = kind.axis;
+        picked = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return picked;
+}
+
 /// The elementary transforms as an editable list (factor and value; a joint factor's value is its
 /// offset) with the joints' limits, for robots described by them.
 bool etsTable(AppState& state) {
@@ -89,17 +117,13 @@ bool etsTable(AppState& state) {
     ImGui::TableHeadersRow();
     for (std::size_t k = 0; k < ets.size(); ++k) {
       ElementaryTransform& factor = ets[k];
-      const std::string number = "transform " + std::to_string(k + 1) + ":";  // as Robot::fromEts names it
-      const bool at_fault = !state.draft_error.empty() && state.draft_error.find(number) != std::string::npos;
+      const bool at_fault = state.draft_fault.at(RobotError::Part::Transform, k);
       ImGui::TableNextRow();
       if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
       ImGui::PushID(static_cast<int>(k));
       ImGui::TableNextColumn();
-      int kind = (factor.rotation ? 0 : 3) + static_cast<int>(factor.axis);
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::Combo("##kind", &kind, "Rx\0Ry\0Rz\0tx\0ty\0tz\0")) {
-        factor.rotation = kind < 3;
-        factor.axis = static_cast<Axis>(kind % 3);
+      if (factorCombo(factor)) {
         // A joint's type follows its factor: a rotation is a revolute joint, a translation prismatic.
         if (factor.isJoint()) joints[factor.joint].type = factor.rotation ? JointType::Revolute : JointType::Prismatic;
         changed = true;
@@ -118,6 +142,7 @@ bool etsTable(AppState& state) {
     for (std::size_t i = 0; i < joints.size(); ++i) {
       Joint& joint = joints[i];
       ImGui::TableNextRow();
+      if (state.draft_fault.at(RobotError::Part::Joint, i)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
       ImGui::PushID(static_cast<int>(100 + i));
       ImGui::TableNextColumn();
       ImGui::Text("%s (%s)", joint.name.c_str(), joint.isRevolute() ? "deg" : "m");
@@ -146,9 +171,9 @@ void robotPanel(AppState& state) {
     ImGui::TextWrapped("This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
                        descriptionKindName(robot.primary()));
   }
-  if (!state.draft_error.empty()) {
+  if (!state.draft_fault.message.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
-    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.draft_error.c_str());
+    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.draft_fault.message.c_str());
     ImGui::PopStyleColor();
   }
   if (!draft.ets && ImGui::TreeNode("elementary transforms")) {

@@ -2,7 +2,11 @@
 // (translation and roll-pitch-yaw) editor, a point editor, a 4x4 or m x n matrix display.
 #pragma once
 
+#include <imgui.h>
+
 #include <Eigen/Geometry>
+
+#include "name_table.hpp"
 
 namespace kinelab {
 
@@ -14,6 +18,22 @@ bool cell(const char* id, double& value, double scale);
 bool poseEditor(const char* label, Eigen::Isometry3d& pose);
 /// A point (m) dragged or typed, held to the documented range of lengths. True when it changed.
 bool pointEditor(const char* id, Eigen::Vector3d& point, float speed);
+/// A drop-down of the values in `table`, shown by their names (the words scene files and the
+/// command line use). True when the user picked another value.
+template <class Enum, std::size_t N>
+bool enumCombo(const char* label, Enum& value, const NameTable<Enum, N>& table) {
+  bool picked = false;
+  if (ImGui::BeginCombo(label, table.name(value))) {
+    for (const auto& [entry, name] : table.entries) {
+      if (ImGui::Selectable(name, entry == value) && entry != value) {
+        value = entry;
+        picked = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return picked;
+}
 /// True in the later frames of a mouse drag on the active widget: their edits extend the undo
 /// step of the drag's first frame.
 bool dragContinues();

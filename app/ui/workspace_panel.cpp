@@ -12,22 +12,14 @@ namespace kinelab {
 void workspacePanel(AppState& state) {
   DisplaySettings& view = state.draft.display;
   bool resample = false;
-  if (ImGui::Checkbox("show workspace", &view.options.workspace)) resample = true;
+  if (ImGui::Checkbox("show workspace", &view.options[ViewItem::Workspace])) resample = true;
   int samples = static_cast<int>(view.workspace_samples);
   if (ImGui::SliderInt("samples", &samples, 1000, 200000, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
     view.workspace_samples = samples;
     resample = true;
   }
-  int colouring = static_cast<int>(view.cloud_colouring);
-  if (ImGui::Combo("colour by", &colouring, "height\0manipulability\0nearest-limit joint\0")) {
-    view.cloud_colouring = static_cast<CloudColouring>(colouring);
-    resample = true;
-  }
-  int style = static_cast<int>(view.options.cloud_style);
-  if (ImGui::Combo("style", &style, "points\0boundary points\0occupancy surface\0")) {
-    view.options.cloud_style = static_cast<CloudStyle>(style);
-    resample = true;
-  }
+  resample |= enumCombo("colour by", view.cloud_colouring, kCloudColouringNames);
+  resample |= enumCombo("style", view.options.cloud_style, kCloudStyleNames);
   bool redraw = ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
   if (resample) state.queueChange(kWorkspacePart, "workspace", dragContinues());
   const WorkspaceCloud* cloud = state.results->workspace.get();
@@ -35,6 +27,7 @@ void workspacePanel(AppState& state) {
 
   ImGui::Separator();
   Camera& camera = state.view.camera;
+  // Labelled with the plane each fixed view shows, for a class that has just met them in the seed.
   const struct {
     ViewKind kind;
     const char* label;
@@ -43,7 +36,7 @@ void workspacePanel(AppState& state) {
     if (kind != ViewKind::Orbit) ImGui::SameLine();
     if (ImGui::RadioButton(label, camera.view == kind)) {
       camera.view = kind;
-      camera.projection = kind == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
+      camera.projection = defaultProjection(kind);
     }
   }
   bool ortho = camera.projection == Projection::Orthographic;
@@ -53,13 +46,13 @@ void workspacePanel(AppState& state) {
     const CameraChoice framing{camera.view, camera.projection, camera.azimuth, camera.elevation, std::nullopt, std::nullopt};
     camera = cameraFor(*state.results, state.view, framing, state.view_aspect);
   }
-  redraw |= ImGui::Checkbox("grid", &view.options.grid);
+  redraw |= ImGui::Checkbox("grid", &view.options[ViewItem::Grid]);
   ImGui::SameLine();
-  redraw |= ImGui::Checkbox("path", &view.options.path);
+  redraw |= ImGui::Checkbox("path", &view.options[ViewItem::Path]);
   ImGui::SameLine();
-  redraw |= ImGui::Checkbox("trace", &view.options.trace);
+  redraw |= ImGui::Checkbox("trace", &view.options[ViewItem::Trace]);
   ImGui::SameLine();
-  redraw |= ImGui::Checkbox("meshes", &view.options.meshes);
+  redraw |= ImGui::Checkbox("meshes", &view.options[ViewItem::Meshes]);
   if (redraw) state.queueChange(kDisplayPart, "view items", dragContinues());
   ImGui::Separator();
   // For a projector: larger text and widgets, a light theme.

@@ -304,26 +304,7 @@ void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, 
 
 }  // namespace
 
-const char* clikMethodName(ClikMethod method) {
-  switch (method) {
-    case ClikMethod::PseudoInverse: return "pseudo-inverse";
-    case ClikMethod::DampedLeastSquares: return "damped-least-squares";
-    case ClikMethod::Transpose: return "transpose";
-    case ClikMethod::Seed: return "seed";
-  }
-  return "?";
-}
-
 const char* taskComponentName(int component) { return kComponentNames[component]; }
-
-const char* secondaryObjectiveName(SecondaryObjective objective) {
-  switch (objective) {
-    case SecondaryObjective::None: return "none";
-    case SecondaryObjective::JointLimits: return "joint-limits";
-    case SecondaryObjective::Obstacle: return "obstacle";
-  }
-  return "?";
-}
 
 namespace {
 

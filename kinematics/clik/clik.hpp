@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cancellation.hpp"
+#include "name_table.hpp"
 #include "path.hpp"
 #include "robot.hpp"
 
@@ -21,7 +22,11 @@ enum class ClikMethod {
   Transpose,           ///< qdot = J^T K e (no feed-forward)
   Seed,                ///< the seed report's scheme (ERRATA 9): qdot = J+ (x_d(t_k+1) - x(q_k)), K = 1/s
 };
-const char* clikMethodName(ClikMethod method);
+inline constexpr NameTable<ClikMethod, 4> kClikMethodNames{{{{ClikMethod::PseudoInverse, "pseudo-inverse"},
+                                                              {ClikMethod::DampedLeastSquares, "damped-least-squares"},
+                                                              {ClikMethod::Transpose, "transpose"},
+                                                              {ClikMethod::Seed, "seed"}}}};
+inline const char* clikMethodName(ClikMethod method) { return kClikMethodNames.name(method); }
 
 /// Task components: tool position x, y, z and rotation about the base x, y, z axes (rz is the tool
 /// angle phi of a SCARA). Errors: e_p = p_d - p; e_o = rotation vector of R_d R^T.
@@ -34,7 +39,10 @@ enum class SecondaryObjective {
   JointLimits,  ///< w(q) = -1/(2n) sum ((q_i - centre_i) / range_i)^2 (Siciliano eq. 3.55)
   Obstacle,     ///< w(q) = clearance between the arm's links and the nearest sphere obstacle
 };
-const char* secondaryObjectiveName(SecondaryObjective objective);
+inline constexpr NameTable<SecondaryObjective, 3> kSecondaryObjectiveNames{{{{SecondaryObjective::None, "none"},
+                                                                             {SecondaryObjective::JointLimits, "joint-limits"},
+                                                                             {SecondaryObjective::Obstacle, "obstacle"}}}};
+inline const char* secondaryObjectiveName(SecondaryObjective objective) { return kSecondaryObjectiveNames.name(objective); }
 
 struct SphereObstacle {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -76,6 +84,9 @@ struct ClikLog {
   int rows = 0;
   double at(int row, int column) const { return values[static_cast<std::size_t>(row) * columns.size() + column]; }
   int column(const std::string& name) const;  ///< index, or -1
+  /// The row's time, s, and joint j's value (rad or m): the columns every log starts with.
+  double time(int row) const { return at(row, 0); }
+  double joint(int row, int j) const { return at(row, 1 + j); }
 };
 
 struct JointLimitViolation {

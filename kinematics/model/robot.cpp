@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "angles.hpp"
 #include "number_range.hpp"
 #include "rigid_transform.hpp"
 
@@ -12,6 +13,18 @@ namespace kinelab {
 namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
+
+/// Runs `check` and names the part at fault when it throws: a RobotError of the same message.
+template <class Check>
+void checkPart(RobotError::Part part, int index, Check check) {
+  try {
+    check();
+  } catch (const RobotError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw RobotError(e.what(), part, index);
+  }
+}
 
 std::string jointLabel(const std::vector<Joint>& joints, int i) {
   std::ostringstream out;
@@ -36,16 +49,18 @@ void checkJoints(const std::vector<Joint>& joints) {
     fail("robot has " + std::to_string(joints.size()) + " joints; at most " + std::to_string(kMaxJoints) + " are supported");
   for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
     const Joint& j = joints[i];
-    if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
-      fail(jointLabel(joints, i) + ": limits must be finite numbers");
-    const NumberRange& range = j.isRevolute() ? ranges::kAngle : ranges::kLength;
-    checkInRange(range, j.lower, jointLabel(joints, i) + ": lower limit");
-    checkInRange(range, j.upper, jointLabel(joints, i) + ": upper limit");
-    if (j.lower > j.upper) {
-      std::ostringstream out;
-      out << jointLabel(joints, i) << ": lower limit " << j.lower << " > upper limit " << j.upper;
-      fail(out.str());
-    }
+    checkPart(RobotError::Part::Joint, i, [&] {
+      if (!std::isfinite(j.lower) || !std::isfinite(j.upper)) fail(jointLabel(joints, i) + ": limits must be finite numbers");
+      const NumberRange& range = j.isRevolute() ? ranges::kAngle : ranges::kLength;
+      checkInRange(range, j.lower, jointLabel(joints, i) + ": lower limit");
+      checkInRange(range, j.upper, jointLabel(joints, i) + ": upper limit");
+      if (j.lower > j.upper) {
+        std::ostringstream out;
+        out << jointLabel(joints, i) << ": lower limit " << j.lower << " > upper limit " << j.upper << ' ' << j.unit();
+        if (j.isRevolute()) out << " (" << radToDeg(j.lower) << " > " << radToDeg(j.upper) << " deg)";
+        fail(out.str());
+      }
+    });
   }
 }
 
@@ -118,13 +133,15 @@ Robot Robot::fromDh(Info info, std::vector<Joint> joints, DhTable table) {
   }
   for (int i = 0; i < robot.dof(); ++i) {
     const DhRow& r = table.rows[i];
-    if (!std::isfinite(r.a) || !std::isfinite(r.alpha) || !std::isfinite(r.d) || !std::isfinite(r.theta))
-      fail("D-H row " + std::to_string(i + 1) + ": a, alpha, d and theta must be finite numbers");
-    const std::string row = "D-H row " + std::to_string(i + 1) + ": ";
-    checkInRange(ranges::kLength, r.a, row + "a");
-    checkInRange(ranges::kLength, r.d, row + "d");
-    checkInRange(ranges::kAngle, r.alpha, row + "alpha");
-    checkInRange(ranges::kAngle, r.theta, row + "theta");
+    checkPart(RobotError::Part::DhRow, i, [&] {
+      if (!std::isfinite(r.a) || !std::isfinite(r.alpha) || !std::isfinite(r.d) || !std::isfinite(r.theta))
+        fail("D-H row " + std::to_string(i + 1) + ": a, alpha, d and theta must be finite numbers");
+      const std::string row = "D-H row " + std::to_string(i + 1) + ": ";
+      checkInRange(ranges::kLength, r.a, row + "a");
+      checkInRange(ranges::kLength, r.d, row + "d");
+      checkInRange(ranges::kAngle, r.alpha, row + "alpha");
+      checkInRange(ranges::kAngle, r.theta, row + "theta");
+    });
     robot.links_.push_back(linkFromDhRow(table.convention, r, robot.joints_[i].type));
     appendDhRow(robot.ets_, table.convention, r, robot.joints_[i].type, i);
   }
@@ -140,8 +157,10 @@ Robot Robot::fromEts(Info info, std::vector<Joint> joints, ElementaryTransformSe
   int next_joint = 0;
   for (std::size_t k = 0; k < ets.size(); ++k) {
     const ElementaryTransform& e = ets[k];
-    if (!std::isfinite(e.value)) fail("elementary transform " + std::to_string(k + 1) + ": value must be finite");
-    checkInRange(e.rotation ? ranges::kAngle : ranges::kLength, e.value, "elementary transform " + std::to_string(k + 1) + ": value");
+    checkPart(RobotError::Part::Transform, static_cast<int>(k), [&] {
+      if (!std::isfinite(e.value)) fail("elementary transform " + std::to_string(k + 1) + ": value must be finite");
+      checkInRange(e.rotation ? ranges::kAngle : ranges::kLength, e.value, "elementary transform " + std::to_string(k + 1) + ": value");
+    });
     if (!e.isJoint()) {
       pending = pending * e.transform();
       continue;
@@ -150,12 +169,13 @@ Robot Robot::fromEts(Info info, std::vector<Joint> joints, ElementaryTransformSe
       std::ostringstream out;
       out << "elementary transform " << (k + 1) << ": expected the variable of "
           << jointLabel(robot.joints_, next_joint) << " next (each joint once, in order)";
-      fail(out.str());
+      throw RobotError(out.str(), RobotError::Part::Transform, static_cast<int>(k));
     }
     const Joint& joint = robot.joints_[next_joint];
     if (e.rotation != joint.isRevolute())
-      fail("elementary transform " + std::to_string(k + 1) + ": " + jointLabel(robot.joints_, next_joint) +
-           " is " + jointTypeName(joint.type) + " but its factor is a " + (e.rotation ? "rotation" : "translation"));
+      throw RobotError("elementary transform " + std::to_string(k + 1) + ": " + jointLabel(robot.joints_, next_joint) + " is " +
+                           jointTypeName(joint.type) + " but its factor is a " + (e.rotation ? "rotation" : "translation"),
+                       RobotError::Part::Transform, static_cast<int>(k));
     ChainLink link;
     link.before = pending;
     link.axis = e.axis;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,19 @@
 namespace kinelab {
 
 enum class DescriptionKind { DenavitHartenberg, ElementaryTransforms, Screws };
+
+/// A robot that cannot be built, with the part at fault when there is one (the app marks that row).
+class RobotError : public std::invalid_argument {
+ public:
+  enum class Part { Robot, Joint, DhRow, Transform };
+  RobotError(const std::string& message, Part part, int index) : std::invalid_argument(message), part_(part), index_(index) {}
+  Part part() const { return part_; }
+  int index() const { return index_; }  ///< 0-based: the joint, the D-H row or the elementary transform
+
+ private:
+  Part part_;
+  int index_;
+};
 
 const char* descriptionKindName(DescriptionKind kind);
 

@@ -5,16 +5,6 @@
 
 namespace kinelab {
 
-const char* timingLawName(TimingLaw law) {
-  switch (law) {
-    case TimingLaw::Linear: return "linear";
-    case TimingLaw::Trapezoidal: return "trapezoidal";
-    case TimingLaw::Cubic: return "cubic";
-    case TimingLaw::Quintic: return "quintic";
-  }
-  return "?";
-}
-
 TimingSample evaluateTiming(TimingLaw law, double t, double T, double accel_fraction) {
   const double tau = std::clamp(t / T, 0.0, 1.0);
   TimingSample out;

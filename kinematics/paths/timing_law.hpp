@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "name_table.hpp"
+
 namespace kinelab {
 
 enum class TimingLaw {
@@ -12,7 +14,11 @@ enum class TimingLaw {
   Quintic,      ///< s = 10 tau^3 - 15 tau^4 + 6 tau^5: zero end velocity and acceleration
 };
 
-const char* timingLawName(TimingLaw law);
+inline constexpr NameTable<TimingLaw, 4> kTimingLawNames{{{{TimingLaw::Linear, "linear"},
+                                                            {TimingLaw::Trapezoidal, "trapezoidal"},
+                                                            {TimingLaw::Cubic, "cubic"},
+                                                            {TimingLaw::Quintic, "quintic"}}}};
+inline const char* timingLawName(TimingLaw law) { return kTimingLawNames.name(law); }
 
 /// s and its first two time derivatives (1/s, 1/s^2) at time t in [0, T].
 struct TimingSample {

@@ -1,0 +1,84 @@
+// The words of a view: camera kinds and projections, how the workspace cloud is coloured and
+// drawn, and the items a view shows or hides. Each enum has one name table, the names scene files,
+// the command line and the app's menus use. Header only, no GL: io reads scene files into these.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include "name_table.hpp"
+
+namespace kinelab {
+
+/// The seed report's fixed views (top XY, side XZ, front YZ) and an orbit camera.
+enum class ViewKind { Orbit, Top, Side, Front };
+inline constexpr NameTable<ViewKind, 4> kViewKindNames{
+    {{{ViewKind::Orbit, "orbit"}, {ViewKind::Top, "top"}, {ViewKind::Side, "side"}, {ViewKind::Front, "front"}}}};
+inline const char* viewKindName(ViewKind view) { return kViewKindNames.name(view); }
+
+enum class Projection { Perspective, Orthographic };
+inline constexpr NameTable<Projection, 2> kProjectionNames{
+    {{{Projection::Perspective, "perspective"}, {Projection::Orthographic, "orthographic"}}}};
+/// Fixed views are orthographic unless asked otherwise, the orbit camera perspective.
+inline constexpr Projection defaultProjection(ViewKind view) {
+  return view == ViewKind::Orbit ? Projection::Perspective : Projection::Orthographic;
+}
+
+enum class CloudColouring { Height, Manipulability, NearestLimit };
+inline constexpr NameTable<CloudColouring, 3> kCloudColouringNames{{{{CloudColouring::Height, "height"},
+                                                                     {CloudColouring::Manipulability, "manipulability"},
+                                                                     {CloudColouring::NearestLimit, "nearest-limit"}}}};
+inline const char* cloudColouringName(CloudColouring colouring) { return kCloudColouringNames.name(colouring); }
+
+enum class CloudStyle { Points, Boundary, Surface };
+inline constexpr NameTable<CloudStyle, 3> kCloudStyleNames{
+    {{{CloudStyle::Points, "points"}, {CloudStyle::Boundary, "boundary"}, {CloudStyle::Surface, "surface"}}}};
+inline const char* cloudStyleName(CloudStyle style) { return kCloudStyleNames.name(style); }
+
+/// What a view can show or hide.
+enum class ViewItem {
+  LinkFrames,  ///< a triad per link frame (the D-H frames of a D-H robot)
+  BaseFrame,
+  ToolFrame,
+  Labels,      ///< the frames' names
+  Grid,
+  Axes,        ///< the world axes
+  Meshes,      ///< the robot's mesh files when it has them, else procedural bodies
+  Workspace,
+  Path,
+  Waypoints,
+  Trace,       ///< the tool's actual path up to the shown time
+  Obstacles,
+  Ellipsoid,   ///< velocity-manipulability ellipsoid of the position Jacobian at the tool
+};
+inline constexpr NameTable<ViewItem, 13> kViewItemNames{{{{ViewItem::LinkFrames, "link-frames"},
+                                                          {ViewItem::BaseFrame, "base-frame"},
+                                                          {ViewItem::ToolFrame, "tool-frame"},
+                                                          {ViewItem::Labels, "labels"},
+                                                          {ViewItem::Grid, "grid"},
+                                                          {ViewItem::Axes, "axes"},
+                                                          {ViewItem::Meshes, "meshes"},
+                                                          {ViewItem::Workspace, "workspace"},
+                                                          {ViewItem::Path, "path"},
+                                                          {ViewItem::Waypoints, "waypoints"},
+                                                          {ViewItem::Trace, "trace"},
+                                                          {ViewItem::Obstacles, "obstacles"},
+                                                          {ViewItem::Ellipsoid, "ellipsoid"}}}};
+/// Empty for a view item's name; else "unknown view item 'x' (one of link-frames, ...)".
+inline std::string viewItemProblem(const std::string& name) {
+  return kViewItemNames.parse(name) ? "" : "unknown view item '" + name + "' (one of " + kViewItemNames.list() + ")";
+}
+
+/// What to show. Defaults: the arm, base and tool frames, labels, grid, axes, path, waypoints,
+/// trace and obstacles.
+struct ViewOptions {
+  std::array<bool, kViewItemNames.size()> shown{false, true, true, true, true, true, true, false, true, true, true, true, false};
+  CloudStyle cloud_style = CloudStyle::Points;
+  float point_size = 2.0f;  ///< px
+  bool& operator[](ViewItem item) { return shown[static_cast<std::size_t>(item)]; }
+  bool operator[](ViewItem item) const { return shown[static_cast<std::size_t>(item)]; }
+  bool operator==(const ViewOptions&) const = default;
+};
+
+}  // namespace kinelab
