@@ -1,3 +1,4 @@
+// The arm's bodies: its meshes on their link frames, or procedural joints, links, pedestal and flange.
 #include "arm_bodies.hpp"
 
 #include "procedural_shapes.hpp"

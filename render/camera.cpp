@@ -1,14 +1,15 @@
+// Camera poses, view and projection matrices, and framing a set of points.
 #include "camera.hpp"
+
+#include "angles.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace kinelab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMaxElevation = 89.0 * kDeg;
+constexpr double kMaxElevation = degToRad(89.0);
 
 }  // namespace
 
@@ -71,8 +72,8 @@ Camera framingCamera(ViewKind view, Projection projection, const std::vector<Eig
   Camera camera;
   camera.view = view;
   camera.projection = projection;
-  camera.azimuth = 35.0 * kDeg;
-  camera.elevation = 25.0 * kDeg;
+  camera.azimuth = degToRad(35.0);
+  camera.elevation = degToRad(25.0);
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : points) box.extend(p);
   if (box.isEmpty()) box.extend(Eigen::Vector3d::Zero());

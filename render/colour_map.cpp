@@ -1,3 +1,4 @@
+// Colours for data: the scalar ramp and the category colours.
 #include "colour_map.hpp"
 
 #include <algorithm>

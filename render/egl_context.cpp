@@ -1,3 +1,4 @@
+// An OpenGL 3.3 core context through EGL without a window system (Mesa's llvmpipe on a GPU-less machine).
 #include "egl_context.hpp"
 
 #include <EGL/egl.h>

@@ -1,3 +1,4 @@
+// The headless platform: an EGL context and an offscreen target.
 #include "headless_platform.hpp"
 
 #include "gl_api.hpp"

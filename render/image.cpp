@@ -1,3 +1,4 @@
+// RGBA images: PNG reading and writing (atomically) and the comparison the golden tests use.
 #include "image.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Loading a robot's link meshes (STL, OBJ, DAE through assimp) with their placement and scale.
 #include "link_meshes.hpp"
 
 #include <assimp/Importer.hpp>

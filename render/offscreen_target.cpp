@@ -1,3 +1,4 @@
+// Offscreen framebuffers: multisampled drawing, resolving, copying and reading back.
 #include "offscreen_target.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Procedural unit shapes and the rounded bar of the shipped SCARA meshes.
 #include "procedural_shapes.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// The OpenGL renderer of a Scene: meshes, wide lines, point sprites, translucent bodies, labels.
 #include "renderer.hpp"
 
 #include <algorithm>

@@ -24,9 +24,6 @@ class Renderer {
   /// Draws `scene` over the whole bound framebuffer of width x height pixels (clearing it first).
   void draw(const Scene& scene, int width, int height);
 
-  /// Meshes and clouds stay uploaded while the Scene's shared data lives; this many are held now.
-  std::size_t cachedBuffers() const { return meshes_.size() + clouds_.size(); }
-
  private:
   struct GpuMesh;
   struct GpuCloud;

@@ -1,3 +1,4 @@
+// Building the Scene of one frame from the robot, its configuration, its run and the view options.
 #include "scene_builder.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Compiling and linking GLSL programs from files, with the log in the error.
 #include "shader_program.hpp"
 
 #include <cstdlib>

@@ -1,3 +1,4 @@
+// Triangle meshes: appending moved copies, flat triangles, and writing OBJ and STL files.
 #include "triangle_mesh.hpp"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// The workspace cloud as the views draw it: coloured points, boundary points, an occupancy surface.
 #include "workspace_display.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Rendering golden cases and comparing them with the approved pictures.
 #include "golden_harness.hpp"
 
 #include <cstdlib>

@@ -1,3 +1,4 @@
+// `kinelab render`: stills, image sequences and frame-time benchmarks, headless through EGL.
 #include "render_command.hpp"
 
 #include <algorithm>

@@ -36,7 +36,7 @@ std::optional<double> numberIfGiven(const CommandLine& line, const std::string& 
 /// An angle option in degrees, checked as the angle it is (kAngle, in radians).
 std::optional<double> degreesIfGiven(const CommandLine& line, const std::string& name) {
   if (!line.options.count(name)) return std::nullopt;
-  return checkedNumber(line.textOption(name), "--" + name, ranges::kAngle, std::numbers::pi / 180.0) * 180.0 / std::numbers::pi;
+  return radToDeg(checkedNumber(line.textOption(name), "--" + name, ranges::kAngle, degToRad(1.0)));
 }
 
 /// "WIDTHxHEIGHT", each side within kImageSide.

@@ -1,15 +1,14 @@
 // Applying a render request over a loaded document and view.
 #include "render_request.hpp"
 
-#include <numbers>
 #include <sstream>
 
+#include "angles.hpp"
 #include "usage_error.hpp"
 
 namespace kinelab {
 
 void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& view) {
-  const double deg = std::numbers::pi / 180.0;
   DisplaySettings& display = document.display;
   CameraChoice& camera = display.camera;
   if (r.camera) {
@@ -17,8 +16,8 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
     if (!r.projection) camera.projection = defaultProjection(*r.camera);
   }
   if (r.projection) camera.projection = *r.projection;
-  if (r.azimuth_deg) camera.azimuth = *r.azimuth_deg * deg;
-  if (r.elevation_deg) camera.elevation = *r.elevation_deg * deg;
+  if (r.azimuth_deg) camera.azimuth = degToRad(*r.azimuth_deg);
+  if (r.elevation_deg) camera.elevation = degToRad(*r.elevation_deg);
   if (r.distance) camera.distance = r.distance;
   if (r.target) camera.target = r.target;
   view.camera.view = camera.view;
@@ -46,7 +45,7 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
     Eigen::VectorXd q(robot.dof());
     for (int i = 0; i < robot.dof(); ++i) {
       const bool revolute = robot.joints()[i].isRevolute();
-      q[i] = (*r.q)[i] * (r.degrees && revolute ? deg : 1.0);
+      q[i] = (*r.q)[i] * (r.degrees && revolute ? degToRad(1.0) : 1.0);
       requireInRange("--q: joint " + robot.joints()[i].name, revolute ? ranges::kAngle : ranges::kLength, q[i]);
     }
     view.pose = q;

@@ -1,3 +1,4 @@
+// One frame of the app: actions, playback, panels, viewport input, the 3-D view and the panels over it.
 #include "app_frame.hpp"
 
 #include <imgui.h>

@@ -1,3 +1,4 @@
+// The app's window: a GLFW window with an OpenGL 3.3 core context.
 #include "glfw_platform.hpp"
 
 #define GLFW_INCLUDE_NONE

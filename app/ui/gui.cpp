@@ -1,3 +1,4 @@
+// The app's entry points: the window's loop, the headless app still and the app-frame benchmark.
 #include "gui.hpp"
 
 #define GLFW_INCLUDE_NONE

@@ -1,3 +1,4 @@
+// Dear ImGui on the current context: its stock GLFW and OpenGL3 backends, the style and the UI scale.
 #include "imgui_layer.hpp"
 
 #include <imgui.h>
@@ -33,8 +34,6 @@ void ImGuiLayer::setStyle(float scale, bool light_theme) {
   ImGui::GetStyle() = style;
   // The default font is a 13 px bitmap: scaling it keeps one font atlas (no font files needed).
   ImGui::GetIO().FontGlobalScale = scale;
-  scale_ = scale;
-  light_ = light_theme;
 }
 
 void ImGuiLayer::newFrame(int width, int height, double dt) {

@@ -22,8 +22,6 @@ class ImGuiLayer {
 
  private:
   bool headless_;
-  float scale_ = 1.0f;
-  bool light_ = true;
 };
 
 }  // namespace kinelab

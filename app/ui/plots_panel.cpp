@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "angles.hpp"
 #include "panels.hpp"
 
 namespace kinelab {
@@ -136,7 +136,7 @@ void transportAndPlots(AppState& state) {
   for (const Joint& j : robot.joints()) {
     joints.push_back(j.name);
     rates.push_back(j.name + "_dot");
-    scales.push_back(j.isRevolute() ? 180.0 / std::numbers::pi : 1.0);
+    scales.push_back(j.isRevolute() ? kDegreesPerRadian : 1.0);
   }
   const float plot_height = std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() - 4.0f);
   const ImVec2 size(ImGui::GetContentRegionAvail().x, plot_height);

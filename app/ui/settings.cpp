@@ -1,3 +1,4 @@
+// Reading and writing the app's settings file, skipping what it cannot use.
 #include "settings.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The widgets the panels share.
 #include "widgets.hpp"
 
 #include <imgui.h>

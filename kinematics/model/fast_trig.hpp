@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 
 namespace kinelab {
 
@@ -88,18 +89,17 @@ inline void sinCosArray(const double* x, double* s, double* c, int n) {
 /// divisions. Non-finite input falls back to std::atan2. Tests compare it with std::atan2.
 inline double atan2Fast(double y, double x) {
   if (!std::isfinite(x) || !std::isfinite(y)) return std::atan2(y, x);
-  constexpr double kPiValue = 3.14159265358979323846;
   constexpr double kTan3PiOver8 = 2.41421356237309504880;
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
   const double ax = std::abs(x), ay = std::abs(y);
   if (ax == 0.0 && ay == 0.0) return std::atan2(y, x);  // signed zeros: let libm decide
   double base = 0.0, correction = 0.0, t;
   if (ay > kTan3PiOver8 * ax) {  // angle in (3pi/8, pi/2]
-    base = kPiValue / 2;
+    base = std::numbers::pi / 2;
     correction = kMoreBits;
     t = -ax / ay;
   } else if (ay > 0.66 * ax) {  // around pi/4
-    base = kPiValue / 4;
+    base = std::numbers::pi / 4;
     correction = 0.5 * kMoreBits;
     t = (ay - ax) / (ay + ax);
   } else {
@@ -111,7 +111,7 @@ inline double atan2Fast(double y, double x) {
   const double q = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
                     4.853903996359136964868e2) * z + 1.945506571482613964425e2;
   double angle = base + (t * (z * p / q) + t + correction);  // atan(ay / ax) in [0, pi/2]
-  if (std::signbit(x)) angle = kPiValue - angle;
+  if (std::signbit(x)) angle = std::numbers::pi - angle;
   return std::signbit(y) ? -angle : angle;
 }
 

@@ -84,13 +84,4 @@ Eigen::Isometry3d screwExp(const Vector6d& screw, double theta) {
   return T;
 }
 
-Eigen::Matrix<double, 6, 6> adjoint(const Eigen::Isometry3d& T) {
-  Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
-  const Eigen::Matrix3d R = T.linear();
-  Ad.topLeftCorner<3, 3>() = R;
-  Ad.bottomRightCorner<3, 3>() = R;
-  Ad.bottomLeftCorner<3, 3>() = skew(T.translation()) * R;
-  return Ad;
-}
-
 }  // namespace kinelab

@@ -22,12 +22,6 @@ Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw);
 /// `tolerance` bounds |R^T R - I| entrywise and |det R - 1|; a determinant near -1 is named a reflection.
 std::string rotationDefect(const Eigen::Matrix3d& R, double tolerance = 1e-6);
 
-/// True when every entry of the matrix is finite (no NaN, no infinity).
-template <typename Derived>
-bool allFinite(const Eigen::MatrixBase<Derived>& m) {
-  return m.allFinite();
-}
-
 /// Skew-symmetric matrix [w]x with [w]x v = w x v.
 Eigen::Matrix3d skew(const Eigen::Vector3d& w);
 
@@ -35,8 +29,5 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w);
 /// scaled by `theta`: a rotation of theta about a unit omega, or a translation of theta along v
 /// when omega = 0. Units: theta in rad (revolute) or m (prismatic).
 Eigen::Isometry3d screwExp(const Vector6d& screw, double theta);
-
-/// Adjoint of a transform, mapping twists (omega, v) from its child frame to its parent frame.
-Eigen::Matrix<double, 6, 6> adjoint(const Eigen::Isometry3d& T);
 
 }  // namespace kinelab

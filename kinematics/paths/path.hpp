@@ -83,7 +83,6 @@ class Path {
 
   const std::vector<PathSegment>& segments() const { return segments_; }
   double duration() const { return duration_; }
-  double segmentStart(int i) const { return starts_[i]; }
   bool hasOrientation() const { return !segments_.empty() && segments_[0].has_orientation; }
 
   /// The sample at time t, clamped to [0, duration()].
