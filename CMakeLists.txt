@@ -38,6 +38,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 3.3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Where the robot presets live: the source tree, unless KINELAB_ASSETS says otherwise at run time.
 set(KINELAB_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")

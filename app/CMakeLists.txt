@@ -38,7 +38,6 @@ add_library(kinelab_ui STATIC
   ui/workspace_panel.cpp
 )
 target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
-find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(kinelab_ui PUBLIC kinelab_app_core kinelab_render
                       PRIVATE PkgConfig::imgui PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
 

@@ -42,7 +42,8 @@ gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)
 add_executable(kinelab_cli_tests test_bad_inputs.cpp test_cli.cpp test_cli_limits.cpp)
 # The corpus's cases are discovered when the executable is built: a new case rebuilds it.
 set_source_files_properties(test_bad_inputs.cpp PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/cases.txt)
-target_link_libraries(kinelab_cli_tests PRIVATE GTest::gtest_main kinelab_warnings)
+# The JSON output is parsed (nlohmann-json) and its numbers checked against the library's own FK.
+target_link_libraries(kinelab_cli_tests PRIVATE kinelab_io nlohmann_json::nlohmann_json GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_cli_tests PRIVATE KINELAB_EXECUTABLE="$<TARGET_FILE:kinelab>"
                                                      KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      KINELAB_BAD_GENERATED="${CMAKE_BINARY_DIR}/bad-generated")

@@ -2,11 +2,15 @@
 // and stderr together) and exit status.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace kinelab::test {
@@ -32,6 +36,25 @@ inline CliRun runKinelab(const std::string& arguments, const std::string& enviro
 }
 
 inline bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
+
+/// The run's JSON: its first line (a --json command prints one line; a failing one its message on
+/// stderr after it). A parse error fails the test that asked, with the output in the message.
+inline nlohmann::json jsonOf(const CliRun& run) {
+  try {
+    return nlohmann::json::parse(run.out.substr(0, run.out.find('\n')));
+  } catch (const nlohmann::json::parse_error& e) {
+    ADD_FAILURE() << "not JSON (" << e.what() << "): " << run.out;
+    return {};
+  }
+}
+
+/// A JSON array of arrays as a matrix (rows x columns).
+inline Eigen::MatrixXd matrixOf(const nlohmann::json& rows) {
+  Eigen::MatrixXd m(rows.size(), rows.empty() ? 0 : rows[0].size());
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < rows[r].size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c].get<double>();
+  return m;
+}
 
 inline int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 

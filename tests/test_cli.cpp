@@ -4,8 +4,13 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "angles.hpp"
 #include "cli_runner.hpp"
+#include "forward_kinematics.hpp"
+#include "jacobian.hpp"
+#include "robot_library.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -40,30 +45,59 @@ TEST(Cli, DemoShowsPoseJacobianAndIkOfTheSeedScara) {
   EXPECT_TRUE(contains(run.out, "[within limits] q1 = 0.523599 rad (30.0000 deg), q2 = -1.047198 rad")) << run.out;
 }
 
+/// The library's FK of `q` for a preset: the reference the command line's numbers are held to.
+Eigen::Isometry3d referencePose(const std::string& preset, const std::vector<double>& q) {
+  return forwardKinematics(loadRobot(preset), Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+}
+
+// Tolerances: the JSON prints 17 significant digits, so the numbers read back within rounding
+// (1e-12 leaves room for the degree-to-radian conversion on the command line).
+constexpr double kPrinted = 1e-12;
+
 TEST(Cli, FkJsonGivesThePoseAsRows) {
   const CliRun run = runKinelab("fk seed-scara 0 0 0.5 0 --json");
   ASSERT_EQ(run.status, 0) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"position\":[1,0,0.5]")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"pose\":[[1,0,0,1],[0,-1,")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"zyz\":{\"phi\":")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"singular\":true,\"note\":\"ZYZ singular at theta = 180 deg")) << run.out;
+  const nlohmann::json json = jsonOf(run);
+  const Eigen::Matrix4d expected = referencePose("seed-scara", {0, 0, 0.5, 0}).matrix();
+  EXPECT_LT((matrixOf(json["pose"]) - expected).cwiseAbs().maxCoeff(), kPrinted);
+  EXPECT_EQ(json["position"], nlohmann::json({1, 0, 0.5}));
+  EXPECT_EQ(json["zyz"]["singular"], true);
+  EXPECT_TRUE(json["zyz"]["note"].get<std::string>().starts_with("ZYZ singular at theta = 180 deg")) << json["zyz"];
+  EXPECT_NEAR(json["rpy"]["roll"].get<double>(), M_PI, kPrinted);
 }
 
 TEST(Cli, FkInDegreesMatchesRadians) {
   const CliRun deg = runKinelab("fk puma560 0 45 -90 0 30 0 --deg --json");
   const CliRun rad = runKinelab("fk puma560 0 0.7853981633974483 -1.5707963267948966 0 0.5235987755982988 0 --json");
   ASSERT_EQ(deg.status, 0) << deg.out;
-  const auto pose = [](const std::string& s) { return s.substr(s.find("\"pose\""), s.find("\"zyz\"") - s.find("\"pose\"")); };
-  // The two differ only in rounding of the last digits: compare the first 12 characters of each number.
-  EXPECT_EQ(pose(deg.out).substr(0, 12), pose(rad.out).substr(0, 12));
+  ASSERT_EQ(rad.status, 0) << rad.out;
+  // The two differ only in the rounding of degrees to radians: every entry within 1e-12.
+  const Eigen::MatrixXd in_degrees = matrixOf(jsonOf(deg)["pose"]), in_radians = matrixOf(jsonOf(rad)["pose"]);
+  ASSERT_EQ(in_degrees.rows(), 4);
+  EXPECT_LT((in_degrees - in_radians).cwiseAbs().maxCoeff(), kPrinted) << in_degrees << "\n\n" << in_radians;
+  const double q[] = {0, 45, -90, 0, 30, 0};
+  std::vector<double> radians;
+  for (const double degrees : q) radians.push_back(degToRad(degrees));
+  EXPECT_LT((in_degrees - referencePose("puma560", radians).matrix()).cwiseAbs().maxCoeff(), kPrinted);
 }
 
 TEST(Cli, IkListsEverySolutionWithItsLimitFlag) {
   const CliRun run = runKinelab("ik seed-scara 0.6 0.5 0.5 --json");
   ASSERT_EQ(run.status, 0) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"status\":\"solved\"")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"within_limits\":true,\"elbow\":\"q2<0\"")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"within_limits\":false,\"elbow\":\"q2>=0\",\"violated\":[\"q2\"]")) << run.out;
+  const nlohmann::json json = jsonOf(run);
+  EXPECT_EQ(json["status"], "solved");
+  const nlohmann::json& solutions = json["solutions"];
+  ASSERT_EQ(solutions.size(), 2u) << solutions;
+  EXPECT_EQ(solutions[0]["within_limits"], true);
+  EXPECT_EQ(solutions[0]["elbow"], "q2<0");
+  EXPECT_EQ(solutions[1]["within_limits"], false);
+  EXPECT_EQ(solutions[1]["elbow"], "q2>=0");
+  EXPECT_EQ(solutions[1]["violated"], nlohmann::json({"q2"}));
+  // Both branches put the tool on the target (FK of the library, 1e-12 m).
+  for (const nlohmann::json& solution : solutions) {
+    const Eigen::Vector3d p = referencePose("seed-scara", solution["q"].get<std::vector<double>>()).translation();
+    EXPECT_LT((p - Eigen::Vector3d(0.6, 0.5, 0.5)).norm(), kPrinted) << solution;
+  }
 }
 
 TEST(Cli, IkFailsWithTheReasonAndANonZeroStatus) {
@@ -72,7 +106,7 @@ TEST(Cli, IkFailsWithTheReasonAndANonZeroStatus) {
   EXPECT_TRUE(contains(far.out, "kinelab: ik: no solution: too far: r = 1.5 m > a1 + a2 = 1 m")) << far.out;
   const CliRun high = runKinelab("ik seed-scara 0.6 0.5 1.5 --json");
   EXPECT_EQ(high.status, 1);
-  EXPECT_TRUE(contains(high.out, "\"status\":\"outside joint limits\"")) << high.out;
+  EXPECT_EQ(jsonOf(high)["status"], "outside joint limits");
   const CliRun puma = runKinelab("ik puma560 3 0 0");
   EXPECT_EQ(puma.status, 1);
   EXPECT_TRUE(contains(puma.out, "not converged")) << puma.out;
@@ -81,15 +115,28 @@ TEST(Cli, IkFailsWithTheReasonAndANonZeroStatus) {
 TEST(Cli, NumericalIkOnSixJointArms) {
   const CliRun run = runKinelab("ik puma560 0.5 0.2 0.3 180 0 0 --deg --json");
   ASSERT_EQ(run.status, 0) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"solver\":\"numerical (damped least squares)\",\"status\":\"solved\"")) << run.out;
+  const nlohmann::json json = jsonOf(run);
+  EXPECT_EQ(json["solver"], "numerical (damped least squares)");
+  EXPECT_EQ(json["status"], "solved");
+  ASSERT_FALSE(json["solutions"].empty()) << json;
+  // The solution reaches the pose: position within the solver's tolerance, tool z pointing down.
+  const Eigen::Isometry3d reached = referencePose("puma560", json["solutions"][0]["q"].get<std::vector<double>>());
+  EXPECT_LT((reached.translation() - Eigen::Vector3d(0.5, 0.2, 0.3)).norm(), 1e-6) << json;
+  EXPECT_LT((reached.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-6) << json;
 }
 
 TEST(Cli, JacobianReportsTheZyzAnalyticalJacobianAsUndefinedOnTheScara) {
   const CliRun run = runKinelab("jacobian seed-scara 0.3 -0.5 0.5 0 --json");
   ASSERT_EQ(run.status, 0) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"zyz\":{\"defined\":false,\"reason\":\"analytical Jacobian undefined")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"rpy\":{\"defined\":true")) << run.out;
-  EXPECT_TRUE(contains(run.out, "\"J_base\":[[")) << run.out;
+  const nlohmann::json json = jsonOf(run);
+  const nlohmann::json& analytical = json["analytical"];
+  EXPECT_EQ(analytical["zyz"]["defined"], false);
+  EXPECT_TRUE(analytical["zyz"]["reason"].get<std::string>().starts_with("analytical Jacobian undefined")) << analytical;
+  EXPECT_EQ(analytical["rpy"]["defined"], true);
+  const Eigen::VectorXd q = (Eigen::VectorXd(4) << 0.3, -0.5, 0.5, 0).finished();
+  const Eigen::MatrixXd J = matrixOf(json["J_base"]);
+  ASSERT_EQ(J.rows(), 6);
+  EXPECT_LT((J - geometricJacobian(loadRobot("seed-scara"), q)).cwiseAbs().maxCoeff(), kPrinted) << J;
   const CliRun text = runKinelab("jacobian seed-scara 0 0 0.5 0");
   EXPECT_TRUE(contains(text.out, "warning: kinematic singularity")) << text.out;
 }
@@ -129,8 +176,9 @@ TEST(Cli, ClikWritesItsLogAndSummary) {
   EXPECT_TRUE(contains(header.data(), "t,q1,q2,d3,q4,q1_dot,q2_dot,d3_dot,q4_dot,x_d,y_d,z_d,x,y,z,err_x,err_y,err_z,err_norm,manipulability"))
       << header.data();
   EXPECT_EQ(lines, 40002);
-  const CliRun json = runKinelab("clik seed-inverse --json");
-  EXPECT_TRUE(contains(json.out, "\"warnings\":[\"singular start")) << json.out;
+  const nlohmann::json json = jsonOf(runKinelab("clik seed-inverse --json"));
+  ASSERT_FALSE(json["warnings"].empty()) << json;
+  EXPECT_TRUE(json["warnings"][0].get<std::string>().starts_with("singular start")) << json["warnings"];
   const CliRun bad = runKinelab("clik seed-inverse --method newton");
   EXPECT_EQ(bad.status, 2);
   EXPECT_TRUE(contains(bad.out, "--method: 'newton' is not one of")) << bad.out;

@@ -28,9 +28,9 @@ TEST(CliLimits, FkAndJacobianSayWhichJointIsOutsideItsLimits) {
   EXPECT_TRUE(contains(fk.out, "warning: d3 = 2 m is outside its limits [0.25, 1] m\n")) << fk.out;
   const CliRun json = runKinelab("jacobian seed-scara 0 0 2 0 --json");
   EXPECT_EQ(json.status, 0) << json.out;
-  EXPECT_TRUE(contains(json.out, "\"outside_limits\":[{\"joint\":\"d3\",\"value\":2,\"lower\":0.25,\"upper\":1}]")) << json.out;
+  EXPECT_EQ(jsonOf(json)["outside_limits"], nlohmann::json::parse(R"([{"joint": "d3", "value": 2, "lower": 0.25, "upper": 1}])"));
   const CliRun inside = runKinelab("fk seed-scara 0 0 0.5 0 --json");
-  EXPECT_TRUE(contains(inside.out, "\"outside_limits\":[]")) << inside.out;
+  EXPECT_TRUE(jsonOf(inside)["outside_limits"].empty()) << inside.out;
 }
 
 TEST(CliLimits, MatrixColumnsStaySeparateForLargeValues) {
