@@ -1,5 +1,5 @@
 // CLIK panel: method, gains, dt, task components and relaxation, secondary objective and k0,
-// obstacles; every change re-runs the whole path at once.
+// obstacles; every change re-runs the whole path, off the frame.
 #include <imgui.h>
 
 #include "number_range.hpp"
@@ -12,77 +12,56 @@ namespace {
 // Typed values (Ctrl+click) are held to the slider's range like dragged ones.
 constexpr ImGuiSliderFlags kClampedLog = ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp;
 
-}  // namespace
+/// A float slider over a double option; true when it moved.
+bool slider(const char* label, double& value, float lowest, float highest, const char* format, ImGuiSliderFlags flags = kClampedLog,
+            double scale = 1.0) {
+  float shown = static_cast<float>(value * scale);
+  if (!ImGui::SliderFloat(label, &shown, lowest, highest, format, flags)) return false;
+  value = shown / scale;
+  return true;
+}
 
-void clikPanel(AppState& state) {
-  if (!state.draft.motion) {
-    ImGui::TextWrapped("A bare robot has no path: pick a scene (Robot panel) to run CLIK.");
-    return;
-  }
-  ClikOptions& o = state.draft.motion->clik;
-  bool changed = false;
-  changed |= enumCombo("method", o.method, kClikMethodNames);
-  float gain = static_cast<float>(o.gain[0]);
-  if (ImGui::SliderFloat("K 1/s (all)", &gain, 1.0f, 2000.0f, "%.0f", kClampedLog)) {
+/// Method, gains (all at once or per component), dt and the damping of damped least squares.
+bool solverOptions(ClikOptions& o) {
+  bool changed = enumCombo("method", o.method, kClikMethodNames);
+  double gain = o.gain[0];
+  if (slider("K 1/s (all)", gain, 1.0f, 2000.0f, "%.0f")) {
     o.gain.fill(gain);
     changed = true;
   }
   if (ImGui::TreeNode("K per component")) {
-    for (int k = 0; k < 6; ++k) {
-      float g = static_cast<float>(o.gain[k]);
-      if (ImGui::SliderFloat(taskComponentName(k), &g, 1.0f, 2000.0f, "%.0f", kClampedLog)) {
-        o.gain[k] = g;
-        changed = true;
-      }
-    }
+    for (int k = 0; k < 6; ++k) changed |= slider(taskComponentName(k), o.gain[k], 1.0f, 2000.0f, "%.0f");
     ImGui::TreePop();
   }
-  float dt_ms = static_cast<float>(o.dt * 1e3);
-  if (ImGui::SliderFloat("dt ms", &dt_ms, 0.1f, 10.0f, "%.2f", kClampedLog)) {
-    o.dt = dt_ms * 1e-3;
-    changed = true;
-  }
-  if (o.method == ClikMethod::DampedLeastSquares) {
-    float damping = static_cast<float>(o.damping);
-    if (ImGui::SliderFloat("damping", &damping, 0.001f, 0.5f, "%.3f", kClampedLog)) {
-      o.damping = damping;
-      changed = true;
-    }
-  }
-  ImGui::Text("task");
+  changed |= slider("dt ms", o.dt, 0.1f, 10.0f, "%.2f", kClampedLog, 1e3);
+  if (o.method == ClikMethod::DampedLeastSquares) changed |= slider("damping", o.damping, 0.001f, 0.5f, "%.3f");
+  return changed;
+}
+
+/// A row of checkboxes, one per task component.
+bool componentRow(const char* label, TaskSelection& selection, int id_base) {
+  bool changed = false;
+  ImGui::Text("%s", label);
   for (int k = 0; k < 6; ++k) {
     ImGui::SameLine();
-    ImGui::PushID(k);
-    changed |= ImGui::Checkbox(taskComponentName(k), &o.task[k]);
+    ImGui::PushID(id_base + k);
+    changed |= ImGui::Checkbox(taskComponentName(k), &selection[k]);
     ImGui::PopID();
   }
-  ImGui::Text("relax");
-  for (int k = 0; k < 6; ++k) {
-    ImGui::SameLine();
-    ImGui::PushID(10 + k);
-    changed |= ImGui::Checkbox(taskComponentName(k), &o.relaxed[k]);
-    ImGui::PopID();
-  }
-  changed |= enumCombo("null space", o.secondary, kSecondaryObjectiveNames);
-  if (o.secondary != SecondaryObjective::None) {
-    float k0 = static_cast<float>(o.k0);
-    if (ImGui::SliderFloat("k0", &k0, 0.0f, 200.0f, "%.1f", ImGuiSliderFlags_AlwaysClamp)) {
-      o.k0 = k0;
-      changed = true;
-    }
-  }
+  return changed;
+}
+
+/// The null-space objective and its gain, and the obstacles (their centres, radii, one more, one fewer).
+bool secondaryOptions(ClikOptions& o, const Path& path) {
+  bool changed = enumCombo("null space", o.secondary, kSecondaryObjectiveNames);
+  if (o.secondary != SecondaryObjective::None) changed |= slider("k0", o.k0, 0.0f, 200.0f, "%.1f", ImGuiSliderFlags_AlwaysClamp);
   for (std::size_t i = 0; i < o.obstacles.size(); ++i) {
     ImGui::PushID(static_cast<int>(100 + i));
     changed |= pointEditor("obstacle centre m", o.obstacles[i].centre, 0.005f);
-    float radius = static_cast<float>(o.obstacles[i].radius);
-    if (ImGui::SliderFloat("radius m", &radius, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp)) {
-      o.obstacles[i].radius = radius;
-      changed = true;
-    }
+    changed |= slider("radius m", o.obstacles[i].radius, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
     ImGui::PopID();
   }
   if (o.obstacles.size() < static_cast<std::size_t>(ranges::kObstacles.highest) && ImGui::Button("add obstacle")) {
-    const Path& path = state.draft.motion->path;
     o.obstacles.push_back({path.sample(path.duration() / 2).position, 0.1});
     changed = true;
   }
@@ -94,21 +73,41 @@ void clikPanel(AppState& state) {
       changed = true;
     }
   }
+  return changed;
+}
+
+/// The shown run's summary, warnings, limit violations and why it stopped.
+void runSummary(const SceneResults& results) {
+  const std::shared_ptr<const ClikResult>& run = results.run;
+  if (!run) return;
+  ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", run->rms_error_after_settling, run->max_error_after_settling,
+              run->settle_time, run->final_error);
+  for (const std::string& warning : run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
+  const Robot& robot = results.document->robot;
+  for (const JointLimitViolation& v : run->violations)
+    ImGui::TextWrapped("%s left its limits at t = %.3f s", robot.joints()[v.joint].name.c_str(), v.first_time);
+  if (!run->stop_reason.empty()) ImGui::TextWrapped("stopped: %s", run->stop_reason.c_str());
+}
+
+}  // namespace
+
+void clikPanel(AppState& state) {
+  if (!state.draft.motion) {
+    ImGui::TextWrapped("A bare robot has no path: pick a scene (Robot panel) to run CLIK.");
+    return;
+  }
+  ClikOptions& o = state.draft.motion->clik;
+  bool changed = solverOptions(o);
+  changed |= componentRow("task", o.task, 0);
+  changed |= componentRow("relax", o.relaxed, 10);
+  changed |= secondaryOptions(o, state.draft.motion->path);
   if (changed) state.queueChange(kClikPart, "CLIK options", dragContinues());
   if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
   if (state.comparison) {
     ImGui::SameLine();
     if (ImGui::Button("drop comparison")) state.comparison.reset();
   }
-  if (const std::shared_ptr<const ClikResult>& run = state.results->run) {
-    ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", run->rms_error_after_settling,
-                run->max_error_after_settling, run->settle_time, run->final_error);
-    for (const std::string& warning : run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
-    const Robot& robot = state.results->document->robot;
-    for (const JointLimitViolation& v : run->violations)
-      ImGui::TextWrapped("%s left its limits at t = %.3f s", robot.joints()[v.joint].name.c_str(), v.first_time);
-    if (!run->stop_reason.empty()) ImGui::TextWrapped("stopped: %s", run->stop_reason.c_str());
-  }
+  runSummary(*state.results);
 }
 
 }  // namespace kinelab

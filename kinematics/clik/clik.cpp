@@ -66,241 +66,288 @@ struct SettledErrors {
   long count = 0;
 };
 
-/// The integration loop for a task of M rows (Eigen::Dynamic for any): fixed-size types for the
-/// usual 2- to 6-row tasks let Eigen unroll the small products and invert 3x3/4x4 in closed form;
-/// nothing is allocated per step.
+/// The integration loop for a task of M rows (Eigen::Dynamic for any) and N joints: fixed-size
+/// types for the usual 2- to 6-row tasks let Eigen unroll the small products and invert 3x3/4x4 in
+/// closed form; nothing is allocated per step. Each step is measure, joint rates, secondary
+/// objective, log, book-keeping, advance.
 template <int M, int N>
-void integrate(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, const RunPlan& plan,
-               ClikResult& result, SettledErrors& settled) {
-  const std::array<int, 6>& rows = plan.rows;
-  const int m = plan.m, columns = plan.columns;
-  const long steps = plan.steps;
-  constexpr int kRowsMax = M == Eigen::Dynamic ? 6 : M;
-  constexpr bool kClosedForm = M != Eigen::Dynamic && M <= 4;
-  constexpr int kJointsMax = N == Eigen::Dynamic ? kMaxJoints : N;
+class Integrator {
+  static constexpr int kRowsMax = M == Eigen::Dynamic ? 6 : M;
+  static constexpr bool kClosedForm = M != Eigen::Dynamic && M <= 4;
+  static constexpr int kJointsMax = N == Eigen::Dynamic ? kMaxJoints : N;
   using TaskJacobian = Eigen::Matrix<double, M, N, M == 1 ? Eigen::RowMajor : Eigen::ColMajor, kRowsMax, kJointsMax>;
   using FullJacobian = Eigen::Matrix<double, 6, N, 0, 6, kJointsMax>;
   using JointVector = Eigen::Matrix<double, N, 1, 0, kJointsMax, 1>;
   using TaskSquare = Eigen::Matrix<double, M, M, 0, kRowsMax, kRowsMax>;
   using TaskVector = Eigen::Matrix<double, M, 1, 0, kRowsMax, 1>;
-  const int n = robot.dof();
-  const bool orientation = path.hasOrientation();
-  const bool obstacles = !options.obstacles.empty();
-  FullJacobian J_full(6, n);
-  TaskJacobian J(m, n);
-  TaskSquare A(m, m), A_solve(m, m);
-  TaskVector v(m), y(m);
-  Eigen::LDLT<TaskSquare> ldlt(m);
-  JointVector qdot(n), gradient(n), q = q0, lower(n), upper(n);
-  for (int i = 0; i < n; ++i) {
-    lower[i] = robot.joints()[i].lower;
-    upper[i] = robot.joints()[i].upper;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  /// The joints' sines and cosines follow q by small turns, computed afresh every kTrigRefresh
+  /// steps to keep the rounding drift near 1e-15 m in the pose (advanceJointTrig).
+  static constexpr long kTrigRefresh = 256;
+  /// A superseded run stops within this many steps (well under a millisecond).
+  static constexpr long kCancelCheck = 1024;
+
+ public:
+  Integrator(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, const RunPlan& plan,
+             ClikResult& result, SettledErrors& settled)
+      : robot_(robot), path_(path), o_(options), plan_(plan), result_(result), settled_(settled), n_(robot.dof()), m_(plan.m),
+        orientation_(path.hasOrientation()), obstacles_(!options.obstacles.empty()), J_full_(6, n_), J_(m_, n_), A_(m_, m_),
+        A_solve_(m_, m_), v_(m_), y_(m_), ldlt_(m_), qdot_(n_), gradient_(n_), q_(q0), lower_(n_), upper_(n_),
+        violation_of_(n_, nullptr) {
+    for (int i = 0; i < n_; ++i) {
+      lower_[i] = robot.joints()[i].lower;
+      upper_[i] = robot.joints()[i].upper;
+    }
+    result_.min_clearance = std::numeric_limits<double>::infinity();
+    result_.min_manipulability = std::numeric_limits<double>::infinity();
+    result_.violations.reserve(n_);
+    jointTrig<N>(robot.folded(), q_.data(), trig_);
   }
-  Eigen::Matrix3d tool_R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d tool_p;
-  Eigen::Isometry3d pose;
-  result.min_clearance = std::numeric_limits<double>::infinity();
-  result.min_manipulability = std::numeric_limits<double>::infinity();
-  std::vector<JointLimitViolation*> violation_of(n, nullptr);
-  result.violations.reserve(n);
-  // The joints' sines and cosines follow q by small turns, computed afresh every kTrigRefresh
-  // steps to keep the rounding drift near 1e-15 m in the pose (advanceJointTrig).
-  constexpr long kTrigRefresh = 256;
-  JointTrig trig;
-  jointTrig<N>(robot.folded(), q.data(), trig);
 
-  // A superseded run stops within 1024 steps (well under a millisecond).
-  constexpr long kCancelCheck = 1024;
-  for (long k = 0; k <= steps; ++k) {
-    if (k % kCancelCheck == 0) stopIfCancelled(plan.cancel);
-    const double t = static_cast<double>(k) * options.dt;
-    // q is checked at the start and each step; the tool's rotation only matters for an oriented path.
-    if (orientation) geometricJacobianKernel<true>(robot.folded(), trig, J_full, tool_R, tool_p);
-    else geometricJacobianKernel<false>(robot.folded(), trig, J_full, tool_R, tool_p);
-    pose.linear() = tool_R;
-    pose.translation() = tool_p;
-    const PathSample desired = path.sample(t);
-    Eigen::Matrix<double, 6, 1> error, feed_forward;
-    error.head<3>() = desired.position - pose.translation();
-    feed_forward.head<3>() = desired.velocity;
-    if (orientation) {
-      const Eigen::AngleAxisd rotation(desired.rotation * pose.linear().transpose());
-      error.tail<3>() = rotation.angle() * rotation.axis();
-      feed_forward.tail<3>() = desired.angular_velocity;
-    } else {
-      error.tail<3>().setZero();
-      feed_forward.tail<3>().setZero();
+  void run() {
+    for (long k = 0; k <= plan_.steps; ++k) {
+      if (k % kCancelCheck == 0) stopIfCancelled(plan_.cancel);
+      const double t = static_cast<double>(k) * o_.dt;
+      const PathSample desired = measure(t);
+      const double manipulability = taskManipulability();
+      if (k == 0) warnAtStart(manipulability);
+      jointRates(t);
+      const std::optional<double> clearance_here = addSecondaryObjective();
+      limitRates();
+      if (!std::isfinite(qdot_.sum())) {  // a NaN or infinity anywhere makes the sum non-finite
+        result_.stop_reason = "joint rates became non-finite at t = " + std::to_string(t) + " s; run stopped";
+        return;
+      }
+      const double clearance = obstacles_ ? (clearance_here ? *clearance_here : armClearance(robot_, q_, o_.obstacles)) : 0.0;
+      const double err_norm = logRow(k, t, desired, manipulability, clearance);
+      keepBooks(t, err_norm, manipulability, clearance);
+      if (diverged(t, err_norm)) return;
+      q_ += o_.dt * qdot_;
+      if ((k + 1) % kTrigRefresh == 0) jointTrig<N>(robot_.folded(), q_.data(), trig_);
+      else advanceJointTrig<N>(robot_.folded(), q_.data(), trig_);
     }
-    for (int r = 0; r < m; ++r) J.row(r) = J_full.row(rows[r]);
-    A.noalias() = J * J.transpose();
-    // det(J J^T): closed form for the usual 3- and 4-row tasks, from the LDLT pivots otherwise.
-    double determinant;
+  }
+
+ private:
+  /// J at q (the tool's rotation only for an oriented path), the pose, the desired sample, the
+  /// error e and the feed-forward velocity.
+  PathSample measure(double t) {
+    if (orientation_) geometricJacobianKernel<true>(robot_.folded(), trig_, J_full_, tool_R_, tool_p_);
+    else geometricJacobianKernel<false>(robot_.folded(), trig_, J_full_, tool_R_, tool_p_);
+    pose_.linear() = tool_R_;
+    pose_.translation() = tool_p_;
+    const PathSample desired = path_.sample(t);
+    error_.head<3>() = desired.position - pose_.translation();
+    feed_forward_.head<3>() = desired.velocity;
+    if (orientation_) {
+      const Eigen::AngleAxisd rotation(desired.rotation * pose_.linear().transpose());
+      error_.tail<3>() = rotation.angle() * rotation.axis();
+      feed_forward_.tail<3>() = desired.angular_velocity;
+    } else {
+      error_.tail<3>().setZero();
+      feed_forward_.tail<3>().setZero();
+    }
+    return desired;
+  }
+
+  /// The task rows of J, A = J J^T and sqrt(det A): closed form for the usual 3- and 4-row tasks,
+  /// from the LDLT pivots otherwise.
+  double taskManipulability() {
+    for (int r = 0; r < m_; ++r) J_.row(r) = J_full_.row(plan_.rows[r]);
+    A_.noalias() = J_ * J_.transpose();
     if constexpr (kClosedForm) {
-      determinant = A.determinant();
+      determinant_ = A_.determinant();
     } else {
-      ldlt.compute(A);
-      determinant = ldlt.vectorD().prod();
+      ldlt_.compute(A_);
+      determinant_ = ldlt_.vectorD().prod();
     }
-    const double manipulability = std::sqrt(std::max(0.0, determinant));
-    if (k == 0) {
-      const double scale = std::pow(J.cwiseAbs().maxCoeff(), m);
-      if (manipulability <= 1e-6 * std::max(scale, 1e-12)) {
-        result.warnings.push_back("singular start: the task Jacobian loses rank at q0 (manipulability " +
-                                  std::to_string(manipulability) +
-                                  "); expect large joint rates; damped least squares, a joint-rate limit or a start "
-                                  "from the IK solution at the path start avoid them");
-      }
-      if (error.head<3>().norm() > 0.01) {
-        std::ostringstream out;
-        out << "far-off start: the tool is " << error.head<3>().norm() << " m from the path start; the first "
-            << result.settle_time << " s are a transient";
-        result.warnings.push_back(out.str());
-      }
-    }
+    return std::sqrt(std::max(0.0, determinant_));
+  }
 
-    // Joint rates.
-    if (options.method == ClikMethod::Transpose) {
-      for (int r = 0; r < m; ++r) v[r] = options.gain[rows[r]] * error[rows[r]];
-      qdot.noalias() = J.transpose() * v;
-    } else {
-      if (options.method == ClikMethod::Seed) {  // e = x_d(t_k+1) - x(q_k), no feed-forward, K = 1/s
-        const PathSample next = path.sample(t + options.dt);
-        Eigen::Matrix<double, 6, 1> e_next = error;
-        e_next.head<3>() = next.position - pose.translation();
-        for (int r = 0; r < m; ++r) v[r] = e_next[rows[r]];
-      } else {
-        for (int r = 0; r < m; ++r) v[r] = feed_forward[rows[r]] + options.gain[rows[r]] * error[rows[r]];
-      }
-      A_solve = A;
-      if (options.method == ClikMethod::DampedLeastSquares) A_solve.diagonal().array() += options.damping * options.damping;
-      // y = A^-1 v: Eigen's closed-form inverse for 3x3 and 4x4 (the usual SCARA tasks), LDLT
-      // otherwise; a pivot below 1e-12 of the largest (or a vanishing determinant) means singular.
-      const double scale = std::max(A_solve.cwiseAbs().maxCoeff(), 1e-300);
-      bool solved = false;
-      if constexpr (kClosedForm) {
-        double scale_m = 1.0;  // scale^m without calling pow every step
-        for (int r = 0; r < m; ++r) scale_m *= scale;
-        const bool damped = options.method == ClikMethod::DampedLeastSquares;
-        const double det = damped ? A_solve.determinant() : determinant;
-        if (std::abs(det) > 1e-12 * scale_m) {
-          if constexpr (M == 3) {
-            // Cramer's rule with the determinant already at hand: y = adj(A) v / det (A symmetric).
-            const TaskSquare& a = A_solve;
-            const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1), c01 = a(1, 2) * a(2, 0) - a(1, 0) * a(2, 2),
-                         c02 = a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0), c11 = a(0, 0) * a(2, 2) - a(0, 2) * a(2, 0),
-                         c12 = a(0, 1) * a(2, 0) - a(0, 0) * a(2, 1), c22 = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
-            const double inv_det = 1.0 / det;
-            y[0] = (c00 * v[0] + c01 * v[1] + c02 * v[2]) * inv_det;
-            y[1] = (c01 * v[0] + c11 * v[1] + c12 * v[2]) * inv_det;
-            y[2] = (c02 * v[0] + c12 * v[1] + c22 * v[2]) * inv_det;
-          } else {
-            y.noalias() = A_solve.inverse() * v;
-          }
-          solved = true;
-        }
-      } else {
-        ldlt.compute(A_solve);
-        if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 1e-12 * scale) {
-          y = ldlt.solve(v);
-          solved = true;
-        }
-      }
-      if (solved) {
-        qdot.noalias() = J.transpose() * y;
-      } else {  // exactly singular: the minimum-norm least-squares rates
-        qdot = Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(Eigen::VectorXd(v));
-      }
+  void warnAtStart(double manipulability) {
+    const double scale = std::pow(J_.cwiseAbs().maxCoeff(), m_);
+    if (manipulability <= 1e-6 * std::max(scale, 1e-12)) {
+      result_.warnings.push_back("singular start: the task Jacobian loses rank at q0 (manipulability " + std::to_string(manipulability) +
+                                 "); expect large joint rates; damped least squares, a joint-rate limit or a start "
+                                 "from the IK solution at the path start avoid them");
     }
-    std::optional<double> clearance_here;  // the objective's clearance at q serves the log too
-    if (options.secondary != SecondaryObjective::None && options.k0 != 0.0) {
-      if (options.secondary == SecondaryObjective::JointLimits) jointLimitGradient(robot, q, gradient);
-      else clearance_here = armClearanceGradient(robot, q, options.obstacles, gradient);
-      gradient *= options.k0;
-      // An objective must not push a joint through its limit: cap each component at the rate that
-      // reaches the limit in this step.
-      for (int i = 0; i < n; ++i) {
-        const Joint& j = robot.joints()[i];
-        gradient[i] = std::clamp(gradient[i], std::min(0.0, (j.lower - q[i]) / options.dt), std::max(0.0, (j.upper - q[i]) / options.dt));
-      }
-      // (I - J+ J) qdot0 = qdot0 - J^T (J J^T)^-1 J qdot0: remove the part of qdot0 that moves the
-      // task, with the J J^T at hand; the minimum-norm solve only where it is singular.
-      const TaskVector moved = J * gradient;
-      ldlt.compute(A);
-      if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 1e-12 * std::max(A.cwiseAbs().maxCoeff(), 1e-300))
-        qdot += gradient - J.transpose() * ldlt.solve(moved);
-      else
-        qdot += gradient - Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(Eigen::VectorXd(moved));
+    if (error_.head<3>().norm() > 0.01) {
+      std::ostringstream out;
+      out << "far-off start: the tool is " << error_.head<3>().norm() << " m from the path start; the first " << result_.settle_time
+          << " s are a transient";
+      result_.warnings.push_back(out.str());
     }
-    if (options.joint_rate_override) qdot[options.joint_rate_override->first] = options.joint_rate_override->second;
-    if (options.joint_rate_limit) {
-      const double worst = (qdot.cwiseAbs().array() / options.joint_rate_limit->array()).maxCoeff();
-      if (worst > 1.0) qdot /= worst;
-    }
-    if (!std::isfinite(qdot.sum())) {  // a NaN or infinity anywhere makes the sum non-finite
-      result.stop_reason = "joint rates became non-finite at t = " + std::to_string(t) + " s; run stopped";
+  }
+
+  /// qdot from the method: J^T K e, or J^T (J J^T [+ lambda^2 I])^-1 (xdot_d + K e).
+  void jointRates(double t) {
+    const std::array<int, 6>& rows = plan_.rows;
+    if (o_.method == ClikMethod::Transpose) {
+      for (int r = 0; r < m_; ++r) v_[r] = o_.gain[rows[r]] * error_[rows[r]];
+      qdot_.noalias() = J_.transpose() * v_;
       return;
     }
+    if (o_.method == ClikMethod::Seed) {  // e = x_d(t_k+1) - x(q_k), no feed-forward, K = 1/s
+      const PathSample next = path_.sample(t + o_.dt);
+      Vector6 e_next = error_;
+      e_next.head<3>() = next.position - pose_.translation();
+      for (int r = 0; r < m_; ++r) v_[r] = e_next[rows[r]];
+    } else {
+      for (int r = 0; r < m_; ++r) v_[r] = feed_forward_[rows[r]] + o_.gain[rows[r]] * error_[rows[r]];
+    }
+    A_solve_ = A_;
+    if (o_.method == ClikMethod::DampedLeastSquares) A_solve_.diagonal().array() += o_.damping * o_.damping;
+    if (solveTask()) qdot_.noalias() = J_.transpose() * y_;
+    else qdot_ = Eigen::MatrixXd(J_).completeOrthogonalDecomposition().solve(Eigen::VectorXd(v_));  // exactly singular: minimum norm
+  }
 
-    // Log the row.
-    const double clearance =
-        obstacles ? (clearance_here ? *clearance_here : armClearance(robot, q, options.obstacles)) : 0.0;
-    double err_squared = 0.0;  // over the tracked position components: a relaxed one is free to drift
+  /// y = A_solve^-1 v: Eigen's closed-form inverse for 3x3 and 4x4 (the usual SCARA tasks), LDLT
+  /// otherwise; false where a pivot below 1e-12 of the largest (or a vanishing determinant) says singular.
+  bool solveTask() {
+    const double scale = std::max(A_solve_.cwiseAbs().maxCoeff(), 1e-300);
+    if constexpr (kClosedForm) {
+      double scale_m = 1.0;  // scale^m without calling pow every step
+      for (int r = 0; r < m_; ++r) scale_m *= scale;
+      const double det = o_.method == ClikMethod::DampedLeastSquares ? A_solve_.determinant() : determinant_;
+      if (std::abs(det) <= 1e-12 * scale_m) return false;
+      if constexpr (M == 3) {
+        // Cramer's rule with the determinant already at hand: y = adj(A) v / det (A symmetric).
+        const TaskSquare& a = A_solve_;
+        const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1), c01 = a(1, 2) * a(2, 0) - a(1, 0) * a(2, 2),
+                     c02 = a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0), c11 = a(0, 0) * a(2, 2) - a(0, 2) * a(2, 0),
+                     c12 = a(0, 1) * a(2, 0) - a(0, 0) * a(2, 1), c22 = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+        const double inv_det = 1.0 / det;
+        y_[0] = (c00 * v_[0] + c01 * v_[1] + c02 * v_[2]) * inv_det;
+        y_[1] = (c01 * v_[0] + c11 * v_[1] + c12 * v_[2]) * inv_det;
+        y_[2] = (c02 * v_[0] + c12 * v_[1] + c22 * v_[2]) * inv_det;
+      } else {
+        y_.noalias() = A_solve_.inverse() * v_;
+      }
+      return true;
+    } else {
+      ldlt_.compute(A_solve_);
+      if (ldlt_.info() != Eigen::Success || ldlt_.vectorD().minCoeff() <= 1e-12 * scale) return false;
+      y_ = ldlt_.solve(v_);
+      return true;
+    }
+  }
+
+  /// (I - J+ J) k0 grad w added to qdot; returns the clearance when the objective computed it.
+  std::optional<double> addSecondaryObjective() {
+    if (o_.secondary == SecondaryObjective::None || o_.k0 == 0.0) return std::nullopt;
+    std::optional<double> clearance;
+    if (o_.secondary == SecondaryObjective::JointLimits) jointLimitGradient(robot_, q_, gradient_);
+    else clearance = armClearanceGradient(robot_, q_, o_.obstacles, gradient_);
+    gradient_ *= o_.k0;
+    // An objective must not push a joint through its limit: cap each component at the rate that
+    // reaches the limit in this step.
+    for (int i = 0; i < n_; ++i)
+      gradient_[i] = std::clamp(gradient_[i], std::min(0.0, (lower_[i] - q_[i]) / o_.dt), std::max(0.0, (upper_[i] - q_[i]) / o_.dt));
+    // (I - J+ J) qdot0 = qdot0 - J^T (J J^T)^-1 J qdot0: remove the part of qdot0 that moves the
+    // task, with the J J^T at hand; the minimum-norm solve only where it is singular.
+    const TaskVector moved = J_ * gradient_;
+    ldlt_.compute(A_);
+    if (ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 1e-12 * std::max(A_.cwiseAbs().maxCoeff(), 1e-300))
+      qdot_ += gradient_ - J_.transpose() * ldlt_.solve(moved);
+    else
+      qdot_ += gradient_ - Eigen::MatrixXd(J_).completeOrthogonalDecomposition().solve(Eigen::VectorXd(moved));
+    return clearance;
+  }
+
+  /// The seed's fixed q4 rate, then the per-joint rate bound (all rates scaled down together).
+  void limitRates() {
+    if (o_.joint_rate_override) qdot_[o_.joint_rate_override->first] = o_.joint_rate_override->second;
+    if (o_.joint_rate_limit) {
+      const double worst = (qdot_.cwiseAbs().array() / o_.joint_rate_limit->array()).maxCoeff();
+      if (worst > 1.0) qdot_ /= worst;
+    }
+  }
+
+  /// Writes step k's row (ClikLog's column order); returns err_norm, the norm of the tracked
+  /// position components (a relaxed one is free to drift).
+  double logRow(long k, double t, const PathSample& desired, double manipulability, double clearance) {
+    double err_squared = 0.0;
     for (int c = 0; c < 3; ++c)
-      if (options.task[c] && !options.relaxed[c]) err_squared += error[c] * error[c];
+      if (o_.task[c] && !o_.relaxed[c]) err_squared += error_[c] * error_[c];
     const double err_norm = std::sqrt(err_squared);
-    double* out = result.log.values.data() + static_cast<std::size_t>(k) * columns;
+    double* out = result_.log.values.data() + static_cast<std::size_t>(k) * plan_.columns;
     *out++ = t;
-    for (int i = 0; i < n; ++i) *out++ = q[i];
-    for (int i = 0; i < n; ++i) *out++ = qdot[i];
+    for (int i = 0; i < n_; ++i) *out++ = q_[i];
+    for (int i = 0; i < n_; ++i) *out++ = qdot_[i];
     for (int i = 0; i < 3; ++i) *out++ = desired.position[i];
-    for (int i = 0; i < 3; ++i) *out++ = pose.translation()[i];
-    if (orientation) {
-      const EulerAngles d = rpyFromRotation(desired.rotation), a = rpyFromRotation(pose.linear());
+    for (int i = 0; i < 3; ++i) *out++ = pose_.translation()[i];
+    if (orientation_) {
+      const EulerAngles d = rpyFromRotation(desired.rotation), a = rpyFromRotation(pose_.linear());
       for (const double value : {d.first, d.second, d.third, a.first, a.second, a.third}) *out++ = value;
     }
-    for (int i = 0; i < (orientation ? 6 : 3); ++i) *out++ = error[i];
+    for (int i = 0; i < (orientation_ ? 6 : 3); ++i) *out++ = error_[i];
     *out++ = err_norm;
     *out++ = manipulability;
-    if (obstacles) *out++ = clearance;
-    ++result.log.rows;
+    if (obstacles_) *out++ = clearance;
+    ++result_.log.rows;
+    return err_norm;
+  }
 
-    // Book-keeping and guards.
-    result.final_error = err_norm;
-    result.min_manipulability = std::min(result.min_manipulability, manipulability);
-    if (obstacles) result.min_clearance = std::min(result.min_clearance, clearance);
-    if (t >= result.settle_time - 1e-12) {
-      result.max_error_after_settling = std::max(result.max_error_after_settling, err_norm);
-      settled.sum_squares += err_norm * err_norm;
-      ++settled.count;
+  /// The summary's running figures and the joints outside their limits.
+  void keepBooks(double t, double err_norm, double manipulability, double clearance) {
+    result_.final_error = err_norm;
+    result_.min_manipulability = std::min(result_.min_manipulability, manipulability);
+    if (obstacles_) result_.min_clearance = std::min(result_.min_clearance, clearance);
+    if (t >= result_.settle_time - 1e-12) {
+      result_.max_error_after_settling = std::max(result_.max_error_after_settling, err_norm);
+      settled_.sum_squares += err_norm * err_norm;
+      ++settled_.count;
     }
     // One vector test per step; the per-joint book-keeping runs only when a joint is outside.
-    const bool all_inside = ((q - lower).array() >= -1e-9).all() && ((upper - q).array() >= -1e-9).all();
-    for (int i = 0; i < n && !all_inside; ++i) {
-      const Joint& j = robot.joints()[i];
-      if (j.withinLimits(q[i], 1e-9)) continue;
-      if (!violation_of[i]) {
-        result.violations.push_back({i, t, q[i], 0});
-        violation_of[i] = &result.violations.back();
+    if (((q_ - lower_).array() >= -1e-9).all() && ((upper_ - q_).array() >= -1e-9).all()) return;
+    for (int i = 0; i < n_; ++i) {
+      const Joint& j = robot_.joints()[i];
+      if (j.withinLimits(q_[i], 1e-9)) continue;
+      if (!violation_of_[i]) {
+        result_.violations.push_back({i, t, q_[i], 0});
+        violation_of_[i] = &result_.violations.back();
       }
-      JointLimitViolation& v_i = *violation_of[i];
+      JointLimitViolation& v_i = *violation_of_[i];
       ++v_i.steps;
-      const double excess = q[i] > j.upper ? q[i] - j.upper : j.lower - q[i];
+      const double excess = q_[i] > j.upper ? q_[i] - j.upper : j.lower - q_[i];
       const double worst_excess = v_i.worst_value > j.upper ? v_i.worst_value - j.upper : j.lower - v_i.worst_value;
-      if (excess > worst_excess) v_i.worst_value = q[i];
+      if (excess > worst_excess) v_i.worst_value = q_[i];
     }
-    if (err_norm > options.divergence_bound) {
-      std::ostringstream why;
-      why << "diverged: position error " << err_norm << " m exceeds the bound " << options.divergence_bound
-          << " m at t = " << t << " s; run stopped";
-      result.diverged = true;
-      result.stop_reason = why.str();
-      return;
-    }
-    q += options.dt * qdot;
-    if ((k + 1) % kTrigRefresh == 0) jointTrig<N>(robot.folded(), q.data(), trig);
-    else advanceJointTrig<N>(robot.folded(), q.data(), trig);
   }
-}
+
+  /// True (and the run marked stopped) when the position error left the divergence bound.
+  bool diverged(double t, double err_norm) {
+    if (err_norm <= o_.divergence_bound) return false;
+    std::ostringstream why;
+    why << "diverged: position error " << err_norm << " m exceeds the bound " << o_.divergence_bound << " m at t = " << t
+        << " s; run stopped";
+    result_.diverged = true;
+    result_.stop_reason = why.str();
+    return true;
+  }
+
+  const Robot& robot_;
+  const Path& path_;
+  const ClikOptions& o_;
+  const RunPlan& plan_;
+  ClikResult& result_;
+  SettledErrors& settled_;
+  const int n_, m_;
+  const bool orientation_, obstacles_;
+  FullJacobian J_full_;
+  TaskJacobian J_;
+  TaskSquare A_, A_solve_;
+  TaskVector v_, y_;
+  Eigen::LDLT<TaskSquare> ldlt_;
+  JointVector qdot_, gradient_, q_, lower_, upper_;
+  Eigen::Matrix3d tool_R_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d tool_p_;
+  Eigen::Isometry3d pose_;
+  Vector6 error_, feed_forward_;
+  double determinant_ = 0.0;
+  JointTrig trig_;
+  std::vector<JointLimitViolation*> violation_of_;
+};
 
 }  // namespace
 
@@ -500,7 +547,7 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   SettledErrors settled;
   // Fixed joint count for the 4-joint arms (the SCARA), any count otherwise.
   auto run = [&](auto rows_tag, auto joints_tag) {
-    integrate<decltype(rows_tag)::value, decltype(joints_tag)::value>(robot, path, q0, options, plan, result, settled);
+    Integrator<decltype(rows_tag)::value, decltype(joints_tag)::value>(robot, path, q0, options, plan, result, settled).run();
   };
   auto dispatch = [&](auto joints_tag) {
     switch (plan.m) {

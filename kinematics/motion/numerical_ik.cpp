@@ -29,115 +29,164 @@ Eigen::Matrix<double, 6, 1> poseError(const Eigen::Isometry3d& target, const Eig
   return e;
 }
 
-NumericalIkResult solveIkNumerical(const Robot& robot, const Eigen::Isometry3d& target, const NumericalIkOptions& options) {
-  if (!target.matrix().allFinite()) throw std::invalid_argument("IK target pose has a non-finite entry");
-  const int n = robot.dof();
-  std::array<int, 6> rows{};
-  int m = 0;
-  for (int k = 0; k < 6; ++k)
-    if (options.mask[k]) rows[m++] = k;
-  if (m == 0) throw std::invalid_argument("IK task mask selects no component");
+namespace {
 
-  Eigen::VectorXd q = options.initial ? *options.initial : robot.midConfiguration();
-  robot.checkConfiguration(q);
-  if (options.respect_limits) clampToLimits(robot, q);
+/// The solver's state and workspace: the masked task rows, the current q with its error, and the
+/// matrices every iteration reuses (nothing is allocated per iteration).
+class DampedLeastSquares {
+ public:
+  DampedLeastSquares(const Robot& robot, const Eigen::Isometry3d& target, const NumericalIkOptions& options)
+      : robot_(robot), target_(target), options_(options), n_(robot.dof()) {
+    for (int k = 0; k < 6; ++k)
+      if (options.mask[k]) rows_[m_++] = k;
+    if (m_ == 0) throw std::invalid_argument("IK task mask selects no component");
+    J_full_.resize(6, n_);
+    J_.resize(m_, n_);
+    A_.resize(n_, n_);
+    e_.resize(m_);
+    e_trial_.resize(m_);
+    g_.resize(n_);
+    dq_.resize(n_);
+    q_trial_.resize(n_);
+  }
 
-  std::mt19937_64 rng(options.seed);
-  Matrix6Xd J_full(6, n);
-  Eigen::MatrixXd J(m, n), A(n, n);
-  Eigen::VectorXd e(m), e_trial(m), g(n), dq(n), q_trial(n);
-  Eigen::Isometry3d pose;
+  /// Starts from `q` (held to the limits when they are respected); returns its residual.
+  double start(Eigen::VectorXd q) {
+    robot_.checkConfiguration(q);
+    if (options_.respect_limits) clampToLimits(robot_, q);
+    q_ = std::move(q);
+    residual_ = maskedError(q_, e_);
+    return residual_;
+  }
+  /// One damped step with damping `lambda`; true when it lowered the residual (q moves then).
+  bool step(double lambda) {
+    for (int r = 0; r < m_; ++r) J_.row(r) = J_full_.row(rows_[r]);
+    solveWithActiveSet(lambda);
+    q_trial_ = q_ + dq_;  // frozen joints get dq = 0: their rows of A are lambda * e_i and of g zero
+    if (options_.respect_limits) clampToLimits(robot_, q_trial_);
+    const double trial = maskedError(q_trial_, e_trial_);
+    if (trial >= residual_) {
+      maskedError(q_, e_);  // restore J_full for q
+      return false;
+    }
+    q_ = q_trial_;
+    e_ = e_trial_;
+    residual_ = trial;
+    return true;
+  }
+  const Eigen::VectorXd& q() const { return q_; }
+  double residual() const { return residual_; }
 
-  auto maskedError = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
-    geometricJacobian(robot, at, J_full, pose);
-    const Eigen::Matrix<double, 6, 1> full = poseError(target, pose);
-    for (int r = 0; r < m; ++r) out[r] = full[rows[r]];
+ private:
+  /// The masked pose error at `at` (and J_full there), its norm.
+  double maskedError(const Eigen::VectorXd& at, Eigen::VectorXd& out) {
+    geometricJacobian(robot_, at, J_full_, pose_);
+    const Eigen::Matrix<double, 6, 1> full = poseError(target_, pose_);
+    for (int r = 0; r < m_; ++r) out[r] = full[rows_[r]];
     return out.norm();
-  };
-
-  NumericalIkResult result;
-  result.q = q;
-  result.residual = maskedError(q, e);
-  Eigen::VectorXd best_q = q;
-  double best = result.residual;
-  double residual = result.residual;
-  int attempt_iterations = 0;
-  double window_start_residual = residual;  // progress check every kWindow iterations
-  constexpr int kWindow = 10;
-  double extra_damping = 1.0;  // raised after a rejected step, lowered after an accepted one
-  result.attempts = 1;
-  while (result.iterations < options.max_iterations && best >= options.tolerance) {
-    // Restart somewhere else when an attempt stagnates (less than halved its error over the last
-    // window) or hits its cap: converging attempts finish quickly, stuck ones cost little.
-    if (attempt_iterations > 0 && attempt_iterations % kWindow == 0) {
-      if (residual > 0.5 * window_start_residual) attempt_iterations = options.iterations_per_attempt;
-      window_start_residual = residual;
-    }
-    if (attempt_iterations >= options.iterations_per_attempt) {
-      for (int i = 0; i < n; ++i) {
-        const Joint& j = robot.joints()[i];
-        q[i] = j.lower + (j.upper - j.lower) * uniform01(rng);
-      }
-      residual = maskedError(q, e);
-      attempt_iterations = 0;
-      window_start_residual = residual;
-      extra_damping = 1.0;
-      ++result.attempts;
-    }
-    for (int r = 0; r < m; ++r) J.row(r) = J_full.row(rows[r]);
-    // Sugihara's damping: lambda = E + w_bar, E = e^T e / 2, so steps are Gauss-Newton near a solution.
-    const double lambda = (0.5 * residual * residual + 1e-9) * extra_damping;
-    // Active set: a joint resting on a limit that the step pushes further out is frozen and the step
-    // recomputed without it, so the solver keeps converging quadratically along the boundary.
-    for (int pass = 0; pass <= n; ++pass) {
-      A.noalias() = J.transpose() * J;
-      A.diagonal().array() += lambda;
-      g.noalias() = J.transpose() * e;
-      dq = A.ldlt().solve(g);
-      if (!options.respect_limits) break;
+  }
+  /// dq = (J^T J + lambda I)^-1 J^T e. Active set: a joint resting on a limit that the step pushes
+  /// further out is frozen and the step recomputed without it, so the solver keeps converging
+  /// quadratically along the boundary.
+  void solveWithActiveSet(double lambda) {
+    for (int pass = 0; pass <= n_; ++pass) {
+      A_.noalias() = J_.transpose() * J_;
+      A_.diagonal().array() += lambda;
+      g_.noalias() = J_.transpose() * e_;
+      dq_ = A_.ldlt().solve(g_);
+      if (!options_.respect_limits) return;
       bool froze = false;
-      for (int i = 0; i < n; ++i) {
-        const Joint& j = robot.joints()[i];
-        const bool pushes_out = (q[i] <= j.lower && dq[i] < 0.0) || (q[i] >= j.upper && dq[i] > 0.0);
-        if (pushes_out && J.col(i).squaredNorm() > 0.0) {
-          J.col(i).setZero();
+      for (int i = 0; i < n_; ++i) {
+        const Joint& j = robot_.joints()[i];
+        const bool pushes_out = (q_[i] <= j.lower && dq_[i] < 0.0) || (q_[i] >= j.upper && dq_[i] > 0.0);
+        if (pushes_out && J_.col(i).squaredNorm() > 0.0) {
+          J_.col(i).setZero();
           froze = true;
         }
       }
-      if (!froze) break;
+      if (!froze) return;
     }
-    q_trial = q + dq;  // frozen joints get dq = 0: their rows of A are lambda * e_i and of g zero
-    if (options.respect_limits) clampToLimits(robot, q_trial);
-    const double trial = maskedError(q_trial, e_trial);
+  }
+
+  const Robot& robot_;
+  const Eigen::Isometry3d& target_;
+  const NumericalIkOptions& options_;
+  const int n_;
+  std::array<int, 6> rows_{};
+  int m_ = 0;
+  Matrix6Xd J_full_;
+  Eigen::MatrixXd J_, A_;
+  Eigen::VectorXd q_, e_, e_trial_, g_, dq_, q_trial_;
+  Eigen::Isometry3d pose_;
+  double residual_ = 0.0;
+};
+
+/// A uniformly random configuration within the limits.
+Eigen::VectorXd randomConfiguration(const Robot& robot, std::mt19937_64& rng) {
+  Eigen::VectorXd q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& j = robot.joints()[i];
+    q[i] = j.lower + (j.upper - j.lower) * uniform01(rng);
+  }
+  return q;
+}
+
+std::string notConvergedReason(const NumericalIkOptions& options, const NumericalIkResult& result) {
+  std::ostringstream out;
+  out << "no solution within tolerance " << options.tolerance << " after " << result.iterations << " iterations (" << result.attempts
+      << " starts); best residual " << result.residual << (options.respect_limits ? " with the joint limits respected" : "")
+      << "; the target may be out of reach";
+  return out.str();
+}
+
+}  // namespace
+
+NumericalIkResult solveIkNumerical(const Robot& robot, const Eigen::Isometry3d& target, const NumericalIkOptions& options) {
+  if (!target.matrix().allFinite()) throw std::invalid_argument("IK target pose has a non-finite entry");
+  DampedLeastSquares solver(robot, target, options);
+  NumericalIkResult result;
+  result.residual = solver.start(options.initial ? *options.initial : robot.midConfiguration());
+  result.q = solver.q();
+  result.attempts = 1;
+  std::mt19937_64 rng(options.seed);
+  int attempt_iterations = 0;
+  double window_start_residual = result.residual;  // progress check every kWindow iterations
+  constexpr int kWindow = 10;
+  double extra_damping = 1.0;  // raised after a rejected step, lowered after an accepted one
+  while (result.iterations < options.max_iterations && result.residual >= options.tolerance) {
+    // Restart somewhere else when an attempt stagnates (less than halved its error over the last
+    // window) or hits its cap: converging attempts finish quickly, stuck ones cost little.
+    if (attempt_iterations > 0 && attempt_iterations % kWindow == 0) {
+      if (solver.residual() > 0.5 * window_start_residual) attempt_iterations = options.iterations_per_attempt;
+      window_start_residual = solver.residual();
+    }
+    if (attempt_iterations >= options.iterations_per_attempt) {
+      window_start_residual = solver.start(randomConfiguration(robot, rng));
+      attempt_iterations = 0;
+      extra_damping = 1.0;
+      ++result.attempts;
+    }
+    // Sugihara's damping: lambda = E + w_bar, E = e^T e / 2, so steps are Gauss-Newton near a solution.
+    const double lambda = (0.5 * solver.residual() * solver.residual() + 1e-9) * extra_damping;
+    const bool accepted = solver.step(lambda);
     ++result.iterations;
     ++attempt_iterations;
-    if (trial < residual) {
-      q = q_trial;
-      e = e_trial;
-      residual = trial;
+    if (accepted) {
       extra_damping = std::max(1.0, extra_damping * 0.1);
-      if (residual < best) {
-        best = residual;
-        best_q = q;
+      if (solver.residual() < result.residual) {  // the best of all attempts so far
+        result.residual = solver.residual();
+        result.q = solver.q();
       }
     } else {
       extra_damping *= 10.0;
       if (extra_damping > 1e8) attempt_iterations = options.iterations_per_attempt;  // a local minimum: restart
-      maskedError(q, e);  // restore J_full for q
     }
   }
-  result.q = best_q;
-  result.residual = best;
-  if (best < options.tolerance) {
+  if (result.residual < options.tolerance) {
     result.status = IkStatus::Solved;
   } else {
-    std::ostringstream out;
-    out << "no solution within tolerance " << options.tolerance << " after " << result.iterations
-        << " iterations (" << result.attempts << " starts); best residual " << best
-        << (options.respect_limits ? " with the joint limits respected" : "")
-        << "; the target may be out of reach";
     result.status = IkStatus::NotConverged;
-    result.reason = out.str();
+    result.reason = notConvergedReason(options, result);
   }
   return result;
 }

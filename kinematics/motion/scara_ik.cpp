@@ -99,100 +99,94 @@ std::optional<ScaraGeometry> ScaraGeometry::fromRobot(const Robot& robot, std::s
   return g;
 }
 
-ScaraIkResult solveScaraIk(const Robot& robot, const ScaraGeometry& g, const ScaraTarget& target) {
-  ScaraIkResult result;
-  const auto& joints = robot.joints();
-  if (!target.position.allFinite() || (target.heading && !std::isfinite(*target.heading))) {
-    result.status = IkStatus::OutOfReach;
-    result.reason = "target has a non-finite value (NaN or infinity)";
-    return result;
-  }
-  const Eigen::Vector2d r = target.position.head<2>() - g.axis1;
-  const double r_squared = r.squaredNorm();  // no square root on the solved path
+namespace {
+
+/// True when the target's distance r from joint 1's axis (squared) is within the arm's reach.
+bool withinReach(const ScaraGeometry& g, double r_squared) {
   const double reach = g.a1 + g.a2, gap = std::abs(g.a1 - g.a2);
-  if (r_squared > (reach + kReachTolerance) * (reach + kReachTolerance) ||
-      (gap > kReachTolerance && r_squared < (gap - kReachTolerance) * (gap - kReachTolerance))) {
-    const double rr = std::sqrt(r_squared);
-    std::ostringstream out;
-    out.precision(6);
-    if (rr > reach) {
-      out << "too far: r = " << rr << " m > a1 + a2 = " << reach << " m";
-    } else {
-      out << "too close: r = " << rr << " m < |a1 - a2| = " << gap << " m";
-    }
-    out << " (r: distance from joint 1's axis in the base x-y plane)";
-    result.status = IkStatus::OutOfReach;
-    result.reason = out.str();
-    return result;
-  }
+  return r_squared <= (reach + kReachTolerance) * (reach + kReachTolerance) &&
+         !(gap > kReachTolerance && r_squared < (gap - kReachTolerance) * (gap - kReachTolerance));
+}
+
+/// Why it is not: too far or too close.
+std::string reachProblem(const ScaraGeometry& g, double r_squared) {
+  const double reach = g.a1 + g.a2, gap = std::abs(g.a1 - g.a2);
+  const double rr = std::sqrt(r_squared);
+  std::ostringstream out;
+  out.precision(6);
+  if (rr > reach) out << "too far: r = " << rr << " m > a1 + a2 = " << reach << " m";
+  else out << "too close: r = " << rr << " m < |a1 - a2| = " << gap << " m";
+  out << " (r: distance from joint 1's axis in the base x-y plane)";
+  return out.str();
+}
+
+/// The planar two-link triangle for a target at r from joint 1's axis: the elbow's opening |u2|
+/// and the two angles u1 is made of, u1 = target_angle -+ elbow_angle.
+struct ElbowTriangle {
+  double u2_magnitude, target_angle, elbow_angle;
+};
+ElbowTriangle elbowTriangle(const ScaraGeometry& g, const Eigen::Vector2d& r, double r_squared) {
   const double c2 = std::clamp((r_squared - g.a1 * g.a1 - g.a2 * g.a2) / (2.0 * g.a1 * g.a2), -1.0, 1.0);
   const double s2_magnitude = std::sqrt(1.0 - c2 * c2);
-  const double u2_magnitude = atan2Fast(s2_magnitude, c2);  // acos(c2), from the sine already at hand
-  // u1 = atan2(r) -+ atan2(a2 sin|u2|, a1 + a2 cos u2): the direction of the target less the angle
-  // the elbow opens at joint 1. Three independent atan2 calls for both branches.
-  const double target_angle = atan2Fast(r.y(), r.x());
-  const double elbow_angle = atan2Fast(g.a2 * s2_magnitude, g.a1 + g.a2 * c2);
-  const double q3 = g.sign[2] * (target.position.z() - g.z_home);
-  const bool q3_inside = joints[2].withinLimits(q3);
-  const int branches = u2_magnitude > 0.0 ? 2 : 1;  // stretched or folded: one elbow only
+  // acos(c2) from the sine already at hand; three independent atan2 calls serve both branches.
+  return {atan2Fast(s2_magnitude, c2), atan2Fast(r.y(), r.x()), atan2Fast(g.a2 * s2_magnitude, g.a1 + g.a2 * c2)};
+}
 
-  // Per elbow branch: every candidate value of each revolute joint (wrappings within the limits, or
-  // the wrapped value when none is inside) and whether the branch's values are inside. Strings are
-  // built only to explain a failure, so the solved path allocates nothing.
-  struct Branch {
-    Elbow elbow;
-    std::array<std::array<double, 3>, 4> candidates;
-    std::array<int, 4> count;
-    std::array<bool, 4> inside;
-  };
-  std::array<Branch, 2> branch;  // filled below for each branch used; no zeroing on the hot path
-  for (int b = 0; b < branches; ++b) {
-    Branch& info = branch[b];
-    info.count = {1, 1, 1, 1};
-    const double sign = b == 0 ? -1.0 : 1.0;
-    const double u2 = sign * u2_magnitude;
-    const double u1 = wrapToPi(target_angle - sign * elbow_angle);
-    const double q1 = g.sign[0] * (u1 - g.home1);
-    const double q2 = g.sign[1] * (u2 - g.home2);
-    info.count[0] = revoluteCandidates(q1, joints[0], info.candidates[0], info.inside[0]);
-    info.count[1] = revoluteCandidates(q2, joints[1], info.candidates[1], info.inside[1]);
-    info.candidates[2][0] = q3;
-    info.inside[2] = q3_inside;
-    if (target.heading) {
-      const double q4 = g.sign[3] * (*target.heading - g.heading_home - g.sign[0] * q1 - g.sign[1] * q2);
-      info.count[3] = revoluteCandidates(q4, joints[3], info.candidates[3], info.inside[3]);
-    } else {  // q4 is free: the value nearest 0 within its limits
-      info.candidates[3][0] = std::clamp(0.0, joints[3].lower, joints[3].upper);
-      info.inside[3] = true;
-    }
-    info.elbow = wrapToPi(q2) < 0.0 ? Elbow::Negative : Elbow::Positive;
+/// One elbow branch: every candidate value of each revolute joint (wrappings within the limits, or
+/// the wrapped value when none is inside) and whether the branch's values are inside. Strings are
+/// built only to explain a failure, so the solved path allocates nothing.
+struct Branch {
+  Elbow elbow;
+  std::array<std::array<double, 3>, 4> candidates;
+  std::array<int, 4> count;
+  std::array<bool, 4> inside;
+  bool allInside() const { return inside[0] && inside[1] && inside[2] && inside[3]; }
+};
+
+/// The branch of elbow sign `sign` (-1: q2 < 0 at home signs) with the prismatic value q3, into `info`.
+void elbowBranch(const ScaraGeometry& g, const std::vector<Joint>& joints, const ScaraTarget& target, const ElbowTriangle& t,
+                 double sign, double q3, bool q3_inside, Branch& info) {
+  info.count = {1, 1, 1, 1};
+  const double u2 = sign * t.u2_magnitude;
+  const double u1 = wrapToPi(t.target_angle - sign * t.elbow_angle);
+  const double q1 = g.sign[0] * (u1 - g.home1);
+  const double q2 = g.sign[1] * (u2 - g.home2);
+  info.count[0] = revoluteCandidates(q1, joints[0], info.candidates[0], info.inside[0]);
+  info.count[1] = revoluteCandidates(q2, joints[1], info.candidates[1], info.inside[1]);
+  info.candidates[2][0] = q3;
+  info.inside[2] = q3_inside;
+  if (target.heading) {
+    const double q4 = g.sign[3] * (*target.heading - g.heading_home - g.sign[0] * q1 - g.sign[1] * q2);
+    info.count[3] = revoluteCandidates(q4, joints[3], info.candidates[3], info.inside[3]);
+  } else {  // q4 is free: the value nearest 0 within its limits
+    info.candidates[3][0] = std::clamp(0.0, joints[3].lower, joints[3].upper);
+    info.inside[3] = true;
   }
-  // Solutions within the limits first, then the others.
-  for (const bool want_inside : {true, false}) {
-    for (int b = 0; b < branches; ++b) {
-      const Branch& info = branch[b];
-      const bool inside = info.inside[0] && info.inside[1] && info.inside[2] && info.inside[3];
-      if (inside != want_inside) continue;
-      for (int i1 = 0; i1 < info.count[0]; ++i1)
-        for (int i2 = 0; i2 < info.count[1]; ++i2)
-          for (int i4 = 0; i4 < info.count[3]; ++i4) {
-            if (result.count == ScaraIkResult::kCapacity) {
-              result.truncated = true;
-              continue;
-            }
-            ScaraSolution& s = result.solutions[result.count++];
-            s.q = Eigen::Vector4d(info.candidates[0][i1], info.candidates[1][i2], q3, info.candidates[3][i4]);
-            s.elbow = info.elbow;
-            s.within_limits = inside;
-            s.violated_joints = 0;
-            for (int k = 0; k < 4; ++k)
-              if (!info.inside[k]) s.violated_joints |= 1u << k;
-          }
-    }
-    if (want_inside && result.count > 0) result.status = IkStatus::Solved;
-  }
-  if (result.status == IkStatus::Solved) return result;
-  result.status = IkStatus::OutsideJointLimits;
+  info.elbow = wrapToPi(q2) < 0.0 ? Elbow::Negative : Elbow::Positive;
+}
+
+/// Every combination of the branch's candidates into `result` (up to its capacity).
+void addSolutions(const Branch& info, ScaraIkResult& result) {
+  const bool inside = info.allInside();
+  for (int i1 = 0; i1 < info.count[0]; ++i1)
+    for (int i2 = 0; i2 < info.count[1]; ++i2)
+      for (int i4 = 0; i4 < info.count[3]; ++i4) {
+        if (result.count == ScaraIkResult::kCapacity) {
+          result.truncated = true;
+          continue;
+        }
+        ScaraSolution& s = result.solutions[result.count++];
+        s.q = Eigen::Vector4d(info.candidates[0][i1], info.candidates[1][i2], info.candidates[2][0], info.candidates[3][i4]);
+        s.elbow = info.elbow;
+        s.within_limits = inside;
+        s.violated_joints = 0;
+        for (int k = 0; k < 4; ++k)
+          if (!info.inside[k]) s.violated_joints |= 1u << k;
+      }
+}
+
+/// "every solution violates a joint limit: elbow q2 < 0: d3 = 1.5 m outside [0.25, 1] m; ..."
+std::string limitsReason(const std::array<Branch, 2>& branch, int branches, const std::vector<Joint>& joints) {
   std::string violations;
   for (int b = 0; b < branches; ++b) {
     const Branch& info = branch[b];
@@ -201,7 +195,41 @@ ScaraIkResult solveScaraIk(const Robot& robot, const ScaraGeometry& g, const Sca
       if (!info.inside[k]) list += (list.empty() ? "" : ", ") + describeValue(joints[k], info.candidates[k][0]);
     violations += (violations.empty() ? "" : "; ") + std::string(info.elbow == Elbow::Negative ? "elbow q2 < 0: " : "elbow q2 >= 0: ") + list;
   }
-  result.reason = "every solution violates a joint limit: " + violations;
+  return "every solution violates a joint limit: " + violations;
+}
+
+}  // namespace
+
+ScaraIkResult solveScaraIk(const Robot& robot, const ScaraGeometry& g, const ScaraTarget& target) {
+  ScaraIkResult result;
+  const auto& joints = robot.joints();
+  if (!target.position.allFinite() || (target.heading && !std::isfinite(*target.heading))) {
+    result.reason = "target has a non-finite value (NaN or infinity)";
+    return result;  // OutOfReach
+  }
+  const Eigen::Vector2d r = target.position.head<2>() - g.axis1;
+  const double r_squared = r.squaredNorm();  // no square root on the solved path
+  if (!withinReach(g, r_squared)) {
+    result.reason = reachProblem(g, r_squared);
+    return result;  // OutOfReach
+  }
+  const ElbowTriangle triangle = elbowTriangle(g, r, r_squared);
+  const double q3 = g.sign[2] * (target.position.z() - g.z_home);
+  const bool q3_inside = joints[2].withinLimits(q3);
+  const int branches = triangle.u2_magnitude > 0.0 ? 2 : 1;  // stretched or folded: one elbow only
+  std::array<Branch, 2> branch;  // filled for each branch used; no zeroing on the hot path
+  for (int b = 0; b < branches; ++b) elbowBranch(g, joints, target, triangle, b == 0 ? -1.0 : 1.0, q3, q3_inside, branch[b]);
+  // Solutions within the limits first, then the others.
+  for (const bool want_inside : {true, false})
+    for (int b = 0; b < branches; ++b)
+      if (branch[b].allInside() == want_inside) addSolutions(branch[b], result);
+  const bool any_inside = branch[0].allInside() || (branches == 2 && branch[1].allInside());
+  if (any_inside) {
+    result.status = IkStatus::Solved;
+    return result;
+  }
+  result.status = IkStatus::OutsideJointLimits;
+  result.reason = limitsReason(branch, branches, joints);
   return result;
 }
 
