@@ -53,8 +53,10 @@ TriangleMesh loadMeshFile(const std::string& path) {
   return mesh;
 }
 
-std::vector<LinkMesh> loadLinkMeshes(const Robot& robot) {
+std::vector<LinkMesh> loadLinkMeshes(const Robot& robot, const std::vector<LinkMesh>* reuse) {
   std::map<std::string, std::shared_ptr<const TriangleMesh>> loaded;
+  if (reuse)
+    for (const LinkMesh& mesh : *reuse) loaded[mesh.file] = mesh.mesh;
   std::vector<LinkMesh> meshes;
   for (const LinkVisual& visual : robot.visuals()) {
     auto& mesh = loaded[visual.mesh_file];
@@ -62,6 +64,7 @@ std::vector<LinkMesh> loadLinkMeshes(const Robot& robot) {
     LinkMesh link_mesh;
     link_mesh.link = visual.link;
     link_mesh.mesh = mesh;
+    link_mesh.file = visual.mesh_file;
     const Eigen::Affine3d placement = visual.origin * Eigen::Scaling(visual.scale);
     link_mesh.link_T_mesh = placement.matrix().cast<float>();
     if (visual.colour) link_mesh.colour = Colour(visual.colour->cast<float>().x(), visual.colour->cast<float>().y(),

@@ -22,9 +22,12 @@ struct LinkMesh {
   std::shared_ptr<const TriangleMesh> mesh;
   Eigen::Matrix4f link_T_mesh = Eigen::Matrix4f::Identity();  ///< origin * scale
   std::optional<Colour> colour;
+  std::string file;  ///< the mesh file it was read from
 };
 
 /// The robot's visuals loaded (a file named twice is read once). Empty for a robot without any.
-std::vector<LinkMesh> loadLinkMeshes(const Robot& robot);
+/// The robot's visuals as meshes placed on their links. A file that one of `reuse` was read from is
+/// not read again (after an edit that moved the link frames, only the placements change).
+std::vector<LinkMesh> loadLinkMeshes(const Robot& robot, const std::vector<LinkMesh>* reuse = nullptr);
 
 }  // namespace kinelab

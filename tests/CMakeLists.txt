@@ -18,6 +18,7 @@ add_executable(kinelab_tests
   test_atomic_file.cpp
   test_clik.cpp
   test_descriptions.cpp
+  test_dh_conversion.cpp
   test_ets_text.cpp
   test_fast_trig.cpp
   test_jacobian.cpp

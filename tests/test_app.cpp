@@ -8,6 +8,7 @@
 #include <random>
 #include <thread>
 
+#include "dh_conversion.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file.hpp"
 #include "robot_library.hpp"
@@ -166,6 +167,29 @@ TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
   EXPECT_CONTAINS(state.draft_fault.message, "transform 2:");
   EXPECT_TRUE(state.draft_fault.at(RobotError::Part::Transform, 1));
   EXPECT_TRUE(state.document->robot.joints()[2].isRevolute());  // the last good robot stays
+}
+
+TEST(AppState, ConvertingTheConventionKeepsTheToolAndTheMeshesWhereTheyWere) {
+  AppState state;
+  loadSettled(state, "seed-inverse-ik-start");
+  const SceneResults before = *state.results;
+  state.draft.robot = draftOf(withOtherDhConvention(state.document->robot));
+  state.queueChange(kRobotPart, "convert to modified");
+  applySettled(state);
+  ASSERT_EQ(state.document->robot.dh()->convention, DhConvention::Modified);
+  EXPECT_LT(std::abs(run(state).rms_error_after_settling - before.run->rms_error_after_settling), 1e-12);
+  // Every mesh is placed on its new link frame so that it stays where it was (the files are not read again).
+  const Eigen::VectorXd q = before.document->robot.midConfiguration();
+  const FrameSet old_frames = linkFrames(before.document->robot, q), new_frames = linkFrames(state.document->robot, q);
+  ASSERT_EQ(state.results->link_meshes->size(), before.link_meshes->size());
+  for (std::size_t i = 0; i < before.link_meshes->size(); ++i) {
+    const LinkMesh& was = (*before.link_meshes)[i];
+    const LinkMesh& is = (*state.results->link_meshes)[i];
+    EXPECT_EQ(is.mesh, was.mesh) << "mesh " << i << " was read again";
+    const Eigen::Matrix4d world_was = old_frames.link[was.link].matrix() * was.link_T_mesh.cast<double>();
+    const Eigen::Matrix4d world_is = new_frames.link[is.link].matrix() * is.link_T_mesh.cast<double>();
+    EXPECT_TRUE(matricesNear(world_is, world_was, 1e-6)) << "mesh " << i;  // link_T_mesh is float
+  }
 }
 
 TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {

@@ -55,8 +55,13 @@ void computeWorkspace(const SceneDocument& d, SceneResults& r, const ComputeOpti
 void computeSideParts(const SceneDocument& d, const SceneResults* previous, SceneResults& r, const ComputeOptions& compute) {
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
   const bool same_robot = before && before->robot == d.stamps.robot;
-  if (before && before->loaded == d.stamps.loaded && previous->link_meshes) r.link_meshes = previous->link_meshes;
-  else if (d.display.options[ViewItem::Meshes] && !d.robot.visuals().empty())
+  if (same_robot && before->loaded == d.stamps.loaded && previous->link_meshes) {
+    r.link_meshes = previous->link_meshes;
+  } else if (before && before->loaded == d.stamps.loaded && previous->link_meshes) {
+    // Another robot of the same load (a D-H edit, a convention change): the same files, placed
+    // on the new link frames.
+    r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot, previous->link_meshes.get()));
+  } else if (d.display.options[ViewItem::Meshes] && !d.robot.visuals().empty())
     computePart(r.problems, [&] { r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot)); });
   if (d.motion) {
     if (same_robot && before->path == d.stamps.path && previous->feasibility) r.feasibility = previous->feasibility;

@@ -207,6 +207,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     state.view_aspect = aspect;
     state.comparison.reset();
     state.ik_message.clear();
+    state.convention_offer.reset();
     state.dragged_waypoint = -1;
     state.say("loading " + name_or_path + " ...");
     commit(state, std::move(document));

@@ -79,6 +79,7 @@ struct AppState {
   std::shared_ptr<const SceneDocument> document;  ///< committed; the worker computes its results
   DocumentDraft draft;
   DraftFault draft_fault;  ///< shown next to the table, its row marked
+  std::optional<DhConvention> convention_offer;  ///< the other convention picked: convert or reinterpret?
   DocumentHistory history;
   ResultsWorker worker;
   std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "angles.hpp"
+#include "dh_conversion.hpp"
 #include "robot_library.hpp"
 #include "panels.hpp"
 #include "widgets.hpp"
@@ -31,18 +32,45 @@ void subjectPicker(AppState& state) {
     state.queue(ActionKind::Load, state.file_box);
 }
 
+/// The convention radio buttons. Picking the other one asks what is meant: the same arm in the
+/// other convention (a new table, the same FK), or the same numbers read the other way (another
+/// arm). True when the draft changed.
+bool conventionChoice(AppState& state) {
+  DhTable& table = *state.draft.robot.table;
+  for (const DhConvention c : {DhConvention::Standard, DhConvention::Modified}) {
+    if (c == DhConvention::Modified) ImGui::SameLine();
+    if (ImGui::RadioButton(c == DhConvention::Standard ? "standard" : "modified (Craig)", table.convention == c) && c != table.convention)
+      state.convention_offer = c;
+  }
+  if (!state.convention_offer) return false;
+  const DhConvention chosen = *state.convention_offer;
+  bool changed = false;
+  ImGui::TextWrapped("To the %s convention:", dhConventionName(chosen));
+  if (ImGui::Button("convert the arm")) {
+    try {
+      state.draft.robot = draftOf(withOtherDhConvention(robotFromDraft(state.draft.robot, state.document->robot)));
+      changed = true;
+    } catch (const std::exception& e) {
+      state.say(std::string("convert: ") + e.what(), true);
+    }
+    state.convention_offer.reset();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same arm and tool pose, a new table (a and alpha move one row)");
+  ImGui::SameLine();
+  if (ImGui::Button("read the numbers anew")) {
+    table.convention = chosen;
+    changed = true;
+    state.convention_offer.reset();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same numbers in the other convention: another arm");
+  ImGui::SameLine();
+  if (ImGui::Button("cancel")) state.convention_offer.reset();
+  return changed;
+}
+
 bool dhTable(AppState& state) {
   DhTable& table = *state.draft.robot.table;
-  bool changed = false;
-  int convention = table.convention == DhConvention::Standard ? 0 : 1;
-  bool picked = ImGui::RadioButton("standard", &convention, 0);
-  ImGui::SameLine();
-  picked |= ImGui::RadioButton("modified (Craig)", &convention, 1);
-  if (picked) {
-    const DhConvention chosen = convention == 0 ? DhConvention::Standard : DhConvention::Modified;
-    changed = chosen != table.convention;
-    table.convention = chosen;
-  }
+  bool changed = conventionChoice(state);
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame;
   if (!ImGui::BeginTable("dh", 8, flags)) return changed;
   for (const char* heading : {"joint", "type", "a m", "alpha deg", "d m", "theta deg", "lower", "upper"}) ImGui::TableSetupColumn(heading);
