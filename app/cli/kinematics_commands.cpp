@@ -252,53 +252,65 @@ IkRequest parseIkRequest(const CommandLine& line) {
 
 namespace {
 
-/// What a solver found, in both forms the command prints.
-struct IkReport {
-  bool solved = false;
-  std::string reason;
+/// What the chosen solver found.
+struct IkAnswer {
+  std::optional<ScaraIkResult> closed_form;
+  std::optional<NumericalIkResult> numerical;
+  bool solved() const { return closed_form ? closed_form->status == IkStatus::Solved : numerical->status == IkStatus::Solved; }
+  const std::string& reason() const { return closed_form ? closed_form->reason : numerical->reason; }
 };
 
-IkReport reportClosedForm(const IkRequest& r, JsonWriter& json, std::ostream& text) {
-  ScaraTarget target{r.position, {}};
-  if (!r.orientation.empty()) target.heading = r.orientation[0];
-  const ScaraIkResult result = solveScaraIk(r.robot, *r.scara, target);
-  json.key("solver").value("closed-form SCARA").key("status").value(ikStatusName(result.status));
-  if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
-  json.key("solutions").beginArray();
-  text << "Closed-form SCARA IK: " << ikStatusName(result.status) << ", " << result.count << " solution(s)"
-       << (r.orientation.empty() ? " (tool angle not given: q4 free, set to 0)" : "") << '\n';
-  for (int k = 0; k < result.count; ++k) {
-    const ScaraSolution& s = result.solutions[k];
-    const Eigen::VectorXd q = s.q;
-    json.beginObject().key("q").value(Eigen::MatrixXd(q)).key("within_limits").value(s.within_limits);
-    json.key("elbow").value(s.elbow == Elbow::Negative ? "q2<0" : "q2>=0");
-    json.key("violated").beginArray();
-    for (int i = 0; i < r.robot.dof(); ++i)
-      if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
-    json.endArray().endObject();
-    text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints))
-         << "] elbow " << (s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0") << ": " << describeConfiguration(r.robot, q) << '\n';
-  }
-  json.endArray();
-  if (result.truncated) text << "  (more solutions exist: list truncated)\n";
-  return {result.status == IkStatus::Solved, result.reason};
-}
-
-IkReport reportNumerical(const IkRequest& r, JsonWriter& json, std::ostream& text) {
-  NumericalIkOptions options;
-  options.max_iterations = r.max_iterations;
+/// The numerical solver's target and task mask: the full pose, the SCARA's tool angle with the
+/// tool pointing as at home (--numerical on a SCARA), or the position alone.
+Eigen::Isometry3d numericalTarget(const IkRequest& r, NumericalIkOptions& options) {
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   target.translation() = r.position;
   if (r.orientation.size() == 3) {
     target.linear() = rotationFromRpy(r.orientation[0], r.orientation[1], r.orientation[2]);
-  } else if (r.orientation.size() == 1) {  // --numerical on a SCARA: tool angle phi, tool pointing as at home
+  } else if (r.orientation.size() == 1) {
     const Eigen::Isometry3d home = forwardKinematics(r.robot, Eigen::VectorXd::Zero(r.robot.dof()));
     target.linear() = Eigen::AngleAxisd(r.orientation[0] - toolHeading(home.linear()), Eigen::Vector3d::UnitZ()) * home.linear();
     options.mask = {true, true, true, false, false, true};
   } else {
     options.mask = kPositionOnly;
   }
-  const NumericalIkResult result = solveIkNumerical(r.robot, target, options);
+  return target;
+}
+
+IkAnswer solveRequest(const IkRequest& r) {
+  IkAnswer answer;
+  if (r.numerical) {
+    NumericalIkOptions options;
+    options.max_iterations = r.max_iterations;
+    const Eigen::Isometry3d target = numericalTarget(r, options);
+    answer.numerical = solveIkNumerical(r.robot, target, options);
+  } else {
+    ScaraTarget target{r.position, {}};
+    if (!r.orientation.empty()) target.heading = r.orientation[0];
+    answer.closed_form = solveScaraIk(r.robot, *r.scara, target);
+  }
+  return answer;
+}
+
+const char* elbowName(Elbow elbow) { return elbow == Elbow::Negative ? "q2<0" : "q2>=0"; }
+
+void writeClosedFormJson(const IkRequest& r, const ScaraIkResult& result, JsonWriter& json) {
+  json.key("solver").value("closed-form SCARA").key("status").value(ikStatusName(result.status));
+  if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
+  json.key("solutions").beginArray();
+  for (int k = 0; k < result.count; ++k) {
+    const ScaraSolution& s = result.solutions[k];
+    json.beginObject().key("q").value(Eigen::MatrixXd(Eigen::VectorXd(s.q))).key("within_limits").value(s.within_limits);
+    json.key("elbow").value(elbowName(s.elbow));
+    json.key("violated").beginArray();
+    for (int i = 0; i < r.robot.dof(); ++i)
+      if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
+    json.endArray().endObject();
+  }
+  json.endArray();
+}
+
+void writeNumericalJson(const NumericalIkResult& result, JsonWriter& json) {
   const bool solved = result.status == IkStatus::Solved;
   json.key("solver").value("numerical (damped least squares)").key("status").value(ikStatusName(result.status));
   if (!solved) json.key("reason").value(result.reason);
@@ -307,18 +319,9 @@ IkReport reportNumerical(const IkRequest& r, JsonWriter& json, std::ostream& tex
   json.key("solutions").beginArray();
   if (solved) json.beginObject().key("q").value(Eigen::MatrixXd(result.q)).key("within_limits").value(true).endObject();
   json.endArray();
-  text << "Numerical IK (" << (r.orientation.empty() ? "position only" : "position and orientation")
-       << "): " << ikStatusName(result.status) << " after " << result.iterations << " iterations (" << result.attempts
-       << " start(s)), residual " << result.residual << '\n';
-  if (solved) text << "  [within limits] " << describeConfiguration(r.robot, result.q) << '\n';
-  if (!r.scara) text << "  (one solution; " << r.not_scara << ")\n";
-  return {solved, result.reason};
 }
 
-}  // namespace
-
-int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
-  const IkRequest r = parseIkRequest(line);
+std::string ikJson(const IkRequest& r, const IkAnswer& answer) {
   JsonWriter json;
   beginRobotJson(json, r.robot);
   json.key("target").beginObject().key("position").value(Eigen::MatrixXd(r.position));
@@ -328,13 +331,48 @@ int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
     json.endArray();
   }
   json.endObject();
+  if (answer.closed_form) writeClosedFormJson(r, *answer.closed_form, json);
+  else writeNumericalJson(*answer.numerical, json);
+  json.endObject();
+  return json.str() + "\n";
+}
+
+void writeClosedFormText(const IkRequest& r, const ScaraIkResult& result, std::ostream& text) {
+  text << "Closed-form SCARA IK: " << ikStatusName(result.status) << ", " << result.count << " solution(s)"
+       << (r.orientation.empty() ? " (tool angle not given: q4 free, set to 0)" : "") << '\n';
+  for (int k = 0; k < result.count; ++k) {
+    const ScaraSolution& s = result.solutions[k];
+    text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints))
+         << "] elbow " << (s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0") << ": " << describeConfiguration(r.robot, Eigen::VectorXd(s.q))
+         << '\n';
+  }
+  if (result.truncated) text << "  (more solutions exist: list truncated)\n";
+}
+
+void writeNumericalText(const IkRequest& r, const NumericalIkResult& result, std::ostream& text) {
+  text << "Numerical IK (" << (r.orientation.empty() ? "position only" : "position and orientation")
+       << "): " << ikStatusName(result.status) << " after " << result.iterations << " iterations (" << result.attempts
+       << " start(s)), residual " << result.residual << '\n';
+  if (result.status == IkStatus::Solved) text << "  [within limits] " << describeConfiguration(r.robot, result.q) << '\n';
+  if (!r.scara) text << "  (one solution; " << r.not_scara << ")\n";
+}
+
+std::string ikText(const IkRequest& r, const IkAnswer& answer) {
   std::ostringstream text;
   text << describeRobot(r.robot) << '\n';
-  const IkReport report = r.numerical ? reportNumerical(r, json, text) : reportClosedForm(r, json, text);
-  json.endObject();
-  out << (r.json ? json.str() + "\n" : text.str());
-  if (!report.solved) {
-    err << "kinelab: ik: no solution: " << report.reason << '\n';
+  if (answer.closed_form) writeClosedFormText(r, *answer.closed_form, text);
+  else writeNumericalText(r, *answer.numerical, text);
+  return text.str();
+}
+
+}  // namespace
+
+int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
+  const IkRequest r = parseIkRequest(line);
+  const IkAnswer answer = solveRequest(r);
+  out << (r.json ? ikJson(r, answer) : ikText(r, answer));
+  if (!answer.solved()) {
+    err << "kinelab: ik: no solution: " << answer.reason() << '\n';
     return 1;
   }
   return 0;
