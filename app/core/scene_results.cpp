@@ -51,18 +51,24 @@ void computeWorkspace(const SceneDocument& d, SceneResults& r, const ComputeOpti
   r.workspace_preview = previewOf(*r.workspace_points);
 }
 
+/// The meshes: the previous ones for the same robot; the same files placed on the new link
+/// frames for another robot of the same load (a D-H edit, a convention change); else read.
+void linkMeshes(const SceneDocument& d, const SceneResults* previous, SceneResults& r) {
+  const bool same_load = previous && previous->document->stamps.loaded == d.stamps.loaded && previous->link_meshes;
+  if (same_load && previous->document->stamps.robot == d.stamps.robot) {
+    r.link_meshes = previous->link_meshes;
+  } else if (same_load) {
+    r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot, previous->link_meshes.get()));
+  } else if (d.display.options[ViewItem::Meshes] && !d.robot.visuals().empty()) {
+    computePart(r.problems, [&] { r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot)); });
+  }
+}
+
 /// The parts that do not depend on the run: meshes, feasibility, workspace, reach.
 void computeSideParts(const SceneDocument& d, const SceneResults* previous, SceneResults& r, const ComputeOptions& compute) {
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
   const bool same_robot = before && before->robot == d.stamps.robot;
-  if (same_robot && before->loaded == d.stamps.loaded && previous->link_meshes) {
-    r.link_meshes = previous->link_meshes;
-  } else if (before && before->loaded == d.stamps.loaded && previous->link_meshes) {
-    // Another robot of the same load (a D-H edit, a convention change): the same files, placed
-    // on the new link frames.
-    r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot, previous->link_meshes.get()));
-  } else if (d.display.options[ViewItem::Meshes] && !d.robot.visuals().empty())
-    computePart(r.problems, [&] { r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot)); });
+  linkMeshes(d, previous, r);
   if (d.motion) {
     if (same_robot && before->path == d.stamps.path && previous->feasibility) r.feasibility = previous->feasibility;
     else computePart(r.problems, [&] { r.feasibility = std::make_shared<const PathFeasibility>(checkPathFeasibility(d.robot, d.motion->path, 0.05)); });
