@@ -88,7 +88,7 @@ std::vector<Joint> readJoints(const Field& field, const Units& units) {
     joint.name = j.child("name").text();
     for (const Joint& other : joints)
       if (other.name == joint.name) j.child("name").fail("joint name " + quote(joint.name) + " is used twice");
-    joint.type = j.child("type").choice({"revolute", "prismatic"}) == "revolute" ? JointType::Revolute : JointType::Prismatic;
+    joint.type = j.child("type").choice(kJointTypeNames);
     const Field limits = j.child("limits");
     const double scale = joint.isRevolute() ? units.angle : units.length;
     const std::vector<double> lu = limits.numbers(2, joint.isRevolute() ? ranges::kAngle : ranges::kLength, scale);
@@ -104,8 +104,7 @@ std::vector<Joint> readJoints(const Field& field, const Units& units) {
 DhTable readDh(const Field& field, const std::vector<Joint>& joints, const Units& units) {
   field.expectMap({"convention", "rows"});
   DhTable table;
-  table.convention = field.child("convention").choice({"standard", "modified"}) == "standard" ? DhConvention::Standard
-                                                                                            : DhConvention::Modified;
+  table.convention = field.child("convention").choice(kDhConventionNames);
   const Field rows = field.child("rows");
   if (rows.sequenceSize() != joints.size())
     rows.fail("has " + std::to_string(rows.sequenceSize()) + " rows for " + std::to_string(joints.size()) +

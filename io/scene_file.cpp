@@ -89,24 +89,19 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
   for (std::size_t i = 0; i + 1 < count; ++i) {
     const Field s = segments.element(i);
     s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle"});
-    const std::string type = s.child("type").choice({"line", "semicircle", "arc-through", "centre-arc"});
     SegmentPlan segment;
+    segment.kind = s.child("type").choice(kSegmentKindNames);
     segment.duration = s.child("duration").number(ranges::kPathDuration);
     segment.law = s.has("timing") ? s.child("timing").choice(kTimingLawNames) : TimingLaw::Linear;
     if (s.has("axis")) segment.axis = point(s.child("axis"), 1.0);
     if (s.has("accel_fraction")) segment.accel_fraction = s.child("accel_fraction").number(ranges::kAccelFraction);
-    if (type == "line") {
-      segment.kind = SegmentKind::Line;
-    } else if (type == "semicircle") {
-      segment.kind = SegmentKind::Semicircle;
+    if (segment.kind == SegmentKind::Semicircle) {
       segment.counterclockwise = s.child("direction").choice({"counterclockwise", "clockwise"}) == "counterclockwise";
-    } else if (type == "arc-through") {
-      segment.kind = SegmentKind::ThreePointArc;
+    } else if (segment.kind == SegmentKind::ThreePointArc) {
       segment.via = point(s.child("via"), units.length);
-    } else {
+    } else if (segment.kind == SegmentKind::CentreArc) {
       // The file gives the centre (what a reader checks against a drawing); the plan keeps the
       // angle, from which the centre follows once the ends are known: the two must agree.
-      segment.kind = SegmentKind::CentreArc;
       segment.angle = s.child("angle").number(ranges::kAngle, units.angle);
       const Eigen::Vector3d centre = point(s.child("centre"), units.length);
       const PathSegment from_centre = build(s, [&] {

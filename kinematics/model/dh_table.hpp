@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "joint.hpp"
+#include "name_table.hpp"
 
 namespace kinelab {
 
@@ -15,9 +16,9 @@ enum class DhConvention {
   Modified,
 };
 
-inline const char* dhConventionName(DhConvention c) {
-  return c == DhConvention::Standard ? "standard" : "modified";
-}
+inline constexpr NameTable<DhConvention, 2> kDhConventionNames{
+    {{{DhConvention::Standard, "standard"}, {DhConvention::Modified, "modified"}}}};
+inline const char* dhConventionName(DhConvention c) { return kDhConventionNames.name(c); }
 
 /// One row: lengths in m, angles in rad. For a revolute joint `theta` is the constant offset added
 /// to the joint variable; for a prismatic joint `d` is. In the modified convention `a` and `alpha`

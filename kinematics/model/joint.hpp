@@ -3,13 +3,14 @@
 
 #include <string>
 
+#include "name_table.hpp"
+
 namespace kinelab {
 
 enum class JointType { Revolute, Prismatic };
 
-inline const char* jointTypeName(JointType type) {
-  return type == JointType::Revolute ? "revolute" : "prismatic";
-}
+inline constexpr NameTable<JointType, 2> kJointTypeNames{{{{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}}};
+inline const char* jointTypeName(JointType type) { return kJointTypeNames.name(type); }
 
 /// One joint. `lower` <= `upper`, both finite, in rad (revolute) or m (prismatic).
 struct Joint {

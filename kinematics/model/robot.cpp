@@ -100,15 +100,6 @@ void appendDhRow(ElementaryTransformSequence& ets, DhConvention convention, cons
 
 }  // namespace
 
-const char* descriptionKindName(DescriptionKind kind) {
-  switch (kind) {
-    case DescriptionKind::DenavitHartenberg: return "dh";
-    case DescriptionKind::ElementaryTransforms: return "ets";
-    case DescriptionKind::Screws: return "screws";
-  }
-  return "?";
-}
-
 Robot::Robot(Info info, std::vector<Joint> joints, DescriptionKind primary)
     : info_(std::move(info)), joints_(std::move(joints)), primary_(primary) {
   checkJoints(joints_);

@@ -13,6 +13,7 @@
 #include "joint.hpp"
 #include "kinematic_chain.hpp"
 #include "link_visual.hpp"
+#include "name_table.hpp"
 #include "screw_model.hpp"
 
 namespace kinelab {
@@ -32,7 +33,10 @@ class RobotError : public std::invalid_argument {
   int index_;
 };
 
-const char* descriptionKindName(DescriptionKind kind);
+inline constexpr NameTable<DescriptionKind, 3> kDescriptionKindNames{{{{DescriptionKind::DenavitHartenberg, "dh"},
+                                                                      {DescriptionKind::ElementaryTransforms, "ets"},
+                                                                      {DescriptionKind::Screws, "screws"}}}};
+inline const char* descriptionKindName(DescriptionKind kind) { return kDescriptionKindNames.name(kind); }
 
 /// A robot. Build it with one of the factories; they validate everything and throw
 /// std::invalid_argument naming the field at fault (sizes, NaN, reversed limits, improper rotations,

@@ -1,6 +1,8 @@
 // Outcome of an inverse-kinematics query: a status the caller must look at, never a silent success.
 #pragma once
 
+#include "name_table.hpp"
+
 namespace kinelab {
 
 enum class IkStatus {
@@ -11,15 +13,11 @@ enum class IkStatus {
   NotApplicable,       ///< the solver does not handle this robot (e.g. closed form on a non-SCARA)
 };
 
-inline const char* ikStatusName(IkStatus status) {
-  switch (status) {
-    case IkStatus::Solved: return "solved";
-    case IkStatus::OutsideJointLimits: return "outside joint limits";
-    case IkStatus::OutOfReach: return "out of reach";
-    case IkStatus::NotConverged: return "not converged";
-    case IkStatus::NotApplicable: return "not applicable";
-  }
-  return "?";
-}
+inline constexpr NameTable<IkStatus, 5> kIkStatusNames{{{{IkStatus::Solved, "solved"},
+                                                        {IkStatus::OutsideJointLimits, "outside joint limits"},
+                                                        {IkStatus::OutOfReach, "out of reach"},
+                                                        {IkStatus::NotConverged, "not converged"},
+                                                        {IkStatus::NotApplicable, "not applicable"}}}};
+inline const char* ikStatusName(IkStatus status) { return kIkStatusNames.name(status); }
 
 }  // namespace kinelab

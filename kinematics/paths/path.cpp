@@ -50,16 +50,6 @@ PathSegment arc(SegmentKind kind, const Eigen::Vector3d& from, const Eigen::Vect
 
 }  // namespace
 
-const char* segmentKindName(SegmentKind kind) {
-  switch (kind) {
-    case SegmentKind::Line: return "line";
-    case SegmentKind::CentreArc: return "centre-arc";
-    case SegmentKind::ThreePointArc: return "arc-through";
-    case SegmentKind::Semicircle: return "semicircle";
-  }
-  return "?";
-}
-
 PathSegment makeLine(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration, TimingLaw law) {
   checkCoordinates(from, "line start");
   checkCoordinates(to, "line end");

@@ -7,12 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "name_table.hpp"
 #include "timing_law.hpp"
 
 namespace kinelab {
 
 enum class SegmentKind { Line, CentreArc, ThreePointArc, Semicircle };
-const char* segmentKindName(SegmentKind kind);
+/// In the order scene files list them.
+inline constexpr NameTable<SegmentKind, 4> kSegmentKindNames{{{{SegmentKind::Line, "line"},
+                                                              {SegmentKind::Semicircle, "semicircle"},
+                                                              {SegmentKind::ThreePointArc, "arc-through"},
+                                                              {SegmentKind::CentreArc, "centre-arc"}}}};
+inline const char* segmentKindName(SegmentKind kind) { return kSegmentKindNames.name(kind); }
 
 /// One segment. Geometry in the base frame, m. Arcs (every kind but Line) are
 /// p(u) = centre + cos(u angle) radial + sin(u angle) (axis x radial) + u rise axis, u in [0, 1]:
