@@ -132,10 +132,8 @@ void changeDocument(AppState& state, const Action& action) {
 /// Undo or redo: `document` (null when there is nothing to take back) becomes the committed one.
 void restore(AppState& state, std::shared_ptr<const SceneDocument> document, const std::string& what) {
   if (!document) return;
-  state.draft = draftOf(*document);
-  state.draft_fault = {};
   state.view.time = std::min(state.view.time, documentDuration(*document));
-  commit(state, std::move(document));
+  replaceDocument(state, std::move(document));
   state.say(what);
 }
 
@@ -199,8 +197,6 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
   try {
     auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path));
     state.subject = name_or_path;
-    state.draft = draftOf(*document);
-    state.draft_fault = {};
     state.history.clear();
     state.view = initialView(*document);
     state.frame_camera = true;
@@ -210,10 +206,16 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     state.convention_offer.reset();
     state.dragged_waypoint = -1;
     state.say("loading " + name_or_path + " ...");
-    commit(state, std::move(document));
+    replaceDocument(state, std::move(document));
   } catch (const std::exception& e) {
     state.say(e.what(), true);
   }
+}
+
+void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document) {
+  state.draft = draftOf(*document);
+  state.draft_fault = {};
+  commit(state, std::move(document));
 }
 
 void applyPending(AppState& state, double aspect) {

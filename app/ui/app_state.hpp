@@ -125,6 +125,9 @@ struct AppState {
 /// Loads the scene or robot and asks for its results; on failure keeps what was shown and says why
 /// in the status line. `aspect` is the 3-D view's, for framing the camera.
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect);
+/// Makes `document` the committed one without an undo step (a load, an undo, a still's request):
+/// the draft follows it and its results are asked for.
+void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document);
 /// Applies the queued actions in order, then takes the worker's newest results if there are new
 /// ones (nothing throws out of it: failures go to the status line).
 void applyPending(AppState& state, double aspect);

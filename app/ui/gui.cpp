@@ -123,9 +123,7 @@ void applyRequest(const RenderRequest& request, AppState& state) {
   SceneDocument document = *state.document;
   applyRequest(request, document, state.view);
   document.stamps.workspace = freshStamp();  // the density or colouring may have changed
-  state.draft = draftOf(document);
-  state.document = std::make_shared<const SceneDocument>(std::move(document));
-  state.worker.request(state.document);
+  replaceDocument(state, std::make_shared<const SceneDocument>(std::move(document)));
 }
 
 /// The value at quantile `q` of `values` (nearest rank).
