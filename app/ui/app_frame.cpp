@@ -179,7 +179,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
 }
 
-void AppFrame::drawPanels(AppState& state, float W, float /*H*/, float middle_height) {
+void AppFrame::drawPanels(AppState& state, float W, float middle_height) {
   const float scale = state.settings.ui_scale;
   const float left = kLeftWidth * scale, right = kRightWidth * scale, bottom = kBottomHeight * scale;
   fixedWindow("Robot, jog, pose", ImVec2(0, 0), ImVec2(left, middle_height));
@@ -264,7 +264,7 @@ void AppFrame::frame(AppState& state, double dt) {
       if (state.view.time >= duration) state.view.playing = false;
     }
     // Until a newly loaded document's results are in, the previous picture stays and the panels wait.
-    if (state.ready()) drawPanels(state, W, H, middle_height);
+    if (state.ready()) drawPanels(state, W, middle_height);
     drawStatusLine(state, W, H, status);
     if (state.ready()) handleViewportInput(state, left, 0.0f, W - left - right, middle_height);
 

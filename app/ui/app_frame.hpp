@@ -45,7 +45,7 @@ class AppFrame {
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };
-  void drawPanels(AppState& state, float width, float height, float middle_height);
+  void drawPanels(AppState& state, float width, float middle_height);
   void drawStatusLine(AppState& state, float width, float height, float status_height);
   void takeScreenshots(AppState& state);
   ViewKey drawn_;
