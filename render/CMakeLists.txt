@@ -12,7 +12,10 @@ add_library(kinelab_scene STATIC
   arm_bodies.cpp
   camera.cpp
   colour_map.cpp
+  font_file.cpp
+  glyph_atlas.cpp
   image.cpp
+  label_layout.cpp
   link_meshes.cpp
   procedural_shapes.cpp
   scene_builder.cpp
@@ -20,7 +23,7 @@ add_library(kinelab_scene STATIC
   workspace_display.cpp
 )
 target_include_directories(kinelab_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics kinelab_view_vocabulary PRIVATE kinelab_file_output assimp::assimp PNG::PNG kinelab_warnings)
+target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics kinelab_view_vocabulary PRIVATE kinelab_file_output assimp::assimp PNG::PNG PkgConfig::stb kinelab_warnings)
 
 add_library(kinelab_render STATIC
   egl_context.cpp

@@ -1,10 +1,15 @@
 // The OpenGL renderer of a Scene: meshes, wide lines, point sprites, translucent bodies, labels.
 #include "renderer.hpp"
 
+#include "font_file.hpp"
+#include "label_layout.hpp"
+
 #include <algorithm>
+#include <cstddef>
+#include <iostream>
+#include <mutex>
 #include <cstring>
 #include <stdexcept>
-#include <stb_easy_font.h>
 #include <vector>
 
 namespace kinelab {
@@ -40,18 +45,17 @@ void uploadAttribute(GLuint buffer, const std::vector<T>& data, GLuint location,
   glVertexAttribPointer(location, components, type, normalised, sizeof(T), nullptr);
 }
 
-/// Line and text vertices streamed each frame.
+/// Line vertices streamed each frame.
 struct StreamVertex {
   float x, y, z;
   std::uint8_t rgba[4];
 };
-static_assert(sizeof(StreamVertex) == 16, "stb_easy_font's vertex layout");
 
-void setStreamLayout(GLuint vao, GLuint vbo, GLint position_components) {
+void setStreamLayout(GLuint vao, GLuint vbo) {
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, position_components, GL_FLOAT, GL_FALSE, sizeof(StreamVertex), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(StreamVertex), nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(StreamVertex), reinterpret_cast<void*>(12));
 }
@@ -84,17 +88,27 @@ Renderer::Renderer(const std::string& shader_directory)
     : mesh_program_(requireContext(shader_directory), {"mesh.vert", "mesh.frag"}),
       line_program_(shader_directory, {"line.vert", "line.geom", "line.frag"}),
       point_program_(shader_directory, {"point.vert", "point.frag"}),
-      text_program_(shader_directory, {"text.vert", "text.frag"}) {
+      text_program_(shader_directory, {"text.vert", "text.frag"}),
+      font_file_(findFontFile()) {
   glGenVertexArrays(1, &stream_vao_);
   glGenBuffers(1, &stream_vbo_);
+  glGenVertexArrays(1, &text_vao_);
+  glGenBuffers(1, &text_vbo_);
   glGenBuffers(1, &text_ibo_);
+  static std::once_flag said;  // one notice per process, however many renderers it makes
+  std::call_once(said, [] {
+    if (const std::string notice = fontFallbackNotice(); !notice.empty()) std::cerr << "kinelab: " << notice << "\n";
+  });
 }
 
 Renderer::~Renderer() {
   meshes_.clear();
   clouds_.clear();
+  atlases_.clear();
   glDeleteVertexArrays(1, &stream_vao_);
   glDeleteBuffers(1, &stream_vbo_);
+  glDeleteVertexArrays(1, &text_vao_);
+  glDeleteBuffers(1, &text_vbo_);
   glDeleteBuffers(1, &text_ibo_);
 }
 
@@ -176,7 +190,7 @@ void Renderer::drawLines(const Scene& scene, bool on_top, const Eigen::Vector2f&
   }
   if (batches.empty()) return;
   streamVertices(stream_vbo_, vertices);
-  setStreamLayout(stream_vao_, stream_vbo_, 3);
+  setStreamLayout(stream_vao_, stream_vbo_);
   line_program_.use();
   line_program_.set("view", view_);
   line_program_.set("projection", projection_);
@@ -203,67 +217,155 @@ void Renderer::drawPoints(const Scene& scene) {
   glBindVertexArray(0);
 }
 
+namespace {
+
+/// Text, leader lines and the caption's panel, streamed each frame: a negative u marks a solid quad.
+struct TextVertex {
+  float x, y, u, v;
+  std::uint8_t rgba[4];
+};
+
+class TextQuads {
+ public:
+  void glyphs(const std::vector<GlyphQuad>& quads, const Colour& colour, const Eigen::Vector2f& shift = Eigen::Vector2f::Zero()) {
+    for (const GlyphQuad& q : quads)
+      add(q.screen_min + shift, q.screen_max + shift, q.uv_min, q.uv_max, colour);
+  }
+  void solid(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, const Colour& colour) {
+    add(lo, hi, Eigen::Vector2f::Constant(-1.0f), Eigen::Vector2f::Constant(-1.0f), colour);
+  }
+  /// A line `width` px wide from a to b, as one quad.
+  void line(const Eigen::Vector2f& a, const Eigen::Vector2f& b, float width, const Colour& colour) {
+    const Eigen::Vector2f along = (b - a).normalized(), side = 0.5f * width * Eigen::Vector2f(-along.y(), along.x());
+    const Eigen::Vector2f corners[4] = {a - side, b - side, b + side, a + side};
+    for (const Eigen::Vector2f& p : corners) vertices_.push_back(vertex(p, Eigen::Vector2f(-1, -1), colour));
+  }
+  const std::vector<TextVertex>& vertices() const { return vertices_; }
+
+ private:
+  static TextVertex vertex(const Eigen::Vector2f& p, const Eigen::Vector2f& uv, const Colour& c) {
+    TextVertex v{p.x(), p.y(), uv.x(), uv.y(), {}};
+    for (int k = 0; k < 4; ++k) v.rgba[k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+    return v;
+  }
+  void add(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, const Eigen::Vector2f& uv_lo, const Eigen::Vector2f& uv_hi,
+           const Colour& c) {
+    vertices_.push_back(vertex(lo, uv_lo, c));
+    vertices_.push_back(vertex(Eigen::Vector2f(hi.x(), lo.y()), Eigen::Vector2f(uv_hi.x(), uv_lo.y()), c));
+    vertices_.push_back(vertex(hi, uv_hi, c));
+    vertices_.push_back(vertex(Eigen::Vector2f(lo.x(), hi.y()), Eigen::Vector2f(uv_lo.x(), uv_hi.y()), c));
+  }
+  std::vector<TextVertex> vertices_;
+};
+
+/// Glyphs with a light halo (four offsets underneath), so text reads over dark bodies too.
+void haloText(TextQuads& out, const GlyphAtlas& atlas, const std::string& text, const Eigen::Vector2f& top_left, const Colour& colour) {
+  std::vector<GlyphQuad> quads;
+  atlas.layout(text, top_left, quads);
+  const float d = std::max(1.0f, std::round(atlas.pixelHeight() / 16.0f));
+  for (const Eigen::Vector2f& shift : {Eigen::Vector2f(-d, 0), Eigen::Vector2f(d, 0), Eigen::Vector2f(0, -d), Eigen::Vector2f(0, d)})
+    out.glyphs(quads, Colour(1.0f, 1.0f, 1.0f, 0.85f), shift);
+  out.glyphs(quads, colour);
+}
+
+}  // namespace
+
+struct Renderer::GpuAtlas {
+  GlyphAtlas atlas;
+  GLuint texture = 0;
+  ~GpuAtlas() { glDeleteTextures(1, &texture); }
+};
+
+const Renderer::GpuAtlas& Renderer::atlasFor(float pixel_height) {
+  const int px = std::clamp(static_cast<int>(std::lround(pixel_height)), 6, 160);
+  std::unique_ptr<GpuAtlas>& slot = atlases_[px];
+  if (slot) return *slot;
+  slot = std::make_unique<GpuAtlas>(GpuAtlas{font_file_ ? GlyphAtlas::fromFontFile(*font_file_, static_cast<float>(px))
+                                                        : GlyphAtlas::builtIn(static_cast<float>(px))});
+  glGenTextures(1, &slot->texture);
+  glBindTexture(GL_TEXTURE_2D, slot->texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, slot->atlas.width(), slot->atlas.height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+               slot->atlas.coverage().data());
+  // Glyphs are placed on whole pixels at their rasterised size: nearest sampling keeps them crisp.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return *slot;
+}
+
 void Renderer::drawText(const Scene& scene, const Eigen::Matrix4f& view_projection, const Eigen::Vector2f& viewport) {
-  // stb_easy_font draws 7 px high glyphs: twice that reads on a projector at 720p, three times at 1080p.
-  const float kScale = std::max(1.0f, std::floor(viewport.y() / 330.0f));
-  const float line_height = 10.0f * kScale;
-  std::vector<StreamVertex> vertices;
-  std::vector<char> buffer;
-  auto addText = [&](float x, float y, const std::string& text, const Colour& colour) {
-    buffer.resize(text.size() * 300 + 64);  // stb_easy_font needs about 270 bytes per character
-    char* text_ptr = const_cast<char*>(text.c_str());
-    unsigned char rgba[4] = {0, 0, 0, 0};
-    const int quads = stb_easy_font_print(0, 0, text_ptr, rgba, buffer.data(), static_cast<int>(buffer.size()));
-    const auto* quad_vertices = reinterpret_cast<const StreamVertex*>(buffer.data());
-    // A light halo first (four offsets), so labels read over dark bodies too.
-    const Colour halo(1.0f, 1.0f, 1.0f, 0.85f);
-    const float offsets[5][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}, {0, 0}};
-    for (int pass = 0; pass < 5; ++pass) {
-      const Colour& c = pass < 4 ? halo : colour;
-      for (int v = 0; v < quads * 4; ++v) {
-        StreamVertex out = streamVertex(Eigen::Vector3f(x + kScale * quad_vertices[v].x + offsets[pass][0],
-                                                        y + kScale * quad_vertices[v].y + offsets[pass][1], 0.0f),
-                                        c);
-        vertices.push_back(out);
-      }
+  std::vector<ScreenBox> obstacles;
+  if (!scene.caption.empty()) {
+    TextQuads quads;
+    const GpuAtlas& caption_font = atlasFor(scene.caption_px);
+    const GlyphAtlas& font = caption_font.atlas;
+    const float margin = std::round(0.75f * font.pixelHeight());
+    std::vector<std::string> lines;  // wrapped to the view: a caption is never cut off
+    for (const std::string& line : scene.caption)
+      for (std::string& part : font.wrap(line, viewport.x() - 2.0f * margin)) lines.push_back(std::move(part));
+    float widest = 0.0f;
+    for (const std::string& line : lines) widest = std::max(widest, font.textWidth(line));
+    const Eigen::Vector2f lo(margin / 2, margin / 2);
+    const Eigen::Vector2f hi(margin + widest + margin / 2, margin + font.lineHeight() * static_cast<float>(lines.size()) + margin / 4);
+    quads.solid(lo, hi, scene.caption_panel);  // keeps the caption legible over the cloud
+    obstacles.push_back({lo, hi});
+    for (std::size_t line = 0; line < lines.size(); ++line) {
+      std::vector<GlyphQuad> glyphs;
+      font.layout(lines[line], Eigen::Vector2f(margin, margin + font.lineHeight() * static_cast<float>(line)), glyphs);
+      quads.glyphs(glyphs, scene.caption_colour);
     }
-  };
+    submitText(quads.vertices().data(), quads.vertices().size(), caption_font.texture, viewport);
+  }
+  TextQuads quads;
+  const GpuAtlas& label_font = atlasFor(scene.label_px);
+  const GlyphAtlas& font = label_font.atlas;
+  std::vector<const Label*> shown;
+  std::vector<Eigen::Vector2f> anchors, sizes;
   for (const Label& label : scene.labels) {
     const Eigen::Vector4f clip = view_projection * label.position.homogeneous();
     if (clip.w() <= 1e-6f) continue;
     const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
     if (ndc.cwiseAbs().maxCoeff() > 1.0f) continue;
-    const float x = (ndc.x() + 1.0f) / 2.0f * viewport.x() + 6.0f;
-    const float y = (1.0f - ndc.y()) / 2.0f * viewport.y() - 6.0f;
-    addText(std::round(x), std::round(y), label.text, label.colour);
+    shown.push_back(&label);
+    anchors.emplace_back((ndc.x() + 1.0f) / 2.0f * viewport.x(), (1.0f - ndc.y()) / 2.0f * viewport.y());
+    sizes.emplace_back(font.textWidth(label.text), font.lineHeight());
   }
-  if (!scene.caption.empty()) {
-    // A pale panel behind the caption keeps it legible over the cloud.
-    int widest = 0;
-    for (const std::string& line : scene.caption)
-      widest = std::max(widest, stb_easy_font_width(const_cast<char*>(line.c_str())));
-    const float right = 12.0f + kScale * static_cast<float>(widest) + 8.0f;
-    const float bottom = 12.0f + line_height * static_cast<float>(scene.caption.size()) + 4.0f;
-    const Colour panel(1.0f, 1.0f, 1.0f, 0.75f);
-    for (const Eigen::Vector2f& corner : {Eigen::Vector2f(4, 4), Eigen::Vector2f(right, 4), Eigen::Vector2f(right, bottom),
-                                          Eigen::Vector2f(4, bottom)})
-      vertices.push_back(streamVertex(Eigen::Vector3f(corner.x(), corner.y(), 0.0f), panel));
+  const float gap = std::max(2.0f, std::round(font.pixelHeight() / 4.0f));
+  const std::vector<PlacedLabel> placed = placeLabels(anchors, sizes, viewport, gap, obstacles);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    if (!placed[i].leader) continue;
+    const Eigen::Vector2f nearest = anchors[i].cwiseMax(placed[i].box.min).cwiseMin(placed[i].box.max);
+    if ((nearest - anchors[i]).norm() > 1.0f) quads.line(anchors[i], nearest, std::max(1.0f, font.pixelHeight() / 12.0f), shown[i]->colour);
   }
-  for (std::size_t line = 0; line < scene.caption.size(); ++line)
-    addText(12.0f, 12.0f + line_height * static_cast<float>(line), scene.caption[line], Colour(0.1f, 0.1f, 0.1f, 1.0f));
-  if (vertices.empty()) return;
+  for (std::size_t i = 0; i < placed.size(); ++i) haloText(quads, font, shown[i]->text, placed[i].box.min, shown[i]->colour);
+  submitText(quads.vertices().data(), quads.vertices().size(), label_font.texture, viewport);
+}
+
+void Renderer::submitText(const void* text_vertices, std::size_t count, GLuint texture, const Eigen::Vector2f& viewport) {
+  if (count == 0) return;
   std::vector<std::uint32_t> indices;
-  indices.reserve(vertices.size() / 4 * 6);
-  for (std::uint32_t q = 0; q < vertices.size() / 4; ++q)
+  indices.reserve(count / 4 * 6);
+  for (std::uint32_t q = 0; q < count / 4; ++q)
     indices.insert(indices.end(), {4 * q, 4 * q + 1, 4 * q + 2, 4 * q, 4 * q + 2, 4 * q + 3});
-  streamVertices(stream_vbo_, vertices);
-  setStreamLayout(stream_vao_, stream_vbo_, 2);
+  glBindVertexArray(text_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, text_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(TextVertex)), text_vertices, GL_STREAM_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(TextVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(TextVertex), reinterpret_cast<void*>(offsetof(TextVertex, rgba)));
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, text_ibo_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                GL_STREAM_DRAW);
   text_program_.use();
   text_program_.set("viewport", viewport);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glBindVertexArray(0);
 }
 

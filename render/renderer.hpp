@@ -5,7 +5,10 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+
+#include "glyph_atlas.hpp"
 
 #include "scene.hpp"
 #include "shader_program.hpp"
@@ -27,6 +30,7 @@ class Renderer {
  private:
   struct GpuMesh;
   struct GpuCloud;
+  struct GpuAtlas;
   const GpuMesh& upload(const std::shared_ptr<const TriangleMesh>& mesh);
   const GpuCloud& upload(const std::shared_ptr<const PointCloudData>& cloud);
   void dropExpired();
@@ -34,6 +38,10 @@ class Renderer {
   void drawLines(const Scene& scene, bool on_top, const Eigen::Vector2f& viewport);
   void drawPoints(const Scene& scene);
   void drawText(const Scene& scene, const Eigen::Matrix4f& view_projection, const Eigen::Vector2f& viewport);
+  /// The font rasterised at this size (rounded to whole pixels), made and uploaded on first use.
+  const GpuAtlas& atlasFor(float pixel_height);
+  /// Draws `count` of the text pass's vertices (four a quad) with this atlas texture.
+  void submitText(const void* text_vertices, std::size_t count, GLuint texture, const Eigen::Vector2f& viewport);
 
   ShaderProgram mesh_program_;
   ShaderProgram line_program_;
@@ -41,7 +49,10 @@ class Renderer {
   ShaderProgram text_program_;
   std::map<const void*, std::unique_ptr<GpuMesh>> meshes_;
   std::map<const void*, std::unique_ptr<GpuCloud>> clouds_;
-  GLuint stream_vao_ = 0, stream_vbo_ = 0, text_ibo_ = 0;  ///< per-frame lines and text
+  std::optional<std::string> font_file_;  ///< none: the built-in bitmap font
+  std::map<int, std::unique_ptr<GpuAtlas>> atlases_;  ///< by pixel height
+  GLuint stream_vao_ = 0, stream_vbo_ = 0;            ///< per-frame lines
+  GLuint text_vao_ = 0, text_vbo_ = 0, text_ibo_ = 0;  ///< per-frame text
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity(), projection_ = Eigen::Matrix4f::Identity();
   Eigen::Vector3f eye_ = Eigen::Vector3f::Zero();
 };

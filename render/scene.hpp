@@ -43,7 +43,7 @@ struct PointSet {
   float size_px = 2.0f;
 };
 
-/// Text anchored at a world point, drawn in screen space just right of it.
+/// Text anchored at a world point, drawn in screen space beside it (where no other label is).
 struct Label {
   Eigen::Vector3f position = Eigen::Vector3f::Zero();
   std::string text;
@@ -59,7 +59,11 @@ struct Scene {
   std::vector<LineSet> lines;
   std::vector<PointSet> points;
   std::vector<Label> labels;
-  std::vector<std::string> caption;  ///< lines of text at the top-left corner
+  std::vector<std::string> caption;  ///< lines of text at the top-left corner, UTF-8
+  float label_px = 16.0f;            ///< glyph height of the labels, px (the UI scale multiplies it)
+  float caption_px = 16.0f;          ///< glyph height of the caption, px
+  Colour caption_colour{0.1f, 0.1f, 0.1f, 1.0f};
+  Colour caption_panel{1.0f, 1.0f, 1.0f, 0.75f};  ///< behind the caption
 };
 
 }  // namespace kinelab

@@ -67,6 +67,7 @@ add_executable(kinelab_render_tests
   test_link_meshes.cpp
   test_render_gl.cpp
   test_scene_builder.cpp
+  test_text_layout.cpp
   test_view_vocabulary.cpp
   test_workspace_display.cpp
 )

@@ -32,6 +32,36 @@ INSTANTIATE_TEST_SUITE_P(Cases, GoldenImage, ::testing::ValuesIn(readGoldenCases
                            return name;
                          });
 
+/// Every printable ASCII character and the signs the panels and captions print, in the 3-D view's
+/// font at two sizes (the caption at UI scale 1.5, the labels at scale 2), one label merged.
+Image glyphSheet() {
+  Scene scene;
+  scene.caption = {"Glyph sheet: DejaVu Sans from fonts-dejavu-core, caption at 30 px",
+                   " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ",
+                   "[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~",
+                   "\u00B0 \u03B8 \u03C6 \u03C8 \u00B1 \u00B7 \u00B2 \u00B3   q1 = 30\u00B0  \u03C9 = 2\u00B7\u03C0 rad/s  "
+                   "x\u00B2 + y\u00B3 \u2264 0.5 \u00B1 1e\u22129  puma560"};
+  scene.caption_px = 30.0f;
+  scene.label_px = 36.0f;
+  scene.camera.distance = 2.0;
+  for (const char* text : {"P2, tool", "0, 1", "x", "0Oo \u03B8\u03C6\u03C8"})
+    scene.labels.push_back({Eigen::Vector3f(0.0f, 0.0f, -0.2f), text, Colour(0.1f, 0.1f, 0.6f, 1.0f)});
+  HeadlessPlatform& platform = goldenRenderer().platform;
+  platform.beginFrame();
+  goldenRenderer().renderer.draw(scene, kGoldenWidth, kGoldenHeight);
+  platform.endFrame();
+  return platform.capture();
+}
+
+TEST(GoldenImage, GlyphSheet) {
+  const Image actual = glyphSheet();
+  if (goldenUpdateRequested()) {
+    writePng(actual, kGoldenFolder + "/glyph-sheet.png");
+    GTEST_SKIP() << "updated " << kGoldenFolder << "/glyph-sheet.png: look at it before committing";
+  }
+  EXPECT_TRUE(matchesGolden(actual, kGoldenFolder + "/glyph-sheet.png", "glyph-sheet", kFailureFolder));
+}
+
 TEST(GoldenHarness, IdenticalRenderPassesAndOneDegreeFails) {
   const std::vector<std::string> pose{"seed-scara", "--q", "35,-70,0.8,60", "--deg", "--show", "link-frames"};
   const std::vector<std::string> moved{"seed-scara", "--q", "36,-70,0.8,60", "--deg", "--show", "link-frames"};

@@ -24,10 +24,9 @@ bool hasDisplay() {
 }  // namespace
 
 const std::vector<std::string>& valuedOptions(const std::string& command) {
-  static const std::vector<std::string> gui{"frames", "state", "screenshot", "ui-scale"};
   static const std::vector<std::string> others{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"};
   if (command == "render") return renderValuedOptions();
-  return command == "gui" ? gui : others;
+  return command == "gui" ? guiValuedOptions() : others;
 }
 
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {

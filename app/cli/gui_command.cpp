@@ -3,8 +3,13 @@
 
 namespace kinelab {
 
+const std::vector<std::string>& guiValuedOptions() {
+  static const std::vector<std::string> names{"frames", "state", "screenshot", "places", "ui-scale"};
+  return names;
+}
+
 GuiRequest parseGuiRequest(const CommandLine& line) {
-  line.allowOnly({"frames", "state", "screenshot", "ui-scale"});
+  line.allowOnly(guiValuedOptions());
   if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
   GuiRequest request;
   if (!line.positional.empty()) request.subject = line.positional[0];
@@ -12,6 +17,7 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
   request.max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
   request.state = line.textOption("state");
   request.screenshot = line.textOption("screenshot");
+  request.places = line.textOption("places");
   return request;
 }
 

@@ -8,7 +8,10 @@
 
 namespace kinelab {
 
-/// kinelab gui [SCENE|ROBOT] [--frames N] [--state FILE] [--screenshot FILE] [--ui-scale S], checked.
+/// The options of `gui` that take a value.
+const std::vector<std::string>& guiValuedOptions();
+/// kinelab gui [SCENE|ROBOT] [--frames N] [--state FILE] [--screenshot FILE] [--places FILE]
+/// [--ui-scale S], checked.
 GuiRequest parseGuiRequest(const CommandLine& line);
 /// Opens the window for `kinelab gui ...`. Returns the exit status.
 int runGuiCommand(const CommandLine& line, std::ostream& out);

@@ -83,6 +83,9 @@ Camera cameraFor(const SceneResults& results, const ViewState& view, const Camer
   return camera;
 }
 
+// Glyph heights at UI scale 1: the panels' font size, which reads at 1280x720 on a projector.
+constexpr float kLabelPixels = 18.0f, kCaptionPixels = 20.0f;
+
 Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detail) {
   const SceneDocument& d = *r.document;
   SceneContent content;
@@ -101,7 +104,10 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.workspace_surface = r.workspace_surface;
   content.reach = r.reach;
   content.caption = caption(d, content.q, view.time);
-  return buildScene(content, d.display.options, view.camera);
+  Scene scene = buildScene(content, d.display.options, view.camera);
+  scene.label_px = kLabelPixels * view.text_scale;
+  scene.caption_px = kCaptionPixels * view.text_scale;
+  return scene;
 }
 
 }  // namespace kinelab

@@ -16,6 +16,7 @@ struct ViewState {
   double speed = 1.0;    ///< run seconds per wall second
   bool jogging = false;  ///< the arm shows `pose`, not the run (always so without a run)
   Eigen::VectorXd pose;  ///< the jog pose, in the joints' units (rad, m)
+  float text_scale = 1.0f;  ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
 };
 
 /// The view a newly loaded document opens with: its display time, its rest configuration, jogging

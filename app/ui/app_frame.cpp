@@ -11,6 +11,7 @@
 #include "image.hpp"
 #include "frame_scene.hpp"
 #include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {
@@ -25,7 +26,9 @@ void fixedWindow(const char* name, ImVec2 position, ImVec2 size) {
 }
 
 void section(const char* title, bool open, void (*panel)(AppState&), AppState& state) {
-  if (ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+  const bool shown = ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+  markItem(state, std::string("header ") + title);
+  if (shown) {
     ImGui::PushID(title);
     panel(state);
     ImGui::PopID();
@@ -50,17 +53,19 @@ double AppFrame::viewportAspect(FramebufferSize size, float ui_scale) {
 
 namespace {
 
+/// Where the world point `p` shows in the view at (x, y), width x height window pixels.
+Eigen::Vector2f viewportPixel(const Camera& camera, const Eigen::Vector3d& p, float x, float y, float width, float height) {
+  const double aspect = width / std::max(height, 1.0f);
+  const Eigen::Vector4f clip = projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera) * p.cast<float>().homogeneous();
+  return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
+}
+
 /// Waypoints are picked and dragged in the fixed views, in their plane (top: x-y, side: x-z,
 /// front: y-z). True while a waypoint is being dragged.
 bool dragWaypoints(AppState& state, float x, float y, float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
   const Camera& camera = state.view.camera;
-  const double aspect = width / std::max(height, 1.0f);
-  const Eigen::Matrix4f view_projection = projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera);
-  auto toScreen = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector4f clip = view_projection * p.cast<float>().homogeneous();
-    return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
-  };
+  auto toScreen = [&](const Eigen::Vector3d& p) { return viewportPixel(camera, p, x, y, width, height); };
   const std::vector<Eigen::Vector3d>& waypoints = state.draft.motion->plan.waypoints;
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     for (std::size_t i = 0; i < waypoints.size(); ++i)
@@ -125,6 +130,16 @@ void handleKeys(AppState& state) {
 
 void AppFrame::handleViewportInput(AppState& state, float x, float y, float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
+  if (state.record_places) {
+    state.places["view"] = {x, y, x + width, y + height};
+    if (state.draft.motion) {
+      const auto& waypoints = state.draft.motion->plan.waypoints;
+      for (std::size_t i = 0; i < waypoints.size(); ++i) {
+        const Eigen::Vector2f at = viewportPixel(state.view.camera, waypoints[i], x, y, width, height);
+        state.places["waypoint P" + std::to_string(i)] = {at.x(), at.y(), at.x(), at.y()};
+      }
+    }
+  }
   const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
   const bool mouse_here = !io.WantCaptureMouse && inside;
   bool dragging = false;
@@ -152,7 +167,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   }
   const ViewState& view = state.view;
   const ViewKey key{state.results.get(), state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
-                    view.jogging ? view.pose : Eigen::VectorXd(), width, height};
+                    view.jogging ? view.pose : Eigen::VectorXd(), view.text_scale, width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
   // results, the camera, the jog pose); a newly loaded scene is drawn in full at once.
   ViewKey same_time = drawn_;
@@ -179,8 +194,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
 }
 
-void AppFrame::drawPanels(AppState& state, float W, float middle_height) {
-  const float scale = state.settings.ui_scale;
+void AppFrame::drawPanels(AppState& state, float scale, float W, float middle_height) {
   const float left = kLeftWidth * scale, right = kRightWidth * scale, bottom = kBottomHeight * scale;
   fixedWindow("Robot, jog, pose", ImVec2(0, 0), ImVec2(left, middle_height));
   section("Robot", true, robotPanel, state);
@@ -238,12 +252,14 @@ void AppFrame::frame(AppState& state, double dt) {
   const FramebufferSize size = platform_.framebufferSize();
   bool frame_open = false;
   try {
-    const float scale = state.settings.ui_scale;
-    if (scale != applied_scale_ || state.settings.light_theme != applied_light_) {  // chosen in the View panel
-      imgui_.setStyle(scale, state.settings.light_theme);
-      applied_scale_ = scale;
+    if (state.settings.ui_scale != applied_scale_ || state.settings.light_theme != applied_light_) {  // chosen in the View panel
+      imgui_.setStyle(state.settings.ui_scale, state.settings.light_theme);
+      applied_scale_ = state.settings.ui_scale;
       applied_light_ = state.settings.light_theme;
     }
+    // Layout sizes are in pixels: the UI scale times the monitor's content scale.
+    const float scale = state.settings.ui_scale * imgui_.contentScale();
+    state.view.text_scale = scale;
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
     ImGuiIO& io = ImGui::GetIO();
@@ -264,7 +280,7 @@ void AppFrame::frame(AppState& state, double dt) {
       if (state.view.time >= duration) state.view.playing = false;
     }
     // Until a newly loaded document's results are in, the previous picture stays and the panels wait.
-    if (state.ready()) drawPanels(state, W, middle_height);
+    if (state.ready()) drawPanels(state, scale, W, middle_height);
     drawStatusLine(state, W, H, status);
     if (state.ready()) handleViewportInput(state, left, 0.0f, W - left - right, middle_height);
 

@@ -42,10 +42,11 @@ class AppFrame {
     double time = -1.0;
     bool jogging = false;
     Eigen::VectorXd pose;
+    float text_scale = 0.0f;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };
-  void drawPanels(AppState& state, float width, float middle_height);
+  void drawPanels(AppState& state, float scale, float width, float middle_height);
   void drawStatusLine(AppState& state, float width, float height, float status_height);
   void takeScreenshots(AppState& state);
   ViewKey drawn_;

@@ -3,7 +3,9 @@
 // change the draft and queue one action; actions are applied at one point per frame.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -108,6 +110,10 @@ struct AppState {
   int dragged_waypoint = -1;    ///< being dragged in the viewport
   bool quit = false;            ///< Ctrl+Q: the window closes after this frame
   bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
+  /// Where the last frame drew the items a window test drives (name -> x0, y0, x1, y1 in window
+  /// pixels), recorded only when asked (`gui --places FILE`), so the test never hard-codes a layout.
+  bool record_places = false;
+  std::map<std::string, std::array<float, 4>> places;
 
   void queue(ActionKind kind, std::string text = "") { pending.push_back({kind, std::move(text)}); }
   /// Commits `parts` of the draft at the next applyPending; `what` names the edit for undo.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -62,6 +63,17 @@ void writeStateDump(const AppState& state, std::ostream& out) {
   out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
+/// The items' places, "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels: easy to read from a
+/// shell test.
+void writePlaces(const AppState& state, const std::string& path) {
+  writeFileAtomically(path, [&](std::ostream& out) {
+    for (const auto& [name, box] : state.places) {
+      out << name << '\t';
+      for (int k = 0; k < 4; ++k) out << std::lround(box[static_cast<std::size_t>(k)]) << (k < 3 ? ' ' : '\n');
+    }
+  });
+}
+
 }  // namespace
 
 int runGui(const GuiRequest& request, std::ostream& out) {
@@ -70,6 +82,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   std::vector<std::string> problems;
   const std::string settings_file = settingsPath();
   AppState state;
+  state.record_places = !request.places.empty();
   state.settings = loadSettings(settings_file, problems);
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
   GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
@@ -88,7 +101,10 @@ int runGui(const GuiRequest& request, std::ostream& out) {
     last = now;
     const bool last_frame = max_frames && frames + 1 == max_frames;
     if (last_frame) settle(state);  // the picture a test keeps shows complete results
+    const auto places_before = std::move(state.places);  // items not drawn this frame drop out
+    state.places.clear();
     frame.frame(state, dt);
+    if (state.record_places && state.places != places_before) writePlaces(state, request.places);
     if (last_frame && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
     if (max_frames) frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());

@@ -1,15 +1,38 @@
-// Dear ImGui on the current context: its stock GLFW and OpenGL3 backends, the style and the UI scale.
+// Dear ImGui on the current context: its stock GLFW and OpenGL3 backends, the style, the font and
+// the UI scale.
 #include "imgui_layer.hpp"
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
-namespace kinelab {
+#include "font_file.hpp"
 
-ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme) : headless_(window == nullptr) {
+namespace kinelab {
+namespace {
+
+// The panels' glyph height at scale 1 (DejaVu Sans at 16 px reads like a 12 pt document font).
+constexpr float kUiFontPixels = 16.0f;
+// Latin-1 (°, ±, ·, ², ³, ×), Greek (θ, φ, ψ), and −, →, ≤, ≥, ‖, …: what the panels print.
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2016, 0x2016, 0x2026, 0x2026,
+                                    0x2192, 0x2192, 0x2212, 0x2212, 0x2264, 0x2265, 0};
+
+float contentScaleOf(GLFWwindow* window) {
+  if (!window) return 1.0f;
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(window, &x, &y);
+  return std::isfinite(x) && x > 0.0f ? x : 1.0f;
+}
+
+}  // namespace
+
+ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
+    : headless_(window == nullptr), content_scale_(contentScaleOf(window)), font_file_(findFontFile()) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -26,18 +49,42 @@ ImGuiLayer::~ImGuiLayer() {
 }
 
 void ImGuiLayer::setStyle(float scale, bool light_theme) {
+  const float pixels_per_unit = scale * content_scale_;
   ImGuiStyle style;
   if (light_theme) ImGui::StyleColorsLight(&style);
   else ImGui::StyleColorsDark(&style);
   style.WindowRounding = 0.0f;
-  style.ScaleAllSizes(scale);
+  style.ScaleAllSizes(pixels_per_unit);
   ImGui::GetStyle() = style;
-  // The default font is a 13 px bitmap: scaling it keeps one font atlas (no font files needed).
-  ImGui::GetIO().FontGlobalScale = scale;
+  loadFont(pixels_per_unit);
+}
+
+void ImGuiLayer::loadFont(float pixels_per_unit) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  io.FontGlobalScale = 1.0f;
+  if (font_file_) {
+    // Rasterised at the size it is drawn, so text stays crisp at every scale (no FontGlobalScale).
+    ImFontConfig config;
+    config.OversampleH = 2;  // sub-pixel horizontal placement; vertical stays on the pixel grid
+    config.OversampleV = 1;
+    io.Fonts->AddFontFromFileTTF(font_file_->c_str(), std::round(kUiFontPixels * pixels_per_unit), &config, kGlyphRanges);
+  } else {
+    // The built-in 13 px bitmap, drawn at a whole multiple (the nearest to the scale) so it stays sharp.
+    ImFontConfig config;
+    config.SizePixels = 13.0f * std::max(1.0f, std::round(pixels_per_unit));
+    io.Fonts->AddFontDefault(&config);
+  }
+  io.Fonts->Build();
+  if (font_uploaded_) {  // before the first frame the backend uploads it itself
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
 }
 
 void ImGuiLayer::newFrame(int width, int height, double dt) {
   ImGui_ImplOpenGL3_NewFrame();
+  font_uploaded_ = true;
   if (headless_) {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));

@@ -2,13 +2,18 @@
 // input backend too) or headless (no input; the display size is set per frame).
 #pragma once
 
+#include <optional>
+#include <string>
+
 struct GLFWwindow;
 
 namespace kinelab {
 
 class ImGuiLayer {
  public:
-  /// `window` null: headless. `scale` sizes fonts and widgets (projectors want 1.5 or more).
+  /// `window` null: headless. `scale` sizes fonts and widgets (projectors want 1.5 or more); the
+  /// monitor's content scale multiplies it. The font is the TrueType file findFontFile() finds,
+  /// else ImGui's built-in bitmap font.
   ImGuiLayer(GLFWwindow* window, float scale, bool light_theme);
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
@@ -18,10 +23,17 @@ class ImGuiLayer {
   void newFrame(int width, int height, double dt);
   /// Draws the frame's panels over what is in the framebuffer.
   void render();
+  /// Restyles and rasterises the font anew for this UI scale.
   void setStyle(float scale, bool light_theme);
+  /// The monitor's content scale (1 headless): layout sizes are UI scale x this pixels.
+  float contentScale() const { return content_scale_; }
 
  private:
+  void loadFont(float pixels_per_unit);
   bool headless_;
+  float content_scale_;
+  std::optional<std::string> font_file_;
+  bool font_uploaded_ = false;  ///< the backend has made the font texture (at the first frame)
 };
 
 }  // namespace kinelab

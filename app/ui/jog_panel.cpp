@@ -2,6 +2,8 @@
 // branch shown and selectable, or the reason it is unreachable.
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "numerical_ik.hpp"
@@ -99,12 +101,17 @@ void jogPanel(AppState& state) {
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     double value = q[i] * scale, lower = joint.lower * scale, upper = joint.upper * scale;
     ImGui::PushID(i);
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90.0f * ImGui::GetIO().FontGlobalScale);
+    // Room for the joint's name and the "0" button beside the slider, at any font size.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float beside = ImGui::CalcTextSize(joint.name.c_str()).x + ImGui::CalcTextSize("0").x + 2.0f * style.FramePadding.x +
+                         2.0f * style.ItemInnerSpacing.x + style.ItemSpacing.x;
+    ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - beside, 4.0f * ImGui::GetFontSize()));
     if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper,
                             joint.isRevolute() ? "%.2f deg" : "%.4f m")) {
       startJogging(state);
       state.view.pose[i] = value / scale;
     }
+    markItem(state, "jog " + joint.name);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag, or Ctrl+click to type a value");
     ImGui::SameLine();
     if (ImGui::SmallButton("0")) {

@@ -105,7 +105,7 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
   }
 }
 
-void waypointRows(const PathPlan& plan, PlanEdit& pending) {
+void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
   const std::size_t count = plan.waypoints.size();
   for (std::size_t i = 0; i < count; ++i) {
     ImGui::PushID(static_cast<int>(1000 + i));
@@ -134,6 +134,7 @@ void waypointRows(const PathPlan& plan, PlanEdit& pending) {
     ImGui::SameLine();
     if (ImGui::SmallButton("+"))
       pending.set(label, [i](PathPlan& p) { insertWaypointAfter(p, i); });
+    markItem(state, "path + P" + std::to_string(i));
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(i + 1 == count ? "add a waypoint past the end (a 5 s line)" : "insert a waypoint halfway to the next");
     ImGui::SameLine();
@@ -156,7 +157,7 @@ void pathPanel(AppState& state) {
   PlanEdit pending;
   segmentRows(plan, pending);
   arcShapeRows(plan, pending);
-  waypointRows(plan, pending);
+  waypointRows(state, plan, pending);
   ImGui::TextDisabled("in the top, side and front views, drag a waypoint marker to move it");
   if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
   const PathFeasibility* feasibility = state.results->feasibility.get();

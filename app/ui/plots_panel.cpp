@@ -8,6 +8,7 @@
 
 #include "angles.hpp"
 #include "panels.hpp"
+#include "widgets.hpp"
 
 namespace kinelab {
 namespace {
@@ -112,13 +113,15 @@ void transportAndPlots(AppState& state) {
     ImGui::TextWrapped("Pick a scene in the Robot panel to run CLIK along its path and see the plots here.");
     return;
   }
-  if (ImGui::Button(state.view.playing ? "pause (space)" : "play (space)")) {
+  const bool play = ImGui::Button(state.view.playing ? "pause (space)" : "play (space)");
+  markItem(state, "play");
+  if (play) {
     state.view.playing = !state.view.playing;
     state.view.jogging = false;
     if (state.view.playing && state.view.time >= duration) state.view.time = 0.0;
   }
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(120.0f * ImGui::GetIO().FontGlobalScale);
+  ImGui::SetNextItemWidth(8.0f * ImGui::GetFontSize());
   float speed = static_cast<float>(state.view.speed);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) state.view.speed = speed;
   ImGui::SameLine();

@@ -93,6 +93,7 @@ bool dhTable(AppState& state) {
     }
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     changed |= cell("##a", row.a, 1.0);
+    markItem(state, "dh " + joint.name + " a");
     changed |= cell("##alpha", row.alpha, kDegreesPerRadian);
     changed |= cell("##d", row.d, 1.0);
     changed |= cell("##theta", row.theta, kDegreesPerRadian);

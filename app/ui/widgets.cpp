@@ -20,6 +20,12 @@ bool cell(const char* id, double& value, double scale) {
   return ImGui::IsItemDeactivatedAfterEdit();
 }
 
+void markItem(AppState& state, const std::string& name) {
+  if (!state.record_places) return;
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  state.places[name] = {lo.x, lo.y, hi.x, hi.y};
+}
+
 bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
   ImGui::PushID(label);
   double t[3] = {pose.translation().x(), pose.translation().y(), pose.translation().z()};

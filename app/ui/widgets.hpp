@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "name_table.hpp"
+#include "app_state.hpp"
 
 namespace kinelab {
 
@@ -14,6 +15,9 @@ namespace kinelab {
 /// typing; true once the typing ends (Enter, Tab or a click elsewhere), so that a half-typed
 /// number ("1" of "100") never becomes the robot.
 bool cell(const char* id, double& value, double scale);
+
+/// Records where the last item was drawn under `name` (see AppState::places); free when not asked.
+void markItem(AppState& state, const std::string& name);
 /// Translation (m) and roll-pitch-yaw (deg) of `pose`; true once an edit of them ends.
 bool poseEditor(const char* label, Eigen::Isometry3d& pose);
 /// A point (m) dragged or typed, held to the documented range of lengths. True when it changed.

@@ -4,7 +4,7 @@
 # changes a D-H cell, presses play, drags a joint slider, switches to the top view and drags a
 # waypoint there, adds a waypoint in the Path panel, and the app's state dump on exit
 # (Ctrl+Q) must show each effect. ImGui 1.86 can miss a press and release in one frame, so every
-# press is held for 0.15 s. Coordinates are those of the fixed layout at 1600 x 900, UI scale 1.
+# press is held for 0.15 s.
 set -euo pipefail
 kinelab=$1
 work=$2
@@ -25,38 +25,51 @@ size=$(od -An -tu1 -j16 -N8 "$work/window.png" | tr -s ' ')
 grep -q 'ui_scale' "$work/smoke.json" || fail "the corrupt setting was not reported: $(cat "$work/smoke.json")"
 grep -q '^ui_scale = 1$' "$KINELAB_SETTINGS" || fail "settings not rewritten cleanly"
 
-# 2. Driven with xdotool.
-"$kinelab" gui seed-inverse --state "$work/state.json" &
+# 2. Driven with xdotool, at the places the app says it drew each item (gui --places): the
+# test follows the layout wherever the fonts and the UI scale put things.
+places="$work/places.txt"
+"$kinelab" gui seed-inverse --state "$work/state.json" --places "$places" &
 app=$!
 trap 'kill $app 2>/dev/null || true' EXIT
 window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
 nap 2
+# place NAME: "x0 y0 x1 y1" of the item as last drawn.
+place() {
+  awk -F'\t' -v n="$1" '$1 == n { print $2; found = 1 } END { exit !found }' "$places" || fail "the app drew no '$1' (see $places)"
+}
+centre() { place "$1" | awk '{ printf "%d %d\n", ($1 + $3) / 2, ($2 + $4) / 2 }'; }
 press() { xdotool mousemove --window "$window" "$1" "$2"; nap 0.15; xdotool mousedown 1; nap 0.15; xdotool mouseup 1; nap 0.3; }
 key() { xdotool keydown "$1"; nap 0.15; xdotool keyup "$1"; nap 0.3; }
 # D-H table, row q1, column a: 0.5 -> 0.6 m.
-press 128 164
+press $(centre "dh q1 a")
 key ctrl+a
 xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(150 * p) }')" "0.6"
 key Return
 nap 0.5
-# Play (the button at the bottom left), let it run a second.
-press 53 686
+# Play, let it run a second.
+press $(centre "play")
 nap 1.5
-# Drag the q1 jog slider from its handle to the left.
-xdotool mousemove --window "$window" 258 378; nap 0.15; xdotool mousedown 1; nap 0.15
-for x in 240 200 160 120 80; do xdotool mousemove --window "$window" $x 378; nap 0.1; done
+# Drag the q1 jog slider from its middle (0 deg) to its left end.
+read -r x0 y0 x1 y1 <<< "$(place "jog q1")"
+y=$(( (y0 + y1) / 2 )); x=$(( (x0 + x1) / 2 ))
+xdotool mousemove --window "$window" $x $y; nap 0.15; xdotool mousedown 1; nap 0.15
+for step in 1 2 3 4 5; do xdotool mousemove --window "$window" $(( x - (x - x0 - 4) * step / 5 )) $y; nap 0.1; done
 nap 0.15; xdotool mouseup 1; nap 0.5
 # Top view (a click in the view gives it the keyboard, then key 2), then drag waypoint P1 up the
 # screen (+y).
-press 800 300
+press $(centre "view")
 key 2
-xdotool mousemove --window "$window" 953 172; nap 0.15; xdotool mousedown 1; nap 0.15
-for y in 165 150 140 130 122; do xdotool mousemove --window "$window" 953 $y; nap 0.1; done
+nap 0.5
+read -r x y <<< "$(centre "waypoint P1")"
+xdotool mousemove --window "$window" $x $y; nap 0.15; xdotool mousedown 1; nap 0.15
+for step in 1 2 3 4 5; do xdotool mousemove --window "$window" $x $(( y - 10 * step )); nap 0.1; done
 nap 0.15; xdotool mouseup 1; nap 0.5
 # Path panel (collapse CLIK above it first): "+" on P4 adds a waypoint past the end.
-press 1300 36
-press 1300 57
-press 1560 311
+press $(centre "header CLIK")
+nap 0.3
+press $(centre "header Path")
+nap 0.3
+press $(centre "path + P4")
 key ctrl+q
 wait $app || fail "the app exited with an error"
 trap - EXIT
