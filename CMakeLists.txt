@@ -48,6 +48,7 @@ set(KINELAB_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 add_subdirectory(kinematics)
 add_subdirectory(io)
 add_subdirectory(render)
+add_subdirectory(plot)
 add_subdirectory(app)
 
 if(KINELAB_BUILD_TESTS)

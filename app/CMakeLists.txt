@@ -5,6 +5,7 @@
 # The app's state without widgets: what the user authored, what is computed from it (off the
 # frame, on a worker thread), how it is looked at, and the only way from those to a Scene.
 add_library(kinelab_app_core STATIC
+  core/clik_figures.cpp
   core/document_history.cpp
   core/frame_scene.cpp
   core/render_request.cpp
@@ -16,7 +17,7 @@ add_library(kinelab_app_core STATIC
 )
 target_include_directories(kinelab_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 find_package(Threads REQUIRED)
-target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene Threads::Threads PRIVATE kinelab_warnings)
+target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene kinelab_plot Threads::Threads PRIVATE kinelab_warnings)
 
 # The interactive app: panels, plots, the frame, the GLFW window and the headless stills and bench.
 # Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
@@ -29,7 +30,9 @@ add_library(kinelab_ui STATIC
   ui/gui.cpp
   ui/imgui_layer.cpp
   ui/jog_panel.cpp
+  ui/pane_layout.cpp
   ui/path_panel.cpp
+  ui/plot_widget.cpp
   ui/plots_panel.cpp
   ui/pose_panel.cpp
   ui/robot_panel.cpp
@@ -38,8 +41,9 @@ add_library(kinelab_ui STATIC
   ui/workspace_panel.cpp
 )
 target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
-target_link_libraries(kinelab_ui PUBLIC kinelab_app_core kinelab_render
-                      PRIVATE PkgConfig::imgui PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
+# ImGui is public: the app's state keeps each plot's interaction (ImGui vectors) for its panels.
+target_link_libraries(kinelab_ui PUBLIC kinelab_app_core kinelab_render PkgConfig::imgui
+                      PRIVATE PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
 
 # The command line: every subcommand, its options and its text and JSON output.
 add_library(kinelab_cli STATIC

@@ -19,6 +19,8 @@ class Platform {
   virtual void beginFrame() = 0;
   /// Presents the frame (swaps buffers) or, headless, waits until it is drawn.
   virtual void endFrame() = 0;
+  /// Fills the monitor, or returns to a window (a no-op headless).
+  virtual void setFullscreen(bool) {}
 };
 
 }  // namespace kinelab

@@ -9,7 +9,9 @@ const std::vector<std::string>& guiValuedOptions() {
 }
 
 GuiRequest parseGuiRequest(const CommandLine& line) {
-  line.allowOnly(guiValuedOptions());
+  std::vector<std::string> allowed = guiValuedOptions();
+  allowed.push_back("fullscreen");
+  line.allowOnly(allowed);
   if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
   GuiRequest request;
   if (!line.positional.empty()) request.subject = line.positional[0];
@@ -18,6 +20,7 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
   request.state = line.textOption("state");
   request.screenshot = line.textOption("screenshot");
   request.places = line.textOption("places");
+  request.fullscreen = line.flag("fullscreen");
   return request;
 }
 

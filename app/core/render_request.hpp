@@ -32,6 +32,7 @@ struct RenderRequest {
   int bench = 0;   ///< render this many frames and report frame times instead of writing images
   bool ui = false;  ///< the interactive app's whole frame, panels included
   float ui_scale = 1.0f;
+  bool presentation = false;  ///< with ui: the app in presentation mode (--fullscreen)
   std::string edit;  ///< with --ui --bench: "dh" or "gain", changed every frame
 };
 

@@ -1,6 +1,8 @@
 // One frame of the app: actions, playback, panels, viewport input, the 3-D view and the panels over it.
 #include "app_frame.hpp"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -16,13 +18,42 @@
 namespace kinelab {
 namespace {
 
-// Panel sizes in unscaled pixels; the UI scale multiplies them.
-constexpr float kLeftWidth = 400.0f, kRightWidth = 370.0f, kBottomHeight = 230.0f;
+constexpr float kPresentationText = 1.6f;  // the view's caption and labels in presentation mode
 
-void fixedWindow(const char* name, ImVec2 position, ImVec2 size) {
-  ImGui::SetNextWindowPos(position, ImGuiCond_Always);
-  ImGui::SetNextWindowSize(size, ImGuiCond_Always);
-  ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+/// A pane's window. Widgets leave room for labels as long as "scene or robot" on their right
+/// (ImGui's default of 35 % of a narrow panel cut them short).
+void fixedWindow(const char* name, const PaneBox& box, ImGuiWindowFlags flags = 0) {
+  ImGui::SetNextWindowPos(ImVec2(box.x, box.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
+  ImGui::Begin(name, nullptr, flags | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushItemWidth(-ImGui::CalcTextSize("scene or robot").x - ImGui::GetStyle().ItemInnerSpacing.x);
+}
+
+void endFixedWindow() {
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+/// A splitter strip between panes; returns the mouse position along its axis while dragged.
+std::optional<float> splitter(const char* id, const PaneBox& box, bool vertical) {
+  if (box.width <= 0.0f || box.height <= 0.0f) return std::nullopt;
+  ImGui::SetNextWindowPos(ImVec2(box.x, box.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+  ImGui::Begin(id, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoScrollbar);
+  ImGui::InvisibleButton(id, ImVec2(box.width, box.height));
+  const bool hovered = ImGui::IsItemHovered() || ImGui::IsItemActive();
+  if (hovered) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+  const ImU32 colour = ImGui::GetColorU32(ImGui::IsItemActive() ? ImGuiCol_SeparatorActive : hovered ? ImGuiCol_SeparatorHovered : ImGuiCol_Separator);
+  ImGui::GetWindowDrawList()->AddRectFilled(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), colour);
+  const bool dragged = ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f);
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+  if (!dragged) return std::nullopt;
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  return vertical ? mouse.x - box.width / 2.0f : mouse.y - box.height / 2.0f;
 }
 
 void section(const char* title, bool open, void (*panel)(AppState&), AppState& state) {
@@ -44,11 +75,18 @@ AppFrame::AppFrame(Platform& platform, GLFWwindow* window, const UiSettings& set
       applied_scale_(settings.ui_scale),
       applied_light_(settings.light_theme) {}
 
-double AppFrame::viewportAspect(FramebufferSize size, float ui_scale) {
-  // The status line is about one text line (13 px font plus frame padding) high.
-  const double width = static_cast<double>(size.width) - (kLeftWidth + kRightWidth) * ui_scale;
-  const double height = static_cast<double>(size.height) - kBottomHeight * ui_scale - 21.0 * ui_scale;
-  return width > 1.0 && height > 1.0 ? width / height : 16.0 / 9.0;
+PaneRequest AppFrame::paneRequest(const AppState& state, float width, float height) const {
+  // One line: the font's height with the frame padding above and below (ImGui's frame height).
+  const float font = ImGui::GetIO().Fonts->Fonts.empty() ? 16.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize;
+  const bool has_run = state.results ? state.results->run != nullptr : !state.document || state.document->motion.has_value();
+  return {width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation};
+}
+
+double AppFrame::viewportAspect(const AppState& state) const {
+  const FramebufferSize size = platform_.framebufferSize();
+  const PaneBox view =
+      layoutPanes(state.settings.panes, paneRequest(state, static_cast<float>(size.width), static_cast<float>(size.height))).view;
+  return view.width > 1.0f && view.height > 1.0f ? view.width / view.height : 16.0 / 9.0;
 }
 
 namespace {
@@ -102,7 +140,8 @@ void moveCamera(Camera& camera, float height) {
   if (io.MouseWheel != 0.0f) camera.distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
 }
 
-/// Keys 1-4 pick the view, space plays, P takes a screenshot (none while a panel has the keyboard);
+/// Keys 1-4 pick the view, space plays, P takes a screenshot, Esc leaves presentation mode (none
+/// while a panel has the keyboard); F11 toggles presentation mode;
 /// Ctrl+Z / Ctrl+Shift+Z undo and redo document edits, Ctrl+Q quits (even from a text field).
 void handleKeys(AppState& state) {
   ImGuiIO& io = ImGui::GetIO();
@@ -119,7 +158,10 @@ void handleKeys(AppState& state) {
       state.view.jogging = false;
     }
     if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
+    if (state.presentation && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) state.presentation = false;
   }
+  // F11 from anywhere: the GLFW backend indexes keys by GLFW's codes.
+  if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) state.presentation = !state.presentation;
   // Ctrl+Z is taken from a text field too: ImGui's own undo there covers only the text being typed.
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
     state.queue(io.KeyShift ? ActionKind::Redo : ActionKind::Undo);
@@ -194,26 +236,35 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
 }
 
-void AppFrame::drawPanels(AppState& state, float scale, float W, float middle_height) {
-  const float left = kLeftWidth * scale, right = kRightWidth * scale, bottom = kBottomHeight * scale;
-  fixedWindow("Robot, jog, pose", ImVec2(0, 0), ImVec2(left, middle_height));
-  section("Robot", true, robotPanel, state);
-  section("Jog", true, jogPanel, state);
-  section("Pose & Jacobian", false, posePanel, state);
-  ImGui::End();
-  fixedWindow("CLIK, path, view", ImVec2(W - right, 0), ImVec2(right, middle_height));
-  section("CLIK", true, clikPanel, state);
-  section("Path", false, pathPanel, state);
-  section("Workspace & view", true, workspacePanel, state);
-  ImGui::End();
-  fixedWindow("Plots", ImVec2(0, middle_height), ImVec2(W, bottom));
+void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRequest& request) {
+  if (!state.presentation) {
+    fixedWindow("Robot, jog, pose", panes.left);
+    section("Robot", true, robotPanel, state);
+    section("Jog", true, jogPanel, state);
+    section("Pose & Jacobian", false, posePanel, state);
+    endFixedWindow();
+    fixedWindow("CLIK, path, view", panes.right);
+    section("CLIK", true, clikPanel, state);
+    section("Path", false, pathPanel, state);
+    section("Workspace & view", true, workspacePanel, state);
+    endFixedWindow();
+  }
+  fixedWindow("Plots", panes.plots, ImGuiWindowFlags_NoTitleBar);  // its tabs say what it is
   transportAndPlots(state);
-  ImGui::End();
+  endFixedWindow();
+  const PaneBox* splitters[3] = {&panes.left_splitter, &panes.right_splitter, &panes.plots_splitter};
+  for (int k = 0; k < 3; ++k) {
+    const std::string id = "##splitter" + std::to_string(k);
+    if (const std::optional<float> at = splitter(id.c_str(), *splitters[k], k < 2))
+      state.settings.panes = movedSplitter(state.settings.panes, k, *at, request);
+    markItem(state, "splitter " + std::to_string(k));
+  }
 }
 
-void AppFrame::drawStatusLine(AppState& state, float W, float H, float status) {
-  ImGui::SetNextWindowPos(ImVec2(0, H - status), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(W, status), ImGuiCond_Always);
+void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
+  ImGui::SetNextWindowPos(ImVec2(box.x, box.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().WindowPadding.x, 0.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
   if (state.show_timings) {
@@ -229,6 +280,7 @@ void AppFrame::drawStatusLine(AppState& state, float W, float H, float status) {
   else ImGui::TextUnformatted(state.status.c_str());
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());
   ImGui::End();
+  ImGui::PopStyleVar();
 }
 
 void AppFrame::takeScreenshots(AppState& state) {
@@ -257,19 +309,21 @@ void AppFrame::frame(AppState& state, double dt) {
       applied_scale_ = state.settings.ui_scale;
       applied_light_ = state.settings.light_theme;
     }
-    // Layout sizes are in pixels: the UI scale times the monitor's content scale.
-    const float scale = state.settings.ui_scale * imgui_.contentScale();
-    state.view.text_scale = scale;
+    // Text sizes are in pixels: the UI scale times the monitor's content scale.
+    state.view.text_scale = state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
+    if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
+      platform_.setFullscreen(state.presentation);
+      applied_presentation_ = state.presentation;
+    }
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
     ImGuiIO& io = ImGui::GetIO();
-    const float W = io.DisplaySize.x, H = io.DisplaySize.y;
-    const float left = kLeftWidth * scale, right = kRightWidth * scale, bottom = kBottomHeight * scale;
-    const float status = ImGui::GetFrameHeight() + 2.0f;
-    const float middle_height = std::max(H - bottom - status, 1.0f);
-    applyPending(state, (W - left - right) / middle_height);
+    const PaneRequest request = paneRequest(state, io.DisplaySize.x, io.DisplaySize.y);
+    PaneLayout panes = layoutPanes(state.settings.panes, request);
+    applyPending(state, panes.view.width / panes.view.height);
+    panes = layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y));  // a load may add or drop the run
     if (!state.results) {  // the first results of the first document are not in yet
-      drawStatusLine(state, W, H, status);
+      drawStatusLine(state, panes.status);
       frame_open = false;
       imgui_.render();
       return;
@@ -280,9 +334,9 @@ void AppFrame::frame(AppState& state, double dt) {
       if (state.view.time >= duration) state.view.playing = false;
     }
     // Until a newly loaded document's results are in, the previous picture stays and the panels wait.
-    if (state.ready()) drawPanels(state, scale, W, middle_height);
-    drawStatusLine(state, W, H, status);
-    if (state.ready()) handleViewportInput(state, left, 0.0f, W - left - right, middle_height);
+    if (state.ready()) drawPanels(state, panes, request);
+    drawStatusLine(state, panes.status);
+    if (state.ready()) handleViewportInput(state, panes.view.x, panes.view.y, panes.view.width, panes.view.height);
 
     // The framebuffer: panel background, the 3-D view in the middle, the panels over both.
     platform_.beginFrame();
@@ -290,10 +344,10 @@ void AppFrame::frame(AppState& state, double dt) {
     glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
-    const int view_x = static_cast<int>(std::lround(left * sx));
-    const int view_w = static_cast<int>(std::lround((W - left - right) * sx));
-    const int view_h = static_cast<int>(std::lround(middle_height * sy));
-    drawViewport(state, view_x, size.height - view_h, view_w, view_h);
+    const int view_x = static_cast<int>(std::lround(panes.view.x * sx));
+    const int view_w = static_cast<int>(std::lround(panes.view.width * sx));
+    const int view_h = static_cast<int>(std::lround(panes.view.height * sy));
+    drawViewport(state, view_x, size.height - static_cast<int>(std::lround(panes.view.y * sy)) - view_h, view_w, view_h);
     glViewport(0, 0, size.width, size.height);
     frame_open = false;
     imgui_.render();

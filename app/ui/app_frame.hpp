@@ -10,6 +10,7 @@
 #include "renderer.hpp"
 #include "app_state.hpp"
 #include "imgui_layer.hpp"
+#include "pane_layout.hpp"
 
 namespace kinelab {
 
@@ -22,8 +23,9 @@ class AppFrame {
   /// results (it never waits for a computation; the status line says "recomputing" meanwhile).
   /// Nothing throws out of it; problems go to the status line.
   void frame(AppState& state, double dt);
-  /// Width / height of the 3-D view in a framebuffer of this size at this UI scale (cameras frame for it).
-  static double viewportAspect(FramebufferSize size, float ui_scale);
+  /// Width / height of the 3-D view in the platform's framebuffer for this state's settings and
+  /// document (cameras frame for it).
+  double viewportAspect(const AppState& state) const;
   /// The last frame's picture (panels included).
   Image capture() const;
   /// Mean time of the recent frames, ms (the status line shows it).
@@ -46,8 +48,9 @@ class AppFrame {
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };
-  void drawPanels(AppState& state, float scale, float width, float middle_height);
-  void drawStatusLine(AppState& state, float width, float height, float status_height);
+  PaneRequest paneRequest(const AppState& state, float width, float height) const;
+  void drawPanels(AppState& state, const PaneLayout& panes, const PaneRequest& request);
+  void drawStatusLine(AppState& state, const PaneBox& box);
   void takeScreenshots(AppState& state);
   ViewKey drawn_;
   /// A frame whose view an edit or the camera changed (every frame of a drag) draws it without
@@ -65,6 +68,7 @@ class AppFrame {
   double frame_ms_ = 0.0;
   float applied_scale_;
   bool applied_light_;
+  bool applied_presentation_ = false;
 };
 
 }  // namespace kinelab

@@ -164,6 +164,7 @@ void keepComparison(AppState& state) {
   const ClikOptions& clik = state.results->document->motion->clik;
   state.comparison = state.results->run->log;
   state.comparison_label = std::string(clikMethodName(clik.method)) + ", K = " + std::to_string(static_cast<int>(clik.gain[0])) + "/s";
+  state.comparisonChanged();
 }
 
 void apply(AppState& state, const Action& action, double aspect) {
@@ -202,6 +203,8 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     state.frame_camera = true;
     state.view_aspect = aspect;
     state.comparison.reset();
+    state.comparisonChanged();
+    state.plot_views.clear();
     state.ik_message.clear();
     state.convention_offer.reset();
     state.dragged_waypoint = -1;

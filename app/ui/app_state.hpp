@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "clik_figures.hpp"
 #include "document_history.hpp"
+#include "plot_widget.hpp"
 #include "results_worker.hpp"
 #include "view_state.hpp"
 #include "settings.hpp"
@@ -99,12 +101,22 @@ struct AppState {
   int ik_branch = 0;
   std::string ik_message;
 
-  bool plot_log_scale = true;
+  bool plot_log_scale = true;  ///< the error tab's axis
   std::optional<ClikLog> comparison;  ///< a kept run drawn under the current one in the plots
   std::string comparison_label;
+  PlotTab plot_tab = PlotTab::Error;
+  std::map<PlotTab, PlotInteraction> plot_views;  ///< each tab's zoom and hidden series
+  /// The tabs' figures, made once per results (a figure copies its columns out of the log).
+  struct PlotFigures {
+    const SceneResults* results = nullptr;
+    bool log_scale = true;
+    std::map<PlotTab, plot::Figure> figures;
+  } plot_figures;
+  void comparisonChanged() { plot_figures.results = nullptr; }
 
   std::string status;  ///< the status line: the latest warning, error or result
   bool status_is_error = false;
+  bool presentation = false;  ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
   std::vector<Action> pending;
   UiSettings settings;
   int dragged_waypoint = -1;    ///< being dragged in the viewport

@@ -43,7 +43,7 @@ bool componentRow(const char* label, TaskSelection& selection, int id_base) {
   bool changed = false;
   ImGui::Text("%s", label);
   for (int k = 0; k < 6; ++k) {
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth(taskComponentName(k)));
     ImGui::PushID(id_base + k);
     changed |= ImGui::Checkbox(taskComponentName(k), &selection[k]);
     ImGui::PopID();
@@ -105,7 +105,10 @@ void clikPanel(AppState& state) {
   if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
   if (state.comparison) {
     ImGui::SameLine();
-    if (ImGui::Button("drop comparison")) state.comparison.reset();
+    if (ImGui::Button("drop comparison")) {
+      state.comparison.reset();
+      state.comparisonChanged();
+    }
   }
   runSummary(*state.results);
 }

@@ -59,4 +59,19 @@ void GlfwPlatform::endFrame() { glfwSwapBuffers(window_); }
 
 bool GlfwPlatform::shouldClose() const { return glfwWindowShouldClose(window_) != 0; }
 
+void GlfwPlatform::setFullscreen(bool fullscreen) {
+  if (fullscreen == fullscreen_) return;
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (fullscreen && !mode) return;  // no monitor to fill (a virtual display without RandR): stay windowed
+  if (fullscreen) {
+    glfwGetWindowPos(window_, &windowed_[0], &windowed_[1]);
+    glfwGetWindowSize(window_, &windowed_[2], &windowed_[3]);
+    glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+  } else {
+    glfwSetWindowMonitor(window_, nullptr, windowed_[0], windowed_[1], windowed_[2], windowed_[3], 0);
+  }
+  fullscreen_ = fullscreen;
+}
+
 }  // namespace kinelab

@@ -21,6 +21,8 @@ class GlfwPlatform : public Platform {
   FramebufferSize framebufferSize() const override;
   void beginFrame() override;
   void endFrame() override;
+  /// On the monitor the window is on, at its video mode; back to the window's last size and place.
+  void setFullscreen(bool fullscreen) override;
 
   GLFWwindow* window() const { return window_; }
   bool shouldClose() const;
@@ -29,6 +31,8 @@ class GlfwPlatform : public Platform {
 
  private:
   GLFWwindow* window_ = nullptr;
+  int windowed_[4] = {0, 0, 0, 0};  ///< x, y, width, height before going fullscreen
+  bool fullscreen_ = false;
 };
 
 }  // namespace kinelab

@@ -63,6 +63,12 @@ void writeStateDump(const AppState& state, std::ostream& out) {
   out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
+/// Loads `subject`, its camera framed for the 3-D view it will have (with a plot pane or without).
+void loadInto(const AppFrame& frame, AppState& state, const std::string& subject) {
+  loadSubject(state, subject, frame.viewportAspect(state));
+  if (state.document) state.view_aspect = frame.viewportAspect(state);  // now that it is known whether there is a run
+}
+
 /// The items' places, "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels: easy to read from a
 /// shell test.
 void writePlaces(const AppState& state, const std::string& path) {
@@ -83,11 +89,12 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   const std::string settings_file = settingsPath();
   AppState state;
   state.record_places = !request.places.empty();
+  state.presentation = request.fullscreen;
   state.settings = loadSettings(settings_file, problems);
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
   GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
-  loadSubject(state, subject, AppFrame::viewportAspect(platform.framebufferSize(), state.settings.ui_scale));
+  loadInto(frame, state, subject);
   if (!state.document) throw std::runtime_error(state.status);
   settle(state);  // the window opens on the scene, not on an empty view
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), true);
@@ -136,6 +143,7 @@ namespace {
 /// The request's choices over the loaded document and view; the edited document is committed
 /// (and its results asked for) like any edit, without an undo step.
 void applyRequest(const RenderRequest& request, AppState& state) {
+  state.presentation = request.presentation;
   SceneDocument document = *state.document;
   applyRequest(request, document, state.view);
   document.stamps.workspace = freshStamp();  // the density or colouring may have changed
@@ -168,7 +176,7 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   state.show_timings = false;
   TargetPlatform platform(request.width, request.height);
   AppFrame frame(platform, nullptr, state.settings);
-  loadSubject(state, request.subject, AppFrame::viewportAspect(platform.framebufferSize(), 1.0f));
+  loadInto(frame, state, request.subject);
   if (!state.document) throw std::runtime_error(state.status);
   applyRequest(request, state);  // the request's view items and density
   settle(state);
@@ -206,8 +214,7 @@ Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, fl
   state.show_timings = false;
   TargetPlatform platform(headless.framebufferSize().width, headless.framebufferSize().height);
   AppFrame frame(platform, nullptr, state.settings);
-  const double aspect = AppFrame::viewportAspect(platform.framebufferSize(), ui_scale);
-  loadSubject(state, request.subject, aspect);
+  loadInto(frame, state, request.subject);
   if (!state.document) throw std::runtime_error(state.status);
   applyRequest(request, state);  // the request's time, camera, view items and q
   settle(state);                 // a still never shows half a recompute

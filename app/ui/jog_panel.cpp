@@ -28,7 +28,7 @@ void cartesianJog(AppState& state) {
     }
   } else {
     Eigen::Vector3d rpy = state.jog_rpy * kDegreesPerRadian;
-    if (ImGui::DragScalarN("roll pitch yaw deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
+    if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
       state.jog_rpy = rpy / kDegreesPerRadian;
       changed = true;
     }

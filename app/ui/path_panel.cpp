@@ -158,7 +158,7 @@ void pathPanel(AppState& state) {
   segmentRows(plan, pending);
   arcShapeRows(plan, pending);
   waypointRows(state, plan, pending);
-  ImGui::TextDisabled("in the top, side and front views, drag a waypoint marker to move it");
+  hint("in the top, side and front views, drag a waypoint marker to move it");
   if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
   const PathFeasibility* feasibility = state.results->feasibility.get();
   if (feasibility && !feasibility->feasible()) {

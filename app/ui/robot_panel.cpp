@@ -2,6 +2,8 @@
 // by them, the elementary transforms with the joint limits), the elementary transforms of the
 // same robot, base and tool.
 #include <imgui.h>
+
+#include <algorithm>
 #include <imgui_stdlib.h>
 
 #include <cmath>
@@ -71,9 +73,22 @@ bool conventionChoice(AppState& state) {
 bool dhTable(AppState& state) {
   DhTable& table = *state.draft.robot.table;
   bool changed = conventionChoice(state);
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame;
-  if (!ImGui::BeginTable("dh", 8, flags)) return changed;
-  for (const char* heading : {"joint", "type", "a m", "alpha deg", "d m", "theta deg", "lower", "upper"}) ImGui::TableSetupColumn(heading);
+  // Columns as wide as their heading or a number like -0.0203 needs; a narrow panel scrolls the
+  // table sideways rather than cutting a heading or a value short.
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX;
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float row_height = ImGui::GetFrameHeight() + 2.0f * style.CellPadding.y;
+  const float height = row_height * static_cast<float>(table.rows.size() + 1) + style.ScrollbarSize + 2.0f;
+  if (!ImGui::BeginTable("dh", 8, flags, ImVec2(0.0f, height))) return changed;
+  const float number = ImGui::CalcTextSize("-0.0203").x + 2.0f * style.FramePadding.x;
+  float name = ImGui::CalcTextSize("joint").x;
+  for (const Joint& joint : state.draft.robot.joints) name = std::max(name, ImGui::CalcTextSize(joint.name.c_str()).x);
+  ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed, name);
+  ImGui::TableSetupColumn("type", ImGuiTableColumnFlags_WidthFixed,
+                          std::max(ImGui::CalcTextSize("type").x, ImGui::CalcTextSize("P").x + ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x));
+  for (const char* heading : {"a m", "α deg", "d m", "θ deg", "lower", "upper"})
+    ImGui::TableSetupColumn(heading, ImGuiTableColumnFlags_WidthFixed, std::max(number, ImGui::CalcTextSize(heading).x));
+  ImGui::TableSetupScrollFreeze(1, 0);  // the joint's name stays in sight
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     DhRow& row = table.rows[i];
@@ -102,7 +117,7 @@ bool dhTable(AppState& state) {
     ImGui::PopID();
   }
   ImGui::EndTable();
-  ImGui::TextDisabled("the joint variable is theta for R, d for P; its table value is the offset");
+  hint("the joint variable is theta for R, d for P; its table value is the offset");
   return changed;
 }
 
@@ -163,7 +178,7 @@ bool etsTable(AppState& state) {
       ImGui::PopID();
     }
     ImGui::EndTable();
-    ImGui::TextDisabled("a joint's factor value is its offset, e.g. Rz(q + offset)");
+    hint("a joint's factor value is its offset, e.g. Rz(q + offset)");
   }
   if (ImGui::BeginTable("limits", 3, flags)) {
     for (const char* heading : {"joint", "lower", "upper"}) ImGui::TableSetupColumn(heading);
@@ -215,9 +230,9 @@ void robotPanel(AppState& state) {
   if (draft.table) {
     if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, state.export_box + "-robot.yaml");
     ImGui::SameLine();
-    ImGui::TextDisabled("%s-robot.yaml (file stem in Workspace & view)", state.export_box.c_str());
+    hint((state.export_box + "-robot.yaml (file stem in Workspace & view)").c_str());
   } else if (draft.ets) {
-    ImGui::TextDisabled("saving writes D-H tables only: edit this robot's file to keep changes");
+    hint("saving writes D-H tables only: edit this robot's file to keep changes");
   }
   if (draft.editable() && ImGui::TreeNode("base and tool")) {
     bool changed = poseEditor("base", draft.info.base);

@@ -13,8 +13,16 @@
 namespace kinelab {
 namespace {
 
-/// A settings file holds four lines; anything this large is not one.
+/// A settings file holds a few lines; anything this large is not one.
 constexpr std::uintmax_t kMaxSettingsBytes = 64 * 1024;
+
+/// The splitter fraction a settings key names, or null.
+float* paneFraction(PaneFractions& panes, const std::string& key) {
+  if (key == "left_panel") return &panes.left;
+  if (key == "right_panel") return &panes.right;
+  if (key == "plot_pane") return &panes.plots;
+  return nullptr;
+}
 
 }  // namespace
 
@@ -58,6 +66,8 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
       (key == "window_width" ? settings.window_width : settings.window_height) = static_cast<int>(*number_value);
     } else if (key == "ui_scale" && number_value && rangeProblem(ranges::kUiScale, *number_value).empty()) {
       settings.ui_scale = static_cast<float>(*number_value);
+    } else if (float* pane = paneFraction(settings.panes, key); pane && number_value && *number_value >= 0.0 && *number_value <= 1.0) {
+      *pane = static_cast<float>(*number_value);
     } else {
       problems.push_back(where + key + " = '" + value + "' is not a setting this app knows, ignored");
     }
@@ -73,7 +83,9 @@ bool saveSettings(const UiSettings& settings, const std::string& path, std::stri
     writeFileAtomically(path, [&](std::ostream& out) {
       out << "# Kinelab settings, written on exit\n"
           << "window_width = " << settings.window_width << "\nwindow_height = " << settings.window_height
-          << "\nui_scale = " << settings.ui_scale << "\nlight_theme = " << (settings.light_theme ? "true" : "false") << "\n";
+          << "\nui_scale = " << settings.ui_scale << "\nlight_theme = " << (settings.light_theme ? "true" : "false")
+          << "\nleft_panel = " << settings.panes.left << "\nright_panel = " << settings.panes.right
+          << "\nplot_pane = " << settings.panes.plots << "\n";
     });
   } catch (const std::exception& e) {
     problem = std::string("settings not saved: ") + e.what();

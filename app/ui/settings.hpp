@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+
+#include "pane_layout.hpp"
 #include <vector>
 
 namespace kinelab {
@@ -12,6 +14,7 @@ struct UiSettings {
   int window_height = 900;
   float ui_scale = 1.0f;   ///< font and widget scale, 0.5 .. 3
   bool light_theme = true;  ///< for projectors
+  PaneFractions panes;      ///< where the splitters were left
 };
 
 /// $KINELAB_SETTINGS, else $XDG_CONFIG_HOME/kinelab/settings.ini, else ~/.config/kinelab/settings.ini.

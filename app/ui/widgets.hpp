@@ -16,6 +16,16 @@ namespace kinelab {
 /// number ("1" of "100") never becomes the robot.
 bool cell(const char* id, double& value, double scale);
 
+/// A hint in the disabled colour, wrapped to the panel (never cut off).
+void hint(const char* text);
+
+/// Widths of a checkbox or radio button and of a button with this label, px.
+float checkboxWidth(const char* label);
+float buttonWidth(const char* label);
+/// Puts the next item, `next_width` px wide, on the line of the last one when it fits the
+/// window, else starts a new line: rows of checkboxes and buttons wrap instead of clipping.
+void sameLineIfFits(float next_width);
+
 /// Records where the last item was drawn under `name` (see AppState::places); free when not asked.
 void markItem(AppState& state, const std::string& name);
 /// Translation (m) and roll-pitch-yaw (deg) of `pose`; true once an edit of them ends.

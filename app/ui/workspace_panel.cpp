@@ -33,7 +33,7 @@ void workspacePanel(AppState& state) {
     const char* label;
   } views[] = {{ViewKind::Orbit, "3-D"}, {ViewKind::Top, "top XY"}, {ViewKind::Side, "side XZ"}, {ViewKind::Front, "front YZ"}};
   for (const auto& [kind, label] : views) {
-    if (kind != ViewKind::Orbit) ImGui::SameLine();
+    if (kind != ViewKind::Orbit) sameLineIfFits(checkboxWidth(label));
     if (ImGui::RadioButton(label, camera.view == kind)) {
       camera.view = kind;
       camera.projection = defaultProjection(kind);
@@ -41,31 +41,31 @@ void workspacePanel(AppState& state) {
   }
   bool ortho = camera.projection == Projection::Orthographic;
   if (ImGui::Checkbox("orthographic", &ortho)) camera.projection = ortho ? Projection::Orthographic : Projection::Perspective;
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("frame all"));
   if (ImGui::Button("frame all")) {
     const CameraChoice framing{camera.view, camera.projection, camera.azimuth, camera.elevation, std::nullopt, std::nullopt};
     camera = cameraFor(*state.results, state.view, framing, state.view_aspect);
   }
   redraw |= ImGui::Checkbox("grid", &view.options[ViewItem::Grid]);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("path"));
   redraw |= ImGui::Checkbox("path", &view.options[ViewItem::Path]);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("trace"));
   redraw |= ImGui::Checkbox("trace", &view.options[ViewItem::Trace]);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("meshes"));
   redraw |= ImGui::Checkbox("meshes", &view.options[ViewItem::Meshes]);
   if (redraw) state.queueChange(kDisplayPart, "view items", dragContinues());
   ImGui::Separator();
   // For a projector: larger text and widgets, a light theme.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
   ImGui::SliderFloat("UI scale", &state.settings.ui_scale, 0.75f, 2.5f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("light theme"));
   ImGui::Checkbox("light theme", &state.settings.light_theme);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
   ImGui::InputText("file stem", &state.export_box);
   if (ImGui::Button("screenshot PNG")) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("CLIK log CSV"));
   if (ImGui::Button("CLIK log CSV")) state.queue(ActionKind::ExportLog, state.export_box + "-clik.csv");
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("workspace PLY"));
   if (ImGui::Button("workspace PLY")) state.queue(ActionKind::ExportCloud, state.export_box + "-workspace.ply");
 }
 

@@ -1,0 +1,52 @@
+// Plots of a CLIK run: what each log column means on a plot (quantity, unit, the factor from the
+// log's SI value), figures of chosen columns with one axis per unit (at most two), joint limits as
+// bands, and the note a diverged or stopped run gets. The app's tabs and `kinelab plot` share them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clik.hpp"
+#include "name_table.hpp"
+#include "plot_figure.hpp"
+#include "robot.hpp"
+
+namespace kinelab {
+
+struct ColumnMeaning {
+  std::string quantity;  ///< "joint position"
+  std::string unit;      ///< "deg"
+  double factor = 1.0;   ///< shown value = logged value x factor
+};
+
+/// The meaning of log column `column` of a run of `robot`; none for "t" (the x axis) and unknown names.
+std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robot& robot);
+
+/// A figure of the columns of `log` (a run of `robot`): one y axis per unit, in the columns'
+/// order; revolute joints in deg, prismatic in m; a joint's limits as a band in its colour.
+/// `log_scale` makes every axis logarithmic. Throws std::invalid_argument naming a column the log
+/// does not have (with the ones it has), or a third unit.
+plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vector<std::string>& columns, bool log_scale = false);
+
+/// Adds `log`'s `column` to `figure` as a faint comparison series named "NAME (label)", on the
+/// axis of the figure's series of that column.
+void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column, const std::string& label);
+
+/// What the plot should say about a run that diverged, stopped early or left its joint limits
+/// (empty for a clean run), e.g. "diverged: the position error 5.2 m exceeds ... at t = 0.42 s".
+std::string runNote(const ClikResult& run);
+
+/// The app's plot tabs, each a set of columns.
+enum class PlotTab { Error, ErrorComponents, Joints, Rates, Manipulability, Clearance };
+inline constexpr NameTable<PlotTab, 6> kPlotTabNames{{{{PlotTab::Error, "error"},
+                                                       {PlotTab::ErrorComponents, "error x y z"},
+                                                       {PlotTab::Joints, "joints"},
+                                                       {PlotTab::Rates, "joint rates"},
+                                                       {PlotTab::Manipulability, "manipulability"},
+                                                       {PlotTab::Clearance, "clearance"}}}};
+/// The columns tab `tab` plots for this run (empty when the log has none, e.g. no clearance
+/// without obstacles).
+std::vector<std::string> tabColumns(PlotTab tab, const ClikLog& log, const Robot& robot);
+
+}  // namespace kinelab

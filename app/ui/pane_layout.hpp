@@ -1,0 +1,43 @@
+// Where the app's panes sit in the window: the Robot panel on the left, the CLIK panel on the
+// right, the plot pane under both, the status line at the bottom and the 3-D view in the middle.
+// The user drags the splitters (remembered as fractions of the window); the layout keeps the 3-D
+// view at least half the window's width and half its height above the status line, shrinks the
+// plot pane to one line without a run, and in presentation mode hides the panels and leaves a
+// thin plot strip. Plain arithmetic, testable without a window.
+#pragma once
+
+namespace kinelab {
+
+/// The splitters' places as fractions of the window (left and right panels of its width, the
+/// plot pane of its height): what settings.ini remembers.
+struct PaneFractions {
+  float left = 0.25f, right = 0.22f, plots = 0.30f;
+  bool operator==(const PaneFractions&) const = default;
+};
+
+struct PaneRequest {
+  float width = 0.0f, height = 0.0f;  ///< the window, px
+  float line = 20.0f;                 ///< one line of text with its frame, px (the UI scale is in it)
+  bool has_run = true;                ///< without one the plot pane is a line of text
+  bool presentation = false;
+};
+
+/// Every pane's box, px from the window's top-left corner.
+struct PaneBox {
+  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
+};
+struct PaneLayout {
+  PaneBox left, right, plots, status, view;
+  PaneBox left_splitter, right_splitter, plots_splitter;  ///< empty in presentation mode
+};
+
+/// The splitters' width, px, for text lines of `line` px.
+float splitterWidth(float line);
+
+PaneLayout layoutPanes(const PaneFractions& fractions, const PaneRequest& request);
+
+/// The fractions a splitter dragged to `x` (left or right splitter) or `y` (plot splitter)
+/// leaves, in a window of this size; layoutPanes clamps them.
+PaneFractions movedSplitter(PaneFractions fractions, int splitter, float position, const PaneRequest& request);
+
+}  // namespace kinelab

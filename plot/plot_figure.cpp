@@ -1,0 +1,42 @@
+// The series palette and fitting a view to a figure's data.
+#include "plot_figure.hpp"
+
+#include <array>
+
+namespace kinelab::plot {
+
+Rgba seriesColour(int k) {
+  static constexpr std::array<Rgba, 10> kTab10 = {{{31, 119, 180, 255},
+                                                   {255, 127, 14, 255},
+                                                   {44, 160, 44, 255},
+                                                   {214, 39, 40, 255},
+                                                   {148, 103, 189, 255},
+                                                   {140, 86, 75, 255},
+                                                   {227, 119, 194, 255},
+                                                   {127, 127, 127, 255},
+                                                   {188, 189, 34, 255},
+                                                   {23, 190, 207, 255}}};
+  return kTab10[static_cast<std::size_t>(((k % 10) + 10) % 10)];
+}
+
+View fitView(const Figure& figure, double from) {
+  std::vector<double> xs;
+  std::vector<std::vector<double>> ys(figure.axes.size());
+  for (const Series& s : figure.series) {
+    if (!s.visible || !s.x || !s.y || s.axis < 0 || static_cast<std::size_t>(s.axis) >= ys.size()) continue;
+    const std::size_t count = std::min(s.x->size(), s.y->size());
+    for (std::size_t i = 0; i < count; ++i) {
+      if ((*s.x)[i] < from) continue;
+      xs.push_back((*s.x)[i]);
+      ys[static_cast<std::size_t>(s.axis)].push_back((*s.y)[i]);
+    }
+  }
+  for (const Band& band : figure.bands)
+    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size()) ys[static_cast<std::size_t>(band.axis)].insert(ys[static_cast<std::size_t>(band.axis)].end(), {band.lo, band.hi});
+  View view;
+  view.x = fitRange(xs, false, 0.0);
+  for (std::size_t k = 0; k < ys.size(); ++k) view.y.push_back(fitRange(ys[k], figure.axes[k].log));
+  return view;
+}
+
+}  // namespace kinelab::plot

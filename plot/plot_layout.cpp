@@ -1,0 +1,232 @@
+// Plot layout: margins, ticks, grid, series decimated per pixel column, legend and note.
+#include "plot_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "axis_ticks.hpp"
+
+namespace kinelab::plot {
+namespace {
+
+struct Tick {
+  double value;
+  std::string label;
+};
+
+struct AxisLayout {
+  AxisRange range;  ///< in the unit shown
+  ShownUnit unit;
+  std::vector<Tick> ticks;
+  std::string title;
+};
+
+std::string titleOf(const std::string& quantity, const std::string& unit) {
+  return unit.empty() ? quantity : quantity + " (" + unit + ")";
+}
+
+/// Ticks for `range`: decades on a log axis, else nice steps; at most `max_ticks`.
+std::vector<Tick> ticksFor(const AxisRange& range, int max_ticks) {
+  std::vector<Tick> ticks;
+  if (range.log) {
+    for (const int e : decadeTicks(std::log10(range.lo), std::log10(range.hi), max_ticks)) ticks.push_back({std::pow(10.0, e), decadeLabel(e)});
+    return ticks;
+  }
+  const std::vector<double> values = linearTicks(range.lo, range.hi, max_ticks);
+  const double step = values.size() > 1 ? values[1] - values[0] : std::max(range.hi - range.lo, 1e-300);
+  for (const double v : values) ticks.push_back({v, tickLabel(v, step)});
+  return ticks;
+}
+
+AxisLayout yAxisLayout(const YAxis& axis, const AxisRange& range, int max_ticks) {
+  AxisLayout layout;
+  layout.unit = axis.log ? ShownUnit{axis.unit, 1.0} : shownUnit(axis.unit, std::max(std::abs(range.lo), std::abs(range.hi)));
+  layout.range = {range.lo * layout.unit.factor, range.hi * layout.unit.factor, range.log};
+  layout.ticks = ticksFor(layout.range, max_ticks);
+  layout.title = titleOf(axis.quantity, layout.unit.unit);
+  return layout;
+}
+
+float widestLabel(const AxisLayout& axis, const TextMetrics& metrics) {
+  float widest = 0.0f;
+  for (const Tick& t : axis.ticks) widest = std::max(widest, metrics.width(t.label));
+  return widest;
+}
+
+/// The series as polylines in pixels: per pixel column its first, lowest, highest and last points
+/// in their order (so a one-step spike still shows); a gap (a non-finite value, or one <= 0 on a
+/// log axis) breaks the line.
+std::vector<Polyline> seriesLines(const Series& s, const AxisRange& x, const AxisRange& y, double y_factor, const Box& area, float width) {
+  std::vector<Polyline> lines(1, Polyline{{}, s.colour, width, true});
+  const std::vector<double>& xs = *s.x;
+  const std::vector<double>& ys = *s.y;
+  const float w = area.x1 - area.x0, h = area.y1 - area.y0;
+  auto pixel = [&](std::size_t i) {
+    return Point{area.x0 + static_cast<float>(x.toUnit(xs[i])) * w, area.y1 - static_cast<float>(y.toUnit(ys[i] * y_factor)) * h};
+  };
+  constexpr long kNone = std::numeric_limits<long>::min();
+  long column = kNone;
+  std::size_t first = 0, lowest = 0, highest = 0, last = 0;
+  auto closeColumn = [&]() {
+    if (column == kNone) return;
+    std::size_t previous = first;
+    for (const std::size_t i : {std::min(lowest, highest), std::max(lowest, highest), last})
+      if (i != previous) lines.back().points.push_back(pixel(previous = i));
+    column = kNone;
+  };
+  const std::size_t count = std::min(xs.size(), ys.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const double u = x.toUnit(xs[i]), v = y.toUnit(ys[i] * y_factor);
+    if (!std::isfinite(u) || !std::isfinite(v)) {
+      closeColumn();
+      if (!lines.back().points.empty()) lines.push_back(Polyline{{}, s.colour, width, true});
+      continue;
+    }
+    if (i + 1 < count && x.toUnit(xs[i + 1]) < 0.0) continue;  // left of the view, but for the last point before it
+    const long c = std::lround(std::floor(u * static_cast<double>(w)));
+    if (c != column) {
+      closeColumn();
+      column = c;
+      first = lowest = highest = i;
+      lines.back().points.push_back(pixel(i));
+    }
+    if (ys[i] < ys[lowest]) lowest = i;
+    if (ys[i] > ys[highest]) highest = i;
+    last = i;
+    if (u > 1.0) break;  // the first point past the right edge keeps the line to it
+  }
+  closeColumn();
+  std::erase_if(lines, [](const Polyline& l) { return l.points.size() < 2; });
+  return lines;
+}
+
+void addFrameAndGrid(Picture& p, const AxisLayout& x, const AxisLayout& y0, const Theme& theme) {
+  const Box& a = p.data_area;
+  for (const Tick& t : x.ticks) {
+    const float px = a.x0 + static_cast<float>(x.range.toUnit(t.value)) * (a.x1 - a.x0);
+    p.lines.push_back({{{px, a.y0}, {px, a.y1}}, theme.grid, 1.0f, false});
+  }
+  for (const Tick& t : y0.ticks) {
+    const float py = a.y1 - static_cast<float>(y0.range.toUnit(t.value)) * (a.y1 - a.y0);
+    p.lines.push_back({{{a.x0, py}, {a.x1, py}}, theme.grid, 1.0f, false});
+  }
+  p.lines.push_back({{{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}, {a.x0, a.y0}}, theme.frame, 1.0f, false});
+}
+
+void addTickLabels(Picture& p, const AxisLayout& x, const std::vector<AxisLayout>& ys, const TextMetrics& m, float pad,
+                   const Theme& theme) {
+  const Box& a = p.data_area;
+  for (const Tick& t : x.ticks) {
+    const float px = a.x0 + static_cast<float>(x.range.toUnit(t.value)) * (a.x1 - a.x0);
+    const float half = m.width(t.label) / 2.0f;
+    p.texts.push_back({{std::clamp(px - half, 0.0f, p.width - 2.0f * half), a.y1 + pad / 2.0f}, t.label, theme.text});
+  }
+  const std::string x_title = titleOf(x.title, x.unit.unit);
+  p.texts.push_back({{(a.x0 + a.x1 - m.width(x_title)) / 2.0f, a.y1 + pad / 2.0f + m.line_height}, x_title, theme.text});
+  for (std::size_t k = 0; k < ys.size(); ++k) {
+    const AxisLayout& y = ys[k];
+    for (const Tick& t : y.ticks) {
+      const float py = a.y1 - static_cast<float>(y.range.toUnit(t.value)) * (a.y1 - a.y0) - m.line_height / 2.0f;
+      const float px = k == 0 ? a.x0 - pad / 2.0f - m.width(t.label) : a.x1 + pad / 2.0f;
+      p.texts.push_back({{px, py}, t.label, theme.text});
+    }
+    // Titles sit above their axis, horizontal (rotated text reads badly on a projector).
+    const float tx = k == 0 ? std::max(0.0f, a.x0 - widestLabel(y, m) - pad / 2.0f) : std::max(a.x1 - m.width(y.title), 0.0f);
+    p.texts.push_back({{k == 0 ? tx : std::min(tx + pad, p.width - m.width(y.title)), a.y0 - m.line_height - pad / 4.0f}, y.title, theme.text});
+  }
+}
+
+void addLegend(Picture& p, const Figure& f, const TextMetrics& m, float pad, const Theme& theme) {
+  if (f.series.empty()) return;
+  float widest = 0.0f;
+  for (const Series& s : f.series) widest = std::max(widest, m.width(s.name));
+  const float swatch = 1.5f * m.line_height, row = m.line_height + pad / 4.0f;
+  const float w = pad / 2.0f + swatch + pad / 2.0f + widest + pad / 2.0f;
+  const Box legend{p.data_area.x1 - w - pad / 2.0f, p.data_area.y0 + pad / 2.0f, p.data_area.x1 - pad / 2.0f,
+                   p.data_area.y0 + pad / 2.0f + row * static_cast<float>(f.series.size()) + pad / 4.0f};
+  p.boxes.push_back({legend, theme.legend_background});
+  for (std::size_t k = 0; k < f.series.size(); ++k) {
+    const Series& s = f.series[k];
+    const float y = legend.y0 + pad / 8.0f + row * static_cast<float>(k);
+    const Rgba colour = s.visible ? s.colour : theme.muted;
+    const float mid = y + m.line_height / 2.0f;
+    p.lines.push_back({{{legend.x0 + pad / 2.0f, mid}, {legend.x0 + pad / 2.0f + swatch, mid}}, colour, s.visible ? 3.0f : 1.0f, false});
+    p.texts.push_back({{legend.x0 + pad + swatch, y}, s.name, s.visible ? theme.text : theme.muted});
+    p.legend_entries.push_back({legend.x0, y, legend.x1, y + row});
+  }
+}
+
+}  // namespace
+
+Theme Theme::light() {
+  return {{255, 255, 255, 255}, {255, 255, 255, 255}, {120, 120, 120, 255}, {225, 225, 225, 255}, {40, 40, 40, 255},
+          {165, 165, 165, 255}, {0, 0, 0, 170},       {190, 110, 0, 255},   {255, 255, 255, 215}};
+}
+
+Theme Theme::dark() {
+  return {{36, 36, 40, 255}, {24, 24, 28, 255},   {140, 140, 150, 255}, {58, 58, 66, 255}, {225, 225, 230, 255},
+          {110, 110, 118, 255}, {255, 255, 255, 170}, {255, 180, 60, 255}, {36, 36, 40, 215}};
+}
+
+Picture layoutPlot(const Figure& figure, const View& view, float width, float height, const TextMetrics& metrics, const Theme& theme) {
+  if (figure.axes.empty() || figure.axes.size() > 2)
+    throw std::invalid_argument("a plot has one or two y axes, not " + std::to_string(figure.axes.size()));
+  if (view.y.size() != figure.axes.size())
+    throw std::invalid_argument("the plot's view has " + std::to_string(view.y.size()) + " y ranges for " +
+                                std::to_string(figure.axes.size()) + " axes");
+  Picture p;
+  p.width = width;
+  p.height = height;
+  p.background = theme.background;
+  const float line = metrics.line_height, pad = std::round(0.6f * line);
+  const float top = pad / 2.0f + line + pad / 2.0f, bottom = pad / 2.0f + 2.0f * line + pad / 2.0f;
+  // A tick label every 1.5 lines at most: dense enough to read values off, never touching.
+  const int y_ticks = std::max(2, static_cast<int>((height - top - bottom) / (1.5f * line)));
+  std::vector<AxisLayout> ys;
+  for (std::size_t k = 0; k < figure.axes.size(); ++k) ys.push_back(yAxisLayout(figure.axes[k], view.y[k], y_ticks));
+  const float left = pad + std::max(widestLabel(ys[0], metrics), 2.0f * line) + pad / 2.0f;
+  const float right = ys.size() > 1 ? pad / 2.0f + std::max(widestLabel(ys[1], metrics), 2.0f * line) + pad : pad;
+  p.data_area = {left, top, std::max(left + 1.0f, width - right), std::max(top + 1.0f, height - bottom)};
+  AxisLayout x;
+  x.range = view.x;
+  x.title = figure.x_quantity;
+  x.unit = {figure.x_unit, 1.0};
+  const float data_width = p.data_area.x1 - p.data_area.x0, data_height = p.data_area.y1 - p.data_area.y0;
+  x.ticks = ticksFor(x.range, std::max(2, static_cast<int>(data_width / (5.0f * line))));
+
+  p.boxes.push_back({{0, 0, width, height}, theme.background});
+  p.boxes.push_back({p.data_area, theme.data_background});
+  for (const Band& band : figure.bands) {
+    const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(band.axis, 0, static_cast<int>(ys.size()) - 1))];
+    const float y_hi = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.hi * y.unit.factor)) * data_height;
+    const float y_lo = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.lo * y.unit.factor)) * data_height;
+    if (!std::isfinite(y_hi) || !std::isfinite(y_lo)) continue;
+    const float a = std::clamp(y_hi, p.data_area.y0, p.data_area.y1), b = std::clamp(y_lo, p.data_area.y0, p.data_area.y1);
+    Rgba fill = band.colour;
+    fill.a = 28;
+    if (b > a) p.boxes.push_back({{p.data_area.x0, a, p.data_area.x1, b}, fill});
+    for (const float edge : {y_hi, y_lo})
+      if (edge >= p.data_area.y0 && edge <= p.data_area.y1) p.lines.push_back({{{p.data_area.x0, edge}, {p.data_area.x1, edge}}, band.colour, 1.0f, false});
+  }
+  addFrameAndGrid(p, x, ys[0], theme);
+  for (const Series& s : figure.series) {
+    if (!s.visible || !s.x || !s.y) continue;
+    const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(s.axis, 0, static_cast<int>(ys.size()) - 1))];
+    for (Polyline& l : seriesLines(s, view.x, y.range, y.unit.factor, p.data_area, 1.5f)) p.lines.push_back(std::move(l));
+  }
+  if (figure.cursor >= 0.0) {
+    const double u = view.x.toUnit(figure.cursor);
+    if (u >= 0.0 && u <= 1.0) {
+      const float px = p.data_area.x0 + static_cast<float>(u) * data_width;
+      p.lines.push_back({{{px, p.data_area.y0}, {px, p.data_area.y1}}, theme.cursor, 1.0f, false});
+    }
+  }
+  addTickLabels(p, x, ys, metrics, pad, theme);
+  addLegend(p, figure, metrics, pad, theme);
+  if (!figure.note.empty()) p.texts.push_back({{p.data_area.x0 + pad / 2.0f, p.data_area.y0 + pad / 4.0f}, figure.note, theme.note});
+  return p;
+}
+
+}  // namespace kinelab::plot

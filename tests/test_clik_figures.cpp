@@ -1,0 +1,82 @@
+// Plots of CLIK runs: what each log column means (units, factors), one axis per unit with limit
+// bands, refusals that name what the run has, and the note of a diverged run.
+#include <gtest/gtest.h>
+
+#include "angles.hpp"
+#include "clik_figures.hpp"
+#include "scene_document.hpp"
+
+namespace kinelab {
+namespace {
+
+struct SeedRun {
+  SceneDocument document = loadDocument("seed-inverse");
+  ClikResult run = runClik(document.robot, document.motion->path, document.motion->initial_q, document.motion->clik);
+};
+
+const SeedRun& seedRun() {
+  static const SeedRun run;
+  return run;
+}
+
+TEST(ClikFigures, ColumnsMeanTheirQuantityInTheUnitAClassReads) {
+  const Robot& robot = seedRun().document.robot;
+  EXPECT_EQ(columnMeaning("q1", robot)->unit, "deg");
+  EXPECT_DOUBLE_EQ(columnMeaning("q1", robot)->factor, kDegreesPerRadian);
+  EXPECT_EQ(columnMeaning("d3", robot)->unit, "m");  // the prismatic column stays in m
+  EXPECT_EQ(columnMeaning("d3_dot", robot)->unit, "m/s");
+  EXPECT_EQ(columnMeaning("q2_dot", robot)->unit, "deg/s");
+  EXPECT_EQ(columnMeaning("err_norm", robot)->quantity, "position error");
+  EXPECT_FALSE(columnMeaning("t", robot));
+  EXPECT_FALSE(columnMeaning("q9", robot));
+}
+
+TEST(ClikFigures, RevoluteAndPrismaticJointsGetTheirOwnAxesAndLimitBands) {
+  const SeedRun& s = seedRun();
+  const plot::Figure figure = clikFigure(s.run.log, s.document.robot, {"q1", "q2", "d3", "q4"});
+  ASSERT_EQ(figure.axes.size(), 2u);
+  EXPECT_EQ(figure.axes[0].unit, "deg");
+  EXPECT_EQ(figure.axes[1].unit, "m");
+  EXPECT_EQ(figure.series[2].axis, 1);
+  ASSERT_EQ(figure.bands.size(), 4u);
+  EXPECT_DOUBLE_EQ(figure.bands[1].hi, 45.0);  // q2's upper limit, in deg
+  EXPECT_DOUBLE_EQ(figure.bands[2].lo, 0.25);  // d3's lower limit, in m
+  // The values are the log's, scaled: q1 at the last row, in deg.
+  const int last = s.run.log.rows - 1;
+  EXPECT_DOUBLE_EQ(figure.series[0].y->back(), s.run.log.joint(last, 0) * kDegreesPerRadian);
+  EXPECT_EQ(figure.series[0].x->size(), static_cast<std::size_t>(s.run.log.rows));
+}
+
+TEST(ClikFigures, RefusesAThirdUnitAndNamesTheSeriesARunHas) {
+  const SeedRun& s = seedRun();
+  try {
+    clikFigure(s.run.log, s.document.robot, {"q1", "d3", "q1_dot"});
+    ADD_FAILURE() << "three units in one plot";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most two units"), std::string::npos) << e.what();
+  }
+  try {
+    clikFigure(s.run.log, s.document.robot, {"err_nrom"});
+    ADD_FAILURE() << "a misspelt series";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("err_norm"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ClikFigures, ARunThatDivergesSaysSoNextToThePlot) {
+  SceneDocument d = loadDocument("seed-inverse-ik-start");
+  d.motion->clik.gain.fill(2500.0);  // K dt = 2.5: Euler integration is unstable
+  const ClikResult run = runClik(d.robot, d.motion->path, d.motion->initial_q, d.motion->clik);
+  ASSERT_TRUE(run.diverged);
+  EXPECT_NE(runNote(run).find("diverged"), std::string::npos) << runNote(run);
+  EXPECT_EQ(runNote(runClik(d.robot, d.motion->path, d.motion->initial_q, loadDocument("seed-inverse-ik-start").motion->clik)), "");
+}
+
+TEST(ClikFigures, TabsListOnlyWhatTheRunLogged) {
+  const SeedRun& s = seedRun();
+  EXPECT_EQ(tabColumns(PlotTab::Rates, s.run.log, s.document.robot), (std::vector<std::string>{"q1_dot", "q2_dot", "d3_dot", "q4_dot"}));
+  EXPECT_TRUE(tabColumns(PlotTab::Clearance, s.run.log, s.document.robot).empty());  // no obstacles
+}
+
+}  // namespace
+}  // namespace kinelab

@@ -1,0 +1,167 @@
+// The plot module against hand-worked cases: nice steps, decades, tick labels, zoom and pan
+// maths, fitting, per-column decimation that keeps spikes, the legend's hit boxes, SVG escaping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "axis_ticks.hpp"
+#include "plot_layout.hpp"
+#include "svg_writer.hpp"
+
+namespace kinelab::plot {
+namespace {
+
+TEST(AxisTicks, NiceStepsAreOneTwoOrFiveTimesAPowerOfTen) {
+  EXPECT_DOUBLE_EQ(niceStep(1.0, 5), 0.2);
+  EXPECT_DOUBLE_EQ(niceStep(37.0, 5), 10.0);
+  EXPECT_DOUBLE_EQ(niceStep(40.0, 8), 5.0);
+  EXPECT_DOUBLE_EQ(niceStep(180.0, 4), 50.0);
+  EXPECT_DOUBLE_EQ(niceStep(3e-6, 6), 5e-7);
+  EXPECT_THROW(niceStep(0.0, 5), std::invalid_argument);
+  EXPECT_THROW(niceStep(std::nan(""), 5), std::invalid_argument);
+}
+
+TEST(AxisTicks, LinearTicksCoverTheRangeOnMultiplesOfTheStep) {
+  EXPECT_EQ(linearTicks(0.0, 40.0, 8), (std::vector<double>{0, 5, 10, 15, 20, 25, 30, 35, 40}));
+  // A joint of [-90, 90] deg with padding.
+  EXPECT_EQ(linearTicks(-93.0, 93.0, 10), (std::vector<double>{-80, -60, -40, -20, 0, 20, 40, 60, 80}));
+  EXPECT_EQ(linearTicks(-93.0, 93.0, 6), (std::vector<double>{-50, 0, 50}));
+  EXPECT_TRUE(linearTicks(1.0, 1.0, 5).empty());
+}
+
+TEST(AxisTicks, DecadesAreWholePowersThinnedToFit) {
+  // The error plot's 1e-10 .. 1e0.3 had only its ends, as "1e-10.2" and "1e0.3".
+  EXPECT_EQ(decadeTicks(-10.2, 0.3, 12), (std::vector<int>{-10, -9, -8, -7, -6, -5, -4, -3, -2, -1, 0}));
+  EXPECT_EQ(decadeTicks(-10.2, 0.3, 6), (std::vector<int>{-10, -8, -6, -4, -2, 0}));
+  EXPECT_EQ(decadeLabel(-9), "1e-9");
+  EXPECT_EQ(decadeLabel(0), "1e0");
+}
+
+TEST(AxisTicks, LabelsCarryTheDecimalsTheStepNeeds) {
+  EXPECT_EQ(tickLabel(1.5, 0.5), "1.5");
+  EXPECT_EQ(tickLabel(-90.0, 10.0), "-90");
+  EXPECT_EQ(tickLabel(0.25, 0.05), "0.25");
+  EXPECT_EQ(tickLabel(1e-17, 0.1), "0");  // a rounding residue is zero, not "1e-17"
+  EXPECT_EQ(tickLabel(2e-5, 1e-5), "2e-05");
+}
+
+TEST(AxisTicks, SmallLengthsReadInMillimetres) {
+  EXPECT_EQ(shownUnit("m", 0.0065).unit, "mm");
+  EXPECT_DOUBLE_EQ(shownUnit("m", 0.0065).factor, 1e3);
+  EXPECT_EQ(shownUnit("m", 0.64).unit, "m");
+  EXPECT_EQ(shownUnit("deg", 0.01).unit, "deg");
+}
+
+TEST(AxisRange, ZoomKeepsThePointUnderTheMouseAndPanMovesBySpans) {
+  const AxisRange time{0.0, 40.0, false};
+  const AxisRange zoomed = zoomAbout(time, 0.5, 0.25);  // the mouse over t = 10 s
+  EXPECT_DOUBLE_EQ(zoomed.lo, 5.0);
+  EXPECT_DOUBLE_EQ(zoomed.hi, 25.0);
+  EXPECT_DOUBLE_EQ(zoomed.fromUnit(0.25), 10.0);
+  const AxisRange panned = panBy(zoomed, -0.25);
+  EXPECT_DOUBLE_EQ(panned.lo, 0.0);
+  EXPECT_DOUBLE_EQ(panned.hi, 20.0);
+  EXPECT_NEAR(zoomAbout(zoomAbout(time, 0.8, 0.3), 1.25, 0.3).lo, time.lo, 1e-12);  // zooming back undoes it
+  EXPECT_THROW(zoomAbout(time, 0.0, 0.5), std::invalid_argument);
+}
+
+TEST(AxisRange, LogAxesMapDecadesEvenlyAndZoomInDecades) {
+  const AxisRange error{1e-10, 1e0, true};
+  EXPECT_DOUBLE_EQ(error.toUnit(1e-5), 0.5);
+  EXPECT_TRUE(std::isnan(error.toUnit(0.0)));
+  EXPECT_TRUE(std::isnan(error.toUnit(-1.0)));
+  const AxisRange zoomed = zoomAbout(error, 0.5, 0.5);
+  EXPECT_NEAR(std::log10(zoomed.lo), -7.5, 1e-12);
+  EXPECT_NEAR(std::log10(zoomed.hi), -2.5, 1e-12);
+}
+
+TEST(AxisRange, BoxZoomTakesEitherOrderAndNeverAnEmptyAxis) {
+  const AxisRange r{0.0, 10.0, false};
+  EXPECT_EQ(between(r, 0.6, 0.2), (AxisRange{2.0, 6.0, false}));
+  const AxisRange click = between(r, 0.5, 0.5);
+  EXPECT_GT(click.hi, click.lo);
+}
+
+TEST(AxisRange, FittingSkipsWhatTheAxisCannotShow) {
+  const AxisRange fitted = fitRange({1e-9, std::nan(""), 1e-3, 0.0, -1.0, INFINITY}, true, 0.0);
+  EXPECT_NEAR(fitted.lo, 1e-9, 1e-21);
+  EXPECT_NEAR(fitted.hi, 1e-3, 1e-15);
+  const AxisRange flat = fitRange({2.0, 2.0}, false);
+  EXPECT_LT(flat.lo, 2.0);
+  EXPECT_GT(flat.hi, 2.0);
+  EXPECT_EQ(fitRange({}, false), (AxisRange{-0.5, 0.5, false}));
+}
+
+/// A run like the seed's singular start: a 1.2e4 spike at t = 0.002 s, small values after.
+Figure spikyFigure() {
+  auto time = std::make_shared<std::vector<double>>();
+  std::vector<double> rate;
+  for (int i = 0; i <= 40000; ++i) {
+    time->push_back(i * 1e-3);
+    rate.push_back(i == 2 ? 1.2e4 : std::sin(i * 1e-3));
+  }
+  Figure f;
+  f.axes = {{"joint rate", "deg/s", false}};
+  f.series = {{"q1_dot", seriesColour(0), time, std::make_shared<const std::vector<double>>(rate), 0, true}};
+  return f;
+}
+
+TextMetrics fixedMetrics() { return {[](const std::string& s) { return 8.0f * static_cast<float>(s.size()); }, 16.0f}; }
+
+TEST(PlotLayout, DecimationKeepsTheSpikeAndDrawsFewPointsPerColumn) {
+  const Figure f = spikyFigure();
+  const Picture p = layoutPlot(f, fitView(f), 800.0f, 300.0f, fixedMetrics(), Theme::light());
+  std::size_t points = 0;
+  float highest = 1e9f;
+  for (const Polyline& l : p.lines)
+    if (l.clipped) points += l.points.size(), highest = std::min(highest, std::min_element(l.points.begin(), l.points.end(), [](auto a, auto b) { return a.y < b.y; })->y);
+  EXPECT_LT(points, 4u * 800u);                         // not 40,001
+  EXPECT_NEAR(highest, p.data_area.y0, 0.06f * 300.0f);  // the spike reaches the top of the fitted view
+}
+
+TEST(PlotLayout, FitAfterTheTransientLeavesTheSpikeOut) {
+  const Figure f = spikyFigure();
+  const View view = fitView(f, 0.05);
+  EXPECT_LT(view.y[0].hi, 1.2);  // sin only: the spike at 0.002 s is before the fit's start
+  EXPECT_DOUBLE_EQ(view.x.lo, 0.05);
+}
+
+TEST(PlotLayout, TheLegendHasAHitBoxPerSeriesAndAHiddenSeriesIsNotDrawn) {
+  Figure f = spikyFigure();
+  f.series.push_back(f.series[0]);
+  f.series[1].name = "q2_dot";
+  f.series[1].visible = false;
+  const Picture p = layoutPlot(f, fitView(f), 800.0f, 300.0f, fixedMetrics(), Theme::light());
+  ASSERT_EQ(p.legend_entries.size(), 2u);
+  EXPECT_LT(p.legend_entries[0].y1, p.legend_entries[1].y1);
+  int drawn_series = 0;
+  for (const Polyline& l : p.lines) drawn_series += l.clipped;
+  EXPECT_EQ(drawn_series, 1);
+  bool titled = false;
+  for (const Text& t : p.texts) titled |= t.text == "joint rate (deg/s)" || t.text == "time (s)";
+  EXPECT_TRUE(titled);
+}
+
+TEST(PlotLayout, RefusesAViewThatDoesNotMatchTheAxes) {
+  const Figure f = spikyFigure();
+  View view = fitView(f);
+  view.y.push_back(view.y[0]);
+  EXPECT_THROW(layoutPlot(f, view, 800.0f, 300.0f, fixedMetrics(), Theme::light()), std::invalid_argument);
+}
+
+TEST(SvgWriter, EscapesTextAndClipsTheSeries) {
+  Picture p;
+  p.width = 100;
+  p.height = 50;
+  p.data_area = {10, 5, 90, 40};
+  p.texts.push_back({{1, 2}, "err < 1e-6 & \"q\"", {0, 0, 0, 255}});
+  p.lines.push_back({{{10, 10}, {20, 20}}, {255, 0, 0, 255}, 1.5f, true});
+  const std::string svg = toSvg(p, 16.0f);
+  EXPECT_NE(svg.find("err &lt; 1e-6 &amp; &quot;q&quot;"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("clip-path=\"url(#data)\""), std::string::npos);
+  EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"50\""), std::string::npos);
+  EXPECT_EQ(svg.find('\x01'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kinelab::plot
