@@ -32,6 +32,7 @@ add_library(kinelab_ui STATIC
   ui/jog_panel.cpp
   ui/pane_layout.cpp
   ui/path_panel.cpp
+  ui/plot_still.cpp
   ui/plot_widget.cpp
   ui/plots_panel.cpp
   ui/pose_panel.cpp
@@ -53,6 +54,7 @@ add_library(kinelab_cli STATIC
   cli/gui_command.cpp
   cli/json_writer.cpp
   cli/kinematics_commands.cpp
+  cli/plot_command.cpp
   cli/render_command.cpp
   cli/render_options.cpp
   cli/text_report.cpp

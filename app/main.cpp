@@ -27,6 +27,7 @@ Usage:
   kinelab workspace ROBOT|SCENE -o cloud.ply|cloud.csv   sample the reachable workspace
   kinelab scenes                   the built-in scenes
   kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
+  kinelab plot SCENE -o plot.png|plot.svg  the CLIK run's plots alone, for handouts
   kinelab help COMMAND             help on one command (also: kinelab COMMAND --help)
   kinelab help ranges              the range of every number Kinelab takes (files, options, the app)
 
@@ -98,21 +99,38 @@ const std::map<std::string, std::string> kCommandHelp{
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
   --bench N   render N frames and print mean, median and worst frame time instead of writing images.
               Frames and bench frames: at most 500, and 150,000,000 pixels over all of them.
-  --ui        the interactive app's whole frame, panels and plots included (--ui-scale S); with
+  --ui        the interactive app's whole frame, panels and plots included (--ui-scale S,
+              --fullscreen for presentation mode); with
               --bench N the app's frame times, and --edit dh|gain changes a D-H length or the gain
               every frame (each frame then re-runs FK, the workspace and the whole CLIK run).
   --timing    print when the run, EGL and shaders were ready and the frame drawn (stderr).
   Example: kinelab render seed-inverse -o seed.png --camera top --show workspace
 )"},
-    {"gui", R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--frames N] [--state FILE] [--screenshot FILE]
+    {"plot", R"(kinelab plot SCENE -o plot.png|plot.svg [--series a,b,..] [--size 1280x480] [--log] [--from T]
+             [--ui-scale S] [--dark]
+  Runs the scene's CLIK and draws the same plot as the app's plot pane, headless: PNG through EGL,
+  SVG directly (no GL needed). Ticks on 1-2-5 steps or log decades, axis titles with units (lengths
+  under 0.1 m in mm, revolute joints in deg), a legend, joint limits as bands, and the reason when
+  the run diverged, stopped or left its limits.
+  --series  log columns (default err_norm): joints (q1 ..), rates (q1_dot ..), err_x, err_y, err_z,
+            err_norm, x, y, z (and x_d ..), roll, pitch, yaw, manipulability, clearance; at most two
+            units in one plot (one axis left, one right).
+  --log     logarithmic y axes.   --from T  fit the axes to the data after T s (the start-up transient).
+  Example: kinelab plot seed-inverse --series q1,q2,d3,q4 -o joints.png
+)"},
+    {"gui", R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--frames N] [--state FILE] [--screenshot FILE]
+                         [--places FILE]
   The interactive app in a window (needs a display): Robot (presets, the D-H table live), Jog
   (sliders, Cartesian IK with its branches), Pose & Jacobian, CLIK (method, gains, tasks, null
   space, obstacles; re-runs on every change), Path, Workspace & view, and the plots with the time
-  scrubber. Mouse: left drag orbits, right drag pans, wheel zooms. Keys: 1-4 views (3-D, top,
-  side, front), space play/pause, P screenshot. Window size and UI scale are remembered in
-  ~/.config/kinelab/settings.ini (KINELAB_SETTINGS overrides).
+  scrubber. Mouse: left drag orbits, right drag pans, wheel zooms; on a plot the wheel zooms time
+  (Shift: y), right drag pans, Ctrl+drag zooms to a box, double-click fits, a legend entry hides
+  its series. Keys: 1-4 views (3-D, top, side, front), space play/pause, P screenshot, F11
+  presentation mode (Esc leaves it). The splitters between the panes drag; window size, UI scale
+  and the splitters are remembered in ~/.config/kinelab/settings.ini (KINELAB_SETTINGS overrides).
+  --fullscreen  start in presentation mode: no panels, a large caption, a plot strip.
   --frames N  quit after N frames; --state FILE  write what it shows on exit (JSON, for tests);
-  --screenshot FILE  the last frame as PNG.
+  --screenshot FILE  the last frame as PNG; --places FILE  keep where each driven item was drawn.
 )"},
     {"scenes", "kinelab scenes\n  The built-in scenes (assets/scenes/*.yaml).\n"},
     {"demo", "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n"},

@@ -87,6 +87,12 @@ EglContext::EglContext() {
   }
 }
 
+void EglContext::makeCurrent() const {
+  if (eglGetCurrentContext() != static_cast<EGLContext>(context_) &&
+      !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, static_cast<EGLContext>(context_)))
+    throw EglError("cannot make the headless context current again");
+}
+
 EglContext::~EglContext() {
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, static_cast<EGLContext>(context_));

@@ -25,6 +25,8 @@ class EglContext {
   /// "surfaceless" or "device", and GL_RENDERER (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").
   const std::string& platform() const { return platform_; }
   std::string renderer() const;
+  /// Makes this context current on this thread again (after another context was made current).
+  void makeCurrent() const;
 
  private:
   void* display_ = nullptr;

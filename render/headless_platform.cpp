@@ -8,6 +8,11 @@ namespace kinelab {
 HeadlessPlatform::HeadlessPlatform(int width, int height, int samples)
     : target_(std::make_unique<OffscreenTarget>(width, height, samples)) {}
 
+void HeadlessPlatform::beginFrame() {
+  context_.makeCurrent();
+  target_->bind();
+}
+
 void HeadlessPlatform::endFrame() { glFinish(); }
 
 }  // namespace kinelab

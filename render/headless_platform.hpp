@@ -17,7 +17,8 @@ class HeadlessPlatform : public Platform {
   HeadlessPlatform(int width, int height, int samples);
   FramebufferSize framebufferSize() const override { return {target_->width(), target_->height()}; }
   unsigned framebufferObject() const override { return target_->framebuffer(); }
-  void beginFrame() override { target_->bind(); }
+  /// Makes its context current (another headless platform may have been made since) and binds its target.
+  void beginFrame() override;
   void endFrame() override;
   Image capture() const { return target_->read(); }
   const EglContext& context() const { return context_; }

@@ -1,6 +1,8 @@
 // Rendering golden cases and comparing them with the approved pictures.
 #include "golden_harness.hpp"
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +35,10 @@ std::vector<GoldenCase> readGoldenCases(const std::string& path) {
 Image GoldenRenderer::render(const std::vector<std::string>& arguments) {
   std::vector<const char*> argv{"kinelab", "render"};
   for (const std::string& a : arguments) argv.push_back(a.c_str());
-  for (const char* a : {"--size", "1280x720", "-o", "golden.png"}) argv.push_back(a);
+  // The app's frame may name its own size (the classroom sizes); every other golden is 1280x720.
+  if (std::find(arguments.begin(), arguments.end(), "--size") == arguments.end())
+    for (const char* a : {"--size", "1280x720"}) argv.push_back(a);
+  for (const char* a : {"-o", "golden.png"}) argv.push_back(a);
   const CommandLine line = parseCommandLine(static_cast<int>(argv.size()), argv.data(), renderValuedOptions());
   return renderStill(parseRenderRequest(line), platform, renderer);
 }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -264,6 +265,43 @@ TEST(Cli, RenderWithoutAnEglDeviceSaysSo) {
   EXPECT_EQ(run.status, 2) << run.out;
   EXPECT_TRUE(contains(run.out, "kinelab: render: EGL: ")) << run.out;
   EXPECT_EQ(lineCount(run.out), 1) << run.out;
+}
+
+TEST(Cli, PlotWritesAPngThroughEglAndAnSvgWithoutIt) {
+  std::remove("plot-small.png");
+  std::remove("plot-small.svg");
+  const CliRun png = runKinelab("plot seed-inverse --series q1,d3 --size 640x300 -o plot-small.png");
+  ASSERT_EQ(png.status, 0) << png.out;
+  EXPECT_TRUE(contains(png.out, "Wrote plot-small.png (640x300, 2 series)")) << png.out;
+  EXPECT_EQ(pngSize("plot-small.png"), std::make_pair(640, 300));
+  // The SVG needs no EGL at all: the same machine without a GL vendor still writes it.
+  const CliRun svg = runKinelab("plot seed-inverse --log -o plot-small.svg", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  ASSERT_EQ(svg.status, 0) << svg.out;
+  std::ifstream in("plot-small.svg");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(contains(text, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1280\" height=\"480\"")) << text.substr(0, 200);
+  EXPECT_TRUE(contains(text, ">position error (m)</text>"));
+  EXPECT_TRUE(contains(text, ">1e-9</text>"));  // log decades, labelled
+  EXPECT_TRUE(contains(text, ">time (s)</text>"));
+}
+
+TEST(Cli, PlotBadInputIsOneClearLine) {
+  struct Case {
+    const char* arguments;
+    const char* message;
+  };
+  for (const Case& c : {Case{"plot seed-inverse", "needs -o FILE.png or -o FILE.svg"},
+                        Case{"plot seed-inverse -o x.jpg", "needs -o FILE.png or -o FILE.svg"},
+                        Case{"plot seed-inverse -o x.png --series err_nrom", "this run has no series 'err_nrom'; it has q1, q2, d3"},
+                        Case{"plot seed-inverse -o x.png --series q1,d3,q1_dot", "at most two units"},
+                        Case{"plot seed-inverse -o x.png --size 8x8", "--size width"},
+                        Case{"plot puma560 -o x.png", "puma560 is a bare robot"},
+                        Case{"plot seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"}}) {
+    const CliRun run = runKinelab(c.arguments);
+    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
+    EXPECT_TRUE(contains(run.out, c.message)) << c.arguments << "\n" << run.out;
+    EXPECT_EQ(lineCount(run.out), 1) << run.out;
+  }
 }
 
 }  // namespace

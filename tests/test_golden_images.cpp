@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "golden_harness.hpp"
+#include "plot_command.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -60,6 +61,36 @@ TEST(GoldenImage, GlyphSheet) {
     GTEST_SKIP() << "updated " << kGoldenFolder << "/glyph-sheet.png: look at it before committing";
   }
   EXPECT_TRUE(matchesGolden(actual, kGoldenFolder + "/glyph-sheet.png", "glyph-sheet", kFailureFolder));
+}
+
+/// `kinelab plot ARGS -o FILE` run in-process, its PNG read back.
+Image plotStill(const std::string& name, std::vector<std::string> arguments) {
+  const std::string path = kFailureFolder + "/" + name + ".plot.png";
+  std::filesystem::create_directories(kFailureFolder);
+  std::vector<const char*> argv{"kinelab", "plot"};
+  for (const std::string& a : arguments) argv.push_back(a.c_str());
+  for (const char* a : {"-o", path.c_str()}) argv.push_back(a);
+  const CommandLine line = parseCommandLine(static_cast<int>(argv.size()), argv.data(), plotValuedOptions());
+  std::ostringstream said;
+  runPlot(line, said);
+  return readPng(path);
+}
+
+/// The plot alone: the error of the seed's singular start on a log axis (decades, the spike, the
+/// note that joints left their limits), and the joints on two axes with their limit bands.
+TEST(GoldenImage, PlotsAloneLinearAndLog) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> plots{
+      {"plot-error-log", {"seed-inverse", "--log"}},
+      {"plot-joints", {"seed-inverse-ik-start", "--series", "q1,q2,d3,q4", "--size", "1280x600"}}};
+  for (const auto& [name, arguments] : plots) {
+    const Image actual = plotStill(name, arguments);
+    if (goldenUpdateRequested()) {
+      writePng(actual, kGoldenFolder + "/" + name + ".png");
+      continue;
+    }
+    EXPECT_TRUE(matchesGolden(actual, kGoldenFolder + "/" + name + ".png", name, kFailureFolder));
+  }
+  if (goldenUpdateRequested()) GTEST_SKIP() << "updated the plot goldens: look at them before committing";
 }
 
 TEST(GoldenHarness, IdenticalRenderPassesAndOneDegreeFails) {

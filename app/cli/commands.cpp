@@ -9,6 +9,7 @@
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
+#include "plot_command.hpp"
 
 namespace kinelab {
 namespace {
@@ -26,6 +27,7 @@ bool hasDisplay() {
 const std::vector<std::string>& valuedOptions(const std::string& command) {
   static const std::vector<std::string> others{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"};
   if (command == "render") return renderValuedOptions();
+  if (command == "plot") return plotValuedOptions();
   return command == "gui" ? guiValuedOptions() : others;
 }
 
@@ -42,6 +44,7 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   if (c == "scenes") return runScenes(line, out);
   if (c == "workspace") return runWorkspace(line, out);
   if (c == "render") return runRender(line, out);
+  if (c == "plot") return runPlot(line, out);
   unknownCommand(line);
 }
 
@@ -61,6 +64,8 @@ void checkCommand(const CommandLine& line) {
     SceneDocument document = loadDocument(request.subject);
     ViewState view = initialView(document);
     applyRequest(request, document, view);
+  } else if (c == "plot") {
+    checkPlotCommand(line);
   } else if (c == "gui" || c.empty()) {
     parseGuiRequest(line);
   } else {

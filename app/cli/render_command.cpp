@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <future>
 #include <numeric>
 
@@ -32,13 +31,6 @@ std::string sequenceName(const std::string& output, int frame) {
   char number[16];
   std::snprintf(number, sizeof number, "_%04d", frame);
   return output.substr(0, output.size() - 4) + number + ".png";
-}
-
-void checkWritableFolder(const std::string& output) {
-  std::error_code error;
-  const std::filesystem::path folder = std::filesystem::absolute(output, error).parent_path();
-  if (!std::filesystem::is_directory(folder, error))
-    throw std::runtime_error("cannot write " + output + ": no folder " + folder.string());
 }
 
 int runBench(const SceneResults& results, const ViewState& view, int frames, HeadlessPlatform& platform, Renderer& renderer,

@@ -3,20 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 #include <tuple>
 
 namespace kinelab {
 namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream list(text);
-  std::string item;
-  while (std::getline(list, item, ',')) items.push_back(item);
-  return items;
-}
 
 /// A comma list of at most `most` finite numbers; their ranges are checked once their units are known.
 std::vector<double> numberList(const CommandLine& line, const std::string& name, std::size_t most) {
@@ -37,18 +30,6 @@ std::optional<double> numberIfGiven(const CommandLine& line, const std::string& 
 std::optional<double> degreesIfGiven(const CommandLine& line, const std::string& name) {
   if (!line.options.count(name)) return std::nullopt;
   return radToDeg(checkedNumber(line.textOption(name), "--" + name, ranges::kAngle, degToRad(1.0)));
-}
-
-/// "WIDTHxHEIGHT", each side within kImageSide.
-std::pair<int, int> imageSize(const std::string& size) {
-  const auto x = size.find('x');
-  if (x == std::string::npos) throw UsageError("--size: " + quote(size) + " is not WIDTHxHEIGHT, e.g. 1280x720");
-  const double width = checkedNumber(size.substr(0, x), "--size width", ranges::kImageSide);
-  const double height = checkedNumber(size.substr(x + 1), "--size height", ranges::kImageSide);
-  if (width * height > ranges::kImagePixels.highest)
-    throw UsageError("--size " + size + " is " + countText(width * height) + " pixels; at most " +
-                     countText(ranges::kImagePixels.highest) + " (3840x2160)");
-  return {static_cast<int>(width), static_cast<int>(height)};
 }
 
 /// --option's value as the value it names in `table`, or none when the option is absent.
@@ -73,6 +54,32 @@ std::vector<ViewItem> viewItems(const CommandLine& line, const std::string& opti
 }
 
 }  // namespace
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ',')) items.push_back(item);
+  return items;
+}
+
+std::pair<int, int> imageSize(const std::string& size) {
+  const auto x = size.find('x');
+  if (x == std::string::npos) throw UsageError("--size: " + quote(size) + " is not WIDTHxHEIGHT, e.g. 1280x720");
+  const double width = checkedNumber(size.substr(0, x), "--size width", ranges::kImageSide);
+  const double height = checkedNumber(size.substr(x + 1), "--size height", ranges::kImageSide);
+  if (width * height > ranges::kImagePixels.highest)
+    throw UsageError("--size " + size + " is " + countText(width * height) + " pixels; at most " +
+                     countText(ranges::kImagePixels.highest) + " (3840x2160)");
+  return {static_cast<int>(width), static_cast<int>(height)};
+}
+
+void checkWritableFolder(const std::string& output) {
+  std::error_code error;
+  const std::filesystem::path folder = std::filesystem::absolute(output, error).parent_path();
+  if (!std::filesystem::is_directory(folder, error))
+    throw std::runtime_error("cannot write " + output + ": no folder " + folder.string());
+}
 
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",

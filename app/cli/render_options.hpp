@@ -2,12 +2,22 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command_line.hpp"
 #include "render_request.hpp"
 
 namespace kinelab {
+
+/// "a,b,c" as its items (an empty text: none).
+std::vector<std::string> splitList(const std::string& text);
+/// --size's "WIDTHxHEIGHT", each side within ranges::kImageSide and at most 3840x2160 in all;
+/// throws UsageError naming the fault.
+std::pair<int, int> imageSize(const std::string& size);
+
+/// Throws std::runtime_error when the folder `output` would go in does not exist (before any work).
+void checkWritableFolder(const std::string& output);
 
 /// The options `kinelab render` takes with a value.
 const std::vector<std::string>& renderValuedOptions();

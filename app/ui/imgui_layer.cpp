@@ -31,6 +31,8 @@ float contentScaleOf(GLFWwindow* window) {
 
 }  // namespace
 
+float uiFontPixels(float scale) { return std::round(kUiFontPixels * scale); }
+
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
     : headless_(window == nullptr), content_scale_(contentScaleOf(window)), font_file_(findFontFile()) {
   IMGUI_CHECKVERSION();
@@ -68,7 +70,7 @@ void ImGuiLayer::loadFont(float pixels_per_unit) {
     ImFontConfig config;
     config.OversampleH = 2;  // sub-pixel horizontal placement; vertical stays on the pixel grid
     config.OversampleV = 1;
-    io.Fonts->AddFontFromFileTTF(font_file_->c_str(), std::round(kUiFontPixels * pixels_per_unit), &config, kGlyphRanges);
+    io.Fonts->AddFontFromFileTTF(font_file_->c_str(), uiFontPixels(pixels_per_unit), &config, kGlyphRanges);
   } else {
     // The built-in 13 px bitmap, drawn at a whole multiple (the nearest to the scale) so it stays sharp.
     ImFontConfig config;

@@ -9,6 +9,9 @@ struct GLFWwindow;
 
 namespace kinelab {
 
+/// The panels' glyph height at this UI scale, px (16 px DejaVu Sans at scale 1, rounded to whole pixels).
+float uiFontPixels(float scale);
+
 class ImGuiLayer {
  public:
   /// `window` null: headless. `scale` sizes fonts and widgets (projectors want 1.5 or more); the

@@ -1,0 +1,90 @@
+// `kinelab plot`: load the scene, run CLIK, build the figure, draw it headless or write its SVG.
+#include "plot_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "atomic_file.hpp"
+#include "clik_figures.hpp"
+#include "number_range.hpp"
+#include "plot_still.hpp"
+#include "render_options.hpp"
+#include "scene_document.hpp"
+#include "usage_error.hpp"
+
+namespace kinelab {
+namespace {
+
+bool endsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+struct PlotRequest {
+  std::string subject, output;
+  std::vector<std::string> series{"err_norm"};
+  PlotStillRequest still;
+  bool log = false;
+  double from = -1e300;  ///< fit the data from this time on (s)
+};
+
+PlotRequest parsePlotRequest(const CommandLine& line) {
+  std::vector<std::string> allowed = plotValuedOptions();
+  allowed.insert(allowed.end(), {"log", "dark"});
+  line.allowOnly(allowed);
+  if (line.positional.size() != 1) throw UsageError("'plot' takes one SCENE");
+  PlotRequest r;
+  r.subject = line.positional[0];
+  r.output = line.textOption("output");
+  if (!endsWith(r.output, ".png") && !endsWith(r.output, ".svg")) throw UsageError("'plot' needs -o FILE.png or -o FILE.svg");
+  if (line.options.count("series")) r.series = splitList(line.textOption("series"));
+  if (r.series.empty()) throw UsageError("--series: name at least one, e.g. err_norm,q1");
+  r.still.width = 1280;
+  r.still.height = 480;
+  if (line.options.count("size")) std::tie(r.still.width, r.still.height) = imageSize(line.textOption("size"));
+  if (line.options.count("ui-scale")) r.still.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
+  if (line.options.count("from")) r.from = line.numberOption("from", 0.0, ranges::kTime);
+  r.log = line.flag("log");
+  r.still.light = !line.flag("dark");
+  return r;
+}
+
+}  // namespace
+
+const std::vector<std::string>& plotValuedOptions() {
+  static const std::vector<std::string> names{"output", "series", "size", "from", "ui-scale"};
+  return names;
+}
+
+void checkPlotCommand(const CommandLine& line) { loadDocument(parsePlotRequest(line).subject); }
+
+int runPlot(const CommandLine& line, std::ostream& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const PlotRequest request = parsePlotRequest(line);
+  checkWritableFolder(request.output);
+  const SceneDocument document = loadDocument(request.subject);
+  if (!document.motion) throw std::runtime_error(request.subject + " is a bare robot: it has no path to run, so nothing to plot; pick a scene");
+  const SceneMotion& motion = *document.motion;
+  const ClikResult run = runClik(document.robot, motion.path, motion.initial_q, motion.clik);
+  plot::Figure figure;
+  try {
+    figure = clikFigure(run.log, document.robot, request.series, request.log);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--series: ") + e.what());
+  }
+  figure.note = runNote(run);
+  const plot::View view = plot::fitView(figure, request.from);
+  if (endsWith(request.output, ".svg")) {
+    const std::string svg = plotSvg(figure, view, request.still);
+    writeFileAtomically(request.output, [&](std::ostream& file) { file << svg; });
+  } else {
+    writePng(renderPlotPng(figure, view, request.still), request.output);
+  }
+  char text[256];
+  std::snprintf(text, sizeof text, "Wrote %s (%dx%d, %zu series) in %.0f ms\n", request.output.c_str(), request.still.width,
+                request.still.height, figure.series.size(),
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  out << text;
+  return 0;
+}
+
+}  // namespace kinelab
