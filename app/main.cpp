@@ -16,7 +16,7 @@ const char* const kUsage = R"(kinelab - robot-arm kinematics for teaching
 
 Usage:
   kinelab                          the app on the default scene (seed SCARA, its path, CLIK) in a window;
-                                   without a display, its screenshot kinelab-seed-inverse.png
+                                   without a display, its screenshot kinelab-seed-inverse-ik-start.png
   kinelab gui [SCENE|ROBOT]        the app in a window
   kinelab demo                     pose, Jacobian and IK of the seed SCARA as text
   kinelab fk ROBOT q...            forward kinematics: tool pose and its orientations
@@ -100,7 +100,7 @@ const std::map<std::string, std::string> kCommandHelp{
   --bench N   render N frames and print mean, median and worst frame time instead of writing images.
               Frames and bench frames: at most 500, and 150,000,000 pixels over all of them.
   --ui        the interactive app's whole frame, panels and plots included (--ui-scale S,
-              --fullscreen for presentation mode); with
+              --fullscreen for presentation mode); --dark the dark theme; with
               --bench N the app's frame times, and --edit dh|gain changes a D-H length or the gain
               every frame (each frame then re-runs FK, the workspace and the whole CLIK run).
   --timing    print when the run, EGL and shaders were ready and the frame drawn (stderr).

@@ -52,7 +52,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file);
 std::vector<std::string> sceneNames();
 /// A scene by built-in name or file path; throws std::invalid_argument naming the scenes otherwise.
 SceneFile loadScene(const std::string& name_or_path);
-inline constexpr const char* kDefaultScene = "seed-inverse";
+inline constexpr const char* kDefaultScene = "seed-inverse-ik-start";
 /// True when `name_or_path` is a built-in scene's name or a YAML file with a top-level `path` key
 /// (a scene, not a robot file). Reads the file; false when it cannot.
 bool namesScene(const std::string& name_or_path);

@@ -50,7 +50,7 @@ void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, d
 }
 
 /// Metric floor grid at z = 0: 0.1 m lines with every fifth darker (1 m lines for arms over 5 m).
-void addGrid(Scene& scene, double half_extent) {
+void addGrid(Scene& scene, double half_extent, const ScenePalette& palette) {
   const double spacing = half_extent > 10.0 ? 1.0 : 0.1;
   const int count = static_cast<int>(std::ceil(half_extent / spacing));
   const float edge = static_cast<float>(count * spacing);
@@ -58,8 +58,8 @@ void addGrid(Scene& scene, double half_extent) {
   minor.strip = major.strip = false;
   minor.width_px = 1.0f;
   major.width_px = 1.5f;
-  minor.colours = {Colour(0.82f, 0.82f, 0.82f, 1)};
-  major.colours = {Colour(0.66f, 0.66f, 0.66f, 1)};
+  minor.colours = {palette.grid_minor};
+  major.colours = {palette.grid_major};
   for (int i = -count; i <= count; ++i) {
     LineSet& set = (i % 5 == 0) ? major : minor;
     const float c = static_cast<float>(i * spacing);
@@ -173,6 +173,16 @@ Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eig
   return q;
 }
 
+ScenePalette ScenePalette::light() {
+  return {{0.96f, 0.96f, 0.95f, 1.0f}, {0.82f, 0.82f, 0.82f, 1.0f}, {0.66f, 0.66f, 0.66f, 1.0f}, {0.1f, 0.1f, 0.1f, 1.0f},
+          {1.0f, 1.0f, 1.0f, 0.75f}};
+}
+
+ScenePalette ScenePalette::dark() {
+  return {{0.11f, 0.11f, 0.13f, 1.0f}, {0.22f, 0.22f, 0.25f, 1.0f}, {0.34f, 0.34f, 0.38f, 1.0f}, {0.92f, 0.92f, 0.94f, 1.0f},
+          {0.05f, 0.05f, 0.06f, 0.7f}};
+}
+
 Scene buildScene(const SceneContent& content, const ViewOptions& options, const Camera& camera) {
   if (!content.robot) throw std::invalid_argument("buildScene: no robot");
   const Robot& robot = *content.robot;
@@ -180,6 +190,9 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   Scene scene;
   scene.camera = camera;
   scene.caption = content.caption;
+  scene.background = content.palette.background;
+  scene.caption_colour = content.palette.caption_text;
+  scene.caption_panel = content.palette.caption_panel;
   const double scale = armScale(robot);
   const Eigen::AlignedBox3d reach = content.reach.isEmpty() ? reachBox(robot, nullptr) : content.reach;
   const Eigen::Vector3d lo = reach.min(), hi = reach.max();
@@ -199,7 +212,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     for (int i = 1; i <= robot.dof(); ++i) addTriad(scene, frames.link[i], 0.8 * triad, 2.0f, std::to_string(i), options[ViewItem::Labels]);
   if (options[ViewItem::ToolFrame]) addTriad(scene, frames.tool, triad, 2.5f, "tool", options[ViewItem::Labels]);
 
-  if (options[ViewItem::Grid]) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale);
+  if (options[ViewItem::Grid]) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale, content.palette);
   if (options[ViewItem::Axes]) {
     LineSet axes;
     axes.strip = false;

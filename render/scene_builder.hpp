@@ -19,6 +19,13 @@
 namespace kinelab {
 
 /// What there is to draw; everything but the robot and q is optional (null or empty: not drawn).
+/// The colours of the view's surroundings: the light theme (projectors) or the dark one.
+struct ScenePalette {
+  Colour background, grid_minor, grid_major, caption_text, caption_panel;
+  static ScenePalette light();
+  static ScenePalette dark();
+};
+
 struct SceneContent {
   const Robot* robot = nullptr;
   Eigen::VectorXd q;
@@ -33,6 +40,7 @@ struct SceneContent {
   std::shared_ptr<const TriangleMesh> workspace_surface;    ///< for the surface style
   std::vector<std::string> caption;
   Eigen::AlignedBox3d reach;  ///< reachBox(); computed here when empty
+  ScenePalette palette = ScenePalette::light();
 };
 
 /// Colours the views agree on (the GUI's legend uses them too).

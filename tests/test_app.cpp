@@ -196,7 +196,7 @@ TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   AppState state;
   loadSettled(state, "seed-inverse");
   loadSubject(state, "no-such-scene", 1.5);
-  EXPECT_TRUE(state.status_is_error);
+  EXPECT_EQ(state.status_severity, Severity::Error);
   EXPECT_CONTAINS(state.status, "no-such-scene");
   EXPECT_EQ(state.subject, "seed-inverse");
   EXPECT_TRUE(state.ready());
@@ -210,7 +210,7 @@ TEST(AppState, ADtThatWouldOverflowTheLogIsRefusedAtOnceAndTheLastRunStays) {
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
   EXPECT_CONTAINS(state.status, "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000");
-  EXPECT_TRUE(state.status_is_error);
+  EXPECT_EQ(state.status_severity, Severity::Error);  // the edit was refused
   EXPECT_EQ(state.results, results) << "nothing was recomputed";
   EXPECT_EQ(run(state).log.rows, 40001);
   EXPECT_DOUBLE_EQ(state.draft.motion->clik.dt, 1e-3) << "the panel shows the dt the run uses";
@@ -224,7 +224,25 @@ TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
   EXPECT_CONTAINS(state.status, "(gain for x times dt is 2.5: Euler integration is unstable for K dt >= 2)");
-  EXPECT_TRUE(state.status_is_error);
+  EXPECT_EQ(state.status_severity, Severity::Warning);  // it ran, as asked: amber, not red
+}
+
+TEST(AppState, TheStatusColourMeansSeverityAndTheCaptionFollowsAnEdit) {
+  AppState state;
+  loadSettled(state, "seed-inverse-ik-start");  // the default scene: a clean run
+  EXPECT_EQ(state.status_severity, Severity::Info) << state.status;
+  loadSettled(state, "seed-inverse");  // the seed's singular start: joints leave their limits
+  EXPECT_EQ(state.status_severity, Severity::Warning) << state.status;
+  EXPECT_EQ(state.document->description, "Seed path, seed start, pseudo-inverse CLIK with K = 500/s");
+  state.draft.motion->clik.method = ClikMethod::Transpose;
+  state.draft.motion->clik.gain.fill(200.0);
+  state.queueChange(kClikPart, "CLIK options");
+  applySettled(state);
+  // The file's "pseudo-inverse ... K = 500/s" would now be false: the caption says what runs.
+  EXPECT_EQ(state.document->description, "edited: transpose CLIK with K = 200/s, dt = 1 ms");
+  state.queue(ActionKind::Undo);
+  applySettled(state);
+  EXPECT_EQ(state.document->description, "Seed path, seed start, pseudo-inverse CLIK with K = 500/s");
 }
 
 TEST(AppState, UndoAndRedoWalkTheDocumentEditsAndADragIsOneStep) {

@@ -30,12 +30,12 @@ std::pair<int, int> pngSize(const std::string& path) {
 
 
 TEST(Cli, DefaultRunWritesAScreenshotOfTheDefaultScene) {
-  std::remove("kinelab-seed-inverse.png");
+  std::remove("kinelab-seed-inverse-ik-start.png");
   // Without a display (the window needs one) the default job is the screenshot.
   const CliRun run = runKinelab("", "-u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(run.status, 0) << run.out;
-  EXPECT_TRUE(contains(run.out, "Wrote kinelab-seed-inverse.png (1280x720, t = 20 s)")) << run.out;
-  EXPECT_EQ(pngSize("kinelab-seed-inverse.png"), std::make_pair(1280, 720));
+  EXPECT_TRUE(contains(run.out, "Wrote kinelab-seed-inverse-ik-start.png (1280x720, t = 20 s)")) << run.out;
+  EXPECT_EQ(pngSize("kinelab-seed-inverse-ik-start.png"), std::make_pair(1280, 720));
 }
 
 TEST(Cli, DemoShowsPoseJacobianAndIkOfTheSeedScara) {

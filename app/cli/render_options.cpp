@@ -90,7 +90,7 @@ const std::vector<std::string>& renderValuedOptions() {
 
 RenderRequest parseRenderRequest(const CommandLine& line) {
   std::vector<std::string> allowed = renderValuedOptions();
-  allowed.insert(allowed.end(), {"deg", "timing", "ui", "fullscreen"});
+  allowed.insert(allowed.end(), {"deg", "timing", "ui", "fullscreen", "dark"});
   line.allowOnly(allowed);
   if (line.positional.size() != 1) throw UsageError("'render' takes one SCENE or ROBOT");
   RenderRequest r;
@@ -127,6 +127,7 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   r.ui = line.flag("ui");
   if (line.options.count("ui-scale")) r.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
   r.presentation = line.flag("fullscreen");
+  r.dark = line.flag("dark");
   if (r.presentation && !r.ui) throw UsageError("--fullscreen (presentation mode) goes with --ui");
   if (r.ui && r.frames > 1) throw UsageError("--ui renders one still or a --bench, not --frames");
   r.edit = line.textOption("edit");

@@ -104,6 +104,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.workspace_surface = r.workspace_surface;
   content.reach = r.reach;
   content.caption = caption(d, content.q, view.time);
+  content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, d.display.options, view.camera);
   scene.label_px = kLabelPixels * view.text_scale;
   scene.caption_px = kCaptionPixels * view.text_scale;

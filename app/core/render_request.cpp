@@ -23,6 +23,7 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
   view.camera.view = camera.view;
   view.camera.projection = camera.projection;
   view.text_scale = r.ui_scale;
+  view.dark = r.dark;
   for (const ViewItem item : r.show) display.options[item] = true;
   for (const ViewItem item : r.hide) display.options[item] = false;
   if (r.cloud_colour) display.cloud_colouring = *r.cloud_colour;

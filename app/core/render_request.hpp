@@ -33,6 +33,7 @@ struct RenderRequest {
   bool ui = false;  ///< the interactive app's whole frame, panels included
   float ui_scale = 1.0f;
   bool presentation = false;  ///< with ui: the app in presentation mode (--fullscreen)
+  bool dark = false;          ///< the dark theme (--dark): the view's surroundings, and the panels with ui
   std::string edit;  ///< with --ui --bench: "dh" or "gain", changed every frame
 };
 

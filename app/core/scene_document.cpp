@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <sstream>
 
 #include "robot_library.hpp"
 
@@ -74,6 +75,20 @@ double documentDuration(const SceneDocument& document) { return document.motion 
 
 Eigen::VectorXd restConfiguration(const SceneDocument& document) {
   return document.motion ? document.motion->initial_q : zeroWithinLimits(document.robot);
+}
+
+std::string editedDescription(const SceneDocument& document) {
+  if (!document.motion) return "edited robot";
+  const ClikOptions& clik = document.motion->clik;
+  std::ostringstream text;
+  text.precision(4);
+  text << "edited: " << clikMethodName(clik.method) << " CLIK";
+  if (clik.method != ClikMethod::Seed) {
+    const bool one_gain = std::all_of(clik.gain.begin(), clik.gain.end(), [&](double k) { return k == clik.gain[0]; });
+    text << " with K = " << clik.gain[0] << "/s" << (one_gain ? "" : " (x; others differ)");
+  }
+  text << ", dt = " << clik.dt * 1e3 << " ms";
+  return text.str();
 }
 
 }  // namespace kinelab

@@ -17,6 +17,7 @@ struct ViewState {
   bool jogging = false;  ///< the arm shows `pose`, not the run (always so without a run)
   Eigen::VectorXd pose;  ///< the jog pose, in the joints' units (rad, m)
   float text_scale = 1.0f;  ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
+  bool dark = false;        ///< the dark theme's surroundings (background, grid, caption)
 };
 
 /// The view a newly loaded document opens with: its display time, its rest configuration, jogging

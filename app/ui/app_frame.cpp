@@ -209,7 +209,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   }
   const ViewState& view = state.view;
   const ViewKey key{state.results.get(), state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
-                    view.jogging ? view.pose : Eigen::VectorXd(), view.text_scale, width, height};
+                    view.jogging ? view.pose : Eigen::VectorXd(), view.text_scale, view.dark, width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
   // results, the camera, the jog pose); a newly loaded scene is drawn in full at once.
   ViewKey same_time = drawn_;
@@ -273,11 +273,11 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
   }
   // What the views show lags the document while the worker computes: said, never hidden.
   if (state.worker.busy()) {
-    ImGui::TextColored(ImVec4(0.75f, 0.45f, 0.0f, 1.0f), "recomputing...");
+    ImGui::TextDisabled("recomputing...");
     ImGui::SameLine();
   }
-  if (state.status_is_error) ImGui::TextColored(ImVec4(0.8f, 0.0f, 0.0f, 1.0f), "%s", state.status.c_str());
-  else ImGui::TextUnformatted(state.status.c_str());
+  if (state.status_severity == Severity::Info) ImGui::TextUnformatted(state.status.c_str());
+  else ImGui::TextColored(severityColour(state.status_severity, state.settings.light_theme), "%s", state.status.c_str());
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());
   ImGui::End();
   ImGui::PopStyleVar();
@@ -293,7 +293,7 @@ void AppFrame::takeScreenshots(AppState& state) {
       writePng(capture(), it->text);
       state.say("wrote a screenshot to " + it->text);
     } catch (const std::exception& e) {
-      state.say(e.what(), true);
+      state.say(e.what(), Severity::Error);
     }
     it = state.pending.erase(it);
   }
@@ -311,6 +311,7 @@ void AppFrame::frame(AppState& state, double dt) {
     }
     // Text sizes are in pixels: the UI scale times the monitor's content scale.
     state.view.text_scale = state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
+    state.view.dark = !state.settings.light_theme;
     if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
       platform_.setFullscreen(state.presentation);
       applied_presentation_ = state.presentation;
@@ -341,7 +342,8 @@ void AppFrame::frame(AppState& state, double dt) {
     // The framebuffer: panel background, the 3-D view in the middle, the panels over both.
     platform_.beginFrame();
     glViewport(0, 0, size.width, size.height);
-    glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
+    const ImVec4 panel = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);  // the theme's, under the splitters
+    glClearColor(panel.x, panel.y, panel.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
     const int view_x = static_cast<int>(std::lround(panes.view.x * sx));
@@ -353,7 +355,7 @@ void AppFrame::frame(AppState& state, double dt) {
     imgui_.render();
     takeScreenshots(state);  // of this very frame
   } catch (const std::exception& e) {
-    state.say(std::string("frame: ") + e.what(), true);
+    state.say(std::string("frame: ") + e.what(), Severity::Error);
     if (frame_open) ImGui::EndFrame();  // the panels were all closed: only the drawing failed
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

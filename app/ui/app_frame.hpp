@@ -45,6 +45,7 @@ class AppFrame {
     bool jogging = false;
     Eigen::VectorXd pose;
     float text_scale = 0.0f;
+    bool dark = false;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };

@@ -45,7 +45,7 @@ void summariseRun(AppState& state) {
   const std::string unstable = clikStabilityProblem(clik);
   const std::string why = unstable.empty() ? "" : " (" + unstable + ")";
   if (!r.run->stop_reason.empty()) {
-    state.say("CLIK: " + r.run->stop_reason + why, true);
+    state.say("CLIK: " + r.run->stop_reason + why, Severity::Warning);
     return;
   }
   std::ostringstream out;
@@ -54,7 +54,8 @@ void summariseRun(AppState& state) {
       << r.run->settle_time << " s, max " << r.run->max_error_after_settling << " m";
   if (!r.run->violations.empty()) out << "; " << r.run->violations.size() << " joint(s) left their limits";
   if (!r.run->warnings.empty()) out << "; warning: " << r.run->warnings.front();
-  state.say(out.str() + why, !r.run->violations.empty() || !unstable.empty());
+  const bool warn = !r.run->violations.empty() || !unstable.empty() || !r.run->warnings.empty();
+  state.say(out.str() + why, warn ? Severity::Warning : Severity::Info);
 }
 
 /// What a newly loaded document's first results settle: the camera, the Cartesian jog target.
@@ -76,7 +77,7 @@ void adoptResults(AppState& state) {
   if (!state.results->problems.empty()) {
     std::string text;
     for (const std::string& problem : state.results->problems) text += (text.empty() ? "" : "; ") + problem;
-    state.say(text, true);
+    state.say(text, Severity::Error);
   } else if (new_run) {
     summariseRun(state);
   }
@@ -118,11 +119,13 @@ void changeDocument(AppState& state, const Action& action) {
       next.stamps.clik = freshStamp();
     }
     if (const std::string problem = clikOptionsProblem(next.robot, next.motion->path, next.motion->clik); !problem.empty()) {
-      state.say(problem, true);
+      state.say(problem, Severity::Error);
       state.draft.motion = current.motion;  // the panels show what the run uses
       return;
     }
   }
+  // The file's description may no longer be true of an edited robot, path or run: the caption says what it now is.
+  if (action.parts & (kRobotPart | kPathPart | kClikPart)) next.description = editedDescription(next);
   if (action.parts & (kWorkspacePart | kDisplayPart)) next.display = state.draft.display;
   if (action.parts & kWorkspacePart) next.stamps.workspace = freshStamp();
   state.history.record(state.document, action.text, action.continuing);
@@ -141,7 +144,7 @@ void exportLog(AppState& state, const std::string& path) {
   settle(state);  // the log of what the document says now, not of the run before an edit
   const std::shared_ptr<const ClikResult>& run = state.results->run;
   if (!run) {
-    state.say("no CLIK run to export: load a scene", true);
+    state.say("no CLIK run to export: load a scene", Severity::Warning);
     return;
   }
   writeFileAtomically(path, [&](std::ostream& out) { writeClikCsv(run->log, out); });
@@ -152,7 +155,7 @@ void exportCloud(AppState& state, const std::string& path) {
   settle(state);
   const std::shared_ptr<const WorkspaceCloud>& cloud = state.results->workspace;
   if (!cloud) {
-    state.say("no workspace sampled: switch it on in the Workspace panel", true);
+    state.say("no workspace sampled: switch it on in the Workspace panel", Severity::Warning);
     return;
   }
   writeCloud(*cloud, path);
@@ -211,7 +214,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     state.say("loading " + name_or_path + " ...");
     replaceDocument(state, std::move(document));
   } catch (const std::exception& e) {
-    state.say(e.what(), true);
+    state.say(e.what(), Severity::Error);
   }
 }
 
@@ -230,7 +233,7 @@ void applyPending(AppState& state, double aspect) {
       try {
         apply(state, action, aspect);
       } catch (const std::exception& e) {
-        state.say(e.what(), true);
+        state.say(e.what(), Severity::Error);
       }
     }
   }
@@ -252,7 +255,7 @@ bool editPath(AppState& state, const std::string& what, const std::function<void
     motion.plan = std::move(plan);
     motion.path = std::move(path);
   } catch (const std::exception& e) {  // invalid_argument from the geometry, out_of_range from an index
-    state.say(what + ": " + e.what(), true);
+    state.say(what + ": " + e.what(), Severity::Error);
     return false;
   }
   state.view.time = std::min(state.view.time, motion.path.duration());

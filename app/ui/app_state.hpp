@@ -78,6 +78,11 @@ struct Action {
   bool continuing = false;  ///< a further frame of the same drag: no new undo step
 };
 
+/// How much a status line matters: information (neutral), a warning (amber: a run that left its
+/// limits, diverged or starts singular) or an error (red: what the user asked for failed).
+enum class Severity { Info, Warning, Error };
+inline constexpr NameTable<Severity, 3> kSeverityNames{{{{Severity::Info, "info"}, {Severity::Warning, "warning"}, {Severity::Error, "error"}}}};
+
 struct AppState {
   std::string subject;  ///< what was loaded
   std::shared_ptr<const SceneDocument> document;  ///< committed; the worker computes its results
@@ -115,7 +120,7 @@ struct AppState {
   void comparisonChanged() { plot_figures.results = nullptr; }
 
   std::string status;  ///< the status line: the latest warning, error or result
-  bool status_is_error = false;
+  Severity status_severity = Severity::Info;
   bool presentation = false;  ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
   std::vector<Action> pending;
   UiSettings settings;
@@ -132,9 +137,9 @@ struct AppState {
   void queueChange(unsigned parts, std::string what, bool continuing = false) {
     pending.push_back({ActionKind::ChangeDocument, std::move(what), parts, continuing});
   }
-  void say(std::string message, bool error = false) {
+  void say(std::string message, Severity severity = Severity::Info) {
     status = std::move(message);
-    status_is_error = error;
+    status_severity = severity;
   }
   /// True once the views have results of the loaded document (before that, only its name is shown).
   bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }

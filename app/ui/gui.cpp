@@ -59,6 +59,7 @@ void writeStateDump(const AppState& state, std::ostream& out) {
   }
   dump["camera"] = viewKindName(state.view.camera.view);
   dump["status"] = state.status;
+  dump["severity"] = kSeverityNames.name(state.status_severity);
   // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.
   out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
@@ -97,7 +98,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   loadInto(frame, state, subject);
   if (!state.document) throw std::runtime_error(state.status);
   settle(state);  // the window opens on the scene, not on an empty view
-  if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), true);
+  if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), Severity::Warning);
 
   auto last = std::chrono::steady_clock::now();
   std::vector<double> frame_ms;
@@ -211,6 +212,7 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
 Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, float ui_scale) {
   AppState state;
   state.settings.ui_scale = ui_scale;
+  state.settings.light_theme = !request.dark;
   state.show_timings = false;
   TargetPlatform platform(headless.framebufferSize().width, headless.framebufferSize().height);
   AppFrame frame(platform, nullptr, state.settings);

@@ -82,7 +82,7 @@ void exportPlot(AppState& state, PlotTab tab, plot::Figure figure, ImVec2 size, 
     });
     state.say("wrote " + path);
   } catch (const std::exception& e) {
-    state.say(e.what(), true);
+    state.say(e.what(), Severity::Error);
   }
 }
 

@@ -17,6 +17,20 @@
 namespace kinelab {
 namespace {
 
+/// The default scene and the seed's own start, one click apart: a class starts on the path (IK at
+/// P0) and can see the report's singular start, with its warnings, when the lecture gets there.
+struct CompanionScene {
+  const char* from;
+  const char* to;
+  const char* button;
+  const char* why;
+};
+constexpr CompanionScene kCompanionScenes[] = {
+    {"seed-inverse-ik-start", "seed-inverse", "the seed's start as written",
+     "q0 = (0, 0, 0.5 m, 0): the arm stretched out, a singular start far from P0 (warnings, large joint rates)"},
+    {"seed-inverse", "seed-inverse-ik-start", "start on the path instead", "q0 from IK at P0 (elbow q2 < 0): the textbook CLIK start"},
+};
+
 void subjectPicker(AppState& state) {
   if (ImGui::BeginCombo("scene or robot", state.subject.c_str())) {
     ImGui::TextDisabled("scenes");
@@ -32,6 +46,11 @@ void subjectPicker(AppState& state) {
   if (ImGui::InputTextWithHint("##file", "robot or scene file path, Enter to load", &state.file_box,
                                ImGuiInputTextFlags_EnterReturnsTrue))
     state.queue(ActionKind::Load, state.file_box);
+  for (const CompanionScene& companion : kCompanionScenes) {
+    if (state.subject != companion.from) continue;
+    if (ImGui::SmallButton(companion.button)) state.queue(ActionKind::Load, companion.to);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("load %s: %s", companion.to, companion.why);
+  }
 }
 
 /// The convention radio buttons. Picking the other one asks what is meant: the same arm in the
@@ -53,7 +72,7 @@ bool conventionChoice(AppState& state) {
       state.draft.robot = draftOf(withOtherDhConvention(robotFromDraft(state.draft.robot, state.document->robot)));
       changed = true;
     } catch (const std::exception& e) {
-      state.say(std::string("convert: ") + e.what(), true);
+      state.say(std::string("convert: ") + e.what(), Severity::Error);
     }
     state.convention_offer.reset();
   }

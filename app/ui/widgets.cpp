@@ -20,6 +20,15 @@ bool cell(const char* id, double& value, double scale) {
   return ImGui::IsItemDeactivatedAfterEdit();
 }
 
+ImVec4 severityColour(Severity severity, bool light_theme) {
+  switch (severity) {
+    case Severity::Warning: return light_theme ? ImVec4(0.70f, 0.42f, 0.0f, 1.0f) : ImVec4(1.0f, 0.72f, 0.25f, 1.0f);
+    case Severity::Error: return light_theme ? ImVec4(0.80f, 0.0f, 0.0f, 1.0f) : ImVec4(1.0f, 0.42f, 0.42f, 1.0f);
+    case Severity::Info: break;
+  }
+  return ImGui::GetStyleColorVec4(ImGuiCol_Text);
+}
+
 void hint(const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", text);

@@ -16,6 +16,9 @@ namespace kinelab {
 /// number ("1" of "100") never becomes the robot.
 bool cell(const char* id, double& value, double scale);
 
+/// The text colour of a status of this severity on the light or the dark theme (info: the text colour).
+ImVec4 severityColour(Severity severity, bool light_theme);
+
 /// A hint in the disabled colour, wrapped to the panel (never cut off).
 void hint(const char* text);
 

@@ -14,4 +14,4 @@ path:
     - {type: line, duration: 10, timing: linear}
     - {type: semicircle, duration: 10, timing: linear, axis: [0, 0, 1], direction: clockwise}
 clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y, z]}
-display: {time: 20}
+display: {time: 20, show: [workspace]}
