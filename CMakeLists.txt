@@ -37,6 +37,8 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
+# Videos (H.264 through libx264) for `render --video`, and their decoding in the tests.
+pkg_check_modules(libav REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 find_package(glfw3 3.3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -49,6 +51,7 @@ add_subdirectory(kinematics)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(plot)
+add_subdirectory(video)
 add_subdirectory(app)
 
 if(KINELAB_BUILD_TESTS)

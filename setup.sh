@@ -14,6 +14,8 @@ packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-
   nlohmann-json3-dev
   # Rendering: OpenGL and EGL through glvnd, Mesa's software rasteriser (llvmpipe), meshes, images.
   libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev
+  # Videos: H.264 (libx264 inside Debian's libavcodec) in MP4, RGBA to YUV with libswscale.
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   # Text: DejaVu Sans for the panels and the 3-D view's labels (found at run time; see render/font_file.hpp).
   fonts-dejavu-core
   # The app: GLFW windows and Dear ImGui 1.86 (with its GLFW and OpenGL3 backends); its tests open

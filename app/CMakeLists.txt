@@ -60,7 +60,7 @@ add_library(kinelab_cli STATIC
   cli/text_report.cpp
 )
 target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(kinelab_cli PUBLIC kinelab_ui PRIVATE kinelab_warnings)
+target_link_libraries(kinelab_cli PUBLIC kinelab_ui PRIVATE kinelab_video kinelab_warnings)
 
 add_executable(kinelab main.cpp)
 target_link_libraries(kinelab PRIVATE kinelab_cli kinelab_warnings)

@@ -81,7 +81,7 @@ const std::map<std::string, std::string> kCommandHelp{
   change reach. Prints the bounding box and, for a SCARA, the radial range in the base plane.
   Example: kinelab workspace seed-scara --grid 100,100,20 -o scara.ply
 )"},
-    {"render", R"(kinelab render SCENE|ROBOT -o out.png [--size 1280x720] [--time T] [--camera orbit|top|side|front]
+    {"render", R"(kinelab render SCENE|ROBOT -o out.png|--video out.mp4 [--size 1280x720] [--time T] [--camera orbit|top|side|front]
                [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M] [--target x,y,z]
                [--q q1,q2,..] [--deg] [--show ITEMS] [--hide ITEMS] [--cloud-colour C] [--cloud-style S]
                [--samples N] [--point-size PX] [--frames N] [--bench N] [--msaa 1|2|4]
@@ -97,6 +97,8 @@ const std::map<std::string, std::string> kCommandHelp{
   --samples N workspace samples (default 100000).
   --size      each side 16 to 3840 px, at most 3840x2160 pixels in all.
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
+  --video FILE.mp4 [--fps 30] [--speed 1]  the run as an H.264 video instead (libx264): frame k
+              shows t = k x speed / fps; progress on stderr; even --size sides.
   --bench N   render N frames and print mean, median and worst frame time instead of writing images.
               Frames and bench frames: at most 500, and 150,000,000 pixels over all of them.
   --ui        the interactive app's whole frame, panels and plots included (--ui-scale S,

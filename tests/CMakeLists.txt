@@ -77,6 +77,14 @@ target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMA
 add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)
 gtest_discover_tests(kinelab_render_tests DISCOVERY_TIMEOUT 60)
 
+# Videos: written by the command line, decoded back with libavcodec and compared with the PNGs.
+add_executable(kinelab_video_tests test_video.cpp video_decoder.cpp)
+target_link_libraries(kinelab_video_tests PRIVATE kinelab_video PkgConfig::libav nlohmann_json::nlohmann_json GTest::gtest_main
+                                                  kinelab_warnings)
+target_compile_definitions(kinelab_video_tests PRIVATE KINELAB_EXECUTABLE="$<TARGET_FILE:kinelab>")
+add_dependencies(kinelab_video_tests kinelab)
+gtest_discover_tests(kinelab_video_tests DISCOVERY_TIMEOUT 60)
+
 # The plot module: ticks, zoom and pan, layout and SVG, without a window.
 add_executable(kinelab_plot_tests test_plot.cpp)
 target_link_libraries(kinelab_plot_tests PRIVATE kinelab_plot GTest::gtest GTest::gtest_main kinelab_warnings)

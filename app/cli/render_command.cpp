@@ -9,6 +9,7 @@
 
 #include "frame_scene.hpp"
 #include "gui.hpp"
+#include "video_writer.hpp"
 
 namespace kinelab {
 namespace {
@@ -66,6 +67,31 @@ int runBench(const SceneResults& results, const ViewState& view, int frames, Hea
   return 0;
 }
 
+/// The run filmed: frame k at t = k x speed / fps, encoded as it is drawn; progress on stderr
+/// every tenth for runs of more than a few seconds' work.
+int writeVideo(const RenderRequest& request, const SceneResults& results, ViewState view, HeadlessPlatform& platform, Renderer& renderer,
+               std::ostream& out) {
+  const Clock::time_point start = Clock::now();
+  const double duration = documentDuration(*results.document);
+  const int frames = videoFrames(request, duration);
+  VideoWriter video(request.video, request.width, request.height, request.fps);
+  int said = 0;
+  for (int k = 0; k < frames; ++k) {
+    view.time = std::min(duration, k * request.speed / request.fps);
+    video.write(drawFrame(results, view, platform, renderer));
+    if (frames >= 100 && (k + 1) * 10 / frames > said) {
+      said = (k + 1) * 10 / frames;
+      std::fprintf(stderr, "video: %d of %d frames (%d %%), %.1f s\n", k + 1, frames, 10 * said, millisecondsSince(start) / 1e3);
+    }
+  }
+  const long written = video.finish();
+  char text[256];
+  std::snprintf(text, sizeof text, "Wrote %s (%ld frames, %dx%d at %d fps, %s, the run at %gx) in %.1f s\n", request.video.c_str(), written,
+                request.width, request.height, request.fps, video.encoderName().c_str(), request.speed, millisecondsSince(start) / 1e3);
+  out << text;
+  return 0;
+}
+
 }  // namespace
 
 /// The request's document and view, loaded and applied (checked before anything is computed).
@@ -91,6 +117,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   const RenderRequest request = parseRenderRequest(line);
   const bool timing = line.flag("timing");
   if (!request.output.empty()) checkWritableFolder(request.output);
+  if (!request.video.empty()) checkWritableFolder(request.video);
   if (request.ui && request.bench > 0) return benchUi(request, request.edit, out);
   if (request.ui) {
     HeadlessPlatform platform(request.width, request.height, 1);  // the app multisamples its 3-D view itself
@@ -100,6 +127,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
     return 0;
   }
   auto [document, view] = requestedScene(request);
+  if (!request.video.empty()) videoFrames(request, documentDuration(*document));  // refused before any work
   // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.
   std::future<SceneResults> computing = std::async(std::launch::async, [document = document] { return computeResults(document, nullptr); });
   HeadlessPlatform platform(request.width, request.height, request.msaa);
@@ -110,6 +138,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(request.width) / request.height);
   if (request.bench > 0) return runBench(results, view, request.bench, platform, renderer, out);
 
+  if (!request.video.empty()) return writeVideo(request, results, view, platform, renderer, out);
   if (request.frames == 1) {
     const Image image = drawFrame(results, view, platform, renderer);
     if (timing) std::fprintf(stderr, "drawn at %.1f ms\n", millisecondsSince(start));

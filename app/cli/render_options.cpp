@@ -84,8 +84,25 @@ void checkWritableFolder(const std::string& output) {
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
                                               "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
-                                              "point-size", "frames", "bench", "msaa", "ui-scale", "edit"};
+                                              "point-size", "frames", "bench", "msaa", "ui-scale", "edit", "video", "fps", "speed"};
   return names;
+}
+
+/// --video FILE.mp4 with --fps and --speed: the frame count and pixels checked before any work
+/// (the run's duration is checked against them once the scene is loaded: videoFrames).
+void parseVideo(const CommandLine& line, RenderRequest& r) {
+  r.video = line.textOption("video");
+  const bool tuned = line.options.count("fps") || line.options.count("speed");
+  if (r.video.empty()) {
+    if (tuned) throw UsageError("--fps and --speed go with --video FILE.mp4");
+    return;
+  }
+  if (r.video.size() < 4 || r.video.compare(r.video.size() - 4, 4, ".mp4") != 0) throw UsageError("--video: the output must be a .mp4 file");
+  if (r.ui || r.frames > 1 || r.bench > 0 || !r.output.empty()) throw UsageError("--video writes the 3-D view's frames: not with -o, --ui, --frames or --bench");
+  r.fps = static_cast<int>(line.countOption("fps", 30, ranges::kVideoFps));
+  r.speed = line.numberOption("speed", 1.0, ranges::kVideoSpeed);
+  if (r.width % 2 || r.height % 2)
+    throw UsageError("--size " + std::to_string(r.width) + "x" + std::to_string(r.height) + ": a video's sides must be even (H.264 4:2:0)");
 }
 
 RenderRequest parseRenderRequest(const CommandLine& line) {
@@ -97,7 +114,8 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   r.subject = line.positional[0];
   r.output = line.textOption("output");
   r.bench = static_cast<int>(line.countOption("bench", 0, ranges::kFrames));
-  if (r.output.empty() && r.bench == 0) throw UsageError("'render' needs -o FILE.png (or --bench N)");
+  if (r.output.empty() && r.bench == 0 && !line.options.count("video"))
+    throw UsageError("'render' needs -o FILE.png (or --video FILE.mp4, or --bench N)");
   if (!r.output.empty() && !r.output.ends_with(".png")) throw UsageError("-o " + r.output + ": the output must be a .png file");
   if (line.options.count("size")) std::tie(r.width, r.height) = imageSize(line.textOption("size"));
   const std::string msaa = line.textOption("msaa", "4");
@@ -132,6 +150,7 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   if (r.ui && r.frames > 1) throw UsageError("--ui renders one still or a --bench, not --frames");
   r.edit = line.textOption("edit");
   if (!r.edit.empty() && !(r.ui && r.bench > 0)) throw UsageError("--edit goes with --ui --bench N");
+  parseVideo(line, r);
   // Frames, benchmark frames and size together bound the command's time (each pixel costs about the same).
   const int frames = std::max(r.frames, r.bench);
   const double pixels = static_cast<double>(frames) * r.width * r.height;
@@ -142,6 +161,18 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
                      countText(std::floor(ranges::kFramePixels.highest / (static_cast<double>(r.width) * r.height))) +
                      " frames at this size)");
   return r;
+}
+
+int videoFrames(const RenderRequest& r, double duration) {
+  if (duration <= 0.0) throw UsageError("--video: " + r.subject + " has no run to film (a bare robot): pick a scene");
+  const double frames = std::floor(duration / r.speed * r.fps + 1e-9) + 1.0;
+  const double pixels = frames * r.width * r.height;
+  if (frames > ranges::kVideoFrames.highest || pixels > ranges::kVideoPixels.highest)
+    throw UsageError("--video: " + countText(frames) + " frames of " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                     " (a " + countText(duration) + " s run at --speed " + countText(r.speed) + " and --fps " + std::to_string(r.fps) +
+                     "); at most " + countText(ranges::kVideoFrames.highest) + " frames and " + countText(ranges::kVideoPixels.highest) +
+                     " pixels: raise --speed or lower --fps or --size");
+  return static_cast<int>(frames);
 }
 
 }  // namespace kinelab

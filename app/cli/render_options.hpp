@@ -25,4 +25,8 @@ const std::vector<std::string>& renderValuedOptions();
 /// Throws UsageError naming the option at fault.
 RenderRequest parseRenderRequest(const CommandLine& line);
 
+/// The frames of the request's video of a run `duration` s long (duration / speed x fps, and one
+/// more for the end), checked against ranges::kVideoFrames and kVideoPixels; throws UsageError.
+int videoFrames(const RenderRequest& request, double duration);
+
 }  // namespace kinelab

@@ -29,6 +29,9 @@ struct RenderRequest {
   std::optional<long> workspace_samples;
   std::optional<float> point_size;
   int frames = 1;  ///< an image sequence over the run
+  std::string video;  ///< an H.264 MP4 of the run here instead of images
+  int fps = 30;       ///< video frames per second
+  double speed = 1.0;  ///< run seconds per video second
   int bench = 0;   ///< render this many frames and report frame times instead of writing images
   bool ui = false;  ///< the interactive app's whole frame, panels included
   float ui_scale = 1.0f;

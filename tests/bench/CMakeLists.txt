@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(kinelab-bench kinematics_bench.cpp)
 target_link_libraries(kinelab-bench PRIVATE kinelab_test_support kinelab_io benchmark::benchmark kinelab_warnings)
 set_target_properties(kinelab-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Writing video frames against PNG frames (render --video's claim), on frames rendered through EGL.
+add_executable(kinelab-output-bench output_bench.cpp)
+target_link_libraries(kinelab-output-bench PRIVATE kinelab_app_core kinelab_render kinelab_video benchmark::benchmark kinelab_warnings)
+set_target_properties(kinelab-output-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
