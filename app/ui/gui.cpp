@@ -58,6 +58,13 @@ void writeStateDump(const AppState& state, std::ostream& out) {
     dump["rms_error"] = state.results->run ? state.results->run->rms_error_after_settling : -1.0;
   }
   dump["camera"] = viewKindName(state.view.camera.view);
+  nlohmann::ordered_json plots = nlohmann::ordered_json::object();
+  for (const auto& [tab, interaction] : state.plot_views) {
+    nlohmann::ordered_json entry{{"zoomed", interaction.zoom.has_value()}, {"hidden", interaction.hidden}};
+    if (interaction.zoom) entry["time"] = {interaction.zoom->x.lo, interaction.zoom->x.hi};
+    plots[kPlotTabNames.name(tab)] = entry;
+  }
+  dump["plots"] = plots;
   dump["status"] = state.status;
   dump["severity"] = kSeverityNames.name(state.status_severity);
   // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.

@@ -123,6 +123,11 @@ std::optional<double> plotWidget(const char* id, plot::Figure figure, PlotIntera
   const plot::View view = shownView(figure, interaction);
   const plot::Picture picture = layoutPlot(figure, view, size.x, size.y, imguiTextMetrics(), plotTheme(light));
   paintPlot(*ImGui::GetWindowDrawList(), picture, origin);
+  interaction.legend.clear();
+  for (std::size_t k = 0; k < picture.legend_entries.size(); ++k) {
+    const plot::Box& b = picture.legend_entries[k];
+    interaction.legend.push_back({figure.series[k].name, {origin.x + b.x0, origin.y + b.y0, origin.x + b.x1, origin.y + b.y1}});
+  }
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
     interaction.zoom.reset();
     return std::nullopt;

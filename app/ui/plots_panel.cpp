@@ -164,6 +164,9 @@ void transportAndPlots(AppState& state) {
     state.plot_views[tab].size = size;
     const std::optional<double> time = plotWidget(name, figure, state.plot_views[tab], size, state.settings.light_theme);
     markItem(state, std::string("plot ") + name);
+    if (state.record_places)
+      for (const auto& [series, box] : state.plot_views[tab].legend)
+        state.places["legend " + series] = {box.x0, box.y0, box.x1, box.y1};
     if (time) {
       state.view.time = std::clamp(*time, 0.0, duration);
       state.view.playing = false;

@@ -2,7 +2,8 @@
 # The real window on a virtual X server (run under xvfb-run), used as a user would: it opens on
 # the default scene with a corrupt settings file, renders and takes a screenshot; then xdotool
 # changes a D-H cell, presses play, drags a joint slider, switches to the top view and drags a
-# waypoint there, adds a waypoint in the Path panel, and the app's state dump on exit
+# waypoint there, adds a waypoint in the Path panel, zooms the error plot with the wheel and hides
+# its series from the legend, and the app's state dump on exit
 # (Ctrl+Q) must show each effect. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s.
 set -euo pipefail
@@ -70,6 +71,11 @@ nap 0.3
 press $(centre "header Path")
 nap 0.3
 press $(centre "path + P4")
+# The error plot: two wheel steps over it zoom its time axis; a click on its legend entry hides err_norm.
+read -r x y <<< "$(centre "plot error")"
+xdotool mousemove --window "$window" $x $y; nap 0.3
+xdotool click 4; nap 0.3; xdotool click 4; nap 0.5
+press $(centre "legend err_norm")
 key ctrl+q
 wait $app || fail "the app exited with an error"
 trap - EXIT
@@ -85,4 +91,6 @@ p1y=$(sed -E 's/.*"waypoints":\[\[[^]]*\],\[[^,]*,([^,]*),.*/\1/' "$work/state.j
 awk -v y="$p1y" 'BEGIN { exit !(y > 0.55) }' || fail "dragging P1 up the top view left its y at $p1y (was 0.5)"
 waypoints=$(sed -E 's/.*"waypoints":\[(.*)\],"gain".*/\1/' "$work/state.json" | grep -o '\[' | wc -l)
 [ "$waypoints" = 6 ] || fail "the Path panel's + on P4 left $waypoints waypoints, expected 6"
+grep -q '"error":{"zoomed":true,"hidden":\["err_norm"\],"time":\[' "$work/state.json" ||
+  fail "the wheel did not zoom the error plot, or its legend click did not hide err_norm: $(grep -o '"plots":{[^}]*}' "$work/state.json")"
 echo "PASS"
