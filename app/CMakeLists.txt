@@ -25,6 +25,7 @@ target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene kinelab_p
 add_library(kinelab_ui STATIC
   ui/app_frame.cpp
   ui/app_state.cpp
+  ui/export_paths.cpp
   ui/clik_panel.cpp
   ui/glfw_platform.cpp
   ui/gui.cpp

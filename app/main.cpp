@@ -84,7 +84,7 @@ const std::map<std::string, std::string> kCommandHelp{
     {"render", R"(kinelab render SCENE|ROBOT -o out.png|--video out.mp4 [--size 1280x720] [--time T] [--camera orbit|top|side|front]
                [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M] [--target x,y,z]
                [--q q1,q2,..] [--deg] [--show ITEMS] [--hide ITEMS] [--cloud-colour C] [--cloud-style S]
-               [--samples N] [--point-size PX] [--frames N] [--bench N] [--msaa 1|2|4]
+               [--samples N] [--point-size PX] [--cloud-opacity A] [--frames N] [--bench N] [--msaa 1|2|4]
   Renders the scene through EGL with no display or window system (Mesa's surfaceless platform).
   A scene shows its CLIK run at --time (default: the scene's display time): the arm, the desired
   path (infeasible stretches in orange), the actual tool trace up to that time, waypoints, obstacles.
@@ -94,7 +94,7 @@ const std::map<std::string, std::string> kCommandHelp{
   --show/--hide  comma lists of: link-frames, base-frame, tool-frame, labels, grid, axes, meshes,
               workspace, path, waypoints, trace, obstacles, ellipsoid.
   --cloud-colour height | manipulability | nearest-limit;  --cloud-style points | boundary | surface;
-  --samples N workspace samples (default 100000).
+  --samples N workspace samples (default 100000).  --cloud-opacity A  0.05 to 1: the arm shows through.
   --size      each side 16 to 3840 px, at most 3840x2160 pixels in all.
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
   --video FILE.mp4 [--fps 30] [--speed 1]  the run as an H.264 video instead (libx264): frame k

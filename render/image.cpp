@@ -11,6 +11,17 @@
 
 namespace kinelab {
 
+Image cropped(const Image& image, int x, int y, int width, int height) {
+  const int x0 = std::clamp(x, 0, image.width), y0 = std::clamp(y, 0, image.height);
+  const int x1 = std::clamp(x + width, x0, image.width), y1 = std::clamp(y + height, y0, image.height);
+  Image part;
+  part.width = x1 - x0;
+  part.height = y1 - y0;
+  part.rgba.reserve(static_cast<std::size_t>(part.width) * part.height * 4);
+  for (int row = y0; row < y1; ++row) part.rgba.insert(part.rgba.end(), image.pixel(x0, row), image.pixel(x0, row) + 4 * part.width);
+  return part;
+}
+
 void writePng(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     throw std::runtime_error("cannot write " + path + ": the image is empty or inconsistent");

@@ -18,6 +18,9 @@ struct Image {
 /// Images read back are at most this many pixels a side (what `kinelab render --size` allows, with room).
 inline constexpr unsigned kMaxImageSide = 8192;
 
+/// The part of `image` at (x, y) (top-left, px) of width x height, clipped to the image.
+Image cropped(const Image& image, int x, int y, int width, int height);
+
 /// Written all or nothing (a failed write leaves the file that was there). Throws
 /// std::runtime_error naming the file and the reason when it cannot be written (missing folder,
 /// no rights, a full disk).

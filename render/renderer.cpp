@@ -211,8 +211,13 @@ void Renderer::drawPoints(const Scene& scene) {
     if (!set.data || set.data->positions.empty()) continue;
     const GpuCloud& gpu = upload(set.data);
     point_program_.set("point_size", set.size_px);
+    point_program_.set("opacity", set.opacity);
+    // Translucent points test depth (the arm in front hides them) but write none, so that they
+    // blend over each other and over the arm behind them instead of hiding it.
+    if (set.opacity < 1.0f) glDepthMask(GL_FALSE);
     glBindVertexArray(gpu.vao);
     glDrawArrays(GL_POINTS, 0, gpu.count);
+    glDepthMask(GL_TRUE);
   }
   glBindVertexArray(0);
 }

@@ -41,6 +41,7 @@ struct PointCloudData {
 struct PointSet {
   std::shared_ptr<const PointCloudData> data;
   float size_px = 2.0f;
+  float opacity = 1.0f;  ///< multiplies every point's alpha; below 1 the points do not hide each other
 };
 
 /// Text anchored at a world point, drawn in screen space beside it (where no other label is).

@@ -228,10 +228,11 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   }
 
   if (options[ViewItem::Workspace]) {
+    const float opacity = std::clamp(options.cloud_opacity, 0.0f, 1.0f);
     if (options.cloud_style == CloudStyle::Surface && content.workspace_surface) {
-      scene.opaque.push_back({content.workspace_surface, Eigen::Matrix4f::Identity(), Colour(1, 1, 1, 1)});
+      (opacity < 1.0f ? scene.translucent : scene.opaque).push_back({content.workspace_surface, Eigen::Matrix4f::Identity(), Colour(1, 1, 1, opacity)});
     } else if (content.workspace_points) {
-      scene.points.push_back({content.workspace_points, options.point_size});
+      scene.points.push_back({content.workspace_points, options.point_size, opacity});
     }
   }
   if (options[ViewItem::Path] && content.path) addPath(scene, *content.path, content.feasibility, scale);

@@ -227,6 +227,21 @@ TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
   EXPECT_EQ(state.status_severity, Severity::Warning);  // it ran, as asked: amber, not red
 }
 
+TEST(ExportPaths, ScreenshotsAreNumberedNeverOverwrittenAndPathsAreAbsolute) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-exports-test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const ExportPlace place{folder.string(), "lesson"};
+  EXPECT_EQ(exportFolderProblem(place), "");
+  EXPECT_EQ(exportPath(place, "clik", ".csv"), (folder / "lesson-clik.csv").string());
+  EXPECT_EQ(numberedExportPath(place, "screenshot", ".png"), (folder / "lesson-screenshot-001.png").string());
+  std::ofstream(folder / "lesson-screenshot-001.png") << "taken";
+  EXPECT_EQ(numberedExportPath(place, "screenshot", ".png"), (folder / "lesson-screenshot-002.png").string());
+  EXPECT_TRUE(std::filesystem::path(exportPath(ExportPlace{"relative/folder", "x"}, "a", ".b")).is_absolute());
+  EXPECT_NE(exportFolderProblem(ExportPlace{(folder / "missing").string(), "x"}).find("no folder"), std::string::npos);
+  EXPECT_NE(exportFolderProblem(ExportPlace{folder.string(), "a/b"}).find("without '/'"), std::string::npos);
+}
+
 TEST(AppState, TheStatusColourMeansSeverityAndTheCaptionFollowsAnEdit) {
   AppState state;
   loadSettled(state, "seed-inverse-ik-start");  // the default scene: a clean run

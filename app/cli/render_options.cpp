@@ -84,7 +84,8 @@ void checkWritableFolder(const std::string& output) {
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
                                               "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
-                                              "point-size", "frames", "bench", "msaa", "ui-scale", "edit", "video", "fps", "speed"};
+                                              "point-size", "frames", "bench", "msaa", "ui-scale", "edit", "video", "fps", "speed",
+                                              "cloud-opacity"};
   return names;
 }
 
@@ -141,6 +142,8 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   r.hide = viewItems(line, "hide");
   if (line.options.count("samples")) r.workspace_samples = line.countOption("samples", 1, ranges::kViewSamples);
   if (line.options.count("point-size")) r.point_size = static_cast<float>(line.numberOption("point-size", 2.0, ranges::kPointSize));
+  if (line.options.count("cloud-opacity"))
+    r.cloud_opacity = static_cast<float>(line.numberOption("cloud-opacity", 1.0, ranges::kCloudOpacity));
   r.frames = static_cast<int>(line.countOption("frames", 1, ranges::kFrames));
   r.ui = line.flag("ui");
   if (line.options.count("ui-scale")) r.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));

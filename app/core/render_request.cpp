@@ -30,6 +30,7 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
   if (r.cloud_style) display.options.cloud_style = *r.cloud_style;
   if (r.workspace_samples) display.workspace_samples = *r.workspace_samples;
   if (r.point_size) display.options.point_size = *r.point_size;
+  if (r.cloud_opacity) display.options.cloud_opacity = *r.cloud_opacity;
   if (r.time) {
     const double duration = documentDuration(document);
     if (*r.time < 0.0 || *r.time > duration) {

@@ -28,6 +28,7 @@ struct RenderRequest {
   std::vector<ViewItem> show, hide;
   std::optional<long> workspace_samples;
   std::optional<float> point_size;
+  std::optional<float> cloud_opacity;
   int frames = 1;  ///< an image sequence over the run
   std::string video;  ///< an H.264 MP4 of the run here instead of images
   int fps = 30;       ///< video frames per second

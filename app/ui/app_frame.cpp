@@ -157,7 +157,7 @@ void handleKeys(AppState& state) {
       state.view.playing = !state.view.playing;
       state.view.jogging = false;
     }
-    if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
+    if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) queueScreenshot(state, ActionKind::Screenshot);
     if (state.presentation && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) state.presentation = false;
   }
   // F11 from anywhere: the GLFW backend indexes keys by GLFW's codes.
@@ -285,13 +285,14 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
 
 void AppFrame::takeScreenshots(AppState& state) {
   for (auto it = state.pending.begin(); it != state.pending.end();) {
-    if (it->kind != ActionKind::Screenshot) {
+    if (it->kind != ActionKind::Screenshot && it->kind != ActionKind::ViewScreenshot) {
       ++it;
       continue;
     }
     try {
-      writePng(capture(), it->text);
-      state.say("wrote a screenshot to " + it->text);
+      const bool view_only = it->kind == ActionKind::ViewScreenshot;
+      writePng(view_only ? cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]) : capture(), it->text);
+      state.say(std::string("wrote ") + (view_only ? "the 3-D view" : "a screenshot") + " to " + it->text);
     } catch (const std::exception& e) {
       state.say(e.what(), Severity::Error);
     }
@@ -350,6 +351,7 @@ void AppFrame::frame(AppState& state, double dt) {
     const int view_w = static_cast<int>(std::lround(panes.view.width * sx));
     const int view_h = static_cast<int>(std::lround(panes.view.height * sy));
     drawViewport(state, view_x, size.height - static_cast<int>(std::lround(panes.view.y * sy)) - view_h, view_w, view_h);
+    view_pixels_ = {view_x, static_cast<int>(std::lround(panes.view.y * sy)), view_w, view_h};
     glViewport(0, 0, size.width, size.height);
     frame_open = false;
     imgui_.render();

@@ -3,6 +3,7 @@
 // scene into the middle and the panels over it, take a screenshot when one was asked for.
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "offscreen_target.hpp"
@@ -67,6 +68,7 @@ class AppFrame {
   std::unique_ptr<OffscreenTarget> viewport_target_;  ///< 4x multisampled
   std::unique_ptr<OffscreenTarget> draft_target_;     ///< single-sampled, for the frames of a drag
   double frame_ms_ = 0.0;
+  std::array<int, 4> view_pixels_{0, 0, 0, 0};  ///< the 3-D view in the framebuffer: x, y from the top, width, height
   float applied_scale_;
   bool applied_light_;
   bool applied_presentation_ = false;

@@ -184,7 +184,8 @@ void apply(AppState& state, const Action& action, double aspect) {
       restore(state, state.history.redo(state.document), "redid " + label);
       return;
     }
-    case ActionKind::Screenshot: return;  // taken by the frame code, which owns the framebuffer
+    case ActionKind::Screenshot:
+    case ActionKind::ViewScreenshot: return;  // taken by the frame code, which owns the framebuffer
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:

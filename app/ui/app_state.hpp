@@ -13,6 +13,7 @@
 
 #include "clik_figures.hpp"
 #include "document_history.hpp"
+#include "export_paths.hpp"
 #include "plot_widget.hpp"
 #include "results_worker.hpp"
 #include "view_state.hpp"
@@ -65,7 +66,8 @@ enum class ActionKind {
   ChangeDocument,  ///< parts: commit those parts of the draft (text: the edit's name, for undo)
   Undo,
   Redo,
-  Screenshot,      ///< text: the PNG path
+  Screenshot,      ///< text: the PNG path (the whole window)
+  ViewScreenshot,  ///< text: the PNG path (the 3-D view alone)
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
   KeepComparison,  ///< keep the current run as the plots' overlay
@@ -97,7 +99,7 @@ struct AppState {
   double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
 
   std::string file_box;                ///< the Robot panel's path box
-  std::string export_box = "kinelab";  ///< stem of exported files (PNG, CSV, PLY)
+  ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
   // Cartesian jog target (SCARA: position and tool angle; others: position and roll-pitch-yaw).
   Eigen::Vector3d jog_position = Eigen::Vector3d::Zero();

@@ -220,6 +220,8 @@ Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, fl
   AppState state;
   state.settings.ui_scale = ui_scale;
   state.settings.light_theme = !request.dark;
+  // The panels show the export folder in full: a still of the app must not depend on where it ran.
+  state.exports.folder = "/tmp";
   state.show_timings = false;
   TargetPlatform platform(headless.framebufferSize().width, headless.framebufferSize().height);
   AppFrame frame(platform, nullptr, state.settings);

@@ -4,7 +4,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <filesystem>
 
 #include "atomic_file.hpp"
 #include "panels.hpp"
@@ -42,10 +41,10 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
   return figure;
 }
 
-std::string exportPath(const AppState& state, PlotTab tab, const char* extension) {
+std::string plotExportPath(const AppState& state, PlotTab tab, const char* extension) {
   std::string name = kPlotTabNames.name(tab);
   std::replace(name.begin(), name.end(), ' ', '-');
-  return std::filesystem::absolute(state.export_box + "-plot-" + name + extension).string();
+  return exportPath(state.exports, "plot-" + name, extension);
 }
 
 /// The visible series over the shown time range, a column each after t.
@@ -70,7 +69,7 @@ void exportPlot(AppState& state, PlotTab tab, plot::Figure figure, ImVec2 size, 
   const PlotInteraction& interaction = state.plot_views[tab];
   for (plot::Series& s : figure.series) s.visible = !interaction.hidden.count(s.name);
   const plot::View view = shownView(figure, interaction);
-  const std::string path = exportPath(state, tab, svg ? ".svg" : ".csv");
+  const std::string path = plotExportPath(state, tab, svg ? ".svg" : ".csv");
   try {
     writeFileAtomically(path, [&](std::ostream& out) {
       if (svg) {
@@ -112,10 +111,10 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.results));
   ImGui::SameLine();
   if (ImGui::Button("SVG")) exportPlot(state, tab, figure, plot_size, true);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", exportPath(state, tab, ".svg").c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".svg").c_str());
   ImGui::SameLine();
   if (ImGui::Button("CSV")) exportPlot(state, tab, figure, plot_size, false);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("save the shown series over the shown time as %s", exportPath(state, tab, ".csv").c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("save the shown series over the shown time as %s", plotExportPath(state, tab, ".csv").c_str());
 }
 
 void transport(AppState& state, double duration, float room_after) {

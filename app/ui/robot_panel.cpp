@@ -247,9 +247,10 @@ void robotPanel(AppState& state) {
     ImGui::TreePop();
   }
   if (draft.table) {
-    if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, state.export_box + "-robot.yaml");
+    const std::string path = exportPath(state.exports, "robot", ".yaml");
+    if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, path);
     ImGui::SameLine();
-    hint((state.export_box + "-robot.yaml (file stem in Workspace & view)").c_str());
+    hint((path + " (the export folder and stem are in Workspace & view)").c_str());
   } else if (draft.ets) {
     hint("saving writes D-H tables only: edit this robot's file to keep changes");
   }

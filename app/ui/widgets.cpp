@@ -29,6 +29,14 @@ ImVec4 severityColour(Severity severity, bool light_theme) {
   return ImGui::GetStyleColorVec4(ImGuiCol_Text);
 }
 
+void queueScreenshot(AppState& state, ActionKind kind) {
+  try {
+    state.queue(kind, numberedExportPath(state.exports, kind == ActionKind::ViewScreenshot ? "view" : "screenshot", ".png"));
+  } catch (const std::exception& e) {
+    state.say(e.what(), Severity::Error);
+  }
+}
+
 void hint(const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", text);

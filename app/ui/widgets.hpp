@@ -19,6 +19,10 @@ bool cell(const char* id, double& value, double scale);
 /// The text colour of a status of this severity on the light or the dark theme (info: the text colour).
 ImVec4 severityColour(Severity severity, bool light_theme);
 
+/// Queues a numbered screenshot (the window, or with ViewScreenshot the 3-D view alone) in the
+/// export folder; says why not when there is no free name.
+void queueScreenshot(AppState& state, ActionKind kind);
+
 /// A hint in the disabled colour, wrapped to the panel (never cut off).
 void hint(const char* text);
 

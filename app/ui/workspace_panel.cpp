@@ -4,10 +4,35 @@
 #include <imgui_stdlib.h>
 
 #include "frame_scene.hpp"
+#include "number_range.hpp"
 #include "panels.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
+namespace {
+
+/// Where exports go (a typed folder, shown in full, and a stem) and the buttons that write them.
+void exportsRow(AppState& state) {
+  ImGui::InputTextWithHint("export folder", "the working directory", &state.exports.folder);
+  ImGui::InputText("file stem", &state.exports.stem);
+  if (const std::string problem = exportFolderProblem(state.exports); !problem.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Error, state.settings.light_theme));
+    ImGui::TextWrapped("%s", problem.c_str());
+    ImGui::PopStyleColor();
+    return;
+  }
+  hint(("to " + exportPath(state.exports, "...", "")).c_str());
+  if (ImGui::Button("screenshot PNG")) queueScreenshot(state, ActionKind::Screenshot);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the whole window, numbered (also the P key)");
+  sameLineIfFits(buttonWidth("3-D view PNG"));
+  if (ImGui::Button("3-D view PNG")) queueScreenshot(state, ActionKind::ViewScreenshot);
+  sameLineIfFits(buttonWidth("CLIK log CSV"));
+  if (ImGui::Button("CLIK log CSV")) state.queue(ActionKind::ExportLog, exportPath(state.exports, "clik", ".csv"));
+  sameLineIfFits(buttonWidth("workspace PLY"));
+  if (ImGui::Button("workspace PLY")) state.queue(ActionKind::ExportCloud, exportPath(state.exports, "workspace", ".ply"));
+}
+
+}  // namespace
 
 void workspacePanel(AppState& state) {
   DisplaySettings& view = state.draft.display;
@@ -21,6 +46,9 @@ void workspacePanel(AppState& state) {
   resample |= enumCombo("colour by", view.cloud_colouring, kCloudColouringNames);
   resample |= enumCombo("style", view.options.cloud_style, kCloudStyleNames);
   bool redraw = ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
+  redraw |= ImGui::SliderFloat("opacity", &view.options.cloud_opacity, static_cast<float>(ranges::kCloudOpacity.lowest), 1.0f, "%.2f",
+                               ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("below 1 the arm shows through the workspace");
   if (resample) state.queueChange(kWorkspacePart, "workspace", dragContinues());
   const WorkspaceCloud* cloud = state.results->workspace.get();
   if (cloud && cloud->radial_range) ImGui::Text("radial range %.3f .. %.3f m", cloud->radial_range->first, cloud->radial_range->second);
@@ -60,13 +88,7 @@ void workspacePanel(AppState& state) {
   ImGui::SliderFloat("UI scale", &state.settings.ui_scale, 0.75f, 2.5f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   sameLineIfFits(checkboxWidth("light theme"));
   ImGui::Checkbox("light theme", &state.settings.light_theme);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
-  ImGui::InputText("file stem", &state.export_box);
-  if (ImGui::Button("screenshot PNG")) state.queue(ActionKind::Screenshot, state.export_box + "-screenshot.png");
-  sameLineIfFits(buttonWidth("CLIK log CSV"));
-  if (ImGui::Button("CLIK log CSV")) state.queue(ActionKind::ExportLog, state.export_box + "-clik.csv");
-  sameLineIfFits(buttonWidth("workspace PLY"));
-  if (ImGui::Button("workspace PLY")) state.queue(ActionKind::ExportCloud, state.export_box + "-workspace.ply");
+  exportsRow(state);
 }
 
 }  // namespace kinelab

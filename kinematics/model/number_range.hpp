@@ -73,19 +73,20 @@ inline constexpr NumberRange kVideoFps{"video frames per second", "render --fps"
 inline constexpr NumberRange kVideoSpeed{"run seconds per video second", "render --speed", 0.01, 100, false, false, ""};
 inline constexpr NumberRange kVideoFrames{"video frames (duration / speed x fps)", "render --video, --fps, --speed", 1, 36'000, false, true, ""};
 inline constexpr NumberRange kVideoPixels{"pixels over a video's frames", "render --video, --fps, --speed, --size", 1, 25'000'000'000.0, false, true, "px"};
+inline constexpr NumberRange kCloudOpacity{"the workspace's opacity", "render --cloud-opacity, the Workspace panel", 0.05, 1, false, false, ""};
 inline constexpr NumberRange kPointSize{"a workspace point's size", "render --point-size", 1, 32, false, false, "px"};
 inline constexpr NumberRange kUiScale{"the UI scale", "render --ui-scale, gui --ui-scale, settings", 0.5, 3, false, false, ""};
 inline constexpr NumberRange kWindowSide{"a window side (8K at most)", "settings window_width, window_height", 240, 7680, false, true, "px"};
 inline constexpr NumberRange kWindowFrames{"window frames before quitting (a test aid; without it the window runs until closed)", "gui --frames", 1, 600, false, true, ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 37> kAll{
+inline constexpr std::array<const NumberRange*, 38> kAll{
     &kLength,          &kAngle,          &kMeshScale,       &kWaypoints,         &kPathDuration,  &kAccelFraction,
     &kDt,              &kClikSteps,      &kClikLogValues,   &kGain,              &kDamping,       &kK0,
     &kJointRateLimit,  &kJointRateOverride, &kDivergenceBound, &kObstacles,      &kObstacleRadius, &kTime,
     &kViewDistance,    &kViewSamples,    &kIkIterations,    &kWorkspaceSamples,  &kWorkspaceWork, &kWorkspaceCsvPoints,
     &kSeed,            &kImageSide,      &kImagePixels,     &kFrames,            &kFramePixels,   &kVideoFps,
-    &kVideoSpeed,      &kVideoFrames,    &kVideoPixels,     &kPointSize,
+    &kVideoSpeed,      &kVideoFrames,    &kVideoPixels,     &kCloudOpacity,      &kPointSize,
     &kUiScale,         &kWindowSide,      &kWindowFrames};
 }  // namespace ranges
 

@@ -76,6 +76,7 @@ struct ViewOptions {
   std::array<bool, kViewItemNames.size()> shown{false, true, true, true, true, true, true, false, true, true, true, true, false};
   CloudStyle cloud_style = CloudStyle::Points;
   float point_size = 2.0f;  ///< px
+  float cloud_opacity = 1.0f;  ///< the workspace's points or surface: below 1 the arm shows through
   bool& operator[](ViewItem item) { return shown[static_cast<std::size_t>(item)]; }
   bool operator[](ViewItem item) const { return shown[static_cast<std::size_t>(item)]; }
   bool operator==(const ViewOptions&) const = default;
