@@ -16,6 +16,19 @@
 namespace kinelab {
 namespace {
 
+/// One closed-form branch: the elbow and the limits' verdict in the radio button's label (short,
+/// so the verdict is never cut off), the joint values wrapped beside it. True when picked.
+bool branchRow(const ScaraSolution& s, int k, int& chosen) {
+  char label[64];
+  std::snprintf(label, sizeof label, "%s elbow, %s##branch%d", s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0",
+                s.within_limits ? "within limits" : "OUTSIDE limits", k);
+  const bool picked = ImGui::RadioButton(label, &chosen, k);
+  ImGui::SameLine();
+  ImGui::TextWrapped("q1 %.1f, q2 %.1f deg, d3 %.3f m, q4 %.1f deg", s.q[0] * kDegreesPerRadian, s.q[1] * kDegreesPerRadian, s.q[2],
+                     s.q[3] * kDegreesPerRadian);
+  return picked;
+}
+
 void cartesianJog(AppState& state) {
   const Robot& robot = state.results->document->robot;
   const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(robot);
@@ -47,14 +60,7 @@ void cartesianJog(AppState& state) {
     } else {
       state.ik_message.clear();
       state.ik_branch = std::clamp(state.ik_branch, 0, ik.count - 1);
-      for (int k = 0; k < ik.count; ++k) {
-        const ScaraSolution& s = ik.solutions[k];
-        char label[160];
-        std::snprintf(label, sizeof label, "%s elbow: q1 %.1f, q2 %.1f deg, d3 %.3f m, q4 %.1f deg%s",
-                      s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0", s.q[0] * kDegreesPerRadian, s.q[1] * kDegreesPerRadian, s.q[2], s.q[3] * kDegreesPerRadian,
-                      s.within_limits ? "" : "  (outside limits)");
-        changed |= ImGui::RadioButton(label, &state.ik_branch, k);
-      }
+      for (int k = 0; k < ik.count; ++k) changed |= branchRow(ik.solutions[k], k, state.ik_branch);
       if (changed) {
         startJogging(state);
         state.view.pose = ik.solutions[state.ik_branch].q;
@@ -77,7 +83,7 @@ void cartesianJog(AppState& state) {
     }
   }
   if (!state.ik_message.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
+    ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Warning, state.settings.light_theme));
     ImGui::TextWrapped("%s", state.ik_message.c_str());
     ImGui::PopStyleColor();
   }
