@@ -223,7 +223,8 @@ Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, fl
   // The panels show the export folder in full: a still of the app must not depend on where it ran.
   state.exports.folder = "/tmp";
   state.show_timings = false;
-  TargetPlatform platform(headless.framebufferSize().width, headless.framebufferSize().height);
+  headless.beginFrame();  // its context is current: the still draws into a target of its own there
+  TargetPlatform platform(request.width, request.height);  // at the request's size, whatever the context's target
   AppFrame frame(platform, nullptr, state.settings);
   loadInto(frame, state, request.subject);
   if (!state.document) throw std::runtime_error(state.status);
