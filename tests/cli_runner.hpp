@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -57,5 +58,19 @@ inline Eigen::MatrixXd matrixOf(const nlohmann::json& rows) {
 }
 
 inline int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+/// A command line that must be refused: exit status 2 and one line that says `message`.
+struct RefusedCommand {
+  const char* arguments;
+  const char* message;
+};
+inline void expectRefused(std::initializer_list<RefusedCommand> cases) {
+  for (const RefusedCommand& c : cases) {
+    const CliRun run = runKinelab(c.arguments);
+    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
+    EXPECT_TRUE(contains(run.out, c.message)) << c.arguments << "\n" << run.out;
+    EXPECT_EQ(lineCount(run.out), 1) << c.arguments << "\n" << run.out;
+  }
+}
 
 }  // namespace kinelab::test

@@ -239,24 +239,15 @@ TEST(Cli, RenderBenchReportsFrameTimes) {
 }
 
 TEST(Cli, RenderBadInputIsOneClearLine) {
-  struct Case {
-    const char* arguments;
-    const char* message;
-  };
-  for (const Case& c : {Case{"render seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"},
-                        Case{"render seed-inverse -o x.png --time 99", "--time 99 s is outside the run [0, 40] s"},
-                        Case{"render seed-scara -o x.png --q 1,2", "seed-scara has 4 joints, 2 values given"},
-                        Case{"render seed-inverse -o x.png --show nonsense", "unknown view item 'nonsense'"},
-                        Case{"render seed-inverse -o x.png --camera sideways", "--camera: 'sideways' is not one of orbit"},
-                        Case{"render seed-inverse -o x.png --size 12x9000", "--size width: must be from 16 to 3,840 px, got 12 px"},
-                        Case{"render seed-inverse -o x.jpg", "the output must be a .png file"},
-                        Case{"render no-such-thing -o x.png", "no-such-thing"},
-                        Case{"render seed-inverse", "needs -o FILE.png"}}) {
-    const CliRun run = runKinelab(c.arguments);
-    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
-    EXPECT_TRUE(contains(run.out, c.message)) << c.arguments << "\n" << run.out;
-    EXPECT_EQ(lineCount(run.out), 1) << run.out;
-  }
+  expectRefused({{"render seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"},
+                 {"render seed-inverse -o x.png --time 99", "--time 99 s is outside the run [0, 40] s"},
+                 {"render seed-scara -o x.png --q 1,2", "seed-scara has 4 joints, 2 values given"},
+                 {"render seed-inverse -o x.png --show nonsense", "unknown view item 'nonsense'"},
+                 {"render seed-inverse -o x.png --camera sideways", "--camera: 'sideways' is not one of orbit"},
+                 {"render seed-inverse -o x.png --size 12x9000", "--size width: must be from 16 to 3,840 px, got 12 px"},
+                 {"render seed-inverse -o x.jpg", "the output must be a .png file"},
+                 {"render no-such-thing -o x.png", "no-such-thing"},
+                 {"render seed-inverse", "needs -o FILE.png"}});
 }
 
 TEST(Cli, RenderWithoutAnEglDeviceSaysSo) {
@@ -286,22 +277,13 @@ TEST(Cli, PlotWritesAPngThroughEglAndAnSvgWithoutIt) {
 }
 
 TEST(Cli, PlotBadInputIsOneClearLine) {
-  struct Case {
-    const char* arguments;
-    const char* message;
-  };
-  for (const Case& c : {Case{"plot seed-inverse", "needs -o FILE.png or -o FILE.svg"},
-                        Case{"plot seed-inverse -o x.jpg", "needs -o FILE.png or -o FILE.svg"},
-                        Case{"plot seed-inverse -o x.png --series err_nrom", "this run has no series 'err_nrom'; it has q1, q2, d3"},
-                        Case{"plot seed-inverse -o x.png --series q1,d3,q1_dot", "at most two units"},
-                        Case{"plot seed-inverse -o x.png --size 8x8", "--size width"},
-                        Case{"plot puma560 -o x.png", "puma560 is a bare robot"},
-                        Case{"plot seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"}}) {
-    const CliRun run = runKinelab(c.arguments);
-    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
-    EXPECT_TRUE(contains(run.out, c.message)) << c.arguments << "\n" << run.out;
-    EXPECT_EQ(lineCount(run.out), 1) << run.out;
-  }
+  expectRefused({{"plot seed-inverse", "needs -o FILE.png or -o FILE.svg"},
+                 {"plot seed-inverse -o x.jpg", "needs -o FILE.png or -o FILE.svg"},
+                 {"plot seed-inverse -o x.png --series err_nrom", "this run has no series 'err_nrom'; it has q1, q2, d3"},
+                 {"plot seed-inverse -o x.png --series q1,d3,q1_dot", "at most two units"},
+                 {"plot seed-inverse -o x.png --size 8x8", "--size width"},
+                 {"plot puma560 -o x.png", "puma560 is a bare robot"},
+                 {"plot seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"}});
 }
 
 }  // namespace

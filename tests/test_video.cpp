@@ -39,23 +39,14 @@ TEST(Video, TheRunDecodesBackFrameForFrameAndMatchesThePngOfItsMoment) {
 }
 
 TEST(Video, BadRequestsAreOneClearLine) {
-  struct Case {
-    const char* arguments;
-    const char* message;
-  };
-  for (const Case& c : {Case{"render seed-inverse --video run.avi", "--video: the output must be a .mp4 file"},
-                        Case{"render seed-inverse --video run.mp4 --size 321x180", "a video's sides must be even"},
-                        Case{"render seed-inverse --video run.mp4 --fps 0", "--fps"},
-                        Case{"render seed-inverse --video run.mp4 --speed 0.001", "--speed"},
-                        Case{"render seed-inverse --video run.mp4 --speed 0.01 --fps 120", "at most 36,000 frames"},
-                        Case{"render seed-inverse -o x.png --fps 10", "--fps and --speed go with --video"},
-                        Case{"render puma560 --video run.mp4", "has no run to film"},
-                        Case{"render seed-inverse --video /no/such/folder/run.mp4", "no folder /no/such/folder"}}) {
-    const CliRun run = runKinelab(c.arguments);
-    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
-    EXPECT_TRUE(contains(run.out, c.message)) << c.arguments << "\n" << run.out;
-    EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
-  }
+  expectRefused({{"render seed-inverse --video run.avi", "--video: the output must be a .mp4 file"},
+                 {"render seed-inverse --video run.mp4 --size 321x180", "a video's sides must be even"},
+                 {"render seed-inverse --video run.mp4 --fps 0", "--fps"},
+                 {"render seed-inverse --video run.mp4 --speed 0.001", "--speed"},
+                 {"render seed-inverse --video run.mp4 --speed 0.01 --fps 120", "at most 36,000 frames"},
+                 {"render seed-inverse -o x.png --fps 10", "--fps and --speed go with --video"},
+                 {"render puma560 --video run.mp4", "has no run to film"},
+                 {"render seed-inverse --video /no/such/folder/run.mp4", "no folder /no/such/folder"}});
 }
 
 TEST(VideoWriter, AnUnfinishedVideoLeavesNoFileAndAWrongFrameIsRefused) {
