@@ -118,19 +118,27 @@ void addFrameAndGrid(Picture& p, const AxisLayout& x, const AxisLayout& y0, cons
 void addTickLabels(Picture& p, const AxisLayout& x, const std::vector<AxisLayout>& ys, const TextMetrics& m, float pad,
                    const Theme& theme) {
   const Box& a = p.data_area;
+  // A label that would touch the one before it is left out (its grid line stays): a small or
+  // large-scaled plot keeps fewer labels instead of printing them over each other.
+  float x_free = -1e30f;
   for (const Tick& t : x.ticks) {
     const float px = a.x0 + static_cast<float>(x.range.toUnit(t.value)) * (a.x1 - a.x0);
-    const float half = m.width(t.label) / 2.0f;
-    p.texts.push_back({{std::clamp(px - half, 0.0f, p.width - 2.0f * half), a.y1 + pad / 2.0f}, t.label, theme.text});
+    const float w = m.width(t.label), left = std::clamp(px - w / 2.0f, 0.0f, p.width - w);
+    if (left < x_free) continue;
+    p.texts.push_back({{left, a.y1 + pad / 2.0f}, t.label, theme.text});
+    x_free = left + w + pad / 2.0f;
   }
   const std::string x_title = titleOf(x.title, x.unit.unit);
   p.texts.push_back({{(a.x0 + a.x1 - m.width(x_title)) / 2.0f, a.y1 + pad / 2.0f + m.line_height}, x_title, theme.text});
   for (std::size_t k = 0; k < ys.size(); ++k) {
     const AxisLayout& y = ys[k];
+    float y_free = 1e30f;  // labels go up from the bottom
     for (const Tick& t : y.ticks) {
       const float py = a.y1 - static_cast<float>(y.range.toUnit(t.value)) * (a.y1 - a.y0) - m.line_height / 2.0f;
+      if (py + m.line_height > y_free || py < a.y0 - pad / 4.0f) continue;  // under the one below, or on the axis title
       const float px = k == 0 ? a.x0 - pad / 2.0f - m.width(t.label) : a.x1 + pad / 2.0f;
       p.texts.push_back({{px, py}, t.label, theme.text});
+      y_free = py;
     }
     // Titles sit above their axis, horizontal (rotated text reads badly on a projector).
     const float tx = k == 0 ? std::max(0.0f, a.x0 - widestLabel(y, m) - pad / 2.0f) : std::max(a.x1 - m.width(y.title), 0.0f);
@@ -138,23 +146,39 @@ void addTickLabels(Picture& p, const AxisLayout& x, const std::vector<AxisLayout
   }
 }
 
+/// One legend entry at (x, y): a swatch in the series' colour (thin and grey when hidden), its name.
+void addLegendEntry(Picture& p, const Series& s, float x, float y, float entry_width, const TextMetrics& m, float pad, const Theme& theme) {
+  const float swatch = 1.5f * m.line_height, mid = y + m.line_height / 2.0f;
+  const Rgba colour = s.visible ? s.colour : theme.muted;
+  p.lines.push_back({{{x + pad / 2.0f, mid}, {x + pad / 2.0f + swatch, mid}}, colour, s.visible ? 3.0f : 1.0f, false});
+  p.texts.push_back({{x + pad + swatch, y}, s.name, s.visible ? theme.text : theme.muted});
+  p.legend_entries.push_back({x, y, x + entry_width, y + m.line_height + pad / 4.0f});
+}
+
+/// The legend at the data area's top right: a column, or one row when a column would not fit the
+/// plot's height (many joints in a short plot).
 void addLegend(Picture& p, const Figure& f, const TextMetrics& m, float pad, const Theme& theme) {
   if (f.series.empty()) return;
-  float widest = 0.0f;
-  for (const Series& s : f.series) widest = std::max(widest, m.width(s.name));
   const float swatch = 1.5f * m.line_height, row = m.line_height + pad / 4.0f;
-  const float w = pad / 2.0f + swatch + pad / 2.0f + widest + pad / 2.0f;
-  const Box legend{p.data_area.x1 - w - pad / 2.0f, p.data_area.y0 + pad / 2.0f, p.data_area.x1 - pad / 2.0f,
-                   p.data_area.y0 + pad / 2.0f + row * static_cast<float>(f.series.size()) + pad / 4.0f};
-  p.boxes.push_back({legend, theme.legend_background});
-  for (std::size_t k = 0; k < f.series.size(); ++k) {
-    const Series& s = f.series[k];
-    const float y = legend.y0 + pad / 8.0f + row * static_cast<float>(k);
-    const Rgba colour = s.visible ? s.colour : theme.muted;
-    const float mid = y + m.line_height / 2.0f;
-    p.lines.push_back({{{legend.x0 + pad / 2.0f, mid}, {legend.x0 + pad / 2.0f + swatch, mid}}, colour, s.visible ? 3.0f : 1.0f, false});
-    p.texts.push_back({{legend.x0 + pad + swatch, y}, s.name, s.visible ? theme.text : theme.muted});
-    p.legend_entries.push_back({legend.x0, y, legend.x1, y + row});
+  auto entryWidth = [&](const Series& s) { return pad / 2.0f + swatch + pad / 2.0f + m.width(s.name) + pad / 2.0f; };
+  const Box& a = p.data_area;
+  const float column_height = row * static_cast<float>(f.series.size()) + pad / 4.0f;
+  if (column_height <= a.y1 - a.y0 - pad) {
+    float widest = 0.0f;
+    for (const Series& s : f.series) widest = std::max(widest, entryWidth(s));
+    const Box legend{a.x1 - widest - pad / 2.0f, a.y0 + pad / 2.0f, a.x1 - pad / 2.0f, a.y0 + pad / 2.0f + column_height};
+    p.boxes.push_back({legend, theme.legend_background});
+    for (std::size_t k = 0; k < f.series.size(); ++k)
+      addLegendEntry(p, f.series[k], legend.x0, legend.y0 + pad / 8.0f + row * static_cast<float>(k), widest, m, pad, theme);
+    return;
+  }
+  float total = 0.0f;
+  for (const Series& s : f.series) total += entryWidth(s);
+  float x = std::max(a.x0, a.x1 - total - pad / 2.0f);
+  p.boxes.push_back({{x, a.y0 + pad / 8.0f, a.x1 - pad / 2.0f, a.y0 + pad / 8.0f + row}, theme.legend_background});
+  for (const Series& s : f.series) {
+    addLegendEntry(p, s, x, a.y0 + pad / 8.0f, entryWidth(s), m, pad, theme);
+    x += entryWidth(s);
   }
 }
 

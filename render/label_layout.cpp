@@ -8,7 +8,7 @@
 namespace kinelab {
 namespace {
 
-constexpr int kRings = 8;       // rings of candidates, each a line height further out
+constexpr int kRings = 5;       // rings of candidates, each a line height further out (a leader longer than that crosses the view)
 constexpr int kDirections = 8;  // candidates per ring
 
 float overlapArea(const ScreenBox& a, const ScreenBox& b) {

@@ -305,7 +305,10 @@ void Renderer::drawText(const Scene& scene, const Eigen::Matrix4f& view_projecti
   std::vector<ScreenBox> obstacles;
   if (!scene.caption.empty()) {
     TextQuads quads;
-    const GpuAtlas& caption_font = atlasFor(scene.caption_px);
+    // At most a third of a small view's height: a large UI scale in a small window shrinks the
+    // caption rather than covering the arm with it.
+    const float most = viewport.y() / (3.0f * 1.2f * static_cast<float>(scene.caption.size()) + 1.0f);
+    const GpuAtlas& caption_font = atlasFor(std::max(10.0f, std::min(scene.caption_px, most)));
     const GlyphAtlas& font = caption_font.atlas;
     const float margin = std::round(0.75f * font.pixelHeight());
     std::vector<std::string> lines;  // wrapped to the view: a caption is never cut off

@@ -142,6 +142,23 @@ TEST(PlotLayout, TheLegendHasAHitBoxPerSeriesAndAHiddenSeriesIsNotDrawn) {
   EXPECT_TRUE(titled);
 }
 
+TEST(PlotLayout, TickLabelsNeverTouchInAShortOrLargeTextPlot) {
+  // What UI scale 2.5 in a 1080p window leaves the error plot: 130 px for 40 px lines.
+  const Figure f = spikyFigure();
+  const TextMetrics big{[](const std::string& s) { return 20.0f * static_cast<float>(s.size()); }, 40.0f};
+  for (const auto& [width, height] : {std::pair{1800.0f, 130.0f}, {400.0f, 300.0f}, {1800.0f, 600.0f}}) {
+    const Picture p = layoutPlot(f, fitView(f), width, height, big, Theme::light());
+    for (std::size_t i = 0; i < p.texts.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const Text& a = p.texts[i];
+        const Text& b = p.texts[j];
+        const bool apart = a.top_left.x + big.width(a.text) <= b.top_left.x || b.top_left.x + big.width(b.text) <= a.top_left.x ||
+                           a.top_left.y + big.line_height <= b.top_left.y || b.top_left.y + big.line_height <= a.top_left.y;
+        EXPECT_TRUE(apart) << "'" << a.text << "' and '" << b.text << "' touch in a " << width << "x" << height << " plot";
+      }
+  }
+}
+
 TEST(PlotLayout, RefusesAViewThatDoesNotMatchTheAxes) {
   const Figure f = spikyFigure();
   View view = fitView(f);

@@ -283,16 +283,26 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
   ImGui::PopStyleVar();
 }
 
+Image AppFrame::screenshot(const AppState& state, ActionKind kind) const {
+  if (kind == ActionKind::ViewScreenshot) return cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]);
+  if (kind != ActionKind::PlotScreenshot) return capture();
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;  // window px to framebuffer px
+  const std::array<float, 4>& box = state.plot_box;
+  return cropped(capture(), static_cast<int>(box[0] * scale.x), static_cast<int>(box[1] * scale.y),
+                 static_cast<int>((box[2] - box[0]) * scale.x), static_cast<int>((box[3] - box[1]) * scale.y));
+}
+
 void AppFrame::takeScreenshots(AppState& state) {
   for (auto it = state.pending.begin(); it != state.pending.end();) {
-    if (it->kind != ActionKind::Screenshot && it->kind != ActionKind::ViewScreenshot) {
+    const ActionKind kind = it->kind;
+    if (kind != ActionKind::Screenshot && kind != ActionKind::ViewScreenshot && kind != ActionKind::PlotScreenshot) {
       ++it;
       continue;
     }
     try {
-      const bool view_only = it->kind == ActionKind::ViewScreenshot;
-      writePng(view_only ? cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]) : capture(), it->text);
-      state.say(std::string("wrote ") + (view_only ? "the 3-D view" : "a screenshot") + " to " + it->text);
+      writePng(screenshot(state, kind), it->text);
+      state.say(std::string("wrote ") + (kind == ActionKind::Screenshot ? "a screenshot" : kind == ActionKind::ViewScreenshot ? "the 3-D view" : "the plot") +
+                " to " + it->text);
     } catch (const std::exception& e) {
       state.say(e.what(), Severity::Error);
     }

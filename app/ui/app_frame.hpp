@@ -54,6 +54,8 @@ class AppFrame {
   void drawPanels(AppState& state, const PaneLayout& panes, const PaneRequest& request);
   void drawStatusLine(AppState& state, const PaneBox& box);
   void takeScreenshots(AppState& state);
+  /// This frame's picture: the window, or the 3-D view or the plot shown, cropped from it.
+  Image screenshot(const AppState& state, ActionKind kind) const;
   ViewKey drawn_;
   /// A frame whose view an edit or the camera changed (every frame of a drag) draws it without
   /// multisampling and with a preview of the workspace cloud, which is half a frame's cost on a

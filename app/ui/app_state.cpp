@@ -185,7 +185,8 @@ void apply(AppState& state, const Action& action, double aspect) {
       return;
     }
     case ActionKind::Screenshot:
-    case ActionKind::ViewScreenshot: return;  // taken by the frame code, which owns the framebuffer
+    case ActionKind::ViewScreenshot:
+    case ActionKind::PlotScreenshot: return;  // taken by the frame code, which owns the framebuffer
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:

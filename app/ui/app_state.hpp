@@ -68,6 +68,7 @@ enum class ActionKind {
   Redo,
   Screenshot,      ///< text: the PNG path (the whole window)
   ViewScreenshot,  ///< text: the PNG path (the 3-D view alone)
+  PlotScreenshot,  ///< text: the PNG path (the plot shown, alone)
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
   KeepComparison,  ///< keep the current run as the plots' overlay
@@ -112,6 +113,7 @@ struct AppState {
   std::optional<ClikLog> comparison;  ///< a kept run drawn under the current one in the plots
   std::string comparison_label;
   PlotTab plot_tab = PlotTab::Error;
+  std::array<float, 4> plot_box{0, 0, 0, 0};  ///< where the shown plot was drawn: x0, y0, x1, y1 window px
   std::map<PlotTab, PlotInteraction> plot_views;  ///< each tab's zoom and hidden series
   /// The tabs' figures, made once per results (a figure copies its columns out of the log).
   struct PlotFigures {

@@ -88,7 +88,8 @@ void exportPlot(AppState& state, PlotTab tab, plot::Figure figure, ImVec2 size, 
 /// The width plotToolbar takes, so that the time slider before it leaves it room.
 float toolbarWidth(PlotTab tab) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
-  float width = buttonWidth("fit") + buttonWidth("fit after start-up") + buttonWidth("SVG") + buttonWidth("CSV") + 4.0f * spacing;
+  float width = buttonWidth("fit") + buttonWidth("fit after start-up") + buttonWidth("PNG") + buttonWidth("SVG") + buttonWidth("CSV") +
+                5.0f * spacing;
   if (tab == PlotTab::Error) width += checkboxWidth("log scale") + spacing;
   return width;
 }
@@ -110,11 +111,21 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.results));
   ImGui::SameLine();
+  if (ImGui::Button("PNG")) state.queue(ActionKind::PlotScreenshot, plotExportPath(state, tab, ".png"));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".png").c_str());
+  ImGui::SameLine();
   if (ImGui::Button("SVG")) exportPlot(state, tab, figure, plot_size, true);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".svg").c_str());
   ImGui::SameLine();
   if (ImGui::Button("CSV")) exportPlot(state, tab, figure, plot_size, false);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save the shown series over the shown time as %s", plotExportPath(state, tab, ".csv").c_str());
+}
+
+/// The narrowest the transport row can be: the play button, the speed slider, a short time slider.
+float transportMinimumWidth() {
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  return buttonWidth("pause (space)") + 8.0f * ImGui::GetFontSize() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("speed").x +
+         6.0f * ImGui::GetFontSize() + 2.0f * spacing;
 }
 
 void transport(AppState& state, double duration, float room_after) {
@@ -148,10 +159,13 @@ void transportAndPlots(AppState& state) {
     return;
   }
   const double duration = documentDuration(*results.document);
-  // One row: the transport, then the tools of the tab shown (last frame's choice of tab).
+  // One row: the transport, then the tools of the tab shown (last frame's choice of tab); two rows
+  // when the pane is too narrow for both (a large UI scale), so that nothing is cut off.
   if (tabColumns(state.plot_tab, results.run->log, results.document->robot).empty()) state.plot_tab = PlotTab::Error;
-  transport(state, duration, toolbarWidth(state.plot_tab) + ImGui::GetStyle().ItemSpacing.x);
-  ImGui::SameLine();
+  const float tools = toolbarWidth(state.plot_tab) + ImGui::GetStyle().ItemSpacing.x;
+  const bool one_row = ImGui::GetContentRegionAvail().x >= transportMinimumWidth() + tools;
+  transport(state, duration, one_row ? tools : 0.0f);
+  if (one_row) ImGui::SameLine();
   plotToolbar(state, state.plot_tab, tabFigure(state, state.plot_tab));
   if (!ImGui::BeginTabBar("plots")) return;
   for (const auto& [tab, name] : kPlotTabNames.entries) {
@@ -163,6 +177,7 @@ void transportAndPlots(AppState& state) {
     state.plot_views[tab].size = size;
     const std::optional<double> time = plotWidget(name, figure, state.plot_views[tab], size, state.settings.light_theme);
     markItem(state, std::string("plot ") + name);
+    state.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y};
     if (state.record_places)
       for (const auto& [series, box] : state.plot_views[tab].legend)
         state.places["legend " + series] = {box.x0, box.y0, box.x1, box.y1};

@@ -59,7 +59,7 @@ void subjectPicker(AppState& state) {
 bool conventionChoice(AppState& state) {
   DhTable& table = *state.draft.robot.table;
   for (const DhConvention c : {DhConvention::Standard, DhConvention::Modified}) {
-    if (c == DhConvention::Modified) ImGui::SameLine();
+    if (c == DhConvention::Modified) sameLineIfFits(checkboxWidth("modified (Craig)"));
     if (ImGui::RadioButton(c == DhConvention::Standard ? "standard" : "modified (Craig)", table.convention == c) && c != table.convention)
       state.convention_offer = c;
   }
