@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 #include "scene_document.hpp"
 #include "app_state.hpp"
+#include "ik_branch_choice.hpp"
 #include "settings.hpp"
 
 namespace kinelab::test {
@@ -225,6 +226,24 @@ TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
   applySettled(state);
   EXPECT_CONTAINS(state.status, "(gain for x times dt is 2.5: Euler integration is unstable for K dt >= 2)");
   EXPECT_EQ(state.status_severity, Severity::Warning);  // it ran, as asked: amber, not red
+}
+
+TEST(IkBranchChoice, ABranchOutsideTheLimitsIsShownOnlyWhenAskedFor) {
+  const Robot robot = loadRobot("seed-scara");
+  const ScaraGeometry scara = *ScaraGeometry::fromRobot(robot);
+  // The target: its q2 >= 0 elbow puts q2 at 77 deg against the limit of 45 deg.
+  const ScaraIkResult ik = solveScaraIk(robot, scara, {Eigen::Vector3d(0.6, 0.5, 0.5), 0.0});
+  ASSERT_EQ(ik.count, 2);
+  ASSERT_TRUE(ik.solutions[0].within_limits);
+  ASSERT_FALSE(ik.solutions[1].within_limits);
+  EXPECT_EQ(branchToShow(ik, 1, false), 0) << "an outside branch not asked for falls back to one within the limits";
+  EXPECT_EQ(branchToShow(ik, 1, true), 1) << "asked for by name, it is shown";
+  EXPECT_EQ(branchToShow(ik, 0, false), 0);
+  // Every branch outside the limits (z beyond the prismatic joint's range): the arm stays.
+  const ScaraIkResult none = solveScaraIk(robot, scara, {Eigen::Vector3d(0.6, 0.5, 1.5), 0.0});
+  ASSERT_GT(none.count, 0);
+  EXPECT_FALSE(branchToShow(none, 0, false));
+  EXPECT_EQ(branchToShow(none, 0, true), 0);
 }
 
 TEST(ExportPaths, ScreenshotsAreNumberedNeverOverwrittenAndPathsAreAbsolute) {

@@ -107,6 +107,7 @@ struct AppState {
   Eigen::Vector3d jog_rpy = Eigen::Vector3d::Zero();
   double jog_heading = 0.0;
   int ik_branch = 0;
+  bool ik_anyway = false;  ///< the chosen branch is shown although it breaks a limit (asked for)
   std::string ik_message;
 
   bool plot_log_scale = true;  ///< the error tab's axis

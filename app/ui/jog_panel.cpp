@@ -11,21 +11,36 @@
 #include "rigid_transform.hpp"
 #include "scara_ik.hpp"
 #include "panels.hpp"
+#include "ik_branch_choice.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
 namespace {
 
 /// One closed-form branch: the elbow and the limits' verdict in the radio button's label (short,
-/// so the verdict is never cut off), the joint values wrapped beside it. True when picked.
-bool branchRow(const ScaraSolution& s, int k, int& chosen) {
+/// so the verdict is never cut off), the joint values wrapped beside it. A branch outside the
+/// limits is greyed: only its "show it anyway" button applies it. True when picked.
+bool branchRow(const ScaraSolution& s, int k, AppState& state) {
   char label[64];
   std::snprintf(label, sizeof label, "%s elbow, %s##branch%d", s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0",
                 s.within_limits ? "within limits" : "OUTSIDE limits", k);
-  const bool picked = ImGui::RadioButton(label, &chosen, k);
+  ImGui::BeginDisabled(!s.within_limits);
+  bool picked = ImGui::RadioButton(label, &state.ik_branch, k);
   ImGui::SameLine();
   ImGui::TextWrapped("q1 %.1f, q2 %.1f deg, d3 %.3f m, q4 %.1f deg", s.q[0] * kDegreesPerRadian, s.q[1] * kDegreesPerRadian, s.q[2],
                      s.q[3] * kDegreesPerRadian);
+  ImGui::EndDisabled();
+  if (picked) state.ik_anyway = false;
+  if (!s.within_limits) {
+    ImGui::PushID(k);
+    if (ImGui::SmallButton("show it anyway (outside limits)")) {
+      state.ik_branch = k;
+      state.ik_anyway = true;
+      picked = true;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the arm goes there, its joints outside their limits drawn in red");
+    ImGui::PopID();
+  }
   return picked;
 }
 
@@ -59,13 +74,15 @@ void cartesianJog(AppState& state) {
       state.ik_message = "unreachable: " + ik.reason;
     } else {
       state.ik_message.clear();
-      state.ik_branch = std::clamp(state.ik_branch, 0, ik.count - 1);
-      for (int k = 0; k < ik.count; ++k) changed |= branchRow(ik.solutions[k], k, state.ik_branch);
-      if (changed) {
+      for (int k = 0; k < ik.count; ++k) changed |= branchRow(ik.solutions[k], k, state);
+      const std::optional<int> shown = branchToShow(ik, state.ik_branch, state.ik_anyway);
+      if (changed && shown) {
+        state.ik_branch = *shown;
         startJogging(state);
-        state.view.pose = ik.solutions[state.ik_branch].q;
+        state.view.pose = ik.solutions[*shown].q;
       }
-      if (ik.status != IkStatus::Solved) state.ik_message = "no solution within the limits: " + ik.reason;
+      if (ik.status != IkStatus::Solved)
+        state.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
     }
   } else if (changed) {
     NumericalIkOptions options;
@@ -112,11 +129,15 @@ void jogPanel(AppState& state) {
     const float beside = ImGui::CalcTextSize(joint.name.c_str()).x + ImGui::CalcTextSize("0").x + 2.0f * style.FramePadding.x +
                          2.0f * style.ItemInnerSpacing.x + style.ItemSpacing.x;
     ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - beside, 4.0f * ImGui::GetFontSize()));
-    if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper,
-                            joint.isRevolute() ? "%.2f deg" : "%.4f m")) {
+    // A value outside the limits (the run, or a branch shown anyway) is said in the slider itself.
+    const bool outside = !joint.withinLimits(q[i], 1e-9);
+    if (outside) ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Warning, state.settings.light_theme));
+    const char* format = joint.isRevolute() ? (outside ? "%.2f deg OUTSIDE limits" : "%.2f deg") : (outside ? "%.4f m OUTSIDE limits" : "%.4f m");
+    if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper, format)) {
       startJogging(state);
       state.view.pose[i] = value / scale;
     }
+    if (outside) ImGui::PopStyleColor();
     markItem(state, "jog " + joint.name);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag, or Ctrl+click to type a value");
     ImGui::SameLine();
