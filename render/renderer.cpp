@@ -66,9 +66,14 @@ void streamVertices(GLuint vbo, const std::vector<StreamVertex>& vertices) {
                GL_STREAM_DRAW);
 }
 
+/// A colour as the four normalised bytes the streamed vertices carry.
+void colourBytes(const Colour& c, std::uint8_t (&rgba)[4]) {
+  for (int k = 0; k < 4; ++k) rgba[k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
 StreamVertex streamVertex(const Eigen::Vector3f& p, const Colour& c) {
   StreamVertex v{p.x(), p.y(), p.z(), {}};
-  for (int k = 0; k < 4; ++k) v.rgba[k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+  colourBytes(c, v.rgba);
   return v;
 }
 
@@ -250,7 +255,7 @@ class TextQuads {
  private:
   static TextVertex vertex(const Eigen::Vector2f& p, const Eigen::Vector2f& uv, const Colour& c) {
     TextVertex v{p.x(), p.y(), uv.x(), uv.y(), {}};
-    for (int k = 0; k < 4; ++k) v.rgba[k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+    colourBytes(c, v.rgba);
     return v;
   }
   void add(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, const Eigen::Vector2f& uv_lo, const Eigen::Vector2f& uv_hi,

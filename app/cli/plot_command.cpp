@@ -15,10 +15,6 @@
 namespace kinelab {
 namespace {
 
-bool endsWith(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
 struct PlotRequest {
   std::string subject, output;
   std::vector<std::string> series{"err_norm"};
@@ -35,7 +31,7 @@ PlotRequest parsePlotRequest(const CommandLine& line) {
   PlotRequest r;
   r.subject = line.positional[0];
   r.output = line.textOption("output");
-  if (!endsWith(r.output, ".png") && !endsWith(r.output, ".svg")) throw UsageError("'plot' needs -o FILE.png or -o FILE.svg");
+  if (!r.output.ends_with(".png") && !r.output.ends_with(".svg")) throw UsageError("'plot' needs -o FILE.png or -o FILE.svg");
   if (line.options.count("series")) r.series = splitList(line.textOption("series"));
   if (r.series.empty()) throw UsageError("--series: name at least one, e.g. err_norm,q1");
   r.still.width = 1280;
@@ -73,7 +69,7 @@ int runPlot(const CommandLine& line, std::ostream& out) {
   }
   figure.note = runNote(run);
   const plot::View view = plot::fitView(figure, request.from);
-  if (endsWith(request.output, ".svg")) {
+  if (request.output.ends_with(".svg")) {
     const std::string svg = plotSvg(figure, view, request.still);
     writeFileAtomically(request.output, [&](std::ostream& file) { file << svg; });
   } else {

@@ -67,13 +67,12 @@ int runBench(const SceneResults& results, const ViewState& view, int frames, Hea
   return 0;
 }
 
-/// The run filmed: frame k at t = k x speed / fps, encoded as it is drawn; progress on stderr
-/// every tenth for runs of more than a few seconds' work.
-int writeVideo(const RenderRequest& request, const SceneResults& results, ViewState view, HeadlessPlatform& platform, Renderer& renderer,
-               std::ostream& out) {
+/// The run filmed in `frames` frames (videoFrames): frame k at t = k x speed / fps, encoded as it
+/// is drawn; progress on stderr every tenth for runs of more than a few seconds' work.
+int writeVideo(const RenderRequest& request, int frames, const SceneResults& results, ViewState view, HeadlessPlatform& platform,
+               Renderer& renderer, std::ostream& out) {
   const Clock::time_point start = Clock::now();
   const double duration = documentDuration(*results.document);
-  const int frames = videoFrames(request, duration);
   VideoWriter video(request.video, request.width, request.height, request.fps);
   int said = 0;
   for (int k = 0; k < frames; ++k) {
@@ -127,7 +126,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
     return 0;
   }
   auto [document, view] = requestedScene(request);
-  if (!request.video.empty()) videoFrames(request, documentDuration(*document));  // refused before any work
+  const int video_frames = request.video.empty() ? 0 : videoFrames(request, documentDuration(*document));  // refused before any work
   // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.
   std::future<SceneResults> computing = std::async(std::launch::async, [document = document] { return computeResults(document, nullptr); });
   HeadlessPlatform platform(request.width, request.height, request.msaa);
@@ -138,7 +137,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(request.width) / request.height);
   if (request.bench > 0) return runBench(results, view, request.bench, platform, renderer, out);
 
-  if (!request.video.empty()) return writeVideo(request, results, view, platform, renderer, out);
+  if (!request.video.empty()) return writeVideo(request, video_frames, results, view, platform, renderer, out);
   if (request.frames == 1) {
     const Image image = drawFrame(results, view, platform, renderer);
     if (timing) std::fprintf(stderr, "drawn at %.1f ms\n", millisecondsSince(start));

@@ -98,7 +98,7 @@ void parseVideo(const CommandLine& line, RenderRequest& r) {
     if (tuned) throw UsageError("--fps and --speed go with --video FILE.mp4");
     return;
   }
-  if (r.video.size() < 4 || r.video.compare(r.video.size() - 4, 4, ".mp4") != 0) throw UsageError("--video: the output must be a .mp4 file");
+  if (!r.video.ends_with(".mp4")) throw UsageError("--video: the output must be a .mp4 file");
   if (r.ui || r.frames > 1 || r.bench > 0 || !r.output.empty()) throw UsageError("--video writes the 3-D view's frames: not with -o, --ui, --frames or --bench");
   r.fps = static_cast<int>(line.countOption("fps", 30, ranges::kVideoFps));
   r.speed = line.numberOption("speed", 1.0, ranges::kVideoSpeed);

@@ -18,10 +18,6 @@ int jointNamed(const Robot& robot, const std::string& name) {
   return -1;
 }
 
-bool endsWith(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
 std::shared_ptr<const std::vector<double>> columnValues(const ClikLog& log, int column, double factor) {
   auto values = std::make_shared<std::vector<double>>(static_cast<std::size_t>(log.rows));
   for (int r = 0; r < log.rows; ++r) (*values)[static_cast<std::size_t>(r)] = log.at(r, column) * factor;
@@ -52,7 +48,7 @@ int axisFor(plot::Figure& figure, const ColumnMeaning& meaning, bool log_scale, 
 }  // namespace
 
 std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robot& robot) {
-  const bool rate = endsWith(column, "_dot");
+  const bool rate = column.ends_with("_dot");
   const int joint = jointNamed(robot, rate ? column.substr(0, column.size() - 4) : column);
   if (joint >= 0) {
     const bool revolute = robot.joints()[joint].isRevolute();

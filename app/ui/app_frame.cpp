@@ -257,7 +257,6 @@ void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRe
     const std::string id = "##splitter" + std::to_string(k);
     if (const std::optional<float> at = splitter(id.c_str(), *splitters[k], k < 2))
       state.settings.panes = movedSplitter(state.settings.panes, k, *at, request);
-    markItem(state, "splitter " + std::to_string(k));
   }
 }
 
@@ -330,10 +329,11 @@ void AppFrame::frame(AppState& state, double dt) {
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
     ImGuiIO& io = ImGui::GetIO();
+    const PaneBox before = layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y)).view;
+    applyPending(state, before.width / before.height);
+    // Laid out after the actions: a load may add or drop the run, and with it the plot pane.
     const PaneRequest request = paneRequest(state, io.DisplaySize.x, io.DisplaySize.y);
-    PaneLayout panes = layoutPanes(state.settings.panes, request);
-    applyPending(state, panes.view.width / panes.view.height);
-    panes = layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y));  // a load may add or drop the run
+    const PaneLayout panes = layoutPanes(state.settings.panes, request);
     if (!state.results) {  // the first results of the first document are not in yet
       drawStatusLine(state, panes.status);
       frame_open = false;

@@ -12,15 +12,24 @@
 #include <stdexcept>
 
 #include "font_file.hpp"
+#include "glyph_atlas.hpp"
 
 namespace kinelab {
 namespace {
 
 // The panels' glyph height at scale 1 (DejaVu Sans at 16 px reads like a 12 pt document font).
 constexpr float kUiFontPixels = 16.0f;
-// Latin-1 (°, ±, ·, ², ³, ×), Greek (θ, φ, ψ), and −, →, ≤, ≥, ‖, …: what the panels print.
-constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2016, 0x2016, 0x2026, 0x2026,
-                                    0x2192, 0x2192, 0x2212, 0x2212, 0x2264, 0x2265, 0};
+/// ImGui's glyph ranges (first, last pairs, 0-terminated) for the code points the 3-D view's atlas
+/// holds: the panels and the view print the same characters.
+std::vector<ImWchar> glyphRanges() {
+  std::vector<ImWchar> ranges;
+  for (const char32_t c : atlasCodePoints()) {
+    if (!ranges.empty() && ranges.back() + 1 == static_cast<ImWchar>(c)) ranges.back() = static_cast<ImWchar>(c);
+    else ranges.insert(ranges.end(), {static_cast<ImWchar>(c), static_cast<ImWchar>(c)});
+  }
+  ranges.push_back(0);
+  return ranges;
+}
 
 float contentScaleOf(GLFWwindow* window) {
   if (!window) return 1.0f;
@@ -34,7 +43,7 @@ float contentScaleOf(GLFWwindow* window) {
 float uiFontPixels(float scale) { return std::round(kUiFontPixels * scale); }
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
-    : headless_(window == nullptr), content_scale_(contentScaleOf(window)), font_file_(findFontFile()) {
+    : headless_(window == nullptr), content_scale_(contentScaleOf(window)), font_file_(findFontFile()), glyph_ranges_(glyphRanges()) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -70,7 +79,7 @@ void ImGuiLayer::loadFont(float pixels_per_unit) {
     ImFontConfig config;
     config.OversampleH = 2;  // sub-pixel horizontal placement; vertical stays on the pixel grid
     config.OversampleV = 1;
-    io.Fonts->AddFontFromFileTTF(font_file_->c_str(), uiFontPixels(pixels_per_unit), &config, kGlyphRanges);
+    io.Fonts->AddFontFromFileTTF(font_file_->c_str(), uiFontPixels(pixels_per_unit), &config, glyph_ranges_.data());
   } else {
     // The built-in 13 px bitmap, drawn at a whole multiple (the nearest to the scale) so it stays sharp.
     ImFontConfig config;

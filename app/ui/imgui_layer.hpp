@@ -2,8 +2,11 @@
 // input backend too) or headless (no input; the display size is set per frame).
 #pragma once
 
+#include <imgui.h>
+
 #include <optional>
 #include <string>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -36,6 +39,7 @@ class ImGuiLayer {
   bool headless_;
   float content_scale_;
   std::optional<std::string> font_file_;
+  std::vector<ImWchar> glyph_ranges_;  ///< first, last pairs; ImGui reads them when it builds the atlas
   bool font_uploaded_ = false;  ///< the backend has made the font texture (at the first frame)
 };
 

@@ -44,7 +44,6 @@ PaneLayout layoutPanes(const PaneFractions& f, const PaneRequest& r) {
   p.left = {0.0f, 0.0f, left, middle};
   p.right = {W - right, 0.0f, right, middle};
   p.view = {left + gap, 0.0f, std::max(W - left - right - 2.0f * gap, 1.0f), middle};
-  if (r.presentation) p.view = {0.0f, 0.0f, W, middle};
   p.plots = {0.0f, middle + gap, W, plots};
   p.status = {0.0f, H - status, W, status};
   if (!r.presentation) {

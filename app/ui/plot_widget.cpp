@@ -108,13 +108,18 @@ void paintPlot(ImDrawList& draw, const plot::Picture& p, ImVec2 origin) {
   for (const plot::Text& t : p.texts) draw.AddText(at(t.top_left.x, t.top_left.y), colourOf(t.colour), t.text.c_str());
 }
 
+plot::Figure withHiddenSeries(plot::Figure figure, const PlotInteraction& interaction) {
+  for (plot::Series& s : figure.series) s.visible = !interaction.hidden.count(s.name);
+  return figure;
+}
+
 plot::View shownView(const plot::Figure& figure, const PlotInteraction& interaction) {
   if (interaction.zoom && interaction.zoom->y.size() == figure.axes.size()) return *interaction.zoom;
   return plot::fitView(figure);
 }
 
-std::optional<double> plotWidget(const char* id, plot::Figure figure, PlotInteraction& interaction, ImVec2 size, bool light) {
-  for (plot::Series& s : figure.series) s.visible = !interaction.hidden.count(s.name);
+std::optional<double> plotWidget(const char* id, const plot::Figure& shown, PlotInteraction& interaction, ImVec2 size, bool light) {
+  const plot::Figure figure = withHiddenSeries(shown, interaction);
   if (interaction.zoom && interaction.zoom->y.size() != figure.axes.size()) interaction.zoom.reset();  // another robot's plot
   ImGui::InvisibleButton(id, size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   ImGui::SetItemUsingMouseWheel();

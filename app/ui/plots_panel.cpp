@@ -65,9 +65,9 @@ void writeCsv(const plot::Figure& figure, const plot::View& view, std::ostream& 
   }
 }
 
-void exportPlot(AppState& state, PlotTab tab, plot::Figure figure, ImVec2 size, bool svg) {
+void exportPlot(AppState& state, PlotTab tab, const plot::Figure& shown, ImVec2 size, bool svg) {
   const PlotInteraction& interaction = state.plot_views[tab];
-  for (plot::Series& s : figure.series) s.visible = !interaction.hidden.count(s.name);
+  const plot::Figure figure = withHiddenSeries(shown, interaction);
   const plot::View view = shownView(figure, interaction);
   const std::string path = plotExportPath(state, tab, svg ? ".svg" : ".csv");
   try {
@@ -104,11 +104,7 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   }
   if (ImGui::Button("fit")) interaction.zoom.reset();
   ImGui::SameLine();
-  if (ImGui::Button("fit after start-up")) {
-    plot::Figure visible = figure;
-    for (plot::Series& s : visible.series) s.visible = !interaction.hidden.count(s.name);
-    interaction.zoom = plot::fitView(visible, transientEnd(*state.results));
-  }
+  if (ImGui::Button("fit after start-up")) interaction.zoom = plot::fitView(withHiddenSeries(figure, interaction), transientEnd(*state.results));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.results));
   ImGui::SameLine();
   if (ImGui::Button("PNG")) state.queue(ActionKind::PlotScreenshot, plotExportPath(state, tab, ".png"));
