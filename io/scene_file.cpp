@@ -53,6 +53,25 @@ Eigen::Matrix3d headingZeroRotation(const Robot& robot) {
   return Eigen::AngleAxisd(-toolHeading(home), Eigen::Vector3d::UnitZ()).toRotationMatrix() * home;
 }
 
+/// A full circle's centre and turns, each rule checked where the file states it: the start in the
+/// circle's plane (at `centre`), the next waypoint where the circle ends (at that waypoint).
+void readCircle(const Field& s, const Field& waypoint_list, const std::vector<Eigen::Vector3d>& waypoints, std::size_t i,
+                const Units& units, SegmentPlan& circle) {
+  const Field centre = s.child("centre");
+  circle.centre = point(centre, units.length);
+  if (s.has("turns")) circle.turns = s.child("turns").number(ranges::kCircleTurns);
+  const PathSegment geometry = build(centre, [&] {
+    return makeCircle(waypoints[i], circle.centre, circle.axis, circle.turns, circle.duration, circle.law);
+  });
+  if ((geometry.end - waypoints[i + 1]).norm() > 1e-6) {
+    std::ostringstream out;
+    out << "segment " << i + 1 << " is a circle of " << numberText(circle.turns) << " turns from P" << i << ", so it ends at ("
+        << geometry.end.transpose() << "): this waypoint must be there"
+        << (std::abs(circle.turns - std::round(circle.turns)) < 1e-12 ? " (whole turns return to the start)" : "");
+    waypoint_list.element(i + 1).fail(out.str());
+  }
+}
+
 PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
   PathPlan plan;
   std::vector<Eigen::Vector3d>& waypoints = plan.waypoints;
@@ -88,7 +107,7 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
   }
   for (std::size_t i = 0; i + 1 < count; ++i) {
     const Field s = segments.element(i);
-    s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle"});
+    s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle", "turns"});
     SegmentPlan segment;
     segment.kind = s.child("type").choice(kSegmentKindNames);
     segment.duration = s.child("duration").number(ranges::kPathDuration);
@@ -113,6 +132,8 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
             << waypoints[i + 1].transpose() << ")";
         s.fail(out.str());
       }
+    } else if (segment.kind == SegmentKind::Circle) {
+      readCircle(s, wp, waypoints, i, units, segment);
     }
     plan.segments.push_back(segment);
     build(s, [&] { return buildSegment(plan, i); });

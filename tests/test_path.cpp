@@ -147,5 +147,35 @@ TEST(PathFeasibility, ReportsTheFirstInfeasibleTimeAndTheStretch) {
   EXPECT_THROW(checkPathFeasibility(loadRobot("puma560"), far, 0.0), std::invalid_argument);
 }
 
+TEST(Path, AFullCircleClosesAfterWholeTurnsWithTheRadiusOfItsStart) {
+  const Eigen::Vector3d centre(0.4, 0.1, 0.3), axis(0.0, 1.0, 1.0);
+  const Eigen::Vector3d start = centre + Eigen::Vector3d(0.25, 0.0, 0.0);  // in the plane: x is normal to the axis
+  for (const double turns : {1.0, 2.0, 3.0}) {
+    const PathSegment circle = makeCircle(start, centre, axis, turns, 10.0, TimingLaw::Quintic);
+    EXPECT_TRUE(matricesNear(circle.end, start, 1e-12)) << turns;  // closed
+    EXPECT_NEAR(circle.angle, 2.0 * kPi * turns, 1e-15);
+    for (double u = 0.0; u <= 1.0; u += 0.0625) {
+      const Eigen::Vector3d p = segmentPoint(circle, u).p;
+      EXPECT_NEAR((p - centre).norm(), 0.25, 1e-12) << u;  // the radius is the start's distance
+      EXPECT_NEAR((p - centre).dot(axis.normalized()), 0.0, 1e-12) << u;  // in the plane
+    }
+  }
+  // Half a turn ends across the centre; a quarter turn a right angle on, right-handed about the axis.
+  EXPECT_TRUE(matricesNear(makeCircle(start, centre, axis, 0.5, 1.0, TimingLaw::Linear).end, centre - (start - centre), 1e-12));
+  const Eigen::Vector3d quarter = centre + 0.25 * axis.normalized().cross(Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(matricesNear(makeCircle(start, centre, axis, 0.25, 1.0, TimingLaw::Linear).end, quarter, 1e-12));
+}
+
+TEST(Path, AFullCircleRefusesAStartOffItsPlaneOrOnItsCentre) {
+  const Eigen::Vector3d centre(0.4, 0.1, 0.3), z = Eigen::Vector3d::UnitZ();
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0.05), centre, z, 1, 1, TimingLaw::Linear); }),
+                  "the circle's start lies 0.05 m off the plane through its centre");
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre, centre, z, 1, 1, TimingLaw::Linear); }), "arc radius is 0");
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0), centre, z, 0, 1, TimingLaw::Linear); }),
+                  "a circle's turns must lie in (0, 100]");
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0), centre, Eigen::Vector3d::Zero(), 1, 1, TimingLaw::Linear); }),
+                  "arc axis is the zero vector");
+}
+
 }  // namespace
 }  // namespace kinelab::test

@@ -120,5 +120,49 @@ TEST(PathPlan, OrientationsFollowTheirWaypoints) {
   EXPECT_NEAR(buildPath(scene.plan).segments()[0].rotation_angle, -scene.path.segments()[0].rotation_angle, 1e-12);
 }
 
+TEST(PathPlan, MakingASegmentACircleInsertsItClosedAndKeepsTheRestOfThePath) {
+  PathPlan plan = twoLines();
+  const Path before = buildPath(plan);
+  setSegmentKind(plan, 0, SegmentKind::Circle);
+  ASSERT_EQ(plan.waypoints.size(), 4u);
+  EXPECT_EQ(plan.waypoints[1], plan.waypoints[0]);  // the circle closes on a copy of its start
+  EXPECT_EQ(plan.segments[1].kind, SegmentKind::Line);  // then the old segment, as it was
+  const Path path = buildPath(plan);
+  EXPECT_NEAR((path.sample(2.0).position - plan.segments[0].centre).norm(), 0.2, 1e-12);  // radius: half the chord
+  EXPECT_TRUE(matricesNear(path.sample(path.duration()).position, before.sample(before.duration()).position, 1e-15));
+  // Moving the circle's start (or its end, the same point) carries the whole circle along.
+  moveWaypoint(plan, 1, Eigen::Vector3d(0.7, 0.0, 0.5));
+  EXPECT_EQ(plan.waypoints[0], Eigen::Vector3d(0.7, 0.0, 0.5));
+  EXPECT_TRUE(matricesNear(plan.waypoints[1], plan.waypoints[0], 1e-12));
+  EXPECT_TRUE(matricesNear(plan.segments[0].centre, Eigen::Vector3d(0.7, 0.2, 0.5), 1e-12));
+  EXPECT_NO_THROW(buildPath(plan));
+  // Inserting in a circle splits it into two half circles about the same centre.
+  PathPlan split = plan;
+  insertWaypointAfter(split, 0);
+  EXPECT_EQ(split.segments[0].kind, SegmentKind::Circle);
+  EXPECT_DOUBLE_EQ(split.segments[0].turns + split.segments[1].turns, 1.0);
+  EXPECT_TRUE(matricesNear(split.waypoints[1], Eigen::Vector3d(0.7, 0.4, 0.5), 1e-12));  // across the centre
+  EXPECT_NO_THROW(buildPath(split));
+  // Back to a line: the circle goes, the path is the two lines again.
+  setSegmentKind(plan, 0, SegmentKind::Line);
+  EXPECT_EQ(plan.waypoints.size(), 3u);
+  EXPECT_NO_THROW(buildPath(plan));
+  // Deleting a circle's end takes the circle with it.
+  setSegmentKind(plan, 0, SegmentKind::Circle);
+  removeWaypoint(plan, 1);
+  EXPECT_EQ(plan.waypoints.size(), 3u);
+  EXPECT_EQ(plan.segments[0].kind, SegmentKind::Line);
+  EXPECT_DOUBLE_EQ(plan.segments[0].duration, 4.0);
+}
+
+TEST(PathPlan, ACircleEndingElsewhereThanTheNextWaypointIsRefused) {
+  PathPlan plan = twoLines();
+  plan.segments[0].kind = SegmentKind::Circle;
+  plan.segments[0].centre = {0.6, 0.2, 0.5};
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { buildPath(plan); }), "a circle of 1 turns ends at (0.6   0 0.5), so the next waypoint must be there");
+  plan.segments[0].turns = 0.5;  // half a turn from (0.6, 0, 0.5) about (0.6, 0.2) reaches (0.6, 0.4): the next waypoint
+  EXPECT_NO_THROW(buildPath(plan));
+}
+
 }  // namespace
 }  // namespace kinelab::test

@@ -83,5 +83,27 @@ TEST(SceneFile, TheWholePathsDurationIsBounded) {
   EXPECT_CONTAINS(errorOf(text), "path: the whole path's duration must lie in (0, 3600] s, got 4000 s");
 }
 
+TEST(SceneFile, AFullCircleIsCheckedRuleByRuleAtItsLine) {
+  const std::string circle = replaced("[[0.6, 0.5, 0.5], [0.7, 0.5, 0.6]]", "[[0.6, 0.5, 0.5], [0.6, 0.5, 0.5]]");
+  const auto with = [&](const std::string& segment) {
+    return replacedIn(circle, "{type: line, duration: 10, timing: quintic}", segment);
+  };
+  const SceneFile scene = parseSceneFile(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 1], turns: 2, duration: 10, timing: quintic}"), "scene.yaml");
+  ASSERT_EQ(scene.plan.segments[0].kind, SegmentKind::Circle);
+  EXPECT_DOUBLE_EQ(scene.plan.segments[0].turns, 2.0);
+  EXPECT_NEAR((scene.path.sample(5.0).position - Eigen::Vector3d(0.6, 0.4, 0.5)).norm(), 0.1, 1e-12);
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.6], duration: 10}")),
+                  "scene.yaml:8: path.segments[0].centre: the circle's start lies -0.1 m off the plane");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.5, 0.5], duration: 10}")), "path.segments[0].centre: arc radius is 0");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], turns: -1, duration: 10}")),
+                  "path.segments[0].turns: must lie in (0, 100], got -1");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 0], duration: 10}")), "arc axis is the zero vector");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, duration: 10}")), "path.segments[0].centre: missing (required)");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], turns: 1.5, duration: 10}")),
+                  "scene.yaml:6: path.waypoints[1]: segment 1 is a circle of 1.5 turns from P0, so it ends at (0.6 0.3 0.5)");
+  EXPECT_CONTAINS(errorOf(replaced("{type: line, duration: 10, timing: quintic}", "{type: circle, centre: [0.6, 0.4, 0.5], duration: 10}")),
+                  "path.waypoints[1]: segment 1 is a circle of 1 turns from P0, so it ends at (0.6 0.5 0.5): this waypoint must be there (whole turns return to the start)");
+}
+
 }  // namespace
 }  // namespace kinelab::test

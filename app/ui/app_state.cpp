@@ -266,7 +266,7 @@ bool editPath(AppState& state, const std::string& what, const std::function<void
 }
 
 bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point, bool continuing) {
-  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { plan.waypoints.at(index) = point; }, continuing);
+  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { moveWaypoint(plan, index, point); }, continuing);
 }
 
 Eigen::VectorXd shownConfiguration(const AppState& state) { return shownConfiguration(*state.results, state.view); }

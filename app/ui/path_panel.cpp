@@ -16,11 +16,12 @@ namespace kinelab {
 namespace {
 
 // The kind combo's order and labels (SegmentKind's own order differs).
-constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle};
-constexpr const char* kKindLabels = "line\0arc through 3 points\0centre arc\0semicircle\0";
+constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle,
+                                   SegmentKind::Circle};
+constexpr const char* kKindLabels = "line\0arc through 3 points\0centre arc\0semicircle\0full circle\0";
 
 int kindIndex(SegmentKind kind) {
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < 5; ++k)
     if (kKinds[k] == kind) return k;
   return 0;
 }
@@ -58,9 +59,8 @@ void segmentRows(const PathPlan& plan, PlanEdit& pending) {
     int kind = kindIndex(segment.kind);
     ImGui::SetNextItemWidth(-1);
     if (ImGui::Combo("##kind", &kind, kKindLabels))
-      pending.set(label, [i, kind](PathPlan& p) {
-        p.segments[i] = defaultShape(kKinds[kind], p.waypoints[i], p.waypoints[i + 1], p.segments[i]);
-      });
+      pending.set(label, [i, kind](PathPlan& p) { setSegmentKind(p, i, kKinds[kind]); });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a full circle starts and ends at P%zu; the segment that was here follows it", i);
     ImGui::TableNextColumn();
     ImGui::SetNextItemWidth(-1);
     double duration = segment.duration;
@@ -73,6 +73,26 @@ void segmentRows(const PathPlan& plan, PlanEdit& pending) {
     ImGui::PopID();
   }
   ImGui::EndTable();
+}
+
+/// A full circle's turns and centre (the radius follows from the start; the end from the turns).
+void circleShapeRow(const SegmentPlan& segment, std::size_t i, const std::string& label, PlanEdit& pending) {
+  double turns = segment.turns;
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4.0f);
+  if (ImGui::InputDouble("turns", &turns, 0.0, 0.0, "%.3g"))
+    pending.set(label, [i, turns](PathPlan& p) {
+      p.segments.at(i).turns = turns;
+      p.waypoints.at(i + 1) = circleEnd(p.waypoints[i], p.segments[i]);
+    });
+  ImGui::SameLine();
+  Eigen::Vector3d centre = segment.centre;
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("centre m").x - ImGui::GetStyle().ItemInnerSpacing.x);
+  if (pointEditor("centre m", centre, 0.002f))
+    pending.set(label, [i, centre](PathPlan& p) {
+      p.segments.at(i).centre = centre;
+      p.waypoints.at(i + 1) = circleEnd(p.waypoints[i], p.segments[i]);
+    });
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("about z through the centre, in the plane of P%zu", i);
 }
 
 /// Each arc's shape, a line of its own under the table: the via point needs the panel's width.
@@ -95,6 +115,8 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
       ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
       if (ImGui::InputDouble("deg about z (the centre follows)", &degrees, 0.0, 0.0, "%.1f"))
         pending.set(label, [i, degrees](PathPlan& p) { p.segments[i].angle = degToRad(degrees); });
+    } else if (segment.kind == SegmentKind::Circle) {
+      circleShapeRow(segment, i, label, pending);
     } else {
       Eigen::Vector3d via = segment.via;
       ImGui::SetNextItemWidth(-ImGui::CalcTextSize("via m").x - ImGui::GetStyle().ItemInnerSpacing.x);
@@ -120,7 +142,7 @@ void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
                           4.0f * style.ItemSpacing.x;
     ImGui::SetNextItemWidth(-buttons);
     if (pointEditor("##xyz", point, 0.002f))
-      pending.set(label, [i, point](PathPlan& p) { p.waypoints[i] = point; });
+      pending.set(label, [i, point](PathPlan& p) { moveWaypoint(p, i, point); });
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m: drag or double-click to type");
     ImGui::SameLine();
     ImGui::BeginDisabled(i == 0);

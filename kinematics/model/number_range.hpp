@@ -44,6 +44,7 @@ inline constexpr NumberRange kMeshScale{"a mesh scale factor", "robot visuals[].
 // Scene files and the commands that run them.
 inline constexpr NumberRange kWaypoints{"waypoints in a path", "scene path.waypoints", 2, 10'000, false, true, ""};
 inline constexpr NumberRange kPathDuration{"a path's duration (a segment's, and all of them together)", "scene path.segments[].duration", 0.0, 3600.0, true, false, "s"};
+inline constexpr NumberRange kCircleTurns{"a full circle's turns", "scene path.segments[].turns", 0.0, 100.0, true, false, ""};
 inline constexpr NumberRange kAccelFraction{"a trapezoid's acceleration fraction", "scene path.segments[].accel_fraction", 0.0, 0.5, true, false, ""};
 inline constexpr NumberRange kDt{"the CLIK time step dt", "scene clik.dt, clik --dt", 0.0, 1.0, true, false, "s"};
 inline constexpr NumberRange kClikSteps{"CLIK steps (path duration / dt)", "scene clik.dt, clik --dt, the app's dt", 1, 1'000'000, false, true, ""};
@@ -80,8 +81,8 @@ inline constexpr NumberRange kWindowSide{"a window side (8K at most)", "settings
 inline constexpr NumberRange kWindowFrames{"window frames before quitting (a test aid; without it the window runs until closed)", "gui --frames", 1, 600, false, true, ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 38> kAll{
-    &kLength,          &kAngle,          &kMeshScale,       &kWaypoints,         &kPathDuration,  &kAccelFraction,
+inline constexpr std::array<const NumberRange*, 39> kAll{
+    &kLength,          &kAngle,          &kMeshScale,       &kWaypoints,         &kPathDuration,  &kCircleTurns,   &kAccelFraction,
     &kDt,              &kClikSteps,      &kClikLogValues,   &kGain,              &kDamping,       &kK0,
     &kJointRateLimit,  &kJointRateOverride, &kDivergenceBound, &kObstacles,      &kObstacleRadius, &kTime,
     &kViewDistance,    &kViewSamples,    &kIkIterations,    &kWorkspaceSamples,  &kWorkspaceWork, &kWorkspaceCsvPoints,

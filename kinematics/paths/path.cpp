@@ -95,6 +95,22 @@ PathSegment makeArcThroughPoints(const Eigen::Vector3d& a, const Eigen::Vector3d
   return arc(SegmentKind::ThreePointArc, a, centre, n, angle, 0.0, duration, law);
 }
 
+PathSegment makeCircle(const Eigen::Vector3d& from, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                       double turns, double duration, TimingLaw law) {
+  checkCoordinates(from, "circle start");
+  checkCoordinates(centre, "circle centre");
+  checkDuration(duration);
+  checkInRange(ranges::kCircleTurns, turns, "a circle's turns");
+  const Eigen::Vector3d n = unitAxis(axis);
+  // 1e-6 m: a file's points are typed decimals, and a micrometre is far below what a view shows.
+  if (const double off_plane = n.dot(from - centre); std::abs(off_plane) > 1e-6) {
+    std::ostringstream out;
+    out << "the circle's start lies " << off_plane << " m off the plane through its centre normal to its axis";
+    fail(out.str());
+  }
+  return arc(SegmentKind::Circle, from, centre + n * n.dot(from - centre), n, 2.0 * kPi * turns, 0.0, duration, law);
+}
+
 PathSegment makeSemicircle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& axis,
                            bool counterclockwise, double duration, TimingLaw law) {
   checkCoordinates(a, "semicircle start");

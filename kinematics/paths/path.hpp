@@ -12,12 +12,13 @@
 
 namespace kinelab {
 
-enum class SegmentKind { Line, CentreArc, ThreePointArc, Semicircle };
+enum class SegmentKind { Line, CentreArc, ThreePointArc, Semicircle, Circle };
 /// In the order scene files list them.
-inline constexpr NameTable<SegmentKind, 4> kSegmentKindNames{{{{SegmentKind::Line, "line"},
+inline constexpr NameTable<SegmentKind, 5> kSegmentKindNames{{{{SegmentKind::Line, "line"},
                                                               {SegmentKind::Semicircle, "semicircle"},
                                                               {SegmentKind::ThreePointArc, "arc-through"},
-                                                              {SegmentKind::CentreArc, "centre-arc"}}}};
+                                                              {SegmentKind::CentreArc, "centre-arc"},
+                                                              {SegmentKind::Circle, "circle"}}}};
 inline const char* segmentKindName(SegmentKind kind) { return kSegmentKindNames.name(kind); }
 
 /// One segment. Geometry in the base frame, m. Arcs (every kind but Line) are
@@ -54,6 +55,11 @@ PathSegment makeCentreArc(const Eigen::Vector3d& from, const Eigen::Vector3d& ce
 /// The arc from a through b to c on their circle.
 PathSegment makeArcThroughPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                                  double duration, TimingLaw law);
+/// A full circle of `turns` turns (any positive number, at most ranges::kCircleTurns) about `axis`
+/// through `centre`, starting at `from`, which must lie in the plane through the centre normal to
+/// the axis (within 1e-6 m: the message gives the distance). Whole turns end where they start.
+PathSegment makeCircle(const Eigen::Vector3d& from, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                       double turns, double duration, TimingLaw law);
 /// The seed's semicircle: centre at the midpoint of a and b projected on the plane normal to
 /// `axis`, turning +pi (`counterclockwise` about the axis) or -pi, rising linearly along the axis
 /// by (b - a) . axis.

@@ -28,6 +28,19 @@ void checkIndex(std::size_t i, std::size_t limit, const char* what) {
   if (i >= limit) throw std::out_of_range(std::string(what) + " " + std::to_string(i) + " is not in the path");
 }
 
+/// The circle segment from a, which must end at b (1e-6 m, as a file's typed points allow).
+PathSegment circleTo(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SegmentPlan& s) {
+  PathSegment circle = makeCircle(a, s.centre, s.axis, s.turns, s.duration, s.law);
+  if ((circle.end - b).norm() > 1e-6) {
+    std::ostringstream out;
+    out << "a circle of " << s.turns << " turns ends at (" << circle.end.transpose() << "), so the next waypoint must be there, not at ("
+        << b.transpose() << ")";
+    fail(out.str());
+  }
+  circle.end = b;  // exactly: the next segment starts where the file says
+  return circle;
+}
+
 void checkShape(const PathPlan& plan) {
   if (plan.segments.size() + 1 != plan.waypoints.size())
     fail("a path plan needs one segment per pair of waypoints: " + std::to_string(plan.segments.size()) + " segments for " +
@@ -68,6 +81,7 @@ PathSegment buildSegment(const PathPlan& plan, std::size_t i) {
     case SegmentKind::CentreArc:
       segment = makeCentreArc(a, centreArcCentre(a, b, s.axis, s.angle), s.axis, s.angle, s.duration, s.law);
       break;
+    case SegmentKind::Circle: segment = circleTo(a, b, s); break;
   }
   if (!(s.accel_fraction > 0.0 && s.accel_fraction <= 0.5)) fail("the trapezoidal law's acceleration fraction must be in (0, 0.5]");
   segment.accel_fraction = s.accel_fraction;
@@ -113,7 +127,59 @@ SegmentPlan defaultShape(SegmentKind kind, const Eigen::Vector3d& a, const Eigen
   s.counterclockwise = true;
   s.angle = 0.5 * kPi;
   s.via = 0.5 * (a + b) + 0.25 * (b - a).norm() * chordNormal(a, b, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d chord = (b - a) - s.axis * s.axis.dot(b - a);
+  s.centre = a + (chord.norm() > 1e-6 ? Eigen::Vector3d(0.5 * chord) : Eigen::Vector3d(0.05, 0, 0));
+  s.turns = 1.0;
   return s;
+}
+
+Eigen::Vector3d circleEnd(const Eigen::Vector3d& start, const SegmentPlan& circle) {
+  const Eigen::Vector3d n = circle.axis.normalized();
+  const Eigen::Vector3d centre = circle.centre + n * n.dot(start - circle.centre);
+  return centre + Eigen::AngleAxisd(2.0 * kPi * circle.turns, n) * (start - centre);
+}
+
+void setSegmentKind(PathPlan& plan, std::size_t i, SegmentKind kind) {
+  checkShape(plan);
+  checkIndex(i, plan.segments.size(), "segment");
+  const SegmentKind old = plan.segments[i].kind;
+  if (kind == old) return;
+  const auto at = static_cast<long>(i) + 1;
+  if (kind == SegmentKind::Circle) {  // the circle closes on a copy of its start; the old segment follows
+    const SegmentPlan circle = defaultShape(kind, plan.waypoints[i], plan.waypoints[i + 1], plan.segments[i]);
+    plan.segments.insert(plan.segments.begin() + static_cast<long>(i), circle);
+    plan.waypoints.insert(plan.waypoints.begin() + at, circleEnd(plan.waypoints[i], circle));
+    if (!plan.rotations.empty()) plan.rotations.insert(plan.rotations.begin() + at, plan.rotations[i]);
+    if (!plan.tool_angles.empty()) plan.tool_angles.insert(plan.tool_angles.begin() + at, plan.tool_angles[i]);
+    return;
+  }
+  if (old == SegmentKind::Circle) {
+    if (i + 1 < plan.segments.size()) {  // the circle goes; the segment after it starts at its start
+      plan.segments.erase(plan.segments.begin() + static_cast<long>(i));
+      plan.waypoints.erase(plan.waypoints.begin() + at);
+      if (!plan.rotations.empty()) plan.rotations.erase(plan.rotations.begin() + at);
+      if (!plan.tool_angles.empty()) plan.tool_angles.erase(plan.tool_angles.begin() + at);
+      return;
+    }
+    const SegmentPlan& circle = plan.segments[i];  // the last segment: it ends across the circle
+    const Eigen::Vector3d n = circle.axis.normalized();
+    const Eigen::Vector3d radial = plan.waypoints[i] - circle.centre;
+    plan.waypoints[i + 1] = plan.waypoints[i] - 2.0 * (radial - n * n.dot(radial));
+  }
+  plan.segments[i] = defaultShape(kind, plan.waypoints[i], plan.waypoints[i + 1], plan.segments[i]);
+}
+
+void moveWaypoint(PathPlan& plan, std::size_t i, const Eigen::Vector3d& point) {
+  checkShape(plan);
+  checkIndex(i, plan.waypoints.size(), "waypoint");
+  // A circle's end is its start's copy: moving it moves the circle's start, and the circle with it.
+  if (i > 0 && plan.segments[i - 1].kind == SegmentKind::Circle) --i;
+  const Eigen::Vector3d step = point - plan.waypoints[i];
+  plan.waypoints[i] += step;
+  if (i < plan.segments.size() && plan.segments[i].kind == SegmentKind::Circle) {
+    plan.segments[i].centre += step;
+    plan.waypoints[i + 1] = circleEnd(plan.waypoints[i], plan.segments[i]);
+  }
 }
 
 void swapWaypoints(PathPlan& plan, std::size_t i) {
@@ -129,6 +195,8 @@ void removeWaypoint(PathPlan& plan, std::size_t i) {
   if (plan.waypoints.size() < 3) throw std::out_of_range("a path keeps at least 2 waypoints");
   if (i == 0 || i + 1 == plan.waypoints.size()) {  // an end: its one segment goes
     plan.segments.erase(plan.segments.begin() + (i == 0 ? 0 : static_cast<long>(i) - 1));
+  } else if (plan.segments[i - 1].kind == SegmentKind::Circle) {
+    plan.segments.erase(plan.segments.begin() + static_cast<long>(i) - 1);
   } else {
     plan.segments[i - 1].duration += plan.segments[i].duration;
     plan.segments.erase(plan.segments.begin() + static_cast<long>(i));
@@ -163,7 +231,9 @@ void insertWaypointAfter(PathPlan& plan, std::size_t i, double extension_duratio
   SegmentPlan first = plan.segments[i];
   first.duration *= 0.5;
   SegmentPlan second = first;
-  if (first.kind != SegmentKind::Line) {
+  if (first.kind == SegmentKind::Circle) {
+    first.turns = second.turns = 0.5 * first.turns;
+  } else if (first.kind != SegmentKind::Line) {
     const bool planar = std::abs(whole.rise) < 1e-12;
     first.kind = second.kind = planar ? SegmentKind::ThreePointArc : SegmentKind::Line;
     first.via = segmentPoint(whole, 0.25).p;
