@@ -15,6 +15,7 @@ add_library(kinelab_io STATIC
   robot_file_writer.cpp
   robot_library.cpp
   scene_file.cpp
+  scene_file_writer.cpp
   text_file.cpp
   yaml_document.cpp
   yaml_fields.cpp

@@ -223,8 +223,9 @@ Robot build(const Field& where, Factory&& factory) {
 
 }  // namespace
 
-Robot parseRobotFile(const std::string& text, const std::string& file) {
-  const Field root = parseYaml(text, file);
+Robot parseRobotFile(const std::string& text, const std::string& file) { return readRobot(parseYaml(text, file)); }
+
+Robot readRobot(const Field& root) {
   if (!root.isMap()) root.fail("a robot file is a map with keys name, source, units, joints and dh/ets/screws");
   root.expectMap({"name", "source", "units", "joints", "dh", "ets", "screws", "base", "tool", "visuals"});
   const Units units = readUnits(root.child("units"));

@@ -16,4 +16,9 @@ Robot loadRobotFile(const std::string& path);
 /// The same for text already in memory; `file` names it in messages.
 Robot parseRobotFile(const std::string& text, const std::string& file);
 
+class Field;
+/// A robot file's map wherever it sits: a file's root, or a scene's inline `robot:`. Mesh paths
+/// are relative to the file the field is in.
+Robot readRobot(const Field& map);
+
 }  // namespace kinelab

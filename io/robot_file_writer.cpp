@@ -1,8 +1,6 @@
 // Writing robot files with yaml-cpp's emitter (which quotes and escapes whatever a name holds).
 #include "robot_file_writer.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <charconv>
 #include <filesystem>
 #include <stdexcept>
@@ -10,12 +8,11 @@
 #include "angles.hpp"
 #include "atomic_file.hpp"
 #include "orientation.hpp"
+#include "yaml_emit.hpp"
 
 namespace kinelab {
-namespace {
+namespace emit {
 
-/// The shortest text that reads back as exactly this double (and 0 for -0), emitted as a plain
-/// scalar (the emitter's own doubles carry 17 digits: 0.1 would read 0.10000000000000001).
 std::string number(double value) {
   char text[40];
   const auto result = std::to_chars(text, text + sizeof text, value == 0.0 ? 0.0 : value);
@@ -28,15 +25,28 @@ void numbers(YAML::Emitter& out, std::initializer_list<double> values) {
   out << YAML::EndSeq;
 }
 
-/// {translation: [x, y, z], rpy: [roll, pitch, yaw]} in m and degrees.
+void point(YAML::Emitter& out, const Eigen::Vector3d& p) { numbers(out, {p.x(), p.y(), p.z()}); }
+
 void transform(YAML::Emitter& out, const Eigen::Isometry3d& T) {
   const EulerAngles rpy = rpyFromRotation(T.linear());
   out << YAML::Flow << YAML::BeginMap << YAML::Key << "translation" << YAML::Value;
-  numbers(out, {T.translation().x(), T.translation().y(), T.translation().z()});
+  point(out, T.translation());
   out << YAML::Key << "rpy" << YAML::Value;
   numbers(out, {radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third)});
   out << YAML::EndMap;
 }
+
+std::string finished(const YAML::Emitter& out, const char* writer) {
+  if (!out.good()) throw std::logic_error(std::string(writer) + ": " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace emit
+
+namespace {
+
+using emit::number;
+using emit::numbers;
 
 void joints(YAML::Emitter& out, const Robot& robot) {
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
@@ -66,6 +76,30 @@ void dhTable(YAML::Emitter& out, const Robot& robot) {
   out << YAML::EndSeq << YAML::EndMap;
 }
 
+/// "Rz(q1 + 90)", "tx(0.5)": degrees for rotations, m for translations, every digit kept.
+std::string etsFactorText(const ElementaryTransform& e, const Robot& robot) {
+  const double value = e.rotation ? radToDeg(e.value) : e.value;
+  std::string text = std::string(e.rotation ? "R" : "t") + "xyz"[static_cast<int>(e.axis)] + "(";
+  if (!e.isJoint()) return text + number(value) + ")";
+  text += robot.joints()[e.joint].name;
+  if (value != 0.0) text += (value < 0.0 ? " - " : " + ") + number(std::abs(value));
+  return text + ")";
+}
+
+void etsList(YAML::Emitter& out, const Robot& robot) {
+  out << YAML::Key << "ets" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const ElementaryTransform& e : robot.ets()) out << YAML::DoubleQuoted << etsFactorText(e, robot);
+  out << YAML::EndSeq;
+}
+
+void screwAxes(YAML::Emitter& out, const Robot& robot) {
+  out << YAML::Key << "screws" << YAML::Value << YAML::BeginMap << YAML::Key << "axes" << YAML::Value << YAML::BeginSeq;
+  for (const Vector6d& S : robot.screws().axes) numbers(out, {S[0], S[1], S[2], S[3], S[4], S[5]});
+  out << YAML::EndSeq << YAML::Key << "home" << YAML::Value;
+  emit::transform(out, robot.screws().home);
+  out << YAML::EndMap;
+}
+
 void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) {
   if (robot.visuals().empty()) return;
   out << YAML::Key << "visuals" << YAML::Value << YAML::BeginSeq;
@@ -73,12 +107,12 @@ void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) 
     const std::string mesh = std::filesystem::path(v.mesh_file).lexically_relative(std::filesystem::absolute(folder)).string();
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "link" << YAML::Value << v.link << YAML::Key << "mesh" << YAML::Value
         << YAML::DoubleQuoted << (mesh.empty() ? v.mesh_file : mesh) << YAML::Key << "origin" << YAML::Value;
-    transform(out, v.origin);
+    emit::transform(out, v.origin);
     out << YAML::Key << "scale" << YAML::Value;
-    numbers(out, {v.scale.x(), v.scale.y(), v.scale.z()});
+    emit::point(out, v.scale);
     if (v.colour) {
       out << YAML::Key << "colour" << YAML::Value;
-      numbers(out, {v.colour->x(), v.colour->y(), v.colour->z()});
+      emit::point(out, *v.colour);
     }
     out << YAML::EndMap;
   }
@@ -87,23 +121,29 @@ void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) 
 
 }  // namespace
 
-std::string robotFileText(const Robot& robot, const std::string& folder) {
-  if (!robot.dh()) throw std::invalid_argument(robot.name() + " is not described by a D-H table: only D-H robots are saved");
-  YAML::Emitter out;
-  out << YAML::Comment("Written by Kinelab from the robot as edited.") << YAML::Newline;
+void emit::robot(YAML::Emitter& out, const Robot& robot, const std::string& folder) {
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << robot.name() << YAML::Key << "source"
       << YAML::Value << YAML::DoubleQuoted << robot.source() << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "angle" << YAML::Value << "deg" << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
   joints(out, robot);
-  dhTable(out, robot);
+  switch (robot.primary()) {
+    case DescriptionKind::DenavitHartenberg: dhTable(out, robot); break;
+    case DescriptionKind::ElementaryTransforms: etsList(out, robot); break;
+    case DescriptionKind::Screws: screwAxes(out, robot); break;
+  }
   out << YAML::Key << "base" << YAML::Value;
-  transform(out, robot.base());
+  emit::transform(out, robot.base());
   out << YAML::Key << "tool" << YAML::Value;
-  transform(out, robot.tool());
+  emit::transform(out, robot.tool());
   visuals(out, robot, folder);
   out << YAML::EndMap;
-  if (!out.good()) throw std::logic_error("robot file writer: " + out.GetLastError());
-  return std::string(out.c_str()) + "\n";
+}
+
+std::string robotFileText(const Robot& robot, const std::string& folder) {
+  YAML::Emitter out;
+  out << YAML::Comment("Written by Kinelab from the robot as edited.") << YAML::Newline;
+  emit::robot(out, robot, folder);
+  return emit::finished(out, "robot file writer");
 }
 
 void saveRobotFile(const Robot& robot, const std::string& path) {

@@ -9,8 +9,8 @@
 
 namespace kinelab {
 
-/// The file's text. Mesh paths are written relative to `folder` (the file's folder). Throws
-/// std::invalid_argument for a robot without a D-H table (the app edits only those).
+/// The file's text, in the robot's primary description (dh, ets or screws). Mesh paths are
+/// written relative to `folder` (the file's folder).
 std::string robotFileText(const Robot& robot, const std::string& folder);
 /// Writes it to `path`; throws std::runtime_error naming the file when it cannot.
 void saveRobotFile(const Robot& robot, const std::string& path);

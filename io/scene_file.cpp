@@ -12,6 +12,7 @@
 #include "forward_kinematics.hpp"
 #include "path_feasibility.hpp"
 #include "rigid_transform.hpp"
+#include "robot_file.hpp"
 #include "robot_library.hpp"
 #include "scara_ik.hpp"
 #include "yaml_fields.hpp"
@@ -279,6 +280,29 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
 
 }  // namespace
 
+namespace {
+
+/// The scene's robot: inline (a robot file's map), or by preset name or robot file path (relative
+/// to the scene file's folder), which `reference` keeps (a path made absolute) for writing back.
+Robot readSceneRobot(const Field& field, const std::string& file, std::string& reference) {
+  if (field.isMap()) return readRobot(field);
+  std::string robot_name = field.text();
+  reference = robot_name;
+  if (robot_name.find('/') != std::string::npos || robot_name.ends_with(".yaml")) {
+    if (std::filesystem::path(robot_name).is_relative()) robot_name = (std::filesystem::path(file).parent_path() / robot_name).string();
+    reference = std::filesystem::absolute(robot_name).lexically_normal().string();
+  }
+  try {
+    return loadRobot(robot_name);  // as the file names it, for messages
+  } catch (const FileError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    field.fail(e.what());
+  }
+}
+
+}  // namespace
+
 SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
   if (!root.isMap()) root.fail("a scene file is a map with keys name, robot, units, initial, path and clik");
@@ -290,21 +314,8 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   units.length = units_field.child("length").choice({"m", "mm"}) == "mm" ? 1e-3 : 1.0;
 
   const Field robot_field = root.child("robot");
-  std::string robot_name = robot_field.text();
-  // A robot file path is relative to the scene file's folder.
-  if (robot_name.find('/') != std::string::npos || robot_name.ends_with(".yaml")) {
-    const std::filesystem::path relative = std::filesystem::path(file).parent_path() / robot_name;
-    if (std::filesystem::path(robot_name).is_relative()) robot_name = relative.string();
-  }
-  Robot robot = [&] {
-    try {
-      return loadRobot(robot_name);
-    } catch (const FileError&) {
-      throw;
-    } catch (const std::invalid_argument& e) {
-      robot_field.fail(e.what());
-    }
-  }();
+  std::string robot_reference;
+  Robot robot = readSceneRobot(robot_field, file, robot_reference);
   PathPlan plan = readPath(root.child("path"), robot, units);
   Path path = build(root.child("path"), [&] { return buildPath(plan); });
   ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, path, units) : ClikOptions{};
@@ -334,6 +345,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
                    root.has("description") ? root.child("description").text() : "",
                    file,
                    std::move(robot),
+                   std::move(robot_reference),
                    std::move(q0),
                    note,
                    std::move(plan),

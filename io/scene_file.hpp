@@ -35,6 +35,9 @@ struct SceneFile {
   std::string description;
   std::string file;  ///< where it was read from
   Robot robot;
+  /// How the file names its robot: a preset name or an absolute robot file path; empty when the
+  /// robot is written inline (`robot:` holding a robot file's map) or was edited since.
+  std::string robot_reference;
   Eigen::VectorXd initial_q;
   std::string initial_note;  ///< how initial_q was chosen, e.g. "IK at the path start, elbow q2 < 0"
   PathPlan plan;  ///< the path as written: waypoints and segment kinds; `path` is built from it

@@ -31,6 +31,7 @@ add_executable(kinelab_tests
   test_robot_file.cpp
   test_scara_ik.cpp
   test_scene_file.cpp
+  test_scene_file_writer.cpp
   test_seed_formulas.cpp
   test_workspace.cpp
   test_yaml_document.cpp

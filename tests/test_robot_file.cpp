@@ -216,7 +216,21 @@ TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {
     }
     for (int j = 0; j < robot.dof(); ++j) EXPECT_NEAR(back.joints()[j].upper, robot.joints()[j].upper, 1e-12) << preset;
   }
-  EXPECT_THROW(robotFileText(loadRobotFile(dataFile("seed-scara-ets.yaml")), "."), std::invalid_argument);
+}
+
+TEST(RobotFileWriter, EtsAndScrewRobotsReadBackInTheirOwnDescription) {
+  std::mt19937_64 rng(6);
+  for (const char* file : {"seed-scara-ets.yaml", "seed-scara-screws.yaml"}) {
+    const Robot robot = loadRobotFile(dataFile(file));
+    const Robot back = parseRobotFile(robotFileText(robot, "."), "written.yaml");
+    EXPECT_EQ(back.primary(), robot.primary()) << file;
+    EXPECT_EQ(back.ets().size(), robot.ets().size()) << file;
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, rng);
+      // 1e-12: degrees written with every digit convert back to rad within a few ulps.
+      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12)) << file;
+    }
+  }
 }
 
 TEST(RobotFileWriter, NamesWithYamlsSpecialCharactersReadBackExactly) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <sstream>
 
 #include "robot_library.hpp"
@@ -48,7 +49,8 @@ DisplaySettings displayOf(const SceneDisplay& display) {
 }
 
 SceneDocument sceneDocument(SceneFile scene) {
-  SceneDocument document{scene.name, scene.description, std::move(scene.robot), std::nullopt, displayOf(scene.display), freshStamps()};
+  SceneDocument document{scene.name,      scene.description,        std::move(scene.robot), std::move(scene.robot_reference),
+                         std::nullopt,    displayOf(scene.display), freshStamps()};
   document.motion = SceneMotion{std::move(scene.initial_q), std::move(scene.initial_note), std::move(scene.plan),
                                 std::move(scene.path), std::move(scene.clik)};
   return document;
@@ -66,9 +68,39 @@ SceneDocument loadDocument(const std::string& name_or_path) {
     for (const std::string& name : sceneNames()) scenes += (scenes.empty() ? "" : ", ") + name;
     throw std::invalid_argument(std::string(e.what()) + "; nor a scene (scenes: " + scenes + ")");
   }
-  SceneDocument document{loaded->name(), "", std::move(*loaded), std::nullopt, {}, freshStamps()};
+  const bool file = std::filesystem::is_regular_file(name_or_path);
+  std::string reference = file ? std::filesystem::absolute(name_or_path).lexically_normal().string() : name_or_path;
+  SceneDocument document{loaded->name(), "", std::move(*loaded), std::move(reference), std::nullopt, {}, freshStamps()};
   document.display.options[ViewItem::Path] = document.display.options[ViewItem::Trace] = document.display.options[ViewItem::Waypoints] = false;
   return document;
+}
+
+namespace {
+
+/// The display settings as a scene file's section: every item named, shown or hidden, so the file
+/// reads back the same whatever the defaults become.
+SceneDisplay sceneDisplayOf(const DisplaySettings& settings) {
+  SceneDisplay display;
+  display.time = settings.time;
+  display.camera = settings.camera.view;
+  display.projection = settings.camera.projection;
+  display.azimuth = settings.camera.azimuth;
+  display.elevation = settings.camera.elevation;
+  display.distance = settings.camera.distance;
+  for (const auto& [item, name] : kViewItemNames.entries) (settings.options[item] ? display.show : display.hide).push_back(item);
+  display.cloud_colour = settings.cloud_colouring;
+  display.cloud_style = settings.options.cloud_style;
+  display.workspace_samples = settings.workspace_samples;
+  return display;
+}
+
+}  // namespace
+
+SceneFile sceneFileOf(const SceneDocument& document) {
+  if (!document.motion) throw std::invalid_argument("a bare robot has no path to save as a scene: start a new path first");
+  const SceneMotion& motion = *document.motion;
+  return SceneFile{document.title,  document.description, "",          document.robot, document.robot_reference, motion.initial_q,
+                   motion.initial_note, motion.plan,      motion.path, motion.clik,    sceneDisplayOf(document.display)};
 }
 
 double documentDuration(const SceneDocument& document) { return document.motion ? document.motion->path.duration() : 0.0; }

@@ -61,6 +61,9 @@ struct SceneDocument {
   std::string title;
   std::string description;
   Robot robot;
+  /// How a saved scene names the robot: a preset name or an absolute robot file path, as loaded;
+  /// empty once the robot is edited (a saved scene then holds it inline).
+  std::string robot_reference;
   std::optional<SceneMotion> motion;  ///< none for a bare robot
   DisplaySettings display;
   DocumentStamps stamps;
@@ -69,6 +72,10 @@ struct SceneDocument {
 /// Loads `name_or_path` (a built-in scene, a scene file, a preset or a robot file), every part
 /// freshly stamped. Throws FileError / std::invalid_argument with the reason.
 SceneDocument loadDocument(const std::string& name_or_path);
+
+/// The document as a scene file's content, for saving; throws std::invalid_argument for a bare
+/// robot (a scene needs a path). The display section lists every view item shown and hidden.
+SceneFile sceneFileOf(const SceneDocument& document);
 
 /// The time the path covers (0 for a bare robot).
 double documentDuration(const SceneDocument& document);

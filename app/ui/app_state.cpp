@@ -10,6 +10,7 @@
 #include "frame_scene.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file_writer.hpp"
+#include "scene_file_writer.hpp"
 
 namespace kinelab {
 
@@ -107,6 +108,7 @@ void changeDocument(AppState& state, const Action& action) {
     }
     state.draft_fault = {};
     next.stamps.robot = freshStamp();
+    next.robot_reference.clear();  // no longer the preset or file it was loaded from
   }
   if (next.motion && state.draft.motion) {
     if (action.parts & kPathPart) {
@@ -192,6 +194,10 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::SaveRobot:
       saveRobotFile(state.document->robot, action.text);
       state.say("saved the robot to " + action.text);
+      return;
+    case ActionKind::SaveScene:
+      saveSceneFile(sceneFileOf(*state.document), action.text);
+      state.say("saved the scene to " + action.text);
       return;
     case ActionKind::KeepComparison: keepComparison(state); return;
   }

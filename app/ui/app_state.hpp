@@ -73,6 +73,7 @@ enum class ActionKind {
   ExportCloud,     ///< text: the PLY path
   KeepComparison,  ///< keep the current run as the plots' overlay
   SaveRobot,       ///< text: the robot file path
+  SaveScene,       ///< text: the scene file path
 };
 struct Action {
   ActionKind kind;

@@ -1,12 +1,12 @@
 // Robot panel: preset and scene picker, the D-H table as an editable grid (or, for a robot described
 // by them, the elementary transforms with the joint limits), the elementary transforms of the
-// same robot, base and tool.
+// same robot, base and tool; saving the robot and the scene.
 #include <imgui.h>
-
-#include <algorithm>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "angles.hpp"
 #include "dh_conversion.hpp"
@@ -221,6 +221,31 @@ bool etsTable(AppState& state) {
 
 }  // namespace
 
+namespace {
+
+/// Save the robot (in its own description) and the scene (robot by name or inline, start, path,
+/// CLIK, display) into the export folder.
+void saveButtons(AppState& state) {
+  const std::string robot_path = exportPath(state.exports, "robot", ".yaml");
+  const std::string scene_path = exportPath(state.exports, "scene", ".yaml");
+  if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, robot_path);
+  markItem(state, "save robot");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", robot_path.c_str());
+  sameLineIfFits(buttonWidth("save scene as"));
+  ImGui::BeginDisabled(!state.document->motion);
+  if (ImGui::Button("save scene as")) state.queue(ActionKind::SaveScene, scene_path);
+  ImGui::EndDisabled();
+  markItem(state, "save scene");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s", state.document->motion ? scene_path.c_str() : "a bare robot has no path: start a new path first");
+  const std::filesystem::path robot_file(robot_path), scene_file(scene_path);
+  hint(("to " + robot_file.parent_path().string() + ": " + robot_file.filename().string() + ", " + scene_file.filename().string() +
+        " (the folder and stem are in Workspace & view)")
+           .c_str());
+}
+
+}  // namespace
+
 void robotPanel(AppState& state) {
   subjectPicker(state);
   const Robot& robot = state.document->robot;
@@ -246,14 +271,7 @@ void robotPanel(AppState& state) {
     ImGui::TextWrapped("%s", text.c_str());
     ImGui::TreePop();
   }
-  if (draft.table) {
-    const std::string path = exportPath(state.exports, "robot", ".yaml");
-    if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, path);
-    ImGui::SameLine();
-    hint((path + " (the export folder and stem are in Workspace & view)").c_str());
-  } else if (draft.ets) {
-    hint("saving writes D-H tables only: edit this robot's file to keep changes");
-  }
+  saveButtons(state);
   if (draft.editable() && ImGui::TreeNode("base and tool")) {
     bool changed = poseEditor("base", draft.info.base);
     changed |= poseEditor("tool", draft.info.tool);

@@ -1,0 +1,195 @@
+// Writing scene files with yaml-cpp's emitter, section by section in the reader's order.
+#include "scene_file_writer.hpp"
+
+#include <filesystem>
+
+#include "angles.hpp"
+#include "atomic_file.hpp"
+#include "orientation.hpp"
+#include "yaml_emit.hpp"
+
+namespace kinelab {
+namespace {
+
+using emit::number;
+
+/// A joint value in the file's units: degrees for a revolute joint, m for a prismatic one.
+double jointValue(const Robot& robot, int j, double value) { return robot.joints()[j].isRevolute() ? radToDeg(value) : value; }
+
+void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& folder) {
+  out << YAML::Key << "robot" << YAML::Value;
+  const std::string& reference = scene.robot_reference;
+  if (reference.empty()) {
+    emit::robot(out, scene.robot, folder);
+  } else if (std::filesystem::path(reference).is_absolute()) {
+    out << YAML::DoubleQuoted << std::filesystem::path(reference).lexically_relative(std::filesystem::absolute(folder)).string();
+  } else {
+    out << YAML::DoubleQuoted << reference;
+  }
+}
+
+void initial(YAML::Emitter& out, const SceneFile& scene) {
+  out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q" << YAML::Value << YAML::BeginSeq;
+  for (int j = 0; j < scene.robot.dof(); ++j) out << number(jointValue(scene.robot, j, scene.initial_q[j]));
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void orientations(YAML::Emitter& out, const PathPlan& plan) {
+  if (!plan.tool_angles.empty()) {
+    out << YAML::Key << "tool_angle" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const double angle : plan.tool_angles) out << number(radToDeg(angle));
+    out << YAML::EndSeq;
+  } else if (!plan.rotations.empty()) {
+    out << YAML::Key << "rpy" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const Eigen::Matrix3d& R : plan.rotations) {
+      const EulerAngles rpy = rpyFromRotation(R);
+      emit::numbers(out, {radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third)});
+    }
+    out << YAML::EndSeq;
+  }
+}
+
+void segment(YAML::Emitter& out, const PathPlan& plan, std::size_t i) {
+  const SegmentPlan& s = plan.segments[i];
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << segmentKindName(s.kind) << YAML::Key << "duration"
+      << YAML::Value << number(s.duration) << YAML::Key << "timing" << YAML::Value << timingLawName(s.law);
+  if (s.law == TimingLaw::Trapezoidal) out << YAML::Key << "accel_fraction" << YAML::Value << number(s.accel_fraction);
+  if (s.kind != SegmentKind::Line && s.kind != SegmentKind::ThreePointArc) {
+    out << YAML::Key << "axis" << YAML::Value;
+    emit::point(out, s.axis);
+  }
+  switch (s.kind) {
+    case SegmentKind::Line: break;
+    case SegmentKind::Semicircle:
+      out << YAML::Key << "direction" << YAML::Value << (s.counterclockwise ? "counterclockwise" : "clockwise");
+      break;
+    case SegmentKind::ThreePointArc:
+      out << YAML::Key << "via" << YAML::Value;
+      emit::point(out, s.via);
+      break;
+    case SegmentKind::CentreArc:
+      out << YAML::Key << "centre" << YAML::Value;
+      emit::point(out, centreArcCentre(plan.waypoints[i], plan.waypoints[i + 1], s.axis, s.angle));
+      out << YAML::Key << "angle" << YAML::Value << number(radToDeg(s.angle));
+      break;
+    case SegmentKind::Circle:
+      out << YAML::Key << "centre" << YAML::Value;
+      emit::point(out, s.centre);
+      out << YAML::Key << "turns" << YAML::Value << number(s.turns);
+      break;
+  }
+  out << YAML::EndMap;
+}
+
+void path(YAML::Emitter& out, const PathPlan& plan) {
+  out << YAML::Key << "path" << YAML::Value << YAML::BeginMap << YAML::Key << "waypoints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const Eigen::Vector3d& p : plan.waypoints) emit::point(out, p);
+  out << YAML::EndSeq;
+  orientations(out, plan);
+  out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) segment(out, plan, i);
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void components(YAML::Emitter& out, const char* key, const TaskSelection& selected) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int k = 0; k < 6; ++k)
+    if (selected[k]) out << taskComponentName(k);
+  out << YAML::EndSeq;
+}
+
+void gains(YAML::Emitter& out, const std::array<double, 6>& gain) {
+  out << YAML::Key << "gain" << YAML::Value;
+  if (std::all_of(gain.begin(), gain.end(), [&](double k) { return k == gain[0]; })) {
+    out << number(gain[0]);
+    return;
+  }
+  out << YAML::Flow << YAML::BeginMap;
+  for (int k = 0; k < 6; ++k) out << YAML::Key << taskComponentName(k) << YAML::Value << number(gain[k]);
+  out << YAML::EndMap;
+}
+
+void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
+  out << YAML::Key << "clik" << YAML::Value << YAML::BeginMap << YAML::Key << "method" << YAML::Value << clikMethodName(o.method)
+      << YAML::Key << "dt" << YAML::Value << number(o.dt);
+  gains(out, o.gain);
+  components(out, "task", o.task);
+  if (std::find(o.relaxed.begin(), o.relaxed.end(), true) != o.relaxed.end()) components(out, "relax", o.relaxed);
+  out << YAML::Key << "damping" << YAML::Value << number(o.damping);
+  if (o.secondary != SecondaryObjective::None)
+    out << YAML::Key << "secondary" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "objective" << YAML::Value
+        << secondaryObjectiveName(o.secondary) << YAML::Key << "k0" << YAML::Value << number(o.k0) << YAML::EndMap;
+  if (o.joint_rate_limit) {
+    out << YAML::Key << "joint_rate_limit" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int j = 0; j < robot.dof(); ++j) out << number(jointValue(robot, j, (*o.joint_rate_limit)[j]));
+    out << YAML::EndSeq;
+  }
+  if (o.joint_rate_override) {
+    const auto [joint, rate] = *o.joint_rate_override;
+    out << YAML::Key << "rate_override" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value
+        << YAML::DoubleQuoted << robot.joints()[joint].name << YAML::Key << "rate" << YAML::Value
+        << number(jointValue(robot, joint, rate)) << YAML::EndMap;
+  }
+  out << YAML::Key << "divergence_bound" << YAML::Value << number(o.divergence_bound);
+  if (o.settle_time) out << YAML::Key << "settle_time" << YAML::Value << number(*o.settle_time);
+  out << YAML::EndMap;
+}
+
+void obstacles(YAML::Emitter& out, const std::vector<SphereObstacle>& spheres) {
+  if (spheres.empty()) return;
+  out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const SphereObstacle& o : spheres) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "centre" << YAML::Value;
+    emit::point(out, o.centre);
+    out << YAML::Key << "radius" << YAML::Value << number(o.radius) << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void viewItems(YAML::Emitter& out, const char* key, const std::vector<ViewItem>& items) {
+  if (items.empty()) return;
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const ViewItem item : items) out << kViewItemNames.name(item);
+  out << YAML::EndSeq;
+}
+
+void display(YAML::Emitter& out, const SceneDisplay& d) {
+  out << YAML::Key << "display" << YAML::Value << YAML::BeginMap << YAML::Key << "time" << YAML::Value << number(d.time)
+      << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(d.camera);
+  if (d.projection) out << YAML::Key << "projection" << YAML::Value << kProjectionNames.name(*d.projection);
+  if (d.azimuth) out << YAML::Key << "azimuth" << YAML::Value << number(radToDeg(*d.azimuth));
+  if (d.elevation) out << YAML::Key << "elevation" << YAML::Value << number(radToDeg(*d.elevation));
+  if (d.distance) out << YAML::Key << "distance" << YAML::Value << number(*d.distance);
+  viewItems(out, "show", d.show);
+  viewItems(out, "hide", d.hide);
+  out << YAML::Key << "cloud_colour" << YAML::Value << kCloudColouringNames.name(d.cloud_colour) << YAML::Key << "cloud_style"
+      << YAML::Value << kCloudStyleNames.name(d.cloud_style);
+  if (d.workspace_samples > 0) out << YAML::Key << "workspace_samples" << YAML::Value << d.workspace_samples;
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string sceneFileText(const SceneFile& scene, const std::string& folder) {
+  YAML::Emitter out;
+  out << YAML::Comment("Written by Kinelab. Angles in degrees, lengths in m; the start is written as its q.") << YAML::Newline;
+  out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << scene.name << YAML::Key << "description"
+      << YAML::Value << YAML::DoubleQuoted << scene.description;
+  robotEntry(out, scene, folder);
+  out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "angle" << YAML::Value << "deg"
+      << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
+  initial(out, scene);
+  path(out, scene.plan);
+  clik(out, scene.clik, scene.robot);
+  obstacles(out, scene.clik.obstacles);
+  display(out, scene.display);
+  out << YAML::EndMap;
+  return emit::finished(out, "scene file writer");
+}
+
+void saveSceneFile(const SceneFile& scene, const std::string& path) {
+  const std::string folder = std::filesystem::absolute(path).parent_path().string();
+  writeFileAtomically(path, sceneFileText(scene, folder));
+}
+
+}  // namespace kinelab

@@ -1,0 +1,30 @@
+// Pieces the file writers share: numbers that read back exactly, transforms in m and degrees, and a
+// whole robot as a robot file's map (also what a scene file holds inline). yaml-cpp's emitter
+// quotes and escapes whatever a name holds; only io/ sees it.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <initializer_list>
+#include <string>
+
+#include "robot.hpp"
+
+namespace kinelab::emit {
+
+/// The shortest text that reads back as exactly this double (and 0 for -0), for a plain scalar
+/// (the emitter's own doubles carry 17 digits: 0.1 would read 0.10000000000000001).
+std::string number(double value);
+/// [a, b, c] in flow style.
+void numbers(YAML::Emitter& out, std::initializer_list<double> values);
+void point(YAML::Emitter& out, const Eigen::Vector3d& p);
+/// {translation: [x, y, z], rpy: [roll, pitch, yaw]} in m and degrees.
+void transform(YAML::Emitter& out, const Eigen::Isometry3d& T);
+/// The robot as a robot file's map (angles in degrees, lengths in m) in its primary description:
+/// dh, ets or screws. Mesh paths are written relative to `folder`.
+void robot(YAML::Emitter& out, const Robot& robot, const std::string& folder);
+/// The emitter's text with a final newline; throws std::logic_error when it went wrong.
+std::string finished(const YAML::Emitter& out, const char* writer);
+
+}  // namespace kinelab::emit

@@ -1,0 +1,195 @@
+// Scene files written by Kinelab read back as the same scene: every built-in scene, a scene with
+// an edited (inline) robot, and a full circle with orientations.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "forward_kinematics.hpp"
+#include "robot_library.hpp"
+#include "scene_file.hpp"
+#include "scene_file_writer.hpp"
+#include "test_support.hpp"
+
+namespace kinelab::test {
+namespace {
+
+// Lengths are written with every digit and read back exactly; angles go rad -> deg -> rad, which
+// costs a few ulps: 1e-12 is far below any real difference and far above that rounding.
+constexpr double kRoundTrip = 1e-12;
+
+void expectSamePlan(const PathPlan& a, const PathPlan& b) {
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) EXPECT_EQ(a.waypoints[i], b.waypoints[i]) << "P" << i;
+  for (std::size_t i = 0; i < a.segments.size(); ++i) {
+    const SegmentPlan &s = a.segments[i], &t = b.segments[i];
+    EXPECT_EQ(s.kind, t.kind) << i;
+    EXPECT_EQ(s.duration, t.duration) << i;
+    EXPECT_EQ(s.law, t.law) << i;
+    EXPECT_EQ(s.accel_fraction, t.accel_fraction) << i;
+    if (s.kind == SegmentKind::Line) continue;
+    EXPECT_EQ(s.axis, t.axis) << i;
+    if (s.kind == SegmentKind::Semicircle) {
+      EXPECT_EQ(s.counterclockwise, t.counterclockwise) << i;
+    }
+    if (s.kind == SegmentKind::ThreePointArc) {
+      EXPECT_EQ(s.via, t.via) << i;
+    }
+    if (s.kind == SegmentKind::CentreArc) {
+      EXPECT_NEAR(s.angle, t.angle, kRoundTrip) << i;
+    }
+    if (s.kind == SegmentKind::Circle) {
+      EXPECT_EQ(s.centre, t.centre) << i;
+      EXPECT_EQ(s.turns, t.turns) << i;
+    }
+  }
+  ASSERT_EQ(a.rotations.size(), b.rotations.size());
+  for (std::size_t i = 0; i < a.rotations.size(); ++i) EXPECT_TRUE(matricesNear(a.rotations[i], b.rotations[i], kRoundTrip)) << i;
+  ASSERT_EQ(a.tool_angles.size(), b.tool_angles.size());
+  for (std::size_t i = 0; i < a.tool_angles.size(); ++i) EXPECT_NEAR(a.tool_angles[i], b.tool_angles[i], kRoundTrip) << i;
+}
+
+void expectSameClik(const ClikOptions& a, const ClikOptions& b) {
+  EXPECT_EQ(a.method, b.method);
+  EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.task, b.task);
+  EXPECT_EQ(a.relaxed, b.relaxed);
+  EXPECT_EQ(a.gain, b.gain);
+  EXPECT_EQ(a.damping, b.damping);
+  EXPECT_EQ(a.secondary, b.secondary);
+  EXPECT_EQ(a.k0, b.k0);
+  EXPECT_EQ(a.joint_rate_limit.has_value(), b.joint_rate_limit.has_value());
+  if (a.joint_rate_limit && b.joint_rate_limit) {
+    EXPECT_TRUE(matricesNear(*a.joint_rate_limit, *b.joint_rate_limit, kRoundTrip));
+  }
+  EXPECT_EQ(a.joint_rate_override.has_value(), b.joint_rate_override.has_value());
+  if (a.joint_rate_override && b.joint_rate_override) {
+    EXPECT_EQ(a.joint_rate_override->first, b.joint_rate_override->first);
+    EXPECT_NEAR(a.joint_rate_override->second, b.joint_rate_override->second, kRoundTrip);
+  }
+  EXPECT_EQ(a.divergence_bound, b.divergence_bound);
+  EXPECT_EQ(a.settle_time, b.settle_time);
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    EXPECT_EQ(a.obstacles[i].centre, b.obstacles[i].centre);
+    EXPECT_EQ(a.obstacles[i].radius, b.obstacles[i].radius);
+  }
+}
+
+void expectSameDisplay(const SceneDisplay& a, const SceneDisplay& b) {
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.camera, b.camera);
+  EXPECT_EQ(a.projection, b.projection);
+  EXPECT_EQ(a.azimuth.has_value(), b.azimuth.has_value());
+  if (a.azimuth && b.azimuth) {
+    EXPECT_NEAR(*a.azimuth, *b.azimuth, kRoundTrip);
+  }
+  EXPECT_EQ(a.elevation.has_value(), b.elevation.has_value());
+  if (a.elevation && b.elevation) {
+    EXPECT_NEAR(*a.elevation, *b.elevation, kRoundTrip);
+  }
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.show, b.show);
+  EXPECT_EQ(a.hide, b.hide);
+  EXPECT_EQ(a.cloud_colour, b.cloud_colour);
+  EXPECT_EQ(a.cloud_style, b.cloud_style);
+  EXPECT_EQ(a.workspace_samples, b.workspace_samples);
+}
+
+void expectSameRobot(const Robot& a, const Robot& b) {
+  ASSERT_EQ(a.dof(), b.dof());
+  EXPECT_EQ(a.name(), b.name());
+  EXPECT_EQ(a.primary(), b.primary());
+  for (int j = 0; j < a.dof(); ++j) {
+    EXPECT_EQ(a.joints()[j].name, b.joints()[j].name);
+    EXPECT_NEAR(a.joints()[j].lower, b.joints()[j].lower, kRoundTrip);
+    EXPECT_NEAR(a.joints()[j].upper, b.joints()[j].upper, kRoundTrip);
+  }
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::VectorXd q = randomConfiguration(a, rng);
+    EXPECT_TRUE(matricesNear(forwardKinematics(a, q).matrix(), forwardKinematics(b, q).matrix(), kRoundTrip));
+  }
+}
+
+/// The scene, written into `folder` and read back.
+SceneFile writtenAndRead(const SceneFile& scene, const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / (scene.name + ".yaml")).string();
+  saveSceneFile(scene, path);
+  return loadSceneFile(path);
+}
+
+void expectSameScene(const SceneFile& scene, const SceneFile& back) {
+  EXPECT_EQ(back.name, scene.name);
+  EXPECT_EQ(back.description, scene.description);
+  EXPECT_EQ(back.robot_reference, scene.robot_reference);
+  expectSameRobot(scene.robot, back.robot);
+  EXPECT_TRUE(matricesNear(back.initial_q, scene.initial_q, kRoundTrip));
+  expectSamePlan(scene.plan, back.plan);
+  expectSameClik(scene.clik, back.clik);
+  expectSameDisplay(scene.display, back.display);
+  for (double t = 0.0; t <= scene.path.duration(); t += scene.path.duration() / 37) {
+    EXPECT_TRUE(matricesNear(back.path.sample(t).position, scene.path.sample(t).position, kRoundTrip)) << t;
+    EXPECT_TRUE(matricesNear(back.path.sample(t).rotation, scene.path.sample(t).rotation, kRoundTrip)) << t;
+  }
+}
+
+const std::filesystem::path kFolder = std::filesystem::temp_directory_path() / "kinelab-saved-scenes";
+
+TEST(SceneFileWriter, EveryBuiltInSceneReadsBackTheSame) {
+  for (const std::string& name : sceneNames()) {
+    SCOPED_TRACE(name);
+    const SceneFile scene = loadScene(name);
+    expectSameScene(scene, writtenAndRead(scene, kFolder / "elsewhere"));  // a preset stays a name
+  }
+}
+
+TEST(SceneFileWriter, AnEditedRobotIsWrittenInlineAndAFileRobotRelativeToTheScene) {
+  SceneFile scene = loadScene("seed-inverse");
+  DhTable table = *scene.robot.dh();
+  table.rows[1].a = 0.42;
+  Robot::Info info{"seed-scara (edited)", scene.robot.source(), scene.robot.base(), scene.robot.tool(), scene.robot.visuals()};
+  scene.robot = Robot::fromDh(info, scene.robot.joints(), table);
+  scene.robot_reference.clear();
+  scene.name = "edited";
+  const SceneFile back = writtenAndRead(scene, kFolder);
+  expectSameScene(scene, back);
+  EXPECT_EQ(back.robot.visuals().size(), scene.robot.visuals().size());  // meshes found from the new folder
+  EXPECT_NE(sceneFileText(scene, kFolder.string()).find("seed-scara (edited)"), std::string::npos);
+
+  SceneFile by_file = loadScene("seed-inverse");
+  by_file.robot_reference = std::filesystem::absolute(dataFile("seed-scara-ets.yaml")).lexically_normal().string();
+  by_file.robot = loadRobot(by_file.robot_reference);
+  by_file.name = "by-file";
+  const std::string text = sceneFileText(by_file, kFolder.string());
+  const std::string relative = std::filesystem::path(by_file.robot_reference).lexically_relative(kFolder).string();
+  EXPECT_NE(text.find("robot: \"" + relative + "\""), std::string::npos) << "the robot file is named relative to the scene:\n" << text;
+  EXPECT_TRUE(relative.starts_with("..")) << relative;
+  expectSameScene(by_file, writtenAndRead(by_file, kFolder));
+}
+
+TEST(SceneFileWriter, ACircleWithOrientationsAndEveryClikSettingReadsBackTheSame) {
+  const std::string text = R"(name: circle-full
+robot: puma560
+units: {angle: deg, length: m}
+initial: {from: path-start}
+path:
+  waypoints: [[0.45, 0.1, 0.3], [0.45, 0.1, 0.3], [0.5, 0.0, 0.35]]
+  rpy: [[180, 0, 30], [180, 0, 30], [170, 10, 0]]
+  segments:
+    - {type: circle, centre: [0.45, 0.0, 0.3], axis: [0, 0, 1], turns: 2, duration: 4, timing: quintic}
+    - {type: line, duration: 1.5, timing: trapezoidal, accel_fraction: 0.3}
+clik: {method: damped-least-squares, dt: 0.002, gain: {x: 400, y: 400, z: 300, rx: 100, ry: 100, rz: 100}, task: [x, y, z, rx, ry, rz],
+       relax: [rz], damping: 0.02, secondary: {objective: joint-limits, k0: 20}, joint_rate_limit: [90, 90, 90, 180, 180, 180],
+       rate_override: {joint: q6, rate: 5}, divergence_bound: 2, settle_time: 0.25}
+obstacles: [{centre: [0.3, 0.3, 0.3], radius: 0.05}]
+display: {time: 2.5, camera: top, projection: perspective, azimuth: 10, elevation: 20, distance: 2, show: [link-frames], hide: [grid],
+          cloud_colour: manipulability, cloud_style: boundary, workspace_samples: 1234}
+)";
+  const SceneFile scene = parseSceneFile(text, (kFolder / "circle-full.yaml").string());
+  expectSameScene(scene, writtenAndRead(scene, kFolder));
+}
+
+}  // namespace
+}  // namespace kinelab::test
