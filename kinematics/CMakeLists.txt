@@ -21,9 +21,12 @@ target_link_libraries(kinelab_model PUBLIC Eigen3::Eigen PRIVATE kinelab_warning
 # reachable workspace.
 add_library(kinelab_motion STATIC
   motion/forward_kinematics.cpp
+  motion/ik_status.cpp
   motion/jacobian.cpp
   motion/numerical_ik.cpp
+  motion/rotation_subproblems.cpp
   motion/scara_ik.cpp
+  motion/spherical_wrist_ik.cpp
   motion/workspace.cpp
 )
 target_include_directories(kinelab_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/motion)

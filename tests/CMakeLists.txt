@@ -33,6 +33,7 @@ add_executable(kinelab_tests
   test_scene_file.cpp
   test_scene_file_writer.cpp
   test_seed_formulas.cpp
+  test_spherical_wrist_ik.cpp
   test_workspace.cpp
   test_yaml_document.cpp
 )

@@ -1,6 +1,9 @@
 // Outcome of an inverse-kinematics query: a status the caller must look at, never a silent success.
 #pragma once
 
+#include <string>
+
+#include "joint.hpp"
 #include "name_table.hpp"
 
 namespace kinelab {
@@ -19,5 +22,9 @@ inline constexpr NameTable<IkStatus, 5> kIkStatusNames{{{{IkStatus::Solved, "sol
                                                         {IkStatus::NotConverged, "not converged"},
                                                         {IkStatus::NotApplicable, "not applicable"}}}};
 inline const char* ikStatusName(IkStatus status) { return kIkStatusNames.name(status); }
+
+/// "q2 = 230 deg outside [-45, 225] deg" (revolute, shown in degrees) or "d3 = 0.2 m outside
+/// [0.3048, 1.27] m", for the reasons IK solvers give.
+std::string limitBreachText(const Joint& joint, double value);
 
 }  // namespace kinelab

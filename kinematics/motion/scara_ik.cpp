@@ -39,17 +39,6 @@ int revoluteCandidates(double v, const Joint& joint, std::array<double, 3>& out,
   return n;
 }
 
-std::string describeValue(const Joint& joint, double value) {
-  std::ostringstream out;
-  out.precision(6);
-  if (joint.isRevolute()) {
-    out << joint.name << " = " << radToDeg(value) << " deg outside [" << radToDeg(joint.lower) << ", "
-        << radToDeg(joint.upper) << "] deg";
-  } else {
-    out << joint.name << " = " << value << " m outside [" << joint.lower << ", " << joint.upper << "] m";
-  }
-  return out.str();
-}
 
 }  // namespace
 
@@ -192,7 +181,7 @@ std::string limitsReason(const std::array<Branch, 2>& branch, int branches, cons
     const Branch& info = branch[b];
     std::string list;
     for (int k = 0; k < 4; ++k)
-      if (!info.inside[k]) list += (list.empty() ? "" : ", ") + describeValue(joints[k], info.candidates[k][0]);
+      if (!info.inside[k]) list += (list.empty() ? "" : ", ") + limitBreachText(joints[k], info.candidates[k][0]);
     violations += (violations.empty() ? "" : "; ") + std::string(info.elbow == Elbow::Negative ? "elbow q2 < 0: " : "elbow q2 >= 0: ") + list;
   }
   return "every solution violates a joint limit: " + violations;

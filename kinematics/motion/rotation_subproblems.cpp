@@ -1,0 +1,76 @@
+// The Paden-Kahan subproblems 1, 2 and 3.
+#include "rotation_subproblems.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kinelab {
+namespace {
+
+// Below this (m, or m^2 for squared lengths) a length counts as zero: far below any arm's size,
+// far above rounding in coordinates of order 1 m.
+constexpr double kTiny = 1e-12;
+
+Eigen::Vector3d acrossAxis(const Eigen::Vector3d& direction, const Eigen::Vector3d& v) { return v - direction * direction.dot(v); }
+
+}  // namespace
+
+Eigen::Vector3d rotatedAbout(const RotationAxis& axis, double angle, const Eigen::Vector3d& p) {
+  return axis.point + Eigen::AngleAxisd(angle, axis.direction) * (p - axis.point);
+}
+
+double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  const Eigen::Vector3d& w = axis.direction;
+  const Eigen::Vector3d u = acrossAxis(w, p - axis.point), v = acrossAxis(w, q - axis.point);
+  if (u.squaredNorm() < kTiny * kTiny || v.squaredNorm() < kTiny * kTiny) return 0.0;
+  return std::atan2(w.dot(u.cross(v)), u.dot(v));
+}
+
+AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  const Eigen::Vector3d& w1 = first.direction;
+  const Eigen::Vector3d& w2 = second.direction;
+  const Eigen::Vector3d& r = first.point;
+  const Eigen::Vector3d u = p - r, v = q - r;
+  const double c = w1.dot(w2);
+  const Eigen::Vector3d normal = w1.cross(w2);
+  AnglePairs out;
+  // The intermediate point z = Rot(second, b) u = Rot(first, -a) v: z = alpha w1 + beta w2 + gamma (w1 x w2).
+  const double alpha = (c * w2.dot(u) - w1.dot(v)) / (c * c - 1.0);
+  const double beta = (c * w1.dot(v) - w2.dot(u)) / (c * c - 1.0);
+  const double gamma_squared = (u.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c) / normal.squaredNorm();
+  if (gamma_squared < -1e-9) return out;  // no rotation pair carries u onto v
+  const double gamma = std::sqrt(std::max(gamma_squared, 0.0));
+  for (const double sign : {1.0, -1.0}) {
+    const Eigen::Vector3d z = alpha * w1 + beta * w2 + sign * gamma * normal;
+    const double b = angleOnto({w2, Eigen::Vector3d::Zero()}, u, z);
+    const double a = angleOnto({w1, Eigen::Vector3d::Zero()}, z, v);
+    out.angles[out.count++] = {a, b};
+    if (gamma == 0.0) break;
+  }
+  return out;
+}
+
+AngleSet anglesToDistance(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q, double distance) {
+  const Eigen::Vector3d& w = axis.direction;
+  const Eigen::Vector3d u = p - axis.point, v = q - axis.point;
+  const Eigen::Vector3d u_across = acrossAxis(w, u), v_across = acrossAxis(w, v);
+  const double along = w.dot(u - v);
+  const double planar_squared = distance * distance - along * along;  // what is left in the plane normal to the axis
+  AngleSet out;
+  const double ru = u_across.norm(), rv = v_across.norm();
+  if (ru < kTiny || planar_squared < -kTiny) return out;  // p on the axis: its distance to q never changes
+  const double theta0 = std::atan2(w.dot(u_across.cross(v_across)), u_across.dot(v_across));
+  if (rv < kTiny) {  // q on the axis: every angle or none
+    if (std::abs(ru * ru - std::max(planar_squared, 0.0)) > 1e-9) return out;
+    out.angles[out.count++] = 0.0;
+    return out;
+  }
+  const double cosine = (ru * ru + rv * rv - std::max(planar_squared, 0.0)) / (2.0 * ru * rv);
+  if (std::abs(cosine) > 1.0 + 1e-9) return out;
+  const double spread = std::acos(std::clamp(cosine, -1.0, 1.0));
+  out.angles[out.count++] = theta0 - spread;
+  if (spread > 0.0) out.angles[out.count++] = theta0 + spread;
+  return out;
+}
+
+}  // namespace kinelab

@@ -1,0 +1,200 @@
+// Closed-form IK for arms with a spherical wrist: the wrist centre's distance from the shoulder
+// fixes joint 3 (subproblem 3, or a quadratic for a sliding joint), two rotations about the
+// shoulder's axes carry the wrist centre there (subproblem 2), and the wrist's three rotations
+// make up the rest of the orientation (subproblems 2 and 1).
+#include "spherical_wrist_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "angles.hpp"
+#include "forward_kinematics.hpp"
+
+namespace kinelab {
+namespace {
+
+constexpr double kGeometryTolerance = 1e-9;  // m and rad: the model read off at q = 0
+
+bool fail(std::string* why, const std::string& text) {
+  if (why) *why = text;
+  return false;
+}
+
+/// Where two axes meet, or nothing when they are parallel or pass each other by more than the tolerance.
+std::optional<Eigen::Vector3d> meeting(const RotationAxis& a, const RotationAxis& b) {
+  const Eigen::Vector3d n = a.direction.cross(b.direction);
+  if (n.norm() < kGeometryTolerance) return std::nullopt;
+  const Eigen::Vector3d d = b.point - a.point;
+  if (std::abs(d.dot(n.normalized())) > kGeometryTolerance) return std::nullopt;
+  // a.point + s a.direction = b.point + t b.direction: s from the cross products with b.direction.
+  const double s = d.cross(b.direction).dot(n) / n.squaredNorm();
+  return Eigen::Vector3d(a.point + s * a.direction);
+}
+
+bool onAxis(const RotationAxis& axis, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = p - axis.point;
+  return (d - axis.direction * axis.direction.dot(d)).norm() < kGeometryTolerance;
+}
+
+/// The joint value moved by whole turns into the limits (nearest the range's middle), else wrapped.
+double intoLimits(const Joint& joint, double value) {
+  if (!joint.isRevolute()) return value;
+  const double wrapped = wrapToPi(value), middle = 0.5 * (joint.lower + joint.upper);
+  double best = wrapped;
+  bool found = false;
+  for (int k = -2; k <= 2; ++k) {
+    const double candidate = wrapped + 2.0 * kPi * k;
+    if (joint.withinLimits(candidate) && (!found || std::abs(candidate - middle) < std::abs(best - middle))) {
+      best = candidate;
+      found = true;
+    }
+  }
+  return best;
+}
+
+/// Joint 3's values that put the wrist centre at `distance` from the shoulder, and the branch of each.
+struct ElbowChoice {
+  double q3;
+  ElbowBranch branch;  ///< Extended / Reversed for a sliding joint; Up / Down decided later
+};
+std::vector<ElbowChoice> elbowChoices(const SphericalWristGeometry& g, double distance) {
+  std::vector<ElbowChoice> out;
+  if (!g.prismatic_elbow) {
+    const AngleSet angles = anglesToDistance(g.axes[2], g.wrist_home, g.shoulder, distance);
+    for (int i = 0; i < angles.count; ++i) out.push_back({angles.angles[i], ElbowBranch::Up});
+    return out;
+  }
+  // |wrist_home + d v - shoulder| = distance: d^2 + 2 b d + c = 0.
+  const Eigen::Vector3d from = g.wrist_home - g.shoulder;
+  const double b = g.axes[2].direction.dot(from), c = from.squaredNorm() - distance * distance;
+  const double discriminant = b * b - c;
+  if (discriminant < -1e-12) return out;
+  const double root = std::sqrt(std::max(discriminant, 0.0));
+  out.push_back({-b + root, ElbowBranch::Extended});
+  if (root > 0.0) out.push_back({-b - root, ElbowBranch::Reversed});
+  return out;
+}
+
+/// The reach of the wrist centre from the shoulder, for the out-of-reach reason.
+std::string reachText(const SphericalWristGeometry& g, double distance) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "the wrist centre is " << distance << " m from the shoulder; the arm reaches ";
+  const RotationAxis& axis = g.axes[2];
+  const Eigen::Vector3d w = g.shoulder - axis.point, c = g.wrist_home - axis.point;
+  if (g.prismatic_elbow) {
+    out << "at least " << (w - axis.direction * axis.direction.dot(w)).cross(axis.direction).norm() << " m";
+    return out.str();
+  }
+  const double along = axis.direction.dot(w - c);
+  const double across_shoulder = (w - axis.direction * axis.direction.dot(w)).norm();
+  const double radius = (c - axis.direction * axis.direction.dot(c)).norm();
+  out << std::hypot(along, across_shoulder - radius) << " to " << std::hypot(along, across_shoulder + radius) << " m";
+  return out.str();
+}
+
+Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) { return Eigen::AngleAxisd(angle, axis.direction).toRotationMatrix(); }
+
+/// Which side the shoulder and the elbow are on, seen as the branch names say.
+void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, double q1, double q2, WristIkSolution& s) {
+  const Eigen::Vector3d reach = wrist - g.shoulder;
+  const Eigen::Vector3d left = g.axes[0].direction.cross(reach);  // looking down joint 1's axis
+  const Eigen::Vector3d joint2 = rotation(g.axes[0], q1) * g.axes[1].direction;
+  const double offset = reach.dot(joint2);  // the arm's plane lies at offset * joint2 from the shoulder
+  const double side = (std::abs(offset) > kGeometryTolerance ? offset : 1.0) * joint2.dot(left);
+  s.shoulder = side > 0.0 ? ShoulderBranch::Left : ShoulderBranch::Right;
+  if (g.prismatic_elbow) return;
+  // The two elbows mirror each other across the line from the shoulder to the wrist centre, in
+  // the arm's plane. Seen with that plane's normal pointing left, "up" turns from the elbow to the
+  // wrist clockwise: for a reach along +x with joint 1 along +z, the elbow above the line.
+  const Eigen::Vector3d normal = joint2.dot(left) >= 0.0 ? joint2 : Eigen::Vector3d(-joint2);
+  const Eigen::Vector3d elbow = rotatedAbout(g.axes[0], q1, rotatedAbout(g.axes[1], q2, g.axes[2].point)) - g.shoulder;
+  s.elbow = elbow.cross(reach).dot(normal) >= 0.0 ? ElbowBranch::Up : ElbowBranch::Down;
+}
+
+}  // namespace
+
+std::string WristIkSolution::name() const {
+  return std::string(kShoulderBranchNames.name(shoulder)) + ", " + kElbowBranchNames.name(elbow) + ", " + kWristBranchNames.name(wrist);
+}
+
+std::optional<SphericalWristGeometry> SphericalWristGeometry::fromRobot(const Robot& robot, std::string* why) {
+  const auto& joints = robot.joints();
+  if (robot.dof() != 6) return fail(why, "needs 6 joints, has " + std::to_string(robot.dof())), std::nullopt;
+  for (const int i : {0, 1, 3, 4, 5})
+    if (!joints[i].isRevolute()) return fail(why, "joint " + std::to_string(i + 1) + " must be revolute"), std::nullopt;
+  const FrameSet frames = linkFrames(robot, Eigen::VectorXd::Zero(6));
+  SphericalWristGeometry g;
+  for (int i = 0; i < 6; ++i)
+    g.axes[i] = {frames.joint[i].linear().col(static_cast<int>(robot.links()[i].axis)), frames.joint[i].translation()};
+  g.prismatic_elbow = !joints[2].isRevolute();
+  const std::optional<Eigen::Vector3d> shoulder = meeting(g.axes[0], g.axes[1]);
+  if (!shoulder) return fail(why, "the axes of joints 1 and 2 do not meet (no shoulder point)"), std::nullopt;
+  const std::optional<Eigen::Vector3d> wrist = meeting(g.axes[3], g.axes[4]);
+  if (!wrist || !onAxis(g.axes[5], *wrist)) return fail(why, "the axes of joints 4, 5 and 6 do not meet in one point (no spherical wrist)"), std::nullopt;
+  if (g.axes[4].direction.cross(g.axes[5].direction).norm() < kGeometryTolerance)
+    return fail(why, "the axes of joints 5 and 6 are parallel"), std::nullopt;
+  if (!g.prismatic_elbow && onAxis(g.axes[2], *wrist)) return fail(why, "the wrist centre lies on joint 3's axis"), std::nullopt;
+  g.shoulder = *shoulder;
+  g.wrist_home = *wrist;
+  g.home = frames.tool;
+  g.wrist_in_tool = frames.tool.inverse() * *wrist;
+  return g;
+}
+
+WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeometry& g, const Eigen::Isometry3d& target) {
+  if (!target.matrix().allFinite()) throw std::invalid_argument("IK target pose has a non-finite entry");
+  WristIkResult result;
+  const Eigen::Vector3d wrist = target * g.wrist_in_tool;
+  const double distance = (wrist - g.shoulder).norm();
+  const RotationAxis shoulder1{g.axes[0].direction, g.shoulder}, shoulder2{g.axes[1].direction, g.shoulder};
+  const Eigen::Vector3d& w6 = g.axes[5].direction;
+  const Eigen::Vector3d across6 = w6.unitOrthogonal();
+  for (const ElbowChoice& elbow : elbowChoices(g, distance)) {
+    const Eigen::Vector3d moved = g.prismatic_elbow ? Eigen::Vector3d(g.wrist_home + elbow.q3 * g.axes[2].direction)
+                                                    : rotatedAbout(g.axes[2], elbow.q3, g.wrist_home);
+    const AnglePairs arm = anglesOnto(shoulder1, shoulder2, moved, wrist);
+    for (int a = 0; a < arm.count; ++a) {
+      const auto [q1, q2] = arm.angles[a];
+      const Eigen::Matrix3d R3 = g.prismatic_elbow ? Eigen::Matrix3d::Identity() : rotation(g.axes[2], elbow.q3);
+      const Eigen::Matrix3d R123 = rotation(g.axes[0], q1) * rotation(g.axes[1], q2) * R3;
+      const Eigen::Matrix3d R_wrist = R123.transpose() * target.linear() * g.home.linear().transpose();
+      const AnglePairs turns = anglesOnto({g.axes[3].direction, Eigen::Vector3d::Zero()}, {g.axes[4].direction, Eigen::Vector3d::Zero()},
+                                          w6, R_wrist * w6);
+      for (int t = 0; t < turns.count && result.count < WristIkResult::kCapacity; ++t) {
+        const auto [q4, q5] = turns.angles[t];
+        const Eigen::Matrix3d R45 = rotation(g.axes[3], q4) * rotation(g.axes[4], q5);
+        const double q6 = angleOnto({w6, Eigen::Vector3d::Zero()}, across6, R45.transpose() * R_wrist * across6);
+        WristIkSolution& s = result.solutions[result.count++];
+        s.q << q1, q2, elbow.q3, q4, q5, q6;
+        s.elbow = elbow.branch;
+        s.wrist = wrapToPi(q5) >= 0.0 ? WristBranch::NoFlip : WristBranch::Flip;
+        nameArm(g, wrist, q1, q2, s);
+        s.violated_joints = 0;
+        for (int j = 0; j < 6; ++j) {
+          s.q[j] = intoLimits(robot.joints()[j], s.q[j]);
+          if (!robot.joints()[j].withinLimits(s.q[j])) s.violated_joints |= 1u << j;
+        }
+        s.within_limits = s.violated_joints == 0;
+      }
+    }
+  }
+  std::stable_partition(result.solutions.begin(), result.solutions.begin() + result.count,
+                        [](const WristIkSolution& s) { return s.within_limits; });
+  if (result.count == 0) {
+    result.reason = "out of reach: " + reachText(g, distance);
+  } else if (result.solutions[0].within_limits) {
+    result.status = IkStatus::Solved;
+  } else {
+    result.status = IkStatus::OutsideJointLimits;
+    const WristIkSolution& first = result.solutions[0];
+    std::string list;
+    for (int j = 0; j < 6; ++j)
+      if (first.violated_joints & (1u << j)) list += (list.empty() ? "" : ", ") + limitBreachText(robot.joints()[j], first.q[j]);
+    result.reason = "every branch breaks a joint limit (" + first.name() + ": " + list + ")";
+  }
+  return result;
+}
+
+}  // namespace kinelab
