@@ -8,6 +8,7 @@ add_library(kinelab_app_core STATIC
   core/clik_figures.cpp
   core/document_history.cpp
   core/frame_scene.cpp
+  core/ik_branches.cpp
   core/render_request.cpp
   core/results_worker.cpp
   core/scene_document.cpp

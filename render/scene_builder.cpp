@@ -16,8 +16,9 @@ namespace {
 
 const Colour kAxisColours[3] = {Colour(0.85f, 0.1f, 0.1f, 1), Colour(0.1f, 0.65f, 0.1f, 1), Colour(0.1f, 0.2f, 0.9f, 1)};
 
+/// A frame's triad; `fade` in [0, 1] mixes its colours toward the background (a ghost frame).
 void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float width, const std::string& label,
-              bool with_label) {
+              bool with_label, float fade = 0.0f, const Colour& background = Colour(1, 1, 1, 1)) {
   LineSet triad;
   triad.strip = false;
   triad.width_px = width;
@@ -26,8 +27,9 @@ void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float
   for (int k = 0; k < 3; ++k) {
     triad.points.push_back(origin);
     triad.points.push_back((frame.translation() + length * frame.linear().col(k)).cast<float>());
-    triad.colours.push_back(kAxisColours[k]);
-    triad.colours.push_back(kAxisColours[k]);
+    const Colour colour = (1.0f - fade) * kAxisColours[k] + fade * background;
+    triad.colours.push_back(colour);
+    triad.colours.push_back(colour);
   }
   scene.lines.push_back(std::move(triad));
   if (!with_label) return;
@@ -247,6 +249,10 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
   if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
+  if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
+    addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
+    addSphere(scene.translucent, content.target->translation(), 0.03 * scale, Colour(0.1f, 0.25f, 0.7f, 0.3f), unitSphere());
+  }
   return scene;
 }
 

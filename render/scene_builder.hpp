@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct SceneContent {
   std::shared_ptr<const TriangleMesh> workspace_surface;    ///< for the surface style
   std::vector<std::string> caption;
   Eigen::AlignedBox3d reach;  ///< reachBox(); computed here when empty
+  std::optional<Eigen::Isometry3d> target;  ///< an IK target, drawn as a ghost frame labelled "target"
   ScenePalette palette = ScenePalette::light();
 };
 

@@ -15,7 +15,7 @@
 #include "test_support.hpp"
 #include "scene_document.hpp"
 #include "app_state.hpp"
-#include "ik_branch_choice.hpp"
+#include "ik_branches.hpp"
 #include "settings.hpp"
 
 namespace kinelab::test {
@@ -230,20 +230,36 @@ TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
 
 TEST(IkBranchChoice, ABranchOutsideTheLimitsIsShownOnlyWhenAskedFor) {
   const Robot robot = loadRobot("seed-scara");
-  const ScaraGeometry scara = *ScaraGeometry::fromRobot(robot);
   // The target: its q2 >= 0 elbow puts q2 at 77 deg against the limit of 45 deg.
-  const ScaraIkResult ik = solveScaraIk(robot, scara, {Eigen::Vector3d(0.6, 0.5, 0.5), 0.0});
-  ASSERT_EQ(ik.count, 2);
-  ASSERT_TRUE(ik.solutions[0].within_limits);
-  ASSERT_FALSE(ik.solutions[1].within_limits);
+  const IkBranches ik = *closedFormBranches(robot, {Eigen::Vector3d(0.6, 0.5, 0.5), 0.0, {}});
+  ASSERT_EQ(ik.branches.size(), 2u);
+  ASSERT_TRUE(ik.branches[0].within_limits);
+  ASSERT_FALSE(ik.branches[1].within_limits);
+  EXPECT_EQ(ik.branches[1].name, "q2 >= 0 elbow");
   EXPECT_EQ(branchToShow(ik, 1, false), 0) << "an outside branch not asked for falls back to one within the limits";
   EXPECT_EQ(branchToShow(ik, 1, true), 1) << "asked for by name, it is shown";
   EXPECT_EQ(branchToShow(ik, 0, false), 0);
   // Every branch outside the limits (z beyond the prismatic joint's range): the arm stays.
-  const ScaraIkResult none = solveScaraIk(robot, scara, {Eigen::Vector3d(0.6, 0.5, 1.5), 0.0});
-  ASSERT_GT(none.count, 0);
+  const IkBranches none = *closedFormBranches(robot, {Eigen::Vector3d(0.6, 0.5, 1.5), 0.0, {}});
+  ASSERT_FALSE(none.branches.empty());
   EXPECT_FALSE(branchToShow(none, 0, false));
   EXPECT_EQ(branchToShow(none, 0, true), 0);
+}
+
+TEST(IkBranchChoice, APumaTargetListsItsEightNamedBranchesAndThePandaHasNone) {
+  const Robot puma = loadRobot("puma560");
+  Eigen::VectorXd q(6);
+  q << 0.3, 0.4, -0.6, 0.2, 0.7, -0.1;
+  const Eigen::Isometry3d pose = forwardKinematics(puma, q);
+  const JogTarget target = jogTargetAt(pose);
+  EXPECT_TRUE(matricesNear(targetPose(puma, target, Eigen::Matrix3d::Identity()).matrix(), pose.matrix(), 1e-12));
+  const IkBranches ik = *closedFormBranches(puma, target);
+  ASSERT_EQ(ik.branches.size(), 8u);
+  for (const IkBranch& branch : ik.branches) {
+    EXPECT_TRUE(matricesNear(forwardKinematics(puma, branch.q).matrix(), pose.matrix(), 1e-10)) << branch.name;
+    EXPECT_CONTAINS(branch.name, "shoulder ");
+  }
+  EXPECT_FALSE(closedFormBranches(loadRobot("panda"), target)) << "7 joints: the numerical solver serves";
 }
 
 TEST(ExportPaths, ScreenshotsAreNumberedNeverOverwrittenAndPathsAreAbsolute) {

@@ -103,6 +103,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.workspace_points = detail == SceneDetail::Preview && r.workspace_preview ? r.workspace_preview : r.workspace_points;
   content.workspace_surface = r.workspace_surface;
   content.reach = r.reach;
+  if (view.jogging) content.target = view.target;
   content.caption = caption(d, content.q, view.time);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, d.display.options, view.camera);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 
 #include "scene_results.hpp"
 #include "camera.hpp"
@@ -16,6 +17,8 @@ struct ViewState {
   double speed = 1.0;    ///< run seconds per wall second
   bool jogging = false;  ///< the arm shows `pose`, not the run (always so without a run)
   Eigen::VectorXd pose;  ///< the jog pose, in the joints' units (rad, m)
+  /// The Cartesian jog's target, drawn as a ghost frame while jogging (none after a joint slider moves).
+  std::optional<Eigen::Isometry3d> target;
   float text_scale = 1.0f;  ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
   bool dark = false;        ///< the dark theme's surroundings (background, grid, caption)
 };

@@ -63,7 +63,7 @@ void summariseRun(AppState& state) {
 void frameLoaded(AppState& state) {
   const SceneResults& r = *state.results;
   state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect);
-  state.jog_position = forwardKinematics(r.document->robot, shownConfiguration(state)).translation();
+  state.jog_target = jogTargetAt(forwardKinematics(r.document->robot, shownConfiguration(state)));
   state.frame_camera = false;
   state.say("loaded " + state.subject);
 }

@@ -14,6 +14,7 @@
 #include "clik_figures.hpp"
 #include "document_history.hpp"
 #include "export_paths.hpp"
+#include "ik_branches.hpp"
 #include "plot_widget.hpp"
 #include "results_worker.hpp"
 #include "view_state.hpp"
@@ -103,10 +104,7 @@ struct AppState {
   std::string file_box;                ///< the Robot panel's path box
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
-  // Cartesian jog target (SCARA: position and tool angle; others: position and roll-pitch-yaw).
-  Eigen::Vector3d jog_position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d jog_rpy = Eigen::Vector3d::Zero();
-  double jog_heading = 0.0;
+  JogTarget jog_target;  ///< the Cartesian jog's (SCARA: position and tool angle; others: position and roll-pitch-yaw)
   int ik_branch = 0;
   bool ik_anyway = false;  ///< the chosen branch is shown although it breaks a limit (asked for)
   std::string ik_message;

@@ -1,8 +1,12 @@
-// Jog panel: a slider per joint within its limits, and Cartesian targets through IK with the
-// branch shown and selectable, or the reason it is unreachable.
+// Jog panel: a slider per joint within its limits, and Cartesian targets through IK: the closed-form
+// branches (SCARA, spherical wrist) named and selectable, else the numerical solver, or the reason
+// the target is unreachable. The target is drawn in the view as a ghost frame.
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
@@ -11,93 +15,120 @@
 #include "rigid_transform.hpp"
 #include "scara_ik.hpp"
 #include "panels.hpp"
-#include "ik_branch_choice.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
 namespace {
 
-/// One closed-form branch: the elbow and the limits' verdict in the radio button's label (short,
-/// so the verdict is never cut off), the joint values wrapped beside it. A branch outside the
-/// limits is greyed: only its "show it anyway" button applies it. True when picked.
-bool branchRow(const ScaraSolution& s, int k, AppState& state) {
-  char label[64];
-  std::snprintf(label, sizeof label, "%s elbow, %s##branch%d", s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0",
-                s.within_limits ? "within limits" : "OUTSIDE limits", k);
-  ImGui::BeginDisabled(!s.within_limits);
-  bool picked = ImGui::RadioButton(label, &state.ik_branch, k);
+/// "q1 12.0, q2 -30.5 deg; d3 0.512 m": a branch's joint values, revolute in degrees.
+std::string jointValuesText(const Robot& robot, const Eigen::VectorXd& q) {
+  std::string text;
+  char value[48];
+  for (int j = 0; j < robot.dof(); ++j) {
+    const Joint& joint = robot.joints()[j];
+    double shown = joint.isRevolute() ? radToDeg(q[j]) : q[j];
+    if (std::abs(shown) < (joint.isRevolute() ? 0.05 : 0.0005)) shown = 0.0;  // rounding's -1e-15 is not "-0.0"
+    std::snprintf(value, sizeof value, joint.isRevolute() ? "%s %.1f" : "%s %.3f m", joint.name.c_str(), shown);
+    text += (text.empty() ? "" : ", ") + std::string(value);
+  }
+  return text + (robot.joints()[0].isRevolute() ? " (deg)" : "");
+}
+
+/// One closed-form branch: a radio button, then the limits' verdict and its name wrapped beside it
+/// (the verdict first, so it is never the part cut off), its joint values under it. A branch
+/// outside the limits is greyed: only its "show it anyway" button applies it. True when picked.
+bool branchRow(const Robot& robot, const IkBranch& branch, int k, AppState& state) {
+  ImGui::PushID(k);
+  ImGui::BeginDisabled(!branch.within_limits);
+  bool picked = ImGui::RadioButton("##branch", &state.ik_branch, k);
+  markItem(state, "ik branch " + std::to_string(k));
   ImGui::SameLine();
-  ImGui::TextWrapped("q1 %.1f, q2 %.1f deg, d3 %.3f m, q4 %.1f deg", s.q[0] * kDegreesPerRadian, s.q[1] * kDegreesPerRadian, s.q[2],
-                     s.q[3] * kDegreesPerRadian);
+  ImGui::TextWrapped("%s: %s", branch.within_limits ? "within limits" : "OUTSIDE limits", branch.name.c_str());
+  ImGui::Indent();
+  ImGui::TextWrapped("%s", jointValuesText(robot, branch.q).c_str());
+  ImGui::Unindent();
   ImGui::EndDisabled();
   if (picked) state.ik_anyway = false;
-  if (!s.within_limits) {
-    ImGui::PushID(k);
+  if (!branch.within_limits) {
+    ImGui::Indent();
     if (ImGui::SmallButton("show it anyway (outside limits)")) {
       state.ik_branch = k;
       state.ik_anyway = true;
       picked = true;
     }
+    ImGui::Unindent();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the arm goes there, its joints outside their limits drawn in red");
-    ImGui::PopID();
   }
+  ImGui::PopID();
   return picked;
+}
+
+/// The target's fields; true when one changed.
+bool targetEditors(AppState& state, bool scara) {
+  JogTarget& target = state.jog_target;
+  bool changed = pointEditor("x y z m", target.position, 0.002f);
+  if (scara) {
+    double heading = radToDeg(target.heading);
+    if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {
+      target.heading = degToRad(heading);
+      changed = true;
+    }
+  } else {
+    Eigen::Vector3d rpy = target.rpy * kDegreesPerRadian;
+    if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
+      target.rpy = rpy / kDegreesPerRadian;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+/// Shows the branch list and moves the arm to the branch shown when something changed.
+void closedFormJog(AppState& state, const IkBranches& ik, bool changed) {
+  const Robot& robot = state.results->document->robot;
+  if (ik.branches.empty()) {
+    state.ik_message = "unreachable: " + ik.reason;
+    return;
+  }
+  state.ik_message.clear();
+  for (int k = 0; k < static_cast<int>(ik.branches.size()); ++k) changed |= branchRow(robot, ik.branches[k], k, state);
+  const std::optional<int> shown = branchToShow(ik, state.ik_branch, state.ik_anyway);
+  if (changed && shown) {
+    state.ik_branch = *shown;
+    startJogging(state);
+    state.view.pose = ik.branches[*shown].q;
+  }
+  if (ik.status != IkStatus::Solved) state.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
+}
+
+void numericalJog(AppState& state, const Eigen::Isometry3d& target) {
+  NumericalIkOptions options;
+  options.initial = shownConfiguration(state);
+  const NumericalIkResult ik = solveIkNumerical(state.results->document->robot, target, options);
+  if (ik.status == IkStatus::Solved) {
+    startJogging(state);
+    state.view.pose = ik.q;
+    state.ik_message.clear();
+  } else {
+    state.ik_message = "unreachable: " + ik.reason;
+  }
 }
 
 void cartesianJog(AppState& state) {
   const Robot& robot = state.results->document->robot;
-  const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(robot);
-  bool changed = pointEditor("x y z m", state.jog_position, 0.002f);
-  if (scara) {
-    double heading = state.jog_heading * kDegreesPerRadian;
-    if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {
-      state.jog_heading = heading / kDegreesPerRadian;
-      changed = true;
-    }
-  } else {
-    Eigen::Vector3d rpy = state.jog_rpy * kDegreesPerRadian;
-    if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
-      state.jog_rpy = rpy / kDegreesPerRadian;
-      changed = true;
-    }
-  }
+  const bool scara = ScaraGeometry::fromRobot(robot).has_value();
+  bool changed = targetEditors(state, scara);
+  const Eigen::Isometry3d tool_now = forwardKinematics(robot, shownConfiguration(state));
   if (ImGui::Button("from the arm")) {
-    const Eigen::Isometry3d pose = forwardKinematics(robot, shownConfiguration(state));
-    state.jog_position = pose.translation();
-    if (scara) state.jog_heading = toolHeading(pose.linear());
-    const EulerAngles rpy = rpyFromRotation(pose.linear());
-    state.jog_rpy = Eigen::Vector3d(rpy.first, rpy.second, rpy.third);
+    state.jog_target = jogTargetAt(tool_now);
+    state.view.target.reset();
   }
-  if (scara) {
-    const ScaraIkResult ik = solveScaraIk(robot, *scara, {state.jog_position, state.jog_heading});
-    if (ik.count == 0) {
-      state.ik_message = "unreachable: " + ik.reason;
-    } else {
-      state.ik_message.clear();
-      for (int k = 0; k < ik.count; ++k) changed |= branchRow(ik.solutions[k], k, state);
-      const std::optional<int> shown = branchToShow(ik, state.ik_branch, state.ik_anyway);
-      if (changed && shown) {
-        state.ik_branch = *shown;
-        startJogging(state);
-        state.view.pose = ik.solutions[*shown].q;
-      }
-      if (ik.status != IkStatus::Solved)
-        state.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
-    }
+  if (changed) state.view.target = targetPose(robot, state.jog_target, tool_now.linear());
+  if (const std::optional<IkBranches> ik = closedFormBranches(robot, state.jog_target)) {
+    ImGui::TextDisabled("closed form: %zu branches", ik->branches.size());
+    closedFormJog(state, *ik, changed);
   } else if (changed) {
-    NumericalIkOptions options;
-    options.initial = shownConfiguration(state);
-    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-    target.translation() = state.jog_position;
-    target.linear() = rotationFromRpy(state.jog_rpy.x(), state.jog_rpy.y(), state.jog_rpy.z());
-    const NumericalIkResult ik = solveIkNumerical(robot, target, options);
-    if (ik.status == IkStatus::Solved) {
-      startJogging(state);
-      state.view.pose = ik.q;
-      state.ik_message.clear();
-    } else {
-      state.ik_message = "unreachable: " + ik.reason;
-    }
+    numericalJog(state, *state.view.target);
   }
   if (!state.ik_message.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Warning, state.settings.light_theme));
@@ -136,6 +167,7 @@ void jogPanel(AppState& state) {
     if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper, format)) {
       startJogging(state);
       state.view.pose[i] = value / scale;
+      state.view.target.reset();  // the arm no longer answers the Cartesian target
     }
     if (outside) ImGui::PopStyleColor();
     markItem(state, "jog " + joint.name);

@@ -1,0 +1,70 @@
+// Closed-form IK branches from the SCARA and spherical-wrist solvers.
+#include "ik_branches.hpp"
+
+#include <cmath>
+
+#include "orientation.hpp"
+#include "scara_ik.hpp"
+#include "spherical_wrist_ik.hpp"
+
+namespace kinelab {
+namespace {
+
+template <class Result>
+IkBranches fromResult(const Result& result) {
+  IkBranches out;
+  out.status = result.status;
+  out.reason = result.reason;
+  for (int k = 0; k < result.count; ++k) {
+    const auto& s = result.solutions[k];
+    out.branches.push_back({Eigen::VectorXd(s.q), "", s.within_limits});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget& target) {
+  if (const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(robot)) {
+    const ScaraIkResult result = solveScaraIk(robot, *scara, {target.position, target.heading});
+    IkBranches out = fromResult(result);
+    for (int k = 0; k < result.count; ++k) out.branches[k].name = result.solutions[k].elbow == Elbow::Negative ? "q2 < 0 elbow" : "q2 >= 0 elbow";
+    return out;
+  }
+  if (const std::optional<SphericalWristGeometry> wrist = SphericalWristGeometry::fromRobot(robot)) {
+    const WristIkResult result = solveSphericalWristIk(robot, *wrist, targetPose(robot, target, Eigen::Matrix3d::Identity()));
+    IkBranches out = fromResult(result);
+    for (int k = 0; k < result.count; ++k) out.branches[k].name = result.solutions[k].name();
+    return out;
+  }
+  return std::nullopt;
+}
+
+JogTarget jogTargetAt(const Eigen::Isometry3d& pose) {
+  const EulerAngles rpy = rpyFromRotation(pose.linear());
+  // Rounding leaves -1e-17 where the pose has 0, which the fields would show as "-0.0".
+  const auto clean = [](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; };
+  return {pose.translation().unaryExpr(clean), clean(toolHeading(pose.linear())),
+          Eigen::Vector3d(clean(rpy.first), clean(rpy.second), clean(rpy.third))};
+}
+
+Eigen::Isometry3d targetPose(const Robot& robot, const JogTarget& target, const Eigen::Matrix3d& tool_now) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = target.position;
+  if (ScaraGeometry::fromRobot(robot)) {
+    pose.linear() = Eigen::AngleAxisd(target.heading - toolHeading(tool_now), Eigen::Vector3d::UnitZ()).toRotationMatrix() * tool_now;
+  } else {
+    pose.linear() = rotationFromRpy(target.rpy.x(), target.rpy.y(), target.rpy.z());
+  }
+  return pose;
+}
+
+std::optional<int> branchToShow(const IkBranches& ik, int chosen, bool anyway) {
+  const int count = static_cast<int>(ik.branches.size());
+  if (chosen >= 0 && chosen < count && (anyway || ik.branches[chosen].within_limits)) return chosen;
+  for (int k = 0; k < count; ++k)
+    if (ik.branches[k].within_limits) return k;
+  return std::nullopt;
+}
+
+}  // namespace kinelab
