@@ -15,6 +15,7 @@
 #include "robot_file.hpp"
 #include "robot_library.hpp"
 #include "scara_ik.hpp"
+#include "spherical_wrist_ik.hpp"
 #include "yaml_fields.hpp"
 
 namespace kinelab {
@@ -207,8 +208,35 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
   return o;
 }
 
+/// The closed-form branch at the path start: the one `branch` names, else the one within the limits
+/// nearest the middle of the joint ranges.
+Eigen::VectorXd wristBranchAtStart(const Field& f, const Robot& robot, const SphericalWristGeometry& wrist, const Path& path,
+                                   std::string& note) {
+  const PathSample start = path.sample(0.0);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = start.position;
+  pose.linear() = start.rotation;
+  const WristIkResult ik = solveSphericalWristIk(robot, wrist, pose);
+  const Eigen::VectorXd middle = robot.midConfiguration();
+  const WristIkSolution* chosen = nullptr;
+  std::string names;
+  for (int k = 0; k < ik.count; ++k) {
+    const WristIkSolution& s = ik.solutions[k];
+    names += (names.empty() ? "" : "; ") + s.name() + (s.within_limits ? "" : " (outside limits)");
+    if (f.has("branch") ? s.name() == f.child("branch").text()
+                        : s.within_limits && (!chosen || (s.q - middle).norm() < (chosen->q - middle).norm()))
+      chosen = &s;
+  }
+  if (f.has("branch") && !chosen) f.child("branch").fail("no branch " + quote(f.child("branch").text()) + " at the path start (branches: " + names + ")");
+  if (f.has("branch") && !chosen->within_limits)
+    f.child("branch").fail("branch " + quote(chosen->name()) + " breaks a joint limit at the path start");
+  if (!chosen) f.fail("no IK solution within the joint limits at the path start: " + (ik.reason.empty() ? names : ik.reason));
+  note = "closed-form IK at the path start, " + chosen->name();
+  return chosen->q;
+}
+
 Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path, const Units& units, std::string& note) {
-  f.expectMap({"q", "from", "elbow"});
+  f.expectMap({"q", "from", "elbow", "branch"});
   if (f.has("q")) {
     if (f.has("from")) f.fail("give either 'q' or 'from', not both");
     const Field qf = f.child("q");
@@ -222,6 +250,8 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
     return q;
   }
   f.child("from").choice({"path-start"});
+  if (const auto wrist = SphericalWristGeometry::fromRobot(robot); wrist && path.hasOrientation()) return wristBranchAtStart(f, robot, *wrist, path, note);
+  if (f.has("branch")) f.child("branch").fail("'branch' applies to arms with a spherical wrist (puma560, stanford) on a path with an orientation");
   const auto scara = ScaraGeometry::fromRobot(robot);
   std::optional<Elbow> elbow;
   if (f.has("elbow")) {

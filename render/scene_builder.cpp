@@ -16,6 +16,18 @@ namespace {
 
 const Colour kAxisColours[3] = {Colour(0.85f, 0.1f, 0.1f, 1), Colour(0.1f, 0.65f, 0.1f, 1), Colour(0.1f, 0.2f, 0.9f, 1)};
 
+/// A label, or its text added to one of the same colour at the same point: frames that coincide
+/// (a SCARA's 3, 4 and tool) read "3, 4, tool", and a closed circle's ends "P0, P1".
+void addLabel(Scene& scene, const Eigen::Vector3f& position, const std::string& text, const Colour& colour) {
+  for (Label& existing : scene.labels) {
+    if ((existing.position - position).norm() < 1e-6f && existing.colour == colour) {
+      existing.text += ", " + text;
+      return;
+    }
+  }
+  scene.labels.push_back({position, text, colour});
+}
+
 /// A frame's triad; `fade` in [0, 1] mixes its colours toward the background (a ghost frame).
 void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float width, const std::string& label,
               bool with_label, float fade = 0.0f, const Colour& background = Colour(1, 1, 1, 1)) {
@@ -32,15 +44,7 @@ void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float
     triad.colours.push_back(colour);
   }
   scene.lines.push_back(std::move(triad));
-  if (!with_label) return;
-  // Frames that coincide (a SCARA's 3, 4 and tool) share one label: "3, 4, tool".
-  for (Label& existing : scene.labels) {
-    if ((existing.position - origin).norm() < 1e-6f) {
-      existing.text += ", " + label;
-      return;
-    }
-  }
-  scene.labels.push_back({origin, label, Colour(0.1f, 0.1f, 0.1f, 1)});
+  if (with_label) addLabel(scene, origin, label, Colour(0.1f, 0.1f, 0.1f, 1));
 }
 
 void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, double radius, const Colour& colour,
@@ -241,7 +245,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   if (options[ViewItem::Waypoints] && content.waypoints) {
     for (std::size_t i = 0; i < content.waypoints->size(); ++i) {
       addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, scene_colours::kWaypoint);
-      scene.labels.push_back({(*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint});
+      addLabel(scene, (*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint);
     }
   }
   if (options[ViewItem::Trace] && content.log) addTrace(scene, *content.log, content.time, content.path, scale);

@@ -28,6 +28,7 @@ add_executable(kinelab_tests
   test_orientation.cpp
   test_path.cpp
   test_path_plan.cpp
+  test_preset_scenes.cpp
   test_robot_file.cpp
   test_scara_ik.cpp
   test_scene_file.cpp

@@ -26,6 +26,8 @@ TEST(ClikFigures, ColumnsMeanTheirQuantityInTheUnitAClassReads) {
   EXPECT_EQ(columnMeaning("d3", robot)->unit, "m");  // the prismatic column stays in m
   EXPECT_EQ(columnMeaning("d3_dot", robot)->unit, "m/s");
   EXPECT_EQ(columnMeaning("q2_dot", robot)->unit, "deg/s");
+  EXPECT_EQ(columnMeaning("err_rx", robot)->unit, "deg");  // orientation errors are logged in rad, plotted in deg
+  EXPECT_DOUBLE_EQ(columnMeaning("err_rz", robot)->factor, kDegreesPerRadian);
   EXPECT_EQ(columnMeaning("err_norm", robot)->quantity, "position error");
   EXPECT_FALSE(columnMeaning("t", robot));
   EXPECT_FALSE(columnMeaning("q9", robot));

@@ -1,6 +1,7 @@
 // Scene files: every built-in scene loads; mistakes name file, line, key and what is wrong.
 #include <gtest/gtest.h>
 
+#include "angles.hpp"
 #include "scene_file.hpp"
 #include "test_support.hpp"
 
@@ -103,6 +104,29 @@ TEST(SceneFile, AFullCircleIsCheckedRuleByRuleAtItsLine) {
                   "scene.yaml:6: path.waypoints[1]: segment 1 is a circle of 1.5 turns from P0, so it ends at (0.6 0.3 0.5)");
   EXPECT_CONTAINS(errorOf(replaced("{type: line, duration: 10, timing: quintic}", "{type: circle, centre: [0.6, 0.4, 0.5], duration: 10}")),
                   "path.waypoints[1]: segment 1 is a circle of 1 turns from P0, so it ends at (0.6 0.5 0.5): this waypoint must be there (whole turns return to the start)");
+}
+
+TEST(SceneFile, ASphericalWristArmStartsOnTheBranchItsFileNames) {
+  const std::string puma = R"(name: puma-branch
+robot: puma560
+units: {angle: deg, length: m}
+initial: {from: path-start, branch: "shoulder right, elbow up, wrist flip"}
+path:
+  waypoints: [[0.45, -0.2, 0.3], [0.45, 0.2, 0.3]]
+  rpy: [[180, 0, 0], [180, 0, 0]]
+  segments:
+    - {type: line, duration: 5, timing: quintic}
+clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y, z, rx, ry, rz]}
+)";
+  const SceneFile scene = parseSceneFile(puma, "scene.yaml");
+  EXPECT_EQ(scene.initial_note, "closed-form IK at the path start, shoulder right, elbow up, wrist flip");
+  EXPECT_NEAR(scene.initial_q[0], degToRad(-6.2220), 1e-4);  // facing P0
+  const auto error = [&](const std::string& from, const std::string& to) {
+    return fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); }, replacedIn(puma, from, to), "scene.yaml");
+  };
+  EXPECT_CONTAINS(error("wrist flip\"}", "wrist twist\"}"), "scene.yaml:4: initial.branch: no branch 'shoulder right, elbow up, wrist twist' at the path start (branches: ");
+  EXPECT_CONTAINS(error("wrist flip\"}", "wrist no flip\"}"), "initial.branch: branch 'shoulder right, elbow up, wrist no flip' breaks a joint limit");
+  EXPECT_CONTAINS(error("robot: puma560", "robot: panda"), "initial.branch: 'branch' applies to arms with a spherical wrist");
 }
 
 }  // namespace

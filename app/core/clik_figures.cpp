@@ -58,7 +58,7 @@ std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robo
   }
   if (column == "err_norm") return ColumnMeaning{"position error", "m"};
   if (column == "err_x" || column == "err_y" || column == "err_z") return ColumnMeaning{"position error", "m"};
-  if (column == "err_rx" || column == "err_ry" || column == "err_rz") return ColumnMeaning{"orientation error", "rad"};
+  if (column == "err_rx" || column == "err_ry" || column == "err_rz") return ColumnMeaning{"orientation error", "deg", kDegreesPerRadian};
   for (const char* p : {"x", "y", "z", "x_d", "y_d", "z_d"})
     if (column == p) return ColumnMeaning{"tool position", "m"};
   for (const char* p : {"roll", "pitch", "yaw", "roll_d", "pitch_d", "yaw_d"})
@@ -119,7 +119,7 @@ std::vector<std::string> tabColumns(PlotTab tab, const ClikLog& log, const Robot
   switch (tab) {
     case PlotTab::Error: addIfLogged("err_norm"); break;
     case PlotTab::ErrorComponents:
-      for (const char* c : {"err_x", "err_y", "err_z"}) addIfLogged(c);
+      for (const char* c : {"err_x", "err_y", "err_z", "err_rx", "err_ry", "err_rz"}) addIfLogged(c);  // m left, deg right
       break;
     case PlotTab::Joints:
       for (const Joint& j : robot.joints()) addIfLogged(j.name);

@@ -38,6 +38,13 @@ bool solverOptions(ClikOptions& o) {
   return changed;
 }
 
+/// What rx, ry and rz track: said where they are switched on (assets/scenes/README.md says why).
+constexpr const char* kOrientationErrorNote =
+    "orientation error e_o = theta k, the rotation vector (axis-angle) of R_d R^T in the base frame:\n"
+    "zero exactly when R = R_d, no Euler-angle singularity, and e_o' = w_d - w for small errors,\n"
+    "so it goes with the geometric Jacobian's angular rows (w = J_o q') and the path's w_d.\n"
+    "rx, ry, rz are its components about the base x, y, z axes; the plots show them in deg.";
+
 /// A row of checkboxes, one per task component.
 bool componentRow(const char* label, TaskSelection& selection, int id_base) {
   bool changed = false;
@@ -46,6 +53,7 @@ bool componentRow(const char* label, TaskSelection& selection, int id_base) {
     sameLineIfFits(checkboxWidth(taskComponentName(k)));
     ImGui::PushID(id_base + k);
     changed |= ImGui::Checkbox(taskComponentName(k), &selection[k]);
+    if (k >= 3 && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kOrientationErrorNote);
     ImGui::PopID();
   }
   return changed;
