@@ -23,6 +23,7 @@
 #include "scene_file.hpp"
 #include "workspace.hpp"
 #include "scara_ik.hpp"
+#include "spherical_wrist_ik.hpp"
 
 namespace kinelab {
 namespace {
@@ -204,6 +205,80 @@ void clikKdl(benchmark::State& state) {
   state.counters["rms_error_m"] = rms;
 }
 
+/// The Panda circle's steps with KDL's solvers (10 s at 1 ms, 7 joints, full pose, the joint-limit
+/// objective in the null space): FK and Jacobian from KDL; the rotation-vector error, J+ through
+/// J J^T and the null-space projection with Eigen; a log row per step as Kinelab writes it.
+void clikKdlPanda(benchmark::State& state) {
+  const SceneFile scene = loadScene("panda-circle");
+  const KDL::Chain chain = test::kdlChainFromDh(scene.robot);
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainJntToJacSolver jac(chain);
+  const int n = scene.robot.dof();
+  const long steps = std::lround(scene.path.duration() / scene.clik.dt);
+  const int columns = 1 + 2 * n + 12 + 6 + 2;
+  std::vector<double> log(static_cast<std::size_t>(steps + 1) * columns);
+  Eigen::VectorXd centre(n), range(n);
+  for (int i = 0; i < n; ++i) {
+    centre[i] = 0.5 * (scene.robot.joints()[i].lower + scene.robot.joints()[i].upper);
+    range[i] = scene.robot.joints()[i].upper - scene.robot.joints()[i].lower;
+  }
+  KDL::JntArray q(n);
+  KDL::Jacobian J(n);
+  KDL::Frame pose;
+  double rms = 0.0;
+  for (auto _ : state) {
+    q.data = scene.initial_q;
+    double sum = 0.0;
+    for (long k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) * scene.clik.dt;
+      fk.JntToCart(q, pose);
+      jac.JntToJac(q, J);
+      const PathSample d = scene.path.sample(t);
+      const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
+      Eigen::Matrix3d R;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = pose.M(r, c);
+      const Eigen::AngleAxisd turn(d.rotation * R.transpose());
+      Vector6d e, v;
+      e << d.position - p, turn.angle() * turn.axis();
+      v << d.velocity, d.angular_velocity;
+      v += 500.0 * e;
+      const Eigen::Matrix<double, 6, 6> A = J.data * J.data.transpose();
+      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
+      const Eigen::VectorXd gradient = scene.clik.k0 * (-(q.data - centre).cwiseQuotient(range.cwiseAbs2()) / n);
+      const Eigen::VectorXd qdot = J.data.transpose() * ldlt.solve(v) + gradient - J.data.transpose() * ldlt.solve(J.data * gradient);
+      double* row = log.data() + static_cast<std::size_t>(k) * columns;
+      *row++ = t;
+      for (int i = 0; i < n; ++i) *row++ = q(i);
+      for (int i = 0; i < n; ++i) *row++ = qdot[i];
+      for (int i = 0; i < 3; ++i) *row++ = d.position[i];
+      for (int i = 0; i < 3; ++i) *row++ = p[i];
+      for (int i = 0; i < 6; ++i) *row++ = 0.0;  // roll, pitch, yaw desired and actual: Kinelab writes them too
+      for (int i = 0; i < 6; ++i) *row++ = e[i];
+      *row++ = e.head<3>().norm();
+      *row++ = std::sqrt(std::max(A.determinant(), 0.0));
+      sum += e.head<3>().squaredNorm();
+      q.data += scene.clik.dt * qdot;
+    }
+    rms = std::sqrt(sum / static_cast<double>(steps + 1));
+    benchmark::DoNotOptimize(log.data());
+  }
+  state.counters["rms_error_m"] = rms;
+}
+
+/// Closed-form IK of the Puma (all eight branches) for poses of random configurations.
+void sphericalWristIk(benchmark::State& state) {
+  const Robot robot = loadRobot("puma560");
+  const SphericalWristGeometry geometry = *SphericalWristGeometry::fromRobot(robot);
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& q : randomConfigurations(robot, 256, 3)) poses.push_back(forwardKinematics(robot, q));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const WristIkResult result = solveSphericalWristIk(robot, geometry, poses[k++ % poses.size()]);
+    benchmark::DoNotOptimize(result.count);
+  }
+}
+
 void workspaceSamples(benchmark::State& state, bool grid) {
   const Robot robot = loadRobot("seed-scara");
   WorkspaceOptions options;
@@ -268,6 +343,9 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-obstacle-40s", clikKinelab, "seed-obstacle")->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kdl/seed-40s", clikKdl)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/panda-circle-10s", clikKinelab, "panda-circle")->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kdl/panda-circle-10s", clikKdlPanda)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SphericalWristIk_ClosedForm/puma560", sphericalWristIk);
   benchmark::RegisterBenchmark("Workspace_1M/random", workspaceSamples, false)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("Workspace_1M/grid", workspaceSamples, true)->Unit(benchmark::kMillisecond)->UseRealTime();
   for (const char* robot : {"seed-scara", "planar-2r", "puma560", "stanford", "panda"})
