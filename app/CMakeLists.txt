@@ -9,6 +9,7 @@ add_library(kinelab_app_core STATIC
   core/document_history.cpp
   core/frame_scene.cpp
   core/ik_branches.cpp
+  core/path_authoring.cpp
   core/render_request.cpp
   core/results_worker.cpp
   core/scene_document.cpp

@@ -248,6 +248,11 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
       addLabel(scene, (*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint);
     }
   }
+  if (options[ViewItem::Waypoints])
+    for (const Eigen::Vector3d& via : content.via_points) {
+      addSphere(scene.translucent, via, 0.01 * scale, Colour(0.1f, 0.25f, 0.7f, 0.45f), unitSphere());
+      addLabel(scene, via.cast<float>(), "via", scene_colours::kWaypoint);
+    }
   if (options[ViewItem::Trace] && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
   if (options[ViewItem::Obstacles] && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles)

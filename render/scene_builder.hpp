@@ -34,6 +34,7 @@ struct SceneContent {
   const Path* path = nullptr;
   const PathFeasibility* feasibility = nullptr;  ///< infeasible stretches in the warning colour
   const std::vector<Eigen::Vector3d>* waypoints = nullptr;
+  std::vector<Eigen::Vector3d> via_points;  ///< three-point arcs' middle points, drawn with the waypoints
   const ClikLog* log = nullptr;  ///< the actual tool trace is drawn up to `time`
   double time = 0.0;             ///< s
   const std::vector<SphereObstacle>* obstacles = nullptr;

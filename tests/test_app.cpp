@@ -16,6 +16,7 @@
 #include "scene_document.hpp"
 #include "app_state.hpp"
 #include "ik_branches.hpp"
+#include "path_authoring.hpp"
 #include "settings.hpp"
 
 namespace kinelab::test {
@@ -419,6 +420,97 @@ TEST(Settings, AFileFarTooLargeToBeSettingsIsIgnoredUnread) {
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], path.string() + ": larger than 64 kB, not a settings file; ignored");
   std::filesystem::remove(path);
+}
+
+TEST(PathAuthoring, TheTrackedTaskIsWhatTheArmCanDo) {
+  const auto names = [](const TaskSelection& task) {
+    std::string text;
+    for (int k = 0; k < 6; ++k)
+      if (task[k]) text += std::string(text.empty() ? "" : " ") + taskComponentName(k);
+    return text;
+  };
+  EXPECT_EQ(names(trackableComponents(loadRobot("planar-2r"))), "x y");
+  EXPECT_EQ(names(trackableComponents(loadRobot("seed-scara"))), "x y z rz");
+  EXPECT_EQ(names(trackableComponents(loadRobot("puma560"))), "x y z rx ry rz");
+  EXPECT_EQ(names(trackableComponents(loadRobot("panda"))), "x y z rx ry rz");
+}
+
+TEST(AppState, ANewPathOnABarePumaStartsAtTheToolAndTracksTheFullPose) {
+  AppState state;
+  loadSettled(state, "puma560");
+  ASSERT_FALSE(state.document->motion);
+  const Eigen::Isometry3d tool = forwardKinematics(state.document->robot, shownConfiguration(state));
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  ASSERT_TRUE(state.document->motion) << state.status;
+  const PathPlan& plan = motion(state).plan;
+  ASSERT_EQ(plan.waypoints.size(), 2u);
+  EXPECT_TRUE(matricesNear(plan.waypoints[0], tool.translation(), 1e-12));
+  ASSERT_EQ(plan.rotations.size(), 2u);
+  EXPECT_TRUE(matricesNear(plan.rotations[1], tool.linear(), 1e-12)) << "the tool's orientation is held";
+  EXPECT_EQ(motion(state).clik.task, (TaskSelection{true, true, true, true, true, true}));
+  ASSERT_TRUE(state.results->run);
+  EXPECT_TRUE(run(state).stop_reason.empty()) << run(state).stop_reason;
+  EXPECT_LT(run(state).rms_error_after_settling, 1e-6);
+  // Undo takes the path back: the bare robot again.
+  state.queue(ActionKind::Undo);
+  applySettled(state);
+  EXPECT_FALSE(state.document->motion);
+}
+
+TEST(AppState, AWaypointFromTheJoggedPoseACircleAndASaveThatReadsBack) {
+  AppState state;
+  loadSettled(state, "puma560");
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  // Jog the arm elsewhere, and add the waypoint where its tool is now.
+  startJogging(state);
+  state.view.pose << 0.3, 0.4, -0.5, 0.2, 0.6, -0.1;
+  const Eigen::Isometry3d jogged = forwardKinematics(state.document->robot, state.view.pose);
+  ASSERT_TRUE(addWaypoint(state, jogged.translation(), jogged.linear())) << state.status;
+  applySettled(state);
+  const PathPlan& plan = motion(state).plan;
+  ASSERT_EQ(plan.waypoints.size(), 3u);
+  EXPECT_TRUE(matricesNear(plan.waypoints[2], jogged.translation(), 1e-12));
+  EXPECT_TRUE(matricesNear(plan.rotations[2], jogged.linear(), 1e-12));
+  // The first segment becomes a full circle: it closes on a copy of P0, then the old line follows.
+  ASSERT_TRUE(editPath(state, "segment P0-P1", [](PathPlan& p) { setSegmentKind(p, 0, SegmentKind::Circle); })) << state.status;
+  applySettled(state);
+  ASSERT_EQ(motion(state).plan.segments[0].kind, SegmentKind::Circle);
+  EXPECT_EQ(motion(state).plan.waypoints.size(), 4u);
+  EXPECT_TRUE(run(state).stop_reason.empty()) << run(state).stop_reason;
+  // Saved as a scene, it reads back as the same robot (by name) and the same path.
+  const std::string path = (std::filesystem::temp_directory_path() / "kinelab-app-saved-scene.yaml").string();
+  state.queue(ActionKind::SaveScene, path);
+  applySettled(state);
+  EXPECT_CONTAINS(state.status, "saved the scene to");
+  const SceneDocument back = loadDocument(path);
+  EXPECT_EQ(back.robot_reference, "puma560");
+  ASSERT_TRUE(back.motion);
+  ASSERT_EQ(back.motion->plan.waypoints.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(back.motion->plan.waypoints[i], motion(state).plan.waypoints[i]);
+  EXPECT_EQ(back.motion->plan.segments[0].kind, SegmentKind::Circle);
+  EXPECT_TRUE(matricesNear(back.motion->initial_q, motion(state).initial_q, 1e-12));
+  EXPECT_EQ(back.motion->clik.task, motion(state).clik.task);
+}
+
+TEST(AppState, ASCARAsNewPathCarriesItsToolAngleAndAPlanarArmsStaysInItsPlane) {
+  AppState state;
+  loadSettled(state, "seed-scara");
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  ASSERT_TRUE(state.document->motion);
+  EXPECT_EQ(motion(state).plan.tool_angles.size(), 2u);
+  EXPECT_TRUE(run(state).stop_reason.empty()) << run(state).stop_reason;
+  loadSettled(state, "planar-2r");
+  startJogging(state);
+  state.view.pose << 0.3, 0.8;  // off the stretched (singular) rest pose, as a user would jog first
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  ASSERT_TRUE(state.document->motion);
+  EXPECT_TRUE(motion(state).plan.rotations.empty());
+  EXPECT_DOUBLE_EQ(motion(state).plan.waypoints[1].z(), 0.0);
+  EXPECT_LT(run(state).rms_error_after_settling, 1e-6);
 }
 
 }  // namespace

@@ -106,6 +106,32 @@ TEST(SceneBuilder, FrameTriadsAndMergedLabels) {
   EXPECT_TRUE(fewer.labels.empty());
 }
 
+TEST(SceneBuilder, TheIkTargetIsAPaleFrameAndAClosedCirclesEndsShareALabel) {
+  const Robot robot = loadRobot("puma560");
+  SceneContent content;
+  content.robot = &robot;
+  content.q = robot.midConfiguration();
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = Eigen::Vector3d(0.4, 0.1, 0.3);
+  content.target = target;
+  const std::vector<Eigen::Vector3d> waypoints{{0.5, 0, 0.3}, {0.5, 0, 0.3}, {0.4, 0.2, 0.3}};
+  content.waypoints = &waypoints;
+  ViewOptions options;
+  const Scene scene = buildScene(content, options, Camera{});
+  std::vector<std::string> texts;
+  for (const Label& l : scene.labels) texts.push_back(l.text);
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "target"), texts.end()) << ::testing::PrintToString(texts);
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "P0, P1"), texts.end()) << ::testing::PrintToString(texts);
+  // The target's triad: its x axis paler than the tool's (mixed toward the background).
+  const auto target_triad = std::find_if(scene.lines.begin(), scene.lines.end(), [&](const LineSet& l) {
+    return l.on_top && (l.points[0] - target.translation().cast<float>()).norm() < 1e-6f;
+  });
+  ASSERT_NE(target_triad, scene.lines.end());
+  EXPECT_GT(target_triad->colours[0].y(), 0.4f) << "red mixed toward the light background";
+  content.target.reset();
+  EXPECT_LT(buildScene(content, options, Camera{}).lines.size(), scene.lines.size());
+}
+
 TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
   const SceneFile scene_file = loadScene("seed-inverse-ik-start");
   const ClikResult run = runClik(scene_file.robot, scene_file.path, scene_file.initial_q, scene_file.clik);

@@ -98,6 +98,8 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   if (d.motion) {
     content.path = &d.motion->path;
     content.waypoints = &d.motion->plan.waypoints;
+    for (const SegmentPlan& segment : d.motion->plan.segments)
+      if (segment.kind == SegmentKind::ThreePointArc) content.via_points.push_back(segment.via);
     content.obstacles = &d.motion->clik.obstacles;
   }
   content.workspace_points = detail == SceneDetail::Preview && r.workspace_preview ? r.workspace_preview : r.workspace_points;

@@ -12,6 +12,7 @@
 #include "gl_api.hpp"
 #include "image.hpp"
 #include "frame_scene.hpp"
+#include "path_authoring.hpp"
 #include "panels.hpp"
 #include "widgets.hpp"
 
@@ -98,26 +99,49 @@ Eigen::Vector2f viewportPixel(const Camera& camera, const Eigen::Vector3d& p, fl
   return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
 }
 
-/// Waypoints are picked and dragged in the fixed views, in their plane (top: x-y, side: x-z,
-/// front: y-z). True while a waypoint is being dragged.
+/// The draggable points of the path: its waypoints, then the via points of its three-point arcs.
+std::vector<std::pair<AppState::DragHandle, Eigen::Vector3d>> dragHandles(const PathPlan& plan) {
+  std::vector<std::pair<AppState::DragHandle, Eigen::Vector3d>> handles;
+  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) handles.push_back({{false, i}, plan.waypoints[i]});
+  for (std::size_t i = 0; i < plan.segments.size(); ++i)
+    if (plan.segments[i].kind == SegmentKind::ThreePointArc) handles.push_back({{true, i}, plan.segments[i].via});
+  return handles;
+}
+
+/// Waypoints and via points are picked and dragged in the fixed views, in their plane (top: x-y,
+/// side: x-z, front: y-z); Shift+click elsewhere adds a waypoint on the plane through the last
+/// one. True while a point is being dragged.
 bool dragWaypoints(AppState& state, float x, float y, float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
   const Camera& camera = state.view.camera;
   auto toScreen = [&](const Eigen::Vector3d& p) { return viewportPixel(camera, p, x, y, width, height); };
-  const std::vector<Eigen::Vector3d>& waypoints = state.draft.motion->plan.waypoints;
+  const PathPlan& plan = state.draft.motion->plan;
+  const Eigen::Vector2f mouse(io.MousePos.x, io.MousePos.y);
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    for (std::size_t i = 0; i < waypoints.size(); ++i)
-      if ((toScreen(waypoints[i]) - Eigen::Vector2f(io.MousePos.x, io.MousePos.y)).norm() < 10.0f * state.settings.ui_scale)
-        state.dragged_waypoint = static_cast<int>(i);
+    for (const auto& [handle, point] : dragHandles(plan))
+      if ((toScreen(point) - mouse).norm() < 10.0f * state.settings.ui_scale) state.dragged = handle;
+    if (!state.dragged && io.KeyShift) {
+      const Eigen::Vector2f ndc(2.0f * (mouse.x() - x) / width - 1.0f, 1.0f - 2.0f * (mouse.y() - y) / height);
+      const Eigen::Matrix4f view_projection = projectionMatrix(camera, width / std::max(height, 1.0f), 10.0) * viewMatrix(camera);
+      if (const auto point = pointInViewPlane(view_projection, ndc, cameraPose(camera).forward, plan.waypoints.back()))
+        addWaypoint(state, *point, std::nullopt);
+      return true;  // the click was the waypoint's, not the camera's
+    }
   }
-  if (state.dragged_waypoint >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+  if (state.dragged && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
     const CameraPose pose = cameraPose(camera);
     const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
     const Eigen::Vector3d move = metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
-    const auto i = static_cast<std::size_t>(state.dragged_waypoint);
-    moveWaypoint(state, i, waypoints[i] + move, !ImGui::IsMouseClicked(ImGuiMouseButton_Left));
+    const bool continuing = !ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+    const std::size_t i = state.dragged->index;
+    if (!state.dragged->via) {
+      moveWaypoint(state, i, plan.waypoints[i] + move, continuing);
+    } else {
+      const Eigen::Vector3d via = plan.segments[i].via + move;
+      editPath(state, "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1), [&](PathPlan& p) { p.segments.at(i).via = via; }, continuing);
+    }
   }
-  return state.dragged_waypoint >= 0;
+  return state.dragged.has_value();
 }
 
 /// Orbit with the left button (leaving a fixed view for the orbit camera), pan with the right or
@@ -180,13 +204,16 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
         const Eigen::Vector2f at = viewportPixel(state.view.camera, waypoints[i], x, y, width, height);
         state.places["waypoint P" + std::to_string(i)] = {at.x(), at.y(), at.x(), at.y()};
       }
+      // A pixel where the origin shows: the window test Shift+clicks around it to add waypoints.
+      const Eigen::Vector2f origin = viewportPixel(state.view.camera, Eigen::Vector3d::Zero(), x, y, width, height);
+      state.places["view origin"] = {origin.x(), origin.y(), origin.x(), origin.y()};
     }
   }
   const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
   const bool mouse_here = !io.WantCaptureMouse && inside;
   bool dragging = false;
   if (mouse_here && state.view.camera.view != ViewKind::Orbit && state.draft.motion) dragging = dragWaypoints(state, x, y, width, height);
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.dragged_waypoint = -1;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.dragged.reset();
   // A click in the view takes the keyboard back from the panels (view keys, space to play).
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
     ImGui::SetWindowFocus(nullptr);
@@ -209,7 +236,8 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   }
   const ViewState& view = state.view;
   const ViewKey key{state.results.get(), state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
-                    view.jogging ? view.pose : Eigen::VectorXd(), view.text_scale, view.dark, width, height};
+                    view.jogging ? view.pose : Eigen::VectorXd(), view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
+                    view.text_scale, view.dark, width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
   // results, the camera, the jog pose); a newly loaded scene is drawn in full at once.
   ViewKey same_time = drawn_;

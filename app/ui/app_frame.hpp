@@ -45,6 +45,7 @@ class AppFrame {
     double time = -1.0;
     bool jogging = false;
     Eigen::VectorXd pose;
+    Eigen::Matrix4d target = Eigen::Matrix4d::Zero();  ///< the jog's ghost frame (zero: none)
     float text_scale = 0.0f;
     bool dark = false;
     int width = 0, height = 0;

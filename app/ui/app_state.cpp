@@ -8,6 +8,7 @@
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "frame_scene.hpp"
+#include "path_authoring.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file_writer.hpp"
 #include "scene_file_writer.hpp"
@@ -172,6 +173,24 @@ void keepComparison(AppState& state) {
   state.comparisonChanged();
 }
 
+/// A new path from where the tool is shown, one undo step: the run starts there, at t = 0.
+void newPath(AppState& state) {
+  SceneDocument next = *state.document;
+  next.motion = newPathAt(next.robot, shownConfiguration(state));
+  next.stamps.path = freshStamp();
+  next.stamps.clik = freshStamp();
+  if (!state.document->motion) next.title = next.robot.name() + " path";
+  next.description = editedDescription(next);
+  for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) next.display.options[item] = true;
+  state.history.record(state.document, "new path", false);
+  state.draft = draftOf(next);
+  state.view.jogging = false;
+  state.view.time = 0.0;
+  state.view.target.reset();
+  commit(state, std::make_shared<const SceneDocument>(std::move(next)));
+  state.say("new path at the tool: add waypoints at the tool (jog there first), typed, or Shift+click in the top, side or front view");
+}
+
 void apply(AppState& state, const Action& action, double aspect) {
   switch (action.kind) {
     case ActionKind::Load: loadSubject(state, action.text, aspect); return;
@@ -199,6 +218,7 @@ void apply(AppState& state, const Action& action, double aspect) {
       saveSceneFile(sceneFileOf(*state.document), action.text);
       state.say("saved the scene to " + action.text);
       return;
+    case ActionKind::NewPath: newPath(state); return;
     case ActionKind::KeepComparison: keepComparison(state); return;
   }
 }
@@ -218,7 +238,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     state.plot_views.clear();
     state.ik_message.clear();
     state.convention_offer.reset();
-    state.dragged_waypoint = -1;
+    state.dragged.reset();
     state.say("loading " + name_or_path + " ...");
     replaceDocument(state, std::move(document));
   } catch (const std::exception& e) {
@@ -269,6 +289,11 @@ bool editPath(AppState& state, const std::string& what, const std::function<void
   state.view.time = std::min(state.view.time, motion.path.duration());
   state.queueChange(kPathPart, what, continuing);
   return true;
+}
+
+bool addWaypoint(AppState& state, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool) {
+  const std::size_t index = state.draft.motion ? state.draft.motion->plan.waypoints.size() : 0;
+  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { appendWaypoint(plan, point, tool); });
 }
 
 bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point, bool continuing) {

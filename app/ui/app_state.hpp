@@ -75,6 +75,7 @@ enum class ActionKind {
   KeepComparison,  ///< keep the current run as the plots' overlay
   SaveRobot,       ///< text: the robot file path
   SaveScene,       ///< text: the scene file path
+  NewPath,         ///< a new path (replacing any) from the tool where the arm is shown, with CLIK on it
 };
 struct Action {
   ActionKind kind;
@@ -128,7 +129,13 @@ struct AppState {
   bool presentation = false;  ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
   std::vector<Action> pending;
   UiSettings settings;
-  int dragged_waypoint = -1;    ///< being dragged in the viewport
+  /// What is being dragged in the viewport: a waypoint, or a three-point arc's via point.
+  struct DragHandle {
+    bool via = false;
+    std::size_t index = 0;  ///< the waypoint, or the arc's segment
+  };
+  std::optional<DragHandle> dragged;
+  Eigen::Vector3d typed_waypoint = Eigen::Vector3d::Zero();  ///< the Path panel's "add this point" field
   bool quit = false;            ///< Ctrl+Q: the window closes after this frame
   bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
   /// Where the last frame drew the items a window test drives (name -> x0, y0, x1, y1 in window
@@ -165,6 +172,9 @@ void settle(AppState& state);
 /// a centre arc whose ends leave its plane), the path stays as it was, the status line says why
 /// (prefixed with `what`, e.g. "P2"), and the result is false. False too for a bare robot.
 bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit, bool continuing = false);
+/// Appends a waypoint at `point` (a 5 s quintic line from the last): the tool's position and
+/// orientation when `tool` is given (the jogged or IK pose), else the last orientation held.
+bool addWaypoint(AppState& state, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool);
 /// Moves waypoint `index`; the segments that meet there keep their kinds and shapes (a
 /// three-point arc keeps its middle point, a centre arc its angle).
 bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point, bool continuing = false);

@@ -101,7 +101,9 @@ void runSummary(const SceneResults& results) {
 
 void clikPanel(AppState& state) {
   if (!state.draft.motion) {
-    ImGui::TextWrapped("A bare robot has no path: pick a scene (Robot panel) to run CLIK.");
+    ImGui::TextWrapped("No path to run CLIK on: start one at the tool (then add waypoints in the Path panel), or pick a scene.");
+    if (ImGui::Button("new path at the tool##clik")) state.queue(ActionKind::NewPath);
+    markItem(state, "new path (CLIK)");
     return;
   }
   ClikOptions& o = state.draft.motion->clik;

@@ -1,5 +1,6 @@
-// Path panel: per segment its kind, duration and timing law, and each arc's shape; the waypoint table (edit, move
-// up or down, insert after, delete). Every change goes through the scene's path plan, so the
+// Path panel: a new path at the tool; per segment its kind, duration and timing law, and each arc's
+// shape; the waypoint table (edit, orientation, move up or down, insert after, delete); waypoints
+// added at the tool or typed. Every change goes through the scene's path plan, so the
 // segments stay joined; one that would not build is refused with the reason in the status line.
 #include <imgui.h>
 
@@ -9,7 +10,10 @@
 #include <string>
 
 #include "angles.hpp"
+#include "forward_kinematics.hpp"
+#include "orientation.hpp"
 #include "panels.hpp"
+#include "path_authoring.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
@@ -127,6 +131,56 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
   }
 }
 
+/// Waypoint i's orientation under its point: a SCARA's tool angle (as given, so a segment may turn
+/// by more than half a turn), or roll, pitch, yaw; "hold" copies the previous waypoint's.
+void orientationRow(const PathPlan& plan, std::size_t i, const std::string& label, PlanEdit& pending) {
+  ImGui::Indent(ImGui::GetFontSize() * 2.2f);
+  const float hold = i > 0 ? buttonWidth("hold") + ImGui::GetStyle().ItemSpacing.x : 0.0f;
+  if (!plan.tool_angles.empty()) {
+    double degrees = radToDeg(plan.tool_angles[i]);
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("tool angle deg").x - ImGui::GetStyle().ItemInnerSpacing.x - hold);
+    if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &degrees, 0.5f, nullptr, nullptr, "%.1f"))
+      pending.set(label, [i, degrees](PathPlan& p) { setToolAngle(p, i, degToRad(degrees)); });
+  } else {
+    const EulerAngles rpy = rpyFromRotation(plan.rotations[i]);
+    Eigen::Vector3d degrees(radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third));
+    degrees = degrees.unaryExpr([](double v) { return std::abs(v) < 1e-9 ? 0.0 : v; });  // rounding's -1e-15 is not "-0.0"
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("rpy deg").x - ImGui::GetStyle().ItemInnerSpacing.x - hold);
+    if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, degrees.data(), 3, 0.5f, nullptr, nullptr, "%.1f"))
+      pending.set(label, [i, degrees](PathPlan& p) {
+        setWaypointOrientation(p, i, rotationFromRpy(degToRad(degrees.x()), degToRad(degrees.y()), degToRad(degrees.z())));
+      });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the tool's roll, pitch, yaw at P%zu; between waypoints it turns by SLERP, the short way", i);
+  }
+  if (i > 0) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("hold"))
+      pending.set(label, [i](PathPlan& p) {
+        if (!p.tool_angles.empty()) setToolAngle(p, i, p.tool_angles[i - 1]);
+        else setWaypointOrientation(p, i, p.rotations[i - 1]);
+      });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the orientation of P%zu: held along the segment", i - 1);
+  }
+  ImGui::Unindent(ImGui::GetFontSize() * 2.2f);
+}
+
+/// New waypoints: at the tool where the arm is shown (after jogging or Cartesian IK), or typed.
+void addWaypointRows(AppState& state, PlanEdit& pending) {
+  const std::string label = "P" + std::to_string(state.draft.motion->plan.waypoints.size());
+  const Eigen::Isometry3d tool = forwardKinematics(state.results->document->robot, shownConfiguration(state));
+  if (ImGui::Button("add waypoint at the tool"))
+    pending.set(label, [tool](PathPlan& p) { appendWaypoint(p, tool.translation(), tool.linear()); });
+  markItem(state, "add waypoint at the tool");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("jog the arm (or use the Cartesian target) first; a 5 s line to the tool's pose");
+  ImGui::SetNextItemWidth(-buttonWidth("add point") - ImGui::GetStyle().ItemSpacing.x);
+  pointEditor("##typed", state.typed_waypoint, 0.002f);
+  markItem(state, "typed waypoint");
+  ImGui::SameLine();
+  if (ImGui::Button("add point")) pending.set(label, [point = state.typed_waypoint](PathPlan& p) { appendWaypoint(p, point, std::nullopt); });
+  markItem(state, "add typed waypoint");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m; the last waypoint's orientation is held");
+}
+
 void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
   const std::size_t count = plan.waypoints.size();
   for (std::size_t i = 0; i < count; ++i) {
@@ -164,6 +218,7 @@ void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
     if (ImGui::SmallButton("x")) pending.set(label, [i](PathPlan& p) { removeWaypoint(p, i); });
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("delete (a path keeps 2 waypoints)");
+    if (!plan.rotations.empty()) orientationRow(plan, i, label, pending);
     ImGui::PopID();
   }
 }
@@ -172,7 +227,9 @@ void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
 
 void pathPanel(AppState& state) {
   if (!state.draft.motion) {
-    ImGui::TextWrapped("A bare robot has no path: pick a scene.");
+    ImGui::TextWrapped("No path yet: start one at the tool (jog the arm there first), then add waypoints.");
+    if (ImGui::Button("new path at the tool")) state.queue(ActionKind::NewPath);
+    markItem(state, "new path");
     return;
   }
   const PathPlan& plan = state.draft.motion->plan;
@@ -180,7 +237,12 @@ void pathPanel(AppState& state) {
   segmentRows(plan, pending);
   arcShapeRows(plan, pending);
   waypointRows(state, plan, pending);
-  hint("in the top, side and front views, drag a waypoint marker to move it");
+  addWaypointRows(state, pending);
+  if (ImGui::Button("new path at the tool")) state.queue(ActionKind::NewPath);
+  markItem(state, "new path");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("replaces this path (Ctrl+Z brings it back)");
+  hint("in the top, side and front views, drag a waypoint or via marker to move it; Shift+click to add a waypoint on the plane "
+       "through the last one");
   if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
   const PathFeasibility* feasibility = state.results->feasibility.get();
   if (feasibility && !feasibility->feasible()) {

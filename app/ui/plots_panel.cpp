@@ -151,7 +151,7 @@ void transport(AppState& state, double duration, float room_after) {
 void transportAndPlots(AppState& state) {
   const SceneResults& results = *state.results;
   if (!results.run) {
-    ImGui::TextWrapped("Pick a scene in the Robot panel to run CLIK along its path and see the plots here.");
+    ImGui::TextWrapped("Start a path (\"new path at the tool\" in the CLIK or Path panel) or pick a scene to run CLIK and see the plots here.");
     return;
   }
   const double duration = documentDuration(*results.document);

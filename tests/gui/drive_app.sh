@@ -4,7 +4,8 @@
 # changes a D-H cell, presses play, drags a joint slider, switches to the top view and drags a
 # waypoint there, adds a waypoint in the Path panel, zooms the error plot with the wheel and hides
 # its series from the legend, and the app's state dump on exit
-# (Ctrl+Q) must show each effect. ImGui 1.86 can miss a press and release in one frame, so every
+# (Ctrl+Q) must show each effect. Then, on a bare Puma 560, "new path at the tool" and a
+# Shift+click in the top view make a path of three waypoints that CLIK runs. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s.
 set -euo pipefail
 kinelab=$1
@@ -93,4 +94,30 @@ waypoints=$(sed -E 's/.*"waypoints":\[(.*)\],"gain".*/\1/' "$work/state.json" | 
 [ "$waypoints" = 6 ] || fail "the Path panel's + on P4 left $waypoints waypoints, expected 6"
 grep -q '"error":{"zoomed":true,"hidden":\["err_norm"\],"time":\[' "$work/state.json" ||
   fail "the wheel did not zoom the error plot, or its legend click did not hide err_norm: $(grep -o '"plots":{[^}]*}' "$work/state.json")"
+
+# 3. A path for a bare robot: "new path at the tool" in the CLIK panel puts P0 at the tool and P1
+# beside it; a Shift+click in the top view adds P2 on the plane through P1; CLIK runs the path.
+"$kinelab" gui puma560 --state "$work/bare.json" --places "$places" &
+app=$!
+trap 'kill $app 2>/dev/null || true' EXIT
+window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
+nap 2
+press $(centre "new path (CLIK)")
+nap 1
+press $(centre "view")
+key 2
+nap 0.8
+read -r x y <<< "$(centre "view origin")"
+xdotool mousemove --window "$window" $(( x + 60 )) $(( y - 80 )); nap 0.15
+xdotool keydown shift; nap 0.15; xdotool mousedown 1; nap 0.15; xdotool mouseup 1; nap 0.15; xdotool keyup shift
+nap 1.5
+key ctrl+q
+wait $app || fail "the app exited with an error"
+trap - EXIT
+cat "$work/bare.json"
+waypoints=$(sed -E 's/.*"waypoints":\[(.*)\],"gain".*/\1/' "$work/bare.json" | grep -o '\[' | wc -l)
+[ "$waypoints" = 3 ] || fail "new path and a Shift+click left $waypoints waypoints, expected 3"
+grep -q '"rms_error":' "$work/bare.json" || fail "no CLIK run on the new path"
+p2y=$(sed -E 's/.*"waypoints":\[\[[^]]*\],\[[^]]*\],\[[^,]*,([^,]*),.*/\1/' "$work/bare.json")
+awk -v y="$p2y" 'BEGIN { exit !(y > 0.05) }' || fail "the Shift+click above the origin put P2 at y = $p2y"
 echo "PASS"
