@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -113,8 +114,28 @@ TEST(Cli, IkFailsWithTheReasonAndANonZeroStatus) {
   EXPECT_TRUE(contains(puma.out, "not converged")) << puma.out;
 }
 
-TEST(Cli, NumericalIkOnSixJointArms) {
+TEST(Cli, ClosedFormIkOnSphericalWristArmsListsEveryNamedBranch) {
   const CliRun run = runKinelab("ik puma560 0.5 0.2 0.3 180 0 0 --deg --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json json = jsonOf(run);
+  EXPECT_EQ(json["solver"], "closed-form spherical wrist");
+  ASSERT_EQ(json["solutions"].size(), 8u) << json;
+  std::set<std::string> branches;
+  for (const auto& solution : json["solutions"]) {
+    branches.insert(solution["branch"].get<std::string>());
+    const Eigen::Isometry3d reached = referencePose("puma560", solution["q"].get<std::vector<double>>());  // KDL's FK
+    EXPECT_LT((reached.translation() - Eigen::Vector3d(0.5, 0.2, 0.3)).norm(), 1e-10) << solution;
+    EXPECT_LT((reached.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-10) << solution;
+  }
+  EXPECT_EQ(branches.size(), 8u);
+  EXPECT_TRUE(json["solutions"][0]["within_limits"].get<bool>());
+  const CliRun text = runKinelab("ik stanford 0.6 0.2 0.1 180 0 0 --deg");
+  EXPECT_TRUE(contains(text.out, "Closed-form IK (spherical wrist, Pieper's case): solved, 8 solution(s)")) << text.out;
+  EXPECT_TRUE(contains(text.out, "OUTSIDE limits: d3")) << "the reversed branches slide d3 below 0: " << text.out;
+}
+
+TEST(Cli, NumericalIkOnSixJointArms) {
+  const CliRun run = runKinelab("ik puma560 0.5 0.2 0.3 180 0 0 --deg --json --numerical");
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json json = jsonOf(run);
   EXPECT_EQ(json["solver"], "numerical (damped least squares)");

@@ -245,7 +245,9 @@ IkRequest parseIkRequest(const CommandLine& line) {
   for (std::size_t k = 0; k + 3 < values; ++k) r.orientation.push_back(line.number(4 + k, "orientation", ranges::kAngle, angle_unit));
   // Checked whichever solver answers, so that a bad value is never silently ignored.
   r.max_iterations = static_cast<int>(line.countOption("max-iter", r.max_iterations, ranges::kIkIterations));
-  r.numerical = line.flag("numerical") || !r.scara;
+  if (!r.scara) r.wrist = SphericalWristGeometry::fromRobot(r.robot);
+  // The spherical wrist's closed form needs the whole pose; with the position alone the numerical solver answers.
+  r.numerical = line.flag("numerical") || !(r.scara || (r.wrist && r.orientation.size() == 3));
   r.json = line.flag("json");
   return r;
 }
@@ -255,9 +257,11 @@ namespace {
 /// What the chosen solver found.
 struct IkAnswer {
   std::optional<ScaraIkResult> closed_form;
+  std::optional<WristIkResult> wrist;
   std::optional<NumericalIkResult> numerical;
-  bool solved() const { return closed_form ? closed_form->status == IkStatus::Solved : numerical->status == IkStatus::Solved; }
-  const std::string& reason() const { return closed_form ? closed_form->reason : numerical->reason; }
+  IkStatus status() const { return closed_form ? closed_form->status : wrist ? wrist->status : numerical->status; }
+  bool solved() const { return status() == IkStatus::Solved; }
+  const std::string& reason() const { return closed_form ? closed_form->reason : wrist ? wrist->reason : numerical->reason; }
 };
 
 /// The numerical solver's target and task mask: the full pose, the SCARA's tool angle with the
@@ -284,10 +288,13 @@ IkAnswer solveRequest(const IkRequest& r) {
     options.max_iterations = r.max_iterations;
     const Eigen::Isometry3d target = numericalTarget(r, options);
     answer.numerical = solveIkNumerical(r.robot, target, options);
-  } else {
+  } else if (r.scara) {
     ScaraTarget target{r.position, {}};
     if (!r.orientation.empty()) target.heading = r.orientation[0];
     answer.closed_form = solveScaraIk(r.robot, *r.scara, target);
+  } else {
+    NumericalIkOptions unused;
+    answer.wrist = solveSphericalWristIk(r.robot, *r.wrist, numericalTarget(r, unused));
   }
   return answer;
 }
@@ -302,6 +309,22 @@ void writeClosedFormJson(const IkRequest& r, const ScaraIkResult& result, JsonWr
     const ScaraSolution& s = result.solutions[k];
     json.beginObject().key("q").value(Eigen::MatrixXd(Eigen::VectorXd(s.q))).key("within_limits").value(s.within_limits);
     json.key("elbow").value(elbowName(s.elbow));
+    json.key("violated").beginArray();
+    for (int i = 0; i < r.robot.dof(); ++i)
+      if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
+    json.endArray().endObject();
+  }
+  json.endArray();
+}
+
+void writeWristJson(const IkRequest& r, const WristIkResult& result, JsonWriter& json) {
+  json.key("solver").value("closed-form spherical wrist").key("status").value(ikStatusName(result.status));
+  if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
+  json.key("solutions").beginArray();
+  for (int k = 0; k < result.count; ++k) {
+    const WristIkSolution& s = result.solutions[k];
+    json.beginObject().key("q").value(Eigen::MatrixXd(Eigen::VectorXd(s.q))).key("within_limits").value(s.within_limits);
+    json.key("branch").value(s.name());
     json.key("violated").beginArray();
     for (int i = 0; i < r.robot.dof(); ++i)
       if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
@@ -332,6 +355,7 @@ std::string ikJson(const IkRequest& r, const IkAnswer& answer) {
   }
   json.endObject();
   if (answer.closed_form) writeClosedFormJson(r, *answer.closed_form, json);
+  else if (answer.wrist) writeWristJson(r, *answer.wrist, json);
   else writeNumericalJson(*answer.numerical, json);
   json.endObject();
   return json.str() + "\n";
@@ -349,18 +373,30 @@ void writeClosedFormText(const IkRequest& r, const ScaraIkResult& result, std::o
   if (result.truncated) text << "  (more solutions exist: list truncated)\n";
 }
 
+void writeWristText(const IkRequest& r, const WristIkResult& result, std::ostream& text) {
+  text << "Closed-form IK (spherical wrist, Pieper's case): " << ikStatusName(result.status) << ", " << result.count << " solution(s)\n";
+  for (int k = 0; k < result.count; ++k) {
+    const WristIkSolution& s = result.solutions[k];
+    text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints)) << "] "
+         << s.name() << ": " << describeConfiguration(r.robot, Eigen::VectorXd(s.q)) << '\n';
+  }
+  if (result.status != IkStatus::Solved) text << "  " << result.reason << '\n';
+}
+
 void writeNumericalText(const IkRequest& r, const NumericalIkResult& result, std::ostream& text) {
   text << "Numerical IK (" << (r.orientation.empty() ? "position only" : "position and orientation")
        << "): " << ikStatusName(result.status) << " after " << result.iterations << " iterations (" << result.attempts
        << " start(s)), residual " << result.residual << '\n';
   if (result.status == IkStatus::Solved) text << "  [within limits] " << describeConfiguration(r.robot, result.q) << '\n';
-  if (!r.scara) text << "  (one solution; " << r.not_scara << ")\n";
+  if (r.wrist) text << "  (one solution; give roll pitch yaw for every closed-form branch)\n";
+  else if (!r.scara) text << "  (one solution; " << r.not_scara << ")\n";
 }
 
 std::string ikText(const IkRequest& r, const IkAnswer& answer) {
   std::ostringstream text;
   text << describeRobot(r.robot) << '\n';
   if (answer.closed_form) writeClosedFormText(r, *answer.closed_form, text);
+  else if (answer.wrist) writeWristText(r, *answer.wrist, text);
   else writeNumericalText(r, *answer.numerical, text);
   return text.str();
 }
