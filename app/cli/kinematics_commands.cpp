@@ -301,30 +301,18 @@ IkAnswer solveRequest(const IkRequest& r) {
 
 const char* elbowName(Elbow elbow) { return elbow == Elbow::Negative ? "q2<0" : "q2>=0"; }
 
-void writeClosedFormJson(const IkRequest& r, const ScaraIkResult& result, JsonWriter& json) {
-  json.key("solver").value("closed-form SCARA").key("status").value(ikStatusName(result.status));
+/// A closed-form solver's answer: the status, the reason, and every solution with its limits
+/// verdict, the joints it breaks, and what `label` names its branch ("elbow" or "branch").
+template <class Result, class Label>
+void writeClosedFormJson(const IkRequest& r, const Result& result, const char* solver, const char* label_key, Label&& label,
+                         JsonWriter& json) {
+  json.key("solver").value(solver).key("status").value(ikStatusName(result.status));
   if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
   json.key("solutions").beginArray();
   for (int k = 0; k < result.count; ++k) {
-    const ScaraSolution& s = result.solutions[k];
+    const auto& s = result.solutions[k];
     json.beginObject().key("q").value(Eigen::MatrixXd(Eigen::VectorXd(s.q))).key("within_limits").value(s.within_limits);
-    json.key("elbow").value(elbowName(s.elbow));
-    json.key("violated").beginArray();
-    for (int i = 0; i < r.robot.dof(); ++i)
-      if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
-    json.endArray().endObject();
-  }
-  json.endArray();
-}
-
-void writeWristJson(const IkRequest& r, const WristIkResult& result, JsonWriter& json) {
-  json.key("solver").value("closed-form spherical wrist").key("status").value(ikStatusName(result.status));
-  if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
-  json.key("solutions").beginArray();
-  for (int k = 0; k < result.count; ++k) {
-    const WristIkSolution& s = result.solutions[k];
-    json.beginObject().key("q").value(Eigen::MatrixXd(Eigen::VectorXd(s.q))).key("within_limits").value(s.within_limits);
-    json.key("branch").value(s.name());
+    json.key(label_key).value(label(s));
     json.key("violated").beginArray();
     for (int i = 0; i < r.robot.dof(); ++i)
       if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
@@ -354,8 +342,10 @@ std::string ikJson(const IkRequest& r, const IkAnswer& answer) {
     json.endArray();
   }
   json.endObject();
-  if (answer.closed_form) writeClosedFormJson(r, *answer.closed_form, json);
-  else if (answer.wrist) writeWristJson(r, *answer.wrist, json);
+  if (answer.closed_form)
+    writeClosedFormJson(r, *answer.closed_form, "closed-form SCARA", "elbow", [](const ScaraSolution& s) { return elbowName(s.elbow); }, json);
+  else if (answer.wrist)
+    writeClosedFormJson(r, *answer.wrist, "closed-form spherical wrist", "branch", [](const WristIkSolution& s) { return s.name(); }, json);
   else writeNumericalJson(*answer.numerical, json);
   json.endObject();
   return json.str() + "\n";
