@@ -71,10 +71,13 @@ void addProceduralArm(const Robot& robot, const Eigen::VectorXd& q, const FrameS
              Colour(0.3f, 0.3f, 0.32f, 1.0f));
 }
 
-void addMeshArm(const std::vector<LinkMesh>& meshes, const FrameSet& frames, Scene& scene) {
+void addMeshArm(const Robot& robot, const Eigen::VectorXd& q, const std::vector<LinkMesh>& meshes, const FrameSet& frames, Scene& scene) {
   for (const LinkMesh& mesh : meshes) {
     const Eigen::Matrix4f world_T_link = frames.link[mesh.link].matrix().cast<float>();
-    scene.opaque.push_back({mesh.mesh, world_T_link * mesh.link_T_mesh, mesh.colour.value_or(scene_colours::kLink)});
+    const int joint = mesh.link - 1;  // link i is moved by joint i; link 0 is the base
+    const bool outside = joint >= 0 && !robot.joints()[joint].withinLimits(q[joint], 1e-9);
+    scene.opaque.push_back({mesh.mesh, world_T_link * mesh.link_T_mesh,
+                            outside ? scene_colours::kOutsideLimits : mesh.colour.value_or(scene_colours::kLink)});
   }
 }
 

@@ -209,7 +209,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   scene.scene_radius = static_cast<float>(1.5 * radius + 0.2 * scale);
 
   const FrameSet frames = linkFrames(robot, content.q);
-  if (options[ViewItem::Meshes] && content.link_meshes && !content.link_meshes->empty()) addMeshArm(*content.link_meshes, frames, scene);
+  if (options[ViewItem::Meshes] && content.link_meshes && !content.link_meshes->empty()) addMeshArm(robot, content.q, *content.link_meshes, frames, scene);
   else addProceduralArm(robot, content.q, frames, scale, scene);
 
   const double triad = 0.12 * scale;

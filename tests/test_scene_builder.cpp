@@ -2,6 +2,7 @@
 // them, frame triads and labels, the trace ending where the CLIK log says, colours for warnings.
 #include <gtest/gtest.h>
 
+#include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "link_meshes.hpp"
@@ -83,6 +84,14 @@ TEST(SceneBuilder, MeshesSitOnTheirLinkFrames) {
     EXPECT_TRUE(matricesNear(it->world_T_mesh.cast<double>(), frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>(), 1e-6));
   }
   EXPECT_EQ(countMeshes(scene.opaque, unitCylinder()), 0) << "procedural bodies drawn as well as the meshes";
+  // The q2 >= 0 elbow "shown anyway" at 77 deg (limit 45 deg): link 2's mesh in the warning colour, alone.
+  content.q[1] = degToRad(77.0);
+  const Scene outside = buildScene(content, ViewOptions{}, Camera{});
+  int warned = 0;
+  for (const MeshInstance& m : outside.opaque) warned += m.colour == scene_colours::kOutsideLimits;
+  const int link2 = static_cast<int>(std::count_if(meshes.begin(), meshes.end(), [](const LinkMesh& m) { return m.link == 2; }));
+  EXPECT_EQ(warned, link2);
+  EXPECT_GT(link2, 0);
 }
 
 TEST(SceneBuilder, FrameTriadsAndMergedLabels) {

@@ -20,18 +20,18 @@
 namespace kinelab {
 namespace {
 
-/// "q1 12.0, q2 -30.5 deg; d3 0.512 m": a branch's joint values, revolute in degrees.
-std::string jointValuesText(const Robot& robot, const Eigen::VectorXd& q) {
-  std::string text;
+/// A branch's joint values, "q1 12.0°" or "d3 0.512 m", one text item each, flowing onto the next
+/// line where the panel ends (wrapped text would break a number at its decimal point).
+void jointValues(const Robot& robot, const Eigen::VectorXd& q) {
   char value[48];
   for (int j = 0; j < robot.dof(); ++j) {
     const Joint& joint = robot.joints()[j];
     double shown = joint.isRevolute() ? radToDeg(q[j]) : q[j];
     if (std::abs(shown) < (joint.isRevolute() ? 0.05 : 0.0005)) shown = 0.0;  // rounding's -1e-15 is not "-0.0"
-    std::snprintf(value, sizeof value, joint.isRevolute() ? "%s %.1f" : "%s %.3f m", joint.name.c_str(), shown);
-    text += (text.empty() ? "" : ", ") + std::string(value);
+    std::snprintf(value, sizeof value, joint.isRevolute() ? "%s %.1f\u00B0" : "%s %.3f m", joint.name.c_str(), shown);
+    if (j > 0) sameLineIfFits(ImGui::CalcTextSize(value).x);
+    ImGui::TextUnformatted(value);
   }
-  return text + (robot.joints()[0].isRevolute() ? " (deg)" : "");
 }
 
 /// One closed-form branch: a radio button, then the limits' verdict and its name wrapped beside it
@@ -45,7 +45,7 @@ bool branchRow(const Robot& robot, const IkBranch& branch, int k, AppState& stat
   ImGui::SameLine();
   ImGui::TextWrapped("%s: %s", branch.within_limits ? "within limits" : "OUTSIDE limits", branch.name.c_str());
   ImGui::Indent();
-  ImGui::TextWrapped("%s", jointValuesText(robot, branch.q).c_str());
+  jointValues(robot, branch.q);
   ImGui::Unindent();
   ImGui::EndDisabled();
   if (picked) state.ik_anyway = false;
@@ -67,6 +67,7 @@ bool branchRow(const Robot& robot, const IkBranch& branch, int k, AppState& stat
 bool targetEditors(AppState& state, bool scara) {
   JogTarget& target = state.jog_target;
   bool changed = pointEditor("x y z m", target.position, 0.002f);
+  markItem(state, "jog target");
   if (scara) {
     double heading = radToDeg(target.heading);
     if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {
@@ -154,6 +155,7 @@ void jogPanel(AppState& state) {
     const Joint& joint = robot.joints()[i];
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     double value = q[i] * scale, lower = joint.lower * scale, upper = joint.upper * scale;
+    if (std::abs(value) < 1e-9) value = 0.0;  // an IK's -1e-17 would read "-0.00"
     ImGui::PushID(i);
     // Room for the joint's name and the "0" button beside the slider, at any font size.
     const ImGuiStyle& style = ImGui::GetStyle();
