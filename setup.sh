@@ -12,6 +12,8 @@ case "$mode" in run | test | sanitize | fuzz) ;; *) echo "usage: $0 [run|test|sa
 packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev
   # JSON: the app's state dump, and the tests reading the command line's --json output.
   nlohmann-json3-dev
+  # URDF: read with tinyxml2; check_urdf (liburdfdom-tools) checks the files Kinelab writes, in the tests.
+  libtinyxml2-dev liburdfdom-tools
   # Rendering: OpenGL and EGL through glvnd, Mesa's software rasteriser (llvmpipe), meshes, images.
   libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev
   # Videos: H.264 (libx264 inside Debian's libavcodec) in MP4, RGBA to YUV with libswscale.
@@ -32,7 +34,7 @@ jobs=$(nproc)
 if [ "$mode" = fuzz ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_FUZZ=ON -DKINELAB_BUILD_TESTS=OFF \
     -DKINELAB_BUILD_BENCH=OFF
-  cmake --build build-fuzz -j"$jobs" --target fuzz_robot_file fuzz_scene_file fuzz_ets_text fuzz_command_line
+  cmake --build build-fuzz -j"$jobs" --target fuzz_robot_file fuzz_scene_file fuzz_urdf_file fuzz_ets_text fuzz_command_line
   exec tests/fuzz/run.sh "${2:-60}"
 fi
 if [ "$mode" = sanitize ]; then

@@ -17,9 +17,13 @@ add_library(kinelab_io STATIC
   scene_file.cpp
   scene_file_writer.cpp
   text_file.cpp
+  urdf_file.cpp
   yaml_document.cpp
   yaml_fields.cpp
 )
 target_include_directories(kinelab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_view_vocabulary kinelab_file_output PRIVATE yaml-cpp kinelab_warnings)
+# URDF: tinyxml2, which keeps each element's line for messages.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_view_vocabulary kinelab_file_output PRIVATE yaml-cpp PkgConfig::TINYXML2 kinelab_warnings)
 target_compile_definitions(kinelab_io PRIVATE KINELAB_ASSET_DIR="${KINELAB_ASSET_DIR}")

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "robot_file.hpp"
+#include "urdf_file.hpp"
 
 namespace kinelab {
 
@@ -41,7 +42,8 @@ std::string resolveAsset(const std::string& folder, const std::string& name_or_p
 std::vector<std::string> presetNames() { return assetNames("robots"); }
 
 Robot loadRobot(const std::string& name_or_path) {
-  return loadRobotFile(resolveAsset("robots", name_or_path, "robot file or preset", "presets"));
+  const std::string file = resolveAsset("robots", name_or_path, "robot file or preset", "presets");
+  return isUrdfPath(file) ? loadUrdfFile(file) : loadRobotFile(file);
 }
 
 }  // namespace kinelab

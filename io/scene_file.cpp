@@ -16,6 +16,7 @@
 #include "robot_library.hpp"
 #include "scara_ik.hpp"
 #include "spherical_wrist_ik.hpp"
+#include "urdf_file.hpp"
 #include "yaml_fields.hpp"
 
 namespace kinelab {
@@ -318,7 +319,7 @@ Robot readSceneRobot(const Field& field, const std::string& file, std::string& r
   if (field.isMap()) return readRobot(field);
   std::string robot_name = field.text();
   reference = robot_name;
-  if (robot_name.find('/') != std::string::npos || robot_name.ends_with(".yaml")) {
+  if (robot_name.find('/') != std::string::npos || robot_name.ends_with(".yaml") || isUrdfPath(robot_name)) {
     if (std::filesystem::path(robot_name).is_relative()) robot_name = (std::filesystem::path(file).parent_path() / robot_name).string();
     reference = std::filesystem::absolute(robot_name).lexically_normal().string();
   }

@@ -35,10 +35,14 @@ add_executable(kinelab_tests
   test_scene_file_writer.cpp
   test_seed_formulas.cpp
   test_spherical_wrist_ik.cpp
+  test_urdf_file.cpp
   test_workspace.cpp
   test_yaml_document.cpp
 )
-target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_io kinelab_file_output GTest::gtest GTest::gtest_main kinelab_warnings)
+# The URDF test reads joint origins with tinyxml2 itself, for a KDL chain independent of Kinelab's reader.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_io kinelab_file_output PkgConfig::TEST_TINYXML2 GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)

@@ -114,6 +114,15 @@ TEST(Cli, IkFailsWithTheReasonAndANonZeroStatus) {
   EXPECT_TRUE(contains(puma.out, "not converged")) << puma.out;
 }
 
+TEST(Cli, AUrdfFileIsARobotWhereverAPresetIs) {
+  const CliRun urdf = runKinelab(std::string("fk ") + KINELAB_TEST_DATA + "/seed-scara.urdf 30 -60 0.5 10 --deg --json");
+  const CliRun preset = runKinelab("fk seed-scara 30 -60 0.5 10 --deg --json");
+  ASSERT_EQ(urdf.status, 0) << urdf.out;
+  const auto a = jsonOf(urdf)["pose"].get<std::vector<std::vector<double>>>(), b = jsonOf(preset)["pose"].get<std::vector<std::vector<double>>>();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[r][c], b[r][c], 1e-12) << r << ", " << c;  // rounding of two chains
+}
+
 TEST(Cli, ClosedFormIkOnSphericalWristArmsListsEveryNamedBranch) {
   const CliRun run = runKinelab("ik puma560 0.5 0.2 0.3 180 0 0 --deg --json");
   ASSERT_EQ(run.status, 0) << run.out;

@@ -1,0 +1,181 @@
+// URDF files: each test arm's FK equals its preset (or its published D-H table) and a KDL chain
+// built from its joint origins by a reader of the test's own, on 1000 configurations to 1e-10; bad
+// files are refused with the file, the line and the element.
+#include <gtest/gtest.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <tinyxml2.h>
+
+#include <sstream>
+
+#include "angles.hpp"
+#include "forward_kinematics.hpp"
+#include "robot_library.hpp"
+#include "test_support.hpp"
+#include "urdf_file.hpp"
+
+namespace kinelab::test {
+namespace {
+
+// 1e-10 m and per matrix entry: both sides multiply a dozen transforms of order 1 m, so rounding
+// stays near 1e-15; a wrong sign, axis or origin is off by far more.
+constexpr double kSameFk = 1e-10;
+
+KDL::Vector vectorAttribute(const tinyxml2::XMLElement* e, const char* name, KDL::Vector fallback) {
+  if (!e || !e->Attribute(name)) return fallback;
+  std::istringstream in(e->Attribute(name));
+  double x, y, z;
+  in >> x >> y >> z;
+  return KDL::Vector(x, y, z);
+}
+
+/// The chain as kdl_parser builds it: per joint a segment whose joint turns about origin.M * axis
+/// through origin.p and whose tip is the origin. Joints are taken in file order (the test files
+/// list them root to tip).
+KDL::Chain kdlChainFromUrdf(const std::string& path) {
+  tinyxml2::XMLDocument document;
+  EXPECT_EQ(document.LoadFile(path.c_str()), tinyxml2::XML_SUCCESS);
+  KDL::Chain chain;
+  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* origin = j->FirstChildElement("origin");
+    const KDL::Vector xyz = vectorAttribute(origin, "xyz", KDL::Vector::Zero());
+    const KDL::Vector rpy = vectorAttribute(origin, "rpy", KDL::Vector::Zero());
+    const KDL::Frame frame(KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z()), xyz);
+    const std::string type = j->Attribute("type");
+    const KDL::Vector axis = vectorAttribute(j->FirstChildElement("axis"), "xyz", KDL::Vector(1, 0, 0));
+    if (type == "fixed") chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame));
+    else chain.addSegment(KDL::Segment(KDL::Joint(j->Attribute("name"), frame.p, frame.M * axis,
+                                                  type == "revolute" ? KDL::Joint::RotAxis : KDL::Joint::TransAxis),
+                                       frame));
+  }
+  return chain;
+}
+
+Eigen::Matrix4d kdlPose(const KDL::Chain& chain, const Eigen::VectorXd& q) {
+  KDL::ChainFkSolverPos_recursive solver(chain);
+  KDL::JntArray joints(static_cast<unsigned>(q.size()));
+  joints.data = q;
+  KDL::Frame pose;
+  EXPECT_GE(solver.JntToCart(joints, pose), 0);
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T(r, c) = pose.M(r, c);
+    T(r, 3) = pose.p[r];
+  }
+  return T;
+}
+
+/// UR5's published standard D-H parameters, the table the ur5-like URDF is written from.
+Robot ur5FromDh(const Robot& urdf) {
+  DhTable table{DhConvention::Standard, {}};
+  const double d[6] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823}, a[6] = {0, -0.425, -0.39225, 0, 0, 0};
+  const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  for (int i = 0; i < 6; ++i) table.rows.push_back(DhRow{a[i], alpha[i], d[i], 0.0});
+  Robot::Info info;
+  info.name = "ur5 dh";
+  return Robot::fromDh(info, urdf.joints(), table);
+}
+
+struct UrdfCase {
+  const char* file;
+  const char* reference;  ///< the preset it must equal, or "ur5-dh"
+};
+
+class UrdfArms : public ::testing::TestWithParam<UrdfCase> {};
+
+TEST_P(UrdfArms, FkEqualsTheReferenceAndAKdlChainFromTheJointOrigins) {
+  const std::string path = dataFile(GetParam().file);
+  const Robot robot = loadRobot(path);
+  const std::string reference_name = GetParam().reference;
+  const Robot reference = reference_name == "ur5-dh" ? ur5FromDh(robot) : loadRobot(reference_name);
+  ASSERT_EQ(robot.dof(), reference.dof());
+  for (int j = 0; j < robot.dof(); ++j) {
+    EXPECT_EQ(robot.joints()[j].type, reference.joints()[j].type) << j;
+    EXPECT_NEAR(robot.joints()[j].lower, reference.joints()[j].lower, 1e-12) << j;
+    EXPECT_NEAR(robot.joints()[j].upper, reference.joints()[j].upper, 1e-12) << j;
+  }
+  const KDL::Chain chain = kdlChainFromUrdf(path);
+  ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), robot.dof());
+  std::mt19937_64 rng(31);
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::VectorXd q = randomConfiguration(robot, rng);
+    const Eigen::Matrix4d T = forwardKinematics(robot, q).matrix();
+    ASSERT_TRUE(matricesNear(T, forwardKinematics(reference, q).matrix(), kSameFk)) << "q = " << q.transpose();
+    ASSERT_TRUE(matricesNear(T, kdlPose(chain, q), kSameFk)) << "q = " << q.transpose();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TestData, UrdfArms,
+                         ::testing::Values(UrdfCase{"seed-scara.urdf", "seed-scara"}, UrdfCase{"panda.urdf", "panda"},
+                                           UrdfCase{"ur5-like.urdf", "ur5-dh"}));
+
+const std::string kArm = R"(<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"/>
+  <link name="upper"/>
+  <link name="tip"/>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/><child link="upper"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1"/>
+  </joint>
+  <joint name="elbow" type="revolute">
+    <parent link="upper"/><child link="tip"/>
+    <origin xyz="0.4 0 0"/>
+    <axis xyz="0 1 1"/>
+    <limit lower="-2" upper="2"/>
+  </joint>
+</robot>
+)";
+
+std::string errorOf(const std::string& text) {
+  return fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, text, "arm.urdf");
+}
+std::string replaced(const std::string& from, const std::string& to) { return replacedIn(kArm, from, to); }
+
+TEST(UrdfFile, AnAxisAlongNoFrameAxisTurnsAboutItself) {
+  const Robot robot = parseUrdf(kArm, "arm.urdf");
+  EXPECT_EQ(robot.dof(), 2);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  Eigen::VectorXd q(2);
+  q << 0.0, 0.7;
+  // The elbow turns the (empty) tip about (0, 1, 1)/sqrt 2 through (0.4, 0, 0.3): the tip frame turns, its origin stays.
+  const Eigen::Isometry3d at = forwardKinematics(robot, q), home = forwardKinematics(robot, zero);
+  EXPECT_TRUE(matricesNear(at.translation(), home.translation(), 1e-15));
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
+  EXPECT_TRUE(matricesNear(at.linear(), turn, 1e-14));
+}
+
+TEST(UrdfFile, BadFilesNameTheFileTheLineAndTheElement) {
+  EXPECT_CONTAINS(errorOf(replaced("<parent link=\"upper\"/>", "<parent link=\"uper\"/>")), "arm.urdf:13: joint 'elbow' parent: no link named 'uper'");
+  EXPECT_CONTAINS(errorOf(replaced("<parent link=\"upper\"/><child link=\"tip\"/>", "<child link=\"tip\"/>")),
+                  "arm.urdf:12: joint 'elbow': needs a <parent link=\"...\"/>");
+  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"hinge\">\n    <parent link=\"upper\"")),
+                  "arm.urdf:12: joint 'elbow': unknown joint type 'hinge'");
+  EXPECT_CONTAINS(errorOf(replaced("<axis xyz=\"0 1 1\"/>", "<axis xyz=\"0 1 1\"/><mimic joint=\"shoulder\"/>")),
+                  "arm.urdf:15: joint 'elbow': a mimic joint is not supported");
+  EXPECT_CONTAINS(errorOf(replaced("xyz=\"0.4 0 0\"", "xyz=\"0.4 nan 0\"")), "arm.urdf:14: joint 'elbow' origin xyz: 'nan' is not a finite number");
+  EXPECT_CONTAINS(errorOf(replaced("<axis xyz=\"0 1 1\"/>", "<axis xyz=\"0 0 0\"/>")), "arm.urdf:15: joint 'elbow' axis: the axis is the zero vector");
+  EXPECT_CONTAINS(errorOf(replaced("lower=\"-2\" upper=\"2\"", "lower=\"2\" upper=\"-2\"")), "arm.urdf:16: joint 'elbow' limit: lower 2 > upper -2");
+  EXPECT_CONTAINS(errorOf(replaced("<limit lower=\"-2\" upper=\"2\"/>", "")), "joint 'elbow': a revolute joint needs <limit");
+  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"floating\">\n    <parent link=\"upper\"")),
+                  "arm.urdf:12: joint 'elbow': a floating joint is not supported");
+  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"continuous\">\n    <parent link=\"upper\"")),
+                  "joint 'elbow': a continuous joint is not supported");
+  // The tree: two roots, a loop, a link with two parents, several leaves.
+  EXPECT_CONTAINS(errorOf(replaced("<link name=\"tip\"/>", "<link name=\"tip\"/>\n  <link name=\"stray\"/>")),
+                  "robot: two or more root links ('base', 'stray'): a robot has one");
+  EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <joint name=\"back\" type=\"fixed\"><parent link=\"tip\"/><child link=\"base\"/></joint>\n</robot>")),
+                  "every link has a parent joint: the joints make a loop");
+  EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <joint name=\"again\" type=\"fixed\"><parent link=\"base\"/><child link=\"tip\"/></joint>\n</robot>")),
+                  "arm.urdf:18: joint 'again': link 'tip' already has a parent joint, 'elbow': not a tree");
+  EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <link name=\"tool\"/>\n  <joint name=\"t\" type=\"fixed\"><parent link=\"upper\"/><child link=\"tool\"/></joint>\n</robot>")),
+                  "several leaf links ('tip', 'tool'): Kinelab reads one serial chain");
+  EXPECT_CONTAINS(errorOf(replaced("<link name=\"base\"/>", "<link name=\"base\">")), "arm.urdf:");
+  EXPECT_CONTAINS(errorOf(replaced("<link name=\"base\"/>", "<link name=\"base\">")), "not well-formed XML");
+  EXPECT_CONTAINS(errorOf("<robt name=\"x\"/>"), "arm.urdf:1: a URDF file's root element is <robot>");
+}
+
+}  // namespace
+}  // namespace kinelab::test
