@@ -2,6 +2,7 @@
 find_package(benchmark REQUIRED)
 add_executable(kinelab-bench kinematics_bench.cpp)
 target_link_libraries(kinelab-bench PRIVATE kinelab_test_support kinelab_io benchmark::benchmark kinelab_warnings)
+target_compile_definitions(kinelab-bench PRIVATE KINELAB_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 set_target_properties(kinelab-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Writing video frames against PNG frames (render --video's claim), on frames rendered through EGL.

@@ -337,6 +337,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("Jacobian_Kinelab/") + robot).c_str(), jacobianKinelab, robot);
     benchmark::RegisterBenchmark((std::string("Jacobian_Kdl/") + robot).c_str(), jacobianKdl, robot);
   }
+  // The same arms read from URDF (elementary transforms from the joint origins): the same fast chain.
+  static const std::string urdf_paths[] = {std::string(KINELAB_TEST_DATA) + "/seed-scara.urdf", std::string(KINELAB_TEST_DATA) + "/panda.urdf"};
+  benchmark::RegisterBenchmark("Fk_Urdf/seed-scara", fkKinelab, urdf_paths[0].c_str());
+  benchmark::RegisterBenchmark("Fk_Urdf/panda", fkKinelab, urdf_paths[1].c_str());
   benchmark::RegisterBenchmark("ScaraIk_ClosedForm/seed-scara", scaraIk);
   benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-40s", clikKinelab, "seed-inverse-ik-start")->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-joint-limits-40s", clikKinelab, "seed-relax-z-joint-limits")
