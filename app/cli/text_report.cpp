@@ -15,7 +15,7 @@ namespace {
 /// `v` right-aligned in `width` characters: fixed-point with `precision` decimals while that fits
 /// in 16 significant digits, scientific beyond (1e+308 would be 309 digits); never cut off.
 std::string fixed(double v, int width = 10, int precision = 6) {
-  if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0.0;  // no "-0.000000"
+  v = withoutNegativeZero(v, precision);
   char buffer[48];  // "%.*e" of any double with precision <= 17 fits, as does "%.6f" below 1e15
   if (std::isfinite(v) && std::abs(v) < 1e9) std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
   else std::snprintf(buffer, sizeof buffer, "%.*e", precision, v);

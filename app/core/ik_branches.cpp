@@ -10,6 +10,14 @@
 namespace kinelab {
 namespace {
 
+/// The target's position with its roll-pitch-yaw.
+Eigen::Isometry3d rpyPose(const JogTarget& target) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = target.position;
+  pose.linear() = rotationFromRpy(target.rpy.x(), target.rpy.y(), target.rpy.z());
+  return pose;
+}
+
 template <class Result>
 IkBranches fromResult(const Result& result) {
   IkBranches out;
@@ -32,7 +40,7 @@ std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget
     return out;
   }
   if (const std::optional<SphericalWristGeometry> wrist = SphericalWristGeometry::fromRobot(robot)) {
-    const WristIkResult result = solveSphericalWristIk(robot, *wrist, targetPose(robot, target, Eigen::Matrix3d::Identity()));
+    const WristIkResult result = solveSphericalWristIk(robot, *wrist, rpyPose(target));
     IkBranches out = fromResult(result);
     for (int k = 0; k < result.count; ++k) out.branches[k].name = result.solutions[k].name();
     return out;
@@ -49,13 +57,9 @@ JogTarget jogTargetAt(const Eigen::Isometry3d& pose) {
 }
 
 Eigen::Isometry3d targetPose(const Robot& robot, const JogTarget& target, const Eigen::Matrix3d& tool_now) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = target.position;
-  if (ScaraGeometry::fromRobot(robot)) {
+  Eigen::Isometry3d pose = rpyPose(target);
+  if (ScaraGeometry::fromRobot(robot))
     pose.linear() = Eigen::AngleAxisd(target.heading - toolHeading(tool_now), Eigen::Vector3d::UnitZ()).toRotationMatrix() * tool_now;
-  } else {
-    pose.linear() = rotationFromRpy(target.rpy.x(), target.rpy.y(), target.rpy.z());
-  }
   return pose;
 }
 

@@ -4,12 +4,12 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
+#include "number_range.hpp"
 #include "numerical_ik.hpp"
 #include "orientation.hpp"
 #include "rigid_transform.hpp"
@@ -26,8 +26,7 @@ void jointValues(const Robot& robot, const Eigen::VectorXd& q) {
   char value[48];
   for (int j = 0; j < robot.dof(); ++j) {
     const Joint& joint = robot.joints()[j];
-    double shown = joint.isRevolute() ? radToDeg(q[j]) : q[j];
-    if (std::abs(shown) < (joint.isRevolute() ? 0.05 : 0.0005)) shown = 0.0;  // rounding's -1e-15 is not "-0.0"
+    const double shown = withoutNegativeZero(joint.isRevolute() ? radToDeg(q[j]) : q[j], joint.isRevolute() ? 1 : 3);
     std::snprintf(value, sizeof value, joint.isRevolute() ? "%s %.1f\u00B0" : "%s %.3f m", joint.name.c_str(), shown);
     if (j > 0) sameLineIfFits(ImGui::CalcTextSize(value).x);
     ImGui::TextUnformatted(value);
@@ -154,8 +153,8 @@ void jogPanel(AppState& state) {
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& joint = robot.joints()[i];
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
-    double value = q[i] * scale, lower = joint.lower * scale, upper = joint.upper * scale;
-    if (std::abs(value) < 1e-9) value = 0.0;  // an IK's -1e-17 would read "-0.00"
+    // The slider shows 2 decimals (deg) or 4 (m); it writes back only what the user drags to.
+    double value = withoutNegativeZero(q[i] * scale, joint.isRevolute() ? 2 : 4), lower = joint.lower * scale, upper = joint.upper * scale;
     ImGui::PushID(i);
     // Room for the joint's name and the "0" button beside the slider, at any font size.
     const ImGuiStyle& style = ImGui::GetStyle();

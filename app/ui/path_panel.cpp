@@ -84,18 +84,12 @@ void circleShapeRow(const SegmentPlan& segment, std::size_t i, const std::string
   double turns = segment.turns;
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4.0f);
   if (ImGui::InputDouble("turns", &turns, 0.0, 0.0, "%.3g"))
-    pending.set(label, [i, turns](PathPlan& p) {
-      p.segments.at(i).turns = turns;
-      p.waypoints.at(i + 1) = circleEnd(p.waypoints[i], p.segments[i]);
-    });
+    pending.set(label, [i, turns, centre = segment.centre](PathPlan& p) { setCircleShape(p, i, centre, turns); });
   ImGui::SameLine();
   Eigen::Vector3d centre = segment.centre;
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("centre m").x - ImGui::GetStyle().ItemInnerSpacing.x);
   if (pointEditor("centre m", centre, 0.002f))
-    pending.set(label, [i, centre](PathPlan& p) {
-      p.segments.at(i).centre = centre;
-      p.waypoints.at(i + 1) = circleEnd(p.waypoints[i], p.segments[i]);
-    });
+    pending.set(label, [i, centre, turns = segment.turns](PathPlan& p) { setCircleShape(p, i, centre, turns); });
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("about z through the centre, in the plane of P%zu", i);
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -33,6 +34,11 @@ void checkInRange(const NumberRange& range, double value, const std::string& wha
 std::string rangeText(const NumberRange& range);
 /// A number for messages: shortest form that reads back the same ("0.001", "4e+10", "1e+308").
 std::string numberText(double value);
+/// `value`, or 0 where it would print as "-0.0..." with `decimals` decimals (rounding's -1e-17 in
+/// a value that is 0): for numbers shown, never for numbers kept.
+inline double withoutNegativeZero(double value, int decimals) {
+  return std::abs(value) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : value;
+}
 /// A whole number with thousands separators ("50,000,000"); others as numberText.
 std::string countText(double value);
 

@@ -41,6 +41,14 @@ PathSegment circleTo(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const S
   return circle;
 }
 
+/// Removes waypoint i with its orientation entries (the segments are the caller's).
+void eraseWaypointEntries(PathPlan& plan, std::size_t i) {
+  const auto at = static_cast<long>(i);
+  plan.waypoints.erase(plan.waypoints.begin() + at);
+  if (!plan.rotations.empty()) plan.rotations.erase(plan.rotations.begin() + at);
+  if (!plan.tool_angles.empty()) plan.tool_angles.erase(plan.tool_angles.begin() + at);
+}
+
 void checkShape(const PathPlan& plan) {
   if (plan.segments.size() + 1 != plan.waypoints.size())
     fail("a path plan needs one segment per pair of waypoints: " + std::to_string(plan.segments.size()) + " segments for " +
@@ -156,9 +164,7 @@ void setSegmentKind(PathPlan& plan, std::size_t i, SegmentKind kind) {
   if (old == SegmentKind::Circle) {
     if (i + 1 < plan.segments.size()) {  // the circle goes; the segment after it starts at its start
       plan.segments.erase(plan.segments.begin() + static_cast<long>(i));
-      plan.waypoints.erase(plan.waypoints.begin() + at);
-      if (!plan.rotations.empty()) plan.rotations.erase(plan.rotations.begin() + at);
-      if (!plan.tool_angles.empty()) plan.tool_angles.erase(plan.tool_angles.begin() + at);
+      eraseWaypointEntries(plan, i + 1);
       return;
     }
     const SegmentPlan& circle = plan.segments[i];  // the last segment: it ends across the circle
@@ -176,10 +182,15 @@ void moveWaypoint(PathPlan& plan, std::size_t i, const Eigen::Vector3d& point) {
   if (i > 0 && plan.segments[i - 1].kind == SegmentKind::Circle) --i;
   const Eigen::Vector3d step = point - plan.waypoints[i];
   plan.waypoints[i] += step;
-  if (i < plan.segments.size() && plan.segments[i].kind == SegmentKind::Circle) {
-    plan.segments[i].centre += step;
-    plan.waypoints[i + 1] = circleEnd(plan.waypoints[i], plan.segments[i]);
-  }
+  if (i < plan.segments.size() && plan.segments[i].kind == SegmentKind::Circle)
+    setCircleShape(plan, i, plan.segments[i].centre + step, plan.segments[i].turns);
+}
+
+void setCircleShape(PathPlan& plan, std::size_t i, const Eigen::Vector3d& centre, double turns) {
+  checkIndex(i, plan.segments.size(), "segment");
+  plan.segments[i].centre = centre;
+  plan.segments[i].turns = turns;
+  plan.waypoints.at(i + 1) = circleEnd(plan.waypoints[i], plan.segments[i]);
 }
 
 void swapWaypoints(PathPlan& plan, std::size_t i) {
@@ -201,9 +212,7 @@ void removeWaypoint(PathPlan& plan, std::size_t i) {
     plan.segments[i - 1].duration += plan.segments[i].duration;
     plan.segments.erase(plan.segments.begin() + static_cast<long>(i));
   }
-  plan.waypoints.erase(plan.waypoints.begin() + static_cast<long>(i));
-  if (!plan.rotations.empty()) plan.rotations.erase(plan.rotations.begin() + static_cast<long>(i));
-  if (!plan.tool_angles.empty()) plan.tool_angles.erase(plan.tool_angles.begin() + static_cast<long>(i));
+  eraseWaypointEntries(plan, i);
 }
 
 void insertWaypointAfter(PathPlan& plan, std::size_t i, double extension_duration) {

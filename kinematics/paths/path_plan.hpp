@@ -71,6 +71,8 @@ void setSegmentKind(PathPlan& plan, std::size_t i, SegmentKind kind);
 /// Moves waypoint i to `point`. A full circle that starts or ends there moves with it, whole (its
 /// centre and its other end by the same step), so it stays closed.
 void moveWaypoint(PathPlan& plan, std::size_t i, const Eigen::Vector3d& point);
+/// Gives full circle i a new centre and turns; the next waypoint moves to where it now ends.
+void setCircleShape(PathPlan& plan, std::size_t i, const Eigen::Vector3d& centre, double turns);
 /// Swaps waypoints i and i + 1 (with their orientations); the segments keep their places.
 void swapWaypoints(PathPlan& plan, std::size_t i);
 /// Removes waypoint i (at least three must exist): the segments on either side merge into one

@@ -160,6 +160,18 @@ void clikKinelab(benchmark::State& state, const char* scene_name) {
   state.counters["rms_error_m"] = result.rms_error_after_settling;
 }
 
+/// A log row's first columns as Kinelab writes them: t, q, q_dot, the desired and the actual tool
+/// position; returns where the rest of the row goes.
+double* writeLeadingColumns(double* row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Vector3d& desired,
+                            const Eigen::Vector3d& actual) {
+  *row++ = t;
+  for (int i = 0; i < q.size(); ++i) *row++ = q[i];
+  for (int i = 0; i < qdot.size(); ++i) *row++ = qdot[i];
+  for (int i = 0; i < 3; ++i) *row++ = desired[i];
+  for (int i = 0; i < 3; ++i) *row++ = actual[i];
+  return row;
+}
+
 /// The same steps with KDL's solvers: FK and Jacobian from KDL, J+ (xdot_d + K e) with Eigen,
 /// the same log row written.
 void clikKdl(benchmark::State& state) {
@@ -189,11 +201,7 @@ void clikKdl(benchmark::State& state) {
       const Eigen::Vector3d v = d.velocity + 500.0 * e;
       const Eigen::VectorXd qdot = Jp.transpose() * A.ldlt().solve(v);
       double* row = log.data() + static_cast<std::size_t>(k) * (1 + 2 * n + 8);
-      *row++ = t;
-      for (int i = 0; i < n; ++i) *row++ = q(i);
-      for (int i = 0; i < n; ++i) *row++ = qdot[i];
-      for (int i = 0; i < 3; ++i) *row++ = d.position[i];
-      for (int i = 0; i < 3; ++i) *row++ = p[i];
+      row = writeLeadingColumns(row, t, q.data, qdot, d.position, p);
       *row++ = e.norm();
       *row++ = std::sqrt(A.determinant());
       sum += e.squaredNorm();
@@ -248,11 +256,7 @@ void clikKdlPanda(benchmark::State& state) {
       const Eigen::VectorXd gradient = scene.clik.k0 * (-(q.data - centre).cwiseQuotient(range.cwiseAbs2()) / n);
       const Eigen::VectorXd qdot = J.data.transpose() * ldlt.solve(v) + gradient - J.data.transpose() * ldlt.solve(J.data * gradient);
       double* row = log.data() + static_cast<std::size_t>(k) * columns;
-      *row++ = t;
-      for (int i = 0; i < n; ++i) *row++ = q(i);
-      for (int i = 0; i < n; ++i) *row++ = qdot[i];
-      for (int i = 0; i < 3; ++i) *row++ = d.position[i];
-      for (int i = 0; i < 3; ++i) *row++ = p[i];
+      row = writeLeadingColumns(row, t, q.data, qdot, d.position, p);
       for (int i = 0; i < 6; ++i) *row++ = 0.0;  // roll, pitch, yaw desired and actual: Kinelab writes them too
       for (int i = 0; i < 6; ++i) *row++ = e[i];
       *row++ = e.head<3>().norm();
