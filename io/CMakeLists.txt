@@ -11,6 +11,7 @@ add_library(kinelab_io STATIC
   cloud_export.cpp
   csv_export.cpp
   ets_text.cpp
+  package_path.cpp
   robot_file.cpp
   robot_file_writer.cpp
   robot_library.cpp

@@ -88,7 +88,13 @@ std::vector<Joint> readJoints(const Field& field, const Units& units) {
     joint.name = j.child("name").text();
     for (const Joint& other : joints)
       if (other.name == joint.name) j.child("name").fail("joint name " + quote(joint.name) + " is used twice");
-    joint.type = j.child("type").choice(kJointTypeNames);
+    const std::string type = j.child("type").choice({"revolute", "prismatic", "continuous"});
+    if (type == "continuous") {  // a revolute joint without limits
+      if (j.has("limits")) j.child("limits").fail("a continuous joint has no limits (make it revolute to give some)");
+      joints.push_back(Joint::unlimited(joint.name));
+      continue;
+    }
+    joint.type = *kJointTypeNames.parse(type);
     const Field limits = j.child("limits");
     const double scale = joint.isRevolute() ? units.angle : units.length;
     const std::vector<double> lu = limits.numbers(2, joint.isRevolute() ? ranges::kAngle : ranges::kLength, scale);
@@ -171,39 +177,66 @@ ScrewModel readScrews(const Field& field, const std::vector<Joint>& joints, cons
   return model;
 }
 
-/// Meshes per link: `{link: i, mesh: file, origin: {translation, rpy}, scale: s | [sx, sy, sz],
-/// colour: [r, g, b]}`; mesh paths are relative to the robot file's folder and must exist.
+/// A visual's shape: `mesh: file` (relative to the robot file's folder; it must exist) with an
+/// optional `scale: s | [sx, sy, sz]`, or one primitive, centred on its origin: `box: [x, y, z]`,
+/// `cylinder: [radius, length]` (along z) or `sphere: radius`, in the file's length unit.
+void readVisualShape(const Field& entry, const Units& units, LinkVisual& visual) {
+  std::vector<VisualShape> given;
+  for (const auto& [shape, name] : kVisualShapeNames.entries)
+    if (entry.has(name)) given.push_back(shape);
+  if (given.size() != 1) entry.fail("a visual needs exactly one of mesh, box, cylinder or sphere");
+  visual.shape = given[0];
+  const Field shape = entry.child(visualShapeName(visual.shape));
+  if (visual.shape != VisualShape::Mesh && entry.has("scale")) entry.child("scale").fail("scale is for meshes; a primitive's size is its own");
+  const auto lengths = [&](std::size_t count) {
+    const std::vector<double> v = count == 1 ? std::vector<double>{shape.number(ranges::kLength, units.length)}
+                                             : shape.numbers(count, ranges::kLength, units.length);
+    for (const double x : v)
+      if (!(x > 0.0)) shape.fail("a " + std::string(visualShapeName(visual.shape)) + "'s dimensions must be positive");
+    return v;
+  };
+  switch (visual.shape) {
+    case VisualShape::Box: visual.scale = Eigen::Vector3d::Map(lengths(3).data()); return;
+    case VisualShape::Cylinder: {
+      const std::vector<double> rl = lengths(2);
+      visual.scale = Eigen::Vector3d(rl[0], rl[0], rl[1]);
+      return;
+    }
+    case VisualShape::Sphere: visual.scale = Eigen::Vector3d::Constant(lengths(1)[0]); return;
+    case VisualShape::Mesh: break;
+  }
+  const std::filesystem::path folder = std::filesystem::path(entry.file()).parent_path();
+  const std::filesystem::path mesh = shape.text();
+  visual.mesh_file = (mesh.is_relative() ? folder / mesh : mesh).lexically_normal().string();
+  std::error_code error;  // a name too long for the system is "no such file" too, not an exception
+  if (!std::filesystem::is_regular_file(visual.mesh_file, error)) shape.fail("no such mesh file " + quote(visual.mesh_file));
+  if (!entry.has("scale")) return;
+  const Field scale = entry.child("scale");
+  if (scale.isSequence()) {
+    const std::vector<double> s = scale.numbers(3, ranges::kMeshScale);
+    visual.scale = Eigen::Vector3d(s[0], s[1], s[2]);
+  } else {
+    visual.scale = Eigen::Vector3d::Constant(scale.number(ranges::kMeshScale));
+  }
+}
+
+/// Shapes per link: `{link: i, SHAPE, origin: {translation, rpy}, colour: [r, g, b]}`.
 std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count, const Units& units) {
   std::vector<LinkVisual> visuals;
-  const std::filesystem::path folder = std::filesystem::path(field.file()).parent_path();
   const std::size_t count = field.sequenceSize(kMaxVisuals);
   for (std::size_t i = 0; i < count; ++i) {
     const Field entry = field.element(i);
-    entry.expectMap({"link", "mesh", "origin", "scale", "colour"});
+    entry.expectMap({"link", "mesh", "box", "cylinder", "sphere", "origin", "scale", "colour"});
     LinkVisual visual;
     const double link = entry.child("link").number();
     if (link != std::floor(link) || link < 0 || link > static_cast<double>(joint_count))
       entry.child("link").fail("expected a link number from 0 (the base) to " + std::to_string(joint_count));
     visual.link = static_cast<int>(link);
-    const std::filesystem::path mesh = entry.child("mesh").text();
-    visual.mesh_file = (mesh.is_relative() ? folder / mesh : mesh).lexically_normal().string();
-    std::error_code error;  // a name too long for the system is "no such file" too, not an exception
-    if (!std::filesystem::is_regular_file(visual.mesh_file, error)) entry.child("mesh").fail("no such mesh file " + quote(visual.mesh_file));
+    readVisualShape(entry, units, visual);
     if (entry.has("origin")) visual.origin = readTransform(entry.child("origin"), units);
-    if (entry.has("scale")) {
-      const Field scale = entry.child("scale");
-      if (scale.isSequence()) {
-        const std::vector<double> s = scale.numbers(3, ranges::kMeshScale);
-        visual.scale = Eigen::Vector3d(s[0], s[1], s[2]);
-      } else {
-        visual.scale = Eigen::Vector3d::Constant(scale.number(ranges::kMeshScale));
-      }
-    }
     if (entry.has("colour")) {
       const Field colour = entry.child("colour");
-      const std::vector<double> c = colour.numbers(3);
-      for (double x : c)
-        if (x < 0.0 || x > 1.0) colour.fail("colour components must lie in [0, 1]");
+      const std::vector<double> c = colour.numbers(3, ranges::kColourComponent);
       visual.colour = Eigen::Vector3d(c[0], c[1], c[2]);
     }
     visuals.push_back(visual);

@@ -7,6 +7,7 @@
 
 #include "angles.hpp"
 #include "atomic_file.hpp"
+#include "text_file.hpp"
 #include "orientation.hpp"
 #include "yaml_emit.hpp"
 
@@ -53,8 +54,11 @@ void joints(YAML::Emitter& out, const Robot& robot) {
   for (const Joint& j : robot.joints()) {
     const double scale = j.isRevolute() ? kDegreesPerRadian : 1.0;
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << j.name << YAML::Key << "type"
-        << YAML::Value << (j.isRevolute() ? "revolute" : "prismatic") << YAML::Key << "limits" << YAML::Value;
-    numbers(out, {j.lower * scale, j.upper * scale});
+        << YAML::Value << (j.continuous ? "continuous" : jointTypeName(j.type));
+    if (!j.continuous) {
+      out << YAML::Key << "limits" << YAML::Value;
+      numbers(out, {j.lower * scale, j.upper * scale});
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -104,12 +108,20 @@ void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) 
   if (robot.visuals().empty()) return;
   out << YAML::Key << "visuals" << YAML::Value << YAML::BeginSeq;
   for (const LinkVisual& v : robot.visuals()) {
-    const std::string mesh = std::filesystem::path(v.mesh_file).lexically_relative(std::filesystem::absolute(folder)).string();
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "link" << YAML::Value << v.link << YAML::Key << "mesh" << YAML::Value
-        << YAML::DoubleQuoted << (mesh.empty() ? v.mesh_file : mesh) << YAML::Key << "origin" << YAML::Value;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "link" << YAML::Value << v.link << YAML::Key << visualShapeName(v.shape)
+        << YAML::Value;
+    switch (v.shape) {
+      case VisualShape::Mesh: out << YAML::DoubleQuoted << pathRelativeTo(folder, v.mesh_file); break;
+      case VisualShape::Box: emit::point(out, v.scale); break;
+      case VisualShape::Cylinder: numbers(out, {v.scale.x(), v.scale.z()}); break;
+      case VisualShape::Sphere: out << number(v.scale.x()); break;
+    }
+    out << YAML::Key << "origin" << YAML::Value;
     emit::transform(out, v.origin);
-    out << YAML::Key << "scale" << YAML::Value;
-    emit::point(out, v.scale);
+    if (v.shape == VisualShape::Mesh) {
+      out << YAML::Key << "scale" << YAML::Value;
+      emit::point(out, v.scale);
+    }
     if (v.colour) {
       out << YAML::Key << "colour" << YAML::Value;
       emit::point(out, *v.colour);

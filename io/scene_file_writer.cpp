@@ -5,6 +5,7 @@
 
 #include "angles.hpp"
 #include "atomic_file.hpp"
+#include "text_file.hpp"
 #include "orientation.hpp"
 #include "yaml_emit.hpp"
 
@@ -22,7 +23,7 @@ void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& f
   if (reference.empty()) {
     emit::robot(out, scene.robot, folder);
   } else if (std::filesystem::path(reference).is_absolute()) {
-    out << YAML::DoubleQuoted << std::filesystem::path(reference).lexically_relative(std::filesystem::absolute(folder)).string();
+    out << YAML::DoubleQuoted << pathRelativeTo(folder, reference);
   } else {
     out << YAML::DoubleQuoted << reference;
   }

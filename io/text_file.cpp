@@ -29,4 +29,9 @@ std::string readTextFile(const std::string& path) {
   return content;
 }
 
+std::string pathRelativeTo(const std::string& folder, const std::string& file) {
+  const std::string relative = std::filesystem::path(file).lexically_relative(std::filesystem::absolute(folder)).string();
+  return relative.empty() ? file : relative;
+}
+
 }  // namespace kinelab

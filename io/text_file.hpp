@@ -13,4 +13,8 @@ inline constexpr std::size_t kMaxInputFileBytes = 16u << 20;
 /// larger one becomes a FileError (before a byte of a large file is read).
 std::string readTextFile(const std::string& path);
 
+/// `file` as a written file in `folder` should name it: relative to the folder (so the two move
+/// together), or as it is when it has no relative form (another drive, an empty path).
+std::string pathRelativeTo(const std::string& folder, const std::string& file);
+
 }  // namespace kinelab

@@ -7,6 +7,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "procedural_shapes.hpp"
+
 namespace kinelab {
 namespace {
 
@@ -40,6 +42,16 @@ void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4f&
   for (unsigned c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], world, out);
 }
 
+/// The renderer's unit box and cylinder stand on z = 0 up to z = 1 (centred on z = 0.5); its
+/// sphere has radius 1 about the origin, as a URDF sphere of radius scale.
+const std::shared_ptr<const TriangleMesh>& unitShape(VisualShape shape) {
+  switch (shape) {
+    case VisualShape::Box: return unitBox();
+    case VisualShape::Cylinder: return unitCylinder();
+    default: return unitSphere();
+  }
+}
+
 }  // namespace
 
 TriangleMesh loadMeshFile(const std::string& path) {
@@ -59,13 +71,18 @@ std::vector<LinkMesh> loadLinkMeshes(const Robot& robot, const std::vector<LinkM
     for (const LinkMesh& mesh : *reuse) loaded[mesh.file] = mesh.mesh;
   std::vector<LinkMesh> meshes;
   for (const LinkVisual& visual : robot.visuals()) {
-    auto& mesh = loaded[visual.mesh_file];
-    if (!mesh) mesh = std::make_shared<const TriangleMesh>(loadMeshFile(visual.mesh_file));
     LinkMesh link_mesh;
     link_mesh.link = visual.link;
-    link_mesh.mesh = mesh;
     link_mesh.file = visual.mesh_file;
-    const Eigen::Affine3d placement = visual.origin * Eigen::Scaling(visual.scale);
+    Eigen::Affine3d placement = visual.origin * Eigen::Scaling(visual.scale);
+    if (visual.shape == VisualShape::Mesh) {
+      auto& mesh = loaded[visual.mesh_file];
+      if (!mesh) mesh = std::make_shared<const TriangleMesh>(loadMeshFile(visual.mesh_file));
+      link_mesh.mesh = mesh;
+    } else {
+      link_mesh.mesh = unitShape(visual.shape);
+      if (visual.shape != VisualShape::Sphere) placement = placement * Eigen::Translation3d(0.0, 0.0, -0.5);  // centred
+    }
     link_mesh.link_T_mesh = placement.matrix().cast<float>();
     if (visual.colour) link_mesh.colour = Colour(visual.colour->cast<float>().x(), visual.colour->cast<float>().y(),
                                                  visual.colour->cast<float>().z(), 1.0f);

@@ -37,6 +37,25 @@ TEST(LinkMeshes, SeedScaraLoadsItsMeshesThroughAssimp) {
   EXPECT_TRUE(robot.visuals()[4].mesh_file.ends_with("gripper.stl"));
 }
 
+TEST(LinkMeshes, PrimitivesAreCentredUnitShapesScaledToTheirSize) {
+  const Robot robot = loadRobot(dataFile("ur5-like.urdf"));
+  const std::vector<LinkMesh> meshes = loadLinkMeshes(robot);
+  ASSERT_EQ(meshes.size(), 7u);
+  // Each placed shape's bounds: the base's cylinder (radius 0.075, length 0.04) stands on the floor, the
+  // 0.425 x 0.1 x 0.1 box runs from its frame's origin to the elbow (x = -0.425), the wrist's sphere has radius 0.05.
+  const auto placedBounds = [&](std::size_t k) {
+    Eigen::AlignedBox3f box;
+    for (const Eigen::Vector3f& p : meshes[k].mesh->positions) box.extend((meshes[k].link_T_mesh * p.homogeneous()).head<3>());
+    return box;
+  };
+  EXPECT_TRUE(matricesNear(placedBounds(0).min().cast<double>(), Eigen::Vector3d(-0.075, -0.075, 0), 1e-6));
+  EXPECT_TRUE(matricesNear(placedBounds(0).max().cast<double>(), Eigen::Vector3d(0.075, 0.075, 0.04), 1e-6));
+  EXPECT_TRUE(matricesNear(placedBounds(2).min().cast<double>(), Eigen::Vector3d(-0.425, -0.05, -0.05), 1e-6));
+  EXPECT_TRUE(matricesNear(placedBounds(2).max().cast<double>(), Eigen::Vector3d(0, 0.05, 0.05), 1e-6));
+  EXPECT_TRUE(matricesNear(placedBounds(4).max().cast<double>(), Eigen::Vector3d::Constant(0.05), 1e-6));
+  EXPECT_TRUE(matricesNear(placedBounds(4).min().cast<double>(), Eigen::Vector3d::Constant(-0.05), 1e-6));
+}
+
 TEST(LinkMeshes, CommittedMeshesAreWhatTheGeneratorMakes) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-meshes";
   std::filesystem::create_directories(folder);
@@ -66,7 +85,7 @@ TEST(LinkMeshes, VisualsErrorsNameTheKey) {
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "{link: 4,", "{link: 9,"), seedScaraFile()),
                   "visuals[4].link: expected a link number from 0 (the base) to 4");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "colour: [0.25, 2, 0.3]"), seedScaraFile()),
-                  "visuals[4].colour: colour components must lie in [0, 1]");
+                  "visuals[4].colour[1]: must lie in [0, 1], got 2");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "scale: -1"), seedScaraFile()),
                   "visuals[4].scale: must lie in (0, 1000], got -1");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "size: 1"), seedScaraFile()),

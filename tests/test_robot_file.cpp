@@ -242,5 +242,42 @@ TEST(RobotFileWriter, NamesWithYamlsSpecialCharactersReadBackExactly) {
   EXPECT_EQ(back.source(), robot.source());
 }
 
+TEST(RobotFile, AContinuousJointHasNoLimitsAndReadsBackAsOne) {
+  const Robot robot = parseRobotFile(replaced("{name: q1, type: revolute, limits: [-90, 90]}", "{name: q1, type: continuous}"), "test.yaml");
+  EXPECT_TRUE(robot.joints()[0].continuous);
+  EXPECT_TRUE(robot.joints()[0].withinLimits(7.0));
+  EXPECT_FALSE(robot.joints()[1].continuous);
+  const Robot back = parseRobotFile(robotFileText(robot, "."), "written.yaml");
+  EXPECT_TRUE(back.joints()[0].continuous);
+  EXPECT_CONTAINS(errorOf(replaced("{name: q1, type: revolute, limits: [-90, 90]}", "{name: q1, type: continuous, limits: [-90, 90]}")),
+                  "test.yaml:5: joints[0].limits: a continuous joint has no limits");
+  EXPECT_CONTAINS(errorOf(replaced("type: revolute", "type: hinge")), "revolute, prismatic, continuous");
+  Joint sliding = Joint::unlimited("d");
+  sliding.type = JointType::Prismatic;
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { Robot::fromDh({}, {sliding}, DhTable{DhConvention::Standard, {DhRow{}}}); }),
+                  "joint 1 (d): a continuous joint is revolute");
+}
+
+TEST(RobotFile, PrimitiveVisualsReadBackTheirSizes) {
+  const std::string text = kValid + "visuals:\n  - {link: 0, cylinder: [0.1, 0.3], colour: [1, 0, 0]}\n  - {link: 1, box: [0.5, 0.1, 0.05]}\n"
+                                    "  - {link: 2, sphere: 0.04, origin: {translation: [0, 0, 0.1]}}\n";
+  const Robot robot = parseRobotFile(text, "test.yaml");
+  ASSERT_EQ(robot.visuals().size(), 3u);
+  EXPECT_EQ(robot.visuals()[0].shape, VisualShape::Cylinder);
+  EXPECT_TRUE(matricesNear(robot.visuals()[0].scale, Eigen::Vector3d(0.1, 0.1, 0.3), 0.0));
+  EXPECT_TRUE(matricesNear(robot.visuals()[1].scale, Eigen::Vector3d(0.5, 0.1, 0.05), 0.0));
+  EXPECT_TRUE(matricesNear(robot.visuals()[2].scale, Eigen::Vector3d::Constant(0.04), 0.0));
+  const Robot back = parseRobotFile(robotFileText(robot, "."), "written.yaml");
+  ASSERT_EQ(back.visuals().size(), 3u);
+  for (std::size_t v = 0; v < 3; ++v) {
+    EXPECT_EQ(back.visuals()[v].shape, robot.visuals()[v].shape);
+    EXPECT_TRUE(matricesNear(back.visuals()[v].scale, robot.visuals()[v].scale, 0.0));
+    EXPECT_TRUE(matricesNear(back.visuals()[v].origin.matrix(), robot.visuals()[v].origin.matrix(), 1e-15));
+  }
+  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, box: [1, 1, 1], sphere: 1}\n"), "test.yaml:15: visuals[0]: a visual needs exactly one of mesh, box, cylinder or sphere");
+  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, sphere: 0}\n"), "visuals[0].sphere: a sphere's dimensions must be positive");
+  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, sphere: 1, scale: 2}\n"), "visuals[0].scale: scale is for meshes");
+}
+
 }  // namespace
 }  // namespace kinelab::test

@@ -6,12 +6,15 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <tinyxml2.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_library.hpp"
 #include "test_support.hpp"
+#include "text_file.hpp"
 #include "urdf_file.hpp"
 
 namespace kinelab::test {
@@ -45,7 +48,7 @@ KDL::Chain kdlChainFromUrdf(const std::string& path) {
     const KDL::Vector axis = vectorAttribute(j->FirstChildElement("axis"), "xyz", KDL::Vector(1, 0, 0));
     if (type == "fixed") chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame));
     else chain.addSegment(KDL::Segment(KDL::Joint(j->Attribute("name"), frame.p, frame.M * axis,
-                                                  type == "revolute" ? KDL::Joint::RotAxis : KDL::Joint::TransAxis),
+                                                  type == "prismatic" ? KDL::Joint::TransAxis : KDL::Joint::RotAxis),
                                        frame));
   }
   return chain;
@@ -161,8 +164,6 @@ TEST(UrdfFile, BadFilesNameTheFileTheLineAndTheElement) {
   EXPECT_CONTAINS(errorOf(replaced("<limit lower=\"-2\" upper=\"2\"/>", "")), "joint 'elbow': a revolute joint needs <limit");
   EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"floating\">\n    <parent link=\"upper\"")),
                   "arm.urdf:12: joint 'elbow': a floating joint is not supported");
-  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"continuous\">\n    <parent link=\"upper\"")),
-                  "joint 'elbow': a continuous joint is not supported");
   // The tree: two roots, a loop, a link with two parents, several leaves.
   EXPECT_CONTAINS(errorOf(replaced("<link name=\"tip\"/>", "<link name=\"tip\"/>\n  <link name=\"stray\"/>")),
                   "robot: two or more root links ('base', 'stray'): a robot has one");
@@ -171,10 +172,166 @@ TEST(UrdfFile, BadFilesNameTheFileTheLineAndTheElement) {
   EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <joint name=\"again\" type=\"fixed\"><parent link=\"base\"/><child link=\"tip\"/></joint>\n</robot>")),
                   "arm.urdf:18: joint 'again': link 'tip' already has a parent joint, 'elbow': not a tree");
   EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <link name=\"tool\"/>\n  <joint name=\"t\" type=\"fixed\"><parent link=\"upper\"/><child link=\"tool\"/></joint>\n</robot>")),
-                  "several leaf links ('tip', 'tool'): Kinelab reads one serial chain");
+                  "several leaf links ('tip', 'tool'): Kinelab reads one serial chain; pick its end with --tip LINK");
   EXPECT_CONTAINS(errorOf(replaced("<link name=\"base\"/>", "<link name=\"base\">")), "arm.urdf:");
   EXPECT_CONTAINS(errorOf(replaced("<link name=\"base\"/>", "<link name=\"base\">")), "not well-formed XML");
   EXPECT_CONTAINS(errorOf("<robt name=\"x\"/>"), "arm.urdf:1: a URDF file's root element is <robot>");
+}
+
+TEST(UrdfFile, AContinuousJointIsUnlimitedAndWraps) {
+  const Robot robot = parseUrdf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"continuous\">\n    <parent link=\"upper\""), "arm.urdf");
+  const Joint& elbow = robot.joints()[1];
+  EXPECT_TRUE(elbow.continuous);
+  EXPECT_EQ(elbow.lower, -kPi);
+  EXPECT_EQ(elbow.upper, kPi);
+  EXPECT_TRUE(elbow.withinLimits(25.0)) << "no limit to leave";
+  EXPECT_FALSE(robot.joints()[0].continuous);
+  Eigen::VectorXd q(2), turned(2);
+  q << 0.2, 0.5;
+  turned << 0.2, 0.5 + 2.0 * kPi;
+  EXPECT_TRUE(matricesNear(forwardKinematics(robot, q).matrix(), forwardKinematics(robot, turned).matrix(), 1e-14));
+}
+
+/// kArm with a second leaf, "tool", fixed below the upper arm.
+std::string withTool() {
+  return replaced("</robot>", "  <link name=\"tool\"><visual><origin xyz=\"0 0 0.05\"/><geometry><sphere radius=\"0.02\"/></geometry></visual></link>\n"
+                              "  <joint name=\"t\" type=\"fixed\"><parent link=\"upper\"/><child link=\"tool\"/><origin xyz=\"0.1 0 0\"/></joint>\n</robot>");
+}
+
+TEST(UrdfFile, TheTipPicksTheChainsEndAmongSeveralLeaves) {
+  EXPECT_CONTAINS(errorOf(withTool()), "pick its end with --tip LINK");
+  EXPECT_EQ(parseUrdf(withTool(), "arm.urdf", {"tip", {}}).dof(), 2);
+  const Robot to_tool = parseUrdf(withTool(), "arm.urdf", {"tool", {}});
+  ASSERT_EQ(to_tool.dof(), 1);
+  EXPECT_TRUE(matricesNear(forwardKinematics(to_tool, Eigen::VectorXd::Zero(1)).translation(), Eigen::Vector3d(0.1, 0, 0.3), 1e-15));
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f, {"nose", {}}); }, withTool(), "arm.urdf"),
+                  "--tip: no link named 'nose' (links: 'base', 'tip', 'tool', 'upper')");
+}
+
+/// Where a visual is drawn: its body's link frame times its origin, in the base frame.
+Eigen::Isometry3d drawnAt(const Robot& robot, const LinkVisual& visual, const Eigen::VectorXd& q) {
+  return linkFrames(robot, q).link[static_cast<std::size_t>(visual.link)] * visual.origin;
+}
+
+TEST(UrdfFile, ALinkOffTheChainHangsFromTheLinkItBranchesFrom) {
+  const Robot robot = parseUrdf(withTool(), "arm.urdf", {"tip", {}});
+  ASSERT_EQ(robot.visuals().size(), 1u);
+  const LinkVisual& ball = robot.visuals()[0];
+  EXPECT_EQ(ball.shape, VisualShape::Sphere);
+  EXPECT_EQ(ball.link, 1) << "the upper arm's body";
+  Eigen::VectorXd q(2);
+  q << kPi / 2, 0.9;
+  // The shoulder turns the upper arm a quarter turn about z through (0, 0, 0.3): the ball's (0.1, 0, 0.05) becomes (0, 0.1, 0.05).
+  EXPECT_TRUE(matricesNear(drawnAt(robot, ball, q).translation(), Eigen::Vector3d(0, 0.1, 0.35), 1e-15));
+}
+
+/// The test's own reading of every <visual>'s pose at q: the KDL chain's frame of the link it
+/// belongs to (joints in file order, root to tip, one segment each) times the visual's origin.
+std::vector<Eigen::Matrix4d> kdlVisualPoses(const std::string& path, const Eigen::VectorXd& q) {
+  tinyxml2::XMLDocument document;
+  EXPECT_EQ(document.LoadFile(path.c_str()), tinyxml2::XML_SUCCESS);
+  const KDL::Chain chain = kdlChainFromUrdf(path);
+  KDL::ChainFkSolverPos_recursive solver(chain);
+  KDL::JntArray joints(static_cast<unsigned>(q.size()));
+  joints.data = q;
+  std::vector<std::string> chain_links{"base_link"};
+  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    chain_links.push_back(j->FirstChildElement("child")->Attribute("link"));
+  std::vector<Eigen::Matrix4d> poses;
+  for (const tinyxml2::XMLElement* link = document.RootElement()->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+    const auto at = std::find(chain_links.begin(), chain_links.end(), link->Attribute("name"));
+    KDL::Frame frame;
+    solver.JntToCart(joints, frame, static_cast<int>(at - chain_links.begin()));
+    for (const tinyxml2::XMLElement* v = link->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) {
+      const KDL::Vector xyz = vectorAttribute(v->FirstChildElement("origin"), "xyz", KDL::Vector::Zero());
+      const KDL::Vector rpy = vectorAttribute(v->FirstChildElement("origin"), "rpy", KDL::Vector::Zero());
+      const KDL::Frame pose = frame * KDL::Frame(KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z()), xyz);
+      Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) T(r, c) = pose.M(r, c);
+        T(r, 3) = pose.p[r];
+      }
+      poses.push_back(T);
+    }
+  }
+  return poses;
+}
+
+TEST(UrdfFile, PrimitivesAreSizedAndDrawnWhereTheirLinksAre) {
+  const std::string path = dataFile("ur5-like.urdf");
+  const Robot robot = loadRobot(path);
+  ASSERT_EQ(robot.visuals().size(), 7u);
+  const LinkVisual& base = robot.visuals()[0];
+  EXPECT_EQ(base.shape, VisualShape::Cylinder);
+  EXPECT_TRUE(matricesNear(base.scale, Eigen::Vector3d(0.075, 0.075, 0.04), 0.0)) << "radius, radius, length";
+  EXPECT_EQ(robot.visuals()[2].shape, VisualShape::Box);
+  EXPECT_TRUE(matricesNear(robot.visuals()[2].scale, Eigen::Vector3d(0.425, 0.1, 0.1), 0.0));
+  EXPECT_EQ(robot.visuals()[4].shape, VisualShape::Sphere);
+  EXPECT_TRUE(matricesNear(robot.visuals()[4].scale, Eigen::Vector3d::Constant(0.05), 0.0));
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::VectorXd q = randomConfiguration(robot, rng);
+    const std::vector<Eigen::Matrix4d> expected = kdlVisualPoses(path, q);
+    ASSERT_EQ(expected.size(), robot.visuals().size());
+    for (std::size_t v = 0; v < expected.size(); ++v)
+      ASSERT_TRUE(matricesNear(drawnAt(robot, robot.visuals()[v], q).matrix(), expected[v], kSameFk)) << "visual " << v << " q = " << q.transpose();
+  }
+}
+
+/// A scratch package, kinelab_arm/{urdf/arm.urdf, meshes/body.obj}, whose URDF draws the seed's
+/// base mesh on the upper arm as package://kinelab_arm/meshes/body.obj.
+struct ScratchPackage {
+  std::filesystem::path root = std::filesystem::temp_directory_path() / "kinelab-urdf-packages";
+  std::filesystem::path urdf = root / "kinelab_arm" / "urdf" / "arm.urdf";
+  std::filesystem::path mesh = root / "kinelab_arm" / "meshes" / "body.obj";
+
+  explicit ScratchPackage(const std::string& uri = "package://kinelab_arm/meshes/body.obj") {
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(urdf.parent_path());
+    std::filesystem::create_directories(mesh.parent_path());
+    std::filesystem::copy_file(assetDirectory() + "/meshes/seed-scara/base.obj", mesh);
+    std::ofstream(urdf) << replacedIn(kArm, "<link name=\"upper\"/>",
+                                      "<material name=\"orange\"><color rgba=\"1 0.5 0 1\"/></material>\n"
+                                      "  <link name=\"upper\"><visual><origin xyz=\"0.2 0 0\" rpy=\"0 1.5707963267948966 0\"/>"
+                                      "<geometry><mesh filename=\"" + uri + "\" scale=\"0.001 0.001 0.002\"/></geometry>"
+                                      "<material name=\"orange\"/></visual></link>");
+  }
+  ~ScratchPackage() { std::filesystem::remove_all(root); }
+};
+
+TEST(UrdfFile, MeshesAreFoundThroughPackagePathsAndBesideTheFile) {
+  const ScratchPackage package;
+  const Robot beside = loadUrdfFile(package.urdf.string());  // the package's own folder, two levels up
+  ASSERT_EQ(beside.visuals().size(), 1u);
+  const LinkVisual& body = beside.visuals()[0];
+  EXPECT_EQ(std::filesystem::path(body.mesh_file), package.mesh.lexically_normal());
+  EXPECT_TRUE(matricesNear(body.scale, Eigen::Vector3d(0.001, 0.001, 0.002), 0.0));
+  ASSERT_TRUE(body.colour.has_value()) << "the robot's named material";
+  EXPECT_TRUE(matricesNear(*body.colour, Eigen::Vector3d(1, 0.5, 0), 0.0));
+  EXPECT_TRUE(matricesNear(body.origin.translation(), Eigen::Vector3d(0.2, 0, 0), 1e-15));
+  // Moved away from its package, the URDF finds the mesh through --package-path, then ROS_PACKAGE_PATH.
+  const std::filesystem::path away = std::filesystem::temp_directory_path() / "kinelab-urdf-away" / "away.urdf";
+  std::filesystem::remove_all(away.parent_path());
+  std::filesystem::create_directories(away.parent_path());
+  std::filesystem::copy_file(package.urdf, away);
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, readTextFile(away.string()), away.string()),
+                  "away.urdf:5: link 'upper' visual mesh: no such mesh file 'package://kinelab_arm/meshes/body.obj' (no --package-path");
+  EXPECT_EQ(loadUrdfFile(away.string(), {"", {package.root.string()}}).visuals()[0].mesh_file, body.mesh_file);
+  ::setenv("ROS_PACKAGE_PATH", ("/nowhere:" + (package.root / "kinelab_arm").string()).c_str(), 1);
+  EXPECT_EQ(loadUrdfFile(away.string()).visuals()[0].mesh_file, body.mesh_file) << "a ROS_PACKAGE_PATH entry that is the package";
+  ::unsetenv("ROS_PACKAGE_PATH");
+  std::filesystem::remove_all(away.parent_path());
+}
+
+TEST(UrdfFile, AMissingMeshIsNamedWithItsLine) {
+  const ScratchPackage package("../meshes/gone.stl");
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, readTextFile(package.urdf.string()),
+                              package.urdf.string()),
+                  "arm.urdf:5: link 'upper' visual mesh: no such mesh file '../meshes/gone.stl' (paths are relative to the URDF's folder)");
+  EXPECT_CONTAINS(errorOf(replaced("<link name=\"upper\"/>", "<link name=\"upper\"><visual><geometry><cone/></geometry></visual></link>")),
+                  "arm.urdf:4: link 'upper' visual: unknown geometry <cone>");
+  EXPECT_CONTAINS(errorOf(replaced("<link name=\"upper\"/>", "<link name=\"upper\"><visual><geometry><box size=\"1 0 1\"/></geometry></visual></link>")),
+                  "link 'upper' visual box size: must be positive");
 }
 
 }  // namespace

@@ -82,7 +82,7 @@ plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vecto
     const int joint = jointNamed(robot, name);
     if (joint >= 0) {
       const Joint& j = robot.joints()[joint];
-      if (j.upper - j.lower < 1e3) figure.bands.push_back({j.lower * meaning->factor, j.upper * meaning->factor, axis, colour});
+      if (!j.continuous && j.upper - j.lower < 1e3) figure.bands.push_back({j.lower * meaning->factor, j.upper * meaning->factor, axis, colour});
     }
   }
   return figure;

@@ -153,8 +153,10 @@ void jogPanel(AppState& state) {
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& joint = robot.joints()[i];
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
-    // The slider shows 2 decimals (deg) or 4 (m); it writes back only what the user drags to.
-    double value = withoutNegativeZero(q[i] * scale, joint.isRevolute() ? 2 : 4), lower = joint.lower * scale, upper = joint.upper * scale;
+    // The slider shows 2 decimals (deg) or 4 (m); it writes back only what the user drags to. A
+    // continuous joint's value is shown, and typed values kept, within its one turn.
+    const double shown_q = joint.continuous ? wrapToPi(q[i]) : q[i];
+    double value = withoutNegativeZero(shown_q * scale, joint.isRevolute() ? 2 : 4), lower = joint.lower * scale, upper = joint.upper * scale;
     ImGui::PushID(i);
     // Room for the joint's name and the "0" button beside the slider, at any font size.
     const ImGuiStyle& style = ImGui::GetStyle();
@@ -167,7 +169,7 @@ void jogPanel(AppState& state) {
     const char* format = joint.isRevolute() ? (outside ? "%.2f deg OUTSIDE limits" : "%.2f deg") : (outside ? "%.4f m OUTSIDE limits" : "%.4f m");
     if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper, format)) {
       startJogging(state);
-      state.view.pose[i] = value / scale;
+      state.view.pose[i] = joint.continuous ? wrapToPi(value / scale) : value / scale;
       state.view.target.reset();  // the arm no longer answers the Cartesian target
     }
     if (outside) ImGui::PopStyleColor();

@@ -53,6 +53,31 @@ void subjectPicker(AppState& state) {
   }
 }
 
+/// The D-H table's type column: 0 revolute, 1 prismatic, 2 continuous. A joint that becomes
+/// continuous gets its one turn as range; one that stops being continuous keeps it as limits.
+void setJointKind(Joint& joint, int kind) {
+  const std::string name = joint.name;
+  if (kind == 2) {
+    joint = Joint::unlimited(name);
+    return;
+  }
+  joint.continuous = false;
+  joint.type = kind == 0 ? JointType::Revolute : JointType::Prismatic;
+}
+
+/// The lower and upper cells of a joint's row ("no limits" for a continuous joint). True when edited.
+bool limitCells(Joint& joint, double scale) {
+  if (!joint.continuous) {
+    const bool lower = cell("##lower", joint.lower, scale);
+    return cell("##upper", joint.upper, scale) || lower;
+  }
+  for (int k = 0; k < 2; ++k) {
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("none");
+  }
+  return false;
+}
+
 /// The convention radio buttons. Picking the other one asks what is meant: the same arm in the
 /// other convention (a new table, the same FK), or the same numbers read the other way (another
 /// arm). True when the draft changed.
@@ -119,20 +144,20 @@ bool dhTable(AppState& state) {
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(joint.name.c_str());
     ImGui::TableNextColumn();
-    int type = joint.isRevolute() ? 0 : 1;
+    int type = joint.continuous ? 2 : joint.isRevolute() ? 0 : 1;
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::Combo("##type", &type, "R\0P\0")) {
-      joint.type = type == 0 ? JointType::Revolute : JointType::Prismatic;
+    if (ImGui::Combo("##type", &type, "R\0P\0C\0")) {
+      setJointKind(joint, type);
       changed = true;
     }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("R revolute, P prismatic, C continuous (revolute without limits)");
     const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
     changed |= cell("##a", row.a, 1.0);
     markItem(state, "dh " + joint.name + " a");
     changed |= cell("##alpha", row.alpha, kDegreesPerRadian);
     changed |= cell("##d", row.d, 1.0);
     changed |= cell("##theta", row.theta, kDegreesPerRadian);
-    changed |= cell("##lower", joint.lower, scale);
-    changed |= cell("##upper", joint.upper, scale);
+    changed |= limitCells(joint, scale);
     ImGui::PopID();
   }
   ImGui::EndTable();
@@ -209,9 +234,7 @@ bool etsTable(AppState& state) {
       ImGui::PushID(static_cast<int>(100 + i));
       ImGui::TableNextColumn();
       ImGui::Text("%s (%s)", joint.name.c_str(), joint.isRevolute() ? "deg" : "m");
-      const double scale = joint.isRevolute() ? kDegreesPerRadian : 1.0;
-      changed |= cell("##lower", joint.lower, scale);
-      changed |= cell("##upper", joint.upper, scale);
+      changed |= limitCells(joint, joint.isRevolute() ? kDegreesPerRadian : 1.0);
       ImGui::PopID();
     }
     ImGui::EndTable();

@@ -20,13 +20,14 @@ namespace {
 
 constexpr const char* kComponentNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
-/// Gradient of w(q) = -1/(2n) sum ((q_i - centre_i) / range_i)^2: pulls each joint to its centre.
+/// Gradient of w(q) = -1/(2n) sum ((q_i - centre_i) / range_i)^2: pulls each joint to its centre
+/// (a continuous joint has no limits to keep away from).
 void jointLimitGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> gradient) {
   const int n = robot.dof();
   for (int i = 0; i < n; ++i) {
     const Joint& j = robot.joints()[i];
     const double range = j.upper - j.lower;
-    gradient[i] = range > 0.0 ? -(q[i] - 0.5 * (j.lower + j.upper)) / (n * range * range) : 0.0;
+    gradient[i] = range > 0.0 && !j.continuous ? -(q[i] - 0.5 * (j.lower + j.upper)) / (n * range * range) : 0.0;
   }
 }
 
@@ -95,8 +96,9 @@ class Integrator {
         A_solve_(m_, m_), v_(m_), y_(m_), ldlt_(m_), qdot_(n_), gradient_(n_), q_(q0), lower_(n_), upper_(n_),
         violation_of_(n_, nullptr) {
     for (int i = 0; i < n_; ++i) {
-      lower_[i] = robot.joints()[i].lower;
-      upper_[i] = robot.joints()[i].upper;
+      const Joint& j = robot.joints()[i];
+      lower_[i] = j.continuous ? -std::numeric_limits<double>::infinity() : j.lower;
+      upper_[i] = j.continuous ? std::numeric_limits<double>::infinity() : j.upper;
     }
     result_.min_clearance = std::numeric_limits<double>::infinity();
     result_.min_manipulability = std::numeric_limits<double>::infinity();

@@ -1,6 +1,7 @@
 // A joint of a serial chain: its name, kind and limits (SI units: rad or m).
 #pragma once
 
+#include <numbers>
 #include <string>
 
 #include "name_table.hpp"
@@ -18,10 +19,16 @@ struct Joint {
   JointType type = JointType::Revolute;
   double lower = 0.0;
   double upper = 0.0;
+  /// A revolute joint without limits (URDF's `continuous`): it turns freely and wraps when jogged.
+  /// Its lower and upper are -pi and pi, the one turn that sliders and samplers span.
+  bool continuous = false;
+
+  /// A continuous joint named `name`.
+  static Joint unlimited(std::string name) { return {std::move(name), JointType::Revolute, -std::numbers::pi, std::numbers::pi, true}; }
 
   bool isRevolute() const { return type == JointType::Revolute; }
   bool withinLimits(double q, double tolerance = 1e-12) const {
-    return q >= lower - tolerance && q <= upper + tolerance;
+    return continuous || (q >= lower - tolerance && q <= upper + tolerance);
   }
   const char* unit() const { return isRevolute() ? "rad" : "m"; }
 };

@@ -47,6 +47,7 @@ namespace ranges {
 inline constexpr NumberRange kLength{"a length", "robot and scene files, joint values, targets", -1e3, 1e3, false, false, "m"};
 inline constexpr NumberRange kAngle{"an angle", "robot and scene files, joint values, orientations", -1e3, 1e3, false, false, "rad"};
 inline constexpr NumberRange kMeshScale{"a mesh scale factor", "robot visuals[].scale", 0.0, 1e3, true, false, ""};
+inline constexpr NumberRange kColourComponent{"a colour component", "robot visuals[].colour, URDF <color rgba>", 0.0, 1.0, false, false, ""};
 // Scene files and the commands that run them.
 inline constexpr NumberRange kWaypoints{"waypoints in a path", "scene path.waypoints", 2, 10'000, false, true, ""};
 inline constexpr NumberRange kPathDuration{"a path's duration (a segment's, and all of them together)", "scene path.segments[].duration", 0.0, 3600.0, true, false, "s"};
@@ -87,8 +88,8 @@ inline constexpr NumberRange kWindowSide{"a window side (8K at most)", "settings
 inline constexpr NumberRange kWindowFrames{"window frames before quitting (a test aid; without it the window runs until closed)", "gui --frames", 1, 600, false, true, ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 39> kAll{
-    &kLength,          &kAngle,          &kMeshScale,       &kWaypoints,         &kPathDuration,  &kCircleTurns,   &kAccelFraction,
+inline constexpr std::array<const NumberRange*, 40> kAll{
+    &kLength,          &kAngle,          &kMeshScale,       &kColourComponent,       &kWaypoints,         &kPathDuration,  &kCircleTurns,   &kAccelFraction,
     &kDt,              &kClikSteps,      &kClikLogValues,   &kGain,              &kDamping,       &kK0,
     &kJointRateLimit,  &kJointRateOverride, &kDivergenceBound, &kObstacles,      &kObstacleRadius, &kTime,
     &kViewDistance,    &kViewSamples,    &kIkIterations,    &kWorkspaceSamples,  &kWorkspaceWork, &kWorkspaceCsvPoints,

@@ -50,6 +50,8 @@ void checkJoints(const std::vector<Joint>& joints) {
   for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
     const Joint& j = joints[i];
     checkPart(RobotError::Part::Joint, i, [&] {
+      if (j.continuous && (!j.isRevolute() || j.lower != -kPi || j.upper != kPi))
+        fail(jointLabel(joints, i) + ": a continuous joint is revolute, with the one turn [-pi, pi] as its range");
       if (!std::isfinite(j.lower) || !std::isfinite(j.upper)) fail(jointLabel(joints, i) + ": limits must be finite numbers");
       const NumberRange& range = j.isRevolute() ? ranges::kAngle : ranges::kLength;
       checkInRange(range, j.lower, jointLabel(joints, i) + ": lower limit");
@@ -107,7 +109,7 @@ Robot::Robot(Info info, std::vector<Joint> joints, DescriptionKind primary)
   checkTransform(info_.tool, "tool");
   for (std::size_t v = 0; v < info_.visuals.size(); ++v) {
     const LinkVisual& visual = info_.visuals[v];
-    const std::string what = "visual " + std::to_string(v + 1) + " (" + visual.mesh_file + ")";
+    const std::string what = "visual " + std::to_string(v + 1) + " (" + visual.label() + ")";
     if (visual.link < 0 || visual.link > static_cast<int>(joints_.size()))
       fail(what + ": link " + std::to_string(visual.link) + " outside 0.." + std::to_string(joints_.size()));
     checkTransform(visual.origin, what + " origin");

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "angles.hpp"
 #include "jacobian.hpp"
 
 namespace kinelab {
@@ -15,8 +16,12 @@ namespace {
 /// Deterministic uniform draws in [0, 1) (std distributions differ between standard libraries).
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
+/// Into the limits; a continuous joint's value is wrapped into its one turn instead.
 void clampToLimits(const Robot& robot, Eigen::VectorXd& q) {
-  for (int i = 0; i < robot.dof(); ++i) q[i] = std::clamp(q[i], robot.joints()[i].lower, robot.joints()[i].upper);
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& j = robot.joints()[i];
+    q[i] = j.continuous ? wrapToPi(q[i]) : std::clamp(q[i], j.lower, j.upper);
+  }
 }
 
 }  // namespace
@@ -98,7 +103,7 @@ class DampedLeastSquares {
       bool froze = false;
       for (int i = 0; i < n_; ++i) {
         const Joint& j = robot_.joints()[i];
-        const bool pushes_out = (q_[i] <= j.lower && dq_[i] < 0.0) || (q_[i] >= j.upper && dq_[i] > 0.0);
+        const bool pushes_out = !j.continuous && ((q_[i] <= j.lower && dq_[i] < 0.0) || (q_[i] >= j.upper && dq_[i] > 0.0));
         if (pushes_out && J_.col(i).squaredNorm() > 0.0) {
           J_.col(i).setZero();
           froze = true;

@@ -52,6 +52,7 @@ void samplePoint(const Robot& robot, const Eigen::VectorXd& q, const WorkspaceOp
     int which = moving.empty() ? 0 : moving[0];
     for (const int i : moving) {
       const Joint& j = robot.joints()[i];
+      if (j.continuous) continue;  // no limit to be near
       const double range = j.upper - j.lower;
       const double margin = range > 0.0 ? std::min(q[i] - j.lower, j.upper - q[i]) / range : 0.0;
       if (margin < best) {

@@ -5,14 +5,15 @@
      (frame i = D-H frame i turned by Rx(90 deg)), a fixed tool joint back to the D-H flange,
      primitive visuals, inertials and collisions (which a kinematics reader skips). For the tests. -->
 <robot name="ur5-like">
+  <material name="dark"><color rgba="0.25 0.25 0.28 1"/></material>
   <link name="base_link">
-    <visual><geometry><cylinder radius="0.075" length="0.04"/></geometry></visual>
+    <visual><origin xyz="0 0 0.02"/><geometry><cylinder radius="0.075" length="0.04"/></geometry><material name="dark"/></visual>
     <inertial><mass value="4.0"/><inertia ixx="0.0044" ixy="0" ixz="0" iyy="0.0044" iyz="0" izz="0.0072"/></inertial>
   </link>
-  <link name="shoulder_link"><visual><geometry><cylinder radius="0.06" length="0.15"/></geometry></visual>
+  <link name="shoulder_link"><visual><origin xyz="0 0.045 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.06" length="0.15"/></geometry></visual>
     <collision><geometry><cylinder radius="0.06" length="0.15"/></geometry></collision></link>
-  <link name="upper_arm_link"><visual><geometry><box size="0.425 0.1 0.1"/></geometry></visual></link>
-  <link name="forearm_link"><visual><geometry><box size="0.392 0.08 0.08"/></geometry></visual></link>
+  <link name="upper_arm_link"><visual><origin xyz="-0.2125 0 0"/><geometry><box size="0.425 0.1 0.1"/></geometry><material name="blue"><color rgba="0.3 0.5 0.8 1"/></material></visual></link>
+  <link name="forearm_link"><visual><origin xyz="-0.196 0 0"/><geometry><box size="0.392 0.08 0.08"/></geometry><material name="blue"/></visual></link>
   <link name="wrist_1_link"><visual><geometry><sphere radius="0.05"/></geometry></visual></link>
   <link name="wrist_2_link"><visual><geometry><sphere radius="0.05"/></geometry></visual></link>
   <link name="wrist_3_link"><visual><geometry><cylinder radius="0.04" length="0.03"/></geometry></visual></link>
