@@ -54,10 +54,12 @@ add_library(kinelab_cli STATIC
   cli/clik_commands.cpp
   cli/command_line.cpp
   cli/commands.cpp
+  cli/convert_command.cpp
   cli/gui_command.cpp
   cli/json_writer.cpp
   cli/kinematics_commands.cpp
   cli/plot_command.cpp
+  cli/robot_argument.cpp
   cli/render_command.cpp
   cli/render_options.cpp
   cli/text_report.cpp

@@ -28,10 +28,12 @@ Usage:
   kinelab scenes                   the built-in scenes
   kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
   kinelab plot SCENE -o plot.png|plot.svg  the CLIK run's plots alone, for handouts
+  kinelab convert ROBOT -o out.yaml|out.urdf  the robot as a D-H table (derived), ETS, screws or URDF
   kinelab help COMMAND             help on one command (also: kinelab COMMAND --help)
   kinelab help ranges              the range of every number Kinelab takes (files, options, the app)
 
-ROBOT is a preset name (seed-scara, planar-2r, puma560, stanford, panda) or a robot file path.
+ROBOT is a preset name (seed-scara, planar-2r, puma560, stanford, panda), a robot file path or a
+URDF file (*.urdf; --tip LINK ends its chain, --package-path DIR[:DIR] finds package:// meshes).
 Joint values are SI (rad, m) unless --deg is given (then revolute joints in degrees).
 --json prints one JSON object for scripts (SI units, matrices as arrays of rows).
 )";
@@ -59,6 +61,19 @@ const std::map<std::string, std::string> kCommandHelp{
   (or why they are undefined), singular values, rank, condition number, manipulability, and the
   velocity ellipsoid of the position part.
   Example: kinelab jacobian puma560 0 45 -90 0 30 0 --deg
+)"},
+    {"convert", R"(kinelab convert ROBOT -o OUT.yaml [--as dh|ets|screws] [--dh standard|modified] | -o OUT.urdf
+               [--tip LINK] [--package-path DIR[:DIR]]
+  Writes the robot in another description, with the same tool pose at every q and its meshes
+  re-expressed so that the picture stays the same.
+  OUT.yaml  a robot file. --as dh (the default) derives a D-H table from the joint axes by the
+            common-normal construction when the robot has none (a URDF, ETS or screws); where
+            parallel, meeting or coincident axes leave a choice, it is made and written as a
+            comment. --dh picks the convention (default: the robot's own, else standard).
+            --as ets or screws writes the elementary transforms or the screw axes.
+  OUT.urdf  a URDF with one link per body and the joint origins at q = 0, which check_urdf accepts.
+  The file is read back and the largest FK difference over 1000 random configurations printed.
+  Example: kinelab convert tests/data/ur5-like.urdf -o ur5.yaml --dh modified
 )"},
     {"presets", "kinelab presets [--json]\n  The built-in robots (assets/robots/*.yaml) and where their numbers come from.\n"},
     {"clik", R"(kinelab clik SCENE [-o log.csv] [--method M] [--gain K] [--dt S] [--k0 K0] [--json]

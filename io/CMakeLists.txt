@@ -19,6 +19,7 @@ add_library(kinelab_io STATIC
   scene_file_writer.cpp
   text_file.cpp
   urdf_file.cpp
+  urdf_file_writer.cpp
   yaml_document.cpp
   yaml_fields.cpp
 )

@@ -1,6 +1,7 @@
 // Writing robot files with yaml-cpp's emitter (which quotes and escapes whatever a name holds).
 #include "robot_file_writer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <stdexcept>
@@ -20,6 +21,24 @@ std::string number(double value) {
   return std::string(text, result.ptr);
 }
 
+std::string degrees(double radians) {
+  const double shortest = radToDeg(radians);
+  for (int digits = 1; digits <= 17; ++digits) {
+    char text[40];
+    const auto result = std::to_chars(text, text + sizeof text, shortest, std::chars_format::general, digits);
+    double back = 0.0;
+    std::from_chars(text, result.ptr, back);
+    if (back * (kPi / 180.0) == radians) return number(back);
+  }
+  return number(shortest);
+}
+
+void angles(YAML::Emitter& out, std::initializer_list<double> radians) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const double r : radians) out << degrees(r);
+  out << YAML::EndSeq;
+}
+
 void numbers(YAML::Emitter& out, std::initializer_list<double> values) {
   out << YAML::Flow << YAML::BeginSeq;
   for (const double v : values) out << number(v);
@@ -33,7 +52,7 @@ void transform(YAML::Emitter& out, const Eigen::Isometry3d& T) {
   out << YAML::Flow << YAML::BeginMap << YAML::Key << "translation" << YAML::Value;
   point(out, T.translation());
   out << YAML::Key << "rpy" << YAML::Value;
-  numbers(out, {radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third)});
+  angles(out, {rpy.first, rpy.second, rpy.third});
   out << YAML::EndMap;
 }
 
@@ -52,12 +71,12 @@ using emit::numbers;
 void joints(YAML::Emitter& out, const Robot& robot) {
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (const Joint& j : robot.joints()) {
-    const double scale = j.isRevolute() ? kDegreesPerRadian : 1.0;
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << j.name << YAML::Key << "type"
         << YAML::Value << (j.continuous ? "continuous" : jointTypeName(j.type));
     if (!j.continuous) {
       out << YAML::Key << "limits" << YAML::Value;
-      numbers(out, {j.lower * scale, j.upper * scale});
+      if (j.isRevolute()) emit::angles(out, {j.lower, j.upper});
+      else numbers(out, {j.lower, j.upper});
     }
     out << YAML::EndMap;
   }
@@ -72,9 +91,9 @@ void dhTable(YAML::Emitter& out, const Robot& robot) {
     const DhRow& r = robot.dh()->rows[i];
     const bool revolute = robot.joints()[i].isRevolute();
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value << number(r.a) << YAML::Key << "alpha" << YAML::Value
-        << number(radToDeg(r.alpha));
-    if (revolute) out << YAML::Key << "d" << YAML::Value << number(r.d) << YAML::Key << "offset" << YAML::Value << number(radToDeg(r.theta));
-    else out << YAML::Key << "theta" << YAML::Value << number(radToDeg(r.theta)) << YAML::Key << "offset" << YAML::Value << number(r.d);
+        << emit::degrees(r.alpha);
+    if (revolute) out << YAML::Key << "d" << YAML::Value << number(r.d) << YAML::Key << "offset" << YAML::Value << emit::degrees(r.theta);
+    else out << YAML::Key << "theta" << YAML::Value << emit::degrees(r.theta) << YAML::Key << "offset" << YAML::Value << number(r.d);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -82,11 +101,11 @@ void dhTable(YAML::Emitter& out, const Robot& robot) {
 
 /// "Rz(q1 + 90)", "tx(0.5)": degrees for rotations, m for translations, every digit kept.
 std::string etsFactorText(const ElementaryTransform& e, const Robot& robot) {
-  const double value = e.rotation ? radToDeg(e.value) : e.value;
+  const auto shown = [&](double value) { return e.rotation ? emit::degrees(value) : number(value); };
   std::string text = std::string(e.rotation ? "R" : "t") + "xyz"[static_cast<int>(e.axis)] + "(";
-  if (!e.isJoint()) return text + number(value) + ")";
+  if (!e.isJoint()) return text + shown(e.value) + ")";
   text += robot.joints()[e.joint].name;
-  if (value != 0.0) text += (value < 0.0 ? " - " : " + ") + number(std::abs(value));
+  if (e.value != 0.0) text += (e.value < 0.0 ? " - " : " + ") + shown(std::abs(e.value));
   return text + ")";
 }
 
@@ -151,16 +170,21 @@ void emit::robot(YAML::Emitter& out, const Robot& robot, const std::string& fold
   out << YAML::EndMap;
 }
 
-std::string robotFileText(const Robot& robot, const std::string& folder) {
+std::string robotFileText(const Robot& robot, const std::string& folder, const std::vector<std::string>& comments) {
+  std::string header;  // yaml-cpp's comments would join lines; a comment block is plain text before the map
+  for (const std::string& comment : comments) {
+    std::string line = comment;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    header += "# " + line + "\n";
+  }
   YAML::Emitter out;
-  out << YAML::Comment("Written by Kinelab from the robot as edited.") << YAML::Newline;
   emit::robot(out, robot, folder);
-  return emit::finished(out, "robot file writer");
+  return header + emit::finished(out, "robot file writer");
 }
 
-void saveRobotFile(const Robot& robot, const std::string& path) {
+void saveRobotFile(const Robot& robot, const std::string& path, const std::vector<std::string>& comments) {
   const std::string folder = std::filesystem::absolute(path).parent_path().string();
-  writeFileAtomically(path, robotFileText(robot, folder));
+  writeFileAtomically(path, robotFileText(robot, folder, comments));
 }
 
 }  // namespace kinelab

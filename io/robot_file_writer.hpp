@@ -4,15 +4,19 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "robot.hpp"
 
 namespace kinelab {
 
-/// The file's text, in the robot's primary description (dh, ets or screws). Mesh paths are
-/// written relative to `folder` (the file's folder).
-std::string robotFileText(const Robot& robot, const std::string& folder);
+/// The comment a saved robot file starts with unless the caller gives its own.
+inline const std::vector<std::string> kEditedRobotComment{"Written by Kinelab from the robot as edited."};
+
+/// The file's text, in the robot's primary description (dh, ets or screws), after `comments` (one
+/// comment line each). Mesh paths are written relative to `folder` (the file's folder).
+std::string robotFileText(const Robot& robot, const std::string& folder, const std::vector<std::string>& comments = kEditedRobotComment);
 /// Writes it to `path`; throws std::runtime_error naming the file when it cannot.
-void saveRobotFile(const Robot& robot, const std::string& path);
+void saveRobotFile(const Robot& robot, const std::string& path, const std::vector<std::string>& comments = kEditedRobotComment);
 
 }  // namespace kinelab

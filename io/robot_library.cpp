@@ -41,9 +41,9 @@ std::string resolveAsset(const std::string& folder, const std::string& name_or_p
 
 std::vector<std::string> presetNames() { return assetNames("robots"); }
 
-Robot loadRobot(const std::string& name_or_path) {
+Robot loadRobot(const std::string& name_or_path, const UrdfOptions& urdf) {
   const std::string file = resolveAsset("robots", name_or_path, "robot file or preset", "presets");
-  return isUrdfPath(file) ? loadUrdfFile(file) : loadRobotFile(file);
+  return isUrdfPath(file) ? loadUrdfFile(file, urdf) : loadRobotFile(file);
 }
 
 }  // namespace kinelab

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "robot.hpp"
+#include "urdf_file.hpp"
 
 namespace kinelab {
 
@@ -23,10 +24,10 @@ std::string resolveAsset(const std::string& folder, const std::string& name_or_p
 /// Names of the presets, sorted (e.g. "panda", "planar-2r", "puma560", "seed-scara", "stanford").
 std::vector<std::string> presetNames();
 
-/// The robot named `name_or_path`: an existing file path is read as a robot file; otherwise a preset
-/// of that name. Throws FileError for a bad file, std::invalid_argument naming the presets when
-/// neither exists.
-Robot loadRobot(const std::string& name_or_path);
+/// The robot named `name_or_path`: an existing file path is read as a robot file (a URDF file by
+/// `urdf`); otherwise a preset of that name. Throws FileError for a bad file, std::invalid_argument
+/// naming the presets when neither exists.
+Robot loadRobot(const std::string& name_or_path, const UrdfOptions& urdf = {});
 
 /// The name of the default robot, the seed report's SCARA.
 inline constexpr const char* kDefaultRobot = "seed-scara";

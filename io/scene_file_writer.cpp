@@ -15,7 +15,7 @@ namespace {
 using emit::number;
 
 /// A joint value in the file's units: degrees for a revolute joint, m for a prismatic one.
-double jointValue(const Robot& robot, int j, double value) { return robot.joints()[j].isRevolute() ? radToDeg(value) : value; }
+std::string jointValue(const Robot& robot, int j, double value) { return robot.joints()[j].isRevolute() ? emit::degrees(value) : number(value); }
 
 void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& folder) {
   out << YAML::Key << "robot" << YAML::Value;
@@ -31,20 +31,20 @@ void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& f
 
 void initial(YAML::Emitter& out, const SceneFile& scene) {
   out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q" << YAML::Value << YAML::BeginSeq;
-  for (int j = 0; j < scene.robot.dof(); ++j) out << number(jointValue(scene.robot, j, scene.initial_q[j]));
+  for (int j = 0; j < scene.robot.dof(); ++j) out << (jointValue(scene.robot, j, scene.initial_q[j]));
   out << YAML::EndSeq << YAML::EndMap;
 }
 
 void orientations(YAML::Emitter& out, const PathPlan& plan) {
   if (!plan.tool_angles.empty()) {
     out << YAML::Key << "tool_angle" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const double angle : plan.tool_angles) out << number(radToDeg(angle));
+    for (const double angle : plan.tool_angles) out << emit::degrees(angle);
     out << YAML::EndSeq;
   } else if (!plan.rotations.empty()) {
     out << YAML::Key << "rpy" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const Eigen::Matrix3d& R : plan.rotations) {
       const EulerAngles rpy = rpyFromRotation(R);
-      emit::numbers(out, {radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third)});
+      emit::angles(out, {rpy.first, rpy.second, rpy.third});
     }
     out << YAML::EndSeq;
   }
@@ -71,7 +71,7 @@ void segment(YAML::Emitter& out, const PathPlan& plan, std::size_t i) {
     case SegmentKind::CentreArc:
       out << YAML::Key << "centre" << YAML::Value;
       emit::point(out, centreArcCentre(plan.waypoints[i], plan.waypoints[i + 1], s.axis, s.angle));
-      out << YAML::Key << "angle" << YAML::Value << number(radToDeg(s.angle));
+      out << YAML::Key << "angle" << YAML::Value << emit::degrees(s.angle);
       break;
     case SegmentKind::Circle:
       out << YAML::Key << "centre" << YAML::Value;
@@ -122,14 +122,14 @@ void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
         << secondaryObjectiveName(o.secondary) << YAML::Key << "k0" << YAML::Value << number(o.k0) << YAML::EndMap;
   if (o.joint_rate_limit) {
     out << YAML::Key << "joint_rate_limit" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (int j = 0; j < robot.dof(); ++j) out << number(jointValue(robot, j, (*o.joint_rate_limit)[j]));
+    for (int j = 0; j < robot.dof(); ++j) out << (jointValue(robot, j, (*o.joint_rate_limit)[j]));
     out << YAML::EndSeq;
   }
   if (o.joint_rate_override) {
     const auto [joint, rate] = *o.joint_rate_override;
     out << YAML::Key << "rate_override" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value
         << YAML::DoubleQuoted << robot.joints()[joint].name << YAML::Key << "rate" << YAML::Value
-        << number(jointValue(robot, joint, rate)) << YAML::EndMap;
+        << (jointValue(robot, joint, rate)) << YAML::EndMap;
   }
   out << YAML::Key << "divergence_bound" << YAML::Value << number(o.divergence_bound);
   if (o.settle_time) out << YAML::Key << "settle_time" << YAML::Value << number(*o.settle_time);
@@ -158,8 +158,8 @@ void display(YAML::Emitter& out, const SceneDisplay& d) {
   out << YAML::Key << "display" << YAML::Value << YAML::BeginMap << YAML::Key << "time" << YAML::Value << number(d.time)
       << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(d.camera);
   if (d.projection) out << YAML::Key << "projection" << YAML::Value << kProjectionNames.name(*d.projection);
-  if (d.azimuth) out << YAML::Key << "azimuth" << YAML::Value << number(radToDeg(*d.azimuth));
-  if (d.elevation) out << YAML::Key << "elevation" << YAML::Value << number(radToDeg(*d.elevation));
+  if (d.azimuth) out << YAML::Key << "azimuth" << YAML::Value << emit::degrees(*d.azimuth);
+  if (d.elevation) out << YAML::Key << "elevation" << YAML::Value << emit::degrees(*d.elevation);
   if (d.distance) out << YAML::Key << "distance" << YAML::Value << number(*d.distance);
   viewItems(out, "show", d.show);
   viewItems(out, "hide", d.hide);

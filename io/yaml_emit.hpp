@@ -16,8 +16,13 @@ namespace kinelab::emit {
 /// The shortest text that reads back as exactly this double (and 0 for -0), for a plain scalar
 /// (the emitter's own doubles carry 17 digits: 0.1 would read 0.10000000000000001).
 std::string number(double value);
+/// An angle in degrees: the shortest text that the readers' degree conversion (x pi/180) turns back
+/// into exactly `radians` ("90" for pi/2, where radToDeg would give 89.99999999999999).
+std::string degrees(double radians);
 /// [a, b, c] in flow style.
 void numbers(YAML::Emitter& out, std::initializer_list<double> values);
+/// [a, b, c] in flow style, each an angle in degrees.
+void angles(YAML::Emitter& out, std::initializer_list<double> radians);
 void point(YAML::Emitter& out, const Eigen::Vector3d& p);
 /// {translation: [x, y, z], rpy: [roll, pitch, yaw]} in m and degrees.
 void transform(YAML::Emitter& out, const Eigen::Isometry3d& T);

@@ -18,6 +18,7 @@ add_executable(kinelab_tests
   test_atomic_file.cpp
   test_clik.cpp
   test_descriptions.cpp
+  test_description_conversion.cpp
   test_dh_conversion.cpp
   test_ets_text.cpp
   test_fast_trig.cpp
@@ -36,6 +37,7 @@ add_executable(kinelab_tests
   test_seed_formulas.cpp
   test_spherical_wrist_ik.cpp
   test_urdf_file.cpp
+  test_urdf_file_writer.cpp
   test_workspace.cpp
   test_yaml_document.cpp
 )

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
@@ -13,6 +14,7 @@
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "robot_library.hpp"
+#include "text_file.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -121,6 +123,52 @@ TEST(Cli, AUrdfFileIsARobotWhereverAPresetIs) {
   const auto a = jsonOf(urdf)["pose"].get<std::vector<std::vector<double>>>(), b = jsonOf(preset)["pose"].get<std::vector<std::vector<double>>>();
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[r][c], b[r][c], 1e-12) << r << ", " << c;  // rounding of two chains
+}
+
+TEST(Cli, ConvertWritesADerivedTableAndAUrdfThatReadBackWithTheSameFk) {
+  const std::string folder = (std::filesystem::temp_directory_path() / "kinelab-cli-convert").string();
+  std::filesystem::create_directories(folder);
+  const CliRun yaml = runKinelab(std::string("convert ") + KINELAB_TEST_DATA + "/ur5-like.urdf -o " + folder + "/ur5.yaml --dh modified");
+  ASSERT_EQ(yaml.status, 0) << yaml.out;
+  EXPECT_TRUE(contains(yaml.out, "as a modified D-H table")) << yaml.out;
+  EXPECT_TRUE(contains(yaml.out, "row 2: axes 2 and 3 are parallel")) << yaml.out;
+  EXPECT_TRUE(contains(yaml.out, "Largest FK difference from the source, read back from the file:")) << yaml.out;
+  const std::string text = readTextFile(folder + "/ur5.yaml");
+  EXPECT_TRUE(contains(text, "# Choice: row 1: axes 1 and 2 meet")) << text;
+  EXPECT_TRUE(contains(text, "convention: modified")) << text;
+  // The derived file and a URDF of it give the URDF's pose.
+  const CliRun urdf = runKinelab("convert " + folder + "/ur5.yaml -o " + folder + "/ur5.urdf");
+  ASSERT_EQ(urdf.status, 0) << urdf.out;
+  const auto pose = [](const CliRun& run) { return jsonOf(run)["pose"].get<std::vector<std::vector<double>>>(); };
+  const auto a = pose(runKinelab(std::string("fk ") + KINELAB_TEST_DATA + "/ur5-like.urdf 10 20 30 40 50 60 --deg --json"));
+  const auto b = pose(runKinelab("fk " + folder + "/ur5.yaml 10 20 30 40 50 60 --deg --json"));
+  const auto c = pose(runKinelab("fk " + folder + "/ur5.urdf 10 20 30 40 50 60 --deg --json"));
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(a[r][k], b[r][k], 1e-10) << r << ", " << k;
+      EXPECT_NEAR(a[r][k], c[r][k], 1e-10) << r << ", " << k;
+    }
+  EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.urdf --dh standard").status, 2);
+  EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.txt").status, 2);
+  EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.yaml --as ets --dh standard").status, 2);
+  const CliRun ets = runKinelab("convert puma560 -o " + folder + "/puma-ets.yaml --as ets");
+  EXPECT_EQ(ets.status, 0) << ets.out;
+  EXPECT_TRUE(contains(readTextFile(folder + "/puma-ets.yaml"), "ets: [")) << readTextFile(folder + "/puma-ets.yaml");
+  std::filesystem::remove_all(folder);
+}
+
+TEST(Cli, TipPicksTheChainOfAUrdfWithSeveralLeaves) {
+  const std::string file = (std::filesystem::temp_directory_path() / "kinelab-two-leaves.urdf").string();
+  std::ofstream(file) << ("<robot name=\"y\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+                  "<joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><origin xyz=\"0 0 1\"/></joint>"
+                  "<joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/><origin xyz=\"1 0 0\"/></joint></robot>");
+  const CliRun refused = runKinelab("fk " + file + " 0");
+  EXPECT_NE(refused.status, 0);
+  EXPECT_TRUE(contains(refused.out, "several leaf links ('b', 'c')")) << refused.out;
+  const CliRun to_b = runKinelab("fk " + file + " 0 --tip b --json");
+  ASSERT_EQ(to_b.status, 0) << to_b.out;
+  EXPECT_NEAR(jsonOf(to_b)["position"][2].get<double>(), 1.0, 1e-15);
+  std::filesystem::remove(file);
 }
 
 TEST(Cli, ClosedFormIkOnSphericalWristArmsListsEveryNamedBranch) {

@@ -10,6 +10,7 @@
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "json_writer.hpp"
+#include "robot_argument.hpp"
 #include "path_feasibility.hpp"
 #include "robot_library.hpp"
 #include "scene_file.hpp"
@@ -107,14 +108,14 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
 }
 
 WorkspaceRequest parseWorkspaceRequest(const CommandLine& line) {
-  line.allowOnly({"output", "samples", "grid", "seed", "manipulability", "nearest-limit"});
+  line.allowOnly(withUrdfOptions({"output", "samples", "grid", "seed", "manipulability", "nearest-limit"}));
   if (line.positional.size() != 1) throw UsageError("'workspace' takes one ROBOT or SCENE");
   const std::string output = line.textOption("output");
   if (output.empty()) throw UsageError("'workspace' needs -o FILE.ply or -o FILE.csv");
   checkCloudFileName(output);
   // A scene name or file gives its robot; otherwise a robot preset or file.
   const std::string& name = line.positional[0];
-  WorkspaceRequest request{namesScene(name) ? loadScene(name).robot : loadRobot(name), {}, output};
+  WorkspaceRequest request{namesScene(name) ? loadScene(name).robot : loadRobot(name, urdfOptions(line)), {}, output};
   WorkspaceOptions& options = request.options;
   options.samples = line.countOption("samples", options.samples, ranges::kWorkspaceSamples);
   options.seed = static_cast<std::uint64_t>(line.countOption("seed", 1, ranges::kSeed));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "name_table.hpp"
 #include "number_range.hpp"
 #include "usage_error.hpp"
 
@@ -30,6 +31,17 @@ struct CommandLine {
   }
   std::string textOption(const std::string& name, const std::string& fallback = "") const;
 };
+
+/// --option's value as the value it names in `table`, or none when the option is absent; a
+/// UsageError listing the names for any other value.
+template <class Enum, std::size_t N>
+std::optional<Enum> choiceIfGiven(const CommandLine& line, const std::string& option, const NameTable<Enum, N>& table) {
+  if (!line.options.count(option)) return std::nullopt;
+  const std::string value = line.textOption(option);
+  const std::optional<Enum> chosen = table.parse(value);
+  if (!chosen) throw UsageError("--" + option + ": '" + value + "' is not one of " + table.list());
+  return chosen;
+}
 
 /// Options that take a value; every other "--x" is a flag. Values like "-0.5" are never options.
 /// An option given twice is a UsageError (the second would silently win).

@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "clik_commands.hpp"
+#include "convert_command.hpp"
 #include "kinematics_commands.hpp"
+#include "robot_argument.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
@@ -25,7 +27,8 @@ bool hasDisplay() {
 }  // namespace
 
 const std::vector<std::string>& valuedOptions(const std::string& command) {
-  static const std::vector<std::string> others{"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed"};
+  static const std::vector<std::string> others =
+      withUrdfOptions({"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as"});
   if (command == "render") return renderValuedOptions();
   if (command == "plot") return plotValuedOptions();
   return command == "gui" ? guiValuedOptions() : others;
@@ -45,6 +48,7 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   if (c == "workspace") return runWorkspace(line, out);
   if (c == "render") return runRender(line, out);
   if (c == "plot") return runPlot(line, out);
+  if (c == "convert") return runConvert(line, out);
   unknownCommand(line);
 }
 
@@ -66,6 +70,8 @@ void checkCommand(const CommandLine& line) {
     applyRequest(request, document, view);
   } else if (c == "plot") {
     checkPlotCommand(line);
+  } else if (c == "convert") {
+    parseConvertRequest(line);
   } else if (c == "gui" || c.empty()) {
     parseGuiRequest(line);
   } else {

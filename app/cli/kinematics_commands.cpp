@@ -8,6 +8,7 @@
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "json_writer.hpp"
+#include "robot_argument.hpp"
 #include "numerical_ik.hpp"
 #include "orientation.hpp"
 #include "robot_library.hpp"
@@ -63,11 +64,6 @@ void writeLimitWarnings(JsonWriter& json, const Robot& robot, const Eigen::Vecto
     json.key("upper").value(j.upper).endObject();
   }
   json.endArray();
-}
-
-Robot robotArgument(const CommandLine& line) {
-  if (line.positional.empty()) throw UsageError("'" + line.command + "' needs a ROBOT (a preset name or a robot file)");
-  return loadRobot(line.positional[0]);
 }
 
 void writeEuler(JsonWriter& json, const EulerAngles& e, const char* a, const char* b, const char* c) {
@@ -177,7 +173,7 @@ void writeJacobianJson(JsonWriter& json, const Robot& robot, const Eigen::Vector
 }  // namespace
 
 int runFk(const CommandLine& line, std::ostream& out) {
-  line.allowOnly({"deg", "json", "frames"});
+  line.allowOnly(withUrdfOptions({"deg", "json", "frames"}));
   const Robot robot = robotArgument(line);
   const Eigen::VectorXd q = readConfiguration(line, robot, 1);
   const Eigen::Isometry3d pose = forwardKinematics(robot, q);
@@ -210,7 +206,7 @@ int runFk(const CommandLine& line, std::ostream& out) {
 }
 
 int runJacobian(const CommandLine& line, std::ostream& out) {
-  line.allowOnly({"deg", "json"});
+  line.allowOnly(withUrdfOptions({"deg", "json"}));
   const Robot robot = robotArgument(line);
   const Eigen::VectorXd q = readConfiguration(line, robot, 1);
   if (line.flag("json")) {
@@ -230,7 +226,7 @@ int runJacobian(const CommandLine& line, std::ostream& out) {
 }
 
 IkRequest parseIkRequest(const CommandLine& line) {
-  line.allowOnly({"deg", "json", "numerical", "max-iter"});
+  line.allowOnly(withUrdfOptions({"deg", "json", "numerical", "max-iter"}));
   IkRequest r(robotArgument(line));
   const std::size_t values = line.positional.size() - 1;
   r.scara = ScaraGeometry::fromRobot(r.robot, &r.not_scara);

@@ -32,16 +32,6 @@ std::optional<double> degreesIfGiven(const CommandLine& line, const std::string&
   return radToDeg(checkedNumber(line.textOption(name), "--" + name, ranges::kAngle, degToRad(1.0)));
 }
 
-/// --option's value as the value it names in `table`, or none when the option is absent.
-template <class Enum, std::size_t N>
-std::optional<Enum> choiceIfGiven(const CommandLine& line, const std::string& option, const NameTable<Enum, N>& table) {
-  if (!line.options.count(option)) return std::nullopt;
-  const std::string value = line.textOption(option);
-  const std::optional<Enum> chosen = table.parse(value);
-  if (!chosen) throw UsageError("--" + option + ": '" + value + "' is not one of " + table.list());
-  return chosen;
-}
-
 /// A comma list of view items.
 std::vector<ViewItem> viewItems(const CommandLine& line, const std::string& option) {
   std::vector<ViewItem> items;
