@@ -6,6 +6,7 @@
 # frame, on a worker thread), how it is looked at, and the only way from those to a Scene.
 add_library(kinelab_app_core STATIC
   core/clik_figures.cpp
+  core/derived_table.cpp
   core/document_history.cpp
   core/frame_scene.cpp
   core/ik_branches.cpp

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "dh_conversion.hpp"
+#include "fk_comparison.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file.hpp"
 #include "robot_library.hpp"
@@ -511,6 +512,40 @@ TEST(AppState, ASCARAsNewPathCarriesItsToolAngleAndAPlanarArmsStaysInItsPlane) {
   EXPECT_TRUE(motion(state).plan.rotations.empty());
   EXPECT_DOUBLE_EQ(motion(state).plan.waypoints[1].z(), 0.0);
   EXPECT_LT(run(state).rms_error_after_settling, 1e-6);
+}
+
+TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
+  AppState state;
+  loadSettled(state, "seed-inverse");
+  queueDroppedFiles(state, {dataFile("ur5-like.urdf")});
+  applySettled(state);
+  ASSERT_EQ(state.document->robot.name(), "ur5-like") << state.status;
+  EXPECT_EQ(state.file_box, dataFile("ur5-like.urdf"));
+  const std::optional<DerivedTable> table = deriveTable(state.document);
+  ASSERT_TRUE(table && table->derived) << (table ? table->error : "no table");
+  EXPECT_EQ(table->origin, "derived from URDF");
+  EXPECT_LT(table->difference.position, 1e-12);
+  EXPECT_LT(table->difference.rotation, 1e-12);
+  EXPECT_EQ(table->difference.samples, 1000);
+  // "use this table": the robot becomes its D-H description, with the same FK; undo goes back.
+  state.draft.robot = draftOf(table->derived->robot);
+  state.queueChange(kRobotPart, "D-H table derived");
+  applySettled(state);
+  ASSERT_TRUE(state.document->robot.dh().has_value()) << state.draft_fault.message;
+  EXPECT_FALSE(deriveTable(state.document)) << "a robot with its own table needs none derived";
+  const Robot urdf = loadRobot(dataFile("ur5-like.urdf"));
+  EXPECT_LT(largestFkDifference(urdf, state.document->robot).position, 1e-12);
+  // Saved as URDF, it reads back the same.
+  const std::string saved = (std::filesystem::temp_directory_path() / "kinelab-app-saved.urdf").string();
+  state.queue(ActionKind::SaveRobot, saved);
+  applySettled(state);
+  EXPECT_LT(largestFkDifference(urdf, loadRobot(saved)).position, 1e-12);
+  std::filesystem::remove(saved);
+  // Several files: the first loads, the others are named as left alone.
+  queueDroppedFiles(state, {"seed-scara", "panda"});
+  EXPECT_TRUE(state.status.find("loading the first, seed-scara") != std::string::npos) << state.status;
+  applySettled(state);
+  EXPECT_EQ(state.document->robot.name(), "seed-scara");
 }
 
 }  // namespace

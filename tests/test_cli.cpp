@@ -171,6 +171,30 @@ TEST(Cli, TipPicksTheChainOfAUrdfWithSeveralLeaves) {
   std::filesystem::remove(file);
 }
 
+TEST(Cli, RenderFindsAUrdfsPackageMeshesThroughThePackagePath) {
+  const std::filesystem::path root = std::filesystem::temp_directory_path() / "kinelab-cli-packages";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "kpkg" / "meshes");
+  // The URDF sits apart from the package, so that the search beside it does not find the mesh.
+  const std::filesystem::path apart = std::filesystem::temp_directory_path() / "kinelab-cli-urdf-apart";
+  std::filesystem::create_directories(apart);
+  std::filesystem::copy_file(assetDirectory() + "/meshes/seed-scara/link1.obj", root / "kpkg" / "meshes" / "link1.obj");
+  const std::string urdf = (apart / "arm.urdf").string();
+  std::ofstream(urdf) << "<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"><visual><geometry>"
+                         "<mesh filename=\"package://kpkg/meshes/link1.obj\"/></geometry></visual></link>\n"
+                         "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/>"
+                         "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>\n";
+  const std::string png = (root / "arm.png").string();
+  const CliRun missing = runKinelab("render " + urdf + " -o " + png + " --size 64x64");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(contains(missing.out, "arm.urdf:1: link 'b' visual mesh: no such mesh file 'package://kpkg/meshes/link1.obj'")) << missing.out;
+  const CliRun found = runKinelab("render " + urdf + " -o " + png + " --size 64x64 --package-path /nowhere:" + root.string());
+  EXPECT_EQ(found.status, 0) << found.out;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  std::filesystem::remove_all(root);
+  std::filesystem::remove_all(apart);
+}
+
 TEST(Cli, ClosedFormIkOnSphericalWristArmsListsEveryNamedBranch) {
   const CliRun run = runKinelab("ik puma560 0.5 0.2 0.3 180 0 0 --deg --json");
   ASSERT_EQ(run.status, 0) << run.out;

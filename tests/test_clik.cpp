@@ -278,5 +278,34 @@ TEST(Clik, ToolAngleTaskTurnsTheToolAlongThePath) {
   EXPECT_GT(std::abs(r.log.at(r.log.rows - 1, q4) - r.log.at(0, q4)), 1.0);  // q4 turned with the tool
 }
 
+TEST(Clik, AContinuousJointTurnsPastHalfATurnWithoutLeavingLimits) {
+  // A planar 2R arm whose shoulder is continuous sweeps its tool twice around the base: q1 runs
+  // through 720 deg. With q1 revolute in [-180, 180] deg the same run leaves its limits.
+  const std::string text = R"(name: sweep
+robot:
+  name: planar-2r-continuous
+  units: {angle: deg, length: m}
+  joints:
+    - {name: q1, type: JOINT}
+    - {name: q2, type: revolute, limits: [-180, 180]}
+  dh: {convention: standard, rows: [{a: 1, alpha: 0, d: 0}, {a: 1, alpha: 0, d: 0}]}
+units: {angle: deg, length: m}
+initial: {from: path-start}
+path:
+  waypoints: [[1.5, 0, 0], [1.5, 0, 0]]
+  segments:
+    - {type: circle, centre: [0, 0, 0], axis: [0, 0, 1], turns: 2, duration: 8, timing: quintic}
+clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y]}
+)";
+  const SceneFile continuous = parseSceneFile(replacedIn(text, "type: JOINT", "type: continuous"), "sweep.yaml");
+  const ClikResult r = runClik(continuous.robot, continuous.path, continuous.initial_q, continuous.clik);
+  EXPECT_TRUE(r.violations.empty());
+  EXPECT_TRUE(r.stop_reason.empty()) << r.stop_reason;
+  EXPECT_GT(columnMax(r.log, "q1"), 3.5 * kPi) << "q1 went round twice";
+  EXPECT_LT(columnMax(r.log, "err_norm", 0.05), 1e-5);
+  const SceneFile limited = parseSceneFile(replacedIn(text, "type: JOINT", "type: revolute, limits: [-180, 180]"), "sweep.yaml");
+  EXPECT_FALSE(runClik(limited.robot, limited.path, limited.initial_q, limited.clik).violations.empty());
+}
+
 }  // namespace
 }  // namespace kinelab::test

@@ -65,7 +65,7 @@ void checkCommand(const CommandLine& line) {
     parseWorkspaceRequest(line);
   } else if (c == "render") {
     const RenderRequest request = parseRenderRequest(line);
-    SceneDocument document = loadDocument(request.subject);
+    SceneDocument document = loadDocument(request.subject, request.urdf);
     ViewState view = initialView(document);
     applyRequest(request, document, view);
   } else if (c == "plot") {

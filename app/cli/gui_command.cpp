@@ -1,10 +1,12 @@
 // `kinelab gui`'s options.
 #include "gui_command.hpp"
 
+#include "robot_argument.hpp"
+
 namespace kinelab {
 
 const std::vector<std::string>& guiValuedOptions() {
-  static const std::vector<std::string> names{"frames", "state", "screenshot", "places", "ui-scale"};
+  static const std::vector<std::string> names{"frames", "state", "screenshot", "places", "ui-scale", "tip", "package-path"};
   return names;
 }
 
@@ -15,6 +17,7 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
   if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
   GuiRequest request;
   if (!line.positional.empty()) request.subject = line.positional[0];
+  request.urdf = urdfOptions(line);
   if (line.options.count("ui-scale")) request.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
   request.max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
   request.state = line.textOption("state");

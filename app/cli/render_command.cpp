@@ -95,7 +95,7 @@ int writeVideo(const RenderRequest& request, int frames, const SceneResults& res
 
 /// The request's document and view, loaded and applied (checked before anything is computed).
 std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const RenderRequest& request) {
-  SceneDocument document = loadDocument(request.subject);
+  SceneDocument document = loadDocument(request.subject, request.urdf);
   ViewState view = initialView(document);
   applyRequest(request, document, view);
   return {std::make_shared<const SceneDocument>(std::move(document)), view};

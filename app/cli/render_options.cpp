@@ -1,6 +1,8 @@
 // Parsing `kinelab render`'s options and checking them before anything is loaded.
 #include "render_options.hpp"
 
+#include "robot_argument.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -75,7 +77,7 @@ const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
                                               "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
                                               "point-size", "frames", "bench", "msaa", "ui-scale", "edit", "video", "fps", "speed",
-                                              "cloud-opacity"};
+                                              "cloud-opacity", "tip", "package-path"};
   return names;
 }
 
@@ -103,6 +105,7 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   if (line.positional.size() != 1) throw UsageError("'render' takes one SCENE or ROBOT");
   RenderRequest r;
   r.subject = line.positional[0];
+  r.urdf = urdfOptions(line);
   r.output = line.textOption("output");
   r.bench = static_cast<int>(line.countOption("bench", 0, ranges::kFrames));
   if (r.output.empty() && r.bench == 0 && !line.options.count("video"))

@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "urdf_file.hpp"
 #include "view_state.hpp"
 
 namespace kinelab {
 
 struct RenderRequest {
   std::string subject;  ///< a scene or robot, by name or path
+  UrdfOptions urdf;     ///< how a URDF subject is read (--tip, --package-path)
   std::string output;   ///< PNG path; with frames > 1 the frame number goes before ".png"
   int width = 1280, height = 720;
   int msaa = 4;  ///< samples per pixel (Mesa's llvmpipe resolves them deterministically)

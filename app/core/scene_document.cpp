@@ -58,11 +58,11 @@ SceneDocument sceneDocument(SceneFile scene) {
 
 }  // namespace
 
-SceneDocument loadDocument(const std::string& name_or_path) {
+SceneDocument loadDocument(const std::string& name_or_path, const UrdfOptions& urdf) {
   if (namesScene(name_or_path)) return sceneDocument(loadScene(name_or_path));
   std::optional<Robot> loaded;
   try {
-    loaded = loadRobot(name_or_path);
+    loaded = loadRobot(name_or_path, urdf);
   } catch (const std::invalid_argument& e) {
     std::string scenes;
     for (const std::string& name : sceneNames()) scenes += (scenes.empty() ? "" : ", ") + name;

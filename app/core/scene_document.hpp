@@ -13,6 +13,7 @@
 #include "robot.hpp"
 #include "scene_builder.hpp"
 #include "scene_file.hpp"
+#include "urdf_file.hpp"
 #include "workspace_display.hpp"
 
 namespace kinelab {
@@ -69,9 +70,9 @@ struct SceneDocument {
   DocumentStamps stamps;
 };
 
-/// Loads `name_or_path` (a built-in scene, a scene file, a preset or a robot file), every part
-/// freshly stamped. Throws FileError / std::invalid_argument with the reason.
-SceneDocument loadDocument(const std::string& name_or_path);
+/// Loads `name_or_path` (a built-in scene, a scene file, a preset, a robot file or a URDF file read
+/// by `urdf`), every part freshly stamped. Throws FileError / std::invalid_argument with the reason.
+SceneDocument loadDocument(const std::string& name_or_path, const UrdfOptions& urdf = {});
 
 /// The document as a scene file's content, for saving; throws std::invalid_argument for a bare
 /// robot (a scene needs a path). The display section lists every view item shown and hidden.

@@ -11,6 +11,8 @@
 #include "path_authoring.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file_writer.hpp"
+#include "urdf_file.hpp"
+#include "urdf_file_writer.hpp"
 #include "scene_file_writer.hpp"
 
 namespace kinelab {
@@ -211,7 +213,8 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
-      saveRobotFile(state.document->robot, action.text);
+      if (isUrdfPath(action.text)) saveUrdfFile(state.document->robot, action.text);
+      else saveRobotFile(state.document->robot, action.text);
       state.say("saved the robot to " + action.text);
       return;
     case ActionKind::SaveScene:
@@ -227,7 +230,7 @@ void apply(AppState& state, const Action& action, double aspect) {
 
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect) {
   try {
-    auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path));
+    auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path, state.urdf));
     state.subject = name_or_path;
     state.history.clear();
     state.view = initialView(*document);
@@ -244,6 +247,15 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);
   }
+}
+
+void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  state.file_box = paths.front();
+  state.queue(ActionKind::Load, paths.front());
+  if (paths.size() > 1)
+    state.say("dropped " + std::to_string(paths.size()) + " files: loading the first, " + paths.front() + " (one robot or scene at a time)",
+              Severity::Warning);
 }
 
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "clik_figures.hpp"
+#include "derived_table.hpp"
 #include "document_history.hpp"
 #include "export_paths.hpp"
 #include "ik_branches.hpp"
@@ -103,6 +104,8 @@ struct AppState {
   double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
 
   std::string file_box;                ///< the Robot panel's path box
+  UrdfOptions urdf;                    ///< how URDF files are read (gui --tip, --package-path)
+  std::optional<DerivedTable> derived_table;  ///< the Robot panel's D-H table of a robot without one, for `document`
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
   JogTarget jog_target;  ///< the Cartesian jog's (SCARA: position and tool angle; others: position and roll-pitch-yaw)
@@ -159,6 +162,9 @@ struct AppState {
 /// Loads the scene or robot and asks for its results; on failure keeps what was shown and says why
 /// in the status line. `aspect` is the 3-D view's, for framing the camera.
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect);
+/// Files dropped onto the window: the first (a scene, robot or URDF file) is loaded at the next
+/// applyPending, as if typed into the Robot panel's path box; the others are named as left alone.
+void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths);
 /// Makes `document` the committed one without an undo step (a load, an undo, a still's request):
 /// the draft follows it and its results are asked for.
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document);

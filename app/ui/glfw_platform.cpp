@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 
 #include <stdexcept>
+#include <utility>
 
 #include "gl_api.hpp"
 
@@ -34,7 +35,15 @@ GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
+  // ImGui's GLFW backend leaves the user pointer and the drop callback alone.
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetDropCallback(window_, [](GLFWwindow* window, int count, const char** paths) {
+    auto* platform = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
+    for (int i = 0; i < count; ++i) platform->dropped_.emplace_back(paths[i]);
+  });
 }
+
+std::vector<std::string> GlfwPlatform::takeDroppedPaths() { return std::exchange(dropped_, {}); }
 
 GlfwPlatform::~GlfwPlatform() {
   glfwDestroyWindow(window_);

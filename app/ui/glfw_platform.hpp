@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "platform.hpp"
 
@@ -28,11 +29,14 @@ class GlfwPlatform : public Platform {
   bool shouldClose() const;
   /// Window size in screen coordinates (what the settings remember).
   FramebufferSize windowSize() const;
+  /// The paths of files dropped onto the window since the last call (GLFW's drop callback).
+  std::vector<std::string> takeDroppedPaths();
 
  private:
   GLFWwindow* window_ = nullptr;
   int windowed_[4] = {0, 0, 0, 0};  ///< x, y, width, height before going fullscreen
   bool fullscreen_ = false;
+  std::vector<std::string> dropped_;
 };
 
 }  // namespace kinelab

@@ -96,6 +96,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   std::vector<std::string> problems;
   const std::string settings_file = settingsPath();
   AppState state;
+  state.urdf = request.urdf;
   state.record_places = !request.places.empty();
   state.presentation = request.fullscreen;
   state.settings = loadSettings(settings_file, problems);
@@ -111,6 +112,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   std::vector<double> frame_ms;
   for (long frames = 0; !platform.shouldClose() && !state.quit && (max_frames == 0 || frames < max_frames); ++frames) {
     glfwPollEvents();
+    queueDroppedFiles(state, platform.takeDroppedPaths());
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -181,6 +183,7 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   if (!edit.empty() && edit != "dh" && edit != "gain") throw UsageError("--edit: expected dh or gain");
   HeadlessPlatform headless(request.width, request.height, 1);
   AppState state;
+  state.urdf = request.urdf;
   state.show_timings = false;
   TargetPlatform platform(request.width, request.height);
   AppFrame frame(platform, nullptr, state.settings);
@@ -218,6 +221,7 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
 
 Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, float ui_scale) {
   AppState state;
+  state.urdf = request.urdf;
   state.settings.ui_scale = ui_scale;
   state.settings.light_theme = !request.dark;
   // The panels show the export folder in full: a still of the app must not depend on where it ran.

@@ -16,6 +16,7 @@ namespace kinelab {
 /// asks for (parsed and checked in cli/gui_command.hpp).
 struct GuiRequest {
   std::string subject = kDefaultScene;
+  UrdfOptions urdf;               ///< how URDF files are read, the first and every later one
   std::optional<float> ui_scale;  ///< over the saved settings
   long max_frames = 0;            ///< stop after this many frames (for tests); 0: when closed
   std::string state;              ///< write what the app shows on exit (JSON) here

@@ -10,6 +10,7 @@
 
 #include "angles.hpp"
 #include "dh_conversion.hpp"
+#include "number_range.hpp"
 #include "robot_library.hpp"
 #include "panels.hpp"
 #include "widgets.hpp"
@@ -242,6 +243,71 @@ bool etsTable(AppState& state) {
   return changed;
 }
 
+/// "q2 + 180": row i's joint variable (named by its number: URDF names are long) with its offset,
+/// in the table's units.
+std::string variableText(int i, const Joint& joint, double offset) {
+  const double shown = joint.isRevolute() ? radToDeg(offset) : offset;
+  const std::string name = "q" + std::to_string(i + 1);
+  if (std::abs(shown) < 1e-12) return name;
+  char text[64];
+  std::snprintf(text, sizeof text, " %s %.6g", shown < 0 ? "-" : "+", std::abs(shown));
+  return name + text;
+}
+
+void derivedRows(const Robot& robot) {
+  // Columns as wide as their numbers: the table is read, not edited.
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("derived", 4, flags)) return;
+  for (const char* heading : {"a", "alpha", "d", "theta"}) ImGui::TableSetupColumn(heading);
+  ImGui::TableHeadersRow();
+  for (int i = 0; i < robot.dof(); ++i) {
+    const DhRow& row = robot.dh()->rows[i];
+    const Joint& joint = robot.joints()[i];
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::Text("%.6g", withoutNegativeZero(row.a, 9));
+    ImGui::TableNextColumn();
+    ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.alpha), 9));
+    ImGui::TableNextColumn();
+    if (joint.isRevolute()) ImGui::Text("%.6g", withoutNegativeZero(row.d, 9));
+    else ImGui::TextUnformatted(variableText(i, joint, row.d).c_str());
+    ImGui::TableNextColumn();
+    if (joint.isRevolute()) ImGui::TextUnformatted(variableText(i, joint, row.theta).c_str());
+    else ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.theta), 9));
+  }
+  ImGui::EndTable();
+  hint("m and deg; qi is joint i's variable (in the order of the jog sliders)");
+}
+
+/// A robot without a table of its own (a URDF, ETS or screws) gets one derived beside its
+/// elementary transforms, with how far its FK is from the robot's; "use this table" makes it the
+/// robot's description, to edit (one undo step back).
+void derivedTableView(AppState& state) {
+  if (!state.derived_table || state.derived_table->document != state.document) state.derived_table = deriveTable(state.document);
+  if (!state.derived_table) return;
+  const DerivedTable& table = *state.derived_table;
+  if (!ImGui::TreeNodeEx("D-H table (derived)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!table.derived) {
+    ImGui::TextWrapped("no D-H table: %s", table.error.c_str());
+    ImGui::TreePop();
+    return;
+  }
+  ImGui::TextWrapped("%s by common normals (standard); largest FK difference from the robot: %.2g m, %.2g rad over %d configurations",
+                     table.origin.c_str(), table.difference.position, table.difference.rotation, table.difference.samples);
+  markItem(state, "derived table");
+  derivedRows(table.derived->robot);
+  if (ImGui::TreeNode("choices", "free choices (%zu)", table.derived->choices.size())) {
+    for (const std::string& choice : table.derived->choices) ImGui::BulletText("%s", choice.c_str());
+    ImGui::TreePop();
+  }
+  if (ImGui::Button("use this table")) {
+    state.draft.robot = draftOf(table.derived->robot);
+    state.queueChange(kRobotPart, "D-H table derived");
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("describe the robot by this table, to edit it (base, tool and meshes follow; undo goes back)");
+  ImGui::TreePop();
+}
+
 }  // namespace
 
 namespace {
@@ -250,10 +316,15 @@ namespace {
 /// CLIK, display) into the export folder.
 void saveButtons(AppState& state) {
   const std::string robot_path = exportPath(state.exports, "robot", ".yaml");
+  const std::string urdf_path = exportPath(state.exports, "robot", ".urdf");
   const std::string scene_path = exportPath(state.exports, "scene", ".yaml");
   if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, robot_path);
   markItem(state, "save robot");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", robot_path.c_str());
+  sameLineIfFits(buttonWidth("as URDF"));
+  if (ImGui::Button("as URDF")) state.queue(ActionKind::SaveRobot, urdf_path);
+  markItem(state, "save robot urdf");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (check_urdf accepts it)", urdf_path.c_str());
   sameLineIfFits(buttonWidth("save scene as"));
   ImGui::BeginDisabled(!state.document->motion);
   if (ImGui::Button("save scene as")) state.queue(ActionKind::SaveScene, scene_path);
@@ -262,7 +333,7 @@ void saveButtons(AppState& state) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("%s", state.document->motion ? scene_path.c_str() : "a bare robot has no path: start a new path first");
   const std::filesystem::path robot_file(robot_path), scene_file(scene_path);
-  hint(("to " + robot_file.parent_path().string() + ": " + robot_file.filename().string() + ", " + scene_file.filename().string() +
+  hint(("to " + robot_file.parent_path().string() + ": " + robot_file.filename().string() + " or .urdf, " + scene_file.filename().string() +
         " (the folder and stem are in Workspace & view)")
            .c_str());
 }
@@ -274,6 +345,7 @@ void robotPanel(AppState& state) {
   const Robot& robot = state.document->robot;
   RobotDraft& draft = state.draft.robot;
   ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
+  derivedTableView(state);  // first: for a URDF the table is what a class looks for
   if (draft.table) {
     if (dhTable(state)) state.queueChange(kRobotPart, "D-H table");
   } else if (draft.ets) {
