@@ -313,18 +313,28 @@ SceneDisplay readDisplay(const Field& field, const Path& path, const Units& unit
 
 namespace {
 
-/// The scene's robot: inline (a robot file's map), or by preset name or robot file path (relative
-/// to the scene file's folder), which `reference` keeps (a path made absolute) for writing back.
-Robot readSceneRobot(const Field& field, const std::string& file, std::string& reference) {
-  if (field.isMap()) return readRobot(field);
-  std::string robot_name = field.text();
+/// The scene's robot: inline (a robot file's map), by preset name or robot file path (relative to
+/// the scene file's folder), or a URDF to a tip (`{urdf: arm.urdf, tip: tool0}`); `reference` (a
+/// path made absolute) and `tip` keep how, for writing back.
+Robot readSceneRobot(const Field& field, const std::string& file, std::string& reference, std::string& tip) {
+  std::string robot_name;
+  if (field.isMap() && field.has("urdf")) {
+    field.expectMap({"urdf", "tip"});
+    robot_name = field.child("urdf").text();
+    if (!isUrdfPath(robot_name)) field.child("urdf").fail(quote(robot_name) + " is not a URDF file (*.urdf)");
+    if (field.has("tip")) tip = field.child("tip").text();
+  } else if (field.isMap()) {
+    return readRobot(field);
+  } else {
+    robot_name = field.text();
+  }
   reference = robot_name;
   if (robot_name.find('/') != std::string::npos || robot_name.ends_with(".yaml") || isUrdfPath(robot_name)) {
     if (std::filesystem::path(robot_name).is_relative()) robot_name = (std::filesystem::path(file).parent_path() / robot_name).string();
     reference = std::filesystem::absolute(robot_name).lexically_normal().string();
   }
   try {
-    return loadRobot(robot_name);  // as the file names it, for messages
+    return loadRobot(robot_name, {tip, {}});  // as the file names it, for messages
   } catch (const FileError&) {
     throw;
   } catch (const std::invalid_argument& e) {
@@ -345,8 +355,8 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   units.length = units_field.child("length").choice({"m", "mm"}) == "mm" ? 1e-3 : 1.0;
 
   const Field robot_field = root.child("robot");
-  std::string robot_reference;
-  Robot robot = readSceneRobot(robot_field, file, robot_reference);
+  std::string robot_reference, robot_tip;
+  Robot robot = readSceneRobot(robot_field, file, robot_reference, robot_tip);
   PathPlan plan = readPath(root.child("path"), robot, units);
   Path path = build(root.child("path"), [&] { return buildPath(plan); });
   ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, path, units) : ClikOptions{};
@@ -377,6 +387,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
                    file,
                    std::move(robot),
                    std::move(robot_reference),
+                   std::move(robot_tip),
                    std::move(q0),
                    note,
                    std::move(plan),

@@ -38,6 +38,7 @@ struct SceneFile {
   /// How the file names its robot: a preset name or an absolute robot file path; empty when the
   /// robot is written inline (`robot:` holding a robot file's map) or was edited since.
   std::string robot_reference;
+  std::string robot_tip;  ///< for a URDF robot_reference: the chain's tip as the file gives it (empty: the only leaf)
   Eigen::VectorXd initial_q;
   std::string initial_note;  ///< how initial_q was chosen, e.g. "IK at the path start, elbow q2 < 0"
   PathPlan plan;  ///< the path as written: waypoints and segment kinds; `path` is built from it

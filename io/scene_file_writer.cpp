@@ -22,6 +22,9 @@ void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& f
   const std::string& reference = scene.robot_reference;
   if (reference.empty()) {
     emit::robot(out, scene.robot, folder);
+  } else if (!scene.robot_tip.empty()) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "urdf" << YAML::Value << YAML::DoubleQuoted << pathRelativeTo(folder, reference)
+        << YAML::Key << "tip" << YAML::Value << YAML::DoubleQuoted << scene.robot_tip << YAML::EndMap;
   } else if (std::filesystem::path(reference).is_absolute()) {
     out << YAML::DoubleQuoted << pathRelativeTo(folder, reference);
   } else {

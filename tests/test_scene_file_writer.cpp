@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "forward_kinematics.hpp"
 #include "robot_library.hpp"
@@ -124,6 +125,7 @@ void expectSameScene(const SceneFile& scene, const SceneFile& back) {
   EXPECT_EQ(back.name, scene.name);
   EXPECT_EQ(back.description, scene.description);
   EXPECT_EQ(back.robot_reference, scene.robot_reference);
+  EXPECT_EQ(back.robot_tip, scene.robot_tip);
   expectSameRobot(scene.robot, back.robot);
   EXPECT_TRUE(matricesNear(back.initial_q, scene.initial_q, kRoundTrip));
   expectSamePlan(scene.plan, back.plan);
@@ -189,6 +191,37 @@ display: {time: 2.5, camera: top, projection: perspective, azimuth: 10, elevatio
 )";
   const SceneFile scene = parseSceneFile(text, (kFolder / "circle-full.yaml").string());
   expectSameScene(scene, writtenAndRead(scene, kFolder));
+}
+
+TEST(SceneFileWriter, AUrdfRobotKeepsItsTip) {
+  // A URDF with two leaves: the scene names the tip, and a written scene names it again.
+  std::filesystem::create_directories(kFolder);
+  const std::string urdf = (kFolder / "two-leaves.urdf").string();
+  std::ofstream(urdf) << "<robot name=\"y\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/><link name=\"d\"/>"
+                         "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\"/></joint>"
+                         "<joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><origin xyz=\"1 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\"/></joint>"
+                         "<joint name=\"f\" type=\"fixed\"><parent link=\"b\"/><child link=\"d\"/><origin xyz=\"0 0 1\"/></joint></robot>";
+  const std::string text = R"(name: tipped
+robot: {urdf: two-leaves.urdf, tip: c}
+units: {angle: deg, length: m}
+initial: {q: [0, 30]}
+path:
+  waypoints: [[1.5, 0, 0], [1.2, 0.5, 0]]
+  segments: [{type: line, duration: 2, timing: quintic}]
+clik: {task: [x, y]}
+)";
+  const SceneFile scene = parseSceneFile(text, (kFolder / "tipped.yaml").string());
+  EXPECT_EQ(scene.robot.dof(), 2);
+  EXPECT_EQ(scene.robot_tip, "c");
+  EXPECT_NE(sceneFileText(scene, kFolder.string()).find("robot: {urdf: \"two-leaves.urdf\", tip: \"c\"}"), std::string::npos)
+      << sceneFileText(scene, kFolder.string());
+  expectSameScene(scene, writtenAndRead(scene, kFolder));
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); },
+                              replacedIn(text, "robot: {urdf: two-leaves.urdf, tip: c}", "robot: two-leaves.urdf"), (kFolder / "tipped.yaml").string()),
+                  "several leaf links ('c', 'd')");
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); },
+                              replacedIn(text, "urdf: two-leaves.urdf", "urdf: arm.yaml"), (kFolder / "tipped.yaml").string()),
+                  "tipped.yaml:2: robot.urdf: 'arm.yaml' is not a URDF file");
 }
 
 }  // namespace

@@ -49,8 +49,8 @@ DisplaySettings displayOf(const SceneDisplay& display) {
 }
 
 SceneDocument sceneDocument(SceneFile scene) {
-  SceneDocument document{scene.name,      scene.description,        std::move(scene.robot), std::move(scene.robot_reference),
-                         std::nullopt,    displayOf(scene.display), freshStamps()};
+  SceneDocument document{scene.name,   scene.description, std::move(scene.robot), std::move(scene.robot_reference),
+                         scene.robot_tip, std::nullopt,      displayOf(scene.display), freshStamps()};
   document.motion = SceneMotion{std::move(scene.initial_q), std::move(scene.initial_note), std::move(scene.plan),
                                 std::move(scene.path), std::move(scene.clik)};
   return document;
@@ -70,7 +70,7 @@ SceneDocument loadDocument(const std::string& name_or_path, const UrdfOptions& u
   }
   const bool file = std::filesystem::is_regular_file(name_or_path);
   std::string reference = file ? std::filesystem::absolute(name_or_path).lexically_normal().string() : name_or_path;
-  SceneDocument document{loaded->name(), "", std::move(*loaded), std::move(reference), std::nullopt, {}, freshStamps()};
+  SceneDocument document{loaded->name(), "", std::move(*loaded), std::move(reference), urdf.tip, std::nullopt, {}, freshStamps()};
   document.display.options[ViewItem::Path] = document.display.options[ViewItem::Trace] = document.display.options[ViewItem::Waypoints] = false;
   return document;
 }
@@ -99,8 +99,8 @@ SceneDisplay sceneDisplayOf(const DisplaySettings& settings) {
 SceneFile sceneFileOf(const SceneDocument& document) {
   if (!document.motion) throw std::invalid_argument("a bare robot has no path to save as a scene: start a new path first");
   const SceneMotion& motion = *document.motion;
-  return SceneFile{document.title,  document.description, "",          document.robot, document.robot_reference, motion.initial_q,
-                   motion.initial_note, motion.plan,      motion.path, motion.clik,    sceneDisplayOf(document.display)};
+  return SceneFile{document.title,       document.description, "",          document.robot, document.robot_reference, document.robot_tip,
+                   motion.initial_q,     motion.initial_note,  motion.plan, motion.path,    motion.clik,              sceneDisplayOf(document.display)};
 }
 
 double documentDuration(const SceneDocument& document) { return document.motion ? document.motion->path.duration() : 0.0; }

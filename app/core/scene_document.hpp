@@ -65,6 +65,7 @@ struct SceneDocument {
   /// How a saved scene names the robot: a preset name or an absolute robot file path, as loaded;
   /// empty once the robot is edited (a saved scene then holds it inline).
   std::string robot_reference;
+  std::string robot_tip;  ///< for a URDF reference: the tip it was read to (empty: the only leaf)
   std::optional<SceneMotion> motion;  ///< none for a bare robot
   DisplaySettings display;
   DocumentStamps stamps;

@@ -112,6 +112,7 @@ void changeDocument(AppState& state, const Action& action) {
     state.draft_fault = {};
     next.stamps.robot = freshStamp();
     next.robot_reference.clear();  // no longer the preset or file it was loaded from
+    next.robot_tip.clear();
   }
   if (next.motion && state.draft.motion) {
     if (action.parts & kPathPart) {
