@@ -304,6 +304,7 @@ void derivedTableView(AppState& state) {
     state.draft.robot = draftOf(table.derived->robot);
     state.queueChange(kRobotPart, "D-H table derived");
   }
+  markItem(state, "use derived table");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("describe the robot by this table, to edit it (base, tool and meshes follow; undo goes back)");
   ImGui::TreePop();
 }

@@ -5,7 +5,8 @@
 # waypoint there, adds a waypoint in the Path panel, zooms the error plot with the wheel and hides
 # its series from the legend, and the app's state dump on exit
 # (Ctrl+Q) must show each effect. Then, on a bare Puma 560, "new path at the tool" and a
-# Shift+click in the top view make a path of three waypoints that CLIK runs. ImGui 1.86 can miss a press and release in one frame, so every
+# Shift+click in the top view make a path of three waypoints that CLIK runs. Last, the UR5-like
+# URDF opens with its derived D-H table, which "use this table" makes the robot's. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s.
 set -euo pipefail
 kinelab=$1
@@ -120,4 +121,21 @@ waypoints=$(sed -E 's/.*"waypoints":\[(.*)\],"gain".*/\1/' "$work/bare.json" | g
 grep -q '"rms_error":' "$work/bare.json" || fail "no CLIK run on the new path"
 p2y=$(sed -E 's/.*"waypoints":\[\[[^]]*\],\[[^]]*\],\[[^,]*,([^,]*),.*/\1/' "$work/bare.json")
 awk -v y="$p2y" 'BEGIN { exit !(y > 0.05) }' || fail "the Shift+click above the origin put P2 at y = $p2y"
+
+# 4. A URDF: the Robot panel shows its derived D-H table; "use this table" makes it the robot's.
+urdf="$(dirname "$0")/../data/ur5-like.urdf"
+"$kinelab" gui "$urdf" --state "$work/urdf.json" --places "$places" &
+app=$!
+trap 'kill $app 2>/dev/null || true' EXIT
+window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
+nap 2
+place "derived table" > /dev/null
+press $(centre "use derived table")
+nap 1
+key ctrl+q
+wait $app || fail "the app exited with an error"
+trap - EXIT
+cat "$work/urdf.json"
+d1=$(sed -E 's/.*"dh":\[\[([^,]*),([^,]*),([^,]*),.*/\3/' "$work/urdf.json")
+[ "$d1" = "0.089159" ] || fail "use this table: d1 is '$d1', not UR5's 0.089159"
 echo "PASS"
