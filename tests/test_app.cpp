@@ -543,9 +543,10 @@ TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
   std::filesystem::remove(saved);
   // Several files: the first loads, the others are named as left alone.
   queueDroppedFiles(state, {"seed-scara", "panda"});
-  EXPECT_TRUE(state.status.find("loading the first, seed-scara") != std::string::npos) << state.status;
   applySettled(state);
   EXPECT_EQ(state.document->robot.name(), "seed-scara");
+  EXPECT_EQ(state.status, "loaded seed-scara; 1 more dropped file(s) left alone: one robot or scene at a time");
+  EXPECT_EQ(state.status_severity, Severity::Warning);
 }
 
 }  // namespace

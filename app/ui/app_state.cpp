@@ -2,6 +2,7 @@
 // worker's results into the view.
 #include "app_state.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "atomic_file.hpp"
@@ -77,13 +78,18 @@ void adoptResults(AppState& state) {
   if (!latest || latest == state.results) return;
   const bool new_run = !state.results || latest->run != state.results->run;
   state.results = std::move(latest);
-  if (state.frame_camera && state.ready()) frameLoaded(state);
+  const bool loaded = state.frame_camera && state.ready();
+  if (loaded) frameLoaded(state);
   if (!state.results->problems.empty()) {
     std::string text;
     for (const std::string& problem : state.results->problems) text += (text.empty() ? "" : "; ") + problem;
     state.say(text, Severity::Error);
   } else if (new_run) {
     summariseRun(state);
+  }
+  if (loaded && !state.load_note.empty()) {  // after whatever the first results said
+    state.say(state.status + state.load_note, std::max(state.status_severity, Severity::Warning));
+    state.load_note.clear();
   }
 }
 
@@ -255,8 +261,7 @@ void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths) {
   state.file_box = paths.front();
   state.queue(ActionKind::Load, paths.front());
   if (paths.size() > 1)
-    state.say("dropped " + std::to_string(paths.size()) + " files: loading the first, " + paths.front() + " (one robot or scene at a time)",
-              Severity::Warning);
+    state.load_note = "; " + std::to_string(paths.size() - 1) + " more dropped file(s) left alone: one robot or scene at a time";
 }
 
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document) {

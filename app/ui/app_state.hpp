@@ -105,6 +105,7 @@ struct AppState {
 
   std::string file_box;                ///< the Robot panel's path box
   UrdfOptions urdf;                    ///< how URDF files are read (gui --tip, --package-path)
+  std::string load_note;               ///< a warning said with the next "loaded" (files dropped but not opened)
   std::optional<DerivedTable> derived_table;  ///< the Robot panel's D-H table of a robot without one, for `document`
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
