@@ -45,24 +45,36 @@ void uploadAttribute(GLuint buffer, const std::vector<T>& data, GLuint location,
   glVertexAttribPointer(location, components, type, normalised, sizeof(T), nullptr);
 }
 
-/// Line vertices streamed each frame.
-struct StreamVertex {
-  float x, y, z;
-  std::uint8_t rgba[4];
+/// One line segment as line.vert's instance, streamed each frame: both ends with their colours,
+/// and the width in pixels.
+struct SegmentInstance {
+  float a[3];
+  std::uint8_t colour_a[4];
+  float b[3];
+  std::uint8_t colour_b[4];
+  float width;
 };
 
-void setStreamLayout(GLuint vao, GLuint vbo) {
+/// Every attribute advances once per instance; the four corners of a quad come from gl_VertexID.
+void setSegmentLayout(GLuint vao, GLuint vbo) {
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(StreamVertex), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(StreamVertex), reinterpret_cast<void*>(12));
+  const auto attribute = [](GLuint location, GLint components, GLenum type, std::size_t offset) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, type, type == GL_UNSIGNED_BYTE ? GL_TRUE : GL_FALSE, sizeof(SegmentInstance),
+                          reinterpret_cast<void*>(offset));
+    glVertexAttribDivisor(location, 1);
+  };
+  attribute(0, 3, GL_FLOAT, offsetof(SegmentInstance, a));
+  attribute(1, 4, GL_UNSIGNED_BYTE, offsetof(SegmentInstance, colour_a));
+  attribute(2, 3, GL_FLOAT, offsetof(SegmentInstance, b));
+  attribute(3, 4, GL_UNSIGNED_BYTE, offsetof(SegmentInstance, colour_b));
+  attribute(4, 1, GL_FLOAT, offsetof(SegmentInstance, width));
 }
 
-void streamVertices(GLuint vbo, const std::vector<StreamVertex>& vertices) {
+void streamSegments(GLuint vbo, const std::vector<SegmentInstance>& segments) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(StreamVertex)), vertices.data(),
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(segments.size() * sizeof(SegmentInstance)), segments.data(),
                GL_STREAM_DRAW);
 }
 
@@ -71,10 +83,14 @@ void colourBytes(const Colour& c, std::uint8_t (&rgba)[4]) {
   for (int k = 0; k < 4; ++k) rgba[k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
 }
 
-StreamVertex streamVertex(const Eigen::Vector3f& p, const Colour& c) {
-  StreamVertex v{p.x(), p.y(), p.z(), {}};
-  colourBytes(c, v.rgba);
-  return v;
+/// The segment from point i to point j of `set`, in its colours (one for all, or one per point).
+SegmentInstance segmentOf(const LineSet& set, std::size_t i, std::size_t j) {
+  const bool per_point = set.colours.size() == set.points.size();
+  SegmentInstance s{{set.points[i].x(), set.points[i].y(), set.points[i].z()}, {}, {set.points[j].x(), set.points[j].y(), set.points[j].z()},
+                    {}, set.width_px};
+  colourBytes(per_point ? set.colours[i] : set.colours[0], s.colour_a);
+  colourBytes(per_point ? set.colours[j] : set.colours[0], s.colour_b);
+  return s;
 }
 
 }  // namespace
@@ -91,7 +107,7 @@ const std::string& requireContext(const std::string& shader_directory) {
 
 Renderer::Renderer(const std::string& shader_directory)
     : mesh_program_(requireContext(shader_directory), {"mesh.vert", "mesh.frag"}),
-      line_program_(shader_directory, {"line.vert", "line.geom", "line.frag"}),
+      line_program_(shader_directory, {"line.vert", "line.frag"}),
       point_program_(shader_directory, {"point.vert", "point.frag"}),
       text_program_(shader_directory, {"text.vert", "text.frag"}),
       font_file_(findFontFile()) {
@@ -177,33 +193,20 @@ void Renderer::drawMeshes(const Scene& scene, const std::vector<const MeshInstan
 }
 
 void Renderer::drawLines(const Scene& scene, bool on_top, const Eigen::Vector2f& viewport) {
-  std::vector<StreamVertex> vertices;
-  struct Batch {
-    GLint first;
-    GLsizei count;
-    GLenum mode;
-    float width;
-  };
-  std::vector<Batch> batches;
+  std::vector<SegmentInstance> segments;  // in the scene's order, which is the order they are drawn in
   for (const LineSet& set : scene.lines) {
     if (set.on_top != on_top || set.points.size() < 2 || set.colours.empty()) continue;
-    const auto first = static_cast<GLint>(vertices.size());
-    for (std::size_t i = 0; i < set.points.size(); ++i)
-      vertices.push_back(streamVertex(set.points[i], set.colours.size() == set.points.size() ? set.colours[i] : set.colours[0]));
-    batches.push_back({first, static_cast<GLsizei>(set.points.size()), set.strip ? GLenum(GL_LINE_STRIP) : GLenum(GL_LINES),
-                       set.width_px});
+    const std::size_t step = set.strip ? 1 : 2;  // a strip joins each point to the next; a list pairs them
+    for (std::size_t i = 0; i + 1 < set.points.size(); i += step) segments.push_back(segmentOf(set, i, i + 1));
   }
-  if (batches.empty()) return;
-  streamVertices(stream_vbo_, vertices);
-  setStreamLayout(stream_vao_, stream_vbo_);
+  if (segments.empty()) return;
+  streamSegments(stream_vbo_, segments);
+  setSegmentLayout(stream_vao_, stream_vbo_);
   line_program_.use();
   line_program_.set("view", view_);
   line_program_.set("projection", projection_);
   line_program_.set("viewport", viewport);
-  for (const Batch& batch : batches) {
-    line_program_.set("width", batch.width);
-    glDrawArrays(batch.mode, batch.first, batch.count);
-  }
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(segments.size()));
   glBindVertexArray(0);
 }
 

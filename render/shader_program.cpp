@@ -12,9 +12,8 @@ namespace {
 GLenum stageOf(const std::string& file) {
   const std::string extension = std::filesystem::path(file).extension().string();
   if (extension == ".vert") return GL_VERTEX_SHADER;
-  if (extension == ".geom") return GL_GEOMETRY_SHADER;
   if (extension == ".frag") return GL_FRAGMENT_SHADER;
-  throw ShaderError(file + ": unknown shader stage (expected .vert, .geom or .frag)");
+  throw ShaderError(file + ": unknown shader stage (expected .vert or .frag)");
 }
 
 std::string infoLog(GLuint object, bool is_program) {

@@ -22,7 +22,7 @@ std::string shaderDirectory();
 class ShaderProgram {
  public:
   /// Compiles and links the stages in `files` (names in `directory`, the stage from the extension:
-  /// .vert, .geom, .frag). Throws ShaderError "shaders/x.frag: cannot open" or "...: compile failed:
+  /// .vert, .frag). Throws ShaderError "shaders/x.frag: cannot open" or "...: compile failed:
   /// LOG". Needs a current GL context.
   ShaderProgram(const std::string& directory, const std::vector<std::string>& files);
   ~ShaderProgram();
