@@ -1,4 +1,4 @@
-// An OpenGL 3.3 core context through EGL without a window system (Mesa's llvmpipe on a GPU-less machine).
+// An OpenGL 3.3 core or ES 3.0 context through EGL without a window system (Mesa's llvmpipe on a GPU-less machine).
 #include "egl_context.hpp"
 
 #include <EGL/egl.h>
@@ -42,7 +42,7 @@ bool hasExtension(const char* list, const char* name) {
 
 }  // namespace
 
-EglContext::EglContext() {
+EglContext::EglContext(GlFlavour flavour) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -66,19 +66,22 @@ EglContext::EglContext() {
   }
   if (platform_.empty()) fail("no EGL display on the surfaceless platform or any EGL device");
   display_ = display;
-  if (!eglBindAPI(EGL_OPENGL_API)) fail("this EGL has no desktop OpenGL");
-  const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const bool es = flavour == GlFlavour::Es30;
+  if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) fail(std::string("this EGL has no ") + (es ? "OpenGL ES" : "desktop OpenGL"));
+  const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   eglChooseConfig(display, config_attributes, &config, 1, &configs);
-  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+  const EGLint desktop_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint es_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+  const EGLint* context_attributes = es ? es_attributes : desktop_attributes;
   // A context without a config (EGL_KHR_no_config_context) when no config is offered: we draw
   // into framebuffer objects only.
   context_ = eglCreateContext(display, configs > 0 ? config : EGLConfig(nullptr), EGL_NO_CONTEXT, context_attributes);
   if (context_ == EGL_NO_CONTEXT) {
     eglTerminate(display);
-    fail("cannot create an OpenGL 3.3 core context");
+    fail(std::string("cannot create an ") + glFlavourName(flavour) + " context");
   }
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, static_cast<EGLContext>(context_))) {
     eglDestroyContext(display, static_cast<EGLContext>(context_));

@@ -1,9 +1,12 @@
-// A desktop OpenGL 3.3 core context with no window system at all: EGL on Mesa's surfaceless
-// platform, or on the first EGL device (EGL_EXT_platform_device) where that is what the driver has.
+// An OpenGL context with no window system at all: EGL on Mesa's surfaceless platform, or on the
+// first EGL device (EGL_EXT_platform_device) where that is what the driver has. Desktop OpenGL 3.3
+// core for the renderer; OpenGL ES 3.0 (what WebGL2 is) to check that the shaders serve the browser too.
 #pragma once
 
 #include <stdexcept>
 #include <string>
+
+#include "gl_flavour.hpp"
 
 namespace kinelab {
 
@@ -14,9 +17,9 @@ class EglError : public std::runtime_error {
 
 class EglContext {
  public:
-  /// Makes the context current on this thread. Throws EglError saying which step failed and why
-  /// (no EGL display or device, no desktop GL, no 3.3 core context) with EGL's error name.
-  EglContext();
+  /// Makes a context of `flavour` current on this thread. Throws EglError saying which step failed
+  /// and why (no EGL display or device, no such API, no such context) with EGL's error name.
+  explicit EglContext(GlFlavour flavour = GlFlavour::DesktopCore33);
   /// Destroys the context; the EGL display stays initialised for later contexts.
   ~EglContext();
   EglContext(const EglContext&) = delete;

@@ -34,7 +34,7 @@ std::string shaderDirectory() {
   return KINELAB_SHADER_DIR;
 }
 
-ShaderProgram::ShaderProgram(const std::string& directory, const std::vector<std::string>& files) {
+ShaderProgram::ShaderProgram(const std::string& directory, const std::vector<std::string>& files, GlFlavour flavour) {
   std::vector<GLuint> shaders;
   auto cleanup = [&] {
     for (GLuint s : shaders) glDeleteShader(s);
@@ -49,7 +49,7 @@ ShaderProgram::ShaderProgram(const std::string& directory, const std::vector<std
       throw ShaderError("shader file " + path + ": cannot open it (set KINELAB_SHADERS to the shaders/ folder)");
     }
     std::stringstream text;
-    text << in.rdbuf();
+    text << glslPreamble(flavour) << in.rdbuf();
     const std::string source = text.str();
     const GLuint shader = glCreateShader(stageOf(name));
     shaders.push_back(shader);
@@ -62,7 +62,7 @@ ShaderProgram::ShaderProgram(const std::string& directory, const std::vector<std
       const std::string log = infoLog(shader, false);
       cleanup();
       glDeleteProgram(program_);
-      throw ShaderError("shader file " + path + ": compile failed:\n" + log);
+      throw ShaderError("shader file " + path + ": compile failed (" + glFlavourName(flavour) + "):\n" + log);
     }
     glAttachShader(program_, shader);
   }

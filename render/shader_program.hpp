@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gl_api.hpp"
+#include "gl_flavour.hpp"
 
 namespace kinelab {
 
@@ -22,9 +23,9 @@ std::string shaderDirectory();
 class ShaderProgram {
  public:
   /// Compiles and links the stages in `files` (names in `directory`, the stage from the extension:
-  /// .vert, .frag). Throws ShaderError "shaders/x.frag: cannot open" or "...: compile failed:
-  /// LOG". Needs a current GL context.
-  ShaderProgram(const std::string& directory, const std::vector<std::string>& files);
+  /// .vert, .frag), each after the preamble of `flavour`. Throws ShaderError "shaders/x.frag:
+  /// cannot open" or "...: compile failed: LOG". Needs a current GL context of that flavour.
+  ShaderProgram(const std::string& directory, const std::vector<std::string>& files, GlFlavour flavour = GlFlavour::DesktopCore33);
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;

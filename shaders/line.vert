@@ -2,7 +2,6 @@
 // lines): each instance is a segment, each of its four vertices (gl_VertexID 0 to 3) a corner, at
 // end a or b, on one side or the other. A segment that crosses the near plane is cut there first,
 // so lines behind the eye vanish. Instancing, not a geometry shader: WebGL2 has none.
-#version 330 core
 layout(location = 0) in vec3 end_a;
 layout(location = 1) in vec4 colour_a;
 layout(location = 2) in vec3 end_b;

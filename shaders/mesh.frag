@@ -1,6 +1,5 @@
 // A headlight (from the eye) plus a sky/ground ambient: every face visible from the camera is lit,
 // whatever the view, which suits a teaching display. Two-sided, for meshes of either winding.
-#version 330 core
 in vec3 world_position;
 in vec3 world_normal;
 in vec4 surface_colour;

@@ -1,5 +1,4 @@
 // Lit meshes: arm bodies, markers, obstacles, the ellipsoid and the workspace surface.
-#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec4 vertex_colour;  // (1, 1, 1, 1) when the mesh has no colours

@@ -1,4 +1,3 @@
-#version 330 core
 in vec4 point_colour;
 uniform float point_size;
 uniform float opacity;  // the cloud's: the arm shows through a translucent workspace

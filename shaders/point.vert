@@ -1,5 +1,4 @@
 // The workspace cloud: one round sprite of `point_size` pixels per sample.
-#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec4 vertex_colour;
 

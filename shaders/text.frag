@@ -1,4 +1,3 @@
-#version 330 core
 in vec4 text_colour;
 in vec2 uv;
 uniform sampler2D atlas;  // glyph coverage in the red channel

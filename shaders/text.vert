@@ -1,6 +1,5 @@
 // Labels, leader lines and the caption: quads in pixel coordinates (origin top-left) with atlas
 // texture coordinates; a negative u marks a solid quad.
-#version 330 core
 layout(location = 0) in vec4 pixel_uv;
 layout(location = 1) in vec4 vertex_colour;
 

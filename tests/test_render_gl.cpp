@@ -6,9 +6,11 @@
 #include <fstream>
 #include <thread>
 
+#include "egl_context.hpp"
 #include "headless_platform.hpp"
 #include "procedural_shapes.hpp"
 #include "renderer.hpp"
+#include "shader_program.hpp"
 #include "test_support.hpp"
 
 namespace kinelab::test {
@@ -44,14 +46,42 @@ TEST(RenderGl, MissingShaderNamesTheFile) {
 TEST(RenderGl, ShaderCompileErrorCarriesTheLog) {
   platform();
   const std::string folder =
-      shaderCopyWith("kinelab-shaders-broken", "mesh.frag", "#version 330 core\nout vec4 f;\nvoid main() { f = undefined_thing; }\n");
+      shaderCopyWith("kinelab-shaders-broken", "mesh.frag", "// a comment\nout vec4 f;\nvoid main() { f = undefined_thing; }\n");
   try {
     Renderer renderer(folder);
     FAIL() << "built with a broken mesh.frag";
   } catch (const ShaderError& e) {
-    EXPECT_CONTAINS(e.what(), "mesh.frag: compile failed");
+    EXPECT_CONTAINS(e.what(), "mesh.frag: compile failed (OpenGL 3.3 core)");
     EXPECT_CONTAINS(e.what(), "undefined_thing");  // Mesa's log names the identifier
+    EXPECT_CONTAINS(e.what(), "0:3(") << "the file's own line number, after the preamble";
   }
+}
+
+/// Every program the renderer builds, as its files.
+const std::vector<std::vector<std::string>> kPrograms{
+    {"line.vert", "line.frag"}, {"mesh.vert", "mesh.frag"}, {"point.vert", "point.frag"}, {"text.vert", "text.frag"}};
+
+TEST(RenderGl, EveryShaderBuildsForOpenGlEs3AsWebGl2Will) {
+  // In a thread of its own: the ES context must not replace the desktop one the other tests use.
+  std::string renderer, failures;
+  std::thread([&] {
+    try {
+      const EglContext es(GlFlavour::Es30);
+      const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+      renderer = version ? version : "?";
+      for (const std::vector<std::string>& files : kPrograms) {
+        try {
+          ShaderProgram program(shaderDirectory(), files, GlFlavour::Es30);
+        } catch (const ShaderError& e) {
+          failures += std::string(e.what()) + "\n";
+        }
+      }
+    } catch (const std::exception& e) {
+      failures = e.what();
+    }
+  }).join();
+  EXPECT_EQ(failures, "");
+  EXPECT_CONTAINS(renderer, "OpenGL ES 3");
 }
 
 TEST(RenderGl, RendererWithoutAContextSaysSo) {
