@@ -5,8 +5,8 @@
 
 namespace kinelab {
 
-HeadlessPlatform::HeadlessPlatform(int width, int height, int samples)
-    : target_(std::make_unique<OffscreenTarget>(width, height, samples)) {}
+HeadlessPlatform::HeadlessPlatform(int width, int height, int samples, GlFlavour flavour)
+    : context_(flavour), target_(std::make_unique<OffscreenTarget>(width, height, samples)) {}
 
 void HeadlessPlatform::beginFrame() {
   context_.makeCurrent();

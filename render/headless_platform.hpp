@@ -13,8 +13,9 @@ namespace kinelab {
 
 class HeadlessPlatform : public Platform {
  public:
-  /// Throws EglError when there is no usable EGL, std::runtime_error for a bad size.
-  HeadlessPlatform(int width, int height, int samples);
+  /// A context of `flavour` and a target of the size. Throws EglError when there is no usable EGL,
+  /// std::runtime_error for a bad size.
+  HeadlessPlatform(int width, int height, int samples, GlFlavour flavour = GlFlavour::DesktopCore33);
   FramebufferSize framebufferSize() const override { return {target_->width(), target_->height()}; }
   unsigned framebufferObject() const override { return target_->framebuffer(); }
   /// Makes its context current (another headless platform may have been made since) and binds its target.

@@ -105,11 +105,12 @@ const std::string& requireContext(const std::string& shader_directory) {
 
 }  // namespace
 
-Renderer::Renderer(const std::string& shader_directory)
-    : mesh_program_(requireContext(shader_directory), {"mesh.vert", "mesh.frag"}),
-      line_program_(shader_directory, {"line.vert", "line.frag"}),
-      point_program_(shader_directory, {"point.vert", "point.frag"}),
-      text_program_(shader_directory, {"text.vert", "text.frag"}),
+Renderer::Renderer(const std::string& shader_directory, GlFlavour flavour)
+    : flavour_(flavour),
+      mesh_program_(requireContext(shader_directory), {"mesh.vert", "mesh.frag"}, flavour),
+      line_program_(shader_directory, {"line.vert", "line.frag"}, flavour),
+      point_program_(shader_directory, {"point.vert", "point.frag"}, flavour),
+      text_program_(shader_directory, {"text.vert", "text.frag"}, flavour),
       font_file_(findFontFile()) {
   glGenVertexArrays(1, &stream_vao_);
   glGenBuffers(1, &stream_vbo_);
@@ -395,7 +396,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
 
   glViewport(0, 0, width, height);
   glClearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
-  glClearDepth(1.0);
+  glClearDepthf(1.0f);  // the float forms: ES has no others, desktop has them since 4.1 (ARB_ES2_compatibility)
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // One blend and depth state for every pass, as far as it goes: llvmpipe compiles a shader
@@ -407,7 +408,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_CULL_FACE);
-  glEnable(GL_PROGRAM_POINT_SIZE);
+  if (flavour_ == GlFlavour::DesktopCore33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
 
   std::vector<const MeshInstance*> opaque;
   for (const MeshInstance& m : scene.opaque) opaque.push_back(&m);
@@ -427,10 +428,10 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glDisable(GL_CULL_FACE);
 
   // Over everything: a depth range of [0, 0] puts these at the near plane, where LEQUAL passes.
-  glDepthRange(0.0, 0.0);
+  glDepthRangef(0.0f, 0.0f);
   drawLines(scene, true, viewport);
   drawText(scene, projection_ * view_, viewport);
-  glDepthRange(0.0, 1.0);
+  glDepthRangef(0.0f, 1.0f);
   glDepthMask(GL_TRUE);
 }
 

@@ -17,9 +17,10 @@ namespace kinelab {
 
 class Renderer {
  public:
-  /// Builds the shader programs from `shader_directory`; throws ShaderError naming a file that is
+  /// Builds the shader programs from `shader_directory` for a current context of `flavour` (desktop
+  /// OpenGL 3.3 core, or OpenGL ES 3.0 as WebGL2 is); throws ShaderError naming a file that is
   /// missing or does not compile, with the log, and std::runtime_error when no context is current.
-  explicit Renderer(const std::string& shader_directory);
+  explicit Renderer(const std::string& shader_directory, GlFlavour flavour = GlFlavour::DesktopCore33);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -43,6 +44,7 @@ class Renderer {
   /// Draws `count` of the text pass's vertices (four a quad) with this atlas texture.
   void submitText(const void* text_vertices, std::size_t count, GLuint texture, const Eigen::Vector2f& viewport);
 
+  GlFlavour flavour_;
   ShaderProgram mesh_program_;
   ShaderProgram line_program_;
   ShaderProgram point_program_;

@@ -43,9 +43,13 @@ Image GoldenRenderer::render(const std::vector<std::string>& arguments) {
   return renderStill(parseRenderRequest(line), platform, renderer);
 }
 
-GoldenRenderer& goldenRenderer() {
-  static GoldenRenderer instance;
-  return instance;
+GoldenRenderer& goldenRenderer(GlFlavour flavour) {
+  if (flavour == GlFlavour::Es30) {
+    static GoldenRenderer es(GlFlavour::Es30);
+    return es;
+  }
+  static GoldenRenderer desktop(GlFlavour::DesktopCore33);
+  return desktop;
 }
 
 bool goldenUpdateRequested() {

@@ -38,13 +38,16 @@ struct GoldenThresholds {
 /// The size every golden is rendered at: the default screenshot's.
 inline constexpr int kGoldenWidth = 1280, kGoldenHeight = 720;
 
-/// One context and renderer for every golden test (creating them costs ~0.2 s).
+/// One context and renderer per GL flavour for every golden test (creating them costs ~0.2 s).
 struct GoldenRenderer {
-  HeadlessPlatform platform{kGoldenWidth, kGoldenHeight, 4};
-  Renderer renderer{shaderDirectory()};
+  explicit GoldenRenderer(GlFlavour flavour) : platform(kGoldenWidth, kGoldenHeight, 4, flavour), renderer(shaderDirectory(), flavour) {}
+  ~GoldenRenderer() { platform.beginFrame(); }  // the renderer frees its GL objects in its own context
+  HeadlessPlatform platform;
+  Renderer renderer;
   Image render(const std::vector<std::string>& arguments);
 };
-GoldenRenderer& goldenRenderer();
+/// Desktop OpenGL 3.3 core, or OpenGL ES 3.0: the browser's GL (WebGL2) drawn by the same Mesa.
+GoldenRenderer& goldenRenderer(GlFlavour flavour = GlFlavour::DesktopCore33);
 
 /// Compares `actual` with the approved image `golden_path`; on failure writes NAME.actual.png,
 /// NAME.expected.png and NAME.diff.png into `failure_folder` and says so with the figures. A

@@ -2,6 +2,7 @@
 // compared with its approved PNG; and checks that the comparison catches a real change.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "golden_harness.hpp"
@@ -25,13 +26,34 @@ TEST_P(GoldenImage, MatchesApprovedPicture) {
   EXPECT_TRUE(matchesGolden(actual, kGoldenFolder + "/" + c.name + ".png", c.name, kFailureFolder));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, GoldenImage, ::testing::ValuesIn(readGoldenCases(kGoldenFolder + "/cases.txt")),
-                         [](const ::testing::TestParamInfo<GoldenCase>& param) {
-                           std::string name = param.param.name;
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name;
-                         });
+std::string testName(const ::testing::TestParamInfo<GoldenCase>& param) {
+  std::string name = param.param.name;
+  for (char& ch : name)
+    if (ch == '-') ch = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenImage, ::testing::ValuesIn(readGoldenCases(kGoldenFolder + "/cases.txt")), testName);
+
+/// The same 3-D scenes drawn through OpenGL ES 3.0, the GL that WebGL2 is, by the same Mesa: the
+/// browser build's renderer path must draw the approved pictures too. (The app's frames go through
+/// ImGui's desktop OpenGL backend here; the browser's own is tested there.)
+class GoldenImageOpenGlEs : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(GoldenImageOpenGlEs, MatchesTheDesktopsApprovedPicture) {
+  const GoldenCase& c = GetParam();
+  const Image actual = goldenRenderer(GlFlavour::Es30).render(c.arguments);
+  EXPECT_TRUE(matchesGolden(actual, kGoldenFolder + "/" + c.name + ".png", c.name + "-es", kFailureFolder));
+}
+
+std::vector<GoldenCase> sceneCases() {
+  std::vector<GoldenCase> scenes;
+  for (const GoldenCase& c : readGoldenCases(kGoldenFolder + "/cases.txt"))
+    if (std::find(c.arguments.begin(), c.arguments.end(), "--ui") == c.arguments.end()) scenes.push_back(c);
+  return scenes;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenImageOpenGlEs, ::testing::ValuesIn(sceneCases()), testName);
 
 /// Every printable ASCII character and the signs the panels and captions print, in the 3-D view's
 /// font at two sizes (the caption at UI scale 1.5, the labels at scale 2), one label merged.
