@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -59,7 +60,8 @@ class UrdfReader {
   void readGeometry(const XMLElement& geometry, const std::string& where, LinkVisual& visual) const;
   std::optional<Eigen::Vector3d> colour(const XMLElement& material, const std::string& where) const;
   UrdfJoint readJoint(const XMLElement& e) const;
-  std::string leaf(const std::map<std::string, int>& children) const;
+  std::string leaf() const;
+  void orderTree();
   std::vector<const UrdfJoint*> chain() const;
   Robot build(const std::string& name, const std::vector<const UrdfJoint*>& joints) const;
   std::vector<LinkVisual> placeVisuals(const Robot& robot, const std::vector<const UrdfJoint*>& path) const;
@@ -72,6 +74,8 @@ class UrdfReader {
   std::map<std::string, Eigen::Vector3d> materials_;  ///< the robot's named colours
   std::vector<UrdfJoint> joints_;
   std::map<std::string, const UrdfJoint*> parent_joint_;  ///< link -> the joint it is the child of
+  std::multimap<std::string, const UrdfJoint*> child_joints_;  ///< link -> the joints it is the parent of
+  std::vector<std::string> top_down_;  ///< every link, parents before children, from the root
 };
 
 std::string list(const std::vector<std::string>& names) {
@@ -255,11 +259,11 @@ UrdfJoint UrdfReader::readJoint(const XMLElement& e) const {
 }
 
 /// The chain's last link: the tip asked for, or the only leaf.
-std::string UrdfReader::leaf(const std::map<std::string, int>& children) const {
+std::string UrdfReader::leaf() const {
   std::vector<std::string> leaves, names;
   for (const auto& [name, link] : links_) {
     names.push_back(name);
-    if (!children.count(name)) leaves.push_back(name);
+    if (!child_joints_.count(name)) leaves.push_back(name);
   }
   if (!options_.tip.empty()) {
     if (!links_.count(options_.tip)) fail(0, "--tip", "no link named " + quote(options_.tip) + " (links: " + list(names) + ")");
@@ -271,22 +275,29 @@ std::string UrdfReader::leaf(const std::map<std::string, int>& children) const {
   return leaves[0];
 }
 
-/// The joints from the root link to the tip, in order, after checking the tree.
-std::vector<const UrdfJoint*> UrdfReader::chain() const {
-  std::map<std::string, int> children;
-  for (const UrdfJoint& j : joints_) ++children[j.parent];
+/// Checks the tree (one root, every link reached from it: a link on a loop of its own is not) and
+/// lists its links top down, in time linear in the links (a 16 MB file may hold 100,000).
+void UrdfReader::orderTree() {
   std::vector<std::string> roots;
   for (const auto& [name, link] : links_)
     if (!parent_joint_.count(name)) roots.push_back(name);
   if (roots.empty()) fail(links_.begin()->second.line, "robot", "every link has a parent joint: the joints make a loop");
   if (roots.size() > 1) fail(links_.at(roots[1]).line, "robot", "two or more root links (" + list(roots) + "): a robot has one");
-  for (const UrdfJoint& j : joints_) {  // every link must reach the root: none may sit on a loop apart from it
-    std::string link = j.child;
-    for (std::size_t steps = 0; link != roots[0]; ++steps, link = parent_joint_.at(link)->parent)
-      if (steps > joints_.size()) fail(j.line, "joint " + quote(j.name), "lies on a loop of links");
+  top_down_ = {roots[0]};
+  for (std::size_t next = 0; next < top_down_.size(); ++next) {
+    const auto [first, last] = child_joints_.equal_range(top_down_[next]);
+    for (auto it = first; it != last; ++it) top_down_.push_back(it->second->child);
   }
+  if (top_down_.size() == links_.size()) return;
+  const std::set<std::string> reached(top_down_.begin(), top_down_.end());
+  for (const UrdfJoint& j : joints_)
+    if (!reached.count(j.child)) fail(j.line, "joint " + quote(j.name), "lies on a loop of links");
+}
+
+/// The joints from the root link to the tip, in order.
+std::vector<const UrdfJoint*> UrdfReader::chain() const {
   std::vector<const UrdfJoint*> path;
-  for (std::string link = leaf(children); link != roots[0]; link = path.back()->parent) path.push_back(parent_joint_.at(link));
+  for (std::string link = leaf(); link != top_down_.front(); link = path.back()->parent) path.push_back(parent_joint_.at(link));
   std::reverse(path.begin(), path.end());
   return path;
 }
@@ -294,25 +305,29 @@ std::vector<const UrdfJoint*> UrdfReader::chain() const {
 /// Each link's visuals on the body that carries it. Every frame is compared at q = 0, where the
 /// URDF's link frames are products of joint origins and the model's come from linkFrames().
 std::vector<LinkVisual> UrdfReader::placeVisuals(const Robot& robot, const std::vector<const UrdfJoint*>& path) const {
-  const FrameSet home = linkFrames(robot, Eigen::VectorXd::Zero(robot.dof()));
-  std::map<std::string, std::pair<int, Eigen::Isometry3d>> on_chain;  // link -> (body, root_T_link at q = 0)
-  std::string root = path.empty() ? links_.begin()->first : path.front()->parent;
-  on_chain[root] = {0, Eigen::Isometry3d::Identity()};
+  std::map<std::string, int> chain_body;  // a chain link -> the body (0 = base) it belongs to
+  chain_body[top_down_.front()] = 0;
   int body = 0;
-  for (const UrdfJoint* j : path) {
-    if (j->movable()) ++body;
-    on_chain[j->child] = {body, on_chain.at(j->parent).second * j->origin};
+  for (const UrdfJoint* j : path) chain_body[j->child] = j->movable() ? ++body : body;
+  // Top down: each link's frame at q = 0 in the root's, and its carrier (off the chain: its parent's).
+  struct Placement {
+    int carrier = 0;
+    Eigen::Isometry3d root_T_link = Eigen::Isometry3d::Identity();
+  };
+  std::map<std::string, Placement> placed{{top_down_.front(), {}}};
+  for (std::size_t k = 1; k < top_down_.size(); ++k) {
+    const UrdfJoint& j = *parent_joint_.at(top_down_[k]);
+    const Placement& parent = placed.at(j.parent);
+    const auto on_chain = chain_body.find(j.child);
+    placed[j.child] = {on_chain != chain_body.end() ? on_chain->second : parent.carrier, parent.root_T_link * j.origin};
   }
+  const FrameSet home = linkFrames(robot, Eigen::VectorXd::Zero(robot.dof()));
   std::vector<LinkVisual> visuals;
   for (const std::string& name : link_order_) {
-    const UrdfLink& link = links_.at(name);
-    Eigen::Isometry3d anchor_T_link = Eigen::Isometry3d::Identity();
-    std::string anchor = name;
-    for (; !on_chain.count(anchor); anchor = parent_joint_.at(anchor)->parent) anchor_T_link = parent_joint_.at(anchor)->origin * anchor_T_link;
-    const auto& [carrier, root_T_anchor] = on_chain.at(anchor);
-    const Eigen::Isometry3d body_T_link = home.link[static_cast<std::size_t>(carrier)].inverse() * root_T_anchor * anchor_T_link;
-    for (LinkVisual visual : link.visuals) {
-      visual.link = carrier;
+    const Placement& at = placed.at(name);
+    const Eigen::Isometry3d body_T_link = home.link[static_cast<std::size_t>(at.carrier)].inverse() * at.root_T_link;
+    for (LinkVisual visual : links_.at(name).visuals) {
+      visual.link = at.carrier;
       visual.origin = body_T_link * visual.origin;
       visuals.push_back(visual);
     }
@@ -371,9 +386,12 @@ Robot UrdfReader::read(const std::string& text) {
   readLinks(*robot);
   for (const XMLElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint"))
     joints_.push_back(readJoint(*joint));
-  for (const UrdfJoint& j : joints_)
+  for (const UrdfJoint& j : joints_) {
     if (const auto [at, fresh] = parent_joint_.emplace(j.child, &j); !fresh)
       fail(j.line, "joint " + quote(j.name), "link " + quote(j.child) + " already has a parent joint, " + quote(at->second->name) + ": not a tree");
+    child_joints_.emplace(j.parent, &j);
+  }
+  orderTree();
   return build(name, chain());
 }
 

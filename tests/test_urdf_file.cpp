@@ -334,5 +334,25 @@ TEST(UrdfFile, AMissingMeshIsNamedWithItsLine) {
                   "link 'upper' visual box size: must be positive");
 }
 
+TEST(UrdfFile, AHundredThousandLinksReadInLinearTime) {
+  // A chain of 100,000 fixed joints and one revolute at its end (a 9 MB file), and a loop apart
+  // from the root: the tree checks walk each link once (walking to the root from every link took
+  // 5e9 steps here).
+  constexpr int kLinks = 100'000;
+  std::string text = "<robot name=\"long\">\n";
+  for (int i = 0; i <= kLinks; ++i) text += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+  for (int i = 0; i < kLinks; ++i)
+    text += "<joint name=\"j" + std::to_string(i) + "\" type=\"" + (i + 1 == kLinks ? "revolute" : "fixed") + "\"><parent link=\"l" +
+            std::to_string(i) + "\"/><child link=\"l" + std::to_string(i + 1) + "\"/><origin xyz=\"0.00001 0 0\"/><axis xyz=\"0 0 1\"/>" +
+            "<limit lower=\"-1\" upper=\"1\"/></joint>\n";
+  const Robot robot = parseUrdf(text + "</robot>\n", "long.urdf");
+  ASSERT_EQ(robot.dof(), 1);
+  EXPECT_NEAR(forwardKinematics(robot, Eigen::VectorXd::Zero(1)).translation().x(), 1.0, 1e-9);
+  const std::string loop = "<link name=\"a\"/><link name=\"b\"/><joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+                           "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n";
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, text + loop + "</robot>\n", "long.urdf"),
+                  "lies on a loop of links");
+}
+
 }  // namespace
 }  // namespace kinelab::test
