@@ -279,9 +279,11 @@ TEST(UrdfFile, PrimitivesAreSizedAndDrawnWhereTheirLinksAre) {
 }
 
 /// A scratch package, kinelab_arm/{urdf/arm.urdf, meshes/body.obj}, whose URDF draws the seed's
-/// base mesh on the upper arm as package://kinelab_arm/meshes/body.obj.
+/// base mesh on the upper arm as package://kinelab_arm/meshes/body.obj. In a folder named after the
+/// test: ctest runs the tests that make one side by side.
 struct ScratchPackage {
-  std::filesystem::path root = std::filesystem::temp_directory_path() / "kinelab-urdf-packages";
+  std::filesystem::path root = std::filesystem::temp_directory_path() /
+                               ("kinelab-urdf-packages-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::path urdf = root / "kinelab_arm" / "urdf" / "arm.urdf";
   std::filesystem::path mesh = root / "kinelab_arm" / "meshes" / "body.obj";
 
