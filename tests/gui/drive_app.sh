@@ -31,11 +31,6 @@ grep -q '^ui_scale = 1$' "$KINELAB_SETTINGS" || fail "settings not rewritten cle
 # 2. Driven with xdotool, at the places the app says it drew each item (gui --places): the
 # test follows the layout wherever the fonts and the UI scale put things.
 places="$work/places.txt"
-"$kinelab" gui seed-inverse --state "$work/state.json" --places "$places" &
-app=$!
-trap 'kill $app 2>/dev/null || true' EXIT
-window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
-nap 2
 # place NAME: "x0 y0 x1 y1" of the item as last drawn.
 place() {
   awk -F'\t' -v n="$1" '$1 == n { print $2; found = 1 } END { exit !found }' "$places" || fail "the app drew no '$1' (see $places)"
@@ -43,6 +38,22 @@ place() {
 centre() { place "$1" | awk '{ printf "%d %d\n", ($1 + $3) / 2, ($2 + $4) / 2 }'; }
 press() { xdotool mousemove --window "$window" "$1" "$2"; nap 0.15; xdotool mousedown 1; nap 0.15; xdotool mouseup 1; nap 0.3; }
 key() { xdotool keydown "$1"; nap 0.15; xdotool keyup "$1"; nap 0.3; }
+# open_app SUBJECT STATE: the app on SUBJECT, dumping its state to $work/STATE on exit; sets app and window.
+open_app() {
+  "$kinelab" gui "$1" --state "$work/$2" --places "$places" &
+  app=$!
+  trap 'kill $app 2>/dev/null || true' EXIT
+  window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
+  nap 2
+}
+# quit_app STATE: Ctrl+Q, the app must exit cleanly; prints its state dump.
+quit_app() {
+  key ctrl+q
+  wait $app || fail "the app exited with an error"
+  trap - EXIT
+  cat "$work/$1"
+}
+open_app seed-inverse state.json
 # D-H table, row q1, column a: 0.5 -> 0.6 m.
 press $(centre "dh q1 a")
 key ctrl+a
@@ -78,10 +89,7 @@ read -r x y <<< "$(centre "plot error")"
 xdotool mousemove --window "$window" $x $y; nap 0.3
 xdotool click 4; nap 0.3; xdotool click 4; nap 0.5
 press $(centre "legend err_norm")
-key ctrl+q
-wait $app || fail "the app exited with an error"
-trap - EXIT
-cat "$work/state.json"
+quit_app state.json
 a1=$(sed -E 's/.*"dh":\[\[([^,]*),.*/\1/' "$work/state.json")
 [ "$a1" = "0.6" ] || fail "D-H cell: a1 is $a1, not 0.6"
 [ "$(field jogging state.json)" = "true" ] || fail "the slider drag did not jog the arm"
@@ -98,11 +106,7 @@ grep -q '"error":{"zoomed":true,"hidden":\["err_norm"\],"time":\[' "$work/state.
 
 # 3. A path for a bare robot: "new path at the tool" in the CLIK panel puts P0 at the tool and P1
 # beside it; a Shift+click in the top view adds P2 on the plane through P1; CLIK runs the path.
-"$kinelab" gui puma560 --state "$work/bare.json" --places "$places" &
-app=$!
-trap 'kill $app 2>/dev/null || true' EXIT
-window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
-nap 2
+open_app puma560 bare.json
 press $(centre "new path (CLIK)")
 nap 1
 press $(centre "view")
@@ -112,10 +116,7 @@ read -r x y <<< "$(centre "view origin")"
 xdotool mousemove --window "$window" $(( x + 60 )) $(( y - 80 )); nap 0.15
 xdotool keydown shift; nap 0.15; xdotool mousedown 1; nap 0.15; xdotool mouseup 1; nap 0.15; xdotool keyup shift
 nap 1.5
-key ctrl+q
-wait $app || fail "the app exited with an error"
-trap - EXIT
-cat "$work/bare.json"
+quit_app bare.json
 waypoints=$(sed -E 's/.*"waypoints":\[(.*)\],"gain".*/\1/' "$work/bare.json" | grep -o '\[' | wc -l)
 [ "$waypoints" = 3 ] || fail "new path and a Shift+click left $waypoints waypoints, expected 3"
 grep -q '"rms_error":' "$work/bare.json" || fail "no CLIK run on the new path"
@@ -124,18 +125,11 @@ awk -v y="$p2y" 'BEGIN { exit !(y > 0.05) }' || fail "the Shift+click above the 
 
 # 4. A URDF: the Robot panel shows its derived D-H table; "use this table" makes it the robot's.
 urdf="$(dirname "$0")/../data/ur5-like.urdf"
-"$kinelab" gui "$urdf" --state "$work/urdf.json" --places "$places" &
-app=$!
-trap 'kill $app 2>/dev/null || true' EXIT
-window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
-nap 2
+open_app "$urdf" urdf.json
 place "derived table" > /dev/null
 press $(centre "use derived table")
 nap 1
-key ctrl+q
-wait $app || fail "the app exited with an error"
-trap - EXIT
-cat "$work/urdf.json"
+quit_app urdf.json
 d1=$(sed -E 's/.*"dh":\[\[([^,]*),([^,]*),([^,]*),.*/\3/' "$work/urdf.json")
 [ "$d1" = "0.089159" ] || fail "use this table: d1 is '$d1', not UR5's 0.089159"
 echo "PASS"
