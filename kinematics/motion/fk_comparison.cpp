@@ -2,10 +2,10 @@
 #include "fk_comparison.hpp"
 
 #include <algorithm>
-#include <random>
 #include <stdexcept>
 
 #include "forward_kinematics.hpp"
+#include "random_configuration.hpp"
 
 namespace kinelab {
 
@@ -15,12 +15,8 @@ FkDifference largestFkDifference(const Robot& a, const Robot& b, int samples, st
   std::mt19937_64 rng(seed);
   FkDifference difference;
   difference.samples = samples;
-  Eigen::VectorXd q(a.dof());
   for (int k = 0; k < samples; ++k) {
-    for (int i = 0; i < a.dof(); ++i) {
-      const Joint& j = a.joints()[i];
-      q[i] = j.lower + (j.upper - j.lower) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);  // the same draws on every library
-    }
+    const Eigen::VectorXd q = randomConfiguration(a, rng);
     const Eigen::Isometry3d Ta = forwardKinematics(a, q), Tb = forwardKinematics(b, q);
     difference.position = std::max(difference.position, (Ta.translation() - Tb.translation()).norm());
     difference.rotation = std::max(difference.rotation, Eigen::AngleAxisd(Ta.linear().transpose() * Tb.linear()).angle());

@@ -9,12 +9,10 @@
 
 #include "angles.hpp"
 #include "jacobian.hpp"
+#include "random_configuration.hpp"
 
 namespace kinelab {
 namespace {
-
-/// Deterministic uniform draws in [0, 1) (std distributions differ between standard libraries).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// Into the limits; a continuous joint's value is wrapped into its one turn instead.
 void clampToLimits(const Robot& robot, Eigen::VectorXd& q) {
@@ -125,16 +123,6 @@ class DampedLeastSquares {
   Eigen::Isometry3d pose_;
   double residual_ = 0.0;
 };
-
-/// A uniformly random configuration within the limits.
-Eigen::VectorXd randomConfiguration(const Robot& robot, std::mt19937_64& rng) {
-  Eigen::VectorXd q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    const Joint& j = robot.joints()[i];
-    q[i] = j.lower + (j.upper - j.lower) * uniform01(rng);
-  }
-  return q;
-}
 
 std::string notConvergedReason(const NumericalIkOptions& options, const NumericalIkResult& result) {
   std::ostringstream out;

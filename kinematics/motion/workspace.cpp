@@ -11,13 +11,12 @@
 
 #include "checked_size.hpp"
 #include "jacobian.hpp"
+#include "random_configuration.hpp"
 #include "number_range.hpp"
 #include "scara_ik.hpp"
 
 namespace kinelab {
 namespace {
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a tiny, fast, well-mixed generator, deterministic on
 /// every platform; plenty for spreading sample points.
@@ -167,12 +166,8 @@ std::string workspaceWorkProblem(const Robot& robot, long samples, bool manipula
 std::vector<int> orientationOnlyJoints(const Robot& robot) {
   std::mt19937_64 rng(99);
   std::vector<double> largest(robot.dof(), 0.0);
-  Eigen::VectorXd q(robot.dof());
   for (int sample = 0; sample < 16; ++sample) {
-    for (int i = 0; i < robot.dof(); ++i) {
-      const Joint& j = robot.joints()[i];
-      q[i] = j.lower + (j.upper - j.lower) * uniform01(rng);
-    }
+    const Eigen::VectorXd q = randomConfiguration(robot, rng);
     const Matrix6Xd J = geometricJacobian(robot, q);
     for (int i = 0; i < robot.dof(); ++i) largest[i] = std::max(largest[i], J.col(i).head<3>().norm());
   }
