@@ -5,7 +5,6 @@
 # The robot as data: joints, D-H tables, elementary transforms, screws, rotations and the checked
 # ranges and sizes every input passes through.
 add_library(kinelab_model STATIC
-  model/description_conversion.cpp
   model/dh_conversion.cpp
   model/dh_table.cpp
   model/elementary_transform.cpp
@@ -21,6 +20,7 @@ target_link_libraries(kinelab_model PUBLIC Eigen3::Eigen PRIVATE kinelab_warning
 # What a robot does at a configuration: forward kinematics, Jacobians, inverse kinematics, the
 # reachable workspace.
 add_library(kinelab_motion STATIC
+  motion/description_conversion.cpp
   motion/fk_comparison.cpp
   motion/forward_kinematics.cpp
   motion/ik_status.cpp

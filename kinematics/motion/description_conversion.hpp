@@ -36,7 +36,4 @@ DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention);
 /// derived one).
 DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind, DhConvention convention = DhConvention::Standard);
 
-/// Each link frame at q = 0 in frame 0 coordinates (index 0: frame 0 itself, the identity).
-std::vector<Eigen::Isometry3d> homeLinkFrames(const Robot& robot);
-
 }  // namespace kinelab

@@ -6,6 +6,7 @@
 
 #include "angles.hpp"
 #include "dh_conversion.hpp"
+#include "forward_kinematics.hpp"
 #include "orientation.hpp"
 
 namespace kinelab {
@@ -45,15 +46,17 @@ Robot rebuilt(const Robot& robot, Robot::Info info) {
 
 Robot::Info infoOf(const Robot& robot) { return {robot.name(), robot.source(), robot.base(), robot.tool(), {}}; }
 
+/// The link frames at q = 0, in the base frame both robots share.
+FrameSet homeFrames(const Robot& robot) { return linkFrames(robot, Eigen::VectorXd::Zero(robot.dof())); }
+
 /// `target` (built without visuals) with the visuals of `source`, re-expressed so that each stays
-/// where it was (to the drawing's 1e-12 m): both robots' link frames are compared at q = 0, the target's frame 0 sitting at
-/// `source0_T_target0` in the source's.
-Robot withVisualsOf(const Robot& source, const Robot& target, const Eigen::Isometry3d& source0_T_target0) {
-  const std::vector<Eigen::Isometry3d> from = homeLinkFrames(source), to = homeLinkFrames(target);
+/// where it was (to the drawing's 1e-12 m): both robots' link frames are compared at q = 0.
+Robot withVisualsOf(const Robot& source, const Robot& target) {
+  const FrameSet from = homeFrames(source), to = homeFrames(target);
   Robot::Info info = infoOf(target);
   for (LinkVisual visual : source.visuals()) {
     const auto k = static_cast<std::size_t>(visual.link);
-    visual.origin = tidy((source0_T_target0 * to[k]).inverse() * from[k] * visual.origin);
+    visual.origin = tidy(to.link[k].inverse() * from.link[k] * visual.origin);
     info.visuals.push_back(visual);
   }
   return rebuilt(target, std::move(info));
@@ -61,13 +64,14 @@ Robot withVisualsOf(const Robot& source, const Robot& target, const Eigen::Isome
 
 /// The joint axes at q = 0 in frame 0, and the flange there.
 std::vector<Line> homeAxes(const Robot& robot, Eigen::Isometry3d& flange) {
+  const FrameSet home = homeFrames(robot);
+  const Eigen::Isometry3d frame0_T_base = robot.base().inverse();
   std::vector<Line> axes;
-  flange = Eigen::Isometry3d::Identity();
-  for (const ChainLink& link : robot.links()) {
-    flange = flange * link.before;
-    axes.push_back({flange.translation(), flange.linear().col(static_cast<int>(link.axis))});
-    flange = flange * jointMotion(link, link.offset) * link.after;
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Eigen::Isometry3d joint = frame0_T_base * home.joint[static_cast<std::size_t>(i)];
+    axes.push_back({joint.translation(), joint.linear().col(static_cast<int>(robot.links()[static_cast<std::size_t>(i)].axis))});
   }
+  flange = frame0_T_base * home.link.back();
   return axes;
 }
 
@@ -189,16 +193,10 @@ DerivedRobot CommonNormals::derive() {
   info.tool = tidy(frames[n].inverse() * flange_ * robot_.tool());
   info.source = robot_.source() + " (D-H table derived by Kinelab)";
   const Robot bare = Robot::fromDh(info, robot_.joints(), std::move(table));
-  return {withVisualsOf(robot_, bare, frames[0]), std::move(choices_)};
+  return {withVisualsOf(robot_, bare), std::move(choices_)};
 }
 
 }  // namespace
-
-std::vector<Eigen::Isometry3d> homeLinkFrames(const Robot& robot) {
-  std::vector<Eigen::Isometry3d> frames{Eigen::Isometry3d::Identity()};
-  for (const ChainLink& link : robot.links()) frames.push_back(frames.back() * link.before * jointMotion(link, link.offset) * link.after);
-  return frames;
-}
 
 DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention) {
   DerivedRobot derived = CommonNormals(robot).derive();
@@ -216,10 +214,10 @@ DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind, Dh
       if (robot.dh()) return {withOtherDhConvention(robot), {}};
       return derivedDhRobot(robot, convention);
     case DescriptionKind::ElementaryTransforms:
-      return {withVisualsOf(robot, Robot::fromEts(infoOf(robot), robot.joints(), robot.ets()), Eigen::Isometry3d::Identity()), {}};
+      return {withVisualsOf(robot, Robot::fromEts(infoOf(robot), robot.joints(), robot.ets())), {}};
     case DescriptionKind::Screws: break;
   }
-  return {withVisualsOf(robot, Robot::fromScrews(infoOf(robot), robot.joints(), robot.screws()), Eigen::Isometry3d::Identity()), {}};
+  return {withVisualsOf(robot, Robot::fromScrews(infoOf(robot), robot.joints(), robot.screws())), {}};
 }
 
 }  // namespace kinelab
