@@ -188,22 +188,14 @@ void readVisualShape(const Field& entry, const Units& units, LinkVisual& visual)
   visual.shape = given[0];
   const Field shape = entry.child(visualShapeName(visual.shape));
   if (visual.shape != VisualShape::Mesh && entry.has("scale")) entry.child("scale").fail("scale is for meshes; a primitive's size is its own");
-  const auto lengths = [&](std::size_t count) {
-    const std::vector<double> v = count == 1 ? std::vector<double>{shape.number(ranges::kLength, units.length)}
-                                             : shape.numbers(count, ranges::kLength, units.length);
-    for (const double x : v)
+  if (visual.shape != VisualShape::Mesh) {  // a sphere's one dimension is a number, the others a list
+    const std::size_t count = primitiveDimensionCount(visual.shape);
+    const std::vector<double> dimensions = count == 1 ? std::vector<double>{shape.number(ranges::kLength, units.length)}
+                                                      : shape.numbers(count, ranges::kLength, units.length);
+    for (const double x : dimensions)
       if (!(x > 0.0)) shape.fail("a " + std::string(visualShapeName(visual.shape)) + "'s dimensions must be positive");
-    return v;
-  };
-  switch (visual.shape) {
-    case VisualShape::Box: visual.scale = Eigen::Vector3d::Map(lengths(3).data()); return;
-    case VisualShape::Cylinder: {
-      const std::vector<double> rl = lengths(2);
-      visual.scale = Eigen::Vector3d(rl[0], rl[0], rl[1]);
-      return;
-    }
-    case VisualShape::Sphere: visual.scale = Eigen::Vector3d::Constant(lengths(1)[0]); return;
-    case VisualShape::Mesh: break;
+    visual.scale = primitiveScale(visual.shape, dimensions);
+    return;
   }
   const std::filesystem::path folder = std::filesystem::path(entry.file()).parent_path();
   const std::filesystem::path mesh = shape.text();

@@ -129,11 +129,13 @@ void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) 
   for (const LinkVisual& v : robot.visuals()) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "link" << YAML::Value << v.link << YAML::Key << visualShapeName(v.shape)
         << YAML::Value;
-    switch (v.shape) {
-      case VisualShape::Mesh: out << YAML::DoubleQuoted << pathRelativeTo(folder, v.mesh_file); break;
-      case VisualShape::Box: emit::point(out, v.scale); break;
-      case VisualShape::Cylinder: numbers(out, {v.scale.x(), v.scale.z()}); break;
-      case VisualShape::Sphere: out << number(v.scale.x()); break;
+    if (v.shape == VisualShape::Mesh) {
+      out << YAML::DoubleQuoted << pathRelativeTo(folder, v.mesh_file);
+    } else {  // a sphere's one dimension as a number, the others as a list
+      const std::vector<double> dimensions = primitiveDimensions(v.shape, v.scale);
+      if (dimensions.size() > 1) out << YAML::Flow << YAML::BeginSeq;
+      for (const double d : dimensions) out << number(d);
+      if (dimensions.size() > 1) out << YAML::EndSeq;
     }
     out << YAML::Key << "origin" << YAML::Value;
     emit::transform(out, v.origin);

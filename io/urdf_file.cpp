@@ -168,15 +168,11 @@ void UrdfReader::readGeometry(const XMLElement& geometry, const std::string& whe
       if (!(x > 0.0)) fail(shape->GetLineNum(), where + " " + kind + " " + name, "must be positive");
     return v;
   };
-  switch (visual.shape) {
-    case VisualShape::Box: visual.scale = Eigen::Vector3d::Map(positive("size", 3).data()); return;
-    case VisualShape::Cylinder: {
-      const double radius = positive("radius", 1)[0];
-      visual.scale = Eigen::Vector3d(radius, radius, positive("length", 1)[0]);
-      return;
-    }
-    case VisualShape::Sphere: visual.scale = Eigen::Vector3d::Constant(positive("radius", 1)[0]); return;
-    case VisualShape::Mesh: break;
+  if (visual.shape != VisualShape::Mesh) {  // URDF's own attributes: size, radius and length, radius
+    std::vector<double> dimensions = visual.shape == VisualShape::Box ? positive("size", 3) : positive("radius", 1);
+    if (visual.shape == VisualShape::Cylinder) dimensions.push_back(positive("length", 1)[0]);
+    visual.scale = primitiveScale(visual.shape, dimensions);
+    return;
   }
   const std::string uri = attribute(*shape, "filename", where);
   const std::optional<std::string> file = resolveMeshUri(uri, file_, search_);

@@ -45,17 +45,15 @@ void UrdfWriter::origin(const Eigen::Isometry3d& T) {
 void UrdfWriter::geometry(const LinkVisual& visual) {
   out_.OpenElement("geometry");
   out_.OpenElement(visualShapeName(visual.shape));
-  switch (visual.shape) {
-    case VisualShape::Mesh:
-      out_.PushAttribute("filename", pathRelativeTo(folder_, visual.mesh_file).c_str());
-      out_.PushAttribute("scale", triple(visual.scale).c_str());
-      break;
-    case VisualShape::Box: out_.PushAttribute("size", triple(visual.scale).c_str()); break;
-    case VisualShape::Cylinder:
-      out_.PushAttribute("radius", emit::number(visual.scale.x()).c_str());
-      out_.PushAttribute("length", emit::number(visual.scale.z()).c_str());
-      break;
-    case VisualShape::Sphere: out_.PushAttribute("radius", emit::number(visual.scale.x()).c_str()); break;
+  if (visual.shape == VisualShape::Mesh) {
+    out_.PushAttribute("filename", pathRelativeTo(folder_, visual.mesh_file).c_str());
+    out_.PushAttribute("scale", triple(visual.scale).c_str());
+  } else if (visual.shape == VisualShape::Box) {
+    out_.PushAttribute("size", triple(visual.scale).c_str());
+  } else {  // URDF's radius, and a cylinder's length
+    const std::vector<double> dimensions = primitiveDimensions(visual.shape, visual.scale);
+    out_.PushAttribute("radius", emit::number(dimensions[0]).c_str());
+    if (dimensions.size() > 1) out_.PushAttribute("length", emit::number(dimensions[1]).c_str());
   }
   out_.CloseElement();
   out_.CloseElement();

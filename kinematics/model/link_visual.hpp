@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "name_table.hpp"
 
@@ -18,6 +19,35 @@ enum class VisualShape { Mesh, Box, Cylinder, Sphere };
 inline constexpr NameTable<VisualShape, 4> kVisualShapeNames{
     {{{VisualShape::Mesh, "mesh"}, {VisualShape::Box, "box"}, {VisualShape::Cylinder, "cylinder"}, {VisualShape::Sphere, "sphere"}}}};
 inline const char* visualShapeName(VisualShape shape) { return kVisualShapeNames.name(shape); }
+
+/// How many dimensions a primitive's file entry gives: a box 3 (its edges), a cylinder 2 (radius,
+/// length), a sphere 1 (radius); a mesh none (it has a scale instead).
+inline std::size_t primitiveDimensionCount(VisualShape shape) {
+  switch (shape) {
+    case VisualShape::Box: return 3;
+    case VisualShape::Cylinder: return 2;
+    case VisualShape::Sphere: return 1;
+    case VisualShape::Mesh: break;
+  }
+  return 0;
+}
+
+/// A primitive's scale (see VisualShape) from the dimensions its file gives, and back: the one
+/// place that knows a cylinder's (radius, length) is scale (r, r, l).
+inline Eigen::Vector3d primitiveScale(VisualShape shape, const std::vector<double>& dimensions) {
+  switch (shape) {
+    case VisualShape::Box: return Eigen::Vector3d(dimensions.at(0), dimensions.at(1), dimensions.at(2));
+    case VisualShape::Cylinder: return Eigen::Vector3d(dimensions.at(0), dimensions.at(0), dimensions.at(1));
+    default: return Eigen::Vector3d::Constant(dimensions.at(0));
+  }
+}
+inline std::vector<double> primitiveDimensions(VisualShape shape, const Eigen::Vector3d& scale) {
+  switch (shape) {
+    case VisualShape::Box: return {scale.x(), scale.y(), scale.z()};
+    case VisualShape::Cylinder: return {scale.x(), scale.z()};
+    default: return {scale.x()};
+  }
+}
 
 struct LinkVisual {
   /// 0 = the base (frame 0), i = the body moved by joint i (its link frame, see linkFrames()).
