@@ -34,7 +34,7 @@ void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& f
 
 void initial(YAML::Emitter& out, const SceneFile& scene) {
   out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q" << YAML::Value << YAML::BeginSeq;
-  for (int j = 0; j < scene.robot.dof(); ++j) out << (jointValue(scene.robot, j, scene.initial_q[j]));
+  for (int j = 0; j < scene.robot.dof(); ++j) out << jointValue(scene.robot, j, scene.initial_q[j]);
   out << YAML::EndSeq << YAML::EndMap;
 }
 
@@ -125,14 +125,14 @@ void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
         << secondaryObjectiveName(o.secondary) << YAML::Key << "k0" << YAML::Value << number(o.k0) << YAML::EndMap;
   if (o.joint_rate_limit) {
     out << YAML::Key << "joint_rate_limit" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (int j = 0; j < robot.dof(); ++j) out << (jointValue(robot, j, (*o.joint_rate_limit)[j]));
+    for (int j = 0; j < robot.dof(); ++j) out << jointValue(robot, j, (*o.joint_rate_limit)[j]);
     out << YAML::EndSeq;
   }
   if (o.joint_rate_override) {
     const auto [joint, rate] = *o.joint_rate_override;
     out << YAML::Key << "rate_override" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value
         << YAML::DoubleQuoted << robot.joints()[joint].name << YAML::Key << "rate" << YAML::Value
-        << (jointValue(robot, joint, rate)) << YAML::EndMap;
+        << jointValue(robot, joint, rate) << YAML::EndMap;
   }
   out << YAML::Key << "divergence_bound" << YAML::Value << number(o.divergence_bound);
   if (o.settle_time) out << YAML::Key << "settle_time" << YAML::Value << number(*o.settle_time);

@@ -53,7 +53,9 @@ TEST_F(UrdfWriterTest, EveryRobotReadsBackTheSameAndCheckUrdfAcceptsIt) {
     const fs::path path = kFolder / fileName(source, ".urdf");
     saveUrdfFile(robot, path.string());
     expectSameRobot(robot, loadUrdfFile(path.string()), source + " -> URDF");
-    if (check) EXPECT_TRUE(checkUrdfAccepts(path)) << path << ":\n" << readTextFile(path.string() + ".check");
+    if (check) {
+      EXPECT_TRUE(checkUrdfAccepts(path)) << path << ":\n" << readTextFile(path.string() + ".check");
+    }
   }
 }
 
@@ -96,7 +98,9 @@ TEST_F(UrdfWriterTest, NamesAreEscapedAndAContinuousJointStaysOne) {
   EXPECT_EQ(back.joints()[0].name, joints[0].name);
   EXPECT_TRUE(back.joints()[0].continuous);
   expectSameRobot(robot, back, "escaped");
-  if (haveCheckUrdf()) EXPECT_TRUE(checkUrdfAccepts(path)) << readTextFile(path.string() + ".check");
+  if (haveCheckUrdf()) {
+    EXPECT_TRUE(checkUrdfAccepts(path)) << readTextFile(path.string() + ".check");
+  }
 }
 
 }  // namespace

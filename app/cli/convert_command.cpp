@@ -45,6 +45,7 @@ int runConvert(const CommandLine& line, std::ostream& out) {
   const ConvertRequest r = parseConvertRequest(line);
   if (r.urdf) {
     saveUrdfFile(r.robot, r.output);
+    out << "Wrote " << r.output << ": " << r.robot.name() << " as URDF\n";
   } else {
     const DerivedRobot derived = withPrimaryDescription(r.robot, r.kind, r.convention);
     std::vector<std::string> comments{"Converted by Kinelab from " + r.source + " (" + r.robot.source() + ") into " + descriptionText(r) + "."};
@@ -55,7 +56,6 @@ int runConvert(const CommandLine& line, std::ostream& out) {
     if (!derived.choices.empty()) out << "Free choices (also in the file's comments):\n";
     for (const std::string& choice : derived.choices) out << "  " << choice << '\n';
   }
-  if (r.urdf) out << "Wrote " << r.output << ": " << r.robot.name() << " as URDF\n";
   const Robot back = r.urdf ? loadRobot(r.output) : loadRobotFile(r.output);
   out << "Largest FK difference from the source, read back from the file: " << differenceText(largestFkDifference(r.robot, back)) << '\n';
   return 0;

@@ -6,7 +6,7 @@
 namespace kinelab {
 
 const std::vector<std::string>& guiValuedOptions() {
-  static const std::vector<std::string> names{"frames", "state", "screenshot", "places", "ui-scale", "tip", "package-path"};
+  static const std::vector<std::string> names = withUrdfOptions({"frames", "state", "screenshot", "places", "ui-scale"});
   return names;
 }
 

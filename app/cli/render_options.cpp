@@ -1,14 +1,14 @@
 // Parsing `kinelab render`'s options and checking them before anything is loaded.
 #include "render_options.hpp"
 
-#include "robot_argument.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
 #include <tuple>
+
+#include "robot_argument.hpp"
 
 namespace kinelab {
 namespace {
@@ -74,10 +74,10 @@ void checkWritableFolder(const std::string& output) {
 }
 
 const std::vector<std::string>& renderValuedOptions() {
-  static const std::vector<std::string> names{"output", "size", "time", "camera", "projection", "azimuth", "elevation",
+  static const std::vector<std::string> names = withUrdfOptions({"output", "size", "time", "camera", "projection", "azimuth", "elevation",
                                               "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
                                               "point-size", "frames", "bench", "msaa", "ui-scale", "edit", "video", "fps", "speed",
-                                              "cloud-opacity", "tip", "package-path"};
+                                              "cloud-opacity"});
   return names;
 }
 
