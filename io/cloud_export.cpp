@@ -1,6 +1,8 @@
 // Workspace point clouds to files.
 #include "cloud_export.hpp"
 
+#include "decimal_text.hpp"
+
 #include <charconv>
 #include <stdexcept>
 
@@ -26,11 +28,12 @@ void writePly(const WorkspaceCloud& cloud, std::ostream& out) {
 void writeCsv(const WorkspaceCloud& cloud, std::ostream& out) {
   out << "x,y,z" << (cloud.manipulability.empty() ? "" : ",manipulability")
       << (cloud.nearest_limit.empty() ? "" : ",nearest_limit_joint") << '\n';
-  // std::to_chars into one buffer per row: fifty million rows by snprintf took half a minute.
+  // to_chars (formatDouble) into one buffer per row: fifty million rows by snprintf took half a minute.
   std::string line;
   char number[24];
   auto append = [&](float value) {
-    const auto end = std::to_chars(number, number + sizeof number, value, std::chars_format::general, 7);
+    // As a double: the same 7 digits of the same value (libc++ 14, the browser's, has no float overload).
+    const auto end = formatDouble(number, number + sizeof number, static_cast<double>(value), 7);
     line.append(number, end.ptr);
   };
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {

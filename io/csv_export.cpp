@@ -1,6 +1,8 @@
 // CSV files for scripts and spreadsheets.
 #include "csv_export.hpp"
 
+#include "decimal_text.hpp"
+
 #include <charconv>
 
 namespace kinelab {
@@ -8,7 +10,7 @@ namespace kinelab {
 void writeClikCsv(const ClikLog& log, std::ostream& out) {
   for (std::size_t c = 0; c < log.columns.size(); ++c) out << (c ? "," : "") << log.columns[c];
   out << '\n';
-  // std::to_chars into one buffer per row: a million-row log is tens of millions of numbers, and
+  // to_chars (formatDouble) into one buffer per row: a million-row log is tens of millions of numbers, and
   // snprintf took most of the command's time.
   std::string line;
   char number[32];
@@ -16,7 +18,7 @@ void writeClikCsv(const ClikLog& log, std::ostream& out) {
     line.clear();
     for (std::size_t c = 0; c < log.columns.size(); ++c) {
       if (c) line += ',';
-      const auto end = std::to_chars(number, number + sizeof number, log.at(r, static_cast<int>(c)), std::chars_format::general, 10);
+      const auto end = formatDouble(number, number + sizeof number, log.at(r, static_cast<int>(c)), 10);
       line.append(number, end.ptr);
     }
     line += '\n';

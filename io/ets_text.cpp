@@ -1,6 +1,8 @@
 // The text form of one elementary transform.
 #include "ets_text.hpp"
 
+#include "decimal_text.hpp"
+
 #include <charconv>
 #include <cmath>
 
@@ -62,7 +64,7 @@ class Scanner {
     const char* last = text_.data() + at_;
     if (first != last && *first == '+') ++first;
     double value = 0.0;
-    const auto [end, error] = std::from_chars(first, last, value);
+    const auto [end, error] = parseDouble(first, last, value);
     if (first == last || end != last || (error != std::errc() && error != std::errc::result_out_of_range)) {
       at_ = start;
       fail("expected a number");

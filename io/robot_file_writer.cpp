@@ -1,6 +1,8 @@
 // Writing robot files with yaml-cpp's emitter (which quotes and escapes whatever a name holds).
 #include "robot_file_writer.hpp"
 
+#include "decimal_text.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
@@ -17,7 +19,7 @@ namespace emit {
 
 std::string number(double value) {
   char text[40];
-  const auto result = std::to_chars(text, text + sizeof text, value == 0.0 ? 0.0 : value);
+  const auto result = formatDouble(text, text + sizeof text, value == 0.0 ? 0.0 : value);
   return std::string(text, result.ptr);
 }
 
@@ -25,9 +27,9 @@ std::string degrees(double radians) {
   const double shortest = radToDeg(radians);
   for (int digits = 1; digits <= 17; ++digits) {
     char text[40];
-    const auto result = std::to_chars(text, text + sizeof text, shortest, std::chars_format::general, digits);
+    const auto result = formatDouble(text, text + sizeof text, shortest, digits);
     double back = 0.0;
-    std::from_chars(text, result.ptr, back);
+    parseDouble(text, result.ptr, back);
     if (back * (kPi / 180.0) == radians) return number(back);
   }
   return number(shortest);

@@ -5,6 +5,7 @@
 # The robot as data: joints, D-H tables, elementary transforms, screws, rotations and the checked
 # ranges and sizes every input passes through.
 add_library(kinelab_model STATIC
+  model/decimal_text.cpp
   model/dh_conversion.cpp
   model/dh_table.cpp
   model/elementary_transform.cpp

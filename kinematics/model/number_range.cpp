@@ -1,6 +1,8 @@
 // The documented ranges of user-given numbers, and their messages.
 #include "number_range.hpp"
 
+#include "decimal_text.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -29,7 +31,7 @@ std::optional<double> parseNumber(const std::string& text) {
   const char* last = first + text.size();
   if (first != last && *first == '+') ++first;
   double value = 0.0;
-  const auto [end, error] = std::from_chars(first, last, value);
+  const auto [end, error] = parseDouble(first, last, value);
   if (first == last || end != last) return std::nullopt;
   // Beyond double's range: strtod says which way (infinity, or zero for an underflow).
   if (error == std::errc::result_out_of_range) return std::strtod(std::string(first, last).c_str(), nullptr);
