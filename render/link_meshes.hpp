@@ -1,5 +1,5 @@
-// Mesh files read with assimp (STL, OBJ, glTF, COLLADA, ...) and the robot's per-link meshes ready
-// to place: the loaded triangles with their placement in the link frame.
+// Mesh files (read with assimp on the desktop, by the STL and OBJ reader in the browser) and the
+// robot's per-link meshes ready to place: the loaded triangles with their placement in the link frame.
 #pragma once
 
 #include <memory>
@@ -13,8 +13,9 @@
 namespace kinelab {
 
 /// Every mesh of the file's scene, with its node transforms applied, as one mesh (normals
-/// generated where the file has none). Throws std::runtime_error naming the file and assimp's
-/// reason when it cannot be read or holds no triangles.
+/// generated where the file has none). Throws std::runtime_error naming the file and the reader's
+/// reason when it cannot be read or holds no triangles. Defined by mesh_file_assimp.cpp (any format
+/// assimp reads) or, in the browser, by mesh_file_plain.cpp (STL and OBJ: plain_mesh_reader.hpp).
 TriangleMesh loadMeshFile(const std::string& path);
 
 struct LinkMesh {

@@ -74,6 +74,7 @@ add_executable(kinelab_render_tests
   test_camera.cpp
   test_image.cpp
   test_link_meshes.cpp
+  test_plain_mesh_reader.cpp
   test_render_gl.cpp
   test_scene_builder.cpp
   test_text_layout.cpp
