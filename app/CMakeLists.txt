@@ -27,11 +27,12 @@ target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene kinelab_p
 # opens libGL.so.1 at run time.
 add_library(kinelab_ui STATIC
   ui/app_frame.cpp
+  ui/app_start.cpp
   ui/app_state.cpp
   ui/export_paths.cpp
   ui/clik_panel.cpp
   ui/glfw_platform.cpp
-  ui/gui.cpp
+  $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/gui.cpp>  # the window's loop and the headless stills; the page has web/page_main.cpp
   ui/imgui_layer.cpp
   ui/jog_panel.cpp
   ui/pane_layout.cpp
@@ -42,6 +43,7 @@ add_library(kinelab_ui STATIC
   ui/pose_panel.cpp
   ui/robot_panel.cpp
   ui/settings.cpp
+  ui/state_dump.cpp
   ui/widgets.cpp
   ui/workspace_panel.cpp
 )
@@ -50,23 +52,47 @@ target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 target_link_libraries(kinelab_ui PUBLIC kinelab_app_core kinelab_render PkgConfig::imgui
                       PRIVATE PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
 
-# The command line: every subcommand, its options and its text and JSON output.
-add_library(kinelab_cli STATIC
+# The command line's words, the options every command shares with the page's URL (the robot
+# argument, the render request) and the commands without GL or video (fk, ik, jacobian, clik,
+# workspace, ...), which the page's self-check runs too.
+add_library(kinelab_cli_core STATIC
   cli/clik_commands.cpp
   cli/command_line.cpp
+  cli/core_commands.cpp
+  cli/json_writer.cpp
+  cli/kinematics_commands.cpp
+  cli/render_options.cpp
+  cli/robot_argument.cpp
+  cli/text_report.cpp
+)
+target_include_directories(kinelab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(kinelab_cli_core PUBLIC kinelab_app_core PRIVATE kinelab_warnings)
+
+if(KINELAB_WEB)
+  # The page: the same app, driven by the browser's frame loop, with the presets, the shaders and
+  # the font in its data file (web/README.md).
+  add_executable(kinelab-web web/page_main.cpp web/page_request.cpp web/self_check.cpp)
+  target_include_directories(kinelab-web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/web)
+  target_link_libraries(kinelab-web PRIVATE kinelab_ui kinelab_cli_core kinelab_warnings)
+  set_target_properties(kinelab-web PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site OUTPUT_NAME kinelab)
+  target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_RUNTIME_METHODS=ccall,FS
+    "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/assets"
+    "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/shaders@/shaders"
+    "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/web/selftest-commands.txt@/selftest-commands.txt"
+    "SHELL:--preload-file /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+  configure_file(${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_BINARY_DIR}/site/index.html COPYONLY)
+  return()
+endif()
+
+# The command line: every subcommand, its options and its text and JSON output.
+add_library(kinelab_cli STATIC
   cli/commands.cpp
   cli/convert_command.cpp
   cli/gui_command.cpp
-  cli/json_writer.cpp
-  cli/kinematics_commands.cpp
   cli/plot_command.cpp
-  cli/robot_argument.cpp
   cli/render_command.cpp
-  cli/render_options.cpp
-  cli/text_report.cpp
 )
-target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(kinelab_cli PUBLIC kinelab_ui PRIVATE kinelab_video kinelab_warnings)
+target_link_libraries(kinelab_cli PUBLIC kinelab_cli_core kinelab_ui PRIVATE kinelab_video kinelab_warnings)
 
 add_executable(kinelab main.cpp)
 target_link_libraries(kinelab PRIVATE kinelab_cli kinelab_warnings)

@@ -73,6 +73,10 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
     json.key("settle_time").value(result.settle_time);
     json.key("max_error").value(result.max_error_after_settling).key("rms_error").value(result.rms_error_after_settling);
     json.key("final_error").value(result.final_error).key("diverged").value(result.diverged);
+    // The last step's joints, in full precision: what comparing two builds of the run needs.
+    json.key("final_q").beginArray();
+    for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j) json.value(result.log.joint(result.log.rows - 1, j));
+    json.endArray();
     if (!scene.clik.obstacles.empty()) json.key("min_clearance").value(result.min_clearance);
     json.key("violations").value(static_cast<int>(result.violations.size()));
     json.key("warnings").beginArray();

@@ -6,8 +6,8 @@
 
 #include "clik_commands.hpp"
 #include "convert_command.hpp"
+#include "core_commands.hpp"
 #include "kinematics_commands.hpp"
-#include "robot_argument.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
@@ -27,25 +27,16 @@ bool hasDisplay() {
 }  // namespace
 
 const std::vector<std::string>& valuedOptions(const std::string& command) {
-  static const std::vector<std::string> others =
-      withUrdfOptions({"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as"});
   if (command == "render") return renderValuedOptions();
   if (command == "plot") return plotValuedOptions();
-  return command == "gui" ? guiValuedOptions() : others;
+  return command == "gui" ? guiValuedOptions() : coreValuedOptions();
 }
 
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   const std::string& c = line.command;
   if (c.empty()) return hasDisplay() ? runGuiCommand(line, out) : runDefaultScreenshot(out);
   if (c == "gui") return runGuiCommand(line, out);
-  if (c == "demo") return runDemo(line, out);
-  if (c == "fk") return runFk(line, out);
-  if (c == "ik") return runIk(line, out, err);
-  if (c == "jacobian") return runJacobian(line, out);
-  if (c == "presets") return runPresets(line, out);
-  if (c == "clik") return runClikCommand(line, out);
-  if (c == "scenes") return runScenes(line, out);
-  if (c == "workspace") return runWorkspace(line, out);
+  if (const std::optional<int> status = runCoreCommand(line, out, err)) return *status;
   if (c == "render") return runRender(line, out);
   if (c == "plot") return runPlot(line, out);
   if (c == "convert") return runConvert(line, out);

@@ -98,23 +98,14 @@ void parseVideo(const CommandLine& line, RenderRequest& r) {
     throw UsageError("--size " + std::to_string(r.width) + "x" + std::to_string(r.height) + ": a video's sides must be even (H.264 4:2:0)");
 }
 
-RenderRequest parseRenderRequest(const CommandLine& line) {
-  std::vector<std::string> allowed = renderValuedOptions();
-  allowed.insert(allowed.end(), {"deg", "timing", "ui", "fullscreen", "dark"});
-  line.allowOnly(allowed);
-  if (line.positional.size() != 1) throw UsageError("'render' takes one SCENE or ROBOT");
-  RenderRequest r;
-  r.subject = line.positional[0];
-  r.urdf = urdfOptions(line);
-  r.output = line.textOption("output");
-  r.bench = static_cast<int>(line.countOption("bench", 0, ranges::kFrames));
-  if (r.output.empty() && r.bench == 0 && !line.options.count("video"))
-    throw UsageError("'render' needs -o FILE.png (or --video FILE.mp4, or --bench N)");
-  if (!r.output.empty() && !r.output.ends_with(".png")) throw UsageError("-o " + r.output + ": the output must be a .png file");
-  if (line.options.count("size")) std::tie(r.width, r.height) = imageSize(line.textOption("size"));
-  const std::string msaa = line.textOption("msaa", "4");
-  if (msaa != "1" && msaa != "2" && msaa != "4") throw UsageError("--msaa: expected 1, 2 or 4 samples, got " + quote(msaa));
-  r.msaa = msaa[0] - '0';
+const std::vector<std::string>& viewOptions() {
+  static const std::vector<std::string> names{"time", "q", "deg", "target", "camera", "projection", "cloud-colour", "cloud-style",
+                                              "azimuth", "elevation", "distance", "show", "hide", "samples", "point-size",
+                                              "cloud-opacity", "fullscreen", "dark"};
+  return names;
+}
+
+void parseViewChoices(const CommandLine& line, RenderRequest& r) {
   r.time = numberIfGiven(line, "time", ranges::kTime);
   r.degrees = line.flag("deg");
   if (line.options.count("q")) r.q = numberList(line, "q", kMaxJoints);
@@ -137,11 +128,31 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   if (line.options.count("point-size")) r.point_size = static_cast<float>(line.numberOption("point-size", 2.0, ranges::kPointSize));
   if (line.options.count("cloud-opacity"))
     r.cloud_opacity = static_cast<float>(line.numberOption("cloud-opacity", 1.0, ranges::kCloudOpacity));
+  r.presentation = line.flag("fullscreen");
+  r.dark = line.flag("dark");
+}
+
+RenderRequest parseRenderRequest(const CommandLine& line) {
+  std::vector<std::string> allowed = renderValuedOptions();
+  allowed.insert(allowed.end(), {"deg", "timing", "ui", "fullscreen", "dark"});
+  line.allowOnly(allowed);
+  if (line.positional.size() != 1) throw UsageError("'render' takes one SCENE or ROBOT");
+  RenderRequest r;
+  r.subject = line.positional[0];
+  r.urdf = urdfOptions(line);
+  r.output = line.textOption("output");
+  r.bench = static_cast<int>(line.countOption("bench", 0, ranges::kFrames));
+  if (r.output.empty() && r.bench == 0 && !line.options.count("video"))
+    throw UsageError("'render' needs -o FILE.png (or --video FILE.mp4, or --bench N)");
+  if (!r.output.empty() && !r.output.ends_with(".png")) throw UsageError("-o " + r.output + ": the output must be a .png file");
+  if (line.options.count("size")) std::tie(r.width, r.height) = imageSize(line.textOption("size"));
+  const std::string msaa = line.textOption("msaa", "4");
+  if (msaa != "1" && msaa != "2" && msaa != "4") throw UsageError("--msaa: expected 1, 2 or 4 samples, got " + quote(msaa));
+  r.msaa = msaa[0] - '0';
+  parseViewChoices(line, r);
   r.frames = static_cast<int>(line.countOption("frames", 1, ranges::kFrames));
   r.ui = line.flag("ui");
   if (line.options.count("ui-scale")) r.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
-  r.presentation = line.flag("fullscreen");
-  r.dark = line.flag("dark");
   if (r.presentation && !r.ui) throw UsageError("--fullscreen (presentation mode) goes with --ui");
   if (r.ui && r.frames > 1) throw UsageError("--ui renders one still or a --bench, not --frames");
   r.edit = line.textOption("edit");

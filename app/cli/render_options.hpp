@@ -25,6 +25,13 @@ const std::vector<std::string>& renderValuedOptions();
 /// Throws UsageError naming the option at fault.
 RenderRequest parseRenderRequest(const CommandLine& line);
 
+/// The options that choose how a subject is shown (time, q, camera, projection, the cloud, view
+/// items, presentation mode, the dark theme): a part of `render`'s, and what the page's URL takes.
+const std::vector<std::string>& viewOptions();
+/// Fills those choices of `r` from `line` (which holds no others); throws UsageError naming the
+/// option at fault.
+void parseViewChoices(const CommandLine& line, RenderRequest& r);
+
 /// The frames of the request's video of a run `duration` s long (duration / speed x fps, and one
 /// more for the end), checked against ranges::kVideoFrames and kVideoPixels; throws UsageError.
 int videoFrames(const RenderRequest& request, double duration);

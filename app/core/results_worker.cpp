@@ -3,7 +3,13 @@
 
 namespace kinelab {
 
+#ifdef __EMSCRIPTEN__
+// The page has no threads (web/README.md): a request waits for runPending, which the
+// page's frame loop calls after each frame.
+ResultsWorker::ResultsWorker() = default;
+#else
 ResultsWorker::ResultsWorker() : thread_([this] { loop(); }) {}
+#endif
 
 ResultsWorker::~ResultsWorker() {
   {
@@ -12,7 +18,7 @@ ResultsWorker::~ResultsWorker() {
     cancel_ = true;
   }
   wake_.notify_all();
-  thread_.join();
+  if (thread_.joinable()) thread_.join();
 }
 
 void ResultsWorker::request(std::shared_ptr<const SceneDocument> document) {
@@ -35,6 +41,7 @@ bool ResultsWorker::busy() const {
 }
 
 void ResultsWorker::wait() {
+  if (!thread_.joinable()) return runPending();
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return !running_ && !pending_; });
 }
@@ -64,38 +71,48 @@ void ResultsWorker::loop() {
       wake_.wait_until(lock, not_before, [this] { return stopping_; });
       if (stopping_) return;
     }
-    std::shared_ptr<const SceneDocument> document = std::move(pending_);
-    pending_.reset();
-    std::shared_ptr<const SceneResults> previous = latest_;
-    running_ = true;
-    cancel_ = false;
-    started_ = std::chrono::steady_clock::now();
-    lock.unlock();
-    std::shared_ptr<const SceneResults> results;
-    try {
-      // One thread: the frame keeps the other core (on two cores, a drag's frames otherwise wait
-      // for the CPU the recompute takes, which defeats computing off the frame).
-      ComputeOptions options{freeRunStorage(), &cancel_, true};
-      results = std::make_shared<const SceneResults>(computeResults(document, previous.get(), options));
-    } catch (const Cancelled&) {
-      // Superseded: the newer request is pending.
-    } catch (const std::exception& e) {
-      // computeResults turns failures into problems; this is memory running out or the like.
-      SceneResults failed;
-      failed.document = document;
-      failed.problems = {std::string("results: ") + e.what()};
-      results = std::make_shared<const SceneResults>(std::move(failed));
-    }
-    previous.reset();
-    document.reset();
-    lock.lock();
-    if (results) {
-      latest_ = std::move(results);
-      last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
-    }
-    running_ = false;
-    done_.notify_all();
+    computePending(lock);
   }
+}
+
+void ResultsWorker::runPending() {
+  if (thread_.joinable()) return;
+  std::unique_lock lock(mutex_);
+  if (pending_) computePending(lock);
+}
+
+void ResultsWorker::computePending(std::unique_lock<std::mutex>& lock) {
+  std::shared_ptr<const SceneDocument> document = std::move(pending_);
+  pending_.reset();
+  std::shared_ptr<const SceneResults> previous = latest_;
+  running_ = true;
+  cancel_ = false;
+  started_ = std::chrono::steady_clock::now();
+  lock.unlock();
+  std::shared_ptr<const SceneResults> results;
+  try {
+    // One thread: the frame keeps the other core (on two cores, a drag's frames otherwise wait
+    // for the CPU the recompute takes, which defeats computing off the frame).
+    ComputeOptions options{freeRunStorage(), &cancel_, true};
+    results = std::make_shared<const SceneResults>(computeResults(document, previous.get(), options));
+  } catch (const Cancelled&) {
+    // Superseded: the newer request is pending.
+  } catch (const std::exception& e) {
+    // computeResults turns failures into problems; this is memory running out or the like.
+    SceneResults failed;
+    failed.document = document;
+    failed.problems = {std::string("results: ") + e.what()};
+    results = std::make_shared<const SceneResults>(std::move(failed));
+  }
+  previous.reset();
+  document.reset();
+  lock.lock();
+  if (results) {
+    latest_ = std::move(results);
+    last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+  }
+  running_ = false;
+  done_.notify_all();
 }
 
 }  // namespace kinelab

@@ -1,6 +1,7 @@
 // Computes documents' results on a thread of its own, so that a frame never waits: the frame takes
 // the newest complete results (double-buffered: the worker fills one set while the frame draws the
-// other) and a newer document supersedes an older one.
+// other) and a newer document supersedes an older one. In the browser there is no thread: the
+// page computes between frames (runPending; web/README.md says why).
 #pragma once
 
 #include <array>
@@ -32,6 +33,9 @@ class ResultsWorker {
   bool busy() const;
   /// Blocks until every request made so far has its results (headless stills, tests).
   void wait();
+  /// Where there is no worker thread (the browser build), computes the waiting request here and
+  /// now; elsewhere does nothing (the thread does it).
+  void runPending();
   /// Wall time of the last complete computation, ms.
   double lastComputeMs() const;
 
@@ -43,6 +47,8 @@ class ResultsWorker {
 
  private:
   void loop();
+  /// Takes the pending request, computes it with `lock` released, and publishes its results.
+  void computePending(std::unique_lock<std::mutex>& lock);
   /// Storage for the next run: a slot no published results hold any more (its log's memory is
   /// reused), else fresh. Called on the worker thread only.
   std::shared_ptr<ClikResult> freeRunStorage();
@@ -57,7 +63,7 @@ class ResultsWorker {
   double last_ms_ = 0.0;
   CancelFlag cancel_{false};
   std::array<std::shared_ptr<ClikResult>, 2> run_slots_;  ///< the two buffers of the run's log
-  std::thread thread_;  ///< last: starts once the members it uses exist
+  std::thread thread_;  ///< last: starts once the members it uses exist; none in the browser
 };
 
 }  // namespace kinelab

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "atomic_file.hpp"
 #include "number_range.hpp"
@@ -16,6 +15,8 @@
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "app_frame.hpp"
+#include "app_start.hpp"
+#include "state_dump.hpp"
 
 namespace kinelab {
 namespace {
@@ -34,48 +35,6 @@ class TargetPlatform : public Platform {
  private:
   OffscreenTarget target_;
 };
-
-/// What the app shows on exit, for tests that drive the window: the view, the document's D-H table
-/// and waypoints, the run's gain and error, the camera and the status line.
-void writeStateDump(const AppState& state, std::ostream& out) {
-  const SceneDocument& document = *state.document;
-  const Eigen::VectorXd q = shownConfiguration(state);
-  nlohmann::ordered_json dump{{"subject", state.subject},
-                      {"time", state.view.time},
-                      {"playing", state.view.playing},
-                      {"jogging", state.view.jogging},
-                      {"q", std::vector<double>(q.data(), q.data() + q.size())}};
-  if (const std::optional<DhTable>& table = document.robot.dh()) {
-    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    for (const DhRow& r : table->rows) rows.push_back({r.a, r.alpha, r.d, r.theta});
-    dump["dh"] = rows;
-  }
-  if (document.motion) {
-    nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
-    for (const Eigen::Vector3d& w : document.motion->plan.waypoints) waypoints.push_back({w.x(), w.y(), w.z()});
-    dump["waypoints"] = waypoints;
-    dump["gain"] = document.motion->clik.gain[0];
-    dump["rms_error"] = state.results->run ? state.results->run->rms_error_after_settling : -1.0;
-  }
-  dump["camera"] = viewKindName(state.view.camera.view);
-  nlohmann::ordered_json plots = nlohmann::ordered_json::object();
-  for (const auto& [tab, interaction] : state.plot_views) {
-    nlohmann::ordered_json entry{{"zoomed", interaction.zoom.has_value()}, {"hidden", interaction.hidden}};
-    if (interaction.zoom) entry["time"] = {interaction.zoom->x.lo, interaction.zoom->x.hi};
-    plots[kPlotTabNames.name(tab)] = entry;
-  }
-  dump["plots"] = plots;
-  dump["status"] = state.status;
-  dump["severity"] = kSeverityNames.name(state.status_severity);
-  // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.
-  out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
-}
-
-/// Loads `subject`, its camera framed for the 3-D view it will have (with a plot pane or without).
-void loadInto(const AppFrame& frame, AppState& state, const std::string& subject) {
-  loadSubject(state, subject, frame.viewportAspect(state));
-  if (state.document) state.view_aspect = frame.viewportAspect(state);  // now that it is known whether there is a run
-}
 
 /// The items' places, "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels: easy to read from a
 /// shell test.
@@ -149,22 +108,6 @@ int runGui(const GuiRequest& request, std::ostream& out) {
 }
 
 namespace {
-
-/// The request's choices over the loaded document and view; the edited document is committed
-/// (and its results asked for) like any edit, without an undo step.
-void applyRequest(const RenderRequest& request, AppState& state) {
-  state.presentation = request.presentation;
-  SceneDocument document = *state.document;
-  applyRequest(request, document, state.view);
-  document.stamps.workspace = freshStamp();  // the density or colouring may have changed
-  replaceDocument(state, std::make_shared<const SceneDocument>(std::move(document)));
-}
-
-/// The value at quantile `q` of `values` (nearest rank).
-double quantile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
-}
 
 /// What a drag does each frame: a new value in the draft, its commit queued, applied in the frame.
 void editForBench(AppState& state, const std::string& edit, int frame) {

@@ -1,0 +1,49 @@
+// The state dump and the quantiles of frame times.
+#include "state_dump.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+
+namespace kinelab {
+
+void writeStateDump(const AppState& state, std::ostream& out) {
+  const SceneDocument& document = *state.document;
+  const Eigen::VectorXd q = shownConfiguration(state);
+  nlohmann::ordered_json dump{{"subject", state.subject},
+                      {"time", state.view.time},
+                      {"playing", state.view.playing},
+                      {"jogging", state.view.jogging},
+                      {"q", std::vector<double>(q.data(), q.data() + q.size())}};
+  if (const std::optional<DhTable>& table = document.robot.dh()) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const DhRow& r : table->rows) rows.push_back({r.a, r.alpha, r.d, r.theta});
+    dump["dh"] = rows;
+  }
+  if (document.motion) {
+    nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+    for (const Eigen::Vector3d& w : document.motion->plan.waypoints) waypoints.push_back({w.x(), w.y(), w.z()});
+    dump["waypoints"] = waypoints;
+    dump["gain"] = document.motion->clik.gain[0];
+    dump["rms_error"] = state.results->run ? state.results->run->rms_error_after_settling : -1.0;
+  }
+  dump["camera"] = viewKindName(state.view.camera.view);
+  nlohmann::ordered_json plots = nlohmann::ordered_json::object();
+  for (const auto& [tab, interaction] : state.plot_views) {
+    nlohmann::ordered_json entry{{"zoomed", interaction.zoom.has_value()}, {"hidden", interaction.hidden}};
+    if (interaction.zoom) entry["time"] = {interaction.zoom->x.lo, interaction.zoom->x.hi};
+    plots[kPlotTabNames.name(tab)] = entry;
+  }
+  dump["plots"] = plots;
+  dump["status"] = state.status;
+  dump["severity"] = kSeverityNames.name(state.status_severity);
+  // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.
+  out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
+}
+
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+}  // namespace kinelab

@@ -1,0 +1,19 @@
+// What the app shows, as one line of JSON, and the frame-time figures: for the tests that drive the
+// window or the page from outside, and for the benchmarks of both.
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+#include "app_state.hpp"
+
+namespace kinelab {
+
+/// The view (subject, time, playing, jogging, q), the document's D-H table and waypoints, the run's
+/// gain and error, the camera, the plots' zoom, and the status line, on one line.
+void writeStateDump(const AppState& state, std::ostream& out);
+
+/// The value at quantile `q` (0..1) of `values` (nearest rank); `values` must not be empty.
+double quantile(std::vector<double> values, double q);
+
+}  // namespace kinelab
