@@ -9,6 +9,13 @@ namespace kinelab {
 
 enum class GlFlavour { DesktopCore33, Es30 };
 
+/// The flavour of the platform's own contexts: WebGL2 in the browser, desktop OpenGL elsewhere.
+#ifdef __EMSCRIPTEN__
+inline constexpr GlFlavour kPlatformGlFlavour = GlFlavour::Es30;
+#else
+inline constexpr GlFlavour kPlatformGlFlavour = GlFlavour::DesktopCore33;
+#endif
+
 inline constexpr NameTable<GlFlavour, 2> kGlFlavourNames{{{{GlFlavour::DesktopCore33, "OpenGL 3.3 core"}, {GlFlavour::Es30, "OpenGL ES 3.0"}}}};
 inline const char* glFlavourName(GlFlavour flavour) { return kGlFlavourNames.name(flavour); }
 

@@ -408,7 +408,9 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_CULL_FACE);
-  if (flavour_ == GlFlavour::DesktopCore33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
+#ifndef __EMSCRIPTEN__  // the ES header has no such switch: point sizes are always on there
+  if (flavour_ == GlFlavour::DesktopCore33) glEnable(GL_PROGRAM_POINT_SIZE);
+#endif
 
   std::vector<const MeshInstance*> opaque;
   for (const MeshInstance& m : scene.opaque) opaque.push_back(&m);

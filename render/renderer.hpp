@@ -20,7 +20,7 @@ class Renderer {
   /// Builds the shader programs from `shader_directory` for a current context of `flavour` (desktop
   /// OpenGL 3.3 core, or OpenGL ES 3.0 as WebGL2 is); throws ShaderError naming a file that is
   /// missing or does not compile, with the log, and std::runtime_error when no context is current.
-  explicit Renderer(const std::string& shader_directory, GlFlavour flavour = GlFlavour::DesktopCore33);
+  explicit Renderer(const std::string& shader_directory, GlFlavour flavour = kPlatformGlFlavour);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -25,7 +25,7 @@ class ShaderProgram {
   /// Compiles and links the stages in `files` (names in `directory`, the stage from the extension:
   /// .vert, .frag), each after the preamble of `flavour`. Throws ShaderError "shaders/x.frag:
   /// cannot open" or "...: compile failed: LOG". Needs a current GL context of that flavour.
-  ShaderProgram(const std::string& directory, const std::vector<std::string>& files, GlFlavour flavour = GlFlavour::DesktopCore33);
+  ShaderProgram(const std::string& directory, const std::vector<std::string>& files, GlFlavour flavour = kPlatformGlFlavour);
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;

@@ -1,4 +1,5 @@
-// The app's window: a GLFW window with an OpenGL 3.3 core context.
+// The app's window: a GLFW window with an OpenGL 3.3 core context (in the browser: emscripten's
+// GLFW on the page's canvas, with a WebGL2 context).
 #include "glfw_platform.hpp"
 
 #define GLFW_INCLUDE_NONE
@@ -8,30 +9,44 @@
 #include <utility>
 
 #include "gl_api.hpp"
+#include "gl_flavour.hpp"
 
 namespace kinelab {
 namespace {
 
 std::string lastGlfwError() {
+#if GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 3
   const char* description = nullptr;
   glfwGetError(&description);
   return description ? description : "no reason given";
+#else  // emscripten's GLFW is 3.2, without glfwGetError
+  return "no reason given";
+#endif
 }
 
 }  // namespace
 
 GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
   if (!glfwInit()) throw std::runtime_error("GLFW: cannot start (" + lastGlfwError() + "); is there a display?");
+#ifdef __EMSCRIPTEN__
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  // A single-sampled canvas: the 3-D view is antialiased in its own target, and WebGL2 refuses a
+  // blit into a multisampled framebuffer.
+  glfwWindowHint(GLFW_SAMPLES, 0);
+#else
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, 4);
+#endif
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string reason = lastGlfwError();
     glfwTerminate();
-    throw std::runtime_error("GLFW: cannot open a window with OpenGL 3.3 core (" + reason + ")");
+    throw std::runtime_error(std::string("GLFW: cannot open a window with ") + glFlavourName(kPlatformGlFlavour) + " (" + reason + ")");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "font_file.hpp"
+#include "gl_flavour.hpp"
 #include "glyph_atlas.hpp"
 
 namespace kinelab {
@@ -32,10 +33,15 @@ std::vector<ImWchar> glyphRanges() {
 }
 
 float contentScaleOf(GLFWwindow* window) {
+#if GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 3
   if (!window) return 1.0f;
   float x = 1.0f, y = 1.0f;
   glfwGetWindowContentScale(window, &x, &y);
   return std::isfinite(x) && x > 0.0f ? x : 1.0f;
+#else  // emscripten's GLFW 3.2 has no content scale: the page works in CSS pixels
+  (void)window;
+  return 1.0f;
+#endif
 }
 
 }  // namespace
@@ -49,7 +55,7 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is ours, laid out every frame; settings live in settings.ini
   if (window && !ImGui_ImplGlfw_InitForOpenGL(window, true)) throw std::runtime_error("ImGui: GLFW backend failed to start");
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("ImGui: OpenGL3 backend failed to start");
+  if (!ImGui_ImplOpenGL3_Init(kPlatformGlFlavour == GlFlavour::Es30 ? "#version 300 es" : "#version 330 core")) throw std::runtime_error("ImGui: OpenGL3 backend failed to start");
   setStyle(scale, light_theme);
 }
 
