@@ -29,29 +29,49 @@ target_compile_options(kinelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   # GCC 12 reports false -Wrestrict overlaps inside std::string concatenation (GCC bug 105651).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(assimp REQUIRED)
-find_package(PNG REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
-# Videos (H.264 through libx264) for `render --video`, and their decoding in the tests.
-pkg_check_modules(libav REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
-find_package(glfw3 3.3 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+if(EMSCRIPTEN)
+  # The browser build (./setup.sh web): the libraries, the app and the page; no tests, benchmarks,
+  # videos or command line in it (the native build tests the page from outside, tests/web/).
+  set(KINELAB_WEB ON)
+  set(KINELAB_BUILD_TESTS OFF)
+  set(KINELAB_BUILD_BENCH OFF)
+  # WebAssembly's own exceptions in every object (web/build_deps.sh builds the libraries the same way).
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions)
+  include(web/dependencies.cmake)
+else()
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(yaml-cpp REQUIRED)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  find_package(assimp REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+  pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
+  # Videos (H.264 through libx264) for `render --video`, and their decoding in the tests.
+  pkg_check_modules(libav REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
 
-# Where the robot presets live: the source tree, unless KINELAB_ASSETS says otherwise at run time.
-set(KINELAB_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
-# Where the GLSL files live: the source tree, unless KINELAB_SHADERS says otherwise at run time.
-set(KINELAB_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+# Where the robot presets and the GLSL files live: the source tree (in the browser, the page's own
+# file system, which the page's data fills), unless KINELAB_ASSETS or KINELAB_SHADERS says
+# otherwise at run time.
+if(KINELAB_WEB)
+  set(KINELAB_ASSET_DIR "/assets")
+  set(KINELAB_SHADER_DIR "/shaders")
+else()
+  set(KINELAB_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+  set(KINELAB_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+endif()
 
 add_subdirectory(kinematics)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(plot)
-add_subdirectory(video)
+if(NOT KINELAB_WEB)
+  add_subdirectory(video)
+endif()
 add_subdirectory(app)
 
 if(KINELAB_BUILD_TESTS)

@@ -3,11 +3,13 @@
 # job (`./setup.sh run`) or every test (`./setup.sh test`). `./setup.sh sanitize` builds with
 # AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ and runs the tests there.
 # `./setup.sh fuzz [SECONDS]` builds the libFuzzer targets with clang in build-fuzz/ and runs each
-# for SECONDS (default 60); CI does not run it.
+# for SECONDS (default 60); CI does not run it. `./setup.sh web` builds the page (the same app for
+# the browser, with emscripten) as a static site in build-web/site; `./setup.sh web serve` also
+# serves it on http://127.0.0.1:8000/. `test` builds the page too, for its browser tests.
 set -euo pipefail
 cd "$(dirname "$0")"
 mode=${1:-run}
-case "$mode" in run | test | sanitize | fuzz) ;; *) echo "usage: $0 [run|test|sanitize|fuzz [SECONDS]]" >&2; exit 2 ;; esac
+case "$mode" in run | test | sanitize | fuzz | web) ;; *) echo "usage: $0 [run|test|sanitize|fuzz [SECONDS]|web [serve]]" >&2; exit 2 ;; esac
 
 packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev
   # JSON: the app's state dump, and the tests reading the command line's --json output.
@@ -25,12 +27,39 @@ packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-
   libglfw3-dev libimgui-dev libgl1 xvfb xauth xdotool)
 # The fuzzers: clang with its libFuzzer and sanitizer runtimes.
 if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
+# The page: emscripten (with its prebuilt C and C++ libraries), dpkg-dev for `apt-get source` of
+# the libraries built for it (web/build_deps.sh), and Chromium for its browser tests.
+if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium); fi
+
+# `apt-get source` needs a deb-src entry; Debian's images ship none. The main archive's (the
+# security archive's sources are not always mirrored where its packages are).
+add_deb_src() {
+  if grep -rqsE '^(Types:.*deb-src|deb-src )' /etc/apt/sources.list /etc/apt/sources.list.d/; then return; fi
+  printf '%s\n' 'Types: deb-src' 'URIs: http://deb.debian.org/debian' 'Suites: bookworm bookworm-updates' 'Components: main' \
+    'Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg' >/etc/apt/sources.list.d/kinelab-deb-src.sources
+}
+
 if [ "$(id -u)" = 0 ]; then
+  if [ "$mode" = web ] || [ "$mode" = test ]; then add_deb_src; fi
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
 fi
 
 jobs=$(nproc)
+# The page in build-web/site: its libraries from Debian's sources, then the app for WebAssembly.
+# Debian's emscripten finds its JavaScript tools (acorn, ...) through NODE_PATH.
+build_web() {
+  export NODE_PATH=/usr/share/nodejs
+  web/build_deps.sh build-web
+  emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build-web -j"$jobs"
+}
+if [ "$mode" = web ]; then
+  build_web
+  if [ "${2:-}" = serve ]; then exec python3 web/serve.py build-web/site; fi
+  echo "The page is build-web/site/ (any static file server; ./setup.sh web serve for a quick look)."
+  exit 0
+fi
 if [ "$mode" = fuzz ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_FUZZ=ON -DKINELAB_BUILD_TESTS=OFF \
     -DKINELAB_BUILD_BENCH=OFF
@@ -42,6 +71,8 @@ if [ "$mode" = sanitize ]; then
   cmake --build build-asan -j"$jobs"
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer-leaks.supp" exec ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi
+# The page first, so that the native build's configure finds it and adds its browser tests.
+if [ "$mode" = test ]; then build_web; fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 if [ "$mode" = run ]; then

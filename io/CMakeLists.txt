@@ -25,7 +25,9 @@ add_library(kinelab_io STATIC
 )
 target_include_directories(kinelab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # URDF: tinyxml2, which keeps each element's line for messages.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+if(NOT KINELAB_WEB)  # the browser build compiles it from Debian's source (web/dependencies.cmake)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+endif()
 target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_view_vocabulary kinelab_file_output PRIVATE yaml-cpp PkgConfig::TINYXML2 kinelab_warnings)
 target_compile_definitions(kinelab_io PRIVATE KINELAB_ASSET_DIR="${KINELAB_ASSET_DIR}")

@@ -123,3 +123,19 @@ if(XVFB_RUN AND XDOTOOL)
 else()
   message(WARNING "xvfb-run or xdotool missing: the GUI window test is not built (./setup.sh installs them)")
 endif()
+
+# The page in a real browser (tests/web/): when Chromium is installed and the page is built
+# (./setup.sh web, or ./setup.sh test, which builds it first).
+set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site, for the page tests")
+find_program(CHROMIUM chromium)
+if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
+  add_executable(kinelab_web_tests web/test_web_page.cpp golden_harness.cpp)
+  target_include_directories(kinelab_web_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(kinelab_web_tests PRIVATE kinelab_cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json kinelab_warnings)
+  target_compile_definitions(kinelab_web_tests PRIVATE KINELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" KINELAB_WEB_SITE="${KINELAB_WEB_SITE}"
+                             KINELAB_CHROMIUM="${CHROMIUM}" KINELAB_WEB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/web/golden"
+                             KINELAB_GOLDEN_FAILURES="${CMAKE_BINARY_DIR}/golden-failures")
+  gtest_discover_tests(kinelab_web_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+else()
+  message(STATUS "chromium or ${KINELAB_WEB_SITE} missing: the page's browser tests are not built (./setup.sh web builds the page)")
+endif()

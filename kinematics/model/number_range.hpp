@@ -75,7 +75,7 @@ inline constexpr NumberRange kWorkspaceCsvPoints{"workspace points written as CS
 inline constexpr NumberRange kSeed{"a random seed", "workspace --seed", 0, 2'147'483'647, false, true, ""};
 inline constexpr NumberRange kImageSide{"an image side", "render --size", 16, 3840, false, true, "px"};
 inline constexpr NumberRange kImagePixels{"pixels in one image (3840 x 2160)", "render --size", 256, 8'294'400, false, true, "px"};
-inline constexpr NumberRange kFrames{"frames rendered", "render --frames, render --bench", 1, 500, false, true, ""};
+inline constexpr NumberRange kFrames{"frames rendered", "render --frames, render --bench, the page's ?bench", 1, 500, false, true, ""};
 inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)", "render --frames, --bench, --size", 1, 150'000'000, false, true, "px"};
 inline constexpr NumberRange kVideoFps{"video frames per second", "render --fps", 1, 120, false, true, "1/s"};
 inline constexpr NumberRange kVideoSpeed{"run seconds per video second", "render --speed", 0.01, 100, false, false, ""};

@@ -1,0 +1,150 @@
+// The page's entry point: the app's frame on the page's canvas, one frame per browser animation
+// frame, opened on what the URL names (page_request.hpp).
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+#include "app_start.hpp"
+#include "gl_api.hpp"
+#include "glfw_platform.hpp"
+#include "page_request.hpp"
+#include "render_options.hpp"
+#include "scene_file.hpp"
+#include "self_check.hpp"
+#include "state_dump.hpp"
+#include "usage_error.hpp"
+
+namespace kinelab {
+namespace {
+
+/// location.search as the browser decodes it, in order.
+std::vector<std::pair<std::string, std::string>> urlQuery() {
+  // The unit separator cannot come from a URL's text by accident (it would be %1F).
+  const std::string joined = emscripten_run_script_string(
+      "Array.from(new URLSearchParams(location.search)).map(([k, v]) => k + '\\x1f' + v).join('\\x1f')");
+  std::vector<std::string> words;
+  for (std::size_t start = 0; !joined.empty() && start <= joined.size();) {
+    const std::size_t end = std::min(joined.find('\x1f', start), joined.size());
+    words.push_back(joined.substr(start, end - start));
+    start = end + 1;
+  }
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (std::size_t k = 0; k + 1 < words.size(); k += 2) pairs.emplace_back(words[k], words[k + 1]);
+  return pairs;
+}
+
+/// The page's app: what the window's loop holds, for the browser to call back each frame.
+struct Page {
+  AppState state;
+  GlfwPlatform platform;
+  AppFrame frame;
+  double last_ms;
+  bool first_frame_said = false;
+  long bench_frames = 0;        ///< frames still to time (?bench=N)
+  std::vector<double> frame_ms;  ///< those timed so far
+  bool report = false;          ///< ?report: the state dump after each frame that changed it
+  std::string last_report;
+
+  Page(int width, int height)
+      : platform(width, height, "Kinelab"), frame(platform, platform.window(), state.settings), last_ms(emscripten_get_now()) {}
+};
+
+/// Opens the scene, time and view `request` names; else opens the default scene and returns why.
+std::string openRequested(Page& page, const PageRequest& request) {
+  std::string problem;
+  try {
+    request.view.allowOnly(viewOptions());
+    RenderRequest view;
+    view.subject = request.view.positional.empty() ? std::string(kDefaultScene) : request.view.positional[0];
+    parseViewChoices(request.view, view);
+    loadInto(page.frame, page.state, view.subject);
+    if (page.state.document) {
+      applyRequest(view, page.state);
+      return {};
+    }
+    problem = page.state.status;
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  loadInto(page.frame, page.state, kDefaultScene);
+  return problem;
+}
+
+/// ?bench=N's line, as `kinelab render SCENE --ui --bench N` prints the native figures.
+void sayBench(const Page& page) {
+  const FramebufferSize size = page.platform.framebufferSize();
+  char line[200];
+  std::snprintf(line, sizeof line, "bench: %zu page frames at %dx%d: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms",
+                page.frame_ms.size(), size.width, size.height, quantile(page.frame_ms, 0.5), quantile(page.frame_ms, 0.95),
+                *std::max_element(page.frame_ms.begin(), page.frame_ms.end()));
+  std::cout << line << std::endl;
+}
+
+void frameOnce(void* argument) {
+  Page& page = *static_cast<Page*>(argument);
+  glfwPollEvents();
+  const double now = emscripten_get_now();
+  page.frame.frame(page.state, (now - page.last_ms) / 1000.0);
+  page.last_ms = now;
+  if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
+    glFinish();  // the frame's GL work done, as the native bench waits for it
+    page.frame_ms.push_back(emscripten_get_now() - now);
+    if (--page.bench_frames == 0) sayBench(page);
+  }
+  page.platform.endFrame();
+  if (!page.first_frame_said) {  // performance.now() counts from the page's navigation
+    std::cout << "Kinelab: first frame drawn " << static_cast<long>(emscripten_get_now()) << " ms after the page was opened" << std::endl;
+    page.first_frame_said = true;
+  }
+  // No threads in the page (web/README.md): the results of this frame's edits are computed now,
+  // after the frame that shows the edit and before the next.
+  page.state.worker.runPending();
+  if (page.report) {
+    std::ostringstream dump;
+    writeStateDump(page.state, dump);
+    if (dump.str() != page.last_report) std::cout << "state: " << (page.last_report = dump.str()) << std::flush;
+  }
+}
+
+/// The canvas follows the browser window (the page's CSS gives it all of it).
+EM_BOOL resized(int, const EmscriptenUiEvent* event, void* argument) {
+  glfwSetWindowSize(static_cast<Page*>(argument)->platform.window(), event->windowInnerWidth, event->windowInnerHeight);
+  return EM_TRUE;
+}
+
+}  // namespace
+}  // namespace kinelab
+
+int main() {
+  using namespace kinelab;
+  try {
+    std::string problem;
+    PageRequest request;
+    try {
+      request = parsePageRequest(urlQuery());
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+    if (request.self_check) runSelfCheck("/selftest-commands.txt", std::cout);
+    // Lives as long as the page: main returns, the browser keeps calling frameOnce.
+    auto* page = new Page(EM_ASM_INT(return window.innerWidth), EM_ASM_INT(return window.innerHeight));
+    if (problem.empty()) problem = openRequested(*page, request);
+    else loadInto(page->frame, page->state, kDefaultScene);
+    page->bench_frames = request.bench_frames;
+    page->report = request.report;
+    settle(page->state);  // the first frame shows the scene, not an empty view
+    // Said after the scene's results, whose summary would replace it in the status line.
+    if (!problem.empty()) page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);
+    emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, page, EM_FALSE, resized);
+    emscripten_set_main_loop_arg(frameOnce, page, 0, EM_FALSE);
+  } catch (const std::exception& e) {
+    std::cerr << "kinelab: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
