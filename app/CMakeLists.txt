@@ -73,6 +73,8 @@ if(KINELAB_WEB)
   # the font in its data file (web/README.md).
   add_executable(kinelab-web web/page_main.cpp web/page_request.cpp web/self_check.cpp)
   target_include_directories(kinelab-web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/web)
+  # EM_ASM's $0, $1 arguments (a source's options come after -Wpedantic, a target's before it).
+  set_source_files_properties(web/page_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-dollar-in-identifier-extension)
   target_link_libraries(kinelab-web PRIVATE kinelab_ui kinelab_cli_core kinelab_warnings)
   set_target_properties(kinelab-web PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site OUTPUT_NAME kinelab)
   target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_RUNTIME_METHODS=ccall,FS

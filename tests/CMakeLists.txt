@@ -136,6 +136,13 @@ if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
                              KINELAB_CHROMIUM="${CHROMIUM}" KINELAB_WEB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/web/golden"
                              KINELAB_GOLDEN_FAILURES="${CMAKE_BINARY_DIR}/golden-failures")
   gtest_discover_tests(kinelab_web_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+  # The page in a real Chromium window on Xvfb, driven by xdotool: a jog, the file picker, a download.
+  if(XVFB_RUN AND XDOTOOL)
+    add_test(NAME WebPageDrivenByXdotool
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" ${CMAKE_CURRENT_SOURCE_DIR}/web/drive_page.sh ${KINELAB_WEB_SITE}
+                     ${CMAKE_BINARY_DIR}/page-test)
+    set_tests_properties(WebPageDrivenByXdotool PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  endif()
 else()
   message(STATUS "chromium or ${KINELAB_WEB_SITE} missing: the page's browser tests are not built (./setup.sh web builds the page)")
 endif()

@@ -104,6 +104,9 @@ struct AppState {
   double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
 
   std::string file_box;                ///< the Robot panel's path box
+  /// The platform's own file chooser, where it has one instead of paths to type (the page: the
+  /// browser's picker, whose files arrive through queueDroppedFiles); empty elsewhere.
+  std::function<void()> open_file_dialog;
   UrdfOptions urdf;                    ///< how URDF files are read (gui --tip, --package-path)
   std::string load_note;               ///< a warning said with the next "loaded" (files dropped but not opened)
   std::optional<DerivedTable> derived_table;  ///< the Robot panel's D-H table of a robot without one, for `document`

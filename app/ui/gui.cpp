@@ -36,15 +36,8 @@ class TargetPlatform : public Platform {
   OffscreenTarget target_;
 };
 
-/// The items' places, "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels: easy to read from a
-/// shell test.
 void writePlaces(const AppState& state, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) {
-    for (const auto& [name, box] : state.places) {
-      out << name << '\t';
-      for (int k = 0; k < 4; ++k) out << std::lround(box[static_cast<std::size_t>(k)]) << (k < 3 ? ' ' : '\n');
-    }
-  });
+  writeFileAtomically(path, [&](std::ostream& out) { writePlaces(state, out); });
 }
 
 }  // namespace

@@ -43,6 +43,11 @@ void subjectPicker(AppState& state) {
       if (ImGui::Selectable(name.c_str(), name == state.subject)) state.queue(ActionKind::Load, name);
     ImGui::EndCombo();
   }
+  if (state.open_file_dialog) {
+    if (ImGui::SmallButton("open a file...")) state.open_file_dialog();
+    markItem(state, "open a file");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a robot file, a scene file or a URDF (or drop them, or their folder, on the page)");
+  }
   ImGui::SetNextItemWidth(-1);
   if (ImGui::InputTextWithHint("##file", "robot or scene file path, Enter to load", &state.file_box,
                                ImGuiInputTextFlags_EnterReturnsTrue))

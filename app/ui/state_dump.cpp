@@ -2,6 +2,7 @@
 #include "state_dump.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 
@@ -39,6 +40,13 @@ void writeStateDump(const AppState& state, std::ostream& out) {
   dump["severity"] = kSeverityNames.name(state.status_severity);
   // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.
   out << dump.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
+}
+
+void writePlaces(const AppState& state, std::ostream& out) {
+  for (const auto& [name, box] : state.places) {
+    out << name << '\t';
+    for (int k = 0; k < 4; ++k) out << std::lround(box[static_cast<std::size_t>(k)]) << (k < 3 ? ' ' : '\n');
+  }
 }
 
 double quantile(std::vector<double> values, double q) {

@@ -5,14 +5,19 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "app_start.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "page_request.hpp"
+#include "plain_mesh_reader.hpp"
 #include "render_options.hpp"
 #include "scene_file.hpp"
 #include "self_check.hpp"
@@ -49,6 +54,9 @@ struct Page {
   std::vector<double> frame_ms;  ///< those timed so far
   bool report = false;          ///< ?report: the state dump after each frame that changed it
   std::string last_report;
+  /// The export folder's files handed to the browser as downloads, with the modification time and
+  /// size they had then (a file written again is offered again).
+  std::map<std::string, std::pair<long, std::uintmax_t>> offered;
 
   Page(int width, int height)
       : platform(width, height, "Kinelab"), frame(platform, platform.window(), state.settings), last_ms(emscripten_get_now()) {}
@@ -85,10 +93,28 @@ void sayBench(const Page& page) {
   std::cout << line << std::endl;
 }
 
+/// Files the app wrote into its export folder since the last frame, offered as downloads (the
+/// page's file system is its own: this is how a saved robot, scene, picture or log leaves it).
+void offerNewExports(Page& page) {
+  std::error_code error;
+  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(page.state.exports.folder, error)) {
+    if (!entry.is_regular_file(error) || entry.path().filename().string().find(".tmp") != std::string::npos) continue;
+    struct stat info {};
+    if (stat(entry.path().c_str(), &info) != 0) continue;
+    const std::pair<long, std::uintmax_t> stamp{static_cast<long>(info.st_mtime), static_cast<std::uintmax_t>(info.st_size)};
+    auto [seen, fresh] = page.offered.try_emplace(entry.path().string(), stamp);
+    if (!fresh && seen->second == stamp) continue;
+    seen->second = stamp;
+    EM_ASM({ kinelabDownload(UTF8ToString($0)); }, entry.path().c_str());
+  }
+}
+
 void frameOnce(void* argument) {
   Page& page = *static_cast<Page*>(argument);
   glfwPollEvents();
   const double now = emscripten_get_now();
+  const auto places_before = std::move(page.state.places);  // items not drawn this frame drop out
+  page.state.places.clear();
   page.frame.frame(page.state, (now - page.last_ms) / 1000.0);
   page.last_ms = now;
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
@@ -104,10 +130,18 @@ void frameOnce(void* argument) {
   // No threads in the page (web/README.md): the results of this frame's edits are computed now,
   // after the frame that shows the edit and before the next.
   page.state.worker.runPending();
+  offerNewExports(page);
   if (page.report) {
     std::ostringstream dump;
     writeStateDump(page.state, dump);
     if (dump.str() != page.last_report) std::cout << "state: " << (page.last_report = dump.str()) << std::flush;
+    if (page.state.places != places_before) {
+      std::ostringstream places;
+      writePlaces(page.state, places);
+      std::istringstream lines(places.str());
+      for (std::string line; std::getline(lines, line);) std::cout << "place: " << line << '\n';
+      std::cout << "places end" << std::endl;
+    }
   }
 }
 
@@ -119,6 +153,18 @@ EM_BOOL resized(int, const EmscriptenUiEvent* event, void* argument) {
 
 }  // namespace
 }  // namespace kinelab
+
+/// Called by the page's script once the files picked or dropped are in the page's file system:
+/// `paths` a line each. The robot, scene or URDF among them is opened as a dropped file would be
+/// on the desktop; meshes dropped with a URDF just wait beside it.
+extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_open_files(void* page_pointer, const char* paths) {
+  auto* page = static_cast<kinelab::Page*>(page_pointer);
+  std::vector<std::string> subjects;
+  std::istringstream lines(paths);
+  for (std::string path; std::getline(lines, path);)
+    if (!path.empty() && !kinelab::isPlainMeshFile(path)) subjects.push_back(path);
+  kinelab::queueDroppedFiles(page->state, subjects);
+}
 
 int main() {
   using namespace kinelab;
@@ -136,7 +182,14 @@ int main() {
     if (problem.empty()) problem = openRequested(*page, request);
     else loadInto(page->frame, page->state, kDefaultScene);
     page->bench_frames = request.bench_frames;
+    // Exports go to a folder of their own, which offerNewExports watches; files come in by the
+    // browser's picker and drops (index.html writes them under /uploads).
+    page->state.exports.folder = "/downloads";
+    std::filesystem::create_directories(page->state.exports.folder);
+    page->state.open_file_dialog = [] { EM_ASM({ document.getElementById('file-input').click(); }); };
+    EM_ASM({ Module.kinelabPage = $0; }, page);
     page->report = request.report;
+    page->state.record_places = request.report;
     settle(page->state);  // the first frame shows the scene, not an empty view
     // Said after the scene's results, whose summary would replace it in the status line.
     if (!problem.empty()) page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);

@@ -17,7 +17,7 @@ struct PageRequest {
   CommandLine view;
   bool self_check = false;  ///< run web/selftest-commands.txt first, printing each result
   long bench_frames = 0;    ///< time this many frames and print the figures (0: none)
-  bool report = false;      ///< print the state dump after every frame whose state changed
+  bool report = false;      ///< print the state dump and the items' places after every frame that changed them
 };
 
 /// The request in `query` (location.search, decoded: key and value pairs). Throws UsageError for a
