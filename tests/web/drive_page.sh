@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The page in a real (not headless) Chromium on a virtual X server (run under xvfb-run), used as a
 # user would: xdotool drags the q1 jog slider, then opens a robot file through "open a file..."
-# and the browser's file chooser, then saves the robot, which must arrive as a download. The page
-# runs with ?report, so its console (Chromium's log) says where it drew each item and what it
-# shows after every change; each step is checked there. ImGui 1.86 can miss a press and release
-# in one frame, so every press is held over several frames.
+# and the browser's file chooser, then saves the robot and takes a screenshot (P), which must
+# arrive as downloads. The page runs with ?report, so its console (Chromium's log) says where it
+# drew each item and what it shows after every change; each step is checked there. ImGui 1.86
+# can miss a press and release in one frame, so every press is held over several frames.
 # Usage: drive_page.sh SITE_FOLDER WORK_FOLDER (the sources' web/serve.py serves SITE_FOLDER)
 # (--test-type: no "unsupported flag" bar over the page for --no-sandbox, which root needs.)
 set -euo pipefail
@@ -88,3 +88,15 @@ done
 [ -s "$download" ] || fail "no download of the saved robot in $HOME/Downloads ($(ls "$HOME/Downloads" 2>&1)); status $(field status)"
 grep -q "a: 1" "$download" || fail "the downloaded robot is not the planar 2R: $(head -20 "$download")"
 echo "downloaded: $download"
+
+# 4. P (the screenshot key): the whole page's picture, PNG-encoded in the page, arrives as a
+# download at the page's size.
+xdotool key --delay 400 p
+shot="$HOME/Downloads/kinelab-screenshot-001.png"
+for _ in $(seq 50); do [ -s "$shot" ] && break; sleep 0.1; done
+[ -s "$shot" ] || fail "no screenshot download ($(ls "$HOME/Downloads")); status $(field status)"
+# Its size (the PNG header's big-endian width and height) is the window's, which the canvas fills.
+read -r width height <<< "$(od -An -tu1 -j16 -N8 "$shot" | awk '{ print $3 * 256 + $4, $7 * 256 + $8 }')"
+eval "$(xdotool getwindowgeometry --shell "$window")"
+[ "$width $height" = "$WIDTH $HEIGHT" ] || fail "the screenshot is ${width}x$height, the page ${WIDTH}x$HEIGHT"
+echo "screenshot: $shot, ${width}x$height"
