@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -54,9 +55,9 @@ struct Page {
   std::vector<double> frame_ms;  ///< those timed so far
   bool report = false;          ///< ?report: the state dump after each frame that changed it
   std::string last_report;
-  /// The export folder's files handed to the browser as downloads, with the modification time and
-  /// size they had then (a file written again is offered again).
-  std::map<std::string, std::pair<long, std::uintmax_t>> offered;
+  /// The export folder's files handed to the browser as downloads, with the modification time (ms)
+  /// and size they had then (a file written again is offered again).
+  std::map<std::string, std::pair<long long, long long>> offered;
 
   Page(int width, int height)
       : platform(width, height, "Kinelab"), frame(platform, platform.window(), state.settings), last_ms(emscripten_get_now()) {}
@@ -101,12 +102,25 @@ void offerNewExports(Page& page) {
     if (!entry.is_regular_file(error) || entry.path().filename().string().find(".tmp") != std::string::npos) continue;
     struct stat info {};
     if (stat(entry.path().c_str(), &info) != 0) continue;
-    const std::pair<long, std::uintmax_t> stamp{static_cast<long>(info.st_mtime), static_cast<std::uintmax_t>(info.st_size)};
+    const std::pair<long long, long long> stamp{info.st_mtim.tv_sec * 1000LL + info.st_mtim.tv_nsec / 1'000'000, info.st_size};
     auto [seen, fresh] = page.offered.try_emplace(entry.path().string(), stamp);
     if (!fresh && seen->second == stamp) continue;
     seen->second = stamp;
     EM_ASM({ kinelabDownload(UTF8ToString($0)); }, entry.path().c_str());
   }
+}
+
+/// ?report: the state dump when it changed, and the items' places when they moved, to the console.
+void report(Page& page, const std::map<std::string, std::array<float, 4>>& places_before) {
+  std::ostringstream dump;
+  writeStateDump(page.state, dump);
+  if (dump.str() != page.last_report) std::cout << "state: " << (page.last_report = dump.str()) << std::flush;
+  if (page.state.places == places_before) return;
+  std::ostringstream places;
+  writePlaces(page.state, places);
+  std::istringstream lines(places.str());
+  for (std::string line; std::getline(lines, line);) std::cout << "place: " << line << '\n';
+  std::cout << "places end" << std::endl;
 }
 
 void frameOnce(void* argument) {
@@ -131,18 +145,7 @@ void frameOnce(void* argument) {
   // after the frame that shows the edit and before the next.
   page.state.worker.runPending();
   offerNewExports(page);
-  if (page.report) {
-    std::ostringstream dump;
-    writeStateDump(page.state, dump);
-    if (dump.str() != page.last_report) std::cout << "state: " << (page.last_report = dump.str()) << std::flush;
-    if (page.state.places != places_before) {
-      std::ostringstream places;
-      writePlaces(page.state, places);
-      std::istringstream lines(places.str());
-      for (std::string line; std::getline(lines, line);) std::cout << "place: " << line << '\n';
-      std::cout << "places end" << std::endl;
-    }
-  }
+  if (page.report) report(page, places_before);
 }
 
 /// The canvas follows the browser window (the page's CSS gives it all of it).
@@ -163,6 +166,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_open_files(void* page_pointer, cons
   std::istringstream lines(paths);
   for (std::string path; std::getline(lines, path);)
     if (!path.empty() && !kinelab::isPlainMeshFile(path)) subjects.push_back(path);
+  if (subjects.empty()) page->state.say("only meshes were given: open the robot file or URDF with them", kinelab::Severity::Warning);
   kinelab::queueDroppedFiles(page->state, subjects);
 }
 

@@ -91,9 +91,11 @@ echo "downloaded: $download"
 
 # 4. P (the screenshot key): the whole page's picture, PNG-encoded in the page, arrives as a
 # download at the page's size.
-xdotool key --delay 400 p
 shot="$HOME/Downloads/kinelab-screenshot-001.png"
-for _ in $(seq 50); do [ -s "$shot" ] && break; sleep 0.1; done
+for attempt in 1 2; do  # held over several frames, as every press
+  xdotool keydown p; nap 0.4; xdotool keyup p
+  for _ in $(seq 50); do [ -s "$shot" ] && break 2; sleep 0.1; done
+done
 [ -s "$shot" ] || fail "no screenshot download ($(ls "$HOME/Downloads")); status $(field status)"
 # Its size (the PNG header's big-endian width and height) is the window's, which the canvas fills.
 read -r width height <<< "$(od -An -tu1 -j16 -N8 "$shot" | awk '{ print $3 * 256 + $4, $7 * 256 + $8 }')"
