@@ -63,7 +63,7 @@ fi
 if [ "$mode" = fuzz ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_FUZZ=ON -DKINELAB_BUILD_TESTS=OFF \
     -DKINELAB_BUILD_BENCH=OFF
-  cmake --build build-fuzz -j"$jobs" --target fuzz_robot_file fuzz_scene_file fuzz_urdf_file fuzz_ets_text fuzz_command_line
+  cmake --build build-fuzz -j"$jobs" --target fuzz_robot_file fuzz_scene_file fuzz_urdf_file fuzz_ets_text fuzz_command_line fuzz_plain_mesh
   exec tests/fuzz/run.sh "${2:-60}"
 fi
 if [ "$mode" = sanitize ]; then

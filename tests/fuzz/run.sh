@@ -19,6 +19,12 @@ seed() {  # seed TARGET FILES...: copies the files into the target's corpus (kep
 seed robot_file assets/robots/*.yaml tests/data/*.yaml tests/data/bad/robot-*.yaml
 seed scene_file assets/scenes/*.yaml tests/data/bad/scene-*.yaml
 seed urdf_file tests/data/*.urdf
+# The mesh reader: the seed meshes, each behind the byte that picks its extension (odd: STL).
+mkdir -p "$corpus/plain_mesh"
+for mesh in assets/meshes/seed-scara/*; do
+  case "$mesh" in *.stl) pick='\001' ;; *) pick='\000' ;; esac
+  { printf "$pick"; cat "$mesh"; } > "$corpus/plain_mesh/$(basename "$mesh")"
+done
 mkdir -p "$corpus/ets_text"
 for entry in 'Rz(q1)' 'tx(0.5)' 'Rx(180)' 'Rz(a + 15)' 'ty(c - 20)' 'Tz(d3 + 1e+2)' 'ry(theta_2 - 90)'; do
   printf '%s' "$entry" > "$corpus/ets_text/$(printf '%s' "$entry" | md5sum | cut -c1-12)"
@@ -30,7 +36,7 @@ grep -o 'build/kinelab [^#]*' README.md | sed 's/^build\/kinelab //; s/ *$//' | 
 done
 
 status=0
-for target in robot_file scene_file urdf_file ets_text command_line; do
+for target in robot_file scene_file urdf_file ets_text command_line plain_mesh; do
   # Long inputs too: the ETS regex this replaced overflowed the stack only past ~30 kB.
   max_len=200000
   [ "$target" = command_line ] && max_len=4096
