@@ -36,13 +36,12 @@ target_include_directories(kinelab_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinelab_scene PUBLIC kinelab_kinematics kinelab_view_vocabulary PRIVATE kinelab_file_output ${mesh_file_library} PNG::PNG PkgConfig::stb kinelab_warnings)
 
 # The renderer; the headless EGL context and platform on the desktop only (the page has its canvas).
-if(KINELAB_WEB)
-  add_library(kinelab_render STATIC offscreen_target.cpp renderer.cpp shader_program.cpp)
-  target_link_libraries(kinelab_render PUBLIC kinelab_scene OpenGL::OpenGL PRIVATE PkgConfig::stb kinelab_warnings)
-else()
-  add_library(kinelab_render STATIC egl_context.cpp headless_platform.cpp offscreen_target.cpp renderer.cpp shader_program.cpp)
-  target_link_libraries(kinelab_render PUBLIC kinelab_scene OpenGL::OpenGL OpenGL::EGL PRIVATE PkgConfig::stb kinelab_warnings)
+if(NOT KINELAB_WEB)
+  set(headless_sources egl_context.cpp headless_platform.cpp)
+  set(headless_library OpenGL::EGL)
 endif()
+add_library(kinelab_render STATIC ${headless_sources} offscreen_target.cpp renderer.cpp shader_program.cpp)
+target_link_libraries(kinelab_render PUBLIC kinelab_scene OpenGL::OpenGL ${headless_library} PRIVATE PkgConfig::stb kinelab_warnings)
 target_compile_definitions(kinelab_render PRIVATE KINELAB_SHADER_DIR="${KINELAB_SHADER_DIR}")
 
 # Writes the seed SCARA's committed mesh files (see the tool's comment for when to run it).

@@ -31,10 +31,9 @@ std::string readWholeFile(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+/// The unit normal of a triangle, zero for a degenerate one (Eigen's normalized() leaves a zero vector zero).
 Eigen::Vector3f faceNormal(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c) {
-  const Eigen::Vector3f n = (b - a).cross(c - a);
-  const float length = n.norm();
-  return length > 0.0f ? Eigen::Vector3f(n / length) : Eigen::Vector3f::Zero();
+  return (b - a).cross(c - a).normalized();
 }
 
 /// One STL facet: three corners of their own with the facet's normal (or the corners' where it is zero).
@@ -137,13 +136,13 @@ ObjCorner parseObjCorner(const std::string& token, std::size_t positions, std::s
   return corner;
 }
 
-/// A polygon's unit normal by Newell's method (any polygon, convex or not, planar or nearly).
+/// A polygon's unit normal by Newell's method (any polygon, convex or not, planar or nearly); zero
+/// for a degenerate one.
 Eigen::Vector3f polygonNormal(const std::vector<Eigen::Vector3f>& positions, const std::vector<ObjCorner>& corners) {
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   for (std::size_t k = 0; k < corners.size(); ++k)
     sum += positions[corners[k].position].cross(positions[corners[(k + 1) % corners.size()].position]);
-  const float length = sum.norm();
-  return length > 0.0f ? Eigen::Vector3f(sum / length) : Eigen::Vector3f::Zero();
+  return sum.normalized();
 }
 
 TriangleMesh readObj(const std::string& path) {

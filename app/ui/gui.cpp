@@ -79,11 +79,10 @@ int runGui(const GuiRequest& request, std::ostream& out) {
     if (max_frames) frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
   }
   if (max_frames && frame_ms.size() > 1) {  // the first frame compiles shaders: left out
-    std::vector<double> sorted(frame_ms.begin() + 1, frame_ms.end());
-    std::sort(sorted.begin(), sorted.end());
+    frame_ms.erase(frame_ms.begin());
     char text[160];
-    std::snprintf(text, sizeof text, "%zu window frames (swap included): median %.2f ms, worst %.2f ms\n", sorted.size(),
-                  sorted[sorted.size() / 2], sorted.back());
+    std::snprintf(text, sizeof text, "%zu window frames (swap included): median %.2f ms, worst %.2f ms\n", frame_ms.size(),
+                  quantile(frame_ms, 0.5), *std::max_element(frame_ms.begin(), frame_ms.end()));
     out << text;
   }
   settle(state);  // the dump describes the results of the last edit

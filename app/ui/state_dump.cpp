@@ -5,7 +5,6 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-
 namespace kinelab {
 
 void writeStateDump(const AppState& state, std::ostream& out) {

@@ -53,7 +53,7 @@ struct Page {
   bool first_frame_said = false;
   long bench_frames = 0;        ///< frames still to time (?bench=N)
   std::vector<double> frame_ms;  ///< those timed so far
-  bool report = false;          ///< ?report: the state dump after each frame that changed it
+  bool report = false;          ///< ?report: the state dump and places after each frame that changed them
   std::string last_report;
   /// The export folder's files handed to the browser as downloads, with the modification time (ms)
   /// and size they had then (a file written again is offered again).
