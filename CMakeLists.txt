@@ -66,6 +66,7 @@ else()
 endif()
 
 add_subdirectory(kinematics)
+add_subdirectory(base)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(plot)

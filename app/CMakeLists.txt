@@ -1,6 +1,8 @@
-# app: the kinelab executable, in three targets with their own include directories (an upward
-# include does not compile): core (document, results, view; no GL, no ImGui), ui (the ImGui app,
-# windowed through GLFW or headless) and cli (the command line, which also starts the ui).
+# app: the kinelab executable, in five targets with their own include directories (an upward
+# include does not compile): core (document, results, view; no GL, no ImGui, no command line),
+# request (what a command line or a URL asks for, and its usage errors), ui (the ImGui app,
+# windowed through GLFW or headless), cli_core (the commands without GL) and cli (the rest of the
+# command line, which also starts the ui).
 
 # The app's state without widgets: what the user authored, what is computed from it (off the
 # frame, on a worker thread), how it is looked at, and the only way from those to a Scene.
@@ -11,16 +13,20 @@ add_library(kinelab_app_core STATIC
   core/frame_scene.cpp
   core/ik_branches.cpp
   core/path_authoring.cpp
-  core/render_request.cpp
   core/results_worker.cpp
   core/scene_document.cpp
   core/scene_results.cpp
-  core/usage_error.cpp
   core/view_state.cpp
 )
 target_include_directories(kinelab_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 find_package(Threads REQUIRED)
 target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene kinelab_plot Threads::Threads PRIVATE kinelab_warnings)
+
+# What `kinelab render` and the page's URL ask for (subject, size, time, q, camera, view items) and
+# how it applies over a document; the usage errors that name the option at fault.
+add_library(kinelab_app_request STATIC request/render_request.cpp request/usage_error.cpp)
+target_include_directories(kinelab_app_request PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/request)
+target_link_libraries(kinelab_app_request PUBLIC kinelab_app_core PRIVATE kinelab_warnings)
 
 # The interactive app: panels, plots, the frame, the GLFW window and the headless stills and bench.
 # Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
@@ -49,24 +55,24 @@ add_library(kinelab_ui STATIC
 )
 target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 # ImGui is public: the app's state keeps each plot's interaction (ImGui vectors) for its panels.
-target_link_libraries(kinelab_ui PUBLIC kinelab_app_core kinelab_render PkgConfig::imgui
+target_link_libraries(kinelab_ui PUBLIC kinelab_app_request kinelab_render PkgConfig::imgui
                       PRIVATE PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
 
 # The command line's words, the options every command shares with the page's URL (the robot
 # argument, the render request) and the commands without GL or video (fk, ik, jacobian, clik,
 # workspace, ...), which the page's self-check runs too.
 add_library(kinelab_cli_core STATIC
-  cli/clik_commands.cpp
-  cli/command_line.cpp
-  cli/core_commands.cpp
-  cli/json_writer.cpp
-  cli/kinematics_commands.cpp
-  cli/render_options.cpp
-  cli/robot_argument.cpp
-  cli/text_report.cpp
+  cli_core/clik_commands.cpp
+  cli_core/command_line.cpp
+  cli_core/core_commands.cpp
+  cli_core/json_writer.cpp
+  cli_core/kinematics_commands.cpp
+  cli_core/render_options.cpp
+  cli_core/robot_argument.cpp
+  cli_core/text_report.cpp
 )
-target_include_directories(kinelab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(kinelab_cli_core PUBLIC kinelab_app_core PRIVATE kinelab_warnings)
+target_include_directories(kinelab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli_core)
+target_link_libraries(kinelab_cli_core PUBLIC kinelab_app_request PRIVATE kinelab_warnings)
 
 if(KINELAB_WEB)
   # The page: the same app, driven by the browser's frame loop, with the presets, the shaders and
@@ -94,6 +100,7 @@ add_library(kinelab_cli STATIC
   cli/plot_command.cpp
   cli/render_command.cpp
 )
+target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(kinelab_cli PUBLIC kinelab_cli_core kinelab_ui PRIVATE kinelab_video kinelab_warnings)
 
 add_executable(kinelab main.cpp)

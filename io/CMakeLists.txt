@@ -1,11 +1,7 @@
 # io: Kinelab's files, read and written. Robot and scene files (YAML: yaml-cpp is seen by
 # yaml_document.cpp, which reads through its events into our own node tree, and by the writers,
-# which use its emitter), the CLIK log and the workspace cloud; and writing any file all or nothing.
-
-# Writing files atomically: POSIX only, used by every layer that writes (images, clouds, logs).
-add_library(kinelab_file_output STATIC atomic_file.cpp)
-target_include_directories(kinelab_file_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_file_output PRIVATE kinelab_warnings)
+# which use its emitter), URDF (tinyxml2), the CLIK log and the workspace cloud; written all or
+# nothing through base/files.
 
 add_library(kinelab_io STATIC
   cloud_export.cpp

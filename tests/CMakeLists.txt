@@ -106,6 +106,52 @@ target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::g
 target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)
 
+# The include fences (README, "Layout"): one line, #include "HEADER", compiled with a target's own
+# flags, as an object library outside the default build; check_include_fences.cmake builds each
+# and expects "no such file" for a forbidden header, success for the allowed control beside it.
+set(fence_cases
+  "kinelab_model|forward_kinematics.hpp|forbidden"   # the robot as data knows nothing of motion
+  "kinelab_kinematics|view_vocabulary.hpp|forbidden" # kinematics is pure Eigen
+  "kinelab_kinematics|clik.hpp|allowed"
+  "kinelab_file_output|robot.hpp|forbidden"          # writing files knows no robot
+  "kinelab_io|scene_builder.hpp|forbidden"           # files are read below the scene
+  "kinelab_io|view_vocabulary.hpp|allowed"
+  "kinelab_scene|robot_file.hpp|forbidden"           # scenes write through base/files, not io/
+  "kinelab_scene|renderer.hpp|forbidden"             # scene data without GL
+  "kinelab_scene|forward_kinematics.hpp|allowed"
+  "kinelab_plot|imgui.h|forbidden"                   # the plots as data, painted by the app
+  "kinelab_app_core|renderer.hpp|forbidden"          # the app's state draws nothing
+  "kinelab_app_core|render_request.hpp|forbidden"    # and knows no command line
+  "kinelab_app_core|app_state.hpp|forbidden"
+  "kinelab_app_core|scene_builder.hpp|allowed"
+  "kinelab_cli_core|commands.hpp|forbidden"          # the commands without GL, apart from the rest
+  "kinelab_cli_core|app_frame.hpp|forbidden"
+  "kinelab_cli_core|render_request.hpp|allowed"
+)
+set(fence_list "")
+set(index 0)
+foreach(case IN LISTS fence_cases)
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 target)
+  list(GET fields 1 header)
+  list(GET fields 2 expect)
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/fences/fence_${index}.cpp")
+  set(text "#include \"${header}\"\n")
+  if(expect STREQUAL "without-imgui")
+    string(APPEND text "#ifdef IMGUI_VERSION\n#error ${header} pulls in ImGui\n#endif\n")
+  endif()
+  file(CONFIGURE OUTPUT "${source}" CONTENT "${text}")
+  add_library(fence_${index} OBJECT EXCLUDE_FROM_ALL "${source}")
+  target_link_libraries(fence_${index} PRIVATE ${target})
+  string(APPEND fence_list "fence_${index}|${case}\n")
+  math(EXPR index "${index} + 1")
+endforeach()
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/fences/cases.txt" CONTENT "${fence_list}")
+add_test(NAME IncludeFences COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                                    -DCASES=${CMAKE_CURRENT_BINARY_DIR}/fences/cases.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/check_include_fences.cmake)
+# It runs the build tool in the build tree: alone, so that no other test's build races it.
+set_tests_properties(IncludeFences PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
 # The real window on a virtual X server, opened, screenshot, and driven with xdotool (a D-H cell,
 # play, a joint slider); its state dump on exit shows each effect. Needs xvfb-run and xdotool.
 find_program(XVFB_RUN xvfb-run)
