@@ -13,6 +13,7 @@ add_library(kinelab_app_core STATIC
   core/frame_scene.cpp
   core/ik_branches.cpp
   core/path_authoring.cpp
+  core/quantile.cpp
   core/results_worker.cpp
   core/scene_document.cpp
   core/scene_results.cpp

@@ -15,23 +15,10 @@
 namespace kinelab {
 namespace {
 
-struct Units {
-  double angle = 1.0;   // file angle unit in rad
-  double length = 1.0;  // file length unit in m
-};
-
 /// More factors than this are refused: a 64-joint arm with six constants per joint needs ~450.
 constexpr std::size_t kMaxEtsFactors = 1000;
 /// More meshes than this are refused: a few per link are plenty.
 constexpr std::size_t kMaxVisuals = 256;
-
-Units readUnits(const Field& field) {
-  field.expectMap({"angle", "length"});
-  Units units;
-  units.angle = field.child("angle").choice({"deg", "rad"}) == "deg" ? degToRad(1.0) : 1.0;
-  units.length = field.child("length").choice({"m", "mm"}) == "mm" ? 1e-3 : 1.0;
-  return units;
-}
 
 /// A transform: `matrix` (4 x 4 homogeneous), or `translation` with `rotation` (3 x 3) or `rpy`.
 Eigen::Isometry3d readTransform(const Field& field, const Units& units) {
@@ -236,16 +223,6 @@ std::vector<LinkVisual> readVisuals(const Field& field, std::size_t joint_count,
   return visuals;
 }
 
-/// Runs a model factory and turns its std::invalid_argument into a FileError at `where`.
-template <typename Factory>
-Robot build(const Field& where, Factory&& factory) {
-  try {
-    return factory();
-  } catch (const std::invalid_argument& e) {
-    where.fail(e.what());
-  }
-}
-
 }  // namespace
 
 Robot parseRobotFile(const std::string& text, const std::string& file) { return readRobot(parseYaml(text, file)); }
@@ -267,16 +244,16 @@ Robot readRobot(const Field& root) {
   if (root.has("dh")) {
     const Field dh = root.child("dh");
     DhTable table = readDh(dh, joints, units);
-    return build(dh, [&] { return Robot::fromDh(info, joints, table); });
+    return buildAt(dh, [&] { return Robot::fromDh(info, joints, table); });
   }
   if (root.has("ets")) {
     const Field ets_field = root.child("ets");
     ElementaryTransformSequence ets = readEts(ets_field, joints, units);
-    return build(ets_field, [&] { return Robot::fromEts(info, joints, ets); });
+    return buildAt(ets_field, [&] { return Robot::fromEts(info, joints, ets); });
   }
   const Field screws = root.child("screws");
   ScrewModel model = readScrews(screws, joints, units);
-  return build(screws, [&] { return Robot::fromScrews(info, joints, model); });
+  return buildAt(screws, [&] { return Robot::fromScrews(info, joints, model); });
 }
 
 Robot loadRobotFile(const std::string& path) { return parseRobotFile(readTextFile(path), path); }

@@ -22,11 +22,6 @@
 namespace kinelab {
 namespace {
 
-struct Units {
-  double angle = 1.0;
-  double length = 1.0;
-};
-
 /// A point (x, y, z) in the file's length unit, in m.
 Eigen::Vector3d point(const Field& f, double scale) {
   const std::vector<double> v = f.numbers(3, ranges::kLength, scale);
@@ -38,16 +33,6 @@ int componentIndex(const Field& f) {
   for (int k = 0; k < 6; ++k)
     if (name == taskComponentName(k)) return k;
   return 0;
-}
-
-/// Runs a path builder and turns its std::invalid_argument into a FileError at `where`.
-template <typename Builder>
-auto build(const Field& where, Builder&& builder) -> decltype(builder()) {
-  try {
-    return builder();
-  } catch (const std::invalid_argument& e) {
-    where.fail(e.what());
-  }
 }
 
 /// Tool rotation with heading 0 for a SCARA-shaped robot (its home rotation turned back about z).
@@ -63,7 +48,7 @@ void readCircle(const Field& s, const Field& waypoint_list, const std::vector<Ei
   const Field centre = s.child("centre");
   circle.centre = point(centre, units.length);
   if (s.has("turns")) circle.turns = s.child("turns").number(ranges::kCircleTurns);
-  const PathSegment geometry = build(centre, [&] {
+  const PathSegment geometry = buildAt(centre, [&] {
     return makeCircle(waypoints[i], circle.centre, circle.axis, circle.turns, circle.duration, circle.law);
   });
   if ((geometry.end - waypoints[i + 1]).norm() > 1e-6) {
@@ -75,21 +60,11 @@ void readCircle(const Field& s, const Field& waypoint_list, const std::vector<Ei
   }
 }
 
-PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
-  PathPlan plan;
-  std::vector<Eigen::Vector3d>& waypoints = plan.waypoints;
-  f.expectMap({"waypoints", "segments", "tool_angle", "rpy"});
-  const Field wp = f.child("waypoints");
-  const std::size_t count = wp.sequenceSize(static_cast<std::size_t>(ranges::kWaypoints.highest));
-  if (count < 2) wp.fail("a path needs at least 2 waypoints");
-  for (std::size_t i = 0; i < count; ++i) waypoints.push_back(point(wp.element(i), units.length));
-  const Field segments = f.child("segments");
-  if (segments.sequenceSize(count) != count - 1)
-    segments.fail("has " + std::to_string(segments.sequenceSize()) + " segments for " + std::to_string(count) +
-                  " waypoints (segment i joins waypoint i to waypoint i+1)");
+/// The waypoints' orientations, when the path gives them: `tool_angle` (a SCARA's heading per
+/// waypoint) or `rpy` (roll, pitch, yaw per waypoint).
+void readOrientations(const Field& f, const Robot& robot, const Units& units, PathPlan& plan) {
+  const std::size_t count = plan.waypoints.size();
   if (f.has("tool_angle") && f.has("rpy")) f.fail("give 'tool_angle' or 'rpy' for the orientation, not both");
-  std::vector<Eigen::Matrix3d>& rotations = plan.rotations;
-  std::vector<double>& angles = plan.tool_angles;
   if (f.has("tool_angle")) {
     const Field ta = f.child("tool_angle");
     const std::vector<double> values = ta.numbers(count, ranges::kAngle, units.angle);
@@ -97,59 +72,80 @@ PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
     if (!ScaraGeometry::fromRobot(robot, &why)) ta.fail("a tool angle needs a SCARA-shaped robot (" + why + "); use rpy");
     const Eigen::Matrix3d zero = headingZeroRotation(robot);
     for (double v : values) {
-      angles.push_back(v);
-      rotations.push_back(Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()).toRotationMatrix() * zero);
+      plan.tool_angles.push_back(v);
+      plan.rotations.push_back(Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()).toRotationMatrix() * zero);
     }
   } else if (f.has("rpy")) {
     const Field rpy = f.child("rpy");
     if (rpy.sequenceSize(count) != count) rpy.fail("needs one [roll, pitch, yaw] per waypoint");
     for (std::size_t i = 0; i < count; ++i) {
       const std::vector<double> a = rpy.element(i).numbers(3, ranges::kAngle, units.angle);
-      rotations.push_back(rotationFromRpy(a[0], a[1], a[2]));
+      plan.rotations.push_back(rotationFromRpy(a[0], a[1], a[2]));
     }
   }
+}
+
+/// A centre arc: the file gives the centre (what a reader checks against a drawing); the plan
+/// keeps the angle, from which the centre follows once the ends are known: the two must agree.
+void readCentreArc(const Field& s, const std::vector<Eigen::Vector3d>& waypoints, std::size_t i, const Units& units,
+                   SegmentPlan& segment) {
+  segment.angle = s.child("angle").number(ranges::kAngle, units.angle);
+  const Eigen::Vector3d centre = point(s.child("centre"), units.length);
+  const PathSegment from_centre = buildAt(s, [&] {
+    return makeCentreArc(waypoints[i], centre, segment.axis, segment.angle, segment.duration, segment.law);
+  });
+  if ((from_centre.end - waypoints[i + 1]).norm() > 1e-6) {
+    std::ostringstream out;
+    out << "the centre arc ends at (" << from_centre.end.transpose() << "), not at waypoint " << i + 2 << " ("
+        << waypoints[i + 1].transpose() << ")";
+    s.fail(out.str());
+  }
+}
+
+/// Segment i (from waypoint i to i + 1): its kind, duration, timing law and shape.
+SegmentPlan readSegment(const Field& s, const Field& wp, const std::vector<Eigen::Vector3d>& waypoints, std::size_t i,
+                        const Units& units) {
+  s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle", "turns"});
+  SegmentPlan segment;
+  segment.kind = s.child("type").choice(kSegmentKindNames);
+  segment.duration = s.child("duration").number(ranges::kPathDuration);
+  segment.law = s.has("timing") ? s.child("timing").choice(kTimingLawNames) : TimingLaw::Linear;
+  if (s.has("axis")) segment.axis = point(s.child("axis"), 1.0);
+  if (s.has("accel_fraction")) segment.accel_fraction = s.child("accel_fraction").number(ranges::kAccelFraction);
+  if (segment.kind == SegmentKind::Semicircle) {
+    segment.counterclockwise = s.child("direction").choice({"counterclockwise", "clockwise"}) == "counterclockwise";
+  } else if (segment.kind == SegmentKind::ThreePointArc) {
+    segment.via = point(s.child("via"), units.length);
+  } else if (segment.kind == SegmentKind::CentreArc) {
+    readCentreArc(s, waypoints, i, units, segment);
+  } else if (segment.kind == SegmentKind::Circle) {
+    readCircle(s, wp, waypoints, i, units, segment);
+  }
+  return segment;
+}
+
+PathPlan readPath(const Field& f, const Robot& robot, const Units& units) {
+  PathPlan plan;
+  f.expectMap({"waypoints", "segments", "tool_angle", "rpy"});
+  const Field wp = f.child("waypoints");
+  const std::size_t count = wp.sequenceSize(static_cast<std::size_t>(ranges::kWaypoints.highest));
+  if (count < 2) wp.fail("a path needs at least 2 waypoints");
+  for (std::size_t i = 0; i < count; ++i) plan.waypoints.push_back(point(wp.element(i), units.length));
+  const Field segments = f.child("segments");
+  if (segments.sequenceSize(count) != count - 1)
+    segments.fail("has " + std::to_string(segments.sequenceSize()) + " segments for " + std::to_string(count) +
+                  " waypoints (segment i joins waypoint i to waypoint i+1)");
+  readOrientations(f, robot, units, plan);
   for (std::size_t i = 0; i + 1 < count; ++i) {
     const Field s = segments.element(i);
-    s.expectMap({"type", "duration", "timing", "accel_fraction", "axis", "direction", "via", "centre", "angle", "turns"});
-    SegmentPlan segment;
-    segment.kind = s.child("type").choice(kSegmentKindNames);
-    segment.duration = s.child("duration").number(ranges::kPathDuration);
-    segment.law = s.has("timing") ? s.child("timing").choice(kTimingLawNames) : TimingLaw::Linear;
-    if (s.has("axis")) segment.axis = point(s.child("axis"), 1.0);
-    if (s.has("accel_fraction")) segment.accel_fraction = s.child("accel_fraction").number(ranges::kAccelFraction);
-    if (segment.kind == SegmentKind::Semicircle) {
-      segment.counterclockwise = s.child("direction").choice({"counterclockwise", "clockwise"}) == "counterclockwise";
-    } else if (segment.kind == SegmentKind::ThreePointArc) {
-      segment.via = point(s.child("via"), units.length);
-    } else if (segment.kind == SegmentKind::CentreArc) {
-      // The file gives the centre (what a reader checks against a drawing); the plan keeps the
-      // angle, from which the centre follows once the ends are known: the two must agree.
-      segment.angle = s.child("angle").number(ranges::kAngle, units.angle);
-      const Eigen::Vector3d centre = point(s.child("centre"), units.length);
-      const PathSegment from_centre = build(s, [&] {
-        return makeCentreArc(waypoints[i], centre, segment.axis, segment.angle, segment.duration, segment.law);
-      });
-      if ((from_centre.end - waypoints[i + 1]).norm() > 1e-6) {
-        std::ostringstream out;
-        out << "the centre arc ends at (" << from_centre.end.transpose() << "), not at waypoint " << i + 2 << " ("
-            << waypoints[i + 1].transpose() << ")";
-        s.fail(out.str());
-      }
-    } else if (segment.kind == SegmentKind::Circle) {
-      readCircle(s, wp, waypoints, i, units, segment);
-    }
-    plan.segments.push_back(segment);
-    build(s, [&] { return buildSegment(plan, i); });
+    plan.segments.push_back(readSegment(s, wp, plan.waypoints, i, units));
+    buildAt(s, [&] { return buildSegment(plan, i); });
   }
   return plan;
 }
 
-ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const Units& units) {
-  f.expectMap({"method", "dt", "gain", "task", "relax", "damping", "secondary", "joint_rate_limit", "rate_override",
-               "divergence_bound", "settle_time"});
-  ClikOptions o;
-  if (f.has("method")) o.method = f.child("method").choice(kClikMethodNames);
-  if (f.has("dt")) o.dt = f.child("dt").number(ranges::kDt);
+/// The task components (`task`) and those relaxed of them (`relax`): lists of x, y, z, rx, ry, rz.
+void readTask(const Field& f, ClikOptions& o) {
   if (f.has("task")) {
     const Field task = f.child("task");
     o.task.fill(false);
@@ -163,29 +159,25 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
       o.relaxed[k] = true;
     }
   }
-  if (f.has("gain")) {
-    const Field gain = f.child("gain");
-    if (gain.isScalar()) {
-      o.gain.fill(gain.number(ranges::kGain));
-    } else {
-      gain.expectMap({"x", "y", "z", "rx", "ry", "rz"});
-      for (int k = 0; k < 6; ++k)
-        if (gain.has(taskComponentName(k))) o.gain[k] = gain.child(taskComponentName(k)).number(ranges::kGain);
-    }
-  }
-  if (f.has("damping")) o.damping = f.child("damping").number(ranges::kDamping, units.length);
-  if (f.has("secondary")) {
-    const Field s = f.child("secondary");
-    s.expectMap({"objective", "k0"});
-    o.secondary = s.child("objective").choice(kSecondaryObjectiveNames);
-    if (s.has("k0")) o.k0 = s.child("k0").number(ranges::kK0);
-  }
+}
+
+/// One gain for every component, or a map of the components given.
+void readGain(const Field& gain, ClikOptions& o) {
+  if (gain.isScalar()) return o.gain.fill(gain.number(ranges::kGain));
+  gain.expectMap({"x", "y", "z", "rx", "ry", "rz"});
+  for (int k = 0; k < 6; ++k)
+    if (gain.has(taskComponentName(k))) o.gain[k] = gain.child(taskComponentName(k)).number(ranges::kGain);
+}
+
+/// `joint_rate_limit` (one per joint) and `rate_override` (a joint named, driven at a rate), each in
+/// the file's unit for its joint's kind.
+void readJointRates(const Field& f, const Robot& robot, const Units& units, ClikOptions& o) {
+  const auto unit = [&](int i) { return robot.joints()[i].isRevolute() ? units.angle : units.length; };
   if (f.has("joint_rate_limit")) {
     const Field limit = f.child("joint_rate_limit");
     limit.expectNumberCount(robot.dof());
     Eigen::VectorXd rates(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i)
-      rates[i] = limit.element(i).number(ranges::kJointRateLimit, robot.joints()[i].isRevolute() ? units.angle : units.length);
+    for (int i = 0; i < robot.dof(); ++i) rates[i] = limit.element(i).number(ranges::kJointRateLimit, unit(i));
     o.joint_rate_limit = rates;
   }
   if (f.has("rate_override")) {
@@ -196,9 +188,26 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
     for (int i = 0; i < robot.dof(); ++i)
       if (robot.joints()[i].name == name) index = i;
     if (index < 0) r.child("joint").fail("no joint named " + quote(name));
-    const double scale = robot.joints()[index].isRevolute() ? units.angle : units.length;
-    o.joint_rate_override = std::make_pair(index, r.child("rate").number(ranges::kJointRateOverride, scale));
+    o.joint_rate_override = std::make_pair(index, r.child("rate").number(ranges::kJointRateOverride, unit(index)));
   }
+}
+
+ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const Units& units) {
+  f.expectMap({"method", "dt", "gain", "task", "relax", "damping", "secondary", "joint_rate_limit", "rate_override",
+               "divergence_bound", "settle_time"});
+  ClikOptions o;
+  if (f.has("method")) o.method = f.child("method").choice(kClikMethodNames);
+  if (f.has("dt")) o.dt = f.child("dt").number(ranges::kDt);
+  readTask(f, o);
+  if (f.has("gain")) readGain(f.child("gain"), o);
+  if (f.has("damping")) o.damping = f.child("damping").number(ranges::kDamping, units.length);
+  if (f.has("secondary")) {
+    const Field s = f.child("secondary");
+    s.expectMap({"objective", "k0"});
+    o.secondary = s.child("objective").choice(kSecondaryObjectiveNames);
+    if (s.has("k0")) o.k0 = s.child("k0").number(ranges::kK0);
+  }
+  readJointRates(f, robot, units, o);
   if (f.has("divergence_bound")) o.divergence_bound = f.child("divergence_bound").number(ranges::kDivergenceBound, units.length);
   if (f.has("settle_time")) {
     const Field settle = f.child("settle_time");
@@ -348,17 +357,13 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
   if (!root.isMap()) root.fail("a scene file is a map with keys name, robot, units, initial, path and clik");
   root.expectMap({"name", "description", "robot", "units", "initial", "path", "clik", "obstacles", "display"});
-  const Field units_field = root.child("units");
-  units_field.expectMap({"angle", "length"});
-  Units units;
-  units.angle = units_field.child("angle").choice({"deg", "rad"}) == "deg" ? degToRad(1.0) : 1.0;
-  units.length = units_field.child("length").choice({"m", "mm"}) == "mm" ? 1e-3 : 1.0;
+  const Units units = readUnits(root.child("units"));
 
   const Field robot_field = root.child("robot");
   std::string robot_reference, robot_tip;
   Robot robot = readSceneRobot(robot_field, file, robot_reference, robot_tip);
   PathPlan plan = readPath(root.child("path"), robot, units);
-  Path path = build(root.child("path"), [&] { return buildPath(plan); });
+  Path path = buildAt(root.child("path"), [&] { return buildPath(plan); });
   ClikOptions clik = root.has("clik") ? readClik(root.child("clik"), robot, path, units) : ClikOptions{};
   if (root.has("obstacles")) {
     const Field obstacles = root.child("obstacles");

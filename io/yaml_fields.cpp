@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 
+#include "angles.hpp"
+
 namespace kinelab {
 
 namespace {
@@ -139,6 +141,14 @@ Field parseYaml(const std::string& text, const std::string& file) {
   std::shared_ptr<const YamlDocument> document = parseYamlDocument(text, file);
   const YamlNode* root = document->root;
   return Field(std::move(document), root, "", file);
+}
+
+Units readUnits(const Field& field) {
+  field.expectMap({"angle", "length"});
+  Units units;
+  units.angle = field.child("angle").choice({"deg", "rad"}) == "deg" ? degToRad(1.0) : 1.0;
+  units.length = field.child("length").choice({"m", "mm"}) == "mm" ? 1e-3 : 1.0;
+  return units;
 }
 
 }  // namespace kinelab

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -69,5 +70,24 @@ class Field {
 
 /// Parses `text` (the content of `file`, for messages) into a root Field; a syntax error becomes a FileError.
 Field parseYaml(const std::string& text, const std::string& file);
+
+/// A file's `units:` (angle deg or rad, length m or mm), as the factors that take its numbers to SI.
+struct Units {
+  double angle = 1.0;   ///< the file's angle unit in rad
+  double length = 1.0;  ///< the file's length unit in m
+};
+/// `field` as units: a map of `angle` (deg, rad) and `length` (m, mm), both required.
+Units readUnits(const Field& field);
+
+/// Runs `build` (a model or path factory that validates its input) and turns its
+/// std::invalid_argument into a FileError at `where`: the factory's reason, with the file, line and key.
+template <typename Builder>
+auto buildAt(const Field& where, Builder&& build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    where.fail(e.what());
+  }
+}
 
 }  // namespace kinelab

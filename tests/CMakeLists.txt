@@ -4,6 +4,11 @@ add_library(kinelab_test_support STATIC kdl_reference.cpp)
 target_include_directories(kinelab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kinelab_test_support PUBLIC kinelab_kinematics ${orocos_kdl_LIBRARIES})
 
+# What only the tests do with images: read PNG files back and compare them (golden images, videos, the page).
+add_library(kinelab_image_test_support STATIC image_comparison.cpp)
+target_include_directories(kinelab_image_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinelab_image_test_support PUBLIC kinelab_scene PRIVATE PNG::PNG kinelab_warnings)
+
 if(KINELAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
@@ -63,7 +68,7 @@ gtest_discover_tests(kinelab_cli_tests DISCOVERY_TIMEOUT 60)
 # Golden images: rendered headless through EGL (Mesa's llvmpipe) and compared with tests/golden/.
 # Regenerate on purpose only: KINELAB_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden (then look).
 add_executable(kinelab_golden_tests golden_harness.cpp test_golden_images.cpp)
-target_link_libraries(kinelab_golden_tests PRIVATE kinelab_cli GTest::gtest GTest::gtest_main kinelab_warnings)
+target_link_libraries(kinelab_golden_tests PRIVATE kinelab_cli kinelab_image_test_support GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_golden_tests PRIVATE KINELAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                         KINELAB_GOLDEN_FAILURES="${CMAKE_BINARY_DIR}/golden-failures")
 gtest_discover_tests(kinelab_golden_tests DISCOVERY_TIMEOUT 60)
@@ -81,7 +86,7 @@ add_executable(kinelab_render_tests
   test_view_vocabulary.cpp
   test_workspace_display.cpp
 )
-target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_io GTest::gtest GTest::gtest_main kinelab_warnings)
+target_link_libraries(kinelab_render_tests PRIVATE kinelab_render kinelab_io kinelab_image_test_support GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_render_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                         KINELAB_MESH_TOOL="$<TARGET_FILE:kinelab-make-seed-scara-meshes>")
 add_dependencies(kinelab_render_tests kinelab-make-seed-scara-meshes)
@@ -89,7 +94,7 @@ gtest_discover_tests(kinelab_render_tests DISCOVERY_TIMEOUT 60)
 
 # Videos: written by the command line, decoded back with libavcodec and compared with the PNGs.
 add_executable(kinelab_video_tests test_video.cpp video_decoder.cpp)
-target_link_libraries(kinelab_video_tests PRIVATE kinelab_video PkgConfig::libav nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(kinelab_video_tests PRIVATE kinelab_video kinelab_image_test_support PkgConfig::libav nlohmann_json::nlohmann_json GTest::gtest_main
                                                   kinelab_warnings)
 target_compile_definitions(kinelab_video_tests PRIVATE KINELAB_EXECUTABLE="$<TARGET_FILE:kinelab>")
 add_dependencies(kinelab_video_tests kinelab)
@@ -177,7 +182,7 @@ find_program(CHROMIUM chromium)
 if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
   add_executable(kinelab_web_tests web/test_web_page.cpp golden_harness.cpp)
   target_include_directories(kinelab_web_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(kinelab_web_tests PRIVATE kinelab_cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json kinelab_warnings)
+  target_link_libraries(kinelab_web_tests PRIVATE kinelab_cli kinelab_image_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json kinelab_warnings)
   target_compile_definitions(kinelab_web_tests PRIVATE KINELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" KINELAB_WEB_SITE="${KINELAB_WEB_SITE}"
                              KINELAB_CHROMIUM="${CHROMIUM}" KINELAB_WEB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/web/golden"
                              KINELAB_GOLDEN_FAILURES="${CMAKE_BINARY_DIR}/golden-failures")

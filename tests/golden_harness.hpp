@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "headless_platform.hpp"
-#include "image.hpp"
+#include "image_comparison.hpp"
 #include "render_options.hpp"
 #include "renderer.hpp"
 

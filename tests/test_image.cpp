@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "image.hpp"
+#include "image_comparison.hpp"
 #include "test_support.hpp"
 
 namespace kinelab::test {

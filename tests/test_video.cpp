@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli_runner.hpp"
+#include "image_comparison.hpp"
 #include "video_decoder.hpp"
 #include "video_writer.hpp"
 

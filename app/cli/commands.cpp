@@ -1,13 +1,10 @@
-// The command line's subcommands: their valued options, running and checking them.
+// The command line's subcommands: their valued options, and running them.
 #include "commands.hpp"
 
 #include <cstdlib>
-#include <sstream>
 
-#include "clik_commands.hpp"
 #include "convert_command.hpp"
 #include "core_commands.hpp"
-#include "kinematics_commands.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
@@ -43,31 +40,5 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   unknownCommand(line);
 }
 
-void checkCommand(const CommandLine& line) {
-  std::ostringstream discarded;
-  const std::string& c = line.command;
-  if (c == "fk" || c == "jacobian" || c == "demo" || c == "presets" || c == "scenes") {
-    runCommand(line, discarded, discarded);
-  } else if (c == "ik") {
-    parseIkRequest(line);
-  } else if (c == "clik") {
-    parseClikRequest(line);
-  } else if (c == "workspace") {
-    parseWorkspaceRequest(line);
-  } else if (c == "render") {
-    const RenderRequest request = parseRenderRequest(line);
-    SceneDocument document = loadDocument(request.subject, request.urdf);
-    ViewState view = initialView(document);
-    applyRequest(request, document, view);
-  } else if (c == "plot") {
-    checkPlotCommand(line);
-  } else if (c == "convert") {
-    parseConvertRequest(line);
-  } else if (c == "gui" || c.empty()) {
-    parseGuiRequest(line);
-  } else {
-    unknownCommand(line);
-  }
-}
 
 }  // namespace kinelab

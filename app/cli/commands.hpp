@@ -1,5 +1,4 @@
-// The command line's subcommands in one place: which options take a value, running one, and
-// checking one without running it (what the command-line fuzzer drives).
+// The command line's subcommands in one place: which options take a value, and running one.
 #pragma once
 
 #include <ostream>
@@ -16,10 +15,5 @@ const std::vector<std::string>& valuedOptions(const std::string& command);
 /// Runs `line.command` (fk, ik, clik, render, gui, ...; empty: the default job) and returns the
 /// exit status; bad input throws (UsageError, FileError, std::runtime_error) for main to print.
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err);
-
-/// Reads and checks `line` as runCommand would, throwing the same errors, but runs nothing that
-/// takes long or touches a display or the disk beyond reading: fk and jacobian are evaluated; ik,
-/// clik, workspace, render and gui stop once their request is checked and loaded.
-void checkCommand(const CommandLine& line);
 
 }  // namespace kinelab

@@ -13,15 +13,6 @@
 #include "usage_error.hpp"
 
 namespace kinelab {
-namespace {
-
-struct PlotRequest {
-  std::string subject, output;
-  std::vector<std::string> series{"err_norm"};
-  PlotStillRequest still;
-  bool log = false;
-  double from = -1e300;  ///< fit the data from this time on (s)
-};
 
 PlotRequest parsePlotRequest(const CommandLine& line) {
   std::vector<std::string> allowed = plotValuedOptions();
@@ -44,14 +35,10 @@ PlotRequest parsePlotRequest(const CommandLine& line) {
   return r;
 }
 
-}  // namespace
-
 const std::vector<std::string>& plotValuedOptions() {
   static const std::vector<std::string> names{"output", "series", "size", "from", "ui-scale"};
   return names;
 }
-
-void checkPlotCommand(const CommandLine& line) { loadDocument(parsePlotRequest(line).subject); }
 
 int runPlot(const CommandLine& line, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();

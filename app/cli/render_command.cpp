@@ -9,6 +9,7 @@
 
 #include "frame_scene.hpp"
 #include "gui.hpp"
+#include "quantile.hpp"
 #include "video_writer.hpp"
 
 namespace kinelab {
@@ -52,8 +53,6 @@ int runBench(const SceneResults& results, const ViewState& view, int frames, Hea
   const double first = times.front();
   times.erase(times.begin());
   const double mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
-  std::vector<double> sorted = times;
-  std::sort(sorted.begin(), sorted.end());
   const std::size_t points =
       results.workspace_points && results.document->display.options[ViewItem::Workspace] ? results.workspace_points->positions.size() : 0;
   char line[320];
@@ -61,7 +60,7 @@ int runBench(const SceneResults& results, const ViewState& view, int frames, Hea
                 "%d frames at %dx%d (%s, %zu workspace points): mean %.2f ms, median %.2f ms, worst %.2f ms; first frame "
                 "%.2f ms (uploads); building the Scene %.2f ms of each frame\n",
                 frames, platform.framebufferSize().width, platform.framebufferSize().height,
-                platform.context().renderer().c_str(), points, mean, sorted[sorted.size() / 2], sorted.back(), first,
+                platform.context().renderer().c_str(), points, mean, quantile(times, 0.5), quantile(times, 1.0), first,
                 building / frames);
   out << line;
   return 0;

@@ -20,9 +20,7 @@ class DocumentHistory {
   std::shared_ptr<const SceneDocument> undo(std::shared_ptr<const SceneDocument> current);
   /// The document the last undo left, with `current` kept for undo; null when there is none.
   std::shared_ptr<const SceneDocument> redo(std::shared_ptr<const SceneDocument> current);
-  bool canUndo() const { return !undo_.empty(); }
-  bool canRedo() const { return !redo_.empty(); }
-  /// What undo or redo would take back or bring back, e.g. "D-H q1 a".
+  /// What undo or redo would take back or bring back, e.g. "D-H q1 a"; empty when there is nothing.
   const std::string& undoLabel() const;
   const std::string& redoLabel() const;
   void clear();

@@ -7,13 +7,14 @@
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
+#include "number_range.hpp"
 
 namespace kinelab {
 namespace {
 
 std::string formatNumber(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.4g", std::abs(value) < 5e-13 ? 0.0 : value);
+  std::snprintf(text, sizeof text, "%.4g", withoutNegativeZero(value, 12));
   return text;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "number_range.hpp"
 #include "orientation.hpp"
 #include "scara_ik.hpp"
 #include "spherical_wrist_ik.hpp"
@@ -51,7 +52,7 @@ std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget
 JogTarget jogTargetAt(const Eigen::Isometry3d& pose) {
   const EulerAngles rpy = rpyFromRotation(pose.linear());
   // Rounding leaves -1e-17 where the pose has 0, which the fields would show as "-0.0".
-  const auto clean = [](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; };
+  const auto clean = [](double v) { return withoutNegativeZero(v, 12); };
   return {pose.translation().unaryExpr(clean), clean(toolHeading(pose.linear())),
           Eigen::Vector3d(clean(rpy.first), clean(rpy.second), clean(rpy.third))};
 }

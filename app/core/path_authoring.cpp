@@ -7,6 +7,7 @@
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
+#include "random_configuration.hpp"
 #include "scara_ik.hpp"
 
 namespace kinelab {
@@ -15,10 +16,8 @@ TaskSelection trackableComponents(const Robot& robot) {
   std::mt19937_64 rng(17);
   std::vector<Matrix6Xd> jacobians;
   for (int k = 0; k < 3; ++k) {
-    Eigen::VectorXd q(robot.dof());
-    for (int j = 0; j < robot.dof(); ++j)
-      q[j] = std::uniform_real_distribution<double>(robot.joints()[j].lower, robot.joints()[j].upper)(rng);
-    jacobians.push_back(geometricJacobian(robot, q));
+    // The same draws on the desktop and in the page (std's distributions differ between libraries).
+    jacobians.push_back(geometricJacobian(robot, randomConfiguration(robot, rng)));
   }
   TaskSelection chosen{false, false, false, false, false, false};
   int rank = 0;

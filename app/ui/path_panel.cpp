@@ -11,6 +11,7 @@
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
+#include "number_range.hpp"
 #include "orientation.hpp"
 #include "panels.hpp"
 #include "path_authoring.hpp"
@@ -138,7 +139,7 @@ void orientationRow(const PathPlan& plan, std::size_t i, const std::string& labe
   } else {
     const EulerAngles rpy = rpyFromRotation(plan.rotations[i]);
     Eigen::Vector3d degrees(radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third));
-    degrees = degrees.unaryExpr([](double v) { return std::abs(v) < 1e-9 ? 0.0 : v; });  // rounding's -1e-15 is not "-0.0"
+    degrees = degrees.unaryExpr([](double v) { return withoutNegativeZero(v, 9); });  // rounding's -1e-15 is not "-0.0"
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("rpy deg").x - ImGui::GetStyle().ItemInnerSpacing.x - hold);
     if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, degrees.data(), 3, 0.5f, nullptr, nullptr, "%.1f"))
       pending.set(label, [i, degrees](PathPlan& p) {

@@ -1,4 +1,4 @@
-// The state dump and the quantiles of frame times.
+// The state dump and the items' places.
 #include "state_dump.hpp"
 
 #include <algorithm>
@@ -46,11 +46,6 @@ void writePlaces(const AppState& state, std::ostream& out) {
     out << name << '\t';
     for (int k = 0; k < 4; ++k) out << std::lround(box[static_cast<std::size_t>(k)]) << (k < 3 ? ' ' : '\n');
   }
-}
-
-double quantile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
 }
 
 }  // namespace kinelab

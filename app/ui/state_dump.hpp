@@ -1,9 +1,8 @@
-// What the app shows, as one line of JSON, and the frame-time figures: for the tests that drive the
-// window or the page from outside, and for the benchmarks of both.
+// What the app shows, as one line of JSON, and where it drew its items: for the tests that drive
+// the window or the page from outside.
 #pragma once
 
 #include <ostream>
-#include <vector>
 
 #include "app_state.hpp"
 
@@ -16,8 +15,5 @@ void writeStateDump(const AppState& state, std::ostream& out);
 /// The items' places (AppState::places), "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels:
 /// easy to read from a shell test.
 void writePlaces(const AppState& state, std::ostream& out);
-
-/// The value at quantile `q` (0..1) of `values` (nearest rank); `values` must not be empty.
-double quantile(std::vector<double> values, double q);
 
 }  // namespace kinelab

@@ -96,8 +96,7 @@ void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals) {
     ImGui::TableNextRow();
     for (int c = 0; c < M.cols(); ++c) {
       ImGui::TableNextColumn();
-      const double v = std::abs(M(r, c)) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : M(r, c);
-      std::snprintf(text, sizeof text, "%.*f", decimals, v);
+      std::snprintf(text, sizeof text, "%.*f", decimals, withoutNegativeZero(M(r, c), decimals));
       ImGui::TextUnformatted(text);
     }
   }

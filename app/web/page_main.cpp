@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "app_start.hpp"
+#include "atomic_file.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "page_request.hpp"
@@ -22,6 +23,7 @@
 #include "render_options.hpp"
 #include "scene_file.hpp"
 #include "self_check.hpp"
+#include "quantile.hpp"
 #include "state_dump.hpp"
 #include "usage_error.hpp"
 
@@ -99,7 +101,7 @@ void sayBench(const Page& page) {
 void offerNewExports(Page& page) {
   std::error_code error;
   for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(page.state.exports.folder, error)) {
-    if (!entry.is_regular_file(error) || entry.path().filename().string().find(".tmp") != std::string::npos) continue;
+    if (!entry.is_regular_file(error) || entry.path().filename().string().find(kTemporaryFileMarker) != std::string::npos) continue;
     struct stat info {};
     if (stat(entry.path().c_str(), &info) != 0) continue;
     const std::pair<long long, long long> stamp{info.st_mtim.tv_sec * 1000LL + info.st_mtim.tv_nsec / 1'000'000, info.st_size};

@@ -55,7 +55,7 @@ class DescriptorBuffer final : public std::streambuf {
 int createTemporary(const std::string& path, std::string& temporary) {
   static std::atomic<unsigned> counter{0};
   for (int attempt = 0; attempt < 100; ++attempt) {
-    temporary = path + ".kinelab-tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    temporary = path + kTemporaryFileMarker + std::to_string(::getpid()) + "." + std::to_string(counter++);
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0 || errno != EEXIST) return fd;
   }

@@ -8,6 +8,10 @@
 
 namespace kinelab {
 
+/// What every temporary file's name carries ("cloud.ply.kinelab-tmp.PID.N"), so that a folder's
+/// watcher (the page's downloads) can pass them over.
+inline constexpr const char* kTemporaryFileMarker = ".kinelab-tmp.";
+
 /// Writes `path` from what `write` puts on the stream. A failure anywhere (no such folder, no
 /// rights, a full disk, a file-size limit, an exception from `write`) throws std::runtime_error
 /// naming the file and the reason, removes the temporary file and leaves `path` as it was.

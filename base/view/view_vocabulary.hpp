@@ -29,12 +29,10 @@ enum class CloudColouring { Height, Manipulability, NearestLimit };
 inline constexpr NameTable<CloudColouring, 3> kCloudColouringNames{{{{CloudColouring::Height, "height"},
                                                                      {CloudColouring::Manipulability, "manipulability"},
                                                                      {CloudColouring::NearestLimit, "nearest-limit"}}}};
-inline const char* cloudColouringName(CloudColouring colouring) { return kCloudColouringNames.name(colouring); }
 
 enum class CloudStyle { Points, Boundary, Surface };
 inline constexpr NameTable<CloudStyle, 3> kCloudStyleNames{
     {{{CloudStyle::Points, "points"}, {CloudStyle::Boundary, "boundary"}, {CloudStyle::Surface, "surface"}}}};
-inline const char* cloudStyleName(CloudStyle style) { return kCloudStyleNames.name(style); }
 
 /// What a view can show or hide.
 enum class ViewItem {

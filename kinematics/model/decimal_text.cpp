@@ -44,14 +44,19 @@ std::to_chars_result formatDouble(char* first, char* last, double value, int pre
 }
 
 std::to_chars_result formatDouble(char* first, char* last, double value) {
-  std::to_chars_result result{last, std::errc::value_too_large};
-  for (int precision = 1; precision <= 17; ++precision) {
-    result = formatDouble(first, last, value, precision);
-    if (result.ec != std::errc() || std::strtod(first, nullptr) == value) break;
-  }
-  return result;
+  return formatDouble(first, last, value, shortestGeneralPrecision(value));
 }
 
 #endif
+
+int shortestGeneralPrecision(double value) {
+  char text[32];
+  for (int precision = 1; precision < 17; ++precision) {
+    const std::to_chars_result written = formatDouble(text, text + sizeof text, value, precision);
+    double back = 0.0;
+    if (written.ec == std::errc() && parseDouble(text, written.ptr, back).ec == std::errc() && back == value) return precision;
+  }
+  return 17;
+}
 
 }  // namespace kinelab

@@ -20,4 +20,8 @@ std::to_chars_result formatDouble(char* first, char* last, double value);
 /// As std::to_chars(first, last, value, chars_format::general, precision), which is printf's %.*g.
 std::to_chars_result formatDouble(char* first, char* last, double value, int precision);
 
+/// The fewest significant digits (1 to 17) in printf's %g form that read back as `value`; 17 for
+/// NaN, which reads back as nothing.
+int shortestGeneralPrecision(double value);
+
 }  // namespace kinelab

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "orientation.hpp"
 #include "rigid_transform.hpp"
 
 namespace kinelab {
@@ -41,20 +42,11 @@ void appendConstant(ElementaryTransformSequence& ets, const Eigen::Isometry3d& T
   for (int i = 0; i < 3; ++i) {
     if (p[i] != 0.0) ets.push_back({false, static_cast<Axis>(i), p[i], -1});
   }
-  // R = Rz(yaw) Ry(pitch) Rx(roll); at pitch = +-90 deg any split of roll/yaw that rebuilds R is exact.
-  const Eigen::Matrix3d R = T.linear();
-  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
-  double yaw, roll;
-  if (std::hypot(R(0, 0), R(1, 0)) > 1e-12) {
-    yaw = std::atan2(R(1, 0), R(0, 0));
-    roll = std::atan2(R(2, 1), R(2, 2));
-  } else {
-    yaw = 0.0;
-    roll = std::atan2(-R(1, 2), R(1, 1));
-  }
-  if (yaw != 0.0) ets.push_back({true, Axis::Z, yaw, -1});
-  if (pitch != 0.0) ets.push_back({true, Axis::Y, pitch, -1});
-  if (roll != 0.0) ets.push_back({true, Axis::X, roll, -1});
+  // R = Rz(yaw) Ry(pitch) Rx(roll); at gimbal lock roll = 0 and yaw carries the rest, which rebuilds R.
+  const EulerAngles rpy = rpyFromRotation(T.linear());
+  if (rpy.third != 0.0) ets.push_back({true, Axis::Z, rpy.third, -1});
+  if (rpy.second != 0.0) ets.push_back({true, Axis::Y, rpy.second, -1});
+  if (rpy.first != 0.0) ets.push_back({true, Axis::X, rpy.first, -1});
 }
 
 }  // namespace kinelab

@@ -47,18 +47,13 @@ std::string countText(double value) {
 }
 
 std::string numberText(double value) {
-  char buffer[32];
-  int precision = 1;
-  for (; precision < 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
+  int precision = shortestGeneralPrecision(value);
   // Plain digits up to 9,999,999 ("3600", not "3.6e+03"); an exponent beyond.
   const double magnitude = std::abs(value);
   if (std::isfinite(value) && magnitude >= 1.0 && magnitude < 1e7)
     precision = std::max(precision, static_cast<int>(std::floor(std::log10(magnitude))) + 1);
-  std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-  return buffer;
+  char buffer[32];
+  return {buffer, formatDouble(buffer, buffer + sizeof buffer, value, precision).ptr};
 }
 
 std::string rangeText(const NumberRange& range) {

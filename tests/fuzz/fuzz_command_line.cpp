@@ -8,10 +8,53 @@
 #include <string>
 #include <vector>
 
+#include "clik_commands.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "convert_command.hpp"
 #include "file_error.hpp"
 #include "fuzz_support.hpp"
+#include "gui_command.hpp"
+#include "kinematics_commands.hpp"
+#include "plot_command.hpp"
+#include "render_options.hpp"
+#include "usage_error.hpp"
+
+namespace {
+
+using namespace kinelab;
+
+/// Reads and checks `line` as runCommand would, throwing the same errors, but runs nothing that
+/// takes long or touches a display or the disk beyond reading: fk and jacobian are evaluated; ik,
+/// clik, workspace, render and gui stop once their request is checked and loaded.
+void checkCommand(const CommandLine& line) {
+  std::ostringstream discarded;
+  const std::string& c = line.command;
+  if (c == "fk" || c == "jacobian" || c == "demo" || c == "presets" || c == "scenes") {
+    runCommand(line, discarded, discarded);
+  } else if (c == "ik") {
+    parseIkRequest(line);
+  } else if (c == "clik") {
+    parseClikRequest(line);
+  } else if (c == "workspace") {
+    parseWorkspaceRequest(line);
+  } else if (c == "render") {
+    const RenderRequest request = parseRenderRequest(line);
+    SceneDocument document = loadDocument(request.subject, request.urdf);
+    ViewState view = initialView(document);
+    applyRequest(request, document, view);
+  } else if (c == "plot") {
+    loadDocument(parsePlotRequest(line).subject);
+  } else if (c == "convert") {
+    parseConvertRequest(line);
+  } else if (c == "gui" || c.empty()) {
+    parseGuiRequest(line);
+  } else {
+    throw UsageError("unknown command '" + line.command + "'");
+  }
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
@@ -26,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const kinelab::CommandLine line = kinelab::parseCommandLine(static_cast<int>(argv.size()), argv.data(),
                                                                 kinelab::valuedOptions(arguments.size() > 1 ? arguments[1] : ""));
     if (line.command == "help" || line.flag("help")) return 0;
-    kinelab::checkCommand(line);
+    checkCommand(line);
   } catch (const std::bad_alloc& e) {
     kinelab::fuzz::finding("an allocation failed instead of a size being checked", input);
   } catch (const std::exception& e) {
