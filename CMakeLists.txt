@@ -14,10 +14,18 @@ option(KINELAB_BUILD_TESTS "Build the unit tests (needs GoogleTest and Orocos KD
 option(KINELAB_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and Orocos KDL)" ON)
 option(KINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KINELAB_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
+option(KINELAB_TSAN "Build with ThreadSanitizer (./setup.sh tsan; not with the other sanitizers)" OFF)
 
 if(KINELAB_SANITIZE OR KINELAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(KINELAB_TSAN)
+  if(KINELAB_SANITIZE OR KINELAB_FUZZ)
+    message(FATAL_ERROR "KINELAB_TSAN does not go with KINELAB_SANITIZE or KINELAB_FUZZ (one runtime at a time)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 if(KINELAB_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library

@@ -2,6 +2,8 @@
 # Installs Kinelab's Debian 12 packages (when run as root), builds in Release, then runs the default
 # job (`./setup.sh run`) or every test (`./setup.sh test`). `./setup.sh sanitize` builds with
 # AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ and runs the tests there.
+# `./setup.sh tsan` builds the app and its state's tests with ThreadSanitizer in build-tsan/ and
+# runs them, and the app's frames while a D-H cell and a gain are edited every frame (tests/tsan.sh).
 # `./setup.sh fuzz [SECONDS]` builds the libFuzzer targets with clang in build-fuzz/ and runs each
 # for SECONDS (default 60); CI does not run it. `./setup.sh web` builds the page (the same app for
 # the browser, with emscripten) as a static site in build-web/site; `./setup.sh web serve` also
@@ -9,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 mode=${1:-run}
-case "$mode" in run | test | sanitize | fuzz | web) ;; *) echo "usage: $0 [run|test|sanitize|fuzz [SECONDS]|web [serve]]" >&2; exit 2 ;; esac
+case "$mode" in run | test | sanitize | tsan | fuzz | web) ;; *) echo "usage: $0 [run|test|sanitize|tsan|fuzz [SECONDS]|web [serve]]" >&2; exit 2 ;; esac
 
 packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev
   # JSON: the app's state dump, and the tests reading the command line's --json output.
@@ -65,6 +67,11 @@ if [ "$mode" = fuzz ]; then
     -DKINELAB_BUILD_BENCH=OFF
   cmake --build build-fuzz -j"$jobs" --target fuzz_robot_file fuzz_scene_file fuzz_urdf_file fuzz_ets_text fuzz_command_line fuzz_plain_mesh
   exec tests/fuzz/run.sh "${2:-60}"
+fi
+if [ "$mode" = tsan ]; then
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_TSAN=ON -DKINELAB_BUILD_BENCH=OFF
+  cmake --build build-tsan -j"$jobs" --target kinelab kinelab_app_tests
+  exec tests/tsan.sh build-tsan
 fi
 if [ "$mode" = sanitize ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_SANITIZE=ON -DKINELAB_BUILD_BENCH=OFF

@@ -55,7 +55,8 @@ add_library(kinelab_ui STATIC
   ui/workspace_panel.cpp
 )
 target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
-# ImGui is public: the app's state keeps each plot's interaction (ImGui vectors) for its panels.
+# ImGui is public: AppFrame holds the ImGui layer. The app's state (app_state.hpp) holds no ImGui
+# type, and the include-fence test checks that it compiles without ImGui's header.
 target_link_libraries(kinelab_ui PUBLIC kinelab_app_request kinelab_render PkgConfig::imgui
                       PRIVATE PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
 

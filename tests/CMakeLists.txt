@@ -132,6 +132,7 @@ set(fence_cases
   "kinelab_cli_core|commands.hpp|forbidden"          # the commands without GL, apart from the rest
   "kinelab_cli_core|app_frame.hpp|forbidden"
   "kinelab_cli_core|render_request.hpp|allowed"
+  "kinelab_ui|app_state.hpp|without-imgui"           # the app's state holds no ImGui type
 )
 set(fence_list "")
 set(index 0)

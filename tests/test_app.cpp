@@ -67,7 +67,7 @@ TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
   EXPECT_TRUE(state.draft_fault.at(RobotError::Part::Joint, 1)) << "the table marks q2's row";
   EXPECT_EQ(state.document, document) << "a refused edit commits nothing";
   EXPECT_DOUBLE_EQ(state.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
-  EXPECT_FALSE(state.history.canUndo());
+  EXPECT_TRUE(state.history.undoLabel().empty());
 }
 
 TEST(AppState, AGainChangeReRunsCLIKAloneAndReusesTheOtherBuffersLog) {
@@ -322,7 +322,7 @@ TEST(AppState, UndoAndRedoWalkTheDocumentEditsAndADragIsOneStep) {
   applySettled(state);
   EXPECT_EQ(state.document, loaded);
   EXPECT_DOUBLE_EQ(state.document->motion->clik.gain[0], 500.0);
-  EXPECT_FALSE(state.history.canUndo());
+  EXPECT_TRUE(state.history.undoLabel().empty());
   state.queue(ActionKind::Redo);
   state.queue(ActionKind::Redo);
   applySettled(state);
@@ -334,7 +334,7 @@ TEST(AppState, UndoAndRedoWalkTheDocumentEditsAndADragIsOneStep) {
   state.draft.motion->clik.gain.fill(700.0);
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
-  EXPECT_FALSE(state.history.canRedo());
+  EXPECT_TRUE(state.history.redoLabel().empty());
 }
 
 TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
@@ -376,21 +376,36 @@ TEST(ResultsWorker, AComputationCancelledBeforeItStartsThrowsCancelled) {
 }
 
 TEST(ResultsWorker, ANewerDocumentSupersedesALongComputation) {
+  // Counted in work, not time (a loaded or sanitized machine is slow, not wrong): the slow document
+  // (seconds of workspace on one thread) is started, cancelled once past kCancelAfter, and never
+  // published; the newer one is computed and kept.
   ResultsWorker worker;
-  const auto start = std::chrono::steady_clock::now();
   worker.request(std::make_shared<const SceneDocument>(slowDocument()));
+  for (int tries = 0; worker.counts().started == 0 && tries < 10000; ++tries) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(worker.counts().started, 1) << "the worker never started the slow document";
   std::this_thread::sleep_for(ResultsWorker::kCancelAfter * 2);
   const auto wanted = std::make_shared<const SceneDocument>(loadDocument("seed-transpose"));
   worker.request(wanted);
   worker.wait();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const ResultsWorker::Counts counts = worker.counts();
+  EXPECT_EQ(counts.started, 2);
+  EXPECT_EQ(counts.cancelled, 1) << "the superseded computation was not dropped";
+  EXPECT_EQ(counts.completed, 1) << "the superseded computation ran to its end";
   ASSERT_TRUE(worker.latest());
   EXPECT_EQ(worker.latest()->document, wanted) << "the newest document's results are the ones kept";
   EXPECT_EQ(worker.latest()->run->log.rows, 40001);
   EXPECT_FALSE(worker.busy());
-  // The slow workspace alone takes several seconds on one thread (5M samples, a Jacobian and its
-  // singular values each); cancelled within a chunk, the newer document's results come at once.
-  EXPECT_LT(ms, 1500.0) << "the superseded computation ran to its end";
+}
+
+TEST(ResultsWorker, EachResultsHaveAStampOfTheirOwn) {
+  // Caches of what is drawn from results key on the stamp: the same document computed twice gives
+  // two stamps, and a reused part keeps its identity.
+  const auto document = std::make_shared<const SceneDocument>(loadDocument("seed-inverse"));
+  const SceneResults first = computeResults(document, nullptr);
+  const SceneResults second = computeResults(document, &first);
+  EXPECT_NE(first.stamp, 0u);
+  EXPECT_NE(first.stamp, second.stamp);
+  EXPECT_EQ(first.run, second.run) << "an unchanged document reuses the run";
 }
 
 TEST(Settings, CorruptLinesAreSkippedAndNamed) {
@@ -521,7 +536,8 @@ TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
   applySettled(state);
   ASSERT_EQ(state.document->robot.name(), "ur5-like") << state.status;
   EXPECT_EQ(state.file_box, dataFile("ur5-like.urdf"));
-  const std::optional<DerivedTable> table = deriveTable(state.document);
+  ASSERT_TRUE(state.results->derived_table) << "the results derive the table of a robot without one";
+  const std::optional<DerivedTable> table = *state.results->derived_table;
   ASSERT_TRUE(table && table->derived) << (table ? table->error : "no table");
   EXPECT_EQ(table->origin, "derived from URDF");
   EXPECT_LT(table->difference.position, 1e-12);
@@ -532,7 +548,8 @@ TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
   state.queueChange(kRobotPart, "D-H table derived");
   applySettled(state);
   ASSERT_TRUE(state.document->robot.dh().has_value()) << state.draft_fault.message;
-  EXPECT_FALSE(deriveTable(state.document)) << "a robot with its own table needs none derived";
+  EXPECT_FALSE(deriveTable(state.document->robot)) << "a robot with its own table needs none derived";
+  EXPECT_FALSE(state.results->derived_table);
   const Robot urdf = loadRobot(dataFile("ur5-like.urdf"));
   EXPECT_LT(largestFkDifference(urdf, state.document->robot).position, 1e-12);
   // Saved as URDF, it reads back the same.

@@ -145,6 +145,9 @@ TEST(PathFeasibility, ReportsTheFirstInfeasibleTimeAndTheStretch) {
   EXPECT_FALSE(puma.feasible());
   EXPECT_GT(puma.first_infeasible_time, 0.0);
   EXPECT_THROW(checkPathFeasibility(loadRobot("puma560"), far, 0.0), std::invalid_argument);
+  // A superseded check stops at its next sample: the app's worker sets the flag for a newer edit.
+  CancelFlag cancel{true};
+  EXPECT_THROW(checkPathFeasibility(loadRobot("puma560"), far, 0.5, &cancel), Cancelled);
 }
 
 TEST(Path, AFullCircleClosesAfterWholeTurnsWithTheRadiusOfItsStart) {

@@ -5,11 +5,9 @@
 
 namespace kinelab {
 
-std::optional<DerivedTable> deriveTable(const std::shared_ptr<const SceneDocument>& document) {
-  const Robot& robot = document->robot;
+std::optional<DerivedTable> deriveTable(const Robot& robot) {
   if (robot.dh()) return std::nullopt;
   DerivedTable table;
-  table.document = document;
   table.origin = robot.source().starts_with("URDF ") ? "derived from URDF"
                  : robot.primary() == DescriptionKind::Screws ? "derived from the screw axes"
                                                               : "derived from the elementary transforms";

@@ -3,27 +3,25 @@
 // and the largest FK difference from the robot itself, so that a class sees how close it is.
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <string>
 
 #include "description_conversion.hpp"
 #include "fk_comparison.hpp"
-#include "scene_document.hpp"
+#include "robot.hpp"
 
 namespace kinelab {
 
 struct DerivedTable {
-  std::shared_ptr<const SceneDocument> document;  ///< the document it was derived for
-  std::optional<DerivedRobot> derived;            ///< none when the derivation failed (`error` says why)
+  std::optional<DerivedRobot> derived;  ///< none when the derivation failed (`error` says why)
   FkDifference difference;
   std::string error;
   /// "derived from URDF" (or from the elementary transforms, the screw axes).
   std::string origin;
 };
 
-/// The table for `document`'s robot (standard convention), or none for a robot with a table of
-/// its own. Derivation and 1000 FK comparisons take well under a millisecond.
-std::optional<DerivedTable> deriveTable(const std::shared_ptr<const SceneDocument>& document);
+/// The table for `robot` (standard convention), or none for a robot with a table of its own.
+/// Derivation and 1000 FK comparisons take about a millisecond: part of the results, off the frame.
+std::optional<DerivedTable> deriveTable(const Robot& robot);
 
 }  // namespace kinelab

@@ -51,13 +51,30 @@ double ResultsWorker::lastComputeMs() const {
   return last_ms_;
 }
 
-std::shared_ptr<ClikResult> ResultsWorker::freeRunStorage() {
-  for (std::shared_ptr<ClikResult>& slot : run_slots_) {
-    // Only this thread hands out references to a slot, so a count of 1 cannot rise meanwhile.
-    if (!slot) slot = std::make_shared<ClikResult>();
-    if (slot.use_count() == 1) return slot;
+ResultsWorker::Counts ResultsWorker::counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
+std::shared_ptr<ClikResult> ResultsWorker::RunStoragePool::take() {
+  std::unique_ptr<ClikResult> storage;
+  {
+    std::lock_guard lock(mutex_);
+    if (!free_.empty()) {
+      storage = std::move(free_.back());
+      free_.pop_back();
+    }
   }
-  return std::make_shared<ClikResult>();  // both held (the frame's results and the newest): a third
+  if (!storage) storage = std::make_unique<ClikResult>();
+  return {storage.release(), [pool = shared_from_this()](ClikResult* released) { pool->giveBack(released); }};
+}
+
+void ResultsWorker::RunStoragePool::giveBack(ClikResult* storage) {
+  std::unique_ptr<ClikResult> owned(storage);
+  // Two logs are all the frame and the worker hold at once; a third's memory goes back to the system.
+  constexpr std::size_t kKept = 2;
+  std::lock_guard lock(mutex_);
+  if (free_.size() < kKept) free_.push_back(std::move(owned));
 }
 
 void ResultsWorker::loop() {
@@ -87,19 +104,21 @@ void ResultsWorker::computePending(std::unique_lock<std::mutex>& lock) {
   std::shared_ptr<const SceneResults> previous = latest_;
   running_ = true;
   cancel_ = false;
+  ++counts_.started;
   started_ = std::chrono::steady_clock::now();
   lock.unlock();
   std::shared_ptr<const SceneResults> results;
   try {
     // One thread: the frame keeps the other core (on two cores, a drag's frames otherwise wait
     // for the CPU the recompute takes, which defeats computing off the frame).
-    ComputeOptions options{freeRunStorage(), &cancel_, true};
+    ComputeOptions options{run_storage_->take(), &cancel_, true};
     results = std::make_shared<const SceneResults>(computeResults(document, previous.get(), options));
   } catch (const Cancelled&) {
     // Superseded: the newer request is pending.
   } catch (const std::exception& e) {
     // computeResults turns failures into problems; this is memory running out or the like.
     SceneResults failed;
+    failed.stamp = freshStamp();
     failed.document = document;
     failed.problems = {std::string("results: ") + e.what()};
     results = std::make_shared<const SceneResults>(std::move(failed));
@@ -110,6 +129,9 @@ void ResultsWorker::computePending(std::unique_lock<std::mutex>& lock) {
   if (results) {
     latest_ = std::move(results);
     last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+    ++counts_.completed;
+  } else {
+    ++counts_.cancelled;
   }
   running_ = false;
   done_.notify_all();

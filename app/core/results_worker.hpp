@@ -4,12 +4,12 @@
 // page computes between frames (runPending; web/README.md says why).
 #pragma once
 
-#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "scene_results.hpp"
 
@@ -39,6 +39,12 @@ class ResultsWorker {
   /// Wall time of the last complete computation, ms.
   double lastComputeMs() const;
 
+  /// What the worker has done so far: computations started, published and dropped as superseded.
+  struct Counts {
+    long started = 0, completed = 0, cancelled = 0;
+  };
+  Counts counts() const;
+
   static constexpr std::chrono::milliseconds kCancelAfter{40};
   /// Computations start at most this often: a drag's results refresh 30 times a second, which is
   /// all the eye needs, and the frames in between keep the CPU (on two cores, a worker busy on
@@ -49,9 +55,19 @@ class ResultsWorker {
   void loop();
   /// Takes the pending request, computes it with `lock` released, and publishes its results.
   void computePending(std::unique_lock<std::mutex>& lock);
-  /// Storage for the next run: a slot no published results hold any more (its log's memory is
-  /// reused), else fresh. Called on the worker thread only.
-  std::shared_ptr<ClikResult> freeRunStorage();
+  /// Runs' logs, reused: a run's storage returns here, under the pool's own lock, when the last
+  /// results holding it are released (on whichever thread), so the next run that overwrites it
+  /// comes after every read of the old results. Shared with those results' deleters, which may
+  /// outlive the worker.
+  class RunStoragePool : public std::enable_shared_from_this<RunStoragePool> {
+   public:
+    std::shared_ptr<ClikResult> take();
+
+   private:
+    void giveBack(ClikResult* storage);
+    std::mutex mutex_;
+    std::vector<std::unique_ptr<ClikResult>> free_;
+  };
 
   mutable std::mutex mutex_;
   std::condition_variable wake_, done_;
@@ -62,7 +78,8 @@ class ResultsWorker {
   std::chrono::steady_clock::time_point started_;  ///< of the computation running or last run
   double last_ms_ = 0.0;
   CancelFlag cancel_{false};
-  std::array<std::shared_ptr<ClikResult>, 2> run_slots_;  ///< the two buffers of the run's log
+  Counts counts_;
+  std::shared_ptr<RunStoragePool> run_storage_ = std::make_shared<RunStoragePool>();
   std::thread thread_;  ///< last: starts once the members it uses exist; none in the browser
 };
 

@@ -69,9 +69,20 @@ void computeSideParts(const SceneDocument& d, const SceneResults* previous, Scen
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
   const bool same_robot = before && before->robot == d.stamps.robot;
   linkMeshes(d, previous, r);
+  if (same_robot) {
+    r.derived_table = previous->derived_table;
+  } else if (std::optional<DerivedTable> table = deriveTable(d.robot)) {
+    r.derived_table = std::make_shared<const DerivedTable>(std::move(*table));
+  }
+  stopIfCancelled(compute.cancel);
   if (d.motion) {
-    if (same_robot && before->path == d.stamps.path && previous->feasibility) r.feasibility = previous->feasibility;
-    else computePart(r.problems, [&] { r.feasibility = std::make_shared<const PathFeasibility>(checkPathFeasibility(d.robot, d.motion->path, 0.05)); });
+    if (same_robot && before->path == d.stamps.path && previous->feasibility) {
+      r.feasibility = previous->feasibility;
+    } else {
+      computePart(r.problems, [&] {
+        r.feasibility = std::make_shared<const PathFeasibility>(checkPathFeasibility(d.robot, d.motion->path, 0.05, compute.cancel));
+      });
+    }
   }
   if (same_robot && before->workspace == d.stamps.workspace && previous->workspace) {
     r.workspace = previous->workspace;
@@ -90,6 +101,7 @@ void computeSideParts(const SceneDocument& d, const SceneResults* previous, Scen
 SceneResults computeResults(std::shared_ptr<const SceneDocument> document, const SceneResults* previous,
                             const ComputeOptions& compute) {
   SceneResults r;
+  r.stamp = freshStamp();
   r.document = std::move(document);
   const SceneDocument& d = *r.document;
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
@@ -116,11 +128,16 @@ SceneResults computeResults(std::shared_ptr<const SceneDocument> document, const
   } catch (...) {
     failure = std::current_exception();  // a cancellation: rethrown once the side has finished with `d`
   }
-  side_work.get();  // deferred (one thread): runs now
+  // Deferred (one thread), the side parts run now, unless the run was cancelled: then they never
+  // start. On their own thread they poll the same flag, and finish with `d` before it goes.
+  if (failure && compute.one_thread) std::rethrow_exception(failure);
+  side_work.get();
   if (failure) std::rethrow_exception(failure);
+  const std::uint64_t stamp = r.stamp;
   std::shared_ptr<const SceneDocument> keep = r.document;
   std::shared_ptr<const ClikResult> run = r.run;
   r = std::move(side);
+  r.stamp = stamp;
   r.document = std::move(keep);
   r.run = std::move(run);
   r.problems.insert(r.problems.begin(), run_problems.begin(), run_problems.end());

@@ -9,12 +9,16 @@
 
 #include "scene_document.hpp"
 #include "cancellation.hpp"
+#include "derived_table.hpp"
 #include "link_meshes.hpp"
 #include "path_feasibility.hpp"
 
 namespace kinelab {
 
 struct SceneResults {
+  /// Unique to these results (freshStamp): caches of what is drawn from them key on it, never on
+  /// their address, which a later set may reuse.
+  std::uint64_t stamp = 0;
   std::shared_ptr<const SceneDocument> document;  ///< what they were computed from
   std::shared_ptr<const std::vector<LinkMesh>> link_meshes;  ///< null: not loaded (hidden, or none)
   std::shared_ptr<const PathFeasibility> feasibility;
@@ -24,6 +28,8 @@ struct SceneResults {
   std::shared_ptr<const PointCloudData> workspace_preview; ///< every kPreviewStride-th of them, for the frames of a drag
   std::shared_ptr<const TriangleMesh> workspace_surface;   ///< the surface style
   Eigen::AlignedBox3d reach;  ///< for framing and the floor grid
+  /// A robot without a D-H table of its own: one derived for the Robot panel (null otherwise).
+  std::shared_ptr<const DerivedTable> derived_table;
   /// Why parts could not be computed (an unreadable mesh file, a workspace too large to sample),
   /// each message naming the file or limit at fault; the other parts are there.
   std::vector<std::string> problems;
@@ -42,7 +48,8 @@ struct ComputeOptions {
 };
 
 /// The results of `document`, reusing the parts of `previous` (which may be null) whose inputs
-/// have the same stamps. Throws Cancelled when asked to stop; any other failure is one of `problems`.
+/// have the same stamps. Throws Cancelled soon after `options.cancel` is set (every part polls it);
+/// any other failure is one of `problems`.
 SceneResults computeResults(std::shared_ptr<const SceneDocument> document, const SceneResults* previous,
                             const ComputeOptions& options = {});
 

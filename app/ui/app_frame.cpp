@@ -235,7 +235,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
     draft_warm_ = false;
   }
   const ViewState& view = state.view;
-  const ViewKey key{state.results.get(), state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
+  const ViewKey key{state.results->stamp, state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
                     view.jogging ? view.pose : Eigen::VectorXd(), view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
                     view.text_scale, view.dark, width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
@@ -319,9 +319,14 @@ Image AppFrame::screenshot(const AppState& state, ActionKind kind) const {
                  static_cast<int>((box[2] - box[0]) * scale.x), static_cast<int>((box[3] - box[1]) * scale.y));
 }
 
-void AppFrame::takeScreenshots(AppState& state) {
+void AppFrame::writeFrameExports(AppState& state) {
   for (auto it = state.pending.begin(); it != state.pending.end();) {
     const ActionKind kind = it->kind;
+    if (kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv) {
+      writePlotExport(state, kind, it->text);
+      it = state.pending.erase(it);
+      continue;
+    }
     if (kind != ActionKind::Screenshot && kind != ActionKind::ViewScreenshot && kind != ActionKind::PlotScreenshot) {
       ++it;
       continue;
@@ -337,23 +342,43 @@ void AppFrame::takeScreenshots(AppState& state) {
   }
 }
 
+void AppFrame::followSettings(AppState& state) {
+  if (state.settings.ui_scale != applied_scale_ || state.settings.light_theme != applied_light_) {  // chosen in the View panel
+    imgui_.setStyle(state.settings.ui_scale, state.settings.light_theme);
+    applied_scale_ = state.settings.ui_scale;
+    applied_light_ = state.settings.light_theme;
+  }
+  // Text sizes are in pixels: the UI scale times the monitor's content scale.
+  state.view.text_scale = state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
+  state.view.dark = !state.settings.light_theme;
+  if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
+    platform_.setFullscreen(state.presentation);
+    applied_presentation_ = state.presentation;
+  }
+}
+
+void AppFrame::composeFramebuffer(AppState& state, const PaneLayout& panes, FramebufferSize size) {
+  platform_.beginFrame();
+  glViewport(0, 0, size.width, size.height);
+  const ImVec4 panel = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);  // the theme's, under the splitters
+  glClearColor(panel.x, panel.y, panel.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+  const int view_x = static_cast<int>(std::lround(panes.view.x * sx));
+  const int view_w = static_cast<int>(std::lround(panes.view.width * sx));
+  const int view_h = static_cast<int>(std::lround(panes.view.height * sy));
+  drawViewport(state, view_x, size.height - static_cast<int>(std::lround(panes.view.y * sy)) - view_h, view_w, view_h);
+  view_pixels_ = {view_x, static_cast<int>(std::lround(panes.view.y * sy)), view_w, view_h};
+  glViewport(0, 0, size.width, size.height);
+}
+
 void AppFrame::frame(AppState& state, double dt) {
   const auto start = std::chrono::steady_clock::now();
   const FramebufferSize size = platform_.framebufferSize();
   bool frame_open = false;
   try {
-    if (state.settings.ui_scale != applied_scale_ || state.settings.light_theme != applied_light_) {  // chosen in the View panel
-      imgui_.setStyle(state.settings.ui_scale, state.settings.light_theme);
-      applied_scale_ = state.settings.ui_scale;
-      applied_light_ = state.settings.light_theme;
-    }
-    // Text sizes are in pixels: the UI scale times the monitor's content scale.
-    state.view.text_scale = state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
-    state.view.dark = !state.settings.light_theme;
-    if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
-      platform_.setFullscreen(state.presentation);
-      applied_presentation_ = state.presentation;
-    }
+    followSettings(state);
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
     ImGuiIO& io = ImGui::GetIO();
@@ -378,22 +403,10 @@ void AppFrame::frame(AppState& state, double dt) {
     drawStatusLine(state, panes.status);
     if (state.ready()) handleViewportInput(state, panes.view.x, panes.view.y, panes.view.width, panes.view.height);
 
-    // The framebuffer: panel background, the 3-D view in the middle, the panels over both.
-    platform_.beginFrame();
-    glViewport(0, 0, size.width, size.height);
-    const ImVec4 panel = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);  // the theme's, under the splitters
-    glClearColor(panel.x, panel.y, panel.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
-    const int view_x = static_cast<int>(std::lround(panes.view.x * sx));
-    const int view_w = static_cast<int>(std::lround(panes.view.width * sx));
-    const int view_h = static_cast<int>(std::lround(panes.view.height * sy));
-    drawViewport(state, view_x, size.height - static_cast<int>(std::lround(panes.view.y * sy)) - view_h, view_w, view_h);
-    view_pixels_ = {view_x, static_cast<int>(std::lround(panes.view.y * sy)), view_w, view_h};
-    glViewport(0, 0, size.width, size.height);
+    composeFramebuffer(state, panes, size);
     frame_open = false;
     imgui_.render();
-    takeScreenshots(state);  // of this very frame
+    writeFrameExports(state);  // of this very frame
   } catch (const std::exception& e) {
     state.say(std::string("frame: ") + e.what(), Severity::Error);
     if (frame_open) ImGui::EndFrame();  // the panels were all closed: only the drawing failed

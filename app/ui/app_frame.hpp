@@ -29,8 +29,6 @@ class AppFrame {
   double viewportAspect(const AppState& state) const;
   /// The last frame's picture (panels included).
   Image capture() const;
-  /// Mean time of the recent frames, ms (the status line shows it).
-  double frameMilliseconds() const { return frame_ms_; }
 
  private:
   void drawViewport(AppState& state, int x, int y, int width, int height);
@@ -39,7 +37,7 @@ class AppFrame {
   /// What the last 3-D view was drawn from: an unchanged key reuses the picture (idle frames,
   /// hovering and typing in panels then cost only the panels).
   struct ViewKey {
-    const SceneResults* results = nullptr;  ///< with the document, its view items
+    std::uint64_t results = 0;  ///< their stamp: with the document, its view items
     std::uint64_t loaded = 0;               ///< the load the results descend from
     Camera camera;
     double time = -1.0;
@@ -51,10 +49,15 @@ class AppFrame {
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };
+  /// The UI scale, theme and presentation mode the settings now ask for, applied.
+  void followSettings(AppState& state);
+  /// The framebuffer: panel background, the 3-D view in its pane, ready for the panels over both.
+  void composeFramebuffer(AppState& state, const PaneLayout& panes, FramebufferSize size);
   PaneRequest paneRequest(const AppState& state, float width, float height) const;
   void drawPanels(AppState& state, const PaneLayout& panes, const PaneRequest& request);
   void drawStatusLine(AppState& state, const PaneBox& box);
-  void takeScreenshots(AppState& state);
+  /// The actions that need this frame's pixels or its font: screenshots and plot exports.
+  void writeFrameExports(AppState& state);
   /// This frame's picture: the window, or the 3-D view or the plot shown, cropped from it.
   Image screenshot(const AppState& state, ActionKind kind) const;
   ViewKey drawn_;

@@ -216,7 +216,9 @@ void apply(AppState& state, const Action& action, double aspect) {
     }
     case ActionKind::Screenshot:
     case ActionKind::ViewScreenshot:
-    case ActionKind::PlotScreenshot: return;  // taken by the frame code, which owns the framebuffer
+    case ActionKind::PlotScreenshot:
+    case ActionKind::PlotSvg:
+    case ActionKind::PlotCsv: return;  // written by the frame code, which owns the framebuffer and the font
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
@@ -230,6 +232,11 @@ void apply(AppState& state, const Action& action, double aspect) {
       return;
     case ActionKind::NewPath: newPath(state); return;
     case ActionKind::KeepComparison: keepComparison(state); return;
+    case ActionKind::DropComparison:
+      state.comparison.reset();
+      state.comparison_label.clear();
+      state.comparisonChanged();
+      return;
   }
 }
 

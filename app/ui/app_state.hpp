@@ -12,11 +12,10 @@
 #include <vector>
 
 #include "clik_figures.hpp"
-#include "derived_table.hpp"
 #include "document_history.hpp"
 #include "export_paths.hpp"
 #include "ik_branches.hpp"
-#include "plot_widget.hpp"
+#include "plot_interaction.hpp"
 #include "results_worker.hpp"
 #include "view_state.hpp"
 #include "settings.hpp"
@@ -71,9 +70,12 @@ enum class ActionKind {
   Screenshot,      ///< text: the PNG path (the whole window)
   ViewScreenshot,  ///< text: the PNG path (the 3-D view alone)
   PlotScreenshot,  ///< text: the PNG path (the plot shown, alone)
+  PlotSvg,         ///< text: the SVG path (the plot shown, its hidden series off, its zoom)
+  PlotCsv,         ///< text: the CSV path (the plot's shown series over its shown time)
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
   KeepComparison,  ///< keep the current run as the plots' overlay
+  DropComparison,  ///< forget the kept run
   SaveRobot,       ///< text: the robot file path
   SaveScene,       ///< text: the scene file path
   NewPath,         ///< a new path (replacing any) from the tool where the arm is shown, with CLIK on it
@@ -109,7 +111,6 @@ struct AppState {
   std::function<void()> open_file_dialog;
   UrdfOptions urdf;                    ///< how URDF files are read (gui --tip, --package-path)
   std::string load_note;               ///< a warning said with the next "loaded" (files dropped but not opened)
-  std::optional<DerivedTable> derived_table;  ///< the Robot panel's D-H table of a robot without one, for `document`
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
   JogTarget jog_target;  ///< the Cartesian jog's (SCARA: position and tool angle; others: position and roll-pitch-yaw)
@@ -125,11 +126,11 @@ struct AppState {
   std::map<PlotTab, PlotInteraction> plot_views;  ///< each tab's zoom and hidden series
   /// The tabs' figures, made once per results (a figure copies its columns out of the log).
   struct PlotFigures {
-    const SceneResults* results = nullptr;
+    std::uint64_t results = 0;  ///< their stamp (0: none)
     bool log_scale = true;
     std::map<PlotTab, plot::Figure> figures;
   } plot_figures;
-  void comparisonChanged() { plot_figures.results = nullptr; }
+  void comparisonChanged() { plot_figures.results = 0; }
 
   std::string status;  ///< the status line: the latest warning, error or result
   Severity status_severity = Severity::Info;

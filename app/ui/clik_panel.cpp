@@ -115,10 +115,7 @@ void clikPanel(AppState& state) {
   if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
   if (state.comparison) {
     ImGui::SameLine();
-    if (ImGui::Button("drop comparison")) {
-      state.comparison.reset();
-      state.comparisonChanged();
-    }
+    if (ImGui::Button("drop comparison")) state.queue(ActionKind::DropComparison);
   }
   runSummary(*state.results);
 }

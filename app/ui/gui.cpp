@@ -16,6 +16,7 @@
 #include "glfw_platform.hpp"
 #include "app_frame.hpp"
 #include "app_start.hpp"
+#include "quantile.hpp"
 #include "state_dump.hpp"
 
 namespace kinelab {
@@ -131,11 +132,11 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   for (int i = 0; i <= request.bench; ++i) {
     editForBench(state, edit, i);
     const auto start = std::chrono::steady_clock::now();
-    const SceneResults* shown = state.results.get();
+    const std::uint64_t shown = state.results->stamp;
     frame.frame(state, 1.0 / 30.0);
     glFinish();
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    if (state.results.get() != shown) {
+    if (state.results->stamp != shown) {
       ++adopted;
       computes.push_back(state.worker.lastComputeMs());
     }

@@ -14,5 +14,9 @@ void pathPanel(AppState& state);
 void workspacePanel(AppState& state);
 /// Play/pause, speed and the time scrubber, then the plots on the same time axis.
 void transportAndPlots(AppState& state);
+/// The plot shown (its tab, zoom and hidden series) written to `path` for a PlotSvg or PlotCsv
+/// action; says what was written, or why not, in the status line. Needs the panels' ImGui
+/// context (an SVG's text is laid out with their font).
+void writePlotExport(AppState& state, ActionKind kind, const std::string& path);
 
 }  // namespace kinelab

@@ -45,9 +45,9 @@ void hoverReadout(const plot::Figure& figure, double t) {
 /// Ctrl+drag a box: drawn while dragged, zoomed into on release (a box under 4 px is a click).
 bool boxZoom(const plot::Picture& p, const plot::View& view, PlotInteraction& interaction, ImVec2 origin, bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
-  if (hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) interaction.box_from = io.MousePos;
+  if (hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) interaction.box_from = plot::Point{io.MousePos.x, io.MousePos.y};
   if (!interaction.box_from) return false;
-  const ImVec2 from = *interaction.box_from;
+  const ImVec2 from(interaction.box_from->x, interaction.box_from->y);
   if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     ImGui::GetWindowDrawList()->AddRect(from, io.MousePos, IM_COL32(60, 120, 220, 255));
     return true;

@@ -7,23 +7,11 @@
 #include <imgui.h>
 
 #include <optional>
-#include <set>
-#include <utility>
-#include <vector>
-#include <string>
 
+#include "plot_interaction.hpp"
 #include "plot_layout.hpp"
 
 namespace kinelab {
-
-struct PlotInteraction {
-  std::optional<plot::View> zoom;  ///< none: fitted to the data every frame
-  std::set<std::string> hidden;    ///< series names the legend turned off
-  std::optional<ImVec2> box_from;  ///< a box zoom being dragged, from here
-  ImVec2 size{640.0f, 240.0f};     ///< as last drawn, px: what an export is laid out for
-  /// The legend's entries as last drawn, in window pixels (the window test clicks them).
-  std::vector<std::pair<std::string, plot::Box>> legend;
-};
 
 /// The panels' font as plot text metrics.
 plot::TextMetrics imguiTextMetrics();

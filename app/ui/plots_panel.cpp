@@ -7,6 +7,7 @@
 
 #include "atomic_file.hpp"
 #include "panels.hpp"
+#include "plot_widget.hpp"
 #include "svg_writer.hpp"
 #include "widgets.hpp"
 
@@ -21,9 +22,9 @@ double transientEnd(const SceneResults& results) { return results.run ? results.
 plot::Figure tabFigure(AppState& state, PlotTab tab) {
   AppState::PlotFigures& cache = state.plot_figures;
   const SceneResults& results = *state.results;
-  if (cache.results != &results || cache.log_scale != state.plot_log_scale) {
+  if (cache.results != results.stamp || cache.log_scale != state.plot_log_scale) {
     cache.figures.clear();
-    cache.results = &results;
+    cache.results = results.stamp;
     cache.log_scale = state.plot_log_scale;
   }
   auto found = cache.figures.find(tab);
@@ -65,25 +66,6 @@ void writeCsv(const plot::Figure& figure, const plot::View& view, std::ostream& 
   }
 }
 
-void exportPlot(AppState& state, PlotTab tab, const plot::Figure& shown, ImVec2 size, bool svg) {
-  const PlotInteraction& interaction = state.plot_views[tab];
-  const plot::Figure figure = withHiddenSeries(shown, interaction);
-  const plot::View view = shownView(figure, interaction);
-  const std::string path = plotExportPath(state, tab, svg ? ".svg" : ".csv");
-  try {
-    writeFileAtomically(path, [&](std::ostream& out) {
-      if (svg) {
-        const plot::Picture picture = layoutPlot(figure, view, size.x, size.y, imguiTextMetrics(), plotTheme(state.settings.light_theme));
-        out << plot::toSvg(picture, ImGui::GetFontSize());
-      } else {
-        writeCsv(figure, view, out);
-      }
-    });
-    state.say("wrote " + path);
-  } catch (const std::exception& e) {
-    state.say(e.what(), Severity::Error);
-  }
-}
 
 /// The width plotToolbar takes, so that the time slider before it leaves it room.
 float toolbarWidth(PlotTab tab) {
@@ -97,7 +79,6 @@ float toolbarWidth(PlotTab tab) {
 /// The shown tab's tools after the transport: the error tab's log scale, fitting, exports.
 void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   PlotInteraction& interaction = state.plot_views[tab];
-  const ImVec2 plot_size = interaction.size;
   if (tab == PlotTab::Error) {
     ImGui::Checkbox("log scale", &state.plot_log_scale);
     ImGui::SameLine();
@@ -110,10 +91,10 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   if (ImGui::Button("PNG")) state.queue(ActionKind::PlotScreenshot, plotExportPath(state, tab, ".png"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".png").c_str());
   ImGui::SameLine();
-  if (ImGui::Button("SVG")) exportPlot(state, tab, figure, plot_size, true);
+  if (ImGui::Button("SVG")) state.queue(ActionKind::PlotSvg, plotExportPath(state, tab, ".svg"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".svg").c_str());
   ImGui::SameLine();
-  if (ImGui::Button("CSV")) exportPlot(state, tab, figure, plot_size, false);
+  if (ImGui::Button("CSV")) state.queue(ActionKind::PlotCsv, plotExportPath(state, tab, ".csv"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save the shown series over the shown time as %s", plotExportPath(state, tab, ".csv").c_str());
 }
 
@@ -170,7 +151,7 @@ void transportAndPlots(AppState& state) {
     state.plot_tab = tab;
     const plot::Figure figure = tabFigure(state, tab);
     const ImVec2 size(ImGui::GetContentRegionAvail().x, std::max(4.0f * ImGui::GetFontSize(), ImGui::GetContentRegionAvail().y));
-    state.plot_views[tab].size = size;
+    state.plot_views[tab].size = {size.x, size.y};
     const std::optional<double> time = plotWidget(name, figure, state.plot_views[tab], size, state.settings.light_theme);
     markItem(state, std::string("plot ") + name);
     state.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y};
@@ -185,6 +166,25 @@ void transportAndPlots(AppState& state) {
     ImGui::EndTabItem();
   }
   ImGui::EndTabBar();
+}
+
+void writePlotExport(AppState& state, ActionKind kind, const std::string& path) {
+  if (!state.results || !state.results->run) return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
+  const PlotTab tab = state.plot_tab;
+  const PlotInteraction& interaction = state.plot_views[tab];
+  const plot::Figure figure = withHiddenSeries(tabFigure(state, tab), interaction);
+  const plot::View view = shownView(figure, interaction);
+  try {
+    writeFileAtomically(path, [&](std::ostream& out) {
+      if (kind == ActionKind::PlotCsv) return writeCsv(figure, view, out);
+      const plot::Picture picture = layoutPlot(figure, view, interaction.size.x, interaction.size.y, imguiTextMetrics(),
+                                               plotTheme(state.settings.light_theme));
+      out << plot::toSvg(picture, ImGui::GetFontSize());
+    });
+    state.say("wrote " + path);
+  } catch (const std::exception& e) {
+    state.say(e.what(), Severity::Error);
+  }
 }
 
 }  // namespace kinelab

@@ -288,9 +288,11 @@ void derivedRows(const Robot& robot) {
 /// elementary transforms, with how far its FK is from the robot's; "use this table" makes it the
 /// robot's description, to edit (one undo step back).
 void derivedTableView(AppState& state) {
-  if (!state.derived_table || state.derived_table->document != state.document) state.derived_table = deriveTable(state.document);
-  if (!state.derived_table) return;
-  const DerivedTable& table = *state.derived_table;
+  // Derived with the results, off the frame: shown once they are for this robot (a table of an
+  // older robot would make "use this table" undo the edit since).
+  if (!state.results || !state.results->derived_table) return;
+  if (state.results->document->stamps.robot != state.document->stamps.robot) return ImGui::TextDisabled("deriving the D-H table...");
+  const DerivedTable& table = *state.results->derived_table;
   if (!ImGui::TreeNodeEx("D-H table (derived)", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (!table.derived) {
     ImGui::TextWrapped("no D-H table: %s", table.error.c_str());

@@ -45,13 +45,14 @@ PathPointIk solvePathPoint(const Robot& robot, const std::optional<ScaraGeometry
   return out;
 }
 
-PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step) {
+PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step, const CancelFlag* cancel) {
   if (!std::isfinite(step) || step <= 0.0) throw std::invalid_argument("feasibility step must be a positive number of seconds");
   PathFeasibility result;
   const auto scara = ScaraGeometry::fromRobot(robot);
   Eigen::VectorXd previous = robot.midConfiguration();
   const long count = static_cast<long>(std::ceil(path.duration() / step - 1e-9));
   for (long k = 0; k <= count; ++k) {
+    stopIfCancelled(cancel);
     const double t = std::min(path.duration(), static_cast<double>(k) * step);
     const PathPointIk ik = solvePathPoint(robot, scara, path.sample(t), previous);
     FeasibilitySample sample{t, ik.solved, ik.elbows, ik.reason};

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cancellation.hpp"
 #include "path.hpp"
 #include "robot.hpp"
 #include "scara_ik.hpp"
@@ -39,7 +40,8 @@ PathPointIk solvePathPoint(const Robot& robot, const std::optional<ScaraGeometry
 
 /// Samples the path every `step` seconds (and at its end). SCARA-shaped robots use the closed
 /// form (every branch); others numerical IK, continued from the previous sample's solution.
-/// Throws std::invalid_argument for a step that is not positive.
-PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step);
+/// Throws std::invalid_argument for a step that is not positive, and Cancelled soon after `cancel`
+/// (when given) is set: a numerical arm's check is hundreds of IK solves.
+PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step, const CancelFlag* cancel = nullptr);
 
 }  // namespace kinelab
