@@ -6,6 +6,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A static library's objects need not wait for the libraries it links: on two cores the long
+# compiles (clik.cpp, the panels) then overlap instead of queueing behind each other.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -15,6 +18,9 @@ option(KINELAB_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and Oro
 option(KINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KINELAB_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
 option(KINELAB_TSAN "Build with ThreadSanitizer (./setup.sh tsan; not with the other sanitizers)" OFF)
+# CI turns this on (.ci/run): a tool that a test needs (Xvfb, xdotool, Chromium and the built page,
+# check_urdf) missing then fails the configure, instead of the test being skipped.
+option(KINELAB_REQUIRE_TEST_TOOLS "Fail the configure when a tool a test needs is missing" OFF)
 
 if(KINELAB_SANITIZE OR KINELAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

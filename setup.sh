@@ -22,7 +22,7 @@ packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-
   libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev
   # Videos: H.264 (libx264 inside Debian's libavcodec) in MP4, RGBA to YUV with libswscale.
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  # Text: DejaVu Sans for the panels and the 3-D view's labels (found at run time; see render/font_file.hpp).
+  # Text: DejaVu Sans for the panels and the 3-D view's labels (found at run time; see render/scene/font_file.hpp).
   fonts-dejavu-core
   # The app: GLFW windows and Dear ImGui 1.86 (with its GLFW and OpenGL3 backends); its tests open
   # the real window on a virtual X server and drive it with xdotool.
@@ -80,9 +80,12 @@ if [ "$mode" = sanitize ]; then
 fi
 # The page first, so that the native build's configure finds it and adds its browser tests.
 if [ "$mode" = test ]; then build_web; fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$jobs"
+# KINELAB_REQUIRE_TEST_TOOLS=ON (.ci/run sets it): a missing test tool fails the configure.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DKINELAB_REQUIRE_TEST_TOOLS="${KINELAB_REQUIRE_TEST_TOOLS:-OFF}"
 if [ "$mode" = run ]; then
+  # The app alone: the tests and benchmarks wait for `./setup.sh test`.
+  cmake --build build -j"$jobs" --target kinelab
   exec ./build/kinelab
 fi
+cmake --build build -j"$jobs"
 exec ctest --test-dir build --output-on-failure -j"$jobs"

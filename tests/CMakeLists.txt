@@ -19,6 +19,34 @@ endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tools some tests drive. Missing, those tests are skipped (ctest lists them as such), or, with
+# KINELAB_REQUIRE_TEST_TOOLS (CI), the configure fails naming what is missing.
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(CHROMIUM chromium)
+find_program(CHECK_URDF check_urdf)
+set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site, for the page tests")
+set(missing_tools "")
+foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF)
+  if(NOT ${tool})
+    list(APPEND missing_tools ${tool})
+    set(${tool} "")  # tested as empty below, and passed as empty to the tests that skip
+  endif()
+endforeach()
+if(NOT EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
+  list(APPEND missing_tools "the page (${KINELAB_WEB_SITE}; ./setup.sh web builds it)")
+endif()
+if(missing_tools AND KINELAB_REQUIRE_TEST_TOOLS)
+  message(FATAL_ERROR "KINELAB_REQUIRE_TEST_TOOLS: missing ${missing_tools} (./setup.sh test installs and builds them)")
+elseif(missing_tools)
+  message(WARNING "missing ${missing_tools}: the tests that need them will be skipped (./setup.sh test installs them)")
+endif()
+# A test that cannot run here: registered all the same, so that ctest reports it as skipped.
+function(add_skipped_test name why)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "skipped: ${why}")
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endfunction()
+
 add_executable(kinelab_tests
   test_atomic_file.cpp
   test_clik.cpp
@@ -51,7 +79,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_io kinelab_file_output PkgConfig::TEST_TINYXML2 GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                                 KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
+                                                 KINELAB_README="${CMAKE_SOURCE_DIR}/README.md"
+                                                 KINELAB_CHECK_URDF="${CHECK_URDF}")
 gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(kinelab_cli_tests test_bad_inputs.cpp test_cli.cpp test_cli_limits.cpp)
@@ -160,8 +189,6 @@ set_tests_properties(IncludeFences PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 
 # The real window on a virtual X server, opened, screenshot, and driven with xdotool (a D-H cell,
 # play, a joint slider); its state dump on exit shows each effect. Needs xvfb-run and xdotool.
-find_program(XVFB_RUN xvfb-run)
-find_program(XDOTOOL xdotool)
 if(XVFB_RUN AND XDOTOOL)
   add_test(NAME GuiWindowDrivenByXdotool
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" ${CMAKE_CURRENT_SOURCE_DIR}/gui/drive_app.sh
@@ -173,13 +200,11 @@ if(XVFB_RUN AND XDOTOOL)
     set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6")
   endif()
 else()
-  message(WARNING "xvfb-run or xdotool missing: the GUI window test is not built (./setup.sh installs them)")
+  add_skipped_test(GuiWindowDrivenByXdotool "xvfb-run or xdotool is not installed")
 endif()
 
 # The page in a real browser (tests/web/): when Chromium is installed and the page is built
 # (./setup.sh web, or ./setup.sh test, which builds it first).
-set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site, for the page tests")
-find_program(CHROMIUM chromium)
 if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
   add_executable(kinelab_web_tests web/test_web_page.cpp golden_harness.cpp)
   target_include_directories(kinelab_web_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -194,7 +219,10 @@ if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" ${CMAKE_CURRENT_SOURCE_DIR}/web/drive_page.sh ${KINELAB_WEB_SITE}
                      ${CMAKE_BINARY_DIR}/page-test)
     set_tests_properties(WebPageDrivenByXdotool PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  else()
+    add_skipped_test(WebPageDrivenByXdotool "xvfb-run or xdotool is not installed")
   endif()
 else()
-  message(STATUS "chromium or ${KINELAB_WEB_SITE} missing: the page's browser tests are not built (./setup.sh web builds the page)")
+  add_skipped_test(WebPageInChromium "chromium or the built page is missing (./setup.sh web builds the page)")
+  add_skipped_test(WebPageDrivenByXdotool "chromium or the built page is missing (./setup.sh web builds the page)")
 endif()

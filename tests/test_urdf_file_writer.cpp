@@ -1,5 +1,5 @@
 // URDF out: every test robot written as URDF reads back with the same FK and picture, and Debian's
-// check_urdf (liburdfdom-tools) accepts the file when it is installed; the round trips URDF -> D-H
+// check_urdf (liburdfdom-tools) accepts the file (skipped without it, outside CI); the round trips URDF -> D-H
 // YAML, URDF -> URDF and D-H -> URDF -> D-H keep the FK.
 #include <gtest/gtest.h>
 
@@ -30,11 +30,10 @@ std::vector<std::string> sources() {
   return names;
 }
 
-bool haveCheckUrdf() { return std::system("command -v check_urdf > /dev/null 2>&1") == 0; }
-
 /// check_urdf's verdict on `path`: its exit status is 0 when urdfdom parses the file.
 bool checkUrdfAccepts(const fs::path& path) {
-  return std::system(("check_urdf '" + path.string() + "' > '" + path.string() + ".check' 2>&1").c_str()) == 0;
+  const std::string command = std::string("'") + KINELAB_CHECK_URDF + "' '" + path.string() + "' > '" + path.string() + ".check' 2>&1";
+  return std::system(command.c_str()) == 0;
 }
 
 /// Each test writes into a folder of its own (ctest runs them side by side).
@@ -45,17 +44,22 @@ class UrdfWriterTest : public ::testing::Test {
   const fs::path kFolder = fs::temp_directory_path() / ("kinelab-written-urdf-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 };
 
-TEST_F(UrdfWriterTest, EveryRobotReadsBackTheSameAndCheckUrdfAcceptsIt) {
-  const bool check = haveCheckUrdf();
-  if (!check) std::cout << "check_urdf is not installed: the files are only read back\n";
+TEST_F(UrdfWriterTest, EveryRobotReadsBackTheSame) {
   for (const std::string& source : sources()) {
     const Robot robot = loadRobot(source);
     const fs::path path = kFolder / fileName(source, ".urdf");
     saveUrdfFile(robot, path.string());
     expectSameRobot(robot, loadUrdfFile(path.string()), source + " -> URDF");
-    if (check) {
-      EXPECT_TRUE(checkUrdfAccepts(path)) << path << ":\n" << readTextFile(path.string() + ".check");
-    }
+  }
+}
+
+TEST_F(UrdfWriterTest, CheckUrdfAcceptsEveryWrittenRobot) {
+  // Configure finds check_urdf (liburdfdom-tools); CI's configure fails without it, elsewhere this skips.
+  if (std::string(KINELAB_CHECK_URDF).empty()) GTEST_SKIP() << "check_urdf is not installed (liburdfdom-tools)";
+  for (const std::string& source : sources()) {
+    const fs::path path = kFolder / fileName(source, ".urdf");
+    saveUrdfFile(loadRobot(source), path.string());
+    EXPECT_TRUE(checkUrdfAccepts(path)) << path << ":\n" << readTextFile(path.string() + ".check");
   }
 }
 
@@ -98,9 +102,8 @@ TEST_F(UrdfWriterTest, NamesAreEscapedAndAContinuousJointStaysOne) {
   EXPECT_EQ(back.joints()[0].name, joints[0].name);
   EXPECT_TRUE(back.joints()[0].continuous);
   expectSameRobot(robot, back, "escaped");
-  if (haveCheckUrdf()) {
-    EXPECT_TRUE(checkUrdfAccepts(path)) << readTextFile(path.string() + ".check");
-  }
+  if (std::string(KINELAB_CHECK_URDF).empty()) GTEST_SKIP() << "check_urdf is not installed: the file was only read back";
+  EXPECT_TRUE(checkUrdfAccepts(path)) << readTextFile(path.string() + ".check");
 }
 
 }  // namespace
