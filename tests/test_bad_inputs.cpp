@@ -104,8 +104,8 @@ TEST(BadInputCorpus, EveryFileInTheFolderIsUsedByACase) {
     const std::string name = entry.path().filename().string();
     if (name == "cases.txt") continue;
     const bool named = all_arguments.find(name) != std::string::npos ||
-                       // a robot file that only a scene names
-                       (name == "robot-long-ets.yaml" || name == "robot-64-joints.yaml");
+                       // a robot file that only a scene names, a mesh that only a URDF names
+                       (name == "robot-long-ets.yaml" || name == "robot-64-joints.yaml" || name == "mesh-nan-corner.stl");
     EXPECT_TRUE(named) << name << " is not used by any case in cases.txt";
   }
 }

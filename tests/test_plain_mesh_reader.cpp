@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -55,6 +56,19 @@ std::string writeScratch(const std::string& name, const std::string& bytes) {
   const std::string path = (folder / name).string();
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
+}
+
+/// A binary STL of `facets` (three corners' x y z each), every facet with the normal (0, 0, normal_z).
+std::string binaryStl(const std::vector<std::array<float, 9>>& facets, float normal_z = 1.0f) {
+  std::string bytes(80, '\0');
+  const auto put = [&bytes](const auto& value) { bytes.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  put(static_cast<std::uint32_t>(facets.size()));
+  for (const std::array<float, 9>& corners : facets) {
+    for (const float n : {0.0f, 0.0f, normal_z}) put(n);
+    for (const float c : corners) put(c);
+    put(std::uint16_t{0});  // the attribute byte count
+  }
+  return bytes;
 }
 
 TEST(PlainMeshReader, ReadsTheSeedScaraMeshesAsAssimpDoes) {
@@ -122,6 +136,12 @@ TEST(PlainMeshReader, BrokenFilesAreRefusedWithTheFileAndLine) {
   std::string truncated(84, '\0');
   truncated[80] = '\xff', truncated[81] = '\xff', truncated[82] = '\xff', truncated[83] = '\x7f';
   EXPECT_CONTAINS(message("short.stl", truncated), "neither binary STL");
+  // Two facets, the second with a NaN corner: refused, naming the triangle and the corner (a NaN
+  // normal alone is recomputed from the corners, as for ASCII STL).
+  EXPECT_CONTAINS(message("nan.stl", binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 1, 0, 0, 0, NAN, 0}})),
+                  "nan.stl: triangle 2 of 2: corner 3 is not three finite numbers");
+  EXPECT_CONTAINS(message("inf.stl", binaryStl({{INFINITY, 0, 0, 1, 0, 0, 0, 1, 0}})), "triangle 1 of 1: corner 1");
+  EXPECT_EQ(readPlainMeshFile(writeScratch("nan-normal.stl", binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}}, NAN))).positions.size(), 3u);
   EXPECT_CONTAINS(message("arm.dae", "<COLLADA/>"), "the page reads STL and OBJ meshes only");
   EXPECT_FALSE(isPlainMeshFile("arm.dae"));
   EXPECT_TRUE(isPlainMeshFile("ARM.STL"));

@@ -49,6 +49,7 @@ TriangleMesh loadMeshFile(const std::string& path) {
   TriangleMesh mesh;
   appendNode(*scene, *scene->mRootNode, Eigen::Matrix4f::Identity(), mesh);
   if (mesh.indices.empty()) throw std::runtime_error("mesh file " + path + ": no triangles in it");
+  requireFiniteCorners(mesh, path);
   return mesh;
 }
 

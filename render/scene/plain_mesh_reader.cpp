@@ -63,6 +63,8 @@ TriangleMesh readBinaryStl(const std::string& bytes) {
   mesh.positions.reserve(3 * std::size_t{count});  // count was checked against the file's size
   for (std::size_t f = 0; f < count; ++f) {
     const char* facet = bytes.data() + kStlHeader + f * kStlFacet;
+    // The normal may be anything: addFacet recomputes one that is not finite (corners are checked
+    // for the whole mesh in readPlainMeshFile).
     addFacet(mesh, readFloats(facet), {readFloats(facet + 12), readFloats(facet + 24), readFloats(facet + 36)});
   }
   return mesh;
@@ -201,6 +203,7 @@ TriangleMesh readPlainMeshFile(const std::string& path) {
     throw std::runtime_error("mesh file " + path + ": the page reads STL and OBJ meshes only (convert it, or run Kinelab natively)");
   TriangleMesh mesh = extension == ".stl" ? readStl(path) : readObj(path);
   if (mesh.indices.empty()) throw std::runtime_error("mesh file " + path + ": no triangles in it");
+  requireFiniteCorners(mesh, path);  // binary STL's floats (the text formats refuse them at their line)
   return mesh;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <ostream>
+#include <stdexcept>
 
 #include "atomic_file.hpp"
 
@@ -65,6 +66,15 @@ void writeStlTo(std::ostream& out, const TriangleMesh& mesh, const std::string& 
 }
 
 }  // namespace
+
+void requireFiniteCorners(const TriangleMesh& mesh, const std::string& path) {
+  for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+    if (mesh.positions[mesh.indices[i]].allFinite()) continue;
+    throw std::runtime_error("mesh file " + path + ": triangle " + std::to_string(i / 3 + 1) + " of " +
+                             std::to_string(mesh.triangleCount()) + ": corner " + std::to_string(i % 3 + 1) +
+                             " is not three finite numbers");
+  }
+}
 
 void writeObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {
   writeFileAtomically(path, [&](std::ostream& out) { writeObjTo(out, mesh, comment); });

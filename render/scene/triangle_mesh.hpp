@@ -24,6 +24,10 @@ struct TriangleMesh {
   void addFlatTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c);
 };
 
+/// Throws std::runtime_error ("mesh file PATH: triangle 2 of 12: corner 3 is not three finite
+/// numbers") when a triangle has a NaN or infinite corner, which would draw nothing useful, silently.
+void requireFiniteCorners(const TriangleMesh& mesh, const std::string& path);
+
 /// Writes the mesh as Wavefront OBJ (v, vn, f with v//vn), e.g. for the shipped mesh assets.
 /// Throws std::runtime_error naming the file when it cannot be written.
 void writeObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment);

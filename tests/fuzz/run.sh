@@ -19,9 +19,9 @@ seed() {  # seed TARGET FILES...: copies the files into the target's corpus (kep
 seed robot_file assets/robots/*.yaml tests/data/*.yaml tests/data/bad/robot-*.yaml
 seed scene_file assets/scenes/*.yaml tests/data/bad/scene-*.yaml
 seed urdf_file tests/data/*.urdf
-# The mesh reader: the seed meshes, each behind the byte that picks its extension (odd: STL).
+# The mesh reader: the seed meshes and the corpus's broken ones, each behind the byte that picks its extension (odd: STL).
 mkdir -p "$corpus/plain_mesh"
-for mesh in assets/meshes/seed-scara/*; do
+for mesh in assets/meshes/seed-scara/* tests/data/bad/mesh-*.stl; do
   case "$mesh" in *.stl) pick='\001' ;; *) pick='\000' ;; esac
   { printf "$pick"; cat "$mesh"; } > "$corpus/plain_mesh/$(basename "$mesh")"
 done
