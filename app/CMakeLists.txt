@@ -67,14 +67,14 @@ add_library(kinelab_cli_core STATIC
   cli_core/clik_commands.cpp
   cli_core/command_line.cpp
   cli_core/core_commands.cpp
-  cli_core/json_writer.cpp
+  cli_core/json_values.cpp
   cli_core/kinematics_commands.cpp
   cli_core/render_options.cpp
   cli_core/robot_argument.cpp
   cli_core/text_report.cpp
 )
 target_include_directories(kinelab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli_core)
-target_link_libraries(kinelab_cli_core PUBLIC kinelab_app_request PRIVATE kinelab_warnings)
+target_link_libraries(kinelab_cli_core PUBLIC kinelab_app_request nlohmann_json::nlohmann_json PRIVATE kinelab_warnings)
 
 if(KINELAB_WEB)
   # The page: the same app, driven by the browser's frame loop, with the presets, the shaders and

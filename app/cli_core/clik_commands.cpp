@@ -9,7 +9,7 @@
 #include "atomic_file.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
-#include "json_writer.hpp"
+#include "json_values.hpp"
 #include "robot_argument.hpp"
 #include "path_feasibility.hpp"
 #include "robot_library.hpp"
@@ -66,25 +66,25 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
     writeFileAtomically(output, [&](std::ostream& file) { writeClikCsv(result.log, file); });
   }
   if (request.json) {
-    JsonWriter json;
-    json.beginObject().key("scene").value(scene.name).key("robot").value(scene.robot.name());
-    json.key("method").value(clikMethodName(options.method)).key("dt").value(options.dt);
-    json.key("rows").value(result.log.rows).key("elapsed_ms").value(elapsed_ms);
-    json.key("settle_time").value(result.settle_time);
-    json.key("max_error").value(result.max_error_after_settling).key("rms_error").value(result.rms_error_after_settling);
-    json.key("final_error").value(result.final_error).key("diverged").value(result.diverged);
+    Json json{{"scene", scene.name},
+              {"robot", scene.robot.name()},
+              {"method", clikMethodName(options.method)},
+              {"dt", options.dt},
+              {"rows", result.log.rows},
+              {"elapsed_ms", elapsed_ms},
+              {"settle_time", result.settle_time},
+              {"max_error", result.max_error_after_settling},
+              {"rms_error", result.rms_error_after_settling},
+              {"final_error", result.final_error},
+              {"diverged", result.diverged}};
     // The last step's joints, in full precision: what comparing two builds of the run needs.
-    json.key("final_q").beginArray();
-    for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j) json.value(result.log.joint(result.log.rows - 1, j));
-    json.endArray();
-    if (!scene.clik.obstacles.empty()) json.key("min_clearance").value(result.min_clearance);
-    json.key("violations").value(static_cast<int>(result.violations.size()));
-    json.key("warnings").beginArray();
-    for (const std::string& w : result.warnings) json.value(w);
-    json.endArray();
-    if (!result.stop_reason.empty()) json.key("stop_reason").value(result.stop_reason);
-    json.endObject();
-    out << json.str() << '\n';
+    Json& final_q = json["final_q"] = Json::array();
+    for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j) final_q.push_back(result.log.joint(result.log.rows - 1, j));
+    if (!scene.clik.obstacles.empty()) json["min_clearance"] = result.min_clearance;
+    json["violations"] = result.violations.size();
+    json["warnings"] = result.warnings;
+    if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
+    out << jsonText(json) << '\n';
   } else {
     out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << scene.path.segments().size() << " segments, "
         << scene.path.duration() << " s; start (" << scene.initial_note << "): " << describeConfiguration(scene.robot, scene.initial_q)

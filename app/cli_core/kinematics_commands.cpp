@@ -7,7 +7,7 @@
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
-#include "json_writer.hpp"
+#include "json_values.hpp"
 #include "robot_argument.hpp"
 #include "numerical_ik.hpp"
 #include "orientation.hpp"
@@ -56,47 +56,40 @@ void printLimitWarnings(std::ostream& out, const Robot& robot, const Eigen::Vect
 }
 
 /// The same for --json: "outside_limits": [{"joint", "value", "lower", "upper"}] in SI units.
-void writeLimitWarnings(JsonWriter& json, const Robot& robot, const Eigen::VectorXd& q) {
-  json.key("outside_limits").beginArray();
+Json limitWarningsJson(const Robot& robot, const Eigen::VectorXd& q) {
+  Json outside = Json::array();
   for (const int i : jointsOutsideLimits(robot, q)) {
     const Joint& j = robot.joints()[i];
-    json.beginObject().key("joint").value(j.name).key("value").value(q[i]).key("lower").value(j.lower);
-    json.key("upper").value(j.upper).endObject();
+    outside.push_back({{"joint", j.name}, {"value", q[i]}, {"lower", j.lower}, {"upper", j.upper}});
   }
-  json.endArray();
+  return outside;
 }
 
-void writeEuler(JsonWriter& json, const EulerAngles& e, const char* a, const char* b, const char* c) {
-  json.beginObject().key(a).value(e.first).key(b).value(e.second).key(c).value(e.third).key("singular").value(e.singular);
-  if (e.singular) json.key("note").value(e.note);
-  json.endObject();
+Json eulerJson(const EulerAngles& e, const char* a, const char* b, const char* c) {
+  Json angles{{a, e.first}, {b, e.second}, {c, e.third}, {"singular", e.singular}};
+  if (e.singular) angles["note"] = e.note;
+  return angles;
 }
 
-void writePoseJson(JsonWriter& json, const Eigen::Isometry3d& pose) {
+void addPoseJson(Json& json, const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d R = pose.linear();
-  json.key("pose").value(Eigen::MatrixXd(pose.matrix()));
-  json.key("position").value(Eigen::MatrixXd(pose.translation()));
-  json.key("zyz");
-  writeEuler(json, zyzFromRotation(R), "phi", "theta", "psi");
-  json.key("rpy");
-  writeEuler(json, rpyFromRotation(R), "roll", "pitch", "yaw");
+  json["pose"] = jsonMatrix(pose.matrix());
+  json["position"] = jsonMatrix(pose.translation());
+  json["zyz"] = eulerJson(zyzFromRotation(R), "phi", "theta", "psi");
+  json["rpy"] = eulerJson(rpyFromRotation(R), "roll", "pitch", "yaw");
   const AxisAngle aa = axisAngleFromRotation(R);
-  json.key("axis_angle").beginObject().key("axis").value(Eigen::MatrixXd(aa.axis)).key("angle").value(aa.angle);
-  json.key("singular").value(aa.singular);
-  if (aa.singular) json.key("note").value(aa.note);
-  json.endObject();
+  Json axis_angle{{"axis", jsonMatrix(aa.axis)}, {"angle", aa.angle}, {"singular", aa.singular}};
+  if (aa.singular) axis_angle["note"] = aa.note;
+  json["axis_angle"] = std::move(axis_angle);
   const Eigen::Quaterniond quat = quaternionFromRotation(R);
-  json.key("quaternion").beginObject().key("w").value(quat.w()).key("x").value(quat.x()).key("y").value(quat.y());
-  json.key("z").value(quat.z()).endObject();
+  json["quaternion"] = {{"w", quat.w()}, {"x", quat.x()}, {"y", quat.y()}, {"z", quat.z()}};
 }
 
-void beginRobotJson(JsonWriter& json, const Robot& robot) {
-  json.beginObject();
-  json.key("robot").value(robot.name());
-  json.key("units").beginObject().key("length").value("m").key("angle").value("rad").endObject();
-  json.key("joints").beginArray();
-  for (const Joint& j : robot.joints()) json.value(j.name);
-  json.endArray();
+/// The start every robot command's JSON shares: the robot, the units, the joint names.
+Json robotJson(const Robot& robot) {
+  Json joints = Json::array();
+  for (const Joint& j : robot.joints()) joints.push_back(j.name);
+  return {{"robot", robot.name()}, {"units", {{"length", "m"}, {"angle", "rad"}}}, {"joints", std::move(joints)}};
 }
 
 std::string violatedJoints(const Robot& robot, unsigned mask) {
@@ -142,32 +135,32 @@ void printJacobianReport(std::ostream& out, const Robot& robot, const Eigen::Vec
   printMatrix(out, ellipsoid.axes, "  ");
 }
 
-void writeJacobianJson(JsonWriter& json, const Robot& robot, const Eigen::VectorXd& q) {
+void addJacobianJson(Json& json, const Robot& robot, const Eigen::VectorXd& q) {
   const Matrix6Xd J = geometricJacobian(robot, q);
-  json.key("J_base").value(Eigen::MatrixXd(J));
-  json.key("J_tool").value(Eigen::MatrixXd(toolJacobian(robot, q)));
-  json.key("analytical").beginObject();
+  json["J_base"] = jsonMatrix(J);
+  json["J_tool"] = jsonMatrix(toolJacobian(robot, q));
+  Json analytical = Json::object();
   for (const EulerConvention convention : {EulerConvention::Zyz, EulerConvention::Rpy}) {
     const AnalyticalJacobian JA = analyticalJacobian(robot, q, convention);
-    json.key(convention == EulerConvention::Zyz ? "zyz" : "rpy").beginObject().key("defined").value(JA.defined);
-    if (JA.defined) json.key("J").value(Eigen::MatrixXd(JA.J));
-    else json.key("reason").value(JA.reason);
-    json.endObject();
+    Json entry{{"defined", JA.defined}};
+    if (JA.defined) entry["J"] = jsonMatrix(JA.J);
+    else entry["reason"] = JA.reason;
+    analytical[convention == EulerConvention::Zyz ? "zyz" : "rpy"] = std::move(entry);
   }
-  json.endObject();
+  json["analytical"] = std::move(analytical);
   const JacobianAnalysis a = analyzeJacobian(J);
-  json.key("singular_values").value(Eigen::MatrixXd(a.singular_values));
-  json.key("rank").value(a.rank);
-  json.key("condition_number").value(a.condition_number);
-  json.key("manipulability").value(a.manipulability);
-  json.key("singular").value(a.rank < std::min<int>(6, robot.dof()));
+  json["singular_values"] = jsonMatrix(a.singular_values);
+  json["rank"] = a.rank;
+  json["condition_number"] = a.condition_number;
+  json["manipulability"] = a.manipulability;
+  json["singular"] = a.rank < std::min<int>(6, robot.dof());
   const Eigen::MatrixXd Jv = J.topRows<3>();
   const JacobianAnalysis av = analyzeJacobian(Jv);
   const VelocityEllipsoid e = velocityEllipsoid(Jv);
-  json.key("position_part").beginObject().key("singular_values").value(Eigen::MatrixXd(av.singular_values));
-  json.key("manipulability").value(av.manipulability);
-  json.key("ellipsoid_axes").value(Eigen::MatrixXd(e.axes)).key("ellipsoid_radii").value(Eigen::MatrixXd(e.radii));
-  json.endObject();
+  json["position_part"] = {{"singular_values", jsonMatrix(av.singular_values)},
+                           {"manipulability", av.manipulability},
+                           {"ellipsoid_axes", jsonMatrix(e.axes)},
+                           {"ellipsoid_radii", jsonMatrix(e.radii)}};
 }
 
 }  // namespace
@@ -179,18 +172,15 @@ int runFk(const CommandLine& line, std::ostream& out) {
   const Eigen::Isometry3d pose = forwardKinematics(robot, q);
   const FrameSet frames = linkFrames(robot, q);
   if (line.flag("json")) {
-    JsonWriter json;
-    beginRobotJson(json, robot);
-    json.key("q").value(Eigen::MatrixXd(q));
-    writeLimitWarnings(json, robot, q);
-    writePoseJson(json, pose);
+    Json json = robotJson(robot);
+    json["q"] = jsonMatrix(q);
+    json["outside_limits"] = limitWarningsJson(robot, q);
+    addPoseJson(json, pose);
     if (line.flag("frames")) {
-      json.key("frames").beginArray();
-      for (std::size_t i = 0; i < frames.link.size(); ++i) json.value(Eigen::MatrixXd(frames.link[i].matrix()));
-      json.endArray();
+      Json& listed = json["frames"] = Json::array();
+      for (const Eigen::Isometry3d& frame : frames.link) listed.push_back(jsonMatrix(frame.matrix()));
     }
-    json.endObject();
-    out << json.str() << '\n';
+    out << jsonText(json) << '\n';
     return 0;
   }
   out << describeRobot(robot) << '\n' << "q: " << describeConfiguration(robot, q) << '\n';
@@ -210,13 +200,11 @@ int runJacobian(const CommandLine& line, std::ostream& out) {
   const Robot robot = robotArgument(line);
   const Eigen::VectorXd q = readConfiguration(line, robot, 1);
   if (line.flag("json")) {
-    JsonWriter json;
-    beginRobotJson(json, robot);
-    json.key("q").value(Eigen::MatrixXd(q));
-    writeLimitWarnings(json, robot, q);
-    writeJacobianJson(json, robot, q);
-    json.endObject();
-    out << json.str() << '\n';
+    Json json = robotJson(robot);
+    json["q"] = jsonMatrix(q);
+    json["outside_limits"] = limitWarningsJson(robot, q);
+    addJacobianJson(json, robot, q);
+    out << jsonText(json) << '\n';
     return 0;
   }
   out << describeRobot(robot) << '\n' << "q: " << describeConfiguration(robot, q) << '\n';
@@ -300,51 +288,47 @@ const char* elbowName(Elbow elbow) { return elbow == Elbow::Negative ? "q2<0" : 
 /// A closed-form solver's answer: the status, the reason, and every solution with its limits
 /// verdict, the joints it breaks, and what `label` names its branch ("elbow" or "branch").
 template <class Result, class Label>
-void writeClosedFormJson(const IkRequest& r, const Result& result, const char* solver, const char* label_key, Label&& label,
-                         JsonWriter& json) {
-  json.key("solver").value(solver).key("status").value(ikStatusName(result.status));
-  if (result.status != IkStatus::Solved) json.key("reason").value(result.reason);
-  json.key("solutions").beginArray();
+void addClosedFormJson(const IkRequest& r, const Result& result, const char* solver, const char* label_key, Label&& label,
+                       Json& json) {
+  json["solver"] = solver;
+  json["status"] = ikStatusName(result.status);
+  if (result.status != IkStatus::Solved) json["reason"] = result.reason;
+  Json& solutions = json["solutions"] = Json::array();
   for (int k = 0; k < result.count; ++k) {
     const auto& s = result.solutions[k];
-    json.beginObject().key("q").value(Eigen::MatrixXd(Eigen::VectorXd(s.q))).key("within_limits").value(s.within_limits);
-    json.key(label_key).value(label(s));
-    json.key("violated").beginArray();
+    Json violated = Json::array();
     for (int i = 0; i < r.robot.dof(); ++i)
-      if (s.violated_joints & (1u << i)) json.value(r.robot.joints()[i].name);
-    json.endArray().endObject();
+      if (s.violated_joints & (1u << i)) violated.push_back(r.robot.joints()[i].name);
+    solutions.push_back({{"q", jsonMatrix(Eigen::VectorXd(s.q))},
+                         {"within_limits", s.within_limits},
+                         {label_key, label(s)},
+                         {"violated", std::move(violated)}});
   }
-  json.endArray();
 }
 
-void writeNumericalJson(const NumericalIkResult& result, JsonWriter& json) {
+void addNumericalJson(const NumericalIkResult& result, Json& json) {
   const bool solved = result.status == IkStatus::Solved;
-  json.key("solver").value("numerical (damped least squares)").key("status").value(ikStatusName(result.status));
-  if (!solved) json.key("reason").value(result.reason);
-  json.key("iterations").value(result.iterations).key("attempts").value(result.attempts);
-  json.key("residual").value(result.residual);
-  json.key("solutions").beginArray();
-  if (solved) json.beginObject().key("q").value(Eigen::MatrixXd(result.q)).key("within_limits").value(true).endObject();
-  json.endArray();
+  json["solver"] = "numerical (damped least squares)";
+  json["status"] = ikStatusName(result.status);
+  if (!solved) json["reason"] = result.reason;
+  json["iterations"] = result.iterations;
+  json["attempts"] = result.attempts;
+  json["residual"] = result.residual;
+  Json& solutions = json["solutions"] = Json::array();
+  if (solved) solutions.push_back({{"q", jsonMatrix(result.q)}, {"within_limits", true}});
 }
 
 std::string ikJson(const IkRequest& r, const IkAnswer& answer) {
-  JsonWriter json;
-  beginRobotJson(json, r.robot);
-  json.key("target").beginObject().key("position").value(Eigen::MatrixXd(r.position));
-  if (!r.orientation.empty()) {
-    json.key(r.scara ? "tool_angle" : "rpy").beginArray();
-    for (double v : r.orientation) json.value(v);
-    json.endArray();
-  }
-  json.endObject();
+  Json json = robotJson(r.robot);
+  Json target{{"position", jsonMatrix(r.position)}};
+  if (!r.orientation.empty()) target[r.scara ? "tool_angle" : "rpy"] = r.orientation;
+  json["target"] = std::move(target);
   if (answer.closed_form)
-    writeClosedFormJson(r, *answer.closed_form, "closed-form SCARA", "elbow", [](const ScaraSolution& s) { return elbowName(s.elbow); }, json);
+    addClosedFormJson(r, *answer.closed_form, "closed-form SCARA", "elbow", [](const ScaraSolution& s) { return elbowName(s.elbow); }, json);
   else if (answer.wrist)
-    writeClosedFormJson(r, *answer.wrist, "closed-form spherical wrist", "branch", [](const WristIkSolution& s) { return s.name(); }, json);
-  else writeNumericalJson(*answer.numerical, json);
-  json.endObject();
-  return json.str() + "\n";
+    addClosedFormJson(r, *answer.wrist, "closed-form spherical wrist", "branch", [](const WristIkSolution& s) { return s.name(); }, json);
+  else addNumericalJson(*answer.numerical, json);
+  return jsonText(json) + "\n";
 }
 
 void writeClosedFormText(const IkRequest& r, const ScaraIkResult& result, std::ostream& text) {
@@ -402,15 +386,13 @@ int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
 
 int runPresets(const CommandLine& line, std::ostream& out) {
   line.allowOnly({"json"});
-  JsonWriter json;
-  json.beginArray();
+  Json json = Json::array();
   for (const std::string& name : presetNames()) {
     const Robot robot = loadRobot(name);
-    if (line.flag("json")) json.beginObject().key("name").value(name).key("source").value(robot.source()).endObject();
+    if (line.flag("json")) json.push_back({{"name", name}, {"source", robot.source()}});
     else out << describeRobot(robot) << "\n    source: " << robot.source() << '\n';
   }
-  json.endArray();
-  if (line.flag("json")) out << json.str() << '\n';
+  if (line.flag("json")) out << jsonText(json) << '\n';
   return 0;
 }
 
