@@ -211,6 +211,38 @@ long sampleCounts(const Robot& robot, const WorkspaceOptions& options, const std
 /// (each chunk with its own generator seeded from (seed, chunk), so the cloud does not depend on how
 /// many threads share the work), or grid samples with the manipulability or nearest limit.
 /// Returns the bounds; a cancelled run returns early (the caller checks the flag).
+/// Sample `index`'s configuration for the general path: a grid point (the last joint varies
+/// fastest, as in nested loops) or a random draw; joints that only turn the tool at their centre.
+inline void sampleConfiguration(const Robot& robot, long index, const std::vector<int>& counts, bool grid,
+                                const std::vector<char>& orientation_only, SplitMix64& rng, Eigen::VectorXd& q) {
+  long rest = index;
+  for (int i = robot.dof() - 1; i >= 0; --i) {
+    const Joint& j = robot.joints()[i];
+    if (orientation_only[i]) {
+      q[i] = 0.5 * (j.lower + j.upper);
+    } else if (grid) {
+      q[i] = gridValue(j, static_cast<int>(rest % counts[i]), counts[i]);
+      rest /= counts[i];
+    } else {
+      q[i] = j.lower + (j.upper - j.lower) * rng.uniform01();
+    }
+  }
+}
+
+/// Runs `work(first_chunk, stride, bounds)` on `threads` threads (this one among them), chunks
+/// dealt round-robin, and merges each thread's bounds.
+template <class Work>
+Bounds runOnThreads(long threads, Work& work) {
+  std::vector<Bounds> thread_bounds(static_cast<std::size_t>(threads));
+  std::vector<std::thread> pool;
+  for (long t = 1; t < threads; ++t) pool.emplace_back(work, t, threads, std::ref(thread_bounds[static_cast<std::size_t>(t)]));
+  work(0, threads, thread_bounds[0]);
+  for (std::thread& t : pool) t.join();
+  Bounds all;
+  for (const Bounds& b : thread_bounds) all.merge(b);
+  return all;
+}
+
 Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const std::vector<int>& counts, long total,
                       const std::vector<char>& orientation_only, const std::optional<Eigen::Vector2f>& radial_axis,
                       WorkspaceCloud& cloud) {
@@ -246,18 +278,7 @@ Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const
           walkChain<false>(robot.folded(), values.data(), R, p, [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
           cloud.points[static_cast<std::size_t>(index)] = p.cast<float>();
         } else {
-          long rest = index;
-          for (int i = n - 1; i >= 0; --i) {  // the last joint varies fastest, as in nested loops
-            const Joint& j = robot.joints()[i];
-            if (orientation_only[i]) {
-              q[i] = 0.5 * (j.lower + j.upper);
-            } else if (grid) {
-              q[i] = gridValue(j, static_cast<int>(rest % counts[i]), counts[i]);
-              rest /= counts[i];
-            } else {
-              q[i] = j.lower + (j.upper - j.lower) * rng.uniform01();
-            }
-          }
+          sampleConfiguration(robot, index, counts, grid, orientation_only, rng, q);
           samplePoint(robot, q, options, moving, static_cast<std::size_t>(index), cloud, J);
         }
         bounds.add(cloud.points[static_cast<std::size_t>(index)], radial_axis);
@@ -265,15 +286,7 @@ Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const
     }
     result_bounds = bounds;
   };
-  const long threads = threadCount(options.threads, chunks);
-  std::vector<Bounds> thread_bounds(static_cast<std::size_t>(threads));
-  std::vector<std::thread> pool;
-  for (long t = 1; t < threads; ++t) pool.emplace_back(work, t, threads, std::ref(thread_bounds[static_cast<std::size_t>(t)]));
-  work(0, threads, thread_bounds[0]);
-  for (std::thread& t : pool) t.join();
-  Bounds all;
-  for (const Bounds& b : thread_bounds) all.merge(b);
-  return all;
+  return runOnThreads(threadCount(options.threads, chunks), work);
 }
 
 }  // namespace

@@ -189,6 +189,50 @@ ScenePalette ScenePalette::dark() {
           {0.05f, 0.05f, 0.06f, 0.7f}};
 }
 
+namespace {
+
+/// The world's x, y, z axes at the origin, labelled.
+void addWorldAxes(Scene& scene, double scale) {
+  LineSet axes;
+  axes.strip = false;
+  axes.width_px = 3.0f;
+  const float length = static_cast<float>(0.25 * scale);
+  for (int k = 0; k < 3; ++k) {
+    axes.points.push_back(Eigen::Vector3f::Zero());
+    axes.points.push_back(length * Eigen::Vector3f::Unit(k));
+    axes.colours.insert(axes.colours.end(), {kAxisColours[k], kAxisColours[k]});
+    scene.labels.push_back({1.08f * length * Eigen::Vector3f::Unit(k), std::string(1, char('x' + k)), kAxisColours[k]});
+  }
+  scene.lines.push_back(std::move(axes));
+}
+
+/// The workspace cloud as points, or its surface (translucent below full opacity).
+void addWorkspace(Scene& scene, const SceneContent& content, const ViewOptions& options) {
+  const float opacity = std::clamp(options.cloud_opacity, 0.0f, 1.0f);
+  if (options.cloud_style == CloudStyle::Surface && content.workspace_surface) {
+    (opacity < 1.0f ? scene.translucent : scene.opaque)
+        .push_back({content.workspace_surface, Eigen::Matrix4f::Identity(), Colour(1, 1, 1, opacity)});
+  } else if (content.workspace_points) {
+    scene.points.push_back({content.workspace_points, options.point_size, opacity});
+  }
+}
+
+/// The waypoints as labelled balls (P0, P1, ...), and three-point arcs' via points as paler ones.
+void addWaypoints(Scene& scene, const SceneContent& content, double scale) {
+  if (content.waypoints) {
+    for (std::size_t i = 0; i < content.waypoints->size(); ++i) {
+      addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, scene_colours::kWaypoint);
+      addLabel(scene, (*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint);
+    }
+  }
+  for (const Eigen::Vector3d& via : content.via_points) {
+    addSphere(scene.translucent, via, 0.01 * scale, Colour(0.1f, 0.25f, 0.7f, 0.45f), unitSphere());
+    addLabel(scene, via.cast<float>(), "via", scene_colours::kWaypoint);
+  }
+}
+
+}  // namespace
+
 Scene buildScene(const SceneContent& content, const ViewOptions& options, const Camera& camera) {
   if (!content.robot) throw std::invalid_argument("buildScene: no robot");
   const Robot& robot = *content.robot;
@@ -219,40 +263,10 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   if (options[ViewItem::ToolFrame]) addTriad(scene, frames.tool, triad, 2.5f, "tool", options[ViewItem::Labels]);
 
   if (options[ViewItem::Grid]) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale, content.palette);
-  if (options[ViewItem::Axes]) {
-    LineSet axes;
-    axes.strip = false;
-    axes.width_px = 3.0f;
-    const float length = static_cast<float>(0.25 * scale);
-    for (int k = 0; k < 3; ++k) {
-      axes.points.push_back(Eigen::Vector3f::Zero());
-      axes.points.push_back(length * Eigen::Vector3f::Unit(k));
-      axes.colours.insert(axes.colours.end(), {kAxisColours[k], kAxisColours[k]});
-      scene.labels.push_back({1.08f * length * Eigen::Vector3f::Unit(k), std::string(1, char('x' + k)), kAxisColours[k]});
-    }
-    scene.lines.push_back(std::move(axes));
-  }
-
-  if (options[ViewItem::Workspace]) {
-    const float opacity = std::clamp(options.cloud_opacity, 0.0f, 1.0f);
-    if (options.cloud_style == CloudStyle::Surface && content.workspace_surface) {
-      (opacity < 1.0f ? scene.translucent : scene.opaque).push_back({content.workspace_surface, Eigen::Matrix4f::Identity(), Colour(1, 1, 1, opacity)});
-    } else if (content.workspace_points) {
-      scene.points.push_back({content.workspace_points, options.point_size, opacity});
-    }
-  }
+  if (options[ViewItem::Axes]) addWorldAxes(scene, scale);
+  if (options[ViewItem::Workspace]) addWorkspace(scene, content, options);
   if (options[ViewItem::Path] && content.path) addPath(scene, *content.path, content.feasibility, scale);
-  if (options[ViewItem::Waypoints] && content.waypoints) {
-    for (std::size_t i = 0; i < content.waypoints->size(); ++i) {
-      addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, scene_colours::kWaypoint);
-      addLabel(scene, (*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint);
-    }
-  }
-  if (options[ViewItem::Waypoints])
-    for (const Eigen::Vector3d& via : content.via_points) {
-      addSphere(scene.translucent, via, 0.01 * scale, Colour(0.1f, 0.25f, 0.7f, 0.45f), unitSphere());
-      addLabel(scene, via.cast<float>(), "via", scene_colours::kWaypoint);
-    }
+  if (options[ViewItem::Waypoints]) addWaypoints(scene, content, scale);
   if (options[ViewItem::Trace] && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
   if (options[ViewItem::Obstacles] && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles)
