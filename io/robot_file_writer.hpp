@@ -1,6 +1,6 @@
 // A robot as a robot file (YAML, the format of assets/robots/README.md): what the app's "save"
-// writes after the D-H table was edited. Degrees and metres, 17 significant digits, so reading
-// the file back gives the same robot.
+// writes after the D-H table was edited. Degrees and metres, each the shortest decimal that
+// reads back exactly, so reading the file back gives the same robot.
 #pragma once
 
 #include <string>

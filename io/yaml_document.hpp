@@ -2,7 +2,8 @@
 // Built from yaml-cpp's event stream so that what yaml-cpp would accept silently is refused with
 // the file and the line: a key given twice (block or flow map), a key that is not a plain scalar,
 // nesting deeper than kMaxYamlDepth, more than kMaxYamlNodes nodes, a second document.
-// yaml-cpp stays inside yaml_document.cpp; nothing else includes it.
+// yaml-cpp stays inside io/: this file's .cpp reads through its events, yaml_emit.hpp writes
+// through its emitter; nothing outside io/ includes either.
 #pragma once
 
 #include <cstddef>

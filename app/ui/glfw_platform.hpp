@@ -22,7 +22,7 @@ class GlfwPlatform : public Platform {
   FramebufferSize framebufferSize() const override;
   void beginFrame() override;
   void endFrame() override;
-  /// On the monitor the window is on, at its video mode; back to the window's last size and place.
+  /// On the primary monitor, at its video mode; back to the window's last size and place.
   void setFullscreen(bool fullscreen) override;
 
   GLFWwindow* window() const { return window_; }

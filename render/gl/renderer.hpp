@@ -1,4 +1,4 @@
-// Draws any Scene into the bound framebuffer with OpenGL 3.3 core: lit meshes, wide lines, point
+// Draws any Scene into the bound framebuffer with OpenGL 3.3 core or OpenGL ES 3.0 (gl_flavour.hpp): lit meshes, wide lines, point
 // sprites, translucent bodies far to near, then labels and the caption. Holds the GL objects that
 // outlive a frame (programs, uploaded meshes and clouds); needs a current context throughout.
 #pragma once

@@ -9,7 +9,8 @@
 
 namespace kinelab {
 
-/// t in [0, 1] (clamped) to a blue - teal - yellow ramp (after matplotlib's viridis, brightened).
+/// t in [0, 1] (clamped; NaN as 0) to a purple - blue - teal - green - yellow ramp: five stops of
+/// matplotlib's viridis, linear in between.
 Colour rampColour(float t);
 /// A distinct colour per category index (cycles after eight).
 Colour categoryColour(int index);
