@@ -296,23 +296,29 @@ std::vector<ViewItem> readViewItems(const Field& field) {
   return items;
 }
 
-SceneDisplay readDisplay(const Field& field, const Path& path, const Units& units) {
+/// The `display:` section over the defaults (the views' items and density, the orbit camera
+/// framed on the content, the end of the path); a fixed view is orthographic unless it says otherwise.
+DisplaySettings readDisplay(const Field& field, const Path& path, const Units& units) {
   field.expectMap({"time", "camera", "projection", "azimuth", "elevation", "distance", "show", "hide", "cloud_colour",
                    "cloud_style", "workspace_samples"});
-  SceneDisplay display;
+  DisplaySettings display;
+  display.time = path.duration();
   if (field.has("time")) {
     display.time = field.child("time").number();
     if (const std::string problem = path.momentProblem(display.time); !problem.empty()) field.child("time").fail(problem);
   }
-  if (field.has("camera")) display.camera = field.child("camera").choice(kViewKindNames);
-  if (field.has("projection")) display.projection = field.child("projection").choice(kProjectionNames);
-  if (field.has("azimuth")) display.azimuth = field.child("azimuth").number(ranges::kAngle, units.angle);
-  if (field.has("elevation")) display.elevation = field.child("elevation").number(ranges::kAngle, units.angle);
-  if (field.has("distance")) display.distance = field.child("distance").number(ranges::kViewDistance, units.length);
-  if (field.has("show")) display.show = readViewItems(field.child("show"));
-  if (field.has("hide")) display.hide = readViewItems(field.child("hide"));
-  if (field.has("cloud_colour")) display.cloud_colour = field.child("cloud_colour").choice(kCloudColouringNames);
-  if (field.has("cloud_style")) display.cloud_style = field.child("cloud_style").choice(kCloudStyleNames);
+  CameraChoice& camera = display.camera;
+  if (field.has("camera")) camera.view = field.child("camera").choice(kViewKindNames);
+  camera.projection = field.has("projection") ? field.child("projection").choice(kProjectionNames) : defaultProjection(camera.view);
+  if (field.has("azimuth")) camera.azimuth = field.child("azimuth").number(ranges::kAngle, units.angle);
+  if (field.has("elevation")) camera.elevation = field.child("elevation").number(ranges::kAngle, units.angle);
+  if (field.has("distance")) camera.distance = field.child("distance").number(ranges::kViewDistance, units.length);
+  if (field.has("show"))
+    for (const ViewItem item : readViewItems(field.child("show"))) display.options[item] = true;
+  if (field.has("hide"))
+    for (const ViewItem item : readViewItems(field.child("hide"))) display.options[item] = false;
+  if (field.has("cloud_colour")) display.cloud_colouring = field.child("cloud_colour").choice(kCloudColouringNames);
+  if (field.has("cloud_style")) display.options.cloud_style = field.child("cloud_style").choice(kCloudStyleNames);
   if (field.has("workspace_samples"))
     display.workspace_samples = static_cast<long>(field.child("workspace_samples").number(ranges::kViewSamples));
   return display;
@@ -353,7 +359,7 @@ Robot readSceneRobot(const Field& field, const std::string& file, std::string& r
 
 }  // namespace
 
-SceneFile parseSceneFile(const std::string& text, const std::string& file) {
+AuthoredScene parseSceneFile(const std::string& text, const std::string& file) {
   const Field root = parseYaml(text, file);
   if (!root.isMap()) root.fail("a scene file is a map with keys name, robot, units, initial, path and clik");
   root.expectMap({"name", "description", "robot", "units", "initial", "path", "clik", "obstacles", "display"});
@@ -385,27 +391,23 @@ SceneFile parseSceneFile(const std::string& text, const std::string& file) {
   std::string note;
   Eigen::VectorXd q0 = root.has("initial") ? readInitial(root.child("initial"), robot, path, units, note) : robot.midConfiguration();
   if (!root.has("initial")) note = "the middle of the joint ranges";
-  SceneDisplay display = root.has("display") ? readDisplay(root.child("display"), path, units) : SceneDisplay{};
-  if (!root.has("display") || !root.child("display").has("time")) display.time = path.duration();
-  return SceneFile{root.child("name").text(),
-                   root.has("description") ? root.child("description").text() : "",
-                   file,
-                   std::move(robot),
-                   std::move(robot_reference),
-                   std::move(robot_tip),
-                   std::move(q0),
-                   note,
-                   std::move(plan),
-                   std::move(path),
-                   std::move(clik),
-                   std::move(display)};
+  DisplaySettings display;
+  display.time = path.duration();
+  if (root.has("display")) display = readDisplay(root.child("display"), path, units);
+  return AuthoredScene{root.child("name").text(),
+                       root.has("description") ? root.child("description").text() : "",
+                       std::move(robot),
+                       std::move(robot_reference),
+                       std::move(robot_tip),
+                       SceneMotion{std::move(q0), note, std::move(plan), std::move(path), std::move(clik)},
+                       std::move(display)};
 }
 
-SceneFile loadSceneFile(const std::string& path) { return parseSceneFile(readTextFile(path), path); }
+AuthoredScene loadSceneFile(const std::string& path) { return parseSceneFile(readTextFile(path), path); }
 
 std::vector<std::string> sceneNames() { return assetNames("scenes"); }
 
-SceneFile loadScene(const std::string& name_or_path) {
+AuthoredScene loadScene(const std::string& name_or_path) {
   return loadSceneFile(resolveAsset("scenes", name_or_path, "scene file or built-in scene", "scenes"));
 }
 

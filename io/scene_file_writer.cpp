@@ -2,6 +2,7 @@
 #include "scene_file_writer.hpp"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "angles.hpp"
 #include "atomic_file.hpp"
@@ -17,7 +18,7 @@ using emit::number;
 /// A joint value in the file's units: degrees for a revolute joint, m for a prismatic one.
 std::string jointValue(const Robot& robot, int j, double value) { return robot.joints()[j].isRevolute() ? emit::degrees(value) : number(value); }
 
-void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& folder) {
+void robotEntry(YAML::Emitter& out, const AuthoredScene& scene, const std::string& folder) {
   out << YAML::Key << "robot" << YAML::Value;
   const std::string& reference = scene.robot_reference;
   if (reference.empty()) {
@@ -32,9 +33,9 @@ void robotEntry(YAML::Emitter& out, const SceneFile& scene, const std::string& f
   }
 }
 
-void initial(YAML::Emitter& out, const SceneFile& scene) {
+void initial(YAML::Emitter& out, const Robot& robot, const SceneMotion& motion) {
   out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q" << YAML::Value << YAML::BeginSeq;
-  for (int j = 0; j < scene.robot.dof(); ++j) out << jointValue(scene.robot, j, scene.initial_q[j]);
+  for (int j = 0; j < robot.dof(); ++j) out << jointValue(robot, j, motion.initial_q[j]);
   out << YAML::EndSeq << YAML::EndMap;
 }
 
@@ -150,31 +151,40 @@ void obstacles(YAML::Emitter& out, const std::vector<SphereObstacle>& spheres) {
   out << YAML::EndSeq;
 }
 
-void viewItems(YAML::Emitter& out, const char* key, const std::vector<ViewItem>& items) {
-  if (items.empty()) return;
+/// The view items `options` shows (`shown` true) or hides, as a flow list under `key` (none: no key).
+void viewItems(YAML::Emitter& out, const char* key, const ViewOptions& options, bool shown) {
+  std::vector<const char*> names;
+  for (const auto& [item, name] : kViewItemNames.entries)
+    if (options[item] == shown) names.push_back(name);
+  if (names.empty()) return;
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const ViewItem item : items) out << kViewItemNames.name(item);
+  for (const char* name : names) out << name;
   out << YAML::EndSeq;
 }
 
-void display(YAML::Emitter& out, const SceneDisplay& d) {
+/// Every view item named, shown or hidden, so that the file reads back the same whatever the
+/// defaults become.
+void display(YAML::Emitter& out, const DisplaySettings& d) {
+  const CameraChoice& camera = d.camera;
   out << YAML::Key << "display" << YAML::Value << YAML::BeginMap << YAML::Key << "time" << YAML::Value << number(d.time)
-      << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(d.camera);
-  if (d.projection) out << YAML::Key << "projection" << YAML::Value << kProjectionNames.name(*d.projection);
-  if (d.azimuth) out << YAML::Key << "azimuth" << YAML::Value << emit::degrees(*d.azimuth);
-  if (d.elevation) out << YAML::Key << "elevation" << YAML::Value << emit::degrees(*d.elevation);
-  if (d.distance) out << YAML::Key << "distance" << YAML::Value << number(*d.distance);
-  viewItems(out, "show", d.show);
-  viewItems(out, "hide", d.hide);
-  out << YAML::Key << "cloud_colour" << YAML::Value << kCloudColouringNames.name(d.cloud_colour) << YAML::Key << "cloud_style"
-      << YAML::Value << kCloudStyleNames.name(d.cloud_style);
-  if (d.workspace_samples > 0) out << YAML::Key << "workspace_samples" << YAML::Value << d.workspace_samples;
+      << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(camera.view) << YAML::Key << "projection" << YAML::Value
+      << kProjectionNames.name(camera.projection);
+  if (camera.azimuth) out << YAML::Key << "azimuth" << YAML::Value << emit::degrees(*camera.azimuth);
+  if (camera.elevation) out << YAML::Key << "elevation" << YAML::Value << emit::degrees(*camera.elevation);
+  if (camera.distance) out << YAML::Key << "distance" << YAML::Value << number(*camera.distance);
+  viewItems(out, "show", d.options, true);
+  viewItems(out, "hide", d.options, false);
+  out << YAML::Key << "cloud_colour" << YAML::Value << kCloudColouringNames.name(d.cloud_colouring) << YAML::Key
+      << "cloud_style" << YAML::Value << kCloudStyleNames.name(d.options.cloud_style) << YAML::Key << "workspace_samples"
+      << YAML::Value << d.workspace_samples;
   out << YAML::EndMap;
 }
 
 }  // namespace
 
-std::string sceneFileText(const SceneFile& scene, const std::string& folder) {
+std::string sceneFileText(const AuthoredScene& scene, const std::string& folder) {
+  if (!scene.motion) throw std::invalid_argument("a bare robot has no path to save as a scene: start a new path first");
+  const SceneMotion& motion = *scene.motion;
   YAML::Emitter out;
   out << YAML::Comment("Written by Kinelab. Angles in degrees, lengths in m; the start is written as its q.") << YAML::Newline;
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << scene.name << YAML::Key << "description"
@@ -182,16 +192,16 @@ std::string sceneFileText(const SceneFile& scene, const std::string& folder) {
   robotEntry(out, scene, folder);
   out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "angle" << YAML::Value << "deg"
       << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
-  initial(out, scene);
-  path(out, scene.plan);
-  clik(out, scene.clik, scene.robot);
-  obstacles(out, scene.clik.obstacles);
+  initial(out, scene.robot, motion);
+  path(out, motion.plan);
+  clik(out, motion.clik, scene.robot);
+  obstacles(out, motion.clik.obstacles);
   display(out, scene.display);
   out << YAML::EndMap;
   return emit::finished(out, "scene file writer");
 }
 
-void saveSceneFile(const SceneFile& scene, const std::string& path) {
+void saveSceneFile(const AuthoredScene& scene, const std::string& path) {
   const std::string folder = std::filesystem::absolute(path).parent_path().string();
   writeFileAtomically(path, sceneFileText(scene, folder));
 }

@@ -12,8 +12,9 @@ namespace kinelab {
 /// The file's text. The robot is named by scene.robot_reference (a preset, or a robot file written
 /// relative to `folder`, the scene file's folder) or, without one, written inline. The start is
 /// written as its q.
-std::string sceneFileText(const SceneFile& scene, const std::string& folder);
+/// Throws std::invalid_argument for a scene without motion (a bare robot: a scene needs a path).
+std::string sceneFileText(const AuthoredScene& scene, const std::string& folder);
 /// Writes it to `path` all or nothing; throws std::runtime_error naming the file when it cannot.
-void saveSceneFile(const SceneFile& scene, const std::string& path);
+void saveSceneFile(const AuthoredScene& scene, const std::string& path);
 
 }  // namespace kinelab

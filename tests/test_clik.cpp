@@ -16,9 +16,9 @@ namespace kinelab::test {
 namespace {
 
 ClikResult run(const std::string& scene_name, const std::function<void(ClikOptions&)>& change = {}) {
-  SceneFile scene = loadScene(scene_name);
-  if (change) change(scene.clik);
-  return runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
+  AuthoredScene scene = loadScene(scene_name);
+  if (change) change(scene.motion->clik);
+  return runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
 }
 
 double columnMax(const ClikLog& log, const std::string& name, double from_time = 0.0) {
@@ -53,8 +53,8 @@ TEST(Clik, LoggedPoseIsTheForwardKinematicsOfTheLoggedJoints) {
   // (afresh every 256 steps): the position it logs must still be the textbook D-H product at the
   // logged q, on every row, here for the seed's start and scheme and a tool-angle task.
   for (const char* scene_name : {"seed-inverse-ik-start", "seed-as-written", "seed-relax-phi"}) {
-    SceneFile scene = loadScene(scene_name);
-    const ClikResult r = runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
+    AuthoredScene scene = loadScene(scene_name);
+    const ClikResult r = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
     const int n = scene.robot.dof(), q1 = r.log.column("q1"), x = r.log.column("x");
     double worst = 0.0;
     for (int row = 0; row < r.log.rows; row += 7) {
@@ -196,31 +196,31 @@ TEST(Clik, JointRateLimitIsRespected) {
 }
 
 TEST(Clik, InconsistentOptionsAreRejected) {
-  SceneFile scene = loadScene("seed-inverse-ik-start");
-  ClikOptions o = scene.clik;
+  AuthoredScene scene = loadScene("seed-inverse-ik-start");
+  ClikOptions o = scene.motion->clik;
   o.relaxed = {true, true, true, false, false, false};
-  EXPECT_THROW(runClik(scene.robot, scene.path, scene.initial_q, o), std::invalid_argument);
-  o = scene.clik;
+  EXPECT_THROW(runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o), std::invalid_argument);
+  o = scene.motion->clik;
   o.task[kTaskRz] = true;  // the path has no orientation
-  EXPECT_THROW(runClik(scene.robot, scene.path, scene.initial_q, o), std::invalid_argument);
-  o = scene.clik;
+  EXPECT_THROW(runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o), std::invalid_argument);
+  o = scene.motion->clik;
   o.dt = 0.0;
-  EXPECT_THROW(runClik(scene.robot, scene.path, scene.initial_q, o), std::invalid_argument);
+  EXPECT_THROW(runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o), std::invalid_argument);
 }
 
 TEST(Clik, ARunWhoseLogWouldPassItsLimitIsRefusedBeforeItTouchesTheResult) {
   // dt = 1e-9 s over the seed's 40 s would have been 4e10 rows (3 TB of log) or a bad_alloc.
-  SceneFile scene = loadScene("seed-inverse-ik-start");
-  ClikResult result = runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
-  ClikOptions o = scene.clik;
+  AuthoredScene scene = loadScene("seed-inverse-ik-start");
+  ClikResult result = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
+  ClikOptions o = scene.motion->clik;
   o.dt = 1e-9;
-  EXPECT_EQ(invalidArgumentMessage([&] { runClik(scene.robot, scene.path, scene.initial_q, o, result); }),
+  EXPECT_EQ(invalidArgumentMessage([&] { runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o, result); }),
             "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000 (dt >= 4e-05 s for this path)");
   EXPECT_EQ(result.log.rows, 40001);  // the last good run, untouched
   o.dt = 4e-5;  // exactly at the limit
-  EXPECT_EQ(clikSizeProblem(scene.robot, scene.path, o), "");
+  EXPECT_EQ(clikSizeProblem(scene.robot, scene.motion->path, o), "");
   o.dt = 3.9e-5;
-  EXPECT_CONTAINS(clikSizeProblem(scene.robot, scene.path, o), "is 1,025,641 steps; the limit is 1,000,000");
+  EXPECT_CONTAINS(clikSizeProblem(scene.robot, scene.motion->path, o), "is 1,025,641 steps; the limit is 1,000,000");
 }
 
 TEST(Clik, TheLogLimitCountsItsColumnsForLargeRobots) {
@@ -245,11 +245,11 @@ TEST(Clik, TheLogLimitCountsItsColumnsForLargeRobots) {
 }
 
 TEST(Clik, SettleTimeMustLieWithinThePath) {
-  SceneFile scene = loadScene("seed-inverse-ik-start");
+  AuthoredScene scene = loadScene("seed-inverse-ik-start");
   for (const double settle : {-1.0, 41.0}) {
-    ClikOptions o = scene.clik;
+    ClikOptions o = scene.motion->clik;
     o.settle_time = settle;
-    EXPECT_CONTAINS(invalidArgumentMessage([&] { runClik(scene.robot, scene.path, scene.initial_q, o); }),
+    EXPECT_CONTAINS(invalidArgumentMessage([&] { runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o); }),
                     "must lie within the path's duration [0, 40] s");
   }
 }
@@ -269,10 +269,10 @@ TEST(Clik, StabilityProblemNamesTheComponentAndIgnoresRelaxedOnesAndTheSeedSchem
 }
 
 TEST(Clik, ToolAngleTaskTurnsTheToolAlongThePath) {
-  SceneFile scene = loadScene("seed-relax-phi");
-  scene.clik.relaxed.fill(false);  // track x, y, z and the tool angle phi 0 -> 360 deg
-  scene.clik.secondary = SecondaryObjective::None;
-  const ClikResult r = runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
+  AuthoredScene scene = loadScene("seed-relax-phi");
+  scene.motion->clik.relaxed.fill(false);  // track x, y, z and the tool angle phi 0 -> 360 deg
+  scene.motion->clik.secondary = SecondaryObjective::None;
+  const ClikResult r = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
   EXPECT_LT(columnMax(r.log, "err_rz", 0.02), 1e-6);
   const int q4 = r.log.column("q4");
   EXPECT_GT(std::abs(r.log.at(r.log.rows - 1, q4) - r.log.at(0, q4)), 1.0);  // q4 turned with the tool
@@ -297,14 +297,14 @@ path:
     - {type: circle, centre: [0, 0, 0], axis: [0, 0, 1], turns: 2, duration: 8, timing: quintic}
 clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y]}
 )";
-  const SceneFile continuous = parseSceneFile(replacedIn(text, "type: JOINT", "type: continuous"), "sweep.yaml");
-  const ClikResult r = runClik(continuous.robot, continuous.path, continuous.initial_q, continuous.clik);
+  const AuthoredScene continuous = parseSceneFile(replacedIn(text, "type: JOINT", "type: continuous"), "sweep.yaml");
+  const ClikResult r = runClik(continuous.robot, continuous.motion->path, continuous.motion->initial_q, continuous.motion->clik);
   EXPECT_TRUE(r.violations.empty());
   EXPECT_TRUE(r.stop_reason.empty()) << r.stop_reason;
   EXPECT_GT(columnMax(r.log, "q1"), 3.5 * kPi) << "q1 went round twice";
   EXPECT_LT(columnMax(r.log, "err_norm", 0.05), 1e-5);
-  const SceneFile limited = parseSceneFile(replacedIn(text, "type: JOINT", "type: revolute, limits: [-180, 180]"), "sweep.yaml");
-  EXPECT_FALSE(runClik(limited.robot, limited.path, limited.initial_q, limited.clik).violations.empty());
+  const AuthoredScene limited = parseSceneFile(replacedIn(text, "type: JOINT", "type: revolute, limits: [-180, 180]"), "sweep.yaml");
+  EXPECT_FALSE(runClik(limited.robot, limited.motion->path, limited.motion->initial_q, limited.motion->clik).violations.empty());
 }
 
 }  // namespace

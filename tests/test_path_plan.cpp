@@ -95,29 +95,29 @@ TEST(PathPlan, SplittingAnArcKeepsItsCircleAndTheSeedSemicircleBecomesLines) {
   for (double t = 0.0; t <= 4.0; t += 0.2)
     EXPECT_NEAR((split.sample(t).position - semicircle.centre).norm(), 0.2, 1e-12) << t;  // on the same circle
 
-  SceneFile seed = loadScene("seed-inverse");  // its semicircle rises along z: its halves are lines
-  insertWaypointAfter(seed.plan, 3);
-  EXPECT_EQ(seed.plan.segments[3].kind, SegmentKind::Line);
-  EXPECT_EQ(seed.plan.segments[4].kind, SegmentKind::Line);
-  EXPECT_NO_THROW(buildPath(seed.plan));
+  AuthoredScene seed = loadScene("seed-inverse");  // its semicircle rises along z: its halves are lines
+  insertWaypointAfter(seed.motion->plan, 3);
+  EXPECT_EQ(seed.motion->plan.segments[3].kind, SegmentKind::Line);
+  EXPECT_EQ(seed.motion->plan.segments[4].kind, SegmentKind::Line);
+  EXPECT_NO_THROW(buildPath(seed.motion->plan));
 }
 
 TEST(PathPlan, OrientationsFollowTheirWaypoints) {
-  SceneFile scene = loadScene("seed-relax-phi");  // tool angle 0 -> 360 deg over the path
-  ASSERT_FALSE(scene.plan.tool_angles.empty());
+  AuthoredScene scene = loadScene("seed-relax-phi");  // tool angle 0 -> 360 deg over the path
+  ASSERT_FALSE(scene.motion->plan.tool_angles.empty());
   auto totalTurn = [](const Path& path) {
     double turn = 0.0;
     for (const PathSegment& s : path.segments()) turn += s.rotation_angle;
     return turn;
   };
-  const double before = totalTurn(scene.path);
-  insertWaypointAfter(scene.plan, 1);
-  EXPECT_NEAR(totalTurn(buildPath(scene.plan)), before, 1e-12);  // the whole turn survives a split
-  removeWaypoint(scene.plan, 2);
-  EXPECT_NEAR(totalTurn(buildPath(scene.plan)), before, 1e-12);
-  EXPECT_EQ(scene.plan.tool_angles.size(), scene.plan.waypoints.size());
-  swapWaypoints(scene.plan, 0);  // the first segment now turns back
-  EXPECT_NEAR(buildPath(scene.plan).segments()[0].rotation_angle, -scene.path.segments()[0].rotation_angle, 1e-12);
+  const double before = totalTurn(scene.motion->path);
+  insertWaypointAfter(scene.motion->plan, 1);
+  EXPECT_NEAR(totalTurn(buildPath(scene.motion->plan)), before, 1e-12);  // the whole turn survives a split
+  removeWaypoint(scene.motion->plan, 2);
+  EXPECT_NEAR(totalTurn(buildPath(scene.motion->plan)), before, 1e-12);
+  EXPECT_EQ(scene.motion->plan.tool_angles.size(), scene.motion->plan.waypoints.size());
+  swapWaypoints(scene.motion->plan, 0);  // the first segment now turns back
+  EXPECT_NEAR(buildPath(scene.motion->plan).segments()[0].rotation_angle, -scene.motion->path.segments()[0].rotation_angle, 1e-12);
 }
 
 TEST(PathPlan, MakingASegmentACircleInsertsItClosedAndKeepsTheRestOfThePath) {

@@ -33,7 +33,7 @@ Tracking trackingAfter(const ClikLog& log, double from) {
   return {std::sqrt(position / rows), std::sqrt(orientation / rows)};
 }
 
-ClikResult run(const SceneFile& scene) { return runClik(scene.robot, scene.path, scene.initial_q, scene.clik); }
+ClikResult run(const AuthoredScene& scene) { return runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik); }
 
 TEST(PresetScenes, EveryPresetHasABuiltInScene) {
   for (const char* preset : kPresets) {
@@ -46,21 +46,21 @@ TEST(PresetScenes, EveryPresetHasABuiltInScene) {
 class PseudoInverseScenes : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PseudoInverseScenes, TrackWithinAMicrometreAndAMicroradianAfterTheFirst50ms) {
-  const SceneFile scene = loadScene(GetParam());
-  ASSERT_EQ(scene.clik.method, ClikMethod::PseudoInverse);
+  const AuthoredScene scene = loadScene(GetParam());
+  ASSERT_EQ(scene.motion->clik.method, ClikMethod::PseudoInverse);
   const ClikResult result = run(scene);
   ASSERT_TRUE(result.stop_reason.empty()) << result.stop_reason;
   EXPECT_TRUE(result.violations.empty()) << "a joint left its limits";
   const Tracking tracking = trackingAfter(result.log, 0.05);
   EXPECT_LT(tracking.position_rms, 1e-6);
   EXPECT_LT(tracking.orientation_rms, 1e-6);
-  EXPECT_EQ(scene.path.hasOrientation(), result.log.column("err_rx") >= 0);
+  EXPECT_EQ(scene.motion->path.hasOrientation(), result.log.column("err_rx") >= 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, PseudoInverseScenes, ::testing::Values("puma560-line", "panda-circle", "stanford-reach", "planar-2r-circle"));
 
 TEST(PresetScenes, TheStanfordArmSlidesItsPrismaticJointOverHalfAMetre) {
-  const SceneFile scene = loadScene("stanford-reach");
+  const AuthoredScene scene = loadScene("stanford-reach");
   const ClikLog log = run(scene).log;
   double lowest = 1e9, highest = -1e9;
   for (int r = 0; r < log.rows; ++r) lowest = std::min(lowest, log.joint(r, 2)), highest = std::max(highest, log.joint(r, 2));
@@ -69,8 +69,8 @@ TEST(PresetScenes, TheStanfordArmSlidesItsPrismaticJointOverHalfAMetre) {
 }
 
 TEST(PresetScenes, ThePandasNullSpaceKeepsItsJointsNearerTheMiddleOfTheirRanges) {
-  SceneFile scene = loadScene("panda-circle");
-  ASSERT_EQ(scene.clik.secondary, SecondaryObjective::JointLimits);
+  AuthoredScene scene = loadScene("panda-circle");
+  ASSERT_EQ(scene.motion->clik.secondary, SecondaryObjective::JointLimits);
   // The objective's own measure (Siciliano eq. 3.55): the mean squared distance from the middle
   // over each range, averaged over the run; from the swung-aside start the objective must lower
   // it well below what k0 = 0 leaves.
@@ -85,7 +85,7 @@ TEST(PresetScenes, ThePandasNullSpaceKeepsItsJointsNearerTheMiddleOfTheirRanges)
     return sum / log.rows;
   };
   const double with_objective = spread(run(scene).log);
-  scene.clik.k0 = 0.0;
+  scene.motion->clik.k0 = 0.0;
   const double without = spread(run(scene).log);
   EXPECT_LT(with_objective, 0.5 * without);  // 0.075 against 0.19 when written
 }

@@ -142,20 +142,20 @@ TEST(SceneBuilder, TheIkTargetIsAPaleFrameAndAClosedCirclesEndsShareALabel) {
 }
 
 TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
-  const SceneFile scene_file = loadScene("seed-inverse-ik-start");
-  const ClikResult run = runClik(scene_file.robot, scene_file.path, scene_file.initial_q, scene_file.clik);
+  const AuthoredScene scene_file = loadScene("seed-inverse-ik-start");
+  const ClikResult run = runClik(scene_file.robot, scene_file.motion->path, scene_file.motion->initial_q, scene_file.motion->clik);
   SceneContent content;
   content.robot = &scene_file.robot;
   content.log = &run.log;
-  content.path = &scene_file.path;
+  content.path = &scene_file.motion->path;
   for (double t : {0.5, 12.3456, 40.0}) {
     content.time = t;
-    content.q = configurationAt(&run.log, 4, t, scene_file.initial_q);
+    content.q = configurationAt(&run.log, 4, t, scene_file.motion->initial_q);
     const Scene scene = buildScene(content, ViewOptions{}, Camera{});
     const auto trace = std::find_if(scene.lines.begin(), scene.lines.end(),
                                     [](const LineSet& l) { return l.colours.size() == 1 && l.colours[0] == scene_colours::kTrace; });
     ASSERT_NE(trace, scene.lines.end());
-    const int row = static_cast<int>(std::floor(t / scene_file.clik.dt + 1e-9));
+    const int row = static_cast<int>(std::floor(t / scene_file.motion->clik.dt + 1e-9));
     const Eigen::Vector3d logged(run.log.at(row, run.log.column("x")), run.log.at(row, run.log.column("y")),
                                  run.log.at(row, run.log.column("z")));
     EXPECT_TRUE(matricesNear(trace->points.back().cast<double>(), logged, 1e-6)) << "t = " << t;
@@ -166,14 +166,14 @@ TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
 }
 
 TEST(SceneBuilder, InfeasibleStretchesAreDrawnInTheWarningColour) {
-  const SceneFile scene_file = loadScene("seed-inverse");
+  const AuthoredScene scene_file = loadScene("seed-inverse");
   PathFeasibility feasibility;
   feasibility.first_infeasible_time = 10.0;
   feasibility.infeasible_stretches = {{10.0, 20.0}};
   SceneContent content;
   content.robot = &scene_file.robot;
-  content.q = scene_file.initial_q;
-  content.path = &scene_file.path;
+  content.q = scene_file.motion->initial_q;
+  content.path = &scene_file.motion->path;
   content.feasibility = &feasibility;
   const Scene scene = buildScene(content, ViewOptions{}, Camera{});
   const auto path = std::find_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.colours.size() > 1 && l.strip; });

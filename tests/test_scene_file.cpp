@@ -26,25 +26,25 @@ std::string errorOf(const std::string& text) {
   return fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); }, text, "scene.yaml");
 }
 
-TEST(SceneFile, EveryBuiltInSceneLoads) {
+TEST(AuthoredScene, EveryBuiltInSceneLoads) {
   const std::vector<std::string> names = sceneNames();
   for (const char* expected : {"seed-inverse", "seed-transpose", "seed-as-written", "seed-relax-z-joint-limits", "seed-relax-phi", "seed-obstacle"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   for (const std::string& name : names) {
-    const SceneFile scene = loadScene(name);
+    const AuthoredScene scene = loadScene(name);
     if (!name.starts_with("seed-")) continue;  // the seed's path, in every seed scene
-    EXPECT_DOUBLE_EQ(scene.path.duration(), 40.0) << name;
-    EXPECT_EQ(scene.plan.waypoints.size(), 5u) << name;
+    EXPECT_DOUBLE_EQ(scene.motion->path.duration(), 40.0) << name;
+    EXPECT_EQ(scene.motion->plan.waypoints.size(), 5u) << name;
   }
 }
 
-TEST(SceneFile, InitialFromIkStartsOnThePath) {
-  const SceneFile scene = parseSceneFile(kValid, "scene.yaml");
-  EXPECT_LT(scene.initial_q[1], 0.0);  // the requested elbow
-  EXPECT_NE(scene.initial_note.find("closed-form IK"), std::string::npos);
+TEST(AuthoredScene, InitialFromIkStartsOnThePath) {
+  const AuthoredScene scene = parseSceneFile(kValid, "scene.yaml");
+  EXPECT_LT(scene.motion->initial_q[1], 0.0);  // the requested elbow
+  EXPECT_NE(scene.motion->initial_note.find("closed-form IK"), std::string::npos);
 }
 
-TEST(SceneFile, MistakesNameFileLineAndKey) {
+TEST(AuthoredScene, MistakesNameFileLineAndKey) {
   EXPECT_CONTAINS(errorOf(replaced("timing: quintic", "timing: sudden")), "scene.yaml:8: path.segments[0].timing: 'sudden' is not one of");
   EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]", "[0.6, 0.5, 0.5]")), "scene.yaml:8: path.segments[0]: zero-length line segment");
   EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 0")), "path.segments[0].duration: must lie in (0, 3600] s, got 0 s");
@@ -61,7 +61,7 @@ TEST(SceneFile, MistakesNameFileLineAndKey) {
   EXPECT_CONTAINS(errorOf(replaced("clik: {", "display: {time: 50}\nclik: {")), "display.time: must lie within the path's duration");
 }
 
-TEST(SceneFile, NumbersBeyondWhatARunCanHoldAreRefusedAtTheirLine) {
+TEST(AuthoredScene, NumbersBeyondWhatARunCanHoldAreRefusedAtTheirLine) {
   EXPECT_CONTAINS(errorOf(replaced("dt: 0.001", "dt: 1e-7")),
                   "scene.yaml:9: clik.dt: dt = 1e-07 s over 10 s is 100,000,000 steps; the limit is 1,000,000 (dt >= 1e-05 s for this path)");
   EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 500, settle_time: -1")),
@@ -73,7 +73,7 @@ TEST(SceneFile, NumbersBeyondWhatARunCanHoldAreRefusedAtTheirLine) {
                   "scene.yaml:10: clik: given twice in one map (first at line 9); keep one");
 }
 
-TEST(SceneFile, TheWholePathsDurationIsBounded) {
+TEST(AuthoredScene, TheWholePathsDurationIsBounded) {
   std::string waypoints = "[0.6, 0.5, 0.5]", segments;
   for (int i = 0; i < 4; ++i) {
     waypoints += i % 2 ? ", [0.6, 0.5, 0.5]" : ", [0.7, 0.5, 0.6]";
@@ -84,15 +84,15 @@ TEST(SceneFile, TheWholePathsDurationIsBounded) {
   EXPECT_CONTAINS(errorOf(text), "path: the whole path's duration must lie in (0, 3600] s, got 4000 s");
 }
 
-TEST(SceneFile, AFullCircleIsCheckedRuleByRuleAtItsLine) {
+TEST(AuthoredScene, AFullCircleIsCheckedRuleByRuleAtItsLine) {
   const std::string circle = replaced("[[0.6, 0.5, 0.5], [0.7, 0.5, 0.6]]", "[[0.6, 0.5, 0.5], [0.6, 0.5, 0.5]]");
   const auto with = [&](const std::string& segment) {
     return replacedIn(circle, "{type: line, duration: 10, timing: quintic}", segment);
   };
-  const SceneFile scene = parseSceneFile(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 1], turns: 2, duration: 10, timing: quintic}"), "scene.yaml");
-  ASSERT_EQ(scene.plan.segments[0].kind, SegmentKind::Circle);
-  EXPECT_DOUBLE_EQ(scene.plan.segments[0].turns, 2.0);
-  EXPECT_NEAR((scene.path.sample(5.0).position - Eigen::Vector3d(0.6, 0.4, 0.5)).norm(), 0.1, 1e-12);
+  const AuthoredScene scene = parseSceneFile(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 1], turns: 2, duration: 10, timing: quintic}"), "scene.yaml");
+  ASSERT_EQ(scene.motion->plan.segments[0].kind, SegmentKind::Circle);
+  EXPECT_DOUBLE_EQ(scene.motion->plan.segments[0].turns, 2.0);
+  EXPECT_NEAR((scene.motion->path.sample(5.0).position - Eigen::Vector3d(0.6, 0.4, 0.5)).norm(), 0.1, 1e-12);
   EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.6], duration: 10}")),
                   "scene.yaml:8: path.segments[0].centre: the circle's start lies -0.1 m off the plane");
   EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.5, 0.5], duration: 10}")), "path.segments[0].centre: arc radius is 0");
@@ -106,7 +106,7 @@ TEST(SceneFile, AFullCircleIsCheckedRuleByRuleAtItsLine) {
                   "path.waypoints[1]: segment 1 is a circle of 1 turns from P0, so it ends at (0.6 0.5 0.5): this waypoint must be there (whole turns return to the start)");
 }
 
-TEST(SceneFile, ASphericalWristArmStartsOnTheBranchItsFileNames) {
+TEST(AuthoredScene, ASphericalWristArmStartsOnTheBranchItsFileNames) {
   const std::string puma = R"(name: puma-branch
 robot: puma560
 units: {angle: deg, length: m}
@@ -118,9 +118,9 @@ path:
     - {type: line, duration: 5, timing: quintic}
 clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y, z, rx, ry, rz]}
 )";
-  const SceneFile scene = parseSceneFile(puma, "scene.yaml");
-  EXPECT_EQ(scene.initial_note, "closed-form IK at the path start, shoulder right, elbow up, wrist flip");
-  EXPECT_NEAR(scene.initial_q[0], degToRad(-6.2220), 1e-4);  // facing P0
+  const AuthoredScene scene = parseSceneFile(puma, "scene.yaml");
+  EXPECT_EQ(scene.motion->initial_note, "closed-form IK at the path start, shoulder right, elbow up, wrist flip");
+  EXPECT_NEAR(scene.motion->initial_q[0], degToRad(-6.2220), 1e-4);  // facing P0
   const auto error = [&](const std::string& from, const std::string& to) {
     return fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); }, replacedIn(puma, from, to), "scene.yaml");
   };

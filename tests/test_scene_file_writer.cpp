@@ -77,23 +77,22 @@ void expectSameClik(const ClikOptions& a, const ClikOptions& b) {
   }
 }
 
-void expectSameDisplay(const SceneDisplay& a, const SceneDisplay& b) {
+void expectSameDisplay(const DisplaySettings& a, const DisplaySettings& b) {
   EXPECT_EQ(a.time, b.time);
-  EXPECT_EQ(a.camera, b.camera);
-  EXPECT_EQ(a.projection, b.projection);
-  EXPECT_EQ(a.azimuth.has_value(), b.azimuth.has_value());
-  if (a.azimuth && b.azimuth) {
-    EXPECT_NEAR(*a.azimuth, *b.azimuth, kRoundTrip);
+  EXPECT_EQ(a.camera.view, b.camera.view);
+  EXPECT_EQ(a.camera.projection, b.camera.projection);
+  EXPECT_EQ(a.camera.azimuth.has_value(), b.camera.azimuth.has_value());
+  if (a.camera.azimuth && b.camera.azimuth) {
+    EXPECT_NEAR(*a.camera.azimuth, *b.camera.azimuth, kRoundTrip);
   }
-  EXPECT_EQ(a.elevation.has_value(), b.elevation.has_value());
-  if (a.elevation && b.elevation) {
-    EXPECT_NEAR(*a.elevation, *b.elevation, kRoundTrip);
+  EXPECT_EQ(a.camera.elevation.has_value(), b.camera.elevation.has_value());
+  if (a.camera.elevation && b.camera.elevation) {
+    EXPECT_NEAR(*a.camera.elevation, *b.camera.elevation, kRoundTrip);
   }
-  EXPECT_EQ(a.distance, b.distance);
-  EXPECT_EQ(a.show, b.show);
-  EXPECT_EQ(a.hide, b.hide);
-  EXPECT_EQ(a.cloud_colour, b.cloud_colour);
-  EXPECT_EQ(a.cloud_style, b.cloud_style);
+  EXPECT_EQ(a.camera.distance, b.camera.distance);
+  EXPECT_EQ(a.options.shown, b.options.shown);
+  EXPECT_EQ(a.options.cloud_style, b.options.cloud_style);
+  EXPECT_EQ(a.cloud_colouring, b.cloud_colouring);
   EXPECT_EQ(a.workspace_samples, b.workspace_samples);
 }
 
@@ -114,26 +113,26 @@ void expectSameRobot(const Robot& a, const Robot& b) {
 }
 
 /// The scene, written into `folder` and read back.
-SceneFile writtenAndRead(const SceneFile& scene, const std::filesystem::path& folder) {
+AuthoredScene writtenAndRead(const AuthoredScene& scene, const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
   const std::string path = (folder / (scene.name + ".yaml")).string();
   saveSceneFile(scene, path);
   return loadSceneFile(path);
 }
 
-void expectSameScene(const SceneFile& scene, const SceneFile& back) {
+void expectSameScene(const AuthoredScene& scene, const AuthoredScene& back) {
   EXPECT_EQ(back.name, scene.name);
   EXPECT_EQ(back.description, scene.description);
   EXPECT_EQ(back.robot_reference, scene.robot_reference);
   EXPECT_EQ(back.robot_tip, scene.robot_tip);
   expectSameRobot(scene.robot, back.robot);
-  EXPECT_TRUE(matricesNear(back.initial_q, scene.initial_q, kRoundTrip));
-  expectSamePlan(scene.plan, back.plan);
-  expectSameClik(scene.clik, back.clik);
+  EXPECT_TRUE(matricesNear(back.motion->initial_q, scene.motion->initial_q, kRoundTrip));
+  expectSamePlan(scene.motion->plan, back.motion->plan);
+  expectSameClik(scene.motion->clik, back.motion->clik);
   expectSameDisplay(scene.display, back.display);
-  for (double t = 0.0; t <= scene.path.duration(); t += scene.path.duration() / 37) {
-    EXPECT_TRUE(matricesNear(back.path.sample(t).position, scene.path.sample(t).position, kRoundTrip)) << t;
-    EXPECT_TRUE(matricesNear(back.path.sample(t).rotation, scene.path.sample(t).rotation, kRoundTrip)) << t;
+  for (double t = 0.0; t <= scene.motion->path.duration(); t += scene.motion->path.duration() / 37) {
+    EXPECT_TRUE(matricesNear(back.motion->path.sample(t).position, scene.motion->path.sample(t).position, kRoundTrip)) << t;
+    EXPECT_TRUE(matricesNear(back.motion->path.sample(t).rotation, scene.motion->path.sample(t).rotation, kRoundTrip)) << t;
   }
 }
 
@@ -142,25 +141,25 @@ const std::filesystem::path kFolder = std::filesystem::temp_directory_path() / "
 TEST(SceneFileWriter, EveryBuiltInSceneReadsBackTheSame) {
   for (const std::string& name : sceneNames()) {
     SCOPED_TRACE(name);
-    const SceneFile scene = loadScene(name);
+    const AuthoredScene scene = loadScene(name);
     expectSameScene(scene, writtenAndRead(scene, kFolder / "elsewhere"));  // a preset stays a name
   }
 }
 
 TEST(SceneFileWriter, AnEditedRobotIsWrittenInlineAndAFileRobotRelativeToTheScene) {
-  SceneFile scene = loadScene("seed-inverse");
+  AuthoredScene scene = loadScene("seed-inverse");
   DhTable table = *scene.robot.dh();
   table.rows[1].a = 0.42;
   Robot::Info info{"seed-scara (edited)", scene.robot.source(), scene.robot.base(), scene.robot.tool(), scene.robot.visuals()};
   scene.robot = Robot::fromDh(info, scene.robot.joints(), table);
   scene.robot_reference.clear();
   scene.name = "edited";
-  const SceneFile back = writtenAndRead(scene, kFolder);
+  const AuthoredScene back = writtenAndRead(scene, kFolder);
   expectSameScene(scene, back);
   EXPECT_EQ(back.robot.visuals().size(), scene.robot.visuals().size());  // meshes found from the new folder
   EXPECT_NE(sceneFileText(scene, kFolder.string()).find("seed-scara (edited)"), std::string::npos);
 
-  SceneFile by_file = loadScene("seed-inverse");
+  AuthoredScene by_file = loadScene("seed-inverse");
   by_file.robot_reference = std::filesystem::absolute(dataFile("seed-scara-ets.yaml")).lexically_normal().string();
   by_file.robot = loadRobot(by_file.robot_reference);
   by_file.name = "by-file";
@@ -189,7 +188,7 @@ obstacles: [{centre: [0.3, 0.3, 0.3], radius: 0.05}]
 display: {time: 2.5, camera: top, projection: perspective, azimuth: 10, elevation: 20, distance: 2, show: [link-frames], hide: [grid],
           cloud_colour: manipulability, cloud_style: boundary, workspace_samples: 1234}
 )";
-  const SceneFile scene = parseSceneFile(text, (kFolder / "circle-full.yaml").string());
+  const AuthoredScene scene = parseSceneFile(text, (kFolder / "circle-full.yaml").string());
   expectSameScene(scene, writtenAndRead(scene, kFolder));
 }
 
@@ -210,7 +209,7 @@ path:
   segments: [{type: line, duration: 2, timing: quintic}]
 clik: {task: [x, y]}
 )";
-  const SceneFile scene = parseSceneFile(text, (kFolder / "tipped.yaml").string());
+  const AuthoredScene scene = parseSceneFile(text, (kFolder / "tipped.yaml").string());
   EXPECT_EQ(scene.robot.dof(), 2);
   EXPECT_EQ(scene.robot_tip, "c");
   EXPECT_NE(sceneFileText(scene, kFolder.string()).find("robot: {urdf: \"two-leaves.urdf\", tip: \"c\"}"), std::string::npos)

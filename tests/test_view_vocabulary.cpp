@@ -47,19 +47,19 @@ TEST(ViewVocabulary, EveryEnumHasOneCompleteNameTable) {
 /// waypoints and trace, an obstacle, a workspace cloud, the ellipsoid.
 Scene sceneShowing(const ViewOptions& options) {
   const Robot robot = loadRobot("seed-scara");
-  const SceneFile scene = loadScene("seed-obstacle");
-  static const ClikResult run = runClik(scene.robot, scene.path, scene.initial_q, scene.clik);
+  const AuthoredScene scene = loadScene("seed-obstacle");
+  static const ClikResult run = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
   WorkspaceOptions sampling;
   sampling.samples = 2000;
   static const auto cloud = std::make_shared<const PointCloudData>(PointCloudData{sampleWorkspace(robot, sampling).points, {}});
   SceneContent content;
   content.robot = &scene.robot;
-  content.q = scene.initial_q;
-  content.path = &scene.path;
-  content.waypoints = &scene.plan.waypoints;
+  content.q = scene.motion->initial_q;
+  content.path = &scene.motion->path;
+  content.waypoints = &scene.motion->plan.waypoints;
   content.log = &run.log;
   content.time = 20.0;
-  content.obstacles = &scene.clik.obstacles;
+  content.obstacles = &scene.motion->clik.obstacles;
   content.workspace_points = cloud;
   static const std::vector<LinkMesh> meshes = loadLinkMeshes(scene.robot);
   content.link_meshes = &meshes;

@@ -41,13 +41,13 @@ ClikRequest parseClikRequest(const CommandLine& line) {
   line.allowOnly({"output", "method", "gain", "dt", "k0", "json"});
   if (line.positional.size() != 1) throw UsageError("'clik' takes one SCENE (a built-in scene name or a scene file)");
   ClikRequest request{loadScene(line.positional[0]), line.textOption("output"), line.flag("json")};
-  ClikOptions& options = request.scene.clik;
+  ClikOptions& options = request.scene.motion->clik;
   if (line.flag("method")) options.method = parseMethod(line.textOption("method"));
   if (line.flag("gain")) options.gain.fill(line.numberOption("gain", 0.0, ranges::kGain));
   options.dt = line.numberOption("dt", options.dt, ranges::kDt);
   options.k0 = line.numberOption("k0", options.k0, ranges::kK0);
   // The checks a scene file gets, for the values the command line changed.
-  if (const std::string problem = clikSizeProblem(request.scene.robot, request.scene.path, options); !problem.empty())
+  if (const std::string problem = clikSizeProblem(request.scene.robot, request.scene.motion->path, options); !problem.empty())
     throw UsageError("--dt: " + problem);
   if (const std::string problem = clikStabilityProblem(options); !problem.empty()) throw UsageError("--gain, --dt: " + problem);
   return request;
@@ -55,10 +55,10 @@ ClikRequest parseClikRequest(const CommandLine& line) {
 
 int runClikCommand(const CommandLine& line, std::ostream& out) {
   const ClikRequest request = parseClikRequest(line);
-  const SceneFile& scene = request.scene;
-  const ClikOptions& options = scene.clik;
+  const AuthoredScene& scene = request.scene;
+  const ClikOptions& options = scene.motion->clik;
   const auto start = std::chrono::steady_clock::now();
-  const ClikResult result = runClik(scene.robot, scene.path, scene.initial_q, options);
+  const ClikResult result = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   const std::string& output = request.output;
@@ -80,18 +80,18 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
     // The last step's joints, in full precision: what comparing two builds of the run needs.
     Json& final_q = json["final_q"] = Json::array();
     for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j) final_q.push_back(result.log.joint(result.log.rows - 1, j));
-    if (!scene.clik.obstacles.empty()) json["min_clearance"] = result.min_clearance;
+    if (!scene.motion->clik.obstacles.empty()) json["min_clearance"] = result.min_clearance;
     json["violations"] = result.violations.size();
     json["warnings"] = result.warnings;
     if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
     out << jsonText(json) << '\n';
   } else {
-    out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << scene.path.segments().size() << " segments, "
-        << scene.path.duration() << " s; start (" << scene.initial_note << "): " << describeConfiguration(scene.robot, scene.initial_q)
+    out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << scene.motion->path.segments().size() << " segments, "
+        << scene.motion->path.duration() << " s; start (" << scene.motion->initial_note << "): " << describeConfiguration(scene.robot, scene.motion->initial_q)
         << '\n';
     out << "CLIK " << clikMethodName(options.method) << ", task " << taskText(options) << ", dt = " << options.dt * 1e3
         << " ms; " << result.log.rows << " steps in " << elapsed_ms << " ms\n";
-    const PathFeasibility feasibility = checkPathFeasibility(scene.robot, scene.path, 0.1);
+    const PathFeasibility feasibility = checkPathFeasibility(scene.robot, scene.motion->path, 0.1);
     if (feasibility.feasible()) {
       out << "Path: every point (sampled each 0.1 s) is reachable within the joint limits\n";
     } else {
@@ -103,7 +103,7 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
       out << "Secondary objective " << secondaryObjectiveName(options.secondary) << ", k0 = " << options.k0 << '\n';
     out << "Position error after the first " << result.settle_time << " s: max " << result.max_error_after_settling
         << " m, RMS " << result.rms_error_after_settling << " m; final " << result.final_error << " m\n";
-    if (!scene.clik.obstacles.empty()) out << "Minimum clearance to the obstacles: " << result.min_clearance << " m\n";
+    if (!scene.motion->clik.obstacles.empty()) out << "Minimum clearance to the obstacles: " << result.min_clearance << " m\n";
     for (const std::string& w : result.warnings) out << "warning: " << w << '\n';
     if (!result.stop_reason.empty()) out << "stopped: " << result.stop_reason << '\n';
     if (!output.empty()) out << "Log: " << output << " (" << result.log.rows << " rows, " << result.log.columns.size() << " columns)\n";
@@ -169,7 +169,7 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
 int runScenes(const CommandLine& line, std::ostream& out) {
   line.allowOnly({});
   for (const std::string& name : sceneNames()) {
-    const SceneFile scene = loadScene(name);
+    const AuthoredScene scene = loadScene(name);
     out << name << ": " << scene.description << '\n';
   }
   return 0;

@@ -11,7 +11,7 @@ namespace kinelab {
 
 /// `kinelab clik SCENE ...` read and checked (the scene loaded, the options applied), not yet run.
 struct ClikRequest {
-  SceneFile scene;
+  AuthoredScene scene;
   std::string output;  ///< CSV log path, or empty
   bool json = false;
 };

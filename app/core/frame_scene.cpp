@@ -39,7 +39,7 @@ void addArmPoints(const SceneResults& r, const Eigen::VectorXd& q, std::vector<E
 /// The caption: title and time, the joint values, the description.
 std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t) {
   std::ostringstream first, joints;
-  first << d.title;
+  first << d.name;
   if (d.motion) first << "   t = " << formatNumber(t) << " s of " << formatNumber(d.motion->path.duration()) << " s";
   for (int i = 0; i < d.robot.dof(); ++i) {
     const Joint& joint = d.robot.joints()[i];

@@ -188,7 +188,7 @@ void newPath(AppState& state) {
   next.motion = newPathAt(next.robot, shownConfiguration(state));
   next.stamps.path = freshStamp();
   next.stamps.clik = freshStamp();
-  if (!state.document->motion) next.title = next.robot.name() + " path";
+  if (!state.document->motion) next.name = next.robot.name() + " path";
   next.description = editedDescription(next);
   for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) next.display.options[item] = true;
   state.history.record(state.document, "new path", false);
@@ -227,7 +227,7 @@ void apply(AppState& state, const Action& action, double aspect) {
       state.say("saved the robot to " + action.text);
       return;
     case ActionKind::SaveScene:
-      saveSceneFile(sceneFileOf(*state.document), action.text);
+      saveSceneFile(*state.document, action.text);
       state.say("saved the scene to " + action.text);
       return;
     case ActionKind::NewPath: newPath(state); return;

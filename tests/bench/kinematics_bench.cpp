@@ -150,10 +150,10 @@ void numericalIkSuccess(benchmark::State& state, const char* name) {
 /// the same result as an interactive re-run on a slider move would; and the scenes with a
 /// null-space objective (joint limits, the sphere obstacle) the same way.
 void clikKinelab(benchmark::State& state, const char* scene_name) {
-  const SceneFile scene = loadScene(scene_name);
+  const AuthoredScene scene = loadScene(scene_name);
   ClikResult result;
   for (auto _ : state) {
-    runClik(scene.robot, scene.path, scene.initial_q, scene.clik, result);
+    runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik, result);
     benchmark::DoNotOptimize(result.log.values.data());
   }
   state.counters["rows"] = result.log.rows;
@@ -175,25 +175,25 @@ double* writeLeadingColumns(double* row, double t, const Eigen::VectorXd& q, con
 /// The same steps with KDL's solvers: FK and Jacobian from KDL, J+ (xdot_d + K e) with Eigen,
 /// the same log row written.
 void clikKdl(benchmark::State& state) {
-  const SceneFile scene = loadScene("seed-inverse-ik-start");
+  const AuthoredScene scene = loadScene("seed-inverse-ik-start");
   const KDL::Chain chain = test::kdlChainFromDh(scene.robot);
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainJntToJacSolver jac(chain);
   const int n = scene.robot.dof();
-  const long steps = std::lround(scene.path.duration() / scene.clik.dt);
+  const long steps = std::lround(scene.motion->path.duration() / scene.motion->clik.dt);
   std::vector<double> log(static_cast<std::size_t>(steps + 1) * (1 + 2 * n + 8));
   KDL::JntArray q(n);
   KDL::Jacobian J(n);
   KDL::Frame pose;
   double rms = 0.0;
   for (auto _ : state) {
-    q.data = scene.initial_q;
+    q.data = scene.motion->initial_q;
     double sum = 0.0;
     for (long k = 0; k <= steps; ++k) {
-      const double t = static_cast<double>(k) * scene.clik.dt;
+      const double t = static_cast<double>(k) * scene.motion->clik.dt;
       fk.JntToCart(q, pose);
       jac.JntToJac(q, J);
-      const PathSample d = scene.path.sample(t);
+      const PathSample d = scene.motion->path.sample(t);
       const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
       const Eigen::Vector3d e = d.position - p;
       const Eigen::MatrixXd Jp = J.data.topRows(3);
@@ -205,7 +205,7 @@ void clikKdl(benchmark::State& state) {
       *row++ = e.norm();
       *row++ = std::sqrt(A.determinant());
       sum += e.squaredNorm();
-      q.data += scene.clik.dt * qdot;
+      q.data += scene.motion->clik.dt * qdot;
     }
     rms = std::sqrt(sum / static_cast<double>(steps + 1));
     benchmark::DoNotOptimize(log.data());
@@ -217,12 +217,12 @@ void clikKdl(benchmark::State& state) {
 /// objective in the null space): FK and Jacobian from KDL; the rotation-vector error, J+ through
 /// J J^T and the null-space projection with Eigen; a log row per step as Kinelab writes it.
 void clikKdlPanda(benchmark::State& state) {
-  const SceneFile scene = loadScene("panda-circle");
+  const AuthoredScene scene = loadScene("panda-circle");
   const KDL::Chain chain = test::kdlChainFromDh(scene.robot);
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainJntToJacSolver jac(chain);
   const int n = scene.robot.dof();
-  const long steps = std::lround(scene.path.duration() / scene.clik.dt);
+  const long steps = std::lround(scene.motion->path.duration() / scene.motion->clik.dt);
   const int columns = 1 + 2 * n + 12 + 6 + 2;
   std::vector<double> log(static_cast<std::size_t>(steps + 1) * columns);
   Eigen::VectorXd centre(n), range(n);
@@ -235,13 +235,13 @@ void clikKdlPanda(benchmark::State& state) {
   KDL::Frame pose;
   double rms = 0.0;
   for (auto _ : state) {
-    q.data = scene.initial_q;
+    q.data = scene.motion->initial_q;
     double sum = 0.0;
     for (long k = 0; k <= steps; ++k) {
-      const double t = static_cast<double>(k) * scene.clik.dt;
+      const double t = static_cast<double>(k) * scene.motion->clik.dt;
       fk.JntToCart(q, pose);
       jac.JntToJac(q, J);
-      const PathSample d = scene.path.sample(t);
+      const PathSample d = scene.motion->path.sample(t);
       const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
       Eigen::Matrix3d R;
       for (int r = 0; r < 3; ++r)
@@ -253,7 +253,7 @@ void clikKdlPanda(benchmark::State& state) {
       v += 500.0 * e;
       const Eigen::Matrix<double, 6, 6> A = J.data * J.data.transpose();
       const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
-      const Eigen::VectorXd gradient = scene.clik.k0 * (-(q.data - centre).cwiseQuotient(range.cwiseAbs2()) / n);
+      const Eigen::VectorXd gradient = scene.motion->clik.k0 * (-(q.data - centre).cwiseQuotient(range.cwiseAbs2()) / n);
       const Eigen::VectorXd qdot = J.data.transpose() * ldlt.solve(v) + gradient - J.data.transpose() * ldlt.solve(J.data * gradient);
       double* row = log.data() + static_cast<std::size_t>(k) * columns;
       row = writeLeadingColumns(row, t, q.data, qdot, d.position, p);
@@ -262,7 +262,7 @@ void clikKdlPanda(benchmark::State& state) {
       *row++ = e.head<3>().norm();
       *row++ = std::sqrt(std::max(A.determinant(), 0.0));
       sum += e.head<3>().squaredNorm();
-      q.data += scene.clik.dt * qdot;
+      q.data += scene.motion->clik.dt * qdot;
     }
     rms = std::sqrt(sum / static_cast<double>(steps + 1));
     benchmark::DoNotOptimize(log.data());
