@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "ik_status.hpp"
+#include "closed_form_ik.hpp"
 #include "robot.hpp"
 
 namespace kinelab {
@@ -49,14 +49,7 @@ struct ScaraTarget {
   std::optional<double> heading;
 };
 
-struct ScaraIkResult {
-  static constexpr int kCapacity = 8;
-  IkStatus status = IkStatus::OutOfReach;
-  std::string reason;  ///< empty when solved
-  std::array<ScaraSolution, kCapacity> solutions;
-  int count = 0;  ///< valid entries of `solutions`, those within limits first
-  bool truncated = false;
-};
+using ScaraIkResult = ClosedFormIkResult<ScaraSolution>;
 
 /// All closed-form solutions. Status Solved when one is within limits; OutsideJointLimits (the
 /// reason names each violated joint, e.g. z out of the prismatic range) or OutOfReach

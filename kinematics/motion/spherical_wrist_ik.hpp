@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "ik_status.hpp"
+#include "closed_form_ik.hpp"
 #include "name_table.hpp"
 #include "robot.hpp"
 #include "rotation_subproblems.hpp"
@@ -57,13 +57,7 @@ struct WristIkSolution {
   std::string name() const;
 };
 
-struct WristIkResult {
-  static constexpr int kCapacity = 8;
-  IkStatus status = IkStatus::OutOfReach;
-  std::string reason;  ///< empty when solved
-  std::array<WristIkSolution, kCapacity> solutions;
-  int count = 0;  ///< valid entries of `solutions`, those within limits first
-};
+using WristIkResult = ClosedFormIkResult<WristIkSolution>;
 
 /// Every closed-form solution for the tool pose `target` (base frame). A revolute joint's value is
 /// moved by whole turns into its limits where it can be (the turn nearest the range's middle),

@@ -172,40 +172,34 @@ double* writeLeadingColumns(double* row, double t, const Eigen::VectorXd& q, con
   return row;
 }
 
-/// The same steps with KDL's solvers: FK and Jacobian from KDL, J+ (xdot_d + K e) with Eigen,
-/// the same log row written.
-void clikKdl(benchmark::State& state) {
-  const AuthoredScene scene = loadScene("seed-inverse-ik-start");
+/// What both KDL loops share: KDL's FK and Jacobian at every Euler step of the scene's path and a
+/// log row of `columns` values per step. `step(t, q, J, pose, d, p, row, qdot)` sets qdot (pose: the
+/// tool's as KDL has it, p: its position, d: the path sample), writes the row and returns the
+/// step's squared position error; the run's RMS position error is reported.
+template <class Step>
+void kdlClikLoop(benchmark::State& state, const AuthoredScene& scene, int columns, Step&& step) {
   const KDL::Chain chain = test::kdlChainFromDh(scene.robot);
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainJntToJacSolver jac(chain);
-  const int n = scene.robot.dof();
-  const long steps = std::lround(scene.motion->path.duration() / scene.motion->clik.dt);
-  std::vector<double> log(static_cast<std::size_t>(steps + 1) * (1 + 2 * n + 8));
-  KDL::JntArray q(n);
-  KDL::Jacobian J(n);
+  const SceneMotion& motion = *scene.motion;
+  const long steps = std::lround(motion.path.duration() / motion.clik.dt);
+  std::vector<double> log(static_cast<std::size_t>(steps + 1) * columns);
+  KDL::JntArray q(scene.robot.dof());
+  KDL::Jacobian J(scene.robot.dof());
   KDL::Frame pose;
+  Eigen::VectorXd qdot(scene.robot.dof());
   double rms = 0.0;
   for (auto _ : state) {
-    q.data = scene.motion->initial_q;
+    q.data = motion.initial_q;
     double sum = 0.0;
     for (long k = 0; k <= steps; ++k) {
-      const double t = static_cast<double>(k) * scene.motion->clik.dt;
+      const double t = static_cast<double>(k) * motion.clik.dt;
       fk.JntToCart(q, pose);
       jac.JntToJac(q, J);
-      const PathSample d = scene.motion->path.sample(t);
       const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
-      const Eigen::Vector3d e = d.position - p;
-      const Eigen::MatrixXd Jp = J.data.topRows(3);
-      const Eigen::Matrix3d A = Jp * Jp.transpose();
-      const Eigen::Vector3d v = d.velocity + 500.0 * e;
-      const Eigen::VectorXd qdot = Jp.transpose() * A.ldlt().solve(v);
-      double* row = log.data() + static_cast<std::size_t>(k) * (1 + 2 * n + 8);
-      row = writeLeadingColumns(row, t, q.data, qdot, d.position, p);
-      *row++ = e.norm();
-      *row++ = std::sqrt(A.determinant());
-      sum += e.squaredNorm();
-      q.data += scene.motion->clik.dt * qdot;
+      double* row = log.data() + static_cast<std::size_t>(k) * columns;
+      sum += step(t, q.data, J.data, pose, motion.path.sample(t), p, row, qdot);
+      q.data += motion.clik.dt * qdot;
     }
     rms = std::sqrt(sum / static_cast<double>(steps + 1));
     benchmark::DoNotOptimize(log.data());
@@ -213,61 +207,59 @@ void clikKdl(benchmark::State& state) {
   state.counters["rms_error_m"] = rms;
 }
 
+/// The same steps with KDL's solvers: FK and Jacobian from KDL, J+ (xdot_d + K e) with Eigen,
+/// the same log row written.
+void clikKdl(benchmark::State& state) {
+  const AuthoredScene scene = loadScene("seed-inverse-ik-start");
+  const int n = scene.robot.dof();
+  kdlClikLoop(state, scene, 1 + 2 * n + 8,
+              [](double t, const Eigen::VectorXd& q, const Eigen::MatrixXd& J, const KDL::Frame&, const PathSample& d,
+                 const Eigen::Vector3d& p, double* row, Eigen::VectorXd& qdot) {
+                const Eigen::Vector3d e = d.position - p;
+                const Eigen::MatrixXd Jp = J.topRows(3);
+                const Eigen::Matrix3d A = Jp * Jp.transpose();
+                qdot = Jp.transpose() * A.ldlt().solve(d.velocity + 500.0 * e);
+                row = writeLeadingColumns(row, t, q, qdot, d.position, p);
+                *row++ = e.norm();
+                *row++ = std::sqrt(A.determinant());
+                return e.squaredNorm();
+              });
+}
+
 /// The Panda circle's steps with KDL's solvers (10 s at 1 ms, 7 joints, full pose, the joint-limit
 /// objective in the null space): FK and Jacobian from KDL; the rotation-vector error, J+ through
 /// J J^T and the null-space projection with Eigen; a log row per step as Kinelab writes it.
 void clikKdlPanda(benchmark::State& state) {
   const AuthoredScene scene = loadScene("panda-circle");
-  const KDL::Chain chain = test::kdlChainFromDh(scene.robot);
-  KDL::ChainFkSolverPos_recursive fk(chain);
-  KDL::ChainJntToJacSolver jac(chain);
   const int n = scene.robot.dof();
-  const long steps = std::lround(scene.motion->path.duration() / scene.motion->clik.dt);
-  const int columns = 1 + 2 * n + 12 + 6 + 2;
-  std::vector<double> log(static_cast<std::size_t>(steps + 1) * columns);
   Eigen::VectorXd centre(n), range(n);
   for (int i = 0; i < n; ++i) {
     centre[i] = 0.5 * (scene.robot.joints()[i].lower + scene.robot.joints()[i].upper);
     range[i] = scene.robot.joints()[i].upper - scene.robot.joints()[i].lower;
   }
-  KDL::JntArray q(n);
-  KDL::Jacobian J(n);
-  KDL::Frame pose;
-  double rms = 0.0;
-  for (auto _ : state) {
-    q.data = scene.motion->initial_q;
-    double sum = 0.0;
-    for (long k = 0; k <= steps; ++k) {
-      const double t = static_cast<double>(k) * scene.motion->clik.dt;
-      fk.JntToCart(q, pose);
-      jac.JntToJac(q, J);
-      const PathSample d = scene.motion->path.sample(t);
-      const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
-      Eigen::Matrix3d R;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) R(r, c) = pose.M(r, c);
-      const Eigen::AngleAxisd turn(d.rotation * R.transpose());
-      Vector6d e, v;
-      e << d.position - p, turn.angle() * turn.axis();
-      v << d.velocity, d.angular_velocity;
-      v += 500.0 * e;
-      const Eigen::Matrix<double, 6, 6> A = J.data * J.data.transpose();
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
-      const Eigen::VectorXd gradient = scene.motion->clik.k0 * (-(q.data - centre).cwiseQuotient(range.cwiseAbs2()) / n);
-      const Eigen::VectorXd qdot = J.data.transpose() * ldlt.solve(v) + gradient - J.data.transpose() * ldlt.solve(J.data * gradient);
-      double* row = log.data() + static_cast<std::size_t>(k) * columns;
-      row = writeLeadingColumns(row, t, q.data, qdot, d.position, p);
-      for (int i = 0; i < 6; ++i) *row++ = 0.0;  // roll, pitch, yaw desired and actual: Kinelab writes them too
-      for (int i = 0; i < 6; ++i) *row++ = e[i];
-      *row++ = e.head<3>().norm();
-      *row++ = std::sqrt(std::max(A.determinant(), 0.0));
-      sum += e.head<3>().squaredNorm();
-      q.data += scene.motion->clik.dt * qdot;
-    }
-    rms = std::sqrt(sum / static_cast<double>(steps + 1));
-    benchmark::DoNotOptimize(log.data());
-  }
-  state.counters["rms_error_m"] = rms;
+  const double k0 = scene.motion->clik.k0;
+  kdlClikLoop(state, scene, 1 + 2 * n + 12 + 6 + 2,
+              [&](double t, const Eigen::VectorXd& q, const Eigen::MatrixXd& J, const KDL::Frame& pose, const PathSample& d,
+                  const Eigen::Vector3d& p, double* row, Eigen::VectorXd& qdot) {
+                Eigen::Matrix3d R;
+                for (int r = 0; r < 3; ++r)
+                  for (int c = 0; c < 3; ++c) R(r, c) = pose.M(r, c);
+                const Eigen::AngleAxisd turn(d.rotation * R.transpose());
+                Vector6d e, v;
+                e << d.position - p, turn.angle() * turn.axis();
+                v << d.velocity, d.angular_velocity;
+                v += 500.0 * e;
+                const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+                const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
+                const Eigen::VectorXd gradient = k0 * (-(q - centre).cwiseQuotient(range.cwiseAbs2()) / n);
+                qdot = J.transpose() * ldlt.solve(v) + gradient - J.transpose() * ldlt.solve(J * gradient);
+                row = writeLeadingColumns(row, t, q, qdot, d.position, p);
+                for (int i = 0; i < 6; ++i) *row++ = 0.0;  // roll, pitch, yaw desired and actual: Kinelab writes them too
+                for (int i = 0; i < 6; ++i) *row++ = e[i];
+                *row++ = e.head<3>().norm();
+                *row++ = std::sqrt(std::max(A.determinant(), 0.0));
+                return e.head<3>().squaredNorm();
+              });
 }
 
 /// Closed-form IK of the Puma (all eight branches) for poses of random configurations.
