@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -314,6 +315,25 @@ TEST(Cli, HelpForEveryCommand) {
     EXPECT_EQ(runKinelab(std::string("help ") + command).out, run.out);
   }
   EXPECT_TRUE(contains(runKinelab("presets").out, "source: Franka Emika"));
+}
+
+TEST(Cli, EachCommandsHelpNamesEveryOptionItTakes) {
+  // The help texts sit beside the options each command allows; an unknown option's message lists
+  // those options, and each must appear in the help (-o for --output), so the two stay in step.
+  for (const char* command : {"fk", "ik", "jacobian", "presets", "demo", "clik", "workspace", "scenes", "render", "plot", "gui",
+                              "convert"}) {
+    const CliRun refused = runKinelab(std::string(command) + " --no-such-option");
+    EXPECT_EQ(refused.status, 2) << command;
+    const std::size_t list = refused.out.find("(it takes ");
+    ASSERT_NE(list, std::string::npos) << refused.out;
+    const std::string help = runKinelab(std::string("help ") + command).out;
+    std::istringstream options(refused.out.substr(list + 10, refused.out.find(')', list) - list - 10));
+    for (std::string option; std::getline(options >> std::ws, option, ',');) {
+      if (option == "none") continue;
+      const std::string named = option == "--output" ? "-o " : option;
+      EXPECT_TRUE(contains(help, named)) << "kinelab help " << command << " does not name " << option << ":\n" << help;
+    }
+  }
 }
 
 TEST(Cli, RenderWritesAPngOfTheAskedSize) {

@@ -4,7 +4,9 @@
 #include <cstdlib>
 
 #include "convert_command.hpp"
+#include "clik_commands.hpp"
 #include "core_commands.hpp"
+#include "kinematics_commands.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
@@ -40,5 +42,11 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   unknownCommand(line);
 }
 
+
+const char* commandHelp(const std::string& command) {
+  for (const auto help : {kinematicsCommandHelp, clikCommandHelp, renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
+    if (const char* text = help(command)) return text;
+  return nullptr;
+}
 
 }  // namespace kinelab

@@ -16,4 +16,8 @@ const std::vector<std::string>& valuedOptions(const std::string& command);
 /// exit status; bad input throws (UsageError, FileError, std::runtime_error) for main to print.
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err);
 
+/// The help text of `command` (`kinelab help COMMAND`, `kinelab COMMAND --help`), each kept in the
+/// command's own file beside the options it takes; null for no such command.
+const char* commandHelp(const std::string& command);
+
 }  // namespace kinelab

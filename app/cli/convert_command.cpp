@@ -24,6 +24,23 @@ std::string descriptionText(const ConvertRequest& r) {
 
 }  // namespace
 
+namespace {
+/// `kinelab help convert`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kConvertHelp = R"(kinelab convert ROBOT -o OUT.yaml [--as dh|ets|screws] [--dh standard|modified] | -o OUT.urdf
+               [--tip LINK] [--package-path DIR[:DIR]]
+  Writes the robot in another description, with the same tool pose at every q and its meshes
+  re-expressed so that the picture stays the same.
+  OUT.yaml  a robot file. --as dh (the default) derives a D-H table from the joint axes by the
+            common-normal construction when the robot has none (a URDF, ETS or screws); where
+            parallel, meeting or coincident axes leave a choice, it is made and written as a
+            comment. --dh picks the convention (default: the robot's own, else standard).
+            --as ets or screws writes the elementary transforms or the screw axes.
+  OUT.urdf  a URDF with one link per body and the joint origins at q = 0, which check_urdf accepts.
+  The file is read back and the largest FK difference over 1000 random configurations printed.
+  Example: kinelab convert tests/data/ur5-like.urdf -o ur5.yaml --dh modified
+)";
+}  // namespace
+
 ConvertRequest parseConvertRequest(const CommandLine& line) {
   line.allowOnly(withUrdfOptions({"output", "dh", "as"}));
   if (line.positional.size() != 1) throw UsageError("'convert' takes one ROBOT (a preset, a robot file or a URDF file)");
@@ -59,6 +76,11 @@ int runConvert(const CommandLine& line, std::ostream& out) {
   const Robot back = r.urdf ? loadRobot(r.output) : loadRobotFile(r.output);
   out << "Largest FK difference from the source, read back from the file: " << differenceText(largestFkDifference(r.robot, back)) << '\n';
   return 0;
+}
+
+const char* convertCommandHelp(const std::string& command) {
+  if (command == "convert") return kConvertHelp;
+  return nullptr;
 }
 
 }  // namespace kinelab

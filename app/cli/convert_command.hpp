@@ -22,4 +22,7 @@ struct ConvertRequest {
 ConvertRequest parseConvertRequest(const CommandLine& line);
 int runConvert(const CommandLine& line, std::ostream& out);
 
+/// The help text of convert (`kinelab help COMMAND`), or null for another command.
+const char* convertCommandHelp(const std::string& command);
+
 }  // namespace kinelab

@@ -10,6 +10,25 @@ const std::vector<std::string>& guiValuedOptions() {
   return names;
 }
 
+namespace {
+/// `kinelab help gui`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kGuiHelp = R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--frames N] [--state FILE] [--screenshot FILE]
+                         [--places FILE]
+  The interactive app in a window (needs a display): Robot (presets, the D-H table live), Jog
+  (sliders, Cartesian IK with its branches), Pose & Jacobian, CLIK (method, gains, tasks, null
+  space, obstacles; re-runs on every change), Path, Workspace & view, and the plots with the time
+  scrubber. Mouse: left drag orbits, right drag pans, wheel zooms; on a plot the wheel zooms time
+  (Shift: y), right drag pans, Ctrl+drag zooms to a box, double-click fits, a legend entry hides
+  its series. Keys: 1-4 views (3-D, top, side, front), space play/pause, P screenshot, F11
+  presentation mode (Esc leaves it). The splitters between the panes drag; window size, UI scale
+  and the splitters are remembered in ~/.config/kinelab/settings.ini (KINELAB_SETTINGS overrides).
+  --fullscreen  start in presentation mode: no panels, a large caption, a plot strip.
+  --frames N  quit after N frames; --state FILE  write what it shows on exit (JSON, for tests);
+  --screenshot FILE  the last frame as PNG; --places FILE  keep where each driven item was drawn.
+  --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
+)";
+}  // namespace
+
 GuiRequest parseGuiRequest(const CommandLine& line) {
   std::vector<std::string> allowed = guiValuedOptions();
   allowed.push_back("fullscreen");
@@ -28,5 +47,10 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
 }
 
 int runGuiCommand(const CommandLine& line, std::ostream& out) { return runGui(parseGuiRequest(line), out); }
+
+const char* guiCommandHelp(const std::string& command) {
+  if (command == "gui") return kGuiHelp;
+  return nullptr;
+}
 
 }  // namespace kinelab

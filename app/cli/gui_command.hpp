@@ -16,4 +16,7 @@ GuiRequest parseGuiRequest(const CommandLine& line);
 /// Opens the window for `kinelab gui ...`. Returns the exit status.
 int runGuiCommand(const CommandLine& line, std::ostream& out);
 
+/// The help text of gui (`kinelab help COMMAND`), or null for another command.
+const char* guiCommandHelp(const std::string& command);
+
 }  // namespace kinelab

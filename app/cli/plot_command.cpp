@@ -14,6 +14,22 @@
 
 namespace kinelab {
 
+namespace {
+/// `kinelab help plot`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kPlotHelp = R"(kinelab plot SCENE -o plot.png|plot.svg [--series a,b,..] [--size 1280x480] [--log] [--from T]
+             [--ui-scale S] [--dark]
+  Runs the scene's CLIK and draws the same plot as the app's plot pane, headless: PNG through EGL,
+  SVG directly (no GL needed). Ticks on 1-2-5 steps or log decades, axis titles with units (lengths
+  under 0.1 m in mm, revolute joints in deg), a legend, joint limits as bands, and the reason when
+  the run diverged, stopped or left its limits.
+  --series  log columns (default err_norm): joints (q1 ..), rates (q1_dot ..), err_x, err_y, err_z,
+            err_norm, x, y, z (and x_d ..), roll, pitch, yaw, manipulability, clearance; at most two
+            units in one plot (one axis left, one right).
+  --log     logarithmic y axes.   --from T  fit the axes to the data after T s (the start-up transient).
+  Example: kinelab plot seed-inverse --series q1,q2,d3,q4 -o joints.png
+)";
+}  // namespace
+
 PlotRequest parsePlotRequest(const CommandLine& line) {
   std::vector<std::string> allowed = plotValuedOptions();
   allowed.insert(allowed.end(), {"log", "dark"});
@@ -68,6 +84,11 @@ int runPlot(const CommandLine& line, std::ostream& out) {
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   out << text;
   return 0;
+}
+
+const char* plotCommandHelp(const std::string& command) {
+  if (command == "plot") return kPlotHelp;
+  return nullptr;
 }
 
 }  // namespace kinelab

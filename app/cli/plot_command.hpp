@@ -29,4 +29,7 @@ const std::vector<std::string>& plotValuedOptions();
 /// run has), std::runtime_error for a robot without a path.
 int runPlot(const CommandLine& line, std::ostream& out);
 
+/// The help text of plot (`kinelab help COMMAND`), or null for another command.
+const char* plotCommandHelp(const std::string& command);
+
 }  // namespace kinelab

@@ -37,6 +37,21 @@ std::string taskText(const ClikOptions& o) {
 
 }  // namespace
 
+namespace {
+/// `kinelab help clik`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kClikHelp = R"(kinelab clik SCENE [-o log.csv] [--method M] [--gain K] [--dt S] [--k0 K0] [--json]
+  Runs closed-loop inverse kinematics along the scene's path with Euler steps of dt and prints a
+  summary: maximum and RMS position error after the initial transient, final error, joint-limit
+  violations (time and joint), warnings (singular or far-off start), and the time taken.
+  -o FILE   the log as CSV, one row per step: t, joint values and rates, desired and actual pose,
+            err_x.., err_norm, manipulability (and clearance with obstacles).
+  --method  pseudo-inverse | damped-least-squares | transpose | seed     --gain K  every component
+  --dt S    Euler step; the run takes at most 1,000,000 steps, and K dt must stay below 2
+  Exits with status 1 when the run diverged or stopped.
+  Example: kinelab clik seed-inverse-ik-start -o log.csv
+)";
+}  // namespace
+
 ClikRequest parseClikRequest(const CommandLine& line) {
   line.allowOnly({"output", "method", "gain", "dt", "k0", "json"});
   if (line.positional.size() != 1) throw UsageError("'clik' takes one SCENE (a built-in scene name or a scene file)");
@@ -111,6 +126,20 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
   return result.stop_reason.empty() ? 0 : 1;
 }
 
+namespace {
+/// `kinelab help workspace`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kWorkspaceHelp = R"(kinelab workspace ROBOT|SCENE [-n N | --grid a,b,..] -o FILE.ply|FILE.csv [--manipulability] [--nearest-limit] [--seed S]
+  Samples the reachable workspace within the joint limits: N (-n or --samples) seeded random configurations (default
+  100000, at most 50,000,000 and 350,000,000 joint evaluations: N x joints, x 8 with
+  --manipulability) or a regular grid with one count per joint, and writes the tool points as
+  binary PLY or CSV (at most 10,000,000 points). Joints that only turn the tool (their axis
+  passes through the tool point) are held at the centre of their ranges: orientation does not
+  change reach. Prints the bounding box and, for a SCARA, the radial range in the base plane.
+  --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
+  Example: kinelab workspace seed-scara --grid 100,100,20 -o scara.ply
+)";
+}  // namespace
+
 WorkspaceRequest parseWorkspaceRequest(const CommandLine& line) {
   line.allowOnly(withUrdfOptions({"output", "samples", "grid", "seed", "manipulability", "nearest-limit"}));
   if (line.positional.size() != 1) throw UsageError("'workspace' takes one ROBOT or SCENE");
@@ -166,6 +195,11 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   return 0;
 }
 
+namespace {
+/// `kinelab help scenes`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kScenesHelp = "kinelab scenes\n  The built-in scenes (assets/scenes/*.yaml).\n";
+}  // namespace
+
 int runScenes(const CommandLine& line, std::ostream& out) {
   line.allowOnly({});
   for (const std::string& name : sceneNames()) {
@@ -173,6 +207,13 @@ int runScenes(const CommandLine& line, std::ostream& out) {
     out << name << ": " << scene.description << '\n';
   }
   return 0;
+}
+
+const char* clikCommandHelp(const std::string& command) {
+  if (command == "clik") return kClikHelp;
+  if (command == "workspace") return kWorkspaceHelp;
+  if (command == "scenes") return kScenesHelp;
+  return nullptr;
 }
 
 }  // namespace kinelab

@@ -30,4 +30,7 @@ struct WorkspaceRequest {
 WorkspaceRequest parseWorkspaceRequest(const CommandLine& line);
 int runWorkspace(const CommandLine& line, std::ostream& out);
 
+/// The help text of clik, workspace, scenes (`kinelab help COMMAND`), or null for another command.
+const char* clikCommandHelp(const std::string& command);
+
 }  // namespace kinelab

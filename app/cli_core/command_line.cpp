@@ -9,8 +9,10 @@ namespace kinelab {
 
 void CommandLine::allowOnly(const std::vector<std::string>& allowed) const {
   for (const auto& [name, value] : options) {
-    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-      throw UsageError("unknown option --" + name + " for '" + command + "'");
+    if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+    std::string takes;
+    for (const std::string& option : allowed) takes += (takes.empty() ? "--" : ", --") + option;
+    throw UsageError("unknown option --" + name + " for '" + command + "' (it takes " + (takes.empty() ? "none" : takes) + ")");
   }
 }
 

@@ -165,6 +165,17 @@ void addJacobianJson(Json& json, const Robot& robot, const Eigen::VectorXd& q) {
 
 }  // namespace
 
+namespace {
+/// `kinelab help fk`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kFkHelp = R"(kinelab fk ROBOT q1 ... qn [--deg] [--json] [--frames]
+  Tool pose base_T_tool at the joint values: the 4x4 matrix, position, ZYZ Euler angles,
+  roll-pitch-yaw, axis-angle and quaternion, each with its representation singularity explained.
+  --frames  also every link frame (frame 0 = base).
+  --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
+  Example: kinelab fk seed-scara 0 0 0.5 0
+)";
+}  // namespace
+
 int runFk(const CommandLine& line, std::ostream& out) {
   line.allowOnly(withUrdfOptions({"deg", "json", "frames"}));
   const Robot robot = robotArgument(line);
@@ -195,6 +206,17 @@ int runFk(const CommandLine& line, std::ostream& out) {
   return 0;
 }
 
+namespace {
+/// `kinelab help jacobian`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kJacobianHelp = R"(kinelab jacobian ROBOT q1 ... qn [--deg] [--json]
+  Geometric Jacobian in the base and the tool frame, analytical Jacobians for ZYZ and roll-pitch-yaw
+  (or why they are undefined), singular values, rank, condition number, manipulability, and the
+  velocity ellipsoid of the position part.
+  --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
+  Example: kinelab jacobian puma560 0 45 -90 0 30 0 --deg
+)";
+}  // namespace
+
 int runJacobian(const CommandLine& line, std::ostream& out) {
   line.allowOnly(withUrdfOptions({"deg", "json"}));
   const Robot robot = robotArgument(line);
@@ -212,6 +234,22 @@ int runJacobian(const CommandLine& line, std::ostream& out) {
   printJacobianReport(out, robot, q);
   return 0;
 }
+
+namespace {
+/// `kinelab help ik`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kIkHelp = R"(kinelab ik ROBOT x y z [orientation] [--deg] [--json] [--numerical] [--max-iter N]
+  Joint values that put the tool at (x, y, z) m in the base frame.
+  SCARA-shaped robots (R R P R, vertical axes): orientation is the tool angle phi about z; the
+  closed form lists every solution (both elbows, each wrapping of the angles within the limits),
+  each marked within or outside the joint limits. Other robots: orientation is roll pitch yaw
+  (R = Rz(yaw) Ry(pitch) Rx(roll)); numerical damped least squares within the joint limits.
+  Without an orientation only the position is solved.
+  --numerical  use the numerical solver on a SCARA too.   --max-iter N  iteration cap (default 1000, 1 to 100000).
+  Exits with status 1 and the reason when there is no solution within the joint limits.
+  --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
+  Example: kinelab ik seed-scara 0.6 0.5 0.5 --json
+)";
+}  // namespace
 
 IkRequest parseIkRequest(const CommandLine& line) {
   line.allowOnly(withUrdfOptions({"deg", "json", "numerical", "max-iter"}));
@@ -384,6 +422,11 @@ int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+namespace {
+/// `kinelab help presets`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kPresetsHelp = "kinelab presets [--json]\n  The built-in robots (assets/robots/*.yaml) and where their numbers come from.\n";
+}  // namespace
+
 int runPresets(const CommandLine& line, std::ostream& out) {
   line.allowOnly({"json"});
   Json json = Json::array();
@@ -395,6 +438,11 @@ int runPresets(const CommandLine& line, std::ostream& out) {
   if (line.flag("json")) out << jsonText(json) << '\n';
   return 0;
 }
+
+namespace {
+/// `kinelab help demo`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kDemoHelp = "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n";
+}  // namespace
 
 int runDemo(const CommandLine& line, std::ostream& out) {
   line.allowOnly({});
@@ -417,6 +465,15 @@ int runDemo(const CommandLine& line, std::ostream& out) {
   }
   out << "\nTry: kinelab fk seed-scara 0 0 0.5 0, kinelab ik seed-scara 0.6 0.5 0.5, kinelab --help\n";
   return 0;
+}
+
+const char* kinematicsCommandHelp(const std::string& command) {
+  if (command == "fk") return kFkHelp;
+  if (command == "jacobian") return kJacobianHelp;
+  if (command == "ik") return kIkHelp;
+  if (command == "presets") return kPresetsHelp;
+  if (command == "demo") return kDemoHelp;
+  return nullptr;
 }
 
 }  // namespace kinelab

@@ -34,4 +34,7 @@ int runPresets(const CommandLine& line, std::ostream& out);
 /// `kinelab demo`: pose, Jacobian and IK of the default robot at a default q, as text.
 int runDemo(const CommandLine& line, std::ostream& out);
 
+/// The help text of fk, jacobian, ik, presets, demo (`kinelab help COMMAND`), or null for another command.
+const char* kinematicsCommandHelp(const std::string& command);
+
 }  // namespace kinelab

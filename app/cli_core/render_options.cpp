@@ -132,6 +132,38 @@ void parseViewChoices(const CommandLine& line, RenderRequest& r) {
   r.dark = line.flag("dark");
 }
 
+namespace {
+/// `kinelab help render`, kept beside the options it describes (a CLI test checks it names every one).
+constexpr const char* kRenderHelp = R"(kinelab render SCENE|ROBOT -o out.png|--video out.mp4 [--size 1280x720] [--time T] [--camera orbit|top|side|front]
+               [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M] [--target x,y,z]
+               [--q q1,q2,..] [--deg] [--show ITEMS] [--hide ITEMS] [--cloud-colour C] [--cloud-style S]
+               [--samples N] [--point-size PX] [--cloud-opacity A] [--frames N] [--bench N] [--msaa 1|2|4]
+  Renders the scene through EGL with no display or window system (Mesa's surfaceless platform).
+  A scene shows its CLIK run at --time (default: the scene's display time): the arm, the desired
+  path (infeasible stretches in orange), the actual tool trace up to that time, waypoints, obstacles.
+  A ROBOT shows the arm at --q (default: 0 within the limits).
+  --camera    orbit (perspective, --azimuth/--elevation/--distance/--target) or the fixed views top (XY),
+              side (XZ), front (YZ), orthographic unless --projection says otherwise.
+  --show/--hide  comma lists of: link-frames, base-frame, tool-frame, labels, grid, axes, meshes,
+              workspace, path, waypoints, trace, obstacles, ellipsoid.
+  --cloud-colour height | manipulability | nearest-limit;  --cloud-style points | boundary | surface;
+  --samples N workspace samples (default 100000).  --cloud-opacity A  0.05 to 1: the arm shows through.
+  --size      each side 16 to 3840 px, at most 3840x2160 pixels in all.
+  --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
+  --video FILE.mp4 [--fps 30] [--speed 1]  the run as an H.264 video instead (libx264): frame k
+              shows t = k x speed / fps; progress on stderr; even --size sides.
+  --bench N   render N frames and print mean, median and worst frame time instead of writing images.
+              Frames and bench frames: at most 500, and 150,000,000 pixels over all of them.
+  --ui        the interactive app's whole frame, panels and plots included (--ui-scale S,
+              --fullscreen for presentation mode); --dark the dark theme; with
+              --bench N the app's frame times, and --edit dh|gain changes a D-H length or the gain
+              every frame (each frame then re-runs FK, the workspace and the whole CLIK run).
+  --timing    print when the run, EGL and shaders were ready and the frame drawn (stderr).
+  --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
+  Example: kinelab render seed-inverse -o seed.png --camera top --show workspace
+)";
+}  // namespace
+
 RenderRequest parseRenderRequest(const CommandLine& line) {
   std::vector<std::string> allowed = renderValuedOptions();
   allowed.insert(allowed.end(), {"deg", "timing", "ui", "fullscreen", "dark"});
@@ -180,6 +212,11 @@ int videoFrames(const RenderRequest& r, double duration) {
                      "); at most " + countText(ranges::kVideoFrames.highest) + " frames and " + countText(ranges::kVideoPixels.highest) +
                      " pixels: raise --speed or lower --fps or --size");
   return static_cast<int>(frames);
+}
+
+const char* renderCommandHelp(const std::string& command) {
+  if (command == "render") return kRenderHelp;
+  return nullptr;
 }
 
 }  // namespace kinelab

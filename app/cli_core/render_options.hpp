@@ -36,4 +36,7 @@ void parseViewChoices(const CommandLine& line, RenderRequest& r);
 /// more for the end), checked against ranges::kVideoFrames and kVideoPixels; throws UsageError.
 int videoFrames(const RenderRequest& request, double duration);
 
+/// The help text of render (`kinelab help COMMAND`), or null for another command.
+const char* renderCommandHelp(const std::string& command);
+
 }  // namespace kinelab
