@@ -33,57 +33,57 @@ void applySettled(AppState& state) {
   applyPending(state, 1.5);
   settle(state);
 }
-const SceneMotion& motion(const AppState& state) { return *state.document->motion; }
-const ClikResult& run(const AppState& state) { return *state.results->run; }
+const SceneMotion& motion(const AppState& state) { return *state.open.document->motion; }
+const ClikResult& run(const AppState& state) { return *state.open.results->run; }
 
 TEST(AppState, EditingADhCellRebuildsTheRobotAndReRunsClik) {
   AppState state;
   loadSettled(state, "seed-inverse-ik-start");
   ASSERT_TRUE(state.ready()) << state.status;
   const double before = run(state).rms_error_after_settling;
-  state.draft.robot.table->rows[0].a = 0.55;
+  state.open.draft.robot.table->rows[0].a = 0.55;
   state.queueChange(kRobotPart, "D-H table");
   applySettled(state);
-  EXPECT_TRUE(state.draft_fault.message.empty()) << state.draft_fault.message;
-  EXPECT_DOUBLE_EQ(state.document->robot.dh()->rows[0].a, 0.55);
-  EXPECT_EQ(state.results->document, state.document) << "the results are the new document's";
+  EXPECT_TRUE(state.open.draft_fault.message.empty()) << state.open.draft_fault.message;
+  EXPECT_DOUBLE_EQ(state.open.document->robot.dh()->rows[0].a, 0.55);
+  EXPECT_EQ(state.open.results->document, state.open.document) << "the results are the new document's";
   // The run is the new robot's: its logged tool position is the new FK of its logged joints.
   const ClikLog& log = run(state).log;
   Eigen::VectorXd q(4);
   for (int j = 0; j < 4; ++j) q[j] = log.joint(1000, j);
   const Eigen::Vector3d logged(log.at(1000, log.column("x")), log.at(1000, log.column("y")), log.at(1000, log.column("z")));
-  EXPECT_TRUE(matricesNear(forwardKinematics(state.document->robot, q).translation(), logged, 1e-12));
+  EXPECT_TRUE(matricesNear(forwardKinematics(state.open.document->robot, q).translation(), logged, 1e-12));
   EXPECT_NE(run(state).rms_error_after_settling, before);
 }
 
 TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
   AppState state;
   loadSettled(state, "seed-inverse");
-  const auto document = state.document;
-  state.draft.robot.joints[1].lower = 1.0;  // above its upper limit (45 deg)
+  const auto document = state.open.document;
+  state.open.draft.robot.joints[1].lower = 1.0;  // above its upper limit (45 deg)
   state.queueChange(kRobotPart, "D-H table");
   applySettled(state);
-  EXPECT_CONTAINS(state.draft_fault.message, "joint 2 (q2): lower limit 1 > upper limit 0.785398 rad (57.2958 > 45 deg)");
-  EXPECT_TRUE(state.draft_fault.at(RobotError::Part::Joint, 1)) << "the table marks q2's row";
-  EXPECT_EQ(state.document, document) << "a refused edit commits nothing";
-  EXPECT_DOUBLE_EQ(state.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
-  EXPECT_TRUE(state.history.undoLabel().empty());
+  EXPECT_CONTAINS(state.open.draft_fault.message, "joint 2 (q2): lower limit 1 > upper limit 0.785398 rad (57.2958 > 45 deg)");
+  EXPECT_TRUE(state.open.draft_fault.at(RobotError::Part::Joint, 1)) << "the table marks q2's row";
+  EXPECT_EQ(state.open.document, document) << "a refused edit commits nothing";
+  EXPECT_DOUBLE_EQ(state.open.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
+  EXPECT_TRUE(state.open.history.undoLabel().empty());
 }
 
 TEST(AppState, AGainChangeReRunsCLIKAloneAndReusesTheOtherBuffersLog) {
   AppState state;
   loadSettled(state, "seed-transpose");
-  const SceneResults& first = *state.results;
+  const SceneResults& first = *state.open.results;
   const double* storage = first.run->log.values.data();
   const auto feasibility = first.feasibility;
   const double rms_500 = first.run->rms_error_after_settling;
   for (const double gain : {900.0, 950.0}) {
-    state.draft.motion->clik.gain.fill(gain);
+    state.open.draft.motion->clik.gain.fill(gain);
     state.queueChange(kClikPart, "CLIK options");
     applySettled(state);
   }
   EXPECT_LT(run(state).rms_error_after_settling, rms_500);  // the transpose scheme tracks better at higher K
-  EXPECT_EQ(state.results->feasibility, feasibility) << "a gain does not change the path's feasibility";
+  EXPECT_EQ(state.open.results->feasibility, feasibility) << "a gain does not change the path's feasibility";
   // Double-buffered: the first re-run fills the second buffer while the first is shown, the
   // second re-run the first buffer again, so no re-run allocated a fresh log.
   EXPECT_EQ(run(state).log.values.data(), storage) << "a re-run allocated a fresh log";
@@ -94,7 +94,7 @@ TEST(AppState, MovingAWaypointRebuildsTheSegmentsThatMeetThere) {
   loadSettled(state, "seed-inverse-ik-start");
   const Eigen::Vector3d moved(0.72, 0.48, 0.61);
   ASSERT_TRUE(moveWaypoint(state, 1, moved));
-  EXPECT_TRUE(matricesNear(state.draft.motion->path.sample(10.0).position, moved, 1e-12));
+  EXPECT_TRUE(matricesNear(state.open.draft.motion->path.sample(10.0).position, moved, 1e-12));
   ASSERT_EQ(state.pending.size(), 1u);
   applySettled(state);
   EXPECT_TRUE(matricesNear(motion(state).plan.waypoints[1], moved, 0.0));
@@ -102,7 +102,7 @@ TEST(AppState, MovingAWaypointRebuildsTheSegmentsThatMeetThere) {
   // Onto the previous waypoint: a zero-length line is refused and the path stays as it was.
   EXPECT_FALSE(moveWaypoint(state, 1, motion(state).plan.waypoints[0]));
   EXPECT_CONTAINS(state.status, "P1");
-  EXPECT_TRUE(matricesNear(state.draft.motion->plan.waypoints[1], moved, 0.0));
+  EXPECT_TRUE(matricesNear(state.open.draft.motion->plan.waypoints[1], moved, 0.0));
   // The semicircle's end moves too: it stays a semicircle (centre at the new chord's middle).
   const Eigen::Vector3d end(0.9, 0.1, 0.9);
   ASSERT_TRUE(moveWaypoint(state, 4, end));
@@ -125,7 +125,7 @@ TEST(AppState, WaypointsAreInsertedReorderedAndDeleted) {
   EXPECT_TRUE(matricesNear(motion(state).path.sample(45.0).position, motion(state).plan.waypoints[5], 1e-12));
   EXPECT_EQ(run(state).log.rows, 45001);
   ASSERT_TRUE(editPath(state, "P1", [](PathPlan& p) { swapWaypoints(p, 1); }));
-  EXPECT_TRUE(matricesNear(state.draft.motion->path.sample(10.0).position, before.waypoints[2], 1e-12));
+  EXPECT_TRUE(matricesNear(state.open.draft.motion->path.sample(10.0).position, before.waypoints[2], 1e-12));
   ASSERT_TRUE(editPath(state, "P1", [](PathPlan& p) { swapWaypoints(p, 1); }));
   ASSERT_TRUE(editPath(state, "P5", [](PathPlan& p) { removeWaypoint(p, 5); }));
   applySettled(state);
@@ -134,7 +134,7 @@ TEST(AppState, WaypointsAreInsertedReorderedAndDeleted) {
   // An edit whose geometry fails (P3 onto P4 makes the semicircle's radius 0) keeps the path.
   EXPECT_FALSE(editPath(state, "P3", [&](PathPlan& p) { p.waypoints[3] = p.waypoints[4]; }));
   EXPECT_CONTAINS(state.status, "P3");
-  EXPECT_TRUE(matricesNear(state.draft.motion->plan.waypoints[3], before.waypoints[3], 0.0));
+  EXPECT_TRUE(matricesNear(state.open.draft.motion->plan.waypoints[3], before.waypoints[3], 0.0));
   EXPECT_FALSE(editPath(state, "P0", [](PathPlan& p) { removeWaypoint(p, 7); }));
 }
 
@@ -142,52 +142,52 @@ TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
   AppState state;
   loadSettled(state, std::string(KINELAB_TEST_DATA) + "/offset-arm-ets.yaml");
   ASSERT_TRUE(state.ready()) << state.status;
-  ASSERT_TRUE(state.draft.robot.ets);
-  EXPECT_FALSE(state.draft.robot.table);
-  const Robot before = state.document->robot;
+  ASSERT_TRUE(state.open.draft.robot.ets);
+  EXPECT_FALSE(state.open.draft.robot.table);
+  const Robot before = state.open.document->robot;
   const Eigen::VectorXd q = before.midConfiguration();
   // tx(400 mm) -> tx(500 mm): the tool moves by 0.1 m along the frame that factor acts in.
-  ElementaryTransform& reach = (*state.draft.robot.ets)[3];
+  ElementaryTransform& reach = (*state.open.draft.robot.ets)[3];
   ASSERT_FALSE(reach.rotation);
   ASSERT_NEAR(reach.value, 0.4, 1e-12);
   reach.value = 0.5;
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
-  EXPECT_TRUE(state.draft_fault.message.empty()) << state.draft_fault.message;
-  const double moved = (forwardKinematics(state.document->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
+  EXPECT_TRUE(state.open.draft_fault.message.empty()) << state.open.draft_fault.message;
+  const double moved = (forwardKinematics(state.open.document->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
   EXPECT_NEAR(moved, 0.1, 1e-12);
   // Turning joint c's factor from ty into Rz makes c revolute; a NaN value is refused by name.
-  ElementaryTransform& slide = (*state.draft.robot.ets)[5];
+  ElementaryTransform& slide = (*state.open.draft.robot.ets)[5];
   ASSERT_TRUE(slide.isJoint());
   slide.rotation = true;
-  state.draft.robot.joints[slide.joint].type = JointType::Revolute;
+  state.open.draft.robot.joints[slide.joint].type = JointType::Revolute;
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
-  EXPECT_TRUE(state.document->robot.joints()[2].isRevolute()) << state.draft_fault.message;
-  (*state.draft.robot.ets)[1].value = std::nan("");
+  EXPECT_TRUE(state.open.document->robot.joints()[2].isRevolute()) << state.open.draft_fault.message;
+  (*state.open.draft.robot.ets)[1].value = std::nan("");
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
-  EXPECT_CONTAINS(state.draft_fault.message, "transform 2:");
-  EXPECT_TRUE(state.draft_fault.at(RobotError::Part::Transform, 1));
-  EXPECT_TRUE(state.document->robot.joints()[2].isRevolute());  // the last good robot stays
+  EXPECT_CONTAINS(state.open.draft_fault.message, "transform 2:");
+  EXPECT_TRUE(state.open.draft_fault.at(RobotError::Part::Transform, 1));
+  EXPECT_TRUE(state.open.document->robot.joints()[2].isRevolute());  // the last good robot stays
 }
 
 TEST(AppState, ConvertingTheConventionKeepsTheToolAndTheMeshesWhereTheyWere) {
   AppState state;
   loadSettled(state, "seed-inverse-ik-start");
-  const SceneResults before = *state.results;
-  state.draft.robot = draftOf(withOtherDhConvention(state.document->robot));
+  const SceneResults before = *state.open.results;
+  state.open.draft.robot = draftOf(withOtherDhConvention(state.open.document->robot));
   state.queueChange(kRobotPart, "convert to modified");
   applySettled(state);
-  ASSERT_EQ(state.document->robot.dh()->convention, DhConvention::Modified);
+  ASSERT_EQ(state.open.document->robot.dh()->convention, DhConvention::Modified);
   EXPECT_LT(std::abs(run(state).rms_error_after_settling - before.run->rms_error_after_settling), 1e-12);
   // Every mesh is placed on its new link frame so that it stays where it was (the files are not read again).
   const Eigen::VectorXd q = before.document->robot.midConfiguration();
-  const FrameSet old_frames = linkFrames(before.document->robot, q), new_frames = linkFrames(state.document->robot, q);
-  ASSERT_EQ(state.results->link_meshes->size(), before.link_meshes->size());
+  const FrameSet old_frames = linkFrames(before.document->robot, q), new_frames = linkFrames(state.open.document->robot, q);
+  ASSERT_EQ(state.open.results->link_meshes->size(), before.link_meshes->size());
   for (std::size_t i = 0; i < before.link_meshes->size(); ++i) {
     const LinkMesh& was = (*before.link_meshes)[i];
-    const LinkMesh& is = (*state.results->link_meshes)[i];
+    const LinkMesh& is = (*state.open.results->link_meshes)[i];
     EXPECT_EQ(is.mesh, was.mesh) << "mesh " << i << " was read again";
     const Eigen::Matrix4d world_was = old_frames.link[was.link].matrix() * was.link_T_mesh.cast<double>();
     const Eigen::Matrix4d world_is = new_frames.link[is.link].matrix() * is.link_T_mesh.cast<double>();
@@ -201,29 +201,29 @@ TEST(AppState, UnknownSubjectSaysSoAndKeepsWhatWasShown) {
   loadSubject(state, "no-such-scene", 1.5);
   EXPECT_EQ(state.status_severity, Severity::Error);
   EXPECT_CONTAINS(state.status, "no-such-scene");
-  EXPECT_EQ(state.subject, "seed-inverse");
+  EXPECT_EQ(state.open.subject, "seed-inverse");
   EXPECT_TRUE(state.ready());
 }
 
 TEST(AppState, ADtThatWouldOverflowTheLogIsRefusedAtOnceAndTheLastRunStays) {
   AppState state;
   loadSettled(state, "seed-inverse-ik-start");
-  const auto results = state.results;
-  state.draft.motion->clik.dt = 1e-9;  // what a typed dt used to reach: 4e10 rows
+  const auto results = state.open.results;
+  state.open.draft.motion->clik.dt = 1e-9;  // what a typed dt used to reach: 4e10 rows
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
   EXPECT_CONTAINS(state.status, "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000");
   EXPECT_EQ(state.status_severity, Severity::Error);  // the edit was refused
-  EXPECT_EQ(state.results, results) << "nothing was recomputed";
+  EXPECT_EQ(state.open.results, results) << "nothing was recomputed";
   EXPECT_EQ(run(state).log.rows, 40001);
-  EXPECT_DOUBLE_EQ(state.draft.motion->clik.dt, 1e-3) << "the panel shows the dt the run uses";
+  EXPECT_DOUBLE_EQ(state.open.draft.motion->clik.dt, 1e-3) << "the panel shows the dt the run uses";
 }
 
 TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
   // Files and the command line refuse K dt >= 2; the app runs it so that a class can watch it.
   AppState state;
   loadSettled(state, "seed-inverse-ik-start");
-  state.draft.motion->clik.gain.fill(2500.0);
+  state.open.draft.motion->clik.gain.fill(2500.0);
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
   EXPECT_CONTAINS(state.status, "(gain for x times dt is 2.5: Euler integration is unstable for K dt >= 2)");
@@ -285,56 +285,56 @@ TEST(AppState, TheStatusColourMeansSeverityAndTheCaptionFollowsAnEdit) {
   EXPECT_EQ(state.status_severity, Severity::Info) << state.status;
   loadSettled(state, "seed-inverse");  // the seed's singular start: joints leave their limits
   EXPECT_EQ(state.status_severity, Severity::Warning) << state.status;
-  EXPECT_EQ(state.document->description, "Seed path, seed start, pseudo-inverse CLIK with K = 500/s");
-  state.draft.motion->clik.method = ClikMethod::Transpose;
-  state.draft.motion->clik.gain.fill(200.0);
+  EXPECT_EQ(state.open.document->description, "Seed path, seed start, pseudo-inverse CLIK with K = 500/s");
+  state.open.draft.motion->clik.method = ClikMethod::Transpose;
+  state.open.draft.motion->clik.gain.fill(200.0);
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
   // The file's "pseudo-inverse ... K = 500/s" would now be false: the caption says what runs.
-  EXPECT_EQ(state.document->description, "edited: transpose CLIK with K = 200/s, dt = 1 ms");
+  EXPECT_EQ(state.open.document->description, "edited: transpose CLIK with K = 200/s, dt = 1 ms");
   state.queue(ActionKind::Undo);
   applySettled(state);
-  EXPECT_EQ(state.document->description, "Seed path, seed start, pseudo-inverse CLIK with K = 500/s");
+  EXPECT_EQ(state.open.document->description, "Seed path, seed start, pseudo-inverse CLIK with K = 500/s");
 }
 
 TEST(AppState, UndoAndRedoWalkTheDocumentEditsAndADragIsOneStep) {
   AppState state;
   loadSettled(state, "seed-inverse-ik-start");
-  const auto loaded = state.document;
+  const auto loaded = state.open.document;
   // A drag over three frames of the gain slider, then a D-H edit.
   for (int frame = 0; frame < 3; ++frame) {
-    state.draft.motion->clik.gain.fill(600.0 + 100.0 * frame);
+    state.open.draft.motion->clik.gain.fill(600.0 + 100.0 * frame);
     state.queueChange(kClikPart, "CLIK options", frame > 0);
     applyPending(state, 1.5);
   }
-  const auto dragged = state.document;
-  state.draft.robot.table->rows[0].a = 0.55;
+  const auto dragged = state.open.document;
+  state.open.draft.robot.table->rows[0].a = 0.55;
   state.queueChange(kRobotPart, "D-H table");
   applySettled(state);
-  EXPECT_EQ(state.history.undoLabel(), "D-H table");
+  EXPECT_EQ(state.open.history.undoLabel(), "D-H table");
   state.queue(ActionKind::Undo);
   applySettled(state);
-  EXPECT_EQ(state.document, dragged);
-  EXPECT_DOUBLE_EQ(state.draft.robot.table->rows[0].a, 0.5) << "the draft follows the undo";
-  EXPECT_EQ(state.results->document, dragged);
-  EXPECT_EQ(state.history.redoLabel(), "D-H table");
+  EXPECT_EQ(state.open.document, dragged);
+  EXPECT_DOUBLE_EQ(state.open.draft.robot.table->rows[0].a, 0.5) << "the draft follows the undo";
+  EXPECT_EQ(state.open.results->document, dragged);
+  EXPECT_EQ(state.open.history.redoLabel(), "D-H table");
   state.queue(ActionKind::Undo);  // the whole drag at once
   applySettled(state);
-  EXPECT_EQ(state.document, loaded);
-  EXPECT_DOUBLE_EQ(state.document->motion->clik.gain[0], 500.0);
-  EXPECT_TRUE(state.history.undoLabel().empty());
+  EXPECT_EQ(state.open.document, loaded);
+  EXPECT_DOUBLE_EQ(state.open.document->motion->clik.gain[0], 500.0);
+  EXPECT_TRUE(state.open.history.undoLabel().empty());
   state.queue(ActionKind::Redo);
   state.queue(ActionKind::Redo);
   applySettled(state);
-  EXPECT_DOUBLE_EQ(state.document->robot.dh()->rows[0].a, 0.55);
-  EXPECT_DOUBLE_EQ(state.document->motion->clik.gain[0], 800.0);
+  EXPECT_DOUBLE_EQ(state.open.document->robot.dh()->rows[0].a, 0.55);
+  EXPECT_DOUBLE_EQ(state.open.document->motion->clik.gain[0], 800.0);
   // A new edit after an undo forgets what could be redone.
   state.queue(ActionKind::Undo);
   applyPending(state, 1.5);
-  state.draft.motion->clik.gain.fill(700.0);
+  state.open.draft.motion->clik.gain.fill(700.0);
   state.queueChange(kClikPart, "CLIK options");
   applySettled(state);
-  EXPECT_TRUE(state.history.redoLabel().empty());
+  EXPECT_TRUE(state.open.history.redoLabel().empty());
 }
 
 TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
@@ -343,10 +343,10 @@ TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
   AppState state;
   loadSettled(state, "seed-inverse");
   for (int i = 0; i < 20; ++i) {
-    state.draft.robot.table->rows[0].a = 0.5 + 0.002 * i;
+    state.open.draft.robot.table->rows[0].a = 0.5 + 0.002 * i;
     state.queueChange(kRobotPart, "D-H table", i > 0);
     applyPending(state, 1.5);  // no waiting: the worker may be anywhere
-    const SceneResults& shown = *state.results;
+    const SceneResults& shown = *state.open.results;
     const ClikLog& log = shown.run->log;
     Eigen::VectorXd q(4);
     for (int j = 0; j < 4; ++j) q[j] = log.joint(20000, j);
@@ -354,8 +354,8 @@ TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
     ASSERT_TRUE(matricesNear(forwardKinematics(shown.document->robot, q).translation(), logged, 1e-12)) << "edit " << i;
   }
   settle(state);
-  EXPECT_EQ(state.results->document, state.document);
-  EXPECT_DOUBLE_EQ(state.results->document->robot.dh()->rows[0].a, 0.538);
+  EXPECT_EQ(state.open.results->document, state.open.document);
+  EXPECT_DOUBLE_EQ(state.open.results->document->robot.dh()->rows[0].a, 0.538);
 }
 
 /// The seed SCARA with a workspace of 5M samples coloured by manipulability: seconds of work.
@@ -454,24 +454,24 @@ TEST(PathAuthoring, TheTrackedTaskIsWhatTheArmCanDo) {
 TEST(AppState, ANewPathOnABarePumaStartsAtTheToolAndTracksTheFullPose) {
   AppState state;
   loadSettled(state, "puma560");
-  ASSERT_FALSE(state.document->motion);
-  const Eigen::Isometry3d tool = forwardKinematics(state.document->robot, shownConfiguration(state));
+  ASSERT_FALSE(state.open.document->motion);
+  const Eigen::Isometry3d tool = forwardKinematics(state.open.document->robot, shownConfiguration(state));
   state.queue(ActionKind::NewPath);
   applySettled(state);
-  ASSERT_TRUE(state.document->motion) << state.status;
+  ASSERT_TRUE(state.open.document->motion) << state.status;
   const PathPlan& plan = motion(state).plan;
   ASSERT_EQ(plan.waypoints.size(), 2u);
   EXPECT_TRUE(matricesNear(plan.waypoints[0], tool.translation(), 1e-12));
   ASSERT_EQ(plan.rotations.size(), 2u);
   EXPECT_TRUE(matricesNear(plan.rotations[1], tool.linear(), 1e-12)) << "the tool's orientation is held";
   EXPECT_EQ(motion(state).clik.task, (TaskSelection{true, true, true, true, true, true}));
-  ASSERT_TRUE(state.results->run);
+  ASSERT_TRUE(state.open.results->run);
   EXPECT_TRUE(run(state).stop_reason.empty()) << run(state).stop_reason;
   EXPECT_LT(run(state).rms_error_after_settling, 1e-6);
   // Undo takes the path back: the bare robot again.
   state.queue(ActionKind::Undo);
   applySettled(state);
-  EXPECT_FALSE(state.document->motion);
+  EXPECT_FALSE(state.open.document->motion);
 }
 
 TEST(AppState, AWaypointFromTheJoggedPoseACircleAndASaveThatReadsBack) {
@@ -482,7 +482,7 @@ TEST(AppState, AWaypointFromTheJoggedPoseACircleAndASaveThatReadsBack) {
   // Jog the arm elsewhere, and add the waypoint where its tool is now.
   startJogging(state);
   state.view.pose << 0.3, 0.4, -0.5, 0.2, 0.6, -0.1;
-  const Eigen::Isometry3d jogged = forwardKinematics(state.document->robot, state.view.pose);
+  const Eigen::Isometry3d jogged = forwardKinematics(state.open.document->robot, state.view.pose);
   ASSERT_TRUE(addWaypoint(state, jogged.translation(), jogged.linear())) << state.status;
   applySettled(state);
   const PathPlan& plan = motion(state).plan;
@@ -515,7 +515,7 @@ TEST(AppState, ASCARAsNewPathCarriesItsToolAngleAndAPlanarArmsStaysInItsPlane) {
   loadSettled(state, "seed-scara");
   state.queue(ActionKind::NewPath);
   applySettled(state);
-  ASSERT_TRUE(state.document->motion);
+  ASSERT_TRUE(state.open.document->motion);
   EXPECT_EQ(motion(state).plan.tool_angles.size(), 2u);
   EXPECT_TRUE(run(state).stop_reason.empty()) << run(state).stop_reason;
   loadSettled(state, "planar-2r");
@@ -523,7 +523,7 @@ TEST(AppState, ASCARAsNewPathCarriesItsToolAngleAndAPlanarArmsStaysInItsPlane) {
   state.view.pose << 0.3, 0.8;  // off the stretched (singular) rest pose, as a user would jog first
   state.queue(ActionKind::NewPath);
   applySettled(state);
-  ASSERT_TRUE(state.document->motion);
+  ASSERT_TRUE(state.open.document->motion);
   EXPECT_TRUE(motion(state).plan.rotations.empty());
   EXPECT_DOUBLE_EQ(motion(state).plan.waypoints[1].z(), 0.0);
   EXPECT_LT(run(state).rms_error_after_settling, 1e-6);
@@ -534,24 +534,24 @@ TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
   loadSettled(state, "seed-inverse");
   queueDroppedFiles(state, {dataFile("ur5-like.urdf")});
   applySettled(state);
-  ASSERT_EQ(state.document->robot.name(), "ur5-like") << state.status;
-  EXPECT_EQ(state.file_box, dataFile("ur5-like.urdf"));
-  ASSERT_TRUE(state.results->derived_table) << "the results derive the table of a robot without one";
-  const std::optional<DerivedTable> table = *state.results->derived_table;
+  ASSERT_EQ(state.open.document->robot.name(), "ur5-like") << state.status;
+  EXPECT_EQ(state.panels.file_box, dataFile("ur5-like.urdf"));
+  ASSERT_TRUE(state.open.results->derived_table) << "the results derive the table of a robot without one";
+  const std::optional<DerivedTable> table = *state.open.results->derived_table;
   ASSERT_TRUE(table && table->derived) << (table ? table->error : "no table");
   EXPECT_EQ(table->origin, "derived from URDF");
   EXPECT_LT(table->difference.position, 1e-12);
   EXPECT_LT(table->difference.rotation, 1e-12);
   EXPECT_EQ(table->difference.samples, 1000);
   // "use this table": the robot becomes its D-H description, with the same FK; undo goes back.
-  state.draft.robot = draftOf(table->derived->robot);
+  state.open.draft.robot = draftOf(table->derived->robot);
   state.queueChange(kRobotPart, "D-H table derived");
   applySettled(state);
-  ASSERT_TRUE(state.document->robot.dh().has_value()) << state.draft_fault.message;
-  EXPECT_FALSE(deriveTable(state.document->robot)) << "a robot with its own table needs none derived";
-  EXPECT_FALSE(state.results->derived_table);
+  ASSERT_TRUE(state.open.document->robot.dh().has_value()) << state.open.draft_fault.message;
+  EXPECT_FALSE(deriveTable(state.open.document->robot)) << "a robot with its own table needs none derived";
+  EXPECT_FALSE(state.open.results->derived_table);
   const Robot urdf = loadRobot(dataFile("ur5-like.urdf"));
-  EXPECT_LT(largestFkDifference(urdf, state.document->robot).position, 1e-12);
+  EXPECT_LT(largestFkDifference(urdf, state.open.document->robot).position, 1e-12);
   // Saved as URDF, it reads back the same.
   const std::string saved = (std::filesystem::temp_directory_path() / "kinelab-app-saved.urdf").string();
   state.queue(ActionKind::SaveRobot, saved);
@@ -561,7 +561,7 @@ TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
   // Several files: the first loads, the others are named as left alone.
   queueDroppedFiles(state, {"seed-scara", "panda"});
   applySettled(state);
-  EXPECT_EQ(state.document->robot.name(), "seed-scara");
+  EXPECT_EQ(state.open.document->robot.name(), "seed-scara");
   EXPECT_EQ(state.status, "loaded seed-scara; 1 more dropped file(s) left alone: one robot or scene at a time");
   EXPECT_EQ(state.status_severity, Severity::Warning);
 }

@@ -79,7 +79,7 @@ AppFrame::AppFrame(Platform& platform, GLFWwindow* window, const UiSettings& set
 PaneRequest AppFrame::paneRequest(const AppState& state, float width, float height) const {
   // One line: the font's height with the frame padding above and below (ImGui's frame height).
   const float font = ImGui::GetIO().Fonts->Fonts.empty() ? 16.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize;
-  const bool has_run = state.results ? state.results->run != nullptr : !state.document || state.document->motion.has_value();
+  const bool has_run = state.open.results ? state.open.results->run != nullptr : !state.open.document || state.open.document->motion.has_value();
   return {width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation};
 }
 
@@ -100,8 +100,8 @@ Eigen::Vector2f viewportPixel(const Camera& camera, const Eigen::Vector3d& p, fl
 }
 
 /// The draggable points of the path: its waypoints, then the via points of its three-point arcs.
-std::vector<std::pair<AppState::DragHandle, Eigen::Vector3d>> dragHandles(const PathPlan& plan) {
-  std::vector<std::pair<AppState::DragHandle, Eigen::Vector3d>> handles;
+std::vector<std::pair<PanelState::DragHandle, Eigen::Vector3d>> dragHandles(const PathPlan& plan) {
+  std::vector<std::pair<PanelState::DragHandle, Eigen::Vector3d>> handles;
   for (std::size_t i = 0; i < plan.waypoints.size(); ++i) handles.push_back({{false, i}, plan.waypoints[i]});
   for (std::size_t i = 0; i < plan.segments.size(); ++i)
     if (plan.segments[i].kind == SegmentKind::ThreePointArc) handles.push_back({{true, i}, plan.segments[i].via});
@@ -115,12 +115,12 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
   ImGuiIO& io = ImGui::GetIO();
   const Camera& camera = state.view.camera;
   auto toScreen = [&](const Eigen::Vector3d& p) { return viewportPixel(camera, p, x, y, width, height); };
-  const PathPlan& plan = state.draft.motion->plan;
+  const PathPlan& plan = state.open.draft.motion->plan;
   const Eigen::Vector2f mouse(io.MousePos.x, io.MousePos.y);
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     for (const auto& [handle, point] : dragHandles(plan))
-      if ((toScreen(point) - mouse).norm() < 10.0f * state.settings.ui_scale) state.dragged = handle;
-    if (!state.dragged && io.KeyShift) {
+      if ((toScreen(point) - mouse).norm() < 10.0f * state.settings.ui_scale) state.panels.dragged = handle;
+    if (!state.panels.dragged && io.KeyShift) {
       const Eigen::Vector2f ndc(2.0f * (mouse.x() - x) / width - 1.0f, 1.0f - 2.0f * (mouse.y() - y) / height);
       const Eigen::Matrix4f view_projection = projectionMatrix(camera, width / std::max(height, 1.0f), 10.0) * viewMatrix(camera);
       if (const auto point = pointInViewPlane(view_projection, ndc, cameraPose(camera).forward, plan.waypoints.back()))
@@ -128,20 +128,20 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
       return true;  // the click was the waypoint's, not the camera's
     }
   }
-  if (state.dragged && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+  if (state.panels.dragged && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
     const CameraPose pose = cameraPose(camera);
     const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
     const Eigen::Vector3d move = metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
     const bool continuing = !ImGui::IsMouseClicked(ImGuiMouseButton_Left);
-    const std::size_t i = state.dragged->index;
-    if (!state.dragged->via) {
+    const std::size_t i = state.panels.dragged->index;
+    if (!state.panels.dragged->via) {
       moveWaypoint(state, i, plan.waypoints[i] + move, continuing);
     } else {
       const Eigen::Vector3d via = plan.segments[i].via + move;
       editPath(state, "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1), [&](PathPlan& p) { p.segments.at(i).via = via; }, continuing);
     }
   }
-  return state.dragged.has_value();
+  return state.panels.dragged.has_value();
 }
 
 /// Orbit with the left button (leaving a fixed view for the orbit camera), pan with the right or
@@ -177,7 +177,7 @@ void handleKeys(AppState& state) {
         camera.projection = defaultProjection(camera.view);
       }
     }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && state.results->run) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && state.open.results->run) {
       state.view.playing = !state.view.playing;
       state.view.jogging = false;
     }
@@ -196,24 +196,24 @@ void handleKeys(AppState& state) {
 
 void AppFrame::handleViewportInput(AppState& state, float x, float y, float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
-  if (state.record_places) {
-    state.places["view"] = {x, y, x + width, y + height};
-    if (state.draft.motion) {
-      const auto& waypoints = state.draft.motion->plan.waypoints;
+  if (state.hooks.record_places) {
+    state.hooks.places["view"] = {x, y, x + width, y + height};
+    if (state.open.draft.motion) {
+      const auto& waypoints = state.open.draft.motion->plan.waypoints;
       for (std::size_t i = 0; i < waypoints.size(); ++i) {
         const Eigen::Vector2f at = viewportPixel(state.view.camera, waypoints[i], x, y, width, height);
-        state.places["waypoint P" + std::to_string(i)] = {at.x(), at.y(), at.x(), at.y()};
+        state.hooks.places["waypoint P" + std::to_string(i)] = {at.x(), at.y(), at.x(), at.y()};
       }
       // A pixel where the origin shows: the window test Shift+clicks around it to add waypoints.
       const Eigen::Vector2f origin = viewportPixel(state.view.camera, Eigen::Vector3d::Zero(), x, y, width, height);
-      state.places["view origin"] = {origin.x(), origin.y(), origin.x(), origin.y()};
+      state.hooks.places["view origin"] = {origin.x(), origin.y(), origin.x(), origin.y()};
     }
   }
   const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
   const bool mouse_here = !io.WantCaptureMouse && inside;
   bool dragging = false;
-  if (mouse_here && state.view.camera.view != ViewKind::Orbit && state.draft.motion) dragging = dragWaypoints(state, x, y, width, height);
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.dragged.reset();
+  if (mouse_here && state.view.camera.view != ViewKind::Orbit && state.open.draft.motion) dragging = dragWaypoints(state, x, y, width, height);
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.panels.dragged.reset();
   // A click in the view takes the keyboard back from the panels (view keys, space to play).
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
     ImGui::SetWindowFocus(nullptr);
@@ -235,7 +235,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
     draft_warm_ = false;
   }
   const ViewState& view = state.view;
-  const ViewKey key{state.results->stamp, state.results->document->stamps.loaded, view.camera, view.time, view.jogging,
+  const ViewKey key{state.open.results->stamp, state.open.results->document->stamps.loaded, view.camera, view.time, view.jogging,
                     view.jogging ? view.pose : Eigen::VectorXd(), view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
                     view.text_scale, view.dark, width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
@@ -246,9 +246,9 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   const bool draft = changed && drawn_.loaded == key.loaded && !(key == same_time);
   // The antialiased picture replaces a draft once the view holds still and no recompute is under
   // way (between a drag's results the view holds still for a frame or two: that is no pause).
-  const bool settled = !changed && draft_shown_ && !state.worker.busy() && state.pending.empty();
+  const bool settled = !changed && draft_shown_ && !state.open.worker.busy() && state.pending.empty();
   if (changed || settled) {
-    const Scene scene = frameScene(*state.results, view, draft ? SceneDetail::Preview : SceneDetail::Full);
+    const Scene scene = frameScene(*state.open.results, view, draft ? SceneDetail::Preview : SceneDetail::Full);
     if (!draft_warm_) {  // the rasteriser compiles its single-sample variants now, not in the first drag
       draft_target_->bind();
       renderer_.draw(scene, width, height);
@@ -294,12 +294,12 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().WindowPadding.x, 0.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
-  if (state.show_timings) {
-    ImGui::TextDisabled("frame %5.1f ms | results %5.1f ms |", frame_ms_, state.worker.lastComputeMs());
+  if (state.hooks.show_timings) {
+    ImGui::TextDisabled("frame %5.1f ms | results %5.1f ms |", frame_ms_, state.open.worker.lastComputeMs());
     ImGui::SameLine();
   }
   // What the views show lags the document while the worker computes: said, never hidden.
-  if (state.worker.busy()) {
+  if (state.open.worker.busy()) {
     ImGui::TextDisabled("recomputing...");
     ImGui::SameLine();
   }
@@ -314,7 +314,7 @@ Image AppFrame::screenshot(const AppState& state, ActionKind kind) const {
   if (kind == ActionKind::ViewScreenshot) return cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]);
   if (kind != ActionKind::PlotScreenshot) return capture();
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;  // window px to framebuffer px
-  const std::array<float, 4>& box = state.plot_box;
+  const std::array<float, 4>& box = state.panels.plot_box;
   return cropped(capture(), static_cast<int>(box[0] * scale.x), static_cast<int>(box[1] * scale.y),
                  static_cast<int>((box[2] - box[0]) * scale.x), static_cast<int>((box[3] - box[1]) * scale.y));
 }
@@ -387,14 +387,14 @@ void AppFrame::frame(AppState& state, double dt) {
     // Laid out after the actions: a load may add or drop the run, and with it the plot pane.
     const PaneRequest request = paneRequest(state, io.DisplaySize.x, io.DisplaySize.y);
     const PaneLayout panes = layoutPanes(state.settings.panes, request);
-    if (!state.results) {  // the first results of the first document are not in yet
+    if (!state.open.results) {  // the first results of the first document are not in yet
       drawStatusLine(state, panes.status);
       frame_open = false;
       imgui_.render();
       return;
     }
     if (state.view.playing) {
-      const double duration = documentDuration(*state.results->document);
+      const double duration = documentDuration(*state.open.results->document);
       state.view.time = std::min(state.view.time + dt * state.view.speed, duration);
       if (state.view.time >= duration) state.view.playing = false;
     }

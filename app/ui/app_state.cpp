@@ -42,7 +42,7 @@ DocumentDraft draftOf(const SceneDocument& document) { return {draftOf(document.
 namespace {
 
 void summariseRun(AppState& state) {
-  const SceneResults& r = *state.results;
+  const SceneResults& r = *state.open.results;
   if (!r.run) return;
   const ClikOptions& clik = r.document->motion->clik;
   // The app runs an unstable gain (files and the command line refuse one) so that a class can
@@ -65,82 +65,82 @@ void summariseRun(AppState& state) {
 
 /// What a newly loaded document's first results settle: the camera, the Cartesian jog target.
 void frameLoaded(AppState& state) {
-  const SceneResults& r = *state.results;
+  const SceneResults& r = *state.open.results;
   state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect);
-  state.jog_target = jogTargetAt(forwardKinematics(r.document->robot, shownConfiguration(state)));
+  state.panels.jog_target = jogTargetAt(forwardKinematics(r.document->robot, shownConfiguration(state)));
   state.frame_camera = false;
-  state.say("loaded " + state.subject);
+  state.say("loaded " + state.open.subject);
 }
 
 /// Takes the worker's newest results when they are new.
 void adoptResults(AppState& state) {
-  std::shared_ptr<const SceneResults> latest = state.worker.latest();
-  if (!latest || latest == state.results) return;
-  const bool new_run = !state.results || latest->run != state.results->run;
-  state.results = std::move(latest);
+  std::shared_ptr<const SceneResults> latest = state.open.worker.latest();
+  if (!latest || latest == state.open.results) return;
+  const bool new_run = !state.open.results || latest->run != state.open.results->run;
+  state.open.results = std::move(latest);
   const bool loaded = state.frame_camera && state.ready();
   if (loaded) frameLoaded(state);
-  if (!state.results->problems.empty()) {
+  if (!state.open.results->problems.empty()) {
     std::string text;
-    for (const std::string& problem : state.results->problems) text += (text.empty() ? "" : "; ") + problem;
+    for (const std::string& problem : state.open.results->problems) text += (text.empty() ? "" : "; ") + problem;
     state.say(text, Severity::Error);
   } else if (new_run) {
     summariseRun(state);
   }
-  if (loaded && !state.load_note.empty()) {  // after whatever the first results said
-    state.say(state.status + state.load_note, std::max(state.status_severity, Severity::Warning));
-    state.load_note.clear();
+  if (loaded && !state.open.load_note.empty()) {  // after whatever the first results said
+    state.say(state.status + state.open.load_note, std::max(state.status_severity, Severity::Warning));
+    state.open.load_note.clear();
   }
 }
 
 /// Makes `document` the committed one and asks for its results.
 void commit(AppState& state, std::shared_ptr<const SceneDocument> document) {
-  state.document = std::move(document);
-  state.worker.request(state.document);
+  state.open.document = std::move(document);
+  state.open.worker.request(state.open.document);
 }
 
 /// The draft's `parts` into a new document; refused (the document stays, the status or the table
 /// says why) when the robot does not build or CLIK would refuse the options.
 void changeDocument(AppState& state, const Action& action) {
-  const SceneDocument& current = *state.document;
+  const SceneDocument& current = *state.open.document;
   SceneDocument next = current;
   if (action.parts & kRobotPart) {
     // A refused draft is shown next to the table with its row marked; the last good robot stays.
     try {
-      next.robot = robotFromDraft(state.draft.robot, current.robot);
+      next.robot = robotFromDraft(state.open.draft.robot, current.robot);
     } catch (const RobotError& e) {
-      state.draft_fault = {e.what(), e.part(), e.index()};
+      state.open.draft_fault = {e.what(), e.part(), e.index()};
       return;
     } catch (const std::exception& e) {
-      state.draft_fault = {e.what()};
+      state.open.draft_fault = {e.what()};
       return;
     }
-    state.draft_fault = {};
+    state.open.draft_fault = {};
     next.stamps.robot = freshStamp();
     next.robot_reference.clear();  // no longer the preset or file it was loaded from
     next.robot_tip.clear();
   }
-  if (next.motion && state.draft.motion) {
+  if (next.motion && state.open.draft.motion) {
     if (action.parts & kPathPart) {
-      next.motion->plan = state.draft.motion->plan;
-      next.motion->path = state.draft.motion->path;
+      next.motion->plan = state.open.draft.motion->plan;
+      next.motion->path = state.open.draft.motion->path;
       next.stamps.path = freshStamp();
     }
     if (action.parts & kClikPart) {
-      next.motion->clik = state.draft.motion->clik;
+      next.motion->clik = state.open.draft.motion->clik;
       next.stamps.clik = freshStamp();
     }
     if (const std::string problem = clikOptionsProblem(next.robot, next.motion->path, next.motion->clik); !problem.empty()) {
       state.say(problem, Severity::Error);
-      state.draft.motion = current.motion;  // the panels show what the run uses
+      state.open.draft.motion = current.motion;  // the panels show what the run uses
       return;
     }
   }
   // The file's description may no longer be true of an edited robot, path or run: the caption says what it now is.
   if (action.parts & (kRobotPart | kPathPart | kClikPart)) next.description = editedDescription(next);
-  if (action.parts & (kWorkspacePart | kDisplayPart)) next.display = state.draft.display;
+  if (action.parts & (kWorkspacePart | kDisplayPart)) next.display = state.open.draft.display;
   if (action.parts & kWorkspacePart) next.stamps.workspace = freshStamp();
-  state.history.record(state.document, action.text, action.continuing);
+  state.open.history.record(state.open.document, action.text, action.continuing);
   commit(state, std::make_shared<const SceneDocument>(std::move(next)));
 }
 
@@ -154,7 +154,7 @@ void restore(AppState& state, std::shared_ptr<const SceneDocument> document, con
 
 void exportLog(AppState& state, const std::string& path) {
   settle(state);  // the log of what the document says now, not of the run before an edit
-  const std::shared_ptr<const ClikResult>& run = state.results->run;
+  const std::shared_ptr<const ClikResult>& run = state.open.results->run;
   if (!run) {
     state.say("no CLIK run to export: load a scene", Severity::Warning);
     return;
@@ -165,7 +165,7 @@ void exportLog(AppState& state, const std::string& path) {
 
 void exportCloud(AppState& state, const std::string& path) {
   settle(state);
-  const std::shared_ptr<const WorkspaceCloud>& cloud = state.results->workspace;
+  const std::shared_ptr<const WorkspaceCloud>& cloud = state.open.results->workspace;
   if (!cloud) {
     state.say("no workspace sampled: switch it on in the Workspace panel", Severity::Warning);
     return;
@@ -175,24 +175,24 @@ void exportCloud(AppState& state, const std::string& path) {
 }
 
 void keepComparison(AppState& state) {
-  if (!state.results->run) return;
-  const ClikOptions& clik = state.results->document->motion->clik;
-  state.comparison = state.results->run->log;
-  state.comparison_label = std::string(clikMethodName(clik.method)) + ", K = " + std::to_string(static_cast<int>(clik.gain[0])) + "/s";
-  state.comparisonChanged();
+  if (!state.open.results->run) return;
+  const ClikOptions& clik = state.open.results->document->motion->clik;
+  state.panels.comparison = state.open.results->run->log;
+  state.panels.comparison_label = std::string(clikMethodName(clik.method)) + ", K = " + std::to_string(static_cast<int>(clik.gain[0])) + "/s";
+  state.panels.comparisonChanged();
 }
 
 /// A new path from where the tool is shown, one undo step: the run starts there, at t = 0.
 void newPath(AppState& state) {
-  SceneDocument next = *state.document;
+  SceneDocument next = *state.open.document;
   next.motion = newPathAt(next.robot, shownConfiguration(state));
   next.stamps.path = freshStamp();
   next.stamps.clik = freshStamp();
-  if (!state.document->motion) next.name = next.robot.name() + " path";
+  if (!state.open.document->motion) next.name = next.robot.name() + " path";
   next.description = editedDescription(next);
   for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) next.display.options[item] = true;
-  state.history.record(state.document, "new path", false);
-  state.draft = draftOf(next);
+  state.open.history.record(state.open.document, "new path", false);
+  state.open.draft = draftOf(next);
   state.view.jogging = false;
   state.view.time = 0.0;
   state.view.target.reset();
@@ -205,13 +205,13 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::Load: loadSubject(state, action.text, aspect); return;
     case ActionKind::ChangeDocument: changeDocument(state, action); return;
     case ActionKind::Undo: {
-      const std::string label = state.history.undoLabel();
-      restore(state, state.history.undo(state.document), "undid " + label);
+      const std::string label = state.open.history.undoLabel();
+      restore(state, state.open.history.undo(state.open.document), "undid " + label);
       return;
     }
     case ActionKind::Redo: {
-      const std::string label = state.history.redoLabel();
-      restore(state, state.history.redo(state.document), "redid " + label);
+      const std::string label = state.open.history.redoLabel();
+      restore(state, state.open.history.redo(state.open.document), "redid " + label);
       return;
     }
     case ActionKind::Screenshot:
@@ -222,20 +222,20 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
-      if (isUrdfPath(action.text)) saveUrdfFile(state.document->robot, action.text);
-      else saveRobotFile(state.document->robot, action.text);
+      if (isUrdfPath(action.text)) saveUrdfFile(state.open.document->robot, action.text);
+      else saveRobotFile(state.open.document->robot, action.text);
       state.say("saved the robot to " + action.text);
       return;
     case ActionKind::SaveScene:
-      saveSceneFile(*state.document, action.text);
+      saveSceneFile(*state.open.document, action.text);
       state.say("saved the scene to " + action.text);
       return;
     case ActionKind::NewPath: newPath(state); return;
     case ActionKind::KeepComparison: keepComparison(state); return;
     case ActionKind::DropComparison:
-      state.comparison.reset();
-      state.comparison_label.clear();
-      state.comparisonChanged();
+      state.panels.comparison.reset();
+      state.panels.comparison_label.clear();
+      state.panels.comparisonChanged();
       return;
   }
 }
@@ -244,18 +244,18 @@ void apply(AppState& state, const Action& action, double aspect) {
 
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect) {
   try {
-    auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path, state.urdf));
-    state.subject = name_or_path;
-    state.history.clear();
+    auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path, state.open.urdf));
+    state.open.subject = name_or_path;
+    state.open.history.clear();
     state.view = initialView(*document);
     state.frame_camera = true;
     state.view_aspect = aspect;
-    state.comparison.reset();
-    state.comparisonChanged();
-    state.plot_views.clear();
-    state.ik_message.clear();
-    state.convention_offer.reset();
-    state.dragged.reset();
+    state.panels.comparison.reset();
+    state.panels.comparisonChanged();
+    state.panels.plot_views.clear();
+    state.panels.ik_message.clear();
+    state.open.convention_offer.reset();
+    state.panels.dragged.reset();
     state.say("loading " + name_or_path + " ...");
     replaceDocument(state, std::move(document));
   } catch (const std::exception& e) {
@@ -265,21 +265,21 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
 
 void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths) {
   if (paths.empty()) return;
-  state.file_box = paths.front();
+  state.panels.file_box = paths.front();
   state.queue(ActionKind::Load, paths.front());
   if (paths.size() > 1)
-    state.load_note = "; " + std::to_string(paths.size() - 1) + " more dropped file(s) left alone: one robot or scene at a time";
+    state.open.load_note = "; " + std::to_string(paths.size() - 1) + " more dropped file(s) left alone: one robot or scene at a time";
 }
 
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document) {
-  state.draft = draftOf(*document);
-  state.draft_fault = {};
+  state.open.draft = draftOf(*document);
+  state.open.draft_fault = {};
   commit(state, std::move(document));
 }
 
 void applyPending(AppState& state, double aspect) {
   state.view_aspect = aspect;
-  if (!state.pending.empty() && state.document) {
+  if (!state.pending.empty() && state.open.document) {
     std::vector<Action> actions;
     actions.swap(state.pending);
     for (const Action& action : actions) {
@@ -294,13 +294,13 @@ void applyPending(AppState& state, double aspect) {
 }
 
 void settle(AppState& state) {
-  state.worker.wait();
+  state.open.worker.wait();
   adoptResults(state);
 }
 
 bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit, bool continuing) {
-  if (!state.draft.motion) return false;
-  SceneMotion& motion = *state.draft.motion;
+  if (!state.open.draft.motion) return false;
+  SceneMotion& motion = *state.open.draft.motion;
   PathPlan plan = motion.plan;
   try {
     edit(plan);
@@ -317,7 +317,7 @@ bool editPath(AppState& state, const std::string& what, const std::function<void
 }
 
 bool addWaypoint(AppState& state, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool) {
-  const std::size_t index = state.draft.motion ? state.draft.motion->plan.waypoints.size() : 0;
+  const std::size_t index = state.open.draft.motion ? state.open.draft.motion->plan.waypoints.size() : 0;
   return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { appendWaypoint(plan, point, tool); });
 }
 
@@ -325,7 +325,7 @@ bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& poi
   return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { moveWaypoint(plan, index, point); }, continuing);
 }
 
-Eigen::VectorXd shownConfiguration(const AppState& state) { return shownConfiguration(*state.results, state.view); }
+Eigen::VectorXd shownConfiguration(const AppState& state) { return shownConfiguration(*state.open.results, state.view); }
 
 void startJogging(AppState& state) {
   if (state.view.jogging) return;

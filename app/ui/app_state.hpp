@@ -1,6 +1,7 @@
-// The interactive app's state: the committed document and the draft the panels edit, the results
-// the views show (computed off the frame), the view, and the actions the panels queue. Panels
-// change the draft and queue one action; actions are applied at one point per frame.
+// The interactive app's state, in parts: the open document (committed, drafted, its history and
+// its results computed off the frame), the view, what the panels keep, and the test hooks; then
+// the status line and the actions the panels queue. Panels change the draft and queue one
+// action; actions are applied at one point per frame.
 #pragma once
 
 #include <array>
@@ -92,7 +93,9 @@ struct Action {
 enum class Severity { Info, Warning, Error };
 inline constexpr NameTable<Severity, 3> kSeverityNames{{{{Severity::Info, "info"}, {Severity::Warning, "warning"}, {Severity::Error, "error"}}}};
 
-struct AppState {
+/// The document open in the app: as committed, as the panels are drafting it, its undo history,
+/// and its results computed off the frame.
+struct OpenDocument {
   std::string subject;  ///< what was loaded
   std::shared_ptr<const SceneDocument> document;  ///< committed; the worker computes its results
   DocumentDraft draft;
@@ -101,16 +104,19 @@ struct AppState {
   DocumentHistory history;
   ResultsWorker worker;
   std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete
-  ViewState view;
-  bool frame_camera = false;  ///< frame the camera on the first results of a newly loaded document
-  double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
+  UrdfOptions urdf;       ///< how URDF files are read (gui --tip, --package-path)
+  std::string load_note;  ///< a warning said with the next "loaded" (files dropped but not opened)
+  /// True once the views have results of the loaded document (before that, only its name is shown).
+  bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
+};
 
-  std::string file_box;                ///< the Robot panel's path box
+/// What the panels keep between frames that is neither the document nor the view: fields being
+/// typed, the jog's target and branch, the plots' tabs, zoom and kept comparison, a drag under way.
+struct PanelState {
+  std::string file_box;  ///< the Robot panel's path box
   /// The platform's own file chooser, where it has one instead of paths to type (the page: the
   /// browser's picker, whose files arrive through queueDroppedFiles); empty elsewhere.
   std::function<void()> open_file_dialog;
-  UrdfOptions urdf;                    ///< how URDF files are read (gui --tip, --package-path)
-  std::string load_note;               ///< a warning said with the next "loaded" (files dropped but not opened)
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
   JogTarget jog_target;  ///< the Cartesian jog's (SCARA: position and tool angle; others: position and roll-pitch-yaw)
@@ -132,11 +138,6 @@ struct AppState {
   } plot_figures;
   void comparisonChanged() { plot_figures.results = 0; }
 
-  std::string status;  ///< the status line: the latest warning, error or result
-  Severity status_severity = Severity::Info;
-  bool presentation = false;  ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
-  std::vector<Action> pending;
-  UiSettings settings;
   /// What is being dragged in the viewport: a waypoint, or a three-point arc's via point.
   struct DragHandle {
     bool via = false;
@@ -144,12 +145,31 @@ struct AppState {
   };
   std::optional<DragHandle> dragged;
   Eigen::Vector3d typed_waypoint = Eigen::Vector3d::Zero();  ///< the Path panel's "add this point" field
-  bool quit = false;            ///< Ctrl+Q: the window closes after this frame
-  bool show_timings = true;     ///< off for stills that must come out the same every time (goldens)
+};
+
+/// What the tests that drive the app from outside ask of it, and nothing else does.
+struct TestHooks {
+  bool show_timings = true;  ///< off for stills that must come out the same every time (goldens)
   /// Where the last frame drew the items a window test drives (name -> x0, y0, x1, y1 in window
   /// pixels), recorded only when asked (`gui --places FILE`), so the test never hard-codes a layout.
   bool record_places = false;
   std::map<std::string, std::array<float, 4>> places;
+};
+
+struct AppState {
+  OpenDocument open;
+  ViewState view;
+  bool frame_camera = false;  ///< frame the camera on the first results of a newly loaded document
+  double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
+  bool presentation = false;  ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
+  PanelState panels;
+  TestHooks hooks;
+  UiSettings settings;
+
+  std::string status;  ///< the status line: the latest warning, error or result
+  Severity status_severity = Severity::Info;
+  std::vector<Action> pending;
+  bool quit = false;  ///< Ctrl+Q: the window closes after this frame
 
   void queue(ActionKind kind, std::string text = "") { pending.push_back({kind, std::move(text)}); }
   /// Commits `parts` of the draft at the next applyPending; `what` names the edit for undo.
@@ -160,8 +180,7 @@ struct AppState {
     status = std::move(message);
     status_severity = severity;
   }
-  /// True once the views have results of the loaded document (before that, only its name is shown).
-  bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
+  bool ready() const { return open.ready(); }
 };
 
 /// Loads the scene or robot and asks for its results; on failure keeps what was shown and says why

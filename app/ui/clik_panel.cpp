@@ -100,24 +100,24 @@ void runSummary(const SceneResults& results) {
 }  // namespace
 
 void clikPanel(AppState& state) {
-  if (!state.draft.motion) {
+  if (!state.open.draft.motion) {
     ImGui::TextWrapped("No path to run CLIK on: start one at the tool (then add waypoints in the Path panel), or pick a scene.");
     if (ImGui::Button("new path at the tool##clik")) state.queue(ActionKind::NewPath);
     markItem(state, "new path (CLIK)");
     return;
   }
-  ClikOptions& o = state.draft.motion->clik;
+  ClikOptions& o = state.open.draft.motion->clik;
   bool changed = solverOptions(o);
   changed |= componentRow("task", o.task, 0);
   changed |= componentRow("relax", o.relaxed, 10);
-  changed |= secondaryOptions(o, state.draft.motion->path);
+  changed |= secondaryOptions(o, state.open.draft.motion->path);
   if (changed) state.queueChange(kClikPart, "CLIK options", dragContinues());
   if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
-  if (state.comparison) {
+  if (state.panels.comparison) {
     ImGui::SameLine();
     if (ImGui::Button("drop comparison")) state.queue(ActionKind::DropComparison);
   }
-  runSummary(*state.results);
+  runSummary(*state.open.results);
 }
 
 }  // namespace kinelab

@@ -49,15 +49,15 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   std::vector<std::string> problems;
   const std::string settings_file = settingsPath();
   AppState state;
-  state.urdf = request.urdf;
-  state.record_places = !request.places.empty();
+  state.open.urdf = request.urdf;
+  state.hooks.record_places = !request.places.empty();
   state.presentation = request.fullscreen;
   state.settings = loadSettings(settings_file, problems);
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
   GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
   loadInto(frame, state, subject);
-  if (!state.document) throw std::runtime_error(state.status);
+  if (!state.open.document) throw std::runtime_error(state.status);
   settle(state);  // the window opens on the scene, not on an empty view
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), Severity::Warning);
 
@@ -71,10 +71,10 @@ int runGui(const GuiRequest& request, std::ostream& out) {
     last = now;
     const bool last_frame = max_frames && frames + 1 == max_frames;
     if (last_frame) settle(state);  // the picture a test keeps shows complete results
-    const auto places_before = std::move(state.places);  // items not drawn this frame drop out
-    state.places.clear();
+    const auto places_before = std::move(state.hooks.places);  // items not drawn this frame drop out
+    state.hooks.places.clear();
     frame.frame(state, dt);
-    if (state.record_places && state.places != places_before) writePlaces(state, request.places);
+    if (state.hooks.record_places && state.hooks.places != places_before) writePlaces(state, request.places);
     if (last_frame && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
     if (max_frames) frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
@@ -104,11 +104,11 @@ namespace {
 
 /// What a drag does each frame: a new value in the draft, its commit queued, applied in the frame.
 void editForBench(AppState& state, const std::string& edit, int frame) {
-  if (edit == "dh" && state.draft.robot.table) {
-    state.draft.robot.table->rows[0].a = 0.5 + 0.001 * (frame % 50);
+  if (edit == "dh" && state.open.draft.robot.table) {
+    state.open.draft.robot.table->rows[0].a = 0.5 + 0.001 * (frame % 50);
     state.queueChange(kRobotPart, "D-H table", frame > 1);
-  } else if (edit == "gain" && state.draft.motion) {
-    state.draft.motion->clik.gain.fill(400.0 + (frame % 50) * 4.0);
+  } else if (edit == "gain" && state.open.draft.motion) {
+    state.open.draft.motion->clik.gain.fill(400.0 + (frame % 50) * 4.0);
     state.queueChange(kClikPart, "CLIK options", frame > 1);
   }
 }
@@ -119,12 +119,12 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   if (!edit.empty() && edit != "dh" && edit != "gain") throw UsageError("--edit: expected dh or gain");
   HeadlessPlatform headless(request.width, request.height, 1);
   AppState state;
-  state.urdf = request.urdf;
-  state.show_timings = false;
+  state.open.urdf = request.urdf;
+  state.hooks.show_timings = false;
   TargetPlatform platform(request.width, request.height);
   AppFrame frame(platform, nullptr, state.settings);
   loadInto(frame, state, request.subject);
-  if (!state.document) throw std::runtime_error(state.status);
+  if (!state.open.document) throw std::runtime_error(state.status);
   applyRequest(request, state);  // the request's view items and density
   settle(state);
   std::vector<double> times, computes;
@@ -132,13 +132,13 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   for (int i = 0; i <= request.bench; ++i) {
     editForBench(state, edit, i);
     const auto start = std::chrono::steady_clock::now();
-    const std::uint64_t shown = state.results->stamp;
+    const std::uint64_t shown = state.open.results->stamp;
     frame.frame(state, 1.0 / 30.0);
     glFinish();
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    if (state.results->stamp != shown) {
+    if (state.open.results->stamp != shown) {
       ++adopted;
-      computes.push_back(state.worker.lastComputeMs());
+      computes.push_back(state.open.worker.lastComputeMs());
     }
   }
   times.erase(times.begin());  // the first frame compiles shaders and uploads the font and meshes
@@ -157,17 +157,17 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
 
 Image renderUiStill(const RenderRequest& request, HeadlessPlatform& headless, float ui_scale) {
   AppState state;
-  state.urdf = request.urdf;
+  state.open.urdf = request.urdf;
   state.settings.ui_scale = ui_scale;
   state.settings.light_theme = !request.dark;
   // The panels show the export folder in full: a still of the app must not depend on where it ran.
-  state.exports.folder = "/tmp";
-  state.show_timings = false;
+  state.panels.exports.folder = "/tmp";
+  state.hooks.show_timings = false;
   headless.beginFrame();  // its context is current: the still draws into a target of its own there
   TargetPlatform platform(request.width, request.height);  // at the request's size, whatever the context's target
   AppFrame frame(platform, nullptr, state.settings);
   loadInto(frame, state, request.subject);
-  if (!state.document) throw std::runtime_error(state.status);
+  if (!state.open.document) throw std::runtime_error(state.status);
   applyRequest(request, state);  // the request's time, camera, view items and q
   settle(state);                 // a still never shows half a recompute
   // The first frame lays the panels out and uploads the font; the second is the picture.

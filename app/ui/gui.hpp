@@ -22,7 +22,7 @@ struct GuiRequest {
   std::string state;              ///< write what the app shows on exit (JSON) here
   std::string screenshot;         ///< the last frame as PNG here
   bool fullscreen = false;         ///< start in presentation mode, filling the monitor
-  std::string places;             ///< keep the items' places here, a line each (AppState::places)
+  std::string places;             ///< keep the items' places here, a line each (TestHooks::places)
 };
 /// Opens the window. Returns the exit status.
 int runGui(const GuiRequest& request, std::ostream& out);

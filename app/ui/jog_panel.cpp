@@ -39,7 +39,7 @@ void jointValues(const Robot& robot, const Eigen::VectorXd& q) {
 bool branchRow(const Robot& robot, const IkBranch& branch, int k, AppState& state) {
   ImGui::PushID(k);
   ImGui::BeginDisabled(!branch.within_limits);
-  bool picked = ImGui::RadioButton("##branch", &state.ik_branch, k);
+  bool picked = ImGui::RadioButton("##branch", &state.panels.ik_branch, k);
   markItem(state, "ik branch " + std::to_string(k));
   ImGui::SameLine();
   ImGui::TextWrapped("%s: %s", branch.within_limits ? "within limits" : "OUTSIDE limits", branch.name.c_str());
@@ -47,12 +47,12 @@ bool branchRow(const Robot& robot, const IkBranch& branch, int k, AppState& stat
   jointValues(robot, branch.q);
   ImGui::Unindent();
   ImGui::EndDisabled();
-  if (picked) state.ik_anyway = false;
+  if (picked) state.panels.ik_anyway = false;
   if (!branch.within_limits) {
     ImGui::Indent();
     if (ImGui::SmallButton("show it anyway (outside limits)")) {
-      state.ik_branch = k;
-      state.ik_anyway = true;
+      state.panels.ik_branch = k;
+      state.panels.ik_anyway = true;
       picked = true;
     }
     ImGui::Unindent();
@@ -64,7 +64,7 @@ bool branchRow(const Robot& robot, const IkBranch& branch, int k, AppState& stat
 
 /// The target's fields; true when one changed.
 bool targetEditors(AppState& state, bool scara) {
-  JogTarget& target = state.jog_target;
+  JogTarget& target = state.panels.jog_target;
   bool changed = pointEditor("x y z m", target.position, 0.002f);
   markItem(state, "jog target");
   if (scara) {
@@ -85,54 +85,54 @@ bool targetEditors(AppState& state, bool scara) {
 
 /// Shows the branch list and moves the arm to the branch shown when something changed.
 void closedFormJog(AppState& state, const IkBranches& ik, bool changed) {
-  const Robot& robot = state.results->document->robot;
+  const Robot& robot = state.open.results->document->robot;
   if (ik.branches.empty()) {
-    state.ik_message = "unreachable: " + ik.reason;
+    state.panels.ik_message = "unreachable: " + ik.reason;
     return;
   }
-  state.ik_message.clear();
+  state.panels.ik_message.clear();
   for (int k = 0; k < static_cast<int>(ik.branches.size()); ++k) changed |= branchRow(robot, ik.branches[k], k, state);
-  const std::optional<int> shown = branchToShow(ik, state.ik_branch, state.ik_anyway);
+  const std::optional<int> shown = branchToShow(ik, state.panels.ik_branch, state.panels.ik_anyway);
   if (changed && shown) {
-    state.ik_branch = *shown;
+    state.panels.ik_branch = *shown;
     startJogging(state);
     state.view.pose = ik.branches[*shown].q;
   }
-  if (ik.status != IkStatus::Solved) state.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
+  if (ik.status != IkStatus::Solved) state.panels.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
 }
 
 void numericalJog(AppState& state, const Eigen::Isometry3d& target) {
   NumericalIkOptions options;
   options.initial = shownConfiguration(state);
-  const NumericalIkResult ik = solveIkNumerical(state.results->document->robot, target, options);
+  const NumericalIkResult ik = solveIkNumerical(state.open.results->document->robot, target, options);
   if (ik.status == IkStatus::Solved) {
     startJogging(state);
     state.view.pose = ik.q;
-    state.ik_message.clear();
+    state.panels.ik_message.clear();
   } else {
-    state.ik_message = "unreachable: " + ik.reason;
+    state.panels.ik_message = "unreachable: " + ik.reason;
   }
 }
 
 void cartesianJog(AppState& state) {
-  const Robot& robot = state.results->document->robot;
+  const Robot& robot = state.open.results->document->robot;
   const bool scara = ScaraGeometry::fromRobot(robot).has_value();
   bool changed = targetEditors(state, scara);
   const Eigen::Isometry3d tool_now = forwardKinematics(robot, shownConfiguration(state));
   if (ImGui::Button("from the arm")) {
-    state.jog_target = jogTargetAt(tool_now);
+    state.panels.jog_target = jogTargetAt(tool_now);
     state.view.target.reset();
   }
-  if (changed) state.view.target = targetPose(robot, state.jog_target, tool_now.linear());
-  if (const std::optional<IkBranches> ik = closedFormBranches(robot, state.jog_target)) {
+  if (changed) state.view.target = targetPose(robot, state.panels.jog_target, tool_now.linear());
+  if (const std::optional<IkBranches> ik = closedFormBranches(robot, state.panels.jog_target)) {
     ImGui::TextDisabled("closed form: %zu branches", ik->branches.size());
     closedFormJog(state, *ik, changed);
   } else if (changed) {
     numericalJog(state, *state.view.target);
   }
-  if (!state.ik_message.empty()) {
+  if (!state.panels.ik_message.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Warning, state.settings.light_theme));
-    ImGui::TextWrapped("%s", state.ik_message.c_str());
+    ImGui::TextWrapped("%s", state.panels.ik_message.c_str());
     ImGui::PopStyleColor();
   }
 }
@@ -140,8 +140,8 @@ void cartesianJog(AppState& state) {
 }  // namespace
 
 void jogPanel(AppState& state) {
-  const Robot& robot = state.results->document->robot;
-  const bool has_run = state.results->run != nullptr;
+  const Robot& robot = state.open.results->document->robot;
+  const bool has_run = state.open.results->run != nullptr;
   if (has_run) {
     bool jogging = state.view.jogging;
     if (ImGui::Checkbox("jog (the arm leaves the run)", &jogging)) {

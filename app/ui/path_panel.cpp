@@ -161,17 +161,17 @@ void orientationRow(const PathPlan& plan, std::size_t i, const std::string& labe
 
 /// New waypoints: at the tool where the arm is shown (after jogging or Cartesian IK), or typed.
 void addWaypointRows(AppState& state, PlanEdit& pending) {
-  const std::string label = "P" + std::to_string(state.draft.motion->plan.waypoints.size());
-  const Eigen::Isometry3d tool = forwardKinematics(state.results->document->robot, shownConfiguration(state));
+  const std::string label = "P" + std::to_string(state.open.draft.motion->plan.waypoints.size());
+  const Eigen::Isometry3d tool = forwardKinematics(state.open.results->document->robot, shownConfiguration(state));
   if (ImGui::Button("add waypoint at the tool"))
     pending.set(label, [tool](PathPlan& p) { appendWaypoint(p, tool.translation(), tool.linear()); });
   markItem(state, "add waypoint at the tool");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("jog the arm (or use the Cartesian target) first; a 5 s line to the tool's pose");
   ImGui::SetNextItemWidth(-buttonWidth("add point") - ImGui::GetStyle().ItemSpacing.x);
-  pointEditor("##typed", state.typed_waypoint, 0.002f);
+  pointEditor("##typed", state.panels.typed_waypoint, 0.002f);
   markItem(state, "typed waypoint");
   ImGui::SameLine();
-  if (ImGui::Button("add point")) pending.set(label, [point = state.typed_waypoint](PathPlan& p) { appendWaypoint(p, point, std::nullopt); });
+  if (ImGui::Button("add point")) pending.set(label, [point = state.panels.typed_waypoint](PathPlan& p) { appendWaypoint(p, point, std::nullopt); });
   markItem(state, "add typed waypoint");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m; the last waypoint's orientation is held");
 }
@@ -221,13 +221,13 @@ void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
 }  // namespace
 
 void pathPanel(AppState& state) {
-  if (!state.draft.motion) {
+  if (!state.open.draft.motion) {
     ImGui::TextWrapped("No path yet: start one at the tool (jog the arm there first), then add waypoints.");
     if (ImGui::Button("new path at the tool")) state.queue(ActionKind::NewPath);
     markItem(state, "new path");
     return;
   }
-  const PathPlan& plan = state.draft.motion->plan;
+  const PathPlan& plan = state.open.draft.motion->plan;
   PlanEdit pending;
   segmentRows(plan, pending);
   arcShapeRows(plan, pending);
@@ -239,7 +239,7 @@ void pathPanel(AppState& state) {
   hint("in the top, side and front views, drag a waypoint or via marker to move it; Shift+click to add a waypoint on the plane "
        "through the last one");
   if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
-  const PathFeasibility* feasibility = state.results->feasibility.get();
+  const PathFeasibility* feasibility = state.open.results->feasibility.get();
   if (feasibility && !feasibility->feasible()) {
     std::string reason;
     for (const FeasibilitySample& sample : feasibility->samples)

@@ -20,19 +20,19 @@ double transientEnd(const SceneResults& results) { return results.run ? results.
 /// The tab's figure of the shown results, made when the results, the comparison or the log
 /// scale changed; the time cursor set to the view's time.
 plot::Figure tabFigure(AppState& state, PlotTab tab) {
-  AppState::PlotFigures& cache = state.plot_figures;
-  const SceneResults& results = *state.results;
-  if (cache.results != results.stamp || cache.log_scale != state.plot_log_scale) {
+  PanelState::PlotFigures& cache = state.panels.plot_figures;
+  const SceneResults& results = *state.open.results;
+  if (cache.results != results.stamp || cache.log_scale != state.panels.plot_log_scale) {
     cache.figures.clear();
     cache.results = results.stamp;
-    cache.log_scale = state.plot_log_scale;
+    cache.log_scale = state.panels.plot_log_scale;
   }
   auto found = cache.figures.find(tab);
   if (found == cache.figures.end()) {
     const Robot& robot = results.document->robot;
     const ClikLog& log = results.run->log;
-    plot::Figure figure = clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.plot_log_scale);
-    if (tab == PlotTab::Error && state.comparison) addComparison(figure, *state.comparison, robot, "err_norm", state.comparison_label);
+    plot::Figure figure = clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.panels.plot_log_scale);
+    if (tab == PlotTab::Error && state.panels.comparison) addComparison(figure, *state.panels.comparison, robot, "err_norm", state.panels.comparison_label);
     if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}});  // inside an obstacle
     figure.note = runNote(*results.run);
     found = cache.figures.emplace(tab, std::move(figure)).first;
@@ -45,7 +45,7 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
 std::string plotExportPath(const AppState& state, PlotTab tab, const char* extension) {
   std::string name = kPlotTabNames.name(tab);
   std::replace(name.begin(), name.end(), ' ', '-');
-  return exportPath(state.exports, "plot-" + name, extension);
+  return exportPath(state.panels.exports, "plot-" + name, extension);
 }
 
 /// The visible series over the shown time range, a column each after t.
@@ -78,15 +78,15 @@ float toolbarWidth(PlotTab tab) {
 
 /// The shown tab's tools after the transport: the error tab's log scale, fitting, exports.
 void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
-  PlotInteraction& interaction = state.plot_views[tab];
+  PlotInteraction& interaction = state.panels.plot_views[tab];
   if (tab == PlotTab::Error) {
-    ImGui::Checkbox("log scale", &state.plot_log_scale);
+    ImGui::Checkbox("log scale", &state.panels.plot_log_scale);
     ImGui::SameLine();
   }
   if (ImGui::Button("fit")) interaction.zoom.reset();
   ImGui::SameLine();
-  if (ImGui::Button("fit after start-up")) interaction.zoom = plot::fitView(withHiddenSeries(figure, interaction), transientEnd(*state.results));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.results));
+  if (ImGui::Button("fit after start-up")) interaction.zoom = plot::fitView(withHiddenSeries(figure, interaction), transientEnd(*state.open.results));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.open.results));
   ImGui::SameLine();
   if (ImGui::Button("PNG")) state.queue(ActionKind::PlotScreenshot, plotExportPath(state, tab, ".png"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".png").c_str());
@@ -130,7 +130,7 @@ void transport(AppState& state, double duration, float room_after) {
 }  // namespace
 
 void transportAndPlots(AppState& state) {
-  const SceneResults& results = *state.results;
+  const SceneResults& results = *state.open.results;
   if (!results.run) {
     ImGui::TextWrapped("Start a path (\"new path at the tool\" in the CLIK or Path panel) or pick a scene to run CLIK and see the plots here.");
     return;
@@ -138,26 +138,26 @@ void transportAndPlots(AppState& state) {
   const double duration = documentDuration(*results.document);
   // One row: the transport, then the tools of the tab shown (last frame's choice of tab); two rows
   // when the pane is too narrow for both (a large UI scale), so that nothing is cut off.
-  if (tabColumns(state.plot_tab, results.run->log, results.document->robot).empty()) state.plot_tab = PlotTab::Error;
-  const float tools = toolbarWidth(state.plot_tab) + ImGui::GetStyle().ItemSpacing.x;
+  if (tabColumns(state.panels.plot_tab, results.run->log, results.document->robot).empty()) state.panels.plot_tab = PlotTab::Error;
+  const float tools = toolbarWidth(state.panels.plot_tab) + ImGui::GetStyle().ItemSpacing.x;
   const bool one_row = ImGui::GetContentRegionAvail().x >= transportMinimumWidth() + tools;
   transport(state, duration, one_row ? tools : 0.0f);
   if (one_row) ImGui::SameLine();
-  plotToolbar(state, state.plot_tab, tabFigure(state, state.plot_tab));
+  plotToolbar(state, state.panels.plot_tab, tabFigure(state, state.panels.plot_tab));
   if (!ImGui::BeginTabBar("plots")) return;
   for (const auto& [tab, name] : kPlotTabNames.entries) {
     if (tabColumns(tab, results.run->log, results.document->robot).empty()) continue;
     if (!ImGui::BeginTabItem(name)) continue;
-    state.plot_tab = tab;
+    state.panels.plot_tab = tab;
     const plot::Figure figure = tabFigure(state, tab);
     const ImVec2 size(ImGui::GetContentRegionAvail().x, std::max(4.0f * ImGui::GetFontSize(), ImGui::GetContentRegionAvail().y));
-    state.plot_views[tab].size = {size.x, size.y};
-    const std::optional<double> time = plotWidget(name, figure, state.plot_views[tab], size, state.settings.light_theme);
+    state.panels.plot_views[tab].size = {size.x, size.y};
+    const std::optional<double> time = plotWidget(name, figure, state.panels.plot_views[tab], size, state.settings.light_theme);
     markItem(state, std::string("plot ") + name);
-    state.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y};
-    if (state.record_places)
-      for (const auto& [series, box] : state.plot_views[tab].legend)
-        state.places["legend " + series] = {box.x0, box.y0, box.x1, box.y1};
+    state.panels.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y};
+    if (state.hooks.record_places)
+      for (const auto& [series, box] : state.panels.plot_views[tab].legend)
+        state.hooks.places["legend " + series] = {box.x0, box.y0, box.x1, box.y1};
     if (time) {
       state.view.time = std::clamp(*time, 0.0, duration);
       state.view.playing = false;
@@ -169,9 +169,9 @@ void transportAndPlots(AppState& state) {
 }
 
 void writePlotExport(AppState& state, ActionKind kind, const std::string& path) {
-  if (!state.results || !state.results->run) return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
-  const PlotTab tab = state.plot_tab;
-  const PlotInteraction& interaction = state.plot_views[tab];
+  if (!state.open.results || !state.open.results->run) return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
+  const PlotTab tab = state.panels.plot_tab;
+  const PlotInteraction& interaction = state.panels.plot_views[tab];
   const plot::Figure figure = withHiddenSeries(tabFigure(state, tab), interaction);
   const plot::View view = shownView(figure, interaction);
   try {

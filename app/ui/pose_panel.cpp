@@ -25,7 +25,7 @@ void angles(const char* name, const EulerAngles& a, const char* labels) {
 }  // namespace
 
 void posePanel(AppState& state) {
-  const Robot& robot = state.results->document->robot;
+  const Robot& robot = state.open.results->document->robot;
   const Eigen::VectorXd q = shownConfiguration(state);
   const Eigen::Isometry3d pose = forwardKinematics(robot, q);
   ImGui::TextDisabled("base_T_tool");
@@ -59,7 +59,7 @@ void posePanel(AppState& state) {
     else ImGui::TextWrapped("undefined: %s", A.reason.c_str());
     ImGui::TreePop();
   }
-  ViewOptions& shown = state.draft.display.options;
+  ViewOptions& shown = state.open.draft.display.options;
   bool changed = ImGui::Checkbox("velocity ellipsoid", &shown[ViewItem::Ellipsoid]);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("link frames", &shown[ViewItem::LinkFrames]);

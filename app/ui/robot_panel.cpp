@@ -33,27 +33,27 @@ constexpr CompanionScene kCompanionScenes[] = {
 };
 
 void subjectPicker(AppState& state) {
-  if (ImGui::BeginCombo("scene or robot", state.subject.c_str())) {
+  if (ImGui::BeginCombo("scene or robot", state.open.subject.c_str())) {
     ImGui::TextDisabled("scenes");
     for (const std::string& name : sceneNames())
-      if (ImGui::Selectable(name.c_str(), name == state.subject)) state.queue(ActionKind::Load, name);
+      if (ImGui::Selectable(name.c_str(), name == state.open.subject)) state.queue(ActionKind::Load, name);
     ImGui::Separator();
     ImGui::TextDisabled("robots");
     for (const std::string& name : presetNames())
-      if (ImGui::Selectable(name.c_str(), name == state.subject)) state.queue(ActionKind::Load, name);
+      if (ImGui::Selectable(name.c_str(), name == state.open.subject)) state.queue(ActionKind::Load, name);
     ImGui::EndCombo();
   }
-  if (state.open_file_dialog) {
-    if (ImGui::SmallButton("open a file...")) state.open_file_dialog();
+  if (state.panels.open_file_dialog) {
+    if (ImGui::SmallButton("open a file...")) state.panels.open_file_dialog();
     markItem(state, "open a file");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("a robot file, a scene file or a URDF (or drop them, or their folder, on the page)");
   }
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputTextWithHint("##file", "robot or scene file path, Enter to load", &state.file_box,
+  if (ImGui::InputTextWithHint("##file", "robot or scene file path, Enter to load", &state.panels.file_box,
                                ImGuiInputTextFlags_EnterReturnsTrue))
-    state.queue(ActionKind::Load, state.file_box);
+    state.queue(ActionKind::Load, state.panels.file_box);
   for (const CompanionScene& companion : kCompanionScenes) {
-    if (state.subject != companion.from) continue;
+    if (state.open.subject != companion.from) continue;
     if (ImGui::SmallButton(companion.button)) state.queue(ActionKind::Load, companion.to);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("load %s: %s", companion.to, companion.why);
   }
@@ -88,40 +88,40 @@ bool limitCells(Joint& joint, double scale) {
 /// other convention (a new table, the same FK), or the same numbers read the other way (another
 /// arm). True when the draft changed.
 bool conventionChoice(AppState& state) {
-  DhTable& table = *state.draft.robot.table;
+  DhTable& table = *state.open.draft.robot.table;
   for (const DhConvention c : {DhConvention::Standard, DhConvention::Modified}) {
     if (c == DhConvention::Modified) sameLineIfFits(checkboxWidth("modified (Craig)"));
     if (ImGui::RadioButton(c == DhConvention::Standard ? "standard" : "modified (Craig)", table.convention == c) && c != table.convention)
-      state.convention_offer = c;
+      state.open.convention_offer = c;
   }
-  if (!state.convention_offer) return false;
-  const DhConvention chosen = *state.convention_offer;
+  if (!state.open.convention_offer) return false;
+  const DhConvention chosen = *state.open.convention_offer;
   bool changed = false;
   ImGui::TextWrapped("To the %s convention:", dhConventionName(chosen));
   if (ImGui::Button("convert the arm")) {
     try {
-      state.draft.robot = draftOf(withOtherDhConvention(robotFromDraft(state.draft.robot, state.document->robot)));
+      state.open.draft.robot = draftOf(withOtherDhConvention(robotFromDraft(state.open.draft.robot, state.open.document->robot)));
       changed = true;
     } catch (const std::exception& e) {
       state.say(std::string("convert: ") + e.what(), Severity::Error);
     }
-    state.convention_offer.reset();
+    state.open.convention_offer.reset();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same arm and tool pose, a new table (a and alpha move one row)");
   ImGui::SameLine();
   if (ImGui::Button("read the numbers anew")) {
     table.convention = chosen;
     changed = true;
-    state.convention_offer.reset();
+    state.open.convention_offer.reset();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same numbers in the other convention: another arm");
   ImGui::SameLine();
-  if (ImGui::Button("cancel")) state.convention_offer.reset();
+  if (ImGui::Button("cancel")) state.open.convention_offer.reset();
   return changed;
 }
 
 bool dhTable(AppState& state) {
-  DhTable& table = *state.draft.robot.table;
+  DhTable& table = *state.open.draft.robot.table;
   bool changed = conventionChoice(state);
   // Columns as wide as their heading or a number like -0.0203 needs; a narrow panel scrolls the
   // table sideways rather than cutting a heading or a value short.
@@ -132,7 +132,7 @@ bool dhTable(AppState& state) {
   if (!ImGui::BeginTable("dh", 8, flags, ImVec2(0.0f, height))) return changed;
   const float number = ImGui::CalcTextSize("-0.0203").x + 2.0f * style.FramePadding.x;
   float name = ImGui::CalcTextSize("joint").x;
-  for (const Joint& joint : state.draft.robot.joints) name = std::max(name, ImGui::CalcTextSize(joint.name.c_str()).x);
+  for (const Joint& joint : state.open.draft.robot.joints) name = std::max(name, ImGui::CalcTextSize(joint.name.c_str()).x);
   ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed, name);
   ImGui::TableSetupColumn("type", ImGuiTableColumnFlags_WidthFixed,
                           std::max(ImGui::CalcTextSize("type").x, ImGui::CalcTextSize("P").x + ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x));
@@ -142,8 +142,8 @@ bool dhTable(AppState& state) {
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     DhRow& row = table.rows[i];
-    Joint& joint = state.draft.robot.joints[i];
-    const bool at_fault = state.draft_fault.at(RobotError::Part::Joint, i) || state.draft_fault.at(RobotError::Part::DhRow, i);
+    Joint& joint = state.open.draft.robot.joints[i];
+    const bool at_fault = state.open.draft_fault.at(RobotError::Part::Joint, i) || state.open.draft_fault.at(RobotError::Part::DhRow, i);
     ImGui::TableNextRow();
     if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
     ImGui::PushID(static_cast<int>(i));
@@ -202,8 +202,8 @@ bool factorCombo(ElementaryTransform& factor) {
 /// The elementary transforms as an editable list (factor and value; a joint factor's value is its
 /// offset) with the joints' limits, for robots described by them.
 bool etsTable(AppState& state) {
-  ElementaryTransformSequence& ets = *state.draft.robot.ets;
-  std::vector<Joint>& joints = state.draft.robot.joints;
+  ElementaryTransformSequence& ets = *state.open.draft.robot.ets;
+  std::vector<Joint>& joints = state.open.draft.robot.joints;
   bool changed = false;
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame;
   if (ImGui::BeginTable("ets", 3, flags)) {
@@ -211,7 +211,7 @@ bool etsTable(AppState& state) {
     ImGui::TableHeadersRow();
     for (std::size_t k = 0; k < ets.size(); ++k) {
       ElementaryTransform& factor = ets[k];
-      const bool at_fault = state.draft_fault.at(RobotError::Part::Transform, k);
+      const bool at_fault = state.open.draft_fault.at(RobotError::Part::Transform, k);
       ImGui::TableNextRow();
       if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
       ImGui::PushID(static_cast<int>(k));
@@ -236,7 +236,7 @@ bool etsTable(AppState& state) {
     for (std::size_t i = 0; i < joints.size(); ++i) {
       Joint& joint = joints[i];
       ImGui::TableNextRow();
-      if (state.draft_fault.at(RobotError::Part::Joint, i)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
+      if (state.open.draft_fault.at(RobotError::Part::Joint, i)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
       ImGui::PushID(static_cast<int>(100 + i));
       ImGui::TableNextColumn();
       ImGui::Text("%s (%s)", joint.name.c_str(), joint.isRevolute() ? "deg" : "m");
@@ -290,9 +290,9 @@ void derivedRows(const Robot& robot) {
 void derivedTableView(AppState& state) {
   // Derived with the results, off the frame: shown once they are for this robot (a table of an
   // older robot would make "use this table" undo the edit since).
-  if (!state.results || !state.results->derived_table) return;
-  if (state.results->document->stamps.robot != state.document->stamps.robot) return ImGui::TextDisabled("deriving the D-H table...");
-  const DerivedTable& table = *state.results->derived_table;
+  if (!state.open.results || !state.open.results->derived_table) return;
+  if (state.open.results->document->stamps.robot != state.open.document->stamps.robot) return ImGui::TextDisabled("deriving the D-H table...");
+  const DerivedTable& table = *state.open.results->derived_table;
   if (!ImGui::TreeNodeEx("D-H table (derived)", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (!table.derived) {
     ImGui::TextWrapped("no D-H table: %s", table.error.c_str());
@@ -308,7 +308,7 @@ void derivedTableView(AppState& state) {
     ImGui::TreePop();
   }
   if (ImGui::Button("use this table")) {
-    state.draft.robot = draftOf(table.derived->robot);
+    state.open.draft.robot = draftOf(table.derived->robot);
     state.queueChange(kRobotPart, "D-H table derived");
   }
   markItem(state, "use derived table");
@@ -323,9 +323,9 @@ namespace {
 /// Save the robot (in its own description) and the scene (robot by name or inline, start, path,
 /// CLIK, display) into the export folder.
 void saveButtons(AppState& state) {
-  const std::string robot_path = exportPath(state.exports, "robot", ".yaml");
-  const std::string urdf_path = exportPath(state.exports, "robot", ".urdf");
-  const std::string scene_path = exportPath(state.exports, "scene", ".yaml");
+  const std::string robot_path = exportPath(state.panels.exports, "robot", ".yaml");
+  const std::string urdf_path = exportPath(state.panels.exports, "robot", ".urdf");
+  const std::string scene_path = exportPath(state.panels.exports, "scene", ".yaml");
   if (ImGui::Button("save robot as")) state.queue(ActionKind::SaveRobot, robot_path);
   markItem(state, "save robot");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", robot_path.c_str());
@@ -334,12 +334,12 @@ void saveButtons(AppState& state) {
   markItem(state, "save robot urdf");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (check_urdf accepts it)", urdf_path.c_str());
   sameLineIfFits(buttonWidth("save scene as"));
-  ImGui::BeginDisabled(!state.document->motion);
+  ImGui::BeginDisabled(!state.open.document->motion);
   if (ImGui::Button("save scene as")) state.queue(ActionKind::SaveScene, scene_path);
   ImGui::EndDisabled();
   markItem(state, "save scene");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("%s", state.document->motion ? scene_path.c_str() : "a bare robot has no path: start a new path first");
+    ImGui::SetTooltip("%s", state.open.document->motion ? scene_path.c_str() : "a bare robot has no path: start a new path first");
   const std::filesystem::path robot_file(robot_path), scene_file(scene_path);
   hint(("to " + robot_file.parent_path().string() + ": " + robot_file.filename().string() + " or .urdf, " + scene_file.filename().string() +
         " (the folder and stem are in Workspace & view)")
@@ -350,8 +350,8 @@ void saveButtons(AppState& state) {
 
 void robotPanel(AppState& state) {
   subjectPicker(state);
-  const Robot& robot = state.document->robot;
-  RobotDraft& draft = state.draft.robot;
+  const Robot& robot = state.open.document->robot;
+  RobotDraft& draft = state.open.draft.robot;
   ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
   derivedTableView(state);  // first: for a URDF the table is what a class looks for
   if (draft.table) {
@@ -362,9 +362,9 @@ void robotPanel(AppState& state) {
     ImGui::TextWrapped("This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
                        descriptionKindName(robot.primary()));
   }
-  if (!state.draft_fault.message.empty()) {
+  if (!state.open.draft_fault.message.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
-    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.draft_fault.message.c_str());
+    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.open.draft_fault.message.c_str());
     ImGui::PopStyleColor();
   }
   if (!draft.ets && ImGui::TreeNode("elementary transforms")) {

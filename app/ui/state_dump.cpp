@@ -8,9 +8,9 @@
 namespace kinelab {
 
 void writeStateDump(const AppState& state, std::ostream& out) {
-  const SceneDocument& document = *state.document;
+  const SceneDocument& document = *state.open.document;
   const Eigen::VectorXd q = shownConfiguration(state);
-  nlohmann::ordered_json dump{{"subject", state.subject},
+  nlohmann::ordered_json dump{{"subject", state.open.subject},
                       {"time", state.view.time},
                       {"playing", state.view.playing},
                       {"jogging", state.view.jogging},
@@ -25,11 +25,11 @@ void writeStateDump(const AppState& state, std::ostream& out) {
     for (const Eigen::Vector3d& w : document.motion->plan.waypoints) waypoints.push_back({w.x(), w.y(), w.z()});
     dump["waypoints"] = waypoints;
     dump["gain"] = document.motion->clik.gain[0];
-    dump["rms_error"] = state.results->run ? state.results->run->rms_error_after_settling : -1.0;
+    dump["rms_error"] = state.open.results->run ? state.open.results->run->rms_error_after_settling : -1.0;
   }
   dump["camera"] = viewKindName(state.view.camera.view);
   nlohmann::ordered_json plots = nlohmann::ordered_json::object();
-  for (const auto& [tab, interaction] : state.plot_views) {
+  for (const auto& [tab, interaction] : state.panels.plot_views) {
     nlohmann::ordered_json entry{{"zoomed", interaction.zoom.has_value()}, {"hidden", interaction.hidden}};
     if (interaction.zoom) entry["time"] = {interaction.zoom->x.lo, interaction.zoom->x.hi};
     plots[kPlotTabNames.name(tab)] = entry;
@@ -42,7 +42,7 @@ void writeStateDump(const AppState& state, std::ostream& out) {
 }
 
 void writePlaces(const AppState& state, std::ostream& out) {
-  for (const auto& [name, box] : state.places) {
+  for (const auto& [name, box] : state.hooks.places) {
     out << name << '\t';
     for (int k = 0; k < 4; ++k) out << std::lround(box[static_cast<std::size_t>(k)]) << (k < 3 ? ' ' : '\n');
   }

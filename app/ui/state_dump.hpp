@@ -12,7 +12,7 @@ namespace kinelab {
 /// gain and error, the camera, the plots' zoom, and the status line, on one line.
 void writeStateDump(const AppState& state, std::ostream& out);
 
-/// The items' places (AppState::places), "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels:
+/// The items' places (TestHooks::places), "NAME<tab>x0 y0 x1 y1" a line, in whole window pixels:
 /// easy to read from a shell test.
 void writePlaces(const AppState& state, std::ostream& out);
 

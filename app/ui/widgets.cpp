@@ -31,7 +31,7 @@ ImVec4 severityColour(Severity severity, bool light_theme) {
 
 void queueScreenshot(AppState& state, ActionKind kind) {
   try {
-    state.queue(kind, numberedExportPath(state.exports, kind == ActionKind::ViewScreenshot ? "view" : "screenshot", ".png"));
+    state.queue(kind, numberedExportPath(state.panels.exports, kind == ActionKind::ViewScreenshot ? "view" : "screenshot", ".png"));
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);
   }
@@ -55,9 +55,9 @@ void sameLineIfFits(float next_width) {
 }
 
 void markItem(AppState& state, const std::string& name) {
-  if (!state.record_places) return;
+  if (!state.hooks.record_places) return;
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  state.places[name] = {lo.x, lo.y, hi.x, hi.y};
+  state.hooks.places[name] = {lo.x, lo.y, hi.x, hi.y};
 }
 
 bool poseEditor(const char* label, Eigen::Isometry3d& pose) {

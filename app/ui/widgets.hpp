@@ -33,7 +33,7 @@ float buttonWidth(const char* label);
 /// window, else starts a new line: rows of checkboxes and buttons wrap instead of clipping.
 void sameLineIfFits(float next_width);
 
-/// Records where the last item was drawn under `name` (see AppState::places); free when not asked.
+/// Records where the last item was drawn under `name` (see TestHooks::places); free when not asked.
 void markItem(AppState& state, const std::string& name);
 /// Translation (m) and roll-pitch-yaw (deg) of `pose`; true once an edit of them ends.
 bool poseEditor(const char* label, Eigen::Isometry3d& pose);

@@ -13,29 +13,29 @@ namespace {
 
 /// Where exports go (a typed folder, shown in full, and a stem) and the buttons that write them.
 void exportsRow(AppState& state) {
-  ImGui::InputTextWithHint("export folder", "the working directory", &state.exports.folder);
-  ImGui::InputText("file stem", &state.exports.stem);
-  if (const std::string problem = exportFolderProblem(state.exports); !problem.empty()) {
+  ImGui::InputTextWithHint("export folder", "the working directory", &state.panels.exports.folder);
+  ImGui::InputText("file stem", &state.panels.exports.stem);
+  if (const std::string problem = exportFolderProblem(state.panels.exports); !problem.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Error, state.settings.light_theme));
     ImGui::TextWrapped("%s", problem.c_str());
     ImGui::PopStyleColor();
     return;
   }
-  hint(("to " + exportPath(state.exports, "...", "")).c_str());
+  hint(("to " + exportPath(state.panels.exports, "...", "")).c_str());
   if (ImGui::Button("screenshot PNG")) queueScreenshot(state, ActionKind::Screenshot);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the whole window, numbered (also the P key)");
   sameLineIfFits(buttonWidth("3-D view PNG"));
   if (ImGui::Button("3-D view PNG")) queueScreenshot(state, ActionKind::ViewScreenshot);
   sameLineIfFits(buttonWidth("CLIK log CSV"));
-  if (ImGui::Button("CLIK log CSV")) state.queue(ActionKind::ExportLog, exportPath(state.exports, "clik", ".csv"));
+  if (ImGui::Button("CLIK log CSV")) state.queue(ActionKind::ExportLog, exportPath(state.panels.exports, "clik", ".csv"));
   sameLineIfFits(buttonWidth("workspace PLY"));
-  if (ImGui::Button("workspace PLY")) state.queue(ActionKind::ExportCloud, exportPath(state.exports, "workspace", ".ply"));
+  if (ImGui::Button("workspace PLY")) state.queue(ActionKind::ExportCloud, exportPath(state.panels.exports, "workspace", ".ply"));
 }
 
 }  // namespace
 
 void workspacePanel(AppState& state) {
-  DisplaySettings& view = state.draft.display;
+  DisplaySettings& view = state.open.draft.display;
   bool resample = false;
   if (ImGui::Checkbox("show workspace", &view.options[ViewItem::Workspace])) resample = true;
   int samples = static_cast<int>(view.workspace_samples);
@@ -50,7 +50,7 @@ void workspacePanel(AppState& state) {
                                ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("below 1 the arm shows through the workspace");
   if (resample) state.queueChange(kWorkspacePart, "workspace", dragContinues());
-  const WorkspaceCloud* cloud = state.results->workspace.get();
+  const WorkspaceCloud* cloud = state.open.results->workspace.get();
   if (cloud && cloud->radial_range) ImGui::Text("radial range %.3f .. %.3f m", cloud->radial_range->first, cloud->radial_range->second);
 
   ImGui::Separator();
@@ -72,7 +72,7 @@ void workspacePanel(AppState& state) {
   sameLineIfFits(buttonWidth("frame all"));
   if (ImGui::Button("frame all")) {
     const CameraChoice framing{camera.view, camera.projection, camera.azimuth, camera.elevation, std::nullopt, std::nullopt};
-    camera = cameraFor(*state.results, state.view, framing, state.view_aspect);
+    camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect);
   }
   redraw |= ImGui::Checkbox("grid", &view.options[ViewItem::Grid]);
   sameLineIfFits(checkboxWidth("path"));

@@ -74,7 +74,7 @@ std::string openRequested(Page& page, const PageRequest& request) {
     view.subject = request.view.positional.empty() ? std::string(kDefaultScene) : request.view.positional[0];
     parseViewChoices(request.view, view);
     loadInto(page.frame, page.state, view.subject);
-    if (page.state.document) {
+    if (page.state.open.document) {
       applyRequest(view, page.state);
       return {};
     }
@@ -100,7 +100,7 @@ void sayBench(const Page& page) {
 /// page's file system is its own: this is how a saved robot, scene, picture or log leaves it).
 void offerNewExports(Page& page) {
   std::error_code error;
-  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(page.state.exports.folder, error)) {
+  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(page.state.panels.exports.folder, error)) {
     if (!entry.is_regular_file(error) || entry.path().filename().string().find(kTemporaryFileMarker) != std::string::npos) continue;
     struct stat info {};
     if (stat(entry.path().c_str(), &info) != 0) continue;
@@ -117,7 +117,7 @@ void report(Page& page, const std::map<std::string, std::array<float, 4>>& place
   std::ostringstream dump;
   writeStateDump(page.state, dump);
   if (dump.str() != page.last_report) std::cout << "state: " << (page.last_report = dump.str()) << std::flush;
-  if (page.state.places == places_before) return;
+  if (page.state.hooks.places == places_before) return;
   std::ostringstream places;
   writePlaces(page.state, places);
   std::istringstream lines(places.str());
@@ -129,8 +129,8 @@ void frameOnce(void* argument) {
   Page& page = *static_cast<Page*>(argument);
   glfwPollEvents();
   const double now = emscripten_get_now();
-  const auto places_before = std::move(page.state.places);  // items not drawn this frame drop out
-  page.state.places.clear();
+  const auto places_before = std::move(page.state.hooks.places);  // items not drawn this frame drop out
+  page.state.hooks.places.clear();
   page.frame.frame(page.state, (now - page.last_ms) / 1000.0);
   page.last_ms = now;
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
@@ -145,7 +145,7 @@ void frameOnce(void* argument) {
   }
   // No threads in the page (web/README.md): the results of this frame's edits are computed now,
   // after the frame that shows the edit and before the next.
-  page.state.worker.runPending();
+  page.state.open.worker.runPending();
   offerNewExports(page);
   if (page.report) report(page, places_before);
 }
@@ -190,12 +190,12 @@ int main() {
     page->bench_frames = request.bench_frames;
     // Exports go to a folder of their own, which offerNewExports watches; files come in by the
     // browser's picker and drops (index.html writes them under /uploads).
-    page->state.exports.folder = "/downloads";
-    std::filesystem::create_directories(page->state.exports.folder);
-    page->state.open_file_dialog = [] { EM_ASM({ document.getElementById('file-input').click(); }); };
+    page->state.panels.exports.folder = "/downloads";
+    std::filesystem::create_directories(page->state.panels.exports.folder);
+    page->state.panels.open_file_dialog = [] { EM_ASM({ document.getElementById('file-input').click(); }); };
     EM_ASM({ Module.kinelabPage = $0; }, page);
     page->report = request.report;
-    page->state.record_places = request.report;
+    page->state.hooks.record_places = request.report;
     settle(page->state);  // the first frame shows the scene, not an empty view
     // Said after the scene's results, whose summary would replace it in the status line.
     if (!problem.empty()) page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);
