@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-tsan}
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/tsan.supp"
-"$build/kinelab_app_tests" --gtest_brief=1
+"$build/tests/kinelab_app_tests" --gtest_brief=1
 for edit in dh gain; do
   "$build/kinelab" render seed-inverse --ui --bench 40 --edit "$edit" --size 640x360
 done
