@@ -10,6 +10,7 @@
 
 #include "dh_conversion.hpp"
 #include "fk_comparison.hpp"
+#include "frame_scene.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file.hpp"
 #include "robot_library.hpp"
@@ -508,6 +509,37 @@ TEST(AppState, AWaypointFromTheJoggedPoseACircleAndASaveThatReadsBack) {
   EXPECT_EQ(back.motion->plan.segments[0].kind, SegmentKind::Circle);
   EXPECT_TRUE(matricesNear(back.motion->initial_q, motion(state).initial_q, 1e-12));
   EXPECT_EQ(back.motion->clik.task, motion(state).clik.task);
+}
+
+TEST(AppState, PictureItemsAreTheViewsComputedItemsTheDocuments) {
+  // The grid, frames, labels, path and trace only change the picture: toggled in the view, drawn
+  // at once, no undo step and no recompute. A saved scene shows what the view shows.
+  AppState state;
+  loadSettled(state, "seed-inverse");
+  const auto document = state.open.document;
+  const std::uint64_t results = state.open.results->stamp;
+  const std::size_t lines = frameScene(*state.open.results, state.view).lines.size();
+  state.view.picture[ViewItem::Grid] = false;
+  state.view.picture[ViewItem::Workspace] = false;  // not the view's to say: the document's holds
+  EXPECT_LT(frameScene(*state.open.results, state.view).lines.size(), lines) << "the grid went at once";
+  EXPECT_EQ(drawnOptions(document->display.options, state.view.picture)[ViewItem::Workspace],
+            document->display.options[ViewItem::Workspace]);
+  applySettled(state);
+  EXPECT_EQ(state.open.document, document) << "no commit";
+  EXPECT_EQ(state.open.results->stamp, results) << "no recompute";
+  EXPECT_TRUE(state.open.history.undoLabel().empty()) << "no undo step";
+  const std::string path = (std::filesystem::temp_directory_path() / "kinelab-app-picture.yaml").string();
+  state.queue(ActionKind::SaveScene, path);
+  applySettled(state);
+  const SceneDocument back = loadDocument(path);
+  EXPECT_FALSE(back.display.options[ViewItem::Grid]);
+  EXPECT_EQ(back.display.options[ViewItem::Workspace], document->display.options[ViewItem::Workspace]);
+  // The meshes are read by the worker: showing them is the document's, one undo step.
+  state.open.draft.display.options[ViewItem::Meshes] = !document->display.options[ViewItem::Meshes];
+  state.queueChange(kDisplayPart, "meshes");
+  applySettled(state);
+  EXPECT_EQ(state.open.history.undoLabel(), "meshes");
+  EXPECT_NE(state.open.document->display.options[ViewItem::Meshes], document->display.options[ViewItem::Meshes]);
 }
 
 TEST(AppState, ASCARAsNewPathCarriesItsToolAngleAndAPlanarArmsStaysInItsPlane) {

@@ -55,7 +55,7 @@ std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& 
 
 std::vector<Eigen::Vector3d> contentPoints(const SceneResults& r, const ViewState& view) {
   const SceneDocument& d = *r.document;
-  const ViewOptions& shown = d.display.options;
+  const ViewOptions shown = drawnOptions(d.display.options, view.picture);
   std::vector<Eigen::Vector3d> points;
   const Eigen::VectorXd q = shownConfiguration(r, view);
   addArmPoints(r, q, points);
@@ -109,7 +109,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   if (view.jogging) content.target = view.target;
   content.caption = caption(d, content.q, view.time);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
-  Scene scene = buildScene(content, d.display.options, view.camera);
+  Scene scene = buildScene(content, drawnOptions(d.display.options, view.picture), view.camera);
   scene.label_px = kLabelPixels * view.text_scale;
   scene.caption_px = kCaptionPixels * view.text_scale;
   return scene;

@@ -10,6 +10,7 @@ ViewState initialView(const SceneDocument& document) {
   view.jogging = !document.motion;
   view.camera.view = document.display.camera.view;
   view.camera.projection = document.display.camera.projection;
+  view.picture = document.display.options;
   return view;
 }
 

@@ -1,5 +1,6 @@
-// How the scene is being looked at: the camera, the shown moment and playback, and the jog pose.
-// Never part of a document (no undo, nothing recomputed when it changes).
+// How the scene is being looked at: the camera, the shown moment and playback, the jog pose, and
+// the picture's own view items. Never part of a document (no undo, nothing recomputed when it
+// changes); a saved scene's display section takes the picture items from here.
 #pragma once
 
 #include <Eigen/Dense>
@@ -19,12 +20,16 @@ struct ViewState {
   Eigen::VectorXd pose;  ///< the jog pose, in the joints' units (rad, m)
   /// The Cartesian jog's target, drawn as a ghost frame while jogging (none after a joint slider moves).
   std::optional<Eigen::Isometry3d> target;
+  /// The picture's own items (frames, labels, grid, path, trace, ...), point size and opacity:
+  /// toggled here, no undo step and no recompute. Its computed items (isComputedItem) and cloud
+  /// style are the document's and are not read from here (drawnOptions).
+  ViewOptions picture;
   float text_scale = 1.0f;  ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
   bool dark = false;        ///< the dark theme's surroundings (background, grid, caption)
 };
 
-/// The view a newly loaded document opens with: its display time, its rest configuration, jogging
-/// when it has no path. The camera is framed once its results are in (cameraFor).
+/// The view a newly loaded document opens with: its display time and view items, its rest
+/// configuration, jogging when it has no path. The camera is framed once its results are in (cameraFor).
 ViewState initialView(const SceneDocument& document);
 
 /// The arm's configuration shown: the run's row at the view's time, or the jog pose.

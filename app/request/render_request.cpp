@@ -31,6 +31,7 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
   if (r.workspace_samples) display.workspace_samples = *r.workspace_samples;
   if (r.point_size) display.options.point_size = *r.point_size;
   if (r.cloud_opacity) display.options.cloud_opacity = *r.cloud_opacity;
+  view.picture = display.options;  // the picture items asked for are the view's to draw
   if (r.time) {
     const double duration = documentDuration(document);
     if (*r.time < 0.0 || *r.time > duration) {

@@ -237,7 +237,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
   const ViewState& view = state.view;
   const ViewKey key{state.open.results->stamp, state.open.results->document->stamps.loaded, view.camera, view.time, view.jogging,
                     view.jogging ? view.pose : Eigen::VectorXd(), view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
-                    view.text_scale, view.dark, width, height};
+                    view.text_scale, view.dark, view.picture, width, height};
   // A draft when something other than the time changed in the scene already shown (an edit's
   // results, the camera, the jog pose); a newly loaded scene is drawn in full at once.
   ViewKey same_time = drawn_;

@@ -46,6 +46,7 @@ class AppFrame {
     Eigen::Matrix4d target = Eigen::Matrix4d::Zero();  ///< the jog's ghost frame (zero: none)
     float text_scale = 0.0f;
     bool dark = false;
+    ViewOptions picture;  ///< the view's own items (drawnOptions)
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };

@@ -190,12 +190,12 @@ void newPath(AppState& state) {
   next.stamps.clik = freshStamp();
   if (!state.open.document->motion) next.name = next.robot.name() + " path";
   next.description = editedDescription(next);
-  for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) next.display.options[item] = true;
   state.open.history.record(state.open.document, "new path", false);
   state.open.draft = draftOf(next);
   state.view.jogging = false;
   state.view.time = 0.0;
   state.view.target.reset();
+  for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) state.view.picture[item] = true;
   commit(state, std::make_shared<const SceneDocument>(std::move(next)));
   state.say("new path at the tool: add waypoints at the tool (jog there first), typed, or Shift+click in the top, side or front view");
 }
@@ -226,10 +226,14 @@ void apply(AppState& state, const Action& action, double aspect) {
       else saveRobotFile(state.open.document->robot, action.text);
       state.say("saved the robot to " + action.text);
       return;
-    case ActionKind::SaveScene:
-      saveSceneFile(*state.open.document, action.text);
+    case ActionKind::SaveScene: {
+      // The file shows what the view shows: the document's computed items, the view's picture.
+      SceneDocument saved = *state.open.document;
+      saved.display.options = drawnOptions(saved.display.options, state.view.picture);
+      saveSceneFile(saved, action.text);
       state.say("saved the scene to " + action.text);
       return;
+    }
     case ActionKind::NewPath: newPath(state); return;
     case ActionKind::KeepComparison: keepComparison(state); return;
     case ActionKind::DropComparison:

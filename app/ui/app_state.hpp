@@ -60,7 +60,7 @@ enum DocumentPart : unsigned {
   kPathPart = 1u << 1,       ///< the draft's plan and path (already built by editPath)
   kClikPart = 1u << 2,       ///< CLIK options and obstacles
   kWorkspacePart = 1u << 3,  ///< what the workspace cloud is sampled and drawn with
-  kDisplayPart = 1u << 4,    ///< view items and point size: only the picture changes
+  kDisplayPart = 1u << 4,    ///< the meshes shown (the worker reads them); the picture's own items are the view's
 };
 
 enum class ActionKind {

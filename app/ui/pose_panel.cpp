@@ -59,13 +59,13 @@ void posePanel(AppState& state) {
     else ImGui::TextWrapped("undefined: %s", A.reason.c_str());
     ImGui::TreePop();
   }
-  ViewOptions& shown = state.open.draft.display.options;
-  bool changed = ImGui::Checkbox("velocity ellipsoid", &shown[ViewItem::Ellipsoid]);
+  // Picture-only items: the view's, redrawn at once, no undo step (display_settings.hpp).
+  ViewOptions& shown = state.view.picture;
+  ImGui::Checkbox("velocity ellipsoid", &shown[ViewItem::Ellipsoid]);
   ImGui::SameLine();
-  changed |= ImGui::Checkbox("link frames", &shown[ViewItem::LinkFrames]);
+  ImGui::Checkbox("link frames", &shown[ViewItem::LinkFrames]);
   ImGui::SameLine();
-  changed |= ImGui::Checkbox("labels", &shown[ViewItem::Labels]);
-  if (changed) state.queueChange(kDisplayPart, "view items");
+  ImGui::Checkbox("labels", &shown[ViewItem::Labels]);
 }
 
 }  // namespace kinelab

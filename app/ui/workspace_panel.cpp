@@ -45,9 +45,11 @@ void workspacePanel(AppState& state) {
   }
   resample |= enumCombo("colour by", view.cloud_colouring, kCloudColouringNames);
   resample |= enumCombo("style", view.options.cloud_style, kCloudStyleNames);
-  bool redraw = ImGui::SliderFloat("point size px", &view.options.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
-  redraw |= ImGui::SliderFloat("opacity", &view.options.cloud_opacity, static_cast<float>(ranges::kCloudOpacity.lowest), 1.0f, "%.2f",
-                               ImGuiSliderFlags_AlwaysClamp);
+  // Picture-only settings and items are the view's: redrawn at once, no undo step, no recompute.
+  ViewOptions& picture = state.view.picture;
+  ImGui::SliderFloat("point size px", &picture.point_size, 1.0f, 8.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
+  ImGui::SliderFloat("opacity", &picture.cloud_opacity, static_cast<float>(ranges::kCloudOpacity.lowest), 1.0f, "%.2f",
+                     ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("below 1 the arm shows through the workspace");
   if (resample) state.queueChange(kWorkspacePart, "workspace", dragContinues());
   const WorkspaceCloud* cloud = state.open.results->workspace.get();
@@ -74,14 +76,14 @@ void workspacePanel(AppState& state) {
     const CameraChoice framing{camera.view, camera.projection, camera.azimuth, camera.elevation, std::nullopt, std::nullopt};
     camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect);
   }
-  redraw |= ImGui::Checkbox("grid", &view.options[ViewItem::Grid]);
+  ImGui::Checkbox("grid", &picture[ViewItem::Grid]);
   sameLineIfFits(checkboxWidth("path"));
-  redraw |= ImGui::Checkbox("path", &view.options[ViewItem::Path]);
+  ImGui::Checkbox("path", &picture[ViewItem::Path]);
   sameLineIfFits(checkboxWidth("trace"));
-  redraw |= ImGui::Checkbox("trace", &view.options[ViewItem::Trace]);
+  ImGui::Checkbox("trace", &picture[ViewItem::Trace]);
   sameLineIfFits(checkboxWidth("meshes"));
-  redraw |= ImGui::Checkbox("meshes", &view.options[ViewItem::Meshes]);
-  if (redraw) state.queueChange(kDisplayPart, "view items", dragContinues());
+  // The meshes are read by the worker when shown: the document's, an undo step.
+  if (ImGui::Checkbox("meshes", &view.options[ViewItem::Meshes])) state.queueChange(kDisplayPart, "meshes");
   ImGui::Separator();
   // For a projector: larger text and widgets, a light theme.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);

@@ -29,4 +29,19 @@ struct DisplaySettings {
   double time = 0.0;  ///< s, the moment shown first
 };
 
+/// View items whose results are computed only while they are shown (the workspace is sampled, the
+/// meshes read): part of the document, each change an undo step and a recompute. Every other item,
+/// the point size and the opacity only change the picture: they belong to the view.
+inline constexpr bool isComputedItem(ViewItem item) { return item == ViewItem::Workspace || item == ViewItem::Meshes; }
+
+/// What a view draws: `document`'s computed items and cloud style, `picture`'s other items, point
+/// size and opacity.
+inline ViewOptions drawnOptions(const ViewOptions& document, const ViewOptions& picture) {
+  ViewOptions drawn = picture;
+  for (const auto& [item, name] : kViewItemNames.entries)
+    if (isComputedItem(item)) drawn[item] = document[item];
+  drawn.cloud_style = document.cloud_style;
+  return drawn;
+}
+
 }  // namespace kinelab
