@@ -37,7 +37,6 @@ Joint values are SI (rad, m) unless --deg is given (then revolute joints in degr
 --json prints one JSON object for scripts (SI units, matrices as arrays of rows).
 )";
 
-
 int printHelp(const std::string& command) {
   if (command.empty()) {
     std::cout << kUsage;
@@ -68,8 +67,8 @@ int main(int argc, char** argv) {
     if (line.flag("help")) return printHelp(line.command);
     return runCommand(line, std::cout, std::cerr);
   } catch (const UsageError& e) {
-    std::cerr << "kinelab: " << escapedControls(e.what()) << " (see kinelab " << (commandHelp(line.command) ? line.command + " " : "")
-              << "--help)\n";
+    std::cerr << "kinelab: " << escapedControls(e.what()) << " (see kinelab "
+              << (commandHelp(line.command) ? line.command + " " : "") << "--help)\n";
   } catch (const FileError& e) {
     std::cerr << "kinelab: " << escapedControls(e.what()) << '\n';
   } catch (const std::exception& e) {

@@ -20,7 +20,8 @@ void writePly(const WorkspaceCloud& cloud, std::ostream& out) {
   out << "end_header\n";
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     out.write(reinterpret_cast<const char*>(cloud.points[i].data()), 3 * sizeof(float));
-    if (!cloud.manipulability.empty()) out.write(reinterpret_cast<const char*>(&cloud.manipulability[i]), sizeof(float));
+    if (!cloud.manipulability.empty())
+      out.write(reinterpret_cast<const char*>(&cloud.manipulability[i]), sizeof(float));
     if (!cloud.nearest_limit.empty()) out.write(reinterpret_cast<const char*>(&cloud.nearest_limit[i]), 1);
   }
 }
@@ -63,7 +64,8 @@ void checkCloudFileName(const std::string& path) {
 
 std::string cloudSizeProblem(const std::string& path, double points) {
   if (!path.ends_with(".csv") || points <= ranges::kWorkspaceCsvPoints.highest) return "";
-  return "at most " + countText(ranges::kWorkspaceCsvPoints.highest) + " points go into a CSV file (it would be gigabytes): write .ply";
+  return "at most " + countText(ranges::kWorkspaceCsvPoints.highest) +
+         " points go into a CSV file (it would be gigabytes): write .ply";
 }
 
 void writeCloud(const WorkspaceCloud& cloud, const std::string& path) {
@@ -72,8 +74,10 @@ void writeCloud(const WorkspaceCloud& cloud, const std::string& path) {
   if (const std::string problem = cloudSizeProblem(path, points); !problem.empty())
     throw std::invalid_argument("'" + path + "': " + countText(points) + " points: " + problem);
   writeFileAtomically(path, [&](std::ostream& out) {
-    if (path.ends_with(".ply")) writePly(cloud, out);
-    else writeCsv(cloud, out);
+    if (path.ends_with(".ply"))
+      writePly(cloud, out);
+    else
+      writeCsv(cloud, out);
   });
 }
 

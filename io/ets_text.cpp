@@ -56,7 +56,8 @@ class Scanner {
     if (at_ < text_.size() && (text_[at_] == '+' || text_[at_] == '-')) ++at_;
     while (at_ < text_.size() && isNumberPart(text_[at_]) && !(text_[at_] == '+' || text_[at_] == '-')) {
       // A sign inside a number only follows its exponent's e.
-      if ((text_[at_] == 'e' || text_[at_] == 'E') && at_ + 1 < text_.size() && (text_[at_ + 1] == '+' || text_[at_ + 1] == '-'))
+      if ((text_[at_] == 'e' || text_[at_] == 'E') && at_ + 1 < text_.size() &&
+          (text_[at_ + 1] == '+' || text_[at_ + 1] == '-'))
         ++at_;
       ++at_;
     }

@@ -13,8 +13,8 @@ namespace kinelab {
 struct EtsFactorText {
   bool rotation = false;  ///< R (rotation) or t (translation)
   Axis axis = Axis::Z;
-  std::string joint;      ///< the joint variable's name; empty for a constant factor
-  double value = 0.0;     ///< the constant, or the offset added to the joint (file units)
+  std::string joint;   ///< the joint variable's name; empty for a constant factor
+  double value = 0.0;  ///< the constant, or the offset added to the joint (file units)
 };
 
 /// Either the factor or why the text is not one ("expected ')' at character 9"); never throws.

@@ -58,9 +58,11 @@ std::vector<std::string> packageSearchPath(const std::vector<std::string>& given
   return search;
 }
 
-std::optional<std::string> resolveMeshUri(const std::string& uri, const std::string& urdf_file, const std::vector<std::string>& search) {
+std::optional<std::string> resolveMeshUri(const std::string& uri, const std::string& urdf_file,
+                                          const std::vector<std::string>& search) {
   // "arm.urdf" has no parent in its name: its folder is the working directory.
-  const fs::path urdf_folder = fs::path(urdf_file).has_parent_path() ? fs::path(urdf_file).parent_path() : fs::path(".");
+  const fs::path urdf_folder =
+      fs::path(urdf_file).has_parent_path() ? fs::path(urdf_file).parent_path() : fs::path(".");
   constexpr std::string_view kPackage = "package://", kFile = "file://";
   if (uri.starts_with(kPackage)) {
     const std::string reference = uri.substr(kPackage.size());

@@ -18,6 +18,7 @@ std::vector<std::string> splitColonList(const std::string& colon_list);
 /// the URDF: in the URDF's folder and its ancestors, as REST or under a folder NAME (a package
 /// laid out as NAME/urdf/arm.urdf beside NAME/meshes/). file:///abs is the absolute path; any other
 /// path is relative to the URDF's folder.
-std::optional<std::string> resolveMeshUri(const std::string& uri, const std::string& urdf_file, const std::vector<std::string>& search);
+std::optional<std::string> resolveMeshUri(const std::string& uri, const std::string& urdf_file,
+                                          const std::vector<std::string>& search);
 
 }  // namespace kinelab

@@ -1,7 +1,6 @@
 // Robot files (YAML) into validated Robot models.
 #include "robot_file.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -88,7 +87,8 @@ std::vector<Joint> readJoints(const Field& field, const Units& units) {
     joint.lower = lu[0];
     joint.upper = lu[1];
     if (lu[0] > lu[1])
-      limits.fail("lower " + numberText(lu[0] / scale) + " > upper " + numberText(lu[1] / scale) + " (limits are [lower, upper])");
+      limits.fail("lower " + numberText(lu[0] / scale) + " > upper " + numberText(lu[1] / scale) +
+                  " (limits are [lower, upper])");
     joints.push_back(joint);
   }
   return joints;
@@ -130,14 +130,18 @@ ElementaryTransformSequence readEts(const Field& field, const std::vector<Joint>
     const std::string text = f.text();
     const EtsParse parsed = parseEtsFactor(text);
     if (!parsed.factor)
-      f.fail(quote(text) + " is not an elementary transform like Rz(q1), tx(0.5), Rx(180) or Rz(q1 + 90): " + parsed.problem);
+      f.fail(quote(text) +
+             " is not an elementary transform like Rz(q1), tx(0.5), Rx(180) or Rz(q1 + 90): " + parsed.problem);
     ElementaryTransform e;
     e.rotation = parsed.factor->rotation;
     e.axis = parsed.factor->axis;
     e.value = parsed.factor->value * (e.rotation ? units.angle : units.length);
-    if (const std::string problem = rangeProblem(e.rotation ? ranges::kAngle : ranges::kLength, e.value); !problem.empty()) f.fail(problem);
+    if (const std::string problem = rangeProblem(e.rotation ? ranges::kAngle : ranges::kLength, e.value);
+        !problem.empty())
+      f.fail(problem);
     if (!parsed.factor->joint.empty()) {
-      const auto joint = std::find_if(joints.begin(), joints.end(), [&](const Joint& j) { return j.name == parsed.factor->joint; });
+      const auto joint =
+          std::find_if(joints.begin(), joints.end(), [&](const Joint& j) { return j.name == parsed.factor->joint; });
       if (joint == joints.end()) f.fail(quote(text) + ": no joint named " + quote(parsed.factor->joint));
       e.joint = static_cast<int>(joint - joints.begin());
     }
@@ -151,12 +155,14 @@ ScrewModel readScrews(const Field& field, const std::vector<Joint>& joints, cons
   ScrewModel model;
   const Field axes = field.child("axes");
   if (axes.sequenceSize() != joints.size())
-    axes.fail("has " + std::to_string(axes.sequenceSize()) + " screw axes for " + std::to_string(joints.size()) + " joints");
+    axes.fail("has " + std::to_string(axes.sequenceSize()) + " screw axes for " + std::to_string(joints.size()) +
+              " joints");
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const Field axis = axes.element(i);
     axis.expectNumberCount(6);
     Vector6d S;
-    for (int k = 0; k < 3; ++k) S[k] = axis.element(k).number();  // omega: checked as a unit vector (or zero) by the model
+    for (int k = 0; k < 3; ++k)
+      S[k] = axis.element(k).number();  // omega: checked as a unit vector (or zero) by the model
     for (int k = 3; k < 6; ++k) S[k] = axis.element(k).number(ranges::kLength, units.length);
     model.axes.push_back(S);
   }
@@ -174,7 +180,8 @@ void readVisualShape(const Field& entry, const Units& units, LinkVisual& visual)
   if (given.size() != 1) entry.fail("a visual needs exactly one of mesh, box, cylinder or sphere");
   visual.shape = given[0];
   const Field shape = entry.child(visualShapeName(visual.shape));
-  if (visual.shape != VisualShape::Mesh && entry.has("scale")) entry.child("scale").fail("scale is for meshes; a primitive's size is its own");
+  if (visual.shape != VisualShape::Mesh && entry.has("scale"))
+    entry.child("scale").fail("scale is for meshes; a primitive's size is its own");
   if (visual.shape != VisualShape::Mesh) {  // a sphere's one dimension is a number, the others a list
     const std::size_t count = primitiveDimensionCount(visual.shape);
     const std::vector<double> dimensions = count == 1 ? std::vector<double>{shape.number(ranges::kLength, units.length)}
@@ -188,7 +195,8 @@ void readVisualShape(const Field& entry, const Units& units, LinkVisual& visual)
   const std::filesystem::path mesh = shape.text();
   visual.mesh_file = (mesh.is_relative() ? folder / mesh : mesh).lexically_normal().string();
   std::error_code error;  // a name too long for the system is "no such file" too, not an exception
-  if (!std::filesystem::is_regular_file(visual.mesh_file, error)) shape.fail("no such mesh file " + quote(visual.mesh_file));
+  if (!std::filesystem::is_regular_file(visual.mesh_file, error))
+    shape.fail("no such mesh file " + quote(visual.mesh_file));
   if (!entry.has("scale")) return;
   const Field scale = entry.child("scale");
   if (scale.isSequence()) {
@@ -240,7 +248,8 @@ Robot readRobot(const Field& root) {
   if (root.has("visuals")) info.visuals = readVisuals(root.child("visuals"), joints.size(), units);
 
   const int descriptions = int(root.has("dh")) + int(root.has("ets")) + int(root.has("screws"));
-  if (descriptions != 1) root.fail("give exactly one kinematic description: dh, ets or screws (" + std::to_string(descriptions) + " given)");
+  if (descriptions != 1)
+    root.fail("give exactly one kinematic description: dh, ets or screws (" + std::to_string(descriptions) + " given)");
   if (root.has("dh")) {
     const Field dh = root.child("dh");
     DhTable table = readDh(dh, joints, units);

@@ -73,12 +73,14 @@ using emit::numbers;
 void joints(YAML::Emitter& out, const Robot& robot) {
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (const Joint& j : robot.joints()) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << j.name << YAML::Key << "type"
-        << YAML::Value << (j.continuous ? "continuous" : jointTypeName(j.type));
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << j.name
+        << YAML::Key << "type" << YAML::Value << (j.continuous ? "continuous" : jointTypeName(j.type));
     if (!j.continuous) {
       out << YAML::Key << "limits" << YAML::Value;
-      if (j.isRevolute()) emit::angles(out, {j.lower, j.upper});
-      else numbers(out, {j.lower, j.upper});
+      if (j.isRevolute())
+        emit::angles(out, {j.lower, j.upper});
+      else
+        numbers(out, {j.lower, j.upper});
     }
     out << YAML::EndMap;
   }
@@ -92,10 +94,14 @@ void dhTable(YAML::Emitter& out, const Robot& robot) {
   for (int i = 0; i < robot.dof(); ++i) {
     const DhRow& r = robot.dh()->rows[i];
     const bool revolute = robot.joints()[i].isRevolute();
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value << number(r.a) << YAML::Key << "alpha" << YAML::Value
-        << emit::degrees(r.alpha);
-    if (revolute) out << YAML::Key << "d" << YAML::Value << number(r.d) << YAML::Key << "offset" << YAML::Value << emit::degrees(r.theta);
-    else out << YAML::Key << "theta" << YAML::Value << emit::degrees(r.theta) << YAML::Key << "offset" << YAML::Value << number(r.d);
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value << number(r.a) << YAML::Key << "alpha"
+        << YAML::Value << emit::degrees(r.alpha);
+    if (revolute)
+      out << YAML::Key << "d" << YAML::Value << number(r.d) << YAML::Key << "offset" << YAML::Value
+          << emit::degrees(r.theta);
+    else
+      out << YAML::Key << "theta" << YAML::Value << emit::degrees(r.theta) << YAML::Key << "offset" << YAML::Value
+          << number(r.d);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -129,8 +135,8 @@ void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) 
   if (robot.visuals().empty()) return;
   out << YAML::Key << "visuals" << YAML::Value << YAML::BeginSeq;
   for (const LinkVisual& v : robot.visuals()) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "link" << YAML::Value << v.link << YAML::Key << visualShapeName(v.shape)
-        << YAML::Value;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "link" << YAML::Value << v.link << YAML::Key
+        << visualShapeName(v.shape) << YAML::Value;
     if (v.shape == VisualShape::Mesh) {
       out << YAML::DoubleQuoted << pathRelativeTo(folder, v.mesh_file);
     } else {  // a sphere's one dimension as a number, the others as a list
@@ -157,9 +163,10 @@ void visuals(YAML::Emitter& out, const Robot& robot, const std::string& folder) 
 }  // namespace
 
 void emit::robot(YAML::Emitter& out, const Robot& robot, const std::string& folder) {
-  out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << robot.name() << YAML::Key << "source"
-      << YAML::Value << YAML::DoubleQuoted << robot.source() << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "angle" << YAML::Value << "deg" << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
+  out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << robot.name() << YAML::Key
+      << "source" << YAML::Value << YAML::DoubleQuoted << robot.source() << YAML::Key << "units" << YAML::Value
+      << YAML::Flow << YAML::BeginMap << YAML::Key << "angle" << YAML::Value << "deg" << YAML::Key << "length"
+      << YAML::Value << "m" << YAML::EndMap;
   joints(out, robot);
   switch (robot.primary()) {
     case DescriptionKind::DenavitHartenberg: dhTable(out, robot); break;

@@ -15,8 +15,10 @@ inline const std::vector<std::string> kEditedRobotComment{"Written by Kinelab fr
 
 /// The file's text, in the robot's primary description (dh, ets or screws), after `comments` (one
 /// comment line each). Mesh paths are written relative to `folder` (the file's folder).
-std::string robotFileText(const Robot& robot, const std::string& folder, const std::vector<std::string>& comments = kEditedRobotComment);
+std::string robotFileText(const Robot& robot, const std::string& folder,
+                          const std::vector<std::string>& comments = kEditedRobotComment);
 /// Writes it to `path`; throws std::runtime_error naming the file when it cannot.
-void saveRobotFile(const Robot& robot, const std::string& path, const std::vector<std::string>& comments = kEditedRobotComment);
+void saveRobotFile(const Robot& robot, const std::string& path,
+                   const std::vector<std::string>& comments = kEditedRobotComment);
 
 }  // namespace kinelab

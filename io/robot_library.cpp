@@ -32,7 +32,8 @@ std::string resolveAsset(const std::string& folder, const std::string& name_or_p
   std::error_code ec;
   if (std::filesystem::is_regular_file(name_or_path, ec)) return name_or_path;
   const std::filesystem::path builtin = std::filesystem::path(assetDirectory()) / folder / (name_or_path + ".yaml");
-  if (name_or_path.find('/') == std::string::npos && std::filesystem::is_regular_file(builtin, ec)) return builtin.string();
+  if (name_or_path.find('/') == std::string::npos && std::filesystem::is_regular_file(builtin, ec))
+    return builtin.string();
   std::string list;
   for (const std::string& name : assetNames(folder)) list += (list.empty() ? "" : ", ") + name;
   throw std::invalid_argument("no " + what + " named '" + name_or_path + "' (" + list_name + ": " +

@@ -1,7 +1,6 @@
 // Scene files (YAML) into a robot, a start, a path and CLIK settings.
 #include "scene_file.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -43,8 +42,8 @@ Eigen::Matrix3d headingZeroRotation(const Robot& robot) {
 
 /// A full circle's centre and turns, each rule checked where the file states it: the start in the
 /// circle's plane (at `centre`), the next waypoint where the circle ends (at that waypoint).
-void readCircle(const Field& s, const Field& waypoint_list, const std::vector<Eigen::Vector3d>& waypoints, std::size_t i,
-                const Units& units, SegmentPlan& circle) {
+void readCircle(const Field& s, const Field& waypoint_list, const std::vector<Eigen::Vector3d>& waypoints,
+                std::size_t i, const Units& units, SegmentPlan& circle) {
   const Field centre = s.child("centre");
   circle.centre = point(centre, units.length);
   if (s.has("turns")) circle.turns = s.child("turns").number(ranges::kCircleTurns);
@@ -53,8 +52,8 @@ void readCircle(const Field& s, const Field& waypoint_list, const std::vector<Ei
   });
   if ((geometry.end - waypoints[i + 1]).norm() > 1e-6) {
     std::ostringstream out;
-    out << "segment " << i + 1 << " is a circle of " << numberText(circle.turns) << " turns from P" << i << ", so it ends at ("
-        << geometry.end.transpose() << "): this waypoint must be there"
+    out << "segment " << i + 1 << " is a circle of " << numberText(circle.turns) << " turns from P" << i
+        << ", so it ends at (" << geometry.end.transpose() << "): this waypoint must be there"
         << (std::abs(circle.turns - std::round(circle.turns)) < 1e-12 ? " (whole turns return to the start)" : "");
     waypoint_list.element(i + 1).fail(out.str());
   }
@@ -69,7 +68,8 @@ void readOrientations(const Field& f, const Robot& robot, const Units& units, Pa
     const Field ta = f.child("tool_angle");
     const std::vector<double> values = ta.numbers(count, ranges::kAngle, units.angle);
     std::string why;
-    if (!ScaraGeometry::fromRobot(robot, &why)) ta.fail("a tool angle needs a SCARA-shaped robot (" + why + "); use rpy");
+    if (!ScaraGeometry::fromRobot(robot, &why))
+      ta.fail("a tool angle needs a SCARA-shaped robot (" + why + "); use rpy");
     const Eigen::Matrix3d zero = headingZeroRotation(robot);
     for (double v : values) {
       plan.tool_angles.push_back(v);
@@ -155,7 +155,9 @@ void readTask(const Field& f, ClikOptions& o) {
     const Field relax = f.child("relax");
     for (std::size_t i = 0; i < relax.sequenceSize(6); ++i) {
       const int k = componentIndex(relax.element(i));
-      if (!o.task[k]) relax.element(i).fail(std::string("'") + taskComponentName(k) + "' is not in the task, so it cannot be relaxed");
+      if (!o.task[k])
+        relax.element(i).fail(std::string("'") + taskComponentName(k) +
+                              "' is not in the task, so it cannot be relaxed");
       o.relaxed[k] = true;
     }
   }
@@ -208,7 +210,8 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
     if (s.has("k0")) o.k0 = s.child("k0").number(ranges::kK0);
   }
   readJointRates(f, robot, units, o);
-  if (f.has("divergence_bound")) o.divergence_bound = f.child("divergence_bound").number(ranges::kDivergenceBound, units.length);
+  if (f.has("divergence_bound"))
+    o.divergence_bound = f.child("divergence_bound").number(ranges::kDivergenceBound, units.length);
   if (f.has("settle_time")) {
     const Field settle = f.child("settle_time");
     o.settle_time = settle.number();
@@ -220,8 +223,8 @@ ClikOptions readClik(const Field& f, const Robot& robot, const Path& path, const
 
 /// The closed-form branch at the path start: the one `branch` names, else the one within the limits
 /// nearest the middle of the joint ranges.
-Eigen::VectorXd wristBranchAtStart(const Field& f, const Robot& robot, const SphericalWristGeometry& wrist, const Path& path,
-                                   std::string& note) {
+Eigen::VectorXd wristBranchAtStart(const Field& f, const Robot& robot, const SphericalWristGeometry& wrist,
+                                   const Path& path, std::string& note) {
   const PathSample start = path.sample(0.0);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = start.position;
@@ -237,15 +240,19 @@ Eigen::VectorXd wristBranchAtStart(const Field& f, const Robot& robot, const Sph
                         : s.within_limits && (!chosen || (s.q - middle).norm() < (chosen->q - middle).norm()))
       chosen = &s;
   }
-  if (f.has("branch") && !chosen) f.child("branch").fail("no branch " + quote(f.child("branch").text()) + " at the path start (branches: " + names + ")");
+  if (f.has("branch") && !chosen)
+    f.child("branch").fail("no branch " + quote(f.child("branch").text()) + " at the path start (branches: " + names +
+                           ")");
   if (f.has("branch") && !chosen->within_limits)
     f.child("branch").fail("branch " + quote(chosen->name()) + " breaks a joint limit at the path start");
-  if (!chosen) f.fail("no IK solution within the joint limits at the path start: " + (ik.reason.empty() ? names : ik.reason));
+  if (!chosen)
+    f.fail("no IK solution within the joint limits at the path start: " + (ik.reason.empty() ? names : ik.reason));
   note = "closed-form IK at the path start, " + chosen->name();
   return chosen->q;
 }
 
-Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path, const Units& units, std::string& note) {
+Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path, const Units& units,
+                            std::string& note) {
   f.expectMap({"q", "from", "elbow", "branch"});
   if (f.has("q")) {
     if (f.has("from")) f.fail("give either 'q' or 'from', not both");
@@ -260,8 +267,11 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
     return q;
   }
   f.child("from").choice({"path-start"});
-  if (const auto wrist = SphericalWristGeometry::fromRobot(robot); wrist && path.hasOrientation()) return wristBranchAtStart(f, robot, *wrist, path, note);
-  if (f.has("branch")) f.child("branch").fail("'branch' applies to arms with a spherical wrist (puma560, stanford) on a path with an orientation");
+  if (const auto wrist = SphericalWristGeometry::fromRobot(robot); wrist && path.hasOrientation())
+    return wristBranchAtStart(f, robot, *wrist, path, note);
+  if (f.has("branch"))
+    f.child("branch").fail(
+        "'branch' applies to arms with a spherical wrist (puma560, stanford) on a path with an orientation");
   const auto scara = ScaraGeometry::fromRobot(robot);
   std::optional<Elbow> elbow;
   if (f.has("elbow")) {
@@ -273,11 +283,13 @@ Eigen::VectorXd readInitial(const Field& f, const Robot& robot, const Path& path
   const PathPointIk ik = solvePathPoint(robot, scara, path.sample(0.0), robot.midConfiguration(), elbow);
   if (!ik.solved) {
     f.fail(std::string(scara ? "no IK solution within the joint limits at the path start on the requested elbow"
-                              : "no IK solution at the path start") +
+                             : "no IK solution at the path start") +
            (ik.reason.empty() ? "" : ": " + ik.reason));
   }
-  if (scara) note = std::string("closed-form IK at the path start, elbow q2 ") + (*elbow == Elbow::Negative ? "< 0" : ">= 0");
-  else note = "numerical IK at the path start";
+  if (scara)
+    note = std::string("closed-form IK at the path start, elbow q2 ") + (*elbow == Elbow::Negative ? "< 0" : ">= 0");
+  else
+    note = "numerical IK at the path start";
   return ik.q;
 }
 
@@ -305,11 +317,13 @@ DisplaySettings readDisplay(const Field& field, const Path& path, const Units& u
   display.time = path.duration();
   if (field.has("time")) {
     display.time = field.child("time").number();
-    if (const std::string problem = path.momentProblem(display.time); !problem.empty()) field.child("time").fail(problem);
+    if (const std::string problem = path.momentProblem(display.time); !problem.empty())
+      field.child("time").fail(problem);
   }
   CameraChoice& camera = display.camera;
   if (field.has("camera")) camera.view = field.child("camera").choice(kViewKindNames);
-  camera.projection = field.has("projection") ? field.child("projection").choice(kProjectionNames) : defaultProjection(camera.view);
+  camera.projection =
+      field.has("projection") ? field.child("projection").choice(kProjectionNames) : defaultProjection(camera.view);
   if (field.has("azimuth")) camera.azimuth = field.child("azimuth").number(ranges::kAngle, units.angle);
   if (field.has("elevation")) camera.elevation = field.child("elevation").number(ranges::kAngle, units.angle);
   if (field.has("distance")) camera.distance = field.child("distance").number(ranges::kViewDistance, units.length);
@@ -345,7 +359,8 @@ Robot readSceneRobot(const Field& field, const std::string& file, std::string& r
   }
   reference = robot_name;
   if (robot_name.find('/') != std::string::npos || robot_name.ends_with(".yaml") || isUrdfPath(robot_name)) {
-    if (std::filesystem::path(robot_name).is_relative()) robot_name = (std::filesystem::path(file).parent_path() / robot_name).string();
+    if (std::filesystem::path(robot_name).is_relative())
+      robot_name = (std::filesystem::path(file).parent_path() / robot_name).string();
     reference = std::filesystem::absolute(robot_name).lexically_normal().string();
   }
   try {
@@ -376,7 +391,8 @@ AuthoredScene parseSceneFile(const std::string& text, const std::string& file) {
     for (std::size_t i = 0; i < obstacles.sequenceSize(static_cast<std::size_t>(ranges::kObstacles.highest)); ++i) {
       const Field o = obstacles.element(i);
       o.expectMap({"centre", "radius"});
-      clik.obstacles.push_back({point(o.child("centre"), units.length), o.child("radius").number(ranges::kObstacleRadius, units.length)});
+      clik.obstacles.push_back(
+          {point(o.child("centre"), units.length), o.child("radius").number(ranges::kObstacleRadius, units.length)});
     }
   }
   if (const std::string problem = clikSizeProblem(robot, path, clik); !problem.empty()) {
@@ -387,20 +403,20 @@ AuthoredScene parseSceneFile(const std::string& text, const std::string& file) {
     root.child("clik").fail("the obstacle objective needs an 'obstacles' list");
   for (int k = 3; k < 6; ++k)
     if (clik.task[k] && !path.hasOrientation())
-      root.child("clik").fail(std::string("task component ") + taskComponentName(k) + " needs a path orientation (tool_angle or rpy)");
+      root.child("clik").fail(std::string("task component ") + taskComponentName(k) +
+                              " needs a path orientation (tool_angle or rpy)");
   std::string note;
-  Eigen::VectorXd q0 = root.has("initial") ? readInitial(root.child("initial"), robot, path, units, note) : robot.midConfiguration();
+  Eigen::VectorXd q0 =
+      root.has("initial") ? readInitial(root.child("initial"), robot, path, units, note) : robot.midConfiguration();
   if (!root.has("initial")) note = "the middle of the joint ranges";
   DisplaySettings display;
   display.time = path.duration();
   if (root.has("display")) display = readDisplay(root.child("display"), path, units);
-  return AuthoredScene{root.child("name").text(),
-                       root.has("description") ? root.child("description").text() : "",
-                       std::move(robot),
-                       std::move(robot_reference),
-                       std::move(robot_tip),
-                       SceneMotion{std::move(q0), note, std::move(plan), std::move(path), std::move(clik)},
-                       std::move(display)};
+  return AuthoredScene{
+      root.child("name").text(), root.has("description") ? root.child("description").text() : "",
+      std::move(robot),          std::move(robot_reference),
+      std::move(robot_tip),      SceneMotion{std::move(q0), note, std::move(plan), std::move(path), std::move(clik)},
+      std::move(display)};
 }
 
 AuthoredScene loadSceneFile(const std::string& path) { return parseSceneFile(readTextFile(path), path); }
@@ -410,7 +426,6 @@ std::vector<std::string> sceneNames() { return assetNames("scenes"); }
 AuthoredScene loadScene(const std::string& name_or_path) {
   return loadSceneFile(resolveAsset("scenes", name_or_path, "scene file or built-in scene", "scenes"));
 }
-
 
 bool namesScene(const std::string& name_or_path) {
   const std::vector<std::string> scenes = sceneNames();

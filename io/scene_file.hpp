@@ -32,7 +32,7 @@ struct AuthoredScene {
   /// How a saved scene names the robot: a preset name or an absolute robot file path, as loaded;
   /// empty when the robot is written inline (`robot:` holding a robot file's map) or was edited since.
   std::string robot_reference;
-  std::string robot_tip;  ///< for a URDF robot_reference: the chain's tip (empty: the only leaf)
+  std::string robot_tip;              ///< for a URDF robot_reference: the chain's tip (empty: the only leaf)
   std::optional<SceneMotion> motion;  ///< always there in a scene file; none for a bare robot in the app
   DisplaySettings display;
 };

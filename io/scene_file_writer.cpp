@@ -16,7 +16,9 @@ namespace {
 using emit::number;
 
 /// A joint value in the file's units: degrees for a revolute joint, m for a prismatic one.
-std::string jointValue(const Robot& robot, int j, double value) { return robot.joints()[j].isRevolute() ? emit::degrees(value) : number(value); }
+std::string jointValue(const Robot& robot, int j, double value) {
+  return robot.joints()[j].isRevolute() ? emit::degrees(value) : number(value);
+}
 
 void robotEntry(YAML::Emitter& out, const AuthoredScene& scene, const std::string& folder) {
   out << YAML::Key << "robot" << YAML::Value;
@@ -24,8 +26,9 @@ void robotEntry(YAML::Emitter& out, const AuthoredScene& scene, const std::strin
   if (reference.empty()) {
     emit::robot(out, scene.robot, folder);
   } else if (!scene.robot_tip.empty()) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "urdf" << YAML::Value << YAML::DoubleQuoted << pathRelativeTo(folder, reference)
-        << YAML::Key << "tip" << YAML::Value << YAML::DoubleQuoted << scene.robot_tip << YAML::EndMap;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "urdf" << YAML::Value << YAML::DoubleQuoted
+        << pathRelativeTo(folder, reference) << YAML::Key << "tip" << YAML::Value << YAML::DoubleQuoted
+        << scene.robot_tip << YAML::EndMap;
   } else if (std::filesystem::path(reference).is_absolute()) {
     out << YAML::DoubleQuoted << pathRelativeTo(folder, reference);
   } else {
@@ -34,7 +37,8 @@ void robotEntry(YAML::Emitter& out, const AuthoredScene& scene, const std::strin
 }
 
 void initial(YAML::Emitter& out, const Robot& robot, const SceneMotion& motion) {
-  out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q" << YAML::Value
+      << YAML::BeginSeq;
   for (int j = 0; j < robot.dof(); ++j) out << jointValue(robot, j, motion.initial_q[j]);
   out << YAML::EndSeq << YAML::EndMap;
 }
@@ -56,8 +60,9 @@ void orientations(YAML::Emitter& out, const PathPlan& plan) {
 
 void segment(YAML::Emitter& out, const PathPlan& plan, std::size_t i) {
   const SegmentPlan& s = plan.segments[i];
-  out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << segmentKindName(s.kind) << YAML::Key << "duration"
-      << YAML::Value << number(s.duration) << YAML::Key << "timing" << YAML::Value << timingLawName(s.law);
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << segmentKindName(s.kind) << YAML::Key
+      << "duration" << YAML::Value << number(s.duration) << YAML::Key << "timing" << YAML::Value
+      << timingLawName(s.law);
   if (s.law == TimingLaw::Trapezoidal) out << YAML::Key << "accel_fraction" << YAML::Value << number(s.accel_fraction);
   if (s.kind != SegmentKind::Line && s.kind != SegmentKind::ThreePointArc) {
     out << YAML::Key << "axis" << YAML::Value;
@@ -87,7 +92,8 @@ void segment(YAML::Emitter& out, const PathPlan& plan, std::size_t i) {
 }
 
 void path(YAML::Emitter& out, const PathPlan& plan) {
-  out << YAML::Key << "path" << YAML::Value << YAML::BeginMap << YAML::Key << "waypoints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  out << YAML::Key << "path" << YAML::Value << YAML::BeginMap << YAML::Key << "waypoints" << YAML::Value << YAML::Flow
+      << YAML::BeginSeq;
   for (const Eigen::Vector3d& p : plan.waypoints) emit::point(out, p);
   out << YAML::EndSeq;
   orientations(out, plan);
@@ -115,15 +121,16 @@ void gains(YAML::Emitter& out, const std::array<double, 6>& gain) {
 }
 
 void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
-  out << YAML::Key << "clik" << YAML::Value << YAML::BeginMap << YAML::Key << "method" << YAML::Value << clikMethodName(o.method)
-      << YAML::Key << "dt" << YAML::Value << number(o.dt);
+  out << YAML::Key << "clik" << YAML::Value << YAML::BeginMap << YAML::Key << "method" << YAML::Value
+      << clikMethodName(o.method) << YAML::Key << "dt" << YAML::Value << number(o.dt);
   gains(out, o.gain);
   components(out, "task", o.task);
   if (std::find(o.relaxed.begin(), o.relaxed.end(), true) != o.relaxed.end()) components(out, "relax", o.relaxed);
   out << YAML::Key << "damping" << YAML::Value << number(o.damping);
   if (o.secondary != SecondaryObjective::None)
-    out << YAML::Key << "secondary" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "objective" << YAML::Value
-        << secondaryObjectiveName(o.secondary) << YAML::Key << "k0" << YAML::Value << number(o.k0) << YAML::EndMap;
+    out << YAML::Key << "secondary" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "objective"
+        << YAML::Value << secondaryObjectiveName(o.secondary) << YAML::Key << "k0" << YAML::Value << number(o.k0)
+        << YAML::EndMap;
   if (o.joint_rate_limit) {
     out << YAML::Key << "joint_rate_limit" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int j = 0; j < robot.dof(); ++j) out << jointValue(robot, j, (*o.joint_rate_limit)[j]);
@@ -131,8 +138,8 @@ void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
   }
   if (o.joint_rate_override) {
     const auto [joint, rate] = *o.joint_rate_override;
-    out << YAML::Key << "rate_override" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value
-        << YAML::DoubleQuoted << robot.joints()[joint].name << YAML::Key << "rate" << YAML::Value
+    out << YAML::Key << "rate_override" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "joint"
+        << YAML::Value << YAML::DoubleQuoted << robot.joints()[joint].name << YAML::Key << "rate" << YAML::Value
         << jointValue(robot, joint, rate) << YAML::EndMap;
   }
   out << YAML::Key << "divergence_bound" << YAML::Value << number(o.divergence_bound);
@@ -167,16 +174,16 @@ void viewItems(YAML::Emitter& out, const char* key, const ViewOptions& options, 
 void display(YAML::Emitter& out, const DisplaySettings& d) {
   const CameraChoice& camera = d.camera;
   out << YAML::Key << "display" << YAML::Value << YAML::BeginMap << YAML::Key << "time" << YAML::Value << number(d.time)
-      << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(camera.view) << YAML::Key << "projection" << YAML::Value
-      << kProjectionNames.name(camera.projection);
+      << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(camera.view) << YAML::Key << "projection"
+      << YAML::Value << kProjectionNames.name(camera.projection);
   if (camera.azimuth) out << YAML::Key << "azimuth" << YAML::Value << emit::degrees(*camera.azimuth);
   if (camera.elevation) out << YAML::Key << "elevation" << YAML::Value << emit::degrees(*camera.elevation);
   if (camera.distance) out << YAML::Key << "distance" << YAML::Value << number(*camera.distance);
   viewItems(out, "show", d.options, true);
   viewItems(out, "hide", d.options, false);
   out << YAML::Key << "cloud_colour" << YAML::Value << kCloudColouringNames.name(d.cloud_colouring) << YAML::Key
-      << "cloud_style" << YAML::Value << kCloudStyleNames.name(d.options.cloud_style) << YAML::Key << "workspace_samples"
-      << YAML::Value << d.workspace_samples;
+      << "cloud_style" << YAML::Value << kCloudStyleNames.name(d.options.cloud_style) << YAML::Key
+      << "workspace_samples" << YAML::Value << d.workspace_samples;
   out << YAML::EndMap;
 }
 
@@ -186,12 +193,13 @@ std::string sceneFileText(const AuthoredScene& scene, const std::string& folder)
   if (!scene.motion) throw std::invalid_argument("a bare robot has no path to save as a scene: start a new path first");
   const SceneMotion& motion = *scene.motion;
   YAML::Emitter out;
-  out << YAML::Comment("Written by Kinelab. Angles in degrees, lengths in m; the start is written as its q.") << YAML::Newline;
-  out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << scene.name << YAML::Key << "description"
-      << YAML::Value << YAML::DoubleQuoted << scene.description;
+  out << YAML::Comment("Written by Kinelab. Angles in degrees, lengths in m; the start is written as its q.")
+      << YAML::Newline;
+  out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << scene.name << YAML::Key
+      << "description" << YAML::Value << YAML::DoubleQuoted << scene.description;
   robotEntry(out, scene, folder);
-  out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "angle" << YAML::Value << "deg"
-      << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
+  out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "angle" << YAML::Value
+      << "deg" << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
   initial(out, scene.robot, motion);
   path(out, motion.plan);
   clik(out, motion.clik, scene.robot);

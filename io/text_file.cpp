@@ -13,8 +13,10 @@ namespace kinelab {
 std::string readTextFile(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw FileError(path, 0, "", "is a folder, not a file");
-  const std::string too_large = "larger than " + std::to_string(kMaxInputFileBytes >> 20) + " MB: too large for a robot or scene file";
-  const std::uintmax_t size = std::filesystem::is_regular_file(path, error) ? std::filesystem::file_size(path, error) : 0;
+  const std::string too_large =
+      "larger than " + std::to_string(kMaxInputFileBytes >> 20) + " MB: too large for a robot or scene file";
+  const std::uintmax_t size =
+      std::filesystem::is_regular_file(path, error) ? std::filesystem::file_size(path, error) : 0;
   if (!error && size > kMaxInputFileBytes) throw FileError(path, 0, "", too_large);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, 0, "", std::string("cannot open the file for reading (") + std::strerror(errno) + ")");
@@ -30,7 +32,8 @@ std::string readTextFile(const std::string& path) {
 }
 
 std::string pathRelativeTo(const std::string& folder, const std::string& file) {
-  const std::string relative = std::filesystem::path(file).lexically_relative(std::filesystem::absolute(folder)).string();
+  const std::string relative =
+      std::filesystem::path(file).lexically_relative(std::filesystem::absolute(folder)).string();
   return relative.empty() ? file : relative;
 }
 

@@ -48,11 +48,14 @@ class UrdfReader {
   Robot read(const std::string& text);
 
  private:
-  [[noreturn]] void fail(int line, const std::string& where, const std::string& message) const { throw FileError(file_, line, where, message); }
+  [[noreturn]] void fail(int line, const std::string& where, const std::string& message) const {
+    throw FileError(file_, line, where, message);
+  }
   std::string attribute(const XMLElement& e, const char* name, const std::string& where) const;
-  std::vector<double> numbers(const XMLElement& e, const char* name, std::size_t count, const NumberRange& range, const std::string& where) const;
-  Eigen::Vector3d triple(const XMLElement& e, const char* name, const Eigen::Vector3d& fallback, const NumberRange& range,
-                         const std::string& where) const;
+  std::vector<double> numbers(const XMLElement& e, const char* name, std::size_t count, const NumberRange& range,
+                              const std::string& where) const;
+  Eigen::Vector3d triple(const XMLElement& e, const char* name, const Eigen::Vector3d& fallback,
+                         const NumberRange& range, const std::string& where) const;
   Eigen::Isometry3d origin(const XMLElement& parent, const std::string& where) const;
   void readMaterials(const XMLElement& robot);
   void readLinks(const XMLElement& robot);
@@ -70,12 +73,12 @@ class UrdfReader {
   UrdfOptions options_;
   std::vector<std::string> search_;
   std::map<std::string, UrdfLink> links_;
-  std::vector<std::string> link_order_;  ///< as the file lists them: visuals keep that order
+  std::vector<std::string> link_order_;               ///< as the file lists them: visuals keep that order
   std::map<std::string, Eigen::Vector3d> materials_;  ///< the robot's named colours
   std::vector<UrdfJoint> joints_;
-  std::map<std::string, const UrdfJoint*> parent_joint_;  ///< link -> the joint it is the child of
+  std::map<std::string, const UrdfJoint*> parent_joint_;       ///< link -> the joint it is the child of
   std::multimap<std::string, const UrdfJoint*> child_joints_;  ///< link -> the joints it is the parent of
-  std::vector<std::string> top_down_;  ///< every link, parents before children, from the root
+  std::vector<std::string> top_down_;                          ///< every link, parents before children, from the root
 };
 
 std::string list(const std::vector<std::string>& names) {
@@ -91,14 +94,15 @@ std::string UrdfReader::attribute(const XMLElement& e, const char* name, const s
 }
 
 /// The attribute as `count` finite numbers within `range` (the attribute must be there).
-std::vector<double> UrdfReader::numbers(const XMLElement& e, const char* name, std::size_t count, const NumberRange& range,
-                                        const std::string& where) const {
+std::vector<double> UrdfReader::numbers(const XMLElement& e, const char* name, std::size_t count,
+                                        const NumberRange& range, const std::string& where) const {
   const std::string value = attribute(e, name, where);
   std::istringstream words(value);
   std::vector<std::string> parts;
   for (std::string word; words >> word && parts.size() <= count;) parts.push_back(word);
   const std::string at = where + " " + e.Name() + " " + name;
-  if (parts.size() != count) fail(e.GetLineNum(), at, quote(value) + " is not " + std::to_string(count) + (count == 1 ? " number" : " numbers"));
+  if (parts.size() != count)
+    fail(e.GetLineNum(), at, quote(value) + " is not " + std::to_string(count) + (count == 1 ? " number" : " numbers"));
   std::vector<double> v;
   for (const std::string& part : parts) {
     const std::optional<double> number = parseNumber(part);
@@ -110,8 +114,8 @@ std::vector<double> UrdfReader::numbers(const XMLElement& e, const char* name, s
 }
 
 /// "x y z" as three finite numbers within `range`, or `fallback` when the attribute is absent.
-Eigen::Vector3d UrdfReader::triple(const XMLElement& e, const char* name, const Eigen::Vector3d& fallback, const NumberRange& range,
-                                   const std::string& where) const {
+Eigen::Vector3d UrdfReader::triple(const XMLElement& e, const char* name, const Eigen::Vector3d& fallback,
+                                   const NumberRange& range, const std::string& where) const {
   if (!e.Attribute(name)) return fallback;
   const std::vector<double> v = numbers(e, name, 3, range, where);
   return Eigen::Vector3d(v[0], v[1], v[2]);
@@ -152,7 +156,8 @@ void UrdfReader::readMaterials(const XMLElement& robot) {
     define(*m, "material " + quote(attribute(*m, "name", "material")));
   for (const XMLElement* link = robot.FirstChildElement("link"); link; link = link->NextSiblingElement("link"))
     for (const XMLElement* v = link->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual"))
-      if (const XMLElement* m = v->FirstChildElement("material")) define(*m, "link " + quote(link->Attribute("name") ? link->Attribute("name") : "") + " visual");
+      if (const XMLElement* m = v->FirstChildElement("material"))
+        define(*m, "link " + quote(link->Attribute("name") ? link->Attribute("name") : "") + " visual");
 }
 
 void UrdfReader::readGeometry(const XMLElement& geometry, const std::string& where, LinkVisual& visual) const {
@@ -178,8 +183,8 @@ void UrdfReader::readGeometry(const XMLElement& geometry, const std::string& whe
   const std::optional<std::string> file = resolveMeshUri(uri, file_, search_);
   if (!file) {
     const std::string looked = !uri.starts_with("package://") ? "paths are relative to the URDF's folder"
-                               : search_.empty()              ? "no --package-path or ROS_PACKAGE_PATH given; looked beside the URDF"
-                                                              : "looked in " + list(search_) + ", then beside the URDF";
+                               : search_.empty() ? "no --package-path or ROS_PACKAGE_PATH given; looked beside the URDF"
+                                                 : "looked in " + list(search_) + ", then beside the URDF";
     fail(shape->GetLineNum(), where + " mesh", "no such mesh file " + quote(uri) + " (" + looked + ")");
   }
   visual.mesh_file = *file;
@@ -219,9 +224,13 @@ UrdfJoint UrdfReader::readJoint(const XMLElement& e) const {
   const std::string where = "joint " + quote(j.name);
   j.type = attribute(e, "type", where);
   if (j.type == "floating" || j.type == "planar")
-    fail(j.line, where, "a " + j.type + " joint is not supported: Kinelab reads serial chains of revolute, continuous, prismatic and fixed joints");
+    fail(
+        j.line, where,
+        "a " + j.type +
+            " joint is not supported: Kinelab reads serial chains of revolute, continuous, prismatic and fixed joints");
   if (j.type != "revolute" && j.type != "continuous" && j.type != "prismatic" && j.type != "fixed")
-    fail(j.line, where, "unknown joint type " + quote(j.type) + " (revolute, continuous, prismatic, fixed, floating or planar)");
+    fail(j.line, where,
+         "unknown joint type " + quote(j.type) + " (revolute, continuous, prismatic, fixed, floating or planar)");
   if (const XMLElement* mimic = e.FirstChildElement("mimic"))
     fail(mimic->GetLineNum(), where, "a mimic joint is not supported: its motion would not be a joint of its own");
   for (const char* end : {"parent", "child"}) {
@@ -245,8 +254,10 @@ UrdfJoint UrdfReader::readJoint(const XMLElement& e) const {
   for (const char* bound : {"lower", "upper"}) {
     const std::optional<double> value = parseNumber(limit->Attribute(bound) ? limit->Attribute(bound) : "0");
     const std::string at = where + " limit " + bound;
-    if (!value || !std::isfinite(*value)) fail(limit->GetLineNum(), at, quote(limit->Attribute(bound)) + " is not a finite number");
-    if (const std::string problem = rangeProblem(range, *value); !problem.empty()) fail(limit->GetLineNum(), at, problem);
+    if (!value || !std::isfinite(*value))
+      fail(limit->GetLineNum(), at, quote(limit->Attribute(bound)) + " is not a finite number");
+    if (const std::string problem = rangeProblem(range, *value); !problem.empty())
+      fail(limit->GetLineNum(), at, problem);
     (std::string(bound) == "lower" ? j.lower : j.upper) = *value;
   }
   if (j.lower > j.upper)
@@ -262,7 +273,8 @@ std::string UrdfReader::leaf() const {
     if (!child_joints_.count(name)) leaves.push_back(name);
   }
   if (!options_.tip.empty()) {
-    if (!links_.count(options_.tip)) fail(0, "--tip", "no link named " + quote(options_.tip) + " (links: " + list(names) + ")");
+    if (!links_.count(options_.tip))
+      fail(0, "--tip", "no link named " + quote(options_.tip) + " (links: " + list(names) + ")");
     return options_.tip;
   }
   if (leaves.size() != 1)
@@ -277,8 +289,10 @@ void UrdfReader::orderTree() {
   std::vector<std::string> roots;
   for (const auto& [name, link] : links_)
     if (!parent_joint_.count(name)) roots.push_back(name);
-  if (roots.empty()) fail(links_.begin()->second.line, "robot", "every link has a parent joint: the joints make a loop");
-  if (roots.size() > 1) fail(links_.at(roots[1]).line, "robot", "two or more root links (" + list(roots) + "): a robot has one");
+  if (roots.empty())
+    fail(links_.begin()->second.line, "robot", "every link has a parent joint: the joints make a loop");
+  if (roots.size() > 1)
+    fail(links_.at(roots[1]).line, "robot", "two or more root links (" + list(roots) + "): a robot has one");
   top_down_ = {roots[0]};
   for (std::size_t next = 0; next < top_down_.size(); ++next) {
     const auto [first, last] = child_joints_.equal_range(top_down_[next]);
@@ -293,7 +307,8 @@ void UrdfReader::orderTree() {
 /// The joints from the root link to the tip, in order.
 std::vector<const UrdfJoint*> UrdfReader::chain() const {
   std::vector<const UrdfJoint*> path;
-  for (std::string link = leaf(); link != top_down_.front(); link = path.back()->parent) path.push_back(parent_joint_.at(link));
+  for (std::string link = leaf(); link != top_down_.front(); link = path.back()->parent)
+    path.push_back(parent_joint_.at(link));
   std::reverse(path.begin(), path.end());
   return path;
 }
@@ -340,11 +355,13 @@ Robot UrdfReader::build(const std::string& name, const std::vector<const UrdfJoi
     appendConstant(ets, j->origin);
     if (!j->movable()) continue;
     if (joints.size() == static_cast<std::size_t>(kMaxJoints))
-      fail(j->line, "joint " + quote(j->name), "more than " + std::to_string(kMaxJoints) + " movable joints in the chain");
+      fail(j->line, "joint " + quote(j->name),
+           "more than " + std::to_string(kMaxJoints) + " movable joints in the chain");
     const bool revolute = j->type != "prismatic";
     const int index = static_cast<int>(joints.size());
-    joints.push_back(j->type == "continuous" ? Joint::unlimited(j->name)
-                                             : Joint{j->name, revolute ? JointType::Revolute : JointType::Prismatic, j->lower, j->upper});
+    joints.push_back(j->type == "continuous"
+                         ? Joint::unlimited(j->name)
+                         : Joint{j->name, revolute ? JointType::Revolute : JointType::Prismatic, j->lower, j->upper});
     int along = -1;
     for (int k = 0; k < 3; ++k)
       if (j->axis[k] == 1.0) along = k;
@@ -358,7 +375,9 @@ Robot UrdfReader::build(const std::string& name, const std::vector<const UrdfJoi
     ets.push_back({revolute, Axis::Z, 0.0, index});
     appendConstant(ets, onto_z.inverse());
   }
-  if (joints.empty()) fail(path.empty() ? 0 : path.front()->line, "robot", "the chain from the root to the tip has no revolute, continuous or prismatic joint");
+  if (joints.empty())
+    fail(path.empty() ? 0 : path.front()->line, "robot",
+         "the chain from the root to the tip has no revolute, continuous or prismatic joint");
   Robot::Info info;
   info.name = name;
   info.source = "URDF " + file_;
@@ -376,7 +395,8 @@ Robot UrdfReader::read(const std::string& text) {
   if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
     fail(document.ErrorLineNum(), "", std::string("not well-formed XML: ") + document.ErrorName());
   const XMLElement* robot = document.RootElement();
-  if (!robot || std::string(robot->Name()) != "robot") fail(robot ? robot->GetLineNum() : 0, "", "a URDF file's root element is <robot>");
+  if (!robot || std::string(robot->Name()) != "robot")
+    fail(robot ? robot->GetLineNum() : 0, "", "a URDF file's root element is <robot>");
   const std::string name = robot->Attribute("name") ? robot->Attribute("name") : "urdf robot";
   readMaterials(*robot);
   readLinks(*robot);
@@ -384,7 +404,8 @@ Robot UrdfReader::read(const std::string& text) {
     joints_.push_back(readJoint(*joint));
   for (const UrdfJoint& j : joints_) {
     if (const auto [at, fresh] = parent_joint_.emplace(j.child, &j); !fresh)
-      fail(j.line, "joint " + quote(j.name), "link " + quote(j.child) + " already has a parent joint, " + quote(at->second->name) + ": not a tree");
+      fail(j.line, "joint " + quote(j.name),
+           "link " + quote(j.child) + " already has a parent joint, " + quote(at->second->name) + ": not a tree");
     child_joints_.emplace(j.parent, &j);
   }
   orderTree();
@@ -393,9 +414,13 @@ Robot UrdfReader::read(const std::string& text) {
 
 }  // namespace
 
-Robot parseUrdf(const std::string& text, const std::string& file, const UrdfOptions& options) { return UrdfReader(file, options).read(text); }
+Robot parseUrdf(const std::string& text, const std::string& file, const UrdfOptions& options) {
+  return UrdfReader(file, options).read(text);
+}
 
-Robot loadUrdfFile(const std::string& path, const UrdfOptions& options) { return parseUrdf(readTextFile(path), path, options); }
+Robot loadUrdfFile(const std::string& path, const UrdfOptions& options) {
+  return parseUrdf(readTextFile(path), path, options);
+}
 
 bool isUrdfPath(const std::string& path) { return path.size() > 5 && path.ends_with(".urdf"); }
 

@@ -13,7 +13,9 @@
 namespace kinelab {
 namespace {
 
-std::string triple(const Eigen::Vector3d& v) { return emit::number(v.x()) + " " + emit::number(v.y()) + " " + emit::number(v.z()); }
+std::string triple(const Eigen::Vector3d& v) {
+  return emit::number(v.x()) + " " + emit::number(v.y()) + " " + emit::number(v.z());
+}
 
 class UrdfWriter {
  public:
@@ -95,7 +97,9 @@ void UrdfWriter::joint(int index, const Eigen::Isometry3d& joint_origin) {
   out_.CloseElement();
   origin(joint_origin);
   out_.OpenElement("axis");
-  out_.PushAttribute("xyz", triple(Eigen::Vector3d::Unit(static_cast<int>(robot_.links()[static_cast<std::size_t>(index)].axis))).c_str());
+  out_.PushAttribute(
+      "xyz",
+      triple(Eigen::Vector3d::Unit(static_cast<int>(robot_.links()[static_cast<std::size_t>(index)].axis))).c_str());
   out_.CloseElement();
   if (!j.continuous) {  // URDF wants effort and velocity too; Kinelab does not model them (0: unknown)
     out_.OpenElement("limit");

@@ -41,7 +41,8 @@ class TreeBuilder final : public YAML::EventHandler {
   void OnDocumentStart(const YAML::Mark& mark) override {
     // At once: a file of a million '---' lines would otherwise build a million documents.
     if (documents_++ > 0)
-      fail(lineOf(mark), "", "a second YAML document starts here (after a '---' line, or where a top-level list ends); a file holds one");
+      fail(lineOf(mark), "",
+           "a second YAML document starts here (after a '---' line, or where a top-level list ends); a file holds one");
   }
   void OnDocumentEnd() override {}
 
@@ -51,7 +52,8 @@ class TreeBuilder final : public YAML::EventHandler {
   }
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    if (keyExpected()) return refuse(lineOf(mark), keyPath(""), "an alias (*name) cannot be a key; keys are plain names");
+    if (keyExpected())
+      return refuse(lineOf(mark), keyPath(""), "an alias (*name) cannot be a key; keys are plain names");
     if (anchor >= anchors_.size() || anchors_[anchor] == nullptr)
       return refuse(lineOf(mark), keyPath(""), "the alias names no anchor (&name) above it");
     for (const OpenCollection& open : stack_)
@@ -64,7 +66,8 @@ class TreeBuilder final : public YAML::EventHandler {
     if (keyExpected()) {
       OpenCollection& map = stack_.back();
       if (const auto [first, fresh] = map.key_lines.emplace(value, lineOf(mark)); !fresh)
-        refuse(lineOf(mark), keyPath(value), "given twice in one map (first at line " + std::to_string(first->second) + "); keep one");
+        refuse(lineOf(mark), keyPath(value),
+               "given twice in one map (first at line " + std::to_string(first->second) + "); keep one");
       map.key = value;
       map.key_line = lineOf(mark);
       map.expecting_key = false;
@@ -77,11 +80,13 @@ class TreeBuilder final : public YAML::EventHandler {
     add(node);
   }
 
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
     open(YamlNode::Kind::Sequence, mark, anchor);
   }
   void OnSequenceEnd() override { close(); }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
     open(YamlNode::Kind::Map, mark, anchor);
   }
   void OnMapEnd() override { close(); }
@@ -108,8 +113,10 @@ class TreeBuilder final : public YAML::EventHandler {
     std::string path;
     for (std::size_t k = 1; k < stack_.size(); ++k) {
       const YamlNode& parent = *stack_[k - 1].node;
-      if (parent.isMap()) path += (path.empty() ? "" : ".") + parent.entries.back().key;
-      else path += "[" + std::to_string(parent.items.size() - 1) + "]";
+      if (parent.isMap())
+        path += (path.empty() ? "" : ".") + parent.entries.back().key;
+      else
+        path += "[" + std::to_string(parent.items.size() - 1) + "]";
     }
     if (!key.empty()) path += (path.empty() ? "" : ".") + key;
     return path;
@@ -119,7 +126,8 @@ class TreeBuilder final : public YAML::EventHandler {
 
   YamlNode* newNode(YamlNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
     if (document_.nodes.size() >= kMaxYamlNodes)
-      fail(lineOf(mark), keyPath(""), "more than " + std::to_string(kMaxYamlNodes) + " values: too large for a Kinelab file");
+      fail(lineOf(mark), keyPath(""),
+           "more than " + std::to_string(kMaxYamlNodes) + " values: too large for a Kinelab file");
     YamlNode& node = document_.nodes.emplace_back();
     node.kind = kind;
     node.line = lineOf(mark);
@@ -174,7 +182,8 @@ std::string syntaxMessage(const std::string& yaml_message) {
       {YAML::ErrorMsg::FLOW_END, "a ']' or '}' closes nothing here"},
       {YAML::ErrorMsg::BLOCK_ENTRY, "a '-' list entry is not where a list can be (check the indentation)"},
       {YAML::ErrorMsg::MAP_KEY, "a key is not where a map can be (check the indentation)"},
-      {YAML::ErrorMsg::MAP_VALUE, "a 'key: value' is not where a map can be (check the indentation, or quote a value that holds ': ')"},
+      {YAML::ErrorMsg::MAP_VALUE,
+       "a 'key: value' is not where a map can be (check the indentation, or quote a value that holds ': ')"},
       {YAML::ErrorMsg::TAB_IN_INDENTATION, "a tab in the indentation: indent with spaces"},
       {YAML::ErrorMsg::EOF_IN_SCALAR, "a quoted text is not closed before the end of the file"},
       {YAML::ErrorMsg::DOC_IN_SCALAR, "a '---' or '...' inside a quoted text"},

@@ -30,8 +30,8 @@ struct YamlMapEntry {
 struct YamlNode {
   enum class Kind { Null, Scalar, Sequence, Map };
   Kind kind = Kind::Null;
-  int line = 0;         ///< 1-based line where the node starts
-  std::string scalar;   ///< Scalar: its text
+  int line = 0;                        ///< 1-based line where the node starts
+  std::string scalar;                  ///< Scalar: its text
   std::vector<const YamlNode*> items;  ///< Sequence: its elements
   std::vector<YamlMapEntry> entries;   ///< Map: its entries, in file order, keys unique
 

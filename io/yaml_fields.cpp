@@ -17,16 +17,20 @@ std::string shortKey(const std::string& key) { return key.size() <= 120 ? key : 
 }  // namespace
 
 FileError::FileError(const std::string& file, int line, const std::string& key, const std::string& message)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + (key.empty() ? "" : shortKey(key) + ": ") +
-                         message) {}
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
+                         (key.empty() ? "" : shortKey(key) + ": ") + message) {}
 
 std::string escapedControls(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
-    if (c == '\n') escaped += "\\n";
-    else if (c == '\t') escaped += "\\t";
-    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) escaped += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
-    else escaped += c;
+    if (c == '\n')
+      escaped += "\\n";
+    else if (c == '\t')
+      escaped += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      escaped += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
+    else
+      escaped += c;
   }
   return escaped;
 }
@@ -49,8 +53,8 @@ std::string joined(std::initializer_list<const char*> names) {
 /// A YAML scalar as a number: YAML's .inf/.nan spellings, else Kinelab's one number parser.
 std::optional<double> yamlNumber(const std::string& text) {
   static const std::pair<const char*, double> kSpecial[] = {
-      {".inf", INFINITY}, {"+.inf", INFINITY}, {"-.inf", -INFINITY}, {".Inf", INFINITY}, {"-.Inf", -INFINITY},
-      {".INF", INFINITY}, {"-.INF", -INFINITY}, {".nan", NAN},       {".NaN", NAN},       {".NAN", NAN}};
+      {".inf", INFINITY}, {"+.inf", INFINITY},  {"-.inf", -INFINITY}, {".Inf", INFINITY}, {"-.Inf", -INFINITY},
+      {".INF", INFINITY}, {"-.INF", -INFINITY}, {".nan", NAN},        {".NaN", NAN},      {".NAN", NAN}};
   for (const auto& [spelling, value] : kSpecial)
     if (text == spelling) return value;
   return parseNumber(text);
@@ -76,19 +80,22 @@ Field Field::child(const char* key) const {
   if (!isMap()) fail("expected a map of keys");
   const std::string where = path_.empty() ? key : path_ + "." + key;
   const YamlNode* value = node_->find(key);
-  if (value == nullptr || value->isNull()) throw FileError(file_, value ? value->line : line(), where, "missing (required)");
+  if (value == nullptr || value->isNull())
+    throw FileError(file_, value ? value->line : line(), where, "missing (required)");
   return Field(document_, value, where, file_);
 }
 
 std::size_t Field::sequenceSize(std::size_t max_length) const {
   if (!isSequence()) fail("expected a list");
   if (node_->items.size() > max_length)
-    fail("a list of " + std::to_string(node_->items.size()) + " entries; at most " + std::to_string(max_length) + " here");
+    fail("a list of " + std::to_string(node_->items.size()) + " entries; at most " + std::to_string(max_length) +
+         " here");
   return node_->items.size();
 }
 
 Field Field::element(std::size_t index) const {
-  if (!isSequence() || index >= node_->items.size()) fail("expected a list of at least " + std::to_string(index + 1) + " entries");
+  if (!isSequence() || index >= node_->items.size())
+    fail("expected a list of at least " + std::to_string(index + 1) + " entries");
   return Field(document_, node_->items[index], path_ + "[" + std::to_string(index) + "]", file_);
 }
 

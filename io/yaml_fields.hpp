@@ -42,10 +42,10 @@ class Field {
   /// This node must be a list of at most `max_length` entries.
   std::size_t sequenceSize(std::size_t max_length = kMaxListLength) const;
 
-  double number() const;               ///< finite number
+  double number() const;  ///< finite number
   /// A finite number times `scale` (the file's unit in SI), which must lie within `range` (SI).
   double number(const NumberRange& range, double scale = 1.0) const;
-  std::string text() const;            ///< scalar
+  std::string text() const;  ///< scalar
   /// This node must be a list of `expected_size` entries (read one by one, each with its own unit).
   void expectNumberCount(std::size_t expected_size) const;
   std::vector<double> numbers(std::size_t expected_size) const;  ///< sequence of finite numbers

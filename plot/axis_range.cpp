@@ -38,7 +38,8 @@ double AxisRange::fromUnit(double unit) const {
 }
 
 AxisRange zoomAbout(const AxisRange& range, double factor, double about_unit) {
-  if (!(factor > 0.0) || !std::isfinite(factor)) throw std::invalid_argument("zoomAbout: factor " + std::to_string(factor));
+  if (!(factor > 0.0) || !std::isfinite(factor))
+    throw std::invalid_argument("zoomAbout: factor " + std::to_string(factor));
   const double a = coordinate(range.lo, range.log), b = coordinate(range.hi, range.log);
   const double fixed = a + about_unit * (b - a);
   return fromCoordinates(fixed - factor * (fixed - a), fixed + factor * (b - fixed), range.log);

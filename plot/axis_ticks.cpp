@@ -10,7 +10,8 @@ namespace kinelab::plot {
 
 double niceStep(double span, int max_ticks) {
   if (!(span > 0.0) || !std::isfinite(span) || max_ticks < 1)
-    throw std::invalid_argument("niceStep: span " + std::to_string(span) + " and " + std::to_string(max_ticks) + " ticks");
+    throw std::invalid_argument("niceStep: span " + std::to_string(span) + " and " + std::to_string(max_ticks) +
+                                " ticks");
   const double rough = span / max_ticks;
   const double decade = std::pow(10.0, std::floor(std::log10(rough)));
   for (const double multiple : {1.0, 2.0, 5.0, 10.0})
@@ -28,8 +29,10 @@ std::vector<double> linearTicks(double lo, double hi, int max_ticks) {
 }
 
 std::vector<int> decadeTicks(double lo_exponent, double hi_exponent, int max_ticks) {
-  if (!(hi_exponent > lo_exponent) || !std::isfinite(lo_exponent) || !std::isfinite(hi_exponent) || max_ticks < 1) return {};
-  const int first = static_cast<int>(std::ceil(lo_exponent - 1e-9)), last = static_cast<int>(std::floor(hi_exponent + 1e-9));
+  if (!(hi_exponent > lo_exponent) || !std::isfinite(lo_exponent) || !std::isfinite(hi_exponent) || max_ticks < 1)
+    return {};
+  const int first = static_cast<int>(std::ceil(lo_exponent - 1e-9)),
+            last = static_cast<int>(std::floor(hi_exponent + 1e-9));
   const int count = last - first + 1;
   int stride = 1;
   for (const int candidate : {1, 2, 3, 5, 10, 20, 50, 100})
@@ -45,7 +48,8 @@ std::string tickLabel(double value, double step) {
   if (std::abs(value) < step * 1e-9) return "0";
   const double magnitude = std::max(std::abs(value), step);
   if (step < 1e-4 || magnitude >= 1e6) {
-    std::snprintf(text, sizeof text, "%.*g", std::max(1, static_cast<int>(std::ceil(std::log10(magnitude / step) + 1e-9)) + 1), value);
+    std::snprintf(text, sizeof text, "%.*g",
+                  std::max(1, static_cast<int>(std::ceil(std::log10(magnitude / step) + 1e-9)) + 1), value);
     return text;
   }
   const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));

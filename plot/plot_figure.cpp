@@ -32,7 +32,8 @@ View fitView(const Figure& figure, double from) {
     }
   }
   for (const Band& band : figure.bands)
-    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size()) ys[static_cast<std::size_t>(band.axis)].insert(ys[static_cast<std::size_t>(band.axis)].end(), {band.lo, band.hi});
+    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size())
+      ys[static_cast<std::size_t>(band.axis)].insert(ys[static_cast<std::size_t>(band.axis)].end(), {band.lo, band.hi});
   View view;
   view.x = fitRange(xs, false, 0.0);
   for (std::size_t k = 0; k < ys.size(); ++k) view.y.push_back(fitRange(ys[k], figure.axes[k].log));

@@ -31,7 +31,8 @@ std::string titleOf(const std::string& quantity, const std::string& unit) {
 std::vector<Tick> ticksFor(const AxisRange& range, int max_ticks) {
   std::vector<Tick> ticks;
   if (range.log) {
-    for (const int e : decadeTicks(std::log10(range.lo), std::log10(range.hi), max_ticks)) ticks.push_back({std::pow(10.0, e), decadeLabel(e)});
+    for (const int e : decadeTicks(std::log10(range.lo), std::log10(range.hi), max_ticks))
+      ticks.push_back({std::pow(10.0, e), decadeLabel(e)});
     return ticks;
   }
   const std::vector<double> values = linearTicks(range.lo, range.hi, max_ticks);
@@ -42,7 +43,8 @@ std::vector<Tick> ticksFor(const AxisRange& range, int max_ticks) {
 
 AxisLayout yAxisLayout(const YAxis& axis, const AxisRange& range, int max_ticks) {
   AxisLayout layout;
-  layout.unit = axis.log ? ShownUnit{axis.unit, 1.0} : shownUnit(axis.unit, std::max(std::abs(range.lo), std::abs(range.hi)));
+  layout.unit =
+      axis.log ? ShownUnit{axis.unit, 1.0} : shownUnit(axis.unit, std::max(std::abs(range.lo), std::abs(range.hi)));
   layout.range = {range.lo * layout.unit.factor, range.hi * layout.unit.factor, range.log};
   layout.ticks = ticksFor(layout.range, max_ticks);
   layout.title = titleOf(axis.quantity, layout.unit.unit);
@@ -58,13 +60,15 @@ float widestLabel(const AxisLayout& axis, const TextMetrics& metrics) {
 /// The series as polylines in pixels: per pixel column its first, lowest, highest and last points
 /// in their order (so a one-step spike still shows); a gap (a non-finite value, or one <= 0 on a
 /// log axis) breaks the line.
-std::vector<Polyline> seriesLines(const Series& s, const AxisRange& x, const AxisRange& y, double y_factor, const Box& area, float width) {
+std::vector<Polyline> seriesLines(const Series& s, const AxisRange& x, const AxisRange& y, double y_factor,
+                                  const Box& area, float width) {
   std::vector<Polyline> lines(1, Polyline{{}, s.colour, width, true});
   const std::vector<double>& xs = *s.x;
   const std::vector<double>& ys = *s.y;
   const float w = area.x1 - area.x0, h = area.y1 - area.y0;
   auto pixel = [&](std::size_t i) {
-    return Point{area.x0 + static_cast<float>(x.toUnit(xs[i])) * w, area.y1 - static_cast<float>(y.toUnit(ys[i] * y_factor)) * h};
+    return Point{area.x0 + static_cast<float>(x.toUnit(xs[i])) * w,
+                 area.y1 - static_cast<float>(y.toUnit(ys[i] * y_factor)) * h};
   };
   constexpr long kNone = std::numeric_limits<long>::min();
   long column = kNone;
@@ -129,7 +133,8 @@ void addTickLabels(Picture& p, const AxisLayout& x, const std::vector<AxisLayout
     x_free = left + w + pad / 2.0f;
   }
   const std::string x_title = titleOf(x.title, x.unit.unit);
-  p.texts.push_back({{(a.x0 + a.x1 - m.width(x_title)) / 2.0f, a.y1 + pad / 2.0f + m.line_height}, x_title, theme.text});
+  p.texts.push_back(
+      {{(a.x0 + a.x1 - m.width(x_title)) / 2.0f, a.y1 + pad / 2.0f + m.line_height}, x_title, theme.text});
   for (std::size_t k = 0; k < ys.size(); ++k) {
     const AxisLayout& y = ys[k];
     float y_free = 1e30f;  // labels go up from the bottom
@@ -141,13 +146,18 @@ void addTickLabels(Picture& p, const AxisLayout& x, const std::vector<AxisLayout
       y_free = py;
     }
     // Titles sit above their axis, horizontal (rotated text reads badly on a projector).
-    const float tx = k == 0 ? std::max(0.0f, a.x0 - widestLabel(y, m) - pad / 2.0f) : std::max(a.x1 - m.width(y.title), 0.0f);
-    p.texts.push_back({{k == 0 ? tx : std::min(tx + pad, p.width - m.width(y.title)), a.y0 - m.line_height - pad / 4.0f}, y.title, theme.text});
+    const float tx =
+        k == 0 ? std::max(0.0f, a.x0 - widestLabel(y, m) - pad / 2.0f) : std::max(a.x1 - m.width(y.title), 0.0f);
+    p.texts.push_back(
+        {{k == 0 ? tx : std::min(tx + pad, p.width - m.width(y.title)), a.y0 - m.line_height - pad / 4.0f},
+         y.title,
+         theme.text});
   }
 }
 
 /// One legend entry at (x, y): a swatch in the series' colour (thin and grey when hidden), its name.
-void addLegendEntry(Picture& p, const Series& s, float x, float y, float entry_width, const TextMetrics& m, float pad, const Theme& theme) {
+void addLegendEntry(Picture& p, const Series& s, float x, float y, float entry_width, const TextMetrics& m, float pad,
+                    const Theme& theme) {
   const float swatch = 1.5f * m.line_height, mid = y + m.line_height / 2.0f;
   const Rgba colour = s.visible ? s.colour : theme.muted;
   p.lines.push_back({{{x + pad / 2.0f, mid}, {x + pad / 2.0f + swatch, mid}}, colour, s.visible ? 3.0f : 1.0f, false});
@@ -166,10 +176,12 @@ void addLegend(Picture& p, const Figure& f, const TextMetrics& m, float pad, con
   if (column_height <= a.y1 - a.y0 - pad) {
     float widest = 0.0f;
     for (const Series& s : f.series) widest = std::max(widest, entryWidth(s));
-    const Box legend{a.x1 - widest - pad / 2.0f, a.y0 + pad / 2.0f, a.x1 - pad / 2.0f, a.y0 + pad / 2.0f + column_height};
+    const Box legend{a.x1 - widest - pad / 2.0f, a.y0 + pad / 2.0f, a.x1 - pad / 2.0f,
+                     a.y0 + pad / 2.0f + column_height};
     p.boxes.push_back({legend, theme.legend_background});
     for (std::size_t k = 0; k < f.series.size(); ++k)
-      addLegendEntry(p, f.series[k], legend.x0, legend.y0 + pad / 8.0f + row * static_cast<float>(k), widest, m, pad, theme);
+      addLegendEntry(p, f.series[k], legend.x0, legend.y0 + pad / 8.0f + row * static_cast<float>(k), widest, m, pad,
+                     theme);
     return;
   }
   float total = 0.0f;
@@ -190,11 +202,12 @@ Theme Theme::light() {
 }
 
 Theme Theme::dark() {
-  return {{36, 36, 40, 255}, {24, 24, 28, 255},   {140, 140, 150, 255}, {58, 58, 66, 255}, {225, 225, 230, 255},
-          {110, 110, 118, 255}, {255, 255, 255, 170}, {255, 180, 60, 255}, {36, 36, 40, 215}};
+  return {{36, 36, 40, 255},    {24, 24, 28, 255},    {140, 140, 150, 255}, {58, 58, 66, 255}, {225, 225, 230, 255},
+          {110, 110, 118, 255}, {255, 255, 255, 170}, {255, 180, 60, 255},  {36, 36, 40, 215}};
 }
 
-Picture layoutPlot(const Figure& figure, const View& view, float width, float height, const TextMetrics& metrics, const Theme& theme) {
+Picture layoutPlot(const Figure& figure, const View& view, float width, float height, const TextMetrics& metrics,
+                   const Theme& theme) {
   if (figure.axes.empty() || figure.axes.size() > 2)
     throw std::invalid_argument("a plot has one or two y axes, not " + std::to_string(figure.axes.size()));
   if (view.y.size() != figure.axes.size())
@@ -227,18 +240,21 @@ Picture layoutPlot(const Figure& figure, const View& view, float width, float he
     const float y_hi = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.hi * y.unit.factor)) * data_height;
     const float y_lo = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.lo * y.unit.factor)) * data_height;
     if (!std::isfinite(y_hi) || !std::isfinite(y_lo)) continue;
-    const float a = std::clamp(y_hi, p.data_area.y0, p.data_area.y1), b = std::clamp(y_lo, p.data_area.y0, p.data_area.y1);
+    const float a = std::clamp(y_hi, p.data_area.y0, p.data_area.y1),
+                b = std::clamp(y_lo, p.data_area.y0, p.data_area.y1);
     Rgba fill = band.colour;
     fill.a = 28;
     if (b > a) p.boxes.push_back({{p.data_area.x0, a, p.data_area.x1, b}, fill});
     for (const float edge : {y_hi, y_lo})
-      if (edge >= p.data_area.y0 && edge <= p.data_area.y1) p.lines.push_back({{{p.data_area.x0, edge}, {p.data_area.x1, edge}}, band.colour, 1.0f, false});
+      if (edge >= p.data_area.y0 && edge <= p.data_area.y1)
+        p.lines.push_back({{{p.data_area.x0, edge}, {p.data_area.x1, edge}}, band.colour, 1.0f, false});
   }
   addFrameAndGrid(p, x, ys[0], theme);
   for (const Series& s : figure.series) {
     if (!s.visible || !s.x || !s.y) continue;
     const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(s.axis, 0, static_cast<int>(ys.size()) - 1))];
-    for (Polyline& l : seriesLines(s, view.x, y.range, y.unit.factor, p.data_area, 1.5f)) p.lines.push_back(std::move(l));
+    for (Polyline& l : seriesLines(s, view.x, y.range, y.unit.factor, p.data_area, 1.5f))
+      p.lines.push_back(std::move(l));
   }
   if (figure.cursor >= 0.0) {
     const double u = view.x.toUnit(figure.cursor);
@@ -249,7 +265,8 @@ Picture layoutPlot(const Figure& figure, const View& view, float width, float he
   }
   addTickLabels(p, x, ys, metrics, pad, theme);
   addLegend(p, figure, metrics, pad, theme);
-  if (!figure.note.empty()) p.texts.push_back({{p.data_area.x0 + pad / 2.0f, p.data_area.y0 + pad / 4.0f}, figure.note, theme.note});
+  if (!figure.note.empty())
+    p.texts.push_back({{p.data_area.x0 + pad / 2.0f, p.data_area.y0 + pad / 4.0f}, figure.note, theme.note});
   return p;
 }
 

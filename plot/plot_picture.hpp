@@ -41,7 +41,7 @@ struct Text {
 struct Picture {
   float width = 0.0f, height = 0.0f;
   Rgba background;
-  Box data_area;  ///< where the data is drawn: the mapping for the mouse, and the clip box
+  Box data_area;                 ///< where the data is drawn: the mapping for the mouse, and the clip box
   std::vector<FilledBox> boxes;  ///< drawn first
   std::vector<Polyline> lines;
   std::vector<Text> texts;  ///< drawn last

@@ -23,10 +23,11 @@ struct CliRun {
 
 /// `kinelab ARGUMENTS` run through the shell (so `prefix` may hold `ulimit -f 64;` or `cd DIR &&`),
 /// with `environment` ("NAME=value ...") set for it.
-inline CliRun runKinelab(const std::string& arguments, const std::string& environment = "", const std::string& prefix = "") {
+inline CliRun runKinelab(const std::string& arguments, const std::string& environment = "",
+                         const std::string& prefix = "") {
   CliRun run;
-  const std::string command = prefix + (environment.empty() ? "" : "env " + environment + " ") + std::string(KINELAB_EXECUTABLE) +
-                              " " + arguments + " 2>&1";
+  const std::string command = prefix + (environment.empty() ? "" : "env " + environment + " ") +
+                              std::string(KINELAB_EXECUTABLE) + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
@@ -36,7 +37,9 @@ inline CliRun runKinelab(const std::string& arguments, const std::string& enviro
   return run;
 }
 
-inline bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
+inline bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
 
 /// The run's JSON: its first line (a --json command prints one line; a failing one its message on
 /// stderr after it). A parse error fails the test that asked, with the output in the message.
@@ -53,7 +56,8 @@ inline nlohmann::json jsonOf(const CliRun& run) {
 inline Eigen::MatrixXd matrixOf(const nlohmann::json& rows) {
   Eigen::MatrixXd m(rows.size(), rows.empty() ? 0 : rows[0].size());
   for (std::size_t r = 0; r < rows.size(); ++r)
-    for (std::size_t c = 0; c < rows[r].size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c].get<double>();
+    for (std::size_t c = 0; c < rows[r].size(); ++c)
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c].get<double>();
   return m;
 }
 

@@ -26,7 +26,8 @@ std::vector<GoldenCase> readGoldenCases(const std::string& path) {
     GoldenCase c;
     words >> c.name;
     for (std::string word; words >> word;) c.arguments.push_back(word);
-    if (c.arguments.empty()) throw std::runtime_error(path + ":" + std::to_string(number) + ": a name and render arguments");
+    if (c.arguments.empty())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": a name and render arguments");
     cases.push_back(std::move(c));
   }
   return cases;
@@ -75,8 +76,9 @@ bool goldenUpdateRequested() {
           << d.worst_y << "), mean " << d.mean << "/255 (bound " << thresholds.mean_bound << ")";
   if (!d.same_size) {
     writePng(actual, stem + ".actual.png");
-    return ::testing::AssertionFailure() << name << ": size " << actual.width << "x" << actual.height << " but the golden is "
-                                         << expected.width << "x" << expected.height << "; wrote " << stem << ".actual.png";
+    return ::testing::AssertionFailure() << name << ": size " << actual.width << "x" << actual.height
+                                         << " but the golden is " << expected.width << "x" << expected.height
+                                         << "; wrote " << stem << ".actual.png";
   }
   if (d.failingFraction() <= thresholds.failing_fraction && d.mean <= thresholds.mean_bound)
     return ::testing::AssertionSuccess() << figures.str();

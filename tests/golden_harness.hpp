@@ -40,7 +40,8 @@ inline constexpr int kGoldenWidth = 1280, kGoldenHeight = 720;
 
 /// One context and renderer per GL flavour for every golden test (creating them costs ~0.2 s).
 struct GoldenRenderer {
-  explicit GoldenRenderer(GlFlavour flavour) : platform(kGoldenWidth, kGoldenHeight, 4, flavour), renderer(shaderDirectory(), flavour) {}
+  explicit GoldenRenderer(GlFlavour flavour)
+      : platform(kGoldenWidth, kGoldenHeight, 4, flavour), renderer(shaderDirectory(), flavour) {}
   ~GoldenRenderer() { platform.beginFrame(); }  // the renderer frees its GL objects in its own context
   HeadlessPlatform platform;
   Renderer renderer;

@@ -13,13 +13,15 @@ Image readPng(const std::string& path) {
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) throw std::runtime_error("cannot read image " + path + ": " + png.message);
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    throw std::runtime_error("cannot read image " + path + ": " + png.message);
   png.format = PNG_FORMAT_RGBA;
   // The header's size is the file's word: refuse what no picture of ours needs before allocating.
   if (png.width > kMaxImageSide || png.height > kMaxImageSide) {
     png_image_free(&png);
-    throw std::runtime_error("cannot read image " + path + ": " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                             " is larger than " + std::to_string(kMaxImageSide) + " pixels a side");
+    throw std::runtime_error("cannot read image " + path + ": " + std::to_string(png.width) + "x" +
+                             std::to_string(png.height) + " is larger than " + std::to_string(kMaxImageSide) +
+                             " pixels a side");
   }
   Image image;
   image.width = static_cast<int>(png.width);

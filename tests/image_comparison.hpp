@@ -17,12 +17,14 @@ Image readPng(const std::string& path);
 
 struct ImageDifference {
   bool same_size = false;
-  long failing_pixels = 0;        ///< pixels whose largest channel difference exceeds the bound
+  long failing_pixels = 0;  ///< pixels whose largest channel difference exceeds the bound
   long pixels = 0;
-  int worst = 0;                  ///< largest channel difference anywhere, 0..255
+  int worst = 0;  ///< largest channel difference anywhere, 0..255
   int worst_x = 0, worst_y = 0;
-  double mean = 0.0;              ///< mean over pixels of the largest channel difference
-  double failingFraction() const { return pixels ? static_cast<double>(failing_pixels) / static_cast<double>(pixels) : 1.0; }
+  double mean = 0.0;  ///< mean over pixels of the largest channel difference
+  double failingFraction() const {
+    return pixels ? static_cast<double>(failing_pixels) / static_cast<double>(pixels) : 1.0;
+  }
 };
 /// Compares two images; a pixel fails when any channel differs by more than `pixel_bound`.
 ImageDifference compareImages(const Image& actual, const Image& expected, int pixel_bound);

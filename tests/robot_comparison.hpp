@@ -23,12 +23,14 @@ inline void expectSameRobot(const Robot& a, const Robot& b, const std::string& w
   std::mt19937_64 rng(17);
   for (int k = 0; k < samples; ++k) {
     const Eigen::VectorXd q = randomConfiguration(a, rng);
-    ASSERT_TRUE(matricesNear(forwardKinematics(a, q).matrix(), forwardKinematics(b, q).matrix(), kSameFk)) << what << " q = " << q.transpose();
+    ASSERT_TRUE(matricesNear(forwardKinematics(a, q).matrix(), forwardKinematics(b, q).matrix(), kSameFk))
+        << what << " q = " << q.transpose();
     if (k % 50 != 0) continue;
     const FrameSet fa = linkFrames(a, q), fb = linkFrames(b, q);
     for (std::size_t v = 0; v < a.visuals().size(); ++v) {
       const LinkVisual &va = a.visuals()[v], &vb = b.visuals()[v];
-      ASSERT_TRUE(matricesNear((fa.link[va.link] * va.origin).matrix(), (fb.link[vb.link] * vb.origin).matrix(), kSameFk))
+      ASSERT_TRUE(
+          matricesNear((fa.link[va.link] * va.origin).matrix(), (fb.link[vb.link] * vb.origin).matrix(), kSameFk))
           << what << " visual " << v;
       ASSERT_EQ(va.shape, vb.shape) << what << " visual " << v;
       ASSERT_TRUE(matricesNear(va.scale, vb.scale, 1e-15)) << what << " visual " << v;

@@ -52,7 +52,8 @@ TEST(AppState, EditingADhCellRebuildsTheRobotAndReRunsClik) {
   const ClikLog& log = run(state).log;
   Eigen::VectorXd q(4);
   for (int j = 0; j < 4; ++j) q[j] = log.joint(1000, j);
-  const Eigen::Vector3d logged(log.at(1000, log.column("x")), log.at(1000, log.column("y")), log.at(1000, log.column("z")));
+  const Eigen::Vector3d logged(log.at(1000, log.column("x")), log.at(1000, log.column("y")),
+                               log.at(1000, log.column("z")));
   EXPECT_TRUE(matricesNear(forwardKinematics(state.open.document->robot, q).translation(), logged, 1e-12));
   EXPECT_NE(run(state).rms_error_after_settling, before);
 }
@@ -64,7 +65,8 @@ TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
   state.open.draft.robot.joints[1].lower = 1.0;  // above its upper limit (45 deg)
   state.queueChange(kRobotPart, "D-H table");
   applySettled(state);
-  EXPECT_CONTAINS(state.open.draft_fault.message, "joint 2 (q2): lower limit 1 > upper limit 0.785398 rad (57.2958 > 45 deg)");
+  EXPECT_CONTAINS(state.open.draft_fault.message,
+                  "joint 2 (q2): lower limit 1 > upper limit 0.785398 rad (57.2958 > 45 deg)");
   EXPECT_TRUE(state.open.draft_fault.at(RobotError::Part::Joint, 1)) << "the table marks q2's row";
   EXPECT_EQ(state.open.document, document) << "a refused edit commits nothing";
   EXPECT_DOUBLE_EQ(state.open.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
@@ -155,7 +157,9 @@ TEST(AppState, ARobotOfElementaryTransformsIsEditedAsThem) {
   state.queueChange(kRobotPart, "elementary transforms");
   applySettled(state);
   EXPECT_TRUE(state.open.draft_fault.message.empty()) << state.open.draft_fault.message;
-  const double moved = (forwardKinematics(state.open.document->robot, q).translation() - forwardKinematics(before, q).translation()).norm();
+  const double moved =
+      (forwardKinematics(state.open.document->robot, q).translation() - forwardKinematics(before, q).translation())
+          .norm();
   EXPECT_NEAR(moved, 0.1, 1e-12);
   // Turning joint c's factor from ty into Rz makes c revolute; a NaN value is refused by name.
   ElementaryTransform& slide = (*state.open.draft.robot.ets)[5];
@@ -184,7 +188,8 @@ TEST(AppState, ConvertingTheConventionKeepsTheToolAndTheMeshesWhereTheyWere) {
   EXPECT_LT(std::abs(run(state).rms_error_after_settling - before.run->rms_error_after_settling), 1e-12);
   // Every mesh is placed on its new link frame so that it stays where it was (the files are not read again).
   const Eigen::VectorXd q = before.document->robot.midConfiguration();
-  const FrameSet old_frames = linkFrames(before.document->robot, q), new_frames = linkFrames(state.open.document->robot, q);
+  const FrameSet old_frames = linkFrames(before.document->robot, q),
+                 new_frames = linkFrames(state.open.document->robot, q);
   ASSERT_EQ(state.open.results->link_meshes->size(), before.link_meshes->size());
   for (std::size_t i = 0; i < before.link_meshes->size(); ++i) {
     const LinkMesh& was = (*before.link_meshes)[i];
@@ -351,7 +356,8 @@ TEST(AppState, ResultsAlwaysCarryTheDocumentTheyWereComputedFrom) {
     const ClikLog& log = shown.run->log;
     Eigen::VectorXd q(4);
     for (int j = 0; j < 4; ++j) q[j] = log.joint(20000, j);
-    const Eigen::Vector3d logged(log.at(20000, log.column("x")), log.at(20000, log.column("y")), log.at(20000, log.column("z")));
+    const Eigen::Vector3d logged(log.at(20000, log.column("x")), log.at(20000, log.column("y")),
+                                 log.at(20000, log.column("z")));
     ASSERT_TRUE(matricesNear(forwardKinematics(shown.document->robot, q).translation(), logged, 1e-12)) << "edit " << i;
   }
   settle(state);
@@ -373,7 +379,8 @@ TEST(ResultsWorker, AComputationCancelledBeforeItStartsThrowsCancelled) {
   ComputeOptions options;
   options.cancel = &cancel;
   EXPECT_THROW(computeResults(std::make_shared<const SceneDocument>(slowDocument()), nullptr, options), Cancelled);
-  EXPECT_THROW(computeResults(std::make_shared<const SceneDocument>(loadDocument("seed-inverse")), nullptr, options), Cancelled);
+  EXPECT_THROW(computeResults(std::make_shared<const SceneDocument>(loadDocument("seed-inverse")), nullptr, options),
+               Cancelled);
 }
 
 TEST(ResultsWorker, ANewerDocumentSupersedesALongComputation) {
@@ -382,7 +389,8 @@ TEST(ResultsWorker, ANewerDocumentSupersedesALongComputation) {
   // published; the newer one is computed and kept.
   ResultsWorker worker;
   worker.request(std::make_shared<const SceneDocument>(slowDocument()));
-  for (int tries = 0; worker.counts().started == 0 && tries < 10000; ++tries) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int tries = 0; worker.counts().started == 0 && tries < 10000; ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_EQ(worker.counts().started, 1) << "the worker never started the slow document";
   std::this_thread::sleep_for(ResultsWorker::kCancelAfter * 2);
   const auto wanted = std::make_shared<const SceneDocument>(loadDocument("seed-transpose"));
@@ -491,7 +499,8 @@ TEST(AppState, AWaypointFromTheJoggedPoseACircleAndASaveThatReadsBack) {
   EXPECT_TRUE(matricesNear(plan.waypoints[2], jogged.translation(), 1e-12));
   EXPECT_TRUE(matricesNear(plan.rotations[2], jogged.linear(), 1e-12));
   // The first segment becomes a full circle: it closes on a copy of P0, then the old line follows.
-  ASSERT_TRUE(editPath(state, "segment P0-P1", [](PathPlan& p) { setSegmentKind(p, 0, SegmentKind::Circle); })) << state.status;
+  ASSERT_TRUE(editPath(state, "segment P0-P1", [](PathPlan& p) { setSegmentKind(p, 0, SegmentKind::Circle); }))
+      << state.status;
   applySettled(state);
   ASSERT_EQ(motion(state).plan.segments[0].kind, SegmentKind::Circle);
   EXPECT_EQ(motion(state).plan.waypoints.size(), 4u);

@@ -105,7 +105,8 @@ TEST(AtomicFile, AMissingFolderIsNamed) {
     writeFileAtomically("/no/such/folder/out.png", std::string("x"));
     ADD_FAILURE() << "wrote into a missing folder";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot write /no/such/folder/out.png: No such file or directory (the file was left as it was)");
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write /no/such/folder/out.png: No such file or directory (the file was left as it was)");
   }
 }
 

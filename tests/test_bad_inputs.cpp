@@ -37,13 +37,15 @@ std::vector<BadCase> readCases() {
       cases.push_back({"malformed_line", "", line});  // fails visibly below
       continue;
     }
-    cases.push_back({trimmed(line.substr(0, bar1)), trimmed(line.substr(bar1 + 3, bar2 - bar1 - 3)), trimmed(line.substr(bar2 + 3))});
+    cases.push_back({trimmed(line.substr(0, bar1)), trimmed(line.substr(bar1 + 3, bar2 - bar1 - 3)),
+                     trimmed(line.substr(bar2 + 3))});
   }
   return cases;
 }
 
 std::string replacedAll(std::string text, const std::string& from, const std::string& to) {
-  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
   return text;
 }
 
@@ -103,9 +105,10 @@ TEST(BadInputCorpus, EveryFileInTheFolderIsUsedByACase) {
   for (const auto& entry : fs::directory_iterator(std::string(KINELAB_TEST_DATA) + "/bad")) {
     const std::string name = entry.path().filename().string();
     if (name == "cases.txt") continue;
-    const bool named = all_arguments.find(name) != std::string::npos ||
-                       // a robot file that only a scene names, a mesh that only a URDF names
-                       (name == "robot-long-ets.yaml" || name == "robot-64-joints.yaml" || name == "mesh-nan-corner.stl");
+    const bool named =
+        all_arguments.find(name) != std::string::npos ||
+        // a robot file that only a scene names, a mesh that only a URDF names
+        (name == "robot-long-ets.yaml" || name == "robot-64-joints.yaml" || name == "mesh-nan-corner.stl");
     EXPECT_TRUE(named) << name << " is not used by any case in cases.txt";
   }
 }

@@ -13,7 +13,8 @@ namespace {
 
 /// Normalised device coordinates of a world point.
 Eigen::Vector3d ndc(const Camera& camera, const Eigen::Vector3d& p, double aspect, double radius = 10.0) {
-  const Eigen::Vector4f clip = projectionMatrix(camera, aspect, radius) * viewMatrix(camera) * p.cast<float>().homogeneous();
+  const Eigen::Vector4f clip =
+      projectionMatrix(camera, aspect, radius) * viewMatrix(camera) * p.cast<float>().homogeneous();
   return (clip.head<3>() / clip.w()).cast<double>();
 }
 
@@ -48,8 +49,8 @@ TEST(Camera, OrbitEyeSitsAtItsAnglesAndDistance) {
   camera.distance = 2.5;
   camera.target = Eigen::Vector3d(0.1, 0.2, 0.3);
   const CameraPose pose = cameraPose(camera);
-  const Eigen::Vector3d expected =
-      camera.target + 2.5 * Eigen::Vector3d(std::cos(0.4) * std::cos(0.6), std::cos(0.4) * std::sin(0.6), std::sin(0.4));
+  const Eigen::Vector3d expected = camera.target + 2.5 * Eigen::Vector3d(std::cos(0.4) * std::cos(0.6),
+                                                                         std::cos(0.4) * std::sin(0.6), std::sin(0.4));
   EXPECT_TRUE(matricesNear(pose.eye, expected, 1e-12));
   EXPECT_NEAR(pose.up.dot(pose.forward), 0.0, 1e-12);
   EXPECT_GT(pose.up.z(), 0.0);

@@ -28,10 +28,11 @@ std::pair<int, int> pngSize(const std::string& path) {
   const std::size_t got = std::fread(header, 1, sizeof header, file);
   std::fclose(file);
   if (got != sizeof header || header[1] != 'P' || header[2] != 'N' || header[3] != 'G') return {0, 0};
-  auto word = [&](int at) { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+  auto word = [&](int at) {
+    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
+  };
   return {word(16), word(20)};
 }
-
 
 TEST(Cli, DefaultRunWritesAScreenshotOfTheDefaultScene) {
   std::remove("kinelab-seed-inverse-ik-start.png");
@@ -52,7 +53,8 @@ TEST(Cli, DemoShowsPoseJacobianAndIkOfTheSeedScara) {
 
 /// The library's FK of `q` for a preset: the reference the command line's numbers are held to.
 Eigen::Isometry3d referencePose(const std::string& preset, const std::vector<double>& q) {
-  return forwardKinematics(loadRobot(preset), Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+  return forwardKinematics(loadRobot(preset),
+                           Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
 }
 
 // Tolerances: the JSON prints 17 significant digits, so the numbers read back within rounding
@@ -118,10 +120,12 @@ TEST(Cli, IkFailsWithTheReasonAndANonZeroStatus) {
 }
 
 TEST(Cli, AUrdfFileIsARobotWhereverAPresetIs) {
-  const CliRun urdf = runKinelab(std::string("fk ") + KINELAB_TEST_DATA + "/seed-scara.urdf 30 -60 0.5 10 --deg --json");
+  const CliRun urdf =
+      runKinelab(std::string("fk ") + KINELAB_TEST_DATA + "/seed-scara.urdf 30 -60 0.5 10 --deg --json");
   const CliRun preset = runKinelab("fk seed-scara 30 -60 0.5 10 --deg --json");
   ASSERT_EQ(urdf.status, 0) << urdf.out;
-  const auto a = jsonOf(urdf)["pose"].get<std::vector<std::vector<double>>>(), b = jsonOf(preset)["pose"].get<std::vector<std::vector<double>>>();
+  const auto a = jsonOf(urdf)["pose"].get<std::vector<std::vector<double>>>(),
+             b = jsonOf(preset)["pose"].get<std::vector<std::vector<double>>>();
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[r][c], b[r][c], 1e-12) << r << ", " << c;  // rounding of two chains
 }
@@ -129,7 +133,8 @@ TEST(Cli, AUrdfFileIsARobotWhereverAPresetIs) {
 TEST(Cli, ConvertWritesADerivedTableAndAUrdfThatReadBackWithTheSameFk) {
   const std::string folder = (std::filesystem::temp_directory_path() / "kinelab-cli-convert").string();
   std::filesystem::create_directories(folder);
-  const CliRun yaml = runKinelab(std::string("convert ") + KINELAB_TEST_DATA + "/ur5-like.urdf -o " + folder + "/ur5.yaml --dh modified");
+  const CliRun yaml = runKinelab(std::string("convert ") + KINELAB_TEST_DATA + "/ur5-like.urdf -o " + folder +
+                                 "/ur5.yaml --dh modified");
   ASSERT_EQ(yaml.status, 0) << yaml.out;
   EXPECT_TRUE(contains(yaml.out, "as a modified D-H table")) << yaml.out;
   EXPECT_TRUE(contains(yaml.out, "row 2: axes 2 and 3 are parallel")) << yaml.out;
@@ -141,7 +146,8 @@ TEST(Cli, ConvertWritesADerivedTableAndAUrdfThatReadBackWithTheSameFk) {
   const CliRun urdf = runKinelab("convert " + folder + "/ur5.yaml -o " + folder + "/ur5.urdf");
   ASSERT_EQ(urdf.status, 0) << urdf.out;
   const auto pose = [](const CliRun& run) { return jsonOf(run)["pose"].get<std::vector<std::vector<double>>>(); };
-  const auto a = pose(runKinelab(std::string("fk ") + KINELAB_TEST_DATA + "/ur5-like.urdf 10 20 30 40 50 60 --deg --json"));
+  const auto a =
+      pose(runKinelab(std::string("fk ") + KINELAB_TEST_DATA + "/ur5-like.urdf 10 20 30 40 50 60 --deg --json"));
   const auto b = pose(runKinelab("fk " + folder + "/ur5.yaml 10 20 30 40 50 60 --deg --json"));
   const auto c = pose(runKinelab("fk " + folder + "/ur5.urdf 10 20 30 40 50 60 --deg --json"));
   for (int r = 0; r < 4; ++r)
@@ -160,9 +166,12 @@ TEST(Cli, ConvertWritesADerivedTableAndAUrdfThatReadBackWithTheSameFk) {
 
 TEST(Cli, TipPicksTheChainOfAUrdfWithSeveralLeaves) {
   const std::string file = (std::filesystem::temp_directory_path() / "kinelab-two-leaves.urdf").string();
-  std::ofstream(file) << ("<robot name=\"y\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
-                  "<joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><origin xyz=\"0 0 1\"/></joint>"
-                  "<joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/><origin xyz=\"1 0 0\"/></joint></robot>");
+  std::ofstream(file)
+      << ("<robot name=\"y\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+          "<joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><origin xyz=\"0 0 "
+          "1\"/></joint>"
+          "<joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/><origin xyz=\"1 0 "
+          "0\"/></joint></robot>");
   const CliRun refused = runKinelab("fk " + file + " 0");
   EXPECT_NE(refused.status, 0);
   EXPECT_TRUE(contains(refused.out, "several leaf links ('b', 'c')")) << refused.out;
@@ -181,15 +190,19 @@ TEST(Cli, RenderFindsAUrdfsPackageMeshesThroughThePackagePath) {
   std::filesystem::create_directories(apart);
   std::filesystem::copy_file(assetDirectory() + "/meshes/seed-scara/link1.obj", root / "kpkg" / "meshes" / "link1.obj");
   const std::string urdf = (apart / "arm.urdf").string();
-  std::ofstream(urdf) << "<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"><visual><geometry>"
-                         "<mesh filename=\"package://kpkg/meshes/link1.obj\"/></geometry></visual></link>\n"
-                         "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/>"
-                         "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>\n";
+  std::ofstream(urdf)
+      << "<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"><visual><geometry>"
+         "<mesh filename=\"package://kpkg/meshes/link1.obj\"/></geometry></visual></link>\n"
+         "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/>"
+         "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>\n";
   const std::string png = (root / "arm.png").string();
   const CliRun missing = runKinelab("render " + urdf + " -o " + png + " --size 64x64");
   EXPECT_EQ(missing.status, 2);
-  EXPECT_TRUE(contains(missing.out, "arm.urdf:1: link 'b' visual mesh: no such mesh file 'package://kpkg/meshes/link1.obj'")) << missing.out;
-  const CliRun found = runKinelab("render " + urdf + " -o " + png + " --size 64x64 --package-path /nowhere:" + root.string());
+  EXPECT_TRUE(
+      contains(missing.out, "arm.urdf:1: link 'b' visual mesh: no such mesh file 'package://kpkg/meshes/link1.obj'"))
+      << missing.out;
+  const CliRun found =
+      runKinelab("render " + urdf + " -o " + png + " --size 64x64 --package-path /nowhere:" + root.string());
   EXPECT_EQ(found.status, 0) << found.out;
   EXPECT_TRUE(std::filesystem::exists(png));
   std::filesystem::remove_all(root);
@@ -235,7 +248,8 @@ TEST(Cli, JacobianReportsTheZyzAnalyticalJacobianAsUndefinedOnTheScara) {
   const nlohmann::json json = jsonOf(run);
   const nlohmann::json& analytical = json["analytical"];
   EXPECT_EQ(analytical["zyz"]["defined"], false);
-  EXPECT_TRUE(analytical["zyz"]["reason"].get<std::string>().starts_with("analytical Jacobian undefined")) << analytical;
+  EXPECT_TRUE(analytical["zyz"]["reason"].get<std::string>().starts_with("analytical Jacobian undefined"))
+      << analytical;
   EXPECT_EQ(analytical["rpy"]["defined"], true);
   const Eigen::VectorXd q = (Eigen::VectorXd(4) << 0.3, -0.5, 0.5, 0).finished();
   const Eigen::MatrixXd J = matrixOf(json["J_base"]);
@@ -277,7 +291,9 @@ TEST(Cli, ClikWritesItsLogAndSummary) {
   int lines = 1;
   for (int c; (c = std::fgetc(file)) != EOF;) lines += c == '\n';
   std::fclose(file);
-  EXPECT_TRUE(contains(header.data(), "t,q1,q2,d3,q4,q1_dot,q2_dot,d3_dot,q4_dot,x_d,y_d,z_d,x,y,z,err_x,err_y,err_z,err_norm,manipulability"))
+  EXPECT_TRUE(
+      contains(header.data(),
+               "t,q1,q2,d3,q4,q1_dot,q2_dot,d3_dot,q4_dot,x_d,y_d,z_d,x,y,z,err_x,err_y,err_z,err_norm,manipulability"))
       << header.data();
   EXPECT_EQ(lines, 40002);
   const nlohmann::json json = jsonOf(runKinelab("clik seed-inverse --json"));
@@ -320,8 +336,8 @@ TEST(Cli, HelpForEveryCommand) {
 TEST(Cli, EachCommandsHelpNamesEveryOptionItTakes) {
   // The help texts sit beside the options each command allows; an unknown option's message lists
   // those options, and each must appear in the help (-o for --output), so the two stay in step.
-  for (const char* command : {"fk", "ik", "jacobian", "presets", "demo", "clik", "workspace", "scenes", "render", "plot", "gui",
-                              "convert"}) {
+  for (const char* command :
+       {"fk", "ik", "jacobian", "presets", "demo", "clik", "workspace", "scenes", "render", "plot", "gui", "convert"}) {
     const CliRun refused = runKinelab(std::string(command) + " --no-such-option");
     EXPECT_EQ(refused.status, 2) << command;
     const std::size_t list = refused.out.find("(it takes ");
@@ -361,20 +377,22 @@ TEST(Cli, RenderBenchReportsFrameTimes) {
 }
 
 TEST(Cli, RenderBadInputIsOneClearLine) {
-  expectRefused({{"render seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"},
-                 {"render seed-inverse -o x.png --time 99", "--time 99 s is outside the run [0, 40] s"},
-                 {"render seed-scara -o x.png --q 1,2", "seed-scara has 4 joints, 2 values given"},
-                 {"render seed-inverse -o x.png --show nonsense", "unknown view item 'nonsense'"},
-                 {"render seed-inverse -o x.png --camera sideways", "--camera: 'sideways' is not one of orbit"},
-                 {"render seed-inverse -o x.png --size 12x9000", "--size width: must be from 16 to 3,840 px, got 12 px"},
-                 {"render seed-inverse -o x.jpg", "the output must be a .png file"},
-                 {"render no-such-thing -o x.png", "no-such-thing"},
-                 {"render seed-inverse", "needs -o FILE.png"}});
+  expectRefused(
+      {{"render seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"},
+       {"render seed-inverse -o x.png --time 99", "--time 99 s is outside the run [0, 40] s"},
+       {"render seed-scara -o x.png --q 1,2", "seed-scara has 4 joints, 2 values given"},
+       {"render seed-inverse -o x.png --show nonsense", "unknown view item 'nonsense'"},
+       {"render seed-inverse -o x.png --camera sideways", "--camera: 'sideways' is not one of orbit"},
+       {"render seed-inverse -o x.png --size 12x9000", "--size width: must be from 16 to 3,840 px, got 12 px"},
+       {"render seed-inverse -o x.jpg", "the output must be a .png file"},
+       {"render no-such-thing -o x.png", "no-such-thing"},
+       {"render seed-inverse", "needs -o FILE.png"}});
 }
 
 TEST(Cli, RenderWithoutAnEglDeviceSaysSo) {
   // glvnd with no vendor library to load: what a machine without Mesa's EGL looks like.
-  const CliRun run = runKinelab("render seed-inverse -o no-egl.png", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  const CliRun run =
+      runKinelab("render seed-inverse -o no-egl.png", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
   EXPECT_EQ(run.status, 2) << run.out;
   EXPECT_TRUE(contains(run.out, "kinelab: render: EGL: ")) << run.out;
   EXPECT_EQ(lineCount(run.out), 1) << run.out;
@@ -388,24 +406,27 @@ TEST(Cli, PlotWritesAPngThroughEglAndAnSvgWithoutIt) {
   EXPECT_TRUE(contains(png.out, "Wrote plot-small.png (640x300, 2 series)")) << png.out;
   EXPECT_EQ(pngSize("plot-small.png"), std::make_pair(640, 300));
   // The SVG needs no EGL at all: the same machine without a GL vendor still writes it.
-  const CliRun svg = runKinelab("plot seed-inverse --log -o plot-small.svg", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  const CliRun svg =
+      runKinelab("plot seed-inverse --log -o plot-small.svg", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
   ASSERT_EQ(svg.status, 0) << svg.out;
   std::ifstream in("plot-small.svg");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_TRUE(contains(text, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1280\" height=\"480\"")) << text.substr(0, 200);
+  EXPECT_TRUE(contains(text, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1280\" height=\"480\""))
+      << text.substr(0, 200);
   EXPECT_TRUE(contains(text, ">position error (m)</text>"));
   EXPECT_TRUE(contains(text, ">1e-9</text>"));  // log decades, labelled
   EXPECT_TRUE(contains(text, ">time (s)</text>"));
 }
 
 TEST(Cli, PlotBadInputIsOneClearLine) {
-  expectRefused({{"plot seed-inverse", "needs -o FILE.png or -o FILE.svg"},
-                 {"plot seed-inverse -o x.jpg", "needs -o FILE.png or -o FILE.svg"},
-                 {"plot seed-inverse -o x.png --series err_nrom", "this run has no series 'err_nrom'; it has q1, q2, d3"},
-                 {"plot seed-inverse -o x.png --series q1,d3,q1_dot", "at most two units"},
-                 {"plot seed-inverse -o x.png --size 8x8", "--size width"},
-                 {"plot puma560 -o x.png", "puma560 is a bare robot"},
-                 {"plot seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"}});
+  expectRefused(
+      {{"plot seed-inverse", "needs -o FILE.png or -o FILE.svg"},
+       {"plot seed-inverse -o x.jpg", "needs -o FILE.png or -o FILE.svg"},
+       {"plot seed-inverse -o x.png --series err_nrom", "this run has no series 'err_nrom'; it has q1, q2, d3"},
+       {"plot seed-inverse -o x.png --series q1,d3,q1_dot", "at most two units"},
+       {"plot seed-inverse -o x.png --size 8x8", "--size width"},
+       {"plot puma560 -o x.png", "puma560 is a bare robot"},
+       {"plot seed-inverse -o /no/such/folder/x.png", "no folder /no/such/folder"}});
 }
 
 }  // namespace

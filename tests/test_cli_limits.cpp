@@ -28,7 +28,8 @@ TEST(CliLimits, FkAndJacobianSayWhichJointIsOutsideItsLimits) {
   EXPECT_TRUE(contains(fk.out, "warning: d3 = 2 m is outside its limits [0.25, 1] m\n")) << fk.out;
   const CliRun json = runKinelab("jacobian seed-scara 0 0 2 0 --json");
   EXPECT_EQ(json.status, 0) << json.out;
-  EXPECT_EQ(jsonOf(json)["outside_limits"], nlohmann::json::parse(R"([{"joint": "d3", "value": 2, "lower": 0.25, "upper": 1}])"));
+  EXPECT_EQ(jsonOf(json)["outside_limits"],
+            nlohmann::json::parse(R"([{"joint": "d3", "value": 2, "lower": 0.25, "upper": 1}])"));
   const CliRun inside = runKinelab("fk seed-scara 0 0 0.5 0 --json");
   EXPECT_TRUE(jsonOf(inside)["outside_limits"].empty()) << inside.out;
 }
@@ -62,13 +63,15 @@ TEST(CliLimits, AWriteThatFailsMidwayLeavesTheFileThatWasThere) {
     // 16 blocks of 1 kB: every one of these outputs is larger.
     const CliRun run = runKinelab(c.arguments + " -o " + file.string(), "", "ulimit -f 16; ");
     EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.out;
-    EXPECT_TRUE(contains(run.out, "cannot write " + file.string() + ": File too large (the file was left as it was)")) << run.out;
+    EXPECT_TRUE(contains(run.out, "cannot write " + file.string() + ": File too large (the file was left as it was)"))
+        << run.out;
     EXPECT_EQ(contentOf(file), "what was there\n") << c.arguments;
   }
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"cloud.ply", "log.csv", "picture.png"})) << "a temporary file was left behind";
+  EXPECT_EQ(names, (std::vector<std::string>{"cloud.ply", "log.csv", "picture.png"}))
+      << "a temporary file was left behind";
 }
 
 }  // namespace

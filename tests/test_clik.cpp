@@ -44,7 +44,8 @@ TEST(Clik, PseudoInverseTracksTheSeedPathBelowAMicrometre) {
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
   EXPECT_TRUE(r.violations.empty());
   EXPECT_EQ(r.log.columns.front(), "t");
-  for (const char* name : {"q1", "d3_dot", "x_d", "z", "err_x", "err_norm", "manipulability"}) EXPECT_GE(r.log.column(name), 0) << name;
+  for (const char* name : {"q1", "d3_dot", "x_d", "z", "err_x", "err_norm", "manipulability"})
+    EXPECT_GE(r.log.column(name), 0) << name;
   EXPECT_DOUBLE_EQ(r.log.at(r.log.rows - 1, 0), 40.0);
 }
 
@@ -101,7 +102,7 @@ TEST(Clik, RelaxingZLeavesZFreeWhileXAndYTrack) {
   const ClikResult r = run("seed-relax-z-joint-limits");
   EXPECT_LT(columnMax(r.log, "err_x", 0.02), 1e-6);
   EXPECT_LT(columnMax(r.log, "err_y", 0.02), 1e-6);
-  EXPECT_GT(columnMax(r.log, "err_z"), 0.05);  // z wandered off the path: it was not tracked
+  EXPECT_GT(columnMax(r.log, "err_z"), 0.05);   // z wandered off the path: it was not tracked
   EXPECT_LT(r.max_error_after_settling, 1e-6);  // err_norm counts the tracked components only
 }
 
@@ -139,7 +140,8 @@ TEST(Clik, ClearanceGradientMatchesCentralDifferences) {
   // Away from ties between links (where the clearance has a kink), the analytic gradient is the
   // derivative: central differences with h = 1e-6 agree to ~h^2 plus rounding, 1e-6 is loose.
   std::mt19937_64 rng(11);
-  const std::vector<SphereObstacle> obstacles{{Eigen::Vector3d(0.4, 0.3, 0.3), 0.15}, {Eigen::Vector3d(-0.2, 0.5, 0.6), 0.1}};
+  const std::vector<SphereObstacle> obstacles{{Eigen::Vector3d(0.4, 0.3, 0.3), 0.15},
+                                              {Eigen::Vector3d(-0.2, 0.5, 0.6), 0.1}};
   for (const char* preset : {"seed-scara", "puma560", "panda", "stanford"}) {
     const Robot robot = loadRobot(preset);
     int checked = 0;
@@ -189,7 +191,8 @@ TEST(Clik, UnstableGainDivergesAndStopsWithAReason) {
 }
 
 TEST(Clik, JointRateLimitIsRespected) {
-  const ClikResult r = run("seed-inverse", [](ClikOptions& o) { o.joint_rate_limit = Eigen::Vector4d(2.0, 2.0, 0.5, 2.0); });
+  const ClikResult r =
+      run("seed-inverse", [](ClikOptions& o) { o.joint_rate_limit = Eigen::Vector4d(2.0, 2.0, 0.5, 2.0); });
   EXPECT_LE(columnMax(r.log, "q1_dot"), 2.0 + 1e-12);
   EXPECT_LE(columnMax(r.log, "d3_dot"), 0.5 + 1e-12);
   EXPECT_TRUE(logIsFinite(r.log));
@@ -214,10 +217,11 @@ TEST(Clik, ARunWhoseLogWouldPassItsLimitIsRefusedBeforeItTouchesTheResult) {
   ClikResult result = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
   ClikOptions o = scene.motion->clik;
   o.dt = 1e-9;
-  EXPECT_EQ(invalidArgumentMessage([&] { runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o, result); }),
-            "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000 (dt >= 4e-05 s for this path)");
+  EXPECT_EQ(
+      invalidArgumentMessage([&] { runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o, result); }),
+      "CLIK: dt = 1e-09 s over 40 s is 40,000,000,000 steps; the limit is 1,000,000 (dt >= 4e-05 s for this path)");
   EXPECT_EQ(result.log.rows, 40001);  // the last good run, untouched
-  o.dt = 4e-5;  // exactly at the limit
+  o.dt = 4e-5;                        // exactly at the limit
   EXPECT_EQ(clikSizeProblem(scene.robot, scene.motion->path, o), "");
   o.dt = 3.9e-5;
   EXPECT_CONTAINS(clikSizeProblem(scene.robot, scene.motion->path, o), "is 1,025,641 steps; the limit is 1,000,000");
@@ -239,9 +243,10 @@ TEST(Clik, TheLogLimitCountsItsColumnsForLargeRobots) {
   o.dt = 1.5e-4;
   EXPECT_EQ(clikSizeProblem(robot, path, o), "");
   o.dt = 1e-4;
-  EXPECT_EQ(clikSizeProblem(robot, path, o),
-            "dt = 0.0001 s over 40 s is 400,000 steps of 140 logged values each; the log's limit is 40,000,000 values (dt >= "
-            "0.000141 s for this path)");
+  EXPECT_EQ(
+      clikSizeProblem(robot, path, o),
+      "dt = 0.0001 s over 40 s is 400,000 steps of 140 logged values each; the log's limit is 40,000,000 values (dt >= "
+      "0.000141 s for this path)");
 }
 
 TEST(Clik, SettleTimeMustLieWithinThePath) {
@@ -249,8 +254,9 @@ TEST(Clik, SettleTimeMustLieWithinThePath) {
   for (const double settle : {-1.0, 41.0}) {
     ClikOptions o = scene.motion->clik;
     o.settle_time = settle;
-    EXPECT_CONTAINS(invalidArgumentMessage([&] { runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o); }),
-                    "must lie within the path's duration [0, 40] s");
+    EXPECT_CONTAINS(
+        invalidArgumentMessage([&] { runClik(scene.robot, scene.motion->path, scene.motion->initial_q, o); }),
+        "must lie within the path's duration [0, 40] s");
   }
 }
 
@@ -298,13 +304,16 @@ path:
 clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y]}
 )";
   const AuthoredScene continuous = parseSceneFile(replacedIn(text, "type: JOINT", "type: continuous"), "sweep.yaml");
-  const ClikResult r = runClik(continuous.robot, continuous.motion->path, continuous.motion->initial_q, continuous.motion->clik);
+  const ClikResult r =
+      runClik(continuous.robot, continuous.motion->path, continuous.motion->initial_q, continuous.motion->clik);
   EXPECT_TRUE(r.violations.empty());
   EXPECT_TRUE(r.stop_reason.empty()) << r.stop_reason;
   EXPECT_GT(columnMax(r.log, "q1"), 3.5 * kPi) << "q1 went round twice";
   EXPECT_LT(columnMax(r.log, "err_norm", 0.05), 1e-5);
-  const AuthoredScene limited = parseSceneFile(replacedIn(text, "type: JOINT", "type: revolute, limits: [-180, 180]"), "sweep.yaml");
-  EXPECT_FALSE(runClik(limited.robot, limited.motion->path, limited.motion->initial_q, limited.motion->clik).violations.empty());
+  const AuthoredScene limited =
+      parseSceneFile(replacedIn(text, "type: JOINT", "type: revolute, limits: [-180, 180]"), "sweep.yaml");
+  EXPECT_FALSE(
+      runClik(limited.robot, limited.motion->path, limited.motion->initial_q, limited.motion->clik).violations.empty());
 }
 
 }  // namespace

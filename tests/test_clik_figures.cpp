@@ -71,12 +71,15 @@ TEST(ClikFigures, ARunThatDivergesSaysSoNextToThePlot) {
   const ClikResult run = runClik(d.robot, d.motion->path, d.motion->initial_q, d.motion->clik);
   ASSERT_TRUE(run.diverged);
   EXPECT_NE(runNote(run).find("diverged"), std::string::npos) << runNote(run);
-  EXPECT_EQ(runNote(runClik(d.robot, d.motion->path, d.motion->initial_q, loadDocument("seed-inverse-ik-start").motion->clik)), "");
+  EXPECT_EQ(runNote(runClik(d.robot, d.motion->path, d.motion->initial_q,
+                            loadDocument("seed-inverse-ik-start").motion->clik)),
+            "");
 }
 
 TEST(ClikFigures, TabsListOnlyWhatTheRunLogged) {
   const SeedRun& s = seedRun();
-  EXPECT_EQ(tabColumns(PlotTab::Rates, s.run.log, s.document.robot), (std::vector<std::string>{"q1_dot", "q2_dot", "d3_dot", "q4_dot"}));
+  EXPECT_EQ(tabColumns(PlotTab::Rates, s.run.log, s.document.robot),
+            (std::vector<std::string>{"q1_dot", "q2_dot", "d3_dot", "q4_dot"}));
   EXPECT_TRUE(tabColumns(PlotTab::Clearance, s.run.log, s.document.robot).empty());  // no obstacles
 }
 

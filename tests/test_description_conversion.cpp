@@ -14,11 +14,14 @@ namespace kinelab::test {
 namespace {
 
 /// The robot as elementary transforms, so that the derivation cannot lean on a table it already has.
-Robot withoutTable(const Robot& robot) { return withPrimaryDescription(robot, DescriptionKind::ElementaryTransforms).robot; }
+Robot withoutTable(const Robot& robot) {
+  return withPrimaryDescription(robot, DescriptionKind::ElementaryTransforms).robot;
+}
 
 std::vector<std::string> sources() {
   std::vector<std::string> names = presetNames();
-  for (const char* file : {"seed-scara.urdf", "panda.urdf", "ur5-like.urdf", "seed-scara-screws.yaml", "scara-modified-dh.yaml"})
+  for (const char* file :
+       {"seed-scara.urdf", "panda.urdf", "ur5-like.urdf", "seed-scara-screws.yaml", "scara-modified-dh.yaml"})
     names.push_back(dataFile(file));
   return names;
 }

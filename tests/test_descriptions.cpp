@@ -23,8 +23,10 @@ TEST_P(Descriptions, DhEtsScrewsAndCompiledChainGiveTheSamePose) {
     const Eigen::VectorXd q = randomConfiguration(robot, rng);
     const Eigen::Matrix4d fast = forwardKinematics(robot, q).matrix();
     ASSERT_TRUE(matricesNear(fast, forwardKinematicsDh(robot, q).matrix(), kTolerance)) << "D-H, q = " << q.transpose();
-    ASSERT_TRUE(matricesNear(fast, forwardKinematicsEts(robot, q).matrix(), kTolerance)) << "ETS, q = " << q.transpose();
-    ASSERT_TRUE(matricesNear(fast, forwardKinematicsScrews(robot, q).matrix(), kTolerance)) << "PoE, q = " << q.transpose();
+    ASSERT_TRUE(matricesNear(fast, forwardKinematicsEts(robot, q).matrix(), kTolerance))
+        << "ETS, q = " << q.transpose();
+    ASSERT_TRUE(matricesNear(fast, forwardKinematicsScrews(robot, q).matrix(), kTolerance))
+        << "PoE, q = " << q.transpose();
     ASSERT_TRUE(matricesNear(fast, linkFrames(robot, q).tool.matrix(), kTolerance)) << "frames, q = " << q.transpose();
   }
 }

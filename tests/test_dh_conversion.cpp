@@ -57,7 +57,8 @@ TEST(DhConversion, TheSeedScarasTableMovesItsLinkLengthsOneRowDown) {
   const Eigen::VectorXd q = Eigen::Vector4d(0.0, 0.0, 0.5, 0.0);
   EXPECT_NEAR(linkFrames(modified, q).link[2].translation().x(), 0.5, 1e-15);
   EXPECT_NEAR(linkFrames(loadRobot("seed-scara"), q).link[2].translation().x(), 1.0, 1e-15);
-  EXPECT_THROW(withOtherDhConvention(loadRobot(std::string(KINELAB_TEST_DATA) + "/offset-arm-ets.yaml")), std::invalid_argument);
+  EXPECT_THROW(withOtherDhConvention(loadRobot(std::string(KINELAB_TEST_DATA) + "/offset-arm-ets.yaml")),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -61,7 +61,8 @@ TEST(EtsText, ARobotFileWithAHugeEntrySaysSoInAFewWords) {
   const std::string text = readTextFile(dataFile("offset-arm-ets.yaml"));
   const std::string entry = "Rz(a " + std::string(60000, '+') + ")";
   const std::string broken = replacedIn(text, "\"Rz(a + 15)\"", "\"" + entry + "\"");
-  const std::string message = fileErrorOf([](const std::string& t, const std::string& f) { parseRobotFile(t, f); }, broken, "e.yaml");
+  const std::string message =
+      fileErrorOf([](const std::string& t, const std::string& f) { parseRobotFile(t, f); }, broken, "e.yaml");
   EXPECT_CONTAINS(message, "is not an elementary transform like Rz(q1)");
   EXPECT_CONTAINS(message, "(60006 characters)");
   EXPECT_LT(message.size(), 300u);

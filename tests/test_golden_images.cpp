@@ -33,7 +33,8 @@ std::string testName(const ::testing::TestParamInfo<GoldenCase>& param) {
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, GoldenImage, ::testing::ValuesIn(readGoldenCases(kGoldenFolder + "/cases.txt")), testName);
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenImage, ::testing::ValuesIn(readGoldenCases(kGoldenFolder + "/cases.txt")),
+                         testName);
 
 /// The same 3-D scenes drawn through OpenGL ES 3.0, the GL that WebGL2 is, by the same Mesa: the
 /// browser build's renderer path must draw the approved pictures too. (The app's frames go through
@@ -59,11 +60,11 @@ INSTANTIATE_TEST_SUITE_P(Cases, GoldenImageOpenGlEs, ::testing::ValuesIn(sceneCa
 /// font at two sizes (the caption at UI scale 1.5, the labels at scale 2), one label merged.
 Image glyphSheet() {
   Scene scene;
-  scene.caption = {"Glyph sheet: DejaVu Sans from fonts-dejavu-core, caption at 30 px",
-                   " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ",
-                   "[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~",
-                   "\u00B0 \u03B8 \u03C6 \u03C8 \u00B1 \u00B7 \u00B2 \u00B3   q1 = 30\u00B0  \u03C9 = 2\u00B7\u03C0 rad/s  "
-                   "x\u00B2 + y\u00B3 \u2264 0.5 \u00B1 1e\u22129  puma560"};
+  scene.caption = {
+      "Glyph sheet: DejaVu Sans from fonts-dejavu-core, caption at 30 px",
+      " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ", "[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~",
+      "\u00B0 \u03B8 \u03C6 \u03C8 \u00B1 \u00B7 \u00B2 \u00B3   q1 = 30\u00B0  \u03C9 = 2\u00B7\u03C0 rad/s  "
+      "x\u00B2 + y\u00B3 \u2264 0.5 \u00B1 1e\u22129  puma560"};
   scene.caption_px = 30.0f;
   scene.label_px = 36.0f;
   scene.camera.distance = 2.0;

@@ -38,7 +38,8 @@ TEST_P(JacobianPresets, GeometricJacobianMatchesCentralDifferences) {
   std::mt19937_64 rng(21);
   for (int sample = 0; sample < 200; ++sample) {
     const Eigen::VectorXd q = randomConfiguration(robot, rng);
-    ASSERT_TRUE(matricesNear(geometricJacobian(robot, q), centralDifferenceJacobian(robot, q), kFiniteDifferenceTolerance))
+    ASSERT_TRUE(
+        matricesNear(geometricJacobian(robot, q), centralDifferenceJacobian(robot, q), kFiniteDifferenceTolerance))
         << "q = " << q.transpose();
   }
 }

@@ -33,10 +33,12 @@ void compareWithKdl(const Robot& robot, const KDL::Chain& chain, std::uint64_t s
     ASSERT_GE(fk.JntToCart(q_kdl, pose_kdl), 0);
     ASSERT_GE(jac.JntToJac(q_kdl, J_kdl), 0);
     const Eigen::Isometry3d pose = forwardKinematics(robot, q);
-    ASSERT_TRUE(matricesNear(pose.matrix(), toEigen(pose_kdl).matrix(), kTolerance)) << robot.name() << " q = " << q.transpose();
+    ASSERT_TRUE(matricesNear(pose.matrix(), toEigen(pose_kdl).matrix(), kTolerance))
+        << robot.name() << " q = " << q.transpose();
     // KDL's Jacobian: (linear velocity of the end point; angular velocity), base frame, as ours.
     const Eigen::MatrixXd J_ref = J_kdl.data;
-    ASSERT_TRUE(matricesNear(geometricJacobian(robot, q), J_ref, kTolerance)) << robot.name() << " q = " << q.transpose();
+    ASSERT_TRUE(matricesNear(geometricJacobian(robot, q), J_ref, kTolerance))
+        << robot.name() << " q = " << q.transpose();
   }
 }
 

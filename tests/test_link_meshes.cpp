@@ -45,7 +45,8 @@ TEST(LinkMeshes, PrimitivesAreCentredUnitShapesScaledToTheirSize) {
   // 0.425 x 0.1 x 0.1 box runs from its frame's origin to the elbow (x = -0.425), the wrist's sphere has radius 0.05.
   const auto placedBounds = [&](std::size_t k) {
     Eigen::AlignedBox3f box;
-    for (const Eigen::Vector3f& p : meshes[k].mesh->positions) box.extend((meshes[k].link_T_mesh * p.homogeneous()).head<3>());
+    for (const Eigen::Vector3f& p : meshes[k].mesh->positions)
+      box.extend((meshes[k].link_T_mesh * p.homogeneous()).head<3>());
     return box;
   };
   EXPECT_TRUE(matricesNear(placedBounds(0).min().cast<double>(), Eigen::Vector3d(-0.075, -0.075, 0), 1e-6));
@@ -62,7 +63,8 @@ TEST(LinkMeshes, CommittedMeshesAreWhatTheGeneratorMakes) {
   ASSERT_EQ(std::system((std::string(KINELAB_MESH_TOOL) + " " + folder.string()).c_str()), 0);
   for (const char* name : {"base.obj", "link1.obj", "link2.obj", "quill.obj", "gripper.stl"}) {
     EXPECT_EQ(readTextFile((folder / name).string()), readTextFile(assetDirectory() + "/meshes/seed-scara/" + name))
-        << name << " differs from the generator's output: run build/kinelab-make-seed-scara-meshes assets/meshes/seed-scara";
+        << name
+        << " differs from the generator's output: run build/kinelab-make-seed-scara-meshes assets/meshes/seed-scara";
   }
 }
 
@@ -84,8 +86,9 @@ TEST(LinkMeshes, VisualsErrorsNameTheKey) {
                   "visuals[1].mesh: no such mesh file");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "{link: 4,", "{link: 9,"), seedScaraFile()),
                   "visuals[4].link: expected a link number from 0 (the base) to 4");
-  EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "colour: [0.25, 2, 0.3]"), seedScaraFile()),
-                  "visuals[4].colour[1]: must lie in [0, 1], got 2");
+  EXPECT_CONTAINS(
+      fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "colour: [0.25, 2, 0.3]"), seedScaraFile()),
+      "visuals[4].colour[1]: must lie in [0, 1], got 2");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "scale: -1"), seedScaraFile()),
                   "visuals[4].scale: must lie in (0, 1000], got -1");
   EXPECT_CONTAINS(fileErrorOf(parse, replacedIn(text, "colour: [0.25, 0.27, 0.3]", "size: 1"), seedScaraFile()),
@@ -93,9 +96,10 @@ TEST(LinkMeshes, VisualsErrorsNameTheKey) {
 }
 
 TEST(LinkMeshes, PlacementAndScaleComposeInTheLinkFrame) {
-  const std::string text = replacedIn(seedScaraText(), "{link: 1, mesh: ../meshes/seed-scara/link1.obj,",
-                                      "{link: 1, mesh: ../meshes/seed-scara/link1.obj, origin: {translation: [0, 0, 0.1]}, "
-                                      "scale: [2, 1, 1],");
+  const std::string text =
+      replacedIn(seedScaraText(), "{link: 1, mesh: ../meshes/seed-scara/link1.obj,",
+                 "{link: 1, mesh: ../meshes/seed-scara/link1.obj, origin: {translation: [0, 0, 0.1]}, "
+                 "scale: [2, 1, 1],");
   const Robot robot = parseRobotFile(text, seedScaraFile());
   const std::vector<LinkMesh> meshes = loadLinkMeshes(robot);
   const Eigen::Vector4f p = meshes[1].link_T_mesh * Eigen::Vector4f(1, 1, 1, 1);

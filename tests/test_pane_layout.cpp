@@ -11,13 +11,17 @@ void expectViewKeepsHalf(const PaneLayout& p, const PaneRequest& r) {
   EXPECT_GE(p.view.width, 0.5f * r.width - 1e-3f);
   EXPECT_GE(p.view.height, 0.5f * (r.height - r.line) - 1e-3f);
   // The panes tile the window: left | splitter | view | splitter | right, plots under them.
-  EXPECT_NEAR(p.left.width + p.left_splitter.width + p.view.width + p.right_splitter.width + p.right.width, r.width, 1e-3f);
+  EXPECT_NEAR(p.left.width + p.left_splitter.width + p.view.width + p.right_splitter.width + p.right.width, r.width,
+              1e-3f);
   EXPECT_NEAR(p.view.height + p.plots_splitter.height + p.plots.height + p.status.height, r.height, 1e-3f);
   EXPECT_NEAR(p.plots.y, p.view.y + p.view.height + p.plots_splitter.height, 1e-3f);
 }
 
 TEST(PaneLayout, TheViewKeepsHalfTheWindowAtEveryClassroomSize) {
-  for (const auto& [w, h, scale] : {std::tuple{1280.0f, 720.0f, 1.0f}, {1920.0f, 1080.0f, 1.5f}, {1920.0f, 1080.0f, 1.75f}, {1280.0f, 720.0f, 2.5f}}) {
+  for (const auto& [w, h, scale] : {std::tuple{1280.0f, 720.0f, 1.0f},
+                                    {1920.0f, 1080.0f, 1.5f},
+                                    {1920.0f, 1080.0f, 1.75f},
+                                    {1280.0f, 720.0f, 2.5f}}) {
     const PaneRequest request{w, h, 22.0f * scale, true, false};
     expectViewKeepsHalf(layoutPanes(PaneFractions{}, request), request);
     // Splitters dragged far into the view cannot take it below half either.

@@ -33,7 +33,8 @@ TEST_P(TimingLaws, VelocityAndAccelerationMatchFiniteDifferences) {
   const TimingLaw law = GetParam();
   const double T = 3.0, h = 1e-5;
   for (double t = 0.1; t < T - 0.05; t += 0.0737) {
-    if (law == TimingLaw::Trapezoidal && (std::abs(t - 0.75) < 2 * h || std::abs(t - 2.25) < 2 * h)) continue;  // kinks of s''
+    if (law == TimingLaw::Trapezoidal && (std::abs(t - 0.75) < 2 * h || std::abs(t - 2.25) < 2 * h))
+      continue;  // kinks of s''
     const TimingSample at = evaluateTiming(law, t, T);
     const TimingSample plus = evaluateTiming(law, t + h, T), minus = evaluateTiming(law, t - h, T);
     EXPECT_NEAR(at.s_dot, (plus.s - minus.s) / (2 * h), 1e-7) << t;
@@ -41,12 +42,16 @@ TEST_P(TimingLaws, VelocityAndAccelerationMatchFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, TimingLaws, ::testing::Values(TimingLaw::Linear, TimingLaw::Trapezoidal, TimingLaw::Cubic, TimingLaw::Quintic));
+INSTANTIATE_TEST_SUITE_P(All, TimingLaws,
+                         ::testing::Values(TimingLaw::Linear, TimingLaw::Trapezoidal, TimingLaw::Cubic,
+                                           TimingLaw::Quintic));
 
 Path seedPath() {
-  const Eigen::Vector3d P0(0.6, 0.5, 0.5), P1(0.7, 0.5, 0.6), P2(0.7, 0.4, 0.7), P3(0.85, 0.35, 0.8), P4(0.85, 0.15, 0.9);
+  const Eigen::Vector3d P0(0.6, 0.5, 0.5), P1(0.7, 0.5, 0.6), P2(0.7, 0.4, 0.7), P3(0.85, 0.35, 0.8),
+      P4(0.85, 0.15, 0.9);
   return Path({makeLine(P0, P1, 10, TimingLaw::Linear), makeLine(P1, P2, 10, TimingLaw::Linear),
-               makeLine(P2, P3, 10, TimingLaw::Linear), makeSemicircle(P3, P4, Eigen::Vector3d::UnitZ(), false, 10, TimingLaw::Linear)});
+               makeLine(P2, P3, 10, TimingLaw::Linear),
+               makeSemicircle(P3, P4, Eigen::Vector3d::UnitZ(), false, 10, TimingLaw::Linear)});
 }
 
 TEST(Path, SeedPathIsTheReportsCode) {
@@ -67,7 +72,8 @@ TEST(Path, SeedPathIsTheReportsCode) {
 
 TEST(Path, VelocityAndAccelerationMatchFiniteDifferencesOnEverySegmentKind) {
   const Eigen::Vector3d a(0.5, 0.1, 0.3), b(0.6, 0.3, 0.35), c(0.4, 0.5, 0.2);
-  const Path path({makeLine(a, b, 2, TimingLaw::Quintic), makeArcThroughPoints(b, c, a + Eigen::Vector3d(0, 0, 0.3), 3, TimingLaw::Cubic)});
+  const Path path({makeLine(a, b, 2, TimingLaw::Quintic),
+                   makeArcThroughPoints(b, c, a + Eigen::Vector3d(0, 0, 0.3), 3, TimingLaw::Cubic)});
   const double h = 1e-5;
   for (double t = 0.05; t < path.duration() - 0.05; t += 0.0913) {
     if (std::abs(t - 2.0) < 2 * h) continue;
@@ -84,7 +90,8 @@ TEST(Path, ArcThroughThreePointsPassesThemAndCentreArcEndsWhereItShould) {
   EXPECT_NEAR(arc.angle, kPi, 1e-15);
   EXPECT_TRUE(matricesNear(segmentPoint(arc, 0.5).p, b, 1e-15));
   EXPECT_TRUE(matricesNear(arc.end, c, 1e-15));
-  const PathSegment quarter = makeCentreArc(a, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d::UnitZ(), kPi / 2, 1, TimingLaw::Linear);
+  const PathSegment quarter =
+      makeCentreArc(a, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d::UnitZ(), kPi / 2, 1, TimingLaw::Linear);
   EXPECT_TRUE(matricesNear(quarter.end, Eigen::Vector3d(0, 1, 0.2), 1e-15));
 }
 
@@ -93,24 +100,33 @@ TEST(Path, OrientationTurnsWholeTurnsWhenAsked) {
   s.has_orientation = true;
   s.rotation_angle = 2 * kPi;
   const Path path({s});
-  EXPECT_TRUE(matricesNear(path.sample(2).rotation, Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ())), 1e-15));
+  EXPECT_TRUE(
+      matricesNear(path.sample(2).rotation, Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ())), 1e-15));
   EXPECT_TRUE(matricesNear(path.sample(1).angular_velocity, Eigen::Vector3d(0, 0, 2 * kPi / 4), 1e-15));
 }
 
 TEST(Path, DegenerateInputIsRejectedWithAReason) {
   const Eigen::Vector3d a(0.5, 0, 0), b(0.6, 0, 0);
   auto message = [](auto&& build) { return invalidArgumentMessage(build); };
-  EXPECT_EQ(message([&] { makeLine(a, a, 1, TimingLaw::Linear); }), "zero-length line segment (start and end coincide)");
-  EXPECT_EQ(message([&] { makeLine(a, b, 0, TimingLaw::Linear); }), "segment duration must lie in (0, 3600] s, got 0 s");
+  EXPECT_EQ(message([&] { makeLine(a, a, 1, TimingLaw::Linear); }),
+            "zero-length line segment (start and end coincide)");
+  EXPECT_EQ(message([&] { makeLine(a, b, 0, TimingLaw::Linear); }),
+            "segment duration must lie in (0, 3600] s, got 0 s");
   EXPECT_EQ(message([&] { makeArcThroughPoints(a, b, Eigen::Vector3d(0.7, 0, 0), 1, TimingLaw::Linear); }),
             "the three arc points are collinear or coincide: no unique circle through them");
-  EXPECT_EQ(message([&] { makeSemicircle(a, a + Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::UnitZ(), true, 1, TimingLaw::Linear); }),
+  EXPECT_EQ(message([&] {
+              makeSemicircle(a, a + Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::UnitZ(), true, 1, TimingLaw::Linear);
+            }),
             "semicircle radius is 0 (its end points coincide in the plane)");
   EXPECT_EQ(message([&] { makeCentreArc(a, a, Eigen::Vector3d::UnitZ(), 1.0, 1, TimingLaw::Linear); }),
             "arc radius is 0 (the start lies on the axis)");
-  EXPECT_EQ(message([&] { makeCentreArc(a, b, Eigen::Vector3d::Zero(), 1.0, 1, TimingLaw::Linear); }), "arc axis is the zero vector");
-  EXPECT_EQ(message([&] { makeLine(a, Eigen::Vector3d(std::nan(""), 0, 0), 1, TimingLaw::Linear); }), "line end has a non-finite coordinate");
-  EXPECT_NE(message([&] { Path({makeLine(a, b, 1, TimingLaw::Linear), makeLine(a, b, 1, TimingLaw::Linear)}); }).find("segment 2 starts at"),
+  EXPECT_EQ(message([&] { makeCentreArc(a, b, Eigen::Vector3d::Zero(), 1.0, 1, TimingLaw::Linear); }),
+            "arc axis is the zero vector");
+  EXPECT_EQ(message([&] { makeLine(a, Eigen::Vector3d(std::nan(""), 0, 0), 1, TimingLaw::Linear); }),
+            "line end has a non-finite coordinate");
+  EXPECT_NE(message([&] {
+              Path({makeLine(a, b, 1, TimingLaw::Linear), makeLine(a, b, 1, TimingLaw::Linear)});
+            }).find("segment 2 starts at"),
             std::string::npos);
 }
 
@@ -138,7 +154,8 @@ TEST(PathFeasibility, ReportsTheFirstInfeasibleTimeAndTheStretch) {
   EXPECT_DOUBLE_EQ(f.first_infeasible_time, 6.5);
   ASSERT_EQ(f.infeasible_stretches.size(), 1u);
   EXPECT_DOUBLE_EQ(f.infeasible_stretches[0].second, 10.0);
-  EXPECT_NE(f.samples.back().reason.find("d3 = 1.4 m outside [0.25, 1] m"), std::string::npos) << f.samples.back().reason;
+  EXPECT_NE(f.samples.back().reason.find("d3 = 1.4 m outside [0.25, 1] m"), std::string::npos)
+      << f.samples.back().reason;
   // A six-joint arm through the numerical solver: out of reach is infeasible too.
   const Path far({makeLine(Eigen::Vector3d(0.5, 0.1, 0.2), Eigen::Vector3d(1.5, 0.1, 0.2), 2, TimingLaw::Cubic)});
   const PathFeasibility puma = checkPathFeasibility(loadRobot("puma560"), far, 0.5);
@@ -159,24 +176,31 @@ TEST(Path, AFullCircleClosesAfterWholeTurnsWithTheRadiusOfItsStart) {
     EXPECT_NEAR(circle.angle, 2.0 * kPi * turns, 1e-15);
     for (double u = 0.0; u <= 1.0; u += 0.0625) {
       const Eigen::Vector3d p = segmentPoint(circle, u).p;
-      EXPECT_NEAR((p - centre).norm(), 0.25, 1e-12) << u;  // the radius is the start's distance
+      EXPECT_NEAR((p - centre).norm(), 0.25, 1e-12) << u;                 // the radius is the start's distance
       EXPECT_NEAR((p - centre).dot(axis.normalized()), 0.0, 1e-12) << u;  // in the plane
     }
   }
   // Half a turn ends across the centre; a quarter turn a right angle on, right-handed about the axis.
-  EXPECT_TRUE(matricesNear(makeCircle(start, centre, axis, 0.5, 1.0, TimingLaw::Linear).end, centre - (start - centre), 1e-12));
+  EXPECT_TRUE(
+      matricesNear(makeCircle(start, centre, axis, 0.5, 1.0, TimingLaw::Linear).end, centre - (start - centre), 1e-12));
   const Eigen::Vector3d quarter = centre + 0.25 * axis.normalized().cross(Eigen::Vector3d::UnitX());
   EXPECT_TRUE(matricesNear(makeCircle(start, centre, axis, 0.25, 1.0, TimingLaw::Linear).end, quarter, 1e-12));
 }
 
 TEST(Path, AFullCircleRefusesAStartOffItsPlaneOrOnItsCentre) {
   const Eigen::Vector3d centre(0.4, 0.1, 0.3), z = Eigen::Vector3d::UnitZ();
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0.05), centre, z, 1, 1, TimingLaw::Linear); }),
+  EXPECT_CONTAINS(invalidArgumentMessage(
+                      [&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0.05), centre, z, 1, 1, TimingLaw::Linear); }),
                   "the circle's start lies 0.05 m off the plane through its centre");
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre, centre, z, 1, 1, TimingLaw::Linear); }), "arc radius is 0");
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0), centre, z, 0, 1, TimingLaw::Linear); }),
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre, centre, z, 1, 1, TimingLaw::Linear); }),
+                  "arc radius is 0");
+  EXPECT_CONTAINS(invalidArgumentMessage(
+                      [&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0), centre, z, 0, 1, TimingLaw::Linear); }),
                   "a circle's turns must lie in (0, 100]");
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { makeCircle(centre + Eigen::Vector3d(0.2, 0, 0), centre, Eigen::Vector3d::Zero(), 1, 1, TimingLaw::Linear); }),
+  EXPECT_CONTAINS(invalidArgumentMessage([&] {
+                    makeCircle(centre + Eigen::Vector3d(0.2, 0, 0), centre, Eigen::Vector3d::Zero(), 1, 1,
+                               TimingLaw::Linear);
+                  }),
                   "arc axis is the zero vector");
 }
 

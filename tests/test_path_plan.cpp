@@ -30,7 +30,8 @@ TEST(PathPlan, CentreArcCentreTurnsOneEndOntoTheOther) {
     const PathSegment arc = makeCentreArc(a, centre, Eigen::Vector3d::UnitZ(), angle, 1.0, TimingLaw::Linear);
     EXPECT_TRUE(matricesNear(arc.end, b, 1e-12)) << angle;
   }
-  EXPECT_NEAR((a - centreArcCentre(a, b, Eigen::Vector3d::UnitZ(), kPi)).norm(), 0.25, 1e-12);  // half turn: radius chord / 2
+  EXPECT_NEAR((a - centreArcCentre(a, b, Eigen::Vector3d::UnitZ(), kPi)).norm(), 0.25,
+              1e-12);  // half turn: radius chord / 2
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), higher(0.4, 0.5, 0.4);
   EXPECT_CONTAINS(invalidArgumentMessage([&] { centreArcCentre(a, higher, z, 1.0); }), "differ by 0.1 m along it");
   EXPECT_CONTAINS(invalidArgumentMessage([&] { centreArcCentre(a, a, z, 1.0); }), "coincide");
@@ -40,7 +41,8 @@ TEST(PathPlan, CentreArcCentreTurnsOneEndOntoTheOther) {
 
 TEST(PathPlan, EveryKindBuildsBetweenTheWaypointsAndKeepsItsShapeWhenOneMoves) {
   PathPlan plan = twoLines();
-  for (const SegmentKind kind : {SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle, SegmentKind::Line}) {
+  for (const SegmentKind kind :
+       {SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle, SegmentKind::Line}) {
     plan.segments[0] = defaultShape(kind, plan.waypoints[0], plan.waypoints[1], plan.segments[0]);
     EXPECT_DOUBLE_EQ(plan.segments[0].duration, 4.0);  // the timing stays
     Path path = buildPath(plan);
@@ -58,7 +60,8 @@ TEST(PathPlan, EveryKindBuildsBetweenTheWaypointsAndKeepsItsShapeWhenOneMoves) {
   // A centre arc cannot join waypoints at different heights: the reason names the segment.
   PathPlan climbing = twoLines();
   climbing.waypoints[1].z() = 0.7;
-  climbing.segments[0] = defaultShape(SegmentKind::CentreArc, climbing.waypoints[0], climbing.waypoints[1], climbing.segments[0]);
+  climbing.segments[0] =
+      defaultShape(SegmentKind::CentreArc, climbing.waypoints[0], climbing.waypoints[1], climbing.segments[0]);
   EXPECT_CONTAINS(invalidArgumentMessage([&] { buildPath(climbing); }),
                   "segment 1 (P0-P1): a centre arc's ends must lie in one plane");
 }
@@ -76,7 +79,8 @@ TEST(PathPlan, SwapInsertAndRemoveKeepThePathJoined) {
   ASSERT_EQ(plan.waypoints.size(), 4u);
   EXPECT_TRUE(matricesNear(plan.waypoints[1], Eigen::Vector3d(0.6, 0.2, 0.5), 1e-12));
   const Path split = buildPath(plan);
-  for (double t = 0.0; t <= 6.0; t += 0.25) EXPECT_TRUE(matricesNear(split.sample(t).position, whole.sample(t).position, 1e-12)) << t;
+  for (double t = 0.0; t <= 6.0; t += 0.25)
+    EXPECT_TRUE(matricesNear(split.sample(t).position, whole.sample(t).position, 1e-12)) << t;
 
   removeWaypoint(plan, 1);  // merges back: one segment of 4 s
   EXPECT_DOUBLE_EQ(plan.segments[0].duration, 4.0);
@@ -117,7 +121,8 @@ TEST(PathPlan, OrientationsFollowTheirWaypoints) {
   EXPECT_NEAR(totalTurn(buildPath(scene.motion->plan)), before, 1e-12);
   EXPECT_EQ(scene.motion->plan.tool_angles.size(), scene.motion->plan.waypoints.size());
   swapWaypoints(scene.motion->plan, 0);  // the first segment now turns back
-  EXPECT_NEAR(buildPath(scene.motion->plan).segments()[0].rotation_angle, -scene.motion->path.segments()[0].rotation_angle, 1e-12);
+  EXPECT_NEAR(buildPath(scene.motion->plan).segments()[0].rotation_angle,
+              -scene.motion->path.segments()[0].rotation_angle, 1e-12);
 }
 
 TEST(PathPlan, MakingASegmentACircleInsertsItClosedAndKeepsTheRestOfThePath) {
@@ -125,7 +130,7 @@ TEST(PathPlan, MakingASegmentACircleInsertsItClosedAndKeepsTheRestOfThePath) {
   const Path before = buildPath(plan);
   setSegmentKind(plan, 0, SegmentKind::Circle);
   ASSERT_EQ(plan.waypoints.size(), 4u);
-  EXPECT_EQ(plan.waypoints[1], plan.waypoints[0]);  // the circle closes on a copy of its start
+  EXPECT_EQ(plan.waypoints[1], plan.waypoints[0]);      // the circle closes on a copy of its start
   EXPECT_EQ(plan.segments[1].kind, SegmentKind::Line);  // then the old segment, as it was
   const Path path = buildPath(plan);
   EXPECT_NEAR((path.sample(2.0).position - plan.segments[0].centre).norm(), 0.2, 1e-12);  // radius: half the chord
@@ -159,8 +164,10 @@ TEST(PathPlan, ACircleEndingElsewhereThanTheNextWaypointIsRefused) {
   PathPlan plan = twoLines();
   plan.segments[0].kind = SegmentKind::Circle;
   plan.segments[0].centre = {0.6, 0.2, 0.5};
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { buildPath(plan); }), "a circle of 1 turns ends at (0.6   0 0.5), so the next waypoint must be there");
-  plan.segments[0].turns = 0.5;  // half a turn from (0.6, 0, 0.5) about (0.6, 0.2) reaches (0.6, 0.4): the next waypoint
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { buildPath(plan); }),
+                  "a circle of 1 turns ends at (0.6   0 0.5), so the next waypoint must be there");
+  plan.segments[0].turns =
+      0.5;  // half a turn from (0.6, 0, 0.5) about (0.6, 0.2) reaches (0.6, 0.4): the next waypoint
   EXPECT_NO_THROW(buildPath(plan));
 }
 

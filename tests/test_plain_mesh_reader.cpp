@@ -85,23 +85,26 @@ TEST(PlainMeshReader, ObjWithoutNormalsQuadsAndNegativeIndicesMatchesAssimp) {
   // A unit cube of quads, the top face with negative indices and texture coordinates: assimp
   // triangulates the quads the same way and makes the same normals (averaged per position, which
   // for a cube's corners is the diagonal).
-  const std::string path = writeScratch("cube.obj",
-                                        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvt 0 0\n"
-                                        "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf -4/1 -3/1 -2/1 -1/1\n");
+  const std::string path =
+      writeScratch("cube.obj",
+                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvt 0 0\n"
+                   "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf -4/1 -3/1 -2/1 -1/1\n");
   const TriangleMesh plain = readPlainMeshFile(path);
   EXPECT_EQ(plain.triangleCount(), 12u);
   for (std::size_t v = 0; v < plain.positions.size(); ++v)  // outward diagonal at every corner
-    EXPECT_NEAR((plain.normals[v] - (plain.positions[v] - Eigen::Vector3f::Constant(0.5f)).normalized()).norm(), 0.0f, 1e-6f);
+    EXPECT_NEAR((plain.normals[v] - (plain.positions[v] - Eigen::Vector3f::Constant(0.5f)).normalized()).norm(), 0.0f,
+                1e-6f);
   expectSameTriangles(plain, loadMeshFile(path), 1e-5f);
 }
 
 TEST(PlainMeshReader, AsciiStlMatchesAssimp) {
-  const std::string path = writeScratch("tetra.stl",
-                                        "solid tetra\n"
-                                        " facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n   vertex 1 0 0\n  endloop\n endfacet\n"
-                                        " facet normal 0 -1 0\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 0 1\n  endloop\n endfacet\n"
-                                        " facet normal 0 0 0\n  outer loop\n   vertex 1 0 0\n   vertex 0 1 0\n   vertex 0 0 1\n  endloop\n endfacet\n"
-                                        "endsolid tetra\n");
+  const std::string path = writeScratch(
+      "tetra.stl",
+      "solid tetra\n"
+      " facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n   vertex 1 0 0\n  endloop\n endfacet\n"
+      " facet normal 0 -1 0\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 0 1\n  endloop\n endfacet\n"
+      " facet normal 0 0 0\n  outer loop\n   vertex 1 0 0\n   vertex 0 1 0\n   vertex 0 0 1\n  endloop\n endfacet\n"
+      "endsolid tetra\n");
   const TriangleMesh plain = readPlainMeshFile(path);
   ASSERT_EQ(plain.triangleCount(), 3u);
   // A zero facet normal is made from the corners (the slanted face's (1, 1, 1) / sqrt(3)), where
@@ -112,7 +115,8 @@ TEST(PlainMeshReader, AsciiStlMatchesAssimp) {
   TriangleMesh assimp = loadMeshFile(path);
   std::vector<std::uint32_t> kept;
   for (std::size_t t = 0; t + 2 < assimp.indices.size(); t += 3)
-    if (assimp.normals[assimp.indices[t]].norm() > 0.5f) kept.insert(kept.end(), assimp.indices.begin() + t, assimp.indices.begin() + t + 3);
+    if (assimp.normals[assimp.indices[t]].norm() > 0.5f)
+      kept.insert(kept.end(), assimp.indices.begin() + t, assimp.indices.begin() + t + 3);
   assimp.indices = kept;
   expectSameTriangles(two_facets, assimp, 1e-5f);
 }
@@ -141,7 +145,9 @@ TEST(PlainMeshReader, BrokenFilesAreRefusedWithTheFileAndLine) {
   EXPECT_CONTAINS(message("nan.stl", binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 1, 0, 0, 0, NAN, 0}})),
                   "nan.stl: triangle 2 of 2: corner 3 is not three finite numbers");
   EXPECT_CONTAINS(message("inf.stl", binaryStl({{INFINITY, 0, 0, 1, 0, 0, 0, 1, 0}})), "triangle 1 of 1: corner 1");
-  EXPECT_EQ(readPlainMeshFile(writeScratch("nan-normal.stl", binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}}, NAN))).positions.size(), 3u);
+  EXPECT_EQ(
+      readPlainMeshFile(writeScratch("nan-normal.stl", binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}}, NAN))).positions.size(),
+      3u);
   EXPECT_CONTAINS(message("arm.dae", "<COLLADA/>"), "the page reads STL and OBJ meshes only");
   EXPECT_FALSE(isPlainMeshFile("arm.dae"));
   EXPECT_TRUE(isPlainMeshFile("ARM.STL"));

@@ -106,7 +106,9 @@ Figure spikyFigure() {
   return f;
 }
 
-TextMetrics fixedMetrics() { return {[](const std::string& s) { return 8.0f * static_cast<float>(s.size()); }, 16.0f}; }
+TextMetrics fixedMetrics() {
+  return {[](const std::string& s) { return 8.0f * static_cast<float>(s.size()); }, 16.0f};
+}
 
 TEST(PlotLayout, DecimationKeepsTheSpikeAndDrawsFewPointsPerColumn) {
   const Figure f = spikyFigure();
@@ -114,8 +116,11 @@ TEST(PlotLayout, DecimationKeepsTheSpikeAndDrawsFewPointsPerColumn) {
   std::size_t points = 0;
   float highest = 1e9f;
   for (const Polyline& l : p.lines)
-    if (l.clipped) points += l.points.size(), highest = std::min(highest, std::min_element(l.points.begin(), l.points.end(), [](auto a, auto b) { return a.y < b.y; })->y);
-  EXPECT_LT(points, 4u * 800u);                         // not 40,001
+    if (l.clipped)
+      points += l.points.size(),
+          highest = std::min(
+              highest, std::min_element(l.points.begin(), l.points.end(), [](auto a, auto b) { return a.y < b.y; })->y);
+  EXPECT_LT(points, 4u * 800u);                          // not 40,001
   EXPECT_NEAR(highest, p.data_area.y0, 0.06f * 300.0f);  // the spike reaches the top of the fitted view
 }
 
@@ -152,9 +157,11 @@ TEST(PlotLayout, TickLabelsNeverTouchInAShortOrLargeTextPlot) {
       for (std::size_t j = 0; j < i; ++j) {
         const Text& a = p.texts[i];
         const Text& b = p.texts[j];
-        const bool apart = a.top_left.x + big.width(a.text) <= b.top_left.x || b.top_left.x + big.width(b.text) <= a.top_left.x ||
-                           a.top_left.y + big.line_height <= b.top_left.y || b.top_left.y + big.line_height <= a.top_left.y;
-        EXPECT_TRUE(apart) << "'" << a.text << "' and '" << b.text << "' touch in a " << width << "x" << height << " plot";
+        const bool apart =
+            a.top_left.x + big.width(a.text) <= b.top_left.x || b.top_left.x + big.width(b.text) <= a.top_left.x ||
+            a.top_left.y + big.line_height <= b.top_left.y || b.top_left.y + big.line_height <= a.top_left.y;
+        EXPECT_TRUE(apart) << "'" << a.text << "' and '" << b.text << "' touch in a " << width << "x" << height
+                           << " plot";
       }
   }
 }

@@ -33,7 +33,9 @@ Tracking trackingAfter(const ClikLog& log, double from) {
   return {std::sqrt(position / rows), std::sqrt(orientation / rows)};
 }
 
-ClikResult run(const AuthoredScene& scene) { return runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik); }
+ClikResult run(const AuthoredScene& scene) {
+  return runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
+}
 
 TEST(PresetScenes, EveryPresetHasABuiltInScene) {
   for (const char* preset : kPresets) {
@@ -57,13 +59,15 @@ TEST_P(PseudoInverseScenes, TrackWithinAMicrometreAndAMicroradianAfterTheFirst50
   EXPECT_EQ(scene.motion->path.hasOrientation(), result.log.column("err_rx") >= 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, PseudoInverseScenes, ::testing::Values("puma560-line", "panda-circle", "stanford-reach", "planar-2r-circle"));
+INSTANTIATE_TEST_SUITE_P(Presets, PseudoInverseScenes,
+                         ::testing::Values("puma560-line", "panda-circle", "stanford-reach", "planar-2r-circle"));
 
 TEST(PresetScenes, TheStanfordArmSlidesItsPrismaticJointOverHalfAMetre) {
   const AuthoredScene scene = loadScene("stanford-reach");
   const ClikLog log = run(scene).log;
   double lowest = 1e9, highest = -1e9;
-  for (int r = 0; r < log.rows; ++r) lowest = std::min(lowest, log.joint(r, 2)), highest = std::max(highest, log.joint(r, 2));
+  for (int r = 0; r < log.rows; ++r)
+    lowest = std::min(lowest, log.joint(r, 2)), highest = std::max(highest, log.joint(r, 2));
   EXPECT_GT(highest - lowest, 0.5);
   EXPECT_NEAR(lowest, 0.3855, 1e-3);  // at P0: sqrt(|wrist - shoulder|^2 - d2^2)
 }

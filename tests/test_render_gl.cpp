@@ -25,9 +25,12 @@ std::string shaderCopyWith(const std::string& name, const std::string& broken_fi
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / name;
   std::filesystem::create_directories(folder);
   for (const auto& entry : std::filesystem::directory_iterator(shaderDirectory()))
-    std::filesystem::copy_file(entry.path(), folder / entry.path().filename(), std::filesystem::copy_options::overwrite_existing);
-  if (text.empty()) std::filesystem::remove(folder / broken_file);
-  else std::ofstream(folder / broken_file) << text;
+    std::filesystem::copy_file(entry.path(), folder / entry.path().filename(),
+                               std::filesystem::copy_options::overwrite_existing);
+  if (text.empty())
+    std::filesystem::remove(folder / broken_file);
+  else
+    std::ofstream(folder / broken_file) << text;
   return folder.string();
 }
 
@@ -45,8 +48,8 @@ TEST(RenderGl, MissingShaderNamesTheFile) {
 
 TEST(RenderGl, ShaderCompileErrorCarriesTheLog) {
   platform();
-  const std::string folder =
-      shaderCopyWith("kinelab-shaders-broken", "mesh.frag", "// a comment\nout vec4 f;\nvoid main() { f = undefined_thing; }\n");
+  const std::string folder = shaderCopyWith("kinelab-shaders-broken", "mesh.frag",
+                                            "// a comment\nout vec4 f;\nvoid main() { f = undefined_thing; }\n");
   try {
     Renderer renderer(folder);
     FAIL() << "built with a broken mesh.frag";

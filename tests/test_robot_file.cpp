@@ -54,18 +54,21 @@ TEST(RobotFile, UnknownKeyNamesTheKeyAndItsLine) {
 
 TEST(RobotFile, MissingFieldsAreNamed) {
   EXPECT_CONTAINS(errorOf(replaced("units: {angle: deg, length: m}\n", "")), "units: missing (required)");
-  EXPECT_CONTAINS(errorOf(replaced("{a: 0.5, alpha: 0, d: 0}", "{a: 0.5, alpha: 0}")), "test.yaml:10: dh.rows[0].d: missing");
+  EXPECT_CONTAINS(errorOf(replaced("{a: 0.5, alpha: 0, d: 0}", "{a: 0.5, alpha: 0}")),
+                  "test.yaml:10: dh.rows[0].d: missing");
   EXPECT_CONTAINS(errorOf(replaced("type: prismatic, ", "")), "test.yaml:6: joints[1].type: missing");
 }
 
 TEST(RobotFile, NanAndInfinityAreRejected) {
-  EXPECT_CONTAINS(errorOf(replaced("a: 0.5", "a: .nan")), "test.yaml:10: dh.rows[0].a: must be a finite number, got '.nan'");
+  EXPECT_CONTAINS(errorOf(replaced("a: 0.5", "a: .nan")),
+                  "test.yaml:10: dh.rows[0].a: must be a finite number, got '.nan'");
   EXPECT_CONTAINS(errorOf(replaced("[0.1, 0.5]", "[0.1, .inf]")), "joints[1].limits[1]: must be a finite number");
   EXPECT_CONTAINS(errorOf(replaced("a: 0.5", "a: half")), "dh.rows[0].a: expected a number, got 'half'");
 }
 
 TEST(RobotFile, ReversedLimitsAreRejected) {
-  EXPECT_CONTAINS(errorOf(replaced("[0.1, 0.5]", "[0.5, 0.1]")), "test.yaml:6: joints[1].limits: lower 0.5 > upper 0.1");
+  EXPECT_CONTAINS(errorOf(replaced("[0.1, 0.5]", "[0.5, 0.1]")),
+                  "test.yaml:6: joints[1].limits: lower 0.5 > upper 0.1");
 }
 
 TEST(RobotFile, SeedEquation16IsRejectedAsAReflection) {
@@ -80,8 +83,9 @@ TEST(RobotFile, SeedEquation16IsRejectedAsAReflection) {
 TEST(RobotFile, NonOrthonormalRotationIsRejected) {
   const std::string text = replaced("translation: [0, 0, 0.1]", "rotation: [[1, 0.2, 0], [0, 1, 0], [0, 0, 1]]");
   EXPECT_CONTAINS(errorOf(text), "tool.rotation: rotation is not orthonormal");
-  EXPECT_CONTAINS(errorOf(replaced("translation: [0, 0, 0.1]", "matrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]]")),
-                  "tool.matrix[3]: last row of a homogeneous transform must be [0, 0, 0, 1]");
+  EXPECT_CONTAINS(
+      errorOf(replaced("translation: [0, 0, 0.1]", "matrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]]")),
+      "tool.matrix[3]: last row of a homogeneous transform must be [0, 0, 0, 1]");
 }
 
 TEST(RobotFile, ZeroJointsAreRejected) {
@@ -92,21 +96,28 @@ TEST(RobotFile, ZeroJointsAreRejected) {
 
 TEST(RobotFile, StructuralMistakes) {
   EXPECT_CONTAINS(errorOf(replaced("    - {a: 0, alpha: 0, theta: 0}\n", "")), "dh.rows: has 1 rows for 2 joints");
-  EXPECT_CONTAINS(errorOf(replaced("convention: standard", "convention: craig")), "dh.convention: 'craig' is not one of: standard, modified");
+  EXPECT_CONTAINS(errorOf(replaced("convention: standard", "convention: craig")),
+                  "dh.convention: 'craig' is not one of: standard, modified");
   EXPECT_CONTAINS(errorOf(replaced("angle: deg", "angle: grad")), "units.angle: 'grad' is not one of: deg, rad");
   EXPECT_CONTAINS(errorOf(replaced("name: d2", "name: q1")), "joints[1].name: joint name 'q1' is used twice");
-  EXPECT_CONTAINS(errorOf(replaced("{a: 0, alpha: 0, theta: 0}", "{a: 0, alpha: 0, d: 0.2}")), "dh.rows[1].d: unknown key");
-  EXPECT_CONTAINS(errorOf(kValid + "ets: [\"Rz(q1)\"]\n"), "give exactly one kinematic description: dh, ets or screws (2 given)");
+  EXPECT_CONTAINS(errorOf(replaced("{a: 0, alpha: 0, theta: 0}", "{a: 0, alpha: 0, d: 0.2}")),
+                  "dh.rows[1].d: unknown key");
+  EXPECT_CONTAINS(errorOf(kValid + "ets: [\"Rz(q1)\"]\n"),
+                  "give exactly one kinematic description: dh, ets or screws (2 given)");
   EXPECT_CONTAINS(errorOf("name: [unclosed\n"), "test.yaml:");
   EXPECT_CONTAINS(errorOf("- just\n- a list\n"), "a robot file is a map");
-  EXPECT_CONTAINS(errorOf(replaced("translation: [0, 0, 0.1]", "translation: [0, 0]")), "tool.translation: expected a list of 3 numbers");
+  EXPECT_CONTAINS(errorOf(replaced("translation: [0, 0, 0.1]", "translation: [0, 0]")),
+                  "tool.translation: expected a list of 3 numbers");
 }
 
 TEST(RobotFile, ElementaryTransformMistakes) {
   const std::string head = kValid.substr(0, kValid.find("dh:"));
-  EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\", \"tx(0.5)\", \"tz(d9)\"]\n"), "ets[2]: 'tz(d9)': no joint named 'd9'");
-  EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\", \"Rw(3)\", \"tz(d2)\"]\n"), "ets[1]: 'Rw(3)' is not an elementary transform");
-  EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\", \"Rz(d2)\"]\n"), "joint 2 (d2) is prismatic but its factor is a rotation");
+  EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\", \"tx(0.5)\", \"tz(d9)\"]\n"),
+                  "ets[2]: 'tz(d9)': no joint named 'd9'");
+  EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\", \"Rw(3)\", \"tz(d2)\"]\n"),
+                  "ets[1]: 'Rw(3)' is not an elementary transform");
+  EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\", \"Rz(d2)\"]\n"),
+                  "joint 2 (d2) is prismatic but its factor is a rotation");
   EXPECT_CONTAINS(errorOf(head + "ets: [\"tz(d2)\", \"Rz(q1)\"]\n"), "expected the variable of joint 1 (q1) next");
   EXPECT_CONTAINS(errorOf(head + "ets: [\"Rz(q1)\"]\n"), "elementary transforms carry 1 joint variables for 2 joints");
   const Robot ok = parseRobotFile(head + "ets: [\"Rz(q1 + 90)\", \"tx(0.5)\", \"tz(d2 - 0.05)\"]\n", "test.yaml");
@@ -122,17 +133,20 @@ TEST(RobotFile, ScrewMistakes) {
   EXPECT_CONTAINS(errorOf(head + "screws:\n  axes: [[0, 0, 1, 0, 0, 0.3], [0, 0, 0, 0, 0, 1]]\n" + home), "zero pitch");
   EXPECT_CONTAINS(errorOf(head + "screws:\n  axes: [[0, 0, 1, 0, 0, 0], [0, 0, 1, 0, 0, 0]]\n" + home),
                   "a prismatic joint needs omega = 0");
-  EXPECT_CONTAINS(errorOf(head + "screws:\n  axes: [[0, 0, 1, 0, 0, 0]]\n" + home), "screws.axes: has 1 screw axes for 2 joints");
+  EXPECT_CONTAINS(errorOf(head + "screws:\n  axes: [[0, 0, 1, 0, 0, 0]]\n" + home),
+                  "screws.axes: has 1 screw axes for 2 joints");
 }
 
 TEST(RobotFile, LengthsInMillimetresAndAnglesInRadians) {
   std::string text = replaced("units: {angle: deg, length: m}", "units: {angle: rad, length: mm}");
   text = replaced("[-90, 90]", "[-1.5, 1.5]").replace(0, 0, "");
-  text = "name: mm-arm\nunits: {angle: rad, length: mm}\njoints:\n  - {name: q1, type: revolute, limits: [-1.5, 1.5]}\n"
-         "dh:\n  convention: standard\n  rows:\n    - {a: 500, alpha: 0, d: 0}\n";
+  text =
+      "name: mm-arm\nunits: {angle: rad, length: mm}\njoints:\n  - {name: q1, type: revolute, limits: [-1.5, 1.5]}\n"
+      "dh:\n  convention: standard\n  rows:\n    - {a: 500, alpha: 0, d: 0}\n";
   const Robot robot = parseRobotFile(text, "mm.yaml");
   EXPECT_DOUBLE_EQ(robot.joints()[0].upper, 1.5);
-  EXPECT_TRUE(matricesNear(forwardKinematics(robot, Eigen::VectorXd::Zero(1)).translation(), Eigen::Vector3d(0.5, 0, 0), 1e-15));
+  EXPECT_TRUE(matricesNear(forwardKinematics(robot, Eigen::VectorXd::Zero(1)).translation(), Eigen::Vector3d(0.5, 0, 0),
+                           1e-15));
 }
 
 TEST(RobotFile, MissingFileAndUnknownPresetSayWhat) {
@@ -146,7 +160,9 @@ TEST(RobotFile, MissingFileAndUnknownPresetSayWhat) {
     loadRobot("no-such-robot");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_CONTAINS(e.what(), "no robot file or preset named 'no-such-robot' (presets: panda, planar-2r, puma560, seed-scara, stanford)");
+    EXPECT_CONTAINS(
+        e.what(),
+        "no robot file or preset named 'no-such-robot' (presets: panda, planar-2r, puma560, seed-scara, stanford)");
   }
 }
 
@@ -162,8 +178,10 @@ TEST(RobotFile, EveryPresetStatesItsSource) {
 
 TEST(RobotFile, NumbersOutsideTheDocumentedRangesAreRefusedWhereTheyAre) {
   // 1e300 m links made FK overflow to infinity and the Jacobian's SVD return NaN.
-  EXPECT_CONTAINS(errorOf(replaced("a: 0.5", "a: 1e300")), "test.yaml:10: dh.rows[0].a: must lie in [-1000, 1000] m, got 1e+300 m");
-  EXPECT_CONTAINS(errorOf(replaced("[0.1, 0.5]", "[0.1, 5000]")), "test.yaml:6: joints[1].limits[1]: must lie in [-1000, 1000] m, got 5000 m");
+  EXPECT_CONTAINS(errorOf(replaced("a: 0.5", "a: 1e300")),
+                  "test.yaml:10: dh.rows[0].a: must lie in [-1000, 1000] m, got 1e+300 m");
+  EXPECT_CONTAINS(errorOf(replaced("[0.1, 0.5]", "[0.1, 5000]")),
+                  "test.yaml:6: joints[1].limits[1]: must lie in [-1000, 1000] m, got 5000 m");
   EXPECT_CONTAINS(errorOf(replaced("translation: [0, 0, 0.1]", "translation: [0, 0, 2000]")),
                   "test.yaml:13: tool.translation[2]: must lie in [-1000, 1000] m, got 2000 m");
   // In millimetres the range is still 1000 m: 2e6 mm is 2000 m.
@@ -181,11 +199,18 @@ TEST(RobotFile, KeysGivenTwiceAreRefusedWithBothLines) {
 TEST(RobotModel, FactoriesRefuseNumbersOutsideTheDocumentedRanges) {
   // The app's Robot panel builds robots without a file: the same ranges hold there.
   const std::vector<Joint> joints{Joint{"q", JointType::Revolute, -1.0, 1.0}};
-  EXPECT_EQ(invalidArgumentMessage([&] { Robot::fromDh({}, joints, DhTable{DhConvention::Standard, {DhRow{2000.0, 0, 0, 0}}}); }),
+  EXPECT_EQ(invalidArgumentMessage([&] {
+              Robot::fromDh({}, joints, DhTable{DhConvention::Standard, {DhRow{2000.0, 0, 0, 0}}});
+            }),
             "D-H row 1: a must lie in [-1000, 1000] m, got 2000 m");
-  EXPECT_EQ(invalidArgumentMessage([&] { Robot::fromDh({}, {Joint{"q", JointType::Revolute, -1e4, 1.0}}, DhTable{DhConvention::Standard, {DhRow{}}}); }),
-            "joint 1 (q): lower limit must lie in [-1000, 1000] rad, got -10000 rad");
-  EXPECT_EQ(invalidArgumentMessage([&] { Robot::fromEts({}, joints, {{false, Axis::X, 1e4, -1}, {true, Axis::Z, 0.0, 0}}); }),
+  EXPECT_EQ(
+      invalidArgumentMessage([&] {
+        Robot::fromDh({}, {Joint{"q", JointType::Revolute, -1e4, 1.0}}, DhTable{DhConvention::Standard, {DhRow{}}});
+      }),
+      "joint 1 (q): lower limit must lie in [-1000, 1000] rad, got -10000 rad");
+  EXPECT_EQ(invalidArgumentMessage([&] {
+              Robot::fromEts({}, joints, {{false, Axis::X, 1e4, -1}, {true, Axis::Z, 0.0, 0}});
+            }),
             "elementary transform 1: value must lie in [-1000, 1000] m, got 10000 m");
 }
 
@@ -212,7 +237,8 @@ TEST(RobotFileWriter, SavedRobotsReadBackTheSame) {
     EXPECT_EQ(back.visuals().size(), robot.visuals().size());
     for (int k = 0; k < 100; ++k) {
       const Eigen::VectorXd q = randomConfiguration(robot, rng);
-      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12)) << preset;
+      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12))
+          << preset;
     }
     for (int j = 0; j < robot.dof(); ++j) EXPECT_NEAR(back.joints()[j].upper, robot.joints()[j].upper, 1e-12) << preset;
   }
@@ -228,7 +254,8 @@ TEST(RobotFileWriter, EtsAndScrewRobotsReadBackInTheirOwnDescription) {
     for (int k = 0; k < 100; ++k) {
       const Eigen::VectorXd q = randomConfiguration(robot, rng);
       // 1e-12: degrees written with every digit convert back to rad within a few ulps.
-      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12)) << file;
+      EXPECT_TRUE(matricesNear(forwardKinematics(back, q).matrix(), forwardKinematics(robot, q).matrix(), 1e-12))
+          << file;
     }
   }
 }
@@ -243,24 +270,30 @@ TEST(RobotFileWriter, NamesWithYamlsSpecialCharactersReadBackExactly) {
 }
 
 TEST(RobotFile, AContinuousJointHasNoLimitsAndReadsBackAsOne) {
-  const Robot robot = parseRobotFile(replaced("{name: q1, type: revolute, limits: [-90, 90]}", "{name: q1, type: continuous}"), "test.yaml");
+  const Robot robot = parseRobotFile(
+      replaced("{name: q1, type: revolute, limits: [-90, 90]}", "{name: q1, type: continuous}"), "test.yaml");
   EXPECT_TRUE(robot.joints()[0].continuous);
   EXPECT_TRUE(robot.joints()[0].withinLimits(7.0));
   EXPECT_FALSE(robot.joints()[1].continuous);
   const Robot back = parseRobotFile(robotFileText(robot, "."), "written.yaml");
   EXPECT_TRUE(back.joints()[0].continuous);
-  EXPECT_CONTAINS(errorOf(replaced("{name: q1, type: revolute, limits: [-90, 90]}", "{name: q1, type: continuous, limits: [-90, 90]}")),
+  EXPECT_CONTAINS(errorOf(replaced("{name: q1, type: revolute, limits: [-90, 90]}",
+                                   "{name: q1, type: continuous, limits: [-90, 90]}")),
                   "test.yaml:5: joints[0].limits: a continuous joint has no limits");
   EXPECT_CONTAINS(errorOf(replaced("type: revolute", "type: hinge")), "revolute, prismatic, continuous");
   Joint sliding = Joint::unlimited("d");
   sliding.type = JointType::Prismatic;
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { Robot::fromDh({}, {sliding}, DhTable{DhConvention::Standard, {DhRow{}}}); }),
+  EXPECT_CONTAINS(invalidArgumentMessage([&] {
+                    Robot::fromDh({}, {sliding}, DhTable{DhConvention::Standard, {DhRow{}}});
+                  }),
                   "joint 1 (d): a continuous joint is revolute");
 }
 
 TEST(RobotFile, PrimitiveVisualsReadBackTheirSizes) {
-  const std::string text = kValid + "visuals:\n  - {link: 0, cylinder: [0.1, 0.3], colour: [1, 0, 0]}\n  - {link: 1, box: [0.5, 0.1, 0.05]}\n"
-                                    "  - {link: 2, sphere: 0.04, origin: {translation: [0, 0, 0.1]}}\n";
+  const std::string text =
+      kValid +
+      "visuals:\n  - {link: 0, cylinder: [0.1, 0.3], colour: [1, 0, 0]}\n  - {link: 1, box: [0.5, 0.1, 0.05]}\n"
+      "  - {link: 2, sphere: 0.04, origin: {translation: [0, 0, 0.1]}}\n";
   const Robot robot = parseRobotFile(text, "test.yaml");
   ASSERT_EQ(robot.visuals().size(), 3u);
   EXPECT_EQ(robot.visuals()[0].shape, VisualShape::Cylinder);
@@ -274,9 +307,12 @@ TEST(RobotFile, PrimitiveVisualsReadBackTheirSizes) {
     EXPECT_TRUE(matricesNear(back.visuals()[v].scale, robot.visuals()[v].scale, 0.0));
     EXPECT_TRUE(matricesNear(back.visuals()[v].origin.matrix(), robot.visuals()[v].origin.matrix(), 1e-15));
   }
-  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, box: [1, 1, 1], sphere: 1}\n"), "test.yaml:15: visuals[0]: a visual needs exactly one of mesh, box, cylinder or sphere");
-  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, sphere: 0}\n"), "visuals[0].sphere: a sphere's dimensions must be positive");
-  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, sphere: 1, scale: 2}\n"), "visuals[0].scale: scale is for meshes");
+  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, box: [1, 1, 1], sphere: 1}\n"),
+                  "test.yaml:15: visuals[0]: a visual needs exactly one of mesh, box, cylinder or sphere");
+  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, sphere: 0}\n"),
+                  "visuals[0].sphere: a sphere's dimensions must be positive");
+  EXPECT_CONTAINS(errorOf(kValid + "visuals:\n  - {link: 0, sphere: 1, scale: 2}\n"),
+                  "visuals[0].scale: scale is for meshes");
 }
 
 }  // namespace

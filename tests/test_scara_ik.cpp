@@ -28,8 +28,9 @@ TEST(ScaraIk, GeometryOfTheSeedScara) {
 
 TEST(ScaraIk, RoundTripOnRandomConfigurationsFindsTheOriginalAmongAllSolutions) {
   // The same check on three descriptions of the seed SCARA: the solver reads geometry off any.
-  for (const Robot& robot : {loadRobot("seed-scara"), loadRobotFile(dataFile("seed-scara-ets.yaml")),
-                             loadRobotFile(dataFile("seed-scara-screws.yaml")), loadRobotFile(dataFile("scara-modified-dh.yaml"))}) {
+  for (const Robot& robot :
+       {loadRobot("seed-scara"), loadRobotFile(dataFile("seed-scara-ets.yaml")),
+        loadRobotFile(dataFile("seed-scara-screws.yaml")), loadRobotFile(dataFile("scara-modified-dh.yaml"))}) {
     SCOPED_TRACE(robot.name());
     const ScaraGeometry g = geometryOf(robot);
     std::mt19937_64 rng(41);
@@ -67,8 +68,9 @@ TEST(ScaraIk, EverySeedWaypointIsReachableOnTheNegativeElbow) {
   // ERRATA, "the seed robot": every waypoint is reachable within the limits on the q2 < 0 branch.
   const Robot robot = loadRobot("seed-scara");
   const ScaraGeometry g = geometryOf(robot);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.6, 0.5, 0.5), Eigen::Vector3d(0.7, 0.5, 0.6), Eigen::Vector3d(0.7, 0.4, 0.7),
-                                   Eigen::Vector3d(0.85, 0.35, 0.8), Eigen::Vector3d(0.85, 0.15, 0.9)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0.6, 0.5, 0.5), Eigen::Vector3d(0.7, 0.5, 0.6), Eigen::Vector3d(0.7, 0.4, 0.7),
+        Eigen::Vector3d(0.85, 0.35, 0.8), Eigen::Vector3d(0.85, 0.15, 0.9)}) {
     const ScaraIkResult result = solveScaraIk(robot, g, {p, std::nullopt});
     ASSERT_EQ(result.status, IkStatus::Solved) << p.transpose();
     EXPECT_EQ(result.solutions[0].elbow, Elbow::Negative);

@@ -18,7 +18,8 @@ namespace {
 Eigen::Vector3d translationOf(const Eigen::Matrix4f& m) { return m.block<3, 1>(0, 3).cast<double>(); }
 
 int countMeshes(const std::vector<MeshInstance>& items, const std::shared_ptr<const TriangleMesh>& mesh) {
-  return static_cast<int>(std::count_if(items.begin(), items.end(), [&](const MeshInstance& m) { return m.mesh == mesh; }));
+  return static_cast<int>(
+      std::count_if(items.begin(), items.end(), [&](const MeshInstance& m) { return m.mesh == mesh; }));
 }
 
 TEST(SceneBuilder, ProceduralScaraPutsTheRamAlongTheQuillWithTheStrokeAsItsLength) {
@@ -47,7 +48,8 @@ TEST(SceneBuilder, ProceduralScaraPutsTheRamAlongTheQuillWithTheStrokeAsItsLengt
       if (m.mesh != unitCylinder()) return false;
       const Eigen::Vector3d start = translationOf(m.world_T_mesh);
       const Eigen::Vector3d along = m.world_T_mesh.col(2).head<3>().cast<double>();
-      return (start + along / 2 - origin).norm() < 1e-6 && along.normalized().cross(frames.joint[i].linear().col(2)).norm() < 1e-6;
+      return (start + along / 2 - origin).norm() < 1e-6 &&
+             along.normalized().cross(frames.joint[i].linear().col(2)).norm() < 1e-6;
     });
     EXPECT_TRUE(found) << "no joint cylinder at joint " << i + 1;
   }
@@ -61,9 +63,9 @@ TEST(SceneBuilder, JointOutsideItsLimitsIsDrawnInTheWarningColour) {
   content.robot = &robot;
   content.q = q;
   const Scene scene = buildScene(content, ViewOptions{}, Camera{});
-  const int warned = static_cast<int>(std::count_if(scene.opaque.begin(), scene.opaque.end(), [](const MeshInstance& m) {
-    return m.colour == scene_colours::kOutsideLimits;
-  }));
+  const int warned =
+      static_cast<int>(std::count_if(scene.opaque.begin(), scene.opaque.end(),
+                                     [](const MeshInstance& m) { return m.colour == scene_colours::kOutsideLimits; }));
   EXPECT_EQ(warned, 1);
 }
 
@@ -79,9 +81,11 @@ TEST(SceneBuilder, MeshesSitOnTheirLinkFrames) {
   const Scene scene = buildScene(content, ViewOptions{}, Camera{});
   const FrameSet frames = linkFrames(robot, q);
   for (const LinkMesh& mesh : meshes) {
-    const auto it = std::find_if(scene.opaque.begin(), scene.opaque.end(), [&](const MeshInstance& m) { return m.mesh == mesh.mesh; });
+    const auto it = std::find_if(scene.opaque.begin(), scene.opaque.end(),
+                                 [&](const MeshInstance& m) { return m.mesh == mesh.mesh; });
     ASSERT_NE(it, scene.opaque.end());
-    EXPECT_TRUE(matricesNear(it->world_T_mesh.cast<double>(), frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>(), 1e-6));
+    EXPECT_TRUE(matricesNear(it->world_T_mesh.cast<double>(),
+                             frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>(), 1e-6));
   }
   EXPECT_EQ(countMeshes(scene.opaque, unitCylinder()), 0) << "procedural bodies drawn as well as the meshes";
   // The q2 >= 0 elbow "shown anyway" at 77 deg (limit 45 deg): link 2's mesh in the warning colour, alone.
@@ -89,7 +93,8 @@ TEST(SceneBuilder, MeshesSitOnTheirLinkFrames) {
   const Scene outside = buildScene(content, ViewOptions{}, Camera{});
   int warned = 0;
   for (const MeshInstance& m : outside.opaque) warned += m.colour == scene_colours::kOutsideLimits;
-  const int link2 = static_cast<int>(std::count_if(meshes.begin(), meshes.end(), [](const LinkMesh& m) { return m.link == 2; }));
+  const int link2 =
+      static_cast<int>(std::count_if(meshes.begin(), meshes.end(), [](const LinkMesh& m) { return m.link == 2; }));
   EXPECT_EQ(warned, link2);
   EXPECT_GT(link2, 0);
 }
@@ -103,7 +108,8 @@ TEST(SceneBuilder, FrameTriadsAndMergedLabels) {
   options[ViewItem::LinkFrames] = true;
   options[ViewItem::Axes] = false;
   const Scene scene = buildScene(content, options, Camera{});
-  const int triads = static_cast<int>(std::count_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.on_top; }));
+  const int triads = static_cast<int>(
+      std::count_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.on_top; }));
   EXPECT_EQ(triads, 1 + robot.dof() + 1);  // base, every link frame, tool
   std::vector<std::string> texts;
   for (const Label& l : scene.labels) texts.push_back(l.text);
@@ -143,7 +149,8 @@ TEST(SceneBuilder, TheIkTargetIsAPaleFrameAndAClosedCirclesEndsShareALabel) {
 
 TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
   const AuthoredScene scene_file = loadScene("seed-inverse-ik-start");
-  const ClikResult run = runClik(scene_file.robot, scene_file.motion->path, scene_file.motion->initial_q, scene_file.motion->clik);
+  const ClikResult run =
+      runClik(scene_file.robot, scene_file.motion->path, scene_file.motion->initial_q, scene_file.motion->clik);
   SceneContent content;
   content.robot = &scene_file.robot;
   content.log = &run.log;
@@ -152,8 +159,9 @@ TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
     content.time = t;
     content.q = configurationAt(&run.log, 4, t, scene_file.motion->initial_q);
     const Scene scene = buildScene(content, ViewOptions{}, Camera{});
-    const auto trace = std::find_if(scene.lines.begin(), scene.lines.end(),
-                                    [](const LineSet& l) { return l.colours.size() == 1 && l.colours[0] == scene_colours::kTrace; });
+    const auto trace = std::find_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) {
+      return l.colours.size() == 1 && l.colours[0] == scene_colours::kTrace;
+    });
     ASSERT_NE(trace, scene.lines.end());
     const int row = static_cast<int>(std::floor(t / scene_file.motion->clik.dt + 1e-9));
     const Eigen::Vector3d logged(run.log.at(row, run.log.column("x")), run.log.at(row, run.log.column("y")),
@@ -176,10 +184,12 @@ TEST(SceneBuilder, InfeasibleStretchesAreDrawnInTheWarningColour) {
   content.path = &scene_file.motion->path;
   content.feasibility = &feasibility;
   const Scene scene = buildScene(content, ViewOptions{}, Camera{});
-  const auto path = std::find_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) { return l.colours.size() > 1 && l.strip; });
+  const auto path = std::find_if(scene.lines.begin(), scene.lines.end(),
+                                 [](const LineSet& l) { return l.colours.size() > 1 && l.strip; });
   ASSERT_NE(path, scene.lines.end());
-  const double fraction = static_cast<double>(std::count(path->colours.begin(), path->colours.end(), scene_colours::kInfeasible)) /
-                          static_cast<double>(path->colours.size());
+  const double fraction =
+      static_cast<double>(std::count(path->colours.begin(), path->colours.end(), scene_colours::kInfeasible)) /
+      static_cast<double>(path->colours.size());
   EXPECT_NEAR(fraction, 0.25, 0.01);  // 10 s of 40
 }
 

@@ -28,7 +28,8 @@ std::string errorOf(const std::string& text) {
 
 TEST(AuthoredScene, EveryBuiltInSceneLoads) {
   const std::vector<std::string> names = sceneNames();
-  for (const char* expected : {"seed-inverse", "seed-transpose", "seed-as-written", "seed-relax-z-joint-limits", "seed-relax-phi", "seed-obstacle"})
+  for (const char* expected : {"seed-inverse", "seed-transpose", "seed-as-written", "seed-relax-z-joint-limits",
+                               "seed-relax-phi", "seed-obstacle"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   for (const std::string& name : names) {
     const AuthoredScene scene = loadScene(name);
@@ -45,30 +46,44 @@ TEST(AuthoredScene, InitialFromIkStartsOnThePath) {
 }
 
 TEST(AuthoredScene, MistakesNameFileLineAndKey) {
-  EXPECT_CONTAINS(errorOf(replaced("timing: quintic", "timing: sudden")), "scene.yaml:8: path.segments[0].timing: 'sudden' is not one of");
-  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]", "[0.6, 0.5, 0.5]")), "scene.yaml:8: path.segments[0]: zero-length line segment");
-  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 0")), "path.segments[0].duration: must lie in (0, 3600] s, got 0 s");
+  EXPECT_CONTAINS(errorOf(replaced("timing: quintic", "timing: sudden")),
+                  "scene.yaml:8: path.segments[0].timing: 'sudden' is not one of");
+  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]", "[0.6, 0.5, 0.5]")),
+                  "scene.yaml:8: path.segments[0]: zero-length line segment");
+  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 0")),
+                  "path.segments[0].duration: must lie in (0, 3600] s, got 0 s");
   EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 2500")), "clik: gain for x times dt is 2.5");
-  EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]", "task: [x, y, z], relax: [rz]")), "clik.relax[0]: 'rz' is not in the task");
-  EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]", "task: [x, y, z, rz]")), "task component rz needs a path orientation");
-  EXPECT_CONTAINS(errorOf(replaced("robot: seed-scara", "robot: seed-scarab")), "scene.yaml:2: robot: no robot file or preset named 'seed-scarab'");
-  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]]", "[0.7, 0.5, 0.6], [0.8, 0.5, 0.6]]")), "path.segments: has 1 segments for 3 waypoints");
+  EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]", "task: [x, y, z], relax: [rz]")),
+                  "clik.relax[0]: 'rz' is not in the task");
+  EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]", "task: [x, y, z, rz]")),
+                  "task component rz needs a path orientation");
+  EXPECT_CONTAINS(errorOf(replaced("robot: seed-scara", "robot: seed-scarab")),
+                  "scene.yaml:2: robot: no robot file or preset named 'seed-scarab'");
+  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]]", "[0.7, 0.5, 0.6], [0.8, 0.5, 0.6]]")),
+                  "path.segments: has 1 segments for 3 waypoints");
   EXPECT_CONTAINS(errorOf(replaced("[0.6, 0.5, 0.5], [0.7, 0.5, 0.6]", "[1.6, 0.5, 0.5], [0.7, 0.5, 0.6]")),
                   "initial: no IK solution within the joint limits at the path start");
-  EXPECT_CONTAINS(errorOf(replaced("name: test-scene", "name: test-scene\ncolour: blue")), "scene.yaml:2: colour: unknown key");
-  EXPECT_CONTAINS(errorOf(replaced("{type: line, duration: 10, timing: quintic}", "{type: arc-through, duration: 10, via: [0.65, 0.5, 0.55]}")),
+  EXPECT_CONTAINS(errorOf(replaced("name: test-scene", "name: test-scene\ncolour: blue")),
+                  "scene.yaml:2: colour: unknown key");
+  EXPECT_CONTAINS(errorOf(replaced("{type: line, duration: 10, timing: quintic}",
+                                   "{type: arc-through, duration: 10, via: [0.65, 0.5, 0.55]}")),
                   "the three arc points are collinear");
-  EXPECT_CONTAINS(errorOf(replaced("clik: {", "display: {time: 50}\nclik: {")), "display.time: must lie within the path's duration");
+  EXPECT_CONTAINS(errorOf(replaced("clik: {", "display: {time: 50}\nclik: {")),
+                  "display.time: must lie within the path's duration");
 }
 
 TEST(AuthoredScene, NumbersBeyondWhatARunCanHoldAreRefusedAtTheirLine) {
   EXPECT_CONTAINS(errorOf(replaced("dt: 0.001", "dt: 1e-7")),
-                  "scene.yaml:9: clik.dt: dt = 1e-07 s over 10 s is 100,000,000 steps; the limit is 1,000,000 (dt >= 1e-05 s for this path)");
+                  "scene.yaml:9: clik.dt: dt = 1e-07 s over 10 s is 100,000,000 steps; the limit is 1,000,000 (dt >= "
+                  "1e-05 s for this path)");
   EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 500, settle_time: -1")),
                   "scene.yaml:9: clik.settle_time: must lie within the path's duration [0, 10] s, got -1 s");
-  EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 500, settle_time: 11")), "clik.settle_time: must lie within the path's duration [0, 10] s, got 11 s");
-  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 4000")), "path.segments[0].duration: must lie in (0, 3600] s, got 4000 s");
-  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]]", "[0.7, 0.5, 6e3]]")), "scene.yaml:6: path.waypoints[1][2]: must lie in [-1000, 1000] m, got 6000 m");
+  EXPECT_CONTAINS(errorOf(replaced("gain: 500", "gain: 500, settle_time: 11")),
+                  "clik.settle_time: must lie within the path's duration [0, 10] s, got 11 s");
+  EXPECT_CONTAINS(errorOf(replaced("duration: 10", "duration: 4000")),
+                  "path.segments[0].duration: must lie in (0, 3600] s, got 4000 s");
+  EXPECT_CONTAINS(errorOf(replaced("[0.7, 0.5, 0.6]]", "[0.7, 0.5, 6e3]]")),
+                  "scene.yaml:6: path.waypoints[1][2]: must lie in [-1000, 1000] m, got 6000 m");
   EXPECT_CONTAINS(errorOf(replaced("task: [x, y, z]}", "task: [x, y, z]}\nclik: {dt: 0.002}")),
                   "scene.yaml:10: clik: given twice in one map (first at line 9); keep one");
 }
@@ -89,21 +104,28 @@ TEST(AuthoredScene, AFullCircleIsCheckedRuleByRuleAtItsLine) {
   const auto with = [&](const std::string& segment) {
     return replacedIn(circle, "{type: line, duration: 10, timing: quintic}", segment);
   };
-  const AuthoredScene scene = parseSceneFile(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 1], turns: 2, duration: 10, timing: quintic}"), "scene.yaml");
+  const AuthoredScene scene = parseSceneFile(
+      with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 1], turns: 2, duration: 10, timing: quintic}"),
+      "scene.yaml");
   ASSERT_EQ(scene.motion->plan.segments[0].kind, SegmentKind::Circle);
   EXPECT_DOUBLE_EQ(scene.motion->plan.segments[0].turns, 2.0);
   EXPECT_NEAR((scene.motion->path.sample(5.0).position - Eigen::Vector3d(0.6, 0.4, 0.5)).norm(), 0.1, 1e-12);
   EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.6], duration: 10}")),
                   "scene.yaml:8: path.segments[0].centre: the circle's start lies -0.1 m off the plane");
-  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.5, 0.5], duration: 10}")), "path.segments[0].centre: arc radius is 0");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.5, 0.5], duration: 10}")),
+                  "path.segments[0].centre: arc radius is 0");
   EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], turns: -1, duration: 10}")),
                   "path.segments[0].turns: must lie in (0, 100], got -1");
-  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 0], duration: 10}")), "arc axis is the zero vector");
+  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], axis: [0, 0, 0], duration: 10}")),
+                  "arc axis is the zero vector");
   EXPECT_CONTAINS(errorOf(with("{type: circle, duration: 10}")), "path.segments[0].centre: missing (required)");
-  EXPECT_CONTAINS(errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], turns: 1.5, duration: 10}")),
-                  "scene.yaml:6: path.waypoints[1]: segment 1 is a circle of 1.5 turns from P0, so it ends at (0.6 0.3 0.5)");
-  EXPECT_CONTAINS(errorOf(replaced("{type: line, duration: 10, timing: quintic}", "{type: circle, centre: [0.6, 0.4, 0.5], duration: 10}")),
-                  "path.waypoints[1]: segment 1 is a circle of 1 turns from P0, so it ends at (0.6 0.5 0.5): this waypoint must be there (whole turns return to the start)");
+  EXPECT_CONTAINS(
+      errorOf(with("{type: circle, centre: [0.6, 0.4, 0.5], turns: 1.5, duration: 10}")),
+      "scene.yaml:6: path.waypoints[1]: segment 1 is a circle of 1.5 turns from P0, so it ends at (0.6 0.3 0.5)");
+  EXPECT_CONTAINS(errorOf(replaced("{type: line, duration: 10, timing: quintic}",
+                                   "{type: circle, centre: [0.6, 0.4, 0.5], duration: 10}")),
+                  "path.waypoints[1]: segment 1 is a circle of 1 turns from P0, so it ends at (0.6 0.5 0.5): this "
+                  "waypoint must be there (whole turns return to the start)");
 }
 
 TEST(AuthoredScene, ASphericalWristArmStartsOnTheBranchItsFileNames) {
@@ -122,11 +144,16 @@ clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y, z, rx, ry, rz]
   EXPECT_EQ(scene.motion->initial_note, "closed-form IK at the path start, shoulder right, elbow up, wrist flip");
   EXPECT_NEAR(scene.motion->initial_q[0], degToRad(-6.2220), 1e-4);  // facing P0
   const auto error = [&](const std::string& from, const std::string& to) {
-    return fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); }, replacedIn(puma, from, to), "scene.yaml");
+    return fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); },
+                       replacedIn(puma, from, to), "scene.yaml");
   };
-  EXPECT_CONTAINS(error("wrist flip\"}", "wrist twist\"}"), "scene.yaml:4: initial.branch: no branch 'shoulder right, elbow up, wrist twist' at the path start (branches: ");
-  EXPECT_CONTAINS(error("wrist flip\"}", "wrist no flip\"}"), "initial.branch: branch 'shoulder right, elbow up, wrist no flip' breaks a joint limit");
-  EXPECT_CONTAINS(error("robot: puma560", "robot: panda"), "initial.branch: 'branch' applies to arms with a spherical wrist");
+  EXPECT_CONTAINS(
+      error("wrist flip\"}", "wrist twist\"}"),
+      "scene.yaml:4: initial.branch: no branch 'shoulder right, elbow up, wrist twist' at the path start (branches: ");
+  EXPECT_CONTAINS(error("wrist flip\"}", "wrist no flip\"}"),
+                  "initial.branch: branch 'shoulder right, elbow up, wrist no flip' breaks a joint limit");
+  EXPECT_CONTAINS(error("robot: puma560", "robot: panda"),
+                  "initial.branch: 'branch' applies to arms with a spherical wrist");
 }
 
 }  // namespace

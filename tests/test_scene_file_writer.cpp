@@ -45,9 +45,11 @@ void expectSamePlan(const PathPlan& a, const PathPlan& b) {
     }
   }
   ASSERT_EQ(a.rotations.size(), b.rotations.size());
-  for (std::size_t i = 0; i < a.rotations.size(); ++i) EXPECT_TRUE(matricesNear(a.rotations[i], b.rotations[i], kRoundTrip)) << i;
+  for (std::size_t i = 0; i < a.rotations.size(); ++i)
+    EXPECT_TRUE(matricesNear(a.rotations[i], b.rotations[i], kRoundTrip)) << i;
   ASSERT_EQ(a.tool_angles.size(), b.tool_angles.size());
-  for (std::size_t i = 0; i < a.tool_angles.size(); ++i) EXPECT_NEAR(a.tool_angles[i], b.tool_angles[i], kRoundTrip) << i;
+  for (std::size_t i = 0; i < a.tool_angles.size(); ++i)
+    EXPECT_NEAR(a.tool_angles[i], b.tool_angles[i], kRoundTrip) << i;
 }
 
 void expectSameClik(const ClikOptions& a, const ClikOptions& b) {
@@ -131,8 +133,10 @@ void expectSameScene(const AuthoredScene& scene, const AuthoredScene& back) {
   expectSameClik(scene.motion->clik, back.motion->clik);
   expectSameDisplay(scene.display, back.display);
   for (double t = 0.0; t <= scene.motion->path.duration(); t += scene.motion->path.duration() / 37) {
-    EXPECT_TRUE(matricesNear(back.motion->path.sample(t).position, scene.motion->path.sample(t).position, kRoundTrip)) << t;
-    EXPECT_TRUE(matricesNear(back.motion->path.sample(t).rotation, scene.motion->path.sample(t).rotation, kRoundTrip)) << t;
+    EXPECT_TRUE(matricesNear(back.motion->path.sample(t).position, scene.motion->path.sample(t).position, kRoundTrip))
+        << t;
+    EXPECT_TRUE(matricesNear(back.motion->path.sample(t).rotation, scene.motion->path.sample(t).rotation, kRoundTrip))
+        << t;
   }
 }
 
@@ -150,7 +154,8 @@ TEST(SceneFileWriter, AnEditedRobotIsWrittenInlineAndAFileRobotRelativeToTheScen
   AuthoredScene scene = loadScene("seed-inverse");
   DhTable table = *scene.robot.dh();
   table.rows[1].a = 0.42;
-  Robot::Info info{"seed-scara (edited)", scene.robot.source(), scene.robot.base(), scene.robot.tool(), scene.robot.visuals()};
+  Robot::Info info{"seed-scara (edited)", scene.robot.source(), scene.robot.base(), scene.robot.tool(),
+                   scene.robot.visuals()};
   scene.robot = Robot::fromDh(info, scene.robot.joints(), table);
   scene.robot_reference.clear();
   scene.name = "edited";
@@ -165,7 +170,9 @@ TEST(SceneFileWriter, AnEditedRobotIsWrittenInlineAndAFileRobotRelativeToTheScen
   by_file.name = "by-file";
   const std::string text = sceneFileText(by_file, kFolder.string());
   const std::string relative = std::filesystem::path(by_file.robot_reference).lexically_relative(kFolder).string();
-  EXPECT_NE(text.find("robot: \"" + relative + "\""), std::string::npos) << "the robot file is named relative to the scene:\n" << text;
+  EXPECT_NE(text.find("robot: \"" + relative + "\""), std::string::npos)
+      << "the robot file is named relative to the scene:\n"
+      << text;
   EXPECT_TRUE(relative.starts_with("..")) << relative;
   expectSameScene(by_file, writtenAndRead(by_file, kFolder));
 }
@@ -197,9 +204,12 @@ TEST(SceneFileWriter, AUrdfRobotKeepsItsTip) {
   std::filesystem::create_directories(kFolder);
   const std::string urdf = (kFolder / "two-leaves.urdf").string();
   std::ofstream(urdf) << "<robot name=\"y\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/><link name=\"d\"/>"
-                         "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\"/></joint>"
-                         "<joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><origin xyz=\"1 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\"/></joint>"
-                         "<joint name=\"f\" type=\"fixed\"><parent link=\"b\"/><child link=\"d\"/><origin xyz=\"0 0 1\"/></joint></robot>";
+                         "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 "
+                         "1\"/><limit lower=\"-3\" upper=\"3\"/></joint>"
+                         "<joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><origin xyz=\"1 "
+                         "0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\"/></joint>"
+                         "<joint name=\"f\" type=\"fixed\"><parent link=\"b\"/><child link=\"d\"/><origin xyz=\"0 0 "
+                         "1\"/></joint></robot>";
   const std::string text = R"(name: tipped
 robot: {urdf: two-leaves.urdf, tip: c}
 units: {angle: deg, length: m}
@@ -212,15 +222,18 @@ clik: {task: [x, y]}
   const AuthoredScene scene = parseSceneFile(text, (kFolder / "tipped.yaml").string());
   EXPECT_EQ(scene.robot.dof(), 2);
   EXPECT_EQ(scene.robot_tip, "c");
-  EXPECT_NE(sceneFileText(scene, kFolder.string()).find("robot: {urdf: \"two-leaves.urdf\", tip: \"c\"}"), std::string::npos)
+  EXPECT_NE(sceneFileText(scene, kFolder.string()).find("robot: {urdf: \"two-leaves.urdf\", tip: \"c\"}"),
+            std::string::npos)
       << sceneFileText(scene, kFolder.string());
   expectSameScene(scene, writtenAndRead(scene, kFolder));
   EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); },
-                              replacedIn(text, "robot: {urdf: two-leaves.urdf, tip: c}", "robot: two-leaves.urdf"), (kFolder / "tipped.yaml").string()),
+                              replacedIn(text, "robot: {urdf: two-leaves.urdf, tip: c}", "robot: two-leaves.urdf"),
+                              (kFolder / "tipped.yaml").string()),
                   "several leaf links ('c', 'd')");
-  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); },
-                              replacedIn(text, "urdf: two-leaves.urdf", "urdf: arm.yaml"), (kFolder / "tipped.yaml").string()),
-                  "tipped.yaml:2: robot.urdf: 'arm.yaml' is not a URDF file");
+  EXPECT_CONTAINS(
+      fileErrorOf([](const std::string& t, const std::string& f) { parseSceneFile(t, f); },
+                  replacedIn(text, "urdf: two-leaves.urdf", "urdf: arm.yaml"), (kFolder / "tipped.yaml").string()),
+      "tipped.yaml:2: robot.urdf: 'arm.yaml' is not a URDF file");
 }
 
 }  // namespace

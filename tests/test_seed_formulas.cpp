@@ -17,7 +17,8 @@ struct SeedCase {
   double q1, q2, d3, q4;  // degrees, degrees, metres, degrees
 };
 
-const SeedCase kCases[] = {{0, 0, 0.5, 0}, {90, 0, 0.25, 0}, {30, -60, 0.5, 10}, {-45, 45, 1.0, 170}, {-90, -90, 0.7, -180}, {12.5, -33.3, 0.61, 77}};
+const SeedCase kCases[] = {{0, 0, 0.5, 0},      {90, 0, 0.25, 0},      {30, -60, 0.5, 10},
+                           {-45, 45, 1.0, 170}, {-90, -90, 0.7, -180}, {12.5, -33.3, 0.61, 77}};
 
 TEST(SeedFormulas, ChapterTwoForwardKinematics) {
   // x = a1 cos q1 + a2 cos(q1 + q2), y = a1 sin q1 + a2 sin(q1 + q2), z = d0 + d3 with d0 = 0 (eqs. 2.2-2.4).
@@ -25,7 +26,8 @@ TEST(SeedFormulas, ChapterTwoForwardKinematics) {
   for (const SeedCase& c : kCases) {
     const double q1 = degToRad(c.q1), q2 = degToRad(c.q2), q4 = degToRad(c.q4);
     const Eigen::Isometry3d T = forwardKinematics(robot, Eigen::Vector4d(q1, q2, c.d3, q4));
-    const Eigen::Vector3d expected(a1 * std::cos(q1) + a2 * std::cos(q1 + q2), a1 * std::sin(q1) + a2 * std::sin(q1 + q2), c.d3);
+    const Eigen::Vector3d expected(a1 * std::cos(q1) + a2 * std::cos(q1 + q2),
+                                   a1 * std::sin(q1) + a2 * std::sin(q1 + q2), c.d3);
     EXPECT_TRUE(matricesNear(T.translation(), expected, 1e-15)) << c.q1 << " " << c.q2;
     // ERRATA 1: tool frame Rz(q1 + q2 + q4) Rx(pi) = [[c, s, 0], [s, -c, 0], [0, 0, -1]].
     const double t = q1 + q2 + q4;

@@ -48,7 +48,8 @@ TEST_P(SphericalWristArms, EveryBranchReproducesThePoseAndOneIsTheConfigurationT
     for (int k = 0; k < result.count; ++k) {
       const Eigen::VectorXd qs = result.solutions[k].q;
       // 1e-10, the bound: the subproblems are exact up to rounding in atan2 and acos.
-      ASSERT_TRUE(matricesNear(forwardKinematics(robot, qs).matrix(), pose.matrix(), 1e-10)) << result.solutions[k].name();
+      ASSERT_TRUE(matricesNear(forwardKinematics(robot, qs).matrix(), pose.matrix(), 1e-10))
+          << result.solutions[k].name();
       nearest = std::min(nearest, jointDistance(robot, qs, q));
       names.insert(result.solutions[k].name());
     }
@@ -76,7 +77,8 @@ TEST_P(SphericalWristArms, TheNumericalSolverLandsOnOneOfTheBranches) {
     ASSERT_EQ(numerical.status, IkStatus::Solved) << numerical.reason;
     const WristIkResult closed = solveSphericalWristIk(robot, g, pose);
     double nearest = 1e9;
-    for (int k = 0; k < closed.count; ++k) nearest = std::min(nearest, jointDistance(robot, closed.solutions[k].q, numerical.q));
+    for (int k = 0; k < closed.count; ++k)
+      nearest = std::min(nearest, jointDistance(robot, closed.solutions[k].q, numerical.q));
     EXPECT_LT(nearest, 1e-6) << "numerical q = " << numerical.q.transpose();  // its own tolerance is 1e-10 in the pose
   }
 }
@@ -127,7 +129,8 @@ TEST(SphericalWristIk, OutOfReachAndOutsideTheLimitsSayWhy) {
   const WristIkResult out = solveSphericalWristIk(puma, g, far);
   EXPECT_EQ(out.status, IkStatus::OutOfReach);
   EXPECT_EQ(out.count, 0);
-  EXPECT_CONTAINS(out.reason, "out of reach: the wrist centre is 2.062 m from the shoulder; the arm reaches 0.1501 to 0.877 m");
+  EXPECT_CONTAINS(out.reason,
+                  "out of reach: the wrist centre is 2.062 m from the shoulder; the arm reaches 0.1501 to 0.877 m");
   // Behind the base, low: reachable only with q2 beyond its limits.
   Eigen::VectorXd q(6);
   q << 0, -1.2, 0.2, 0, 0.5, 0;
@@ -136,7 +139,8 @@ TEST(SphericalWristIk, OutOfReachAndOutsideTheLimitsSayWhy) {
   if (limited.status == IkStatus::OutsideJointLimits) {
     EXPECT_CONTAINS(limited.reason, "every branch breaks a joint limit");
   }
-  EXPECT_THROW(solveSphericalWristIk(puma, g, Eigen::Isometry3d(Eigen::Translation3d(NAN, 0, 0))), std::invalid_argument);
+  EXPECT_THROW(solveSphericalWristIk(puma, g, Eigen::Isometry3d(Eigen::Translation3d(NAN, 0, 0))),
+               std::invalid_argument);
 }
 
 TEST(SphericalWristIk, ArmsOutsidePiepersCaseAreRefusedWithTheReason) {

@@ -26,15 +26,19 @@ inline Eigen::VectorXd randomConfiguration(const Robot& robot, std::mt19937_64& 
 
 /// gtest predicate: |a - b| <= tolerance entrywise; on failure prints a, b and a - b.
 template <typename A, typename B>
-::testing::AssertionResult matricesNear(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b, double tolerance) {
+::testing::AssertionResult matricesNear(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
+                                        double tolerance) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "sizes differ: " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure() << "sizes differ: " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x"
+                                         << b.cols();
   const double worst = (a - b).cwiseAbs().maxCoeff();
   if (worst <= tolerance) return ::testing::AssertionSuccess();
   std::ostringstream out;
   out.precision(17);
-  out << "largest difference " << worst << " > tolerance " << tolerance << "\nfirst:\n" << a << "\nsecond:\n" << b
-      << "\ndifference:\n" << (a - b);
+  out << "largest difference " << worst << " > tolerance " << tolerance << "\nfirst:\n"
+      << a << "\nsecond:\n"
+      << b << "\ndifference:\n"
+      << (a - b);
   return ::testing::AssertionFailure() << out.str();
 }
 

@@ -28,8 +28,10 @@ long inkOf(const GlyphAtlas& atlas, const std::string& text, std::vector<std::ui
   long ink = 0;
   for (const GlyphQuad& q : quads) {
     const auto w = static_cast<float>(atlas.width()), h = static_cast<float>(atlas.height());
-    const int x0 = static_cast<int>(std::lround(q.uv_min.x() * w)), x1 = static_cast<int>(std::lround(q.uv_max.x() * w));
-    const int y0 = static_cast<int>(std::lround(q.uv_min.y() * h)), y1 = static_cast<int>(std::lround(q.uv_max.y() * h));
+    const int x0 = static_cast<int>(std::lround(q.uv_min.x() * w)),
+              x1 = static_cast<int>(std::lround(q.uv_max.x() * w));
+    const int y0 = static_cast<int>(std::lround(q.uv_min.y() * h)),
+              y1 = static_cast<int>(std::lround(q.uv_max.y() * h));
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const std::uint8_t c = atlas.coverage()[static_cast<std::size_t>(y) * atlas.width() + x];
@@ -43,10 +45,15 @@ long inkOf(const GlyphAtlas& atlas, const std::string& text, std::vector<std::ui
 TEST(Utf8, DecodesTheSignsThePanelsPrintAndReplacesMalformedBytes) {
   EXPECT_EQ(decodeUtf8("q1 = 30\xC2\xB0"), U"q1 = 30\u00B0");
   EXPECT_EQ(decodeUtf8("\xCE\xB8\xCF\x86\xCF\x88"), U"\u03B8\u03C6\u03C8");  // θ φ ψ
-  EXPECT_EQ(decodeUtf8("\xE2\x88\x92"), U"\u2212");                        // minus sign
-  EXPECT_EQ(decodeUtf8("a\xFF" "b"), U"a\uFFFDb");                          // not a lead byte
-  EXPECT_EQ(decodeUtf8("\xCE"), U"\uFFFD");                                 // cut short
-  EXPECT_EQ(decodeUtf8("\xCE" "A"), U"\uFFFD" "A");                          // a bad continuation is not swallowed
+  EXPECT_EQ(decodeUtf8("\xE2\x88\x92"), U"\u2212");                          // minus sign
+  EXPECT_EQ(decodeUtf8("a\xFF"
+                       "b"),
+            U"a\uFFFDb");                    // not a lead byte
+  EXPECT_EQ(decodeUtf8("\xCE"), U"\uFFFD");  // cut short
+  EXPECT_EQ(decodeUtf8("\xCE"
+                       "A"),
+            U"\uFFFD"
+            "A");  // a bad continuation is not swallowed
 }
 
 TEST(GlyphAtlas, BakesEveryPrintableCharacterOfTheDebianFontWithInk) {
@@ -56,9 +63,13 @@ TEST(GlyphAtlas, BakesEveryPrintableCharacterOfTheDebianFontWithInk) {
   for (char32_t c : atlasCodePoints()) {
     if (c == U' ' || c == U'\u00A0' || c == U'\u00AD') continue;  // space, no-break space, soft hyphen
     std::string utf8;
-    if (c < 0x80) utf8 = std::string(1, static_cast<char>(c));
-    else if (c < 0x800) utf8 = {static_cast<char>(0xC0 | (c >> 6)), static_cast<char>(0x80 | (c & 0x3F))};
-    else utf8 = {static_cast<char>(0xE0 | (c >> 12)), static_cast<char>(0x80 | ((c >> 6) & 0x3F)), static_cast<char>(0x80 | (c & 0x3F))};
+    if (c < 0x80)
+      utf8 = std::string(1, static_cast<char>(c));
+    else if (c < 0x800)
+      utf8 = {static_cast<char>(0xC0 | (c >> 6)), static_cast<char>(0x80 | (c & 0x3F))};
+    else
+      utf8 = {static_cast<char>(0xE0 | (c >> 12)), static_cast<char>(0x80 | ((c >> 6) & 0x3F)),
+              static_cast<char>(0x80 | (c & 0x3F))};
     EXPECT_GT(inkOf(atlas, utf8), 0) << "U+" << std::hex << static_cast<unsigned>(c) << " has no ink";
   }
 }
@@ -131,12 +142,15 @@ TEST(FontFile, KinelabFontOverridesAndAnEmptyValueAsksForTheBuiltInFont) {
   unsetenv("KINELAB_FONT");
 }
 
-void expectApartAndOnScreen(const std::vector<PlacedLabel>& placed, const Eigen::Vector2f& viewport, const std::vector<ScreenBox>& obstacles) {
+void expectApartAndOnScreen(const std::vector<PlacedLabel>& placed, const Eigen::Vector2f& viewport,
+                            const std::vector<ScreenBox>& obstacles) {
   for (std::size_t i = 0; i < placed.size(); ++i) {
     const ScreenBox& box = placed[i].box;
-    EXPECT_TRUE(box.min.x() >= 0 && box.min.y() >= 0 && box.max.x() <= viewport.x() && box.max.y() <= viewport.y()) << "label " << i;
+    EXPECT_TRUE(box.min.x() >= 0 && box.min.y() >= 0 && box.max.x() <= viewport.x() && box.max.y() <= viewport.y())
+        << "label " << i;
     for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(box.overlaps(placed[j].box)) << "labels " << j << " and " << i;
-    for (const ScreenBox& obstacle : obstacles) EXPECT_FALSE(box.overlaps(obstacle)) << "label " << i << " on an obstacle";
+    for (const ScreenBox& obstacle : obstacles)
+      EXPECT_FALSE(box.overlaps(obstacle)) << "label " << i << " on an obstacle";
   }
 }
 
@@ -160,7 +174,8 @@ TEST(LabelLayout, LabelsOnOnePointSpreadOutWithLeaders) {
 
 TEST(LabelLayout, AvoidsTheCaptionAndTheViewportEdges) {
   const std::vector<ScreenBox> caption = {{{0, 0}, {300, 80}}};
-  const auto placed = placeLabels({{150, 60}, {795, 5}, {5, 595}}, {{40, 18}, {40, 18}, {40, 18}}, {800, 600}, 4.0f, caption);
+  const auto placed =
+      placeLabels({{150, 60}, {795, 5}, {5, 595}}, {{40, 18}, {40, 18}, {40, 18}}, {800, 600}, 4.0f, caption);
   expectApartAndOnScreen(placed, {800, 600}, caption);
 }
 

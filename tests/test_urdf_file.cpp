@@ -39,17 +39,20 @@ KDL::Chain kdlChainFromUrdf(const std::string& path) {
   tinyxml2::XMLDocument document;
   EXPECT_EQ(document.LoadFile(path.c_str()), tinyxml2::XML_SUCCESS);
   KDL::Chain chain;
-  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
     const tinyxml2::XMLElement* origin = j->FirstChildElement("origin");
     const KDL::Vector xyz = vectorAttribute(origin, "xyz", KDL::Vector::Zero());
     const KDL::Vector rpy = vectorAttribute(origin, "rpy", KDL::Vector::Zero());
     const KDL::Frame frame(KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z()), xyz);
     const std::string type = j->Attribute("type");
     const KDL::Vector axis = vectorAttribute(j->FirstChildElement("axis"), "xyz", KDL::Vector(1, 0, 0));
-    if (type == "fixed") chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame));
-    else chain.addSegment(KDL::Segment(KDL::Joint(j->Attribute("name"), frame.p, frame.M * axis,
-                                                  type == "prismatic" ? KDL::Joint::TransAxis : KDL::Joint::RotAxis),
-                                       frame));
+    if (type == "fixed")
+      chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame));
+    else
+      chain.addSegment(KDL::Segment(KDL::Joint(j->Attribute("name"), frame.p, frame.M * axis,
+                                               type == "prismatic" ? KDL::Joint::TransAxis : KDL::Joint::RotAxis),
+                                    frame));
   }
   return chain;
 }
@@ -143,7 +146,8 @@ TEST(UrdfFile, AnAxisAlongNoFrameAxisTurnsAboutItself) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
   Eigen::VectorXd q(2);
   q << 0.0, 0.7;
-  // The elbow turns the (empty) tip about (0, 1, 1)/sqrt 2 through (0.4, 0, 0.3): the tip frame turns, its origin stays.
+  // The elbow turns the (empty) tip about (0, 1, 1)/sqrt 2 through (0.4, 0, 0.3): the tip frame turns, its origin
+  // stays.
   const Eigen::Isometry3d at = forwardKinematics(robot, q), home = forwardKinematics(robot, zero);
   EXPECT_TRUE(matricesNear(at.translation(), home.translation(), 1e-15));
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
@@ -151,27 +155,42 @@ TEST(UrdfFile, AnAxisAlongNoFrameAxisTurnsAboutItself) {
 }
 
 TEST(UrdfFile, BadFilesNameTheFileTheLineAndTheElement) {
-  EXPECT_CONTAINS(errorOf(replaced("<parent link=\"upper\"/>", "<parent link=\"uper\"/>")), "arm.urdf:13: joint 'elbow' parent: no link named 'uper'");
+  EXPECT_CONTAINS(errorOf(replaced("<parent link=\"upper\"/>", "<parent link=\"uper\"/>")),
+                  "arm.urdf:13: joint 'elbow' parent: no link named 'uper'");
   EXPECT_CONTAINS(errorOf(replaced("<parent link=\"upper\"/><child link=\"tip\"/>", "<child link=\"tip\"/>")),
                   "arm.urdf:12: joint 'elbow': needs a <parent link=\"...\"/>");
-  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"hinge\">\n    <parent link=\"upper\"")),
+  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"",
+                                   "type=\"hinge\">\n    <parent link=\"upper\"")),
                   "arm.urdf:12: joint 'elbow': unknown joint type 'hinge'");
   EXPECT_CONTAINS(errorOf(replaced("<axis xyz=\"0 1 1\"/>", "<axis xyz=\"0 1 1\"/><mimic joint=\"shoulder\"/>")),
                   "arm.urdf:15: joint 'elbow': a mimic joint is not supported");
-  EXPECT_CONTAINS(errorOf(replaced("xyz=\"0.4 0 0\"", "xyz=\"0.4 nan 0\"")), "arm.urdf:14: joint 'elbow' origin xyz: 'nan' is not a finite number");
-  EXPECT_CONTAINS(errorOf(replaced("<axis xyz=\"0 1 1\"/>", "<axis xyz=\"0 0 0\"/>")), "arm.urdf:15: joint 'elbow' axis: the axis is the zero vector");
-  EXPECT_CONTAINS(errorOf(replaced("lower=\"-2\" upper=\"2\"", "lower=\"2\" upper=\"-2\"")), "arm.urdf:16: joint 'elbow' limit: lower 2 > upper -2");
-  EXPECT_CONTAINS(errorOf(replaced("<limit lower=\"-2\" upper=\"2\"/>", "")), "joint 'elbow': a revolute joint needs <limit");
-  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"floating\">\n    <parent link=\"upper\"")),
+  EXPECT_CONTAINS(errorOf(replaced("xyz=\"0.4 0 0\"", "xyz=\"0.4 nan 0\"")),
+                  "arm.urdf:14: joint 'elbow' origin xyz: 'nan' is not a finite number");
+  EXPECT_CONTAINS(errorOf(replaced("<axis xyz=\"0 1 1\"/>", "<axis xyz=\"0 0 0\"/>")),
+                  "arm.urdf:15: joint 'elbow' axis: the axis is the zero vector");
+  EXPECT_CONTAINS(errorOf(replaced("lower=\"-2\" upper=\"2\"", "lower=\"2\" upper=\"-2\"")),
+                  "arm.urdf:16: joint 'elbow' limit: lower 2 > upper -2");
+  EXPECT_CONTAINS(errorOf(replaced("<limit lower=\"-2\" upper=\"2\"/>", "")),
+                  "joint 'elbow': a revolute joint needs <limit");
+  EXPECT_CONTAINS(errorOf(replaced("type=\"revolute\">\n    <parent link=\"upper\"",
+                                   "type=\"floating\">\n    <parent link=\"upper\"")),
                   "arm.urdf:12: joint 'elbow': a floating joint is not supported");
   // The tree: two roots, a loop, a link with two parents, several leaves.
   EXPECT_CONTAINS(errorOf(replaced("<link name=\"tip\"/>", "<link name=\"tip\"/>\n  <link name=\"stray\"/>")),
                   "robot: two or more root links ('base', 'stray'): a robot has one");
-  EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <joint name=\"back\" type=\"fixed\"><parent link=\"tip\"/><child link=\"base\"/></joint>\n</robot>")),
-                  "every link has a parent joint: the joints make a loop");
-  EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <joint name=\"again\" type=\"fixed\"><parent link=\"base\"/><child link=\"tip\"/></joint>\n</robot>")),
-                  "arm.urdf:18: joint 'again': link 'tip' already has a parent joint, 'elbow': not a tree");
-  EXPECT_CONTAINS(errorOf(replaced("</robot>", "  <link name=\"tool\"/>\n  <joint name=\"t\" type=\"fixed\"><parent link=\"upper\"/><child link=\"tool\"/></joint>\n</robot>")),
+  EXPECT_CONTAINS(
+      errorOf(replaced(
+          "</robot>",
+          "  <joint name=\"back\" type=\"fixed\"><parent link=\"tip\"/><child link=\"base\"/></joint>\n</robot>")),
+      "every link has a parent joint: the joints make a loop");
+  EXPECT_CONTAINS(
+      errorOf(replaced(
+          "</robot>",
+          "  <joint name=\"again\" type=\"fixed\"><parent link=\"base\"/><child link=\"tip\"/></joint>\n</robot>")),
+      "arm.urdf:18: joint 'again': link 'tip' already has a parent joint, 'elbow': not a tree");
+  EXPECT_CONTAINS(errorOf(replaced("</robot>",
+                                   "  <link name=\"tool\"/>\n  <joint name=\"t\" type=\"fixed\"><parent "
+                                   "link=\"upper\"/><child link=\"tool\"/></joint>\n</robot>")),
                   "several leaf links ('tip', 'tool'): Kinelab reads one serial chain; pick its end with --tip LINK");
   EXPECT_CONTAINS(errorOf(replaced("<link name=\"base\"/>", "<link name=\"base\">")), "arm.urdf:");
   EXPECT_CONTAINS(errorOf(replaced("<link name=\"base\"/>", "<link name=\"base\">")), "not well-formed XML");
@@ -179,7 +198,9 @@ TEST(UrdfFile, BadFilesNameTheFileTheLineAndTheElement) {
 }
 
 TEST(UrdfFile, AContinuousJointIsUnlimitedAndWraps) {
-  const Robot robot = parseUrdf(replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"continuous\">\n    <parent link=\"upper\""), "arm.urdf");
+  const Robot robot = parseUrdf(
+      replaced("type=\"revolute\">\n    <parent link=\"upper\"", "type=\"continuous\">\n    <parent link=\"upper\""),
+      "arm.urdf");
   const Joint& elbow = robot.joints()[1];
   EXPECT_TRUE(elbow.continuous);
   EXPECT_EQ(elbow.lower, -kPi);
@@ -194,8 +215,11 @@ TEST(UrdfFile, AContinuousJointIsUnlimitedAndWraps) {
 
 /// kArm with a second leaf, "tool", fixed below the upper arm.
 std::string withTool() {
-  return replaced("</robot>", "  <link name=\"tool\"><visual><origin xyz=\"0 0 0.05\"/><geometry><sphere radius=\"0.02\"/></geometry></visual></link>\n"
-                              "  <joint name=\"t\" type=\"fixed\"><parent link=\"upper\"/><child link=\"tool\"/><origin xyz=\"0.1 0 0\"/></joint>\n</robot>");
+  return replaced("</robot>",
+                  "  <link name=\"tool\"><visual><origin xyz=\"0 0 0.05\"/><geometry><sphere "
+                  "radius=\"0.02\"/></geometry></visual></link>\n"
+                  "  <joint name=\"t\" type=\"fixed\"><parent link=\"upper\"/><child link=\"tool\"/><origin xyz=\"0.1 "
+                  "0 0\"/></joint>\n</robot>");
 }
 
 TEST(UrdfFile, TheTipPicksTheChainsEndAmongSeveralLeaves) {
@@ -203,8 +227,13 @@ TEST(UrdfFile, TheTipPicksTheChainsEndAmongSeveralLeaves) {
   EXPECT_EQ(parseUrdf(withTool(), "arm.urdf", {"tip", {}}).dof(), 2);
   const Robot to_tool = parseUrdf(withTool(), "arm.urdf", {"tool", {}});
   ASSERT_EQ(to_tool.dof(), 1);
-  EXPECT_TRUE(matricesNear(forwardKinematics(to_tool, Eigen::VectorXd::Zero(1)).translation(), Eigen::Vector3d(0.1, 0, 0.3), 1e-15));
-  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f, {"nose", {}}); }, withTool(), "arm.urdf"),
+  EXPECT_TRUE(matricesNear(forwardKinematics(to_tool, Eigen::VectorXd::Zero(1)).translation(),
+                           Eigen::Vector3d(0.1, 0, 0.3), 1e-15));
+  EXPECT_CONTAINS(fileErrorOf(
+                      [](const std::string& t, const std::string& f) {
+                        parseUrdf(t, f, {"nose", {}});
+                      },
+                      withTool(), "arm.urdf"),
                   "--tip: no link named 'nose' (links: 'base', 'tip', 'tool', 'upper')");
 }
 
@@ -221,7 +250,8 @@ TEST(UrdfFile, ALinkOffTheChainHangsFromTheLinkItBranchesFrom) {
   EXPECT_EQ(ball.link, 1) << "the upper arm's body";
   Eigen::VectorXd q(2);
   q << kPi / 2, 0.9;
-  // The shoulder turns the upper arm a quarter turn about z through (0, 0, 0.3): the ball's (0.1, 0, 0.05) becomes (0, 0.1, 0.05).
+  // The shoulder turns the upper arm a quarter turn about z through (0, 0, 0.3): the ball's (0.1, 0, 0.05) becomes (0,
+  // 0.1, 0.05).
   EXPECT_TRUE(matricesNear(drawnAt(robot, ball, q).translation(), Eigen::Vector3d(0, 0.1, 0.35), 1e-15));
 }
 
@@ -235,10 +265,12 @@ std::vector<Eigen::Matrix4d> kdlVisualPoses(const std::string& path, const Eigen
   KDL::JntArray joints(static_cast<unsigned>(q.size()));
   joints.data = q;
   std::vector<std::string> chain_links{"base_link"};
-  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+  for (const tinyxml2::XMLElement* j = document.RootElement()->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint"))
     chain_links.push_back(j->FirstChildElement("child")->Attribute("link"));
   std::vector<Eigen::Matrix4d> poses;
-  for (const tinyxml2::XMLElement* link = document.RootElement()->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+  for (const tinyxml2::XMLElement* link = document.RootElement()->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
     const auto at = std::find(chain_links.begin(), chain_links.end(), link->Attribute("name"));
     KDL::Frame frame;
     solver.JntToCart(joints, frame, static_cast<int>(at - chain_links.begin()));
@@ -274,7 +306,8 @@ TEST(UrdfFile, PrimitivesAreSizedAndDrawnWhereTheirLinksAre) {
     const std::vector<Eigen::Matrix4d> expected = kdlVisualPoses(path, q);
     ASSERT_EQ(expected.size(), robot.visuals().size());
     for (std::size_t v = 0; v < expected.size(); ++v)
-      ASSERT_TRUE(matricesNear(drawnAt(robot, robot.visuals()[v], q).matrix(), expected[v], kSameFk)) << "visual " << v << " q = " << q.transpose();
+      ASSERT_TRUE(matricesNear(drawnAt(robot, robot.visuals()[v], q).matrix(), expected[v], kSameFk))
+          << "visual " << v << " q = " << q.transpose();
   }
 }
 
@@ -282,8 +315,9 @@ TEST(UrdfFile, PrimitivesAreSizedAndDrawnWhereTheirLinksAre) {
 /// base mesh on the upper arm as package://kinelab_arm/meshes/body.obj. In a folder named after the
 /// test: ctest runs the tests that make one side by side.
 struct ScratchPackage {
-  std::filesystem::path root = std::filesystem::temp_directory_path() /
-                               ("kinelab-urdf-packages-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  std::filesystem::path root =
+      std::filesystem::temp_directory_path() /
+      ("kinelab-urdf-packages-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::path urdf = root / "kinelab_arm" / "urdf" / "arm.urdf";
   std::filesystem::path mesh = root / "kinelab_arm" / "meshes" / "body.obj";
 
@@ -292,11 +326,14 @@ struct ScratchPackage {
     std::filesystem::create_directories(urdf.parent_path());
     std::filesystem::create_directories(mesh.parent_path());
     std::filesystem::copy_file(assetDirectory() + "/meshes/seed-scara/base.obj", mesh);
-    std::ofstream(urdf) << replacedIn(kArm, "<link name=\"upper\"/>",
-                                      "<material name=\"orange\"><color rgba=\"1 0.5 0 1\"/></material>\n"
-                                      "  <link name=\"upper\"><visual><origin xyz=\"0.2 0 0\" rpy=\"0 1.5707963267948966 0\"/>"
-                                      "<geometry><mesh filename=\"" + uri + "\" scale=\"0.001 0.001 0.002\"/></geometry>"
-                                      "<material name=\"orange\"/></visual></link>");
+    std::ofstream(urdf) << replacedIn(
+        kArm, "<link name=\"upper\"/>",
+        "<material name=\"orange\"><color rgba=\"1 0.5 0 1\"/></material>\n"
+        "  <link name=\"upper\"><visual><origin xyz=\"0.2 0 0\" rpy=\"0 1.5707963267948966 0\"/>"
+        "<geometry><mesh filename=\"" +
+            uri +
+            "\" scale=\"0.001 0.001 0.002\"/></geometry>"
+            "<material name=\"orange\"/></visual></link>");
   }
   ~ScratchPackage() { std::filesystem::remove_all(root); }
 };
@@ -316,24 +353,31 @@ TEST(UrdfFile, MeshesAreFoundThroughPackagePathsAndBesideTheFile) {
   std::filesystem::remove_all(away.parent_path());
   std::filesystem::create_directories(away.parent_path());
   std::filesystem::copy_file(package.urdf, away);
-  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, readTextFile(away.string()), away.string()),
-                  "away.urdf:5: link 'upper' visual mesh: no such mesh file 'package://kinelab_arm/meshes/body.obj' (no --package-path");
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); },
+                              readTextFile(away.string()), away.string()),
+                  "away.urdf:5: link 'upper' visual mesh: no such mesh file 'package://kinelab_arm/meshes/body.obj' "
+                  "(no --package-path");
   EXPECT_EQ(loadUrdfFile(away.string(), {"", {package.root.string()}}).visuals()[0].mesh_file, body.mesh_file);
   ::setenv("ROS_PACKAGE_PATH", ("/nowhere:" + (package.root / "kinelab_arm").string()).c_str(), 1);
-  EXPECT_EQ(loadUrdfFile(away.string()).visuals()[0].mesh_file, body.mesh_file) << "a ROS_PACKAGE_PATH entry that is the package";
+  EXPECT_EQ(loadUrdfFile(away.string()).visuals()[0].mesh_file, body.mesh_file)
+      << "a ROS_PACKAGE_PATH entry that is the package";
   ::unsetenv("ROS_PACKAGE_PATH");
   std::filesystem::remove_all(away.parent_path());
 }
 
 TEST(UrdfFile, AMissingMeshIsNamedWithItsLine) {
   const ScratchPackage package("../meshes/gone.stl");
-  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, readTextFile(package.urdf.string()),
-                              package.urdf.string()),
-                  "arm.urdf:5: link 'upper' visual mesh: no such mesh file '../meshes/gone.stl' (paths are relative to the URDF's folder)");
-  EXPECT_CONTAINS(errorOf(replaced("<link name=\"upper\"/>", "<link name=\"upper\"><visual><geometry><cone/></geometry></visual></link>")),
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); },
+                              readTextFile(package.urdf.string()), package.urdf.string()),
+                  "arm.urdf:5: link 'upper' visual mesh: no such mesh file '../meshes/gone.stl' (paths are relative to "
+                  "the URDF's folder)");
+  EXPECT_CONTAINS(errorOf(replaced("<link name=\"upper\"/>",
+                                   "<link name=\"upper\"><visual><geometry><cone/></geometry></visual></link>")),
                   "arm.urdf:4: link 'upper' visual: unknown geometry <cone>");
-  EXPECT_CONTAINS(errorOf(replaced("<link name=\"upper\"/>", "<link name=\"upper\"><visual><geometry><box size=\"1 0 1\"/></geometry></visual></link>")),
-                  "link 'upper' visual box size: must be positive");
+  EXPECT_CONTAINS(
+      errorOf(replaced("<link name=\"upper\"/>",
+                       "<link name=\"upper\"><visual><geometry><box size=\"1 0 1\"/></geometry></visual></link>")),
+      "link 'upper' visual box size: must be positive");
 }
 
 TEST(UrdfFile, AHundredThousandLinksReadInLinearTime) {
@@ -344,15 +388,18 @@ TEST(UrdfFile, AHundredThousandLinksReadInLinearTime) {
   std::string text = "<robot name=\"long\">\n";
   for (int i = 0; i <= kLinks; ++i) text += "<link name=\"l" + std::to_string(i) + "\"/>\n";
   for (int i = 0; i < kLinks; ++i)
-    text += "<joint name=\"j" + std::to_string(i) + "\" type=\"" + (i + 1 == kLinks ? "revolute" : "fixed") + "\"><parent link=\"l" +
-            std::to_string(i) + "\"/><child link=\"l" + std::to_string(i + 1) + "\"/><origin xyz=\"0.00001 0 0\"/><axis xyz=\"0 0 1\"/>" +
-            "<limit lower=\"-1\" upper=\"1\"/></joint>\n";
+    text += "<joint name=\"j" + std::to_string(i) + "\" type=\"" + (i + 1 == kLinks ? "revolute" : "fixed") +
+            "\"><parent link=\"l" + std::to_string(i) + "\"/><child link=\"l" + std::to_string(i + 1) +
+            "\"/><origin xyz=\"0.00001 0 0\"/><axis xyz=\"0 0 1\"/>" + "<limit lower=\"-1\" upper=\"1\"/></joint>\n";
   const Robot robot = parseUrdf(text + "</robot>\n", "long.urdf");
   ASSERT_EQ(robot.dof(), 1);
   EXPECT_NEAR(forwardKinematics(robot, Eigen::VectorXd::Zero(1)).translation().x(), 1.0, 1e-9);
-  const std::string loop = "<link name=\"a\"/><link name=\"b\"/><joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
-                           "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n";
-  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); }, text + loop + "</robot>\n", "long.urdf"),
+  const std::string loop =
+      "<link name=\"a\"/><link name=\"b\"/><joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child "
+      "link=\"b\"/></joint>"
+      "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n";
+  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseUrdf(t, f); },
+                              text + loop + "</robot>\n", "long.urdf"),
                   "lies on a loop of links");
 }
 

@@ -20,19 +20,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 /// "name.urdf" for a preset or a test file's path.
-std::string fileName(const std::string& source, const char* extension) { return fs::path(source).stem().string() + extension; }
+std::string fileName(const std::string& source, const char* extension) {
+  return fs::path(source).stem().string() + extension;
+}
 
 std::vector<std::string> sources() {
   std::vector<std::string> names = presetNames();
-  for (const char* file : {"seed-scara.urdf", "panda.urdf", "ur5-like.urdf", "seed-scara-screws.yaml"}) names.push_back(dataFile(file));
+  for (const char* file : {"seed-scara.urdf", "panda.urdf", "ur5-like.urdf", "seed-scara-screws.yaml"})
+    names.push_back(dataFile(file));
   return names;
 }
 
 /// check_urdf's verdict on `path`: its exit status is 0 when urdfdom parses the file.
 bool checkUrdfAccepts(const fs::path& path) {
-  const std::string command = std::string("'") + KINELAB_CHECK_URDF + "' '" + path.string() + "' > '" + path.string() + ".check' 2>&1";
+  const std::string command =
+      std::string("'") + KINELAB_CHECK_URDF + "' '" + path.string() + "' > '" + path.string() + ".check' 2>&1";
   return std::system(command.c_str()) == 0;
 }
 
@@ -41,7 +44,9 @@ class UrdfWriterTest : public ::testing::Test {
  protected:
   void SetUp() override { fs::create_directories(kFolder); }
   void TearDown() override { fs::remove_all(kFolder); }
-  const fs::path kFolder = fs::temp_directory_path() / ("kinelab-written-urdf-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const fs::path kFolder =
+      fs::temp_directory_path() /
+      ("kinelab-written-urdf-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 };
 
 TEST_F(UrdfWriterTest, EveryRobotReadsBackTheSame) {
@@ -94,7 +99,8 @@ TEST_F(UrdfWriterTest, NamesAreEscapedAndAContinuousJointStaysOne) {
   std::vector<Joint> joints = seed.joints();
   joints[0] = Joint::unlimited("shoulder \"&<1>\"");
   joints[3].name = "tool_joint";
-  const Robot robot = Robot::fromDh({"arm <&> \"x\"", "test", seed.base(), seed.tool(), seed.visuals()}, joints, *seed.dh());
+  const Robot robot =
+      Robot::fromDh({"arm <&> \"x\"", "test", seed.base(), seed.tool(), seed.visuals()}, joints, *seed.dh());
   const fs::path path = kFolder / "escaped.urdf";
   saveUrdfFile(robot, path.string());
   const Robot back = loadUrdfFile(path.string());
@@ -102,7 +108,8 @@ TEST_F(UrdfWriterTest, NamesAreEscapedAndAContinuousJointStaysOne) {
   EXPECT_EQ(back.joints()[0].name, joints[0].name);
   EXPECT_TRUE(back.joints()[0].continuous);
   expectSameRobot(robot, back, "escaped");
-  if (std::string(KINELAB_CHECK_URDF).empty()) GTEST_SKIP() << "check_urdf is not installed: the file was only read back";
+  if (std::string(KINELAB_CHECK_URDF).empty())
+    GTEST_SKIP() << "check_urdf is not installed: the file was only read back";
   EXPECT_TRUE(checkUrdfAccepts(path)) << readTextFile(path.string() + ".check");
 }
 

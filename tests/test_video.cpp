@@ -65,7 +65,8 @@ TEST(VideoWriter, AnUnfinishedVideoLeavesNoFileAndAWrongFrameIsRefused) {
   }  // destroyed without finish(): an interrupted render
   EXPECT_FALSE(std::filesystem::exists("unfinished.mp4"));
   for (const auto& entry : std::filesystem::directory_iterator("."))
-    EXPECT_EQ(entry.path().filename().string().find(".unfinished.mp4."), std::string::npos) << entry.path() << " left behind";
+    EXPECT_EQ(entry.path().filename().string().find(".unfinished.mp4."), std::string::npos)
+        << entry.path() << " left behind";
   EXPECT_THROW(VideoWriter("odd.mp4", 63, 32, 10), VideoError);
 }
 

@@ -51,7 +51,8 @@ Scene sceneShowing(const ViewOptions& options) {
   static const ClikResult run = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
   WorkspaceOptions sampling;
   sampling.samples = 2000;
-  static const auto cloud = std::make_shared<const PointCloudData>(PointCloudData{sampleWorkspace(robot, sampling).points, {}});
+  static const auto cloud =
+      std::make_shared<const PointCloudData>(PointCloudData{sampleWorkspace(robot, sampling).points, {}});
   SceneContent content;
   content.robot = &scene.robot;
   content.q = scene.motion->initial_q;
@@ -72,9 +73,9 @@ std::string summary(const Scene& scene) {
   std::size_t points = 0, vertices = 0;
   for (const LineSet& set : scene.lines) vertices += set.points.size();
   for (const PointSet& set : scene.points) points += set.data ? set.data->positions.size() : 0;
-  return std::to_string(scene.opaque.size()) + " opaque, " + std::to_string(scene.translucent.size()) + " translucent, " +
-         std::to_string(scene.lines.size()) + " line sets of " + std::to_string(vertices) + " vertices, " +
-         std::to_string(scene.labels.size()) + " labels, " + std::to_string(points) + " points";
+  return std::to_string(scene.opaque.size()) + " opaque, " + std::to_string(scene.translucent.size()) +
+         " translucent, " + std::to_string(scene.lines.size()) + " line sets of " + std::to_string(vertices) +
+         " vertices, " + std::to_string(scene.labels.size()) + " labels, " + std::to_string(points) + " points";
 }
 
 TEST(ViewVocabulary, EveryViewItemChangesWhatIsDrawn) {

@@ -117,7 +117,8 @@ TEST(Workspace, WorkIsBoundedByJointsAndTheManipulability) {
   WorkspaceOptions options;
   options.samples = 50'000'000;
   options.manipulability = true;
-  EXPECT_CONTAINS(invalidArgumentMessage([&] { sampleWorkspace(panda, options); }), "joint evaluations; at most 350,000,000");
+  EXPECT_CONTAINS(invalidArgumentMessage([&] { sampleWorkspace(panda, options); }),
+                  "joint evaluations; at most 350,000,000");
 }
 
 }  // namespace

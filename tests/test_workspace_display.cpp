@@ -15,7 +15,8 @@ WorkspaceCloud cubeCloud(int n) {
   WorkspaceCloud cloud;
   for (int x = 0; x < n; ++x)
     for (int y = 0; y < n; ++y)
-      for (int z = 0; z < n; ++z) cloud.points.emplace_back(float(x) / float(n - 1), float(y) / float(n - 1), float(z) / float(n - 1));
+      for (int z = 0; z < n; ++z)
+        cloud.points.emplace_back(float(x) / float(n - 1), float(y) / float(n - 1), float(z) / float(n - 1));
   cloud.box_min = Eigen::Vector3d::Zero();
   cloud.box_max = Eigen::Vector3d::Ones();
   return cloud;

@@ -59,13 +59,17 @@ TEST(YamlDocument, SyntaxErrorsAreInKinelabsWordsWithTheLine) {
   EXPECT_EQ(yamlError("a: [1, 2\nb: 3\n"), "f.yaml:2: YAML syntax: a '[' list is not closed with ']'");
   // yaml-cpp first sees "{a: 1" as a map used as a key: the syntax error is the one reported.
   EXPECT_EQ(yamlError("{a: 1\n"), "f.yaml:2: YAML syntax: a '{' map is not closed with '}'");
-  EXPECT_EQ(yamlError("a:\n  b: 1\n c: 2\n"), "f.yaml:3: YAML syntax: a map ends unexpectedly: check the indentation of the lines here");
+  EXPECT_EQ(yamlError("a:\n  b: 1\n c: 2\n"),
+            "f.yaml:3: YAML syntax: a map ends unexpectedly: check the indentation of the lines here");
   EXPECT_EQ(yamlError("a: 1\n---\nb: 2\n"),
-            "f.yaml:2: a second YAML document starts here (after a '---' line, or where a top-level list ends); a file holds one");
+            "f.yaml:2: a second YAML document starts here (after a '---' line, or where a top-level list ends); a file "
+            "holds one");
   EXPECT_EQ(yamlError("- a\nb: 1\n"),
-            "f.yaml:2: a second YAML document starts here (after a '---' line, or where a top-level list ends); a file holds one");
+            "f.yaml:2: a second YAML document starts here (after a '---' line, or where a top-level list ends); a file "
+            "holds one");
   EXPECT_EQ(yamlError("a:\n\tb: 1\n"),
-            "f.yaml:2: YAML syntax: a 'key: value' is not where a map can be (check the indentation, or quote a value that holds ': ')");
+            "f.yaml:2: YAML syntax: a 'key: value' is not where a map can be (check the indentation, or quote a value "
+            "that holds ': ')");
   const auto empty = parseYamlDocument("", "f.yaml");
   EXPECT_TRUE(empty->root->isNull());
 }
@@ -73,8 +77,9 @@ TEST(YamlDocument, SyntaxErrorsAreInKinelabsWordsWithTheLine) {
 TEST(YamlDocument, RobotAndSceneReadersReportDuplicatesWithTheirKeyPath) {
   const std::string robot = readTextFile(assetDirectory() + "/robots/seed-scara.yaml");
   const std::string doubled = replacedIn(robot, "name: seed-scara", "name: seed-scara\nname: other");
-  EXPECT_CONTAINS(fileErrorOf([](const std::string& t, const std::string& f) { parseRobotFile(t, f); }, doubled, "r.yaml"),
-                  "r.yaml:5: name: given twice in one map (first at line 4); keep one");
+  EXPECT_CONTAINS(
+      fileErrorOf([](const std::string& t, const std::string& f) { parseRobotFile(t, f); }, doubled, "r.yaml"),
+      "r.yaml:5: name: given twice in one map (first at line 4); keep one");
 }
 
 std::filesystem::path temporaryFile(const std::string& name) { return std::filesystem::temp_directory_path() / name; }
@@ -107,7 +112,8 @@ TEST(ReadTextFile, FoldersAndMissingFilesAreNamed) {
     readTextFile("/no/such/robot.yaml");
     ADD_FAILURE();
   } catch (const FileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/no/such/robot.yaml: cannot open the file for reading (No such file or directory)");
+    EXPECT_EQ(std::string(e.what()),
+              "/no/such/robot.yaml: cannot open the file for reading (No such file or directory)");
   }
 }
 

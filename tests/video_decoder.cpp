@@ -36,8 +36,8 @@ void drain(Decoder& d, DecodedVideo& video) {
     image.height = d.frame->height;
     image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
     if (!d.convert)
-      d.convert = sws_getContext(image.width, image.height, static_cast<AVPixelFormat>(d.frame->format), image.width, image.height,
-                                 AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr);
+      d.convert = sws_getContext(image.width, image.height, static_cast<AVPixelFormat>(d.frame->format), image.width,
+                                 image.height, AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr);
     std::uint8_t* target[1] = {image.rgba.data()};
     const int stride[1] = {4 * image.width};
     sws_scale(d.convert, d.frame->data, d.frame->linesize, 0, image.height, target, stride);
@@ -49,7 +49,8 @@ void drain(Decoder& d, DecodedVideo& video) {
 
 DecodedVideo decodeVideo(const std::string& path) {
   Decoder d;
-  if (avformat_open_input(&d.format, path.c_str(), nullptr, nullptr) < 0) throw std::runtime_error(path + ": cannot open");
+  if (avformat_open_input(&d.format, path.c_str(), nullptr, nullptr) < 0)
+    throw std::runtime_error(path + ": cannot open");
   if (avformat_find_stream_info(d.format, nullptr) < 0) throw std::runtime_error(path + ": no stream information");
   const AVCodec* codec = nullptr;
   const int stream = av_find_best_stream(d.format, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);

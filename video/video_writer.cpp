@@ -46,7 +46,8 @@ struct VideoWriter::Codec {
 
   /// Sends `input` (null: flush) and writes every packet the encoder has ready.
   void encode(const AVFrame* input, const std::string& path) {
-    if (const int sent = avcodec_send_frame(encoder, input); sent < 0) throw VideoError(path + ": encoding failed: " + averror(sent));
+    if (const int sent = avcodec_send_frame(encoder, input); sent < 0)
+      throw VideoError(path + ": encoding failed: " + averror(sent));
     for (;;) {
       const int received = avcodec_receive_packet(encoder, packet);
       if (received == AVERROR(EAGAIN) || received == AVERROR_EOF) return;
@@ -62,17 +63,19 @@ struct VideoWriter::Codec {
   }
 };
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps) : codec_(std::make_unique<Codec>()), path_(path) {
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
+    : codec_(std::make_unique<Codec>()), path_(path) {
   av_log_set_level(AV_LOG_ERROR);  // libx264's statistics are not the user's business; its errors are
   if (width <= 0 || height <= 0 || width % 2 || height % 2)
-    throw VideoError(path + ": a video's sides must be even (H.264 with 4:2:0 chroma), not " + std::to_string(width) + "x" +
-                     std::to_string(height));
+    throw VideoError(path + ": a video's sides must be even (H.264 with 4:2:0 chroma), not " + std::to_string(width) +
+                     "x" + std::to_string(height));
   if (fps < 1 || fps > 240) throw VideoError(path + ": " + std::to_string(fps) + " frames per second (1 to 240)");
   const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
   if (!h264) h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
   if (!h264) throw VideoError(path + ": this libavcodec has no H.264 encoder (Debian's libavcodec59 has libx264)");
   const std::filesystem::path target(path);
-  temporary_ = (target.parent_path() / ("." + target.filename().string() + "." + std::to_string(getpid()) + ".tmp")).string();
+  temporary_ =
+      (target.parent_path() / ("." + target.filename().string() + "." + std::to_string(getpid()) + ".tmp")).string();
   Codec& c = *codec_;
   if (avformat_alloc_output_context2(&c.format, nullptr, "mp4", temporary_.c_str()) < 0 || !c.format)
     throw VideoError(path + ": cannot set up an MP4 file");
@@ -95,14 +98,16 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   if (const int opened = avio_open(&c.format->pb, temporary_.c_str(), AVIO_FLAG_WRITE); opened < 0)
     throw VideoError(path + ": cannot write in " + target.parent_path().string() + ": " + averror(opened));
   c.file_open = true;
-  if (const int header = avformat_write_header(c.format, nullptr); header < 0) throw VideoError(path + ": " + averror(header));
+  if (const int header = avformat_write_header(c.format, nullptr); header < 0)
+    throw VideoError(path + ": " + averror(header));
   c.frame = av_frame_alloc();
   c.frame->format = AV_PIX_FMT_YUV420P;
   c.frame->width = width;
   c.frame->height = height;
   if (av_frame_get_buffer(c.frame, 0) < 0) throw VideoError(path + ": out of memory for a frame");
   c.packet = av_packet_alloc();
-  c.convert = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  c.convert = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+                             nullptr, nullptr);
   if (!c.convert) throw VideoError(path + ": cannot convert RGBA to YUV");
 }
 
@@ -116,8 +121,9 @@ VideoWriter::~VideoWriter() {
 void VideoWriter::write(const Image& image) {
   Codec& c = *codec_;
   if (image.width != c.encoder->width || image.height != c.encoder->height)
-    throw std::invalid_argument(path_ + ": a " + std::to_string(image.width) + "x" + std::to_string(image.height) + " frame for a " +
-                                std::to_string(c.encoder->width) + "x" + std::to_string(c.encoder->height) + " video");
+    throw std::invalid_argument(path_ + ": a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                " frame for a " + std::to_string(c.encoder->width) + "x" +
+                                std::to_string(c.encoder->height) + " video");
   if (av_frame_make_writable(c.frame) < 0) throw VideoError(path_ + ": out of memory for a frame");
   const std::uint8_t* source[1] = {image.rgba.data()};
   const int stride[1] = {4 * image.width};

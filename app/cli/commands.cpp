@@ -21,7 +21,9 @@ bool hasDisplay() {
   return (x11 && *x11) || (wayland && *wayland);
 }
 
-[[noreturn]] void unknownCommand(const CommandLine& line) { throw UsageError("unknown command '" + line.command + "'"); }
+[[noreturn]] void unknownCommand(const CommandLine& line) {
+  throw UsageError("unknown command '" + line.command + "'");
+}
 
 }  // namespace
 
@@ -42,9 +44,9 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   unknownCommand(line);
 }
 
-
 const char* commandHelp(const std::string& command) {
-  for (const auto help : {kinematicsCommandHelp, clikCommandHelp, renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
+  for (const auto help :
+       {kinematicsCommandHelp, clikCommandHelp, renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
     if (const char* text = help(command)) return text;
   return nullptr;
 }

@@ -13,12 +13,14 @@ namespace kinelab {
 namespace {
 
 std::string differenceText(const FkDifference& d) {
-  return numberText(d.position) + " m and " + numberText(d.rotation) + " rad over " + std::to_string(d.samples) + " random configurations";
+  return numberText(d.position) + " m and " + numberText(d.rotation) + " rad over " + std::to_string(d.samples) +
+         " random configurations";
 }
 
 std::string descriptionText(const ConvertRequest& r) {
   if (r.urdf) return "URDF";
-  if (r.kind != DescriptionKind::DenavitHartenberg) return r.kind == DescriptionKind::Screws ? "screw axes" : "elementary transforms";
+  if (r.kind != DescriptionKind::DenavitHartenberg)
+    return r.kind == DescriptionKind::Screws ? "screw axes" : "elementary transforms";
   return std::string("a ") + dhConventionName(r.convention) + " D-H table";
 }
 
@@ -26,7 +28,8 @@ std::string descriptionText(const ConvertRequest& r) {
 
 namespace {
 /// `kinelab help convert`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kConvertHelp = R"(kinelab convert ROBOT -o OUT.yaml [--as dh|ets|screws] [--dh standard|modified] | -o OUT.urdf
+constexpr const char* kConvertHelp =
+    R"(kinelab convert ROBOT -o OUT.yaml [--as dh|ets|screws] [--dh standard|modified] | -o OUT.urdf
                [--tip LINK] [--package-path DIR[:DIR]]
   Writes the robot in another description, with the same tool pose at every q and its meshes
   re-expressed so that the picture stays the same.
@@ -43,17 +46,21 @@ constexpr const char* kConvertHelp = R"(kinelab convert ROBOT -o OUT.yaml [--as 
 
 ConvertRequest parseConvertRequest(const CommandLine& line) {
   line.allowOnly(withUrdfOptions({"output", "dh", "as"}));
-  if (line.positional.size() != 1) throw UsageError("'convert' takes one ROBOT (a preset, a robot file or a URDF file)");
+  if (line.positional.size() != 1)
+    throw UsageError("'convert' takes one ROBOT (a preset, a robot file or a URDF file)");
   ConvertRequest r(robotArgument(line));
   r.source = line.positional[0];
   r.output = line.textOption("output");
   r.urdf = r.output.ends_with(".urdf");
-  if (!r.urdf && !r.output.ends_with(".yaml")) throw UsageError("'convert' needs -o FILE.yaml (a robot file) or -o FILE.urdf");
+  if (!r.urdf && !r.output.ends_with(".yaml"))
+    throw UsageError("'convert' needs -o FILE.yaml (a robot file) or -o FILE.urdf");
   const std::optional<DescriptionKind> kind = choiceIfGiven(line, "as", kDescriptionKindNames);
   const std::optional<DhConvention> convention = choiceIfGiven(line, "dh", kDhConventionNames);
-  if (r.urdf && (kind || convention)) throw UsageError("--as and --dh choose a robot file's description; a URDF has its own");
+  if (r.urdf && (kind || convention))
+    throw UsageError("--as and --dh choose a robot file's description; a URDF has its own");
   if (kind) r.kind = *kind;
-  if (convention && r.kind != DescriptionKind::DenavitHartenberg) throw UsageError("--dh goes with a D-H table, not --as " + line.textOption("as"));
+  if (convention && r.kind != DescriptionKind::DenavitHartenberg)
+    throw UsageError("--dh goes with a D-H table, not --as " + line.textOption("as"));
   r.convention = convention ? *convention : r.robot.dh() ? r.robot.dh()->convention : DhConvention::Standard;
   return r;
 }
@@ -65,16 +72,19 @@ int runConvert(const CommandLine& line, std::ostream& out) {
     out << "Wrote " << r.output << ": " << r.robot.name() << " as URDF\n";
   } else {
     const DerivedRobot derived = withPrimaryDescription(r.robot, r.kind, r.convention);
-    std::vector<std::string> comments{"Converted by Kinelab from " + r.source + " (" + r.robot.source() + ") into " + descriptionText(r) + "."};
+    std::vector<std::string> comments{"Converted by Kinelab from " + r.source + " (" + r.robot.source() + ") into " +
+                                      descriptionText(r) + "."};
     for (const std::string& choice : derived.choices) comments.push_back("Choice: " + choice + ".");
-    comments.push_back("Largest FK difference from the source: " + differenceText(largestFkDifference(r.robot, derived.robot)) + ".");
+    comments.push_back(
+        "Largest FK difference from the source: " + differenceText(largestFkDifference(r.robot, derived.robot)) + ".");
     saveRobotFile(derived.robot, r.output, comments);
     out << "Wrote " << r.output << ": " << r.robot.name() << " as " << descriptionText(r) << '\n';
     if (!derived.choices.empty()) out << "Free choices (also in the file's comments):\n";
     for (const std::string& choice : derived.choices) out << "  " << choice << '\n';
   }
   const Robot back = r.urdf ? loadRobot(r.output) : loadRobotFile(r.output);
-  out << "Largest FK difference from the source, read back from the file: " << differenceText(largestFkDifference(r.robot, back)) << '\n';
+  out << "Largest FK difference from the source, read back from the file: "
+      << differenceText(largestFkDifference(r.robot, back)) << '\n';
   return 0;
 }
 

@@ -6,13 +6,15 @@
 namespace kinelab {
 
 const std::vector<std::string>& guiValuedOptions() {
-  static const std::vector<std::string> names = withUrdfOptions({"frames", "state", "screenshot", "places", "ui-scale"});
+  static const std::vector<std::string> names =
+      withUrdfOptions({"frames", "state", "screenshot", "places", "ui-scale"});
   return names;
 }
 
 namespace {
 /// `kinelab help gui`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kGuiHelp = R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--frames N] [--state FILE] [--screenshot FILE]
+constexpr const char* kGuiHelp =
+    R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--frames N] [--state FILE] [--screenshot FILE]
                          [--places FILE]
   The interactive app in a window (needs a display): Robot (presets, the D-H table live), Jog
   (sliders, Cartesian IK with its branches), Pose & Jacobian, CLIK (method, gains, tasks, null
@@ -37,7 +39,8 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
   GuiRequest request;
   if (!line.positional.empty()) request.subject = line.positional[0];
   request.urdf = urdfOptions(line);
-  if (line.options.count("ui-scale")) request.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
+  if (line.options.count("ui-scale"))
+    request.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
   request.max_frames = line.countOption("frames", 0, ranges::kWindowFrames);
   request.state = line.textOption("state");
   request.screenshot = line.textOption("screenshot");

@@ -16,7 +16,8 @@ namespace kinelab {
 
 namespace {
 /// `kinelab help plot`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kPlotHelp = R"(kinelab plot SCENE -o plot.png|plot.svg [--series a,b,..] [--size 1280x480] [--log] [--from T]
+constexpr const char* kPlotHelp =
+    R"(kinelab plot SCENE -o plot.png|plot.svg [--series a,b,..] [--size 1280x480] [--log] [--from T]
              [--ui-scale S] [--dark]
   Runs the scene's CLIK and draws the same plot as the app's plot pane, headless: PNG through EGL,
   SVG directly (no GL needed). Ticks on 1-2-5 steps or log decades, axis titles with units (lengths
@@ -38,13 +39,15 @@ PlotRequest parsePlotRequest(const CommandLine& line) {
   PlotRequest r;
   r.subject = line.positional[0];
   r.output = line.textOption("output");
-  if (!r.output.ends_with(".png") && !r.output.ends_with(".svg")) throw UsageError("'plot' needs -o FILE.png or -o FILE.svg");
+  if (!r.output.ends_with(".png") && !r.output.ends_with(".svg"))
+    throw UsageError("'plot' needs -o FILE.png or -o FILE.svg");
   if (line.options.count("series")) r.series = splitList(line.textOption("series"));
   if (r.series.empty()) throw UsageError("--series: name at least one, e.g. err_norm,q1");
   r.still.width = 1280;
   r.still.height = 480;
   if (line.options.count("size")) std::tie(r.still.width, r.still.height) = imageSize(line.textOption("size"));
-  if (line.options.count("ui-scale")) r.still.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
+  if (line.options.count("ui-scale"))
+    r.still.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
   if (line.options.count("from")) r.from = line.numberOption("from", 0.0, ranges::kTime);
   r.log = line.flag("log");
   r.still.light = !line.flag("dark");
@@ -61,7 +64,9 @@ int runPlot(const CommandLine& line, std::ostream& out) {
   const PlotRequest request = parsePlotRequest(line);
   checkWritableFolder(request.output);
   const SceneDocument document = loadDocument(request.subject);
-  if (!document.motion) throw std::runtime_error(request.subject + " is a bare robot: it has no path to run, so nothing to plot; pick a scene");
+  if (!document.motion)
+    throw std::runtime_error(request.subject +
+                             " is a bare robot: it has no path to run, so nothing to plot; pick a scene");
   const SceneMotion& motion = *document.motion;
   const ClikResult run = runClik(document.robot, motion.path, motion.initial_q, motion.clik);
   plot::Figure figure;
@@ -79,8 +84,8 @@ int runPlot(const CommandLine& line, std::ostream& out) {
     writePng(renderPlotPng(figure, view, request.still), request.output);
   }
   char text[256];
-  std::snprintf(text, sizeof text, "Wrote %s (%dx%d, %zu series) in %.0f ms\n", request.output.c_str(), request.still.width,
-                request.still.height, figure.series.size(),
+  std::snprintf(text, sizeof text, "Wrote %s (%dx%d, %zu series) in %.0f ms\n", request.output.c_str(),
+                request.still.width, request.still.height, figure.series.size(),
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   out << text;
   return 0;

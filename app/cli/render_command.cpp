@@ -35,8 +35,8 @@ std::string sequenceName(const std::string& output, int frame) {
   return output.substr(0, output.size() - 4) + number + ".png";
 }
 
-int runBench(const SceneResults& results, const ViewState& view, int frames, HeadlessPlatform& platform, Renderer& renderer,
-             std::ostream& out) {
+int runBench(const SceneResults& results, const ViewState& view, int frames, HeadlessPlatform& platform,
+             Renderer& renderer, std::ostream& out) {
   std::vector<double> times;
   double building = 0.0;
   for (int i = 0; i <= frames; ++i) {
@@ -53,23 +53,25 @@ int runBench(const SceneResults& results, const ViewState& view, int frames, Hea
   const double first = times.front();
   times.erase(times.begin());
   const double mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
-  const std::size_t points =
-      results.workspace_points && results.document->display.options[ViewItem::Workspace] ? results.workspace_points->positions.size() : 0;
+  const std::size_t points = results.workspace_points && results.document->display.options[ViewItem::Workspace]
+                                 ? results.workspace_points->positions.size()
+                                 : 0;
   char line[320];
-  std::snprintf(line, sizeof line,
-                "%d frames at %dx%d (%s, %zu workspace points): mean %.2f ms, median %.2f ms, worst %.2f ms; first frame "
-                "%.2f ms (uploads); building the Scene %.2f ms of each frame\n",
-                frames, platform.framebufferSize().width, platform.framebufferSize().height,
-                platform.context().renderer().c_str(), points, mean, quantile(times, 0.5), quantile(times, 1.0), first,
-                building / frames);
+  std::snprintf(
+      line, sizeof line,
+      "%d frames at %dx%d (%s, %zu workspace points): mean %.2f ms, median %.2f ms, worst %.2f ms; first frame "
+      "%.2f ms (uploads); building the Scene %.2f ms of each frame\n",
+      frames, platform.framebufferSize().width, platform.framebufferSize().height,
+      platform.context().renderer().c_str(), points, mean, quantile(times, 0.5), quantile(times, 1.0), first,
+      building / frames);
   out << line;
   return 0;
 }
 
 /// The run filmed in `frames` frames (videoFrames): frame k at t = k x speed / fps, encoded as it
 /// is drawn; progress on stderr every tenth for runs of more than a few seconds' work.
-int writeVideo(const RenderRequest& request, int frames, const SceneResults& results, ViewState view, HeadlessPlatform& platform,
-               Renderer& renderer, std::ostream& out) {
+int writeVideo(const RenderRequest& request, int frames, const SceneResults& results, ViewState view,
+               HeadlessPlatform& platform, Renderer& renderer, std::ostream& out) {
   const Clock::time_point start = Clock::now();
   const double duration = documentDuration(*results.document);
   VideoWriter video(request.video, request.width, request.height, request.fps);
@@ -79,13 +81,15 @@ int writeVideo(const RenderRequest& request, int frames, const SceneResults& res
     video.write(drawFrame(results, view, platform, renderer));
     if (frames >= 100 && (k + 1) * 10 / frames > said) {
       said = (k + 1) * 10 / frames;
-      std::fprintf(stderr, "video: %d of %d frames (%d %%), %.1f s\n", k + 1, frames, 10 * said, millisecondsSince(start) / 1e3);
+      std::fprintf(stderr, "video: %d of %d frames (%d %%), %.1f s\n", k + 1, frames, 10 * said,
+                   millisecondsSince(start) / 1e3);
     }
   }
   const long written = video.finish();
   char text[256];
-  std::snprintf(text, sizeof text, "Wrote %s (%ld frames, %dx%d at %d fps, %s, the run at %gx) in %.1f s\n", request.video.c_str(), written,
-                request.width, request.height, request.fps, video.encoderName().c_str(), request.speed, millisecondsSince(start) / 1e3);
+  std::snprintf(text, sizeof text, "Wrote %s (%ld frames, %dx%d at %d fps, %s, the run at %gx) in %.1f s\n",
+                request.video.c_str(), written, request.width, request.height, request.fps, video.encoderName().c_str(),
+                request.speed, millisecondsSince(start) / 1e3);
   out << text;
   return 0;
 }
@@ -125,14 +129,17 @@ int runRender(const CommandLine& line, std::ostream& out) {
     return 0;
   }
   auto [document, view] = requestedScene(request);
-  const int video_frames = request.video.empty() ? 0 : videoFrames(request, documentDuration(*document));  // refused before any work
+  const int video_frames =
+      request.video.empty() ? 0 : videoFrames(request, documentDuration(*document));  // refused before any work
   // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.
-  std::future<SceneResults> computing = std::async(std::launch::async, [document = document] { return computeResults(document, nullptr); });
+  std::future<SceneResults> computing =
+      std::async(std::launch::async, [document = document] { return computeResults(document, nullptr); });
   HeadlessPlatform platform(request.width, request.height, request.msaa);
   Renderer renderer(shaderDirectory());
   const SceneResults results = computing.get();
   if (timing) std::fprintf(stderr, "prepared, EGL and shaders ready at %.1f ms\n", millisecondsSince(start));
-  if (!results.problems.empty()) throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
+  if (!results.problems.empty())
+    throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
   view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(request.width) / request.height);
   if (request.bench > 0) return runBench(results, view, request.bench, platform, renderer, out);
 

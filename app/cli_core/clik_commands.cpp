@@ -62,9 +62,11 @@ ClikRequest parseClikRequest(const CommandLine& line) {
   options.dt = line.numberOption("dt", options.dt, ranges::kDt);
   options.k0 = line.numberOption("k0", options.k0, ranges::kK0);
   // The checks a scene file gets, for the values the command line changed.
-  if (const std::string problem = clikSizeProblem(request.scene.robot, request.scene.motion->path, options); !problem.empty())
+  if (const std::string problem = clikSizeProblem(request.scene.robot, request.scene.motion->path, options);
+      !problem.empty())
     throw UsageError("--dt: " + problem);
-  if (const std::string problem = clikStabilityProblem(options); !problem.empty()) throw UsageError("--gain, --dt: " + problem);
+  if (const std::string problem = clikStabilityProblem(options); !problem.empty())
+    throw UsageError("--gain, --dt: " + problem);
   return request;
 }
 
@@ -94,16 +96,17 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
               {"diverged", result.diverged}};
     // The last step's joints, in full precision: what comparing two builds of the run needs.
     Json& final_q = json["final_q"] = Json::array();
-    for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j) final_q.push_back(result.log.joint(result.log.rows - 1, j));
+    for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j)
+      final_q.push_back(result.log.joint(result.log.rows - 1, j));
     if (!scene.motion->clik.obstacles.empty()) json["min_clearance"] = result.min_clearance;
     json["violations"] = result.violations.size();
     json["warnings"] = result.warnings;
     if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
     out << jsonText(json) << '\n';
   } else {
-    out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << scene.motion->path.segments().size() << " segments, "
-        << scene.motion->path.duration() << " s; start (" << scene.motion->initial_note << "): " << describeConfiguration(scene.robot, scene.motion->initial_q)
-        << '\n';
+    out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << scene.motion->path.segments().size()
+        << " segments, " << scene.motion->path.duration() << " s; start (" << scene.motion->initial_note
+        << "): " << describeConfiguration(scene.robot, scene.motion->initial_q) << '\n';
     out << "CLIK " << clikMethodName(options.method) << ", task " << taskText(options) << ", dt = " << options.dt * 1e3
         << " ms; " << result.log.rows << " steps in " << elapsed_ms << " ms\n";
     const PathFeasibility feasibility = checkPathFeasibility(scene.robot, scene.motion->path, 0.1);
@@ -112,23 +115,27 @@ int runClikCommand(const CommandLine& line, std::ostream& out) {
     } else {
       out << "Path: first infeasible point at t = " << feasibility.first_infeasible_time << " s ("
           << feasibility.infeasible_stretches.size() << " stretch(es)): "
-          << feasibility.samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / 0.1))].reason << '\n';
+          << feasibility.samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / 0.1))].reason
+          << '\n';
     }
     if (options.secondary != SecondaryObjective::None)
       out << "Secondary objective " << secondaryObjectiveName(options.secondary) << ", k0 = " << options.k0 << '\n';
     out << "Position error after the first " << result.settle_time << " s: max " << result.max_error_after_settling
         << " m, RMS " << result.rms_error_after_settling << " m; final " << result.final_error << " m\n";
-    if (!scene.motion->clik.obstacles.empty()) out << "Minimum clearance to the obstacles: " << result.min_clearance << " m\n";
+    if (!scene.motion->clik.obstacles.empty())
+      out << "Minimum clearance to the obstacles: " << result.min_clearance << " m\n";
     for (const std::string& w : result.warnings) out << "warning: " << w << '\n';
     if (!result.stop_reason.empty()) out << "stopped: " << result.stop_reason << '\n';
-    if (!output.empty()) out << "Log: " << output << " (" << result.log.rows << " rows, " << result.log.columns.size() << " columns)\n";
+    if (!output.empty())
+      out << "Log: " << output << " (" << result.log.rows << " rows, " << result.log.columns.size() << " columns)\n";
   }
   return result.stop_reason.empty() ? 0 : 1;
 }
 
 namespace {
 /// `kinelab help workspace`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kWorkspaceHelp = R"(kinelab workspace ROBOT|SCENE [-n N | --grid a,b,..] -o FILE.ply|FILE.csv [--manipulability] [--nearest-limit] [--seed S]
+constexpr const char* kWorkspaceHelp =
+    R"(kinelab workspace ROBOT|SCENE [-n N | --grid a,b,..] -o FILE.ply|FILE.csv [--manipulability] [--nearest-limit] [--seed S]
   Samples the reachable workspace within the joint limits: N (-n or --samples) seeded random configurations (default
   100000, at most 50,000,000 and 350,000,000 joint evaluations: N x joints, x 8 with
   --manipulability) or a regular grid with one count per joint, and writes the tool points as
@@ -166,7 +173,8 @@ WorkspaceRequest parseWorkspaceRequest(const CommandLine& line) {
     if (const std::string problem = cloudSizeProblem(output, static_cast<double>(options.samples)); !problem.empty())
       throw UsageError("-n " + countText(static_cast<double>(options.samples)) + ": " + problem);
   if (options.grid.empty())
-    if (const std::string problem = workspaceWorkProblem(request.robot, options.samples, options.manipulability); !problem.empty())
+    if (const std::string problem = workspaceWorkProblem(request.robot, options.samples, options.manipulability);
+        !problem.empty())
       throw UsageError("-n: " + problem);
   return request;
 }
@@ -180,10 +188,10 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   const WorkspaceCloud cloud = sampleWorkspace(robot, options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   writeCloud(cloud, output);
-  out << robot.name() << ": " << cloud.points.size() << " workspace points (" << (options.grid.empty() ? "random" : "grid")
-      << ") in " << elapsed_ms << " ms, written to " << output << '\n';
-  out << "Bounding box [m]: x [" << cloud.box_min.x() << ", " << cloud.box_max.x() << "], y [" << cloud.box_min.y() << ", "
-      << cloud.box_max.y() << "], z [" << cloud.box_min.z() << ", " << cloud.box_max.z() << "]\n";
+  out << robot.name() << ": " << cloud.points.size() << " workspace points ("
+      << (options.grid.empty() ? "random" : "grid") << ") in " << elapsed_ms << " ms, written to " << output << '\n';
+  out << "Bounding box [m]: x [" << cloud.box_min.x() << ", " << cloud.box_max.x() << "], y [" << cloud.box_min.y()
+      << ", " << cloud.box_max.y() << "], z [" << cloud.box_min.z() << ", " << cloud.box_max.z() << "]\n";
   if (cloud.radial_range)
     out << "Radial range in the base plane (distance from joint 1's axis): r in [" << cloud.radial_range->first << ", "
         << cloud.radial_range->second << "] m\n";

@@ -12,7 +12,8 @@ void CommandLine::allowOnly(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
     std::string takes;
     for (const std::string& option : allowed) takes += (takes.empty() ? "--" : ", --") + option;
-    throw UsageError("unknown option --" + name + " for '" + command + "' (it takes " + (takes.empty() ? "none" : takes) + ")");
+    throw UsageError("unknown option --" + name + " for '" + command + "' (it takes " +
+                     (takes.empty() ? "none" : takes) + ")");
   }
 }
 
@@ -29,7 +30,6 @@ std::string CommandLine::textOption(const std::string& name, const std::string& 
   const auto it = options.find(name);
   return it == options.end() ? fallback : it->second;
 }
-
 
 CommandLine parseCommandLine(int argc, const char* const argv[], const std::vector<std::string>& valued_options) {
   CommandLine line;
@@ -50,7 +50,8 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const std::vect
     } else if (arg == "-o" || arg == "-n") {  // short forms of --output and --samples
       const std::string name = arg == "-o" ? "output" : "samples";
       if (i + 1 >= argc) throw UsageError("option " + arg + " needs a value");
-      if (!line.options.emplace(name, argv[++i]).second) throw UsageError("option --" + name + " (" + arg + ") is given twice");
+      if (!line.options.emplace(name, argv[++i]).second)
+        throw UsageError("option --" + name + " (" + arg + ") is given twice");
     } else if (line.command.empty()) {
       line.command = arg;
     } else {

@@ -29,8 +29,9 @@ Eigen::VectorXd readConfiguration(const CommandLine& line, const Robot& robot, s
   Eigen::VectorXd q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& j = robot.joints()[i];
-    q[i] = j.isRevolute() ? line.number(first + i, "joint " + j.name, ranges::kAngle, line.flag("deg") ? degToRad(1.0) : 1.0)
-                          : line.number(first + i, "joint " + j.name, ranges::kLength);
+    q[i] = j.isRevolute()
+               ? line.number(first + i, "joint " + j.name, ranges::kAngle, line.flag("deg") ? degToRad(1.0) : 1.0)
+               : line.number(first + i, "joint " + j.name, ranges::kLength);
   }
   return q;
 }
@@ -116,8 +117,9 @@ void printJacobianReport(std::ostream& out, const Robot& robot, const Eigen::Vec
       continue;
     }
     out << "rows x, y, z, " << (zyz ? "phi, theta, psi" : "roll, pitch, yaw") << " rates\n";
-    printMatrix(out, JA.J, "  ", zyz ? std::vector<std::string>{"    x", "    y", "    z", "  phi", "theta", "  psi"}
-                                    : std::vector<std::string>{"    x", "    y", "    z", " roll", "pitch", "  yaw"});
+    printMatrix(out, JA.J, "  ",
+                zyz ? std::vector<std::string>{"    x", "    y", "    z", "  phi", "theta", "  psi"}
+                    : std::vector<std::string>{"    x", "    y", "    z", " roll", "pitch", "  yaw"});
   }
   const JacobianAnalysis a = analyzeJacobian(J);
   out << "Singular values of J_base: " << a.singular_values.transpose() << '\n';
@@ -143,8 +145,10 @@ void addJacobianJson(Json& json, const Robot& robot, const Eigen::VectorXd& q) {
   for (const EulerConvention convention : {EulerConvention::Zyz, EulerConvention::Rpy}) {
     const AnalyticalJacobian JA = analyticalJacobian(robot, q, convention);
     Json entry{{"defined", JA.defined}};
-    if (JA.defined) entry["J"] = jsonMatrix(JA.J);
-    else entry["reason"] = JA.reason;
+    if (JA.defined)
+      entry["J"] = jsonMatrix(JA.J);
+    else
+      entry["reason"] = JA.reason;
     analytical[convention == EulerConvention::Zyz ? "zyz" : "rpy"] = std::move(entry);
   }
   json["analytical"] = std::move(analytical);
@@ -264,7 +268,8 @@ IkRequest parseIkRequest(const CommandLine& line) {
   const double angle_unit = line.flag("deg") ? degToRad(1.0) : 1.0;
   r.position = Eigen::Vector3d(line.number(1, "x", ranges::kLength), line.number(2, "y", ranges::kLength),
                                line.number(3, "z", ranges::kLength));
-  for (std::size_t k = 0; k + 3 < values; ++k) r.orientation.push_back(line.number(4 + k, "orientation", ranges::kAngle, angle_unit));
+  for (std::size_t k = 0; k + 3 < values; ++k)
+    r.orientation.push_back(line.number(4 + k, "orientation", ranges::kAngle, angle_unit));
   // Checked whichever solver answers, so that a bad value is never silently ignored.
   r.max_iterations = static_cast<int>(line.countOption("max-iter", r.max_iterations, ranges::kIkIterations));
   if (!r.scara) r.wrist = SphericalWristGeometry::fromRobot(r.robot);
@@ -283,7 +288,9 @@ struct IkAnswer {
   std::optional<NumericalIkResult> numerical;
   IkStatus status() const { return closed_form ? closed_form->status : wrist ? wrist->status : numerical->status; }
   bool solved() const { return status() == IkStatus::Solved; }
-  const std::string& reason() const { return closed_form ? closed_form->reason : wrist ? wrist->reason : numerical->reason; }
+  const std::string& reason() const {
+    return closed_form ? closed_form->reason : wrist ? wrist->reason : numerical->reason;
+  }
 };
 
 /// The numerical solver's target and task mask: the full pose, the SCARA's tool angle with the
@@ -295,7 +302,8 @@ Eigen::Isometry3d numericalTarget(const IkRequest& r, NumericalIkOptions& option
     target.linear() = rotationFromRpy(r.orientation[0], r.orientation[1], r.orientation[2]);
   } else if (r.orientation.size() == 1) {
     const Eigen::Isometry3d home = forwardKinematics(r.robot, Eigen::VectorXd::Zero(r.robot.dof()));
-    target.linear() = Eigen::AngleAxisd(r.orientation[0] - toolHeading(home.linear()), Eigen::Vector3d::UnitZ()) * home.linear();
+    target.linear() =
+        Eigen::AngleAxisd(r.orientation[0] - toolHeading(home.linear()), Eigen::Vector3d::UnitZ()) * home.linear();
     options.mask = {true, true, true, false, false, true};
   } else {
     options.mask = kPositionOnly;
@@ -326,8 +334,8 @@ const char* elbowName(Elbow elbow) { return elbow == Elbow::Negative ? "q2<0" : 
 /// A closed-form solver's answer: the status, the reason, and every solution with its limits
 /// verdict, the joints it breaks, and what `label` names its branch ("elbow" or "branch").
 template <class Result, class Label>
-void addClosedFormJson(const IkRequest& r, const Result& result, const char* solver, const char* label_key, Label&& label,
-                       Json& json) {
+void addClosedFormJson(const IkRequest& r, const Result& result, const char* solver, const char* label_key,
+                       Label&& label, Json& json) {
   json["solver"] = solver;
   json["status"] = ikStatusName(result.status);
   if (result.status != IkStatus::Solved) json["reason"] = result.reason;
@@ -362,10 +370,15 @@ std::string ikJson(const IkRequest& r, const IkAnswer& answer) {
   if (!r.orientation.empty()) target[r.scara ? "tool_angle" : "rpy"] = r.orientation;
   json["target"] = std::move(target);
   if (answer.closed_form)
-    addClosedFormJson(r, *answer.closed_form, "closed-form SCARA", "elbow", [](const ScaraSolution& s) { return elbowName(s.elbow); }, json);
+    addClosedFormJson(
+        r, *answer.closed_form, "closed-form SCARA", "elbow", [](const ScaraSolution& s) { return elbowName(s.elbow); },
+        json);
   else if (answer.wrist)
-    addClosedFormJson(r, *answer.wrist, "closed-form spherical wrist", "branch", [](const WristIkSolution& s) { return s.name(); }, json);
-  else addNumericalJson(*answer.numerical, json);
+    addClosedFormJson(
+        r, *answer.wrist, "closed-form spherical wrist", "branch", [](const WristIkSolution& s) { return s.name(); },
+        json);
+  else
+    addNumericalJson(*answer.numerical, json);
   return jsonText(json) + "\n";
 }
 
@@ -374,19 +387,22 @@ void writeClosedFormText(const IkRequest& r, const ScaraIkResult& result, std::o
        << (r.orientation.empty() ? " (tool angle not given: q4 free, set to 0)" : "") << '\n';
   for (int k = 0; k < result.count; ++k) {
     const ScaraSolution& s = result.solutions[k];
-    text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints))
-         << "] elbow " << (s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0") << ": " << describeConfiguration(r.robot, Eigen::VectorXd(s.q))
-         << '\n';
+    text << "  ["
+         << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints))
+         << "] elbow " << (s.elbow == Elbow::Negative ? "q2 < 0" : "q2 >= 0") << ": "
+         << describeConfiguration(r.robot, Eigen::VectorXd(s.q)) << '\n';
   }
   if (result.truncated) text << "  (more solutions exist: list truncated)\n";
 }
 
 void writeWristText(const IkRequest& r, const WristIkResult& result, std::ostream& text) {
-  text << "Closed-form IK (spherical wrist, Pieper's case): " << ikStatusName(result.status) << ", " << result.count << " solution(s)\n";
+  text << "Closed-form IK (spherical wrist, Pieper's case): " << ikStatusName(result.status) << ", " << result.count
+       << " solution(s)\n";
   for (int k = 0; k < result.count; ++k) {
     const WristIkSolution& s = result.solutions[k];
-    text << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints)) << "] "
-         << s.name() << ": " << describeConfiguration(r.robot, Eigen::VectorXd(s.q)) << '\n';
+    text << "  ["
+         << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(r.robot, s.violated_joints))
+         << "] " << s.name() << ": " << describeConfiguration(r.robot, Eigen::VectorXd(s.q)) << '\n';
   }
   if (result.status != IkStatus::Solved) text << "  " << result.reason << '\n';
 }
@@ -395,17 +411,23 @@ void writeNumericalText(const IkRequest& r, const NumericalIkResult& result, std
   text << "Numerical IK (" << (r.orientation.empty() ? "position only" : "position and orientation")
        << "): " << ikStatusName(result.status) << " after " << result.iterations << " iterations (" << result.attempts
        << " start(s)), residual " << result.residual << '\n';
-  if (result.status == IkStatus::Solved) text << "  [within limits] " << describeConfiguration(r.robot, result.q) << '\n';
-  if (r.wrist) text << "  (one solution; give roll pitch yaw for every closed-form branch)\n";
-  else if (!r.scara) text << "  (one solution; " << r.not_scara << ")\n";
+  if (result.status == IkStatus::Solved)
+    text << "  [within limits] " << describeConfiguration(r.robot, result.q) << '\n';
+  if (r.wrist)
+    text << "  (one solution; give roll pitch yaw for every closed-form branch)\n";
+  else if (!r.scara)
+    text << "  (one solution; " << r.not_scara << ")\n";
 }
 
 std::string ikText(const IkRequest& r, const IkAnswer& answer) {
   std::ostringstream text;
   text << describeRobot(r.robot) << '\n';
-  if (answer.closed_form) writeClosedFormText(r, *answer.closed_form, text);
-  else if (answer.wrist) writeWristText(r, *answer.wrist, text);
-  else writeNumericalText(r, *answer.numerical, text);
+  if (answer.closed_form)
+    writeClosedFormText(r, *answer.closed_form, text);
+  else if (answer.wrist)
+    writeWristText(r, *answer.wrist, text);
+  else
+    writeNumericalText(r, *answer.numerical, text);
   return text.str();
 }
 
@@ -424,7 +446,8 @@ int runIk(const CommandLine& line, std::ostream& out, std::ostream& err) {
 
 namespace {
 /// `kinelab help presets`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kPresetsHelp = "kinelab presets [--json]\n  The built-in robots (assets/robots/*.yaml) and where their numbers come from.\n";
+constexpr const char* kPresetsHelp =
+    "kinelab presets [--json]\n  The built-in robots (assets/robots/*.yaml) and where their numbers come from.\n";
 }  // namespace
 
 int runPresets(const CommandLine& line, std::ostream& out) {
@@ -432,8 +455,10 @@ int runPresets(const CommandLine& line, std::ostream& out) {
   Json json = Json::array();
   for (const std::string& name : presetNames()) {
     const Robot robot = loadRobot(name);
-    if (line.flag("json")) json.push_back({{"name", name}, {"source", robot.source()}});
-    else out << describeRobot(robot) << "\n    source: " << robot.source() << '\n';
+    if (line.flag("json"))
+      json.push_back({{"name", name}, {"source", robot.source()}});
+    else
+      out << describeRobot(robot) << "\n    source: " << robot.source() << '\n';
   }
   if (line.flag("json")) out << jsonText(json) << '\n';
   return 0;
@@ -441,7 +466,8 @@ int runPresets(const CommandLine& line, std::ostream& out) {
 
 namespace {
 /// `kinelab help demo`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kDemoHelp = "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n";
+constexpr const char* kDemoHelp =
+    "kinelab demo\n  Pose, Jacobian and every IK solution of the seed SCARA at a default configuration.\n";
 }  // namespace
 
 int runDemo(const CommandLine& line, std::ostream& out) {

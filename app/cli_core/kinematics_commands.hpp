@@ -17,11 +17,12 @@ struct IkRequest {
   Robot robot;
   std::optional<ScaraGeometry> scara;  ///< the closed form's geometry, for SCARA-shaped robots
   std::string not_scara;               ///< why not, otherwise
-  std::optional<SphericalWristGeometry> wrist;  ///< the closed form's geometry, for spherical-wrist arms (puma560, stanford)
+  std::optional<SphericalWristGeometry>
+      wrist;  ///< the closed form's geometry, for spherical-wrist arms (puma560, stanford)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, base frame
-  std::vector<double> orientation;     ///< rad: the tool angle (SCARA) or roll, pitch, yaw; may be empty
+  std::vector<double> orientation;  ///< rad: the tool angle (SCARA) or roll, pitch, yaw; may be empty
   int max_iterations = NumericalIkOptions{}.max_iterations;
-  bool numerical = false;              ///< the numerical solver (asked for, or no closed form for this target)
+  bool numerical = false;  ///< the numerical solver (asked for, or no closed form for this target)
   bool json = false;
 };
 IkRequest parseIkRequest(const CommandLine& line);

@@ -74,10 +74,10 @@ void checkWritableFolder(const std::string& output) {
 }
 
 const std::vector<std::string>& renderValuedOptions() {
-  static const std::vector<std::string> names = withUrdfOptions({"output", "size", "time", "camera", "projection", "azimuth", "elevation",
-                                              "distance", "target", "q", "show", "hide", "cloud-colour", "cloud-style", "samples",
-                                              "point-size", "frames", "bench", "msaa", "ui-scale", "edit", "video", "fps", "speed",
-                                              "cloud-opacity"});
+  static const std::vector<std::string> names = withUrdfOptions(
+      {"output", "size",     "time", "camera",       "projection",  "azimuth", "elevation",    "distance", "target",
+       "q",      "show",     "hide", "cloud-colour", "cloud-style", "samples", "point-size",   "frames",   "bench",
+       "msaa",   "ui-scale", "edit", "video",        "fps",         "speed",   "cloud-opacity"});
   return names;
 }
 
@@ -91,17 +91,19 @@ void parseVideo(const CommandLine& line, RenderRequest& r) {
     return;
   }
   if (!r.video.ends_with(".mp4")) throw UsageError("--video: the output must be a .mp4 file");
-  if (r.ui || r.frames > 1 || r.bench > 0 || !r.output.empty()) throw UsageError("--video writes the 3-D view's frames: not with -o, --ui, --frames or --bench");
+  if (r.ui || r.frames > 1 || r.bench > 0 || !r.output.empty())
+    throw UsageError("--video writes the 3-D view's frames: not with -o, --ui, --frames or --bench");
   r.fps = static_cast<int>(line.countOption("fps", 30, ranges::kVideoFps));
   r.speed = line.numberOption("speed", 1.0, ranges::kVideoSpeed);
   if (r.width % 2 || r.height % 2)
-    throw UsageError("--size " + std::to_string(r.width) + "x" + std::to_string(r.height) + ": a video's sides must be even (H.264 4:2:0)");
+    throw UsageError("--size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                     ": a video's sides must be even (H.264 4:2:0)");
 }
 
 const std::vector<std::string>& viewOptions() {
-  static const std::vector<std::string> names{"time", "q", "deg", "target", "camera", "projection", "cloud-colour", "cloud-style",
-                                              "azimuth", "elevation", "distance", "show", "hide", "samples", "point-size",
-                                              "cloud-opacity", "fullscreen", "dark"};
+  static const std::vector<std::string> names{
+      "time",      "q",        "deg",  "target", "camera",  "projection", "cloud-colour",  "cloud-style", "azimuth",
+      "elevation", "distance", "show", "hide",   "samples", "point-size", "cloud-opacity", "fullscreen",  "dark"};
   return names;
 }
 
@@ -125,7 +127,8 @@ void parseViewChoices(const CommandLine& line, RenderRequest& r) {
   r.show = viewItems(line, "show");
   r.hide = viewItems(line, "hide");
   if (line.options.count("samples")) r.workspace_samples = line.countOption("samples", 1, ranges::kViewSamples);
-  if (line.options.count("point-size")) r.point_size = static_cast<float>(line.numberOption("point-size", 2.0, ranges::kPointSize));
+  if (line.options.count("point-size"))
+    r.point_size = static_cast<float>(line.numberOption("point-size", 2.0, ranges::kPointSize));
   if (line.options.count("cloud-opacity"))
     r.cloud_opacity = static_cast<float>(line.numberOption("cloud-opacity", 1.0, ranges::kCloudOpacity));
   r.presentation = line.flag("fullscreen");
@@ -134,7 +137,8 @@ void parseViewChoices(const CommandLine& line, RenderRequest& r) {
 
 namespace {
 /// `kinelab help render`, kept beside the options it describes (a CLI test checks it names every one).
-constexpr const char* kRenderHelp = R"(kinelab render SCENE|ROBOT -o out.png|--video out.mp4 [--size 1280x720] [--time T] [--camera orbit|top|side|front]
+constexpr const char* kRenderHelp =
+    R"(kinelab render SCENE|ROBOT -o out.png|--video out.mp4 [--size 1280x720] [--time T] [--camera orbit|top|side|front]
                [--projection perspective|orthographic] [--azimuth DEG] [--elevation DEG] [--distance M] [--target x,y,z]
                [--q q1,q2,..] [--deg] [--show ITEMS] [--hide ITEMS] [--cloud-colour C] [--cloud-style S]
                [--samples N] [--point-size PX] [--cloud-opacity A] [--frames N] [--bench N] [--msaa 1|2|4]
@@ -176,15 +180,18 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   r.bench = static_cast<int>(line.countOption("bench", 0, ranges::kFrames));
   if (r.output.empty() && r.bench == 0 && !line.options.count("video"))
     throw UsageError("'render' needs -o FILE.png (or --video FILE.mp4, or --bench N)");
-  if (!r.output.empty() && !r.output.ends_with(".png")) throw UsageError("-o " + r.output + ": the output must be a .png file");
+  if (!r.output.empty() && !r.output.ends_with(".png"))
+    throw UsageError("-o " + r.output + ": the output must be a .png file");
   if (line.options.count("size")) std::tie(r.width, r.height) = imageSize(line.textOption("size"));
   const std::string msaa = line.textOption("msaa", "4");
-  if (msaa != "1" && msaa != "2" && msaa != "4") throw UsageError("--msaa: expected 1, 2 or 4 samples, got " + quote(msaa));
+  if (msaa != "1" && msaa != "2" && msaa != "4")
+    throw UsageError("--msaa: expected 1, 2 or 4 samples, got " + quote(msaa));
   r.msaa = msaa[0] - '0';
   parseViewChoices(line, r);
   r.frames = static_cast<int>(line.countOption("frames", 1, ranges::kFrames));
   r.ui = line.flag("ui");
-  if (line.options.count("ui-scale")) r.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
+  if (line.options.count("ui-scale"))
+    r.ui_scale = static_cast<float>(line.numberOption("ui-scale", 1.0, ranges::kUiScale));
   if (r.presentation && !r.ui) throw UsageError("--fullscreen (presentation mode) goes with --ui");
   if (r.ui && r.frames > 1) throw UsageError("--ui renders one still or a --bench, not --frames");
   r.edit = line.textOption("edit");
@@ -194,9 +201,9 @@ RenderRequest parseRenderRequest(const CommandLine& line) {
   const int frames = std::max(r.frames, r.bench);
   const double pixels = static_cast<double>(frames) * r.width * r.height;
   if (pixels > ranges::kFramePixels.highest)
-    throw UsageError(std::string(r.bench > 0 ? "--bench " : "--frames ") + std::to_string(frames) + " at " + std::to_string(r.width) +
-                     "x" + std::to_string(r.height) + " is " + countText(pixels) + " pixels; at most " +
-                     countText(ranges::kFramePixels.highest) + " (" +
+    throw UsageError(std::string(r.bench > 0 ? "--bench " : "--frames ") + std::to_string(frames) + " at " +
+                     std::to_string(r.width) + "x" + std::to_string(r.height) + " is " + countText(pixels) +
+                     " pixels; at most " + countText(ranges::kFramePixels.highest) + " (" +
                      countText(std::floor(ranges::kFramePixels.highest / (static_cast<double>(r.width) * r.height))) +
                      " frames at this size)");
   return r;
@@ -207,10 +214,11 @@ int videoFrames(const RenderRequest& r, double duration) {
   const double frames = std::floor(duration / r.speed * r.fps + 1e-9) + 1.0;
   const double pixels = frames * r.width * r.height;
   if (frames > ranges::kVideoFrames.highest || pixels > ranges::kVideoPixels.highest)
-    throw UsageError("--video: " + countText(frames) + " frames of " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                     " (a " + countText(duration) + " s run at --speed " + countText(r.speed) + " and --fps " + std::to_string(r.fps) +
-                     "); at most " + countText(ranges::kVideoFrames.highest) + " frames and " + countText(ranges::kVideoPixels.highest) +
-                     " pixels: raise --speed or lower --fps or --size");
+    throw UsageError("--video: " + countText(frames) + " frames of " + std::to_string(r.width) + "x" +
+                     std::to_string(r.height) + " (a " + countText(duration) + " s run at --speed " +
+                     countText(r.speed) + " and --fps " + std::to_string(r.fps) + "); at most " +
+                     countText(ranges::kVideoFrames.highest) + " frames and " +
+                     countText(ranges::kVideoPixels.highest) + " pixels: raise --speed or lower --fps or --size");
   return static_cast<int>(frames);
 }
 

@@ -16,7 +16,8 @@ UrdfOptions urdfOptions(const CommandLine& line) {
 }
 
 Robot robotArgument(const CommandLine& line) {
-  if (line.positional.empty()) throw UsageError("'" + line.command + "' needs a ROBOT (a preset name, a robot file or a URDF file)");
+  if (line.positional.empty())
+    throw UsageError("'" + line.command + "' needs a ROBOT (a preset name, a robot file or a URDF file)");
   return loadRobot(line.positional[0], urdfOptions(line));
 }
 

@@ -17,8 +17,10 @@ namespace {
 std::string fixed(double v, int width = 10, int precision = 6) {
   v = withoutNegativeZero(v, precision);
   char buffer[48];  // "%.*e" of any double with precision <= 17 fits, as does "%.6f" below 1e15
-  if (std::isfinite(v) && std::abs(v) < 1e9) std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
-  else std::snprintf(buffer, sizeof buffer, "%.*e", precision, v);
+  if (std::isfinite(v) && std::abs(v) < 1e9)
+    std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.*e", precision, v);
   const std::string text = buffer;
   return text.size() >= static_cast<std::size_t>(width) ? text : std::string(width - text.size(), ' ') + text;
 }
@@ -52,7 +54,8 @@ std::string describeConfiguration(const Robot& robot, const Eigen::VectorXd& q) 
 std::string describeRobot(const Robot& robot) {
   std::ostringstream out;
   out << robot.name() << ": " << robot.dof() << " joints (";
-  for (int i = 0; i < robot.dof(); ++i) out << (i ? ", " : "") << robot.joints()[i].name << ' ' << jointTypeName(robot.joints()[i].type);
+  for (int i = 0; i < robot.dof(); ++i)
+    out << (i ? ", " : "") << robot.joints()[i].name << ' ' << jointTypeName(robot.joints()[i].type);
   out << "), described by ";
   switch (robot.primary()) {
     case DescriptionKind::DenavitHartenberg:
@@ -66,7 +69,8 @@ std::string describeRobot(const Robot& robot) {
 
 std::string rangesTable() {
   std::ostringstream out;
-  out << "kinelab help ranges\n  Every number Kinelab takes is checked against its range, whether it comes from a robot or\n"
+  out << "kinelab help ranges\n  Every number Kinelab takes is checked against its range, whether it comes from a "
+         "robot or\n"
       << "  scene file, the command line or the app, and refused with the range in the message.\n";
   for (const NumberRange* range : ranges::kAll) {
     out << "  " << range->what << ": " << rangeText(*range) << "\n      (" << range->where << ")\n";
@@ -81,7 +85,8 @@ void printPose(std::ostream& out, const Eigen::Isometry3d& pose) {
   printMatrix(out, pose.matrix());
   out << "Position [m]: x = " << fixed(p.x(), 0) << ", y = " << fixed(p.y(), 0) << ", z = " << fixed(p.z(), 0) << '\n';
   const EulerAngles zyz = zyzFromRotation(R);
-  out << "ZYZ Euler: phi = " << deg(zyz.first) << ", theta = " << deg(zyz.second) << ", psi = " << deg(zyz.third) << '\n';
+  out << "ZYZ Euler: phi = " << deg(zyz.first) << ", theta = " << deg(zyz.second) << ", psi = " << deg(zyz.third)
+      << '\n';
   if (zyz.singular) out << "  note: " << zyz.note << '\n';
   const EulerAngles rpy = rpyFromRotation(R);
   out << "Roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll)): roll = " << deg(rpy.first) << ", pitch = " << deg(rpy.second)

@@ -39,8 +39,9 @@ int axisFor(plot::Figure& figure, const ColumnMeaning& meaning, bool log_scale, 
     return static_cast<int>(k);
   }
   if (figure.axes.size() == 2)
-    throw std::invalid_argument("a plot has at most two units: '" + column + "' in " + (meaning.unit.empty() ? "no unit" : meaning.unit) +
-                                " comes after " + figure.axes[0].unit + " and " + figure.axes[1].unit);
+    throw std::invalid_argument("a plot has at most two units: '" + column + "' in " +
+                                (meaning.unit.empty() ? "no unit" : meaning.unit) + " comes after " +
+                                figure.axes[0].unit + " and " + figure.axes[1].unit);
   figure.axes.push_back({meaning.quantity, meaning.unit, log_scale});
   return static_cast<int>(figure.axes.size()) - 1;
 }
@@ -58,7 +59,8 @@ std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robo
   }
   if (column == "err_norm") return ColumnMeaning{"position error", "m"};
   if (column == "err_x" || column == "err_y" || column == "err_z") return ColumnMeaning{"position error", "m"};
-  if (column == "err_rx" || column == "err_ry" || column == "err_rz") return ColumnMeaning{"orientation error", "deg", kDegreesPerRadian};
+  if (column == "err_rx" || column == "err_ry" || column == "err_rz")
+    return ColumnMeaning{"orientation error", "deg", kDegreesPerRadian};
   for (const char* p : {"x", "y", "z", "x_d", "y_d", "z_d"})
     if (column == p) return ColumnMeaning{"tool position", "m"};
   for (const char* p : {"roll", "pitch", "yaw", "roll_d", "pitch_d", "yaw_d"})
@@ -68,35 +70,43 @@ std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robo
   return std::nullopt;
 }
 
-plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vector<std::string>& columns, bool log_scale) {
+plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vector<std::string>& columns,
+                        bool log_scale) {
   plot::Figure figure;
   const auto time = columnValues(log, 0, 1.0);
   for (std::size_t k = 0; k < columns.size(); ++k) {
     const std::string& name = columns[k];
     const int column = log.column(name);
     const std::optional<ColumnMeaning> meaning = columnMeaning(name, robot);
-    if (column <= 0 || !meaning) throw std::invalid_argument("this run has no series '" + name + "'; it has " + knownColumns(log));
+    if (column <= 0 || !meaning)
+      throw std::invalid_argument("this run has no series '" + name + "'; it has " + knownColumns(log));
     const int axis = axisFor(figure, *meaning, log_scale, name);
     const plot::Rgba colour = plot::seriesColour(static_cast<int>(k));
     figure.series.push_back({name, colour, time, columnValues(log, column, meaning->factor), axis, true});
     const int joint = jointNamed(robot, name);
     if (joint >= 0) {
       const Joint& j = robot.joints()[joint];
-      if (!j.continuous && j.upper - j.lower < 1e3) figure.bands.push_back({j.lower * meaning->factor, j.upper * meaning->factor, axis, colour});
+      if (!j.continuous && j.upper - j.lower < 1e3)
+        figure.bands.push_back({j.lower * meaning->factor, j.upper * meaning->factor, axis, colour});
     }
   }
   return figure;
 }
 
-void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column, const std::string& label) {
+void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column,
+                   const std::string& label) {
   const int index = log.column(column);
   const std::optional<ColumnMeaning> meaning = columnMeaning(column, robot);
   if (index <= 0 || !meaning) return;
   int axis = 0;
   for (const plot::Series& s : figure.series)
     if (s.name == column) axis = s.axis;
-  figure.series.push_back({column + " (" + label + ")", {150, 150, 150, 255}, columnValues(log, 0, 1.0),
-                           columnValues(log, index, meaning->factor), axis, true});
+  figure.series.push_back({column + " (" + label + ")",
+                           {150, 150, 150, 255},
+                           columnValues(log, 0, 1.0),
+                           columnValues(log, index, meaning->factor),
+                           axis,
+                           true});
 }
 
 std::string runNote(const ClikResult& run) {
@@ -104,7 +114,8 @@ std::string runNote(const ClikResult& run) {
   if (run.diverged) return "diverged";
   if (!run.violations.empty()) {
     char text[160];
-    std::snprintf(text, sizeof text, "%zu joint(s) left their limits (first at t = %.3g s): CLIK does not clamp, the arm shows it",
+    std::snprintf(text, sizeof text,
+                  "%zu joint(s) left their limits (first at t = %.3g s): CLIK does not clamp, the arm shows it",
                   run.violations.size(), run.violations.front().first_time);
     return text;
   }
@@ -119,7 +130,8 @@ std::vector<std::string> tabColumns(PlotTab tab, const ClikLog& log, const Robot
   switch (tab) {
     case PlotTab::Error: addIfLogged("err_norm"); break;
     case PlotTab::ErrorComponents:
-      for (const char* c : {"err_x", "err_y", "err_z", "err_rx", "err_ry", "err_rz"}) addIfLogged(c);  // m left, deg right
+      for (const char* c : {"err_x", "err_y", "err_z", "err_rx", "err_ry", "err_rz"})
+        addIfLogged(c);  // m left, deg right
       break;
     case PlotTab::Joints:
       for (const Joint& j : robot.joints()) addIfLogged(j.name);

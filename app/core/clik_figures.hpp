@@ -27,11 +27,13 @@ std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robo
 /// order; revolute joints in deg, prismatic in m; a joint's limits as a band in its colour.
 /// `log_scale` makes every axis logarithmic. Throws std::invalid_argument naming a column the log
 /// does not have (with the ones it has), or a third unit.
-plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vector<std::string>& columns, bool log_scale = false);
+plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vector<std::string>& columns,
+                        bool log_scale = false);
 
 /// Adds `log`'s `column` to `figure` as a faint comparison series named "NAME (label)", on the
 /// axis of the figure's series of that column.
-void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column, const std::string& label);
+void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column,
+                   const std::string& label);
 
 /// What the plot should say about a run that diverged, stopped early or left its joint limits
 /// (empty for a clean run), e.g. "diverged: the position error 5.2 m exceeds ... at t = 0.42 s".

@@ -8,7 +8,7 @@ namespace kinelab {
 std::optional<DerivedTable> deriveTable(const Robot& robot) {
   if (robot.dh()) return std::nullopt;
   DerivedTable table;
-  table.origin = robot.source().starts_with("URDF ") ? "derived from URDF"
+  table.origin = robot.source().starts_with("URDF ")          ? "derived from URDF"
                  : robot.primary() == DescriptionKind::Screws ? "derived from the screw axes"
                                                               : "derived from the elementary transforms";
   try {

@@ -33,7 +33,8 @@ class DocumentHistory {
     std::string label;
   };
   /// Takes the last step of `from` and keeps `current` at the end of `to`.
-  std::shared_ptr<const SceneDocument> step(std::deque<Step>& from, std::deque<Step>& to, std::shared_ptr<const SceneDocument> current);
+  std::shared_ptr<const SceneDocument> step(std::deque<Step>& from, std::deque<Step>& to,
+                                            std::shared_ptr<const SceneDocument> current);
   std::deque<Step> undo_, redo_;
   bool extendable_ = false;  ///< the last step was recorded here (no undo or redo since): a drag may extend it
 };

@@ -19,7 +19,8 @@ std::string formatNumber(double value) {
 }
 
 void addBoxCorners(const Eigen::AlignedBox3d& box, std::vector<Eigen::Vector3d>& points) {
-  for (int corner = 0; corner < 8; ++corner) points.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+  for (int corner = 0; corner < 8; ++corner)
+    points.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
 }
 
 /// The arm's frame origins with room for the procedural bodies around them, the tool, the meshes.
@@ -27,12 +28,14 @@ void addArmPoints(const SceneResults& r, const Eigen::VectorXd& q, std::vector<E
   const Robot& robot = r.document->robot;
   const FrameSet frames = linkFrames(robot, q);
   const Eigen::Vector3d pad = Eigen::Vector3d::Constant(0.06 * armScale(robot));
-  for (const Eigen::Isometry3d& frame : frames.link) addBoxCorners(Eigen::AlignedBox3d(frame.translation() - pad, frame.translation() + pad), points);
+  for (const Eigen::Isometry3d& frame : frames.link)
+    addBoxCorners(Eigen::AlignedBox3d(frame.translation() - pad, frame.translation() + pad), points);
   points.push_back(frames.tool.translation());
   if (!r.link_meshes) return;
   for (const LinkMesh& mesh : *r.link_meshes) {
     const Eigen::Matrix4d world_T_mesh = frames.link[mesh.link].matrix() * mesh.link_T_mesh.cast<double>();
-    for (const Eigen::Vector3f& v : mesh.mesh->positions) points.push_back((world_T_mesh * v.cast<double>().homogeneous()).head<3>());
+    for (const Eigen::Vector3f& v : mesh.mesh->positions)
+      points.push_back((world_T_mesh * v.cast<double>().homogeneous()).head<3>());
   }
 }
 
@@ -62,15 +65,18 @@ std::vector<Eigen::Vector3d> contentPoints(const SceneResults& r, const ViewStat
   if (shown[ViewItem::Ellipsoid]) {
     const Eigen::Matrix4d ellipsoid = ellipsoidTransform(d.robot, q);
     for (int axis = 0; axis < 3; ++axis)
-      for (double side : {-1.0, 1.0}) points.push_back((ellipsoid * (side * Eigen::Vector3d::Unit(axis)).homogeneous()).head<3>());
+      for (double side : {-1.0, 1.0})
+        points.push_back((ellipsoid * (side * Eigen::Vector3d::Unit(axis)).homogeneous()).head<3>());
   }
   if (d.motion && shown[ViewItem::Path])
-    for (int k = 0; k <= 200; ++k) points.push_back(d.motion->path.sample(d.motion->path.duration() * k / 200).position);
+    for (int k = 0; k <= 200; ++k)
+      points.push_back(d.motion->path.sample(d.motion->path.duration() * k / 200).position);
   if (d.motion && shown[ViewItem::Obstacles])
     for (const SphereObstacle& o : d.motion->clik.obstacles)
       for (int axis = 0; axis < 3; ++axis)
         for (double side : {-1.0, 1.0}) points.push_back(o.centre + side * o.radius * Eigen::Vector3d::Unit(axis));
-  if (r.workspace && shown[ViewItem::Workspace]) addBoxCorners(Eigen::AlignedBox3d(r.workspace->box_min, r.workspace->box_max), points);
+  if (r.workspace && shown[ViewItem::Workspace])
+    addBoxCorners(Eigen::AlignedBox3d(r.workspace->box_min, r.workspace->box_max), points);
   return points;
 }
 
@@ -103,7 +109,8 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
       if (segment.kind == SegmentKind::ThreePointArc) content.via_points.push_back(segment.via);
     content.obstacles = &d.motion->clik.obstacles;
   }
-  content.workspace_points = detail == SceneDetail::Preview && r.workspace_preview ? r.workspace_preview : r.workspace_points;
+  content.workspace_points =
+      detail == SceneDetail::Preview && r.workspace_preview ? r.workspace_preview : r.workspace_points;
   content.workspace_surface = r.workspace_surface;
   content.reach = r.reach;
   if (view.jogging) content.target = view.target;

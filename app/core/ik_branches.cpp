@@ -37,7 +37,8 @@ std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget
   if (const std::optional<ScaraGeometry> scara = ScaraGeometry::fromRobot(robot)) {
     const ScaraIkResult result = solveScaraIk(robot, *scara, {target.position, target.heading});
     IkBranches out = fromResult(result);
-    for (int k = 0; k < result.count; ++k) out.branches[k].name = result.solutions[k].elbow == Elbow::Negative ? "q2 < 0 elbow" : "q2 >= 0 elbow";
+    for (int k = 0; k < result.count; ++k)
+      out.branches[k].name = result.solutions[k].elbow == Elbow::Negative ? "q2 < 0 elbow" : "q2 >= 0 elbow";
     return out;
   }
   if (const std::optional<SphericalWristGeometry> wrist = SphericalWristGeometry::fromRobot(robot)) {
@@ -60,7 +61,9 @@ JogTarget jogTargetAt(const Eigen::Isometry3d& pose) {
 Eigen::Isometry3d targetPose(const Robot& robot, const JogTarget& target, const Eigen::Matrix3d& tool_now) {
   Eigen::Isometry3d pose = rpyPose(target);
   if (ScaraGeometry::fromRobot(robot))
-    pose.linear() = Eigen::AngleAxisd(target.heading - toolHeading(tool_now), Eigen::Vector3d::UnitZ()).toRotationMatrix() * tool_now;
+    pose.linear() =
+        Eigen::AngleAxisd(target.heading - toolHeading(tool_now), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        tool_now;
   return pose;
 }
 

@@ -35,8 +35,10 @@ TaskSelection trackableComponents(const Robot& robot) {
       lu.setThreshold(1e-9);
       best = std::max(best, static_cast<int>(lu.rank()));
     }
-    if (best > rank) rank = best;
-    else chosen[c] = false;
+    if (best > rank)
+      rank = best;
+    else
+      chosen[c] = false;
   }
   return chosen;
 }
@@ -53,8 +55,11 @@ SceneMotion newPathAt(const Robot& robot, const Eigen::VectorXd& q) {
     if (ScaraGeometry::fromRobot(robot)) plan.tool_angles.push_back(toolHeading(tool.linear()));
   }
   // Sideways about the base: for a planar arm that stays in its plane, for others at the same height.
-  const Eigen::Vector3d radial(tool.translation().x() - robot.base().translation().x(), tool.translation().y() - robot.base().translation().y(), 0.0);
-  const Eigen::Vector3d sideways = radial.norm() > 1e-6 ? Eigen::Vector3d(Eigen::Vector3d::UnitZ().cross(radial).normalized()) : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d radial(tool.translation().x() - robot.base().translation().x(),
+                               tool.translation().y() - robot.base().translation().y(), 0.0);
+  const Eigen::Vector3d sideways = radial.norm() > 1e-6
+                                       ? Eigen::Vector3d(Eigen::Vector3d::UnitZ().cross(radial).normalized())
+                                       : Eigen::Vector3d::UnitY();
   const double step = std::clamp(0.2 * radial.norm(), 0.02, 0.2);
   appendWaypoint(plan, tool.translation() + step * sideways, std::nullopt);
   SceneMotion motion;
@@ -67,7 +72,8 @@ SceneMotion newPathAt(const Robot& robot, const Eigen::VectorXd& q) {
   return motion;
 }
 
-void appendWaypoint(PathPlan& plan, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool, double duration) {
+void appendWaypoint(PathPlan& plan, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool,
+                    double duration) {
   if (!plan.waypoints.empty()) {
     SegmentPlan line;
     line.duration = duration;
@@ -81,7 +87,8 @@ void appendWaypoint(PathPlan& plan, const Eigen::Vector3d& point, const std::opt
     const double last = plan.tool_angles.back();
     plan.tool_angles.push_back(last + wrapToPi(toolHeading(rotation) - last));
     // The heading alone: the rotation is the last one turned about z (a SCARA's tool cannot tilt).
-    plan.rotations.push_back(Eigen::AngleAxisd(plan.tool_angles.back() - last, Eigen::Vector3d::UnitZ()) * plan.rotations.back());
+    plan.rotations.push_back(Eigen::AngleAxisd(plan.tool_angles.back() - last, Eigen::Vector3d::UnitZ()) *
+                             plan.rotations.back());
     return;
   }
   plan.rotations.push_back(rotation);
@@ -105,7 +112,8 @@ void setToolAngle(PathPlan& plan, std::size_t i, double angle) {
 }
 
 std::optional<Eigen::Vector3d> pointInViewPlane(const Eigen::Matrix4f& view_projection, const Eigen::Vector2f& ndc,
-                                                const Eigen::Vector3d& camera_forward, const Eigen::Vector3d& on_plane) {
+                                                const Eigen::Vector3d& camera_forward,
+                                                const Eigen::Vector3d& on_plane) {
   const Eigen::Matrix4f inverse = view_projection.inverse();
   const auto unproject = [&](float depth) {
     const Eigen::Vector4f p = inverse * Eigen::Vector4f(ndc.x(), ndc.y(), depth, 1.0f);

@@ -26,7 +26,8 @@ SceneMotion newPathAt(const Robot& robot, const Eigen::VectorXd& q);
 /// Appends a waypoint with a `duration` s quintic line from the last one. Its orientation, when
 /// the plan has them: `tool` (the tool's rotation; a SCARA's tool angle unwrapped to within half a
 /// turn of the last waypoint's), or the last waypoint's held when none is given.
-void appendWaypoint(PathPlan& plan, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool, double duration = 5.0);
+void appendWaypoint(PathPlan& plan, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool,
+                    double duration = 5.0);
 
 /// Sets waypoint i's orientation (roll, pitch, yaw, rad); a SCARA's tool angle from its heading.
 void setWaypointOrientation(PathPlan& plan, std::size_t i, const Eigen::Matrix3d& rotation);

@@ -19,7 +19,8 @@ namespace {
 
 DocumentStamps freshStamps() {
   DocumentStamps stamps;
-  for (std::uint64_t* stamp : {&stamps.robot, &stamps.path, &stamps.clik, &stamps.workspace, &stamps.loaded}) *stamp = freshStamp();
+  for (std::uint64_t* stamp : {&stamps.robot, &stamps.path, &stamps.clik, &stamps.workspace, &stamps.loaded})
+    *stamp = freshStamp();
   return stamps;
 }
 
@@ -44,12 +45,16 @@ SceneDocument loadDocument(const std::string& name_or_path, const UrdfOptions& u
   }
   const bool file = std::filesystem::is_regular_file(name_or_path);
   std::string reference = file ? std::filesystem::absolute(name_or_path).lexically_normal().string() : name_or_path;
-  SceneDocument document{{loaded->name(), "", std::move(*loaded), std::move(reference), urdf.tip, std::nullopt, {}}, freshStamps()};
-  document.display.options[ViewItem::Path] = document.display.options[ViewItem::Trace] = document.display.options[ViewItem::Waypoints] = false;
+  SceneDocument document{{loaded->name(), "", std::move(*loaded), std::move(reference), urdf.tip, std::nullopt, {}},
+                         freshStamps()};
+  document.display.options[ViewItem::Path] = document.display.options[ViewItem::Trace] =
+      document.display.options[ViewItem::Waypoints] = false;
   return document;
 }
 
-double documentDuration(const SceneDocument& document) { return document.motion ? document.motion->path.duration() : 0.0; }
+double documentDuration(const SceneDocument& document) {
+  return document.motion ? document.motion->path.duration() : 0.0;
+}
 
 Eigen::VectorXd restConfiguration(const SceneDocument& document) {
   return document.motion ? document.motion->initial_q : zeroWithinLimits(document.robot);

@@ -60,12 +60,14 @@ void linkMeshes(const SceneDocument& d, const SceneResults* previous, SceneResul
   } else if (same_load) {
     r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot, previous->link_meshes.get()));
   } else if (d.display.options[ViewItem::Meshes] && !d.robot.visuals().empty()) {
-    computePart(r.problems, [&] { r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot)); });
+    computePart(r.problems,
+                [&] { r.link_meshes = std::make_shared<const std::vector<LinkMesh>>(loadLinkMeshes(d.robot)); });
   }
 }
 
 /// The parts that do not depend on the run: meshes, feasibility, workspace, reach.
-void computeSideParts(const SceneDocument& d, const SceneResults* previous, SceneResults& r, const ComputeOptions& compute) {
+void computeSideParts(const SceneDocument& d, const SceneResults* previous, SceneResults& r,
+                      const ComputeOptions& compute) {
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
   const bool same_robot = before && before->robot == d.stamps.robot;
   linkMeshes(d, previous, r);
@@ -80,7 +82,8 @@ void computeSideParts(const SceneDocument& d, const SceneResults* previous, Scen
       r.feasibility = previous->feasibility;
     } else {
       computePart(r.problems, [&] {
-        r.feasibility = std::make_shared<const PathFeasibility>(checkPathFeasibility(d.robot, d.motion->path, 0.05, compute.cancel));
+        r.feasibility = std::make_shared<const PathFeasibility>(
+            checkPathFeasibility(d.robot, d.motion->path, 0.05, compute.cancel));
       });
     }
   }
@@ -92,8 +95,10 @@ void computeSideParts(const SceneDocument& d, const SceneResults* previous, Scen
   } else if (d.display.options[ViewItem::Workspace]) {
     computePart(r.problems, [&] { computeWorkspace(d, r, compute); });
   }
-  if (same_robot && previous->workspace == r.workspace) r.reach = previous->reach;
-  else r.reach = reachBox(d.robot, r.workspace.get());
+  if (same_robot && previous->workspace == r.workspace)
+    r.reach = previous->reach;
+  else
+    r.reach = reachBox(d.robot, r.workspace.get());
 }
 
 }  // namespace
@@ -105,7 +110,8 @@ SceneResults computeResults(std::shared_ptr<const SceneDocument> document, const
   r.document = std::move(document);
   const SceneDocument& d = *r.document;
   const DocumentStamps* before = previous ? &previous->document->stamps : nullptr;
-  const bool same_run = before && before->robot == d.stamps.robot && before->path == d.stamps.path && before->clik == d.stamps.clik;
+  const bool same_run =
+      before && before->robot == d.stamps.robot && before->path == d.stamps.path && before->clik == d.stamps.clik;
   if (same_run && previous->run) {
     r.run = previous->run;
     computeSideParts(d, previous, r, compute);

@@ -19,15 +19,16 @@ struct SceneResults {
   /// Unique to these results (freshStamp): caches of what is drawn from them key on it, never on
   /// their address, which a later set may reuse.
   std::uint64_t stamp = 0;
-  std::shared_ptr<const SceneDocument> document;  ///< what they were computed from
+  std::shared_ptr<const SceneDocument> document;             ///< what they were computed from
   std::shared_ptr<const std::vector<LinkMesh>> link_meshes;  ///< null: not loaded (hidden, or none)
   std::shared_ptr<const PathFeasibility> feasibility;
   std::shared_ptr<const ClikResult> run;
   std::shared_ptr<const WorkspaceCloud> workspace;
   std::shared_ptr<const PointCloudData> workspace_points;  ///< the points and boundary styles
-  std::shared_ptr<const PointCloudData> workspace_preview; ///< every kPreviewStride-th of them, for the frames of a drag
-  std::shared_ptr<const TriangleMesh> workspace_surface;   ///< the surface style
-  Eigen::AlignedBox3d reach;  ///< for framing and the floor grid
+  std::shared_ptr<const PointCloudData>
+      workspace_preview;                                  ///< every kPreviewStride-th of them, for the frames of a drag
+  std::shared_ptr<const TriangleMesh> workspace_surface;  ///< the surface style
+  Eigen::AlignedBox3d reach;                              ///< for framing and the floor grid
   /// A robot without a D-H table of its own: one derived for the Robot panel (null otherwise).
   std::shared_ptr<const DerivedTable> derived_table;
   /// Why parts could not be computed (an unreadable mesh file, a workspace too large to sample),

@@ -31,16 +31,16 @@ struct RenderRequest {
   std::optional<long> workspace_samples;
   std::optional<float> point_size;
   std::optional<float> cloud_opacity;
-  int frames = 1;  ///< an image sequence over the run
-  std::string video;  ///< an H.264 MP4 of the run here instead of images
-  int fps = 30;       ///< video frames per second
+  int frames = 1;      ///< an image sequence over the run
+  std::string video;   ///< an H.264 MP4 of the run here instead of images
+  int fps = 30;        ///< video frames per second
   double speed = 1.0;  ///< run seconds per video second
-  int bench = 0;   ///< render this many frames and report frame times instead of writing images
-  bool ui = false;  ///< the interactive app's whole frame, panels included
+  int bench = 0;       ///< render this many frames and report frame times instead of writing images
+  bool ui = false;     ///< the interactive app's whole frame, panels included
   float ui_scale = 1.0f;
   bool presentation = false;  ///< with ui: the app in presentation mode (--fullscreen)
   bool dark = false;          ///< the dark theme (--dark): the view's surroundings, and the panels with ui
-  std::string edit;  ///< with --ui --bench: "dh" or "gain", changed every frame
+  std::string edit;           ///< with --ui --bench: "dh" or "gain", changed every frame
 };
 
 /// The request's choices over a loaded document's display settings (camera, view items, cloud) and

@@ -26,7 +26,8 @@ constexpr float kPresentationText = 1.6f;  // the view's caption and labels in p
 void fixedWindow(const char* name, const PaneBox& box, ImGuiWindowFlags flags = 0) {
   ImGui::SetNextWindowPos(ImVec2(box.x, box.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
-  ImGui::Begin(name, nullptr, flags | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin(name, nullptr,
+               flags | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("scene or robot").x - ImGui::GetStyle().ItemInnerSpacing.x);
 }
 
@@ -42,12 +43,15 @@ std::optional<float> splitter(const char* id, const PaneBox& box, bool vertical)
   ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
-  ImGui::Begin(id, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoScrollbar);
+  ImGui::Begin(id, nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoScrollbar);
   ImGui::InvisibleButton(id, ImVec2(box.width, box.height));
   const bool hovered = ImGui::IsItemHovered() || ImGui::IsItemActive();
   if (hovered) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
-  const ImU32 colour = ImGui::GetColorU32(ImGui::IsItemActive() ? ImGuiCol_SeparatorActive : hovered ? ImGuiCol_SeparatorHovered : ImGuiCol_Separator);
+  const ImU32 colour = ImGui::GetColorU32(ImGui::IsItemActive() ? ImGuiCol_SeparatorActive
+                                          : hovered             ? ImGuiCol_SeparatorHovered
+                                                                : ImGuiCol_Separator);
   ImGui::GetWindowDrawList()->AddRectFilled(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), colour);
   const bool dragged = ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f);
   ImGui::End();
@@ -79,24 +83,29 @@ AppFrame::AppFrame(Platform& platform, GLFWwindow* window, const UiSettings& set
 PaneRequest AppFrame::paneRequest(const AppState& state, float width, float height) const {
   // One line: the font's height with the frame padding above and below (ImGui's frame height).
   const float font = ImGui::GetIO().Fonts->Fonts.empty() ? 16.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize;
-  const bool has_run = state.open.results ? state.open.results->run != nullptr : !state.open.document || state.open.document->motion.has_value();
+  const bool has_run = state.open.results ? state.open.results->run != nullptr
+                                          : !state.open.document || state.open.document->motion.has_value();
   return {width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation};
 }
 
 double AppFrame::viewportAspect(const AppState& state) const {
   const FramebufferSize size = platform_.framebufferSize();
-  const PaneBox view =
-      layoutPanes(state.settings.panes, paneRequest(state, static_cast<float>(size.width), static_cast<float>(size.height))).view;
+  const PaneBox view = layoutPanes(state.settings.panes,
+                                   paneRequest(state, static_cast<float>(size.width), static_cast<float>(size.height)))
+                           .view;
   return view.width > 1.0f && view.height > 1.0f ? view.width / view.height : 16.0 / 9.0;
 }
 
 namespace {
 
 /// Where the world point `p` shows in the view at (x, y), width x height window pixels.
-Eigen::Vector2f viewportPixel(const Camera& camera, const Eigen::Vector3d& p, float x, float y, float width, float height) {
+Eigen::Vector2f viewportPixel(const Camera& camera, const Eigen::Vector3d& p, float x, float y, float width,
+                              float height) {
   const double aspect = width / std::max(height, 1.0f);
-  const Eigen::Vector4f clip = projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera) * p.cast<float>().homogeneous();
-  return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width, y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
+  const Eigen::Vector4f clip =
+      projectionMatrix(camera, aspect, 10.0) * viewMatrix(camera) * p.cast<float>().homogeneous();
+  return Eigen::Vector2f(x + (clip.x() / clip.w() + 1.0f) / 2.0f * width,
+                         y + (1.0f - clip.y() / clip.w()) / 2.0f * height);
 }
 
 /// The draggable points of the path: its waypoints, then the via points of its three-point arcs.
@@ -122,23 +131,28 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
       if ((toScreen(point) - mouse).norm() < 10.0f * state.settings.ui_scale) state.panels.dragged = handle;
     if (!state.panels.dragged && io.KeyShift) {
       const Eigen::Vector2f ndc(2.0f * (mouse.x() - x) / width - 1.0f, 1.0f - 2.0f * (mouse.y() - y) / height);
-      const Eigen::Matrix4f view_projection = projectionMatrix(camera, width / std::max(height, 1.0f), 10.0) * viewMatrix(camera);
+      const Eigen::Matrix4f view_projection =
+          projectionMatrix(camera, width / std::max(height, 1.0f), 10.0) * viewMatrix(camera);
       if (const auto point = pointInViewPlane(view_projection, ndc, cameraPose(camera).forward, plan.waypoints.back()))
         addWaypoint(state, *point, std::nullopt);
       return true;  // the click was the waypoint's, not the camera's
     }
   }
-  if (state.panels.dragged && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+  if (state.panels.dragged && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+      (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
     const CameraPose pose = cameraPose(camera);
     const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
-    const Eigen::Vector3d move = metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
+    const Eigen::Vector3d move =
+        metres_per_pixel * (io.MouseDelta.x * pose.forward.cross(pose.up) - io.MouseDelta.y * pose.up);
     const bool continuing = !ImGui::IsMouseClicked(ImGuiMouseButton_Left);
     const std::size_t i = state.panels.dragged->index;
     if (!state.panels.dragged->via) {
       moveWaypoint(state, i, plan.waypoints[i] + move, continuing);
     } else {
       const Eigen::Vector3d via = plan.segments[i].via + move;
-      editPath(state, "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1), [&](PathPlan& p) { p.segments.at(i).via = via; }, continuing);
+      editPath(
+          state, "segment P" + std::to_string(i) + "-P" + std::to_string(i + 1),
+          [&](PathPlan& p) { p.segments.at(i).via = via; }, continuing);
     }
   }
   return state.panels.dragged.has_value();
@@ -182,7 +196,8 @@ void handleKeys(AppState& state) {
       state.view.jogging = false;
     }
     if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) queueScreenshot(state, ActionKind::Screenshot);
-    if (state.presentation && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) state.presentation = false;
+    if (state.presentation && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))
+      state.presentation = false;
   }
   // F11 from anywhere: the GLFW backend indexes keys by GLFW's codes.
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) state.presentation = !state.presentation;
@@ -209,10 +224,12 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
       state.hooks.places["view origin"] = {origin.x(), origin.y(), origin.x(), origin.y()};
     }
   }
-  const bool inside = io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
+  const bool inside =
+      io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
   const bool mouse_here = !io.WantCaptureMouse && inside;
   bool dragging = false;
-  if (mouse_here && state.view.camera.view != ViewKind::Orbit && state.open.draft.motion) dragging = dragWaypoints(state, x, y, width, height);
+  if (mouse_here && state.view.camera.view != ViewKind::Orbit && state.open.draft.motion)
+    dragging = dragWaypoints(state, x, y, width, height);
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) state.panels.dragged.reset();
   // A click in the view takes the keyboard back from the panels (view keys, space to play).
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
@@ -235,9 +252,18 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
     draft_warm_ = false;
   }
   const ViewState& view = state.view;
-  const ViewKey key{state.open.results->stamp, state.open.results->document->stamps.loaded, view.camera, view.time, view.jogging,
-                    view.jogging ? view.pose : Eigen::VectorXd(), view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
-                    view.text_scale, view.dark, view.picture, width, height};
+  const ViewKey key{state.open.results->stamp,
+                    state.open.results->document->stamps.loaded,
+                    view.camera,
+                    view.time,
+                    view.jogging,
+                    view.jogging ? view.pose : Eigen::VectorXd(),
+                    view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
+                    view.text_scale,
+                    view.dark,
+                    view.picture,
+                    width,
+                    height};
   // A draft when something other than the time changed in the scene already shown (an edit's
   // results, the camera, the jog pose); a newly loaded scene is drawn in full at once.
   ViewKey same_time = drawn_;
@@ -293,7 +319,8 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
   ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().WindowPadding.x, 0.0f));
   ImGui::Begin("status", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoScrollbar);
   if (state.hooks.show_timings) {
     ImGui::TextDisabled("frame %5.1f ms | results %5.1f ms |", frame_ms_, state.open.worker.lastComputeMs());
     ImGui::SameLine();
@@ -303,15 +330,18 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
     ImGui::TextDisabled("recomputing...");
     ImGui::SameLine();
   }
-  if (state.status_severity == Severity::Info) ImGui::TextUnformatted(state.status.c_str());
-  else ImGui::TextColored(severityColour(state.status_severity, state.settings.light_theme), "%s", state.status.c_str());
+  if (state.status_severity == Severity::Info)
+    ImGui::TextUnformatted(state.status.c_str());
+  else
+    ImGui::TextColored(severityColour(state.status_severity, state.settings.light_theme), "%s", state.status.c_str());
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.status.c_str());
   ImGui::End();
   ImGui::PopStyleVar();
 }
 
 Image AppFrame::screenshot(const AppState& state, ActionKind kind) const {
-  if (kind == ActionKind::ViewScreenshot) return cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]);
+  if (kind == ActionKind::ViewScreenshot)
+    return cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]);
   if (kind != ActionKind::PlotScreenshot) return capture();
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;  // window px to framebuffer px
   const std::array<float, 4>& box = state.panels.plot_box;
@@ -333,7 +363,10 @@ void AppFrame::writeFrameExports(AppState& state) {
     }
     try {
       writePng(screenshot(state, kind), it->text);
-      state.say(std::string("wrote ") + (kind == ActionKind::Screenshot ? "a screenshot" : kind == ActionKind::ViewScreenshot ? "the 3-D view" : "the plot") +
+      state.say(std::string("wrote ") +
+                (kind == ActionKind::Screenshot       ? "a screenshot"
+                 : kind == ActionKind::ViewScreenshot ? "the 3-D view"
+                                                      : "the plot") +
                 " to " + it->text);
     } catch (const std::exception& e) {
       state.say(e.what(), Severity::Error);
@@ -343,13 +376,15 @@ void AppFrame::writeFrameExports(AppState& state) {
 }
 
 void AppFrame::followSettings(AppState& state) {
-  if (state.settings.ui_scale != applied_scale_ || state.settings.light_theme != applied_light_) {  // chosen in the View panel
+  if (state.settings.ui_scale != applied_scale_ ||
+      state.settings.light_theme != applied_light_) {  // chosen in the View panel
     imgui_.setStyle(state.settings.ui_scale, state.settings.light_theme);
     applied_scale_ = state.settings.ui_scale;
     applied_light_ = state.settings.light_theme;
   }
   // Text sizes are in pixels: the UI scale times the monitor's content scale.
-  state.view.text_scale = state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
+  state.view.text_scale =
+      state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
   state.view.dark = !state.settings.light_theme;
   if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
     platform_.setFullscreen(state.presentation);
@@ -382,7 +417,8 @@ void AppFrame::frame(AppState& state, double dt) {
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
     ImGuiIO& io = ImGui::GetIO();
-    const PaneBox before = layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y)).view;
+    const PaneBox before =
+        layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y)).view;
     applyPending(state, before.width / before.height);
     // Laid out after the actions: a load may add or drop the run, and with it the plot pane.
     const PaneRequest request = paneRequest(state, io.DisplaySize.x, io.DisplaySize.y);

@@ -38,7 +38,7 @@ class AppFrame {
   /// hovering and typing in panels then cost only the panels).
   struct ViewKey {
     std::uint64_t results = 0;  ///< their stamp: with the document, its view items
-    std::uint64_t loaded = 0;               ///< the load the results descend from
+    std::uint64_t loaded = 0;   ///< the load the results descend from
     Camera camera;
     double time = -1.0;
     bool jogging = false;

@@ -5,7 +5,8 @@ namespace kinelab {
 
 void loadInto(const AppFrame& frame, AppState& state, const std::string& subject) {
   loadSubject(state, subject, frame.viewportAspect(state));
-  if (state.open.document) state.view_aspect = frame.viewportAspect(state);  // now that it is known whether there is a run
+  if (state.open.document)
+    state.view_aspect = frame.viewportAspect(state);  // now that it is known whether there is a run
 }
 
 void applyRequest(const RenderRequest& request, AppState& state) {

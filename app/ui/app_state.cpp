@@ -37,7 +37,9 @@ Robot robotFromDraft(const RobotDraft& draft, const Robot& current) {
   return current;
 }
 
-DocumentDraft draftOf(const SceneDocument& document) { return {draftOf(document.robot), document.motion, document.display}; }
+DocumentDraft draftOf(const SceneDocument& document) {
+  return {draftOf(document.robot), document.motion, document.display};
+}
 
 namespace {
 
@@ -130,7 +132,8 @@ void changeDocument(AppState& state, const Action& action) {
       next.motion->clik = state.open.draft.motion->clik;
       next.stamps.clik = freshStamp();
     }
-    if (const std::string problem = clikOptionsProblem(next.robot, next.motion->path, next.motion->clik); !problem.empty()) {
+    if (const std::string problem = clikOptionsProblem(next.robot, next.motion->path, next.motion->clik);
+        !problem.empty()) {
       state.say(problem, Severity::Error);
       state.open.draft.motion = current.motion;  // the panels show what the run uses
       return;
@@ -178,7 +181,8 @@ void keepComparison(AppState& state) {
   if (!state.open.results->run) return;
   const ClikOptions& clik = state.open.results->document->motion->clik;
   state.panels.comparison = state.open.results->run->log;
-  state.panels.comparison_label = std::string(clikMethodName(clik.method)) + ", K = " + std::to_string(static_cast<int>(clik.gain[0])) + "/s";
+  state.panels.comparison_label =
+      std::string(clikMethodName(clik.method)) + ", K = " + std::to_string(static_cast<int>(clik.gain[0])) + "/s";
   state.panels.comparisonChanged();
 }
 
@@ -197,7 +201,9 @@ void newPath(AppState& state) {
   state.view.target.reset();
   for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) state.view.picture[item] = true;
   commit(state, std::make_shared<const SceneDocument>(std::move(next)));
-  state.say("new path at the tool: add waypoints at the tool (jog there first), typed, or Shift+click in the top, side or front view");
+  state.say(
+      "new path at the tool: add waypoints at the tool (jog there first), typed, or Shift+click in the top, side or "
+      "front view");
 }
 
 void apply(AppState& state, const Action& action, double aspect) {
@@ -222,8 +228,10 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
-      if (isUrdfPath(action.text)) saveUrdfFile(state.open.document->robot, action.text);
-      else saveRobotFile(state.open.document->robot, action.text);
+      if (isUrdfPath(action.text))
+        saveUrdfFile(state.open.document->robot, action.text);
+      else
+        saveRobotFile(state.open.document->robot, action.text);
       state.say("saved the robot to " + action.text);
       return;
     case ActionKind::SaveScene: {
@@ -272,7 +280,8 @@ void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths) {
   state.panels.file_box = paths.front();
   state.queue(ActionKind::Load, paths.front());
   if (paths.size() > 1)
-    state.open.load_note = "; " + std::to_string(paths.size() - 1) + " more dropped file(s) left alone: one robot or scene at a time";
+    state.open.load_note =
+        "; " + std::to_string(paths.size() - 1) + " more dropped file(s) left alone: one robot or scene at a time";
 }
 
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document) {
@@ -326,10 +335,13 @@ bool addWaypoint(AppState& state, const Eigen::Vector3d& point, const std::optio
 }
 
 bool moveWaypoint(AppState& state, std::size_t index, const Eigen::Vector3d& point, bool continuing) {
-  return editPath(state, "P" + std::to_string(index), [&](PathPlan& plan) { moveWaypoint(plan, index, point); }, continuing);
+  return editPath(
+      state, "P" + std::to_string(index), [&](PathPlan& plan) { moveWaypoint(plan, index, point); }, continuing);
 }
 
-Eigen::VectorXd shownConfiguration(const AppState& state) { return shownConfiguration(*state.open.results, state.view); }
+Eigen::VectorXd shownConfiguration(const AppState& state) {
+  return shownConfiguration(*state.open.results, state.view);
+}
 
 void startJogging(AppState& state) {
   if (state.view.jogging) return;

@@ -91,20 +91,21 @@ struct Action {
 /// How much a status line matters: information (neutral), a warning (amber: a run that left its
 /// limits, diverged or starts singular) or an error (red: what the user asked for failed).
 enum class Severity { Info, Warning, Error };
-inline constexpr NameTable<Severity, 3> kSeverityNames{{{{Severity::Info, "info"}, {Severity::Warning, "warning"}, {Severity::Error, "error"}}}};
+inline constexpr NameTable<Severity, 3> kSeverityNames{
+    {{{Severity::Info, "info"}, {Severity::Warning, "warning"}, {Severity::Error, "error"}}}};
 
 /// The document open in the app: as committed, as the panels are drafting it, its undo history,
 /// and its results computed off the frame.
 struct OpenDocument {
-  std::string subject;  ///< what was loaded
+  std::string subject;                            ///< what was loaded
   std::shared_ptr<const SceneDocument> document;  ///< committed; the worker computes its results
   DocumentDraft draft;
-  DraftFault draft_fault;  ///< shown next to the table, its row marked
+  DraftFault draft_fault;                        ///< shown next to the table, its row marked
   std::optional<DhConvention> convention_offer;  ///< the other convention picked: convert or reinterpret?
   DocumentHistory history;
   ResultsWorker worker;
   std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete
-  UrdfOptions urdf;       ///< how URDF files are read (gui --tip, --package-path)
+  UrdfOptions urdf;                             ///< how URDF files are read (gui --tip, --package-path)
   std::string load_note;  ///< a warning said with the next "loaded" (files dropped but not opened)
   /// True once the views have results of the loaded document (before that, only its name is shown).
   bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
@@ -124,11 +125,11 @@ struct PanelState {
   bool ik_anyway = false;  ///< the chosen branch is shown although it breaks a limit (asked for)
   std::string ik_message;
 
-  bool plot_log_scale = true;  ///< the error tab's axis
+  bool plot_log_scale = true;         ///< the error tab's axis
   std::optional<ClikLog> comparison;  ///< a kept run drawn under the current one in the plots
   std::string comparison_label;
   PlotTab plot_tab = PlotTab::Error;
-  std::array<float, 4> plot_box{0, 0, 0, 0};  ///< where the shown plot was drawn: x0, y0, x1, y1 window px
+  std::array<float, 4> plot_box{0, 0, 0, 0};      ///< where the shown plot was drawn: x0, y0, x1, y1 window px
   std::map<PlotTab, PlotInteraction> plot_views;  ///< each tab's zoom and hidden series
   /// The tabs' figures, made once per results (a figure copies its columns out of the log).
   struct PlotFigures {
@@ -159,9 +160,9 @@ struct TestHooks {
 struct AppState {
   OpenDocument open;
   ViewState view;
-  bool frame_camera = false;  ///< frame the camera on the first results of a newly loaded document
+  bool frame_camera = false;        ///< frame the camera on the first results of a newly loaded document
   double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
-  bool presentation = false;  ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
+  bool presentation = false;        ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
   PanelState panels;
   TestHooks hooks;
   UiSettings settings;
@@ -201,7 +202,8 @@ void settle(AppState& state);
 /// When the edit throws or the new plan does not build (a zero-length line, collinear arc points,
 /// a centre arc whose ends leave its plane), the path stays as it was, the status line says why
 /// (prefixed with `what`, e.g. "P2"), and the result is false. False too for a bare robot.
-bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit, bool continuing = false);
+bool editPath(AppState& state, const std::string& what, const std::function<void(PathPlan&)>& edit,
+              bool continuing = false);
 /// Appends a waypoint at `point` (a 5 s quintic line from the last): the tool's position and
 /// orientation when `tool` is given (the jogged or IK pose), else the last orientation held.
 bool addWaypoint(AppState& state, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool);

@@ -13,8 +13,8 @@ namespace {
 constexpr ImGuiSliderFlags kClampedLog = ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp;
 
 /// A float slider over a double option; true when it moved.
-bool slider(const char* label, double& value, float lowest, float highest, const char* format, ImGuiSliderFlags flags = kClampedLog,
-            double scale = 1.0) {
+bool slider(const char* label, double& value, float lowest, float highest, const char* format,
+            ImGuiSliderFlags flags = kClampedLog, double scale = 1.0) {
   float shown = static_cast<float>(value * scale);
   if (!ImGui::SliderFloat(label, &shown, lowest, highest, format, flags)) return false;
   value = shown / scale;
@@ -62,7 +62,8 @@ bool componentRow(const char* label, TaskSelection& selection, int id_base) {
 /// The null-space objective and its gain, and the obstacles (their centres, radii, one more, one fewer).
 bool secondaryOptions(ClikOptions& o, const Path& path) {
   bool changed = enumCombo("null space", o.secondary, kSecondaryObjectiveNames);
-  if (o.secondary != SecondaryObjective::None) changed |= slider("k0", o.k0, 0.0f, 200.0f, "%.1f", ImGuiSliderFlags_AlwaysClamp);
+  if (o.secondary != SecondaryObjective::None)
+    changed |= slider("k0", o.k0, 0.0f, 200.0f, "%.1f", ImGuiSliderFlags_AlwaysClamp);
   for (std::size_t i = 0; i < o.obstacles.size(); ++i) {
     ImGui::PushID(static_cast<int>(100 + i));
     changed |= pointEditor("obstacle centre m", o.obstacles[i].centre, 0.005f);
@@ -88,8 +89,8 @@ bool secondaryOptions(ClikOptions& o, const Path& path) {
 void runSummary(const SceneResults& results) {
   const std::shared_ptr<const ClikResult>& run = results.run;
   if (!run) return;
-  ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", run->rms_error_after_settling, run->max_error_after_settling,
-              run->settle_time, run->final_error);
+  ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", run->rms_error_after_settling,
+              run->max_error_after_settling, run->settle_time, run->final_error);
   for (const std::string& warning : run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
   const Robot& robot = results.document->robot;
   for (const JointLimitViolation& v : run->violations)
@@ -101,7 +102,8 @@ void runSummary(const SceneResults& results) {
 
 void clikPanel(AppState& state) {
   if (!state.open.draft.motion) {
-    ImGui::TextWrapped("No path to run CLIK on: start one at the tool (then add waypoints in the Path panel), or pick a scene.");
+    ImGui::TextWrapped(
+        "No path to run CLIK on: start one at the tool (then add waypoints in the Path panel), or pick a scene.");
     if (ImGui::Button("new path at the tool##clik")) state.queue(ActionKind::NewPath);
     markItem(state, "new path (CLIK)");
     return;

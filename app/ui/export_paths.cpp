@@ -10,7 +10,8 @@ namespace {
 
 std::filesystem::path folderOf(const ExportPlace& place) {
   std::error_code error;
-  const std::filesystem::path folder = place.folder.empty() ? std::filesystem::current_path(error) : std::filesystem::path(place.folder);
+  const std::filesystem::path folder =
+      place.folder.empty() ? std::filesystem::current_path(error) : std::filesystem::path(place.folder);
   return std::filesystem::absolute(folder, error).lexically_normal();
 }
 
@@ -34,8 +35,10 @@ std::string numberedExportPath(const ExportPlace& place, const std::string& what
 std::string exportFolderProblem(const ExportPlace& place) {
   std::error_code error;
   const std::filesystem::path folder = folderOf(place);
-  if (!std::filesystem::is_directory(folder, error)) return "no folder " + folder.string() + ": exports need an existing folder";
-  if (place.stem.empty() || place.stem.find('/') != std::string::npos) return "the file stem '" + place.stem + "' must be a name without '/'";
+  if (!std::filesystem::is_directory(folder, error))
+    return "no folder " + folder.string() + ": exports need an existing folder";
+  if (place.stem.empty() || place.stem.find('/') != std::string::npos)
+    return "the file stem '" + place.stem + "' must be a name without '/'";
   return {};
 }
 

@@ -46,7 +46,8 @@ GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
   if (!window_) {
     const std::string reason = lastGlfwError();
     glfwTerminate();
-    throw std::runtime_error(std::string("GLFW: cannot open a window with ") + glFlavourName(kPlatformGlFlavour) + " (" + reason + ")");
+    throw std::runtime_error(std::string("GLFW: cannot open a window with ") + glFlavourName(kPlatformGlFlavour) +
+                             " (" + reason + ")");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);

@@ -70,28 +70,31 @@ int runGui(const GuiRequest& request, std::ostream& out) {
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
     const bool last_frame = max_frames && frames + 1 == max_frames;
-    if (last_frame) settle(state);  // the picture a test keeps shows complete results
+    if (last_frame) settle(state);                             // the picture a test keeps shows complete results
     const auto places_before = std::move(state.hooks.places);  // items not drawn this frame drop out
     state.hooks.places.clear();
     frame.frame(state, dt);
     if (state.hooks.record_places && state.hooks.places != places_before) writePlaces(state, request.places);
     if (last_frame && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
-    if (max_frames) frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
+    if (max_frames)
+      frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
   }
   if (max_frames && frame_ms.size() > 1) {  // the first frame compiles shaders: left out
     frame_ms.erase(frame_ms.begin());
     char text[160];
-    std::snprintf(text, sizeof text, "%zu window frames (swap included): median %.2f ms, worst %.2f ms\n", frame_ms.size(),
-                  quantile(frame_ms, 0.5), *std::max_element(frame_ms.begin(), frame_ms.end()));
+    std::snprintf(text, sizeof text, "%zu window frames (swap included): median %.2f ms, worst %.2f ms\n",
+                  frame_ms.size(), quantile(frame_ms, 0.5), *std::max_element(frame_ms.begin(), frame_ms.end()));
     out << text;
   }
   settle(state);  // the dump describes the results of the last edit
-  if (!request.state.empty()) writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
+  if (!request.state.empty())
+    writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
   const FramebufferSize window = platform.windowSize();
   // Kept within what the next start reads back (a window shrunk to nothing or spread over screens).
   const auto side = [](int pixels) {
-    return std::clamp(pixels, static_cast<int>(ranges::kWindowSide.lowest), static_cast<int>(ranges::kWindowSide.highest));
+    return std::clamp(pixels, static_cast<int>(ranges::kWindowSide.lowest),
+                      static_cast<int>(ranges::kWindowSide.highest));
   };
   state.settings.window_width = side(window.width);
   state.settings.window_height = side(window.height);
@@ -145,12 +148,13 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   // The 95th percentile next to the worst: on a shared machine one frame in a hundred may be
   // descheduled; a stall the user would see shows in both.
   char line[320];
-  std::snprintf(line, sizeof line,
-                "%d app frames at %dx%d%s: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; results recomputed off the "
-                "frame: %d shown, median %.2f ms each\n",
-                request.bench, request.width, request.height, edit.empty() ? "" : (" editing " + edit).c_str(), quantile(times, 0.5),
-                quantile(times, 0.95), *std::max_element(times.begin(), times.end()), adopted,
-                computes.empty() ? 0.0 : quantile(computes, 0.5));
+  std::snprintf(
+      line, sizeof line,
+      "%d app frames at %dx%d%s: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; results recomputed off the "
+      "frame: %d shown, median %.2f ms each\n",
+      request.bench, request.width, request.height, edit.empty() ? "" : (" editing " + edit).c_str(),
+      quantile(times, 0.5), quantile(times, 0.95), *std::max_element(times.begin(), times.end()), adopted,
+      computes.empty() ? 0.0 : quantile(computes, 0.5));
   out << line;
   return 0;
 }

@@ -21,7 +21,7 @@ struct GuiRequest {
   long max_frames = 0;            ///< stop after this many frames (for tests); 0: when closed
   std::string state;              ///< write what the app shows on exit (JSON) here
   std::string screenshot;         ///< the last frame as PNG here
-  bool fullscreen = false;         ///< start in presentation mode, filling the monitor
+  bool fullscreen = false;        ///< start in presentation mode, filling the monitor
   std::string places;             ///< keep the items' places here, a line each (TestHooks::places)
 };
 /// Opens the window. Returns the exit status.

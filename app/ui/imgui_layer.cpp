@@ -25,8 +25,10 @@ constexpr float kUiFontPixels = 16.0f;
 std::vector<ImWchar> glyphRanges() {
   std::vector<ImWchar> ranges;
   for (const char32_t c : atlasCodePoints()) {
-    if (!ranges.empty() && ranges.back() + 1 == static_cast<ImWchar>(c)) ranges.back() = static_cast<ImWchar>(c);
-    else ranges.insert(ranges.end(), {static_cast<ImWchar>(c), static_cast<ImWchar>(c)});
+    if (!ranges.empty() && ranges.back() + 1 == static_cast<ImWchar>(c))
+      ranges.back() = static_cast<ImWchar>(c);
+    else
+      ranges.insert(ranges.end(), {static_cast<ImWchar>(c), static_cast<ImWchar>(c)});
   }
   ranges.push_back(0);
   return ranges;
@@ -49,13 +51,18 @@ float contentScaleOf(GLFWwindow* window) {
 float uiFontPixels(float scale) { return std::round(kUiFontPixels * scale); }
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
-    : headless_(window == nullptr), content_scale_(contentScaleOf(window)), font_file_(findFontFile()), glyph_ranges_(glyphRanges()) {
+    : headless_(window == nullptr),
+      content_scale_(contentScaleOf(window)),
+      font_file_(findFontFile()),
+      glyph_ranges_(glyphRanges()) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is ours, laid out every frame; settings live in settings.ini
-  if (window && !ImGui_ImplGlfw_InitForOpenGL(window, true)) throw std::runtime_error("ImGui: GLFW backend failed to start");
-  if (!ImGui_ImplOpenGL3_Init(kPlatformGlFlavour == GlFlavour::Es30 ? "#version 300 es" : "#version 330 core")) throw std::runtime_error("ImGui: OpenGL3 backend failed to start");
+  if (window && !ImGui_ImplGlfw_InitForOpenGL(window, true))
+    throw std::runtime_error("ImGui: GLFW backend failed to start");
+  if (!ImGui_ImplOpenGL3_Init(kPlatformGlFlavour == GlFlavour::Es30 ? "#version 300 es" : "#version 330 core"))
+    throw std::runtime_error("ImGui: OpenGL3 backend failed to start");
   setStyle(scale, light_theme);
 }
 
@@ -68,8 +75,10 @@ ImGuiLayer::~ImGuiLayer() {
 void ImGuiLayer::setStyle(float scale, bool light_theme) {
   const float pixels_per_unit = scale * content_scale_;
   ImGuiStyle style;
-  if (light_theme) ImGui::StyleColorsLight(&style);
-  else ImGui::StyleColorsDark(&style);
+  if (light_theme)
+    ImGui::StyleColorsLight(&style);
+  else
+    ImGui::StyleColorsDark(&style);
   style.WindowRounding = 0.0f;
   style.ScaleAllSizes(pixels_per_unit);
   ImGui::GetStyle() = style;

@@ -40,7 +40,7 @@ class ImGuiLayer {
   float content_scale_;
   std::optional<std::string> font_file_;
   std::vector<ImWchar> glyph_ranges_;  ///< first, last pairs; ImGui reads them when it builds the atlas
-  bool font_uploaded_ = false;  ///< the backend has made the font texture (at the first frame)
+  bool font_uploaded_ = false;         ///< the backend has made the font texture (at the first frame)
 };
 
 }  // namespace kinelab

@@ -98,7 +98,8 @@ void closedFormJog(AppState& state, const IkBranches& ik, bool changed) {
     startJogging(state);
     state.view.pose = ik.branches[*shown].q;
   }
-  if (ik.status != IkStatus::Solved) state.panels.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
+  if (ik.status != IkStatus::Solved)
+    state.panels.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
 }
 
 void numericalJog(AppState& state, const Eigen::Isometry3d& target) {
@@ -145,8 +146,10 @@ void jogPanel(AppState& state) {
   if (has_run) {
     bool jogging = state.view.jogging;
     if (ImGui::Checkbox("jog (the arm leaves the run)", &jogging)) {
-      if (jogging) startJogging(state);
-      else state.view.jogging = false;
+      if (jogging)
+        startJogging(state);
+      else
+        state.view.jogging = false;
     }
   }
   Eigen::VectorXd q = shownConfiguration(state);
@@ -156,17 +159,19 @@ void jogPanel(AppState& state) {
     // The slider shows 2 decimals (deg) or 4 (m); it writes back only what the user drags to. A
     // continuous joint's value is shown, and typed values kept, within its one turn.
     const double shown_q = joint.continuous ? wrapToPi(q[i]) : q[i];
-    double value = withoutNegativeZero(shown_q * scale, joint.isRevolute() ? 2 : 4), lower = joint.lower * scale, upper = joint.upper * scale;
+    double value = withoutNegativeZero(shown_q * scale, joint.isRevolute() ? 2 : 4), lower = joint.lower * scale,
+           upper = joint.upper * scale;
     ImGui::PushID(i);
     // Room for the joint's name and the "0" button beside the slider, at any font size.
     const ImGuiStyle& style = ImGui::GetStyle();
-    const float beside = ImGui::CalcTextSize(joint.name.c_str()).x + ImGui::CalcTextSize("0").x + 2.0f * style.FramePadding.x +
-                         2.0f * style.ItemInnerSpacing.x + style.ItemSpacing.x;
+    const float beside = ImGui::CalcTextSize(joint.name.c_str()).x + ImGui::CalcTextSize("0").x +
+                         2.0f * style.FramePadding.x + 2.0f * style.ItemInnerSpacing.x + style.ItemSpacing.x;
     ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - beside, 4.0f * ImGui::GetFontSize()));
     // A value outside the limits (the run, or a branch shown anyway) is said in the slider itself.
     const bool outside = !joint.withinLimits(q[i], 1e-9);
     if (outside) ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Warning, state.settings.light_theme));
-    const char* format = joint.isRevolute() ? (outside ? "%.2f deg OUTSIDE limits" : "%.2f deg") : (outside ? "%.4f m OUTSIDE limits" : "%.4f m");
+    const char* format = joint.isRevolute() ? (outside ? "%.2f deg OUTSIDE limits" : "%.2f deg")
+                                            : (outside ? "%.4f m OUTSIDE limits" : "%.4f m");
     if (ImGui::SliderScalar(joint.name.c_str(), ImGuiDataType_Double, &value, &lower, &upper, format)) {
       startJogging(state);
       state.view.pose[i] = joint.continuous ? wrapToPi(value / scale) : value / scale;

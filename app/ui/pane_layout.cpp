@@ -6,9 +6,9 @@
 namespace kinelab {
 namespace {
 
-constexpr float kMinViewShare = 0.5f;      // of the window's width, and of its height above the status line
-constexpr float kPanelLines = 9.0f;        // a side panel is at least this many lines wide...
-constexpr float kPlotLines = 9.0f;         // ...and the plot pane, with a run, this many lines high (two of controls)
+constexpr float kMinViewShare = 0.5f;        // of the window's width, and of its height above the status line
+constexpr float kPanelLines = 9.0f;          // a side panel is at least this many lines wide...
+constexpr float kPlotLines = 9.0f;           // ...and the plot pane, with a run, this many lines high (two of controls)
 constexpr float kPresentationStrip = 0.22f;  // of the height: the plot strip in presentation mode
 
 }  // namespace

@@ -21,8 +21,8 @@ namespace kinelab {
 namespace {
 
 // The kind combo's order and labels (SegmentKind's own order differs).
-constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc, SegmentKind::Semicircle,
-                                   SegmentKind::Circle};
+constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc,
+                                  SegmentKind::Semicircle, SegmentKind::Circle};
 constexpr const char* kKindLabels = "line\0arc through 3 points\0centre arc\0semicircle\0full circle\0";
 
 int kindIndex(SegmentKind kind) {
@@ -65,7 +65,8 @@ void segmentRows(const PathPlan& plan, PlanEdit& pending) {
     ImGui::SetNextItemWidth(-1);
     if (ImGui::Combo("##kind", &kind, kKindLabels))
       pending.set(label, [i, kind](PathPlan& p) { setSegmentKind(p, i, kKinds[kind]); });
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a full circle starts and ends at P%zu; the segment that was here follows it", i);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("a full circle starts and ends at P%zu; the segment that was here follows it", i);
     ImGui::TableNextColumn();
     ImGui::SetNextItemWidth(-1);
     double duration = segment.duration;
@@ -74,7 +75,8 @@ void segmentRows(const PathPlan& plan, PlanEdit& pending) {
     ImGui::TableNextColumn();
     TimingLaw law = segment.law;
     ImGui::SetNextItemWidth(-1);
-    if (enumCombo("##law", law, kTimingLawNames)) pending.set(label, [i, law](PathPlan& p) { p.segments[i].law = law; });
+    if (enumCombo("##law", law, kTimingLawNames))
+      pending.set(label, [i, law](PathPlan& p) { p.segments[i].law = law; });
     ImGui::PopID();
   }
   ImGui::EndTable();
@@ -119,8 +121,7 @@ void arcShapeRows(const PathPlan& plan, PlanEdit& pending) {
     } else {
       Eigen::Vector3d via = segment.via;
       ImGui::SetNextItemWidth(-ImGui::CalcTextSize("via m").x - ImGui::GetStyle().ItemInnerSpacing.x);
-      if (pointEditor("via m", via, 0.002f))
-        pending.set(label, [i, via](PathPlan& p) { p.segments[i].via = via; });
+      if (pointEditor("via m", via, 0.002f)) pending.set(label, [i, via](PathPlan& p) { p.segments[i].via = via; });
     }
     ImGui::PopID();
   }
@@ -143,16 +144,20 @@ void orientationRow(const PathPlan& plan, std::size_t i, const std::string& labe
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("rpy deg").x - ImGui::GetStyle().ItemInnerSpacing.x - hold);
     if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, degrees.data(), 3, 0.5f, nullptr, nullptr, "%.1f"))
       pending.set(label, [i, degrees](PathPlan& p) {
-        setWaypointOrientation(p, i, rotationFromRpy(degToRad(degrees.x()), degToRad(degrees.y()), degToRad(degrees.z())));
+        setWaypointOrientation(p, i,
+                               rotationFromRpy(degToRad(degrees.x()), degToRad(degrees.y()), degToRad(degrees.z())));
       });
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the tool's roll, pitch, yaw at P%zu; between waypoints it turns by SLERP, the short way", i);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the tool's roll, pitch, yaw at P%zu; between waypoints it turns by SLERP, the short way", i);
   }
   if (i > 0) {
     ImGui::SameLine();
     if (ImGui::SmallButton("hold"))
       pending.set(label, [i](PathPlan& p) {
-        if (!p.tool_angles.empty()) setToolAngle(p, i, p.tool_angles[i - 1]);
-        else setWaypointOrientation(p, i, p.rotations[i - 1]);
+        if (!p.tool_angles.empty())
+          setToolAngle(p, i, p.tool_angles[i - 1]);
+        else
+          setWaypointOrientation(p, i, p.rotations[i - 1]);
       });
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the orientation of P%zu: held along the segment", i - 1);
   }
@@ -166,12 +171,14 @@ void addWaypointRows(AppState& state, PlanEdit& pending) {
   if (ImGui::Button("add waypoint at the tool"))
     pending.set(label, [tool](PathPlan& p) { appendWaypoint(p, tool.translation(), tool.linear()); });
   markItem(state, "add waypoint at the tool");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("jog the arm (or use the Cartesian target) first; a 5 s line to the tool's pose");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("jog the arm (or use the Cartesian target) first; a 5 s line to the tool's pose");
   ImGui::SetNextItemWidth(-buttonWidth("add point") - ImGui::GetStyle().ItemSpacing.x);
   pointEditor("##typed", state.panels.typed_waypoint, 0.002f);
   markItem(state, "typed waypoint");
   ImGui::SameLine();
-  if (ImGui::Button("add point")) pending.set(label, [point = state.panels.typed_waypoint](PathPlan& p) { appendWaypoint(p, point, std::nullopt); });
+  if (ImGui::Button("add point"))
+    pending.set(label, [point = state.panels.typed_waypoint](PathPlan& p) { appendWaypoint(p, point, std::nullopt); });
   markItem(state, "add typed waypoint");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m; the last waypoint's orientation is held");
 }
@@ -190,29 +197,30 @@ void waypointRows(AppState& state, const PathPlan& plan, PlanEdit& pending) {
     const float buttons = 2.0f * ImGui::GetFrameHeight() + ImGui::CalcTextSize("+x").x + 4.0f * style.FramePadding.x +
                           4.0f * style.ItemSpacing.x;
     ImGui::SetNextItemWidth(-buttons);
-    if (pointEditor("##xyz", point, 0.002f))
-      pending.set(label, [i, point](PathPlan& p) { moveWaypoint(p, i, point); });
+    if (pointEditor("##xyz", point, 0.002f)) pending.set(label, [i, point](PathPlan& p) { moveWaypoint(p, i, point); });
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("x, y, z in m: drag or double-click to type");
     ImGui::SameLine();
     ImGui::BeginDisabled(i == 0);
     if (ImGui::ArrowButton("##up", ImGuiDir_Up)) pending.set(label, [i](PathPlan& p) { swapWaypoints(p, i - 1); });
     ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("move up: swap with P%zu", i == 0 ? 0 : i - 1);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("move up: swap with P%zu", i == 0 ? 0 : i - 1);
     ImGui::SameLine();
     ImGui::BeginDisabled(i + 1 == count);
     if (ImGui::ArrowButton("##down", ImGuiDir_Down)) pending.set(label, [i](PathPlan& p) { swapWaypoints(p, i); });
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::SmallButton("+"))
-      pending.set(label, [i](PathPlan& p) { insertWaypointAfter(p, i); });
+    if (ImGui::SmallButton("+")) pending.set(label, [i](PathPlan& p) { insertWaypointAfter(p, i); });
     markItem(state, "path + P" + std::to_string(i));
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(i + 1 == count ? "add a waypoint past the end (a 5 s line)" : "insert a waypoint halfway to the next");
+      ImGui::SetTooltip(i + 1 == count ? "add a waypoint past the end (a 5 s line)"
+                                       : "insert a waypoint halfway to the next");
     ImGui::SameLine();
     ImGui::BeginDisabled(count < 3);
     if (ImGui::SmallButton("x")) pending.set(label, [i](PathPlan& p) { removeWaypoint(p, i); });
     ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("delete (a path keeps 2 waypoints)");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("delete (a path keeps 2 waypoints)");
     if (!plan.rotations.empty()) orientationRow(plan, i, label, pending);
     ImGui::PopID();
   }
@@ -236,15 +244,18 @@ void pathPanel(AppState& state) {
   if (ImGui::Button("new path at the tool")) state.queue(ActionKind::NewPath);
   markItem(state, "new path");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("replaces this path (Ctrl+Z brings it back)");
-  hint("in the top, side and front views, drag a waypoint or via marker to move it; Shift+click to add a waypoint on the plane "
-       "through the last one");
+  hint(
+      "in the top, side and front views, drag a waypoint or via marker to move it; Shift+click to add a waypoint on "
+      "the plane "
+      "through the last one");
   if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
   const PathFeasibility* feasibility = state.open.results->feasibility.get();
   if (feasibility && !feasibility->feasible()) {
     std::string reason;
     for (const FeasibilitySample& sample : feasibility->samples)
       if (!sample.feasible && reason.empty()) reason = sample.reason;
-    ImGui::TextWrapped("infeasible from t = %.2f s (orange in the view): %s", feasibility->first_infeasible_time, reason.c_str());
+    ImGui::TextWrapped("infeasible from t = %.2f s (orange in the view): %s", feasibility->first_infeasible_time,
+                       reason.c_str());
   }
 }
 

@@ -15,10 +15,10 @@
 namespace kinelab {
 
 struct PlotInteraction {
-  std::optional<plot::View> zoom;        ///< none: fitted to the data every frame
-  std::set<std::string> hidden;          ///< series names the legend turned off
-  std::optional<plot::Point> box_from;   ///< a box zoom being dragged, from here (window px)
-  plot::Point size{640.0f, 240.0f};      ///< as last drawn, px: what an export is laid out for
+  std::optional<plot::View> zoom;       ///< none: fitted to the data every frame
+  std::set<std::string> hidden;         ///< series names the legend turned off
+  std::optional<plot::Point> box_from;  ///< a box zoom being dragged, from here (window px)
+  plot::Point size{640.0f, 240.0f};     ///< as last drawn, px: what an export is laid out for
   /// The legend's entries as last drawn, in window pixels (the window test clicks them).
   std::vector<std::pair<std::string, plot::Box>> legend;
 };

@@ -21,8 +21,9 @@ Image renderPlotPng(const plot::Figure& figure, const plot::View& view, const Pl
   // Two frames: the first uploads the font, the second is the picture (as the app's stills).
   for (int pass = 0; pass < 2; ++pass) {
     imgui.newFrame(request.width, request.height, 0.0);
-    const plot::Picture picture = layoutPlot(figure, view, static_cast<float>(request.width), static_cast<float>(request.height),
-                                             imguiTextMetrics(), plotTheme(request.light));
+    const plot::Picture picture =
+        layoutPlot(figure, view, static_cast<float>(request.width), static_cast<float>(request.height),
+                   imguiTextMetrics(), plotTheme(request.light));
     paintPlot(*ImGui::GetBackgroundDrawList(), picture, ImVec2(0.0f, 0.0f));
     platform.beginFrame();
     glViewport(0, 0, request.width, request.height);
@@ -39,8 +40,8 @@ std::string plotSvg(const plot::Figure& figure, const plot::View& view, const Pl
   const std::optional<std::string> font = findFontFile();
   const GlyphAtlas atlas = font ? GlyphAtlas::fromFontFile(*font, pixels) : GlyphAtlas::builtIn(pixels);
   const plot::TextMetrics metrics{[&](const std::string& text) { return atlas.textWidth(text); }, pixels};
-  const plot::Picture picture = layoutPlot(figure, view, static_cast<float>(request.width), static_cast<float>(request.height), metrics,
-                                           plotTheme(request.light));
+  const plot::Picture picture = layoutPlot(figure, view, static_cast<float>(request.width),
+                                           static_cast<float>(request.height), metrics, plotTheme(request.light));
   return plot::toSvg(picture, pixels);
 }
 

@@ -36,16 +36,19 @@ void hoverReadout(const plot::Figure& figure, double t) {
     if (!s.visible || !s.x || !s.y || s.x->empty()) continue;
     const std::size_t row = std::min(nearestRow(*s.x, t), s.y->size() - 1);
     const plot::YAxis& axis = figure.axes[static_cast<std::size_t>(s.axis)];
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colourOf(s.colour)), "%s = %.6g %s", s.name.c_str(), (*s.y)[row], axis.unit.c_str());
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colourOf(s.colour)), "%s = %.6g %s", s.name.c_str(), (*s.y)[row],
+                       axis.unit.c_str());
   }
   ImGui::TextDisabled("wheel: zoom time, Shift+wheel: zoom y, right drag: pan, Ctrl+drag: box, double-click: fit");
   ImGui::EndTooltip();
 }
 
 /// Ctrl+drag a box: drawn while dragged, zoomed into on release (a box under 4 px is a click).
-bool boxZoom(const plot::Picture& p, const plot::View& view, PlotInteraction& interaction, ImVec2 origin, bool hovered) {
+bool boxZoom(const plot::Picture& p, const plot::View& view, PlotInteraction& interaction, ImVec2 origin,
+             bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
-  if (hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) interaction.box_from = plot::Point{io.MousePos.x, io.MousePos.y};
+  if (hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+    interaction.box_from = plot::Point{io.MousePos.x, io.MousePos.y};
   if (!interaction.box_from) return false;
   const ImVec2 from(interaction.box_from->x, interaction.box_from->y);
   if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -65,7 +68,8 @@ bool boxZoom(const plot::Picture& p, const plot::View& view, PlotInteraction& in
 }
 
 /// Wheel zoom (time, or y with Shift) about the mouse, and right-drag pan.
-void wheelAndPan(const plot::Picture& p, const plot::View& view, PlotInteraction& interaction, ImVec2 origin, bool hovered) {
+void wheelAndPan(const plot::Picture& p, const plot::View& view, PlotInteraction& interaction, ImVec2 origin,
+                 bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
   const MouseUnits at = mouseUnits(p, origin);
   if (hovered && io.MouseWheel != 0.0f) {
@@ -78,7 +82,8 @@ void wheelAndPan(const plot::Picture& p, const plot::View& view, PlotInteraction
     }
     interaction.zoom = zoomed;
   }
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Right) && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Right) &&
+      (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
     plot::View panned = view;
     panned.x = panBy(view.x, -io.MouseDelta.x / (p.data_area.x1 - p.data_area.x0));
     for (plot::AxisRange& y : panned.y) y = panBy(y, io.MouseDelta.y / (p.data_area.y1 - p.data_area.y0));
@@ -96,7 +101,8 @@ plot::Theme plotTheme(bool light) { return light ? plot::Theme::light() : plot::
 
 void paintPlot(ImDrawList& draw, const plot::Picture& p, ImVec2 origin) {
   auto at = [&](float x, float y) { return ImVec2(origin.x + x, origin.y + y); };
-  for (const plot::FilledBox& b : p.boxes) draw.AddRectFilled(at(b.box.x0, b.box.y0), at(b.box.x1, b.box.y1), colourOf(b.colour));
+  for (const plot::FilledBox& b : p.boxes)
+    draw.AddRectFilled(at(b.box.x0, b.box.y0), at(b.box.x1, b.box.y1), colourOf(b.colour));
   std::vector<ImVec2> points;
   for (const plot::Polyline& line : p.lines) {
     points.clear();
@@ -118,9 +124,11 @@ plot::View shownView(const plot::Figure& figure, const PlotInteraction& interact
   return plot::fitView(figure);
 }
 
-std::optional<double> plotWidget(const char* id, const plot::Figure& shown, PlotInteraction& interaction, ImVec2 size, bool light) {
+std::optional<double> plotWidget(const char* id, const plot::Figure& shown, PlotInteraction& interaction, ImVec2 size,
+                                 bool light) {
   const plot::Figure figure = withHiddenSeries(shown, interaction);
-  if (interaction.zoom && interaction.zoom->y.size() != figure.axes.size()) interaction.zoom.reset();  // another robot's plot
+  if (interaction.zoom && interaction.zoom->y.size() != figure.axes.size())
+    interaction.zoom.reset();  // another robot's plot
   ImGui::InvisibleButton(id, size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   ImGui::SetItemUsingMouseWheel();
   const ImVec2 origin = ImGui::GetItemRectMin();
@@ -131,7 +139,8 @@ std::optional<double> plotWidget(const char* id, const plot::Figure& shown, Plot
   interaction.legend.clear();
   for (std::size_t k = 0; k < picture.legend_entries.size(); ++k) {
     const plot::Box& b = picture.legend_entries[k];
-    interaction.legend.push_back({figure.series[k].name, {origin.x + b.x0, origin.y + b.y0, origin.x + b.x1, origin.y + b.y1}});
+    interaction.legend.push_back(
+        {figure.series[k].name, {origin.x + b.x0, origin.y + b.y0, origin.x + b.x1, origin.y + b.y1}});
   }
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
     interaction.zoom.reset();
@@ -144,7 +153,8 @@ std::optional<double> plotWidget(const char* id, const plot::Figure& shown, Plot
       const std::string& name = figure.series[k].name;
       if (!interaction.hidden.erase(name)) interaction.hidden.insert(name);
     }
-    if (hovered) ImGui::SetTooltip("click to %s %s", figure.series[k].visible ? "hide" : "show", figure.series[k].name.c_str());
+    if (hovered)
+      ImGui::SetTooltip("click to %s %s", figure.series[k].visible ? "hide" : "show", figure.series[k].name.c_str());
     return std::nullopt;
   }
   if (boxZoom(picture, view, interaction, origin, hovered)) return std::nullopt;

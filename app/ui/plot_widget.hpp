@@ -22,7 +22,8 @@ void paintPlot(ImDrawList& draw, const plot::Picture& picture, ImVec2 origin);
 
 /// Draws `figure` (its hidden series off, seen through the zoom) in a `size` box and handles the
 /// mouse. Returns the time the user clicked or dragged to, if any.
-std::optional<double> plotWidget(const char* id, const plot::Figure& figure, PlotInteraction& interaction, ImVec2 size, bool light);
+std::optional<double> plotWidget(const char* id, const plot::Figure& figure, PlotInteraction& interaction, ImVec2 size,
+                                 bool light);
 
 /// `figure` with the series the legend turned off marked not visible.
 plot::Figure withHiddenSeries(plot::Figure figure, const PlotInteraction& interaction);

@@ -31,8 +31,10 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
   if (found == cache.figures.end()) {
     const Robot& robot = results.document->robot;
     const ClikLog& log = results.run->log;
-    plot::Figure figure = clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.panels.plot_log_scale);
-    if (tab == PlotTab::Error && state.panels.comparison) addComparison(figure, *state.panels.comparison, robot, "err_norm", state.panels.comparison_label);
+    plot::Figure figure =
+        clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.panels.plot_log_scale);
+    if (tab == PlotTab::Error && state.panels.comparison)
+      addComparison(figure, *state.panels.comparison, robot, "err_norm", state.panels.comparison_label);
     if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}});  // inside an obstacle
     figure.note = runNote(*results.run);
     found = cache.figures.emplace(tab, std::move(figure)).first;
@@ -66,12 +68,11 @@ void writeCsv(const plot::Figure& figure, const plot::View& view, std::ostream& 
   }
 }
 
-
 /// The width plotToolbar takes, so that the time slider before it leaves it room.
 float toolbarWidth(PlotTab tab) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
-  float width = buttonWidth("fit") + buttonWidth("fit after start-up") + buttonWidth("PNG") + buttonWidth("SVG") + buttonWidth("CSV") +
-                5.0f * spacing;
+  float width = buttonWidth("fit") + buttonWidth("fit after start-up") + buttonWidth("PNG") + buttonWidth("SVG") +
+                buttonWidth("CSV") + 5.0f * spacing;
   if (tab == PlotTab::Error) width += checkboxWidth("log scale") + spacing;
   return width;
 }
@@ -85,8 +86,10 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   }
   if (ImGui::Button("fit")) interaction.zoom.reset();
   ImGui::SameLine();
-  if (ImGui::Button("fit after start-up")) interaction.zoom = plot::fitView(withHiddenSeries(figure, interaction), transientEnd(*state.open.results));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.open.results));
+  if (ImGui::Button("fit after start-up"))
+    interaction.zoom = plot::fitView(withHiddenSeries(figure, interaction), transientEnd(*state.open.results));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.open.results));
   ImGui::SameLine();
   if (ImGui::Button("PNG")) state.queue(ActionKind::PlotScreenshot, plotExportPath(state, tab, ".png"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".png").c_str());
@@ -95,14 +98,15 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".svg").c_str());
   ImGui::SameLine();
   if (ImGui::Button("CSV")) state.queue(ActionKind::PlotCsv, plotExportPath(state, tab, ".csv"));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("save the shown series over the shown time as %s", plotExportPath(state, tab, ".csv").c_str());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("save the shown series over the shown time as %s", plotExportPath(state, tab, ".csv").c_str());
 }
 
 /// The narrowest the transport row can be: the play button, the speed slider, a short time slider.
 float transportMinimumWidth() {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
-  return buttonWidth("pause (space)") + 8.0f * ImGui::GetFontSize() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("speed").x +
-         6.0f * ImGui::GetFontSize() + 2.0f * spacing;
+  return buttonWidth("pause (space)") + 8.0f * ImGui::GetFontSize() + ImGui::GetStyle().ItemInnerSpacing.x +
+         ImGui::CalcTextSize("speed").x + 6.0f * ImGui::GetFontSize() + 2.0f * spacing;
 }
 
 void transport(AppState& state, double duration, float room_after) {
@@ -116,11 +120,14 @@ void transport(AppState& state, double duration, float room_after) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(8.0f * ImGui::GetFontSize());
   float speed = static_cast<float>(state.view.speed);
-  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) state.view.speed = speed;
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx",
+                         ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp))
+    state.view.speed = speed;
   ImGui::SameLine();
   float t = static_cast<float>(state.view.time);
   ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - room_after, 6.0f * ImGui::GetFontSize()));
-  if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(duration), "t = %.2f s", ImGuiSliderFlags_AlwaysClamp)) {
+  if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(duration), "t = %.2f s",
+                         ImGuiSliderFlags_AlwaysClamp)) {
     state.view.time = t;
     state.view.playing = false;
     state.view.jogging = false;
@@ -132,13 +139,16 @@ void transport(AppState& state, double duration, float room_after) {
 void transportAndPlots(AppState& state) {
   const SceneResults& results = *state.open.results;
   if (!results.run) {
-    ImGui::TextWrapped("Start a path (\"new path at the tool\" in the CLIK or Path panel) or pick a scene to run CLIK and see the plots here.");
+    ImGui::TextWrapped(
+        "Start a path (\"new path at the tool\" in the CLIK or Path panel) or pick a scene to run CLIK and see the "
+        "plots here.");
     return;
   }
   const double duration = documentDuration(*results.document);
   // One row: the transport, then the tools of the tab shown (last frame's choice of tab); two rows
   // when the pane is too narrow for both (a large UI scale), so that nothing is cut off.
-  if (tabColumns(state.panels.plot_tab, results.run->log, results.document->robot).empty()) state.panels.plot_tab = PlotTab::Error;
+  if (tabColumns(state.panels.plot_tab, results.run->log, results.document->robot).empty())
+    state.panels.plot_tab = PlotTab::Error;
   const float tools = toolbarWidth(state.panels.plot_tab) + ImGui::GetStyle().ItemSpacing.x;
   const bool one_row = ImGui::GetContentRegionAvail().x >= transportMinimumWidth() + tools;
   transport(state, duration, one_row ? tools : 0.0f);
@@ -150,11 +160,14 @@ void transportAndPlots(AppState& state) {
     if (!ImGui::BeginTabItem(name)) continue;
     state.panels.plot_tab = tab;
     const plot::Figure figure = tabFigure(state, tab);
-    const ImVec2 size(ImGui::GetContentRegionAvail().x, std::max(4.0f * ImGui::GetFontSize(), ImGui::GetContentRegionAvail().y));
+    const ImVec2 size(ImGui::GetContentRegionAvail().x,
+                      std::max(4.0f * ImGui::GetFontSize(), ImGui::GetContentRegionAvail().y));
     state.panels.plot_views[tab].size = {size.x, size.y};
-    const std::optional<double> time = plotWidget(name, figure, state.panels.plot_views[tab], size, state.settings.light_theme);
+    const std::optional<double> time =
+        plotWidget(name, figure, state.panels.plot_views[tab], size, state.settings.light_theme);
     markItem(state, std::string("plot ") + name);
-    state.panels.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y};
+    state.panels.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x,
+                             ImGui::GetItemRectMax().y};
     if (state.hooks.record_places)
       for (const auto& [series, box] : state.panels.plot_views[tab].legend)
         state.hooks.places["legend " + series] = {box.x0, box.y0, box.x1, box.y1};
@@ -169,7 +182,8 @@ void transportAndPlots(AppState& state) {
 }
 
 void writePlotExport(AppState& state, ActionKind kind, const std::string& path) {
-  if (!state.open.results || !state.open.results->run) return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
+  if (!state.open.results || !state.open.results->run)
+    return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
   const PlotTab tab = state.panels.plot_tab;
   const PlotInteraction& interaction = state.panels.plot_views[tab];
   const plot::Figure figure = withHiddenSeries(tabFigure(state, tab), interaction);

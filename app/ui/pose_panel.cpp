@@ -14,7 +14,8 @@ namespace kinelab {
 namespace {
 
 void angles(const char* name, const EulerAngles& a, const char* labels) {
-  ImGui::Text("%s: %s = %.2f, %.2f, %.2f deg", name, labels, a.first * kDegreesPerRadian, a.second * kDegreesPerRadian, a.third * kDegreesPerRadian);
+  ImGui::Text("%s: %s = %.2f, %.2f, %.2f deg", name, labels, a.first * kDegreesPerRadian, a.second * kDegreesPerRadian,
+              a.third * kDegreesPerRadian);
   if (a.singular) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(190, 90, 0, 255));
     ImGui::TextWrapped("%s", a.note.c_str());
@@ -46,7 +47,8 @@ void posePanel(AppState& state) {
   const JacobianAnalysis position = analyzeJacobian(J.topRows(3));
   if (position.rank < std::min(3, robot.dof())) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
-    ImGui::TextWrapped("singular: the tool cannot move in every direction here (position Jacobian rank %d)", position.rank);
+    ImGui::TextWrapped("singular: the tool cannot move in every direction here (position Jacobian rank %d)",
+                       position.rank);
     ImGui::PopStyleColor();
   }
   if (ImGui::TreeNode("geometric Jacobian J_base (rows vx vy vz wx wy wz)")) {
@@ -55,8 +57,10 @@ void posePanel(AppState& state) {
   }
   if (ImGui::TreeNode("analytical Jacobian (ZYZ)")) {
     const AnalyticalJacobian A = analyticalJacobian(robot, q, EulerConvention::Zyz);
-    if (A.defined) matrixTable("JA", A.J, 3);
-    else ImGui::TextWrapped("undefined: %s", A.reason.c_str());
+    if (A.defined)
+      matrixTable("JA", A.J, 3);
+    else
+      ImGui::TextWrapped("undefined: %s", A.reason.c_str());
     ImGui::TreePop();
   }
   // Picture-only items: the view's, redrawn at once, no undo step (display_settings.hpp).

@@ -29,7 +29,8 @@ struct CompanionScene {
 constexpr CompanionScene kCompanionScenes[] = {
     {"seed-inverse-ik-start", "seed-inverse", "the seed's start as written",
      "q0 = (0, 0, 0.5 m, 0): the arm stretched out, a singular start far from P0 (warnings, large joint rates)"},
-    {"seed-inverse", "seed-inverse-ik-start", "start on the path instead", "q0 from IK at P0 (elbow q2 < 0): the textbook CLIK start"},
+    {"seed-inverse", "seed-inverse-ik-start", "start on the path instead",
+     "q0 from IK at P0 (elbow q2 < 0): the textbook CLIK start"},
 };
 
 void subjectPicker(AppState& state) {
@@ -46,7 +47,8 @@ void subjectPicker(AppState& state) {
   if (state.panels.open_file_dialog) {
     if (ImGui::SmallButton("open a file...")) state.panels.open_file_dialog();
     markItem(state, "open a file");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a robot file, a scene file or a URDF (or drop them, or their folder, on the page)");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("a robot file, a scene file or a URDF (or drop them, or their folder, on the page)");
   }
   ImGui::SetNextItemWidth(-1);
   if (ImGui::InputTextWithHint("##file", "robot or scene file path, Enter to load", &state.panels.file_box,
@@ -91,7 +93,8 @@ bool conventionChoice(AppState& state) {
   DhTable& table = *state.open.draft.robot.table;
   for (const DhConvention c : {DhConvention::Standard, DhConvention::Modified}) {
     if (c == DhConvention::Modified) sameLineIfFits(checkboxWidth("modified (Craig)"));
-    if (ImGui::RadioButton(c == DhConvention::Standard ? "standard" : "modified (Craig)", table.convention == c) && c != table.convention)
+    if (ImGui::RadioButton(c == DhConvention::Standard ? "standard" : "modified (Craig)", table.convention == c) &&
+        c != table.convention)
       state.open.convention_offer = c;
   }
   if (!state.open.convention_offer) return false;
@@ -100,7 +103,8 @@ bool conventionChoice(AppState& state) {
   ImGui::TextWrapped("To the %s convention:", dhConventionName(chosen));
   if (ImGui::Button("convert the arm")) {
     try {
-      state.open.draft.robot = draftOf(withOtherDhConvention(robotFromDraft(state.open.draft.robot, state.open.document->robot)));
+      state.open.draft.robot =
+          draftOf(withOtherDhConvention(robotFromDraft(state.open.draft.robot, state.open.document->robot)));
       changed = true;
     } catch (const std::exception& e) {
       state.say(std::string("convert: ") + e.what(), Severity::Error);
@@ -125,25 +129,30 @@ bool dhTable(AppState& state) {
   bool changed = conventionChoice(state);
   // Columns as wide as their heading or a number like -0.0203 needs; a narrow panel scrolls the
   // table sideways rather than cutting a heading or a value short.
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX;
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX;
   const ImGuiStyle& style = ImGui::GetStyle();
   const float row_height = ImGui::GetFrameHeight() + 2.0f * style.CellPadding.y;
   const float height = row_height * static_cast<float>(table.rows.size() + 1) + style.ScrollbarSize + 2.0f;
   if (!ImGui::BeginTable("dh", 8, flags, ImVec2(0.0f, height))) return changed;
   const float number = ImGui::CalcTextSize("-0.0203").x + 2.0f * style.FramePadding.x;
   float name = ImGui::CalcTextSize("joint").x;
-  for (const Joint& joint : state.open.draft.robot.joints) name = std::max(name, ImGui::CalcTextSize(joint.name.c_str()).x);
+  for (const Joint& joint : state.open.draft.robot.joints)
+    name = std::max(name, ImGui::CalcTextSize(joint.name.c_str()).x);
   ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed, name);
   ImGui::TableSetupColumn("type", ImGuiTableColumnFlags_WidthFixed,
-                          std::max(ImGui::CalcTextSize("type").x, ImGui::CalcTextSize("P").x + ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x));
+                          std::max(ImGui::CalcTextSize("type").x,
+                                   ImGui::CalcTextSize("P").x + ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x));
   for (const char* heading : {"a m", "α deg", "d m", "θ deg", "lower", "upper"})
-    ImGui::TableSetupColumn(heading, ImGuiTableColumnFlags_WidthFixed, std::max(number, ImGui::CalcTextSize(heading).x));
+    ImGui::TableSetupColumn(heading, ImGuiTableColumnFlags_WidthFixed,
+                            std::max(number, ImGui::CalcTextSize(heading).x));
   ImGui::TableSetupScrollFreeze(1, 0);  // the joint's name stays in sight
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     DhRow& row = table.rows[i];
     Joint& joint = state.open.draft.robot.joints[i];
-    const bool at_fault = state.open.draft_fault.at(RobotError::Part::Joint, i) || state.open.draft_fault.at(RobotError::Part::DhRow, i);
+    const bool at_fault =
+        state.open.draft_fault.at(RobotError::Part::Joint, i) || state.open.draft_fault.at(RobotError::Part::DhRow, i);
     ImGui::TableNextRow();
     if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
     ImGui::PushID(static_cast<int>(i));
@@ -236,7 +245,8 @@ bool etsTable(AppState& state) {
     for (std::size_t i = 0; i < joints.size(); ++i) {
       Joint& joint = joints[i];
       ImGui::TableNextRow();
-      if (state.open.draft_fault.at(RobotError::Part::Joint, i)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
+      if (state.open.draft_fault.at(RobotError::Part::Joint, i))
+        ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
       ImGui::PushID(static_cast<int>(100 + i));
       ImGui::TableNextColumn();
       ImGui::Text("%s (%s)", joint.name.c_str(), joint.isRevolute() ? "deg" : "m");
@@ -274,11 +284,15 @@ void derivedRows(const Robot& robot) {
     ImGui::TableNextColumn();
     ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.alpha), 9));
     ImGui::TableNextColumn();
-    if (joint.isRevolute()) ImGui::Text("%.6g", withoutNegativeZero(row.d, 9));
-    else ImGui::TextUnformatted(variableText(i, joint, row.d).c_str());
+    if (joint.isRevolute())
+      ImGui::Text("%.6g", withoutNegativeZero(row.d, 9));
+    else
+      ImGui::TextUnformatted(variableText(i, joint, row.d).c_str());
     ImGui::TableNextColumn();
-    if (joint.isRevolute()) ImGui::TextUnformatted(variableText(i, joint, row.theta).c_str());
-    else ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.theta), 9));
+    if (joint.isRevolute())
+      ImGui::TextUnformatted(variableText(i, joint, row.theta).c_str());
+    else
+      ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.theta), 9));
   }
   ImGui::EndTable();
   hint("m and deg; qi is joint i's variable (in the order of the jog sliders)");
@@ -291,7 +305,8 @@ void derivedTableView(AppState& state) {
   // Derived with the results, off the frame: shown once they are for this robot (a table of an
   // older robot would make "use this table" undo the edit since).
   if (!state.open.results || !state.open.results->derived_table) return;
-  if (state.open.results->document->stamps.robot != state.open.document->stamps.robot) return ImGui::TextDisabled("deriving the D-H table...");
+  if (state.open.results->document->stamps.robot != state.open.document->stamps.robot)
+    return ImGui::TextDisabled("deriving the D-H table...");
   const DerivedTable& table = *state.open.results->derived_table;
   if (!ImGui::TreeNodeEx("D-H table (derived)", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (!table.derived) {
@@ -299,8 +314,9 @@ void derivedTableView(AppState& state) {
     ImGui::TreePop();
     return;
   }
-  ImGui::TextWrapped("%s by common normals (standard); largest FK difference from the robot: %.2g m, %.2g rad over %d configurations",
-                     table.origin.c_str(), table.difference.position, table.difference.rotation, table.difference.samples);
+  ImGui::TextWrapped(
+      "%s by common normals (standard); largest FK difference from the robot: %.2g m, %.2g rad over %d configurations",
+      table.origin.c_str(), table.difference.position, table.difference.rotation, table.difference.samples);
   markItem(state, "derived table");
   derivedRows(table.derived->robot);
   if (ImGui::TreeNode("choices", "free choices (%zu)", table.derived->choices.size())) {
@@ -312,7 +328,8 @@ void derivedTableView(AppState& state) {
     state.queueChange(kRobotPart, "D-H table derived");
   }
   markItem(state, "use derived table");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("describe the robot by this table, to edit it (base, tool and meshes follow; undo goes back)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("describe the robot by this table, to edit it (base, tool and meshes follow; undo goes back)");
   ImGui::TreePop();
 }
 
@@ -339,10 +356,11 @@ void saveButtons(AppState& state) {
   ImGui::EndDisabled();
   markItem(state, "save scene");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("%s", state.open.document->motion ? scene_path.c_str() : "a bare robot has no path: start a new path first");
+    ImGui::SetTooltip(
+        "%s", state.open.document->motion ? scene_path.c_str() : "a bare robot has no path: start a new path first");
   const std::filesystem::path robot_file(robot_path), scene_file(scene_path);
-  hint(("to " + robot_file.parent_path().string() + ": " + robot_file.filename().string() + " or .urdf, " + scene_file.filename().string() +
-        " (the folder and stem are in Workspace & view)")
+  hint(("to " + robot_file.parent_path().string() + ": " + robot_file.filename().string() + " or .urdf, " +
+        scene_file.filename().string() + " (the folder and stem are in Workspace & view)")
            .c_str());
 }
 
@@ -359,8 +377,9 @@ void robotPanel(AppState& state) {
   } else if (draft.ets) {
     if (etsTable(state)) state.queueChange(kRobotPart, "elementary transforms");
   } else {
-    ImGui::TextWrapped("This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
-                       descriptionKindName(robot.primary()));
+    ImGui::TextWrapped(
+        "This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
+        descriptionKindName(robot.primary()));
   }
   if (!state.open.draft_fault.message.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));

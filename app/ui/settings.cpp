@@ -27,7 +27,8 @@ float* paneFraction(PaneFractions& panes, const std::string& key) {
 }  // namespace
 
 std::string settingsPath() {
-  if (const char* explicit_path = std::getenv("KINELAB_SETTINGS"); explicit_path && *explicit_path) return explicit_path;
+  if (const char* explicit_path = std::getenv("KINELAB_SETTINGS"); explicit_path && *explicit_path)
+    return explicit_path;
   if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::string(xdg) + "/kinelab/settings.ini";
   if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.config/kinelab/settings.ini";
   return "kinelab-settings.ini";
@@ -37,7 +38,8 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
   UiSettings settings;
   std::error_code error;
   if (std::filesystem::file_size(path, error) > kMaxSettingsBytes && !error) {
-    problems.push_back(path + ": larger than " + std::to_string(kMaxSettingsBytes / 1024) + " kB, not a settings file; ignored");
+    problems.push_back(path + ": larger than " + std::to_string(kMaxSettingsBytes / 1024) +
+                       " kB, not a settings file; ignored");
     return settings;
   }
   std::ifstream in(path);
@@ -62,11 +64,13 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
     const std::optional<double> number_value = parseNumber(value);
     if (key == "light_theme" && (value == "true" || value == "false")) {
       settings.light_theme = value == "true";
-    } else if ((key == "window_width" || key == "window_height") && number_value && rangeProblem(ranges::kWindowSide, *number_value).empty()) {
+    } else if ((key == "window_width" || key == "window_height") && number_value &&
+               rangeProblem(ranges::kWindowSide, *number_value).empty()) {
       (key == "window_width" ? settings.window_width : settings.window_height) = static_cast<int>(*number_value);
     } else if (key == "ui_scale" && number_value && rangeProblem(ranges::kUiScale, *number_value).empty()) {
       settings.ui_scale = static_cast<float>(*number_value);
-    } else if (float* pane = paneFraction(settings.panes, key); pane && number_value && *number_value >= 0.0 && *number_value <= 1.0) {
+    } else if (float* pane = paneFraction(settings.panes, key);
+               pane && number_value && *number_value >= 0.0 && *number_value <= 1.0) {
       *pane = static_cast<float>(*number_value);
     } else {
       problems.push_back(where + key + " = '" + value + "' is not a setting this app knows, ignored");

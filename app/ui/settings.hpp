@@ -12,7 +12,7 @@ namespace kinelab {
 struct UiSettings {
   int window_width = 1600;
   int window_height = 900;
-  float ui_scale = 1.0f;   ///< font and widget scale, 0.5 .. 3
+  float ui_scale = 1.0f;    ///< font and widget scale, 0.5 .. 3
   bool light_theme = true;  ///< for projectors
   PaneFractions panes;      ///< where the splitters were left
 };

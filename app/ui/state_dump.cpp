@@ -11,10 +11,10 @@ void writeStateDump(const AppState& state, std::ostream& out) {
   const SceneDocument& document = *state.open.document;
   const Eigen::VectorXd q = shownConfiguration(state);
   nlohmann::ordered_json dump{{"subject", state.open.subject},
-                      {"time", state.view.time},
-                      {"playing", state.view.playing},
-                      {"jogging", state.view.jogging},
-                      {"q", std::vector<double>(q.data(), q.data() + q.size())}};
+                              {"time", state.view.time},
+                              {"playing", state.view.playing},
+                              {"jogging", state.view.jogging},
+                              {"q", std::vector<double>(q.data(), q.data() + q.size())}};
   if (const std::optional<DhTable>& table = document.robot.dh()) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const DhRow& r : table->rows) rows.push_back({r.a, r.alpha, r.d, r.theta});

@@ -31,7 +31,8 @@ ImVec4 severityColour(Severity severity, bool light_theme) {
 
 void queueScreenshot(AppState& state, ActionKind kind) {
   try {
-    state.queue(kind, numberedExportPath(state.panels.exports, kind == ActionKind::ViewScreenshot ? "view" : "screenshot", ".png"));
+    state.queue(kind, numberedExportPath(state.panels.exports,
+                                         kind == ActionKind::ViewScreenshot ? "view" : "screenshot", ".png"));
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);
   }
@@ -47,7 +48,9 @@ float checkboxWidth(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
-float buttonWidth(const char* label) { return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x; }
+float buttonWidth(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
 
 void sameLineIfFits(float next_width) {
   const float end = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + next_width;
@@ -85,11 +88,13 @@ bool pointEditor(const char* id, Eigen::Vector3d& point, float speed) {
 }
 
 bool dragContinues() {
-  return ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  return ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+         !ImGui::IsMouseClicked(ImGuiMouseButton_Left);
 }
 
 void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals) {
-  if (M.size() == 0 || !ImGui::BeginTable(id, static_cast<int>(M.cols()), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame))
+  if (M.size() == 0 ||
+      !ImGui::BeginTable(id, static_cast<int>(M.cols()), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame))
     return;
   char text[32];
   for (int r = 0; r < M.rows(); ++r) {

@@ -27,9 +27,11 @@ void exportsRow(AppState& state) {
   sameLineIfFits(buttonWidth("3-D view PNG"));
   if (ImGui::Button("3-D view PNG")) queueScreenshot(state, ActionKind::ViewScreenshot);
   sameLineIfFits(buttonWidth("CLIK log CSV"));
-  if (ImGui::Button("CLIK log CSV")) state.queue(ActionKind::ExportLog, exportPath(state.panels.exports, "clik", ".csv"));
+  if (ImGui::Button("CLIK log CSV"))
+    state.queue(ActionKind::ExportLog, exportPath(state.panels.exports, "clik", ".csv"));
   sameLineIfFits(buttonWidth("workspace PLY"));
-  if (ImGui::Button("workspace PLY")) state.queue(ActionKind::ExportCloud, exportPath(state.panels.exports, "workspace", ".ply"));
+  if (ImGui::Button("workspace PLY"))
+    state.queue(ActionKind::ExportCloud, exportPath(state.panels.exports, "workspace", ".ply"));
 }
 
 }  // namespace
@@ -39,7 +41,8 @@ void workspacePanel(AppState& state) {
   bool resample = false;
   if (ImGui::Checkbox("show workspace", &view.options[ViewItem::Workspace])) resample = true;
   int samples = static_cast<int>(view.workspace_samples);
-  if (ImGui::SliderInt("samples", &samples, 1000, 200000, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+  if (ImGui::SliderInt("samples", &samples, 1000, 200000, "%d",
+                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
     view.workspace_samples = samples;
     resample = true;
   }
@@ -53,7 +56,8 @@ void workspacePanel(AppState& state) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("below 1 the arm shows through the workspace");
   if (resample) state.queueChange(kWorkspacePart, "workspace", dragContinues());
   const WorkspaceCloud* cloud = state.open.results->workspace.get();
-  if (cloud && cloud->radial_range) ImGui::Text("radial range %.3f .. %.3f m", cloud->radial_range->first, cloud->radial_range->second);
+  if (cloud && cloud->radial_range)
+    ImGui::Text("radial range %.3f .. %.3f m", cloud->radial_range->first, cloud->radial_range->second);
 
   ImGui::Separator();
   Camera& camera = state.view.camera;
@@ -61,7 +65,8 @@ void workspacePanel(AppState& state) {
   const struct {
     ViewKind kind;
     const char* label;
-  } views[] = {{ViewKind::Orbit, "3-D"}, {ViewKind::Top, "top XY"}, {ViewKind::Side, "side XZ"}, {ViewKind::Front, "front YZ"}};
+  } views[] = {
+      {ViewKind::Orbit, "3-D"}, {ViewKind::Top, "top XY"}, {ViewKind::Side, "side XZ"}, {ViewKind::Front, "front YZ"}};
   for (const auto& [kind, label] : views) {
     if (kind != ViewKind::Orbit) sameLineIfFits(checkboxWidth(label));
     if (ImGui::RadioButton(label, camera.view == kind)) {
@@ -70,10 +75,12 @@ void workspacePanel(AppState& state) {
     }
   }
   bool ortho = camera.projection == Projection::Orthographic;
-  if (ImGui::Checkbox("orthographic", &ortho)) camera.projection = ortho ? Projection::Orthographic : Projection::Perspective;
+  if (ImGui::Checkbox("orthographic", &ortho))
+    camera.projection = ortho ? Projection::Orthographic : Projection::Perspective;
   sameLineIfFits(buttonWidth("frame all"));
   if (ImGui::Button("frame all")) {
-    const CameraChoice framing{camera.view, camera.projection, camera.azimuth, camera.elevation, std::nullopt, std::nullopt};
+    const CameraChoice framing{camera.view,      camera.projection, camera.azimuth,
+                               camera.elevation, std::nullopt,      std::nullopt};
     camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect);
   }
   ImGui::Checkbox("grid", &picture[ViewItem::Grid]);

@@ -53,16 +53,18 @@ struct Page {
   AppFrame frame;
   double last_ms;
   bool first_frame_said = false;
-  long bench_frames = 0;        ///< frames still to time (?bench=N)
+  long bench_frames = 0;         ///< frames still to time (?bench=N)
   std::vector<double> frame_ms;  ///< those timed so far
-  bool report = false;          ///< ?report: the state dump and places after each frame that changed them
+  bool report = false;           ///< ?report: the state dump and places after each frame that changed them
   std::string last_report;
   /// The export folder's files handed to the browser as downloads, with the modification time (ms)
   /// and size they had then (a file written again is offered again).
   std::map<std::string, std::pair<long long, long long>> offered;
 
   Page(int width, int height)
-      : platform(width, height, "Kinelab"), frame(platform, platform.window(), state.settings), last_ms(emscripten_get_now()) {}
+      : platform(width, height, "Kinelab"),
+        frame(platform, platform.window(), state.settings),
+        last_ms(emscripten_get_now()) {}
 };
 
 /// Opens the scene, time and view `request` names; else opens the default scene and returns why.
@@ -90,9 +92,10 @@ std::string openRequested(Page& page, const PageRequest& request) {
 void sayBench(const Page& page) {
   const FramebufferSize size = page.platform.framebufferSize();
   char line[200];
-  std::snprintf(line, sizeof line, "bench: %zu page frames at %dx%d: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms",
-                page.frame_ms.size(), size.width, size.height, quantile(page.frame_ms, 0.5), quantile(page.frame_ms, 0.95),
-                *std::max_element(page.frame_ms.begin(), page.frame_ms.end()));
+  std::snprintf(line, sizeof line,
+                "bench: %zu page frames at %dx%d: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms",
+                page.frame_ms.size(), size.width, size.height, quantile(page.frame_ms, 0.5),
+                quantile(page.frame_ms, 0.95), *std::max_element(page.frame_ms.begin(), page.frame_ms.end()));
   std::cout << line << std::endl;
 }
 
@@ -100,11 +103,15 @@ void sayBench(const Page& page) {
 /// page's file system is its own: this is how a saved robot, scene, picture or log leaves it).
 void offerNewExports(Page& page) {
   std::error_code error;
-  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(page.state.panels.exports.folder, error)) {
-    if (!entry.is_regular_file(error) || entry.path().filename().string().find(kTemporaryFileMarker) != std::string::npos) continue;
+  for (const std::filesystem::directory_entry& entry :
+       std::filesystem::directory_iterator(page.state.panels.exports.folder, error)) {
+    if (!entry.is_regular_file(error) ||
+        entry.path().filename().string().find(kTemporaryFileMarker) != std::string::npos)
+      continue;
     struct stat info {};
     if (stat(entry.path().c_str(), &info) != 0) continue;
-    const std::pair<long long, long long> stamp{info.st_mtim.tv_sec * 1000LL + info.st_mtim.tv_nsec / 1'000'000, info.st_size};
+    const std::pair<long long, long long> stamp{info.st_mtim.tv_sec * 1000LL + info.st_mtim.tv_nsec / 1'000'000,
+                                                info.st_size};
     auto [seen, fresh] = page.offered.try_emplace(entry.path().string(), stamp);
     if (!fresh && seen->second == stamp) continue;
     seen->second = stamp;
@@ -134,13 +141,14 @@ void frameOnce(void* argument) {
   page.frame.frame(page.state, (now - page.last_ms) / 1000.0);
   page.last_ms = now;
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
-    glFinish();  // the frame's GL work done, as the native bench waits for it
+    glFinish();                                          // the frame's GL work done, as the native bench waits for it
     page.frame_ms.push_back(emscripten_get_now() - now);
     if (--page.bench_frames == 0) sayBench(page);
   }
   page.platform.endFrame();
   if (!page.first_frame_said) {  // performance.now() counts from the page's navigation
-    std::cout << "Kinelab: first frame drawn " << static_cast<long>(emscripten_get_now()) << " ms after the page was opened" << std::endl;
+    std::cout << "Kinelab: first frame drawn " << static_cast<long>(emscripten_get_now())
+              << " ms after the page was opened" << std::endl;
     page.first_frame_said = true;
   }
   // No threads in the page (web/README.md): the results of this frame's edits are computed now,
@@ -168,7 +176,8 @@ extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_open_files(void* page_pointer, cons
   std::istringstream lines(paths);
   for (std::string path; std::getline(lines, path);)
     if (!path.empty() && !kinelab::isPlainMeshFile(path)) subjects.push_back(path);
-  if (subjects.empty()) page->state.say("only meshes were given: open the robot file or URDF with them", kinelab::Severity::Warning);
+  if (subjects.empty())
+    page->state.say("only meshes were given: open the robot file or URDF with them", kinelab::Severity::Warning);
   kinelab::queueDroppedFiles(page->state, subjects);
 }
 
@@ -185,8 +194,10 @@ int main() {
     if (request.self_check) runSelfCheck("/selftest-commands.txt", std::cout);
     // Lives as long as the page: main returns, the browser keeps calling frameOnce.
     auto* page = new Page(EM_ASM_INT(return window.innerWidth), EM_ASM_INT(return window.innerHeight));
-    if (problem.empty()) problem = openRequested(*page, request);
-    else loadInto(page->frame, page->state, kDefaultScene);
+    if (problem.empty())
+      problem = openRequested(*page, request);
+    else
+      loadInto(page->frame, page->state, kDefaultScene);
     page->bench_frames = request.bench_frames;
     // Exports go to a folder of their own, which offerNewExports watches; files come in by the
     // browser's picker and drops (index.html writes them under /uploads).

@@ -10,11 +10,16 @@ PageRequest parsePageRequest(const std::vector<std::pair<std::string, std::strin
   PageRequest request;
   request.view.command = "page";
   for (const auto& [key, value] : query) {
-    if (key == "scene") request.view.positional.push_back(value);
-    else if (key == "selftest") request.self_check = true;
-    else if (key == "report") request.report = true;
-    else if (key == "bench") request.bench_frames = static_cast<long>(checkedNumber(value, "?bench", ranges::kFrames));
-    else request.view.options[key == "t" ? "time" : key == "view" ? "camera" : key] = value;
+    if (key == "scene")
+      request.view.positional.push_back(value);
+    else if (key == "selftest")
+      request.self_check = true;
+    else if (key == "report")
+      request.report = true;
+    else if (key == "bench")
+      request.bench_frames = static_cast<long>(checkedNumber(value, "?bench", ranges::kFrames));
+    else
+      request.view.options[key == "t" ? "time" : key == "view" ? "camera" : key] = value;
   }
   if (request.view.positional.size() > 1) throw UsageError("the URL names more than one scene");
   return request;

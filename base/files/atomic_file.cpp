@@ -38,8 +38,10 @@ class DescriptorBuffer final : public std::streambuf {
     while (error_ == 0 && at < pptr()) {
       const ssize_t written = ::write(fd_, at, static_cast<std::size_t>(pptr() - at));
       if (written < 0 && errno == EINTR) continue;
-      if (written <= 0) error_ = written < 0 ? errno : EIO;
-      else at += written;
+      if (written <= 0)
+        error_ = written < 0 ? errno : EIO;
+      else
+        at += written;
     }
     setp(buffer_, buffer_ + sizeof buffer_);
     return error_ == 0 ? 0 : -1;
@@ -93,7 +95,8 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
 }
 
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
-  writeFileAtomically(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+  writeFileAtomically(path,
+                      [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
 void reportFileSizeLimitAsAnError() { std::signal(SIGXFSZ, SIG_IGN); }

@@ -39,16 +39,16 @@ enum class ViewItem {
   LinkFrames,  ///< a triad per link frame (the D-H frames of a D-H robot)
   BaseFrame,
   ToolFrame,
-  Labels,      ///< the frames' names
+  Labels,  ///< the frames' names
   Grid,
-  Axes,        ///< the world axes
-  Meshes,      ///< the robot's mesh files when it has them, else procedural bodies
+  Axes,    ///< the world axes
+  Meshes,  ///< the robot's mesh files when it has them, else procedural bodies
   Workspace,
   Path,
   Waypoints,
-  Trace,       ///< the tool's actual path up to the shown time
+  Trace,  ///< the tool's actual path up to the shown time
   Obstacles,
-  Ellipsoid,   ///< velocity-manipulability ellipsoid of the position Jacobian at the tool
+  Ellipsoid,  ///< velocity-manipulability ellipsoid of the position Jacobian at the tool
 };
 inline constexpr NameTable<ViewItem, 13> kViewItemNames{{{{ViewItem::LinkFrames, "link-frames"},
                                                           {ViewItem::BaseFrame, "base-frame"},
@@ -71,9 +71,10 @@ inline std::string viewItemProblem(const std::string& name) {
 /// What to show. Defaults: the arm, base and tool frames, labels, grid, axes, path, waypoints,
 /// trace and obstacles.
 struct ViewOptions {
-  std::array<bool, kViewItemNames.size()> shown{false, true, true, true, true, true, true, false, true, true, true, true, false};
+  std::array<bool, kViewItemNames.size()> shown{false, true, true, true, true, true, true,
+                                                false, true, true, true, true, false};
   CloudStyle cloud_style = CloudStyle::Points;
-  float point_size = 2.0f;  ///< px
+  float point_size = 2.0f;     ///< px
   float cloud_opacity = 1.0f;  ///< the workspace's points or surface: below 1 the arm shows through
   bool& operator[](ViewItem item) { return shown[static_cast<std::size_t>(item)]; }
   bool operator[](ViewItem item) const { return shown[static_cast<std::size_t>(item)]; }

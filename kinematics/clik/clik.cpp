@@ -22,7 +22,8 @@ constexpr const char* kComponentNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 /// Gradient of w(q) = -1/(2n) sum ((q_i - centre_i) / range_i)^2: pulls each joint to its centre
 /// (a continuous joint has no limits to keep away from).
-void jointLimitGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> gradient) {
+void jointLimitGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        Eigen::Ref<Eigen::VectorXd> gradient) {
   const int n = robot.dof();
   for (int i = 0; i < n; ++i) {
     const Joint& j = robot.joints()[i];
@@ -89,11 +90,30 @@ class Integrator {
   static constexpr long kCancelCheck = 1024;
 
  public:
-  Integrator(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, const RunPlan& plan,
-             ClikResult& result, SettledErrors& settled)
-      : robot_(robot), path_(path), o_(options), plan_(plan), result_(result), settled_(settled), n_(robot.dof()), m_(plan.m),
-        orientation_(path.hasOrientation()), obstacles_(!options.obstacles.empty()), J_full_(6, n_), J_(m_, n_), A_(m_, m_),
-        A_solve_(m_, m_), v_(m_), y_(m_), ldlt_(m_), qdot_(n_), gradient_(n_), q_(q0), lower_(n_), upper_(n_),
+  Integrator(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options,
+             const RunPlan& plan, ClikResult& result, SettledErrors& settled)
+      : robot_(robot),
+        path_(path),
+        o_(options),
+        plan_(plan),
+        result_(result),
+        settled_(settled),
+        n_(robot.dof()),
+        m_(plan.m),
+        orientation_(path.hasOrientation()),
+        obstacles_(!options.obstacles.empty()),
+        J_full_(6, n_),
+        J_(m_, n_),
+        A_(m_, m_),
+        A_solve_(m_, m_),
+        v_(m_),
+        y_(m_),
+        ldlt_(m_),
+        qdot_(n_),
+        gradient_(n_),
+        q_(q0),
+        lower_(n_),
+        upper_(n_),
         violation_of_(n_, nullptr) {
     for (int i = 0; i < n_; ++i) {
       const Joint& j = robot.joints()[i];
@@ -120,13 +140,16 @@ class Integrator {
         result_.stop_reason = "joint rates became non-finite at t = " + std::to_string(t) + " s; run stopped";
         return;
       }
-      const double clearance = obstacles_ ? (clearance_here ? *clearance_here : armClearance(robot_, q_, o_.obstacles)) : 0.0;
+      const double clearance =
+          obstacles_ ? (clearance_here ? *clearance_here : armClearance(robot_, q_, o_.obstacles)) : 0.0;
       const double err_norm = logRow(k, t, desired, manipulability, clearance);
       keepBooks(t, err_norm, manipulability, clearance);
       if (diverged(t, err_norm)) return;
       q_ += o_.dt * qdot_;
-      if ((k + 1) % kTrigRefresh == 0) jointTrig<N>(robot_.folded(), q_.data(), trig_);
-      else advanceJointTrig<N>(robot_.folded(), q_.data(), trig_);
+      if ((k + 1) % kTrigRefresh == 0)
+        jointTrig<N>(robot_.folded(), q_.data(), trig_);
+      else
+        advanceJointTrig<N>(robot_.folded(), q_.data(), trig_);
     }
   }
 
@@ -134,8 +157,10 @@ class Integrator {
   /// J at q (the tool's rotation only for an oriented path), the pose, the desired sample, the
   /// error e and the feed-forward velocity.
   PathSample measure(double t) {
-    if (orientation_) geometricJacobianKernel<true>(robot_.folded(), trig_, J_full_, tool_R_, tool_p_);
-    else geometricJacobianKernel<false>(robot_.folded(), trig_, J_full_, tool_R_, tool_p_);
+    if (orientation_)
+      geometricJacobianKernel<true>(robot_.folded(), trig_, J_full_, tool_R_, tool_p_);
+    else
+      geometricJacobianKernel<false>(robot_.folded(), trig_, J_full_, tool_R_, tool_p_);
     pose_.linear() = tool_R_;
     pose_.translation() = tool_p_;
     const PathSample desired = path_.sample(t);
@@ -169,14 +194,15 @@ class Integrator {
   void warnAtStart(double manipulability) {
     const double scale = std::pow(J_.cwiseAbs().maxCoeff(), m_);
     if (manipulability <= 1e-6 * std::max(scale, 1e-12)) {
-      result_.warnings.push_back("singular start: the task Jacobian loses rank at q0 (manipulability " + std::to_string(manipulability) +
+      result_.warnings.push_back("singular start: the task Jacobian loses rank at q0 (manipulability " +
+                                 std::to_string(manipulability) +
                                  "); expect large joint rates; damped least squares, a joint-rate limit or a start "
                                  "from the IK solution at the path start avoid them");
     }
     if (error_.head<3>().norm() > 0.01) {
       std::ostringstream out;
-      out << "far-off start: the tool is " << error_.head<3>().norm() << " m from the path start; the first " << result_.settle_time
-          << " s are a transient";
+      out << "far-off start: the tool is " << error_.head<3>().norm() << " m from the path start; the first "
+          << result_.settle_time << " s are a transient";
       result_.warnings.push_back(out.str());
     }
   }
@@ -199,8 +225,11 @@ class Integrator {
     }
     A_solve_ = A_;
     if (o_.method == ClikMethod::DampedLeastSquares) A_solve_.diagonal().array() += o_.damping * o_.damping;
-    if (solveTask()) qdot_.noalias() = J_.transpose() * y_;
-    else qdot_ = Eigen::MatrixXd(J_).completeOrthogonalDecomposition().solve(Eigen::VectorXd(v_));  // exactly singular: minimum norm
+    if (solveTask())
+      qdot_.noalias() = J_.transpose() * y_;
+    else
+      qdot_ = Eigen::MatrixXd(J_).completeOrthogonalDecomposition().solve(
+          Eigen::VectorXd(v_));  // exactly singular: minimum norm
   }
 
   /// y = A_solve^-1 v: Eigen's closed-form inverse for 3x3 and 4x4 (the usual SCARA tasks), LDLT
@@ -238,18 +267,22 @@ class Integrator {
   std::optional<double> addSecondaryObjective() {
     if (o_.secondary == SecondaryObjective::None || o_.k0 == 0.0) return std::nullopt;
     std::optional<double> clearance;
-    if (o_.secondary == SecondaryObjective::JointLimits) jointLimitGradient(robot_, q_, gradient_);
-    else clearance = armClearanceGradient(robot_, q_, o_.obstacles, gradient_);
+    if (o_.secondary == SecondaryObjective::JointLimits)
+      jointLimitGradient(robot_, q_, gradient_);
+    else
+      clearance = armClearanceGradient(robot_, q_, o_.obstacles, gradient_);
     gradient_ *= o_.k0;
     // An objective must not push a joint through its limit: cap each component at the rate that
     // reaches the limit in this step.
     for (int i = 0; i < n_; ++i)
-      gradient_[i] = std::clamp(gradient_[i], std::min(0.0, (lower_[i] - q_[i]) / o_.dt), std::max(0.0, (upper_[i] - q_[i]) / o_.dt));
+      gradient_[i] = std::clamp(gradient_[i], std::min(0.0, (lower_[i] - q_[i]) / o_.dt),
+                                std::max(0.0, (upper_[i] - q_[i]) / o_.dt));
     // (I - J+ J) qdot0 = qdot0 - J^T (J J^T)^-1 J qdot0: remove the part of qdot0 that moves the
     // task, with the J J^T at hand; the minimum-norm solve only where it is singular.
     const TaskVector moved = J_ * gradient_;
     ldlt_.compute(A_);
-    if (ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 1e-12 * std::max(A_.cwiseAbs().maxCoeff(), 1e-300))
+    if (ldlt_.info() == Eigen::Success &&
+        ldlt_.vectorD().minCoeff() > 1e-12 * std::max(A_.cwiseAbs().maxCoeff(), 1e-300))
       qdot_ += gradient_ - J_.transpose() * ldlt_.solve(moved);
     else
       qdot_ += gradient_ - Eigen::MatrixXd(J_).completeOrthogonalDecomposition().solve(Eigen::VectorXd(moved));
@@ -321,8 +354,8 @@ class Integrator {
   bool diverged(double t, double err_norm) {
     if (err_norm <= o_.divergence_bound) return false;
     std::ostringstream why;
-    why << "diverged: position error " << err_norm << " m exceeds the bound " << o_.divergence_bound << " m at t = " << t
-        << " s; run stopped";
+    why << "diverged: position error " << err_norm << " m exceeds the bound " << o_.divergence_bound
+        << " m at t = " << t << " s; run stopped";
     result_.diverged = true;
     result_.stop_reason = why.str();
     return true;
@@ -368,11 +401,14 @@ std::string logSizeProblem(double duration, double dt, double columns) {
   const int exponent = static_cast<int>(std::floor(std::log10(smallest))) - 2;
   const double scale = std::pow(10.0, std::abs(exponent));
   const double digits = std::ceil((exponent < 0 ? smallest * scale : smallest / scale) * (1 - 1e-12));
-  const std::string fitting = " (dt >= " + numberText(exponent < 0 ? digits / scale : digits * scale) + " s for this path)";
-  const std::string run = "dt = " + numberText(dt) + " s over " + numberText(duration) + " s is " + countText(steps) + " steps";
-  if (steps > ranges::kClikSteps.highest) return run + "; the limit is " + countText(ranges::kClikSteps.highest) + fitting;
-  return run + " of " + countText(columns) + " logged values each; the log's limit is " + countText(ranges::kClikLogValues.highest) +
-         " values" + fitting;
+  const std::string fitting =
+      " (dt >= " + numberText(exponent < 0 ? digits / scale : digits * scale) + " s for this path)";
+  const std::string run =
+      "dt = " + numberText(dt) + " s over " + numberText(duration) + " s is " + countText(steps) + " steps";
+  if (steps > ranges::kClikSteps.highest)
+    return run + "; the limit is " + countText(ranges::kClikSteps.highest) + fitting;
+  return run + " of " + countText(columns) + " logged values each; the log's limit is " +
+         countText(ranges::kClikLogValues.highest) + " values" + fitting;
 }
 
 }  // namespace
@@ -423,8 +459,8 @@ void armSkeleton(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
 
 struct ClosestApproach {
   double clearance = std::numeric_limits<double>::infinity();
-  int segment = -1;  ///< from point segment to point segment + 1 of armPoints()
-  double u = 0.0;    ///< where along it
+  int segment = -1;                                     ///< from point segment to point segment + 1 of armPoints()
+  double u = 0.0;                                       ///< where along it
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit, from the sphere's centre to the arm
 };
 
@@ -452,14 +488,15 @@ ClosestApproach closestApproach(const ArmSkeleton& arm, const std::vector<Sphere
 
 }  // namespace
 
-double armClearance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles) {
+double armClearance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const std::vector<SphereObstacle>& obstacles) {
   ArmSkeleton arm;
   armSkeleton(robot, q, arm);
   return closestApproach(arm, obstacles).clearance;
 }
 
-double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles,
-                            Eigen::Ref<Eigen::VectorXd> gradient) {
+double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const std::vector<SphereObstacle>& obstacles, Eigen::Ref<Eigen::VectorXd> gradient) {
   ArmSkeleton arm;
   armSkeleton(robot, q, arm);
   const ClosestApproach closest = closestApproach(arm, obstacles);
@@ -469,14 +506,16 @@ double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::Ve
   // change the distance to first order (u is optimal, or held at an end), so
   // d clearance / dq_j = n . ((1 - u) da/dq_j + u db/dq_j), n the unit direction from the centre.
   const int n = robot.dof();
-  for (const auto& [index, weight] : {std::pair{closest.segment, 1.0 - closest.u}, std::pair{closest.segment + 1, closest.u}}) {
+  for (const auto& [index, weight] :
+       {std::pair{closest.segment, 1.0 - closest.u}, std::pair{closest.segment + 1, closest.u}}) {
     if (weight == 0.0) continue;
     const Eigen::Vector3d& p = arm.points[index];
     // Point `index` is frame origin `index` (moved by joints before it) or the tool (by all).
     for (int j = 0; j < std::min(index, n); ++j) {
       const Eigen::Isometry3d& joint = arm.joints[j];
       const Eigen::Vector3d axis = joint.linear().col(static_cast<int>(robot.links()[j].axis));
-      const Eigen::Vector3d dp = robot.joints()[j].isRevolute() ? Eigen::Vector3d(axis.cross(p - joint.translation())) : axis;
+      const Eigen::Vector3d dp =
+          robot.joints()[j].isRevolute() ? Eigen::Vector3d(axis.cross(p - joint.translation())) : axis;
       gradient[j] += weight * closest.direction.dot(dp);
     }
   }
@@ -493,10 +532,12 @@ std::string clikOptionsProblem(const Robot& robot, const Path& path, const ClikO
   const int n = robot.dof();
   if (!std::isfinite(options.dt) || options.dt <= 0.0) return "CLIK dt must be a positive number of seconds";
   const auto columns = logColumns(robot, path.hasOrientation(), !options.obstacles.empty()).size();
-  if (const std::string problem = logSizeProblem(path.duration(), options.dt, static_cast<double>(columns)); !problem.empty())
+  if (const std::string problem = logSizeProblem(path.duration(), options.dt, static_cast<double>(columns));
+      !problem.empty())
     return "CLIK: " + problem;
   if (options.settle_time)
-    if (const std::string problem = path.momentProblem(*options.settle_time); !problem.empty()) return "CLIK settle time " + problem;
+    if (const std::string problem = path.momentProblem(*options.settle_time); !problem.empty())
+      return "CLIK settle time " + problem;
   bool wants_orientation = false;
   for (int k = 0; k < 6; ++k) {
     if (options.task[k] && k >= 3) wants_orientation = true;
@@ -505,26 +546,30 @@ std::string clikOptionsProblem(const Robot& robot, const Path& path, const ClikO
   }
   std::array<int, 6> rows{};
   if (trackedRows(options, rows) == 0) return "CLIK task has no component left after relaxing";
-  if (wants_orientation && !path.hasOrientation()) return "CLIK task tracks an orientation component but the path has no orientation";
+  if (wants_orientation && !path.hasOrientation())
+    return "CLIK task tracks an orientation component but the path has no orientation";
   if (options.secondary == SecondaryObjective::Obstacle && options.obstacles.empty())
     return "the obstacle objective needs at least one obstacle";
   if (options.obstacles.size() > static_cast<std::size_t>(ranges::kObstacles.highest))
-    return "CLIK takes at most " + countText(ranges::kObstacles.highest) + " obstacles, got " + std::to_string(options.obstacles.size());
+    return "CLIK takes at most " + countText(ranges::kObstacles.highest) + " obstacles, got " +
+           std::to_string(options.obstacles.size());
   for (const SphereObstacle& o : options.obstacles)
-    if (!o.centre.allFinite() || !std::isfinite(o.radius) || o.radius < 0.0 || o.radius > ranges::kObstacleRadius.highest ||
-        o.centre.cwiseAbs().maxCoeff() > ranges::kLength.highest)
+    if (!o.centre.allFinite() || !std::isfinite(o.radius) || o.radius < 0.0 ||
+        o.radius > ranges::kObstacleRadius.highest || o.centre.cwiseAbs().maxCoeff() > ranges::kLength.highest)
       return "obstacle centres must lie within " + rangeText(ranges::kLength) + " and radii in [0, " +
              numberText(ranges::kObstacleRadius.highest) + "] m";
   if (options.joint_rate_override &&
-      (options.joint_rate_override->first < 0 || options.joint_rate_override->first >= n || !std::isfinite(options.joint_rate_override->second)))
+      (options.joint_rate_override->first < 0 || options.joint_rate_override->first >= n ||
+       !std::isfinite(options.joint_rate_override->second)))
     return "joint rate override needs a joint index in range and a finite rate";
-  if (options.joint_rate_limit && (options.joint_rate_limit->size() != n || (options.joint_rate_limit->array() <= 0.0).any()))
+  if (options.joint_rate_limit &&
+      (options.joint_rate_limit->size() != n || (options.joint_rate_limit->array() <= 0.0).any()))
     return "joint rate limit needs one positive value per joint";
   return "";
 }
 
-void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, ClikResult& result,
-             const CancelFlag* cancel) {
+void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options,
+             ClikResult& result, const CancelFlag* cancel) {
   robot.checkConfiguration(q0);
   const int n = robot.dof();
   if (const std::string problem = clikOptionsProblem(robot, path, options); !problem.empty()) fail(problem);
@@ -549,7 +594,8 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   SettledErrors settled;
   // Fixed joint count for the 4-joint arms (the SCARA), any count otherwise.
   auto run = [&](auto rows_tag, auto joints_tag) {
-    Integrator<decltype(rows_tag)::value, decltype(joints_tag)::value>(robot, path, q0, options, plan, result, settled).run();
+    Integrator<decltype(rows_tag)::value, decltype(joints_tag)::value>(robot, path, q0, options, plan, result, settled)
+        .run();
   };
   auto dispatch = [&](auto joints_tag) {
     switch (plan.m) {
@@ -561,15 +607,19 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
       default: run(std::integral_constant<int, 6>{}, joints_tag); break;
     }
   };
-  if (n == 4) dispatch(std::integral_constant<int, 4>{});
-  else dispatch(std::integral_constant<int, Eigen::Dynamic>{});
+  if (n == 4)
+    dispatch(std::integral_constant<int, 4>{});
+  else
+    dispatch(std::integral_constant<int, Eigen::Dynamic>{});
   result.log.values.resize(static_cast<std::size_t>(result.log.rows) * plan.columns);  // a stopped run is shorter
-  if (settled.count > 0) result.rms_error_after_settling = std::sqrt(settled.sum_squares / static_cast<double>(settled.count));
+  if (settled.count > 0)
+    result.rms_error_after_settling = std::sqrt(settled.sum_squares / static_cast<double>(settled.count));
   for (const JointLimitViolation& v_i : result.violations) {
     const Joint& j = robot.joints()[v_i.joint];
     std::ostringstream out;
-    out << "joint " << j.name << " left its limits [" << j.lower << ", " << j.upper << "] " << j.unit() << " at t = "
-        << v_i.first_time << " s (worst " << v_i.worst_value << " " << j.unit() << ", " << v_i.steps << " steps outside)";
+    out << "joint " << j.name << " left its limits [" << j.lower << ", " << j.upper << "] " << j.unit()
+        << " at t = " << v_i.first_time << " s (worst " << v_i.worst_value << " " << j.unit() << ", " << v_i.steps
+        << " steps outside)";
     result.warnings.push_back(out.str());
   }
 }

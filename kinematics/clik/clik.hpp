@@ -23,9 +23,9 @@ enum class ClikMethod {
   Seed,                ///< the seed report's scheme (ERRATA 9): qdot = J+ (x_d(t_k+1) - x(q_k)), K = 1/s
 };
 inline constexpr NameTable<ClikMethod, 4> kClikMethodNames{{{{ClikMethod::PseudoInverse, "pseudo-inverse"},
-                                                              {ClikMethod::DampedLeastSquares, "damped-least-squares"},
-                                                              {ClikMethod::Transpose, "transpose"},
-                                                              {ClikMethod::Seed, "seed"}}}};
+                                                             {ClikMethod::DampedLeastSquares, "damped-least-squares"},
+                                                             {ClikMethod::Transpose, "transpose"},
+                                                             {ClikMethod::Seed, "seed"}}}};
 inline const char* clikMethodName(ClikMethod method) { return kClikMethodNames.name(method); }
 
 /// Task components: tool position x, y, z and rotation about the base x, y, z axes (rz is the tool
@@ -39,10 +39,13 @@ enum class SecondaryObjective {
   JointLimits,  ///< w(q) = -1/(2n) sum ((q_i - centre_i) / range_i)^2 (Siciliano eq. 3.55)
   Obstacle,     ///< w(q) = clearance between the arm's links and the nearest sphere obstacle
 };
-inline constexpr NameTable<SecondaryObjective, 3> kSecondaryObjectiveNames{{{{SecondaryObjective::None, "none"},
-                                                                             {SecondaryObjective::JointLimits, "joint-limits"},
-                                                                             {SecondaryObjective::Obstacle, "obstacle"}}}};
-inline const char* secondaryObjectiveName(SecondaryObjective objective) { return kSecondaryObjectiveNames.name(objective); }
+inline constexpr NameTable<SecondaryObjective, 3> kSecondaryObjectiveNames{
+    {{{SecondaryObjective::None, "none"},
+      {SecondaryObjective::JointLimits, "joint-limits"},
+      {SecondaryObjective::Obstacle, "obstacle"}}}};
+inline const char* secondaryObjectiveName(SecondaryObjective objective) {
+  return kSecondaryObjectiveNames.name(objective);
+}
 
 struct SphereObstacle {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -133,15 +136,16 @@ ClikResult runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& 
 /// The same into `result`, reusing its log storage: re-running on every slider move then touches
 /// no fresh memory (the first run's page faults and zero-filling are most of a run's cost).
 /// With `cancel`, throws Cancelled soon after the flag is set (the result is then half-written).
-void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options, ClikResult& result,
-             const CancelFlag* cancel = nullptr);
+void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options,
+             ClikResult& result, const CancelFlag* cancel = nullptr);
 
 /// Clearance between the arm (segments joining successive frame origins and the tool point) and
 /// the obstacles: the smallest distance to a sphere's surface, negative inside one.
-double armClearance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles);
+double armClearance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const std::vector<SphereObstacle>& obstacles);
 /// The clearance and its gradient d clearance / dq (size dof()), from the Jacobian of the closest
 /// point on the nearest link; where two links tie for nearest it is one of their one-sided gradients.
-double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<SphereObstacle>& obstacles,
-                            Eigen::Ref<Eigen::VectorXd> gradient);
+double armClearanceGradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const std::vector<SphereObstacle>& obstacles, Eigen::Ref<Eigen::VectorXd> gradient);
 
 }  // namespace kinelab

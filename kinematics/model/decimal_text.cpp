@@ -11,7 +11,9 @@ namespace kinelab {
 
 #ifdef __cpp_lib_to_chars
 
-std::from_chars_result parseDouble(const char* first, const char* last, double& value) { return std::from_chars(first, last, value); }
+std::from_chars_result parseDouble(const char* first, const char* last, double& value) {
+  return std::from_chars(first, last, value);
+}
 std::to_chars_result formatDouble(char* first, char* last, double value) { return std::to_chars(first, last, value); }
 std::to_chars_result formatDouble(char* first, char* last, double value, int precision) {
   return std::to_chars(first, last, value, std::chars_format::general, precision);
@@ -24,7 +26,8 @@ std::from_chars_result parseDouble(const char* first, const char* last, double& 
   // as from_chars refuses them (Kinelab never changes the C locale from "C").
   const std::string text(first, last);
   const std::size_t digits = !text.empty() && text[0] == '-' ? 1 : 0;
-  const bool hex = text.size() > digits + 1 && text[digits] == '0' && (text[digits + 1] == 'x' || text[digits + 1] == 'X');
+  const bool hex =
+      text.size() > digits + 1 && text[digits] == '0' && (text[digits + 1] == 'x' || text[digits + 1] == 'X');
   if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || text[0] == '+' || hex)
     return {first, std::errc::invalid_argument};
   char* end = nullptr;
@@ -54,7 +57,8 @@ int shortestGeneralPrecision(double value) {
   for (int precision = 1; precision < 17; ++precision) {
     const std::to_chars_result written = formatDouble(text, text + sizeof text, value, precision);
     double back = 0.0;
-    if (written.ec == std::errc() && parseDouble(text, written.ptr, back).ec == std::errc() && back == value) return precision;
+    if (written.ec == std::errc() && parseDouble(text, written.ptr, back).ec == std::errc() && back == value)
+      return precision;
   }
   return 17;
 }

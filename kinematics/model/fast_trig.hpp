@@ -16,27 +16,28 @@ inline void sinCosKernel(double x, double& s, double& c) {
   const double k = (x * kTwoOverPi + kRoundingShift) - kRoundingShift;
   const double r = ((x - k * kPio2Part1) - k * kPio2Part2) - k * kPio2Part3;
   const double z = r * r;
-  const double sin_r =
-      r + z * r *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const double sin_r = r + z * r *
+                               (-1.66666666666666324348e-01 +
+                                z * (8.33333333332248946124e-03 +
+                                     z * (-1.98412698298579493134e-04 +
+                                          z * (2.75573137070700676789e-06 +
+                                               z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
   const double tail = z * z *
                       (4.16666666666666019037e-02 +
                        z * (-1.38888888888741095749e-03 +
                             z * (2.48015872894767294178e-05 +
-                                 z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+                                 z * (-2.75573143513906633035e-07 +
+                                      z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
   const double half_z = 0.5 * z;
   const double w = 1.0 - half_z;
   const double cos_r = w + (((1.0 - w) - half_z) + tail);
   // Quadrant q = k mod 4: (sin, cos) = (s_r, c_r), (c_r, -s_r), (-s_r, -c_r), (-c_r, s_r). All in
   // double arithmetic (floor(a / b) of integers by the rounding shift) so that loops vectorise.
   auto roundToInteger = [](double v) { return (v + kRoundingShift) - kRoundingShift; };
-  const double q = k - 4.0 * roundToInteger((k - 1.5) * 0.25);   // 0, 1, 2 or 3
-  const double half = roundToInteger((q - 0.5) * 0.5);            // floor(q / 2): 0, 0, 1, 1
-  const double odd = q - 2.0 * half;                               // q mod 2
-  const double next_half = roundToInteger((q + 0.5) * 0.5);        // floor((q + 1) / 2): 0, 1, 1, 2
+  const double q = k - 4.0 * roundToInteger((k - 1.5) * 0.25);  // 0, 1, 2 or 3
+  const double half = roundToInteger((q - 0.5) * 0.5);          // floor(q / 2): 0, 0, 1, 1
+  const double odd = q - 2.0 * half;                            // q mod 2
+  const double next_half = roundToInteger((q + 0.5) * 0.5);     // floor((q + 1) / 2): 0, 1, 1, 2
   const double cos_negative = next_half - 2.0 * roundToInteger((next_half - 0.5) * 0.5);  // 0, 1, 1, 0
   const double sign_s = 1.0 - 2.0 * half;
   const double sign_c = 1.0 - 2.0 * cos_negative;
@@ -106,10 +107,16 @@ inline double atan2Fast(double y, double x) {
     t = ay / ax;
   }
   const double z = t * t;
-  const double p = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
-                    1.228866684490136173410e2) * z - 6.485021904942025371773e1;
-  const double q = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
-                    4.853903996359136964868e2) * z + 1.945506571482613964425e2;
+  const double p =
+      (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
+       1.228866684490136173410e2) *
+          z -
+      6.485021904942025371773e1;
+  const double q =
+      ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
+       4.853903996359136964868e2) *
+          z +
+      1.945506571482613964425e2;
   double angle = base + (t * (z * p / q) + t + correction);  // atan(ay / ax) in [0, pi/2]
   if (std::signbit(x)) angle = std::numbers::pi - angle;
   return std::signbit(y) ? -angle : angle;

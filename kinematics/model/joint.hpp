@@ -10,7 +10,8 @@ namespace kinelab {
 
 enum class JointType { Revolute, Prismatic };
 
-inline constexpr NameTable<JointType, 2> kJointTypeNames{{{{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}}};
+inline constexpr NameTable<JointType, 2> kJointTypeNames{
+    {{{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}}};
 inline const char* jointTypeName(JointType type) { return kJointTypeNames.name(type); }
 
 /// One joint. `lower` <= `upper`, both finite, in rad (revolute) or m (prismatic).
@@ -24,7 +25,9 @@ struct Joint {
   bool continuous = false;
 
   /// A continuous joint named `name`.
-  static Joint unlimited(std::string name) { return {std::move(name), JointType::Revolute, -std::numbers::pi, std::numbers::pi, true}; }
+  static Joint unlimited(std::string name) {
+    return {std::move(name), JointType::Revolute, -std::numbers::pi, std::numbers::pi, true};
+  }
 
   bool isRevolute() const { return type == JointType::Revolute; }
   bool withinLimits(double q, double tolerance = 1e-12) const {

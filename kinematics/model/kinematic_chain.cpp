@@ -23,7 +23,8 @@ void classifyRotation(const Eigen::Matrix3d& R, FoldedJoint& joint) {
   }
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d unit = Eigen::Vector3d::Unit(k);
-    if ((R.col(k) - unit).cwiseAbs().maxCoeff() <= kExact && (R.row(k).transpose() - unit).cwiseAbs().maxCoeff() <= kExact) {
+    if ((R.col(k) - unit).cwiseAbs().maxCoeff() <= kExact &&
+        (R.row(k).transpose() - unit).cwiseAbs().maxCoeff() <= kExact) {
       const int a = (k + 1) % 3, b = (k + 2) % 3;
       joint.lead_kind = static_cast<FoldedJoint::RotationKind>(k);
       joint.lead_cos = R(a, a);
@@ -36,7 +37,8 @@ void classifyRotation(const Eigen::Matrix3d& R, FoldedJoint& joint) {
 
 }  // namespace
 
-FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base, const Eigen::Isometry3d& tool) {
+FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
+                      const Eigen::Isometry3d& tool) {
   FoldedChain folded;
   Eigen::Isometry3d pending = base;
   for (const ChainLink& link : links) {

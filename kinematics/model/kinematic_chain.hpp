@@ -53,7 +53,8 @@ struct FoldedChain {
   Eigen::Vector3d trail_translation = Eigen::Vector3d::Zero();
 };
 
-FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base, const Eigen::Isometry3d& tool);
+FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
+                      const Eigen::Isometry3d& tool);
 
 /// R := R * Rot_k(angle) given its cosine and sine: only the two columns orthogonal to axis k change.
 inline void rotateColumns(Eigen::Matrix3d& R, int k, double c, double s) {
@@ -142,7 +143,8 @@ template <bool kToolRotation = true, int kDof = -1, typename AtJoint>
 
 /// walkChain at joint values q (q[i] for joint i).
 template <bool kToolRotation = true, int kDof = -1, typename AtJoint>
-inline void walkChain(const FoldedChain& chain, const double* q, Eigen::Matrix3d& R, Eigen::Vector3d& p, AtJoint&& at_joint) {
+inline void walkChain(const FoldedChain& chain, const double* q, Eigen::Matrix3d& R, Eigen::Vector3d& p,
+                      AtJoint&& at_joint) {
   JointTrig trig;
   jointTrig<kDof>(chain, q, trig);
   walkChain<kToolRotation, kDof>(chain, trig, R, p, std::forward<AtJoint>(at_joint));

@@ -16,8 +16,10 @@ namespace kinelab {
 /// scale.x (= scale.y) and length scale.z; a sphere of radius scale.x (= y = z).
 enum class VisualShape { Mesh, Box, Cylinder, Sphere };
 
-inline constexpr NameTable<VisualShape, 4> kVisualShapeNames{
-    {{{VisualShape::Mesh, "mesh"}, {VisualShape::Box, "box"}, {VisualShape::Cylinder, "cylinder"}, {VisualShape::Sphere, "sphere"}}}};
+inline constexpr NameTable<VisualShape, 4> kVisualShapeNames{{{{VisualShape::Mesh, "mesh"},
+                                                               {VisualShape::Box, "box"},
+                                                               {VisualShape::Cylinder, "cylinder"},
+                                                               {VisualShape::Sphere, "sphere"}}}};
 inline const char* visualShapeName(VisualShape shape) { return kVisualShapeNames.name(shape); }
 
 /// How many dimensions a primitive's file entry gives: a box 3 (its edges), a cylinder 2 (radius,

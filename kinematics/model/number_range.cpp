@@ -23,7 +23,8 @@ std::string withUnit(const std::string& text, const NumberRange& range) {
 }  // namespace
 
 void checkInRange(const NumberRange& range, double value, const std::string& what) {
-  if (const std::string problem = rangeProblem(range, value); !problem.empty()) throw std::invalid_argument(what + " " + problem);
+  if (const std::string problem = rangeProblem(range, value); !problem.empty())
+    throw std::invalid_argument(what + " " + problem);
 }
 
 std::optional<double> parseNumber(const std::string& text) {

@@ -37,8 +37,10 @@ EulerAngles zyzFromRotation(const Eigen::Matrix3d& R) {
   } else {  // theta = pi: R = Rz(phi) Ry(pi) Rz(psi) depends on phi - psi only
     e.second = kPi;
     e.first = std::atan2(-R(1, 0), R(1, 1));
-    e.note = "ZYZ singular at theta = 180 deg (tool z axis pointing straight down): only phi - psi is "
-             "defined (= " + degrees(e.first) + "); shown as phi = phi - psi, psi = 0";
+    e.note =
+        "ZYZ singular at theta = 180 deg (tool z axis pointing straight down): only phi - psi is "
+        "defined (= " +
+        degrees(e.first) + "); shown as phi = phi - psi, psi = 0";
   }
   return e;
 }
@@ -63,12 +65,14 @@ EulerAngles rpyFromRotation(const Eigen::Matrix3d& R) {
   e.third = std::atan2(-R(0, 1), R(1, 1));
   if (R(2, 0) < 0.0) {
     e.second = kPi / 2;
-    e.note = "roll-pitch-yaw singular at pitch = +90 deg (gimbal lock): only yaw - roll is defined (= " +
-             degrees(e.third) + "); shown as roll = 0";
+    e.note =
+        "roll-pitch-yaw singular at pitch = +90 deg (gimbal lock): only yaw - roll is defined (= " + degrees(e.third) +
+        "); shown as roll = 0";
   } else {
     e.second = -kPi / 2;
-    e.note = "roll-pitch-yaw singular at pitch = -90 deg (gimbal lock): only yaw + roll is defined (= " +
-             degrees(e.third) + "); shown as roll = 0";
+    e.note =
+        "roll-pitch-yaw singular at pitch = -90 deg (gimbal lock): only yaw + roll is defined (= " + degrees(e.third) +
+        "); shown as roll = 0";
   }
   return e;
 }

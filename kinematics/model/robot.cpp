@@ -46,13 +46,15 @@ void checkTransform(const Eigen::Isometry3d& T, const std::string& what) {
 void checkJoints(const std::vector<Joint>& joints) {
   if (joints.empty()) fail("robot has zero joints; a serial chain needs at least one");
   if (joints.size() > static_cast<std::size_t>(kMaxJoints))
-    fail("robot has " + std::to_string(joints.size()) + " joints; at most " + std::to_string(kMaxJoints) + " are supported");
+    fail("robot has " + std::to_string(joints.size()) + " joints; at most " + std::to_string(kMaxJoints) +
+         " are supported");
   for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
     const Joint& j = joints[i];
     checkPart(RobotError::Part::Joint, i, [&] {
       if (j.continuous && (!j.isRevolute() || j.lower != -kPi || j.upper != kPi))
         fail(jointLabel(joints, i) + ": a continuous joint is revolute, with the one turn [-pi, pi] as its range");
-      if (!std::isfinite(j.lower) || !std::isfinite(j.upper)) fail(jointLabel(joints, i) + ": limits must be finite numbers");
+      if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
+        fail(jointLabel(joints, i) + ": limits must be finite numbers");
       const NumberRange& range = j.isRevolute() ? ranges::kAngle : ranges::kLength;
       checkInRange(range, j.lower, jointLabel(joints, i) + ": lower limit");
       checkInRange(range, j.upper, jointLabel(joints, i) + ": upper limit");
@@ -76,14 +78,16 @@ ChainLink linkFromDhRow(DhConvention convention, const DhRow& row, JointType typ
   if (convention == DhConvention::Standard) {
     link.after = (revolute ? translation(0, 0, row.d) : rotZ(row.theta)) * translation(row.a, 0, 0) * rotX(row.alpha);
   } else {
-    link.before = rotX(row.alpha) * translation(row.a, 0, 0) * (revolute ? Eigen::Isometry3d::Identity() : rotZ(row.theta));
+    link.before =
+        rotX(row.alpha) * translation(row.a, 0, 0) * (revolute ? Eigen::Isometry3d::Identity() : rotZ(row.theta));
     link.after = revolute ? translation(0, 0, row.d) : Eigen::Isometry3d::Identity();
   }
   return link;
 }
 
 /// Elementary factors of one D-H row (the same products as dhTransform, written as an ETS).
-void appendDhRow(ElementaryTransformSequence& ets, DhConvention convention, const DhRow& row, JointType type, int joint) {
+void appendDhRow(ElementaryTransformSequence& ets, DhConvention convention, const DhRow& row, JointType type,
+                 int joint) {
   const bool revolute = type == JointType::Revolute;
   auto add = [&](bool rotation, Axis axis, double value, bool is_joint) {
     if (value != 0.0 || is_joint) ets.push_back({rotation, axis, value, is_joint ? joint : -1});
@@ -152,7 +156,8 @@ Robot Robot::fromEts(Info info, std::vector<Joint> joints, ElementaryTransformSe
     const ElementaryTransform& e = ets[k];
     checkPart(RobotError::Part::Transform, static_cast<int>(k), [&] {
       if (!std::isfinite(e.value)) fail("elementary transform " + std::to_string(k + 1) + ": value must be finite");
-      checkInRange(e.rotation ? ranges::kAngle : ranges::kLength, e.value, "elementary transform " + std::to_string(k + 1) + ": value");
+      checkInRange(e.rotation ? ranges::kAngle : ranges::kLength, e.value,
+                   "elementary transform " + std::to_string(k + 1) + ": value");
     });
     if (!e.isJoint()) {
       pending = pending * e.transform();
@@ -166,8 +171,9 @@ Robot Robot::fromEts(Info info, std::vector<Joint> joints, ElementaryTransformSe
     }
     const Joint& joint = robot.joints_[next_joint];
     if (e.rotation != joint.isRevolute())
-      throw RobotError("elementary transform " + std::to_string(k + 1) + ": " + jointLabel(robot.joints_, next_joint) + " is " +
-                           jointTypeName(joint.type) + " but its factor is a " + (e.rotation ? "rotation" : "translation"),
+      throw RobotError("elementary transform " + std::to_string(k + 1) + ": " + jointLabel(robot.joints_, next_joint) +
+                           " is " + jointTypeName(joint.type) + " but its factor is a " +
+                           (e.rotation ? "rotation" : "translation"),
                        RobotError::Part::Transform, static_cast<int>(k));
     ChainLink link;
     link.before = pending;

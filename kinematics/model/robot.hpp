@@ -24,7 +24,8 @@ enum class DescriptionKind { DenavitHartenberg, ElementaryTransforms, Screws };
 class RobotError : public std::invalid_argument {
  public:
   enum class Part { Robot, Joint, DhRow, Transform };
-  RobotError(const std::string& message, Part part, int index) : std::invalid_argument(message), part_(part), index_(index) {}
+  RobotError(const std::string& message, Part part, int index)
+      : std::invalid_argument(message), part_(part), index_(index) {}
   Part part() const { return part_; }
   int index() const { return index_; }  ///< 0-based: the joint, the D-H row or the elementary transform
 
@@ -34,8 +35,8 @@ class RobotError : public std::invalid_argument {
 };
 
 inline constexpr NameTable<DescriptionKind, 3> kDescriptionKindNames{{{{DescriptionKind::DenavitHartenberg, "dh"},
-                                                                      {DescriptionKind::ElementaryTransforms, "ets"},
-                                                                      {DescriptionKind::Screws, "screws"}}}};
+                                                                       {DescriptionKind::ElementaryTransforms, "ets"},
+                                                                       {DescriptionKind::Screws, "screws"}}}};
 inline const char* descriptionKindName(DescriptionKind kind) { return kDescriptionKindNames.name(kind); }
 
 /// A robot. Build it with one of the factories; they validate everything and throw

@@ -15,7 +15,7 @@ struct ClosedFormIkResult {
   IkStatus status = IkStatus::OutOfReach;
   std::string reason;  ///< empty when solved
   std::array<Solution, kCapacity> solutions;
-  int count = 0;  ///< valid entries of `solutions`, those within limits first
+  int count = 0;           ///< valid entries of `solutions`, those within limits first
   bool truncated = false;  ///< more solutions exist than kCapacity holds (a SCARA's wrapped angles)
 };
 

@@ -69,7 +69,8 @@ std::vector<Line> homeAxes(const Robot& robot, Eigen::Isometry3d& flange) {
   std::vector<Line> axes;
   for (int i = 0; i < robot.dof(); ++i) {
     const Eigen::Isometry3d joint = frame0_T_base * home.joint[static_cast<std::size_t>(i)];
-    axes.push_back({joint.translation(), joint.linear().col(static_cast<int>(robot.links()[static_cast<std::size_t>(i)].axis))});
+    axes.push_back(
+        {joint.translation(), joint.linear().col(static_cast<int>(robot.links()[static_cast<std::size_t>(i)].axis))});
   }
   flange = frame0_T_base * home.link.back();
   return axes;
@@ -114,10 +115,13 @@ class CommonNormals {
 
 Eigen::Isometry3d CommonNormals::firstFrame() {
   const Line& axis = axes_[0];
-  const Eigen::Vector3d origin = axis.point - axis.point.dot(axis.direction) * axis.direction;  // nearest frame 0's origin
+  const Eigen::Vector3d origin =
+      axis.point - axis.point.dot(axis.direction) * axis.direction;  // nearest frame 0's origin
   std::optional<Eigen::Vector3d> x = perpendicularPart(Eigen::Vector3d::UnitX(), axis.direction);
   if (!x) x = perpendicularPart(Eigen::Vector3d::UnitY(), axis.direction);
-  note("frame 0: z0 along axis 1, its origin the point of axis 1 nearest the robot's frame 0, x0 the robot's frame-0 x made perpendicular to z0; the base takes the rest");
+  note(
+      "frame 0: z0 along axis 1, its origin the point of axis 1 nearest the robot's frame 0, x0 the robot's frame-0 x "
+      "made perpendicular to z0; the base takes the rest");
   return frame(origin, *x, axis.direction);
 }
 
@@ -132,7 +136,8 @@ Eigen::Isometry3d CommonNormals::nextFrame(std::size_t i, const Eigen::Isometry3
     // Closest points of two skew (or meeting) lines: the normal is perpendicular to both directions.
     const Eigen::Vector3d w = o_a - b.point;
     const double uv = z_a.dot(b.direction), denominator = 1.0 - uv * uv;
-    const double s = (uv * b.direction.dot(w) - z_a.dot(w)) / denominator, t = (b.direction.dot(w) - uv * z_a.dot(w)) / denominator;
+    const double s = (uv * b.direction.dot(w) - z_a.dot(w)) / denominator,
+                 t = (b.direction.dot(w) - uv * z_a.dot(w)) / denominator;
     foot_a = o_a + s * z_a;
     foot_b = b.point + t * b.direction;
   } else {
@@ -141,7 +146,9 @@ Eigen::Isometry3d CommonNormals::nextFrame(std::size_t i, const Eigen::Isometry3
   }
   const Eigen::Vector3d normal = foot_b - foot_a;
   if (normal.norm() > kGeometric) {
-    if (cross.norm() <= kGeometric) note(rows + " are parallel: x" + std::to_string(i) + " is their common normal through O" + std::to_string(i - 1) + " (d" + std::to_string(i) + " = 0)");
+    if (cross.norm() <= kGeometric)
+      note(rows + " are parallel: x" + std::to_string(i) + " is their common normal through O" + std::to_string(i - 1) +
+           " (d" + std::to_string(i) + " = 0)");
     return frame(foot_b, normal.normalized(), b.direction);
   }
   if (cross.norm() > kGeometric) {
@@ -157,18 +164,21 @@ Eigen::Isometry3d CommonNormals::lastFrame(const Eigen::Isometry3d& previous) {
   const Eigen::Vector3d z = previous.linear().col(2), o = previous.translation(), f = flange_.translation();
   const std::string n = std::to_string(axes_.size());
   if (const std::optional<Eigen::Vector3d> away = perpendicularPart(f - o, z)) {
-    note("frame " + n + ": z" + n + " along axis " + n + ", its origin the flange's, x" + n + " from axis " + n + " to the flange; the tool takes the rest");
+    note("frame " + n + ": z" + n + " along axis " + n + ", its origin the flange's, x" + n + " from axis " + n +
+         " to the flange; the tool takes the rest");
     return frame(f, *away, z);
   }
   std::optional<Eigen::Vector3d> x = perpendicularPart(flange_.linear().col(0), z);
   if (!x) x = previous.linear().col(0);
-  note("frame " + n + ": z" + n + " along axis " + n + ", its origin the flange's (on the axis), x" + n + " the flange's x made perpendicular to z" + n + "; the tool takes the rest");
+  note("frame " + n + ": z" + n + " along axis " + n + ", its origin the flange's (on the axis), x" + n +
+       " the flange's x made perpendicular to z" + n + "; the tool takes the rest");
   return frame(f, *x, z);
 }
 
 /// The row between two successive frames: x of `next` meets z of `previous` at a right angle.
 DhRow CommonNormals::row(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& next) {
-  const Eigen::Vector3d x_a = previous.linear().col(0), z_a = previous.linear().col(2), x_b = next.linear().col(0), z_b = next.linear().col(2);
+  const Eigen::Vector3d x_a = previous.linear().col(0), z_a = previous.linear().col(2), x_b = next.linear().col(0),
+                        z_b = next.linear().col(2);
   const Eigen::Vector3d foot_a = previous.translation() + (next.translation() - previous.translation()).dot(z_a) * z_a;
   DhRow r;
   r.d = (foot_a - previous.translation()).dot(z_a);
@@ -202,7 +212,8 @@ DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention) {
   DerivedRobot derived = CommonNormals(robot).derive();
   if (convention == DhConvention::Modified) {
     derived.robot = withOtherDhConvention(derived.robot);
-    derived.choices.push_back("the modified table is the standard one above, each a and alpha moved one row down (Craig's layout)");
+    derived.choices.push_back(
+        "the modified table is the standard one above, each a and alpha moved one row down (Craig's layout)");
   }
   return derived;
 }

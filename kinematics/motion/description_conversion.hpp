@@ -34,6 +34,7 @@ DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention);
 /// `robot` with `kind` as its primary description (its own derived elementary transforms or
 /// screw axes; for kind DenavitHartenberg, its own table when it has one in `convention`, else a
 /// derived one).
-DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind, DhConvention convention = DhConvention::Standard);
+DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind,
+                                    DhConvention convention = DhConvention::Standard);
 
 }  // namespace kinelab

@@ -11,7 +11,8 @@ std::string limitBreachText(const Joint& joint, double value) {
   std::ostringstream out;
   out.precision(6);
   if (joint.isRevolute()) {
-    out << joint.name << " = " << radToDeg(value) << " deg outside [" << radToDeg(joint.lower) << ", " << radToDeg(joint.upper) << "] deg";
+    out << joint.name << " = " << radToDeg(value) << " deg outside [" << radToDeg(joint.lower) << ", "
+        << radToDeg(joint.upper) << "] deg";
   } else {
     out << joint.name << " = " << value << " m outside [" << joint.lower << ", " << joint.upper << "] m";
   }

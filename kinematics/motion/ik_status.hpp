@@ -17,10 +17,10 @@ enum class IkStatus {
 };
 
 inline constexpr NameTable<IkStatus, 5> kIkStatusNames{{{{IkStatus::Solved, "solved"},
-                                                        {IkStatus::OutsideJointLimits, "outside joint limits"},
-                                                        {IkStatus::OutOfReach, "out of reach"},
-                                                        {IkStatus::NotConverged, "not converged"},
-                                                        {IkStatus::NotApplicable, "not applicable"}}}};
+                                                         {IkStatus::OutsideJointLimits, "outside joint limits"},
+                                                         {IkStatus::OutOfReach, "out of reach"},
+                                                         {IkStatus::NotConverged, "not converged"},
+                                                         {IkStatus::NotApplicable, "not applicable"}}}};
 inline const char* ikStatusName(IkStatus status) { return kIkStatusNames.name(status); }
 
 /// "q2 = 230 deg outside [-45, 225] deg" (revolute, shown in degrees) or "d3 = 0.2 m outside

@@ -32,10 +32,11 @@ template <bool kToolRotation = true, typename JacobianMatrix>
   // First pass: joint axes and origins into J (axis in the angular rows, origin parked in the
   // linear rows); second pass, once the tool point is known: the cross products.
   constexpr int kDof = JacobianMatrix::ColsAtCompileTime;  // Eigen::Dynamic (-1) when not fixed
-  walkChain<kToolRotation, kDof>(chain, trig, R, p, [&](int i, const Eigen::Matrix3d& joint_R, const Eigen::Vector3d& joint_p) {
-    J.col(i).template tail<3>() = joint_R.col(static_cast<int>(chain.joints[i].axis));
-    J.col(i).template head<3>() = joint_p;
-  });
+  walkChain<kToolRotation, kDof>(chain, trig, R, p,
+                                 [&](int i, const Eigen::Matrix3d& joint_R, const Eigen::Vector3d& joint_p) {
+                                   J.col(i).template tail<3>() = joint_R.col(static_cast<int>(chain.joints[i].axis));
+                                   J.col(i).template head<3>() = joint_p;
+                                 });
   const int n = chainDof<kDof>(chain);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d z = J.col(i).template tail<3>();

@@ -101,7 +101,8 @@ class DampedLeastSquares {
       bool froze = false;
       for (int i = 0; i < n_; ++i) {
         const Joint& j = robot_.joints()[i];
-        const bool pushes_out = !j.continuous && ((q_[i] <= j.lower && dq_[i] < 0.0) || (q_[i] >= j.upper && dq_[i] > 0.0));
+        const bool pushes_out =
+            !j.continuous && ((q_[i] <= j.lower && dq_[i] < 0.0) || (q_[i] >= j.upper && dq_[i] > 0.0));
         if (pushes_out && J_.col(i).squaredNorm() > 0.0) {
           J_.col(i).setZero();
           froze = true;
@@ -126,15 +127,16 @@ class DampedLeastSquares {
 
 std::string notConvergedReason(const NumericalIkOptions& options, const NumericalIkResult& result) {
   std::ostringstream out;
-  out << "no solution within tolerance " << options.tolerance << " after " << result.iterations << " iterations (" << result.attempts
-      << " starts); best residual " << result.residual << (options.respect_limits ? " with the joint limits respected" : "")
-      << "; the target may be out of reach";
+  out << "no solution within tolerance " << options.tolerance << " after " << result.iterations << " iterations ("
+      << result.attempts << " starts); best residual " << result.residual
+      << (options.respect_limits ? " with the joint limits respected" : "") << "; the target may be out of reach";
   return out.str();
 }
 
 }  // namespace
 
-NumericalIkResult solveIkNumerical(const Robot& robot, const Eigen::Isometry3d& target, const NumericalIkOptions& options) {
+NumericalIkResult solveIkNumerical(const Robot& robot, const Eigen::Isometry3d& target,
+                                   const NumericalIkOptions& options) {
   if (!target.matrix().allFinite()) throw std::invalid_argument("IK target pose has a non-finite entry");
   DampedLeastSquares solver(robot, target, options);
   NumericalIkResult result;

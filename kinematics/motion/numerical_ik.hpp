@@ -47,6 +47,7 @@ Eigen::Matrix<double, 6, 1> poseError(const Eigen::Isometry3d& target, const Eig
 
 /// Solves base_T_tool(q) = target for the masked components. Throws std::invalid_argument for a
 /// non-finite target, a wrong-sized initial guess or an empty mask.
-NumericalIkResult solveIkNumerical(const Robot& robot, const Eigen::Isometry3d& target, const NumericalIkOptions& options = {});
+NumericalIkResult solveIkNumerical(const Robot& robot, const Eigen::Isometry3d& target,
+                                   const NumericalIkOptions& options = {});
 
 }  // namespace kinelab

@@ -11,7 +11,9 @@ namespace {
 // far above rounding in coordinates of order 1 m.
 constexpr double kTiny = 1e-12;
 
-Eigen::Vector3d acrossAxis(const Eigen::Vector3d& direction, const Eigen::Vector3d& v) { return v - direction * direction.dot(v); }
+Eigen::Vector3d acrossAxis(const Eigen::Vector3d& direction, const Eigen::Vector3d& v) {
+  return v - direction * direction.dot(v);
+}
 
 }  // namespace
 
@@ -26,7 +28,8 @@ double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen
   return std::atan2(w.dot(u.cross(v)), u.dot(v));
 }
 
-AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p,
+                      const Eigen::Vector3d& q) {
   const Eigen::Vector3d& w1 = first.direction;
   const Eigen::Vector3d& w2 = second.direction;
   const Eigen::Vector3d& r = first.point;
@@ -37,7 +40,8 @@ AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, con
   // The intermediate point z = Rot(second, b) u = Rot(first, -a) v: z = alpha w1 + beta w2 + gamma (w1 x w2).
   const double alpha = (c * w2.dot(u) - w1.dot(v)) / (c * c - 1.0);
   const double beta = (c * w1.dot(v) - w2.dot(u)) / (c * c - 1.0);
-  const double gamma_squared = (u.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c) / normal.squaredNorm();
+  const double gamma_squared =
+      (u.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c) / normal.squaredNorm();
   if (gamma_squared < -1e-9) return out;  // no rotation pair carries u onto v
   const double gamma = std::sqrt(std::max(gamma_squared, 0.0));
   for (const double sign : {1.0, -1.0}) {
@@ -50,7 +54,8 @@ AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, con
   return out;
 }
 
-AngleSet anglesToDistance(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q, double distance) {
+AngleSet anglesToDistance(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                          double distance) {
   const Eigen::Vector3d& w = axis.direction;
   const Eigen::Vector3d u = p - axis.point, v = q - axis.point;
   const Eigen::Vector3d u_across = acrossAxis(w, u), v_across = acrossAxis(w, v);

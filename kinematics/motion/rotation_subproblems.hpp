@@ -29,7 +29,8 @@ struct AnglePairs {
 /// Subproblem 2: angles (a, b) with Rot(first, a) Rot(second, b) p = q, for non-parallel axes
 /// through one point (`first.point` is used). Two answers in general, one when the intermediate
 /// point lies in the axes' plane (|p| = |q| within 1e-9 m assumed). None when no rotation does it.
-AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
+AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p,
+                      const Eigen::Vector3d& q);
 
 struct AngleSet {
   std::array<double, 2> angles{};
@@ -37,6 +38,7 @@ struct AngleSet {
 };
 /// Subproblem 3: angles that turn p about the axis to lie at `distance` from q. Two in general,
 /// one at the extremes, none beyond them (the reach the circle of p allows).
-AngleSet anglesToDistance(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q, double distance);
+AngleSet anglesToDistance(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                          double distance);
 
 }  // namespace kinelab

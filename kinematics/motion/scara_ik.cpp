@@ -39,7 +39,6 @@ int revoluteCandidates(double v, const Joint& joint, std::array<double, 3>& out,
   return n;
 }
 
-
 }  // namespace
 
 double toolHeading(const Eigen::Matrix3d& R) {
@@ -103,8 +102,10 @@ std::string reachProblem(const ScaraGeometry& g, double r_squared) {
   const double rr = std::sqrt(r_squared);
   std::ostringstream out;
   out.precision(6);
-  if (rr > reach) out << "too far: r = " << rr << " m > a1 + a2 = " << reach << " m";
-  else out << "too close: r = " << rr << " m < |a1 - a2| = " << gap << " m";
+  if (rr > reach)
+    out << "too far: r = " << rr << " m > a1 + a2 = " << reach << " m";
+  else
+    out << "too close: r = " << rr << " m < |a1 - a2| = " << gap << " m";
   out << " (r: distance from joint 1's axis in the base x-y plane)";
   return out.str();
 }
@@ -133,8 +134,8 @@ struct Branch {
 };
 
 /// The branch of elbow sign `sign` (-1: q2 < 0 at home signs) with the prismatic value q3, into `info`.
-void elbowBranch(const ScaraGeometry& g, const std::vector<Joint>& joints, const ScaraTarget& target, const ElbowTriangle& t,
-                 double sign, double q3, bool q3_inside, Branch& info) {
+void elbowBranch(const ScaraGeometry& g, const std::vector<Joint>& joints, const ScaraTarget& target,
+                 const ElbowTriangle& t, double sign, double q3, bool q3_inside, Branch& info) {
   info.count = {1, 1, 1, 1};
   const double u2 = sign * t.u2_magnitude;
   const double u1 = wrapToPi(t.target_angle - sign * t.elbow_angle);
@@ -165,7 +166,8 @@ void addSolutions(const Branch& info, ScaraIkResult& result) {
           continue;
         }
         ScaraSolution& s = result.solutions[result.count++];
-        s.q = Eigen::Vector4d(info.candidates[0][i1], info.candidates[1][i2], info.candidates[2][0], info.candidates[3][i4]);
+        s.q = Eigen::Vector4d(info.candidates[0][i1], info.candidates[1][i2], info.candidates[2][0],
+                              info.candidates[3][i4]);
         s.elbow = info.elbow;
         s.within_limits = inside;
         s.violated_joints = 0;
@@ -182,7 +184,8 @@ std::string limitsReason(const std::array<Branch, 2>& branch, int branches, cons
     std::string list;
     for (int k = 0; k < 4; ++k)
       if (!info.inside[k]) list += (list.empty() ? "" : ", ") + limitBreachText(joints[k], info.candidates[k][0]);
-    violations += (violations.empty() ? "" : "; ") + std::string(info.elbow == Elbow::Negative ? "elbow q2 < 0: " : "elbow q2 >= 0: ") + list;
+    violations += (violations.empty() ? "" : "; ") +
+                  std::string(info.elbow == Elbow::Negative ? "elbow q2 < 0: " : "elbow q2 >= 0: ") + list;
   }
   return "every solution violates a joint limit: " + violations;
 }
@@ -206,8 +209,9 @@ ScaraIkResult solveScaraIk(const Robot& robot, const ScaraGeometry& g, const Sca
   const double q3 = g.sign[2] * (target.position.z() - g.z_home);
   const bool q3_inside = joints[2].withinLimits(q3);
   const int branches = triangle.u2_magnitude > 0.0 ? 2 : 1;  // stretched or folded: one elbow only
-  std::array<Branch, 2> branch;  // filled for each branch used; no zeroing on the hot path
-  for (int b = 0; b < branches; ++b) elbowBranch(g, joints, target, triangle, b == 0 ? -1.0 : 1.0, q3, q3_inside, branch[b]);
+  std::array<Branch, 2> branch;                              // filled for each branch used; no zeroing on the hot path
+  for (int b = 0; b < branches; ++b)
+    elbowBranch(g, joints, target, triangle, b == 0 ? -1.0 : 1.0, q3, q3_inside, branch[b]);
   // Solutions within the limits first, then the others.
   for (const bool want_inside : {true, false})
     for (int b = 0; b < branches; ++b)

@@ -17,13 +17,13 @@ namespace kinelab {
 /// any description, standard or modified D-H, ETS or screws).
 struct ScaraGeometry {
   Eigen::Vector2d axis1 = Eigen::Vector2d::Zero();  ///< where joint 1's axis meets the base x-y plane
-  double a1 = 0.0;     ///< planar distance from joint 1's axis to joint 2's axis, m
-  double a2 = 0.0;     ///< planar distance from joint 2's axis to the tool point, m
-  double home1 = 0.0;  ///< direction of link 1 in the base plane at q = 0, rad
-  double home2 = 0.0;  ///< elbow angle between link 1 and link 2 at q = 0, rad
-  double z_home = 0.0;        ///< tool height at q = 0, m
-  double heading_home = 0.0;  ///< tool angle at q = 0, rad
-  std::array<double, 4> sign{1.0, 1.0, 1.0, 1.0};  ///< +1 where joint i's axis points along +z_base
+  double a1 = 0.0;                                  ///< planar distance from joint 1's axis to joint 2's axis, m
+  double a2 = 0.0;                                  ///< planar distance from joint 2's axis to the tool point, m
+  double home1 = 0.0;                               ///< direction of link 1 in the base plane at q = 0, rad
+  double home2 = 0.0;                               ///< elbow angle between link 1 and link 2 at q = 0, rad
+  double z_home = 0.0;                              ///< tool height at q = 0, m
+  double heading_home = 0.0;                        ///< tool angle at q = 0, rad
+  std::array<double, 4> sign{1.0, 1.0, 1.0, 1.0};   ///< +1 where joint i's axis points along +z_base
 
   /// The geometry, or nothing with `why` set when the robot is not SCARA-shaped.
   static std::optional<ScaraGeometry> fromRobot(const Robot& robot, std::string* why = nullptr);

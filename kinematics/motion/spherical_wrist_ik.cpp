@@ -94,7 +94,9 @@ std::string reachText(const SphericalWristGeometry& g, double distance) {
   return out.str();
 }
 
-Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) { return Eigen::AngleAxisd(angle, axis.direction).toRotationMatrix(); }
+Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis.direction).toRotationMatrix();
+}
 
 /// Which side the shoulder and the elbow are on, seen as the branch names say.
 void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, double q1, double q2, WristIkSolution& s) {
@@ -116,7 +118,8 @@ void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, doub
 }  // namespace
 
 std::string WristIkSolution::name() const {
-  return std::string(kShoulderBranchNames.name(shoulder)) + ", " + kElbowBranchNames.name(elbow) + ", " + kWristBranchNames.name(wrist);
+  return std::string(kShoulderBranchNames.name(shoulder)) + ", " + kElbowBranchNames.name(elbow) + ", " +
+         kWristBranchNames.name(wrist);
 }
 
 std::optional<SphericalWristGeometry> SphericalWristGeometry::fromRobot(const Robot& robot, std::string* why) {
@@ -132,10 +135,12 @@ std::optional<SphericalWristGeometry> SphericalWristGeometry::fromRobot(const Ro
   const std::optional<Eigen::Vector3d> shoulder = meeting(g.axes[0], g.axes[1]);
   if (!shoulder) return fail(why, "the axes of joints 1 and 2 do not meet (no shoulder point)"), std::nullopt;
   const std::optional<Eigen::Vector3d> wrist = meeting(g.axes[3], g.axes[4]);
-  if (!wrist || !onAxis(g.axes[5], *wrist)) return fail(why, "the axes of joints 4, 5 and 6 do not meet in one point (no spherical wrist)"), std::nullopt;
+  if (!wrist || !onAxis(g.axes[5], *wrist))
+    return fail(why, "the axes of joints 4, 5 and 6 do not meet in one point (no spherical wrist)"), std::nullopt;
   if (g.axes[4].direction.cross(g.axes[5].direction).norm() < kGeometryTolerance)
     return fail(why, "the axes of joints 5 and 6 are parallel"), std::nullopt;
-  if (!g.prismatic_elbow && onAxis(g.axes[2], *wrist)) return fail(why, "the wrist centre lies on joint 3's axis"), std::nullopt;
+  if (!g.prismatic_elbow && onAxis(g.axes[2], *wrist))
+    return fail(why, "the wrist centre lies on joint 3's axis"), std::nullopt;
   g.shoulder = *shoulder;
   g.wrist_home = *wrist;
   g.home = frames.tool;
@@ -143,7 +148,8 @@ std::optional<SphericalWristGeometry> SphericalWristGeometry::fromRobot(const Ro
   return g;
 }
 
-WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeometry& g, const Eigen::Isometry3d& target) {
+WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeometry& g,
+                                    const Eigen::Isometry3d& target) {
   if (!target.matrix().allFinite()) throw std::invalid_argument("IK target pose has a non-finite entry");
   WristIkResult result;
   const Eigen::Vector3d wrist = target * g.wrist_in_tool;
@@ -160,8 +166,8 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
       const Eigen::Matrix3d R3 = g.prismatic_elbow ? Eigen::Matrix3d::Identity() : rotation(g.axes[2], elbow.q3);
       const Eigen::Matrix3d R123 = rotation(g.axes[0], q1) * rotation(g.axes[1], q2) * R3;
       const Eigen::Matrix3d R_wrist = R123.transpose() * target.linear() * g.home.linear().transpose();
-      const AnglePairs turns = anglesOnto({g.axes[3].direction, Eigen::Vector3d::Zero()}, {g.axes[4].direction, Eigen::Vector3d::Zero()},
-                                          w6, R_wrist * w6);
+      const AnglePairs turns = anglesOnto({g.axes[3].direction, Eigen::Vector3d::Zero()},
+                                          {g.axes[4].direction, Eigen::Vector3d::Zero()}, w6, R_wrist * w6);
       for (int t = 0; t < turns.count && result.count < WristIkResult::kCapacity; ++t) {
         const auto [q4, q5] = turns.angles[t];
         const Eigen::Matrix3d R45 = rotation(g.axes[3], q4) * rotation(g.axes[4], q5);
@@ -191,7 +197,8 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
     const WristIkSolution& first = result.solutions[0];
     std::string list;
     for (int j = 0; j < 6; ++j)
-      if (first.violated_joints & (1u << j)) list += (list.empty() ? "" : ", ") + limitBreachText(robot.joints()[j], first.q[j]);
+      if (first.violated_joints & (1u << j))
+        list += (list.empty() ? "" : ", ") + limitBreachText(robot.joints()[j], first.q[j]);
     result.reason = "every branch breaks a joint limit (" + first.name() + ": " + list + ")";
   }
   return result;

@@ -18,12 +18,12 @@ namespace kinelab {
 
 /// The arm's axes at q = 0 in the base frame (q moves them by the product of exponentials).
 struct SphericalWristGeometry {
-  std::array<RotationAxis, 6> axes;  ///< joint 3's direction is its sliding direction when prismatic
-  bool prismatic_elbow = false;      ///< joint 3 slides (stanford) instead of turning (puma560)
+  std::array<RotationAxis, 6> axes;                    ///< joint 3's direction is its sliding direction when prismatic
+  bool prismatic_elbow = false;                        ///< joint 3 slides (stanford) instead of turning (puma560)
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();  ///< where the axes of joints 1 and 2 meet
-  Eigen::Vector3d wrist_home = Eigen::Vector3d::Zero();  ///< the wrist centre at q = 0
+  Eigen::Vector3d wrist_home = Eigen::Vector3d::Zero();     ///< the wrist centre at q = 0
   Eigen::Vector3d wrist_in_tool = Eigen::Vector3d::Zero();  ///< the wrist centre in the tool frame (fixed)
-  Eigen::Isometry3d home = Eigen::Isometry3d::Identity();  ///< base_T_tool at q = 0
+  Eigen::Isometry3d home = Eigen::Isometry3d::Identity();   ///< base_T_tool at q = 0
 
   /// The geometry, or nothing with `why` set ("joint 5's axis does not meet joint 4's ...").
   static std::optional<SphericalWristGeometry> fromRobot(const Robot& robot, std::string* why = nullptr);
@@ -39,12 +39,14 @@ enum class ShoulderBranch { Left, Right };
 enum class ElbowBranch { Up, Down, Extended, Reversed };
 /// Wrist: q5 in [0, pi) or in [-pi, 0): (q4 + pi, -q5, q6 + pi) turns the wrist over to the same pose.
 enum class WristBranch { NoFlip, Flip };
-inline constexpr NameTable<ShoulderBranch, 2> kShoulderBranchNames{{{{ShoulderBranch::Left, "shoulder left"}, {ShoulderBranch::Right, "shoulder right"}}}};
+inline constexpr NameTable<ShoulderBranch, 2> kShoulderBranchNames{
+    {{{ShoulderBranch::Left, "shoulder left"}, {ShoulderBranch::Right, "shoulder right"}}}};
 inline constexpr NameTable<ElbowBranch, 4> kElbowBranchNames{{{{ElbowBranch::Up, "elbow up"},
                                                                {ElbowBranch::Down, "elbow down"},
                                                                {ElbowBranch::Extended, "extended"},
                                                                {ElbowBranch::Reversed, "reversed"}}}};
-inline constexpr NameTable<WristBranch, 2> kWristBranchNames{{{{WristBranch::NoFlip, "wrist no flip"}, {WristBranch::Flip, "wrist flip"}}}};
+inline constexpr NameTable<WristBranch, 2> kWristBranchNames{
+    {{{WristBranch::NoFlip, "wrist no flip"}, {WristBranch::Flip, "wrist flip"}}}};
 
 struct WristIkSolution {
   Eigen::Matrix<double, 6, 1> q;  // left uninitialised: the solver fills every entry it reports
@@ -66,6 +68,7 @@ using WristIkResult = ClosedFormIkResult<WristIkSolution>;
 /// range the arm spans) otherwise. At a wrist singularity (axes 4 and 6 in line) q4 + q6 is what
 /// counts: q4 keeps 0's side and q6 takes the rest. Throws std::invalid_argument for a
 /// non-finite target.
-WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeometry& geometry, const Eigen::Isometry3d& target);
+WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeometry& geometry,
+                                    const Eigen::Isometry3d& target);
 
 }  // namespace kinelab

@@ -32,8 +32,8 @@ struct SplitMix64 {
 };
 
 /// Fills point (and the extras) for one configuration.
-void samplePoint(const Robot& robot, const Eigen::VectorXd& q, const WorkspaceOptions& options, const std::vector<int>& moving,
-                 std::size_t index, WorkspaceCloud& cloud, Matrix6Xd& J) {
+void samplePoint(const Robot& robot, const Eigen::VectorXd& q, const WorkspaceOptions& options,
+                 const std::vector<int>& moving, std::size_t index, WorkspaceCloud& cloud, Matrix6Xd& J) {
   Eigen::Matrix3d R;
   Eigen::Vector3d p;
   if (options.manipulability) {
@@ -100,7 +100,8 @@ unsigned threadCount(unsigned most, long work_items) {
   return static_cast<unsigned>(std::min<long>(most == 0 ? cores : std::min(most, cores), std::max(1L, work_items)));
 }
 
-void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceCloud& cloud, const CancelFlag* cancel, unsigned most_threads) {
+void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceCloud& cloud, const CancelFlag* cancel,
+                unsigned most_threads) {
   const FoldedChain& chain = robot.folded();
   const int n = robot.dof();
   long inner = 1;  // points per value of joint 0
@@ -157,10 +158,10 @@ std::string workspaceWorkProblem(const Robot& robot, long samples, bool manipula
   const double per_sample = robot.dof() * (manipulability ? 8.0 : 1.0);
   const double work = static_cast<double>(samples) * per_sample;
   if (work <= ranges::kWorkspaceWork.highest) return "";
-  return robot.name() + ": " + countText(static_cast<double>(samples)) + " samples x " + std::to_string(robot.dof()) + " joints" +
-         (manipulability ? " x 8 (manipulability)" : "") + " is " + countText(work) + " joint evaluations; at most " +
-         countText(ranges::kWorkspaceWork.highest) + " (" + countText(std::floor(ranges::kWorkspaceWork.highest / per_sample)) +
-         " samples for this robot)";
+  return robot.name() + ": " + countText(static_cast<double>(samples)) + " samples x " + std::to_string(robot.dof()) +
+         " joints" + (manipulability ? " x 8 (manipulability)" : "") + " is " + countText(work) +
+         " joint evaluations; at most " + countText(ranges::kWorkspaceWork.highest) + " (" +
+         countText(std::floor(ranges::kWorkspaceWork.highest / per_sample)) + " samples for this robot)";
 }
 
 std::vector<int> orientationOnlyJoints(const Robot& robot) {
@@ -181,7 +182,8 @@ namespace {
 
 /// Samples per joint: the grid's counts (1 for joints that only turn the tool), or all 1 for
 /// random sampling. Returns the total number of samples, checked against the limits.
-long sampleCounts(const Robot& robot, const WorkspaceOptions& options, const std::vector<int>& moving, std::vector<int>& counts) {
+long sampleCounts(const Robot& robot, const WorkspaceOptions& options, const std::vector<int>& moving,
+                  std::vector<int>& counts) {
   const int n = robot.dof();
   counts.assign(n, 1);
   long total = options.samples;
@@ -195,7 +197,8 @@ long sampleCounts(const Robot& robot, const WorkspaceOptions& options, const std
       const bool orientation_only = std::find(moving.begin(), moving.end(), joint) == moving.end();
       counts[joint] = orientation_only ? 1 : options.grid[k];
     }
-    const std::optional<std::size_t> product = productWithin(counts, static_cast<std::size_t>(ranges::kWorkspaceSamples.highest));
+    const std::optional<std::size_t> product =
+        productWithin(counts, static_cast<std::size_t>(ranges::kWorkspaceSamples.highest));
     if (!product)
       throw std::invalid_argument("a grid of more than " + countText(ranges::kWorkspaceSamples.highest) +
                                   " points (the product of the counts per joint)");
@@ -235,7 +238,8 @@ template <class Work>
 Bounds runOnThreads(long threads, Work& work) {
   std::vector<Bounds> thread_bounds(static_cast<std::size_t>(threads));
   std::vector<std::thread> pool;
-  for (long t = 1; t < threads; ++t) pool.emplace_back(work, t, threads, std::ref(thread_bounds[static_cast<std::size_t>(t)]));
+  for (long t = 1; t < threads; ++t)
+    pool.emplace_back(work, t, threads, std::ref(thread_bounds[static_cast<std::size_t>(t)]));
   work(0, threads, thread_bounds[0]);
   for (std::thread& t : pool) t.join();
   Bounds all;
@@ -275,7 +279,8 @@ Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const
       for (long index = chunk * kChunk; index < end; ++index) {
         if (plain) {  // joint values straight into a stack array, position-only FK
           for (const int i : moving) values[i] = low[i] + span[i] * rng.uniform01();
-          walkChain<false>(robot.folded(), values.data(), R, p, [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
+          walkChain<false>(robot.folded(), values.data(), R, p,
+                           [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
           cloud.points[static_cast<std::size_t>(index)] = p.cast<float>();
         } else {
           sampleConfiguration(robot, index, counts, grid, orientation_only, rng, q);
@@ -296,7 +301,8 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
   WorkspaceCloud cloud;
   cloud.orientation_only_joints = orientationOnlyJoints(robot);
   for (int i = 0; i < n; ++i)
-    if (std::find(cloud.orientation_only_joints.begin(), cloud.orientation_only_joints.end(), i) == cloud.orientation_only_joints.end())
+    if (std::find(cloud.orientation_only_joints.begin(), cloud.orientation_only_joints.end(), i) ==
+        cloud.orientation_only_joints.end())
       cloud.position_joints.push_back(i);
   std::vector<int> counts;
   const long total = sampleCounts(robot, options, cloud.position_joints, counts);

@@ -19,16 +19,16 @@ struct WorkspaceOptions {
   /// Used when `grid` is empty: this many seeded uniform random configurations.
   long samples = 100000;
   std::uint64_t seed = 1;
-  bool manipulability = false;  ///< of the position Jacobian J_v (product of its singular values)
-  bool nearest_limit = false;   ///< which position joint is closest to a limit, relative to its range
+  bool manipulability = false;         ///< of the position Jacobian J_v (product of its singular values)
+  bool nearest_limit = false;          ///< which position joint is closest to a limit, relative to its range
   const CancelFlag* cancel = nullptr;  ///< set: sampling stops and throws Cancelled
   unsigned threads = 0;                ///< at most this many (0: one per core); the cloud is the same for any count
 };
 
 struct WorkspaceCloud {
   std::vector<Eigen::Vector3f> points;
-  std::vector<float> manipulability;           ///< when asked for
-  std::vector<std::uint8_t> nearest_limit;     ///< joint index, when asked for
+  std::vector<float> manipulability;        ///< when asked for
+  std::vector<std::uint8_t> nearest_limit;  ///< joint index, when asked for
   /// Joints that move the tool point, and those that only turn the tool (held at their range centre,
   /// since orientation does not change reach).
   std::vector<int> position_joints;

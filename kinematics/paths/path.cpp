@@ -177,7 +177,8 @@ PathSample Path::sample(double t) const {
   out.acceleration = g.ddp * timing.s_dot * timing.s_dot + g.dp * timing.s_ddot;
   if (s.has_orientation) {
     out.has_orientation = true;
-    out.rotation = Eigen::AngleAxisd(timing.s * s.rotation_angle, s.rotation_axis).toRotationMatrix() * s.rotation_start;
+    out.rotation =
+        Eigen::AngleAxisd(timing.s * s.rotation_angle, s.rotation_axis).toRotationMatrix() * s.rotation_start;
     out.angular_velocity = s.rotation_axis * (s.rotation_angle * timing.s_dot);
     out.angular_acceleration = s.rotation_axis * (s.rotation_angle * timing.s_ddot);
   }

@@ -15,10 +15,10 @@ namespace kinelab {
 enum class SegmentKind { Line, CentreArc, ThreePointArc, Semicircle, Circle };
 /// In the order scene files list them.
 inline constexpr NameTable<SegmentKind, 5> kSegmentKindNames{{{{SegmentKind::Line, "line"},
-                                                              {SegmentKind::Semicircle, "semicircle"},
-                                                              {SegmentKind::ThreePointArc, "arc-through"},
-                                                              {SegmentKind::CentreArc, "centre-arc"},
-                                                              {SegmentKind::Circle, "circle"}}}};
+                                                               {SegmentKind::Semicircle, "semicircle"},
+                                                               {SegmentKind::ThreePointArc, "arc-through"},
+                                                               {SegmentKind::CentreArc, "centre-arc"},
+                                                               {SegmentKind::Circle, "circle"}}}};
 inline const char* segmentKindName(SegmentKind kind) { return kSegmentKindNames.name(kind); }
 
 /// One segment. Geometry in the base frame, m. Arcs (every kind but Line) are

@@ -46,7 +46,8 @@ PathPointIk solvePathPoint(const Robot& robot, const std::optional<ScaraGeometry
 }
 
 PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step, const CancelFlag* cancel) {
-  if (!std::isfinite(step) || step <= 0.0) throw std::invalid_argument("feasibility step must be a positive number of seconds");
+  if (!std::isfinite(step) || step <= 0.0)
+    throw std::invalid_argument("feasibility step must be a positive number of seconds");
   PathFeasibility result;
   const auto scara = ScaraGeometry::fromRobot(robot);
   Eigen::VectorXd previous = robot.midConfiguration();

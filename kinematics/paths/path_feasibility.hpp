@@ -31,9 +31,9 @@ struct PathFeasibility {
 /// SCARA-shaped robots (`scara` set), numerical IK from `initial` otherwise.
 struct PathPointIk {
   bool solved = false;
-  Eigen::VectorXd q;   ///< a solution within the limits (on `preferred` when given) when solved
+  Eigen::VectorXd q;    ///< a solution within the limits (on `preferred` when given) when solved
   unsigned elbows = 0;  ///< closed form: which elbows have a solution within the limits
-  std::string reason;  ///< why not, when not solved
+  std::string reason;   ///< why not, when not solved
 };
 PathPointIk solvePathPoint(const Robot& robot, const std::optional<ScaraGeometry>& scara, const PathSample& sample,
                            const Eigen::VectorXd& initial, std::optional<Elbow> preferred = std::nullopt);
@@ -42,6 +42,7 @@ PathPointIk solvePathPoint(const Robot& robot, const std::optional<ScaraGeometry
 /// form (every branch); others numerical IK, continued from the previous sample's solution.
 /// Throws std::invalid_argument for a step that is not positive, and Cancelled soon after `cancel`
 /// (when given) is set: a numerical arm's check is hundreds of IK solves.
-PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step, const CancelFlag* cancel = nullptr);
+PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step,
+                                     const CancelFlag* cancel = nullptr);
 
 }  // namespace kinelab

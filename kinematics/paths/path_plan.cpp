@@ -33,8 +33,8 @@ PathSegment circleTo(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const S
   PathSegment circle = makeCircle(a, s.centre, s.axis, s.turns, s.duration, s.law);
   if ((circle.end - b).norm() > 1e-6) {
     std::ostringstream out;
-    out << "a circle of " << s.turns << " turns ends at (" << circle.end.transpose() << "), so the next waypoint must be there, not at ("
-        << b.transpose() << ")";
+    out << "a circle of " << s.turns << " turns ends at (" << circle.end.transpose()
+        << "), so the next waypoint must be there, not at (" << b.transpose() << ")";
     fail(out.str());
   }
   circle.end = b;  // exactly: the next segment starts where the file says
@@ -51,8 +51,8 @@ void eraseWaypointEntries(PathPlan& plan, std::size_t i) {
 
 void checkShape(const PathPlan& plan) {
   if (plan.segments.size() + 1 != plan.waypoints.size())
-    fail("a path plan needs one segment per pair of waypoints: " + std::to_string(plan.segments.size()) + " segments for " +
-         std::to_string(plan.waypoints.size()) + " waypoints");
+    fail("a path plan needs one segment per pair of waypoints: " + std::to_string(plan.segments.size()) +
+         " segments for " + std::to_string(plan.waypoints.size()) + " waypoints");
 }
 
 }  // namespace
@@ -91,7 +91,8 @@ PathSegment buildSegment(const PathPlan& plan, std::size_t i) {
       break;
     case SegmentKind::Circle: segment = circleTo(a, b, s); break;
   }
-  if (!(s.accel_fraction > 0.0 && s.accel_fraction <= 0.5)) fail("the trapezoidal law's acceleration fraction must be in (0, 0.5]");
+  if (!(s.accel_fraction > 0.0 && s.accel_fraction <= 0.5))
+    fail("the trapezoidal law's acceleration fraction must be in (0, 0.5]");
   segment.accel_fraction = s.accel_fraction;
   if (!plan.rotations.empty()) {
     const std::size_t count = plan.waypoints.size();
@@ -119,13 +120,15 @@ Path buildPath(const PathPlan& plan) {
     try {
       segments.push_back(buildSegment(plan, i));
     } catch (const std::invalid_argument& e) {
-      fail("segment " + std::to_string(i + 1) + " (P" + std::to_string(i) + "-P" + std::to_string(i + 1) + "): " + e.what());
+      fail("segment " + std::to_string(i + 1) + " (P" + std::to_string(i) + "-P" + std::to_string(i + 1) +
+           "): " + e.what());
     }
   }
   return Path(segments);
 }
 
-SegmentPlan defaultShape(SegmentKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SegmentPlan& timing) {
+SegmentPlan defaultShape(SegmentKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const SegmentPlan& timing) {
   SegmentPlan s;
   s.kind = kind;
   s.duration = timing.duration;
@@ -222,7 +225,8 @@ void insertWaypointAfter(PathPlan& plan, std::size_t i, double extension_duratio
   if (i + 1 == plan.waypoints.size()) {  // past the end, continuing the last segment's direction
     const PathSegment last = buildSegment(plan, plan.segments.size() - 1);
     const Eigen::Vector3d tangent = segmentPoint(last, 1.0).dp;
-    const Eigen::Vector3d direction = tangent.norm() > 1e-9 ? Eigen::Vector3d(0.2 * tangent.normalized()) : Eigen::Vector3d(0.1, 0, 0);
+    const Eigen::Vector3d direction =
+        tangent.norm() > 1e-9 ? Eigen::Vector3d(0.2 * tangent.normalized()) : Eigen::Vector3d(0.1, 0, 0);
     SegmentPlan line;
     line.duration = extension_duration;
     line.law = TimingLaw::Quintic;

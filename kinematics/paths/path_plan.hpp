@@ -21,9 +21,9 @@ struct SegmentPlan {
   double accel_fraction = 0.25;  ///< trapezoidal law only, in (0, 0.5]
   /// Arcs: the circle's normal (semicircle, centre arc; the three-point arc finds its own).
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
-  bool counterclockwise = true;  ///< semicircle: turning +pi or -pi about the axis
+  bool counterclockwise = true;                   ///< semicircle: turning +pi or -pi about the axis
   Eigen::Vector3d via = Eigen::Vector3d::Zero();  ///< three-point arc: the point it passes between its ends
-  double angle = kPi / 2;  ///< centre arc: rad about the axis (the centre follows from the ends)
+  double angle = kPi / 2;                         ///< centre arc: rad about the axis (the centre follows from the ends)
   /// Full circle: its centre (the radius follows from the start) and turns; the next waypoint is
   /// where it ends, so after whole turns it equals the start.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -54,7 +54,8 @@ Path buildPath(const PathPlan& plan);
 /// counterclockwise about z, a three-point arc bulging by a quarter of the chord, a quarter
 /// circle about z, a full turn about z through a with b's side of the chord as its diameter.
 /// Duration and timing are the caller's.
-SegmentPlan defaultShape(SegmentKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SegmentPlan& timing);
+SegmentPlan defaultShape(SegmentKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const SegmentPlan& timing);
 
 /// Where a full circle segment ends: its start turned by `turns` about the axis through the centre
 /// (the start itself after whole turns).

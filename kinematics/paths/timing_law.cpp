@@ -9,9 +9,7 @@ TimingSample evaluateTiming(TimingLaw law, double t, double T, double accel_frac
   const double tau = std::clamp(t / T, 0.0, 1.0);
   TimingSample out;
   switch (law) {
-    case TimingLaw::Linear:
-      out = {tau, 1.0 / T, 0.0};
-      break;
+    case TimingLaw::Linear: out = {tau, 1.0 / T, 0.0}; break;
     case TimingLaw::Cubic:
       out = {tau * tau * (3.0 - 2.0 * tau), 6.0 * tau * (1.0 - tau) / T, (6.0 - 12.0 * tau) / (T * T)};
       break;
@@ -24,7 +22,7 @@ TimingSample evaluateTiming(TimingLaw law, double t, double T, double accel_frac
     case TimingLaw::Trapezoidal: {
       const double f = std::clamp(accel_fraction, 1e-6, 0.5);
       const double v = 1.0 / (1.0 - f);  // cruise speed in s per unit tau
-      const double a = v / f;             // acceleration in s per unit tau^2
+      const double a = v / f;            // acceleration in s per unit tau^2
       if (tau < f) {
         out = {0.5 * a * tau * tau, a * tau, a};
       } else if (tau <= 1.0 - f) {

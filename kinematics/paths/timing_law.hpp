@@ -15,9 +15,9 @@ enum class TimingLaw {
 };
 
 inline constexpr NameTable<TimingLaw, 4> kTimingLawNames{{{{TimingLaw::Linear, "linear"},
-                                                            {TimingLaw::Trapezoidal, "trapezoidal"},
-                                                            {TimingLaw::Cubic, "cubic"},
-                                                            {TimingLaw::Quintic, "quintic"}}}};
+                                                           {TimingLaw::Trapezoidal, "trapezoidal"},
+                                                           {TimingLaw::Cubic, "cubic"},
+                                                           {TimingLaw::Quintic, "quintic"}}}};
 inline const char* timingLawName(TimingLaw law) { return kTimingLawNames.name(law); }
 
 /// s and its first two time derivatives (1/s, 1/s^2) at time t in [0, T].

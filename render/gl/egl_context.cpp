@@ -47,8 +47,10 @@ EglContext::EglContext(GlFlavour flavour) {
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!get_platform_display || !hasExtension(client, "EGL_EXT_platform_base"))
-    throw EglError(std::string("EGL: no EGL implementation offers displays without a window system (client extensions: ") +
-                   (client && *client ? client : "none") + "); headless rendering needs Mesa's EGL (Debian: libegl1 libegl-mesa0 libgl1-mesa-dri)");
+    throw EglError(
+        std::string("EGL: no EGL implementation offers displays without a window system (client extensions: ") +
+        (client && *client ? client : "none") +
+        "); headless rendering needs Mesa's EGL (Debian: libegl1 libegl-mesa0 libgl1-mesa-dri)");
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLint major = 0, minor = 0;
   if (hasExtension(client, "EGL_MESA_platform_surfaceless")) {
@@ -67,13 +69,15 @@ EglContext::EglContext(GlFlavour flavour) {
   if (platform_.empty()) fail("no EGL display on the surfaceless platform or any EGL device");
   display_ = display;
   const bool es = flavour == GlFlavour::Es30;
-  if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) fail(std::string("this EGL has no ") + (es ? "OpenGL ES" : "desktop OpenGL"));
+  if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API))
+    fail(std::string("this EGL has no ") + (es ? "OpenGL ES" : "desktop OpenGL"));
   const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   eglChooseConfig(display, config_attributes, &config, 1, &configs);
-  const EGLint desktop_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint desktop_attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   const EGLint es_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
   const EGLint* context_attributes = es ? es_attributes : desktop_attributes;
   // A context without a config (EGL_KHR_no_config_context) when no config is offered: we draw

@@ -16,13 +16,15 @@ inline constexpr GlFlavour kPlatformGlFlavour = GlFlavour::Es30;
 inline constexpr GlFlavour kPlatformGlFlavour = GlFlavour::DesktopCore33;
 #endif
 
-inline constexpr NameTable<GlFlavour, 2> kGlFlavourNames{{{{GlFlavour::DesktopCore33, "OpenGL 3.3 core"}, {GlFlavour::Es30, "OpenGL ES 3.0"}}}};
+inline constexpr NameTable<GlFlavour, 2> kGlFlavourNames{
+    {{{GlFlavour::DesktopCore33, "OpenGL 3.3 core"}, {GlFlavour::Es30, "OpenGL ES 3.0"}}}};
 inline const char* glFlavourName(GlFlavour flavour) { return kGlFlavourNames.name(flavour); }
 
 /// The lines each shader starts with in `flavour`, ending with "#line 1" so that compiler logs
 /// give the file's own line numbers.
 inline const char* glslPreamble(GlFlavour flavour) {
-  return flavour == GlFlavour::Es30 ? "#version 300 es\nprecision highp float;\nprecision highp int;\n#line 1\n" : "#version 330 core\n#line 1\n";
+  return flavour == GlFlavour::Es30 ? "#version 300 es\nprecision highp float;\nprecision highp int;\n#line 1\n"
+                                    : "#version 330 core\n#line 1\n";
 }
 
 }  // namespace kinelab

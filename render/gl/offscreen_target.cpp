@@ -8,7 +8,8 @@
 
 namespace kinelab {
 
-OffscreenTarget::OffscreenTarget(int width, int height, int samples) : width_(width), height_(height), samples_(samples) {
+OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples) {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is outside 1x1 .. 16384x16384");
@@ -27,7 +28,8 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples) : width_(wi
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("offscreen framebuffer incomplete at " + std::to_string(width) + "x" + std::to_string(height));
+    throw std::runtime_error("offscreen framebuffer incomplete at " + std::to_string(width) + "x" +
+                             std::to_string(height));
   glGenFramebuffers(1, &resolve_fbo_);
   glGenRenderbuffers(1, &resolved_colour_);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);

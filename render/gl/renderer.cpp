@@ -61,8 +61,8 @@ void setSegmentLayout(GLuint vao, GLuint vbo) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   const auto attribute = [](GLuint location, GLint components, GLenum type, std::size_t offset) {
     glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, components, type, type == GL_UNSIGNED_BYTE ? GL_TRUE : GL_FALSE, sizeof(SegmentInstance),
-                          reinterpret_cast<void*>(offset));
+    glVertexAttribPointer(location, components, type, type == GL_UNSIGNED_BYTE ? GL_TRUE : GL_FALSE,
+                          sizeof(SegmentInstance), reinterpret_cast<void*>(offset));
     glVertexAttribDivisor(location, 1);
   };
   attribute(0, 3, GL_FLOAT, offsetof(SegmentInstance, a));
@@ -86,8 +86,11 @@ void colourBytes(const Colour& c, std::uint8_t (&rgba)[4]) {
 /// The segment from point i to point j of `set`, in its colours (one for all, or one per point).
 SegmentInstance segmentOf(const LineSet& set, std::size_t i, std::size_t j) {
   const bool per_point = set.colours.size() == set.points.size();
-  SegmentInstance s{{set.points[i].x(), set.points[i].y(), set.points[i].z()}, {}, {set.points[j].x(), set.points[j].y(), set.points[j].z()},
-                    {}, set.width_px};
+  SegmentInstance s{{set.points[i].x(), set.points[i].y(), set.points[i].z()},
+                    {},
+                    {set.points[j].x(), set.points[j].y(), set.points[j].z()},
+                    {},
+                    set.width_px};
   colourBytes(per_point ? set.colours[i] : set.colours[0], s.colour_a);
   colourBytes(per_point ? set.colours[j] : set.colours[0], s.colour_b);
   return s;
@@ -99,7 +102,8 @@ namespace {
 
 /// Without a current context every GL call is a silent no-op (glvnd): say so before anything else.
 const std::string& requireContext(const std::string& shader_directory) {
-  if (!glGetString(GL_VERSION)) throw std::runtime_error("the renderer needs a current OpenGL context (none is current)");
+  if (!glGetString(GL_VERSION))
+    throw std::runtime_error("the renderer needs a current OpenGL context (none is current)");
   return shader_directory;
 }
 
@@ -241,9 +245,9 @@ struct TextVertex {
 
 class TextQuads {
  public:
-  void glyphs(const std::vector<GlyphQuad>& quads, const Colour& colour, const Eigen::Vector2f& shift = Eigen::Vector2f::Zero()) {
-    for (const GlyphQuad& q : quads)
-      add(q.screen_min + shift, q.screen_max + shift, q.uv_min, q.uv_max, colour);
+  void glyphs(const std::vector<GlyphQuad>& quads, const Colour& colour,
+              const Eigen::Vector2f& shift = Eigen::Vector2f::Zero()) {
+    for (const GlyphQuad& q : quads) add(q.screen_min + shift, q.screen_max + shift, q.uv_min, q.uv_max, colour);
   }
   void solid(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, const Colour& colour) {
     add(lo, hi, Eigen::Vector2f::Constant(-1.0f), Eigen::Vector2f::Constant(-1.0f), colour);
@@ -262,8 +266,8 @@ class TextQuads {
     colourBytes(c, v.rgba);
     return v;
   }
-  void add(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, const Eigen::Vector2f& uv_lo, const Eigen::Vector2f& uv_hi,
-           const Colour& c) {
+  void add(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, const Eigen::Vector2f& uv_lo,
+           const Eigen::Vector2f& uv_hi, const Colour& c) {
     vertices_.push_back(vertex(lo, uv_lo, c));
     vertices_.push_back(vertex(Eigen::Vector2f(hi.x(), lo.y()), Eigen::Vector2f(uv_hi.x(), uv_lo.y()), c));
     vertices_.push_back(vertex(hi, uv_hi, c));
@@ -273,11 +277,13 @@ class TextQuads {
 };
 
 /// Glyphs with a light halo (four offsets underneath), so text reads over dark bodies too.
-void haloText(TextQuads& out, const GlyphAtlas& atlas, const std::string& text, const Eigen::Vector2f& top_left, const Colour& colour) {
+void haloText(TextQuads& out, const GlyphAtlas& atlas, const std::string& text, const Eigen::Vector2f& top_left,
+              const Colour& colour) {
   std::vector<GlyphQuad> quads;
   atlas.layout(text, top_left, quads);
   const float d = std::max(1.0f, std::round(atlas.pixelHeight() / 16.0f));
-  for (const Eigen::Vector2f& shift : {Eigen::Vector2f(-d, 0), Eigen::Vector2f(d, 0), Eigen::Vector2f(0, -d), Eigen::Vector2f(0, d)})
+  for (const Eigen::Vector2f& shift :
+       {Eigen::Vector2f(-d, 0), Eigen::Vector2f(d, 0), Eigen::Vector2f(0, -d), Eigen::Vector2f(0, d)})
     out.glyphs(quads, Colour(1.0f, 1.0f, 1.0f, 0.85f), shift);
   out.glyphs(quads, colour);
 }
@@ -326,7 +332,8 @@ void Renderer::drawText(const Scene& scene, const Eigen::Matrix4f& view_projecti
     float widest = 0.0f;
     for (const std::string& line : lines) widest = std::max(widest, font.textWidth(line));
     const Eigen::Vector2f lo(margin / 2, margin / 2);
-    const Eigen::Vector2f hi(margin + widest + margin / 2, margin + font.lineHeight() * static_cast<float>(lines.size()) + margin / 4);
+    const Eigen::Vector2f hi(margin + widest + margin / 2,
+                             margin + font.lineHeight() * static_cast<float>(lines.size()) + margin / 4);
     quads.solid(lo, hi, scene.caption_panel);  // keeps the caption legible over the cloud
     obstacles.push_back({lo, hi});
     for (std::size_t line = 0; line < lines.size(); ++line) {
@@ -355,13 +362,16 @@ void Renderer::drawText(const Scene& scene, const Eigen::Matrix4f& view_projecti
   for (std::size_t i = 0; i < placed.size(); ++i) {
     if (!placed[i].leader) continue;
     const Eigen::Vector2f nearest = anchors[i].cwiseMax(placed[i].box.min).cwiseMin(placed[i].box.max);
-    if ((nearest - anchors[i]).norm() > 1.0f) quads.line(anchors[i], nearest, std::max(1.0f, font.pixelHeight() / 12.0f), shown[i]->colour);
+    if ((nearest - anchors[i]).norm() > 1.0f)
+      quads.line(anchors[i], nearest, std::max(1.0f, font.pixelHeight() / 12.0f), shown[i]->colour);
   }
-  for (std::size_t i = 0; i < placed.size(); ++i) haloText(quads, font, shown[i]->text, placed[i].box.min, shown[i]->colour);
+  for (std::size_t i = 0; i < placed.size(); ++i)
+    haloText(quads, font, shown[i]->text, placed[i].box.min, shown[i]->colour);
   submitText(quads.vertices().data(), quads.vertices().size(), label_font.texture, viewport);
 }
 
-void Renderer::submitText(const void* text_vertices, std::size_t count, GLuint texture, const Eigen::Vector2f& viewport) {
+void Renderer::submitText(const void* text_vertices, std::size_t count, GLuint texture,
+                          const Eigen::Vector2f& viewport) {
   if (count == 0) return;
   std::vector<std::uint32_t> indices;
   indices.reserve(count / 4 * 6);
@@ -373,7 +383,8 @@ void Renderer::submitText(const void* text_vertices, std::size_t count, GLuint t
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(TextVertex), nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(TextVertex), reinterpret_cast<void*>(offsetof(TextVertex, rgba)));
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(TextVertex),
+                        reinterpret_cast<void*>(offsetof(TextVertex, rgba)));
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, text_ibo_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                GL_STREAM_DRAW);

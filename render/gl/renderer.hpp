@@ -1,6 +1,6 @@
-// Draws any Scene into the bound framebuffer with OpenGL 3.3 core or OpenGL ES 3.0 (gl_flavour.hpp): lit meshes, wide lines, point
-// sprites, translucent bodies far to near, then labels and the caption. Holds the GL objects that
-// outlive a frame (programs, uploaded meshes and clouds); needs a current context throughout.
+// Draws any Scene into the bound framebuffer with OpenGL 3.3 core or OpenGL ES 3.0 (gl_flavour.hpp): lit meshes, wide
+// lines, point sprites, translucent bodies far to near, then labels and the caption. Holds the GL objects that outlive
+// a frame (programs, uploaded meshes and clouds); needs a current context throughout.
 #pragma once
 
 #include <map>
@@ -51,9 +51,9 @@ class Renderer {
   ShaderProgram text_program_;
   std::map<const void*, std::unique_ptr<GpuMesh>> meshes_;
   std::map<const void*, std::unique_ptr<GpuCloud>> clouds_;
-  std::optional<std::string> font_file_;  ///< none: the built-in bitmap font
-  std::map<int, std::unique_ptr<GpuAtlas>> atlases_;  ///< by pixel height
-  GLuint stream_vao_ = 0, stream_vbo_ = 0;            ///< per-frame lines
+  std::optional<std::string> font_file_;               ///< none: the built-in bitmap font
+  std::map<int, std::unique_ptr<GpuAtlas>> atlases_;   ///< by pixel height
+  GLuint stream_vao_ = 0, stream_vbo_ = 0;             ///< per-frame lines
   GLuint text_vao_ = 0, text_vbo_ = 0, text_ibo_ = 0;  ///< per-frame text
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity(), projection_ = Eigen::Matrix4f::Identity();
   Eigen::Vector3f eye_ = Eigen::Vector3f::Zero();

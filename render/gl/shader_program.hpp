@@ -25,15 +25,20 @@ class ShaderProgram {
   /// Compiles and links the stages in `files` (names in `directory`, the stage from the extension:
   /// .vert, .frag), each after the preamble of `flavour`. Throws ShaderError "shaders/x.frag:
   /// cannot open" or "...: compile failed: LOG". Needs a current GL context of that flavour.
-  ShaderProgram(const std::string& directory, const std::vector<std::string>& files, GlFlavour flavour = kPlatformGlFlavour);
+  ShaderProgram(const std::string& directory, const std::vector<std::string>& files,
+                GlFlavour flavour = kPlatformGlFlavour);
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
   void use() const { glUseProgram(program_); }
   GLint uniform(const char* name) const { return glGetUniformLocation(program_, name); }
-  void set(const char* name, const Eigen::Matrix4f& m) const { glUniformMatrix4fv(uniform(name), 1, GL_FALSE, m.data()); }
-  void set(const char* name, const Eigen::Matrix3f& m) const { glUniformMatrix3fv(uniform(name), 1, GL_FALSE, m.data()); }
+  void set(const char* name, const Eigen::Matrix4f& m) const {
+    glUniformMatrix4fv(uniform(name), 1, GL_FALSE, m.data());
+  }
+  void set(const char* name, const Eigen::Matrix3f& m) const {
+    glUniformMatrix3fv(uniform(name), 1, GL_FALSE, m.data());
+  }
   void set(const char* name, const Eigen::Vector4f& v) const { glUniform4fv(uniform(name), 1, v.data()); }
   void set(const char* name, const Eigen::Vector3f& v) const { glUniform3fv(uniform(name), 1, v.data()); }
   void set(const char* name, const Eigen::Vector2f& v) const { glUniform2fv(uniform(name), 1, v.data()); }

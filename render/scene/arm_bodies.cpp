@@ -25,7 +25,8 @@ void addSegment(Scene& scene, const std::shared_ptr<const TriangleMesh>& shape, 
 
 }  // namespace
 
-void addProceduralArm(const Robot& robot, const Eigen::VectorXd& q, const FrameSet& frames, double scale, Scene& scene) {
+void addProceduralArm(const Robot& robot, const Eigen::VectorXd& q, const FrameSet& frames, double scale,
+                      Scene& scene) {
   using namespace scene_colours;
   const double joint_radius = 0.035 * scale;
   const double rod_radius = 0.6 * joint_radius;
@@ -47,7 +48,8 @@ void addProceduralArm(const Robot& robot, const Eigen::VectorXd& q, const FrameS
     if (joint.isRevolute()) {
       addSegment(scene, unitCylinder(), previous, origin, rod_radius, kLink);
       const double half_length = 1.3 * joint_radius;
-      addSegment(scene, unitCylinder(), origin - half_length * axis, origin + half_length * axis, joint_radius, joint_colour);
+      addSegment(scene, unitCylinder(), origin - half_length * axis, origin + half_length * axis, joint_radius,
+                 joint_colour);
     } else {
       // Telescoping: a fixed sleeve where the travel starts, a thinner ram out to the joint frame.
       const Eigen::Vector3d start = origin - (q[i] + link.offset) * axis;
@@ -71,7 +73,8 @@ void addProceduralArm(const Robot& robot, const Eigen::VectorXd& q, const FrameS
              Colour(0.3f, 0.3f, 0.32f, 1.0f));
 }
 
-void addMeshArm(const Robot& robot, const Eigen::VectorXd& q, const std::vector<LinkMesh>& meshes, const FrameSet& frames, Scene& scene) {
+void addMeshArm(const Robot& robot, const Eigen::VectorXd& q, const std::vector<LinkMesh>& meshes,
+                const FrameSet& frames, Scene& scene) {
   for (const LinkMesh& mesh : meshes) {
     const Eigen::Matrix4f world_T_link = frames.link[mesh.link].matrix().cast<float>();
     const int joint = mesh.link - 1;  // link i is moved by joint i; link 0 is the base

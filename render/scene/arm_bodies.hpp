@@ -14,6 +14,7 @@ namespace kinelab {
 /// Appends the bodies to scene.opaque. `scale` sizes procedural bodies (see armScale()); a joint
 /// outside its limits is drawn in the warning colour (a mesh arm: the link that joint moves).
 void addProceduralArm(const Robot& robot, const Eigen::VectorXd& q, const FrameSet& frames, double scale, Scene& scene);
-void addMeshArm(const Robot& robot, const Eigen::VectorXd& q, const std::vector<LinkMesh>& meshes, const FrameSet& frames, Scene& scene);
+void addMeshArm(const Robot& robot, const Eigen::VectorXd& q, const std::vector<LinkMesh>& meshes,
+                const FrameSet& frames, Scene& scene);
 
 }  // namespace kinelab

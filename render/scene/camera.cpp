@@ -16,13 +16,22 @@ constexpr double kMaxElevation = degToRad(89.0);
 CameraPose cameraPose(const Camera& camera) {
   Eigen::Vector3d forward = -Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitY();
   switch (camera.view) {
-    case ViewKind::Top: forward = -Eigen::Vector3d::UnitZ(); up = Eigen::Vector3d::UnitY(); break;
-    case ViewKind::Side: forward = Eigen::Vector3d::UnitY(); up = Eigen::Vector3d::UnitZ(); break;
-    case ViewKind::Front: forward = -Eigen::Vector3d::UnitX(); up = Eigen::Vector3d::UnitZ(); break;
+    case ViewKind::Top:
+      forward = -Eigen::Vector3d::UnitZ();
+      up = Eigen::Vector3d::UnitY();
+      break;
+    case ViewKind::Side:
+      forward = Eigen::Vector3d::UnitY();
+      up = Eigen::Vector3d::UnitZ();
+      break;
+    case ViewKind::Front:
+      forward = -Eigen::Vector3d::UnitX();
+      up = Eigen::Vector3d::UnitZ();
+      break;
     case ViewKind::Orbit: {
       const double el = std::clamp(camera.elevation, -kMaxElevation, kMaxElevation);
-      const Eigen::Vector3d towards_eye(std::cos(el) * std::cos(camera.azimuth), std::cos(el) * std::sin(camera.azimuth),
-                                        std::sin(el));
+      const Eigen::Vector3d towards_eye(std::cos(el) * std::cos(camera.azimuth),
+                                        std::cos(el) * std::sin(camera.azimuth), std::sin(el));
       forward = -towards_eye;
       up = forward.cross(Eigen::Vector3d::UnitZ()).cross(forward).normalized();
       break;

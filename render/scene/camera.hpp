@@ -11,7 +11,6 @@
 
 namespace kinelab {
 
-
 /// Angles in rad, lengths in m, in the base frame (z up). Orbit: the eye sits at `distance` from
 /// `target`, `azimuth` from +x about z, `elevation` above the x-y plane (kept within +-89 deg, where
 /// "up" stays defined). Top looks down -z with +y up the screen; side looks along +y (x right, z up);

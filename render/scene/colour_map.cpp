@@ -19,10 +19,10 @@ Colour rampColour(float t) {
 }
 
 Colour categoryColour(int index) {
-  static const std::array<Colour, 8> palette{
-      Colour(0.894f, 0.102f, 0.110f, 1), Colour(0.216f, 0.494f, 0.722f, 1), Colour(0.302f, 0.686f, 0.290f, 1),
-      Colour(0.596f, 0.306f, 0.639f, 1), Colour(1.000f, 0.498f, 0.000f, 1), Colour(0.651f, 0.337f, 0.157f, 1),
-      Colour(0.969f, 0.506f, 0.749f, 1), Colour(0.400f, 0.400f, 0.400f, 1)};
+  static const std::array<Colour, 8> palette{Colour(0.894f, 0.102f, 0.110f, 1), Colour(0.216f, 0.494f, 0.722f, 1),
+                                             Colour(0.302f, 0.686f, 0.290f, 1), Colour(0.596f, 0.306f, 0.639f, 1),
+                                             Colour(1.000f, 0.498f, 0.000f, 1), Colour(0.651f, 0.337f, 0.157f, 1),
+                                             Colour(0.969f, 0.506f, 0.749f, 1), Colour(0.400f, 0.400f, 0.400f, 1)};
   return palette[static_cast<std::size_t>(std::abs(index)) % palette.size()];
 }
 

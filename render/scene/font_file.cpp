@@ -35,9 +35,11 @@ std::optional<std::string> findFontFile() {
 std::string fontFallbackNotice() {
   if (findFontFile()) return {};
   if (const char* chosen = std::getenv("KINELAB_FONT"))
-    return *chosen ? std::string("the font KINELAB_FONT names (") + chosen + ") is not a file: using the built-in bitmap font"
+    return *chosen ? std::string("the font KINELAB_FONT names (") + chosen +
+                         ") is not a file: using the built-in bitmap font"
                    : "KINELAB_FONT is empty: using the built-in bitmap font";
-  return std::string("no TrueType font found (install fonts-dejavu-core, or set KINELAB_FONT): using the built-in bitmap font");
+  return std::string(
+      "no TrueType font found (install fonts-dejavu-core, or set KINELAB_FONT): using the built-in bitmap font");
 }
 
 }  // namespace kinelab

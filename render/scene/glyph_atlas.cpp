@@ -37,10 +37,12 @@ std::vector<unsigned char> readFontBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw std::runtime_error(path + ": cannot open the font file");
   const std::streamoff size = in.tellg();
-  if (size <= 0 || size > kMaxFontBytes) throw std::runtime_error(path + ": a font file of " + std::to_string(size) + " bytes");
+  if (size <= 0 || size > kMaxFontBytes)
+    throw std::runtime_error(path + ": a font file of " + std::to_string(size) + " bytes");
   in.seekg(0);
   std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) throw std::runtime_error(path + ": cannot read the font file");
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), size))
+    throw std::runtime_error(path + ": cannot read the font file");
   return bytes;
 }
 
@@ -84,7 +86,8 @@ GlyphAtlas GlyphAtlas::fromFontFile(const std::string& font_path, float pixel_he
   const std::vector<unsigned char> bytes = readFontBytes(font_path);
   stbtt_fontinfo font;
   const int offset = stbtt_GetFontOffsetForIndex(bytes.data(), 0);
-  if (offset < 0 || !stbtt_InitFont(&font, bytes.data(), offset)) throw std::runtime_error(font_path + ": not a TrueType or OpenType font");
+  if (offset < 0 || !stbtt_InitFont(&font, bytes.data(), offset))
+    throw std::runtime_error(font_path + ": not a TrueType or OpenType font");
   GlyphAtlas atlas;
   atlas.pixel_height_ = pixel_height;
   int ascent = 0, descent = 0, gap = 0;
@@ -100,7 +103,8 @@ GlyphAtlas GlyphAtlas::fromFontFile(const std::string& font_path, float pixel_he
   for (int side = 256; side <= kMaxAtlasSide; side *= 2) {
     atlas.coverage_.assign(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0);
     stbtt_pack_context context;
-    if (!stbtt_PackBegin(&context, atlas.coverage_.data(), side, side, 0, 1, nullptr)) throw std::runtime_error("glyph atlas: out of memory");
+    if (!stbtt_PackBegin(&context, atlas.coverage_.data(), side, side, 0, 1, nullptr))
+      throw std::runtime_error("glyph atlas: out of memory");
     stbtt_pack_range range{};
     range.font_size = pixel_height;
     range.array_of_unicode_codepoints = codes.data();
@@ -112,12 +116,20 @@ GlyphAtlas GlyphAtlas::fromFontFile(const std::string& font_path, float pixel_he
     atlas.width_ = atlas.height_ = side;
     for (std::size_t k = 0; k < points.size(); ++k) {
       const stbtt_packedchar& p = packed[k];
-      atlas.glyphs_[points[k]] = {static_cast<float>(p.x0), static_cast<float>(p.y0), static_cast<float>(p.x1),
-                                  static_cast<float>(p.y1), p.xoff, p.yoff, p.xoff2, p.yoff2, p.xadvance};
+      atlas.glyphs_[points[k]] = {static_cast<float>(p.x0),
+                                  static_cast<float>(p.y0),
+                                  static_cast<float>(p.x1),
+                                  static_cast<float>(p.y1),
+                                  p.xoff,
+                                  p.yoff,
+                                  p.xoff2,
+                                  p.yoff2,
+                                  p.xadvance};
     }
     return atlas;
   }
-  throw std::runtime_error(font_path + ": the glyphs at " + std::to_string(pixel_height) + " px do not fit a 4096 px atlas");
+  throw std::runtime_error(font_path + ": the glyphs at " + std::to_string(pixel_height) +
+                           " px do not fit a 4096 px atlas");
 }
 
 GlyphAtlas GlyphAtlas::builtIn(float pixel_height) {
@@ -135,7 +147,8 @@ GlyphAtlas GlyphAtlas::builtIn(float pixel_height) {
   for (char32_t c = 0x20; c <= 0x7E; ++c) {
     char text[2] = {static_cast<char>(c), '\0'};
     const int index = static_cast<int>(c - 0x20), cx = (index % columns) * cell, cy = (index / columns) * cell;
-    const int count = stb_easy_font_print(0, 0, text, nullptr, quads.data(), static_cast<int>(quads.size() * sizeof(float)));
+    const int count =
+        stb_easy_font_print(0, 0, text, nullptr, quads.data(), static_cast<int>(quads.size() * sizeof(float)));
     for (int q = 0; q < count; ++q) {
       const float* v = &quads[static_cast<std::size_t>(q) * 16];  // corners 0 and 2 span the quad
       for (int y = static_cast<int>(v[1]) * scale; y < static_cast<int>(v[9]) * scale; ++y)
@@ -191,8 +204,9 @@ void GlyphAtlas::layout(std::string_view text, const Eigen::Vector2f& top_left, 
   for (char32_t c : decodeUtf8(text)) {
     const Glyph& g = glyph(c);
     if (g.x1 > g.x0) {
-      quads.push_back({Eigen::Vector2f(pen + g.left, baseline + g.top), Eigen::Vector2f(pen + g.right, baseline + g.bottom),
-                       Eigen::Vector2f(g.x0, g.y0).cwiseProduct(scale), Eigen::Vector2f(g.x1, g.y1).cwiseProduct(scale)});
+      quads.push_back(
+          {Eigen::Vector2f(pen + g.left, baseline + g.top), Eigen::Vector2f(pen + g.right, baseline + g.bottom),
+           Eigen::Vector2f(g.x0, g.y0).cwiseProduct(scale), Eigen::Vector2f(g.x1, g.y1).cwiseProduct(scale)});
     }
     pen += g.advance;
   }

@@ -52,7 +52,7 @@ class GlyphAtlas {
 
  private:
   struct Glyph {
-    float x0, y0, x1, y1;           ///< in the atlas, px
+    float x0, y0, x1, y1;            ///< in the atlas, px
     float left, top, right, bottom;  ///< relative to the pen on the baseline, px
     float advance;
   };

@@ -17,12 +17,14 @@ Image cropped(const Image& image, int x, int y, int width, int height) {
   part.width = x1 - x0;
   part.height = y1 - y0;
   part.rgba.reserve(static_cast<std::size_t>(part.width) * part.height * 4);
-  for (int row = y0; row < y1; ++row) part.rgba.insert(part.rgba.end(), image.pixel(x0, row), image.pixel(x0, row) + 4 * part.width);
+  for (int row = y0; row < y1; ++row)
+    part.rgba.insert(part.rgba.end(), image.pixel(x0, row), image.pixel(x0, row) + 4 * part.width);
   return part;
 }
 
 void writePng(const Image& image, const std::string& path) {
-  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     throw std::runtime_error("cannot write " + path + ": the image is empty or inconsistent");
   // Our pictures are opaque: RGB files, a quarter smaller. libpng's fast mode takes ~15 ms for
   // 1280 x 720 where its default takes ~45 ms, for files 1 % larger.

@@ -23,7 +23,8 @@ struct PlacedLabel {
 /// keeping `gap` px from each other and clear of `obstacles`. Earlier labels win the near places.
 /// A label that finds no free place within about five line heights takes the place that overlaps
 /// least (so a crowded view degrades, it never loses a label, and no leader crosses the view).
-std::vector<PlacedLabel> placeLabels(const std::vector<Eigen::Vector2f>& anchors, const std::vector<Eigen::Vector2f>& sizes,
-                                     const Eigen::Vector2f& viewport, float gap, const std::vector<ScreenBox>& obstacles = {});
+std::vector<PlacedLabel> placeLabels(const std::vector<Eigen::Vector2f>& anchors,
+                                     const std::vector<Eigen::Vector2f>& sizes, const Eigen::Vector2f& viewport,
+                                     float gap, const std::vector<ScreenBox>& obstacles = {});
 
 }  // namespace kinelab

@@ -40,8 +40,9 @@ std::vector<LinkMesh> loadLinkMeshes(const Robot& robot, const std::vector<LinkM
       if (visual.shape != VisualShape::Sphere) placement = placement * Eigen::Translation3d(0.0, 0.0, -0.5);  // centred
     }
     link_mesh.link_T_mesh = placement.matrix().cast<float>();
-    if (visual.colour) link_mesh.colour = Colour(visual.colour->cast<float>().x(), visual.colour->cast<float>().y(),
-                                                 visual.colour->cast<float>().z(), 1.0f);
+    if (visual.colour)
+      link_mesh.colour = Colour(visual.colour->cast<float>().x(), visual.colour->cast<float>().y(),
+                                visual.colour->cast<float>().z(), 1.0f);
     meshes.push_back(std::move(link_mesh));
   }
   return meshes;

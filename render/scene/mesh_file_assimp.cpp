@@ -43,8 +43,8 @@ void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4f&
 
 TriangleMesh loadMeshFile(const std::string& path) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                                                     aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) throw std::runtime_error("mesh file " + path + ": " + importer.GetErrorString());
   TriangleMesh mesh;
   appendNode(*scene, *scene->mRootNode, Eigen::Matrix4f::Identity(), mesh);

@@ -21,7 +21,8 @@ std::string lowerExtension(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
   std::string extension = path.substr(dot);
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return extension;
 }
 
@@ -40,7 +41,7 @@ Eigen::Vector3f faceNormal(const Eigen::Vector3f& a, const Eigen::Vector3f& b, c
 void addFacet(TriangleMesh& mesh, const Eigen::Vector3f& normal, const std::array<Eigen::Vector3f, 3>& corners) {
   const float length = normal.norm();
   const Eigen::Vector3f n = std::isfinite(length) && length > 0.0f ? Eigen::Vector3f(normal / length)
-                                                                  : faceNormal(corners[0], corners[1], corners[2]);
+                                                                   : faceNormal(corners[0], corners[1], corners[2]);
   for (const Eigen::Vector3f& corner : corners) {
     mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size()));
     mesh.positions.push_back(corner);
@@ -83,8 +84,10 @@ TriangleMesh readAsciiStl(const std::string& text, const std::string& path) {
       Eigen::Vector3f v;
       if (!(words >> v.x() >> v.y() >> v.z()) || !v.allFinite())
         throw std::runtime_error("mesh file " + path + ": '" + word + "' without three finite numbers");
-      if (word == "normal") normal = v, corner = 0;
-      else if (corner < 3) corners[static_cast<std::size_t>(corner++)] = v;
+      if (word == "normal")
+        normal = v, corner = 0;
+      else if (corner < 3)
+        corners[static_cast<std::size_t>(corner++)] = v;
       if (corner == 3) addFacet(mesh, normal, corners), corner = 4;  // a fourth vertex is a broken facet: ignored
     }
   }
@@ -99,14 +102,16 @@ TriangleMesh readStl(const std::string& path) {
     if (bytes.size() == kStlHeader + std::uint64_t{count} * kStlFacet) return readBinaryStl(bytes);
   }
   if (bytes.rfind("solid", 0) == 0) return readAsciiStl(bytes, path);
-  throw std::runtime_error("mesh file " + path + ": neither binary STL (its size does not match its facet count) nor ASCII STL");
+  throw std::runtime_error("mesh file " + path +
+                           ": neither binary STL (its size does not match its facet count) nor ASCII STL");
 }
 
 /// The index an OBJ face corner names (1-based, or negative counting back from the last), 0-based.
 std::size_t objIndex(long value, std::size_t count, const std::string& where) {
   const long long index = value < 0 ? static_cast<long long>(count) + value : value - 1LL;
   if (value == 0 || index < 0 || index >= static_cast<long long>(count))
-    throw std::runtime_error(where + ": index " + std::to_string(value) + " outside the " + std::to_string(count) + " given");
+    throw std::runtime_error(where + ": index " + std::to_string(value) + " outside the " + std::to_string(count) +
+                             " given");
   return static_cast<std::size_t>(index);
 }
 
@@ -125,12 +130,15 @@ long objNumber(const std::string& text, const std::string& token, const std::str
 }
 
 /// "v", "v/t", "v//n" or "v/t/n": the position and, where given, the normal.
-ObjCorner parseObjCorner(const std::string& token, std::size_t positions, std::size_t normals, const std::string& where) {
+ObjCorner parseObjCorner(const std::string& token, std::size_t positions, std::size_t normals,
+                         const std::string& where) {
   std::array<std::string, 3> parts;  // position, texture coordinate, normal
   std::size_t part = 0;
   for (const char c : token) {
-    if (c != '/') parts[part] += c;
-    else if (++part == parts.size()) throw std::runtime_error(where + ": '" + token + "' is not a face corner");
+    if (c != '/')
+      parts[part] += c;
+    else if (++part == parts.size())
+      throw std::runtime_error(where + ": '" + token + "' is not a face corner");
   }
   ObjCorner corner;
   corner.position = objIndex(objNumber(parts[0], token, where), positions, where);
@@ -165,11 +173,13 @@ TriangleMesh readObj(const std::string& path) {
     if (!(words >> kind) || kind[0] == '#') continue;
     if (kind == "v" || kind == "vn") {
       Eigen::Vector3f v;
-      if (!(words >> v.x() >> v.y() >> v.z()) || !v.allFinite()) throw std::runtime_error(where + ": '" + kind + "' without three finite numbers");
+      if (!(words >> v.x() >> v.y() >> v.z()) || !v.allFinite())
+        throw std::runtime_error(where + ": '" + kind + "' without three finite numbers");
       (kind == "v" ? positions : normals).push_back(v);
     } else if (kind == "f") {
       std::vector<ObjCorner> corners;
-      for (std::string token; words >> token;) corners.push_back(parseObjCorner(token, positions.size(), normals.size(), where));
+      for (std::string token; words >> token;)
+        corners.push_back(parseObjCorner(token, positions.size(), normals.size(), where));
       if (corners.size() < 3) throw std::runtime_error(where + ": a face needs three corners");
       const auto first = static_cast<std::uint32_t>(mesh.positions.size());
       const Eigen::Vector3f face_normal = polygonNormal(positions, corners);
@@ -183,10 +193,12 @@ TriangleMesh readObj(const std::string& path) {
         mesh.positions.push_back(positions[corner.position]);
         mesh.normals.push_back(corner.normal ? normals[*corner.normal].normalized() : Eigen::Vector3f::Zero());
       }
-      for (std::uint32_t k = 1; k + 1 < corners.size(); ++k) mesh.indices.insert(mesh.indices.end(), {first, first + k, first + k + 1});
+      for (std::uint32_t k = 1; k + 1 < corners.size(); ++k)
+        mesh.indices.insert(mesh.indices.end(), {first, first + k, first + k + 1});
     }
   }
-  for (std::size_t k = 0; k < smoothed.size(); ++k) mesh.normals[smoothed[k]] = position_normal_sum[smoothed_position[k]].normalized();
+  for (std::size_t k = 0; k < smoothed.size(); ++k)
+    mesh.normals[smoothed[k]] = position_normal_sum[smoothed_position[k]].normalized();
   return mesh;
 }
 
@@ -200,7 +212,8 @@ bool isPlainMeshFile(const std::string& path) {
 TriangleMesh readPlainMeshFile(const std::string& path) {
   const std::string extension = lowerExtension(path);
   if (extension != ".stl" && extension != ".obj")
-    throw std::runtime_error("mesh file " + path + ": the page reads STL and OBJ meshes only (convert it, or run Kinelab natively)");
+    throw std::runtime_error("mesh file " + path +
+                             ": the page reads STL and OBJ meshes only (convert it, or run Kinelab natively)");
   TriangleMesh mesh = extension == ".stl" ? readStl(path) : readObj(path);
   if (mesh.indices.empty()) throw std::runtime_error("mesh file " + path + ": no triangles in it");
   requireFiniteCorners(mesh, path);  // binary STL's floats (the text formats refuse them at their line)

@@ -17,8 +17,8 @@ void requireAtLeast(int value, int minimum, const char* what) {
 
 /// A closed prism over a convex outline in the x-y plane (counter-clockwise), z from 0 to height:
 /// smooth side normals from `outline_normals`, flat caps.
-TriangleMesh extrudeOutline(const std::vector<Eigen::Vector2f>& outline, const std::vector<Eigen::Vector2f>& outline_normals,
-                            float height) {
+TriangleMesh extrudeOutline(const std::vector<Eigen::Vector2f>& outline,
+                            const std::vector<Eigen::Vector2f>& outline_normals, float height) {
   TriangleMesh mesh;
   const auto n = static_cast<std::uint32_t>(outline.size());
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -40,8 +40,10 @@ TriangleMesh extrudeOutline(const std::vector<Eigen::Vector2f>& outline, const s
       mesh.normals.emplace_back(0.0f, 0.0f, nz);
     }
     for (std::uint32_t i = 1; i + 1 < n; ++i) {
-      if (nz > 0) mesh.indices.insert(mesh.indices.end(), {first, first + i, first + i + 1});
-      else mesh.indices.insert(mesh.indices.end(), {first, first + i + 1, first + i});
+      if (nz > 0)
+        mesh.indices.insert(mesh.indices.end(), {first, first + i, first + i + 1});
+      else
+        mesh.indices.insert(mesh.indices.end(), {first, first + i + 1, first + i});
     }
   }
   return mesh;
@@ -96,7 +98,8 @@ TriangleMesh makeSphere(int rings, int segments) {
     const float polar = std::numbers::pi_v<float> * static_cast<float>(r) / static_cast<float>(rings);
     for (int s = 0; s <= segments; ++s) {
       const float azimuth = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
-      const Eigen::Vector3f p(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
+      const Eigen::Vector3f p(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+                              std::cos(polar));
       mesh.positions.push_back(p);
       mesh.normals.push_back(p);
     }
@@ -120,8 +123,8 @@ TriangleMesh makeRoundedBar(float length, float radius, float height, int segmen
     const Eigen::Vector2f centre(end == 0 ? length : 0.0f, 0.0f);
     for (int i = 0; i <= segments_per_end; ++i) {
       // The far end's half circle from -90 to 90 deg, then the near end's from 90 to 270.
-      const float a = std::numbers::pi_v<float> * (static_cast<float>(i) / static_cast<float>(segments_per_end) +
-                                                   static_cast<float>(end) - 0.5f);
+      const float a = std::numbers::pi_v<float> *
+                      (static_cast<float>(i) / static_cast<float>(segments_per_end) + static_cast<float>(end) - 0.5f);
       const Eigen::Vector2f n(std::cos(a), std::sin(a));
       outline.push_back(centre + radius * n);
       normals.push_back(n);

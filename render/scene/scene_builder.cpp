@@ -14,7 +14,8 @@
 namespace kinelab {
 namespace {
 
-const Colour kAxisColours[3] = {Colour(0.85f, 0.1f, 0.1f, 1), Colour(0.1f, 0.65f, 0.1f, 1), Colour(0.1f, 0.2f, 0.9f, 1)};
+const Colour kAxisColours[3] = {Colour(0.85f, 0.1f, 0.1f, 1), Colour(0.1f, 0.65f, 0.1f, 1),
+                                Colour(0.1f, 0.2f, 0.9f, 1)};
 
 /// A label, or its text added to one of the same colour at the same point: frames that coincide
 /// (a SCARA's 3, 4 and tool) read "3, 4, tool", and a closed circle's ends "P0, P1".
@@ -86,7 +87,8 @@ void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility,
     line.points.push_back(path.sample(t).position.cast<float>());
     bool infeasible = false;
     if (feasibility)
-      for (const auto& [from, to] : feasibility->infeasible_stretches) infeasible = infeasible || (t >= from && t <= to);
+      for (const auto& [from, to] : feasibility->infeasible_stretches)
+        infeasible = infeasible || (t >= from && t <= to);
     line.colours.push_back(infeasible ? scene_colours::kInfeasible : scene_colours::kDesiredPath);
   }
   scene.lines.push_back(std::move(line));
@@ -104,7 +106,9 @@ void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, d
   trace.colours = {scene_colours::kTrace};
   // About 600 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
   const int stride = std::max(1, log.rows / 600);
-  auto point = [&](int row) { return Eigen::Vector3f(float(log.at(row, x_col)), float(log.at(row, y_col)), float(log.at(row, z_col))); };
+  auto point = [&](int row) {
+    return Eigen::Vector3f(float(log.at(row, x_col)), float(log.at(row, y_col)), float(log.at(row, z_col)));
+  };
   int last = 0;
   for (int row = 0; row < log.rows && log.at(row, t_col) <= time + 1e-12; row += stride) {
     trace.points.push_back(point(row));
@@ -143,7 +147,8 @@ double armScale(const Robot& robot) {
   double length = 0.0;
   Eigen::Vector3d previous = frames.link[0].translation();
   for (int i = 0; i < robot.dof(); ++i) {
-    length += (frames.joint[i].translation() - previous).norm() + (frames.link[i + 1].translation() - frames.joint[i].translation()).norm();
+    length += (frames.joint[i].translation() - previous).norm() +
+              (frames.link[i + 1].translation() - frames.joint[i].translation()).norm();
     previous = frames.link[i + 1].translation();
   }
   length += (frames.tool.translation() - previous).norm();
@@ -171,8 +176,10 @@ Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eig
   int lo = 0, hi = log->rows - 1;
   while (lo < hi) {
     const int mid = (lo + hi + 1) / 2;
-    if (log->time(mid) <= t + 1e-12) lo = mid;
-    else hi = mid - 1;
+    if (log->time(mid) <= t + 1e-12)
+      lo = mid;
+    else
+      hi = mid - 1;
   }
   Eigen::VectorXd q(dof);
   for (int j = 0; j < dof; ++j) q[j] = log->joint(lo, j);
@@ -180,12 +187,18 @@ Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eig
 }
 
 ScenePalette ScenePalette::light() {
-  return {{0.96f, 0.96f, 0.95f, 1.0f}, {0.82f, 0.82f, 0.82f, 1.0f}, {0.66f, 0.66f, 0.66f, 1.0f}, {0.1f, 0.1f, 0.1f, 1.0f},
+  return {{0.96f, 0.96f, 0.95f, 1.0f},
+          {0.82f, 0.82f, 0.82f, 1.0f},
+          {0.66f, 0.66f, 0.66f, 1.0f},
+          {0.1f, 0.1f, 0.1f, 1.0f},
           {1.0f, 1.0f, 1.0f, 0.75f}};
 }
 
 ScenePalette ScenePalette::dark() {
-  return {{0.11f, 0.11f, 0.13f, 1.0f}, {0.22f, 0.22f, 0.25f, 1.0f}, {0.34f, 0.34f, 0.38f, 1.0f}, {0.92f, 0.92f, 0.94f, 1.0f},
+  return {{0.11f, 0.11f, 0.13f, 1.0f},
+          {0.22f, 0.22f, 0.25f, 1.0f},
+          {0.34f, 0.34f, 0.38f, 1.0f},
+          {0.92f, 0.92f, 0.94f, 1.0f},
           {0.05f, 0.05f, 0.06f, 0.7f}};
 }
 
@@ -249,20 +262,25 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   // The depth range must hold the floor grid (a little larger than the box) seen from the target.
   double radius = 0.0;
   for (int corner = 0; corner < 8; ++corner)
-    radius = std::max(radius, (reach.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)) - camera.target).norm());
+    radius =
+        std::max(radius, (reach.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)) - camera.target).norm());
   scene.scene_radius = static_cast<float>(1.5 * radius + 0.2 * scale);
 
   const FrameSet frames = linkFrames(robot, content.q);
-  if (options[ViewItem::Meshes] && content.link_meshes && !content.link_meshes->empty()) addMeshArm(robot, content.q, *content.link_meshes, frames, scene);
-  else addProceduralArm(robot, content.q, frames, scale, scene);
+  if (options[ViewItem::Meshes] && content.link_meshes && !content.link_meshes->empty())
+    addMeshArm(robot, content.q, *content.link_meshes, frames, scene);
+  else
+    addProceduralArm(robot, content.q, frames, scale, scene);
 
   const double triad = 0.12 * scale;
   if (options[ViewItem::BaseFrame]) addTriad(scene, frames.link[0], triad, 2.5f, "0", options[ViewItem::Labels]);
   if (options[ViewItem::LinkFrames])
-    for (int i = 1; i <= robot.dof(); ++i) addTriad(scene, frames.link[i], 0.8 * triad, 2.0f, std::to_string(i), options[ViewItem::Labels]);
+    for (int i = 1; i <= robot.dof(); ++i)
+      addTriad(scene, frames.link[i], 0.8 * triad, 2.0f, std::to_string(i), options[ViewItem::Labels]);
   if (options[ViewItem::ToolFrame]) addTriad(scene, frames.tool, triad, 2.5f, "tool", options[ViewItem::Labels]);
 
-  if (options[ViewItem::Grid]) addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale, content.palette);
+  if (options[ViewItem::Grid])
+    addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale, content.palette);
   if (options[ViewItem::Axes]) addWorldAxes(scene, scale);
   if (options[ViewItem::Workspace]) addWorkspace(scene, content, options);
   if (options[ViewItem::Path] && content.path) addPath(scene, *content.path, content.feasibility, scale);
@@ -274,7 +292,8 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
   if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
     addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
-    addSphere(scene.translucent, content.target->translation(), 0.03 * scale, Colour(0.1f, 0.25f, 0.7f, 0.3f), unitSphere());
+    addSphere(scene.translucent, content.target->translation(), 0.03 * scale, Colour(0.1f, 0.25f, 0.7f, 0.3f),
+              unitSphere());
   }
   return scene;
 }

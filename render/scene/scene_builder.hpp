@@ -35,13 +35,13 @@ struct SceneContent {
   const PathFeasibility* feasibility = nullptr;  ///< infeasible stretches in the warning colour
   const std::vector<Eigen::Vector3d>* waypoints = nullptr;
   std::vector<Eigen::Vector3d> via_points;  ///< three-point arcs' middle points, drawn with the waypoints
-  const ClikLog* log = nullptr;  ///< the actual tool trace is drawn up to `time`
-  double time = 0.0;             ///< s
+  const ClikLog* log = nullptr;             ///< the actual tool trace is drawn up to `time`
+  double time = 0.0;                        ///< s
   const std::vector<SphereObstacle>* obstacles = nullptr;
-  std::shared_ptr<const PointCloudData> workspace_points;   ///< for the points and boundary styles
-  std::shared_ptr<const TriangleMesh> workspace_surface;    ///< for the surface style
+  std::shared_ptr<const PointCloudData> workspace_points;  ///< for the points and boundary styles
+  std::shared_ptr<const TriangleMesh> workspace_surface;   ///< for the surface style
   std::vector<std::string> caption;
-  Eigen::AlignedBox3d reach;  ///< reachBox(); computed here when empty
+  Eigen::AlignedBox3d reach;                ///< reachBox(); computed here when empty
   std::optional<Eigen::Isometry3d> target;  ///< an IK target, drawn as a ghost frame labelled "target"
   ScenePalette palette = ScenePalette::light();
 };

@@ -25,7 +25,8 @@ std::shared_ptr<const PointCloudData> colourCloud(const WorkspaceCloud& cloud, C
   const std::size_t n = cloud.points.size();
   switch (colouring) {
     case CloudColouring::Height:
-      for (std::size_t i = 0; i < n; ++i) data->colours[i] = toBytes(rampColour(heightFraction(cloud, cloud.points[i].z())));
+      for (std::size_t i = 0; i < n; ++i)
+        data->colours[i] = toBytes(rampColour(heightFraction(cloud, cloud.points[i].z())));
       break;
     case CloudColouring::Manipulability: {
       if (cloud.manipulability.size() != n)
@@ -56,7 +57,8 @@ Eigen::Vector3i OccupancyGrid::cellOf(const Eigen::Vector3f& p) const {
 }
 
 OccupancyGrid occupancyGrid(const WorkspaceCloud& cloud, int cells) {
-  if (cells < 2 || cells > 512) throw std::invalid_argument("occupancy grid cells must lie in [2, 512], got " + std::to_string(cells));
+  if (cells < 2 || cells > 512)
+    throw std::invalid_argument("occupancy grid cells must lie in [2, 512], got " + std::to_string(cells));
   OccupancyGrid grid;
   const Eigen::Vector3f lo = cloud.box_min.cast<float>(), hi = cloud.box_max.cast<float>();
   const float longest = std::max((hi - lo).maxCoeff(), 1e-6f);
@@ -135,8 +137,10 @@ std::shared_ptr<const TriangleMesh> occupancySurface(const WorkspaceCloud& cloud
               mesh->colours.push_back(toBytes(rampColour(heightFraction(cloud, p.z()))));
             }
             // (u, v, axis) is right-handed: counter-clockwise in u-v faces +axis.
-            if (side > 0) mesh->indices.insert(mesh->indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
-            else mesh->indices.insert(mesh->indices.end(), {first, first + 2, first + 1, first, first + 3, first + 2});
+            if (side > 0)
+              mesh->indices.insert(mesh->indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+            else
+              mesh->indices.insert(mesh->indices.end(), {first, first + 2, first + 1, first, first + 3, first + 2});
           }
         }
       }

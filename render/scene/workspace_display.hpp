@@ -13,7 +13,6 @@
 
 namespace kinelab {
 
-
 /// Every sample as a coloured point. Throws std::invalid_argument when the colouring needs data the
 /// cloud was not sampled with (manipulability, nearest_limit: see WorkspaceOptions).
 std::shared_ptr<const PointCloudData> colourCloud(const WorkspaceCloud& cloud, CloudColouring colouring);

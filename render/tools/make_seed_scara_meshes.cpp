@@ -58,8 +58,8 @@ TriangleMesh gripper() {
   TriangleMesh mesh;
   mesh.append(kinelab::makeCylinder(32), at(0, 0, 0, 0.05f, 0.05f, 0.02f));  // flange
   const TriangleMesh box = kinelab::makeBox();
-  mesh.append(box, at(0, 0, 0.02f, 0.11f, 0.03f, 0.015f));                  // finger carrier, along x4
-  mesh.append(box, at(0.045f, 0, -0.07f, 0.012f, 0.025f, 0.09f));            // fingers, down along the tool z
+  mesh.append(box, at(0, 0, 0.02f, 0.11f, 0.03f, 0.015f));         // finger carrier, along x4
+  mesh.append(box, at(0.045f, 0, -0.07f, 0.012f, 0.025f, 0.09f));  // fingers, down along the tool z
   mesh.append(box, at(-0.045f, 0, -0.07f, 0.012f, 0.025f, 0.09f));
   return mesh;
 }

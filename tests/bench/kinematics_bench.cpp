@@ -123,7 +123,8 @@ void numericalIkSuccess(benchmark::State& state, const char* name) {
   const auto qs = randomConfigurations(robot, poses, 4);
   NumericalIkOptions options;
   options.tolerance = 1e-9;
-  if (robot.dof() < 6) options.mask = robot.name() == "seed-scara" ? TaskMask{true, true, true, false, false, true} : kPositionOnly;
+  if (robot.dof() < 6)
+    options.mask = robot.name() == "seed-scara" ? TaskMask{true, true, true, false, false, true} : kPositionOnly;
   for (auto _ : state) {
     int solved = 0;
     long iterations = 0;
@@ -162,8 +163,8 @@ void clikKinelab(benchmark::State& state, const char* scene_name) {
 
 /// A log row's first columns as Kinelab writes them: t, q, q_dot, the desired and the actual tool
 /// position; returns where the rest of the row goes.
-double* writeLeadingColumns(double* row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Vector3d& desired,
-                            const Eigen::Vector3d& actual) {
+double* writeLeadingColumns(double* row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                            const Eigen::Vector3d& desired, const Eigen::Vector3d& actual) {
   *row++ = t;
   for (int i = 0; i < q.size(); ++i) *row++ = q[i];
   for (int i = 0; i < qdot.size(); ++i) *row++ = qdot[i];
@@ -239,8 +240,8 @@ void clikKdlPanda(benchmark::State& state) {
   }
   const double k0 = scene.motion->clik.k0;
   kdlClikLoop(state, scene, 1 + 2 * n + 12 + 6 + 2,
-              [&](double t, const Eigen::VectorXd& q, const Eigen::MatrixXd& J, const KDL::Frame& pose, const PathSample& d,
-                  const Eigen::Vector3d& p, double* row, Eigen::VectorXd& qdot) {
+              [&](double t, const Eigen::VectorXd& q, const Eigen::MatrixXd& J, const KDL::Frame& pose,
+                  const PathSample& d, const Eigen::Vector3d& p, double* row, Eigen::VectorXd& qdot) {
                 Eigen::Matrix3d R;
                 for (int r = 0; r < 3; ++r)
                   for (int c = 0; c < 3; ++c) R(r, c) = pose.M(r, c);
@@ -254,7 +255,8 @@ void clikKdlPanda(benchmark::State& state) {
                 const Eigen::VectorXd gradient = k0 * (-(q - centre).cwiseQuotient(range.cwiseAbs2()) / n);
                 qdot = J.transpose() * ldlt.solve(v) + gradient - J.transpose() * ldlt.solve(J * gradient);
                 row = writeLeadingColumns(row, t, q, qdot, d.position, p);
-                for (int i = 0; i < 6; ++i) *row++ = 0.0;  // roll, pitch, yaw desired and actual: Kinelab writes them too
+                for (int i = 0; i < 6; ++i)
+                  *row++ = 0.0;  // roll, pitch, yaw desired and actual: Kinelab writes them too
                 for (int i = 0; i < 6; ++i) *row++ = e[i];
                 *row++ = e.head<3>().norm();
                 *row++ = std::sqrt(std::max(A.determinant(), 0.0));
@@ -278,8 +280,10 @@ void sphericalWristIk(benchmark::State& state) {
 void workspaceSamples(benchmark::State& state, bool grid) {
   const Robot robot = loadRobot("seed-scara");
   WorkspaceOptions options;
-  if (grid) options.grid = {100, 100, 100};  // 1,000,000 points
-  else options.samples = 1000000;
+  if (grid)
+    options.grid = {100, 100, 100};  // 1,000,000 points
+  else
+    options.samples = 1000000;
   for (auto _ : state) {
     const WorkspaceCloud cloud = sampleWorkspace(robot, options);
     benchmark::DoNotOptimize(cloud.points.data());
@@ -334,20 +338,28 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("Jacobian_Kdl/") + robot).c_str(), jacobianKdl, robot);
   }
   // The same arms read from URDF (elementary transforms from the joint origins): the same fast chain.
-  static const std::string urdf_paths[] = {std::string(KINELAB_TEST_DATA) + "/seed-scara.urdf", std::string(KINELAB_TEST_DATA) + "/panda.urdf"};
+  static const std::string urdf_paths[] = {std::string(KINELAB_TEST_DATA) + "/seed-scara.urdf",
+                                           std::string(KINELAB_TEST_DATA) + "/panda.urdf"};
   benchmark::RegisterBenchmark("Fk_Urdf/seed-scara", fkKinelab, urdf_paths[0].c_str());
   benchmark::RegisterBenchmark("Fk_Urdf/panda", fkKinelab, urdf_paths[1].c_str());
   benchmark::RegisterBenchmark("ScaraIk_ClosedForm/seed-scara", scaraIk);
-  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-40s", clikKinelab, "seed-inverse-ik-start")->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-40s", clikKinelab, "seed-inverse-ik-start")
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-joint-limits-40s", clikKinelab, "seed-relax-z-joint-limits")
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-obstacle-40s", clikKinelab, "seed-obstacle")->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/seed-obstacle-40s", clikKinelab, "seed-obstacle")
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kdl/seed-40s", clikKdl)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("ClikRun_Kinelab/panda-circle-10s", clikKinelab, "panda-circle")->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ClikRun_Kinelab/panda-circle-10s", clikKinelab, "panda-circle")
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kdl/panda-circle-10s", clikKdlPanda)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("SphericalWristIk_ClosedForm/puma560", sphericalWristIk);
-  benchmark::RegisterBenchmark("Workspace_1M/random", workspaceSamples, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-  benchmark::RegisterBenchmark("Workspace_1M/grid", workspaceSamples, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("Workspace_1M/random", workspaceSamples, false)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("Workspace_1M/grid", workspaceSamples, true)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (const char* robot : {"seed-scara", "planar-2r", "puma560", "stanford", "panda"})
     benchmark::RegisterBenchmark((std::string("NumericalIk_10000poses/") + robot).c_str(), numericalIkSuccess, robot)
         ->Iterations(1)

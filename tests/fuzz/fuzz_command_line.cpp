@@ -66,8 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<const char*> argv;
   for (const std::string& a : arguments) argv.push_back(a.c_str());
   try {
-    const kinelab::CommandLine line = kinelab::parseCommandLine(static_cast<int>(argv.size()), argv.data(),
-                                                                kinelab::valuedOptions(arguments.size() > 1 ? arguments[1] : ""));
+    const kinelab::CommandLine line = kinelab::parseCommandLine(
+        static_cast<int>(argv.size()), argv.data(), kinelab::valuedOptions(arguments.size() > 1 ? arguments[1] : ""));
     if (line.command == "help" || line.flag("help")) return 0;
     checkCommand(line);
   } catch (const std::bad_alloc& e) {

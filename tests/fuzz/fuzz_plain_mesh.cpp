@@ -14,14 +14,17 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string file = "/tmp/kinelab-fuzz-mesh-" + std::to_string(getpid()) + (data[0] & 1 ? ".stl" : ".obj");
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
   try {
     const kinelab::TriangleMesh mesh = kinelab::readPlainMeshFile(file);
-    if (mesh.normals.size() != mesh.positions.size()) kinelab::fuzz::finding("normals and positions differ in number", file);
+    if (mesh.normals.size() != mesh.positions.size())
+      kinelab::fuzz::finding("normals and positions differ in number", file);
     for (const std::uint32_t index : mesh.indices)
       if (index >= mesh.positions.size()) kinelab::fuzz::finding("an index past the vertices", std::to_string(index));
   } catch (const std::runtime_error& e) {
-    kinelab::fuzz::checkFileMessage(e.what(), std::string(reinterpret_cast<const char*>(data), size), "mesh file " + file);
+    kinelab::fuzz::checkFileMessage(e.what(), std::string(reinterpret_cast<const char*>(data), size),
+                                    "mesh file " + file);
   }
   return 0;
 }

@@ -36,14 +36,17 @@ class SiteServer {
              port_file.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    for (int tries = 0; tries < 100 && !fs::exists(port_file); ++tries) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int tries = 0; tries < 100 && !fs::exists(port_file); ++tries)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std::ifstream(port_file) >> port_;
   }
   ~SiteServer() {
     kill(pid_, SIGTERM);
     waitpid(pid_, nullptr, 0);
   }
-  std::string url(const std::string& query = "") const { return "http://127.0.0.1:" + std::to_string(port_) + "/" + query; }
+  std::string url(const std::string& query = "") const {
+    return "http://127.0.0.1:" + std::to_string(port_) + "/" + query;
+  }
   bool running() const { return port_ > 0; }
 
  private:
@@ -69,10 +72,11 @@ std::string runChromium(const std::string& url, const std::string& action, const
   fs::remove_all(profile);
   // Virtual time runs the page's frames as fast as they draw, then stops: the budget is the
   // page's own time, not the wall's (the downloads and the compile are waited for apart).
-  const std::string command = std::string(KINELAB_CHROMIUM) + " --headless=new --no-sandbox --user-data-dir=" + profile.string() +
+  const std::string command = std::string(KINELAB_CHROMIUM) +
+                              " --headless=new --no-sandbox --user-data-dir=" + profile.string() +
                               " --use-angle=swiftshader --enable-unsafe-swiftshader --window-size=" + size +
-                              " --virtual-time-budget=15000 --enable-logging=stderr --v=0 " + action + " '" + url + "' > /dev/null 2> " +
-                              log.string();
+                              " --virtual-time-budget=15000 --enable-logging=stderr --v=0 " + action + " '" + url +
+                              "' > /dev/null 2> " + log.string();
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   fs::remove_all(profile);
   const std::string text = readTextFile(log.string());
@@ -113,7 +117,9 @@ void expectGolden(const std::string& query, const std::string& name) {
 
 TEST(WebPage, DefaultSceneMatchesItsGolden) { expectGolden("", "web-default-scene"); }
 
-TEST(WebPage, UrlOpensASceneAtATimeInAView) { expectGolden("?scene=seed-inverse&t=12.5&view=top", "web-seed-inverse-top"); }
+TEST(WebPage, UrlOpensASceneAtATimeInAView) {
+  expectGolden("?scene=seed-inverse&t=12.5&view=top", "web-seed-inverse-top");
+}
 
 TEST(WebPage, BadUrlSaysWhyAndShowsTheDefaultScene) {
   // The status line is drawn, not logged: the reason is checked on the picture's golden.
