@@ -194,6 +194,25 @@ void addLegend(Picture& p, const Figure& f, const TextMetrics& m, float pad, con
   }
 }
 
+/// The figure's bands (joint limits, obstacle insides): a pale fill between their edges, drawn.
+void addBands(Picture& p, const Figure& figure, const std::vector<AxisLayout>& ys) {
+  const float data_height = p.data_area.y1 - p.data_area.y0;
+  for (const Band& band : figure.bands) {
+    const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(band.axis, 0, static_cast<int>(ys.size()) - 1))];
+    const float y_hi = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.hi * y.unit.factor)) * data_height;
+    const float y_lo = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.lo * y.unit.factor)) * data_height;
+    if (!std::isfinite(y_hi) || !std::isfinite(y_lo)) continue;
+    const float a = std::clamp(y_hi, p.data_area.y0, p.data_area.y1),
+                b = std::clamp(y_lo, p.data_area.y0, p.data_area.y1);
+    Rgba fill = band.colour;
+    fill.a = 28;
+    if (b > a) p.boxes.push_back({{p.data_area.x0, a, p.data_area.x1, b}, fill});
+    for (const float edge : {y_hi, y_lo})
+      if (edge >= p.data_area.y0 && edge <= p.data_area.y1)
+        p.lines.push_back({{{p.data_area.x0, edge}, {p.data_area.x1, edge}}, band.colour, 1.0f, false});
+  }
+}
+
 }  // namespace
 
 Theme Theme::light() {
@@ -230,25 +249,12 @@ Picture layoutPlot(const Figure& figure, const View& view, float width, float he
   x.range = view.x;
   x.title = figure.x_quantity;
   x.unit = {figure.x_unit, 1.0};
-  const float data_width = p.data_area.x1 - p.data_area.x0, data_height = p.data_area.y1 - p.data_area.y0;
+  const float data_width = p.data_area.x1 - p.data_area.x0;
   x.ticks = ticksFor(x.range, std::max(2, static_cast<int>(data_width / (5.0f * line))));
 
   p.boxes.push_back({{0, 0, width, height}, theme.background});
   p.boxes.push_back({p.data_area, theme.data_background});
-  for (const Band& band : figure.bands) {
-    const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(band.axis, 0, static_cast<int>(ys.size()) - 1))];
-    const float y_hi = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.hi * y.unit.factor)) * data_height;
-    const float y_lo = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.lo * y.unit.factor)) * data_height;
-    if (!std::isfinite(y_hi) || !std::isfinite(y_lo)) continue;
-    const float a = std::clamp(y_hi, p.data_area.y0, p.data_area.y1),
-                b = std::clamp(y_lo, p.data_area.y0, p.data_area.y1);
-    Rgba fill = band.colour;
-    fill.a = 28;
-    if (b > a) p.boxes.push_back({{p.data_area.x0, a, p.data_area.x1, b}, fill});
-    for (const float edge : {y_hi, y_lo})
-      if (edge >= p.data_area.y0 && edge <= p.data_area.y1)
-        p.lines.push_back({{{p.data_area.x0, edge}, {p.data_area.x1, edge}}, band.colour, 1.0f, false});
-  }
+  addBands(p, figure, ys);
   addFrameAndGrid(p, x, ys[0], theme);
   for (const Series& s : figure.series) {
     if (!s.visible || !s.x || !s.y) continue;

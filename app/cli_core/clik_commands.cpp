@@ -70,65 +70,83 @@ ClikRequest parseClikRequest(const CommandLine& line) {
   return request;
 }
 
+namespace {
+
+/// The run as one JSON object: the settings, the errors, the final joints in full precision.
+Json clikJson(const AuthoredScene& scene, const ClikResult& result, double elapsed_ms) {
+  const ClikOptions& options = scene.motion->clik;
+  Json json{{"scene", scene.name},
+            {"robot", scene.robot.name()},
+            {"method", clikMethodName(options.method)},
+            {"dt", options.dt},
+            {"rows", result.log.rows},
+            {"elapsed_ms", elapsed_ms},
+            {"settle_time", result.settle_time},
+            {"max_error", result.max_error_after_settling},
+            {"rms_error", result.rms_error_after_settling},
+            {"final_error", result.final_error},
+            {"diverged", result.diverged}};
+  // The last step's joints, in full precision: what comparing two builds of the run needs.
+  Json& final_q = json["final_q"] = Json::array();
+  for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j)
+    final_q.push_back(result.log.joint(result.log.rows - 1, j));
+  if (!options.obstacles.empty()) json["min_clearance"] = result.min_clearance;
+  json["violations"] = result.violations.size();
+  json["warnings"] = result.warnings;
+  if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
+  return json;
+}
+
+/// The path's first point out of reach, if any, sampled every 0.1 s.
+void printFeasibility(std::ostream& out, const AuthoredScene& scene) {
+  const PathFeasibility feasibility = checkPathFeasibility(scene.robot, scene.motion->path, 0.1);
+  if (feasibility.feasible()) {
+    out << "Path: every point (sampled each 0.1 s) is reachable within the joint limits\n";
+    return;
+  }
+  out << "Path: first infeasible point at t = " << feasibility.first_infeasible_time << " s ("
+      << feasibility.infeasible_stretches.size() << " stretch(es)): "
+      << feasibility.samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / 0.1))].reason
+      << '\n';
+}
+
+/// The run as text: the scene and start, the settings, feasibility, the errors, warnings, the log.
+void printClikSummary(std::ostream& out, const AuthoredScene& scene, const ClikResult& result, double elapsed_ms,
+                      const std::string& output) {
+  const SceneMotion& motion = *scene.motion;
+  const ClikOptions& options = motion.clik;
+  out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << motion.path.segments().size() << " segments, "
+      << motion.path.duration() << " s; start (" << motion.initial_note
+      << "): " << describeConfiguration(scene.robot, motion.initial_q) << '\n';
+  out << "CLIK " << clikMethodName(options.method) << ", task " << taskText(options) << ", dt = " << options.dt * 1e3
+      << " ms; " << result.log.rows << " steps in " << elapsed_ms << " ms\n";
+  printFeasibility(out, scene);
+  if (options.secondary != SecondaryObjective::None)
+    out << "Secondary objective " << secondaryObjectiveName(options.secondary) << ", k0 = " << options.k0 << '\n';
+  out << "Position error after the first " << result.settle_time << " s: max " << result.max_error_after_settling
+      << " m, RMS " << result.rms_error_after_settling << " m; final " << result.final_error << " m\n";
+  if (!options.obstacles.empty()) out << "Minimum clearance to the obstacles: " << result.min_clearance << " m\n";
+  for (const std::string& w : result.warnings) out << "warning: " << w << '\n';
+  if (!result.stop_reason.empty()) out << "stopped: " << result.stop_reason << '\n';
+  if (!output.empty())
+    out << "Log: " << output << " (" << result.log.rows << " rows, " << result.log.columns.size() << " columns)\n";
+}
+
+}  // namespace
+
 int runClikCommand(const CommandLine& line, std::ostream& out) {
   const ClikRequest request = parseClikRequest(line);
   const AuthoredScene& scene = request.scene;
-  const ClikOptions& options = scene.motion->clik;
   const auto start = std::chrono::steady_clock::now();
-  const ClikResult result = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, options);
+  const ClikResult result = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-  const std::string& output = request.output;
-  if (!output.empty()) {
-    writeFileAtomically(output, [&](std::ostream& file) { writeClikCsv(result.log, file); });
+  if (!request.output.empty()) {
+    writeFileAtomically(request.output, [&](std::ostream& file) { writeClikCsv(result.log, file); });
   }
-  if (request.json) {
-    Json json{{"scene", scene.name},
-              {"robot", scene.robot.name()},
-              {"method", clikMethodName(options.method)},
-              {"dt", options.dt},
-              {"rows", result.log.rows},
-              {"elapsed_ms", elapsed_ms},
-              {"settle_time", result.settle_time},
-              {"max_error", result.max_error_after_settling},
-              {"rms_error", result.rms_error_after_settling},
-              {"final_error", result.final_error},
-              {"diverged", result.diverged}};
-    // The last step's joints, in full precision: what comparing two builds of the run needs.
-    Json& final_q = json["final_q"] = Json::array();
-    for (int j = 0; result.log.rows > 0 && j < scene.robot.dof(); ++j)
-      final_q.push_back(result.log.joint(result.log.rows - 1, j));
-    if (!scene.motion->clik.obstacles.empty()) json["min_clearance"] = result.min_clearance;
-    json["violations"] = result.violations.size();
-    json["warnings"] = result.warnings;
-    if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
-    out << jsonText(json) << '\n';
-  } else {
-    out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << scene.motion->path.segments().size()
-        << " segments, " << scene.motion->path.duration() << " s; start (" << scene.motion->initial_note
-        << "): " << describeConfiguration(scene.robot, scene.motion->initial_q) << '\n';
-    out << "CLIK " << clikMethodName(options.method) << ", task " << taskText(options) << ", dt = " << options.dt * 1e3
-        << " ms; " << result.log.rows << " steps in " << elapsed_ms << " ms\n";
-    const PathFeasibility feasibility = checkPathFeasibility(scene.robot, scene.motion->path, 0.1);
-    if (feasibility.feasible()) {
-      out << "Path: every point (sampled each 0.1 s) is reachable within the joint limits\n";
-    } else {
-      out << "Path: first infeasible point at t = " << feasibility.first_infeasible_time << " s ("
-          << feasibility.infeasible_stretches.size() << " stretch(es)): "
-          << feasibility.samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / 0.1))].reason
-          << '\n';
-    }
-    if (options.secondary != SecondaryObjective::None)
-      out << "Secondary objective " << secondaryObjectiveName(options.secondary) << ", k0 = " << options.k0 << '\n';
-    out << "Position error after the first " << result.settle_time << " s: max " << result.max_error_after_settling
-        << " m, RMS " << result.rms_error_after_settling << " m; final " << result.final_error << " m\n";
-    if (!scene.motion->clik.obstacles.empty())
-      out << "Minimum clearance to the obstacles: " << result.min_clearance << " m\n";
-    for (const std::string& w : result.warnings) out << "warning: " << w << '\n';
-    if (!result.stop_reason.empty()) out << "stopped: " << result.stop_reason << '\n';
-    if (!output.empty())
-      out << "Log: " << output << " (" << result.log.rows << " rows, " << result.log.columns.size() << " columns)\n";
-  }
+  if (request.json)
+    out << jsonText(clikJson(scene, result, elapsed_ms)) << '\n';
+  else
+    printClikSummary(out, scene, result, elapsed_ms, request.output);
   return result.stop_reason.empty() ? 0 : 1;
 }
 

@@ -36,7 +36,11 @@ void exportsRow(AppState& state) {
 
 }  // namespace
 
-void workspacePanel(AppState& state) {
+namespace {
+
+/// The workspace cloud: shown or not, its density, colouring and style (the document's: each a
+/// recompute and an undo step), and its point size and opacity (the view's).
+void cloudSection(AppState& state) {
   DisplaySettings& view = state.open.draft.display;
   bool resample = false;
   if (ImGui::Checkbox("show workspace", &view.options[ViewItem::Workspace])) resample = true;
@@ -58,8 +62,10 @@ void workspacePanel(AppState& state) {
   const WorkspaceCloud* cloud = state.open.results->workspace.get();
   if (cloud && cloud->radial_range)
     ImGui::Text("radial range %.3f .. %.3f m", cloud->radial_range->first, cloud->radial_range->second);
+}
 
-  ImGui::Separator();
+/// The seed's views, the projection, and framing everything in the view.
+void cameraSection(AppState& state) {
   Camera& camera = state.view.camera;
   // Labelled with the plane each fixed view shows, for a class that has just met them in the seed.
   const struct {
@@ -83,6 +89,15 @@ void workspacePanel(AppState& state) {
                                camera.elevation, std::nullopt,      std::nullopt};
     camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect);
   }
+}
+
+}  // namespace
+
+void workspacePanel(AppState& state) {
+  cloudSection(state);
+  ImGui::Separator();
+  cameraSection(state);
+  ViewOptions& picture = state.view.picture;
   ImGui::Checkbox("grid", &picture[ViewItem::Grid]);
   sameLineIfFits(checkboxWidth("path"));
   ImGui::Checkbox("path", &picture[ViewItem::Path]);
@@ -90,7 +105,8 @@ void workspacePanel(AppState& state) {
   ImGui::Checkbox("trace", &picture[ViewItem::Trace]);
   sameLineIfFits(checkboxWidth("meshes"));
   // The meshes are read by the worker when shown: the document's, an undo step.
-  if (ImGui::Checkbox("meshes", &view.options[ViewItem::Meshes])) state.queueChange(kDisplayPart, "meshes");
+  if (ImGui::Checkbox("meshes", &state.open.draft.display.options[ViewItem::Meshes]))
+    state.queueChange(kDisplayPart, "meshes");
   ImGui::Separator();
   // For a projector: larger text and widgets, a light theme.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
