@@ -19,7 +19,7 @@ option(KINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(KINELAB_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
 option(KINELAB_TSAN "Build with ThreadSanitizer (./setup.sh tsan; not with the other sanitizers)" OFF)
 # CI turns this on (.ci/run): a tool that a test needs (Xvfb, xdotool, Chromium and the built page,
-# check_urdf) missing then fails the configure, instead of the test being skipped.
+# check_urdf, clang-format) missing then fails the configure, instead of the test being skipped.
 option(KINELAB_REQUIRE_TEST_TOOLS "Fail the configure when a tool a test needs is missing" OFF)
 
 if(KINELAB_SANITIZE OR KINELAB_FUZZ)

@@ -25,9 +25,10 @@ find_program(XVFB_RUN xvfb-run)
 find_program(XDOTOOL xdotool)
 find_program(CHROMIUM chromium)
 find_program(CHECK_URDF check_urdf)
+find_program(CLANG_FORMAT clang-format)
 set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site, for the page tests")
 set(missing_tools "")
-foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF)
+foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT)
   if(NOT ${tool})
     list(APPEND missing_tools ${tool})
     set(${tool} "")  # tested as empty below, and passed as empty to the tests that skip
@@ -139,6 +140,14 @@ add_executable(kinelab_app_tests test_app.cpp test_clik_figures.cpp test_pane_la
 target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)
+
+# The house format (.clang-format, 120 columns): every tracked C++ file as clang-format 14 has it.
+if(CLANG_FORMAT)
+  add_test(NAME FormatCheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh)
+  set_tests_properties(FormatCheck PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+else()
+  add_skipped_test(FormatCheck "clang-format is not installed")
+endif()
 
 # The include fences (README, "Layout"): one line, #include "HEADER", compiled with a target's own
 # flags, as an object library outside the default build; check_include_fences.cmake builds each
