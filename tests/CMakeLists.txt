@@ -97,7 +97,7 @@ gtest_discover_tests(kinelab_cli_tests DISCOVERY_TIMEOUT 60)
 
 # Golden images: rendered headless through EGL (Mesa's llvmpipe) and compared with tests/golden/.
 # Regenerate on purpose only: KINELAB_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden (then look).
-add_executable(kinelab_golden_tests golden_harness.cpp test_golden_images.cpp)
+add_executable(kinelab_golden_tests golden_harness.cpp test_app_frame.cpp test_golden_images.cpp)
 target_link_libraries(kinelab_golden_tests PRIVATE kinelab_cli kinelab_image_test_support GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_golden_tests PRIVATE KINELAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                         KINELAB_GOLDEN_FAILURES="${CMAKE_BINARY_DIR}/golden-failures")

@@ -357,7 +357,7 @@ void AppFrame::writeFrameExports(AppState& state) {
       it = state.pending.erase(it);
       continue;
     }
-    if (kind != ActionKind::Screenshot && kind != ActionKind::ViewScreenshot && kind != ActionKind::PlotScreenshot) {
+    if (!isFrameExport(kind)) {
       ++it;
       continue;
     }

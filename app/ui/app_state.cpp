@@ -224,7 +224,7 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::ViewScreenshot:
     case ActionKind::PlotScreenshot:
     case ActionKind::PlotSvg:
-    case ActionKind::PlotCsv: return;  // written by the frame code, which owns the framebuffer and the font
+    case ActionKind::PlotCsv: return;  // left queued by applyPending for the frame code (isFrameExport)
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
@@ -296,6 +296,10 @@ void applyPending(AppState& state, double aspect) {
     std::vector<Action> actions;
     actions.swap(state.pending);
     for (const Action& action : actions) {
+      if (isFrameExport(action.kind)) {  // this frame's end writes it, however early it was queued
+        state.pending.push_back(action);
+        continue;
+      }
       try {
         apply(state, action, aspect);
       } catch (const std::exception& e) {

@@ -81,6 +81,13 @@ enum class ActionKind {
   SaveScene,       ///< text: the scene file path
   NewPath,         ///< a new path (replacing any) from the tool where the arm is shown, with CLIK on it
 };
+/// The actions the frame code writes at the end of a frame, from that frame's pixels or with its
+/// font (screenshots, the plot as SVG or CSV): applyPending leaves them queued for it.
+inline constexpr bool isFrameExport(ActionKind kind) {
+  return kind == ActionKind::Screenshot || kind == ActionKind::ViewScreenshot || kind == ActionKind::PlotScreenshot ||
+         kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv;
+}
+
 struct Action {
   ActionKind kind;
   std::string text;
