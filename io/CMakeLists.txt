@@ -1,5 +1,5 @@
 # io: Kinelab's files, read and written. Robot and scene files (YAML: yaml-cpp is seen by
-# yaml_document.cpp, which reads through its events into our own node tree, and by the writers,
+# yaml/yaml_document.cpp, which reads through its events into our own node tree, and by the writers,
 # which use its emitter), URDF (tinyxml2), the CLIK log and the workspace cloud; written all or
 # nothing through base/files.
 
@@ -16,10 +16,12 @@ add_library(kinelab_io STATIC
   text_file.cpp
   urdf_file.cpp
   urdf_file_writer.cpp
-  yaml_document.cpp
-  yaml_fields.cpp
+  yaml/yaml_document.cpp
+  yaml/yaml_fields.cpp
 )
-target_include_directories(kinelab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# io/yaml/ (the YAML node tree, its field readers and the emitter's helpers) is io's own: the
+# rooms above read and write files through the headers here, never through YAML.
+target_include_directories(kinelab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/yaml)
 # URDF: tinyxml2, which keeps each element's line for messages.
 if(NOT KINELAB_WEB)  # the browser build compiles it from Debian's source (web/dependencies.cmake)
   find_package(PkgConfig REQUIRED)

@@ -82,6 +82,8 @@ target_link_libraries(kinelab_tests PRIVATE kinelab_test_support kinelab_io kine
 target_compile_definitions(kinelab_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  KINELAB_README="${CMAKE_SOURCE_DIR}/README.md"
                                                  KINELAB_CHECK_URDF="${CHECK_URDF}")
+# test_yaml_document.cpp tests io's own YAML node tree.
+target_include_directories(kinelab_tests PRIVATE ${CMAKE_SOURCE_DIR}/io/yaml)
 gtest_discover_tests(kinelab_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(kinelab_cli_tests test_bad_inputs.cpp test_cli.cpp test_cli_limits.cpp)
@@ -159,6 +161,7 @@ set(fence_cases
   "kinelab_file_output|robot.hpp|forbidden"          # writing files knows no robot
   "kinelab_io|scene_builder.hpp|forbidden"           # files are read below the scene
   "kinelab_io|view_vocabulary.hpp|allowed"
+  "kinelab_app_core|yaml_fields.hpp|forbidden"       # the YAML under the file formats is io's own
   "kinelab_scene|robot_file.hpp|forbidden"           # scenes write through base/files, not io/
   "kinelab_scene|renderer.hpp|forbidden"             # scene data without GL
   "kinelab_scene|forward_kinematics.hpp|allowed"

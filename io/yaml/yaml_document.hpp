@@ -3,7 +3,7 @@
 // the file and the line: a key given twice (block or flow map), a key that is not a plain scalar,
 // nesting deeper than kMaxYamlDepth, more than kMaxYamlNodes nodes, a second document.
 // yaml-cpp stays inside io/: this file's .cpp reads through its events, yaml_emit.hpp writes
-// through its emitter; nothing outside io/ includes either.
+// through its emitter; both sit in io/yaml/, which only io/ has on its include path.
 #pragma once
 
 #include <cstddef>
