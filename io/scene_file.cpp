@@ -308,13 +308,19 @@ std::vector<ViewItem> readViewItems(const Field& field) {
   return items;
 }
 
-/// The `display:` section over the defaults (the views' items and density, the orbit camera
-/// framed on the content, the end of the path); a fixed view is orthographic unless it says otherwise.
+/// What a scene without a `display:` section shows: the views' items and density, the orbit
+/// camera framed on the content, at the end of the path.
+DisplaySettings defaultDisplay(const Path& path) {
+  DisplaySettings display;
+  display.time = path.duration();
+  return display;
+}
+
+/// The `display:` section over the defaults; a fixed view is orthographic unless it says otherwise.
 DisplaySettings readDisplay(const Field& field, const Path& path, const Units& units) {
   field.expectMap({"time", "camera", "projection", "azimuth", "elevation", "distance", "show", "hide", "cloud_colour",
                    "cloud_style", "workspace_samples"});
-  DisplaySettings display;
-  display.time = path.duration();
+  DisplaySettings display = defaultDisplay(path);
   if (field.has("time")) {
     display.time = field.child("time").number();
     if (const std::string problem = path.momentProblem(display.time); !problem.empty())
@@ -409,9 +415,8 @@ AuthoredScene parseSceneFile(const std::string& text, const std::string& file) {
   Eigen::VectorXd q0 =
       root.has("initial") ? readInitial(root.child("initial"), robot, path, units, note) : robot.midConfiguration();
   if (!root.has("initial")) note = "the middle of the joint ranges";
-  DisplaySettings display;
-  display.time = path.duration();
-  if (root.has("display")) display = readDisplay(root.child("display"), path, units);
+  DisplaySettings display =
+      root.has("display") ? readDisplay(root.child("display"), path, units) : defaultDisplay(path);
   return AuthoredScene{
       root.child("name").text(), root.has("description") ? root.child("description").text() : "",
       std::move(robot),          std::move(robot_reference),
