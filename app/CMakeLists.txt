@@ -69,6 +69,7 @@ add_library(kinelab_cli_core STATIC
   cli_core/core_commands.cpp
   cli_core/json_values.cpp
   cli_core/kinematics_commands.cpp
+  cli_core/kinematics_reports.cpp
   cli_core/render_options.cpp
   cli_core/robot_argument.cpp
   cli_core/text_report.cpp

@@ -305,6 +305,20 @@ TEST(Cli, ClikWritesItsLogAndSummary) {
   EXPECT_EQ(runKinelab("clik seed-inverse -o /nonexistent/dir/log.csv").status, 2);
 }
 
+TEST(Cli, ClikTextAndJsonTellTheSamePathFeasibility) {
+  const CliRun text = runKinelab("clik infeasible-line");
+  const nlohmann::json json = jsonOf(runKinelab("clik infeasible-line --json"));
+  const nlohmann::json& path = json["path"];
+  ASSERT_FALSE(path["feasible"].get<bool>()) << json;
+  const std::string reason = path["reason"].get<std::string>();
+  ASSERT_FALSE(reason.empty());
+  std::ostringstream time;
+  time << path["first_infeasible_time"].get<double>();
+  EXPECT_TRUE(contains(text.out, "first infeasible point at t = " + time.str() + " s")) << text.out;
+  EXPECT_TRUE(contains(text.out, reason)) << text.out;
+  EXPECT_TRUE(jsonOf(runKinelab("clik seed-inverse-ik-start --json"))["path"]["feasible"].get<bool>());
+}
+
 TEST(Cli, WorkspaceWritesAPlyCloudAndItsSummary) {
   const std::string cloud = ::testing::TempDir() + "kinelab-cloud.ply";
   const CliRun run = runKinelab("workspace seed-scara --grid 50,46,5 -o " + cloud);

@@ -72,15 +72,42 @@ ClikRequest parseClikRequest(const CommandLine& line) {
 
 namespace {
 
+/// What the command found: the run, its time, and whether the path is reachable (sampled each
+/// 0.1 s), printed as text or as JSON from the same result.
+struct ClikReport {
+  ClikResult result;
+  double elapsed_ms = 0.0;
+  PathFeasibility feasibility;
+  static constexpr double kFeasibilityStep = 0.1;  ///< s
+  /// Why the first point out of reach is (empty when every sample is reachable).
+  std::string firstInfeasibleReason() const {
+    if (feasibility.feasible()) return {};
+    return feasibility
+        .samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / kFeasibilityStep))]
+        .reason;
+  }
+};
+
+ClikReport runReport(const AuthoredScene& scene) {
+  const SceneMotion& motion = *scene.motion;
+  ClikReport report;
+  const auto start = std::chrono::steady_clock::now();
+  report.result = runClik(scene.robot, motion.path, motion.initial_q, motion.clik);
+  report.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  report.feasibility = checkPathFeasibility(scene.robot, motion.path, ClikReport::kFeasibilityStep);
+  return report;
+}
+
 /// The run as one JSON object: the settings, the errors, the final joints in full precision.
-Json clikJson(const AuthoredScene& scene, const ClikResult& result, double elapsed_ms) {
+Json clikJson(const AuthoredScene& scene, const ClikReport& report) {
   const ClikOptions& options = scene.motion->clik;
+  const ClikResult& result = report.result;
   Json json{{"scene", scene.name},
             {"robot", scene.robot.name()},
             {"method", clikMethodName(options.method)},
             {"dt", options.dt},
             {"rows", result.log.rows},
-            {"elapsed_ms", elapsed_ms},
+            {"elapsed_ms", report.elapsed_ms},
             {"settle_time", result.settle_time},
             {"max_error", result.max_error_after_settling},
             {"rms_error", result.rms_error_after_settling},
@@ -94,33 +121,40 @@ Json clikJson(const AuthoredScene& scene, const ClikResult& result, double elaps
   json["violations"] = result.violations.size();
   json["warnings"] = result.warnings;
   if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
+  Json feasibility{{"feasible", report.feasibility.feasible()},
+                   {"sample_step", ClikReport::kFeasibilityStep},
+                   {"stretches", report.feasibility.infeasible_stretches.size()}};
+  if (!report.feasibility.feasible()) {
+    feasibility["first_infeasible_time"] = report.feasibility.first_infeasible_time;
+    feasibility["reason"] = report.firstInfeasibleReason();
+  }
+  json["path"] = std::move(feasibility);
   return json;
 }
 
-/// The path's first point out of reach, if any, sampled every 0.1 s.
-void printFeasibility(std::ostream& out, const AuthoredScene& scene) {
-  const PathFeasibility feasibility = checkPathFeasibility(scene.robot, scene.motion->path, 0.1);
+/// The path's first point out of reach, if any.
+void printFeasibility(std::ostream& out, const ClikReport& report) {
+  const PathFeasibility& feasibility = report.feasibility;
   if (feasibility.feasible()) {
     out << "Path: every point (sampled each 0.1 s) is reachable within the joint limits\n";
     return;
   }
   out << "Path: first infeasible point at t = " << feasibility.first_infeasible_time << " s ("
-      << feasibility.infeasible_stretches.size() << " stretch(es)): "
-      << feasibility.samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / 0.1))].reason
-      << '\n';
+      << feasibility.infeasible_stretches.size() << " stretch(es)): " << report.firstInfeasibleReason() << '\n';
 }
 
 /// The run as text: the scene and start, the settings, feasibility, the errors, warnings, the log.
-void printClikSummary(std::ostream& out, const AuthoredScene& scene, const ClikResult& result, double elapsed_ms,
+void printClikSummary(std::ostream& out, const AuthoredScene& scene, const ClikReport& report,
                       const std::string& output) {
   const SceneMotion& motion = *scene.motion;
   const ClikOptions& options = motion.clik;
+  const ClikResult& result = report.result;
   out << "Scene " << scene.name << ": " << scene.robot.name() << ", " << motion.path.segments().size() << " segments, "
       << motion.path.duration() << " s; start (" << motion.initial_note
       << "): " << describeConfiguration(scene.robot, motion.initial_q) << '\n';
   out << "CLIK " << clikMethodName(options.method) << ", task " << taskText(options) << ", dt = " << options.dt * 1e3
-      << " ms; " << result.log.rows << " steps in " << elapsed_ms << " ms\n";
-  printFeasibility(out, scene);
+      << " ms; " << result.log.rows << " steps in " << report.elapsed_ms << " ms\n";
+  printFeasibility(out, report);
   if (options.secondary != SecondaryObjective::None)
     out << "Secondary objective " << secondaryObjectiveName(options.secondary) << ", k0 = " << options.k0 << '\n';
   out << "Position error after the first " << result.settle_time << " s: max " << result.max_error_after_settling
@@ -136,18 +170,15 @@ void printClikSummary(std::ostream& out, const AuthoredScene& scene, const ClikR
 
 int runClikCommand(const CommandLine& line, std::ostream& out) {
   const ClikRequest request = parseClikRequest(line);
-  const AuthoredScene& scene = request.scene;
-  const auto start = std::chrono::steady_clock::now();
-  const ClikResult result = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
-  const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const ClikReport report = runReport(request.scene);
   if (!request.output.empty()) {
-    writeFileAtomically(request.output, [&](std::ostream& file) { writeClikCsv(result.log, file); });
+    writeFileAtomically(request.output, [&](std::ostream& file) { writeClikCsv(report.result.log, file); });
   }
   if (request.json)
-    out << jsonText(clikJson(scene, result, elapsed_ms)) << '\n';
+    out << jsonText(clikJson(request.scene, report)) << '\n';
   else
-    printClikSummary(out, scene, result, elapsed_ms, request.output);
-  return result.stop_reason.empty() ? 0 : 1;
+    printClikSummary(out, request.scene, report, request.output);
+  return report.result.stop_reason.empty() ? 0 : 1;
 }
 
 namespace {

@@ -6,8 +6,7 @@
 
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
-#include "jacobian.hpp"
-#include "json_values.hpp"
+#include "kinematics_reports.hpp"
 #include "robot_argument.hpp"
 #include "numerical_ik.hpp"
 #include "orientation.hpp"
@@ -17,8 +16,6 @@
 
 namespace kinelab {
 namespace {
-
-const std::vector<std::string> kTaskRowLabels{"vx", "vy", "vz", "wx", "wy", "wz"};
 
 /// Joint values from positional arguments first..first+dof; degrees for revolute joints with --deg.
 Eigen::VectorXd readConfiguration(const CommandLine& line, const Robot& robot, std::size_t first) {
@@ -36,135 +33,11 @@ Eigen::VectorXd readConfiguration(const CommandLine& line, const Robot& robot, s
   return q;
 }
 
-/// The joints whose given value lies outside their limits: FK and the Jacobian are still
-/// evaluated there (a class may ask what happens), but the output says so.
-std::vector<int> jointsOutsideLimits(const Robot& robot, const Eigen::VectorXd& q) {
-  std::vector<int> outside;
-  for (int i = 0; i < robot.dof(); ++i)
-    if (!robot.joints()[i].withinLimits(q[i])) outside.push_back(i);
-  return outside;
-}
-
-/// "warning: d3 = 2 m is outside its limits [0.25, 1] m" per joint, for the text output.
-void printLimitWarnings(std::ostream& out, const Robot& robot, const Eigen::VectorXd& q) {
-  for (const int i : jointsOutsideLimits(robot, q)) {
-    const Joint& j = robot.joints()[i];
-    const double shown = j.isRevolute() ? radToDeg(1.0) : 1.0;
-    const char* unit = j.isRevolute() ? "deg" : "m";
-    out << "warning: " << j.name << " = " << numberText(q[i] * shown) << ' ' << unit << " is outside its limits ["
-        << numberText(j.lower * shown) << ", " << numberText(j.upper * shown) << "] " << unit << '\n';
-  }
-}
-
-/// The same for --json: "outside_limits": [{"joint", "value", "lower", "upper"}] in SI units.
-Json limitWarningsJson(const Robot& robot, const Eigen::VectorXd& q) {
-  Json outside = Json::array();
-  for (const int i : jointsOutsideLimits(robot, q)) {
-    const Joint& j = robot.joints()[i];
-    outside.push_back({{"joint", j.name}, {"value", q[i]}, {"lower", j.lower}, {"upper", j.upper}});
-  }
-  return outside;
-}
-
-Json eulerJson(const EulerAngles& e, const char* a, const char* b, const char* c) {
-  Json angles{{a, e.first}, {b, e.second}, {c, e.third}, {"singular", e.singular}};
-  if (e.singular) angles["note"] = e.note;
-  return angles;
-}
-
-void addPoseJson(Json& json, const Eigen::Isometry3d& pose) {
-  const Eigen::Matrix3d R = pose.linear();
-  json["pose"] = jsonMatrix(pose.matrix());
-  json["position"] = jsonMatrix(pose.translation());
-  json["zyz"] = eulerJson(zyzFromRotation(R), "phi", "theta", "psi");
-  json["rpy"] = eulerJson(rpyFromRotation(R), "roll", "pitch", "yaw");
-  const AxisAngle aa = axisAngleFromRotation(R);
-  Json axis_angle{{"axis", jsonMatrix(aa.axis)}, {"angle", aa.angle}, {"singular", aa.singular}};
-  if (aa.singular) axis_angle["note"] = aa.note;
-  json["axis_angle"] = std::move(axis_angle);
-  const Eigen::Quaterniond quat = quaternionFromRotation(R);
-  json["quaternion"] = {{"w", quat.w()}, {"x", quat.x()}, {"y", quat.y()}, {"z", quat.z()}};
-}
-
-/// The start every robot command's JSON shares: the robot, the units, the joint names.
-Json robotJson(const Robot& robot) {
-  Json joints = Json::array();
-  for (const Joint& j : robot.joints()) joints.push_back(j.name);
-  return {{"robot", robot.name()}, {"units", {{"length", "m"}, {"angle", "rad"}}}, {"joints", std::move(joints)}};
-}
-
 std::string violatedJoints(const Robot& robot, unsigned mask) {
   std::string list;
   for (int i = 0; i < robot.dof(); ++i)
     if (mask & (1u << i)) list += (list.empty() ? "" : ", ") + robot.joints()[i].name;
   return list;
-}
-
-void printJacobianReport(std::ostream& out, const Robot& robot, const Eigen::VectorXd& q) {
-  const Matrix6Xd J = geometricJacobian(robot, q);
-  out << "Geometric Jacobian J_base (rows: linear velocity, angular velocity in the base frame; columns: ";
-  for (int i = 0; i < robot.dof(); ++i) out << (i ? ", " : "") << robot.joints()[i].name;
-  out << "):\n";
-  printMatrix(out, J, "  ", kTaskRowLabels);
-  out << "Geometric Jacobian J_tool (the same velocities in the tool frame):\n";
-  printMatrix(out, toolJacobian(robot, q), "  ", kTaskRowLabels);
-  for (const EulerConvention convention : {EulerConvention::Zyz, EulerConvention::Rpy}) {
-    const bool zyz = convention == EulerConvention::Zyz;
-    const AnalyticalJacobian JA = analyticalJacobian(robot, q, convention);
-    out << "Analytical Jacobian (" << (zyz ? "ZYZ" : "roll-pitch-yaw") << "): ";
-    if (!JA.defined) {
-      out << JA.reason << '\n';
-      continue;
-    }
-    out << "rows x, y, z, " << (zyz ? "phi, theta, psi" : "roll, pitch, yaw") << " rates\n";
-    printMatrix(out, JA.J, "  ",
-                zyz ? std::vector<std::string>{"    x", "    y", "    z", "  phi", "theta", "  psi"}
-                    : std::vector<std::string>{"    x", "    y", "    z", " roll", "pitch", "  yaw"});
-  }
-  const JacobianAnalysis a = analyzeJacobian(J);
-  out << "Singular values of J_base: " << a.singular_values.transpose() << '\n';
-  out << "Rank " << a.rank << " of " << std::min<int>(6, robot.dof()) << ", condition number "
-      << (std::isfinite(a.condition_number) ? std::to_string(a.condition_number) : std::string("infinite"))
-      << ", manipulability " << a.manipulability << '\n';
-  if (a.rank < std::min<int>(6, robot.dof()))
-    out << "  warning: kinematic singularity: J_base loses rank, some tool motions need infinite joint rates\n";
-  const Eigen::MatrixXd Jv = J.topRows<3>();
-  const JacobianAnalysis av = analyzeJacobian(Jv);
-  const VelocityEllipsoid ellipsoid = velocityEllipsoid(Jv);
-  out << "Position part J_v: singular values " << av.singular_values.transpose() << ", manipulability "
-      << av.manipulability << '\n';
-  out << "Velocity ellipsoid (unit joint-rate sphere): semi-axes " << ellipsoid.radii.transpose() << " m/s along\n";
-  printMatrix(out, ellipsoid.axes, "  ");
-}
-
-void addJacobianJson(Json& json, const Robot& robot, const Eigen::VectorXd& q) {
-  const Matrix6Xd J = geometricJacobian(robot, q);
-  json["J_base"] = jsonMatrix(J);
-  json["J_tool"] = jsonMatrix(toolJacobian(robot, q));
-  Json analytical = Json::object();
-  for (const EulerConvention convention : {EulerConvention::Zyz, EulerConvention::Rpy}) {
-    const AnalyticalJacobian JA = analyticalJacobian(robot, q, convention);
-    Json entry{{"defined", JA.defined}};
-    if (JA.defined)
-      entry["J"] = jsonMatrix(JA.J);
-    else
-      entry["reason"] = JA.reason;
-    analytical[convention == EulerConvention::Zyz ? "zyz" : "rpy"] = std::move(entry);
-  }
-  json["analytical"] = std::move(analytical);
-  const JacobianAnalysis a = analyzeJacobian(J);
-  json["singular_values"] = jsonMatrix(a.singular_values);
-  json["rank"] = a.rank;
-  json["condition_number"] = a.condition_number;
-  json["manipulability"] = a.manipulability;
-  json["singular"] = a.rank < std::min<int>(6, robot.dof());
-  const Eigen::MatrixXd Jv = J.topRows<3>();
-  const JacobianAnalysis av = analyzeJacobian(Jv);
-  const VelocityEllipsoid e = velocityEllipsoid(Jv);
-  json["position_part"] = {{"singular_values", jsonMatrix(av.singular_values)},
-                           {"manipulability", av.manipulability},
-                           {"ellipsoid_axes", jsonMatrix(e.axes)},
-                           {"ellipsoid_radii", jsonMatrix(e.radii)}};
 }
 
 }  // namespace
@@ -183,30 +56,11 @@ constexpr const char* kFkHelp = R"(kinelab fk ROBOT q1 ... qn [--deg] [--json] [
 int runFk(const CommandLine& line, std::ostream& out) {
   line.allowOnly(withUrdfOptions({"deg", "json", "frames"}));
   const Robot robot = robotArgument(line);
-  const Eigen::VectorXd q = readConfiguration(line, robot, 1);
-  const Eigen::Isometry3d pose = forwardKinematics(robot, q);
-  const FrameSet frames = linkFrames(robot, q);
-  if (line.flag("json")) {
-    Json json = robotJson(robot);
-    json["q"] = jsonMatrix(q);
-    json["outside_limits"] = limitWarningsJson(robot, q);
-    addPoseJson(json, pose);
-    if (line.flag("frames")) {
-      Json& listed = json["frames"] = Json::array();
-      for (const Eigen::Isometry3d& frame : frames.link) listed.push_back(jsonMatrix(frame.matrix()));
-    }
-    out << jsonText(json) << '\n';
-    return 0;
-  }
-  out << describeRobot(robot) << '\n' << "q: " << describeConfiguration(robot, q) << '\n';
-  printLimitWarnings(out, robot, q);
-  printPose(out, pose);
-  if (line.flag("frames")) {
-    for (std::size_t i = 0; i < frames.link.size(); ++i) {
-      out << "Frame " << i << (i == 0 ? " (base_T_frame0)" : "") << ":\n";
-      printMatrix(out, frames.link[i].matrix(), "  ");
-    }
-  }
+  const FkReport report(robot, readConfiguration(line, robot, 1), line.flag("frames"));
+  if (line.flag("json"))
+    out << jsonText(toJson(robot, report)) << '\n';
+  else
+    printReport(out, robot, report);
   return 0;
 }
 
@@ -224,18 +78,11 @@ constexpr const char* kJacobianHelp = R"(kinelab jacobian ROBOT q1 ... qn [--deg
 int runJacobian(const CommandLine& line, std::ostream& out) {
   line.allowOnly(withUrdfOptions({"deg", "json"}));
   const Robot robot = robotArgument(line);
-  const Eigen::VectorXd q = readConfiguration(line, robot, 1);
-  if (line.flag("json")) {
-    Json json = robotJson(robot);
-    json["q"] = jsonMatrix(q);
-    json["outside_limits"] = limitWarningsJson(robot, q);
-    addJacobianJson(json, robot, q);
-    out << jsonText(json) << '\n';
-    return 0;
-  }
-  out << describeRobot(robot) << '\n' << "q: " << describeConfiguration(robot, q) << '\n';
-  printLimitWarnings(out, robot, q);
-  printJacobianReport(out, robot, q);
+  const JacobianReport report(robot, readConfiguration(line, robot, 1));
+  if (line.flag("json"))
+    out << jsonText(toJson(robot, report)) << '\n';
+  else
+    printReport(out, robot, report);
   return 0;
 }
 
@@ -477,13 +324,13 @@ int runDemo(const CommandLine& line, std::ostream& out) {
   q << degToRad(30.0), degToRad(-60.0), 0.5, degToRad(10.0);
   out << "Kinelab - " << describeRobot(robot) << "\nsource: " << robot.source() << "\n\n";
   out << "Forward kinematics at q: " << describeConfiguration(robot, q) << '\n';
-  const Eigen::Isometry3d pose = forwardKinematics(robot, q);
+  const PoseReport pose(forwardKinematics(robot, q));
   printPose(out, pose);
   out << '\n';
-  printJacobianReport(out, robot, q);
+  printJacobian(out, robot, JacobianReport(robot, q));
   out << "\nInverse kinematics of that pose (closed form, every solution):\n";
   const ScaraIkResult ik = solveScaraIk(robot, *ScaraGeometry::fromRobot(robot),
-                                        ScaraTarget{pose.translation(), toolHeading(pose.linear())});
+                                        ScaraTarget{pose.pose.translation(), toolHeading(pose.pose.linear())});
   for (int k = 0; k < ik.count; ++k) {
     const ScaraSolution& s = ik.solutions[k];
     out << "  [" << (s.within_limits ? "within limits" : "OUTSIDE limits: " + violatedJoints(robot, s.violated_joints))
