@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "command_line.hpp"
+#include "gui.hpp"
 #include "render_command.hpp"
 
 namespace kinelab::test {
@@ -32,6 +33,20 @@ std::vector<GoldenCase> readGoldenCases(const std::string& path) {
   }
   return cases;
 }
+
+namespace {
+
+/// One picture of the request at its time, as `kinelab render` draws it, with this context and renderer.
+Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Renderer& renderer) {
+  if (request.ui) return renderUiStill(request, platform, request.ui_scale);
+  const auto [document, view] = requestedScene(request);
+  const SceneResults results = computeResults(document, nullptr);
+  const FramebufferSize size = platform.framebufferSize();
+  return drawFrame(results, framedView(results, view, static_cast<double>(size.width) / size.height), platform,
+                   renderer);
+}
+
+}  // namespace
 
 Image GoldenRenderer::render(const std::vector<std::string>& arguments) {
   std::vector<const char*> argv{"kinelab", "render"};

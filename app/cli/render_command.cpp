@@ -21,14 +21,6 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-Image drawFrame(const SceneResults& results, const ViewState& view, HeadlessPlatform& platform, Renderer& renderer) {
-  platform.beginFrame();
-  const FramebufferSize size = platform.framebufferSize();
-  renderer.draw(frameScene(results, view), size.width, size.height);
-  platform.endFrame();
-  return platform.capture();
-}
-
 std::string sequenceName(const std::string& output, int frame) {
   char number[16];
   std::snprintf(number, sizeof number, "_%04d", frame);
@@ -96,7 +88,6 @@ int writeVideo(const RenderRequest& request, int frames, const SceneResults& res
 
 }  // namespace
 
-/// The request's document and view, loaded and applied (checked before anything is computed).
 std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const RenderRequest& request) {
   SceneDocument document = loadDocument(request.subject, request.urdf);
   ViewState view = initialView(document);
@@ -104,14 +95,19 @@ std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const 
   return {std::make_shared<const SceneDocument>(std::move(document)), view};
 }
 
-Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Renderer& renderer) {
-  if (request.ui) return renderUiStill(request, platform, request.ui_scale);
-  auto [document, view] = requestedScene(request);
-  const SceneResults results = computeResults(document, nullptr);
-  if (!results.problems.empty()) throw std::runtime_error(results.problems.front());
+ViewState framedView(const SceneResults& results, ViewState view, double aspect) {
+  if (!results.problems.empty())
+    throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
+  view.camera = cameraFor(results, view, results.document->display.camera, aspect);
+  return view;
+}
+
+Image drawFrame(const SceneResults& results, const ViewState& view, HeadlessPlatform& platform, Renderer& renderer) {
+  platform.beginFrame();
   const FramebufferSize size = platform.framebufferSize();
-  view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(size.width) / size.height);
-  return drawFrame(results, view, platform, renderer);
+  renderer.draw(frameScene(results, view), size.width, size.height);
+  platform.endFrame();
+  return platform.capture();
 }
 
 int runRender(const CommandLine& line, std::ostream& out) {
@@ -128,7 +124,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
         << static_cast<int>(millisecondsSince(start)) << " ms\n";
     return 0;
   }
-  auto [document, view] = requestedScene(request);
+  auto [document, requested_view] = requestedScene(request);
   const int video_frames =
       request.video.empty() ? 0 : videoFrames(request, documentDuration(*document));  // refused before any work
   // The CLIK run, feasibility and workspace go on the second core while EGL and the shaders start.
@@ -138,9 +134,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   Renderer renderer(shaderDirectory());
   const SceneResults results = computing.get();
   if (timing) std::fprintf(stderr, "prepared, EGL and shaders ready at %.1f ms\n", millisecondsSince(start));
-  if (!results.problems.empty())
-    throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
-  view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(request.width) / request.height);
+  ViewState view = framedView(results, requested_view, static_cast<double>(request.width) / request.height);
   if (request.bench > 0) return runBench(results, view, request.bench, platform, renderer, out);
 
   if (!request.video.empty()) return writeVideo(request, video_frames, results, view, platform, renderer, out);

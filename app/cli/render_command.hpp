@@ -8,11 +8,18 @@
 #include "headless_platform.hpp"
 #include "render_options.hpp"
 #include "renderer.hpp"
+#include "scene_results.hpp"
+#include "view_state.hpp"
 
 namespace kinelab {
 
-/// One picture of the request at its time, drawn with an existing context and renderer.
-Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Renderer& renderer);
+/// The request's document and view, loaded and applied (checked before anything is computed).
+std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const RenderRequest& request);
+/// `view` with its camera framed on `results` for a picture of `aspect` (width / height); throws
+/// the results' first problem instead (a picture without a part would mislead).
+ViewState framedView(const SceneResults& results, ViewState view, double aspect);
+/// One picture of `results` as `view` shows it, at the platform's size.
+Image drawFrame(const SceneResults& results, const ViewState& view, HeadlessPlatform& platform, Renderer& renderer);
 
 int runRender(const CommandLine& line, std::ostream& out);
 
