@@ -12,6 +12,7 @@ add_library(kinelab_app_core STATIC
   core/document_history.cpp
   core/frame_scene.cpp
   core/ik_branches.cpp
+  core/jog_solver.cpp
   core/path_authoring.cpp
   core/quantile.cpp
   core/results_worker.cpp

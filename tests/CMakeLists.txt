@@ -138,7 +138,7 @@ target_link_libraries(kinelab_plot_tests PRIVATE kinelab_plot GTest::gtest GTest
 gtest_discover_tests(kinelab_plot_tests DISCOVERY_TIMEOUT 60)
 
 # The app's state, robot saving and settings, without a window.
-add_executable(kinelab_app_tests test_app.cpp test_clik_figures.cpp test_pane_layout.cpp)
+add_executable(kinelab_app_tests test_app.cpp test_clik_figures.cpp test_jog_solver.cpp test_pane_layout.cpp)
 target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)

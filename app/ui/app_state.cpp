@@ -95,6 +95,20 @@ void adoptResults(AppState& state) {
   }
 }
 
+/// Takes the jog's numerical IK answer when it is in, if it was solved for the robot shown: the
+/// arm goes there, or the jog panel says why it cannot.
+void adoptJogAnswer(AppState& state) {
+  const std::optional<JogAnswer> answer = state.panels.jog_solver.poll();
+  if (!answer || !state.open.results || answer->robot_stamp != state.open.results->document->stamps.robot) return;
+  if (answer->ik.status != IkStatus::Solved) {
+    state.panels.ik_message = "unreachable: " + answer->ik.reason;
+    return;
+  }
+  startJogging(state);
+  state.view.pose = answer->ik.q;
+  state.panels.ik_message.clear();
+}
+
 /// Makes `document` the committed one and asks for its results.
 void commit(AppState& state, std::shared_ptr<const SceneDocument> document) {
   state.open.document = std::move(document);
@@ -308,6 +322,7 @@ void applyPending(AppState& state, double aspect) {
     }
   }
   adoptResults(state);
+  adoptJogAnswer(state);
 }
 
 void settle(AppState& state) {

@@ -16,6 +16,7 @@
 #include "document_history.hpp"
 #include "export_paths.hpp"
 #include "ik_branches.hpp"
+#include "jog_solver.hpp"
 #include "plot_interaction.hpp"
 #include "results_worker.hpp"
 #include "view_state.hpp"
@@ -131,6 +132,7 @@ struct PanelState {
   int ik_branch = 0;
   bool ik_anyway = false;  ///< the chosen branch is shown although it breaks a limit (asked for)
   std::string ik_message;
+  JogSolver jog_solver;  ///< the numerical IK of targets without a closed form, off the frame
 
   bool plot_log_scale = true;         ///< the error tab's axis
   std::optional<ClikLog> comparison;  ///< a kept run drawn under the current one in the plots
@@ -201,7 +203,7 @@ void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths);
 /// the draft follows it and its results are asked for.
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document);
 /// Applies the queued actions in order, then takes the worker's newest results if there are new
-/// ones (nothing throws out of it: failures go to the status line).
+/// ones, and the jog's IK answer (nothing throws out of it: failures go to the status line).
 void applyPending(AppState& state, double aspect);
 /// Waits for the results of the committed document and takes them (stills, tests, startup).
 void settle(AppState& state);

@@ -10,7 +10,6 @@
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "number_range.hpp"
-#include "numerical_ik.hpp"
 #include "orientation.hpp"
 #include "rigid_transform.hpp"
 #include "scara_ik.hpp"
@@ -102,17 +101,9 @@ void closedFormJog(AppState& state, const IkBranches& ik, bool changed) {
     state.panels.ik_message = "no solution within the limits (the arm stays): " + ik.reason;
 }
 
+/// Asks for the target's numerical IK; applyPending moves the arm when the answer is in.
 void numericalJog(AppState& state, const Eigen::Isometry3d& target) {
-  NumericalIkOptions options;
-  options.initial = shownConfiguration(state);
-  const NumericalIkResult ik = solveIkNumerical(state.open.results->document->robot, target, options);
-  if (ik.status == IkStatus::Solved) {
-    startJogging(state);
-    state.view.pose = ik.q;
-    state.panels.ik_message.clear();
-  } else {
-    state.panels.ik_message = "unreachable: " + ik.reason;
-  }
+  state.panels.jog_solver.request(state.open.results->document, target, shownConfiguration(state));
 }
 
 void cartesianJog(AppState& state) {
