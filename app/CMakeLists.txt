@@ -43,6 +43,7 @@ add_library(kinelab_ui STATIC
   $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/gui.cpp>  # the window's loop and the headless stills; the page has web/page_main.cpp
   ui/imgui_layer.cpp
   ui/jog_panel.cpp
+  ui/keys_overlay.cpp
   ui/pane_layout.cpp
   ui/path_panel.cpp
   ui/plot_still.cpp
@@ -53,6 +54,7 @@ add_library(kinelab_ui STATIC
   ui/settings.cpp
   ui/state_dump.cpp
   ui/widgets.cpp
+  ui/window_placement.cpp
   ui/workspace_panel.cpp
 )
 target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)

@@ -16,6 +16,7 @@ add_library(kinelab_scene STATIC
   scene/camera.cpp
   scene/colour_map.cpp
   scene/font_file.cpp
+  scene/caption_layout.cpp
   scene/glyph_atlas.cpp
   scene/image.cpp
   scene/label_layout.cpp

@@ -138,9 +138,11 @@ target_link_libraries(kinelab_plot_tests PRIVATE kinelab_plot GTest::gtest GTest
 gtest_discover_tests(kinelab_plot_tests DISCOVERY_TIMEOUT 60)
 
 # The app's state, robot saving and settings, without a window.
-add_executable(kinelab_app_tests test_app.cpp test_clik_figures.cpp test_jog_solver.cpp test_pane_layout.cpp)
+add_executable(kinelab_app_tests test_app.cpp test_classroom_layout.cpp test_clik_figures.cpp test_jog_solver.cpp
+                                 test_number_fields.cpp test_pane_layout.cpp test_window_placement.cpp)
 target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::gtest_main kinelab_warnings)
-target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                     KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)
 
 # The house format (.clang-format, 120 columns): every tracked C++ file as clang-format 14 has it.
@@ -211,8 +213,18 @@ if(XVFB_RUN AND XDOTOOL)
     # LeakSanitizer can only attribute to an unloaded module; memory errors are still checked.
     set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6")
   endif()
+  # A 1280x720 projector after a 1920x1080 screen: the window fits; panes hide and come back;
+  # fields type on a click; a double-click fits a plot.
+  add_test(NAME GuiWindowFitsAProjector
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/gui/fit_the_screen.sh
+                   $<TARGET_FILE:kinelab> ${CMAKE_BINARY_DIR}/gui-fit-test)
+  set_tests_properties(GuiWindowFitsAProjector PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  if(KINELAB_SANITIZE)
+    set_tests_properties(GuiWindowFitsAProjector PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6")
+  endif()
 else()
   add_skipped_test(GuiWindowDrivenByXdotool "xvfb-run or xdotool is not installed")
+  add_skipped_test(GuiWindowFitsAProjector "xvfb-run or xdotool is not installed")
 endif()
 
 # The page in a real browser (tests/web/): when Chromium is installed and the page is built

@@ -42,8 +42,7 @@ Image renderStill(const RenderRequest& request, HeadlessPlatform& platform, Rend
   const auto [document, view] = requestedScene(request);
   const SceneResults results = computeResults(document, nullptr);
   const FramebufferSize size = platform.framebufferSize();
-  return drawFrame(results, framedView(results, view, static_cast<double>(size.width) / size.height), platform,
-                   renderer);
+  return drawFrame(results, framedView(results, view, size.width, size.height), platform, renderer);
 }
 
 }  // namespace

@@ -422,7 +422,7 @@ TEST(Settings, CorruptLinesAreSkippedAndNamed) {
   std::ofstream(path) << "window_width = 1280\nui_scale = 9\nnonsense\nlight_theme = false\n";
   std::vector<std::string> problems;
   const UiSettings s = loadSettings(path, problems);
-  EXPECT_EQ(s.window_width, 1280);
+  EXPECT_EQ(s.window.width, 1280);
   EXPECT_FLOAT_EQ(s.ui_scale, 1.0f);  // 9 is outside 0.5 .. 3: the default stays
   EXPECT_FALSE(s.light_theme);
   ASSERT_EQ(problems.size(), 2u);
@@ -431,9 +431,36 @@ TEST(Settings, CorruptLinesAreSkippedAndNamed) {
   std::string problem;
   ASSERT_TRUE(saveSettings(s, path, problem)) << problem;
   problems.clear();
-  EXPECT_EQ(loadSettings(path, problems).window_width, 1280);
+  EXPECT_EQ(loadSettings(path, problems).window.width, 1280);
   EXPECT_TRUE(problems.empty());
   EXPECT_FALSE(saveSettings(s, "/proc/no/such/settings.ini", problem));
+}
+
+TEST(Settings, TheWindowsPlaceMonitorAndHiddenPanesReadBack) {
+  const std::string path = (std::filesystem::temp_directory_path() / "kinelab-settings-place.ini").string();
+  UiSettings s;
+  s.window = {1920, 1080, -1280, 40, "HDMI-1"};
+  s.shown = {false, true, false};
+  std::string problem;
+  ASSERT_TRUE(saveSettings(s, path, problem)) << problem;
+  std::vector<std::string> problems;
+  const UiSettings back = loadSettings(path, problems);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  EXPECT_EQ(back.window.width, 1920);
+  EXPECT_EQ(back.window.x, -1280);
+  EXPECT_EQ(back.window.y, 40);
+  EXPECT_EQ(back.window.monitor, "HDMI-1");
+  EXPECT_EQ(back.shown, s.shown);
+  // A corner with one coordinate is no place; a coordinate out of range is refused and named.
+  std::ofstream(path) << "window_x = 100\nwindow_y = 99999\nplot_pane_shown = maybe\n";
+  problems.clear();
+  const UiSettings half = loadSettings(path, problems);
+  EXPECT_FALSE(half.window.x);
+  EXPECT_FALSE(half.window.y);
+  EXPECT_TRUE(half.shown.plots);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_CONTAINS(problems[0], ":2: window_y = '99999'");
+  EXPECT_CONTAINS(problems[1], ":3: plot_pane_shown = 'maybe'");
 }
 
 TEST(Settings, AFileFarTooLargeToBeSettingsIsIgnoredUnread) {
@@ -441,7 +468,7 @@ TEST(Settings, AFileFarTooLargeToBeSettingsIsIgnoredUnread) {
   std::ofstream(path, std::ios::binary).seekp(1 << 30).put('\n');  // sparse: 1 GB on paper
   std::vector<std::string> problems;
   const UiSettings s = loadSettings(path.string(), problems);
-  EXPECT_EQ(s.window_width, UiSettings{}.window_width);
+  EXPECT_EQ(s.window.width, UiSettings{}.window.width);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], path.string() + ": larger than 64 kB, not a settings file; ignored");
   std::filesystem::remove(path);

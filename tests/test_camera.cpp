@@ -81,17 +81,21 @@ TEST(Camera, FramingKeepsEveryPointOnScreenAndFillsIt) {
   }
 }
 
-TEST(Camera, FramingCanLeaveTheTopFreeForACaption) {
+TEST(Camera, FramingCanLeaveTheTopOrTheBottomFreeForACaption) {
   const std::vector<Eigen::Vector3d> points{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 0.5)};
   for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
-    const Camera camera = framingCamera(ViewKind::Top, projection, points, 1.5, 0.1);
-    double top = -1.0, bottom = 1.0;
-    for (const Eigen::Vector3d& p : points) {
-      top = std::max(top, ndc(camera, p, 1.5).y());
-      bottom = std::min(bottom, ndc(camera, p, 1.5).y());
+    for (const auto& [top_reserve, bottom_reserve] : {std::pair{0.1, 0.0}, {0.0, 0.2}, {0.15, 0.05}}) {
+      const Camera camera = framingCamera(ViewKind::Top, projection, points, 1.5, top_reserve, bottom_reserve);
+      double top = -1.0, bottom = 1.0;
+      for (const Eigen::Vector3d& p : points) {
+        top = std::max(top, ndc(camera, p, 1.5).y());
+        bottom = std::min(bottom, ndc(camera, p, 1.5).y());
+      }
+      // A share of the screen's height is twice that share of NDC's [-1, 1].
+      EXPECT_LE(top, 1.0 - 2 * top_reserve + 1e-9);
+      EXPECT_GE(bottom, -1.0 + 2 * bottom_reserve - 1e-9);
+      EXPECT_GE(top - bottom, 0.85 * 2 * (1.0 - top_reserve - bottom_reserve)) << "and fills what is left";
     }
-    EXPECT_LE(top, 1.0 - 2 * 0.1 + 1e-9);  // the top tenth of the screen is 0.2 of NDC
-    EXPECT_GE(bottom, -1.0);
   }
 }
 

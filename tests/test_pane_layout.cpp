@@ -2,6 +2,10 @@
 // a line without a run, presentation mode hides the panels, splitters land where dragged.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
+#include "keys_overlay.hpp"
 #include "pane_layout.hpp"
 
 namespace kinelab {
@@ -22,7 +26,7 @@ TEST(PaneLayout, TheViewKeepsHalfTheWindowAtEveryClassroomSize) {
                                     {1920.0f, 1080.0f, 1.5f},
                                     {1920.0f, 1080.0f, 1.75f},
                                     {1280.0f, 720.0f, 2.5f}}) {
-    const PaneRequest request{w, h, 22.0f * scale, true, false};
+    const PaneRequest request{w, h, 22.0f * scale, true, false, {}};
     expectViewKeepsHalf(layoutPanes(PaneFractions{}, request), request);
     // Splitters dragged far into the view cannot take it below half either.
     expectViewKeepsHalf(layoutPanes(PaneFractions{0.45f, 0.45f, 0.8f}, request), request);
@@ -30,14 +34,14 @@ TEST(PaneLayout, TheViewKeepsHalfTheWindowAtEveryClassroomSize) {
 }
 
 TEST(PaneLayout, WithoutARunThePlotPaneIsOneLine) {
-  const PaneRequest request{1920.0f, 1080.0f, 33.0f, false, false};
+  const PaneRequest request{1920.0f, 1080.0f, 33.0f, false, false, {}};
   const PaneLayout p = layoutPanes(PaneFractions{}, request);
   EXPECT_FLOAT_EQ(p.plots.height, 1.5f * 33.0f);
   EXPECT_GT(p.view.height, 0.85f * 1080.0f);  // the bare robot's view had a quarter of the window
 }
 
 TEST(PaneLayout, PresentationModeHidesThePanelsAndLeavesAThinPlotStrip) {
-  const PaneRequest request{1920.0f, 1080.0f, 22.0f, true, true};
+  const PaneRequest request{1920.0f, 1080.0f, 22.0f, true, true, {}};
   const PaneLayout p = layoutPanes(PaneFractions{}, request);
   EXPECT_FLOAT_EQ(p.left.width, 0.0f);
   EXPECT_FLOAT_EQ(p.right.width, 0.0f);
@@ -46,8 +50,44 @@ TEST(PaneLayout, PresentationModeHidesThePanelsAndLeavesAThinPlotStrip) {
   EXPECT_FLOAT_EQ(p.left_splitter.width, 0.0f);
 }
 
+TEST(PaneLayout, AHiddenPaneGivesItsRoomToTheViewAtEveryClassroomSize) {
+  for (const auto& [w, h] : {std::pair{1280.0f, 720.0f}, {1920.0f, 1080.0f}}) {
+    for (const float scale : {1.0f, 1.5f, 1.75f, 2.0f}) {
+      for (int hidden = 0; hidden < 8; ++hidden) {
+        const PanesShown shown{!(hidden & 1), !(hidden & 2), !(hidden & 4)};
+        const PaneRequest request{w, h, 22.0f * scale, true, false, shown};
+        const PaneLayout p = layoutPanes(PaneFractions{}, request);
+        SCOPED_TRACE(::testing::Message() << w << "x" << h << " x" << scale << " hidden " << hidden);
+        expectViewKeepsHalf(p, request);
+        EXPECT_EQ(p.left.width == 0.0f, !shown.left);
+        EXPECT_EQ(p.right.width == 0.0f, !shown.right);
+        EXPECT_EQ(p.plots.height == 0.0f, !shown.plots);
+        EXPECT_EQ(p.left_splitter.width == 0.0f, !shown.left) << "no splitter beside a hidden panel";
+        if (!shown.left) {
+          EXPECT_FLOAT_EQ(p.view.x, 0.0f);
+        }
+        if (!shown.left && !shown.right) {
+          EXPECT_FLOAT_EQ(p.view.width, w);
+        }
+        if (!shown.plots) {
+          EXPECT_FLOAT_EQ(p.view.height + p.status.height, h);
+        }
+      }
+    }
+  }
+}
+
+TEST(KeysOverlay, TheReadmeListsEveryKeyTheOverlayDoes) {
+  std::ifstream in(KINELAB_README);
+  std::stringstream readme;
+  readme << in.rdbuf();
+  for (const KeyHelp& key : kKeyHelp)
+    EXPECT_NE(readme.str().find(std::string("| ") + key.keys + " | " + key.what + " |"), std::string::npos)
+        << "README has no line | " << key.keys << " | " << key.what << " |";
+}
+
 TEST(PaneLayout, ASplitterLandsWhereItIsDragged) {
-  const PaneRequest request{1600.0f, 900.0f, 22.0f, true, false};
+  const PaneRequest request{1600.0f, 900.0f, 22.0f, true, false, {}};
   const PaneFractions moved = movedSplitter(PaneFractions{}, 0, 300.0f, request);
   EXPECT_NEAR(layoutPanes(moved, request).left_splitter.x, 300.0f, 1e-3f);
   const PaneFractions right = movedSplitter(PaneFractions{}, 1, 1250.0f, request);

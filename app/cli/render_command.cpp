@@ -95,10 +95,10 @@ std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const 
   return {std::make_shared<const SceneDocument>(std::move(document)), view};
 }
 
-ViewState framedView(const SceneResults& results, ViewState view, double aspect) {
+ViewState framedView(const SceneResults& results, ViewState view, int width, int height) {
   if (!results.problems.empty())
     throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
-  view.camera = cameraFor(results, view, results.document->display.camera, aspect);
+  view.camera = cameraFor(results, view, results.document->display.camera, static_cast<double>(width) / height, height);
   return view;
 }
 
@@ -134,7 +134,7 @@ int runRender(const CommandLine& line, std::ostream& out) {
   Renderer renderer(shaderDirectory());
   const SceneResults results = computing.get();
   if (timing) std::fprintf(stderr, "prepared, EGL and shaders ready at %.1f ms\n", millisecondsSince(start));
-  ViewState view = framedView(results, requested_view, static_cast<double>(request.width) / request.height);
+  ViewState view = framedView(results, requested_view, request.width, request.height);
   if (request.bench > 0) return runBench(results, view, request.bench, platform, renderer, out);
 
   if (!request.video.empty()) return writeVideo(request, video_frames, results, view, platform, renderer, out);

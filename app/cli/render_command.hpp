@@ -15,9 +15,9 @@ namespace kinelab {
 
 /// The request's document and view, loaded and applied (checked before anything is computed).
 std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const RenderRequest& request);
-/// `view` with its camera framed on `results` for a picture of `aspect` (width / height); throws
-/// the results' first problem instead (a picture without a part would mislead).
-ViewState framedView(const SceneResults& results, ViewState view, double aspect);
+/// `view` with its camera framed on `results` for a picture of width x height px; throws the
+/// results' first problem instead (a picture without a part would mislead).
+ViewState framedView(const SceneResults& results, ViewState view, int width, int height);
 /// One picture of `results` as `view` shows it, at the platform's size.
 Image drawFrame(const SceneResults& results, const ViewState& view, HeadlessPlatform& platform, Renderer& renderer);
 

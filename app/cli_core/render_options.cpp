@@ -75,9 +75,10 @@ void checkWritableFolder(const std::string& output) {
 
 const std::vector<std::string>& renderValuedOptions() {
   static const std::vector<std::string> names = withUrdfOptions(
-      {"output", "size",     "time", "camera",       "projection",  "azimuth", "elevation",    "distance", "target",
-       "q",      "show",     "hide", "cloud-colour", "cloud-style", "samples", "point-size",   "frames",   "bench",
-       "msaa",   "ui-scale", "edit", "video",        "fps",         "speed",   "cloud-opacity"});
+      {"output",   "size",       "time",   "camera",        "projection", "azimuth",       "elevation",
+       "distance", "target",     "q",      "show",          "hide",       "cloud-colour",  "cloud-style",
+       "samples",  "point-size", "frames", "bench",         "msaa",       "ui-scale",      "edit",
+       "video",    "fps",        "speed",  "cloud-opacity", "caption",    "caption-corner"});
   return names;
 }
 
@@ -102,8 +103,9 @@ void parseVideo(const CommandLine& line, RenderRequest& r) {
 
 const std::vector<std::string>& viewOptions() {
   static const std::vector<std::string> names{
-      "time",      "q",        "deg",  "target", "camera",  "projection", "cloud-colour",  "cloud-style", "azimuth",
-      "elevation", "distance", "show", "hide",   "samples", "point-size", "cloud-opacity", "fullscreen",  "dark"};
+      "time",       "q",         "deg",      "target",        "camera", "projection", "cloud-colour", "cloud-style",
+      "azimuth",    "elevation", "distance", "show",          "hide",   "samples",    "point-size",   "cloud-opacity",
+      "fullscreen", "dark",      "caption",  "caption-corner"};
   return names;
 }
 
@@ -133,6 +135,8 @@ void parseViewChoices(const CommandLine& line, RenderRequest& r) {
     r.cloud_opacity = static_cast<float>(line.numberOption("cloud-opacity", 1.0, ranges::kCloudOpacity));
   r.presentation = line.flag("fullscreen");
   r.dark = line.flag("dark");
+  r.caption = choiceIfGiven(line, "caption", kCaptionStyleNames);
+  r.caption_corner = choiceIfGiven(line, "caption-corner", kCaptionCornerNames);
 }
 
 namespace {
@@ -152,6 +156,8 @@ constexpr const char* kRenderHelp =
               workspace, path, waypoints, trace, obstacles, ellipsoid.
   --cloud-colour height | manipulability | nearest-limit;  --cloud-style points | boundary | surface;
   --samples N workspace samples (default 100000).  --cloud-opacity A  0.05 to 1: the arm shows through.
+  --caption   full (the default of a still: name and time, joints, description) | compact (name and time:
+              the app's default) | off;  --caption-corner top-left | top-right | bottom-left | bottom-right.
   --size      each side 16 to 3840 px, at most 3840x2160 pixels in all.
   --frames N  an image sequence out_0000.png .. over the whole run (e.g. for ffmpeg or a GIF).
   --video FILE.mp4 [--fps 30] [--speed 1]  the run as an H.264 video instead (libx264): frame k

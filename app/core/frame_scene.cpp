@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "angles.hpp"
+#include "caption_layout.hpp"
 #include "forward_kinematics.hpp"
 #include "number_range.hpp"
 
@@ -39,11 +40,13 @@ void addArmPoints(const SceneResults& r, const Eigen::VectorXd& q, std::vector<E
   }
 }
 
-/// The caption: title and time, the joint values, the description.
-std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t) {
+/// The caption: the title and the time (compact), then the joint values and the description (full).
+std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t, CaptionStyle style) {
+  if (style == CaptionStyle::Off) return {};
   std::ostringstream first, joints;
   first << d.name;
   if (d.motion) first << "   t = " << formatNumber(t) << " s of " << formatNumber(d.motion->path.duration()) << " s";
+  if (style == CaptionStyle::Compact) return {first.str()};
   for (int i = 0; i < d.robot.dof(); ++i) {
     const Joint& joint = d.robot.joints()[i];
     joints << (i ? "  " : "") << joint.name << " = " << formatNumber(joint.isRevolute() ? radToDeg(q[i]) : q[i])
@@ -53,6 +56,9 @@ std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& 
   if (!d.description.empty()) lines.push_back(d.description);
   return lines;
 }
+
+// Glyph heights at UI scale 1: the panels' font size, which reads at 1280x720 on a projector.
+constexpr float kLabelPixels = 18.0f, kCaptionPixels = 20.0f;
 
 }  // namespace
 
@@ -80,18 +86,22 @@ std::vector<Eigen::Vector3d> contentPoints(const SceneResults& r, const ViewStat
   return points;
 }
 
-Camera cameraFor(const SceneResults& results, const ViewState& view, const CameraChoice& choice, double aspect) {
-  // The caption (two or three lines at the top) takes about a tenth of the height.
-  Camera camera = framingCamera(choice.view, choice.projection, contentPoints(results, view), aspect, 0.1);
+Camera cameraFor(const SceneResults& results, const ViewState& view, const CameraChoice& choice, double aspect,
+                 double view_height) {
+  // The content fits in the height the caption's panel leaves free, above or below it.
+  const SceneDocument& d = *results.document;
+  const Eigen::Vector2f size(static_cast<float>(aspect * view_height), static_cast<float>(view_height));
+  const double share = captionHeightShare(caption(d, shownConfiguration(results, view), view.time, view.caption),
+                                          kCaptionPixels * view.text_scale, size);
+  const bool top = isTopCorner(view.caption_corner);
+  Camera camera = framingCamera(choice.view, choice.projection, contentPoints(results, view), aspect, top ? share : 0.0,
+                                top ? 0.0 : share);
   if (choice.azimuth) camera.azimuth = *choice.azimuth;
   if (choice.elevation) camera.elevation = *choice.elevation;
   if (choice.distance) camera.distance = *choice.distance;
   if (choice.target) camera.target = *choice.target;
   return camera;
 }
-
-// Glyph heights at UI scale 1: the panels' font size, which reads at 1280x720 on a projector.
-constexpr float kLabelPixels = 18.0f, kCaptionPixels = 20.0f;
 
 Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detail) {
   const SceneDocument& d = *r.document;
@@ -114,11 +124,12 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.workspace_surface = r.workspace_surface;
   content.reach = r.reach;
   if (view.jogging) content.target = view.target;
-  content.caption = caption(d, content.q, view.time);
+  content.caption = caption(d, content.q, view.time, view.caption);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, drawnOptions(d.display.options, view.picture), view.camera);
   scene.label_px = kLabelPixels * view.text_scale;
   scene.caption_px = kCaptionPixels * view.text_scale;
+  scene.caption_corner = view.caption_corner;
   return scene;
 }
 

@@ -13,8 +13,10 @@ namespace kinelab {
 /// obstacles, the workspace's box when shown): what cameras frame.
 std::vector<Eigen::Vector3d> contentPoints(const SceneResults& results, const ViewState& view);
 
-/// The camera `choice` asks for, framed on contentPoints() at this aspect ratio (width / height).
-Camera cameraFor(const SceneResults& results, const ViewState& view, const CameraChoice& choice, double aspect);
+/// The camera `choice` asks for, framed on contentPoints() at this aspect ratio (width / height),
+/// in the part of a view `view_height` px high that the caption leaves free.
+Camera cameraFor(const SceneResults& results, const ViewState& view, const CameraChoice& choice, double aspect,
+                 double view_height);
 
 /// How much of the content a frame draws: all of it, or a preview for the frames of a drag (a
 /// kPreviewStride-th of the workspace points) that the next still frame replaces.

@@ -26,6 +26,8 @@ struct ViewState {
   ViewOptions picture;
   float text_scale = 1.0f;  ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
   bool dark = false;        ///< the dark theme's surroundings (background, grid, caption)
+  CaptionStyle caption = CaptionStyle::Full;  ///< stills say everything; the app starts compact (its settings)
+  CaptionCorner caption_corner = CaptionCorner::TopLeft;
 };
 
 /// The view a newly loaded document opens with: its display time and view items, its rest

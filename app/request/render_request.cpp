@@ -24,6 +24,8 @@ void applyRequest(const RenderRequest& r, SceneDocument& document, ViewState& vi
   view.camera.projection = camera.projection;
   view.text_scale = r.ui_scale;
   view.dark = r.dark;
+  if (r.caption) view.caption = *r.caption;
+  if (r.caption_corner) view.caption_corner = *r.caption_corner;
   for (const ViewItem item : r.show) display.options[item] = true;
   for (const ViewItem item : r.hide) display.options[item] = false;
   if (r.cloud_colour) display.cloud_colouring = *r.cloud_colour;

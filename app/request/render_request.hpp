@@ -38,9 +38,11 @@ struct RenderRequest {
   int bench = 0;       ///< render this many frames and report frame times instead of writing images
   bool ui = false;     ///< the interactive app's whole frame, panels included
   float ui_scale = 1.0f;
-  bool presentation = false;  ///< with ui: the app in presentation mode (--fullscreen)
-  bool dark = false;          ///< the dark theme (--dark): the view's surroundings, and the panels with ui
-  std::string edit;           ///< with --ui --bench: "dh" or "gain", changed every frame
+  bool presentation = false;            ///< with ui: the app in presentation mode (--fullscreen)
+  bool dark = false;                    ///< the dark theme (--dark): the view's surroundings, and the panels with ui
+  std::optional<CaptionStyle> caption;  ///< --caption (a still says everything, the app one line)
+  std::optional<CaptionCorner> caption_corner;  ///< --caption-corner
+  std::string edit;                             ///< with --ui --bench: "dh" or "gain", changed every frame
 };
 
 /// The request's choices over a loaded document's display settings (camera, view items, cloud) and

@@ -19,8 +19,6 @@
 namespace kinelab {
 namespace {
 
-constexpr float kPresentationText = 1.6f;  // the view's caption and labels in presentation mode
-
 /// A pane's window. Widgets leave room for labels as long as "scene or robot" on their right
 /// (ImGui's default of 35 % of a narrow panel cut them short).
 void fixedWindow(const char* name, const PaneBox& box, ImGuiWindowFlags flags = 0) {
@@ -85,15 +83,16 @@ PaneRequest AppFrame::paneRequest(const AppState& state, float width, float heig
   const float font = ImGui::GetIO().Fonts->Fonts.empty() ? 16.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize;
   const bool has_run = state.open.results ? state.open.results->run != nullptr
                                           : !state.open.document || state.open.document->motion.has_value();
-  return {width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation};
+  return {
+      width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation, state.settings.shown};
 }
 
-double AppFrame::viewportAspect(const AppState& state) const {
+FramebufferSize AppFrame::viewportPixels(const AppState& state) const {
   const FramebufferSize size = platform_.framebufferSize();
   const PaneBox view = layoutPanes(state.settings.panes,
                                    paneRequest(state, static_cast<float>(size.width), static_cast<float>(size.height)))
                            .view;
-  return view.width > 1.0f && view.height > 1.0f ? view.width / view.height : 16.0 / 9.0;
+  return {static_cast<int>(std::max(view.width, 1.0f)), static_cast<int>(std::max(view.height, 1.0f))};
 }
 
 namespace {
@@ -178,9 +177,12 @@ void moveCamera(Camera& camera, float height) {
   if (io.MouseWheel != 0.0f) camera.distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
 }
 
-/// Keys 1-4 pick the view, space plays, P takes a screenshot, Esc leaves presentation mode (none
-/// while a panel has the keyboard); F11 toggles presentation mode;
-/// Ctrl+Z / Ctrl+Shift+Z undo and redo document edits, Ctrl+Q quits (even from a text field).
+/// Keys 1-4 pick the view, space plays, P takes a screenshot, C shows one line of the caption or
+/// all of it, Esc leaves presentation mode or the
+/// keys overlay, ? shows the overlay (none of these while a panel has the keyboard); from anywhere,
+/// F1 shows the keys, F2, F3 and F4 hide and show the left panel, the right panel and the plots,
+/// F11 toggles presentation mode, Ctrl+Z / Ctrl+Shift+Z undo and redo document edits, Ctrl+Q quits.
+/// The keys overlay (keysOverlay) lists the same.
 void handleKeys(AppState& state) {
   ImGuiIO& io = ImGui::GetIO();
   Camera& camera = state.view.camera;
@@ -196,10 +198,25 @@ void handleKeys(AppState& state) {
       state.view.jogging = false;
     }
     if (!io.KeyCtrl && ImGui::IsKeyPressed('P', false)) queueScreenshot(state, ActionKind::Screenshot);
-    if (state.presentation && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))
-      state.presentation = false;
+    if (!io.KeyCtrl && ImGui::IsKeyPressed('C', false)) {
+      CaptionStyle& caption = state.settings.caption;
+      caption = caption == CaptionStyle::Compact ? CaptionStyle::Full : CaptionStyle::Compact;
+    }
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+      if (state.panels.keys_shown)
+        state.panels.keys_shown = false;
+      else
+        state.presentation = false;
+    }
+    for (const ImWchar c : io.InputQueueCharacters)
+      if (c == '?') state.panels.keys_shown = !state.panels.keys_shown;
   }
-  // F11 from anywhere: the GLFW backend indexes keys by GLFW's codes.
+  // Function keys from anywhere, even a text field: the GLFW backend indexes keys by GLFW's codes.
+  if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.panels.keys_shown = !state.panels.keys_shown;
+  PanesShown& shown = state.settings.shown;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) shown.left = !shown.left;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F3, false)) shown.right = !shown.right;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F4, false)) shown.plots = !shown.plots;
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) state.presentation = !state.presentation;
   // Ctrl+Z is taken from a text field too: ImGui's own undo there covers only the text being typed.
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
@@ -291,21 +308,26 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
 }
 
 void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRequest& request) {
-  if (!state.presentation) {
+  if (panes.left.width > 0.0f) {
     fixedWindow("Robot, jog, pose", panes.left);
     section("Robot", true, robotPanel, state);
     section("Jog", true, jogPanel, state);
     section("Pose & Jacobian", false, posePanel, state);
     endFixedWindow();
+  }
+  if (panes.right.width > 0.0f) {
     fixedWindow("CLIK, path, view", panes.right);
     section("CLIK", true, clikPanel, state);
     section("Path", false, pathPanel, state);
     section("Workspace & view", true, workspacePanel, state);
     endFixedWindow();
   }
-  fixedWindow("Plots", panes.plots, ImGuiWindowFlags_NoTitleBar);  // its tabs say what it is
-  transportAndPlots(state);
-  endFixedWindow();
+  if (panes.plots.height > 0.0f) {
+    fixedWindow("Plots", panes.plots, ImGuiWindowFlags_NoTitleBar);  // its tabs say what it is
+    transportAndPlots(state);
+    endFixedWindow();
+  }
+  if (state.panels.keys_shown) keysOverlay(state, panes.view);
   const PaneBox* splitters[3] = {&panes.left_splitter, &panes.right_splitter, &panes.plots_splitter};
   for (int k = 0; k < 3; ++k) {
     const std::string id = "##splitter" + std::to_string(k);
@@ -384,8 +406,10 @@ void AppFrame::followSettings(AppState& state) {
   }
   // Text sizes are in pixels: the UI scale times the monitor's content scale.
   state.view.text_scale =
-      state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationText : 1.0f);
+      state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationTextScale : 1.0f);
   state.view.dark = !state.settings.light_theme;
+  state.view.caption = state.settings.caption;
+  state.view.caption_corner = state.settings.caption_corner;
   if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
     platform_.setFullscreen(state.presentation);
     applied_presentation_ = state.presentation;
@@ -419,6 +443,7 @@ void AppFrame::frame(AppState& state, double dt) {
     ImGuiIO& io = ImGui::GetIO();
     const PaneBox before =
         layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y)).view;
+    state.view_height = before.height * io.DisplayFramebufferScale.y;
     applyPending(state, before.width / before.height);
     // Laid out after the actions: a load may add or drop the run, and with it the plot pane.
     const PaneRequest request = paneRequest(state, io.DisplaySize.x, io.DisplaySize.y);

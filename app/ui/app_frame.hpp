@@ -24,9 +24,9 @@ class AppFrame {
   /// results (it never waits for a computation; the status line says "recomputing" meanwhile).
   /// Nothing throws out of it; problems go to the status line.
   void frame(AppState& state, double dt);
-  /// Width / height of the 3-D view in the platform's framebuffer for this state's settings and
-  /// document (cameras frame for it).
-  double viewportAspect(const AppState& state) const;
+  /// The 3-D view's size in the platform's framebuffer for this state's settings and document
+  /// (cameras frame for it).
+  FramebufferSize viewportPixels(const AppState& state) const;
   /// The last frame's picture (panels included).
   Image capture() const;
 

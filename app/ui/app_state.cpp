@@ -68,7 +68,7 @@ void summariseRun(AppState& state) {
 /// What a newly loaded document's first results settle: the camera, the Cartesian jog target.
 void frameLoaded(AppState& state) {
   const SceneResults& r = *state.open.results;
-  state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect);
+  state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect, state.view_height);
   state.panels.jog_target = jogTargetAt(forwardKinematics(r.document->robot, shownConfiguration(state)));
   state.frame_camera = false;
   state.say("loaded " + state.open.subject);
@@ -273,7 +273,13 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path, state.open.urdf));
     state.open.subject = name_or_path;
     state.open.history.clear();
-    state.view = initialView(*document);
+    // The look (text size, theme, caption) is the app's settings', not the document's: it stays.
+    ViewState view = initialView(*document);
+    view.text_scale = state.view.text_scale;
+    view.dark = state.view.dark;
+    view.caption = state.view.caption;
+    view.caption_corner = state.view.caption_corner;
+    state.view = std::move(view);
     state.frame_camera = true;
     state.view_aspect = aspect;
     state.panels.comparison.reset();

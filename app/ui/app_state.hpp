@@ -155,6 +155,7 @@ struct PanelState {
   };
   std::optional<DragHandle> dragged;
   Eigen::Vector3d typed_waypoint = Eigen::Vector3d::Zero();  ///< the Path panel's "add this point" field
+  bool keys_shown = false;                                   ///< the keys overlay (F1, ?)
 };
 
 /// What the tests that drive the app from outside ask of it, and nothing else does.
@@ -171,6 +172,7 @@ struct AppState {
   ViewState view;
   bool frame_camera = false;        ///< frame the camera on the first results of a newly loaded document
   double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
+  double view_height = 720.0;       ///< of the 3-D view, framebuffer px: how much of it the caption takes
   bool presentation = false;        ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
   PanelState panels;
   TestHooks hooks;

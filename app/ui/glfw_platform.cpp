@@ -24,9 +24,59 @@ std::string lastGlfwError() {
 #endif
 }
 
+/// The connected monitors and their work areas, the primary first (none where GLFW cannot say
+/// where they are: the page).
+struct Monitors {
+  std::vector<GLFWmonitor*> handles;
+  std::vector<MonitorArea> areas;  ///< handles[i]'s
+};
+Monitors connectedMonitors() {
+  Monitors connected;
+#if GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 3
+  int count = 0;
+  GLFWmonitor** monitors = glfwGetMonitors(&count);
+  for (int i = 0; i < count; ++i) {
+    MonitorArea area;
+    const char* name = glfwGetMonitorName(monitors[i]);
+    area.name = name ? name : "";
+    ScreenRect& r = area.work_area;
+    glfwGetMonitorWorkarea(monitors[i], &r.x, &r.y, &r.width, &r.height);
+    if (r.width <= 0 || r.height <= 0) continue;
+    connected.handles.push_back(monitors[i]);
+    connected.areas.push_back(std::move(area));
+  }
+#endif
+  return connected;
+}
+
+/// The monitor the window mostly lies on, else the primary (null without monitors).
+GLFWmonitor* monitorOf(GLFWwindow* window) {
+  const Monitors monitors = connectedMonitors();
+  ScreenRect place;
+  glfwGetWindowPos(window, &place.x, &place.y);
+  glfwGetWindowSize(window, &place.width, &place.height);
+  const int under = monitorUnder(place, monitors.areas);
+  return under >= 0 ? monitors.handles[under] : glfwGetPrimaryMonitor();
+}
+
 }  // namespace
 
-GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
+GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title)
+    : GlfwPlatform(width, height, title, true) {}
+
+GlfwPlatform::GlfwPlatform(const RememberedWindow& remembered, const std::string& title)
+    : GlfwPlatform(remembered.width, remembered.height, title, false) {
+  // Placed while hidden, so that it never shows, even for a frame, larger than the screen.
+  WindowFrame frame;
+  glfwGetWindowFrameSize(window_, &frame.left, &frame.top, &frame.right, &frame.bottom);
+  const std::vector<MonitorArea> monitors = connectedMonitors().areas;
+  const ScreenRect place = placeWindow(remembered, monitors, frame);
+  glfwSetWindowSize(window_, place.width, place.height);
+  if (!monitors.empty()) glfwSetWindowPos(window_, place.x, place.y);
+  glfwShowWindow(window_);
+}
+
+GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title, bool visible) {
   if (!glfwInit()) throw std::runtime_error("GLFW: cannot start (" + lastGlfwError() + "); is there a display?");
 #ifdef __EMSCRIPTEN__
   glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
@@ -42,6 +92,7 @@ GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, 4);
 #endif
+  glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string reason = lastGlfwError();
@@ -72,10 +123,16 @@ FramebufferSize GlfwPlatform::framebufferSize() const {
   return size;
 }
 
-FramebufferSize GlfwPlatform::windowSize() const {
-  FramebufferSize size;
-  glfwGetWindowSize(window_, &size.width, &size.height);
-  return size;
+RememberedWindow GlfwPlatform::remembered() const {
+  ScreenRect place{windowed_[0], windowed_[1], windowed_[2], windowed_[3]};
+  if (!fullscreen_) {
+    glfwGetWindowPos(window_, &place.x, &place.y);
+    glfwGetWindowSize(window_, &place.width, &place.height);
+  }
+  RememberedWindow remembered{place.width, place.height, place.x, place.y, ""};
+  const std::vector<MonitorArea> monitors = connectedMonitors().areas;
+  if (const int under = monitorUnder(place, monitors); under >= 0) remembered.monitor = monitors[under].name;
+  return remembered;
 }
 
 void GlfwPlatform::beginFrame() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
@@ -86,7 +143,7 @@ bool GlfwPlatform::shouldClose() const { return glfwWindowShouldClose(window_) !
 
 void GlfwPlatform::setFullscreen(bool fullscreen) {
   if (fullscreen == fullscreen_) return;
-  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  GLFWmonitor* monitor = monitorOf(window_);
   const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
   if (fullscreen && !mode) return;  // no monitor to fill (a virtual display without RandR): stay windowed
   if (fullscreen) {

@@ -54,7 +54,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   state.presentation = request.fullscreen;
   state.settings = loadSettings(settings_file, problems);
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
-  GlfwPlatform platform(state.settings.window_width, state.settings.window_height, "Kinelab - " + subject);
+  GlfwPlatform platform(state.settings.window, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
   loadInto(frame, state, subject);
   if (!state.open.document) throw std::runtime_error(state.status);
@@ -90,14 +90,15 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   settle(state);  // the dump describes the results of the last edit
   if (!request.state.empty())
     writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
-  const FramebufferSize window = platform.windowSize();
   // Kept within what the next start reads back (a window shrunk to nothing or spread over screens).
-  const auto side = [](int pixels) {
-    return std::clamp(pixels, static_cast<int>(ranges::kWindowSide.lowest),
-                      static_cast<int>(ranges::kWindowSide.highest));
+  const auto within = [](int pixels, const NumberRange& range) {
+    return std::clamp(pixels, static_cast<int>(range.lowest), static_cast<int>(range.highest));
   };
-  state.settings.window_width = side(window.width);
-  state.settings.window_height = side(window.height);
+  RememberedWindow& window = state.settings.window = platform.remembered();
+  window.width = within(window.width, ranges::kWindowSide);
+  window.height = within(window.height, ranges::kWindowSide);
+  if (window.x) window.x = within(*window.x, ranges::kWindowPosition);
+  if (window.y) window.y = within(*window.y, ranges::kWindowPosition);
   std::string problem;
   if (!saveSettings(state.settings, settings_file, problem)) std::cerr << "kinelab: " << problem << '\n';
   return 0;

@@ -46,12 +46,33 @@ float contentScaleOf(GLFWwindow* window) {
 #endif
 }
 
+/// ImGui 1.86 samples the mouse once a frame: two presses within one slow frame (a software
+/// rasteriser drawing 1080p) are one press to it, and the double-click is lost. The presses are
+/// timed here as GLFW reports them, and a double-click is handed to the frame that sees the second.
+struct DoubleClickCounter {
+  double last_press = -1.0;  ///< s, glfwGetTime
+  bool pending = false;
+};
+DoubleClickCounter double_clicks;  // GLFW calls back on the UI thread, in glfwPollEvents
+
+void countPresses(GLFWwindow*, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+  const double now = glfwGetTime();
+  if (double_clicks.last_press >= 0.0 && now - double_clicks.last_press <= ImGui::GetIO().MouseDoubleClickTime) {
+    double_clicks.pending = true;
+    double_clicks.last_press = -1.0;  // a third press starts a new pair
+  } else {
+    double_clicks.last_press = now;
+  }
+}
+
 }  // namespace
 
 float uiFontPixels(float scale) { return std::round(kUiFontPixels * scale); }
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
-    : headless_(window == nullptr),
+    : window_(window),
+      headless_(window == nullptr),
       content_scale_(contentScaleOf(window)),
       font_file_(findFontFile()),
       glyph_ranges_(glyphRanges()) {
@@ -59,6 +80,8 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is ours, laid out every frame; settings live in settings.ini
+  // Installed first: ImGui's backend calls it from its own callback.
+  if (window) glfwSetMouseButtonCallback(window, countPresses);
   if (window && !ImGui_ImplGlfw_InitForOpenGL(window, true))
     throw std::runtime_error("ImGui: GLFW backend failed to start");
   if (!ImGui_ImplOpenGL3_Init(kPlatformGlFlavour == GlFlavour::Es30 ? "#version 300 es" : "#version 330 core"))
@@ -73,6 +96,8 @@ ImGuiLayer::~ImGuiLayer() {
 }
 
 void ImGuiLayer::setStyle(float scale, bool light_theme) {
+  scale_ = scale;
+  light_theme_ = light_theme;
   const float pixels_per_unit = scale * content_scale_;
   ImGuiStyle style;
   if (light_theme)
@@ -109,6 +134,10 @@ void ImGuiLayer::loadFont(float pixels_per_unit) {
 }
 
 void ImGuiLayer::newFrame(int width, int height, double dt) {
+  if (const float content_scale = contentScaleOf(window_); content_scale != content_scale_) {
+    content_scale_ = content_scale;
+    setStyle(scale_, light_theme_);
+  }
   ImGui_ImplOpenGL3_NewFrame();
   font_uploaded_ = true;
   if (headless_) {
@@ -120,6 +149,9 @@ void ImGuiLayer::newFrame(int width, int height, double dt) {
     ImGui_ImplGlfw_NewFrame();
   }
   ImGui::NewFrame();
+  if (double_clicks.pending && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+    ImGui::GetIO().MouseDoubleClicked[ImGuiMouseButton_Left] = true;
+  double_clicks.pending = false;
 }
 
 void ImGuiLayer::render() {

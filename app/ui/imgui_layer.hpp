@@ -25,7 +25,9 @@ class ImGuiLayer {
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
-  /// Starts a frame; headless frames are `width` x `height` pixels and `dt` seconds long.
+  /// Starts a frame; headless frames are `width` x `height` pixels and `dt` seconds long. A window
+  /// moved to a monitor of another content scale (a laptop's screen to a projector) is restyled
+  /// for it first.
   void newFrame(int width, int height, double dt);
   /// Draws the frame's panels over what is in the framebuffer.
   void render();
@@ -36,7 +38,10 @@ class ImGuiLayer {
 
  private:
   void loadFont(float pixels_per_unit);
+  GLFWwindow* window_;
   bool headless_;
+  float scale_ = 1.0f;
+  bool light_theme_ = true;
   float content_scale_;
   std::optional<std::string> font_file_;
   std::vector<ImWchar> glyph_ranges_;  ///< first, last pairs; ImGui reads them when it builds the atlas

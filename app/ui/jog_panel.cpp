@@ -68,13 +68,13 @@ bool targetEditors(AppState& state, bool scara) {
   markItem(state, "jog target");
   if (scara) {
     double heading = radToDeg(target.heading);
-    if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &heading, 0.5f, nullptr, nullptr, "%.1f")) {
+    if (numberFields("tool angle deg", &heading, 1, 0.5f, "%.1f")) {
       target.heading = degToRad(heading);
       changed = true;
     }
   } else {
     Eigen::Vector3d rpy = target.rpy * kDegreesPerRadian;
-    if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f")) {
+    if (numberFields("rpy deg", rpy.data(), 3, 0.5f, "%.1f")) {
       target.rpy = rpy / kDegreesPerRadian;
       changed = true;
     }

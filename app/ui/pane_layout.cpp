@@ -6,9 +6,14 @@
 namespace kinelab {
 namespace {
 
-constexpr float kMinViewShare = 0.5f;        // of the window's width, and of its height above the status line
-constexpr float kPanelLines = 9.0f;          // a side panel is at least this many lines wide...
-constexpr float kPlotLines = 9.0f;           // ...and the plot pane, with a run, this many lines high (two of controls)
+constexpr float kMinViewShare = 0.5f;  // of the window's width, and of its height above the status line
+// The smallest panes, in lines of text: a side panel's width, the plot pane's height with a run
+// (two of them controls), and presentation mode's plot strip. With the default fractions they
+// leave the 3-D view 40 % of a 1920x1080 screen at UI scale 1.5 (caption excluded) and 30 % of a
+// 1280x720 one (tests/test_classroom_layout.cpp measures it).
+constexpr float kPanelLines = 8.0f;
+constexpr float kPlotLines = 6.0f;
+constexpr float kPresentationPlotLines = 5.0f;
 constexpr float kPresentationStrip = 0.22f;  // of the height: the plot strip in presentation mode
 
 }  // namespace
@@ -22,35 +27,36 @@ PaneLayout layoutPanes(const PaneFractions& f, const PaneRequest& r) {
   const float status = r.line;
   const float above_status = std::max(H - status, 1.0f);
   // The plot pane: one line without a run; else between kPlotLines and half of what is above the status line.
-  float plots = 1.5f * r.line;  // one line of text and the window's padding
-  if (r.has_run) {
+  float plots = r.shown.plots ? 1.5f * r.line : 0.0f;  // one line of text and the window's padding
+  const float plots_gap = r.shown.plots ? gap : 0.0f;
+  if (r.has_run && r.shown.plots) {
     const float wanted = r.presentation ? kPresentationStrip * H : f.plots * H;
-    const float most = std::max((1.0f - kMinViewShare) * above_status - gap, 0.0f);
-    plots = std::clamp(wanted, std::min(kPlotLines * r.line, most), most);
+    const float most = std::max((1.0f - kMinViewShare) * above_status - plots_gap, 0.0f);
+    const float fewest = (r.presentation ? kPresentationPlotLines : kPlotLines) * r.line;
+    plots = std::clamp(wanted, std::min(fewest, most), most);
   }
-  const float middle = std::max(above_status - plots - gap, 1.0f);
+  const float middle = std::max(above_status - plots - plots_gap, 1.0f);
   // Side panels: each at least kPanelLines wide, together at most half the width (less the splitters).
+  const bool show_left = r.shown.left && !r.presentation, show_right = r.shown.right && !r.presentation;
+  const float left_gap = show_left ? gap : 0.0f, right_gap = show_right ? gap : 0.0f;
   float left = 0.0f, right = 0.0f;
-  if (!r.presentation) {
-    const float room = std::max((1.0f - kMinViewShare) * W - 2.0f * gap, 0.0f);
-    left = std::max(f.left * W, std::min(kPanelLines * r.line, room / 2.0f));
-    right = std::max(f.right * W, std::min(kPanelLines * r.line, room / 2.0f));
-    if (left + right > room) {
-      const float shrink = room / (left + right);
-      left *= shrink;
-      right *= shrink;
-    }
+  const float room = std::max((1.0f - kMinViewShare) * W - left_gap - right_gap, 0.0f);
+  const float panels = static_cast<float>(show_left) + static_cast<float>(show_right);
+  if (show_left) left = std::max(f.left * W, std::min(kPanelLines * r.line, room / panels));
+  if (show_right) right = std::max(f.right * W, std::min(kPanelLines * r.line, room / panels));
+  if (left + right > room) {
+    const float shrink = room / (left + right);
+    left *= shrink;
+    right *= shrink;
   }
   p.left = {0.0f, 0.0f, left, middle};
   p.right = {W - right, 0.0f, right, middle};
-  p.view = {left + gap, 0.0f, std::max(W - left - right - 2.0f * gap, 1.0f), middle};
-  p.plots = {0.0f, middle + gap, W, plots};
+  p.view = {left + left_gap, 0.0f, std::max(W - left - right - left_gap - right_gap, 1.0f), middle};
+  p.plots = {0.0f, middle + plots_gap, W, plots};
   p.status = {0.0f, H - status, W, status};
-  if (!r.presentation) {
-    p.left_splitter = {left, 0.0f, gap, middle};
-    p.right_splitter = {W - right - gap, 0.0f, gap, middle};
-    p.plots_splitter = {0.0f, middle, W, gap};
-  }
+  if (show_left) p.left_splitter = {left, 0.0f, gap, middle};
+  if (show_right) p.right_splitter = {W - right - gap, 0.0f, gap, middle};
+  if (r.shown.plots && !r.presentation) p.plots_splitter = {0.0f, middle, W, gap};
   return p;
 }
 

@@ -3,7 +3,8 @@
 // The user drags the splitters (remembered as fractions of the window); the layout keeps the 3-D
 // view at least half the window's width and half its height above the status line, shrinks the
 // plot pane to one line without a run, and in presentation mode hides the panels and leaves a
-// thin plot strip. Plain arithmetic, testable without a window.
+// thin plot strip. A pane the user hides (F2, F3, F4) gives its room to the 3-D view. Plain
+// arithmetic, testable without a window.
 #pragma once
 
 namespace kinelab {
@@ -11,8 +12,17 @@ namespace kinelab {
 /// The splitters' places as fractions of the window (left and right panels of its width, the
 /// plot pane of its height): what settings.ini remembers.
 struct PaneFractions {
-  float left = 0.25f, right = 0.22f, plots = 0.30f;
+  float left = 0.22f, right = 0.18f, plots = 0.25f;
   bool operator==(const PaneFractions&) const = default;
+};
+
+/// Presentation mode's text in the 3-D view (caption, labels) over its size in the windowed app.
+inline constexpr float kPresentationTextScale = 1.6f;
+
+/// Which panes are shown; "reset layout" shows them all again.
+struct PanesShown {
+  bool left = true, right = true, plots = true;
+  bool operator==(const PanesShown&) const = default;
 };
 
 struct PaneRequest {
@@ -20,6 +30,7 @@ struct PaneRequest {
   float line = 20.0f;                 ///< one line of text with its frame, px (the UI scale is in it)
   bool has_run = true;                ///< without one the plot pane is a line of text
   bool presentation = false;
+  PanesShown shown;
 };
 
 /// Every pane's box, px from the window's top-left corner.

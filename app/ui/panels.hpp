@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app_state.hpp"
+#include "pane_layout.hpp"
 
 namespace kinelab {
 
@@ -18,5 +19,7 @@ void transportAndPlots(AppState& state);
 /// action; says what was written, or why not, in the status line. Needs the panels' ImGui
 /// context (an SVG's text is laid out with their font).
 void writePlotExport(AppState& state, ActionKind kind, const std::string& path);
+/// The keys and the mouse (F1 or ?), over the 3-D view's box, with "reset layout".
+void keysOverlay(AppState& state, const PaneBox& view);
 
 }  // namespace kinelab

@@ -135,14 +135,14 @@ void orientationRow(const PathPlan& plan, std::size_t i, const std::string& labe
   if (!plan.tool_angles.empty()) {
     double degrees = radToDeg(plan.tool_angles[i]);
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("tool angle deg").x - ImGui::GetStyle().ItemInnerSpacing.x - hold);
-    if (ImGui::DragScalar("tool angle deg", ImGuiDataType_Double, &degrees, 0.5f, nullptr, nullptr, "%.1f"))
+    if (numberFields("tool angle deg", &degrees, 1, 0.5f, "%.1f"))
       pending.set(label, [i, degrees](PathPlan& p) { setToolAngle(p, i, degToRad(degrees)); });
   } else {
     const EulerAngles rpy = rpyFromRotation(plan.rotations[i]);
     Eigen::Vector3d degrees(radToDeg(rpy.first), radToDeg(rpy.second), radToDeg(rpy.third));
     degrees = degrees.unaryExpr([](double v) { return withoutNegativeZero(v, 9); });  // rounding's -1e-15 is not "-0.0"
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("rpy deg").x - ImGui::GetStyle().ItemInnerSpacing.x - hold);
-    if (ImGui::DragScalarN("rpy deg", ImGuiDataType_Double, degrees.data(), 3, 0.5f, nullptr, nullptr, "%.1f"))
+    if (numberFields("rpy deg", degrees.data(), 3, 0.5f, "%.1f"))
       pending.set(label, [i, degrees](PathPlan& p) {
         setWaypointOrientation(p, i,
                                rotationFromRpy(degToRad(degrees.x()), degToRad(degrees.y()), degToRad(degrees.z())));

@@ -24,6 +24,65 @@ float* paneFraction(PaneFractions& panes, const std::string& key) {
   return nullptr;
 }
 
+/// The shown-or-hidden flag a settings key names, or null.
+bool* paneShown(PanesShown& shown, const std::string& key) {
+  if (key == "left_panel_shown") return &shown.left;
+  if (key == "right_panel_shown") return &shown.right;
+  if (key == "plot_pane_shown") return &shown.plots;
+  return nullptr;
+}
+
+/// The window's side or corner a settings key names, with its range, or null.
+int* windowNumber(RememberedWindow& window, const std::string& key, const NumberRange*& range) {
+  range = &ranges::kWindowSide;
+  if (key == "window_width") return &window.width;
+  if (key == "window_height") return &window.height;
+  range = &ranges::kWindowPosition;
+  if (key == "window_x") return &window.x.emplace();
+  if (key == "window_y") return &window.y.emplace();
+  return nullptr;
+}
+
+/// A monitor name as GLFW gives it: short, printable (the file is one key per line).
+bool plausibleMonitorName(const std::string& name) {
+  return !name.empty() && name.size() <= 128 &&
+         std::all_of(name.begin(), name.end(), [](unsigned char c) { return c >= 0x20 && c != 0x7f; });
+}
+
+const char* text(bool value) { return value ? "true" : "false"; }
+
+/// Sets what `key` names to `value`; false (nothing changed) when either is not one this app knows.
+bool applySetting(UiSettings& settings, const std::string& key, const std::string& value) {
+  const std::optional<double> number = parseNumber(value);
+  const bool is_bool = value == "true" || value == "false";
+  const NumberRange* range = nullptr;
+  RememberedWindow window = settings.window;  // windowNumber marks x or y as given: only a good value lands
+  if (int* side = windowNumber(window, key, range)) {
+    if (!number || !rangeProblem(*range, *number).empty()) return false;
+    *side = static_cast<int>(*number);
+    settings.window = window;
+  } else if (float* pane = paneFraction(settings.panes, key)) {
+    if (!number || *number < 0.0 || *number > 1.0) return false;
+    *pane = static_cast<float>(*number);
+  } else if (bool* shown = paneShown(settings.shown, key)) {
+    if (!is_bool) return false;
+    *shown = value == "true";
+  } else if (key == "light_theme" && is_bool) {
+    settings.light_theme = value == "true";
+  } else if (key == "caption" && kCaptionStyleNames.parse(value)) {
+    settings.caption = *kCaptionStyleNames.parse(value);
+  } else if (key == "caption_corner" && kCaptionCornerNames.parse(value)) {
+    settings.caption_corner = *kCaptionCornerNames.parse(value);
+  } else if (key == "monitor" && plausibleMonitorName(value)) {
+    settings.window.monitor = value;
+  } else if (key == "ui_scale" && number && rangeProblem(ranges::kUiScale, *number).empty()) {
+    settings.ui_scale = static_cast<float>(*number);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string settingsPath() {
@@ -61,21 +120,11 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
       continue;
     }
     const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-    const std::optional<double> number_value = parseNumber(value);
-    if (key == "light_theme" && (value == "true" || value == "false")) {
-      settings.light_theme = value == "true";
-    } else if ((key == "window_width" || key == "window_height") && number_value &&
-               rangeProblem(ranges::kWindowSide, *number_value).empty()) {
-      (key == "window_width" ? settings.window_width : settings.window_height) = static_cast<int>(*number_value);
-    } else if (key == "ui_scale" && number_value && rangeProblem(ranges::kUiScale, *number_value).empty()) {
-      settings.ui_scale = static_cast<float>(*number_value);
-    } else if (float* pane = paneFraction(settings.panes, key);
-               pane && number_value && *number_value >= 0.0 && *number_value <= 1.0) {
-      *pane = static_cast<float>(*number_value);
-    } else {
+    if (!applySetting(settings, key, value))
       problems.push_back(where + key + " = '" + value + "' is not a setting this app knows, ignored");
-    }
   }
+  // A place needs both coordinates of the window's corner.
+  if (!settings.window.x || !settings.window.y) settings.window.x = settings.window.y = std::nullopt;
   return settings;
 }
 
@@ -85,11 +134,18 @@ bool saveSettings(const UiSettings& settings, const std::string& path, std::stri
   if (!folder.empty()) std::filesystem::create_directories(folder, error);
   try {
     writeFileAtomically(path, [&](std::ostream& out) {
+      const RememberedWindow& w = settings.window;
       out << "# Kinelab settings, written on exit\n"
-          << "window_width = " << settings.window_width << "\nwindow_height = " << settings.window_height
-          << "\nui_scale = " << settings.ui_scale << "\nlight_theme = " << (settings.light_theme ? "true" : "false")
+          << "window_width = " << w.width << "\nwindow_height = " << w.height << '\n';
+      if (w.x && w.y) out << "window_x = " << *w.x << "\nwindow_y = " << *w.y << '\n';
+      if (plausibleMonitorName(w.monitor)) out << "monitor = " << w.monitor << '\n';
+      out << "ui_scale = " << settings.ui_scale << "\nlight_theme = " << text(settings.light_theme)
           << "\nleft_panel = " << settings.panes.left << "\nright_panel = " << settings.panes.right
-          << "\nplot_pane = " << settings.panes.plots << "\n";
+          << "\nplot_pane = " << settings.panes.plots << "\nleft_panel_shown = " << text(settings.shown.left)
+          << "\nright_panel_shown = " << text(settings.shown.right)
+          << "\nplot_pane_shown = " << text(settings.shown.plots)
+          << "\ncaption = " << kCaptionStyleNames.name(settings.caption)
+          << "\ncaption_corner = " << kCaptionCornerNames.name(settings.caption_corner) << '\n';
     });
   } catch (const std::exception& e) {
     problem = std::string("settings not saved: ") + e.what();

@@ -1,21 +1,33 @@
-// The app's remembered settings (window size, UI scale, theme) in a small key = value file. A
+// The app's remembered settings (the window's size, place and monitor, UI scale, theme, the panes)
+// in a small key = value file. A
 // missing or corrupt file never stops the app: unknown or bad lines are skipped and reported.
 #pragma once
 
 #include <string>
 
-#include "pane_layout.hpp"
 #include <vector>
+
+#include "pane_layout.hpp"
+#include "view_vocabulary.hpp"
+#include "window_placement.hpp"
 
 namespace kinelab {
 
 struct UiSettings {
-  int window_width = 1600;
-  int window_height = 900;
-  float ui_scale = 1.0f;    ///< font and widget scale, 0.5 .. 3
-  bool light_theme = true;  ///< for projectors
-  PaneFractions panes;      ///< where the splitters were left
+  RememberedWindow window;                       ///< placed on the screens there are at the next start (placeWindow)
+  float ui_scale = 1.0f;                         ///< font and widget scale, 0.5 .. 3
+  bool light_theme = true;                       ///< for projectors
+  PaneFractions panes;                           ///< where the splitters were left
+  PanesShown shown;                              ///< which panes are shown (F2, F3, F4)
+  CaptionStyle caption = CaptionStyle::Compact;  ///< the 3-D view's caption: one line, all of it, or none
+  CaptionCorner caption_corner = CaptionCorner::TopLeft;
 };
+
+/// "Reset layout": the splitters where they start, every pane shown.
+inline void resetLayout(UiSettings& settings) {
+  settings.panes = PaneFractions{};
+  settings.shown = PanesShown{};
+}
 
 /// $KINELAB_SETTINGS, else $XDG_CONFIG_HOME/kinelab/settings.ini, else ~/.config/kinelab/settings.ini.
 std::string settingsPath();

@@ -3,6 +3,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "angles.hpp"
@@ -81,10 +83,65 @@ bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
   return ended;
 }
 
+namespace {
+
+/// ImGui's drag fields type only after Ctrl+click or a double-click, which nobody guesses: a
+/// plain click (released without moving) puts the field into typing at the next frame instead.
+struct ClickToType {
+  ImGuiID type_next = 0;  ///< the field to put into typing
+  bool clicked = false;   ///< the active field was activated by a plain click
+  void before(ImGuiID id) {
+    if (type_next != id) return;
+    ImGui::SetKeyboardFocusHere();  // a drag field given the keyboard focus takes typing, its text selected
+    type_next = 0;
+  }
+  void after(ImGuiID id) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (ImGui::IsItemActivated()) clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyCtrl;
+    const float still = io.MouseDragThreshold * io.MouseDragThreshold;
+    if (ImGui::IsItemDeactivated() && clicked && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < still)
+      type_next = id;
+    if (ImGui::IsItemDeactivated()) clicked = false;
+  }
+};
+ClickToType click_to_type;  // the UI thread's alone
+
+}  // namespace
+
+bool numberFields(const char* label, double* values, int count, float speed, const char* format, const double* lowest,
+                  const double* highest) {
+  const float spacing = ImGui::GetStyle().ItemInnerSpacing.x;
+  const float each =
+      std::max(1.0f, (ImGui::CalcItemWidth() - spacing * static_cast<float>(count - 1)) / static_cast<float>(count));
+  const ImGuiSliderFlags flags = lowest || highest ? ImGuiSliderFlags_AlwaysClamp : ImGuiSliderFlags_None;
+  bool changed = false;
+  ImGui::BeginGroup();
+  ImGui::PushID(label);
+  for (int k = 0; k < count; ++k) {
+    ImGui::PushID(k);
+    if (k > 0) ImGui::SameLine(0.0f, spacing);
+    const ImGuiID id = ImGui::GetID("##number");
+    click_to_type.before(id);
+    ImGui::SetNextItemWidth(each);
+    changed |= ImGui::DragScalar("##number", ImGuiDataType_Double, &values[k], speed, lowest, highest, format, flags);
+    click_to_type.after(id);
+    ImGui::PopID();
+  }
+  ImGui::PopID();
+  const char* end = std::strstr(label, "##");  // ImGui's convention: what follows ## is the id alone
+  if (!end) end = label + std::strlen(label);
+  if (end != label) {
+    ImGui::SameLine(0.0f, spacing);
+    ImGui::TextUnformatted(label, end);
+  }
+  ImGui::EndGroup();
+  return changed;
+}
+
 bool pointEditor(const char* id, Eigen::Vector3d& point, float speed) {
   static constexpr double kLowest = ranges::kLength.lowest, kHighest = ranges::kLength.highest;
-  return ImGui::DragScalarN(id, ImGuiDataType_Double, point.data(), 3, speed, &kLowest, &kHighest, "%.3f",
-                            ImGuiSliderFlags_AlwaysClamp);
+  return numberFields(id, point.data(), 3, speed, "%.3f", &kLowest, &kHighest);
 }
 
 bool dragContinues() {

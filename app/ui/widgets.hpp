@@ -37,7 +37,12 @@ void sameLineIfFits(float next_width);
 void markItem(AppState& state, const std::string& name);
 /// Translation (m) and roll-pitch-yaw (deg) of `pose`; true once an edit of them ends.
 bool poseEditor(const char* label, Eigen::Isometry3d& pose);
-/// A point (m) dragged or typed, held to the documented range of lengths. True when it changed.
+/// `count` numbers side by side that take typing on a click (their text selected, Enter keeps it)
+/// and change by `speed` per pixel when dragged (the cursor shows the drag), held to
+/// [lowest, highest] when given. Then the label, as ImGui's own fields have it. True when one changed.
+bool numberFields(const char* label, double* values, int count, float speed, const char* format,
+                  const double* lowest = nullptr, const double* highest = nullptr);
+/// A point (m) typed or dragged, held to the documented range of lengths. True when it changed.
 bool pointEditor(const char* id, Eigen::Vector3d& point, float speed);
 /// A drop-down of the values in `table`, shown by their names (the words scene files and the
 /// command line use). True when the user picked another value.

@@ -87,7 +87,7 @@ void cameraSection(AppState& state) {
   if (ImGui::Button("frame all")) {
     const CameraChoice framing{camera.view,      camera.projection, camera.azimuth,
                                camera.elevation, std::nullopt,      std::nullopt};
-    camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect);
+    camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect, state.view_height);
   }
 }
 
@@ -113,6 +113,15 @@ void workspacePanel(AppState& state) {
   ImGui::SliderFloat("UI scale", &state.settings.ui_scale, 0.75f, 2.5f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   sameLineIfFits(checkboxWidth("light theme"));
   ImGui::Checkbox("light theme", &state.settings.light_theme);
+  // The caption's style and corner, each on a line of its own: the corner names are long.
+  enumCombo("caption", state.settings.caption, kCaptionStyleNames);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("compact: the scene and the time; full: the joints and the description too (C)");
+  enumCombo("caption corner", state.settings.caption_corner, kCaptionCornerNames);
+  if (ImGui::SmallButton("reset layout")) resetLayout(state.settings);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the panels where they start, each shown (F2, F3, F4 hide them)");
+  sameLineIfFits(buttonWidth("keys (F1)"));
+  if (ImGui::SmallButton("keys (F1)")) state.panels.keys_shown = !state.panels.keys_shown;
   exportsRow(state);
 }
 

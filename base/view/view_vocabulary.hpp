@@ -34,6 +34,22 @@ enum class CloudStyle { Points, Boundary, Surface };
 inline constexpr NameTable<CloudStyle, 3> kCloudStyleNames{
     {{{CloudStyle::Points, "points"}, {CloudStyle::Boundary, "boundary"}, {CloudStyle::Surface, "surface"}}}};
 
+/// The 3-D view's caption: one line (the scene and the time), every line (with the joint values
+/// and the description), or none.
+enum class CaptionStyle { Compact, Full, Off };
+inline constexpr NameTable<CaptionStyle, 3> kCaptionStyleNames{
+    {{{CaptionStyle::Compact, "compact"}, {CaptionStyle::Full, "full"}, {CaptionStyle::Off, "off"}}}};
+
+/// The corner of the view the caption sits in.
+enum class CaptionCorner { TopLeft, TopRight, BottomLeft, BottomRight };
+inline constexpr NameTable<CaptionCorner, 4> kCaptionCornerNames{{{{CaptionCorner::TopLeft, "top-left"},
+                                                                   {CaptionCorner::TopRight, "top-right"},
+                                                                   {CaptionCorner::BottomLeft, "bottom-left"},
+                                                                   {CaptionCorner::BottomRight, "bottom-right"}}}};
+inline constexpr bool isTopCorner(CaptionCorner corner) {
+  return corner == CaptionCorner::TopLeft || corner == CaptionCorner::TopRight;
+}
+
 /// What a view can show or hide.
 enum class ViewItem {
   LinkFrames,  ///< a triad per link frame (the D-H frames of a D-H robot)

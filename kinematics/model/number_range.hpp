@@ -139,6 +139,13 @@ inline constexpr NumberRange kUiScale{
     "the UI scale", "render --ui-scale, gui --ui-scale, settings", 0.5, 3, false, false, ""};
 inline constexpr NumberRange kWindowSide{
     "a window side (8K at most)", "settings window_width, window_height", 240, 7680, false, true, "px"};
+inline constexpr NumberRange kWindowPosition{"a window position (the desktop's screen coordinates)",
+                                             "settings window_x, window_y",
+                                             -32768,
+                                             32767,
+                                             false,
+                                             true,
+                                             "px"};
 inline constexpr NumberRange kWindowFrames{
     "window frames before quitting (a test aid; without it the window runs until closed)",
     "gui --frames",
@@ -149,7 +156,7 @@ inline constexpr NumberRange kWindowFrames{
     ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 40> kAll{&kLength,
+inline constexpr std::array<const NumberRange*, 41> kAll{&kLength,
                                                          &kAngle,
                                                          &kMeshScale,
                                                          &kColourComponent,
@@ -188,6 +195,7 @@ inline constexpr std::array<const NumberRange*, 40> kAll{&kLength,
                                                          &kPointSize,
                                                          &kUiScale,
                                                          &kWindowSide,
+                                                         &kWindowPosition,
                                                          &kWindowFrames};
 }  // namespace ranges
 

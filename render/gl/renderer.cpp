@@ -1,6 +1,7 @@
 // The OpenGL renderer of a Scene: meshes, wide lines, point sprites, translucent bodies, labels.
 #include "renderer.hpp"
 
+#include "caption_layout.hpp"
 #include "font_file.hpp"
 #include "label_layout.hpp"
 
@@ -320,25 +321,14 @@ void Renderer::drawText(const Scene& scene, const Eigen::Matrix4f& view_projecti
   std::vector<ScreenBox> obstacles;
   if (!scene.caption.empty()) {
     TextQuads quads;
-    // At most a third of a small view's height: a large UI scale in a small window shrinks the
-    // caption rather than covering the arm with it.
-    const float most = viewport.y() / (3.0f * 1.2f * static_cast<float>(scene.caption.size()) + 1.0f);
-    const GpuAtlas& caption_font = atlasFor(std::max(10.0f, std::min(scene.caption_px, most)));
+    const GpuAtlas& caption_font = atlasFor(captionPixels(scene.caption_px, scene.caption.size(), viewport.y()));
     const GlyphAtlas& font = caption_font.atlas;
-    const float margin = std::round(0.75f * font.pixelHeight());
-    std::vector<std::string> lines;  // wrapped to the view: a caption is never cut off
-    for (const std::string& line : scene.caption)
-      for (std::string& part : font.wrap(line, viewport.x() - 2.0f * margin)) lines.push_back(std::move(part));
-    float widest = 0.0f;
-    for (const std::string& line : lines) widest = std::max(widest, font.textWidth(line));
-    const Eigen::Vector2f lo(margin / 2, margin / 2);
-    const Eigen::Vector2f hi(margin + widest + margin / 2,
-                             margin + font.lineHeight() * static_cast<float>(lines.size()) + margin / 4);
-    quads.solid(lo, hi, scene.caption_panel);  // keeps the caption legible over the cloud
-    obstacles.push_back({lo, hi});
-    for (std::size_t line = 0; line < lines.size(); ++line) {
+    const CaptionLayout caption = layoutCaption(scene.caption, font, viewport, scene.caption_corner);
+    quads.solid(caption.lo, caption.hi, scene.caption_panel);  // keeps the caption legible over the cloud
+    obstacles.push_back({caption.lo, caption.hi});
+    for (std::size_t line = 0; line < caption.lines.size(); ++line) {
       std::vector<GlyphQuad> glyphs;
-      font.layout(lines[line], Eigen::Vector2f(margin, margin + font.lineHeight() * static_cast<float>(line)), glyphs);
+      font.layout(caption.lines[line], caption.line_boxes[line], glyphs);
       quads.glyphs(glyphs, scene.caption_colour);
     }
     submitText(quads.vertices().data(), quads.vertices().size(), caption_font.texture, viewport);

@@ -77,7 +77,7 @@ Eigen::Matrix4f projectionMatrix(const Camera& camera, double aspect, double sce
 }
 
 Camera framingCamera(ViewKind view, Projection projection, const std::vector<Eigen::Vector3d>& points, double aspect,
-                     double top_reserve) {
+                     double top_reserve, double bottom_reserve) {
   Camera camera;
   camera.view = view;
   camera.projection = projection;
@@ -96,14 +96,15 @@ Camera framingCamera(ViewKind view, Projection projection, const std::vector<Eig
   double distance = 0.05 / tan_half;
   for (const Eigen::Vector3d& point : points) {
     const Eigen::Vector3d p = point - camera.target;
-    const double x = std::abs(p.dot(right)) * margin, y = std::abs(p.dot(pose.up)) * margin / (1.0 - top_reserve);
+    const double x = std::abs(p.dot(right)) * margin,
+                 y = std::abs(p.dot(pose.up)) * margin / (1.0 - top_reserve - bottom_reserve);
     // Orthographic: half height = distance tan_half. Perspective: the point's depth counts too.
     const double depth = projection == Projection::Perspective ? -p.dot(pose.forward) : 0.0;
     distance = std::max({distance, depth + y / tan_half, depth + x / (tan_half * aspect)});
   }
   camera.distance = distance;
-  // Everything fits in the lower (1 - top_reserve) of the screen's height: move it down into it.
-  camera.target += top_reserve * distance * tan_half * pose.up;
+  // Everything fits in the height between the reserves: move it to their middle.
+  camera.target += (top_reserve - bottom_reserve) * distance * tan_half * pose.up;
   return camera;
 }
 

@@ -40,9 +40,9 @@ Eigen::Matrix4f viewMatrix(const Camera& camera);
 Eigen::Matrix4f projectionMatrix(const Camera& camera, double aspect, double scene_radius);
 
 /// A camera of this kind that frames `points` (with a margin) at the viewport's aspect, looking at
-/// the centre of their box, leaving the top `top_reserve` of the screen's height free (for a
-/// caption). Orbit views look from azimuth 35 deg, elevation 25 deg.
+/// the centre of their box, leaving the top `top_reserve` and the bottom `bottom_reserve` of the
+/// screen's height free (for a caption). Orbit views look from azimuth 35 deg, elevation 25 deg.
 Camera framingCamera(ViewKind view, Projection projection, const std::vector<Eigen::Vector3d>& points, double aspect,
-                     double top_reserve = 0.0);
+                     double top_reserve = 0.0, double bottom_reserve = 0.0);
 
 }  // namespace kinelab

@@ -60,9 +60,10 @@ struct Scene {
   std::vector<LineSet> lines;
   std::vector<PointSet> points;
   std::vector<Label> labels;
-  std::vector<std::string> caption;  ///< lines of text at the top-left corner, UTF-8
-  float label_px = 16.0f;            ///< glyph height of the labels, px (the UI scale multiplies it)
-  float caption_px = 16.0f;          ///< glyph height of the caption, px
+  std::vector<std::string> caption;  ///< lines of text in `caption_corner`, UTF-8 (caption_layout.hpp)
+  CaptionCorner caption_corner = CaptionCorner::TopLeft;
+  float label_px = 16.0f;    ///< glyph height of the labels, px (the UI scale multiplies it)
+  float caption_px = 16.0f;  ///< glyph height of the caption, px
   Colour caption_colour{0.1f, 0.1f, 0.1f, 1.0f};
   Colour caption_panel{1.0f, 1.0f, 1.0f, 0.75f};  ///< behind the caption
 };

@@ -25,7 +25,7 @@ const std::vector<Image>& lessonFrames() {
     HeadlessPlatform platform(kWidth, kHeight, 4);
     Renderer renderer(shaderDirectory());
     ViewState view = initialView(*document);
-    view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(kWidth) / kHeight);
+    view.camera = cameraFor(results, view, document->display.camera, static_cast<double>(kWidth) / kHeight, kHeight);
     std::vector<Image> images;
     for (int k = 0; k < kFrames; ++k) {
       view.time = documentDuration(*document) * k / (kFrames - 1);
