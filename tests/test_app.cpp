@@ -68,6 +68,8 @@ TEST(AppState, ABadEditIsReportedAndKeepsTheLastGoodRobot) {
   EXPECT_CONTAINS(state.open.draft_fault.message,
                   "joint 2 (q2): lower limit 1 > upper limit 0.785398 rad (57.2958 > 45 deg)");
   EXPECT_TRUE(state.open.draft_fault.at(RobotError::Part::Joint, 1)) << "the table marks q2's row";
+  EXPECT_EQ(state.status_severity, Severity::Error) << "and the status line says it in red: " << state.status;
+  EXPECT_CONTAINS(state.status, "lower limit 1 > upper limit");
   EXPECT_EQ(state.open.document, document) << "a refused edit commits nothing";
   EXPECT_DOUBLE_EQ(state.open.document->robot.joints()[1].lower, loadRobot("seed-scara").joints()[1].lower);
   EXPECT_TRUE(state.open.history.undoLabel().empty());

@@ -9,7 +9,10 @@
 
 #include "app_frame.hpp"
 #include "app_start.hpp"
+#include "clik_figures.hpp"
 #include "headless_platform.hpp"
+#include "image_comparison.hpp"
+#include "plot_still.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -48,6 +51,39 @@ TEST(AppFrameExports, ThePlotShownIsWrittenAsSvgAndCsvByTheFrame) {
   state.queue(ActionKind::PlotSvg, (folder / "no" / "such" / "folder.svg").string());
   frame.frame(state, 0.0);
   EXPECT_EQ(state.status_severity, Severity::Error) << state.status;
+}
+
+TEST(AppFrameExports, ThePlotPngIsAFigureAsKinelabPlotDrawsItWithoutTheFramesTooltipOrCursor) {
+  AppState state;
+  state.hooks.show_timings = false;
+  const std::filesystem::path png = std::filesystem::temp_directory_path() / "kinelab-frame-plot.png";
+  std::filesystem::remove(png);
+  {  // the app's frame, gone before kinelab plot's picture makes an ImGui context of its own
+    HeadlessPlatform platform(1280, 720, 1);
+    AppFrame frame(platform, nullptr, state.settings);
+    loadInto(frame, state, "seed-inverse");
+    settle(state);
+    frame.frame(state, 0.0);
+    state.panels.figure.width = 1000;
+    state.panels.figure.height = 400;
+    state.queue(ActionKind::PlotPng, png.string());
+    frame.frame(state, 0.0);
+  }
+  EXPECT_HAS(state.status, "(1000x400)");
+  const Image exported = readPng(png.string());
+  ASSERT_EQ(exported.width, 1000);
+  ASSERT_EQ(exported.height, 400);
+  // kinelab plot's picture of the same figure: the same painter, pixel for pixel.
+  const ClikLog& log = state.open.results->run->log;
+  const Robot& robot = state.open.document->robot;
+  plot::Figure figure = clikFigure(log, robot, tabColumns(PlotTab::Error, log, robot), true);
+  figure.note = runNote(*state.open.results->run);
+  const Image reference = renderPlotPng(figure, plot::fitView(figure), {1000, 400, 1.0f, true});
+  const ImageDifference difference = compareImages(exported, reference, 8);
+  ASSERT_TRUE(difference.same_size);
+  // The time cursor alone would be a few hundred pixels: none may differ.
+  EXPECT_EQ(difference.failing_pixels, 0) << difference.failing_pixels << " pixels differ, worst " << difference.worst
+                                          << " at " << difference.worst_x << ", " << difference.worst_y;
 }
 
 }  // namespace

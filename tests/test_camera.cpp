@@ -99,5 +99,30 @@ TEST(Camera, FramingCanLeaveTheTopOrTheBottomFreeForACaption) {
   }
 }
 
+TEST(Camera, TheWheelZoomsAboutThePointUnderTheCursor) {
+  const std::vector<Eigen::Vector3d> points{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 0.5)};
+  const double aspect = 1.6, height = 500.0;
+  for (ViewKind view : {ViewKind::Orbit, ViewKind::Top}) {
+    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+      const Camera camera = framingCamera(view, projection, points, aspect);
+      const Eigen::Vector2d offset(120.0, -80.0);  // right of and above the centre
+      // The point at the target's depth under the cursor, before and after.
+      const Eigen::Vector2d ndc_offset(2.0 * offset.x() / (aspect * height), -2.0 * offset.y() / height);
+      const Camera zoomed = zoomedAbout(camera, offset, height, 0.5);
+      EXPECT_NEAR(zoomed.distance, camera.distance * 0.5, 1e-12);
+      const CameraPose pose = cameraPose(camera);
+      const double half = camera.distance * std::tan(camera.fov_y / 2.0);
+      const Eigen::Vector3d under =
+          camera.target + half * (ndc_offset.x() * aspect * pose.forward.cross(pose.up) + ndc_offset.y() * pose.up);
+      const Eigen::Vector3d before = ndc(camera, under, aspect), after = ndc(zoomed, under, aspect);
+      // The view and projection matrices are single precision.
+      EXPECT_NEAR(before.x(), ndc_offset.x(), 1e-6);
+      EXPECT_NEAR(after.x(), before.x(), 1e-6) << viewKindName(view);
+      EXPECT_NEAR(after.y(), before.y(), 1e-6) << viewKindName(view);
+      EXPECT_GT((zoomed.target - camera.target).norm(), 0.01) << "the target moved towards the cursor";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace kinelab::test

@@ -69,5 +69,56 @@ TEST_F(Fields, AClickTypesIntoTheFieldAndADragChangesItsValue) {
   EXPECT_FALSE(frame(ImVec2(second.x + 50, second.y), false)) << "a drag does not start typing";
 }
 
+/// A table cell (the D-H table's) typed into and left with Esc: the value is as it was, and the
+/// cell asks for no commit (no recompute, no "edited:" caption); typed and left with Enter, it does.
+TEST_F(Fields, EscOnATableCellCommitsNothingAndEnterCommitsTheValue) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Escape] = 300;
+  io.KeyMap[ImGuiKey_Enter] = 301;
+  double a = 0.5;
+  ImVec2 at;
+  const auto cellFrame = [&](ImVec2 mouse, bool down, int key = -1, const char* text = nullptr) {
+    io.DeltaTime = 1.0f / 60.0f;
+    io.MousePos = mouse;
+    io.MouseDown[0] = down;
+    for (int k : {300, 301}) io.KeysDown[k] = k == key;
+    if (text) io.AddInputCharactersUTF8(text);
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(600, 200));
+    ImGui::Begin("table");
+    bool commit = false;
+    if (ImGui::BeginTable("dh", 1)) {
+      ImGui::TableNextRow();
+      commit = cell("##a", a, 1.0);
+      at = ImVec2((ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) / 2, ImGui::GetItemRectMin().y + 4);
+      ImGui::EndTable();
+    }
+    ImGui::End();
+    ImGui::Render();
+    return commit;
+  };
+  cellFrame(ImVec2(700, 500), false);
+  bool committed = false;
+  // Click, type a "7" into the number, Esc.
+  cellFrame(at, true);
+  cellFrame(at, false);
+  committed |= cellFrame(at, false, -1, "7");
+  EXPECT_NE(a, 0.5) << "the value follows the typing";
+  committed |= cellFrame(at, false, 300);
+  committed |= cellFrame(at, false);
+  committed |= cellFrame(at, false);
+  EXPECT_FALSE(committed) << "Esc left the cell as it was";
+  EXPECT_DOUBLE_EQ(a, 0.5);
+  // Click, type "7", Enter: committed.
+  cellFrame(at, true);
+  cellFrame(at, false);
+  committed |= cellFrame(at, false, -1, "7");
+  committed |= cellFrame(at, false, 301);
+  committed |= cellFrame(at, false);
+  EXPECT_TRUE(committed);
+  EXPECT_NE(a, 0.5) << "the typed digit is in the value";
+}
+
 }  // namespace
 }  // namespace kinelab::test

@@ -158,8 +158,8 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
 }
 
 /// Orbit with the left button (leaving a fixed view for the orbit camera), pan with the right or
-/// middle one, zoom with the wheel.
-void moveCamera(Camera& camera, float height) {
+/// middle one, zoom with the wheel about the point under the cursor (it stays under the cursor).
+void moveCamera(Camera& camera, float x, float y, float width, float height) {
   ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     if (camera.view != ViewKind::Orbit) {
@@ -169,12 +169,16 @@ void moveCamera(Camera& camera, float height) {
     camera.azimuth -= io.MouseDelta.x * 0.01;
     camera.elevation = std::clamp(camera.elevation + io.MouseDelta.y * 0.01, -1.5, 1.5);
   }
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
-    const CameraPose pose = cameraPose(camera);
-    const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
-    camera.target += metres_per_pixel * (-io.MouseDelta.x * pose.forward.cross(pose.up) + io.MouseDelta.y * pose.up);
+  const CameraPose pose = cameraPose(camera);
+  const Eigen::Vector3d right = pose.forward.cross(pose.up);
+  const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2) / height;
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
+    camera.target += metres_per_pixel * (-io.MouseDelta.x * right + io.MouseDelta.y * pose.up);
+  if (io.MouseWheel != 0.0f) {
+    const double distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
+    const Eigen::Vector2d offset(io.MousePos.x - x - width / 2.0, io.MousePos.y - y - height / 2.0);
+    camera = zoomedAbout(camera, offset, height, distance / camera.distance);
   }
-  if (io.MouseWheel != 0.0f) camera.distance = std::clamp(camera.distance * std::pow(0.9, io.MouseWheel), 0.05, 100.0);
 }
 
 /// Keys 1-4 pick the view, space plays, P takes a screenshot, C shows one line of the caption or
@@ -251,7 +255,7 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
   // A click in the view takes the keyboard back from the panels (view keys, space to play).
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
     ImGui::SetWindowFocus(nullptr);
-  if (mouse_here && !dragging) moveCamera(state.view.camera, height);
+  if (mouse_here && !dragging) moveCamera(state.view.camera, x, y, width, height);
   handleKeys(state);
 }
 
@@ -361,20 +365,16 @@ void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
   ImGui::PopStyleVar();
 }
 
-Image AppFrame::screenshot(const AppState& state, ActionKind kind) const {
+Image AppFrame::screenshot(ActionKind kind) const {
   if (kind == ActionKind::ViewScreenshot)
     return cropped(capture(), view_pixels_[0], view_pixels_[1], view_pixels_[2], view_pixels_[3]);
-  if (kind != ActionKind::PlotScreenshot) return capture();
-  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;  // window px to framebuffer px
-  const std::array<float, 4>& box = state.panels.plot_box;
-  return cropped(capture(), static_cast<int>(box[0] * scale.x), static_cast<int>(box[1] * scale.y),
-                 static_cast<int>((box[2] - box[0]) * scale.x), static_cast<int>((box[3] - box[1]) * scale.y));
+  return capture();
 }
 
 void AppFrame::writeFrameExports(AppState& state) {
   for (auto it = state.pending.begin(); it != state.pending.end();) {
     const ActionKind kind = it->kind;
-    if (kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv) {
+    if (kind == ActionKind::PlotPng || kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv) {
       writePlotExport(state, kind, it->text);
       it = state.pending.erase(it);
       continue;
@@ -384,12 +384,9 @@ void AppFrame::writeFrameExports(AppState& state) {
       continue;
     }
     try {
-      writePng(screenshot(state, kind), it->text);
-      state.say(std::string("wrote ") +
-                (kind == ActionKind::Screenshot       ? "a screenshot"
-                 : kind == ActionKind::ViewScreenshot ? "the 3-D view"
-                                                      : "the plot") +
-                " to " + it->text);
+      writePng(screenshot(kind), it->text);
+      state.say(std::string("wrote ") + (kind == ActionKind::Screenshot ? "a screenshot" : "the 3-D view") + " to " +
+                it->text);
     } catch (const std::exception& e) {
       state.say(e.what(), Severity::Error);
     }

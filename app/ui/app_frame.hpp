@@ -59,8 +59,8 @@ class AppFrame {
   void drawStatusLine(AppState& state, const PaneBox& box);
   /// The actions that need this frame's pixels or its font: screenshots and plot exports.
   void writeFrameExports(AppState& state);
-  /// This frame's picture: the window, or the 3-D view or the plot shown, cropped from it.
-  Image screenshot(const AppState& state, ActionKind kind) const;
+  /// This frame's picture: the window, or the 3-D view cropped from it.
+  Image screenshot(ActionKind kind) const;
   ViewKey drawn_;
   /// A frame whose view an edit or the camera changed (every frame of a drag) draws it without
   /// multisampling and with a preview of the workspace cloud, which is half a frame's cost on a

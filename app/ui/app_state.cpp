@@ -122,13 +122,16 @@ void changeDocument(AppState& state, const Action& action) {
   SceneDocument next = current;
   if (action.parts & kRobotPart) {
     // A refused draft is shown next to the table with its row marked; the last good robot stays.
+    // The status line says so in red too: the table may be scrolled or folded away.
     try {
       next.robot = robotFromDraft(state.open.draft.robot, current.robot);
     } catch (const RobotError& e) {
       state.open.draft_fault = {e.what(), e.part(), e.index()};
+      state.say(std::string("edit refused (the last good robot stays): ") + e.what(), Severity::Error);
       return;
     } catch (const std::exception& e) {
       state.open.draft_fault = {e.what()};
+      state.say(std::string("edit refused (the last good robot stays): ") + e.what(), Severity::Error);
       return;
     }
     state.open.draft_fault = {};
@@ -236,7 +239,7 @@ void apply(AppState& state, const Action& action, double aspect) {
     }
     case ActionKind::Screenshot:
     case ActionKind::ViewScreenshot:
-    case ActionKind::PlotScreenshot:
+    case ActionKind::PlotPng:
     case ActionKind::PlotSvg:
     case ActionKind::PlotCsv: return;  // left queued by applyPending for the frame code (isFrameExport)
     case ActionKind::ExportLog: exportLog(state, action.text); return;

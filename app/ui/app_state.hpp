@@ -71,8 +71,8 @@ enum class ActionKind {
   Redo,
   Screenshot,      ///< text: the PNG path (the whole window)
   ViewScreenshot,  ///< text: the PNG path (the 3-D view alone)
-  PlotScreenshot,  ///< text: the PNG path (the plot shown, alone)
-  PlotSvg,         ///< text: the SVG path (the plot shown, its hidden series off, its zoom)
+  PlotPng,         ///< text: the PNG path (the plot shown as a figure: PanelState::figure, no tooltip)
+  PlotSvg,         ///< text: the SVG path (the same figure: its hidden series off, its zoom)
   PlotCsv,         ///< text: the CSV path (the plot's shown series over its shown time)
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
@@ -85,7 +85,7 @@ enum class ActionKind {
 /// The actions the frame code writes at the end of a frame, from that frame's pixels or with its
 /// font (screenshots, the plot as SVG or CSV): applyPending leaves them queued for it.
 inline constexpr bool isFrameExport(ActionKind kind) {
-  return kind == ActionKind::Screenshot || kind == ActionKind::ViewScreenshot || kind == ActionKind::PlotScreenshot ||
+  return kind == ActionKind::Screenshot || kind == ActionKind::ViewScreenshot || kind == ActionKind::PlotPng ||
          kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv;
 }
 
@@ -138,7 +138,12 @@ struct PanelState {
   std::optional<ClikLog> comparison;  ///< a kept run drawn under the current one in the plots
   std::string comparison_label;
   PlotTab plot_tab = PlotTab::Error;
-  std::array<float, 4> plot_box{0, 0, 0, 0};      ///< where the shown plot was drawn: x0, y0, x1, y1 window px
+  /// The plot exported as a figure (PNG, SVG): its size (that of `kinelab plot`), and whether it
+  /// shows the time cursor.
+  struct FigureExport {
+    int width = 1280, height = 480;
+    bool cursor = false;
+  } figure;
   std::map<PlotTab, PlotInteraction> plot_views;  ///< each tab's zoom and hidden series
   /// The tabs' figures, made once per results (a figure copies its columns out of the log).
   struct PlotFigures {

@@ -46,24 +46,44 @@ float contentScaleOf(GLFWwindow* window) {
 #endif
 }
 
-/// ImGui 1.86 samples the mouse once a frame: two presses within one slow frame (a software
-/// rasteriser drawing 1080p) are one press to it, and the double-click is lost. The presses are
-/// timed here as GLFW reports them, and a double-click is handed to the frame that sees the second.
-struct DoubleClickCounter {
-  double last_press = -1.0;  ///< s, glfwGetTime
-  bool pending = false;
+/// ImGui 1.86 samples the left button once a frame: a release and a new press within one slow
+/// frame (a software rasteriser drawing 1080p) look to it like a button held down, and the second
+/// click of a double-click is lost. The presses and releases are taken here as GLFW reports
+/// them: such a frame shows the release, the next one the press, and a double-click timed by
+/// GLFW is handed to the frame that shows its second press.
+struct LeftButtonEvents {
+  int releases = 0;           ///< since the last frame
+  double last_press = -1.0;   ///< s, glfwGetTime
+  bool double_click = false;  ///< the last press was the second of a double-click
+  bool press_deferred = false;
+  bool was_down = false;  ///< as the last frame showed it
 };
-DoubleClickCounter double_clicks;  // GLFW calls back on the UI thread, in glfwPollEvents
+LeftButtonEvents left_button;  // GLFW calls back on the UI thread, in glfwPollEvents
 
-void countPresses(GLFWwindow*, int button, int action, int) {
-  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
-  const double now = glfwGetTime();
-  if (double_clicks.last_press >= 0.0 && now - double_clicks.last_press <= ImGui::GetIO().MouseDoubleClickTime) {
-    double_clicks.pending = true;
-    double_clicks.last_press = -1.0;  // a third press starts a new pair
-  } else {
-    double_clicks.last_press = now;
+void takeButtonEvent(GLFWwindow*, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  if (action == GLFW_RELEASE) {
+    ++left_button.releases;
+    return;
   }
+  const double now = glfwGetTime();
+  left_button.double_click =
+      left_button.last_press >= 0.0 && now - left_button.last_press <= ImGui::GetIO().MouseDoubleClickTime;
+  left_button.last_press = left_button.double_click ? -1.0 : now;  // a third press starts a new pair
+}
+
+/// The left button as this frame shows it, after the backend read GLFW's.
+void trickleLeftButton(ImGuiIO& io) {
+  bool& down = io.MouseDown[ImGuiMouseButton_Left];
+  if (left_button.press_deferred) {
+    down = true;
+    left_button.press_deferred = false;
+  } else if (left_button.was_down && left_button.releases > 0 && down) {
+    down = false;  // released and pressed again since the last frame: the release now, the press next
+    left_button.press_deferred = true;
+  }
+  left_button.was_down = down;
+  left_button.releases = 0;
 }
 
 }  // namespace
@@ -81,7 +101,7 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is ours, laid out every frame; settings live in settings.ini
   // Installed first: ImGui's backend calls it from its own callback.
-  if (window) glfwSetMouseButtonCallback(window, countPresses);
+  if (window) glfwSetMouseButtonCallback(window, takeButtonEvent);
   if (window && !ImGui_ImplGlfw_InitForOpenGL(window, true))
     throw std::runtime_error("ImGui: GLFW backend failed to start");
   if (!ImGui_ImplOpenGL3_Init(kPlatformGlFlavour == GlFlavour::Es30 ? "#version 300 es" : "#version 330 core"))
@@ -147,11 +167,13 @@ void ImGuiLayer::newFrame(int width, int height, double dt) {
     io.DeltaTime = static_cast<float>(dt > 0.0 ? dt : 1.0 / 60.0);
   } else {
     ImGui_ImplGlfw_NewFrame();
+    trickleLeftButton(ImGui::GetIO());
   }
   ImGui::NewFrame();
-  if (double_clicks.pending && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+  if (left_button.double_click && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     ImGui::GetIO().MouseDoubleClicked[ImGuiMouseButton_Left] = true;
-  double_clicks.pending = false;
+    left_button.double_click = false;
+  }
 }
 
 void ImGuiLayer::render() {

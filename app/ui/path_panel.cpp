@@ -23,7 +23,13 @@ namespace {
 // The kind combo's order and labels (SegmentKind's own order differs).
 constexpr SegmentKind kKinds[] = {SegmentKind::Line, SegmentKind::ThreePointArc, SegmentKind::CentreArc,
                                   SegmentKind::Semicircle, SegmentKind::Circle};
-constexpr const char* kKindLabels = "line\0arc through 3 points\0centre arc\0semicircle\0full circle\0";
+// Short enough for the kind column of a narrow panel at a large UI scale.
+constexpr const char* kKindLabels =
+    "line\0"
+    "3-point arc\0"
+    "centre arc\0"
+    "semicircle\0"
+    "full circle\0";
 
 int kindIndex(SegmentKind kind) {
   for (int k = 0; k < 5; ++k)

@@ -19,6 +19,11 @@ struct PlotStillRequest {
 /// Throws EglError when there is no EGL device.
 Image renderPlotPng(const plot::Figure& figure, const plot::View& view, const PlotStillRequest& request);
 
+/// The same picture drawn offscreen in the current GL context with the current ImGui context's
+/// font (the app's, at its UI scale; the font texture must be uploaded): the app's plot export,
+/// which no tooltip, window or cursor of the frame can get into.
+Image drawPlotOffscreen(const plot::Figure& figure, const plot::View& view, const PlotStillRequest& request);
+
 /// The same plot as an SVG document; no GL (text measured from the font file with the glyph atlas).
 std::string plotSvg(const plot::Figure& figure, const plot::View& view, const PlotStillRequest& request);
 

@@ -7,6 +7,7 @@
 
 #include "atomic_file.hpp"
 #include "panels.hpp"
+#include "plot_still.hpp"
 #include "plot_widget.hpp"
 #include "svg_writer.hpp"
 #include "widgets.hpp"
@@ -91,7 +92,7 @@ void plotToolbar(AppState& state, PlotTab tab, const plot::Figure& figure) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("fit the data after t = %.3g s, the start-up transient", transientEnd(*state.open.results));
   ImGui::SameLine();
-  if (ImGui::Button("PNG")) state.queue(ActionKind::PlotScreenshot, plotExportPath(state, tab, ".png"));
+  if (ImGui::Button("PNG")) state.queue(ActionKind::PlotPng, plotExportPath(state, tab, ".png"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("save this plot as %s", plotExportPath(state, tab, ".png").c_str());
   ImGui::SameLine();
   if (ImGui::Button("SVG")) state.queue(ActionKind::PlotSvg, plotExportPath(state, tab, ".svg"));
@@ -166,8 +167,6 @@ void transportAndPlots(AppState& state) {
     const std::optional<double> time =
         plotWidget(name, figure, state.panels.plot_views[tab], size, state.settings.light_theme);
     markItem(state, std::string("plot ") + name);
-    state.panels.plot_box = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectMax().x,
-                             ImGui::GetItemRectMax().y};
     if (state.hooks.record_places)
       for (const auto& [series, box] : state.panels.plot_views[tab].legend)
         state.hooks.places["legend " + series] = {box.x0, box.y0, box.x1, box.y1};
@@ -186,16 +185,24 @@ void writePlotExport(AppState& state, ActionKind kind, const std::string& path) 
     return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
   const PlotTab tab = state.panels.plot_tab;
   const PlotInteraction& interaction = state.panels.plot_views[tab];
-  const plot::Figure figure = withHiddenSeries(tabFigure(state, tab), interaction);
+  plot::Figure figure = withHiddenSeries(tabFigure(state, tab), interaction);
+  if (!state.panels.figure.cursor) figure.cursor = -1.0;
   const plot::View view = shownView(figure, interaction);
+  const PlotStillRequest still{state.panels.figure.width, state.panels.figure.height, state.settings.ui_scale,
+                               state.settings.light_theme};
   try {
-    writeFileAtomically(path, [&](std::ostream& out) {
-      if (kind == ActionKind::PlotCsv) return writeCsv(figure, view, out);
-      const plot::Picture picture = layoutPlot(figure, view, interaction.size.x, interaction.size.y, imguiTextMetrics(),
-                                               plotTheme(state.settings.light_theme));
-      out << plot::toSvg(picture, ImGui::GetFontSize());
-    });
-    state.say("wrote " + path);
+    if (kind == ActionKind::PlotPng) {
+      writePng(drawPlotOffscreen(figure, view, still), path);
+    } else {
+      writeFileAtomically(path, [&](std::ostream& out) {
+        if (kind == ActionKind::PlotCsv) return writeCsv(figure, view, out);
+        out << plotSvg(figure, view, still);
+      });
+    }
+    state.say("wrote " + path +
+              (kind == ActionKind::PlotCsv
+                   ? ""
+                   : " (" + std::to_string(still.width) + "x" + std::to_string(still.height) + ")"));
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);
   }

@@ -320,7 +320,10 @@ void derivedTableView(AppState& state) {
   markItem(state, "derived table");
   derivedRows(table.derived->robot);
   if (ImGui::TreeNode("choices", "free choices (%zu)", table.derived->choices.size())) {
-    for (const std::string& choice : table.derived->choices) ImGui::BulletText("%s", choice.c_str());
+    for (const std::string& choice : table.derived->choices) {  // wrapped at the panel's edge
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s", choice.c_str());
+    }
     ImGui::TreePop();
   }
   if (ImGui::Button("use this table")) {

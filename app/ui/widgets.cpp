@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -15,11 +16,16 @@
 namespace kinelab {
 
 bool cell(const char* id, double& value, double scale) {
+  // The value when the typing began: Esc puts it back, and a cell left as it was commits nothing
+  // (no recompute, no "edited:" caption, no undo step).
+  static double at_start = 0.0;
   ImGui::TableNextColumn();
   double shown = value * scale;
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputDouble(id, &shown, 0.0, 0.0, "%.4g")) value = shown / scale;
-  return ImGui::IsItemDeactivatedAfterEdit();
+  // Six significant digits: a UR5's 0.39225 m is shown as it is, not as 0.3922.
+  if (ImGui::InputDouble(id, &shown, 0.0, 0.0, "%.6g")) value = shown / scale;
+  if (ImGui::IsItemActivated()) at_start = value;
+  return ImGui::IsItemDeactivatedAfterEdit() && value != at_start;
 }
 
 ImVec4 severityColour(Severity severity, bool light_theme) {
@@ -71,9 +77,9 @@ bool poseEditor(const char* label, Eigen::Isometry3d& pose) {
   const EulerAngles rpy = rpyFromRotation(pose.linear());
   double a[3] = {rpy.first * kDegreesPerRadian, rpy.second * kDegreesPerRadian, rpy.third * kDegreesPerRadian};
   ImGui::Text("%s", label);
-  bool edited = ImGui::InputScalarN("xyz m", ImGuiDataType_Double, t, 3, nullptr, nullptr, "%.4g");
+  bool edited = ImGui::InputScalarN("xyz m", ImGuiDataType_Double, t, 3, nullptr, nullptr, "%.6g");
   bool ended = ImGui::IsItemDeactivatedAfterEdit();
-  edited |= ImGui::InputScalarN("rpy deg", ImGuiDataType_Double, a, 3, nullptr, nullptr, "%.4g");
+  edited |= ImGui::InputScalarN("rpy deg", ImGuiDataType_Double, a, 3, nullptr, nullptr, "%.6g");
   ended |= ImGui::IsItemDeactivatedAfterEdit();
   if (edited) {
     pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
@@ -115,6 +121,8 @@ bool numberFields(const char* label, double* values, int count, float speed, con
   const float each =
       std::max(1.0f, (ImGui::CalcItemWidth() - spacing * static_cast<float>(count - 1)) / static_cast<float>(count));
   const ImGuiSliderFlags flags = lowest || highest ? ImGuiSliderFlags_AlwaysClamp : ImGuiSliderFlags_None;
+  const char* dot = std::strchr(format, '.');  // "%.3f": 3 decimals shown
+  const int decimals = dot ? std::atoi(dot + 1) : 6;
   bool changed = false;
   ImGui::BeginGroup();
   ImGui::PushID(label);
@@ -124,7 +132,11 @@ bool numberFields(const char* label, double* values, int count, float speed, con
     const ImGuiID id = ImGui::GetID("##number");
     click_to_type.before(id);
     ImGui::SetNextItemWidth(each);
-    changed |= ImGui::DragScalar("##number", ImGuiDataType_Double, &values[k], speed, lowest, highest, format, flags);
+    double shown = withoutNegativeZero(values[k], decimals);  // no "-0.000": the kept value changes only when edited
+    if (ImGui::DragScalar("##number", ImGuiDataType_Double, &shown, speed, lowest, highest, format, flags)) {
+      values[k] = shown;
+      changed = true;
+    }
     click_to_type.after(id);
     ImGui::PopID();
   }

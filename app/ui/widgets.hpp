@@ -11,9 +11,10 @@
 
 namespace kinelab {
 
-/// A table cell editing `value` (SI) shown times `scale` (e.g. degrees). The value follows the
-/// typing; true once the typing ends (Enter, Tab or a click elsewhere), so that a half-typed
-/// number ("1" of "100") never becomes the robot.
+/// A table cell editing `value` (SI) shown times `scale` (e.g. degrees), with six significant
+/// digits. The value follows the typing; true once the typing ends (Enter, Tab or a click
+/// elsewhere) with a value other than the one it began with, so that a half-typed number ("1" of
+/// "100") never becomes the robot and Esc (which puts the value back) commits nothing.
 bool cell(const char* id, double& value, double scale);
 
 /// The text colour of a status of this severity on the light or the dark theme (info: the text colour).

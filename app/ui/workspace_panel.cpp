@@ -3,6 +3,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
+
 #include "frame_scene.hpp"
 #include "number_range.hpp"
 #include "panels.hpp"
@@ -12,6 +14,22 @@ namespace kinelab {
 namespace {
 
 /// Where exports go (a typed folder, shown in full, and a stem) and the buttons that write them.
+/// The plots' PNG and SVG figure: its size (each side held to an image's range) and its time cursor.
+void figureSize(PanelState::FigureExport& figure) {
+  int size[2] = {figure.width, figure.height};
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+  if (ImGui::InputInt2("plot figure px", size)) {
+    const auto side = [](int px) {
+      return std::clamp(px, static_cast<int>(ranges::kImageSide.lowest), static_cast<int>(ranges::kImageSide.highest));
+    };
+    figure.width = side(size[0]);
+    figure.height = side(size[1]);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the size of the plot's PNG and SVG (kinelab plot's: 1280 x 480)");
+  sameLineIfFits(checkboxWidth("time cursor"));
+  ImGui::Checkbox("time cursor", &figure.cursor);
+}
+
 void exportsRow(AppState& state) {
   ImGui::InputTextWithHint("export folder", "the working directory", &state.panels.exports.folder);
   ImGui::InputText("file stem", &state.panels.exports.stem);
@@ -32,6 +50,7 @@ void exportsRow(AppState& state) {
   sameLineIfFits(buttonWidth("workspace PLY"));
   if (ImGui::Button("workspace PLY"))
     state.queue(ActionKind::ExportCloud, exportPath(state.panels.exports, "workspace", ".ply"));
+  figureSize(state.panels.figure);
 }
 
 }  // namespace

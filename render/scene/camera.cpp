@@ -76,6 +76,18 @@ Eigen::Matrix4f projectionMatrix(const Camera& camera, double aspect, double sce
   return p.cast<float>();
 }
 
+Camera zoomedAbout(Camera camera, const Eigen::Vector2d& offset, double view_height, double factor) {
+  const CameraPose pose = cameraPose(camera);
+  const double metres_per_pixel = 2.0 * camera.distance * std::tan(camera.fov_y / 2.0) / view_height;
+  // The point at the target's depth under the offset: perspective and orthographic views alike
+  // show the target's plane at distance x tan(fov / 2) per half height.
+  const Eigen::Vector3d under =
+      camera.target + metres_per_pixel * (offset.x() * pose.forward.cross(pose.up) - offset.y() * pose.up);
+  camera.target = under + (camera.target - under) * factor;
+  camera.distance *= factor;
+  return camera;
+}
+
 Camera framingCamera(ViewKind view, Projection projection, const std::vector<Eigen::Vector3d>& points, double aspect,
                      double top_reserve, double bottom_reserve) {
   Camera camera;

@@ -39,6 +39,11 @@ Eigen::Matrix4f viewMatrix(const Camera& camera);
 /// from the distance and `scene_radius` so the whole scene fits the depth range.
 Eigen::Matrix4f projectionMatrix(const Camera& camera, double aspect, double scene_radius);
 
+/// `camera` moved `factor` times as far from its target (the wheel's zoom) about the point that
+/// shows `offset` px from the view's centre (x right, y down) in a view `view_height` px high:
+/// that point stays where it shows.
+Camera zoomedAbout(Camera camera, const Eigen::Vector2d& offset, double view_height, double factor);
+
 /// A camera of this kind that frames `points` (with a margin) at the viewport's aspect, looking at
 /// the centre of their box, leaving the top `top_reserve` and the bottom `bottom_reserve` of the
 /// screen's height free (for a caption). Orbit views look from azimuth 35 deg, elevation 25 deg.
