@@ -607,14 +607,22 @@ TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {
   ASSERT_EQ(state.open.document->robot.name(), "ur5-like") << state.status;
   EXPECT_EQ(state.panels.file_box, dataFile("ur5-like.urdf"));
   ASSERT_TRUE(state.open.results->derived_table) << "the results derive the table of a robot without one";
-  const std::optional<DerivedTable> table = *state.open.results->derived_table;
-  ASSERT_TRUE(table && table->derived) << (table ? table->error : "no table");
-  EXPECT_EQ(table->origin, "derived from URDF");
-  EXPECT_LT(table->difference.position, 1e-12);
-  EXPECT_LT(table->difference.rotation, 1e-12);
-  EXPECT_EQ(table->difference.samples, 1000);
+  const DerivedTable& derived = *state.open.results->derived_table;
+  EXPECT_EQ(derived.origin, "derived from URDF");
+  // Both sign rules: a >= 0 with 180 deg offsets, and UR's datasheet table (a2 = -0.425 m, no offsets).
+  for (const auto& [rule, name] : kDhSignRuleNames.entries) {
+    const DerivedTable::ByRule& table = derived[rule];
+    ASSERT_TRUE(table.derived) << name << ": " << table.error;
+    EXPECT_LT(table.difference.position, 1e-12) << name;
+    EXPECT_LT(table.difference.rotation, 1e-12) << name;
+    EXPECT_EQ(table.difference.samples, 1000);
+  }
+  EXPECT_NEAR(derived[DhSignRule::PositiveA].derived->robot.dh()->rows[1].a, 0.425, 1e-12);
+  EXPECT_NEAR(derived[DhSignRule::ZeroOffsets].derived->robot.dh()->rows[1].a, -0.425, 1e-12);
+  EXPECT_NEAR(derived[DhSignRule::ZeroOffsets].derived->robot.dh()->rows[1].theta, 0.0, 1e-12);
+  const DerivedTable::ByRule& table = derived[DhSignRule::PositiveA];
   // "use this table": the robot becomes its D-H description, with the same FK; undo goes back.
-  state.open.draft.robot = draftOf(table->derived->robot);
+  state.open.draft.robot = draftOf(table.derived->robot);
   state.queueChange(kRobotPart, "D-H table derived");
   applySettled(state);
   ASSERT_TRUE(state.open.document->robot.dh().has_value()) << state.open.draft_fault.message;

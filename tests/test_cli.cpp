@@ -155,6 +155,17 @@ TEST(Cli, ConvertWritesADerivedTableAndAUrdfThatReadBackWithTheSameFk) {
       EXPECT_NEAR(a[r][k], b[r][k], 1e-10) << r << ", " << k;
       EXPECT_NEAR(a[r][k], c[r][k], 1e-10) << r << ", " << k;
     }
+  // The datasheet rule: UR's own table, no offsets (the file's rows read a, alpha, d, theta).
+  const CliRun datasheet = runKinelab(std::string("convert ") + KINELAB_TEST_DATA + "/ur5-like.urdf -o " + folder +
+                                      "/ur5-datasheet.yaml --dh-rule zero-offsets");
+  ASSERT_EQ(datasheet.status, 0) << datasheet.out;
+  EXPECT_TRUE(contains(datasheet.out, "keeps theta_i's offset at 0")) << datasheet.out;
+  const auto q = [](const CliRun& run) { return jsonOf(run)["pose"].get<std::vector<std::vector<double>>>(); };
+  const auto d = q(runKinelab("fk " + folder + "/ur5-datasheet.yaml 10 20 30 40 50 60 --deg --json"));
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(a[r][k], d[r][k], 1e-10) << r << ", " << k;
+  EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.yaml --dh-rule zero-offsets").status, 2)
+      << "the seed has a table of its own: nothing is derived";
   EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.urdf --dh standard").status, 2);
   EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.txt").status, 2);
   EXPECT_EQ(runKinelab("convert seed-scara -o " + folder + "/x.yaml --as ets --dh standard").status, 2);

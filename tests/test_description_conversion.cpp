@@ -6,6 +6,7 @@
 
 #include "angles.hpp"
 #include "description_conversion.hpp"
+#include "fk_comparison.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_comparison.hpp"
 #include "robot_library.hpp"
@@ -62,6 +63,27 @@ TEST(DescriptionConversion, TheUr5UrdfGivesBackItsPublishedTable) {
   ASSERT_EQ(derived.choices.size(), 7u);
   EXPECT_EQ(derived.choices[1], "row 1: axes 1 and 2 meet: x1 = z0 x z1");
   EXPECT_EQ(derived.choices[2], "row 2: axes 2 and 3 are parallel: x2 is their common normal through O1 (d2 = 0)");
+}
+
+TEST(DescriptionConversion, TheZeroOffsetRuleGivesUrsPublishedTableFromTheUr5Urdf) {
+  // UR's datasheet: d = (0.089159, 0, 0, 0.10915, 0.09465, 0.0823), a = (0, -0.425, -0.39225, 0, 0, 0),
+  // alpha = (90, 0, 0, 90, -90, 0) deg, every theta offset 0.
+  const Robot urdf = loadRobot(dataFile("ur5-like.urdf"));
+  const DerivedRobot derived = derivedDhRobot(urdf, DhConvention::Standard, DhSignRule::ZeroOffsets);
+  const double d[6] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823}, a[6] = {0, -0.425, -0.39225, 0, 0, 0};
+  const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  const std::vector<DhRow>& rows = derived.robot.dh()->rows;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(rows[i].d, d[i], 1e-12) << "row " << i + 1;
+    EXPECT_NEAR(rows[i].a, a[i], 1e-12) << "row " << i + 1;
+    EXPECT_NEAR(rows[i].alpha, alpha[i], 1e-12) << "row " << i + 1;
+    EXPECT_NEAR(rows[i].theta, 0.0, 1e-12) << "row " << i + 1;
+  }
+  EXPECT_NE(derived.choices.back().find("keeps theta_i's offset at 0"), std::string::npos) << derived.choices.back();
+  // The same robot: the tool agrees with the URDF's everywhere.
+  const FkDifference difference = largestFkDifference(urdf, derived.robot, 200, 3);
+  EXPECT_LT(difference.position, 1e-12);
+  EXPECT_LT(difference.rotation, 1e-12);
 }
 
 TEST(DescriptionConversion, ParallelAxesTakeTheNormalThroughThePreviousOrigin) {

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "command_line.hpp"
+#include "description_conversion.hpp"
 #include "robot.hpp"
 
 namespace kinelab {
@@ -18,6 +19,7 @@ struct ConvertRequest {
   bool urdf = false;  ///< write URDF (else a robot file in `kind`)
   DescriptionKind kind = DescriptionKind::DenavitHartenberg;
   DhConvention convention = DhConvention::Standard;
+  DhSignRule rule = DhSignRule::PositiveA;  ///< a derived table's x directions (--dh-rule)
 };
 ConvertRequest parseConvertRequest(const CommandLine& line);
 int runConvert(const CommandLine& line, std::ostream& out);

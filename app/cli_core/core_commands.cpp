@@ -10,8 +10,8 @@
 namespace kinelab {
 
 const std::vector<std::string>& coreValuedOptions() {
-  static const std::vector<std::string> names =
-      withUrdfOptions({"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as"});
+  static const std::vector<std::string> names = withUrdfOptions(
+      {"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as", "dh-rule"});
   return names;
 }
 

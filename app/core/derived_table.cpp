@@ -11,12 +11,15 @@ std::optional<DerivedTable> deriveTable(const Robot& robot) {
   table.origin = robot.source().starts_with("URDF ")          ? "derived from URDF"
                  : robot.primary() == DescriptionKind::Screws ? "derived from the screw axes"
                                                               : "derived from the elementary transforms";
-  try {
-    table.derived = derivedDhRobot(robot, DhConvention::Standard);
-    table.difference = largestFkDifference(robot, table.derived->robot);
-  } catch (const std::invalid_argument& e) {  // a derived number outside its range (a far common normal)
-    table.derived.reset();
-    table.error = e.what();
+  for (const auto& [rule, name] : kDhSignRuleNames.entries) {
+    DerivedTable::ByRule& by = table.by_rule[kDhSignRuleNames.index(rule)];
+    try {
+      by.derived = derivedDhRobot(robot, DhConvention::Standard, rule);
+      by.difference = largestFkDifference(robot, by.derived->robot);
+    } catch (const std::invalid_argument& e) {  // a derived number outside its range (a far common normal)
+      by.derived.reset();
+      by.error = e.what();
+    }
   }
   return table;
 }

@@ -161,6 +161,7 @@ struct PanelState {
   std::optional<DragHandle> dragged;
   Eigen::Vector3d typed_waypoint = Eigen::Vector3d::Zero();  ///< the Path panel's "add this point" field
   bool keys_shown = false;                                   ///< the keys overlay (F1, ?)
+  DhSignRule dh_sign_rule = DhSignRule::PositiveA;           ///< which derived D-H table the Robot panel shows
 };
 
 /// What the tests that drive the app from outside ask of it, and nothing else does.

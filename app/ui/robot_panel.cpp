@@ -307,16 +307,28 @@ void derivedTableView(AppState& state) {
   if (!state.open.results || !state.open.results->derived_table) return;
   if (state.open.results->document->stamps.robot != state.open.document->stamps.robot)
     return ImGui::TextDisabled("deriving the D-H table...");
-  const DerivedTable& table = *state.open.results->derived_table;
   if (!ImGui::TreeNodeEx("D-H table (derived)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  // The sign rule: the textbook's a >= 0, or the datasheets' zero offsets (UR's published table).
+  DhSignRule& rule = state.panels.dh_sign_rule;
+  if (ImGui::RadioButton("a >= 0", rule == DhSignRule::PositiveA)) rule = DhSignRule::PositiveA;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("each x from axis i to axis i+1: no a is negative, a turned x is a 180 deg offset");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("zero offsets (datasheets)", rule == DhSignRule::ZeroOffsets)) rule = DhSignRule::ZeroOffsets;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("each x the way that keeps theta's offset at 0; a may be negative (UR's tables)");
+  const DerivedTable::ByRule& table = (*state.open.results->derived_table)[rule];
   if (!table.derived) {
     ImGui::TextWrapped("no D-H table: %s", table.error.c_str());
     ImGui::TreePop();
     return;
   }
   ImGui::TextWrapped(
-      "%s by common normals (standard); largest FK difference from the robot: %.2g m, %.2g rad over %d configurations",
-      table.origin.c_str(), table.difference.position, table.difference.rotation, table.difference.samples);
+      "%s by common normals (standard, %s); largest FK difference from the robot: %.2g m, %.2g rad over %d "
+      "configurations",
+      state.open.results->derived_table->origin.c_str(),
+      rule == DhSignRule::PositiveA ? "every a >= 0" : "theta offsets 0 where the zero pose allows",
+      table.difference.position, table.difference.rotation, table.difference.samples);
   markItem(state, "derived table");
   derivedRows(table.derived->robot);
   if (ImGui::TreeNode("choices", "free choices (%zu)", table.derived->choices.size())) {

@@ -96,7 +96,7 @@ Eigen::Isometry3d frame(const Eigen::Vector3d& o, const Eigen::Vector3d& x, cons
 /// Builds the D-H frames one axis pair at a time, noting the free choices.
 class CommonNormals {
  public:
-  explicit CommonNormals(const Robot& robot) : robot_(robot), axes_(homeAxes(robot, flange_)) {}
+  CommonNormals(const Robot& robot, DhSignRule rule) : robot_(robot), rule_(rule), axes_(homeAxes(robot, flange_)) {}
 
   DerivedRobot derive();
 
@@ -106,8 +106,14 @@ class CommonNormals {
   Eigen::Isometry3d lastFrame(const Eigen::Isometry3d& previous);
   static DhRow row(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& next);
   void note(const std::string& text) { choices_.push_back(text); }
+  /// Frame i's x along `x` or against it, as the sign rule says: against it when that keeps
+  /// theta_i nearer 0 (x_{i-1} . x < 0), for ZeroOffsets.
+  Eigen::Vector3d signed_x(const Eigen::Vector3d& x, const Eigen::Isometry3d& previous) const {
+    return rule_ == DhSignRule::ZeroOffsets && previous.linear().col(0).dot(x) < -kGeometric ? Eigen::Vector3d(-x) : x;
+  }
 
   const Robot& robot_;
+  DhSignRule rule_;
   Eigen::Isometry3d flange_;
   std::vector<Line> axes_;
   std::vector<std::string> choices_;
@@ -149,11 +155,13 @@ Eigen::Isometry3d CommonNormals::nextFrame(std::size_t i, const Eigen::Isometry3
     if (cross.norm() <= kGeometric)
       note(rows + " are parallel: x" + std::to_string(i) + " is their common normal through O" + std::to_string(i - 1) +
            " (d" + std::to_string(i) + " = 0)");
-    return frame(foot_b, normal.normalized(), b.direction);
+    return frame(foot_b, signed_x(normal.normalized(), previous), b.direction);
   }
   if (cross.norm() > kGeometric) {
-    note(rows + " meet: x" + std::to_string(i) + " = z" + std::to_string(i - 1) + " x z" + std::to_string(i));
-    return frame(foot_b, cross.normalized(), b.direction);
+    const Eigen::Vector3d x = signed_x(cross.normalized(), previous);
+    note(rows + " meet: x" + std::to_string(i) + " = " + (x.dot(cross) < 0.0 ? "-" : "") + "z" + std::to_string(i - 1) +
+         " x z" + std::to_string(i));
+    return frame(foot_b, x, b.direction);
   }
   note(rows + " coincide: x" + std::to_string(i) + " = x" + std::to_string(i - 1) + " at q = 0");
   return frame(foot_b, *perpendicularPart(previous.linear().col(0), b.direction), b.direction);
@@ -164,9 +172,11 @@ Eigen::Isometry3d CommonNormals::lastFrame(const Eigen::Isometry3d& previous) {
   const Eigen::Vector3d z = previous.linear().col(2), o = previous.translation(), f = flange_.translation();
   const std::string n = std::to_string(axes_.size());
   if (const std::optional<Eigen::Vector3d> away = perpendicularPart(f - o, z)) {
-    note("frame " + n + ": z" + n + " along axis " + n + ", its origin the flange's, x" + n + " from axis " + n +
-         " to the flange; the tool takes the rest");
-    return frame(f, *away, z);
+    const Eigen::Vector3d x = signed_x(*away, previous);
+    note("frame " + n + ": z" + n + " along axis " + n + ", its origin the flange's, x" + n +
+         (x.dot(*away) < 0.0 ? " from the flange to axis " + n : " from axis " + n + " to the flange") +
+         "; the tool takes the rest");
+    return frame(f, x, z);
   }
   std::optional<Eigen::Vector3d> x = perpendicularPart(flange_.linear().col(0), z);
   if (!x) x = previous.linear().col(0);
@@ -208,8 +218,12 @@ DerivedRobot CommonNormals::derive() {
 
 }  // namespace
 
-DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention) {
-  DerivedRobot derived = CommonNormals(robot).derive();
+DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention, DhSignRule rule) {
+  DerivedRobot derived = CommonNormals(robot, rule).derive();
+  if (rule == DhSignRule::ZeroOffsets)
+    derived.choices.push_back(
+        "each x_i points the way that keeps theta_i's offset at 0 where the zero pose allows (a "
+        "may be negative: the rule of UR's and many datasheets' tables)");
   if (convention == DhConvention::Modified) {
     derived.robot = withOtherDhConvention(derived.robot);
     derived.choices.push_back(
@@ -218,12 +232,13 @@ DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention) {
   return derived;
 }
 
-DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind, DhConvention convention) {
+DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind, DhConvention convention,
+                                    DhSignRule rule) {
   switch (kind) {
     case DescriptionKind::DenavitHartenberg:
       if (robot.dh() && robot.dh()->convention == convention) return {robot, {}};
       if (robot.dh()) return {withOtherDhConvention(robot), {}};
-      return derivedDhRobot(robot, convention);
+      return derivedDhRobot(robot, convention, rule);
     case DescriptionKind::ElementaryTransforms:
       return {withVisualsOf(robot, Robot::fromEts(infoOf(robot), robot.joints(), robot.ets())), {}};
     case DescriptionKind::Screws: break;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "name_table.hpp"
 #include "robot.hpp"
 
 namespace kinelab {
@@ -17,6 +18,14 @@ struct DerivedRobot {
   Robot robot;
   std::vector<std::string> choices;
 };
+
+/// Which way each x_i points along its common normal (a free sign): away from axis i towards axis
+/// i+1, so that every a >= 0 (the textbook's rule; a turned x shows as a 180 deg theta offset), or
+/// the way that keeps theta_i's offset at 0 where the zero pose allows, a then negative where it
+/// must be (the rule of UR's published table and of many datasheets).
+enum class DhSignRule { PositiveA, ZeroOffsets };
+inline constexpr NameTable<DhSignRule, 2> kDhSignRuleNames{
+    {{{DhSignRule::PositiveA, "positive-a"}, {DhSignRule::ZeroOffsets, "zero-offsets"}}}};
 
 /// `robot` described by a D-H table in `convention`, built from its joint axes at q = 0 (Siciliano
 /// sec. 2.8.2): frame i-1 on axis i, x_i along the common normal from axis i to axis i+1, O_i where
@@ -29,12 +38,13 @@ struct DerivedRobot {
 ///   when the flange sits on the axis); the tool takes the rest.
 /// Joint offsets (theta for revolute, d for prismatic joints) make q = 0 the same pose.
 /// A modified table is the standard one moved by withOtherDhConvention.
-DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention);
+DerivedRobot derivedDhRobot(const Robot& robot, DhConvention convention, DhSignRule rule = DhSignRule::PositiveA);
 
 /// `robot` with `kind` as its primary description (its own derived elementary transforms or
 /// screw axes; for kind DenavitHartenberg, its own table when it has one in `convention`, else a
-/// derived one).
+/// derived one by `rule`).
 DerivedRobot withPrimaryDescription(const Robot& robot, DescriptionKind kind,
-                                    DhConvention convention = DhConvention::Standard);
+                                    DhConvention convention = DhConvention::Standard,
+                                    DhSignRule rule = DhSignRule::PositiveA);
 
 }  // namespace kinelab
