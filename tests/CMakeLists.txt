@@ -108,9 +108,11 @@ gtest_discover_tests(kinelab_golden_tests DISCOVERY_TIMEOUT 60)
 # The render layer: scene building, cameras, images and meshes without a GPU, and the GL side on
 # Mesa's software rasteriser through EGL.
 add_executable(kinelab_render_tests
+  colour_science.cpp
   test_camera.cpp
   test_image.cpp
   test_link_meshes.cpp
+  test_palette.cpp
   test_plain_mesh_reader.cpp
   test_render_gl.cpp
   test_scene_builder.cpp

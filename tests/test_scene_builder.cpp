@@ -160,7 +160,7 @@ TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
     content.q = configurationAt(&run.log, 4, t, scene_file.motion->initial_q);
     const Scene scene = buildScene(content, ViewOptions{}, Camera{});
     const auto trace = std::find_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) {
-      return l.colours.size() == 1 && l.colours[0] == scene_colours::kTrace;
+      return l.colours.size() == 1 && l.colours[0] == ScenePalette::light().trace;
     });
     ASSERT_NE(trace, scene.lines.end());
     const int row = static_cast<int>(std::floor(t / scene_file.motion->clik.dt + 1e-9));
@@ -188,7 +188,7 @@ TEST(SceneBuilder, InfeasibleStretchesAreDrawnInTheWarningColour) {
                                  [](const LineSet& l) { return l.colours.size() > 1 && l.strip; });
   ASSERT_NE(path, scene.lines.end());
   const double fraction =
-      static_cast<double>(std::count(path->colours.begin(), path->colours.end(), scene_colours::kInfeasible)) /
+      static_cast<double>(std::count(path->colours.begin(), path->colours.end(), ScenePalette::light().infeasible)) /
       static_cast<double>(path->colours.size());
   EXPECT_NEAR(fraction, 0.25, 0.01);  // 10 s of 40
 }

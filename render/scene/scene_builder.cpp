@@ -77,7 +77,8 @@ void addGrid(Scene& scene, double half_extent, const ScenePalette& palette) {
   scene.lines.push_back(std::move(major));
 }
 
-void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility, double scale) {
+void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility, double scale,
+             const ScenePalette& palette) {
   LineSet line;
   line.width_px = 5.0f;  // a band the narrower trace runs inside, so both stay visible
   // Each drawn segment costs ~1 us on a software rasteriser: 500 keep arcs smooth at 720p.
@@ -89,21 +90,22 @@ void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility,
     if (feasibility)
       for (const auto& [from, to] : feasibility->infeasible_stretches)
         infeasible = infeasible || (t >= from && t <= to);
-    line.colours.push_back(infeasible ? scene_colours::kInfeasible : scene_colours::kDesiredPath);
+    line.colours.push_back(infeasible ? palette.infeasible : palette.path);
   }
   scene.lines.push_back(std::move(line));
   if (feasibility && !feasibility->feasible()) {
     const Eigen::Vector3d first = path.sample(feasibility->first_infeasible_time).position;
-    addSphere(scene.opaque, first, 0.012 * scale, scene_colours::kInfeasible);
+    addSphere(scene.opaque, first, 0.012 * scale, palette.infeasible);
   }
 }
 
-void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, double scale) {
+void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, double scale,
+              const ScenePalette& palette) {
   const int t_col = log.column("t"), x_col = log.column("x"), y_col = log.column("y"), z_col = log.column("z");
   if (t_col < 0 || x_col < 0 || y_col < 0 || z_col < 0 || log.rows == 0) return;
   LineSet trace;
   trace.width_px = 2.0f;
-  trace.colours = {scene_colours::kTrace};
+  trace.colours = {palette.trace};
   // About 600 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
   const int stride = std::max(1, log.rows / 600);
   auto point = [&](int row) {
@@ -117,7 +119,7 @@ void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, d
   for (int row = last + 1; row < log.rows && log.at(row, t_col) <= time + 1e-12; ++row) last = row;
   if (trace.points.empty() || last != 0) trace.points.push_back(point(last));
   if (trace.points.size() >= 2) scene.lines.push_back(std::move(trace));
-  if (path) addSphere(scene.opaque, path->sample(time).position, 0.01 * scale, scene_colours::kDesiredPath);
+  if (path) addSphere(scene.opaque, path->sample(time).position, 0.01 * scale, palette.path);
 }
 
 void addEllipsoid(Scene& scene, const Robot& robot, const Eigen::VectorXd& q) {
@@ -186,20 +188,40 @@ Eigen::VectorXd configurationAt(const ClikLog* log, int dof, double t, const Eig
   return q;
 }
 
+namespace {
+/// A colour given as 0..255 sRGB, and an alpha.
+Colour rgb(int r, int g, int b, float alpha = 1.0f) {
+  return {static_cast<float>(r) / 255.0f, static_cast<float>(g) / 255.0f, static_cast<float>(b) / 255.0f, alpha};
+}
+}  // namespace
+
+// On the light background everything drawn must be dark (3:1 against the major grid as well);
+// on the dark one, light. Within that, the four marks differ in hue and lightness so that each
+// colour-vision deficiency still tells them apart.
 ScenePalette ScenePalette::light() {
-  return {{0.96f, 0.96f, 0.95f, 1.0f},
-          {0.82f, 0.82f, 0.82f, 1.0f},
-          {0.66f, 0.66f, 0.66f, 1.0f},
-          {0.1f, 0.1f, 0.1f, 1.0f},
-          {1.0f, 1.0f, 1.0f, 0.75f}};
+  return {.background = {0.96f, 0.96f, 0.95f, 1.0f},
+          .grid_minor = {0.82f, 0.82f, 0.82f, 1.0f},
+          .grid_major = {0.72f, 0.72f, 0.72f, 1.0f},
+          .caption_text = {0.1f, 0.1f, 0.1f, 1.0f},
+          .caption_panel = {1.0f, 1.0f, 1.0f, 0.75f},
+          .path = rgb(0, 64, 160),
+          .infeasible = rgb(140, 70, 0),
+          .trace = rgb(160, 64, 0),
+          .waypoint = rgb(0, 0, 64),
+          .target = rgb(32, 0, 0, 0.85f)};
 }
 
 ScenePalette ScenePalette::dark() {
-  return {{0.11f, 0.11f, 0.13f, 1.0f},
-          {0.22f, 0.22f, 0.25f, 1.0f},
-          {0.34f, 0.34f, 0.38f, 1.0f},
-          {0.92f, 0.92f, 0.94f, 1.0f},
-          {0.05f, 0.05f, 0.06f, 0.7f}};
+  return {.background = {0.11f, 0.11f, 0.13f, 1.0f},
+          .grid_minor = {0.20f, 0.20f, 0.23f, 1.0f},
+          .grid_major = {0.28f, 0.28f, 0.32f, 1.0f},
+          .caption_text = {0.92f, 0.92f, 0.94f, 1.0f},
+          .caption_panel = {0.05f, 0.05f, 0.06f, 0.7f},
+          .path = rgb(96, 160, 255),
+          .infeasible = rgb(255, 122, 26),
+          .trace = rgb(255, 191, 64),
+          .waypoint = rgb(240, 240, 240),
+          .target = rgb(255, 140, 210, 0.85f)};
 }
 
 namespace {
@@ -234,13 +256,15 @@ void addWorkspace(Scene& scene, const SceneContent& content, const ViewOptions& 
 void addWaypoints(Scene& scene, const SceneContent& content, double scale) {
   if (content.waypoints) {
     for (std::size_t i = 0; i < content.waypoints->size(); ++i) {
-      addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, scene_colours::kWaypoint);
-      addLabel(scene, (*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), scene_colours::kWaypoint);
+      addSphere(scene.opaque, (*content.waypoints)[i], 0.014 * scale, content.palette.waypoint);
+      addLabel(scene, (*content.waypoints)[i].cast<float>(), "P" + std::to_string(i), content.palette.waypoint);
     }
   }
   for (const Eigen::Vector3d& via : content.via_points) {
-    addSphere(scene.translucent, via, 0.01 * scale, Colour(0.1f, 0.25f, 0.7f, 0.45f), unitSphere());
-    addLabel(scene, via.cast<float>(), "via", scene_colours::kWaypoint);
+    Colour pale = content.palette.waypoint;
+    pale.w() = 0.45f;
+    addSphere(scene.translucent, via, 0.01 * scale, pale, unitSphere());
+    addLabel(scene, via.cast<float>(), "via", content.palette.waypoint);
   }
 }
 
@@ -283,17 +307,18 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     addGrid(scene, std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()}) + 0.1 * scale, content.palette);
   if (options[ViewItem::Axes]) addWorldAxes(scene, scale);
   if (options[ViewItem::Workspace]) addWorkspace(scene, content, options);
-  if (options[ViewItem::Path] && content.path) addPath(scene, *content.path, content.feasibility, scale);
+  if (options[ViewItem::Path] && content.path)
+    addPath(scene, *content.path, content.feasibility, scale, content.palette);
   if (options[ViewItem::Waypoints]) addWaypoints(scene, content, scale);
-  if (options[ViewItem::Trace] && content.log) addTrace(scene, *content.log, content.time, content.path, scale);
+  if (options[ViewItem::Trace] && content.log)
+    addTrace(scene, *content.log, content.time, content.path, scale, content.palette);
   if (options[ViewItem::Obstacles] && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
   if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
   if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
     addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
-    addSphere(scene.translucent, content.target->translation(), 0.03 * scale, Colour(0.1f, 0.25f, 0.7f, 0.3f),
-              unitSphere());
+    addSphere(scene.translucent, content.target->translation(), 0.03 * scale, content.palette.target, unitSphere());
   }
   return scene;
 }

@@ -21,8 +21,14 @@ namespace kinelab {
 
 /// What there is to draw; everything but the robot and q is optional (null or empty: not drawn).
 /// The colours of the view's surroundings: the light theme (projectors) or the dark one.
+/// A theme's colours. The path, the trace, the waypoints and the target keep a contrast of at
+/// least 3:1 with the background and both grids (WCAG's rule for lines and markers), the caption's
+/// text 4.5:1 with its panel, and the four stay apart (CIEDE2000 of 10 or more) for normal vision
+/// and simulated protanopia, deuteranopia and tritanopia: tests/test_palette.cpp checks both.
 struct ScenePalette {
   Colour background, grid_minor, grid_major, caption_text, caption_panel;
+  Colour path, infeasible, trace, waypoint;
+  Colour target;  ///< the IK target's ball (translucent: the arm shows through)
   static ScenePalette light();
   static ScenePalette dark();
 };
@@ -48,10 +54,6 @@ struct SceneContent {
 
 /// Colours the views agree on (the GUI's legend uses them too).
 namespace scene_colours {
-inline const Colour kDesiredPath{0.15f, 0.35f, 0.85f, 1.0f};
-inline const Colour kInfeasible{0.95f, 0.45f, 0.0f, 1.0f};
-inline const Colour kTrace{0.85f, 0.1f, 0.45f, 1.0f};
-inline const Colour kWaypoint{0.1f, 0.25f, 0.7f, 1.0f};
 inline const Colour kObstacle{0.9f, 0.2f, 0.15f, 0.28f};
 inline const Colour kEllipsoid{0.1f, 0.7f, 0.65f, 0.4f};
 inline const Colour kLink{0.55f, 0.6f, 0.68f, 1.0f};
