@@ -9,15 +9,8 @@
 # URDF opens with its derived D-H table, which "use this table" makes the robot's. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s.
 set -euo pipefail
-kinelab=$1
-work=$2
-rm -rf "$work" && mkdir -p "$work"
-export KINELAB_SETTINGS="$work/settings.ini"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# Every wait scales with KINELAB_GUI_PACE (a sanitizer build draws frames several times slower).
-pace=${KINELAB_GUI_PACE:-1}
-nap() { sleep "$(awk -v s="$1" -v p="$pace" 'BEGIN { print s * p }')"; }
-field() { sed -E "s/.*\"$1\":([^,}]*).*/\1/" "$work/$2"; }
+# shellcheck source=window_test_start.sh
+. "$(dirname "$0")/window_test_start.sh"
 
 # 1. A corrupt settings file: the app starts anyway and says which line it ignored.
 printf 'window_width = 1600\nwindow_height = 900\nui_scale = banana\ngarbage line\n' > "$KINELAB_SETTINGS"

@@ -5,14 +5,8 @@
 # click on a Cartesian target field types into it; a double-click on a zoomed plot fits it. The
 # places the app drew its items (gui --places) and its state dump on exit (Ctrl+Q) show each.
 set -euo pipefail
-kinelab=$1
-work=$2
-rm -rf "$work" && mkdir -p "$work"
-export KINELAB_SETTINGS="$work/settings.ini"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-pace=${KINELAB_GUI_PACE:-1}
-nap() { sleep "$(awk -v s="$1" -v p="$pace" 'BEGIN { print s * p }')"; }
-field() { sed -E "s/.*\"$1\":([^,}]*).*/\1/" "$work/$2"; }
+# shellcheck source=window_test_start.sh
+. "$(dirname "$0")/window_test_start.sh"
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{ print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4, $5 * 16777216 + $6 * 65536 + $7 * 256 + $8 }'; }
 
 # 1. Remembered at 1920x1080 on a monitor that is not there: it opens within the 1280x720 screen.
