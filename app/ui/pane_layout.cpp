@@ -12,7 +12,7 @@ constexpr float kMinViewShare = 0.5f;  // of the window's width, and of its heig
 // leave the 3-D view 40 % of a 1920x1080 screen at UI scale 1.5 (caption excluded) and 30 % of a
 // 1280x720 one (tests/test_classroom_layout.cpp measures it).
 constexpr float kPanelLines = 8.0f;
-constexpr float kPlotLines = 6.0f;
+constexpr float kPlotLines = 7.5f;
 constexpr float kPresentationPlotLines = 5.0f;
 constexpr float kPresentationStrip = 0.22f;  // of the height: the plot strip in presentation mode
 
