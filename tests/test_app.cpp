@@ -270,6 +270,14 @@ TEST(IkBranchChoice, APumaTargetListsItsEightNamedBranchesAndThePandaHasNone) {
     EXPECT_CONTAINS(branch.name, "shoulder ");
   }
   EXPECT_FALSE(closedFormBranches(loadRobot("panda"), target)) << "7 joints: the numerical solver serves";
+  // "From the arm" highlights the branch the arm is in, for each of the eight (q1 a turn off too).
+  for (const IkBranch& branch : ik.branches) {
+    Eigen::VectorXd shown = branch.q;
+    shown[0] += 2.0 * kPi;
+    const std::optional<int> nearest = nearestBranch(puma, ik, shown);
+    ASSERT_TRUE(nearest);
+    EXPECT_EQ(ik.branches[static_cast<std::size_t>(*nearest)].name, branch.name);
+  }
 }
 
 TEST(ExportPaths, ScreenshotsAreNumberedNeverOverwrittenAndPathsAreAbsolute) {

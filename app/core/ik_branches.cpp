@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "angles.hpp"
 #include "number_range.hpp"
 #include "orientation.hpp"
 #include "scara_ik.hpp"
@@ -73,6 +74,23 @@ std::optional<int> branchToShow(const IkBranches& ik, int chosen, bool anyway) {
   for (int k = 0; k < count; ++k)
     if (ik.branches[k].within_limits) return k;
   return std::nullopt;
+}
+
+std::optional<int> nearestBranch(const Robot& robot, const IkBranches& ik, const Eigen::VectorXd& q) {
+  std::optional<int> nearest;
+  double best = 0.0;
+  for (std::size_t k = 0; k < ik.branches.size(); ++k) {
+    double distance = 0.0;
+    for (int j = 0; j < robot.dof(); ++j) {
+      const double d = ik.branches[k].q[j] - q[j];
+      distance += std::pow(robot.joints()[j].isRevolute() ? wrapToPi(d) : d, 2);
+    }
+    if (!nearest || distance < best) {
+      nearest = static_cast<int>(k);
+      best = distance;
+    }
+  }
+  return nearest;
 }
 
 }  // namespace kinelab

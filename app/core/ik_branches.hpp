@@ -43,6 +43,10 @@ std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget
 /// the heading (the ghost frame the view draws); otherwise position and roll-pitch-yaw.
 Eigen::Isometry3d targetPose(const Robot& robot, const JogTarget& target, const Eigen::Matrix3d& tool_now);
 
+/// The branch whose joint values are nearest `q` (revolute differences wrapped to one turn), or
+/// none without branches: the one "from the arm" highlights, so that the list names the arm shown.
+std::optional<int> nearestBranch(const Robot& robot, const IkBranches& ik, const Eigen::VectorXd& q);
+
 /// The branch to show: `chosen` when it is within the limits, or outside them and asked for
 /// `anyway`; else the first within the limits; none when every branch breaks a limit and none was
 /// asked for (the arm then stays where it is).

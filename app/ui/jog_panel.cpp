@@ -114,6 +114,12 @@ void cartesianJog(AppState& state) {
   if (ImGui::Button("from the arm")) {
     state.panels.jog_target = jogTargetAt(tool_now);
     state.view.target.reset();
+    // The branch highlighted is the arm's own, not the one picked before.
+    if (const std::optional<IkBranches> ik = closedFormBranches(robot, state.panels.jog_target))
+      if (const std::optional<int> nearest = nearestBranch(robot, *ik, shownConfiguration(state))) {
+        state.panels.ik_branch = *nearest;
+        state.panels.ik_anyway = !ik->branches[*nearest].within_limits;
+      }
   }
   if (changed) state.view.target = targetPose(robot, state.panels.jog_target, tool_now.linear());
   if (const std::optional<IkBranches> ik = closedFormBranches(robot, state.panels.jog_target)) {
