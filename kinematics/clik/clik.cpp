@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "number_range.hpp"
@@ -617,8 +618,11 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   for (const JointLimitViolation& v_i : result.violations) {
     const Joint& j = robot.joints()[v_i.joint];
     std::ostringstream out;
-    out << "joint " << j.name << " left its limits [" << j.lower << ", " << j.upper << "] " << j.unit()
-        << " at t = " << v_i.first_time << " s (worst " << v_i.worst_value << " " << j.unit() << ", " << v_i.steps
+    // In the units the panels and the command line show joints in: degrees for revolute ones.
+    const double shown = j.isRevolute() ? radToDeg(1.0) : 1.0;
+    const char* unit = j.isRevolute() ? "deg" : "m";
+    out << "joint " << j.name << " left its limits [" << j.lower * shown << ", " << j.upper * shown << "] " << unit
+        << " at t = " << v_i.first_time << " s (worst " << v_i.worst_value * shown << " " << unit << ", " << v_i.steps
         << " steps outside)";
     result.warnings.push_back(out.str());
   }
