@@ -19,6 +19,13 @@ Rgba seriesColour(int k) {
   return kTab10[static_cast<std::size_t>(((k % 10) + 10) % 10)];
 }
 
+bool bandShown(const Figure& figure, const Band& band) {
+  if (band.series.empty()) return true;
+  for (const Series& s : figure.series)
+    if (s.name == band.series) return s.visible;
+  return true;
+}
+
 View fitView(const Figure& figure, double from) {
   std::vector<double> xs;
   std::vector<std::vector<double>> ys(figure.axes.size());
@@ -32,7 +39,7 @@ View fitView(const Figure& figure, double from) {
     }
   }
   for (const Band& band : figure.bands)
-    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size())
+    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size() && bandShown(figure, band))
       ys[static_cast<std::size_t>(band.axis)].insert(ys[static_cast<std::size_t>(band.axis)].end(), {band.lo, band.hi});
   View view;
   view.x = fitRange(xs, false, 0.0);

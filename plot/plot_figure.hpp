@@ -40,6 +40,7 @@ struct Band {
   double lo = 0.0, hi = 0.0;
   int axis = 0;
   Rgba colour;
+  std::string series;  ///< the series it belongs to (a joint's limits): hidden with it; empty: the figure's own
 };
 
 struct Figure {
@@ -48,7 +49,10 @@ struct Figure {
   std::vector<Series> series;
   std::vector<Band> bands;
   double cursor = -1.0;  ///< x of the time cursor; negative: none
-  std::string note;      ///< said in amber inside the plot (a diverged run, say); empty: none
+  /// The series whose band is filled when several bands overlap (the legend entry hovered); the
+  /// others are drawn as their edges. Empty: a band is filled only when it is the only one.
+  std::string highlighted;
+  std::string note;  ///< said in amber inside the plot (a diverged run, say); empty: none
 };
 
 /// The visible part of a figure: its x range and one range per y axis.
@@ -57,6 +61,9 @@ struct View {
   std::vector<AxisRange> y;
   bool operator==(const View&) const = default;
 };
+
+/// False for the band of a hidden series: it is neither drawn nor fitted.
+bool bandShown(const Figure& figure, const Band& band);
 
 /// The view that shows every visible series and band from x = `from` on (the whole run by default;
 /// "fit after the start-up transient" passes the end of the transient).

@@ -194,10 +194,16 @@ void addLegend(Picture& p, const Figure& f, const TextMetrics& m, float pad, con
   }
 }
 
-/// The figure's bands (joint limits, obstacle insides): a pale fill between their edges, drawn.
+/// The figure's bands (joint limits, obstacle insides): their edges, and a pale fill between them
+/// for the only band or the highlighted series' one; a hidden series' band is not drawn.
 void addBands(Picture& p, const Figure& figure, const std::vector<AxisLayout>& ys) {
   const float data_height = p.data_area.y1 - p.data_area.y0;
+  std::size_t shown = 0;
+  for (const Band& band : figure.bands) shown += bandShown(figure, band) ? 1 : 0;
   for (const Band& band : figure.bands) {
+    if (!bandShown(figure, band)) continue;
+    // Overlapping fills would tint the whole plot: one band is filled, the others are edges.
+    const bool filled = shown == 1 || (!band.series.empty() && band.series == figure.highlighted);
     const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(band.axis, 0, static_cast<int>(ys.size()) - 1))];
     const float y_hi = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.hi * y.unit.factor)) * data_height;
     const float y_lo = p.data_area.y1 - static_cast<float>(y.range.toUnit(band.lo * y.unit.factor)) * data_height;
@@ -206,7 +212,7 @@ void addBands(Picture& p, const Figure& figure, const std::vector<AxisLayout>& y
                 b = std::clamp(y_lo, p.data_area.y0, p.data_area.y1);
     Rgba fill = band.colour;
     fill.a = 28;
-    if (b > a) p.boxes.push_back({{p.data_area.x0, a, p.data_area.x1, b}, fill});
+    if (filled && b > a) p.boxes.push_back({{p.data_area.x0, a, p.data_area.x1, b}, fill});
     for (const float edge : {y_hi, y_lo})
       if (edge >= p.data_area.y0 && edge <= p.data_area.y1)
         p.lines.push_back({{{p.data_area.x0, edge}, {p.data_area.x1, edge}}, band.colour, 1.0f, false});

@@ -2,6 +2,8 @@
 // maths, fitting, per-column decimation that keeps spikes, the legend's hit boxes, SVG escaping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "axis_ticks.hpp"
@@ -145,6 +147,30 @@ TEST(PlotLayout, TheLegendHasAHitBoxPerSeriesAndAHiddenSeriesIsNotDrawn) {
   bool titled = false;
   for (const Text& t : p.texts) titled |= t.text == "joint rate (deg/s)" || t.text == "time (s)";
   EXPECT_TRUE(titled);
+}
+
+/// Boxes filled with a band's pale colour (alpha 28) in the picture.
+int bandFills(const Picture& p) {
+  return static_cast<int>(
+      std::count_if(p.boxes.begin(), p.boxes.end(), [](const FilledBox& b) { return b.colour.a == 28; }));
+}
+
+TEST(PlotLayout, OneLimitBandIsFilledAtATimeAndAHiddenSeriesTakesItsBandAlong) {
+  Figure f = spikyFigure();
+  f.series.push_back(f.series[0]);
+  f.series[1].name = "q2_dot";
+  f.bands = {{-2.0, 2.0, 0, seriesColour(0), "q1_dot"}, {-5e4, 5e4, 0, seriesColour(1), "q2_dot"}};
+  EXPECT_EQ(bandFills(layoutPlot(f, fitView(f), 800.0f, 300.0f, fixedMetrics(), Theme::light())), 0)
+      << "two bands overlap: edges only";
+  f.highlighted = "q2_dot";  // its legend entry hovered
+  EXPECT_EQ(bandFills(layoutPlot(f, fitView(f), 800.0f, 300.0f, fixedMetrics(), Theme::light())), 1);
+  EXPECT_GE(fitView(f).y[0].hi, 5e4) << "q2_dot's band is fitted while it is shown";
+  f.series[1].visible = false;
+  f.highlighted.clear();
+  const View fitted = fitView(f);
+  EXPECT_LT(fitted.y[0].hi, 2e4) << "the hidden series' band leaves the fit (the spike is 1.2e4)";
+  EXPECT_EQ(bandFills(layoutPlot(f, fitted, 800.0f, 300.0f, fixedMetrics(), Theme::light())), 1)
+      << "the one band left is filled";
 }
 
 TEST(PlotLayout, TickLabelsNeverTouchInAShortOrLargeTextPlot) {

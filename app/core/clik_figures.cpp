@@ -87,7 +87,7 @@ plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vecto
     if (joint >= 0) {
       const Joint& j = robot.joints()[joint];
       if (!j.continuous && j.upper - j.lower < 1e3)
-        figure.bands.push_back({j.lower * meaning->factor, j.upper * meaning->factor, axis, colour});
+        figure.bands.push_back({j.lower * meaning->factor, j.upper * meaning->factor, axis, colour, name});
     }
   }
   return figure;

@@ -21,6 +21,7 @@ struct PlotInteraction {
   plot::Point size{640.0f, 240.0f};     ///< as last drawn, px: what an export is laid out for
   /// The legend's entries as last drawn, in window pixels (the window test clicks them).
   std::vector<std::pair<std::string, plot::Box>> legend;
+  std::string hovered;  ///< the series whose legend entry the mouse was over last frame: its band is filled
 };
 
 }  // namespace kinelab

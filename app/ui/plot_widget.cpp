@@ -116,6 +116,7 @@ void paintPlot(ImDrawList& draw, const plot::Picture& p, ImVec2 origin) {
 
 plot::Figure withHiddenSeries(plot::Figure figure, const PlotInteraction& interaction) {
   for (plot::Series& s : figure.series) s.visible = !interaction.hidden.count(s.name);
+  figure.highlighted = interaction.hovered;
   return figure;
 }
 
@@ -147,8 +148,10 @@ std::optional<double> plotWidget(const char* id, const plot::Figure& shown, Plot
     return std::nullopt;
   }
   const ImVec2 mouse = ImGui::GetIO().MousePos;
+  interaction.hovered.clear();
   for (std::size_t k = 0; k < picture.legend_entries.size(); ++k) {
     if (!picture.legend_entries[k].contains(mouse.x - origin.x, mouse.y - origin.y)) continue;
+    if (hovered) interaction.hovered = figure.series[k].name;
     if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       const std::string& name = figure.series[k].name;
       if (!interaction.hidden.erase(name)) interaction.hidden.insert(name);

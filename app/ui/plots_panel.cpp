@@ -36,7 +36,7 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
         clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.panels.plot_log_scale);
     if (tab == PlotTab::Error && state.panels.comparison)
       addComparison(figure, *state.panels.comparison, robot, "err_norm", state.panels.comparison_label);
-    if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}});  // inside an obstacle
+    if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}, ""});  // inside an obstacle
     figure.note = runNote(*results.run);
     found = cache.figures.emplace(tab, std::move(figure)).first;
   }
