@@ -60,8 +60,12 @@ std::string tickLabel(double value, double step) {
 std::string decadeLabel(int exponent) { return "1e" + std::to_string(exponent); }
 
 ShownUnit shownUnit(const std::string& unit, double magnitude) {
-  if (unit == "m" && magnitude < 0.1) return {"mm", 1e3};
-  if (unit == "m/s" && magnitude < 0.1) return {"mm/s", 1e3};
+  // A small length (an error after the transient) in the unit that gives it digits, not "1.1e-05 mm".
+  if (unit != "m" && unit != "m/s") return {unit, 1.0};
+  const std::string per = unit == "m/s" ? "/s" : "";
+  if (magnitude < 1e-7) return {"nm" + per, 1e9};
+  if (magnitude < 1e-4) return {"\u00B5m" + per, 1e6};
+  if (magnitude < 0.1) return {"mm" + per, 1e3};
   return {unit, 1.0};
 }
 

@@ -24,8 +24,9 @@ std::string tickLabel(double value, double step);
 /// "1e-9", "1e0", "1e3".
 std::string decadeLabel(int exponent);
 
-/// How an axis in `unit` shows values whose largest magnitude is `magnitude`: lengths under 0.1 m
-/// read in mm. Returns the unit shown and the factor from the unit given to it.
+/// How an axis in `unit` shows values whose largest magnitude is `magnitude`: lengths (and speeds)
+/// under 0.1 m read in mm, under 0.1 mm in µm, under 0.1 µm in nm. Returns the unit shown and the
+/// factor from the unit given to it.
 struct ShownUnit {
   std::string unit;
   double factor = 1.0;

@@ -22,7 +22,7 @@ Rgba seriesColour(int k);
 
 struct YAxis {
   std::string quantity;  ///< "position error", "joint position"
-  std::string unit;      ///< "m", "deg", "rad/s", or "" for a pure number; lengths may show in mm
+  std::string unit;      ///< "m", "deg", "rad/s", or "" for a pure number; small lengths show in mm, µm or nm
   bool log = false;
 };
 

@@ -47,9 +47,13 @@ TEST(AxisTicks, LabelsCarryTheDecimalsTheStepNeeds) {
   EXPECT_EQ(tickLabel(2e-5, 1e-5), "2e-05");
 }
 
-TEST(AxisTicks, SmallLengthsReadInMillimetres) {
+TEST(AxisTicks, SmallLengthsReadInMillimetresMicrometresOrNanometres) {
   EXPECT_EQ(shownUnit("m", 0.0065).unit, "mm");
   EXPECT_DOUBLE_EQ(shownUnit("m", 0.0065).factor, 1e3);
+  EXPECT_EQ(shownUnit("m", 1.1e-5).unit, "\u00B5m") << "an error of 11 um, not 1.1e-05 mm";
+  EXPECT_DOUBLE_EQ(shownUnit("m", 1.1e-5).factor, 1e6);
+  EXPECT_EQ(shownUnit("m", 3e-9).unit, "nm");
+  EXPECT_EQ(shownUnit("m/s", 2e-5).unit, "\u00B5m/s");
   EXPECT_EQ(shownUnit("m", 0.64).unit, "m");
   EXPECT_EQ(shownUnit("deg", 0.01).unit, "deg");
 }

@@ -20,9 +20,9 @@ constexpr const char* kPlotHelp =
     R"(kinelab plot SCENE -o plot.png|plot.svg [--series a,b,..] [--size 1280x480] [--log] [--from T]
              [--ui-scale S] [--dark]
   Runs the scene's CLIK and draws the same plot as the app's plot pane, headless: PNG through EGL,
-  SVG directly (no GL needed). Ticks on 1-2-5 steps or log decades, axis titles with units (lengths
-  under 0.1 m in mm, revolute joints in deg), a legend, joint limits as bands, and the reason when
-  the run diverged, stopped or left its limits.
+  SVG directly (no GL needed). Ticks on 1-2-5 steps or log decades, axis titles with units (small
+  lengths in mm, um or nm, revolute joints in deg), a legend, joint limits as bands (one filled at
+  a time), and the reason when the run diverged, stopped or left its limits.
   --series  log columns (default err_norm): joints (q1 ..), rates (q1_dot ..), err_x, err_y, err_z,
             err_norm, x, y, z (and x_d ..), roll, pitch, yaw, manipulability, clearance; at most two
             units in one plot (one axis left, one right).
