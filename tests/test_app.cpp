@@ -270,6 +270,10 @@ TEST(IkBranchChoice, APumaTargetListsItsEightNamedBranchesAndThePandaHasNone) {
     EXPECT_CONTAINS(branch.name, "shoulder ");
   }
   EXPECT_FALSE(closedFormBranches(loadRobot("panda"), target)) << "7 joints: the numerical solver serves";
+  EXPECT_TRUE(ik.singularity.empty()) << ik.singularity;
+  // At q = 0 the wrist is singular (q5 = 0): the list says so and why its count is what it is.
+  const IkBranches home = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, Eigen::VectorXd::Zero(6))));
+  EXPECT_CONTAINS(home.singularity, "wrist singular (q5 = 0");
   // "From the arm" highlights the branch the arm is in, for each of the eight (q1 a turn off too).
   for (const IkBranch& branch : ik.branches) {
     Eigen::VectorXd shown = branch.q;

@@ -46,6 +46,12 @@ std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget
     const WristIkResult result = solveSphericalWristIk(robot, *wrist, rpyPose(target));
     IkBranches out = fromResult(result);
     for (int k = 0; k < result.count; ++k) out.branches[k].name = result.solutions[k].name();
+    // Axes 4 and 6 in line (sin q5 = 0): the count a class sees needs its reason.
+    for (int k = 0; k < result.count && out.singularity.empty(); ++k)
+      if (std::abs(std::sin(result.solutions[k].q[4])) < 1e-9)
+        out.singularity =
+            "wrist singular (q5 = 0: axes 4 and 6 in line): only q4 + q6 is fixed, so q4 keeps 0 and q6 takes the "
+            "rest; a flip and its no-flip give the same pose, and the list may hold fewer than 8 branches";
     return out;
   }
   return std::nullopt;

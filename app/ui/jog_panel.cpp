@@ -124,6 +124,11 @@ void cartesianJog(AppState& state) {
   if (changed) state.view.target = targetPose(robot, state.panels.jog_target, tool_now.linear());
   if (const std::optional<IkBranches> ik = closedFormBranches(robot, state.panels.jog_target)) {
     ImGui::TextDisabled("closed form: %zu branches", ik->branches.size());
+    if (!ik->singularity.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, severityColour(Severity::Warning, state.settings.light_theme));
+      ImGui::TextWrapped("%s", ik->singularity.c_str());
+      ImGui::PopStyleColor();
+    }
     closedFormJog(state, *ik, changed);
   } else if (changed) {
     numericalJog(state, *state.view.target);
