@@ -91,14 +91,11 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   if (!request.state.empty())
     writeFileAtomically(request.state, [&](std::ostream& dump) { writeStateDump(state, dump); });
   // Kept within what the next start reads back (a window shrunk to nothing or spread over screens).
-  const auto within = [](int pixels, const NumberRange& range) {
-    return std::clamp(pixels, static_cast<int>(range.lowest), static_cast<int>(range.highest));
-  };
   RememberedWindow& window = state.settings.window = platform.remembered();
-  window.width = within(window.width, ranges::kWindowSide);
-  window.height = within(window.height, ranges::kWindowSide);
-  if (window.x) window.x = within(*window.x, ranges::kWindowPosition);
-  if (window.y) window.y = within(*window.y, ranges::kWindowPosition);
+  window.width = clampedToRange(window.width, ranges::kWindowSide);
+  window.height = clampedToRange(window.height, ranges::kWindowSide);
+  if (window.x) window.x = clampedToRange(*window.x, ranges::kWindowPosition);
+  if (window.y) window.y = clampedToRange(*window.y, ranges::kWindowPosition);
   std::string problem;
   if (!saveSettings(state.settings, settings_file, problem)) std::cerr << "kinelab: " << problem << '\n';
   return 0;

@@ -3,8 +3,6 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <algorithm>
-
 #include "frame_scene.hpp"
 #include "number_range.hpp"
 #include "panels.hpp"
@@ -19,11 +17,8 @@ void figureSize(PanelState::FigureExport& figure) {
   int size[2] = {figure.width, figure.height};
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
   if (ImGui::InputInt2("plot figure px", size)) {
-    const auto side = [](int px) {
-      return std::clamp(px, static_cast<int>(ranges::kImageSide.lowest), static_cast<int>(ranges::kImageSide.highest));
-    };
-    figure.width = side(size[0]);
-    figure.height = side(size[1]);
+    figure.width = clampedToRange(size[0], ranges::kImageSide);
+    figure.height = clampedToRange(size[1], ranges::kImageSide);
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the size of the plot's PNG and SVG (kinelab plot's: 1280 x 480)");
   sameLineIfFits(checkboxWidth("time cursor"));

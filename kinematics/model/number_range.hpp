@@ -39,6 +39,13 @@ std::string numberText(double value);
 inline double withoutNegativeZero(double value, int decimals) {
   return std::abs(value) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : value;
 }
+/// `value` held to a range of whole numbers (a window side, an image side): for values the app
+/// itself keeps in range, where refusing would leave nothing to use.
+inline int clampedToRange(int value, const NumberRange& range) {
+  return value < range.lowest    ? static_cast<int>(range.lowest)
+         : value > range.highest ? static_cast<int>(range.highest)
+                                 : value;
+}
 /// A whole number with thousands separators ("50,000,000"); others as numberText.
 std::string countText(double value);
 

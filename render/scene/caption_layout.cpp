@@ -11,6 +11,12 @@ namespace {
 /// of it), for glyphs `px` high.
 float marginFor(float px) { return std::round(0.75f * px); }
 
+/// The panel's height for `lines` lines `line_height` apart: half a margin above the text, a
+/// quarter under it. Both the layout and the estimate use it, so they stay in step.
+float panelHeight(float line_height, float lines, float margin) {
+  return margin / 2 + line_height * lines + margin / 4;
+}
+
 constexpr float kEstimatedAdvance = 0.6f;      // of the glyph height, per character
 constexpr float kEstimatedLineHeight = 1.17f;  // of the glyph height
 
@@ -32,7 +38,7 @@ CaptionLayout layoutCaption(const std::vector<std::string>& text, const GlyphAtl
   for (const std::string& line : layout.lines) widest = std::max(widest, font.textWidth(line));
   // The panel: half a margin around the text on the sides and the top, a quarter under it.
   const float lines = static_cast<float>(layout.lines.size());
-  const Eigen::Vector2f size(widest + margin, margin / 2 + font.lineHeight() * lines + margin / 4);
+  const Eigen::Vector2f size(widest + margin, panelHeight(font.lineHeight(), lines, margin));
   const bool left = corner == CaptionCorner::TopLeft || corner == CaptionCorner::BottomLeft;
   layout.lo = Eigen::Vector2f(left ? margin / 2 : viewport.x() - margin / 2 - size.x(),
                               isTopCorner(corner) ? margin / 2 : viewport.y() - margin / 2 - size.y());
@@ -51,7 +57,7 @@ double captionHeightShare(const std::vector<std::string>& text, float wanted_px,
   double lines = 0.0;
   for (const std::string& line : text)
     lines += std::max(1.0, std::ceil(static_cast<double>(decodeUtf8(line).size()) * kEstimatedAdvance * px / room));
-  const double panel = margin / 2 + kEstimatedLineHeight * px * lines + margin / 4;
+  const double panel = panelHeight(kEstimatedLineHeight * px, static_cast<float>(lines), margin);
   return std::min((panel + margin / 2) / static_cast<double>(viewport.y()),
                   0.5);  // half the view stays the arm's whatever the text
 }
