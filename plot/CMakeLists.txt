@@ -5,6 +5,7 @@ add_library(kinelab_plot STATIC
   axis_ticks.cpp
   plot_figure.cpp
   plot_layout.cpp
+  plot_legend.cpp
   svg_writer.cpp
 )
 target_include_directories(kinelab_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include "axis_ticks.hpp"
+#include "plot_legend.hpp"
 
 namespace kinelab::plot {
 namespace {
@@ -155,45 +158,6 @@ void addTickLabels(Picture& p, const AxisLayout& x, const std::vector<AxisLayout
   }
 }
 
-/// One legend entry at (x, y): a swatch in the series' colour (thin and grey when hidden), its name.
-void addLegendEntry(Picture& p, const Series& s, float x, float y, float entry_width, const TextMetrics& m, float pad,
-                    const Theme& theme) {
-  const float swatch = 1.5f * m.line_height, mid = y + m.line_height / 2.0f;
-  const Rgba colour = s.visible ? s.colour : theme.muted;
-  p.lines.push_back({{{x + pad / 2.0f, mid}, {x + pad / 2.0f + swatch, mid}}, colour, s.visible ? 3.0f : 1.0f, false});
-  p.texts.push_back({{x + pad + swatch, y}, s.name, s.visible ? theme.text : theme.muted});
-  p.legend_entries.push_back({x, y, x + entry_width, y + m.line_height + pad / 4.0f});
-}
-
-/// The legend at the data area's top right: a column, or one row when a column would not fit the
-/// plot's height (many joints in a short plot).
-void addLegend(Picture& p, const Figure& f, const TextMetrics& m, float pad, const Theme& theme) {
-  if (f.series.empty()) return;
-  const float swatch = 1.5f * m.line_height, row = m.line_height + pad / 4.0f;
-  auto entryWidth = [&](const Series& s) { return pad / 2.0f + swatch + pad / 2.0f + m.width(s.name) + pad / 2.0f; };
-  const Box& a = p.data_area;
-  const float column_height = row * static_cast<float>(f.series.size()) + pad / 4.0f;
-  if (column_height <= a.y1 - a.y0 - pad) {
-    float widest = 0.0f;
-    for (const Series& s : f.series) widest = std::max(widest, entryWidth(s));
-    const Box legend{a.x1 - widest - pad / 2.0f, a.y0 + pad / 2.0f, a.x1 - pad / 2.0f,
-                     a.y0 + pad / 2.0f + column_height};
-    p.boxes.push_back({legend, theme.legend_background});
-    for (std::size_t k = 0; k < f.series.size(); ++k)
-      addLegendEntry(p, f.series[k], legend.x0, legend.y0 + pad / 8.0f + row * static_cast<float>(k), widest, m, pad,
-                     theme);
-    return;
-  }
-  float total = 0.0f;
-  for (const Series& s : f.series) total += entryWidth(s);
-  float x = std::max(a.x0, a.x1 - total - pad / 2.0f);
-  p.boxes.push_back({{x, a.y0 + pad / 8.0f, a.x1 - pad / 2.0f, a.y0 + pad / 8.0f + row}, theme.legend_background});
-  for (const Series& s : f.series) {
-    addLegendEntry(p, s, x, a.y0 + pad / 8.0f, entryWidth(s), m, pad, theme);
-    x += entryWidth(s);
-  }
-}
-
 /// The figure's bands (joint limits, obstacle insides): their edges, and a pale fill between them
 /// for the only band or the highlighted series' one; a hidden series' band is not drawn.
 void addBands(Picture& p, const Figure& figure, const std::vector<AxisLayout>& ys) {
@@ -219,6 +183,130 @@ void addBands(Picture& p, const Figure& figure, const std::vector<AxisLayout>& y
   }
 }
 
+/// Where the legend goes, in the order tried: a corner of the data area that covers no data; one
+/// row in the top margin between the axis titles; a column beside the data area or a row under
+/// it (the data keeping half the picture's width and height); else the top right corner, over
+/// whatever is there (a plot too small for anything else).
+enum class LegendPlace { FreeCorner, AboveData, BesideData, UnderData, TopRight };
+
+/// The note's top left corner: inside the data area's top left.
+Point notePosition(const Box& data_area, float pad) { return {data_area.x0 + pad / 2.0f, data_area.y0 + pad / 4.0f}; }
+
+/// A row of `width` in the top margin, as far right as the texts there (the axis titles) allow.
+std::optional<Box> topMarginRow(const Picture& p, float width, float height, const TextMetrics& m, float pad) {
+  std::vector<Box> titles;
+  for (const Text& t : p.texts)
+    if (t.top_left.y < p.data_area.y0) titles.push_back({t.top_left.x, 0, t.top_left.x + m.width(t.text), 0});
+  std::sort(titles.begin(), titles.end(), [](const Box& a, const Box& b) { return a.x0 > b.x0; });
+  float right = p.data_area.x1 - pad / 2.0f;
+  for (const Box& title : titles)
+    if (title.x0 < right && title.x1 + pad > right - width) right = std::min(right, title.x0 - pad);
+  if (right - width < pad / 2.0f) return std::nullopt;
+  for (const Box& title : titles)
+    if (title.x0 < right && title.x1 + pad > right - width) return std::nullopt;
+  return Box{right - width, pad / 2.0f, right, pad / 2.0f + height};
+}
+
+/// The legend's box at `place`; none when that place has no room.
+std::optional<Box> legendBox(const Picture& p, std::span<const Polyline> data, const Figure& figure,
+                             const LegendShape& legend, LegendPlace place, const TextMetrics& metrics, float pad) {
+  const Box& a = p.data_area;
+  switch (place) {
+    case LegendPlace::FreeCorner: {
+      std::vector<Box> keep_clear;
+      if (!figure.note.empty()) {
+        const Point note = notePosition(a, pad);
+        keep_clear.push_back({note.x, note.y, note.x + metrics.width(figure.note), note.y + metrics.line_height});
+      }
+      return freeLegendSpot(a, data, legend, keep_clear, pad);
+    }
+    case LegendPlace::AboveData: return topMarginRow(p, legend.width, legend.height, metrics, pad);
+    case LegendPlace::BesideData:
+      return Box{p.width - pad / 2.0f - legend.width, a.y0, p.width - pad / 2.0f, a.y0 + legend.height};
+    case LegendPlace::UnderData: {
+      if (legend.width > a.x1 - a.x0) return std::nullopt;
+      const float y0 = p.height - pad / 4.0f - legend.height;
+      return Box{std::max(a.x0, a.x1 - legend.width), y0, a.x1, y0 + legend.height};
+    }
+    case LegendPlace::TopRight: break;
+  }
+  const float y0 = a.y0 + (legend.column ? pad / 2.0f : pad / 8.0f);
+  return Box{std::max(a.x0, a.x1 - pad / 2.0f - legend.width), y0, a.x1 - pad / 2.0f, y0 + legend.height};
+}
+
+/// The margins round the data area: room for the tick labels and titles, and for the legend
+/// beside or under the data when it goes there.
+struct Margins {
+  float left, top, right, bottom;
+};
+
+/// The legend's shape at `place`: a row above or under the data, a column beside it, else
+/// whichever fits the data area's height.
+LegendShape legendShapeAt(LegendPlace place, const Figure& figure, const TextMetrics& m, float pad,
+                          float data_height) {
+  if (place == LegendPlace::AboveData || place == LegendPlace::UnderData) return legendRow(figure, m, pad);
+  const LegendShape shape = legendShape(figure, m, pad, data_height);
+  return place == LegendPlace::BesideData && !shape.column ? LegendShape{} : shape;
+}
+
+std::optional<Picture> layoutWith(const Figure& figure, const View& view, float width, float height,
+                                  const TextMetrics& metrics, const Theme& theme, LegendPlace place) {
+  Picture p;
+  p.width = width;
+  p.height = height;
+  p.background = theme.background;
+  const float line = metrics.line_height, pad = std::round(0.6f * line);
+  Margins margin{0.0f, pad / 2.0f + line + pad / 2.0f, 0.0f, pad / 2.0f + 2.0f * line + pad / 2.0f};
+  const LegendShape legend = legendShapeAt(place, figure, metrics, pad, height - margin.top - margin.bottom);
+  if (legend.width <= 0.0f && !figure.series.empty()) return std::nullopt;  // a column beside would not fit
+  if (place == LegendPlace::UnderData) margin.bottom += legend.height + pad / 4.0f;
+  // A tick label every 1.5 lines at most: dense enough to read values off, never touching.
+  const int y_ticks = std::max(2, static_cast<int>((height - margin.top - margin.bottom) / (1.5f * line)));
+  std::vector<AxisLayout> ys;
+  for (std::size_t k = 0; k < figure.axes.size(); ++k) ys.push_back(yAxisLayout(figure.axes[k], view.y[k], y_ticks));
+  margin.left = pad + std::max(widestLabel(ys[0], metrics), 2.0f * line) + pad / 2.0f;
+  margin.right = ys.size() > 1 ? pad / 2.0f + std::max(widestLabel(ys[1], metrics), 2.0f * line) + pad : pad;
+  if (place == LegendPlace::BesideData) margin.right += legend.width + pad / 2.0f;
+  const bool squeezed = width - margin.left - margin.right < width / 2.0f ||
+                        height - margin.top - margin.bottom < height / 2.0f;
+  if (squeezed && (place == LegendPlace::BesideData || place == LegendPlace::UnderData)) return std::nullopt;
+  p.data_area = {margin.left, margin.top, std::max(margin.left + 1.0f, width - margin.right),
+                 std::max(margin.top + 1.0f, height - margin.bottom)};
+  AxisLayout x;
+  x.range = view.x;
+  x.title = figure.x_quantity;
+  x.unit = {figure.x_unit, 1.0};
+  const float data_width = p.data_area.x1 - p.data_area.x0;
+  x.ticks = ticksFor(x.range, std::max(2, static_cast<int>(data_width / (5.0f * line))));
+
+  p.boxes.push_back({{0, 0, width, height}, theme.background});
+  p.boxes.push_back({p.data_area, theme.data_background});
+  addBands(p, figure, ys);
+  addFrameAndGrid(p, x, ys[0], theme);
+  const std::size_t first_data_line = p.lines.size();
+  for (const Series& s : figure.series) {
+    if (!s.visible || !s.x || !s.y) continue;
+    const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(s.axis, 0, static_cast<int>(ys.size()) - 1))];
+    for (Polyline& l : seriesLines(s, view.x, y.range, y.unit.factor, p.data_area, 1.5f))
+      p.lines.push_back(std::move(l));
+  }
+  const std::size_t data_lines = p.lines.size() - first_data_line;
+  if (figure.cursor >= 0.0) {
+    const double u = view.x.toUnit(figure.cursor);
+    if (u >= 0.0 && u <= 1.0) {
+      const float px = p.data_area.x0 + static_cast<float>(u) * data_width;
+      p.lines.push_back({{{px, p.data_area.y0}, {px, p.data_area.y1}}, theme.cursor, 1.0f, false});
+    }
+  }
+  addTickLabels(p, x, ys, metrics, pad, theme);
+  const std::optional<Box> legend_box = legendBox(
+      p, std::span<const Polyline>(p.lines).subspan(first_data_line, data_lines), figure, legend, place, metrics, pad);
+  if (!legend_box) return std::nullopt;
+  addLegend(p, figure, legend, *legend_box, metrics, pad, theme);
+  if (!figure.note.empty()) p.texts.push_back({notePosition(p.data_area, pad), figure.note, theme.note});
+  return p;
+}
+
 }  // namespace
 
 Theme Theme::light() {
@@ -238,48 +326,10 @@ Picture layoutPlot(const Figure& figure, const View& view, float width, float he
   if (view.y.size() != figure.axes.size())
     throw std::invalid_argument("the plot's view has " + std::to_string(view.y.size()) + " y ranges for " +
                                 std::to_string(figure.axes.size()) + " axes");
-  Picture p;
-  p.width = width;
-  p.height = height;
-  p.background = theme.background;
-  const float line = metrics.line_height, pad = std::round(0.6f * line);
-  const float top = pad / 2.0f + line + pad / 2.0f, bottom = pad / 2.0f + 2.0f * line + pad / 2.0f;
-  // A tick label every 1.5 lines at most: dense enough to read values off, never touching.
-  const int y_ticks = std::max(2, static_cast<int>((height - top - bottom) / (1.5f * line)));
-  std::vector<AxisLayout> ys;
-  for (std::size_t k = 0; k < figure.axes.size(); ++k) ys.push_back(yAxisLayout(figure.axes[k], view.y[k], y_ticks));
-  const float left = pad + std::max(widestLabel(ys[0], metrics), 2.0f * line) + pad / 2.0f;
-  const float right = ys.size() > 1 ? pad / 2.0f + std::max(widestLabel(ys[1], metrics), 2.0f * line) + pad : pad;
-  p.data_area = {left, top, std::max(left + 1.0f, width - right), std::max(top + 1.0f, height - bottom)};
-  AxisLayout x;
-  x.range = view.x;
-  x.title = figure.x_quantity;
-  x.unit = {figure.x_unit, 1.0};
-  const float data_width = p.data_area.x1 - p.data_area.x0;
-  x.ticks = ticksFor(x.range, std::max(2, static_cast<int>(data_width / (5.0f * line))));
-
-  p.boxes.push_back({{0, 0, width, height}, theme.background});
-  p.boxes.push_back({p.data_area, theme.data_background});
-  addBands(p, figure, ys);
-  addFrameAndGrid(p, x, ys[0], theme);
-  for (const Series& s : figure.series) {
-    if (!s.visible || !s.x || !s.y) continue;
-    const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(s.axis, 0, static_cast<int>(ys.size()) - 1))];
-    for (Polyline& l : seriesLines(s, view.x, y.range, y.unit.factor, p.data_area, 1.5f))
-      p.lines.push_back(std::move(l));
-  }
-  if (figure.cursor >= 0.0) {
-    const double u = view.x.toUnit(figure.cursor);
-    if (u >= 0.0 && u <= 1.0) {
-      const float px = p.data_area.x0 + static_cast<float>(u) * data_width;
-      p.lines.push_back({{{px, p.data_area.y0}, {px, p.data_area.y1}}, theme.cursor, 1.0f, false});
-    }
-  }
-  addTickLabels(p, x, ys, metrics, pad, theme);
-  addLegend(p, figure, metrics, pad, theme);
-  if (!figure.note.empty())
-    p.texts.push_back({{p.data_area.x0 + pad / 2.0f, p.data_area.y0 + pad / 4.0f}, figure.note, theme.note});
-  return p;
+  for (const LegendPlace place :
+       {LegendPlace::FreeCorner, LegendPlace::AboveData, LegendPlace::BesideData, LegendPlace::UnderData})
+    if (std::optional<Picture> p = layoutWith(figure, view, width, height, metrics, theme, place)) return *p;
+  return *layoutWith(figure, view, width, height, metrics, theme, LegendPlace::TopRight);
 }
 
 }  // namespace kinelab::plot

@@ -76,6 +76,33 @@ TEST(ClikFigures, ARunThatDivergesSaysSoNextToThePlot) {
             "");
 }
 
+TEST(ClikFigures, AKeptRunIsComparedOnEveryTabWhereBothRunsLoggedTheSeries) {
+  const SeedRun& s = seedRun();
+  SceneDocument transpose = loadDocument("seed-inverse");
+  transpose.motion->clik.method = ClikMethod::Transpose;
+  const ClikResult kept = runClik(transpose.robot, transpose.motion->path, transpose.motion->initial_q,
+                                  transpose.motion->clik);
+  plot::Figure joints = clikFigure(s.run.log, s.document.robot, tabColumns(PlotTab::Joints, s.run.log, s.document.robot));
+  addComparisonRun(joints, kept.log, s.document.robot, "transpose");
+  ASSERT_EQ(joints.series.size(), 8u);  // four joints, each with its kept copy
+  for (std::size_t k = 0; k < 4; ++k) {
+    const plot::Series &own = joints.series[k], &copy = joints.series[k + 4];
+    EXPECT_EQ(copy.name, own.name + " (transpose)");
+    EXPECT_EQ(copy.axis, own.axis);  // d3 on the metre axis with its own run
+    EXPECT_EQ(copy.colour.r, own.colour.r);
+    EXPECT_LT(copy.colour.a, own.colour.a);
+    EXPECT_EQ(copy.y->back(), kept.log.joint(kept.log.rows - 1, static_cast<int>(k)) * (k == 2 ? 1.0 : kDegreesPerRadian));
+  }
+  EXPECT_EQ(joints.bands.size(), 4u);  // the kept run adds no limit bands of its own
+  // A series the kept run did not log gets no copy (q1, renamed away in the kept log).
+  plot::Figure error = clikFigure(s.run.log, s.document.robot, {"err_norm", "q1"});
+  ClikLog without_q1 = kept.log;
+  without_q1.columns[static_cast<std::size_t>(without_q1.column("q1"))] = "renamed";
+  addComparisonRun(error, without_q1, s.document.robot, "kept");
+  ASSERT_EQ(error.series.size(), 3u);
+  EXPECT_EQ(error.series[2].name, "err_norm (kept)");
+}
+
 TEST(ClikFigures, TabsListOnlyWhatTheRunLogged) {
   const SeedRun& s = seedRun();
   EXPECT_EQ(tabColumns(PlotTab::Rates, s.run.log, s.document.robot),

@@ -153,6 +153,68 @@ TEST(PlotLayout, TheLegendHasAHitBoxPerSeriesAndAHiddenSeriesIsNotDrawn) {
   EXPECT_TRUE(titled);
 }
 
+/// A figure of one series y(t) for t in [0, 10] s.
+Figure figureOf(double (*y)(double)) {
+  auto time = std::make_shared<std::vector<double>>();
+  auto values = std::make_shared<std::vector<double>>();
+  for (int i = 0; i <= 2000; ++i) {
+    time->push_back(i * 5e-3);
+    values->push_back(y(time->back()));
+  }
+  Figure f;
+  f.axes = {{"position error", "m", false}};
+  f.series = {{"err_norm", seriesColour(0), time, values, 0, true}, {"err_norm (kept)", seriesColour(1), time, values, 0, true}};
+  return f;
+}
+
+/// The box round the legend's entries.
+Box legendOf(const Picture& p) {
+  Box box = p.legend_entries.front();
+  for (const Box& e : p.legend_entries)
+    box = {std::min(box.x0, e.x0), std::min(box.y0, e.y0), std::max(box.x1, e.x1), std::max(box.y1, e.y1)};
+  return box;
+}
+
+/// Whether a series' line passes through `box`, checked every half pixel along each segment.
+bool dataUnder(const Picture& p, const Box& box) {
+  for (const Polyline& l : p.lines) {
+    if (!l.clipped) continue;
+    for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+      const Point a = l.points[i], b = l.points[i + 1];
+      const int steps = 1 + static_cast<int>(2.0f * std::hypot(b.x - a.x, b.y - a.y));
+      for (int k = 0; k <= steps; ++k) {
+        const float u = static_cast<float>(k) / static_cast<float>(steps);
+        if (box.contains(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y))) return true;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(PlotLayout, TheLegendGoesToACornerWithoutDataOrBesideThePlot) {
+  // Rising to the top right: the usual corner is taken, another is free.
+  const Figure rising = figureOf([](double t) { return t * t; });
+  const Picture p = layoutPlot(rising, fitView(rising), 800.0f, 300.0f, fixedMetrics(), Theme::light());
+  const Box legend = legendOf(p);
+  EXPECT_FALSE(dataUnder(p, legend)) << "the legend sits on the data at x " << legend.x0 << ".." << legend.x1;
+  EXPECT_LT(legend.x1, (p.data_area.x0 + p.data_area.x1) / 2.0f) << "rising data leaves the top left free";
+  // Dense oscillation fills every corner: the legend moves out, to a row above the data area.
+  Figure filled = figureOf([](double t) { return std::sin(400.0 * t); });
+  const Picture q = layoutPlot(filled, fitView(filled), 800.0f, 300.0f, fixedMetrics(), Theme::light());
+  EXPECT_LE(legendOf(q).y1, q.data_area.y0);
+  // A row too long for the top margin: a column beside the data area.
+  for (int k = 0; k < 4; ++k) filled.series.push_back(filled.series[0]);
+  for (std::size_t k = 0; k < filled.series.size(); ++k)
+    filled.series[k].name = "q" + std::to_string(k + 1) + " (pseudo-inverse, K = 500/s)";
+  const Picture beside = layoutPlot(filled, fitView(filled), 800.0f, 300.0f, fixedMetrics(), Theme::light());
+  EXPECT_GE(legendOf(beside).x0, beside.data_area.x1);
+  EXPECT_GT(beside.data_area.x1 - beside.data_area.x0, 400.0f) << "the data keeps half the width";
+  // A plot too narrow for any of these keeps the legend at the top right, inside.
+  const Picture narrow = layoutPlot(filled, fitView(filled), 400.0f, 300.0f, fixedMetrics(), Theme::light());
+  EXPECT_LE(legendOf(narrow).x1, narrow.data_area.x1);
+  EXPECT_GE(legendOf(narrow).y0, narrow.data_area.y0);
+}
+
 /// Boxes filled with a band's pale colour (alpha 28) in the picture.
 int bandFills(const Picture& p) {
   return static_cast<int>(

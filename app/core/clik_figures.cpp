@@ -93,20 +93,20 @@ plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vecto
   return figure;
 }
 
-void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column,
-                   const std::string& label) {
-  const int index = log.column(column);
-  const std::optional<ColumnMeaning> meaning = columnMeaning(column, robot);
-  if (index <= 0 || !meaning) return;
-  int axis = 0;
-  for (const plot::Series& s : figure.series)
-    if (s.name == column) axis = s.axis;
-  figure.series.push_back({column + " (" + label + ")",
-                           {150, 150, 150, 255},
-                           columnValues(log, 0, 1.0),
-                           columnValues(log, index, meaning->factor),
-                           axis,
-                           true});
+void addComparisonRun(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& label) {
+  const std::size_t own = figure.series.size();
+  const auto time = columnValues(log, 0, 1.0);
+  figure.series.reserve(2 * own);
+  for (std::size_t k = 0; k < own; ++k) {
+    const plot::Series& s = figure.series[k];
+    const int index = log.column(s.name);
+    const std::optional<ColumnMeaning> meaning = columnMeaning(s.name, robot);
+    if (index <= 0 || !meaning) continue;
+    plot::Rgba faint = s.colour;
+    faint.a = 128;
+    figure.series.push_back(
+        {s.name + " (" + label + ")", faint, time, columnValues(log, index, meaning->factor), s.axis, true});
+  }
 }
 
 std::string runNote(const ClikResult& run) {

@@ -30,10 +30,10 @@ std::optional<ColumnMeaning> columnMeaning(const std::string& column, const Robo
 plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vector<std::string>& columns,
                         bool log_scale = false);
 
-/// Adds `log`'s `column` to `figure` as a faint comparison series named "NAME (label)", on the
-/// axis of the figure's series of that column.
-void addComparison(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& column,
-                   const std::string& label);
+/// Adds a kept run's `log` to `figure`: for each of the figure's series that `log` has too, a
+/// faint copy (the series' colour, half opaque) named "NAME (label)" on the same axis, so that
+/// every tab compares the two runs where both logged the series.
+void addComparisonRun(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& label);
 
 /// What the plot should say about a run that diverged, stopped early or left its joint limits
 /// (empty for a clean run), e.g. "diverged: the position error 5.2 m exceeds ... at t = 0.42 s".

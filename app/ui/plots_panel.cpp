@@ -1,6 +1,6 @@
 // Transport (play, speed, time scrubber) and the plot tabs: each a figure of the run's log (the
 // plot module lays it out, plot_widget paints it and takes the mouse), with its zoom and hidden
-// series kept per tab, the kept comparison run in the error tab, and SVG and CSV exports.
+// series kept per tab, the kept comparison run in every tab, and SVG and CSV exports.
 #include <imgui.h>
 
 #include <algorithm>
@@ -34,8 +34,8 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
     const ClikLog& log = results.run->log;
     plot::Figure figure =
         clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.panels.plot_log_scale);
-    if (tab == PlotTab::Error && state.panels.comparison)
-      addComparison(figure, *state.panels.comparison, robot, "err_norm", state.panels.comparison_label);
+    if (state.panels.comparison)
+      addComparisonRun(figure, *state.panels.comparison, robot, state.panels.comparison_label);
     if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}, ""});  // inside an obstacle
     figure.note = runNote(*results.run);
     found = cache.figures.emplace(tab, std::move(figure)).first;
