@@ -14,6 +14,7 @@ add_library(kinelab_app_core STATIC
   core/ik_branches.cpp
   core/jog_solver.cpp
   core/path_authoring.cpp
+  core/path_start.cpp
   core/quantile.cpp
   core/results_worker.cpp
   core/scene_document.cpp

@@ -27,6 +27,7 @@ add_library(kinelab_motion STATIC
   motion/ik_status.cpp
   motion/jacobian.cpp
   motion/numerical_ik.cpp
+  motion/radial_reach.cpp
   motion/rotation_subproblems.cpp
   motion/scara_ik.cpp
   motion/spherical_wrist_ik.cpp
@@ -41,13 +42,14 @@ add_library(kinelab_paths STATIC
   paths/path.cpp
   paths/path_feasibility.cpp
   paths/path_plan.cpp
+  paths/path_reach.cpp
   paths/timing_law.cpp
 )
 target_include_directories(kinelab_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/paths)
 target_link_libraries(kinelab_paths PUBLIC kinelab_motion PRIVATE kinelab_warnings)
 
 # Closed-loop inverse kinematics along a path.
-add_library(kinelab_clik STATIC clik/clik.cpp)
+add_library(kinelab_clik STATIC clik/clik.cpp clik/clik_runaway.cpp)
 target_include_directories(kinelab_clik PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/clik)
 target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings)
 

@@ -1,5 +1,5 @@
 // What one plot shows, as plain data: series over a shared x axis (time), one or two y axes with
-// their titles and units, shaded bands (joint limits), guide lines, a cursor, a note. The app's
+// their titles and units, shaded bands (joint limits), a cursor, a note and markers of moments. The app's
 // tabs, `kinelab plot` and the tests build these; plot_layout turns one into a picture.
 #pragma once
 
@@ -43,6 +43,12 @@ struct Band {
   std::string series;  ///< the series it belongs to (a joint's limits): hidden with it; empty: the figure's own
 };
 
+/// A moment marked across the data: a vertical line and a short label at its foot ("runaway").
+struct Marker {
+  double x = 0.0;
+  std::string label;
+};
+
 struct Figure {
   std::string x_quantity = "time", x_unit = "s";
   std::vector<YAxis> axes;  ///< one or two
@@ -52,7 +58,8 @@ struct Figure {
   /// The series whose band is filled when several bands overlap (the legend entry hovered); the
   /// others are drawn as their edges. Empty: a band is filled only when it is the only one.
   std::string highlighted;
-  std::string note;  ///< said in amber inside the plot (a diverged run, say); empty: none
+  std::string note;             ///< said in amber inside the plot (a diverged run, say); empty: none
+  std::vector<Marker> markers;  ///< in the note's colour
 };
 
 /// The visible part of a figure: its x range and one range per y axis.

@@ -183,6 +183,32 @@ void addBands(Picture& p, const Figure& figure, const std::vector<AxisLayout>& y
   }
 }
 
+/// The markers' lines and labels (a label at the foot of its line, right of it, or left of it
+/// near the right edge); returns the boxes the lines and labels take, for the legend to keep clear of.
+std::vector<Box> addMarkers(Picture& p, const Figure& figure, const AxisRange& x, const TextMetrics& m, float pad,
+                            const Theme& theme) {
+  std::vector<Box> taken;
+  const Box& a = p.data_area;
+  for (const Marker& marker : figure.markers) {
+    const double u = x.toUnit(marker.x);
+    if (!(u >= 0.0 && u <= 1.0)) continue;
+    const float px = a.x0 + static_cast<float>(u) * (a.x1 - a.x0), w = m.width(marker.label);
+    const float top = figure.note.empty() ? a.y0 : a.y0 + m.line_height + pad / 2.0f;  // under the note's line
+    p.lines.push_back({{{px, top}, {px, a.y1}}, theme.note, 2.0f, false});
+    const float left = px + pad / 4.0f + w <= a.x1 ? px + pad / 4.0f : px - pad / 4.0f - w;
+    Box box{left, a.y1 - m.line_height - pad / 4.0f, left + w, a.y1 - pad / 4.0f};
+    // Markers close together (out of reach, then the runaway) stack their labels upwards.
+    for (const Box& other : taken)
+      if (other.x1 - other.x0 > 2.0f && box.x0 < other.x1 && other.x0 < box.x1 && box.y0 < other.y1 &&
+          other.y0 < box.y1)
+        box = {box.x0, other.y0 - m.line_height, box.x1, other.y0};
+    p.texts.push_back({{box.x0, box.y0}, marker.label, theme.note});
+    taken.push_back(box);
+    taken.push_back({px - 1.0f, a.y0, px + 1.0f, a.y1});
+  }
+  return taken;
+}
+
 /// Where the legend goes, in the order tried: a corner of the data area that covers no data; one
 /// row in the top margin between the axis titles; a column beside the data area or a row under
 /// it (the data keeping half the picture's width and height); else the top right corner, over
@@ -209,11 +235,11 @@ std::optional<Box> topMarginRow(const Picture& p, float width, float height, con
 
 /// The legend's box at `place`; none when that place has no room.
 std::optional<Box> legendBox(const Picture& p, std::span<const Polyline> data, const Figure& figure,
-                             const LegendShape& legend, LegendPlace place, const TextMetrics& metrics, float pad) {
+                             const LegendShape& legend, LegendPlace place, const TextMetrics& metrics, float pad,
+                             std::vector<Box> keep_clear) {
   const Box& a = p.data_area;
   switch (place) {
     case LegendPlace::FreeCorner: {
-      std::vector<Box> keep_clear;
       if (!figure.note.empty()) {
         const Point note = notePosition(a, pad);
         keep_clear.push_back({note.x, note.y, note.x + metrics.width(figure.note), note.y + metrics.line_height});
@@ -242,8 +268,7 @@ struct Margins {
 
 /// The legend's shape at `place`: a row above or under the data, a column beside it, else
 /// whichever fits the data area's height.
-LegendShape legendShapeAt(LegendPlace place, const Figure& figure, const TextMetrics& m, float pad,
-                          float data_height) {
+LegendShape legendShapeAt(LegendPlace place, const Figure& figure, const TextMetrics& m, float pad, float data_height) {
   if (place == LegendPlace::AboveData || place == LegendPlace::UnderData) return legendRow(figure, m, pad);
   const LegendShape shape = legendShape(figure, m, pad, data_height);
   return place == LegendPlace::BesideData && !shape.column ? LegendShape{} : shape;
@@ -267,8 +292,8 @@ std::optional<Picture> layoutWith(const Figure& figure, const View& view, float 
   margin.left = pad + std::max(widestLabel(ys[0], metrics), 2.0f * line) + pad / 2.0f;
   margin.right = ys.size() > 1 ? pad / 2.0f + std::max(widestLabel(ys[1], metrics), 2.0f * line) + pad : pad;
   if (place == LegendPlace::BesideData) margin.right += legend.width + pad / 2.0f;
-  const bool squeezed = width - margin.left - margin.right < width / 2.0f ||
-                        height - margin.top - margin.bottom < height / 2.0f;
+  const bool squeezed =
+      width - margin.left - margin.right < width / 2.0f || height - margin.top - margin.bottom < height / 2.0f;
   if (squeezed && (place == LegendPlace::BesideData || place == LegendPlace::UnderData)) return std::nullopt;
   p.data_area = {margin.left, margin.top, std::max(margin.left + 1.0f, width - margin.right),
                  std::max(margin.top + 1.0f, height - margin.bottom)};
@@ -299,8 +324,10 @@ std::optional<Picture> layoutWith(const Figure& figure, const View& view, float 
     }
   }
   addTickLabels(p, x, ys, metrics, pad, theme);
-  const std::optional<Box> legend_box = legendBox(
-      p, std::span<const Polyline>(p.lines).subspan(first_data_line, data_lines), figure, legend, place, metrics, pad);
+  std::vector<Box> markers = addMarkers(p, figure, x.range, metrics, pad, theme);
+  const std::optional<Box> legend_box =
+      legendBox(p, std::span<const Polyline>(p.lines).subspan(first_data_line, data_lines), figure, legend, place,
+                metrics, pad, std::move(markers));
   if (!legend_box) return std::nullopt;
   addLegend(p, figure, legend, *legend_box, metrics, pad, theme);
   if (!figure.note.empty()) p.texts.push_back({notePosition(p.data_area, pad), figure.note, theme.note});

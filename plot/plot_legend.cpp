@@ -86,8 +86,8 @@ std::optional<Box> freeLegendSpot(const Box& a, std::span<const Polyline> data, 
   return std::nullopt;
 }
 
-void addLegend(Picture& p, const Figure& f, const LegendShape& shape, const Box& where, const TextMetrics& m,
-               float pad, const Theme& theme) {
+void addLegend(Picture& p, const Figure& f, const LegendShape& shape, const Box& where, const TextMetrics& m, float pad,
+               const Theme& theme) {
   if (f.series.empty()) return;
   p.boxes.push_back({where, theme.legend_background});
   float x = where.x0, y = where.y0 + pad / 8.0f;

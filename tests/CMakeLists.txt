@@ -62,6 +62,7 @@ add_executable(kinelab_tests
   test_numerical_ik.cpp
   test_orientation.cpp
   test_path.cpp
+  test_path_reach.cpp
   test_path_plan.cpp
   test_preset_scenes.cpp
   test_robot_file.cpp

@@ -238,6 +238,35 @@ TEST(AppState, AnUnstableGainRunsAndTheStatusSaysWhy) {
   EXPECT_EQ(state.status_severity, Severity::Warning);  // it ran, as asked: amber, not red
 }
 
+TEST(AppState, AnEditThatPutsThePathOutOfReachSaysWhereFirst) {
+  // The lecture's edit: a2 = 0.3 makes P1 unreachable; CLIK then whirls the arm round.
+  AppState state;
+  loadSettled(state, "seed-inverse-ik-start");
+  state.open.draft.robot.table->rows[1].a = 0.3;
+  state.queueChange(kRobotPart, "D-H table");
+  applySettled(state);
+  EXPECT_EQ(state.status,
+            "path out of reach: P1 is 0.8602 m from joint 1's axis; the arm reaches 0.8 m (the path is out of reach "
+            "from t = 2.45 s, on the line P0 -> P1)");  // the app samples the path every 0.05 s
+  EXPECT_EQ(state.status_severity, Severity::Warning);
+  // The run ran away at about the same time; the trace in the view ends there.
+  EXPECT_GT(run(state).runaway_time, 2.4);
+  EXPECT_LT(run(state).runaway_time, 2.5);
+  ViewState late = state.view;
+  late.time = 30.0;
+  const Scene scene = frameScene(*state.open.results, late);
+  const ScenePalette palette = ScenePalette::light();
+  const LineSet* trace = nullptr;
+  for (const LineSet& lines : scene.lines)
+    if (lines.colours.size() == 1 && lines.colours[0] == palette.trace) trace = &lines;
+  ASSERT_TRUE(trace);
+  const ClikLog& log = run(state).log;
+  const int row = static_cast<int>(std::lround(run(state).runaway_time / 0.001));
+  const Eigen::Vector3f at_runaway(float(log.at(row, log.column("x"))), float(log.at(row, log.column("y"))),
+                                   float(log.at(row, log.column("z"))));
+  EXPECT_LT((trace->points.back() - at_runaway).norm(), 1e-6f) << "the trace ends where the run ran away";
+}
+
 TEST(IkBranchChoice, ABranchOutsideTheLimitsIsShownOnlyWhenAskedFor) {
   const Robot robot = loadRobot("seed-scara");
   // The target: its q2 >= 0 elbow puts q2 at 77 deg against the limit of 45 deg.
@@ -505,10 +534,12 @@ TEST(AppState, ANewPathOnABarePumaStartsAtTheToolAndTracksTheFullPose) {
   AppState state;
   loadSettled(state, "puma560");
   ASSERT_FALSE(state.open.document->motion);
-  const Eigen::Isometry3d tool = forwardKinematics(state.open.document->robot, shownConfiguration(state));
   state.queue(ActionKind::NewPath);
   applySettled(state);
   ASSERT_TRUE(state.open.document->motion) << state.status;
+  // Its rest pose has q5 = 0, a singular wrist: the path starts a little off it.
+  EXPECT_CONTAINS(motion(state).initial_note, "it was singular");
+  const Eigen::Isometry3d tool = forwardKinematics(state.open.document->robot, motion(state).initial_q);
   const PathPlan& plan = motion(state).plan;
   ASSERT_EQ(plan.waypoints.size(), 2u);
   EXPECT_TRUE(matricesNear(plan.waypoints[0], tool.translation(), 1e-12));
@@ -609,6 +640,38 @@ TEST(AppState, ASCARAsNewPathCarriesItsToolAngleAndAPlanarArmsStaysInItsPlane) {
   EXPECT_TRUE(motion(state).plan.rotations.empty());
   EXPECT_DOUBLE_EQ(motion(state).plan.waypoints[1].z(), 0.0);
   EXPECT_LT(run(state).rms_error_after_settling, 1e-6);
+}
+
+TEST(AppState, ANewPathMovesOffASingularStartAndTakesAStepCLIKTracks) {
+  // The UR5 at q = 0: arm stretched out, wrist axes 4 and 6 aligned; the task Jacobian loses rank.
+  AppState state;
+  loadSettled(state, dataFile("ur5-like.urdf"));
+  startJogging(state);
+  state.view.pose = Eigen::VectorXd::Zero(6);
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  ASSERT_TRUE(state.open.document->motion) << state.status;
+  EXPECT_CONTAINS(state.open.document->motion->initial_note, "it was singular");
+  const Eigen::VectorXd& start = motion(state).initial_q;
+  EXPECT_GT(start.norm(), 0.1) << "the start moved off q = 0";
+  EXPECT_LT(start.cwiseAbs().maxCoeff(), 0.61) << "by at most 0.6 rad per joint";
+  EXPECT_TRUE(matricesNear(motion(state).plan.waypoints[0],
+                           forwardKinematics(state.open.document->robot, start).translation(), 1e-12))
+      << "P0 is the tool at the new start";
+  EXPECT_TRUE(run(state).stop_reason.empty()) << run(state).stop_reason;
+  EXPECT_LT(run(state).runaway_time, 0.0);
+  EXPECT_TRUE(run(state).violations.empty());
+  EXPECT_LT(run(state).max_error_after_settling, 1e-3) << "the step is tracked";
+  ASSERT_TRUE(state.open.results->feasibility);
+  EXPECT_TRUE(state.open.results->feasibility->feasible());
+  // A regular start is kept as it is.
+  const Eigen::VectorXd bent = start;
+  startJogging(state);
+  state.view.pose = bent;
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  EXPECT_TRUE(matricesNear(motion(state).initial_q, bent, 0.0));
+  EXPECT_EQ(motion(state).initial_note, "the configuration the new path was started from");
 }
 
 TEST(AppState, ADroppedUrdfLoadsAndShowsItsDerivedTableWhichCanBecomeTheRobot) {

@@ -77,7 +77,7 @@ TEST(AppFrameExports, ThePlotPngIsAFigureAsKinelabPlotDrawsItWithoutTheFramesToo
   const ClikLog& log = state.open.results->run->log;
   const Robot& robot = state.open.document->robot;
   plot::Figure figure = clikFigure(log, robot, tabColumns(PlotTab::Error, log, robot), true);
-  figure.note = runNote(*state.open.results->run);
+  markRun(figure, *state.open.results->run, state.open.results->feasibility.get());
   const Image reference = renderPlotPng(figure, plot::fitView(figure), {1000, 400, 1.0f, true});
   const ImageDifference difference = compareImages(exported, reference, 8);
   ASSERT_TRUE(difference.same_size);

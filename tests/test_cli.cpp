@@ -327,6 +327,9 @@ TEST(Cli, ClikTextAndJsonTellTheSamePathFeasibility) {
   time << path["first_infeasible_time"].get<double>();
   EXPECT_TRUE(contains(text.out, "first infeasible point at t = " + time.str() + " s")) << text.out;
   EXPECT_TRUE(contains(text.out, reason)) << text.out;
+  const std::string why = path["explanation"].get<std::string>();
+  EXPECT_TRUE(why.starts_with("P1 is out of reach")) << why;  // the line ends past q1's limit
+  EXPECT_TRUE(contains(text.out, "why: " + why)) << text.out;
   EXPECT_TRUE(jsonOf(runKinelab("clik seed-inverse-ik-start --json"))["path"]["feasible"].get<bool>());
 }
 

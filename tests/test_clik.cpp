@@ -7,6 +7,7 @@
 
 #include "angles.hpp"
 #include "clik.hpp"
+#include "clik_runaway.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_library.hpp"
 #include "scene_file.hpp"
@@ -314,6 +315,45 @@ clik: {method: pseudo-inverse, dt: 0.001, gain: 500, task: [x, y]}
       parseSceneFile(replacedIn(text, "type: JOINT", "type: revolute, limits: [-180, 180]"), "sweep.yaml");
   EXPECT_FALSE(
       runClik(limited.robot, limited.motion->path, limited.motion->initial_q, limited.motion->clik).violations.empty());
+}
+
+TEST(ClikRunaway, OneJumpIsATransientAndRecurringJumpsAreARunaway) {
+  // A hand-made log of a revolute and a prismatic joint, t = 0 .. 1 s in 1 ms steps.
+  const Robot robot =
+      Robot::fromDh({}, {Joint{"q1", JointType::Revolute, -10.0, 10.0}, Joint{"d2", JointType::Prismatic, -5.0, 5.0}},
+                    DhTable{DhConvention::Standard, {DhRow{0.5, 0, 0, 0}, DhRow{0, 0, 0, 0}}});
+  ClikLog log;
+  log.columns = {"t", "q1", "d2"};
+  auto logOf = [&](const std::vector<std::pair<int, double>>& q1_jumps, int d2_jump) {
+    log.values.clear();
+    log.rows = 1001;
+    double q1 = 0.0, d2 = 0.0;
+    for (int row = 0; row < log.rows; ++row) {
+      for (const auto& [at, by] : q1_jumps)
+        if (row == at) q1 += by;
+      if (row == d2_jump) d2 += 3.0;
+      log.values.insert(log.values.end(), {row * 1e-3, q1 + 1e-3 * row, d2});
+    }
+    return log;
+  };
+  EXPECT_LT(findRunaway(logOf({}, -1), robot, 0.0).time, 0.0) << "smooth motion";
+  EXPECT_LT(findRunaway(logOf({{300, 1.0}}, -1), robot, 0.0).time, 0.0) << "one jump (q1 crossing the axis)";
+  EXPECT_LT(findRunaway(logOf({{5, 3.0}, {50, -3.0}}, -1), robot, 0.1).time, 0.0) << "jumps in the transient";
+  EXPECT_LT(findRunaway(logOf({}, 500), robot, 0.0).time, 0.0) << "a slide's step has no angle";
+  const Runaway whirl = findRunaway(logOf({{400, 0.6}, {450, -2.0}, {470, 2.0}}, -1), robot, 0.01);
+  EXPECT_NEAR(whirl.time, 0.399, 1e-12) << "the first of the recurring jumps: its step starts a row earlier";
+  EXPECT_EQ(whirl.joint, 0);
+  EXPECT_NEAR(whirl.step, 0.601, 1e-9);
+  EXPECT_LT(findRunaway(logOf({{400, 0.6}, {550, -2.0}}, -1), robot, 0.01).time, 0.0) << "0.15 s apart: two transients";
+}
+
+TEST(ClikRunaway, EveryPresetSceneTracksWithoutRunningAway) {
+  for (const char* name : {"seed-inverse", "seed-inverse-ik-start", "seed-transpose", "seed-obstacle",
+                           "planar-2r-circle", "puma560-line", "panda-circle", "stanford-reach"}) {
+    const AuthoredScene scene = loadScene(name);
+    const ClikResult run = runClik(scene.robot, scene.motion->path, scene.motion->initial_q, scene.motion->clik);
+    EXPECT_LT(run.runaway_time, 0.0) << name << ": " << (run.warnings.empty() ? "" : run.warnings.back());
+  }
 }
 
 }  // namespace

@@ -80,9 +80,10 @@ TEST(ClikFigures, AKeptRunIsComparedOnEveryTabWhereBothRunsLoggedTheSeries) {
   const SeedRun& s = seedRun();
   SceneDocument transpose = loadDocument("seed-inverse");
   transpose.motion->clik.method = ClikMethod::Transpose;
-  const ClikResult kept = runClik(transpose.robot, transpose.motion->path, transpose.motion->initial_q,
-                                  transpose.motion->clik);
-  plot::Figure joints = clikFigure(s.run.log, s.document.robot, tabColumns(PlotTab::Joints, s.run.log, s.document.robot));
+  const ClikResult kept =
+      runClik(transpose.robot, transpose.motion->path, transpose.motion->initial_q, transpose.motion->clik);
+  plot::Figure joints =
+      clikFigure(s.run.log, s.document.robot, tabColumns(PlotTab::Joints, s.run.log, s.document.robot));
   addComparisonRun(joints, kept.log, s.document.robot, "transpose");
   ASSERT_EQ(joints.series.size(), 8u);  // four joints, each with its kept copy
   for (std::size_t k = 0; k < 4; ++k) {
@@ -91,7 +92,8 @@ TEST(ClikFigures, AKeptRunIsComparedOnEveryTabWhereBothRunsLoggedTheSeries) {
     EXPECT_EQ(copy.axis, own.axis);  // d3 on the metre axis with its own run
     EXPECT_EQ(copy.colour.r, own.colour.r);
     EXPECT_LT(copy.colour.a, own.colour.a);
-    EXPECT_EQ(copy.y->back(), kept.log.joint(kept.log.rows - 1, static_cast<int>(k)) * (k == 2 ? 1.0 : kDegreesPerRadian));
+    EXPECT_EQ(copy.y->back(),
+              kept.log.joint(kept.log.rows - 1, static_cast<int>(k)) * (k == 2 ? 1.0 : kDegreesPerRadian));
   }
   EXPECT_EQ(joints.bands.size(), 4u);  // the kept run adds no limit bands of its own
   // A series the kept run did not log gets no copy (q1, renamed away in the kept log).
@@ -101,6 +103,26 @@ TEST(ClikFigures, AKeptRunIsComparedOnEveryTabWhereBothRunsLoggedTheSeries) {
   addComparisonRun(error, without_q1, s.document.robot, "kept");
   ASSERT_EQ(error.series.size(), 3u);
   EXPECT_EQ(error.series[2].name, "err_norm (kept)");
+}
+
+TEST(ClikFigures, ARunThatRanAwayIsMarkedWhereThePathLeftTheReachAndWhereItRanAway) {
+  ClikResult run = seedRun().run;
+  plot::Figure clean = clikFigure(run.log, seedRun().document.robot, {"err_norm"});
+  markRun(clean, run, nullptr);
+  EXPECT_TRUE(clean.markers.empty());
+  run.runaway_time = 2.47;
+  run.violations.clear();
+  PathFeasibility feasibility;
+  feasibility.first_infeasible_time = 2.5;
+  feasibility.problem = ReachProblem{2.5, 0, 1, "P1 is 0.8602 m from joint 1's axis; the arm reaches 0.8 m"};
+  plot::Figure figure = clikFigure(run.log, seedRun().document.robot, {"err_norm"});
+  markRun(figure, run, &feasibility);
+  ASSERT_EQ(figure.markers.size(), 2u);
+  EXPECT_DOUBLE_EQ(figure.markers[0].x, 2.5);
+  EXPECT_EQ(figure.markers[0].label, "out of reach 2.5 s");
+  EXPECT_DOUBLE_EQ(figure.markers[1].x, 2.47);
+  EXPECT_EQ(figure.markers[1].label, "ran away 2.47 s");
+  EXPECT_EQ(figure.note, "ran away at t = 2.47 s: from there the arm whirls instead of following the path");
 }
 
 TEST(ClikFigures, TabsListOnlyWhatTheRunLogged) {

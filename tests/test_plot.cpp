@@ -163,7 +163,8 @@ Figure figureOf(double (*y)(double)) {
   }
   Figure f;
   f.axes = {{"position error", "m", false}};
-  f.series = {{"err_norm", seriesColour(0), time, values, 0, true}, {"err_norm (kept)", seriesColour(1), time, values, 0, true}};
+  f.series = {{"err_norm", seriesColour(0), time, values, 0, true},
+              {"err_norm (kept)", seriesColour(1), time, values, 0, true}};
   return f;
 }
 
@@ -213,6 +214,26 @@ TEST(PlotLayout, TheLegendGoesToACornerWithoutDataOrBesideThePlot) {
   const Picture narrow = layoutPlot(filled, fitView(filled), 400.0f, 300.0f, fixedMetrics(), Theme::light());
   EXPECT_LE(legendOf(narrow).x1, narrow.data_area.x1);
   EXPECT_GE(legendOf(narrow).y0, narrow.data_area.y0);
+}
+
+TEST(PlotLayout, AMarkerIsALineAcrossTheDataWithItsLabelAndTheLegendKeepsClear) {
+  Figure f = figureOf([](double t) { return t < 5.0 ? 0.0 : 1.0; });
+  f.markers = {{2.5, "out of reach 2.5 s"}, {2.6, "ran away 2.6 s"}};
+  const Picture p = layoutPlot(f, fitView(f), 800.0f, 300.0f, fixedMetrics(), Theme::light());
+  const float x = p.data_area.x0 + 0.25f * (p.data_area.x1 - p.data_area.x0);
+  int lines = 0;
+  for (const Polyline& l : p.lines)
+    lines += l.points.size() == 2 && std::abs(l.points[0].x - x) < 0.5f && std::abs(l.points[1].x - x) < 0.5f &&
+             l.colour == Theme::light().note;
+  EXPECT_EQ(lines, 1);
+  std::vector<const Text*> labels;
+  for (const Text& t : p.texts)
+    if (t.text == "out of reach 2.5 s" || t.text == "ran away 2.6 s") labels.push_back(&t);
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_GE(std::abs(labels[0]->top_left.y - labels[1]->top_left.y), 16.0f) << "close markers stack their labels";
+  const Box legend = legendOf(p);
+  EXPECT_FALSE(legend.x0 < x + 1.0f && x - 1.0f < legend.x1 && legend.y0 < p.data_area.y1 && p.data_area.y0 < legend.y1)
+      << "the legend does not sit on the marker";
 }
 
 /// Boxes filled with a band's pale colour (alpha 28) in the picture.

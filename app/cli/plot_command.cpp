@@ -75,7 +75,8 @@ int runPlot(const CommandLine& line, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--series: ") + e.what());
   }
-  figure.note = runNote(run);
+  const PathFeasibility feasibility = checkPathFeasibility(document.robot, motion.path, 0.1);
+  markRun(figure, run, &feasibility);
   const plot::View view = plot::fitView(figure, request.from);
   if (request.output.ends_with(".svg")) {
     const std::string svg = plotSvg(figure, view, request.still);

@@ -42,7 +42,8 @@ namespace {
 constexpr const char* kClikHelp = R"(kinelab clik SCENE [-o log.csv] [--method M] [--gain K] [--dt S] [--k0 K0] [--json]
   Runs closed-loop inverse kinematics along the scene's path with Euler steps of dt and prints a
   summary: maximum and RMS position error after the initial transient, final error, joint-limit
-  violations (time and joint), warnings (singular or far-off start), and the time taken.
+  violations (time and joint), warnings (singular or far-off start, a runaway), and the time taken;
+  for a path out of reach, the waypoint or segment at fault and why (JSON: path.explanation).
   -o FILE   the log as CSV, one row per step: t, joint values and rates, desired and actual pose,
             err_x.., err_norm, manipulability (and clearance with obstacles).
   --method  pseudo-inverse | damped-least-squares | transpose | seed     --gain K  every component
@@ -124,9 +125,12 @@ Json clikJson(const AuthoredScene& scene, const ClikReport& report) {
   Json feasibility{{"feasible", report.feasibility.feasible()},
                    {"sample_step", ClikReport::kFeasibilityStep},
                    {"stretches", report.feasibility.infeasible_stretches.size()}};
-  if (!report.feasibility.feasible()) {
+  if (const std::optional<ReachProblem>& problem = report.feasibility.problem) {
     feasibility["first_infeasible_time"] = report.feasibility.first_infeasible_time;
     feasibility["reason"] = report.firstInfeasibleReason();
+    feasibility["explanation"] = problem->message;
+    feasibility["segment"] = problem->segment;
+    if (problem->waypoint >= 0) feasibility["waypoint"] = problem->waypoint;
   }
   json["path"] = std::move(feasibility);
   return json;
@@ -141,6 +145,7 @@ void printFeasibility(std::ostream& out, const ClikReport& report) {
   }
   out << "Path: first infeasible point at t = " << feasibility.first_infeasible_time << " s ("
       << feasibility.infeasible_stretches.size() << " stretch(es)): " << report.firstInfeasibleReason() << '\n';
+  if (feasibility.problem) out << "  why: " << feasibility.problem->message << '\n';
 }
 
 /// The run as text: the scene and start, the settings, feasibility, the errors, warnings, the log.

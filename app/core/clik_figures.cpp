@@ -112,6 +112,12 @@ void addComparisonRun(plot::Figure& figure, const ClikLog& log, const Robot& rob
 std::string runNote(const ClikResult& run) {
   if (!run.stop_reason.empty()) return run.stop_reason;  // "diverged: position error ... at t = ... s; run stopped"
   if (run.diverged) return "diverged";
+  if (run.runaway_time >= 0.0) {
+    char text[160];
+    std::snprintf(text, sizeof text, "ran away at t = %.3g s: from there the arm whirls instead of following the path",
+                  run.runaway_time);
+    return text;
+  }
   if (!run.violations.empty()) {
     char text[160];
     std::snprintf(text, sizeof text,
@@ -120,6 +126,19 @@ std::string runNote(const ClikResult& run) {
     return text;
   }
   return {};
+}
+
+void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility* feasibility) {
+  figure.note = runNote(run);
+  char label[64];
+  if (feasibility && feasibility->problem) {
+    std::snprintf(label, sizeof label, "out of reach %.3g s", feasibility->problem->time);
+    figure.markers.push_back({feasibility->problem->time, label});
+  }
+  if (run.runaway_time >= 0.0) {
+    std::snprintf(label, sizeof label, "ran away %.3g s", run.runaway_time);
+    figure.markers.push_back({run.runaway_time, label});
+  }
 }
 
 std::vector<std::string> tabColumns(PlotTab tab, const ClikLog& log, const Robot& robot) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clik.hpp"
+#include "path_feasibility.hpp"
 #include "name_table.hpp"
 #include "plot_figure.hpp"
 #include "robot.hpp"
@@ -35,9 +36,13 @@ plot::Figure clikFigure(const ClikLog& log, const Robot& robot, const std::vecto
 /// every tab compares the two runs where both logged the series.
 void addComparisonRun(plot::Figure& figure, const ClikLog& log, const Robot& robot, const std::string& label);
 
-/// What the plot should say about a run that diverged, stopped early or left its joint limits
-/// (empty for a clean run), e.g. "diverged: the position error 5.2 m exceeds ... at t = 0.42 s".
+/// What the plot should say about a run that diverged, stopped early, ran away or left its joint
+/// limits (empty for a clean run), e.g. "diverged: the position error 5.2 m exceeds ... at t = 0.42 s".
 std::string runNote(const ClikResult& run);
+
+/// The figure's note (runNote) and its markers: where the path first leaves the reach (when
+/// `feasibility`, which may be null, says it does) and where the run ran away.
+void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility* feasibility);
 
 /// The app's plot tabs, each a set of columns.
 enum class PlotTab { Error, ErrorComponents, Joints, Rates, Manipulability, Clearance };

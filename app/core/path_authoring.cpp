@@ -7,6 +7,7 @@
 #include "angles.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
+#include "path_start.hpp"
 #include "random_configuration.hpp"
 #include "scara_ik.hpp"
 
@@ -43,33 +44,31 @@ TaskSelection trackableComponents(const Robot& robot) {
   return chosen;
 }
 
-SceneMotion newPathAt(const Robot& robot, const Eigen::VectorXd& q) {
+NewPath newPathAt(const Robot& robot, const Eigen::VectorXd& q) {
   robot.checkConfiguration(q);
-  const Eigen::Isometry3d tool = forwardKinematics(robot, q);
-  const TaskSelection task = trackableComponents(robot);
-  const bool oriented = task[kTaskRx] || task[kTaskRy] || task[kTaskRz];
+  NewPath out;
+  SceneMotion& motion = out.motion;
+  motion.clik.method = ClikMethod::PseudoInverse;
+  motion.clik.task = trackableComponents(robot);
+  const PathStart start = regularStart(robot, q, motion.clik.task);
+  (start.moved ? out.moved : out.problem) = start.note;
+  const Eigen::Isometry3d tool = forwardKinematics(robot, start.q);
   PathPlan plan;
   plan.waypoints.push_back(tool.translation());
-  if (oriented) {
+  const TaskSelection& task = motion.clik.task;
+  if (task[kTaskRx] || task[kTaskRy] || task[kTaskRz]) {
     plan.rotations.push_back(tool.linear());
     if (ScaraGeometry::fromRobot(robot)) plan.tool_angles.push_back(toolHeading(tool.linear()));
   }
-  // Sideways about the base: for a planar arm that stays in its plane, for others at the same height.
-  const Eigen::Vector3d radial(tool.translation().x() - robot.base().translation().x(),
-                               tool.translation().y() - robot.base().translation().y(), 0.0);
-  const Eigen::Vector3d sideways = radial.norm() > 1e-6
-                                       ? Eigen::Vector3d(Eigen::Vector3d::UnitZ().cross(radial).normalized())
-                                       : Eigen::Vector3d::UnitY();
-  const double step = std::clamp(0.2 * radial.norm(), 0.02, 0.2);
-  appendWaypoint(plan, tool.translation() + step * sideways, std::nullopt);
-  SceneMotion motion;
-  motion.initial_q = q;
-  motion.initial_note = "the configuration the new path was started from";
+  const FirstStep step = firstStep(robot, start.q, plan, motion.clik);
+  if (!step.note.empty()) out.problem += (out.problem.empty() ? "" : "; ") + step.note;
+  appendWaypoint(plan, step.to, std::nullopt);
+  motion.initial_q = start.q;
+  motion.initial_note = start.moved ? "near the configuration the new path was started from (it was singular)"
+                                    : "the configuration the new path was started from";
   motion.path = buildPath(plan);
   motion.plan = std::move(plan);
-  motion.clik.method = ClikMethod::PseudoInverse;
-  motion.clik.task = task;
-  return motion;
+  return out;
 }
 
 void appendWaypoint(PathPlan& plan, const Eigen::Vector3d& point, const std::optional<Eigen::Matrix3d>& tool,

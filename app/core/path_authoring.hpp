@@ -17,11 +17,16 @@ namespace kinelab {
 /// the rank of the chosen Jacobian rows at seeded random configurations.
 TaskSelection trackableComponents(const Robot& robot);
 
-/// A path for the arm at q: P0 at the tool, P1 a short step sideways about the base (within the
-/// arm's plane for a planar arm), one 5 s quintic line; the tool's orientation held along it when
-/// the arm can track one (a SCARA's tool angle). CLIK: pseudo-inverse, K = 500/s, dt = 1 ms, on
-/// the trackable components; it starts at q, on the path.
-SceneMotion newPathAt(const Robot& robot, const Eigen::VectorXd& q);
+/// A path for the arm at q (or near it, when q is singular: regularStart): P0 at the tool, P1 a
+/// short step that CLIK tracks away from the limits (firstStep), one 5 s quintic line; the tool's
+/// orientation held along it when the arm can track one (a SCARA's tool angle). CLIK:
+/// pseudo-inverse, K = 500/s, dt = 1 ms, on the trackable components; it starts on the path.
+struct NewPath {
+  SceneMotion motion;
+  std::string moved;    ///< why the start moved off q (empty: it did not)
+  std::string problem;  ///< what could not be done (no regular start near q, no step tracked cleanly)
+};
+NewPath newPathAt(const Robot& robot, const Eigen::VectorXd& q);
 
 /// Appends a waypoint with a `duration` s quintic line from the last one. Its orientation, when
 /// the plan has them: `tool` (the tool's rotation; a SCARA's tool angle unwrapped to within half a

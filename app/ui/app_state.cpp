@@ -51,6 +51,11 @@ void summariseRun(AppState& state) {
   // watch Euler integration diverge; the status says why it does.
   const std::string unstable = clikStabilityProblem(clik);
   const std::string why = unstable.empty() ? "" : " (" + unstable + ")";
+  // A path out of reach explains what CLIK does after it (a tangle, huge joint angles): said first.
+  if (r.feasibility && r.feasibility->problem) {
+    state.say("path out of reach: " + r.feasibility->problem->message, Severity::Warning);
+    return;
+  }
   if (!r.run->stop_reason.empty()) {
     state.say("CLIK: " + r.run->stop_reason + why, Severity::Warning);
     return;
@@ -206,7 +211,8 @@ void keepComparison(AppState& state) {
 /// A new path from where the tool is shown, one undo step: the run starts there, at t = 0.
 void newPath(AppState& state) {
   SceneDocument next = *state.open.document;
-  next.motion = newPathAt(next.robot, shownConfiguration(state));
+  NewPath made = newPathAt(next.robot, shownConfiguration(state));
+  next.motion = std::move(made.motion);
   next.stamps.path = freshStamp();
   next.stamps.clik = freshStamp();
   if (!state.open.document->motion) next.name = next.robot.name() + " path";
@@ -218,9 +224,12 @@ void newPath(AppState& state) {
   state.view.target.reset();
   for (const ViewItem item : {ViewItem::Path, ViewItem::Waypoints, ViewItem::Trace}) state.view.picture[item] = true;
   commit(state, std::make_shared<const SceneDocument>(std::move(next)));
-  state.say(
-      "new path at the tool: add waypoints at the tool (jog there first), typed, or Shift+click in the top, side or "
-      "front view");
+  if (!made.problem.empty()) {
+    state.say("new path at the tool: " + made.problem, Severity::Warning);
+    return;
+  }
+  state.say("new path at the tool" + (made.moved.empty() ? "" : " (" + made.moved + ")") +
+            ": add waypoints at the tool (jog there first), typed, or Shift+click in the top, side or front view");
 }
 
 void apply(AppState& state, const Action& action, double aspect) {

@@ -85,10 +85,14 @@ bool secondaryOptions(ClikOptions& o, const Path& path) {
   return changed;
 }
 
-/// The shown run's summary, warnings, limit violations and why it stopped.
+/// The shown run's summary, the path's reach first when it leaves it, warnings, limit violations
+/// and why it stopped.
 void runSummary(const SceneResults& results) {
   const std::shared_ptr<const ClikResult>& run = results.run;
   if (!run) return;
+  if (results.feasibility && results.feasibility->problem)
+    ImGui::TextWrapped("the path is out of reach, so CLIK cannot track it: %s",
+                       results.feasibility->problem->message.c_str());
   ImGui::Text("RMS error %.3g m, max %.3g m after %.3g s; final %.3g m", run->rms_error_after_settling,
               run->max_error_after_settling, run->settle_time, run->final_error);
   for (const std::string& warning : run->warnings) ImGui::TextWrapped("warning: %s", warning.c_str());

@@ -256,13 +256,8 @@ void pathPanel(AppState& state) {
       "through the last one");
   if (pending.edit) editPath(state, pending.what, pending.edit, dragContinues());
   const PathFeasibility* feasibility = state.open.results->feasibility.get();
-  if (feasibility && !feasibility->feasible()) {
-    std::string reason;
-    for (const FeasibilitySample& sample : feasibility->samples)
-      if (!sample.feasible && reason.empty()) reason = sample.reason;
-    ImGui::TextWrapped("infeasible from t = %.2f s (orange in the view): %s", feasibility->first_infeasible_time,
-                       reason.c_str());
-  }
+  if (feasibility && feasibility->problem)
+    ImGui::TextWrapped("out of reach (orange in the view): %s", feasibility->problem->message.c_str());
 }
 
 }  // namespace kinelab

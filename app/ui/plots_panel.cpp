@@ -37,7 +37,7 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
     if (state.panels.comparison)
       addComparisonRun(figure, *state.panels.comparison, robot, state.panels.comparison_label);
     if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}, ""});  // inside an obstacle
-    figure.note = runNote(*results.run);
+    markRun(figure, *results.run, results.feasibility.get());
     found = cache.figures.emplace(tab, std::move(figure)).first;
   }
   plot::Figure figure = found->second;  // shares the columns: cheap

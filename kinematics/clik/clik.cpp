@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "angles.hpp"
+#include "clik_runaway.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "number_range.hpp"
@@ -569,6 +570,25 @@ std::string clikOptionsProblem(const Robot& robot, const Path& path, const ClikO
   return "";
 }
 
+namespace {
+
+/// Marks the run's first runaway step, with a warning that says what it means.
+void warnOfRunaway(const Robot& robot, const ClikOptions& options, ClikResult& result) {
+  const Runaway runaway = findRunaway(result.log, robot, result.settle_time);
+  result.runaway_time = runaway.time;
+  result.runaway_joint = runaway.joint;
+  if (runaway.time < 0.0) return;
+  std::ostringstream out;
+  out.precision(3);
+  out << "runaway at t = " << runaway.time << " s: " << robot.joints()[runaway.joint].name << " turned "
+      << radToDeg(runaway.step) << " deg in one step of " << options.dt * 1e3
+      << " ms, and jumps recur; from there the arm whirls instead of following the path (a singularity it cannot "
+         "leave, or the path out of reach)";
+  result.warnings.push_back(out.str());
+}
+
+}  // namespace
+
 void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, const ClikOptions& options,
              ClikResult& result, const CancelFlag* cancel) {
   robot.checkConfiguration(q0);
@@ -615,6 +635,7 @@ void runClik(const Robot& robot, const Path& path, const Eigen::VectorXd& q0, co
   result.log.values.resize(static_cast<std::size_t>(result.log.rows) * plan.columns);  // a stopped run is shorter
   if (settled.count > 0)
     result.rms_error_after_settling = std::sqrt(settled.sum_squares / static_cast<double>(settled.count));
+  warnOfRunaway(robot, options, result);
   for (const JointLimitViolation& v_i : result.violations) {
     const Joint& j = robot.joints()[v_i.joint];
     std::ostringstream out;

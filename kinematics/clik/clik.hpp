@@ -111,6 +111,9 @@ struct ClikResult {
   double final_error = 0.0;
   double min_clearance = 0.0;  ///< when there are obstacles
   double min_manipulability = 0.0;
+  /// The first step in which a revolute joint jumped (clik_runaway.hpp), s; -1 when none did.
+  double runaway_time = -1.0;
+  int runaway_joint = -1;
 };
 
 /// Empty when a run of `robot` along `path` at options.dt keeps its log within the limits: at most

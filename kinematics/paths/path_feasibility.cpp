@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "numerical_ik.hpp"
+#include "path_reach.hpp"
 #include "scara_ik.hpp"
 
 namespace kinelab {
@@ -66,6 +67,7 @@ PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, doubl
     }
     result.samples.push_back(std::move(sample));
   }
+  result.problem = explainReach(robot, path, result);
   return result;
 }
 

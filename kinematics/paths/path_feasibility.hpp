@@ -1,6 +1,7 @@
 // Is every point of a path reachable within the joint limits, and on which IK branch?
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,23 @@ struct FeasibilitySample {
   std::string reason;  ///< why not, when infeasible
 };
 
+/// Why a path leaves the reachable space (path_reach.hpp explains it). The status line and the
+/// panels say it first, before what CLIK made of the path.
+struct ReachProblem {
+  double time = 0.0;  ///< s: the path's first infeasible sample
+  int segment = 0;    ///< the segment it lies on, from waypoint P<segment> to P<segment + 1>
+  int waypoint = -1;  ///< the waypoint out of reach that explains it; -1: the segment leaves the reach between them
+  /// e.g. "P1 is 0.86 m from joint 1's axis; the arm reaches 0.8 m (the path is out of reach from
+  /// t = 2.5 s, on the line P0 -> P1)".
+  std::string message;
+};
+
 struct PathFeasibility {
   std::vector<FeasibilitySample> samples;
   double first_infeasible_time = -1.0;  ///< s, or -1 when the whole path is feasible
   /// Infeasible stretches [start, end] in s, for drawing them in a warning colour.
   std::vector<std::pair<double, double>> infeasible_stretches;
+  std::optional<ReachProblem> problem;  ///< set when infeasible
   bool feasible() const { return first_infeasible_time < 0.0; }
 };
 
@@ -40,8 +53,9 @@ PathPointIk solvePathPoint(const Robot& robot, const std::optional<ScaraGeometry
 
 /// Samples the path every `step` seconds (and at its end). SCARA-shaped robots use the closed
 /// form (every branch); others numerical IK, continued from the previous sample's solution.
-/// Throws std::invalid_argument for a step that is not positive, and Cancelled soon after `cancel`
-/// (when given) is set: a numerical arm's check is hundreds of IK solves.
+/// An infeasible path gets its `problem` explained (explainReach). Throws std::invalid_argument
+/// for a step that is not positive, and Cancelled soon after `cancel` (when given) is set: a
+/// numerical arm's check is hundreds of IK solves.
 PathFeasibility checkPathFeasibility(const Robot& robot, const Path& path, double step,
                                      const CancelFlag* cancel = nullptr);
 

@@ -99,7 +99,8 @@ void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility,
   }
 }
 
-void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, double scale,
+/// The tool's trace up to `trace_until`, and the path's point at `time`.
+void addTrace(Scene& scene, const ClikLog& log, double time, double trace_until, const Path* path, double scale,
               const ScenePalette& palette) {
   const int t_col = log.column("t"), x_col = log.column("x"), y_col = log.column("y"), z_col = log.column("z");
   if (t_col < 0 || x_col < 0 || y_col < 0 || z_col < 0 || log.rows == 0) return;
@@ -112,11 +113,11 @@ void addTrace(Scene& scene, const ClikLog& log, double time, const Path* path, d
     return Eigen::Vector3f(float(log.at(row, x_col)), float(log.at(row, y_col)), float(log.at(row, z_col)));
   };
   int last = 0;
-  for (int row = 0; row < log.rows && log.at(row, t_col) <= time + 1e-12; row += stride) {
+  for (int row = 0; row < log.rows && log.at(row, t_col) <= trace_until + 1e-12; row += stride) {
     trace.points.push_back(point(row));
     last = row;
   }
-  for (int row = last + 1; row < log.rows && log.at(row, t_col) <= time + 1e-12; ++row) last = row;
+  for (int row = last + 1; row < log.rows && log.at(row, t_col) <= trace_until + 1e-12; ++row) last = row;
   if (trace.points.empty() || last != 0) trace.points.push_back(point(last));
   if (trace.points.size() >= 2) scene.lines.push_back(std::move(trace));
   if (path) addSphere(scene.opaque, path->sample(time).position, 0.01 * scale, palette.path);
@@ -311,7 +312,8 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     addPath(scene, *content.path, content.feasibility, scale, content.palette);
   if (options[ViewItem::Waypoints]) addWaypoints(scene, content, scale);
   if (options[ViewItem::Trace] && content.log)
-    addTrace(scene, *content.log, content.time, content.path, scale, content.palette);
+    addTrace(scene, *content.log, content.time, std::min(content.time, content.trace_end), content.path, scale,
+             content.palette);
   if (options[ViewItem::Obstacles] && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,8 @@ struct SceneContent {
   std::vector<Eigen::Vector3d> via_points;  ///< three-point arcs' middle points, drawn with the waypoints
   const ClikLog* log = nullptr;             ///< the actual tool trace is drawn up to `time`
   double time = 0.0;                        ///< s
+  /// s: the trace stops here whatever `time` is (where the run ran away: what follows is a tangle).
+  double trace_end = std::numeric_limits<double>::infinity();
   const std::vector<SphereObstacle>* obstacles = nullptr;
   std::shared_ptr<const PointCloudData> workspace_points;  ///< for the points and boundary styles
   std::shared_ptr<const TriangleMesh> workspace_surface;   ///< for the surface style
