@@ -20,6 +20,7 @@
 #include "ik_branches.hpp"
 #include "path_authoring.hpp"
 #include "settings.hpp"
+#include "spherical_wrist_ik.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -303,6 +304,40 @@ TEST(IkBranchChoice, APumaTargetListsItsEightNamedBranchesAndThePandaHasNone) {
   // At q = 0 the wrist is singular (q5 = 0): the list says so and why its count is what it is.
   const IkBranches home = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, Eigen::VectorXd::Zero(6))));
   EXPECT_CONTAINS(home.singularity, "wrist singular (q5 = 0");
+  // The shoulder singular: q3 chosen so that the wrist centre comes as close to joint 1's axis as
+  // the shoulder offset lets it (the minimum of that distance over q3, by golden section).
+  const SphericalWristGeometry wrist = *SphericalWristGeometry::fromRobot(puma);
+  auto fromAxis = [&](double q3) {
+    Eigen::VectorXd at = q;
+    at[2] = q3;
+    const Eigen::Vector3d w = forwardKinematics(puma, at) * wrist.wrist_in_tool - wrist.axes[0].point;
+    return (w - w.dot(wrist.axes[0].direction) * wrist.axes[0].direction).norm();
+  };
+  double lo = -2.0, hi = 1.0;
+  for (int k = 0; k < 200; ++k) {
+    const double a = hi - 0.618 * (hi - lo), b = lo + 0.618 * (hi - lo);
+    (fromAxis(a) < fromAxis(b) ? hi : lo) = fromAxis(a) < fromAxis(b) ? b : a;
+  }
+  Eigen::VectorXd shoulder_q = q;
+  shoulder_q[2] = (lo + hi) / 2.0;
+  const IkBranches shoulder = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, shoulder_q)));
+  EXPECT_CONTAINS(shoulder.singularity, "shoulder singular");
+  EXPECT_EQ(shoulder.singularity.find("elbow singular"), std::string::npos) << shoulder.singularity;
+  // The arm stretched out (q3 where the elbow's two branches meet): the elbow is singular.
+  double far_lo = -3.0, far_hi = 0.5;
+  auto reach = [&](double q3) {
+    Eigen::VectorXd at = q;
+    at[2] = q3;
+    return -(forwardKinematics(puma, at) * wrist.wrist_in_tool - wrist.shoulder).norm();
+  };
+  for (int k = 0; k < 200; ++k) {
+    const double a = far_hi - 0.618 * (far_hi - far_lo), b = far_lo + 0.618 * (far_hi - far_lo);
+    (reach(a) < reach(b) ? far_hi : far_lo) = reach(a) < reach(b) ? b : a;
+  }
+  Eigen::VectorXd stretched = q;
+  stretched[2] = (far_lo + far_hi) / 2.0;
+  const IkBranches elbow = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, stretched)));
+  EXPECT_CONTAINS(elbow.singularity, "elbow singular");
   // "From the arm" highlights the branch the arm is in, for each of the eight (q1 a turn off too).
   for (const IkBranch& branch : ik.branches) {
     Eigen::VectorXd shown = branch.q;

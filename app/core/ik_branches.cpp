@@ -32,6 +32,47 @@ IkBranches fromResult(const Result& result) {
   return out;
 }
 
+/// True when two solutions give the same joints (revolute ones up to whole turns).
+bool sameJoints(const WristIkSolution& a, const WristIkSolution& b, bool prismatic_elbow) {
+  for (int i = 0; i < 6; ++i) {
+    const double d = a.q[i] - b.q[i];
+    if (std::abs(i == 2 && prismatic_elbow ? d : std::remainder(d, 2.0 * kPi)) > 1e-6) return false;
+  }
+  return true;
+}
+
+/// What a singular wrist, shoulder or elbow means for the branch count a class sees; empty when
+/// none is. The shoulder and the elbow are singular where two of their branches meet.
+std::string singularityNote(const WristIkResult& result, bool prismatic_elbow) {
+  std::vector<std::string> notes;
+  for (int k = 0; k < result.count; ++k)
+    if (std::abs(std::sin(result.solutions[k].q[4])) < 1e-9) {  // axes 4 and 6 in line
+      notes.push_back(
+          "wrist singular (q5 = 0: axes 4 and 6 in line): only q4 + q6 is fixed, so q4 keeps 0 and q6 takes the "
+          "rest; a flip and its no-flip give the same pose, and the list may hold fewer than 8 branches");
+      break;
+    }
+  bool shoulder = false, elbow = false;
+  for (int k = 0; k < result.count; ++k)
+    for (int l = k + 1; l < result.count; ++l) {
+      const WristIkSolution &a = result.solutions[k], &b = result.solutions[l];
+      if (!sameJoints(a, b, prismatic_elbow)) continue;
+      shoulder |= a.shoulder != b.shoulder;
+      elbow |= a.shoulder == b.shoulder && a.elbow != b.elbow;
+    }
+  if (shoulder)
+    notes.push_back(
+        "shoulder singular (the wrist centre where the left and right shoulder meet: as close to joint 1's axis as "
+        "the shoulder offset allows): left and right give the same joints, so each pose counts twice in the list");
+  if (elbow)
+    notes.push_back(
+        "elbow singular (the arm stretched out or folded: elbow up and down meet): they give the same joints, so "
+        "each pose counts twice in the list");
+  std::string joined;
+  for (const std::string& note : notes) joined += (joined.empty() ? "" : "; ") + note;
+  return joined;
+}
+
 }  // namespace
 
 std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget& target) {
@@ -46,12 +87,7 @@ std::optional<IkBranches> closedFormBranches(const Robot& robot, const JogTarget
     const WristIkResult result = solveSphericalWristIk(robot, *wrist, rpyPose(target));
     IkBranches out = fromResult(result);
     for (int k = 0; k < result.count; ++k) out.branches[k].name = result.solutions[k].name();
-    // Axes 4 and 6 in line (sin q5 = 0): the count a class sees needs its reason.
-    for (int k = 0; k < result.count && out.singularity.empty(); ++k)
-      if (std::abs(std::sin(result.solutions[k].q[4])) < 1e-9)
-        out.singularity =
-            "wrist singular (q5 = 0: axes 4 and 6 in line): only q4 + q6 is fixed, so q4 keeps 0 and q6 takes the "
-            "rest; a flip and its no-flip give the same pose, and the list may hold fewer than 8 branches";
+    out.singularity = singularityNote(result, wrist->prismatic_elbow);
     return out;
   }
   return std::nullopt;

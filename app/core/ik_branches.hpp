@@ -23,7 +23,7 @@ struct IkBranches {
   std::vector<IkBranch> branches;  ///< those within the limits first
   IkStatus status = IkStatus::OutOfReach;
   std::string reason;       ///< empty when solved
-  std::string singularity;  ///< what a singular wrist means for the branches; empty when none is
+  std::string singularity;  ///< what a singular wrist, shoulder or elbow means for the branches; empty when none is
 };
 
 /// The jog target: a position, and the tool angle (SCARA) or roll-pitch-yaw (others), base frame.
