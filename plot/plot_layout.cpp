@@ -202,9 +202,10 @@ std::vector<Box> addMarkers(Picture& p, const Figure& figure, const AxisRange& x
       if (other.x1 - other.x0 > 2.0f && box.x0 < other.x1 && other.x0 < box.x1 && box.y0 < other.y1 &&
           other.y0 < box.y1)
         box = {box.x0, other.y0 - m.line_height, box.x1, other.y0};
+    taken.push_back({px - 1.0f, top, px + 1.0f, a.y1});
+    if (box.y0 < top) continue;  // a short plot: the line alone (the note says the time)
     p.texts.push_back({{box.x0, box.y0}, marker.label, theme.note});
     taken.push_back(box);
-    taken.push_back({px - 1.0f, a.y0, px + 1.0f, a.y1});
   }
   return taken;
 }
