@@ -41,6 +41,12 @@ TEST(Cli, DefaultRunWritesAScreenshotOfTheDefaultScene) {
   EXPECT_EQ(run.status, 0) << run.out;
   EXPECT_TRUE(contains(run.out, "Wrote kinelab-seed-inverse-ik-start.png (1280x720, t = 20 s)")) << run.out;
   EXPECT_EQ(pngSize("kinelab-seed-inverse-ik-start.png"), std::make_pair(1280, 720));
+  // An option it does not take is refused, not ignored (it wrote the screenshot for '--version').
+  std::remove("kinelab-seed-inverse-ik-start.png");
+  const CliRun version = runKinelab("--version", "-u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(version.status, 2);
+  EXPECT_TRUE(contains(version.out, "unknown option --version for plain kinelab (it takes none)")) << version.out;
+  EXPECT_FALSE(std::filesystem::exists("kinelab-seed-inverse-ik-start.png")) << "no screenshot was written";
 }
 
 TEST(Cli, DemoShowsPoseJacobianAndIkOfTheSeedScara) {

@@ -35,7 +35,11 @@ const std::vector<std::string>& valuedOptions(const std::string& command) {
 
 int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   const std::string& c = line.command;
-  if (c.empty()) return hasDisplay() ? runGuiCommand(line, out) : runDefaultScreenshot(out);
+  if (c.empty()) {
+    if (hasDisplay()) return runGuiCommand(line, out);
+    line.allowOnly({});  // the headless default job has no options: '--version' must not write a screenshot
+    return runDefaultScreenshot(out);
+  }
   if (c == "gui") return runGuiCommand(line, out);
   if (const std::optional<int> status = runCoreCommand(line, out, err)) return *status;
   if (c == "render") return runRender(line, out);

@@ -12,8 +12,8 @@ void CommandLine::allowOnly(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
     std::string takes;
     for (const std::string& option : allowed) takes += (takes.empty() ? "--" : ", --") + option;
-    throw UsageError("unknown option --" + name + " for '" + command + "' (it takes " +
-                     (takes.empty() ? "none" : takes) + ")");
+    throw UsageError("unknown option --" + name + " for " + (command.empty() ? "plain kinelab" : "'" + command + "'") +
+                     " (it takes " + (takes.empty() ? "none" : takes) + ")");
   }
 }
 
