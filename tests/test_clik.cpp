@@ -344,6 +344,8 @@ TEST(ClikRunaway, OneJumpIsATransientAndRecurringJumpsAreARunaway) {
   EXPECT_NEAR(whirl.time, 0.399, 1e-12) << "the first of the recurring jumps: its step starts a row earlier";
   EXPECT_EQ(whirl.joint, 0);
   EXPECT_NEAR(whirl.step, 0.601, 1e-9);
+  EXPECT_NEAR(whirl.end, 0.470, 1e-12) << "after the last recurring jump the run tracks again";
+  EXPECT_NEAR(findRunaway(logOf({{950, 1.0}, {990, 1.0}}, -1), robot, 0.01).end, 1.0, 1e-12) << "whirling at the end";
   EXPECT_LT(findRunaway(logOf({{400, 0.6}, {550, -2.0}}, -1), robot, 0.01).time, 0.0) << "0.15 s apart: two transients";
 }
 

@@ -111,6 +111,7 @@ TEST(ClikFigures, ARunThatRanAwayIsMarkedWhereThePathLeftTheReachAndWhereItRanAw
   markRun(clean, run, nullptr);
   EXPECT_TRUE(clean.markers.empty());
   run.runaway_time = 2.47;
+  run.runaway_end = run.log.time(run.log.rows - 1);  // whirling to the end
   run.violations.clear();
   PathFeasibility feasibility;
   feasibility.first_infeasible_time = 2.5;
@@ -123,6 +124,13 @@ TEST(ClikFigures, ARunThatRanAwayIsMarkedWhereThePathLeftTheReachAndWhereItRanAw
   EXPECT_DOUBLE_EQ(figure.markers[1].x, 2.47);
   EXPECT_EQ(figure.markers[1].label, "ran away 2.47 s");
   EXPECT_EQ(figure.note, "ran away at t = 2.47 s: from there the arm whirls instead of following the path");
+  // A run that comes back to the path says when, in the note and with a third marker.
+  run.runaway_end = 37.0;
+  plot::Figure back = clikFigure(run.log, seedRun().document.robot, {"err_norm"});
+  markRun(back, run, &feasibility);
+  ASSERT_EQ(back.markers.size(), 3u);
+  EXPECT_EQ(back.markers[2].label, "tracks again 37 s");
+  EXPECT_EQ(back.note, "ran away at t = 2.47 s: the arm whirls instead of following the path until 37 s");
 }
 
 TEST(ClikFigures, TabsListOnlyWhatTheRunLogged) {

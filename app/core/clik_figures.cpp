@@ -113,9 +113,16 @@ std::string runNote(const ClikResult& run) {
   if (!run.stop_reason.empty()) return run.stop_reason;  // "diverged: position error ... at t = ... s; run stopped"
   if (run.diverged) return "diverged";
   if (run.runaway_time >= 0.0) {
+    const double last = run.log.rows > 0 ? run.log.time(run.log.rows - 1) : 0.0;
     char text[160];
-    std::snprintf(text, sizeof text, "ran away at t = %.3g s: from there the arm whirls instead of following the path",
-                  run.runaway_time);
+    if (run.runaway_end < last)
+      std::snprintf(text, sizeof text,
+                    "ran away at t = %.3g s: the arm whirls instead of following the path until %.3g s",
+                    run.runaway_time, run.runaway_end);
+    else
+      std::snprintf(text, sizeof text,
+                    "ran away at t = %.3g s: from there the arm whirls instead of following the path",
+                    run.runaway_time);
     return text;
   }
   if (!run.violations.empty()) {
@@ -138,6 +145,10 @@ void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility*
   if (run.runaway_time >= 0.0) {
     std::snprintf(label, sizeof label, "ran away %.3g s", run.runaway_time);
     figure.markers.push_back({run.runaway_time, label});
+    if (run.log.rows > 0 && run.runaway_end < run.log.time(run.log.rows - 1)) {
+      std::snprintf(label, sizeof label, "tracks again %.3g s", run.runaway_end);
+      figure.markers.push_back({run.runaway_end, label});
+    }
   }
 }
 

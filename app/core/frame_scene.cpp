@@ -111,7 +111,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.link_meshes = r.link_meshes.get();
   content.time = view.time;
   content.log = r.run ? &r.run->log : nullptr;
-  if (r.run && r.run->runaway_time >= 0.0) content.trace_end = r.run->runaway_time;
+  if (r.run && r.run->runaway_time >= 0.0) content.trace_gap = {r.run->runaway_time, r.run->runaway_end};
   content.feasibility = r.feasibility.get();
   if (d.motion) {
     content.path = &d.motion->path;

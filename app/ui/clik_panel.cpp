@@ -119,9 +119,12 @@ void clikPanel(AppState& state) {
   changed |= secondaryOptions(o, state.open.draft.motion->path);
   if (changed) state.queueChange(kClikPart, "CLIK options", dragContinues());
   if (ImGui::Button("keep this run for comparison")) state.queue(ActionKind::KeepComparison);
+  markItem(state, "keep comparison");
   if (state.panels.comparison) {
     ImGui::SameLine();
     if (ImGui::Button("drop comparison")) state.queue(ActionKind::DropComparison);
+    // The plots name its series "q1 (kept)": short enough for the legend; what it was is said here.
+    ImGui::TextWrapped("kept run: %s", state.panels.comparison_label.c_str());
   }
   runSummary(*state.open.results);
 }

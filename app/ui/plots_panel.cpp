@@ -34,8 +34,7 @@ plot::Figure tabFigure(AppState& state, PlotTab tab) {
     const ClikLog& log = results.run->log;
     plot::Figure figure =
         clikFigure(log, robot, tabColumns(tab, log, robot), tab == PlotTab::Error && state.panels.plot_log_scale);
-    if (state.panels.comparison)
-      addComparisonRun(figure, *state.panels.comparison, robot, state.panels.comparison_label);
+    if (state.panels.comparison) addComparisonRun(figure, *state.panels.comparison, robot, "kept");
     if (tab == PlotTab::Clearance) figure.bands.push_back({-1e3, 0.0, 0, {200, 0, 0, 255}, ""});  // inside an obstacle
     markRun(figure, *results.run, results.feasibility.get());
     found = cache.figures.emplace(tab, std::move(figure)).first;
@@ -158,7 +157,9 @@ void transportAndPlots(AppState& state) {
   if (!ImGui::BeginTabBar("plots")) return;
   for (const auto& [tab, name] : kPlotTabNames.entries) {
     if (tabColumns(tab, results.run->log, results.document->robot).empty()) continue;
-    if (!ImGui::BeginTabItem(name)) continue;
+    const bool shown = ImGui::BeginTabItem(name);
+    markItem(state, std::string("tab ") + name);
+    if (!shown) continue;
     state.panels.plot_tab = tab;
     const plot::Figure figure = tabFigure(state, tab);
     const ImVec2 size(ImGui::GetContentRegionAvail().x,

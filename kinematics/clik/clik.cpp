@@ -576,14 +576,20 @@ namespace {
 void warnOfRunaway(const Robot& robot, const ClikOptions& options, ClikResult& result) {
   const Runaway runaway = findRunaway(result.log, robot, result.settle_time);
   result.runaway_time = runaway.time;
+  result.runaway_end = runaway.end;
   result.runaway_joint = runaway.joint;
   if (runaway.time < 0.0) return;
   std::ostringstream out;
   out.precision(3);
   out << "runaway at t = " << runaway.time << " s: " << robot.joints()[runaway.joint].name << " turned "
       << radToDeg(runaway.step) << " deg in one step of " << options.dt * 1e3
-      << " ms, and jumps recur; from there the arm whirls instead of following the path (a singularity it cannot "
-         "leave, or the path out of reach)";
+      << " ms, and jumps recur; the arm whirls instead of following the path (a singularity it cannot leave, or the "
+         "path out of reach) ";
+  const double last = result.log.rows > 0 ? result.log.time(result.log.rows - 1) : 0.0;
+  if (runaway.end < last)
+    out << "until t = " << runaway.end << " s";
+  else
+    out << "to the end";
   result.warnings.push_back(out.str());
 }
 

@@ -111,8 +111,9 @@ struct ClikResult {
   double final_error = 0.0;
   double min_clearance = 0.0;  ///< when there are obstacles
   double min_manipulability = 0.0;
-  /// The first step in which a revolute joint jumped (clik_runaway.hpp), s; -1 when none did.
-  double runaway_time = -1.0;
+  /// The first stretch of recurring jumps (clik_runaway.hpp), s: from runaway_time (-1 when none)
+  /// to runaway_end, after which the run tracks the path again (or the run's end).
+  double runaway_time = -1.0, runaway_end = -1.0;
   int runaway_joint = -1;
 };
 

@@ -20,16 +20,22 @@ std::pair<double, int> largestTurn(const ClikLog& log, const Robot& robot, int r
 }  // namespace
 
 Runaway findRunaway(const ClikLog& log, const Robot& robot, double settle_time) {
-  Runaway previous;  // the last jump seen
+  Runaway runaway, previous;  // the stretch found so far, and the last jump seen
   for (int row = 0; row + 1 < log.rows; ++row) {
     const double t = log.time(row);
     if (t < settle_time) continue;
+    if (runaway.time >= 0.0 && t - runaway.end > kRunawayRecurrence) break;  // no jump recurred: it is over
     const auto [turn, joint] = largestTurn(log, robot, row);
     if (turn <= kRunawayStep) continue;
-    if (previous.time >= 0.0 && t - previous.time <= kRunawayRecurrence) return previous;
-    previous = {t, joint, turn};
+    if (runaway.time >= 0.0)
+      runaway.end = log.time(row + 1);
+    else if (previous.time >= 0.0 && t - previous.time <= kRunawayRecurrence)
+      runaway = {previous.time, log.time(row + 1), previous.joint, previous.step};
+    previous = {t, log.time(row + 1), joint, turn};
   }
-  return {};
+  if (runaway.time >= 0.0 && log.rows > 0 && log.time(log.rows - 1) - runaway.end <= kRunawayRecurrence)
+    runaway.end = log.time(log.rows - 1);  // still whirling at the end
+  return runaway;
 }
 
 }  // namespace kinelab

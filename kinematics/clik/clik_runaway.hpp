@@ -14,13 +14,15 @@ inline constexpr double kRunawayStep = 0.5;        ///< rad in one step (about 2
 inline constexpr double kRunawayRecurrence = 0.1;  ///< s from one jump to the next
 
 struct Runaway {
-  double time = -1.0;  ///< s: the start of the step; -1 when no step ran away
+  double time = -1.0;  ///< s: the start of the first jump's step; -1 when no step ran away
+  double end = -1.0;   ///< s: the end of the last jump's step, after which none recurs (or the run's end)
   int joint = -1;
-  double step = 0.0;  ///< rad: how far the joint turned in that step
+  double step = 0.0;  ///< rad: how far the joint turned in the first jump
 };
 
-/// The first jump of a run of `robot` logged in `log` that comes after `settle_time` (the start-up
-/// transient) and is followed by another within kRunawayRecurrence.
+/// The first stretch of recurring jumps of a run of `robot` logged in `log`, after `settle_time`
+/// (the start-up transient): from the first jump that another follows within kRunawayRecurrence
+/// to the last jump that follows its predecessor within it. The run may track the path again after.
 Runaway findRunaway(const ClikLog& log, const Robot& robot, double settle_time);
 
 }  // namespace kinelab

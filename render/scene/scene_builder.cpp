@@ -99,27 +99,37 @@ void addPath(Scene& scene, const Path& path, const PathFeasibility* feasibility,
   }
 }
 
-/// The tool's trace up to `trace_until`, and the path's point at `time`.
-void addTrace(Scene& scene, const ClikLog& log, double time, double trace_until, const Path* path, double scale,
-              const ScenePalette& palette) {
-  const int t_col = log.column("t"), x_col = log.column("x"), y_col = log.column("y"), z_col = log.column("z");
-  if (t_col < 0 || x_col < 0 || y_col < 0 || z_col < 0 || log.rows == 0) return;
+/// The rows of `log` from `from` to `to` (s) as one polyline, about 600 points whatever dt is
+/// (smooth at 720p, cheap to rebuild and draw each frame); nothing when fewer than two rows.
+void addTraceStretch(Scene& scene, const ClikLog& log, double from, double to, const ScenePalette& palette) {
+  const int x_col = log.column("x"), y_col = log.column("y"), z_col = log.column("z");
   LineSet trace;
   trace.width_px = 2.0f;
   trace.colours = {palette.trace};
-  // About 600 points whatever dt is: smooth at 720p, cheap to rebuild and draw each frame.
   const int stride = std::max(1, log.rows / 600);
   auto point = [&](int row) {
     return Eigen::Vector3f(float(log.at(row, x_col)), float(log.at(row, y_col)), float(log.at(row, z_col)));
   };
-  int last = 0;
-  for (int row = 0; row < log.rows && log.at(row, t_col) <= trace_until + 1e-12; row += stride) {
+  int first = 0;
+  while (first < log.rows && log.time(first) < from - 1e-12) ++first;
+  int last = -1;
+  for (int row = first; row < log.rows && log.time(row) <= to + 1e-12; row += stride) {
     trace.points.push_back(point(row));
     last = row;
   }
-  for (int row = last + 1; row < log.rows && log.at(row, t_col) <= trace_until + 1e-12; ++row) last = row;
-  if (trace.points.empty() || last != 0) trace.points.push_back(point(last));
+  if (last < 0) return;
+  for (int row = last + 1; row < log.rows && log.time(row) <= to + 1e-12; ++row) last = row;
+  if (last != first) trace.points.push_back(point(last));  // the last row itself, between strides
   if (trace.points.size() >= 2) scene.lines.push_back(std::move(trace));
+}
+
+/// The tool's trace up to `time`, without the stretch `gap`, and the path's point at `time`.
+void addTrace(Scene& scene, const ClikLog& log, double time, std::pair<double, double> gap, const Path* path,
+              double scale, const ScenePalette& palette) {
+  if (log.column("t") != 0 || log.column("x") < 0 || log.column("y") < 0 || log.column("z") < 0 || log.rows == 0)
+    return;
+  addTraceStretch(scene, log, 0.0, std::min(time, gap.first), palette);
+  if (time > gap.second) addTraceStretch(scene, log, gap.second, time, palette);
   if (path) addSphere(scene.opaque, path->sample(time).position, 0.01 * scale, palette.path);
 }
 
@@ -312,8 +322,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     addPath(scene, *content.path, content.feasibility, scale, content.palette);
   if (options[ViewItem::Waypoints]) addWaypoints(scene, content, scale);
   if (options[ViewItem::Trace] && content.log)
-    addTrace(scene, *content.log, content.time, std::min(content.time, content.trace_end), content.path, scale,
-             content.palette);
+    addTrace(scene, *content.log, content.time, content.trace_gap, content.path, scale, content.palette);
   if (options[ViewItem::Obstacles] && content.obstacles)
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clik.hpp"
@@ -44,8 +45,8 @@ struct SceneContent {
   std::vector<Eigen::Vector3d> via_points;  ///< three-point arcs' middle points, drawn with the waypoints
   const ClikLog* log = nullptr;             ///< the actual tool trace is drawn up to `time`
   double time = 0.0;                        ///< s
-  /// s: the trace stops here whatever `time` is (where the run ran away: what follows is a tangle).
-  double trace_end = std::numeric_limits<double>::infinity();
+  /// s: the trace leaves this stretch out (where the run ran away: a tangle, not a motion).
+  std::pair<double, double> trace_gap{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   const std::vector<SphereObstacle>* obstacles = nullptr;
   std::shared_ptr<const PointCloudData> workspace_points;  ///< for the points and boundary styles
   std::shared_ptr<const TriangleMesh> workspace_surface;   ///< for the surface style
