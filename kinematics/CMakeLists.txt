@@ -1,6 +1,6 @@
-# kinematics: pure Eigen, in four rooms, each its own target with its own include directory, so
+# kinematics: pure Eigen, in five rooms, each its own target with its own include directory, so
 # that a header of a later room cannot be included by an earlier one (robot and scene files are
-# read and written in io/, on top of all four).
+# read and written in io/, on top of them).
 
 # The robot as data: joints, D-H tables, elementary transforms, screws, rotations and the checked
 # ranges and sizes every input passes through.
@@ -53,6 +53,12 @@ add_library(kinelab_clik STATIC clik/clik.cpp clik/clik_runaway.cpp)
 target_include_directories(kinelab_clik PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/clik)
 target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings)
 
-# All four, for the layers above.
+# Symbolic forward kinematics: D-H products multiplied out in the joint variables, parameters
+# as numbers or kept symbols.
+add_library(kinelab_symbolic STATIC symbolic/trig_polynomial.cpp symbolic/symbolic_dh.cpp)
+target_include_directories(kinelab_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/symbolic)
+target_link_libraries(kinelab_symbolic PUBLIC kinelab_model PRIVATE kinelab_warnings)
+
+# All five, for the layers above.
 add_library(kinelab_kinematics INTERFACE)
-target_link_libraries(kinelab_kinematics INTERFACE kinelab_clik)
+target_link_libraries(kinelab_kinematics INTERFACE kinelab_clik kinelab_symbolic)

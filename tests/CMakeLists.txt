@@ -71,6 +71,7 @@ add_executable(kinelab_tests
   test_scene_file_writer.cpp
   test_seed_formulas.cpp
   test_spherical_wrist_ik.cpp
+  test_symbolic.cpp
   test_urdf_file.cpp
   test_urdf_file_writer.cpp
   test_workspace.cpp

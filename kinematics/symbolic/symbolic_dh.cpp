@@ -1,0 +1,162 @@
+// D-H rows as symbolic transforms and their product.
+#include "symbolic_dh.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace kinelab::symbolic {
+namespace {
+
+/// cos and sin of a constant angle, exact at multiples of 90 deg (within 1e-9 rad).
+std::pair<double, double> foldedCosSin(double angle) {
+  const double quarter = angle / (std::numbers::pi / 2.0);
+  const double nearest = std::round(quarter);
+  if (std::abs(angle - nearest * std::numbers::pi / 2.0) > 1e-9) return {std::cos(angle), std::sin(angle)};
+  switch (((static_cast<long long>(nearest) % 4) + 4) % 4) {
+    case 0: return {1.0, 0.0};
+    case 1: return {0.0, 1.0};
+    case 2: return {-1.0, 0.0};
+    default: return {0.0, -1.0};
+  }
+}
+
+double folded(double value) {
+  for (const double exact : {0.0, 1.0, -1.0})
+    if (std::abs(value - exact) < 1e-9) return exact;
+  return value;
+}
+
+/// Builds the kept parameters' symbols as it meets them.
+struct ParameterTable {
+  SymbolNames& names;
+  std::vector<double>& values;
+  Polynomial length(const std::string& name, double value, bool keep) {
+    if (!keep) return Polynomial::constant(value);
+    return Polynomial::factor({Factor::Kind::Parameter, add(name, value)});
+  }
+  /// cos and sin of a constant angle, as numbers or as cos(alpha1), sin(alpha1).
+  std::pair<Polynomial, Polynomial> angle(const std::string& name, double value, bool keep) {
+    if (!keep) {
+      const auto [c, s] = foldedCosSin(value);
+      return {Polynomial::constant(c), Polynomial::constant(s)};
+    }
+    const std::uint64_t index = add(name, value);
+    return {Polynomial::factor({Factor::Kind::ParameterCos, index}),
+            Polynomial::factor({Factor::Kind::ParameterSin, index})};
+  }
+  std::uint64_t add(const std::string& name, double value) {
+    names.parameters.push_back(name);
+    values.push_back(value);
+    return names.parameters.size() - 1;
+  }
+};
+
+/// cos and sin of theta = q_j + offset for a revolute joint j, the offset a number or kept.
+std::pair<Polynomial, Polynomial> jointAngle(int j, std::pair<Polynomial, Polynomial> offset) {
+  const Polynomial c = Polynomial::factor({Factor::Kind::Cos, std::uint64_t{1} << j});
+  const Polynomial s = Polynomial::factor({Factor::Kind::Sin, std::uint64_t{1} << j});
+  const auto& [co, so] = offset;
+  return {c * co - s * so, s * co + c * so};
+}
+
+/// Rz(theta) Tz(d) and Rx(alpha) Tx(a) as transforms of (cos, sin) pairs and lengths.
+Transform screwZ(const std::pair<Polynomial, Polynomial>& theta, const Polynomial& d) {
+  Transform T = Transform::identity();
+  const auto& [c, s] = theta;
+  T.m[0][0] = c;
+  T.m[0][1] = -1.0 * s;
+  T.m[1][0] = s;
+  T.m[1][1] = c;
+  T.m[2][3] = d;
+  return T;
+}
+
+Transform screwX(const std::pair<Polynomial, Polynomial>& alpha, const Polynomial& a) {
+  Transform T = Transform::identity();
+  const auto& [c, s] = alpha;
+  T.m[1][1] = c;
+  T.m[1][2] = -1.0 * s;
+  T.m[2][1] = s;
+  T.m[2][2] = c;
+  T.m[0][3] = a;
+  return T;
+}
+
+Transform rowTransform(const Robot& robot, int j, const KeptParameters& keep, ParameterTable& table) {
+  const DhTable& dh = *robot.dh();
+  const DhRow& row = dh.rows[static_cast<std::size_t>(j)];
+  const bool standard = dh.convention == DhConvention::Standard;
+  const std::string own = std::to_string(j + 1), before = std::to_string(standard ? j + 1 : j);
+  const Polynomial a = table.length("a" + before, row.a, keep[0]);
+  const auto alpha = table.angle("alpha" + before, row.alpha, keep[1]);
+  const bool revolute = robot.joints()[static_cast<std::size_t>(j)].isRevolute();
+  Polynomial d = table.length("d" + own, row.d, keep[2]);  // a slide's offset, added to its variable
+  std::pair<Polynomial, Polynomial> theta = table.angle("theta" + own, row.theta, keep[3]);
+  if (revolute)
+    theta = jointAngle(j, theta);
+  else
+    d = Polynomial::factor({Factor::Kind::Slide, static_cast<std::uint64_t>(j)}) + d;
+  // Standard: Rz(theta) Tz(d) Tx(a) Rx(alpha); modified: Rx(alpha) Tx(a) Rz(theta) Tz(d).
+  return standard ? screwZ(theta, d) * screwX(alpha, a) : screwX(alpha, a) * screwZ(theta, d);
+}
+
+}  // namespace
+
+Transform Transform::identity() {
+  Transform T;
+  for (int i = 0; i < 4; ++i) T.m[i][i] = Polynomial::constant(1.0);
+  return T;
+}
+
+Transform Transform::numeric(const Eigen::Isometry3d& T) {
+  Transform out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out.m[i][j] = Polynomial::constant(folded(T.matrix()(i, j)));
+  return out;
+}
+
+Transform operator*(const Transform& a, const Transform& b) {
+  Transform out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k)
+        if (!a.m[i][k].isZero() && !b.m[k][j].isZero()) out.m[i][j] += a.m[i][k] * b.m[k][j];
+  return out;
+}
+
+Transform Transform::withAngleSums() const {
+  Transform out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out.m[i][j] = m[i][j].withAngleSums();
+  return out;
+}
+
+Eigen::Matrix4d Transform::evaluate(const std::vector<double>& q, const std::vector<double>& parameters) const {
+  Eigen::Matrix4d out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out(i, j) = m[i][j].evaluate(q, parameters);
+  return out;
+}
+
+SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, const std::vector<KeptParameters>& kept) {
+  if (!robot.dh()) throw std::invalid_argument(robot.name() + " has no D-H table to derive symbolically");
+  if (robot.dof() > 64)
+    throw std::invalid_argument(robot.name() + " has " + std::to_string(robot.dof()) +
+                                " joints; symbolic kinematics takes at most 64");
+  SymbolicForwardKinematics out;
+  out.names.joints = robot.jointNames();
+  ParameterTable table{out.names, out.parameter_values};
+  Transform T = Transform::numeric(robot.base());
+  for (int j = 0; j < robot.dof(); ++j) {
+    const KeptParameters keep =
+        j < static_cast<int>(kept.size()) ? kept[static_cast<std::size_t>(j)] : KeptParameters{};
+    out.joint.push_back(rowTransform(robot, j, keep, table));
+    T = T * out.joint.back();
+    out.cumulative.push_back(T);
+  }
+  out.tool = T * Transform::numeric(robot.tool());
+  return out;
+}
+
+}  // namespace kinelab::symbolic

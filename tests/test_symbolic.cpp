@@ -1,0 +1,101 @@
+// Symbolic forward kinematics against numbers: every preset's multiplied-out pose equals its FK
+// at 1000 configurations with parameters as numbers (50 with every parameter a kept symbol); the seed SCARA's pose
+// has ERRATA 1's form term for term; constant angles fold exactly; numbers print as written.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "forward_kinematics.hpp"
+#include "robot_library.hpp"
+#include "symbolic_dh.hpp"
+#include "test_support.hpp"
+
+namespace kinelab::test {
+namespace {
+
+using symbolic::deriveForwardKinematics;
+using symbolic::KeptParameters;
+using symbolic::SymbolicForwardKinematics;
+
+std::string entry(const SymbolicForwardKinematics& fk, int row, int column) {
+  return symbolic::text(fk.tool.withAngleSums().m[row][column], fk.names);
+}
+
+TEST(SymbolicKinematics, TheSeedScarasPoseIsTheErratasFormTermForTerm) {
+  const SymbolicForwardKinematics fk = deriveForwardKinematics(loadRobot("seed-scara"));
+  // ERRATA 1: [[c, s, 0], [s, -c, 0], [0, 0, -1]] with c = cos(q1+q2+q4), and eq. 1.7's position
+  // column with the arm along +x at q = 0: a1 cos q1 + a2 cos(q1+q2), a1 sin q1 + a2 sin(q1+q2), d3.
+  EXPECT_EQ(entry(fk, 0, 0), "cos(q1+q2+q4)");
+  EXPECT_EQ(entry(fk, 0, 1), "sin(q1+q2+q4)");
+  EXPECT_EQ(entry(fk, 0, 2), "0");
+  EXPECT_EQ(entry(fk, 1, 0), "sin(q1+q2+q4)");
+  EXPECT_EQ(entry(fk, 1, 1), "-cos(q1+q2+q4)");
+  EXPECT_EQ(entry(fk, 2, 2), "-1");
+  EXPECT_EQ(entry(fk, 0, 3), "0.5*cos(q1) + 0.5*cos(q1+q2)");
+  EXPECT_EQ(entry(fk, 1, 3), "0.5*sin(q1) + 0.5*sin(q1+q2)");
+  EXPECT_EQ(entry(fk, 2, 3), "d3");
+  // With a1 and a2 kept as symbols, and c12 abbreviations.
+  SymbolicForwardKinematics kept = deriveForwardKinematics(
+      loadRobot("seed-scara"), {KeptParameters{true, false, false, false}, {true, false, false, false}});
+  EXPECT_EQ(entry(kept, 0, 3), "a1*cos(q1) + a2*cos(q1+q2)");
+  kept.names.abbreviate = true;
+  EXPECT_EQ(entry(kept, 1, 3), "a1*s1 + a2*s12");
+  EXPECT_EQ(entry(kept, 0, 0), "c124");
+}
+
+TEST(SymbolicKinematics, NumbersPrintAsTheRobotFileGivesThemAndRightAnglesFoldExactly) {
+  const SymbolicForwardKinematics puma = deriveForwardKinematics(loadRobot("puma560"));
+  const std::string pz = entry(puma, 2, 3);
+  EXPECT_NE(pz.find("0.4318"), std::string::npos) << pz;
+  EXPECT_EQ(pz.find("2159"), std::string::npos) << pz;
+  // The Panda's alphas are 1.570796326794897 (90 deg to 1e-15): no 6e-17 survives anywhere.
+  for (const char* name : {"puma560", "panda", "stanford"}) {
+    const SymbolicForwardKinematics fk = deriveForwardKinematics(loadRobot(name));
+    for (const auto& row : fk.tool.m)
+      for (const symbolic::Polynomial& p : row)
+        for (const auto& [monomial, c] : p.terms()) ASSERT_GT(std::abs(c), 1e-9) << name << ": " << c;
+  }
+  // The Puma's tool position folds to SymPy's trigsimp form (3 and 4 terms after angle sums).
+  EXPECT_EQ(puma.tool.withAngleSums().m[2][3].terms().size(), 3u) << pz;
+}
+
+TEST(SymbolicKinematics, EveryPresetsProductIsItsForwardKinematicsAtAThousandConfigurations) {
+  std::mt19937_64 random(11);
+  for (const char* name : {"seed-scara", "planar-2r", "puma560", "stanford", "panda"}) {
+    const Robot robot = loadRobot(name);
+    const SymbolicForwardKinematics numbers = deriveForwardKinematics(robot);
+    const SymbolicForwardKinematics symbols = deriveForwardKinematics(
+        robot, std::vector<KeptParameters>(robot.dof(), KeptParameters{true, true, true, true}));
+    const symbolic::Transform simplified = numbers.tool.withAngleSums();
+    for (int k = 0; k < 1000; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, random);
+      const std::vector<double> values(q.data(), q.data() + q.size());
+      const Eigen::Matrix4d expected = forwardKinematics(robot, q).matrix();
+      ASSERT_TRUE(matricesNear(numbers.tool.evaluate(values, {}), expected, 1e-12)) << name << " at " << q.transpose();
+      ASSERT_TRUE(matricesNear(simplified.evaluate(values, {}), expected, 1e-12)) << name;
+      if (k % 20 == 0) {  // every parameter a symbol: thousands of terms for the Panda, so 50 configurations
+        ASSERT_TRUE(matricesNear(symbols.tool.evaluate(values, symbols.parameter_values), expected, 1e-12)) << name;
+      }
+      const int i = k % robot.dof();
+      ASSERT_TRUE(matricesNear(numbers.cumulative[static_cast<std::size_t>(i)].evaluate(values, {}),
+                               linkFrames(robot, q).link[static_cast<std::size_t>(i) + 1].matrix(), 1e-12))
+          << name << ": T_0^" << i + 1;
+    }
+  }
+}
+
+TEST(SymbolicKinematics, ARobotWithoutADhTableIsRefusedByName) {
+  Robot::Info info;
+  info.name = "one-slide";
+  const Robot ets = Robot::fromEts(info, {Joint{"d1", JointType::Prismatic, 0.0, 1.0}},
+                                   {ElementaryTransform{false, Axis::X, 0.0, 0}});
+  try {
+    deriveForwardKinematics(ets);
+    ADD_FAILURE() << "an ETS robot was derived as if it had a D-H table";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_CONTAINS(e.what(), "one-slide has no D-H table");
+  }
+}
+
+}  // namespace
+}  // namespace kinelab::test
