@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <thread>
 
@@ -286,6 +287,18 @@ TEST(IkBranchChoice, ABranchOutsideTheLimitsIsShownOnlyWhenAskedFor) {
   EXPECT_EQ(branchToShow(none, 0, true), 0);
 }
 
+/// Where f is least over [lo, hi], by golden section (f has one minimum there).
+double goldenMinimum(const std::function<double(double)>& f, double lo, double hi) {
+  for (int k = 0; k < 200; ++k) {
+    const double a = hi - 0.618 * (hi - lo), b = lo + 0.618 * (hi - lo);
+    if (f(a) < f(b))
+      hi = b;
+    else
+      lo = a;
+  }
+  return (lo + hi) / 2.0;
+}
+
 TEST(IkBranchChoice, APumaTargetListsItsEightNamedBranchesAndThePandaHasNone) {
   const Robot puma = loadRobot("puma560");
   Eigen::VectorXd q(6);
@@ -305,38 +318,27 @@ TEST(IkBranchChoice, APumaTargetListsItsEightNamedBranchesAndThePandaHasNone) {
   const IkBranches home = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, Eigen::VectorXd::Zero(6))));
   EXPECT_CONTAINS(home.singularity, "wrist singular (q5 = 0");
   // The shoulder singular: q3 chosen so that the wrist centre comes as close to joint 1's axis as
-  // the shoulder offset lets it (the minimum of that distance over q3, by golden section).
+  // the shoulder offset lets it (the minimum of that distance over q3).
   const SphericalWristGeometry wrist = *SphericalWristGeometry::fromRobot(puma);
-  auto fromAxis = [&](double q3) {
+  auto withQ3 = [&](double q3) {
     Eigen::VectorXd at = q;
     at[2] = q3;
-    const Eigen::Vector3d w = forwardKinematics(puma, at) * wrist.wrist_in_tool - wrist.axes[0].point;
-    return (w - w.dot(wrist.axes[0].direction) * wrist.axes[0].direction).norm();
+    return at;
   };
-  double lo = -2.0, hi = 1.0;
-  for (int k = 0; k < 200; ++k) {
-    const double a = hi - 0.618 * (hi - lo), b = lo + 0.618 * (hi - lo);
-    (fromAxis(a) < fromAxis(b) ? hi : lo) = fromAxis(a) < fromAxis(b) ? b : a;
-  }
-  Eigen::VectorXd shoulder_q = q;
-  shoulder_q[2] = (lo + hi) / 2.0;
-  const IkBranches shoulder = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, shoulder_q)));
+  auto wristCentre = [&](double q3) { return forwardKinematics(puma, withQ3(q3)) * wrist.wrist_in_tool; };
+  const double nearest_axis = goldenMinimum(
+      [&](double q3) {
+        const Eigen::Vector3d w = wristCentre(q3) - wrist.axes[0].point;
+        return (w - w.dot(wrist.axes[0].direction) * wrist.axes[0].direction).norm();
+      },
+      -2.0, 1.0);
+  const IkBranches shoulder = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, withQ3(nearest_axis))));
   EXPECT_CONTAINS(shoulder.singularity, "shoulder singular");
   EXPECT_EQ(shoulder.singularity.find("elbow singular"), std::string::npos) << shoulder.singularity;
   // The arm stretched out (q3 where the elbow's two branches meet): the elbow is singular.
-  double far_lo = -3.0, far_hi = 0.5;
-  auto reach = [&](double q3) {
-    Eigen::VectorXd at = q;
-    at[2] = q3;
-    return -(forwardKinematics(puma, at) * wrist.wrist_in_tool - wrist.shoulder).norm();
-  };
-  for (int k = 0; k < 200; ++k) {
-    const double a = far_hi - 0.618 * (far_hi - far_lo), b = far_lo + 0.618 * (far_hi - far_lo);
-    (reach(a) < reach(b) ? far_hi : far_lo) = reach(a) < reach(b) ? b : a;
-  }
-  Eigen::VectorXd stretched = q;
-  stretched[2] = (far_lo + far_hi) / 2.0;
-  const IkBranches elbow = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, stretched)));
+  const double farthest =
+      goldenMinimum([&](double q3) { return -(wristCentre(q3) - wrist.shoulder).norm(); }, -3.0, 0.5);
+  const IkBranches elbow = *closedFormBranches(puma, jogTargetAt(forwardKinematics(puma, withQ3(farthest))));
   EXPECT_CONTAINS(elbow.singularity, "elbow singular");
   // "From the arm" highlights the branch the arm is in, for each of the eight (q1 a turn off too).
   for (const IkBranch& branch : ik.branches) {

@@ -23,6 +23,13 @@ Robot withLinkLength(const Robot& robot, int row, double a) {
   return Robot::fromDh(info, robot.joints(), table);
 }
 
+/// The check found the path out of reach, blamed waypoint P<waypoint> (-1: a segment) and says `words`.
+void expectExplained(const PathFeasibility& f, int waypoint, const std::string& words) {
+  ASSERT_TRUE(f.problem) << "the path was found feasible";
+  EXPECT_EQ(f.problem->waypoint, waypoint) << f.problem->message;
+  EXPECT_CONTAINS(f.problem->message, words);
+}
+
 TEST(RadialReach, IsTheTextbookAnnulusAndHoldsEverySampledConfiguration) {
   const Robot scara = withLinkLength(loadRobot("seed-scara"), 1, 0.3);
   const std::optional<RadialReach> reach = radialReach(scara);
@@ -75,8 +82,7 @@ TEST(PathReach, AWaypointBeyondTheRadiusIsNamedWithBothDistances) {
   // The textbook's inner circle: a2 = 0.1 leaves a hole of radius |a1 - a2| = 0.4 m round the axis.
   const Path inwards({makeLine(Eigen::Vector3d(0.59, 0, 0.5), Eigen::Vector3d(0.1, 0.1, 0.5), 4, TimingLaw::Linear)});
   const PathFeasibility hole = checkPathFeasibility(withLinkLength(seed.robot, 1, 0.1), inwards, 0.1);
-  ASSERT_TRUE(hole.problem);
-  EXPECT_CONTAINS(hole.problem->message, "P1 is 0.1414 m from joint 1's axis; the arm comes no closer than 0.4 m");
+  expectExplained(hole, 1, "P1 is 0.1414 m from joint 1's axis; the arm comes no closer than 0.4 m");
   EXPECT_FALSE(checkScene(seed, seed.robot).problem) << "the seed's own path is feasible";
 }
 
@@ -84,14 +90,11 @@ TEST(PathReach, HeightsAndPlanesAreNamedToo) {
   // A line that climbs past d3's upper limit (1 m).
   const Path climb({makeLine(Eigen::Vector3d(0.6, 0.5, 0.4), Eigen::Vector3d(0.6, 0.5, 1.4), 10, TimingLaw::Linear)});
   const PathFeasibility f = checkPathFeasibility(loadRobot("seed-scara"), climb, 0.5);
-  ASSERT_TRUE(f.problem);
-  EXPECT_EQ(f.problem->waypoint, 1);
-  EXPECT_CONTAINS(f.problem->message, "P1 is at 1.4 m along joint 1's axis; the tool reaches heights 0.25 m to 1 m");
+  expectExplained(f, 1, "P1 is at 1.4 m along joint 1's axis; the tool reaches heights 0.25 m to 1 m");
   // The planar arm moves in z = 0 only.
   const Path lifted({makeLine(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 0.5, 0.1), 2, TimingLaw::Linear)});
   const PathFeasibility planar = checkPathFeasibility(loadRobot("planar-2r"), lifted, 0.5);
-  ASSERT_TRUE(planar.problem);
-  EXPECT_CONTAINS(planar.problem->message, "P1 lies 0.1 m off the plane the arm moves in");
+  expectExplained(planar, 1, "P1 lies 0.1 m off the plane the arm moves in");
 }
 
 TEST(PathReach, ASegmentLeavingTheReachBetweenReachableWaypointsIsNamed) {
@@ -99,23 +102,17 @@ TEST(PathReach, ASegmentLeavingTheReachBetweenReachableWaypointsIsNamed) {
   // ends are reachable, its middle (0.6, 0) is not, within the joint limits only.
   const Path past({makeLine(Eigen::Vector3d(0.6, 0.6, 0.5), Eigen::Vector3d(0.6, -0.6, 0.5), 10, TimingLaw::Linear)});
   const PathFeasibility f = checkPathFeasibility(loadRobot("seed-scara"), past, 0.1);
-  ASSERT_TRUE(f.problem);
-  EXPECT_EQ(f.problem->waypoint, -1);
-  EXPECT_CONTAINS(f.problem->message, "the line P0 -> P1 leaves the reach between reachable waypoints at t = ");
+  expectExplained(f, -1, "the line P0 -> P1 leaves the reach between reachable waypoints at t = ");
   EXPECT_CONTAINS(f.problem->message,
                   f.samples[static_cast<std::size_t>(std::lround(f.first_infeasible_time / 0.1))].reason);
   // The scene whose line ends past q1's limit: the waypoint is named, not the segment.
   const AuthoredScene core = loadScene("infeasible-line");
   const PathFeasibility line = checkScene(core, core.robot);
-  ASSERT_TRUE(line.problem);
-  EXPECT_EQ(line.problem->waypoint, 1);
-  EXPECT_CONTAINS(line.problem->message, "P1 is out of reach: every solution violates a joint limit");
+  expectExplained(line, 1, "P1 is out of reach: every solution violates a joint limit");
   // A six-joint arm: the IK's reason, at the waypoint out of reach.
   const Path far({makeLine(Eigen::Vector3d(0.5, 0.1, 0.2), Eigen::Vector3d(1.5, 0.1, 0.2), 2, TimingLaw::Cubic)});
   const PathFeasibility puma = checkPathFeasibility(loadRobot("puma560"), far, 0.5);
-  ASSERT_TRUE(puma.problem);
-  EXPECT_EQ(puma.problem->waypoint, 1);
-  EXPECT_CONTAINS(puma.problem->message, "P1 is out of reach: ");
+  expectExplained(puma, 1, "P1 is out of reach: ");
 }
 
 }  // namespace

@@ -60,26 +60,17 @@ std::pair<Polynomial, Polynomial> jointAngle(int j, std::pair<Polynomial, Polyno
   return {c * co - s * so, s * co + c * so};
 }
 
-/// Rz(theta) Tz(d) and Rx(alpha) Tx(a) as transforms of (cos, sin) pairs and lengths.
-Transform screwZ(const std::pair<Polynomial, Polynomial>& theta, const Polynomial& d) {
+/// A turn about base axis `axis` (its cos and sin) with a shift `length` along it: Rz(theta) Tz(d)
+/// for axis 2, Rx(alpha) Tx(a) for axis 0. The turn mixes the two axes after it, cyclically.
+Transform screw(int axis, const std::pair<Polynomial, Polynomial>& turn, const Polynomial& length) {
   Transform T = Transform::identity();
-  const auto& [c, s] = theta;
-  T.m[0][0] = c;
-  T.m[0][1] = -1.0 * s;
-  T.m[1][0] = s;
-  T.m[1][1] = c;
-  T.m[2][3] = d;
-  return T;
-}
-
-Transform screwX(const std::pair<Polynomial, Polynomial>& alpha, const Polynomial& a) {
-  Transform T = Transform::identity();
-  const auto& [c, s] = alpha;
-  T.m[1][1] = c;
-  T.m[1][2] = -1.0 * s;
-  T.m[2][1] = s;
-  T.m[2][2] = c;
-  T.m[0][3] = a;
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const auto& [c, s] = turn;
+  T.m[u][u] = c;
+  T.m[u][v] = -1.0 * s;
+  T.m[v][u] = s;
+  T.m[v][v] = c;
+  T.m[axis][3] = length;
   return T;
 }
 
@@ -98,7 +89,7 @@ Transform rowTransform(const Robot& robot, int j, const KeptParameters& keep, Pa
   else
     d = Polynomial::factor({Factor::Kind::Slide, static_cast<std::uint64_t>(j)}) + d;
   // Standard: Rz(theta) Tz(d) Tx(a) Rx(alpha); modified: Rx(alpha) Tx(a) Rz(theta) Tz(d).
-  return standard ? screwZ(theta, d) * screwX(alpha, a) : screwX(alpha, a) * screwZ(theta, d);
+  return standard ? screw(2, theta, d) * screw(0, alpha, a) : screw(0, alpha, a) * screw(2, theta, d);
 }
 
 }  // namespace
