@@ -215,7 +215,9 @@ if(XVFB_RUN AND XDOTOOL)
   if(KINELAB_SANITIZE)
     # glfwTerminate unloads Mesa's GLX driver, which leaves strdup'd config strings behind that
     # LeakSanitizer can only attribute to an unloaded module; memory errors are still checked.
-    set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6")
+    # Its waits are six times longer there (KINELAB_GUI_PACE): on 2 cores it took 171 of the 180 s.
+    set_tests_properties(GuiWindowDrivenByXdotool PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6"
+                                                             TIMEOUT 600)
   endif()
   # A 1280x720 projector after a 1920x1080 screen: the window fits; panes hide and come back;
   # fields type on a click; a double-click fits a plot.
@@ -224,7 +226,8 @@ if(XVFB_RUN AND XDOTOOL)
                    $<TARGET_FILE:kinelab> ${CMAKE_BINARY_DIR}/gui-fit-test)
   set_tests_properties(GuiWindowFitsAProjector PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   if(KINELAB_SANITIZE)
-    set_tests_properties(GuiWindowFitsAProjector PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6")
+    set_tests_properties(GuiWindowFitsAProjector PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;KINELAB_GUI_PACE=6"
+                                                            TIMEOUT 360)
   endif()
 else()
   add_skipped_test(GuiWindowDrivenByXdotool "xvfb-run or xdotool is not installed")
