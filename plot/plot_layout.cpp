@@ -275,16 +275,30 @@ LegendShape legendShapeAt(LegendPlace place, const Figure& figure, const TextMet
   return place == LegendPlace::BesideData && !shape.column ? LegendShape{} : shape;
 }
 
-std::optional<Picture> layoutWith(const Figure& figure, const View& view, float width, float height,
-                                  const TextMetrics& metrics, const Theme& theme, LegendPlace place) {
-  Picture p;
+float padFor(const TextMetrics& metrics) { return std::round(0.6f * metrics.line_height); }
+
+/// A plot drawn up to its legend and note.
+struct Drawing {
+  Picture picture;
+  std::size_t first_data_line = 0, data_lines = 0;  ///< the series' lines in picture.lines
+  std::vector<Box> markers;                         ///< what the markers take, for the legend to keep clear of
+  float legend_room = 0.0f;  ///< px: the data area's height before any room for the legend, for its shape
+};
+
+/// The plot without its legend, its margins widened for a legend beside or under the data when
+/// `place` says so; none when that leaves the data less than half the picture's width or height.
+std::optional<Drawing> draw(const Figure& figure, const View& view, float width, float height,
+                            const TextMetrics& metrics, const Theme& theme, LegendPlace place) {
+  Drawing d;
+  Picture& p = d.picture;
   p.width = width;
   p.height = height;
   p.background = theme.background;
-  const float line = metrics.line_height, pad = std::round(0.6f * line);
+  const float line = metrics.line_height, pad = padFor(metrics);
   Margins margin{0.0f, pad / 2.0f + line + pad / 2.0f, 0.0f, pad / 2.0f + 2.0f * line + pad / 2.0f};
-  const LegendShape legend = legendShapeAt(place, figure, metrics, pad, height - margin.top - margin.bottom);
-  if (legend.width <= 0.0f && !figure.series.empty()) return std::nullopt;  // a column beside would not fit
+  d.legend_room = height - margin.top - margin.bottom;
+  const LegendShape legend = legendShapeAt(place, figure, metrics, pad, d.legend_room);
+  if (place == LegendPlace::BesideData && legend.width <= 0.0f) return std::nullopt;  // no column fits beside
   if (place == LegendPlace::UnderData) margin.bottom += legend.height + pad / 4.0f;
   // A tick label every 1.5 lines at most: dense enough to read values off, never touching.
   const int y_ticks = std::max(2, static_cast<int>((height - margin.top - margin.bottom) / (1.5f * line)));
@@ -309,14 +323,14 @@ std::optional<Picture> layoutWith(const Figure& figure, const View& view, float 
   p.boxes.push_back({p.data_area, theme.data_background});
   addBands(p, figure, ys);
   addFrameAndGrid(p, x, ys[0], theme);
-  const std::size_t first_data_line = p.lines.size();
+  d.first_data_line = p.lines.size();
   for (const Series& s : figure.series) {
     if (!s.visible || !s.x || !s.y) continue;
     const AxisLayout& y = ys[static_cast<std::size_t>(std::clamp(s.axis, 0, static_cast<int>(ys.size()) - 1))];
     for (Polyline& l : seriesLines(s, view.x, y.range, y.unit.factor, p.data_area, 1.5f))
       p.lines.push_back(std::move(l));
   }
-  const std::size_t data_lines = p.lines.size() - first_data_line;
+  d.data_lines = p.lines.size() - d.first_data_line;
   if (figure.cursor >= 0.0) {
     const double u = view.x.toUnit(figure.cursor);
     if (u >= 0.0 && u <= 1.0) {
@@ -325,14 +339,31 @@ std::optional<Picture> layoutWith(const Figure& figure, const View& view, float 
     }
   }
   addTickLabels(p, x, ys, metrics, pad, theme);
-  std::vector<Box> markers = addMarkers(p, figure, x.range, metrics, pad, theme);
-  const std::optional<Box> legend_box =
-      legendBox(p, std::span<const Polyline>(p.lines).subspan(first_data_line, data_lines), figure, legend, place,
-                metrics, pad, std::move(markers));
-  if (!legend_box) return std::nullopt;
-  addLegend(p, figure, legend, *legend_box, metrics, pad, theme);
+  d.markers = addMarkers(p, figure, x.range, metrics, pad, theme);
+  return d;
+}
+
+/// The legend's shape and box at `place` in drawing `d`; none when that place has no room.
+std::optional<std::pair<LegendShape, Box>> legendSpot(const Drawing& d, const Figure& figure, LegendPlace place,
+                                                      const TextMetrics& metrics) {
+  const float pad = padFor(metrics);
+  const LegendShape legend = legendShapeAt(place, figure, metrics, pad, d.legend_room);
+  if (legend.width <= 0.0f && !figure.series.empty()) return std::nullopt;  // a column beside would not fit
+  const std::span<const Polyline> data =
+      std::span<const Polyline>(d.picture.lines).subspan(d.first_data_line, d.data_lines);
+  const std::optional<Box> box = legendBox(d.picture, data, figure, legend, place, metrics, pad, d.markers);
+  if (!box) return std::nullopt;
+  return std::pair{legend, *box};
+}
+
+/// The drawing with its legend at `spot` and the note: the finished picture.
+Picture finish(Drawing&& d, const Figure& figure, const std::pair<LegendShape, Box>& spot, const TextMetrics& metrics,
+               const Theme& theme) {
+  Picture& p = d.picture;
+  const float pad = padFor(metrics);
+  addLegend(p, figure, spot.first, spot.second, metrics, pad, theme);
   if (!figure.note.empty()) p.texts.push_back({notePosition(p.data_area, pad), figure.note, theme.note});
-  return p;
+  return std::move(p);
 }
 
 }  // namespace
@@ -354,10 +385,18 @@ Picture layoutPlot(const Figure& figure, const View& view, float width, float he
   if (view.y.size() != figure.axes.size())
     throw std::invalid_argument("the plot's view has " + std::to_string(view.y.size()) + " y ranges for " +
                                 std::to_string(figure.axes.size()) + " axes");
-  for (const LegendPlace place :
-       {LegendPlace::FreeCorner, LegendPlace::AboveData, LegendPlace::BesideData, LegendPlace::UnderData})
-    if (std::optional<Picture> p = layoutWith(figure, view, width, height, metrics, theme, place)) return *p;
-  return *layoutWith(figure, view, width, height, metrics, theme, LegendPlace::TopRight);
+  // The places inside the data area and above it share one drawing; only beside and under it
+  // need another (the plot is laid out on every frame of the app: at most three drawings).
+  Drawing plain = *draw(figure, view, width, height, metrics, theme, LegendPlace::FreeCorner);
+  for (const LegendPlace place : {LegendPlace::FreeCorner, LegendPlace::AboveData})
+    if (const auto spot = legendSpot(plain, figure, place, metrics))
+      return finish(std::move(plain), figure, *spot, metrics, theme);
+  for (const LegendPlace place : {LegendPlace::BesideData, LegendPlace::UnderData})
+    if (std::optional<Drawing> roomy = draw(figure, view, width, height, metrics, theme, place))
+      if (const auto spot = legendSpot(*roomy, figure, place, metrics))
+        return finish(std::move(*roomy), figure, *spot, metrics, theme);
+  const auto top_right = legendSpot(plain, figure, LegendPlace::TopRight, metrics);
+  return finish(std::move(plain), figure, *top_right, metrics, theme);
 }
 
 }  // namespace kinelab::plot
