@@ -199,8 +199,7 @@ std::vector<Box> addMarkers(Picture& p, const Figure& figure, const AxisRange& x
     Box box{left, a.y1 - m.line_height - pad / 4.0f, left + w, a.y1 - pad / 4.0f};
     // Markers close together (out of reach, then the runaway) stack their labels upwards.
     for (const Box& other : taken)
-      if (other.x1 - other.x0 > 2.0f && box.x0 < other.x1 && other.x0 < box.x1 && box.y0 < other.y1 &&
-          other.y0 < box.y1)
+      if (other.x1 - other.x0 > 2.0f && box.overlaps(other))  // a label, not a line
         box = {box.x0, other.y0 - m.line_height, box.x1, other.y0};
     taken.push_back({px - 1.0f, top, px + 1.0f, a.y1});
     if (box.y0 < top) continue;  // a short plot: the line alone (the note says the time)

@@ -12,8 +12,6 @@ float entryWidth(const Series& s, const TextMetrics& m, float pad) {
   return pad / 2.0f + swatchLength(m) + pad / 2.0f + m.width(s.name) + pad / 2.0f;
 }
 
-bool overlaps(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
-
 /// True when the segment from p to q meets `box` (Liang-Barsky clipping of the segment to it).
 bool segmentMeets(Point p, Point q, const Box& box) {
   double lo = 0.0, hi = 1.0;
@@ -80,7 +78,7 @@ std::optional<Box> freeLegendSpot(const Box& a, std::span<const Polyline> data, 
   for (const Point corner : {Point{right, top}, Point{left, top}, Point{right, bottom}, Point{left, bottom}}) {
     const Box box{corner.x, corner.y, corner.x + shape.width, corner.y + shape.height};
     const bool clear =
-        std::none_of(keep_clear.begin(), keep_clear.end(), [&](const Box& other) { return overlaps(box, other); });
+        std::none_of(keep_clear.begin(), keep_clear.end(), [&](const Box& other) { return box.overlaps(other); });
     if (clear && !coversData(data, box)) return box;
   }
   return std::nullopt;

@@ -18,6 +18,7 @@ struct Point {
 struct Box {
   float x0 = 0.0f, y0 = 0.0f, x1 = 0.0f, y1 = 0.0f;
   bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
 
 struct FilledBox {
