@@ -95,6 +95,8 @@ class Path {
 
   const std::vector<PathSegment>& segments() const { return segments_; }
   double duration() const { return duration_; }
+  /// When segment k starts, s (0 for the first).
+  double segmentStart(int k) const { return starts_.at(static_cast<std::size_t>(k)); }
   bool hasOrientation() const { return !segments_.empty() && segments_[0].has_orientation; }
 
   /// The sample at time t, clamped to [0, duration()].

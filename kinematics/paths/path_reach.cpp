@@ -70,8 +70,7 @@ std::optional<ReachProblem> explainReach(const Robot& robot, const Path& path, c
   problem.time = first->t;
   problem.segment = path.sample(first->t).segment;
   const std::optional<RadialReach> reach = radialReach(robot);
-  double start = 0.0;
-  for (int k = 0; k < problem.segment; ++k) start += path.segments()[static_cast<std::size_t>(k)].duration;
+  const double start = path.segmentStart(problem.segment);
   const double end = start + path.segments()[static_cast<std::size_t>(problem.segment)].duration;
   const std::string where =
       " (the path is out of reach from " + timeText(first->t) + ", on " + segmentName(path, problem.segment) + ")";
