@@ -26,13 +26,7 @@ TaskSelection trackableComponents(const Robot& robot) {
     chosen[c] = true;
     int best = 0;
     for (const Matrix6Xd& J : jacobians) {
-      Eigen::MatrixXd rows(0, J.cols());
-      for (int r = 0; r < 6; ++r)
-        if (chosen[r]) {
-          rows.conservativeResize(rows.rows() + 1, Eigen::NoChange);
-          rows.row(rows.rows() - 1) = J.row(r);
-        }
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(rows);
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(taskRows(J, chosen));
       lu.setThreshold(1e-9);
       best = std::max(best, static_cast<int>(lu.rank()));
     }

@@ -6,22 +6,15 @@
 #include <limits>
 
 #include "angles.hpp"
-#include "forward_kinematics.hpp"
 #include "jacobian.hpp"
+#include "path_authoring.hpp"
 
 namespace kinelab {
 namespace {
 
 /// sigma_min / sigma_max of the tracked rows of J at q (0 when J vanishes).
 double conditioning(const Robot& robot, const Eigen::VectorXd& q, const TaskSelection& task) {
-  const Matrix6Xd J = geometricJacobian(robot, q);
-  Eigen::MatrixXd rows(0, J.cols());
-  for (int r = 0; r < 6; ++r)
-    if (task[r]) {
-      rows.conservativeResize(rows.rows() + 1, Eigen::NoChange);
-      rows.row(rows.rows() - 1) = J.row(r);
-    }
-  const JacobianAnalysis a = analyzeJacobian(rows);
+  const JacobianAnalysis a = analyzeJacobian(taskRows(geometricJacobian(robot, q), task));
   const double largest = a.singular_values.size() ? a.singular_values[0] : 0.0;
   return largest > 0.0 ? a.singular_values[a.singular_values.size() - 1] / largest : 0.0;
 }
@@ -68,6 +61,16 @@ std::string degrees(const Eigen::VectorXd& q, const Robot& robot) {
 
 }  // namespace
 
+Eigen::MatrixXd taskRows(const Matrix6Xd& J, const TaskSelection& task) {
+  Eigen::MatrixXd rows(0, J.cols());
+  for (int r = 0; r < 6; ++r)
+    if (task[r]) {
+      rows.conservativeResize(rows.rows() + 1, Eigen::NoChange);
+      rows.row(rows.rows() - 1) = J.row(r);
+    }
+  return rows;
+}
+
 PathStart regularStart(const Robot& robot, const Eigen::VectorXd& q, const TaskSelection& task) {
   const double here = conditioning(robot, q, task);
   if (here >= kSingularStart) return {q, false, ""};
@@ -100,13 +103,7 @@ FirstStep firstStep(const Robot& robot, const Eigen::VectorXd& q, const PathPlan
   for (const double length : {step, step / 2.0})
     for (const Eigen::Vector3d& direction : directions) {
       PathPlan trial = plan;
-      trial.waypoints.push_back(p0 + length * direction);
-      if (!trial.rotations.empty()) trial.rotations.push_back(trial.rotations.back());
-      if (!trial.tool_angles.empty()) trial.tool_angles.push_back(trial.tool_angles.back());
-      SegmentPlan line;
-      line.duration = 5.0;
-      line.law = TimingLaw::Quintic;
-      trial.segments.push_back(line);
+      appendWaypoint(trial, p0 + length * direction, std::nullopt);
       const ClikResult run = runClik(robot, buildPath(trial), q, options);
       const bool tracks = run.stop_reason.empty() && run.runaway_time < 0.0 && run.max_error_after_settling < 1e-3;
       if (!tracks) continue;

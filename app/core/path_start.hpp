@@ -9,10 +9,14 @@
 #include <string>
 
 #include "clik.hpp"
+#include "jacobian.hpp"
 #include "path_plan.hpp"
 #include "robot.hpp"
 
 namespace kinelab {
+
+/// The rows of J that `task` tracks, in the order x, y, z, rx, ry, rz.
+Eigen::MatrixXd taskRows(const Matrix6Xd& J, const TaskSelection& task);
 
 /// Below this ratio of the tracked rows' smallest to largest singular value, a start is singular.
 inline constexpr double kSingularStart = 0.02;
