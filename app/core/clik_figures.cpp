@@ -113,9 +113,8 @@ std::string runNote(const ClikResult& run) {
   if (!run.stop_reason.empty()) return run.stop_reason;  // "diverged: position error ... at t = ... s; run stopped"
   if (run.diverged) return "diverged";
   if (run.runaway_time >= 0.0) {
-    const double last = run.log.rows > 0 ? run.log.time(run.log.rows - 1) : 0.0;
     char text[160];
-    if (run.runaway_end < last)
+    if (run.tracksAgainAfterRunaway())
       std::snprintf(text, sizeof text,
                     "ran away at t = %.3g s: the arm whirls instead of following the path until %.3g s",
                     run.runaway_time, run.runaway_end);
@@ -145,7 +144,7 @@ void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility*
   if (run.runaway_time >= 0.0) {
     std::snprintf(label, sizeof label, "ran away %.3g s", run.runaway_time);
     figure.markers.push_back({run.runaway_time, label});
-    if (run.log.rows > 0 && run.runaway_end < run.log.time(run.log.rows - 1)) {
+    if (run.tracksAgainAfterRunaway()) {
       std::snprintf(label, sizeof label, "tracks again %.3g s", run.runaway_end);
       figure.markers.push_back({run.runaway_end, label});
     }

@@ -585,8 +585,7 @@ void warnOfRunaway(const Robot& robot, const ClikOptions& options, ClikResult& r
       << radToDeg(runaway.step) << " deg in one step of " << options.dt * 1e3
       << " ms, and jumps recur; the arm whirls instead of following the path (a singularity it cannot leave, or the "
          "path out of reach) ";
-  const double last = result.log.rows > 0 ? result.log.time(result.log.rows - 1) : 0.0;
-  if (runaway.end < last)
+  if (result.tracksAgainAfterRunaway())
     out << "until t = " << runaway.end << " s";
   else
     out << "to the end";

@@ -115,6 +115,10 @@ struct ClikResult {
   /// to runaway_end, after which the run tracks the path again (or the run's end).
   double runaway_time = -1.0, runaway_end = -1.0;
   int runaway_joint = -1;
+  /// True when the run ran away and then tracked the path again before its end.
+  bool tracksAgainAfterRunaway() const {
+    return runaway_time >= 0.0 && log.rows > 0 && runaway_end < log.time(log.rows - 1);
+  }
 };
 
 /// Empty when a run of `robot` along `path` at options.dt keeps its log within the limits: at most
