@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "atomic_file.hpp"
+#include "clik_commands.hpp"
 #include "clik_figures.hpp"
 #include "number_range.hpp"
 #include "plot_still.hpp"
@@ -75,7 +76,7 @@ int runPlot(const CommandLine& line, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--series: ") + e.what());
   }
-  const PathFeasibility feasibility = checkPathFeasibility(document.robot, motion.path, 0.1);
+  const PathFeasibility feasibility = checkPathFeasibility(document.robot, motion.path, kCommandFeasibilityStep);
   markRun(figure, run, &feasibility);
   const plot::View view = plot::fitView(figure, request.from);
   if (request.output.ends_with(".svg")) {

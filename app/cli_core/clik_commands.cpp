@@ -79,12 +79,11 @@ struct ClikReport {
   ClikResult result;
   double elapsed_ms = 0.0;
   PathFeasibility feasibility;
-  static constexpr double kFeasibilityStep = 0.1;  ///< s
   /// Why the first point out of reach is (empty when every sample is reachable).
   std::string firstInfeasibleReason() const {
     if (feasibility.feasible()) return {};
     return feasibility
-        .samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / kFeasibilityStep))]
+        .samples[static_cast<std::size_t>(std::lround(feasibility.first_infeasible_time / kCommandFeasibilityStep))]
         .reason;
   }
 };
@@ -95,7 +94,7 @@ ClikReport runReport(const AuthoredScene& scene) {
   const auto start = std::chrono::steady_clock::now();
   report.result = runClik(scene.robot, motion.path, motion.initial_q, motion.clik);
   report.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  report.feasibility = checkPathFeasibility(scene.robot, motion.path, ClikReport::kFeasibilityStep);
+  report.feasibility = checkPathFeasibility(scene.robot, motion.path, kCommandFeasibilityStep);
   return report;
 }
 
@@ -123,7 +122,7 @@ Json clikJson(const AuthoredScene& scene, const ClikReport& report) {
   json["warnings"] = result.warnings;
   if (!result.stop_reason.empty()) json["stop_reason"] = result.stop_reason;
   Json feasibility{{"feasible", report.feasibility.feasible()},
-                   {"sample_step", ClikReport::kFeasibilityStep},
+                   {"sample_step", kCommandFeasibilityStep},
                    {"stretches", report.feasibility.infeasible_stretches.size()}};
   if (const std::optional<ReachProblem>& problem = report.feasibility.problem) {
     feasibility["first_infeasible_time"] = report.feasibility.first_infeasible_time;
