@@ -53,11 +53,11 @@ add_library(kinelab_clik STATIC clik/clik.cpp clik/clik_runaway.cpp)
 target_include_directories(kinelab_clik PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/clik)
 target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings)
 
-# Symbolic forward kinematics: D-H products multiplied out in the joint variables, parameters
+# Symbolic kinematics: D-H products and their Jacobians multiplied out in the joint variables, parameters
 # as numbers or kept symbols.
-add_library(kinelab_symbolic STATIC symbolic/trig_polynomial.cpp symbolic/symbolic_dh.cpp)
+add_library(kinelab_symbolic STATIC symbolic/trig_polynomial.cpp symbolic/symbolic_dh.cpp symbolic/symbolic_jacobian.cpp symbolic/derivation.cpp)
 target_include_directories(kinelab_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/symbolic)
-target_link_libraries(kinelab_symbolic PUBLIC kinelab_model PRIVATE kinelab_warnings)
+target_link_libraries(kinelab_symbolic PUBLIC kinelab_motion PRIVATE kinelab_warnings)
 
 # All five, for the layers above.
 add_library(kinelab_kinematics INTERFACE)

@@ -26,9 +26,21 @@ find_program(XDOTOOL xdotool)
 find_program(CHROMIUM chromium)
 find_program(CHECK_URDF check_urdf)
 find_program(CLANG_FORMAT clang-format)
+# The symbolic checks' references: Debian's Python with SymPy and PyYAML, and node with Debian's KaTeX.
+find_program(SYSTEM_PYTHON3 python3 HINTS /usr/bin)
+find_program(NODE node)
+if(SYSTEM_PYTHON3)
+  execute_process(COMMAND ${SYSTEM_PYTHON3} -c "import sympy, yaml" RESULT_VARIABLE sympy_missing OUTPUT_QUIET ERROR_QUIET)
+  if(sympy_missing)
+    set(SYSTEM_PYTHON3 "")
+  endif()
+endif()
+if(NOT EXISTS /usr/share/nodejs/katex/package.json)
+  set(NODE "")
+endif()
 set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site, for the page tests")
 set(missing_tools "")
-foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT)
+foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT SYSTEM_PYTHON3 NODE)
   if(NOT ${tool})
     list(APPEND missing_tools ${tool})
     set(${tool} "")  # tested as empty below, and passed as empty to the tests that skip
@@ -72,6 +84,7 @@ add_executable(kinelab_tests
   test_seed_formulas.cpp
   test_spherical_wrist_ik.cpp
   test_symbolic.cpp
+  test_symbolic_jacobian.cpp
   test_urdf_file.cpp
   test_urdf_file_writer.cpp
   test_workspace.cpp
@@ -148,6 +161,16 @@ target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::g
 target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      KINELAB_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(kinelab_app_tests DISCOVERY_TIMEOUT 60)
+
+# kinelab derive against SymPy (truth and size of form) and KaTeX (its LaTeX), tests/symbolic/.
+if(SYSTEM_PYTHON3 AND NODE)
+  add_test(NAME DeriveAgainstSympyAndKatex
+           COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/symbolic/check_derive.py $<TARGET_FILE:kinelab>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data ${NODE})
+  set_tests_properties(DeriveAgainstSympyAndKatex PROPERTIES TIMEOUT 300)
+else()
+  add_skipped_test(DeriveAgainstSympyAndKatex "python3 with sympy and yaml, or node with Debian's katex, is not installed")
+endif()
 
 # The house format (.clang-format, 120 columns): every tracked C++ file as clang-format 14 has it.
 if(CLANG_FORMAT)

@@ -27,23 +27,39 @@ double folded(double value) {
   return value;
 }
 
+/// A constant angle or a joint's: the joints' angles and kept angle parameters in it (bit masks)
+/// plus a number.
+struct Angle {
+  std::uint64_t joints = 0, parameters = 0;
+  double offset = 0.0;
+};
+
+/// cos and sin of an angle: exact numbers for a constant one, else cos(J+P) cos(offset) - ... with
+/// the offset's cos and sin folded (so a zero offset leaves cos(J+P) alone).
+std::pair<Polynomial, Polynomial> cosSin(const Angle& angle) {
+  const auto [co, so] = foldedCosSin(angle.offset);
+  if (angle.joints == 0 && angle.parameters == 0) return {Polynomial::constant(co), Polynomial::constant(so)};
+  const Polynomial c = Polynomial::factor(Factor::cos(angle.joints, angle.parameters));
+  const Polynomial s = Polynomial::factor(Factor::sin(angle.joints, angle.parameters));
+  return {co * c - so * s, co * s + so * c};
+}
+
 /// Builds the kept parameters' symbols as it meets them.
 struct ParameterTable {
   SymbolNames& names;
   std::vector<double>& values;
   Polynomial length(const std::string& name, double value, bool keep) {
     if (!keep) return Polynomial::constant(value);
-    return Polynomial::factor({Factor::Kind::Parameter, add(name, value)});
+    return Polynomial::factor(Factor::length(add(name, value)));
   }
-  /// cos and sin of a constant angle, as numbers or as cos(alpha1), sin(alpha1).
-  std::pair<Polynomial, Polynomial> angle(const std::string& name, double value, bool keep) {
-    if (!keep) {
-      const auto [c, s] = foldedCosSin(value);
-      return {Polynomial::constant(c), Polynomial::constant(s)};
-    }
+  /// A constant angle as a number, or as a kept symbol (alpha1) that cos and sin are taken of.
+  Angle angle(const std::string& name, double value, bool keep) {
+    if (!keep) return {0, 0, value};
     const std::uint64_t index = add(name, value);
-    return {Polynomial::factor({Factor::Kind::ParameterCos, index}),
-            Polynomial::factor({Factor::Kind::ParameterSin, index})};
+    // one bit per kept angle in a trig factor
+    if (index >= 64)
+      throw std::invalid_argument("symbolic kinematics keeps at most 64 parameters; " + name + " is one more");
+    return {0, std::uint64_t{1} << index, 0.0};
   }
   std::uint64_t add(const std::string& name, double value) {
     names.parameters.push_back(name);
@@ -52,20 +68,12 @@ struct ParameterTable {
   }
 };
 
-/// cos and sin of theta = q_j + offset for a revolute joint j, the offset a number or kept.
-std::pair<Polynomial, Polynomial> jointAngle(int j, std::pair<Polynomial, Polynomial> offset) {
-  const Polynomial c = Polynomial::factor({Factor::Kind::Cos, std::uint64_t{1} << j});
-  const Polynomial s = Polynomial::factor({Factor::Kind::Sin, std::uint64_t{1} << j});
-  const auto& [co, so] = offset;
-  return {c * co - s * so, s * co + c * so};
-}
-
 /// A turn about base axis `axis` (its cos and sin) with a shift `length` along it: Rz(theta) Tz(d)
 /// for axis 2, Rx(alpha) Tx(a) for axis 0. The turn mixes the two axes after it, cyclically.
-Transform screw(int axis, const std::pair<Polynomial, Polynomial>& turn, const Polynomial& length) {
+Transform screw(int axis, const Angle& turn, const Polynomial& length) {
   Transform T = Transform::identity();
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  const auto& [c, s] = turn;
+  const auto [c, s] = cosSin(turn);
   T.m[u][u] = c;
   T.m[u][v] = -1.0 * s;
   T.m[v][u] = s;
@@ -78,21 +86,28 @@ Transform rowTransform(const Robot& robot, int j, const KeptParameters& keep, Pa
   const DhTable& dh = *robot.dh();
   const DhRow& row = dh.rows[static_cast<std::size_t>(j)];
   const bool standard = dh.convention == DhConvention::Standard;
-  const std::string own = std::to_string(j + 1), before = std::to_string(standard ? j + 1 : j);
-  const Polynomial a = table.length("a" + before, row.a, keep[0]);
-  const auto alpha = table.angle("alpha" + before, row.alpha, keep[1]);
+  auto name = [&](int which) { return parameterName(dh.convention, j, which); };
+  const Polynomial a = table.length(name(0), row.a, keep[0]);
+  const Angle alpha = table.angle(name(1), row.alpha, keep[1]);
   const bool revolute = robot.joints()[static_cast<std::size_t>(j)].isRevolute();
-  Polynomial d = table.length("d" + own, row.d, keep[2]);  // a slide's offset, added to its variable
-  std::pair<Polynomial, Polynomial> theta = table.angle("theta" + own, row.theta, keep[3]);
+  Polynomial d = table.length(name(2), row.d, keep[2]);  // a slide's offset, added to its variable
+  Angle theta = table.angle(name(3), row.theta, keep[3]);
   if (revolute)
-    theta = jointAngle(j, theta);
+    theta.joints = std::uint64_t{1} << j;  // q_j + theta_j: cos(q1+theta1) stays one factor
   else
-    d = Polynomial::factor({Factor::Kind::Slide, static_cast<std::uint64_t>(j)}) + d;
+    d = Polynomial::factor(Factor::slide(static_cast<std::uint64_t>(j))) + d;
   // Standard: Rz(theta) Tz(d) Tx(a) Rx(alpha); modified: Rx(alpha) Tx(a) Rz(theta) Tz(d).
   return standard ? screw(2, theta, d) * screw(0, alpha, a) : screw(0, alpha, a) * screw(2, theta, d);
 }
 
 }  // namespace
+
+std::string parameterName(DhConvention convention, int j, int which) {
+  static constexpr std::array<const char*, 4> kStems{"a", "alpha", "d", "theta"};
+  // a and alpha belong to the link before the joint in the modified convention: a0, alpha0
+  const bool link_before = convention == DhConvention::Modified && which < 2;
+  return kStems.at(static_cast<std::size_t>(which)) + std::to_string(link_before ? j : j + 1);
+}
 
 Transform Transform::identity() {
   Transform T;
@@ -138,7 +153,9 @@ SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, const std:
   SymbolicForwardKinematics out;
   out.names.joints = robot.jointNames();
   ParameterTable table{out.names, out.parameter_values};
-  Transform T = Transform::numeric(robot.base());
+  out.convention = robot.dh()->convention;
+  out.base = Transform::numeric(robot.base());
+  Transform T = out.base;
   for (int j = 0; j < robot.dof(); ++j) {
     const KeptParameters keep =
         j < static_cast<int>(kept.size()) ? kept[static_cast<std::size_t>(j)] : KeptParameters{};
@@ -148,6 +165,11 @@ SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, const std:
   }
   out.tool = T * Transform::numeric(robot.tool());
   return out;
+}
+
+const Transform& SymbolicForwardKinematics::axisFrame(int j) const {
+  if (convention == DhConvention::Modified) return cumulative.at(static_cast<std::size_t>(j));
+  return j == 0 ? base : cumulative.at(static_cast<std::size_t>(j - 1));
 }
 
 }  // namespace kinelab::symbolic

@@ -25,16 +25,26 @@ struct Transform {
   Eigen::Matrix4d evaluate(const std::vector<double>& q, const std::vector<double>& parameters) const;
 };
 
+/// The name of row j's parameter `which` (0 a, 1 alpha, 2 d, 3 theta): a1 alpha1 d1 theta1 in the
+/// standard convention (row j = 0 is 1), a0 alpha0 d1 theta1 in the modified one.
+std::string parameterName(DhConvention convention, int j, int which);
+
 /// Which of a row's four parameters are kept as symbols (in the order a, alpha, d, theta; the
 /// joint's own variable is always a symbol).
 using KeptParameters = std::array<bool, 4>;
 
 struct SymbolicForwardKinematics {
+  DhConvention convention = DhConvention::Standard;
+  Transform base;                        ///< frame 0 in the world
   std::vector<Transform> joint;          ///< A_i, one per row
   std::vector<Transform> cumulative;     ///< T_0^i = base A_1 ... A_i
   Transform tool;                        ///< T_0^n times the tool transform
   SymbolNames names;                     ///< the joints' names and the kept parameters' (a1, alpha2, d3, theta4)
   std::vector<double> parameter_values;  ///< the robot's values of the kept parameters, for checks
+
+  /// The frame whose z is joint j's axis and whose origin is on it: T_0^{j-1} in the standard
+  /// convention (the base for joint 0), T_0^j in the modified one.
+  const Transform& axisFrame(int j) const;
 };
 
 /// The robot's D-H product, each row's parameters kept as symbols where `kept` says (missing rows:

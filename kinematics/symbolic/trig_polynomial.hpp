@@ -1,8 +1,10 @@
 // Expressions in a robot's joint variables, as forward kinematics makes them: sums of terms, each
-// a number times cosines and sines of sums of joint angles, slide variables and kept robot
-// parameters (a1, d3, alpha2). A product of Denavit-Hartenberg transforms is a polynomial in these
-// factors, so multiplying out needs no general algebra: terms are kept sorted and merged, and a
-// pass writes c1 c2 - s1 s2 as cos(q1+q2). Numbers stay doubles; |c| < 1e-12 counts as zero.
+// a number times cosines and sines of sums of angles (joint angles and kept angle parameters such
+// as alpha2 or the theta offsets), slide variables and kept lengths (a1, d3). A product of
+// Denavit-Hartenberg transforms is a polynomial in these factors, so multiplying out needs no
+// general algebra: terms are kept sorted and merged, sin^2 is written 1 - cos^2 as it arises (the
+// canonical form), and a pass writes c1 c2 - s1 s2 as cos(q1+q2). Numbers stay doubles; |c| < 1e-12
+// counts as zero.
 #pragma once
 
 #include <compare>
@@ -18,16 +20,22 @@ namespace kinelab::symbolic {
 struct Factor {
   /// In the order a term prints its factors: "a1*cos(q1)", "d3".
   enum class Kind : std::uint8_t {
-    Parameter,     ///< kept parameter `index` (a length)
-    ParameterCos,  ///< cos of kept angle parameter `index`
-    ParameterSin,
-    Slide,  ///< joint `index`'s variable, a prismatic joint's
-    Cos,    ///< cos of the sum of the joint angles in `index` (bit i: joint i)
-    Sin,    ///< sin of that sum
+    Parameter,  ///< kept length parameter `index`
+    Slide,      ///< joint `index`'s variable, a prismatic joint's
+    Cos,        ///< cos of the sum of the joint angles in `joints` and the kept angles in `parameters`
+    Sin,        ///< sin of that sum
   };
   Kind kind = Kind::Cos;
-  std::uint64_t index = 0;
+  std::uint64_t index = 0;       ///< Parameter and Slide: which
+  std::uint64_t joints = 0;      ///< Cos and Sin: bit j for joint j's angle
+  std::uint64_t parameters = 0;  ///< Cos and Sin: bit k for kept angle parameter k
   auto operator<=>(const Factor&) const = default;
+
+  static Factor length(std::uint64_t parameter) { return {Kind::Parameter, parameter, 0, 0}; }
+  static Factor slide(std::uint64_t joint) { return {Kind::Slide, joint, 0, 0}; }
+  static Factor cos(std::uint64_t joints, std::uint64_t parameters) { return {Kind::Cos, 0, joints, parameters}; }
+  static Factor sin(std::uint64_t joints, std::uint64_t parameters) { return {Kind::Sin, 0, joints, parameters}; }
+  bool isTrig() const { return kind == Kind::Cos || kind == Kind::Sin; }
 };
 
 /// Factors with their exponents (at least 1), sorted by factor: the key of a term.
@@ -38,9 +46,12 @@ class Polynomial {
   Polynomial() = default;
   static Polynomial constant(double value);
   static Polynomial factor(Factor f);
+  static Polynomial term(const Monomial& m);  ///< 1 times the factors
 
   const std::map<Monomial, double>& terms() const { return terms_; }
   bool isZero() const { return terms_.empty(); }
+  /// The number this is when it has no factors (0 when empty); false otherwise.
+  bool isConstant(double* value = nullptr) const;
 
   Polynomial& operator+=(const Polynomial& other);
   Polynomial& operator-=(const Polynomial& other);
@@ -53,13 +64,26 @@ class Polynomial {
   double evaluate(const std::vector<double>& q, const std::vector<double>& parameters) const;
 
   /// c_A c_B - s_A s_B -> c_{A+B} and s_A c_B + c_A s_B -> s_{A+B} (A and B disjoint sets of
-  /// joints), wherever a term and its partner with the same rest and coefficient arise.
+  /// angles), wherever a term and its partner with the same rest and coefficient arise.
   Polynomial withAngleSums() const;
 
  private:
+  friend struct CommonFactor commonFactor(const Polynomial& p);
   void add(const Monomial& m, double c);
+  /// Adds c m with every sin^2 written 1 - cos^2, so that equal values have equal terms.
+  void addReduced(Monomial m, double c);
   std::map<Monomial, double> terms_;
 };
+
+/// What every term of a polynomial shares: a number (the coefficients' common magnitude, with the
+/// sign when all are negative; else 1) and the factors each term has, to their lowest power. `rest`
+/// is the polynomial divided by both: 0.5*(cos(q1) + cos(q1+q2)), sin(q5)*(...).
+struct CommonFactor {
+  double coefficient = 1.0;
+  Monomial factors;
+  Polynomial rest;
+};
+CommonFactor commonFactor(const Polynomial& p);
 
 /// Names to print factors with: the joints' (q1, d3, ...) and the kept parameters' (a1, alpha2).
 struct SymbolNames {
@@ -68,8 +92,21 @@ struct SymbolNames {
   bool abbreviate = false;  ///< c12 and s12 for cos(q1+q2) and sin(q1+q2)
 };
 
-/// "0.5*cos(q1) + 0.5*cos(q1+q2)", "-sin(q1+q2+q4)", "d3 + 0.25", "0"; numbers in their shortest
-/// decimal that reads back (0.4318, not 2159/5000 or 0.43180000000000002).
-std::string text(const Polynomial& p, const SymbolNames& names);
+/// How text is written: Python (SymPy's syntax: "0.5*cos(q1) + a2*sin(q1+q2)**2", which sympify
+/// reads) or LaTeX for KaTeX and amsmath ("0.5\cos q_{1} + a_{2}\sin^{2}(q_{1}+q_{2})").
+enum class Notation : std::uint8_t { Python, Latex };
+
+/// The polynomial as text: terms with more factors first, the constant last; what all terms share
+/// written once in front ("0.5*(cos(q1) + cos(q1+q2))"), then the factor most terms share taken
+/// out of parentheses, again within them ("cos(q6)*(...) - sin(q6)*(...)"), as a matrix product
+/// nests them; the robot's numbers as its file gives them (0.4318, not 2159/5000).
+std::string text(const Polynomial& p, const SymbolNames& names, Notation notation = Notation::Python);
+
+/// One factor as text: "sin(q5)", "a1", "d3".
+std::string factorText(const Factor& f, const SymbolNames& names, Notation notation = Notation::Python);
+
+/// A robot's name for a variable or parameter ("q1", "alpha2", "shoulder_pan_joint") in LaTeX:
+/// q_{1}, \alpha_{2}, \mathrm{shoulder\_pan\_joint}.
+std::string latexSymbol(const std::string& name);
 
 }  // namespace kinelab::symbolic

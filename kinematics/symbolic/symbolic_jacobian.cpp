@@ -1,0 +1,98 @@
+// Jacobian columns from the frames' origins and axes, and the task block's determinant.
+#include "symbolic_jacobian.hpp"
+
+#include <bit>
+#include <map>
+
+namespace kinelab::symbolic {
+namespace {
+
+Vector3 column(const Transform& T, int c) { return {T.m[0][c], T.m[1][c], T.m[2][c]}; }
+
+Vector3 cross(const Vector3& a, const Vector3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Vector3 minus(const Vector3& a, const Vector3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+/// det of rows[0..k) of J over the columns in `columns` (k of them), by expansion along the last
+/// row, each minor computed once (at most 2^dof of them).
+const Polynomial& minor(const SymbolicJacobian& J, const std::vector<int>& rows, std::uint64_t columns,
+                        std::map<std::uint64_t, Polynomial>& known) {
+  if (const auto found = known.find(columns); found != known.end()) return found->second;
+  Polynomial det;
+  const int k = std::popcount(columns);
+  if (k == 0) {
+    det = Polynomial::constant(1.0);
+  } else {
+    int position = 0;  // the column's place among `columns`: the cofactor's sign
+    for (std::uint64_t bits = columns; bits != 0; bits &= bits - 1, ++position) {
+      const int c = std::countr_zero(bits);
+      const Polynomial& a = J.entry(rows[static_cast<std::size_t>(k - 1)], c);
+      if (a.isZero()) continue;
+      const Polynomial sub = a * minor(J, rows, columns & ~(std::uint64_t{1} << c), known);
+      if ((k - 1 + position) % 2 == 0)
+        det += sub;
+      else
+        det -= sub;
+    }
+  }
+  return known.emplace(columns, std::move(det)).first->second;
+}
+
+}  // namespace
+
+const Polynomial& SymbolicJacobian::entry(int row, int c) const {
+  const JacobianColumn& col = columns.at(static_cast<std::size_t>(c));
+  return row < 3 ? col.linear.at(static_cast<std::size_t>(row)) : col.angular.at(static_cast<std::size_t>(row - 3));
+}
+
+SymbolicJacobian deriveGeometricJacobian(const Robot& robot, const SymbolicForwardKinematics& fk) {
+  SymbolicJacobian J;
+  const Vector3 p = column(fk.tool, 3);
+  for (int j = 0; j < robot.dof(); ++j) {
+    const Transform& frame = fk.axisFrame(j);
+    JacobianColumn c{column(frame, 2), column(frame, 3), {}, {}};
+    if (robot.joints()[static_cast<std::size_t>(j)].isRevolute()) {
+      c.linear = cross(c.axis, minus(p, c.origin));
+      c.angular = c.axis;
+    } else {
+      c.linear = c.axis;
+    }
+    J.columns.push_back(std::move(c));
+  }
+  return J;
+}
+
+TaskDeterminant squareBlockDeterminant(const SymbolicJacobian& J) {
+  TaskDeterminant out;
+  const int n = static_cast<int>(J.columns.size());
+  for (int r = 0; r < 6 && static_cast<int>(out.rows.size()) < n; ++r) {
+    bool zero = true;
+    for (int c = 0; c < n && zero; ++c) zero = J.entry(r, c).isZero();
+    if (!zero) out.rows.push_back(r);
+  }
+  if (static_cast<int>(out.rows.size()) < n) {
+    out.why_none = "J has " + std::to_string(out.rows.size()) + " rows that are not identically zero and " +
+                   std::to_string(n) + " columns: the arm is redundant, with no square block";
+    out.rows.clear();
+    return out;
+  }
+  std::map<std::uint64_t, Polynomial> known;
+  const std::uint64_t all = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  out.value = minor(J, out.rows, all, known).withAngleSums();
+  out.factored = commonFactor(out.value);
+  return out;
+}
+
+std::string singularSetText(const TaskDeterminant& det, const SymbolNames& names) {
+  if (det.rows.empty()) return det.why_none;
+  if (det.value.isZero()) return "everywhere: the determinant is identically 0";
+  std::string out;
+  auto condition = [&](const std::string& expression) { out += (out.empty() ? "" : " or ") + expression + " = 0"; };
+  for (const auto& [f, exponent] : det.factored.factors) condition(factorText(f, names));
+  if (!det.factored.rest.isConstant()) condition(text(det.factored.rest, names));
+  return out.empty() ? "never: the determinant is a nonzero constant" : out;
+}
+
+}  // namespace kinelab::symbolic

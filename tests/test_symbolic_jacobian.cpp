@@ -1,0 +1,150 @@
+// The derived Jacobian against numbers: every preset's and test URDF's symbolic geometric Jacobian
+// equals the numeric one (itself checked against KDL and finite differences) at 1000
+// configurations; the task determinant has the textbook forms (a1 a2 sin q2 for the SCARA and the
+// planar arm, a factor sin q5 for the Puma's wrist); kept names are checked.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "derivation.hpp"
+#include "forward_kinematics.hpp"
+#include "jacobian.hpp"
+#include "robot_library.hpp"
+#include "test_support.hpp"
+
+namespace kinelab::test {
+namespace {
+
+using symbolic::Derivation;
+using symbolic::DerivationRequest;
+using symbolic::derive;
+
+/// The Jacobian's entries as shown (angle sums written), evaluated.
+class ShownJacobian {
+ public:
+  explicit ShownJacobian(const symbolic::SymbolicJacobian& J) : columns_(static_cast<int>(J.columns.size())) {
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < columns_; ++c) entries_.push_back(J.entry(r, c).withAngleSums());
+  }
+  Eigen::MatrixXd evaluate(const std::vector<double>& q, const std::vector<double>& parameters) const {
+    Eigen::MatrixXd out(6, columns_);
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < columns_; ++c)
+        out(r, c) = entries_[static_cast<std::size_t>(r * columns_ + c)].evaluate(q, parameters);
+    return out;
+  }
+
+ private:
+  int columns_;
+  std::vector<symbolic::Polynomial> entries_;
+};
+
+TEST(SymbolicJacobian, EveryPresetsAndTestUrdfsJacobianIsTheNumericOneAtAThousandConfigurations) {
+  std::mt19937_64 random(12);
+  for (const std::string& name :
+       {std::string("seed-scara"), std::string("planar-2r"), std::string("puma560"), std::string("stanford"),
+        std::string("panda"), dataFile("ur5-like.urdf"), dataFile("panda.urdf"), dataFile("seed-scara.urdf")}) {
+    const Robot robot = loadRobot(name);
+    const Derivation d = derive(robot, {{}, false, false});
+    const ShownJacobian J(d.jacobian);
+    EXPECT_EQ(d.derived_table, !robot.dh().has_value()) << name;
+    for (int k = 0; k < 1000; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, random);
+      const std::vector<double> values(q.data(), q.data() + q.size());
+      // 1e-12: sums of a few dozen products of unit sines and lengths under 1 m
+      ASSERT_TRUE(matricesNear(J.evaluate(values, {}), geometricJacobian(robot, q), 1e-12))
+          << name << " at " << q.transpose();
+      ASSERT_TRUE(matricesNear(d.fk.tool.evaluate(values, {}), forwardKinematics(robot, q).matrix(), 1e-12)) << name;
+    }
+  }
+}
+
+TEST(SymbolicJacobian, KeptParametersGiveTheSameJacobianAtTheRobotsValues) {
+  std::mt19937_64 random(13);
+  for (const char* name : {"seed-scara", "puma560", "stanford"}) {
+    const Robot robot = loadRobot(name);
+    const Derivation d = derive(robot, {{}, true, false});
+    ASSERT_FALSE(d.fk.names.parameters.empty()) << name;
+    const ShownJacobian J(d.jacobian);
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, random);
+      const std::vector<double> values(q.data(), q.data() + q.size());
+      ASSERT_TRUE(matricesNear(J.evaluate(values, d.fk.parameter_values), geometricJacobian(robot, q), 1e-12)) << name;
+    }
+  }
+}
+
+std::string determinantText(const Derivation& d) { return symbolic::text(d.determinant.value, d.fk.names); }
+
+TEST(SymbolicJacobian, TheScarasTaskDeterminantIsA1A2SinQ2) {
+  // The report's singularity discussion: rows vx vy vz wz (wx and wy are identically zero).
+  const Derivation d = derive(loadRobot("seed-scara"), {{"a1", "a2"}});
+  ASSERT_EQ(d.determinant.rows, (std::vector<int>{0, 1, 2, 5}));
+  EXPECT_EQ(determinantText(d), "a1*a2*sin(q2)");
+  EXPECT_EQ(symbolic::singularSetText(d.determinant, d.fk.names), "a1 = 0 or a2 = 0 or sin(q2) = 0");
+  // The Jacobian's columns as eq. 3.12-3.21 write them, with the symbols kept.
+  EXPECT_EQ(symbolic::text(d.jacobian.entry(0, 0).withAngleSums(), d.fk.names), "-a1*sin(q1) - a2*sin(q1+q2)");
+  EXPECT_EQ(symbolic::text(d.jacobian.entry(1, 1).withAngleSums(), d.fk.names), "a2*cos(q1+q2)");
+  EXPECT_EQ(symbolic::text(d.jacobian.entry(2, 2), d.fk.names), "1");  // the slide's column: z2 over 0
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(symbolic::text(d.jacobian.entry(5, c), d.fk.names), c == 2 ? "0" : "1");
+  // The planar arm: rows vx vy only.
+  const Derivation planar = derive(loadRobot("planar-2r"));
+  ASSERT_EQ(planar.determinant.rows, (std::vector<int>{0, 1}));
+  EXPECT_EQ(determinantText(planar), "sin(q2)");
+}
+
+TEST(SymbolicJacobian, ThePumasDeterminantHasTheWristFactorAndThePandaHasNoSquareBlock) {
+  const Derivation puma = derive(loadRobot("puma560"));
+  ASSERT_EQ(puma.determinant.rows.size(), 6u);
+  ASSERT_EQ(puma.determinant.factored.factors.size(), 1u) << determinantText(puma);
+  EXPECT_EQ(symbolic::factorText(puma.determinant.factored.factors[0].first, puma.fk.names), "sin(q5)");
+  EXPECT_CONTAINS(symbolic::singularSetText(puma.determinant, puma.fk.names), "sin(q5) = 0 or ");
+  // The determinant's value against the numeric Jacobian's.
+  std::mt19937_64 random(14);
+  const Robot robot = loadRobot("puma560");
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd q = randomConfiguration(robot, random);
+    const std::vector<double> values(q.data(), q.data() + q.size());
+    ASSERT_NEAR(puma.determinant.value.evaluate(values, {}), geometricJacobian(robot, q).determinant(), 1e-12);
+  }
+  const Derivation panda = derive(loadRobot("panda"));
+  EXPECT_TRUE(panda.determinant.rows.empty());
+  EXPECT_CONTAINS(panda.determinant.why_none, "redundant");
+}
+
+TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
+  const Robot scara = loadRobot("seed-scara");
+  try {
+    derive(scara, {{"a7"}});
+    ADD_FAILURE() << "a7 was kept on a four-row table";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_CONTAINS(e.what(), "'a7' is not one of seed-scara's D-H parameters (a1 alpha1 d1 theta1 a2");
+  }
+  try {
+    derive(scara, {{"d3"}});
+    ADD_FAILURE() << "d3, the slide's variable, was kept as a parameter";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_CONTAINS(e.what(), "'d3' is seed-scara's joint variable");
+  }
+  const Derivation all = derive(scara, {{}, true});
+  ASSERT_EQ(all.not_kept.size(), 1u);
+  EXPECT_CONTAINS(all.not_kept[0], "d3");
+  // The modified convention numbers a and alpha with the row before.
+  EXPECT_EQ(symbolic::parameterNames(loadRobot("panda"))[0], "a0");
+  EXPECT_EQ(symbolic::pythonSymbol("joint-1"), "joint_1");
+  EXPECT_EQ(symbolic::pythonSymbol("2nd"), "q_2nd");
+  EXPECT_EQ(symbolic::pythonSymbol("lambda"), "lambda_");
+  EXPECT_EQ(symbolic::pythonSymbol("shoulder_pan_joint"), "shoulder_pan_joint");
+}
+
+TEST(SymbolicJacobian, LatexNamesGreekLettersAndSubscripts) {
+  const Derivation d = derive(loadRobot("seed-scara"), {{"a1", "a2"}});
+  EXPECT_EQ(symbolic::text(d.jacobian.entry(0, 0).withAngleSums(), d.fk.names, symbolic::Notation::Latex),
+            "-a_{1} \\sin q_{1} - a_{2} \\sin(q_{1}+q_{2})");
+  EXPECT_EQ(symbolic::latexSymbol("alpha2"), "\\alpha_{2}");
+  EXPECT_EQ(symbolic::latexSymbol("theta4"), "\\theta_{4}");
+  EXPECT_EQ(symbolic::latexSymbol("shoulder_pan_joint"), "\\mathrm{shoulder\\_pan\\_joint}");
+}
+
+}  // namespace
+}  // namespace kinelab::test
