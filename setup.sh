@@ -32,8 +32,9 @@ if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 # The page: emscripten (with its prebuilt C and C++ libraries), dpkg-dev for `apt-get source` of
 # the libraries built for it (web/build_deps.sh), and Chromium for its browser tests.
 if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium); fi
-# The tests check the house format with Debian's clang-format 14 (tests/check_format.sh).
-if [ "$mode" = test ]; then packages+=(clang-format); fi
+# The tests check the house format with Debian's clang-format 14 (tests/check_format.sh), and
+# `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py).
+if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex); fi
 
 # `apt-get source` needs a deb-src entry; Debian's images ship none. The main archive's (the
 # security archive's sources are not always mirrored where its packages are).

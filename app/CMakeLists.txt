@@ -71,6 +71,7 @@ add_library(kinelab_cli_core STATIC
   cli_core/clik_commands.cpp
   cli_core/command_line.cpp
   cli_core/core_commands.cpp
+  cli_core/derive_command.cpp
   cli_core/json_values.cpp
   cli_core/kinematics_commands.cpp
   cli_core/kinematics_reports.cpp

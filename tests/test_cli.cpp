@@ -358,7 +358,7 @@ TEST(Cli, WorkspaceWritesAPlyCloudAndItsSummary) {
 
 TEST(Cli, HelpForEveryCommand) {
   EXPECT_TRUE(contains(runKinelab("--help").out, "Usage:"));
-  for (const char* command : {"fk", "ik", "jacobian", "presets", "clik", "workspace", "scenes", "render"}) {
+  for (const char* command : {"fk", "ik", "jacobian", "derive", "presets", "clik", "workspace", "scenes", "render"}) {
     const CliRun run = runKinelab(std::string(command) + " --help");
     EXPECT_EQ(run.status, 0);
     EXPECT_TRUE(contains(run.out, std::string("kinelab ") + command)) << run.out;
@@ -370,8 +370,8 @@ TEST(Cli, HelpForEveryCommand) {
 TEST(Cli, EachCommandsHelpNamesEveryOptionItTakes) {
   // The help texts sit beside the options each command allows; an unknown option's message lists
   // those options, and each must appear in the help (-o for --output), so the two stay in step.
-  for (const char* command :
-       {"fk", "ik", "jacobian", "presets", "demo", "clik", "workspace", "scenes", "render", "plot", "gui", "convert"}) {
+  for (const char* command : {"fk", "ik", "jacobian", "derive", "presets", "demo", "clik", "workspace", "scenes",
+                              "render", "plot", "gui", "convert"}) {
     const CliRun refused = runKinelab(std::string(command) + " --no-such-option");
     EXPECT_EQ(refused.status, 2) << command;
     const std::size_t list = refused.out.find("(it takes ");
@@ -383,6 +383,29 @@ TEST(Cli, EachCommandsHelpNamesEveryOptionItTakes) {
       const std::string named = option == "--output" ? "-o " : option;
       EXPECT_TRUE(contains(help, named)) << "kinelab help " << command << " does not name " << option << ":\n" << help;
     }
+  }
+}
+
+TEST(Cli, DeriveWritesTheSeedScarasJacobianAndRefusesBadOptionsByName) {
+  const CliRun run = runKinelab("derive seed-scara --what jacobian --keep a1,a2");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_TRUE(contains(run.out, "Kept parameters: a1 = 0.5, a2 = 0.5")) << run.out;
+  EXPECT_TRUE(contains(run.out, "[vx vy vz] = [-a1*sin(q1) - a2*sin(q1+q2), a1*cos(q1) + a2*cos(q1+q2), 0]"))
+      << run.out;
+  EXPECT_TRUE(contains(run.out, "det J[vx vy vz wz] = a1*a2*sin(q2)")) << run.out;
+  EXPECT_TRUE(contains(run.out, "singular where a1 = 0 or a2 = 0 or sin(q2) = 0")) << run.out;
+  const CliRun urdf = runKinelab(std::string("derive ") + KINELAB_TEST_DATA + "/ur5-like.urdf");
+  ASSERT_EQ(urdf.status, 0) << urdf.out;
+  EXPECT_TRUE(contains(urdf.out, "standard D-H table, derived by common normals")) << urdf.out;
+  for (const auto& [options, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--keep a9", "'a9' is not one of seed-scara's D-H parameters"},
+           {"--keep d3", "'d3' is seed-scara's joint variable"},
+           {"--what ik", "--what: 'ik' is not one of fk, frames, jacobian, all"},
+           {"--format json --abbreviate", "--abbreviate is for reading"},
+           {"--standalone", "--standalone goes with --format latex"}}) {
+    const CliRun refused = runKinelab("derive seed-scara " + options);
+    EXPECT_EQ(refused.status, 2) << options;
+    EXPECT_TRUE(contains(refused.out, message)) << options << ": " << refused.out;
   }
 }
 

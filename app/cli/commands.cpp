@@ -6,6 +6,7 @@
 #include "convert_command.hpp"
 #include "clik_commands.hpp"
 #include "core_commands.hpp"
+#include "derive_command.hpp"
 #include "kinematics_commands.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
@@ -49,8 +50,8 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
 }
 
 const char* commandHelp(const std::string& command) {
-  for (const auto help :
-       {kinematicsCommandHelp, clikCommandHelp, renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
+  for (const auto help : {kinematicsCommandHelp, deriveCommandHelp, clikCommandHelp, renderCommandHelp, plotCommandHelp,
+                          guiCommandHelp, convertCommandHelp})
     if (const char* text = help(command)) return text;
   return nullptr;
 }

@@ -4,14 +4,16 @@
 #include <sstream>
 
 #include "clik_commands.hpp"
+#include "derive_command.hpp"
 #include "kinematics_commands.hpp"
 #include "robot_argument.hpp"
 
 namespace kinelab {
 
 const std::vector<std::string>& coreValuedOptions() {
-  static const std::vector<std::string> names = withUrdfOptions(
-      {"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as", "dh-rule"});
+  static const std::vector<std::string> names =
+      withUrdfOptions({"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as",
+                       "dh-rule", "what", "keep", "format"});
   return names;
 }
 
@@ -19,6 +21,7 @@ std::optional<int> runCoreCommand(const CommandLine& line, std::ostream& out, st
   const std::string& c = line.command;
   if (c == "demo") return runDemo(line, out);
   if (c == "fk") return runFk(line, out);
+  if (c == "derive") return runDerive(line, out);
   if (c == "ik") return runIk(line, out, err);
   if (c == "jacobian") return runJacobian(line, out);
   if (c == "presets") return runPresets(line, out);

@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""`kinelab derive` against independent references, for every preset and the three test URDFs:
+
+- truth: its JSON's T and jacobian, read by SymPy's sympify, equal `kinelab fk` and
+  `kinelab jacobian` (themselves checked against Orocos KDL) at random configurations to 1e-12;
+- form: each preset's pose, parsed as written (parse_expr, evaluate=False), has no more count_ops
+  than SymPy's trigsimp of the same product (tests/symbolic/reference/, see sympy_reference.py);
+- LaTeX: every fragment of --format latex typesets in KaTeX (Debian's katex, through node).
+
+Usage: check_derive.py KINELAB DATA_DIR [NODE]   (without NODE the LaTeX check is not run)
+"""
+import json
+import os
+import random
+import subprocess
+import sys
+import tempfile
+
+import sympy
+from sympy.parsing.sympy_parser import parse_expr
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PRESETS = ["seed-scara", "planar-2r", "puma560", "stanford", "panda"]
+URDFS = ["ur5-like.urdf", "panda.urdf", "seed-scara.urdf"]
+
+
+def run(kinelab, *args):
+    done = subprocess.run([kinelab, *args], capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"kinelab {' '.join(args)} failed ({done.returncode}): {done.stderr}")
+    return done.stdout
+
+
+def matrix(rows):
+    return sympy.Matrix([[sympy.sympify(entry) for entry in row] for row in rows])
+
+
+def largest_difference(a, b):
+    return max(abs(float(x) - float(y)) for row_a, row_b in zip(a, b) for x, y in zip(row_a, row_b))
+
+
+def check_truth(kinelab, robot, derived, rng):
+    variables = [sympy.Symbol(name) for name in derived["variables"]]
+    pose = sympy.lambdify(variables, matrix(derived["T"]).tolist(), "math")
+    jacobian = sympy.lambdify(variables, matrix(derived["jacobian"]).tolist(), "math")
+    for _ in range(8):
+        q = [rng.uniform(-1.0, 1.0) for _ in variables]
+        words = [repr(v) for v in q]
+        fk = json.loads(run(kinelab, "fk", robot, *words, "--json"))
+        J = json.loads(run(kinelab, "jacobian", robot, *words, "--json"))
+        # 1e-12: the same sums of products, evaluated in another order
+        for name, value, expected in (("T", pose(*q), fk["pose"]), ("jacobian", jacobian(*q), J["J_base"])):
+            difference = largest_difference(value, expected)
+            if difference > 1e-12:
+                sys.exit(f"{robot}: derived {name} differs from kinelab's numbers by {difference} at q = {q}")
+
+
+def check_form(robot, derived):
+    with open(os.path.join(HERE, "reference", robot + ".json")) as f:
+        reference = json.load(f)
+    ours = sum(int(sympy.count_ops(parse_expr(entry, evaluate=False))) for row in derived["T"][:3] for entry in row)
+    print(f"{robot}: pose count_ops {ours}, SymPy trigsimp {reference['total_count_ops']} "
+          f"(its product and trigsimp took {reference['product_s'] + reference['trigsimp_s']:.2f} s)")
+    if ours > reference["total_count_ops"]:
+        sys.exit(f"{robot}: the derived pose ({ours} count_ops) is larger than SymPy's trigsimp ({reference['total_count_ops']})")
+
+
+def check_latex(kinelab, node, robot):
+    text = run(kinelab, "derive", robot, "--what", "all", "--format", "latex")
+    with tempfile.NamedTemporaryFile("w", suffix=".tex", delete=False) as f:
+        f.write(text)
+    try:
+        done = subprocess.run([node, os.path.join(HERE, "check_latex.js"), f.name], capture_output=True, text=True)
+    finally:
+        os.unlink(f.name)
+    if done.returncode != 0:
+        sys.exit(f"{robot}: KaTeX refused kinelab's LaTeX: {done.stdout}{done.stderr}")
+
+
+def main():
+    kinelab, data = sys.argv[1], sys.argv[2]
+    node = sys.argv[3] if len(sys.argv) > 3 else None
+    rng = random.Random(15)
+    for robot in PRESETS + [os.path.join(data, urdf) for urdf in URDFS]:
+        derived = json.loads(run(kinelab, "derive", robot, "--what", "all", "--format", "json"))
+        check_truth(kinelab, robot, derived, rng)
+        if robot in PRESETS:
+            check_form(robot, derived)
+        if node:
+            check_latex(kinelab, node, robot)
+    print("kinelab derive agrees with SymPy, kinelab fk/jacobian" + (" and KaTeX" if node else ""))
+
+
+if __name__ == "__main__":
+    main()
