@@ -55,7 +55,16 @@ target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings
 
 # Symbolic kinematics: D-H products and their Jacobians multiplied out in the joint variables, parameters
 # as numbers or kept symbols.
-add_library(kinelab_symbolic STATIC symbolic/trig_polynomial.cpp symbolic/symbolic_dh.cpp symbolic/symbolic_jacobian.cpp symbolic/derivation.cpp)
+add_library(kinelab_symbolic STATIC
+  symbolic/derivation.cpp
+  symbolic/symbolic_chain.cpp
+  symbolic/symbolic_dh.cpp
+  symbolic/symbolic_ets.cpp
+  symbolic/symbolic_jacobian.cpp
+  symbolic/symbolic_screws.cpp
+  symbolic/symbolic_transform.cpp
+  symbolic/trig_polynomial.cpp
+)
 target_include_directories(kinelab_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/symbolic)
 target_link_libraries(kinelab_symbolic PUBLIC kinelab_motion PRIVATE kinelab_warnings)
 

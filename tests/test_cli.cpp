@@ -394,11 +394,18 @@ TEST(Cli, DeriveWritesTheSeedScarasJacobianAndRefusesBadOptionsByName) {
       << run.out;
   EXPECT_TRUE(contains(run.out, "det J[vx vy vz wz] = a1*a2*sin(q2)")) << run.out;
   EXPECT_TRUE(contains(run.out, "singular where a1 = 0 or a2 = 0 or sin(q2) = 0")) << run.out;
-  const CliRun urdf = runKinelab(std::string("derive ") + KINELAB_TEST_DATA + "/ur5-like.urdf");
+  const std::string ur5 = std::string("derive ") + KINELAB_TEST_DATA + "/ur5-like.urdf";
+  const CliRun urdf = runKinelab(ur5);  // its origins as numbers, in elementary transforms
   ASSERT_EQ(urdf.status, 0) << urdf.out;
-  EXPECT_TRUE(contains(urdf.out, "standard D-H table, derived by common normals")) << urdf.out;
+  EXPECT_TRUE(contains(urdf.out, "ur5-like: elementary transforms")) << urdf.out;
+  const CliRun table = runKinelab(ur5 + " --as dh --dh modified --keep a2,d4");
+  ASSERT_EQ(table.status, 0) << table.out;
+  EXPECT_TRUE(contains(table.out, "modified D-H table, derived by common normals")) << table.out;
+  EXPECT_TRUE(contains(table.out, "Kept parameters: a2 = ")) << table.out;
   for (const auto& [options, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--keep a9", "'a9' is not one of seed-scara's D-H parameters"},
+           {"--keep a9", "'a9' is not one of seed-scara's parameters"},
+           {"--as screws --keep a1", "'a1' is not one of seed-scara's parameters (its screws have none)"},
+           {"--as ets --dh modified", "--dh chooses a D-H table's convention"},
            {"--keep d3", "'d3' is seed-scara's joint variable"},
            {"--what ik", "--what: 'ik' is not one of fk, frames, jacobian, all"},
            {"--format json --abbreviate", "--abbreviate is for reading"},

@@ -7,15 +7,19 @@
 
 #include "forward_kinematics.hpp"
 #include "robot_library.hpp"
-#include "symbolic_dh.hpp"
+#include "derivation.hpp"
 #include "test_support.hpp"
 
 namespace kinelab::test {
 namespace {
 
-using symbolic::deriveForwardKinematics;
-using symbolic::KeptParameters;
 using symbolic::SymbolicForwardKinematics;
+
+constexpr DescriptionKind kDh = DescriptionKind::DenavitHartenberg;
+
+SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, const std::vector<bool>& kept = {}) {
+  return symbolic::deriveForwardKinematics(robot, kDh, kept);
+}
 
 std::string entry(const SymbolicForwardKinematics& fk, int row, int column) {
   return symbolic::text(fk.tool.withAngleSums().m[row][column], fk.names);
@@ -35,8 +39,8 @@ TEST(SymbolicKinematics, TheSeedScarasPoseIsTheErratasFormTermForTerm) {
   EXPECT_EQ(entry(fk, 1, 3), "0.5*(sin(q1) + sin(q1+q2))");
   EXPECT_EQ(entry(fk, 2, 3), "d3");
   // With a1 and a2 kept as symbols, and c12 abbreviations.
-  SymbolicForwardKinematics kept = deriveForwardKinematics(
-      loadRobot("seed-scara"), {KeptParameters{true, false, false, false}, {true, false, false, false}});
+  SymbolicForwardKinematics kept =
+      deriveForwardKinematics(loadRobot("seed-scara"), {true, false, false, false, true});  // a1 and a2
   EXPECT_EQ(entry(kept, 0, 3), "a1*cos(q1) + a2*cos(q1+q2)");
   kept.names.abbreviate = true;
   EXPECT_EQ(entry(kept, 1, 3), "a1*s1 + a2*s12");
@@ -64,8 +68,8 @@ TEST(SymbolicKinematics, EveryPresetsProductIsItsForwardKinematicsAtAThousandCon
   for (const char* name : {"seed-scara", "planar-2r", "puma560", "stanford", "panda"}) {
     const Robot robot = loadRobot(name);
     const SymbolicForwardKinematics numbers = deriveForwardKinematics(robot);
-    const SymbolicForwardKinematics symbols = deriveForwardKinematics(
-        robot, std::vector<KeptParameters>(robot.dof(), KeptParameters{true, true, true, true}));
+    const SymbolicForwardKinematics symbols =
+        deriveForwardKinematics(robot, std::vector<bool>(4 * static_cast<std::size_t>(robot.dof()), true));
     const symbolic::Transform simplified = numbers.tool.withAngleSums();
     for (int k = 0; k < 1000; ++k) {
       const Eigen::VectorXd q = randomConfiguration(robot, random);
@@ -95,6 +99,43 @@ TEST(SymbolicKinematics, ARobotWithoutADhTableIsRefusedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_CONTAINS(e.what(), "one-slide has no D-H table");
   }
+}
+
+TEST(SymbolicKinematics, EveryPresetsElementaryTransformsAndScrewsGiveItsForwardKinematics) {
+  std::mt19937_64 random(16);
+  for (const char* name : {"seed-scara", "planar-2r", "puma560", "stanford", "panda"}) {
+    const Robot robot = loadRobot(name);
+    const SymbolicForwardKinematics ets =
+        symbolic::deriveForwardKinematics(robot, DescriptionKind::ElementaryTransforms);
+    const SymbolicForwardKinematics screws = symbolic::deriveForwardKinematics(robot, DescriptionKind::Screws);
+    ASSERT_EQ(ets.joint.size(), static_cast<std::size_t>(robot.dof())) << name;
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(robot, random);
+      const std::vector<double> values(q.data(), q.data() + q.size());
+      const Eigen::Matrix4d expected = forwardKinematics(robot, q).matrix();
+      ASSERT_TRUE(matricesNear(ets.tool.withAngleSums().evaluate(values, {}), expected, 1e-12)) << name;
+      ASSERT_TRUE(matricesNear(screws.tool.withAngleSums().evaluate(values, {}), expected, 1e-12)) << name;
+    }
+  }
+}
+
+TEST(SymbolicKinematics, TheReportsHtmChainHasEq17sPositionColumnAndTheErratasRotation) {
+  // Eq. 1.3-1.6 with the arm along +y at q = 0 and ERRATA 1's tool Rz(q4) Rx(pi) in place of eq.
+  // 1.6's reflection (which a robot file refuses: RobotFile.SeedEquation16IsRejectedAsAReflection). Keeping the
+  // link lengths (e2, e4) and the base height (e5) as symbols gives eq. 1.7 term for term.
+  const symbolic::Derivation d = symbolic::derive(loadRobot(dataFile("report-htm-scara.yaml")), {{"e2", "e4", "e5"}});
+  const symbolic::Transform T = d.fk.tool.withAngleSums();
+  auto entry = [&](int r, int c) { return symbolic::text(T.m[r][c], d.fk.names); };
+  EXPECT_EQ(entry(0, 3), "-e2*sin(q1) - e4*sin(q1+q2)");
+  EXPECT_EQ(entry(1, 3), "e2*cos(q1) + e4*cos(q1+q2)");
+  EXPECT_EQ(entry(2, 3), "d3 + e5");
+  EXPECT_EQ(entry(0, 0), "cos(q1+q2+q4)");
+  EXPECT_EQ(entry(0, 1), "sin(q1+q2+q4)");
+  EXPECT_EQ(entry(1, 0), "sin(q1+q2+q4)");
+  EXPECT_EQ(entry(1, 1), "-cos(q1+q2+q4)");
+  EXPECT_EQ(entry(2, 2), "-1");
+  // Each joint's A_i is its factors: A1 = Rz(q1) ty(e2).
+  EXPECT_EQ(symbolic::text(d.fk.joint[0].m[1][3], d.fk.names), "e2*cos(q1)");
 }
 
 }  // namespace

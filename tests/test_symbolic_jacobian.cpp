@@ -45,15 +45,21 @@ TEST(SymbolicJacobian, EveryPresetsAndTestUrdfsJacobianIsTheNumericOneAtAThousan
        {std::string("seed-scara"), std::string("planar-2r"), std::string("puma560"), std::string("stanford"),
         std::string("panda"), dataFile("ur5-like.urdf"), dataFile("panda.urdf"), dataFile("seed-scara.urdf")}) {
     const Robot robot = loadRobot(name);
+    // the robot's own description (a URDF's: elementary transforms), then through a D-H table
+    // (derived for a URDF) and as screws
     const Derivation d = derive(robot, {{}, false, false});
-    const ShownJacobian J(d.jacobian);
-    EXPECT_EQ(d.derived_table, !robot.dh().has_value()) << name;
+    const Derivation dh = derive(robot, {{}, false, false, DescriptionKind::DenavitHartenberg});
+    const Derivation screws = derive(robot, {{}, false, false, DescriptionKind::Screws});
+    const ShownJacobian J(d.jacobian), J_dh(dh.jacobian), J_screws(screws.jacobian);
+    EXPECT_EQ(dh.derived_table, !robot.dh().has_value()) << name;
     for (int k = 0; k < 1000; ++k) {
       const Eigen::VectorXd q = randomConfiguration(robot, random);
       const std::vector<double> values(q.data(), q.data() + q.size());
       // 1e-12: sums of a few dozen products of unit sines and lengths under 1 m
-      ASSERT_TRUE(matricesNear(J.evaluate(values, {}), geometricJacobian(robot, q), 1e-12))
-          << name << " at " << q.transpose();
+      const Matrix6Xd expected = geometricJacobian(robot, q);
+      ASSERT_TRUE(matricesNear(J.evaluate(values, {}), expected, 1e-12)) << name << " at " << q.transpose();
+      ASSERT_TRUE(matricesNear(J_dh.evaluate(values, {}), expected, 1e-12)) << name << " (D-H)";
+      ASSERT_TRUE(matricesNear(J_screws.evaluate(values, {}), expected, 1e-12)) << name << " (screws)";
       ASSERT_TRUE(matricesNear(d.fk.tool.evaluate(values, {}), forwardKinematics(robot, q).matrix(), 1e-12)) << name;
     }
   }
@@ -118,7 +124,7 @@ TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
     derive(scara, {{"a7"}});
     ADD_FAILURE() << "a7 was kept on a four-row table";
   } catch (const std::invalid_argument& e) {
-    EXPECT_CONTAINS(e.what(), "'a7' is not one of seed-scara's D-H parameters (a1 alpha1 d1 theta1 a2");
+    EXPECT_CONTAINS(e.what(), "'a7' is not one of seed-scara's parameters (a1 alpha1 d1 theta1 a2");
   }
   try {
     derive(scara, {{"d3"}});
@@ -130,7 +136,7 @@ TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
   ASSERT_EQ(all.not_kept.size(), 1u);
   EXPECT_CONTAINS(all.not_kept[0], "d3");
   // The modified convention numbers a and alpha with the row before.
-  EXPECT_EQ(symbolic::parameterNames(loadRobot("panda"))[0], "a0");
+  EXPECT_EQ(symbolic::parameterNames(loadRobot("panda"), DescriptionKind::DenavitHartenberg)[0], "a0");
   EXPECT_EQ(symbolic::pythonSymbol("joint-1"), "joint_1");
   EXPECT_EQ(symbolic::pythonSymbol("2nd"), "q_2nd");
   EXPECT_EQ(symbolic::pythonSymbol("lambda"), "lambda_");

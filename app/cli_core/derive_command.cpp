@@ -16,15 +16,18 @@ using symbolic::Polynomial;
 
 /// `kinelab help derive`, kept beside the options it describes (a CLI test checks it names every one).
 constexpr const char* kDeriveHelp =
-    R"(kinelab derive ROBOT [--what fk|frames|jacobian|all] [--keep NAMES|all] [--format text|latex|json]
-               [--abbreviate] [--standalone]
+    R"(kinelab derive ROBOT [--what fk|frames|jacobian|all] [--keep NAMES|all] [--as dh|ets|screws]
+               [--dh standard|modified] [--format text|latex|json] [--abbreviate] [--standalone]
   The robot's kinematics multiplied out symbolically in its joint variables: the tool pose (fk),
   each joint's A_i and T_0^i (frames), the geometric Jacobian column by column, z_{i-1} x (p - p_{i-1})
   over z_{i-1}, with the determinant of its square task block and where that vanishes (jacobian),
-  or all of them. A robot without a D-H table (a URDF, ETS or screws) is derived through the
-  table `kinelab convert` derives, its free choices named.
-  --keep  D-H parameters kept as symbols, comma-separated (a1,a2 or alpha2,theta4; standard
-          tables number a and alpha with their row, modified ones with the row before), or all.
+  or all of them, in the robot's own description: its D-H table's rows, its elementary transforms
+  (a URDF's: its origins, as numbers) or the exponentials of its screws.
+  --as    another description: dh (a robot without a table gets the one `kinelab convert` derives
+          by common normals, its free choices named; --dh picks the convention), ets or screws.
+  --keep  parameters kept as symbols, comma-separated, or all: D-H a1,a2 or alpha2,theta4
+          (standard tables number a and alpha with their row, modified ones with the row before);
+          elementary transforms e1,e3 by position; screws have none.
           The others are the robot's numbers; angles within 1e-9 rad of a multiple of 90 deg fold
           to exact 0 and +-1.
   --format text (the default), latex (amsmath bmatrix fragments, one per blank-line-separated
@@ -62,9 +65,29 @@ struct Writer {
   }
 };
 
-/// The label of the frame on joint j's axis: z0/p0 for the first joint of a standard table, z1 of a modified one.
-std::string axisFrameNumber(const symbolic::Derivation& d, int j) {
-  return std::to_string(d.fk.convention == DhConvention::Standard ? j : j + 1);
+/// What joint j's column is written with: z_{j-1} and p_{j-1} of a standard table (z0 for the
+/// first joint), z_j of a modified one; w_j and r_j (axis and point) for ETS and screws.
+std::pair<std::string, std::string> axisLabels(const symbolic::Derivation& d, int j) {
+  if (d.fk.description != DescriptionKind::DenavitHartenberg)
+    return {"w" + std::to_string(j + 1), "r" + std::to_string(j + 1)};
+  const std::string k = std::to_string(d.fk.convention == DhConvention::Standard ? j : j + 1);
+  return {"z" + k, "p" + k};
+}
+
+/// "standard D-H table", "elementary transforms Rz(q1) tx(0.5) ...", "screws (product of exponentials)".
+std::string descriptionText(const symbolic::Derivation& d) {
+  switch (d.fk.description) {
+    case DescriptionKind::DenavitHartenberg:
+      return std::string(dhConventionName(d.fk.convention)) + " D-H table" +
+             (d.derived_table ? ", derived by common normals" : "");
+    case DescriptionKind::ElementaryTransforms: {
+      std::string factors;
+      for (const ElementaryTransform& f : d.robot.ets()) factors += " " + f.text(d.robot.jointNames());
+      return "elementary transforms" + factors + " (e1, e2, ... by position)";
+    }
+    case DescriptionKind::Screws: return "screws (the product of exponentials e^[S1]q1 ... M)";
+  }
+  return "";
 }
 
 // ---- text -------------------------------------------------------------------------------------
@@ -91,9 +114,7 @@ void printTextMatrix(std::ostream& out, const std::string& title, const std::vec
 }
 
 void printTextHeader(std::ostream& out, const symbolic::Derivation& d) {
-  out << d.robot.name() << ": " << dhConventionName(d.fk.convention) << " D-H table";
-  if (d.derived_table) out << ", derived by common normals";
-  out << "; joint variables";
+  out << d.robot.name() << ": " << descriptionText(d) << "; joint variables";
   for (std::size_t j = 0; j < d.fk.names.joints.size(); ++j)
     out << (j ? ", " : " ") << d.fk.names.joints[j] << (d.robot.joints()[j].isRevolute() ? " (rad)" : " (m)");
   out << '\n';
@@ -110,12 +131,12 @@ void printTextHeader(std::ostream& out, const symbolic::Derivation& d) {
 void printTextJacobian(std::ostream& out, const symbolic::Derivation& d, const Writer& w) {
   for (std::size_t j = 0; j < d.jacobian.columns.size(); ++j) {
     const symbolic::JacobianColumn& c = d.jacobian.columns[j];
-    const std::string k = axisFrameNumber(d, static_cast<int>(j));
+    const auto [z, o] = axisLabels(d, static_cast<int>(j));
     const bool revolute = d.robot.joints()[j].isRevolute();
-    const std::string over = revolute ? "z" + k + " x (p - p" + k + ") over z" + k : "z" + k + " over 0";
+    const std::string over = revolute ? z + " x (p - " + o + ") over " + z : z + " over 0";
     out << "Column " << j + 1 << ", " << d.fk.names.joints[j] << (revolute ? " (revolute): " : " (prismatic): ") << over
-        << ", with z" << k << " = " << w.row(c.axis);
-    if (revolute) out << ", p" << k << " = " << w.row(c.origin);
+        << ", with " << z << " = " << w.row(c.axis);
+    if (revolute) out << ", " << o << " = " << w.row(c.origin);
     out << "\n  [vx vy vz] = " << w.row(c.linear) << "\n  [wx wy wz] = " << w.row(c.angular) << '\n';
   }
   printTextMatrix(out, "J (base frame; rows vx vy vz wx wy wz) =", w.jacobian(d.jacobian));
@@ -170,11 +191,12 @@ void printLatex(std::ostream& out, const DeriveRequest& r, const symbolic::Deriv
   if (wants(r, DeriveWhat::Jacobian)) {
     for (std::size_t j = 0; j < d.jacobian.columns.size(); ++j) {
       const symbolic::JacobianColumn& c = d.jacobian.columns[j];
-      const std::string k = axisFrameNumber(d, static_cast<int>(j));
+      const auto [z, o] = axisLabels(d, static_cast<int>(j));
+      const std::string zl = z.substr(0, 1) + "_{" + z.substr(1) + "}", ol = o.substr(0, 1) + "_{" + o.substr(1) + "}";
       const bool revolute = d.robot.joints()[j].isRevolute();
-      const std::string linear = revolute ? "z_{" + k + "} \\times (p - p_{" + k + "})" : "z_{" + k + "}";
+      const std::string linear = revolute ? zl + " \\times (p - " + ol + ")" : zl;
       fragments.push_back("J_{" + std::to_string(j + 1) + "} = \\begin{bmatrix} " + linear + " \\\\ " +
-                          (revolute ? "z_{" + k + "}" : "0") + " \\end{bmatrix} = " +
+                          (revolute ? zl : "0") + " \\end{bmatrix} = " +
                           latexMatrix({{w(c.linear[0])},
                                        {w(c.linear[1])},
                                        {w(c.linear[2])},
@@ -201,8 +223,10 @@ Json stringMatrix(const std::vector<std::vector<std::string>>& rows) {
 
 Json toJson(const DeriveRequest& r, const symbolic::Derivation& d) {
   Writer w{d.fk.names, Notation::Python};
+  const bool dh = d.fk.description == DescriptionKind::DenavitHartenberg;
   Json out{{"robot", d.robot.name()},
-           {"convention", dhConventionName(d.fk.convention)},
+           {"description", descriptionKindName(d.fk.description)},
+           {"convention", dh ? Json(dhConventionName(d.fk.convention)) : Json(nullptr)},
            {"derived_table", d.derived_table},
            {"choices", d.table_choices},
            {"variables", d.fk.names.joints}};
@@ -241,11 +265,15 @@ std::vector<std::string> commaSeparated(const std::string& text) {
 }  // namespace
 
 DeriveRequest parseDeriveRequest(const CommandLine& line) {
-  line.allowOnly(withUrdfOptions({"what", "keep", "format", "abbreviate", "standalone"}));
+  line.allowOnly(withUrdfOptions({"what", "keep", "as", "dh", "format", "abbreviate", "standalone"}));
   if (line.positional.size() != 1) throw UsageError("'derive' takes one ROBOT (a preset, a robot file or a URDF file)");
   DeriveRequest r(robotArgument(line));
   if (const auto what = choiceIfGiven(line, "what", kDeriveWhatNames)) r.what = *what;
   if (const auto format = choiceIfGiven(line, "format", kDeriveFormatNames)) r.format = *format;
+  r.keep.description = choiceIfGiven(line, "as", kDescriptionKindNames);
+  r.keep.convention = choiceIfGiven(line, "dh", kDhConventionNames);
+  if (r.keep.convention && r.keep.description.value_or(r.robot.primary()) != DescriptionKind::DenavitHartenberg)
+    throw UsageError("--dh chooses a D-H table's convention: it goes with a D-H robot or --as dh");
   if (line.options.count("keep")) {
     const std::string keep = line.textOption("keep");
     r.keep.keep_all = keep == "all";

@@ -10,46 +10,49 @@
 namespace kinelab::symbolic {
 namespace {
 
-/// Row by row, which parameters `request` keeps; a kept name that is a joint's variable (the seed
-/// SCARA's d3) or not a parameter at all is an error, or, for keep_all, a note in `not_kept`.
-std::vector<KeptParameters> keptParameters(const Robot& robot, const DerivationRequest& request,
-                                           std::vector<std::string>& not_kept) {
-  const std::vector<std::string> names = parameterNames(robot), joints = robot.jointNames();
-  std::vector<KeptParameters> kept(static_cast<std::size_t>(robot.dof()), KeptParameters{});
+/// Which parameters `request` keeps, by their index in `names`; a kept name that is a joint's
+/// variable (the seed SCARA's d3) or not a parameter at all is an error, or, for keep_all, a note
+/// in `not_kept`.
+std::vector<bool> keptParameters(const Robot& robot, const std::vector<std::string>& names,
+                                 const DerivationRequest& request, std::vector<std::string>& not_kept) {
+  const std::vector<std::string> joints = robot.jointNames();
+  std::vector<bool> kept(names.size(), false);
   auto isJoint = [&](const std::string& name) { return std::find(joints.begin(), joints.end(), name) != joints.end(); };
   for (const std::string& wanted : request.keep) {
     const auto found = std::find(names.begin(), names.end(), wanted);
     if (found == names.end()) {
       std::string list;
       for (const std::string& name : names) list += (list.empty() ? "" : " ") + name;
-      throw std::invalid_argument("'" + wanted + "' is not one of " + robot.name() + "'s D-H parameters (" + list +
-                                  ")");
+      throw std::invalid_argument("'" + wanted + "' is not one of " + robot.name() + "'s parameters" +
+                                  (list.empty() ? " (its screws have none)" : " (" + list + ")"));
     }
     if (isJoint(wanted))
       throw std::invalid_argument("'" + wanted + "' is " + robot.name() + "'s joint variable, a symbol already");
-    const std::size_t index = static_cast<std::size_t>(found - names.begin());
-    kept[index / 4][index % 4] = true;
+    kept[static_cast<std::size_t>(found - names.begin())] = true;
   }
   if (request.keep_all)
-    for (std::size_t index = 0; index < names.size(); ++index) {
-      if (isJoint(names[index])) {
-        not_kept.push_back(names[index] + " (the joint variable's name: its offset stays a number)");
-        continue;
-      }
-      kept[index / 4][index % 4] = true;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (isJoint(names[k]))
+        not_kept.push_back(names[k] + " (the joint variable's name: its offset stays a number)");
+      else
+        kept[k] = true;
     }
   return kept;
 }
 
-}  // namespace
-
-std::vector<std::string> parameterNames(const Robot& dh_robot) {
-  if (!dh_robot.dh()) throw std::invalid_argument(dh_robot.name() + " has no D-H table to name parameters in");
-  std::vector<std::string> names;
-  for (int j = 0; j < dh_robot.dof(); ++j)
-    for (int which = 0; which < 4; ++which) names.push_back(parameterName(dh_robot.dh()->convention, j, which));
-  return names;
+/// The robot in the description to multiply out: itself, or with a D-H table derived.
+Derivation describedRobot(const Robot& robot, const DerivationRequest& request) {
+  const DescriptionKind kind = request.description.value_or(robot.primary());
+  const bool own_table = robot.dh() && (!request.convention || robot.dh()->convention == *request.convention);
+  if (kind != DescriptionKind::DenavitHartenberg || own_table) return Derivation(robot);
+  DerivedRobot table = withPrimaryDescription(robot, kind, request.convention.value_or(DhConvention::Standard));
+  Derivation out(std::move(table.robot));
+  out.derived_table = true;
+  out.table_choices = std::move(table.choices);
+  return out;
 }
+
+}  // namespace
 
 std::string pythonSymbol(const std::string& name) {
   // SymPy's own names that sympify would not read as a plain symbol, and Python's keywords
@@ -65,21 +68,17 @@ std::string pythonSymbol(const std::string& name) {
 }
 
 Derivation derive(const Robot& robot, const DerivationRequest& request) {
-  const bool own_table = robot.dh().has_value();
-  DerivedRobot table =
-      own_table ? DerivedRobot{robot, {}} : withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg);
-  Derivation out(std::move(table.robot));
-  out.derived_table = !own_table;
-  out.table_choices = std::move(table.choices);
-  const std::vector<KeptParameters> kept = keptParameters(out.robot, request, out.not_kept);
-  out.fk = deriveForwardKinematics(out.robot, kept);
+  Derivation out = describedRobot(robot, request);
+  const DescriptionKind kind =
+      out.derived_table ? DescriptionKind::DenavitHartenberg : request.description.value_or(robot.primary());
+  const std::vector<std::string> names = parameterNames(out.robot, kind);
+  out.fk = deriveForwardKinematics(out.robot, kind, keptParameters(out.robot, names, request, out.not_kept));
   std::vector<std::string>& joints = out.fk.names.joints;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     joints[j] = pythonSymbol(joints[j]);
     // "joint-1" and "joint_1" both read joint_1: the later one gets its number
-    if (std::find(joints.begin(), joints.begin() + static_cast<long>(j), joints[j]) !=
-        joints.begin() + static_cast<long>(j))
-      joints[j] += "_" + std::to_string(j + 1);
+    const auto before = joints.begin() + static_cast<long>(j);
+    if (std::find(joints.begin(), before, joints[j]) != before) joints[j] += "_" + std::to_string(j + 1);
   }
   out.jacobian = deriveGeometricJacobian(out.robot, out.fk);
   if (request.determinant) out.determinant = squareBlockDeterminant(out.jacobian);

@@ -1,9 +1,10 @@
-// A robot's derivation in one value, for the command line and the panel: its D-H product (the
-// robot's own table, or one derived by common normals for a URDF, ETS or screw robot, with the
-// free choices named), the geometric Jacobian and its task block's determinant, with the
+// A robot's derivation in one value, for the command line and the panel: its product in a
+// description (its own, or the one asked for: a D-H table derived by common normals for a URDF,
+// with the free choices named), the geometric Jacobian and its task block's determinant, with the
 // parameters the caller names kept as symbols.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,15 +14,19 @@
 namespace kinelab::symbolic {
 
 struct DerivationRequest {
-  std::vector<std::string> keep;  ///< parameter names (a1, alpha2, d3, theta4) kept as symbols
+  std::vector<std::string> keep;  ///< parameter names (a1, alpha2, e3) kept as symbols
   bool keep_all = false;          ///< every parameter that is not a joint variable's name
   bool determinant = true;        ///< also the task block's determinant (the costliest part)
+  /// The description to multiply out (default: the robot's own; a URDF's is its elementary
+  /// transforms, the origins as numbers) and, for D-H, the convention (default: the table's own).
+  std::optional<DescriptionKind> description;
+  std::optional<DhConvention> convention;
 };
 
 struct Derivation {
-  explicit Derivation(Robot dh_robot) : robot(std::move(dh_robot)) {}
-  Robot robot;                             ///< the D-H robot multiplied out
-  bool derived_table = false;              ///< the table was derived from another description
+  explicit Derivation(Robot robot_) : robot(std::move(robot_)) {}
+  Robot robot;                             ///< the robot multiplied out (with the derived table)
+  bool derived_table = false;              ///< the D-H table was derived from another description
   std::vector<std::string> table_choices;  ///< the free choices made deriving it
   std::vector<std::string> not_kept;       ///< parameters keep_all left as numbers, and why
   SymbolicForwardKinematics fk;
@@ -29,13 +34,9 @@ struct Derivation {
   TaskDeterminant determinant;
 };
 
-/// Throws std::invalid_argument naming a kept name the robot's table does not have (and the names
-/// it does), and for more than 64 joints.
+/// Throws std::invalid_argument naming a kept name the description does not have (and the names
+/// it does), and for more than 64 joints or a screw with a pitch.
 Derivation derive(const Robot& robot, const DerivationRequest& request = {});
-
-/// The names a D-H robot's parameters can be kept by, row by row: a1 alpha1 d1 theta1 a2 ... in
-/// the standard convention, a0 alpha0 d1 theta1 a1 ... in the modified one.
-std::vector<std::string> parameterNames(const Robot& dh_robot);
 
 /// A joint's name as a SymPy symbol: letters, digits and '_' only, not starting with a digit, and
 /// not a name SymPy reads as something else (beta, gamma, E, I, N, S, pi, lambda): "joint-1" ->

@@ -7,8 +7,6 @@
 namespace kinelab::symbolic {
 namespace {
 
-Vector3 column(const Transform& T, int c) { return {T.m[0][c], T.m[1][c], T.m[2][c]}; }
-
 Vector3 cross(const Vector3& a, const Vector3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -49,10 +47,9 @@ const Polynomial& SymbolicJacobian::entry(int row, int c) const {
 
 SymbolicJacobian deriveGeometricJacobian(const Robot& robot, const SymbolicForwardKinematics& fk) {
   SymbolicJacobian J;
-  const Vector3 p = column(fk.tool, 3);
+  const Vector3 p = fk.tool.column(3);
   for (int j = 0; j < robot.dof(); ++j) {
-    const Transform& frame = fk.axisFrame(j);
-    JacobianColumn c{column(frame, 2), column(frame, 3), {}, {}};
+    JacobianColumn c{fk.axes[static_cast<std::size_t>(j)], fk.points[static_cast<std::size_t>(j)], {}, {}};
     if (robot.joints()[static_cast<std::size_t>(j)].isRevolute()) {
       c.linear = cross(c.axis, minus(p, c.origin));
       c.angular = c.axis;

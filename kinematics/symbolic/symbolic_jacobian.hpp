@@ -1,18 +1,16 @@
-// The geometric Jacobian of a symbolic D-H product, column by column as the report writes it
-// (eq. 3.1-3.22): a revolute joint's column is z_{i-1} x (p - p_{i-1}) over z_{i-1}, a prismatic
-// joint's z_{i-1} over 0, from the origin and z of the frame on the joint's axis; and the
-// determinant of its square task block with the set where it vanishes.
+// The geometric Jacobian of a symbolic product, column by column as the report writes it (eq.
+// 3.1-3.22): a revolute joint's column is z_{i-1} x (p - p_{i-1}) over z_{i-1}, a prismatic joint's
+// z_{i-1} over 0, from the joint's axis and a point on it; and the determinant of its square task
+// block with the set where it vanishes.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "symbolic_dh.hpp"
+#include "symbolic_chain.hpp"
 
 namespace kinelab::symbolic {
-
-using Vector3 = std::array<Polynomial, 3>;
 
 struct JacobianColumn {
   Vector3 axis;     ///< z_{i-1}: the joint's axis in the base frame (standard D-H; z_i in modified)

@@ -19,9 +19,10 @@ namespace kinelab::symbolic {
 /// One factor of a term.
 struct Factor {
   /// In the order a term prints its factors: "a1*cos(q1)", "d3".
+  /// (a slide before a kept length: "d3 + e5")
   enum class Kind : std::uint8_t {
-    Parameter,  ///< kept length parameter `index`
     Slide,      ///< joint `index`'s variable, a prismatic joint's
+    Parameter,  ///< kept length parameter `index`
     Cos,        ///< cos of the sum of the joint angles in `joints` and the kept angles in `parameters`
     Sin,        ///< sin of that sum
   };

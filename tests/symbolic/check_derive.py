@@ -39,11 +39,12 @@ def largest_difference(a, b):
     return max(abs(float(x) - float(y)) for row_a, row_b in zip(a, b) for x, y in zip(row_a, row_b))
 
 
-def check_truth(kinelab, robot, derived, rng):
+def check_truth(kinelab, label, derived, rng, robot=None):
+    robot = robot or label
     variables = [sympy.Symbol(name) for name in derived["variables"]]
     pose = sympy.lambdify(variables, matrix(derived["T"]).tolist(), "math")
     jacobian = sympy.lambdify(variables, matrix(derived["jacobian"]).tolist(), "math")
-    for _ in range(8):
+    for _ in range(4):
         q = [rng.uniform(-1.0, 1.0) for _ in variables]
         words = [repr(v) for v in q]
         fk = json.loads(run(kinelab, "fk", robot, *words, "--json"))
@@ -52,7 +53,7 @@ def check_truth(kinelab, robot, derived, rng):
         for name, value, expected in (("T", pose(*q), fk["pose"]), ("jacobian", jacobian(*q), J["J_base"])):
             difference = largest_difference(value, expected)
             if difference > 1e-12:
-                sys.exit(f"{robot}: derived {name} differs from kinelab's numbers by {difference} at q = {q}")
+                sys.exit(f"{label}: derived {name} differs from kinelab's numbers by {difference} at q = {q}")
 
 
 def check_form(robot, derived):
@@ -84,6 +85,9 @@ def main():
     for robot in PRESETS + [os.path.join(data, urdf) for urdf in URDFS]:
         derived = json.loads(run(kinelab, "derive", robot, "--what", "all", "--format", "json"))
         check_truth(kinelab, robot, derived, rng)
+        for description in ("dh", "ets", "screws"):  # the same robot in each description
+            other = json.loads(run(kinelab, "derive", robot, "--what", "jacobian", "--as", description, "--format", "json"))
+            check_truth(kinelab, f"{robot} --as {description}", other, rng, robot)
         if robot in PRESETS:
             check_form(robot, derived)
         if node:

@@ -1,0 +1,32 @@
+// Which description to multiply out, and the checks every description shares.
+#include "symbolic_chain.hpp"
+
+#include <stdexcept>
+
+namespace kinelab::symbolic {
+
+std::vector<std::string> parameterNames(const Robot& robot, DescriptionKind description) {
+  switch (description) {
+    case DescriptionKind::DenavitHartenberg:
+      if (!robot.dh()) throw std::invalid_argument(robot.name() + " has no D-H table to derive symbolically");
+      return dhParameterNames(robot);
+    case DescriptionKind::ElementaryTransforms: return etsParameterNames(robot);
+    case DescriptionKind::Screws: return {};
+  }
+  return {};
+}
+
+SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, DescriptionKind description,
+                                                  const std::vector<bool>& kept) {
+  if (robot.dof() > 64)
+    throw std::invalid_argument(robot.name() + " has " + std::to_string(robot.dof()) +
+                                " joints; symbolic kinematics takes at most 64");
+  parameterNames(robot, description);  // the D-H table's presence
+  SymbolicForwardKinematics out = description == DescriptionKind::DenavitHartenberg ? deriveDh(robot, kept)
+                                  : description == DescriptionKind::Screws          ? deriveScrews(robot)
+                                                                                    : deriveEts(robot, kept);
+  out.names.joints = robot.jointNames();
+  return out;
+}
+
+}  // namespace kinelab::symbolic
