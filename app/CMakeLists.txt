@@ -71,6 +71,10 @@ add_library(kinelab_cli_core STATIC
   cli_core/clik_commands.cpp
   cli_core/command_line.cpp
   cli_core/core_commands.cpp
+  cli_core/derivation_json.cpp
+  cli_core/derivation_latex.cpp
+  cli_core/derivation_text.cpp
+  cli_core/derivation_writer.cpp
   cli_core/derive_command.cpp
   cli_core/json_values.cpp
   cli_core/kinematics_commands.cpp

@@ -57,6 +57,9 @@ target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings
 # as numbers or kept symbols.
 add_library(kinelab_symbolic STATIC
   symbolic/derivation.cpp
+  symbolic/formula.cpp
+  symbolic/ik_formulas.cpp
+  symbolic/symbolic_analytical.cpp
   symbolic/symbolic_chain.cpp
   symbolic/symbolic_dh.cpp
   symbolic/symbolic_ets.cpp

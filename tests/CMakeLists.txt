@@ -84,6 +84,7 @@ add_executable(kinelab_tests
   test_seed_formulas.cpp
   test_spherical_wrist_ik.cpp
   test_symbolic.cpp
+  test_symbolic_ik.cpp
   test_symbolic_jacobian.cpp
   test_urdf_file.cpp
   test_urdf_file_writer.cpp

@@ -407,7 +407,7 @@ TEST(Cli, DeriveWritesTheSeedScarasJacobianAndRefusesBadOptionsByName) {
            {"--as screws --keep a1", "'a1' is not one of seed-scara's parameters (its screws have none)"},
            {"--as ets --dh modified", "--dh chooses a D-H table's convention"},
            {"--keep d3", "'d3' is seed-scara's joint variable"},
-           {"--what ik", "--what: 'ik' is not one of fk, frames, jacobian, all"},
+           {"--what speed", "--what: 'speed' is not one of fk, frames, jacobian, analytical, ik, all"},
            {"--format json --abbreviate", "--abbreviate is for reading"},
            {"--standalone", "--standalone goes with --format latex"}}) {
     const CliRun refused = runKinelab("derive seed-scara " + options);

@@ -123,7 +123,8 @@ TEST(SymbolicKinematics, TheReportsHtmChainHasEq17sPositionColumnAndTheErratasRo
   // Eq. 1.3-1.6 with the arm along +y at q = 0 and ERRATA 1's tool Rz(q4) Rx(pi) in place of eq.
   // 1.6's reflection (which a robot file refuses: RobotFile.SeedEquation16IsRejectedAsAReflection). Keeping the
   // link lengths (e2, e4) and the base height (e5) as symbols gives eq. 1.7 term for term.
-  const symbolic::Derivation d = symbolic::derive(loadRobot(dataFile("report-htm-scara.yaml")), {{"e2", "e4", "e5"}});
+  const symbolic::Derivation d = symbolic::derive(loadRobot(dataFile("report-htm-scara.yaml")),
+                                                  symbolic::DerivationRequest{}.keeping({"e2", "e4", "e5"}));
   const symbolic::Transform T = d.fk.tool.withAngleSums();
   auto entry = [&](int r, int c) { return symbolic::text(T.m[r][c], d.fk.names); };
   EXPECT_EQ(entry(0, 3), "-e2*sin(q1) - e4*sin(q1+q2)");

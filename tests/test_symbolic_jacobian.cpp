@@ -47,9 +47,10 @@ TEST(SymbolicJacobian, EveryPresetsAndTestUrdfsJacobianIsTheNumericOneAtAThousan
     const Robot robot = loadRobot(name);
     // the robot's own description (a URDF's: elementary transforms), then through a D-H table
     // (derived for a URDF) and as screws
-    const Derivation d = derive(robot, {{}, false, false});
-    const Derivation dh = derive(robot, {{}, false, false, DescriptionKind::DenavitHartenberg});
-    const Derivation screws = derive(robot, {{}, false, false, DescriptionKind::Screws});
+    const Derivation d = derive(robot, DerivationRequest{}.withoutDeterminant());
+    const Derivation dh =
+        derive(robot, DerivationRequest{}.withoutDeterminant().as(DescriptionKind::DenavitHartenberg));
+    const Derivation screws = derive(robot, DerivationRequest{}.withoutDeterminant().as(DescriptionKind::Screws));
     const ShownJacobian J(d.jacobian), J_dh(dh.jacobian), J_screws(screws.jacobian);
     EXPECT_EQ(dh.derived_table, !robot.dh().has_value()) << name;
     for (int k = 0; k < 1000; ++k) {
@@ -69,7 +70,7 @@ TEST(SymbolicJacobian, KeptParametersGiveTheSameJacobianAtTheRobotsValues) {
   std::mt19937_64 random(13);
   for (const char* name : {"seed-scara", "puma560", "stanford"}) {
     const Robot robot = loadRobot(name);
-    const Derivation d = derive(robot, {{}, true, false});
+    const Derivation d = derive(robot, DerivationRequest{}.keepingAll().withoutDeterminant());
     ASSERT_FALSE(d.fk.names.parameters.empty()) << name;
     const ShownJacobian J(d.jacobian);
     for (int k = 0; k < 100; ++k) {
@@ -84,7 +85,7 @@ std::string determinantText(const Derivation& d) { return symbolic::text(d.deter
 
 TEST(SymbolicJacobian, TheScarasTaskDeterminantIsA1A2SinQ2) {
   // The report's singularity discussion: rows vx vy vz wz (wx and wy are identically zero).
-  const Derivation d = derive(loadRobot("seed-scara"), {{"a1", "a2"}});
+  const Derivation d = derive(loadRobot("seed-scara"), DerivationRequest{}.keeping({"a1", "a2"}));
   ASSERT_EQ(d.determinant.rows, (std::vector<int>{0, 1, 2, 5}));
   EXPECT_EQ(determinantText(d), "a1*a2*sin(q2)");
   EXPECT_EQ(symbolic::singularSetText(d.determinant, d.fk.names), "a1 = 0 or a2 = 0 or sin(q2) = 0");
@@ -118,21 +119,65 @@ TEST(SymbolicJacobian, ThePumasDeterminantHasTheWristFactorAndThePandaHasNoSquar
   EXPECT_CONTAINS(panda.determinant.why_none, "redundant");
 }
 
+TEST(SymbolicJacobian, TheAnalyticalJacobiansAreTheNumericOnesAndTheScarasZyzIsUndefinedEverywhere) {
+  std::mt19937_64 random(17);
+  DerivationRequest request;
+  request.analytical = true;
+  for (const char* name : {"seed-scara", "puma560", "stanford", "panda"}) {
+    const Robot robot = loadRobot(name);
+    const Derivation d = derive(robot, request);
+    for (const symbolic::SymbolicAnalyticalJacobian* A : {&*d.zyz, &*d.rpy}) {
+      int compared = 0;
+      for (int k = 0; k < 200; ++k) {
+        const Eigen::VectorXd q = randomConfiguration(robot, random);
+        const AnalyticalJacobian expected = analyticalJacobian(robot, q, A->convention);
+        if (!expected.defined) continue;
+        std::vector<double> values(q.data(), q.data() + q.size()), parameters = d.fk.parameter_values;
+        for (int i = 0; i < 3; ++i) parameters.push_back(expected.angles[i]);
+        for (int c = 0; c < robot.dof(); ++c)
+          for (int i = 0; i < 3; ++i) {
+            const double rate =
+                A->rates[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)].evaluate(values, parameters);
+            // 1e-9: a rate near the singular set divides by a small det T
+            ASSERT_NEAR(rate, expected.J(3 + i, c), 1e-9 * (1.0 + std::abs(expected.J(3 + i, c)))) << name;
+          }
+        ++compared;
+      }
+      EXPECT_EQ(compared > 0, !A->undefined_everywhere) << name << ": " << A->singular;
+    }
+  }
+  const Derivation scara = derive(loadRobot("seed-scara"), request);
+  EXPECT_TRUE(scara.zyz->undefined_everywhere);
+  EXPECT_CONTAINS(scara.zyz->singular, "undefined everywhere: the tool's R33 = -1 at every q, so theta = pi");
+  EXPECT_FALSE(scara.rpy->undefined_everywhere);
+  // ERRATA 8: the tool's one angle about the vertical turns at q1' + q2' + q4'.
+  for (int c = 0; c < 4; ++c) {
+    const symbolic::Quotient& yaw = scara.rpy->rates[static_cast<std::size_t>(c)][2];
+    EXPECT_EQ(symbolic::text(yaw.numerator, scara.rpy->names), c == 2 ? "0" : "1") << c;
+    EXPECT_TRUE(yaw.denominator.isConstant()) << c;
+  }
+  EXPECT_EQ(symbolic::text(scara.zyz->determinant, scara.zyz->names), "-sin(theta)");
+  EXPECT_EQ(symbolic::text(scara.rpy->determinant, scara.rpy->names), "cos(pitch)");
+  const Derivation puma = derive(loadRobot("puma560"), request);
+  EXPECT_FALSE(puma.zyz->undefined_everywhere);
+  EXPECT_CONTAINS(puma.zyz->singular, "sin(theta) = 0");
+}
+
 TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
   const Robot scara = loadRobot("seed-scara");
   try {
-    derive(scara, {{"a7"}});
+    derive(scara, DerivationRequest{}.keeping({"a7"}));
     ADD_FAILURE() << "a7 was kept on a four-row table";
   } catch (const std::invalid_argument& e) {
     EXPECT_CONTAINS(e.what(), "'a7' is not one of seed-scara's parameters (a1 alpha1 d1 theta1 a2");
   }
   try {
-    derive(scara, {{"d3"}});
+    derive(scara, DerivationRequest{}.keeping({"d3"}));
     ADD_FAILURE() << "d3, the slide's variable, was kept as a parameter";
   } catch (const std::invalid_argument& e) {
     EXPECT_CONTAINS(e.what(), "'d3' is seed-scara's joint variable");
   }
-  const Derivation all = derive(scara, {{}, true});
+  const Derivation all = derive(scara, DerivationRequest{}.keepingAll());
   ASSERT_EQ(all.not_kept.size(), 1u);
   EXPECT_CONTAINS(all.not_kept[0], "d3");
   // The modified convention numbers a and alpha with the row before.
@@ -144,7 +189,7 @@ TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
 }
 
 TEST(SymbolicJacobian, LatexNamesGreekLettersAndSubscripts) {
-  const Derivation d = derive(loadRobot("seed-scara"), {{"a1", "a2"}});
+  const Derivation d = derive(loadRobot("seed-scara"), DerivationRequest{}.keeping({"a1", "a2"}));
   EXPECT_EQ(symbolic::text(d.jacobian.entry(0, 0).withAngleSums(), d.fk.names, symbolic::Notation::Latex),
             "-a_{1} \\sin q_{1} - a_{2} \\sin(q_{1}+q_{2})");
   EXPECT_EQ(symbolic::latexSymbol("alpha2"), "\\alpha_{2}");

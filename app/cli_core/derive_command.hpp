@@ -11,10 +11,12 @@
 
 namespace kinelab {
 
-enum class DeriveWhat : std::uint8_t { Pose, Frames, Jacobian, All };
-inline constexpr NameTable<DeriveWhat, 4> kDeriveWhatNames{{{{DeriveWhat::Pose, "fk"},
+enum class DeriveWhat : std::uint8_t { Pose, Frames, Jacobian, Analytical, Ik, All };
+inline constexpr NameTable<DeriveWhat, 6> kDeriveWhatNames{{{{DeriveWhat::Pose, "fk"},
                                                              {DeriveWhat::Frames, "frames"},
                                                              {DeriveWhat::Jacobian, "jacobian"},
+                                                             {DeriveWhat::Analytical, "analytical"},
+                                                             {DeriveWhat::Ik, "ik"},
                                                              {DeriveWhat::All, "all"}}}};
 
 enum class DeriveFormat : std::uint8_t { Text, Latex, Json };

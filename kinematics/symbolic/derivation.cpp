@@ -82,6 +82,11 @@ Derivation derive(const Robot& robot, const DerivationRequest& request) {
   }
   out.jacobian = deriveGeometricJacobian(out.robot, out.fk);
   if (request.determinant) out.determinant = squareBlockDeterminant(out.jacobian);
+  if (request.analytical) {
+    out.zyz = deriveAnalyticalJacobian(out.fk, out.jacobian, EulerConvention::Zyz);
+    out.rpy = deriveAnalyticalJacobian(out.fk, out.jacobian, EulerConvention::Rpy);
+  }
+  if (request.ik) out.ik = ikFormulas(out.robot, out.fk.names.joints);
   return out;
 }
 

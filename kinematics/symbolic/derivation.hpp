@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "robot.hpp"
+#include "ik_formulas.hpp"
+#include "symbolic_analytical.hpp"
 #include "symbolic_jacobian.hpp"
 
 namespace kinelab::symbolic {
@@ -17,10 +19,30 @@ struct DerivationRequest {
   std::vector<std::string> keep;  ///< parameter names (a1, alpha2, e3) kept as symbols
   bool keep_all = false;          ///< every parameter that is not a joint variable's name
   bool determinant = true;        ///< also the task block's determinant (the costliest part)
+  bool analytical = false;        ///< also the analytical Jacobians (ZYZ and roll-pitch-yaw)
+  bool ik = false;                ///< also the closed-form IK formulas
   /// The description to multiply out (default: the robot's own; a URDF's is its elementary
   /// transforms, the origins as numbers) and, for D-H, the convention (default: the table's own).
   std::optional<DescriptionKind> description;
   std::optional<DhConvention> convention;
+
+  // Setters for one-line requests: DerivationRequest{}.keeping({"a1", "a2"}).numbersOnly().
+  DerivationRequest& keeping(std::vector<std::string> names) {
+    keep = std::move(names);
+    return *this;
+  }
+  DerivationRequest& keepingAll() {
+    keep_all = true;
+    return *this;
+  }
+  DerivationRequest& withoutDeterminant() {
+    determinant = false;
+    return *this;
+  }
+  DerivationRequest& as(DescriptionKind kind) {
+    description = kind;
+    return *this;
+  }
 };
 
 struct Derivation {
@@ -32,6 +54,8 @@ struct Derivation {
   SymbolicForwardKinematics fk;
   SymbolicJacobian jacobian;
   TaskDeterminant determinant;
+  std::optional<SymbolicAnalyticalJacobian> zyz, rpy;
+  std::optional<IkFormulas> ik;
 };
 
 /// Throws std::invalid_argument naming a kept name the description does not have (and the names

@@ -350,6 +350,21 @@ CommonFactor commonFactor(const Polynomial& p) {
   return out;
 }
 
+bool divideByTerm(const Polynomial& p, const Monomial& m, double c, Polynomial& quotient) {
+  Polynomial out;
+  for (const auto& [term, k] : p.terms()) {
+    Monomial rest = term;
+    for (const auto& [f, exponent] : m) {
+      Monomial fewer;
+      if (!without(rest, f, exponent, fewer)) return false;
+      rest = std::move(fewer);
+    }
+    out += (k / c) * Polynomial::term(rest);
+  }
+  quotient = std::move(out);
+  return true;
+}
+
 std::string factorText(const Factor& f, const SymbolNames& names, Notation notation) {
   const bool latex = notation == Notation::Latex;
   if (f.isTrig()) {

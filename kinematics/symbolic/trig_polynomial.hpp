@@ -70,6 +70,9 @@ class Polynomial {
 
  private:
   friend struct CommonFactor commonFactor(const Polynomial& p);
+
+  /// p / (c m) when every term of p has the factors of m (to their powers); false otherwise.
+  bool divideByTerm(const Polynomial& p, const Monomial& m, double c, Polynomial& quotient);
   void add(const Monomial& m, double c);
   /// Adds c m with every sin^2 written 1 - cos^2, so that equal values have equal terms.
   void addReduced(Monomial m, double c);
@@ -85,6 +88,9 @@ struct CommonFactor {
   Polynomial rest;
 };
 CommonFactor commonFactor(const Polynomial& p);
+
+/// p / (c m) when every term of p has the factors of m (to their powers); false otherwise.
+bool divideByTerm(const Polynomial& p, const Monomial& m, double c, Polynomial& quotient);
 
 /// Names to print factors with: the joints' (q1, d3, ...) and the kept parameters' (a1, alpha2).
 struct SymbolNames {

@@ -21,7 +21,7 @@ constexpr const char* kPresets[] = {"seed-scara", "planar-2r", "puma560", "stanf
 
 /// The pose and the Jacobian as the panel needs them: derived, angle sums written, as text.
 std::size_t deriveAndWrite(const Robot& robot) {
-  const symbolic::Derivation d = symbolic::derive(robot, {{}, false, false});
+  const symbolic::Derivation d = symbolic::derive(robot, symbolic::DerivationRequest{}.withoutDeterminant());
   std::size_t characters = 0;
   for (const auto& row : d.fk.tool.m)
     for (const symbolic::Polynomial& p : row) characters += symbolic::text(p.withAngleSums(), d.fk.names).size();

@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
 """`kinelab derive` against independent references, for every preset and the three test URDFs:
 
-- truth: its JSON's T and jacobian, read by SymPy's sympify, equal `kinelab fk` and
-  `kinelab jacobian` (themselves checked against Orocos KDL) at random configurations to 1e-12;
+- truth: its JSON's T, jacobian and analytical Jacobians, read by SymPy's sympify, equal
+  `kinelab fk` and `kinelab jacobian` (themselves checked against Orocos KDL) at random
+  configurations to 1e-12 (relative to the largest entry);
 - form: each preset's pose, parsed as written (parse_expr, evaluate=False), has no more count_ops
   than SymPy's trigsimp of the same product (tests/symbolic/reference/, see sympy_reference.py);
+- IK: each branch's closed-form formulas give one of `kinelab ik`'s solutions (SCARA-shaped arms);
 - LaTeX: every fragment of --format latex typesets in KaTeX (Debian's katex, through node).
 
 Usage: check_derive.py KINELAB DATA_DIR [NODE]   (without NODE the LaTeX check is not run)
 """
 import json
+import math
 import os
 import random
 import subprocess
@@ -44,16 +47,49 @@ def check_truth(kinelab, label, derived, rng, robot=None):
     variables = [sympy.Symbol(name) for name in derived["variables"]]
     pose = sympy.lambdify(variables, matrix(derived["T"]).tolist(), "math")
     jacobian = sympy.lambdify(variables, matrix(derived["jacobian"]).tolist(), "math")
+    analytical = {}  # ZYZ and RPY: functions of q and the three angles
+    for key, rows in derived.get("analytical", {}).items():
+        if key in ("zyz", "rpy") and rows is not None:
+            angles = [sympy.Symbol(a) for a in derived["analytical"]["angles"][key]]
+            analytical[key] = (sympy.lambdify(variables + angles, matrix(rows).tolist(), "math"),
+                               derived["analytical"]["angles"][key])
     for _ in range(4):
         q = [rng.uniform(-1.0, 1.0) for _ in variables]
         words = [repr(v) for v in q]
         fk = json.loads(run(kinelab, "fk", robot, *words, "--json"))
         J = json.loads(run(kinelab, "jacobian", robot, *words, "--json"))
         # 1e-12: the same sums of products, evaluated in another order
-        for name, value, expected in (("T", pose(*q), fk["pose"]), ("jacobian", jacobian(*q), J["J_base"])):
+        checks = [("T", pose(*q), fk["pose"]), ("jacobian", jacobian(*q), J["J_base"])]
+        for key, (function, names) in analytical.items():
+            if J["analytical"][key]["defined"]:
+                checks.append((key, function(*q, *[fk[key][name] for name in names]), J["analytical"][key]["J"]))
+        for name, value, expected in checks:
             difference = largest_difference(value, expected)
-            if difference > 1e-12:
+            if difference > 1e-12 * (1 + max(abs(float(x)) for row in expected for x in row)):
                 sys.exit(f"{label}: derived {name} differs from kinelab's numbers by {difference} at q = {q}")
+
+
+def wrapped_difference(a, b):
+    d = (a - b) % (2 * math.pi)
+    return min(d, 2 * math.pi - d)
+
+
+def check_ik(kinelab, robot, derived, rng):
+    """Each branch's formulas, at a target the arm reaches, give one of `kinelab ik`'s solutions."""
+    if derived.get("ik") is None:
+        return
+    targets = [sympy.Symbol(t) for t in derived["ik_targets"]]
+    branches = [(b["branch"], sympy.lambdify(targets, [sympy.sympify(q) for q in b["q"]], "math")) for b in derived["ik"]]
+    for _ in range(4):  # a SCARA-shaped arm: R R P R
+        # within the seed SCARA's limits, so that kinelab ik solves it (the other elbow listed too)
+        q = [rng.uniform(-1, 1), rng.choice([-1.4, 0.7]) * rng.uniform(0.3, 1), rng.uniform(0.3, 0.9), rng.uniform(-1, 1)]
+        position = json.loads(run(kinelab, "fk", robot, *map(repr, q), "--json"))["position"]
+        phi = rng.uniform(-3, 3)
+        solved = json.loads(run(kinelab, "ik", robot, *map(repr, position + [phi]), "--json"))
+        for name, formula in branches:
+            value = formula(*position, phi)
+            if not any(all(wrapped_difference(a, b) < 1e-9 for a, b in zip(value, s["q"])) for s in solved["solutions"]):
+                sys.exit(f"{robot}: the formulas' {name} gives {value}, which kinelab ik does not list: {solved['solutions']}")
 
 
 def check_form(robot, derived):
@@ -85,6 +121,7 @@ def main():
     for robot in PRESETS + [os.path.join(data, urdf) for urdf in URDFS]:
         derived = json.loads(run(kinelab, "derive", robot, "--what", "all", "--format", "json"))
         check_truth(kinelab, robot, derived, rng)
+        check_ik(kinelab, robot, derived, rng)
         for description in ("dh", "ets", "screws"):  # the same robot in each description
             other = json.loads(run(kinelab, "derive", robot, "--what", "jacobian", "--as", description, "--format", "json"))
             check_truth(kinelab, f"{robot} --as {description}", other, rng, robot)

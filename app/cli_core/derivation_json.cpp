@@ -1,0 +1,88 @@
+// A derivation as JSON: every entry a string SymPy's sympify reads, matrices as arrays of rows.
+#include "derivation_writer.hpp"
+
+namespace kinelab {
+namespace {
+
+using symbolic::Notation;
+
+Json stringMatrix(const std::vector<std::vector<std::string>>& rows) {
+  Json out = Json::array();
+  for (const auto& row : rows) out.push_back(row);
+  return out;
+}
+
+Json analyticalJson(const symbolic::Derivation& d) {
+  Json out{{"zyz", nullptr}, {"rpy", nullptr}, {"angles", Json::object()}, {"singular", ""}};
+  std::string singular;
+  for (const auto* A : {&*d.zyz, &*d.rpy}) {
+    const char* key = A->convention == EulerConvention::Zyz ? "zyz" : "rpy";
+    const auto angles = symbolic::eulerAngleNames(A->convention);
+    out["angles"][key] = {angles[0], angles[1], angles[2]};
+    singular += (singular.empty() ? "" : "; ") + std::string(key) + ": " + A->singular;
+    if (A->undefined_everywhere) continue;
+    const Strings J = Writer{d.fk.names, Notation::Python}.jacobian(d.jacobian);
+    Strings rows(J.begin(), J.begin() + 3);
+    for (auto& row : analyticalRates(*A, Notation::Python)) rows.push_back(std::move(row));
+    out[key] = stringMatrix(rows);
+  }
+  out["singular"] = singular;
+  return out;
+}
+
+/// One object per branch, {"branch", "q"}, each q in the targets alone; null without a closed form.
+Json ikJson(const symbolic::IkFormulas& ik) {
+  if (ik.solver.empty()) return nullptr;
+  Json out = Json::array();
+  for (const symbolic::IkBranchFormulas& b : ik.branches) {
+    Json q = Json::array();
+    for (const symbolic::Formula& f : b.q) q.push_back(f.python);
+    out.push_back({{"branch", b.name}, {"q", q}});
+  }
+  return out;
+}
+
+}  // namespace
+
+Json derivationJson(const DerivationParts& parts, const symbolic::Derivation& d) {
+  Writer w{d.fk.names, Notation::Python};
+  const bool dh = d.fk.description == DescriptionKind::DenavitHartenberg;
+  Json out{{"robot", d.robot.name()},
+           {"description", descriptionKindName(d.fk.description)},
+           {"convention", dh ? Json(dhConventionName(d.fk.convention)) : Json(nullptr)},
+           {"derived_table", d.derived_table},
+           {"choices", d.table_choices},
+           {"variables", d.fk.names.joints}};
+  Json parameters = Json::object();
+  for (std::size_t k = 0; k < d.fk.names.parameters.size(); ++k)
+    parameters[d.fk.names.parameters[k]] = d.fk.parameter_values[k];
+  out["parameters"] = parameters;
+  out["T"] = stringMatrix(w.transform(d.fk.tool));
+  if (parts.frames) {
+    out["frames"] = Json::array();
+    for (std::size_t j = 0; j < d.fk.joint.size(); ++j)
+      out["frames"].push_back(
+          {{"A", stringMatrix(w.transform(d.fk.joint[j]))}, {"T", stringMatrix(w.transform(d.fk.cumulative[j]))}});
+  }
+  if (parts.jacobian) {
+    out["jacobian"] = stringMatrix(w.jacobian(d.jacobian));
+    Json det{{"rows", Json::array()},
+             {"value", nullptr},
+             {"singular", symbolic::singularSetText(d.determinant, d.fk.names)}};
+    for (const int row : d.determinant.rows)
+      det["rows"].push_back(symbolic::kJacobianRowNames[static_cast<std::size_t>(row)]);
+    if (!d.determinant.rows.empty()) det["value"] = w(d.determinant.value);
+    out["determinant"] = det;
+  }
+  if (parts.analytical) out["analytical"] = analyticalJson(d);
+  if (parts.ik) {
+    out["ik"] = ikJson(*d.ik);
+    Json targets = Json::array();
+    for (const symbolic::Formula& t : d.ik->targets) targets.push_back(t.python);
+    out["ik_targets"] = targets;
+    if (d.ik->solver.empty()) out["ik_none"] = d.ik->why_none;
+  }
+  return out;
+}
+
+}  // namespace kinelab

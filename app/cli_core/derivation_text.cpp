@@ -1,0 +1,113 @@
+// A derivation as text: the pose, the frames, the Jacobian column by column, the analytical
+// Jacobians, in SymPy's syntax (the text the page and the panel show).
+#include <algorithm>
+
+#include "derivation_writer.hpp"
+#include "number_range.hpp"
+
+namespace kinelab {
+namespace {
+
+using symbolic::Notation;
+
+void printTextMatrix(std::ostream& out, const std::string& title, const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> widths(rows.front().size(), 0);
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
+  std::size_t total = 0;
+  for (const std::size_t w : widths) total += w + 2;
+  out << title << '\n';
+  if (total > 120) {  // too wide to align: one entry a line
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (std::size_t c = 0; c < rows[r].size(); ++c)
+        out << "  (" << r + 1 << ',' << c + 1 << ") " << rows[r][c] << '\n';
+    return;
+  }
+  for (const auto& row : rows) {
+    out << "  [";
+    for (std::size_t c = 0; c < row.size(); ++c)
+      out << (c ? "  " : " ") << row[c] << std::string(widths[c] - row[c].size(), ' ');
+    out << " ]\n";
+  }
+}
+
+void printTextHeader(std::ostream& out, const symbolic::Derivation& d) {
+  out << d.robot.name() << ": " << descriptionText(d) << "; joint variables";
+  for (std::size_t j = 0; j < d.fk.names.joints.size(); ++j)
+    out << (j ? ", " : " ") << d.fk.names.joints[j] << (d.robot.joints()[j].isRevolute() ? " (rad)" : " (m)");
+  out << '\n';
+  for (const std::string& choice : d.table_choices) out << "  choice: " << choice << '\n';
+  if (d.fk.names.parameters.empty())
+    out << "Parameters: the robot's numbers (--keep NAMES or all keeps them as symbols)\n";
+  for (std::size_t k = 0; k < d.fk.names.parameters.size(); ++k)
+    out << (k ? ", " : "Kept parameters: ") << d.fk.names.parameters[k] << " = "
+        << numberText(d.fk.parameter_values[k]);
+  if (!d.fk.names.parameters.empty()) out << " (m and rad)\n";
+  for (const std::string& note : d.not_kept) out << "  not kept: " << note << '\n';
+}
+
+void printTextJacobian(std::ostream& out, const symbolic::Derivation& d, const Writer& w) {
+  for (std::size_t j = 0; j < d.jacobian.columns.size(); ++j) {
+    const symbolic::JacobianColumn& c = d.jacobian.columns[j];
+    const auto [z, o] = axisLabels(d, static_cast<int>(j));
+    const bool revolute = d.robot.joints()[j].isRevolute();
+    const std::string over = revolute ? z + " x (p - " + o + ") over " + z : z + " over 0";
+    out << "Column " << j + 1 << ", " << d.fk.names.joints[j] << (revolute ? " (revolute): " : " (prismatic): ") << over
+        << ", with " << z << " = " << w.row(c.axis);
+    if (revolute) out << ", " << o << " = " << w.row(c.origin);
+    out << "\n  [vx vy vz] = " << w.row(c.linear) << "\n  [wx wy wz] = " << w.row(c.angular) << '\n';
+  }
+  printTextMatrix(out, "J (base frame; rows vx vy vz wx wy wz) =", w.jacobian(d.jacobian));
+}
+
+void printTextAnalytical(std::ostream& out, const symbolic::SymbolicAnalyticalJacobian& A) {
+  const bool zyz = A.convention == EulerConvention::Zyz;
+  const auto angles = symbolic::eulerAngleNames(A.convention);
+  out << "Analytical Jacobian, " << (zyz ? "ZYZ" : "roll-pitch-yaw") << " (" << angles[0] << ", " << angles[1] << ", "
+      << angles[2] << "): J_A = [J_v; T^-1 J_w], det T = " << symbolic::text(A.determinant, A.names) << '\n';
+  out << "  " << A.singular << '\n';
+  if (A.undefined_everywhere) return;
+  printTextMatrix(out, std::string("  rows ") + angles[0] + "' " + angles[1] + "' " + angles[2] + "' =",
+                  analyticalRates(A, Notation::Python));
+}
+
+void printTextIk(std::ostream& out, const symbolic::IkFormulas& ik, const std::vector<std::string>& joints) {
+  if (ik.solver.empty()) {
+    out << "Inverse kinematics: " << ik.why_none << '\n';
+    return;
+  }
+  out << "Inverse kinematics, " << ik.solver << "; target";
+  for (const symbolic::Formula& t : ik.targets) out << ' ' << t.python;
+  out << '\n';
+  for (const auto& [name, f] : ik.named) out << "  " << name << " = " << f.python << '\n';
+  for (const symbolic::IkBranchFormulas& b : ik.branches) {
+    out << "  " << b.name << ": " << b.sine.first << " = " << b.sine.second.python << '\n';
+    for (std::size_t j = 0; j < b.steps.size(); ++j) out << "    " << joints[j] << " = " << b.steps[j].python << '\n';
+  }
+}
+
+}  // namespace
+
+void printDerivationText(std::ostream& out, const DerivationParts& parts, const symbolic::Derivation& d) {
+  Writer w{d.fk.names, Notation::Python};
+  printTextHeader(out, d);
+  if (parts.frames)
+    for (std::size_t j = 0; j < d.fk.joint.size(); ++j) {
+      printTextMatrix(out, "A" + std::to_string(j + 1) + " =", w.transform(d.fk.joint[j]));
+      printTextMatrix(out, "T_0^" + std::to_string(j + 1) + " =", w.transform(d.fk.cumulative[j]));
+    }
+  printTextMatrix(out, "T (tool pose) =", w.transform(d.fk.tool));
+  if (parts.jacobian) {
+    printTextJacobian(out, d, w);
+    if (d.determinant.rows.empty())
+      out << "det: none: " << d.determinant.why_none << '\n';
+    else
+      out << "det J[" << determinantRows(d.determinant) << "] = " << w(d.determinant.value) << "\n  singular where "
+          << symbolic::singularSetText(d.determinant, d.fk.names) << '\n';
+  }
+  if (parts.analytical)
+    for (const auto* A : {&*d.zyz, &*d.rpy}) printTextAnalytical(out, *A);
+  if (parts.ik) printTextIk(out, *d.ik, d.fk.names.joints);
+}
+
+}  // namespace kinelab

@@ -1,0 +1,70 @@
+// Writing a derivation: the expressions as strings in one notation, the labels its columns use,
+// and the three formats of `kinelab derive` (text, LaTeX fragments, JSON for SymPy).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "derivation.hpp"
+#include "json_values.hpp"
+
+namespace kinelab {
+
+using Strings = std::vector<std::vector<std::string>>;
+
+/// What a derivation's output holds beyond the tool pose.
+struct DerivationParts {
+  bool frames = false;      ///< each joint's A_i and T_0^i
+  bool jacobian = false;    ///< the geometric Jacobian column by column and its determinant
+  bool analytical = false;  ///< the ZYZ and roll-pitch-yaw analytical Jacobians
+  bool ik = false;          ///< the closed-form IK formulas
+};
+
+/// The derivation's expressions as strings in one notation, angle sums written as such.
+struct Writer {
+  const symbolic::SymbolNames& names;
+  symbolic::Notation notation;
+  std::string operator()(const symbolic::Polynomial& p) const {
+    return symbolic::text(p.withAngleSums(), names, notation);
+  }
+  std::vector<std::vector<std::string>> transform(const symbolic::Transform& T) const {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& row : T.m) {
+      rows.emplace_back();
+      for (const symbolic::Polynomial& p : row) rows.back().push_back((*this)(p));
+    }
+    return rows;
+  }
+  std::string row(const symbolic::Vector3& v) const {
+    return "[" + (*this)(v[0]) + ", " + (*this)(v[1]) + ", " + (*this)(v[2]) + "]";
+  }
+  std::vector<std::vector<std::string>> jacobian(const symbolic::SymbolicJacobian& J) const {
+    std::vector<std::vector<std::string>> rows(6);
+    for (int r = 0; r < 6; ++r)
+      for (std::size_t c = 0; c < J.columns.size(); ++c)
+        rows[static_cast<std::size_t>(r)].push_back((*this)(J.entry(r, static_cast<int>(c))));
+    return rows;
+  }
+};
+
+/// An analytical Jacobian's angle-rate rows (3 x n): each entry its numerator over det T (its sign
+/// taken up), or the numerator alone where det T cancelled: "(cos(phi)*...)/sin(theta)", "1".
+Strings analyticalRates(const symbolic::SymbolicAnalyticalJacobian& A, symbolic::Notation notation);
+
+/// What joint j's column is written with: z_{j-1} and p_{j-1} of a standard table (z0 for the
+/// first joint), z_j of a modified one; w_j and r_j (axis and point) for ETS and screws.
+std::pair<std::string, std::string> axisLabels(const symbolic::Derivation& d, int j);
+/// "standard D-H table", "elementary transforms Rz(q1) tx(0.5) ...", "screws (...)".
+std::string descriptionText(const symbolic::Derivation& d);
+/// The determinant's rows by name: "vx vy vz wz".
+std::string determinantRows(const symbolic::TaskDeterminant& det);
+
+void printDerivationText(std::ostream& out, const DerivationParts& parts, const symbolic::Derivation& d);
+/// Fragments separated by blank lines, or with `standalone` a whole amsmath document.
+void printDerivationLatex(std::ostream& out, const DerivationParts& parts, const symbolic::Derivation& d,
+                          bool standalone);
+Json derivationJson(const DerivationParts& parts, const symbolic::Derivation& d);
+
+}  // namespace kinelab
