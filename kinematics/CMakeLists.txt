@@ -59,6 +59,7 @@ add_library(kinelab_symbolic STATIC
   symbolic/derivation.cpp
   symbolic/formula.cpp
   symbolic/ik_formulas.cpp
+  symbolic/polynomial_text.cpp
   symbolic/symbolic_analytical.cpp
   symbolic/symbolic_chain.cpp
   symbolic/symbolic_dh.cpp

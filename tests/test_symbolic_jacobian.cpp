@@ -188,6 +188,24 @@ TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
   EXPECT_EQ(symbolic::pythonSymbol("shoulder_pan_joint"), "shoulder_pan_joint");
 }
 
+TEST(SymbolicJacobian, ThePumasPoseNamesItsRepeatedSums) {
+  // The structure of the Puma's textbook FK: n = c6 u1 - s6 u3, s = -s6 u1 - c6 u3, the arm's
+  // reach term u4 shared by px and py. (check_derive.py substitutes the names back through SymPy.)
+  const Derivation puma = derive(loadRobot("puma560"));
+  std::vector<symbolic::Polynomial> entries;
+  for (const auto& row : puma.fk.tool.m)
+    for (const symbolic::Polynomial& p : row) entries.push_back(p.withAngleSums());
+  const symbolic::NamedText named = symbolic::textWithNamedSums(entries, puma.fk.names);
+  ASSERT_EQ(named.definitions.size(), 8u);
+  EXPECT_EQ(named.entries[0], "cos(q6)*u1 - sin(q6)*u3");
+  EXPECT_EQ(named.entries[1], "-sin(q6)*u1 - cos(q6)*u3");
+  EXPECT_EQ(named.entries[3], "cos(q1)*u4 + 0.15005*sin(q1)");
+  EXPECT_EQ(named.definitions[3].second, "0.4318*cos(q2) + 0.0203*cos(q2+q3) - 0.4318*sin(q2+q3)");
+  // Short results name nothing.
+  const Derivation scara = derive(loadRobot("seed-scara"));
+  EXPECT_TRUE(symbolic::textWithNamedSums({scara.fk.tool.m[0][3].withAngleSums()}, scara.fk.names).definitions.empty());
+}
+
 TEST(SymbolicJacobian, LatexNamesGreekLettersAndSubscripts) {
   const Derivation d = derive(loadRobot("seed-scara"), DerivationRequest{}.keeping({"a1", "a2"}));
   EXPECT_EQ(symbolic::text(d.jacobian.entry(0, 0).withAngleSums(), d.fk.names, symbolic::Notation::Latex),

@@ -10,25 +10,73 @@ namespace {
 
 using symbolic::Notation;
 
-void printTextMatrix(std::ostream& out, const std::string& title, const std::vector<std::vector<std::string>>& rows) {
+/// Column widths for aligned rows, or 0 when the rows are too wide to align (120 characters).
+std::vector<std::size_t> alignedWidths(const Strings& rows) {
   std::vector<std::size_t> widths(rows.front().size(), 0);
   for (const auto& row : rows)
     for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
   std::size_t total = 0;
   for (const std::size_t w : widths) total += w + 2;
+  return total > 120 ? std::vector<std::size_t>{} : widths;
+}
+
+/// Rows of text, aligned in brackets (or one entry a line when too wide).
+void printTextRows(std::ostream& out, const std::string& title, const Strings& rows) {
   out << title << '\n';
-  if (total > 120) {  // too wide to align: one entry a line
-    for (std::size_t r = 0; r < rows.size(); ++r)
+  const std::vector<std::size_t> widths = alignedWidths(rows);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (widths.empty()) {
       for (std::size_t c = 0; c < rows[r].size(); ++c)
         out << "  (" << r + 1 << ',' << c + 1 << ") " << rows[r][c] << '\n';
-    return;
-  }
-  for (const auto& row : rows) {
+      continue;
+    }
     out << "  [";
-    for (std::size_t c = 0; c < row.size(); ++c)
-      out << (c ? "  " : " ") << row[c] << std::string(widths[c] - row[c].size(), ' ');
+    for (std::size_t c = 0; c < rows[r].size(); ++c)
+      out << (c ? "  " : " ") << rows[r][c] << std::string(widths[c] - rows[r][c].size(), ' ');
     out << " ]\n";
   }
+}
+
+/// The matrix under its title, aligned in brackets; when too wide, one entry a line, with the
+/// sums repeated among the entries named u1, u2, ... and defined after them.
+void printTextMatrix(std::ostream& out, const std::string& title,
+                     const std::vector<std::vector<symbolic::Polynomial>>& matrix, const symbolic::SymbolNames& names) {
+  Strings rows;
+  for (const auto& row : matrix) {
+    rows.emplace_back();
+    for (const symbolic::Polynomial& p : row) rows.back().push_back(symbolic::text(p, names));
+  }
+  if (!alignedWidths(rows).empty()) {
+    printTextRows(out, title, rows);
+    return;
+  }
+  out << title << '\n';
+  std::vector<symbolic::Polynomial> entries;
+  for (const auto& row : matrix) entries.insert(entries.end(), row.begin(), row.end());
+  const symbolic::NamedText named = symbolic::textWithNamedSums(entries, names);
+  const std::size_t columns = matrix.front().size();
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    out << "  (" << k / columns + 1 << ',' << k % columns + 1 << ") " << named.entries[k] << '\n';
+  for (const auto& [name, definition] : named.definitions) out << "  where " << name << " = " << definition << '\n';
+}
+
+/// A transform's entries with angle sums written.
+std::vector<std::vector<symbolic::Polynomial>> shown(const symbolic::Transform& T) {
+  std::vector<std::vector<symbolic::Polynomial>> rows;
+  for (const auto& row : T.m) {
+    rows.emplace_back();
+    for (const symbolic::Polynomial& p : row) rows.back().push_back(p.withAngleSums());
+  }
+  return rows;
+}
+
+/// The Jacobian's 6 x n entries with angle sums written.
+std::vector<std::vector<symbolic::Polynomial>> shown(const symbolic::SymbolicJacobian& J) {
+  std::vector<std::vector<symbolic::Polynomial>> rows(6);
+  for (int r = 0; r < 6; ++r)
+    for (std::size_t c = 0; c < J.columns.size(); ++c)
+      rows[static_cast<std::size_t>(r)].push_back(J.entry(r, static_cast<int>(c)).withAngleSums());
+  return rows;
 }
 
 void printTextHeader(std::ostream& out, const symbolic::Derivation& d) {
@@ -57,7 +105,7 @@ void printTextJacobian(std::ostream& out, const symbolic::Derivation& d, const W
     if (revolute) out << ", " << o << " = " << w.row(c.origin);
     out << "\n  [vx vy vz] = " << w.row(c.linear) << "\n  [wx wy wz] = " << w.row(c.angular) << '\n';
   }
-  printTextMatrix(out, "J (base frame; rows vx vy vz wx wy wz) =", w.jacobian(d.jacobian));
+  printTextMatrix(out, "J (base frame; rows vx vy vz wx wy wz) =", shown(d.jacobian), d.fk.names);
 }
 
 void printTextAnalytical(std::ostream& out, const symbolic::SymbolicAnalyticalJacobian& A) {
@@ -67,8 +115,8 @@ void printTextAnalytical(std::ostream& out, const symbolic::SymbolicAnalyticalJa
       << angles[2] << "): J_A = [J_v; T^-1 J_w], det T = " << symbolic::text(A.determinant, A.names) << '\n';
   out << "  " << A.singular << '\n';
   if (A.undefined_everywhere) return;
-  printTextMatrix(out, std::string("  rows ") + angles[0] + "' " + angles[1] + "' " + angles[2] + "' =",
-                  analyticalRates(A, Notation::Python));
+  printTextRows(out, std::string("  rows ") + angles[0] + "' " + angles[1] + "' " + angles[2] + "' =",
+                analyticalRates(A, Notation::Python));
 }
 
 void printTextIk(std::ostream& out, const symbolic::IkFormulas& ik, const std::vector<std::string>& joints) {
@@ -93,10 +141,10 @@ void printDerivationText(std::ostream& out, const DerivationParts& parts, const 
   printTextHeader(out, d);
   if (parts.frames)
     for (std::size_t j = 0; j < d.fk.joint.size(); ++j) {
-      printTextMatrix(out, "A" + std::to_string(j + 1) + " =", w.transform(d.fk.joint[j]));
-      printTextMatrix(out, "T_0^" + std::to_string(j + 1) + " =", w.transform(d.fk.cumulative[j]));
+      printTextMatrix(out, "A" + std::to_string(j + 1) + " =", shown(d.fk.joint[j]), d.fk.names);
+      printTextMatrix(out, "T_0^" + std::to_string(j + 1) + " =", shown(d.fk.cumulative[j]), d.fk.names);
     }
-  printTextMatrix(out, "T (tool pose) =", w.transform(d.fk.tool));
+  printTextMatrix(out, "T (tool pose) =", shown(d.fk.tool), d.fk.names);
   if (parts.jacobian) {
     printTextJacobian(out, d, w);
     if (d.determinant.rows.empty())

@@ -2,7 +2,7 @@
 #include "ik_formulas.hpp"
 
 #include "scara_ik.hpp"
-#include "trig_polynomial.hpp"
+#include "polynomial_text.hpp"
 
 namespace kinelab::symbolic {
 namespace {

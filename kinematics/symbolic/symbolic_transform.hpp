@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "trig_polynomial.hpp"
+#include "polynomial_text.hpp"
 
 namespace kinelab::symbolic {
 

@@ -1,18 +1,11 @@
-// Polynomials in the sines and cosines of angle sums: sorted terms, products, angle sums, text.
+// Polynomials in the sines and cosines of angle sums: sorted terms, products, angle sums.
 #include "trig_polynomial.hpp"
 
 #include <algorithm>
 #include <bit>
-#include <cctype>
 #include <cmath>
 
-#include "decimal_text.hpp"
-
 namespace kinelab::symbolic {
-namespace {
-
-constexpr double kZero = 1e-12;  // a coefficient this small is rounding, not a term
-
 Monomial times(const Monomial& a, const Monomial& b) {
   Monomial out;
   out.reserve(a.size() + b.size());
@@ -41,6 +34,10 @@ bool without(const Monomial& m, const Factor& f, int power, Monomial& rest) {
     }
   return false;
 }
+
+namespace {
+
+constexpr double kZero = 1e-12;  // a coefficient this small is rounding, not a term
 
 bool disjoint(const Factor& a, const Factor& b) {
   return (a.joints & b.joints) == 0 && (a.parameters & b.parameters) == 0;
@@ -79,150 +76,6 @@ bool rewriteOneAngleSum(std::map<Monomial, double>& terms) {
         return true;
       }
   return false;
-}
-
-/// The robot file's numbers as written (0.4318); a product of them to 13 significant digits, so
-/// that 0.4318*0.18645 reads 0.080509645432, not 0.08050964543200004 (2e-16 of rounding).
-std::string coefficientText(double value) {
-  char text[32];
-  const int digits = std::min(shortestGeneralPrecision(value), 13);
-  const auto [end, error] = formatDouble(text, text + sizeof text, value, digits);
-  return error == std::errc{} ? std::string(text, end) : std::to_string(value);
-}
-
-/// The angle of a trig factor: "q1+q2+theta4", or "12" abbreviated (the joints' numbers when they
-/// are q1, q2, ...; an angle with a kept parameter in it is never abbreviated).
-std::string angleText(const Factor& f, const SymbolNames& names, Notation notation, bool abbreviated) {
-  std::string angle;
-  auto append = [&](const std::string& name) {
-    if (abbreviated)
-      angle += name.size() > 1 && name[0] == 'q' ? name.substr(1) : name;
-    else
-      angle += (angle.empty() ? "" : "+") + (notation == Notation::Latex ? latexSymbol(name) : name);
-  };
-  for (std::uint64_t bits = f.joints; bits != 0; bits &= bits - 1)
-    append(names.joints.at(static_cast<std::size_t>(std::countr_zero(bits))));
-  for (std::uint64_t bits = f.parameters; bits != 0; bits &= bits - 1)
-    append(names.parameters.at(static_cast<std::size_t>(std::countr_zero(bits))));
-  return angle;
-}
-
-std::string powerText(const Factor& f, int exponent, const SymbolNames& names, Notation notation) {
-  const std::string base = factorText(f, names, notation);
-  if (exponent == 1) return base;
-  const std::string e = std::to_string(exponent);
-  if (notation == Notation::Python) return base + "**" + e;
-  // \sin^{2}(q_{1}) as a mathematician writes it; c_{1}^{2} and a_{1}^{2} otherwise.
-  if (f.isTrig() && base.starts_with('\\')) {
-    const std::size_t name_end = base.find_first_of("( ");
-    return base.substr(0, name_end) + "^{" + e + "}" + base.substr(name_end);
-  }
-  return base + "^{" + e + "}";
-}
-
-std::string monomialText(const Monomial& m, const SymbolNames& names, Notation notation) {
-  std::string out;
-  for (const auto& [f, exponent] : m)
-    out += (out.empty() ? "" : notation == Notation::Python ? "*" : " ") + powerText(f, exponent, names, notation);
-  return out;
-}
-
-/// "0.5*cos(q1)", "cos(q1)", "0.5": a magnitude (no sign) times factors.
-std::string scaledText(double magnitude, const std::string& factors, Notation notation) {
-  if (factors.empty()) return coefficientText(magnitude);
-  if (std::abs(magnitude - 1.0) < kZero) return factors;
-  return coefficientText(magnitude) + (notation == Notation::Python ? "*" : " ") + factors;
-}
-
-/// A term as printed: coefficient * factors * (sum), the sum empty for a plain term.
-struct Term {
-  double coefficient = 1.0;
-  Monomial factors;
-  std::vector<Term> sum;
-};
-
-std::string termsText(const std::vector<Term>& terms, const SymbolNames& names, Notation notation);
-
-std::string termText(const Term& t, const SymbolNames& names, Notation notation) {
-  std::string factors = monomialText(t.factors, names, notation);
-  if (!t.sum.empty()) {
-    const bool python = notation == Notation::Python;
-    const std::string group =
-        (python ? "(" : "\\left(") + termsText(t.sum, names, notation) + (python ? ")" : "\\right)");
-    factors += (factors.empty() ? "" : python ? "*" : " ") + group;
-  }
-  return scaledText(std::abs(t.coefficient), factors, notation);
-}
-
-/// The terms joined by + and -.
-std::string termsText(const std::vector<Term>& terms, const SymbolNames& names, Notation notation) {
-  std::string out;
-  for (const Term& t : terms) {
-    const bool negative = t.coefficient < 0.0;
-    out += out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ");
-    out += termText(t, names, notation);
-  }
-  return out;
-}
-
-/// The terms as they are, more factors first, the constant last.
-std::vector<Term> flatTerms(const Polynomial& p) {
-  std::vector<Term> out;
-  for (const auto& [m, c] : p.terms()) out.push_back({c, m, {}});
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Term& a, const Term& b) { return a.factors.size() > b.factors.size(); });
-  return out;
-}
-
-/// The factor in most terms (at least two), ties going to the later joint's: the one to take out
-/// of parentheses first, as a matrix product nests them (cos(q6)*(...) - sin(q6)*(...)).
-bool mostSharedFactor(const Polynomial& p, Factor& best) {
-  std::map<Factor, int> count;
-  for (const auto& [m, c] : p.terms())
-    for (const auto& [f, exponent] : m) ++count[f];
-  int most = 1;
-  for (const auto& [f, n] : count)
-    if (n > most || (n == most && n > 1 && std::bit_width(f.joints) > std::bit_width(best.joints))) {
-      most = n;
-      best = f;
-    }
-  return most > 1;
-}
-
-/// `factor` times the terms: into the one term, or in front of their parentheses (its sign out).
-Term timesFactor(const Factor& factor, std::vector<Term> terms) {
-  if (terms.size() == 1) {
-    Term t = std::move(terms.front());
-    t.factors = times(t.factors, {{factor, 1}});
-    return t;
-  }
-  const bool negative = std::all_of(terms.begin(), terms.end(), [](const Term& t) { return t.coefficient < 0.0; });
-  if (negative)
-    for (Term& t : terms) t.coefficient = -t.coefficient;
-  return {negative ? -1.0 : 1.0, {{factor, 1}}, std::move(terms)};
-}
-
-/// The polynomial with shared factors taken out of parentheses, greedily: what all terms share
-/// first (0.5*(...)), then the factor in most terms, again within each group (Horner's scheme in
-/// several variables). The value is the same; the text is shorter.
-std::vector<Term> collected(const Polynomial& p) {
-  if (p.terms().size() < 2) return flatTerms(p);
-  const CommonFactor common = commonFactor(p);
-  if (std::abs(std::abs(common.coefficient) - 1.0) > kZero || !common.factors.empty())
-    return {{common.coefficient, common.factors, collected(common.rest)}};
-  Factor f;
-  if (!mostSharedFactor(p, f)) return flatTerms(p);
-  Polynomial having, others;  // the terms with f (divided by it) and the rest
-  for (const auto& [m, c] : p.terms()) {
-    Monomial rest;
-    if (without(m, f, 1, rest))
-      having += c * Polynomial::term(rest);
-    else
-      others += c * Polynomial::term(m);
-  }
-  std::vector<Term> out{timesFactor(f, collected(having))};
-  for (Term& t : collected(others)) out.push_back(std::move(t));
-  return out;
 }
 
 }  // namespace
@@ -363,44 +216,6 @@ bool divideByTerm(const Polynomial& p, const Monomial& m, double c, Polynomial& 
   }
   quotient = std::move(out);
   return true;
-}
-
-std::string factorText(const Factor& f, const SymbolNames& names, Notation notation) {
-  const bool latex = notation == Notation::Latex;
-  if (f.isTrig()) {
-    const bool cos = f.kind == Factor::Kind::Cos;
-    if (names.abbreviate && f.parameters == 0) {
-      const std::string angle = angleText(f, names, notation, true);
-      return std::string(cos ? "c" : "s") + (latex ? "_{" + angle + "}" : angle);
-    }
-    const std::string angle = angleText(f, names, notation, false);
-    if (!latex) return std::string(cos ? "cos(" : "sin(") + angle + ")";
-    // \cos q_{1} for one symbol, \cos(q_{1}+q_{2}) for a sum
-    const bool single = std::popcount(f.joints) + std::popcount(f.parameters) == 1;
-    return std::string(cos ? "\\cos" : "\\sin") + (single ? " " + angle : "(" + angle + ")");
-  }
-  const std::string& name = f.kind == Factor::Kind::Slide ? names.joints.at(f.index) : names.parameters.at(f.index);
-  return latex ? latexSymbol(name) : name;
-}
-
-std::string text(const Polynomial& p, const SymbolNames& names, Notation notation) {
-  return p.isZero() ? "0" : termsText(collected(p), names, notation);
-}
-
-std::string latexSymbol(const std::string& name) {
-  static constexpr const char* kGreek[] = {"alpha", "beta", "gamma", "delta", "theta", "phi", "psi", "lambda"};
-  std::size_t digits = name.size();
-  while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
-  const std::string stem = name.substr(0, digits), number = name.substr(digits);
-  const bool letters = !stem.empty() && std::all_of(stem.begin(), stem.end(),
-                                                    [](char c) { return std::isalpha(static_cast<unsigned char>(c)); });
-  if (letters && (stem.size() == 1 || std::find(std::begin(kGreek), std::end(kGreek), stem) != std::end(kGreek))) {
-    const std::string letter = stem.size() == 1 ? stem : "\\" + stem;
-    return number.empty() ? letter : letter + "_{" + number + "}";
-  }
-  std::string escaped;
-  for (const char c : name) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
-  return "\\mathrm{" + escaped + "}";
 }
 
 }  // namespace kinelab::symbolic

@@ -42,6 +42,11 @@ struct Factor {
 /// Factors with their exponents (at least 1), sorted by factor: the key of a term.
 using Monomial = std::vector<std::pair<Factor, int>>;
 
+/// The product of two monomials (exponents added, still sorted).
+Monomial times(const Monomial& a, const Monomial& b);
+/// `m` without `power` powers of `f` into `rest`; false when `f` has fewer in it.
+bool without(const Monomial& m, const Factor& f, int power, Monomial& rest);
+
 class Polynomial {
  public:
   Polynomial() = default;
@@ -98,22 +103,5 @@ struct SymbolNames {
   std::vector<std::string> parameters;
   bool abbreviate = false;  ///< c12 and s12 for cos(q1+q2) and sin(q1+q2)
 };
-
-/// How text is written: Python (SymPy's syntax: "0.5*cos(q1) + a2*sin(q1+q2)**2", which sympify
-/// reads) or LaTeX for KaTeX and amsmath ("0.5\cos q_{1} + a_{2}\sin^{2}(q_{1}+q_{2})").
-enum class Notation : std::uint8_t { Python, Latex };
-
-/// The polynomial as text: terms with more factors first, the constant last; what all terms share
-/// written once in front ("0.5*(cos(q1) + cos(q1+q2))"), then the factor most terms share taken
-/// out of parentheses, again within them ("cos(q6)*(...) - sin(q6)*(...)"), as a matrix product
-/// nests them; the robot's numbers as its file gives them (0.4318, not 2159/5000).
-std::string text(const Polynomial& p, const SymbolNames& names, Notation notation = Notation::Python);
-
-/// One factor as text: "sin(q5)", "a1", "d3".
-std::string factorText(const Factor& f, const SymbolNames& names, Notation notation = Notation::Python);
-
-/// A robot's name for a variable or parameter ("q1", "alpha2", "shoulder_pan_joint") in LaTeX:
-/// q_{1}, \alpha_{2}, \mathrm{shoulder\_pan\_joint}.
-std::string latexSymbol(const std::string& name);
 
 }  // namespace kinelab::symbolic

@@ -6,6 +6,7 @@
   configurations to 1e-12 (relative to the largest entry);
 - form: each preset's pose, parsed as written (parse_expr, evaluate=False), has no more count_ops
   than SymPy's trigsimp of the same product (tests/symbolic/reference/, see sympy_reference.py);
+- names: the text's pose, its repeated sums named, is the JSON's once they are substituted;
 - IK: each branch's closed-form formulas give one of `kinelab ik`'s solutions (SCARA-shaped arms);
 - LaTeX: every fragment of --format latex typesets in KaTeX (Debian's katex, through node).
 
@@ -92,6 +93,34 @@ def check_ik(kinelab, robot, derived, rng):
                 sys.exit(f"{robot}: the formulas' {name} gives {value}, which kinelab ik does not list: {solved['solutions']}")
 
 
+def check_named_sums(kinelab, robot, derived, rng):
+    """The text's pose, its repeated sums named u1, u2, ... where it is too wide to align, is the
+    JSON's pose once the names are substituted."""
+    lines = run(kinelab, "derive", robot).splitlines()
+    start = lines.index("T (tool pose) =") + 1
+    entries, definitions = {}, {}
+    for line in lines[start:]:
+        if line.startswith("  (") and ") " in line:
+            position, expression = line.strip().split(" ", 1)
+            entries[tuple(int(k) - 1 for k in position.strip("()").split(","))] = expression
+        elif line.startswith("  where "):
+            name, expression = line[len("  where "):].split(" = ", 1)
+            definitions[sympy.Symbol(name)] = sympy.sympify(expression)
+        else:
+            break
+    if not definitions:
+        return
+    variables = [sympy.Symbol(name) for name in derived["variables"]]
+    for (r, c), expression in entries.items():
+        value = sympy.sympify(expression)
+        while value.free_symbols & set(definitions):
+            value = value.subs(definitions)
+        expected = sympy.sympify(derived["T"][r][c])
+        q = {v: rng.uniform(-2, 2) for v in variables}
+        if abs(float(value.subs(q)) - float(expected.subs(q))) > 1e-12:
+            sys.exit(f"{robot}: T({r + 1},{c + 1}) with its named sums is not the JSON's entry")
+
+
 def check_form(robot, derived):
     with open(os.path.join(HERE, "reference", robot + ".json")) as f:
         reference = json.load(f)
@@ -122,6 +151,7 @@ def main():
         derived = json.loads(run(kinelab, "derive", robot, "--what", "all", "--format", "json"))
         check_truth(kinelab, robot, derived, rng)
         check_ik(kinelab, robot, derived, rng)
+        check_named_sums(kinelab, robot, derived, rng)
         for description in ("dh", "ets", "screws"):  # the same robot in each description
             other = json.loads(run(kinelab, "derive", robot, "--what", "jacobian", "--as", description, "--format", "json"))
             check_truth(kinelab, f"{robot} --as {description}", other, rng, robot)
