@@ -101,6 +101,28 @@ TEST(SymbolicKinematics, ARobotWithoutADhTableIsRefusedByName) {
   }
 }
 
+TEST(SymbolicKinematics, AChainTooLongToReadFailsInMomentsNamingTheJoint) {
+  // 40 joints, each axis tilted 0.3 rad from the last: the terms double with each joint.
+  Robot::Info info;
+  info.name = "long-chain";
+  std::vector<Joint> joints;
+  ElementaryTransformSequence ets;
+  for (int j = 0; j < 40; ++j) {
+    joints.push_back(Joint{"q" + std::to_string(j + 1), JointType::Revolute, -3.0, 3.0});
+    ets.push_back({true, Axis::Z, 0.0, j});
+    ets.push_back({true, Axis::X, 0.3, -1});
+    ets.push_back({false, Axis::X, 0.1, -1});
+  }
+  const Robot robot = Robot::fromEts(info, joints, ets);
+  try {
+    symbolic::deriveForwardKinematics(robot, DescriptionKind::ElementaryTransforms);
+    ADD_FAILURE() << "a 40-joint general chain was multiplied out";
+  } catch (const std::length_error& e) {
+    EXPECT_CONTAINS(e.what(), "long-chain: the product has ");
+    EXPECT_CONTAINS(e.what(), "keep fewer parameters as symbols, or derive a shorter chain");
+  }
+}
+
 TEST(SymbolicKinematics, EveryPresetsElementaryTransformsAndScrewsGiveItsForwardKinematics) {
   std::mt19937_64 random(16);
   for (const char* name : {"seed-scara", "planar-2r", "puma560", "stanford", "panda"}) {

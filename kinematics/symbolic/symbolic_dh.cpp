@@ -56,6 +56,7 @@ SymbolicForwardKinematics deriveDh(const Robot& robot, const std::vector<bool>& 
     out.axes.push_back(on_axis.column(2));
     out.points.push_back(on_axis.column(3));
     out.cumulative.push_back(T);
+    checkSize(T, robot.name(), j);
   }
   out.tool = T * Transform::numeric(robot.tool());
   return out;

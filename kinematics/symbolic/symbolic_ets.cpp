@@ -43,6 +43,7 @@ SymbolicForwardKinematics deriveEts(const Robot& robot, const std::vector<bool>&
       out.joint.push_back(current);
       T = T * current;
       out.cumulative.push_back(T);
+      checkSize(T, robot.name(), ets[k].joint - 1);
       current = Transform::identity();
     }
     if (ets[k].isJoint()) {

@@ -67,6 +67,7 @@ SymbolicForwardKinematics deriveScrews(const Robot& robot) {
     out.joint.push_back(exponential(S, j));
     T = T * out.joint.back();
     out.cumulative.push_back(T);
+    checkSize(T, robot.name(), j);
   }
   out.tool = T * Transform::numeric(screws.home) * Transform::numeric(robot.tool());
   return out;

@@ -33,6 +33,16 @@ std::pair<Polynomial, Polynomial> cosSin(const Angle& angle) {
 
 }  // namespace
 
+void checkSize(const Transform& T, const std::string& robot, int joint) {
+  std::size_t terms = 0;
+  for (const auto& row : T.m)
+    for (const Polynomial& p : row) terms += p.terms().size();
+  if (terms > kMaxTransformTerms)
+    throw std::length_error(robot + ": the product has " + std::to_string(terms) + " terms by joint " +
+                            std::to_string(joint + 1) + ", more than " + std::to_string(kMaxTransformTerms) +
+                            " can be read; keep fewer parameters as symbols, or derive a shorter chain");
+}
+
 double folded(double value) {
   for (const double exact : {0.0, 1.0, -1.0})
     if (std::abs(value - exact) < 1e-9) return exact;

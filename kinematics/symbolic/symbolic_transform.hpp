@@ -28,6 +28,14 @@ struct Transform {
   Eigen::Matrix4d evaluate(const std::vector<double>& q, const std::vector<double>& parameters) const;
 };
 
+/// The most terms a derived transform may have over its entries: beyond it the text is unreadable
+/// and the time grows without bound (a product of n general joints has up to 2^n terms per entry).
+inline constexpr std::size_t kMaxTransformTerms = 100000;
+
+/// Throws std::length_error naming the robot and the joint when T has more than kMaxTransformTerms
+/// terms (so a long chain, or every parameter kept, fails in moments instead of hanging).
+void checkSize(const Transform& T, const std::string& robot, int joint);
+
 /// A number within 1e-9 of 0 or +-1 as exactly that.
 double folded(double value);
 
