@@ -186,6 +186,9 @@ TEST(SymbolicJacobian, KeptNamesAreCheckedAndJointNamesBecomeSympySymbols) {
   EXPECT_EQ(symbolic::pythonSymbol("2nd"), "q_2nd");
   EXPECT_EQ(symbolic::pythonSymbol("lambda"), "lambda_");
   EXPECT_EQ(symbolic::pythonSymbol("shoulder_pan_joint"), "shoulder_pan_joint");
+  EXPECT_EQ(symbolic::pythonSymbol("yaw"), "yaw_");  // the Euler angle's symbol
+  EXPECT_EQ(symbolic::pythonSymbol("u2"), "u2_");    // a named sum's
+  EXPECT_EQ(symbolic::pythonSymbol("u"), "u");
 }
 
 TEST(SymbolicJacobian, ThePumasPoseNamesItsRepeatedSums) {

@@ -79,7 +79,11 @@ std::vector<std::string> jacobianFragments(const symbolic::Derivation& d, const 
 std::vector<std::string> analyticalFragments(const symbolic::Derivation& d) {
   std::vector<std::string> fragments;
   for (const auto* A : {&*d.zyz, &*d.rpy}) {
-    if (A->undefined_everywhere) continue;
+    if (A->undefined_everywhere) {  // said, not dropped: the seed SCARA's ZYZ (ERRATA 8)
+      fragments.push_back(std::string("J_{A,\\mathrm{") + (A->convention == EulerConvention::Zyz ? "ZYZ" : "RPY") +
+                          "}}: \\text{" + A->singular + "}");
+      continue;
+    }
     const auto angles = symbolic::eulerAngleNames(A->convention);
     std::string rates;
     for (const char* angle : angles)

@@ -82,7 +82,7 @@ int runDerive(const CommandLine& line, std::ostream& out) {
   symbolic::Derivation d = [&] {
     try {
       return symbolic::derive(r.robot, r.keep);
-    } catch (const std::invalid_argument& e) {
+    } catch (const symbolic::KeepError& e) {
       throw UsageError(std::string("--keep: ") + e.what());
     }
   }();

@@ -23,11 +23,10 @@ std::vector<bool> keptParameters(const Robot& robot, const std::vector<std::stri
     if (found == names.end()) {
       std::string list;
       for (const std::string& name : names) list += (list.empty() ? "" : " ") + name;
-      throw std::invalid_argument("'" + wanted + "' is not one of " + robot.name() + "'s parameters" +
-                                  (list.empty() ? " (its screws have none)" : " (" + list + ")"));
+      throw KeepError("'" + wanted + "' is not one of " + robot.name() + "'s parameters" +
+                      (list.empty() ? " (its screws have none)" : " (" + list + ")"));
     }
-    if (isJoint(wanted))
-      throw std::invalid_argument("'" + wanted + "' is " + robot.name() + "'s joint variable, a symbol already");
+    if (isJoint(wanted)) throw KeepError("'" + wanted + "' is " + robot.name() + "'s joint variable, a symbol already");
     kept[static_cast<std::size_t>(found - names.begin())] = true;
   }
   if (request.keep_all)
@@ -57,13 +56,19 @@ Derivation describedRobot(const Robot& robot, const DerivationRequest& request) 
 std::string pythonSymbol(const std::string& name) {
   // SymPy's own names that sympify would not read as a plain symbol, and Python's keywords
   static constexpr const char* kTaken[] = {
-      "E",     "I",     "N",    "O",      "Q",      "S",   "pi",  "oo",  "beta", "gamma", "zeta", "lambda", "and",
-      "as",    "def",   "del",  "for",    "from",   "if",  "in",  "is",  "not",  "or",    "pass", "while",  "with",
-      "yield", "class", "else", "import", "return", "try", "sin", "cos", "sqrt", "exp",   "atan2"};
+      "E", "I", "N", "O", "Q", "S", "pi", "oo", "beta", "gamma", "zeta", "lambda", "and", "as", "def", "del", "for",
+      "from", "if", "in", "is", "not", "or", "pass", "while", "with", "yield", "class", "else", "import", "return",
+      "try", "sin", "cos", "sqrt", "exp", "atan2",
+      // the derivation's own symbols: Euler angles, the IK's target and its named quantities
+      "phi", "theta", "psi", "roll", "pitch", "yaw", "px", "py", "pz", "c2", "s2"};
   std::string out;
   for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
   if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "q_" + out;
-  if (std::find(std::begin(kTaken), std::end(kTaken), out) != std::end(kTaken)) out += '_';
+  // u1, u2, ... name the text's repeated sums
+  const bool sum_name = out.size() > 1 && out[0] == 'u' && std::all_of(out.begin() + 1, out.end(), [](char c) {
+                          return std::isdigit(static_cast<unsigned char>(c));
+                        });
+  if (sum_name || std::find(std::begin(kTaken), std::end(kTaken), out) != std::end(kTaken)) out += '_';
   return out;
 }
 

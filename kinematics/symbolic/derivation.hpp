@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,13 +59,20 @@ struct Derivation {
   std::optional<IkFormulas> ik;
 };
 
-/// Throws std::invalid_argument naming a kept name the description does not have (and the names
-/// it does), and for more than 64 joints or a screw with a pitch.
+/// A kept name the description does not have, or a joint's variable asked to be kept.
+struct KeepError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Throws KeepError naming a kept name the description does not have (and the names it does),
+/// std::invalid_argument for more than 64 kept angles, and std::length_error for a product too
+/// large to read (a long general chain, or too many parameters kept).
 Derivation derive(const Robot& robot, const DerivationRequest& request = {});
 
-/// A joint's name as a SymPy symbol: letters, digits and '_' only, not starting with a digit, and
-/// not a name SymPy reads as something else (beta, gamma, E, I, N, S, pi, lambda): "joint-1" ->
-/// "joint_1", "2nd" -> "q_2nd", "lambda" -> "lambda_".
+/// A joint's name as a SymPy symbol: letters, digits and '_' only, not starting with a digit, not
+/// a name SymPy reads as something else (beta, gamma, E, I, N, S, pi, lambda), and none of the
+/// derivation's own symbols (phi, theta, psi, roll, pitch, yaw, px, py, pz, c2, s2, u1, u2, ...):
+/// "joint-1" -> "joint_1", "2nd" -> "q_2nd", "lambda" -> "lambda_", "yaw" -> "yaw_".
 std::string pythonSymbol(const std::string& name);
 
 }  // namespace kinelab::symbolic

@@ -54,6 +54,30 @@ std::string powerText(const Factor& f, int exponent, const SymbolNames& names, N
   return base + "^{" + e + "}";
 }
 
+/// LaTeX factors with every one-symbol trig argument in parentheses, "\\cos(q_{6})", for factors
+/// that a group follows: "\\cos q_{6} \\left(...\\right)" would read as cos(q6 (...)).
+std::string withParenthesisedTrig(const std::string& factors) {
+  std::string out;
+  std::size_t k = 0;
+  while (k < factors.size()) {
+    const bool trig = factors.compare(k, 4, "\\cos") == 0 || factors.compare(k, 4, "\\sin") == 0;
+    if (!trig) {
+      out += factors[k++];
+      continue;
+    }
+    std::size_t name_end = k + 4;  // past "\\cos", and past a power "^{2}"
+    if (name_end < factors.size() && factors[name_end] == '^') name_end = factors.find('}', name_end) + 1;
+    out += factors.substr(k, name_end - k);
+    k = name_end;
+    if (k < factors.size() && factors[k] == ' ') {  // "\\cos q_{1}": the argument runs to the next space
+      const std::size_t end = std::min(factors.find(' ', k + 1), factors.size());
+      out += "(" + factors.substr(k + 1, end - k - 1) + ")";
+      k = end;
+    }
+  }
+  return out;
+}
+
 std::string monomialText(const Monomial& m, const SymbolNames& names, Notation notation) {
   std::string out;
   for (const auto& [f, exponent] : m)
@@ -126,7 +150,7 @@ std::string termText(const Term& t, const SymbolNames& names, Notation notation,
   } else if (!t.sum.empty()) {
     const std::string group =
         (python ? "(" : "\\left(") + termsText(t.sum, names, notation, named) + (python ? ")" : "\\right)");
-    factors += (factors.empty() ? "" : python ? "*" : " ") + group;
+    factors = (python ? factors : withParenthesisedTrig(factors)) + (factors.empty() ? "" : python ? "*" : " ") + group;
   }
   negative = (t.coefficient < 0.0) != (sign < 0.0);
   return scaledText(std::abs(t.coefficient), factors, notation);

@@ -34,9 +34,11 @@ SymbolicJacobian deriveGeometricJacobian(const Robot& robot, const SymbolicForwa
 
 /// det of the square block of J a singularity analysis looks at: the rows that are not
 /// identically zero, linear ones first, as many as there are joints (the SCARA's vx vy vz wz, the
-/// planar arm's vx vy, all six for a six-joint arm).
+/// planar arm's vx vy, all six for a six-joint arm). With more such rows than joints it is the
+/// task block of the position first: where it vanishes that task is singular, though the whole J
+/// may keep its rank (the planar arm's wz row).
 struct TaskDeterminant {
-  std::vector<int> rows;  ///< empty when there is no square block; then `why_none` says why
+  std::vector<int> rows;  ///< empty when there is no square block or it is too large; `why_none` says why
   std::string why_none;
   Polynomial value;       ///< with angle sums written as such
   CommonFactor factored;  ///< its common factor, each of which names a singular set

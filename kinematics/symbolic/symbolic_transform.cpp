@@ -71,7 +71,8 @@ Angle ParameterTable::angle(std::size_t k, const std::string& name, double value
   const std::uint64_t index = add(name, value);
   // one bit per kept angle in a trig factor
   if (index >= 64)
-    throw std::invalid_argument("symbolic kinematics keeps at most 64 parameters; " + name + " is one more");
+    throw std::invalid_argument("symbolic kinematics keeps at most 64 parameters with the angles among them; keeping " +
+                                name + " passes that");
   return {0, std::uint64_t{1} << index, 0.0};
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 namespace kinelab::symbolic {
 Monomial times(const Monomial& a, const Monomial& b) {
@@ -173,6 +174,14 @@ Polynomial Polynomial::withAngleSums() const {
   while (rewriteOneAngleSum(out.terms_)) {
   }
   return out;
+}
+
+void checkProductSize(const Polynomial& a, const Polynomial& b, const std::string& what) {
+  const std::size_t products = a.terms().size() * b.terms().size();  // each below 2^32 in practice
+  if (products > kMaxTermProducts)
+    throw std::length_error(what + " would multiply " + std::to_string(a.terms().size()) + " by " +
+                            std::to_string(b.terms().size()) +
+                            " terms, too many to read or to wait for; keep fewer parameters as symbols");
 }
 
 CommonFactor commonFactor(const Polynomial& p) {

@@ -75,9 +75,6 @@ class Polynomial {
 
  private:
   friend struct CommonFactor commonFactor(const Polynomial& p);
-
-  /// p / (c m) when every term of p has the factors of m (to their powers); false otherwise.
-  bool divideByTerm(const Polynomial& p, const Monomial& m, double c, Polynomial& quotient);
   void add(const Monomial& m, double c);
   /// Adds c m with every sin^2 written 1 - cos^2, so that equal values have equal terms.
   void addReduced(Monomial m, double c);
@@ -93,6 +90,13 @@ struct CommonFactor {
   Polynomial rest;
 };
 CommonFactor commonFactor(const Polynomial& p);
+
+/// The most term products one multiplication may take (the terms of a times those of b).
+inline constexpr std::size_t kMaxTermProducts = 500000;
+
+/// Throws std::length_error, naming `what` ("the Jacobian's column 3"), when a * b would take more
+/// than kMaxTermProducts products: a result that large is unreadable, and it would take minutes.
+void checkProductSize(const Polynomial& a, const Polynomial& b, const std::string& what);
 
 /// p / (c m) when every term of p has the factors of m (to their powers); false otherwise.
 bool divideByTerm(const Polynomial& p, const Monomial& m, double c, Polynomial& quotient);
