@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "decimal_text.hpp"
+#include "polynomial_text.hpp"
 
 namespace kinelab::symbolic {
 namespace {
@@ -17,11 +17,8 @@ Formula grouped(const Formula& f, int at_least) {
 }  // namespace
 
 Formula Formula::number(double value) {
-  char text[32];
-  const int digits = std::min(shortestGeneralPrecision(value), 13);  // as trig_polynomial's coefficients
-  const auto [end, error] = formatDouble(text, text + sizeof text, value, digits);
-  const std::string written = error == std::errc{} ? std::string(text, end) : std::to_string(value);
-  return {written, written, value < 0.0 ? 0 : 3};  // a negative number groups like a difference
+  const std::string written = coefficientText(value);  // as the polynomials write their numbers
+  return {written, written, value < 0.0 ? 0 : 3};      // a negative number groups like a difference
 }
 
 Formula operator+(const Formula& a, const Formula& b) {

@@ -13,17 +13,6 @@
 namespace kinelab::symbolic {
 namespace {
 
-constexpr double kZero = 1e-12;  // as the algebra's
-
-/// The robot file's numbers as written (0.4318); a product of them to 13 significant digits, so
-/// that 0.4318*0.18645 reads 0.080509645432, not 0.08050964543200004 (2e-16 of rounding).
-std::string coefficientText(double value) {
-  char text[32];
-  const int digits = std::min(shortestGeneralPrecision(value), 13);
-  const auto [end, error] = formatDouble(text, text + sizeof text, value, digits);
-  return error == std::errc{} ? std::string(text, end) : std::to_string(value);
-}
-
 /// The angle of a trig factor: "q1+q2+theta4", or "12" abbreviated (the joints' numbers when they
 /// are q1, q2, ...; an angle with a kept parameter in it is never abbreviated).
 std::string angleText(const Factor& f, const SymbolNames& names, Notation notation, bool abbreviated) {
@@ -41,8 +30,29 @@ std::string angleText(const Factor& f, const SymbolNames& names, Notation notati
   return angle;
 }
 
-std::string powerText(const Factor& f, int exponent, const SymbolNames& names, Notation notation) {
-  const std::string base = factorText(f, names, notation);
+/// The factor as text; `parenthesised` writes a one-symbol trig argument in parentheses too
+/// ("\\cos(q_{6})"), for LaTeX factors a group follows: "\\cos q_{6} \\left(...\\right)" would
+/// read as cos(q6 (...)).
+std::string factorWritten(const Factor& f, const SymbolNames& names, Notation notation, bool parenthesised) {
+  const bool latex = notation == Notation::Latex;
+  if (f.isTrig()) {
+    const bool cos = f.kind == Factor::Kind::Cos;
+    if (names.abbreviate && f.parameters == 0) {
+      const std::string angle = angleText(f, names, notation, true);
+      return std::string(cos ? "c" : "s") + (latex ? "_{" + angle + "}" : angle);
+    }
+    const std::string angle = angleText(f, names, notation, false);
+    if (!latex) return std::string(cos ? "cos(" : "sin(") + angle + ")";
+    // \cos q_{1} for one symbol, \cos(q_{1}+q_{2}) for a sum
+    const bool single = std::popcount(f.joints) + std::popcount(f.parameters) == 1 && !parenthesised;
+    return std::string(cos ? "\\cos" : "\\sin") + (single ? " " + angle : "(" + angle + ")");
+  }
+  const std::string& name = f.kind == Factor::Kind::Slide ? names.joints.at(f.index) : names.parameters.at(f.index);
+  return latex ? latexSymbol(name) : name;
+}
+
+std::string powerText(const Factor& f, int exponent, const SymbolNames& names, Notation notation, bool parenthesised) {
+  const std::string base = factorWritten(f, names, notation, parenthesised);
   if (exponent == 1) return base;
   const std::string e = std::to_string(exponent);
   if (notation == Notation::Python) return base + "**" + e;
@@ -54,41 +64,20 @@ std::string powerText(const Factor& f, int exponent, const SymbolNames& names, N
   return base + "^{" + e + "}";
 }
 
-/// LaTeX factors with every one-symbol trig argument in parentheses, "\\cos(q_{6})", for factors
-/// that a group follows: "\\cos q_{6} \\left(...\\right)" would read as cos(q6 (...)).
-std::string withParenthesisedTrig(const std::string& factors) {
-  std::string out;
-  std::size_t k = 0;
-  while (k < factors.size()) {
-    const bool trig = factors.compare(k, 4, "\\cos") == 0 || factors.compare(k, 4, "\\sin") == 0;
-    if (!trig) {
-      out += factors[k++];
-      continue;
-    }
-    std::size_t name_end = k + 4;  // past "\\cos", and past a power "^{2}"
-    if (name_end < factors.size() && factors[name_end] == '^') name_end = factors.find('}', name_end) + 1;
-    out += factors.substr(k, name_end - k);
-    k = name_end;
-    if (k < factors.size() && factors[k] == ' ') {  // "\\cos q_{1}": the argument runs to the next space
-      const std::size_t end = std::min(factors.find(' ', k + 1), factors.size());
-      out += "(" + factors.substr(k + 1, end - k - 1) + ")";
-      k = end;
-    }
-  }
-  return out;
-}
-
-std::string monomialText(const Monomial& m, const SymbolNames& names, Notation notation) {
+std::string monomialText(const Monomial& m, const SymbolNames& names, Notation notation, bool parenthesised = false) {
   std::string out;
   for (const auto& [f, exponent] : m)
-    out += (out.empty() ? "" : notation == Notation::Python ? "*" : " ") + powerText(f, exponent, names, notation);
+    out += (out.empty()                    ? ""
+            : notation == Notation::Python ? "*"
+                                           : " ") +
+           powerText(f, exponent, names, notation, parenthesised);
   return out;
 }
 
 /// "0.5*cos(q1)", "cos(q1)", "0.5": a magnitude (no sign) times factors.
 std::string scaledText(double magnitude, const std::string& factors, Notation notation) {
   if (factors.empty()) return coefficientText(magnitude);
-  if (std::abs(magnitude - 1.0) < kZero) return factors;
+  if (std::abs(magnitude - 1.0) < kZeroCoefficient) return factors;
   return coefficientText(magnitude) + (notation == Notation::Python ? "*" : " ") + factors;
 }
 
@@ -131,18 +120,19 @@ std::string sumKey(const std::vector<Term>& sum, const SymbolNames& names) {
 /// The name of t's parenthesised sum and the sign it is written with, if it has one.
 const std::string* sumName(const Term& t, const SymbolNames& names, const SumNames* named, double& sign) {
   if (!named || t.sum.empty()) return nullptr;
-  const auto found = named->find(sumKey(t.sum, names));
+  const auto [form, form_sign] = canonical(t.sum);
+  const auto found = named->find(termsText(form, names, Notation::Python));
   if (found == named->end()) return nullptr;
-  sign = canonical(t.sum).second;
+  sign = form_sign;
   return &found->second;
 }
 
 /// The term's magnitude as text; `negative` is its sign as written.
 std::string termText(const Term& t, const SymbolNames& names, Notation notation, const SumNames* named,
                      bool& negative) {
+  const bool python = notation == Notation::Python;
   std::string factors = monomialText(t.factors, names, notation);
   double sign = 1.0;
-  const bool python = notation == Notation::Python;
   if (const std::string* name = sumName(t, names, named, sign)) {
     // LaTeX puts the name first: "u_{1} \\cos q_{6}", as "\\cos q_{6} u_{1}" would read cos(q6 u1)
     factors = python ? factors + (factors.empty() ? "" : "*") + *name
@@ -150,7 +140,9 @@ std::string termText(const Term& t, const SymbolNames& names, Notation notation,
   } else if (!t.sum.empty()) {
     const std::string group =
         (python ? "(" : "\\left(") + termsText(t.sum, names, notation, named) + (python ? ")" : "\\right)");
-    factors = (python ? factors : withParenthesisedTrig(factors)) + (factors.empty() ? "" : python ? "*" : " ") + group;
+    // in LaTeX, "\\cos(q_{6}) \\left(...\\right)": the group is not the trig function's argument
+    if (!python) factors = monomialText(t.factors, names, notation, true);
+    factors += (factors.empty() ? "" : python ? "*" : " ") + group;
   }
   negative = (t.coefficient < 0.0) != (sign < 0.0);
   return scaledText(std::abs(t.coefficient), factors, notation);
@@ -237,7 +229,7 @@ Term timesFactor(const Factor& factor, std::vector<Term> terms) {
 std::vector<Term> collected(const Polynomial& p) {
   if (p.terms().size() < 2) return flatTerms(p);
   const CommonFactor common = commonFactor(p);
-  if (std::abs(std::abs(common.coefficient) - 1.0) > kZero || !common.factors.empty())
+  if (std::abs(std::abs(common.coefficient) - 1.0) > kZeroCoefficient || !common.factors.empty())
     return {{common.coefficient, common.factors, collected(common.rest)}};
   Factor f;
   if (!mostSharedFactor(p, f)) return flatTerms(p);
@@ -256,22 +248,15 @@ std::vector<Term> collected(const Polynomial& p) {
 
 }  // namespace
 
+std::string coefficientText(double value) {
+  char text[32];
+  const int digits = std::min(shortestGeneralPrecision(value), 13);
+  const auto [end, error] = formatDouble(text, text + sizeof text, value, digits);
+  return error == std::errc{} ? std::string(text, end) : std::to_string(value);
+}
+
 std::string factorText(const Factor& f, const SymbolNames& names, Notation notation) {
-  const bool latex = notation == Notation::Latex;
-  if (f.isTrig()) {
-    const bool cos = f.kind == Factor::Kind::Cos;
-    if (names.abbreviate && f.parameters == 0) {
-      const std::string angle = angleText(f, names, notation, true);
-      return std::string(cos ? "c" : "s") + (latex ? "_{" + angle + "}" : angle);
-    }
-    const std::string angle = angleText(f, names, notation, false);
-    if (!latex) return std::string(cos ? "cos(" : "sin(") + angle + ")";
-    // \cos q_{1} for one symbol, \cos(q_{1}+q_{2}) for a sum
-    const bool single = std::popcount(f.joints) + std::popcount(f.parameters) == 1;
-    return std::string(cos ? "\\cos" : "\\sin") + (single ? " " + angle : "(" + angle + ")");
-  }
-  const std::string& name = f.kind == Factor::Kind::Slide ? names.joints.at(f.index) : names.parameters.at(f.index);
-  return latex ? latexSymbol(name) : name;
+  return factorWritten(f, names, notation, false);
 }
 
 std::string text(const Polynomial& p, const SymbolNames& names, Notation notation) {

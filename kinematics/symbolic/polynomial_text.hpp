@@ -20,6 +20,10 @@ enum class Notation : std::uint8_t { Python, Latex };
 /// nests them; the robot's numbers as its file gives them (0.4318, not 2159/5000).
 std::string text(const Polynomial& p, const SymbolNames& names, Notation notation = Notation::Python);
 
+/// A number as the text writes it: the robot file's numbers as written (0.4318), a product of them
+/// to 13 significant digits, so that 0.4318*0.18645 reads 0.080509645432, not 0.08050964543200004.
+std::string coefficientText(double value);
+
 /// One factor as text: "sin(q5)", "a1", "d3".
 std::string factorText(const Factor& f, const SymbolNames& names, Notation notation = Notation::Python);
 

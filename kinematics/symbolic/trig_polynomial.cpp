@@ -38,8 +38,6 @@ bool without(const Monomial& m, const Factor& f, int power, Monomial& rest) {
 
 namespace {
 
-constexpr double kZero = 1e-12;  // a coefficient this small is rounding, not a term
-
 bool disjoint(const Factor& a, const Factor& b) {
   return (a.joints & b.joints) == 0 && (a.parameters & b.parameters) == 0;
 }
@@ -73,7 +71,7 @@ bool rewriteOneAngleSum(std::map<Monomial, double>& terms) {
         terms.erase(found);
         terms.erase(mine);
         const Monomial merged = times(core, {{sum, 1}});
-        if (std::abs(terms[merged] += k) < kZero) terms.erase(merged);
+        if (std::abs(terms[merged] += k) < kZeroCoefficient) terms.erase(merged);
         return true;
       }
   return false;
@@ -106,7 +104,7 @@ bool Polynomial::isConstant(double* value) const {
 }
 
 void Polynomial::add(const Monomial& m, double c) {
-  if (std::abs(terms_[m] += c) < kZero) terms_.erase(m);
+  if (std::abs(terms_[m] += c) < kZeroCoefficient) terms_.erase(m);
 }
 
 void Polynomial::addReduced(Monomial m, double c) {

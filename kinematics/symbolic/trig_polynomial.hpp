@@ -39,6 +39,9 @@ struct Factor {
   bool isTrig() const { return kind == Kind::Cos || kind == Kind::Sin; }
 };
 
+/// A coefficient this small is rounding, not a term (and a magnitude this close to 1 is 1).
+inline constexpr double kZeroCoefficient = 1e-12;
+
 /// Factors with their exponents (at least 1), sorted by factor: the key of a term.
 using Monomial = std::vector<std::pair<Factor, int>>;
 
