@@ -20,14 +20,14 @@ std::string latexMatrix(const std::vector<std::vector<std::string>>& rows) {
 
 /// "T = [matrix]", and when an entry would run past 60 characters the sums its entries repeat named
 /// u_1, u_2, ... in the matrix and defined in a second fragment.
-void addMatrix(std::vector<std::string>& fragments, const std::string& title,
-               const std::vector<std::vector<symbolic::Polynomial>>& matrix, const symbolic::SymbolNames& names) {
+void addMatrix(std::vector<std::string>& fragments, const std::string& title, const Polynomials& matrix,
+               const symbolic::SymbolNames& names) {
   std::vector<symbolic::Polynomial> entries;
   bool long_entry = false;
   for (const auto& row : matrix)
     for (const symbolic::Polynomial& p : row) {
-      entries.push_back(p.withAngleSums());
-      long_entry = long_entry || symbolic::text(entries.back(), names).size() > 60;
+      entries.push_back(p);
+      long_entry = long_entry || symbolic::text(p, names).size() > 60;
     }
   const symbolic::NamedText named =
       symbolic::textWithNamedSums(entries, names, Notation::Latex, long_entry ? 24 : static_cast<std::size_t>(-1));
@@ -43,12 +43,6 @@ void addMatrix(std::vector<std::string>& fragments, const std::string& title,
     where += (k ? " \\\\\n" : " ") + symbolic::latexSymbol(named.definitions[k].first) +
              " &= " + named.definitions[k].second;
   fragments.push_back(where + " \\end{aligned}");
-}
-
-std::vector<std::vector<symbolic::Polynomial>> entriesOf(const symbolic::Transform& T) {
-  std::vector<std::vector<symbolic::Polynomial>> rows;
-  for (const auto& row : T.m) rows.emplace_back(row.begin(), row.end());
-  return rows;
 }
 
 std::vector<std::string> jacobianFragments(const symbolic::Derivation& d, const Writer& w) {
@@ -67,11 +61,7 @@ std::vector<std::string> jacobianFragments(const symbolic::Derivation& d, const 
                                      {w(c.angular[1])},
                                      {w(c.angular[2])}}));
   }
-  std::vector<std::vector<symbolic::Polynomial>> J(6);
-  for (int r = 0; r < 6; ++r)
-    for (std::size_t c = 0; c < d.jacobian.columns.size(); ++c)
-      J[static_cast<std::size_t>(r)].push_back(d.jacobian.entry(r, static_cast<int>(c)));
-  addMatrix(fragments, "J", J, d.fk.names);
+  addMatrix(fragments, "J", shown(d.jacobian), d.fk.names);
   if (!d.determinant.rows.empty()) fragments.push_back("\\det J = " + w(d.determinant.value));
   return fragments;
 }
@@ -115,10 +105,10 @@ void printDerivationLatex(std::ostream& out, const DerivationParts& parts, const
   if (parts.frames)
     for (std::size_t j = 0; j < d.fk.joint.size(); ++j) {
       const std::string i = std::to_string(j + 1);
-      addMatrix(fragments, "A_{" + i + "}", entriesOf(d.fk.joint[j]), d.fk.names);
-      addMatrix(fragments, "T_{0}^{" + i + "}", entriesOf(d.fk.cumulative[j]), d.fk.names);
+      addMatrix(fragments, "A_{" + i + "}", shown(d.fk.joint[j]), d.fk.names);
+      addMatrix(fragments, "T_{0}^{" + i + "}", shown(d.fk.cumulative[j]), d.fk.names);
     }
-  addMatrix(fragments, "T", entriesOf(d.fk.tool), d.fk.names);
+  addMatrix(fragments, "T", shown(d.fk.tool), d.fk.names);
   if (parts.jacobian)
     for (std::string& f : jacobianFragments(d, w)) fragments.push_back(std::move(f));
   if (parts.analytical)

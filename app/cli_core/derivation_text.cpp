@@ -39,8 +39,8 @@ void printTextRows(std::ostream& out, const std::string& title, const Strings& r
 
 /// The matrix under its title, aligned in brackets; when too wide, one entry a line, with the
 /// sums repeated among the entries named u1, u2, ... and defined after them.
-void printTextMatrix(std::ostream& out, const std::string& title,
-                     const std::vector<std::vector<symbolic::Polynomial>>& matrix, const symbolic::SymbolNames& names) {
+void printTextMatrix(std::ostream& out, const std::string& title, const Polynomials& matrix,
+                     const symbolic::SymbolNames& names) {
   Strings rows;
   for (const auto& row : matrix) {
     rows.emplace_back();
@@ -58,25 +58,6 @@ void printTextMatrix(std::ostream& out, const std::string& title,
   for (std::size_t k = 0; k < entries.size(); ++k)
     out << "  (" << k / columns + 1 << ',' << k % columns + 1 << ") " << named.entries[k] << '\n';
   for (const auto& [name, definition] : named.definitions) out << "  where " << name << " = " << definition << '\n';
-}
-
-/// A transform's entries with angle sums written.
-std::vector<std::vector<symbolic::Polynomial>> shown(const symbolic::Transform& T) {
-  std::vector<std::vector<symbolic::Polynomial>> rows;
-  for (const auto& row : T.m) {
-    rows.emplace_back();
-    for (const symbolic::Polynomial& p : row) rows.back().push_back(p.withAngleSums());
-  }
-  return rows;
-}
-
-/// The Jacobian's 6 x n entries with angle sums written.
-std::vector<std::vector<symbolic::Polynomial>> shown(const symbolic::SymbolicJacobian& J) {
-  std::vector<std::vector<symbolic::Polynomial>> rows(6);
-  for (int r = 0; r < 6; ++r)
-    for (std::size_t c = 0; c < J.columns.size(); ++c)
-      rows[static_cast<std::size_t>(r)].push_back(J.entry(r, static_cast<int>(c)).withAngleSums());
-  return rows;
 }
 
 void printTextHeader(std::ostream& out, const symbolic::Derivation& d) {

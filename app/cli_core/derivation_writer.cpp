@@ -34,6 +34,32 @@ std::string determinantRows(const symbolic::TaskDeterminant& det) {
   return rows;
 }
 
+Polynomials shown(const symbolic::Transform& T) {
+  Polynomials rows;
+  for (const auto& row : T.m) {
+    rows.emplace_back();
+    for (const symbolic::Polynomial& p : row) rows.back().push_back(p.withAngleSums());
+  }
+  return rows;
+}
+
+Polynomials shown(const symbolic::SymbolicJacobian& J) {
+  Polynomials rows(6);
+  for (int r = 0; r < 6; ++r)
+    for (std::size_t c = 0; c < J.columns.size(); ++c)
+      rows[static_cast<std::size_t>(r)].push_back(J.entry(r, static_cast<int>(c)).withAngleSums());
+  return rows;
+}
+
+Strings Writer::strings(const Polynomials& rows) const {
+  Strings out;
+  for (const auto& row : rows) {
+    out.emplace_back();
+    for (const symbolic::Polynomial& p : row) out.back().push_back(symbolic::text(p, names, notation));
+  }
+  return out;
+}
+
 Strings analyticalRates(const symbolic::SymbolicAnalyticalJacobian& A, Notation notation) {
   Strings rows(3);
   for (const auto& column : A.rates)

@@ -22,6 +22,13 @@ struct DerivationParts {
   bool ik = false;          ///< the closed-form IK formulas
 };
 
+/// Entries of a matrix of polynomials, row by row.
+using Polynomials = std::vector<std::vector<symbolic::Polynomial>>;
+
+/// A transform's 4 x 4 and a Jacobian's 6 x n entries as every format shows them: angle sums written.
+Polynomials shown(const symbolic::Transform& T);
+Polynomials shown(const symbolic::SymbolicJacobian& J);
+
 /// The derivation's expressions as strings in one notation, angle sums written as such.
 struct Writer {
   const symbolic::SymbolNames& names;
@@ -29,23 +36,12 @@ struct Writer {
   std::string operator()(const symbolic::Polynomial& p) const {
     return symbolic::text(p.withAngleSums(), names, notation);
   }
-  std::vector<std::vector<std::string>> transform(const symbolic::Transform& T) const {
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& row : T.m) {
-      rows.emplace_back();
-      for (const symbolic::Polynomial& p : row) rows.back().push_back((*this)(p));
-    }
-    return rows;
-  }
+  /// Entries already shown (angle sums written), as text.
+  Strings strings(const Polynomials& rows) const;
+  Strings transform(const symbolic::Transform& T) const { return strings(shown(T)); }
+  Strings jacobian(const symbolic::SymbolicJacobian& J) const { return strings(shown(J)); }
   std::string row(const symbolic::Vector3& v) const {
     return "[" + (*this)(v[0]) + ", " + (*this)(v[1]) + ", " + (*this)(v[2]) + "]";
-  }
-  std::vector<std::vector<std::string>> jacobian(const symbolic::SymbolicJacobian& J) const {
-    std::vector<std::vector<std::string>> rows(6);
-    for (int r = 0; r < 6; ++r)
-      for (std::size_t c = 0; c < J.columns.size(); ++c)
-        rows[static_cast<std::size_t>(r)].push_back((*this)(J.entry(r, static_cast<int>(c))));
-    return rows;
   }
 };
 

@@ -40,8 +40,7 @@ std::vector<bool> keptParameters(const Robot& robot, const std::vector<std::stri
 }
 
 /// The robot in the description to multiply out: itself, or with a D-H table derived.
-Derivation describedRobot(const Robot& robot, const DerivationRequest& request) {
-  const DescriptionKind kind = request.description.value_or(robot.primary());
+Derivation describedRobot(const Robot& robot, DescriptionKind kind, const DerivationRequest& request) {
   const bool own_table = robot.dh() && (!request.convention || robot.dh()->convention == *request.convention);
   if (kind != DescriptionKind::DenavitHartenberg || own_table) return Derivation(robot);
   DerivedRobot table = withPrimaryDescription(robot, kind, request.convention.value_or(DhConvention::Standard));
@@ -73,9 +72,9 @@ std::string pythonSymbol(const std::string& name) {
 }
 
 Derivation derive(const Robot& robot, const DerivationRequest& request) {
-  Derivation out = describedRobot(robot, request);
-  const DescriptionKind kind =
-      out.derived_table ? DescriptionKind::DenavitHartenberg : request.description.value_or(robot.primary());
+  // a derived table is D-H's, the kind asked for
+  const DescriptionKind kind = request.description.value_or(robot.primary());
+  Derivation out = describedRobot(robot, kind, request);
   const std::vector<std::string> names = parameterNames(out.robot, kind);
   out.fk = deriveForwardKinematics(out.robot, kind, keptParameters(out.robot, names, request, out.not_kept));
   std::vector<std::string>& joints = out.fk.names.joints;
