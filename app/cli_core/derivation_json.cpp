@@ -12,7 +12,8 @@ Json stringMatrix(const std::vector<std::vector<std::string>>& rows) {
   return out;
 }
 
-Json analyticalJson(const symbolic::Derivation& d) {
+/// ZYZ and RPY; `J` is the geometric Jacobian's text, whose linear rows both share.
+Json analyticalJson(const symbolic::Derivation& d, const Strings& J) {
   Json out{{"zyz", nullptr}, {"rpy", nullptr}, {"angles", Json::object()}, {"singular", ""}};
   std::string singular;
   for (const auto* A : {&*d.zyz, &*d.rpy}) {
@@ -21,7 +22,6 @@ Json analyticalJson(const symbolic::Derivation& d) {
     out["angles"][key] = {angles[0], angles[1], angles[2]};
     singular += (singular.empty() ? "" : "; ") + std::string(key) + ": " + A->singular;
     if (A->undefined_everywhere) continue;
-    const Strings J = Writer{d.fk.names, Notation::Python}.jacobian(d.jacobian);
     Strings rows(J.begin(), J.begin() + 3);
     for (auto& row : analyticalRates(*A, Notation::Python)) rows.push_back(std::move(row));
     out[key] = stringMatrix(rows);
@@ -64,8 +64,10 @@ Json derivationJson(const DerivationParts& parts, const symbolic::Derivation& d)
       out["frames"].push_back(
           {{"A", stringMatrix(w.transform(d.fk.joint[j]))}, {"T", stringMatrix(w.transform(d.fk.cumulative[j]))}});
   }
+  // written once: the analytical Jacobians share its linear rows
+  const Strings J = parts.jacobian || parts.analytical ? w.jacobian(d.jacobian) : Strings{};
   if (parts.jacobian) {
-    out["jacobian"] = stringMatrix(w.jacobian(d.jacobian));
+    out["jacobian"] = stringMatrix(J);
     Json det{{"rows", Json::array()},
              {"value", nullptr},
              {"singular", symbolic::singularSetText(d.determinant, d.fk.names)}};
@@ -74,7 +76,7 @@ Json derivationJson(const DerivationParts& parts, const symbolic::Derivation& d)
     if (!d.determinant.rows.empty()) det["value"] = w(d.determinant.value);
     out["determinant"] = det;
   }
-  if (parts.analytical) out["analytical"] = analyticalJson(d);
+  if (parts.analytical) out["analytical"] = analyticalJson(d, J);
   if (parts.ik) {
     out["ik"] = ikJson(*d.ik);
     Json targets = Json::array();

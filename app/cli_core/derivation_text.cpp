@@ -41,11 +41,7 @@ void printTextRows(std::ostream& out, const std::string& title, const Strings& r
 /// sums repeated among the entries named u1, u2, ... and defined after them.
 void printTextMatrix(std::ostream& out, const std::string& title, const Polynomials& matrix,
                      const symbolic::SymbolNames& names) {
-  Strings rows;
-  for (const auto& row : matrix) {
-    rows.emplace_back();
-    for (const symbolic::Polynomial& p : row) rows.back().push_back(symbolic::text(p, names));
-  }
+  const Strings rows = Writer{names, Notation::Python}.strings(matrix);
   if (!alignedWidths(rows).empty()) {
     printTextRows(out, title, rows);
     return;
