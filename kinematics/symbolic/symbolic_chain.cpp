@@ -5,6 +5,9 @@
 
 namespace kinelab::symbolic {
 
+// One bit per joint names an angle sum (Factor::joints); a Robot has at most kMaxJoints.
+static_assert(kMaxJoints <= 64, "symbolic kinematics keeps a joint's angle as one bit of a 64-bit mask");
+
 std::vector<std::string> parameterNames(const Robot& robot, DescriptionKind description) {
   switch (description) {
     case DescriptionKind::DenavitHartenberg:
@@ -18,9 +21,6 @@ std::vector<std::string> parameterNames(const Robot& robot, DescriptionKind desc
 
 SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, DescriptionKind description,
                                                   const std::vector<bool>& kept) {
-  if (robot.dof() > 64)
-    throw std::invalid_argument(robot.name() + " has " + std::to_string(robot.dof()) +
-                                " joints; symbolic kinematics takes at most 64");
   parameterNames(robot, description);  // the D-H table's presence
   SymbolicForwardKinematics out = description == DescriptionKind::DenavitHartenberg ? deriveDh(robot, kept)
                                   : description == DescriptionKind::Screws          ? deriveScrews(robot)

@@ -36,8 +36,8 @@ std::vector<std::string> parameterNames(const Robot& robot, DescriptionKind desc
 
 /// The robot's product in `description` (its D-H table, its elementary transforms, its screws),
 /// parameter k of parameterNames kept as a symbol where kept[k] (a shorter `kept`: the rest are
-/// numbers). Throws std::invalid_argument for a D-H robot without a table, a screw with a pitch,
-/// and more than 64 joints (one bit per joint names an angle sum).
+/// numbers). Throws std::invalid_argument for a D-H robot without a table and a screw with a pitch,
+/// std::length_error for a product too large to read.
 SymbolicForwardKinematics deriveForwardKinematics(const Robot& robot, DescriptionKind description,
                                                   const std::vector<bool>& kept = {});
 
