@@ -8,6 +8,10 @@
 # frame, on a worker thread), how it is looked at, and the only way from those to a Scene.
 add_library(kinelab_app_core STATIC
   core/clik_figures.cpp
+  core/derivation_notation.cpp
+  core/derivation_sheet.cpp
+  core/derivation_steps.cpp
+  core/derivation_worker.cpp
   core/derived_table.cpp
   core/document_history.cpp
   core/frame_scene.cpp
@@ -23,7 +27,7 @@ add_library(kinelab_app_core STATIC
 )
 target_include_directories(kinelab_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 find_package(Threads REQUIRED)
-target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene kinelab_plot Threads::Threads PRIVATE kinelab_warnings)
+target_link_libraries(kinelab_app_core PUBLIC kinelab_io kinelab_scene kinelab_plot kinelab_typeset Threads::Threads PRIVATE kinelab_warnings)
 
 # What `kinelab render` and the page's URL ask for (subject, size, time, q, camera, view items) and
 # how it applies over a document; the usage errors that name the option at fault.
@@ -40,11 +44,14 @@ add_library(kinelab_ui STATIC
   ui/app_state.cpp
   ui/export_paths.cpp
   ui/clik_panel.cpp
+  ui/derivation_panel.cpp
   ui/glfw_platform.cpp
   $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/gui.cpp>  # the window's loop and the headless stills; the page has web/page_main.cpp
   ui/imgui_layer.cpp
   ui/jog_panel.cpp
   ui/keys_overlay.cpp
+  ui/math_painter.cpp
+  ui/offscreen_draw.cpp
   ui/pane_layout.cpp
   ui/path_panel.cpp
   ui/plot_still.cpp
@@ -74,7 +81,6 @@ add_library(kinelab_cli_core STATIC
   cli_core/derivation_json.cpp
   cli_core/derivation_latex.cpp
   cli_core/derivation_text.cpp
-  cli_core/derivation_writer.cpp
   cli_core/derive_command.cpp
   cli_core/json_values.cpp
   cli_core/kinematics_commands.cpp

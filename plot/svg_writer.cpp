@@ -5,9 +5,8 @@
 #include <sstream>
 
 namespace kinelab::plot {
-namespace {
 
-std::string escaped(const std::string& text) {
+std::string xmlEscaped(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
@@ -22,6 +21,8 @@ std::string escaped(const std::string& text) {
   }
   return out;
 }
+
+namespace {
 
 /// fill="rgb(...)" fill-opacity="..." (or stroke=...).
 std::string paint(const char* property, const Rgba& c) {
@@ -54,8 +55,8 @@ std::string toSvg(const Picture& p, float font_px, const std::string& font_famil
   // SVG places text by its baseline: the ascent (about 0.76 of DejaVu's line) below the top.
   for (const Text& t : p.texts)
     svg << "<text x=\"" << t.top_left.x << "\" y=\"" << t.top_left.y + 0.76f * font_px << "\" font-family=\""
-        << escaped(font_family) << "\" font-size=\"" << font_px << "\" " << paint("fill", t.colour) << ">"
-        << escaped(t.text) << "</text>\n";
+        << xmlEscaped(font_family) << "\" font-size=\"" << font_px << "\" " << paint("fill", t.colour) << ">"
+        << xmlEscaped(t.text) << "</text>\n";
   svg << "</svg>\n";
   return svg.str();
 }

@@ -155,8 +155,16 @@ add_executable(kinelab_plot_tests test_plot.cpp)
 target_link_libraries(kinelab_plot_tests PRIVATE kinelab_plot GTest::gtest GTest::gtest_main kinelab_warnings)
 gtest_discover_tests(kinelab_plot_tests DISCOVERY_TIMEOUT 60)
 
+# The typesetter: reading LaTeX, layout and SVG, and every derivation fragment read.
+add_executable(kinelab_typeset_tests test_typeset.cpp)
+target_link_libraries(kinelab_typeset_tests PRIVATE kinelab_typeset kinelab_app_core GTest::gtest GTest::gtest_main
+                      kinelab_warnings)
+target_compile_definitions(kinelab_typeset_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(kinelab_typeset_tests DISCOVERY_TIMEOUT 60)
+
 # The app's state, robot saving and settings, without a window.
-add_executable(kinelab_app_tests test_app.cpp test_classroom_layout.cpp test_clik_figures.cpp test_jog_solver.cpp
+add_executable(kinelab_app_tests test_app.cpp test_classroom_layout.cpp test_clik_figures.cpp test_derivation_sheet.cpp
+                                 test_jog_solver.cpp
                                  test_number_fields.cpp test_pane_layout.cpp test_window_placement.cpp)
 target_link_libraries(kinelab_app_tests PRIVATE kinelab_ui GTest::gtest GTest::gtest_main kinelab_warnings)
 target_compile_definitions(kinelab_app_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -49,6 +50,44 @@ TEST(AppFrameExports, ThePlotShownIsWrittenAsSvgAndCsvByTheFrame) {
   EXPECT_TRUE(state.pending.empty()) << "the frame took both actions";
   // Where the file cannot be written, the status line says so in red and nothing throws.
   state.queue(ActionKind::PlotSvg, (folder / "no" / "such" / "folder.svg").string());
+  frame.frame(state, 0.0);
+  EXPECT_EQ(state.status_severity, Severity::Error) << state.status;
+}
+
+// The Derivation pane (F5) typesets the robot's derivation off the frame; the step it shows is
+// written as SVG and PNG by the frame, with the font it was laid out with.
+TEST(AppFrameExports, TheDerivationPanesStepIsWrittenAsSvgAndPng) {
+  HeadlessPlatform platform(1920, 1080, 1);
+  AppState state;
+  state.hooks.show_timings = false;
+  state.settings.shown.derivation = true;
+  AppFrame frame(platform, nullptr, state.settings);
+  loadInto(frame, state, "seed-scara");
+  settle(state);
+  frame.frame(state, 0.0);  // asks for the derivation
+  settle(state);
+  frame.frame(state, 0.0);  // lays it out
+  ASSERT_NE(state.open.derivations.latest(), nullptr);
+  ASSERT_FALSE(state.panels.derivation.laid.pictures.empty());
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-formula-exports";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  state.queue(ActionKind::FormulaSvg, (folder / "a1.svg").string());
+  frame.frame(state, 0.0);
+  EXPECT_HAS(state.status, "wrote");
+  const std::string svg = fileText(folder / "a1.svg");
+  EXPECT_HAS(svg, ">cos</text>");
+  EXPECT_HAS(svg, "<polyline");  // the matrix's brackets
+  state.queue(ActionKind::FormulaPng, (folder / "a1.png").string());
+  frame.frame(state, 0.0);
+  const Image png = readPng((folder / "a1.png").string());
+  const typeset::MathPicture& shown = state.panels.derivation.laid.pictures[0];
+  EXPECT_EQ(png.width, static_cast<int>(std::ceil(shown.width + 24.0f)));
+  EXPECT_EQ(png.height, static_cast<int>(std::ceil(shown.height + 24.0f)));
+  std::size_t ink = 0;
+  for (std::size_t i = 0; i < png.rgba.size(); i += 4) ink += png.rgba[i] < 128;
+  EXPECT_GT(ink, 200u) << "glyphs and brackets drawn";
+  state.queue(ActionKind::FormulaSvg, (folder / "no" / "such" / "folder.svg").string());
   frame.frame(state, 0.0);
   EXPECT_EQ(state.status_severity, Severity::Error) << state.status;
 }

@@ -50,6 +50,22 @@ TEST(PaneLayout, PresentationModeHidesThePanelsAndLeavesAThinPlotStrip) {
   EXPECT_FLOAT_EQ(p.left_splitter.width, 0.0f);
 }
 
+TEST(PaneLayout, TheDerivationPaneTakesItsShareOfTheViewOnTheViewsRight) {
+  for (const bool presentation : {false, true}) {
+    PanesShown shown;
+    const PaneRequest without{1920.0f, 1080.0f, 33.0f, true, presentation, shown};
+    shown.derivation = true;
+    const PaneRequest with{1920.0f, 1080.0f, 33.0f, true, presentation, shown};
+    const PaneLayout before = layoutPanes(PaneFractions{}, without), p = layoutPanes(PaneFractions{}, with);
+    EXPECT_FLOAT_EQ(before.derivation.width, 0.0f);
+    EXPECT_FLOAT_EQ(p.derivation.width, (presentation ? 0.6f : 0.5f) * before.view.width);
+    EXPECT_FLOAT_EQ(p.view.x, before.view.x);
+    EXPECT_FLOAT_EQ(p.derivation.x + p.derivation.width, before.view.x + before.view.width) << "against the right pane";
+    EXPECT_GE(p.derivation.x, p.view.x + p.view.width) << "beside the view, not over it";
+    EXPECT_FLOAT_EQ(p.derivation.height, p.view.height);
+  }
+}
+
 TEST(PaneLayout, AHiddenPaneGivesItsRoomToTheViewAtEveryClassroomSize) {
   for (const auto& [w, h] : {std::pair{1280.0f, 720.0f}, {1920.0f, 1080.0f}}) {
     for (const float scale : {1.0f, 1.5f, 1.75f, 2.0f}) {

@@ -147,6 +147,35 @@ TEST(SceneBuilder, TheIkTargetIsAPaleFrameAndAClosedCirclesEndsShareALabel) {
   EXPECT_LT(buildScene(content, options, Camera{}).lines.size(), scene.lines.size());
 }
 
+// The Derivation pane's joint under the mouse: its axis through its origin in the highlight
+// colour, and the two frames its transform joins labelled even with the frames off.
+TEST(SceneBuilder, AHighlightedJointShowsItsAxisAndTheFramesItsTransformJoins) {
+  const Robot robot = loadRobot("puma560");
+  SceneContent content;
+  content.robot = &robot;
+  content.q = robot.midConfiguration();
+  ViewOptions options;
+  options[ViewItem::LinkFrames] = false;
+  options[ViewItem::Labels] = false;
+  options[ViewItem::Axes] = false;  // the world axes' x, y, z labels
+  const Scene plain = buildScene(content, options, Camera{});
+  content.highlighted_joint = 2;
+  const Scene lit = buildScene(content, options, Camera{});
+  const FrameSet frames = linkFrames(robot, content.q);
+  const auto axis_line = std::find_if(lit.lines.begin(), lit.lines.end(), [](const LineSet& l) {
+    return !l.colours.empty() && l.colours[0] == scene_colours::kHighlight;
+  });
+  ASSERT_NE(axis_line, lit.lines.end());
+  const Eigen::Vector3f middle = (axis_line->points[0] + axis_line->points[1]) / 2.0f;
+  EXPECT_LT((middle - frames.joint[2].translation().cast<float>()).norm(), 1e-5f);
+  const Eigen::Vector3f along = (axis_line->points[1] - axis_line->points[0]).normalized();
+  EXPECT_GT(std::abs(along.dot(frames.joint[2].linear().col(2).cast<float>())), 1.0f - 1e-5f);  // D-H: z
+  std::vector<std::string> texts;
+  for (const Label& l : lit.labels) texts.push_back(l.text);
+  EXPECT_EQ(texts, (std::vector<std::string>{"2", "3"})) << "frames 2 and 3, which A3 joins";
+  EXPECT_EQ(lit.lines.size(), plain.lines.size() + 3) << "the axis and two triads";
+}
+
 TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {
   const AuthoredScene scene_file = loadScene("seed-inverse-ik-start");
   const ClikResult run =

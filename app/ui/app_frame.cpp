@@ -184,7 +184,8 @@ void moveCamera(Camera& camera, float x, float y, float width, float height) {
 /// Keys 1-4 pick the view, space plays, P takes a screenshot, C shows one line of the caption or
 /// all of it, Esc leaves presentation mode or the
 /// keys overlay, ? shows the overlay (none of these while a panel has the keyboard); from anywhere,
-/// F1 shows the keys, F2, F3 and F4 hide and show the left panel, the right panel and the plots,
+/// F1 shows the keys, F2, F3 and F4 hide and show the left panel, the right panel and the plots, F5
+/// the derivation,
 /// F11 toggles presentation mode, Ctrl+Z / Ctrl+Shift+Z undo and redo document edits, Ctrl+Q quits.
 /// The keys overlay (keysOverlay) lists the same.
 void handleKeys(AppState& state) {
@@ -221,6 +222,7 @@ void handleKeys(AppState& state) {
   if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) shown.left = !shown.left;
   if (ImGui::IsKeyPressed(GLFW_KEY_F3, false)) shown.right = !shown.right;
   if (ImGui::IsKeyPressed(GLFW_KEY_F4, false)) shown.plots = !shown.plots;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F5, false)) shown.derivation = !shown.derivation;
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) state.presentation = !state.presentation;
   // Ctrl+Z is taken from a text field too: ImGui's own undo there covers only the text being typed.
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
@@ -283,6 +285,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
                     view.text_scale,
                     view.dark,
                     view.picture,
+                    view.highlighted_joint,
                     width,
                     height};
   // A draft when something other than the time changed in the scene already shown (an edit's
@@ -331,6 +334,12 @@ void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRe
     transportAndPlots(state);
     endFixedWindow();
   }
+  state.view.highlighted_joint.reset();  // the Derivation pane lights one while the mouse is on it
+  if (panes.derivation.width > 0.0f) {
+    fixedWindow("Derivation", panes.derivation, ImGuiWindowFlags_HorizontalScrollbar);
+    derivationPanel(state);
+    endFixedWindow();
+  }
   if (state.panels.keys_shown) keysOverlay(state, panes.view);
   const PaneBox* splitters[3] = {&panes.left_splitter, &panes.right_splitter, &panes.plots_splitter};
   for (int k = 0; k < 3; ++k) {
@@ -376,6 +385,11 @@ void AppFrame::writeFrameExports(AppState& state) {
     const ActionKind kind = it->kind;
     if (kind == ActionKind::PlotPng || kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv) {
       writePlotExport(state, kind, it->text);
+      it = state.pending.erase(it);
+      continue;
+    }
+    if (kind == ActionKind::FormulaPng || kind == ActionKind::FormulaSvg) {
+      writeFormulaExport(state, kind, it->text);
       it = state.pending.erase(it);
       continue;
     }

@@ -250,7 +250,9 @@ void apply(AppState& state, const Action& action, double aspect) {
     case ActionKind::ViewScreenshot:
     case ActionKind::PlotPng:
     case ActionKind::PlotSvg:
-    case ActionKind::PlotCsv: return;  // left queued by applyPending for the frame code (isFrameExport)
+    case ActionKind::PlotCsv:
+    case ActionKind::FormulaPng:
+    case ActionKind::FormulaSvg: return;  // left queued by applyPending for the frame code (isFrameExport)
     case ActionKind::ExportLog: exportLog(state, action.text); return;
     case ActionKind::ExportCloud: exportCloud(state, action.text); return;
     case ActionKind::SaveRobot:
@@ -345,6 +347,7 @@ void applyPending(AppState& state, double aspect) {
 
 void settle(AppState& state) {
   state.open.worker.wait();
+  state.open.derivations.wait();
   adoptResults(state);
 }
 

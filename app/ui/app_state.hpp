@@ -13,10 +13,12 @@
 #include <vector>
 
 #include "clik_figures.hpp"
+#include "derivation_worker.hpp"
 #include "document_history.hpp"
 #include "export_paths.hpp"
 #include "ik_branches.hpp"
 #include "jog_solver.hpp"
+#include "math_picture.hpp"
 #include "plot_interaction.hpp"
 #include "results_worker.hpp"
 #include "view_state.hpp"
@@ -74,6 +76,8 @@ enum class ActionKind {
   PlotPng,         ///< text: the PNG path (the plot shown as a figure: PanelState::figure, no tooltip)
   PlotSvg,         ///< text: the SVG path (the same figure: its hidden series off, its zoom)
   PlotCsv,         ///< text: the CSV path (the plot's shown series over its shown time)
+  FormulaPng,      ///< text: the PNG path (the Derivation pane's step shown, typeset)
+  FormulaSvg,      ///< text: the SVG path (the same)
   ExportLog,       ///< text: the CSV path
   ExportCloud,     ///< text: the PLY path
   KeepComparison,  ///< keep the current run as the plots' overlay
@@ -86,7 +90,8 @@ enum class ActionKind {
 /// font (screenshots, the plot as SVG or CSV): applyPending leaves them queued for it.
 inline constexpr bool isFrameExport(ActionKind kind) {
   return kind == ActionKind::Screenshot || kind == ActionKind::ViewScreenshot || kind == ActionKind::PlotPng ||
-         kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv;
+         kind == ActionKind::PlotSvg || kind == ActionKind::PlotCsv || kind == ActionKind::FormulaPng ||
+         kind == ActionKind::FormulaSvg;
 }
 
 struct Action {
@@ -112,11 +117,32 @@ struct OpenDocument {
   std::optional<DhConvention> convention_offer;  ///< the other convention picked: convert or reinterpret?
   DocumentHistory history;
   ResultsWorker worker;
+  DerivationWorker derivations;                 ///< the Derivation pane's sheets, off the frame
   std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete
   UrdfOptions urdf;                             ///< how URDF files are read (gui --tip, --package-path)
   std::string load_note;  ///< a warning said with the next "loaded" (files dropped but not opened)
   /// True once the views have results of the loaded document (before that, only its name is shown).
   bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
+};
+
+/// The Derivation pane's choices and what it has laid out.
+struct DerivationPanelState {
+  std::uint64_t loaded = 0;                    ///< the load the choices were made for (a new robot starts afresh)
+  std::vector<std::string> keep;               ///< parameters kept as symbols
+  std::optional<DescriptionKind> description;  ///< the robot's own when empty
+  bool abbreviate = false;                     ///< c_12 for cos(q1+q2)
+  bool substitute = false;                     ///< the step's matrix at the shown q too
+  bool all_steps = false;                      ///< every step in order, not one at a time
+  bool fit = true;                             ///< wide formulas smaller, to the pane's width
+  std::size_t step = 0;                        ///< the step shown
+  /// The steps laid out, for one sheet at one size: laid out anew only when either changes.
+  struct Laid {
+    std::shared_ptr<const DerivationSheet> sheet;
+    float px = 0;
+    bool large = false;   ///< in the large font (presentation mode)
+    float fit_width = 0;  ///< the width wide formulas were fitted to (0: not fitted)
+    std::vector<typeset::MathPicture> pictures;
+  } laid;
 };
 
 /// What the panels keep between frames that is neither the document nor the view: fields being
@@ -162,6 +188,7 @@ struct PanelState {
   Eigen::Vector3d typed_waypoint = Eigen::Vector3d::Zero();  ///< the Path panel's "add this point" field
   bool keys_shown = false;                                   ///< the keys overlay (F1, ?)
   DhSignRule dh_sign_rule = DhSignRule::PositiveA;           ///< which derived D-H table the Robot panel shows
+  DerivationPanelState derivation;
 };
 
 /// What the tests that drive the app from outside ask of it, and nothing else does.

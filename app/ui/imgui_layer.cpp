@@ -14,6 +14,7 @@
 #include "font_file.hpp"
 #include "gl_flavour.hpp"
 #include "glyph_atlas.hpp"
+#include "pane_layout.hpp"
 
 namespace kinelab {
 namespace {
@@ -140,6 +141,9 @@ void ImGuiLayer::loadFont(float pixels_per_unit) {
     config.OversampleH = 2;  // sub-pixel horizontal placement; vertical stays on the pixel grid
     config.OversampleV = 1;
     io.Fonts->AddFontFromFileTTF(font_file_->c_str(), uiFontPixels(pixels_per_unit), &config, glyph_ranges_.data());
+    io.Fonts->AddFontFromFileTTF(font_file_->c_str(),
+                                 std::round(kPresentationTextScale * uiFontPixels(pixels_per_unit)), &config,
+                                 glyph_ranges_.data());
   } else {
     // The built-in 13 px bitmap, drawn at a whole multiple (the nearest to the scale) so it stays sharp.
     ImFontConfig config;
@@ -151,6 +155,11 @@ void ImGuiLayer::loadFont(float pixels_per_unit) {
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
   }
+}
+
+ImFont* largeFont() {
+  const ImFontAtlas& fonts = *ImGui::GetIO().Fonts;
+  return fonts.Fonts.Size > 1 ? fonts.Fonts[1] : fonts.Fonts[0];
 }
 
 void ImGuiLayer::newFrame(int width, int height, double dt) {

@@ -15,6 +15,11 @@ namespace kinelab {
 /// The panels' glyph height at this UI scale, px (16 px DejaVu Sans at scale 1, rounded to whole pixels).
 float uiFontPixels(float scale);
 
+/// The panels' font kPresentationTextScale times larger, rasterised at that size: the formulas'
+/// in presentation mode, where the back row needs sharp glyphs, not the panels' magnified (the
+/// panels' own font where there is no font file).
+ImFont* largeFont();
+
 class ImGuiLayer {
  public:
   /// `window` null: headless. `scale` sizes fonts and widgets (projectors want 1.5 or more); the

@@ -11,11 +11,12 @@ struct KeyHelp {
   const char* what;
 };
 
-inline constexpr std::array<KeyHelp, 18> kKeyHelp{{
+inline constexpr std::array<KeyHelp, 19> kKeyHelp{{
     {"F1 or ?", "show or hide this list of keys"},
     {"F2", "hide or show the left panel (robot, jog, pose)"},
     {"F3", "hide or show the right panel (CLIK, path, view)"},
     {"F4", "hide or show the plots"},
+    {"F5", "show or hide the derivation beside the 3-D view"},
     {"F11", "presentation mode: no panels, large text (Esc leaves it)"},
     {"1 2 3 4", "orbit, top, side and front view"},
     {"Space", "play or pause the run"},

@@ -15,6 +15,11 @@ constexpr float kPanelLines = 8.0f;
 constexpr float kPlotLines = 7.5f;
 constexpr float kPresentationPlotLines = 5.0f;
 constexpr float kPresentationStrip = 0.22f;  // of the height: the plot strip in presentation mode
+// The Derivation pane's share of the view's width: the seed SCARA's T_0^2 needs about half of a
+// 1920 px window's view at UI scale 1.5, and 60 % of the window in presentation mode, where its
+// text is kPresentationTextScale larger; the arm keeps the rest.
+constexpr float kDerivationShare = 0.5f;
+constexpr float kPresentationDerivationShare = 0.6f;
 
 }  // namespace
 
@@ -57,6 +62,12 @@ PaneLayout layoutPanes(const PaneFractions& f, const PaneRequest& r) {
   if (show_left) p.left_splitter = {left, 0.0f, gap, middle};
   if (show_right) p.right_splitter = {W - right - gap, 0.0f, gap, middle};
   if (r.shown.plots && !r.presentation) p.plots_splitter = {0.0f, middle, W, gap};
+  if (r.shown.derivation) {
+    const float share = r.presentation ? kPresentationDerivationShare : kDerivationShare;
+    const float width = std::min(std::max(share * p.view.width, kPanelLines * r.line), 0.7f * p.view.width);
+    p.derivation = {p.view.x + p.view.width - width, 0.0f, width, middle};
+    p.view.width = std::max(p.view.width - width - gap, 1.0f);
+  }
   return p;
 }
 

@@ -3,8 +3,9 @@
 // The user drags the splitters (remembered as fractions of the window); the layout keeps the 3-D
 // view at least half the window's width and half its height above the status line, shrinks the
 // plot pane to one line without a run, and in presentation mode hides the panels and leaves a
-// thin plot strip. A pane the user hides (F2, F3, F4) gives its room to the 3-D view. Plain
-// arithmetic, testable without a window.
+// thin plot strip. The Derivation pane, when shown (in presentation mode too), takes part of the
+// view's width: the formulas beside the arm they speak of. A pane the user hides (F2, F3, F4) gives its room to the 3-D
+// view. Plain arithmetic, testable without a window.
 #pragma once
 
 namespace kinelab {
@@ -19,9 +20,11 @@ struct PaneFractions {
 /// Presentation mode's text in the 3-D view (caption, labels) over its size in the windowed app.
 inline constexpr float kPresentationTextScale = 1.6f;
 
-/// Which panes are shown; "reset layout" shows them all again.
+/// Which panes are shown; "reset layout" shows the panels and plots again, and hides the
+/// derivation (which is asked for: F5).
 struct PanesShown {
   bool left = true, right = true, plots = true;
+  bool derivation = false;  ///< the Derivation pane, between the 3-D view and the right panel
   bool operator==(const PanesShown&) const = default;
 };
 
@@ -39,6 +42,7 @@ struct PaneBox {
 };
 struct PaneLayout {
   PaneBox left, right, plots, status, view;
+  PaneBox derivation;  ///< empty unless shown: its share of the room the view had, on the view's right
   PaneBox left_splitter, right_splitter, plots_splitter;  ///< empty in presentation mode
 };
 

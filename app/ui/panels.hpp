@@ -19,6 +19,11 @@ void transportAndPlots(AppState& state);
 /// action; says what was written, or why not, in the status line. Needs the panels' ImGui
 /// context (an SVG's text is laid out with their font).
 void writePlotExport(AppState& state, ActionKind kind, const std::string& path);
+/// The Derivation pane: the robot's derivation typeset, step by step (derivation_panel.cpp).
+void derivationPanel(AppState& state);
+/// The step the Derivation pane shows written to `path` for a FormulaPng or FormulaSvg action, as
+/// typeset there; says what was written, or why not, in the status line.
+void writeFormulaExport(AppState& state, ActionKind kind, const std::string& path);
 /// The keys and the mouse (F1 or ?), over the 3-D view's box, with "reset layout".
 void keysOverlay(AppState& state, const PaneBox& view);
 

@@ -386,6 +386,12 @@ void robotPanel(AppState& state) {
   const Robot& robot = state.open.document->robot;
   RobotDraft& draft = state.open.draft.robot;
   ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
+  // The Derivation pane's switch, where a key cannot be (a browser reloads the page on F5).
+  sameLineIfFits(checkboxWidth("derivation"));
+  ImGui::Checkbox("derivation", &state.settings.shown.derivation);
+  markItem(state, "derivation shown");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the robot's derivation typeset beside the 3-D view, step by step (F5)");
   derivedTableView(state);  // first: for a URDF the table is what a class looks for
   if (draft.table) {
     if (dhTable(state)) state.queueChange(kRobotPart, "D-H table");

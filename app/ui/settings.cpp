@@ -29,6 +29,7 @@ bool* paneShown(PanesShown& shown, const std::string& key) {
   if (key == "left_panel_shown") return &shown.left;
   if (key == "right_panel_shown") return &shown.right;
   if (key == "plot_pane_shown") return &shown.plots;
+  if (key == "derivation_shown") return &shown.derivation;
   return nullptr;
 }
 
@@ -144,6 +145,7 @@ bool saveSettings(const UiSettings& settings, const std::string& path, std::stri
           << "\nplot_pane = " << settings.panes.plots << "\nleft_panel_shown = " << text(settings.shown.left)
           << "\nright_panel_shown = " << text(settings.shown.right)
           << "\nplot_pane_shown = " << text(settings.shown.plots)
+          << "\nderivation_shown = " << text(settings.shown.derivation)
           << "\ncaption = " << kCaptionStyleNames.name(settings.caption)
           << "\ncaption_corner = " << kCaptionCornerNames.name(settings.caption_corner) << '\n';
     });

@@ -154,6 +154,7 @@ void frameOnce(void* argument) {
   // No threads in the page (web/README.md): the results of this frame's edits are computed now,
   // after the frame that shows the edit and before the next.
   page.state.open.worker.runPending();
+  page.state.open.derivations.runPending();
   offerNewExports(page);
   if (page.report) report(page, places_before);
 }

@@ -71,12 +71,19 @@ std::string pythonSymbol(const std::string& name) {
   return out;
 }
 
-Derivation derive(const Robot& robot, const DerivationRequest& request) {
-  // a derived table is D-H's, the kind asked for
-  const DescriptionKind kind = request.description.value_or(robot.primary());
-  Derivation out = describedRobot(robot, kind, request);
-  const std::vector<std::string> names = parameterNames(out.robot, kind);
-  out.fk = deriveForwardKinematics(out.robot, kind, keptParameters(out.robot, names, request, out.not_kept));
+namespace {
+
+/// A name a typeset formula can carry: one letter, or theta, phi or psi, and at most two digits.
+bool isShortName(const std::string& name) {
+  const std::size_t digits = std::min(name.find_first_of("0123456789"), name.size());
+  const std::string letters = name.substr(0, digits);
+  const bool short_letters = letters.size() == 1 || letters == "theta" || letters == "phi" || letters == "psi";
+  return short_letters && name.size() - digits <= 2 &&
+         name.find_first_not_of("0123456789", digits) == std::string::npos;
+}
+
+/// The joints' names as SymPy symbols, each once; numbered (q1, d2, ...) when asked and one is a word.
+void nameJoints(Derivation& out, bool numbered) {
   std::vector<std::string>& joints = out.fk.names.joints;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     joints[j] = pythonSymbol(joints[j]);
@@ -84,6 +91,21 @@ Derivation derive(const Robot& robot, const DerivationRequest& request) {
     const auto before = joints.begin() + static_cast<long>(j);
     if (std::find(joints.begin(), before, joints[j]) != before) joints[j] += "_" + std::to_string(j + 1);
   }
+  if (!numbered || std::all_of(joints.begin(), joints.end(), isShortName)) return;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    joints[j] = (out.robot.joints()[j].isRevolute() ? "q" : "d") + std::to_string(j + 1);
+  out.joints_numbered = true;
+}
+
+}  // namespace
+
+Derivation derive(const Robot& robot, const DerivationRequest& request) {
+  // a derived table is D-H's, the kind asked for
+  const DescriptionKind kind = request.description.value_or(robot.primary());
+  Derivation out = describedRobot(robot, kind, request);
+  const std::vector<std::string> names = parameterNames(out.robot, kind);
+  out.fk = deriveForwardKinematics(out.robot, kind, keptParameters(out.robot, names, request, out.not_kept));
+  nameJoints(out, request.numbered_joints);
   out.jacobian = deriveGeometricJacobian(out.robot, out.fk);
   if (request.determinant) out.determinant = squareBlockDeterminant(out.jacobian);
   if (request.analytical) {

@@ -22,6 +22,9 @@ struct DerivationRequest {
   bool determinant = true;        ///< also the task block's determinant (the costliest part)
   bool analytical = false;        ///< also the analytical Jacobians (ZYZ and roll-pitch-yaw)
   bool ik = false;                ///< also the closed-form IK formulas
+  /// The joints named q1, q2, ... (d for a prismatic one) where any of the robot's own names is a
+  /// word (a URDF's shoulder_pan_joint), so that a typeset formula stays readable.
+  bool numbered_joints = false;
   /// The description to multiply out (default: the robot's own; a URDF's is its elementary
   /// transforms, the origins as numbers) and, for D-H, the convention (default: the table's own).
   std::optional<DescriptionKind> description;
@@ -52,6 +55,7 @@ struct Derivation {
   bool derived_table = false;              ///< the D-H table was derived from another description
   std::vector<std::string> table_choices;  ///< the free choices made deriving it
   std::vector<std::string> not_kept;       ///< parameters keep_all left as numbers, and why
+  bool joints_numbered = false;            ///< numbered_joints renamed them (robot.jointNames() has their own)
   SymbolicForwardKinematics fk;
   SymbolicJacobian jacobian;
   TaskDeterminant determinant;

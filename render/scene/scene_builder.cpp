@@ -56,6 +56,28 @@ void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, d
   into.push_back({sphere, T.matrix(), colour});
 }
 
+/// Joint j lit: its axis as a long line through its origin, a translucent ball there, and the
+/// frames j and j+1 that its transform A_{j+1} joins drawn thick and labelled.
+void addJointHighlight(Scene& scene, const Robot& robot, const FrameSet& frames, int j, double scale) {
+  const Eigen::Isometry3d& joint_frame = frames.joint[static_cast<std::size_t>(j)];
+  const Eigen::Vector3d axis =
+      joint_frame.linear().col(static_cast<int>(robot.links()[static_cast<std::size_t>(j)].axis));
+  const Eigen::Vector3d origin = joint_frame.translation();
+  LineSet line;
+  line.strip = false;
+  line.width_px = 4.0f;
+  line.on_top = true;
+  line.points = {(origin - 0.35 * scale * axis).cast<float>(), (origin + 0.35 * scale * axis).cast<float>()};
+  line.colours = {scene_colours::kHighlight, scene_colours::kHighlight};
+  scene.lines.push_back(std::move(line));
+  Colour ball = scene_colours::kHighlight;
+  ball.w() = 0.35f;
+  addSphere(scene.translucent, origin, 0.06 * scale, ball, unitSphere());
+  const double triad = 0.12 * scale;
+  addTriad(scene, frames.link[static_cast<std::size_t>(j)], triad, 4.0f, std::to_string(j), true);
+  addTriad(scene, frames.link[static_cast<std::size_t>(j) + 1], triad, 4.0f, std::to_string(j + 1), true);
+}
+
 /// Metric floor grid at z = 0: 0.1 m lines with every fifth darker (1 m lines for arms over 5 m).
 void addGrid(Scene& scene, double half_extent, const ScenePalette& palette) {
   const double spacing = half_extent > 10.0 ? 1.0 : 0.1;
@@ -327,6 +349,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
   if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
+  if (content.highlighted_joint) addJointHighlight(scene, robot, frames, *content.highlighted_joint, scale);
   if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
     addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
     addSphere(scene.translucent, content.target->translation(), 0.03 * scale, content.palette.target, unitSphere());

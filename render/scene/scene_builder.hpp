@@ -53,6 +53,9 @@ struct SceneContent {
   std::vector<std::string> caption;
   Eigen::AlignedBox3d reach;                ///< reachBox(); computed here when empty
   std::optional<Eigen::Isometry3d> target;  ///< an IK target, drawn as a ghost frame labelled "target"
+  /// A joint (0-based) drawn lit: its axis long, the frames its transform joins (i and i+1 of
+  /// linkFrames) labelled, whatever the view items say. For the Derivation pane's A_i, J_i and q_i.
+  std::optional<int> highlighted_joint;
   ScenePalette palette = ScenePalette::light();
 };
 
@@ -63,6 +66,8 @@ inline const Colour kEllipsoid{0.1f, 0.7f, 0.65f, 0.4f};
 inline const Colour kLink{0.55f, 0.6f, 0.68f, 1.0f};
 inline const Colour kJoint{0.95f, 0.6f, 0.2f, 1.0f};
 inline const Colour kOutsideLimits{0.9f, 0.1f, 0.1f, 1.0f};
+inline const Colour kHighlight{0.8f, 0.1f, 0.75f,
+                               1.0f};  ///< magenta: apart from the axes' red, green, blue and the joints' orange
 }  // namespace scene_colours
 
 /// The scene. Throws std::invalid_argument for a missing robot or a wrong-sized or non-finite q.

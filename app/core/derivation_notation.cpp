@@ -1,5 +1,5 @@
 // The pieces every format of a derivation shares: labels, the description, the analytical rates.
-#include "derivation_writer.hpp"
+#include "derivation_notation.hpp"
 
 namespace kinelab {
 

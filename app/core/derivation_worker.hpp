@@ -1,0 +1,48 @@
+// Derives sheets on a thread of its own, so that an edit of the table never waits on the
+// derivation, nor a frame: the frame takes the newest sheet, and a newer query replaces one not
+// yet started. A derivation that has started runs to its end (the longest, the Panda with every
+// parameter kept, takes seconds; the presets' defaults take milliseconds). In the browser there
+// is no thread: the page derives between frames (runPending), as it computes results.
+#pragma once
+
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "derivation_sheet.hpp"
+
+namespace kinelab {
+
+class DerivationWorker {
+ public:
+  DerivationWorker();
+  ~DerivationWorker();  ///< lets a derivation in progress finish, then joins the thread
+  DerivationWorker(const DerivationWorker&) = delete;
+  DerivationWorker& operator=(const DerivationWorker&) = delete;
+
+  /// Asks for `query`'s sheet unless it is the newest asked for already.
+  void request(DerivationQuery query);
+  /// The newest complete sheet (null before the first); never blocks on a derivation.
+  std::shared_ptr<const DerivationSheet> latest() const;
+  /// True while a query is waiting or being derived.
+  bool busy() const;
+  /// Blocks until every query asked so far has its sheet (headless stills, tests).
+  void wait();
+  /// Without a thread (the browser), derives the waiting query here; elsewhere does nothing.
+  void runPending();
+
+ private:
+  void loop();
+  void derivePending(std::unique_lock<std::mutex>& lock);
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::optional<DerivationQuery> pending_, newest_;  ///< waiting; the last one asked for
+  std::shared_ptr<const DerivationSheet> latest_;
+  bool running_ = false, stopping_ = false;
+  std::thread thread_;  ///< last: starts once the members it uses exist; none in the browser
+};
+
+}  // namespace kinelab
