@@ -56,6 +56,7 @@ target_link_libraries(kinelab_clik PUBLIC kinelab_paths PRIVATE kinelab_warnings
 # Symbolic kinematics: D-H products and their Jacobians multiplied out in the joint variables, parameters
 # as numbers or kept symbols.
 add_library(kinelab_symbolic STATIC
+  symbolic/cancel_scope.cpp
   symbolic/derivation.cpp
   symbolic/formula.cpp
   symbolic/ik_formulas.cpp

@@ -3,7 +3,9 @@
 // a bad choice said rather than thrown, and the worker that derives off the frame.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
+#include <thread>
 #include <regex>
 
 #include "derivation_worker.hpp"
@@ -19,14 +21,21 @@ DerivationQuery queryFor(const std::string& robot, std::vector<std::string> keep
   return {std::make_shared<const SceneDocument>(loadDocument(robot)), std::move(keep), std::nullopt, false};
 }
 
-/// The numbers of a LaTeX matrix, row by row.
+/// The numbers right of the = sign (a matrix's row by row).
 std::vector<double> numbersOf(const std::string& latex) {
-  const std::string matrix = latex.substr(latex.find("\\begin{bmatrix}"));
+  const std::string matrix = latex.substr(latex.find(" = "));
   std::vector<double> out;
   const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
   for (auto it = std::sregex_iterator(matrix.begin(), matrix.end(), number); it != std::sregex_iterator(); ++it)
     out.push_back(std::stod(it->str()));
   return out;
+}
+
+/// The rows of J the determinant is of (vx vy vz wz for the SCARA).
+Eigen::MatrixXd taskBlock(const Eigen::MatrixXd& J, const std::vector<int>& rows) {
+  Eigen::MatrixXd block(static_cast<Eigen::Index>(rows.size()), J.cols());
+  for (std::size_t i = 0; i < rows.size(); ++i) block.row(static_cast<Eigen::Index>(i)) = J.row(rows[i]);
+  return block;
 }
 
 std::size_t stepOf(const DerivationSheet& sheet, StepKind kind) {
@@ -84,6 +93,57 @@ TEST(DerivationSheet, SubstitutedMatricesAreTheNumericalPoseAndJacobian) {
   }
 }
 
+// Every step's matrix at q against the numerical kinematics: A_i as T_0^{i-1} inverse times
+// T_0^i, T_0^i as the link frames, J_i as the Jacobian's column, det J as the determinant of the
+// task block; for a standard table (Puma), a modified one (Panda) and a derived table (--as dh).
+TEST(DerivationSheet, EveryStepsMatrixAtQIsTheKinematicsOwn) {
+  std::mt19937_64 random(5);
+  for (const auto& [robot, as_dh] : {std::pair{std::string("puma560"), false},
+                                     {std::string("panda"), false},
+                                     {std::string(KINELAB_TEST_DATA) + "/ur5-like.urdf", true}}) {
+    SCOPED_TRACE(robot);
+    DerivationQuery query = queryFor(robot);
+    if (as_dh) query.description = DescriptionKind::DenavitHartenberg;
+    const DerivationSheet sheet = deriveSheet(query);
+    const Robot& r = sheet.derivation->robot;  // the derived table's robot for --as dh
+    const Eigen::VectorXd q = randomConfiguration(r, random);
+    const FrameSet frames = linkFrames(r, q);
+    const Eigen::MatrixXd J = geometricJacobian(r, q);
+    for (std::size_t k = 0; k < sheet.steps.size(); ++k) {
+      const DerivationStep& s = sheet.steps[k];
+      const std::optional<std::string> latex = substitutedLatex(sheet, k, q);
+      if (!latex) continue;
+      const std::vector<double> got = numbersOf(*latex);
+      Eigen::MatrixXd want;
+      const auto j = static_cast<std::size_t>(s.joint);
+      const Eigen::Isometry3d base_inverse = r.base().inverse();
+      if (s.kind == StepKind::JointTransform)
+        want = (frames.link[j].inverse() * frames.link[j + 1]).matrix();
+      else if (s.kind == StepKind::Cumulative)
+        want = (base_inverse * frames.link[j + 1]).matrix();
+      else if (s.kind == StepKind::JacobianColumn)
+        want = J.col(s.joint);
+      else if (s.kind == StepKind::Determinant)
+        want = Eigen::MatrixXd::Constant(1, 1, taskBlock(J, sheet.derivation->determinant.rows).determinant());
+      else
+        continue;  // T and J: the test above
+      SCOPED_TRACE(s.title + ": " + *latex);
+      ASSERT_EQ(got.size(), static_cast<std::size_t>(want.size()));
+      for (Eigen::Index i = 0; i < want.size(); ++i)
+        EXPECT_NEAR(got[static_cast<std::size_t>(i)], want(i / want.cols(), i % want.cols()), 5.1e-5);
+    }
+  }
+}
+
+TEST(DerivationSheet, AModifiedTablesAxisZkIsJointKs) {
+  const DerivationSheet sheet = deriveSheet(queryFor(std::string(KINELAB_TEST_DATA) + "/scara-modified-dh.yaml"));
+  ASSERT_EQ(sheet.derivation->fk.convention, DhConvention::Modified);
+  EXPECT_EQ(jointOfSymbol(sheet, "z", "1", ""), 0);
+  EXPECT_EQ(jointOfSymbol(sheet, "z", "0", ""), std::nullopt);
+  EXPECT_EQ(jointOfSymbol(sheet, "a", "0", ""), 0) << "a0 and alpha0 are row 1's";
+  EXPECT_EQ(jointOfSymbol(sheet, "α", "1", ""), 1);
+}
+
 TEST(DerivationSheet, EachIndexedSymbolNamesItsJoint) {
   DerivationQuery query = queryFor("puma560");
   query.abbreviate = true;
@@ -116,10 +176,18 @@ TEST(DerivationSheet, AURDFsJointsAreNumberedInTheFormulasWithALegend) {
 }
 
 TEST(DerivationSheet, ABadChoiceIsSaidNotThrown) {
+  // A name the table lacks (a row removed, the convention switched): said, and the sheet derived
+  // without the kept names, so the pane still offers the parameters there are.
   const DerivationSheet sheet = deriveSheet(queryFor("seed-scara", {"a9"}));
-  EXPECT_TRUE(sheet.steps.empty());
   EXPECT_NE(sheet.problem.find("a9"), std::string::npos) << sheet.problem;
-  EXPECT_FALSE(substitutedLatex(sheet, 0, Eigen::VectorXd::Zero(4)));
+  EXPECT_NE(sheet.problem.find("shown with no parameter kept"), std::string::npos) << sheet.problem;
+  EXPECT_FALSE(sheet.steps.empty());
+  ASSERT_EQ(sheet.parameters.size(), 16u);
+  for (const ParameterChoice& p : sheet.parameters) EXPECT_FALSE(p.kept) << p.name;
+  // Names kept in one description and then another picked: screws keep none.
+  DerivationQuery screws = queryFor("puma560", {"a2", "d4"});
+  screws.description = DescriptionKind::Screws;
+  EXPECT_NE(deriveSheet(screws).problem.find("shown with no parameter kept"), std::string::npos);
   const DerivationSheet kept = deriveSheet(queryFor("seed-scara", {"a1", "a2"}));
   EXPECT_EQ(kept.steps[stepOf(kept, StepKind::Determinant)].note, "singular where a1 = 0 or a2 = 0 or sin(q2) = 0");
   EXPECT_TRUE(kept.parameters[0].kept);
@@ -144,6 +212,32 @@ TEST(DerivationWorker, DerivesOffTheCallersThreadAndTheSameQueryOnce) {
   EXPECT_NE(worker.latest(), first);
   EXPECT_EQ(worker.latest()->query.keep, kept.keep);
   EXPECT_FALSE(worker.busy());
+  EXPECT_EQ(worker.counts().completed, 2);
+}
+
+// The Panda with every parameter kept takes seconds: a newer query stops it, and its sheet never
+// replaces the newer one's.
+TEST(DerivationWorker, ANewerQueryStopsALongDerivation) {
+  DerivationWorker worker;
+  DerivationQuery panda = queryFor("panda");
+  const DerivationSheet names = deriveSheet(panda);
+  for (const ParameterChoice& p : names.parameters) panda.keep.push_back(p.name);
+  worker.request(panda);
+  while (!worker.busy()) {
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // under way
+  worker.request(queryFor("seed-scara"));
+  worker.wait();
+  EXPECT_EQ(worker.counts().cancelled, 1);
+  EXPECT_EQ(worker.counts().completed, 1);
+  EXPECT_EQ(worker.latest()->query.document->robot.name(), "seed-scara");
+}
+
+TEST(DerivationSheet, ASetCancelFlagStopsTheDerivation) {
+  CancelFlag cancel{true};
+  EXPECT_THROW(deriveSheet(queryFor("puma560"), &cancel), Cancelled);
+  cancel = false;
+  EXPECT_FALSE(deriveSheet(queryFor("puma560"), &cancel).steps.empty());
 }
 
 }  // namespace

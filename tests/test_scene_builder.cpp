@@ -159,7 +159,7 @@ TEST(SceneBuilder, AHighlightedJointShowsItsAxisAndTheFramesItsTransformJoins) {
   options[ViewItem::Labels] = false;
   options[ViewItem::Axes] = false;  // the world axes' x, y, z labels
   const Scene plain = buildScene(content, options, Camera{});
-  content.highlighted_joint = 2;
+  content.highlight = JointHighlight{2, true};
   const Scene lit = buildScene(content, options, Camera{});
   const FrameSet frames = linkFrames(robot, content.q);
   const auto axis_line = std::find_if(lit.lines.begin(), lit.lines.end(), [](const LineSet& l) {
@@ -174,6 +174,12 @@ TEST(SceneBuilder, AHighlightedJointShowsItsAxisAndTheFramesItsTransformJoins) {
   for (const Label& l : lit.labels) texts.push_back(l.text);
   EXPECT_EQ(texts, (std::vector<std::string>{"2", "3"})) << "frames 2 and 3, which A3 joins";
   EXPECT_EQ(lit.lines.size(), plain.lines.size() + 3) << "the axis and two triads";
+  content.highlight = JointHighlight{2, false};  // another description's frames: the axis alone
+  const Scene axis_only = buildScene(content, options, Camera{});
+  EXPECT_EQ(axis_only.lines.size(), plain.lines.size() + 1);
+  EXPECT_TRUE(axis_only.labels.empty());
+  content.highlight = JointHighlight{6, true};
+  EXPECT_THROW(buildScene(content, options, Camera{}), std::invalid_argument);
 }
 
 TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {

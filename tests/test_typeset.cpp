@@ -80,6 +80,33 @@ TEST(MathReader, RefusesWhatItCannotDrawWithTheColumn) {
   EXPECT_EQ(message(std::string(kMaxMathBytes + 1, 'a')).substr(0, 22), "a formula of 200001 by");
 }
 
+TEST(MathReader, ACommandIsNotTakenForAShorterOne) {
+  // \rightarrow is not \right, \endgroup-like names not \end.
+  EXPECT_EQ(readMath("a \\rightarrow b").children[1].text, "→");
+  EXPECT_EQ(readMath("\\left( a \\rightarrow b \\right)").children[0].children[0].children[1].text, "→");
+}
+
+TEST(MathReader, DeepOrHugeInputIsRefusedBeforeItExhaustsTheStack) {
+  std::string roots;
+  for (int k = 0; k < 15000; ++k) roots += "\\sqrt";
+  EXPECT_THROW(readMath(roots + "x"), MathSyntaxError);
+  std::string dots;
+  for (int k = 0; k < 100; ++k) dots += "\\dot";
+  EXPECT_THROW(readMath(dots + "x"), MathSyntaxError);
+  std::string scripts = "x";
+  for (int k = 0; k < 100; ++k) scripts += "^{x";
+  EXPECT_THROW(readMath(scripts + std::string(100, '}')), MathSyntaxError);
+  std::string wide = "\\begin{matrix}";
+  for (std::size_t k = 0; k < kMaxMatrixCells; ++k) wide += "&";
+  EXPECT_THROW(readMath(wide + "\\end{matrix}"), MathSyntaxError);
+}
+
+TEST(MathLayout, NegativeSpacesAndBadMetricsNeverMakeANegativePicture) {
+  EXPECT_GE(laidOut("\\!\\!\\!\\!\\!").width, 0.0f);
+  EXPECT_THROW(layoutMath(readMath("x"), FontMetrics{}, 16.0f), std::invalid_argument);
+  EXPECT_THROW(layoutMath(readMath("x"), halfEmFont(), std::nanf("")), std::invalid_argument);
+}
+
 TEST(MathReader, RandomInputIsReadOrRefusedNeverCrashes) {
   const std::vector<std::string> tokens = {"a",
                                            "1",
@@ -188,6 +215,8 @@ TEST(MathLayout, AlignedColumnsMeetAtTheirEqualsSigns) {
   ASSERT_EQ(equals.size(), 2u);
   EXPECT_NEAR(equals[0]->top_left.x, equals[1]->top_left.x, 1e-4);
   EXPECT_NEAR(glyph(p, "aaa").top_left.x + 30.0f, glyph(p, "b").top_left.x + 10.0f, 1e-4);  // right aligned
+  // As wide as its widest line: no gap after the last column.
+  EXPECT_NEAR(p.width, 30.0f + 20.0f * 5 / 18 * 2 + 10.0f + 20.0f, 1e-3);
 }
 
 TEST(MathSvg, WritesTextByItsBaselineAndEscapesIt) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace kinelab::typeset {
 namespace {
@@ -290,6 +292,10 @@ class Layout {
     std::vector<float> width(columns, 0.0f);
     for (const auto& row : cells)
       for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].width);
+    // Each column's left edge: matrix columns 1 em apart, aligned's pairs 2 em apart.
+    std::vector<float> left(columns, 0.0f);
+    for (std::size_t c = 1; c < columns; ++c)
+      left[c] = left[c - 1] + width[c - 1] + (aligned ? (c % 2 == 0 ? 2.0f * px : 0.0f) : 1.0f * px);
     const float row_gap = (aligned ? 0.3f : 0.35f) * px;
     float height = 0;
     for (const auto& row : cells) {
@@ -303,18 +309,14 @@ class Layout {
     for (const auto& row : cells) {
       float ascent = font_.ascent * px, descent = font_.descent * px;
       for (const Fragment& c : row) ascent = std::max(ascent, c.ascent), descent = std::max(descent, c.descent);
-      float x = 0;
-      for (std::size_t c = 0; c < columns; ++c) {
-        if (c < row.size()) {
-          const float slack = width[c] - row[c].width;
-          const float dx = aligned ? (c % 2 == 0 ? slack : 0.0f) : slack / 2;
-          body.place(row[c], x + dx, y + ascent);
-        }
-        x += width[c] + (aligned ? (c % 2 == 0 ? 0.0f : 2.0f * px) : (c + 1 < columns ? 1.0f * px : 0.0f));
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        const float slack = width[c] - row[c].width;
+        const float dx = aligned ? (c % 2 == 0 ? slack : 0.0f) : slack / 2;
+        body.place(row[c], left[c] + dx, y + ascent);
       }
-      body.width = std::max(body.width, x);
       y += ascent + descent + row_gap;
     }
+    body.width = columns ? left.back() + width.back() : 0.0f;
     body.ascent = kAxis * px + height / 2;
     body.descent = height / 2 - kAxis * px;
     if (aligned || n.text.empty()) return body;
@@ -328,12 +330,15 @@ class Layout {
 }  // namespace
 
 MathPicture layoutMath(const Node& formula, const FontMetrics& font, float size_px) {
+  if (!font.advance) throw std::invalid_argument("layoutMath: the font metrics have no advance function");
+  if (!(size_px > 0.0f && size_px < 1000.0f))
+    throw std::invalid_argument("layoutMath: a size of " + std::to_string(size_px) + " px");
   Layout layout(font, size_px);
   const Fragment f = layout.of(formula, size_px);
   Fragment page;
   page.place(f, 0.0f, f.ascent);
   MathPicture picture = std::move(page.content);
-  picture.width = f.width;
+  picture.width = std::max(f.width, 0.0f);  // negative spaces (\!) can pull a row left of its start
   picture.height = f.ascent + f.descent;
   picture.baseline = f.ascent;
   return picture;

@@ -41,11 +41,16 @@ class Reader {
     while (!atEnd() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
   }
   bool startsWith(std::string_view word) const { return s_.substr(i_, word.size()) == word; }
+  /// At the command `name` (with its backslash), not at a longer one that begins so (\rightarrow).
+  bool atCommand(std::string_view name) const {
+    const std::size_t end = i_ + name.size();
+    return startsWith(name) && (end >= s_.size() || !std::isalpha(static_cast<unsigned char>(s_[end])));
+  }
   /// At a row's end: }, &, \\, \right, \end or the end of the input.
   bool atRowEnd() {
     skipSpaces();
-    return atEnd() || s_[i_] == '}' || s_[i_] == '&' || startsWith("\\\\") || startsWith("\\right") ||
-           startsWith("\\end");
+    return atEnd() || s_[i_] == '}' || s_[i_] == '&' || startsWith("\\\\") || atCommand("\\right") ||
+           atCommand("\\end");
   }
 
   Node readRow(int depth) {
@@ -110,6 +115,7 @@ class Reader {
   }
 
   Node readAtom(int depth) {
+    if (depth > kMaxMathDepth) fail("groups nested deeper than " + std::to_string(kMaxMathDepth));
     skipSpaces();
     if (atEnd()) fail("the formula ends where an atom was expected");
     const char c = s_[i_];
@@ -211,7 +217,7 @@ class Reader {
     n.kind = NodeKind::Fenced;
     n.text = readDelimiter();
     n.children.push_back(readRow(depth + 1));
-    if (!startsWith("\\right")) fail("\\left without \\right");
+    if (!atCommand("\\right")) fail("\\left without \\right");
     i_ += 6;
     n.text += readDelimiter();
     return n;
@@ -230,15 +236,17 @@ class Reader {
       failAt(begin, "unknown environment " + name + " (bmatrix, pmatrix, matrix and aligned are read)");
     }
     n.cells.emplace_back();
+    std::size_t cells = 0;
     while (true) {
       n.cells.back().push_back(readRow(depth + 1));
       if (atEnd()) fail("\\begin{" + name + "} without \\end{" + name + "}");
+      if (++cells > kMaxMatrixCells) fail("a matrix of more than " + std::to_string(kMaxMatrixCells) + " cells");
       if (s_[i_] == '&') {
         ++i_;
       } else if (startsWith("\\\\")) {
         i_ += 2;
         n.cells.emplace_back();
-      } else if (startsWith("\\end")) {
+      } else if (atCommand("\\end")) {
         const std::size_t end = i_;
         i_ += 4;
         if (readRawGroup() != name) failAt(end, "\\begin{" + name + "} closed by another \\end");

@@ -20,8 +20,11 @@ struct MathSyntaxError : std::invalid_argument {
 /// Formulas longer than this are refused: a reader of the panel cannot read them anyway, and the
 /// layout's size stays bounded.
 inline constexpr std::size_t kMaxMathBytes = 200000;
-/// Groups nested deeper than this are refused (the reader recurses once per level).
+/// Groups nested deeper than this are refused (the reader recurses once per level: a group, a
+/// script, a root or an accent).
 inline constexpr int kMaxMathDepth = 64;
+/// A matrix or aligned block of more cells is refused (a Jacobian of 64 joints has 384).
+inline constexpr std::size_t kMaxMatrixCells = 4096;
 
 /// The tree of `latex` (a Row). Throws MathSyntaxError.
 Node readMath(std::string_view latex);

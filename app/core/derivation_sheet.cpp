@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <chrono>
 
+#include "cancel_scope.hpp"
 #include "math_reader.hpp"
 
 namespace kinelab {
@@ -27,11 +28,20 @@ std::string jointLegend(const symbolic::Derivation& d) {
   return legend;
 }
 
-symbolic::Derivation derivation(const DerivationQuery& query) {
+symbolic::Derivation derivation(const DerivationQuery& query, std::string& problem) {
   symbolic::DerivationRequest request = symbolic::DerivationRequest{}.keeping(query.keep);
   request.analytical = request.ik = request.numbered_joints = true;
   request.description = query.description;
-  symbolic::Derivation d = symbolic::derive(query.document->robot, request);
+  // A kept name the robot no longer has (a row removed, the convention switched): said, and
+  // derived without the kept names, so that the pane still offers the ones it has.
+  symbolic::Derivation d = [&] {
+    try {
+      return symbolic::derive(query.document->robot, request);
+    } catch (const symbolic::KeepError& e) {
+      problem = std::string(e.what()) + "; shown with no parameter kept";
+      return symbolic::derive(query.document->robot, request.keeping({}));
+    }
+  }();
   d.fk.names.abbreviate = query.abbreviate;
   return d;
 }
@@ -120,12 +130,13 @@ std::optional<std::string> substitutedLatex(const DerivationSheet& sheet, std::s
   }
 }
 
-DerivationSheet deriveSheet(const DerivationQuery& query) {
+DerivationSheet deriveSheet(const DerivationQuery& query, const CancelFlag* cancel) {
+  const symbolic::CancelScope scope(cancel);
   const auto start = std::chrono::steady_clock::now();
   DerivationSheet sheet;
   sheet.query = query;
   try {
-    auto shared = std::make_shared<const symbolic::Derivation>(derivation(query));
+    auto shared = std::make_shared<const symbolic::Derivation>(derivation(query, sheet.problem));
     const symbolic::Derivation& d = *shared;
     sheet.joint_legend = jointLegend(d);
     sheet.derivation = shared;
@@ -142,7 +153,9 @@ DerivationSheet deriveSheet(const DerivationQuery& query) {
         step.note = std::string("not typeset: ") + e.what() + (step.note.empty() ? "" : "; " + step.note);
       }
     }
-    if (!d.not_kept.empty()) sheet.problem = "not kept: " + d.not_kept.front();
+    if (!d.not_kept.empty() && sheet.problem.empty()) sheet.problem = "not kept: " + d.not_kept.front();
+  } catch (const Cancelled&) {
+    throw;
   } catch (const std::exception& e) {  // KeepError, std::length_error, a D-H request without a table
     sheet.problem = e.what();
   }

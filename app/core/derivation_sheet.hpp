@@ -60,9 +60,10 @@ std::optional<std::string> substitutedLatex(const DerivationSheet& sheet, std::s
 std::optional<int> jointOfSymbol(const DerivationSheet& sheet, const std::string& symbol, const std::string& subscript,
                                  const std::string& superscript);
 
-/// The sheet for `query`: every part derived (frames, Jacobian with its determinant, analytical
-/// Jacobians, IK), the joints named q1, q2, ... (d for a prismatic one) where the robot's own
-/// names are words. Never throws for a bad choice: the sheet's problem says what and why.
-DerivationSheet deriveSheet(const DerivationQuery& query);
+/// The sheet for `query` (throws Cancelled soon after `cancel`, when given, is set): every part derived (frames,
+/// Jacobian with its determinant, analytical Jacobians, IK), the joints named q1, q2, ... where the robot's own names
+/// are words. Kept names the description lacks (after an edit of the robot) are said in the problem, and the sheet is
+/// derived without them. Never throws for a bad choice: the sheet's problem says what and why.
+DerivationSheet deriveSheet(const DerivationQuery& query, const CancelFlag* cancel = nullptr);
 
 }  // namespace kinelab

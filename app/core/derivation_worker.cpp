@@ -13,6 +13,7 @@ DerivationWorker::~DerivationWorker() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
+    cancel_ = true;
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
@@ -24,6 +25,7 @@ void DerivationWorker::request(DerivationQuery query) {
     if (newest_ && newest_->sameAs(query)) return;
     newest_ = query;
     pending_ = std::move(query);
+    if (running_) cancel_ = true;
   }
   wake_.notify_all();
 }
@@ -42,6 +44,11 @@ void DerivationWorker::wait() {
   if (!thread_.joinable()) return runPending();
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return !running_ && !pending_; });
+}
+
+DerivationWorker::Counts DerivationWorker::counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
 }
 
 void DerivationWorker::runPending() {
@@ -63,11 +70,26 @@ void DerivationWorker::derivePending(std::unique_lock<std::mutex>& lock) {
   DerivationQuery query = std::move(*pending_);
   pending_.reset();
   running_ = true;
+  cancel_ = false;
   lock.unlock();
-  auto sheet = std::make_shared<const DerivationSheet>(deriveSheet(query));  // never throws for bad input
-  query.document.reset();
+  std::shared_ptr<const DerivationSheet> sheet;
+  try {
+    sheet = std::make_shared<const DerivationSheet>(deriveSheet(query, &cancel_));  // bad input: its problem
+  } catch (const Cancelled&) {
+    // Superseded: the newer query is pending.
+  } catch (const std::exception& e) {  // memory ran out: said as the sheet's problem
+    auto failed = std::make_shared<DerivationSheet>();
+    failed->query = query;
+    failed->problem = std::string("derivation: ") + e.what();
+    sheet = std::move(failed);
+  }
   lock.lock();
-  latest_ = std::move(sheet);
+  if (sheet) {
+    latest_ = std::move(sheet);
+    ++counts_.completed;
+  } else {
+    ++counts_.cancelled;
+  }
   running_ = false;
   done_.notify_all();
 }

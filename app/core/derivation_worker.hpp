@@ -1,8 +1,8 @@
 // Derives sheets on a thread of its own, so that an edit of the table never waits on the
-// derivation, nor a frame: the frame takes the newest sheet, and a newer query replaces one not
-// yet started. A derivation that has started runs to its end (the longest, the Panda with every
-// parameter kept, takes seconds; the presets' defaults take milliseconds). In the browser there
-// is no thread: the page derives between frames (runPending), as it computes results.
+// derivation, nor a frame: the frame takes the newest sheet, a newer query replaces one not yet
+// started and cancels one under way (the Panda with every parameter kept takes seconds; the
+// presets' defaults take milliseconds). In the browser there is no thread: the page derives
+// between frames (runPending), as it computes results.
 #pragma once
 
 #include <condition_variable>
@@ -18,11 +18,12 @@ namespace kinelab {
 class DerivationWorker {
  public:
   DerivationWorker();
-  ~DerivationWorker();  ///< lets a derivation in progress finish, then joins the thread
+  ~DerivationWorker();  ///< cancels a derivation in progress and joins the thread
   DerivationWorker(const DerivationWorker&) = delete;
   DerivationWorker& operator=(const DerivationWorker&) = delete;
 
-  /// Asks for `query`'s sheet unless it is the newest asked for already.
+  /// Asks for `query`'s sheet unless it is the newest asked for already; a derivation under way
+  /// for an older query stops.
   void request(DerivationQuery query);
   /// The newest complete sheet (null before the first); never blocks on a derivation.
   std::shared_ptr<const DerivationSheet> latest() const;
@@ -32,6 +33,11 @@ class DerivationWorker {
   void wait();
   /// Without a thread (the browser), derives the waiting query here; elsewhere does nothing.
   void runPending();
+  /// Derivations completed, and stopped for a newer query.
+  struct Counts {
+    long completed = 0, cancelled = 0;
+  };
+  Counts counts() const;
 
  private:
   void loop();
@@ -42,6 +48,8 @@ class DerivationWorker {
   std::optional<DerivationQuery> pending_, newest_;  ///< waiting; the last one asked for
   std::shared_ptr<const DerivationSheet> latest_;
   bool running_ = false, stopping_ = false;
+  CancelFlag cancel_{false};  ///< the running derivation's
+  Counts counts_;
   std::thread thread_;  ///< last: starts once the members it uses exist; none in the browser
 };
 

@@ -125,8 +125,8 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.workspace_surface = r.workspace_surface;
   content.reach = r.reach;
   if (view.jogging) content.target = view.target;
-  if (view.highlighted_joint && *view.highlighted_joint < d.robot.dof())
-    content.highlighted_joint = view.highlighted_joint;
+  if (view.highlight && view.highlight->joint >= 0 && view.highlight->joint < d.robot.dof())
+    content.highlight = view.highlight;  // one of the last robot's: an edit may have removed it
   content.caption = caption(d, content.q, view.time, view.caption);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, drawnOptions(d.display.options, view.picture), view.camera);

@@ -28,9 +28,9 @@ struct ViewState {
   bool dark = false;        ///< the dark theme's surroundings (background, grid, caption)
   CaptionStyle caption = CaptionStyle::Full;  ///< stills say everything; the app starts compact (its settings)
   CaptionCorner caption_corner = CaptionCorner::TopLeft;
-  /// The joint (0-based) the Derivation pane's mouse is on: drawn lit, with its axis and the two
-  /// frames its transform joins.
-  std::optional<int> highlighted_joint;
+  /// The joint the Derivation pane's mouse is on, drawn lit (its axis, and the frames its
+  /// transform joins where they are the robot's own).
+  std::optional<JointHighlight> highlight;
 };
 
 /// The view a newly loaded document opens with: its display time and view items, its rest

@@ -285,7 +285,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
                     view.text_scale,
                     view.dark,
                     view.picture,
-                    view.highlighted_joint,
+                    view.highlight,
                     width,
                     height};
   // A draft when something other than the time changed in the scene already shown (an edit's
@@ -334,7 +334,7 @@ void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRe
     transportAndPlots(state);
     endFixedWindow();
   }
-  state.view.highlighted_joint.reset();  // the Derivation pane lights one while the mouse is on it
+  state.view.highlight.reset();  // the Derivation pane lights a joint while the mouse is on it
   if (panes.derivation.width > 0.0f) {
     fixedWindow("Derivation", panes.derivation, ImGuiWindowFlags_HorizontalScrollbar);
     derivationPanel(state);

@@ -47,7 +47,7 @@ class AppFrame {
     float text_scale = 0.0f;
     bool dark = false;
     ViewOptions picture;  ///< the view's own items (drawnOptions)
-    std::optional<int> highlighted_joint;
+    std::optional<JointHighlight> highlight;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };

@@ -135,6 +135,7 @@ struct DerivationPanelState {
   bool all_steps = false;                      ///< every step in order, not one at a time
   bool fit = true;                             ///< wide formulas smaller, to the pane's width
   std::size_t step = 0;                        ///< the step shown
+  std::string step_title;                      ///< its title: found again in a new sheet, whose steps may move
   /// The steps laid out, for one sheet at one size: laid out anew only when either changes.
   struct Laid {
     std::shared_ptr<const DerivationSheet> sheet;
@@ -142,6 +143,12 @@ struct DerivationPanelState {
     bool large = false;   ///< in the large font (presentation mode)
     float fit_width = 0;  ///< the width wide formulas were fitted to (0: not fitted)
     std::vector<typeset::MathPicture> pictures;
+    /// "substitute q": a step's matrix at the q it was laid out for, laid out again when q moves.
+    struct Substituted {
+      Eigen::VectorXd q;
+      std::optional<typeset::MathPicture> picture;  ///< none: the step has no matrix
+    };
+    std::map<std::size_t, Substituted> substituted;
   } laid;
 };
 

@@ -56,7 +56,7 @@ void layOut(AppState& state, const std::shared_ptr<const DerivationSheet>& sheet
   if (laid.sheet == sheet && laid.px == font->FontSize && laid.large == state.presentation &&
       laid.fit_width == fit_width)
     return;
-  laid = {sheet, font->FontSize, state.presentation, fit_width, {}};
+  laid = {sheet, font->FontSize, state.presentation, fit_width, {}, {}};
   const typeset::FontMetrics metrics = imguiMathMetrics(font);
   for (std::size_t k = 0; k < sheet->steps.size(); ++k) {
     if (sheet->steps[k].latex.size() > kMaxPaneFormulaBytes || sheet->formulas[k].empty()) {
@@ -69,6 +69,22 @@ void layOut(AppState& state, const std::shared_ptr<const DerivationSheet>& sheet
 
 /// The steps one "next" moves between: each but the definitions, which go with the step before.
 bool isStop(const DerivationSheet& sheet, std::size_t k) { return sheet.steps[k].kind != StepKind::Definitions; }
+
+/// The step of `sheet` titled `title` (an edit may add or drop the named sums before it), else
+/// the stop at or before `index`.
+std::size_t stepTitled(const DerivationSheet& sheet, const std::string& title, std::size_t index) {
+  for (std::size_t k = 0; k < sheet.steps.size(); ++k)
+    if (isStop(sheet, k) && sheet.steps[k].title == title) return k;
+  index = std::min(index, sheet.steps.size() - 1);
+  while (index > 0 && !isStop(sheet, index)) --index;
+  return index;
+}
+
+/// Joint `joint` lit in the 3-D view, with the frames its transform joins where the sheet's
+/// description is the robot's own (a derived table's frames are not the ones drawn).
+void light(AppState& state, const DerivationSheet& sheet, int joint) {
+  state.view.highlight = JointHighlight{joint, sheet.description == state.open.document->robot.primary()};
+}
 
 std::size_t stepOfJoint(const DerivationSheet& sheet, int joint) {
   for (std::size_t k = 0; k < sheet.steps.size(); ++k)
@@ -162,24 +178,25 @@ void stepChoice(AppState& state, const DerivationSheet& sheet) {
     const std::string label = "A" + std::to_string(j + 1);
     if (j > 0) sameLineIfFits(buttonWidth(label.c_str()));
     if (ImGui::SmallButton(label.c_str())) step = stepOfJoint(sheet, j);
-    if (ImGui::IsItemHovered()) state.view.highlighted_joint = j;
+    if (ImGui::IsItemHovered()) light(state, sheet, j);
   }
 }
 
 /// `picture` at the cursor, the symbol under the mouse marked; its joint lights up in the view,
-/// and a click on it shows that joint's A_i. Returns the width it took.
+/// and a click on it shows that joint's A_i. Nothing is painted out of sight.
 void formula(AppState& state, const DerivationSheet& sheet, const typeset::MathPicture& picture, int joint) {
   ImDrawList& draw = *ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(picture.width, picture.height));
+  if (!ImGui::IsItemVisible()) return;
   if (!ImGui::IsItemHovered())
     return paintMath(draw, picture, origin, formulaFont(state), ImGui::GetColorU32(ImGuiCol_Text));
-  if (joint >= 0) state.view.highlighted_joint = joint;
+  if (joint >= 0) light(state, sheet, joint);
   const int k = symbolAt(picture, origin, ImGui::GetIO().MousePos);
   if (k >= 0) {
     const typeset::IndexedSymbol& s = picture.symbols[static_cast<std::size_t>(k)];
     if (const std::optional<int> named = jointOfSymbol(sheet, s.symbol, s.subscript, s.superscript)) {
-      state.view.highlighted_joint = named;
+      light(state, sheet, *named);
       draw.AddRectFilled(ImVec2(origin.x + s.box.x0, origin.y + s.box.y0),
                          ImVec2(origin.x + s.box.x1, origin.y + s.box.y1), IM_COL32(204, 26, 191, 70), 3.0f);
       ImGui::SetTooltip("joint %d (%s): click for its transform A%d", *named + 1,
@@ -191,6 +208,20 @@ void formula(AppState& state, const DerivationSheet& sheet, const typeset::MathP
     }
   }
   paintMath(draw, picture, origin, formulaFont(state), ImGui::GetColorU32(ImGuiCol_Text));
+}
+
+/// Step k's matrix at the shown q, laid out again only when q moves.
+const std::optional<typeset::MathPicture>& substituted(AppState& state, const DerivationSheet& sheet, std::size_t k) {
+  DerivationPanelState::Laid& laid = state.panels.derivation.laid;
+  const Eigen::VectorXd q = shownConfiguration(*state.open.results, state.view);
+  DerivationPanelState::Laid::Substituted& s = laid.substituted[k];
+  if (s.q.size() == q.size() && s.q == q) return s.picture;
+  s = {q, std::nullopt};
+  if (const std::optional<std::string> latex = substitutedLatex(sheet, k, q)) {
+    ImFont* font = formulaFont(state);
+    s.picture = fitted(typeset::readMath(*latex), imguiMathMetrics(font), font->FontSize, laid.fit_width);
+  }
+  return s.picture;
 }
 
 /// Step k: its title, its formula, its note, and with "substitute q" its matrix at the shown q.
@@ -217,14 +248,8 @@ void showStep(AppState& state, const DerivationSheet& sheet, std::size_t k, bool
   }
   if (!state.panels.derivation.substitute) return;
   try {
-    const Eigen::VectorXd q = shownConfiguration(*state.open.results, state.view);
-    if (const std::optional<std::string> latex = substitutedLatex(sheet, k, q)) {
-      ImFont* font = formulaFont(state);
-      formula(state, sheet,
-              fitted(typeset::readMath(*latex), imguiMathMetrics(font), font->FontSize,
-                     state.panels.derivation.laid.fit_width),
-              step.joint);
-    }
+    if (const std::optional<typeset::MathPicture>& at_q = substituted(state, sheet, k))
+      formula(state, sheet, *at_q, step.joint);
   } catch (const std::exception& e) {  // the shown q belongs to a robot the sheet is not of yet
     hint(e.what());
   }
@@ -246,9 +271,8 @@ void steps(AppState& state, const DerivationSheet& sheet) {
   ImGui::EndChild();
 }
 
-void exportButtons(AppState& state, const DerivationSheet& sheet) {
+void exportButtons(AppState& state) {
   const std::string what = "derivation-" + std::to_string(state.panels.derivation.step + 1);
-  (void)sheet;
   sameLineIfFits(buttonWidth("PNG") + buttonWidth("SVG"));
   if (ImGui::SmallButton("PNG")) state.queue(ActionKind::FormulaPng, exportPath(state.panels.exports, what, ".png"));
   if (ImGui::IsItemHovered())
@@ -266,7 +290,8 @@ void derivationPanel(AppState& state) {
   DerivationPanelState& p = state.panels.derivation;
   state.open.derivations.request({state.open.document, p.keep, p.description, p.abbreviate});
   const std::shared_ptr<const DerivationSheet> sheet = state.open.derivations.latest();
-  if (!sheet) return hint("deriving...");
+  // Until the newly loaded robot's sheet is in, none: the last robot's is another arm's.
+  if (!sheet || !sheet->query.document || sheet->query.document->stamps.loaded != p.loaded) return hint("deriving...");
   descriptionChoice(state, *sheet);
   parameterChoice(state, *sheet);
   if (!sheet->joint_legend.empty()) hint(sheet->joint_legend.c_str());
@@ -274,9 +299,10 @@ void derivationPanel(AppState& state) {
   if (!sheet->problem.empty())
     ImGui::TextColored(severityColour(Severity::Warning, state.settings.light_theme), "%s", sheet->problem.c_str());
   if (sheet->steps.empty()) return;
-  p.step = std::min(p.step, sheet->steps.size() - 1);
+  if (p.laid.sheet != sheet) p.step = stepTitled(*sheet, p.step_title, p.step);
   stepChoice(state, *sheet);
-  exportButtons(state, *sheet);
+  p.step_title = sheet->steps[p.step].title;
+  exportButtons(state);
   ImGui::Separator();
   layOut(state, sheet, ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ScrollbarSize);
   steps(state, *sheet);

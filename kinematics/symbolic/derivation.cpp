@@ -92,8 +92,8 @@ void nameJoints(Derivation& out, bool numbered) {
     if (std::find(joints.begin(), before, joints[j]) != before) joints[j] += "_" + std::to_string(j + 1);
   }
   if (!numbered || std::all_of(joints.begin(), joints.end(), isShortName)) return;
-  for (std::size_t j = 0; j < joints.size(); ++j)
-    joints[j] = (out.robot.joints()[j].isRevolute() ? "q" : "d") + std::to_string(j + 1);
+  // q for every joint, slides too: d_j is a D-H table's offset parameter, which may be kept
+  for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = "q" + std::to_string(j + 1);
   out.joints_numbered = true;
 }
 

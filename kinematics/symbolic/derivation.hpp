@@ -22,8 +22,8 @@ struct DerivationRequest {
   bool determinant = true;        ///< also the task block's determinant (the costliest part)
   bool analytical = false;        ///< also the analytical Jacobians (ZYZ and roll-pitch-yaw)
   bool ik = false;                ///< also the closed-form IK formulas
-  /// The joints named q1, q2, ... (d for a prismatic one) where any of the robot's own names is a
-  /// word (a URDF's shoulder_pan_joint), so that a typeset formula stays readable.
+  /// The joints named q1, q2, ... where any of the robot's own names is a word (a URDF's
+  /// shoulder_pan_joint), so that a typeset formula stays readable.
   bool numbered_joints = false;
   /// The description to multiply out (default: the robot's own; a URDF's is its elementary
   /// transforms, the origins as numbers) and, for D-H, the convention (default: the table's own).

@@ -1,6 +1,8 @@
 // Polynomials in the sines and cosines of angle sums: sorted terms, products, angle sums.
 #include "trig_polynomial.hpp"
 
+#include "cancel_scope.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -132,8 +134,10 @@ Polynomial& Polynomial::operator-=(const Polynomial& other) {
 
 Polynomial operator*(const Polynomial& a, const Polynomial& b) {
   Polynomial out;
-  for (const auto& [ma, ca] : a.terms_)
+  for (const auto& [ma, ca] : a.terms_) {
+    pollCancel();  // a large product takes seconds (the Panda with every parameter kept)
     for (const auto& [mb, cb] : b.terms_) out.addReduced(times(ma, mb), ca * cb);
+  }
   return out;
 }
 
@@ -169,8 +173,7 @@ double Polynomial::evaluate(const std::vector<double>& q, const std::vector<doub
 
 Polynomial Polynomial::withAngleSums() const {
   Polynomial out = *this;
-  while (rewriteOneAngleSum(out.terms_)) {
-  }
+  while (rewriteOneAngleSum(out.terms_)) pollCancel();
   return out;
 }
 

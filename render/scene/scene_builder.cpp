@@ -58,7 +58,9 @@ void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, d
 
 /// Joint j lit: its axis as a long line through its origin, a translucent ball there, and the
 /// frames j and j+1 that its transform A_{j+1} joins drawn thick and labelled.
-void addJointHighlight(Scene& scene, const Robot& robot, const FrameSet& frames, int j, double scale) {
+void addJointHighlight(Scene& scene, const Robot& robot, const FrameSet& frames, const JointHighlight& lit,
+                       double scale) {
+  const int j = lit.joint;
   const Eigen::Isometry3d& joint_frame = frames.joint[static_cast<std::size_t>(j)];
   const Eigen::Vector3d axis =
       joint_frame.linear().col(static_cast<int>(robot.links()[static_cast<std::size_t>(j)].axis));
@@ -73,6 +75,7 @@ void addJointHighlight(Scene& scene, const Robot& robot, const FrameSet& frames,
   Colour ball = scene_colours::kHighlight;
   ball.w() = 0.35f;
   addSphere(scene.translucent, origin, 0.06 * scale, ball, unitSphere());
+  if (!lit.frames) return;
   const double triad = 0.12 * scale;
   addTriad(scene, frames.link[static_cast<std::size_t>(j)], triad, 4.0f, std::to_string(j), true);
   addTriad(scene, frames.link[static_cast<std::size_t>(j) + 1], triad, 4.0f, std::to_string(j + 1), true);
@@ -307,6 +310,9 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   if (!content.robot) throw std::invalid_argument("buildScene: no robot");
   const Robot& robot = *content.robot;
   robot.checkConfiguration(content.q);
+  if (content.highlight && (content.highlight->joint < 0 || content.highlight->joint >= robot.dof()))
+    throw std::invalid_argument("buildScene: highlighted joint " + std::to_string(content.highlight->joint) +
+                                " of a robot with " + std::to_string(robot.dof()) + " joints");
   Scene scene;
   scene.camera = camera;
   scene.caption = content.caption;
@@ -349,7 +355,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
     for (const SphereObstacle& o : *content.obstacles)
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
   if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
-  if (content.highlighted_joint) addJointHighlight(scene, robot, frames, *content.highlighted_joint, scale);
+  if (content.highlight) addJointHighlight(scene, robot, frames, *content.highlight, scale);
   if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
     addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
     addSphere(scene.translucent, content.target->translation(), 0.03 * scale, content.palette.target, unitSphere());

@@ -35,6 +35,15 @@ struct ScenePalette {
   static ScenePalette dark();
 };
 
+/// A joint (0-based) drawn lit: its axis long and, with `frames`, the frames its transform joins
+/// (i and i+1 of linkFrames) labelled, whatever the view items say. `frames` is off where the
+/// derivation's frames are not the robot's own (a URDF's derived D-H table).
+struct JointHighlight {
+  int joint = 0;
+  bool frames = true;
+  bool operator==(const JointHighlight&) const = default;
+};
+
 struct SceneContent {
   const Robot* robot = nullptr;
   Eigen::VectorXd q;
@@ -53,9 +62,8 @@ struct SceneContent {
   std::vector<std::string> caption;
   Eigen::AlignedBox3d reach;                ///< reachBox(); computed here when empty
   std::optional<Eigen::Isometry3d> target;  ///< an IK target, drawn as a ghost frame labelled "target"
-  /// A joint (0-based) drawn lit: its axis long, the frames its transform joins (i and i+1 of
-  /// linkFrames) labelled, whatever the view items say. For the Derivation pane's A_i, J_i and q_i.
-  std::optional<int> highlighted_joint;
+  /// A joint drawn lit, for the Derivation pane's A_i, J_i and q_i.
+  std::optional<JointHighlight> highlight;
   ScenePalette palette = ScenePalette::light();
 };
 
@@ -70,7 +78,8 @@ inline const Colour kHighlight{0.8f, 0.1f, 0.75f,
                                1.0f};  ///< magenta: apart from the axes' red, green, blue and the joints' orange
 }  // namespace scene_colours
 
-/// The scene. Throws std::invalid_argument for a missing robot or a wrong-sized or non-finite q.
+/// The scene. Throws std::invalid_argument for a missing robot, a wrong-sized or non-finite q, or
+/// a highlighted joint the robot does not have.
 Scene buildScene(const SceneContent& content, const ViewOptions& options, const Camera& camera);
 
 /// The velocity-manipulability ellipsoid of J_v at the tool, as a transform of the unit sphere.
