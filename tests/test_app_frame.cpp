@@ -81,7 +81,8 @@ TEST(AppFrameExports, TheDerivationPanesStepIsWrittenAsSvgAndPng) {
   state.queue(ActionKind::FormulaPng, (folder / "a1.png").string());
   frame.frame(state, 0.0);
   const Image png = readPng((folder / "a1.png").string());
-  const typeset::MathPicture& shown = state.panels.derivation.laid.pictures[0];
+  ASSERT_TRUE(state.panels.derivation.laid.pictures[0]) << "the step shown is laid out";
+  const typeset::MathPicture& shown = *state.panels.derivation.laid.pictures[0];
   EXPECT_EQ(png.width, static_cast<int>(std::ceil(shown.width + 24.0f)));
   EXPECT_EQ(png.height, static_cast<int>(std::ceil(shown.height + 24.0f)));
   std::size_t ink = 0;

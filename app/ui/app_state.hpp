@@ -142,7 +142,8 @@ struct DerivationPanelState {
     float px = 0;
     bool large = false;   ///< in the large font (presentation mode)
     float fit_width = 0;  ///< the width wide formulas were fitted to (0: not fitted)
-    std::vector<typeset::MathPicture> pictures;
+    /// Each step's picture, laid out the first time it is shown (a drag brings a sheet a frame).
+    std::vector<std::optional<typeset::MathPicture>> pictures;
     /// "substitute q": a step's matrix at the q it was laid out for, laid out again when q moves.
     struct Substituted {
       Eigen::VectorXd q;

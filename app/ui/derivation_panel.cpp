@@ -47,8 +47,9 @@ typeset::MathPicture fitted(const typeset::Node& formula, const typeset::FontMet
   return typeset::layoutMath(formula, metrics, px * std::max(fit_width / picture.width, kMinFitScale));
 }
 
-/// Lays out every step of `sheet` in the formula font, once per sheet, size and pane width: with
-/// "fit", a formula wider than `width` again at the size that fits (down to kMinFitScale).
+/// Starts laying `sheet` out in the formula font, afresh for a new sheet, size or pane width:
+/// with "fit", a formula wider than `width` again at the size that fits (down to kMinFitScale).
+/// The steps are laid out as they are shown (picture()).
 void layOut(AppState& state, const std::shared_ptr<const DerivationSheet>& sheet, float width) {
   DerivationPanelState::Laid& laid = state.panels.derivation.laid;
   ImFont* font = formulaFont(state);
@@ -57,14 +58,18 @@ void layOut(AppState& state, const std::shared_ptr<const DerivationSheet>& sheet
       laid.fit_width == fit_width)
     return;
   laid = {sheet, font->FontSize, state.presentation, fit_width, {}, {}};
-  const typeset::FontMetrics metrics = imguiMathMetrics(font);
-  for (std::size_t k = 0; k < sheet->steps.size(); ++k) {
-    if (sheet->steps[k].latex.size() > kMaxPaneFormulaBytes || sheet->formulas[k].empty()) {
-      laid.pictures.emplace_back();
-      continue;
-    }
-    laid.pictures.push_back(fitted(sheet->formulas[k], metrics, font->FontSize, fit_width));
-  }
+  laid.pictures.resize(sheet->steps.size());
+}
+
+/// Step k's picture, laid out now if it has not been (empty where it is not typeset).
+const typeset::MathPicture& picture(AppState& state, std::size_t k) {
+  DerivationPanelState::Laid& laid = state.panels.derivation.laid;
+  std::optional<typeset::MathPicture>& p = laid.pictures[k];
+  if (p) return *p;
+  const DerivationSheet& sheet = *laid.sheet;
+  if (sheet.steps[k].latex.size() > kMaxPaneFormulaBytes || sheet.formulas[k].empty()) return p.emplace();
+  ImFont* font = formulaFont(state);
+  return p.emplace(fitted(sheet.formulas[k], imguiMathMetrics(font), font->FontSize, laid.fit_width));
 }
 
 /// The steps one "next" moves between: each but the definitions, which go with the step before.
@@ -233,13 +238,13 @@ void showStep(AppState& state, const DerivationSheet& sheet, std::size_t k, bool
     else
       ImGui::TextDisabled("%s", step.title.c_str());
   }
-  const typeset::MathPicture& picture = state.panels.derivation.laid.pictures[k];
+  const typeset::MathPicture& laid_out = picture(state, k);
   if (step.latex.size() > kMaxPaneFormulaBytes)
     hint(("too long to typeset here (" + std::to_string(step.latex.size()) +
           " characters of LaTeX): kinelab derive writes it whole")
              .c_str());
   else if (!sheet.formulas[k].empty())
-    formula(state, sheet, picture, step.joint);
+    formula(state, sheet, laid_out, step.joint);
   if (current) markItem(state, "derivation formula");
   if (!step.note.empty()) {  // wrapped to the visible width, not to the widest formula's
     ImGui::PushTextWrapPos(ImGui::GetScrollX() + ImGui::GetWindowWidth() - ImGui::GetStyle().WindowPadding.x);
@@ -311,9 +316,9 @@ void derivationPanel(AppState& state) {
 void writeFormulaExport(AppState& state, ActionKind kind, const std::string& path) {
   const DerivationPanelState::Laid& laid = state.panels.derivation.laid;
   const std::size_t k = state.panels.derivation.step;
-  if (!laid.sheet || k >= laid.pictures.size() || laid.pictures[k].glyphs.empty())
+  if (!laid.sheet || k >= laid.pictures.size() || !laid.pictures[k] || laid.pictures[k]->glyphs.empty())
     return state.say("no typeset step to export: nothing written to " + path, Severity::Error);
-  const typeset::MathPicture& picture = laid.pictures[k];
+  const typeset::MathPicture& picture = *laid.pictures[k];
   const int width = static_cast<int>(std::ceil(picture.width + 2 * kExportMargin));
   const int height = static_cast<int>(std::ceil(picture.height + 2 * kExportMargin));
   try {

@@ -105,7 +105,7 @@ namespace {
 
 /// What a drag does each frame: a new value in the draft, its commit queued, applied in the frame.
 void editForBench(AppState& state, const std::string& edit, int frame) {
-  if (edit == "dh" && state.open.draft.robot.table) {
+  if ((edit == "dh" || edit == "derivation") && state.open.draft.robot.table) {
     state.open.draft.robot.table->rows[0].a = 0.5 + 0.001 * (frame % 50);
     state.queueChange(kRobotPart, "D-H table", frame > 1);
   } else if (edit == "gain" && state.open.draft.motion) {
@@ -117,7 +117,8 @@ void editForBench(AppState& state, const std::string& edit, int frame) {
 }  // namespace
 
 int benchUi(const RenderRequest& request, const std::string& edit, std::ostream& out) {
-  if (!edit.empty() && edit != "dh" && edit != "gain") throw UsageError("--edit: expected dh or gain");
+  if (!edit.empty() && edit != "dh" && edit != "gain" && edit != "derivation")
+    throw UsageError("--edit: expected dh, gain or derivation (dh with the Derivation pane shown)");
   HeadlessPlatform headless(request.width, request.height, 1);
   AppState state;
   state.open.urdf = request.urdf;
@@ -127,9 +128,11 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
   loadInto(frame, state, request.subject);
   if (!state.open.document) throw std::runtime_error(state.status);
   applyRequest(request, state);  // the request's view items and density
+  state.settings.shown.derivation = edit == "derivation";
   settle(state);
-  std::vector<double> times, computes;
+  std::vector<double> times, computes, derivations;
   int adopted = 0;
+  const DerivationSheet* sheet_shown = nullptr;
   for (int i = 0; i <= request.bench; ++i) {
     editForBench(state, edit, i);
     const auto start = std::chrono::steady_clock::now();
@@ -140,6 +143,10 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
     if (state.open.results->stamp != shown) {
       ++adopted;
       computes.push_back(state.open.worker.lastComputeMs());
+    }
+    if (const auto sheet = state.open.derivations.latest(); sheet && sheet.get() != sheet_shown) {
+      sheet_shown = sheet.get();
+      derivations.push_back(sheet->compute_ms);
     }
   }
   times.erase(times.begin());  // the first frame compiles shaders and uploads the font and meshes
@@ -154,6 +161,11 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
       quantile(times, 0.5), quantile(times, 0.95), *std::max_element(times.begin(), times.end()), adopted,
       computes.empty() ? 0.0 : quantile(computes, 0.5));
   out << line;
+  if (!derivations.empty()) {
+    std::snprintf(line, sizeof line, "derivations off the frame: %zu shown, median %.2f ms each\n", derivations.size(),
+                  quantile(derivations, 0.5));
+    out << line;
+  }
   return 0;
 }
 

@@ -162,7 +162,8 @@ double Polynomial::evaluate(const std::vector<double>& q, const std::vector<doub
         const double angle = sum(f.joints, q) + sum(f.parameters, parameters);
         value = f.kind == Factor::Kind::Cos ? std::cos(angle) : std::sin(angle);
       } else {
-        value = f.kind == Factor::Kind::Slide ? q.at(f.index) : parameters.at(f.index);
+        value = f.kind == Factor::Kind::Slide ? q.at(static_cast<std::size_t>(f.index))
+                                              : parameters.at(static_cast<std::size_t>(f.index));
       }
       for (int e = 0; e < exponent; ++e) term *= value;
     }
