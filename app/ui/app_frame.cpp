@@ -11,6 +11,7 @@
 
 #include "gl_api.hpp"
 #include "image.hpp"
+#include "forward_kinematics.hpp"
 #include "frame_scene.hpp"
 #include "path_authoring.hpp"
 #include "panels.hpp"
@@ -157,6 +158,25 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
   return state.panels.dragged.has_value();
 }
 
+/// With the Derivation pane shown, a click (no drag) on a joint of the arm shows that joint's
+/// transform A_i there: the joint whose origin shows nearest the click, within 12 px a UI scale.
+void pickJoint(AppState& state, float x, float y, float width, float height) {
+  // A release that moved less than 3 px since the press: a click, not the end of an orbit.
+  if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left) || ImGui::GetIO().MouseDragMaxDistanceSqr[0] > 9.0f) return;
+  const Robot& robot = state.open.results->document->robot;
+  const FrameSet frames = linkFrames(robot, shownConfiguration(*state.open.results, state.view));
+  const Eigen::Vector2f mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
+  float nearest = 12.0f * state.settings.ui_scale;
+  for (int j = 0; j < robot.dof(); ++j) {
+    const Eigen::Vector2f at =
+        viewportPixel(state.view.camera, frames.joint[static_cast<std::size_t>(j)].translation(), x, y, width, height);
+    if ((at - mouse).norm() < nearest) {
+      nearest = (at - mouse).norm();
+      state.panels.derivation.show_joint = j;
+    }
+  }
+}
+
 /// Orbit with the left button (leaving a fixed view for the orbit camera), pan with the right or
 /// middle one, zoom with the wheel about the point under the cursor (it stays under the cursor).
 void moveCamera(Camera& camera, float x, float y, float width, float height) {
@@ -246,6 +266,13 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
       const Eigen::Vector2f origin = viewportPixel(state.view.camera, Eigen::Vector3d::Zero(), x, y, width, height);
       state.hooks.places["view origin"] = {origin.x(), origin.y(), origin.x(), origin.y()};
     }
+    // Where each joint shows: a click there picks it for the Derivation pane.
+    const FrameSet frames =
+        linkFrames(state.open.results->document->robot, shownConfiguration(*state.open.results, state.view));
+    for (std::size_t j = 0; j + 1 < frames.link.size(); ++j) {
+      const Eigen::Vector2f at = viewportPixel(state.view.camera, frames.joint[j].translation(), x, y, width, height);
+      state.hooks.places["joint " + std::to_string(j + 1)] = {at.x(), at.y(), at.x(), at.y()};
+    }
   }
   const bool inside =
       io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
@@ -258,6 +285,7 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
     ImGui::SetWindowFocus(nullptr);
   if (mouse_here && !dragging) moveCamera(state.view.camera, x, y, width, height);
+  if (mouse_here && state.settings.shown.derivation) pickJoint(state, x, y, width, height);
   handleKeys(state);
 }
 

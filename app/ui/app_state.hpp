@@ -136,6 +136,7 @@ struct DerivationPanelState {
   bool fit = true;                             ///< wide formulas smaller, to the pane's width
   std::size_t step = 0;                        ///< the step shown
   std::string step_title;                      ///< its title: found again in a new sheet, whose steps may move
+  std::optional<int> show_joint;               ///< a joint clicked in the 3-D view: its A_i is shown next
   /// The steps laid out, for one sheet at one size: laid out anew only when either changes.
   struct Laid {
     std::shared_ptr<const DerivationSheet> sheet;

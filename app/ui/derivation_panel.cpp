@@ -305,6 +305,11 @@ void derivationPanel(AppState& state) {
     ImGui::TextColored(severityColour(Severity::Warning, state.settings.light_theme), "%s", sheet->problem.c_str());
   if (sheet->steps.empty()) return;
   if (p.laid.sheet != sheet) p.step = stepTitled(*sheet, p.step_title, p.step);
+  if (p.show_joint) {  // clicked in the 3-D view
+    p.step = stepOfJoint(*sheet, *p.show_joint);
+    p.all_steps = false;
+    p.show_joint.reset();
+  }
   stepChoice(state, *sheet);
   p.step_title = sheet->steps[p.step].title;
   exportButtons(state);

@@ -11,7 +11,7 @@ struct KeyHelp {
   const char* what;
 };
 
-inline constexpr std::array<KeyHelp, 19> kKeyHelp{{
+inline constexpr std::array<KeyHelp, 20> kKeyHelp{{
     {"F1 or ?", "show or hide this list of keys"},
     {"F2", "hide or show the left panel (robot, jog, pose)"},
     {"F3", "hide or show the right panel (CLIK, path, view)"},
@@ -28,6 +28,7 @@ inline constexpr std::array<KeyHelp, 19> kKeyHelp{{
     {"right or middle drag", "pan the camera"},
     {"wheel", "zoom the camera"},
     {"Shift+click", "add a waypoint (top, side and front view)"},
+    {"click a joint", "its transform A_i in the derivation (F5)"},
     {"click a number", "type a value (Enter keeps it, Esc leaves it)"},
     {"drag a slider", "change a joint or a setting continuously"},
     {"double-click a plot", "fit its axes to the data"},
