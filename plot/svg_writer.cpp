@@ -52,11 +52,11 @@ std::string toSvg(const Picture& p, float font_px, const std::string& font_famil
     for (const Point& point : l.points) svg << point.x << ',' << point.y << ' ';
     svg << "\"/>\n";
   }
-  // SVG places text by its baseline: the ascent (about 0.76 of DejaVu's line) below the top.
+  // SVG places text by its baseline, the ascent below the top, and sizes it by its em.
   for (const Text& t : p.texts)
-    svg << "<text x=\"" << t.top_left.x << "\" y=\"" << t.top_left.y + 0.76f * font_px << "\" font-family=\""
-        << xmlEscaped(font_family) << "\" font-size=\"" << font_px << "\" " << paint("fill", t.colour) << ">"
-        << xmlEscaped(t.text) << "</text>\n";
+    svg << "<text x=\"" << t.top_left.x << "\" y=\"" << t.top_left.y + kAscentPerPixelHeight * font_px
+        << "\" font-family=\"" << xmlEscaped(font_family) << "\" font-size=\"" << kEmPerPixelHeight * font_px << "\" "
+        << paint("fill", t.colour) << ">" << xmlEscaped(t.text) << "</text>\n";
   svg << "</svg>\n";
   return svg.str();
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "math_picture.hpp"
+#include "svg_writer.hpp"
 
 namespace kinelab::typeset {
 
@@ -12,9 +13,8 @@ struct SvgStyle {
   plot::Rgba background{255, 255, 255, 255};
   float margin_px = 8.0f;  ///< around the formula
   std::string font_family = "DejaVu Sans, sans-serif";
-  /// SVG's font-size is the em; a glyph run's size is the font's ascender-to-descender height,
-  /// which for DejaVu Sans is 2384/2048 em.
-  float em_per_size = 2048.0f / 2384.0f;
+  /// SVG's font-size is the em; a glyph run's size is the font's ascender-to-descender height.
+  float em_per_size = plot::kEmPerPixelHeight;
 };
 
 /// The SVG of `picture` on its background, `style.margin_px` on every side.

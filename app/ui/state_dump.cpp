@@ -35,6 +35,7 @@ void writeStateDump(const AppState& state, std::ostream& out) {
     plots[kPlotTabNames.name(tab)] = entry;
   }
   dump["plots"] = plots;
+  dump["derivation"] = {{"shown", state.settings.shown.derivation}, {"step", state.panels.derivation.step_title}};
   dump["status"] = state.status;
   dump["severity"] = kSeverityNames.name(state.status_severity);
   // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.

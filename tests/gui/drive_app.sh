@@ -6,7 +6,8 @@
 # its series from the legend, and the app's state dump on exit
 # (Ctrl+Q) must show each effect. Then, on a bare Puma 560, "new path at the tool" and a
 # Shift+click in the top view make a path of three waypoints that CLIK runs. Last, the UR5-like
-# URDF opens with its derived D-H table, which "use this table" makes the robot's. ImGui 1.86 can miss a press and release in one frame, so every
+# URDF opens with its derived D-H table, which "use this table" makes the robot's, and a click on a
+# joint of the Puma shows its transform in the Derivation pane. ImGui 1.86 can miss a press and release in one frame, so every
 # press is held for 0.15 s.
 set -euo pipefail
 # shellcheck source=window_test_start.sh
@@ -125,4 +126,15 @@ nap 1
 quit_app urdf.json
 d1=$(sed -E 's/.*"dh":\[\[([^,]*),([^,]*),([^,]*),.*/\3/' "$work/urdf.json")
 [ "$d1" = "0.089159" ] || fail "use this table: d1 is '$d1', not UR5's 0.089159"
+
+# 5. The Derivation pane: its checkbox in the Robot panel shows it; a click on joint 3 of the arm
+# in the 3-D view shows that joint's transform A3 there.
+open_app puma560 derivation.json
+press $(centre "derivation shown")
+nap 1
+press $(centre "joint 3")
+nap 1
+quit_app derivation.json
+step=$(sed -E 's/.*"derivation":\{"shown":true,"step":"([^"]*)"\}.*/\1/' "$work/derivation.json")
+[ "$step" = "A3: joint 3's transform" ] || fail "a click on joint 3 showed '$step', not A3: $(grep -o '"derivation":{[^}]*}' "$work/derivation.json")"
 echo "PASS"
