@@ -158,21 +158,29 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
   return state.panels.dragged.has_value();
 }
 
+/// Where each joint's origin shows in the view at (x, y), width x height window pixels, at the
+/// configuration the arm shows.
+std::vector<Eigen::Vector2f> jointPixels(const AppState& state, float x, float y, float width, float height) {
+  const FrameSet frames =
+      linkFrames(state.open.results->document->robot, shownConfiguration(*state.open.results, state.view));
+  std::vector<Eigen::Vector2f> pixels;
+  for (std::size_t j = 0; j + 1 < frames.link.size(); ++j)
+    pixels.push_back(viewportPixel(state.view.camera, frames.joint[j].translation(), x, y, width, height));
+  return pixels;
+}
+
 /// With the Derivation pane shown, a click (no drag) on a joint of the arm shows that joint's
 /// transform A_i there: the joint whose origin shows nearest the click, within 12 px a UI scale.
 void pickJoint(AppState& state, float x, float y, float width, float height) {
   // A release that moved less than 3 px since the press: a click, not the end of an orbit.
   if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left) || ImGui::GetIO().MouseDragMaxDistanceSqr[0] > 9.0f) return;
-  const Robot& robot = state.open.results->document->robot;
-  const FrameSet frames = linkFrames(robot, shownConfiguration(*state.open.results, state.view));
   const Eigen::Vector2f mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
   float nearest = 12.0f * state.settings.ui_scale;
-  for (int j = 0; j < robot.dof(); ++j) {
-    const Eigen::Vector2f at =
-        viewportPixel(state.view.camera, frames.joint[static_cast<std::size_t>(j)].translation(), x, y, width, height);
-    if ((at - mouse).norm() < nearest) {
-      nearest = (at - mouse).norm();
-      state.panels.derivation.show_joint = j;
+  const std::vector<Eigen::Vector2f> joints = jointPixels(state, x, y, width, height);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if ((joints[j] - mouse).norm() < nearest) {
+      nearest = (joints[j] - mouse).norm();
+      state.panels.derivation.show_joint = static_cast<int>(j);
     }
   }
 }
@@ -267,12 +275,10 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
       state.hooks.places["view origin"] = {origin.x(), origin.y(), origin.x(), origin.y()};
     }
     // Where each joint shows: a click there picks it for the Derivation pane.
-    const FrameSet frames =
-        linkFrames(state.open.results->document->robot, shownConfiguration(*state.open.results, state.view));
-    for (std::size_t j = 0; j + 1 < frames.link.size(); ++j) {
-      const Eigen::Vector2f at = viewportPixel(state.view.camera, frames.joint[j].translation(), x, y, width, height);
-      state.hooks.places["joint " + std::to_string(j + 1)] = {at.x(), at.y(), at.x(), at.y()};
-    }
+    const std::vector<Eigen::Vector2f> joints = jointPixels(state, x, y, width, height);
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      state.hooks.places["joint " + std::to_string(j + 1)] = {joints[j].x(), joints[j].y(), joints[j].x(),
+                                                              joints[j].y()};
   }
   const bool inside =
       io.MousePos.x >= x && io.MousePos.x < x + width && io.MousePos.y >= y && io.MousePos.y < y + height;
