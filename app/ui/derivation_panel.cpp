@@ -122,12 +122,12 @@ void descriptionChoice(AppState& state, const DerivationSheet& sheet) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("each matrix also at the q the arm shows, with four decimals");
   sameLineIfFits(checkboxWidth("all steps"));
   ImGui::Checkbox("all steps", &p.all_steps);
+  markItem(state, "derivation all steps");
   sameLineIfFits(checkboxWidth("fit"));
   ImGui::Checkbox("fit", &p.fit);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("a formula wider than the pane in smaller type (down to %.0f %%), then scrolled",
                       100.0f * kMinFitScale);
-  markItem(state, "derivation all steps");
 }
 
 /// The parameters as buttons: a click keeps one as a symbol, or makes it a number again.
