@@ -59,8 +59,10 @@ add_library(kinelab_symbolic STATIC
   symbolic/cancel_scope.cpp
   symbolic/derivation.cpp
   symbolic/formula.cpp
+  symbolic/formula_vector.cpp
   symbolic/ik_formulas.cpp
   symbolic/polynomial_text.cpp
+  symbolic/scara_ik_formulas.cpp
   symbolic/symbolic_analytical.cpp
   symbolic/symbolic_chain.cpp
   symbolic/symbolic_dh.cpp
@@ -69,6 +71,7 @@ add_library(kinelab_symbolic STATIC
   symbolic/symbolic_screws.cpp
   symbolic/symbolic_transform.cpp
   symbolic/trig_polynomial.cpp
+  symbolic/wrist_ik_formulas.cpp
 )
 target_include_directories(kinelab_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/symbolic)
 target_link_libraries(kinelab_symbolic PUBLIC kinelab_motion PRIVATE kinelab_warnings)

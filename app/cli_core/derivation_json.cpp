@@ -30,14 +30,19 @@ Json analyticalJson(const symbolic::Derivation& d, const Strings& J) {
   return out;
 }
 
-/// One object per branch, {"branch", "q"}, each q in the targets alone; null without a closed form.
+/// One object per branch, {"branch", "steps", "q"}; null without a closed form. "steps" lists
+/// [name, value] in evaluation order (the branch's signs, then every stage's definitions, the
+/// joints among them), so that evaluating them in turn from the targets gives q.
 Json ikJson(const symbolic::IkFormulas& ik) {
   if (ik.solver.empty()) return nullptr;
   Json out = Json::array();
   for (const symbolic::IkBranchFormulas& b : ik.branches) {
-    Json q = Json::array();
+    Json steps = Json::array(), q = Json::array();
+    for (const symbolic::IkDefinition& d : b.signs) steps.push_back({d.name, d.value.python});
+    for (const symbolic::IkStage& stage : ik.stages)
+      for (const symbolic::IkDefinition& d : stage.definitions) steps.push_back({d.name, d.value.python});
     for (const symbolic::Formula& f : b.q) q.push_back(f.python);
-    out.push_back({{"branch", b.name}, {"q", q}});
+    out.push_back({{"branch", b.name}, {"steps", steps}, {"q", q}});
   }
   return out;
 }
@@ -82,6 +87,8 @@ Json derivationJson(const DerivationParts& parts, const symbolic::Derivation& d)
     Json targets = Json::array();
     for (const symbolic::Formula& t : d.ik->targets) targets.push_back(t.python);
     out["ik_targets"] = targets;
+    out["ik_solver"] = d.ik->solver;
+    out["ik_q_in_targets"] = d.ik->q_in_targets;
     if (d.ik->solver.empty()) out["ik_none"] = d.ik->why_none;
   }
   return out;

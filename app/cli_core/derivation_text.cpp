@@ -96,7 +96,14 @@ void printTextAnalytical(std::ostream& out, const symbolic::SymbolicAnalyticalJa
                 analyticalRates(A, Notation::Python));
 }
 
-void printTextIk(std::ostream& out, const symbolic::IkFormulas& ik, const std::vector<std::string>& joints) {
+/// "sigma = -1", "sigma_e = -1, sigma_s = 1, sigma_w = 1".
+std::string signsText(const symbolic::IkBranchFormulas& b) {
+  std::string text;
+  for (const symbolic::IkDefinition& d : b.signs) text += (text.empty() ? "" : ", ") + d.name + " = " + d.value.python;
+  return text;
+}
+
+void printTextIk(std::ostream& out, const symbolic::IkFormulas& ik) {
   if (ik.solver.empty()) {
     out << "Inverse kinematics: " << ik.why_none << '\n';
     return;
@@ -104,11 +111,14 @@ void printTextIk(std::ostream& out, const symbolic::IkFormulas& ik, const std::v
   out << "Inverse kinematics, " << ik.solver << "; target";
   for (const symbolic::Formula& t : ik.targets) out << ' ' << t.python;
   out << '\n';
-  for (const auto& [name, f] : ik.named) out << "  " << name << " = " << f.python << '\n';
-  for (const symbolic::IkBranchFormulas& b : ik.branches) {
-    out << "  " << b.name << ": " << b.sine.first << " = " << b.sine.second.python << '\n';
-    for (std::size_t j = 0; j < b.steps.size(); ++j) out << "    " << joints[j] << " = " << b.steps[j].python << '\n';
+  for (const symbolic::IkStage& stage : ik.stages) {
+    out << "  " << stage.title << ":\n";
+    for (const symbolic::IkDefinition& d : stage.definitions)
+      out << "    " << d.name << " = " << d.value.python << '\n';
+    if (!stage.note.empty()) out << "    (" << stage.note << ")\n";
   }
+  out << "  branches:\n";
+  for (const symbolic::IkBranchFormulas& b : ik.branches) out << "    " << b.name << ": " << signsText(b) << '\n';
 }
 
 }  // namespace
@@ -132,7 +142,7 @@ void printDerivationText(std::ostream& out, const DerivationParts& parts, const 
   }
   if (parts.analytical)
     for (const auto* A : {&*d.zyz, &*d.rpy}) printTextAnalytical(out, *A);
-  if (parts.ik) printTextIk(out, *d.ik, d.fk.names.joints);
+  if (parts.ik) printTextIk(out, *d.ik);
 }
 
 }  // namespace kinelab

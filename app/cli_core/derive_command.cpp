@@ -20,8 +20,11 @@ constexpr const char* kDeriveHelp =
   the analytical Jacobians for ZYZ and roll-pitch-yaw, their rate rows adj(T) J_w / det T in the
   Euler angles as symbols, and where they are undefined (analytical), the closed-form IK as
   formulas in the target with the robot's numbers (ik: SCARA-shaped arms, eq. 1.26 with atan2 and
-  both elbows), or all of them, in the robot's own description: its D-H table's rows, its elementary transforms
-  (a URDF's: its origins, as numbers) or the exponentials of its screws.
+  both elbows; six-joint arms with a spherical wrist, the wrist centre and then Paden-Kahan
+  subproblems 3, 2, 2 and 1, in the target's position px py pz and rotation r11 ... r33; each
+  branch a choice of the signs sigma), or all of them, in the robot's own description: its D-H
+  table's rows, its elementary transforms (a URDF's: its origins, as numbers) or the exponentials
+  of its screws.
   --as    another description: dh (a robot without a table gets the one `kinelab convert` derives
           by common normals, its free choices named; --dh picks the convention), ets or screws.
   --keep  parameters kept as symbols, comma-separated, or all: D-H a1,a2 or alpha2,theta4
@@ -32,7 +35,9 @@ constexpr const char* kDeriveHelp =
   --format text (the default), latex (amsmath bmatrix fragments, one per blank-line-separated
           block, for KaTeX and Jupyter; --standalone makes a whole document) or json (every entry a
           string SymPy's sympify reads: variables, parameters, T, frames, jacobian, determinant,
-          analytical, ik and its targets).
+          analytical, ik and its targets; each IK branch has "steps", [name, value] pairs that,
+          evaluated in order from the targets, give its joints, and "q", each joint's value: in
+          the targets alone when ik_q_in_targets is true, else in the names of the steps).
   --abbreviate  c12 and s12 for cos(q1+q2) and sin(q1+q2) (text and latex).
   --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
   Example: kinelab derive seed-scara --what jacobian --keep a1,a2

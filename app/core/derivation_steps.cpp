@@ -112,15 +112,27 @@ class Steps {
 
   void ik() {
     const symbolic::IkFormulas& ik = *d_.ik;
-    const std::vector<std::string>& joints = d_.fk.names.joints;
-    for (const auto& [name, f] : ik.named)
-      add(StepKind::Ik, -1, "IK: " + name, symbolic::latexSymbol(name) + " = " + f.latex);
-    for (const symbolic::IkBranchFormulas& b : ik.branches) {
-      std::string lines = "\\begin{aligned} " + symbolic::latexSymbol(b.sine.first) + " &= " + b.sine.second.latex;
-      for (std::size_t j = 0; j < b.steps.size(); ++j)
-        lines += " \\\\\n" + symbolic::latexSymbol(joints[j]) + " &= " + b.steps[j].latex;
-      add(StepKind::Ik, -1, "IK: the " + b.name + " branch", lines + " \\end{aligned}");
+    if (ik.solver.empty()) {
+      add(StepKind::Ik, -1, "IK: no closed form", "\\text{no closed-form IK formulas}", ik.why_none);
+      return;
     }
+    for (const symbolic::IkStage& stage : ik.stages) {
+      std::string lines;
+      for (const symbolic::IkDefinition& d : stage.definitions)
+        lines += (lines.empty() ? "" : " \\\\\n") + d.latex + " &= " + d.value.latex;
+      add(StepKind::Ik, -1, "IK: " + stage.title, "\\begin{aligned} " + lines + " \\end{aligned}", stage.note);
+    }
+    std::string rows;
+    for (const symbolic::IkBranchFormulas& b : ik.branches) {
+      std::string signs;
+      for (const symbolic::IkDefinition& d : b.signs)
+        signs += (signs.empty() ? "" : ",\\ ") + d.latex + " = " + d.value.latex;
+      rows += (rows.empty() ? "" : " \\\\\n") + b.latex_name + " &: " + signs;
+    }
+    add(StepKind::Ik, -1, "IK: the branches", "\\begin{aligned} " + rows + " \\end{aligned}",
+        "each branch is a choice of the signs above, the roots the subproblems give, not the solver's "
+        "names; kinelab ik lists the same solutions, named by the arm's geometry and each moved by whole "
+        "turns into the joint limits where it can be");
   }
 
  private:

@@ -1,6 +1,8 @@
 // Deriving a robot: its D-H table (own or derived), the kept names, the product and the Jacobian.
 #include "derivation.hpp"
 
+#include "ik_formulas.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
@@ -54,12 +56,12 @@ Derivation describedRobot(const Robot& robot, DescriptionKind kind, const Deriva
 
 std::string pythonSymbol(const std::string& name) {
   // SymPy's own names that sympify would not read as a plain symbol, and Python's keywords
-  static constexpr const char* kTaken[] = {
-      "E", "I", "N", "O", "Q", "S", "pi", "oo", "beta", "gamma", "zeta", "lambda", "and", "as", "def", "del", "for",
-      "from", "if", "in", "is", "not", "or", "pass", "while", "with", "yield", "class", "else", "import", "return",
-      "try", "sin", "cos", "sqrt", "exp", "atan2",
-      // the derivation's own symbols: Euler angles, the IK's target and its named quantities
-      "phi", "theta", "psi", "roll", "pitch", "yaw", "px", "py", "pz", "c2", "s2"};
+  static constexpr const char* kTaken[] = {"E", "I", "N", "O", "Q", "S", "pi", "oo", "beta", "gamma", "zeta", "lambda",
+                                           "and", "as", "def", "del", "for", "from", "if", "in", "is", "not", "or",
+                                           "pass", "while", "with", "yield", "class", "else", "import", "return", "try",
+                                           "sin", "cos", "sqrt", "exp", "atan2",
+                                           // the derivation's own symbols: Euler angles (the IK's are isIkSymbol's)
+                                           "theta", "psi", "roll", "pitch", "yaw"};
   std::string out;
   for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
   if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "q_" + out;
@@ -67,7 +69,8 @@ std::string pythonSymbol(const std::string& name) {
   const bool sum_name = out.size() > 1 && out[0] == 'u' && std::all_of(out.begin() + 1, out.end(), [](char c) {
                           return std::isdigit(static_cast<unsigned char>(c));
                         });
-  if (sum_name || std::find(std::begin(kTaken), std::end(kTaken), out) != std::end(kTaken)) out += '_';
+  if (sum_name || isIkSymbol(out) || std::find(std::begin(kTaken), std::end(kTaken), out) != std::end(kTaken))
+    out += '_';
   return out;
 }
 

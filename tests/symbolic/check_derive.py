@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""`kinelab derive` against independent references, for every preset and the three test URDFs:
+"""`kinelab derive` against independent references, for every preset, the three test URDFs and a
+tilted Puma:
 
 - truth: its JSON's T, jacobian and analytical Jacobians, read by SymPy's sympify, equal
   `kinelab fk` and `kinelab jacobian` (themselves checked against Orocos KDL) at random
@@ -7,7 +8,8 @@
 - form: each preset's pose, parsed as written (parse_expr, evaluate=False), has no more count_ops
   than SymPy's trigsimp of the same product (tests/symbolic/reference/, see sympy_reference.py);
 - names: the text's pose, its repeated sums named, is the JSON's once they are substituted;
-- IK: each branch's closed-form formulas give one of `kinelab ik`'s solutions (SCARA-shaped arms);
+- IK: each branch's closed-form formulas, evaluated step by step, give a different one of `kinelab ik`'s
+  solutions, and every solution is a branch's (SCARA-shaped arms and spherical wrists);
 - LaTeX: every fragment of --format latex typesets in KaTeX (Debian's katex, through node).
 
 Usage: check_derive.py KINELAB DATA_DIR [NODE]   (without NODE the LaTeX check is not run)
@@ -26,6 +28,7 @@ from sympy.parsing.sympy_parser import parse_expr
 HERE = os.path.dirname(os.path.abspath(__file__))
 PRESETS = ["seed-scara", "planar-2r", "puma560", "stanford", "panda"]
 URDFS = ["ur5-like.urdf", "panda.urdf", "seed-scara.urdf"]
+FILES = ["tilted-puma.yaml"]  # no axis along a base axis: the general case of the IK formulas
 
 
 def run(kinelab, *args):
@@ -75,22 +78,78 @@ def wrapped_difference(a, b):
     return min(d, 2 * math.pi - d)
 
 
+def branch_function(branch):
+    """The branch's steps, each sympified and compiled: a function of the targets giving every
+    named value (the joints among them) and the branch's q."""
+    steps = []
+    for name, text in branch["steps"]:
+        expression = sympy.sympify(text)
+        symbols = sorted(expression.free_symbols, key=str)
+        steps.append((name, [str(s) for s in symbols], sympy.lambdify(symbols, expression, "math")))
+    q = []
+    for text in branch["q"]:
+        expression = sympy.sympify(text)
+        symbols = sorted(expression.free_symbols, key=str)
+        q.append(([str(s) for s in symbols], sympy.lambdify(symbols, expression, "math")))
+
+    def evaluate(targets):
+        values = dict(targets)
+        for name, symbols, function in steps:
+            values[name] = function(*[values[s] for s in symbols])
+        return [function(*[values[s] for s in symbols]) for symbols, function in q], values
+    return evaluate
+
+
+def scara_target(kinelab, robot, rng):
+    # within the seed SCARA's limits, so that kinelab ik solves it (the other elbow listed too)
+    q = [rng.uniform(-1, 1), rng.choice([-1.4, 0.7]) * rng.uniform(0.3, 1), rng.uniform(0.3, 0.9), rng.uniform(-1, 1)]
+    position = json.loads(run(kinelab, "fk", robot, *map(repr, q), "--json"))["position"]
+    phi = rng.uniform(-3, 3)
+    return dict(zip(["px", "py", "pz", "phi"], position + [phi])), position + [phi]
+
+
+def wrist_target(kinelab, robot, joints, rng):
+    # within the limits (so that kinelab ik lists its solutions) and away from the singularities
+    # (q5 near 0, the elbow stretched), where branches coincide
+    for _ in range(1000):
+        q = [rng.uniform(-1.2, 1.2) for _ in joints]
+        q[4] = rng.choice([-1, 1]) * rng.uniform(0.4, 1.2)
+        fk = json.loads(run(kinelab, "fk", robot, *map(repr, q), "--json"))
+        if not fk["outside_limits"]:
+            break
+    else:
+        sys.exit(f"{robot}: no configuration within the limits in 1000 tries")
+    targets = {"px": fk["position"][0], "py": fk["position"][1], "pz": fk["position"][2]}
+    for i in range(3):
+        for j in range(3):
+            targets[f"r{i + 1}{j + 1}"] = fk["pose"][i][j]
+    return targets, fk["position"] + [fk["rpy"][name] for name in ("roll", "pitch", "yaw")]
+
+
 def check_ik(kinelab, robot, derived, rng):
-    """Each branch's formulas, at a target the arm reaches, give one of `kinelab ik`'s solutions."""
+    """Each branch's formulas, evaluated step by step at a target the arm reaches, give one of
+    `kinelab ik`'s solutions, each branch a different one, and every solution is some branch's."""
     if derived.get("ik") is None:
         return
-    targets = [sympy.Symbol(t) for t in derived["ik_targets"]]
-    branches = [(b["branch"], sympy.lambdify(targets, [sympy.sympify(q) for q in b["q"]], "math")) for b in derived["ik"]]
-    for _ in range(4):  # a SCARA-shaped arm: R R P R
-        # within the seed SCARA's limits, so that kinelab ik solves it (the other elbow listed too)
-        q = [rng.uniform(-1, 1), rng.choice([-1.4, 0.7]) * rng.uniform(0.3, 1), rng.uniform(0.3, 0.9), rng.uniform(-1, 1)]
-        position = json.loads(run(kinelab, "fk", robot, *map(repr, q), "--json"))["position"]
-        phi = rng.uniform(-3, 3)
-        solved = json.loads(run(kinelab, "ik", robot, *map(repr, position + [phi]), "--json"))
-        for name, formula in branches:
-            value = formula(*position, phi)
-            if not any(all(wrapped_difference(a, b) < 1e-9 for a, b in zip(value, s["q"])) for s in solved["solutions"]):
-                sys.exit(f"{robot}: the formulas' {name} gives {value}, which kinelab ik does not list: {solved['solutions']}")
+    branches = [(b["branch"], branch_function(b)) for b in derived["ik"]]
+    joints = derived["variables"]
+    for _ in range(4):
+        if derived["ik_targets"][-1] == "phi":
+            targets, words = scara_target(kinelab, robot, rng)
+        else:
+            targets, words = wrist_target(kinelab, robot, joints, rng)
+        solved = json.loads(run(kinelab, "ik", robot, *map(repr, words), "--json"))["solutions"]
+        matched = set()
+        for name, evaluate in branches:
+            value, values = evaluate(targets)
+            if any(abs(v - values[joint]) > 1e-12 for v, joint in zip(value, joints)):
+                sys.exit(f"{robot}: the {name} branch's q {value} is not its steps' joints")
+            hits = [k for k, s in enumerate(solved) if all(wrapped_difference(a, b) < 1e-9 for a, b in zip(value, s["q"]))]
+            if not hits:
+                sys.exit(f"{robot}: the formulas' {name} gives {value}, which kinelab ik does not list: {solved}")
+            matched.add(hits[0])
+        if len(matched) != len(branches) or len(solved) != len(branches):
+            sys.exit(f"{robot}: {len(branches)} branches matched {len(matched)} of kinelab ik's {len(solved)} solutions")
 
 
 def check_named_sums(kinelab, robot, derived, rng):
@@ -147,7 +206,7 @@ def main():
     kinelab, data = sys.argv[1], sys.argv[2]
     node = sys.argv[3] if len(sys.argv) > 3 else None
     rng = random.Random(15)
-    for robot in PRESETS + [os.path.join(data, urdf) for urdf in URDFS]:
+    for robot in PRESETS + [os.path.join(data, file) for file in URDFS + FILES]:
         derived = json.loads(run(kinelab, "derive", robot, "--what", "all", "--format", "json"))
         check_truth(kinelab, robot, derived, rng)
         check_ik(kinelab, robot, derived, rng)
