@@ -2,10 +2,10 @@
 #include "formula_vector.hpp"
 
 #include <Eigen/Geometry>
-#include <charconv>
 #include <cmath>
 #include <optional>
 
+#include "decimal_text.hpp"
 #include "trig_polynomial.hpp"
 
 namespace kinelab::symbolic {
@@ -21,7 +21,7 @@ std::optional<double> numberIn(const Formula& f) {
   }
   double value = 0.0;
   const char* end = f.python.data() + f.python.size();
-  const auto [stop, error] = std::from_chars(f.python.data(), end, value);
+  const auto [stop, error] = parseDouble(f.python.data(), end, value);
   return error == std::errc{} && stop == end ? std::optional<double>(value) : std::nullopt;
 }
 
