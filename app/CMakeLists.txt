@@ -75,6 +75,7 @@ target_link_libraries(kinelab_ui PUBLIC kinelab_app_request kinelab_render PkgCo
 # argument, the render request) and the commands without GL or video (fk, ik, jacobian, clik,
 # workspace, ...), which the page's self-check runs too.
 add_library(kinelab_cli_core STATIC
+  cli_core/check_dh_command.cpp
   cli_core/clik_commands.cpp
   cli_core/command_line.cpp
   cli_core/core_commands.cpp

@@ -28,6 +28,7 @@ Usage:
   kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
   kinelab plot SCENE -o plot.png|plot.svg  the CLIK run's plots alone, for handouts
   kinelab convert ROBOT -o out.yaml|out.urdf  the robot as a D-H table (derived), ETS, screws or URDF
+  kinelab check-dh STUDENT --against ROBOT   a student's D-H table checked: correct, or what is wrong
   kinelab help COMMAND             help on one command (also: kinelab COMMAND --help)
   kinelab help ranges              the range of every number Kinelab takes (files, options, the app)
 

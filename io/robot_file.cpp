@@ -267,4 +267,12 @@ Robot readRobot(const Field& root) {
 
 Robot loadRobotFile(const std::string& path) { return parseRobotFile(readTextFile(path), path); }
 
+Robot loadRobotFile(const std::string& path, RobotFileParts& parts) {
+  const Field root = parseYaml(readTextFile(path), path);
+  Robot robot = readRobot(root);  // first: it names a file that is no robot file
+  parts.base = root.has("base");
+  parts.tool = root.has("tool");
+  return robot;
+}
+
 }  // namespace kinelab

@@ -13,6 +13,15 @@ namespace kinelab {
 /// or missing keys, non-numbers, NaN/infinity, reversed limits, improper rotations, zero joints.
 Robot loadRobotFile(const std::string& path);
 
+/// Whether a robot file gives a base and a tool (the D-H checker takes a part left out to be the
+/// robot's own frame 0 or flange).
+struct RobotFileParts {
+  bool base = false;
+  bool tool = false;
+};
+/// As loadRobotFile, and which parts the file gives.
+Robot loadRobotFile(const std::string& path, RobotFileParts& parts);
+
 /// The same for text already in memory; `file` names it in messages.
 Robot parseRobotFile(const std::string& text, const std::string& file);
 

@@ -76,6 +76,14 @@ add_library(kinelab_symbolic STATIC
 target_include_directories(kinelab_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/symbolic)
 target_link_libraries(kinelab_symbolic PUBLIC kinelab_motion PRIVATE kinelab_warnings)
 
-# All five, for the layers above.
+# Teaching: a student's D-H table checked against the robot.
+add_library(kinelab_teaching STATIC
+  teaching/dh_check.cpp
+  teaching/dh_frame_check.cpp
+)
+target_include_directories(kinelab_teaching PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/teaching)
+target_link_libraries(kinelab_teaching PUBLIC kinelab_motion PRIVATE kinelab_warnings)
+
+# All of them, for the layers above.
 add_library(kinelab_kinematics INTERFACE)
-target_link_libraries(kinelab_kinematics INTERFACE kinelab_clik kinelab_symbolic)
+target_link_libraries(kinelab_kinematics INTERFACE kinelab_clik kinelab_symbolic kinelab_teaching)

@@ -63,8 +63,9 @@ endfunction()
 add_executable(kinelab_tests
   test_atomic_file.cpp
   test_clik.cpp
-  test_descriptions.cpp
   test_description_conversion.cpp
+  test_descriptions.cpp
+  test_dh_check.cpp
   test_dh_conversion.cpp
   test_ets_text.cpp
   test_fast_trig.cpp
@@ -74,8 +75,8 @@ add_executable(kinelab_tests
   test_numerical_ik.cpp
   test_orientation.cpp
   test_path.cpp
-  test_path_reach.cpp
   test_path_plan.cpp
+  test_path_reach.cpp
   test_preset_scenes.cpp
   test_robot_file.cpp
   test_scara_ik.cpp

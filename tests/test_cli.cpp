@@ -358,7 +358,8 @@ TEST(Cli, WorkspaceWritesAPlyCloudAndItsSummary) {
 
 TEST(Cli, HelpForEveryCommand) {
   EXPECT_TRUE(contains(runKinelab("--help").out, "Usage:"));
-  for (const char* command : {"fk", "ik", "jacobian", "derive", "presets", "clik", "workspace", "scenes", "render"}) {
+  for (const char* command :
+       {"fk", "ik", "jacobian", "derive", "check-dh", "presets", "clik", "workspace", "scenes", "render"}) {
     const CliRun run = runKinelab(std::string(command) + " --help");
     EXPECT_EQ(run.status, 0);
     EXPECT_TRUE(contains(run.out, std::string("kinelab ") + command)) << run.out;
@@ -370,8 +371,8 @@ TEST(Cli, HelpForEveryCommand) {
 TEST(Cli, EachCommandsHelpNamesEveryOptionItTakes) {
   // The help texts sit beside the options each command allows; an unknown option's message lists
   // those options, and each must appear in the help (-o for --output), so the two stay in step.
-  for (const char* command : {"fk", "ik", "jacobian", "derive", "presets", "demo", "clik", "workspace", "scenes",
-                              "render", "plot", "gui", "convert"}) {
+  for (const char* command : {"fk", "ik", "jacobian", "derive", "check-dh", "presets", "demo", "clik", "workspace",
+                              "scenes", "render", "plot", "gui", "convert"}) {
     const CliRun refused = runKinelab(std::string(command) + " --no-such-option");
     EXPECT_EQ(refused.status, 2) << command;
     const std::size_t list = refused.out.find("(it takes ");
@@ -414,6 +415,49 @@ TEST(Cli, DeriveWritesTheSeedScarasJacobianAndRefusesBadOptionsByName) {
     EXPECT_EQ(refused.status, 2) << options;
     EXPECT_TRUE(contains(refused.out, message)) << options << ": " << refused.out;
   }
+}
+
+TEST(Cli, CheckDhSaysCorrectOrWhatIsWrongAndGradesAFolder) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "kinelab-check-dh-test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::string right = (folder / "right.yaml").string(), wrong = (folder / "wrong.yaml").string();
+  ASSERT_EQ(runKinelab("convert puma560 -o " + right).status, 0);
+  std::string text = readTextFile(right);  // row 3's alpha -90 made 0
+  const std::string row3 = "{a: 0.0203, alpha: -90, d: 0.15005, offset: 0}";
+  ASSERT_NE(text.find(row3), std::string::npos) << text;
+  text.replace(text.find(row3), row3.size(), "{a: 0.0203, alpha: 0, d: 0.15005, offset: 0}");
+  std::ofstream(wrong) << text;
+
+  const CliRun correct = runKinelab("check-dh " + right + " --against puma560");
+  EXPECT_EQ(correct.status, 0) << correct.out;
+  EXPECT_TRUE(contains(correct.out, "correct: your table is the robot's")) << correct.out;
+  const CliRun json = runKinelab("check-dh " + wrong + " --against puma560 --json");
+  EXPECT_EQ(json.status, 1) << json.out;
+  EXPECT_TRUE(contains(json.out,
+                       "\"correct\":false,\"equivalent_but_different\":false,\"first_wrong_row\":3,"
+                       "\"parameter\":\"alpha\""))
+      << json.out;
+  EXPECT_TRUE(contains(json.out, "makes z3 parallel to z2")) << json.out;
+
+  const std::string marks = (folder / "marks.csv").string();
+  const CliRun graded = runKinelab("check-dh " + folder.string() + " --against puma560 --csv " + marks);
+  EXPECT_EQ(graded.status, 1) << graded.out;  // one of the two is wrong
+  const std::string csv = readTextFile(marks);
+  EXPECT_TRUE(contains(csv, "file,correct,equivalent_but_different,first_wrong_row,parameter,message\n")) << csv;
+  EXPECT_TRUE(contains(csv, "right.yaml,true,false,,,")) << csv;
+  EXPECT_TRUE(contains(csv, "wrong.yaml,false,false,3,alpha,")) << csv;
+
+  for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
+           {right, "'check-dh' needs --against ROBOT"},
+           {std::string(KINELAB_TEST_DATA) + "/seed-scara-ets.yaml --against seed-scara", "has no D-H table"},
+           {right + " --against puma560 --csv " + marks, "--csv grades a FOLDER"},
+           {folder.string() + " --against puma560", "graded with --csv"}}) {
+    const CliRun refused = runKinelab("check-dh " + arguments);
+    EXPECT_EQ(refused.status, 2) << arguments << ": " << refused.out;
+    EXPECT_TRUE(contains(refused.out, message)) << arguments << ": " << refused.out;
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(Cli, RenderWritesAPngOfTheAskedSize) {

@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 
+#include "check_dh_command.hpp"
 #include "convert_command.hpp"
 #include "clik_commands.hpp"
 #include "core_commands.hpp"
@@ -50,8 +51,8 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
 }
 
 const char* commandHelp(const std::string& command) {
-  for (const auto help : {kinematicsCommandHelp, deriveCommandHelp, clikCommandHelp, renderCommandHelp, plotCommandHelp,
-                          guiCommandHelp, convertCommandHelp})
+  for (const auto help : {kinematicsCommandHelp, deriveCommandHelp, checkDhCommandHelp, clikCommandHelp,
+                          renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
     if (const char* text = help(command)) return text;
   return nullptr;
 }

@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "check_dh_command.hpp"
 #include "clik_commands.hpp"
 #include "derive_command.hpp"
 #include "kinematics_commands.hpp"
@@ -13,7 +14,7 @@ namespace kinelab {
 const std::vector<std::string>& coreValuedOptions() {
   static const std::vector<std::string> names =
       withUrdfOptions({"max-iter", "output", "method", "gain", "dt", "k0", "grid", "samples", "seed", "dh", "as",
-                       "dh-rule", "what", "keep", "format"});
+                       "dh-rule", "what", "keep", "format", "against", "csv"});
   return names;
 }
 
@@ -22,6 +23,7 @@ std::optional<int> runCoreCommand(const CommandLine& line, std::ostream& out, st
   if (c == "demo") return runDemo(line, out);
   if (c == "fk") return runFk(line, out);
   if (c == "derive") return runDerive(line, out);
+  if (c == "check-dh") return runCheckDh(line, out);
   if (c == "ik") return runIk(line, out, err);
   if (c == "jacobian") return runJacobian(line, out);
   if (c == "presets") return runPresets(line, out);
