@@ -79,7 +79,9 @@ target_link_libraries(kinelab_symbolic PUBLIC kinelab_motion PRIVATE kinelab_war
 # Teaching: a student's D-H table checked against the robot.
 add_library(kinelab_teaching STATIC
   teaching/dh_check.cpp
+  teaching/dh_construction.cpp
   teaching/dh_frame_check.cpp
+  teaching/value_text.cpp
 )
 target_include_directories(kinelab_teaching PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/teaching)
 target_link_libraries(kinelab_teaching PUBLIC kinelab_motion PRIVATE kinelab_warnings)

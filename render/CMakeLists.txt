@@ -15,6 +15,7 @@ add_library(kinelab_scene STATIC
   scene/arm_bodies.cpp
   scene/camera.cpp
   scene/colour_map.cpp
+  scene/construction_drawing.cpp
   scene/font_file.cpp
   scene/caption_layout.cpp
   scene/glyph_atlas.cpp
@@ -25,6 +26,7 @@ add_library(kinelab_scene STATIC
   scene/plain_mesh_reader.cpp
   scene/procedural_shapes.cpp
   scene/scene_builder.cpp
+  scene/scene_drawing.cpp
   scene/triangle_mesh.cpp
   scene/workspace_display.cpp
 )

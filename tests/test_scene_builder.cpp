@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "angles.hpp"
+#include "dh_construction.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "link_meshes.hpp"
@@ -180,6 +181,33 @@ TEST(SceneBuilder, AHighlightedJointShowsItsAxisAndTheFramesItsTransformJoins) {
   EXPECT_TRUE(axis_only.labels.empty());
   content.highlight = JointHighlight{6, true};
   EXPECT_THROW(buildScene(content, options, Camera{}), std::invalid_argument);
+}
+
+// A step of the D-H construction: both z axes named, each parameter labelled with its value at
+// the shown q, and the common normal drawn from its foot on z2 to O3, as long as a3.
+TEST(SceneBuilder, AConstructionStepLabelsItsAxesAndItsFourParameters) {
+  const Robot robot = loadRobot("puma560");
+  SceneContent content;
+  content.robot = &robot;
+  content.q = Eigen::VectorXd::Zero(6);
+  content.q[2] = degToRad(30.0);
+  ViewOptions options;
+  options[ViewItem::LinkFrames] = false;
+  options[ViewItem::Labels] = false;
+  options[ViewItem::Axes] = false;
+  const DhConstructionStep step = dhConstruction(robot, content.q)[2];
+  content.construction = step;
+  const Scene scene = buildScene(content, options, Camera{});
+  std::vector<std::string> texts;
+  for (const Label& l : scene.labels) texts.push_back(l.text);
+  for (const char* text : {"z2", "z3", "a3 = 0.0203 m", "d3 = 0.15005 m", "θ3 = 30°", "α3 = -90°", "2", "3"})
+    EXPECT_NE(std::find(texts.begin(), texts.end(), text), texts.end()) << text;
+  const auto normal = std::find_if(scene.lines.begin(), scene.lines.end(), [](const LineSet& l) {
+    return !l.colours.empty() && l.colours[0] == scene_colours::kHighlight && l.width_px == 5.0f;
+  });
+  ASSERT_NE(normal, scene.lines.end());
+  EXPECT_NEAR((normal->points[1] - normal->points[0]).norm(), 0.0203f, 1e-6f);
+  EXPECT_LT((normal->points[1] - step.after.translation().cast<float>()).norm(), 1e-6f);
 }
 
 TEST(SceneBuilder, TraceEndsAtTheLoggedPositionAtTheShownTime) {

@@ -7,6 +7,7 @@
 
 #include "angles.hpp"
 #include "caption_layout.hpp"
+#include "description_conversion.hpp"
 #include "forward_kinematics.hpp"
 #include "number_range.hpp"
 
@@ -103,6 +104,19 @@ Camera cameraFor(const SceneResults& results, const ViewState& view, const Camer
   return camera;
 }
 
+namespace {
+
+/// The construction's step at the shown q, on the robot's own table in that convention, else its
+/// table moved into it, else one derived by common normals (as `kinelab convert` derives it).
+void addConstruction(SceneContent& content, const Robot& robot, const ViewState::Construction& shown) {
+  if (shown.step < 1 || shown.step > robot.dof()) return;  // a step of the last robot's
+  const Robot table = withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown.convention).robot;
+  content.construction = dhConstruction(table, content.q)[static_cast<std::size_t>(shown.step - 1)];
+  content.construction_convention = shown.convention;
+}
+
+}  // namespace
+
 Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detail) {
   const SceneDocument& d = *r.document;
   SceneContent content;
@@ -127,6 +141,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   if (view.jogging) content.target = view.target;
   if (view.highlight && view.highlight->joint >= 0 && view.highlight->joint < d.robot.dof())
     content.highlight = view.highlight;  // one of the last robot's: an edit may have removed it
+  if (view.construction) addConstruction(content, d.robot, *view.construction);
   content.caption = caption(d, content.q, view.time, view.caption);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, drawnOptions(d.display.options, view.picture), view.camera);

@@ -31,6 +31,13 @@ struct ViewState {
   /// The joint the Derivation pane's mouse is on, drawn lit (its axis, and the frames its
   /// transform joins where they are the robot's own).
   std::optional<JointHighlight> highlight;
+  /// The D-H construction's step drawn over the arm (the Robot panel's), in a convention.
+  struct Construction {
+    int step = 1;  ///< the row, 1..n
+    DhConvention convention = DhConvention::Standard;
+    bool operator==(const Construction&) const = default;
+  };
+  std::optional<Construction> construction;
 };
 
 /// The view a newly loaded document opens with: its display time and view items, its rest

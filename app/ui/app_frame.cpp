@@ -320,6 +320,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
                     view.dark,
                     view.picture,
                     view.highlight,
+                    view.construction,
                     width,
                     height};
   // A draft when something other than the time changed in the scene already shown (an edit's

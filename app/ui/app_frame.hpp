@@ -48,6 +48,7 @@ class AppFrame {
     bool dark = false;
     ViewOptions picture;  ///< the view's own items (drawnOptions)
     std::optional<JointHighlight> highlight;
+    std::optional<ViewState::Construction> construction;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };

@@ -163,6 +163,12 @@ struct PanelState {
   std::function<void()> open_file_dialog;
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
+  /// The D-H construction playing through its steps: the next step's time (ImGui's clock, s).
+  struct ConstructionPlay {
+    bool playing = false;
+    double next_at = 0.0;
+  } construction_play;
+
   JogTarget jog_target;  ///< the Cartesian jog's (SCARA: position and tool angle; others: position and roll-pitch-yaw)
   int ik_branch = 0;
   bool ik_anyway = false;  ///< the chosen branch is shown although it breaks a limit (asked for)

@@ -8,6 +8,8 @@
 namespace kinelab {
 
 void robotPanel(AppState& state);
+/// The D-H construction, step by step in the 3-D view, under the Robot panel's table.
+void constructionSection(AppState& state);
 void jogPanel(AppState& state);
 void posePanel(AppState& state);
 void clikPanel(AppState& state);

@@ -124,6 +124,14 @@ bool conventionChoice(AppState& state) {
   return changed;
 }
 
+/// The row the D-H construction shows, where it shows this table's convention; 0 otherwise.
+int constructionRow(const AppState& state, DhConvention convention) {
+  const auto& shown = state.view.construction;
+  return shown && shown->convention == convention ? shown->step : 0;
+}
+
+const ImU32 kConstructionRowColour = IM_COL32(240, 190, 235, 255);  // the construction's magenta, pale
+
 bool dhTable(AppState& state) {
   DhTable& table = *state.open.draft.robot.table;
   bool changed = conventionChoice(state);
@@ -154,7 +162,10 @@ bool dhTable(AppState& state) {
     const bool at_fault =
         state.open.draft_fault.at(RobotError::Part::Joint, i) || state.open.draft_fault.at(RobotError::Part::DhRow, i);
     ImGui::TableNextRow();
-    if (at_fault) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
+    if (at_fault)
+      ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(255, 170, 170, 255));
+    else if (constructionRow(state, table.convention) == static_cast<int>(i) + 1)
+      ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, kConstructionRowColour);
     ImGui::PushID(static_cast<int>(i));
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(joint.name.c_str());
@@ -269,7 +280,8 @@ std::string variableText(int i, const Joint& joint, double offset) {
   return name + text;
 }
 
-void derivedRows(const Robot& robot) {
+/// The derived table's rows, `lit` (1..n, the construction's) lit; 0 for none.
+void derivedRows(const Robot& robot, int lit) {
   // Columns as wide as their numbers: the table is read, not edited.
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("derived", 4, flags)) return;
@@ -279,6 +291,7 @@ void derivedRows(const Robot& robot) {
     const DhRow& row = robot.dh()->rows[i];
     const Joint& joint = robot.joints()[i];
     ImGui::TableNextRow();
+    if (lit == i + 1) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, kConstructionRowColour);
     ImGui::TableNextColumn();
     ImGui::Text("%.6g", withoutNegativeZero(row.a, 9));
     ImGui::TableNextColumn();
@@ -330,7 +343,7 @@ void derivedTableView(AppState& state) {
       rule == DhSignRule::PositiveA ? "every a >= 0" : "theta offsets 0 where the zero pose allows",
       table.difference.position, table.difference.rotation, table.difference.samples);
   markItem(state, "derived table");
-  derivedRows(table.derived->robot);
+  derivedRows(table.derived->robot, constructionRow(state, table.derived->robot.dh()->convention));
   if (ImGui::TreeNode("choices", "free choices (%zu)", table.derived->choices.size())) {
     for (const std::string& choice : table.derived->choices) {  // wrapped at the panel's edge
       ImGui::Bullet();
@@ -392,9 +405,11 @@ void robotPanel(AppState& state) {
   markItem(state, "derivation shown");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the robot's derivation typeset beside the 3-D view, step by step (F5)");
-  derivedTableView(state);  // first: for a URDF the table is what a class looks for
+  derivedTableView(state);                       // first: for a URDF the table is what a class looks for
+  if (!draft.table) constructionSection(state);  // beside the derived table, which it builds
   if (draft.table) {
     if (dhTable(state)) state.queueChange(kRobotPart, "D-H table");
+    constructionSection(state);
   } else if (draft.ets) {
     if (etsTable(state)) state.queueChange(kRobotPart, "elementary transforms");
   } else {

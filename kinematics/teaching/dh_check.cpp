@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <functional>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 
 #include "angles.hpp"
@@ -51,15 +50,6 @@ DhCheckResult wrong(DhCheckResult out, int row, DhCheckParameter parameter, std:
   out.message = std::move(message);
   return out;
 }
-
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << (std::abs(value) < 1e-12 ? 0.0 : value);
-  return out.str();
-}
-
-std::string degrees(double radians) { return number(radToDeg(wrapToPi(radians))) + "°"; }
 
 }  // namespace dh_check
 
@@ -113,12 +103,12 @@ std::string rowDifferences(DhConvention convention, int k, const DhRow& mine, co
   auto add = [&](const std::string& name, const std::string& value, const std::string& robot_value) {
     text += (text.empty() ? "" : ", ") + name + " = " + value + " (the robot's " + robot_value + ")";
   };
-  if (std::abs(mine.a - theirs.a) > kPoseTolerance) add("a" + before, number(mine.a), number(theirs.a));
+  if (std::abs(mine.a - theirs.a) > kPoseTolerance) add("a" + before, valueText(mine.a), valueText(theirs.a));
   if (std::abs(wrapToPi(mine.alpha - theirs.alpha)) > kPoseTolerance)
-    add("alpha" + before, degrees(mine.alpha), degrees(theirs.alpha));
-  if (std::abs(mine.d - theirs.d) > kPoseTolerance) add("d" + own, number(mine.d), number(theirs.d));
+    add("alpha" + before, degreesText(mine.alpha), degreesText(theirs.alpha));
+  if (std::abs(mine.d - theirs.d) > kPoseTolerance) add("d" + own, valueText(mine.d), valueText(theirs.d));
   if (std::abs(wrapToPi(mine.theta - theirs.theta)) > kPoseTolerance)
-    add("theta" + own, degrees(mine.theta), degrees(theirs.theta));
+    add("theta" + own, degreesText(mine.theta), degreesText(theirs.theta));
   const bool flipped = (std::abs(theirs.a) > kPoseTolerance && std::abs(mine.a + theirs.a) < kPoseTolerance) ||
                        (std::abs(wrapToPi(theirs.alpha)) > kPoseTolerance &&
                         std::abs(wrapToPi(mine.alpha + theirs.alpha)) < kPoseTolerance);
@@ -166,12 +156,13 @@ std::string transformText(const Eigen::Isometry3d& T) {
     if (!turned) return "the identity";
     for (int axis = 0; axis < 3; ++axis)
       if (std::abs(std::abs(turn.axis()[axis]) - 1.0) < 1e-9)
-        return std::string("R") + "xyz"[axis] + "(" + degrees(turn.angle() * turn.axis()[axis]) + ")";
+        return std::string("R") + "xyz"[axis] + "(" + degreesText(turn.angle() * turn.axis()[axis]) + ")";
   }
-  std::string text = "translation [" + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + "] m";
+  std::string text = "translation [" + valueText(p.x()) + ", " + valueText(p.y()) + ", " + valueText(p.z()) + "] m";
   if (!turned) return text;
   const EulerAngles rpy = rpyFromRotation(T.linear());
-  return text + ", rpy [" + degrees(rpy.first) + ", " + degrees(rpy.second) + ", " + degrees(rpy.third) + "]";
+  return text + ", rpy [" + degreesText(rpy.first) + ", " + degreesText(rpy.second) + ", " + degreesText(rpy.third) +
+         "]";
 }
 
 /// Whether T is a half turn about z, perhaps with a slide along it: frame 0 or the flange with its

@@ -1,5 +1,5 @@
-// What the checker's two halves share: the sampled configurations, the pose comparison, the frames
-// of a D-H table, and the wording of numbers.
+// What the checker's two halves share: the sampled configurations, the pose comparison and the
+// frames of a D-H table.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dh_check.hpp"
+#include "value_text.hpp"
 
 namespace kinelab::dh_check {
 
@@ -28,8 +29,6 @@ std::vector<Eigen::Isometry3d> dhFrames(const Robot& robot, const Eigen::VectorX
 
 /// `out` marked wrong at `row` for `parameter`.
 DhCheckResult wrong(DhCheckResult out, int row, DhCheckParameter parameter, std::string message);
-std::string number(double value);     ///< 6 significant digits, -0 as 0
-std::string degrees(double radians);  ///< "90°", wrapped into (-180, 180]
 
 /// The frame-by-frame half: the first frame of `mine` that is no valid frame of `reference`, and
 /// the parameter of its row.

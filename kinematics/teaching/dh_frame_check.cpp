@@ -129,19 +129,20 @@ std::string explanation(const Robot& mine, int k, DhCheckParameter parameter, co
   const std::string zero_pose = ", which leaves a different zero pose";
   if (parameter == DhCheckParameter::Alpha) {
     const bool parallel = std::abs(std::sin(row.alpha)) < 1e-9;
-    return start + axes + " are at " + degrees(right.alpha) + " (alpha" + link + " = " + degrees(right.alpha) +
-           "), but your alpha" + link + " = " + degrees(row.alpha) + " makes z" + own +
-           (parallel ? " parallel to z" + previous : " " + degrees(row.alpha) + " from z" + previous);
+    return start + axes + " are at " + degreesText(right.alpha) + " (alpha" + link + " = " + degreesText(right.alpha) +
+           "), but your alpha" + link + " = " + degreesText(row.alpha) + " makes z" + own +
+           (parallel ? " parallel to z" + previous : " " + degreesText(row.alpha) + " from z" + previous);
   }
   if (parameter == DhCheckParameter::A)
-    return start + "the common normal of " + axes + " is " + number(right.a) + " m long along x" + link + " (a" + link +
-           " = " + number(right.a) + "), but your a" + link + " = " + number(row.a);
+    return start + "the common normal of " + axes + " is " + valueText(right.a) + " m long along x" + link + " (a" +
+           link + " = " + valueText(right.a) + "), but your a" + link + " = " + valueText(row.a);
   const bool length = parameter == DhCheckParameter::D || (parameter == DhCheckParameter::Offset && !revolute);
   if (length)
-    return start + "along " + along + " the common normals are " + number(right.d) + " m apart (d" + own + " = " +
-           number(right.d) + "), but your d" + own + " = " + number(row.d) + (revolute ? "" : zero_pose);
-  return start + "at q = 0, x turns " + degrees(right.theta) + " about " + along + " (theta" + own + " = " +
-         degrees(right.theta) + "), but your theta" + own + " = " + degrees(row.theta) + (revolute ? zero_pose : "");
+    return start + "along " + along + " the common normals are " + valueText(right.d) + " m apart (d" + own + " = " +
+           valueText(right.d) + "), but your d" + own + " = " + valueText(row.d) + (revolute ? "" : zero_pose);
+  return start + "at q = 0, x turns " + degreesText(right.theta) + " about " + along + " (theta" + own + " = " +
+         degreesText(right.theta) + "), but your theta" + own + " = " + degreesText(row.theta) +
+         (revolute ? zero_pose : "");
 }
 
 /// A's and alpha's names stay; the joint's own variable column is its offset.

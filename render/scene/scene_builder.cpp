@@ -9,44 +9,12 @@
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "procedural_shapes.hpp"
+#include "construction_drawing.hpp"
+#include "scene_drawing.hpp"
 #include "workspace.hpp"
 
 namespace kinelab {
 namespace {
-
-const Colour kAxisColours[3] = {Colour(0.85f, 0.1f, 0.1f, 1), Colour(0.1f, 0.65f, 0.1f, 1),
-                                Colour(0.1f, 0.2f, 0.9f, 1)};
-
-/// A label, or its text added to one of the same colour at the same point: frames that coincide
-/// (a SCARA's 3, 4 and tool) read "3, 4, tool", and a closed circle's ends "P0, P1".
-void addLabel(Scene& scene, const Eigen::Vector3f& position, const std::string& text, const Colour& colour) {
-  for (Label& existing : scene.labels) {
-    if ((existing.position - position).norm() < 1e-6f && existing.colour == colour) {
-      existing.text += ", " + text;
-      return;
-    }
-  }
-  scene.labels.push_back({position, text, colour});
-}
-
-/// A frame's triad; `fade` in [0, 1] mixes its colours toward the background (a ghost frame).
-void addTriad(Scene& scene, const Eigen::Isometry3d& frame, double length, float width, const std::string& label,
-              bool with_label, float fade = 0.0f, const Colour& background = Colour(1, 1, 1, 1)) {
-  LineSet triad;
-  triad.strip = false;
-  triad.width_px = width;
-  triad.on_top = true;
-  const Eigen::Vector3f origin = frame.translation().cast<float>();
-  for (int k = 0; k < 3; ++k) {
-    triad.points.push_back(origin);
-    triad.points.push_back((frame.translation() + length * frame.linear().col(k)).cast<float>());
-    const Colour colour = (1.0f - fade) * kAxisColours[k] + fade * background;
-    triad.colours.push_back(colour);
-    triad.colours.push_back(colour);
-  }
-  scene.lines.push_back(std::move(triad));
-  if (with_label) addLabel(scene, origin, label, Colour(0.1f, 0.1f, 0.1f, 1));
-}
 
 void addSphere(std::vector<MeshInstance>& into, const Eigen::Vector3d& centre, double radius, const Colour& colour,
                const std::shared_ptr<const TriangleMesh>& sphere = markerSphere()) {
@@ -356,6 +324,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
       addSphere(scene.translucent, o.centre, o.radius, scene_colours::kObstacle, unitSphere());
   if (options[ViewItem::Ellipsoid]) addEllipsoid(scene, robot, content.q);
   if (content.highlight) addJointHighlight(scene, robot, frames, *content.highlight, scale);
+  if (content.construction) addConstructionStep(scene, *content.construction, content.construction_convention, scale);
   if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
     addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
     addSphere(scene.translucent, content.target->translation(), 0.03 * scale, content.palette.target, unitSphere());

@@ -15,6 +15,7 @@
 #include "link_meshes.hpp"
 #include "path.hpp"
 #include "path_feasibility.hpp"
+#include "dh_construction.hpp"
 #include "robot.hpp"
 #include "scene.hpp"
 #include "workspace_display.hpp"
@@ -64,6 +65,9 @@ struct SceneContent {
   std::optional<Eigen::Isometry3d> target;  ///< an IK target, drawn as a ghost frame labelled "target"
   /// A joint drawn lit, for the Derivation pane's A_i, J_i and q_i.
   std::optional<JointHighlight> highlight;
+  /// A step of the D-H construction drawn over the arm, and its table's convention.
+  std::optional<DhConstructionStep> construction;
+  DhConvention construction_convention = DhConvention::Standard;
   ScenePalette palette = ScenePalette::light();
 };
 
