@@ -9,6 +9,7 @@
 #include <random>
 #include <thread>
 
+#include "dh_check.hpp"
 #include "dh_conversion.hpp"
 #include "fk_comparison.hpp"
 #include "frame_scene.hpp"
@@ -627,6 +628,37 @@ TEST(AppState, AWaypointFromTheJoggedPoseACircleAndASaveThatReadsBack) {
   EXPECT_EQ(back.motion->plan.segments[0].kind, SegmentKind::Circle);
   EXPECT_TRUE(matricesNear(back.motion->initial_q, motion(state).initial_q, 1e-12));
   EXPECT_EQ(back.motion->clik.task, motion(state).clik.task);
+}
+
+// The D-H construction and a checked student's ghost frames reach the picture: the step's labels,
+// and the student's frames from the first that differs, primed.
+TEST(AppState, TheConstructionAndAStudentsGhostFramesAreDrawn) {
+  AppState state;
+  loadSettled(state, "puma560");
+  const Robot& robot = state.open.document->robot;
+  auto labels = [&] {
+    std::vector<std::string> texts;
+    for (const Label& l : frameScene(*state.open.results, state.view).labels) texts.push_back(l.text);
+    return texts;
+  };
+  auto has = [](const std::vector<std::string>& texts, const std::string& text) {  // labels merge: "4', 5', 6'"
+    return std::any_of(texts.begin(), texts.end(),
+                       [&](const std::string& t) { return t.find(text) != std::string::npos; });
+  };
+  state.view.construction = ViewState::Construction{2, DhConvention::Standard};
+  EXPECT_TRUE(has(labels(), "a2 = 0.4318 m"));
+  state.view.construction = ViewState::Construction{9, DhConvention::Standard};  // a step of another robot's
+  EXPECT_FALSE(has(labels(), "a2 = 0.4318 m"));
+  state.view.construction.reset();
+  DhTable table = *robot.dh();
+  table.rows[2].alpha = 0.0;
+  const DhCheckResult r = checkDhTable(
+      {Robot::fromDh({"student", "", robot.base(), robot.tool(), {}}, robot.joints(), table), false, false}, robot);
+  ASSERT_EQ(r.first_wrong_row, 3);
+  state.view.ghost = ViewState::Ghost{r.checked, *r.first_wrong_row};
+  const std::vector<std::string> ghosts = labels();
+  EXPECT_TRUE(has(ghosts, "3'") && has(ghosts, "6'"));
+  EXPECT_FALSE(has(ghosts, "2'")) << "frames before the first that differs are the robot's";
 }
 
 TEST(AppState, PictureItemsAreTheViewsComputedItemsTheDocuments) {

@@ -115,6 +115,15 @@ void addConstruction(SceneContent& content, const Robot& robot, const ViewState:
   content.construction_convention = shown.convention;
 }
 
+/// The student's frames from the first that differs, at the shown q, labelled 0', 1', ...
+void addGhost(SceneContent& content, const Robot& robot, const ViewState::Ghost& ghost) {
+  if (!ghost.table || ghost.table->dof() != robot.dof()) return;  // a check of the last robot's
+  const std::vector<DhConstructionStep> steps = dhConstruction(*ghost.table, content.q);
+  if (ghost.from == 0) content.ghost_frames.push_back({steps.front().before, "0'"});
+  for (const DhConstructionStep& s : steps)
+    if (s.row >= ghost.from) content.ghost_frames.push_back({s.after, std::to_string(s.row) + "'"});
+}
+
 }  // namespace
 
 Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detail) {
@@ -142,6 +151,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   if (view.highlight && view.highlight->joint >= 0 && view.highlight->joint < d.robot.dof())
     content.highlight = view.highlight;  // one of the last robot's: an edit may have removed it
   if (view.construction) addConstruction(content, d.robot, *view.construction);
+  if (view.ghost) addGhost(content, d.robot, *view.ghost);
   content.caption = caption(d, content.q, view.time, view.caption);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, drawnOptions(d.display.options, view.picture), view.camera);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <memory>
 #include <optional>
 
 #include "scene_results.hpp"
@@ -38,6 +39,14 @@ struct ViewState {
     bool operator==(const Construction&) const = default;
   };
   std::optional<Construction> construction;
+  /// A student's table, checked and wrong: its frames drawn as ghosts over the arm from the first
+  /// one that differs (0: the base).
+  struct Ghost {
+    std::shared_ptr<const Robot> table;
+    int from = 0;
+    bool operator==(const Ghost&) const = default;
+  };
+  std::optional<Ghost> ghost;
 };
 
 /// The view a newly loaded document opens with: its display time and view items, its rest

@@ -321,6 +321,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
                     view.picture,
                     view.highlight,
                     view.construction,
+                    view.ghost,
                     width,
                     height};
   // A draft when something other than the time changed in the scene already shown (an edit's

@@ -49,6 +49,7 @@ class AppFrame {
     ViewOptions picture;  ///< the view's own items (drawnOptions)
     std::optional<JointHighlight> highlight;
     std::optional<ViewState::Construction> construction;
+    std::optional<ViewState::Ghost> ghost;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };

@@ -163,6 +163,10 @@ struct PanelState {
   std::function<void()> open_file_dialog;
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
+  /// A student's table to check against the robot (a robot file), and what the check said.
+  std::string student_file;
+  std::string student_verdict;
+  bool student_correct = false;
   /// The D-H construction playing through its steps: the next step's time (ImGui's clock, s).
   struct ConstructionPlay {
     bool playing = false;

@@ -1,10 +1,16 @@
 // The Robot panel's D-H construction: shown in the 3-D view or not, the convention, the row shown
-// (previous, next, or playing through one row every few seconds), and the row's sentence.
+// (previous, next, or playing through one row every few seconds), and the row's sentence; and a
+// student's table checked against the robot, their frames drawn where they differ.
 #include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <stdexcept>
 
 #include "description_conversion.hpp"
+#include "dh_check.hpp"
 #include "dh_construction.hpp"
 #include "panels.hpp"
+#include "robot_file.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
@@ -31,6 +37,45 @@ void stepButtons(AppState& state, ViewState::Construction& shown, int rows) {
   }
 }
 
+/// The student's file checked against the robot: the verdict for the panel, their frames from the
+/// first that differs drawn as ghosts.
+void checkStudent(AppState& state) {
+  PanelState& p = state.panels;
+  state.view.ghost.reset();
+  try {
+    RobotFileParts parts;
+    Robot table = loadRobotFile(p.student_file, parts);
+    if (!table.dh()) throw std::invalid_argument(p.student_file + ": the student's file has no D-H table (dh:)");
+    const DhCheckResult r = checkDhTable({std::move(table), parts.base, parts.tool}, state.open.document->robot);
+    p.student_correct = r.correct;
+    p.student_verdict = std::string(r.correct ? "correct: " : "wrong: ") + r.message;
+    if (!r.correct && r.checked && r.first_wrong_row)
+      state.view.ghost = ViewState::Ghost{r.checked, *r.first_wrong_row};
+  } catch (const std::exception& e) {
+    p.student_correct = false;
+    p.student_verdict = e.what();
+  }
+}
+
+/// A student's table typed as a path, checked on Enter or "check"; the verdict under it.
+void studentCheck(AppState& state) {
+  PanelState& p = state.panels;
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("check").x - 3.0f * ImGui::GetStyle().FramePadding.x);
+  bool check = ImGui::InputTextWithHint("##student", "student's table (robot file)", &p.student_file,
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
+  markItem(state, "student file");
+  ImGui::SameLine();
+  check |= ImGui::SmallButton("check");
+  markItem(state, "student check");
+  if (check) checkStudent(state);
+  if (p.student_verdict.empty()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, p.student_correct ? IM_COL32(0, 130, 0, 255) : IM_COL32(200, 0, 0, 255));
+  ImGui::TextWrapped("%s", p.student_verdict.c_str());
+  ImGui::PopStyleColor();
+  markItem(state, "student verdict");
+  if (state.view.ghost) hint("their frames from the first that differs are drawn pale, labelled 1', 2', ...");
+}
+
 }  // namespace
 
 void constructionSection(AppState& state) {
@@ -45,6 +90,7 @@ void constructionSection(AppState& state) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "the table's frames built one row at a time in the 3-D view: its axes, their normal, a, d, theta, alpha");
+  studentCheck(state);
   if (!shown) return;
   if (shown->step > robot.dof()) shown->step = 1;  // another robot was loaded
   int convention = shown->convention == DhConvention::Standard ? 0 : 1;

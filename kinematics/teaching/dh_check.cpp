@@ -241,6 +241,7 @@ DhCheckResult checkDhTable(const StudentTable& student, const Robot& robot) {
   out.reference = description;
   if (auto type = typeMistake(out, student.robot, reference)) return *type;
   const Robot mine = studentRobot(student, reference, table);
+  out.checked = std::make_shared<const Robot>(mine);
   const Configurations qs = samples(reference);
   if (samePoses(mine, reference, qs)) return equivalence(std::move(out), mine, reference);
   if (auto other = otherConvention(out, student, reference, qs)) return *other;

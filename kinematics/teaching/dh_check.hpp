@@ -3,6 +3,7 @@
 // choice of the robot's would give is named, with the parameter of that row that is wrong and why.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,9 @@ struct DhCheckResult {
   std::optional<DhCheckParameter> parameter;
   std::string message;    ///< the sentence the app shows
   std::string reference;  ///< which table of the robot's it was checked against
+  /// The student's table as checked (the robot's frame 0 and tool where the file gives none), for
+  /// drawing its frames over the robot's; none where the rows do not match the joints.
+  std::shared_ptr<const Robot> checked;
 };
 
 /// Checks `student` against `robot` (any description: its own table in the student's convention,

@@ -68,6 +68,8 @@ struct SceneContent {
   /// A step of the D-H construction drawn over the arm, and its table's convention.
   std::optional<DhConstructionStep> construction;
   DhConvention construction_convention = DhConvention::Standard;
+  /// Frames drawn pale and labelled (a student's, where they differ from the robot's).
+  std::vector<std::pair<Eigen::Isometry3d, std::string>> ghost_frames;
   ScenePalette palette = ScenePalette::light();
 };
 
