@@ -148,6 +148,28 @@ TEST(DhCheck, AModifiedTableWrittenAsStandardIsRecognised) {
   EXPECT_CONTAINS(r.message, "your table is a modified table written as standard") << describe(r);
 }
 
+TEST(DhCheck, AStandardTableWrittenAsModifiedIsRecognisedWhereItsLastRowHasLength) {
+  // planar-2r's a2 = 0.5 m: moving its table to modified and back would push a2 into the tool
+  const Robot robot = loadRobot("planar-2r");
+  const DhCheckResult r =
+      checkDhTable(student(robot, [](DhTable& t) { t.convention = DhConvention::Modified; }), robot);
+  EXPECT_CONTAINS(r.message, "your table is a standard table written as modified") << describe(r);
+}
+
+// The Panda's own table is modified (Craig): alpha wrong in a row names that row (or, where the
+// axes leave that frame free, a later one), with alpha.
+TEST(DhCheck, AWrongAlphaInAModifiedTableNamesItsRow) {
+  const Robot robot = loadRobot("panda");
+  for (int k = 1; k < robot.dof(); ++k) {
+    const DhCheckResult r = checkDhTable(student(robot, [&](DhTable& t) { t.rows[k].alpha += degToRad(30.0); }), robot);
+    ASSERT_TRUE(r.first_wrong_row) << describe(r);
+    EXPECT_GE(*r.first_wrong_row, k + 1) << describe(r);
+    if (*r.first_wrong_row == k + 1) {
+      EXPECT_EQ(r.parameter, DhCheckParameter::Alpha) << describe(r);
+    }
+  }
+}
+
 TEST(DhCheck, AJointTypedRForPIsNamed) {
   const Robot robot = loadRobot("stanford");
   std::vector<Joint> joints = robot.joints();

@@ -76,7 +76,8 @@ TEST(DhConstruction, TheSentenceNamesTheCaseAndTheChoice) {
   // Craig's rows hold a and alpha of the link before: row 3 joins z2 and z3 by a2, row 4 z3 and z4 by a3
   EXPECT_CONTAINS(modified[2].sentence,
                   "z2 and z3 are parallel: the common normal is not unique; this table takes the "
-                  "one d3 = 0.15005 m along z3, a2 = 0.4318 m long");
+                  "one through O2, a2 = 0.4318 m long");
+  EXPECT_CONTAINS(modified[2].sentence, "and d3 = 0.15005 m runs along z3");
   EXPECT_CONTAINS(modified[3].sentence,
                   "z3 and z4 are skew: their common normal is unique; x3 runs along it, a3 = 0.0203 m");
 }

@@ -110,9 +110,13 @@ namespace {
 /// table moved into it, else one derived by common normals (as `kinelab convert` derives it).
 void addConstruction(SceneContent& content, const Robot& robot, const ViewState::Construction& shown) {
   if (shown.step < 1 || shown.step > robot.dof()) return;  // a step of the last robot's
-  const Robot table = withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown.convention).robot;
-  content.construction = dhConstruction(table, content.q)[static_cast<std::size_t>(shown.step - 1)];
-  content.construction_convention = shown.convention;
+  try {
+    const Robot table =
+        withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown.convention, shown.rule).robot;
+    content.construction = dhConstruction(table, content.q)[static_cast<std::size_t>(shown.step - 1)];
+    content.construction_convention = shown.convention;
+  } catch (const std::exception&) {  // no table derives (the Robot panel says why): no construction drawn
+  }
 }
 
 /// The student's frames from the first that differs, at the shown q, labelled 0', 1', ...

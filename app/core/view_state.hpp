@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "description_conversion.hpp"
 #include "scene_results.hpp"
 #include "camera.hpp"
 
@@ -36,6 +37,7 @@ struct ViewState {
   struct Construction {
     int step = 1;  ///< the row, 1..n
     DhConvention convention = DhConvention::Standard;
+    DhSignRule rule = DhSignRule::PositiveA;  ///< for a table derived by common normals: the Robot panel's
     bool operator==(const Construction&) const = default;
   };
   std::optional<Construction> construction;

@@ -167,6 +167,7 @@ struct PanelState {
   std::string student_file;
   std::string student_verdict;
   bool student_correct = false;
+  std::uint64_t student_checked_robot = 0;  ///< the robot part's stamp the verdict is about
   /// The D-H construction playing through its steps: the next step's time (ImGui's clock, s).
   struct ConstructionPlay {
     bool playing = false;

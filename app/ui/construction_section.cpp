@@ -48,18 +48,24 @@ void checkStudent(AppState& state) {
     if (!table.dh()) throw std::invalid_argument(p.student_file + ": the student's file has no D-H table (dh:)");
     const DhCheckResult r = checkDhTable({std::move(table), parts.base, parts.tool}, state.open.document->robot);
     p.student_correct = r.correct;
+    p.student_checked_robot = state.open.document->stamps.robot;
     p.student_verdict = std::string(r.correct ? "correct: " : "wrong: ") + r.message;
     if (!r.correct && r.checked && r.first_wrong_row)
       state.view.ghost = ViewState::Ghost{r.checked, *r.first_wrong_row};
   } catch (const std::exception& e) {
     p.student_correct = false;
     p.student_verdict = e.what();
+    p.student_checked_robot = state.open.document->stamps.robot;
   }
 }
 
 /// A student's table typed as a path, checked on Enter or "check"; the verdict under it.
 void studentCheck(AppState& state) {
   PanelState& p = state.panels;
+  if (p.student_checked_robot != state.open.document->stamps.robot) {  // another robot, or an edit
+    p.student_verdict.clear();
+    state.view.ghost.reset();
+  }
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("check").x - 3.0f * ImGui::GetStyle().FramePadding.x);
   bool check = ImGui::InputTextWithHint("##student", "student's table (robot file)", &p.student_file,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
@@ -100,9 +106,15 @@ void constructionSection(AppState& state) {
   markItem(state, "construction modified");
   if (picked) shown->convention = convention == 0 ? DhConvention::Standard : DhConvention::Modified;
   stepButtons(state, *shown, robot.dof());
-  const Robot table = withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown->convention).robot;
-  const std::vector<DhConstructionStep> steps = dhConstruction(table, shownConfiguration(state));
-  ImGui::TextWrapped("%s", steps[static_cast<std::size_t>(shown->step - 1)].sentence.c_str());
+  shown->rule = state.panels.dh_sign_rule;  // the derived table the panel shows, and lights a row of
+  try {
+    const Robot table =
+        withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown->convention, shown->rule).robot;
+    const std::vector<DhConstructionStep> steps = dhConstruction(table, shownConfiguration(state));
+    ImGui::TextWrapped("%s", steps[static_cast<std::size_t>(shown->step - 1)].sentence.c_str());
+  } catch (const std::exception& e) {  // a table that does not derive: say why, draw nothing
+    ImGui::TextWrapped("no construction: %s", e.what());
+  }
   markItem(state, "construction sentence");
   if (!robot.dh() || robot.dh()->convention != shown->convention)
     hint(robot.dh() ? "(the robot's table moved into this convention)"

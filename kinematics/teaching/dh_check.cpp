@@ -20,9 +20,19 @@ namespace kinelab {
 namespace dh_check {
 
 Configurations samples(const Robot& robot) {
+  // over a whole turn and at least a metre of slide: the kinematics do not depend on the limits,
+  // and a joint whose limits leave it one value would let a wrong offset pass
   std::mt19937_64 rng(26);
   Configurations out;
-  for (int i = 0; i < 1000; ++i) out.push_back(randomConfiguration(robot, rng));
+  for (int i = 0; i < 1000; ++i) {
+    Eigen::VectorXd q(robot.dof());
+    for (int j = 0; j < robot.dof(); ++j) {
+      const Joint& joint = robot.joints()[j];
+      const double middle = 0.5 * (joint.lower + joint.upper), half = std::max(0.5, 0.5 * (joint.upper - joint.lower));
+      q[j] = joint.isRevolute() ? kPi * (2.0 * uniform01(rng) - 1.0) : middle + half * (2.0 * uniform01(rng) - 1.0);
+    }
+    out.push_back(std::move(q));
+  }
   return out;
 }
 
@@ -133,11 +143,14 @@ DhCheckResult equivalence(DhCheckResult out, const Robot& mine, const Robot& ref
   return out;
 }
 
-std::optional<DhCheckResult> otherConvention(const DhCheckResult& out, const StudentTable& student,
-                                             const Robot& reference, const Configurations& qs) {
+/// The student's numbers read in the other convention, against the robot's own table in that
+/// convention (from the robot itself: moving a table there and back would shift its end rows into
+/// the base and the tool).
+std::optional<DhCheckResult> otherConvention(const DhCheckResult& out, const StudentTable& student, const Robot& robot,
+                                             const Configurations& qs) {
   DhTable other = *student.robot.dh();
   other.convention = other.convention == DhConvention::Standard ? DhConvention::Modified : DhConvention::Standard;
-  auto [other_reference, ignored] = referenceTable(reference, other.convention);
+  auto [other_reference, ignored] = referenceTable(robot, other.convention);
   if (!samePoses(studentRobot(student, other_reference, other), other_reference, qs)) return std::nullopt;
   const std::string written = dhConventionName(student.robot.dh()->convention), is = dhConventionName(other.convention);
   return wrong(out, 1, DhCheckParameter::A,
@@ -173,6 +186,15 @@ bool halfTurnAboutZ(const Eigen::Isometry3d& T) {
          (T.linear() - half_turn.linear()).cwiseAbs().maxCoeff() < kPoseTolerance;
 }
 
+/// Whether frame 0's half turn is also row 1's theta offset: a revolute joint 1 whose row starts
+/// with Rz(theta1) (standard, or modified with a0 = alpha0 = 0), and no slide along z.
+bool offsetTurnsFrame0(const Robot& mine, const Eigen::Isometry3d& frame0) {
+  const DhRow& first = mine.dh()->rows.front();
+  const bool starts_with_theta = mine.dh()->convention == DhConvention::Standard ||
+                                 (std::abs(first.a) < kPoseTolerance && std::abs(wrapToPi(first.alpha)) < 1e-9);
+  return mine.joints().front().isRevolute() && starts_with_theta && std::abs(frame0.translation().z()) < kPoseTolerance;
+}
+
 /// "with base Rz(180°)", or the robot's own where that is the fix.
 std::string fixText(const char* part, const Eigen::Isometry3d& fix, const Eigen::Isometry3d& robots) {
   return std::string("with ") + (difference(fix, robots) < kPoseTolerance ? "the robot's own " : "") + part + " " +
@@ -198,11 +220,11 @@ std::optional<DhCheckResult> baseOrTool(const DhCheckResult& out, const StudentT
   const bool base_suspect =
       student.has_base ? difference(mine.base(), reference.base()) > kPoseTolerance : halfTurnAboutZ(frame0);
   if (base_suspect && everywhere([&](const Eigen::Isometry3d& T) { return base * mine.base().inverse() * T; }))
-    return wrong(out, 0, DhCheckParameter::Base,
-                 "your frame 0 is " +
-                     transformText(reference.base().inverse() * (student.has_base ? mine.base() : base)) +
-                     " from the robot's frame 0; " + fixText("base", base, reference.base()) +
-                     " your table is correct" + (student.has_base ? "" : " (the same as theta1's offset 180° off)"));
+    return wrong(
+        out, 0, DhCheckParameter::Base,
+        "your frame 0 is " + transformText(reference.base().inverse() * (student.has_base ? mine.base() : base)) +
+            " from the robot's frame 0; " + fixText("base", base, reference.base()) + " your table is correct" +
+            (student.has_base || !offsetTurnsFrame0(mine, frame0) ? "" : " (the same as theta1's offset 180° off)"));
   const bool tool_suspect =
       student.has_tool ? difference(mine.tool(), reference.tool()) > kPoseTolerance : halfTurnAboutZ(flange);
   if (tool_suspect && everywhere([&](const Eigen::Isometry3d& T) { return T * mine.tool().inverse() * tool; }))
@@ -244,7 +266,7 @@ DhCheckResult checkDhTable(const StudentTable& student, const Robot& robot) {
   out.checked = std::make_shared<const Robot>(mine);
   const Configurations qs = samples(reference);
   if (samePoses(mine, reference, qs)) return equivalence(std::move(out), mine, reference);
-  if (auto other = otherConvention(out, student, reference, qs)) return *other;
+  if (auto other = otherConvention(out, student, robot, qs)) return *other;
   if (auto ends = baseOrTool(out, student, mine, reference, qs)) return *ends;
   if (auto turned = direction(out, mine, reference, qs)) return *turned;
   return firstWrongFrame(std::move(out), mine, reference, qs);

@@ -37,18 +37,22 @@ std::string sentenceOf(const DhConstructionStep& s, DhConvention convention, boo
       text = axes + " meet: x" + link + " is normal to both (z" + before + " x z" + k +
              ", or against it) where they meet, so " + a + ", and " + alpha + " turns z" + before + " onto z" + k;
       break;
-    case AxisLie::Parallel:
-      text = axes + " are parallel: the common normal is not unique; this table takes the one " + d + " along z" +
-             (standard ? before : k) + (std::abs(s.values.d) < kGeometric ? " (through O" + before + ")" : "") + ", " +
-             a + " long, and " + alpha;
+    case AxisLie::Parallel:  // standard: row k's d picks the normal; modified: O_(k-1), set the row before
+      text =
+          axes + " are parallel: the common normal is not unique; this table takes the one " +
+          (standard ? d + " along z" + before + (std::abs(s.values.d) < kGeometric ? " (through O" + before + ")" : "")
+                    : "through O" + before) +
+          ", " + a + " long, and " + alpha;
       break;
-    case AxisLie::Coinciding:
-      text = axes + " coincide: any line across them is a common normal; x" + link + " is free, this table turns it " +
-             theta + " from x" + before + ", with " + a + " and " + alpha;
+    case AxisLie::Coinciding:  // standard: x_k is row k's own choice; modified: x_(k-1), the row before's
+      text = axes + " coincide: any line across them is a common normal, so x" + link + " is free" +
+             (standard ? " and this table turns it " + theta + " from x" + before : " (the row before chose it)") +
+             ", with " + a + " and " + alpha;
       break;
   }
-  if (s.lie != AxisLie::Coinciding) text += "; " + theta + " turns x" + before + " about z" + (standard ? before : k);
-  if (s.lie != AxisLie::Parallel) text += ", and " + d + " runs along z" + (standard ? before : k);
+  if (s.lie != AxisLie::Coinciding || !standard)
+    text += "; " + theta + " turns x" + before + " about z" + (standard ? before : k);
+  if (s.lie != AxisLie::Parallel || !standard) text += ", and " + d + " runs along z" + (standard ? before : k);
   if (last && standard) text += " (frame " + k + " is the flange's; the tool takes the rest)";
   return text;
 }

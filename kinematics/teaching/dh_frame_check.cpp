@@ -3,6 +3,7 @@
 // normal is not unique), or turned and slid freely where they coincide. The first frame that is
 // not valid names its row; the row's parameters, recomputed from the student's own frame k-1 to the
 // nearest valid frame k, name the parameter that is wrong.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -48,7 +49,7 @@ bool allowed(double turn, double slide, AxisPair pair) {
 /// Whether frame k of `mine` is a valid frame k of the robot's at every sampled q.
 bool validFrame(const Robot& mine, const Robot& reference, const Configurations& qs, int k, AxisPair pair) {
   std::optional<Eigen::Isometry3d> first;
-  for (std::size_t i = 0; i < qs.size(); i += qs.size() / 8) {  // a few configurations: D is constant or not
+  for (std::size_t i = 0; i < qs.size(); i += std::max<std::size_t>(1, qs.size() / 8)) {  // a few: D is constant or not
     const Eigen::Isometry3d D = dhFrames(reference, qs[i])[k].inverse() * dhFrames(mine, qs[i])[k];
     if (!first) first = D;
     if (difference(D, *first) > kPoseTolerance) return false;
@@ -154,10 +155,12 @@ DhCheckParameter named(DhCheckParameter parameter, bool revolute) {
 
 DhCheckResult rowMistake(DhCheckResult out, const Robot& mine, const Robot& reference, int k, AxisPair pair) {
   const auto [right, wrong_ones] = nearestRow(mine, reference, k, pair);
-  if (wrong_ones.empty())
-    return wrong(std::move(out), k, DhCheckParameter::Alpha,
-                 "row " + std::to_string(k) + ": frame " + std::to_string(k) +
-                     " is none the robot's axes allow, and no one parameter of the row makes it so");
+  if (wrong_ones.empty()) {  // no one parameter of this row makes frame k valid: say so, name none
+    out.first_wrong_row = k;
+    out.message = "row " + std::to_string(k) + ": frame " + std::to_string(k) +
+                  " is none the robot's axes allow, and no one parameter of the row makes it so";
+    return out;
+  }
   const DhCheckParameter parameter = named(wrong_ones.front(), mine.joints()[k - 1].isRevolute());
   std::string message = explanation(mine, k, parameter, right);
   if (wrong_ones.size() > 1) message += " (and " + std::to_string(wrong_ones.size() - 1) + " more in this row)";

@@ -19,7 +19,6 @@ const Colour kAfterAxis{0.0f, 0.6f, 0.6f, 1.0f};      // z_k: teal, told apart f
 const Colour kNormal = scene_colours::kHighlight;     // a: magenta, as a lit joint
 const Colour kRun{0.9f, 0.45f, 0.0f, 1.0f};           // d: orange
 const Colour kTurn{0.45f, 0.15f, 0.6f, 1.0f};         // theta and alpha: purple
-const Colour kText{0.1f, 0.1f, 0.1f, 1.0f};
 
 void addSegment(Scene& scene, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Colour& colour,
                 float width) {
