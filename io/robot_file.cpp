@@ -267,12 +267,11 @@ Robot readRobot(const Field& root) {
 
 Robot loadRobotFile(const std::string& path) { return parseRobotFile(readTextFile(path), path); }
 
-Robot loadRobotFile(const std::string& path, RobotFileParts& parts) {
+StudentTable loadStudentTable(const std::string& path) {
   const Field root = parseYaml(readTextFile(path), path);
   Robot robot = readRobot(root);  // first: it names a file that is no robot file
-  parts.base = root.has("base");
-  parts.tool = root.has("tool");
-  return robot;
+  if (!robot.dh()) throw std::invalid_argument(path + ": the student's file has no D-H table (dh:)");
+  return {std::move(robot), root.has("base"), root.has("tool")};
 }
 
 }  // namespace kinelab

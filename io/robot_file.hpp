@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "dh_check.hpp"
 #include "robot.hpp"
 #include "file_error.hpp"
 
@@ -13,14 +14,10 @@ namespace kinelab {
 /// or missing keys, non-numbers, NaN/infinity, reversed limits, improper rotations, zero joints.
 Robot loadRobotFile(const std::string& path);
 
-/// Whether a robot file gives a base and a tool (the D-H checker takes a part left out to be the
-/// robot's own frame 0 or flange).
-struct RobotFileParts {
-  bool base = false;
-  bool tool = false;
-};
-/// As loadRobotFile, and which parts the file gives.
-Robot loadRobotFile(const std::string& path, RobotFileParts& parts);
+/// A robot file read as a student's D-H table, with whether it gives a base and a tool (the
+/// checker takes a part left out to be the robot's own frame 0 or flange). Throws as
+/// loadRobotFile, and std::invalid_argument naming the file when it has no D-H table.
+StudentTable loadStudentTable(const std::string& path);
 
 /// The same for text already in memory; `file` names it in messages.
 Robot parseRobotFile(const std::string& text, const std::string& file);

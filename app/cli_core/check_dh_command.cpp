@@ -36,13 +36,6 @@ kinelab check-dh FOLDER --against ROBOT --csv marks.csv
   Example: kinelab check-dh my-puma.yaml --against puma560
 )";
 
-DhCheckResult checkFile(const std::string& path, const Robot& robot) {
-  RobotFileParts parts;
-  Robot table = loadRobotFile(path, parts);
-  if (!table.dh()) throw std::invalid_argument(path + ": the student's file has no D-H table (dh:)");
-  return checkDhTable({std::move(table), parts.base, parts.tool}, robot);
-}
-
 Json resultJson(const DhCheckResult& r) {
   Json out{{"correct", r.correct}, {"equivalent_but_different", r.equivalent_but_different}};
   out["first_wrong_row"] = r.first_wrong_row ? Json(*r.first_wrong_row) : Json(nullptr);
@@ -71,7 +64,7 @@ int gradeFolder(const std::string& folder, const Robot& robot, const std::string
   for (const auto& file : files) {
     std::string row;
     try {
-      const DhCheckResult r = checkFile(file.string(), robot);
+      const DhCheckResult r = checkDhTable(loadStudentTable(file.string()), robot);
       correct += r.correct;
       row = std::string(r.correct ? "true" : "false") + "," + (r.equivalent_but_different ? "true" : "false") + "," +
             (r.first_wrong_row ? std::to_string(*r.first_wrong_row) : "") + "," +
@@ -99,7 +92,7 @@ int runCheckDh(const CommandLine& line, std::ostream& out) {
     return gradeFolder(student, robot, line.textOption("csv"), out);
   }
   if (line.flag("csv")) throw UsageError("--csv grades a FOLDER of student files; " + student + " is a file");
-  const DhCheckResult r = checkFile(student, robot);
+  const DhCheckResult r = checkDhTable(loadStudentTable(student), robot);
   if (line.flag("json"))
     out << jsonText(resultJson(r)) << '\n';
   else

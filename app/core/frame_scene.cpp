@@ -104,16 +104,20 @@ Camera cameraFor(const SceneResults& results, const ViewState& view, const Camer
   return camera;
 }
 
+std::vector<DhConstructionStep> constructionSteps(const Robot& robot, const ViewState::Construction& shown,
+                                                  const Eigen::VectorXd& q) {
+  const Robot table =
+      withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown.convention, shown.rule).robot;
+  return dhConstruction(table, q);
+}
+
 namespace {
 
-/// The construction's step at the shown q, on the robot's own table in that convention, else its
-/// table moved into it, else one derived by common normals (as `kinelab convert` derives it).
+/// The construction's step at the shown q.
 void addConstruction(SceneContent& content, const Robot& robot, const ViewState::Construction& shown) {
   if (shown.step < 1 || shown.step > robot.dof()) return;  // a step of the last robot's
   try {
-    const Robot table =
-        withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown.convention, shown.rule).robot;
-    content.construction = dhConstruction(table, content.q)[static_cast<std::size_t>(shown.step - 1)];
+    content.construction = constructionSteps(robot, shown, content.q)[static_cast<std::size_t>(shown.step - 1)];
     content.construction_convention = shown.convention;
   } catch (const std::exception&) {  // no table derives (the Robot panel says why): no construction drawn
   }

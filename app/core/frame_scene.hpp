@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "dh_construction.hpp"
 #include "view_state.hpp"
 #include "scene.hpp"
 
@@ -21,6 +22,12 @@ Camera cameraFor(const SceneResults& results, const ViewState& view, const Camer
 /// How much of the content a frame draws: all of it, or a preview for the frames of a drag (a
 /// kPreviewStride-th of the workspace points) that the next still frame replaces.
 enum class SceneDetail { Full, Preview };
+
+/// The D-H construction's rows at q, on the table `shown` asks for: the robot's own in that
+/// convention, else its table moved into it, else one derived by common normals (as `kinelab
+/// convert` derives it). Throws as withPrimaryDescription where no table derives.
+std::vector<DhConstructionStep> constructionSteps(const Robot& robot, const ViewState::Construction& shown,
+                                                  const Eigen::VectorXd& q);
 
 /// The Scene of one frame.
 Scene frameScene(const SceneResults& results, const ViewState& view, SceneDetail detail = SceneDetail::Full);

@@ -4,11 +4,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <stdexcept>
-
-#include "description_conversion.hpp"
 #include "dh_check.hpp"
-#include "dh_construction.hpp"
+#include "frame_scene.hpp"
 #include "panels.hpp"
 #include "robot_file.hpp"
 #include "widgets.hpp"
@@ -43,10 +40,7 @@ void checkStudent(AppState& state) {
   PanelState& p = state.panels;
   state.view.ghost.reset();
   try {
-    RobotFileParts parts;
-    Robot table = loadRobotFile(p.student_file, parts);
-    if (!table.dh()) throw std::invalid_argument(p.student_file + ": the student's file has no D-H table (dh:)");
-    const DhCheckResult r = checkDhTable({std::move(table), parts.base, parts.tool}, state.open.document->robot);
+    const DhCheckResult r = checkDhTable(loadStudentTable(p.student_file), state.open.document->robot);
     p.student_correct = r.correct;
     p.student_checked_robot = state.open.document->stamps.robot;
     p.student_verdict = std::string(r.correct ? "correct: " : "wrong: ") + r.message;
@@ -108,9 +102,7 @@ void constructionSection(AppState& state) {
   stepButtons(state, *shown, robot.dof());
   shown->rule = state.panels.dh_sign_rule;  // the derived table the panel shows, and lights a row of
   try {
-    const Robot table =
-        withPrimaryDescription(robot, DescriptionKind::DenavitHartenberg, shown->convention, shown->rule).robot;
-    const std::vector<DhConstructionStep> steps = dhConstruction(table, shownConfiguration(state));
+    const std::vector<DhConstructionStep> steps = constructionSteps(robot, *shown, shownConfiguration(state));
     ImGui::TextWrapped("%s", steps[static_cast<std::size_t>(shown->step - 1)].sentence.c_str());
   } catch (const std::exception& e) {  // a table that does not derive: say why, draw nothing
     ImGui::TextWrapped("no construction: %s", e.what());
