@@ -45,6 +45,7 @@ add_library(kinelab_ui STATIC
   ui/export_paths.cpp
   ui/clik_panel.cpp
   ui/construction_section.cpp
+  ui/student_check.cpp
   ui/derivation_panel.cpp
   ui/glfw_platform.cpp
   $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/gui.cpp>  # the window's loop and the headless stills; the page has web/page_main.cpp

@@ -78,6 +78,7 @@ target_link_libraries(kinelab_symbolic PUBLIC kinelab_motion PRIVATE kinelab_war
 
 # Teaching: a student's D-H table checked against the robot.
 add_library(kinelab_teaching STATIC
+  teaching/convention_comparison.cpp
   teaching/dh_check.cpp
   teaching/dh_construction.cpp
   teaching/dh_frame_check.cpp

@@ -19,6 +19,7 @@
 #include "test_support.hpp"
 #include "scene_document.hpp"
 #include "app_state.hpp"
+#include "panels.hpp"
 #include "ik_branches.hpp"
 #include "path_authoring.hpp"
 #include "settings.hpp"
@@ -659,6 +660,73 @@ TEST(AppState, TheConstructionAndAStudentsGhostFramesAreDrawn) {
   const std::vector<std::string> ghosts = labels();
   EXPECT_TRUE(has(ghosts, "3'") && has(ghosts, "6'"));
   EXPECT_FALSE(has(ghosts, "2'")) << "frames before the first that differs are the robot's";
+}
+
+TEST(AppState, TheConstructionStepsWithinTheTableAndTheCaptionSaysItsRow) {
+  // What the keys do in presentation mode (D, PageDown/PageUp, M), where the Robot panel is hidden:
+  // the caption then carries the row's sentence.
+  AppState state;
+  loadSettled(state, "puma560");
+  auto caption = [&] {
+    std::string text;
+    for (const std::string& line : frameScene(*state.open.results, state.view).caption) text += line + "\n";
+    return text;
+  };
+  EXPECT_EQ(caption().find("D-H construction"), std::string::npos);
+  showConstruction(state, true);
+  ASSERT_TRUE(state.view.construction);
+  EXPECT_EQ(state.view.construction->step, 1);
+  stepConstruction(state, -1);
+  EXPECT_EQ(state.view.construction->step, 1) << "no row before the first";
+  stepConstruction(state, 10);
+  EXPECT_EQ(state.view.construction->step, 6) << "no row past the last";
+  stepConstruction(state, -4);
+  switchConstructionConvention(state);
+  EXPECT_EQ(state.view.construction->convention, DhConvention::Modified);
+  EXPECT_NE(caption().find("D-H construction (modified), row 2 of 6: z1 and z2 meet"), std::string::npos) << caption();
+  switchConstructionConvention(state);  // M's third press: both side by side
+  ASSERT_TRUE(state.view.construction->both);
+  EXPECT_NE(caption().find("D-H frames in both conventions"), std::string::npos) << caption();
+  std::string labels;
+  for (const Label& l : frameScene(*state.open.results, state.view).labels) labels += l.text + ";";
+  EXPECT_NE(labels.find("S2"), std::string::npos) << labels;
+  EXPECT_NE(labels.find("M2"), std::string::npos) << labels;
+  EXPECT_EQ(labels.find("a2 = "), std::string::npos) << "no single row is built while both are shown: " << labels;
+  switchConstructionConvention(state);
+  EXPECT_FALSE(state.view.construction->both);
+  EXPECT_EQ(state.view.construction->convention, DhConvention::Standard);
+  state.view.caption = CaptionStyle::Off;
+  EXPECT_EQ(caption(), "");
+  showConstruction(state, false);
+  EXPECT_FALSE(state.view.construction);
+}
+
+TEST(AppState, AnExerciseHidesTheAnswerAndChecksTheTypedTable) {
+  AppState state;
+  loadSettled(state, "puma560");
+  showConstruction(state, true);
+  state.settings.shown.derivation = true;
+  setExercise(state, true);
+  EXPECT_TRUE(state.panels.answerHidden());
+  EXPECT_FALSE(state.view.construction);
+  EXPECT_FALSE(state.settings.shown.derivation);
+  EXPECT_FALSE(state.view.picture[ViewItem::LinkFrames]) << "a D-H robot's frames are its table drawn";
+  // The typed table, as the panel lays it out for this robot: right, then one alpha wrong.
+  const Robot& robot = state.open.document->robot;
+  state.panels.typed_table = {DhConvention::Standard, {6, JointType::Revolute}, robot.dh()->rows};
+  EXPECT_TRUE(checkDhTable(typedStudentTable(state), robot).correct);
+  state.panels.typed_table.rows[2].alpha = 0.0;
+  const DhCheckResult wrong = checkDhTable(typedStudentTable(state), robot);
+  EXPECT_EQ(wrong.first_wrong_row, 3);
+  EXPECT_EQ(wrong.parameter, DhCheckParameter::Alpha);
+  state.panels.typed_table.types[1] = JointType::Prismatic;
+  EXPECT_EQ(checkDhTable(typedStudentTable(state), robot).parameter, DhCheckParameter::Type);
+  // The next robot is an exercise too, its answer hidden again.
+  state.panels.exercise.answer_shown = true;
+  loadSettled(state, "stanford");
+  EXPECT_TRUE(state.panels.answerHidden());
+  setExercise(state, false);
+  EXPECT_FALSE(state.panels.answerHidden());
 }
 
 TEST(AppState, PictureItemsAreTheViewsComputedItemsTheDocuments) {

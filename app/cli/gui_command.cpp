@@ -14,8 +14,8 @@ const std::vector<std::string>& guiValuedOptions() {
 namespace {
 /// `kinelab help gui`, kept beside the options it describes (a CLI test checks it names every one).
 constexpr const char* kGuiHelp =
-    R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--frames N] [--state FILE] [--screenshot FILE]
-                         [--places FILE]
+    R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--exercise] [--frames N] [--state FILE]
+                         [--screenshot FILE] [--places FILE]
   The interactive app in a window (needs a display): Robot (presets, the D-H table live), Jog
   (sliders, Cartesian IK with its branches), Pose & Jacobian, CLIK (method, gains, tasks, null
   space, obstacles; re-runs on every change), Path, Workspace & view, and the plots with the time
@@ -25,6 +25,8 @@ constexpr const char* kGuiHelp =
   presentation mode (Esc leaves it). The splitters between the panes drag; window size, UI scale
   and the splitters are remembered in ~/.config/kinelab/settings.ini (KINELAB_SETTINGS overrides).
   --fullscreen  start in presentation mode: no panels, a large caption, a plot strip.
+  --exercise  start in an exercise: the robot's D-H table, construction and derivation hidden until
+              "show the answer"; the student types a table (or gives a file) and "check" answers.
   --frames N  quit after N frames; --state FILE  write what it shows on exit (JSON, for tests);
   --screenshot FILE  the last frame as PNG; --places FILE  keep where each driven item was drawn.
   --tip LINK  a URDF ROBOT's chain ends at LINK;  --package-path DIR[:DIR]  where to find its package:// meshes.
@@ -34,6 +36,7 @@ constexpr const char* kGuiHelp =
 GuiRequest parseGuiRequest(const CommandLine& line) {
   std::vector<std::string> allowed = guiValuedOptions();
   allowed.push_back("fullscreen");
+  allowed.push_back("exercise");
   line.allowOnly(allowed);
   if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
   GuiRequest request;
@@ -46,6 +49,7 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
   request.screenshot = line.textOption("screenshot");
   request.places = line.textOption("places");
   request.fullscreen = line.flag("fullscreen");
+  request.exercise = line.flag("exercise");
   return request;
 }
 

@@ -7,6 +7,7 @@
 
 #include "angles.hpp"
 #include "caption_layout.hpp"
+#include "convention_comparison.hpp"
 #include "description_conversion.hpp"
 #include "forward_kinematics.hpp"
 #include "number_range.hpp"
@@ -41,19 +42,48 @@ void addArmPoints(const SceneResults& r, const Eigen::VectorXd& q, std::vector<E
   }
 }
 
-/// The caption: the title and the time (compact), then the joint values and the description (full).
-std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t, CaptionStyle style) {
+/// The construction's row shown at q; none when it is not shown, is a step of another robot's, or
+/// no table derives (the Robot panel says why).
+std::optional<DhConstructionStep> shownConstructionStep(const Robot& robot, const ViewState& view,
+                                                        const Eigen::VectorXd& q) {
+  const std::optional<ViewState::Construction>& shown = view.construction;
+  if (!shown || shown->both || shown->step < 1 || shown->step > robot.dof()) return std::nullopt;
+  try {
+    return constructionSteps(robot, *shown, q)[static_cast<std::size_t>(shown->step - 1)];
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+/// The construction's row said under the caption's first line, in presentation mode as in the
+/// panel; or what the two conventions' frames are.
+std::optional<std::string> constructionLine(const std::optional<DhConstructionStep>& step, const ViewState& view,
+                                            int rows) {
+  if (view.construction && view.construction->both)
+    return std::string(
+        "D-H frames in both conventions: S0, S1, ... the standard table's, M0, M1, ... the modified table's (pale)");
+  if (!step) return std::nullopt;
+  return std::string("D-H construction (") + dhConventionName(view.construction->convention) + "), row " +
+         std::to_string(step->row) + " of " + std::to_string(rows) + ": " + step->sentence;
+}
+
+/// The caption: the title and the time, and the construction's row (compact), then the joint
+/// values and the description (full).
+std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t, CaptionStyle style,
+                                 const std::optional<std::string>& construction) {
   if (style == CaptionStyle::Off) return {};
   std::ostringstream first, joints;
   first << d.name;
   if (d.motion) first << "   t = " << formatNumber(t) << " s of " << formatNumber(d.motion->path.duration()) << " s";
-  if (style == CaptionStyle::Compact) return {first.str()};
+  std::vector<std::string> lines{first.str()};
+  if (construction) lines.push_back(*construction);
+  if (style == CaptionStyle::Compact) return lines;
   for (int i = 0; i < d.robot.dof(); ++i) {
     const Joint& joint = d.robot.joints()[i];
     joints << (i ? "  " : "") << joint.name << " = " << formatNumber(joint.isRevolute() ? radToDeg(q[i]) : q[i])
            << (joint.isRevolute() ? " deg" : " m");
   }
-  std::vector<std::string> lines{first.str(), joints.str()};
+  lines.push_back(joints.str());
   if (!d.description.empty()) lines.push_back(d.description);
   return lines;
 }
@@ -92,8 +122,11 @@ Camera cameraFor(const SceneResults& results, const ViewState& view, const Camer
   // The content fits in the height the caption's panel leaves free, above or below it.
   const SceneDocument& d = *results.document;
   const Eigen::Vector2f size(static_cast<float>(aspect * view_height), static_cast<float>(view_height));
-  const double share = captionHeightShare(caption(d, shownConfiguration(results, view), view.time, view.caption),
-                                          kCaptionPixels * view.text_scale, size);
+  const Eigen::VectorXd q = shownConfiguration(results, view);
+  const std::optional<std::string> construction =
+      constructionLine(shownConstructionStep(d.robot, view, q), view, d.robot.dof());
+  const double share =
+      captionHeightShare(caption(d, q, view.time, view.caption, construction), kCaptionPixels * view.text_scale, size);
   const bool top = isTopCorner(view.caption_corner);
   Camera camera = framingCamera(choice.view, choice.projection, contentPoints(results, view), aspect, top ? share : 0.0,
                                 top ? 0.0 : share);
@@ -113,13 +146,18 @@ std::vector<DhConstructionStep> constructionSteps(const Robot& robot, const View
 
 namespace {
 
-/// The construction's step at the shown q.
-void addConstruction(SceneContent& content, const Robot& robot, const ViewState::Construction& shown) {
-  if (shown.step < 1 || shown.step > robot.dof()) return;  // a step of the last robot's
+/// Both conventions' frames at the shown q: the standard ones labelled S0, S1, ..., the modified
+/// ones pale, M0, M1, ...; the robot's own link frames give way to them.
+void addBothConventions(SceneContent& content, ViewOptions& shown, const Robot& robot, DhSignRule rule) {
   try {
-    content.construction = constructionSteps(robot, shown, content.q)[static_cast<std::size_t>(shown.step - 1)];
-    content.construction_convention = shown.convention;
-  } catch (const std::exception&) {  // no table derives (the Robot panel says why): no construction drawn
+    const ConventionComparison both = compareConventions(robot, rule);
+    const FrameSet standard = linkFrames(both.standard, content.q), modified = linkFrames(both.modified, content.q);
+    for (std::size_t k = 0; k < standard.link.size(); ++k) {
+      content.labelled_frames.push_back({standard.link[k], "S" + std::to_string(k)});
+      content.ghost_frames.push_back({modified.link[k], "M" + std::to_string(k)});
+    }
+    shown[ViewItem::LinkFrames] = false;
+  } catch (const std::exception&) {  // no table derives (the Robot panel says why): none drawn
   }
 }
 
@@ -158,11 +196,16 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   if (view.jogging) content.target = view.target;
   if (view.highlight && view.highlight->joint >= 0 && view.highlight->joint < d.robot.dof())
     content.highlight = view.highlight;  // one of the last robot's: an edit may have removed it
-  if (view.construction) addConstruction(content, d.robot, *view.construction);
+  content.construction = shownConstructionStep(d.robot, view, content.q);
+  if (content.construction) content.construction_convention = view.construction->convention;
   if (view.ghost) addGhost(content, d.robot, *view.ghost);
-  content.caption = caption(d, content.q, view.time, view.caption);
+  ViewOptions shown = drawnOptions(d.display.options, view.picture);
+  if (view.construction && view.construction->both)
+    addBothConventions(content, shown, d.robot, view.construction->rule);
+  content.caption =
+      caption(d, content.q, view.time, view.caption, constructionLine(content.construction, view, d.robot.dof()));
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
-  Scene scene = buildScene(content, drawnOptions(d.display.options, view.picture), view.camera);
+  Scene scene = buildScene(content, shown, view.camera);
   scene.label_px = kLabelPixels * view.text_scale;
   scene.caption_px = kCaptionPixels * view.text_scale;
   scene.caption_corner = view.caption_corner;

@@ -38,6 +38,7 @@ struct ViewState {
     int step = 1;  ///< the row, 1..n
     DhConvention convention = DhConvention::Standard;
     DhSignRule rule = DhSignRule::PositiveA;  ///< for a table derived by common normals: the Robot panel's
+    bool both = false;                        ///< both conventions' frames side by side instead of one row
     bool operator==(const Construction&) const = default;
   };
   std::optional<Construction> construction;

@@ -209,6 +209,22 @@ void moveCamera(Camera& camera, float x, float y, float width, float height) {
   }
 }
 
+/// D shows or hides the D-H construction; while it is shown PageDown and PageUp (a presenter's
+/// clicker) and the right and left arrows step its rows, and M switches its convention: what the
+/// Robot panel does, in presentation mode too.
+void constructionKeys(AppState& state) {
+  if (state.panels.answerHidden()) return;  // the construction is the exercise's answer
+  if (!ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('D', false)) showConstruction(state, !state.view.construction);
+  if (!state.view.construction) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown)) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
+    stepConstruction(state, 1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp)) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)))
+    stepConstruction(state, -1);
+  if (!ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('M', false)) switchConstructionConvention(state);
+}
+
 /// Keys 1-4 pick the view, space plays, P takes a screenshot, C shows one line of the caption or
 /// all of it, Esc leaves presentation mode or the
 /// keys overlay, ? shows the overlay (none of these while a panel has the keyboard); from anywhere,
@@ -243,6 +259,7 @@ void handleKeys(AppState& state) {
     }
     for (const ImWchar c : io.InputQueueCharacters)
       if (c == '?') state.panels.keys_shown = !state.panels.keys_shown;
+    constructionKeys(state);
   }
   // Function keys from anywhere, even a text field: the GLFW backend indexes keys by GLFW's codes.
   if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.panels.keys_shown = !state.panels.keys_shown;
@@ -250,7 +267,7 @@ void handleKeys(AppState& state) {
   if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) shown.left = !shown.left;
   if (ImGui::IsKeyPressed(GLFW_KEY_F3, false)) shown.right = !shown.right;
   if (ImGui::IsKeyPressed(GLFW_KEY_F4, false)) shown.plots = !shown.plots;
-  if (ImGui::IsKeyPressed(GLFW_KEY_F5, false)) shown.derivation = !shown.derivation;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F5, false) && !state.panels.answerHidden()) shown.derivation = !shown.derivation;
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) state.presentation = !state.presentation;
   // Ctrl+Z is taken from a text field too: ImGui's own undo there covers only the text being typed.
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))

@@ -9,6 +9,7 @@
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "frame_scene.hpp"
+#include "panels.hpp"
 #include "path_authoring.hpp"
 #include "forward_kinematics.hpp"
 #include "robot_file_writer.hpp"
@@ -304,6 +305,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
     state.panels.dragged.reset();
     state.say("loading " + name_or_path + " ...");
     replaceDocument(state, std::move(document));
+    if (state.panels.exercise.on) setExercise(state, true);  // the next robot's exercise, its answer hidden
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);
   }
@@ -316,6 +318,13 @@ void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths) {
   if (paths.size() > 1)
     state.open.load_note =
         "; " + std::to_string(paths.size() - 1) + " more dropped file(s) left alone: one robot or scene at a time";
+}
+
+void frameAll(AppState& state) {
+  Camera& camera = state.view.camera;
+  const CameraChoice framing{camera.view,      camera.projection, camera.azimuth,
+                             camera.elevation, std::nullopt,      std::nullopt};
+  camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect, state.view_height);
 }
 
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document) {

@@ -163,11 +163,28 @@ struct PanelState {
   std::function<void()> open_file_dialog;
   ExportPlace exports;  ///< where screenshots, logs, clouds, plots and robots go
 
-  /// A student's table to check against the robot (a robot file), and what the check said.
+  /// A student's table to check against the robot, given as a robot file or typed into a copy of
+  /// the D-H table (a row per joint: its type, a, alpha, d, theta in SI), and what the check said.
+  struct TypedTable {
+    DhConvention convention = DhConvention::Standard;
+    std::vector<JointType> types;
+    std::vector<DhRow> rows;
+  } typed_table;
   std::string student_file;
+  /// The platform's chooser for a student's file (the page's picker), which sets student_file and
+  /// asks for its check; empty where the path is typed.
+  std::function<void()> pick_student_file;
+  bool student_check_asked = false;
   std::string student_verdict;
   bool student_correct = false;
   std::uint64_t student_checked_robot = 0;  ///< the robot part's stamp the verdict is about
+  /// An exercise: the robot's table, its construction and its derivation hidden until the answer
+  /// is shown, for the student to write the table and check it.
+  struct Exercise {
+    bool on = false;
+    bool answer_shown = false;
+  } exercise;
+  bool answerHidden() const { return exercise.on && !exercise.answer_shown; }
   /// The D-H construction playing through its steps: the next step's time (ImGui's clock, s).
   struct ConstructionPlay {
     bool playing = false;
@@ -254,6 +271,9 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
 /// Files dropped onto the window: the first (a scene, robot or URDF file) is loaded at the next
 /// applyPending, as if typed into the Robot panel's path box; the others are named as left alone.
 void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths);
+/// The camera framed anew on what the view shows and its caption leaves room for, from where it
+/// looks now ("frame all").
+void frameAll(AppState& state);
 /// Makes `document` the committed one without an undo step (a load, an undo, a still's request):
 /// the draft follows it and its results are asked for.
 void replaceDocument(AppState& state, std::shared_ptr<const SceneDocument> document);

@@ -1,13 +1,12 @@
 // The Robot panel's D-H construction: shown in the 3-D view or not, the convention, the row shown
-// (previous, next, or playing through one row every few seconds), and the row's sentence; and a
-// student's table checked against the robot, their frames drawn where they differ.
+// (previous, next, or playing through one row every few seconds), and the row's sentence.
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
-#include "dh_check.hpp"
+#include <algorithm>
+
+#include "convention_comparison.hpp"
 #include "frame_scene.hpp"
 #include "panels.hpp"
-#include "robot_file.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
@@ -18,11 +17,13 @@ constexpr double kSecondsPerStep = 4.0;  // time to read a sentence aloud and lo
 /// Previous, next and play; play wraps from the last row to the first.
 void stepButtons(AppState& state, ViewState::Construction& shown, int rows) {
   PanelState::ConstructionPlay& play = state.panels.construction_play;
-  if (ImGui::ArrowButton("##previous row", ImGuiDir_Left) && shown.step > 1) --shown.step;
+  if (ImGui::ArrowButton("##previous row", ImGuiDir_Left)) stepConstruction(state, -1);
   markItem(state, "construction previous");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the row before (PageUp or left arrow)");
   ImGui::SameLine();
-  if (ImGui::ArrowButton("##next row", ImGuiDir_Right) && shown.step < rows) ++shown.step;
+  if (ImGui::ArrowButton("##next row", ImGuiDir_Right)) stepConstruction(state, 1);
   markItem(state, "construction next");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the next row (PageDown, a clicker's button, or right arrow)");
   ImGui::SameLine();
   ImGui::Text("row %d of %d", shown.step, rows);
   ImGui::SameLine();
@@ -34,73 +35,80 @@ void stepButtons(AppState& state, ViewState::Construction& shown, int rows) {
   }
 }
 
-/// The student's file checked against the robot: the verdict for the panel, their frames from the
-/// first that differs drawn as ghosts.
-void checkStudent(AppState& state) {
-  PanelState& p = state.panels;
-  state.view.ghost.reset();
+/// Both conventions: the two tables one above the other, and what differs between them.
+void bothConventions(AppState& state, DhSignRule rule) {
   try {
-    const DhCheckResult r = checkDhTable(loadStudentTable(p.student_file), state.open.document->robot);
-    p.student_correct = r.correct;
-    p.student_checked_robot = state.open.document->stamps.robot;
-    p.student_verdict = std::string(r.correct ? "correct: " : "wrong: ") + r.message;
-    if (!r.correct && r.checked && r.first_wrong_row)
-      state.view.ghost = ViewState::Ghost{r.checked, *r.first_wrong_row};
-  } catch (const std::exception& e) {
-    p.student_correct = false;
-    p.student_verdict = e.what();
-    p.student_checked_robot = state.open.document->stamps.robot;
+    const ConventionComparison both = compareConventions(state.open.document->robot, rule);
+    ImGui::TextUnformatted("standard (frames S0, S1, ...)");
+    dhRowsTable("standard table", both.standard, 0);
+    ImGui::TextUnformatted("modified (frames M0, M1, ..., pale)");
+    dhRowsTable("modified table", both.modified, 0);
+    for (const std::string& difference : both.differences) {  // wrapped at the panel's edge
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s", difference.c_str());
+    }
+    markItem(state, "construction differences");
+  } catch (const std::exception& e) {  // a table that does not derive: say why, draw nothing
+    ImGui::TextWrapped("no tables: %s", e.what());
   }
-}
-
-/// A student's table typed as a path, checked on Enter or "check"; the verdict under it.
-void studentCheck(AppState& state) {
-  PanelState& p = state.panels;
-  if (p.student_checked_robot != state.open.document->stamps.robot) {  // another robot, or an edit
-    p.student_verdict.clear();
-    state.view.ghost.reset();
-  }
-  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("check").x - 3.0f * ImGui::GetStyle().FramePadding.x);
-  bool check = ImGui::InputTextWithHint("##student", "student's table (robot file)", &p.student_file,
-                                        ImGuiInputTextFlags_EnterReturnsTrue);
-  markItem(state, "student file");
-  ImGui::SameLine();
-  check |= ImGui::SmallButton("check");
-  markItem(state, "student check");
-  if (check) checkStudent(state);
-  if (p.student_verdict.empty()) return;
-  ImGui::PushStyleColor(ImGuiCol_Text, p.student_correct ? IM_COL32(0, 130, 0, 255) : IM_COL32(200, 0, 0, 255));
-  ImGui::TextWrapped("%s", p.student_verdict.c_str());
-  ImGui::PopStyleColor();
-  markItem(state, "student verdict");
-  if (state.view.ghost) hint("their frames from the first that differs are drawn pale, labelled 1', 2', ...");
 }
 
 }  // namespace
+
+void showConstruction(AppState& state, bool on) {
+  const Robot& robot = state.open.document->robot;
+  const DhConvention own = robot.dh() ? robot.dh()->convention : DhConvention::Standard;
+  state.view.construction = on ? std::optional(ViewState::Construction{1, own}) : std::nullopt;
+  if (on && state.open.results) frameAll(state);  // the arm below the row's sentence in the caption
+}
+
+void stepConstruction(AppState& state, int by) {
+  if (!state.view.construction) return;
+  int& step = state.view.construction->step;
+  step = std::clamp(step + by, 1, std::max(state.open.document->robot.dof(), 1));
+}
+
+void switchConstructionConvention(AppState& state) {
+  if (!state.view.construction) return;
+  ViewState::Construction& shown = *state.view.construction;
+  if (shown.both) {
+    shown.both = false;
+    shown.convention = DhConvention::Standard;
+  } else if (shown.convention == DhConvention::Standard) {
+    shown.convention = DhConvention::Modified;
+  } else {
+    shown.both = true;
+  }
+}
 
 void constructionSection(AppState& state) {
   const Robot& robot = state.open.document->robot;
   std::optional<ViewState::Construction>& shown = state.view.construction;
   bool on = shown.has_value();
-  if (ImGui::Checkbox("D-H construction", &on)) {
-    const DhConvention own = robot.dh() ? robot.dh()->convention : DhConvention::Standard;
-    shown = on ? std::optional(ViewState::Construction{1, own}) : std::nullopt;
-  }
+  if (ImGui::Checkbox("D-H construction", &on)) showConstruction(state, on);
   markItem(state, "construction shown");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "the table's frames built one row at a time in the 3-D view: its axes, their normal, a, d, theta, alpha");
-  studentCheck(state);
+        "the table's frames built one row at a time in the 3-D view: its axes, their normal, a, d, theta, "
+        "alpha (D)");
   if (!shown) return;
   if (shown->step > robot.dof()) shown->step = 1;  // another robot was loaded
-  int convention = shown->convention == DhConvention::Standard ? 0 : 1;
+  shown->rule = state.panels.dh_sign_rule;         // the derived table the panel shows, and lights a row of
+  int convention = shown->both ? 2 : shown->convention == DhConvention::Standard ? 0 : 1;
   bool picked = ImGui::RadioButton("standard##construction", &convention, 0);
   ImGui::SameLine();
   picked |= ImGui::RadioButton("modified##construction", &convention, 1);
   markItem(state, "construction modified");
-  if (picked) shown->convention = convention == 0 ? DhConvention::Standard : DhConvention::Modified;
+  sameLineIfFits(checkboxWidth("both"));
+  picked |= ImGui::RadioButton("both", &convention, 2);
+  markItem(state, "construction both");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("both conventions' frames on the arm, both tables, and what differs");
+  if (picked) {
+    shown->both = convention == 2;
+    if (!shown->both) shown->convention = convention == 0 ? DhConvention::Standard : DhConvention::Modified;
+  }
+  if (shown->both) return bothConventions(state, shown->rule);
   stepButtons(state, *shown, robot.dof());
-  shown->rule = state.panels.dh_sign_rule;  // the derived table the panel shows, and lights a row of
   try {
     const std::vector<DhConstructionStep> steps = constructionSteps(robot, *shown, shownConfiguration(state));
     ImGui::TextWrapped("%s", steps[static_cast<std::size_t>(shown->step - 1)].sentence.c_str());

@@ -291,6 +291,7 @@ void exportButtons(AppState& state) {
 }  // namespace
 
 void derivationPanel(AppState& state) {
+  if (state.panels.answerHidden()) return hint("hidden in the exercise until its answer is shown (Robot panel)");
   followLoad(state);
   DerivationPanelState& p = state.panels.derivation;
   state.open.derivations.request({state.open.document, p.keep, p.description, p.abbreviate});

@@ -52,6 +52,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   state.open.urdf = request.urdf;
   state.hooks.record_places = !request.places.empty();
   state.presentation = request.fullscreen;
+  state.panels.exercise.on = request.exercise;  // set before the load, which hides the robot's answer
   state.settings = loadSettings(settings_file, problems);
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
   GlfwPlatform platform(state.settings.window, "Kinelab - " + subject);

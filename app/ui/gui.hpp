@@ -22,6 +22,7 @@ struct GuiRequest {
   std::string state;              ///< write what the app shows on exit (JSON) here
   std::string screenshot;         ///< the last frame as PNG here
   bool fullscreen = false;        ///< start in presentation mode, filling the monitor
+  bool exercise = false;          ///< start in an exercise: the robot's D-H table hidden, for the student to write
   std::string places;             ///< keep the items' places here, a line each (TestHooks::places)
 };
 /// Opens the window. Returns the exit status.

@@ -11,7 +11,7 @@ struct KeyHelp {
   const char* what;
 };
 
-inline constexpr std::array<KeyHelp, 20> kKeyHelp{{
+inline constexpr std::array<KeyHelp, 23> kKeyHelp{{
     {"F1 or ?", "show or hide this list of keys"},
     {"F2", "hide or show the left panel (robot, jog, pose)"},
     {"F3", "hide or show the right panel (CLIK, path, view)"},
@@ -22,6 +22,9 @@ inline constexpr std::array<KeyHelp, 20> kKeyHelp{{
     {"Space", "play or pause the run"},
     {"P", "screenshot of the window"},
     {"C", "the caption: one line, or all of it"},
+    {"D", "the D-H construction in the 3-D view, on or off"},
+    {"PageDown, PageUp", "the construction's next and previous row (a clicker; the arrow keys too)"},
+    {"M", "the construction: standard, modified, or both side by side"},
     {"Ctrl+Z, Ctrl+Shift+Z", "undo, redo an edit of the robot, the path or CLIK"},
     {"Ctrl+Q", "quit"},
     {"left drag", "orbit the camera (a fixed view: move a waypoint)"},

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app_state.hpp"
+#include "dh_check.hpp"
 #include "pane_layout.hpp"
 
 namespace kinelab {
@@ -10,6 +11,21 @@ namespace kinelab {
 void robotPanel(AppState& state);
 /// The D-H construction, step by step in the 3-D view, under the Robot panel's table.
 void constructionSection(AppState& state);
+/// The construction shown from its first row in the robot's own convention, or hidden (the
+/// checkbox, or D); a row `by` rows on, within the table (the arrows, PageDown and PageUp); the
+/// next of standard, modified and both side by side (M).
+void showConstruction(AppState& state, bool on);
+void stepConstruction(AppState& state, int by);
+void switchConstructionConvention(AppState& state);
+/// A student's table checked against the robot: typed into a copy of the D-H table or given as a
+/// file; the exercise that hides the robot's own until "show the answer" (student_check.cpp).
+void studentSection(AppState& state);
+/// The table typed into the student's copy as a student's file would give it: the robot's joints
+/// (names, limits) with the types typed, no base and no tool (the robot's frame 0 and flange).
+StudentTable typedStudentTable(const AppState& state);
+/// The exercise begun (the robot's table, construction and derivation hidden; a D-H robot's frames
+/// too, since they are its table drawn) or ended.
+void setExercise(AppState& state, bool on);
 void jogPanel(AppState& state);
 void posePanel(AppState& state);
 void clikPanel(AppState& state);

@@ -127,10 +127,8 @@ bool conventionChoice(AppState& state) {
 /// The row the D-H construction shows, where it shows this table's convention; 0 otherwise.
 int constructionRow(const AppState& state, DhConvention convention) {
   const auto& shown = state.view.construction;
-  return shown && shown->convention == convention ? shown->step : 0;
+  return shown && !shown->both && shown->convention == convention ? shown->step : 0;
 }
-
-const ImU32 kConstructionRowColour = IM_COL32(240, 190, 235, 255);  // the construction's magenta, pale
 
 bool dhTable(AppState& state) {
   DhTable& table = *state.open.draft.robot.table;
@@ -269,48 +267,6 @@ bool etsTable(AppState& state) {
   return changed;
 }
 
-/// "q2 + 180": row i's joint variable (named by its number: URDF names are long) with its offset,
-/// in the table's units.
-std::string variableText(int i, const Joint& joint, double offset) {
-  const double shown = joint.isRevolute() ? radToDeg(offset) : offset;
-  const std::string name = "q" + std::to_string(i + 1);
-  if (std::abs(shown) < 1e-12) return name;
-  char text[64];
-  std::snprintf(text, sizeof text, " %s %.6g", shown < 0 ? "-" : "+", std::abs(shown));
-  return name + text;
-}
-
-/// The derived table's rows, `lit` (1..n, the construction's) lit; 0 for none.
-void derivedRows(const Robot& robot, int lit) {
-  // Columns as wide as their numbers: the table is read, not edited.
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable("derived", 4, flags)) return;
-  for (const char* heading : {"a", "alpha", "d", "theta"}) ImGui::TableSetupColumn(heading);
-  ImGui::TableHeadersRow();
-  for (int i = 0; i < robot.dof(); ++i) {
-    const DhRow& row = robot.dh()->rows[i];
-    const Joint& joint = robot.joints()[i];
-    ImGui::TableNextRow();
-    if (lit == i + 1) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, kConstructionRowColour);
-    ImGui::TableNextColumn();
-    ImGui::Text("%.6g", withoutNegativeZero(row.a, 9));
-    ImGui::TableNextColumn();
-    ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.alpha), 9));
-    ImGui::TableNextColumn();
-    if (joint.isRevolute())
-      ImGui::Text("%.6g", withoutNegativeZero(row.d, 9));
-    else
-      ImGui::TextUnformatted(variableText(i, joint, row.d).c_str());
-    ImGui::TableNextColumn();
-    if (joint.isRevolute())
-      ImGui::TextUnformatted(variableText(i, joint, row.theta).c_str());
-    else
-      ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.theta), 9));
-  }
-  ImGui::EndTable();
-  hint("m and deg; qi is joint i's variable (in the order of the jog sliders)");
-}
-
 /// A robot without a table of its own (a URDF, ETS or screws) gets one derived beside its
 /// elementary transforms, with how far its FK is from the robot's; "use this table" makes it the
 /// robot's description, to edit (one undo step back).
@@ -343,7 +299,7 @@ void derivedTableView(AppState& state) {
       rule == DhSignRule::PositiveA ? "every a >= 0" : "theta offsets 0 where the zero pose allows",
       table.difference.position, table.difference.rotation, table.difference.samples);
   markItem(state, "derived table");
-  derivedRows(table.derived->robot, constructionRow(state, table.derived->robot.dh()->convention));
+  dhRowsTable("derived", table.derived->robot, constructionRow(state, table.derived->robot.dh()->convention));
   if (ImGui::TreeNode("choices", "free choices (%zu)", table.derived->choices.size())) {
     for (const std::string& choice : table.derived->choices) {  // wrapped at the panel's edge
       ImGui::Bullet();
@@ -359,6 +315,37 @@ void derivedTableView(AppState& state) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("describe the robot by this table, to edit it (base, tool and meshes follow; undo goes back)");
   ImGui::TreePop();
+}
+
+/// The robot's own description, to edit: its D-H table (or one derived, for a URDF) with the
+/// construction, or its elementary transforms; and why the last edit did not take.
+void robotDescription(AppState& state) {
+  const Robot& robot = state.open.document->robot;
+  RobotDraft& draft = state.open.draft.robot;
+  derivedTableView(state);                       // first: for a URDF the table is what a class looks for
+  if (!draft.table) constructionSection(state);  // beside the derived table, which it builds
+  if (draft.table) {
+    if (dhTable(state)) state.queueChange(kRobotPart, "D-H table");
+    constructionSection(state);
+  } else if (draft.ets) {
+    if (etsTable(state)) state.queueChange(kRobotPart, "elementary transforms");
+  } else {
+    ImGui::TextWrapped(
+        "This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
+        descriptionKindName(robot.primary()));
+  }
+  if (!state.open.draft_fault.message.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
+    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.open.draft_fault.message.c_str());
+    ImGui::PopStyleColor();
+  }
+  if (!draft.ets && ImGui::TreeNode("elementary transforms")) {
+    const std::vector<std::string> names = robot.jointNames();
+    std::string text;
+    for (const ElementaryTransform& factor : robot.ets()) text += factor.text(names) + " ";
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::TreePop();
+  }
 }
 
 }  // namespace
@@ -401,36 +388,16 @@ void robotPanel(AppState& state) {
   ImGui::Text("%s: %d joints, %s", robot.name().c_str(), robot.dof(), descriptionKindName(robot.primary()));
   // The Derivation pane's switch, where a key cannot be (a browser reloads the page on F5).
   sameLineIfFits(checkboxWidth("derivation"));
+  ImGui::BeginDisabled(state.panels.answerHidden());  // the derivation is the table's answer
   ImGui::Checkbox("derivation", &state.settings.shown.derivation);
+  ImGui::EndDisabled();
   markItem(state, "derivation shown");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the robot's derivation typeset beside the 3-D view, step by step (F5)");
-  derivedTableView(state);                       // first: for a URDF the table is what a class looks for
-  if (!draft.table) constructionSection(state);  // beside the derived table, which it builds
-  if (draft.table) {
-    if (dhTable(state)) state.queueChange(kRobotPart, "D-H table");
-    constructionSection(state);
-  } else if (draft.ets) {
-    if (etsTable(state)) state.queueChange(kRobotPart, "elementary transforms");
-  } else {
-    ImGui::TextWrapped(
-        "This robot is described by %s: shown as elementary transforms below; edit its file to change it.",
-        descriptionKindName(robot.primary()));
-  }
-  if (!state.open.draft_fault.message.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 0, 0, 255));
-    ImGui::TextWrapped("%s (the arm shows the last valid table)", state.open.draft_fault.message.c_str());
-    ImGui::PopStyleColor();
-  }
-  if (!draft.ets && ImGui::TreeNode("elementary transforms")) {
-    const std::vector<std::string> names = robot.jointNames();
-    std::string text;
-    for (const ElementaryTransform& factor : robot.ets()) text += factor.text(names) + " ";
-    ImGui::TextWrapped("%s", text.c_str());
-    ImGui::TreePop();
-  }
-  saveButtons(state);
-  if (draft.editable() && ImGui::TreeNode("base and tool")) {
+  if (!state.panels.answerHidden()) robotDescription(state);  // an exercise's student writes it
+  studentSection(state);
+  if (!state.panels.answerHidden()) saveButtons(state);  // a saved robot file is the answer too
+  if (draft.editable() && !state.panels.answerHidden() && ImGui::TreeNode("base and tool")) {
     bool changed = poseEditor("base", draft.info.base);
     changed |= poseEditor("tool", draft.info.tool);
     if (changed) state.queueChange(kRobotPart, "base and tool");

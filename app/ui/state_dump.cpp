@@ -36,6 +36,12 @@ void writeStateDump(const AppState& state, std::ostream& out) {
   }
   dump["plots"] = plots;
   dump["derivation"] = {{"shown", state.settings.shown.derivation}, {"step", state.panels.derivation.step_title}};
+  if (const std::optional<ViewState::Construction>& shown = state.view.construction)
+    dump["construction"] = {{"step", shown->step}, {"convention", dhConventionName(shown->convention)}};
+  else
+    dump["construction"] = nullptr;
+  dump["exercise"] = {{"on", state.panels.exercise.on}, {"answer_shown", state.panels.exercise.answer_shown}};
+  dump["student_verdict"] = state.panels.student_verdict;
   dump["status"] = state.status;
   dump["severity"] = kSeverityNames.name(state.status_severity);
   // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -175,6 +176,51 @@ void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals) {
     }
   }
   ImGui::EndTable();
+}
+
+namespace {
+
+/// "q2 + 180": row i's joint variable (named by its number: URDF names are long) with its offset,
+/// in the table's units.
+std::string variableText(int i, const Joint& joint, double offset) {
+  const double shown = joint.isRevolute() ? radToDeg(offset) : offset;
+  const std::string name = "q" + std::to_string(i + 1);
+  if (std::abs(shown) < 1e-12) return name;
+  char text[64];
+  std::snprintf(text, sizeof text, " %s %.6g", shown < 0 ? "-" : "+", std::abs(shown));
+  return name + text;
+}
+
+}  // namespace
+
+void dhRowsTable(const char* id, const Robot& robot, int lit) {
+  // Columns as wide as their numbers: the table is read, not edited.
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable(id, 4, flags)) return;
+  for (const char* heading : {"a", "alpha", "d", "theta"}) ImGui::TableSetupColumn(heading);
+  ImGui::TableHeadersRow();
+  for (int i = 0; i < robot.dof(); ++i) {
+    const DhRow& row = robot.dh()->rows[i];
+    const Joint& joint = robot.joints()[i];
+    ImGui::TableNextRow();
+    if (lit == i + 1) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, kConstructionRowColour);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.6g", withoutNegativeZero(row.a, 9));
+    ImGui::TableNextColumn();
+    ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.alpha), 9));
+    ImGui::TableNextColumn();
+    if (joint.isRevolute())
+      ImGui::Text("%.6g", withoutNegativeZero(row.d, 9));
+    else
+      ImGui::TextUnformatted(variableText(i, joint, row.d).c_str());
+    ImGui::TableNextColumn();
+    if (joint.isRevolute())
+      ImGui::TextUnformatted(variableText(i, joint, row.theta).c_str());
+    else
+      ImGui::Text("%.6g", withoutNegativeZero(radToDeg(row.theta), 9));
+  }
+  ImGui::EndTable();
+  hint("m and deg; qi is joint i's variable (in the order of the jog sliders)");
 }
 
 }  // namespace kinelab

@@ -64,6 +64,11 @@ bool enumCombo(const char* label, Enum& value, const NameTable<Enum, N>& table) 
 /// True in the later frames of a mouse drag on the active widget: their edits extend the undo
 /// step of the drag's first frame.
 bool dragContinues();
+/// A D-H table's row that the construction shows: its magenta, pale.
+inline constexpr ImU32 kConstructionRowColour = IM_COL32(240, 190, 235, 255);
+/// A D-H table's rows to read (a, alpha, d, theta in m and deg, the joint variables named qi with
+/// their offsets), row `lit` (1..n) lit in the construction's colour; 0 for none.
+void dhRowsTable(const char* id, const Robot& robot, int lit);
 /// A matrix as a table of numbers with `decimals` places.
 void matrixTable(const char* id, const Eigen::MatrixXd& M, int decimals);
 

@@ -98,11 +98,7 @@ void cameraSection(AppState& state) {
   if (ImGui::Checkbox("orthographic", &ortho))
     camera.projection = ortho ? Projection::Orthographic : Projection::Perspective;
   sameLineIfFits(buttonWidth("frame all"));
-  if (ImGui::Button("frame all")) {
-    const CameraChoice framing{camera.view,      camera.projection, camera.azimuth,
-                               camera.elevation, std::nullopt,      std::nullopt};
-    camera = cameraFor(*state.open.results, state.view, framing, state.view_aspect, state.view_height);
-  }
+  if (ImGui::Button("frame all")) frameAll(state);
 }
 
 }  // namespace

@@ -182,6 +182,14 @@ extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_open_files(void* page_pointer, cons
   kinelab::queueDroppedFiles(page->state, subjects);
 }
 
+/// Called by the page's script once a student's file picked for the check is in the page's file
+/// system: the Robot panel checks it against the robot shown.
+extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_check_student(void* page_pointer, const char* path) {
+  auto* page = static_cast<kinelab::Page*>(page_pointer);
+  page->state.panels.student_file = path;
+  page->state.panels.student_check_asked = true;
+}
+
 int main() {
   using namespace kinelab;
   try {
@@ -195,6 +203,7 @@ int main() {
     if (request.self_check) runSelfCheck("/selftest-commands.txt", std::cout);
     // Lives as long as the page: main returns, the browser keeps calling frameOnce.
     auto* page = new Page(EM_ASM_INT(return window.innerWidth), EM_ASM_INT(return window.innerHeight));
+    page->state.panels.exercise.on = request.exercise;  // before the load, which hides the robot's answer
     if (problem.empty())
       problem = openRequested(*page, request);
     else
@@ -205,6 +214,7 @@ int main() {
     page->state.panels.exports.folder = "/downloads";
     std::filesystem::create_directories(page->state.panels.exports.folder);
     page->state.panels.open_file_dialog = [] { EM_ASM({ document.getElementById('file-input').click(); }); };
+    page->state.panels.pick_student_file = [] { EM_ASM({ document.getElementById('student-input').click(); }); };
     EM_ASM({ Module.kinelabPage = $0; }, page);
     page->report = request.report;
     page->state.hooks.record_places = request.report;

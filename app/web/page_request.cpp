@@ -16,6 +16,8 @@ PageRequest parsePageRequest(const std::vector<std::pair<std::string, std::strin
       request.self_check = true;
     else if (key == "report")
       request.report = true;
+    else if (key == "exercise")
+      request.exercise = true;
     else if (key == "bench")
       request.bench_frames = static_cast<long>(checkedNumber(value, "?bench", ranges::kFrames));
     else

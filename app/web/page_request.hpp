@@ -1,6 +1,6 @@
 // What the page's URL asks for: a scene at a time in a view (`?scene=seed-inverse&t=20&view=top`,
 // any of `kinelab render`'s view options as key=value), and the page's own switches for its tests
-// and figures (?selftest, ?bench=N, ?report).
+// and figures (?selftest, ?bench=N, ?report), and ?exercise.
 #pragma once
 
 #include <string>
@@ -18,6 +18,7 @@ struct PageRequest {
   bool self_check = false;  ///< run web/selftest-commands.txt first, printing each result
   long bench_frames = 0;    ///< time this many frames and print the figures (0: none)
   bool report = false;      ///< print the state dump and the items' places after every frame that changed them
+  bool exercise = false;    ///< open the robot as an exercise, its D-H table hidden (kinelab gui --exercise)
 };
 
 /// The request in `query` (location.search, decoded: key and value pairs). Throws UsageError for a

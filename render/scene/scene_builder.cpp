@@ -327,6 +327,7 @@ Scene buildScene(const SceneContent& content, const ViewOptions& options, const 
   if (content.construction) addConstructionStep(scene, *content.construction, content.construction_convention, scale);
   for (const auto& [frame, label] : content.ghost_frames)
     addTriad(scene, frame, 1.2 * triad, 3.0f, label, true, 0.5f, content.palette.background);
+  for (const auto& [frame, label] : content.labelled_frames) addTriad(scene, frame, 1.2 * triad, 3.0f, label, true);
   if (content.target) {  // the IK target: a paler, longer triad than the tool's, with a translucent ball
     addTriad(scene, *content.target, 1.4 * triad, 3.0f, "target", true, 0.45f, content.palette.background);
     addSphere(scene.translucent, content.target->translation(), 0.03 * scale, content.palette.target, unitSphere());

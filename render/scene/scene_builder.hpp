@@ -70,6 +70,9 @@ struct SceneContent {
   DhConvention construction_convention = DhConvention::Standard;
   /// Frames drawn pale and labelled (a student's, where they differ from the robot's).
   std::vector<std::pair<Eigen::Isometry3d, std::string>> ghost_frames;
+  /// Frames drawn full and labelled, longer than the link frames (the standard table's, beside the
+  /// modified table's as ghost frames).
+  std::vector<std::pair<Eigen::Isometry3d, std::string>> labelled_frames;
   ScenePalette palette = ScenePalette::light();
 };
 

@@ -7,8 +7,10 @@
 # (Ctrl+Q) must show each effect. Then, on a bare Puma 560, "new path at the tool" and a
 # Shift+click in the top view make a path of three waypoints that CLIK runs. Last, the UR5-like
 # URDF opens with its derived D-H table, which "use this table" makes the robot's, and a click on a
-# joint of the Puma shows its transform in the Derivation pane. ImGui 1.86 can miss a press and release in one frame, so every
-# press is held for 0.15 s.
+# joint of the Puma shows its transform in the Derivation pane. Then an exercise on the URDF checks a
+# table typed into the student's copy, its answer kept hidden, and in presentation mode the keys
+# step the D-H construction. ImGui 1.86 can miss a press and release in one frame, so every press
+# is held for 0.15 s.
 set -euo pipefail
 # shellcheck source=window_test_start.sh
 . "$(dirname "$0")/window_test_start.sh"
@@ -32,9 +34,10 @@ place() {
 centre() { place "$1" | awk '{ printf "%d %d\n", ($1 + $3) / 2, ($2 + $4) / 2 }'; }
 press() { xdotool mousemove --window "$window" "$1" "$2"; nap 0.15; xdotool mousedown 1; nap 0.15; xdotool mouseup 1; nap 0.3; }
 key() { xdotool keydown "$1"; nap 0.15; xdotool keyup "$1"; nap 0.3; }
-# open_app SUBJECT STATE: the app on SUBJECT, dumping its state to $work/STATE on exit; sets app and window.
+# open_app SUBJECT STATE [OPTION...]: the app on SUBJECT with the options, dumping its state to
+# $work/STATE on exit; sets app and window.
 open_app() {
-  "$kinelab" gui "$1" --state "$work/$2" --places "$places" &
+  "$kinelab" gui "$1" --state "$work/$2" --places "$places" "${@:3}" &
   app=$!
   trap 'kill $app 2>/dev/null || true' EXIT
   window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
@@ -137,4 +140,28 @@ nap 1
 quit_app derivation.json
 step=$(sed -E 's/.*"derivation":\{"shown":true,"step":"([^"]*)"\}.*/\1/' "$work/derivation.json")
 [ "$step" = "A3: joint 3's transform" ] || fail "a click on joint 3 showed '$step', not A3: $(grep -o '"derivation":{[^}]*}' "$work/derivation.json")"
+
+# 6. An exercise on the URDF: its table hidden, alpha1 = 90 typed into the student's copy and
+# checked names d1 as wrong next; D, which shows the construction, does nothing while the answer
+# is hidden.
+open_app "$urdf" exercise.json --exercise
+press $(centre "your shoulder_pan_joint alpha")
+key ctrl+a
+xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(150 * p) }')" "90"
+key Return
+press $(centre "your check")
+press $(centre "view")
+key d
+quit_app exercise.json > /dev/null
+grep -q '"construction":null,"exercise":{"on":true,"answer_shown":false},"student_verdict":"wrong: row 1, d:' \
+  "$work/exercise.json" || fail "the exercise's check or its hidden answer: $(cat "$work/exercise.json")"
+
+# 7. Presentation mode, no panels: D shows the construction, PageDown twice steps it to row 3, M
+# turns it to the modified convention.
+open_app puma560 presenting.json --fullscreen
+press $(centre "view")
+for k in d Next Next m; do key $k; done
+quit_app presenting.json > /dev/null
+grep -q '"construction":{"step":3,"convention":"modified"}' "$work/presenting.json" ||
+  fail "the construction's keys in presentation mode: $(grep -o '"construction":[^}]*}*' "$work/presenting.json")"
 echo "PASS"

@@ -2,7 +2,7 @@
 # The page in a real (not headless) Chromium on a virtual X server (run under xvfb-run), used as a
 # user would: xdotool drags the q1 jog slider, then opens a robot file through "open a file..."
 # and the browser's file chooser, then saves the robot and takes a screenshot (P), which must
-# arrive as downloads. The page runs with ?report, so its console (Chromium's log) says where it
+# arrive as downloads, and last checks a student's table picked with the chooser. The page runs with ?report, so its console (Chromium's log) says where it
 # drew each item and what it shows after every change; each step is checked there. ImGui 1.86
 # can miss a press and release in one frame, so every press is held over several frames.
 # Usage: drive_page.sh SITE_FOLDER WORK_FOLDER (the sources' web/serve.py serves SITE_FOLDER)
@@ -102,3 +102,23 @@ read -r width height <<< "$(od -An -tu1 -j16 -N8 "$shot" | awk '{ print $3 * 256
 eval "$(xdotool getwindowgeometry --shell "$window")"
 [ "$width $height" = "$WIDTH $HEIGHT" ] || fail "the screenshot is ${width}x$height, the page ${WIDTH}x$HEIGHT"
 echo "screenshot: $shot, ${width}x$height"
+
+# 5. A student's table for the check, through the browser's chooser ("check a student's file..."
+# under "a student's table, checked"): the planar 2R with a1 wrong is named wrong in row 1, a.
+sed -e '0,/a: 1,/s//a: 0.8,/' "$here/../../assets/robots/planar-2r.yaml" > "$work/student.yaml"
+grep -q "a: 0.8" "$work/student.yaml" || fail "the student's file was not made: $(cat "$work/student.yaml")"
+read -r x0 y0 x1 y1 <<< "$(place "your table")" || fail "no 'your table' place"
+press $(( (x0 + x1) / 2 )) $(( (y0 + y1) / 2 ))
+nap 1
+read -r x0 y0 x1 y1 <<< "$(place "student pick")" || fail "no 'student pick' place"
+press $(( (x0 + x1) / 2 )) $(( (y0 + y1) / 2 ))
+dialog=$(xdotool search --sync --onlyvisible --name "^Open File$" | head -1)
+sleep 1
+xdotool windowfocus --sync "$dialog"; sleep 0.5
+xdotool key ctrl+l; sleep 0.5
+xdotool type --delay 30 "$work/student.yaml"; sleep 1
+eval "$(xdotool getwindowgeometry --shell "$dialog")"
+xdotool mousemove $(( X + WIDTH - 50 )) $(( Y + HEIGHT - 24 )) click 1
+for _ in $(seq 100); do field student_verdict | grep -q '^"wrong: row 1, a' && break; sleep 0.1; done
+field student_verdict | grep -q '^"wrong: row 1, a' || fail "the picked student's file was not checked: $(field student_verdict)"
+echo "checked: $(field student_verdict)"
