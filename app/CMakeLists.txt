@@ -46,6 +46,9 @@ add_library(kinelab_ui STATIC
   ui/clik_panel.cpp
   ui/construction_section.cpp
   ui/student_check.cpp
+  ui/lesson_bar.cpp
+  ui/lesson_player.cpp
+  ui/caption_text.cpp
   ui/derivation_panel.cpp
   ui/glfw_platform.cpp
   $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/gui.cpp>  # the window's loop and the headless stills; the page has web/page_main.cpp
@@ -78,6 +81,7 @@ target_link_libraries(kinelab_ui PUBLIC kinelab_app_request kinelab_render PkgCo
 # workspace, ...), which the page's self-check runs too.
 add_library(kinelab_cli_core STATIC
   cli_core/check_dh_command.cpp
+  cli_core/lesson_command.cpp
   cli_core/clik_commands.cpp
   cli_core/command_line.cpp
   cli_core/core_commands.cpp

@@ -16,7 +16,7 @@ const char* const kUsage = R"(kinelab - robot-arm kinematics for teaching
 Usage:
   kinelab                          the app on the default scene (seed SCARA, its path, CLIK) in a window;
                                    without a display, its screenshot kinelab-seed-inverse-ik-start.png
-  kinelab gui [SCENE|ROBOT]        the app in a window
+  kinelab gui [SCENE|ROBOT|LESSON] the app in a window (a lesson: presented, PageDown steps it)
   kinelab demo                     pose, Jacobian and IK of the seed SCARA as text
   kinelab fk ROBOT q...            forward kinematics: tool pose and its orientations
   kinelab ik ROBOT x y z [orient]  inverse kinematics of a tool position (and orientation)
@@ -25,6 +25,8 @@ Usage:
   kinelab clik SCENE [-o log.csv]  closed-loop IK along a scene's path; summary and a CSV log
   kinelab workspace ROBOT|SCENE -o cloud.ply|cloud.csv   sample the reachable workspace
   kinelab scenes                   the built-in scenes
+  kinelab lessons                  the built-in lessons
+  kinelab lesson LESSON            a lesson file checked, its steps listed
   kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
   kinelab plot SCENE -o plot.png|plot.svg  the CLIK run's plots alone, for handouts
   kinelab convert ROBOT -o out.yaml|out.urdf  the robot as a D-H table (derived), ETS, screws or URDF

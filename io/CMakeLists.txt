@@ -1,4 +1,5 @@
-# io: Kinelab's files, read and written. Robot and scene files (YAML: yaml-cpp is seen by
+# io: Kinelab's files, read and written. Robot, scene and lesson files (a lesson's captions' maths
+# checked by typeset/'s reader) (YAML: yaml-cpp is seen by
 # yaml/yaml_document.cpp, which reads through its events into our own node tree, and by the writers,
 # which use its emitter), URDF (tinyxml2), the CLIK log and the workspace cloud; written all or
 # nothing through base/files.
@@ -7,6 +8,7 @@ add_library(kinelab_io STATIC
   cloud_export.cpp
   csv_export.cpp
   ets_text.cpp
+  lesson_file.cpp
   package_path.cpp
   robot_file.cpp
   robot_file_writer.cpp
@@ -27,5 +29,5 @@ if(NOT KINELAB_WEB)  # the browser build compiles it from Debian's source (web/d
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 endif()
-target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_view_vocabulary kinelab_file_output PRIVATE yaml-cpp PkgConfig::TINYXML2 kinelab_warnings)
+target_link_libraries(kinelab_io PUBLIC kinelab_kinematics kinelab_view_vocabulary kinelab_file_output PRIVATE yaml-cpp PkgConfig::TINYXML2 kinelab_typeset kinelab_warnings)
 target_compile_definitions(kinelab_io PRIVATE KINELAB_ASSET_DIR="${KINELAB_ASSET_DIR}")

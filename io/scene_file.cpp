@@ -316,14 +316,15 @@ DisplaySettings defaultDisplay(const Path& path) {
   return display;
 }
 
-/// The `display:` section over the defaults; a fixed view is orthographic unless it says otherwise.
-DisplaySettings readDisplay(const Field& field, const Path& path, const Units& units) {
+}  // namespace
+
+DisplaySettings readDisplay(const Field& field, DisplaySettings display, const Path* path, const Units& units) {
   field.expectMap({"time", "camera", "projection", "azimuth", "elevation", "distance", "show", "hide", "cloud_colour",
                    "cloud_style", "workspace_samples"});
-  DisplaySettings display = defaultDisplay(path);
   if (field.has("time")) {
+    if (!path) field.child("time").fail("a bare robot has no run to show a time of (a scene has)");
     display.time = field.child("time").number();
-    if (const std::string problem = path.momentProblem(display.time); !problem.empty())
+    if (const std::string problem = path->momentProblem(display.time); !problem.empty())
       field.child("time").fail(problem);
   }
   CameraChoice& camera = display.camera;
@@ -343,8 +344,6 @@ DisplaySettings readDisplay(const Field& field, const Path& path, const Units& u
     display.workspace_samples = static_cast<long>(field.child("workspace_samples").number(ranges::kViewSamples));
   return display;
 }
-
-}  // namespace
 
 namespace {
 
@@ -415,8 +414,8 @@ AuthoredScene parseSceneFile(const std::string& text, const std::string& file) {
   Eigen::VectorXd q0 =
       root.has("initial") ? readInitial(root.child("initial"), robot, path, units, note) : robot.midConfiguration();
   if (!root.has("initial")) note = "the middle of the joint ranges";
-  DisplaySettings display =
-      root.has("display") ? readDisplay(root.child("display"), path, units) : defaultDisplay(path);
+  DisplaySettings display = root.has("display") ? readDisplay(root.child("display"), defaultDisplay(path), &path, units)
+                                                : defaultDisplay(path);
   return AuthoredScene{
       root.child("name").text(), root.has("description") ? root.child("description").text() : "",
       std::move(robot),          std::move(robot_reference),

@@ -37,6 +37,12 @@ struct AuthoredScene {
   DisplaySettings display;
 };
 
+class Field;
+struct Units;
+/// A `display:` section (a scene's, or a lesson step's over its scene's) over `display`; a fixed view
+/// is orthographic unless it says otherwise. `path` is the run's, for its time; none for a bare robot.
+DisplaySettings readDisplay(const Field& field, DisplaySettings display, const Path* path, const Units& units);
+
 /// Reads a scene file. Throws FileError naming file, line and key for any problem (including a
 /// path that cannot be built, e.g. a zero-length segment, or a robot file error).
 AuthoredScene loadSceneFile(const std::string& path);

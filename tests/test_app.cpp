@@ -9,6 +9,8 @@
 #include <random>
 #include <thread>
 
+#include "angles.hpp"
+#include "derivation_sheet.hpp"
 #include "dh_check.hpp"
 #include "dh_conversion.hpp"
 #include "fk_comparison.hpp"
@@ -19,6 +21,7 @@
 #include "test_support.hpp"
 #include "scene_document.hpp"
 #include "app_state.hpp"
+#include "lesson_player.hpp"
 #include "panels.hpp"
 #include "ik_branches.hpp"
 #include "path_authoring.hpp"
@@ -703,30 +706,98 @@ TEST(AppState, TheConstructionStepsWithinTheTableAndTheCaptionSaysItsRow) {
 
 TEST(AppState, AnExerciseHidesTheAnswerAndChecksTheTypedTable) {
   AppState state;
-  loadSettled(state, "puma560");
+  loadSettled(state, "puma560-line");  // its display shows the link frames
+  const std::size_t lines = frameScene(*state.open.results, state.view).lines.size();
   showConstruction(state, true);
   state.settings.shown.derivation = true;
   setExercise(state, true);
   EXPECT_TRUE(state.panels.answerHidden());
   EXPECT_FALSE(state.view.construction);
-  EXPECT_FALSE(state.settings.shown.derivation);
-  EXPECT_FALSE(state.view.picture[ViewItem::LinkFrames]) << "a D-H robot's frames are its table drawn";
+  EXPECT_TRUE(state.settings.shown.derivation) << "the user's setting is kept; the pane is hidden by the layout";
+  state.view.picture[ViewItem::LinkFrames] = true;  // as a URL or the Pose panel would ask
+  EXPECT_LT(frameScene(*state.open.results, state.view).lines.size(), lines)
+      << "a D-H robot's frames are its table drawn: not drawn in the exercise";
   // The typed table, as the panel lays it out for this robot: right, then one alpha wrong.
   const Robot& robot = state.open.document->robot;
-  state.panels.typed_table = {DhConvention::Standard, {6, JointType::Revolute}, robot.dh()->rows};
+  state.panels.typed_table = {
+      state.open.document->stamps.loaded, DhConvention::Standard, {6, JointType::Revolute}, robot.dh()->rows};
   EXPECT_TRUE(checkDhTable(typedStudentTable(state), robot).correct);
   state.panels.typed_table.rows[2].alpha = 0.0;
   const DhCheckResult wrong = checkDhTable(typedStudentTable(state), robot);
   EXPECT_EQ(wrong.first_wrong_row, 3);
   EXPECT_EQ(wrong.parameter, DhCheckParameter::Alpha);
+  EXPECT_NE(wrong.message.find("-90"), std::string::npos) << "the checker's own message quotes the robot's alpha3";
+  EXPECT_EQ(exerciseVerdict(wrong).find("row 3, alpha"), 7u) << exerciseVerdict(wrong);
+  EXPECT_EQ(exerciseVerdict(wrong).find("90"), std::string::npos) << "the exercise's verdict tells no number";
+  state.panels.typed_table.rows.pop_back();
+  EXPECT_THROW(typedStudentTable(state), std::invalid_argument) << "a table laid out for another robot";
+  state.panels.typed_table.rows.push_back(robot.dh()->rows.back());
   state.panels.typed_table.types[1] = JointType::Prismatic;
   EXPECT_EQ(checkDhTable(typedStudentTable(state), robot).parameter, DhCheckParameter::Type);
   // The next robot is an exercise too, its answer hidden again.
   state.panels.exercise.answer_shown = true;
   loadSettled(state, "stanford");
   EXPECT_TRUE(state.panels.answerHidden());
+  EXPECT_TRUE(state.view.answer_hidden);
   setExercise(state, false);
   EXPECT_FALSE(state.panels.answerHidden());
+}
+
+// Every built-in lesson loads and steps: each step shows its subject afresh, at its q and time,
+// with its construction, its plot tab and a derivation step of the title it names.
+TEST(AppState, EveryBuiltInLessonStepsThroughItsSteps) {
+  for (const std::string& name : lessonNames()) {
+    AppState state;
+    loadSubject(state, name, 1.5);
+    ASSERT_TRUE(state.lesson) << name << ": " << state.status;
+    const Lesson& lesson = *state.lesson->lesson;
+    for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
+      const LessonStep& step = lesson.steps[k];
+      const std::string where = name + " step " + std::to_string(k + 1) + " (" + step.title + ")";
+      if (k > 0) stepLesson(state, 1);
+      settle(state);
+      ASSERT_EQ(state.lesson->step, k) << where;
+      ASSERT_TRUE(state.ready()) << where << ": " << state.status;
+      EXPECT_EQ(state.open.subject, step.subject) << where;
+      if (step.q) {
+        const Eigen::VectorXd q = shownConfiguration(state);
+        for (std::size_t i = 0; i < step.q->size(); ++i) {
+          EXPECT_NEAR(q[static_cast<Eigen::Index>(i)], (*step.q)[i], 1e-12) << where;
+        }
+      } else if (step.is_scene) {
+        EXPECT_DOUBLE_EQ(state.view.time, step.display.time) << where;
+      }
+      EXPECT_EQ(state.view.construction.has_value(), step.construction.has_value()) << where;
+      if (step.plot) {
+        EXPECT_EQ(state.panels.plot_tab, *step.plot) << where;
+      }
+      EXPECT_EQ(state.derivationShown(), !step.derivation.empty()) << where;
+      if (step.derivation.empty()) continue;
+      const DerivationSheet sheet = deriveSheet({state.open.document, {}, step.derivation_as, false});
+      EXPECT_TRUE(std::any_of(sheet.steps.begin(), sheet.steps.end(),
+                              [&](const DerivationStep& s) { return s.title == step.derivation; }))
+          << where << ": no derivation step titled '" << step.derivation << "'";
+    }
+    stepLesson(state, 1);
+    EXPECT_EQ(state.lesson->step, lesson.steps.size() - 1) << name << ": no step past the last";
+  }
+}
+
+TEST(AppState, ALessonStepStartsAfreshAndAnotherSubjectLeavesTheLesson) {
+  AppState state;
+  loadSubject(state, "puma560-wrist", 1.5);
+  settle(state);
+  ASSERT_TRUE(state.lesson);
+  state.view.pose[0] = 1.0;             // tried in the step
+  goToStep(state, state.lesson->step);  // reset step
+  settle(state);
+  EXPECT_NEAR(shownConfiguration(state)[0], degToRad(20), 1e-12) << "reset step undoes what was tried";
+  state.settings.shown.derivation = false;
+  goToStep(state, 3);
+  EXPECT_TRUE(state.derivationShown());
+  EXPECT_FALSE(state.settings.shown.derivation) << "a lesson leaves the user's setting as it was";
+  loadSettled(state, "seed-inverse");
+  EXPECT_FALSE(state.lesson) << "another subject leaves the lesson";
 }
 
 TEST(AppState, PictureItemsAreTheViewsComputedItemsTheDocuments) {

@@ -9,6 +9,7 @@
 #include "core_commands.hpp"
 #include "derive_command.hpp"
 #include "kinematics_commands.hpp"
+#include "lesson_command.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
@@ -51,8 +52,8 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
 }
 
 const char* commandHelp(const std::string& command) {
-  for (const auto help : {kinematicsCommandHelp, deriveCommandHelp, checkDhCommandHelp, clikCommandHelp,
-                          renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
+  for (const auto help : {kinematicsCommandHelp, deriveCommandHelp, checkDhCommandHelp, lessonCommandHelp,
+                          clikCommandHelp, renderCommandHelp, plotCommandHelp, guiCommandHelp, convertCommandHelp})
     if (const char* text = help(command)) return text;
   return nullptr;
 }

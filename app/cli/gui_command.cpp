@@ -14,7 +14,7 @@ const std::vector<std::string>& guiValuedOptions() {
 namespace {
 /// `kinelab help gui`, kept beside the options it describes (a CLI test checks it names every one).
 constexpr const char* kGuiHelp =
-    R"(kinelab gui [SCENE|ROBOT] [--ui-scale S] [--fullscreen] [--exercise] [--frames N] [--state FILE]
+    R"(kinelab gui [SCENE|ROBOT|LESSON] [--ui-scale S] [--fullscreen] [--exercise] [--frames N] [--state FILE]
                          [--screenshot FILE] [--places FILE]
   The interactive app in a window (needs a display): Robot (presets, the D-H table live), Jog
   (sliders, Cartesian IK with its branches), Pose & Jacobian, CLIK (method, gains, tasks, null
@@ -24,6 +24,9 @@ constexpr const char* kGuiHelp =
   its series. Keys: 1-4 views (3-D, top, side, front), space play/pause, P screenshot, F11
   presentation mode (Esc leaves it). The splitters between the panes drag; window size, UI scale
   and the splitters are remembered in ~/.config/kinelab/settings.ini (KINELAB_SETTINGS overrides).
+  A LESSON (a built-in lesson's name, or a lesson file: assets/lessons/README.md) opens in
+  presentation mode at its first step: PageDown and PageUp (a clicker) and the arrows step it, B
+  blanks the screen, and each step stays live to jog, edit and play.
   --fullscreen  start in presentation mode: no panels, a large caption, a plot strip.
   --exercise  start in an exercise: the robot's D-H table, construction and derivation hidden until
               "show the answer"; the student types a table (or gives a file) and "check" answers.
@@ -38,7 +41,7 @@ GuiRequest parseGuiRequest(const CommandLine& line) {
   allowed.push_back("fullscreen");
   allowed.push_back("exercise");
   line.allowOnly(allowed);
-  if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE or ROBOT");
+  if (line.positional.size() > 1) throw UsageError("'gui' takes at most one SCENE, ROBOT or LESSON");
   GuiRequest request;
   if (!line.positional.empty()) request.subject = line.positional[0];
   request.urdf = urdfOptions(line);

@@ -7,6 +7,7 @@
 #include "clik_commands.hpp"
 #include "derive_command.hpp"
 #include "kinematics_commands.hpp"
+#include "lesson_command.hpp"
 #include "robot_argument.hpp"
 
 namespace kinelab {
@@ -29,6 +30,8 @@ std::optional<int> runCoreCommand(const CommandLine& line, std::ostream& out, st
   if (c == "presets") return runPresets(line, out);
   if (c == "clik") return runClikCommand(line, out);
   if (c == "scenes") return runScenes(line, out);
+  if (c == "lessons") return runLessons(line, out);
+  if (c == "lesson") return runLesson(line, out);
   if (c == "workspace") return runWorkspace(line, out);
   return std::nullopt;
 }

@@ -12,6 +12,7 @@
 #include "name_table.hpp"
 #include "plot_figure.hpp"
 #include "robot.hpp"
+#include "view_vocabulary.hpp"
 
 namespace kinelab {
 
@@ -44,14 +45,6 @@ std::string runNote(const ClikResult& run);
 /// `feasibility`, which may be null, says it does) and where the run ran away.
 void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility* feasibility);
 
-/// The app's plot tabs, each a set of columns.
-enum class PlotTab { Error, ErrorComponents, Joints, Rates, Manipulability, Clearance };
-inline constexpr NameTable<PlotTab, 6> kPlotTabNames{{{{PlotTab::Error, "error"},
-                                                       {PlotTab::ErrorComponents, "error x y z"},
-                                                       {PlotTab::Joints, "joints"},
-                                                       {PlotTab::Rates, "joint rates"},
-                                                       {PlotTab::Manipulability, "manipulability"},
-                                                       {PlotTab::Clearance, "clearance"}}}};
 /// The columns tab `tab` plots for this run (empty when the log has none, e.g. no clearance
 /// without obstacles).
 std::vector<std::string> tabColumns(PlotTab tab, const ClikLog& log, const Robot& robot);

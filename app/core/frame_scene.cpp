@@ -67,6 +67,21 @@ std::optional<std::string> constructionLine(const std::optional<DhConstructionSt
          std::to_string(step->row) + " of " + std::to_string(rows) + ": " + step->sentence;
 }
 
+/// The caption's construction line as the camera frames for it: the longest row's, so that stepping
+/// through the rows never puts the sentence over the arm.
+std::optional<std::string> framingConstructionLine(const Robot& robot, const ViewState& view,
+                                                   const Eigen::VectorXd& q) {
+  if (!view.construction || view.construction->both) return constructionLine(std::nullopt, view, robot.dof());
+  std::optional<std::string> longest;
+  ViewState each = view;
+  for (int row = 1; row <= robot.dof(); ++row) {
+    each.construction->step = row;
+    const std::optional<std::string> line = constructionLine(shownConstructionStep(robot, each, q), each, robot.dof());
+    if (line && (!longest || line->size() > longest->size())) longest = line;
+  }
+  return longest;
+}
+
 /// The caption: the title and the time, and the construction's row (compact), then the joint
 /// values and the description (full).
 std::vector<std::string> caption(const SceneDocument& d, const Eigen::VectorXd& q, double t, CaptionStyle style,
@@ -123,13 +138,13 @@ Camera cameraFor(const SceneResults& results, const ViewState& view, const Camer
   const SceneDocument& d = *results.document;
   const Eigen::Vector2f size(static_cast<float>(aspect * view_height), static_cast<float>(view_height));
   const Eigen::VectorXd q = shownConfiguration(results, view);
-  const std::optional<std::string> construction =
-      constructionLine(shownConstructionStep(d.robot, view, q), view, d.robot.dof());
+  const std::optional<std::string> construction = framingConstructionLine(d.robot, view, q);
   const double share =
       captionHeightShare(caption(d, q, view.time, view.caption, construction), kCaptionPixels * view.text_scale, size);
   const bool top = isTopCorner(view.caption_corner);
+  const double bottom = std::max(top ? 0.0 : share, view.reserved_bottom);
   Camera camera = framingCamera(choice.view, choice.projection, contentPoints(results, view), aspect, top ? share : 0.0,
-                                top ? 0.0 : share);
+                                std::min(bottom, 0.6));  // the arm keeps some of the view whatever covers it
   if (choice.azimuth) camera.azimuth = *choice.azimuth;
   if (choice.elevation) camera.elevation = *choice.elevation;
   if (choice.distance) camera.distance = *choice.distance;
@@ -147,8 +162,9 @@ std::vector<DhConstructionStep> constructionSteps(const Robot& robot, const View
 namespace {
 
 /// Both conventions' frames at the shown q: the standard ones labelled S0, S1, ..., the modified
-/// ones pale, M0, M1, ...; the robot's own link frames give way to them.
-void addBothConventions(SceneContent& content, ViewOptions& shown, const Robot& robot, DhSignRule rule) {
+/// ones pale, M0, M1, ...; the robot's own link frames give way to them. False where no table
+/// derives (the Robot panel says why): nothing drawn.
+bool addBothConventions(SceneContent& content, ViewOptions& shown, const Robot& robot, DhSignRule rule) {
   try {
     const ConventionComparison both = compareConventions(robot, rule);
     const FrameSet standard = linkFrames(both.standard, content.q), modified = linkFrames(both.modified, content.q);
@@ -157,7 +173,9 @@ void addBothConventions(SceneContent& content, ViewOptions& shown, const Robot& 
       content.ghost_frames.push_back({modified.link[k], "M" + std::to_string(k)});
     }
     shown[ViewItem::LinkFrames] = false;
+    return true;
   } catch (const std::exception&) {  // no table derives (the Robot panel says why): none drawn
+    return false;
   }
 }
 
@@ -200,10 +218,13 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   if (content.construction) content.construction_convention = view.construction->convention;
   if (view.ghost) addGhost(content, d.robot, *view.ghost);
   ViewOptions shown = drawnOptions(d.display.options, view.picture);
-  if (view.construction && view.construction->both)
-    addBothConventions(content, shown, d.robot, view.construction->rule);
-  content.caption =
-      caption(d, content.q, view.time, view.caption, constructionLine(content.construction, view, d.robot.dof()));
+  if (view.answer_hidden && d.robot.primary() == DescriptionKind::DenavitHartenberg)
+    shown[ViewItem::LinkFrames] = false;  // the exercise's answer, drawn
+  const bool both = view.construction && view.construction->both;
+  const bool both_drawn = both && addBothConventions(content, shown, d.robot, view.construction->rule);
+  const std::optional<std::string> line =
+      both && !both_drawn ? std::nullopt : constructionLine(content.construction, view, d.robot.dof());
+  content.caption = caption(d, content.q, view.time, view.caption, line);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, shown, view.camera);
   scene.label_px = kLabelPixels * view.text_scale;

@@ -15,14 +15,14 @@ std::uint64_t freshStamp() {
   return next.fetch_add(1, std::memory_order_relaxed);
 }
 
-namespace {
-
 DocumentStamps freshStamps() {
   DocumentStamps stamps;
   for (std::uint64_t* stamp : {&stamps.robot, &stamps.path, &stamps.clik, &stamps.workspace, &stamps.loaded})
     *stamp = freshStamp();
   return stamps;
 }
+
+namespace {
 
 /// q = 0 where the joint's range holds it, else the nearer limit.
 Eigen::VectorXd zeroWithinLimits(const Robot& robot) {

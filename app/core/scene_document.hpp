@@ -28,6 +28,8 @@ struct DocumentStamps {
 };
 /// A stamp no part has had before (thread-safe).
 std::uint64_t freshStamp();
+/// Every part a fresh stamp: a document whose results are all computed anew.
+DocumentStamps freshStamps();
 
 /// The authored scene as the app holds it: every part stamped. The robot lives here and nowhere else.
 struct SceneDocument : AuthoredScene {

@@ -50,6 +50,12 @@ struct ViewState {
     bool operator==(const Ghost&) const = default;
   };
   std::optional<Ghost> ghost;
+  /// An exercise hides the answer: a D-H robot's link frames (its table drawn) are not drawn,
+  /// whatever the picture's items say.
+  bool answer_hidden = false;
+  /// The share of the view's height a panel keeps at its bottom (a lesson's bar): framing leaves
+  /// the content above it.
+  double reserved_bottom = 0.0;
 };
 
 /// The view a newly loaded document opens with: its display time and view items, its rest

@@ -13,6 +13,7 @@
 #include "image.hpp"
 #include "forward_kinematics.hpp"
 #include "frame_scene.hpp"
+#include "lesson_player.hpp"
 #include "path_authoring.hpp"
 #include "panels.hpp"
 #include "widgets.hpp"
@@ -84,8 +85,9 @@ PaneRequest AppFrame::paneRequest(const AppState& state, float width, float heig
   const float font = ImGui::GetIO().Fonts->Fonts.empty() ? 16.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize;
   const bool has_run = state.open.results ? state.open.results->run != nullptr
                                           : !state.open.document || state.open.document->motion.has_value();
-  return {
-      width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation, state.settings.shown};
+  PanesShown shown = state.settings.shown;
+  shown.derivation = state.derivationShown() && !state.panels.answerHidden();  // the setting is kept
+  return {width, height, font + 2.0f * ImGui::GetStyle().FramePadding.y, has_run, state.presentation, shown};
 }
 
 FramebufferSize AppFrame::viewportPixels(const AppState& state) const {
@@ -215,7 +217,7 @@ void moveCamera(Camera& camera, float x, float y, float width, float height) {
 void constructionKeys(AppState& state) {
   if (state.panels.answerHidden()) return;  // the construction is the exercise's answer
   if (!ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('D', false)) showConstruction(state, !state.view.construction);
-  if (!state.view.construction) return;
+  if (!state.view.construction || state.lesson) return;  // a lesson's steps take the arrows
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown)) ||
       ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
     stepConstruction(state, 1);
@@ -225,13 +227,25 @@ void constructionKeys(AppState& state) {
   if (!ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('M', false)) switchConstructionConvention(state);
 }
 
+/// A lesson's keys: PageDown and PageUp (a presenter's clicker) step it from anywhere, the arrows
+/// where no field has the keyboard (`free`), and B blanks the screen or brings it back.
+void lessonKeys(AppState& state, bool free) {
+  if (!state.lesson) return;
+  const bool next = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown)) ||
+                    (free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)));
+  const bool back = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp)) ||
+                    (free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)));
+  if (next || back) stepLesson(state, next ? 1 : -1);
+  if (free && !ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('B', false)) state.lesson->blank = !state.lesson->blank;
+}
+
 /// Keys 1-4 pick the view, space plays, P takes a screenshot, C shows one line of the caption or
-/// all of it, Esc leaves presentation mode or the
-/// keys overlay, ? shows the overlay (none of these while a panel has the keyboard); from anywhere,
-/// F1 shows the keys, F2, F3 and F4 hide and show the left panel, the right panel and the plots, F5
-/// the derivation,
-/// F11 toggles presentation mode, Ctrl+Z / Ctrl+Shift+Z undo and redo document edits, Ctrl+Q quits.
-/// The keys overlay (keysOverlay) lists the same.
+/// all of it, Esc brings back a blanked screen or leaves the keys overlay or presentation mode, ?
+/// shows the overlay, and the construction's and the lesson's keys (none of these while a panel
+/// has the keyboard); from anywhere, PageDown and PageUp step a lesson, F1 shows the keys, F2, F3
+/// and F4 hide and show the left panel, the right panel and the plots, F5 the derivation (not in an
+/// exercise), F11 toggles presentation mode, Ctrl+Z / Ctrl+Shift+Z undo and redo document edits,
+/// Ctrl+Q quits. The keys overlay (keysOverlay) lists the same.
 void handleKeys(AppState& state) {
   ImGuiIO& io = ImGui::GetIO();
   Camera& camera = state.view.camera;
@@ -252,7 +266,9 @@ void handleKeys(AppState& state) {
       caption = caption == CaptionStyle::Compact ? CaptionStyle::Full : CaptionStyle::Compact;
     }
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
-      if (state.panels.keys_shown)
+      if (state.lesson && state.lesson->blank)
+        state.lesson->blank = false;
+      else if (state.panels.keys_shown)
         state.panels.keys_shown = false;
       else
         state.presentation = false;
@@ -261,13 +277,15 @@ void handleKeys(AppState& state) {
       if (c == '?') state.panels.keys_shown = !state.panels.keys_shown;
     constructionKeys(state);
   }
+  lessonKeys(state, !io.WantCaptureKeyboard);
   // Function keys from anywhere, even a text field: the GLFW backend indexes keys by GLFW's codes.
   if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.panels.keys_shown = !state.panels.keys_shown;
   PanesShown& shown = state.settings.shown;
   if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) shown.left = !shown.left;
   if (ImGui::IsKeyPressed(GLFW_KEY_F3, false)) shown.right = !shown.right;
   if (ImGui::IsKeyPressed(GLFW_KEY_F4, false)) shown.plots = !shown.plots;
-  if (ImGui::IsKeyPressed(GLFW_KEY_F5, false) && !state.panels.answerHidden()) shown.derivation = !shown.derivation;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F5, false) && !state.panels.answerHidden())
+    state.derivationShown() = !state.derivationShown();
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) state.presentation = !state.presentation;
   // Ctrl+Z is taken from a text field too: ImGui's own undo there covers only the text being typed.
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
@@ -308,7 +326,7 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
     ImGui::SetWindowFocus(nullptr);
   if (mouse_here && !dragging) moveCamera(state.view.camera, x, y, width, height);
-  if (mouse_here && state.settings.shown.derivation) pickJoint(state, x, y, width, height);
+  if (mouse_here && state.derivationShown() && !state.panels.answerHidden()) pickJoint(state, x, y, width, height);
   handleKeys(state);
 }
 
@@ -339,6 +357,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
                     view.highlight,
                     view.construction,
                     view.ghost,
+                    view.answer_hidden,
                     width,
                     height};
   // A draft when something other than the time changed in the scene already shown (an edit's
@@ -370,6 +389,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
 void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRequest& request) {
   if (panes.left.width > 0.0f) {
     fixedWindow("Robot, jog, pose", panes.left);
+    if (state.lesson) section("Lesson", true, lessonSection, state);
     section("Robot", true, robotPanel, state);
     section("Jog", true, jogPanel, state);
     section("Pose & Jacobian", false, posePanel, state);
@@ -393,6 +413,7 @@ void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRe
     derivationPanel(state);
     endFixedWindow();
   }
+  lessonBar(state, panes.view);
   if (state.panels.keys_shown) keysOverlay(state, panes.view);
   const PaneBox* splitters[3] = {&panes.left_splitter, &panes.right_splitter, &panes.plots_splitter};
   for (int k = 0; k < 3; ++k) {
@@ -400,6 +421,7 @@ void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRe
     if (const std::optional<float> at = splitter(id.c_str(), *splitters[k], k < 2))
       state.settings.panes = movedSplitter(state.settings.panes, k, *at, request);
   }
+  blankScreen(state);  // over everything, the status line too
 }
 
 void AppFrame::drawStatusLine(AppState& state, const PaneBox& box) {
@@ -472,7 +494,8 @@ void AppFrame::followSettings(AppState& state) {
   state.view.text_scale =
       state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationTextScale : 1.0f);
   state.view.dark = !state.settings.light_theme;
-  state.view.caption = state.settings.caption;
+  // A lesson's bar says the step's title, caption and construction row: the view's own caption is off.
+  state.view.caption = state.lesson ? CaptionStyle::Off : state.settings.caption;
   state.view.caption_corner = state.settings.caption_corner;
   if (state.presentation != applied_presentation_) {  // F11 or --fullscreen
     platform_.setFullscreen(state.presentation);

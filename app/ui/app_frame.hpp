@@ -50,6 +50,7 @@ class AppFrame {
     std::optional<JointHighlight> highlight;
     std::optional<ViewState::Construction> construction;
     std::optional<ViewState::Ghost> ghost;
+    bool answer_hidden = false;
     int width = 0, height = 0;
     bool operator==(const ViewKey&) const = default;
   };

@@ -9,6 +9,7 @@
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "frame_scene.hpp"
+#include "lesson_player.hpp"
 #include "panels.hpp"
 #include "path_authoring.hpp"
 #include "forward_kinematics.hpp"
@@ -284,31 +285,39 @@ void apply(AppState& state, const Action& action, double aspect) {
 }  // namespace
 
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect) {
+  if (namesLesson(name_or_path)) return openLesson(state, name_or_path);
   try {
     auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path, state.open.urdf));
-    state.open.subject = name_or_path;
-    state.open.history.clear();
-    // The look (text size, theme, caption) is the app's settings', not the document's: it stays.
-    ViewState view = initialView(*document);
-    view.text_scale = state.view.text_scale;
-    view.dark = state.view.dark;
-    view.caption = state.view.caption;
-    view.caption_corner = state.view.caption_corner;
-    state.view = std::move(view);
-    state.frame_camera = true;
-    state.view_aspect = aspect;
-    state.panels.comparison.reset();
-    state.panels.comparisonChanged();
-    state.panels.plot_views.clear();
-    state.panels.ik_message.clear();
-    state.open.convention_offer.reset();
-    state.panels.dragged.reset();
-    state.say("loading " + name_or_path + " ...");
-    replaceDocument(state, std::move(document));
-    if (state.panels.exercise.on) setExercise(state, true);  // the next robot's exercise, its answer hidden
+    state.lesson.reset();  // another subject than the lesson's steps: the lesson is left
+    showDocument(state, name_or_path, std::move(document), aspect);
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);
   }
+}
+
+void showDocument(AppState& state, const std::string& subject, std::shared_ptr<const SceneDocument> document,
+                  double aspect) {
+  state.open.subject = subject;
+  state.open.history.clear();
+  // The look (text size, theme, caption) is the app's settings', not the document's: it stays.
+  ViewState view = initialView(*document);
+  view.text_scale = state.view.text_scale;
+  view.dark = state.view.dark;
+  view.caption = state.view.caption;
+  view.caption_corner = state.view.caption_corner;
+  view.reserved_bottom = state.view.reserved_bottom;  // a lesson's bar: the next step frames above it too
+  state.view = std::move(view);
+  state.frame_camera = true;
+  state.view_aspect = aspect;
+  state.panels.comparison.reset();
+  state.panels.comparisonChanged();
+  state.panels.plot_views.clear();
+  state.panels.ik_message.clear();
+  state.open.convention_offer.reset();
+  state.panels.dragged.reset();
+  state.say("loading " + subject + " ...");
+  replaceDocument(state, std::move(document));
+  if (state.panels.exercise.on) setExercise(state, true);  // the next robot's exercise, its answer hidden
 }
 
 void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths) {

@@ -12,9 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "caption_text.hpp"
 #include "clik_figures.hpp"
 #include "derivation_worker.hpp"
 #include "document_history.hpp"
+#include "lesson_file.hpp"
 #include "export_paths.hpp"
 #include "ik_branches.hpp"
 #include "jog_solver.hpp"
@@ -166,6 +168,7 @@ struct PanelState {
   /// A student's table to check against the robot, given as a robot file or typed into a copy of
   /// the D-H table (a row per joint: its type, a, alpha, d, theta in SI), and what the check said.
   struct TypedTable {
+    std::uint64_t loaded = 0;  ///< the load its rows were laid out for (the next robot starts afresh)
     DhConvention convention = DhConvention::Standard;
     std::vector<JointType> types;
     std::vector<DhRow> rows;
@@ -237,6 +240,19 @@ struct TestHooks {
   std::map<std::string, std::array<float, 4>> places;
 };
 
+/// A lesson being presented (lesson_player.hpp): its steps, the one shown, the blank screen (B),
+/// each subject's document as first read (a step starts from it afresh), and the step's caption
+/// laid out.
+struct LessonRun {
+  std::string name;  ///< as it was opened: a built-in's name or a file's path
+  std::shared_ptr<const Lesson> lesson;
+  std::size_t step = 0;
+  bool blank = false;
+  bool derivation_shown = false;  ///< the step's derivation beside the arm (F5 toggles it)
+  std::map<std::string, std::shared_ptr<const SceneDocument>> documents;
+  LaidCaption caption;
+};
+
 struct AppState {
   OpenDocument open;
   ViewState view;
@@ -244,6 +260,11 @@ struct AppState {
   double view_aspect = 16.0 / 9.0;  ///< of the 3-D view, for framing
   double view_height = 720.0;       ///< of the 3-D view, framebuffer px: how much of it the caption takes
   bool presentation = false;        ///< F11 / --fullscreen: no panels, a large caption, a thin plot strip
+  std::optional<LessonRun> lesson;  ///< the lesson presented, if one is
+  /// Whether the Derivation pane is shown: a lesson's step says so for itself, else the settings
+  /// (a lesson leaves the user's choice as it was).
+  bool& derivationShown() { return lesson ? lesson->derivation_shown : settings.shown.derivation; }
+  bool derivationShown() const { return lesson ? lesson->derivation_shown : settings.shown.derivation; }
   PanelState panels;
   TestHooks hooks;
   UiSettings settings;
@@ -265,9 +286,14 @@ struct AppState {
   bool ready() const { return open.ready(); }
 };
 
-/// Loads the scene or robot and asks for its results; on failure keeps what was shown and says why
-/// in the status line. `aspect` is the 3-D view's, for framing the camera.
+/// Loads the scene or robot and asks for its results (a lesson: opens it at its first step, and
+/// another subject leaves the lesson); on failure keeps what was shown and says why in the status
+/// line. `aspect` is the 3-D view's, for framing the camera.
 void loadSubject(AppState& state, const std::string& name_or_path, double aspect);
+/// `document`, read from `subject`, shown afresh: its initial view (the look kept), no undo
+/// history, the panels' choices for the last document cleared, the camera framed on its first results.
+void showDocument(AppState& state, const std::string& subject, std::shared_ptr<const SceneDocument> document,
+                  double aspect);
 /// Files dropped onto the window: the first (a scene, robot or URDF file) is loaded at the next
 /// applyPending, as if typed into the Robot panel's path box; the others are named as left alone.
 void queueDroppedFiles(AppState& state, const std::vector<std::string>& paths);

@@ -58,7 +58,8 @@ void bothConventions(AppState& state, DhSignRule rule) {
 void showConstruction(AppState& state, bool on) {
   const Robot& robot = state.open.document->robot;
   const DhConvention own = robot.dh() ? robot.dh()->convention : DhConvention::Standard;
-  state.view.construction = on ? std::optional(ViewState::Construction{1, own}) : std::nullopt;
+  state.view.construction =
+      on ? std::optional(ViewState::Construction{1, own, state.panels.dh_sign_rule}) : std::nullopt;
   if (on && state.open.results) frameAll(state);  // the arm below the row's sentence in the caption
 }
 

@@ -59,7 +59,8 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   AppFrame frame(platform, platform.window(), state.settings);
   loadInto(frame, state, subject);
   if (!state.open.document) throw std::runtime_error(state.status);
-  settle(state);  // the window opens on the scene, not on an empty view
+  if (state.lesson) state.presentation = true;  // a lesson is presented
+  settle(state);                                // the window opens on the scene, not on an empty view
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), Severity::Warning);
 
   auto last = std::chrono::steady_clock::now();

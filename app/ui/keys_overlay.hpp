@@ -11,7 +11,7 @@ struct KeyHelp {
   const char* what;
 };
 
-inline constexpr std::array<KeyHelp, 23> kKeyHelp{{
+inline constexpr std::array<KeyHelp, 24> kKeyHelp{{
     {"F1 or ?", "show or hide this list of keys"},
     {"F2", "hide or show the left panel (robot, jog, pose)"},
     {"F3", "hide or show the right panel (CLIK, path, view)"},
@@ -23,7 +23,8 @@ inline constexpr std::array<KeyHelp, 23> kKeyHelp{{
     {"P", "screenshot of the window"},
     {"C", "the caption: one line, or all of it"},
     {"D", "the D-H construction in the 3-D view, on or off"},
-    {"PageDown, PageUp", "the construction's next and previous row (a clicker; the arrow keys too)"},
+    {"PageDown, PageUp", "a lesson's next and previous step, else the construction's row (a clicker; the arrows too)"},
+    {"B", "a lesson: the screen blank, or back (Esc too)"},
     {"M", "the construction: standard, modified, or both side by side"},
     {"Ctrl+Z, Ctrl+Shift+Z", "undo, redo an edit of the robot, the path or CLIK"},
     {"Ctrl+Q", "quit"},

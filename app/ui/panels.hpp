@@ -23,6 +23,10 @@ void studentSection(AppState& state);
 /// The table typed into the student's copy as a student's file would give it: the robot's joints
 /// (names, limits) with the types typed, no base and no tool (the robot's frame 0 and flange).
 StudentTable typedStudentTable(const AppState& state);
+/// The verdict an exercise gives while its answer is hidden: right or wrong and where, never the
+/// robot's numbers (the checker's own message quotes them: a student could copy them one check at
+/// a time).
+std::string exerciseVerdict(const DhCheckResult& r);
 /// The exercise begun (the robot's table, construction and derivation hidden; a D-H robot's frames
 /// too, since they are its table drawn) or ended.
 void setExercise(AppState& state, bool on);
@@ -42,6 +46,12 @@ void derivationPanel(AppState& state);
 /// The step the Derivation pane shows written to `path` for a FormulaPng or FormulaSvg action, as
 /// typeset there; says what was written, or why not, in the status line.
 void writeFormulaExport(AppState& state, ActionKind kind, const std::string& path);
+/// The lesson presented (lesson_bar.cpp): its bar along the bottom of the 3-D view's box (the step,
+/// previous and next, reset, the steps to go to, the caption), the blank screen (B) over the whole
+/// window, and the Lesson panel's steps and presenter notes. Each draws nothing without a lesson.
+void lessonBar(AppState& state, const PaneBox& view);
+void blankScreen(AppState& state);
+void lessonSection(AppState& state);
 /// The keys and the mouse (F1 or ?), over the 3-D view's box, with "reset layout".
 void keysOverlay(AppState& state, const PaneBox& view);
 

@@ -67,7 +67,9 @@ void posePanel(AppState& state) {
   ViewOptions& shown = state.view.picture;
   ImGui::Checkbox("velocity ellipsoid", &shown[ViewItem::Ellipsoid]);
   ImGui::SameLine();
+  ImGui::BeginDisabled(state.view.answer_hidden);  // a D-H robot's frames are the exercise's answer
   ImGui::Checkbox("link frames", &shown[ViewItem::LinkFrames]);
+  ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::Checkbox("labels", &shown[ViewItem::Labels]);
 }

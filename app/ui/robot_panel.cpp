@@ -389,7 +389,7 @@ void robotPanel(AppState& state) {
   // The Derivation pane's switch, where a key cannot be (a browser reloads the page on F5).
   sameLineIfFits(checkboxWidth("derivation"));
   ImGui::BeginDisabled(state.panels.answerHidden());  // the derivation is the table's answer
-  ImGui::Checkbox("derivation", &state.settings.shown.derivation);
+  ImGui::Checkbox("derivation", &state.derivationShown());
   ImGui::EndDisabled();
   markItem(state, "derivation shown");
   if (ImGui::IsItemHovered())

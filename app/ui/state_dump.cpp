@@ -15,7 +15,8 @@ void writeStateDump(const AppState& state, std::ostream& out) {
                               {"playing", state.view.playing},
                               {"jogging", state.view.jogging},
                               {"q", std::vector<double>(q.data(), q.data() + q.size())}};
-  if (const std::optional<DhTable>& table = document.robot.dh()) {
+  const std::optional<DhTable>& table = document.robot.dh();
+  if (table && !state.panels.answerHidden()) {  // an exercise's answer stays out of the dump too
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const DhRow& r : table->rows) rows.push_back({r.a, r.alpha, r.d, r.theta});
     dump["dh"] = rows;
@@ -35,13 +36,23 @@ void writeStateDump(const AppState& state, std::ostream& out) {
     plots[kPlotTabNames.name(tab)] = entry;
   }
   dump["plots"] = plots;
-  dump["derivation"] = {{"shown", state.settings.shown.derivation}, {"step", state.panels.derivation.step_title}};
+  dump["derivation"] = {{"shown", state.derivationShown() && !state.panels.answerHidden()},
+                        {"step", state.panels.derivation.step_title}};
   if (const std::optional<ViewState::Construction>& shown = state.view.construction)
-    dump["construction"] = {{"step", shown->step}, {"convention", dhConventionName(shown->convention)}};
+    dump["construction"] = {{"step", shown->step},
+                            {"convention", shown->both ? "both" : dhConventionName(shown->convention)}};
   else
     dump["construction"] = nullptr;
   dump["exercise"] = {{"on", state.panels.exercise.on}, {"answer_shown", state.panels.exercise.answer_shown}};
   dump["student_verdict"] = state.panels.student_verdict;
+  if (state.lesson)
+    dump["lesson"] = {{"title", state.lesson->lesson->title},
+                      {"step", state.lesson->step + 1},
+                      {"of", state.lesson->lesson->steps.size()},
+                      {"blank", state.lesson->blank}};
+  else
+    dump["lesson"] = nullptr;
+  dump["presentation"] = state.presentation;
   dump["status"] = state.status;
   dump["severity"] = kSeverityNames.name(state.status_severity);
   // Text that is not UTF-8 (a file name's bytes in the status) is replaced, not a reason to fail.

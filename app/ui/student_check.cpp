@@ -5,6 +5,7 @@
 #include <imgui_stdlib.h>
 
 #include <functional>
+#include <stdexcept>
 
 #include "angles.hpp"
 #include "dh_check.hpp"
@@ -24,7 +25,8 @@ void check(AppState& state, const std::function<StudentTable()>& student) {
   try {
     const DhCheckResult r = checkDhTable(student(), state.open.document->robot);
     p.student_correct = r.correct;
-    p.student_verdict = std::string(r.correct ? "correct: " : "wrong: ") + r.message;
+    p.student_verdict =
+        p.answerHidden() ? exerciseVerdict(r) : std::string(r.correct ? "correct: " : "wrong: ") + r.message;
     if (!r.correct && r.checked && r.first_wrong_row)
       state.view.ghost = ViewState::Ghost{r.checked, *r.first_wrong_row};
   } catch (const std::exception& e) {
@@ -36,6 +38,7 @@ void check(AppState& state, const std::function<StudentTable()>& student) {
 /// A row per joint, all zero, typed as the robot's joints are: what a student starts from.
 void clearTypedTable(AppState& state) {
   PanelState::TypedTable& typed = state.panels.typed_table;
+  typed.loaded = state.open.document->stamps.loaded;
   typed.rows.assign(static_cast<std::size_t>(state.open.document->robot.dof()), DhRow{});
   typed.types.clear();
   for (const Joint& joint : state.open.document->robot.joints()) typed.types.push_back(joint.type);
@@ -89,7 +92,7 @@ void typedRows(AppState& state) {
 /// The student's table typed: the convention, the rows, "check" and "clear".
 void typedTable(AppState& state) {
   PanelState::TypedTable& typed = state.panels.typed_table;
-  if (typed.rows.size() != static_cast<std::size_t>(state.open.document->robot.dof())) clearTypedTable(state);
+  if (typed.loaded != state.open.document->stamps.loaded) clearTypedTable(state);
   for (const DhConvention c : {DhConvention::Standard, DhConvention::Modified}) {
     if (c == DhConvention::Modified) ImGui::SameLine();
     const std::string label = std::string(dhConventionName(c)) + "##your convention";
@@ -113,10 +116,12 @@ void fileCheck(AppState& state) {
     return;
   }
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("check").x - 3.0f * ImGui::GetStyle().FramePadding.x);
-  ImGui::InputTextWithHint("##student", "or a student's file (robot file)", &p.student_file);
+  bool go = ImGui::InputTextWithHint("##student", "or a student's file (robot file)", &p.student_file,
+                                     ImGuiInputTextFlags_EnterReturnsTrue);
   markItem(state, "student file");
   ImGui::SameLine();
-  if (ImGui::SmallButton("check")) check(state, [&] { return loadStudentTable(p.student_file); });
+  go |= ImGui::SmallButton("check");
+  if (go) check(state, [&] { return loadStudentTable(p.student_file); });
   markItem(state, "student check");
 }
 
@@ -147,6 +152,7 @@ void exerciseLine(AppState& state) {
   ImGui::BeginDisabled(exercise.answer_shown);
   if (ImGui::Button("show the answer")) {
     exercise.answer_shown = true;
+    state.view.answer_hidden = false;
     showConstruction(state, true);
   }
   ImGui::EndDisabled();
@@ -158,10 +164,26 @@ void exerciseLine(AppState& state) {
 
 }  // namespace
 
+std::string exerciseVerdict(const DhCheckResult& r) {
+  if (r.correct)
+    return r.equivalent_but_different ? "correct: an equivalent table (other free choices than the robot's)"
+                                      : "correct";
+  if (!r.first_wrong_row) return "wrong: (show the answer to see why)";
+  const int row = *r.first_wrong_row;
+  std::string where = row == 0 ? "the base" : "row " + std::to_string(row);
+  if (r.parameter && *r.parameter != DhCheckParameter::Base && *r.parameter != DhCheckParameter::Tool)
+    where += ", " + std::string(kDhCheckParameterNames.name(*r.parameter));
+  return "wrong: " + where + " (its frame is drawn pale from there; the numbers stay hidden in the exercise)";
+}
+
 StudentTable typedStudentTable(const AppState& state) {
   const Robot& robot = state.open.document->robot;
   const PanelState::TypedTable& typed = state.panels.typed_table;
   std::vector<Joint> joints = robot.joints();
+  if (typed.rows.size() != joints.size() || typed.types.size() != joints.size())
+    throw std::invalid_argument("the typed table has " + std::to_string(typed.rows.size()) + " rows and " +
+                                std::to_string(typed.types.size()) + " types for a robot of " +
+                                std::to_string(joints.size()) + " joints");
   for (std::size_t i = 0; i < joints.size(); ++i) {
     if (typed.types[i] == joints[i].type) continue;
     joints[i].type = typed.types[i];
@@ -174,11 +196,11 @@ StudentTable typedStudentTable(const AppState& state) {
 
 void setExercise(AppState& state, bool on) {
   state.panels.exercise = {on, false};
+  state.view.answer_hidden = on;
   if (!on) return;
   state.view.construction.reset();
-  state.settings.shown.derivation = false;
-  if (state.open.document->robot.primary() == DescriptionKind::DenavitHartenberg)
-    state.view.picture[ViewItem::LinkFrames] = false;
+  state.panels.student_verdict.clear();  // a verdict from before the exercise would tell its numbers
+  state.view.ghost.reset();
 }
 
 void studentSection(AppState& state) {

@@ -18,6 +18,7 @@
 #include "atomic_file.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
+#include "lesson_player.hpp"
 #include "page_request.hpp"
 #include "plain_mesh_reader.hpp"
 #include "render_options.hpp"
@@ -57,6 +58,7 @@ struct Page {
   std::vector<double> frame_ms;  ///< those timed so far
   bool report = false;           ///< ?report: the state dump and places after each frame that changed them
   std::string last_report;
+  std::string lesson_url;  ///< the lesson and step the address bar shows (?lesson=NAME&step=K)
   /// The export folder's files handed to the browser as downloads, with the modification time (ms)
   /// and size they had then (a file written again is offered again).
   std::map<std::string, std::pair<long long, long long>> offered;
@@ -70,6 +72,12 @@ struct Page {
 /// Opens the scene, time and view `request` names; else opens the default scene and returns why.
 std::string openRequested(Page& page, const PageRequest& request) {
   std::string problem;
+  if (!request.lesson.empty()) {  // presented, at its step
+    page.state.presentation = true;
+    openLesson(page.state, request.lesson, static_cast<std::size_t>(request.lesson_step - 1));
+    if (page.state.lesson) return {};
+    problem = page.state.status;
+  }
   try {
     request.view.allowOnly(viewOptions());
     RenderRequest view;
@@ -119,6 +127,19 @@ void offerNewExports(Page& page) {
   }
 }
 
+/// The address bar follows a lesson's step, so that a slide or a post can link to it (no reload:
+/// history.replaceState).
+void followLessonInUrl(Page& page) {
+  const std::optional<LessonRun>& run = page.state.lesson;
+  if (!run) return;
+  const std::string url = "?lesson=" + run->name + "&step=" + std::to_string(run->step + 1);
+  if (url == page.lesson_url) return;
+  page.lesson_url = url;
+  EM_ASM({ history.replaceState(null, '', '?lesson=' + encodeURIComponent(UTF8ToString($0)) + '&step=' + $1); },
+         run->name.c_str(), static_cast<int>(run->step + 1));
+  if (page.report) std::cout << "url: " << emscripten_run_script_string("location.search") << std::endl;
+}
+
 /// ?report: the state dump when it changed, and the items' places when they moved, to the console.
 void report(Page& page, const std::map<std::string, std::array<float, 4>>& places_before) {
   std::ostringstream dump;
@@ -156,6 +177,7 @@ void frameOnce(void* argument) {
   page.state.open.worker.runPending();
   page.state.open.derivations.runPending();
   offerNewExports(page);
+  followLessonInUrl(page);
   if (page.report) report(page, places_before);
 }
 

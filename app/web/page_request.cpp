@@ -18,12 +18,18 @@ PageRequest parsePageRequest(const std::vector<std::pair<std::string, std::strin
       request.report = true;
     else if (key == "exercise")
       request.exercise = true;
+    else if (key == "lesson")
+      request.lesson = value;
+    else if (key == "step")
+      request.lesson_step = static_cast<long>(checkedNumber(value, "?step", ranges::kLessonStep));
     else if (key == "bench")
       request.bench_frames = static_cast<long>(checkedNumber(value, "?bench", ranges::kFrames));
     else
       request.view.options[key == "t" ? "time" : key == "view" ? "camera" : key] = value;
   }
   if (request.view.positional.size() > 1) throw UsageError("the URL names more than one scene");
+  if (!request.lesson.empty() && !request.view.positional.empty())
+    throw UsageError("the URL names a lesson and a scene: a lesson's steps say their scenes");
   return request;
 }
 

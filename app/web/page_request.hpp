@@ -1,6 +1,6 @@
 // What the page's URL asks for: a scene at a time in a view (`?scene=seed-inverse&t=20&view=top`,
 // any of `kinelab render`'s view options as key=value), and the page's own switches for its tests
-// and figures (?selftest, ?bench=N, ?report), and ?exercise.
+// and figures (?selftest, ?bench=N, ?report), ?exercise, and a lesson at a step (?lesson=NAME&step=K).
 #pragma once
 
 #include <string>
@@ -19,6 +19,8 @@ struct PageRequest {
   long bench_frames = 0;    ///< time this many frames and print the figures (0: none)
   bool report = false;      ///< print the state dump and the items' places after every frame that changed them
   bool exercise = false;    ///< open the robot as an exercise, its D-H table hidden (kinelab gui --exercise)
+  std::string lesson;       ///< ?lesson=NAME: a built-in lesson (or one uploaded, by its path), presented
+  long lesson_step = 1;     ///< ?step=K: its step, 1-based
 };
 
 /// The request in `query` (location.search, decoded: key and value pairs). Throws UsageError for a

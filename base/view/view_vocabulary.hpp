@@ -97,4 +97,13 @@ struct ViewOptions {
   bool operator==(const ViewOptions&) const = default;
 };
 
+/// The app's plot tabs, each a set of columns (clik_figures.hpp): a lesson's step can name one.
+enum class PlotTab { Error, ErrorComponents, Joints, Rates, Manipulability, Clearance };
+inline constexpr NameTable<PlotTab, 6> kPlotTabNames{{{{PlotTab::Error, "error"},
+                                                       {PlotTab::ErrorComponents, "error x y z"},
+                                                       {PlotTab::Joints, "joints"},
+                                                       {PlotTab::Rates, "joint rates"},
+                                                       {PlotTab::Manipulability, "manipulability"},
+                                                       {PlotTab::Clearance, "clearance"}}}};
+
 }  // namespace kinelab

@@ -124,6 +124,8 @@ inline constexpr NumberRange kSeed{"a random seed", "workspace --seed", 0, 2'147
 inline constexpr NumberRange kImageSide{"an image side", "render --size", 16, 3840, false, true, "px"};
 inline constexpr NumberRange kImagePixels{
     "pixels in one image (3840 x 2160)", "render --size", 256, 8'294'400, false, true, "px"};
+inline constexpr NumberRange kLessonStep{
+    "a lesson's step", "the page's ?step, lesson files' steps", 1, 200, false, true, ""};
 inline constexpr NumberRange kFrames{
     "frames rendered", "render --frames, render --bench, the page's ?bench", 1, 500, false, true, ""};
 inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)",
@@ -163,7 +165,7 @@ inline constexpr NumberRange kWindowFrames{
     ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 41> kAll{&kLength,
+inline constexpr std::array<const NumberRange*, 42> kAll{&kLength,
                                                          &kAngle,
                                                          &kMeshScale,
                                                          &kColourComponent,
@@ -192,6 +194,7 @@ inline constexpr std::array<const NumberRange*, 41> kAll{&kLength,
                                                          &kSeed,
                                                          &kImageSide,
                                                          &kImagePixels,
+                                                         &kLessonStep,
                                                          &kFrames,
                                                          &kFramePixels,
                                                          &kVideoFps,

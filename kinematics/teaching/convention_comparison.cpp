@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "angles.hpp"
 #include "forward_kinematics.hpp"
 
 #include "value_text.hpp"
@@ -15,7 +16,7 @@ constexpr double kSame = 1e-9;  // m and rad: the tables' own rounding, far belo
 
 bool same(double a, double b) { return std::abs(a - b) < kSame; }
 /// Angles the same up to whole turns.
-bool sameAngle(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)) < kSame; }
+bool sameAngle(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * kPi)) < kSame; }
 
 std::string row(int i) { return std::to_string(i); }
 
@@ -32,22 +33,25 @@ std::string normalText(const DhRow& r, int index) {
 void normals(const DhTable& s, const DhTable& m, std::vector<std::string>& out) {
   const int n = static_cast<int>(s.rows.size());
   std::string moved;
+  bool all_moved = true;
   for (int i = 1; i < n; ++i) {
     const DhRow &from = s.rows[i - 1], &to = m.rows[i];
     if (same(from.a, to.a) && sameAngle(from.alpha, to.alpha)) {
       const std::string text = normalText(from, i);
       if (!text.empty()) moved += (moved.empty() ? "" : "; ") + text + " in row " + row(i + 1);
     } else {
+      all_moved = false;
       out.push_back("row " + row(i) + ": the standard a" + row(i) + " = " + valueText(from.a) + " m, alpha" + row(i) +
                     " = " + degreesText(from.alpha) + ", but the modified row " + row(i + 1) + " has " +
                     valueText(to.a) + " m and " + degreesText(to.alpha) + ": the two tables chose x" + row(i) +
                     " differently");
     }
   }
+  const std::string here = !moved.empty() ? " (here: " + moved + ")" : all_moved ? " (here all are 0)" : "";
   out.push_back(
       "a and alpha move one row down: the standard row i measures them along x_i from z_(i-1) to z_i, the "
       "modified row i+1 measures the same normal" +
-      (moved.empty() ? std::string(" (here all are 0)") : " (here: " + moved + ")"));
+      here);
 }
 
 /// d and theta: both tables measure them along and about joint i's axis, in row i.
@@ -62,7 +66,7 @@ void alongAxes(const DhTable& s, const DhTable& m, std::vector<std::string>& out
       all_same = false;
     }
     if (!sameAngle(a.theta, b.theta)) {
-      out.push_back("row " + i + ": theta" + i + "'s offset is " + degreesText(a.theta) + " in the standard table, " +
+      out.push_back("row " + i + ": theta" + i + " is " + degreesText(a.theta) + " in the standard table, " +
                     degreesText(b.theta) + " in the modified: their x" + row(static_cast<int>(k)) + " or x" + i +
                     " point otherwise");
       all_same = false;

@@ -9,7 +9,7 @@
 # URDF opens with its derived D-H table, which "use this table" makes the robot's, and a click on a
 # joint of the Puma shows its transform in the Derivation pane. Then an exercise on the URDF checks a
 # table typed into the student's copy, its answer kept hidden, and in presentation mode the keys
-# step the D-H construction. ImGui 1.86 can miss a press and release in one frame, so every press
+# step the D-H construction, and a lesson is stepped by its keys. ImGui 1.86 can miss a press and release in one frame, so every press
 # is held for 0.15 s.
 set -euo pipefail
 # shellcheck source=window_test_start.sh
@@ -142,8 +142,8 @@ step=$(sed -E 's/.*"derivation":\{"shown":true,"step":"([^"]*)"\}.*/\1/' "$work/
 [ "$step" = "A3: joint 3's transform" ] || fail "a click on joint 3 showed '$step', not A3: $(grep -o '"derivation":{[^}]*}' "$work/derivation.json")"
 
 # 6. An exercise on the URDF: its table hidden, alpha1 = 90 typed into the student's copy and
-# checked names d1 as wrong next; D, which shows the construction, does nothing while the answer
-# is hidden.
+# checked names row 1's d as wrong next (no number: the answer's); D, which shows the construction,
+# does nothing while the answer is hidden.
 open_app "$urdf" exercise.json --exercise
 press $(centre "your shoulder_pan_joint alpha")
 key ctrl+a
@@ -153,7 +153,7 @@ press $(centre "your check")
 press $(centre "view")
 key d
 quit_app exercise.json > /dev/null
-grep -q '"construction":null,"exercise":{"on":true,"answer_shown":false},"student_verdict":"wrong: row 1, d:' \
+grep -q '"construction":null,"exercise":{"on":true,"answer_shown":false},"student_verdict":"wrong: row 1, d (' \
   "$work/exercise.json" || fail "the exercise's check or its hidden answer: $(cat "$work/exercise.json")"
 
 # 7. Presentation mode, no panels: D shows the construction, PageDown twice steps it to row 3, M
@@ -164,4 +164,13 @@ for k in d Next Next m; do key $k; done
 quit_app presenting.json > /dev/null
 grep -q '"construction":{"step":3,"convention":"modified"}' "$work/presenting.json" ||
   fail "the construction's keys in presentation mode: $(grep -o '"construction":[^}]*}*' "$work/presenting.json")"
+
+# 8. A lesson: it opens presented; PageDown twice is its third step (a clicker sends PageDown),
+# the left arrow one back, and B blanks the screen.
+open_app seed-report lesson.json
+press $(centre "view")
+for k in Next Next Left b; do key $k; done
+quit_app lesson.json > /dev/null
+grep -q '"lesson":{"title":"The seed report: a SCARA from its table to CLIK","step":2,"of":19,"blank":true},"presentation":true' \
+  "$work/lesson.json" || fail "the lesson's keys: $(grep -o '"lesson":[^}]*}' "$work/lesson.json")"
 echo "PASS"

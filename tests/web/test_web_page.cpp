@@ -2,6 +2,8 @@
 // headless Chromium on SwiftShader. Its screenshots against their goldens, and its self-check
 // (?selftest) against the same commands run natively, number by number.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -124,6 +126,20 @@ TEST(WebPage, UrlOpensASceneAtATimeInAView) {
 TEST(WebPage, BadUrlSaysWhyAndShowsTheDefaultScene) {
   // The status line is drawn, not logged: the reason is checked on the picture's golden.
   expectGolden("?scene=seed-inverse&view=sideways", "web-bad-url");
+}
+
+// ?lesson=NAME&step=K opens the lesson presented at that step, and the address bar follows it.
+TEST(WebPage, ALessonOpensAtTheStepItsUrlNames) {
+  ASSERT_TRUE(server().running()) << "web/serve.py did not start";
+  const std::vector<std::string> lines =
+      consoleLines(runChromium(server().url("?lesson=puma560-wrist&step=3&report"), "--dump-dom"));
+  auto said = [&](const std::string& text) {
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(said("\"lesson\":{\"title\":\"The Puma 560's spherical wrist\",\"step\":3,\"of\":7"));
+  EXPECT_TRUE(said("\"construction\":{\"step\":5,\"convention\":\"standard\"}")) << "step 3 shows row 5";
+  EXPECT_TRUE(said("url: ?lesson=puma560-wrist&step=3"));
 }
 
 /// `a` and `b` the same JSON, numbers within 1e-12 of each other relative to their size (at least

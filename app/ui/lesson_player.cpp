@@ -1,0 +1,72 @@
+// A lesson's steps applied to the app: the document, the view and the panels each step asks for.
+#include "lesson_player.hpp"
+
+#include <algorithm>
+
+namespace kinelab {
+namespace {
+
+/// The step's subject as a document with the step's display, read once per lesson and copied
+/// with fresh stamps (its results computed anew, as for a newly loaded file).
+std::shared_ptr<const SceneDocument> stepDocument(AppState& state, const LessonStep& step) {
+  std::shared_ptr<const SceneDocument>& read = state.lesson->documents[step.subject];
+  if (!read) read = std::make_shared<const SceneDocument>(loadDocument(step.subject, state.open.urdf));
+  SceneDocument document = *read;
+  document.display = step.display;
+  document.stamps = freshStamps();
+  return std::make_shared<const SceneDocument>(std::move(document));
+}
+
+/// What the step shows beside the arm: its configuration, construction, derivation step, plot tab.
+void applyStep(AppState& state, const LessonStep& step) {
+  if (step.q) {
+    state.view.jogging = true;
+    state.view.playing = false;
+    state.view.pose = Eigen::Map<const Eigen::VectorXd>(step.q->data(), static_cast<Eigen::Index>(step.q->size()));
+  }
+  if (const std::optional<LessonConstruction>& c = step.construction)
+    state.view.construction = ViewState::Construction{c->row, c->convention, state.panels.dh_sign_rule, c->both};
+  state.lesson->derivation_shown = !step.derivation.empty();
+  DerivationPanelState& derivation = state.panels.derivation;
+  derivation = DerivationPanelState{};
+  derivation.loaded = state.open.document->stamps.loaded;  // the choices below are this document's
+  derivation.step_title = step.derivation;
+  derivation.description = step.derivation_as;
+  if (step.plot) state.panels.plot_tab = *step.plot;
+}
+
+}  // namespace
+
+void openLesson(AppState& state, const std::string& name_or_path, std::size_t step) {
+  try {
+    LessonRun run;
+    run.name = name_or_path;
+    run.lesson = std::make_shared<const Lesson>(loadLesson(name_or_path));
+    state.lesson = std::move(run);
+  } catch (const std::exception& e) {
+    return state.say(e.what(), Severity::Error);
+  }
+  goToStep(state, step);
+}
+
+void goToStep(AppState& state, std::size_t k) {
+  LessonRun& run = *state.lesson;
+  run.step = std::min(k, run.lesson->steps.size() - 1);
+  run.blank = false;
+  const LessonStep& step = run.lesson->steps[run.step];
+  try {
+    showDocument(state, step.subject, stepDocument(state, step), state.view_aspect);
+  } catch (const std::exception& e) {
+    return state.say("lesson step " + std::to_string(run.step + 1) + ": " + e.what(), Severity::Error);
+  }
+  applyStep(state, step);
+}
+
+void stepLesson(AppState& state, int by) {
+  if (!state.lesson) return;
+  const auto last = static_cast<long>(state.lesson->lesson->steps.size()) - 1;
+  const long k = std::clamp(static_cast<long>(state.lesson->step) + by, 0L, last);
+  if (k != static_cast<long>(state.lesson->step)) goToStep(state, static_cast<std::size_t>(k));
+}
+
+}  // namespace kinelab

@@ -1,0 +1,114 @@
+# The seed report as a lesson, in its own order: forward kinematics, IK and its branches, Euler
+# angles and the ZYZ singularity, the workspace, the Jacobians, the path and its timing, CLIK with
+# the inverse and the transpose, and the tasks the null space serves. Where the report is wrong
+# (shared/seed/ERRATA.md) the step shows what it printed beside the fix.
+lesson: "The seed report: a SCARA from its table to CLIK"
+description: "The report's SCARA, chapter by chapter, with its known mistakes beside the fixes"
+units: {angle: deg, length: m}
+steps:
+  - title: "The report's SCARA"
+    robot: seed-scara
+    q: [30, -60, 0.5, 0]
+    caption: |
+      Two revolute joints in the plane, a slide down $d_3$ and the tool's turn $q_4$:
+      $a_1 = a_2 = 0.5$ m. Jog it: the arm stays live in every step.
+    notes: "Joint 2's range is [-90, 45] deg, so only the elbow q2 < 0 reaches the path (ERRATA 5)."
+
+  - title: "Forward kinematics by D-H: row 1"
+    construction: {row: 1}
+    derivation: "A1: joint 1's transform"
+    caption: |
+      Each row of the table is one transform: $A_i = R_z(\theta_i)\, T_z(d_i)\, T_x(a_i)\, R_x(\alpha_i)$.
+      Its axes $z_0$ and $z_1$ are parallel, so the normal through $O_0$ is chosen.
+    notes: "PageDown steps the lesson; in the Robot panel the construction steps row by row (D, M keys when no lesson)."
+
+  - title: "The transform product"
+    derivation: "A1 ... A4: frame 4 in frame 0"
+    caption: |
+      The tool's pose is the product of the rows: $T_0^4 = A_1 A_2 A_3 A_4$.
+      The report's eq. 1.6 has a reflection for the tool ($\det = -1$, ERRATA 1); a tool pointing down is $R_z(\theta_4) R_x(\pi)$.
+
+  - title: "The same pose by screws"
+    derivation: {step: "T: the tool pose", as: screws}
+    caption: |
+      The product of exponentials gives the same pose: $T = e^{[S_1] q_1} e^{[S_2] q_2} e^{[S_3] q_3} e^{[S_4] q_4} M$.
+
+  - title: "Both conventions"
+    construction: {convention: both}
+    caption: "The standard and the modified (Craig) tables of the same arm: $a$ and $\\alpha$ move one row down."
+
+  - title: "IK: two elbows"
+    q: [40, -70, 0.6, 20]
+    derivation: "IK: the branches"
+    caption: |
+      $c_2 = \frac{p_x^2 + p_y^2 - a_1^2 - a_2^2}{2 a_1 a_2}$ and $s_2 = \pm\sqrt{1 - c_2^2}$: two elbows.
+      The report gives one and uses $\tan^{-1}$ of a ratio; atan2 keeps the quadrant (ERRATA 5).
+    notes: "The Jog panel's Cartesian target lists both branches and which stays within the limits."
+
+  - title: "IK as the report printed it"
+    derivation: "Fig. 1.16, the toolbox's printout"
+    caption: "The toolbox's $d_3 = 1 - p_z$ is another robot (ERRATA 3), and its $\\theta_1$ lacks a term (ERRATA 5)."
+
+  - title: "Euler angles: the ZYZ singularity"
+    derivation: "J_A (ZYZ): undefined everywhere"
+    caption: |
+      The tool points down, $R_{33} = -1$, so ZYZ's $\theta = \pi$: only $\varphi - \psi$ is defined (ERRATA 6 and 8).
+      The tool's turn is one angle about the vertical, $\dot{\psi} = \dot{q}_1 + \dot{q}_2 + \dot{q}_4$.
+
+  - title: "The workspace"
+    scene: seed-inverse
+    display: {camera: top, show: [workspace]}
+    caption: |
+      With $-90° \leq q_2 \leq 45°$ the reach is $0.707 \leq r \leq 1$ m, and $-90° \leq q_1 \leq 90°$ cuts the annulus to a sector (ERRATA 13).
+
+  - title: "The geometric Jacobian"
+    robot: seed-scara
+    q: [30, -60, 0.5, 0]
+    derivation: "J: the geometric Jacobian in the base frame (rows vx vy vz wx wy wz)"
+    caption: "Column $i$ is $z_{i-1} \\times (p - p_{i-1})$ over $z_{i-1}$ for a revolute joint, $z_{i-1}$ over 0 for the slide."
+
+  - title: "Eq. 3.22 as printed"
+    derivation: "The report's eq. 3.22, as printed"
+    caption: "Five rows where the Jacobian has six, and a last row $[0\\ 0\\ 0\\ 1]$ where $\\omega_z$ is $[1\\ 1\\ 0\\ 1]$."
+
+  - title: "A singular pose"
+    q: [30, 0, 0.5, 0]
+    display: {show: [ellipsoid]}
+    caption: "Stretched out, $q_2 = 0$: the first two columns are parallel and the ellipsoid flattens to a line."
+
+  - title: "The path and its timing"
+    scene: seed-inverse-ik-start
+    display: {time: 35}
+    plot: joints
+    caption: "Three lines and a semicircle, 10 s each; the semicircle lies in the horizontal plane and $z$ rises along it (ERRATA 15)."
+
+  - title: "The seed's start, as written"
+    scene: seed-as-written
+    plot: error
+    caption: "The report's CLIK: $\\dot{q} = J^{+} e$, a gain of 1/s and no feed-forward, from the stretched arm (ERRATA 9 and 10)."
+
+  - title: "CLIK with the inverse"
+    scene: seed-inverse-ik-start
+    plot: error
+    caption: "The textbook scheme: $\\dot{q} = J^{+}(\\dot{x}_d + K e)$, $K = 500$/s, started on the path."
+
+  - title: "CLIK with the transpose"
+    scene: seed-transpose
+    plot: error
+    caption: "$\\dot{q} = J^{T} K e$: no inverse, and an error that stays."
+
+  - title: "A relaxed component"
+    scene: seed-relax-phi
+    plot: error
+    caption: "Relaxing a component drops its row from $J$ and $e$; zeroing a column of $J$ does not (ERRATA 11)."
+
+  - title: "Joint limits in the null space"
+    scene: seed-relax-z-joint-limits
+    plot: joints
+    caption: "$\\dot{q} = J^{+}(\\dot{x}_d + K e) + (I - J^{+} J)\\, \\dot{q}_0$ with $\\dot{q}_0 = k_0$ times the gradient of $w$, the distance from the joints' mid-ranges: the joints kept off their limits."
+
+  - title: "An obstacle"
+    scene: seed-obstacle
+    display: {show: [obstacles]}
+    plot: clearance
+    caption: "The obstacle as a null-space objective: the arm's clearance kept, the path still tracked (ERRATA 12)."

@@ -1,0 +1,4 @@
+lesson: "A scene file that is not there"
+steps:
+  - title: "Nowhere"
+    scene: no-such-folder/scene.yaml

@@ -1,0 +1,114 @@
+// Lesson files: a step's subject (inherited from the step before), its q in the file's units,
+// its display over the subject's own, its caption's maths, and what it shows; and the mistakes a
+// lesson file can make, each named with its file, line and key.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "angles.hpp"
+#include "lesson_file.hpp"
+#include "robot_library.hpp"
+
+namespace kinelab::test {
+namespace {
+
+Lesson parse(const std::string& steps, const std::string& header = "lesson: Test\nunits: {angle: deg, length: m}\n") {
+  return parseLessonFile(header + "steps:\n" + steps, "l.yaml");
+}
+
+std::string problem(const std::string& steps,
+                    const std::string& header = "lesson: Test\nunits: {angle: deg, length: m}\n") {
+  try {
+    parse(steps, header);
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LessonFile, StepsReadTheirSubjectQDisplayAndWhatTheyShow) {
+  const Lesson lesson = parse(
+      "  - title: One\n    robot: seed-scara\n    q: [30, -60, 0.5, 0]\n    construction: {row: 2, convention: "
+      "modified}\n"
+      "    caption: |\n      first line $T_0^4 = A_1 A_2$\n      second line\n    notes: say it\n"
+      "  - title: Two\n    derivation: {step: \"T: the tool pose\", as: screws}\n"
+      "  - title: Three\n    scene: seed-inverse\n    display: {time: 12, camera: top, show: [workspace]}\n"
+      "    plot: joints\n");
+  ASSERT_EQ(lesson.steps.size(), 3u);
+  const LessonStep& one = lesson.steps[0];
+  EXPECT_EQ(one.subject, "seed-scara");
+  EXPECT_FALSE(one.is_scene);
+  ASSERT_TRUE(one.q);
+  EXPECT_NEAR((*one.q)[0], degToRad(30), 1e-15);
+  EXPECT_DOUBLE_EQ((*one.q)[2], 0.5) << "a slide in the file's length unit";
+  ASSERT_TRUE(one.construction);
+  EXPECT_EQ(one.construction->row, 2);
+  EXPECT_EQ(one.construction->convention, DhConvention::Modified);
+  EXPECT_EQ(one.caption, "first line $T_0^4 = A_1 A_2$\nsecond line") << "a caption may span lines";
+  EXPECT_EQ(one.notes, "say it");
+  EXPECT_EQ(lesson.steps[1].subject, "seed-scara") << "a step without a subject shows the last one";
+  EXPECT_EQ(lesson.steps[1].derivation, "T: the tool pose");
+  EXPECT_EQ(lesson.steps[1].derivation_as, DescriptionKind::Screws);
+  const LessonStep& three = lesson.steps[2];
+  EXPECT_TRUE(three.is_scene);
+  EXPECT_DOUBLE_EQ(three.display.time, 12.0);
+  EXPECT_EQ(three.display.camera.view, ViewKind::Top);
+  EXPECT_TRUE(three.display.options[ViewItem::Workspace]);
+  EXPECT_EQ(three.plot, PlotTab::Joints);
+}
+
+TEST(LessonFile, ACaptionSplitsIntoTextAndMaths) {
+  const std::vector<CaptionPart> parts = captionParts("a $x^2$ and $y$.");
+  ASSERT_EQ(parts.size(), 5u);
+  EXPECT_EQ(parts[1].text, "x^2");
+  EXPECT_TRUE(parts[1].math);
+  EXPECT_EQ(parts[4].text, ".");
+  EXPECT_THROW(captionParts("an open $x"), std::invalid_argument);
+}
+
+TEST(LessonFile, MistakesAreNamedWithLineAndKey) {
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    colour: red\n"),
+            "l.yaml:6: steps[0].colour: unknown key (allowed here: title, scene, robot, q, display, caption, notes, "
+            "derivation, construction, plot)");
+  EXPECT_EQ(problem("  - title: A\n"), "l.yaml:4: steps[0]: the first step needs a 'scene' or a 'robot'");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    q: [0, 0, 0.5]\n"),
+            "l.yaml:6: steps[0].q: expected a list of 4 numbers");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    q: [0, 60, 0.5, 0]\n"),
+            "l.yaml:6: steps[0].q[1]: q2 = 60 is outside its limits [-90, 45] (in the lesson's units)");
+  EXPECT_EQ(problem("  - title: A\n    scene: seed-inverse\n    display: {time: 50}\n"),
+            problem("  - title: A\n    scene: seed-inverse\n    display: {time: 50}\n"));
+  EXPECT_NE(problem("  - title: A\n    scene: seed-inverse\n    display: {time: 50}\n").find("steps[0].display.time"),
+            std::string::npos);
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    display: {time: 5}\n"),
+            "l.yaml:6: steps[0].display.time: a bare robot has no run to show a time of (a scene has)");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    caption: \"$\\\\frac{1}$\"\n").substr(0, 45),
+            "l.yaml:6: steps[0].caption: its maths does no");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    caption: \"$x\"\n"),
+            "l.yaml:6: steps[0].caption: its maths does not read: the $ at character 1 opens maths that no $ "
+            "closes");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    construction: {row: 5}\n"),
+            "l.yaml:6: steps[0].construction.row: a row of this robot's table is a whole number from 1 to 4");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    plot: error\n"),
+            "l.yaml:6: steps[0].plot: a bare robot has no run to plot (a scene has)");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    scene: seed-inverse\n"),
+            "l.yaml:5: steps[0].robot: a step shows a scene or a robot, not both");
+  EXPECT_EQ(problem("  - title: |\n      two\n      lines\n    robot: seed-scara\n"),
+            "l.yaml:4: steps[0].title: a title, description or notes fit on one line (a caption is the one text "
+            "that may span lines)");
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    q: [0, 0, 0.5, 0]\n", "lesson: Test\n"),
+            "l.yaml:5: steps[0].q: needs the lesson's 'units' (angle deg or rad, length m or mm)");
+  EXPECT_EQ(problem("  - title: A\n    robot: no-such-robot\n").substr(0, 30), "l.yaml:5: steps[0].robot: no r");
+  EXPECT_EQ(problem("  []\n").substr(0, 9), "l.yaml:4:");
+}
+
+TEST(LessonFile, BuiltInLessonsAreToldApartFromScenesAndRobots) {
+  for (const std::string& name : lessonNames()) EXPECT_TRUE(namesLesson(name)) << name;
+  EXPECT_FALSE(namesLesson("seed-inverse"));
+  EXPECT_FALSE(namesLesson("puma560"));
+  const std::vector<std::string> names = lessonNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "seed-report"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "puma560-wrist"), names.end());
+}
+
+}  // namespace
+}  // namespace kinelab::test
