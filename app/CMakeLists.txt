@@ -17,6 +17,7 @@ add_library(kinelab_app_core STATIC
   core/frame_scene.cpp
   core/ik_branches.cpp
   core/jog_solver.cpp
+  core/lesson_check.cpp
   core/path_authoring.cpp
   core/path_start.cpp
   core/quantile.cpp

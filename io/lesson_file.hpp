@@ -25,7 +25,7 @@ struct LessonConstruction {
 struct LessonStep {
   std::string title;
   int line = 0;           ///< where the step starts in its file, for messages
-  std::string subject;    ///< a built-in scene's or robot's name, or a file's absolute path
+  std::string subject;    ///< a built-in scene's or robot's name, or a file's path (from the lesson's folder)
   bool is_scene = false;  ///< `scene:`, not `robot:`
   /// The arm's configuration (SI: rad, m): shown jogged, off the run. None: the scene's moment.
   std::optional<std::vector<double>> q;

@@ -21,6 +21,7 @@
 #include "test_support.hpp"
 #include "scene_document.hpp"
 #include "app_state.hpp"
+#include "lesson_check.hpp"
 #include "lesson_player.hpp"
 #include "panels.hpp"
 #include "ik_branches.hpp"
@@ -798,6 +799,18 @@ TEST(AppState, ALessonStepStartsAfreshAndAnotherSubjectLeavesTheLesson) {
   EXPECT_FALSE(state.settings.shown.derivation) << "a lesson leaves the user's setting as it was";
   loadSettled(state, "seed-inverse");
   EXPECT_FALSE(state.lesson) << "another subject leaves the lesson";
+  EXPECT_EQ(state.view.reserved_bottom, 0.0) << "and the lesson's bar with it";
+  // A derivation step the derivation has not is named with the step (kinelab lesson checks it).
+  const Lesson bad =
+      parseLessonFile("lesson: L\nsteps:\n  - title: T\n    robot: planar-2r\n    derivation: \"A9\"\n", "l.yaml");
+  try {
+    checkDerivationTitles(bad);
+    ADD_FAILURE() << "no step titled A9 was accepted";
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, 82),
+              "l.yaml:3: steps[0].derivation: the derivation has no step titled 'A9' (its steps: ");
+  }
+  EXPECT_NO_THROW(checkDerivationTitles(loadLesson("seed-report")));
 }
 
 TEST(AppState, PictureItemsAreTheViewsComputedItemsTheDocuments) {

@@ -76,9 +76,7 @@ TEST(LessonFile, MistakesAreNamedWithLineAndKey) {
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    q: [0, 60, 0.5, 0]\n"),
             "l.yaml:6: steps[0].q[1]: q2 = 60 is outside its limits [-90, 45] (in the lesson's units)");
   EXPECT_EQ(problem("  - title: A\n    scene: seed-inverse\n    display: {time: 50}\n"),
-            problem("  - title: A\n    scene: seed-inverse\n    display: {time: 50}\n"));
-  EXPECT_NE(problem("  - title: A\n    scene: seed-inverse\n    display: {time: 50}\n").find("steps[0].display.time"),
-            std::string::npos);
+            "l.yaml:6: steps[0].display.time: must lie within the path's duration [0, 40] s, got 50 s");
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    display: {time: 5}\n"),
             "l.yaml:6: steps[0].display.time: a bare robot has no run to show a time of (a scene has)");
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    caption: \"$\\\\frac{1}$\"\n").substr(0, 45),

@@ -1,6 +1,7 @@
 // The lesson commands: each step said on one line, what it shows in brackets.
 #include "lesson_command.hpp"
 
+#include "lesson_check.hpp"
 #include "lesson_file.hpp"
 #include "usage_error.hpp"
 
@@ -15,7 +16,8 @@ constexpr const char* kLessonsHelp = R"(kinelab lessons
 constexpr const char* kLessonHelp = R"(kinelab lesson LESSON
   Reads the lesson (a built-in lesson's name or a lesson file; the format is
   assets/lessons/README.md), checks every step against the scene or robot it shows (its q within
-  the limits, its time within the run, its construction row, its caption's maths), and lists the
+  the limits, its time within the run, its construction row, its caption's maths, and that its
+  derivation has the step the lesson names), and lists the
   steps: each one's subject and what it shows. A bad lesson file is named with its line and key.
   Present it with kinelab gui LESSON.
 )";
@@ -49,6 +51,7 @@ int runLesson(const CommandLine& line, std::ostream& out) {
   line.allowOnly({});
   if (line.positional.size() != 1) throw UsageError("'lesson' takes one LESSON (a built-in lesson or a lesson file)");
   const Lesson lesson = loadLesson(line.positional[0]);
+  checkDerivationTitles(lesson);
   out << lesson.title << ": " << lesson.steps.size() << " steps\n";
   for (std::size_t k = 0; k < lesson.steps.size(); ++k)
     out << "  " << k + 1 << ". " << lesson.steps[k].title << "  [" << shows(lesson.steps[k]) << "]\n";

@@ -78,6 +78,7 @@ void frameLoaded(AppState& state) {
   state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect, state.view_height);
   state.panels.jog_target = jogTargetAt(forwardKinematics(r.document->robot, shownConfiguration(state)));
   state.frame_camera = false;
+  if (state.lesson) state.lesson->framed = state.view.camera;  // reframed with its bar while untouched
   state.say("loaded " + state.open.subject);
 }
 
@@ -273,6 +274,9 @@ void apply(AppState& state, const Action& action, double aspect) {
       return;
     }
     case ActionKind::NewPath: newPath(state); return;
+    case ActionKind::GoToStep:
+      if (state.lesson) goToStep(state, std::stoul(action.text));
+      return;
     case ActionKind::KeepComparison: keepComparison(state); return;
     case ActionKind::DropComparison:
       state.panels.comparison.reset();
@@ -288,7 +292,8 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
   if (namesLesson(name_or_path)) return openLesson(state, name_or_path);
   try {
     auto document = std::make_shared<const SceneDocument>(loadDocument(name_or_path, state.open.urdf));
-    state.lesson.reset();  // another subject than the lesson's steps: the lesson is left
+    state.lesson.reset();  // another subject than the lesson's steps: the lesson is left, and its bar
+    state.view.reserved_bottom = 0.0;
     showDocument(state, name_or_path, std::move(document), aspect);
   } catch (const std::exception& e) {
     state.say(e.what(), Severity::Error);

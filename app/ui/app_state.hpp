@@ -87,6 +87,7 @@ enum class ActionKind {
   SaveRobot,       ///< text: the robot file path
   SaveScene,       ///< text: the scene file path
   NewPath,         ///< a new path (replacing any) from the tool where the arm is shown, with CLIK on it
+  GoToStep,        ///< text: the lesson's step (0-based) to show afresh
 };
 /// The actions the frame code writes at the end of a frame, from that frame's pixels or with its
 /// font (screenshots, the plot as SVG or CSV): applyPending leaves them queued for it.
@@ -249,6 +250,7 @@ struct LessonRun {
   std::size_t step = 0;
   bool blank = false;
   bool derivation_shown = false;  ///< the step's derivation beside the arm (F5 toggles it)
+  std::optional<Camera> framed;   ///< the camera the step was framed with (moved since: the user's)
   std::map<std::string, std::shared_ptr<const SceneDocument>> documents;
   LaidCaption caption;
 };

@@ -74,8 +74,8 @@ std::vector<Token> tokens(const std::string& caption, ImFont* font) {
       addWords(parts[k].text, font, out);
       continue;
     }
-    const bool space =
-        k > 0 && !parts[k - 1].text.empty() && (parts[k - 1].text.back() == ' ' || parts[k - 1].text.back() == '\n');
+    const bool space = k > 0 && !parts[k - 1].math && !parts[k - 1].text.empty() &&
+                       (parts[k - 1].text.back() == ' ' || parts[k - 1].text.back() == '\n');
     out.push_back(mathToken(parts[k].text, font, space));
   }
   return out;
@@ -106,7 +106,8 @@ LaidCaption layCaption(const std::string& caption, ImFont* font, float width) {
       continue;
     }
     const float gap = line.empty() || !t.space_before ? 0.0f : space;
-    if (!line.empty() && x + gap + t.width > width) finish();
+    // A line breaks at a space only: "$q_2$:" keeps its colon, though it may pass the width a little.
+    if (!line.empty() && t.space_before && x + gap + t.width > width) finish();
     t.piece.x = x + (line.empty() ? 0.0f : gap);
     x = t.piece.x + t.width;
     line.push_back(std::move(t));

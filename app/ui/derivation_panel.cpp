@@ -305,7 +305,12 @@ void derivationPanel(AppState& state) {
   if (!sheet->problem.empty())
     ImGui::TextColored(severityColour(Severity::Warning, state.settings.light_theme), "%s", sheet->problem.c_str());
   if (sheet->steps.empty()) return;
-  if (p.laid.sheet != sheet) p.step = stepTitled(*sheet, p.step_title, p.step);
+  if (p.laid.sheet != sheet) {
+    p.step = stepTitled(*sheet, p.step_title, p.step);
+    if (state.lesson && !p.step_title.empty() && sheet->steps[p.step].title != p.step_title)
+      state.say("this lesson's step names a derivation step '" + p.step_title + "' the derivation has not",
+                Severity::Warning);
+  }
   if (p.show_joint) {  // clicked in the 3-D view
     p.step = stepOfJoint(*sheet, *p.show_joint);
     p.all_steps = false;

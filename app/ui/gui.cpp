@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "atomic_file.hpp"
+#include "lesson_file.hpp"
 #include "number_range.hpp"
 #include "usage_error.hpp"
 #include "gl_api.hpp"
@@ -51,7 +52,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   AppState state;
   state.open.urdf = request.urdf;
   state.hooks.record_places = !request.places.empty();
-  state.presentation = request.fullscreen;
+  state.presentation = request.fullscreen || namesLesson(subject);  // a lesson is presented: framed so
   state.panels.exercise.on = request.exercise;  // set before the load, which hides the robot's answer
   state.settings = loadSettings(settings_file, problems);
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
@@ -59,8 +60,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   AppFrame frame(platform, platform.window(), state.settings);
   loadInto(frame, state, subject);
   if (!state.open.document) throw std::runtime_error(state.status);
-  if (state.lesson) state.presentation = true;  // a lesson is presented
-  settle(state);                                // the window opens on the scene, not on an empty view
+  settle(state);  // the window opens on the scene, not on an empty view
   if (!problems.empty()) state.say(problems.front() + (problems.size() > 1 ? " (and more)" : ""), Severity::Warning);
 
   auto last = std::chrono::steady_clock::now();

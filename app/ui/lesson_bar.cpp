@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "caption_text.hpp"
 #include "frame_scene.hpp"
@@ -15,22 +16,30 @@
 namespace kinelab {
 namespace {
 
+/// The step `by` steps on, shown from the next frame's start (as a load is): this frame's other
+/// panels draw the step they began with.
+void queueStep(AppState& state, int by) {
+  const long last = static_cast<long>(state.lesson->lesson->steps.size()) - 1;
+  const long k = std::clamp(static_cast<long>(state.lesson->step) + by, 0L, last);
+  if (k != static_cast<long>(state.lesson->step)) state.queue(ActionKind::GoToStep, std::to_string(k));
+}
+
 /// Previous, "step k of n: title", next, then "reset step" and the steps to go to.
 void stepLine(AppState& state) {
   LessonRun& run = *state.lesson;
   const std::size_t n = run.lesson->steps.size();
-  if (ImGui::ArrowButton("##previous step", ImGuiDir_Left)) stepLesson(state, -1);
+  if (ImGui::ArrowButton("##previous step", ImGuiDir_Left)) queueStep(state, -1);
   markItem(state, "lesson previous");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the step before (PageUp, or the left arrow)");
   ImGui::SameLine();
-  if (ImGui::ArrowButton("##next step", ImGuiDir_Right)) stepLesson(state, 1);
+  if (ImGui::ArrowButton("##next step", ImGuiDir_Right)) queueStep(state, 1);
   markItem(state, "lesson next");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the next step (PageDown, a clicker's button, or the right arrow)");
   ImGui::SameLine();
   ImGui::Text("step %zu of %zu: %s", run.step + 1, n, run.lesson->steps[run.step].title.c_str());
   markItem(state, "lesson step");
   ImGui::SameLine();
-  if (ImGui::SmallButton("reset step")) goToStep(state, state.lesson->step);
+  if (ImGui::SmallButton("reset step")) state.queue(ActionKind::GoToStep, std::to_string(state.lesson->step));
   markItem(state, "lesson reset");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the step as the lesson has it: what was tried in it is undone");
   ImGui::SameLine();
@@ -38,7 +47,7 @@ void stepLine(AppState& state) {
   if (ImGui::BeginCombo("##go to step", "", ImGuiComboFlags_NoPreview)) {
     for (std::size_t k = 0; k < n; ++k) {
       const std::string label = std::to_string(k + 1) + ". " + run.lesson->steps[k].title;
-      if (ImGui::Selectable(label.c_str(), k == run.step)) goToStep(state, k);
+      if (ImGui::Selectable(label.c_str(), k == run.step)) state.queue(ActionKind::GoToStep, std::to_string(k));
     }
     ImGui::EndCombo();
   }
@@ -74,6 +83,18 @@ void constructionRow(AppState& state) {
   }
 }
 
+/// The camera frames the arm above the bar, `share` of the view's height: when a step's bar grows
+/// or shrinks (its caption is another length), the step is framed again, unless the camera was
+/// moved since it was framed.
+void keepArmAboveBar(AppState& state, double share) {
+  if (std::abs(share - state.view.reserved_bottom) < 0.01) return;
+  state.view.reserved_bottom = share;
+  LessonRun& run = *state.lesson;
+  if (!state.ready() || !run.framed || !(state.view.camera == *run.framed)) return;
+  frameAll(state);
+  run.framed = state.view.camera;
+}
+
 }  // namespace
 
 void lessonBar(AppState& state, const PaneBox& view) {
@@ -91,8 +112,7 @@ void lessonBar(AppState& state, const PaneBox& view) {
   ImFont* font = state.presentation ? largeFont() : ImGui::GetFont();
   caption(state, font, view.width - 2.0f * ImGui::GetStyle().WindowPadding.x);
   constructionRow(state);
-  // The camera frames the arm above the bar (from the next framing on: a step's first results).
-  state.view.reserved_bottom = ImGui::GetWindowHeight() / std::max(view.height, 1.0f);
+  keepArmAboveBar(state, ImGui::GetWindowHeight() / std::max(view.height, 1.0f));
   ImGui::End();
 }
 
@@ -107,7 +127,7 @@ void lessonSection(AppState& state) {
   ImGui::TextWrapped("%s", run.lesson->title.c_str());
   for (std::size_t k = 0; k < run.lesson->steps.size(); ++k) {
     const std::string label = std::to_string(k + 1) + ". " + run.lesson->steps[k].title;
-    if (ImGui::Selectable(label.c_str(), k == run.step)) goToStep(state, k);
+    if (ImGui::Selectable(label.c_str(), k == run.step)) state.queue(ActionKind::GoToStep, std::to_string(k));
   }
   markItem(state, "lesson steps");
   const std::string& notes = run.lesson->steps[run.step].notes;

@@ -24,7 +24,8 @@ void applyStep(AppState& state, const LessonStep& step) {
     state.view.playing = false;
     state.view.pose = Eigen::Map<const Eigen::VectorXd>(step.q->data(), static_cast<Eigen::Index>(step.q->size()));
   }
-  if (const std::optional<LessonConstruction>& c = step.construction)
+  const std::optional<LessonConstruction>& c = step.construction;
+  if (c && !state.panels.answerHidden())  // an exercise's answer stays hidden in a lesson too
     state.view.construction = ViewState::Construction{c->row, c->convention, state.panels.dh_sign_rule, c->both};
   state.lesson->derivation_shown = !step.derivation.empty();
   DerivationPanelState& derivation = state.panels.derivation;

@@ -72,11 +72,15 @@ struct Page {
 /// Opens the scene, time and view `request` names; else opens the default scene and returns why.
 std::string openRequested(Page& page, const PageRequest& request) {
   std::string problem;
-  if (!request.lesson.empty()) {  // presented, at its step
+  if (!request.lesson.empty()) {  // presented (framed for presentation mode's view), at its step
     page.state.presentation = true;
-    openLesson(page.state, request.lesson, static_cast<std::size_t>(request.lesson_step - 1));
-    if (page.state.lesson) return {};
-    problem = page.state.status;
+    loadInto(page.frame, page.state, request.lesson);
+    if (page.state.lesson) {
+      if (request.lesson_step) goToStep(page.state, static_cast<std::size_t>(*request.lesson_step - 1));
+      return {};
+    }
+    page.state.presentation = false;
+    problem = page.state.status.empty() ? "no lesson named " + request.lesson : page.state.status;
   }
   try {
     request.view.allowOnly(viewOptions());
@@ -131,12 +135,23 @@ void offerNewExports(Page& page) {
 /// history.replaceState).
 void followLessonInUrl(Page& page) {
   const std::optional<LessonRun>& run = page.state.lesson;
-  if (!run) return;
-  const std::string url = "?lesson=" + run->name + "&step=" + std::to_string(run->step + 1);
+  const std::string url = run ? run->name + " " + std::to_string(run->step + 1) : "";
   if (url == page.lesson_url) return;
   page.lesson_url = url;
-  EM_ASM({ history.replaceState(null, '', '?lesson=' + encodeURIComponent(UTF8ToString($0)) + '&step=' + $1); },
-         run->name.c_str(), static_cast<int>(run->step + 1));
+  // The other keys (?report, ?exercise) stay; a lesson left takes its keys out.
+  EM_ASM(
+      {
+        const query = new URLSearchParams(location.search);
+        if ($2) {
+          query.set('lesson', UTF8ToString($0));
+          query.set('step', $1);
+        } else {
+          query.delete('lesson');
+          query.delete('step');
+        }
+        history.replaceState(null, "", "?" + query.toString());
+      },
+      run ? run->name.c_str() : "", run ? static_cast<int>(run->step + 1) : 0, run ? 1 : 0);
   if (page.report) std::cout << "url: " << emscripten_run_script_string("location.search") << std::endl;
 }
 

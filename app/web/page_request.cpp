@@ -28,8 +28,10 @@ PageRequest parsePageRequest(const std::vector<std::pair<std::string, std::strin
       request.view.options[key == "t" ? "time" : key == "view" ? "camera" : key] = value;
   }
   if (request.view.positional.size() > 1) throw UsageError("the URL names more than one scene");
-  if (!request.lesson.empty() && !request.view.positional.empty())
-    throw UsageError("the URL names a lesson and a scene: a lesson's steps say their scenes");
+  if (!request.lesson.empty() && (!request.view.positional.empty() || !request.view.options.empty()))
+    throw UsageError("the URL names a lesson and a scene or view: a lesson's steps say their scenes and views");
+  if (request.lesson.empty() && request.lesson_step)
+    throw UsageError("?step is a lesson's step: give ?lesson=NAME too");
   return request;
 }
 

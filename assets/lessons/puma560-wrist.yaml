@@ -11,18 +11,22 @@ steps:
     caption: "Six revolute joints: three place the wrist, three turn the tool about one point."
 
   - title: "The wrist's axes meet"
+    q: [20, 40, -140, 30, 50, 0]  # off the wrist singularity of q = 0
     construction: {row: 4}
     caption: "$z_3$ and $z_4$ meet: $a_4 = 0$, and $\\alpha_4 = 90°$ turns one onto the other."
 
   - title: "Row 5: the wrist centre"
+    q: [20, 40, -140, 30, 50, 0]  # off the wrist singularity of q = 0
     construction: {row: 5}
     caption: "$z_4$ and $z_5$ meet in the same point, the wrist centre $p_w$: the position needs only joints 1 to 3."
 
   - title: "The wrist centre from the target"
+    q: [20, 40, -140, 30, 50, 0]  # off the wrist singularity of q = 0
     derivation: "IK: the wrist centre p_w = p + R w_t, and its squared distance from the shoulder"
     caption: "$p_w = p + R\\, w_t$: back from the tool along its own axes to the wrist centre."
 
   - title: "Eight branches"
+    q: [20, 40, -140, 30, 50, 0]  # off the wrist singularity of q = 0
     derivation: "IK: the branches"
     caption: "Elbow, shoulder and wrist each give two signs $\\sigma$: eight solutions for one target."
     notes: "The Jog panel's Cartesian target lists the eight and which are within the limits."

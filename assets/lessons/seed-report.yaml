@@ -10,8 +10,8 @@ steps:
     robot: seed-scara
     q: [30, -60, 0.5, 0]
     caption: |
-      Two revolute joints in the plane, a slide down $d_3$ and the tool's turn $q_4$:
-      $a_1 = a_2 = 0.5$ m. Jog it: the arm stays live in every step.
+      Two revolute joints in the plane, a slide $d_3$ that lifts the tool ($z = d_3$) and the tool's
+      turn $q_4$: $a_1 = a_2 = 0.5$ m. Jog it: the arm stays live in every step.
     notes: "Joint 2's range is [-90, 45] deg, so only the elbow q2 < 0 reaches the path (ERRATA 5)."
 
   - title: "Forward kinematics by D-H: row 1"
@@ -25,8 +25,8 @@ steps:
   - title: "The transform product"
     derivation: "A1 ... A4: frame 4 in frame 0"
     caption: |
-      The tool's pose is the product of the rows: $T_0^4 = A_1 A_2 A_3 A_4$.
-      The report's eq. 1.6 has a reflection for the tool ($\det = -1$, ERRATA 1); a tool pointing down is $R_z(\theta_4) R_x(\pi)$.
+      Frame 4 is the product of the rows, $T_0^4 = A_1 A_2 A_3 A_4$; the tool turns it to point down, $T = T_0^4 R_x(\pi)$.
+      The report's eq. 1.6 has a reflection for the tool ($\det = -1$, ERRATA 1), not a turn.
 
   - title: "The same pose by screws"
     derivation: {step: "T: the tool pose", as: screws}
@@ -47,13 +47,13 @@ steps:
 
   - title: "IK as the report printed it"
     derivation: "Fig. 1.16, the toolbox's printout"
-    caption: "The toolbox's $d_3 = 1 - p_z$ is another robot (ERRATA 3), and its $\\theta_1$ lacks a term (ERRATA 5)."
+    caption: "The toolbox's $d_3 = 1 - p_z$ is another robot (ERRATA 3), and its $\\theta_1$ lacks the term $-\\operatorname{atan2}(a_2 s_2, a_1 + a_2 c_2)$."
 
   - title: "Euler angles: the ZYZ singularity"
     derivation: "J_A (ZYZ): undefined everywhere"
     caption: |
       The tool points down, $R_{33} = -1$, so ZYZ's $\theta = \pi$: only $\varphi - \psi$ is defined (ERRATA 6 and 8).
-      The tool's turn is one angle about the vertical, $\dot{\psi} = \dot{q}_1 + \dot{q}_2 + \dot{q}_4$.
+      It is the tool's one turn about the vertical, and turns at $\dot{q}_1 + \dot{q}_2 + \dot{q}_4$.
 
   - title: "The workspace"
     scene: seed-inverse
@@ -74,7 +74,7 @@ steps:
   - title: "A singular pose"
     q: [30, 0, 0.5, 0]
     display: {show: [ellipsoid]}
-    caption: "Stretched out, $q_2 = 0$: the first two columns are parallel and the ellipsoid flattens to a line."
+    caption: "Stretched out, $q_2 = 0$: the first two columns' x-y parts are parallel, and the ellipsoid flattens to a disc: no speed along the arm."
 
   - title: "The path and its timing"
     scene: seed-inverse-ik-start
@@ -85,7 +85,7 @@ steps:
   - title: "The seed's start, as written"
     scene: seed-as-written
     plot: error
-    caption: "The report's CLIK: $\\dot{q} = J^{+} e$, a gain of 1/s and no feed-forward, from the stretched arm (ERRATA 9 and 10)."
+    caption: "The report's CLIK: $\\dot{q} = J^{+} e$, a gain of 1/s and no feed-forward, so it lags the path (ERRATA 9)."
 
   - title: "CLIK with the inverse"
     scene: seed-inverse-ik-start
@@ -105,10 +105,10 @@ steps:
   - title: "Joint limits in the null space"
     scene: seed-relax-z-joint-limits
     plot: joints
-    caption: "$\\dot{q} = J^{+}(\\dot{x}_d + K e) + (I - J^{+} J)\\, \\dot{q}_0$ with $\\dot{q}_0 = k_0$ times the gradient of $w$, the distance from the joints' mid-ranges: the joints kept off their limits."
+    caption: "$\\dot{q} = J^{+}(\\dot{x}_d + K e) + (I - J^{+} J)\\, \\dot{q}_0$ with $\\dot{q}_0 = k_0$ times the gradient of $w$, minus the squared distance from the joints' mid-ranges: the joints kept off their limits."
 
   - title: "An obstacle"
     scene: seed-obstacle
     display: {show: [obstacles]}
     plot: clearance
-    caption: "The obstacle as a null-space objective: the arm's clearance kept, the path still tracked (ERRATA 12)."
+    caption: "The sphere holds the whole path (ERRATA 12): as a null-space objective it lessens how deep the arm sits in it, giving up $z$ to do so."
