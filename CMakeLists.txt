@@ -20,6 +20,8 @@ option(KINELAB_FUZZ "Build the libFuzzer targets (needs clang; implies the sanit
 option(KINELAB_TSAN "Build with ThreadSanitizer (./setup.sh tsan; not with the other sanitizers)" OFF)
 # CI turns this on (.ci/run): a tool that a test needs (Xvfb, xdotool, Chromium and the built page,
 # check_urdf, clang-format) missing then fails the configure, instead of the test being skipped.
+# The browser build's static site: for the page tests, and for `kinelab lesson --html`'s page.
+set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site")
 option(KINELAB_REQUIRE_TEST_TOOLS "Fail the configure when a tool a test needs is missing" OFF)
 
 if(KINELAB_SANITIZE OR KINELAB_FUZZ)

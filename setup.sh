@@ -20,6 +20,8 @@ packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-
   libtinyxml2-dev liburdfdom-tools
   # Rendering: OpenGL and EGL through glvnd, Mesa's software rasteriser (llvmpipe), meshes, images.
   libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libassimp-dev libpng-dev libstb-dev
+  # A lesson as one HTML file: its payload compressed with zlib.
+  zlib1g-dev
   # Videos: H.264 (libx264 inside Debian's libavcodec) in MP4, RGBA to YUV with libswscale.
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   # Text: DejaVu Sans for the panels and the 3-D view's labels (found at run time; see render/scene/font_file.hpp).
@@ -33,8 +35,9 @@ if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 # the libraries built for it (web/build_deps.sh), and Chromium for its browser tests.
 if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium); fi
 # The tests check the house format with Debian's clang-format 14 (tests/check_format.sh), and
-# `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py).
-if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex); fi
+# `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py); ImageMagick compares
+# the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh).
+if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex imagemagick); fi
 
 # `apt-get source` needs a deb-src entry; Debian's images ship none. The main archive's (the
 # security archive's sources are not always mirrored where its packages are).

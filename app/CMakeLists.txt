@@ -49,6 +49,7 @@ add_library(kinelab_ui STATIC
   ui/student_check.cpp
   ui/lesson_bar.cpp
   ui/lesson_player.cpp
+  $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/lesson_slides.cpp>  # headless through EGL: not in the page
   ui/caption_text.cpp
   ui/derivation_panel.cpp
   ui/glfw_platform.cpp
@@ -123,11 +124,16 @@ add_library(kinelab_cli STATIC
   cli/commands.cpp
   cli/convert_command.cpp
   cli/gui_command.cpp
+  cli/lesson_export_command.cpp
+  cli/lesson_html.cpp
   cli/plot_command.cpp
   cli/render_command.cpp
 )
 target_include_directories(kinelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(kinelab_cli PUBLIC kinelab_cli_core kinelab_ui PRIVATE kinelab_video kinelab_warnings)
+find_package(ZLIB REQUIRED)  # the single-file lesson's payload, in the format DecompressionStream unpacks
+target_link_libraries(kinelab_cli PUBLIC kinelab_cli_core kinelab_ui PRIVATE kinelab_video ZLIB::ZLIB kinelab_warnings)
+# Where `kinelab lesson --html` finds the built page ($KINELAB_SITE overrides it at run time).
+target_compile_definitions(kinelab_cli PRIVATE KINELAB_SITE_DIR="${KINELAB_WEB_SITE}")
 
 add_executable(kinelab main.cpp)
 target_link_libraries(kinelab PRIVATE kinelab_cli kinelab_warnings)

@@ -26,7 +26,7 @@ Usage:
   kinelab workspace ROBOT|SCENE -o cloud.ply|cloud.csv   sample the reachable workspace
   kinelab scenes                   the built-in scenes
   kinelab lessons                  the built-in lessons
-  kinelab lesson LESSON            a lesson file checked, its steps listed
+  kinelab lesson LESSON [--html F]  a lesson file checked, its steps listed; as one HTML file, or --slides DIR
   kinelab render SCENE|ROBOT -o out.png   a headless screenshot (EGL, no display needed)
   kinelab plot SCENE -o plot.png|plot.svg  the CLIK run's plots alone, for handouts
   kinelab convert ROBOT -o out.yaml|out.urdf  the robot as a D-H table (derived), ETS, screws or URDF

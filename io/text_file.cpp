@@ -1,6 +1,7 @@
 // Reading a user's text file whole.
 #include "text_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +10,13 @@
 #include "file_error.hpp"
 
 namespace kinelab {
+
+namespace {
+thread_local RecordedReads* recording = nullptr;
+}  // namespace
+
+RecordedReads::RecordedReads() : outer_(recording) { recording = this; }
+RecordedReads::~RecordedReads() { recording = outer_; }
 
 std::string readTextFile(const std::string& path) {
   std::error_code error;
@@ -28,6 +36,11 @@ std::string readTextFile(const std::string& path) {
     content.append(piece, static_cast<std::size_t>(in.gcount()));
   if (content.size() > kMaxInputFileBytes) throw FileError(path, 0, "", too_large);
   if (in.bad()) throw FileError(path, 0, "", "reading the file failed");
+  if (recording) {  // only what was read: a name tried as a file first is not a file the reader used
+    const std::string absolute = std::filesystem::absolute(path, error).lexically_normal().string();
+    if (std::find(recording->paths_.begin(), recording->paths_.end(), absolute) == recording->paths_.end())
+      recording->paths_.push_back(absolute);
+  }
   return content;
 }
 

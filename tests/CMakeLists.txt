@@ -26,6 +26,9 @@ find_program(XDOTOOL xdotool)
 find_program(CHROMIUM chromium)
 find_program(CHECK_URDF check_urdf)
 find_program(CLANG_FORMAT clang-format)
+# ImageMagick's import and compare: how much of the window a key changed (the single lesson file's test).
+find_program(IMAGEMAGICK_IMPORT import)
+find_program(IMAGEMAGICK_COMPARE compare)
 # The symbolic checks' references: Debian's Python with SymPy and PyYAML, and node with Debian's KaTeX.
 find_program(SYSTEM_PYTHON3 python3 HINTS /usr/bin)
 find_program(NODE node)
@@ -38,9 +41,8 @@ endif()
 if(NOT EXISTS /usr/share/nodejs/katex/package.json)
   set(NODE "")
 endif()
-set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site, for the page tests")
 set(missing_tools "")
-foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT SYSTEM_PYTHON3 NODE)
+foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT SYSTEM_PYTHON3 NODE IMAGEMAGICK_IMPORT IMAGEMAGICK_COMPARE)
   if(NOT ${tool})
     list(APPEND missing_tools ${tool})
     set(${tool} "")  # tested as empty below, and passed as empty to the tests that skip
@@ -116,6 +118,13 @@ target_compile_definitions(kinelab_cli_tests PRIVATE KINELAB_EXECUTABLE="$<TARGE
                                                      KINELAB_BAD_GENERATED="${CMAKE_BINARY_DIR}/bad-generated")
 add_dependencies(kinelab_cli_tests kinelab)
 gtest_discover_tests(kinelab_cli_tests DISCOVERY_TIMEOUT 60)
+
+# A lesson as one HTML file: its payload and refusals, on a stand-in page (the real page is opened
+# from disk by the web tests).
+add_executable(kinelab_lesson_export_tests test_lesson_export.cpp)
+target_link_libraries(kinelab_lesson_export_tests PRIVATE kinelab_cli ZLIB::ZLIB GTest::gtest GTest::gtest_main kinelab_warnings)
+target_compile_definitions(kinelab_lesson_export_tests PRIVATE KINELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(kinelab_lesson_export_tests DISCOVERY_TIMEOUT 60)
 
 # Golden images: rendered headless through EGL (Mesa's llvmpipe) and compared with tests/golden/.
 # Regenerate on purpose only: KINELAB_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden (then look).
@@ -289,7 +298,17 @@ if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
   else()
     add_skipped_test(WebPageDrivenByXdotool "xvfb-run or xdotool is not installed")
   endif()
+  # A lesson as one HTML file, opened from disk (no server) and stepped through with PageDown.
+  if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT AND IMAGEMAGICK_COMPARE)
+    add_test(NAME LessonFileSteppedWithAClicker
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/web/drive_lesson_file.sh
+                     $<TARGET_FILE:kinelab> ${KINELAB_WEB_SITE} ${CMAKE_BINARY_DIR}/lesson-file-test)
+    set_tests_properties(LessonFileSteppedWithAClicker PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  else()
+    add_skipped_test(LessonFileSteppedWithAClicker "xvfb-run, xdotool or ImageMagick is not installed")
+  endif()
 else()
   add_skipped_test(WebPageInChromium "chromium or the built page is missing (./setup.sh web builds the page)")
   add_skipped_test(WebPageDrivenByXdotool "chromium or the built page is missing (./setup.sh web builds the page)")
+  add_skipped_test(LessonFileSteppedWithAClicker "chromium or the built page is missing (./setup.sh web builds the page)")
 endif()

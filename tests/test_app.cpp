@@ -23,6 +23,7 @@
 #include "app_state.hpp"
 #include "lesson_check.hpp"
 #include "lesson_player.hpp"
+#include "lesson_slides.hpp"
 #include "panels.hpp"
 #include "ik_branches.hpp"
 #include "path_authoring.hpp"
@@ -782,6 +783,16 @@ TEST(AppState, EveryBuiltInLessonStepsThroughItsSteps) {
     stepLesson(state, 1);
     EXPECT_EQ(state.lesson->step, lesson.steps.size() - 1) << name << ": no step past the last";
   }
+}
+
+// A slide's file name sorts in the lesson's order and names its step in plain words.
+TEST(LessonSlides, SlideNamesSortInOrderAndSayTheirStep) {
+  EXPECT_EQ(slideStem(3, 19, "IK: two elbows"), "03-ik-two-elbows");
+  EXPECT_EQ(slideStem(2, 7, "The wrist's axes meet"), "02-the-wrists-axes-meet");
+  EXPECT_EQ(slideStem(12, 150, "Eq. 3.22, as printed"), "012-eq-3-22-as-printed") << "as many digits as the last";
+  EXPECT_EQ(slideStem(1, 2, "θ₁ ≠ 0"), "01-0") << "letters beyond ASCII are left out";
+  EXPECT_EQ(slideStem(1, 2, "  ?! "), "01") << "no words: the number alone";
+  EXPECT_EQ(slideStem(1, 2, std::string(80, 'a') + " b"), "01-" + std::string(48, 'a')) << "at most 48 characters";
 }
 
 TEST(AppState, ALessonStepStartsAfreshAndAnotherSubjectLeavesTheLesson) {

@@ -4,8 +4,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 
 #include "golden_harness.hpp"
+#include "lesson_command.hpp"
+#include "lesson_export_command.hpp"
+#include "lesson_file.hpp"
 #include "plot_command.hpp"
 
 namespace kinelab::test {
@@ -114,6 +120,76 @@ TEST(GoldenImage, PlotsAloneLinearAndLog) {
     EXPECT_TRUE(matchesGolden(actual, kGoldenFolder + "/" + name + ".png", name, kFailureFolder));
   }
   if (goldenUpdateRequested()) GTEST_SKIP() << "updated the plot goldens: look at them before committing";
+}
+
+/// `kinelab lesson LESSON --slides FOLDER ARGS` run in-process (the folder emptied first); the
+/// paths it wrote, in order, file names only.
+std::vector<std::string> writeSlides(const std::string& lesson, const std::string& folder,
+                                     std::vector<std::string> arguments) {
+  std::filesystem::remove_all(folder);
+  std::vector<const char*> argv{"kinelab", "lesson", lesson.c_str(), "--slides", folder.c_str()};
+  for (const std::string& a : arguments) argv.push_back(a.c_str());
+  const CommandLine line = parseCommandLine(static_cast<int>(argv.size()), argv.data(), lessonValuedOptions());
+  std::ostringstream said;
+  runLessonExport(line, said);
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The Puma wrist lesson as slides: a PNG a step (the presentation-mode picture with its caption),
+/// named in the lesson's order, each the approved one; an SVG beside the steps that show a
+/// derivation step or a plot.
+TEST(GoldenImage, LessonSlides) {
+  const std::string folder = kFailureFolder + "/slides-puma560-wrist";
+  const std::vector<std::string> names = writeSlides("puma560-wrist", folder, {"--size", "960x540"});
+  const std::vector<std::string> expected{"01-the-puma-560.png",
+                                          "02-the-wrists-axes-meet.png",
+                                          "03-row-5-the-wrist-centre.png",
+                                          "04-the-wrist-centre-from-the-target-formula.svg",
+                                          "04-the-wrist-centre-from-the-target.png",
+                                          "05-eight-branches-formula.svg",
+                                          "05-eight-branches.png",
+                                          "06-the-wrist-singularity.png",
+                                          "07-a-line-with-the-tool-held-down-plot.svg",
+                                          "07-a-line-with-the-tool-held-down.png"};
+  ASSERT_EQ(names, expected);
+  for (const std::string& name : names) {
+    if (name.ends_with(".svg")) {
+      std::ifstream file(folder + "/" + name);
+      const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      EXPECT_TRUE(text.starts_with("<?xml") && text.find("<text") != std::string::npos && text.ends_with("</svg>\n"))
+          << name << " is not a complete SVG with text";
+      continue;
+    }
+    const std::string stem = "slide-" + name.substr(0, name.size() - 4);
+    const std::string golden = kGoldenFolder + "/slides/" + stem + ".png";
+    if (goldenUpdateRequested()) {
+      std::filesystem::create_directories(kGoldenFolder + "/slides");
+      writePng(readPng(folder + "/" + name), golden);
+      continue;
+    }
+    EXPECT_TRUE(matchesGolden(readPng(folder + "/" + name), golden, stem, kFailureFolder));
+  }
+  if (goldenUpdateRequested()) GTEST_SKIP() << "updated the slide goldens: look at them before committing";
+}
+
+/// Every step of the seed report makes a slide, small: one PNG per step, in order.
+TEST(GoldenImage, SeedReportSlidesOnePerStep) {
+  const std::string folder = kFailureFolder + "/slides-seed-report";
+  const std::vector<std::string> names = writeSlides("seed-report", folder, {"--size", "480x270"});
+  const Lesson lesson = loadLesson("seed-report");
+  std::vector<std::string> pngs;
+  std::copy_if(names.begin(), names.end(), std::back_inserter(pngs),
+               [](const std::string& n) { return n.ends_with(".png"); });
+  ASSERT_EQ(pngs.size(), lesson.steps.size());
+  for (std::size_t k = 0; k < pngs.size(); ++k) {
+    EXPECT_EQ(pngs[k].substr(0, 3), (k < 9 ? "0" : "") + std::to_string(k + 1) + "-") << pngs[k];
+    const Image slide = readPng(folder + "/" + pngs[k]);
+    EXPECT_EQ(slide.width, 480);
+    EXPECT_EQ(slide.height, 270);
+  }
 }
 
 TEST(GoldenHarness, IdenticalRenderPassesAndOneDegreeFails) {

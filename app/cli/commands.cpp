@@ -10,6 +10,7 @@
 #include "derive_command.hpp"
 #include "kinematics_commands.hpp"
 #include "lesson_command.hpp"
+#include "lesson_export_command.hpp"
 #include "render_command.hpp"
 #include "render_options.hpp"
 #include "gui_command.hpp"
@@ -33,6 +34,7 @@ bool hasDisplay() {
 const std::vector<std::string>& valuedOptions(const std::string& command) {
   if (command == "render") return renderValuedOptions();
   if (command == "plot") return plotValuedOptions();
+  if (command == "lesson") return lessonValuedOptions();
   return command == "gui" ? guiValuedOptions() : coreValuedOptions();
 }
 
@@ -44,6 +46,7 @@ int runCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
     return runDefaultScreenshot(out);
   }
   if (c == "gui") return runGuiCommand(line, out);
+  if (c == "lesson" && asksForLessonExport(line)) return runLessonExport(line, out);
   if (const std::optional<int> status = runCoreCommand(line, out, err)) return *status;
   if (c == "render") return runRender(line, out);
   if (c == "plot") return runPlot(line, out);

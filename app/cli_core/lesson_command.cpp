@@ -13,13 +13,25 @@ constexpr const char* kLessonsHelp = R"(kinelab lessons
   with kinelab gui LESSON.
 )";
 
-constexpr const char* kLessonHelp = R"(kinelab lesson LESSON
+constexpr const char* kLessonHelp = R"(kinelab lesson LESSON [--html FILE] [--slides DIR [--size WxH] [--ui-scale S]]
   Reads the lesson (a built-in lesson's name or a lesson file; the format is
   assets/lessons/README.md), checks every step against the scene or robot it shows (its q within
   the limits, its time within the run, its construction row, its caption's maths, and that its
-  derivation has the step the lesson names), and lists the
-  steps: each one's subject and what it shows. A bad lesson file is named with its line and key.
-  Present it with kinelab gui LESSON.
+  derivation has the step the lesson names), and lists the steps: each one's subject and what it
+  shows. A bad lesson file is named with its line and key. Present it with kinelab gui LESSON.
+  --slides DIR  write each step's presentation-mode picture, caption and all, headless (EGL), as
+                DIR/NN-title.png (the folder is made when missing), and beside it
+                NN-title-plot.svg where the step shows a plot, NN-title-formula.svg where it shows
+                a derivation step: for a PDF or a slide deck.
+  --html FILE  write the lesson as one self-contained HTML file (at most 3 MB): the page, its data,
+                the lesson and the lesson's own scenes, robots and meshes inline, compressed. It
+                opens from disk (double-click, a USB stick), offline, in a browser with WebGL2 and
+                DecompressionStream; FILE?step=K opens at step K. The built-in scenes and robots
+                are the page's own, as it was built (./setup.sh web builds it; KINELAB_SITE names
+                another build's site folder). Meshes go in as STL or OBJ, which the page reads.
+  --size WxH  the slides' size (default 1920x1080; each side 16 to 3840 px, at most 3840x2160);
+  --ui-scale S  the panels' and captions' scale (default 1). Files of the slides' names are
+                replaced; others in DIR are left.
 )";
 
 /// "seed-inverse; q; construction row 2 (standard); derivation 'A1: joint 1's transform'; plot error".
@@ -37,6 +49,11 @@ std::string shows(const LessonStep& step) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& lessonValuedOptions() {
+  static const std::vector<std::string> names = {"slides", "size", "ui-scale", "html"};
+  return names;
+}
 
 int runLessons(const CommandLine& line, std::ostream& out) {
   line.allowOnly({});

@@ -4,10 +4,14 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "command_line.hpp"
 
 namespace kinelab {
+
+/// The options `kinelab lesson` takes with a value (its exports': --html, --slides, --size, --ui-scale).
+const std::vector<std::string>& lessonValuedOptions();
 
 int runLessons(const CommandLine& line, std::ostream& out);
 /// Bad input (a lesson file that does not read, with its file, line and key) throws (status 2).

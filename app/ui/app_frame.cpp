@@ -218,11 +218,11 @@ void constructionKeys(AppState& state) {
   if (state.panels.answerHidden()) return;  // the construction is the exercise's answer
   if (!ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('D', false)) showConstruction(state, !state.view.construction);
   if (!state.view.construction || state.lesson) return;  // a lesson's steps take the arrows
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown)) ||
-      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow), false))
     stepConstruction(state, 1);
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp)) ||
-      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)))
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp), false) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow), false))
     stepConstruction(state, -1);
   if (!ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('M', false)) switchConstructionConvention(state);
 }
@@ -231,10 +231,11 @@ void constructionKeys(AppState& state) {
 /// where no field has the keyboard (`free`), and B blanks the screen or brings it back.
 void lessonKeys(AppState& state, bool free) {
   if (!state.lesson) return;
-  const bool next = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown)) ||
-                    (free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)));
-  const bool back = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp)) ||
-                    (free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)));
+  // One step a press, never the key's repeat: a clicker held a moment long must not skip steps.
+  const bool next = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false) ||
+                    (free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow), false));
+  const bool back = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp), false) ||
+                    (free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow), false));
   if (next || back) stepLesson(state, next ? 1 : -1);
   if (free && !ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('B', false)) state.lesson->blank = !state.lesson->blank;
 }

@@ -78,7 +78,10 @@ void frameLoaded(AppState& state) {
   state.view.camera = cameraFor(r, state.view, r.document->display.camera, state.view_aspect, state.view_height);
   state.panels.jog_target = jogTargetAt(forwardKinematics(r.document->robot, shownConfiguration(state)));
   state.frame_camera = false;
-  if (state.lesson) state.lesson->framed = state.view.camera;  // reframed with its bar while untouched
+  if (state.lesson) {  // reframed with its bar and its panes while untouched
+    state.lesson->framed = state.view.camera;
+    state.lesson->framed_aspect = state.view_aspect;
+  }
   state.say("loaded " + state.open.subject);
 }
 

@@ -251,6 +251,7 @@ struct LessonRun {
   bool blank = false;
   bool derivation_shown = false;  ///< the step's derivation beside the arm (F5 toggles it)
   std::optional<Camera> framed;   ///< the camera the step was framed with (moved since: the user's)
+  double framed_aspect = 0.0;     ///< the 3-D view's aspect it was framed for
   std::map<std::string, std::shared_ptr<const SceneDocument>> documents;
   LaidCaption caption;
 };

@@ -19,24 +19,10 @@
 #include "app_start.hpp"
 #include "quantile.hpp"
 #include "state_dump.hpp"
+#include "target_platform.hpp"
 
 namespace kinelab {
 namespace {
-
-/// A Platform over a single-sampled offscreen target in the current context: the app's frame
-/// resolves its multisampled 3-D view into it and draws the panels on top, whatever the sampling
-/// of the headless context's own target.
-class TargetPlatform : public Platform {
- public:
-  TargetPlatform(int width, int height) : target_(width, height, 1) {}
-  FramebufferSize framebufferSize() const override { return {target_.width(), target_.height()}; }
-  unsigned framebufferObject() const override { return target_.framebuffer(); }
-  void beginFrame() override { target_.bind(); }
-  void endFrame() override {}
-
- private:
-  OffscreenTarget target_;
-};
 
 void writePlaces(const AppState& state, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) { writePlaces(state, out); });

@@ -83,16 +83,19 @@ void constructionRow(AppState& state) {
   }
 }
 
-/// The camera frames the arm above the bar, `share` of the view's height: when a step's bar grows
-/// or shrinks (its caption is another length), the step is framed again, unless the camera was
-/// moved since it was framed.
-void keepArmAboveBar(AppState& state, double share) {
-  if (std::abs(share - state.view.reserved_bottom) < 0.01) return;
-  state.view.reserved_bottom = share;
+/// The camera frames the arm above the bar, `share` of the view's height, in the view the step's
+/// panes leave: when a step's bar grows or shrinks (its caption is another length) or a pane comes
+/// or goes (its derivation), the step is framed again, unless the camera was moved since it was framed.
+void keepArmFramed(AppState& state, double share) {
   LessonRun& run = *state.lesson;
+  const bool bar_changed = std::abs(share - state.view.reserved_bottom) >= 0.01;
+  const bool view_changed = std::abs(state.view_aspect - run.framed_aspect) > 1e-3;
+  if (!bar_changed && !view_changed) return;
+  state.view.reserved_bottom = share;
   if (!state.ready() || !run.framed || !(state.view.camera == *run.framed)) return;
   frameAll(state);
   run.framed = state.view.camera;
+  run.framed_aspect = state.view_aspect;
 }
 
 }  // namespace
@@ -112,7 +115,7 @@ void lessonBar(AppState& state, const PaneBox& view) {
   ImFont* font = state.presentation ? largeFont() : ImGui::GetFont();
   caption(state, font, view.width - 2.0f * ImGui::GetStyle().WindowPadding.x);
   constructionRow(state);
-  keepArmAboveBar(state, ImGui::GetWindowHeight() / std::max(view.height, 1.0f));
+  keepArmFramed(state, ImGui::GetWindowHeight() / std::max(view.height, 1.0f));
   ImGui::End();
 }
 

@@ -18,6 +18,7 @@
 
 #include "core_commands.hpp"
 #include "golden_harness.hpp"
+#include "lesson_html.hpp"
 #include "text_file.hpp"
 
 namespace kinelab::test {
@@ -140,6 +141,33 @@ TEST(WebPage, ALessonOpensAtTheStepItsUrlNames) {
   EXPECT_TRUE(said("\"lesson\":{\"title\":\"The Puma 560's spherical wrist\",\"step\":3,\"of\":7"));
   EXPECT_TRUE(said("\"construction\":{\"step\":5,\"convention\":\"standard\"}")) << "step 3 shows row 5";
   EXPECT_TRUE(said("url: ?lesson=puma560-wrist&step=3"));
+}
+
+/// A lesson written as one HTML file (`kinelab lesson LESSON --html`) from this build's page.
+std::string singleFile(const std::string& lesson, const std::string& name) {
+  const fs::path path = fs::temp_directory_path() / ("kinelab-" + name + "-" + std::to_string(getpid()) + ".html");
+  std::ofstream(path, std::ios::binary) << lessonHtml(KINELAB_WEB_SITE, lessonPayload(lesson));
+  return path.string();
+}
+
+// The single file, opened from disk with no server (file:// forbids every fetch): a lesson of the
+// user's own opens at the step its address names, on its own scene (carried inside), and the
+// address keeps the step.
+TEST(WebPage, ALessonAsOneFileOpensFromDiskAtItsStep) {
+  const std::string file = singleFile(KINELAB_SOURCE_DIR "/tests/data/lesson-own-files/lessons/course.yaml", "course");
+  EXPECT_LE(fs::file_size(file), kMaxLessonHtmlBytes);
+  const std::vector<std::string> lines = consoleLines(runChromium("file://" + file + "?step=2&report", "--dump-dom"));
+  fs::remove(file);
+  auto said = [&](const std::string& text) {
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(said("first frame drawn")) << "the page did not start from disk";
+  EXPECT_TRUE(said("\"lesson\":{\"title\":\"A course's own arm\",\"step\":2,\"of\":2"));
+  EXPECT_TRUE(said("\"subject\":\"/lesson/scenes/arm-circle.yaml\"")) << "its own scene, carried inside";
+  EXPECT_TRUE(said("\"status\":\"CLIK pseudo-inverse: RMS error")) << "its scene's run, on its own robot";
+  EXPECT_TRUE(said("url: ?step=2&report=&lesson=%2Flesson%2Flessons%2Fcourse.yaml"));
+  EXPECT_FALSE(said("kinelab:")) << "an error was printed";
 }
 
 /// `a` and `b` the same JSON, numbers within 1e-12 of each other relative to their size (at least
