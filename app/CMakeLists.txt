@@ -48,6 +48,8 @@ add_library(kinelab_ui STATIC
   ui/construction_section.cpp
   ui/student_check.cpp
   ui/lesson_bar.cpp
+  ui/lesson_authoring.cpp
+  ui/make_lesson_panel.cpp
   ui/lesson_player.cpp
   $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/lesson_slides.cpp>  # headless through EGL: not in the page
   ui/caption_text.cpp

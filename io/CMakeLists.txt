@@ -9,6 +9,7 @@ add_library(kinelab_io STATIC
   csv_export.cpp
   ets_text.cpp
   lesson_file.cpp
+  lesson_file_writer.cpp
   package_path.cpp
   robot_file.cpp
   robot_file_writer.cpp

@@ -3,6 +3,7 @@
 
 #include "decimal_text.hpp"
 
+#include <cmath>
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
@@ -24,15 +25,23 @@ std::string number(double value) {
 }
 
 std::string degrees(double radians) {
-  const double shortest = radToDeg(radians);
-  for (int digits = 1; digits <= 17; ++digits) {
-    char text[40];
-    const auto result = formatDouble(text, text + sizeof text, shortest, digits);
-    double back = 0.0;
-    parseDouble(text, result.ptr, back);
-    if (back * (kPi / 180.0) == radians) return number(back);
+  // The readers' x pi/180 is undone by / (pi/180) or by a neighbour of it; radToDeg's x 180/pi can
+  // miss them all by an ulp (0.1 rad). The shortest text of any that reads back exactly wins.
+  const double inverse = radians / (kPi / 180.0);
+  std::string best;
+  for (const double candidate :
+       {radToDeg(radians), inverse, std::nextafter(inverse, -HUGE_VAL), std::nextafter(inverse, HUGE_VAL)}) {
+    for (int digits = 1; digits <= 17; ++digits) {
+      char text[40];
+      const auto result = formatDouble(text, text + sizeof text, candidate, digits);
+      double back = 0.0;
+      parseDouble(text, result.ptr, back);
+      if (back * (kPi / 180.0) != radians) continue;
+      if (const std::string written = number(back); best.empty() || written.size() < best.size()) best = written;
+      break;
+    }
   }
-  return number(shortest);
+  return best.empty() ? number(inverse) : best;
 }
 
 void angles(YAML::Emitter& out, std::initializer_list<double> radians) {

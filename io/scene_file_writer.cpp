@@ -169,12 +169,17 @@ void viewItems(YAML::Emitter& out, const char* key, const ViewOptions& options, 
   out << YAML::EndSeq;
 }
 
-/// Every view item named, shown or hidden, so that the file reads back the same whatever the
-/// defaults become.
-void display(YAML::Emitter& out, const DisplaySettings& d) {
+}  // namespace
+
+namespace emit {
+
+// Every view item named, shown or hidden, so that the file reads back the same whatever the
+// defaults become.
+void display(YAML::Emitter& out, const DisplaySettings& d, bool with_time) {
   const CameraChoice& camera = d.camera;
-  out << YAML::Key << "display" << YAML::Value << YAML::BeginMap << YAML::Key << "time" << YAML::Value << number(d.time)
-      << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(camera.view) << YAML::Key << "projection"
+  out << YAML::Key << "display" << YAML::Value << YAML::BeginMap;
+  if (with_time) out << YAML::Key << "time" << YAML::Value << number(d.time);
+  out << YAML::Key << "camera" << YAML::Value << kViewKindNames.name(camera.view) << YAML::Key << "projection"
       << YAML::Value << kProjectionNames.name(camera.projection);
   if (camera.azimuth) out << YAML::Key << "azimuth" << YAML::Value << emit::degrees(*camera.azimuth);
   if (camera.elevation) out << YAML::Key << "elevation" << YAML::Value << emit::degrees(*camera.elevation);
@@ -187,7 +192,7 @@ void display(YAML::Emitter& out, const DisplaySettings& d) {
   out << YAML::EndMap;
 }
 
-}  // namespace
+}  // namespace emit
 
 std::string sceneFileText(const AuthoredScene& scene, const std::string& folder) {
   if (!scene.motion) throw std::invalid_argument("a bare robot has no path to save as a scene: start a new path first");
@@ -204,7 +209,7 @@ std::string sceneFileText(const AuthoredScene& scene, const std::string& folder)
   path(out, motion.plan);
   clik(out, motion.clik, scene.robot);
   obstacles(out, motion.clik.obstacles);
-  display(out, scene.display);
+  emit::display(out, scene.display, true);
   out << YAML::EndMap;
   return emit::finished(out, "scene file writer");
 }

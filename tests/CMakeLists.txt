@@ -71,6 +71,7 @@ add_executable(kinelab_tests
   test_dh_construction.cpp
   test_convention_comparison.cpp
   test_lesson_file.cpp
+  test_lesson_file_writer.cpp
   test_dh_conversion.cpp
   test_ets_text.cpp
   test_fast_trig.cpp

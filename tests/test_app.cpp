@@ -2,6 +2,7 @@
 // computes off the frame, a bad edit is reported and leaves the last good robot, undo and redo walk
 // the edits, and settings survive corrupt files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include "scene_document.hpp"
 #include "app_state.hpp"
 #include "lesson_check.hpp"
+#include "lesson_authoring.hpp"
 #include "lesson_player.hpp"
 #include "lesson_slides.hpp"
 #include "panels.hpp"
@@ -783,6 +785,83 @@ TEST(AppState, EveryBuiltInLessonStepsThroughItsSteps) {
     stepLesson(state, 1);
     EXPECT_EQ(state.lesson->step, lesson.steps.size() - 1) << name << ": no step past the last";
   }
+}
+
+// Making a lesson: the view becomes a step (a scene at its time and camera, then another subject
+// jogged: the lesson being made stays across the load), steps move and go, the lesson saved reads
+// back as the same steps, and what a lesson file cannot say is refused with the reason.
+TEST(LessonAuthoring, TheViewBecomesAStepAndTheLessonReadsBack) {
+  AppState state;
+  PanelState::LessonDraft& draft = state.panels.lesson_draft;
+  loadSettled(state, "seed-inverse");
+  state.view.time = 12.5;
+  state.view.camera.view = ViewKind::Top;
+  state.panels.plot_tab = PlotTab::Joints;
+  draft.lesson.title = "Authored";
+  draft.step_title = "The run at 12.5 s";
+  draft.caption = "CLIK with $J^{-1}$;\n a second line.";
+  addStepHere(state);
+  ASSERT_EQ(draft.lesson.steps.size(), 1u) << state.status;
+  EXPECT_EQ(state.status, "added step 1 to 'Authored'");
+  EXPECT_TRUE(draft.step_title.empty() && draft.caption.empty()) << "the fields are the next step's";
+  const LessonStep& first = draft.lesson.steps[0];
+  EXPECT_TRUE(first.is_scene);
+  EXPECT_EQ(first.subject, "seed-inverse");
+  EXPECT_FALSE(first.q) << "a scene's moment is its time";
+  EXPECT_EQ(first.display.time, 12.5);
+  EXPECT_EQ(first.display.camera.view, ViewKind::Top);
+  EXPECT_FALSE(first.display.camera.distance) << "the framing fits the distance to the screen";
+  EXPECT_EQ(first.plot, PlotTab::Joints);
+
+  loadSettled(state, "seed-scara");
+  state.view.jogging = true;
+  state.view.pose = Eigen::Vector4d(0.3, -0.6, 0.5, 0.1);
+  draft.step_title = "Jogged";
+  addStepHere(state);
+  ASSERT_EQ(draft.lesson.steps.size(), 2u) << state.status;
+  EXPECT_FALSE(draft.lesson.steps[1].is_scene);
+  EXPECT_EQ(*draft.lesson.steps[1].q, (std::vector<double>{0.3, -0.6, 0.5, 0.1}));
+
+  draft.step_title = "Bad maths";
+  draft.caption = "$\\prod$";
+  addStepHere(state);
+  EXPECT_EQ(state.status_severity, Severity::Error);
+  EXPECT_NE(state.status.find("no step added: the caption's maths does not read"), std::string::npos) << state.status;
+  draft.caption.clear();
+  state.view.pose[1] = 3.0;  // past q2's limits, as "show it anyway" leaves it
+  addStepHere(state);
+  EXPECT_EQ(state.status, "no step added: joint q2 is outside its limits: a lesson's q keeps to them");
+  state.view.pose[1] = -0.6;
+  state.open.draft.robot.table->rows[0].a = 0.6;
+  state.queueChange(kRobotPart, "D-H table", false);
+  applySettled(state);
+  addStepHere(state);
+  EXPECT_NE(state.status.find("that seed-scara's file does not have: a step shows a file as it is"), std::string::npos)
+      << state.status;
+  ASSERT_EQ(draft.lesson.steps.size(), 2u);
+
+  moveDraftStep(state, 1, -1);
+  EXPECT_EQ(draft.lesson.steps[0].title, "Jogged");
+  moveDraftStep(state, 0, 5);
+  EXPECT_EQ(draft.lesson.steps[1].title, "Jogged") << "held within the lesson";
+  moveDraftStep(state, 1, -1);
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("kinelab-authored-" + std::to_string(::getpid()) + ".yaml")).string();
+  draft.file = file;
+  ASSERT_TRUE(saveDraftLesson(state)) << state.status;
+  EXPECT_EQ(state.status, "saved the lesson (2 steps) to " + file);
+  const Lesson back = loadLessonFile(file);
+  ASSERT_EQ(back.steps.size(), 2u);
+  EXPECT_EQ(back.title, "Authored");
+  EXPECT_EQ(back.steps[0].title, "Jogged");
+  EXPECT_EQ(back.steps[0].q, draft.lesson.steps[0].q) << "every digit kept";
+  EXPECT_EQ(back.steps[1].caption, "CLIK with $J^{-1}$;\n a second line.");
+  EXPECT_EQ(back.steps[1].display.time, 12.5);
+
+  deleteDraftStep(state, 0);
+  ASSERT_EQ(draft.lesson.steps.size(), 1u);
+  EXPECT_EQ(draft.lesson.steps[0].title, "The run at 12.5 s");
+  std::filesystem::remove(file);
 }
 
 // A slide's file name sorts in the lesson's order and names its step in plain words.

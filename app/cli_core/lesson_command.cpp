@@ -69,7 +69,7 @@ int runLesson(const CommandLine& line, std::ostream& out) {
   if (line.positional.size() != 1) throw UsageError("'lesson' takes one LESSON (a built-in lesson or a lesson file)");
   const Lesson lesson = loadLesson(line.positional[0]);
   checkDerivationTitles(lesson);
-  out << lesson.title << ": " << lesson.steps.size() << " steps\n";
+  out << lesson.title << ": " << lesson.steps.size() << (lesson.steps.size() == 1 ? " step\n" : " steps\n");
   for (std::size_t k = 0; k < lesson.steps.size(); ++k)
     out << "  " << k + 1 << ". " << lesson.steps[k].title << "  [" << shows(lesson.steps[k]) << "]\n";
   return 0;

@@ -394,6 +394,7 @@ void AppFrame::drawPanels(AppState& state, const PaneLayout& panes, const PaneRe
     section("Robot", true, robotPanel, state);
     section("Jog", true, jogPanel, state);
     section("Pose & Jacobian", false, posePanel, state);
+    section("Make a lesson", false, makeLessonSection, state);
     endFixedWindow();
   }
   if (panes.right.width > 0.0f) {

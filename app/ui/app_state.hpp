@@ -230,6 +230,15 @@ struct PanelState {
   bool keys_shown = false;                                   ///< the keys overlay (F1, ?)
   DhSignRule dh_sign_rule = DhSignRule::PositiveA;           ///< which derived D-H table the Robot panel shows
   DerivationPanelState derivation;
+  /// The lesson being made ("Make a lesson"): its steps, kept across loads (each step may show
+  /// another subject), the next step's title and caption, and the file it is saved to (empty: the
+  /// export folder's STEM-lesson.yaml).
+  struct LessonDraft {
+    Lesson lesson{"A new lesson", "", "", {}};
+    std::string step_title;
+    std::string caption;
+    std::string file;
+  } lesson_draft;
 };
 
 /// What the tests that drive the app from outside ask of it, and nothing else does.

@@ -9,6 +9,7 @@
 #include "caption_text.hpp"
 #include "frame_scene.hpp"
 #include "imgui_layer.hpp"
+#include "lesson_authoring.hpp"
 #include "lesson_player.hpp"
 #include "panels.hpp"
 #include "widgets.hpp"
@@ -139,6 +140,11 @@ void lessonSection(AppState& state) {
     ImGui::TextWrapped("notes: %s", notes.c_str());
     markItem(state, "lesson notes");
   }
+  if (ImGui::SmallButton("edit a copy")) editPresentedLesson(state);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("this lesson's steps into \"Make a lesson\", to change and save as a file");
+  markItem(state, "lesson edit");
+  ImGui::SameLine();
   if (ImGui::SmallButton("leave the lesson")) state.lesson.reset();
   markItem(state, "lesson leave");
   hint("PageDown, PageUp: the next and previous step; B: a blank screen");

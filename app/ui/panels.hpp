@@ -48,10 +48,13 @@ void derivationPanel(AppState& state);
 void writeFormulaExport(AppState& state, ActionKind kind, const std::string& path);
 /// The lesson presented (lesson_bar.cpp): its bar along the bottom of the 3-D view's box (the step,
 /// previous and next, reset, the steps to go to, the caption), the blank screen (B) over the whole
-/// window, and the Lesson panel's steps and presenter notes. Each draws nothing without a lesson.
+/// window, and the Lesson panel's steps to go to and presenter notes, with "edit a copy". Each
+/// draws nothing without a lesson. "Make a lesson" (lesson_authoring.hpp): the view added as a
+/// step, the steps moved and deleted, the lesson saved and presented.
 void lessonBar(AppState& state, const PaneBox& view);
 void blankScreen(AppState& state);
 void lessonSection(AppState& state);
+void makeLessonSection(AppState& state);
 /// The keys and the mouse (F1 or ?), over the 3-D view's box, with "reset layout".
 void keysOverlay(AppState& state, const PaneBox& view);
 

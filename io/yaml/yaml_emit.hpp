@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "display_settings.hpp"
 #include "robot.hpp"
 
 namespace kinelab::emit {
@@ -29,6 +30,9 @@ void transform(YAML::Emitter& out, const Eigen::Isometry3d& T);
 /// The robot as a robot file's map (angles in degrees, lengths in m) in its primary description:
 /// dh, ets or screws. Mesh paths are written relative to `folder`.
 void robot(YAML::Emitter& out, const Robot& robot, const std::string& folder);
+/// `display:` as a scene file has it (the camera, every view item shown or hidden, the cloud), and
+/// its time when `with_time` (a scene's; a bare robot has no run). In scene_file_writer.cpp.
+void display(YAML::Emitter& out, const DisplaySettings& d, bool with_time);
 /// The emitter's text with a final newline; throws std::logic_error when it went wrong.
 std::string finished(const YAML::Emitter& out, const char* writer);
 

@@ -173,4 +173,23 @@ for k in Next Next Left b; do key $k; done
 quit_app lesson.json > /dev/null
 grep -q '"lesson":{"title":"The seed report: a SCARA from its table to CLIK","step":2,"of":19,"blank":true},"presentation":true' \
   "$work/lesson.json" || fail "the lesson's keys: $(grep -o '"lesson":[^}]*}' "$work/lesson.json")"
+# 9. A lesson made in the app: with Robot and Jog folded, "Make a lesson" opens; a step's title
+# and caption typed, "add this view as a step", the file named and "save lesson": the file reads
+# back as that one step.
+open_app seed-inverse authored.json
+for header in "header Robot" "header Jog" "header Make a lesson"; do press $(centre "$header"); done
+press $(centre "lesson step title")
+xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(100 * p) }')" "The run"
+press $(centre "lesson caption text")
+xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(100 * p) }')" 'CLIK with $J^{-1}$'
+press $(centre "lesson add step")
+press $(centre "lesson file")
+key ctrl+a
+xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(100 * p) }')" "$work/authored.yaml"
+press $(centre "lesson save")
+quit_app authored.json > /dev/null
+"$kinelab" lesson "$work/authored.yaml" > "$work/authored.txt" || fail "the saved lesson does not read: $(cat "$work/authored.txt")"
+# (The Derivation pane, shown by section 5 and kept in the settings, puts its step in too.)
+grep -q "^  1\. The run  \[scene seed-inverse; derivation 'A1: joint 1's transform'; plot error\]\$" "$work/authored.txt" ||
+  fail "the saved lesson is not the step made: $(cat "$work/authored.txt")"
 echo "PASS"
