@@ -18,6 +18,7 @@ add_library(kinelab_app_core STATIC
   core/ik_branches.cpp
   core/jog_solver.cpp
   core/lesson_check.cpp
+  core/lesson_tasks.cpp
   core/path_authoring.cpp
   core/path_start.cpp
   core/quantile.cpp
@@ -49,6 +50,7 @@ add_library(kinelab_ui STATIC
   ui/student_check.cpp
   ui/lesson_bar.cpp
   ui/lesson_authoring.cpp
+  ui/lesson_task_line.cpp
   ui/make_lesson_panel.cpp
   ui/lesson_player.cpp
   $<$<NOT:$<BOOL:${KINELAB_WEB}>>:ui/lesson_slides.cpp>  # headless through EGL: not in the page

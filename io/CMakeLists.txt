@@ -10,6 +10,7 @@ add_library(kinelab_io STATIC
   ets_text.cpp
   lesson_file.cpp
   lesson_file_writer.cpp
+  lesson_task.cpp
   package_path.cpp
   robot_file.cpp
   robot_file_writer.cpp

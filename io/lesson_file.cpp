@@ -158,7 +158,8 @@ void readDerivation(const Field& field, LessonStep& step) {
 
 LessonStep readStep(const Field& f, const std::string& file, const std::optional<Units>& units,
                     std::map<std::string, Subject>& loaded, const Subject*& last) {
-  f.expectMap({"title", "scene", "robot", "q", "display", "caption", "notes", "derivation", "construction", "plot"});
+  f.expectMap(
+      {"title", "scene", "robot", "q", "display", "caption", "notes", "derivation", "construction", "plot", "task"});
   const Subject& subject = readSubject(f, file, loaded, last);
   last = &subject;
   LessonStep step;
@@ -166,7 +167,7 @@ LessonStep readStep(const Field& f, const std::string& file, const std::optional
   step.line = f.line();
   step.subject = subject.name;
   step.is_scene = subject.is_scene;
-  for (const char* key : {"q", "display"})
+  for (const char* key : {"q", "display", "task"})
     if (f.has(key) && !units) f.child(key).fail("needs the lesson's 'units' (angle deg or rad, length m or mm)");
   if (f.has("q")) step.q = readConfiguration(f.child("q"), subject.robot(), *units);
   step.display = subject.scene ? subject.scene->display : DisplaySettings{};
@@ -180,6 +181,14 @@ LessonStep readStep(const Field& f, const std::string& file, const std::optional
   if (f.has("plot")) {
     if (!subject.scene) f.child("plot").fail("a bare robot has no run to plot (a scene has)");
     step.plot = f.child("plot").choice(kPlotTabNames);
+  }
+  if (f.has("task")) {
+    step.task = readLessonTask(f.child("task"), subject.robot(), *units);
+    const LessonTask& t = *step.task;
+    if (t.kind == TaskKind::Branch && !t.tool_angle && !t.rpy && !step.q)
+      f.child("task").fail(
+          "a branch task's target turns the tool as the step's q does: give the step a q, "
+          "or the target a tool_angle or rpy");
   }
   return step;
 }

@@ -11,6 +11,7 @@
 #include "description_conversion.hpp"
 #include "display_settings.hpp"
 #include "file_error.hpp"
+#include "lesson_task.hpp"
 #include "number_range.hpp"
 
 namespace kinelab {
@@ -36,6 +37,7 @@ struct LessonStep {
   std::optional<DescriptionKind> derivation_as;  ///< the derivation in this description; none: the robot's own
   std::optional<LessonConstruction> construction;
   std::optional<PlotTab> plot;
+  std::optional<LessonTask> task;  ///< for the students, checked by the app
 };
 
 struct Lesson {
@@ -50,7 +52,8 @@ inline constexpr std::size_t kMaxLessonSteps = static_cast<std::size_t>(ranges::
 
 /// Reads a lesson file. Throws FileError naming file, line and key for any problem: an unknown key,
 /// a subject that does not load, a q of the wrong size or out of the joint's range, a time outside
-/// the run, a caption whose maths does not read, a construction row the robot does not have.
+/// the run, a caption whose maths does not read, a construction row the robot does not have, a
+/// task that is not one of the kinds or lacks what its kind needs.
 Lesson loadLessonFile(const std::string& path);
 Lesson parseLessonFile(const std::string& text, const std::string& file);
 

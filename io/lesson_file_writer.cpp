@@ -54,6 +54,30 @@ void construction(YAML::Emitter& out, const LessonConstruction& c) {
   out << YAML::EndMap;
 }
 
+void task(YAML::Emitter& out, const LessonTask& t) {
+  out << YAML::Key << "task" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << kTaskKindNames.name(t.kind)
+      << YAML::Value;
+  switch (t.kind) {
+    case TaskKind::Reach:
+      emit::point(out, t.position);
+      out << YAML::Key << "within" << YAML::Value << emit::number(t.within);
+      break;
+    case TaskKind::Number:
+      out << emit::number(t.answer) << YAML::Key << "within" << YAML::Value << emit::number(t.within);
+      break;
+    case TaskKind::DhRow: out << t.row; break;
+    case TaskKind::Branch:
+      emit::point(out, t.position);
+      if (t.tool_angle) out << YAML::Key << "tool_angle" << YAML::Value << emit::degrees(*t.tool_angle);
+      if (t.rpy) {
+        out << YAML::Key << "rpy" << YAML::Value;
+        emit::angles(out, {t.rpy->x(), t.rpy->y(), t.rpy->z()});
+      }
+      break;
+  }
+  out << YAML::Key << "prompt" << YAML::Value << YAML::DoubleQuoted << t.prompt << YAML::EndMap;
+}
+
 void step(YAML::Emitter& out, const LessonStep& s, const Robot& robot, const std::string& folder) {
   out << YAML::BeginMap << YAML::Key << "title" << YAML::Value << YAML::DoubleQuoted << s.title << YAML::Key
       << (s.is_scene ? "scene" : "robot") << YAML::Value << YAML::DoubleQuoted << subjectText(s, folder);
@@ -65,6 +89,7 @@ void step(YAML::Emitter& out, const LessonStep& s, const Robot& robot, const std
   if (!s.derivation.empty()) derivation(out, s);
   if (s.construction) construction(out, *s.construction);
   if (s.plot) out << YAML::Key << "plot" << YAML::Value << kPlotTabNames.name(*s.plot);
+  if (s.task) task(out, *s.task);
   out << YAML::EndMap;
 }
 

@@ -26,6 +26,7 @@
 #include "lesson_authoring.hpp"
 #include "lesson_player.hpp"
 #include "lesson_slides.hpp"
+#include "lesson_tasks.hpp"
 #include "panels.hpp"
 #include "ik_branches.hpp"
 #include "path_authoring.hpp"
@@ -864,6 +865,49 @@ TEST(LessonAuthoring, TheViewBecomesAStepAndTheLessonReadsBack) {
   std::filesystem::remove(file);
 }
 
+// The students' tasks checked: the distance to reach, a number, a D-H row (what is wrong named,
+// never the value), and the branch the Cartesian jog takes (the limits decide it here).
+TEST(LessonTasks, EachKindIsCheckedWithoutGivingTheAnswerAway) {
+  const Robot robot = loadRobot("seed-scara");
+  LessonTask reach;
+  reach.position = forwardKinematics(robot, Eigen::Vector4d(0.3, -0.6, 0.5, 0.0)).translation();
+  reach.within = 0.005;
+  EXPECT_TRUE(reachVerdict(robot, reach, Eigen::Vector4d(0.3, -0.6, 0.5, 0.0)).right);
+  const TaskVerdict far = reachVerdict(robot, reach, Eigen::Vector4d(0.3, -0.6, 0.4, 0.0));
+  EXPECT_FALSE(far.right);
+  EXPECT_EQ(far.text, "the tool is 100.0 mm from the target (within 5.0 mm counts)") << "d3 0.1 m short";
+
+  LessonTask number;
+  number.kind = TaskKind::Number;
+  number.answer = 0.293;
+  number.within = 0.01;
+  EXPECT_TRUE(numberVerdict(number, 0.29).right);
+  EXPECT_EQ(numberVerdict(number, 0.5).text, "not right yet: try again");
+  EXPECT_FALSE(numberVerdict(number, std::nan("")).right);
+
+  LessonTask row;
+  row.kind = TaskKind::DhRow;
+  row.row = 2;
+  DhRow given = robot.dh()->rows[1];
+  given.theta += 2.0 * kPi;  // a turn apart is the same angle
+  EXPECT_TRUE(dhRowVerdict(robot, row, given).right);
+  given.a += 0.1;
+  given.alpha += degToRad(90);
+  EXPECT_EQ(dhRowVerdict(robot, row, given).text, "not yet: a and alpha are not right");
+
+  LessonTask branch;
+  branch.kind = TaskKind::Branch;
+  branch.position = Eigen::Vector3d(0.875, -0.235, 0.5);
+  const BranchQuestion question = branchQuestion(robot, branch, Eigen::Vector4d(0.7, -1.2, 0.6, 0.3));
+  ASSERT_EQ(question.names.size(), 2u);
+  ASSERT_TRUE(question.taken) << question.reason;
+  EXPECT_EQ(question.names[static_cast<std::size_t>(*question.taken)], "q2 < 0 elbow")
+      << "q2 > 45 deg is past its limit";
+  EXPECT_TRUE(branchVerdict(question, *question.taken).right);
+  EXPECT_EQ(branchVerdict(question, 1 - *question.taken).text,
+            "not that one: the jog takes q2 < 0 elbow, the first branch within the limits");
+}
+
 // A slide's file name sorts in the lesson's order and names its step in plain words.
 TEST(LessonSlides, SlideNamesSortInOrderAndSayTheirStep) {
   EXPECT_EQ(slideStem(3, 19, "IK: two elbows"), "03-ik-two-elbows");
@@ -894,13 +938,13 @@ TEST(AppState, ALessonStepStartsAfreshAndAnotherSubjectLeavesTheLesson) {
   const Lesson bad =
       parseLessonFile("lesson: L\nsteps:\n  - title: T\n    robot: planar-2r\n    derivation: \"A9\"\n", "l.yaml");
   try {
-    checkDerivationTitles(bad);
+    checkLesson(bad);
     ADD_FAILURE() << "no step titled A9 was accepted";
   } catch (const FileError& e) {
     EXPECT_EQ(std::string(e.what()).substr(0, 82),
               "l.yaml:3: steps[0].derivation: the derivation has no step titled 'A9' (its steps: ");
   }
-  EXPECT_NO_THROW(checkDerivationTitles(loadLesson("seed-report")));
+  EXPECT_NO_THROW(checkLesson(loadLesson("seed-report")));
 }
 
 TEST(AppState, PictureItemsAreTheViewsComputedItemsTheDocuments) {

@@ -69,7 +69,7 @@ TEST(LessonFile, ACaptionSplitsIntoTextAndMaths) {
 TEST(LessonFile, MistakesAreNamedWithLineAndKey) {
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    colour: red\n"),
             "l.yaml:6: steps[0].colour: unknown key (allowed here: title, scene, robot, q, display, caption, notes, "
-            "derivation, construction, plot)");
+            "derivation, construction, plot, task)");
   EXPECT_EQ(problem("  - title: A\n"), "l.yaml:4: steps[0]: the first step needs a 'scene' or a 'robot'");
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    q: [0, 0, 0.5]\n"),
             "l.yaml:6: steps[0].q: expected a list of 4 numbers");
@@ -97,6 +97,37 @@ TEST(LessonFile, MistakesAreNamedWithLineAndKey) {
             "l.yaml:5: steps[0].q: needs the lesson's 'units' (angle deg or rad, length m or mm)");
   EXPECT_EQ(problem("  - title: A\n    robot: no-such-robot\n").substr(0, 30), "l.yaml:5: steps[0].robot: no r");
   EXPECT_EQ(problem("  []\n").substr(0, 9), "l.yaml:4:");
+}
+
+// A step's task: each kind with what it needs, in the lesson's units; and its mistakes, named.
+TEST(LessonFile, TasksReadEachKindAndNameTheirMistakes) {
+  const Lesson lesson = parse(
+      "  - {title: R, robot: seed-scara, task: {reach: [700, 400, 700], within: 5, prompt: Reach it}}\n"
+      "  - {title: N, task: {number: 0.293, within: 0.01, prompt: 'How wide?'}}\n"
+      "  - {title: D, task: {dh_row: 2, prompt: Row 2}}\n"
+      "  - {title: B, task: {branch: [875, -235, 500], tool_angle: 30, prompt: 'Which elbow?'}}\n",
+      "lesson: Test\nunits: {angle: deg, length: mm}\n");
+  const LessonTask& reach = *lesson.steps[0].task;
+  EXPECT_EQ(reach.kind, TaskKind::Reach);
+  EXPECT_TRUE(reach.position.isApprox(Eigen::Vector3d(0.7, 0.4, 0.7)));
+  EXPECT_DOUBLE_EQ(reach.within, 0.005) << "in the lesson's length unit";
+  EXPECT_EQ(reach.prompt, "Reach it");
+  EXPECT_DOUBLE_EQ(lesson.steps[1].task->within, 0.01) << "a number's tolerance is in its own unit";
+  EXPECT_EQ(lesson.steps[2].task->row, 2);
+  EXPECT_DOUBLE_EQ(*lesson.steps[3].task->tool_angle, degToRad(30));
+  EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {reach: [0.7, 0, 0], number: 1, prompt: x}}\n"),
+            "l.yaml:4: steps[0].task.number: a task is one of reach, number, dh_row or branch, not two");
+  EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {prompt: x}}\n"),
+            "l.yaml:4: steps[0].task: a task needs one of reach, number, dh_row or branch");
+  EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {number: 1, prompt: x}}\n"),
+            "l.yaml:4: steps[0].task.within: missing (required)");
+  EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {dh_row: 5, prompt: x}}\n"),
+            "l.yaml:4: steps[0].task.dh_row: a row of this robot's table is a whole number from 1 to 4");
+  EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {branch: [0.875, -0.235, 0.5], prompt: x}}\n"),
+            "l.yaml:4: steps[0].task: a branch task's target turns the tool as the step's q does: give the step a q, "
+            "or the target a tool_angle or rpy");
+  EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {reach: [0.7, 0, 0], within: 0, prompt: x}}\n"),
+            "l.yaml:4: steps[0].task.within: must lie in (0, 1000], got 0");
 }
 
 TEST(LessonFile, BuiltInLessonsAreToldApartFromScenesAndRobots) {

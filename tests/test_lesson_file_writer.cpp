@@ -50,6 +50,17 @@ void expectSameLesson(const Lesson& a, const Lesson& b) {
       }
     }
     EXPECT_EQ(s.plot, t.plot) << where;
+    ASSERT_EQ(s.task.has_value(), t.task.has_value()) << where;
+    if (s.task) {
+      EXPECT_EQ(s.task->kind, t.task->kind) << where;
+      EXPECT_EQ(s.task->prompt, t.task->prompt) << where;
+      EXPECT_EQ(s.task->position, t.task->position) << where;
+      EXPECT_EQ(s.task->answer, t.task->answer) << where;
+      EXPECT_EQ(s.task->within, t.task->within) << where;
+      EXPECT_EQ(s.task->row, t.task->row) << where;
+      EXPECT_EQ(s.task->tool_angle, t.task->tool_angle) << where;
+      EXPECT_EQ(s.task->rpy.has_value(), t.task->rpy.has_value()) << where;
+    }
   }
 }
 

@@ -73,7 +73,7 @@ int runLessonExport(const CommandLine& line, std::ostream& out) {
   if (line.positional.size() != 1) throw UsageError("'lesson' takes one LESSON (a built-in lesson or a lesson file)");
   if (!line.options.count("slides") && (line.options.count("size") || line.options.count("ui-scale")))
     throw UsageError("--size and --ui-scale are the slides': they go with --slides DIR");
-  checkDerivationTitles(loadLesson(line.positional[0]));  // a bad lesson is named before any work
+  checkLesson(loadLesson(line.positional[0]));  // a bad lesson is named before any work
   if (line.options.count("html")) writeHtml(line, out);
   if (line.options.count("slides")) writeSlides(line, out);
   return 0;

@@ -146,7 +146,7 @@ LessonPayload lessonPayload(const std::string& name_or_path) {
   {
     RecordedReads reads;  // the lesson file, its scenes and robots, as the lesson reads them
     const Lesson lesson = loadLesson(name_or_path);
-    checkDerivationTitles(lesson);
+    checkLesson(lesson);
     payload.title = lesson.title;
     for (const std::string& path : reads.paths()) read.emplace_back(path);
     for (const LessonStep& step : lesson.steps) {

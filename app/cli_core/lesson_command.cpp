@@ -45,6 +45,7 @@ std::string shows(const LessonStep& step) {
     text += "; derivation '" + step.derivation + "'" +
             (step.derivation_as ? std::string(" as ") + descriptionKindName(*step.derivation_as) : "");
   if (step.plot) text += std::string("; plot ") + kPlotTabNames.name(*step.plot);
+  if (step.task) text += std::string("; task ") + kTaskKindNames.name(step.task->kind);
   return text;
 }
 
@@ -68,7 +69,7 @@ int runLesson(const CommandLine& line, std::ostream& out) {
   line.allowOnly({});
   if (line.positional.size() != 1) throw UsageError("'lesson' takes one LESSON (a built-in lesson or a lesson file)");
   const Lesson lesson = loadLesson(line.positional[0]);
-  checkDerivationTitles(lesson);
+  checkLesson(lesson);
   out << lesson.title << ": " << lesson.steps.size() << (lesson.steps.size() == 1 ? " step\n" : " steps\n");
   for (std::size_t k = 0; k < lesson.steps.size(); ++k)
     out << "  " << k + 1 << ". " << lesson.steps[k].title << "  [" << shows(lesson.steps[k]) << "]\n";

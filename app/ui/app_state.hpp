@@ -17,6 +17,7 @@
 #include "derivation_worker.hpp"
 #include "document_history.hpp"
 #include "lesson_file.hpp"
+#include "lesson_tasks.hpp"
 #include "export_paths.hpp"
 #include "ik_branches.hpp"
 #include "jog_solver.hpp"
@@ -263,6 +264,13 @@ struct LessonRun {
   double framed_aspect = 0.0;     ///< the 3-D view's aspect it was framed for
   std::map<std::string, std::shared_ptr<const SceneDocument>> documents;
   LaidCaption caption;
+  /// The step's task as the students answer it (SI), and what its check said; afresh each step.
+  struct TaskAnswer {
+    double number = 0.0;
+    DhRow row;
+    int branch = -1;  ///< none chosen yet
+    std::optional<TaskVerdict> verdict;
+  } task;
 };
 
 struct AppState {

@@ -116,6 +116,7 @@ void lessonBar(AppState& state, const PaneBox& view) {
   ImFont* font = state.presentation ? largeFont() : ImGui::GetFont();
   caption(state, font, view.width - 2.0f * ImGui::GetStyle().WindowPadding.x);
   constructionRow(state);
+  lessonTaskLine(state);
   keepArmFramed(state, ImGui::GetWindowHeight() / std::max(view.height, 1.0f));
   ImGui::End();
 }

@@ -54,6 +54,7 @@ void goToStep(AppState& state, std::size_t k) {
   LessonRun& run = *state.lesson;
   run.step = std::min(k, run.lesson->steps.size() - 1);
   run.blank = false;
+  run.task = {};
   const LessonStep& step = run.lesson->steps[run.step];
   try {
     showDocument(state, step.subject, stepDocument(state, step), state.view_aspect);

@@ -55,6 +55,9 @@ void lessonBar(AppState& state, const PaneBox& view);
 void blankScreen(AppState& state);
 void lessonSection(AppState& state);
 void makeLessonSection(AppState& state);
+/// The step's task under the caption (lesson_task_line.cpp): its prompt, the answer's fields and
+/// "check", and the verdict (a reach task's live as the arm is jogged).
+void lessonTaskLine(AppState& state);
 /// The keys and the mouse (F1 or ?), over the 3-D view's box, with "reset layout".
 void keysOverlay(AppState& state, const PaneBox& view);
 

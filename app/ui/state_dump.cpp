@@ -45,13 +45,20 @@ void writeStateDump(const AppState& state, std::ostream& out) {
     dump["construction"] = nullptr;
   dump["exercise"] = {{"on", state.panels.exercise.on}, {"answer_shown", state.panels.exercise.answer_shown}};
   dump["student_verdict"] = state.panels.student_verdict;
-  if (state.lesson)
+  if (state.lesson) {
     dump["lesson"] = {{"title", state.lesson->lesson->title},
                       {"step", state.lesson->step + 1},
                       {"of", state.lesson->lesson->steps.size()},
                       {"blank", state.lesson->blank}};
-  else
+    if (const auto& task = state.lesson->lesson->steps[state.lesson->step].task) {
+      const std::optional<TaskVerdict>& verdict = state.lesson->task.verdict;
+      dump["lesson"]["task"] = {{"kind", kTaskKindNames.name(task->kind)},
+                                {"right", verdict && verdict->right},
+                                {"verdict", verdict ? verdict->text : ""}};
+    }
+  } else {
     dump["lesson"] = nullptr;
+  }
   dump["presentation"] = state.presentation;
   dump["status"] = state.status;
   dump["severity"] = kSeverityNames.name(state.status_severity);

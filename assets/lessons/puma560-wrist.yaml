@@ -30,6 +30,7 @@ steps:
     derivation: "IK: the branches"
     caption: "Elbow, shoulder and wrist each give two signs $\\sigma$: eight solutions for one target."
     notes: "The Jog panel's Cartesian target lists the eight and which are within the limits."
+    task: {branch: [0.7584, 0.1164, 0.1826], prompt: "Predict: which of the eight does the jog take to the tool's position here?"}
 
   - title: "The wrist singularity"
     q: [20, 40, -140, 30, 0, 0]

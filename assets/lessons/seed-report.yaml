@@ -13,6 +13,7 @@ steps:
       Two revolute joints in the plane, a slide $d_3$ that lifts the tool ($z = d_3$) and the tool's
       turn $q_4$: $a_1 = a_2 = 0.5$ m. Jog it: the arm stays live in every step.
     notes: "Joint 2's range is [-90, 45] deg, so only the elbow q2 < 0 reaches the path (ERRATA 5)."
+    task: {reach: [0.7, 0.4, 0.7], within: 0.005, prompt: "Jog the tool to the path's first point, (0.7, 0.4, 0.7) m"}
 
   - title: "Forward kinematics by D-H: row 1"
     construction: {row: 1}
@@ -21,6 +22,7 @@ steps:
       Each row of the table is one transform: $A_i = R_z(\theta_i)\, T_z(d_i)\, T_x(a_i)\, R_x(\alpha_i)$.
       Its axes $z_0$ and $z_1$ are parallel, so the normal through $O_0$ is chosen.
     notes: "PageDown steps the lesson; in the Robot panel the construction steps row by row (D, M keys when no lesson)."
+    task: {dh_row: 2, prompt: "Write row 2 of the table: a, alpha, d and theta"}
 
   - title: "The transform product"
     derivation: "A1 ... A4: frame 4 in frame 0"
@@ -44,6 +46,7 @@ steps:
       $c_2 = \frac{p_x^2 + p_y^2 - a_1^2 - a_2^2}{2 a_1 a_2}$ and $s_2 = \pm\sqrt{1 - c_2^2}$: two elbows.
       The report gives one and uses $\tan^{-1}$ of a ratio; atan2 keeps the quadrant (ERRATA 5).
     notes: "The Jog panel's Cartesian target lists both branches and which stays within the limits."
+    task: {branch: [0.875, -0.235, 0.5], prompt: "Predict: which elbow does the jog take to (0.875, -0.235, 0.5) m?"}
 
   - title: "IK as the report printed it"
     derivation: "Fig. 1.16, the toolbox's printout"
@@ -60,6 +63,7 @@ steps:
     display: {camera: top, show: [workspace]}
     caption: |
       With $-90° \leq q_2 \leq 45°$ the reach is $0.707 \leq r \leq 1$ m, and $-90° \leq q_1 \leq 90°$ cuts the annulus to a sector (ERRATA 13).
+    task: {number: 0.293, within: 0.01, prompt: "How wide is the annulus, from its inner to its outer edge, in m (within 1 cm)?"}
 
   - title: "The geometric Jacobian"
     robot: seed-scara

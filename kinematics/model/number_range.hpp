@@ -121,11 +121,13 @@ inline constexpr NumberRange kWorkspaceWork{"workspace samples x joints (x 8 wit
 inline constexpr NumberRange kWorkspaceCsvPoints{
     "workspace points written as CSV (PLY takes all)", "workspace -o FILE.csv", 1, 10'000'000, false, true, ""};
 inline constexpr NumberRange kSeed{"a random seed", "workspace --seed", 0, 2'147'483'647, false, true, ""};
-inline constexpr NumberRange kImageSide{"an image side", "render --size", 16, 3840, false, true, "px"};
+inline constexpr NumberRange kImageSide{"an image side", "render --size, lesson --size", 16, 3840, false, true, "px"};
 inline constexpr NumberRange kImagePixels{
-    "pixels in one image (3840 x 2160)", "render --size", 256, 8'294'400, false, true, "px"};
+    "pixels in one image (3840 x 2160)", "render --size, lesson --size", 256, 8'294'400, false, true, "px"};
 inline constexpr NumberRange kLessonStep{
     "a lesson's step", "the page's ?step, lesson files' steps", 1, 200, false, true, ""};
+inline constexpr NumberRange kTaskTolerance{
+    "a lesson task's tolerance (in the answer's unit)", "lesson files' task.within", 0.0, 1e3, true, false, ""};
 inline constexpr NumberRange kFrames{
     "frames rendered", "render --frames, render --bench, the page's ?bench", 1, 500, false, true, ""};
 inline constexpr NumberRange kFramePixels{"pixels over all frames (frames x width x height)",
@@ -165,7 +167,7 @@ inline constexpr NumberRange kWindowFrames{
     ""};
 
 /// Every range above, in the order the documentation lists them.
-inline constexpr std::array<const NumberRange*, 42> kAll{&kLength,
+inline constexpr std::array<const NumberRange*, 43> kAll{&kLength,
                                                          &kAngle,
                                                          &kMeshScale,
                                                          &kColourComponent,
@@ -195,6 +197,7 @@ inline constexpr std::array<const NumberRange*, 42> kAll{&kLength,
                                                          &kImageSide,
                                                          &kImagePixels,
                                                          &kLessonStep,
+                                                         &kTaskTolerance,
                                                          &kFrames,
                                                          &kFramePixels,
                                                          &kVideoFps,
