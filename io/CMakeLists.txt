@@ -16,6 +16,7 @@ add_library(kinelab_io STATIC
   robot_file_writer.cpp
   robot_library.cpp
   scene_file.cpp
+  scene_motion_reader.cpp
   scene_file_writer.cpp
   text_file.cpp
   urdf_file.cpp

@@ -1,7 +1,6 @@
 // Lesson files (YAML) into steps, each checked against the scene or robot it shows.
 #include "lesson_file.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -34,7 +33,20 @@ std::vector<CaptionPart> captionParts(const std::string& caption) {
   return parts;
 }
 
+std::string captionMathsProblem(const std::string& caption) {
+  try {
+    for (const CaptionPart& part : captionParts(caption))
+      if (part.math) typeset::readMath(part.text);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 namespace {
+
+/// The scene file's keys for a run, which a step may give to change its subject's.
+constexpr const char* kRunKeys[] = {"path", "initial", "clik", "obstacles"};
 
 /// What a step shows its maths and arm from: the robot, and the scene's run where there is one.
 struct Subject {
@@ -136,12 +148,8 @@ std::string readLine(const Field& field) {
 std::string readCaption(const Field& field) {
   std::string text = field.text();
   while (!text.empty() && text.back() == '\n') text.pop_back();
-  try {
-    for (const CaptionPart& part : captionParts(text))
-      if (part.math) typeset::readMath(part.text);
-  } catch (const std::invalid_argument& e) {
-    field.fail(std::string("its maths does not read: ") + e.what());
-  }
+  if (const std::string problem = captionMathsProblem(text); !problem.empty())
+    field.fail("its maths does not read: " + problem);
   return text;
 }
 
@@ -156,10 +164,23 @@ void readDerivation(const Field& field, LessonStep& step) {
   if (field.has("as")) step.derivation_as = field.child("as").choice(kDescriptionKindNames);
 }
 
+/// The step's own run: its `path:`, `initial:`, `clik:` and `obstacles:` over its subject's run; none
+/// when it gives none of them. A bare robot's step gets a run from a path.
+std::optional<SceneMotion> readStepRun(const Field& f, const Subject& subject, const std::optional<Units>& units) {
+  std::optional<Field> edit;
+  for (const char* key : kRunKeys)
+    if (!edit && f.has(key)) edit = f.child(key);
+  if (!edit) return std::nullopt;
+  if (!units) edit->fail("needs the lesson's 'units' (angle deg or rad, length m or mm)");
+  if (!subject.scene && !f.has("path"))
+    edit->fail("a bare robot has no run to change: give the step a 'path', or show a scene");
+  return readMotion(f, subject.robot(), subject.scene ? &*subject.scene->motion : nullptr, *units);
+}
+
 LessonStep readStep(const Field& f, const std::string& file, const std::optional<Units>& units,
                     std::map<std::string, Subject>& loaded, const Subject*& last) {
-  f.expectMap(
-      {"title", "scene", "robot", "q", "display", "caption", "notes", "derivation", "construction", "plot", "task"});
+  f.expectMap({"title", "scene", "robot", "q", "path", "initial", "clik", "obstacles", "display", "caption", "notes",
+               "derivation", "construction", "plot", "task"});
   const Subject& subject = readSubject(f, file, loaded, last);
   last = &subject;
   LessonStep step;
@@ -170,16 +191,18 @@ LessonStep readStep(const Field& f, const std::string& file, const std::optional
   for (const char* key : {"q", "display", "task"})
     if (f.has(key) && !units) f.child(key).fail("needs the lesson's 'units' (angle deg or rad, length m or mm)");
   if (f.has("q")) step.q = readConfiguration(f.child("q"), subject.robot(), *units);
+  step.motion = readStepRun(f, subject, units);
+  const SceneMotion* run = step.motion ? &*step.motion : subject.scene ? &*subject.scene->motion : nullptr;
   step.display = subject.scene ? subject.scene->display : DisplaySettings{};
+  if (f.has("path")) step.display.time = run->path.duration();  // as a scene without a time shows its path
   if (f.has("display"))
-    step.display =
-        readDisplay(f.child("display"), step.display, subject.scene ? &subject.scene->motion->path : nullptr, *units);
+    step.display = readDisplay(f.child("display"), step.display, run ? &run->path : nullptr, *units);
   if (f.has("caption")) step.caption = readCaption(f.child("caption"));
   if (f.has("notes")) step.notes = readLine(f.child("notes"));
   if (f.has("derivation")) readDerivation(f.child("derivation"), step);
   if (f.has("construction")) step.construction = readConstruction(f.child("construction"), subject.robot());
   if (f.has("plot")) {
-    if (!subject.scene) f.child("plot").fail("a bare robot has no run to plot (a scene has)");
+    if (!run) f.child("plot").fail("a bare robot has no run to plot (a scene has, or a step's own path)");
     step.plot = f.child("plot").choice(kPlotTabNames);
   }
   if (f.has("task")) {
@@ -220,15 +243,6 @@ Lesson loadLesson(const std::string& name_or_path) {
   return loadLessonFile(resolveAsset("lessons", name_or_path, "lesson file or built-in lesson", "lessons"));
 }
 
-bool namesLesson(const std::string& name_or_path) {
-  const std::vector<std::string> lessons = lessonNames();
-  if (std::find(lessons.begin(), lessons.end(), name_or_path) != lessons.end()) return true;
-  try {
-    const Field root = parseYaml(readTextFile(name_or_path), name_or_path);
-    return root.isMap() && root.has("lesson");
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool namesLesson(const std::string& name_or_path) { return namesAssetOfKind("lessons", name_or_path, "lesson"); }
 
 }  // namespace kinelab

@@ -13,6 +13,7 @@
 #include "file_error.hpp"
 #include "lesson_task.hpp"
 #include "number_range.hpp"
+#include "scene_file.hpp"
 
 namespace kinelab {
 
@@ -30,6 +31,10 @@ struct LessonStep {
   bool is_scene = false;  ///< `scene:`, not `robot:`
   /// The arm's configuration (SI: rad, m): shown jogged, off the run. None: the scene's moment.
   std::optional<std::vector<double>> q;
+  /// The step's own run where it edits its subject's (`path:`, `initial:`, `clik:`, `obstacles:`, as
+  /// a scene file has them, over the subject's run) or gives a bare robot one (a `path:`); none: the
+  /// subject's own run, if any.
+  std::optional<SceneMotion> motion;
   DisplaySettings display;                       ///< the subject's own `display:`, the step's `display:` over it
   std::string caption;                           ///< text with $...$ maths; may span lines
   std::string notes;                             ///< the presenter's, shown in the panels
@@ -53,7 +58,8 @@ inline constexpr std::size_t kMaxLessonSteps = static_cast<std::size_t>(ranges::
 /// Reads a lesson file. Throws FileError naming file, line and key for any problem: an unknown key,
 /// a subject that does not load, a q of the wrong size or out of the joint's range, a time outside
 /// the run, a caption whose maths does not read, a construction row the robot does not have, a
-/// task that is not one of the kinds or lacks what its kind needs.
+/// task that is not one of the kinds or lacks what its kind needs, an edit of the run that a scene
+/// file would refuse.
 Lesson loadLessonFile(const std::string& path);
 Lesson parseLessonFile(const std::string& text, const std::string& file);
 
@@ -72,5 +78,8 @@ struct CaptionPart {
   bool math = false;
 };
 std::vector<CaptionPart> captionParts(const std::string& caption);
+/// Why the caption's maths does not read (an unclosed $, or LaTeX outside the typesetter's subset);
+/// empty when it reads.
+std::string captionMathsProblem(const std::string& caption);
 
 }  // namespace kinelab

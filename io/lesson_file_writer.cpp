@@ -24,6 +24,11 @@ std::string subjectText(const LessonStep& step, const std::string& folder) {
   return relative.find('/') == std::string::npos ? "./" + relative : relative;
 }
 
+AuthoredScene subjectOf(const LessonStep& s) {
+  if (s.is_scene) return loadScene(s.subject);
+  return AuthoredScene{s.subject, "", loadRobot(s.subject), "", "", std::nullopt, {}};
+}
+
 void configuration(YAML::Emitter& out, const std::vector<double>& q, const Robot& robot) {
   if (q.size() != static_cast<std::size_t>(robot.dof()))
     throw std::invalid_argument("a step's q has " + std::to_string(q.size()) + " values; its robot has " +
@@ -78,11 +83,13 @@ void task(YAML::Emitter& out, const LessonTask& t) {
   out << YAML::Key << "prompt" << YAML::Value << YAML::DoubleQuoted << t.prompt << YAML::EndMap;
 }
 
-void step(YAML::Emitter& out, const LessonStep& s, const Robot& robot, const std::string& folder) {
+void step(YAML::Emitter& out, const LessonStep& s, const AuthoredScene& subject, const std::string& folder) {
+  const Robot& robot = subject.robot;
   out << YAML::BeginMap << YAML::Key << "title" << YAML::Value << YAML::DoubleQuoted << s.title << YAML::Key
       << (s.is_scene ? "scene" : "robot") << YAML::Value << YAML::DoubleQuoted << subjectText(s, folder);
   if (s.q) configuration(out, *s.q, robot);
-  emit::display(out, s.display, s.is_scene);
+  if (s.motion) emit::motion(out, robot, *s.motion, subject.motion ? &*subject.motion : nullptr);
+  emit::display(out, s.display, s.is_scene || s.motion);
   // Double-quoted, a caption's lines too (as \n): a block would not read back when it starts with a space.
   if (!s.caption.empty()) out << YAML::Key << "caption" << YAML::Value << YAML::DoubleQuoted << s.caption;
   if (!s.notes.empty()) out << YAML::Key << "notes" << YAML::Value << YAML::DoubleQuoted << s.notes;
@@ -100,7 +107,7 @@ std::string lessonFileText(const Lesson& lesson, const std::string& folder) {
   if (lesson.steps.size() > kMaxLessonSteps)
     throw std::invalid_argument("a lesson has at most " + std::to_string(kMaxLessonSteps) + " steps; this one has " +
                                 std::to_string(lesson.steps.size()));
-  std::map<std::string, Robot> robots;  // each subject read once, for which of its joints turn
+  std::map<std::string, AuthoredScene> subjects;  // each read once: which joints turn, the run a step changes
   YAML::Emitter out;
   out << YAML::Comment("Written by Kinelab. Angles in degrees, lengths in m.") << YAML::Newline;
   out << YAML::BeginMap << YAML::Key << "lesson" << YAML::Value << YAML::DoubleQuoted << lesson.title;
@@ -110,9 +117,8 @@ std::string lessonFileText(const Lesson& lesson, const std::string& folder) {
       << "deg" << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
   out << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
   for (const LessonStep& s : lesson.steps) {
-    auto found = robots.find(s.subject);
-    if (found == robots.end())
-      found = robots.emplace(s.subject, s.is_scene ? loadScene(s.subject).robot : loadRobot(s.subject)).first;
+    auto found = subjects.find(s.subject);
+    if (found == subjects.end()) found = subjects.emplace(s.subject, subjectOf(s)).first;
     step(out, s, found->second, folder);
   }
   out << YAML::EndSeq << YAML::EndMap;

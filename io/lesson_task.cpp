@@ -9,11 +9,6 @@
 namespace kinelab {
 namespace {
 
-Eigen::Vector3d position(const Field& f, const Units& units) {
-  const std::vector<double> v = f.numbers(3, ranges::kLength, units.length);
-  return Eigen::Vector3d(v[0], v[1], v[2]);
-}
-
 /// The one kind key the task has.
 TaskKind kindOf(const Field& field) {
   std::optional<TaskKind> kind;
@@ -27,7 +22,7 @@ TaskKind kindOf(const Field& field) {
 }
 
 void readBranchTarget(const Field& field, const Units& units, LessonTask& task) {
-  task.position = position(field.child("branch"), units);
+  task.position = readPoint(field.child("branch"), units.length);
   if (field.has("tool_angle") && field.has("rpy"))
     field.child("rpy").fail("a target gives a tool angle (a SCARA's) or roll-pitch-yaw, not both");
   if (field.has("tool_angle")) task.tool_angle = field.child("tool_angle").number(ranges::kAngle, units.angle);
@@ -53,7 +48,7 @@ LessonTask readLessonTask(const Field& field, const Robot& robot, const Units& u
     field.child("within").fail("a D-H row is checked as a student's table is, and a branch is right or not");
   switch (task.kind) {
     case TaskKind::Reach:
-      task.position = position(field.child("reach"), units);
+      task.position = readPoint(field.child("reach"), units.length);
       task.within = field.has("within") ? field.child("within").number(ranges::kTaskTolerance, units.length)
                                         : LessonTask::kDefaultReach;
       break;

@@ -8,6 +8,7 @@
 
 #include "robot_file.hpp"
 #include "urdf_file.hpp"
+#include "yaml_fields.hpp"
 
 namespace kinelab {
 
@@ -38,6 +39,17 @@ std::string resolveAsset(const std::string& folder, const std::string& name_or_p
   for (const std::string& name : assetNames(folder)) list += (list.empty() ? "" : ", ") + name;
   throw std::invalid_argument("no " + what + " named '" + name_or_path + "' (" + list_name + ": " +
                               (list.empty() ? "none found in " + assetDirectory() + "/" + folder : list) + ")");
+}
+
+bool namesAssetOfKind(const std::string& folder, const std::string& name_or_path, const char* key) {
+  const std::vector<std::string> names = assetNames(folder);
+  if (std::find(names.begin(), names.end(), name_or_path) != names.end()) return true;
+  try {
+    const Field root = parseYaml(readTextFile(name_or_path), name_or_path);
+    return root.isMap() && root.has(key);
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 std::vector<std::string> presetNames() { return assetNames("robots"); }

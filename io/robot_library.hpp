@@ -21,6 +21,11 @@ std::vector<std::string> assetNames(const std::string& folder);
 std::string resolveAsset(const std::string& folder, const std::string& name_or_path, const std::string& what,
                          const std::string& list_name);
 
+/// True when `name_or_path` names a built-in of the asset folder `folder`, or a YAML file whose top
+/// level is a map with `key` (how scenes and lessons are told apart from robot files). Reads the
+/// file; false when it cannot.
+bool namesAssetOfKind(const std::string& folder, const std::string& name_or_path, const char* key);
+
 /// Names of the presets, sorted (e.g. "panda", "planar-2r", "puma560", "seed-scara", "stanford").
 std::vector<std::string> presetNames();
 

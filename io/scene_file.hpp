@@ -43,6 +43,13 @@ struct Units;
 /// is orthographic unless it says otherwise. `path` is the run's, for its time; none for a bare robot.
 DisplaySettings readDisplay(const Field& field, DisplaySettings display, const Path* path, const Units& units);
 
+/// A run from the `path:`, `initial:`, `clik:` and `obstacles:` keys of `root` (a scene file's
+/// root, or a lesson step) over `base` (a lesson step's subject's run; none for a scene file, which
+/// needs `path`). A path or obstacles given replace the base's, `clik:` changes the settings it
+/// names (a `task` relaxes only what its `relax` names), and a run without `initial:` starts where
+/// the base does, else at the middle of the joint ranges. Throws FileError at the key at fault.
+SceneMotion readMotion(const Field& root, const Robot& robot, const SceneMotion* base, const Units& units);
+
 /// Reads a scene file. Throws FileError naming file, line and key for any problem (including a
 /// path that cannot be built, e.g. a zero-length segment, or a robot file error).
 AuthoredScene loadSceneFile(const std::string& path);

@@ -120,14 +120,26 @@ void gains(YAML::Emitter& out, const std::array<double, 6>& gain) {
   out << YAML::EndMap;
 }
 
-void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
+/// Over `base` (see emit::motion), what it has and `o` does not is said, or refused.
+void checkDroppable(const ClikOptions& o, const ClikOptions& base) {
+  const auto refuse = [](const char* what) {
+    throw std::invalid_argument(std::string("the run has no ") + what +
+                                " where its scene has one, which a lesson step cannot take away: save it as a scene");
+  };
+  if (base.settle_time && !o.settle_time) refuse("settle time");
+  if (base.joint_rate_limit && !o.joint_rate_limit) refuse("joint rate limit");
+  if (base.joint_rate_override && !o.joint_rate_override) refuse("rate override");
+}
+
+void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot, const ClikOptions* base) {
+  if (base) checkDroppable(o, *base);
   out << YAML::Key << "clik" << YAML::Value << YAML::BeginMap << YAML::Key << "method" << YAML::Value
       << clikMethodName(o.method) << YAML::Key << "dt" << YAML::Value << number(o.dt);
   gains(out, o.gain);
   components(out, "task", o.task);
   if (std::find(o.relaxed.begin(), o.relaxed.end(), true) != o.relaxed.end()) components(out, "relax", o.relaxed);
   out << YAML::Key << "damping" << YAML::Value << number(o.damping);
-  if (o.secondary != SecondaryObjective::None)
+  if (o.secondary != SecondaryObjective::None || (base && base->secondary != SecondaryObjective::None))
     out << YAML::Key << "secondary" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "objective"
         << YAML::Value << secondaryObjectiveName(o.secondary) << YAML::Key << "k0" << YAML::Value << number(o.k0)
         << YAML::EndMap;
@@ -147,9 +159,12 @@ void clik(YAML::Emitter& out, const ClikOptions& o, const Robot& robot) {
   out << YAML::EndMap;
 }
 
-void obstacles(YAML::Emitter& out, const std::vector<SphereObstacle>& spheres) {
-  if (spheres.empty()) return;
-  out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+/// The spheres; none is written as no key, or over a base with spheres as an empty list.
+void obstacles(YAML::Emitter& out, const std::vector<SphereObstacle>& spheres, const ClikOptions* base) {
+  if (spheres.empty() && (!base || base->obstacles.empty())) return;
+  out << YAML::Key << "obstacles" << YAML::Value;
+  if (spheres.empty()) out << YAML::Flow;
+  out << YAML::BeginSeq;
   for (const SphereObstacle& o : spheres) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "centre" << YAML::Value;
     emit::point(out, o.centre);
@@ -169,9 +184,35 @@ void viewItems(YAML::Emitter& out, const char* key, const ViewOptions& options, 
   out << YAML::EndSeq;
 }
 
+/// What `write` puts in a map, as text.
+template <typename Write>
+std::string sectionText(const Write& write) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  write(out);
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
 }  // namespace
 
 namespace emit {
+
+void motion(YAML::Emitter& out, const Robot& robot, const SceneMotion& motion, const SceneMotion* base) {
+  const ClikOptions* base_clik = base ? &base->clik : nullptr;
+  // Over a base, a section is written only where it differs: what is left out stays the base's to
+  // every digit (a start from IK need not have a degree value that reads back as it).
+  const auto section = [&](const auto& write) {
+    if (base && sectionText([&](YAML::Emitter& e) { write(e, motion); }) ==
+                    sectionText([&](YAML::Emitter& e) { write(e, *base); }))
+      return;
+    write(out, motion);
+  };
+  section([&](YAML::Emitter& e, const SceneMotion& m) { initial(e, robot, m); });
+  section([&](YAML::Emitter& e, const SceneMotion& m) { path(e, m.plan); });
+  section([&](YAML::Emitter& e, const SceneMotion& m) { clik(e, m.clik, robot, base_clik); });
+  section([&](YAML::Emitter& e, const SceneMotion& m) { obstacles(e, m.clik.obstacles, base_clik); });
+}
 
 // Every view item named, shown or hidden, so that the file reads back the same whatever the
 // defaults become.
@@ -205,10 +246,7 @@ std::string sceneFileText(const AuthoredScene& scene, const std::string& folder)
   robotEntry(out, scene, folder);
   out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "angle" << YAML::Value
       << "deg" << YAML::Key << "length" << YAML::Value << "m" << YAML::EndMap;
-  initial(out, scene.robot, motion);
-  path(out, motion.plan);
-  clik(out, motion.clik, scene.robot);
-  obstacles(out, motion.clik.obstacles);
+  emit::motion(out, scene.robot, motion, nullptr);
   emit::display(out, scene.display, true);
   out << YAML::EndMap;
   return emit::finished(out, "scene file writer");

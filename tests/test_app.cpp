@@ -837,9 +837,12 @@ TEST(LessonAuthoring, TheViewBecomesAStepAndTheLessonReadsBack) {
   state.queueChange(kRobotPart, "D-H table", false);
   applySettled(state);
   addStepHere(state);
-  EXPECT_NE(state.status.find("that seed-scara's file does not have: a step shows a file as it is"), std::string::npos)
+  EXPECT_NE(state.status.find("the robot shows edits that seed-scara's file does not have: a step may change a "
+                              "scene's run, not its robot"),
+            std::string::npos)
       << state.status;
   ASSERT_EQ(draft.lesson.steps.size(), 2u);
+  EXPECT_FALSE(draft.lesson.steps[0].motion || draft.lesson.steps[1].motion) << "unedited: the file's own run";
 
   moveDraftStep(state, 1, -1);
   EXPECT_EQ(draft.lesson.steps[0].title, "Jogged");
@@ -862,6 +865,78 @@ TEST(LessonAuthoring, TheViewBecomesAStepAndTheLessonReadsBack) {
   deleteDraftStep(state, 0);
   ASSERT_EQ(draft.lesson.steps.size(), 1u);
   EXPECT_EQ(draft.lesson.steps[0].title, "The run at 12.5 s");
+  std::filesystem::remove(file);
+}
+
+// A step keeps the run as it was edited (here CLIK by the transpose, over the scene's inverse),
+// which the saved lesson reads back and presents; a step made while presenting it keeps it too.
+TEST(LessonAuthoring, AStepKeepsTheRunAsEditedAndShowsIt) {
+  AppState state;
+  loadSettled(state, "seed-inverse-ik-start");
+  PanelState::LessonDraft& draft = state.panels.lesson_draft;
+  state.open.draft.motion->clik.method = ClikMethod::Transpose;
+  state.queueChange(kClikPart, "CLIK method", false);
+  applySettled(state);
+  draft.lesson.title = "Two schemes";
+  draft.step_title = "The transpose";
+  addStepHere(state);
+  ASSERT_EQ(draft.lesson.steps.size(), 1u) << state.status;
+  const LessonStep& made = draft.lesson.steps[0];
+  EXPECT_TRUE(made.is_scene);
+  ASSERT_TRUE(made.motion) << "the run as edited is the step's own";
+  EXPECT_EQ(made.motion->clik.method, ClikMethod::Transpose);
+
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("kinelab-run-step-" + std::to_string(::getpid()) + ".yaml")).string();
+  draft.file = file;
+  ASSERT_TRUE(saveDraftLesson(state)) << state.status;
+  const Lesson back = loadLessonFile(file);
+  ASSERT_TRUE(back.steps[0].motion);
+  const SceneMotion& run = *back.steps[0].motion;
+  const AuthoredScene scene = loadScene("seed-inverse-ik-start");
+  const SceneMotion& filed = *scene.motion;
+  EXPECT_EQ(run.clik.method, ClikMethod::Transpose);
+  EXPECT_EQ(run.clik.gain, filed.clik.gain);
+  EXPECT_EQ(run.clik.dt, filed.clik.dt);
+  EXPECT_EQ(run.initial_q, filed.initial_q) << "every digit kept";
+  EXPECT_EQ(run.path.duration(), filed.path.duration());
+
+  openLesson(state, file);
+  settle(state);
+  ASSERT_TRUE(state.lesson) << state.status;
+  EXPECT_EQ(state.open.document->motion->clik.method, ClikMethod::Transpose) << "the step's run, not the file's";
+  ASSERT_TRUE(state.open.results && state.open.results->run) << "the step's run is run";
+  EXPECT_EQ(state.open.results->document->motion->clik.method, ClikMethod::Transpose);
+  draft.lesson = {};
+  draft.lesson.title = "Copied";
+  draft.step_title = "As presented";
+  addStepHere(state);
+  ASSERT_EQ(draft.lesson.steps.size(), 1u) << state.status;
+  ASSERT_TRUE(draft.lesson.steps[0].motion) << "a presented step's run is its own, not its file's";
+  EXPECT_EQ(draft.lesson.steps[0].motion->clik.method, ClikMethod::Transpose);
+
+  openLesson(state, "seed-report", 14);  // "CLIK with the inverse": the scene's own run
+  settle(state);
+  ASSERT_EQ(state.lesson->lesson->steps[14].title, "CLIK with the inverse");
+  draft.step_title = "The inverse, as presented";
+  addStepHere(state);
+  ASSERT_EQ(draft.lesson.steps.size(), 2u) << state.status;
+  EXPECT_FALSE(draft.lesson.steps[1].motion) << "a step presented without a run of its own gains none";
+
+  loadSettled(state, "seed-scara");
+  state.queue(ActionKind::NewPath);
+  applySettled(state);
+  ASSERT_TRUE(state.open.document->motion) << state.status;
+  draft.step_title = "A bare robot's new path";
+  addStepHere(state);
+  ASSERT_EQ(draft.lesson.steps.size(), 3u) << state.status;
+  const LessonStep& bare = draft.lesson.steps[2];
+  EXPECT_FALSE(bare.is_scene);
+  ASSERT_TRUE(bare.motion) << "the new path is the step's own run";
+  ASSERT_TRUE(saveDraftLesson(state)) << state.status;
+  const Lesson again = loadLessonFile(file);
+  ASSERT_TRUE(again.steps[2].motion);
+  EXPECT_EQ(again.steps[2].motion->plan.waypoints, bare.motion->plan.waypoints);
   std::filesystem::remove(file);
 }
 

@@ -7,7 +7,9 @@
 
 #include "angles.hpp"
 #include "lesson_file.hpp"
+#include "forward_kinematics.hpp"
 #include "robot_library.hpp"
+#include "scene_file.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -68,8 +70,8 @@ TEST(LessonFile, ACaptionSplitsIntoTextAndMaths) {
 
 TEST(LessonFile, MistakesAreNamedWithLineAndKey) {
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    colour: red\n"),
-            "l.yaml:6: steps[0].colour: unknown key (allowed here: title, scene, robot, q, display, caption, notes, "
-            "derivation, construction, plot, task)");
+            "l.yaml:6: steps[0].colour: unknown key (allowed here: title, scene, robot, q, path, initial, clik, "
+            "obstacles, display, caption, notes, derivation, construction, plot, task)");
   EXPECT_EQ(problem("  - title: A\n"), "l.yaml:4: steps[0]: the first step needs a 'scene' or a 'robot'");
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    q: [0, 0, 0.5]\n"),
             "l.yaml:6: steps[0].q: expected a list of 4 numbers");
@@ -87,7 +89,7 @@ TEST(LessonFile, MistakesAreNamedWithLineAndKey) {
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    construction: {row: 5}\n"),
             "l.yaml:6: steps[0].construction.row: a row of this robot's table is a whole number from 1 to 4");
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    plot: error\n"),
-            "l.yaml:6: steps[0].plot: a bare robot has no run to plot (a scene has)");
+            "l.yaml:6: steps[0].plot: a bare robot has no run to plot (a scene has, or a step's own path)");
   EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    scene: seed-inverse\n"),
             "l.yaml:5: steps[0].robot: a step shows a scene or a robot, not both");
   EXPECT_EQ(problem("  - title: |\n      two\n      lines\n    robot: seed-scara\n"),
@@ -128,6 +130,68 @@ TEST(LessonFile, TasksReadEachKindAndNameTheirMistakes) {
             "or the target a tool_angle or rpy");
   EXPECT_EQ(problem("  - {title: T, robot: seed-scara, task: {reach: [0.7, 0, 0], within: 0, prompt: x}}\n"),
             "l.yaml:4: steps[0].task.within: must lie in (0, 1000], got 0");
+}
+
+// A step's run: the scene file's own keys over its subject's run. CLIK keys change only what they
+// name; obstacles and a path replace; a bare robot gets a run from a path, shown at its end.
+TEST(LessonFile, AStepChangesItsSubjectsRunWithTheSceneFilesKeys) {
+  const Lesson lesson = parse(
+      "  - title: Transpose\n    scene: seed-inverse-ik-start\n    clik: {method: transpose}\n"
+      "  - title: Unedited\n"
+      "  - title: No obstacle\n    scene: seed-obstacle\n    clik: {secondary: {objective: none}}\n"
+      "    obstacles: []\n"
+      "  - title: Its own line\n    robot: seed-scara\n    initial: {from: path-start}\n"
+      "    path: {waypoints: [[0.6, 0.5, 0.5], [0.7, 0.4, 0.6]], segments: [{type: line, duration: 4}]}\n"
+      "    plot: error\n");
+  const AuthoredScene scene = loadScene("seed-inverse-ik-start");
+  const SceneMotion& filed = *scene.motion;
+  ASSERT_TRUE(lesson.steps[0].motion);
+  const SceneMotion& transpose = *lesson.steps[0].motion;
+  EXPECT_EQ(transpose.clik.method, ClikMethod::Transpose);
+  EXPECT_EQ(transpose.clik.gain, filed.clik.gain) << "what the step does not name is the scene's";
+  EXPECT_EQ(transpose.clik.task, filed.clik.task);
+  EXPECT_EQ(transpose.initial_q, filed.initial_q);
+  EXPECT_EQ(transpose.path.duration(), filed.path.duration());
+  EXPECT_FALSE(lesson.steps[1].motion) << "a step without run keys shows its subject's run, not the last step's";
+
+  ASSERT_TRUE(lesson.steps[2].motion);
+  EXPECT_EQ(lesson.steps[2].motion->clik.secondary, SecondaryObjective::None);
+  EXPECT_TRUE(lesson.steps[2].motion->clik.obstacles.empty());
+  EXPECT_FALSE(loadScene("seed-obstacle").motion->clik.obstacles.empty()) << "the scene keeps its own";
+
+  const LessonStep& line = lesson.steps[3];
+  EXPECT_FALSE(line.is_scene);
+  ASSERT_TRUE(line.motion);
+  EXPECT_EQ(line.motion->path.duration(), 4.0);
+  EXPECT_EQ(line.display.time, 4.0) << "shown at the path's end, as a scene without a time is";
+  EXPECT_LT((forwardKinematics(loadRobot("seed-scara"), line.motion->initial_q).translation() -
+             Eigen::Vector3d(0.6, 0.5, 0.5))
+                .norm(),
+            1e-9)
+      << "started on the path by IK";
+  EXPECT_EQ(line.motion->clik.method, ClikOptions{}.method) << "a new run's CLIK is a scene's default";
+}
+
+TEST(LessonFile, AStepsRunIsCheckedAsASceneFilesIs) {
+  const std::string scene = "  - title: A\n    scene: seed-inverse-ik-start\n";
+  EXPECT_EQ(problem(scene + "    clik: {gain: -5}\n"),
+            "l.yaml:6: steps[0].clik.gain: must lie in (0, 1000000] 1/s, got -5 1/s");
+  EXPECT_EQ(problem(scene + "    clik: {task: [x, y], relax: [z]}\n"),
+            "l.yaml:6: steps[0].clik.relax[0]: 'z' is not in the task, so it cannot be relaxed");
+  EXPECT_EQ(problem(scene + "    clik: {task: [x, y, z, rz]}\n"),
+            "l.yaml:6: steps[0].clik: task component rz needs a path orientation (tool_angle or rpy)");
+  EXPECT_EQ(problem("  - title: A\n    scene: seed-obstacle\n    obstacles: []\n"),
+            "l.yaml:6: steps[0].obstacles: the obstacle objective needs an 'obstacles' list")
+      << "the scene's objective, with the step's (no) obstacles";
+  EXPECT_EQ(problem("  - title: A\n    robot: seed-scara\n    clik: {method: transpose}\n"),
+            "l.yaml:6: steps[0].clik: a bare robot has no run to change: give the step a 'path', or show a scene");
+  EXPECT_EQ(problem(scene + "    initial: {q: [0, 0, 0.5]}\n"),
+            "l.yaml:6: steps[0].initial.q: expected a list of 4 numbers");
+  EXPECT_EQ(problem(scene + "    clik: {method: transpose}\n", "lesson: Test\n"),
+            "l.yaml:5: steps[0].clik: needs the lesson's 'units' (angle deg or rad, length m or mm)");
+  EXPECT_EQ(problem(scene + "    path: {waypoints: [[0.6, 0.5, 0.5], [0.7, 0.4, 0.6]], segments: [{type: line, "
+                            "duration: 4}]}\n    display: {time: 10}\n"),
+            "l.yaml:7: steps[0].display.time: must lie within the path's duration [0, 4] s, got 10 s");
 }
 
 TEST(LessonFile, BuiltInLessonsAreToldApartFromScenesAndRobots) {

@@ -25,6 +25,34 @@ void expectSameDisplay(const DisplaySettings& a, const DisplaySettings& b, const
   EXPECT_EQ(a.time, b.time) << where;
 }
 
+void expectSameRun(const std::optional<SceneMotion>& a, const std::optional<SceneMotion>& b, const std::string& where) {
+  ASSERT_EQ(a.has_value(), b.has_value()) << where;
+  if (!a) return;
+  EXPECT_EQ(a->initial_q, b->initial_q) << where;
+  EXPECT_EQ(a->plan.waypoints, b->plan.waypoints) << where;
+  EXPECT_EQ(a->path.duration(), b->path.duration()) << where;
+  const ClikOptions &s = a->clik, &t = b->clik;
+  EXPECT_EQ(s.method, t.method) << where;
+  EXPECT_EQ(s.dt, t.dt) << where;
+  EXPECT_EQ(s.gain, t.gain) << where;
+  EXPECT_EQ(s.task, t.task) << where;
+  EXPECT_EQ(s.relaxed, t.relaxed) << where;
+  EXPECT_EQ(s.secondary, t.secondary) << where;
+  EXPECT_EQ(s.settle_time, t.settle_time) << where;
+  EXPECT_EQ(s.damping, t.damping) << where;
+  EXPECT_EQ(s.k0, t.k0) << where;
+  EXPECT_EQ(s.divergence_bound, t.divergence_bound) << where;
+  EXPECT_EQ(s.joint_rate_limit.has_value(), t.joint_rate_limit.has_value()) << where;
+  EXPECT_EQ(s.joint_rate_override, t.joint_rate_override) << where;
+  EXPECT_EQ(a->plan.segments.size(), b->plan.segments.size()) << where;
+  EXPECT_EQ(a->plan.rotations.size(), b->plan.rotations.size()) << where;
+  ASSERT_EQ(s.obstacles.size(), t.obstacles.size()) << where;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    EXPECT_EQ(s.obstacles[i].centre, t.obstacles[i].centre) << where;
+    EXPECT_EQ(s.obstacles[i].radius, t.obstacles[i].radius) << where;
+  }
+}
+
 void expectSameLesson(const Lesson& a, const Lesson& b) {
   EXPECT_EQ(a.title, b.title);
   EXPECT_EQ(a.description, b.description);
@@ -36,6 +64,7 @@ void expectSameLesson(const Lesson& a, const Lesson& b) {
     EXPECT_EQ(fs::weakly_canonical(s.subject), fs::weakly_canonical(t.subject)) << where;
     EXPECT_EQ(s.is_scene, t.is_scene) << where;
     EXPECT_EQ(s.q, t.q) << where << ": every digit kept";
+    expectSameRun(s.motion, t.motion, where);
     expectSameDisplay(s.display, t.display, where);
     EXPECT_EQ(s.caption, t.caption) << where;
     EXPECT_EQ(s.notes, t.notes) << where;
@@ -87,6 +116,43 @@ TEST(LessonFileWriter, ACoursesOwnFilesAreNamedFromWhereTheLessonIsSaved) {
   expectSameLesson(lesson, back);
   const std::string text = lessonFileText(lesson, file.parent_path().string());
   EXPECT_NE(text.find("robot: \"../../"), std::string::npos) << "a relative path, not an absolute one:\n" << text;
+}
+
+// A step's own run is written as what it changes of its subject's: what it takes away (the
+// obstacles, the objective) said as none; a run a step cannot say is refused.
+TEST(LessonFileWriter, AStepsOwnRunReadsBackTheSame) {
+  const Lesson lesson = parseLessonFile(
+      "lesson: Runs\nunits: {angle: deg, length: m}\nsteps:\n"
+      "  - {title: T, scene: seed-inverse-ik-start, clik: {method: transpose, gain: {x: 50}}}\n"
+      "  - {title: O, scene: seed-obstacle, clik: {secondary: {objective: none}}, obstacles: []}\n"
+      "  - {title: L, robot: seed-scara, initial: {q: [10, -20, 0.5, 0]}, path: {waypoints: [[0.6, 0.5, 0.5], "
+      "[0.7, 0.4, 0.6]], segments: [{type: line, duration: 4}]}}\n",
+      "runs.yaml");
+  const fs::path file = scratch("runs.yaml");
+  saveLessonFile(lesson, file.string());
+  expectSameLesson(lesson, loadLessonFile(file.string()));
+  const std::string text = lessonFileText(lesson, file.parent_path().string());
+  EXPECT_NE(text.find("obstacles: []"), std::string::npos) << text;
+  const std::string first_step =
+      text.substr(text.find("title: \"T\""), text.find("title: \"O\"") - text.find("title: \"T\""));
+  EXPECT_EQ(first_step.find("initial:"), std::string::npos) << "the scene's own start is left to it:\n" << first_step;
+  EXPECT_EQ(first_step.find("path:"), std::string::npos) << "the scene's own path is left to it:\n" << first_step;
+  EXPECT_NE(first_step.find("clik:"), std::string::npos) << first_step;
+  EXPECT_NE(text.find("objective: none"), std::string::npos) << text;
+
+  Lesson dropped = parseLessonFile(
+      "lesson: Runs\nunits: {angle: deg, length: m}\nsteps:\n  - {title: W, scene: seed-as-written, clik: {dt: "
+      "0.001}}\n",
+      "runs.yaml");
+  ASSERT_TRUE(dropped.steps[0].motion && dropped.steps[0].motion->clik.joint_rate_override);
+  dropped.steps[0].motion->clik.joint_rate_override.reset();
+  try {
+    lessonFileText(dropped, file.parent_path().string());
+    ADD_FAILURE() << "a rate override taken away was written";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the run has no rate override where its scene has one"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(LessonFileWriter, CaptionsOfSeveralLinesReadBackAndWhatWouldNotIsRefused) {

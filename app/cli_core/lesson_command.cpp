@@ -3,6 +3,7 @@
 
 #include "lesson_check.hpp"
 #include "lesson_file.hpp"
+#include "scene_document.hpp"
 #include "usage_error.hpp"
 
 namespace kinelab {
@@ -34,10 +35,12 @@ constexpr const char* kLessonHelp = R"(kinelab lesson LESSON [--html FILE] [--sl
                 replaced; others in DIR are left.
 )";
 
-/// "seed-inverse; q; construction row 2 (standard); derivation 'A1: joint 1's transform'; plot error".
+/// "scene seed-inverse; q given; its own run: transpose CLIK with K = 500/s, dt = 1 ms; construction row 2 (standard);
+/// derivation 'A1: joint 1's transform'; plot error".
 std::string shows(const LessonStep& step) {
   std::string text = (step.is_scene ? "scene " : "robot ") + step.subject;
   if (step.q) text += "; q given";
+  if (step.motion) text += "; its own run: " + clikSummary(step.motion->clik);
   if (const auto& c = step.construction)
     text += c->both ? "; both conventions"
                     : "; construction row " + std::to_string(c->row) + " (" + dhConventionName(c->convention) + ")";

@@ -61,11 +61,13 @@ Eigen::VectorXd restConfiguration(const SceneDocument& document) {
 }
 
 std::string editedDescription(const SceneDocument& document) {
-  if (!document.motion) return "edited robot";
-  const ClikOptions& clik = document.motion->clik;
+  return document.motion ? "edited: " + clikSummary(document.motion->clik) : "edited robot";
+}
+
+std::string clikSummary(const ClikOptions& clik) {
   std::ostringstream text;
   text.precision(4);
-  text << "edited: " << clikMethodName(clik.method) << " CLIK";
+  text << clikMethodName(clik.method) << " CLIK";
   if (clik.method != ClikMethod::Seed) {
     const bool one_gain = std::all_of(clik.gain.begin(), clik.gain.end(), [&](double k) { return k == clik.gain[0]; });
     text << " with K = " << clik.gain[0] << "/s" << (one_gain ? "" : " (x; others differ)");

@@ -46,6 +46,8 @@ double documentDuration(const SceneDocument& document);
 /// The description an edited document gets in place of its file's (which may no longer be true):
 /// what its run now is, e.g. "edited: transpose CLIK with K = 200/s, dt = 1 ms".
 std::string editedDescription(const SceneDocument& document);
+/// The CLIK a run uses, e.g. "transpose CLIK with K = 200/s, dt = 1 ms".
+std::string clikSummary(const ClikOptions& clik);
 
 /// The arm before anything moves it: the scene's initial q, or q = 0 held to the limits.
 Eigen::VectorXd restConfiguration(const SceneDocument& document);

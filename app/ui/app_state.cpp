@@ -306,6 +306,7 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
 void showDocument(AppState& state, const std::string& subject, std::shared_ptr<const SceneDocument> document,
                   double aspect) {
   state.open.subject = subject;
+  state.open.as_filed = {document->stamps, document->motion.has_value()};
   state.open.history.clear();
   // The look (text size, theme, caption) is the app's settings', not the document's: it stays.
   ViewState view = initialView(*document);

@@ -124,6 +124,12 @@ struct OpenDocument {
   DerivationWorker derivations;                 ///< the Derivation pane's sheets, off the frame
   std::shared_ptr<const SceneResults> results;  ///< what the views show: the newest complete
   UrdfOptions urdf;                             ///< how URDF files are read (gui --tip, --package-path)
+  /// The parts as the subject's file has them (equal stamps: unedited since), and whether the file
+  /// is a scene. A lesson step's own run is not its file's: its path and CLIK stamps are none.
+  struct AsFiled {
+    DocumentStamps stamps;
+    bool is_scene = false;
+  } as_filed;
   std::string load_note;  ///< a warning said with the next "loaded" (files dropped but not opened)
   /// True once the views have results of the loaded document (before that, only its name is shown).
   bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
@@ -302,6 +308,11 @@ struct AppState {
   void say(std::string message, Severity severity = Severity::Info) {
     status = std::move(message);
     status_severity = severity;
+  }
+  /// Says why an action did not happen, as an error; false, for the action's result.
+  bool refuse(std::string why) {
+    say(std::move(why), Severity::Error);
+    return false;
   }
   bool ready() const { return open.ready(); }
 };

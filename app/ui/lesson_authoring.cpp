@@ -8,7 +8,6 @@
 
 #include "angles.hpp"
 #include "lesson_file_writer.hpp"
-#include "math_reader.hpp"
 
 namespace kinelab {
 namespace {
@@ -19,19 +18,16 @@ void checkLine(const std::string& text, const char* what) {
 }
 
 void checkCaption(const std::string& caption) {
-  try {
-    for (const CaptionPart& part : captionParts(caption))
-      if (part.math) typeset::readMath(part.text);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("the caption's maths does not read: ") + e.what());
-  }
+  if (const std::string problem = captionMathsProblem(caption); !problem.empty())
+    throw std::invalid_argument("the caption's maths does not read: " + problem);
 }
 
 /// What a lesson file cannot say about the subject shown, or its configuration.
 void checkShowable(const AppState& state, const Eigen::VectorXd& q) {
-  if (!state.open.history.undoLabel().empty())
-    throw std::invalid_argument("the view shows edits (" + state.open.history.undoLabel() + ", ...) that " +
-                                state.open.subject + "'s file does not have: a step shows a file as it is");
+  if (state.open.document->stamps.robot != state.open.as_filed.stamps.robot)
+    throw std::invalid_argument("the robot shows edits that " + state.open.subject +
+                                "'s file does not have: a step may change a scene's run, not its robot "
+                                "(save the robot to a file and show that)");
   const bool urdf_options = !state.open.urdf.tip.empty() || !state.open.urdf.package_paths.empty();
   if (urdf_options && isUrdfPath(state.open.subject))
     throw std::invalid_argument("a lesson names a URDF file alone, without --tip or package folders");
@@ -53,11 +49,14 @@ LessonStep stepOfView(const AppState& state, const std::string& title, const std
   LessonStep step;
   step.title = title;
   step.subject = state.open.subject;
-  step.is_scene = document.motion.has_value();  // unedited: a scene's file, or a robot's
-  if (state.view.jogging || !step.is_scene) step.q = std::vector<double>(q.data(), q.data() + q.size());
+  step.is_scene = state.open.as_filed.is_scene;
+  const DocumentStamps& filed = state.open.as_filed.stamps;
+  if (document.motion && (!step.is_scene || document.stamps.path != filed.path || document.stamps.clik != filed.clik))
+    step.motion = document.motion;  // the run as edited: the step's own
+  if (state.view.jogging || !document.motion) step.q = std::vector<double>(q.data(), q.data() + q.size());
   step.display = document.display;
   step.display.options = drawnOptions(document.display.options, state.view.picture);
-  step.display.time = step.is_scene ? state.view.time : 0.0;
+  step.display.time = document.motion ? state.view.time : 0.0;
   const Camera& camera = state.view.camera;
   const double azimuth = std::remainder(camera.azimuth, 2.0 * kPi);  // an orbit turned round and round
   step.display.camera = {camera.view, camera.projection, azimuth, camera.elevation, std::nullopt, std::nullopt};
@@ -67,7 +66,7 @@ LessonStep stepOfView(const AppState& state, const std::string& title, const std
     step.derivation_as = state.panels.derivation.description;
   }
   if (const auto& c = state.view.construction) step.construction = LessonConstruction{c->step, c->convention, c->both};
-  if (step.is_scene) step.plot = state.panels.plot_tab;
+  if (document.motion) step.plot = state.panels.plot_tab;
   return step;
 }
 

@@ -6,12 +6,16 @@
 namespace kinelab {
 namespace {
 
-/// The step's subject as a document with the step's display, read once per lesson and copied
+/// The step's subject as a document with the step's run and display, read once per lesson and copied
 /// with fresh stamps (its results computed anew, as for a newly loaded file).
 std::shared_ptr<const SceneDocument> stepDocument(AppState& state, const LessonStep& step) {
   std::shared_ptr<const SceneDocument>& read = state.lesson->documents[step.subject];
   if (!read) read = std::make_shared<const SceneDocument>(loadDocument(step.subject, state.open.urdf));
   SceneDocument document = *read;
+  if (step.motion) {
+    document.motion = step.motion;
+    document.description = "this step's run: " + clikSummary(step.motion->clik);
+  }
   document.display = step.display;
   document.stamps = freshStamps();
   return std::make_shared<const SceneDocument>(std::move(document));
@@ -61,14 +65,21 @@ void goToStep(AppState& state, std::size_t k) {
   } catch (const std::exception& e) {
     return state.say("lesson step " + std::to_string(run.step + 1) + ": " + e.what(), Severity::Error);
   }
+  state.open.as_filed.is_scene = step.is_scene;
+  if (step.motion) state.open.as_filed.stamps.path = state.open.as_filed.stamps.clik = 0;  // not its file's run
   applyStep(state, step);
+}
+
+std::optional<std::size_t> stepOn(const LessonRun& run, int by) {
+  const auto last = static_cast<long>(run.lesson->steps.size()) - 1;
+  const long k = std::clamp(static_cast<long>(run.step) + by, 0L, last);
+  if (k == static_cast<long>(run.step)) return std::nullopt;
+  return static_cast<std::size_t>(k);
 }
 
 void stepLesson(AppState& state, int by) {
   if (!state.lesson) return;
-  const auto last = static_cast<long>(state.lesson->lesson->steps.size()) - 1;
-  const long k = std::clamp(static_cast<long>(state.lesson->step) + by, 0L, last);
-  if (k != static_cast<long>(state.lesson->step)) goToStep(state, static_cast<std::size_t>(k));
+  if (const auto k = stepOn(*state.lesson, by)) goToStep(state, *k);
 }
 
 }  // namespace kinelab

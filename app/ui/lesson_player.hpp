@@ -2,6 +2,8 @@
 // view, configuration, construction, derivation step and plot tab), and stepping on and back.
 #pragma once
 
+#include <optional>
+
 #include "app_state.hpp"
 
 namespace kinelab {
@@ -14,7 +16,10 @@ void openLesson(AppState& state, const std::string& name_or_path, std::size_t st
 /// ("reset step" is the same step again). Says why in the status line when its subject does not load.
 void goToStep(AppState& state, std::size_t k);
 
-/// The step `by` steps on (back when negative), within the lesson.
+/// The step `by` steps on (back when negative), within the lesson; none when that is the step shown
+/// (the first or last already).
+std::optional<std::size_t> stepOn(const LessonRun& run, int by);
+/// Goes to stepOn's step, if any.
 void stepLesson(AppState& state, int by);
 
 }  // namespace kinelab

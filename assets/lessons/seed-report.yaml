@@ -97,9 +97,17 @@ steps:
     caption: "The textbook scheme: $\\dot{q} = J^{+}(\\dot{x}_d + K e)$, $K = 500$/s, started on the path."
 
   - title: "CLIK with the transpose"
-    scene: seed-transpose
+    scene: seed-inverse-ik-start   # the same run, its CLIK changed: what the scene seed-transpose holds
+    clik: {method: transpose}
+    display: {hide: [workspace]}
     plot: error
     caption: "$\\dot{q} = J^{T} K e$: no inverse, and an error that stays."
+
+  - title: "The transpose with a tenth of the gain"
+    clik: {method: transpose, gain: 50}
+    display: {hide: [workspace]}
+    plot: error
+    caption: "$K = 50$/s: the error that stays is about ten times larger (at most 25 mm, against 2.8 mm at $K = 500$/s): it falls as $1/K$."
 
   - title: "A relaxed component"
     scene: seed-relax-phi

@@ -11,6 +11,7 @@
 
 #include "display_settings.hpp"
 #include "robot.hpp"
+#include "scene_file.hpp"
 
 namespace kinelab::emit {
 
@@ -33,6 +34,12 @@ void robot(YAML::Emitter& out, const Robot& robot, const std::string& folder);
 /// `display:` as a scene file has it (the camera, every view item shown or hidden, the cloud), and
 /// its time when `with_time` (a scene's; a bare robot has no run). In scene_file_writer.cpp.
 void display(YAML::Emitter& out, const DisplaySettings& d, bool with_time);
+/// A run's `initial:` (as its q), `path:`, `clik:` and `obstacles:`, as a scene file has them. Over
+/// `base` (a lesson step's subject's run, which a reader changes by them), what the run no longer
+/// has of the base's is written too: no secondary objective, no obstacles. Throws
+/// std::invalid_argument for what the keys cannot take away (a settle time, joint rate limits, a
+/// rate override). In scene_file_writer.cpp.
+void motion(YAML::Emitter& out, const Robot& robot, const SceneMotion& motion, const SceneMotion* base);
 /// The emitter's text with a final newline; throws std::logic_error when it went wrong.
 std::string finished(const YAML::Emitter& out, const char* writer);
 

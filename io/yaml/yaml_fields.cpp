@@ -158,4 +158,9 @@ Units readUnits(const Field& field) {
   return units;
 }
 
+Eigen::Vector3d readPoint(const Field& field, double scale) {
+  const std::vector<double> v = field.numbers(3, ranges::kLength, scale);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
 }  // namespace kinelab

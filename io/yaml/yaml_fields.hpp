@@ -2,6 +2,7 @@
 // (e.g. "scara.yaml:14: joints[2].limits: lower 1.2 > upper 0.5").
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <initializer_list>
 #include <memory>
@@ -78,6 +79,9 @@ struct Units {
 };
 /// `field` as units: a map of `angle` (deg, rad) and `length` (m, mm), both required.
 Units readUnits(const Field& field);
+
+/// A point or direction (x, y, z) in units of `scale` m (the file's length unit), in m.
+Eigen::Vector3d readPoint(const Field& field, double scale);
 
 /// Runs `build` (a model or path factory that validates its input) and turns its
 /// std::invalid_argument into a FileError at `where`: the factory's reason, with the file, line and key.

@@ -171,7 +171,7 @@ open_app seed-report lesson.json
 press $(centre "view")
 for k in Next Next Left b; do key $k; done
 quit_app lesson.json > /dev/null
-grep -q '"lesson":{"title":"The seed report: a SCARA from its table to CLIK","step":2,"of":19,"blank":true,"task":{"kind":"dh_row","right":false,"verdict":""}},"presentation":true' \
+grep -q '"lesson":{"title":"The seed report: a SCARA from its table to CLIK","step":2,"of":20,"blank":true,"task":{"kind":"dh_row","right":false,"verdict":""}},"presentation":true' \
   "$work/lesson.json" || fail "the lesson's keys: $(grep -o '"lesson":[^}]*}' "$work/lesson.json")"
 # 9. A lesson made in the app: with Robot and Jog folded, "Make a lesson" opens; a step's title
 # and caption typed, "add this view as a step", the file named and "save lesson": the file reads
@@ -203,6 +203,6 @@ xdotool type --delay "$(awk -v p="$pace" 'BEGIN { print int(150 * p) }')" "0.29"
 key Return
 press $(centre "task check")
 quit_app task.json > /dev/null
-grep -q '"step":9,"of":19,"blank":false,"task":{"kind":"number","right":true,"verdict":"right"}}' "$work/task.json" ||
+grep -q '"step":9,"of":20,"blank":false,"task":{"kind":"number","right":true,"verdict":"right"}}' "$work/task.json" ||
   fail "the number task's check: $(grep -o '"lesson":{[^}]*}[^}]*}' "$work/task.json")"
 echo "PASS"
