@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "atomic_file.hpp"
+#include "elapsed.hpp"
 #include "lesson_check.hpp"
 #include "lesson_command.hpp"
 #include "lesson_file.hpp"
@@ -26,10 +27,6 @@ void makeFolder(const std::string& folder) {
                              (error ? ": " + error.message() : std::string(": a file of that name is there")));
 }
 
-long millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return static_cast<long>(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-}
-
 /// The lesson's slides, listed, with how long they took.
 void writeSlides(const CommandLine& line, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();
@@ -45,7 +42,7 @@ void writeSlides(const CommandLine& line, std::ostream& out) {
   const std::vector<std::string> written = writeLessonSlides(request, headless);
   for (const std::string& path : written) out << "wrote " << path << '\n';
   out << written.size() << " files (" << request.width << "x" << request.height << " slides) in "
-      << millisecondsSince(start) << " ms\n";
+      << static_cast<long>(millisecondsSince(start)) << " ms\n";
 }
 
 /// The lesson as one HTML file, with its size and what it carries.
@@ -59,7 +56,7 @@ void writeHtml(const CommandLine& line, std::ostream& out) {
   writeFileAtomically(output, html);
   out << "wrote " << output << " (" << html.size() / 1024 << " kB: the page, its data, the lesson"
       << (payload.files.empty() ? " built in" : " and " + std::to_string(payload.files.size()) + " file(s) of its own")
-      << ") in " << millisecondsSince(start) << " ms\n";
+      << ") in " << static_cast<long>(millisecondsSince(start)) << " ms\n";
 }
 
 }  // namespace

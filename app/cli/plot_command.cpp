@@ -7,6 +7,7 @@
 #include "atomic_file.hpp"
 #include "clik_commands.hpp"
 #include "clik_figures.hpp"
+#include "elapsed.hpp"
 #include "number_range.hpp"
 #include "plot_still.hpp"
 #include "render_options.hpp"
@@ -87,8 +88,7 @@ int runPlot(const CommandLine& line, std::ostream& out) {
   }
   char text[256];
   std::snprintf(text, sizeof text, "Wrote %s (%dx%d, %zu series) in %.0f ms\n", request.output.c_str(),
-                request.still.width, request.still.height, figure.series.size(),
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                request.still.width, request.still.height, figure.series.size(), millisecondsSince(start));
   out << text;
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <future>
 #include <numeric>
 
+#include "elapsed.hpp"
 #include "frame_scene.hpp"
 #include "gui.hpp"
 #include "quantile.hpp"
@@ -16,10 +17,6 @@ namespace kinelab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::string sequenceName(const std::string& output, int frame) {
   char number[16];

@@ -9,9 +9,10 @@
 #include "atomic_file.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
+#include "elapsed.hpp"
 #include "json_values.hpp"
-#include "robot_argument.hpp"
 #include "path_feasibility.hpp"
+#include "robot_argument.hpp"
 #include "robot_library.hpp"
 #include "scene_file.hpp"
 #include "text_report.hpp"
@@ -93,7 +94,7 @@ ClikReport runReport(const AuthoredScene& scene) {
   ClikReport report;
   const auto start = std::chrono::steady_clock::now();
   report.result = runClik(scene.robot, motion.path, motion.initial_q, motion.clik);
-  report.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  report.elapsed_ms = millisecondsSince(start);
   report.feasibility = checkPathFeasibility(scene.robot, motion.path, kCommandFeasibilityStep);
   return report;
 }
@@ -239,7 +240,7 @@ int runWorkspace(const CommandLine& line, std::ostream& out) {
   const std::string& output = request.output;
   const auto start = std::chrono::steady_clock::now();
   const WorkspaceCloud cloud = sampleWorkspace(robot, options);
-  const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double elapsed_ms = millisecondsSince(start);
   writeCloud(cloud, output);
   out << robot.name() << ": " << cloud.points.size() << " workspace points ("
       << (options.grid.empty() ? "random" : "grid") << ") in " << elapsed_ms << " ms, written to " << output << '\n';

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "cancel_scope.hpp"
+#include "elapsed.hpp"
 #include "math_reader.hpp"
 
 namespace kinelab {
@@ -159,7 +160,7 @@ DerivationSheet deriveSheet(const DerivationQuery& query, const CancelFlag* canc
   } catch (const std::exception& e) {  // KeepError, std::length_error, a D-H request without a table
     sheet.problem = e.what();
   }
-  sheet.compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  sheet.compute_ms = millisecondsSince(start);
   return sheet;
 }
 

@@ -24,13 +24,10 @@ void checkDerivationTitle(const Lesson& lesson, std::size_t k, const std::shared
                   "the derivation has no step titled " + quote(step.derivation) + " (its steps: " + titles + ")");
 }
 
-/// The branch the jog takes from the step's configuration (its q, or the arm at rest for a scene's
-/// moment: only the tool's orientation comes from it).
+/// The branch the jog takes from the step's configuration.
 void checkBranchTask(const Lesson& lesson, std::size_t k, const Robot& robot) {
   const LessonStep& step = lesson.steps[k];
-  const Eigen::VectorXd q = step.q ? Eigen::Map<const Eigen::VectorXd>(step.q->data(), robot.dof()).eval()
-                                   : Eigen::VectorXd::Zero(robot.dof()).eval();
-  const BranchQuestion question = branchQuestion(robot, *step.task, q);
+  const BranchQuestion question = branchQuestion(robot, step);
   if (!question.taken)
     throw FileError(lesson.file, step.line, "steps[" + std::to_string(k) + "].task",
                     "the branch task's target has no branch to take: " + question.reason);

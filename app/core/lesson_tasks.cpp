@@ -14,7 +14,7 @@ namespace {
 constexpr double kLengthSlack = 1e-3;          // m: a table's lengths written to the millimetre
 constexpr double kAngleSlack = degToRad(0.5);  // its angles to the half degree
 
-bool sameAngle(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * kPi)) <= kAngleSlack; }
+bool sameAngle(double a, double b) { return angleApart(a, b) <= kAngleSlack; }
 
 std::string millimetres(double metres) {
   char text[32];
@@ -74,6 +74,13 @@ BranchQuestion branchQuestion(const Robot& robot, const LessonTask& task, const 
   if (!question.taken)
     question.reason = ik->reason.empty() ? "no branch reaches the target within the limits" : ik->reason;
   return question;
+}
+
+BranchQuestion branchQuestion(const Robot& robot, const LessonStep& step) {
+  const bool own_q = step.q && step.q->size() == static_cast<std::size_t>(robot.dof());  // a robot edited since
+  const Eigen::VectorXd q = own_q ? Eigen::Map<const Eigen::VectorXd>(step.q->data(), robot.dof()).eval()
+                                  : Eigen::VectorXd::Zero(robot.dof()).eval();
+  return branchQuestion(robot, *step.task, q);
 }
 
 TaskVerdict branchVerdict(const BranchQuestion& question, int chosen) {

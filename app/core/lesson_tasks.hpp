@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dh_table.hpp"
+#include "lesson_file.hpp"
 #include "lesson_task.hpp"
 #include "robot.hpp"
 
@@ -35,6 +36,10 @@ struct BranchQuestion {
   std::string reason;  ///< why no branch is taken; empty when one is
 };
 BranchQuestion branchQuestion(const Robot& robot, const LessonTask& task, const Eigen::VectorXd& q);
+/// A step's branch task asked from the step's own configuration, whatever has been jogged since:
+/// its q, else the arm at q = 0 (a scene's moment: only the tool's orientation comes from it, and
+/// a target without one turns the tool as the step's q does; see readLessonTask).
+BranchQuestion branchQuestion(const Robot& robot, const LessonStep& step);
 /// Right or not, and (the prediction made) the branch the jog takes.
 TaskVerdict branchVerdict(const BranchQuestion& question, int chosen);
 

@@ -1,4 +1,5 @@
 // The results thread: one request at a time, the newest wins, cancelled runs are dropped.
+#include "elapsed.hpp"
 #include "results_worker.hpp"
 
 namespace kinelab {
@@ -128,7 +129,7 @@ void ResultsWorker::computePending(std::unique_lock<std::mutex>& lock) {
   lock.lock();
   if (results) {
     latest_ = std::move(results);
-    last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+    last_ms_ = millisecondsSince(started_);
     ++counts_.completed;
   } else {
     ++counts_.cancelled;

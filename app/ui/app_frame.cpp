@@ -9,13 +9,14 @@
 #include <chrono>
 #include <cmath>
 
-#include "gl_api.hpp"
-#include "image.hpp"
+#include "elapsed.hpp"
 #include "forward_kinematics.hpp"
 #include "frame_scene.hpp"
+#include "gl_api.hpp"
+#include "image.hpp"
 #include "lesson_player.hpp"
-#include "path_authoring.hpp"
 #include "panels.hpp"
+#include "path_authoring.hpp"
 #include "widgets.hpp"
 
 namespace kinelab {
@@ -561,7 +562,7 @@ void AppFrame::frame(AppState& state, double dt) {
     state.say(std::string("frame: ") + e.what(), Severity::Error);
     if (frame_open) ImGui::EndFrame();  // the panels were all closed: only the drawing failed
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = millisecondsSince(start);
   frame_ms_ = frame_ms_ == 0.0 ? ms : 0.9 * frame_ms_ + 0.1 * ms;
 }
 

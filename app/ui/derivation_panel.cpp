@@ -324,11 +324,11 @@ void derivationPanel(AppState& state) {
   steps(state, *sheet);
 }
 
-void writeFormulaExport(AppState& state, ActionKind kind, const std::string& path) {
+bool writeFormulaExport(AppState& state, ActionKind kind, const std::string& path) {
   const DerivationPanelState::Laid& laid = state.panels.derivation.laid;
   const std::size_t k = state.panels.derivation.step;
   if (!laid.sheet || k >= laid.pictures.size() || !laid.pictures[k] || laid.pictures[k]->glyphs.empty())
-    return state.say("no typeset step to export: nothing written to " + path, Severity::Error);
+    return state.refuse("no typeset step to export: nothing written to " + path);
   const typeset::MathPicture& picture = *laid.pictures[k];
   const int width = static_cast<int>(std::ceil(picture.width + 2 * kExportMargin));
   const int height = static_cast<int>(std::ceil(picture.height + 2 * kExportMargin));
@@ -351,8 +351,9 @@ void writeFormulaExport(AppState& state, ActionKind kind, const std::string& pat
                path);
     }
     state.say("wrote " + path + " (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+    return true;
   } catch (const std::exception& e) {
-    state.say(e.what(), Severity::Error);
+    return state.refuse(e.what());
   }
 }
 

@@ -9,17 +9,18 @@
 #include <cmath>
 #include <iostream>
 
-#include "atomic_file.hpp"
-#include "lesson_file.hpp"
-#include "number_range.hpp"
-#include "usage_error.hpp"
-#include "gl_api.hpp"
-#include "glfw_platform.hpp"
 #include "app_frame.hpp"
 #include "app_start.hpp"
+#include "atomic_file.hpp"
+#include "elapsed.hpp"
+#include "gl_api.hpp"
+#include "glfw_platform.hpp"
+#include "lesson_file.hpp"
+#include "number_range.hpp"
 #include "quantile.hpp"
 #include "state_dump.hpp"
 #include "target_platform.hpp"
+#include "usage_error.hpp"
 
 namespace kinelab {
 namespace {
@@ -65,8 +66,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
     if (state.hooks.record_places && state.hooks.places != places_before) writePlaces(state, request.places);
     if (last_frame && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
-    if (max_frames)
-      frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
+    if (max_frames) frame_ms.push_back(millisecondsSince(now));
   }
   if (max_frames && frame_ms.size() > 1) {  // the first frame compiles shaders: left out
     frame_ms.erase(frame_ms.begin());
@@ -127,7 +127,7 @@ int benchUi(const RenderRequest& request, const std::string& edit, std::ostream&
     const std::uint64_t shown = state.open.results->stamp;
     frame.frame(state, 1.0 / 30.0);
     glFinish();
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(millisecondsSince(start));
     if (state.open.results->stamp != shown) {
       ++adopted;
       computes.push_back(state.open.worker.lastComputeMs());

@@ -20,9 +20,7 @@ namespace {
 /// The step `by` steps on, shown from the next frame's start (as a load is): this frame's other
 /// panels draw the step they began with.
 void queueStep(AppState& state, int by) {
-  const long last = static_cast<long>(state.lesson->lesson->steps.size()) - 1;
-  const long k = std::clamp(static_cast<long>(state.lesson->step) + by, 0L, last);
-  if (k != static_cast<long>(state.lesson->step)) state.queue(ActionKind::GoToStep, std::to_string(k));
+  if (const auto k = stepOn(*state.lesson, by)) state.queue(ActionKind::GoToStep, std::to_string(*k));
 }
 
 /// Previous, "step k of n: title", next, then "reset step" and the steps to go to.

@@ -16,10 +16,9 @@ namespace {
 
 constexpr std::size_t kMostTitleCharacters = 48;
 
-/// The status line's error, if the action just taken said one, as the step's failure.
-void throwIfSaidError(const AppState& state, std::size_t step, const char* what) {
-  if (state.status_severity == Severity::Error)
-    throw std::runtime_error("slide " + std::to_string(step + 1) + " (" + what + "): " + state.status);
+/// What the status line says went wrong, as the step's failure.
+[[noreturn]] void throwFailure(const AppState& state, std::size_t step, const char* what) {
+  throw std::runtime_error("slide " + std::to_string(step + 1) + " (" + what + "): " + state.status);
 }
 
 /// The step's frame as the projector shows it: the first frame lays the bar out and reframes the
@@ -27,7 +26,7 @@ void throwIfSaidError(const AppState& state, std::size_t step, const char* what)
 void showStep(AppFrame& frame, AppState& state, std::size_t k) {
   state.say("");
   goToStep(state, k);
-  throwIfSaidError(state, k, "its subject");
+  if (state.status_severity == Severity::Error) throwFailure(state, k, "its subject");
   for (int i = 0; i < 3; ++i) {
     settle(state);
     frame.frame(state, 0.0);
@@ -74,15 +73,12 @@ std::vector<std::string> writeLessonSlides(const SlidesRequest& request, Headles
     writePng(frame.capture(), stem + ".png");
     written.push_back(stem + ".png");
     if (step.plot) {
-      state.say("");  // what the export says, not what the step's frames said
-      writePlotExport(state, ActionKind::PlotSvg, stem + "-plot.svg");
-      throwIfSaidError(state, k, "its plot");
+      if (!writePlotExport(state, ActionKind::PlotSvg, stem + "-plot.svg")) throwFailure(state, k, "its plot");
       written.push_back(stem + "-plot.svg");
     }
     if (!step.derivation.empty()) {
-      state.say("");
-      writeFormulaExport(state, ActionKind::FormulaSvg, stem + "-formula.svg");
-      throwIfSaidError(state, k, "its derivation step");
+      if (!writeFormulaExport(state, ActionKind::FormulaSvg, stem + "-formula.svg"))
+        throwFailure(state, k, "its derivation step");
       written.push_back(stem + "-formula.svg");
     }
   }

@@ -36,11 +36,7 @@ bool checkButton(AppState& state) {
 /// The question asked from the step's own configuration (as `kinelab lesson` checks it), whatever
 /// the students have jogged to since.
 void branchChoice(AppState& state, const LessonStep& step, LessonRun::TaskAnswer& answer) {
-  const Robot& robot = state.open.document->robot;
-  const Eigen::VectorXd q = step.q && step.q->size() == static_cast<std::size_t>(robot.dof())
-                                ? Eigen::Map<const Eigen::VectorXd>(step.q->data(), robot.dof()).eval()
-                                : Eigen::VectorXd::Zero(robot.dof()).eval();
-  const BranchQuestion question = branchQuestion(robot, *step.task, q);
+  const BranchQuestion question = branchQuestion(state.open.document->robot, step);
   // A list to choose from, one line high whatever the count (a spherical wrist has eight).
   const bool chosen = answer.branch >= 0 && answer.branch < static_cast<int>(question.names.size());
   ImGui::SetNextItemWidth(18.0f * ImGui::GetFontSize());

@@ -38,14 +38,14 @@ void workspacePanel(AppState& state);
 /// Play/pause, speed and the time scrubber, then the plots on the same time axis.
 void transportAndPlots(AppState& state);
 /// The plot shown (its tab, zoom and hidden series) written to `path` for a PlotSvg or PlotCsv
-/// action; says what was written, or why not, in the status line. Needs the panels' ImGui
-/// context (an SVG's text is laid out with their font).
-void writePlotExport(AppState& state, ActionKind kind, const std::string& path);
+/// action; says what was written, or why not, in the status line, and returns whether it was
+/// written. Needs the panels' ImGui context (an SVG's text is laid out with their font).
+bool writePlotExport(AppState& state, ActionKind kind, const std::string& path);
 /// The Derivation pane: the robot's derivation typeset, step by step (derivation_panel.cpp).
 void derivationPanel(AppState& state);
 /// The step the Derivation pane shows written to `path` for a FormulaPng or FormulaSvg action, as
-/// typeset there; says what was written, or why not, in the status line.
-void writeFormulaExport(AppState& state, ActionKind kind, const std::string& path);
+/// typeset there; says what was written, or why not, in the status line, and returns whether it was.
+bool writeFormulaExport(AppState& state, ActionKind kind, const std::string& path);
 /// The lesson presented (lesson_bar.cpp): its bar along the bottom of the 3-D view's box (the step,
 /// previous and next, reset, the steps to go to, the caption), the blank screen (B) over the whole
 /// window, and the Lesson panel's steps to go to and presenter notes, with "edit a copy". Each

@@ -181,9 +181,9 @@ void transportAndPlots(AppState& state) {
   ImGui::EndTabBar();
 }
 
-void writePlotExport(AppState& state, ActionKind kind, const std::string& path) {
+bool writePlotExport(AppState& state, ActionKind kind, const std::string& path) {
   if (!state.open.results || !state.open.results->run)
-    return state.say("no run to plot yet: nothing written to " + path, Severity::Error);
+    return state.refuse("no run to plot yet: nothing written to " + path);
   const PlotTab tab = state.panels.plot_tab;
   const PlotInteraction& interaction = state.panels.plot_views[tab];
   plot::Figure figure = withHiddenSeries(tabFigure(state, tab), interaction);
@@ -204,8 +204,9 @@ void writePlotExport(AppState& state, ActionKind kind, const std::string& path) 
               (kind == ActionKind::PlotCsv
                    ? ""
                    : " (" + std::to_string(still.width) + "x" + std::to_string(still.height) + ")"));
+    return true;
   } catch (const std::exception& e) {
-    state.say(e.what(), Severity::Error);
+    return state.refuse(e.what());
   }
 }
 

@@ -31,4 +31,7 @@ inline double wrapToPi(double angle) {
   return wrapped;
 }
 
+/// How far apart two angles are, a whole turn being none: in [0, pi]. Example: 0.1 and 2 pi - 0.1 are 0.2 apart.
+inline double angleApart(double a, double b) { return std::abs(wrapToPi(a - b)); }
+
 }  // namespace kinelab

@@ -16,7 +16,7 @@ constexpr double kSame = 1e-9;  // m and rad: the tables' own rounding, far belo
 
 bool same(double a, double b) { return std::abs(a - b) < kSame; }
 /// Angles the same up to whole turns.
-bool sameAngle(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * kPi)) < kSame; }
+bool sameAngle(double a, double b) { return angleApart(a, b) < kSame; }
 
 std::string row(int i) { return std::to_string(i); }
 
