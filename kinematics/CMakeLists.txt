@@ -21,6 +21,7 @@ target_link_libraries(kinelab_model PUBLIC Eigen3::Eigen PRIVATE kinelab_warning
 # What a robot does at a configuration: forward kinematics, Jacobians, inverse kinematics, the
 # reachable workspace.
 add_library(kinelab_motion STATIC
+  motion/batch_kinematics.cpp
   motion/description_conversion.cpp
   motion/fk_comparison.cpp
   motion/forward_kinematics.cpp

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "batch_kinematics.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "kdl_reference.hpp"
@@ -49,6 +50,24 @@ void fkKinelab(benchmark::State& state, const char* name) {
   for (auto _ : state) {
     Eigen::Isometry3d T = forwardKinematics(robot, qs[k++ & (kConfigurations - 1)]);
     benchmark::DoNotOptimize(T);
+  }
+}
+
+/// forwardKinematicsBatch over 1,000,000 configurations on every core: the C++ peer of the Python
+/// module's fk(Q) (tests/bench/python_bench.py compares the two in one run).
+void fkBatch(benchmark::State& state, const char* name) {
+  const Robot robot = loadRobot(name);
+  const auto n = static_cast<std::size_t>(robot.dof());
+  constexpr std::size_t kCount = 1'000'000;
+  const auto qs = randomConfigurations(robot, kConfigurations, 1);
+  std::vector<double> q(kCount * n);
+  for (std::size_t k = 0; k < kCount; ++k)
+    std::copy(qs[k % kConfigurations].begin(), qs[k % kConfigurations].end(),
+              q.begin() + static_cast<std::ptrdiff_t>(k * n));
+  std::vector<double> poses(kCount * 16);
+  for (auto _ : state) {
+    forwardKinematicsBatch(robot, q.data(), kCount, poses.data());
+    benchmark::DoNotOptimize(poses.data());
   }
 }
 
@@ -353,6 +372,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("ClikRun_Kinelab/panda-circle-10s", clikKinelab, "panda-circle")
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ClikRun_Kdl/panda-circle-10s", clikKdlPanda)->Unit(benchmark::kMillisecond);
+  for (const char* robot : {"seed-scara", "puma560", "panda"})
+    benchmark::RegisterBenchmark((std::string("FkBatch_1M/") + robot).c_str(), fkBatch, robot)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   benchmark::RegisterBenchmark("SphericalWristIk_ClosedForm/puma560", sphericalWristIk);
   benchmark::RegisterBenchmark("Workspace_1M/random", workspaceSamples, false)
       ->Unit(benchmark::kMillisecond)

@@ -1,0 +1,80 @@
+// Batch FK and Jacobians: the configurations checked first, then split into one contiguous block
+// per thread (each writes its own part of the output, so no two threads share a cache line but at
+// the blocks' ends).
+#include "batch_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "jacobian.hpp"
+
+namespace kinelab {
+namespace {
+
+void checkFinite(const Robot& robot, const double* q, std::size_t count) {
+  const auto n = static_cast<std::size_t>(robot.dof());
+  for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(q[k * n + i]))
+        throw std::invalid_argument("configuration " + std::to_string(k) + ", " + robot.joints()[i].name +
+                                    ": joint value is not a finite number");
+}
+
+/// Runs `work(first, last)` over [0, count) in one block per thread.
+template <typename Work>
+void inBlocks(std::size_t count, unsigned threads, const Work& work) {
+  if (count <= 1 || threads == 1) return work(0, count);  // one call's worth: no thread, no core count
+  // Counted once: glibc reads /sys for it, some microseconds, more than a configuration's FK.
+  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const auto blocks = static_cast<std::size_t>(
+      std::max<std::size_t>(1, std::min<std::size_t>(threads == 0 ? cores : threads, count)));
+  std::vector<std::thread> pool;
+  for (std::size_t b = 1; b < blocks; ++b) pool.emplace_back(work, count * b / blocks, count * (b + 1) / blocks);
+  work(0, count / blocks);
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
+void forwardKinematicsBatch(const Robot& robot, const double* q, std::size_t count, double* poses, unsigned threads) {
+  checkFinite(robot, q, count);
+  const FoldedChain& chain = robot.folded();
+  const auto n = static_cast<std::size_t>(robot.dof());
+  inBlocks(count, threads, [&](std::size_t first, std::size_t last) {
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p;
+    for (std::size_t k = first; k < last; ++k) {
+      walkChain(chain, q + k * n, R, p, [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
+      double* T = poses + 16 * k;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) T[4 * r + c] = R(r, c);
+        T[4 * r + 3] = p[r];
+      }
+      T[12] = T[13] = T[14] = 0.0;
+      T[15] = 1.0;
+    }
+  });
+}
+
+void geometricJacobianBatch(const Robot& robot, const double* q, std::size_t count, double* jacobians,
+                            unsigned threads) {
+  checkFinite(robot, q, count);
+  const FoldedChain& chain = robot.folded();
+  const auto n = static_cast<std::size_t>(robot.dof());
+  inBlocks(count, threads, [&](std::size_t first, std::size_t last) {
+    Matrix6Xd J(6, static_cast<Eigen::Index>(n));
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p;
+    for (std::size_t k = first; k < last; ++k) {
+      geometricJacobianKernel(chain, q + k * n, J, R, p);
+      Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>>(jacobians + 6 * n * k, 6,
+                                                                           static_cast<Eigen::Index>(n)) = J;
+    }
+  });
+}
+
+}  // namespace kinelab
