@@ -18,6 +18,7 @@ option(KINELAB_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and Oro
 option(KINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KINELAB_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
 option(KINELAB_TSAN "Build with ThreadSanitizer (./setup.sh tsan; not with the other sanitizers)" OFF)
+option(KINELAB_BUILD_PYTHON "Build the Python module (needs pybind11 and NumPy for Debian's /usr/bin/python3)" ON)
 # CI turns this on (.ci/run): a tool that a test needs (Xvfb, xdotool, Chromium and the built page,
 # check_urdf, clang-format) missing then fails the configure, instead of the test being skipped.
 # The browser build's static site: for the page tests, and for `kinelab lesson --html`'s page.
@@ -68,6 +69,16 @@ else()
   pkg_check_modules(libav REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
   find_package(glfw3 3.3 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
+  if(KINELAB_BUILD_PYTHON)
+    # Debian's own Python, which sees python3-numpy and the rest: another python3 earlier on PATH
+    # (pyenv, conda) sees none of Debian's modules.
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 2.10 REQUIRED CONFIG)
+    # The module is a shared object made of the static libraries: their code must be relocatable.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  endif()
 endif()
 
 # Where the robot presets and the GLSL files live: the source tree (in the browser, the page's own
@@ -91,6 +102,9 @@ if(NOT KINELAB_WEB)
   add_subdirectory(video)
 endif()
 add_subdirectory(app)
+if(KINELAB_BUILD_PYTHON AND NOT KINELAB_WEB)
+  add_subdirectory(python)
+endif()
 
 if(KINELAB_BUILD_TESTS)
   enable_testing()

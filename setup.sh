@@ -8,10 +8,12 @@
 # for SECONDS (default 60); CI does not run it. `./setup.sh web` builds the page (the same app for
 # the browser, with emscripten) as a static site in build-web/site; `./setup.sh web serve` also
 # serves it on http://127.0.0.1:8000/. `test` builds the page too, for its browser tests.
+# `./setup.sh python` builds the Python module and puts it on /usr/bin/python3's path for the user
+# (a .pth file in the user's site-packages): `python3 -c "import kinelab"` then works.
 set -euo pipefail
 cd "$(dirname "$0")"
 mode=${1:-run}
-case "$mode" in run | test | sanitize | tsan | fuzz | web) ;; *) echo "usage: $0 [run|test|sanitize|tsan|fuzz [SECONDS]|web [serve]]" >&2; exit 2 ;; esac
+case "$mode" in run | test | python | sanitize | tsan | fuzz | web) ;; *) echo "usage: $0 [run|test|python|sanitize|tsan|fuzz [SECONDS]|web [serve]]" >&2; exit 2 ;; esac
 
 packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev
   # JSON: the app's state dump, and the tests reading the command line's --json output.
@@ -28,7 +30,9 @@ packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-
   fonts-dejavu-core
   # The app: GLFW windows and Dear ImGui 1.86 (with its GLFW and OpenGL3 backends); its tests open
   # the real window on a virtual X server and drive it with xdotool.
-  libglfw3-dev libimgui-dev libgl1 xvfb xauth xdotool)
+  libglfw3-dev libimgui-dev libgl1 xvfb xauth xdotool
+  # The Python module: pybind11 for Debian's Python 3.11, with NumPy.
+  python3-dev pybind11-dev python3-pybind11 python3-numpy)
 # The fuzzers: clang with its libFuzzer and sanitizer runtimes.
 if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 # The page: emscripten (with its prebuilt C and C++ libraries), dpkg-dev for `apt-get source` of
@@ -37,7 +41,7 @@ if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev 
 # The tests check the house format with Debian's clang-format 14 (tests/check_format.sh), and
 # `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py); ImageMagick compares
 # the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh).
-if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex imagemagick); fi
+if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex imagemagick python3-pytest); fi
 
 # `apt-get source` needs a deb-src entry; Debian's images ship none. The main archive's (the
 # security archive's sources are not always mirrored where its packages are).
@@ -69,18 +73,18 @@ if [ "$mode" = web ]; then
   exit 0
 fi
 if [ "$mode" = fuzz ]; then
-  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_FUZZ=ON -DKINELAB_BUILD_TESTS=OFF \
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_FUZZ=ON -DKINELAB_BUILD_TESTS=OFF -DKINELAB_BUILD_PYTHON=OFF \
     -DKINELAB_BUILD_BENCH=OFF
   cmake --build build-fuzz -j"$jobs" --target fuzz_robot_file fuzz_scene_file fuzz_urdf_file fuzz_ets_text fuzz_command_line fuzz_plain_mesh
   exec tests/fuzz/run.sh "${2:-60}"
 fi
 if [ "$mode" = tsan ]; then
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_TSAN=ON -DKINELAB_BUILD_BENCH=OFF
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_TSAN=ON -DKINELAB_BUILD_BENCH=OFF -DKINELAB_BUILD_PYTHON=OFF
   cmake --build build-tsan -j"$jobs" --target kinelab kinelab_app_tests
   exec tests/tsan.sh build-tsan
 fi
 if [ "$mode" = sanitize ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_SANITIZE=ON -DKINELAB_BUILD_BENCH=OFF
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINELAB_SANITIZE=ON -DKINELAB_BUILD_BENCH=OFF -DKINELAB_BUILD_PYTHON=OFF
   cmake --build build-asan -j"$jobs"
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer-leaks.supp" exec ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi
@@ -89,9 +93,19 @@ if [ "$mode" = test ]; then build_web; fi
 # KINELAB_REQUIRE_TEST_TOOLS=ON (.ci/run sets it): a missing test tool fails the configure.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DKINELAB_REQUIRE_TEST_TOOLS="${KINELAB_REQUIRE_TEST_TOOLS:-OFF}"
 if [ "$mode" = run ]; then
-  # The app alone: the tests and benchmarks wait for `./setup.sh test`.
-  cmake --build build -j"$jobs" --target kinelab
+  # The app and the Python module: the tests and benchmarks wait for `./setup.sh test`.
+  cmake --build build -j"$jobs" --target kinelab kinelab_python
   exec ./build/kinelab
+fi
+if [ "$mode" = python ]; then
+  # No package index is reached: the built package (build/python/kinelab) goes on Debian's Python's
+  # path through a .pth file in the user's site-packages, written whole or not at all.
+  cmake --build build -j"$jobs" --target kinelab_python
+  site=$(/usr/bin/python3 -m site --user-site)
+  mkdir -p "$site"
+  printf '%s\n' "$PWD/build/python" >"$site/kinelab.pth.tmp" && mv "$site/kinelab.pth.tmp" "$site/kinelab.pth"
+  /usr/bin/python3 -c "import kinelab; print('kinelab', kinelab.__file__, 'for', __import__('sys').executable)"
+  exit 0
 fi
 cmake --build build -j"$jobs"
 exec ctest --test-dir build --output-on-failure -j"$jobs"

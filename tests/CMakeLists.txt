@@ -41,8 +41,18 @@ endif()
 if(NOT EXISTS /usr/share/nodejs/katex/package.json)
   set(NODE "")
 endif()
+# The Python module's tests: pytest for the Python the module is built for.
+set(PYTEST_PYTHON "")
+set(python_tools "")  # nothing to miss when the module is not built
+if(KINELAB_BUILD_PYTHON)
+  set(python_tools PYTEST_PYTHON)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(NOT pytest_missing)
+    set(PYTEST_PYTHON ${Python_EXECUTABLE})
+  endif()
+endif()
 set(missing_tools "")
-foreach(tool XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT SYSTEM_PYTHON3 NODE IMAGEMAGICK_IMPORT IMAGEMAGICK_COMPARE)
+foreach(tool ${python_tools} XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT SYSTEM_PYTHON3 NODE IMAGEMAGICK_IMPORT IMAGEMAGICK_COMPARE)
   if(NOT ${tool})
     list(APPEND missing_tools ${tool})
     set(${tool} "")  # tested as empty below, and passed as empty to the tests that skip
@@ -312,4 +322,16 @@ else()
   add_skipped_test(WebPageInChromium "chromium or the built page is missing (./setup.sh web builds the page)")
   add_skipped_test(WebPageDrivenByXdotool "chromium or the built page is missing (./setup.sh web builds the page)")
   add_skipped_test(LessonFileSteppedWithAClicker "chromium or the built page is missing (./setup.sh web builds the page)")
+endif()
+
+# The Python module (python/): pytest against the C++ library's own numbers, printed exactly by
+# kinelab_python_reference.
+if(KINELAB_BUILD_PYTHON AND PYTEST_PYTHON)
+  add_executable(kinelab_python_reference python/reference_numbers.cpp)
+  target_link_libraries(kinelab_python_reference PRIVATE kinelab_io kinelab_warnings)
+  add_test(NAME PythonModule COMMAND ${PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonModule PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONNOUSERSITE=1;KINELAB_REFERENCE=$<TARGET_FILE:kinelab_python_reference>;KINELAB_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+elseif(KINELAB_BUILD_PYTHON)
+  add_skipped_test(PythonModule "pytest or NumPy is missing for ${Python_EXECUTABLE} (./setup.sh test installs them)")
 endif()

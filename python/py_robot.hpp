@@ -1,0 +1,26 @@
+// The Python Robot's C++ side: a shared robot, so that what it hands out (arrays, IK results) may
+// outlive the Python object.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot.hpp"
+
+namespace kinelab::python {
+
+struct PyRobot {
+  std::shared_ptr<const Robot> robot;
+};
+
+/// Robot.from_dh (from_dh.cpp): rows (n, 4) [a, alpha, d, theta]; throws ValueError or TypeError
+/// naming what is wrong, and the library's std::invalid_argument for a table it refuses.
+PyRobot robotFromDh(const pybind11::handle& rows, const std::string& convention,
+                    const std::optional<std::vector<std::string>>& joint_types, const pybind11::handle& limits,
+                    const std::string& name);
+
+}  // namespace kinelab::python
