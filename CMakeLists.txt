@@ -25,6 +25,10 @@ option(KINELAB_BUILD_PYTHON "Build the Python module (needs pybind11 and NumPy f
 set(KINELAB_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "The browser build's static site")
 option(KINELAB_REQUIRE_TEST_TOOLS "Fail the configure when a tool a test needs is missing" OFF)
 
+if(KINELAB_SANITIZE OR KINELAB_FUZZ OR KINELAB_TSAN)
+  # Python does not load a sanitizer's runtime: the module is not built with one.
+  set(KINELAB_BUILD_PYTHON OFF)
+endif()
 if(KINELAB_SANITIZE OR KINELAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -40,8 +40,10 @@ if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium); fi
 # The tests check the house format with Debian's clang-format 14 (tests/check_format.sh), and
 # `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py); ImageMagick compares
-# the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh).
-if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex imagemagick python3-pytest); fi
+# the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh); pytest,
+# nbclient with its kernel, and matplotlib run the Python module's tests and notebooks.
+if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex imagemagick python3-pytest
+  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib); fi
 
 # `apt-get source` needs a deb-src entry; Debian's images ship none. The main archive's (the
 # security archive's sources are not always mirrored where its packages are).
@@ -101,7 +103,8 @@ if [ "$mode" = python ]; then
   # No package index is reached: the built package (build/python/kinelab) goes on Debian's Python's
   # path through a .pth file in the user's site-packages, written whole or not at all.
   cmake --build build -j"$jobs" --target kinelab_python
-  site=$(/usr/bin/python3 -m site --user-site)
+  # (Under sudo this is root's site-packages: run it as the user who imports kinelab.)
+  site=$(/usr/bin/python3 -m site --user-site) || { echo "no user site-packages for /usr/bin/python3" >&2; exit 1; }
   mkdir -p "$site"
   printf '%s\n' "$PWD/build/python" >"$site/kinelab.pth.tmp" && mv "$site/kinelab.pth.tmp" "$site/kinelab.pth"
   /usr/bin/python3 -c "import kinelab; print('kinelab', kinelab.__file__, 'for', __import__('sys').executable)"

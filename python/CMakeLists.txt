@@ -15,9 +15,12 @@ pybind11_add_module(kinelab_python MODULE NO_EXTRAS  # no LTO: the libraries it 
 target_link_libraries(kinelab_python PRIVATE kinelab_cli_core kinelab_warnings)  # cli_core: its text reports (repr)
 set(KINELAB_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/kinelab)
 set_target_properties(kinelab_python PROPERTIES OUTPUT_NAME _kinelab LIBRARY_OUTPUT_DIRECTORY ${KINELAB_PYTHON_PACKAGE})
-# The package's Python files and type stubs beside the compiled part, copied at each build.
-set(KINELAB_PYTHON_FILES __init__.py __init__.pyi py.typed)
-foreach(file ${KINELAB_PYTHON_FILES})
-  add_custom_command(TARGET kinelab_python POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different
-    ${CMAKE_CURRENT_SOURCE_DIR}/kinelab/${file} ${KINELAB_PYTHON_PACKAGE}/${file})
+# The package's Python files and type stubs beside the compiled part, copied when they change.
+set(copied "")
+foreach(file __init__.py __init__.pyi py.typed)
+  add_custom_command(OUTPUT ${KINELAB_PYTHON_PACKAGE}/${file} DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinelab/${file}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/kinelab/${file} ${KINELAB_PYTHON_PACKAGE}/${file})
+  list(APPEND copied ${KINELAB_PYTHON_PACKAGE}/${file})
 endforeach()
+add_custom_target(kinelab_python_files DEPENDS ${copied})
+add_dependencies(kinelab_python kinelab_python_files)

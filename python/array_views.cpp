@@ -29,7 +29,6 @@ py::array_t<double, py::array::c_style> numbers(const py::handle& value, const c
     throw py::type_error(std::string(what) + " must be numbers (an array or a list), not " +
                          std::string(py::str(py::type::handle_of(value).attr("__name__"))));
   }
-  if (array.dtype().kind() == 'O') throw py::type_error(std::string(what) + " must be numbers, not objects");
   return array;
 }
 
@@ -70,7 +69,9 @@ Eigen::Isometry3d rigidTransform(const py::handle& T) {
   if (const std::string defect = rotationDefect(m.topLeftCorner<3, 3>()); !defect.empty())
     throw py::value_error("T's upper-left 3 x 3 is not a rotation: " + defect);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = m.topLeftCorner<3, 3>();
+  // The nearest exact rotation: a pose printed to a few digits is nearly orthonormal, and the
+  // solvers, given it exactly, answer to rounding.
+  pose.linear() = Eigen::Quaterniond(Eigen::Matrix3d(m.topLeftCorner<3, 3>())).normalized().toRotationMatrix();
   pose.translation() = m.topRightCorner<3, 1>();
   return pose;
 }

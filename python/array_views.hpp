@@ -27,12 +27,13 @@ Configurations configurations(const pybind11::handle& q, int dof, const std::str
 /// A new float64 array of `shape`, uninitialised, for the library to fill.
 pybind11::array_t<double> newArray(const std::vector<pybind11::ssize_t>& shape);
 
-/// `values` moved into an array of `shape` that owns them (no copy).
-template <typename T>
-pybind11::array_t<T> arrayOwning(std::vector<T>&& values, const std::vector<pybind11::ssize_t>& shape) {
-  auto* held = new std::vector<T>(std::move(values));
-  pybind11::capsule owner(held, [](void* p) { delete static_cast<std::vector<T>*>(p); });
-  return pybind11::array_t<T>(shape, held->data(), owner);
+/// `values` moved into an array of `shape` (of scalars T, which each Element holds packed) that owns
+/// them: no copy.
+template <typename T, typename Element>
+pybind11::array_t<T> arrayOwning(std::vector<Element>&& values, const std::vector<pybind11::ssize_t>& shape) {
+  auto* held = new std::vector<Element>(std::move(values));
+  pybind11::capsule owner(held, [](void* p) { delete static_cast<std::vector<Element>*>(p); });
+  return pybind11::array_t<T>(shape, reinterpret_cast<const T*>(held->data()), owner);
 }
 
 /// A (4, 4) array-like as a rigid transform. Throws ValueError naming what is wrong: the shape, a

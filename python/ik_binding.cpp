@@ -16,24 +16,33 @@ namespace py = pybind11;
 namespace kinelab::python {
 namespace {
 
-/// How far the branch's tool pose is from the target: position (m) and rotation (rad).
+/// Whether the branch's tool pose is the target's, to 1 micrometre and 1 microradian.
 bool reaches(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target) {
   const Eigen::Isometry3d at = forwardKinematics(robot, q);
   return poseError(target, at).head<3>().norm() < 1e-6 && poseError(target, at).tail<3>().norm() < 1e-6;
 }
 
+/// A SCARA's tool turns about the base z axis only: a target tilted from its reachable rotations
+/// has no solution, though the closed form (position and heading) gives branches.
+bool tiltedForScara(const Robot& robot, const Eigen::Isometry3d& target) {
+  if (!ScaraGeometry::fromRobot(robot)) return false;
+  const Eigen::Matrix3d home = forwardKinematics(robot, Eigen::VectorXd::Zero(robot.dof())).linear();
+  const Eigen::Matrix3d turn = target.linear() * home.transpose();  // about z, for a reachable target
+  return (turn.col(2) - Eigen::Vector3d::UnitZ()).norm() > 1e-6;
+}
+
 IkResultView closedForm(const Robot& robot, const IkBranches& ik, const Eigen::Isometry3d& target) {
+  if (tiltedForScara(robot, target))
+    return {{},
+            ikStatusName(IkStatus::OutOfReach),
+            "the target tilts the tool: " + robot.name() + "'s tool turns about the base z axis only",
+            ""};
   IkResultView result{{}, ikStatusName(ik.status), ik.reason, ik.singularity};
-  for (const IkBranch& b : ik.branches) {
-    if (!reaches(robot, b.q, target)) {
-      return {{},
-              ikStatusName(IkStatus::OutOfReach),
-              "the tool cannot take the target's rotation (" + robot.name() +
-                  "'s closed form reaches its position and heading about z only)",
-              ""};
-    }
-    result.solutions.push_back({vectorArray(b.q), b.within_limits, b.name, false});
-  }
+  for (const IkBranch& b : ik.branches)
+    if (reaches(robot, b.q, target))  // a branch that misses the pose is no solution (none should)
+      result.solutions.push_back({vectorArray(b.q), b.within_limits, b.name, false});
+  if (result.solutions.empty() && !ik.branches.empty())
+    return {{}, ikStatusName(IkStatus::OutOfReach), "no closed-form branch reaches the target's whole pose", ""};
   return result;
 }
 

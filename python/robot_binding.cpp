@@ -28,7 +28,8 @@ bool namesFile(const std::string& name) {
 }
 
 PyRobot load(const std::string& name_or_path, const std::optional<std::string>& tip) {
-  if (namesFile(name_or_path) && !std::filesystem::exists(name_or_path))
+  std::error_code error;
+  if (namesFile(name_or_path) && !std::filesystem::exists(name_or_path, error))
     throw MissingFile("no robot file " + name_or_path);
   if (tip && !isUrdfPath(name_or_path))
     throw py::value_error("tip= picks a URDF's chain; " + name_or_path + " is not a URDF file");
@@ -41,8 +42,8 @@ py::array_t<double> perConfiguration(const PyRobot& self, const py::handle& q, p
                                      unsigned threads, const Batch& batch) {
   const Robot& robot = *self.robot;
   const Configurations c = configurations(q, robot.dof(), robot.name());
-  py::array_t<double> out = c.batch ? newArray({static_cast<py::ssize_t>(c.count), rows, columns})
-                                    : newArray({rows, columns});
+  py::array_t<double> out =
+      c.batch ? newArray({static_cast<py::ssize_t>(c.count), rows, columns}) : newArray({rows, columns});
   double* data = out.mutable_data();
   if (c.batch) {
     py::gil_scoped_release unlocked;  // other Python threads run while the cores work
@@ -73,11 +74,9 @@ py::array_t<float> workspace(const Robot& robot, long n, std::uint64_t seed, uns
     py::gil_scoped_release unlocked;
     cloud = sampleWorkspace(robot, options);
   }
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "the points lie as N x 3 floats");
   const auto count = static_cast<py::ssize_t>(cloud.points.size());
-  std::vector<float> xyz(static_cast<std::size_t>(count) * 3);
-  for (py::ssize_t k = 0; k < count; ++k)
-    for (int a = 0; a < 3; ++a) xyz[static_cast<std::size_t>(3 * k + a)] = cloud.points[static_cast<std::size_t>(k)][a];
-  return arrayOwning(std::move(xyz), {count, 3});
+  return arrayOwning<float>(std::move(cloud.points), {count, 3});
 }
 
 py::object dhRows(const Robot& robot) {
@@ -112,7 +111,7 @@ std::string tableText(const Robot& robot) {
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& j = robot.joints()[i];
     const DhRow& row = robot.dh()->rows[static_cast<std::size_t>(i)];
-    out << "\n  " << j.name << std::string(std::max<std::size_t>(1, 15 - j.name.size()), ' ') << jointTypeName(j.type)
+    out << "\n  " << j.name << std::string(j.name.size() < 15 ? 15 - j.name.size() : 1, ' ') << jointTypeName(j.type)
         << std::string(j.isRevolute() ? 2 : 1, ' ') << fixed(row.a, 10, 4) << ' ' << fixed(row.alpha, 10, 4) << ' '
         << fixed(row.d, 10, 4) << ' ' << fixed(row.theta, 10, 4) << "   [" << fixed(j.lower, 0, 4) << ", "
         << fixed(j.upper, 0, 4) << "]";
@@ -131,9 +130,10 @@ void bindRobot(py::module_& module) {
            "Raises FileNotFoundError for a file that is not there, ValueError for one that is wrong (file:line: key: "
            "why).")
       .def_property_readonly("name", [](const PyRobot& r) { return r.robot->name(); })
-      .def_property_readonly("source", [](const PyRobot& r) { return r.robot->source(); },
-                             "Where the robot's numbers come from.")
-      .def_property_readonly("n", [](const PyRobot& r) { return r.robot->dof(); }, "The number of joints.")
+      .def_property_readonly(
+          "source", [](const PyRobot& r) { return r.robot->source(); }, "Where the robot's numbers come from.")
+      .def_property_readonly(
+          "n", [](const PyRobot& r) { return r.robot->dof(); }, "The number of joints.")
       .def_property_readonly("joint_names", [](const PyRobot& r) { return r.robot->jointNames(); })
       .def_property_readonly("joint_types",
                              [](const PyRobot& r) {
@@ -141,11 +141,13 @@ void bindRobot(py::module_& module) {
                                for (const Joint& j : r.robot->joints()) types.push_back(jointTypeName(j.type));
                                return types;
                              })
-      .def_property_readonly("limits", [](const PyRobot& r) { return limits(*r.robot); },
-                             "(n, 2) array of each joint's [lower, upper], rad or m.")
-      .def_property_readonly("dh", [](const PyRobot& r) { return dhRows(*r.robot); },
-                             "The D-H table, (n, 4): [a (m), alpha (rad), d (m), theta (rad)] per joint (the joint's\n"
-                             "variable adds to theta, or to d for a prismatic joint); None for a robot described otherwise.")
+      .def_property_readonly(
+          "limits", [](const PyRobot& r) { return limits(*r.robot); },
+          "(n, 2) array of each joint's [lower, upper], rad or m.")
+      .def_property_readonly(
+          "dh", [](const PyRobot& r) { return dhRows(*r.robot); },
+          "The D-H table, (n, 4): [a (m), alpha (rad), d (m), theta (rad)] per joint (the joint's\n"
+          "variable adds to theta, or to d for a prismatic joint); None for a robot described otherwise.")
       .def_property_readonly(
           "dh_convention",
           [](const PyRobot& r) -> py::object {
@@ -153,10 +155,12 @@ void bindRobot(py::module_& module) {
             return py::str(dhConventionName(r.robot->dh()->convention));
           },
           "'standard' or 'modified'; None without a D-H table.")
-      .def_property_readonly("base", [](const PyRobot& r) { return matrixArray(r.robot->base().matrix()); },
-                             "Frame 0 in the base frame, (4, 4).")
-      .def_property_readonly("tool", [](const PyRobot& r) { return matrixArray(r.robot->tool().matrix()); },
-                             "The tool frame in the flange's (the last link's) frame, (4, 4).")
+      .def_property_readonly(
+          "base", [](const PyRobot& r) { return matrixArray(r.robot->base().matrix()); },
+          "Frame 0 in the base frame, (4, 4).")
+      .def_property_readonly(
+          "tool", [](const PyRobot& r) { return matrixArray(r.robot->tool().matrix()); },
+          "The tool frame in the flange's (the last link's) frame, (4, 4).")
       .def(
           "fk",
           [](const PyRobot& r, const py::handle& q, unsigned threads) {
@@ -189,12 +193,13 @@ void bindRobot(py::module_& module) {
           },
           py::arg("n") = 100000, py::arg("seed") = 1, py::arg("threads") = 0,
           "Tool points of n seeded random configurations within the joint limits: an (n, 3) float32 array (m).")
-      .def_static("from_dh", &robotFromDh, py::arg("rows"), py::arg("convention") = "standard",
-                  py::arg("joint_types") = py::none(), py::arg("limits") = py::none(), py::arg("name") = "from_dh",
-                  "A robot from a D-H table: rows of shape (n, 4), [a (m), alpha (rad), d (m), theta (rad)] each\n"
-                  "(the joint's own variable adds to theta or d); convention 'standard' or 'modified'; joint_types\n"
-                  "'revolute' (default) or 'prismatic' per joint; limits (n, 2), default [-pi, pi] for revolute joints\n"
-                  "(prismatic joints need theirs).")
+      .def_static(
+          "from_dh", &robotFromDh, py::arg("rows"), py::arg("convention") = "standard",
+          py::arg("joint_types") = py::none(), py::arg("limits") = py::none(), py::arg("name") = "from_dh",
+          "A robot from a D-H table: rows of shape (n, 4), [a (m), alpha (rad), d (m), theta (rad)] each\n"
+          "(the joint's own variable adds to theta or d); convention 'standard' or 'modified'; joint_types\n"
+          "'revolute' (default) or 'prismatic' per joint; limits (n, 2), default [-pi, pi] for revolute joints\n"
+          "(prismatic joints need theirs).")
       .def("__repr__", [](const PyRobot& r) { return tableText(*r.robot); });
   module.def("presets", &presetNames, "The built-in robots' names.");
 }

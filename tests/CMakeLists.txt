@@ -41,12 +41,14 @@ endif()
 if(NOT EXISTS /usr/share/nodejs/katex/package.json)
   set(NODE "")
 endif()
-# The Python module's tests: pytest for the Python the module is built for.
+# The Python module's tests: pytest, and nbclient with its kernel and matplotlib for the notebooks,
+# for the Python the module is built for.
 set(PYTEST_PYTHON "")
 set(python_tools "")  # nothing to miss when the module is not built
 if(KINELAB_BUILD_PYTHON)
   set(python_tools PYTEST_PYTHON)
-  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy, nbclient, nbformat, ipykernel, matplotlib"
+                  RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
   if(NOT pytest_missing)
     set(PYTEST_PYTHON ${Python_EXECUTABLE})
   endif()
@@ -74,6 +76,7 @@ endfunction()
 
 add_executable(kinelab_tests
   test_atomic_file.cpp
+  test_batch_kinematics.cpp
   test_clik.cpp
   test_description_conversion.cpp
   test_descriptions.cpp
@@ -333,5 +336,5 @@ if(KINELAB_BUILD_PYTHON AND PYTEST_PYTHON)
   set_tests_properties(PythonModule PROPERTIES TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONNOUSERSITE=1;KINELAB_REFERENCE=$<TARGET_FILE:kinelab_python_reference>;KINELAB_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
 elseif(KINELAB_BUILD_PYTHON)
-  add_skipped_test(PythonModule "pytest or NumPy is missing for ${Python_EXECUTABLE} (./setup.sh test installs them)")
+  add_skipped_test(PythonModule "pytest, NumPy, nbclient, ipykernel or matplotlib is missing for ${Python_EXECUTABLE} (./setup.sh test installs them)")
 endif()

@@ -30,10 +30,15 @@ void inBlocks(std::size_t count, unsigned threads, const Work& work) {
   if (count <= 1 || threads == 1) return work(0, count);  // one call's worth: no thread, no core count
   // Counted once: glibc reads /sys for it, some microseconds, more than a configuration's FK.
   static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const auto blocks = static_cast<std::size_t>(
-      std::max<std::size_t>(1, std::min<std::size_t>(threads == 0 ? cores : threads, count)));
+  // More threads than cores would only wait on one another (and a huge count would fail to start).
+  const std::size_t blocks = std::min<std::size_t>(threads == 0 ? cores : std::min(threads, cores), count);
   std::vector<std::thread> pool;
-  for (std::size_t b = 1; b < blocks; ++b) pool.emplace_back(work, count * b / blocks, count * (b + 1) / blocks);
+  try {
+    for (std::size_t b = 1; b < blocks; ++b) pool.emplace_back(work, count * b / blocks, count * (b + 1) / blocks);
+  } catch (...) {  // a thread that could not start: those started finish before the error goes on
+    for (std::thread& t : pool) t.join();
+    throw;
+  }
   work(0, count / blocks);
   for (std::thread& t : pool) t.join();
 }
@@ -72,7 +77,7 @@ void geometricJacobianBatch(const Robot& robot, const double* q, std::size_t cou
     for (std::size_t k = first; k < last; ++k) {
       geometricJacobianKernel(chain, q + k * n, J, R, p);
       Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>>(jacobians + 6 * n * k, 6,
-                                                                           static_cast<Eigen::Index>(n)) = J;
+                                                                            static_cast<Eigen::Index>(n)) = J;
     }
   });
 }

@@ -106,7 +106,7 @@ def test_a_scara_has_two_elbows_and_cannot_tilt_its_tool():
     tilted[:3, :3] = T[:3, :3] @ np.array([[1, 0, 0], [0, math.cos(0.3), -math.sin(0.3)], [0, math.sin(0.3), math.cos(0.3)]])
     none = robot.ik(tilted)
     assert len(none) == 0 and not none
-    assert "rotation" in none.reason, none.reason
+    assert "tilts the tool" in none.reason, none.reason
 
 
 def test_an_arm_without_a_closed_form_gets_the_numerical_solution():

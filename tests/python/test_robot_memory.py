@@ -23,7 +23,7 @@ def test_arrays_and_results_outlive_their_robot():
     assert np.array_equal(poses, expected[0]) and np.array_equal(cloud, expected[1])
     assert all(np.array_equal(s.q, e) for s, e in zip(result, expected[2]))
     assert np.array_equal(limits, expected[3])
-    assert cloud.base is not None, "the cloud is the library's own vector, not a copy"
+    assert cloud.base is not None, "the cloud is the library's own vector, handed over"
 
 
 def test_a_batch_lets_another_thread_run():
