@@ -57,15 +57,10 @@ struct Subject {
   const Robot& robot() const { return scene ? scene->robot : *bare_robot; }
 };
 
-/// A file's name (a path, or a name ending .yaml, .yml or .urdf), not a built-in's.
-bool namesFile(const std::string& name) {
-  return name.find('/') != std::string::npos || name.ends_with(".yaml") || name.ends_with(".yml") || isUrdfPath(name);
-}
-
 /// A file named relative to the lesson's folder, taken from there (as the lesson's own path is
 /// written, so that messages name it as the user did); a built-in's name as it is.
 std::string resolved(const std::string& name, const std::string& lesson_file) {
-  if (!namesFile(name)) return name;
+  if (!namesFilePath(name)) return name;
   std::filesystem::path path(name);
   if (path.is_relative()) path = std::filesystem::path(lesson_file).parent_path() / path;
   return path.lexically_normal().string();
@@ -82,7 +77,7 @@ const Subject& readSubject(const Field& step, const std::string& file, std::map<
   const bool is_scene = step.has("scene");
   const Field field = step.child(is_scene ? "scene" : "robot");
   const std::string name = resolved(field.text(), file);
-  if (namesFile(name) && !std::filesystem::exists(name))
+  if (namesFilePath(name) && !std::filesystem::exists(name))
     field.fail("there is no file " + quote(field.text()) + " (a path is taken from the lesson file's folder)");
   const std::string key = (is_scene ? "scene " : "robot ") + name;
   if (const auto found = loaded.find(key); found != loaded.end()) return found->second;

@@ -41,6 +41,10 @@ std::string resolveAsset(const std::string& folder, const std::string& name_or_p
                               (list.empty() ? "none found in " + assetDirectory() + "/" + folder : list) + ")");
 }
 
+bool namesFilePath(const std::string& name) {
+  return name.find('/') != std::string::npos || name.ends_with(".yaml") || name.ends_with(".yml") || isUrdfPath(name);
+}
+
 bool namesAssetOfKind(const std::string& folder, const std::string& name_or_path, const char* key) {
   const std::vector<std::string> names = assetNames(folder);
   if (std::find(names.begin(), names.end(), name_or_path) != names.end()) return true;

@@ -21,6 +21,10 @@ std::vector<std::string> assetNames(const std::string& folder);
 std::string resolveAsset(const std::string& folder, const std::string& name_or_path, const std::string& what,
                          const std::string& list_name);
 
+/// True when `name` is a file's name (a path, or a name ending .yaml, .yml or .urdf), not a
+/// built-in's.
+bool namesFilePath(const std::string& name);
+
 /// True when `name_or_path` names a built-in of the asset folder `folder`, or a YAML file whose top
 /// level is a map with `key` (how scenes and lessons are told apart from robot files). Reads the
 /// file; false when it cannot.

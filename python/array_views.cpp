@@ -20,7 +20,8 @@ std::string shapeText(const py::array& a) {
   return out.str();
 }
 
-/// `value` as a C-contiguous float64 array (a copy only when it is not one already).
+}  // namespace
+
 py::array_t<double, py::array::c_style> numbers(const py::handle& value, const char* what) {
   if (value.is_none()) throw py::type_error(std::string(what) + " must be numbers (an array or a list), not None");
   auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
@@ -31,8 +32,6 @@ py::array_t<double, py::array::c_style> numbers(const py::handle& value, const c
   }
   return array;
 }
-
-}  // namespace
 
 Configurations configurations(const py::handle& q, int dof, const std::string& robot_name) {
   Configurations c;

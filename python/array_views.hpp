@@ -13,6 +13,10 @@
 
 namespace kinelab::python {
 
+/// `value` as a C-contiguous float64 array (a copy only when it is not one already). Throws
+/// TypeError naming `what` for None or what is not numbers.
+pybind11::array_t<double, pybind11::array::c_style> numbers(const pybind11::handle& value, const char* what);
+
 /// q as the library reads it: one configuration (shape (n,)) or a batch (shape (N, n)).
 struct Configurations {
   pybind11::array_t<double, pybind11::array::c_style> array;  ///< keeps `data` alive

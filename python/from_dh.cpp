@@ -5,6 +5,7 @@
 #include <memory>
 #include <numbers>
 
+#include "array_views.hpp"
 #include "py_robot.hpp"
 
 namespace py = pybind11;
@@ -16,11 +17,7 @@ namespace {
 /// An (n, columns) float64 array, named `what` in messages.
 py::array_t<double, py::array::c_style> table(const py::handle& value, py::ssize_t columns, py::ssize_t rows,
                                               const char* what) {
-  auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!array) {
-    PyErr_Clear();
-    throw py::type_error(std::string(what) + " must be numbers");
-  }
+  auto array = numbers(value, what);
   if (array.ndim() != 2 || array.shape(1) != columns || (rows >= 0 && array.shape(0) != rows))
     throw py::value_error(std::string(what) + " must have shape (" + (rows >= 0 ? std::to_string(rows) : "n") + ", " +
                           std::to_string(columns) + ")");

@@ -18,8 +18,8 @@ namespace {
 
 /// Whether the branch's tool pose is the target's, to 1 micrometre and 1 microradian.
 bool reaches(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target) {
-  const Eigen::Isometry3d at = forwardKinematics(robot, q);
-  return poseError(target, at).head<3>().norm() < 1e-6 && poseError(target, at).tail<3>().norm() < 1e-6;
+  const Eigen::Matrix<double, 6, 1> error = poseError(target, forwardKinematics(robot, q));
+  return error.head<3>().norm() < 1e-6 && error.tail<3>().norm() < 1e-6;
 }
 
 /// A SCARA's tool turns about the base z axis only: a target tilted from its reachable rotations

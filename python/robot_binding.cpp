@@ -23,13 +23,9 @@ namespace py = pybind11;
 namespace kinelab::python {
 namespace {
 
-bool namesFile(const std::string& name) {
-  return name.find('/') != std::string::npos || name.ends_with(".yaml") || name.ends_with(".yml") || isUrdfPath(name);
-}
-
 PyRobot load(const std::string& name_or_path, const std::optional<std::string>& tip) {
   std::error_code error;
-  if (namesFile(name_or_path) && !std::filesystem::exists(name_or_path, error))
+  if (namesFilePath(name_or_path) && !std::filesystem::exists(name_or_path, error))
     throw MissingFile("no robot file " + name_or_path);
   if (tip && !isUrdfPath(name_or_path))
     throw py::value_error("tip= picks a URDF's chain; " + name_or_path + " is not a URDF file");
