@@ -37,6 +37,12 @@ add_library(kinelab_app_request STATIC request/render_request.cpp request/usage_
 target_include_directories(kinelab_app_request PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/request)
 target_link_libraries(kinelab_app_request PUBLIC kinelab_app_core PRIVATE kinelab_warnings)
 
+# Stills without the app's panels, headless: a scene's frame through EGL, a plot as SVG (no ImGui,
+# so the Python module links it).
+add_library(kinelab_app_still STATIC still/plot_svg.cpp still/ui_font.cpp $<$<NOT:$<BOOL:${KINELAB_WEB}>>:still/scene_still.cpp>)
+target_include_directories(kinelab_app_still PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/still)
+target_link_libraries(kinelab_app_still PUBLIC kinelab_app_request kinelab_render PRIVATE kinelab_warnings)
+
 # The interactive app: panels, plots, the frame, the GLFW window and the headless stills and bench.
 # Debian's libimgui.a carries the GLFW and OpenGL3 backends; it needs stb, and its OpenGL3 loader
 # opens libGL.so.1 at run time.
@@ -79,7 +85,7 @@ add_library(kinelab_ui STATIC
 target_include_directories(kinelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 # ImGui is public: AppFrame holds the ImGui layer. The app's state (app_state.hpp) holds no ImGui
 # type, and the include-fence test checks that it compiles without ImGui's header.
-target_link_libraries(kinelab_ui PUBLIC kinelab_app_request kinelab_render PkgConfig::imgui
+target_link_libraries(kinelab_ui PUBLIC kinelab_app_still PkgConfig::imgui
                       PRIVATE PkgConfig::stb glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kinelab_warnings)
 
 # The command line's words, the options every command shares with the page's URL (the robot

@@ -50,6 +50,13 @@ DisplaySettings readDisplay(const Field& field, DisplaySettings display, const P
 /// the base does, else at the middle of the joint ranges. Throws FileError at the key at fault.
 SceneMotion readMotion(const Field& root, const Robot& robot, const SceneMotion* base, const Units& units);
 
+/// `base` (a scene's run; none for a bare robot, when `text` must give a path) changed by `text`,
+/// a YAML map of a scene file's `clik:`, `initial:`, `path:` and `obstacles:` keys in SI units
+/// (rad, m), read as a lesson step's are (readMotion); `source` names the text in messages.
+/// Throws FileError at the key at fault, or naming a key that is none of those.
+SceneMotion changedMotion(const std::string& text, const std::string& source, const Robot& robot,
+                          const SceneMotion* base);
+
 /// Reads a scene file. Throws FileError naming file, line and key for any problem (including a
 /// path that cannot be built, e.g. a zero-length segment, or a robot file error).
 AuthoredScene loadSceneFile(const std::string& path);

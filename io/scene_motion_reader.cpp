@@ -344,4 +344,11 @@ SceneMotion readMotion(const Field& root, const Robot& robot, const SceneMotion*
   return motion;
 }
 
+SceneMotion changedMotion(const std::string& text, const std::string& source, const Robot& robot,
+                          const SceneMotion* base) {
+  const Field root = parseYaml(text, source);
+  root.expectMap({"clik", "initial", "path", "obstacles"});
+  return readMotion(root, robot, base, Units{});
+}
+
 }  // namespace kinelab

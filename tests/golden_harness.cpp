@@ -11,6 +11,7 @@
 #include "command_line.hpp"
 #include "gui.hpp"
 #include "render_command.hpp"
+#include "scene_still.hpp"
 
 namespace kinelab::test {
 

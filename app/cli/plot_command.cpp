@@ -5,11 +5,11 @@
 #include <cstdio>
 
 #include "atomic_file.hpp"
-#include "clik_commands.hpp"
 #include "clik_figures.hpp"
 #include "elapsed.hpp"
 #include "number_range.hpp"
 #include "plot_still.hpp"
+#include "plot_svg.hpp"
 #include "render_options.hpp"
 #include "scene_document.hpp"
 #include "usage_error.hpp"
@@ -73,12 +73,10 @@ int runPlot(const CommandLine& line, std::ostream& out) {
   const ClikResult run = runClik(document.robot, motion.path, motion.initial_q, motion.clik);
   plot::Figure figure;
   try {
-    figure = clikFigure(run.log, document.robot, request.series, request.log);
+    figure = markedRunFigure(run, document.robot, motion.path, request.series, request.log);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--series: ") + e.what());
   }
-  const PathFeasibility feasibility = checkPathFeasibility(document.robot, motion.path, kCommandFeasibilityStep);
-  markRun(figure, run, &feasibility);
   const plot::View view = plot::fitView(figure, request.from);
   if (request.output.ends_with(".svg")) {
     const std::string svg = plotSvg(figure, view, request.still);

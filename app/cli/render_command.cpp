@@ -11,6 +11,7 @@
 #include "frame_scene.hpp"
 #include "gui.hpp"
 #include "quantile.hpp"
+#include "scene_still.hpp"
 #include "video_writer.hpp"
 
 namespace kinelab {
@@ -84,28 +85,6 @@ int writeVideo(const RenderRequest& request, int frames, const SceneResults& res
 }
 
 }  // namespace
-
-std::pair<std::shared_ptr<const SceneDocument>, ViewState> requestedScene(const RenderRequest& request) {
-  SceneDocument document = loadDocument(request.subject, request.urdf);
-  ViewState view = initialView(document);
-  applyRequest(request, document, view);
-  return {std::make_shared<const SceneDocument>(std::move(document)), view};
-}
-
-ViewState framedView(const SceneResults& results, ViewState view, int width, int height) {
-  if (!results.problems.empty())
-    throw std::runtime_error(results.problems.front());  // a picture without a part would mislead
-  view.camera = cameraFor(results, view, results.document->display.camera, static_cast<double>(width) / height, height);
-  return view;
-}
-
-Image drawFrame(const SceneResults& results, const ViewState& view, HeadlessPlatform& platform, Renderer& renderer) {
-  platform.beginFrame();
-  const FramebufferSize size = platform.framebufferSize();
-  renderer.draw(frameScene(results, view), size.width, size.height);
-  platform.endFrame();
-  return platform.capture();
-}
 
 int runRender(const CommandLine& line, std::ostream& out) {
   const Clock::time_point start = Clock::now();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "clik_figures.hpp"
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "elapsed.hpp"

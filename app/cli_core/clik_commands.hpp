@@ -9,9 +9,6 @@
 
 namespace kinelab {
 
-/// s: how finely the commands (clik, plot) sample a path to check that it is within reach.
-inline constexpr double kCommandFeasibilityStep = 0.1;
-
 /// `kinelab clik SCENE ...` read and checked (the scene loaded, the options applied), not yet run.
 struct ClikRequest {
   AuthoredScene scene;

@@ -58,12 +58,19 @@ std::vector<std::string> splitList(const std::string& text) {
 std::pair<int, int> imageSize(const std::string& size) {
   const auto x = size.find('x');
   if (x == std::string::npos) throw UsageError("--size: " + quote(size) + " is not WIDTHxHEIGHT, e.g. 1280x720");
-  const double width = checkedNumber(size.substr(0, x), "--size width", ranges::kImageSide);
-  const double height = checkedNumber(size.substr(x + 1), "--size height", ranges::kImageSide);
-  if (width * height > ranges::kImagePixels.highest)
-    throw UsageError("--size " + size + " is " + countText(width * height) + " pixels; at most " +
-                     countText(ranges::kImagePixels.highest) + " (3840x2160)");
+  const double width = finiteNumber(size.substr(0, x), "--size width");
+  const double height = finiteNumber(size.substr(x + 1), "--size height");
+  checkImageSize(width, height, "--size");
   return {static_cast<int>(width), static_cast<int>(height)};
+}
+
+void checkImageSize(double width, double height, const std::string& what) {
+  requireInRange(what + " width", ranges::kImageSide, width);
+  requireInRange(what + " height", ranges::kImageSide, height);
+  if (width * height > ranges::kImagePixels.highest)
+    throw UsageError(what + " " + std::to_string(static_cast<int>(width)) + "x" +
+                     std::to_string(static_cast<int>(height)) + " is " + countText(width * height) +
+                     " pixels; at most " + countText(ranges::kImagePixels.highest) + " (3840x2160)");
 }
 
 void checkWritableFolder(const std::string& output) {

@@ -15,6 +15,9 @@ std::vector<std::string> splitList(const std::string& text);
 /// --size's "WIDTHxHEIGHT", each side within ranges::kImageSide and at most 3840x2160 in all;
 /// throws UsageError naming the fault.
 std::pair<int, int> imageSize(const std::string& size);
+/// A UsageError unless each side lies in ranges::kImageSide and the pixels in kImagePixels;
+/// `what` names the size in the message ("--size": "--size width: ...", "--size 5000x4000 is ...").
+void checkImageSize(double width, double height, const std::string& what);
 
 /// Throws std::runtime_error when the folder `output` would go in does not exist (before any work).
 void checkWritableFolder(const std::string& output);

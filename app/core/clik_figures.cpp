@@ -151,6 +151,14 @@ void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility*
   }
 }
 
+plot::Figure markedRunFigure(const ClikResult& run, const Robot& robot, const Path& path,
+                             const std::vector<std::string>& columns, bool log_scale) {
+  plot::Figure figure = clikFigure(run.log, robot, columns, log_scale);
+  const PathFeasibility feasibility = checkPathFeasibility(robot, path, kCommandFeasibilityStep);
+  markRun(figure, run, &feasibility);
+  return figure;
+}
+
 std::vector<std::string> tabColumns(PlotTab tab, const ClikLog& log, const Robot& robot) {
   std::vector<std::string> columns;
   auto addIfLogged = [&](const std::string& name) {

@@ -16,6 +16,9 @@
 
 namespace kinelab {
 
+/// s: how finely the commands (clik, plot) and the Python module sample a path to check that it is within reach.
+inline constexpr double kCommandFeasibilityStep = 0.1;
+
 struct ColumnMeaning {
   std::string quantity;  ///< "joint position"
   std::string unit;      ///< "deg"
@@ -44,6 +47,12 @@ std::string runNote(const ClikResult& run);
 /// The figure's note (runNote) and its markers: where the path first leaves the reach (when
 /// `feasibility`, which may be null, says it does) and where the run ran away.
 void markRun(plot::Figure& figure, const ClikResult& run, const PathFeasibility* feasibility);
+
+/// The figure `kinelab plot` draws of a run of `robot` along `path`: clikFigure's, marked
+/// (markRun) with where the path, sampled each kCommandFeasibilityStep, first leaves the reach.
+/// Throws clikFigure's std::invalid_argument.
+plot::Figure markedRunFigure(const ClikResult& run, const Robot& robot, const Path& path,
+                             const std::vector<std::string>& columns, bool log_scale);
 
 /// The columns tab `tab` plots for this run (empty when the log has none, e.g. no clearance
 /// without obstacles).

@@ -19,8 +19,6 @@
 namespace kinelab {
 namespace {
 
-// The panels' glyph height at scale 1 (DejaVu Sans at 16 px reads like a 12 pt document font).
-constexpr float kUiFontPixels = 16.0f;
 /// ImGui's glyph ranges (first, last pairs, 0-terminated) for the code points the 3-D view's atlas
 /// holds: the panels and the view print the same characters.
 std::vector<ImWchar> glyphRanges() {
@@ -88,8 +86,6 @@ void trickleLeftButton(ImGuiIO& io) {
 }
 
 }  // namespace
-
-float uiFontPixels(float scale) { return std::round(kUiFontPixels * scale); }
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
     : window_(window),

@@ -8,12 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "ui_font.hpp"
+
 struct GLFWwindow;
 
 namespace kinelab {
-
-/// The panels' glyph height at this UI scale, px (16 px DejaVu Sans at scale 1, rounded to whole pixels).
-float uiFontPixels(float scale);
 
 /// The panels' font kPresentationTextScale times larger, rasterised at that size: the formulas'
 /// in presentation mode, where the back row needs sharp glyphs, not the panels' magnified (the

@@ -97,8 +97,6 @@ plot::TextMetrics imguiTextMetrics() {
   return {[](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; }, ImGui::GetTextLineHeight()};
 }
 
-plot::Theme plotTheme(bool light) { return light ? plot::Theme::light() : plot::Theme::dark(); }
-
 void paintPlot(ImDrawList& draw, const plot::Picture& p, ImVec2 origin) {
   auto at = [&](float x, float y) { return ImVec2(origin.x + x, origin.y + y); };
   for (const plot::FilledBox& b : p.boxes)

@@ -10,12 +10,12 @@
 
 #include "plot_interaction.hpp"
 #include "plot_layout.hpp"
+#include "plot_svg.hpp"  // plotTheme
 
 namespace kinelab {
 
 /// The panels' font as plot text metrics.
 plot::TextMetrics imguiTextMetrics();
-plot::Theme plotTheme(bool light);
 
 /// Paints `picture` with its top-left corner at `origin`.
 void paintPlot(ImDrawList& draw, const plot::Picture& picture, ImVec2 origin);

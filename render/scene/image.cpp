@@ -1,4 +1,4 @@
-// RGBA images: cropping, and PNG writing (all or nothing).
+// RGBA images: cropping, PNG encoding, and PNG writing (all or nothing).
 #include "image.hpp"
 
 #include <algorithm>
@@ -22,10 +22,10 @@ Image cropped(const Image& image, int x, int y, int width, int height) {
   return part;
 }
 
-void writePng(const Image& image, const std::string& path) {
+std::string encodePng(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
-    throw std::runtime_error("cannot write " + path + ": the image is empty or inconsistent");
+    throw std::runtime_error("the image is empty or inconsistent");
   // Our pictures are opaque: RGB files, a quarter smaller. libpng's fast mode takes ~15 ms for
   // 1280 x 720 where its default takes ~45 ms, for files 1 % larger.
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
@@ -37,14 +37,23 @@ void writePng(const Image& image, const std::string& path) {
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
   png.flags = PNG_IMAGE_FLAG_FAST;
-  // Encoded in memory first (size asked, then written), so that the file is written all or nothing.
-  png_alloc_size_t size = 0;
+  png_alloc_size_t size = 0;  // asked first, then written
   if (!png_image_write_to_memory(&png, nullptr, &size, 0, rgb.data(), 0, nullptr))
-    throw std::runtime_error("cannot write " + path + ": " + png.message);
+    throw std::runtime_error(png.message);
   std::string bytes(size, '\0');
   if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, rgb.data(), 0, nullptr))
-    throw std::runtime_error("cannot write " + path + ": " + png.message);
+    throw std::runtime_error(png.message);
   bytes.resize(size);
+  return bytes;
+}
+
+void writePng(const Image& image, const std::string& path) {
+  std::string bytes;
+  try {
+    bytes = encodePng(image);  // in memory first, so that the file is written all or nothing
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
   writeFileAtomically(path, bytes);
 }
 

@@ -18,6 +18,10 @@ struct Image {
 /// The part of `image` at (x, y) (top-left, px) of width x height, clipped to the image.
 Image cropped(const Image& image, int x, int y, int width, int height);
 
+/// The image as a PNG file's bytes (RGB: our pictures are opaque). Throws std::runtime_error for
+/// an empty or inconsistent image, or when libpng refuses it.
+std::string encodePng(const Image& image);
+
 /// Written all or nothing (a failed write leaves the file that was there). Throws
 /// std::runtime_error naming the file and the reason when it cannot be written (missing folder,
 /// no rights, a full disk).
