@@ -42,8 +42,13 @@ if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev 
 # `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py); ImageMagick compares
 # the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh); pytest,
 # nbclient with its kernel, and matplotlib run the Python module's tests and notebooks.
-if [ "$mode" = test ]; then packages+=(clang-format python3-sympy python3-yaml nodejs katex imagemagick python3-pytest
-  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib); fi
+if [ "$mode" = test ]; then packages+=(clang-format python3-yaml nodejs katex imagemagick python3-pytest); fi
+# What the notebooks in examples/ use beside the module (SymPy, matplotlib) and what runs them
+# (nbclient's jupyter-execute with Debian's kernel; `python` adds the notebook server for the user).
+if [ "$mode" = run ] || [ "$mode" = test ] || [ "$mode" = python ]; then
+  packages+=(python3-sympy python3-matplotlib python3-nbclient python3-nbformat python3-ipykernel)
+fi
+if [ "$mode" = python ]; then packages+=(jupyter-notebook); fi
 
 # `apt-get source` needs a deb-src entry; Debian's images ship none. The main archive's (the
 # security archive's sources are not always mirrored where its packages are).

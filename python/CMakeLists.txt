@@ -11,13 +11,17 @@ pybind11_add_module(kinelab_python MODULE NO_EXTRAS  # no LTO: the libraries it 
   from_dh.cpp
   ik_binding.cpp
   robot_binding.cpp
+  clik_run_binding.cpp
+  derive_binding.cpp
+  scene_binding.cpp
+  still_binding.cpp
 )
-target_link_libraries(kinelab_python PRIVATE kinelab_cli_core kinelab_warnings)  # cli_core: its text reports (repr)
+target_link_libraries(kinelab_python PRIVATE kinelab_cli_core kinelab_app_still kinelab_warnings)  # cli_core: its text reports (repr), the derivation's writers; still: frames and plots
 set(KINELAB_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/kinelab)
 set_target_properties(kinelab_python PROPERTIES OUTPUT_NAME _kinelab LIBRARY_OUTPUT_DIRECTORY ${KINELAB_PYTHON_PACKAGE})
 # The package's Python files and type stubs beside the compiled part, copied when they change.
 set(copied "")
-foreach(file __init__.py __init__.pyi py.typed)
+foreach(file __init__.py __init__.pyi derivation.py py.typed)
   add_custom_command(OUTPUT ${KINELAB_PYTHON_PACKAGE}/${file} DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinelab/${file}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/kinelab/${file} ${KINELAB_PYTHON_PACKAGE}/${file})
   list(APPEND copied ${KINELAB_PYTHON_PACKAGE}/${file})

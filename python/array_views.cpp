@@ -35,7 +35,10 @@ py::array_t<double, py::array::c_style> numbers(const py::handle& value, const c
 
 Configurations configurations(const py::handle& q, int dof, const std::string& robot_name) {
   Configurations c;
-  c.array = numbers(q, "q");
+  // An array that already is row-major float64 is taken as it is: this check costs a tenth of
+  // what converting through numbers() does, and a single fk(q) is mostly such costs.
+  using Exact = py::array_t<double, py::array::c_style>;
+  c.array = py::isinstance<Exact>(q) ? py::reinterpret_borrow<Exact>(q) : numbers(q, "q");
   const py::array& a = c.array;
   const auto n = static_cast<py::ssize_t>(dof);
   const bool single = a.ndim() == 1 && a.shape(0) == n;

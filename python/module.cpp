@@ -4,8 +4,14 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_kinelab, module) {
-  module.doc() = "Kinelab's kinematics library: robots, FK, Jacobians, IK and workspaces (SI units: m, rad).";
+  module.doc() =
+      "Kinelab's kinematics library: robots, FK, Jacobians, IK and workspaces; scenes run, rendered and plotted (SI "
+      "units: m, rad).";
   kinelab::python::bindErrors(module);
   kinelab::python::bindIk(module);
   kinelab::python::bindRobot(module);
+  kinelab::python::bindDerive(module);
+  kinelab::python::bindStills(module);
+  kinelab::python::bindClikRun(module);
+  kinelab::python::bindScene(module);
 }

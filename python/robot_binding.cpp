@@ -3,7 +3,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -21,15 +20,18 @@
 namespace py = pybind11;
 
 namespace kinelab::python {
+
+UrdfOptions urdfOptionsFor(const std::string& name_or_path, const std::optional<std::string>& tip) {
+  if (tip && !isUrdfPath(name_or_path))
+    throw py::value_error("tip= picks a URDF's chain; " + name_or_path + " is not a URDF file");
+  return UrdfOptions{tip.value_or(""), {}};
+}
+
 namespace {
 
 PyRobot load(const std::string& name_or_path, const std::optional<std::string>& tip) {
-  std::error_code error;
-  if (namesFilePath(name_or_path) && !std::filesystem::exists(name_or_path, error))
-    throw MissingFile("no robot file " + name_or_path);
-  if (tip && !isUrdfPath(name_or_path))
-    throw py::value_error("tip= picks a URDF's chain; " + name_or_path + " is not a URDF file");
-  return {std::make_shared<const Robot>(loadRobot(name_or_path, UrdfOptions{tip.value_or(""), {}}))};
+  requireFileIfPath(name_or_path, "robot");
+  return {std::make_shared<const Robot>(loadRobot(name_or_path, urdfOptionsFor(name_or_path, tip)))};
 }
 
 /// fk or jacobian of one configuration or a batch: `rows` x `columns` per configuration.

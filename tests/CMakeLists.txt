@@ -41,13 +41,13 @@ endif()
 if(NOT EXISTS /usr/share/nodejs/katex/package.json)
   set(NODE "")
 endif()
-# The Python module's tests: pytest, and nbclient with its kernel and matplotlib for the notebooks,
-# for the Python the module is built for.
+# The Python module's tests: pytest and SymPy, and nbclient with its kernel and matplotlib for the
+# notebooks, for the Python the module is built for.
 set(PYTEST_PYTHON "")
 set(python_tools "")  # nothing to miss when the module is not built
 if(KINELAB_BUILD_PYTHON)
   set(python_tools PYTEST_PYTHON)
-  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy, nbclient, nbformat, ipykernel, matplotlib"
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy, sympy, nbclient, nbformat, ipykernel, matplotlib"
                   RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
   if(NOT pytest_missing)
     set(PYTEST_PYTHON ${Python_EXECUTABLE})
@@ -238,6 +238,8 @@ set(fence_cases
   "kinelab_cli_core|commands.hpp|forbidden"          # the commands without GL, apart from the rest
   "kinelab_cli_core|app_frame.hpp|forbidden"
   "kinelab_cli_core|render_request.hpp|allowed"
+  "kinelab_app_still|imgui.h|forbidden"              # stills without the panels (the Python module's)
+  "kinelab_app_still|renderer.hpp|allowed"
   "kinelab_ui|app_state.hpp|without-imgui"           # the app's state holds no ImGui type
 )
 set(fence_list "")
@@ -328,13 +330,13 @@ else()
 endif()
 
 # The Python module (python/): pytest against the C++ library's own numbers, printed exactly by
-# kinelab_python_reference.
+# kinelab_python_reference, and against what the kinelab command writes on the same code path.
 if(KINELAB_BUILD_PYTHON AND PYTEST_PYTHON)
   add_executable(kinelab_python_reference python/reference_numbers.cpp)
   target_link_libraries(kinelab_python_reference PRIVATE kinelab_io kinelab_warnings)
   add_test(NAME PythonModule COMMAND ${PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(PythonModule PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONNOUSERSITE=1;KINELAB_REFERENCE=$<TARGET_FILE:kinelab_python_reference>;KINELAB_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONNOUSERSITE=1;KINELAB_REFERENCE=$<TARGET_FILE:kinelab_python_reference>;KINELAB_EXE=$<TARGET_FILE:kinelab>;KINELAB_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
 elseif(KINELAB_BUILD_PYTHON)
-  add_skipped_test(PythonModule "pytest, NumPy, nbclient, ipykernel or matplotlib is missing for ${Python_EXECUTABLE} (./setup.sh test installs them)")
+  add_skipped_test(PythonModule "pytest, NumPy, SymPy, nbclient, ipykernel or matplotlib is missing for ${Python_EXECUTABLE} (./setup.sh test installs them)")
 endif()
