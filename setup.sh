@@ -9,7 +9,8 @@
 # the browser, with emscripten) as a static site in build-web/site; `./setup.sh web serve` also
 # serves it on http://127.0.0.1:8000/. `test` builds the page too, for its browser tests.
 # `./setup.sh python` builds the Python module and puts it on /usr/bin/python3's path for the user
-# (a .pth file in the user's site-packages): `python3 -c "import kinelab"` then works.
+# (a .pth file in the user's site-packages): `python3 -c "import kinelab"` then works; as root it
+# also installs what the notebooks in examples/ use, with Jupyter.
 set -euo pipefail
 cd "$(dirname "$0")"
 mode=${1:-run}
@@ -39,9 +40,9 @@ if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 # the libraries built for it (web/build_deps.sh), and Chromium for its browser tests.
 if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium); fi
 # The tests check the house format with Debian's clang-format 14 (tests/check_format.sh), and
-# `kinelab derive` against SymPy and KaTeX (tests/symbolic/check_derive.py); ImageMagick compares
-# the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh); pytest,
-# nbclient with its kernel, and matplotlib run the Python module's tests and notebooks.
+# `kinelab derive` against SymPy (below) and KaTeX (tests/symbolic/check_derive.py); ImageMagick
+# compares the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh);
+# pytest runs the Python module's tests, and with the packages below its notebooks.
 if [ "$mode" = test ]; then packages+=(clang-format python3-yaml nodejs katex imagemagick python3-pytest); fi
 # What the notebooks in examples/ use beside the module (SymPy, matplotlib) and what runs them
 # (nbclient's jupyter-execute with Debian's kernel; `python` adds the notebook server for the user).

@@ -3,7 +3,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cctype>
 #include <sstream>
+#include <tuple>
 
 #include "array_views.hpp"
 #include "bindings.hpp"
@@ -146,6 +148,7 @@ PySvg plotRun(const PyScene& self, const PlotArguments& a) {
   requireInRange("ui_scale", ranges::kUiScale, a.ui_scale);
   still.ui_scale = a.ui_scale;
   still.light = !a.dark;
+  if (a.fit_from) requireInRange("fit_from", ranges::kTime, *a.fit_from);  // before the run's work
   const PyClikRun run = runClikOf(self.document);
   plot::Figure figure;
   try {
@@ -153,7 +156,6 @@ PySvg plotRun(const PyScene& self, const PlotArguments& a) {
   } catch (const std::invalid_argument& e) {
     throw py::value_error(std::string("series: ") + e.what());
   }
-  if (a.fit_from) requireInRange("fit_from", ranges::kTime, *a.fit_from);
   return {plotSvg(figure, a.fit_from ? plot::fitView(figure, *a.fit_from) : plot::fitView(figure), still)};
 }
 

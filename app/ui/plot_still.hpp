@@ -2,8 +2,6 @@
 // the same layout is plot_svg.hpp's). `kinelab plot` writes either.
 #pragma once
 
-#include <string>
-
 #include "image.hpp"
 #include "plot_figure.hpp"
 #include "plot_svg.hpp"

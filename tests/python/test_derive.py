@@ -84,7 +84,9 @@ def test_without_sympy_the_parts_are_the_strings():
     assert "cos(q1)" in out.stdout
 
 
-def test_keep_takes_one_name_or_names():
+def test_keep_takes_one_name_or_names_or_all():
     assert kinelab.Robot("seed-scara").derive(keep="a1").parameters == {"a1": 0.5}
+    every = kinelab.Robot("seed-scara").derive(keep="all").parameters
+    assert {"a1", "a2"} <= set(every) and every["a1"] == 0.5 and all(name not in every for name in ("q1", "d3"))
     with pytest.raises(TypeError, match=r"keep: parameter names \(\['a1', 'alpha2'\]\) or 'all'"):
         kinelab.Robot("seed-scara").derive(keep=["a1", 2])

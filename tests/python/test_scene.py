@@ -90,7 +90,7 @@ def test_the_inverse_tracks_closer_than_the_transpose(transpose):
         ({"gain": -5}, r"clik\.gain"),
         ({"dt": 0.01, "gain": 500}, "K dt"),
         ({"speed": 2}, r"clik\.speed: unknown key \(allowed here: method, dt, gain"),
-        ({"relax": ["rz"]}, "relax"),
+        ({"relax": ["rz"]}, r"clik\.relax\[0\]: 'rz' is not in the task, so it cannot be relaxed"),
     ],
 )
 def test_a_bad_override_is_named_as_a_scene_files_key(overrides, message):
@@ -138,7 +138,7 @@ def test_the_plot_is_the_commands_svg(command, tmp_path):
     command("plot", SCENE, "--series", "err_norm,q1", "--size", "900x300", "-o", str(svg))
     plot = kinelab.Scene(SCENE).plot(series=["err_norm", "q1"], size=(900, 300))
     assert plot.text == svg.read_text() and plot._repr_svg_() == plot.text
-    assert plot.text.startswith("<svg") or plot.text.startswith("<?xml")
+    assert "err_norm" in plot.text and "</svg>" in plot.text
     with pytest.raises(ValueError, match="series: .*nothing"):
         kinelab.Scene(SCENE).plot(series=["nothing"])
     with pytest.raises(ValueError, match="size width: must be from 16"):
