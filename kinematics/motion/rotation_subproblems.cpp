@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fast_trig.hpp"
+
 namespace kinelab {
 namespace {
 
@@ -25,7 +27,7 @@ double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen
   const Eigen::Vector3d& w = axis.direction;
   const Eigen::Vector3d u = acrossAxis(w, p - axis.point), v = acrossAxis(w, q - axis.point);
   if (u.squaredNorm() < kTiny * kTiny || v.squaredNorm() < kTiny * kTiny) return 0.0;
-  return std::atan2(w.dot(u.cross(v)), u.dot(v));
+  return atan2Fast(w.dot(u.cross(v)), u.dot(v));  // a few ulp, at half libm's cost: IK calls it dozens of times
 }
 
 AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p,
@@ -64,7 +66,7 @@ AngleSet anglesToDistance(const RotationAxis& axis, const Eigen::Vector3d& p, co
   AngleSet out;
   const double ru = u_across.norm(), rv = v_across.norm();
   if (ru < kTiny || planar_squared < -kTiny) return out;  // p on the axis: its distance to q never changes
-  const double theta0 = std::atan2(w.dot(u_across.cross(v_across)), u_across.dot(v_across));
+  const double theta0 = atan2Fast(w.dot(u_across.cross(v_across)), u_across.dot(v_across));
   if (rv < kTiny) {  // q on the axis: every angle or none
     if (std::abs(ru * ru - std::max(planar_squared, 0.0)) > 1e-9) return out;
     out.angles[out.count++] = 0.0;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "angles.hpp"
+#include "fast_trig.hpp"
 #include "forward_kinematics.hpp"
 
 namespace kinelab {
@@ -37,20 +38,16 @@ bool onAxis(const RotationAxis& axis, const Eigen::Vector3d& p) {
   return (d - axis.direction * axis.direction.dot(d)).norm() < kGeometryTolerance;
 }
 
-/// The joint value moved by whole turns into the limits (nearest the range's middle), else wrapped.
+/// The joint value moved by whole turns (at most two) into the limits, nearest the range's middle,
+/// else wrapped. The turn nearest the middle is the only one to try: the others lie further from
+/// it, so when it is outside the range they are too.
 double intoLimits(const Joint& joint, double value) {
   if (!joint.isRevolute()) return value;
   const double wrapped = wrapToPi(value), middle = 0.5 * (joint.lower + joint.upper);
-  double best = wrapped;
-  bool found = false;
-  for (int k = -2; k <= 2; ++k) {
-    const double candidate = wrapped + 2.0 * kPi * k;
-    if (joint.withinLimits(candidate) && (!found || std::abs(candidate - middle) < std::abs(best - middle))) {
-      best = candidate;
-      found = true;
-    }
-  }
-  return best;
+  const double apart = std::clamp((middle - wrapped) / (2.0 * kPi), -2.0, 2.0);  // in turns
+  const int turns = static_cast<int>(apart + (apart >= 0.0 ? 0.5 : -0.5));       // rounded, without libm's call
+  const double candidate = wrapped + 2.0 * kPi * turns;
+  return joint.withinLimits(candidate) ? candidate : wrapped;
 }
 
 /// Joint 3's values that put the wrist centre at `distance` from the shoulder, and the branch of each.
@@ -58,11 +55,15 @@ struct ElbowChoice {
   double q3;
   ElbowBranch branch;  ///< Extended / Reversed for a sliding joint; Up / Down decided later
 };
-std::vector<ElbowChoice> elbowChoices(const SphericalWristGeometry& g, double distance) {
-  std::vector<ElbowChoice> out;
+struct ElbowChoices {
+  std::array<ElbowChoice, 2> choices;
+  int count = 0;
+};
+ElbowChoices elbowChoices(const SphericalWristGeometry& g, double distance) {
+  ElbowChoices out;
   if (!g.prismatic_elbow) {
     const AngleSet angles = anglesToDistance(g.axes[2], g.wrist_home, g.shoulder, distance);
-    for (int i = 0; i < angles.count; ++i) out.push_back({angles.angles[i], ElbowBranch::Up});
+    for (int i = 0; i < angles.count; ++i) out.choices[out.count++] = {angles.angles[i], ElbowBranch::Up};
     return out;
   }
   // |wrist_home + d v - shoulder| = distance: d^2 + 2 b d + c = 0.
@@ -71,8 +72,8 @@ std::vector<ElbowChoice> elbowChoices(const SphericalWristGeometry& g, double di
   const double discriminant = b * b - c;
   if (discriminant < -1e-12) return out;
   const double root = std::sqrt(std::max(discriminant, 0.0));
-  out.push_back({-b + root, ElbowBranch::Extended});
-  if (root > 0.0) out.push_back({-b - root, ElbowBranch::Reversed});
+  out.choices[out.count++] = {-b + root, ElbowBranch::Extended};
+  if (root > 0.0) out.choices[out.count++] = {-b - root, ElbowBranch::Reversed};
   return out;
 }
 
@@ -94,25 +95,67 @@ std::string reachText(const SphericalWristGeometry& g, double distance) {
   return out.str();
 }
 
-Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) {
-  return Eigen::AngleAxisd(angle, axis.direction).toRotationMatrix();
+/// Rot(axis, angle) by Rodrigues' formula, R = c I + s [w]x + (1 - c) w w^T, from the inline sinCos.
+inline Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) {
+  double s, c;
+  sinCos(angle, s, c);
+  const Eigen::Vector3d& w = axis.direction;
+  Eigen::Matrix3d R = (1.0 - c) * w * w.transpose();
+  R.diagonal().array() += c;
+  const Eigen::Vector3d sw = s * w;
+  R(0, 1) -= sw.z();
+  R(1, 0) += sw.z();
+  R(0, 2) += sw.y();
+  R(2, 0) -= sw.y();
+  R(1, 2) -= sw.x();
+  R(2, 1) += sw.x();
+  return R;
 }
 
-/// Which side the shoulder and the elbow are on, seen as the branch names say.
-void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, double q1, double q2, WristIkSolution& s) {
+/// p turned about `axis` by R, the rotation about it (the same as rotatedAbout, its sines reused).
+Eigen::Vector3d turned(const RotationAxis& axis, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  return axis.point + R * (p - axis.point);
+}
+
+/// Which side the shoulder and the elbow are on, seen as the branch names say, for the arm turned
+/// by R1 and R2 about joints 1 and 2 (elbow: an Up or Down for a revolute joint 3, else `elbow`).
+void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, const Eigen::Matrix3d& R1,
+             const Eigen::Matrix3d& R2, ElbowBranch elbow_branch, WristIkSolution& s) {
   const Eigen::Vector3d reach = wrist - g.shoulder;
   const Eigen::Vector3d left = g.axes[0].direction.cross(reach);  // looking down joint 1's axis
-  const Eigen::Vector3d joint2 = rotation(g.axes[0], q1) * g.axes[1].direction;
+  const Eigen::Vector3d joint2 = R1 * g.axes[1].direction;
   const double offset = reach.dot(joint2);  // the arm's plane lies at offset * joint2 from the shoulder
   const double side = (std::abs(offset) > kGeometryTolerance ? offset : 1.0) * joint2.dot(left);
   s.shoulder = side > 0.0 ? ShoulderBranch::Left : ShoulderBranch::Right;
+  s.elbow = elbow_branch;
   if (g.prismatic_elbow) return;
   // The two elbows mirror each other across the line from the shoulder to the wrist centre, in
   // the arm's plane. Seen with that plane's normal pointing left, "up" turns from the elbow to the
   // wrist clockwise: for a reach along +x with joint 1 along +z, the elbow above the line.
   const Eigen::Vector3d normal = joint2.dot(left) >= 0.0 ? joint2 : Eigen::Vector3d(-joint2);
-  const Eigen::Vector3d elbow = rotatedAbout(g.axes[0], q1, rotatedAbout(g.axes[1], q2, g.axes[2].point)) - g.shoulder;
+  const Eigen::Vector3d elbow = turned(g.axes[0], R1, turned(g.axes[1], R2, g.axes[2].point)) - g.shoulder;
   s.elbow = elbow.cross(reach).dot(normal) >= 0.0 ? ElbowBranch::Up : ElbowBranch::Down;
+}
+
+/// Each joint value moved into its limits where a whole turn does it, and the joints still outside marked.
+void placeInLimits(const Robot& robot, WristIkSolution& s) {
+  s.violated_joints = 0;
+  for (int j = 0; j < 6; ++j) {
+    s.q[j] = intoLimits(robot.joints()[j], s.q[j]);
+    if (!robot.joints()[j].withinLimits(s.q[j])) s.violated_joints |= 1u << j;
+  }
+  s.within_limits = s.violated_joints == 0;
+}
+
+/// The solutions within the limits first, each group in the order found (a stable partition
+/// without std::stable_partition's heap buffer).
+void withinLimitsFirst(WristIkResult& result) {
+  std::array<WristIkSolution, WristIkResult::kCapacity> ordered;
+  int n = 0;
+  for (const bool within : {true, false})
+    for (int k = 0; k < result.count; ++k)
+      if (result.solutions[k].within_limits == within) ordered[n++] = result.solutions[k];
+  std::copy(ordered.begin(), ordered.begin() + n, result.solutions.begin());
 }
 
 }  // namespace
@@ -157,37 +200,41 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
   const RotationAxis shoulder1{g.axes[0].direction, g.shoulder}, shoulder2{g.axes[1].direction, g.shoulder};
   const Eigen::Vector3d& w6 = g.axes[5].direction;
   const Eigen::Vector3d across6 = w6.unitOrthogonal();
-  for (const ElbowChoice& elbow : elbowChoices(g, distance)) {
+  const Eigen::Matrix3d target_from_home = target.linear() * g.home.linear().transpose();
+  // Each rotation is built once where its angle is found and reused below it: sines and cosines are
+  // most of the solver's time.
+  const ElbowChoices elbows = elbowChoices(g, distance);
+  for (int e = 0; e < elbows.count; ++e) {
+    const ElbowChoice& elbow = elbows.choices[e];
+    const Eigen::Matrix3d R3 = g.prismatic_elbow ? Eigen::Matrix3d::Identity() : rotation(g.axes[2], elbow.q3);
     const Eigen::Vector3d moved = g.prismatic_elbow ? Eigen::Vector3d(g.wrist_home + elbow.q3 * g.axes[2].direction)
-                                                    : rotatedAbout(g.axes[2], elbow.q3, g.wrist_home);
+                                                    : turned(g.axes[2], R3, g.wrist_home);
     const AnglePairs arm = anglesOnto(shoulder1, shoulder2, moved, wrist);
     for (int a = 0; a < arm.count; ++a) {
       const auto [q1, q2] = arm.angles[a];
-      const Eigen::Matrix3d R3 = g.prismatic_elbow ? Eigen::Matrix3d::Identity() : rotation(g.axes[2], elbow.q3);
-      const Eigen::Matrix3d R123 = rotation(g.axes[0], q1) * rotation(g.axes[1], q2) * R3;
-      const Eigen::Matrix3d R_wrist = R123.transpose() * target.linear() * g.home.linear().transpose();
+      const Eigen::Matrix3d R1 = rotation(g.axes[0], q1), R2 = rotation(g.axes[1], q2);
+      const Eigen::Matrix3d R_wrist = (R1 * R2 * R3).transpose() * target_from_home;
+      const Eigen::Vector3d across6_target = R_wrist * across6;  // where joint 6 must turn across6
+      WristIkSolution arm_sides;
+      nameArm(g, wrist, R1, R2, elbow.branch, arm_sides);
       const AnglePairs turns = anglesOnto({g.axes[3].direction, Eigen::Vector3d::Zero()},
                                           {g.axes[4].direction, Eigen::Vector3d::Zero()}, w6, R_wrist * w6);
       for (int t = 0; t < turns.count && result.count < WristIkResult::kCapacity; ++t) {
         const auto [q4, q5] = turns.angles[t];
-        const Eigen::Matrix3d R45 = rotation(g.axes[3], q4) * rotation(g.axes[4], q5);
-        const double q6 = angleOnto({w6, Eigen::Vector3d::Zero()}, across6, R45.transpose() * R_wrist * across6);
+        // (R4 R5)^T applied to a vector, one rotation at a time: no matrix product.
+        const Eigen::Vector3d unturned =
+            rotation(g.axes[4], q5).transpose() * (rotation(g.axes[3], q4).transpose() * across6_target);
+        const double q6 = angleOnto({w6, Eigen::Vector3d::Zero()}, across6, unturned);
         WristIkSolution& s = result.solutions[result.count++];
         s.q << q1, q2, elbow.q3, q4, q5, q6;
-        s.elbow = elbow.branch;
+        s.shoulder = arm_sides.shoulder;
+        s.elbow = arm_sides.elbow;
         s.wrist = wrapToPi(q5) >= 0.0 ? WristBranch::NoFlip : WristBranch::Flip;
-        nameArm(g, wrist, q1, q2, s);
-        s.violated_joints = 0;
-        for (int j = 0; j < 6; ++j) {
-          s.q[j] = intoLimits(robot.joints()[j], s.q[j]);
-          if (!robot.joints()[j].withinLimits(s.q[j])) s.violated_joints |= 1u << j;
-        }
-        s.within_limits = s.violated_joints == 0;
+        placeInLimits(robot, s);
       }
     }
   }
-  std::stable_partition(result.solutions.begin(), result.solutions.begin() + result.count,
-                        [](const WristIkSolution& s) { return s.within_limits; });
+  withinLimitsFirst(result);
   if (result.count == 0) {
     result.reason = "out of reach: " + reachText(g, distance);
   } else if (result.solutions[0].within_limits) {

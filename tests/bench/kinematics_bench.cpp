@@ -1,5 +1,6 @@
 // Kinematics benchmarks, each against a peer in the same run: Kinelab vs Orocos KDL for forward
-// kinematics and Jacobians; closed-form SCARA IK; numerical IK success rate and median solve time.
+// kinematics and Jacobians (FK also against its floor, a sinCos per joint); closed-form SCARA and
+// Puma IK; CLIK runs; batch FK and the workspace; numerical IK success rate and median solve time.
 // Run on a Release build: build/kinelab-bench [--benchmark_repetitions=5 ...]. At the end it prints
 // the KDL/Kinelab time ratios from this run's medians (or means without repetitions).
 #include <benchmark/benchmark.h>
@@ -8,6 +9,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "batch_kinematics.hpp"
+#include "fast_trig.hpp"
 #include "forward_kinematics.hpp"
 #include "jacobian.hpp"
 #include "kdl_reference.hpp"
@@ -50,6 +53,21 @@ void fkKinelab(benchmark::State& state, const char* name) {
   for (auto _ : state) {
     Eigen::Isometry3d T = forwardKinematics(robot, qs[k++ & (kConfigurations - 1)]);
     benchmark::DoNotOptimize(T);
+  }
+}
+
+/// FK's floor: the sines and cosines of the same random configurations, computed as the chain walk
+/// computes them (sinCosArray, one per joint), and nothing else.
+void sinCosFloor(benchmark::State& state, const char* name) {
+  const Robot robot = loadRobot(name);
+  const auto qs = randomConfigurations(robot, kConfigurations, 1);
+  std::array<double, kMaxJoints> sines, cosines;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd& q = qs[k++ & (kConfigurations - 1)];
+    sinCosArray(q.data(), sines.data(), cosines.data(), static_cast<int>(q.size()));
+    benchmark::DoNotOptimize(sines.data());
+    benchmark::DoNotOptimize(cosines.data());
   }
 }
 
@@ -337,6 +355,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
         std::printf("  %-40s %6.2f x  (%.3g %s vs %.3g %s)\n", name.c_str(), it->second / kinelab_time, kinelab_time,
                     units_[name].c_str(), it->second, units_[name].c_str());
     }
+    std::printf("\nFK time / its floor (one sinCos per joint, same run):\n");
+    for (const auto& [name, floor_time] : times_) {
+      if (!name.starts_with("SinCosFloor/")) continue;
+      const std::string fk = "Fk_Kinelab/" + name.substr(name.find('/') + 1);
+      if (const auto it = times_.find(fk); it != times_.end())
+        std::printf("  %-40s %6.2f x  (%.3g %s vs %.3g %s)\n", fk.c_str(), it->second / floor_time, it->second,
+                    units_[fk].c_str(), floor_time, units_[name].c_str());
+    }
   }
 
  private:
@@ -353,6 +379,7 @@ int main(int argc, char** argv) {
   for (const char* robot : {"seed-scara", "puma560", "panda"}) {
     benchmark::RegisterBenchmark((std::string("Fk_Kinelab/") + robot).c_str(), fkKinelab, robot);
     benchmark::RegisterBenchmark((std::string("Fk_Kdl/") + robot).c_str(), fkKdl, robot);
+    benchmark::RegisterBenchmark((std::string("SinCosFloor/") + robot).c_str(), sinCosFloor, robot);
     benchmark::RegisterBenchmark((std::string("Jacobian_Kinelab/") + robot).c_str(), jacobianKinelab, robot);
     benchmark::RegisterBenchmark((std::string("Jacobian_Kdl/") + robot).c_str(), jacobianKdl, robot);
   }
