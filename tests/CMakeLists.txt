@@ -54,6 +54,8 @@ if(KINELAB_BUILD_PYTHON)
   endif()
 endif()
 set(missing_tools "")
+# The benchmark smoke run (tests/bench/ratio_smoke.py): the standard library's python3 is enough.
+find_program(BENCH_PYTHON3 python3 HINTS /usr/bin)
 foreach(tool ${python_tools} XVFB_RUN XDOTOOL CHROMIUM CHECK_URDF CLANG_FORMAT SYSTEM_PYTHON3 NODE IMAGEMAGICK_IMPORT IMAGEMAGICK_COMPARE)
   if(NOT ${tool})
     list(APPEND missing_tools ${tool})
@@ -73,6 +75,16 @@ function(add_skipped_test name why)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "skipped: ${why}")
   set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
 endfunction()
+
+# A few seconds of the benchmarks: fails when a ratio to KDL falls below its floor (a large
+# regression), never on an absolute time. Alone, so that no other test shares its cores; timed
+# in Release builds only.
+if(KINELAB_BUILD_BENCH AND CMAKE_BUILD_TYPE STREQUAL "Release" AND BENCH_PYTHON3)
+  add_test(NAME BenchmarkRatios COMMAND ${BENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/ratio_smoke.py $<TARGET_FILE:kinelab-bench>)
+  set_tests_properties(BenchmarkRatios PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+else()
+  add_skipped_test(BenchmarkRatios "benchmarks run in Release builds with KINELAB_BUILD_BENCH and python3")
+endif()
 
 add_executable(kinelab_tests
   test_atomic_file.cpp

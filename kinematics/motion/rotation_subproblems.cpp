@@ -19,10 +19,6 @@ Eigen::Vector3d acrossAxis(const Eigen::Vector3d& direction, const Eigen::Vector
 
 }  // namespace
 
-Eigen::Vector3d rotatedAbout(const RotationAxis& axis, double angle, const Eigen::Vector3d& p) {
-  return axis.point + Eigen::AngleAxisd(angle, axis.direction) * (p - axis.point);
-}
-
 double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
   const Eigen::Vector3d& w = axis.direction;
   const Eigen::Vector3d u = acrossAxis(w, p - axis.point), v = acrossAxis(w, q - axis.point);

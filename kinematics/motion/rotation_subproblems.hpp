@@ -14,9 +14,6 @@ struct RotationAxis {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
-/// p turned by `angle` rad about the axis (right hand).
-Eigen::Vector3d rotatedAbout(const RotationAxis& axis, double angle, const Eigen::Vector3d& p);
-
 /// Subproblem 1: the angle that turns p onto q about the axis (their components along it are
 /// taken as equal). When p lies on the axis any angle does: the result is 0.
 double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q);

@@ -5,6 +5,7 @@
 #include "spherical_wrist_ik.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -45,7 +46,7 @@ double intoLimits(const Joint& joint, double value) {
   if (!joint.isRevolute()) return value;
   const double wrapped = wrapToPi(value), middle = 0.5 * (joint.lower + joint.upper);
   const double apart = std::clamp((middle - wrapped) / (2.0 * kPi), -2.0, 2.0);  // in turns
-  const int turns = static_cast<int>(apart + (apart >= 0.0 ? 0.5 : -0.5));       // rounded, without libm's call
+  const int turns = 2 - static_cast<int>(2.5 - apart);  // ceil(apart - 1/2): a tie takes the lower turn, as before
   const double candidate = wrapped + 2.0 * kPi * turns;
   return joint.withinLimits(candidate) ? candidate : wrapped;
 }
@@ -112,13 +113,13 @@ inline Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) {
   return R;
 }
 
-/// p turned about `axis` by R, the rotation about it (the same as rotatedAbout, its sines reused).
+/// p turned about `axis` by R, the rotation about it (built once where its angle is found).
 Eigen::Vector3d turned(const RotationAxis& axis, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
   return axis.point + R * (p - axis.point);
 }
 
 /// Which side the shoulder and the elbow are on, seen as the branch names say, for the arm turned
-/// by R1 and R2 about joints 1 and 2 (elbow: an Up or Down for a revolute joint 3, else `elbow`).
+/// by R1 and R2 about joints 1 and 2 (elbow: Up or Down for a revolute joint 3, else `elbow_branch`).
 void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, const Eigen::Matrix3d& R1,
              const Eigen::Matrix3d& R2, ElbowBranch elbow_branch, WristIkSolution& s) {
   const Eigen::Vector3d reach = wrist - g.shoulder;

@@ -1,16 +1,10 @@
 # Benchmarks (Google Benchmark), run by hand on Release builds: build/kinelab-bench (CI runs a
-# smoke of it, BenchmarkRatios).
+# smoke of it, BenchmarkRatios, registered with the tests).
 find_package(benchmark REQUIRED)
 add_executable(kinelab-bench kinematics_bench.cpp)
 target_link_libraries(kinelab-bench PRIVATE kinelab_test_support kinelab_io benchmark::benchmark kinelab_warnings)
 target_compile_definitions(kinelab-bench PRIVATE KINELAB_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 set_target_properties(kinelab-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# A few seconds of it in CI, Release builds only: fails when a ratio to KDL falls below its floor
-# (a large regression), never on an absolute time. Alone, so that no other test shares its cores.
-if(KINELAB_BUILD_TESTS AND CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
-  add_test(NAME BenchmarkRatios COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ratio_smoke.py $<TARGET_FILE:kinelab-bench>)
-  set_tests_properties(BenchmarkRatios PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
-endif()
 
 # Writing video frames against PNG frames (render --video's claim), on frames rendered through EGL.
 add_executable(kinelab-output-bench output_bench.cpp)

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """A benchmark smoke run for CI: a few seconds of kinelab-bench (FK, Jacobians and the seed CLIK,
 each beside KDL in the same run) that fails when a KDL/Kinelab ratio falls below its floor. The
-floors sit below half of what a quiet machine measures, so a noisy shared runner passes and a
-regression that doubles a time does not. Absolute times are never checked.
+floors sit at half or less of what a quiet machine measures, so a noisy shared runner passes and
+a slowdown of more than two or three times does not. Absolute times are never checked.
 
 Usage: ratio_smoke.py KINELAB_BENCH"""
 
@@ -13,8 +13,9 @@ import subprocess
 import sys
 import tempfile
 
-# KDL time / Kinelab time, at least: (benchmark family, floor). A quiet machine measures 3.5-5 x
-# (FK), 10-15 x (Jacobians) and 7-8 x (CLIK); a busy one has shown 2.2, 6.3 and 5.8.
+# KDL time / Kinelab time, at least: (benchmark family, floor). A quiet machine measures 3.1-4.6 x
+# (FK), 9-13 x (Jacobians) and 7.5 x (seed CLIK; README, "Benchmarks"); a busy one has shown 2.2,
+# 6.3 and 5.8.
 FLOORS = [("Fk", 1.5), ("Jacobian", 3.0), ("ClikRun", 3.0)]
 CASES = ["Fk_{}/seed-scara", "Fk_{}/puma560", "Fk_{}/panda", "Jacobian_{}/seed-scara", "Jacobian_{}/puma560",
          "Jacobian_{}/panda", "ClikRun_{}/seed-40s"]
@@ -25,9 +26,11 @@ def medians(bench):
     pattern = "^(" + "|".join(names) + ")$"
     with tempfile.TemporaryDirectory() as folder:
         out = os.path.join(folder, "bench.json")
-        subprocess.run([bench, "--benchmark_filter=" + pattern, "--benchmark_min_time=0.05",
-                        "--benchmark_repetitions=3", "--benchmark_out=" + out, "--benchmark_out_format=json"],
-                       check=True, capture_output=True)
+        done = subprocess.run([bench, "--benchmark_filter=" + pattern, "--benchmark_min_time=0.05",
+                               "--benchmark_repetitions=3", "--benchmark_out=" + out, "--benchmark_out_format=json"],
+                              capture_output=True, text=True)
+        if done.returncode != 0:
+            sys.exit(f"{bench} failed (status {done.returncode}):\n{done.stdout}\n{done.stderr}")
         with open(out) as f:
             runs = json.load(f)["benchmarks"]
     times = {}
