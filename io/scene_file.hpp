@@ -52,8 +52,9 @@ SceneMotion readMotion(const Field& root, const Robot& robot, const SceneMotion*
 
 /// `base` (a scene's run; none for a bare robot, when `text` must give a path) changed by `text`,
 /// a YAML map of a scene file's `clik:`, `initial:`, `path:` and `obstacles:` keys in SI units
-/// (rad, m), read as a lesson step's are (readMotion); `source` names the text in messages.
-/// Throws FileError at the key at fault, or naming a key that is none of those.
+/// (rad, m), read as a lesson step's are (readMotion); `source` names the text in messages, which
+/// name no line (the text is a program's). Throws FileError at the key at fault, or naming a key
+/// that is none of those.
 SceneMotion changedMotion(const std::string& text, const std::string& source, const Robot& robot,
                           const SceneMotion* base);
 

@@ -346,7 +346,7 @@ SceneMotion readMotion(const Field& root, const Robot& robot, const SceneMotion*
 
 SceneMotion changedMotion(const std::string& text, const std::string& source, const Robot& robot,
                           const SceneMotion* base) {
-  const Field root = parseYaml(text, source);
+  const Field root = parseYaml(text, source, YamlText::Generated);  // the caller wrote no file: no lines
   root.expectMap({"clik", "initial", "path", "obstacles"});
   return readMotion(root, robot, base, Units{});
 }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,19 @@ pybind11::array_t<T> arrayOwning(std::vector<Element>&& values, const std::vecto
   auto* held = new std::vector<Element>(std::move(values));
   pybind11::capsule owner(held, [](void* p) { delete static_cast<std::vector<Element>*>(p); });
   return pybind11::array_t<T>(shape, reinterpret_cast<const T*>(held->data()), owner);
+}
+
+/// A read-only array of `shape` and `strides` (bytes) over `data`, which `owner` holds: the array
+/// keeps it alive (the same data may be shared by other views, so none may write).
+template <typename T, typename Owner>
+pybind11::array_t<T> sharedView(const std::vector<pybind11::ssize_t>& shape,
+                                const std::vector<pybind11::ssize_t>& strides, const T* data,
+                                const std::shared_ptr<const Owner>& owner) {
+  auto* held = new std::shared_ptr<const Owner>(owner);
+  pybind11::capsule keep(held, [](void* p) { delete static_cast<std::shared_ptr<const Owner>*>(p); });
+  pybind11::array_t<T> view(shape, strides, data, keep);
+  view.attr("setflags")(pybind11::arg("write") = false);
+  return view;
 }
 
 /// A (4, 4) array-like as a rigid transform. Throws ValueError naming what is wrong: the shape, a

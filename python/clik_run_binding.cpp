@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "array_views.hpp"
 #include "bindings.hpp"
 #include "csv_export.hpp"
 #include "py_scene.hpp"
@@ -30,16 +31,12 @@ namespace {
 /// `columns` columns of the log from `first`, rows x columns (or rows alone for one column), read-only.
 py::array_t<double> logView(const PyClikRun& run, std::size_t first, std::size_t columns, bool one_dimensional) {
   const ClikLog& log = run.result->log;
-  auto* owner = new std::shared_ptr<const ClikResult>(run.result);
-  py::capsule keep(owner, [](void* p) { delete static_cast<std::shared_ptr<const ClikResult>*>(p); });
+  const auto rows = static_cast<py::ssize_t>(log.rows);
   const auto row_bytes = static_cast<py::ssize_t>(log.columns.size() * sizeof(double));
   const double* start = log.values.data() + first;
-  py::array_t<double> view =
-      one_dimensional ? py::array_t<double>({static_cast<py::ssize_t>(log.rows)}, {row_bytes}, start, keep)
-                      : py::array_t<double>({static_cast<py::ssize_t>(log.rows), static_cast<py::ssize_t>(columns)},
-                                            {row_bytes, static_cast<py::ssize_t>(sizeof(double))}, start, keep);
-  view.attr("setflags")(py::arg("write") = false);  // the log is shared by every view of it
-  return view;
+  if (one_dimensional) return sharedView<double>({rows}, {row_bytes}, start, run.result);
+  return sharedView<double>({rows, static_cast<py::ssize_t>(columns)}, {row_bytes, py::ssize_t{sizeof(double)}}, start,
+                            run.result);
 }
 
 py::array_t<double> column(const PyClikRun& run, const std::string& name) {

@@ -3,7 +3,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <cctype>
 #include <sstream>
 #include <tuple>
 
@@ -11,7 +10,6 @@
 #include "bindings.hpp"
 #include "clik_figures.hpp"
 #include "errors.hpp"
-#include "file_error.hpp"
 #include "plot_svg.hpp"
 #include "py_robot.hpp"
 #include "py_scene.hpp"
@@ -48,26 +46,12 @@ std::string changesText(const py::dict& changes) {
   return py::module_::import("json").attr("dumps")(changes, py::arg("default") = plain).cast<std::string>();
 }
 
-/// The run `changes` gives, or a ValueError "SOURCE: key: why": the reader's message without the
-/// line, which would count lines of text the caller never wrote.
-SceneMotion readChanges(const SceneDocument& original, const py::dict& changes, const std::string& source) {
-  try {
-    return changedMotion(changesText(changes), source, original.robot, original.motion ? &*original.motion : nullptr);
-  } catch (const FileError& e) {
-    std::string message = e.what();
-    const std::size_t line = source.size() + 1;
-    if (message.starts_with(source + ":") && message.size() > line &&
-        std::isdigit(static_cast<unsigned char>(message[line])))
-      message = source + message.substr(message.find_first_not_of("0123456789", line));
-    throw py::value_error(message);
-  }
-}
-
 PyScene withChanges(const PyScene& self, const py::dict& changes, const char* source) {
   const SceneDocument& original = *self.document;
   if (!original.motion && !changes.contains("path")) runOf(original, "to change");
   SceneDocument changed = original;
-  changed.motion = readChanges(original, changes, source);
+  changed.motion =
+      changedMotion(changesText(changes), source, original.robot, original.motion ? &*original.motion : nullptr);
   if (changes.contains("path")) changed.display.time = changed.motion->path.duration();  // as a scene file's
   changed.stamps = freshStamps();
   changed.description = editedDescription(changed);
@@ -197,8 +181,9 @@ void bindScene(py::module_& module) {
           "clik",
           [](const PyScene& s, const py::kwargs& overrides) {
             runOf(*s.document, "to run");
+            if (py::len(overrides) == 0) return runClikOf(s.document);  // the scene's own run: nothing to read
             py::dict changes;
-            if (py::len(overrides) > 0) changes["clik"] = overrides;
+            changes["clik"] = overrides;
             return runClikOf(withChanges(s, changes, "Scene.clik").document);
           },
           "Runs CLIK along the path, with the scene file's clik keys as overrides (method, gain, dt, task,\n"

@@ -2,22 +2,23 @@
 // text for Jupyter), each savable to a file.
 #include <pybind11/numpy.h>
 
-#include <filesystem>
-
+#include "array_views.hpp"
 #include "atomic_file.hpp"
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "py_scene.hpp"
+#include "render_options.hpp"
 
 namespace py = pybind11;
 
 namespace kinelab::python {
 
 void saveFile(const std::string& path, const std::string& bytes) {
-  std::error_code error;
-  const std::filesystem::path folder = std::filesystem::absolute(path, error).parent_path();
-  if (!std::filesystem::is_directory(folder, error))
-    throw MissingFile("cannot write " + path + ": no folder " + folder.string());
+  try {
+    checkWritableFolder(path);  // the command line's check, its message
+  } catch (const std::runtime_error& e) {
+    throw MissingFile(e.what());  // FileNotFoundError, as Python's own open() would raise
+  }
   writeFileAtomically(path, bytes);
 }
 
@@ -26,11 +27,8 @@ namespace {
 /// The pixels as a (height, width, 4) uint8 view of the image, which the array keeps alive.
 py::array_t<std::uint8_t> pixels(const PyImage& self) {
   const Image& image = *self.image;
-  auto* owner = new std::shared_ptr<const Image>(self.image);
-  py::capsule keep(owner, [](void* p) { delete static_cast<std::shared_ptr<const Image>*>(p); });
-  py::array_t<std::uint8_t> view({image.height, image.width, 4}, image.rgba.data(), keep);
-  view.attr("setflags")(py::arg("write") = false);  // the image is shared: read-only
-  return view;
+  return sharedView<std::uint8_t>({image.height, image.width, 4}, {py::ssize_t{4} * image.width, 4, 1},
+                                  image.rgba.data(), self.image);
 }
 
 py::bytes png(const PyImage& self) { return py::bytes(encodePng(*self.image)); }

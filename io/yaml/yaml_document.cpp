@@ -23,7 +23,7 @@ const YamlNode* YamlNode::find(const std::string& key) const {
 
 namespace {
 
-int lineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
+int markLine(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
 
 /// One collection being filled: for a map, whether the next node is a key, and the keys so far.
 struct OpenCollection {
@@ -36,7 +36,8 @@ struct OpenCollection {
 
 class TreeBuilder final : public YAML::EventHandler {
  public:
-  TreeBuilder(YamlDocument& document, std::string file) : document_(document), file_(std::move(file)) {}
+  TreeBuilder(YamlDocument& document, std::string file, YamlText source)
+      : document_(document), file_(std::move(file)), numbered_(source == YamlText::File) {}
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     // At once: a file of a million '---' lines would otherwise build a million documents.
@@ -67,7 +68,9 @@ class TreeBuilder final : public YAML::EventHandler {
       OpenCollection& map = stack_.back();
       if (const auto [first, fresh] = map.key_lines.emplace(value, lineOf(mark)); !fresh)
         refuse(lineOf(mark), keyPath(value),
-               "given twice in one map (first at line " + std::to_string(first->second) + "); keep one");
+               "given twice in one map" +
+                   (numbered_ ? " (first at line " + std::to_string(first->second) + ")" : std::string()) +
+                   "; keep one");
       map.key = value;
       map.key_line = lineOf(mark);
       map.expecting_key = false;
@@ -122,6 +125,9 @@ class TreeBuilder final : public YAML::EventHandler {
     return path;
   }
 
+  /// The mark's 1-based line, or 0 for generated text.
+  int lineOf(const YAML::Mark& mark) const { return numbered_ ? markLine(mark) : 0; }
+
   bool keyExpected() const { return !stack_.empty() && stack_.back().node->isMap() && stack_.back().expecting_key; }
 
   YamlNode* newNode(YamlNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
@@ -166,6 +172,7 @@ class TreeBuilder final : public YAML::EventHandler {
 
   YamlDocument& document_;
   std::string file_;
+  bool numbered_;  ///< whether nodes and messages carry line numbers
   std::optional<FileError> refusal_;
   std::vector<OpenCollection> stack_;
   std::vector<const YamlNode*> anchors_;
@@ -209,17 +216,18 @@ std::string syntaxMessage(const std::string& yaml_message) {
 
 }  // namespace
 
-std::shared_ptr<const YamlDocument> parseYamlDocument(const std::string& text, const std::string& file) {
+std::shared_ptr<const YamlDocument> parseYamlDocument(const std::string& text, const std::string& file,
+                                                      YamlText source) {
   auto document = std::make_shared<YamlDocument>();
   std::istringstream stream(text);
   try {
     YAML::Parser parser(stream);
-    TreeBuilder builder(*document, file);
+    TreeBuilder builder(*document, file, source);
     while (parser.HandleNextDocument(builder)) {
     }
     builder.throwRefusal();
   } catch (const YAML::Exception& e) {
-    throw FileError(file, lineOf(e.mark), "", "YAML syntax: " + syntaxMessage(e.msg));
+    throw FileError(file, source == YamlText::File ? markLine(e.mark) : 0, "", "YAML syntax: " + syntaxMessage(e.msg));
   }
   if (document->root == nullptr) document->root = &document->nodes.emplace_back();  // an empty file
   return document;

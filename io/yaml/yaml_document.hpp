@@ -49,8 +49,14 @@ struct YamlDocument {
   const YamlNode* root = nullptr;
 };
 
+/// Where parsed text comes from: a file the user wrote, whose lines the messages name, or text a
+/// program wrote from the user's values (a Python call's keywords as JSON), where a line would
+/// count lines the user never saw: its nodes have line 0 and the messages name the key alone.
+enum class YamlText { File, Generated };
+
 /// Parses `text`; `file` names it in messages. Throws FileError("file:line: reason") for any YAML
 /// problem, in Kinelab's words. An empty file gives a Null root.
-std::shared_ptr<const YamlDocument> parseYamlDocument(const std::string& text, const std::string& file);
+std::shared_ptr<const YamlDocument> parseYamlDocument(const std::string& text, const std::string& file,
+                                                      YamlText source = YamlText::File);
 
 }  // namespace kinelab

@@ -144,8 +144,8 @@ std::string Field::choice(std::initializer_list<const char*> choices) const {
   fail(quote(value) + " is not one of: " + joined(choices));
 }
 
-Field parseYaml(const std::string& text, const std::string& file) {
-  std::shared_ptr<const YamlDocument> document = parseYamlDocument(text, file);
+Field parseYaml(const std::string& text, const std::string& file, YamlText source) {
+  std::shared_ptr<const YamlDocument> document = parseYamlDocument(text, file, source);
   const YamlNode* root = document->root;
   return Field(std::move(document), root, "", file);
 }

@@ -70,7 +70,7 @@ class Field {
 };
 
 /// Parses `text` (the content of `file`, for messages) into a root Field; a syntax error becomes a FileError.
-Field parseYaml(const std::string& text, const std::string& file);
+Field parseYaml(const std::string& text, const std::string& file, YamlText source = YamlText::File);
 
 /// A file's `units:` (angle deg or rad, length m or mm), as the factors that take its numbers to SI.
 struct Units {

@@ -118,24 +118,29 @@ Eigen::Vector3d turned(const RotationAxis& axis, const Eigen::Matrix3d& R, const
   return axis.point + R * (p - axis.point);
 }
 
-/// Which side the shoulder and the elbow are on, seen as the branch names say, for the arm turned
-/// by R1 and R2 about joints 1 and 2 (elbow: Up or Down for a revolute joint 3, else `elbow_branch`).
-void nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, const Eigen::Matrix3d& R1,
-             const Eigen::Matrix3d& R2, ElbowBranch elbow_branch, WristIkSolution& s) {
+/// Which side the shoulder and the elbow are on, as the branch names say.
+struct ArmSides {
+  ShoulderBranch shoulder;
+  ElbowBranch elbow;
+};
+
+/// The sides of the arm turned by R1 and R2 about joints 1 and 2 (elbow: Up or Down for a
+/// revolute joint 3, else `elbow_branch`).
+ArmSides nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, const Eigen::Matrix3d& R1,
+                 const Eigen::Matrix3d& R2, ElbowBranch elbow_branch) {
   const Eigen::Vector3d reach = wrist - g.shoulder;
   const Eigen::Vector3d left = g.axes[0].direction.cross(reach);  // looking down joint 1's axis
   const Eigen::Vector3d joint2 = R1 * g.axes[1].direction;
   const double offset = reach.dot(joint2);  // the arm's plane lies at offset * joint2 from the shoulder
   const double side = (std::abs(offset) > kGeometryTolerance ? offset : 1.0) * joint2.dot(left);
-  s.shoulder = side > 0.0 ? ShoulderBranch::Left : ShoulderBranch::Right;
-  s.elbow = elbow_branch;
-  if (g.prismatic_elbow) return;
+  const ShoulderBranch shoulder = side > 0.0 ? ShoulderBranch::Left : ShoulderBranch::Right;
+  if (g.prismatic_elbow) return {shoulder, elbow_branch};
   // The two elbows mirror each other across the line from the shoulder to the wrist centre, in
   // the arm's plane. Seen with that plane's normal pointing left, "up" turns from the elbow to the
   // wrist clockwise: for a reach along +x with joint 1 along +z, the elbow above the line.
   const Eigen::Vector3d normal = joint2.dot(left) >= 0.0 ? joint2 : Eigen::Vector3d(-joint2);
   const Eigen::Vector3d elbow = turned(g.axes[0], R1, turned(g.axes[1], R2, g.axes[2].point)) - g.shoulder;
-  s.elbow = elbow.cross(reach).dot(normal) >= 0.0 ? ElbowBranch::Up : ElbowBranch::Down;
+  return {shoulder, elbow.cross(reach).dot(normal) >= 0.0 ? ElbowBranch::Up : ElbowBranch::Down};
 }
 
 /// Each joint value moved into its limits where a whole turn does it, and the joints still outside marked.
@@ -216,8 +221,7 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
       const Eigen::Matrix3d R1 = rotation(g.axes[0], q1), R2 = rotation(g.axes[1], q2);
       const Eigen::Matrix3d R_wrist = (R1 * R2 * R3).transpose() * target_from_home;
       const Eigen::Vector3d across6_target = R_wrist * across6;  // where joint 6 must turn across6
-      WristIkSolution arm_sides;
-      nameArm(g, wrist, R1, R2, elbow.branch, arm_sides);
+      const ArmSides sides = nameArm(g, wrist, R1, R2, elbow.branch);
       const AnglePairs turns = anglesOnto({g.axes[3].direction, Eigen::Vector3d::Zero()},
                                           {g.axes[4].direction, Eigen::Vector3d::Zero()}, w6, R_wrist * w6);
       for (int t = 0; t < turns.count && result.count < WristIkResult::kCapacity; ++t) {
@@ -228,8 +232,8 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
         const double q6 = angleOnto({w6, Eigen::Vector3d::Zero()}, across6, unturned);
         WristIkSolution& s = result.solutions[result.count++];
         s.q << q1, q2, elbow.q3, q4, q5, q6;
-        s.shoulder = arm_sides.shoulder;
-        s.elbow = arm_sides.elbow;
+        s.shoulder = sides.shoulder;
+        s.elbow = sides.elbow;
         s.wrist = wrapToPi(q5) >= 0.0 ? WristBranch::NoFlip : WristBranch::Flip;
         placeInLimits(robot, s);
       }
