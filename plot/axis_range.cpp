@@ -27,10 +27,12 @@ AxisRange fromCoordinates(double a, double b, bool log) {
 
 }  // namespace
 
-double AxisRange::toUnit(double v) const {
-  const double a = coordinate(lo, log), b = coordinate(hi, log);
-  return (coordinate(v, log) - a) / (b - a);
-}
+double AxisRange::toUnit(double v) const { return UnitMapping(*this)(v); }
+
+UnitMapping::UnitMapping(const AxisRange& range)
+    : log_(range.log), lo_(coordinate(range.lo, log_)), span_(coordinate(range.hi, log_) - lo_) {}
+
+double UnitMapping::operator()(double v) const { return (coordinate(v, log_) - lo_) / span_; }
 
 double AxisRange::fromUnit(double unit) const {
   const double a = coordinate(lo, log), b = coordinate(hi, log);
@@ -57,19 +59,28 @@ AxisRange between(const AxisRange& range, double unit_a, double unit_b) {
   return fromCoordinates(a, b, range.log);
 }
 
-AxisRange fitRange(const std::vector<double>& values, bool log, double pad) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const double v : values) {
-    const double c = coordinate(v, log);
-    if (std::isfinite(c)) lo = std::min(lo, c), hi = std::max(hi, c);
-  }
-  if (!std::isfinite(lo)) return log ? AxisRange{1e-1, 1e1, true} : AxisRange{-0.5, 0.5, false};
+void Extent::add(double v) {
+  if (!std::isfinite(v) || (log_ && !(v > 0.0))) return;
+  lo_ = any_ ? std::min(lo_, v) : v;
+  hi_ = any_ ? std::max(hi_, v) : v;
+  any_ = true;
+}
+
+AxisRange Extent::range(double pad) const {
+  if (!any_) return log_ ? AxisRange{1e-1, 1e1, true} : AxisRange{-0.5, 0.5, false};
+  double lo = coordinate(lo_, log_), hi = coordinate(hi_, log_);
   if (hi - lo <= 1e-12 * std::max(std::abs(lo), 1.0)) {
-    lo -= log ? 1.0 : 0.5;
-    hi += log ? 1.0 : 0.5;
+    lo -= log_ ? 1.0 : 0.5;
+    hi += log_ ? 1.0 : 0.5;
   }
   const double spare = pad * (hi - lo);
-  return fromCoordinates(lo - spare, hi + spare, log);
+  return fromCoordinates(lo - spare, hi + spare, log_);
+}
+
+AxisRange fitRange(const std::vector<double>& values, bool log, double pad) {
+  Extent extent(log);
+  for (const double v : values) extent.add(v);
+  return extent.range(pad);
 }
 
 }  // namespace kinelab::plot

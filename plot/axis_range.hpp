@@ -17,6 +17,33 @@ struct AxisRange {
   bool operator==(const AxisRange&) const = default;
 };
 
+/// AxisRange::toUnit with the ends' coordinates taken once: for the loops over every logged step.
+class UnitMapping {
+ public:
+  explicit UnitMapping(const AxisRange& range);
+  double operator()(double value) const;
+
+ private:
+  bool log_;
+  double lo_, span_;  ///< in the axis's coordinate (the value, or its log10)
+};
+
+/// The extent of values on an axis, taken one at a time (non-finite ones, and those <= 0 on a log
+/// axis, are skipped), and the range that shows it.
+class Extent {
+ public:
+  explicit Extent(bool log) : log_(log) {}
+  void add(double value);
+  /// The range that shows the values with `pad` of the span to spare on each side. No value, or
+  /// all equal: a unit-wide range about them (a decade either side on a log axis).
+  AxisRange range(double pad) const;
+
+ private:
+  bool log_;
+  double lo_, hi_;  ///< the values' (a log's minimum is the minimum's log: none is taken per value)
+  bool any_ = false;
+};
+
 /// Zoomed by `factor` (0.5: half the span, so twice the detail) about the point at `about_unit`,
 /// which stays where it is on screen. factor must be > 0.
 AxisRange zoomAbout(const AxisRange& range, double factor, double about_unit);
@@ -27,9 +54,7 @@ AxisRange panBy(const AxisRange& range, double delta_unit);
 /// 1e-12 of the range's magnitude, so a click without a drag cannot make an empty axis.
 AxisRange between(const AxisRange& range, double unit_a, double unit_b);
 
-/// The range that shows `values` (non-finite ones, and those <= 0 on a log axis, are skipped) with
-/// `pad` of the span to spare on each side. No value, or all equal: a unit-wide range about them
-/// (a decade either side on a log axis).
+/// Extent::range of `values`.
 AxisRange fitRange(const std::vector<double>& values, bool log, double pad = 0.05);
 
 }  // namespace kinelab::plot

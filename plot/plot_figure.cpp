@@ -27,23 +27,27 @@ bool bandShown(const Figure& figure, const Band& band) {
 }
 
 View fitView(const Figure& figure, double from) {
-  std::vector<double> xs;
-  std::vector<std::vector<double>> ys(figure.axes.size());
+  Extent xs(false);
+  std::vector<Extent> ys;
+  for (const YAxis& axis : figure.axes) ys.emplace_back(axis.log);
   for (const Series& s : figure.series) {
     if (!s.visible || !s.x || !s.y || s.axis < 0 || static_cast<std::size_t>(s.axis) >= ys.size()) continue;
+    Extent& y = ys[static_cast<std::size_t>(s.axis)];
     const std::size_t count = std::min(s.x->size(), s.y->size());
     for (std::size_t i = 0; i < count; ++i) {
       if ((*s.x)[i] < from) continue;
-      xs.push_back((*s.x)[i]);
-      ys[static_cast<std::size_t>(s.axis)].push_back((*s.y)[i]);
+      xs.add((*s.x)[i]);
+      y.add((*s.y)[i]);
     }
   }
   for (const Band& band : figure.bands)
-    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size() && bandShown(figure, band))
-      ys[static_cast<std::size_t>(band.axis)].insert(ys[static_cast<std::size_t>(band.axis)].end(), {band.lo, band.hi});
+    if (band.axis >= 0 && static_cast<std::size_t>(band.axis) < ys.size() && bandShown(figure, band)) {
+      ys[static_cast<std::size_t>(band.axis)].add(band.lo);
+      ys[static_cast<std::size_t>(band.axis)].add(band.hi);
+    }
   View view;
-  view.x = fitRange(xs, false, 0.0);
-  for (std::size_t k = 0; k < ys.size(); ++k) view.y.push_back(fitRange(ys[k], figure.axes[k].log));
+  view.x = xs.range(0.0);
+  for (const Extent& y : ys) view.y.push_back(y.range(0.05));
   return view;
 }
 

@@ -69,9 +69,10 @@ std::vector<Polyline> seriesLines(const Series& s, const AxisRange& x, const Axi
   const std::vector<double>& xs = *s.x;
   const std::vector<double>& ys = *s.y;
   const float w = area.x1 - area.x0, h = area.y1 - area.y0;
+  const UnitMapping x_unit(x), y_unit(y);
   auto pixel = [&](std::size_t i) {
-    return Point{area.x0 + static_cast<float>(x.toUnit(xs[i])) * w,
-                 area.y1 - static_cast<float>(y.toUnit(ys[i] * y_factor)) * h};
+    return Point{area.x0 + static_cast<float>(x_unit(xs[i])) * w,
+                 area.y1 - static_cast<float>(y_unit(ys[i] * y_factor)) * h};
   };
   constexpr long kNone = std::numeric_limits<long>::min();
   long column = kNone;
@@ -85,13 +86,13 @@ std::vector<Polyline> seriesLines(const Series& s, const AxisRange& x, const Axi
   };
   const std::size_t count = std::min(xs.size(), ys.size());
   for (std::size_t i = 0; i < count; ++i) {
-    const double u = x.toUnit(xs[i]), v = y.toUnit(ys[i] * y_factor);
+    const double u = x_unit(xs[i]), v = y_unit(ys[i] * y_factor);
     if (!std::isfinite(u) || !std::isfinite(v)) {
       closeColumn();
       if (!lines.back().points.empty()) lines.push_back(Polyline{{}, s.colour, width, true});
       continue;
     }
-    if (i + 1 < count && x.toUnit(xs[i + 1]) < 0.0) continue;  // left of the view, but for the last point before it
+    if (i + 1 < count && x_unit(xs[i + 1]) < 0.0) continue;  // left of the view, but for the last point before it
     const long c = std::lround(std::floor(u * static_cast<double>(w)));
     if (c != column) {
       closeColumn();

@@ -82,16 +82,17 @@ GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title, bool
   glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
-  // A single-sampled canvas: the 3-D view is antialiased in its own target, and WebGL2 refuses a
-  // blit into a multisampled framebuffer.
-  glfwWindowHint(GLFW_SAMPLES, 0);
 #else
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
 #endif
+  // A single-sampled window: the 3-D view is antialiased in its own target and the panels by
+  // ImGui's own edges; a multisampled window would store, blend and resolve every panel pixel four
+  // times (a 1080p frame three times as long on a software rasteriser), and WebGL2 refuses a blit
+  // into a multisampled canvas.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {

@@ -30,21 +30,25 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("offscreen framebuffer incomplete at " + std::to_string(width) + "x" +
                              std::to_string(height));
-  glGenFramebuffers(1, &resolve_fbo_);
-  glGenRenderbuffers(1, &resolved_colour_);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("offscreen resolve framebuffer incomplete");
+  if (samples_ == 0) {
+    resolve_fbo_ = draw_fbo_;  // its own picture is the resolved one: nothing to copy
+  } else {
+    glGenFramebuffers(1, &resolve_fbo_);
+    glGenRenderbuffers(1, &resolved_colour_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("offscreen resolve framebuffer incomplete");
+  }
   bind();
 }
 
 OffscreenTarget::~OffscreenTarget() {
   glDeleteFramebuffers(1, &draw_fbo_);
-  glDeleteFramebuffers(1, &resolve_fbo_);
-  GLuint buffers[3] = {colour_, depth_, resolved_colour_};
+  if (resolve_fbo_ != draw_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+  GLuint buffers[3] = {colour_, depth_, resolved_colour_};  // GL ignores a 0
   glDeleteRenderbuffers(3, buffers);
 }
 
@@ -58,6 +62,7 @@ Image OffscreenTarget::read() const {
 }
 
 void OffscreenTarget::resolve() const {
+  if (resolve_fbo_ == draw_fbo_) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -22,7 +22,8 @@ class OffscreenTarget {
   GLuint framebuffer() const { return draw_fbo_; }
   /// Resolves the samples and reads the picture (top row first).
   Image read() const;
-  /// Resolves the samples into the target's own single-sampled copy, once per picture drawn...
+  /// Resolves the samples into the target's own single-sampled copy, once per picture drawn (a
+  /// single-sampled target is its own copy)...
   void resolve() const;
   /// ...which is then copied as often as needed: a plain copy costs a fraction of a resolve on a
   /// software rasteriser (a frame whose 3-D view did not change pays only this). (x, y) in GL's
