@@ -1,16 +1,19 @@
 // The app's frame headless (EGL, Mesa): the actions it writes itself, which need its pixels or its
 // font (the plot shown as SVG and CSV), through the same frame the window runs.
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "app_frame.hpp"
 #include "app_start.hpp"
 #include "clik_figures.hpp"
+#include "frame_gate.hpp"
 #include "headless_platform.hpp"
 #include "image_comparison.hpp"
 #include "plot_still.hpp"
@@ -23,6 +26,55 @@ namespace {
 std::string fileText(const std::filesystem::path& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The window draws nothing while nothing changes: a settled frame waits for input; a run playing,
+// an edit queued or computing, and a draft picture do not; the D-H construction playing waits
+// until its next step.
+TEST(AppFrameIdle, ASettledFrameWaitsAndAChangingOneDoesNot) {
+  constexpr double kForever = std::numeric_limits<double>::infinity();
+  HeadlessPlatform platform(1280, 720, 1);
+  AppState state;
+  AppFrame frame(platform, nullptr, state.settings);
+  loadInto(frame, state, "seed-inverse");
+  settle(state);
+  for (int i = 0; i < 3; ++i) frame.frame(state, 0.0);
+  EXPECT_EQ(frame.secondsUntilChange(state), kForever);
+
+  state.view.playing = true;
+  EXPECT_EQ(frame.secondsUntilChange(state), 0.0);
+  state.view.playing = false;
+
+  state.open.draft.motion->clik.gain.fill(450.0);
+  state.queueChange(kClikPart, "CLIK options");
+  EXPECT_EQ(frame.secondsUntilChange(state), 0.0) << "an edit waits to be applied";
+  frame.frame(state, 0.0);  // applies it: the worker computes its results
+  EXPECT_EQ(frame.secondsUntilChange(state), 0.0) << "its results are being computed, or wait to be shown";
+  settle(state);
+  for (int i = 0; i < 3; ++i) frame.frame(state, 0.0);  // shown as a draft, then antialiased
+  EXPECT_EQ(frame.secondsUntilChange(state), kForever);
+
+  state.panels.construction_play.playing = true;
+  state.panels.construction_play.next_at = ImGui::GetTime() + 2.5;
+  EXPECT_DOUBLE_EQ(frame.secondsUntilChange(state), 2.5);
+}
+
+TEST(FrameGate, AFewFramesFollowAnInputOrAChangeAndThenNone) {
+  constexpr double kForever = std::numeric_limits<double>::infinity();
+  FrameGate gate;
+  EXPECT_TRUE(gate.due()) << "the first frames are drawn";
+  for (int i = 0; i < 3; ++i) gate.drew(kForever);
+  EXPECT_FALSE(gate.due());
+  gate.woke();
+  gate.drew(kForever);
+  gate.drew(kForever);
+  EXPECT_TRUE(gate.due()) << "a third frame after the input";
+  gate.drew(0.0);  // the picture changed: three more
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(gate.due());
+    gate.drew(1.0);
+  }
+  EXPECT_FALSE(gate.due()) << "a timed change waits for its time, not a frame";
 }
 
 TEST(AppFrameExports, ThePlotShownIsWrittenAsSvgAndCsvByTheFrame) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "elapsed.hpp"
 #include "forward_kinematics.hpp"
@@ -24,11 +25,17 @@ namespace {
 
 /// A pane's window. Widgets leave room for labels as long as "scene or robot" on their right
 /// (ImGui's default of 35 % of a narrow panel cut them short).
+/// A pane's window, with a clear background: the framebuffer is cleared to the panel colour
+/// (composeFramebuffer), and a background drawn again would cost a blended pass over every panel
+/// pixel (a quarter of a 1080p frame on a software rasteriser). ImGui leaves out a transparent
+/// fill but, unlike with ImGuiWindowFlags_NoBackground, still draws the border.
 void fixedWindow(const char* name, const PaneBox& box, ImGuiWindowFlags flags = 0) {
   ImGui::SetNextWindowPos(ImVec2(box.x, box.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(0, 0, 0, 0));
   ImGui::Begin(name, nullptr,
                flags | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PopStyleColor();
   ImGui::PushItemWidth(-ImGui::CalcTextSize("scene or robot").x - ImGui::GetStyle().ItemInnerSpacing.x);
 }
 
@@ -524,6 +531,8 @@ void AppFrame::composeFramebuffer(AppState& state, const PaneLayout& panes, Fram
 
 void AppFrame::frame(AppState& state, double dt) {
   const auto start = std::chrono::steady_clock::now();
+  seen_results_ = state.open.worker.latest();  // what this frame can show
+  seen_sheet_ = state.open.derivations.latest();
   const FramebufferSize size = platform_.framebufferSize();
   bool frame_open = false;
   try {
@@ -564,6 +573,19 @@ void AppFrame::frame(AppState& state, double dt) {
   }
   const double ms = millisecondsSince(start);
   frame_ms_ = frame_ms_ == 0.0 ? ms : 0.9 * frame_ms_ + 0.1 * ms;
+}
+
+double AppFrame::secondsUntilChange(const AppState& state) const {
+  // A result finished after the frame began is not shown yet, though no worker is busy.
+  const bool unseen = state.open.worker.latest() != seen_results_ || state.open.derivations.latest() != seen_sheet_;
+  const bool changing = state.view.playing || !state.pending.empty() || !state.ready() || draft_shown_ || unseen ||
+                        imgui_.sawInput() || state.open.worker.busy() || state.open.derivations.busy() ||
+                        state.panels.jog_solver.busy();
+  if (changing) return 0.0;
+  // Its step is taken by the frame that draws the Robot panel's construction (none while collapsed).
+  const PanelState::ConstructionPlay& play = state.panels.construction_play;
+  if (play.playing && play.next_at > ImGui::GetTime()) return play.next_at - ImGui::GetTime();
+  return std::numeric_limits<double>::infinity();
 }
 
 Image AppFrame::capture() const {

@@ -24,6 +24,11 @@ class AppFrame {
   /// results (it never waits for a computation; the status line says "recomputing" meanwhile).
   /// Nothing throws out of it; problems go to the status line.
   void frame(AppState& state, double dt);
+  /// Seconds until the picture changes with no input, after the last frame: 0 while a run plays,
+  /// results, a derivation or a jog are computed or wait to be shown, actions wait, a draft waits
+  /// for its antialiased picture or the panels saw input; until the D-H construction's next step;
+  /// infinity when nothing will change. The window draws nothing until then.
+  double secondsUntilChange(const AppState& state) const;
   /// The 3-D view's size in the platform's framebuffer for this state's settings and document
   /// (cameras frame for it).
   FramebufferSize viewportPixels(const AppState& state) const;
@@ -72,6 +77,10 @@ class AppFrame {
   /// again in full. Playback (only the time moves) stays antialiased.
   bool draft_shown_ = false;
   bool draft_warm_ = false;  ///< the draft target has been drawn into once
+  /// The newest results and derivation there were when the last frame began: newer ones are
+  /// waiting to be shown.
+  std::shared_ptr<const SceneResults> seen_results_;
+  std::shared_ptr<const DerivationSheet> seen_sheet_;
 
   Platform& platform_;
   Renderer renderer_;

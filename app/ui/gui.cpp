@@ -13,6 +13,7 @@
 #include "app_start.hpp"
 #include "atomic_file.hpp"
 #include "elapsed.hpp"
+#include "frame_gate.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "lesson_file.hpp"
@@ -27,6 +28,14 @@ namespace {
 
 void writePlaces(const AppState& state, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) { writePlaces(state, out); });
+}
+
+/// Sleeps until an event arrives or `seconds` pass (infinity: until an event).
+void waitForChange(double seconds) {
+  if (std::isinf(seconds))
+    glfwWaitEvents();
+  else
+    glfwWaitEventsTimeout(seconds);
 }
 
 }  // namespace
@@ -52,8 +61,15 @@ int runGui(const GuiRequest& request, std::ostream& out) {
 
   auto last = std::chrono::steady_clock::now();
   std::vector<double> frame_ms;
+  FrameGate gate;
   for (long frames = 0; !platform.shouldClose() && !state.quit && (max_frames == 0 || frames < max_frames); ++frames) {
-    glfwPollEvents();
+    // A run of --frames N draws every frame (tests and benchmarks count them).
+    if (max_frames == 0 && !gate.due()) {
+      waitForChange(frame.secondsUntilChange(state));
+      gate.woke();
+    } else {
+      glfwPollEvents();
+    }
     queueDroppedFiles(state, platform.takeDroppedPaths());
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
@@ -67,6 +83,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
     if (last_frame && !request.screenshot.empty()) writePng(frame.capture(), request.screenshot);
     platform.endFrame();
     if (max_frames) frame_ms.push_back(millisecondsSince(now));
+    gate.drew(frame.secondsUntilChange(state));
   }
   if (max_frames && frame_ms.size() > 1) {  // the first frame compiles shaders: left out
     frame_ms.erase(frame_ms.begin());

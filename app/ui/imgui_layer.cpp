@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include "font_file.hpp"
@@ -85,6 +86,16 @@ void trickleLeftButton(ImGuiIO& io) {
   left_button.releases = 0;
 }
 
+/// Whether the frame ImGui just started saw the user act: the mouse moved or scrolled, a button or
+/// a key is held or was released, a character was typed.
+bool userActed(const ImGuiIO& io) {
+  const auto any = [](const auto& flags) {
+    return std::find(std::begin(flags), std::end(flags), true) != std::end(flags);
+  };
+  return io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || io.MouseWheelH != 0.0f ||
+         !io.InputQueueCharacters.empty() || any(io.MouseDown) || any(io.MouseReleased) || any(io.KeysDown);
+}
+
 }  // namespace
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
@@ -97,6 +108,8 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, float scale, bool light_theme)
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is ours, laid out every frame; settings live in settings.ini
+  // A still cursor: a blinking one would need a frame twice a second, and an idle window draws none.
+  io.ConfigInputTextCursorBlink = false;
   // Installed first: ImGui's backend calls it from its own callback.
   if (window) glfwSetMouseButtonCallback(window, takeButtonEvent);
   if (window && !ImGui_ImplGlfw_InitForOpenGL(window, true))
@@ -175,6 +188,7 @@ void ImGuiLayer::newFrame(int width, int height, double dt) {
     trickleLeftButton(ImGui::GetIO());
   }
   ImGui::NewFrame();
+  saw_input_ = userActed(ImGui::GetIO());
   if (left_button.double_click && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     ImGui::GetIO().MouseDoubleClicked[ImGuiMouseButton_Left] = true;
     left_button.double_click = false;

@@ -33,6 +33,9 @@ class ImGuiLayer {
   /// moved to a monitor of another content scale (a laptop's screen to a projector) is restyled
   /// for it first.
   void newFrame(int width, int height, double dt);
+  /// Whether the frame begun last saw input (a moved mouse, a key or button held, a character):
+  /// what ImGui shows of it may change in the frames after.
+  bool sawInput() const { return saw_input_; }
   /// Draws the frame's panels over what is in the framebuffer.
   void render();
   /// Restyles and rasterises the font anew for this UI scale.
@@ -50,6 +53,7 @@ class ImGuiLayer {
   std::optional<std::string> font_file_;
   std::vector<ImWchar> glyph_ranges_;  ///< first, last pairs; ImGui reads them when it builds the atlas
   bool font_uploaded_ = false;         ///< the backend has made the font texture (at the first frame)
+  bool saw_input_ = false;
 };
 
 }  // namespace kinelab

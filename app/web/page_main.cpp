@@ -16,6 +16,7 @@
 
 #include "app_start.hpp"
 #include "atomic_file.hpp"
+#include "frame_gate.hpp"
 #include "gl_api.hpp"
 #include "glfw_platform.hpp"
 #include "lesson_player.hpp"
@@ -62,6 +63,10 @@ struct Page {
   /// The export folder's files handed to the browser as downloads, with the modification time (ms)
   /// and size they had then (a file written again is offered again).
   std::map<std::string, std::pair<long long, long long>> offered;
+  FrameGate gate;       ///< the page draws nothing while nothing changes, as the window does
+  int events_seen = 0;  ///< index.html's count of the user's events, at the last frame
+  long frames_drawn = 0;
+  bool idle_said = true;  ///< ?report: the idle page said so since its last frame
 
   Page(int width, int height)
       : platform(width, height, "Kinelab"),
@@ -168,14 +173,33 @@ void report(Page& page, const std::map<std::string, std::array<float, 4>>& place
   std::cout << "places end" << std::endl;
 }
 
+/// Whether this animation frame may be skipped: no event since the last frame drawn, no frame due
+/// after one, nothing changing, nothing timed.
+bool idle(Page& page, double now) {
+  if (const int events = EM_ASM_INT(return Module.kinelabEvents); events != page.events_seen) {
+    page.events_seen = events;
+    page.gate.woke();
+  }
+  return !page.gate.due() && page.bench_frames == 0 &&
+         (now - page.last_ms) / 1000.0 < page.frame.secondsUntilChange(page.state);
+}
+
 void frameOnce(void* argument) {
   Page& page = *static_cast<Page*>(argument);
-  glfwPollEvents();
   const double now = emscripten_get_now();
+  if (idle(page, now)) {  // the canvas keeps the last picture
+    if (page.report && !page.idle_said) std::cout << "idle after " << page.frames_drawn << " frames drawn" << std::endl;
+    page.idle_said = true;
+    return;
+  }
+  ++page.frames_drawn;
+  page.idle_said = false;
+  glfwPollEvents();
   const auto places_before = std::move(page.state.hooks.places);  // items not drawn this frame drop out
   page.state.hooks.places.clear();
   page.frame.frame(page.state, (now - page.last_ms) / 1000.0);
   page.last_ms = now;
+  page.gate.drew(page.frame.secondsUntilChange(page.state));
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
     glFinish();                                          // the frame's GL work done, as the native bench waits for it
     page.frame_ms.push_back(emscripten_get_now() - now);
@@ -217,6 +241,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_open_files(void* page_pointer, cons
   if (subjects.empty())
     page->state.say("only meshes were given: open the robot file or URDF with them", kinelab::Severity::Warning);
   kinelab::queueDroppedFiles(page->state, subjects);
+  page->gate.woke();
 }
 
 /// Called by the page's script once a student's file picked for the check is in the page's file
@@ -225,6 +250,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE void kinelab_check_student(void* page_pointer, c
   auto* page = static_cast<kinelab::Page*>(page_pointer);
   page->state.panels.student_file = path;
   page->state.panels.student_check_asked = true;
+  page->gate.woke();
 }
 
 int main() {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The window on a 1280x720 virtual screen (run under xvfb-run): a settings file from a 1920x1080
-# screen must not open it larger than the screen; F2 and F4 hide the left panel and the plots and
+# screen must not open it larger than the screen; idle, it draws nothing; F2 and F4 hide the left panel and the plots and
 # the 3-D view takes their room; F1 lists the keys, whose "reset layout" brings the panes back; a
 # click on a Cartesian target field types into it; a double-click on a zoomed plot fits it. The
 # places the app drew its items (gui --places) and its state dump on exit (Ctrl+Q) show each.
@@ -36,6 +36,20 @@ app=$!
 trap 'kill $app 2>/dev/null || true' EXIT
 window=$(xdotool search --sync --onlyvisible --name "Kinelab" | head -1)
 nap 2
+
+# 1b. Idle, it draws nothing: once its results are in (a second using under 5% of a core, within
+# 20 s), three seconds use under 5% of a core, the rasteriser's threads included. A window that
+# drew every frame would use a core or more.
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$app/stat"; }  # user and system time, all threads, 1/100 s
+tick_rate=$(getconf CLK_TCK)
+settled=false
+for _ in $(seq 20); do
+  t0=$(cpu_ticks); sleep 1; t1=$(cpu_ticks)
+  if [ $(( (t1 - t0) * 100 )) -lt $(( 5 * tick_rate )) ]; then settled=true; break; fi
+done
+$settled || fail "the idle window kept drawing: $(( t1 - t0 )) ticks of $tick_rate in its last second"
+t0=$(cpu_ticks); sleep 3; t1=$(cpu_ticks)
+[ $(( (t1 - t0) * 100 )) -lt $(( 3 * 5 * tick_rate )) ] || fail "idle for 3 s, the window used $(( t1 - t0 )) ticks of $tick_rate a second"
 
 # 2. F2 and F4 hide the left panel and the plots; the view grows to the window's left edge.
 read -r view_x0 _ _ _ <<< "$(place view)"

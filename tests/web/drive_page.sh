@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The page in a real (not headless) Chromium on a virtual X server (run under xvfb-run), used as a
-# user would: xdotool drags the q1 jog slider, then opens a robot file through "open a file..."
+# user would: it stops drawing once nothing moves; xdotool drags the q1 jog slider (after which
+# it stops again), then opens a robot file through "open a file..."
 # and the browser's file chooser, then saves the robot and takes a screenshot (P), which must
 # arrive as downloads, and last checks a student's table picked with the chooser. The page runs with ?report, so its console (Chromium's log) says where it
 # drew each item and what it shows after every change; each step is checked there. ImGui 1.86
@@ -47,6 +48,9 @@ wait_for "first frame drawn" 60
 window=$(xdotool search --sync --onlyvisible --class chromium | head -1)
 nap 3  # the panels settle their layout over the first frames
 [ "$(field subject)" = '"seed-inverse-ik-start"' ] || fail "the page did not open the default scene: $(field subject)"
+# Its results in and nothing moving, the page stops drawing (?report says after how many frames).
+idle_lines() { console | grep -c '^idle after [0-9]* frames drawn$' || true; }
+[ "$(idle_lines)" -ge 1 ] || fail "the page never stopped drawing (see $log)"
 
 # 1. Drag the q1 jog slider from its middle (0 deg) to its left end: the arm jogs to q1 < 0.
 read -r x0 y0 x1 y1 <<< "$(place "jog q1")" || fail "no 'jog q1' place"
@@ -58,6 +62,7 @@ nap 0.4; xdotool mouseup 1; nap 2
 q1=$(console | grep '^state: ' | tail -1 | sed -E 's/.*"q":\[([^,]*),.*/\1/')
 awk -v q="$q1" 'BEGIN { exit !(q < 0) }' || fail "q1 = $q1 after dragging its slider left, expected negative"
 echo "jogged: q1 = $q1 rad"
+[ "$(idle_lines)" -ge 2 ] || fail "the page drew the drag, but did not stop drawing after it (see $log)"
 
 # 2. "open a file...": the browser's chooser, given a path as a user types it (Ctrl+L), opens the
 # planar 2R robot file; the page loads it from its upload.
