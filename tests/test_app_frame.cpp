@@ -59,6 +59,34 @@ TEST(AppFrameIdle, ASettledFrameWaitsAndAChangingOneDoesNot) {
   EXPECT_DOUBLE_EQ(frame.secondsUntilChange(state), 2.5);
 }
 
+// A character outside the font's ranges shows as '?': the status line names it and where it is,
+// in a file's texts when it loads and as it is typed.
+TEST(AppFrameNotices, ACharacterTheFontLacksIsNamedWhereItIs) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "kinelab-cyrillic-robot.yaml";
+  std::ofstream(file)
+      << "name: \xD1\x80\xD1\x83\xD0\xBA\xD0\xB0 \xE2\x88\x82\n"  // "рука ∂": Cyrillic, then a held sign
+         "units: {angle: deg, length: m}\n"
+         "joints:\n  - {name: q1, type: revolute, limits: [-90, 90]}\n"
+         "dh:\n  convention: standard\n  rows:\n    - {a: 1, alpha: 0, d: 0}\n";
+  HeadlessPlatform platform(1280, 720, 1);
+  AppState state;
+  AppFrame frame(platform, nullptr, state.settings);
+  loadInto(frame, state, file.string());
+  settle(state);
+  frame.frame(state, 0.0);
+  EXPECT_HAS(state.status, "in the robot's name, '\xD1\x80' (U+0440) is not among the font's characters");
+  EXPECT_EQ(state.status_severity, Severity::Warning);
+
+  ImGui::GetIO().AddInputCharacter(0x0416);  // Ж
+  frame.frame(state, 0.0);
+  EXPECT_HAS(state.status, "typed '\xD0\x96' (U+0416) is not among the font's characters");
+  ImGui::GetIO().AddInputCharacter(0x2202);  // ∂, which the font holds: nothing said
+  state.say("");
+  frame.frame(state, 0.0);
+  EXPECT_EQ(state.status.find("typed"), std::string::npos) << state.status;
+  std::filesystem::remove(file);
+}
+
 TEST(FrameGate, AFewFramesFollowAnInputOrAChangeAndThenNone) {
   constexpr double kForever = std::numeric_limits<double>::infinity();
   FrameGate gate;

@@ -62,16 +62,22 @@ TEST(GlyphAtlas, BakesEveryPrintableCharacterOfTheDebianFontWithInk) {
   EXPECT_LE(atlas.lineHeight(), 22.0f);
   for (char32_t c : atlasCodePoints()) {
     if (c == U' ' || c == U'\u00A0' || c == U'\u00AD') continue;  // space, no-break space, soft hyphen
-    std::string utf8;
-    if (c < 0x80)
-      utf8 = std::string(1, static_cast<char>(c));
-    else if (c < 0x800)
-      utf8 = {static_cast<char>(0xC0 | (c >> 6)), static_cast<char>(0x80 | (c & 0x3F))};
-    else
-      utf8 = {static_cast<char>(0xE0 | (c >> 12)), static_cast<char>(0x80 | ((c >> 6) & 0x3F)),
-              static_cast<char>(0x80 | (c & 0x3F))};
-    EXPECT_GT(inkOf(atlas, utf8), 0) << "U+" << std::hex << static_cast<unsigned>(c) << " has no ink";
+    EXPECT_GT(inkOf(atlas, encodeUtf8(c)), 0) << "U+" << std::hex << static_cast<unsigned>(c) << " has no ink";
   }
+}
+
+// The status line names the first character of a text that would be drawn as '?'.
+TEST(GlyphAtlas, TheFirstCharacterItLacksIsFound) {
+  EXPECT_EQ(firstMissingGlyph("θ₁ ≤ π/2 → ∂x ‖e‖ …"), std::nullopt);
+  EXPECT_EQ(firstMissingGlyph("arm \xD0\x96 \xE4\xB8\xAD"), std::optional<char32_t>(0x0416));  // Ж before 中
+  EXPECT_EQ(firstMissingGlyph("a\xFF"
+                              "b"),
+            std::optional<char32_t>(0xFFFD));  // a malformed byte
+  EXPECT_EQ(encodeUtf8(0x0416), "\xD0\x96");
+  EXPECT_EQ(encodeUtf8(0x1F600), "\xF0\x9F\x98\x80");
+  for (const char32_t c : {U'\u2202', U'\u2248', U'\u2081', U'\u21D2'}) EXPECT_TRUE(atlasHolds(c));
+  EXPECT_FALSE(atlasHolds(U'\u4E2D'));
+  EXPECT_EQ(decodeUtf8(encodeUtf8(0x1F600)), U"\U0001F600");
 }
 
 TEST(GlyphAtlas, ZeroAndThetaAreDifferentGlyphsAndWidthsAddUp) {

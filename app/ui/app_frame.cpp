@@ -13,6 +13,7 @@
 #include "elapsed.hpp"
 #include "forward_kinematics.hpp"
 #include "frame_scene.hpp"
+#include "glyph_atlas.hpp"
 #include "gl_api.hpp"
 #include "image.hpp"
 #include "lesson_player.hpp"
@@ -539,6 +540,8 @@ void AppFrame::frame(AppState& state, double dt) {
     followSettings(state);
     imgui_.newFrame(size.width, size.height, dt);
     frame_open = true;
+    if (const auto missing = imgui_.typedMissingGlyph())
+      state.say("typed " + missingGlyphNotice(*missing), Severity::Warning);
     ImGuiIO& io = ImGui::GetIO();
     const PaneBox before =
         layoutPanes(state.settings.panes, paneRequest(state, io.DisplaySize.x, io.DisplaySize.y)).view;

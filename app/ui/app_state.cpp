@@ -9,6 +9,7 @@
 #include "cloud_export.hpp"
 #include "csv_export.hpp"
 #include "frame_scene.hpp"
+#include "glyph_atlas.hpp"
 #include "lesson_player.hpp"
 #include "panels.hpp"
 #include "path_authoring.hpp"
@@ -303,8 +304,26 @@ void loadSubject(AppState& state, const std::string& name_or_path, double aspect
   }
 }
 
+namespace {
+
+/// The document's texts that the panels and the view print: the first character among them the
+/// font lacks, named with where it is ("" when every one can be drawn).
+std::string missingGlyphNote(const SceneDocument& document) {
+  std::vector<std::pair<std::string, std::string>> texts;
+  if (document.motion) texts = {{"the scene's name", document.name}, {"the scene's description", document.description}};
+  texts.emplace_back("the robot's name", document.robot.name());
+  texts.emplace_back("the robot's source", document.robot.source());
+  for (const std::string& joint : document.robot.jointNames()) texts.emplace_back("a joint's name", joint);
+  for (const auto& [where, text] : texts)
+    if (const auto missing = firstMissingGlyph(text)) return "; in " + where + ", " + missingGlyphNotice(*missing);
+  return "";
+}
+
+}  // namespace
+
 void showDocument(AppState& state, const std::string& subject, std::shared_ptr<const SceneDocument> document,
                   double aspect) {
+  state.open.load_note += missingGlyphNote(*document);
   state.open.subject = subject;
   state.open.as_filed = {document->stamps, document->motion.has_value()};
   state.open.history.clear();

@@ -36,6 +36,8 @@ class ImGuiLayer {
   /// Whether the frame begun last saw input (a moved mouse, a key or button held, a character):
   /// what ImGui shows of it may change in the frames after.
   bool sawInput() const { return saw_input_; }
+  /// A character typed in the frame begun last that the font does not hold (it shows as '?').
+  std::optional<char32_t> typedMissingGlyph() const { return typed_missing_; }
   /// Draws the frame's panels over what is in the framebuffer.
   void render();
   /// Restyles and rasterises the font anew for this UI scale.
@@ -54,6 +56,7 @@ class ImGuiLayer {
   std::vector<ImWchar> glyph_ranges_;  ///< first, last pairs; ImGui reads them when it builds the atlas
   bool font_uploaded_ = false;         ///< the backend has made the font texture (at the first frame)
   bool saw_input_ = false;
+  std::optional<char32_t> typed_missing_;
 };
 
 }  // namespace kinelab

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 
 #define STB_TRUETYPE_IMPLEMENTATION
 #define STBTT_STATIC  // private to this file: Dear ImGui links its own copy
@@ -25,11 +27,9 @@ std::u32string makeCodePoints() {
   auto addRange = [&](char32_t first, char32_t last) {
     for (char32_t c = first; c <= last; ++c) points.push_back(c);
   };
-  addRange(0x20, 0x7E);    // printable ASCII
-  addRange(0xA0, 0xFF);    // Latin-1: ° ± · ² ³ µ × ÷
-  addRange(0x391, 0x3A9);  // Greek capitals
-  addRange(0x3B1, 0x3C9);  // Greek small letters: θ φ ψ ω
-  for (char32_t sign : {U'\u2212', U'\u2192', U'\u2264', U'\u2265', U'\u2016', U'\u2026'}) points.push_back(sign);
+#define KINELAB_ATLAS_RANGE(first, last) addRange(first, last);
+#include "atlas_ranges.inc"
+#undef KINELAB_ATLAS_RANGE
   return points;
 }
 
@@ -58,27 +58,64 @@ const std::u32string& atlasCodePoints() {
   return points;
 }
 
+namespace {
+
+/// The character at byte `i` of `text` and its length in bytes (a malformed byte: U+FFFD, 1).
+std::pair<char32_t, std::size_t> decodeAt(std::string_view text, std::size_t i) {
+  const auto lead = static_cast<unsigned char>(text[i]);
+  const int length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+  if (length == 0 || i + length > text.size()) return {kReplacement, 1};
+  char32_t code = length == 1 ? lead : lead & (0x7F >> length);
+  for (int k = 1; k < length; ++k) {
+    const auto next = static_cast<unsigned char>(text[i + k]);
+    if ((next >> 6) != 0x2) return {kReplacement, 1};
+    code = (code << 6) | (next & 0x3F);
+  }
+  return {code, static_cast<std::size_t>(length)};
+}
+
+}  // namespace
+
 std::u32string decodeUtf8(std::string_view text) {
   std::u32string out;
   for (std::size_t i = 0; i < text.size();) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    const int length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
-    if (length == 0 || i + length > text.size()) {
-      out.push_back(kReplacement);
-      ++i;
-      continue;
-    }
-    char32_t code = length == 1 ? lead : lead & (0x7F >> length);
-    bool valid = true;
-    for (int k = 1; k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      valid = valid && (next >> 6) == 0x2;
-      code = (code << 6) | (next & 0x3F);
-    }
-    out.push_back(valid ? code : kReplacement);
-    i += valid ? length : 1;
+    const auto [code, length] = decodeAt(text, i);
+    out.push_back(code);
+    i += length;
   }
   return out;
+}
+
+bool atlasHolds(char32_t code_point) {
+  const std::u32string& points = atlasCodePoints();
+  return std::binary_search(points.begin(), points.end(), code_point);
+}
+
+std::optional<char32_t> firstMissingGlyph(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto [code, length] = decodeAt(text, i);
+    if (!atlasHolds(code)) return code;
+    i += length;
+  }
+  return std::nullopt;
+}
+
+std::string encodeUtf8(char32_t c) {
+  if (c < 0x80) return std::string(1, static_cast<char>(c));
+  if (c < 0x800) return {static_cast<char>(0xC0 | (c >> 6)), static_cast<char>(0x80 | (c & 0x3F))};
+  if (c < 0x10000)
+    return {static_cast<char>(0xE0 | (c >> 12)), static_cast<char>(0x80 | ((c >> 6) & 0x3F)),
+            static_cast<char>(0x80 | (c & 0x3F))};
+  return {static_cast<char>(0xF0 | (c >> 18)), static_cast<char>(0x80 | ((c >> 12) & 0x3F)),
+          static_cast<char>(0x80 | ((c >> 6) & 0x3F)), static_cast<char>(0x80 | (c & 0x3F))};
+}
+
+std::string missingGlyphNotice(char32_t code_point) {
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(code_point));
+  return "'" + encodeUtf8(code_point) + "' (" + hex +
+         ") is not among the font's characters (Latin-1, Greek, punctuation, super- and subscripts, arrows, "
+         "mathematical operators): it shows as '?'";
 }
 
 GlyphAtlas GlyphAtlas::fromFontFile(const std::string& font_path, float pixel_height) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -18,12 +19,23 @@ struct GlyphQuad {
   Eigen::Vector2f uv_min, uv_max;
 };
 
-/// The code points every atlas holds: printable ASCII, Latin-1 (°, ±, ·, ², ³, ×), Greek, and a few
-/// signs (−, →, ≤, ≥). Others are drawn as '?'.
+/// The code points every atlas holds (atlas_ranges.inc): printable ASCII, Latin-1, Greek letters,
+/// general punctuation, super- and subscripts, arrows and mathematical operators. Others are
+/// drawn as '?'.
 const std::u32string& atlasCodePoints();
 
 /// UTF-8 to code points; a malformed byte becomes U+FFFD (drawn as '?'), never a crash.
 std::u32string decodeUtf8(std::string_view text);
+
+/// Whether the atlases hold `code_point` (atlasCodePoints).
+bool atlasHolds(char32_t code_point);
+/// The first character of `text` (UTF-8) that would be drawn as '?' (a malformed byte: U+FFFD);
+/// none if all can be drawn.
+std::optional<char32_t> firstMissingGlyph(std::string_view text);
+/// A code point as UTF-8.
+std::string encodeUtf8(char32_t code_point);
+/// What the status line says of a character drawn as '?': it, its code point, and what the font holds.
+std::string missingGlyphNotice(char32_t code_point);
 
 class GlyphAtlas {
  public:
