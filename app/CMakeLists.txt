@@ -120,11 +120,37 @@ if(KINELAB_WEB)
   set_source_files_properties(web/page_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-dollar-in-identifier-extension)
   target_link_libraries(kinelab-web PRIVATE kinelab_ui kinelab_cli_core kinelab_warnings)
   set_target_properties(kinelab-web PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site OUTPUT_NAME kinelab)
-  target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_RUNTIME_METHODS=ccall,FS
+  # Its font: DejaVu Sans subset to the glyph atlases' ranges (render/scene/atlas_ranges.inc, read
+  # here too), without hinting or layout tables, which stb_truetype does not use: 62 kB of 760.
+  find_program(PYFTSUBSET pyftsubset REQUIRED)  # Debian's fonttools
+  set(atlas_ranges ${CMAKE_SOURCE_DIR}/render/scene/atlas_ranges.inc)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${atlas_ranges})
+  file(STRINGS ${atlas_ranges} range_lines REGEX "^KINELAB_ATLAS_RANGE")
+  set(unicodes "")
+  foreach(line IN LISTS range_lines)
+    string(REGEX REPLACE "^KINELAB_ATLAS_RANGE\\(0x([0-9A-F]+), 0x([0-9A-F]+)\\).*" "U+\\1-\\2" range "${line}")
+    if(NOT range MATCHES "^U\\+[0-9A-F]+-[0-9A-F]+$")
+      message(FATAL_ERROR "${atlas_ranges}: cannot read the range '${line}'")
+    endif()
+    list(APPEND unicodes ${range})
+  endforeach()
+  list(JOIN unicodes "," unicodes)
+  set(debian_font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
+  set(page_font ${CMAKE_BINARY_DIR}/page-font/DejaVuSans.ttf)
+  add_custom_command(OUTPUT ${page_font}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/page-font
+    COMMAND ${PYFTSUBSET} ${debian_font} --unicodes=${unicodes} --no-hinting --layout-features= --output-file=${page_font}.tmp
+    COMMAND ${CMAKE_COMMAND} -E rename ${page_font}.tmp ${page_font}
+    DEPENDS ${atlas_ranges} ${debian_font}
+    COMMENT "The page's font, subset to the glyph atlases' ranges")
+  add_custom_target(kinelab-page-font DEPENDS ${page_font})
+  add_dependencies(kinelab-web kinelab-page-font)
+  target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -lidbfs.js
+    -sEXPORTED_RUNTIME_METHODS=ccall,FS,addRunDependency,removeRunDependency
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/assets"
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/shaders@/shaders"
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/web/selftest-commands.txt@/selftest-commands.txt"
-    "SHELL:--preload-file /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+    "SHELL:--preload-file ${page_font}@${debian_font}")
   configure_file(${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_BINARY_DIR}/site/index.html COPYONLY)
   return()
 endif()

@@ -129,26 +129,29 @@ UiSettings loadSettings(const std::string& path, std::vector<std::string>& probl
   return settings;
 }
 
+std::string settingsText(const UiSettings& settings) {
+  std::ostringstream out;
+  const RememberedWindow& w = settings.window;
+  out << "# Kinelab settings\n"
+      << "window_width = " << w.width << "\nwindow_height = " << w.height << '\n';
+  if (w.x && w.y) out << "window_x = " << *w.x << "\nwindow_y = " << *w.y << '\n';
+  if (plausibleMonitorName(w.monitor)) out << "monitor = " << w.monitor << '\n';
+  out << "ui_scale = " << settings.ui_scale << "\nlight_theme = " << text(settings.light_theme)
+      << "\nleft_panel = " << settings.panes.left << "\nright_panel = " << settings.panes.right
+      << "\nplot_pane = " << settings.panes.plots << "\nleft_panel_shown = " << text(settings.shown.left)
+      << "\nright_panel_shown = " << text(settings.shown.right) << "\nplot_pane_shown = " << text(settings.shown.plots)
+      << "\nderivation_shown = " << text(settings.shown.derivation)
+      << "\ncaption = " << kCaptionStyleNames.name(settings.caption)
+      << "\ncaption_corner = " << kCaptionCornerNames.name(settings.caption_corner) << '\n';
+  return out.str();
+}
+
 bool saveSettings(const UiSettings& settings, const std::string& path, std::string& problem) {
   std::error_code error;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   if (!folder.empty()) std::filesystem::create_directories(folder, error);
   try {
-    writeFileAtomically(path, [&](std::ostream& out) {
-      const RememberedWindow& w = settings.window;
-      out << "# Kinelab settings, written on exit\n"
-          << "window_width = " << w.width << "\nwindow_height = " << w.height << '\n';
-      if (w.x && w.y) out << "window_x = " << *w.x << "\nwindow_y = " << *w.y << '\n';
-      if (plausibleMonitorName(w.monitor)) out << "monitor = " << w.monitor << '\n';
-      out << "ui_scale = " << settings.ui_scale << "\nlight_theme = " << text(settings.light_theme)
-          << "\nleft_panel = " << settings.panes.left << "\nright_panel = " << settings.panes.right
-          << "\nplot_pane = " << settings.panes.plots << "\nleft_panel_shown = " << text(settings.shown.left)
-          << "\nright_panel_shown = " << text(settings.shown.right)
-          << "\nplot_pane_shown = " << text(settings.shown.plots)
-          << "\nderivation_shown = " << text(settings.shown.derivation)
-          << "\ncaption = " << kCaptionStyleNames.name(settings.caption)
-          << "\ncaption_corner = " << kCaptionCornerNames.name(settings.caption_corner) << '\n';
-    });
+    writeFileAtomically(path, [&](std::ostream& out) { out << settingsText(settings); });
   } catch (const std::exception& e) {
     problem = std::string("settings not saved: ") + e.what();
     return false;

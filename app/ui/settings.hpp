@@ -34,6 +34,8 @@ std::string settingsPath();
 
 /// Reads `path`; `problems` gets one line per skipped line ("settings.ini:3: ui_scale 'x' is not a number").
 UiSettings loadSettings(const std::string& path, std::vector<std::string>& problems);
+/// The file's text for `settings` (what saveSettings writes; equal texts, equal settings).
+std::string settingsText(const UiSettings& settings);
 /// Writes `path` (creating its folder); returns false with `problem` set when it cannot.
 bool saveSettings(const UiSettings& settings, const std::string& path, std::string& problem);
 

@@ -25,6 +25,7 @@
 #include "render_options.hpp"
 #include "scene_file.hpp"
 #include "self_check.hpp"
+#include "settings.hpp"
 #include "quantile.hpp"
 #include "state_dump.hpp"
 #include "usage_error.hpp"
@@ -66,7 +67,9 @@ struct Page {
   FrameGate gate;       ///< the page draws nothing while nothing changes, as the window does
   int events_seen = 0;  ///< index.html's count of the user's events, at the last frame
   long frames_drawn = 0;
-  bool idle_said = true;  ///< ?report: the idle page said so since its last frame
+  bool idle_said = true;              ///< ?report: the idle page said so since its last frame
+  std::string kept_settings;          ///< the settings' text as last written
+  double settings_changed_at = -1.0;  ///< ms, when they first differed from it (-1: they do not)
 
   Page(int width, int height)
       : platform(width, height, "Kinelab"),
@@ -173,6 +176,25 @@ void report(Page& page, const std::map<std::string, std::array<float, 4>>& place
   std::cout << "places end" << std::endl;
 }
 
+/// The settings (UI scale, theme, panes, caption) kept across reloads: written a quarter second
+/// after they change into the settings folder, which index.html keeps in the browser's IndexedDB.
+void keepSettings(Page& page, double now) {
+  const std::string text = settingsText(page.state.settings);
+  if (text == page.kept_settings) {
+    page.settings_changed_at = -1.0;
+    return;
+  }
+  if (page.settings_changed_at < 0.0) page.settings_changed_at = now;
+  if (now - page.settings_changed_at < 250.0) return;  // a splitter dragged: not every frame
+  std::string problem;
+  if (saveSettings(page.state.settings, settingsPath(), problem))
+    EM_ASM({ kinelabKeepSettings(); });
+  else
+    page.state.say(problem, Severity::Warning);
+  page.kept_settings = text;
+  page.settings_changed_at = -1.0;
+}
+
 /// Whether this animation frame may be skipped: no event since the last frame drawn, no frame due
 /// after one, nothing changing, nothing timed.
 bool idle(Page& page, double now) {
@@ -187,6 +209,7 @@ bool idle(Page& page, double now) {
 void frameOnce(void* argument) {
   Page& page = *static_cast<Page*>(argument);
   const double now = emscripten_get_now();
+  keepSettings(page, now);
   if (idle(page, now)) {  // the canvas keeps the last picture
     if (page.report && !page.idle_said) std::cout << "idle after " << page.frames_drawn << " frames drawn" << std::endl;
     page.idle_said = true;
@@ -266,6 +289,10 @@ int main() {
     if (request.self_check) runSelfCheck("/selftest-commands.txt", std::cout);
     // Lives as long as the page: main returns, the browser keeps calling frameOnce.
     auto* page = new Page(EM_ASM_INT(return window.innerWidth), EM_ASM_INT(return window.innerHeight));
+    // The settings kept by the last visit (index.html has read them back from IndexedDB).
+    std::vector<std::string> setting_problems;
+    page->state.settings = loadSettings(settingsPath(), setting_problems);
+    page->kept_settings = settingsText(page->state.settings);
     page->state.panels.exercise.on = request.exercise;  // before the load, which hides the robot's answer
     if (problem.empty())
       problem = openRequested(*page, request);
@@ -283,7 +310,10 @@ int main() {
     page->state.hooks.record_places = request.report;
     settle(page->state);  // the first frame shows the scene, not an empty view
     // Said after the scene's results, whose summary would replace it in the status line.
-    if (!problem.empty()) page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);
+    if (!problem.empty())
+      page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);
+    else if (!setting_problems.empty())
+      page->state.say(setting_problems.front(), Severity::Warning);
     emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, page, EM_FALSE, resized);
     emscripten_set_main_loop_arg(frameOnce, page, 0, EM_FALSE);
   } catch (const std::exception& e) {

@@ -3,7 +3,8 @@
 # user would: it stops drawing once nothing moves; xdotool drags the q1 jog slider (after which
 # it stops again), then opens a robot file through "open a file..."
 # and the browser's file chooser, then saves the robot and takes a screenshot (P), which must
-# arrive as downloads, and last checks a student's table picked with the chooser. The page runs with ?report, so its console (Chromium's log) says where it
+# arrive as downloads, checks a student's table picked with the chooser, and last shows the
+# Derivation pane, reloads, and finds it shown again. The page runs with ?report, so its console (Chromium's log) says where it
 # drew each item and what it shows after every change; each step is checked there. ImGui 1.86
 # can miss a press and release in one frame, so every press is held over several frames.
 # Usage: drive_page.sh SITE_FOLDER WORK_FOLDER (the sources' web/serve.py serves SITE_FOLDER)
@@ -127,3 +128,18 @@ xdotool mousemove $(( X + WIDTH - 50 )) $(( Y + HEIGHT - 24 )) click 1
 for _ in $(seq 100); do field student_verdict | grep -q '^"wrong: row 1, a' && break; sleep 0.1; done
 field student_verdict | grep -q '^"wrong: row 1, a' || fail "the picked student's file was not checked: $(field student_verdict)"
 echo "checked: $(field student_verdict)"
+
+# 6. The settings are kept across a reload (in the browser's IndexedDB): the Derivation pane,
+# shown from its checkbox in the Robot panel, is shown again after Ctrl+R.
+derivation_shown() { console | grep '^state: ' | tail -1 | grep -q '"derivation":{"shown":true'; }
+derivation_shown && fail "the Derivation pane was shown before its checkbox was pressed"
+read -r x0 y0 x1 y1 <<< "$(place "derivation shown")" || fail "no 'derivation shown' place"
+press $(( (x0 + x1) / 2 )) $(( (y0 + y1) / 2 ))
+derivation_shown || fail "the checkbox did not show the Derivation pane: $(console | grep '^state: ' | tail -1)"
+nap 1  # kept a quarter second after the change
+xdotool keydown ctrl+r; sleep 0.2; xdotool keyup ctrl+r
+for _ in $(seq 300); do [ "$(console | grep -c 'first frame drawn')" -ge 2 ] && break; sleep 0.1; done
+[ "$(console | grep -c 'first frame drawn')" -ge 2 ] || fail "Ctrl+R did not reload the page (see $log)"
+nap 3
+derivation_shown || fail "after a reload the Derivation pane is hidden again: the settings were not kept"
+echo "kept across a reload: the Derivation pane shown"
