@@ -77,10 +77,4 @@ AxisRange Extent::range(double pad) const {
   return fromCoordinates(lo - spare, hi + spare, log_);
 }
 
-AxisRange fitRange(const std::vector<double>& values, bool log, double pad) {
-  Extent extent(log);
-  for (const double v : values) extent.add(v);
-  return extent.range(pad);
-}
-
 }  // namespace kinelab::plot

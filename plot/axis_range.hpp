@@ -2,8 +2,6 @@
 // axis are "units": 0 at `lo`, 1 at `hi`, linear in the value or in its log10 on a log axis.
 #pragma once
 
-#include <vector>
-
 namespace kinelab::plot {
 
 struct AxisRange {
@@ -53,8 +51,5 @@ AxisRange panBy(const AxisRange& range, double delta_unit);
 /// The part between two unit positions, in either order (a box zoom). The span never falls below
 /// 1e-12 of the range's magnitude, so a click without a drag cannot make an empty axis.
 AxisRange between(const AxisRange& range, double unit_a, double unit_b);
-
-/// Extent::range of `values`.
-AxisRange fitRange(const std::vector<double>& values, bool log, double pad = 0.05);
 
 }  // namespace kinelab::plot

@@ -2,6 +2,7 @@
 // font (the plot shown as SVG and CSV), through the same frame the window runs.
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
@@ -77,12 +78,18 @@ TEST(AppFrameNotices, ACharacterTheFontLacksIsNamedWhereItIs) {
   EXPECT_HAS(state.status, "in the robot's name, '\xD1\x80' (U+0440) is not among the font's characters");
   EXPECT_EQ(state.status_severity, Severity::Warning);
 
-  ImGui::GetIO().AddInputCharacter(0x0416);  // Ж
-  frame.frame(state, 0.0);
+  // Typed with a text field active (as a click in one makes it); a key pressed for a shortcut is no text.
+  auto type = [&](ImWchar c, bool into_a_field) {
+    state.say("");
+    ImGui::GetCurrentContext()->WantTextInputNextFrame = into_a_field ? 1 : 0;
+    ImGui::GetIO().AddInputCharacter(c);
+    frame.frame(state, 0.0);
+  };
+  type(0x0416, true);  // Ж
   EXPECT_HAS(state.status, "typed '\xD0\x96' (U+0416) is not among the font's characters");
-  ImGui::GetIO().AddInputCharacter(0x2202);  // ∂, which the font holds: nothing said
-  state.say("");
-  frame.frame(state, 0.0);
+  type(0x2202, true);  // ∂, which the font holds
+  EXPECT_EQ(state.status.find("typed"), std::string::npos) << state.status;
+  type(0x0416, false);  // a Cyrillic layout's key for a shortcut
   EXPECT_EQ(state.status.find("typed"), std::string::npos) << state.status;
   std::filesystem::remove(file);
 }

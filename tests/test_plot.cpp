@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <initializer_list>
 
 #include "axis_ticks.hpp"
 #include "plot_layout.hpp"
@@ -88,14 +89,25 @@ TEST(AxisRange, BoxZoomTakesEitherOrderAndNeverAnEmptyAxis) {
   EXPECT_GT(click.hi, click.lo);
 }
 
+AxisRange fitted(std::initializer_list<double> values, bool log, double pad) {
+  Extent extent(log);
+  for (const double v : values) extent.add(v);
+  return extent.range(pad);
+}
+
 TEST(AxisRange, FittingSkipsWhatTheAxisCannotShow) {
-  const AxisRange fitted = fitRange({1e-9, std::nan(""), 1e-3, 0.0, -1.0, INFINITY}, true, 0.0);
-  EXPECT_NEAR(fitted.lo, 1e-9, 1e-21);
-  EXPECT_NEAR(fitted.hi, 1e-3, 1e-15);
-  const AxisRange flat = fitRange({2.0, 2.0}, false);
+  const AxisRange log = fitted({1e-9, std::nan(""), 1e-3, 0.0, -1.0, INFINITY}, true, 0.0);
+  EXPECT_NEAR(log.lo, 1e-9, 1e-21);
+  EXPECT_NEAR(log.hi, 1e-3, 1e-15);
+  const AxisRange flat = fitted({2.0, 2.0}, false, 0.05);
   EXPECT_LT(flat.lo, 2.0);
   EXPECT_GT(flat.hi, 2.0);
-  EXPECT_EQ(fitRange({}, false), (AxisRange{-0.5, 0.5, false}));
+  EXPECT_EQ(fitted({}, false, 0.05), (AxisRange{-0.5, 0.5, false}));
+  EXPECT_EQ(fitted({}, true, 0.05), (AxisRange{1e-1, 1e1, true}));
+  // The pad spares a share of the span on each side (in decades on a log axis).
+  const AxisRange padded = fitted({10.0, 1000.0}, true, 0.5);
+  EXPECT_NEAR(padded.lo, 1.0, 1e-12);
+  EXPECT_NEAR(padded.hi, 1e4, 1e-8);
 }
 
 /// A run like the seed's singular start: a 1.2e4 spike at t = 0.002 s, small values after.

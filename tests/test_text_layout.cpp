@@ -78,6 +78,11 @@ TEST(GlyphAtlas, TheFirstCharacterItLacksIsFound) {
   for (const char32_t c : {U'\u2202', U'\u2248', U'\u2081', U'\u21D2'}) EXPECT_TRUE(atlasHolds(c));
   EXPECT_FALSE(atlasHolds(U'\u4E2D'));
   EXPECT_EQ(decodeUtf8(encodeUtf8(0x1F600)), U"\U0001F600");
+  // An overlong '/', a surrogate and a value past U+10FFFF are malformed: one U+FFFD per byte.
+  EXPECT_EQ(decodeUtf8("\xC0\xAF"), U"\uFFFD\uFFFD");
+  EXPECT_EQ(decodeUtf8("\xED\xA0\x80"), U"\uFFFD\uFFFD\uFFFD");
+  EXPECT_EQ(decodeUtf8("\xF4\x90\x80\x80"), U"\uFFFD\uFFFD\uFFFD\uFFFD");
+  EXPECT_EQ(firstMissingGlyph("two\nlines\tand a tab"), std::nullopt) << "laid out, not drawn";
 }
 
 TEST(GlyphAtlas, ZeroAndThetaAreDifferentGlyphsAndWidthsAddUp) {

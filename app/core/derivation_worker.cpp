@@ -35,6 +35,11 @@ std::shared_ptr<const DerivationSheet> DerivationWorker::latest() const {
   return latest_;
 }
 
+long DerivationWorker::published() const {
+  std::lock_guard lock(mutex_);
+  return counts_.completed;
+}
+
 bool DerivationWorker::busy() const {
   std::lock_guard lock(mutex_);
   return running_ || pending_;

@@ -29,6 +29,8 @@ class DerivationWorker {
   std::shared_ptr<const DerivationSheet> latest() const;
   /// True while a query is waiting or being derived.
   bool busy() const;
+  /// How many have been published so far: a frame that saw fewer has a newer one to show.
+  long published() const;
   /// Blocks until every query asked so far has its sheet (headless stills, tests).
   void wait();
   /// Without a thread (the browser), derives the waiting query here; elsewhere does nothing.

@@ -36,6 +36,11 @@ std::shared_ptr<const SceneResults> ResultsWorker::latest() const {
   return latest_;
 }
 
+long ResultsWorker::published() const {
+  std::lock_guard lock(mutex_);
+  return counts_.completed;
+}
+
 bool ResultsWorker::busy() const {
   std::lock_guard lock(mutex_);
   return running_ || pending_;

@@ -31,6 +31,8 @@ class ResultsWorker {
   std::shared_ptr<const SceneResults> latest() const;
   /// True while a request is waiting or being computed.
   bool busy() const;
+  /// How many have been published so far: a frame that saw fewer has a newer one to show.
+  long published() const;
   /// Blocks until every request made so far has its results (headless stills, tests).
   void wait();
   /// Where there is no worker thread (the browser build), computes the waiting request here and

@@ -25,11 +25,11 @@ namespace kinelab {
 namespace {
 
 /// A pane's window. Widgets leave room for labels as long as "scene or robot" on their right
-/// (ImGui's default of 35 % of a narrow panel cut them short).
-/// A pane's window, with a clear background: the framebuffer is cleared to the panel colour
-/// (composeFramebuffer), and a background drawn again would cost a blended pass over every panel
-/// pixel (a quarter of a 1080p frame on a software rasteriser). ImGui leaves out a transparent
-/// fill but, unlike with ImGuiWindowFlags_NoBackground, still draws the border.
+/// (ImGui's default of 35 % of a narrow panel cut them short). Its background is clear: the
+/// framebuffer is cleared to the panel colour (composeFramebuffer), and a background drawn again
+/// would cost a blended pass over every panel pixel (a quarter of a 1080p frame on a software
+/// rasteriser). ImGui leaves out a transparent fill but, unlike with
+/// ImGuiWindowFlags_NoBackground, still draws the border.
 void fixedWindow(const char* name, const PaneBox& box, ImGuiWindowFlags flags = 0) {
   ImGui::SetNextWindowPos(ImVec2(box.x, box.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(box.width, box.height), ImGuiCond_Always);
@@ -341,7 +341,10 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
 }
 
 void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height) {
-  if (width < 16 || height < 16) return;
+  if (width < 16 || height < 16) {  // a window shrunk to nothing: no picture, so none waits to be drawn
+    draft_shown_ = false;
+    return;
+  }
   if (!state.ready()) {  // a newly loaded document's results are not in: the last picture stays
     if (viewport_target_ && viewport_target_->width() == width && viewport_target_->height() == height)
       (draft_shown_ ? *draft_target_ : *viewport_target_).copyResolvedInto(platform_.framebufferObject(), x, y);
@@ -532,8 +535,8 @@ void AppFrame::composeFramebuffer(AppState& state, const PaneLayout& panes, Fram
 
 void AppFrame::frame(AppState& state, double dt) {
   const auto start = std::chrono::steady_clock::now();
-  seen_results_ = state.open.worker.latest();  // what this frame can show
-  seen_sheet_ = state.open.derivations.latest();
+  seen_results_ = state.open.worker.published();  // what this frame can show
+  seen_sheet_ = state.open.derivations.published();
   const FramebufferSize size = platform_.framebufferSize();
   bool frame_open = false;
   try {
@@ -579,11 +582,14 @@ void AppFrame::frame(AppState& state, double dt) {
 }
 
 double AppFrame::secondsUntilChange(const AppState& state) const {
+  // Busy first, then what was published: a worker publishes its result and stops being busy under
+  // one lock, so a result finished between the two reads is seen by the second.
+  const bool busy = state.open.worker.busy() || state.open.derivations.busy() || state.panels.jog_solver.busy();
   // A result finished after the frame began is not shown yet, though no worker is busy.
-  const bool unseen = state.open.worker.latest() != seen_results_ || state.open.derivations.latest() != seen_sheet_;
-  const bool changing = state.view.playing || !state.pending.empty() || !state.ready() || draft_shown_ || unseen ||
-                        imgui_.sawInput() || state.open.worker.busy() || state.open.derivations.busy() ||
-                        state.panels.jog_solver.busy();
+  const bool unseen =
+      state.open.worker.published() != seen_results_ || state.open.derivations.published() != seen_sheet_;
+  const bool changing = busy || unseen || state.view.playing || !state.pending.empty() || !state.ready() ||
+                        draft_shown_ || imgui_.sawInput();
   if (changing) return 0.0;
   // Its step is taken by the frame that draws the Robot panel's construction (none while collapsed).
   const PanelState::ConstructionPlay& play = state.panels.construction_play;

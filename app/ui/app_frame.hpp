@@ -77,10 +77,9 @@ class AppFrame {
   /// again in full. Playback (only the time moves) stays antialiased.
   bool draft_shown_ = false;
   bool draft_warm_ = false;  ///< the draft target has been drawn into once
-  /// The newest results and derivation there were when the last frame began: newer ones are
-  /// waiting to be shown.
-  std::shared_ptr<const SceneResults> seen_results_;
-  std::shared_ptr<const DerivationSheet> seen_sheet_;
+  /// How many results and derivations the workers had published when the last frame began: more
+  /// are waiting to be shown.
+  long seen_results_ = 0, seen_sheet_ = 0;
 
   Platform& platform_;
   Renderer renderer_;

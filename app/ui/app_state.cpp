@@ -101,9 +101,11 @@ void adoptResults(AppState& state) {
   } else if (new_run) {
     summariseRun(state);
   }
-  if (loaded && !state.open.load_note.empty()) {  // after whatever the first results said
-    state.say(state.status + state.open.load_note, std::max(state.status_severity, Severity::Warning));
+  if (loaded && !(state.open.load_note + state.open.glyph_note).empty()) {  // after whatever the first results said
+    state.say(state.status + state.open.load_note + state.open.glyph_note,
+              std::max(state.status_severity, Severity::Warning));
     state.open.load_note.clear();
+    state.open.glyph_note.clear();
   }
 }
 
@@ -323,7 +325,7 @@ std::string missingGlyphNote(const SceneDocument& document) {
 
 void showDocument(AppState& state, const std::string& subject, std::shared_ptr<const SceneDocument> document,
                   double aspect) {
-  state.open.load_note += missingGlyphNote(*document);
+  state.open.glyph_note = missingGlyphNote(*document);  // of this document only, however many loads were superseded
   state.open.subject = subject;
   state.open.as_filed = {document->stamps, document->motion.has_value()};
   state.open.history.clear();

@@ -130,7 +130,8 @@ struct OpenDocument {
     DocumentStamps stamps;
     bool is_scene = false;
   } as_filed;
-  std::string load_note;  ///< a warning said with the next "loaded" (files dropped but not opened)
+  std::string load_note;   ///< a warning said with the next "loaded" (files dropped but not opened)
+  std::string glyph_note;  ///< ... and the loaded document's first character the font lacks, if any
   /// True once the views have results of the loaded document (before that, only its name is shown).
   bool ready() const { return results && document && results->document->stamps.loaded == document->stamps.loaded; }
 };

@@ -190,8 +190,9 @@ void ImGuiLayer::newFrame(int width, int height, double dt) {
   ImGui::NewFrame();
   saw_input_ = userActed(ImGui::GetIO());
   typed_missing_.reset();
-  for (const ImWchar c : ImGui::GetIO().InputQueueCharacters)
-    if (!atlasHolds(c)) typed_missing_ = c;
+  if (ImGui::GetIO().WantTextInput)  // typed into a field (a key pressed for a shortcut is no text)
+    for (const ImWchar c : ImGui::GetIO().InputQueueCharacters)
+      if (!atlasHolds(c)) typed_missing_ = c;
   if (left_button.double_click && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     ImGui::GetIO().MouseDoubleClicked[ImGuiMouseButton_Left] = true;
     left_button.double_click = false;

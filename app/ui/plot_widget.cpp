@@ -101,9 +101,9 @@ void paintPlot(ImDrawList& draw, const plot::Picture& p, ImVec2 origin) {
   auto at = [&](float x, float y) { return ImVec2(origin.x + x, origin.y + y); };
   for (std::size_t k = 0; k < p.boxes.size(); ++k) {
     const plot::FilledBox& b = p.boxes[k];
-    // The light theme's data area is the background's opaque white: drawn again, it would add
-    // nothing but a pass over its pixels.
-    if (k > 0 && b.colour == p.boxes.front().colour && b.colour.a == 255) continue;
+    // The data area (the second box) in the light theme is the background's opaque white: drawn
+    // again, it would add nothing but a pass over its pixels.
+    if (k == 1 && b.colour == p.boxes.front().colour && b.colour.a == 255) continue;
     draw.AddRectFilled(at(b.box.x0, b.box.y0), at(b.box.x1, b.box.y1), colourOf(b.colour));
   }
   std::vector<ImVec2> points;

@@ -292,7 +292,6 @@ int main() {
     // The settings kept by the last visit (index.html has read them back from IndexedDB).
     std::vector<std::string> setting_problems;
     page->state.settings = loadSettings(settingsPath(), setting_problems);
-    page->kept_settings = settingsText(page->state.settings);
     page->state.panels.exercise.on = request.exercise;  // before the load, which hides the robot's answer
     if (problem.empty())
       problem = openRequested(*page, request);
@@ -309,6 +308,8 @@ int main() {
     page->report = request.report;
     page->state.hooks.record_places = request.report;
     settle(page->state);  // the first frame shows the scene, not an empty view
+    // What the URL set (a caption style for a figure's link) is this visit's, not kept for the next.
+    page->kept_settings = settingsText(page->state.settings);
     // Said after the scene's results, whose summary would replace it in the status line.
     if (!problem.empty())
       page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);

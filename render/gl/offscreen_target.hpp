@@ -1,5 +1,5 @@
-// A framebuffer object to render into without a window: multisampled colour and depth, resolved
-// into a plain colour buffer for reading back as an Image.
+// A framebuffer object to render into without a window: colour and depth, multisampled or not; a
+// multisampled one is resolved into a plain colour buffer for reading back as an Image.
 #pragma once
 
 #include "gl_api.hpp"

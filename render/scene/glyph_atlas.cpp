@@ -71,6 +71,9 @@ std::pair<char32_t, std::size_t> decodeAt(std::string_view text, std::size_t i) 
     if ((next >> 6) != 0x2) return {kReplacement, 1};
     code = (code << 6) | (next & 0x3F);
   }
+  // An overlong form, a surrogate or a value past U+10FFFF is malformed too.
+  constexpr char32_t kShortest[5] = {0, 0, 0x80, 0x800, 0x10000};
+  if (code < kShortest[length] || (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF) return {kReplacement, 1};
   return {code, static_cast<std::size_t>(length)};
 }
 
@@ -94,7 +97,8 @@ bool atlasHolds(char32_t code_point) {
 std::optional<char32_t> firstMissingGlyph(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const auto [code, length] = decodeAt(text, i);
-    if (!atlasHolds(code)) return code;
+    if (!atlasHolds(code) && code != U'\n' && code != U'\t')
+      return code;  // line breaks and tabs are laid out, not drawn
     i += length;
   }
   return std::nullopt;
@@ -111,6 +115,9 @@ std::string encodeUtf8(char32_t c) {
 }
 
 std::string missingGlyphNotice(char32_t code_point) {
+  if (code_point == kReplacement)  // what a malformed byte, or a character past U+FFFF typed into ImGui, becomes
+    return "a character that is not valid UTF-8, or lies past U+FFFF (an emoji?), is not among the font's characters: "
+           "it shows as '?'";
   char hex[16];
   std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(code_point));
   return "'" + encodeUtf8(code_point) + "' (" + hex +
