@@ -106,6 +106,18 @@ if(NOT KINELAB_WEB)
   add_subdirectory(video)
 endif()
 add_subdirectory(app)
+if(KINELAB_WEB)
+  # The page's download: what runs once per edit or per frame at most (the panels, ImGui, the files,
+  # the derivations and their typesetting, the D-H checks, the plots' layout, the results' book-
+  # keeping, the command line) is built for size, a fifth less code. The kinematics, CLIK, the
+  # workspace and the scene's building stay at -O3: Eigen's code is small only when inlined, and
+  # -Os everywhere ran the seed CLIK 5 to 18 times slower in the page.
+  foreach(for_size kinelab_ui kinelab_app_core kinelab_cli_core kinelab_io kinelab_symbolic kinelab_teaching kinelab_typeset
+                   kinelab_plot kinelab_app_still kinelab_app_request kinelab_file_output kinelab_web_imgui kinelab_web_tinyxml2
+                   kinelab-web)
+    target_compile_options(${for_size} PRIVATE -Os)
+  endforeach()
+endif()
 if(KINELAB_BUILD_PYTHON AND NOT KINELAB_WEB)
   add_subdirectory(python)
 endif()

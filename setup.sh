@@ -37,9 +37,9 @@ packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev liborocos-kdl-
 # The fuzzers: clang with its libFuzzer and sanitizer runtimes.
 if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 # The page: emscripten (with its prebuilt C and C++ libraries), dpkg-dev for `apt-get source` of
-# the libraries built for it (web/build_deps.sh), fonttools to subset its font, and Chromium for
-# its browser tests.
-if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium fonttools); fi
+# the libraries built for it (web/build_deps.sh), fonttools to subset its font, python3-brotli to
+# precompress its files, and Chromium for its browser tests.
+if [ "$mode" = web ] || [ "$mode" = test ]; then packages+=(emscripten dpkg-dev chromium fonttools python3-brotli); fi
 # The tests check the house format with Debian's clang-format 14 (tests/check_format.sh), and
 # `kinelab derive` against SymPy (below) and KaTeX (tests/symbolic/check_derive.py); ImageMagick
 # compares the window's pictures in the single lesson file's test (tests/web/drive_lesson_file.sh);

@@ -125,10 +125,10 @@ if(KINELAB_WEB)
   find_program(PYFTSUBSET pyftsubset REQUIRED)  # Debian's fonttools
   set(atlas_ranges ${CMAKE_SOURCE_DIR}/render/scene/atlas_ranges.inc)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${atlas_ranges})
-  file(STRINGS ${atlas_ranges} range_lines REGEX "^KINELAB_ATLAS_RANGE")
+  file(STRINGS ${atlas_ranges} range_lines ENCODING UTF-8 REGEX "^[ \t]*KINELAB_ATLAS_RANGE")
   set(unicodes "")
   foreach(line IN LISTS range_lines)
-    string(REGEX REPLACE "^KINELAB_ATLAS_RANGE\\(0x([0-9A-F]+), 0x([0-9A-F]+)\\).*" "U+\\1-\\2" range "${line}")
+    string(REGEX REPLACE "^[ \t]*KINELAB_ATLAS_RANGE\\(0x([0-9A-F]+), 0x([0-9A-F]+)\\).*" "U+\\1-\\2" range "${line}")
     if(NOT range MATCHES "^U\\+[0-9A-F]+-[0-9A-F]+$")
       message(FATAL_ERROR "${atlas_ranges}: cannot read the range '${line}'")
     endif()
@@ -145,6 +145,7 @@ if(KINELAB_WEB)
     COMMENT "The page's font, subset to the glyph atlases' ranges")
   add_custom_target(kinelab-page-font DEPENDS ${page_font})
   add_dependencies(kinelab-web kinelab-page-font)
+  set_property(TARGET kinelab-web APPEND PROPERTY LINK_DEPENDS ${page_font})  # repacked when the font changes
   target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -lidbfs.js
     -sEXPORTED_RUNTIME_METHODS=ccall,FS,addRunDependency,removeRunDependency
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/assets"
@@ -152,6 +153,9 @@ if(KINELAB_WEB)
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/web/selftest-commands.txt@/selftest-commands.txt"
     "SHELL:--preload-file ${page_font}@${debian_font}")
   configure_file(${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_BINARY_DIR}/site/index.html COPYONLY)
+  # Brotli copies beside the files, for servers that send them (web/serve.py; web/README.md).
+  add_custom_command(TARGET kinelab-web POST_BUILD
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/web/precompress.py ${CMAKE_BINARY_DIR}/site VERBATIM)
   return()
 endif()
 

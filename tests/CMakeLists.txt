@@ -326,6 +326,8 @@ if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
   else()
     add_skipped_test(WebPageDrivenByXdotool "xvfb-run or xdotool is not installed")
   endif()
+  # What a browser downloads: the Brotli copies decode to the built files, within the page's budget.
+  add_test(NAME WebPageTransferSize COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/transfer_size.py ${KINELAB_WEB_SITE})
   # A lesson as one HTML file, opened from disk (no server) and stepped through with PageDown.
   if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT AND IMAGEMAGICK_COMPARE)
     add_test(NAME LessonFileSteppedWithAClicker
@@ -337,6 +339,7 @@ if(CHROMIUM AND EXISTS "${KINELAB_WEB_SITE}/kinelab.wasm")
   endif()
 else()
   add_skipped_test(WebPageInChromium "chromium or the built page is missing (./setup.sh web builds the page)")
+  add_skipped_test(WebPageTransferSize "chromium or the built page is missing (./setup.sh web builds the page)")
   add_skipped_test(WebPageDrivenByXdotool "chromium or the built page is missing (./setup.sh web builds the page)")
   add_skipped_test(LessonFileSteppedWithAClicker "chromium or the built page is missing (./setup.sh web builds the page)")
 endif()

@@ -2,8 +2,9 @@
 """Serves the page's folder (build-web/site) on 127.0.0.1, for a quick look and for the browser tests.
 
 Any static file server will do: the page needs no special headers (it uses no threads, so no
-COOP/COEP; see web/README.md). This one only adds the .wasm type, so that browsers compile the
-module while it downloads.
+COOP/COEP; see web/README.md). This one adds the .wasm type, so that browsers compile the module
+while it downloads, and sends a file's Brotli copy (FILE.br, web/precompress.py) to a browser
+that accepts it, as nginx's brotli_static does.
 Usage: web/serve.py FOLDER [--port N (0: any free one)] [--port-file FILE]
 """
 import argparse
@@ -11,6 +12,26 @@ import functools
 import http.server
 import os
 import sys
+
+
+class PageHandler(http.server.SimpleHTTPRequestHandler):
+    """A static file server that sends FILE.br, with Content-Encoding: br, where it may."""
+
+    def send_head(self):
+        path = self.translate_path(self.path)
+        packed = path + ".br"
+        accepts = "br" in [part.split(";")[0].strip() for part in self.headers.get("Accept-Encoding", "").split(",")]
+        fresh = os.path.isfile(path) and os.path.isfile(packed) and os.path.getmtime(packed) >= os.path.getmtime(path)
+        if not (accepts and fresh):  # a copy older than its file is not the file any more
+            return super().send_head()
+        source = open(packed, "rb")
+        self.send_response(200)
+        self.send_header("Content-Type", self.guess_type(path))
+        self.send_header("Content-Encoding", "br")
+        self.send_header("Vary", "Accept-Encoding")
+        self.send_header("Content-Length", str(os.fstat(source.fileno()).st_size))
+        self.end_headers()
+        return source
 
 
 def main():
@@ -21,8 +42,8 @@ def main():
     args = parser.parse_args()
     if not os.path.isfile(os.path.join(args.folder, "index.html")):
         sys.exit(f"serve.py: {args.folder} has no index.html: build the page first (./setup.sh web)")
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=args.folder)
-    http.server.SimpleHTTPRequestHandler.extensions_map[".wasm"] = "application/wasm"
+    handler = functools.partial(PageHandler, directory=args.folder)
+    PageHandler.extensions_map[".wasm"] = "application/wasm"
     server = http.server.ThreadingHTTPServer(("127.0.0.1", args.port), handler)
     port = server.server_address[1]
     if args.port_file:  # written whole, then renamed: a reader never sees half a number
