@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -494,6 +496,23 @@ TEST(ResultsWorker, ANewerDocumentSupersedesALongComputation) {
   EXPECT_EQ(worker.latest()->document, wanted) << "the newest document's results are the ones kept";
   EXPECT_EQ(worker.latest()->run->log.rows, 40001);
   EXPECT_FALSE(worker.busy());
+}
+
+// The window sleeps while results are computed: the worker wakes it, once per computation that
+// ends, and what it published is counted for the frame to tell it is new.
+TEST(ResultsWorker, ItWakesTheWindowWhenAComputationEnds) {
+  ResultsWorker worker;
+  std::atomic<int> wakes = 0;
+  worker.setOnDone([&] { ++wakes; });
+  EXPECT_TRUE(worker.wakesWhenDone());
+  EXPECT_EQ(worker.published(), 0);
+  worker.request(std::make_shared<const SceneDocument>(loadDocument("seed-inverse")));
+  worker.wait();
+  for (int i = 0; i < 100 && wakes == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(wakes, 1);  // wait() returns as the computation ends; its wake follows at once
+  EXPECT_EQ(worker.published(), 1);
+  worker.setOnDone({});
+  EXPECT_FALSE(worker.wakesWhenDone());
 }
 
 TEST(ResultsWorker, EachResultsHaveAStampOfTheirOwn) {

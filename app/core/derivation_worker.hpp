@@ -6,6 +6,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -29,6 +30,12 @@ class DerivationWorker {
   std::shared_ptr<const DerivationSheet> latest() const;
   /// True while a query is waiting or being derived.
   bool busy() const;
+  /// `on_done` is called on the worker's thread whenever a computation ends, published or
+  /// superseded, so that a window asleep until something changes wakes to show it (the window
+  /// passes glfwPostEmptyEvent). Set it before the first request.
+  void setOnDone(std::function<void()> on_done);
+  /// Whether an on_done was set: a frame need not poll while this worker is busy.
+  bool wakesWhenDone() const;
   /// How many have been published so far: a frame that saw fewer has a newer one to show.
   long published() const;
   /// Blocks until every query asked so far has its sheet (headless stills, tests).
@@ -46,6 +53,7 @@ class DerivationWorker {
   void derivePending(std::unique_lock<std::mutex>& lock);
 
   mutable std::mutex mutex_;
+  std::function<void()> on_done_;
   std::condition_variable wake_, done_;
   std::optional<DerivationQuery> pending_, newest_;  ///< waiting; the last one asked for
   std::shared_ptr<const DerivationSheet> latest_;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -31,6 +32,12 @@ class ResultsWorker {
   std::shared_ptr<const SceneResults> latest() const;
   /// True while a request is waiting or being computed.
   bool busy() const;
+  /// `on_done` is called on the worker's thread whenever a computation ends, published or
+  /// superseded, so that a window asleep until something changes wakes to show it (the window
+  /// passes glfwPostEmptyEvent). Set it before the first request.
+  void setOnDone(std::function<void()> on_done);
+  /// Whether an on_done was set: a frame need not poll while this worker is busy.
+  bool wakesWhenDone() const;
   /// How many have been published so far: a frame that saw fewer has a newer one to show.
   long published() const;
   /// Blocks until every request made so far has its results (headless stills, tests).
@@ -72,6 +79,7 @@ class ResultsWorker {
   };
 
   mutable std::mutex mutex_;
+  std::function<void()> on_done_;
   std::condition_variable wake_, done_;
   std::shared_ptr<const SceneDocument> pending_;
   std::shared_ptr<const SceneResults> latest_;

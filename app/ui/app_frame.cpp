@@ -583,13 +583,19 @@ void AppFrame::frame(AppState& state, double dt) {
 
 double AppFrame::secondsUntilChange(const AppState& state) const {
   // Busy first, then what was published: a worker publishes its result and stops being busy under
-  // one lock, so a result finished between the two reads is seen by the second.
-  const bool busy = state.open.worker.busy() || state.open.derivations.busy() || state.panels.jog_solver.busy();
+  // one lock, so a result finished between the two reads is seen by the second. A worker that
+  // wakes the window when done needs no frames meanwhile (the picture waits for its result).
+  const ResultsWorker& results = state.open.worker;
+  const DerivationWorker& derivations = state.open.derivations;
+  const bool results_due = results.busy() && results.wakesWhenDone();
+  const bool polled = (results.busy() && !results_due) || (derivations.busy() && !derivations.wakesWhenDone()) ||
+                      state.panels.jog_solver.busy();
   // A result finished after the frame began is not shown yet, though no worker is busy.
-  const bool unseen =
-      state.open.worker.published() != seen_results_ || state.open.derivations.published() != seen_sheet_;
-  const bool changing = busy || unseen || state.view.playing || !state.pending.empty() || !state.ready() ||
-                        draft_shown_ || imgui_.sawInput();
+  const bool unseen = results.published() != seen_results_ || derivations.published() != seen_sheet_;
+  // A draft gives way to the antialiased picture once no recompute is under way.
+  const bool draft_waits = draft_shown_ && !results_due;
+  const bool changing = polled || unseen || draft_waits || state.view.playing || !state.pending.empty() ||
+                        !state.ready() || imgui_.sawInput();
   if (changing) return 0.0;
   // Its step is taken by the frame that draws the Robot panel's construction (none while collapsed).
   const PanelState::ConstructionPlay& play = state.panels.construction_play;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 
 #include "app_frame.hpp"
@@ -29,6 +30,25 @@ namespace {
 void writePlaces(const AppState& state, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) { writePlaces(state, out); });
 }
+
+/// The loop sleeps while results or a derivation are computed: the workers wake it when done, as
+/// long as the window lives (declared after it, this goes first, even when the start throws).
+class WorkersWakeTheWindow {
+ public:
+  explicit WorkersWakeTheWindow(AppState& state) : state_(state) {
+    set([] { glfwPostEmptyEvent(); });
+  }
+  ~WorkersWakeTheWindow() { set({}); }
+  WorkersWakeTheWindow(const WorkersWakeTheWindow&) = delete;
+  WorkersWakeTheWindow& operator=(const WorkersWakeTheWindow&) = delete;
+
+ private:
+  void set(const std::function<void()>& wake) {
+    state_.open.worker.setOnDone(wake);
+    state_.open.derivations.setOnDone(wake);
+  }
+  AppState& state_;
+};
 
 /// Sleeps until an event arrives or `seconds` pass (infinity: until an event).
 void waitForChange(double seconds) {
@@ -54,6 +74,7 @@ int runGui(const GuiRequest& request, std::ostream& out) {
   if (request.ui_scale) state.settings.ui_scale = *request.ui_scale;
   GlfwPlatform platform(state.settings.window, "Kinelab - " + subject);
   AppFrame frame(platform, platform.window(), state.settings);
+  const WorkersWakeTheWindow wake(state);
   loadInto(frame, state, subject);
   if (!state.open.document) throw std::runtime_error(state.status);
   settle(state);  // the window opens on the scene, not on an empty view
