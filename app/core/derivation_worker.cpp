@@ -35,16 +35,6 @@ std::shared_ptr<const DerivationSheet> DerivationWorker::latest() const {
   return latest_;
 }
 
-void DerivationWorker::setOnDone(std::function<void()> on_done) {
-  std::lock_guard lock(mutex_);
-  on_done_ = std::move(on_done);
-}
-
-bool DerivationWorker::wakesWhenDone() const {
-  std::lock_guard lock(mutex_);
-  return static_cast<bool>(on_done_);
-}
-
 long DerivationWorker::published() const {
   std::lock_guard lock(mutex_);
   return counts_.completed;
@@ -107,11 +97,7 @@ void DerivationWorker::derivePending(std::unique_lock<std::mutex>& lock) {
   }
   running_ = false;
   done_.notify_all();
-  if (const std::function<void()> on_done = on_done_) {  // not under the lock: it may post to a window
-    lock.unlock();
-    on_done();
-    lock.lock();
-  }
+  on_done_.call(lock);
 }
 
 }  // namespace kinelab

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "derivation_sheet.hpp"
+#include "on_done.hpp"
 
 namespace kinelab {
 
@@ -33,9 +34,9 @@ class DerivationWorker {
   /// `on_done` is called on the worker's thread whenever a computation ends, published or
   /// superseded, so that a window asleep until something changes wakes to show it (the window
   /// passes glfwPostEmptyEvent). Set it before the first request.
-  void setOnDone(std::function<void()> on_done);
+  void setOnDone(std::function<void()> on_done) { on_done_.set(std::move(on_done)); }
   /// Whether an on_done was set: a frame need not poll while this worker is busy.
-  bool wakesWhenDone() const;
+  bool wakesWhenDone() const { return on_done_.isSet(); }
   /// How many have been published so far: a frame that saw fewer has a newer one to show.
   long published() const;
   /// Blocks until every query asked so far has its sheet (headless stills, tests).
@@ -52,8 +53,8 @@ class DerivationWorker {
   void loop();
   void derivePending(std::unique_lock<std::mutex>& lock);
 
+  OnDone on_done_;
   mutable std::mutex mutex_;
-  std::function<void()> on_done_;
   std::condition_variable wake_, done_;
   std::optional<DerivationQuery> pending_, newest_;  ///< waiting; the last one asked for
   std::shared_ptr<const DerivationSheet> latest_;

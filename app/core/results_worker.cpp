@@ -36,16 +36,6 @@ std::shared_ptr<const SceneResults> ResultsWorker::latest() const {
   return latest_;
 }
 
-void ResultsWorker::setOnDone(std::function<void()> on_done) {
-  std::lock_guard lock(mutex_);
-  on_done_ = std::move(on_done);
-}
-
-bool ResultsWorker::wakesWhenDone() const {
-  std::lock_guard lock(mutex_);
-  return static_cast<bool>(on_done_);
-}
-
 long ResultsWorker::published() const {
   std::lock_guard lock(mutex_);
   return counts_.completed;
@@ -151,11 +141,7 @@ void ResultsWorker::computePending(std::unique_lock<std::mutex>& lock) {
   }
   running_ = false;
   done_.notify_all();
-  if (const std::function<void()> on_done = on_done_) {  // not under the lock: it may post to a window
-    lock.unlock();
-    on_done();
-    lock.lock();
-  }
+  on_done_.call(lock);
 }
 
 }  // namespace kinelab

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "on_done.hpp"
 #include "scene_results.hpp"
 
 namespace kinelab {
@@ -35,9 +36,9 @@ class ResultsWorker {
   /// `on_done` is called on the worker's thread whenever a computation ends, published or
   /// superseded, so that a window asleep until something changes wakes to show it (the window
   /// passes glfwPostEmptyEvent). Set it before the first request.
-  void setOnDone(std::function<void()> on_done);
+  void setOnDone(std::function<void()> on_done) { on_done_.set(std::move(on_done)); }
   /// Whether an on_done was set: a frame need not poll while this worker is busy.
-  bool wakesWhenDone() const;
+  bool wakesWhenDone() const { return on_done_.isSet(); }
   /// How many have been published so far: a frame that saw fewer has a newer one to show.
   long published() const;
   /// Blocks until every request made so far has its results (headless stills, tests).
@@ -78,8 +79,8 @@ class ResultsWorker {
     std::vector<std::unique_ptr<ClikResult>> free_;
   };
 
+  OnDone on_done_;
   mutable std::mutex mutex_;
-  std::function<void()> on_done_;
   std::condition_variable wake_, done_;
   std::shared_ptr<const SceneDocument> pending_;
   std::shared_ptr<const SceneResults> latest_;

@@ -587,8 +587,9 @@ double AppFrame::secondsUntilChange(const AppState& state) const {
   // wakes the window when done needs no frames meanwhile (the picture waits for its result).
   const ResultsWorker& results = state.open.worker;
   const DerivationWorker& derivations = state.open.derivations;
-  const bool results_due = results.busy() && results.wakesWhenDone();
-  const bool polled = (results.busy() && !results_due) || (derivations.busy() && !derivations.wakesWhenDone()) ||
+  const bool results_busy = results.busy();
+  const bool results_due = results_busy && results.wakesWhenDone();
+  const bool polled = (results_busy && !results_due) || (derivations.busy() && !derivations.wakesWhenDone()) ||
                       state.panels.jog_solver.busy();
   // A result finished after the frame began is not shown yet, though no worker is busy.
   const bool unseen = results.published() != seen_results_ || derivations.published() != seen_sheet_;

@@ -101,7 +101,8 @@ void adoptResults(AppState& state) {
   } else if (new_run) {
     summariseRun(state);
   }
-  if (loaded && !(state.open.load_note + state.open.glyph_note).empty()) {  // after whatever the first results said
+  if (loaded &&
+      (!state.open.load_note.empty() || !state.open.glyph_note.empty())) {  // after what the first results said
     state.say(state.status + state.open.load_note + state.open.glyph_note,
               std::max(state.status_severity, Severity::Warning));
     state.open.load_note.clear();
