@@ -89,6 +89,7 @@ endif()
 add_executable(kinelab_tests
   test_atomic_file.cpp
   test_batch_kinematics.cpp
+  test_chain_lanes.cpp
   test_clik.cpp
   test_description_conversion.cpp
   test_descriptions.cpp

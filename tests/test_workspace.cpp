@@ -81,6 +81,53 @@ TEST(Workspace, GridOfTheFastPathEqualsForwardKinematicsPointByPoint) {
             }
 }
 
+/// The grid's points against forwardKinematics, for a robot whose joints all take part in it.
+void expectGridIsForwardKinematics(const Robot& robot, const std::vector<int>& counts) {
+  WorkspaceOptions options;
+  options.grid = counts;
+  const WorkspaceCloud cloud = sampleWorkspace(robot, options);
+  std::size_t total = 1;
+  for (const int count : counts) total *= static_cast<std::size_t>(count);
+  ASSERT_EQ(cloud.points.size(), total);
+  Eigen::VectorXd q(robot.dof());
+  for (std::size_t index = 0; index < total; ++index) {
+    std::size_t rest = index;  // the last joint varies fastest
+    for (int i = robot.dof() - 1; i >= 0; --i) {
+      const Joint& j = robot.joints()[i];
+      const auto step = static_cast<int>(rest % static_cast<std::size_t>(counts[i]));
+      rest /= static_cast<std::size_t>(counts[i]);
+      q[i] = counts[i] == 1 ? 0.5 * (j.lower + j.upper) : j.lower + (j.upper - j.lower) * step / (counts[i] - 1);
+    }
+    const Eigen::Vector3f expected = forwardKinematics(robot, q).translation().cast<float>();
+    ASSERT_TRUE(matricesNear(cloud.points[index], expected, 1e-6)) << robot.name() << " point " << index;
+  }
+}
+
+TEST(Workspace, GridsOfOneOrNoJointThatMovesTheToolPoint) {
+  // Joint 2 turns about the tool point (a = d = 0 after it): joint 1 alone moves it, revolute or
+  // prismatic, so the grid is its row of values alone.
+  const Joint turn{"q2", JointType::Revolute, -1.0, 2.0};
+  auto named = [](const char* name) {
+    Robot::Info info;
+    info.name = name;
+    return info;
+  };
+  const Robot revolute = Robot::fromDh(named("r-r"), {Joint{"q1", JointType::Revolute, -1.5, 0.5}, turn},
+                                       DhTable{DhConvention::Standard, {DhRow{0.5, 0.3, 0.2, 0.1}, DhRow{}}});
+  expectGridIsForwardKinematics(revolute, {7, 1});
+  const Robot prismatic = Robot::fromDh(named("p-r"), {Joint{"d1", JointType::Prismatic, 0.1, 0.4}, turn},
+                                        DhTable{DhConvention::Standard, {DhRow{0.3, 0.5, 0.0, 0.2}, DhRow{}}});
+  expectGridIsForwardKinematics(prismatic, {5, 1});
+  // A single joint about the tool point: nothing moves it, and the grid is one point.
+  const Robot still = Robot::fromDh(named("r"), {turn}, DhTable{DhConvention::Standard, {DhRow{0, 0.4, 0, 0}}});
+  WorkspaceOptions options;
+  options.grid = {9};
+  const WorkspaceCloud cloud = sampleWorkspace(still, options);
+  ASSERT_EQ(cloud.points.size(), 1u);
+  EXPECT_EQ(cloud.orientation_only_joints, std::vector<int>{0});
+  EXPECT_TRUE(matricesNear(cloud.points[0], Eigen::Vector3f::Zero(), 0.0));
+}
+
 TEST(Workspace, BadOptionsAreRejected) {
   const Robot robot = loadRobot("seed-scara");
   WorkspaceOptions options;

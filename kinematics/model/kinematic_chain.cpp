@@ -1,6 +1,9 @@
 // The compiled form every fast computation runs on.
 #include "kinematic_chain.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "rigid_transform.hpp"
 
 namespace kinelab {
@@ -39,9 +42,22 @@ void classifyRotation(const Eigen::Matrix3d& R, FoldedJoint& joint) {
 
 FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
                       const Eigen::Isometry3d& tool) {
+  return foldChainHolding(links, base, tool, std::vector<std::optional<double>>(links.size()));
+}
+
+FoldedChain foldChainHolding(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
+                             const Eigen::Isometry3d& tool, const std::vector<std::optional<double>>& held) {
+  if (held.size() != links.size())
+    throw std::invalid_argument("foldChainHolding: " + std::to_string(held.size()) + " held values for " +
+                                std::to_string(links.size()) + " joints");
   FoldedChain folded;
   Eigen::Isometry3d pending = base;
-  for (const ChainLink& link : links) {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const ChainLink& link = links[i];
+    if (held[i]) {  // a constant: it joins what the next joint's lead (or the trail) multiplies out
+      pending = pending * link.before * jointMotion(link, *held[i] + link.offset) * link.after;
+      continue;
+    }
     const Eigen::Isometry3d lead = pending * link.before;
     FoldedJoint joint;
     joint.lead_rotation = lead.linear();

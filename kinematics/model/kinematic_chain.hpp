@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -55,6 +56,13 @@ struct FoldedChain {
 
 FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
                       const Eigen::Isometry3d& tool);
+
+/// foldChain with the joints whose `held` entry has a value held there (rad or m, before the
+/// offset): their motions become constants multiplied into their neighbours, and the chain takes
+/// the other joints' values only, in order. `held` has one entry per link. What a batch walk over
+/// joints that do not vary (a workspace's orientation-only joints) runs on.
+FoldedChain foldChainHolding(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
+                             const Eigen::Isometry3d& tool, const std::vector<std::optional<double>>& held);
 
 /// R := R * Rot_k(angle) given its cosine and sine: only the two columns orthogonal to axis k change.
 inline void rotateColumns(Eigen::Matrix3d& R, int k, double c, double s) {

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "chain_lanes.hpp"
 #include "jacobian.hpp"
 
 namespace kinelab {
@@ -50,17 +51,25 @@ void forwardKinematicsBatch(const Robot& robot, const double* q, std::size_t cou
   const FoldedChain& chain = robot.folded();
   const auto n = static_cast<std::size_t>(robot.dof());
   inBlocks(count, threads, [&](std::size_t first, std::size_t last) {
-    Eigen::Matrix3d R;
-    Eigen::Vector3d p;
-    for (std::size_t k = first; k < last; ++k) {
-      walkChain(chain, q + k * n, R, p, [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
-      double* T = poses + 16 * k;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) T[4 * r + c] = R(r, c);
-        T[4 * r + 3] = p[r];
+    LaneJoints lanes;
+    LaneFrame frame;
+    for (std::size_t k0 = first; k0 < last; k0 += kLanes) {
+      // A last group of fewer than kLanes repeats its final configuration in the spare lanes.
+      const std::size_t used = std::min<std::size_t>(kLanes, last - k0);
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        const double* qk = q + (k0 + std::min(l, used - 1)) * n;
+        for (std::size_t i = 0; i < n; ++i) lanes.q[i][l] = qk[i];
       }
-      T[12] = T[13] = T[14] = 0.0;
-      T[15] = 1.0;
+      walkChainLanes(chain, lanes, frame);
+      for (std::size_t l = 0; l < used; ++l) {
+        double* T = poses + 16 * (k0 + l);
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) T[4 * r + c] = frame.R[3 * c + r][l];
+          T[4 * r + 3] = frame.p[r][l];
+        }
+        T[12] = T[13] = T[14] = 0.0;
+        T[15] = 1.0;
+      }
     }
   });
 }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <thread>
 
+#include "chain_lanes.hpp"
 #include "checked_size.hpp"
 #include "jacobian.hpp"
 #include "random_configuration.hpp"
@@ -90,62 +91,131 @@ double gridValue(const Joint& joint, int step, int count) {
                     : joint.lower + (joint.upper - joint.lower) * static_cast<double>(step) / (count - 1);
 }
 
-/// A regular grid as nested loops over the folded chain (last joint innermost): each level's frame
-/// is computed once and shared by every configuration below it, so a point costs about one joint
-/// motion. The first joint's values are split between threads (contiguous blocks of the output).
-/// A cancelled run returns early (the caller checks the flag).
 /// How many threads to share `work_items` between: one per core, or at most `most` when given.
 unsigned threadCount(unsigned most, long work_items) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   return static_cast<unsigned>(std::min<long>(most == 0 ? cores : std::min(most, cores), std::max(1L, work_items)));
 }
 
-void sampleGrid(const Robot& robot, const std::vector<int>& counts, WorkspaceCloud& cloud, const CancelFlag* cancel,
-                unsigned most_threads) {
-  const FoldedChain& chain = robot.folded();
-  const int n = robot.dof();
-  long inner = 1;  // points per value of joint 0
-  for (int i = 1; i < n; ++i) inner *= counts[i];
+/// The chain of the joints that move the tool point (`moving`, in order), the others held at
+/// their range centres.
+FoldedChain positionChain(const Robot& robot, const std::vector<int>& moving) {
+  std::vector<std::optional<double>> held(static_cast<std::size_t>(robot.dof()));
+  for (int i = 0; i < robot.dof(); ++i)
+    if (std::find(moving.begin(), moving.end(), i) == moving.end())
+      held[i] = 0.5 * (robot.joints()[i].lower + robot.joints()[i].upper);
+  return foldChainHolding(robot.links(), robot.base(), robot.tool(), held);
+}
+
+/// One joint's grid values (offset added) with their sines and cosines: the same for every
+/// configuration of the grid, so computed once.
+struct GridAxis {
+  std::vector<double> amount, sine, cosine;
+};
+
+GridAxis gridAxis(const Joint& joint, double offset, int count) {
+  GridAxis axis;
+  for (int step = 0; step < count; ++step) {
+    axis.amount.push_back(gridValue(joint, step, count) + offset);
+    double s, c;
+    sinCos(axis.amount.back(), s, c);
+    axis.sine.push_back(s);
+    axis.cosine.push_back(c);
+  }
+  return axis;
+}
+
+/// (R, p) := (R, p) * lead: the joint's constant part.
+void applyLead(const FoldedJoint& joint, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  p += R * joint.lead_translation;
+  switch (joint.lead_kind) {
+    case FoldedJoint::RotationKind::Identity: break;
+    case FoldedJoint::RotationKind::General: R = R * joint.lead_rotation; break;
+    default: rotateColumns(R, static_cast<int>(joint.lead_kind), joint.lead_cos, joint.lead_sin);
+  }
+}
+
+/// (R, p) := (R, p) * lead * motion at grid step `step`.
+void advanceFrame(const FoldedJoint& joint, const GridAxis& axis, int step, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  applyLead(joint, R, p);
+  const int k = static_cast<int>(joint.axis);
+  if (joint.type == JointType::Revolute)
+    rotateColumns(R, k, axis.cosine[step], axis.sine[step]);
+  else
+    p += axis.amount[step] * R.col(k);
+}
+
+/// The tool points of the last joint's whole row of grid values, from the frame (R, p) before it.
+/// Multiplied out, a point is A + cos B + sin C (revolute) or A + amount B (prismatic): one
+/// multiply-add per coordinate and value, in a loop that vectorises.
+void lastJointRow(const FoldedJoint& joint, const GridAxis& axis, const Eigen::Vector3d& trail, Eigen::Matrix3d R,
+                  Eigen::Vector3d p, Eigen::Vector3f* out) {
+  applyLead(joint, R, p);
+  const int k = static_cast<int>(joint.axis), a = (k + 1) % 3, b = (k + 2) % 3;
+  const auto count = static_cast<int>(axis.amount.size());
+  if (joint.type == JointType::Revolute) {
+    // R' = R Rot_k: column a -> c a + s b, column b -> c b - s a, so R' trail is as below.
+    const Eigen::Vector3d A = p + trail[k] * R.col(k);
+    const Eigen::Vector3d B = trail[a] * R.col(a) + trail[b] * R.col(b);
+    const Eigen::Vector3d C = trail[a] * R.col(b) - trail[b] * R.col(a);
+    for (int step = 0; step < count; ++step)
+      out[step] = (A + axis.cosine[step] * B + axis.sine[step] * C).cast<float>();
+  } else {
+    const Eigen::Vector3d A = p + R * trail, B = R.col(k);
+    for (int step = 0; step < count; ++step) out[step] = (A + axis.amount[step] * B).cast<float>();
+  }
+}
+
+/// A regular grid as nested loops over the position chain (last joint innermost): each level's
+/// frame is computed once and shared by every configuration below it, and the last joint's row is
+/// multiplied out (lastJointRow), so a point costs a few multiply-adds. The first joint's values
+/// are split between threads (contiguous blocks of the output). A cancelled run returns early
+/// (the caller checks the flag).
+void sampleGrid(const Robot& robot, const std::vector<int>& moving, const std::vector<int>& counts,
+                WorkspaceCloud& cloud, const CancelFlag* cancel, unsigned most_threads) {
+  const FoldedChain chain = positionChain(robot, moving);
+  const int m = static_cast<int>(moving.size());
+  if (m == 0) {  // nothing moves the tool point: one point
+    cloud.points[0] = chain.trail_translation.cast<float>();
+    return;
+  }
+  std::vector<GridAxis> axes;
+  for (int r = 0; r < m; ++r)
+    axes.push_back(gridAxis(robot.joints()[moving[r]], chain.joints[r].offset, counts[moving[r]]));
+  auto stepsOf = [&](int r) { return static_cast<int>(axes[r].amount.size()); };
+  const int last = m - 1;
+  std::size_t inner = 1;  // points per value of joint 0 when others vary
+  for (int r = 1; r < m; ++r) inner *= static_cast<std::size_t>(stepsOf(r));
+  const int outer_steps = m >= 2 ? stepsOf(0) : 1;  // with one joint, its row is all there is
   auto work = [&](int first, int stride) {
-    std::vector<Eigen::Matrix3d> R(n + 1);
-    std::vector<Eigen::Vector3d> p(n + 1);
+    std::vector<Eigen::Matrix3d> R(m);  // R[r], p[r]: the frame before joint r's lead
+    std::vector<Eigen::Vector3d> p(m);
     R[0].setIdentity();
     p[0].setZero();
-    std::vector<int> step(n, 0);
-    for (int v0 = first; v0 < counts[0]; v0 += stride) {
+    std::vector<int> step(m, 0);
+    for (int v0 = first; v0 < outer_steps; v0 += stride) {
       if (cancel && cancel->load(std::memory_order_relaxed)) return;
-      std::size_t index = static_cast<std::size_t>(v0) * static_cast<std::size_t>(inner);
-      // Odometer over joints 1..n-1; `level` is the first joint whose frame must be recomputed.
+      std::size_t index = static_cast<std::size_t>(v0) * inner;
+      // Odometer over joints 1..last-1; `level` is the first joint whose frame must be recomputed.
       std::fill(step.begin(), step.end(), 0);
       step[0] = v0;
       int level = 0;
       while (true) {
-        for (int i = level; i < n; ++i) {
-          const FoldedJoint& joint = chain.joints[i];
-          Eigen::Matrix3d Ri = R[i];
-          Eigen::Vector3d pi = p[i] + Ri * joint.lead_translation;
-          Ri = Ri * joint.lead_rotation;
-          const double amount = gridValue(robot.joints()[i], step[i], counts[i]) + joint.offset;
-          const int k = static_cast<int>(joint.axis);
-          if (joint.type == JointType::Revolute) {
-            double s, c;
-            sinCos(amount, s, c);
-            rotateColumns(Ri, k, c, s);
-          } else {
-            pi += amount * Ri.col(k);
-          }
-          R[i + 1] = Ri;
-          p[i + 1] = pi;
+        for (int r = level; r < last; ++r) {
+          R[r + 1] = R[r];
+          p[r + 1] = p[r];
+          advanceFrame(chain.joints[r], axes[r], step[r], R[r + 1], p[r + 1]);
         }
-        cloud.points[index++] = (p[n] + R[n] * chain.trail_translation).cast<float>();
-        int i = n - 1;
-        while (i >= 1 && ++step[i] == counts[i]) step[i--] = 0;
-        if (i < 1) break;
-        level = i;
+        lastJointRow(chain.joints[last], axes[last], chain.trail_translation, R[last], p[last], &cloud.points[index]);
+        index += static_cast<std::size_t>(stepsOf(last));
+        int r = last - 1;
+        while (r >= 1 && ++step[r] == stepsOf(r)) step[r--] = 0;
+        if (r < 1) break;
+        level = r;
       }
     }
   };
-  const int threads = static_cast<int>(threadCount(most_threads, counts[0]));
+  const int threads = static_cast<int>(threadCount(most_threads, outer_steps));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
   work(0, threads);
@@ -232,6 +302,28 @@ inline void sampleConfiguration(const Robot& robot, long index, const std::vecto
   }
 }
 
+/// Random samples [first, last) without extras: the joint values drawn in sample order (as the
+/// general path draws them), walked kLanes at a time, position only, on positionChain (joint r of
+/// which is moving[r]).
+void samplePlainLanes(const FoldedChain& chain, long first, long last, const std::vector<double>& low,
+                      const std::vector<double>& span, const std::vector<int>& moving, SplitMix64& rng,
+                      WorkspaceCloud& cloud) {
+  LaneJoints lanes;
+  LaneFrame frame;
+  for (long index = first; index < last; index += kLanes) {
+    const int used = static_cast<int>(std::min<long>(kLanes, last - index));
+    for (int l = 0; l < used; ++l)
+      for (std::size_t r = 0; r < moving.size(); ++r) {
+        const int i = moving[r];
+        lanes.q[r][l] = low[i] + span[i] * rng.uniform01();
+      }
+    walkChainLanes<false>(chain, lanes, frame);
+    for (int l = 0; l < used; ++l)
+      cloud.points[static_cast<std::size_t>(index + l)] = Eigen::Vector3f(
+          static_cast<float>(frame.p[0][l]), static_cast<float>(frame.p[1][l]), static_cast<float>(frame.p[2][l]));
+  }
+}
+
 /// Runs `work(first_chunk, stride, bounds)` on `threads` threads (this one among them), chunks
 /// dealt round-robin, and merges each thread's bounds.
 template <class Work>
@@ -264,30 +356,25 @@ Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const
     span[i] = orientation_only[i] ? 0.0 : j.upper - j.lower;
   }
   const std::vector<int>& moving = cloud.position_joints;
+  const FoldedChain position_chain = positionChain(robot, moving);
   auto work = [&](long first_chunk, long stride, Bounds& result_bounds) {
     Bounds bounds;  // local, merged at the end: threads writing neighbouring Bounds would share a cache line
     Eigen::VectorXd q(n);
     Matrix6Xd J(6, n);
-    std::array<double, kMaxJoints> values;  // joints that do not move the tool point stay at low[i]
-    for (int i = 0; i < n; ++i) values[i] = low[i];
-    Eigen::Matrix3d R;
-    Eigen::Vector3d p;
     for (long chunk = first_chunk; chunk < chunks; chunk += stride) {
       if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
       SplitMix64 rng{options.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(chunk) * 0xD1B54A32D192ED03ull};
       const long end = std::min(total, (chunk + 1) * kChunk);
-      for (long index = chunk * kChunk; index < end; ++index) {
-        if (plain) {  // joint values straight into a stack array, position-only FK
-          for (const int i : moving) values[i] = low[i] + span[i] * rng.uniform01();
-          walkChain<false>(robot.folded(), values.data(), R, p,
-                           [](int, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
-          cloud.points[static_cast<std::size_t>(index)] = p.cast<float>();
-        } else {
+      if (plain) {
+        samplePlainLanes(position_chain, chunk * kChunk, end, low, span, moving, rng, cloud);
+      } else {
+        for (long index = chunk * kChunk; index < end; ++index) {
           sampleConfiguration(robot, index, counts, grid, orientation_only, rng, q);
           samplePoint(robot, q, options, moving, static_cast<std::size_t>(index), cloud, J);
         }
-        bounds.add(cloud.points[static_cast<std::size_t>(index)], radial_axis);
       }
+      for (long index = chunk * kChunk; index < end; ++index)
+        bounds.add(cloud.points[static_cast<std::size_t>(index)], radial_axis);
     }
     result_bounds = bounds;
   };
@@ -318,7 +405,7 @@ WorkspaceCloud sampleWorkspace(const Robot& robot, const WorkspaceOptions& optio
   if (const auto scara = ScaraGeometry::fromRobot(robot)) radial_axis = scara->axis1.cast<float>();
   Bounds all;
   if (!options.grid.empty() && !options.manipulability && !options.nearest_limit) {
-    sampleGrid(robot, counts, cloud, options.cancel, options.threads);
+    sampleGrid(robot, cloud.position_joints, counts, cloud, options.cancel, options.threads);
     for (const Eigen::Vector3f& p : cloud.points) all.add(p, radial_axis);
   } else {
     all = sampleInChunks(robot, options, counts, total, orientation_only, radial_axis, cloud);
