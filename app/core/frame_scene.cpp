@@ -227,6 +227,7 @@ Scene frameScene(const SceneResults& r, const ViewState& view, SceneDetail detai
   content.caption = caption(d, content.q, view.time, view.caption, line);
   content.palette = view.dark ? ScenePalette::dark() : ScenePalette::light();
   Scene scene = buildScene(content, shown, view.camera);
+  scene.pixel_scale = view.pixel_scale;
   scene.label_px = kLabelPixels * view.text_scale;
   scene.caption_px = kCaptionPixels * view.text_scale;
   scene.caption_corner = view.caption_corner;

@@ -26,8 +26,9 @@ struct ViewState {
   /// toggled here, no undo step and no recompute. Its computed items (isComputedItem) and cloud
   /// style are the document's and are not read from here (drawnOptions).
   ViewOptions picture;
-  float text_scale = 1.0f;  ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
-  bool dark = false;        ///< the dark theme's surroundings (background, grid, caption)
+  float text_scale = 1.0f;   ///< the 3-D view's text size over its size at UI scale 1 (the app's UI scale)
+  float pixel_scale = 1.0f;  ///< device pixels per point: the screen's content scale (Scene::pixel_scale)
+  bool dark = false;         ///< the dark theme's surroundings (background, grid, caption)
   CaptionStyle caption = CaptionStyle::Full;  ///< stills say everything; the app starts compact (its settings)
   CaptionCorner caption_corner = CaptionCorner::TopLeft;
   /// The joint the Derivation pane's mouse is on, drawn lit (its axis, and the frames its

@@ -139,7 +139,8 @@ bool dragWaypoints(AppState& state, float x, float y, float width, float height)
   const Eigen::Vector2f mouse(io.MousePos.x, io.MousePos.y);
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     for (const auto& [handle, point] : dragHandles(plan))
-      if ((toScreen(point) - mouse).norm() < 10.0f * state.settings.ui_scale) state.panels.dragged = handle;
+      if ((toScreen(point) - mouse).norm() < 10.0f * state.settings.ui_scale * state.view.pixel_scale)
+        state.panels.dragged = handle;
     if (!state.panels.dragged && io.KeyShift) {
       const Eigen::Vector2f ndc(2.0f * (mouse.x() - x) / width - 1.0f, 1.0f - 2.0f * (mouse.y() - y) / height);
       const Eigen::Matrix4f view_projection =
@@ -186,7 +187,7 @@ void pickJoint(AppState& state, float x, float y, float width, float height) {
   // A release that moved less than 3 px since the press: a click, not the end of an orbit.
   if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left) || ImGui::GetIO().MouseDragMaxDistanceSqr[0] > 9.0f) return;
   const Eigen::Vector2f mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
-  float nearest = 12.0f * state.settings.ui_scale;
+  float nearest = 12.0f * state.settings.ui_scale * state.view.pixel_scale;  // device pixels
   const std::vector<Eigen::Vector2f> joints = jointPixels(state, x, y, width, height);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     if ((joints[j] - mouse).norm() < nearest) {
@@ -365,6 +366,7 @@ void AppFrame::drawViewport(AppState& state, int x, int y, int width, int height
                     view.jogging ? view.pose : Eigen::VectorXd(),
                     view.target ? view.target->matrix() : Eigen::Matrix4d::Zero(),
                     view.text_scale,
+                    view.pixel_scale,
                     view.dark,
                     view.picture,
                     view.highlight,
@@ -507,6 +509,7 @@ void AppFrame::followSettings(AppState& state) {
   // Text sizes are in pixels: the UI scale times the monitor's content scale.
   state.view.text_scale =
       state.settings.ui_scale * imgui_.contentScale() * (state.presentation ? kPresentationTextScale : 1.0f);
+  state.view.pixel_scale = imgui_.contentScale();
   state.view.dark = !state.settings.light_theme;
   // A lesson's bar says the step's title, caption and construction row: the view's own caption is off.
   state.view.caption = state.lesson ? CaptionStyle::Off : state.settings.caption;

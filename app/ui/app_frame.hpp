@@ -50,6 +50,7 @@ class AppFrame {
     Eigen::VectorXd pose;
     Eigen::Matrix4d target = Eigen::Matrix4d::Zero();  ///< the jog's ghost frame (zero: none)
     float text_scale = 0.0f;
+    float pixel_scale = 0.0f;
     bool dark = false;
     ViewOptions picture;  ///< the view's own items (drawnOptions)
     std::optional<JointHighlight> highlight;

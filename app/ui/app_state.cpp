@@ -333,6 +333,7 @@ void showDocument(AppState& state, const std::string& subject, std::shared_ptr<c
   // The look (text size, theme, caption) is the app's settings', not the document's: it stays.
   ViewState view = initialView(*document);
   view.text_scale = state.view.text_scale;
+  view.pixel_scale = state.view.pixel_scale;
   view.dark = state.view.dark;
   view.caption = state.view.caption;
   view.caption_corner = state.view.caption_corner;

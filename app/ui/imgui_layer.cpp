@@ -4,6 +4,9 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
@@ -34,16 +37,18 @@ std::vector<ImWchar> glyphRanges() {
   return ranges;
 }
 
+/// Device pixels per point (1 on most screens, 2 on a HiDPI one): the UI's sizes are multiplied by it.
 float contentScaleOf(GLFWwindow* window) {
-#if GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 3
   if (!window) return 1.0f;
+#ifdef __EMSCRIPTEN__
+  // emscripten's GLFW 3.2 has no content scale; the page sizes its canvas in device pixels
+  // (page_main.cpp), so a CSS pixel is the device pixel ratio's worth of them.
+  const auto x = static_cast<float>(emscripten_get_device_pixel_ratio());
+#else
   float x = 1.0f, y = 1.0f;
   glfwGetWindowContentScale(window, &x, &y);
-  return std::isfinite(x) && x > 0.0f ? x : 1.0f;
-#else  // emscripten's GLFW 3.2 has no content scale: the page works in CSS pixels
-  (void)window;
-  return 1.0f;
 #endif
+  return std::isfinite(x) && x > 0.0f ? x : 1.0f;
 }
 
 /// ImGui 1.86 samples the left button once a frame: a release and a new press within one slow

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -68,6 +69,7 @@ struct Page {
   int events_seen = 0;  ///< index.html's count of the user's events, at the last frame
   long frames_drawn = 0;
   bool idle_said = true;              ///< ?report: the idle page said so since its last frame
+  FramebufferSize canvas_size;        ///< device pixels, as fitCanvas last set it
   std::string kept_settings;          ///< the settings' text as last written
   double settings_changed_at = -1.0;  ///< ms, when they first differed from it (-1: they do not)
 
@@ -195,6 +197,25 @@ void keepSettings(Page& page, double now) {
   page.settings_changed_at = -1.0;
 }
 
+/// The canvas's size in device pixels: the browser window's inner size (in CSS pixels, which the
+/// page's CSS gives the canvas) times the device pixel ratio, so that a HiDPI screen or a zoomed
+/// page shows every pixel drawn, none stretched. ImGuiLayer takes the same ratio as its content scale.
+FramebufferSize canvasSizeWanted() {
+  const double ratio = emscripten_get_device_pixel_ratio();
+  return {static_cast<int>(std::lround(EM_ASM_DOUBLE(return window.innerWidth) * ratio)),
+          static_cast<int>(std::lround(EM_ASM_DOUBLE(return window.innerHeight) * ratio))};
+}
+
+/// Follows the browser window and its pixel ratio, which a zoom or a move to another screen
+/// changes, sometimes without a resize event: checked every animation frame.
+void fitCanvas(Page& page) {
+  const FramebufferSize wanted = canvasSizeWanted();
+  if (wanted.width == page.canvas_size.width && wanted.height == page.canvas_size.height) return;
+  page.canvas_size = wanted;
+  glfwSetWindowSize(page.platform.window(), std::max(1, wanted.width), std::max(1, wanted.height));
+  page.gate.woke();
+}
+
 /// Whether this animation frame may be skipped: no event since the last frame drawn, no frame due
 /// after one, nothing changing, nothing timed.
 bool idle(Page& page, double now) {
@@ -209,6 +230,7 @@ bool idle(Page& page, double now) {
 void frameOnce(void* argument) {
   Page& page = *static_cast<Page*>(argument);
   const double now = emscripten_get_now();
+  fitCanvas(page);
   keepSettings(page, now);
   if (idle(page, now)) {  // the canvas keeps the last picture
     if (page.report && !page.idle_said) std::cout << "idle after " << page.frames_drawn << " frames drawn" << std::endl;
@@ -241,12 +263,6 @@ void frameOnce(void* argument) {
   offerNewExports(page);
   followLessonInUrl(page);
   if (page.report) report(page, places_before);
-}
-
-/// The canvas follows the browser window (the page's CSS gives it all of it).
-EM_BOOL resized(int, const EmscriptenUiEvent* event, void* argument) {
-  glfwSetWindowSize(static_cast<Page*>(argument)->platform.window(), event->windowInnerWidth, event->windowInnerHeight);
-  return EM_TRUE;
 }
 
 }  // namespace
@@ -288,7 +304,9 @@ int main() {
     }
     if (request.self_check) runSelfCheck("/selftest-commands.txt", std::cout);
     // Lives as long as the page: main returns, the browser keeps calling frameOnce.
-    auto* page = new Page(EM_ASM_INT(return window.innerWidth), EM_ASM_INT(return window.innerHeight));
+    const FramebufferSize canvas = canvasSizeWanted();
+    auto* page = new Page(std::max(1, canvas.width), std::max(1, canvas.height));
+    page->canvas_size = canvas;
     // The settings kept by the last visit (index.html has read them back from IndexedDB).
     std::vector<std::string> setting_problems;
     page->state.settings = loadSettings(settingsPath(), setting_problems);
@@ -315,7 +333,6 @@ int main() {
       page->state.say("URL: " + problem + "; showing " + kDefaultScene, Severity::Error);
     else if (!setting_problems.empty())
       page->state.say(setting_problems.front(), Severity::Warning);
-    emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, page, EM_FALSE, resized);
     emscripten_set_main_loop_arg(frameOnce, page, 0, EM_FALSE);
   } catch (const std::exception& e) {
     std::cerr << "kinelab: " << e.what() << '\n';

@@ -85,13 +85,13 @@ void colourBytes(const Colour& c, std::uint8_t (&rgba)[4]) {
 }
 
 /// The segment from point i to point j of `set`, in its colours (one for all, or one per point).
-SegmentInstance segmentOf(const LineSet& set, std::size_t i, std::size_t j) {
+SegmentInstance segmentOf(const LineSet& set, std::size_t i, std::size_t j, float pixel_scale) {
   const bool per_point = set.colours.size() == set.points.size();
   SegmentInstance s{{set.points[i].x(), set.points[i].y(), set.points[i].z()},
                     {},
                     {set.points[j].x(), set.points[j].y(), set.points[j].z()},
                     {},
-                    set.width_px};
+                    set.width_px * pixel_scale};
   colourBytes(per_point ? set.colours[i] : set.colours[0], s.colour_a);
   colourBytes(per_point ? set.colours[j] : set.colours[0], s.colour_b);
   return s;
@@ -203,7 +203,8 @@ void Renderer::drawLines(const Scene& scene, bool on_top, const Eigen::Vector2f&
   for (const LineSet& set : scene.lines) {
     if (set.on_top != on_top || set.points.size() < 2 || set.colours.empty()) continue;
     const std::size_t step = set.strip ? 1 : 2;  // a strip joins each point to the next; a list pairs them
-    for (std::size_t i = 0; i + 1 < set.points.size(); i += step) segments.push_back(segmentOf(set, i, i + 1));
+    for (std::size_t i = 0; i + 1 < set.points.size(); i += step)
+      segments.push_back(segmentOf(set, i, i + 1, scene.pixel_scale));
   }
   if (segments.empty()) return;
   streamSegments(stream_vbo_, segments);
@@ -224,7 +225,7 @@ void Renderer::drawPoints(const Scene& scene) {
   for (const PointSet& set : scene.points) {
     if (!set.data || set.data->positions.empty()) continue;
     const GpuCloud& gpu = upload(set.data);
-    point_program_.set("point_size", set.size_px);
+    point_program_.set("point_size", set.size_px * scene.pixel_scale);
     point_program_.set("opacity", set.opacity);
     // Translucent points test depth (the arm in front hides them) but write none, so that they
     // blend over each other and over the arm behind them instead of hiding it.

@@ -62,6 +62,10 @@ struct Scene {
   std::vector<Label> labels;
   std::vector<std::string> caption;  ///< lines of text in `caption_corner`, UTF-8 (caption_layout.hpp)
   CaptionCorner caption_corner = CaptionCorner::TopLeft;
+  /// Device pixels per point (the screen's content scale, 2 on a HiDPI screen or a page at
+  /// devicePixelRatio 2): every line width and point size is multiplied by it, so the picture looks
+  /// the same on any screen, only sharper.
+  float pixel_scale = 1.0f;
   float label_px = 16.0f;    ///< glyph height of the labels, px (the UI scale multiplies it)
   float caption_px = 16.0f;  ///< glyph height of the caption, px
   Colour caption_colour{0.1f, 0.1f, 0.1f, 1.0f};

@@ -69,7 +69,8 @@ SiteServer& server() {
 
 /// Headless Chromium with a profile of its own (no cache between runs) on `url`; `action` is
 /// --screenshot=FILE or --dump-dom. The console (and Chromium's own log) is returned.
-std::string runChromium(const std::string& url, const std::string& action, const std::string& size = "1280,720") {
+std::string runChromium(const std::string& url, const std::string& action, const std::string& size = "1280,720",
+                        const std::string& flags = "") {
   const fs::path profile = fs::temp_directory_path() / ("kinelab-chromium-" + std::to_string(getpid()));
   const fs::path log = profile.string() + ".log";
   fs::remove_all(profile);
@@ -78,8 +79,8 @@ std::string runChromium(const std::string& url, const std::string& action, const
   const std::string command = std::string(KINELAB_CHROMIUM) +
                               " --headless=new --no-sandbox --user-data-dir=" + profile.string() +
                               " --use-angle=swiftshader --enable-unsafe-swiftshader --window-size=" + size +
-                              " --virtual-time-budget=15000 --enable-logging=stderr --v=0 " + action + " '" + url +
-                              "' > /dev/null 2> " + log.string();
+                              " --virtual-time-budget=15000 --enable-logging=stderr --v=0 " + flags + " " + action +
+                              " '" + url + "' > /dev/null 2> " + log.string();
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   fs::remove_all(profile);
   const std::string text = readTextFile(log.string());
@@ -101,10 +102,10 @@ std::vector<std::string> consoleLines(const std::string& log) {
   return lines;
 }
 
-void expectGolden(const std::string& query, const std::string& name) {
+void expectGolden(const std::string& query, const std::string& name, const std::string& flags = "") {
   ASSERT_TRUE(server().running()) << "web/serve.py did not start";
   const std::string shot = (fs::temp_directory_path() / ("kinelab-web-" + name + ".png")).string();
-  const std::string log = runChromium(server().url(query), "--screenshot=" + shot);
+  const std::string log = runChromium(server().url(query), "--screenshot=" + shot, "1280,720", flags);
   ASSERT_TRUE(fs::exists(shot)) << log;
   const Image actual = readPng(shot);
   fs::remove(shot);
@@ -119,6 +120,12 @@ void expectGolden(const std::string& query, const std::string& name) {
 }
 
 TEST(WebPage, DefaultSceneMatchesItsGolden) { expectGolden("", "web-default-scene"); }
+
+// A HiDPI screen: the canvas has a pixel for every device pixel (2560x1440 for a 1280x720 window),
+// the text and widgets are drawn at twice the size in pixels, and so are the lines and points.
+TEST(WebPage, DefaultSceneIsSharpAtDevicePixelRatio2) {
+  expectGolden("", "web-default-scene-dpr2", "--force-device-scale-factor=2");
+}
 
 TEST(WebPage, UrlOpensASceneAtATimeInAView) {
   expectGolden("?scene=seed-inverse&t=12.5&view=top", "web-seed-inverse-top");
