@@ -19,11 +19,15 @@ Eigen::Vector3d acrossAxis(const Eigen::Vector3d& direction, const Eigen::Vector
 
 }  // namespace
 
-double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+Turn turnOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
   const Eigen::Vector3d& w = axis.direction;
   const Eigen::Vector3d u = acrossAxis(w, p - axis.point), v = acrossAxis(w, q - axis.point);
-  if (u.squaredNorm() < kTiny * kTiny || v.squaredNorm() < kTiny * kTiny) return 0.0;
-  return atan2Fast(w.dot(u.cross(v)), u.dot(v));  // a few ulp, at half libm's cost: IK calls it dozens of times
+  if (u.squaredNorm() < kTiny * kTiny || v.squaredNorm() < kTiny * kTiny) return {};
+  // (x, y) = |u| |v| (cos, sin) of the angle.
+  const double y = w.dot(u.cross(v)), x = u.dot(v);
+  const double inverse_length = 1.0 / std::sqrt(x * x + y * y);  // not 0: u, v are not tiny
+  // atan2Fast: a few ulp, at half libm's cost (IK calls it dozens of times).
+  return {atan2Fast(y, x), x * inverse_length, y * inverse_length};
 }
 
 AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p,
@@ -44,9 +48,9 @@ AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, con
   const double gamma = std::sqrt(std::max(gamma_squared, 0.0));
   for (const double sign : {1.0, -1.0}) {
     const Eigen::Vector3d z = alpha * w1 + beta * w2 + sign * gamma * normal;
-    const double b = angleOnto({w2, Eigen::Vector3d::Zero()}, u, z);
-    const double a = angleOnto({w1, Eigen::Vector3d::Zero()}, z, v);
-    out.angles[out.count++] = {a, b};
+    const Turn b = turnOnto({w2, Eigen::Vector3d::Zero()}, u, z);
+    const Turn a = turnOnto({w1, Eigen::Vector3d::Zero()}, z, v);
+    out.turns[out.count++] = {a, b};
     if (gamma == 0.0) break;
   }
   return out;

@@ -14,13 +14,22 @@ struct RotationAxis {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
+/// An angle (rad) with its cosine and sine, found together from the geometry: a rotation built
+/// from them needs no sine or cosine call.
+struct Turn {
+  double angle = 0.0, cos = 1.0, sin = 0.0;
+};
+
 /// Subproblem 1: the angle that turns p onto q about the axis (their components along it are
 /// taken as equal). When p lies on the axis any angle does: the result is 0.
-double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
+Turn turnOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
+inline double angleOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  return turnOnto(axis, p, q).angle;
+}
 
 /// Up to two answers; `count` says how many (0: none exists).
 struct AnglePairs {
-  std::array<std::array<double, 2>, 2> angles{};  ///< {first axis, second axis} per answer
+  std::array<std::array<Turn, 2>, 2> turns{};  ///< {first axis, second axis} per answer
   int count = 0;
 };
 /// Subproblem 2: angles (a, b) with Rot(first, a) Rot(second, b) p = q, for non-parallel axes

@@ -96,26 +96,18 @@ std::string reachText(const SphericalWristGeometry& g, double distance) {
   return out.str();
 }
 
-/// Rot(axis, angle) by Rodrigues' formula, R = c I + s [w]x + (1 - c) w w^T, from the inline sinCos.
-inline Eigen::Matrix3d rotation(const RotationAxis& axis, double angle) {
-  double s, c;
-  sinCos(angle, s, c);
-  const Eigen::Vector3d& w = axis.direction;
-  Eigen::Matrix3d R = (1.0 - c) * w * w.transpose();
-  R.diagonal().array() += c;
-  const Eigen::Vector3d sw = s * w;
-  R(0, 1) -= sw.z();
-  R(1, 0) += sw.z();
-  R(0, 2) += sw.y();
-  R(2, 0) -= sw.y();
-  R(1, 2) -= sw.x();
-  R(2, 1) += sw.x();
-  return R;
+/// Rot(w, turn) v for a direction w through the origin, by Rodrigues' formula for one vector,
+/// c v + s (w x v) + (1 - c)(w . v) w; `back` turns by -turn (the transpose). The solver turns
+/// vectors, never builds a matrix: its sines and cosines come with its angles (Turn).
+inline Eigen::Vector3d turnedBy(const Eigen::Vector3d& w, const Turn& turn, const Eigen::Vector3d& v,
+                                bool back = false) {
+  const double s = back ? -turn.sin : turn.sin;
+  return turn.cos * v + s * w.cross(v) + ((1.0 - turn.cos) * w.dot(v)) * w;
 }
 
-/// p turned about `axis` by R, the rotation about it (built once where its angle is found).
-Eigen::Vector3d turned(const RotationAxis& axis, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-  return axis.point + R * (p - axis.point);
+/// p turned about `axis` (through its point) by `turn`.
+Eigen::Vector3d turned(const RotationAxis& axis, const Turn& turn, const Eigen::Vector3d& p) {
+  return axis.point + turnedBy(axis.direction, turn, p - axis.point);
 }
 
 /// Which side the shoulder and the elbow are on, as the branch names say.
@@ -124,13 +116,13 @@ struct ArmSides {
   ElbowBranch elbow;
 };
 
-/// The sides of the arm turned by R1 and R2 about joints 1 and 2 (elbow: Up or Down for a
+/// The sides of the arm turned by q1 and q2 about joints 1 and 2 (elbow: Up or Down for a
 /// revolute joint 3, else `elbow_branch`).
-ArmSides nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, const Eigen::Matrix3d& R1,
-                 const Eigen::Matrix3d& R2, ElbowBranch elbow_branch) {
+ArmSides nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, const Turn& q1, const Turn& q2,
+                 ElbowBranch elbow_branch) {
   const Eigen::Vector3d reach = wrist - g.shoulder;
   const Eigen::Vector3d left = g.axes[0].direction.cross(reach);  // looking down joint 1's axis
-  const Eigen::Vector3d joint2 = R1 * g.axes[1].direction;
+  const Eigen::Vector3d joint2 = turnedBy(g.axes[0].direction, q1, g.axes[1].direction);
   const double offset = reach.dot(joint2);  // the arm's plane lies at offset * joint2 from the shoulder
   const double side = (std::abs(offset) > kGeometryTolerance ? offset : 1.0) * joint2.dot(left);
   const ShoulderBranch shoulder = side > 0.0 ? ShoulderBranch::Left : ShoulderBranch::Right;
@@ -139,7 +131,7 @@ ArmSides nameArm(const SphericalWristGeometry& g, const Eigen::Vector3d& wrist, 
   // the arm's plane. Seen with that plane's normal pointing left, "up" turns from the elbow to the
   // wrist clockwise: for a reach along +x with joint 1 along +z, the elbow above the line.
   const Eigen::Vector3d normal = joint2.dot(left) >= 0.0 ? joint2 : Eigen::Vector3d(-joint2);
-  const Eigen::Vector3d elbow = turned(g.axes[0], R1, turned(g.axes[1], R2, g.axes[2].point)) - g.shoulder;
+  const Eigen::Vector3d elbow = turned(g.axes[0], q1, turned(g.axes[1], q2, g.axes[2].point)) - g.shoulder;
   return {shoulder, elbow.cross(reach).dot(normal) >= 0.0 ? ElbowBranch::Up : ElbowBranch::Down};
 }
 
@@ -207,34 +199,39 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
   const Eigen::Vector3d& w6 = g.axes[5].direction;
   const Eigen::Vector3d across6 = w6.unitOrthogonal();
   const Eigen::Matrix3d target_from_home = target.linear() * g.home.linear().transpose();
-  // Each rotation is built once where its angle is found and reused below it: sines and cosines are
-  // most of the solver's time.
+  const Eigen::Vector3d w6_target = target_from_home * w6, across6_home_target = target_from_home * across6;
+  // Each rotation turns vectors by the cosine and sine found with its angle (Turn): only joint 3's,
+  // from an arccosine, calls sinCos. Sines, cosines and 3x3 products were most of the solver's time.
   const ElbowChoices elbows = elbowChoices(g, distance);
   for (int e = 0; e < elbows.count; ++e) {
     const ElbowChoice& elbow = elbows.choices[e];
-    const Eigen::Matrix3d R3 = g.prismatic_elbow ? Eigen::Matrix3d::Identity() : rotation(g.axes[2], elbow.q3);
+    Turn turn3{elbow.q3};
+    sinCos(elbow.q3, turn3.sin, turn3.cos);
     const Eigen::Vector3d moved = g.prismatic_elbow ? Eigen::Vector3d(g.wrist_home + elbow.q3 * g.axes[2].direction)
-                                                    : turned(g.axes[2], R3, g.wrist_home);
+                                                    : turned(g.axes[2], turn3, g.wrist_home);
     const AnglePairs arm = anglesOnto(shoulder1, shoulder2, moved, wrist);
     for (int a = 0; a < arm.count; ++a) {
-      const auto [q1, q2] = arm.angles[a];
-      const Eigen::Matrix3d R1 = rotation(g.axes[0], q1), R2 = rotation(g.axes[1], q2);
-      const Eigen::Matrix3d R_wrist = (R1 * R2 * R3).transpose() * target_from_home;
-      const Eigen::Vector3d across6_target = R_wrist * across6;  // where joint 6 must turn across6
-      const ArmSides sides = nameArm(g, wrist, R1, R2, elbow.branch);
+      const auto& [q1, q2] = arm.turns[a];
+      // (R1 R2 R3)^T applied to the target's joint-6 axis and its across6: the wrist's part.
+      auto unturned = [&](const Eigen::Vector3d& v) {
+        const Eigen::Vector3d v12 = turnedBy(g.axes[1].direction, q2, turnedBy(g.axes[0].direction, q1, v, true), true);
+        return g.prismatic_elbow ? v12 : turnedBy(g.axes[2].direction, turn3, v12, true);
+      };
+      const Eigen::Vector3d across6_target = unturned(across6_home_target);  // where joint 6 must turn across6
+      const ArmSides sides = nameArm(g, wrist, q1, q2, elbow.branch);
       const AnglePairs turns = anglesOnto({g.axes[3].direction, Eigen::Vector3d::Zero()},
-                                          {g.axes[4].direction, Eigen::Vector3d::Zero()}, w6, R_wrist * w6);
+                                          {g.axes[4].direction, Eigen::Vector3d::Zero()}, w6, unturned(w6_target));
       for (int t = 0; t < turns.count && result.count < WristIkResult::kCapacity; ++t) {
-        const auto [q4, q5] = turns.angles[t];
-        // (R4 R5)^T applied to a vector, one rotation at a time: no matrix product.
-        const Eigen::Vector3d unturned =
-            rotation(g.axes[4], q5).transpose() * (rotation(g.axes[3], q4).transpose() * across6_target);
-        const double q6 = angleOnto({w6, Eigen::Vector3d::Zero()}, across6, unturned);
+        const auto& [q4, q5] = turns.turns[t];
+        // (R4 R5)^T applied to a vector, one rotation at a time.
+        const Eigen::Vector3d unturned6 =
+            turnedBy(g.axes[4].direction, q5, turnedBy(g.axes[3].direction, q4, across6_target, true), true);
+        const double q6 = angleOnto({w6, Eigen::Vector3d::Zero()}, across6, unturned6);
         WristIkSolution& s = result.solutions[result.count++];
-        s.q << q1, q2, elbow.q3, q4, q5, q6;
+        s.q << q1.angle, q2.angle, elbow.q3, q4.angle, q5.angle, q6;
         s.shoulder = sides.shoulder;
         s.elbow = sides.elbow;
-        s.wrist = wrapToPi(q5) >= 0.0 ? WristBranch::NoFlip : WristBranch::Flip;
+        s.wrist = wrapToPi(q5.angle) >= 0.0 ? WristBranch::NoFlip : WristBranch::Flip;
         placeInLimits(robot, s);
       }
     }
