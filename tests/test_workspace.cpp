@@ -40,6 +40,56 @@ TEST(Workspace, RandomSamplesAreReachableAndReproducible) {
   for (const auto j : a.nearest_limit) ASSERT_LT(j, 3);
 }
 
+/// The random cloud's draws replayed outside the sampler: SplitMix64 (Steele, Lea and Flood 2014)
+/// seeded per chunk of 2^16 samples as workspace.cpp seeds it, each sample's moving joints drawn in
+/// order, the others at their range centres.
+std::vector<Eigen::VectorXd> replayedRandomConfigurations(const Robot& robot, const WorkspaceCloud& cloud,
+                                                          std::uint64_t seed, long samples) {
+  std::vector<Eigen::VectorXd> qs;
+  for (long chunk = 0; chunk * 65536 < samples; ++chunk) {
+    std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(chunk) * 0xD1B54A32D192ED03ull;
+    auto uniform01 = [&state] {
+      std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    for (long index = chunk * 65536; index < std::min(samples, (chunk + 1) * 65536); ++index) {
+      Eigen::VectorXd q(robot.dof());
+      for (int i = 0; i < robot.dof(); ++i) q[i] = 0.5 * (robot.joints()[i].lower + robot.joints()[i].upper);
+      for (const int i : cloud.position_joints)
+        q[i] = robot.joints()[i].lower + (robot.joints()[i].upper - robot.joints()[i].lower) * uniform01();
+      qs.push_back(q);
+    }
+  }
+  return qs;
+}
+
+TEST(Workspace, RandomPointsAreForwardKinematicsOfTheirDraws) {
+  // The plain random path walks eight samples at a time on a chain with the orientation-only joints
+  // folded in: each point against forwardKinematics of its configuration, on one thread and two, for
+  // sample counts that leave a part-filled last group and a second chunk.
+  for (const char* name : {"seed-scara", "stanford", "panda"}) {
+    const Robot robot = loadRobot(name);
+    for (const long samples : {5L, 1003L, 65539L}) {
+      for (const unsigned threads : {1u, 2u}) {
+        WorkspaceOptions options;
+        options.samples = samples;
+        options.seed = 7;
+        options.threads = threads;
+        const WorkspaceCloud cloud = sampleWorkspace(robot, options);
+        const std::vector<Eigen::VectorXd> qs = replayedRandomConfigurations(robot, cloud, 7, samples);
+        ASSERT_EQ(cloud.points.size(), qs.size());
+        for (std::size_t k = 0; k < qs.size(); k += (k < 2000 ? 1 : 97)) {
+          const Eigen::Vector3f expected = forwardKinematics(robot, qs[k]).translation().cast<float>();
+          // float points of metre-scale arms: a few float ulp from another grouping of the products
+          ASSERT_TRUE(matricesNear(cloud.points[k], expected, 1e-6)) << name << " sample " << k;
+        }
+      }
+    }
+  }
+}
+
 TEST(Workspace, ManipulabilityMatchesTheJacobian) {
   const Robot robot = loadRobot("planar-2r");
   WorkspaceOptions options;
@@ -81,7 +131,7 @@ TEST(Workspace, GridOfTheFastPathEqualsForwardKinematicsPointByPoint) {
             }
 }
 
-/// The grid's points against forwardKinematics, for a robot whose joints all take part in it.
+/// The grid's points against forwardKinematics; `counts` has one count per joint (1: its range centre).
 void expectGridIsForwardKinematics(const Robot& robot, const std::vector<int>& counts) {
   WorkspaceOptions options;
   options.grid = counts;

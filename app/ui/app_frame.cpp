@@ -184,8 +184,10 @@ std::vector<Eigen::Vector2f> jointPixels(const AppState& state, float x, float y
 /// With the Derivation pane shown, a click (no drag) on a joint of the arm shows that joint's
 /// transform A_i there: the joint whose origin shows nearest the click, within 12 px a UI scale.
 void pickJoint(AppState& state, float x, float y, float width, float height) {
-  // A release that moved less than 3 px since the press: a click, not the end of an orbit.
-  if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left) || ImGui::GetIO().MouseDragMaxDistanceSqr[0] > 9.0f) return;
+  // A release that moved less than 3 points since the press: a click, not the end of an orbit.
+  const float still = 3.0f * state.view.pixel_scale;
+  if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left) || ImGui::GetIO().MouseDragMaxDistanceSqr[0] > still * still)
+    return;
   const Eigen::Vector2f mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
   float nearest = 12.0f * state.settings.ui_scale * state.view.pixel_scale;  // device pixels
   const std::vector<Eigen::Vector2f> joints = jointPixels(state, x, y, width, height);
@@ -199,15 +201,17 @@ void pickJoint(AppState& state, float x, float y, float width, float height) {
 
 /// Orbit with the left button (leaving a fixed view for the orbit camera), pan with the right or
 /// middle one, zoom with the wheel about the point under the cursor (it stays under the cursor).
-void moveCamera(Camera& camera, float x, float y, float width, float height) {
+/// `pixel_scale`: device pixels per point, so that an orbit turns as far per inch on any screen.
+void moveCamera(Camera& camera, float x, float y, float width, float height, float pixel_scale) {
   ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     if (camera.view != ViewKind::Orbit) {
       camera.view = ViewKind::Orbit;
       camera.projection = Projection::Perspective;
     }
-    camera.azimuth -= io.MouseDelta.x * 0.01;
-    camera.elevation = std::clamp(camera.elevation + io.MouseDelta.y * 0.01, -1.5, 1.5);
+    const double radians_per_pixel = 0.01 / pixel_scale;
+    camera.azimuth -= io.MouseDelta.x * radians_per_pixel;
+    camera.elevation = std::clamp(camera.elevation + io.MouseDelta.y * radians_per_pixel, -1.5, 1.5);
   }
   const CameraPose pose = cameraPose(camera);
   const Eigen::Vector3d right = pose.forward.cross(pose.up);
@@ -336,7 +340,7 @@ void AppFrame::handleViewportInput(AppState& state, float x, float y, float widt
   // A click in the view takes the keyboard back from the panels (view keys, space to play).
   if (mouse_here && (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
     ImGui::SetWindowFocus(nullptr);
-  if (mouse_here && !dragging) moveCamera(state.view.camera, x, y, width, height);
+  if (mouse_here && !dragging) moveCamera(state.view.camera, x, y, width, height, state.view.pixel_scale);
   if (mouse_here && state.derivationShown() && !state.panels.answerHidden()) pickJoint(state, x, y, width, height);
   handleKeys(state);
 }

@@ -142,6 +142,8 @@ void ImGuiLayer::setStyle(float scale, bool light_theme) {
   style.WindowRounding = 0.0f;
   style.ScaleAllSizes(pixels_per_unit);
   ImGui::GetStyle() = style;
+  // A press that moves less than this is a click, not a drag: ImGui's 6, in points.
+  ImGui::GetIO().MouseDragThreshold = 6.0f * content_scale_;
   loadFont(pixels_per_unit);
 }
 

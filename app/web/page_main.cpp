@@ -59,7 +59,10 @@ struct Page {
   bool first_frame_said = false;
   long bench_frames = 0;         ///< frames still to time (?bench=N)
   std::vector<double> frame_ms;  ///< those timed so far
-  bool report = false;           ///< ?report: the state dump and places after each frame that changed them
+  /// Their part before glFinish: the app's own work in WebAssembly and the GL calls' issue, without
+  /// the wait for the GPU process to draw them.
+  std::vector<double> issue_ms;
+  bool report = false;  ///< ?report: the state dump and places after each frame that changed them
   std::string last_report;
   std::string lesson_url;  ///< the lesson and step the address bar shows (?lesson=NAME&step=K)
   /// The export folder's files handed to the browser as downloads, with the modification time (ms)
@@ -115,9 +118,11 @@ void sayBench(const Page& page) {
   const FramebufferSize size = page.platform.framebufferSize();
   char line[200];
   std::snprintf(line, sizeof line,
-                "bench: %zu page frames at %dx%d: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms",
+                "bench: %zu page frames at %dx%d: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; "
+                "before glFinish: median %.2f ms",
                 page.frame_ms.size(), size.width, size.height, quantile(page.frame_ms, 0.5),
-                quantile(page.frame_ms, 0.95), *std::max_element(page.frame_ms.begin(), page.frame_ms.end()));
+                quantile(page.frame_ms, 0.95), *std::max_element(page.frame_ms.begin(), page.frame_ms.end()),
+                quantile(page.issue_ms, 0.5));
   std::cout << line << std::endl;
 }
 
@@ -212,7 +217,9 @@ void fitCanvas(Page& page) {
   const FramebufferSize wanted = canvasSizeWanted();
   if (wanted.width == page.canvas_size.width && wanted.height == page.canvas_size.height) return;
   page.canvas_size = wanted;
-  glfwSetWindowSize(page.platform.window(), std::max(1, wanted.width), std::max(1, wanted.height));
+  // Not glfwSetWindowSize: emscripten 3.1.6's takes a size equal to the screen's (in CSS pixels)
+  // for a fullscreen request, which fails outside a click. The canvas's resize listeners tell GLFW.
+  EM_ASM({ Module.setCanvasSize($0, $1); }, std::max(1, wanted.width), std::max(1, wanted.height));
   page.gate.woke();
 }
 
@@ -246,7 +253,8 @@ void frameOnce(void* argument) {
   page.last_ms = now;
   page.gate.drew(page.frame.secondsUntilChange(page.state));
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
-    glFinish();                                          // the frame's GL work done, as the native bench waits for it
+    page.issue_ms.push_back(emscripten_get_now() - now);
+    glFinish();  // the frame's GL work done, as the native bench waits for it
     page.frame_ms.push_back(emscripten_get_now() - now);
     if (--page.bench_frames == 0) sayBench(page);
   }

@@ -64,7 +64,8 @@ inline void multiplyLanes(LaneFrame& f, const Eigen::Matrix3d& M) {
 }  // namespace lanes_detail
 
 /// walkChain for kLanes configurations: each lane's (R, p) is walkChain's for its joint values, to
-/// the bit (tests compare them). Only p when kToolRotation is false. `dof` joints of `q` are read.
+/// the bit (tests compare them). Only p when kToolRotation is false. Rows 0 to the chain's joint
+/// count - 1 of `q` are read, every lane of them.
 template <bool kToolRotation = true>
 void walkChainLanes(const FoldedChain& chain, const LaneJoints& q, LaneFrame& frame) {
   using namespace lanes_detail;

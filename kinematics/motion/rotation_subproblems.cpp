@@ -25,9 +25,18 @@ Turn turnOnto(const RotationAxis& axis, const Eigen::Vector3d& p, const Eigen::V
   if (u.squaredNorm() < kTiny * kTiny || v.squaredNorm() < kTiny * kTiny) return {};
   // (x, y) = |u| |v| (cos, sin) of the angle.
   const double y = w.dot(u.cross(v)), x = u.dot(v);
-  const double inverse_length = 1.0 / std::sqrt(x * x + y * y);  // not 0: u, v are not tiny
   // atan2Fast: a few ulp, at half libm's cost (IK calls it dozens of times).
-  return {atan2Fast(y, x), x * inverse_length, y * inverse_length};
+  const double angle = atan2Fast(y, x);
+  // cos = x / r and sin = y / r through the smaller over the larger, t: an angle within an ulp of
+  // an axis gets exactly 1 there (1 + t^2 rounds to 1), as sinCos would give. x / sqrt(x^2 + y^2)
+  // can be an ulp off 1, which near a singular wrist (subproblem 2's gamma^2 ~ 0) grows to its
+  // square root in the next angle.
+  if (std::abs(y) <= std::abs(x)) {
+    const double t = y / x, c = std::copysign(1.0 / std::sqrt(1.0 + t * t), x);
+    return {angle, c, t * c};
+  }
+  const double t = x / y, s = std::copysign(1.0 / std::sqrt(1.0 + t * t), y);
+  return {angle, t * s, s};
 }
 
 AnglePairs anglesOnto(const RotationAxis& first, const RotationAxis& second, const Eigen::Vector3d& p,

@@ -205,13 +205,13 @@ WristIkResult solveSphericalWristIk(const Robot& robot, const SphericalWristGeom
   const ElbowChoices elbows = elbowChoices(g, distance);
   for (int e = 0; e < elbows.count; ++e) {
     const ElbowChoice& elbow = elbows.choices[e];
-    Turn turn3{elbow.q3};
-    sinCos(elbow.q3, turn3.sin, turn3.cos);
+    Turn turn3{elbow.q3};  // a sliding joint 3 turns nothing
+    if (!g.prismatic_elbow) sinCos(elbow.q3, turn3.sin, turn3.cos);
     const Eigen::Vector3d moved = g.prismatic_elbow ? Eigen::Vector3d(g.wrist_home + elbow.q3 * g.axes[2].direction)
                                                     : turned(g.axes[2], turn3, g.wrist_home);
     const AnglePairs arm = anglesOnto(shoulder1, shoulder2, moved, wrist);
     for (int a = 0; a < arm.count; ++a) {
-      const auto& [q1, q2] = arm.turns[a];
+      const Turn &q1 = arm.turns[a][0], &q2 = arm.turns[a][1];  // named, not bound: the lambda captures them
       // (R1 R2 R3)^T applied to the target's joint-6 axis and its across6: the wrist's part.
       auto unturned = [&](const Eigen::Vector3d& v) {
         const Eigen::Vector3d v12 = turnedBy(g.axes[1].direction, q2, turnedBy(g.axes[0].direction, q1, v, true), true);

@@ -2,7 +2,6 @@
 #include "workspace.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -280,10 +279,6 @@ long sampleCounts(const Robot& robot, const WorkspaceOptions& options, const std
   return total;
 }
 
-/// The samples one at a time, in chunks of fixed size shared out between threads: random samples
-/// (each chunk with its own generator seeded from (seed, chunk), so the cloud does not depend on how
-/// many threads share the work), or grid samples with the manipulability or nearest limit.
-/// Returns the bounds; a cancelled run returns early (the caller checks the flag).
 /// Sample `index`'s configuration for the general path: a grid point (the last joint varies
 /// fastest, as in nested loops) or a random draw; joints that only turn the tool at their centre.
 inline void sampleConfiguration(const Robot& robot, long index, const std::vector<int>& counts, bool grid,
@@ -302,13 +297,13 @@ inline void sampleConfiguration(const Robot& robot, long index, const std::vecto
   }
 }
 
-/// Random samples [first, last) without extras: the joint values drawn in sample order (as the
-/// general path draws them), walked kLanes at a time, position only, on positionChain (joint r of
+/// Random samples [first, last) without extras: each sample's joint values drawn in turn (the
+/// moving joints in order), walked kLanes at a time, position only, on positionChain (joint r of
 /// which is moving[r]).
 void samplePlainLanes(const FoldedChain& chain, long first, long last, const std::vector<double>& low,
                       const std::vector<double>& span, const std::vector<int>& moving, SplitMix64& rng,
                       WorkspaceCloud& cloud) {
-  LaneJoints lanes;
+  LaneJoints lanes{};  // a last group's spare lanes are walked too: zeros, not garbage
   LaneFrame frame;
   for (long index = first; index < last; index += kLanes) {
     const int used = static_cast<int>(std::min<long>(kLanes, last - index));
@@ -339,6 +334,11 @@ Bounds runOnThreads(long threads, Work& work) {
   return all;
 }
 
+/// The samples in chunks of fixed size shared out between threads: random samples (each chunk with
+/// its own generator seeded from (seed, chunk), so the cloud does not depend on how many threads
+/// share the work), kLanes at a time without extras (samplePlainLanes), one at a time with them;
+/// or grid samples with the manipulability or nearest limit. Returns the bounds; a cancelled run
+/// returns early (the caller checks the flag).
 Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const std::vector<int>& counts, long total,
                       const std::vector<char>& orientation_only, const std::optional<Eigen::Vector2f>& radial_axis,
                       WorkspaceCloud& cloud) {
@@ -356,7 +356,7 @@ Bounds sampleInChunks(const Robot& robot, const WorkspaceOptions& options, const
     span[i] = orientation_only[i] ? 0.0 : j.upper - j.lower;
   }
   const std::vector<int>& moving = cloud.position_joints;
-  const FoldedChain position_chain = positionChain(robot, moving);
+  const FoldedChain position_chain = plain ? positionChain(robot, moving) : FoldedChain{};
   auto work = [&](long first_chunk, long stride, Bounds& result_bounds) {
     Bounds bounds;  // local, merged at the end: threads writing neighbouring Bounds would share a cache line
     Eigen::VectorXd q(n);
