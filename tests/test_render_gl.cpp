@@ -106,14 +106,20 @@ TEST(RenderGl, OffscreenTargetRejectsBadSizes) {
   EXPECT_THROW(OffscreenTarget(20000, 10, 1), std::runtime_error);
 }
 
-TEST(RenderGl, SphereLandsWhereTheCameraPutsIt) {
-  platform();
-  Renderer renderer(shaderDirectory());
+/// An empty scene on white, seen from the top in an orthographic view 1 m in half height.
+Scene topViewOnWhite() {
   Scene scene;
   scene.camera.view = ViewKind::Top;
   scene.camera.projection = Projection::Orthographic;
   scene.camera.distance = 1.0 / std::tan(scene.camera.fov_y / 2);  // half height 1 m
   scene.background = Colour(1, 1, 1, 1);
+  return scene;
+}
+
+TEST(RenderGl, SphereLandsWhereTheCameraPutsIt) {
+  platform();
+  Renderer renderer(shaderDirectory());
+  Scene scene = topViewOnWhite();
   // A red ball at x = +0.5 m: in the top view, halfway between the centre and the right edge of a
   // 1 m half-height view at 16:9 (the right edge is at x = 16/9 m).
   Eigen::Affine3f T = Eigen::Affine3f::Identity();
@@ -139,6 +145,31 @@ TEST(RenderGl, SphereLandsWhereTheCameraPutsIt) {
   EXPECT_NEAR(sum_y / count, 45.0, 1.0);
   // Its apparent radius is 0.1 m at 45 px per m.
   EXPECT_NEAR(std::sqrt(count / M_PI), 4.5, 0.6);
+}
+
+TEST(RenderGl, APictureOnItsOpaqueBackgroundStaysOpaque) {
+  // The page's canvas is composited by its alpha: a translucent body or a label's halo that left
+  // alpha below 1 showed the page's own background through the picture.
+  platform();
+  Renderer renderer(shaderDirectory());
+  Scene scene = topViewOnWhite();
+  Eigen::Affine3f T = Eigen::Affine3f::Identity();
+  T.scale(0.5f);
+  scene.translucent.push_back({unitSphere(), T.matrix(), Colour(0, 0, 1, 0.4f)});
+  scene.labels.push_back({Eigen::Vector3f(0.2f, 0.2f, 0.0f), "P1", Colour(0, 0, 0, 1)});
+  platform().beginFrame();
+  renderer.draw(scene, 160, 90);
+  // The drawn alpha itself: a captured Image is made opaque on reading.
+  std::vector<std::uint8_t> rgba(160 * 90 * 4);
+  glReadPixels(0, 0, 160, 90, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  platform().endFrame();
+  int translucent = 0, blue = 0;
+  for (std::size_t i = 0; i < rgba.size(); i += 4) {
+    translucent += rgba[i + 3] != 255;
+    blue += rgba[i + 2] > rgba[i] + 50;
+  }
+  EXPECT_GT(blue, 100) << "the translucent sphere was drawn";
+  EXPECT_EQ(translucent, 0) << "pixels with alpha below 1";
 }
 
 }  // namespace

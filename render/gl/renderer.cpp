@@ -403,12 +403,15 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // One blend and depth state for every pass, as far as it goes: llvmpipe compiles a shader
   // variant per state combination on first use, and each costs ~10-20 ms of the first frame.
-  // Blending an opaque fragment (alpha 1) leaves exactly its colour.
+  // Blending an opaque fragment (alpha 1) leaves exactly its colour. The alpha adds up as
+  // "over" does (a + (1 - a) a_dst), so a picture on its opaque background stays opaque: the page's
+  // canvas is composited by its alpha, and a label's halo or a translucent body left the page's
+  // own background showing through it.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_CULL_FACE);
 #ifndef __EMSCRIPTEN__  // the ES header has no such switch: point sizes are always on there
   if (flavour_ == GlFlavour::DesktopCore33) glEnable(GL_PROGRAM_POINT_SIZE);
