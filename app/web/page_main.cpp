@@ -72,7 +72,6 @@ struct Page {
   int events_seen = 0;  ///< index.html's count of the user's events, at the last frame
   long frames_drawn = 0;
   bool idle_said = true;              ///< ?report: the idle page said so since its last frame
-  FramebufferSize canvas_size;        ///< device pixels, as fitCanvas last set it
   std::string kept_settings;          ///< the settings' text as last written
   double settings_changed_at = -1.0;  ///< ms, when they first differed from it (-1: they do not)
 
@@ -204,22 +203,23 @@ void keepSettings(Page& page, double now) {
 
 /// The canvas's size in device pixels: the browser window's inner size (in CSS pixels, which the
 /// page's CSS gives the canvas) times the device pixel ratio, so that a HiDPI screen or a zoomed
-/// page shows every pixel drawn, none stretched. ImGuiLayer takes the same ratio as its content scale.
+/// page shows every pixel drawn, none stretched. ImGuiLayer takes the same ratio as its content
+/// scale. At least 1x1: GLFW opens no window of size 0.
 FramebufferSize canvasSizeWanted() {
   const double ratio = emscripten_get_device_pixel_ratio();
-  return {static_cast<int>(std::lround(EM_ASM_DOUBLE(return window.innerWidth) * ratio)),
-          static_cast<int>(std::lround(EM_ASM_DOUBLE(return window.innerHeight) * ratio))};
+  return {std::max(1, static_cast<int>(std::lround(EM_ASM_DOUBLE(return window.innerWidth) * ratio))),
+          std::max(1, static_cast<int>(std::lround(EM_ASM_DOUBLE(return window.innerHeight) * ratio)))};
 }
 
 /// Follows the browser window and its pixel ratio, which a zoom or a move to another screen
 /// changes, sometimes without a resize event: checked every animation frame.
 void fitCanvas(Page& page) {
-  const FramebufferSize wanted = canvasSizeWanted();
-  if (wanted.width == page.canvas_size.width && wanted.height == page.canvas_size.height) return;
-  page.canvas_size = wanted;
+  const FramebufferSize wanted = canvasSizeWanted(), now = page.platform.framebufferSize();
+  if (wanted.width == now.width && wanted.height == now.height) return;
   // Not glfwSetWindowSize: emscripten 3.1.6's takes a size equal to the screen's (in CSS pixels)
-  // for a fullscreen request, which fails outside a click. The canvas's resize listeners tell GLFW.
-  EM_ASM({ Module.setCanvasSize($0, $1); }, std::max(1, wanted.width), std::max(1, wanted.height));
+  // for a fullscreen request, which fails outside a click. The canvas's resize listeners tell GLFW
+  // at once, so its framebuffer size is the canvas's.
+  EM_ASM({ Module.setCanvasSize($0, $1); }, wanted.width, wanted.height);
   page.gate.woke();
 }
 
@@ -313,8 +313,7 @@ int main() {
     if (request.self_check) runSelfCheck("/selftest-commands.txt", std::cout);
     // Lives as long as the page: main returns, the browser keeps calling frameOnce.
     const FramebufferSize canvas = canvasSizeWanted();
-    auto* page = new Page(std::max(1, canvas.width), std::max(1, canvas.height));
-    page->canvas_size = canvas;
+    auto* page = new Page(canvas.width, canvas.height);
     // The settings kept by the last visit (index.html has read them back from IndexedDB).
     std::vector<std::string> setting_problems;
     page->state.settings = loadSettings(settingsPath(), setting_problems);
