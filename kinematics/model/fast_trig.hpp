@@ -2,9 +2,14 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace kinelab {
+
+/// A double's bits and back: std::bit_cast, which the page's libc++ (emscripten 3.1.6) lacks.
+inline std::uint64_t bitsOf(double v) { return __builtin_bit_cast(std::uint64_t, v); }
+inline double doubleOf(std::uint64_t bits) { return __builtin_bit_cast(double, bits); }
 
 /// The kernel of sinCos for |x| < 1e5, branch-free so that loops over it vectorise.
 inline void sinCosKernel(double x, double& s, double& c) {
@@ -12,8 +17,10 @@ inline void sinCosKernel(double x, double& s, double& c) {
   constexpr double kPio2Part1 = 1.57079632673412561417e+00;  // first 33 bits of pi/2
   constexpr double kPio2Part2 = 6.07710050630396597660e-11;  // next 33 bits
   constexpr double kPio2Part3 = 2.02226624871116645580e-21;  // next 33 bits
-  constexpr double kRoundingShift = 0x1.8p52;                // adding it rounds to an integer
-  const double k = (x * kTwoOverPi + kRoundingShift) - kRoundingShift;
+  // Adding 1.5 * 2^52 rounds to an integer, which then sits in the mantissa's low bits as 2^51 + k.
+  constexpr double kRoundingShift = 0x1.8p52;
+  const double shifted = x * kTwoOverPi + kRoundingShift;
+  const double k = shifted - kRoundingShift;
   const double r = ((x - k * kPio2Part1) - k * kPio2Part2) - k * kPio2Part3;
   const double z = r * r;
   const double sin_r = r + z * r *
@@ -31,18 +38,16 @@ inline void sinCosKernel(double x, double& s, double& c) {
   const double half_z = 0.5 * z;
   const double w = 1.0 - half_z;
   const double cos_r = w + (((1.0 - w) - half_z) + tail);
-  // Quadrant q = k mod 4: (sin, cos) = (s_r, c_r), (c_r, -s_r), (-s_r, -c_r), (-c_r, s_r). All in
-  // double arithmetic (floor(a / b) of integers by the rounding shift) so that loops vectorise.
-  auto roundToInteger = [](double v) { return (v + kRoundingShift) - kRoundingShift; };
-  const double q = k - 4.0 * roundToInteger((k - 1.5) * 0.25);  // 0, 1, 2 or 3
-  const double half = roundToInteger((q - 0.5) * 0.5);          // floor(q / 2): 0, 0, 1, 1
-  const double odd = q - 2.0 * half;                            // q mod 2
-  const double next_half = roundToInteger((q + 0.5) * 0.5);     // floor((q + 1) / 2): 0, 1, 1, 2
-  const double cos_negative = next_half - 2.0 * roundToInteger((next_half - 0.5) * 0.5);  // 0, 1, 1, 0
-  const double sign_s = 1.0 - 2.0 * half;
-  const double sign_c = 1.0 - 2.0 * cos_negative;
-  s = sign_s * (odd * cos_r + (1.0 - odd) * sin_r);
-  c = sign_c * (odd * sin_r + (1.0 - odd) * cos_r);
+  // Quadrant k mod 4 (the shifted value's two low bits): (sin, cos) = (s_r, c_r), (c_r, -s_r),
+  // (-s_r, -c_r), (-c_r, s_r). A choice by mask and a sign bit flipped, in integer operations the
+  // loops vectorise: a third of the kernel's time when this was done in double arithmetic.
+  const std::uint64_t quadrant = bitsOf(shifted);
+  const std::uint64_t odd = -(quadrant & 1);  // all ones in quadrants 1 and 3
+  const std::uint64_t sin_sign = (quadrant & 2) << 62;
+  const std::uint64_t cos_sign = ((quadrant + 1) & 2) << 62;
+  const std::uint64_t sin_bits = bitsOf(sin_r), cos_bits = bitsOf(cos_r);
+  s = doubleOf(((cos_bits & odd) | (sin_bits & ~odd)) ^ sin_sign);
+  c = doubleOf(((sin_bits & odd) | (cos_bits & ~odd)) ^ cos_sign);
 }
 
 /// sin(x) and cos(x) to within about 1 ulp, inline for |x| < 1e5 (every joint angle): Cody-Waite
