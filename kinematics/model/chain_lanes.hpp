@@ -61,6 +61,26 @@ inline void multiplyLanes(LaneFrame& f, const Eigen::Matrix3d& M) {
         f.R[3 * c + r][l] = R[r][l] * M(0, c) + (R[3 + r][l] * M(1, c) + R[6 + r][l] * M(2, c));
 }
 
+/// p := p + R t for a constant's translation t, skipping its zero components: translateBy, lane by lane.
+inline void translateLanes(LaneFrame& f, const FixedTransform& fixed) {
+  for (int j = 0; j < 3; ++j) {
+    const double t = fixed.translation[j];
+    if (t == 0.0) continue;
+    const Lanes* col = column(f, j);
+    for (int r = 0; r < 3; ++r)
+      for (int l = 0; l < kLanes; ++l) f.p[r][l] += t * col[r][l];
+  }
+}
+
+/// R := R R_c for a constant's rotation: rotateBy, lane by lane.
+inline void rotateLanes(LaneFrame& f, const FixedTransform& fixed) {
+  switch (fixed.kind) {
+    case FixedTransform::RotationKind::Identity: break;
+    case FixedTransform::RotationKind::General: multiplyLanes(f, fixed.rotation); break;
+    default: rotateColumnsLanes(f, static_cast<int>(fixed.kind), fixed.cos, fixed.sin);
+  }
+}
+
 }  // namespace lanes_detail
 
 /// walkChain for kLanes configurations: each lane's (R, p) is walkChain's for its joint values, to
@@ -74,18 +94,8 @@ void walkChainLanes(const FoldedChain& chain, const LaneJoints& q, LaneFrame& fr
   Lanes amount, s, c;
   for (std::size_t i = 0; i < chain.joints.size(); ++i) {
     const FoldedJoint& joint = chain.joints[i];
-    for (int j = 0; j < 3; ++j) {
-      const double t = joint.lead_translation[j];
-      if (t == 0.0) continue;
-      const Lanes* col = column(frame, j);
-      for (int r = 0; r < 3; ++r)
-        for (int l = 0; l < kLanes; ++l) frame.p[r][l] += t * col[r][l];
-    }
-    switch (joint.lead_kind) {
-      case FoldedJoint::RotationKind::Identity: break;
-      case FoldedJoint::RotationKind::General: multiplyLanes(frame, joint.lead_rotation); break;
-      default: rotateColumnsLanes(frame, static_cast<int>(joint.lead_kind), joint.lead_cos, joint.lead_sin);
-    }
+    translateLanes(frame, joint.lead);
+    rotateLanes(frame, joint.lead);
     for (int l = 0; l < kLanes; ++l) amount[l] = q.q[i][l] + joint.offset;
     const int k = static_cast<int>(joint.axis);
     if (joint.type == JointType::Revolute) {
@@ -97,11 +107,8 @@ void walkChainLanes(const FoldedChain& chain, const LaneJoints& q, LaneFrame& fr
         for (int l = 0; l < kLanes; ++l) frame.p[r][l] += amount[l] * col[r][l];
     }
   }
-  const Eigen::Vector3d& t = chain.trail_translation;
-  for (int r = 0; r < 3; ++r)
-    for (int l = 0; l < kLanes; ++l)
-      frame.p[r][l] += frame.R[r][l] * t[0] + (frame.R[3 + r][l] * t[1] + frame.R[6 + r][l] * t[2]);
-  if constexpr (kToolRotation) multiplyLanes(frame, chain.trail_rotation);
+  translateLanes(frame, chain.trail);
+  if constexpr (kToolRotation) rotateLanes(frame, chain.trail);
 }
 
 }  // namespace kinelab

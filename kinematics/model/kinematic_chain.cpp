@@ -15,27 +15,29 @@ Eigen::Isometry3d jointMotion(const ChainLink& link, double amount) {
 
 namespace {
 
-/// Records whether R is the identity or a rotation about one axis. Entries within 1e-15 of 0 or 1
-/// count as exact: that is the rounding of an axis rotation built by Eigen, and the error made by
-/// treating them so stays at that level.
-void classifyRotation(const Eigen::Matrix3d& R, FoldedJoint& joint) {
+/// T as a chain constant, with whether its rotation is the identity or one about one axis. Entries within 1e-15 of 0 or
+/// 1 count as exact: that is the rounding of an axis rotation built by Eigen, and the error made by treating them so
+/// stays at that level.
+FixedTransform classified(const Eigen::Isometry3d& T) {
   constexpr double kExact = 1e-15;
-  if ((R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= kExact) {
-    joint.lead_kind = FoldedJoint::RotationKind::Identity;
-    return;
-  }
+  FixedTransform fixed;
+  fixed.rotation = T.linear();
+  fixed.translation = T.translation();
+  const Eigen::Matrix3d& R = fixed.rotation;
+  if ((R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= kExact) return fixed;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d unit = Eigen::Vector3d::Unit(k);
     if ((R.col(k) - unit).cwiseAbs().maxCoeff() <= kExact &&
         (R.row(k).transpose() - unit).cwiseAbs().maxCoeff() <= kExact) {
       const int a = (k + 1) % 3, b = (k + 2) % 3;
-      joint.lead_kind = static_cast<FoldedJoint::RotationKind>(k);
-      joint.lead_cos = R(a, a);
-      joint.lead_sin = R(b, a);
-      return;
+      fixed.kind = static_cast<FixedTransform::RotationKind>(k);
+      fixed.cos = R(a, a);
+      fixed.sin = R(b, a);
+      return fixed;
     }
   }
-  joint.lead_kind = FoldedJoint::RotationKind::General;
+  fixed.kind = FixedTransform::RotationKind::General;
+  return fixed;
 }
 
 }  // namespace
@@ -58,20 +60,15 @@ FoldedChain foldChainHolding(const std::vector<ChainLink>& links, const Eigen::I
       pending = pending * link.before * jointMotion(link, *held[i] + link.offset) * link.after;
       continue;
     }
-    const Eigen::Isometry3d lead = pending * link.before;
     FoldedJoint joint;
-    joint.lead_rotation = lead.linear();
-    joint.lead_translation = lead.translation();
-    classifyRotation(joint.lead_rotation, joint);
+    joint.lead = classified(pending * link.before);
     joint.axis = link.axis;
     joint.type = link.type;
     joint.offset = link.offset;
     folded.joints.push_back(joint);
     pending = link.after;
   }
-  const Eigen::Isometry3d trail = pending * tool;
-  folded.trail_rotation = trail.linear();
-  folded.trail_translation = trail.translation();
+  folded.trail = classified(pending * tool);
   return folded;
 }
 

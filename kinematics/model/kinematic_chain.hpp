@@ -31,27 +31,31 @@ struct ChainLink {
 /// Motion of a joint about/along its local axis by `amount` (rad or m).
 Eigen::Isometry3d jointMotion(const ChainLink& link, double amount);
 
+/// A constant rigid transform of the folded chain, with how its rotation is applied: most D-H
+/// chains need only a rotation about one local axis (Rx(alpha)), which changes two columns instead
+/// of a full 3x3 product, or none.
+struct FixedTransform {
+  enum class RotationKind : unsigned char { AboutX, AboutY, AboutZ, Identity, General };
+
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double cos = 1.0, sin = 0.0;  ///< of the angle, for the single-axis kinds
+  RotationKind kind = RotationKind::Identity;
+};
+
 /// The chain with adjacent constants multiplied out, for the hot loops: joint frame i =
 /// joint frame i-1 * lead_i * motion_i(q_i + offset_i) (joint frame -1 = the base frame), and
 /// base_T_tool = joint frame n-1 * trail. One compact record per joint keeps the loop in cache.
 struct FoldedJoint {
-  /// How the lead rotation is applied: most D-H chains need only a rotation about one local axis
-  /// (Rx(alpha)), which changes two columns instead of a full 3x3 product.
-  enum class RotationKind : unsigned char { AboutX, AboutY, AboutZ, Identity, General };
-
-  Eigen::Matrix3d lead_rotation;
-  Eigen::Vector3d lead_translation;
-  double lead_cos = 1.0, lead_sin = 0.0;  ///< for the single-axis kinds
+  FixedTransform lead;
   double offset = 0.0;
-  RotationKind lead_kind = RotationKind::General;
   Axis axis = Axis::Z;
   JointType type = JointType::Revolute;
 };
 
 struct FoldedChain {
   std::vector<FoldedJoint> joints;
-  Eigen::Matrix3d trail_rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d trail_translation = Eigen::Vector3d::Zero();
+  FixedTransform trail;
 };
 
 FoldedChain foldChain(const std::vector<ChainLink>& links, const Eigen::Isometry3d& base,
@@ -70,6 +74,39 @@ inline void rotateColumns(Eigen::Matrix3d& R, int k, double c, double s) {
   const Eigen::Vector3d ca = R.col(a), cb = R.col(b);
   R.col(a) = c * ca + s * cb;
   R.col(b) = c * cb - s * ca;
+}
+
+/// p := p + R t for the constant's translation t. D-H constants translate along one or two axes
+/// at most: the zero components are skipped.
+[[gnu::always_inline]] inline void translateBy(const FixedTransform& fixed, const Eigen::Matrix3d& R,
+                                               Eigen::Vector3d& p) {
+  for (int j = 0; j < 3; ++j)
+    if (fixed.translation[j] != 0.0) p += fixed.translation[j] * R.col(j);
+}
+
+/// R := R R_c for the constant's rotation R_c, by its kind.
+[[gnu::always_inline]] inline void rotateBy(const FixedTransform& fixed, Eigen::Matrix3d& R) {
+  switch (fixed.kind) {
+    case FixedTransform::RotationKind::Identity: break;
+    case FixedTransform::RotationKind::General: R = R * fixed.rotation; break;
+    default: rotateColumns(R, static_cast<int>(fixed.kind), fixed.cos, fixed.sin);
+  }
+}
+
+/// (R, p) := (R, p) * the constant.
+[[gnu::always_inline]] inline void applyFixed(const FixedTransform& fixed, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  translateBy(fixed, R, p);
+  rotateBy(fixed, R);
+}
+
+/// (R, p) := (R, p) * the joint's motion by `amount` (rad or m), given its sine and cosine.
+[[gnu::always_inline]] inline void applyMotion(const FoldedJoint& joint, double amount, double sine, double cosine,
+                                               Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  const int k = static_cast<int>(joint.axis);
+  if (joint.type == JointType::Revolute)
+    rotateColumns(R, k, cosine, sine);
+  else
+    p += amount * R.col(k);
 }
 
 /// What a walk needs from q: each joint's amount q_i + offset_i with its sine and cosine.
@@ -129,24 +166,12 @@ template <bool kToolRotation = true, int kDof = -1, typename AtJoint>
   p.setZero();
   for (int i = 0; i < dof; ++i) {
     const FoldedJoint& joint = chain.joints[i];
-    // D-H leads translate along one or two axes at most: skip the zero components.
-    for (int j = 0; j < 3; ++j)
-      if (joint.lead_translation[j] != 0.0) p += joint.lead_translation[j] * R.col(j);
-    switch (joint.lead_kind) {
-      case FoldedJoint::RotationKind::Identity: break;
-      case FoldedJoint::RotationKind::General: R = R * joint.lead_rotation; break;
-      default: rotateColumns(R, static_cast<int>(joint.lead_kind), joint.lead_cos, joint.lead_sin);
-    }
-    const int k = static_cast<int>(joint.axis);
-    if (joint.type == JointType::Revolute) {
-      rotateColumns(R, k, trig.cosines[i], trig.sines[i]);
-    } else {
-      p += trig.amounts[i] * R.col(k);
-    }
+    applyFixed(joint.lead, R, p);
+    applyMotion(joint, trig.amounts[i], trig.sines[i], trig.cosines[i], R, p);
     at_joint(i, R, p);
   }
-  p.noalias() += R * chain.trail_translation;
-  if constexpr (kToolRotation) R = R * chain.trail_rotation;
+  translateBy(chain.trail, R, p);
+  if constexpr (kToolRotation) rotateBy(chain.trail, R);
 }
 
 /// walkChain at joint values q (q[i] for joint i).

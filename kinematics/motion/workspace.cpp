@@ -124,24 +124,10 @@ GridAxis gridAxis(const Joint& joint, double offset, int count) {
   return axis;
 }
 
-/// (R, p) := (R, p) * lead: the joint's constant part.
-void applyLead(const FoldedJoint& joint, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
-  p += R * joint.lead_translation;
-  switch (joint.lead_kind) {
-    case FoldedJoint::RotationKind::Identity: break;
-    case FoldedJoint::RotationKind::General: R = R * joint.lead_rotation; break;
-    default: rotateColumns(R, static_cast<int>(joint.lead_kind), joint.lead_cos, joint.lead_sin);
-  }
-}
-
 /// (R, p) := (R, p) * lead * motion at grid step `step`.
 void advanceFrame(const FoldedJoint& joint, const GridAxis& axis, int step, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
-  applyLead(joint, R, p);
-  const int k = static_cast<int>(joint.axis);
-  if (joint.type == JointType::Revolute)
-    rotateColumns(R, k, axis.cosine[step], axis.sine[step]);
-  else
-    p += axis.amount[step] * R.col(k);
+  applyFixed(joint.lead, R, p);
+  applyMotion(joint, axis.amount[step], axis.sine[step], axis.cosine[step], R, p);
 }
 
 /// The tool points of the last joint's whole row of grid values, from the frame (R, p) before it.
@@ -149,7 +135,7 @@ void advanceFrame(const FoldedJoint& joint, const GridAxis& axis, int step, Eige
 /// multiply-add per coordinate and value, in a loop that vectorises.
 void lastJointRow(const FoldedJoint& joint, const GridAxis& axis, const Eigen::Vector3d& trail, Eigen::Matrix3d R,
                   Eigen::Vector3d p, Eigen::Vector3f* out) {
-  applyLead(joint, R, p);
+  applyFixed(joint.lead, R, p);
   const int k = static_cast<int>(joint.axis), a = (k + 1) % 3, b = (k + 2) % 3;
   const auto count = static_cast<int>(axis.amount.size());
   if (joint.type == JointType::Revolute) {
@@ -175,7 +161,7 @@ void sampleGrid(const Robot& robot, const std::vector<int>& moving, const std::v
   const FoldedChain chain = positionChain(robot, moving);
   const int m = static_cast<int>(moving.size());
   if (m == 0) {  // nothing moves the tool point: one point
-    cloud.points[0] = chain.trail_translation.cast<float>();
+    cloud.points[0] = chain.trail.translation.cast<float>();
     return;
   }
   std::vector<GridAxis> axes;
@@ -205,7 +191,7 @@ void sampleGrid(const Robot& robot, const std::vector<int>& moving, const std::v
           p[r + 1] = p[r];
           advanceFrame(chain.joints[r], axes[r], step[r], R[r + 1], p[r + 1]);
         }
-        lastJointRow(chain.joints[last], axes[last], chain.trail_translation, R[last], p[last], &cloud.points[index]);
+        lastJointRow(chain.joints[last], axes[last], chain.trail.translation, R[last], p[last], &cloud.points[index]);
         index += static_cast<std::size_t>(stepsOf(last));
         int r = last - 1;
         while (r >= 1 && ++step[r] == stepsOf(r)) step[r--] = 0;
