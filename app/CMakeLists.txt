@@ -146,7 +146,9 @@ if(KINELAB_WEB)
   add_custom_target(kinelab-page-font DEPENDS ${page_font})
   add_dependencies(kinelab-web kinelab-page-font)
   set_property(TARGET kinelab-web APPEND PROPERTY LINK_DEPENDS ${page_font})  # repacked when the font changes
-  target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -lidbfs.js
+  set(gl_state_cache ${CMAKE_SOURCE_DIR}/web/gl_state_cache.js)  # why: in the file
+  set_property(TARGET kinelab-web APPEND PROPERTY LINK_DEPENDS ${gl_state_cache})
+  target_link_options(kinelab-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -lidbfs.js "SHELL:--js-library ${gl_state_cache}"
     -sEXPORTED_RUNTIME_METHODS=ccall,FS,addRunDependency,removeRunDependency
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/assets"
     "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/shaders@/shaders"

@@ -31,6 +31,9 @@
 #include "state_dump.hpp"
 #include "usage_error.hpp"
 
+/// web/gl_state_cache.js: prints whether the GL state it keeps is WebGL's.
+extern "C" void kinelab_check_gl_state();
+
 namespace kinelab {
 namespace {
 
@@ -62,7 +65,11 @@ struct Page {
   /// Their part before glFinish: the app's own work in WebAssembly and the GL calls' issue, without
   /// the wait for the GPU process to draw them.
   std::vector<double> issue_ms;
-  bool report = false;  ///< ?report: the state dump and places after each frame that changed them
+  /// When each of them began (ms): their spacing is the page's throughput, compositor included,
+  /// where a browser runs frames unthrottled (--disable-frame-rate-limit --disable-gpu-vsync).
+  std::vector<double> start_ms;
+  bool check_gl_state = false;  ///< ?selftest: the kept GL state compared with WebGL's after the first frame
+  bool report = false;          ///< ?report: the state dump and places after each frame that changed them
   std::string last_report;
   std::string lesson_url;  ///< the lesson and step the address bar shows (?lesson=NAME&step=K)
   /// The export folder's files handed to the browser as downloads, with the modification time (ms)
@@ -112,16 +119,24 @@ std::string openRequested(Page& page, const PageRequest& request) {
   return problem;
 }
 
+/// The differences of consecutive times (one fewer); one 0 for fewer than two.
+std::vector<double> spacings(const std::vector<double>& times) {
+  std::vector<double> out;
+  for (std::size_t k = 1; k < times.size(); ++k) out.push_back(times[k] - times[k - 1]);
+  if (out.empty()) out.push_back(0.0);
+  return out;
+}
+
 /// ?bench=N's line, as `kinelab render SCENE --ui --bench N` prints the native figures.
 void sayBench(const Page& page) {
   const FramebufferSize size = page.platform.framebufferSize();
-  char line[200];
+  char line[260];
   std::snprintf(line, sizeof line,
                 "bench: %zu page frames at %dx%d: median %.2f ms, 95th percentile %.2f ms, worst %.2f ms; "
-                "before glFinish: median %.2f ms",
+                "before glFinish: median %.2f ms; frames began every %.2f ms (median)",
                 page.frame_ms.size(), size.width, size.height, quantile(page.frame_ms, 0.5),
                 quantile(page.frame_ms, 0.95), *std::max_element(page.frame_ms.begin(), page.frame_ms.end()),
-                quantile(page.issue_ms, 0.5));
+                quantile(page.issue_ms, 0.5), quantile(spacings(page.start_ms), 0.5));
   std::cout << line << std::endl;
 }
 
@@ -253,6 +268,7 @@ void frameOnce(void* argument) {
   page.last_ms = now;
   page.gate.drew(page.frame.secondsUntilChange(page.state));
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
+    page.start_ms.push_back(now);
     page.issue_ms.push_back(emscripten_get_now() - now);
     glFinish();  // the frame's GL work done, as the native bench waits for it
     page.frame_ms.push_back(emscripten_get_now() - now);
@@ -263,6 +279,7 @@ void frameOnce(void* argument) {
     std::cout << "Kinelab: first frame drawn " << static_cast<long>(emscripten_get_now())
               << " ms after the page was opened" << std::endl;
     page.first_frame_said = true;
+    if (page.check_gl_state) kinelab_check_gl_state();
   }
   // No threads in the page (web/README.md): the results of this frame's edits are computed now,
   // after the frame that shows the edit and before the next.
@@ -323,6 +340,7 @@ int main() {
     else
       loadInto(page->frame, page->state, kDefaultScene);
     page->bench_frames = request.bench_frames;
+    page->check_gl_state = request.self_check;
     // Exports go to a folder of their own, which offerNewExports watches; files come in by the
     // browser's picker and drops (index.html writes them under /uploads).
     page->state.panels.exports.folder = "/downloads";

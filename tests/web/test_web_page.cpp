@@ -228,5 +228,16 @@ TEST(WebPage, SelfCheckEqualsTheNativeCommands) {
   EXPECT_GE(compared, 10);
 }
 
+// web/gl_state_cache.js answers glGetIntegerv for the viewport, scissor box and blend state from
+// what the page set: after a frame, each kept value must be what WebGL itself reports.
+TEST(WebPage, KeptGlStateIsWebGlState) {
+  ASSERT_TRUE(server().running());
+  const std::vector<std::string> console = consoleLines(runChromium(server().url("?selftest"), "--dump-dom"));
+  const auto line = std::find_if(console.begin(), console.end(),
+                                 [](const std::string& l) { return l.rfind("gl state kept: ", 0) == 0; });
+  ASSERT_NE(line, console.end()) << "the page did not compare its kept GL state";
+  EXPECT_EQ(*line, "gl state kept: 8 values, as WebGL has them");
+}
+
 }  // namespace
 }  // namespace kinelab::test
