@@ -6,6 +6,7 @@
 #include "robot_file.hpp"
 #include "robot_library.hpp"
 #include "test_support.hpp"
+#include "text_file.hpp"
 
 namespace kinelab::test {
 namespace {
@@ -32,6 +33,24 @@ TEST_P(Descriptions, DhEtsScrewsAndCompiledChainGiveTheSamePose) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, Descriptions, ::testing::ValuesIn(kPresets));
+
+// A robot file's tool rotation need only be orthonormal to 1e-6. One that is nearly Rx(60 deg)
+// (its cos and sin written to 7 and 6 digits) must be applied as written, not as Rx of its first
+// column, or the compiled chain would part from the other descriptions by ~4e-7.
+TEST(Descriptions, ANearlyAxisToolRotationIsAppliedAsWritten) {
+  const std::string seed = readTextFile(assetDirectory() + "/robots/seed-scara.yaml");
+  const std::string rpy = "tool:\n  rpy: [180, 0, 0]";
+  ASSERT_NE(seed.find(rpy), std::string::npos);
+  std::string text = seed;
+  text.replace(text.find(rpy), rpy.size(), "tool:\n  rotation: [[1, 0, 0], [0, 0.5, -0.8660254], [0, 0.866025, 0.5]]");
+  const Robot robot = parseRobotFile(text, assetDirectory() + "/robots/nearly-rx60.yaml");  // its meshes found
+  std::mt19937_64 rng(3);
+  for (int sample = 0; sample < 100; ++sample) {
+    const Eigen::VectorXd q = randomConfiguration(robot, rng);
+    ASSERT_TRUE(matricesNear(forwardKinematics(robot, q).matrix(), linkFrames(robot, q).tool.matrix(), kTolerance))
+        << "q = " << q.transpose();
+  }
+}
 
 TEST(Descriptions, SeedScaraWrittenAsEtsAndAsScrewsIsTheDhPreset) {
   const Robot dh = loadRobot("seed-scara");

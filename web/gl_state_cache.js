@@ -3,14 +3,18 @@
 //
 // Why: in Chromium, getParameter(VIEWPORT), (SCISSOR_BOX) and the six blend parameters are a
 // synchronous round trip to the GPU process, which first runs every command issued before them.
-// Eight such waits a frame held each page frame behind the compositor's work on the previous one:
-// the page's main thread spent 20-26 ms a frame through ANGLE over Mesa, 4-5 ms with them
-// answered here (web/README.md, Figures).
+// Those eight reads held each page frame behind the compositor's work on the previous one (in a
+// trace, 7 of the frame's 9 getParameter calls waited, 20.7 ms in all): the page's main thread
+// spent 20-26 ms a frame through ANGLE over Mesa, 4-5 ms with them answered here (web/README.md).
 //
-// The calls below are the only way to change these values, and every GL call of the page's code
-// (ImGui's and Kinelab's) goes through them. A value never set yet is asked of WebGL, as before.
-// The arguments are recorded as given: the page's calls pass valid enums and sizes (an invalid
-// one would leave WebGL's state unchanged and be reported in the console by the browser).
+// The page changes these values through the calls below only: ImGui's backend and Kinelab's
+// renderer call GL directly. Two other ways exist and the page uses neither: GL function pointers
+// from emscripten's get_proc_address (its copies of the original functions), and library_html5's
+// canvas-size and fullscreen-strategy functions, which set the viewport themselves. ?selftest
+// compares every kept value with WebGL's (WebPage.KeptGlStateIsWebGlState). A value never set yet
+// is asked of WebGL, as before. The arguments are recorded as given: the page's calls pass valid
+// enums and sizes (an invalid one would leave WebGL's state unchanged, and the browser's console
+// would say so).
 mergeInto(LibraryManager.library, {
   $kinelabGlState: {},  // GLenum -> the ints glGetIntegerv would write, one array each, reused
   $kinelabKeep__deps: ['$kinelabGlState'],

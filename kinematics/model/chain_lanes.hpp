@@ -43,7 +43,7 @@ inline void rotateColumnsLanes(LaneFrame& f, int k, const Lanes& c, const Lanes&
     }
 }
 
-/// The same with one (c, s) for every lane: a lead rotation about one axis.
+/// The same with one (c, s) for every lane: a constant rotation about one axis (a lead, the trail).
 inline void rotateColumnsLanes(LaneFrame& f, int k, double c, double s) {
   Lanes cl, sl;
   cl.fill(c);

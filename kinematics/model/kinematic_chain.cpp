@@ -15,9 +15,9 @@ Eigen::Isometry3d jointMotion(const ChainLink& link, double amount) {
 
 namespace {
 
-/// T as a chain constant, with whether its rotation is the identity or one about one axis. Entries within 1e-15 of 0 or
-/// 1 count as exact: that is the rounding of an axis rotation built by Eigen, and the error made by treating them so
-/// stays at that level.
+/// T as a chain constant, with whether its rotation is the identity or one about one axis: every
+/// entry within 1e-15 of that rotation's, so the error made by applying it so stays at that level.
+/// (A robot file's tool or base need only be orthonormal to 1e-6: such a matrix is applied in full.)
 FixedTransform classified(const Eigen::Isometry3d& T) {
   constexpr double kExact = 1e-15;
   FixedTransform fixed;
@@ -27,9 +27,11 @@ FixedTransform classified(const Eigen::Isometry3d& T) {
   if ((R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= kExact) return fixed;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d unit = Eigen::Vector3d::Unit(k);
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    // Rot_k(angle) has column a = (cos, sin) and column b = (-sin, cos) in rows a and b.
     if ((R.col(k) - unit).cwiseAbs().maxCoeff() <= kExact &&
-        (R.row(k).transpose() - unit).cwiseAbs().maxCoeff() <= kExact) {
-      const int a = (k + 1) % 3, b = (k + 2) % 3;
+        (R.row(k).transpose() - unit).cwiseAbs().maxCoeff() <= kExact && std::abs(R(a, b) + R(b, a)) <= kExact &&
+        std::abs(R(b, b) - R(a, a)) <= kExact) {
       fixed.kind = static_cast<FixedTransform::RotationKind>(k);
       fixed.cos = R(a, a);
       fixed.sin = R(b, a);
