@@ -270,7 +270,9 @@ void frameOnce(void* argument) {
   if (page.bench_frames > 0 && page.first_frame_said) {  // the first frame compiles the shaders: left out, as natively
     page.start_ms.push_back(now);
     page.issue_ms.push_back(emscripten_get_now() - now);
-    glFinish();  // the frame's GL work done, as the native bench waits for it
+    // As the native bench waits; but Chromium's WebGL finish returns before the GPU process has
+    // drawn the frame, so frames' spacing (start_ms) is the figure to compare (web/README.md).
+    glFinish();
     page.frame_ms.push_back(emscripten_get_now() - now);
     if (--page.bench_frames == 0) sayBench(page);
   }
