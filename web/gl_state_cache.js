@@ -16,8 +16,12 @@
 // enums and sizes (an invalid one would leave WebGL's state unchanged, and the browser's console
 // would say so).
 mergeInto(LibraryManager.library, {
+  // The values kept, by name: the one table of their GLenums, for the setters and the check.
+  $kinelabKept: {VIEWPORT: 0x0BA2, SCISSOR_BOX: 0x0C10, BLEND_SRC_RGB: 0x80C9, BLEND_DST_RGB: 0x80C8,
+                 BLEND_SRC_ALPHA: 0x80CB, BLEND_DST_ALPHA: 0x80CA, BLEND_EQUATION_RGB: 0x8009,
+                 BLEND_EQUATION_ALPHA: 0x883D},
   $kinelabGlState: {},  // GLenum -> the ints glGetIntegerv would write, one array each, reused
-  $kinelabKeep__deps: ['$kinelabGlState'],
+  $kinelabKeep__deps: ['$kinelabGlState', '$kinelabKept'],
   $kinelabKeep: function(name, count, a, b, c, d) {
     var kept = kinelabGlState[name] || (kinelabGlState[name] = new Int32Array(count));
     kept[0] = a;
@@ -28,22 +32,22 @@ mergeInto(LibraryManager.library, {
     }
   },
 
-  glViewport__deps: ['$kinelabKeep'],
+  glViewport__deps: ['$kinelabKeep', '$kinelabKept'],
   glViewport: function(x, y, width, height) {
     GLctx.viewport(x, y, width, height);
-    kinelabKeep(0x0BA2 /* VIEWPORT */, 4, x, y, width, height);
+    kinelabKeep(kinelabKept.VIEWPORT, 4, x, y, width, height);
   },
-  glScissor__deps: ['$kinelabKeep'],
+  glScissor__deps: ['$kinelabKeep', '$kinelabKept'],
   glScissor: function(x, y, width, height) {
     GLctx.scissor(x, y, width, height);
-    kinelabKeep(0x0C10 /* SCISSOR_BOX */, 4, x, y, width, height);
+    kinelabKeep(kinelabKept.SCISSOR_BOX, 4, x, y, width, height);
   },
-  $kinelabKeepBlendFunc__deps: ['$kinelabKeep'],
+  $kinelabKeepBlendFunc__deps: ['$kinelabKeep', '$kinelabKept'],
   $kinelabKeepBlendFunc: function(src_rgb, dst_rgb, src_alpha, dst_alpha) {
-    kinelabKeep(0x80C9 /* BLEND_SRC_RGB */, 1, src_rgb);
-    kinelabKeep(0x80C8 /* BLEND_DST_RGB */, 1, dst_rgb);
-    kinelabKeep(0x80CB /* BLEND_SRC_ALPHA */, 1, src_alpha);
-    kinelabKeep(0x80CA /* BLEND_DST_ALPHA */, 1, dst_alpha);
+    kinelabKeep(kinelabKept.BLEND_SRC_RGB, 1, src_rgb);
+    kinelabKeep(kinelabKept.BLEND_DST_RGB, 1, dst_rgb);
+    kinelabKeep(kinelabKept.BLEND_SRC_ALPHA, 1, src_alpha);
+    kinelabKeep(kinelabKept.BLEND_DST_ALPHA, 1, dst_alpha);
   },
   glBlendFunc__deps: ['$kinelabKeepBlendFunc'],
   glBlendFunc: function(src, dst) {
@@ -55,10 +59,10 @@ mergeInto(LibraryManager.library, {
     GLctx.blendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha);
     kinelabKeepBlendFunc(src_rgb, dst_rgb, src_alpha, dst_alpha);
   },
-  $kinelabKeepBlendEquation__deps: ['$kinelabKeep'],
+  $kinelabKeepBlendEquation__deps: ['$kinelabKeep', '$kinelabKept'],
   $kinelabKeepBlendEquation: function(rgb, alpha) {
-    kinelabKeep(0x8009 /* BLEND_EQUATION_RGB */, 1, rgb);
-    kinelabKeep(0x883D /* BLEND_EQUATION_ALPHA */, 1, alpha);
+    kinelabKeep(kinelabKept.BLEND_EQUATION_RGB, 1, rgb);
+    kinelabKeep(kinelabKept.BLEND_EQUATION_ALPHA, 1, alpha);
   },
   glBlendEquation__deps: ['$kinelabKeepBlendEquation'],
   glBlendEquation: function(mode) {
@@ -82,19 +86,18 @@ mergeInto(LibraryManager.library, {
   },
 
   // For ?selftest (tests/web/): every kept value against WebGL's own, in one console line.
-  kinelab_check_gl_state__deps: ['$kinelabGlState'],
+  kinelab_check_gl_state__deps: ['$kinelabGlState', '$kinelabKept'],
   kinelab_check_gl_state: function() {
-    var names = {0x0BA2: 'VIEWPORT', 0x0C10: 'SCISSOR_BOX', 0x80C9: 'BLEND_SRC_RGB', 0x80C8: 'BLEND_DST_RGB',
-                 0x80CB: 'BLEND_SRC_ALPHA', 0x80CA: 'BLEND_DST_ALPHA', 0x8009: 'BLEND_EQUATION_RGB',
-                 0x883D: 'BLEND_EQUATION_ALPHA'};
-    var differ = [];
-    for (var name in kinelabGlState) {
-      var kept = Array.from(kinelabGlState[name]).join();
-      var actual = GLctx.getParameter(Number(name));
+    var count = 0, differ = [];
+    for (var label in kinelabKept) {
+      var kept = kinelabGlState[kinelabKept[label]];
+      if (!kept) continue;
+      ++count;
+      kept = Array.from(kept).join();
+      var actual = GLctx.getParameter(kinelabKept[label]);
       actual = typeof actual == 'number' ? String(actual) : Array.from(actual).join();
-      if (kept != actual) differ.push(names[name] + ' kept ' + kept + ', WebGL has ' + actual);
+      if (kept != actual) differ.push(label + ' kept ' + kept + ', WebGL has ' + actual);
     }
-    out('gl state kept: ' + Object.keys(kinelabGlState).length + ' values, ' +
-        (differ.length ? differ.join('; ') : 'as WebGL has them'));
+    out('gl state kept: ' + count + ' values, ' + (differ.length ? differ.join('; ') : 'as WebGL has them'));
   },
 });
